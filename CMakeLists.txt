@@ -1,0 +1,35 @@
+cmake_minimum_required(VERSION 3.25)
+project(ribfarm VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+
+option(RIBFARM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(RIBFARM_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
+option(RIBFARM_TESTS "Build the test suites" ON)
+option(RIBFARM_BENCH "Build the benchmarks" ON)
+
+include(GNUInstallDirs)
+include(cmake/Warnings.cmake)
+include(cmake/Sanitizers.cmake)
+
+find_package(ZLIB REQUIRED)
+find_package(PkgConfig REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)
+
+add_subdirectory(renderer)
+add_subdirectory(client)
+
+if(RIBFARM_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(RIBFARM_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,39 @@
+#!/usr/bin/env bash
+# Installs every Debian package ribfarm needs to build, test and run.
+# Idempotent: apt-get skips what is already installed. Run as root (or via sudo).
+set -euo pipefail
+
+packages=(
+  # toolchain
+  build-essential cmake ninja-build pkg-config git
+  clang llvm libclang-rt-14-dev   # libFuzzer target and the sanitizer build
+  # core libraries
+  zlib1g-dev libzstd-dev libfmt-dev libspdlog-dev libcli11-dev
+  libgtest-dev libgmock-dev
+  # renderer
+  libembree-dev libopenimageio-dev openimageio-tools libtbb-dev
+  # farm
+  libzmq3-dev cppzmq-dev libsodium-dev libprotobuf-dev protobuf-compiler
+  libsqlite3-dev libcpp-httplib-dev nlohmann-json3-dev
+  # video
+  libavcodec-dev libavformat-dev libavutil-dev libswscale-dev ffmpeg
+  # fault and multi-host tests
+  iproute2 iptables
+)
+
+SUDO=""
+if [[ $(id -u) -ne 0 ]]; then SUDO="sudo"; fi
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+
+if ((${#missing[@]})); then
+  echo "install-deps: installing ${missing[*]}"
+  export DEBIAN_FRONTEND=noninteractive
+  $SUDO apt-get update
+  $SUDO apt-get install -y --no-install-recommends "${missing[@]}"
+else
+  echo "install-deps: all ${#packages[@]} packages present"
+fi

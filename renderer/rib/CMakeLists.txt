@@ -1,0 +1,15 @@
+# libribfarm_rib: reading, writing and checking RIB. Shared by ribrender, the farm and ribtool.
+add_library(ribfarm_rib STATIC
+  Declaration.cpp
+  Diagnostics.cpp
+  PrimitiveCounts.cpp
+  Request.cpp
+  RequestId.cpp
+  RibParser.cpp
+  RibReader.cpp
+  RibWriter.cpp
+  Signature.cpp
+)
+target_include_directories(ribfarm_rib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(ribfarm_rib PUBLIC ZLIB::ZLIB)
+ribfarm_warnings(ribfarm_rib)

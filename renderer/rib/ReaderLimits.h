@@ -1,0 +1,16 @@
+#pragma once
+// Bounds that keep a hostile or broken RIB from making the reader allocate without limit.
+#include <cstddef>
+#include <cstdint>
+
+namespace ribfarm::rib {
+
+struct ReaderLimits {
+  size_t maxStringBytes = size_t(16) << 20;      // one string
+  size_t maxArrayElements = size_t(64) << 20;    // one array (64M values)
+  size_t maxRequestBytes = size_t(1) << 30;      // all values of one request together
+  int maxArchiveDepth = 64;                      // nested ReadArchive
+  int64_t maxImageDimension = 1 << 16;           // Format, checked by validator and state
+};
+
+}  // namespace ribfarm::rib

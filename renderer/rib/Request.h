@@ -1,0 +1,68 @@
+#pragma once
+// One RIB request as the reader delivers it: positional arguments normalised to the request's
+// signature (Requests.def), then its parameter list.
+#include <cstdint>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "Declaration.h"
+#include "RequestId.h"
+
+namespace ribfarm::rib {
+
+using FloatArray = std::vector<float>;
+using IntArray = std::vector<int32_t>;
+using StringArray = std::vector<std::string>;
+
+// A positional argument. Scalars stay scalars; arrays are arrays whether they were written
+// bracketed or as loose numbers.
+using Arg = std::variant<float, int32_t, std::string, FloatArray, IntArray, StringArray>;
+
+// Where a request came from: the file (or stream) name, line for ASCII, byte offset always.
+struct SourceLocation {
+  std::string file;
+  int64_t line = 0;
+  int64_t offset = 0;
+};
+
+struct Parameter {
+  std::string token;  // as written: "Kd", "uniform float Kd"
+  std::string name;   // the variable name: "Kd"
+  Declaration decl;
+  bool declared = true;  // false: the reader could not type it (undeclared name)
+  std::variant<FloatArray, IntArray, StringArray> value;
+
+  size_t size() const;
+  const FloatArray* floats() const { return std::get_if<FloatArray>(&value); }
+  const IntArray* ints() const { return std::get_if<IntArray>(&value); }
+  const StringArray* strings() const { return std::get_if<StringArray>(&value); }
+  bool operator==(const Parameter&) const = default;
+};
+
+using ParamList = std::vector<Parameter>;
+
+struct Request {
+  RequestId id = RequestId::version;
+  std::vector<Arg> args;
+  ParamList params;
+  SourceLocation where;
+
+  std::string_view name() const { return requestName(id); }
+
+  // Typed access to positional arguments; the reader guarantees they match the signature.
+  float f(size_t i) const { return std::get<float>(args[i]); }
+  int32_t i(size_t i) const { return std::get<int32_t>(args[i]); }
+  const std::string& s(size_t i) const { return std::get<std::string>(args[i]); }
+  const FloatArray& fa(size_t i) const { return std::get<FloatArray>(args[i]); }
+  const IntArray& ia(size_t i) const { return std::get<IntArray>(args[i]); }
+  const StringArray& sa(size_t i) const { return std::get<StringArray>(args[i]); }
+  bool isString(size_t i) const { return std::holds_alternative<std::string>(args[i]); }
+
+  const Parameter* param(std::string_view name) const;
+
+  // Same request, ignoring where it came from: what round-trip tests compare.
+  bool sameAs(const Request& o) const { return id == o.id && args == o.args && params == o.params; }
+};
+
+}  // namespace ribfarm::rib

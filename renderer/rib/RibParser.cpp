@@ -1,0 +1,981 @@
+#include "RibParser.h"
+
+#include <bit>
+#include <cctype>
+#include <charconv>
+#include <cmath>
+#include <cstring>
+#include <limits>
+
+namespace ribfarm::rib {
+namespace {
+
+enum CharClass : uint8_t { kOther, kSpace, kNewline, kDigit, kSign, kDot, kAlpha, kQuote, kHash, kOpen, kClose, kBinary };
+
+constexpr std::array<uint8_t, 256> makeClasses() {
+  std::array<uint8_t, 256> t{};
+  for (int c = 0; c < 256; ++c) {
+    uint8_t k = kOther;
+    if (c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v' || c == 0) k = kSpace;
+    else if (c == '\n') k = kNewline;
+    else if (c >= '0' && c <= '9') k = kDigit;
+    else if (c == '-' || c == '+') k = kSign;
+    else if (c == '.') k = kDot;
+    else if ((c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_') k = kAlpha;
+    else if (c == '"') k = kQuote;
+    else if (c == '#') k = kHash;
+    else if (c == '[') k = kOpen;
+    else if (c == ']') k = kClose;
+    else if (c >= 0x80) k = kBinary;
+    t[c] = k;
+  }
+  return t;
+}
+constexpr auto kClass = makeClasses();
+
+inline bool isNumberChar(unsigned char c) {
+  uint8_t k = kClass[c];
+  return k == kDigit || k == kSign || k == kDot || c == 'e' || c == 'E';
+}
+inline bool isIdentChar(unsigned char c) {
+  uint8_t k = kClass[c];
+  return k == kAlpha || k == kDigit;
+}
+
+uint64_t readBigEndian(const unsigned char* p, int bytes) {
+  uint64_t v = 0;
+  for (int i = 0; i < bytes; ++i) v = (v << 8) | p[i];
+  return v;
+}
+
+float floatFromBigEndian(const unsigned char* p) {
+  return std::bit_cast<float>(uint32_t(readBigEndian(p, 4)));
+}
+
+std::string_view slotName(SlotKind k) {
+  switch (k) {
+    case SlotKind::Float: return "a float";
+    case SlotKind::Int: return "an integer";
+    case SlotKind::String: return "a string";
+    case SlotKind::Handle: return "a light or object handle";
+    case SlotKind::FloatArray: return "a float array";
+    case SlotKind::IntArray: return "an integer array";
+    case SlotKind::StringArray: return "a string array";
+    case SlotKind::Basis: return "a basis name or matrix";
+    case SlotKind::Params: return "a parameter name";
+  }
+  return "an argument";
+}
+
+// Which slots a token can fill directly. Arrays of one element also fill scalar slots.
+bool acceptsNumber(SlotKind k) {
+  return k == SlotKind::Float || k == SlotKind::Int || k == SlotKind::Handle || k == SlotKind::FloatArray ||
+         k == SlotKind::IntArray || k == SlotKind::Basis;
+}
+bool acceptsString(SlotKind k) {
+  return k == SlotKind::String || k == SlotKind::Handle || k == SlotKind::Basis || k == SlotKind::Params;
+}
+bool acceptsArray(SlotKind k) { return k != SlotKind::Params; }
+
+// The token kinds formsAccept() is asked about.
+constexpr SlotKind kNumberToken = SlotKind::Float;
+constexpr SlotKind kStringToken = SlotKind::String;
+constexpr SlotKind kArrayToken = SlotKind::FloatArray;
+
+}  // namespace
+
+RibParser::RibParser(RequestHandler& handler, const DiagnosticSink& sink, const ReaderLimits& limits,
+                     DeclarationTable& declarations, std::string sourceName)
+    : handler_(handler), sink_(sink), limits_(limits), decls_(declarations), sourceName_(std::move(sourceName)) {}
+
+// ---------------------------------------------------------------------------------------------
+// diagnostics
+
+void RibParser::report(ErrorCode code, Severity severity, std::string message) {
+  Diagnostic d;
+  d.code = code;
+  d.severity = severity;
+  d.where.file = sourceName_;
+  d.where.line = sawBinary_ ? 0 : line_;
+  d.where.offset = offset_ + (tokenStart_ && bufBegin_ ? tokenStart_ - bufBegin_ : 0);
+  if (phase_ != Phase::Idle && phase_ != Phase::Skipping) {
+    d.request = std::string(cur_.name());
+    if (!sawBinary_) d.where.line = cur_.where.line;
+  }
+  d.message = std::move(message);
+  if (severity >= Severity::Error) ++errors_;
+  if (sink_) sink_(d);
+}
+
+void RibParser::error(ErrorCode code, std::string message) {
+  report(code, Severity::Error, std::move(message));
+  bad_ = true;
+}
+
+void RibParser::warning(ErrorCode code, std::string message) { report(code, Severity::Warning, std::move(message)); }
+
+// ---------------------------------------------------------------------------------------------
+// lexing
+
+void RibParser::feed(const char* data, size_t size) {
+  if (stopped_) return;
+  if (pending_.empty()) {
+    size_t used = lex(data, data + size, false);
+    offset_ += int64_t(used);
+    pending_.assign(data + used, size - used);
+  } else {
+    pending_.append(data, size);
+    size_t used = lex(pending_.data(), pending_.data() + pending_.size(), false);
+    offset_ += int64_t(used);
+    pending_.erase(0, used);
+  }
+}
+
+void RibParser::finish() {
+  if (!stopped_) {
+    size_t used = lex(pending_.data(), pending_.data() + pending_.size(), true);
+    offset_ += int64_t(used);
+    pending_.clear();
+  }
+  if (stopped_) return;
+  if (pendingRequestCode_ >= 0 || pendingStringId_ >= 0)
+    report(ErrorCode::Syntax, Severity::Error, "binary definition cut off at end of stream");
+  if (array_ != ArrayKind::None) {
+    error(ErrorCode::Syntax, "unterminated array at end of stream (missing ']')");
+    closeArray();
+  }
+  if (phase_ != Phase::Idle) completeRequest();
+}
+
+// Lexes whole tokens from [begin, end). Returns how many bytes were consumed; an unfinished
+// token at the end is left for the next call unless atEof.
+size_t RibParser::lex(const char* begin, const char* end, bool atEof) {
+  bufBegin_ = begin;
+  const char* p = begin;
+  while (p < end && !stopped_) {
+    tokenStart_ = p;
+    const unsigned char c = static_cast<unsigned char>(*p);
+    switch (kClass[c]) {
+      case kSpace: ++p; break;
+      case kNewline: ++line_; ++p; break;
+      case kDigit:
+      case kSign:
+      case kDot: {
+        const char* q = p + 1;
+        while (q < end && isNumberChar(static_cast<unsigned char>(*q))) ++q;
+        if (q == end && !atEof) return size_t(p - begin);
+        onNumberText(std::string_view(p, size_t(q - p)));
+        p = q;
+        break;
+      }
+      case kAlpha: {
+        const char* q = p + 1;
+        while (q < end && isIdentChar(static_cast<unsigned char>(*q))) ++q;
+        if (q == end && !atEof) return size_t(p - begin);
+        onIdentifier(std::string_view(p, size_t(q - p)));
+        p = q;
+        break;
+      }
+      case kQuote: {
+        const char* q = lexString(p, end, atEof);
+        if (!q) return size_t(p - begin);
+        p = q;
+        break;
+      }
+      case kHash: {
+        const char* nl = static_cast<const char*>(std::memchr(p, '\n', size_t(end - p)));
+        if (!nl && !atEof) return size_t(p - begin);
+        const char* stop = nl ? nl : end;
+        onComment(std::string_view(p + 1, size_t(stop - p - 1)));
+        p = stop;
+        break;
+      }
+      case kOpen: onArrayBegin(); ++p; break;
+      case kClose: onArrayEnd(); ++p; break;
+      case kBinary: {
+        const char* q = lexBinary(p, end);
+        if (!q) {
+          if (!atEof) return size_t(p - begin);
+          report(ErrorCode::Syntax, Severity::Error, "binary data cut off at end of stream");
+          return size_t(end - begin);
+        }
+        p = q;
+        break;
+      }
+      default: {
+        std::string what = std::isprint(c) ? std::string(1, char(c)) : "\\x" + std::to_string(int(c));
+        report(ErrorCode::Syntax, Severity::Error, "unexpected character '" + what + "'");
+        if (phase_ != Phase::Idle) bad_ = true;
+        ++p;
+        break;
+      }
+    }
+  }
+  tokenStart_ = nullptr;
+  return size_t(p - begin);
+}
+
+// A quoted ASCII string with C escapes. Returns the byte after the closing quote, or nullptr
+// when the string is not complete yet.
+const char* RibParser::lexString(const char* p, const char* end, bool atEof) {
+  const char* q = p + 1;
+  // Fast path: no escapes, no newlines.
+  while (q < end && *q != '"' && *q != '\\' && *q != '\n') ++q;
+  if (q < end && *q == '"') {
+    if (size_t(q - p - 1) > limits_.maxStringBytes) {
+      report(ErrorCode::Limit, Severity::Error, "string longer than the limit of " + std::to_string(limits_.maxStringBytes) + " bytes");
+      if (phase_ != Phase::Idle) bad_ = true;
+      return q + 1;
+    }
+    onString(std::string_view(p + 1, size_t(q - p - 1)));
+    return q + 1;
+  }
+  std::string s(p + 1, size_t(q - p - 1));
+  int64_t lines = 0;
+  while (q < end) {
+    char ch = *q;
+    if (ch == '"') {
+      line_ += lines;
+      onString(s);
+      return q + 1;
+    }
+    if (ch == '\n') ++lines;
+    if (ch == '\\') {
+      if (q + 1 >= end) break;
+      char e = q[1];
+      q += 2;
+      switch (e) {
+        case 'n': s += '\n'; break;
+        case 't': s += '\t'; break;
+        case 'r': s += '\r'; break;
+        case 'b': s += '\b'; break;
+        case 'f': s += '\f'; break;
+        case '\n': ++lines; break;  // line continuation
+        case '\r': if (q < end && *q == '\n') { ++q; ++lines; } break;
+        default:
+          if (e >= '0' && e <= '7') {
+            int v = e - '0';
+            for (int k = 0; k < 2 && q < end && *q >= '0' && *q <= '7'; ++k) v = v * 8 + (*q++ - '0');
+            s += char(v);
+          } else {
+            s += e;  // \\, \", and unknown escapes stand for the character itself
+          }
+      }
+    } else {
+      s += ch;
+      ++q;
+    }
+    if (s.size() > limits_.maxStringBytes) break;
+  }
+  if (s.size() > limits_.maxStringBytes) {
+    report(ErrorCode::Limit, Severity::Error, "string longer than the limit of " + std::to_string(limits_.maxStringBytes) + " bytes");
+    stop();
+    return end;
+  }
+  if (!atEof) return nullptr;
+  line_ += lines;
+  report(ErrorCode::Syntax, Severity::Error, "unterminated string at end of stream");
+  if (phase_ != Phase::Idle) bad_ = true;
+  return end;
+}
+
+// One binary token (RISpec 3.2 appendix C). Returns the byte after it, or nullptr if it is not
+// complete yet. Multi-byte values are big-endian.
+const char* RibParser::lexBinary(const char* p, const char* end) {
+  sawBinary_ = true;
+  const auto* u = reinterpret_cast<const unsigned char*>(p);
+  const size_t avail = size_t(end - p);
+  const unsigned code = u[0];
+  auto need = [&](size_t n) { return avail >= n; };
+
+  if (code <= 0217) {  // integer or fixed point: l+1 bytes, d of them after the binary point
+    int l = int(code & 3) + 1;
+    int d = int((code >> 2) & 3);
+    if (!need(size_t(1 + l))) return nullptr;
+    uint64_t raw = readBigEndian(u + 1, l);
+    int64_t v = int64_t(raw);
+    if (raw & (uint64_t(1) << (8 * l - 1))) v -= int64_t(uint64_t(1) << (8 * l));  // sign-extend
+    if (d == 0) onInt(v, l);
+    else onReal(double(v) / double(uint64_t(1) << (8 * d)));
+    return p + 1 + l;
+  }
+  if (code <= 0237) {  // short string
+    size_t len = code - 0220;
+    if (!need(1 + len)) return nullptr;
+    onString(std::string_view(p + 1, len));
+    return p + 1 + len;
+  }
+  if (code <= 0243) {  // long string, length in 1..4 bytes
+    int lb = int(code - 0240) + 1;
+    if (!need(size_t(1 + lb))) return nullptr;
+    uint64_t len = readBigEndian(u + 1, lb);
+    if (len > limits_.maxStringBytes) {
+      report(ErrorCode::Limit, Severity::Error, "binary string of " + std::to_string(len) + " bytes exceeds the limit of " + std::to_string(limits_.maxStringBytes) + "; the rest of the stream cannot be read");
+      stop();
+      return end;
+    }
+    if (!need(size_t(1 + lb) + len)) return nullptr;
+    onString(std::string_view(p + 1 + lb, size_t(len)));
+    return p + 1 + lb + len;
+  }
+  if (code == 0244) {
+    if (!need(5)) return nullptr;
+    onReal(double(floatFromBigEndian(u + 1)));
+    return p + 5;
+  }
+  if (code == 0245) {
+    if (!need(9)) return nullptr;
+    onReal(std::bit_cast<double>(readBigEndian(u + 1, 8)));
+    return p + 9;
+  }
+  if (code == 0246) {  // define encoded request: code byte, then its name as a string
+    if (!need(2)) return nullptr;
+    pendingRequestCode_ = u[1];
+    return p + 2;
+  }
+  if (code >= 0310 && code <= 0313) {  // float array, length in 1..4 bytes
+    int lb = int(code - 0310) + 1;
+    if (!need(size_t(1 + lb))) return nullptr;
+    uint64_t n = readBigEndian(u + 1, lb);
+    if (n > limits_.maxArrayElements) {
+      report(ErrorCode::Limit, Severity::Error, "binary float array of " + std::to_string(n) + " elements exceeds the limit of " + std::to_string(limits_.maxArrayElements) + "; the rest of the stream cannot be read");
+      stop();
+      return end;
+    }
+    if (!need(size_t(1 + lb) + 4 * n)) return nullptr;
+    onFloatArray(u + 1 + lb, size_t(n));
+    return p + 1 + lb + 4 * n;
+  }
+  if (code == 0314) {  // encoded request
+    if (!need(2)) return nullptr;
+    const std::string& name = definedRequests_[u[1]];
+    if (name.empty()) {
+      report(ErrorCode::Syntax, Severity::Error, "binary request code " + std::to_string(u[1]) + " used before it was defined");
+      if (phase_ != Phase::Idle) completeRequest();
+      phase_ = Phase::Skipping;
+    } else {
+      onIdentifier(name);
+    }
+    return p + 2;
+  }
+  if (code == 0315 || code == 0316) {  // define string: 1 or 2 byte id, then the string
+    int w = int(code - 0315) + 1;
+    if (!need(size_t(1 + w))) return nullptr;
+    pendingStringId_ = int64_t(readBigEndian(u + 1, w));
+    return p + 1 + w;
+  }
+  if (code == 0317 || code == 0320) {  // use defined string
+    int w = int(code - 0317) + 1;
+    if (!need(size_t(1 + w))) return nullptr;
+    auto id = uint32_t(readBigEndian(u + 1, w));
+    auto it = definedStrings_.find(id);
+    if (it == definedStrings_.end()) {
+      report(ErrorCode::Syntax, Severity::Error, "binary string id " + std::to_string(id) + " used before it was defined");
+      if (phase_ != Phase::Idle) bad_ = true;
+    } else {
+      std::string s = it->second;  // onString may define another string and rehash the map
+      onString(s);
+    }
+    return p + 1 + w;
+  }
+  report(ErrorCode::Syntax, Severity::Error, "reserved binary code 0" + std::to_string((code >> 6) & 7) + std::to_string((code >> 3) & 7) + std::to_string(code & 7));
+  if (phase_ != Phase::Idle) bad_ = true;
+  return p + 1;
+}
+
+// ---------------------------------------------------------------------------------------------
+// tokens
+
+void RibParser::onComment(std::string_view text) {
+  bool structure = !text.empty() && text.front() == '#';
+  if (structure) text.remove_prefix(1);
+  if (phase_ == Phase::Idle || phase_ == Phase::Skipping) {
+    SourceLocation where{sourceName_, sawBinary_ ? 0 : line_, offset_ + (tokenStart_ - bufBegin_)};
+    handler_.comment(text, structure, where);
+  } else {
+    // Inside a request (between parameters): deliver after the request, keeping order.
+    if (heldComments_.empty()) heldCommentsWhere_ = {sourceName_, sawBinary_ ? 0 : line_, offset_ + (tokenStart_ - bufBegin_)};
+    heldComments_.emplace_back(std::string(text), structure);
+  }
+}
+
+void RibParser::onIdentifier(std::string_view name) {
+  if (array_ != ArrayKind::None) {
+    error(ErrorCode::Syntax, "unterminated array (missing ']' before " + std::string(name) + ")");
+    closeArray();
+  }
+  if (phase_ != Phase::Idle) completeRequest();
+  auto id = findRequest(name);
+  if (!id) {
+    report(ErrorCode::BadToken, Severity::Error, "unknown request '" + std::string(name) + "'");
+    phase_ = Phase::Skipping;
+    return;
+  }
+  beginRequest(*id);
+}
+
+void RibParser::beginRequest(RequestId id) {
+  cur_.id = id;
+  cur_.args.clear();
+  cur_.params.clear();
+  cur_.where.file = sourceName_;
+  cur_.where.line = sawBinary_ ? 0 : line_;
+  cur_.where.offset = offset_ + (tokenStart_ && bufBegin_ ? tokenStart_ - bufBegin_ : 0);
+  sig_ = &signatureOf(id);
+  for (size_t f = 0; f < formAlive_.size(); ++f) formAlive_[f] = f < sig_->forms.size();
+  slot_ = 0;
+  looseCount_ = 0;
+  looseOpen_ = false;
+  bad_ = false;
+  requestBytes_ = 0;
+  param_ = nullptr;
+  phase_ = Phase::Positional;
+  if (sig_->forms[0].slots.empty() && sig_->forms.size() == 1) completeRequest();
+  else if (sig_->forms[0].slots.size() == 1 && sig_->forms[0].slots[0].kind == SlotKind::Params)
+    phase_ = Phase::ParamName;
+}
+
+const Slot* RibParser::currentSlot() const {
+  for (size_t f = 0; f < sig_->forms.size(); ++f) {
+    if (!formAlive_[f]) continue;
+    const auto& slots = sig_->forms[f].slots;
+    if (slot_ < slots.size()) return &slots[slot_];
+  }
+  return nullptr;
+}
+
+// Keeps alive only the forms whose current slot takes this kind of token; false if none does.
+bool RibParser::formsAccept(SlotKind token) const {
+  for (size_t f = 0; f < sig_->forms.size(); ++f) {
+    if (!formAlive_[f]) continue;
+    const auto& slots = sig_->forms[f].slots;
+    if (slot_ >= slots.size()) continue;
+    SlotKind k = slots[slot_].kind;
+    if ((token == kNumberToken && acceptsNumber(k)) || (token == kStringToken && acceptsString(k)) ||
+        (token == kArrayToken && acceptsArray(k)))
+      return true;
+  }
+  return false;
+}
+
+void RibParser::advanceSlot() {
+  ++slot_;
+  looseCount_ = 0;
+  looseOpen_ = false;
+  // Forms that have run out of slots, while another still has some, are not the one given.
+  for (size_t f = 0; f < sig_->forms.size(); ++f)
+    if (formAlive_[f] && sig_->forms[f].slots.size() < slot_) formAlive_[f] = false;
+}
+
+bool RibParser::countValue(size_t bytes) {
+  requestBytes_ += bytes;
+  if (requestBytes_ > limits_.maxRequestBytes) {
+    if (!arrayDiscard_) error(ErrorCode::Limit, "request larger than the limit of " + std::to_string(limits_.maxRequestBytes) + " bytes");
+    arrayDiscard_ = true;
+    return false;
+  }
+  return true;
+}
+
+void RibParser::maybeCompleteFixed() {
+  if (phase_ == Phase::Positional && sig_->fixedArity && array_ == ArrayKind::None &&
+      slot_ >= sig_->forms[0].slots.size())
+    completeRequest();
+}
+
+void RibParser::onNumberText(std::string_view text) {
+  if (array_ == ArrayKind::Floats && !arrayDiscard_) {  // the hot path: big float arrays
+    float v;
+    const char* first = text.data() + (text.front() == '+' ? 1 : 0);
+    auto [ptr, ec] = std::from_chars(first, text.data() + text.size(), v);
+    if (ec == std::errc() && ptr == text.data() + text.size()) {
+      if (++arrayCount_ > limits_.maxArrayElements) {
+        error(ErrorCode::Limit, "array longer than the limit of " + std::to_string(limits_.maxArrayElements) + " elements");
+        arrayDiscard_ = true;
+      } else if (countValue(sizeof(float))) {
+        floats_->push_back(v);
+      }
+      return;
+    }
+  }
+  // Integer text ("12", "-3") parses exactly; anything else goes through from_chars.
+  bool isInteger = true;
+  for (char ch : text)
+    if (ch == '.' || ch == 'e' || ch == 'E') { isInteger = false; break; }
+  double v = 0;
+  const char* first = text.data() + (text.front() == '+' ? 1 : 0);
+  auto [ptr, ec] = std::from_chars(first, text.data() + text.size(), v);
+  if (ptr != text.data() + text.size() || (ec != std::errc() && ec != std::errc::result_out_of_range)) {
+    if (phase_ == Phase::Idle || phase_ == Phase::Skipping) {
+      report(ErrorCode::Syntax, Severity::Error, "malformed number '" + std::string(text) + "'");
+      return;
+    }
+    error(ErrorCode::Syntax, "malformed number '" + std::string(text) + "'");
+    return;
+  }
+  if (ec == std::errc::result_out_of_range) v = std::signbit(v) ? -HUGE_VAL : HUGE_VAL;
+  if (array_ != ArrayKind::None) appendNumber(v, isInteger, text, 0);
+  else acceptPositionalNumber(v, isInteger, text, 0);
+}
+
+void RibParser::onInt(int64_t value, int width) {
+  if (array_ != ArrayKind::None) appendNumber(double(value), true, {}, width);
+  else acceptPositionalNumber(double(value), true, {}, width);
+}
+
+void RibParser::onReal(double value) {
+  if (array_ != ArrayKind::None) appendNumber(value, false, {}, 0);
+  else acceptPositionalNumber(value, false, {}, 0);
+}
+
+void RibParser::onString(std::string_view text) {
+  if (pendingRequestCode_ >= 0) {
+    definedRequests_[size_t(pendingRequestCode_)] = std::string(text);
+    pendingRequestCode_ = -1;
+    return;
+  }
+  if (pendingStringId_ >= 0) {
+    definedStrings_[uint32_t(pendingStringId_)] = std::string(text);
+    pendingStringId_ = -1;
+    return;
+  }
+  if (array_ != ArrayKind::None) {
+    if (array_ == ArrayKind::Undecided) {
+      array_ = ArrayKind::Strings;
+      if (param_) strings_ = &param_->value.emplace<StringArray>();
+      else strings_ = &std::get<StringArray>(cur_.args.back() = StringArray{});
+    }
+    if (array_ != ArrayKind::Strings) {
+      if (!arrayDiscard_) error(ErrorCode::Syntax, "string \"" + std::string(text) + "\" in a numeric array");
+      arrayDiscard_ = true;
+      return;
+    }
+    if (arrayDiscard_) return;
+    if (++arrayCount_ > limits_.maxArrayElements) {
+      error(ErrorCode::Limit, "array longer than the limit of " + std::to_string(limits_.maxArrayElements) + " elements");
+      arrayDiscard_ = true;
+      return;
+    }
+    if (countValue(text.size() + sizeof(std::string))) strings_->emplace_back(text);
+    return;
+  }
+  switch (phase_) {
+    case Phase::Idle:
+      report(ErrorCode::Syntax, Severity::Error, "string \"" + std::string(text) + "\" outside a request");
+      return;
+    case Phase::Skipping: return;
+    case Phase::ParamName: beginParameter(text); return;
+    case Phase::ParamValue:
+      if (param_) {
+        if (param_->declared && param_->decl.storage() != Storage::Strings) {
+          error(ErrorCode::Syntax, "parameter \"" + param_->token + "\" takes " + std::string(valueTypeName(param_->decl.type)) + " values, not a string");
+        } else {
+          param_->value.emplace<StringArray>().emplace_back(text);
+          countValue(text.size());
+        }
+      }
+      phase_ = Phase::ParamName;
+      return;
+    case Phase::Positional: break;
+  }
+  if (looseOpen_) advanceSlot();
+  if (!formsAccept(kStringToken)) {
+    const Slot* s = currentSlot();
+    error(ErrorCode::Syntax, s ? "expected " + std::string(slotName(s->kind)) + ", got string \"" + std::string(text) + "\""
+                               : "too many arguments (string \"" + std::string(text) + "\")");
+    phase_ = Phase::Skipping;  // nothing after this can be placed reliably
+    return;
+  }
+  // A positional string slot takes the string; otherwise it starts the parameter list.
+  bool positional = false;
+  for (size_t f = 0; f < sig_->forms.size(); ++f) {
+    if (formAlive_[f] && slot_ >= sig_->forms[f].slots.size()) formAlive_[f] = false;  // already complete
+    if (!formAlive_[f]) continue;
+    SlotKind k = sig_->forms[f].slots[slot_].kind;
+    if (k != SlotKind::Params && acceptsString(k)) positional = true;
+  }
+  for (size_t f = 0; f < sig_->forms.size(); ++f) {
+    if (!formAlive_[f]) continue;
+    SlotKind k = sig_->forms[f].slots[slot_].kind;
+    if (positional ? (k == SlotKind::Params || !acceptsString(k)) : k != SlotKind::Params) formAlive_[f] = false;
+  }
+  if (!positional) {
+    phase_ = Phase::ParamName;
+    beginParameter(text);
+    return;
+  }
+  cur_.args.emplace_back(std::string(text));
+  advanceSlot();
+  maybeCompleteFixed();
+}
+
+void RibParser::acceptPositionalNumber(double value, bool isInteger, std::string_view text, int width) {
+  switch (phase_) {
+    case Phase::Idle:
+      report(ErrorCode::Syntax, Severity::Error, "number outside a request");
+      return;
+    case Phase::Skipping: return;
+    case Phase::ParamName:
+      error(ErrorCode::Syntax, "expected a parameter name, got a number");
+      phase_ = Phase::Skipping;
+      return;
+    case Phase::ParamValue: {
+      // An unbracketed scalar value ("Ka" 0): a one-element array.
+      if (param_) {
+        openArray(ArrayKind::Undecided);
+        appendNumber(value, isInteger, text, width);
+        closeArray();
+      }
+      phase_ = Phase::ParamName;
+      return;
+    }
+    case Phase::Positional: break;
+  }
+  const Slot* s = currentSlot();
+  if (s && looseOpen_ && !(s->kind == SlotKind::FloatArray || s->kind == SlotKind::IntArray || s->kind == SlotKind::Basis)) looseOpen_ = false;
+  if (!looseOpen_ && !formsAccept(kNumberToken)) {
+    error(ErrorCode::Syntax, s ? "expected " + std::string(slotName(s->kind)) + ", got a number" : "too many arguments");
+    phase_ = Phase::Skipping;
+    return;
+  }
+  s = currentSlot();
+  for (size_t f = 0; f < sig_->forms.size(); ++f)
+    if (formAlive_[f] && (slot_ >= sig_->forms[f].slots.size() || !acceptsNumber(sig_->forms[f].slots[slot_].kind)))
+      formAlive_[f] = false;
+  switch (s->kind) {
+    case SlotKind::Float:
+      cur_.args.emplace_back(float(value));
+      advanceSlot();
+      break;
+    case SlotKind::Int:
+    case SlotKind::Handle:
+      if (!isInteger && value != std::floor(value)) {
+        error(ErrorCode::Syntax, "expected an integer, got " + (text.empty() ? std::to_string(value) : std::string(text)));
+        cur_.args.emplace_back(int32_t(0));
+      } else if (value < double(std::numeric_limits<int32_t>::min()) || value > double(std::numeric_limits<int32_t>::max())) {
+        error(ErrorCode::Range, "integer " + (text.empty() ? std::to_string(value) : std::string(text)) + " out of range");
+        cur_.args.emplace_back(int32_t(0));
+      } else {
+        cur_.args.emplace_back(int32_t(value));
+      }
+      advanceSlot();
+      break;
+    case SlotKind::FloatArray:
+    case SlotKind::Basis:
+    case SlotKind::IntArray: {
+      // Loose numbers fill an array slot ("Color 1 0 0", "ConcatTransform 1 0 0 0 ...").
+      if (!looseOpen_) {
+        if (s->kind == SlotKind::IntArray) cur_.args.emplace_back(IntArray{});
+        else cur_.args.emplace_back(FloatArray{});
+        looseOpen_ = true;
+        looseCount_ = 0;
+      }
+      ArrayKind saved = array_;
+      array_ = s->kind == SlotKind::IntArray ? ArrayKind::Ints : ArrayKind::Floats;
+      floats_ = std::get_if<FloatArray>(&cur_.args.back());
+      ints_ = std::get_if<IntArray>(&cur_.args.back());
+      arrayCount_ = looseCount_;
+      appendNumber(value, isInteger, text, width);
+      array_ = saved;
+      ++looseCount_;
+      int fixed = s->kind == SlotKind::Basis ? 16 : s->fixedCount;
+      if (fixed > 0 && looseCount_ == size_t(fixed)) advanceSlot();
+      break;
+    }
+    default: break;
+  }
+  maybeCompleteFixed();
+}
+
+void RibParser::onFloatArray(const unsigned char* bigEndian, size_t count) {
+  if (pendingRequestCode_ >= 0 || pendingStringId_ >= 0) {
+    report(ErrorCode::Syntax, Severity::Error, "binary definition followed by a float array instead of a string");
+    pendingRequestCode_ = -1;
+    pendingStringId_ = -1;
+  }
+  // A float array stands for a whole bracketed array.
+  bool alone = array_ == ArrayKind::None;
+  if (alone) {
+    if (phase_ == Phase::Idle || phase_ == Phase::Skipping) {
+      if (phase_ == Phase::Idle) report(ErrorCode::Syntax, Severity::Error, "array outside a request");
+      return;
+    }
+    onArrayBegin();
+    if (array_ == ArrayKind::None) return;  // refused
+  }
+  if (array_ == ArrayKind::Undecided) {
+    array_ = ArrayKind::Floats;
+    if (param_) floats_ = &param_->value.emplace<FloatArray>();
+    else floats_ = &std::get<FloatArray>(cur_.args.back() = FloatArray{});
+  }
+  if (array_ == ArrayKind::Floats && !arrayDiscard_) {
+    if (arrayCount_ + count > limits_.maxArrayElements) {
+      error(ErrorCode::Limit, "array longer than the limit of " + std::to_string(limits_.maxArrayElements) + " elements");
+      arrayDiscard_ = true;
+    } else if (countValue(count * sizeof(float))) {
+      arrayCount_ += count;
+      size_t at = floats_->size();
+      floats_->resize(at + count);
+      float* out = floats_->data() + at;
+      for (size_t k = 0; k < count; ++k) out[k] = floatFromBigEndian(bigEndian + 4 * k);
+    }
+  } else {
+    for (size_t k = 0; k < count; ++k) appendNumber(double(floatFromBigEndian(bigEndian + 4 * k)), false, {}, 0);
+  }
+  if (alone) onArrayEnd();
+}
+
+void RibParser::onArrayBegin() {
+  if (array_ != ArrayKind::None) {
+    error(ErrorCode::Syntax, "nested '[' inside an array");
+    return;
+  }
+  switch (phase_) {
+    case Phase::Idle: report(ErrorCode::Syntax, Severity::Error, "array outside a request"); return;
+    case Phase::Skipping: return;
+    case Phase::ParamName:
+      error(ErrorCode::Syntax, "array without a parameter name");
+      phase_ = Phase::Skipping;
+      return;
+    case Phase::ParamValue:
+      if (!param_) {
+        phase_ = Phase::Skipping;
+        return;
+      }
+      openArray(ArrayKind::Undecided);
+      return;
+    case Phase::Positional: break;
+  }
+  if (looseOpen_) advanceSlot();
+  if (!formsAccept(kArrayToken)) {
+    const Slot* s = currentSlot();
+    error(ErrorCode::Syntax, s ? "expected " + std::string(slotName(s->kind)) + ", got an array" : "too many arguments (an array)");
+    phase_ = Phase::Skipping;
+    return;
+  }
+  for (size_t f = 0; f < sig_->forms.size(); ++f)
+    if (formAlive_[f] && (slot_ >= sig_->forms[f].slots.size() || !acceptsArray(sig_->forms[f].slots[slot_].kind)))
+      formAlive_[f] = false;
+  switch (currentSlot()->kind) {
+    case SlotKind::Float:
+    case SlotKind::FloatArray:
+    case SlotKind::Basis: cur_.args.emplace_back(FloatArray{}); openArray(ArrayKind::Floats); break;
+    case SlotKind::Int:
+    case SlotKind::IntArray: cur_.args.emplace_back(IntArray{}); openArray(ArrayKind::Ints); break;
+    case SlotKind::String:
+    case SlotKind::StringArray: cur_.args.emplace_back(StringArray{}); openArray(ArrayKind::Strings); break;
+    case SlotKind::Handle: cur_.args.emplace_back(IntArray{}); openArray(ArrayKind::Undecided); break;
+    case SlotKind::Params: break;
+  }
+}
+
+void RibParser::openArray(ArrayKind kind) {
+  array_ = kind;
+  arrayDiscard_ = false;
+  arrayCount_ = 0;
+  floats_ = nullptr;
+  ints_ = nullptr;
+  strings_ = nullptr;
+  if (phase_ == Phase::ParamValue || phase_ == Phase::ParamName) {
+    if (param_->declared) {
+      switch (param_->decl.storage()) {
+        case Storage::Floats: array_ = ArrayKind::Floats; floats_ = &param_->value.emplace<FloatArray>(); break;
+        case Storage::Ints: array_ = ArrayKind::Ints; ints_ = &param_->value.emplace<IntArray>(); break;
+        case Storage::Strings: array_ = ArrayKind::Strings; strings_ = &param_->value.emplace<StringArray>(); break;
+      }
+    }
+    return;
+  }
+  Arg& a = cur_.args.back();
+  floats_ = std::get_if<FloatArray>(&a);
+  ints_ = std::get_if<IntArray>(&a);
+  strings_ = std::get_if<StringArray>(&a);
+}
+
+void RibParser::appendNumber(double value, bool isInteger, std::string_view text, int width) {
+  if (array_ == ArrayKind::Undecided) {
+    // Undeclared parameter or handle array: numbers are taken as floats (handles as ints).
+    if (param_) {
+      array_ = ArrayKind::Floats;
+      floats_ = &param_->value.emplace<FloatArray>();
+    } else {
+      array_ = ArrayKind::Ints;
+      ints_ = &std::get<IntArray>(cur_.args.back());
+    }
+  }
+  if (arrayDiscard_) return;
+  if (++arrayCount_ > limits_.maxArrayElements) {
+    error(ErrorCode::Limit, "array longer than the limit of " + std::to_string(limits_.maxArrayElements) + " elements");
+    arrayDiscard_ = true;
+    return;
+  }
+  switch (array_) {
+    case ArrayKind::Floats:
+      if (countValue(sizeof(float))) floats_->push_back(float(value));
+      return;
+    case ArrayKind::Ints: {
+      // Binary writers differ on signedness: counts and indices cannot be negative, so a
+      // negative value in a positional integer array is read back as unsigned.
+      if (width > 0 && value < 0 && !param_) value += double(uint64_t(1) << (8 * width));
+      if (!isInteger && value != std::floor(value)) {
+        error(ErrorCode::Syntax, "expected an integer, got " + (text.empty() ? std::to_string(value) : std::string(text)));
+        arrayDiscard_ = true;
+        return;
+      }
+      if (value < double(std::numeric_limits<int32_t>::min()) || value > double(std::numeric_limits<int32_t>::max())) {
+        error(ErrorCode::Range, "integer " + (text.empty() ? std::to_string(value) : std::string(text)) + " out of range");
+        arrayDiscard_ = true;
+        return;
+      }
+      if (countValue(sizeof(int32_t))) ints_->push_back(int32_t(value));
+      return;
+    }
+    case ArrayKind::Strings:
+      error(ErrorCode::Syntax, "number in a string array");
+      arrayDiscard_ = true;
+      return;
+    default: return;
+  }
+}
+
+void RibParser::onArrayEnd() {
+  if (array_ == ArrayKind::None) {
+    if (phase_ == Phase::Skipping) return;
+    if (phase_ == Phase::Idle) report(ErrorCode::Syntax, Severity::Error, "']' without '['");
+    else error(ErrorCode::Syntax, "']' without '['");
+    return;
+  }
+  closeArray();
+  if (phase_ == Phase::ParamValue) {
+    phase_ = Phase::ParamName;
+    return;
+  }
+  if (phase_ != Phase::Positional) return;
+  // Scalar slots given as one-element arrays become scalars.
+  const Slot* s = currentSlot();
+  Arg& a = cur_.args.back();
+  auto expectOne = [&](size_t n) {
+    if (n != 1) error(ErrorCode::Syntax, "expected " + std::string(slotName(s->kind)) + ", got an array of " + std::to_string(n));
+    return n == 1;
+  };
+  switch (s->kind) {
+    case SlotKind::Float: {
+      auto& v = std::get<FloatArray>(a);
+      float x = expectOne(v.size()) ? v[0] : 0.f;
+      a = x;
+      break;
+    }
+    case SlotKind::Int: {
+      auto& v = std::get<IntArray>(a);
+      int32_t x = expectOne(v.size()) ? v[0] : 0;
+      a = x;
+      break;
+    }
+    case SlotKind::String: {
+      auto& v = std::get<StringArray>(a);
+      std::string x = expectOne(v.size()) ? v[0] : std::string();
+      a = std::move(x);
+      break;
+    }
+    case SlotKind::Handle:
+      if (auto* v = std::get_if<IntArray>(&a)) {
+        int32_t x = expectOne(v->size()) ? (*v)[0] : 0;
+        a = x;
+      } else if (auto* sv = std::get_if<StringArray>(&a)) {
+        std::string x = expectOne(sv->size()) ? (*sv)[0] : std::string();
+        a = std::move(x);
+      }
+      break;
+    default: break;
+  }
+  advanceSlot();
+  maybeCompleteFixed();
+}
+
+void RibParser::closeArray() {
+  array_ = ArrayKind::None;
+  arrayDiscard_ = false;
+  floats_ = nullptr;
+  ints_ = nullptr;
+  strings_ = nullptr;
+}
+
+void RibParser::beginParameter(std::string_view token) {
+  Parameter& p = cur_.params.emplace_back();
+  p.token = std::string(token);
+  if (auto parsed = decls_.resolve(token)) {
+    p.name = std::string(parsed->name);
+    p.decl = parsed->decl;
+  } else {
+    bool looksInline = token.find_first_of(" \t") != std::string_view::npos;
+    p.name = p.token;
+    p.declared = false;
+    report(ErrorCode::BadToken, Severity::Warning,
+           looksInline ? "malformed inline declaration \"" + p.token + "\"" : "undeclared parameter \"" + p.token + "\"");
+  }
+  param_ = &p;
+  phase_ = Phase::ParamValue;
+}
+
+void RibParser::dropRequest() {
+  phase_ = Phase::Idle;
+  param_ = nullptr;
+  flushHeldComments();
+}
+
+void RibParser::flushHeldComments() {
+  if (heldComments_.empty()) return;
+  auto comments = std::move(heldComments_);
+  heldComments_.clear();
+  for (const auto& [text, structure] : comments) handler_.comment(text, structure, heldCommentsWhere_);
+}
+
+void RibParser::completeRequest() {
+  if (phase_ == Phase::Skipping) {
+    dropRequest();
+    return;
+  }
+  if (phase_ == Phase::ParamValue) error(ErrorCode::Syntax, "parameter \"" + (param_ ? param_->token : std::string()) + "\" has no value");
+  // Check that some form is complete.
+  if (!bad_ && phase_ == Phase::Positional) {
+    size_t filled = slot_ + (looseOpen_ ? 1 : 0);
+    bool complete = false;
+    for (size_t f = 0; f < sig_->forms.size(); ++f) {
+      if (formAlive_[f] && filled == sig_->forms[f].positionalCount()) complete = true;
+    }
+    if (!complete) {
+      const auto& form = sig_->forms[0];
+      error(ErrorCode::Syntax, "expected " + std::to_string(form.positionalCount()) + " arguments, got " + std::to_string(filled));
+    }
+  }
+  if (!bad_) {
+    // Fixed-size arrays: exactly n elements; a basis is a name or 16 floats.
+    const SignatureForm* form = nullptr;
+    for (size_t f = 0; f < sig_->forms.size(); ++f)
+      if (formAlive_[f] && sig_->forms[f].positionalCount() == cur_.args.size()) { form = &sig_->forms[f]; break; }
+    if (form) {
+      for (size_t k = 0; k < cur_.args.size() && !bad_; ++k) {
+        const Slot& s = form->slots[k];
+        if (s.kind == SlotKind::FloatArray && s.fixedCount > 0) {
+          const auto* v = std::get_if<FloatArray>(&cur_.args[k]);
+          if (v && v->size() != size_t(s.fixedCount))
+            error(ErrorCode::Syntax, "argument " + std::to_string(k + 1) + " needs " + std::to_string(s.fixedCount) + " numbers, got " + std::to_string(v->size()));
+        }
+        if (s.kind == SlotKind::Basis) {
+          const auto* v = std::get_if<FloatArray>(&cur_.args[k]);
+          if (v && v->size() != 16) error(ErrorCode::Syntax, "a basis matrix needs 16 numbers, got " + std::to_string(v->size()));
+        }
+      }
+    }
+  }
+  if (!bad_ && cur_.id == RequestId::Declare) {
+    if (!decls_.declare(cur_.s(0), cur_.s(1)))
+      error(ErrorCode::Syntax, "malformed declaration \"" + cur_.s(1) + "\" for \"" + cur_.s(0) + "\"");
+  }
+  phase_ = Phase::Idle;
+  param_ = nullptr;
+  if (!bad_) handler_.dispatch(cur_);
+  flushHeldComments();
+}
+
+}  // namespace ribfarm::rib
