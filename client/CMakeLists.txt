@@ -1,1 +1,2 @@
-
+add_subdirectory(ri)
+add_subdirectory(ribtool)

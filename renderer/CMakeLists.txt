@@ -1,1 +1,2 @@
 add_subdirectory(rib)
+add_subdirectory(state)

@@ -2,13 +2,16 @@
 add_library(ribfarm_rib STATIC
   Declaration.cpp
   Diagnostics.cpp
+  FrameSplitter.cpp
   PrimitiveCounts.cpp
+  References.cpp
   Request.cpp
   RequestId.cpp
   RibParser.cpp
   RibReader.cpp
   RibWriter.cpp
   Signature.cpp
+  Validator.cpp
 )
 target_include_directories(ribfarm_rib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ribfarm_rib PUBLIC ZLIB::ZLIB)

@@ -404,11 +404,15 @@ void RibParser::onIdentifier(std::string_view name) {
     error(ErrorCode::Syntax, "unterminated array (missing ']' before " + std::string(name) + ")");
     closeArray();
   }
+  // One error per line of junk ("set -x"): later words on it are taken as its arguments.
+  bool junkContinues = phase_ == Phase::Skipping && junkLine_ == line_;
   if (phase_ != Phase::Idle) completeRequest();
   auto id = findRequest(name);
   if (!id) {
-    report(ErrorCode::BadToken, Severity::Error, "unknown request '" + std::string(name) + "'");
     phase_ = Phase::Skipping;
+    if (junkContinues) return;
+    junkLine_ = line_;
+    report(ErrorCode::BadToken, Severity::Error, "unknown request '" + std::string(name) + "'");
     return;
   }
   beginRequest(*id);
@@ -484,6 +488,7 @@ void RibParser::maybeCompleteFixed() {
 }
 
 void RibParser::onNumberText(std::string_view text) {
+  if (phase_ == Phase::Skipping) return;
   if (array_ == ArrayKind::Floats && !arrayDiscard_) {  // the hot path: big float arrays
     float v;
     const char* first = text.data() + (text.front() == '+' ? 1 : 0);

@@ -83,6 +83,7 @@ class RibParser {
   const char* bufBegin_ = nullptr;
   const char* tokenStart_ = nullptr;
   int64_t line_ = 1;
+  int64_t junkLine_ = 0;  // line of the last unknown request
   bool sawBinary_ = false;
   bool stopped_ = false;
   size_t errors_ = 0;

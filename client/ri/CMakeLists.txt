@@ -1,0 +1,1 @@
+# RenderMan C API library (to be filled in)

@@ -1,0 +1,165 @@
+// ribtool: the RIB utility a RenderMan user expects next to a renderer.
+//   ribtool cat [--ascii|--binary] [--gzip] [-o OUT] FILE|-
+//   ribtool check FILE...
+//   ribtool frames FILE
+//   ribtool split FILE -o DIR [--binary] [--gzip]
+#include <CLI/CLI.hpp>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+#include "FrameSplitter.h"
+#include "RequestTee.h"
+#include "RibReader.h"
+#include "RibWriter.h"
+#include "Validator.h"
+
+namespace rib = ribfarm::rib;
+namespace fs = std::filesystem;
+
+namespace {
+
+// Counts diagnostics by severity while printing them.
+struct DiagnosticCounter {
+  size_t errors = 0, warnings = 0;
+  rib::DiagnosticSink sink() {
+    return [this](const rib::Diagnostic& d) {
+      (d.severity >= rib::Severity::Error ? errors : warnings)++;
+      rib::printDiagnostic(d);
+    };
+  }
+};
+
+int runCat(const std::string& input, const std::string& output, bool binary, bool gzip) {
+  std::FILE* out = stdout;
+  if (!output.empty() && output != "-") {
+    out = std::fopen(output.c_str(), "wb");
+    if (!out) {
+      std::fprintf(stderr, "ribtool cat: cannot write %s: %s\n", output.c_str(), std::strerror(errno));
+      return 2;
+    }
+  }
+  bool ok;
+  {
+    rib::RibWriter writer(rib::fileSink(out), {binary ? rib::RibEncoding::Binary : rib::RibEncoding::Ascii, gzip, true});
+    rib::RibReader reader(writer);
+    ok = reader.readFile(input);
+    if (!writer.close()) {
+      std::fprintf(stderr, "ribtool cat: write error on %s\n", output.empty() ? "standard output" : output.c_str());
+      ok = false;
+    }
+  }
+  if (out != stdout && std::fclose(out) != 0) ok = false;
+  return ok ? 0 : 1;
+}
+
+int runCheck(const std::vector<std::string>& inputs) {
+  int status = 0;
+  for (const std::string& input : inputs) {
+    DiagnosticCounter counter;
+    rib::Validator validator(counter.sink());
+    rib::RibReader reader(validator, counter.sink());
+    reader.readFile(input);
+    std::fprintf(stderr, "%s: %zu error%s, %zu warning%s\n", input.c_str(), counter.errors, counter.errors == 1 ? "" : "s",
+                 counter.warnings, counter.warnings == 1 ? "" : "s");
+    if (counter.errors) status = 1;
+  }
+  return status;
+}
+
+void printList(const char* label, const std::set<std::string>& names) {
+  if (names.empty()) return;
+  std::printf("  %s:", label);
+  for (const auto& n : names) std::printf(" %s", n.c_str());
+  std::printf("\n");
+}
+
+int runFrames(const std::string& input) {
+  int frames = 0;
+  rib::FrameSplitter splitter([&](rib::FrameChunk&& f) {
+    ++frames;
+    std::printf("frame %d%s: %zu bytes\n", f.number, f.implicit ? " (implicit)" : "", f.rib.size());
+    printList("archives", f.references.archives);
+    printList("shaders", f.references.shaders);
+    printList("textures", f.references.textures);
+  });
+  rib::RibReader reader(splitter);
+  bool ok = reader.readFile(input);
+  splitter.finish();
+  if (frames == 0) std::printf("no frames\n");
+  return ok ? 0 : 1;
+}
+
+int runSplit(const std::string& input, const std::string& dir, bool binary, bool gzip) {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) {
+    std::fprintf(stderr, "ribtool split: cannot create %s: %s\n", dir.c_str(), ec.message().c_str());
+    return 2;
+  }
+  std::string stem = input == "-" ? "stdin" : fs::path(input).stem().string();
+  if (fs::path(stem).extension() == ".rib") stem = fs::path(stem).stem().string();  // name.rib.gz
+  bool writeOk = true;
+  rib::FrameSplitter splitter(
+      [&](rib::FrameChunk&& f) {
+        char number[32];
+        std::snprintf(number, sizeof number, "%04d", f.number);
+        fs::path out = fs::path(dir) / (stem + "." + number + (gzip ? ".rib.gz" : ".rib"));
+        std::ofstream os(out, std::ios::binary);
+        os.write(f.rib.data(), std::streamsize(f.rib.size()));
+        os.close();
+        if (!os) {
+          std::fprintf(stderr, "ribtool split: write error on %s\n", out.c_str());
+          writeOk = false;
+        } else {
+          std::printf("%s\n", out.c_str());
+        }
+      },
+      {binary ? rib::RibEncoding::Binary : rib::RibEncoding::Ascii, gzip, true});
+  rib::RibReader reader(splitter);
+  bool ok = reader.readFile(input);
+  splitter.finish();
+  return ok && writeOk ? 0 : 1;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"ribtool: convert, check, list and split RenderMan RIB files"};
+  app.require_subcommand(1);
+
+  auto* cat = app.add_subcommand("cat", "read RIB (ASCII, binary or gzip) and write it normalised");
+  std::string catInput = "-", catOutput;
+  bool catAscii = false, catBinary = false, catGzip = false;
+  cat->add_option("file", catInput, "input RIB, or - for standard input");
+  cat->add_option("-o,--output", catOutput, "output file (default: standard output)");
+  auto* asciiFlag = cat->add_flag("--ascii", catAscii, "write ASCII RIB (default)");
+  cat->add_flag("--binary", catBinary, "write binary RIB")->excludes(asciiFlag);
+  cat->add_flag("--gzip", catGzip, "compress the output with gzip");
+
+  auto* check = app.add_subcommand("check", "validate RIB files; prints FILE:LINE: REQUEST: message per error");
+  std::vector<std::string> checkInputs;
+  check->add_option("files", checkInputs, "RIB files")->required();
+
+  auto* frames = app.add_subcommand("frames", "list the frames of a RIB file with the files each refers to");
+  std::string framesInput;
+  frames->add_option("file", framesInput, "input RIB")->required();
+
+  auto* split = app.add_subcommand("split", "write one self-contained RIB per frame");
+  std::string splitInput, splitDir;
+  bool splitBinary = false, splitGzip = false;
+  split->add_option("file", splitInput, "input RIB")->required();
+  split->add_option("-o,--output-dir", splitDir, "directory for the per-frame files")->required();
+  split->add_flag("--binary", splitBinary, "write binary RIB");
+  split->add_flag("--gzip", splitGzip, "compress each frame with gzip");
+
+  CLI11_PARSE(app, argc, argv);
+  if (cat->parsed()) return runCat(catInput, catOutput, catBinary, catGzip);
+  if (check->parsed()) return runCheck(checkInputs);
+  if (frames->parsed()) return runFrames(framesInput);
+  return runSplit(splitInput, splitDir, splitBinary, splitGzip);
+}

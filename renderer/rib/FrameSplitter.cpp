@@ -1,0 +1,73 @@
+#include "FrameSplitter.h"
+
+#include <algorithm>
+
+namespace ribfarm::rib {
+
+FrameSplitter::FrameSplitter(FrameCallback onFrame, WriterOptions encoding)
+    : onFrame_(std::move(onFrame)), encoding_(encoding) {}
+
+void FrameSplitter::openFrame(int number, bool implicit) {
+  inFrame_ = true;
+  implicit_ = implicit;
+  depth_ = 0;
+  chunk_ = FrameChunk{};
+  chunk_.number = number;
+  chunk_.implicit = implicit;
+  chunk_.references = headerRefs_;
+  writer_ = std::make_unique<RibWriter>(
+      [this](const char* d, size_t n) {
+        chunk_.rib.append(d, n);
+        return true;
+      },
+      encoding_);
+  SourceLocation nowhere;
+  for (const HeaderItem& item : header_) {
+    if (const auto* r = std::get_if<Request>(&item)) writer_->dispatch(*r);
+    else {
+      const auto& c = std::get<Comment>(item);
+      writer_->comment(c.text, c.structure, nowhere);
+    }
+  }
+}
+
+void FrameSplitter::closeFrame() {
+  writer_->close();
+  writer_.reset();
+  inFrame_ = false;
+  for (const std::string& name : inlineArchives_) chunk_.references.archives.erase(name);
+  ++emitted_;
+  onFrame_(std::move(chunk_));
+}
+
+void FrameSplitter::request(const Request& r) {
+  if (r.id == RequestId::ArchiveBegin) inlineArchives_.push_back(r.s(0));
+  if (!inFrame_) {
+    if (r.id == RequestId::FrameBegin) {
+      openFrame(r.i(0), false);
+    } else if (r.id == RequestId::WorldBegin) {
+      openFrame(++implicitCount_, true);
+    } else {
+      collectReferences(r, headerRefs_);
+      header_.emplace_back(r);
+      return;
+    }
+  }
+  collectReferences(r, chunk_.references);
+  writer_->dispatch(r);
+  RequestId opens = implicit_ ? RequestId::WorldBegin : RequestId::FrameBegin;
+  RequestId closes = implicit_ ? RequestId::WorldEnd : RequestId::FrameEnd;
+  if (r.id == opens) ++depth_;
+  if (r.id == closes && --depth_ == 0) closeFrame();
+}
+
+void FrameSplitter::comment(std::string_view text, bool structure, const SourceLocation& where) {
+  if (inFrame_) writer_->comment(text, structure, where);
+  else header_.emplace_back(Comment{std::string(text), structure});
+}
+
+void FrameSplitter::finish() {
+  if (inFrame_) closeFrame();
+}
+
+}  // namespace ribfarm::rib

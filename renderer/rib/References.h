@@ -1,0 +1,27 @@
+#pragma once
+// The files a request depends on: archives it reads, shaders it binds, textures it names.
+// The farm ships these with each frame to the worker that renders it.
+#include <set>
+#include <string>
+
+#include "Request.h"
+
+namespace ribfarm::rib {
+
+struct References {
+  std::set<std::string> archives;
+  std::set<std::string> shaders;
+  std::set<std::string> textures;
+
+  void merge(const References& o);
+  bool empty() const { return archives.empty() && shaders.empty() && textures.empty(); }
+};
+
+// True for a string that names an image or texture file by its extension.
+bool looksLikeTextureFile(std::string_view name);
+
+// Adds what `r` refers to. Inline archives (ArchiveBegin) are names, not files: the caller
+// removes those it has seen defined.
+void collectReferences(const Request& r, References& out);
+
+}  // namespace ribfarm::rib

@@ -1,0 +1,38 @@
+#pragma once
+// Checks each request's values where the reader only checks their shape: parameter lengths
+// against the primitive's storage classes, enumerated names (filters, basis, wrap modes),
+// ranges (Format, PixelSamples, ShadingRate, Sides), required data (P). Structural checks
+// (Begin/End nesting, scopes, handles) belong to the graphics-state machine.
+#include <vector>
+
+#include "Diagnostics.h"
+#include "PrimitiveCounts.h"
+#include "ReaderLimits.h"
+#include "RequestHandler.h"
+
+namespace ribfarm::rib {
+
+class Validator : public RequestHandler {
+ public:
+  explicit Validator(DiagnosticSink sink, ReaderLimits limits = {});
+
+  void request(const Request& r) override;
+  size_t errorCount() const { return errors_; }
+
+ private:
+  void error(const Request& r, ErrorCode code, std::string message);
+  void checkParams(const Request& r);
+  void checkValues(const Request& r);
+  void checkSubdivisionTags(const Request& r);
+  void checkEnum(const Request& r, size_t arg, std::initializer_list<std::string_view> allowed, std::string_view what);
+
+  DiagnosticSink sink_;
+  ReaderLimits limits_;
+  size_t errors_ = 0;
+  // The state that decides how many values a variable has: Basis steps (an attribute, so
+  // saved by AttributeBegin) and ColorSamples (an option).
+  std::vector<BasisSteps> basis_{BasisSteps{}};
+  int colorComponents_ = 3;
+};
+
+}  // namespace ribfarm::rib

@@ -1,0 +1,1 @@
+# libribfarm_state: the graphics-state machine (to be filled in).
