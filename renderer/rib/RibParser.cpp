@@ -403,6 +403,7 @@ void RibParser::onIdentifier(std::string_view name) {
   if (array_ != ArrayKind::None) {
     error(ErrorCode::Syntax, "unterminated array (missing ']' before " + std::string(name) + ")");
     closeArray();
+    if (phase_ == Phase::ParamValue) phase_ = Phase::ParamName;
   }
   // One error per line of junk ("set -x"): later words on it are taken as its arguments.
   bool junkContinues = phase_ == Phase::Skipping && junkLine_ == line_;

@@ -1,0 +1,92 @@
+#include <gtest/gtest.h>
+
+#include "FrameSplitter.h"
+#include "RecordingHandler.h"
+
+namespace ribfarm::rib {
+namespace {
+
+std::vector<FrameChunk> split(std::string_view text) {
+  std::vector<FrameChunk> frames;
+  FrameSplitter splitter([&](FrameChunk&& f) { frames.push_back(std::move(f)); });
+  RibReader reader(splitter, nullptr);
+  reader.feed(text.data(), text.size());
+  reader.finish();
+  splitter.finish();
+  return frames;
+}
+
+std::vector<std::string> requestNames(const std::string& rib) {
+  std::vector<std::string> n;
+  for (const auto& r : testing::parse(rib).requests) n.emplace_back(r.name());
+  return n;
+}
+
+TEST(FrameSplitter, EachFrameCarriesTheHeaderBeforeIt) {
+  auto frames = split(testing::readFileBytes(RIBFARM_SOURCE_DIR "/scenes/corpus/multi_frame.rib"));
+  ASSERT_EQ(frames.size(), 3u);
+  EXPECT_EQ(frames[0].number, 1);
+  EXPECT_EQ(frames[2].number, 3);
+  // Frame 1 sees Format 64 48; frames 2 and 3 also see the Format 128 96 given between frames.
+  auto f1 = testing::parse(frames[0].rib);
+  auto f2 = testing::parse(frames[1].rib);
+  ASSERT_TRUE(f1.ok && f2.ok);
+  int formats1 = 0, formats2 = 0;
+  for (const auto& r : f1.requests) formats1 += r.id == RequestId::Format;
+  for (const auto& r : f2.requests) formats2 += r.id == RequestId::Format;
+  EXPECT_EQ(formats1, 1);
+  EXPECT_EQ(formats2, 2);
+  EXPECT_EQ(f1.requests.front().id, RequestId::Option);
+  EXPECT_EQ(f1.requests.back().id, RequestId::FrameEnd);
+  // Frames contain only their own FrameBegin.
+  int begins = 0;
+  for (const auto& r : f2.requests) begins += r.id == RequestId::FrameBegin;
+  EXPECT_EQ(begins, 1);
+  // The structure comments at the top come with every frame.
+  EXPECT_EQ(frames[2].rib.rfind("##RenderMan RIB-Structure 1.1\n", 0), 0u);
+}
+
+TEST(FrameSplitter, ReferencesPerFrame) {
+  auto frames = split(testing::readFileBytes(RIBFARM_SOURCE_DIR "/scenes/corpus/multi_frame.rib"));
+  ASSERT_EQ(frames.size(), 3u);
+  EXPECT_EQ(frames[0].references.archives, std::set<std::string>{"rocks.rib"});  // "ground" is inline
+  EXPECT_EQ(frames[0].references.shaders, (std::set<std::string>{"sunlight", "terrain"}));
+  EXPECT_EQ(frames[0].references.textures, std::set<std::string>{"rock.tex"});
+  EXPECT_EQ(frames[1].references.archives, std::set<std::string>{"trees.rib.gz"});
+  EXPECT_EQ(frames[1].references.textures, std::set<std::string>{"noise.tx"});
+  EXPECT_EQ(frames[2].references.shaders, std::set<std::string>{"matte"});
+  EXPECT_TRUE(frames[2].references.textures.empty());
+}
+
+TEST(FrameSplitter, WorldBlocksWithoutFrameBeginAreImplicitFrames) {
+  auto frames = split("Format 10 10 1\nWorldBegin\nSphere 1 -1 1 360\nWorldEnd\nWorldBegin\nDisk 0 1 360\nWorldEnd\n");
+  ASSERT_EQ(frames.size(), 2u);
+  EXPECT_TRUE(frames[0].implicit);
+  EXPECT_EQ(frames[1].number, 2);
+  EXPECT_EQ(requestNames(frames[1].rib), (std::vector<std::string>{"Format", "WorldBegin", "Disk", "WorldEnd"}));
+}
+
+TEST(FrameSplitter, AnUnfinishedFrameIsStillEmitted) {
+  auto frames = split("FrameBegin 5\nWorldBegin\nSphere 1 -1 1 360\n");
+  ASSERT_EQ(frames.size(), 1u);
+  EXPECT_EQ(frames[0].number, 5);
+  EXPECT_EQ(requestNames(frames[0].rib), (std::vector<std::string>{"FrameBegin", "WorldBegin", "Sphere"}));
+}
+
+TEST(FrameSplitter, BinaryFramesReadBack) {
+  std::vector<FrameChunk> frames;
+  FrameSplitter splitter([&](FrameChunk&& f) { frames.push_back(std::move(f)); }, {RibEncoding::Binary, true, true});
+  RibReader reader(splitter, nullptr);
+  std::string text = testing::readFileBytes(RIBFARM_SOURCE_DIR "/scenes/corpus/multi_frame.rib");
+  reader.feed(text.data(), text.size());
+  reader.finish();
+  splitter.finish();
+  ASSERT_EQ(frames.size(), 3u);
+  EXPECT_EQ(uint8_t(frames[0].rib[0]), 0x1f);  // gzip
+  auto f = testing::parse(frames[0].rib);
+  EXPECT_TRUE(f.ok);
+  EXPECT_EQ(f.requests.back().id, RequestId::FrameEnd);
+}
+
+}  // namespace
+}  // namespace ribfarm::rib

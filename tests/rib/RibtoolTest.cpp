@@ -1,0 +1,104 @@
+// The ribtool command as a user runs it: exit status and output text.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "RecordingHandler.h"
+
+namespace ribfarm::rib {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CommandResult {
+  int status;
+  std::string output;  // stdout and stderr together
+};
+
+CommandResult ribtool(const std::string& args) {
+  std::string cmd = std::string(RIBTOOL_PATH) + " " + args + " 2>&1";
+  CommandResult r{-1, {}};
+  std::FILE* p = popen(cmd.c_str(), "r");
+  char buf[4096];
+  size_t n;
+  while ((n = std::fread(buf, 1, sizeof buf, p)) > 0) r.output.append(buf, n);
+  int st = pclose(p);
+  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  return r;
+}
+
+std::string tempFile(const std::string& name, const std::string& content) {
+  std::string path = ::testing::TempDir() + "/" + name;
+  std::ofstream(path, std::ios::binary) << content;
+  return path;
+}
+
+TEST(Ribtool, CheckPrintsFileLineRequestMessage) {
+  std::string path = tempFile("bad.rib", "WorldBegin\nSphere 1 -1\nPolygon \"P\" [0 0 0 1 0 0] \"N\" [0 0 1]\nWorldEnd\n");
+  CommandResult r = ribtool("check " + path);
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.output.find(path + ":2: Sphere: expected 4 arguments, got 2\n"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find(path + ":3: Polygon: parameter \"N\" (varying normal) needs 6 values, got 3\n"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find(path + ": 2 errors, 0 warnings"), std::string::npos) << r.output;
+}
+
+TEST(Ribtool, CheckAcceptsGoodFiles) {
+  CommandResult r = ribtool("check " RIBFARM_SOURCE_DIR "/scenes/corpus/every_request.rib " RIBFARM_SHARED_DIR "/ribs/ribtools/Bag.rib");
+  EXPECT_EQ(r.status, 0) << r.output;
+}
+
+TEST(Ribtool, CheckReportsAMissingFile) {
+  CommandResult r = ribtool("check /nonexistent/scene.rib");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.output.find("/nonexistent/scene.rib:byte 0: cannot open: No such file or directory"), std::string::npos) << r.output;
+}
+
+TEST(Ribtool, CatConvertsBetweenEncodings) {
+  std::string src = RIBFARM_SOURCE_DIR "/scenes/corpus/exporter_style.rib";
+  std::string bin = ::testing::TempDir() + "/exporter.ribz";
+  std::string back = ::testing::TempDir() + "/exporter.back.rib";
+  ASSERT_EQ(ribtool("cat --binary --gzip -o " + bin + " " + src).status, 0);
+  ASSERT_EQ(ribtool("cat --ascii -o " + back + " " + bin).status, 0);
+  auto a = testing::parse(testing::readFileBytes(src));
+  auto b = testing::parse(testing::readFileBytes(back));
+  ASSERT_EQ(a.requests.size(), b.requests.size());
+  for (size_t k = 0; k < a.requests.size(); ++k) EXPECT_TRUE(a.requests[k].sameAs(b.requests[k]));
+  EXPECT_EQ(uint8_t(testing::readFileBytes(bin)[0]), 0x1f);
+}
+
+TEST(Ribtool, CatReadsStandardInput) {
+  CommandResult r = ribtool("cat - < " + tempFile("in.rib", "WorldBegin Sphere 1 -1 1 360 WorldEnd"));
+  EXPECT_EQ(r.status, 0);
+  EXPECT_EQ(r.output, "WorldBegin\n  Sphere 1 -1 1 360\nWorldEnd\n");
+}
+
+TEST(Ribtool, FramesListsReferences) {
+  CommandResult r = ribtool("frames " RIBFARM_SOURCE_DIR "/scenes/corpus/multi_frame.rib");
+  EXPECT_EQ(r.status, 0);
+  EXPECT_NE(r.output.find("frame 2: "), std::string::npos);
+  EXPECT_NE(r.output.find("  archives: trees.rib.gz\n"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("  shaders: sunlight terrain\n"), std::string::npos) << r.output;
+}
+
+TEST(Ribtool, SplitWritesSelfContainedFrames) {
+  std::string dir = ::testing::TempDir() + "/split";
+  fs::remove_all(dir);
+  CommandResult r = ribtool("split " RIBFARM_SOURCE_DIR "/scenes/corpus/multi_frame.rib -o " + dir);
+  EXPECT_EQ(r.status, 0) << r.output;
+  for (const char* f : {"multi_frame.0001.rib", "multi_frame.0002.rib", "multi_frame.0003.rib"}) {
+    CommandResult c = ribtool("check " + dir + "/" + f);
+    EXPECT_EQ(c.status, 0) << f << c.output;
+  }
+  EXPECT_FALSE(fs::exists(dir + "/multi_frame.0004.rib"));
+}
+
+TEST(Ribtool, UsageErrors) {
+  EXPECT_NE(ribtool("").status, 0);
+  EXPECT_NE(ribtool("explode x.rib").status, 0);
+  EXPECT_NE(ribtool("cat --ascii --binary x.rib").status, 0);
+}
+
+}  // namespace
+}  // namespace ribfarm::rib
