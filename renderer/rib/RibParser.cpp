@@ -1,5 +1,7 @@
 #include "RibParser.h"
 
+#include "NumberText.h"
+
 #include <bit>
 #include <cctype>
 #include <charconv>
@@ -161,10 +163,23 @@ size_t RibParser::lex(const char* begin, const char* end, bool atEof) {
       case kDigit:
       case kSign:
       case kDot: {
-        const char* q = p + 1;
-        while (q < end && isNumberChar(static_cast<unsigned char>(*q))) ++q;
+        if ((array_ == ArrayKind::Floats || array_ == ArrayKind::Ints) && !arrayDiscard_) {
+          const char* q = lexNumberRun(p, end, atEof);
+          if (q != p) {
+            p = q;
+            break;
+          }
+        }
+        NumberText number;
+        const char* q = scanNumberText(p, end, number);
+        // The token runs over every number character, well formed or not ("1-2" is one bad token).
+        if (q == p) q = p + 1;
+        while (q < end && isNumberChar(static_cast<unsigned char>(*q))) {
+          number.simple = false;
+          ++q;
+        }
         if (q == end && !atEof) return size_t(p - begin);
-        onNumberText(std::string_view(p, size_t(q - p)));
+        onNumberText(std::string_view(p, size_t(q - p)), number);
         p = q;
         break;
       }
@@ -213,6 +228,48 @@ size_t RibParser::lex(const char* begin, const char* end, bool atEof) {
   }
   tokenStart_ = nullptr;
   return size_t(p - begin);
+}
+
+// Inside a numeric array: the bulk of a big RIB is runs of short numbers separated by blanks.
+// Converts as many as the fast paths take, straight into the array; stops (leaving the token
+// to the general path) at anything else: a bracket, a long or malformed number, the end of the
+// buffer, or a limit that the general path then reports.
+const char* RibParser::lexNumberRun(const char* p, const char* end, bool atEof) {
+  const bool floats = array_ == ArrayKind::Floats;
+  size_t room = std::min(limits_.maxArrayElements - std::min(arrayCount_, limits_.maxArrayElements),
+                         (limits_.maxRequestBytes - std::min(requestBytes_, limits_.maxRequestBytes)) / 4);
+  size_t taken = 0;
+  while (p < end && taken < room) {
+    const unsigned char c = static_cast<unsigned char>(*p);
+    const uint8_t k = kClass[c];
+    if (k == kSpace) {
+      ++p;
+      continue;
+    }
+    if (k == kNewline) {
+      ++line_;
+      ++p;
+      continue;
+    }
+    if (k != kDigit && k != kSign && k != kDot) break;
+    NumberText number;
+    const char* q = scanNumberText(p, end, number);
+    if (q == p || (q == end && !atEof) || (q < end && isNumberChar(static_cast<unsigned char>(*q)))) break;
+    if (floats) {
+      float f;
+      if (!fastFloat(number, f)) break;
+      floats_->push_back(f);
+    } else {
+      int32_t i;
+      if (!fastInt(number, i)) break;
+      ints_->push_back(i);
+    }
+    ++taken;
+    p = q;
+  }
+  arrayCount_ += taken;
+  requestBytes_ += 4 * taken;
+  return p;
 }
 
 // A quoted ASCII string with C escapes. Returns the byte after the closing quote, or nullptr
@@ -288,6 +345,24 @@ const char* RibParser::lexBinary(const char* p, const char* end) {
   const unsigned code = u[0];
   auto need = [&](size_t n) { return avail >= n; };
 
+  if (code >= 0200 && code <= 0203 && array_ == ArrayKind::Ints && !arrayDiscard_) {
+    // The hot path: runs of integers inside an index array, decoded without dispatch.
+    const unsigned char* q = u;
+    const unsigned char* stop = reinterpret_cast<const unsigned char*>(end);
+    const bool positional = param_ == nullptr;
+    while (q < stop && *q >= 0200 && *q <= 0203) {
+      int l = int(*q & 3) + 1;
+      if (q + 1 + l > stop) break;
+      uint64_t raw = readBigEndian(q + 1, l);
+      int64_t v = int64_t(raw);
+      // Counts and indices are never negative: read a high bit as unsigned (see appendNumber).
+      if (!positional && (raw & (uint64_t(1) << (8 * l - 1)))) v -= int64_t(uint64_t(1) << (8 * l));
+      if (v > INT32_MAX || ++arrayCount_ > limits_.maxArrayElements || !countValue(4)) break;
+      ints_->push_back(int32_t(v));
+      q += 1 + l;
+    }
+    if (q > u) return reinterpret_cast<const char*>(q);
+  }
   if (code <= 0217) {  // integer or fixed point: l+1 bytes, d of them after the binary point
     int l = int(code & 3) + 1;
     int d = int((code >> 2) & 3);
@@ -488,18 +563,30 @@ void RibParser::maybeCompleteFixed() {
     completeRequest();
 }
 
-void RibParser::onNumberText(std::string_view text) {
+void RibParser::onNumberText(std::string_view text, const NumberText& number) {
   if (phase_ == Phase::Skipping) return;
-  if (array_ == ArrayKind::Floats && !arrayDiscard_) {  // the hot path: big float arrays
-    float v;
-    const char* first = text.data() + (text.front() == '+' ? 1 : 0);
-    auto [ptr, ec] = std::from_chars(first, text.data() + text.size(), v);
-    if (ec == std::errc() && ptr == text.data() + text.size()) {
+  // The hot paths: big float and integer arrays of short numbers.
+  if (!arrayDiscard_ && (array_ == ArrayKind::Floats || array_ == ArrayKind::Ints)) {
+    bool fits = false;
+    float f = 0;
+    int32_t i = 0;
+    if (array_ == ArrayKind::Floats) {
+      fits = fastFloat(number, f);
+      if (!fits) {
+        const char* first = text.data() + (text.front() == '+' ? 1 : 0);
+        auto [ptr, ec] = std::from_chars(first, text.data() + text.size(), f);
+        fits = ec == std::errc() && ptr == text.data() + text.size();
+      }
+    } else {
+      fits = fastInt(number, i);
+    }
+    if (fits) {
       if (++arrayCount_ > limits_.maxArrayElements) {
         error(ErrorCode::Limit, "array longer than the limit of " + std::to_string(limits_.maxArrayElements) + " elements");
         arrayDiscard_ = true;
-      } else if (countValue(sizeof(float))) {
-        floats_->push_back(v);
+      } else if (countValue(4)) {
+        if (array_ == ArrayKind::Floats) floats_->push_back(f);
+        else ints_->push_back(i);
       }
       return;
     }
@@ -722,8 +809,10 @@ void RibParser::onFloatArray(const unsigned char* bigEndian, size_t count) {
       arrayCount_ += count;
       size_t at = floats_->size();
       floats_->resize(at + count);
-      float* out = floats_->data() + at;
-      for (size_t k = 0; k < count; ++k) out[k] = floatFromBigEndian(bigEndian + 4 * k);
+      uint32_t* out = reinterpret_cast<uint32_t*>(floats_->data() + at);
+      std::memcpy(out, bigEndian, 4 * count);
+      if constexpr (std::endian::native == std::endian::little)
+        for (size_t k = 0; k < count; ++k) out[k] = __builtin_bswap32(out[k]);
     }
   } else {
     for (size_t k = 0; k < count; ++k) appendNumber(double(floatFromBigEndian(bigEndian + 4 * k)), false, {}, 0);

@@ -40,11 +40,12 @@ class RibParser {
   // lexer
   size_t lex(const char* begin, const char* end, bool atEof);
   const char* lexBinary(const char* p, const char* end);
+  const char* lexNumberRun(const char* p, const char* end, bool atEof);
   const char* lexString(const char* p, const char* end, bool atEof);
 
   // tokens
   void onIdentifier(std::string_view name);
-  void onNumberText(std::string_view text);
+  void onNumberText(std::string_view text, const struct NumberText& number);
   void onInt(int64_t value, int width);
   void onReal(double value);
   void onString(std::string_view text);
