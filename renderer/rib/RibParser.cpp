@@ -809,10 +809,13 @@ void RibParser::onFloatArray(const unsigned char* bigEndian, size_t count) {
       arrayCount_ += count;
       size_t at = floats_->size();
       floats_->resize(at + count);
-      uint32_t* out = reinterpret_cast<uint32_t*>(floats_->data() + at);
-      std::memcpy(out, bigEndian, 4 * count);
-      if constexpr (std::endian::native == std::endian::little)
-        for (size_t k = 0; k < count; ++k) out[k] = __builtin_bswap32(out[k]);
+      float* out = floats_->data() + at;
+      for (size_t k = 0; k < count; ++k) {
+        uint32_t u;
+        std::memcpy(&u, bigEndian + 4 * k, 4);
+        if constexpr (std::endian::native == std::endian::little) u = __builtin_bswap32(u);
+        out[k] = std::bit_cast<float>(u);
+      }
     }
   } else {
     for (size_t k = 0; k < count; ++k) appendNumber(double(floatFromBigEndian(bigEndian + 4 * k)), false, {}, 0);
