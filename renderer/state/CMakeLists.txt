@@ -1,1 +1,19 @@
-# libribfarm_state: the graphics-state machine (to be filled in).
+# libribfarm_state: the graphics-state machine. Driven by a RibReader, it turns requests
+# into per-frame scene descriptions (FrameScene) for the renderer and the farm.
+add_library(ribfarm_state STATIC
+  ArchiveResolver.cpp
+  Attributes.cpp
+  ConditionalExpression.cpp
+  FrameScene.cpp
+  GraphicsState.cpp
+  GraphicsStateAttributes.cpp
+  GraphicsStateGeometry.cpp
+  Options.cpp
+  ParamLists.cpp
+  RunProgram.cpp
+  ScreenSpaces.cpp
+  Transform.cpp
+)
+target_include_directories(ribfarm_state PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(ribfarm_state PUBLIC ribfarm_rib)
+ribfarm_warnings(ribfarm_state)

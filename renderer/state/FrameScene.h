@@ -1,0 +1,92 @@
+#pragma once
+// What the graphics-state machine hands on for one frame: everything a renderer needs,
+// self-contained and immutable. Transforms map into world space unless named otherwise.
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <memory>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "Attributes.h"
+#include "Options.h"
+#include "Request.h"
+#include "ScreenSpaces.h"
+#include "Transform.h"
+
+namespace ribfarm::state {
+
+// A light or object handle as RIB gives it: a sequence number or a string.
+using Handle = std::variant<int32_t, std::string>;
+std::string handleText(const Handle& h);
+
+struct Light {
+  ShaderCall shader;
+  Handle handle;
+  bool area = false;
+  bool on = true;  // on in the world's outermost attribute state when the world ended
+  TransformSamples lightToWorld;
+};
+
+// Deformation motion blur: the same primitive request once per motion time.
+struct DeformationSamples {
+  std::vector<float> times;
+  std::vector<rib::Request> requests;  // empty when the primitive does not deform
+};
+
+struct Primitive {
+  rib::Request request;  // the first (or only) sample
+  std::shared_ptr<const Attributes> attributes;
+  TransformSamples objectToWorld;
+  DeformationSamples deformation;
+};
+
+// A primitive of an object definition. Its transform is relative to the object's space and
+// its attributes are the attribute requests made inside the definition, which the instance
+// applies on top of the attributes in effect at ObjectInstance.
+struct ObjectPrimitive {
+  rib::Request request;
+  TransformSamples objectToObjectSpace;
+  DeformationSamples deformation;
+};
+
+struct ObjectDefinition {
+  Handle handle;
+  std::vector<ObjectPrimitive> primitives;
+};
+
+struct Instance {
+  std::shared_ptr<const ObjectDefinition> object;
+  std::shared_ptr<const Attributes> attributes;  // in effect at ObjectInstance
+  // One per object primitive: the instance's attributes with the definition's own applied.
+  std::vector<std::shared_ptr<const Attributes>> primitiveAttributes;
+  TransformSamples objectToWorld;
+};
+
+// Files the frame depends on or makes, each listed once, in the order first met.
+struct References {
+  std::vector<std::string> archives;      // resolved paths, or the name when not found
+  std::vector<std::string> shaders;       // every shader name bound (surface, light, imager, ...)
+  std::vector<std::string> textures;      // texture-like files read (shader parameters, Make* inputs)
+  std::vector<std::string> texturesMade;  // MakeTexture, MakeShadow, ... outputs
+};
+
+struct FrameScene {
+  int frameNumber = 0;
+  bool explicitFrame = false;  // false: RIB without FrameBegin (an implicit frame)
+  Options options;
+  TransformSamples worldToCamera;  // the transform at WorldBegin, with camera motion samples
+  ScreenSpaces screen;
+  std::vector<Light> lights;
+  std::vector<Primitive> primitives;
+  std::vector<Instance> instances;
+  // Every named space as space-to-world: CoordinateSystem names and "world", "camera",
+  // "screen", "NDC", "raster".
+  std::map<std::string, TransformSamples> coordinateSystems;
+  References references;
+};
+
+using FrameCallback = std::function<void(std::shared_ptr<const FrameScene>)>;
+
+}  // namespace ribfarm::state

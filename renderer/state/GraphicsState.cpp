@@ -1,0 +1,431 @@
+// The gate every request passes, diagnostics, the block structure and frame hand-off.
+#include "GraphicsState.h"
+
+#include <algorithm>
+
+#include "RibReader.h"
+
+namespace ribfarm::state {
+
+using rib::ErrorCode;
+using rib::Request;
+using rib::RequestId;
+using rib::Severity;
+
+namespace {
+
+std::string at(const rib::SourceLocation& where) {
+  return where.line > 0 ? "line " + std::to_string(where.line) : "byte " + std::to_string(where.offset);
+}
+
+}  // namespace
+
+std::string_view GraphicsState::beginName(BlockKind kind) {
+  static constexpr std::string_view kNames[] = {"FrameBegin", "WorldBegin", "AttributeBegin", "TransformBegin",
+                                                "SolidBegin", "ObjectBegin", "ResourceBegin"};
+  return kNames[size_t(kind)];
+}
+
+GraphicsState::GraphicsState(FrameCallback onFrame, rib::DiagnosticSink sink, GraphicsStateSettings settings)
+    : onFrame_(std::move(onFrame)), sink_(std::move(sink)), settings_(std::move(settings)) {}
+
+GraphicsState::~GraphicsState() = default;
+
+// ---------------------------------------------------------------------------------------------
+// the gate
+
+void GraphicsState::request(const Request& r) {
+  if (aborted_) return;
+  if (recording_) {
+    // ArchiveBegin ... ArchiveEnd is stored, not executed; nested archives are stored whole.
+    if (r.id == RequestId::ArchiveEnd && recording_->nestedDepth == 0) {
+      scene_.inlineArchives[recording_->name] =
+          std::make_shared<const std::vector<Request>>(std::move(recording_->requests));
+      recording_.reset();
+      return;
+    }
+    if (r.id == RequestId::ArchiveBegin) ++recording_->nestedDepth;
+    if (r.id == RequestId::ArchiveEnd) --recording_->nestedDepth;
+    recording_->requests.push_back(r);
+    return;
+  }
+  if (handleConditional(r)) return;
+  if (motion_) {
+    bufferMotion(r);
+    return;
+  }
+  execute(r);
+}
+
+bool GraphicsState::handleConditional(const Request& r) {
+  auto evaluate = [&](const std::string& expr) {
+    ConditionResult c = evaluateCondition(expr, [this](std::string_view name) { return lookupVariable(name); });
+    if (!c.error.empty()) report(r, ErrorCode::Syntax, "bad expression \"" + expr + "\": " + c.error);
+    return c.value;
+  };
+  bool active = conditionals_.empty() || conditionals_.back().active;
+  switch (r.id) {
+    case RequestId::IfBegin: {
+      Conditional c{active, false, false, false, r.where};
+      if (active) c.taken = c.active = evaluate(r.s(0));
+      else c.taken = true;  // inside a false branch no branch of this one runs
+      conditionals_.push_back(c);
+      return true;
+    }
+    case RequestId::ElseIf:
+    case RequestId::Else: {
+      if (conditionals_.empty()) {
+        report(r, ErrorCode::Nesting, std::string(r.name()) + " without IfBegin");
+        return true;
+      }
+      Conditional& c = conditionals_.back();
+      if (c.sawElse) {
+        report(r, ErrorCode::Nesting, std::string(r.name()) + " after Else (IfBegin at " + at(c.where) + ")");
+        return true;
+      }
+      c.sawElse = r.id == RequestId::Else;
+      c.active = false;
+      if (c.parentActive && !c.taken) c.taken = c.active = r.id == RequestId::Else || evaluate(r.s(0));
+      return true;
+    }
+    case RequestId::IfEnd:
+      if (conditionals_.empty()) report(r, ErrorCode::Nesting, "IfEnd without IfBegin");
+      else conditionals_.pop_back();
+      return true;
+    default: return !active;  // a false branch ignores everything else
+  }
+}
+
+std::optional<ExpressionValue> GraphicsState::lookupVariable(std::string_view name) const {
+  if (name == "Frame") return double(scene_.frameNumber);
+  // $name and $user:name read Option "user"; $Option:category:name reads any option.
+  std::string category = "user";
+  std::string_view param = name;
+  if (name.starts_with("user:")) {
+    param = name.substr(5);
+  } else if (name.starts_with("Option:")) {
+    std::string_view rest = name.substr(7);
+    size_t colon = rest.find(':');
+    if (colon == std::string_view::npos) return std::nullopt;
+    category = std::string(rest.substr(0, colon));
+    param = rest.substr(colon + 1);
+  }
+  auto it = scene_.options.options.find(category);
+  if (it == scene_.options.options.end()) return std::nullopt;
+  for (const rib::Parameter& p : it->second) {
+    if (p.name != param || p.size() == 0) continue;
+    if (const auto* f = p.floats()) return double(f->front());
+    if (const auto* i = p.ints()) return double(i->front());
+    return p.strings()->front();
+  }
+  return std::nullopt;
+}
+
+void GraphicsState::execute(const Request& r) {
+  if (r.id != RequestId::version && r.id != RequestId::Declare && r.id != RequestId::ErrorHandler)
+    sawContent_ = true;
+  switch (r.id) {
+    case RequestId::version: return;
+    case RequestId::Declare: declarations_.declare(r.s(0), r.s(1)); return;
+    case RequestId::FrameBegin: frameBegin(r); return;
+    case RequestId::FrameEnd: frameEnd(r); return;
+    case RequestId::WorldBegin: worldBegin(r); return;
+    case RequestId::WorldEnd: worldEnd(r); return;
+    case RequestId::Format: case RequestId::FrameAspectRatio: case RequestId::ScreenWindow:
+    case RequestId::CropWindow: case RequestId::Projection: case RequestId::Clipping:
+    case RequestId::ClippingPlane: case RequestId::DepthOfField: case RequestId::Shutter:
+    case RequestId::PixelVariance: case RequestId::PixelSamples: case RequestId::PixelFilter:
+    case RequestId::Exposure: case RequestId::Imager: case RequestId::Quantize: case RequestId::Display:
+    case RequestId::DisplayChannel: case RequestId::Hider: case RequestId::ColorSamples:
+    case RequestId::RelativeDetail: case RequestId::Option: case RequestId::Camera:
+      setOption(r);
+      return;
+    case RequestId::AttributeBegin: beginBlock(r, BlockKind::Attribute); return;
+    case RequestId::AttributeEnd:
+      if (auto b = endBlock(r, BlockKind::Attribute)) restoreBlock(*b);
+      return;
+    case RequestId::LightSource: lightSource(r, false); return;
+    case RequestId::AreaLightSource: lightSource(r, true); return;
+    case RequestId::Color: case RequestId::Opacity: case RequestId::TextureCoordinates:
+    case RequestId::Illuminate: case RequestId::Surface: case RequestId::Displacement:
+    case RequestId::Atmosphere: case RequestId::Interior: case RequestId::Exterior:
+    case RequestId::ShadingRate: case RequestId::ShadingInterpolation: case RequestId::Matte:
+    case RequestId::Bound: case RequestId::Detail: case RequestId::DetailRange:
+    case RequestId::GeometricApproximation: case RequestId::Orientation: case RequestId::ReverseOrientation:
+    case RequestId::Sides: case RequestId::Attribute: case RequestId::Basis: case RequestId::TrimCurve:
+      attributeRequest(r);
+      return;
+    case RequestId::Identity: case RequestId::Transform: case RequestId::ConcatTransform:
+    case RequestId::Perspective: case RequestId::Translate: case RequestId::Rotate: case RequestId::Scale:
+    case RequestId::Skew: case RequestId::CoordinateSystem: case RequestId::ScopedCoordinateSystem:
+    case RequestId::CoordSysTransform:
+      transformRequest(r);
+      return;
+    case RequestId::Deformation:
+      addReference(scene_.references.shaders, r.s(0));
+      report(r, ErrorCode::Unimplement, "deformation shaders are not supported; ignored", Severity::Warning);
+      return;
+    case RequestId::TransformBegin: beginBlock(r, BlockKind::Transform); return;
+    case RequestId::TransformEnd:
+      if (auto b = endBlock(r, BlockKind::Transform)) restoreBlock(*b);
+      return;
+    case RequestId::Polygon: case RequestId::GeneralPolygon: case RequestId::PointsPolygons:
+    case RequestId::PointsGeneralPolygons: case RequestId::Patch: case RequestId::PatchMesh:
+    case RequestId::NuPatch: case RequestId::SubdivisionMesh: case RequestId::Sphere: case RequestId::Cone:
+    case RequestId::Cylinder: case RequestId::Hyperboloid: case RequestId::Paraboloid: case RequestId::Disk:
+    case RequestId::Torus: case RequestId::Points: case RequestId::Curves: case RequestId::Blobby:
+    case RequestId::Geometry:
+      addPrimitive(r, {});
+      return;
+    case RequestId::Procedural: procedural(r); return;
+    case RequestId::SolidBegin: solidBegin(r); return;
+    case RequestId::SolidEnd: endBlock(r, BlockKind::Solid); return;
+    case RequestId::ObjectBegin: objectBegin(r); return;
+    case RequestId::ObjectEnd: objectEnd(r); return;
+    case RequestId::ObjectInstance: objectInstance(r); return;
+    case RequestId::MotionBegin: {
+      const rib::FloatArray& times = r.fa(0);
+      bool increasing = std::adjacent_find(times.begin(), times.end(), std::greater_equal<float>()) == times.end();
+      if (times.empty() || !increasing) {
+        report(r, ErrorCode::BadMotion, "motion times must be one or more increasing values");
+        motion_ = MotionBlock{{}, {}, r.where, true};
+      } else {
+        motion_ = MotionBlock{times, {}, r.where, false};
+      }
+      return;
+    }
+    case RequestId::MotionEnd: report(r, ErrorCode::Nesting, "MotionEnd without MotionBegin"); return;
+    case RequestId::MakeTexture: case RequestId::MakeBump: case RequestId::MakeLatLongEnvironment:
+    case RequestId::MakeShadow:
+      addReference(scene_.references.textures, r.s(0));
+      addReference(scene_.references.texturesMade, r.s(1));
+      return;
+    case RequestId::MakeCubeFaceEnvironment:
+      for (size_t face = 0; face < 6; ++face) addReference(scene_.references.textures, r.s(face));
+      addReference(scene_.references.texturesMade, r.s(6));
+      return;
+    case RequestId::ErrorHandler:
+      if (r.s(0) == "ignore") errorMode_ = ErrorMode::Ignore;
+      else if (r.s(0) == "print") errorMode_ = ErrorMode::Print;
+      else if (r.s(0) == "abort") errorMode_ = ErrorMode::Abort;
+      else report(r, ErrorCode::BadToken, "unknown error handler \"" + r.s(0) + "\" (ignore, print or abort)");
+      return;
+    case RequestId::ReadArchive: readArchive(r); return;
+    case RequestId::ArchiveBegin: recording_ = ArchiveRecording{r.s(0), {}, 0, r.where}; return;
+    case RequestId::ArchiveEnd: report(r, ErrorCode::Nesting, "ArchiveEnd without ArchiveBegin"); return;
+    case RequestId::IfBegin: case RequestId::ElseIf: case RequestId::Else: case RequestId::IfEnd:
+      return;  // handled by handleConditional
+    case RequestId::Resource: resource(r); return;
+    case RequestId::ResourceBegin: beginBlock(r, BlockKind::Resource); return;
+    case RequestId::ResourceEnd:
+      if (auto b = endBlock(r, BlockKind::Resource)) restoreBlock(*b);
+      return;
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+// diagnostics
+
+void GraphicsState::report(const Request& r, ErrorCode code, std::string message, Severity severity) {
+  rib::Diagnostic d;
+  d.code = code;
+  d.severity = severity;
+  d.where = r.where;
+  d.request = std::string(r.name());
+  d.message = std::move(message);
+  deliver(d);
+}
+
+void GraphicsState::deliver(const rib::Diagnostic& d) {
+  if (replaying_ || aborted_) return;
+  if (d.severity >= Severity::Error) ++errors_;
+  if (errorMode_ == ErrorMode::Ignore) return;
+  if (sink_) sink_(d);
+  if (errorMode_ == ErrorMode::Abort && d.severity >= Severity::Error) abort();
+}
+
+void GraphicsState::abort() {
+  aborted_ = true;
+  rib::Diagnostic d;
+  d.code = ErrorCode::NoError;
+  d.severity = Severity::Severe;
+  d.message = "ErrorHandler \"abort\": stopped at the first error";
+  if (sink_) sink_(d);
+  for (rib::RibReader* reader : readers_) reader->stop();
+  if (stop_) stop_();
+}
+
+// ---------------------------------------------------------------------------------------------
+// blocks and frames
+
+void GraphicsState::beginBlock(const Request& r, BlockKind kind) {
+  Block b{kind, r.where, state_, nullptr, inWorld_};
+  if (kind == BlockKind::Frame || kind == BlockKind::World) b.scene = std::make_unique<SceneState>(scene_);
+  blocks_.push_back(std::move(b));
+}
+
+std::optional<GraphicsState::Block> GraphicsState::endBlock(const Request& r, BlockKind kind) {
+  bool anyOpen = std::any_of(blocks_.begin(), blocks_.end(), [&](const Block& b) { return b.kind == kind; });
+  if (!anyOpen) {
+    report(r, ErrorCode::Nesting, std::string(r.name()) + " without " + std::string(beginName(kind)));
+    return std::nullopt;
+  }
+  if (blocks_.back().kind != kind) {
+    const Block& open = blocks_.back();
+    report(r, ErrorCode::Nesting, std::string(r.name()) + " does not match " + std::string(beginName(open.kind)) +
+                                      " at " + at(open.where));
+    return std::nullopt;
+  }
+  Block b = std::move(blocks_.back());
+  blocks_.pop_back();
+  return b;
+}
+
+void GraphicsState::restoreBlock(Block& b) {
+  switch (b.kind) {
+    case BlockKind::Transform:
+      state_.transform = std::move(b.saved.transform);
+      state_.scopedCoordinateSystems = std::move(b.saved.scopedCoordinateSystems);
+      return;
+    case BlockKind::Resource: state_.resources = std::move(b.saved.resources); return;
+    case BlockKind::Solid: return;
+    case BlockKind::Frame:
+    case BlockKind::World:
+      scene_ = std::move(*b.scene);
+      inWorld_ = b.wasInWorld;
+      [[fallthrough]];
+    case BlockKind::Attribute:
+    case BlockKind::Object: state_ = std::move(b.saved); return;
+  }
+}
+
+void GraphicsState::frameBegin(const Request& r) {
+  if (!blocks_.empty()) {
+    report(r, ErrorCode::Nesting, "FrameBegin inside " + std::string(beginName(blocks_.back().kind)) + " at " +
+                                      at(blocks_.back().where) + " (frames do not nest)");
+    return;
+  }
+  beginBlock(r, BlockKind::Frame);
+  scene_.frameNumber = r.i(0);
+  scene_.explicitFrame = true;
+  frameEmitted_ = false;
+}
+
+void GraphicsState::frameEnd(const Request& r) {
+  auto b = endBlock(r, BlockKind::Frame);
+  if (!b) return;
+  if (!frameEmitted_) {
+    scene_.worldToCamera = state_.transform;
+    emitFrame();
+  }
+  restoreBlock(*b);
+}
+
+void GraphicsState::worldBegin(const Request& r) {
+  if (!blocks_.empty() && blocks_.back().kind != BlockKind::Frame) {
+    report(r, ErrorCode::Nesting, "WorldBegin inside " + std::string(beginName(blocks_.back().kind)) + " at " +
+                                      at(blocks_.back().where));
+    return;
+  }
+  if (blocks_.empty()) frameEmitted_ = false;  // an implicit frame
+  beginBlock(r, BlockKind::World);
+  scene_.worldToCamera = state_.transform;
+  moveCameraSpaceToWorld();
+  state_.transform = TransformSamples();
+  inWorld_ = true;
+}
+
+void GraphicsState::worldEnd(const Request& r) {
+  auto b = endBlock(r, BlockKind::World);
+  if (!b) return;
+  emitFrame();
+  restoreBlock(*b);
+}
+
+// Before WorldBegin transforms lead to camera space; lights, coordinate systems and shader
+// spaces set there are moved into world space once the camera is known.
+void GraphicsState::moveCameraSpaceToWorld() {
+  std::optional<Matrix4> cameraToWorld = scene_.worldToCamera.first().inverse();
+  if (!cameraToWorld) {
+    report(Request{RequestId::WorldBegin, {}, {}, blocks_.back().where}, ErrorCode::Math,
+           "the camera transform is singular; camera space is taken as world space");
+    cameraToWorld = Matrix4();
+  }
+  for (Light& light : scene_.lights) light.lightToWorld = light.lightToWorld.followedBy(*cameraToWorld);
+  for (auto& [name, space] : scene_.coordinateSystems) space = space.followedBy(*cameraToWorld);
+  for (auto& [name, space] : state_.scopedCoordinateSystems) space = space.followedBy(*cameraToWorld);
+  Attributes& a = mutableAttributes();
+  for (ShaderBinding* s : {&a.surface, &a.displacement, &a.atmosphere, &a.interior, &a.exterior})
+    s->shaderToWorld = s->shaderToWorld * *cameraToWorld;
+}
+
+void GraphicsState::emitFrame() {
+  auto frame = std::make_shared<FrameScene>();
+  frame->frameNumber = scene_.frameNumber;
+  frame->explicitFrame = scene_.explicitFrame;
+  frame->options = scene_.options;
+  frame->worldToCamera = scene_.worldToCamera;
+  frame->screen = screenSpaces(scene_.options);
+  frame->lights = scene_.lights;
+  for (size_t i = 0; i < frame->lights.size(); ++i)
+    frame->lights[i].on = std::binary_search(state_.attributes.illuminatedLights.begin(),
+                                             state_.attributes.illuminatedLights.end(), int(i));
+  frame->primitives = std::move(scene_.primitives);
+  frame->instances = std::move(scene_.instances);
+  frame->coordinateSystems = scene_.coordinateSystems;
+  for (const char* standard : {"world", "camera", "screen", "NDC", "raster"})
+    if (auto space = namedSpace(standard)) frame->coordinateSystems[standard] = *space;
+  frame->references = scene_.references;
+  frameEmitted_ = true;
+  ++framesEmitted_;
+  if (onFrame_) onFrame_(std::move(frame));
+}
+
+void GraphicsState::finish() {
+  Request end{RequestId::version, {}, {}, {}};
+  if (recording_) {
+    end.where = recording_->where;
+    report(end, ErrorCode::Nesting, "ArchiveBegin \"" + recording_->name + "\" has no ArchiveEnd");
+    recording_.reset();
+  }
+  if (motion_) {
+    end.where = motion_->where;
+    report(end, ErrorCode::BadMotion, "MotionBegin has no MotionEnd");
+    motion_.reset();
+  }
+  for (const Conditional& c : conditionals_) {
+    end.where = c.where;
+    report(end, ErrorCode::Nesting, "IfBegin has no IfEnd");
+  }
+  conditionals_.clear();
+  while (!blocks_.empty() && !aborted_) {
+    Block b = std::move(blocks_.back());
+    blocks_.pop_back();
+    end.where = b.where;
+    report(end, ErrorCode::Nesting, "end of stream inside " + std::string(beginName(b.kind)));
+    if ((b.kind == BlockKind::World || b.kind == BlockKind::Frame) && !frameEmitted_) {
+      if (b.kind == BlockKind::Frame) scene_.worldToCamera = state_.transform;
+      emitFrame();
+    }
+    if (b.kind == BlockKind::Object) objectDefinition_.reset();
+    restoreBlock(b);
+  }
+  // RIB that never opened a world (texture making, say) is one frame of options.
+  if (!aborted_ && framesEmitted_ == 0 && sawContent_) {
+    scene_.worldToCamera = state_.transform;
+    emitFrame();
+  }
+}
+
+bool GraphicsState::readFile(const std::string& path) {
+  rib::ReaderOptions options;
+  options.limits = settings_.limits;
+  rib::RibReader reader(*this, [this](const rib::Diagnostic& d) { deliver(d); }, options);
+  readers_.push_back(&reader);
+  bool ok = reader.readFile(path);
+  readers_.pop_back();
+  finish();
+  return ok && errors_ == 0;
+}
+
+}  // namespace ribfarm::state

@@ -1,0 +1,272 @@
+// Primitives, object definitions and instances, solids, archives and procedurals.
+#include <algorithm>
+#include <cctype>
+#include <filesystem>
+
+#include "GraphicsState.h"
+#include "RequestArgs.h"
+#include "RibReader.h"
+#include "RunProgram.h"
+
+namespace ribfarm::state {
+
+using rib::ErrorCode;
+using rib::Request;
+using rib::RequestId;
+using rib::Severity;
+
+namespace {
+
+// String parameter values that name texture-like files, by their extension.
+bool isTextureFileName(const std::string& value) {
+  static constexpr std::string_view kExtensions[] = {".tex", ".tx",  ".tdl", ".tif", ".tiff", ".exr",
+                                                     ".png", ".jpg", ".shd", ".z",   ".env",  ".sm"};
+  std::string lower(value);
+  std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+  return std::any_of(std::begin(kExtensions), std::end(kExtensions),
+                     [&](std::string_view ext) { return lower.size() > ext.size() && lower.ends_with(ext); });
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------------------------------------
+// primitives and objects
+
+bool GraphicsState::primitivesAllowed(const Request& r) {
+  if (inWorld_ || objectDefinition_) return true;
+  report(r, ErrorCode::NotPrims, std::string(r.name()) + " outside WorldBegin/WorldEnd; ignored");
+  return false;
+}
+
+void GraphicsState::addPrimitive(const Request& r, DeformationSamples deformation) {
+  if (!primitivesAllowed(r)) return;
+  if (objectDefinition_) {
+    objectDefinition_->primitives.push_back({r, state_.transform, std::move(deformation)});
+    objectPrimitiveEdits_.push_back(state_.objectEdits);
+    return;
+  }
+  scene_.primitives.push_back({r, snapshot(), state_.transform, std::move(deformation)});
+}
+
+void GraphicsState::solidBegin(const Request& r) {
+  if (!primitivesAllowed(r)) return;
+  const std::string& op = r.s(0);
+  if (op != "primitive" && op != "union" && op != "intersection" && op != "difference") {
+    report(r, ErrorCode::BadSolid, "unknown solid operation \"" + op + "\" (primitive, union, intersection or difference)");
+    return;
+  }
+  beginBlock(r, BlockKind::Solid);
+}
+
+void GraphicsState::objectBegin(const Request& r) {
+  if (objectDefinition_) {
+    report(r, ErrorCode::Nesting, "ObjectBegin inside another ObjectBegin (definitions do not nest)");
+    return;
+  }
+  beginBlock(r, BlockKind::Object);
+  objectDefinition_ = std::make_shared<ObjectDefinition>();
+  objectDefinition_->handle = handleArg(r.args[0]);
+  objectPrimitiveEdits_.clear();
+  state_.transform = TransformSamples();  // the object's own space
+  state_.objectEdits = std::make_shared<const EditLog>();
+}
+
+void GraphicsState::objectEnd(const Request& r) {
+  auto b = endBlock(r, BlockKind::Object);
+  if (!b) return;
+  Handle handle = objectDefinition_->handle;
+  scene_.objects[handle] = {std::move(objectDefinition_), std::move(objectPrimitiveEdits_)};
+  objectDefinition_.reset();
+  objectPrimitiveEdits_.clear();
+  restoreBlock(*b);
+}
+
+void GraphicsState::objectInstance(const Request& r) {
+  if (!inWorld_) {
+    report(r, ErrorCode::NotPrims, "ObjectInstance outside WorldBegin/WorldEnd; ignored");
+    return;
+  }
+  if (objectDefinition_) {
+    report(r, ErrorCode::IllState, "ObjectInstance inside ObjectBegin: nested instancing is not supported");
+    return;
+  }
+  Handle handle = handleArg(r.args[0]);
+  auto it = scene_.objects.find(handle);
+  if (it == scene_.objects.end()) {
+    report(r, ErrorCode::BadHandle, "unknown object handle " + handleText(handle));
+    return;
+  }
+  const ObjectRecord& object = it->second;
+  Instance instance{object.definition, snapshot(), {}, state_.transform};
+  // Primitives made under the same edits share one resolved snapshot.
+  std::map<const EditLog*, std::shared_ptr<const Attributes>> resolved;
+  replaying_ = true;
+  for (const std::shared_ptr<const EditLog>& edits : object.edits) {
+    std::shared_ptr<const Attributes>& attributes = resolved[edits.get()];
+    if (!attributes && edits->empty()) attributes = instance.attributes;
+    if (!attributes) {
+      Attributes a = state_.attributes;
+      for (const AttributeEdit& edit : *edits) applyAttribute(edit.request, a, edit.objectSpace * state_.transform.first());
+      attributes = std::make_shared<const Attributes>(std::move(a));
+    }
+    instance.primitiveAttributes.push_back(attributes);
+  }
+  replaying_ = false;
+  scene_.instances.push_back(std::move(instance));
+}
+
+// ---------------------------------------------------------------------------------------------
+// archives
+
+void GraphicsState::withinArchive(const Request& r, const std::string& key, const std::function<void()>& body) {
+  if (std::find(archiveStack_.begin(), archiveStack_.end(), key) != archiveStack_.end()) {
+    std::string chain;
+    for (const std::string& a : archiveStack_) chain += a + " -> ";
+    report(r, ErrorCode::Nesting, key + " reads itself (" + chain + key + "); not read again");
+    return;
+  }
+  if (int(archiveStack_.size()) >= settings_.limits.maxArchiveDepth) {
+    report(r, ErrorCode::Limit, "archives nested deeper than " + std::to_string(settings_.limits.maxArchiveDepth) +
+                                    " levels; " + key + " not read");
+    return;
+  }
+  archiveStack_.push_back(key);
+  body();
+  archiveStack_.pop_back();
+}
+
+void GraphicsState::readNested(const std::string& sourceName, const std::function<void(rib::RibReader&)>& read) {
+  rib::ReaderOptions options;
+  options.limits = settings_.limits;
+  options.sourceName = sourceName;
+  rib::RibReader reader(*this, [this](const rib::Diagnostic& d) { deliver(d); }, options);
+  reader.declarations() = declarations_;
+  readers_.push_back(&reader);
+  read(reader);
+  readers_.pop_back();
+}
+
+void GraphicsState::readArchive(const Request& r) {
+  const std::string& name = r.s(0);
+  if (auto it = scene_.inlineArchives.find(name); it != scene_.inlineArchives.end()) {
+    std::shared_ptr<const std::vector<Request>> requests = it->second;  // kept alive while it plays
+    addReference(scene_.references.archives, name);
+    withinArchive(r, "inline archive \"" + name + "\"", [&] {
+      for (const Request& q : *requests) dispatch(q);
+    });
+    return;
+  }
+  readArchiveFile(r, name);
+}
+
+void GraphicsState::readArchiveFile(const Request& r, const std::string& name) {
+  std::string searchPath = scene_.searchPaths.get("archive");
+  std::optional<std::string> path = resolveArchive(name, r.where.file, searchPath);
+  if (!path) {
+    addReference(scene_.references.archives, name);
+    report(r, ErrorCode::NoFile, "cannot find archive \"" + name + "\" (search path \"" + searchPath + "\")");
+    return;
+  }
+  addReference(scene_.references.archives, *path);
+  std::error_code ec;
+  std::string key = std::filesystem::weakly_canonical(*path, ec).string();
+  withinArchive(r, ec ? *path : key, [&] { readNested(*path, [&](rib::RibReader& reader) { reader.readFile(*path); }); });
+}
+
+// ---------------------------------------------------------------------------------------------
+// procedurals
+
+void GraphicsState::isolated(const Request& r, const std::function<void()>& body) {
+  size_t depth = blocks_.size();
+  AttributeState saved = state_;
+  body();
+  while (blocks_.size() > depth) {
+    report(r, ErrorCode::Nesting, r.s(0) + " left " + std::string(beginName(blocks_.back().kind)) + " at " +
+                                      blocks_.back().where.file + ":" + std::to_string(blocks_.back().where.line) +
+                                      " open; closed");
+    Block b = std::move(blocks_.back());
+    blocks_.pop_back();
+    restoreBlock(b);
+  }
+  state_ = std::move(saved);
+}
+
+void GraphicsState::procedural(const Request& r) {
+  if (!primitivesAllowed(r)) return;
+  const std::string& kind = r.s(0);
+  const rib::StringArray& args = r.sa(1);
+  if (kind == "DelayedReadArchive") {
+    if (args.empty()) report(r, ErrorCode::MissingData, "DelayedReadArchive needs a file name");
+    else isolated(r, [&] { readArchiveFile(r, args[0]); });
+  } else if (kind == "RunProgram") {
+    runProgram(r);
+  } else if (kind == "DynamicLoad") {
+    report(r, ErrorCode::Unimplement,
+           "DynamicLoad procedurals (shared libraries named in the RIB) are not supported; ignored");
+  } else {
+    report(r, ErrorCode::BadToken, "unknown procedural \"" + kind + "\" (DelayedReadArchive, RunProgram or DynamicLoad)");
+  }
+}
+
+void GraphicsState::runProgram(const Request& r) {
+  const rib::StringArray& args = r.sa(1);
+  std::string program = args.empty() ? std::string() : args[0];
+  if (!settings_.allowRunProgram) {
+    report(r, ErrorCode::Incapable, "RunProgram \"" + program +
+                                        "\" refused: running programs named in a RIB is disabled "
+                                        "(GraphicsStateSettings::allowRunProgram)");
+    return;
+  }
+  if (program.empty()) {
+    report(r, ErrorCode::MissingData, "RunProgram needs a program name");
+    return;
+  }
+  std::string programArgs = args.size() > 1 ? args[1] : std::string();
+  ProgramOutput out = runProgramProcedural(program, rasterArea(fixedFloats<6>(r.fa(2))), programArgs,
+                                           settings_.limits.maxRequestBytes);
+  if (!out.error.empty()) {
+    report(r, ErrorCode::System, out.error);
+    return;
+  }
+  withinArchive(r, "RunProgram \"" + program + " " + programArgs + "\"", [&] {
+    isolated(r, [&] {
+      readNested("RunProgram " + program, [&](rib::RibReader& reader) {
+        reader.feed(out.rib.data(), out.rib.size());
+        reader.finish();
+      });
+    });
+  });
+}
+
+// The raster-space area the bound covers: the "detail" a RunProgram program is told.
+double GraphicsState::rasterArea(const std::array<float, 6>& bound) const {
+  Matrix4 toRaster = state_.transform.first() * scene_.worldToCamera.first() * screenSpaces(scene_.options).cameraToRaster();
+  double minX = kRiInfinity, maxX = -kRiInfinity, minY = kRiInfinity, maxY = -kRiInfinity;
+  for (int corner = 0; corner < 8; ++corner) {
+    Point3 p{bound[corner & 1 ? 1 : 0], bound[corner & 2 ? 3 : 2], bound[corner & 4 ? 5 : 4]};
+    if (toRaster.homogeneousW(p) <= 0) return kRiInfinity;  // reaches behind the eye
+    Point3 q = toRaster.transformPoint(p);
+    minX = std::min(minX, q.x);
+    maxX = std::max(maxX, q.x);
+    minY = std::min(minY, q.y);
+    maxY = std::max(maxY, q.y);
+  }
+  return (maxX - minX) * (maxY - minY);
+}
+
+// ---------------------------------------------------------------------------------------------
+// references
+
+void GraphicsState::addReference(std::vector<std::string>& list, const std::string& name) {
+  if (std::find(list.begin(), list.end(), name) == list.end()) list.push_back(name);
+}
+
+void GraphicsState::addShaderReferences(const std::string& shader, const rib::ParamList& params) {
+  addReference(scene_.references.shaders, shader);
+  for (const rib::Parameter& p : params)
+    if (const rib::StringArray* values = p.strings())
+      for (const std::string& v : *values)
+        if (isTextureFileName(v)) addReference(scene_.references.textures, v);
+}
+
+}  // namespace ribfarm::state

@@ -1,0 +1,21 @@
+#pragma once
+// The camera-side standard spaces (RISpec 3.2 section 4.1.1): screen from the projection and
+// clipping range, NDC from the screen window, raster from the resolution.
+#include "Options.h"
+#include "Transform.h"
+
+namespace ribfarm::state {
+
+struct ScreenSpaces {
+  Matrix4 cameraToScreen;  // perspective: x/z scaled by cot(fov/2); z: near -> 0, far -> 1
+  Matrix4 screenToNdc;     // the screen window onto [0,1]^2, y downwards
+  Matrix4 ndcToRaster;     // [0,1]^2 onto the full image in pixels (not the crop window)
+
+  Matrix4 cameraToRaster() const { return cameraToScreen * screenToNdc * ndcToRaster; }
+};
+
+// "perspective" and "orthographic" are computed; other projections get the orthographic
+// screen space (their mapping belongs to the renderer that implements them).
+ScreenSpaces screenSpaces(const Options& options);
+
+}  // namespace ribfarm::state
