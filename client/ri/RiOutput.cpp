@@ -1,0 +1,68 @@
+#include "RiOutput.h"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cstring>
+
+#include "RiError.h"
+
+namespace ribfarm::ri {
+
+RibOutput::RibOutput(const std::string& name, bool gzip) {
+  bool toStdout = name.empty() || name == "-";
+  if (toStdout) {
+    file_ = stdout;
+  } else {
+    file_ = std::fopen(name.c_str(), "wb");
+    if (!file_) throw RiError(RIE_NOFILE, RIE_SEVERE, "cannot open \"" + name + "\": " + std::strerror(errno));
+    ownsFile_ = true;
+  }
+  if (!gzip) return;
+  // gzip writes to the descriptor itself: push out what stdio holds first, and give zlib a
+  // descriptor of its own so that closing it leaves standard output open.
+  std::fflush(file_);
+  int fd = dup(fileno(file_));
+  gz_ = fd >= 0 ? gzdopen(fd, "wb") : nullptr;
+  if (!gz_) {
+    if (fd >= 0) ::close(fd);
+    close();
+    throw RiError(RIE_SYSTEM, RIE_SEVERE, "cannot start gzip compression of \"" + (toStdout ? std::string("-") : name) + "\"");
+  }
+}
+
+RibOutput::~RibOutput() { close(); }
+
+bool RibOutput::write(const char* data, size_t size) {
+  if (failed_ || size == 0) return !failed_;
+  if (!gz_) {
+    failed_ = std::fwrite(data, 1, size, file_) != size;
+    return !failed_;
+  }
+  constexpr size_t kChunk = size_t(1) << 30;  // gzwrite takes an unsigned length
+  for (size_t at = 0; at < size && !failed_; at += kChunk) {
+    unsigned n = unsigned(std::min(kChunk, size - at));
+    failed_ = gzwrite(gz_, data + at, n) != int(n);
+  }
+  return !failed_;
+}
+
+rib::ByteSink RibOutput::sink() {
+  return [this](const char* data, size_t size) { return write(data, size); };
+}
+
+bool RibOutput::close() {
+  if (gz_) {
+    if (gzclose(gz_) != Z_OK) failed_ = true;
+    gz_ = nullptr;
+  }
+  if (file_) {
+    if (std::fflush(file_) != 0) failed_ = true;
+    if (ownsFile_ && std::fclose(file_) != 0) failed_ = true;
+    file_ = nullptr;
+  }
+  return !failed_;
+}
+
+}  // namespace ribfarm::ri

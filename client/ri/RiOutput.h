@@ -1,0 +1,36 @@
+#pragma once
+// Where a context's RIB goes: standard output or a file, plain or gzip-compressed. The
+// compression is done here rather than by the RibWriter because RiArchiveRecord(RI_VERBATIM)
+// puts raw text between the writer's requests, and that text must be compressed with them.
+#include <zlib.h>
+
+#include <cstdio>
+#include <memory>
+#include <string>
+
+#include "RibWriter.h"
+
+namespace ribfarm::ri {
+
+class RibOutput {
+ public:
+  // name: "" or "-" for standard output, else a file name. Throws RiError when it cannot be
+  // opened.
+  RibOutput(const std::string& name, bool gzip);
+  ~RibOutput();
+  RibOutput(const RibOutput&) = delete;
+  RibOutput& operator=(const RibOutput&) = delete;
+
+  bool write(const char* data, size_t size);
+  rib::ByteSink sink();
+  // Flushes and closes (standard output is flushed, not closed). False if anything failed.
+  bool close();
+
+ private:
+  std::FILE* file_ = nullptr;
+  gzFile gz_ = nullptr;
+  bool ownsFile_ = false;
+  bool failed_ = false;
+};
+
+}  // namespace ribfarm::ri

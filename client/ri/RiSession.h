@@ -1,0 +1,24 @@
+#pragma once
+// The contexts RiBegin has opened in this process, the one the calls go to, and the output
+// options (RiOption "rib") that the next RiBegin uses.
+#include "RiContext.h"
+#include "RiParams.h"
+#include "ri.h"
+
+namespace ribfarm::ri {
+
+// The current context; throws RiError(RIE_NOTSTARTED) when there is none.
+Context& currentContext();
+// Opens a context on `name` (see RiBegin in ri.h) and makes it current. Throws RiError.
+void beginContext(RtToken name);
+// Ends the current context; afterwards there is none until RiBegin or RiContext.
+void endContext();
+RtContextHandle currentContextHandle();
+// Throws RiError(RIE_BADHANDLE) for a handle that is not an open context.
+void switchContext(RtContextHandle handle);
+
+// RiOption("rib", ...): "format" "ascii"|"binary" and "compression" "none"|"gzip" for the
+// contexts opened afterwards. Throws RiError for other names or values.
+void setOutputOptions(const ParamsIn& params);
+
+}  // namespace ribfarm::ri
