@@ -69,6 +69,7 @@ constexpr std::pair<std::string_view, std::string_view> kPredeclared[] = {
     {"maxsamples", "integer"},
     {"origin", "integer[2]"},
     {"name", "string"},
+    {"shadinggroup", "string"},
     {"shader", "string"},
     {"texture", "string"},
     {"archive", "string"},

@@ -6,6 +6,7 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <limits>
 
@@ -357,7 +358,8 @@ const char* RibParser::lexBinary(const char* p, const char* end) {
       int64_t v = int64_t(raw);
       // Counts and indices are never negative: read a high bit as unsigned (see appendNumber).
       if (!positional && (raw & (uint64_t(1) << (8 * l - 1)))) v -= int64_t(uint64_t(1) << (8 * l));
-      if (v > INT32_MAX || ++arrayCount_ > limits_.maxArrayElements || !countValue(4)) break;
+      if (v > INT32_MAX || arrayCount_ >= limits_.maxArrayElements || !countValue(4)) break;
+      ++arrayCount_;
       ints_->push_back(int32_t(v));
       q += 1 + l;
     }
@@ -547,6 +549,31 @@ void RibParser::advanceSlot() {
     if (formAlive_[f] && sig_->forms[f].slots.size() < slot_) formAlive_[f] = false;
 }
 
+bool RibParser::makeRoom(size_t elements, size_t bytes) {
+  if (arrayDiscard_) return false;
+  if (arrayCount_ + elements > limits_.maxArrayElements) {
+    error(ErrorCode::Limit, "array longer than the limit of " + std::to_string(limits_.maxArrayElements) + " elements");
+    arrayDiscard_ = true;
+    return false;
+  }
+  if (!countValue(bytes)) return false;
+  arrayCount_ += elements;
+  return true;
+}
+
+std::optional<int32_t> RibParser::integerValue(double value, bool isInteger, std::string_view text) {
+  auto shown = [&] { return text.empty() ? std::to_string(value) : std::string(text); };
+  if (!isInteger && value != std::floor(value)) {
+    error(ErrorCode::Syntax, "expected an integer, got " + shown());
+    return std::nullopt;
+  }
+  if (value < double(std::numeric_limits<int32_t>::min()) || value > double(std::numeric_limits<int32_t>::max())) {
+    error(ErrorCode::Range, "integer " + shown() + " out of range");
+    return std::nullopt;
+  }
+  return int32_t(value);
+}
+
 bool RibParser::countValue(size_t bytes) {
   requestBytes_ += bytes;
   if (requestBytes_ > limits_.maxRequestBytes) {
@@ -581,10 +608,7 @@ void RibParser::onNumberText(std::string_view text, const NumberText& number) {
       fits = fastInt(number, i);
     }
     if (fits) {
-      if (++arrayCount_ > limits_.maxArrayElements) {
-        error(ErrorCode::Limit, "array longer than the limit of " + std::to_string(limits_.maxArrayElements) + " elements");
-        arrayDiscard_ = true;
-      } else if (countValue(4)) {
+      if (makeRoom(1, 4)) {
         if (array_ == ArrayKind::Floats) floats_->push_back(f);
         else ints_->push_back(i);
       }
@@ -606,7 +630,10 @@ void RibParser::onNumberText(std::string_view text, const NumberText& number) {
     error(ErrorCode::Syntax, "malformed number '" + std::string(text) + "'");
     return;
   }
-  if (ec == std::errc::result_out_of_range) v = std::signbit(v) ? -HUGE_VAL : HUGE_VAL;
+  if (ec == std::errc::result_out_of_range) {
+    // from_chars leaves v alone here; strtod gives the signed infinity or the underflowed zero.
+    v = std::strtod(std::string(text).c_str(), nullptr);
+  }
   if (array_ != ArrayKind::None) appendNumber(v, isInteger, text, 0);
   else acceptPositionalNumber(v, isInteger, text, 0);
 }
@@ -643,13 +670,7 @@ void RibParser::onString(std::string_view text) {
       arrayDiscard_ = true;
       return;
     }
-    if (arrayDiscard_) return;
-    if (++arrayCount_ > limits_.maxArrayElements) {
-      error(ErrorCode::Limit, "array longer than the limit of " + std::to_string(limits_.maxArrayElements) + " elements");
-      arrayDiscard_ = true;
-      return;
-    }
-    if (countValue(text.size() + sizeof(std::string))) strings_->emplace_back(text);
+    if (makeRoom(1, text.size() + sizeof(std::string))) strings_->emplace_back(text);
     return;
   }
   switch (phase_) {
@@ -742,15 +763,7 @@ void RibParser::acceptPositionalNumber(double value, bool isInteger, std::string
       break;
     case SlotKind::Int:
     case SlotKind::Handle:
-      if (!isInteger && value != std::floor(value)) {
-        error(ErrorCode::Syntax, "expected an integer, got " + (text.empty() ? std::to_string(value) : std::string(text)));
-        cur_.args.emplace_back(int32_t(0));
-      } else if (value < double(std::numeric_limits<int32_t>::min()) || value > double(std::numeric_limits<int32_t>::max())) {
-        error(ErrorCode::Range, "integer " + (text.empty() ? std::to_string(value) : std::string(text)) + " out of range");
-        cur_.args.emplace_back(int32_t(0));
-      } else {
-        cur_.args.emplace_back(int32_t(value));
-      }
+      cur_.args.emplace_back(integerValue(value, isInteger, text).value_or(0));
       advanceSlot();
       break;
     case SlotKind::FloatArray:
@@ -801,12 +814,8 @@ void RibParser::onFloatArray(const unsigned char* bigEndian, size_t count) {
     if (param_) floats_ = &param_->value.emplace<FloatArray>();
     else floats_ = &std::get<FloatArray>(cur_.args.back() = FloatArray{});
   }
-  if (array_ == ArrayKind::Floats && !arrayDiscard_) {
-    if (arrayCount_ + count > limits_.maxArrayElements) {
-      error(ErrorCode::Limit, "array longer than the limit of " + std::to_string(limits_.maxArrayElements) + " elements");
-      arrayDiscard_ = true;
-    } else if (countValue(count * sizeof(float))) {
-      arrayCount_ += count;
+  if (array_ == ArrayKind::Floats) {
+    if (makeRoom(count, count * sizeof(float))) {
       size_t at = floats_->size();
       floats_->resize(at + count);
       float* out = floats_->data() + at;
@@ -902,30 +911,17 @@ void RibParser::appendNumber(double value, bool isInteger, std::string_view text
     }
   }
   if (arrayDiscard_) return;
-  if (++arrayCount_ > limits_.maxArrayElements) {
-    error(ErrorCode::Limit, "array longer than the limit of " + std::to_string(limits_.maxArrayElements) + " elements");
-    arrayDiscard_ = true;
-    return;
-  }
   switch (array_) {
     case ArrayKind::Floats:
-      if (countValue(sizeof(float))) floats_->push_back(float(value));
+      if (makeRoom(1, sizeof(float))) floats_->push_back(float(value));
       return;
     case ArrayKind::Ints: {
       // Binary writers differ on signedness: counts and indices cannot be negative, so a
       // negative value in a positional integer array is read back as unsigned.
       if (width > 0 && value < 0 && !param_) value += double(uint64_t(1) << (8 * width));
-      if (!isInteger && value != std::floor(value)) {
-        error(ErrorCode::Syntax, "expected an integer, got " + (text.empty() ? std::to_string(value) : std::string(text)));
-        arrayDiscard_ = true;
-        return;
-      }
-      if (value < double(std::numeric_limits<int32_t>::min()) || value > double(std::numeric_limits<int32_t>::max())) {
-        error(ErrorCode::Range, "integer " + (text.empty() ? std::to_string(value) : std::string(text)) + " out of range");
-        arrayDiscard_ = true;
-        return;
-      }
-      if (countValue(sizeof(int32_t))) ints_->push_back(int32_t(value));
+      auto v = integerValue(value, isInteger, text);
+      if (!v) arrayDiscard_ = true;
+      else if (makeRoom(1, sizeof(int32_t))) ints_->push_back(*v);
       return;
     }
     case ArrayKind::Strings:

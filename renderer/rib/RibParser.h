@@ -4,6 +4,7 @@
 // be complete; only the unfinished token and request are held in memory.
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -69,6 +70,10 @@ class RibParser {
   void beginParameter(std::string_view token);
   void maybeCompleteFixed();
   bool countValue(size_t bytes);
+  // Accounts for `elements` more array values; false (reported once) past a limit.
+  bool makeRoom(size_t elements, size_t bytes);
+  // A number given where an integer is needed; nullopt (reported) if fractional or too big.
+  std::optional<int32_t> integerValue(double value, bool isInteger, std::string_view text);
 
   void error(ErrorCode code, std::string message);
   void warning(ErrorCode code, std::string message);

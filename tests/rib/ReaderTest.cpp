@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 #include <zlib.h>
 
+#include <cmath>
+
 #include "RecordingHandler.h"
 
 namespace ribfarm::rib {
@@ -111,6 +113,19 @@ TEST(Reader, OneElementArraysFillScalarSlots) {
   ASSERT_TRUE(p.ok) << ::testing::PrintToString(p.messages());
   EXPECT_EQ(p.requests[0].f(0), 1.f);
   EXPECT_EQ(p.requests[1].i(0), 7);
+}
+
+TEST(Reader, OutOfRangeNumbersKeepTheirSign) {
+  auto p = parse("Polygon \"P\" [-1e999 1e999 1e-999 -1e-999 3.4e39 1e-50]\nTranslate -1e999 0 0\n");
+  ASSERT_TRUE(p.ok) << ::testing::PrintToString(p.messages());
+  const FloatArray& v = *p.requests[0].param("P")->floats();
+  EXPECT_TRUE(std::isinf(v[0]) && v[0] < 0);
+  EXPECT_TRUE(std::isinf(v[1]) && v[1] > 0);
+  EXPECT_EQ(v[2], 0.f);
+  EXPECT_TRUE(v[3] == 0.f && std::signbit(v[3]));
+  EXPECT_TRUE(std::isinf(v[4]));
+  EXPECT_EQ(v[5], 0.f);
+  EXPECT_TRUE(std::isinf(p.requests[1].f(0)) && p.requests[1].f(0) < 0);
 }
 
 // Any chunking of the stream gives the same requests and the same diagnostics.
