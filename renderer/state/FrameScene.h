@@ -42,9 +42,8 @@ struct Primitive {
   DeformationSamples deformation;
 };
 
-// A primitive of an object definition. Its transform is relative to the object's space and
-// its attributes are the attribute requests made inside the definition, which the instance
-// applies on top of the attributes in effect at ObjectInstance.
+// A primitive of an object definition, its transform relative to the object's space. Its
+// attributes depend on the instance (Instance::primitiveAttributes).
 struct ObjectPrimitive {
   rib::Request request;
   TransformSamples objectToObjectSpace;
@@ -59,7 +58,8 @@ struct ObjectDefinition {
 struct Instance {
   std::shared_ptr<const ObjectDefinition> object;
   std::shared_ptr<const Attributes> attributes;  // in effect at ObjectInstance
-  // One per object primitive: the instance's attributes with the definition's own applied.
+  // One per object primitive: the instance's attributes with the attribute requests made
+  // inside the definition applied on top (RISpec: an object inherits the instance's state).
   std::vector<std::shared_ptr<const Attributes>> primitiveAttributes;
   TransformSamples objectToWorld;
 };

@@ -50,6 +50,4 @@ struct StateRun {
   bool readerStopped = false;
 };
 
-inline Point3 apply(const Matrix4& m, Point3 p) { return m.transformPoint(p); }
-
 }  // namespace ribfarm::state::testing
