@@ -71,6 +71,11 @@ void Context::write(const rib::Request& r) {
   if (r.id == RequestId::Basis) state_.basis = {r.i(1), r.i(3)};
   if (r.id == RequestId::ColorSamples) state_.colorComponents = int(r.fa(0).size() / 3);
   writer_.request(r);
+  // A finished world or frame goes out at once, so a renderer reading a pipe can start on it.
+  if (r.id == RequestId::WorldEnd || r.id == RequestId::FrameEnd) {
+    writer_.flush();
+    out_->flush();
+  }
   throwIfWriteFailed();
 }
 
@@ -100,7 +105,7 @@ void Context::end() {
 }
 
 void Context::throwIfWriteFailed() {
-  if (writeFailureReported_ || !writer_.failed()) return;
+  if (writeFailureReported_ || !(writer_.failed() || out_->failed())) return;
   writeFailureReported_ = true;
   throw RiError(RIE_SYSTEM, RIE_SEVERE, "cannot write the RIB output (disk full or closed pipe?)");
 }

@@ -52,6 +52,12 @@ rib::ByteSink RibOutput::sink() {
   return [this](const char* data, size_t size) { return write(data, size); };
 }
 
+bool RibOutput::flush() {
+  if (gz_ && gzflush(gz_, Z_SYNC_FLUSH) != Z_OK) failed_ = true;
+  if (file_ && std::fflush(file_) != 0) failed_ = true;
+  return !failed_;
+}
+
 bool RibOutput::close() {
   if (gz_) {
     if (gzclose(gz_) != Z_OK) failed_ = true;

@@ -23,8 +23,11 @@ class RibOutput {
 
   bool write(const char* data, size_t size);
   rib::ByteSink sink();
+  // Pushes what is buffered through to the file or pipe (a gzip sync point with gzip).
+  bool flush();
   // Flushes and closes (standard output is flushed, not closed). False if anything failed.
   bool close();
+  bool failed() const { return failed_; }
 
  private:
   std::FILE* file_ = nullptr;

@@ -1,6 +1,7 @@
 #include "RiSession.h"
 
 #include <algorithm>
+#include <cstring>
 #include <string>
 #include <memory>
 #include <string_view>
@@ -24,6 +25,18 @@ Session& session() {
 }
 
 constexpr std::string_view kCoordinatorScheme = "ribfarm://";
+
+// The word a "rib" option value points at. RISpec passes a string as a pointer to an RtString,
+// but `RiOption("rib", "format", &"binary", RI_NULL)` in C points at the characters
+// themselves. The characters are compared with the known words first, byte by byte up to the
+// first difference, which reads no further than either form holds.
+std::string_view ribOptionWord(const void* value) {
+  const char* bytes = static_cast<const char*>(value);
+  for (std::string_view word : {"ascii", "binary", "none", "gzip"})
+    if (std::strncmp(bytes, word.data(), word.size() + 1) == 0) return word;
+  RtString s = *static_cast<const RtString*>(value);
+  return s ? std::string_view(s) : std::string_view();
+}
 
 }  // namespace
 
@@ -65,19 +78,25 @@ void switchContext(RtContextHandle handle) {
 
 void setOutputOptions(const ParamsIn& params) {
   Session& s = session();
-  // Tokens resolve as in any parameter list: the context's declarations, or the standard ones.
+  if (params.n < 0 || (params.n > 0 && (!params.tokens || !params.values)))
+    throw RiError(RIE_MISSINGDATA, RIE_ERROR, "malformed parameter list");
+  // Tokens resolve as in any parameter list ("string format" too): the context's
+  // declarations, or the standard ones before RiBegin.
   static const rib::DeclarationTable standard;
   const rib::DeclarationTable& declarations = s.current ? s.current->declarations() : standard;
   OutputOptions next = s.next;
-  for (const rib::Parameter& p : convertParams("Option", params, declarations, {}, 3)) {
-    const auto* value = p.strings();
-    std::string_view v = value && value->size() == 1 ? std::string_view((*value)[0]) : std::string_view();
-    if (p.name == "format" && (v == "ascii" || v == "binary"))
-      next.encoding = v == "binary" ? rib::RibEncoding::Binary : rib::RibEncoding::Ascii;
-    else if (p.name == "compression" && (v == "none" || v == "gzip"))
-      next.gzip = v == "gzip";
+  for (RtInt k = 0; k < params.n; ++k) {
+    RtToken token = params.tokens[k];
+    auto parsed = token ? declarations.resolve(token) : std::nullopt;
+    std::string_view name = parsed && parsed->decl.type == rib::ValueType::String ? parsed->name : std::string_view();
+    if (!params.values[k]) throw RiError(RIE_MISSINGDATA, RIE_ERROR, "\"rib\" option without a value");
+    std::string_view word = ribOptionWord(params.values[k]);
+    if (name == "format" && (word == "ascii" || word == "binary"))
+      next.encoding = word == "binary" ? rib::RibEncoding::Binary : rib::RibEncoding::Ascii;
+    else if (name == "compression" && (word == "none" || word == "gzip"))
+      next.gzip = word == "gzip";
     else
-      throw RiError(RIE_BADTOKEN, RIE_ERROR, "\"rib\" option \"" + p.token + "\" must be \"format\" \"ascii\"|\"binary\" or \"compression\" \"none\"|\"gzip\"");
+      throw RiError(RIE_BADTOKEN, RIE_ERROR, "\"rib\" option \"" + std::string(token ? token : "") + "\" must be \"format\" \"ascii\"|\"binary\" or \"compression\" \"none\"|\"gzip\"");
   }
   s.next = next;
 }

@@ -18,7 +18,8 @@ RtContextHandle currentContextHandle();
 void switchContext(RtContextHandle handle);
 
 // RiOption("rib", ...): "format" "ascii"|"binary" and "compression" "none"|"gzip" for the
-// contexts opened afterwards. Throws RiError for other names or values.
+// contexts opened afterwards; a value is a pointer to an RtString or to the word itself.
+// Throws RiError for other names or values.
 void setOutputOptions(const ParamsIn& params);
 
 }  // namespace ribfarm::ri

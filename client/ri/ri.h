@@ -153,9 +153,12 @@ RI_API RtVoid RiProcFree(RtPointer data);
 
 /* ---- contexts --------------------------------------------------------------------------- */
 
-/* name: RI_NULL or "-" for standard output, or a file name (".gz" turns on gzip). Select the
- * encoding beforehand with RiOption("rib", "format", &"ascii"|"binary" as an RtString,
- * "compression", "none"|"gzip", RI_NULL). */
+/* name: RI_NULL or "-" for standard output, or a file name (a ".gz" ending turns on gzip);
+ * "ribfarm://HOST:PORT" (streaming to a coordinator) is refused with RIE_UNIMPLEMENT for now.
+ * The encoding is chosen beforehand, for the contexts opened afterwards:
+ *   RtString format = "binary", compression = "gzip";
+ *   RiOption("rib", "format", &format, "compression", &compression, RI_NULL);
+ * (ASCII, uncompressed by default; a pointer to the word itself, &"binary", works too). */
 RI_API RtVoid RiBegin(RtToken name);
 RI_API RtVoid RiEnd(void);
 RI_API RtContextHandle RiGetContext(void);

@@ -91,6 +91,18 @@ TEST_F(RiEncodingTest, StringFormTokensSelectTheEncodingToo) {
   EXPECT_TRUE(readBack(path).diagnostics.empty());
 }
 
+TEST_F(RiEncodingTest, ValuesMayPointAtTheWordItself) {
+  // C programs write RiOption("rib", "format", &"binary", RI_NULL): the characters, not an RtString.
+  RiOption("rib", "format", (RtPointer) & "binary", "compression", (RtPointer) & "gzip", RI_NULL);
+  std::string path = outputPath(".rib");
+  writeScene(path);
+  EXPECT_TRUE(reportedErrors().empty());
+  EXPECT_EQ(firstBytes(path, 2), "\x1f\x8b");
+  ReadBack rb = readBack(path);
+  EXPECT_TRUE(rb.diagnostics.empty());
+  EXPECT_EQ(rb.requests.size(), 10u);
+}
+
 TEST_F(RiEncodingTest, AsciiFloatsRoundTripExactly) {
   const RtFloat values[] = {0.1f, 1.f / 3, 2.f / 3, 1e-38f, std::numeric_limits<float>::denorm_min(),
                             std::numeric_limits<float>::max(), 123456.789f, -0.f, 16777217.f,
