@@ -356,8 +356,8 @@ const char* RibParser::lexBinary(const char* p, const char* end) {
       if (q + 1 + l > stop) break;
       uint64_t raw = readBigEndian(q + 1, l);
       int64_t v = int64_t(raw);
-      // Counts and indices are never negative: read a high bit as unsigned (see appendNumber).
-      if (!positional && (raw & (uint64_t(1) << (8 * l - 1)))) v -= int64_t(uint64_t(1) << (8 * l));
+      // Counts and indices are never negative: read a 1- or 2-byte high bit as unsigned (see appendNumber).
+      if ((!positional || l > 2) && (raw & (uint64_t(1) << (8 * l - 1)))) v -= int64_t(uint64_t(1) << (8 * l));
       if (v > INT32_MAX || arrayCount_ >= limits_.maxArrayElements || !countValue(4)) break;
       ++arrayCount_;
       ints_->push_back(int32_t(v));
@@ -916,9 +916,10 @@ void RibParser::appendNumber(double value, bool isInteger, std::string_view text
       if (makeRoom(1, sizeof(float))) floats_->push_back(float(value));
       return;
     case ArrayKind::Ints: {
-      // Binary writers differ on signedness: counts and indices cannot be negative, so a
-      // negative value in a positional integer array is read back as unsigned.
-      if (width > 0 && value < 0 && !param_) value += double(uint64_t(1) << (8 * width));
+      // Binary writers differ on signedness: some write 200 as the one byte 0310. Counts and
+      // indices cannot be negative, so in a positional integer array a 1- or 2-byte value with
+      // its high bit set is read as unsigned (RibWriter writes negatives there in 4 bytes).
+      if (width > 0 && width <= 2 && value < 0 && !param_) value += double(uint64_t(1) << (8 * width));
       auto v = integerValue(value, isInteger, text);
       if (!v) arrayDiscard_ = true;
       else if (makeRoom(1, sizeof(int32_t))) ints_->push_back(*v);

@@ -230,9 +230,10 @@ void RibWriter::binaryFloat(float v) {
   binaryRaw(std::bit_cast<uint32_t>(v), 4);
 }
 
-void RibWriter::binaryInt(int64_t v) {
+void RibWriter::binaryInt(int64_t v, bool inIndexArray) {
   int bytes = 4;
-  if (v >= -128 && v <= 127) bytes = 1;
+  if (inIndexArray && v < 0) bytes = 4;  // readers take short negatives there as unsigned
+  else if (v >= -128 && v <= 127) bytes = 1;
   else if (v >= -32768 && v <= 32767) bytes = 2;
   else if (v >= -8388608 && v <= 8388607) bytes = 3;
   putByte(static_cast<unsigned char>(0200 + bytes - 1));
@@ -297,9 +298,9 @@ void RibWriter::writeBinary(const Request& r) {
   }
   putByte(0314);
   putByte(code);
-  auto ints = [this](const IntArray& v) {
+  auto ints = [this](const IntArray& v, bool positional) {
     put("[");
-    for (int32_t x : v) binaryInt(x);
+    for (int32_t x : v) binaryInt(x, positional);
     put("]");
   };
   auto strings = [this](const StringArray& v) {
@@ -315,7 +316,7 @@ void RibWriter::writeBinary(const Request& r) {
           else if constexpr (std::is_same_v<T, int32_t>) binaryInt(v);
           else if constexpr (std::is_same_v<T, std::string>) binaryString(v);
           else if constexpr (std::is_same_v<T, FloatArray>) binaryFloats(v);
-          else if constexpr (std::is_same_v<T, IntArray>) ints(v);
+          else if constexpr (std::is_same_v<T, IntArray>) ints(v, true);
           else strings(v);
         },
         a);
@@ -326,7 +327,7 @@ void RibWriter::writeBinary(const Request& r) {
         [&](const auto& v) {
           using T = std::decay_t<decltype(v)>;
           if constexpr (std::is_same_v<T, FloatArray>) binaryFloats(v);
-          else if constexpr (std::is_same_v<T, IntArray>) ints(v);
+          else if constexpr (std::is_same_v<T, IntArray>) ints(v, false);
           else strings(v);
         },
         p.value);

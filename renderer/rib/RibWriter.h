@@ -60,7 +60,7 @@ class RibWriter : public RequestHandler {
 
   void writeBinary(const Request& r);
   void binaryFloat(float v);
-  void binaryInt(int64_t v);
+  void binaryInt(int64_t v, bool inIndexArray = false);
   void binaryString(std::string_view s);
   void binaryToken(std::string_view s);  // a string likely to repeat: defined once, then by id
   void binaryFloats(const FloatArray& v);

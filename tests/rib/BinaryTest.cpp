@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "RecordingHandler.h"
+#include "RibWriter.h"
 
 namespace ribfarm::rib {
 namespace {
@@ -66,6 +67,21 @@ TEST(Binary, IntegerArraysAcceptSignedAndUnsignedWriters) {
   ASSERT_EQ(p.requests.size(), 2u) << ::testing::PrintToString(p.messages());
   EXPECT_EQ(p.requests[0].ia(0), IntArray{200});
   EXPECT_EQ(p.requests[1].ia(0), IntArray{200});
+}
+
+// A negative index is invalid, but it must survive a binary round trip so tools can report it:
+// RibWriter writes it in 4 bytes, which readers take as signed.
+TEST(Binary, NegativeIndicesRoundTrip) {
+  auto p = parse("GeneralPolygon [-1 3 200 -70000] \"P\" []\n");
+  ASSERT_EQ(p.requests.size(), 1u);
+  std::string out;
+  {
+    RibWriter w([&](const char* d, size_t n) { out.append(d, n); return true; }, {RibEncoding::Binary, false, false});
+    w.dispatch(p.requests[0]);
+  }
+  auto back = parse(out);
+  ASSERT_EQ(back.requests.size(), 1u);
+  EXPECT_EQ(back.requests[0].ia(0), (IntArray{-1, 3, 200, -70000}));
 }
 
 TEST(Binary, MixesWithAscii) {
