@@ -7,7 +7,7 @@
 
 namespace ribfarm::ri {
 
-VarArgParams::VarArgParams(va_list args) noexcept {
+VarArgParams::VarArgParams(va_list args, std::string_view function) noexcept {
   try {
     while (RtToken token = va_arg(args, RtToken)) {
       tokens_.push_back(token);
@@ -15,7 +15,7 @@ VarArgParams::VarArgParams(va_list args) noexcept {
     }
     count_ = RtInt(tokens_.size());
   } catch (const std::bad_alloc&) {
-    report(RIE_NOMEM, RIE_SEVERE, "Params", "out of memory collecting the parameter list");
+    report(RIE_NOMEM, RIE_SEVERE, function, "out of memory collecting the parameter list");
     count_ = -1;
   }
 }

@@ -25,7 +25,7 @@ class VarArgParams {
  public:
   // Never throws (it runs outside the error guard): when out of memory it reports RIE_NOMEM
   // and holds a negative count, which the ...V form refuses.
-  explicit VarArgParams(va_list args) noexcept;
+  VarArgParams(va_list args, std::string_view function) noexcept;
   RtInt count() const { return count_; }
   RtToken* tokens() { return tokens_.data(); }
   RtPointer* values() { return values_.data(); }
@@ -44,11 +44,12 @@ rib::ParamList convertParams(std::string_view function, const ParamsIn& in, cons
 
 }  // namespace ribfarm::ri
 
-// In a vararg entry point: collects the pairs after parameter `last` into `params`.
-#define RI_COLLECT_PARAMS(last)                 \
-  va_list varargs_;                             \
-  va_start(varargs_, last);                     \
-  ::ribfarm::ri::VarArgParams params(varargs_); \
+// In a vararg entry point RiNAME: collects the pairs after parameter `last` into `params`
+// (errors are reported for NAME, the function's name without "Ri").
+#define RI_COLLECT_PARAMS(last)                                                       \
+  va_list varargs_;                                                                   \
+  va_start(varargs_, last);                                                           \
+  ::ribfarm::ri::VarArgParams params(varargs_, std::string_view(__func__).substr(2)); \
   va_end(varargs_)
 // The collected pairs as the ...V form's (n, tokens, values) arguments.
 #define RI_PARAMS params.count(), params.tokens(), params.values()

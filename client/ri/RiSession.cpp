@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <cstring>
-#include <string>
 #include <memory>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -29,7 +29,8 @@ constexpr std::string_view kCoordinatorScheme = "ribfarm://";
 // The word a "rib" option value points at. RISpec passes a string as a pointer to an RtString,
 // but `RiOption("rib", "format", &"binary", RI_NULL)` in C points at the characters
 // themselves. The characters are compared with the known words first, byte by byte up to the
-// first difference, which reads no further than either form holds.
+// first difference: at most 7 bytes, which either form holds. (Another word given the second
+// way cannot be told from a pointer, and is read as one.)
 std::string_view ribOptionWord(const void* value) {
   const char* bytes = static_cast<const char*>(value);
   for (std::string_view word : {"ascii", "binary", "none", "gzip"})
