@@ -13,6 +13,7 @@
 #include <iostream>
 
 #include "FrameSplitter.h"
+#include "GraphicsState.h"
 #include "RequestTee.h"
 #include "RibReader.h"
 #include "RibWriter.h"
@@ -57,13 +58,19 @@ int runCat(const std::string& input, const std::string& output, bool binary, boo
   return ok ? 0 : 1;
 }
 
+// The validator checks each primitive's data; the graphics state checks everything about
+// state (values, nesting, scopes, handles) and reads the archives the file refers to.
 int runCheck(const std::vector<std::string>& inputs) {
   int status = 0;
   for (const std::string& input : inputs) {
     DiagnosticCounter counter;
     rib::Validator validator(counter.sink());
-    rib::RibReader reader(validator, counter.sink());
+    ribfarm::state::GraphicsState state([](std::shared_ptr<const ribfarm::state::FrameScene>) {}, counter.sink());
+    rib::RequestTee both({&validator, &state});
+    rib::RibReader reader(both, counter.sink());
+    state.setStopCallback([&] { reader.stop(); });
     reader.readFile(input);
+    state.finish();
     std::fprintf(stderr, "%s: %zu error%s, %zu warning%s\n", input.c_str(), counter.errors, counter.errors == 1 ? "" : "s",
                  counter.warnings, counter.warnings == 1 ? "" : "s");
     if (counter.errors) status = 1;

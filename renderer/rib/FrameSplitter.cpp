@@ -36,6 +36,7 @@ void FrameSplitter::closeFrame() {
   writer_.reset();
   inFrame_ = false;
   for (const std::string& name : inlineArchives_) chunk_.references.archives.erase(name);
+  for (const std::string& name : chunk_.references.texturesMade) chunk_.references.textures.erase(name);
   ++emitted_;
   onFrame_(std::move(chunk_));
 }

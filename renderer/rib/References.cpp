@@ -10,6 +10,7 @@ void References::merge(const References& o) {
   archives.insert(o.archives.begin(), o.archives.end());
   shaders.insert(o.shaders.begin(), o.shaders.end());
   textures.insert(o.textures.begin(), o.textures.end());
+  texturesMade.insert(o.texturesMade.begin(), o.texturesMade.end());
 }
 
 bool looksLikeTextureFile(std::string_view name) {
@@ -31,15 +32,17 @@ void collectReferences(const Request& r, References& out) {
       break;
     case RequestId::Surface: case RequestId::Displacement: case RequestId::Atmosphere:
     case RequestId::Interior: case RequestId::Exterior: case RequestId::Imager:
-    case RequestId::LightSource: case RequestId::AreaLightSource:
+    case RequestId::LightSource: case RequestId::AreaLightSource: case RequestId::Deformation:
       out.shaders.insert(r.s(0));
       break;
     case RequestId::MakeTexture: case RequestId::MakeBump: case RequestId::MakeLatLongEnvironment:
     case RequestId::MakeShadow:
-      out.textures.insert(r.s(0));  // the input picture; the output is made, not shipped
+      out.textures.insert(r.s(0));
+      out.texturesMade.insert(r.s(1));
       break;
     case RequestId::MakeCubeFaceEnvironment:
       for (size_t k = 0; k < 6; ++k) out.textures.insert(r.s(k));
+      out.texturesMade.insert(r.s(6));
       break;
     default: break;
   }

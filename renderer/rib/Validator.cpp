@@ -5,15 +5,6 @@
 namespace ribfarm::rib {
 namespace {
 
-int basisStep(std::string_view name) {
-  if (name == "bezier") return 3;
-  if (name == "b-spline" || name == "bspline") return 1;
-  if (name == "catmull-rom" || name == "catmullrom") return 1;
-  if (name == "hermite") return 2;
-  if (name == "power") return 4;
-  return 0;
-}
-
 bool isSubdivisionTag(std::string_view t) {
   return t == "hole" || t == "crease" || t == "corner" || t == "interpolateboundary" ||
          t == "facevaryinginterpolateboundary" || t == "facevaryingpropagatecorners" || t == "creasemethod" ||
@@ -50,24 +41,14 @@ void Validator::request(const Request& r) {
     case RequestId::AttributeEnd:
       if (basis_.size() > 1) basis_.pop_back();
       break;
-    case RequestId::Basis: {
-      int steps[2] = {r.i(1), r.i(3)};
-      for (int k = 0; k < 2; ++k) {
-        if (r.isString(size_t(2 * k)) && basisStep(r.s(size_t(2 * k))) == 0)
-          error(r, ErrorCode::BadToken, "unknown basis \"" + r.s(size_t(2 * k)) + "\"");
-        if (steps[k] < 1) error(r, ErrorCode::Range, "basis step must be at least 1, got " + std::to_string(steps[k]));
-      }
-      basis_.back() = BasisSteps{std::max(steps[0], 1), std::max(steps[1], 1)};
+    case RequestId::Basis:
+      // Only tracked here: the graphics state reports bad basis names and steps.
+      basis_.back() = BasisSteps{std::max(r.i(1), 1), std::max(r.i(3), 1)};
       break;
-    }
-    case RequestId::ColorSamples: {
-      const FloatArray& nRGB = r.fa(0);
-      if (nRGB.empty() || nRGB.size() % 3 != 0 || nRGB.size() != r.fa(1).size())
-        error(r, ErrorCode::Consistency, "nRGB and RGBn must both hold 3*n values");
-      else
-        colorComponents_ = int(nRGB.size() / 3);
+    case RequestId::ColorSamples:
+      if (!r.fa(0).empty() && r.fa(0).size() % 3 == 0 && r.fa(0).size() == r.fa(1).size())
+        colorComponents_ = int(r.fa(0).size() / 3);
       break;
-    }
     default: break;
   }
   checkValues(r);
@@ -76,24 +57,6 @@ void Validator::request(const Request& r) {
 
 void Validator::checkValues(const Request& r) {
   switch (r.id) {
-    case RequestId::Format:
-      if (r.i(0) < 1 || r.i(1) < 1 || r.i(0) > limits_.maxImageDimension || r.i(1) > limits_.maxImageDimension)
-        error(r, r.i(0) < 1 || r.i(1) < 1 ? ErrorCode::Range : ErrorCode::Limit,
-              "resolution " + std::to_string(r.i(0)) + "x" + std::to_string(r.i(1)) + " outside 1.." +
-                  std::to_string(limits_.maxImageDimension));
-      if (!(r.f(2) > 0)) error(r, ErrorCode::Range, "pixel aspect ratio must be positive");
-      break;
-    case RequestId::PixelSamples:
-      if (!(r.f(0) >= 1) || !(r.f(1) >= 1) || r.f(0) > 1024 || r.f(1) > 1024)
-        error(r, ErrorCode::Range, "pixel samples must be between 1 and 1024 in each direction");
-      break;
-    case RequestId::ShadingRate:
-      if (!(r.f(0) > 0)) error(r, ErrorCode::Range, "shading rate must be positive");
-      break;
-    case RequestId::Sides:
-      if (r.i(0) != 1 && r.i(0) != 2) error(r, ErrorCode::Range, "sides must be 1 or 2, got " + std::to_string(r.i(0)));
-      break;
-    case RequestId::Orientation: checkEnum(r, 0, {"outside", "inside", "lh", "rh"}, "orientation"); break;
     case RequestId::PixelFilter:
       checkEnum(r, 0, {"box", "triangle", "catmull-rom", "gaussian", "sinc", "separable-catmull-rom", "separable-gaussian", "separable-sinc", "separable-box", "separable-triangle", "blackman-harris", "mitchell", "disk", "bessel", "lanczos"}, "filter");
       if (!(r.f(1) > 0) || !(r.f(2) > 0)) error(r, ErrorCode::Range, "filter widths must be positive");
@@ -101,36 +64,9 @@ void Validator::checkValues(const Request& r) {
     case RequestId::Projection:
       if (!r.s(0).empty()) checkEnum(r, 0, {"perspective", "orthographic", "null"}, "projection");
       break;
-    case RequestId::Clipping:
-      if (!(r.f(0) > 0) || !(r.f(1) > r.f(0))) error(r, ErrorCode::Range, "clipping needs 0 < near < far");
-      break;
-    case RequestId::FrameAspectRatio:
-      if (!(r.f(0) > 0)) error(r, ErrorCode::Range, "frame aspect ratio must be positive");
-      break;
-    case RequestId::CropWindow:
-      if (!(r.f(0) >= 0 && r.f(0) <= r.f(1) && r.f(1) <= 1 && r.f(2) >= 0 && r.f(2) <= r.f(3) && r.f(3) <= 1))
-        error(r, ErrorCode::Range, "crop window must satisfy 0 <= xmin <= xmax <= 1 and 0 <= ymin <= ymax <= 1");
-      break;
-    case RequestId::ShadingInterpolation: checkEnum(r, 0, {"constant", "smooth"}, "shading interpolation"); break;
-    case RequestId::ErrorHandler: checkEnum(r, 0, {"ignore", "print", "abort"}, "error handler"); break;
-    case RequestId::SolidBegin: checkEnum(r, 0, {"primitive", "intersection", "union", "difference"}, "solid operation"); break;
     case RequestId::GeometricApproximation:
       if (r.f(1) < 0) error(r, ErrorCode::Range, "approximation value must not be negative");
       break;
-    case RequestId::MotionBegin: {
-      const FloatArray& t = r.fa(0);
-      if (t.empty()) error(r, ErrorCode::BadMotion, "a motion block needs at least one time");
-      if (!std::is_sorted(t.begin(), t.end())) error(r, ErrorCode::BadMotion, "motion times must not decrease");
-      break;
-    }
-    case RequestId::Procedural: {
-      const std::string& kind = r.s(0);
-      if (kind != "DelayedReadArchive" && kind != "RunProgram" && kind != "DynamicLoad")
-        error(r, ErrorCode::BadToken, "unknown procedural \"" + kind + "\"");
-      else if (r.sa(1).empty())
-        error(r, ErrorCode::MissingData, kind + " needs its arguments (a file or program name)");
-      break;
-    }
     case RequestId::SubdivisionMesh: checkSubdivisionTags(r); break;
     case RequestId::TrimCurve: {
       const IntArray &ncurves = r.ia(0), &order = r.ia(1), &n = r.ia(5);

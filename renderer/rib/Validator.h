@@ -1,8 +1,9 @@
 #pragma once
-// Checks each request's values where the reader only checks their shape: parameter lengths
-// against the primitive's storage classes, enumerated names (filters, basis, wrap modes),
-// ranges (Format, PixelSamples, ShadingRate, Sides), required data (P). Structural checks
-// (Begin/End nesting, scopes, handles) belong to the graphics-state machine.
+// Checks what the graphics-state machine takes as given: each primitive's data against its
+// shape (variable lengths per storage class, index counts, subdivision tags, trim curves,
+// required positions) and the names it passes on uninterpreted (filters, projections).
+// Option and attribute values, nesting, scopes and handles are checked by the graphics state
+// (renderer/state), which refuses what it cannot use; `ribtool check` runs both.
 #include <vector>
 
 #include "Diagnostics.h"

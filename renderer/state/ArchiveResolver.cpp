@@ -54,6 +54,9 @@ std::optional<std::string> resolveArchive(const std::string& name, const std::st
       if (fromFile) candidates.push_back(includingDir / file);
       candidates.push_back(file);
     } else {
+      // A relative entry is tried next to the including file first: a RIB and its archives
+      // travel together to whichever farm host renders them, whatever its working directory.
+      if (fromFile && fs::path(dir).is_relative()) candidates.push_back(includingDir / dir / file);
       candidates.push_back(fs::path(dir) / file);
     }
   }

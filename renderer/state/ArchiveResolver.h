@@ -21,7 +21,9 @@ class SearchPaths {
 };
 
 // The file a name refers to, or nullopt when no candidate exists. `includingFile` is the
-// file the request was read from (empty or "<stdin>" for a stream).
+// file the request was read from (empty or "<stdin>" for a stream). Tried in order: next to
+// the including file, then each search-path entry (a relative entry first next to the
+// including file, then from the working directory; "@" is the including file's directory).
 std::optional<std::string> resolveArchive(const std::string& name, const std::string& includingFile,
                                           const std::string& searchPath);
 

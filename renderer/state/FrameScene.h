@@ -13,6 +13,7 @@
 #include "Options.h"
 #include "Request.h"
 #include "ScreenSpaces.h"
+#include "References.h"
 #include "Transform.h"
 
 namespace ribfarm::state {
@@ -64,13 +65,9 @@ struct Instance {
   TransformSamples objectToWorld;
 };
 
-// Files the frame depends on or makes, each listed once, in the order first met.
-struct References {
-  std::vector<std::string> archives;      // resolved paths, or the name when not found
-  std::vector<std::string> shaders;       // every shader name bound (surface, light, imager, ...)
-  std::vector<std::string> textures;      // texture-like files read (shader parameters, Make* inputs)
-  std::vector<std::string> texturesMade;  // MakeTexture, MakeShadow, ... outputs
-};
+// Files the frame depends on or makes. Archives are those read, by resolved path (inline
+// archives by name, or the name of one not found).
+using References = rib::References;
 
 struct FrameScene {
   int frameNumber = 0;

@@ -162,7 +162,7 @@ void GraphicsState::execute(const Request& r) {
       transformRequest(r);
       return;
     case RequestId::Deformation:
-      addReference(scene_.references.shaders, r.s(0));
+      rib::collectReferences(r, scene_.references);
       report(r, ErrorCode::Unimplement, "deformation shaders are not supported; ignored", Severity::Warning);
       return;
     case RequestId::TransformBegin: beginBlock(r, BlockKind::Transform); return;
@@ -197,12 +197,8 @@ void GraphicsState::execute(const Request& r) {
     case RequestId::MotionEnd: report(r, ErrorCode::Nesting, "MotionEnd without MotionBegin"); return;
     case RequestId::MakeTexture: case RequestId::MakeBump: case RequestId::MakeLatLongEnvironment:
     case RequestId::MakeShadow:
-      addReference(scene_.references.textures, r.s(0));
-      addReference(scene_.references.texturesMade, r.s(1));
-      return;
     case RequestId::MakeCubeFaceEnvironment:
-      for (size_t face = 0; face < 6; ++face) addReference(scene_.references.textures, r.s(face));
-      addReference(scene_.references.texturesMade, r.s(6));
+      rib::collectReferences(r, scene_.references);
       return;
     case RequestId::ErrorHandler:
       if (r.s(0) == "ignore") errorMode_ = ErrorMode::Ignore;

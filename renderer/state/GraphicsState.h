@@ -202,8 +202,6 @@ class GraphicsState : public rib::RequestHandler {
   double rasterArea(const std::array<float, 6>& bound) const;
 
   // references
-  void addReference(std::vector<std::string>& list, const std::string& name);
-  void addShaderReferences(const std::string& shader, const rib::ParamList& params);
 
   std::optional<ExpressionValue> lookupVariable(std::string_view name) const;
 

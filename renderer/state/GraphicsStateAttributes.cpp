@@ -128,7 +128,7 @@ void GraphicsState::setOption(const Request& r) {
       return;
     case RequestId::Imager:
       o.imager = {r.s(0), r.params};
-      addShaderReferences(r.s(0), r.params);
+      rib::collectReferences(r, scene_.references);
       return;
     case RequestId::Quantize: o.quantizers[r.s(0)] = {r.i(1), r.i(2), r.i(3), r.f(4)}; return;
     case RequestId::Display: {
@@ -178,7 +178,7 @@ void GraphicsState::attributeRequest(const Request& r) {
 void GraphicsState::applyAttribute(const Request& r, Attributes& a, const Matrix4& shaderSpace) {
   auto bind = [&](ShaderBinding& slot) {
     slot = {r.s(0), r.params, shaderSpace};
-    addShaderReferences(r.s(0), r.params);
+    rib::collectReferences(r, scene_.references);
   };
   auto colorValue = [&](std::vector<float>& into) {
     if (r.fa(0).size() != size_t(scene_.options.colorSamples))
@@ -270,7 +270,7 @@ void GraphicsState::lightSource(const Request& r, bool area) {
   int index = int(scene_.lights.size());
   scene_.lights.push_back({{r.s(0), r.params}, handle, area, true, state_.transform});
   scene_.lightHandles[handle] = index;
-  addShaderReferences(r.s(0), r.params);
+  rib::collectReferences(r, scene_.references);
   Attributes& a = mutableAttributes();
   a.illuminatedLights.push_back(index);  // the newest light has the largest index: still sorted
   if (area) a.areaLight = index;

@@ -1,6 +1,5 @@
 // Primitives, object definitions and instances, solids, archives and procedurals.
 #include <algorithm>
-#include <cctype>
 #include <filesystem>
 
 #include "GraphicsState.h"
@@ -14,20 +13,6 @@ using rib::ErrorCode;
 using rib::Request;
 using rib::RequestId;
 using rib::Severity;
-
-namespace {
-
-// String parameter values that name texture-like files, by their extension.
-bool isTextureFileName(const std::string& value) {
-  static constexpr std::string_view kExtensions[] = {".tex", ".tx",  ".tdl", ".tif", ".tiff", ".exr",
-                                                     ".png", ".jpg", ".shd", ".z",   ".env",  ".sm"};
-  std::string lower(value);
-  std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return char(std::tolower(c)); });
-  return std::any_of(std::begin(kExtensions), std::end(kExtensions),
-                     [&](std::string_view ext) { return lower.size() > ext.size() && lower.ends_with(ext); });
-}
-
-}  // namespace
 
 // ---------------------------------------------------------------------------------------------
 // primitives and objects
@@ -150,7 +135,7 @@ void GraphicsState::readArchive(const Request& r) {
   const std::string& name = r.s(0);
   if (auto it = scene_.inlineArchives.find(name); it != scene_.inlineArchives.end()) {
     std::shared_ptr<const std::vector<Request>> requests = it->second;  // kept alive while it plays
-    addReference(scene_.references.archives, name);
+    scene_.references.archives.insert(name);
     withinArchive(r, "inline archive \"" + name + "\"", [&] {
       for (const Request& q : *requests) dispatch(q);
     });
@@ -163,11 +148,11 @@ void GraphicsState::readArchiveFile(const Request& r, const std::string& name) {
   std::string searchPath = scene_.searchPaths.get("archive");
   std::optional<std::string> path = resolveArchive(name, r.where.file, searchPath);
   if (!path) {
-    addReference(scene_.references.archives, name);
+    scene_.references.archives.insert(name);
     report(r, ErrorCode::NoFile, "cannot find archive \"" + name + "\" (search path \"" + searchPath + "\")");
     return;
   }
-  addReference(scene_.references.archives, *path);
+  scene_.references.archives.insert(*path);
   std::error_code ec;
   std::string key = std::filesystem::weakly_canonical(*path, ec).string();
   withinArchive(r, ec ? *path : key, [&] { readNested(*path, [&](rib::RibReader& reader) { reader.readFile(*path); }); });
@@ -252,21 +237,6 @@ double GraphicsState::rasterArea(const std::array<float, 6>& bound) const {
     maxY = std::max(maxY, q.y);
   }
   return (maxX - minX) * (maxY - minY);
-}
-
-// ---------------------------------------------------------------------------------------------
-// references
-
-void GraphicsState::addReference(std::vector<std::string>& list, const std::string& name) {
-  if (std::find(list.begin(), list.end(), name) == list.end()) list.push_back(name);
-}
-
-void GraphicsState::addShaderReferences(const std::string& shader, const rib::ParamList& params) {
-  addReference(scene_.references.shaders, shader);
-  for (const rib::Parameter& p : params)
-    if (const rib::StringArray* values = p.strings())
-      for (const std::string& v : *values)
-        if (isTextureFileName(v)) addReference(scene_.references.textures, v);
 }
 
 }  // namespace ribfarm::state

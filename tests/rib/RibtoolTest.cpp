@@ -45,8 +45,23 @@ TEST(Ribtool, CheckPrintsFileLineRequestMessage) {
 }
 
 TEST(Ribtool, CheckAcceptsGoodFiles) {
-  CommandResult r = ribtool("check " RIBFARM_SOURCE_DIR "/scenes/corpus/every_request.rib " RIBFARM_SHARED_DIR "/ribs/ribtools/Bag.rib");
+  CommandResult r = ribtool("check " RIBFARM_SOURCE_DIR "/scenes/corpus/exporter_style.rib " RIBFARM_SOURCE_DIR "/scenes/corpus/multi_frame.rib " RIBFARM_SHARED_DIR "/ribs/ribtools/Bag.rib");
   EXPECT_EQ(r.status, 0) << r.output;
+}
+
+// check runs the graphics state too: option and attribute values, nesting, handles, archives.
+TEST(Ribtool, CheckReportsStateErrors) {
+  std::string path = tempFile("state.rib",
+                              "Format 1e9 1e9 1\nWorldBegin\nSides 3\nAttributeBegin\nTransformEnd\n"
+                              "Illuminate 9 1\nReadArchive \"missing.rib\"\nWorldEnd\n");
+  CommandResult r = ribtool("check " + path);
+  EXPECT_EQ(r.status, 1);
+  for (std::string expected : {":1: Format: resolution 1000000000x1000000000",
+                               ":3: Sides: sides must be 1 or 2; ignored",
+                               ":5: TransformEnd: ",
+                               ":6: Illuminate: unknown light handle 9",
+                               ":7: ReadArchive: cannot find archive \"missing.rib\""})
+    EXPECT_NE(r.output.find(path + expected), std::string::npos) << expected << "\n" << r.output;
 }
 
 TEST(Ribtool, CheckReportsAMissingFile) {
@@ -87,6 +102,8 @@ TEST(Ribtool, SplitWritesSelfContainedFrames) {
   fs::remove_all(dir);
   CommandResult r = ribtool("split " RIBFARM_SOURCE_DIR "/scenes/corpus/multi_frame.rib -o " + dir);
   EXPECT_EQ(r.status, 0) << r.output;
+  // A frame travels with the files it refers to (ribtool frames lists them).
+  fs::copy(RIBFARM_SOURCE_DIR "/scenes/corpus/props", dir + "/props", fs::copy_options::recursive);
   for (const char* f : {"multi_frame.0001.rib", "multi_frame.0002.rib", "multi_frame.0003.rib"}) {
     CommandResult c = ribtool("check " + dir + "/" + f);
     EXPECT_EQ(c.status, 0) << f << c.output;

@@ -61,23 +61,24 @@ TEST(Validator, ColorSamplesChangeColorSizes) {
   EXPECT_EQ(m[0], "v.rib:4: Surface: parameter \"color c\" (color) needs 1 values, got 3");
 }
 
-TEST(Validator, RangesAndNames) {
+TEST(Validator, NamesAndPrimitiveShapes) {
   auto m = check(
-      "Format 1e9 1e9 1\nFormat 0 10 1\nPixelSamples 0 1\nShadingRate 0\nSides 3\nOrientation \"sideways\"\n"
-      "PixelFilter \"blurry\" 2 2\nBasis \"wobbly\" 1 \"bezier\" 3\nPatch \"trilinear\" \"P\" [0 0 0]\n"
-      "Polygon \"Cs\" [1 0 0]\nPointsPolygons [3] [0 1 2 3] \"P\" [0 0 0]\n");
-  ASSERT_EQ(m.size(), 11u) << ::testing::PrintToString(m);
-  EXPECT_EQ(m[0], "v.rib:1: Format: resolution 1000000000x1000000000 outside 1..65536");
-  EXPECT_EQ(m[1], "v.rib:2: Format: resolution 0x10 outside 1..65536");
-  EXPECT_EQ(m[2], "v.rib:3: PixelSamples: pixel samples must be between 1 and 1024 in each direction");
-  EXPECT_EQ(m[3], "v.rib:4: ShadingRate: shading rate must be positive");
-  EXPECT_EQ(m[4], "v.rib:5: Sides: sides must be 1 or 2, got 3");
-  EXPECT_EQ(m[5], "v.rib:6: Orientation: orientation \"sideways\" is not one of \"outside\", \"inside\", \"lh\", \"rh\"");
-  EXPECT_EQ(m[6].substr(0, 42), "v.rib:7: PixelFilter: filter \"blurry\" is n");
-  EXPECT_EQ(m[7], "v.rib:8: Basis: unknown basis \"wobbly\"");
-  EXPECT_EQ(m[8], "v.rib:9: Patch: patch type must be \"bilinear\" or \"bicubic\", not \"trilinear\"");
-  EXPECT_EQ(m[9], "v.rib:10: Polygon: no \"P\", \"Pw\" or \"Pz\" to give the vertices");
-  EXPECT_EQ(m[10], "v.rib:11: PointsPolygons: nverts adds up to 3 vertices but the index array has 4");
+      "PixelFilter \"blurry\" 2 2\nProjection \"fisheye\"\nPatch \"trilinear\" \"P\" [0 0 0]\n"
+      "Polygon \"Cs\" [1 0 0]\nPointsPolygons [3] [0 1 2 3] \"P\" [0 0 0]\n"
+      "PointsGeneralPolygons [2] [3] [0 1 2] \"P\" [0 0 0 1 0 0 0 1 0]\n"
+      "Curves \"cubic\" [5] \"nonperiodic\" \"P\" [0 0 0 1 0 0 2 0 0 3 0 0 4 0 0]\n"
+      "NuPatch 2 2 [0 0 1] 0 1 2 2 [0 0 1 1] 0 1 \"P\" [0 0 0 1 0 0 0 1 0 1 1 0]\n"
+      "TrimCurve [2] [2] [0 0 1 1] [0] [1] [2] [0 1] [0 1] [1 1]\n");
+  ASSERT_EQ(m.size(), 9u) << ::testing::PrintToString(m);
+  EXPECT_EQ(m[0].substr(0, 42), "v.rib:1: PixelFilter: filter \"blurry\" is n");
+  EXPECT_EQ(m[1], "v.rib:2: Projection: projection \"fisheye\" is not one of \"perspective\", \"orthographic\", \"null\"");
+  EXPECT_EQ(m[2], "v.rib:3: Patch: patch type must be \"bilinear\" or \"bicubic\", not \"trilinear\"");
+  EXPECT_EQ(m[3], "v.rib:4: Polygon: no \"P\", \"Pw\" or \"Pz\" to give the vertices");
+  EXPECT_EQ(m[4], "v.rib:5: PointsPolygons: nverts adds up to 3 vertices but the index array has 4");
+  EXPECT_EQ(m[5], "v.rib:6: PointsGeneralPolygons: nloops adds up to 2 loops but nverts has 1");
+  EXPECT_EQ(m[6], "v.rib:7: Curves: a cubic curve of 5 vertices does not fit the basis step 3");
+  EXPECT_EQ(m[7], "v.rib:8: NuPatch: uknot needs nu+uorder = 4 values, got 3");
+  EXPECT_EQ(m[8], "v.rib:9: TrimCurve: order, min, max and n need one value per curve (2)");
 }
 
 TEST(Validator, SubdivisionTags) {

@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <set>
+
 #include <filesystem>
 #include <fstream>
 
@@ -67,7 +69,7 @@ ArchiveEnd
   EXPECT_EQ(f.options.xResolution, 640);  // recorded, and refused when played inside the world
   EXPECT_EQ(run.withCode(ErrorCode::NotOptions).size(), 2u);
   EXPECT_EQ(run.withCode(ErrorCode::Nesting), (std::vector<std::string>{"test.rib:11: ArchiveEnd: ArchiveEnd without ArchiveBegin"}));
-  EXPECT_EQ(f.references.archives, (std::vector<std::string>{"piece"}));
+  EXPECT_EQ(f.references.archives, (std::set<std::string>{"piece"}));
 }
 
 TEST(InlineArchives, AnArchiveThatReadsItselfIsStopped) {
@@ -95,7 +97,7 @@ TEST_F(ArchiveFiles, RelativeNamesTryTheIncludingFilesDirectoryFirst) {
   EXPECT_EQ(prims[0].request.id, rib::RequestId::Cone);
   EXPECT_EQ(prims[1].request.where.file, dir("scene/sub/inner.rib"));
   EXPECT_EQ(prims[2].attributes->color, (std::vector<float>{0, 1, 0}));  // ReadArchive does not isolate
-  EXPECT_EQ(frames[0]->references.archives, (std::vector<std::string>{dir("scene/part.rib"), dir("scene/sub/inner.rib")}));
+  EXPECT_EQ(frames[0]->references.archives, (std::set<std::string>{dir("scene/part.rib"), dir("scene/sub/inner.rib")}));
 }
 
 TEST_F(ArchiveFiles, SearchPathWithAmpersandAndAt) {

@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <set>
+
 #include "StateHarness.h"
 
 namespace ribfarm::state {
@@ -197,8 +199,8 @@ WorldEnd
                               "test.rib:23: Color: needs 3 values (ColorSamples), got 2; ignored",
                           }));
   const References& refs = run.frame().references;
-  EXPECT_EQ(refs.shaders, (std::vector<std::string>{"plastic", "bumpy"}));
-  EXPECT_EQ(refs.textures, (std::vector<std::string>{"wood.tex", "bump.tif"}));
+  EXPECT_EQ(refs.shaders, (std::set<std::string>{"plastic", "bumpy"}));
+  EXPECT_EQ(refs.textures, (std::set<std::string>{"wood.tex", "bump.tif"}));
 }
 
 TEST(Attributes, SnapshotsAreSharedWhileNothingChanges) {
@@ -257,7 +259,7 @@ WorldEnd
   EXPECT_EQ(f.primitives.at(1).attributes->illuminatedLights, (std::vector<int>{0, 1, 2}));
   EXPECT_EQ(f.primitives.at(1).attributes->areaLight, 2);
   EXPECT_EQ(run.errors(), (std::vector<std::string>{"test.rib:10: Illuminate: unknown light handle \"nope\""}));
-  EXPECT_EQ(f.references.textures, (std::vector<std::string>{"key.shd"}));
+  EXPECT_EQ(f.references.textures, (std::set<std::string>{"key.shd"}));
 }
 
 TEST(Lights, LightsBeforeWorldBeginAreInCameraSpace) {
@@ -449,15 +451,15 @@ FrameEnd
   EXPECT_EQ(run.frame(0).frameNumber, 1);
   EXPECT_TRUE(run.frame(0).explicitFrame);
   EXPECT_EQ(run.frame(0).options.xResolution, 100);
-  EXPECT_EQ(run.frame(0).references.shaders, (std::vector<std::string>{"a"}));
+  EXPECT_EQ(run.frame(0).references.shaders, (std::set<std::string>{"a"}));
   EXPECT_EQ(run.frame(1).frameNumber, 2);
   EXPECT_EQ(run.frame(1).options.xResolution, 640);
   EXPECT_EQ(run.frame(1).primitives.size(), 2u);
   EXPECT_TRUE(run.frame(1).references.shaders.empty());
   EXPECT_EQ(run.frame(1).options.displays.at(0).name, "out.tif");
   EXPECT_TRUE(run.frame(1).primitives[0].attributes->surface.name.empty());
-  EXPECT_EQ(run.frame(2).references.textures, (std::vector<std::string>{"in.tif"}));
-  EXPECT_EQ(run.frame(2).references.texturesMade, (std::vector<std::string>{"out.tex"}));
+  EXPECT_EQ(run.frame(2).references.textures, (std::set<std::string>{"in.tif"}));
+  EXPECT_EQ(run.frame(2).references.texturesMade, (std::set<std::string>{"out.tex"}));
 }
 
 TEST(Frames, RibWithoutFrameBeginIsOneImplicitFramePerWorld) {

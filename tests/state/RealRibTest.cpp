@@ -85,7 +85,7 @@ TEST(RealRibDetails, EnterpriseFrameAndReferences) {
   EXPECT_EQ(f.frameNumber, 0);
   EXPECT_EQ(f.options.displays.at(0).name, "ncc1701d.tiff");
   EXPECT_EQ(f.options.xResolution, 560);
-  EXPECT_EQ(f.references.shaders.front(), "Global_Distant");
+  EXPECT_EQ(f.references.shaders.count("Global_Distant"), 1u);
   // 49 Color requests make snapshots; far fewer than 1197 primitives.
   std::set<const Attributes*> distinct;
   for (const Primitive& p : f.primitives) distinct.insert(p.attributes.get());
