@@ -13,6 +13,10 @@ ribfarm_warnings(ri_companion_check)
 set(RI_COMPANION_CFLAGS "")
 if(RIBFARM_SANITIZE)
   set(RI_COMPANION_CFLAGS "-fsanitize=address,undefined")
+  if(CMAKE_C_COMPILER_ID MATCHES "Clang")
+    # The library is C++: its vptr and function checks live in the C++ part of the runtime.
+    string(APPEND RI_COMPANION_CFLAGS " -fsanitize-link-c++-runtime -lstdc++")
+  endif()
 endif()
 add_test(NAME ri_companion_pkgconfig
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/companion_test.sh
