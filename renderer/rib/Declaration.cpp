@@ -186,11 +186,20 @@ std::string_view valueTypeName(ValueType t) {
   return "float";
 }
 
+std::string typeText(const Declaration& d) {
+  std::string s(valueTypeName(d.type));
+  if (d.arraySize != 1) {
+    s += '[';
+    s += std::to_string(d.arraySize);
+    s += ']';
+  }
+  return s;
+}
+
 std::string declarationText(const Declaration& d) {
   std::string s(storageClassName(d.storageClass));
   s += ' ';
-  s += valueTypeName(d.type);
-  if (d.arraySize != 1) s += "[" + std::to_string(d.arraySize) + "]";
+  s += typeText(d);
   return s;
 }
 

@@ -25,6 +25,8 @@ struct Declaration {
 
 std::string_view storageClassName(StorageClass c);
 std::string_view valueTypeName(ValueType t);
+// "point", "float[2]": the type without its class.
+std::string typeText(const Declaration& d);
 // "vertex point" (no name): the text Declare takes as its second argument.
 std::string declarationText(const Declaration& d);
 

@@ -121,11 +121,10 @@ void Validator::checkParams(const Request& r) {
     size_t expected = counts ? expectedValueCount(p.decl, *counts, colorComponents_)
                              : size_t(p.decl.componentsPerElement(colorComponents_));
     if (p.size() != expected) {
-      std::string what = counts ? std::string(storageClassName(p.decl.storageClass)) + " " : std::string();
+      std::string type = counts ? declarationText(p.decl) : typeText(p.decl);
       error(r, ErrorCode::Consistency,
-            "parameter \"" + p.token + "\" (" + what + std::string(valueTypeName(p.decl.type)) +
-                (p.decl.arraySize > 1 ? "[" + std::to_string(p.decl.arraySize) + "]" : "") + ") needs " +
-                std::to_string(expected) + " values, got " + std::to_string(p.size()));
+            "parameter \"" + p.token + "\" (" + type + ") needs " + std::to_string(expected) + " values, got " +
+                std::to_string(p.size()));
     }
   }
 }
