@@ -1,12 +1,15 @@
 // RIB parse throughput and peak memory on a generated file dominated by PointsPolygons
 // arrays, as ASCII and as binary, single thread.
 //   bench_parse [--size-mb 100] [--dir DIR] [--repeat 3]
-// Each measurement runs in a child process so its peak RSS is the reader's alone.
+// Each measurement runs in a child process so its peak RSS is the reader's alone. The
+// baseline row reads the same file in the same chunks and only counts its newlines: the cost
+// of getting the bytes, against which the parse is a ratio.
 #include <CLI/CLI.hpp>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <charconv>
 #include <chrono>
 #include <cstdio>
@@ -103,8 +106,20 @@ struct Result {
   size_t requests = 0, values = 0;
 };
 
-// Parses `path` `repeat` times in a child process; returns the best time and the child's peak RSS.
-Result measure(const fs::path& path, int repeat) {
+// Reads the file in the reader's chunk size, counting newlines: the floor under any parse.
+size_t scanOnly(const fs::path& path) {
+  std::FILE* f = std::fopen(path.c_str(), "rb");
+  if (!f) return 0;
+  std::vector<char> buf(256 * 1024);
+  size_t lines = 0, n;
+  while ((n = std::fread(buf.data(), 1, buf.size(), f)) > 0) lines += size_t(std::count(buf.data(), buf.data() + n, '\n'));
+  std::fclose(f);
+  return lines;
+}
+
+// Parses `path` `repeat` times in a child process (or only scans it, for the baseline);
+// returns the best time and the child's peak RSS.
+Result measure(const fs::path& path, int repeat, bool parse = true) {
   int fds[2];
   if (pipe(fds) != 0) throw std::runtime_error("pipe failed");
   pid_t pid = fork();
@@ -115,8 +130,13 @@ Result measure(const fs::path& path, int repeat) {
     for (int k = 0; k < repeat; ++k) {
       CountingHandler h;
       auto t0 = std::chrono::steady_clock::now();
-      rib::RibReader reader(h);
-      bool ok = reader.readFile(path.string());
+      bool ok = true;
+      if (parse) {
+        rib::RibReader reader(h);
+        ok = reader.readFile(path.string());
+      } else {
+        h.values = scanOnly(path);
+      }
       double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       if (!ok) _exit(2);
       r.seconds = std::min(r.seconds, s);
@@ -155,11 +175,15 @@ int main(int argc, char** argv) {
   if (!fs::exists(ascii)) generateAscii(ascii, sizeMb << 20);
   if (!fs::exists(binary)) convertToBinary(ascii, binary);
 
-  std::printf("%-8s %10s %9s %10s %10s %12s\n", "encoding", "MB", "seconds", "MB/s", "peak MB", "values");
+  std::printf("%-12s %10s %9s %10s %10s %12s %14s\n", "encoding", "MB", "seconds", "MB/s", "peak MB", "values", "vs baseline");
   for (const auto& [name, path] : {std::pair{"ascii", ascii}, std::pair{"binary", binary}}) {
+    Result base = measure(path, repeat, false);
     Result r = measure(path, repeat);
     double mb = double(fs::file_size(path)) / 1e6;
-    std::printf("%-8s %10.1f %9.3f %10.1f %10.1f %12zu\n", name, mb, r.seconds, mb / r.seconds, double(r.maxRssKb) / 1024.0, r.values);
+    std::printf("%-12s %10.1f %9.3f %10.1f %10.1f %12s %14s\n", (std::string(name) + "-read").c_str(), mb, base.seconds,
+                mb / base.seconds, double(base.maxRssKb) / 1024.0, "-", "1.00");
+    std::printf("%-12s %10.1f %9.3f %10.1f %10.1f %12zu %13.2fx\n", name, mb, r.seconds, mb / r.seconds,
+                double(r.maxRssKb) / 1024.0, r.values, r.seconds / base.seconds);
   }
   return 0;
 }
