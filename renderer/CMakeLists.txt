@@ -1,2 +1,3 @@
 add_subdirectory(rib)
 add_subdirectory(state)
+add_subdirectory(geometry)

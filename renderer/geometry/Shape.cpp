@@ -1,0 +1,29 @@
+#include "Shape.h"
+
+namespace ribfarm::render {
+
+std::unique_ptr<Shape> makeShape(const rib::Request& request, const state::Attributes& attributes,
+                                 const rib::DiagnosticSink& sink) {
+  using rib::RequestId;
+  switch (request.id) {
+    case RequestId::Sphere: case RequestId::Cone: case RequestId::Cylinder: case RequestId::Hyperboloid:
+    case RequestId::Paraboloid: case RequestId::Disk: case RequestId::Torus:
+      return makeQuadric(request, attributes, sink);
+    case RequestId::Polygon: case RequestId::GeneralPolygon: case RequestId::PointsPolygons:
+    case RequestId::PointsGeneralPolygons:
+      return makePolygonMesh(request, attributes, sink);
+    default: break;
+  }
+  if (sink) {
+    rib::Diagnostic d;
+    d.code = rib::ErrorCode::Unimplement;
+    d.severity = rib::Severity::Warning;
+    d.where = request.where;
+    d.request = std::string(request.name());
+    d.message = "this primitive is not rendered yet; skipped";
+    sink(d);
+  }
+  return nullptr;
+}
+
+}  // namespace ribfarm::render

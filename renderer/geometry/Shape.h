@@ -1,0 +1,51 @@
+#pragma once
+// A RIB geometric primitive as Embree geometry. The scene builder makes one Shape per
+// primitive, attaches it to an Embree scene, and asks it to complete every hit.
+//
+// Conventions every shape follows:
+// - attach() builds the geometry in scene space: object space mapped by `toScene` (the
+//   primitive's object-to-world matrix, or object-to-definition inside an ObjectBegin).
+//   Meshes transform their vertices; analytic shapes (quadrics) keep the matrix and its
+//   inverse and intersect in object space, reporting results in scene space.
+// - Ng is the normal RISpec defines for "outside" orientation, carried to scene space with
+//   the inverse transpose: quadrics point away from their axis or centre, parametric
+//   surfaces along dPdu x dPdv, polygons along (P1-P0) x (P2-P1) of their first corner that
+//   is not degenerate. The integrator flips it for Orientation/ReverseOrientation and for a
+//   transform that changes handedness; shapes never do.
+// - Degenerate input (zero area, zero radius, thetamax 0, collinear points) produces no hit,
+//   never a NaN and never a crash.
+#include <embree3/rtcore.h>
+
+#include <memory>
+
+#include "Attributes.h"
+#include "Diagnostics.h"
+#include "Request.h"
+#include "SurfaceHit.h"
+#include "Transform.h"
+
+namespace ribfarm::render {
+
+class Shape {
+ public:
+  virtual ~Shape() = default;
+  // Creates, commits and attaches the Embree geometry; returns its geometry id in `scene`.
+  // Returns RTC_INVALID_GEOMETRY_ID when there is nothing to intersect (all faces degenerate).
+  virtual unsigned attach(RTCDevice device, RTCScene scene, const state::Matrix4& toScene) = 0;
+  // Fills `out` for a hit on this shape. `wantVariables` asks for the user variables too.
+  virtual void surface(const HitRecord& hit, SurfaceHit& out, bool wantVariables) const = 0;
+};
+
+// The shape for a primitive request, or nullptr after reporting (through `sink`, naming the
+// request) why it cannot be rendered. `attributes` gives the colour and opacity defaults
+// and the basis for patches.
+std::unique_ptr<Shape> makeShape(const rib::Request& request, const state::Attributes& attributes,
+                                 const rib::DiagnosticSink& sink);
+
+// The families, each in its own files.
+std::unique_ptr<Shape> makeQuadric(const rib::Request& request, const state::Attributes& attributes,
+                                   const rib::DiagnosticSink& sink);
+std::unique_ptr<Shape> makePolygonMesh(const rib::Request& request, const state::Attributes& attributes,
+                                       const rib::DiagnosticSink& sink);
+
+}  // namespace ribfarm::render

@@ -1,0 +1,40 @@
+#pragma once
+// What a ray hit on a surface gives the shading stage: RenderMan's shading globals that
+// come from geometry, in the space the shape was built in (world, or an object
+// definition's space for instances; the integrator moves instance hits to world space).
+#include <string>
+#include <vector>
+
+#include "Vector.h"
+
+namespace ribfarm::render {
+
+// A user variable ("varying float k", "facevarying float[2] uv") interpolated at the hit.
+struct HitVariable {
+  const std::string* name = nullptr;  // points into the primitive's request
+  std::vector<float> values;          // componentsPerElement floats
+};
+
+struct SurfaceHit {
+  Vec3f P;              // the hit point
+  Vec3f Ng;             // geometric normal, unit length, as RISpec orients it (see Shape.h)
+  Vec3f N;              // shading normal: interpolated "N"/"Np" if given, else Ng; unit length
+  float u = 0, v = 0;   // the surface parameters, in [0,1] over the whole primitive
+  Vec3f dPdu, dPdv;     // derivatives of P along u and v
+  float s = 0, t = 0;   // texture coordinates: "st", "s"/"t" if given, else u and v
+  Vec3f Cs{1, 1, 1};    // "Cs" if given, else the attribute colour
+  Vec3f Os{1, 1, 1};    // "Os" if given, else the attribute opacity
+  bool hasCs = false, hasOs = false;  // true when the primitive supplied them
+  std::vector<HitVariable> variables;  // the other variables, when the shader asks (see Shape::surface)
+};
+
+// Embree's report of a hit, in the scene space of the geometry that was hit.
+struct HitRecord {
+  unsigned primID = 0;
+  float u = 0, v = 0;  // Embree's barycentrics (triangles) or what the user geometry stored
+  Vec3f Ng;            // Embree's geometric normal (not normalised)
+  Vec3f origin, direction;
+  float tfar = 0;
+};
+
+}  // namespace ribfarm::render
