@@ -1,0 +1,89 @@
+#pragma once
+// Polygon, GeneralPolygon, PointsPolygons and PointsGeneralPolygons (RISpec 3.2 section
+// 5.2) as one representation: faces made of loops of corners, each corner naming a vertex,
+// plus the primitive's variables by storage class. Faces are triangulated once in object
+// space; attach() moves the vertices to scene space and hands Embree the shape's own
+// buffers, so the only per-triangle data are Embree's vertex indices and the face and
+// face-corner numbers that interpolation needs.
+//
+// u and v: RISpec leaves them to the implementation for polygons. When the primitive gives
+// both texture coordinates ("st", or "s" and "t"), u = s and v = t, with dPdu and dPdv
+// the derivatives along them over the hit triangle; otherwise u and v are the hit's
+// barycentric coordinates in its triangle (P = P0 + u (P1-P0) + v (P2-P0)).
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "Shape.h"
+
+namespace ribfarm::render {
+
+// The four requests reduced to faces of loops: face f has loops [faceLoops[f],
+// faceLoops[f+1]), loop l has corners [loopCorners[l], loopCorners[l+1]), and corner c uses
+// vertex cornerVertex[c]. Corners are numbered in the order the request lists them, which
+// is the order of facevarying values.
+struct PolygonFaces {
+  std::vector<uint32_t> faceLoops{0};
+  std::vector<uint32_t> loopCorners{0};
+  std::vector<uint32_t> cornerVertex;
+
+  size_t faceCount() const { return faceLoops.size() - 1; }
+};
+
+// A variable of the primitive, read in place from its request.
+struct MeshVariable {
+  const rib::Parameter* param = nullptr;
+  rib::StorageClass storageClass = rib::StorageClass::Constant;
+  int components = 0;
+
+  float value(size_t element, int component) const {
+    size_t k = element * size_t(components) + size_t(component);
+    if (const rib::FloatArray* f = param->floats()) return (*f)[k];
+    return float((*param->ints())[k]);
+  }
+};
+
+class PolygonMesh final : public Shape {
+ public:
+  // Per triangle: the face it came from and its three face-corner numbers, in the order of
+  // Embree's vertices (barycentric u weights corner 1, v corner 2).
+  struct Triangle {
+    uint32_t face;
+    std::array<uint32_t, 3> corner;
+  };
+
+  // The variables and `positions` ("P", 3 floats a vertex, or "Pw", 4 divided by w) are read
+  // in place, so their request must outlive the shape; all are validated against the faces.
+  PolygonMesh(const state::Attributes& attributes, const PolygonFaces& faces,
+              const rib::Parameter& positions, size_t vertexCount, std::vector<MeshVariable> variables);
+
+  // Builds in scene space. Embree reads the shape's buffers, so attach a shape once and keep
+  // it alive while its scene is in use.
+  unsigned attach(RTCDevice device, RTCScene scene, const state::Matrix4& toScene) override;
+  void surface(const HitRecord& hit, SurfaceHit& out, bool wantVariables) const override;
+
+  size_t triangleCount() const { return triangles_.size(); }
+  // Bytes the shape holds (Embree's acceleration structure not included).
+  size_t memoryBytes() const;
+
+ private:
+  Vec3f objectPosition(size_t vertex) const;
+  // The values of `var` at the triangle's three corners, component `c`.
+  std::array<float, 3> cornerValues(const MeshVariable& var, unsigned prim, int c) const;
+  float interpolate(const MeshVariable& var, unsigned prim, int c, float b0, float b1, float b2) const;
+  Vec3f interpolateColor(const MeshVariable& var, unsigned prim, float b0, float b1, float b2) const;
+
+  const rib::Parameter& positions_;
+  size_t vertexCount_;
+  std::vector<Triangle> triangles_;
+  std::vector<uint32_t> indices_;   // three vertex indices a triangle: Embree's index buffer
+  std::vector<Vec3f> vertices_;     // scene space, plus one padding element Embree reads into
+  std::vector<Vec3f> faceNormals_;  // object space until attach, then scene space and unit
+  std::vector<MeshVariable> variables_;  // the user variables
+  std::optional<MeshVariable> N_, Cs_, Os_, s_, t_, st_;  // "N" or "Np", and the others RISpec names
+  Vec3f color_, opacity_;
+  state::Matrix4 toObject_;  // for carrying "N" to scene space (inverse transpose)
+};
+
+}  // namespace ribfarm::render
