@@ -149,8 +149,7 @@ TEST(MeshVariables, UniformColourAndUserVariables) {
   expectNear(upper->Os, {0.5f, 0.5f, 0.5f});
   ASSERT_EQ(lower->variables.size(), 2u);
   EXPECT_EQ(*lower->variables[0].name, "k");
-  // k is linear in position on both triangles: k = 10 (x) + ... at (0.75, 0.25): 0*(1-x-..)
-  // vertex k values 0,10,20,30 at (0,0) (1,0) (1,1) (0,1): on triangle 0 1 2, k = 10x + 10y.
+  // k is 0, 10, 20, 30 at (0,0) (1,0) (1,1) (0,1): on the triangle 0 1 2, k = 10x + 10y.
   EXPECT_NEAR(lower->variables[0].values.at(0), 10 * 0.75f + 10 * 0.25f, 1e-4);
   EXPECT_EQ(*lower->variables[1].name, "id");
   EXPECT_EQ(lower->variables[1].values.at(0), 7);
@@ -224,6 +223,17 @@ TEST(MeshTransforms, MovedMeshIsHitWhereItWentWithInverseTransposeNormals) {
   expectNear(hit->Ng, want, 1e-6f);
   expectNear(hit->N, want, 1e-6f);
   EXPECT_FALSE(scene.cast(target + Vec3f{0, 0, 2} - want * 3, want)) << "above the moved square";
+}
+
+TEST(MeshNormals, UniformNpIsEachFacesShadingNormal) {
+  rib::Request r = parseRequest(R"(PointsPolygons [3 3] [0 1 2  0 2 3] "P" [0 0 0  1 0 0  1 1 0  0 1 0]
+    "uniform normal Np" [0 1 1  0 0 2])");
+  auto mesh = makeMesh(r);
+  MeshScene scene;
+  scene.add(*mesh, state::translateMatrix(0, 0, 1));
+  expectNear(scene.castDown(0.75f, 0.25f)->N, normalize(Vec3f{0, 1, 1}));
+  expectNear(scene.castDown(0.25f, 0.75f)->N, {0, 0, 1});
+  expectNear(scene.castDown(0.75f, 0.25f)->Ng, {0, 0, 1});
 }
 
 TEST(MeshTransforms, MirroringLeavesNgToTheIntegrator) {

@@ -27,6 +27,18 @@ Result triangulate(const std::vector<Vec3f>& points, const std::vector<uint32_t>
   return r;
 }
 
+// How many of the triangles contain (x, y) of the plane z = 0 strictly inside.
+int coverage(const std::vector<Vec3f>& points, const Result& r, float x, float y) {
+  int n = 0;
+  for (const CornerTriangle& t : r.triangles) {
+    Vec3f a = points[t[0]], b = points[t[1]], c = points[t[2]];
+    auto side = [&](Vec3f p, Vec3f q) { return (q.x - p.x) * (y - p.y) - (q.y - p.y) * (x - p.x); };
+    float s0 = side(a, b), s1 = side(b, c), s2 = side(c, a);
+    n += (s0 > 0 && s1 > 0 && s2 > 0) || (s0 < 0 && s1 < 0 && s2 < 0);
+  }
+  return n;
+}
+
 std::vector<Vec3f> square(float x0, float y0, float x1, float y1, bool clockwise = false) {
   if (clockwise) return {{x0, y0, 0}, {x0, y1, 0}, {x1, y1, 0}, {x1, y0, 0}};
   return {{x0, y0, 0}, {x1, y0, 0}, {x1, y1, 0}, {x0, y1, 0}};
@@ -63,6 +75,27 @@ TEST(MeshTriangulation, TwoHolesAndAHoleTouchingTheBoundary) {
   // A triangular hole whose leftmost vertex lies on the outer boundary.
   Result touching = triangulate(concat(square(0, 0, 4, 4), {{0, 2, 0}, {2, 1, 0}, {2, 3, 0}}), {4, 3});
   EXPECT_NEAR(touching.area, 16 - 2, 1e-5);
+}
+
+TEST(MeshTriangulation, ManyHolesBridgedThroughEachOther) {
+  // A 3x3 lattice of unit holes in rows and columns, wound both ways: bridges start from
+  // vertices that earlier bridges duplicated and run along other holes' edges.
+  std::vector<Vec3f> points = square(0, 0, 7, 7);
+  std::vector<uint32_t> loops = {4};
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) {
+      points = concat(points, square(1.f + 2 * i, 1.f + 2 * j, 2.f + 2 * i, 2.f + 2 * j, (i + j) % 2 == 1));
+      loops.push_back(4);
+    }
+  Result r = triangulate(points, loops);
+  EXPECT_NEAR(r.area, 49 - 9, 1e-5);
+  // Every sample off the edges is covered once outside the holes and never inside them.
+  // Offsets keep the samples off the diagonals too.
+  for (float x = 0.23f; x < 7; x += 0.5f)
+    for (float y = 0.31f; y < 7; y += 0.5f) {
+      bool inHole = x > 1 && x < 6 && y > 1 && y < 6 && int(x) % 2 == 1 && int(y) % 2 == 1;
+      EXPECT_EQ(coverage(points, r, x, y), inHole ? 0 : 1) << x << " " << y;
+    }
 }
 
 TEST(MeshTriangulation, NonConvexShapesKeepTheirArea) {
