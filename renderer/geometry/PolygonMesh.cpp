@@ -76,7 +76,11 @@ std::optional<PolygonFaces> polygonFaces(const rib::Request& r, size_t vertexCou
     *why = "negative loop or vertex count";
     return std::nullopt;
   }
-  if (loops != loopSizes.size() || corners > UINT32_MAX) {
+  if (corners > UINT32_MAX) {
+    *why = "more than 2^32 face corners";
+    return std::nullopt;
+  }
+  if (loops != loopSizes.size()) {
     *why = "the loop counts add up to " + std::to_string(loops) + " loops but " + std::to_string(loopSizes.size()) +
            " are given";
     return std::nullopt;
@@ -348,7 +352,7 @@ std::unique_ptr<Shape> makePolygonMesh(const rib::Request& request, const state:
   int colorComponents = attributes.color.empty() ? 3 : int(attributes.color.size());
   std::vector<MeshVariable> variables;
   for (const rib::Parameter& p : request.params) {
-    if (!p.declared || p.decl.storage() == rib::Storage::Strings) continue;
+    if (!p.declared || p.decl.storage() == rib::Storage::Strings || (!p.floats() && !p.ints())) continue;
     size_t expected = rib::expectedValueCount(p.decl, *counts, colorComponents);
     if (p.size() != expected) {
       report(sink, request, rib::ErrorCode::Consistency,
