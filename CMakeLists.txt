@@ -23,7 +23,8 @@ find_package(ZLIB REQUIRED)
 find_package(PkgConfig REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(embree 3 CONFIG REQUIRED)
-find_package(OpenImageIO CONFIG REQUIRED)
+# OpenImageIO through pkg-config: its CMake package names OpenCV paths that need not exist.
+pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 find_package(TBB CONFIG REQUIRED)
 
 add_subdirectory(renderer)

@@ -1,3 +1,5 @@
 add_subdirectory(rib)
 add_subdirectory(state)
 add_subdirectory(geometry)
+add_subdirectory(render)
+add_subdirectory(ribrender)

@@ -84,6 +84,8 @@ constexpr std::pair<std::string_view, std::string_view> kPredeclared[] = {
     {"bias", "float"},
     {"casts", "string"},
     {"shadows", "string"},
+    {"casts_shadows", "string"},
+    {"max_raylevel", "integer"},
     {"sphere", "float"},
     {"coordinatesystem", "string"},
     {"jitter", "integer"},

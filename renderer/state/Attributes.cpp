@@ -16,4 +16,12 @@ std::optional<CubicBasis> standardBasis(const std::string& name) {
   return std::nullopt;
 }
 
+std::optional<std::string> Attributes::stringAttribute(const std::string& category, const std::string& name) const {
+  auto list = attributes.find(category);
+  if (list == attributes.end()) return std::nullopt;
+  for (const rib::Parameter& p : list->second)
+    if (p.name == name && p.strings() && !p.strings()->empty()) return p.strings()->front();
+  return std::nullopt;
+}
+
 }  // namespace ribfarm::state

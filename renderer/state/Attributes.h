@@ -50,6 +50,9 @@ struct Attributes {
   std::vector<int> illuminatedLights;  // indices into FrameScene::lights, sorted
   int areaLight = -1;                  // index into FrameScene::lights of the area light these primitives make
   std::vector<rib::Request> trimCurves;
+
+  // The first string of Attribute "category" "name" (e.g. "light" "shadows"), if given.
+  std::optional<std::string> stringAttribute(const std::string& category, const std::string& name) const;
 };
 
 }  // namespace ribfarm::state

@@ -28,6 +28,8 @@ struct Light {
   bool area = false;
   bool on = true;  // on in the world's outermost attribute state when the world ended
   TransformSamples lightToWorld;
+  // BMRT's Attribute "light" "shadows" "on" in effect at the LightSource: trace shadows.
+  bool shadows = false;
 };
 
 // Deformation motion blur: the same primitive request once per motion time.

@@ -268,7 +268,8 @@ void GraphicsState::lightSource(const Request& r, bool area) {
   }
   Handle handle = handleArg(r.args[1]);
   int index = int(scene_.lights.size());
-  scene_.lights.push_back({{r.s(0), r.params}, handle, area, true, state_.transform});
+  scene_.lights.push_back({{r.s(0), r.params}, handle, area, true, state_.transform,
+                           state_.attributes.stringAttribute("light", "shadows") == "on"});
   scene_.lightHandles[handle] = index;
   rib::collectReferences(r, scene_.references);
   Attributes& a = mutableAttributes();

@@ -1,0 +1,218 @@
+// Render benchmarks, each printed beside a baseline measured in the same run.
+//  1. Primary visibility: camera rays per second through ribrender's path (scene from RIB,
+//     constant shader, 1 sample per pixel, box filter) against a bare Embree rtcIntersect1
+//     loop over the same rays and the same triangles. Goal: >= 0.8 of the bare loop.
+//  2. A thesis-class frame: 600x400, ~87,000 polygons in ~550 PointsPolygons meshes, one
+//     distant light with ray-traced shadows, matte surfaces, on every core. Goal: < 1 s.
+//   bench_render [--triangles 1000000] [--threads N]
+#include <CLI/CLI.hpp>
+#include <embree3/rtcore.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+#include "Camera.h"
+#include "FrameRenderer.h"
+#include "GraphicsState.h"
+#include "RibReader.h"
+
+namespace rib = ribfarm::rib;
+namespace render = ribfarm::render;
+namespace state = ribfarm::state;
+
+namespace {
+
+double now() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
+
+std::shared_ptr<const state::FrameScene> sceneFromRib(const std::string& text) {
+  std::shared_ptr<const state::FrameScene> frame;
+  state::GraphicsState gs([&](std::shared_ptr<const state::FrameScene> f) { frame = std::move(f); }, rib::printDiagnostic);
+  rib::RibReader reader(gs);
+  reader.feed(text.data(), text.size());
+  reader.finish();
+  gs.finish();
+  return frame;
+}
+
+// A wavy n x n grid in [-1, 1]^2 as one PointsPolygons of quads: 2 (n-1)^2 triangles.
+struct Grid {
+  int n;
+  std::vector<float> P;
+  std::vector<int> nverts, verts;
+  explicit Grid(int size) : n(size) {
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i) {
+        float x = -1 + 2.f * i / (n - 1), y = -1 + 2.f * j / (n - 1);
+        P.insert(P.end(), {x, y, 0.05f * std::sin(9 * x) * std::cos(7 * y)});
+      }
+    for (int j = 0; j + 1 < n; ++j)
+      for (int i = 0; i + 1 < n; ++i) {
+        int a = j * n + i;
+        nverts.push_back(4);
+        verts.insert(verts.end(), {a, a + 1, a + n + 1, a + n});
+      }
+  }
+  std::string rib(int res) const {
+    std::string s = "Format " + std::to_string(res) + " " + std::to_string(res) +
+                    " 1\nPixelSamples 1 1\nPixelFilter \"box\" 1 1\nProjection \"perspective\" \"fov\" 40\n"
+                    "Translate 0 0 3\nWorldBegin\nSurface \"constant\"\nPointsPolygons [";
+    for (int v : nverts) s += std::to_string(v) + ' ';
+    s += "] [";
+    for (int v : verts) s += std::to_string(v) + ' ';
+    s += "] \"P\" [";
+    char buf[32];
+    for (float v : P) {
+      std::snprintf(buf, sizeof buf, "%.7g ", double(v));
+      s += buf;
+    }
+    return s + "]\nWorldEnd\n";
+  }
+};
+
+// The same rays through a bare Embree triangle mesh of the same quads, one thread.
+double bareEmbreeRaysPerSecond(const Grid& g, const state::FrameScene& frame, int res, size_t* hits) {
+  RTCDevice device = rtcNewDevice("threads=1");
+  RTCScene scene = rtcNewScene(device);
+  RTCGeometry geom = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
+  auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), g.P.size() / 3));
+  const state::Matrix4& toWorld = frame.primitives.front().objectToWorld.first();
+  for (size_t i = 0; i < g.P.size(); i += 3) {
+    render::Vec3f w = render::transformPoint(toWorld, {g.P[i], g.P[i + 1], g.P[i + 2]});
+    v[i] = w.x;
+    v[i + 1] = w.y;
+    v[i + 2] = w.z;
+  }
+  size_t quads = g.nverts.size();
+  auto* idx = static_cast<unsigned*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), 2 * quads));
+  for (size_t q = 0; q < quads; ++q) {
+    const int* c = &g.verts[4 * q];
+    unsigned t[6] = {unsigned(c[0]), unsigned(c[1]), unsigned(c[2]), unsigned(c[0]), unsigned(c[2]), unsigned(c[3])};
+    std::copy(t, t + 6, idx + 6 * q);
+  }
+  rtcCommitGeometry(geom);
+  rtcAttachGeometry(scene, geom);
+  rtcReleaseGeometry(geom);
+  rtcCommitScene(scene);
+  auto camera = render::Camera::fromScene(frame, nullptr);
+  double t0 = now();
+  *hits = 0;
+  for (int y = 0; y < res; ++y)
+    for (int x = 0; x < res; ++x) {
+      render::Ray r = camera->generate(float(x) + 0.5f, float(y) + 0.5f, 0, 0);
+      RTCIntersectContext ctx;
+      rtcInitIntersectContext(&ctx);
+      RTCRayHit rh{};
+      rh.ray = {r.origin.x, r.origin.y, r.origin.z, r.tnear, r.direction.x, r.direction.y, r.direction.z, 0, r.tfar, ~0u, 0, 0};
+      rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+      rtcIntersect1(scene, &ctx, &rh);
+      *hits += rh.hit.geomID != RTC_INVALID_GEOMETRY_ID;
+    }
+  double seconds = now() - t0;
+  rtcReleaseScene(scene);
+  rtcReleaseDevice(device);
+  return double(res) * res / seconds;
+}
+
+// Buildings on a ground plane: `meshes` PointsPolygons boxes, each face cut into a grid so
+// the frame has about `polygons` polygons in all.
+std::string thesisClassCity(int meshes, int polygons) {
+  int perMesh = std::max(6, polygons / meshes);
+  int cuts = std::max(1, int(std::lround(std::sqrt(perMesh / 5.0))));  // 5 faces (no floor)
+  std::string s =
+      "Format 600 400 1\nPixelSamples 1 1\nPixelFilter \"box\" 1 1\nProjection \"perspective\" \"fov\" 50\n"
+      "Rotate -25 1 0 0\nTranslate 0 -30 120\nRotate -90 1 0 0\nWorldBegin\n"
+      "Attribute \"light\" \"shadows\" [\"on\"]\nLightSource \"distantlight\" 1 \"from\" [40 -30 100] \"to\" [0 0 0] \"intensity\" 1\n"
+      "LightSource \"ambientlight\" 2 \"intensity\" 0.15\nSurface \"matte\"\n"
+      "AttributeBegin\nAttribute \"render\" \"casts_shadows\" [\"none\"]\nPolygon \"P\" [-200 -200 0 200 -200 0 200 200 0 -200 200 0]\nAttributeEnd\n";
+  int side = int(std::ceil(std::sqrt(double(meshes))));
+  int total = 0;
+  for (int m = 0; m < meshes; ++m) {
+    float cx = float(m % side - side / 2) * 8, cy = float(m / side - side / 2) * 8;
+    float h = 3 + float((m * 7919) % 13);
+    // One box: 5 faces of cuts x cuts quads each.
+    std::vector<float> P;
+    std::vector<int> nv, vi;
+    auto face = [&](auto corner) {
+      int base = int(P.size() / 3);
+      for (int j = 0; j <= cuts; ++j)
+        for (int i = 0; i <= cuts; ++i) {
+          auto p = corner(float(i) / cuts, float(j) / cuts);
+          P.insert(P.end(), {p[0], p[1], p[2]});
+        }
+      for (int j = 0; j < cuts; ++j)
+        for (int i = 0; i < cuts; ++i) {
+          int a = base + j * (cuts + 1) + i;
+          nv.push_back(4);
+          vi.insert(vi.end(), {a, a + 1, a + cuts + 2, a + cuts + 1});
+        }
+    };
+    float x0 = cx - 2, x1 = cx + 2, y0 = cy - 2, y1 = cy + 2;
+    face([&](float u, float v) { return std::array<float, 3>{x0 + (x1 - x0) * u, y0, h * v}; });
+    face([&](float u, float v) { return std::array<float, 3>{x1, y0 + (y1 - y0) * u, h * v}; });
+    face([&](float u, float v) { return std::array<float, 3>{x1 - (x1 - x0) * u, y1, h * v}; });
+    face([&](float u, float v) { return std::array<float, 3>{x0, y1 - (y1 - y0) * u, h * v}; });
+    face([&](float u, float v) { return std::array<float, 3>{x0 + (x1 - x0) * u, y0 + (y1 - y0) * v, h}; });
+    total += int(nv.size());
+    s += "PointsPolygons [";
+    for (int v : nv) s += std::to_string(v) + ' ';
+    s += "] [";
+    for (int v : vi) s += std::to_string(v) + ' ';
+    s += "] \"P\" [";
+    char buf[32];
+    for (float v : P) {
+      std::snprintf(buf, sizeof buf, "%.6g ", double(v));
+      s += buf;
+    }
+    s += "]\n";
+  }
+  std::fprintf(stderr, "city: %d meshes, %d polygons\n", meshes, total);
+  return s + "WorldEnd\n";
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"render benchmarks"};
+  int triangles = 1000000, threads = 0;
+  std::string cityFile;
+  app.add_option("--triangles", triangles, "triangles in the primary-visibility mesh");
+  app.add_option("--threads", threads, "threads for the city frame (default: every core)");
+  app.add_option("--write-city", cityFile, "also write the city frame's RIB to this file (to look at with ribrender)");
+  CLI11_PARSE(app, argc, argv);
+
+  const int res = 1024;
+  Grid grid(int(std::sqrt(triangles / 2.0)) + 1);
+  auto frame = sceneFromRib(grid.rib(res));
+  if (!frame) return 1;
+  size_t bareHits = 0;
+  double bare = bareEmbreeRaysPerSecond(grid, *frame, res, &bareHits);
+  render::RenderSettings one;
+  one.threads = 1;
+  render::RenderStats stats;
+  auto image = render::renderFrame(*frame, one, rib::printDiagnostic, &stats);
+  if (!image) return 1;
+  double ours = double(stats.cameraRays) / (stats.seconds - stats.buildSeconds);
+  std::printf("primary visibility, %zu triangles, %dx%d rays, 1 thread:\n", 2 * grid.nverts.size(), res, res);
+  std::printf("  bare Embree rtcIntersect1 loop  %8.2f Mrays/s  (%zu hits)\n", bare / 1e6, bareHits);
+  std::printf("  ribrender (constant shader)     %8.2f Mrays/s  ratio %.2f  (build %.2f s, total %.2f s)\n", ours / 1e6,
+              ours / bare, stats.buildSeconds, stats.seconds);
+
+  std::string cityRib = thesisClassCity(546, 87000);
+  if (!cityFile.empty()) {
+    std::FILE* f = std::fopen(cityFile.c_str(), "w");
+    if (f) {
+      std::fwrite(cityRib.data(), 1, cityRib.size(), f);
+      std::fclose(f);
+    }
+  }
+  auto city = sceneFromRib(cityRib);
+  render::RenderSettings all;
+  all.threads = threads;
+  render::RenderStats cityStats;
+  if (!render::renderFrame(*city, all, rib::printDiagnostic, &cityStats)) return 1;
+  std::printf("thesis-class frame 600x400, shadowed distant light, %s threads: %.3f s (build %.3f s), %llu camera rays, %llu shadow rays\n",
+              threads ? std::to_string(threads).c_str() : "all", cityStats.seconds, cityStats.buildSeconds,
+              static_cast<unsigned long long>(cityStats.cameraRays), static_cast<unsigned long long>(cityStats.shadowRays));
+  return 0;
+}

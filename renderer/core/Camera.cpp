@@ -1,0 +1,67 @@
+#include "Camera.h"
+
+#include <cmath>
+#include <numbers>
+
+namespace ribfarm::render {
+
+std::optional<Camera> Camera::fromScene(const state::FrameScene& scene, std::string* error) {
+  const state::Options& o = scene.options;
+  Camera c;
+  c.worldToCamera_ = scene.worldToCamera.first();
+  auto inverse = c.worldToCamera_.inverse();
+  if (!inverse) {
+    if (error) *error = "the camera transform is singular";
+    return std::nullopt;
+  }
+  c.cameraToWorld_ = *inverse;
+  c.perspective_ = o.projection.name == "perspective";
+  float fov = 90;
+  for (const auto& p : o.projection.params)
+    if (p.name == "fov" && p.floats() && !p.floats()->empty()) fov = (*p.floats())[0];
+  c.tanHalfFov_ = std::tan(fov * 0.5f * std::numbers::pi_v<float> / 180);
+  auto w = o.effectiveScreenWindow();
+  c.left_ = w[0];
+  c.right_ = w[1];
+  c.bottom_ = w[2];
+  c.top_ = w[3];
+  c.xres_ = o.xResolution;
+  c.yres_ = o.yResolution;
+  c.nearClip_ = o.nearClip;
+  c.farClip_ = o.farClip;
+  if (c.perspective_ && std::isfinite(o.fStop) && o.fStop > 0 && o.focalLength > 0 && o.focalDistance > 0) {
+    c.lensRadius_ = 0.5f * o.focalLength / o.fStop;
+    c.focalDistance_ = o.focalDistance;
+  }
+  return c;
+}
+
+Ray Camera::generate(float rx, float ry, float lensU, float lensV) const {
+  // Raster to screen: y runs down the image and up the screen.
+  float sx = left_ + (right_ - left_) * rx / float(xres_);
+  float sy = top_ - (top_ - bottom_) * ry / float(yres_);
+  Vec3f origin, direction;
+  if (perspective_) {
+    direction = {sx * tanHalfFov_, sy * tanHalfFov_, 1};
+    if (lensRadius_ > 0) {
+      // Thin lens: every ray through the lens point meets the pinhole ray on the focal plane.
+      Vec3f focus = direction * focalDistance_;
+      float r = lensRadius_ * std::sqrt(lensU), phi = 2 * std::numbers::pi_v<float> * lensV;
+      origin = {r * std::cos(phi), r * std::sin(phi), 0};
+      direction = focus - origin;
+    }
+  } else {
+    origin = {sx, sy, 0};
+    direction = {0, 0, 1};
+  }
+  // Clipping is along camera z: scale the near/far planes into distances along this ray.
+  float dz = direction.z;
+  Ray ray;
+  ray.origin = transformPoint(cameraToWorld_, origin);
+  ray.direction = transformVector(cameraToWorld_, direction);
+  ray.tnear = nearClip_ / dz;
+  ray.tfar = std::fmin(farClip_ / dz, 1e30f);
+  return ray;
+}
+
+}  // namespace ribfarm::render

@@ -1,0 +1,33 @@
+#pragma once
+// The pixel filters of PixelFilter (RISpec 3.2 appendix E), as the renderer weights samples.
+// Widths are full widths in pixels; the support is [-xwidth/2, xwidth/2] x [-ywidth/2, ywidth/2].
+#include <optional>
+#include <string_view>
+
+namespace ribfarm::render {
+
+enum class FilterKind { Box, Triangle, CatmullRom, Gaussian, Sinc, Mitchell, BlackmanHarris, Disk };
+
+class PixelFilter {
+ public:
+  // nullopt for an unknown name. "separable-X" gives X evaluated as f(x) * f(y).
+  static std::optional<PixelFilter> named(std::string_view name, float xwidth, float ywidth);
+
+  float operator()(float x, float y) const;
+  float xRadius() const { return xwidth_ * 0.5f; }
+  float yRadius() const { return ywidth_ * 0.5f; }
+  FilterKind kind() const { return kind_; }
+  bool separable() const { return separable_; }
+
+ private:
+  PixelFilter(FilterKind kind, bool separable, float xwidth, float ywidth)
+      : kind_(kind), separable_(separable), xwidth_(xwidth), ywidth_(ywidth) {}
+  // The 1-D profile at t in [-1, 1] (t = offset / radius), zero outside.
+  float profile(float t) const;
+
+  FilterKind kind_;
+  bool separable_;
+  float xwidth_, ywidth_;
+};
+
+}  // namespace ribfarm::render

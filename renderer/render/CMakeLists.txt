@@ -1,0 +1,16 @@
+# libribfarm_render: the renderer every tool shares (ribrender, the workers, the embedded
+# farm): camera, sampling and filtering, the minimal shading stage, buckets, image output.
+add_library(ribfarm_render STATIC
+  ${PROJECT_SOURCE_DIR}/renderer/core/Camera.cpp
+  ${PROJECT_SOURCE_DIR}/renderer/core/PixelFilter.cpp
+  FrameRenderer.cpp
+  FrameSelection.cpp
+  ImageWriter.cpp
+  Integrator.cpp
+  LightShader.cpp
+  RenderScene.cpp
+  SurfaceShader.cpp
+)
+target_include_directories(ribfarm_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/renderer/core)
+target_link_libraries(ribfarm_render PUBLIC ribfarm_geometry TBB::tbb PkgConfig::OIIO)
+ribfarm_warnings(ribfarm_render)

@@ -1,0 +1,161 @@
+#include "FrameRenderer.h"
+
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+
+#include "Camera.h"
+#include "Integrator.h"
+#include "PixelFilter.h"
+#include "RenderScene.h"
+#include "SampleHash.h"
+
+namespace ribfarm::render {
+namespace {
+
+void report(const rib::DiagnosticSink& sink, rib::ErrorCode code, std::string request, std::string message) {
+  if (!sink) return;
+  rib::Diagnostic d;
+  d.code = code;
+  d.request = std::move(request);
+  d.message = std::move(message);
+  sink(d);
+}
+
+// Owns the Embree device for one frame's render.
+struct Device {
+  RTCDevice handle = rtcNewDevice(nullptr);
+  ~Device() { rtcReleaseDevice(handle); }
+};
+
+struct CameraSample {
+  float x, y;  // raster position
+  RaySample value;
+};
+
+}  // namespace
+
+std::array<int, 2> cropPixels(float from, float to, int resolution) {
+  auto edge = [&](float f) { return std::clamp(int(std::ceil(float(resolution) * f - 0.5f)), 0, resolution); };
+  return {edge(from), edge(to)};
+}
+
+std::optional<RenderedImage> renderFrame(const state::FrameScene& frame, const RenderSettings& settings,
+                                         const rib::DiagnosticSink& sink, RenderStats* stats) {
+  auto start = std::chrono::steady_clock::now();
+  const state::Options& o = frame.options;
+  std::string why;
+  auto camera = Camera::fromScene(frame, &why);
+  if (!camera) {
+    report(sink, rib::ErrorCode::Math, "WorldBegin", why + "; frame " + std::to_string(frame.frameNumber) + " not rendered");
+    return std::nullopt;
+  }
+  auto filter = PixelFilter::named(o.pixelFilter, o.filterXWidth, o.filterYWidth);
+  if (!filter) {
+    report(sink, rib::ErrorCode::BadToken, "PixelFilter", "unknown filter \"" + o.pixelFilter + "\"; gaussian 2 2 used");
+    filter = PixelFilter::named("gaussian", 2, 2);
+  }
+  std::array<float, 4> crop = settings.crop ? *settings.crop : o.cropWindow;
+  auto [x0, x1] = cropPixels(crop[0], crop[1], o.xResolution);
+  auto [y0, y1] = cropPixels(crop[2], crop[3], o.yResolution);
+
+  Device device;
+  RenderScene scene(device.handle, frame, sink);
+  const double buildSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+  RenderedImage image;
+  image.fullWidth = o.xResolution;
+  image.fullHeight = o.yResolution;
+  image.x0 = x0;
+  image.y0 = y0;
+  image.width = x1 - x0;
+  image.height = y1 - y0;
+  image.rgba.assign(size_t(image.width) * size_t(image.height) * 4, 0.f);
+  image.depth.assign(size_t(image.width) * size_t(image.height), std::numeric_limits<float>::infinity());
+
+  const int xs = std::max(1, int(std::lround(o.xSamples))), ys = std::max(1, int(std::lround(o.ySamples)));
+  const int perPixel = xs * ys;
+  // Pixels whose samples can reach a pixel centre through the filter.
+  const int reachX = std::max(0, int(std::ceil(filter->xRadius() - 0.5f)));
+  const int reachY = std::max(0, int(std::ceil(filter->yRadius() - 0.5f)));
+  const float shutterOpen = o.shutterOpen, shutterClose = o.shutterClose;
+  std::atomic<uint64_t> cameraRays{0}, shadowRays{0}, shadingPoints{0}, samples{0};
+
+  auto renderBucket = [&](int bx0, int bx1, int by0, int by1) {
+    // Samples of the bucket and of the border its filter reaches (computed again by the
+    // neighbouring bucket: identical values, which is what makes buckets independent).
+    const int sx0 = bx0 - reachX, sx1 = bx1 + reachX, sy0 = by0 - reachY, sy1 = by1 + reachY;
+    const int sw = sx1 - sx0;
+    std::vector<CameraSample> buffer(size_t(sw) * size_t(sy1 - sy0) * size_t(perPixel));
+    TraceCounters counters;
+    for (int py = sy0; py < sy1; ++py)
+      for (int px = sx0; px < sx1; ++px)
+        for (int k = 0; k < perPixel; ++k) {
+          uint64_t seed = SampleKey{frame.frameNumber, px, py, uint32_t(k)}.seed();
+          float rx = float(px) + (float(k % xs) + sample1D(seed, kPixelX)) / float(xs);
+          float ry = float(py) + (float(k / xs) + sample1D(seed, kPixelY)) / float(ys);
+          Ray ray = camera->generate(rx, ry, sample1D(seed, kLensU), sample1D(seed, kLensV));
+          ray.time = shutterOpen + (shutterClose - shutterOpen) * sample1D(seed, kTime);
+          CameraSample& cs = buffer[(size_t(py - sy0) * size_t(sw) + size_t(px - sx0)) * size_t(perPixel) + size_t(k)];
+          cs.x = rx;
+          cs.y = ry;
+          cs.value = traceCameraRay(scene, *camera, ray, counters);
+        }
+    for (int y = by0; y < by1; ++y)
+      for (int x = bx0; x < bx1; ++x) {
+        float sum[4] = {0, 0, 0, 0}, weight = 0;
+        float cx = float(x) + 0.5f, cy = float(y) + 0.5f;
+        for (int py = y - reachY; py <= y + reachY; ++py)
+          for (int px = x - reachX; px <= x + reachX; ++px)
+            for (int k = 0; k < perPixel; ++k) {
+              const CameraSample& cs = buffer[(size_t(py - sy0) * size_t(sw) + size_t(px - sx0)) * size_t(perPixel) + size_t(k)];
+              float w = (*filter)(cs.x - cx, cs.y - cy);
+              if (w == 0) continue;
+              sum[0] += w * cs.value.color.x;
+              sum[1] += w * cs.value.color.y;
+              sum[2] += w * cs.value.color.z;
+              sum[3] += w * cs.value.alpha;
+              weight += w;
+            }
+        size_t at = size_t(y - y0) * size_t(image.width) + size_t(x - x0);
+        for (int c = 0; c < 4; ++c) image.rgba[at * 4 + size_t(c)] = weight != 0 ? sum[c] / weight : 0.f;
+        // Depth is not filtered: the nearest surface among the pixel's own samples.
+        float z = std::numeric_limits<float>::infinity();
+        for (int k = 0; k < perPixel; ++k)
+          z = std::fmin(z, buffer[(size_t(y - sy0) * size_t(sw) + size_t(x - sx0)) * size_t(perPixel) + size_t(k)].value.depth);
+        image.depth[at] = z;
+      }
+    cameraRays += counters.cameraRays;
+    shadowRays += counters.shadowRays;
+    shadingPoints += counters.shadingPoints;
+    samples += buffer.size();
+  };
+
+  // Buckets of exactly bucketSize pixels (smaller at the window's right and bottom edges).
+  const int bucket = std::max(1, settings.bucketSize);
+  const int columns = (image.width + bucket - 1) / bucket, rowsOfBuckets = (image.height + bucket - 1) / bucket;
+  tbb::task_arena arena(settings.threads > 0 ? settings.threads : tbb::task_arena::automatic);
+  std::atomic<int> bucketsDone{0};
+  arena.execute([&] {
+    tbb::parallel_for(0, columns * rowsOfBuckets, [&](int b) {
+      int bx = x0 + (b % columns) * bucket, by = y0 + (b / columns) * bucket;
+      renderBucket(bx, std::min(bx + bucket, x1), by, std::min(by + bucket, y1));
+      if (settings.onBucketDone) settings.onBucketDone(++bucketsDone, columns * rowsOfBuckets);
+    });
+  });
+  if (stats) {
+    stats->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    stats->buildSeconds = buildSeconds;
+    stats->cameraRays = cameraRays;
+    stats->shadowRays = shadowRays;
+    stats->shadingPoints = shadingPoints;
+    stats->samples = samples;
+  }
+  return image;
+}
+
+}  // namespace ribfarm::render

@@ -1,0 +1,50 @@
+#pragma once
+// Renders one frame into a filtered image. The image is cut into buckets rendered in
+// parallel; every pixel is the filter-weighted average of the samples of all pixels within
+// the filter's reach, and each sample depends only on (frame, pixel, sample index), so the
+// result is bit-identical for any thread count, bucket size or crop window.
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <vector>
+
+#include "Diagnostics.h"
+#include "FrameScene.h"
+
+namespace ribfarm::render {
+
+struct RenderSettings {
+  int threads = 0;      // 0: every core
+  int bucketSize = 32;
+  std::optional<std::array<float, 4>> crop;  // overrides CropWindow (xmin xmax ymin ymax)
+  // Called from the render threads after each bucket with (buckets done, buckets in all).
+  std::function<void(int, int)> onBucketDone;
+};
+
+struct RenderStats {
+  double seconds = 0;       // everything: scene build, rays, filtering
+  double buildSeconds = 0;  // of which building the Embree scene
+  uint64_t cameraRays = 0;
+  uint64_t shadowRays = 0;
+  uint64_t shadingPoints = 0;
+  uint64_t samples = 0;
+};
+
+// The rendered pixels of the crop window: RGBA (premultiplied) and camera-space z.
+struct RenderedImage {
+  int fullWidth = 0, fullHeight = 0;  // Format
+  int x0 = 0, y0 = 0;                 // the window's first pixel in the full image
+  int width = 0, height = 0;          // the window's size
+  std::vector<float> rgba;            // width * height * 4
+  std::vector<float> depth;           // width * height
+};
+
+// Pixel range [begin, end) of a crop window along an axis of `resolution` pixels.
+std::array<int, 2> cropPixels(float from, float to, int resolution);
+
+// nullopt, after reporting why, when the frame cannot be rendered (singular camera, bad filter).
+std::optional<RenderedImage> renderFrame(const state::FrameScene& frame, const RenderSettings& settings,
+                                         const rib::DiagnosticSink& sink, RenderStats* stats = nullptr);
+
+}  // namespace ribfarm::render

@@ -1,0 +1,158 @@
+#include "ImageWriter.h"
+
+#include <OpenImageIO/imageio.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+
+#include "SampleHash.h"
+#include "Vector.h"
+
+namespace ribfarm::render {
+namespace {
+
+namespace fs = std::filesystem;
+
+void report(const rib::DiagnosticSink& sink, rib::Severity severity, rib::ErrorCode code, const std::string& message) {
+  if (!sink) return;
+  rib::Diagnostic d;
+  d.code = code;
+  d.severity = severity;
+  d.request = "Display";
+  d.message = message;
+  sink(d);
+}
+
+std::string extensionFor(const std::string& type) {
+  if (type == "png") return ".png";
+  if (type == "openexr" || type == "exr") return ".exr";
+  if (type == "jpeg" || type == "jpg") return ".jpg";
+  return ".tif";  // "file", "tiff", "framebuffer" and anything else a TIFF can hold
+}
+
+struct Channels {
+  bool color = false, alpha = false, depth = false;
+};
+
+std::optional<Channels> channelsFor(const std::string& mode) {
+  if (mode == "rgb") return Channels{true, false, false};
+  if (mode == "rgba") return Channels{true, true, false};
+  if (mode == "z") return Channels{false, false, true};
+  if (mode == "rgbz") return Channels{true, false, true};
+  if (mode == "rgbaz") return Channels{true, true, true};
+  if (mode == "a") return Channels{false, true, false};
+  return std::nullopt;
+}
+
+}  // namespace
+
+std::vector<std::string> writeDisplays(const state::FrameScene& frame, const RenderedImage& image,
+                                       const ImageWriteInfo& info, const rib::DiagnosticSink& sink) {
+  const state::Options& o = frame.options;
+  std::vector<state::Display> displays = o.displays;
+  if (displays.empty()) displays.push_back({"ribrender.tif", "file", "rgba", {}});
+
+  // Imager "background": the colour seen where the frame is not covered ("bgcolor" or "color").
+  std::optional<Vec3f> background;
+  if (o.imager.name == "background") {
+    for (const auto& p : o.imager.params)
+      if ((p.name == "bgcolor" || p.name == "color" || p.name == "background") && p.floats() && p.floats()->size() >= 3)
+        background = Vec3f{(*p.floats())[0], (*p.floats())[1], (*p.floats())[2]};
+    if (!background) background = Vec3f{};
+  }
+  const state::Quantizer rgba = o.quantizers.count("rgba") ? o.quantizers.at("rgba") : state::Quantizer{255, 0, 255, 0.5f};
+
+  std::vector<std::string> written;
+  for (const state::Display& d : displays) {
+    auto channels = channelsFor(d.mode);
+    if (!channels) {
+      report(sink, rib::Severity::Warning, rib::ErrorCode::BadToken, "display \"" + d.name + "\": unknown mode \"" + d.mode + "\"; rgba written");
+      channels = Channels{true, true, false};
+    }
+    std::string name = d.name.empty() ? "ribrender" : d.name;
+    if (!name.empty() && name[0] == '+') name.erase(0, 1);
+    fs::path path(name);
+    if (!path.has_extension()) path += extensionFor(d.type);
+    if (!info.outputDir.empty() && path.is_relative()) path = fs::path(info.outputDir) / path;
+    if (d.type == "framebuffer")
+      report(sink, rib::Severity::Info, rib::ErrorCode::NoError, "framebuffer display \"" + d.name + "\" written to " + path.string());
+
+    const int nc = (channels->color ? 3 : 0) + (channels->alpha ? 1 : 0) + (channels->depth ? 1 : 0);
+    // Quantized 8 or 16 bit when the rgba quantizer asks for it and no depth is stored.
+    bool quantize = rgba.one != 0 && !channels->depth;
+    OIIO::TypeDesc format = !quantize ? OIIO::TypeDesc::FLOAT : rgba.max <= 255 ? OIIO::TypeDesc::UINT8 : OIIO::TypeDesc::UINT16;
+    OIIO::ImageSpec spec(image.width, image.height, nc, format);
+    spec.x = image.x0;
+    spec.y = image.y0;
+    spec.full_width = image.fullWidth;
+    spec.full_height = image.fullHeight;
+    spec.channelnames.clear();
+    if (channels->color) spec.channelnames = {"R", "G", "B"};
+    if (channels->alpha) {
+      spec.channelnames.push_back("A");
+      spec.alpha_channel = int(spec.channelnames.size()) - 1;
+    }
+    if (channels->depth) {
+      spec.channelnames.push_back("Z");
+      spec.z_channel = int(spec.channelnames.size()) - 1;
+    }
+    spec.attribute("Software", "ribfarm ribrender");
+    spec.attribute("ribfarm:frame", frame.frameNumber);
+    spec.attribute("ribfarm:render_seconds", float(info.renderSeconds));
+
+    std::vector<float> pixels(size_t(image.width) * size_t(image.height) * size_t(nc));
+    for (int y = 0; y < image.height; ++y)
+      for (int x = 0; x < image.width; ++x) {
+        size_t at = size_t(y) * size_t(image.width) + size_t(x);
+        const float* p = &image.rgba[at * 4];
+        float c[4] = {p[0], p[1], p[2], p[3]};
+        if (background)
+          for (int k = 0; k < 3; ++k) c[k] += (1 - c[3]) * (*background)[k];
+        for (int k = 0; k < 3; ++k) {
+          float v = o.gain * c[k];
+          c[k] = o.gamma != 1 && v > 0 ? std::pow(v, 1 / o.gamma) : v;
+        }
+        float* out = &pixels[at * size_t(nc)];
+        int n = 0;
+        auto put = [&](float v, int channel) {
+          if (quantize) {
+            // Dither from the pixel's own hash, so any split of the frame quantizes alike.
+            uint64_t seed = SampleKey{frame.frameNumber, image.x0 + x, image.y0 + y, 0xffffu}.seed();
+            float dither = rgba.ditherAmplitude * (2 * sample1D(seed, uint32_t(channel)) - 1);
+            v = std::clamp(std::round(float(rgba.one) * v + dither), float(rgba.min), float(rgba.max));
+          }
+          out[n++] = v;
+        };
+        if (channels->color)
+          for (int k = 0; k < 3; ++k) put(c[k], k);
+        if (channels->alpha) put(c[3], 3);
+        if (channels->depth) out[n++] = image.depth[at];
+      }
+    auto file = OIIO::ImageOutput::create(path.string());
+    if (!file || !file->open(path.string(), spec)) {
+      report(sink, rib::Severity::Error, rib::ErrorCode::System,
+             "cannot write display \"" + d.name + "\" to " + path.string() + ": " + (file ? file->geterror() : OIIO::geterror()));
+      continue;
+    }
+    // Quantized values are whole numbers in the file's integer range: hand them over as such.
+    bool ok;
+    if (quantize && format == OIIO::TypeDesc::UINT8) {
+      std::vector<uint8_t> q(pixels.begin(), pixels.end());
+      ok = file->write_image(OIIO::TypeDesc::UINT8, q.data());
+    } else if (quantize) {
+      std::vector<uint16_t> q(pixels.begin(), pixels.end());
+      ok = file->write_image(OIIO::TypeDesc::UINT16, q.data());
+    } else {
+      ok = file->write_image(OIIO::TypeDesc::FLOAT, pixels.data());
+    }
+    if (!ok || !file->close()) {
+      report(sink, rib::Severity::Error, rib::ErrorCode::DiskFull, "writing " + path.string() + " failed: " + file->geterror());
+      continue;
+    }
+    written.push_back(path.string());
+  }
+  return written;
+}
+
+}  // namespace ribfarm::render

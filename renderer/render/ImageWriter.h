@@ -1,0 +1,22 @@
+#pragma once
+// Writes a rendered frame to its Display outputs through OpenImageIO: Exposure (gain and
+// gamma), Imager "background", Quantize with dither, modes rgb/rgba/z/rgbz, and metadata.
+#include <string>
+
+#include "Diagnostics.h"
+#include "FrameRenderer.h"
+#include "FrameScene.h"
+
+namespace ribfarm::render {
+
+struct ImageWriteInfo {
+  std::string outputDir;  // prefix for relative display names ("" = as given)
+  double renderSeconds = 0;
+};
+
+// Writes every display of the frame (a frame without Display gets "ribrender.tif").
+// Returns the files written; failures are reported naming the display.
+std::vector<std::string> writeDisplays(const state::FrameScene& frame, const RenderedImage& image,
+                                       const ImageWriteInfo& info, const rib::DiagnosticSink& sink);
+
+}  // namespace ribfarm::render

@@ -1,0 +1,92 @@
+// ribrender: renders every frame of a RIB file (or standard input) to the files its Display
+// requests name, the way prman and rendrib users expect.
+//   ribrender [-t N] [--frames 1-20,25] [--crop x0 x1 y0 y1] [--bucket N] [--progress] [-o DIR] FILE|-
+#include <CLI/CLI.hpp>
+#include <sys/resource.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+
+#include "FrameRenderer.h"
+#include "FrameSelection.h"
+#include "GraphicsState.h"
+#include "ImageWriter.h"
+#include "ProgressBar.h"
+#include "RequestTee.h"
+#include "RibReader.h"
+#include "Validator.h"
+
+namespace rib = ribfarm::rib;
+namespace render = ribfarm::render;
+
+int main(int argc, char** argv) {
+  CLI::App app{"ribrender: render the frames of a RenderMan RIB file"};
+  std::string input = "-", frames, outputDir;
+  int threads = 0, bucket = 32;
+  std::vector<float> crop;
+  bool progress = false;
+  app.add_option("file", input, "RIB file, or - for standard input");
+  app.add_option("-t,--threads", threads, "render threads (default: every core)")->check(CLI::NonNegativeNumber);
+  app.add_option("--frames", frames, "frames to render, e.g. 1-20,25");
+  app.add_option("--crop", crop, "crop window xmin xmax ymin ymax, overriding CropWindow")->expected(4);
+  app.add_option("--bucket", bucket, "bucket size in pixels")->check(CLI::PositiveNumber);
+  app.add_flag("--progress", progress, "show a progress bar with the time left (on a terminal), then each file written");
+  app.add_option("-o,--output-dir", outputDir, "directory for relative display names");
+  CLI11_PARSE(app, argc, argv);
+
+  auto selection = frames.empty() ? render::FrameSelection::all() : render::FrameSelection::parse(frames);
+  if (!selection) {
+    std::fprintf(stderr, "ribrender: --frames \"%s\" is not a list of frames like 1-20,25\n", frames.c_str());
+    return 2;
+  }
+  render::RenderSettings settings;
+  settings.threads = threads;
+  settings.bucketSize = bucket;
+  if (!crop.empty()) settings.crop = std::array<float, 4>{crop[0], crop[1], crop[2], crop[3]};
+  if (!outputDir.empty()) std::filesystem::create_directories(outputDir);
+
+  size_t errors = 0;
+  auto sink = [&](const rib::Diagnostic& d) {
+    if (d.severity >= rib::Severity::Error) ++errors;
+    rib::printDiagnostic(d);
+  };
+  int rendered = 0;
+  render::RenderStats total;
+  render::ProgressBar bar(stderr);
+  if (progress && isatty(STDERR_FILENO)) settings.onBucketDone = [&](int done, int all) { bar.update(done, all); };
+  // Frames render as the reader completes them, so a stream is rendered while it arrives.
+  auto onFrame = [&](std::shared_ptr<const ribfarm::state::FrameScene> frame) {
+    if (!selection->contains(frame->frameNumber)) return;
+    render::RenderStats stats;
+    bar.start("frame " + std::to_string(frame->frameNumber));
+    auto image = render::renderFrame(*frame, settings, sink, &stats);
+    if (!image) return;
+    auto files = render::writeDisplays(*frame, *image, {outputDir, stats.seconds}, sink);
+    ++rendered;
+    total.seconds += stats.seconds;
+    total.cameraRays += stats.cameraRays;
+    total.shadowRays += stats.shadowRays;
+    total.shadingPoints += stats.shadingPoints;
+    total.samples += stats.samples;
+    if (progress)
+      for (const auto& f : files) std::fprintf(stderr, "frame %d: %s (%.2f s)\n", frame->frameNumber, f.c_str(), stats.seconds);
+  };
+  rib::Validator validator(sink);
+  ribfarm::state::GraphicsState state(onFrame, sink);
+  rib::RequestTee both({&validator, &state});
+  rib::RibReader reader(both, sink);
+  state.setStopCallback([&] { reader.stop(); });
+  reader.readFile(input);
+  state.finish();
+
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  std::fprintf(stderr,
+               "ribrender: %d frame%s, %.2f s rendering, %llu camera rays, %llu shadow rays, %llu shading points, "
+               "%.1f MB peak memory\n",
+               rendered, rendered == 1 ? "" : "s", total.seconds, static_cast<unsigned long long>(total.cameraRays),
+               static_cast<unsigned long long>(total.shadowRays), static_cast<unsigned long long>(total.shadingPoints),
+               double(usage.ru_maxrss) / 1024.0);
+  return errors == 0 ? 0 : 1;
+}

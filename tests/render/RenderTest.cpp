@@ -1,0 +1,162 @@
+// Pictures checked against facts: coverage, the cosine law, flat fields through every
+// filter, and bit-identical results for any threads, buckets and crop windows.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "RenderTestSupport.h"
+
+namespace ribfarm::render {
+namespace {
+
+using testing::pixel;
+using testing::renderOne;
+
+// An orthographic camera looking down +z at the origin; the screen window is [-2, 2]^2.
+std::string orthographic(int res, const std::string& options, const std::string& world) {
+  return "Format " + std::to_string(res) + " " + std::to_string(res) + " 1\nProjection \"orthographic\"\n"
+         "ScreenWindow -2 2 -2 2\n" + options + "Translate 0 0 5\nWorldBegin\n" + world + "WorldEnd\n";
+}
+
+double alphaSum(const RenderedImage& im) {
+  double s = 0;
+  for (size_t i = 3; i < im.rgba.size(); i += 4) s += im.rgba[i];
+  return s;
+}
+
+TEST(Render, OrthographicSphereCoversPiRSquared) {
+  // 400 pixels over 4 units: a unit sphere covers pi * 100^2 pixels.
+  auto im = renderOne(orthographic(400, "PixelSamples 2 2\nPixelFilter \"box\" 1 1\n", "Surface \"constant\"\nSphere 1 -1 1 360\n"));
+  ASSERT_EQ(im.width, 400);
+  double expected = std::numbers::pi * 100.0 * 100.0;
+  EXPECT_NEAR(alphaSum(im) / expected, 1.0, 0.005);
+}
+
+TEST(Render, MatteSphereFollowsTheCosineLaw) {
+  // Light along +z (from the camera toward the scene): at screen radius r on a unit sphere,
+  // the normal makes cos = sqrt(1 - r^2) with the light.
+  auto im = renderOne(orthographic(200, "PixelSamples 4 4\nPixelFilter \"box\" 1 1\n",
+                                   "LightSource \"distantlight\" 1 \"intensity\" 1 \"from\" [0 0 0] \"to\" [0 0 1]\n"
+                                   "Surface \"matte\" \"Ka\" 0 \"Kd\" 1\nSphere 1 -1 1 360\n"));
+  ASSERT_EQ(im.width, 200);
+  int checked = 0;
+  for (int y = 0; y < 200; y += 7)
+    for (int x = 0; x < 200; x += 7) {
+      // The pixel's mean over 16 stratified samples is its centre's value to second order.
+      double sx = -2 + 4 * (x + 0.5) / 200, sy = 2 - 4 * (y + 0.5) / 200;
+      double r = std::sqrt(sx * sx + sy * sy);
+      if (r > 0.9) continue;
+      double expected = std::sqrt(1 - r * r);
+      EXPECT_NEAR(pixel(im, x, y, 0) / expected, 1.0, 0.01) << x << "," << y;
+      ++checked;
+    }
+  EXPECT_GT(checked, 100);
+}
+
+class FlatField : public ::testing::TestWithParam<const char*> {};
+
+// A constant white polygon filling the view: whatever the filter, every pixel is exactly 1.
+TEST_P(FlatField, EveryFilterKeepsAConstantImageConstant) {
+  std::string options = std::string("PixelSamples 3 3\nPixelFilter \"") + GetParam() + "\" 3 3\n";
+  auto im = renderOne(orthographic(32, options, "Surface \"constant\"\nPolygon \"P\" [-9 -9 0 9 -9 0 9 9 0 -9 9 0]\n"));
+  ASSERT_EQ(im.width, 32);
+  for (int y = 0; y < 32; ++y)
+    for (int x = 0; x < 32; ++x)
+      for (int c = 0; c < 4; ++c) ASSERT_NEAR(pixel(im, x, y, c), 1.0f, 1e-5f) << GetParam() << " " << x << "," << y;
+}
+
+INSTANTIATE_TEST_SUITE_P(Filters, FlatField,
+                         ::testing::Values("box", "triangle", "catmull-rom", "gaussian", "sinc", "separable-catmull-rom",
+                                           "separable-gaussian", "mitchell", "blackman-harris"));
+
+const std::string& detailedScene() {
+  static const std::string rib = orthographic(
+      96, "PixelSamples 2 2\nPixelFilter \"catmull-rom\" 3 3\n",
+      "LightSource \"distantlight\" 1 \"from\" [1 1 -1] \"to\" [0 0 0]\nLightSource \"ambientlight\" 2 \"intensity\" 0.1\n"
+      "Surface \"plastic\"\nColor [1 0.5 0.2]\nSphere 1 -1 1 360\nTranslate 1 1 -0.5\nColor [0.2 0.4 1]\nSphere 0.6 -0.6 0.6 360\n"
+      "Surface \"matte\"\nTranslate -2 -2 1\nPolygon \"P\" [-1 -1 0 1 -1 0 1 1 0 -1 1 0] \"Cs\" [1 0 0 0 1 0 0 0 1 1 1 1]\n");
+  return rib;
+}
+
+TEST(Render, ThreadsAndBucketSizesGiveIdenticalPixels) {
+  RenderSettings base;
+  base.threads = 1;
+  base.bucketSize = 16;
+  auto reference = renderOne(detailedScene(), base);
+  ASSERT_EQ(reference.width, 96);
+  for (int threads : {1, 2, 4})
+    for (int bucket : {16, 32, 64, 7}) {
+      RenderSettings s;
+      s.threads = threads;
+      s.bucketSize = bucket;
+      auto im = renderOne(detailedScene(), s);
+      EXPECT_EQ(im.rgba, reference.rgba) << threads << " threads, bucket " << bucket;
+      EXPECT_EQ(im.depth, reference.depth) << threads << " threads, bucket " << bucket;
+    }
+}
+
+TEST(Render, CropWindowsTiledOverTheFrameReproduceIt) {
+  auto full = renderOne(detailedScene());
+  ASSERT_EQ(full.width, 96);
+  const float cuts[] = {0, 0.3f, 0.5f, 1};
+  size_t covered = 0;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) {
+      RenderSettings s;
+      s.crop = std::array<float, 4>{cuts[i], cuts[i + 1], cuts[j], cuts[j + 1]};
+      auto tile = renderOne(detailedScene(), s);
+      for (int y = tile.y0; y < tile.y0 + tile.height; ++y)
+        for (int x = tile.x0; x < tile.x0 + tile.width; ++x) {
+          for (int c = 0; c < 4; ++c) ASSERT_EQ(pixel(tile, x, y, c), pixel(full, x, y, c)) << x << "," << y;
+          ++covered;
+        }
+    }
+  EXPECT_EQ(covered, size_t(96 * 96));  // the tiles neither overlap nor leave gaps
+}
+
+TEST(Render, CropPixelsAreContiguous) {
+  for (int res : {1, 7, 96, 601}) {
+    int end = 0;
+    for (float a : {0.f, 0.13f, 0.5f, 0.77f}) {
+      auto [b, e] = cropPixels(a, a == 0.77f ? 1.f : (a == 0 ? 0.13f : a == 0.13f ? 0.5f : 0.77f), res);
+      EXPECT_EQ(b, end);
+      end = e;
+    }
+    EXPECT_EQ(end, res);
+  }
+}
+
+TEST(Render, TransparentSurfacesCompositeFrontToBack) {
+  // A half-opaque red square in front of an opaque blue one: 0.5 red + 0.5 * blue.
+  auto im = renderOne(orthographic(8, "PixelSamples 1 1\nPixelFilter \"box\" 1 1\n",
+                                   "Surface \"constant\"\nColor [1 0 0]\nOpacity [0.5 0.5 0.5]\n"
+                                   "Polygon \"P\" [-9 -9 0 9 -9 0 9 9 0 -9 9 0]\n"
+                                   "Color [0 0 1]\nOpacity [1 1 1]\nPolygon \"P\" [-9 -9 1 9 -9 1 9 9 1 -9 9 1]\n"));
+  ASSERT_EQ(im.width, 8);
+  EXPECT_NEAR(pixel(im, 4, 4, 0), 0.5f, 1e-6f);
+  EXPECT_NEAR(pixel(im, 4, 4, 2), 0.5f, 1e-6f);
+  EXPECT_NEAR(pixel(im, 4, 4, 3), 1.0f, 1e-6f);
+}
+
+TEST(Render, MatteObjectsHoldOut) {
+  auto im = renderOne(orthographic(8, "PixelSamples 1 1\nPixelFilter \"box\" 1 1\n",
+                                   "Surface \"constant\"\nAttributeBegin\nMatte 1\nPolygon \"P\" [-9 -9 0 9 -9 0 9 9 0 -9 9 0]\nAttributeEnd\n"
+                                   "Polygon \"P\" [-9 -9 1 9 -9 1 9 9 1 -9 9 1]\n"));
+  ASSERT_EQ(im.width, 8);
+  EXPECT_EQ(pixel(im, 4, 4, 0), 0.f);
+  EXPECT_EQ(pixel(im, 4, 4, 3), 0.f);
+}
+
+TEST(Render, UnknownShadersWarnAndTheFrameStillRenders) {
+  std::vector<std::string> messages;
+  auto im = renderOne(orthographic(8, "", "Surface \"nosuchshader\"\nLightSource \"nosuchlight\" 1\nSphere 1 -1 1 360\n"), {}, &messages);
+  ASSERT_EQ(im.width, 8);
+  std::string all = ::testing::PrintToString(messages);
+  EXPECT_NE(all.find("unknown surface shader \\\"nosuchshader\\\"; defaultsurface used"), std::string::npos) << all;
+  EXPECT_NE(all.find("unknown light shader \\\"nosuchlight\\\""), std::string::npos) << all;
+  EXPECT_GT(alphaSum(im), 1.0);
+}
+
+}  // namespace
+}  // namespace ribfarm::render
