@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The main job: installs what is needed, builds ribfarm and runs it on the project's scenes.
-# Until the renderer lands (Step 2) this checks every scene, converts it to binary RIB and
-# back, and splits the multi-frame scene into self-contained per-frame RIBs under out/.
+# Until the thesis animation lands (Step 5) it checks every scene, converts it to binary RIB
+# and back, splits the multi-frame scene into self-contained per-frame RIBs, and renders
+# the scenes with ribrender, everything under out/.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 "$root/deploy/install-deps.sh"
@@ -17,4 +18,9 @@ for scene in "$root"/scenes/corpus/*.rib; do
 done
 "$ribtool" frames "$root/scenes/corpus/multi_frame.rib"
 "$ribtool" split "$root/scenes/corpus/multi_frame.rib" -o "$out/frames"
+ribrender=$root/build/renderer/ribrender/ribrender
+mkdir -p "$out/images"
+for scene in "$root"/scenes/corpus/exporter_style.rib "$root"/scenes/corpus/multi_frame.rib; do
+  "$ribrender" --progress -o "$out/images" "$scene"
+done
 echo "main job: done; results in $out"

@@ -46,10 +46,15 @@ std::string_view severityName(Severity s) {
 }
 
 std::string Diagnostic::format() const {
-  std::string out = where.file.empty() ? std::string("<stream>") : where.file;
-  out += ':';
-  out += where.line > 0 ? std::to_string(where.line) : "byte " + std::to_string(where.offset);
-  out += ": ";
+  std::string out;
+  // Diagnostics about a whole frame (a light, a display) have no place in the stream.
+  bool placed = !where.file.empty() || where.line > 0 || where.offset > 0;
+  if (placed) {
+    out = where.file.empty() ? std::string("<stream>") : where.file;
+    out += ':';
+    out += where.line > 0 ? std::to_string(where.line) : "byte " + std::to_string(where.offset);
+    out += ": ";
+  }
   if (!request.empty()) {
     out += request;
     out += ": ";
