@@ -36,12 +36,15 @@ class Quadric final : public Shape {
         where_(request.where),
         request_(request.name()),
         sink_(std::move(sink)) {
-    for (const QuadricVariable& v : variables_) {
-      const QuadricVariable** standard = v.name == "Cs" ? &cs_ : v.name == "Os" ? &os_ : v.name == "N" ? &n_
-                                         : v.name == "st" ? &st_ : v.name == "s" ? &s_ : v.name == "t" ? &t_
-                                                                                                       : nullptr;
-      if (standard && v.components >= (v.name == "st" ? 2 : v.name == "N" ? 3 : 1)) *standard = &v;
-    }
+    // The variables with their own SurfaceHit fields, when they have the components needed.
+    const struct {
+      const char* name;
+      int components;
+      const QuadricVariable** slot;
+    } standard[] = {{"Cs", 1, &cs_}, {"Os", 1, &os_}, {"N", 3, &n_}, {"st", 2, &st_}, {"s", 1, &s_}, {"t", 1, &t_}};
+    for (const QuadricVariable& v : variables_)
+      for (const auto& entry : standard)
+        if (v.name == entry.name && v.components >= entry.components) *entry.slot = &v;
   }
 
   // The shape must outlive the geometry: Embree calls back with `this` as user data.

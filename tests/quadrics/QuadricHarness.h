@@ -41,8 +41,9 @@ inline bool finite(Vec3f v) { return std::isfinite(v.x) && std::isfinite(v.y) &&
 class QuadricScene {
  public:
   explicit QuadricScene(const rib::Request& request, const state::Matrix4& toScene = {},
-                        const state::Attributes& attributes = {})
+                        const state::Attributes& attributes = {}, RTCSceneFlags flags = RTC_SCENE_FLAG_NONE)
       : device_(rtcNewDevice(nullptr)), scene_(rtcNewScene(device_)) {
+    rtcSetSceneFlags(scene_, flags);
     shape_ = makeQuadric(request, attributes, [this](const rib::Diagnostic& d) { diagnostics.push_back(d); });
     if (shape_) id = shape_->attach(device_, scene_, toScene);
     rtcCommitScene(scene_);
@@ -58,6 +59,7 @@ class QuadricScene {
                           float tfar = std::numeric_limits<float>::infinity(), bool wantVariables = false) const {
     RTCIntersectContext context;
     rtcInitIntersectContext(&context);
+    context.filter = filter;
     RTCRayHit rh{};
     rh.ray = ray(org, dir, tnear, tfar);
     rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
@@ -82,6 +84,7 @@ class QuadricScene {
   bool occluded(Vec3f org, Vec3f dir, float tnear = 0, float tfar = std::numeric_limits<float>::infinity()) const {
     RTCIntersectContext context;
     rtcInitIntersectContext(&context);
+    context.filter = filter;
     RTCRay r = ray(org, dir, tnear, tfar);
     rtcOccluded1(scene_, &context, &r);
     return r.tfar == -std::numeric_limits<float>::infinity();
@@ -97,8 +100,12 @@ class QuadricScene {
     return s;
   }
 
+  RTCScene scene() const { return scene_; }
+
   unsigned id = RTC_INVALID_GEOMETRY_ID;
   std::vector<rib::Diagnostic> diagnostics;
+  // A context filter for cast and occluded (needs RTC_SCENE_FLAG_CONTEXT_FILTER_FUNCTION).
+  RTCFilterFunctionN filter = nullptr;
 
  private:
   static RTCRay ray(Vec3f org, Vec3f dir, float tnear, float tfar) {

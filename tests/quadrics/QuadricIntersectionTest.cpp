@@ -66,6 +66,15 @@ TEST(QuadricDistance, TorusFromInsideTheTube) {
   EXPECT_GT(h->raw.Ng_x, 0);  // outward, away from the tube's centre, whichever side the ray came from
 }
 
+TEST(QuadricDistance, LargeThinTorus) {
+  QuadricScene s(quadric(RequestId::Torus, {100.f, 0.5f, 0.f, 360.f, 360.f}));
+  expectDistance(s.cast({-200, 0, 0}, {1, 0, 0}), 99.5);
+  expectDistance(s.cast({-200, 0, 0}, {1, 0, 0}, 100), 100.5);
+  expectDistance(s.cast({-200, 0, 0}, {1, 0, 0}, 101), 299.5);
+  expectDistance(s.cast({0, 100.25f, 10}, {0, 0, -1}), 10 - std::sqrt(0.25 - 0.0625));
+  EXPECT_FALSE(s.cast({0, 100.51f, 10}, {0, 0, -1}));
+}
+
 // The first root of the torus equation along a ray, by a fine scan and bisection.
 std::optional<double> scanTorus(Vec3f o, Vec3f d, double R, double r) {
   auto f = [&](double t) {
@@ -162,6 +171,50 @@ TEST(QuadricSweep, OccludedAgreesWithIntersect) {
   EXPECT_FALSE(s.occluded(in.origin, in.direction, 0, 3.9f));  // tfar short of the surface
   EXPECT_FALSE(s.cast(in.origin, in.direction, 0, 3.9f));
   EXPECT_FALSE(s.cast(in.origin, in.direction, 4.1f));  // tnear past it
+}
+
+// Rejects hits nearer than t = 5, as an alpha test would.
+void rejectNear(const RTCFilterFunctionNArguments* args) {
+  for (unsigned i = 0; i < args->N; ++i)
+    if (RTCRayN_tfar(args->ray, args->N, i) < 5) args->valid[i] = 0;
+}
+
+TEST(QuadricSweep, FilterRejectingTheNearHitGivesTheFarOne) {
+  QuadricScene s(quadric(RequestId::Sphere, {1.f, -1.f, 1.f, 360.f}), {}, {}, RTC_SCENE_FLAG_CONTEXT_FILTER_FUNCTION);
+  s.filter = &rejectNear;
+  expectDistance(s.cast({-5, 0, 0}, {1, 0, 0}), 6);
+  EXPECT_FALSE(s.cast({-5, 0, 0}, {1, 0, 0}, 0, 5.5f));
+  EXPECT_TRUE(s.occluded({-5, 0, 0}, {1, 0, 0}));
+  EXPECT_FALSE(s.occluded({-5, 0, 0}, {1, 0, 0}, 0, 5.5f));
+}
+
+TEST(QuadricSweep, RayPacketsHitLikeSingleRays) {
+  QuadricScene s(quadric(RequestId::Sphere, {1.f, -1.f, 1.f, 90.f}));
+  RTCRayHit4 rh{};
+  const int valid[4] = {-1, -1, 0, -1};
+  const double angles[4] = {45, 135, 45, 225};
+  for (int i = 0; i < 4; ++i) {
+    Aim a = aimAt(angles[i]);
+    rh.ray.org_x[i] = a.origin.x;
+    rh.ray.org_y[i] = a.origin.y;
+    rh.ray.org_z[i] = a.origin.z;
+    rh.ray.dir_x[i] = a.direction.x;
+    rh.ray.dir_y[i] = a.direction.y;
+    rh.ray.dir_z[i] = a.direction.z;
+    rh.ray.tfar[i] = std::numeric_limits<float>::infinity();
+    rh.ray.mask[i] = 0xffffffffu;
+    rh.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
+  }
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  rtcIntersect4(valid, s.scene(), &context, &rh);
+  EXPECT_EQ(rh.hit.geomID[0], s.id);
+  EXPECT_NEAR(rh.ray.tfar[0], 4, 1e-4);
+  EXPECT_EQ(rh.hit.geomID[1], RTC_INVALID_GEOMETRY_ID);
+  EXPECT_EQ(rh.hit.geomID[2], RTC_INVALID_GEOMETRY_ID);  // inactive lane
+  EXPECT_EQ(rh.hit.geomID[3], s.id);
+  EXPECT_NEAR(rh.ray.tfar[3], 6, 1e-4);
+  EXPECT_NEAR(rh.hit.u[3], 0.5, 1e-5);
 }
 
 TEST(QuadricZRange, ReversedZRangeClipsLikeTheSwappedOneButRunsVTheOtherWay) {
