@@ -60,8 +60,10 @@ std::optional<RenderedImage> renderFrame(const state::FrameScene& frame, const R
     filter = PixelFilter::named("gaussian", 2, 2);
   }
   std::array<float, 4> crop = settings.crop ? *settings.crop : o.cropWindow;
-  auto [x0, x1] = cropPixels(crop[0], crop[1], o.xResolution);
-  auto [y0, y1] = cropPixels(crop[2], crop[3], o.yResolution);
+  // Plain ints, not structured bindings: the bucket lambdas capture them (clang 14 cannot).
+  const std::array<int, 2> xRange = cropPixels(crop[0], crop[1], o.xResolution);
+  const std::array<int, 2> yRange = cropPixels(crop[2], crop[3], o.yResolution);
+  const int x0 = xRange[0], x1 = xRange[1], y0 = yRange[0], y1 = yRange[1];
 
   Device device;
   RenderScene scene(device.handle, frame, sink);
