@@ -12,14 +12,7 @@ namespace {
 using rib::StorageClass;
 
 void report(const rib::DiagnosticSink& sink, const rib::Request& r, rib::ErrorCode code, std::string message) {
-  if (!sink) return;
-  rib::Diagnostic d;
-  d.code = code;
-  d.severity = rib::Severity::Error;
-  d.where = r.where;
-  d.request = std::string(r.name());
-  d.message = std::move(message) + "; primitive skipped";
-  sink(d);
+  rib::report(sink, r, code, rib::Severity::Error, std::move(message) + "; primitive skipped");
 }
 
 // A colour of ColorSamples components as RGB: the first three, or grey from the first.

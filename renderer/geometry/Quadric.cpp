@@ -84,14 +84,7 @@ class Quadric final : public Shape {
 };
 
 void Quadric::report(const std::string& message) const {
-  if (!sink_) return;
-  rib::Diagnostic d;
-  d.code = rib::ErrorCode::Math;
-  d.severity = rib::Severity::Error;
-  d.where = where_;
-  d.request = request_;
-  d.message = message;
-  sink_(d);
+  rib::report(sink_, where_, request_, rib::ErrorCode::Math, rib::Severity::Error, message);
 }
 
 unsigned Quadric::attach(RTCDevice device, RTCScene scene, const state::Matrix4& toScene) {
@@ -272,14 +265,7 @@ std::unique_ptr<Shape> makeQuadric(const rib::Request& request, const state::Att
                                    const rib::DiagnosticSink& sink) {
   std::unique_ptr<QuadricSurface> surface = makeQuadricSurface(request);
   if (!surface) {
-    if (sink) {
-      rib::Diagnostic d;
-      d.code = rib::ErrorCode::Bug;
-      d.where = request.where;
-      d.request = std::string(request.name());
-      d.message = "not a quadric";
-      sink(d);
-    }
+    rib::report(sink, request, rib::ErrorCode::Bug, rib::Severity::Error, "not a quadric");
     return nullptr;
   }
   return std::make_unique<Quadric>(std::move(surface),

@@ -23,16 +23,9 @@ std::vector<QuadricVariable> readQuadricVariables(const rib::Request& request, i
     const StorageClass c = p.decl.storageClass;
     const size_t elements = c == StorageClass::Constant || c == StorageClass::Uniform ? 1 : 4;
     if (p.size() != elements * size_t(var.components)) {
-      if (sink) {
-        rib::Diagnostic d;
-        d.code = rib::ErrorCode::Consistency;
-        d.severity = rib::Severity::Warning;
-        d.where = request.where;
-        d.request = std::string(request.name());
-        d.message = "\"" + p.token + "\" has " + std::to_string(p.size()) + " values where a quadric needs " +
-                    std::to_string(elements * size_t(var.components)) + "; ignored";
-        sink(d);
-      }
+      rib::report(sink, request, rib::ErrorCode::Consistency, rib::Severity::Warning,
+                  "\"" + p.token + "\" has " + std::to_string(p.size()) + " values where a quadric needs " +
+                      std::to_string(elements * size_t(var.components)) + "; ignored");
       continue;
     }
     if (const rib::FloatArray* f = p.floats())

@@ -14,15 +14,7 @@ std::unique_ptr<Shape> makeShape(const rib::Request& request, const state::Attri
       return makePolygonMesh(request, attributes, sink);
     default: break;
   }
-  if (sink) {
-    rib::Diagnostic d;
-    d.code = rib::ErrorCode::Unimplement;
-    d.severity = rib::Severity::Warning;
-    d.where = request.where;
-    d.request = std::string(request.name());
-    d.message = "this primitive is not rendered yet; skipped";
-    sink(d);
-  }
+  rib::report(sink, request, rib::ErrorCode::Unimplement, rib::Severity::Warning, "this primitive is not rendered yet; skipped");
   return nullptr;
 }
 

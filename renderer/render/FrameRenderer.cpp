@@ -17,13 +17,8 @@
 namespace ribfarm::render {
 namespace {
 
-void report(const rib::DiagnosticSink& sink, rib::ErrorCode code, std::string request, std::string message) {
-  if (!sink) return;
-  rib::Diagnostic d;
-  d.code = code;
-  d.request = std::move(request);
-  d.message = std::move(message);
-  sink(d);
+void report(const rib::DiagnosticSink& sink, rib::ErrorCode code, std::string_view request, std::string message) {
+  rib::report(sink, {}, request, code, rib::Severity::Error, std::move(message));
 }
 
 // Owns the Embree device for one frame's render.

@@ -14,14 +14,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-void report(const rib::DiagnosticSink& sink, rib::Severity severity, rib::ErrorCode code, const std::string& message) {
-  if (!sink) return;
-  rib::Diagnostic d;
-  d.code = code;
-  d.severity = severity;
-  d.request = "Display";
-  d.message = message;
-  sink(d);
+void report(const rib::DiagnosticSink& sink, rib::Severity severity, rib::ErrorCode code, std::string message) {
+  rib::report(sink, {}, "Display", code, severity, std::move(message));
 }
 
 std::string extensionFor(const std::string& type) {

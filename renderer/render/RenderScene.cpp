@@ -3,15 +3,8 @@
 namespace ribfarm::render {
 namespace {
 
-void warn(const rib::DiagnosticSink& sink, const rib::SourceLocation& where, std::string request, std::string message) {
-  if (!sink) return;
-  rib::Diagnostic d;
-  d.code = rib::ErrorCode::NoShader;
-  d.severity = rib::Severity::Warning;
-  d.where = where;
-  d.request = std::move(request);
-  d.message = std::move(message);
-  sink(d);
+void warn(const rib::DiagnosticSink& sink, const rib::SourceLocation& where, std::string_view request, std::string message) {
+  rib::report(sink, where, request, rib::ErrorCode::NoShader, rib::Severity::Warning, std::move(message));
 }
 
 double determinant3(const state::Matrix4& m) {

@@ -67,4 +67,20 @@ std::string Diagnostic::format() const {
   return out;
 }
 
+void report(const DiagnosticSink& sink, const SourceLocation& where, std::string_view request, ErrorCode code,
+            Severity severity, std::string message) {
+  if (!sink) return;
+  Diagnostic d;
+  d.code = code;
+  d.severity = severity;
+  d.where = where;
+  d.request = std::string(request);
+  d.message = std::move(message);
+  sink(d);
+}
+
+void report(const DiagnosticSink& sink, const Request& about, ErrorCode code, Severity severity, std::string message) {
+  report(sink, about.where, about.name(), code, severity, std::move(message));
+}
+
 }  // namespace ribfarm::rib

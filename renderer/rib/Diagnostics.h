@@ -37,4 +37,11 @@ struct Diagnostic {
 
 using DiagnosticSink = std::function<void(const Diagnostic&)>;
 
+// Sends a diagnostic to `sink`, when there is one. `where` may be empty for a diagnostic
+// about a whole frame (a light, a display), which then prints without a stream position.
+void report(const DiagnosticSink& sink, const SourceLocation& where, std::string_view request, ErrorCode code,
+            Severity severity, std::string message);
+// About a request: its file, line and name.
+void report(const DiagnosticSink& sink, const Request& about, ErrorCode code, Severity severity, std::string message);
+
 }  // namespace ribfarm::rib
