@@ -122,13 +122,9 @@ TEST(Malformed, StringLimitIsEnforced) {
 }
 
 TEST(Malformed, TruncatedGzipIsReported) {
-  std::string path = ::testing::TempDir() + "/truncated.rib.gz";
-  gzFile f = gzopen(path.c_str(), "wb");
   std::string text;
   for (int k = 0; k < 2000; ++k) text += "Sphere 1 -1 1 " + std::to_string(k) + "\n";
-  gzwrite(f, text.data(), unsigned(text.size()));
-  gzclose(f);
-  std::string gz = testing::readFileBytes(path);
+  std::string gz = testing::gzipBytes(text);
   auto p = parse(gz.substr(0, gz.size() / 2), 100, "cut.rib.gz");
   EXPECT_FALSE(p.ok);
   ASSERT_FALSE(p.diagnostics.empty());

@@ -164,14 +164,7 @@ TEST(Reader, EmitsRequestsIncrementally) {
   EXPECT_TRUE(reader.finish());
 }
 
-// Compresses with zlib's gz file API (standard gzip files, independent of RibWriter).
-std::string gzipped(const std::string& plain) {
-  std::string path = ::testing::TempDir() + "/reader_test.rib.gz";
-  gzFile f = gzopen(path.c_str(), "wb9");
-  gzwrite(f, plain.data(), unsigned(plain.size()));
-  gzclose(f);
-  return testing::readFileBytes(path);
-}
+std::string gzipped(const std::string& plain) { return testing::gzipBytes(plain); }
 
 TEST(Reader, GzipIsDetectedFromTheBytes) {
   std::string gz = gzipped("WorldBegin\nSphere 1 -1 1 360\nWorldEnd\n");

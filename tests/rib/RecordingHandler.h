@@ -1,5 +1,7 @@
 #pragma once
 // Test helpers: a handler that keeps every request and comment, and one-call parsing of text.
+#include <zlib.h>
+
 #include <string>
 #include <vector>
 
@@ -40,6 +42,22 @@ inline Parsed parse(std::string_view bytes, size_t chunk = 0, std::string name =
   out.ok = reader.finish();
   out.requests = std::move(h.requests);
   out.comments = std::move(h.comments);
+  return out;
+}
+
+// A standard gzip stream of `plain`, made in memory with zlib (not through RibWriter), so
+// tests running in parallel share no files.
+inline std::string gzipBytes(std::string_view plain) {
+  z_stream z{};
+  deflateInit2(&z, 9, Z_DEFLATED, 15 + 16, 8, Z_DEFAULT_STRATEGY);
+  std::string out(deflateBound(&z, uLong(plain.size())) + 32, '\0');
+  z.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(plain.data()));
+  z.avail_in = uInt(plain.size());
+  z.next_out = reinterpret_cast<Bytef*>(out.data());
+  z.avail_out = uInt(out.size());
+  deflate(&z, Z_FINISH);
+  out.resize(z.total_out);
+  deflateEnd(&z);
   return out;
 }
 

@@ -1,6 +1,7 @@
 // The ribtool command as a user runs it: exit status and output text.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -29,8 +30,13 @@ CommandResult ribtool(const std::string& args) {
   return r;
 }
 
+// A path of this test process's own: test binaries run in parallel and share TempDir().
+std::string scratch(const std::string& name) {
+  return ::testing::TempDir() + "/ribtool_" + std::to_string(getpid()) + "_" + name;
+}
+
 std::string tempFile(const std::string& name, const std::string& content) {
-  std::string path = ::testing::TempDir() + "/" + name;
+  std::string path = scratch(name);
   std::ofstream(path, std::ios::binary) << content;
   return path;
 }
@@ -72,8 +78,8 @@ TEST(Ribtool, CheckReportsAMissingFile) {
 
 TEST(Ribtool, CatConvertsBetweenEncodings) {
   std::string src = RIBFARM_SOURCE_DIR "/scenes/corpus/exporter_style.rib";
-  std::string bin = ::testing::TempDir() + "/exporter.ribz";
-  std::string back = ::testing::TempDir() + "/exporter.back.rib";
+  std::string bin = scratch("exporter.ribz");
+  std::string back = scratch("exporter.back.rib");
   ASSERT_EQ(ribtool("cat --binary --gzip -o " + bin + " " + src).status, 0);
   ASSERT_EQ(ribtool("cat --ascii -o " + back + " " + bin).status, 0);
   auto a = testing::parse(testing::readFileBytes(src));
@@ -98,7 +104,7 @@ TEST(Ribtool, FramesListsReferences) {
 }
 
 TEST(Ribtool, SplitWritesSelfContainedFrames) {
-  std::string dir = ::testing::TempDir() + "/split";
+  std::string dir = scratch("split");
   fs::remove_all(dir);
   CommandResult r = ribtool("split " RIBFARM_SOURCE_DIR "/scenes/corpus/multi_frame.rib -o " + dir);
   EXPECT_EQ(r.status, 0) << r.output;
