@@ -72,7 +72,7 @@ struct Grid {
 
 // The same rays through a bare Embree triangle mesh of the same quads, one thread.
 double bareEmbreeRaysPerSecond(const Grid& g, const state::FrameScene& frame, int res, size_t* hits) {
-  RTCDevice device = rtcNewDevice("threads=1");
+  RTCDevice device = rtcNewDevice(nullptr);
   RTCScene scene = rtcNewScene(device);
   RTCGeometry geom = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
   auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), g.P.size() / 3));

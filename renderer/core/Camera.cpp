@@ -61,6 +61,7 @@ Ray Camera::generate(float rx, float ry, float lensU, float lensV) const {
   ray.direction = transformVector(cameraToWorld_, direction);
   ray.tnear = nearClip_ / dz;
   ray.tfar = std::fmin(farClip_ / dz, 1e30f);
+  ray.depthPerT = dz;  // the origin lies on the z = 0 plane of camera space
   return ray;
 }
 

@@ -14,6 +14,7 @@ struct Ray {
   Vec3f origin, direction;
   float tnear = 0, tfar = 0;
   float time = 0;
+  float depthPerT = 1;  // camera-space z gained per unit of t (the camera is affine)
 };
 
 class Camera {
@@ -23,8 +24,7 @@ class Camera {
 
   // The world-space ray through raster position (rx, ry); lensU/V in [0,1) for depth of field.
   Ray generate(float rx, float ry, float lensU, float lensV) const;
-  // Camera-space depth of a world point (the z a "z" display writes).
-  float depth(Vec3f worldPoint) const { return transformPoint(worldToCamera_, worldPoint).z; }
+  bool hasDepthOfField() const { return lensRadius_ > 0; }
 
  private:
   state::Matrix4 cameraToWorld_, worldToCamera_;

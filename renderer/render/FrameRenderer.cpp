@@ -80,6 +80,7 @@ std::optional<RenderedImage> renderFrame(const state::FrameScene& frame, const R
   const int reachX = std::max(0, int(std::ceil(filter->xRadius() - 0.5f)));
   const int reachY = std::max(0, int(std::ceil(filter->yRadius() - 0.5f)));
   const float shutterOpen = o.shutterOpen, shutterClose = o.shutterClose;
+  const bool lens = camera->hasDepthOfField(), moving = shutterClose > shutterOpen;
   std::atomic<uint64_t> cameraRays{0}, shadowRays{0}, shadingPoints{0}, samples{0};
 
   auto renderBucket = [&](int bx0, int bx1, int by0, int by1) {
@@ -95,12 +96,14 @@ std::optional<RenderedImage> renderFrame(const state::FrameScene& frame, const R
           uint64_t seed = SampleKey{frame.frameNumber, px, py, uint32_t(k)}.seed();
           float rx = float(px) + (float(k % xs) + sample1D(seed, kPixelX)) / float(xs);
           float ry = float(py) + (float(k / xs) + sample1D(seed, kPixelY)) / float(ys);
-          Ray ray = camera->generate(rx, ry, sample1D(seed, kLensU), sample1D(seed, kLensV));
-          ray.time = shutterOpen + (shutterClose - shutterOpen) * sample1D(seed, kTime);
+          // Lens and time samples only when the scene has depth of field or an open shutter.
+          Ray ray = lens ? camera->generate(rx, ry, sample1D(seed, kLensU), sample1D(seed, kLensV))
+                         : camera->generate(rx, ry, 0, 0);
+          ray.time = shutterOpen + (moving ? (shutterClose - shutterOpen) * sample1D(seed, kTime) : 0.f);
           CameraSample& cs = buffer[(size_t(py - sy0) * size_t(sw) + size_t(px - sx0)) * size_t(perPixel) + size_t(k)];
           cs.x = rx;
           cs.y = ry;
-          cs.value = traceCameraRay(scene, *camera, ray, counters);
+          cs.value = traceCameraRay(scene, ray, counters);
         }
     for (int y = by0; y < by1; ++y)
       for (int x = bx0; x < bx1; ++x) {

@@ -64,7 +64,7 @@ bool inShadow(const RenderScene& scene, Vec3f P, const LightSample& s, float tim
 
 }  // namespace
 
-RaySample traceCameraRay(const RenderScene& scene, const Camera& camera, Ray ray, TraceCounters& counters) {
+RaySample traceCameraRay(const RenderScene& scene, Ray ray, TraceCounters& counters) {
   RaySample out;
   out.depth = std::numeric_limits<float>::infinity();
   Vec3f opacity;  // accumulated, per channel
@@ -90,7 +90,7 @@ RaySample traceCameraRay(const RenderScene& scene, const Camera& camera, Ray ray
     float t = rh.ray.tfar;
     ray.tnear = t + std::fmax(1e-5f * t, 1e-6f);
     if (object.oneSided && dot(s.Ng, unitDir) > 0) continue;
-    if (!std::isfinite(out.depth)) out.depth = camera.depth(s.P);
+    if (!std::isfinite(out.depth)) out.depth = t * ray.depthPerT;
     if (object.matte) break;  // a holdout: hides what is behind it and adds nothing
 
     ShadingGlobals g;

@@ -20,6 +20,6 @@ struct TraceCounters {
   uint64_t shadingPoints = 0;
 };
 
-RaySample traceCameraRay(const RenderScene& scene, const Camera& camera, Ray ray, TraceCounters& counters);
+RaySample traceCameraRay(const RenderScene& scene, Ray ray, TraceCounters& counters);
 
 }  // namespace ribfarm::render
