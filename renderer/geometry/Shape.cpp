@@ -12,6 +12,7 @@ std::unique_ptr<Shape> makeShape(const rib::Request& request, const state::Attri
     case RequestId::Polygon: case RequestId::GeneralPolygon: case RequestId::PointsPolygons:
     case RequestId::PointsGeneralPolygons:
       return makePolygonMesh(request, attributes, sink);
+    case RequestId::Points: return makePoints(request, attributes, sink);
     default: break;
   }
   rib::report(sink, request, rib::ErrorCode::Unimplement, rib::Severity::Warning, "this primitive is not rendered yet; skipped");

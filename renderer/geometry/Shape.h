@@ -47,5 +47,7 @@ std::unique_ptr<Shape> makeQuadric(const rib::Request& request, const state::Att
                                    const rib::DiagnosticSink& sink);
 std::unique_ptr<Shape> makePolygonMesh(const rib::Request& request, const state::Attributes& attributes,
                                        const rib::DiagnosticSink& sink);
+std::unique_ptr<Shape> makePoints(const rib::Request& request, const state::Attributes& attributes,
+                                  const rib::DiagnosticSink& sink);
 
 }  // namespace ribfarm::render

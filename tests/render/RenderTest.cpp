@@ -33,6 +33,18 @@ TEST(Render, OrthographicSphereCoversPiRSquared) {
   EXPECT_NEAR(alphaSum(im) / expected, 1.0, 0.005);
 }
 
+TEST(Render, PointsAreDiscsOfTheirWidth) {
+  // Discs of width 1 (radius 50 pixels) and width 0.5 (radius 25), coloured per point.
+  auto im = renderOne(orthographic(400, "PixelSamples 2 2\nPixelFilter \"box\" 1 1\n",
+                                   "Surface \"constant\"\nPoints \"P\" [-1 0 0 1 0 0] \"width\" [1 0.5] \"Cs\" [1 0 0 0 1 0]\n"));
+  ASSERT_EQ(im.width, 400);
+  double expected = std::numbers::pi * (50.0 * 50.0 + 25.0 * 25.0);
+  EXPECT_NEAR(alphaSum(im) / expected, 1.0, 0.01);
+  EXPECT_FLOAT_EQ(pixel(im, 100, 200, 0), 1.f);  // centre of the red disc at x = -1
+  EXPECT_FLOAT_EQ(pixel(im, 300, 200, 1), 1.f);  // centre of the green one at x = +1
+  EXPECT_EQ(pixel(im, 300 + 30, 200, 3), 0.f);    // outside the smaller disc
+}
+
 TEST(Render, MatteSphereFollowsTheCosineLaw) {
   // Light along +z (from the camera toward the scene): at screen radius r on a unit sphere,
   // the normal makes cos = sqrt(1 - r^2) with the light.

@@ -1,0 +1,96 @@
+#include "PointCloud.h"
+
+#include <cmath>
+
+
+namespace ribfarm::render {
+namespace {
+
+Vec3f rgbAt(const rib::FloatArray& v, size_t index, int components) {
+  const float* c = v.data() + index * size_t(components);
+  if (components >= 3) return {c[0], c[1], c[2]};
+  return {c[0], c[0], c[0]};
+}
+
+Vec3f rgb(const std::vector<float>& c) { return c.size() >= 3 ? Vec3f{c[0], c[1], c[2]} : Vec3f{1, 1, 1}; }
+
+// Per-point colours from a varying/vertex "Cs" or "Os", or one constant/uniform value for all.
+std::vector<Vec3f> perPoint(const rib::Request& r, const char* name, size_t n, int components) {
+  const rib::Parameter* p = r.param(name);
+  if (!p || !p->floats() || components < 1) return {};
+  const rib::FloatArray& v = *p->floats();
+  std::vector<Vec3f> out(n);
+  bool each = v.size() >= n * size_t(components);
+  if (!each && v.size() < size_t(components)) return {};
+  for (size_t i = 0; i < n; ++i) out[i] = rgbAt(v, each ? i : 0, components);
+  return out;
+}
+
+}  // namespace
+
+PointCloud::PointCloud(std::vector<Vec3f> positions, std::vector<float> radii, std::vector<Vec3f> cs,
+                       std::vector<Vec3f> os, Vec3f color, Vec3f opacity)
+    : positions_(std::move(positions)), radii_(std::move(radii)), cs_(std::move(cs)), os_(std::move(os)),
+      color_(color), opacity_(opacity) {}
+
+unsigned PointCloud::attach(RTCDevice device, RTCScene scene, const state::Matrix4& toScene) {
+  // Widths are in object space: scale them by the transform's mean scale factor.
+  double det = toScene(0, 0) * (toScene(1, 1) * toScene(2, 2) - toScene(1, 2) * toScene(2, 1)) -
+               toScene(0, 1) * (toScene(1, 0) * toScene(2, 2) - toScene(1, 2) * toScene(2, 0)) +
+               toScene(0, 2) * (toScene(1, 0) * toScene(2, 1) - toScene(1, 1) * toScene(2, 0));
+  float scale = float(std::cbrt(std::fabs(det)));
+  if (!(scale > 0) || positions_.empty()) return RTC_INVALID_GEOMETRY_ID;
+  RTCGeometry geom = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_DISC_POINT);
+  auto* v = static_cast<float*>(
+      rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT4, 4 * sizeof(float), positions_.size()));
+  for (size_t i = 0; i < positions_.size(); ++i) {
+    Vec3f p = transformPoint(toScene, positions_[i]);
+    v[4 * i + 0] = p.x;
+    v[4 * i + 1] = p.y;
+    v[4 * i + 2] = p.z;
+    v[4 * i + 3] = std::fmax(radii_[i] * scale, 0.f);
+  }
+  rtcCommitGeometry(geom);
+  unsigned id = rtcAttachGeometry(scene, geom);
+  rtcReleaseGeometry(geom);
+  return id;
+}
+
+void PointCloud::surface(const HitRecord& hit, SurfaceHit& out, bool) const {
+  out.P = hit.origin + hit.direction * hit.tfar;
+  out.Ng = normalize(hit.Ng);
+  out.N = out.Ng;
+  out.u = hit.u;
+  out.v = hit.v;
+  out.s = hit.u;
+  out.t = hit.v;
+  size_t i = hit.primID;
+  out.hasCs = !cs_.empty();
+  out.hasOs = !os_.empty();
+  out.Cs = out.hasCs ? cs_[i] : color_;
+  out.Os = out.hasOs ? os_[i] : opacity_;
+}
+
+std::unique_ptr<Shape> makePoints(const rib::Request& request, const state::Attributes& attributes,
+                                  const rib::DiagnosticSink& sink) {
+  const rib::Parameter* P = request.param("P");
+  if (!P || !P->floats() || P->floats()->size() % 3 != 0) {
+    rib::report(sink, request, rib::ErrorCode::MissingData, rib::Severity::Error, "needs \"P\" with 3 values per point; skipped");
+    return nullptr;
+  }
+  const rib::FloatArray& p = *P->floats();
+  const size_t n = p.size() / 3;
+  std::vector<Vec3f> positions(n);
+  for (size_t i = 0; i < n; ++i) positions[i] = {p[3 * i], p[3 * i + 1], p[3 * i + 2]};
+  // RISpec: "width" per point, or "constantwidth", else 1; the disc's radius is half of it.
+  std::vector<float> radii(n, 0.5f);
+  if (const rib::Parameter* w = request.param("width"); w && w->floats() && w->floats()->size() >= n)
+    for (size_t i = 0; i < n; ++i) radii[i] = 0.5f * (*w->floats())[i];
+  else if (const rib::Parameter* c = request.param("constantwidth"); c && c->floats() && !c->floats()->empty())
+    radii.assign(n, 0.5f * c->floats()->front());
+  int components = int(attributes.color.size());
+  return std::make_unique<PointCloud>(std::move(positions), std::move(radii), perPoint(request, "Cs", n, components),
+                                      perPoint(request, "Os", n, components), rgb(attributes.color), rgb(attributes.opacity));
+}
+
+}  // namespace ribfarm::render

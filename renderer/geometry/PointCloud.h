@@ -1,0 +1,24 @@
+#pragma once
+// RiPoints: each point a disc facing the viewer (RISpec 5.6), as Embree disc points.
+#include <vector>
+
+#include "Shape.h"
+
+namespace ribfarm::render {
+
+class PointCloud final : public Shape {
+ public:
+  // Positions in object space, one radius per point; Cs/Os per point when given.
+  PointCloud(std::vector<Vec3f> positions, std::vector<float> radii, std::vector<Vec3f> cs, std::vector<Vec3f> os,
+             Vec3f color, Vec3f opacity);
+  unsigned attach(RTCDevice device, RTCScene scene, const state::Matrix4& toScene) override;
+  void surface(const HitRecord& hit, SurfaceHit& out, bool wantVariables) const override;
+
+ private:
+  std::vector<Vec3f> positions_;
+  std::vector<float> radii_;
+  std::vector<Vec3f> cs_, os_;  // empty: the attribute colour and opacity
+  Vec3f color_, opacity_;
+};
+
+}  // namespace ribfarm::render
