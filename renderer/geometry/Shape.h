@@ -47,6 +47,8 @@ std::unique_ptr<Shape> makeQuadric(const rib::Request& request, const state::Att
                                    const rib::DiagnosticSink& sink);
 std::unique_ptr<Shape> makePolygonMesh(const rib::Request& request, const state::Attributes& attributes,
                                        const rib::DiagnosticSink& sink);
+std::unique_ptr<Shape> makePatchMesh(const rib::Request& request, const state::Attributes& attributes,
+                                     const rib::DiagnosticSink& sink);
 std::unique_ptr<Shape> makePoints(const rib::Request& request, const state::Attributes& attributes,
                                   const rib::DiagnosticSink& sink);
 

@@ -45,6 +45,46 @@ TEST(Render, PointsAreDiscsOfTheirWidth) {
   EXPECT_EQ(pixel(im, 300 + 30, 200, 3), 0.f);    // outside the smaller disc
 }
 
+// Control points of a flat 4x4 grid at x, y in {-1, -1/3, 1/3, 1}.
+std::string flatGrid() {
+  std::string p = "\"P\" [";
+  for (int j = 0; j < 4; ++j)
+    for (int i = 0; i < 4; ++i) p += std::to_string(-1 + 2.0 * i / 3) + " " + std::to_string(-1 + 2.0 * j / 3) + " 0 ";
+  return p + "]";
+}
+
+TEST(Render, PatchesCoverWhatTheirBasisSpans) {
+  const std::string opts = "PixelSamples 2 2\nPixelFilter \"box\" 1 1\n";
+  // A bilinear unit square: 100 x 100 pixels.
+  auto bilinear = renderOne(orthographic(400, opts, "Surface \"constant\"\nPatch \"bilinear\" \"P\" [0 0 0 1 0 0 0 1 0 1 1 0]\n"));
+  EXPECT_NEAR(alphaSum(bilinear) / 1e4, 1.0, 0.005);
+  // Bezier interpolates its corners: the whole 2 x 2 square, 200 x 200 pixels.
+  auto bezier = renderOne(orthographic(400, opts, "Surface \"constant\"\nPatch \"bicubic\" " + flatGrid() + "\n"));
+  EXPECT_NEAR(alphaSum(bezier) / 4e4, 1.0, 0.005);
+  // A uniform b-spline over evenly spaced points spans only the middle third: 66.7 x 66.7.
+  auto bspline = renderOne(orthographic(400, opts, "Basis \"b-spline\" 1 \"b-spline\" 1\nSurface \"constant\"\nPatch \"bicubic\" " + flatGrid() + "\n"));
+  EXPECT_NEAR(alphaSum(bspline) / (200.0 / 3 * 200.0 / 3), 1.0, 0.01);
+  // Periodic in u, the 4 points make 4 segments closing the loop; their ends lie at
+  // x = -1/3, 1/3, 5/9, -5/9, so the surface covers at least [-5/9, 5/9] in x.
+  auto periodic = renderOne(orthographic(400, opts,
+                                         "Basis \"b-spline\" 1 \"b-spline\" 1\nSurface \"constant\"\n"
+                                         "PatchMesh \"bicubic\" 4 \"periodic\" 4 \"nonperiodic\" " + flatGrid() + "\n"));
+  EXPECT_GT(alphaSum(periodic), 0.99 * (10.0 / 9 * 100) * (200.0 / 3));
+  EXPECT_EQ(pixel(periodic, 150, 200, 3), 1.f);  // x = -0.5: reached only by the wrapping segments
+  EXPECT_EQ(pixel(bspline, 150, 200, 3), 0.f);
+}
+
+TEST(Render, PatchVaryingColourIsBilinear) {
+  auto im = renderOne(orthographic(400, "PixelSamples 1 1\nPixelFilter \"box\" 1 1\n",
+                                   "Surface \"constant\"\nPatch \"bilinear\" \"P\" [-2 -2 0 2 -2 0 -2 2 0 2 2 0] "
+                                   "\"Cs\" [0 0 0 1 0 0 0 1 0 1 1 0]\n"));
+  ASSERT_EQ(im.width, 400);
+  // Red follows u (screen x), green follows v (screen y, up), each from 0 to 1.
+  EXPECT_NEAR(pixel(im, 100, 200, 0), 0.25, 0.01);
+  EXPECT_NEAR(pixel(im, 300, 200, 0), 0.75, 0.01);
+  EXPECT_NEAR(pixel(im, 200, 100, 1), 0.75, 0.01);
+}
+
 TEST(Render, MatteSphereFollowsTheCosineLaw) {
   // Light along +z (from the camera toward the scene): at screen radius r on a unit sphere,
   // the normal makes cos = sqrt(1 - r^2) with the light.
