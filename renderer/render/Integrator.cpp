@@ -55,7 +55,7 @@ bool inShadow(const RenderScene& scene, Vec3f P, const LightSample& s, float tim
     RTCRayHit rh = makeRayHit(P, dir, tnear, tfar, time);
     rtcIntersect1(scene.embree(), &context, &rh);
     if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return false;
-    if (scene.object(rh.hit.geomID).castsShadows) return true;
+    if (scene.object(scene.instance(rh.hit.instID[0]), rh.hit.geomID).castsShadows) return true;
     tnear = rh.ray.tfar + std::fmax(1e-5f * rh.ray.tfar, 1e-6f);
     ++counters.shadowRays;
   }
@@ -78,10 +78,22 @@ RaySample traceCameraRay(const RenderScene& scene, Ray ray, TraceCounters& count
     ++counters.cameraRays;
     if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) break;
 
-    const SceneObject& object = scene.object(rh.hit.geomID);
+    const SceneInstance* instance = scene.instance(rh.hit.instID[0]);
+    const SceneObject& object = scene.object(instance, rh.hit.geomID);
     HitRecord hit{rh.hit.primID, rh.hit.u, rh.hit.v, {rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z}, ray.origin, ray.direction, rh.ray.tfar};
+    if (instance) {  // the shape lives in its definition's space: hand it the ray there
+      hit.origin = transformPoint(instance->toObject, ray.origin);
+      hit.direction = transformVector(instance->toObject, ray.direction);
+    }
     SurfaceHit s;
     object.shape->surface(hit, s, false);
+    if (instance) {
+      s.P = transformPoint(instance->toWorld, s.P);
+      s.Ng = normalize(transformNormal(instance->toObject, s.Ng));
+      s.N = normalize(transformNormal(instance->toObject, s.N));
+      s.dPdu = transformVector(instance->toWorld, s.dPdu);
+      s.dPdv = transformVector(instance->toWorld, s.dPdv);
+    }
     if (object.flipNormals) {
       s.Ng = -s.Ng;
       s.N = -s.N;

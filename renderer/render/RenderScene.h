@@ -1,6 +1,8 @@
 #pragma once
-// One frame's scene as the renderer uses it: the Embree scene of every primitive, the lights
-// bound once, and for each Embree geometry what shades it.
+// One frame's scene as the renderer uses it: the Embree scene of every primitive, object
+// definitions built once as Embree scenes and placed by each ObjectInstance (Embree allows one
+// level of instancing, which is all RIB needs once nested definitions are flattened), the
+// lights bound once, and for each Embree geometry what shades it.
 #include <embree3/rtcore.h>
 
 #include <map>
@@ -23,7 +25,7 @@ struct SceneLight {
 
 // What the integrator needs about the primitive behind a geometry id.
 struct SceneObject {
-  std::unique_ptr<Shape> shape;
+  const Shape* shape = nullptr;
   const state::Attributes* attributes = nullptr;
   const SurfaceShader* surface = nullptr;
   std::vector<const SceneLight*> lights;
@@ -34,6 +36,12 @@ struct SceneObject {
   bool castsShadows = true;  // Attribute "render" "casts_shadows": anything but "none"
 };
 
+// An ObjectInstance: where it puts its definition, and what shades each of its primitives.
+struct SceneInstance {
+  state::Matrix4 toWorld, toObject;              // instance space <-> world
+  std::vector<std::unique_ptr<SceneObject>> objects;  // by geometry id in the definition's scene
+};
+
 class RenderScene {
  public:
   RenderScene(RTCDevice device, const state::FrameScene& frame, const rib::DiagnosticSink& sink);
@@ -42,17 +50,37 @@ class RenderScene {
   RenderScene& operator=(const RenderScene&) = delete;
 
   RTCScene embree() const { return scene_; }
-  const SceneObject& object(unsigned geomID) const { return *objects_[geomID]; }
+  // The instance an Embree hit went through (instID[0]), or nullptr for a direct hit.
+  const SceneInstance* instance(unsigned instID) const {
+    return instID < instances_.size() ? instances_[instID].get() : nullptr;
+  }
+  // What was hit: geomID within the instance's definition when `instance` is not null.
+  const SceneObject& object(const SceneInstance* instance, unsigned geomID) const {
+    return instance ? *instance->objects[geomID] : *objects_[geomID];
+  }
   bool anyTransparent() const { return anyTransparent_; }
   // True when every object casts shadows, so a shadow ray may stop at any hit.
   bool allCastShadows() const { return allCastShadows_; }
-  size_t objectCount() const { return objects_.size(); }
 
  private:
+  // One object definition as an Embree scene, shared by all its instances.
+  struct Definition {
+    RTCScene scene = nullptr;
+    std::vector<std::unique_ptr<Shape>> shapes;  // by geometry id
+    std::vector<size_t> primitive;               // by geometry id: the definition's primitive
+  };
+
+  std::unique_ptr<SceneObject> bind(const Shape* shape, const rib::Request& request, const state::Attributes& a,
+                                    const state::Matrix4& objectToCamera, const rib::DiagnosticSink& sink);
+  Definition& definition(RTCDevice device, const state::Instance& instance, const rib::DiagnosticSink& sink);
+
   RTCScene scene_ = nullptr;
-  std::vector<SceneLight> lights_;                                     // per FrameScene light
+  std::vector<SceneLight> lights_;                                               // per FrameScene light
   std::map<const state::Attributes*, std::unique_ptr<SurfaceShader>> surfaces_;  // per snapshot
-  std::vector<std::unique_ptr<SceneObject>> objects_;                  // indexed by geometry id
+  std::vector<std::unique_ptr<Shape>> shapes_;                                   // the frame's own primitives
+  std::vector<std::unique_ptr<SceneObject>> objects_;                            // by geometry id
+  std::map<const state::ObjectDefinition*, Definition> definitions_;
+  std::vector<std::unique_ptr<SceneInstance>> instances_;                        // by geometry id
   bool anyTransparent_ = false;
   bool allCastShadows_ = true;
 };

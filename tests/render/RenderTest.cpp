@@ -85,6 +85,37 @@ TEST(Render, PatchVaryingColourIsBilinear) {
   EXPECT_NEAR(pixel(im, 200, 100, 1), 0.75, 0.01);
 }
 
+TEST(Render, ObjectInstancesPlaceTheirDefinitionWithTheirOwnAttributes) {
+  // One definition (a unit sphere scaled by half) placed twice, each instance with its own
+  // colour; the second instance is scaled by 2.
+  auto im = renderOne(orthographic(400, "PixelSamples 2 2\nPixelFilter \"box\" 1 1\n",
+                                   "Surface \"constant\"\n"
+                                   "ObjectBegin \"blob\"\n  Scale 0.5 0.5 0.5\n  Sphere 1 -1 1 360\nObjectEnd\n"
+                                   "AttributeBegin\n  Translate -1 0 0\n  Color [1 0 0]\n  ObjectInstance \"blob\"\nAttributeEnd\n"
+                                   "AttributeBegin\n  Translate 1 0 0\n  Scale 2 2 2\n  Color [0 1 0]\n  ObjectInstance \"blob\"\nAttributeEnd\n"));
+  ASSERT_EQ(im.width, 400);
+  // Radii 0.5 and 1 units: pi (50^2 + 100^2) pixels.
+  EXPECT_NEAR(alphaSum(im) / (std::numbers::pi * (2500.0 + 10000.0)), 1.0, 0.005);
+  EXPECT_FLOAT_EQ(pixel(im, 100, 200, 0), 1.f);  // the red instance at x = -1
+  EXPECT_FLOAT_EQ(pixel(im, 100, 200, 1), 0.f);
+  EXPECT_FLOAT_EQ(pixel(im, 300, 200, 1), 1.f);  // the green one at x = +1
+}
+
+TEST(Render, InstancedMeshesAreShadedInWorldSpace) {
+  // A unit square in a definition, instanced rotated by 90 degrees about z and moved: same
+  // coverage, and a matte surface lit along +z stays fully lit (normals carried to world).
+  auto im = renderOne(orthographic(400, "PixelSamples 2 2\nPixelFilter \"box\" 1 1\n",
+                                   "LightSource \"distantlight\" 1 \"from\" [0 0 0] \"to\" [0 0 1]\n"
+                                   "Surface \"matte\" \"Ka\" 0 \"Kd\" 1\n"
+                                   "ObjectBegin 7\n  Polygon \"P\" [0 0 0 1 0 0 1 1 0 0 1 0]\nObjectEnd\n"
+                                   "Translate 0.5 -0.5 0\nRotate 90 0 0 1\nObjectInstance 7\n"));
+  ASSERT_EQ(im.width, 400);
+  EXPECT_NEAR(alphaSum(im) / 1e4, 1.0, 0.005);
+  // Rotated about its corner at (0.5, -0.5): it covers x in [-0.5, 0.5], y in [-0.5, 0.5].
+  EXPECT_NEAR(pixel(im, 200, 200, 0), 1.f, 1e-5f);
+  EXPECT_EQ(pixel(im, 260, 200, 3), 0.f);
+}
+
 TEST(Render, MatteSphereFollowsTheCosineLaw) {
   // Light along +z (from the camera toward the scene): at screen radius r on a unit sphere,
   // the normal makes cos = sqrt(1 - r^2) with the light.
