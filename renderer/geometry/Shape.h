@@ -49,6 +49,8 @@ std::unique_ptr<Shape> makePolygonMesh(const rib::Request& request, const state:
                                        const rib::DiagnosticSink& sink);
 std::unique_ptr<Shape> makePatchMesh(const rib::Request& request, const state::Attributes& attributes,
                                      const rib::DiagnosticSink& sink);
+std::unique_ptr<Shape> makeSubdivisionMesh(const rib::Request& request, const state::Attributes& attributes,
+                                           const rib::DiagnosticSink& sink);
 std::unique_ptr<Shape> makePoints(const rib::Request& request, const state::Attributes& attributes,
                                   const rib::DiagnosticSink& sink);
 

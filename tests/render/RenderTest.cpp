@@ -116,6 +116,42 @@ TEST(Render, InstancedMeshesAreShadedInWorldSpace) {
   EXPECT_EQ(pixel(im, 260, 200, 3), 0.f);
 }
 
+// A cube of side 2 centred on the origin as a SubdivisionMesh, with optional tags.
+std::string subdivisionCube(const std::string& tags) {
+  return "SubdivisionMesh \"catmull-clark\" [4 4 4 4 4 4] [0 1 3 2 2 3 5 4 4 5 7 6 6 7 1 0 1 7 5 3 6 0 2 4] " + tags +
+         " \"P\" [-1 -1 -1 1 -1 -1 -1 1 -1 1 1 -1 -1 1 1 1 1 1 -1 -1 1 1 -1 1]\n";
+}
+
+TEST(Render, SubdivisionCreasesAndBoundaries) {
+  const std::string opts = "PixelSamples 2 2\nPixelFilter \"box\" 1 1\n";
+  // Smooth: the limit surface lies well inside the cube's 2 x 2 silhouette.
+  auto smooth = renderOne(orthographic(400, opts, "Surface \"constant\"\n" + subdivisionCube("")));
+  double smoothArea = alphaSum(smooth) / 1e4;
+  EXPECT_GT(smoothArea, 1.5);
+  EXPECT_LT(smoothArea, 3.6);
+  // Every edge infinitely sharp: the cube itself.
+  std::string allEdges = "[\"crease\" \"crease\" \"crease\" \"crease\" \"crease\" \"crease\"] "
+                         "[5 1 5 1 5 1 5 1 5 1 5 1] [0 1 3 2 0 2 3 5 4 2 4 5 7 6 4 6 7 1 0 6 1 7 5 3 1 6 0 2 4 6] [10 10 10 10 10 10]";
+  auto sharp = renderOne(orthographic(400, opts, "Surface \"constant\"\n" + subdivisionCube(allEdges)));
+  EXPECT_NEAR(alphaSum(sharp) / 4e4, 1.0, 0.005);
+  // A flat 2 x 2 grid of faces: without interpolateboundary every face is on the boundary and
+  // none is drawn; with it and sharp corners the whole square is; a hole removes a quarter.
+  const std::string grid = "[4 4 4 4] [0 1 4 3 1 2 5 4 3 4 7 6 4 5 8 7] ";
+  const std::string points = " \"P\" [-1 -1 0 0 -1 0 1 -1 0 -1 0 0 0 0 0 1 0 0 -1 1 0 0 1 0 1 1 0]\n";
+  auto none = renderOne(orthographic(400, opts, "Surface \"constant\"\nSubdivisionMesh \"catmull-clark\" " + grid + points));
+  EXPECT_EQ(alphaSum(none), 0.0);
+  const std::string boundary = "[\"interpolateboundary\" \"corner\"] [0 0 4 1] [0 2 6 8] [10]";
+  auto full = renderOne(orthographic(400, opts, "Surface \"constant\"\nSubdivisionMesh \"catmull-clark\" " + grid + boundary + points));
+  EXPECT_NEAR(alphaSum(full) / 4e4, 1.0, 0.005);
+  const std::string holed = "[\"interpolateboundary\" \"corner\" \"hole\"] [0 0 4 1 1 0] [0 2 6 8 3] [10]";
+  auto hole = renderOne(orthographic(400, opts, "Surface \"constant\"\nSubdivisionMesh \"catmull-clark\" " + grid + holed + points));
+  // The hole's edges become boundary too, whose limit curve pulls in a little past them.
+  EXPECT_LT(alphaSum(hole), 3e4);
+  EXPECT_GT(alphaSum(hole), 2.7e4);
+  EXPECT_EQ(pixel(hole, 250, 150, 3), 0.f);  // inside the hole (face 3: x and y in [0, 1])
+  EXPECT_EQ(pixel(hole, 150, 250, 3), 1.f);
+}
+
 TEST(Render, MatteSphereFollowsTheCosineLaw) {
   // Light along +z (from the camera toward the scene): at screen radius r on a unit sphere,
   // the normal makes cos = sqrt(1 - r^2) with the light.

@@ -1,0 +1,170 @@
+#include "SubdivisionSurface.h"
+
+#include <array>
+#include <cmath>
+#include <cstring>
+#include <limits>
+
+#include "PrimitiveCounts.h"
+
+namespace ribfarm::render {
+namespace {
+
+// RenderMan calls a crease of sharpness 10 or more infinitely sharp.
+float embreeWeight(float sharpness) {
+  return sharpness >= 10 ? std::numeric_limits<float>::infinity() : std::fmax(sharpness, 0.f);
+}
+
+template <class T>
+void setBuffer(RTCGeometry g, RTCBufferType type, unsigned slot, RTCFormat format, const std::vector<T>& data, size_t elementSize,
+               size_t count) {
+  if (count == 0) return;
+  void* dst = rtcSetNewGeometryBuffer(g, type, slot, format, elementSize, count);
+  std::memcpy(dst, data.data(), elementSize * count);
+}
+
+}  // namespace
+
+SubdivisionSurface::SubdivisionSurface(Topology topology, std::vector<Vec3f> positions, std::vector<Vec3f> vertexColors)
+    : topology_(std::move(topology)), positions_(std::move(positions)), vertexColors_(std::move(vertexColors)) {}
+
+SubdivisionSurface::~SubdivisionSurface() {
+  if (geometry_) rtcReleaseGeometry(geometry_);
+}
+
+unsigned SubdivisionSurface::attach(RTCDevice device, RTCScene scene, const state::Matrix4& toScene) {
+  RTCGeometry g = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_SUBDIVISION);
+  // Vertices padded to 16 bytes with every lane set: the subdivision kernels load and check
+  // all four floats, and an uninitialised pad can read as NaN.
+  std::vector<std::array<float, 4>> world(positions_.size());
+  for (size_t i = 0; i < positions_.size(); ++i) {
+    Vec3f w = transformPoint(toScene, positions_[i]);
+    world[i] = {w.x, w.y, w.z, 0.f};
+  }
+  setBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, world, sizeof(world[0]), world.size());
+  setBuffer(g, RTC_BUFFER_TYPE_FACE, 0, RTC_FORMAT_UINT, topology_.faces, sizeof(unsigned), topology_.faces.size());
+  setBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT, topology_.indices, sizeof(unsigned), topology_.indices.size());
+  setBuffer(g, RTC_BUFFER_TYPE_EDGE_CREASE_INDEX, 0, RTC_FORMAT_UINT2, topology_.creaseEdges, 2 * sizeof(unsigned),
+            topology_.creaseWeights.size());
+  setBuffer(g, RTC_BUFFER_TYPE_EDGE_CREASE_WEIGHT, 0, RTC_FORMAT_FLOAT, topology_.creaseWeights, sizeof(float),
+            topology_.creaseWeights.size());
+  setBuffer(g, RTC_BUFFER_TYPE_VERTEX_CREASE_INDEX, 0, RTC_FORMAT_UINT, topology_.cornerVertices, sizeof(unsigned),
+            topology_.cornerVertices.size());
+  setBuffer(g, RTC_BUFFER_TYPE_VERTEX_CREASE_WEIGHT, 0, RTC_FORMAT_FLOAT, topology_.cornerWeights, sizeof(float),
+            topology_.cornerWeights.size());
+  setBuffer(g, RTC_BUFFER_TYPE_HOLE, 0, RTC_FORMAT_UINT, topology_.holes, sizeof(unsigned), topology_.holes.size());
+  if (!vertexColors_.empty()) {
+    std::vector<std::array<float, 4>> colors(vertexColors_.size());
+    for (size_t i = 0; i < colors.size(); ++i) colors[i] = {vertexColors_[i].x, vertexColors_[i].y, vertexColors_[i].z, 0.f};
+    rtcSetGeometryVertexAttributeCount(g, 1);
+    setBuffer(g, RTC_BUFFER_TYPE_VERTEX_ATTRIBUTE, 0, RTC_FORMAT_FLOAT3, colors, sizeof(colors[0]), colors.size());
+  }
+  // Without "interpolateboundary" RenderMan leaves the faces on the boundary out.
+  rtcSetGeometrySubdivisionMode(g, 0, topology_.interpolateBoundary ? RTC_SUBDIVISION_MODE_SMOOTH_BOUNDARY
+                                                                    : RTC_SUBDIVISION_MODE_NO_BOUNDARY);
+  rtcCommitGeometry(g);
+  unsigned id = rtcAttachGeometry(scene, g);
+  geometry_ = g;  // our reference, released with the shape
+  return id;
+}
+
+void SubdivisionSurface::surface(const HitRecord& hit, SurfaceHit& out, bool) const {
+  float P[3], dPdu[3], dPdv[3];
+  RTCInterpolateArguments args{};
+  args.geometry = geometry_;
+  args.primID = hit.primID;
+  args.u = hit.u;
+  args.v = hit.v;
+  args.bufferType = RTC_BUFFER_TYPE_VERTEX;
+  args.bufferSlot = 0;
+  args.P = P;
+  args.dPdu = dPdu;
+  args.dPdv = dPdv;
+  args.valueCount = 3;
+  rtcInterpolate(&args);
+  out.P = {P[0], P[1], P[2]};
+  out.dPdu = {dPdu[0], dPdu[1], dPdu[2]};
+  out.dPdv = {dPdv[0], dPdv[1], dPdv[2]};
+  Vec3f n = cross(out.dPdu, out.dPdv);
+  out.Ng = length(n) > 0 ? normalize(n) : normalize(hit.Ng);
+  out.N = out.Ng;
+  out.u = hit.u;
+  out.v = hit.v;
+  out.s = hit.u;
+  out.t = hit.v;
+  if (!vertexColors_.empty()) {
+    float c[3];
+    rtcInterpolate0(geometry_, hit.primID, hit.u, hit.v, RTC_BUFFER_TYPE_VERTEX_ATTRIBUTE, 0, c, 3);
+    out.Cs = {c[0], c[1], c[2]};
+    out.hasCs = true;
+  }
+}
+
+std::unique_ptr<Shape> makeSubdivisionMesh(const rib::Request& r, const state::Attributes& attributes,
+                                           const rib::DiagnosticSink& sink) {
+  auto fail = [&](std::string why) -> std::unique_ptr<Shape> {
+    rib::report(sink, r, rib::ErrorCode::Consistency, rib::Severity::Error, std::move(why) + "; primitive skipped");
+    return nullptr;
+  };
+  std::string why;
+  auto counts = rib::primitiveCounts(r, {}, &why);
+  if (!counts) return fail(why);
+  if (r.s(0) != "catmull-clark")
+    rib::report(sink, r, rib::ErrorCode::Unimplement, rib::Severity::Warning,
+                "scheme \"" + r.s(0) + "\" is rendered as catmull-clark");
+  const rib::Parameter* P = r.param("P");
+  if (!P || !P->floats() || P->floats()->size() < counts->vertex * 3) return fail("needs \"P\" for every vertex");
+  SubdivisionSurface::Topology t;
+  for (int32_t n : r.ia(1)) t.faces.push_back(unsigned(n));
+  for (int32_t v : r.ia(2)) t.indices.push_back(unsigned(v));
+  if (r.args.size() >= 7) {
+    const rib::StringArray& tags = r.sa(3);
+    const rib::IntArray& nargs = r.ia(4);
+    const rib::IntArray& ints = r.ia(5);
+    const rib::FloatArray& floats = r.fa(6);
+    size_t ia = 0, fa = 0;
+    for (size_t k = 0; k < tags.size() && 2 * k + 1 < nargs.size(); ++k) {
+      size_t ni = size_t(std::max(nargs[2 * k], 0)), nf = size_t(std::max(nargs[2 * k + 1], 0));
+      if (ia + ni > ints.size() || fa + nf > floats.size()) return fail("tag arguments run past the argument arrays");
+      const std::string& tag = tags[k];
+      if (tag == "crease" && ni >= 2) {
+        for (size_t e = 0; e + 1 < ni; ++e) {
+          t.creaseEdges.insert(t.creaseEdges.end(), {unsigned(ints[ia + e]), unsigned(ints[ia + e + 1])});
+          t.creaseWeights.push_back(embreeWeight(nf ? floats[fa + std::min(e, nf - 1)] : 10));
+        }
+      } else if (tag == "corner") {
+        for (size_t e = 0; e < ni; ++e) {
+          t.cornerVertices.push_back(unsigned(ints[ia + e]));
+          t.cornerWeights.push_back(embreeWeight(nf ? floats[fa + std::min(e, nf - 1)] : 10));
+        }
+      } else if (tag == "hole") {
+        for (size_t e = 0; e < ni; ++e) t.holes.push_back(unsigned(ints[ia + e]));
+      } else if (tag == "interpolateboundary") {
+        t.interpolateBoundary = true;
+      } else {
+        rib::report(sink, r, rib::ErrorCode::Unimplement, rib::Severity::Warning, "tag \"" + tag + "\" is ignored");
+      }
+      ia += ni;
+      fa += nf;
+    }
+  }
+  for (unsigned v : t.cornerVertices)
+    if (v >= counts->vertex) return fail("a corner names vertex " + std::to_string(v) + " of " + std::to_string(counts->vertex));
+  for (unsigned v : t.creaseEdges)
+    if (v >= counts->vertex) return fail("a crease names vertex " + std::to_string(v) + " of " + std::to_string(counts->vertex));
+  const rib::FloatArray& p = *P->floats();
+  std::vector<Vec3f> positions(counts->vertex);
+  for (size_t i = 0; i < positions.size(); ++i) positions[i] = {p[3 * i], p[3 * i + 1], p[3 * i + 2]};
+  std::vector<Vec3f> colors;
+  if (const rib::Parameter* cs = r.param("Cs"); cs && cs->floats() && attributes.color.size() == 3 &&
+                                                (cs->decl.storageClass == rib::StorageClass::Vertex ||
+                                                 cs->decl.storageClass == rib::StorageClass::Varying) &&
+                                                cs->floats()->size() >= counts->vertex * 3) {
+    const rib::FloatArray& c = *cs->floats();
+    colors.resize(counts->vertex);
+    for (size_t i = 0; i < colors.size(); ++i) colors[i] = {c[3 * i], c[3 * i + 1], c[3 * i + 2]};
+  }
+  return std::make_unique<SubdivisionSurface>(std::move(t), std::move(positions), std::move(colors));
+}
+
+}  // namespace ribfarm::render
