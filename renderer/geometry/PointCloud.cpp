@@ -45,6 +45,10 @@ unsigned PointCloud::attach(RTCDevice device, RTCScene scene, const state::Matri
       rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT4, 4 * sizeof(float), positions_.size()));
   for (size_t i = 0; i < positions_.size(); ++i) {
     Vec3f p = transformPoint(toScene, positions_[i]);
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z) || !std::isfinite(radii_[i] * scale)) {
+      rtcReleaseGeometry(geom);
+      return RTC_INVALID_GEOMETRY_ID;  // Embree must never see a non-finite point
+    }
     v[4 * i + 0] = p.x;
     v[4 * i + 1] = p.y;
     v[4 * i + 2] = p.z;

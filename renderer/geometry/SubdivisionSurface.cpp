@@ -39,6 +39,11 @@ unsigned SubdivisionSurface::attach(RTCDevice device, RTCScene scene, const stat
   std::vector<std::array<float, 4>> world(positions_.size());
   for (size_t i = 0; i < positions_.size(); ++i) {
     Vec3f w = transformPoint(toScene, positions_[i]);
+    // Embree's subdivision kernels abort on a non-finite vertex: such a mesh is not drawn.
+    if (!std::isfinite(w.x) || !std::isfinite(w.y) || !std::isfinite(w.z)) {
+      rtcReleaseGeometry(g);
+      return RTC_INVALID_GEOMETRY_ID;
+    }
     world[i] = {w.x, w.y, w.z, 0.f};
   }
   setBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, world, sizeof(world[0]), world.size());
@@ -153,6 +158,8 @@ std::unique_ptr<Shape> makeSubdivisionMesh(const rib::Request& r, const state::A
   for (unsigned v : t.creaseEdges)
     if (v >= counts->vertex) return fail("a crease names vertex " + std::to_string(v) + " of " + std::to_string(counts->vertex));
   const rib::FloatArray& p = *P->floats();
+  for (size_t i = 0; i < counts->vertex * 3; ++i)
+    if (!std::isfinite(p[i])) return fail("\"P\" has a value that is not a finite number");
   std::vector<Vec3f> positions(counts->vertex);
   for (size_t i = 0; i < positions.size(); ++i) positions[i] = {p[3 * i], p[3 * i + 1], p[3 * i + 2]};
   std::vector<Vec3f> colors;

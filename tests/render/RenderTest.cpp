@@ -152,6 +152,18 @@ TEST(Render, SubdivisionCreasesAndBoundaries) {
   EXPECT_EQ(pixel(hole, 150, 250, 3), 1.f);
 }
 
+// Non-finite numbers in geometry are refused (Embree's kernels must never see them).
+TEST(Render, NonFiniteGeometryIsSkippedNotFatal) {
+  std::vector<std::string> messages;
+  auto im = renderOne(orthographic(16, "",
+                                   "SubdivisionMesh \"catmull-clark\" [3] [0 1 2] [\"interpolateboundary\"] [0 0] [] [] \"P\" [0 0 0 1e999 0 0 0 1 0]\n"
+                                   "Points \"P\" [0 0 0 -1e999 0 0]\nPolygon \"P\" [0 0 0 1e999 0 0 0 1 0]\n"
+                                   "Translate 1e38 0 0\nScale 1e38 1 1\nPoints \"P\" [10 0 0]\nSphere 1 -1 1 360\n"),
+                      {}, &messages);
+  ASSERT_EQ(im.width, 16);
+  EXPECT_NE(::testing::PrintToString(messages).find("not a finite number"), std::string::npos);
+}
+
 TEST(Render, MatteSphereFollowsTheCosineLaw) {
   // Light along +z (from the camera toward the scene): at screen radius r on a unit sphere,
   // the normal makes cos = sqrt(1 - r^2) with the light.
