@@ -164,6 +164,26 @@ TEST(Render, NonFiniteGeometryIsSkippedNotFatal) {
   EXPECT_NE(::testing::PrintToString(messages).find("not a finite number"), std::string::npos);
 }
 
+TEST(Render, CurvesAreRibbonsOfTheirWidthInEveryBasis) {
+  const std::string opts = "PixelSamples 2 2\nPixelFilter \"box\" 1 1\n";
+  // A straight line from x = -1 to 1, width 0.2: 200 x 20 pixels, whether linear or bezier.
+  auto linear = renderOne(orthographic(400, opts, "Surface \"constant\"\nCurves \"linear\" [2] \"nonperiodic\" \"P\" [-1 0 0 1 0 0] \"constantwidth\" 0.2\n"));
+  EXPECT_NEAR(alphaSum(linear) / 4000, 1.0, 0.02);
+  auto bezier = renderOne(orthographic(400, opts, "Surface \"constant\"\nCurves \"cubic\" [4] \"nonperiodic\" \"P\" [-1 0 0 -0.3 0 0 0.3 0 0 1 0 0] \"constantwidth\" 0.2\n"));
+  EXPECT_NEAR(alphaSum(bezier) / 4000, 1.0, 0.02);
+  // A b-spline over evenly spaced points -1.5 ... 1.5 spans only x in [-0.5, 0.5].
+  auto bspline = renderOne(orthographic(400, opts, "Basis \"bezier\" 3 \"b-spline\" 1\nSurface \"constant\"\n"
+                                                   "Curves \"cubic\" [4] \"nonperiodic\" \"P\" [-1.5 0 0 -0.5 0 0 0.5 0 0 1.5 0 0] \"constantwidth\" 0.2\n"));
+  EXPECT_NEAR(alphaSum(bspline) / 2000, 1.0, 0.03);
+  // Two curves, each its own uniform colour; varying width tapering from 0.4 to 0.
+  auto two = renderOne(orthographic(400, "PixelSamples 1 1\nPixelFilter \"box\" 1 1\n",
+                                    "Surface \"constant\"\nCurves \"linear\" [2 2] \"nonperiodic\" \"P\" [-1 1 0 1 1 0 -1 -1 0 1 -1 0] "
+                                    "\"uniform color Cs\" [1 0 0 0 1 0] \"width\" [0.4 0.4 0.4 0]\n"));
+  EXPECT_FLOAT_EQ(pixel(two, 200, 100, 0), 1.f);   // the red curve at y = 1
+  EXPECT_FLOAT_EQ(pixel(two, 120, 300, 1), 1.f);   // the green one at y = -1, still wide at x = -0.8
+  EXPECT_EQ(pixel(two, 395, 310, 3), 0.f);         // ... and narrow near its end
+}
+
 TEST(Render, MatteSphereFollowsTheCosineLaw) {
   // Light along +z (from the camera toward the scene): at screen radius r on a unit sphere,
   // the normal makes cos = sqrt(1 - r^2) with the light.

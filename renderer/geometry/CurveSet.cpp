@@ -1,0 +1,127 @@
+#include "CurveSet.h"
+
+#include <cmath>
+
+#include "PrimitiveCounts.h"
+
+namespace ribfarm::render {
+namespace {
+
+// Bezier control points of the cubic [t^3 t^2 t 1] * basis * G: the inverse Bezier basis
+// applied to the power-basis coefficients.
+std::array<Vec3f, 4> toBezier(const std::array<float, 16>& basis, const std::array<Vec3f, 4>& g) {
+  Vec3f c[4];  // power-basis coefficients of t^3, t^2, t, 1
+  for (int row = 0; row < 4; ++row)
+    for (int k = 0; k < 4; ++k) c[row] += g[size_t(k)] * basis[size_t(row * 4 + k)];
+  return {c[3], c[3] + c[2] / 3, c[3] + c[2] * (2.f / 3) + c[1] / 3, c[0] + c[1] + c[2] + c[3]};
+}
+
+}  // namespace
+
+unsigned CurveSet::attach(RTCDevice device, RTCScene scene, const state::Matrix4& toScene) {
+  double det = toScene(0, 0) * (toScene(1, 1) * toScene(2, 2) - toScene(1, 2) * toScene(2, 1)) -
+               toScene(0, 1) * (toScene(1, 0) * toScene(2, 2) - toScene(1, 2) * toScene(2, 0)) +
+               toScene(0, 2) * (toScene(1, 0) * toScene(2, 1) - toScene(1, 1) * toScene(2, 0));
+  float scale = float(std::cbrt(std::fabs(det)));
+  if (!(scale > 0) || segments_.empty()) return RTC_INVALID_GEOMETRY_ID;
+  RTCGeometry g = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_FLAT_BEZIER_CURVE);
+  auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT4, 4 * sizeof(float),
+                                                        4 * segments_.size()));
+  auto* index = static_cast<unsigned*>(
+      rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT, sizeof(unsigned), segments_.size()));
+  for (size_t s = 0; s < segments_.size(); ++s) {
+    const Segment& seg = segments_[s];
+    for (int k = 0; k < 4; ++k) {
+      Vec3f p = transformPoint(toScene, seg.control[size_t(k)]);
+      // The width runs linearly along the segment: so do the Bezier radii.
+      float r = scale * (seg.radius0 + (seg.radius1 - seg.radius0) * float(k) / 3);
+      if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z) || !std::isfinite(r)) {
+        rtcReleaseGeometry(g);
+        return RTC_INVALID_GEOMETRY_ID;  // Embree must never see a non-finite vertex
+      }
+      float* out = v + 4 * (4 * s + size_t(k));
+      out[0] = p.x;
+      out[1] = p.y;
+      out[2] = p.z;
+      out[3] = std::fmax(r, 0.f);
+    }
+    index[s] = unsigned(4 * s);
+  }
+  rtcCommitGeometry(g);
+  unsigned id = rtcAttachGeometry(scene, g);
+  rtcReleaseGeometry(g);
+  return id;
+}
+
+void CurveSet::surface(const HitRecord& hit, SurfaceHit& out, bool) const {
+  out.P = hit.origin + hit.direction * hit.tfar;
+  out.Ng = normalize(hit.Ng);
+  out.N = out.Ng;
+  out.u = hit.u;
+  out.v = hit.v;
+  out.s = hit.u;
+  out.t = hit.v;
+  out.hasCs = hasCs_;
+  out.Cs = segments_[hit.primID].color;
+}
+
+std::unique_ptr<Shape> makeCurves(const rib::Request& r, const state::Attributes& attributes, const rib::DiagnosticSink& sink) {
+  auto fail = [&](std::string why) -> std::unique_ptr<Shape> {
+    rib::report(sink, r, rib::ErrorCode::Consistency, rib::Severity::Error, std::move(why) + "; primitive skipped");
+    return nullptr;
+  };
+  std::string why;
+  const state::CubicBasis& basis = attributes.vBasis;
+  auto counts = rib::primitiveCounts(r, {attributes.uBasis.step, basis.step}, &why);
+  if (!counts) return fail(why);
+  const rib::Parameter* P = r.param("P");
+  if (!P || !P->floats() || P->floats()->size() != counts->vertex * 3) return fail("needs \"P\" for every vertex");
+  const bool cubic = r.s(0) == "cubic", periodic = r.s(2) == "periodic";
+  const rib::FloatArray& p = *P->floats();
+  auto point = [&](size_t i) { return Vec3f{p[3 * i], p[3 * i + 1], p[3 * i + 2]}; };
+  // Widths: "width" per varying value, "constantwidth", or 1.
+  const rib::Parameter* width = r.param("width");
+  const bool varyingWidth = width && width->floats() && width->floats()->size() == counts->varying;
+  float constantWidth = 1;
+  if (const rib::Parameter* c = r.param("constantwidth"); c && c->floats() && !c->floats()->empty()) constantWidth = c->floats()->front();
+  const rib::Parameter* cs = r.param("Cs");
+  const bool uniformCs = cs && cs->floats() && cs->decl.storageClass == rib::StorageClass::Uniform &&
+                         cs->floats()->size() >= 3 * r.ia(1).size();
+  const bool constantCs = cs && cs->floats() && cs->decl.storageClass == rib::StorageClass::Constant && cs->floats()->size() >= 3;
+  Vec3f attributeColor = attributes.color.size() >= 3 ? Vec3f{attributes.color[0], attributes.color[1], attributes.color[2]} : Vec3f{1, 1, 1};
+
+  std::vector<CurveSet::Segment> segments;
+  size_t vertexBase = 0, varyingBase = 0;
+  for (size_t curve = 0; curve < r.ia(1).size(); ++curve) {
+    const size_t n = size_t(r.ia(1)[curve]);
+    const size_t step = cubic ? size_t(std::max(basis.step, 1)) : 1;
+    const size_t count = cubic ? (periodic ? n / step : (n - 4) / step + 1) : (periodic ? n : n - 1);
+    const size_t varyingCount = cubic ? (periodic ? count : count + 1) : n;
+    Vec3f color = attributeColor;
+    if (uniformCs) color = {(*cs->floats())[3 * curve], (*cs->floats())[3 * curve + 1], (*cs->floats())[3 * curve + 2]};
+    else if (constantCs) color = {(*cs->floats())[0], (*cs->floats())[1], (*cs->floats())[2]};
+    for (size_t k = 0; k < count; ++k) {
+      CurveSet::Segment seg;
+      if (cubic) {
+        std::array<Vec3f, 4> g;
+        for (size_t i = 0; i < 4; ++i) g[i] = point(vertexBase + (k * step + i) % n);
+        seg.control = toBezier(basis.matrix, g);
+      } else {
+        Vec3f a = point(vertexBase + k), b = point(vertexBase + (k + 1) % n);
+        seg.control = {a, a + (b - a) / 3, a + (b - a) * (2.f / 3), b};
+      }
+      auto radiusAt = [&](size_t varying) {
+        return 0.5f * (varyingWidth ? (*width->floats())[varyingBase + varying % varyingCount] : constantWidth);
+      };
+      seg.radius0 = radiusAt(k);
+      seg.radius1 = radiusAt(k + 1);
+      seg.color = color;
+      segments.push_back(seg);
+    }
+    vertexBase += n;
+    varyingBase += varyingCount;
+  }
+  return std::make_unique<CurveSet>(std::move(segments), uniformCs || constantCs);
+}
+
+}  // namespace ribfarm::render

@@ -1,0 +1,29 @@
+#pragma once
+// RiCurves (RISpec 5.6): linear and cubic curves in any Basis, periodic or not, with width,
+// as flat ribbons facing the viewer. Every segment becomes one Bezier segment for Embree
+// (a change of basis, exact for cubics; linear segments are degree-raised), so one Embree
+// curve type serves every basis.
+#include <array>
+#include <vector>
+
+#include "Shape.h"
+
+namespace ribfarm::render {
+
+class CurveSet final : public Shape {
+ public:
+  struct Segment {
+    std::array<Vec3f, 4> control;  // Bezier control points, object space
+    float radius0, radius1;        // at the segment's ends
+    Vec3f color;                   // uniform "Cs", or the attribute colour
+  };
+  CurveSet(std::vector<Segment> segments, bool hasCs) : segments_(std::move(segments)), hasCs_(hasCs) {}
+  unsigned attach(RTCDevice device, RTCScene scene, const state::Matrix4& toScene) override;
+  void surface(const HitRecord& hit, SurfaceHit& out, bool wantVariables) const override;
+
+ private:
+  std::vector<Segment> segments_;
+  bool hasCs_;
+};
+
+}  // namespace ribfarm::render
