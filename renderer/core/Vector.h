@@ -51,4 +51,12 @@ inline Vec3f transformNormal(const state::Matrix4& inverseM, Vec3f n) {
           float(inverseM(2, 0) * n.x + inverseM(2, 1) * n.y + inverseM(2, 2) * n.z)};
 }
 
+// The determinant of the linear part, and the mean scale factor it implies (widths of points
+// and curves are in object space and scale with the transform).
+inline double determinant3(const state::Matrix4& m) {
+  return m(0, 0) * (m(1, 1) * m(2, 2) - m(1, 2) * m(2, 1)) - m(0, 1) * (m(1, 0) * m(2, 2) - m(1, 2) * m(2, 0)) +
+         m(0, 2) * (m(1, 0) * m(2, 1) - m(1, 1) * m(2, 0));
+}
+inline float meanScale(const state::Matrix4& m) { return float(std::cbrt(std::fabs(determinant3(m)))); }
+
 }  // namespace ribfarm::render

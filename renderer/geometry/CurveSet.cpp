@@ -19,10 +19,7 @@ std::array<Vec3f, 4> toBezier(const std::array<float, 16>& basis, const std::arr
 }  // namespace
 
 unsigned CurveSet::attach(RTCDevice device, RTCScene scene, const state::Matrix4& toScene) {
-  double det = toScene(0, 0) * (toScene(1, 1) * toScene(2, 2) - toScene(1, 2) * toScene(2, 1)) -
-               toScene(0, 1) * (toScene(1, 0) * toScene(2, 2) - toScene(1, 2) * toScene(2, 0)) +
-               toScene(0, 2) * (toScene(1, 0) * toScene(2, 1) - toScene(1, 1) * toScene(2, 0));
-  float scale = float(std::cbrt(std::fabs(det)));
+  const float scale = meanScale(toScene);
   if (!(scale > 0) || segments_.empty()) return RTC_INVALID_GEOMETRY_ID;
   RTCGeometry g = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_FLAT_BEZIER_CURVE);
   auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT4, 4 * sizeof(float),
@@ -54,13 +51,7 @@ unsigned CurveSet::attach(RTCDevice device, RTCScene scene, const state::Matrix4
 }
 
 void CurveSet::surface(const HitRecord& hit, SurfaceHit& out, bool) const {
-  out.P = hit.origin + hit.direction * hit.tfar;
-  out.Ng = normalize(hit.Ng);
-  out.N = out.Ng;
-  out.u = hit.u;
-  out.v = hit.v;
-  out.s = hit.u;
-  out.t = hit.v;
+  fillFacingHit(hit, out);
   out.hasCs = hasCs_;
   out.Cs = segments_[hit.primID].color;
 }

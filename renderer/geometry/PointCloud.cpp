@@ -35,10 +35,7 @@ PointCloud::PointCloud(std::vector<Vec3f> positions, std::vector<float> radii, s
 
 unsigned PointCloud::attach(RTCDevice device, RTCScene scene, const state::Matrix4& toScene) {
   // Widths are in object space: scale them by the transform's mean scale factor.
-  double det = toScene(0, 0) * (toScene(1, 1) * toScene(2, 2) - toScene(1, 2) * toScene(2, 1)) -
-               toScene(0, 1) * (toScene(1, 0) * toScene(2, 2) - toScene(1, 2) * toScene(2, 0)) +
-               toScene(0, 2) * (toScene(1, 0) * toScene(2, 1) - toScene(1, 1) * toScene(2, 0));
-  float scale = float(std::cbrt(std::fabs(det)));
+  const float scale = meanScale(toScene);
   if (!(scale > 0) || positions_.empty()) return RTC_INVALID_GEOMETRY_ID;
   RTCGeometry geom = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_DISC_POINT);
   auto* v = static_cast<float*>(
@@ -61,13 +58,7 @@ unsigned PointCloud::attach(RTCDevice device, RTCScene scene, const state::Matri
 }
 
 void PointCloud::surface(const HitRecord& hit, SurfaceHit& out, bool) const {
-  out.P = hit.origin + hit.direction * hit.tfar;
-  out.Ng = normalize(hit.Ng);
-  out.N = out.Ng;
-  out.u = hit.u;
-  out.v = hit.v;
-  out.s = hit.u;
-  out.t = hit.v;
+  fillFacingHit(hit, out);
   size_t i = hit.primID;
   out.hasCs = !cs_.empty();
   out.hasOs = !os_.empty();

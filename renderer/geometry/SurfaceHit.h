@@ -37,4 +37,14 @@ struct HitRecord {
   float tfar = 0;
 };
 
+// For geometry Embree keeps facing the ray (points, ribbon curves): P along the ray, Embree's
+// normal, and u, v as it reports them (also the default s, t).
+inline void fillFacingHit(const HitRecord& hit, SurfaceHit& out) {
+  out.P = hit.origin + hit.direction * hit.tfar;
+  out.Ng = normalize(hit.Ng);
+  out.N = out.Ng;
+  out.u = out.s = hit.u;
+  out.v = out.t = hit.v;
+}
+
 }  // namespace ribfarm::render

@@ -7,11 +7,6 @@ void warn(const rib::DiagnosticSink& sink, const rib::SourceLocation& where, std
   rib::report(sink, where, request, rib::ErrorCode::NoShader, rib::Severity::Warning, std::move(message));
 }
 
-double determinant3(const state::Matrix4& m) {
-  return m(0, 0) * (m(1, 1) * m(2, 2) - m(1, 2) * m(2, 1)) - m(0, 1) * (m(1, 0) * m(2, 2) - m(1, 2) * m(2, 0)) +
-         m(0, 2) * (m(1, 0) * m(2, 1) - m(1, 1) * m(2, 0));
-}
-
 // RISpec: normals point outward when the orientation's handedness matches the handedness of
 // the object's space as seen from (left-handed) camera space.
 bool flipsNormals(const std::string& orientation, const state::Matrix4& objectToCamera) {
