@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "PrimitiveCounts.h"
+#include "TessellatedSurface.h"
 
 namespace ribfarm::render {
 namespace {
@@ -47,24 +48,6 @@ std::optional<Axis> makeAxis(int n, bool cubic, bool periodic, int step) {
   if (a.patches < 1) return std::nullopt;
   return a;
 }
-
-// The mesh a patch request becomes, with its request kept alive for the mesh to read.
-class TessellatedPatches final : public Shape {
- public:
-  TessellatedPatches(rib::Request mesh, const state::Attributes& attributes, const rib::DiagnosticSink& sink)
-      : request_(std::move(mesh)), mesh_(makePolygonMesh(request_, attributes, sink)) {}
-  bool valid() const { return mesh_ != nullptr; }
-  unsigned attach(RTCDevice device, RTCScene scene, const state::Matrix4& toScene) override {
-    return mesh_->attach(device, scene, toScene);
-  }
-  void surface(const HitRecord& hit, SurfaceHit& out, bool wantVariables) const override {
-    mesh_->surface(hit, out, wantVariables);
-  }
-
- private:
-  rib::Request request_;  // the PointsPolygons the patches became
-  std::unique_ptr<Shape> mesh_;
-};
 
 }  // namespace
 
@@ -143,32 +126,16 @@ std::unique_ptr<Shape> makePatchMesh(const rib::Request& r, const state::Attribu
     }
   }
 
-  rib::Request out;
-  out.id = rib::RequestId::PointsPolygons;
-  out.where = r.where;
-  rib::IntArray nverts, verts;
-  rib::IntArray patchOfQuad;
+  rib::Request out = gridMesh(gridU, gridV, r.where);
+  const size_t quads = out.ia(0).size();
+  rib::IntArray patchOfQuad;  // the patch each quad of the grid lies in, for uniform variables
   for (int gv = 0; gv + 1 < gridV; ++gv)
-    for (int gu = 0; gu + 1 < gridU; ++gu) {
-      int a = gv * gridU + gu;
-      nverts.push_back(4);
-      verts.insert(verts.end(), {a, a + 1, a + gridU + 1, a + gridU});
-      patchOfQuad.push_back((gv / T) * ua->patches + gu / T);
-    }
-  out.args = {nverts, verts};
-  auto param = [&](std::string name, const char* decl, rib::FloatArray values) {
-    rib::Parameter p;
-    p.token = p.name = std::move(name);
-    p.decl = *rib::parseDeclaration(decl);
-    p.value = std::move(values);
-    out.params.push_back(std::move(p));
-  };
-  param("P", "vertex point", std::move(outP));
-  if (!r.param("N")) param("N", "vertex normal", std::move(outN));
+    for (int gu = 0; gu + 1 < gridU; ++gu) patchOfQuad.push_back((gv / T) * ua->patches + gu / T);
+  out.params.push_back(floatVariable("P", "vertex point", std::move(outP)));
+  if (!r.param("N")) out.params.push_back(floatVariable("N", "vertex normal", std::move(outN)));
 
   // The patch's own variables on the grid: vertex values through the basis like P, varying
   // (and facevarying) bilinearly between the patch's corners, uniform per patch, constant as is.
-  const size_t quads = nverts.size();
   for (const rib::Parameter& v : r.params) {
     if (v.name == "P" || v.name == "Pw" || !v.declared || !v.floats()) continue;
     const int comps = v.decl.componentsPerElement(int(attributes.color.size()));
@@ -230,7 +197,7 @@ std::unique_ptr<Shape> makePatchMesh(const rib::Request& r, const state::Attribu
     q.token = rib::declarationText(q.decl) + " " + q.name;
     out.params.push_back(std::move(q));
   }
-  auto shape = std::make_unique<TessellatedPatches>(std::move(out), attributes, sink);
+  auto shape = std::make_unique<TessellatedSurface>(std::move(out), attributes, sink);
   if (!shape->valid()) return nullptr;
   return shape;
 }

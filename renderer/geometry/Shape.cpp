@@ -13,6 +13,7 @@ std::unique_ptr<Shape> makeShape(const rib::Request& request, const state::Attri
     case RequestId::PointsGeneralPolygons:
       return makePolygonMesh(request, attributes, sink);
     case RequestId::Points: return makePoints(request, attributes, sink);
+    case RequestId::NuPatch: return makeNuPatch(request, attributes, sink);
     case RequestId::Curves: return makeCurves(request, attributes, sink);
     case RequestId::SubdivisionMesh: return makeSubdivisionMesh(request, attributes, sink);
     case RequestId::Patch: case RequestId::PatchMesh: return makePatchMesh(request, attributes, sink);

@@ -53,6 +53,8 @@ std::unique_ptr<Shape> makeSubdivisionMesh(const rib::Request& request, const st
                                            const rib::DiagnosticSink& sink);
 std::unique_ptr<Shape> makeCurves(const rib::Request& request, const state::Attributes& attributes,
                                   const rib::DiagnosticSink& sink);
+std::unique_ptr<Shape> makeNuPatch(const rib::Request& request, const state::Attributes& attributes,
+                                   const rib::DiagnosticSink& sink);
 std::unique_ptr<Shape> makePoints(const rib::Request& request, const state::Attributes& attributes,
                                   const rib::DiagnosticSink& sink);
 

@@ -184,6 +184,24 @@ TEST(Render, CurvesAreRibbonsOfTheirWidthInEveryBasis) {
   EXPECT_EQ(pixel(two, 395, 310, 3), 0.f);         // ... and narrow near its end
 }
 
+TEST(Render, NuPatchesIncludingRationalOnes) {
+  const std::string opts = "PixelSamples 2 2\nPixelFilter \"box\" 1 1\n";
+  // Order 2 (bilinear) over a 2 x 2 square: 200 x 200 pixels.
+  auto bilinear = renderOne(orthographic(400, opts, "Surface \"constant\"\nNuPatch 2 2 [0 0 1 1] 0 1 2 2 [0 0 1 1] 0 1 "
+                                                    "\"P\" [-1 -1 0 1 -1 0 -1 1 0 1 1 0]\n"));
+  EXPECT_NEAR(alphaSum(bilinear) / 4e4, 1.0, 0.005);
+  // A quarter of the unit disc: a rational quadratic arc (weights 1, sqrt(2)/2, 1) swept
+  // linearly from the centre, pi/4 square units.
+  const double w = std::sqrt(0.5);
+  std::string pw = "\"Pw\" [0 0 0 1  0 0 0 " + std::to_string(w) + "  0 0 0 1  1 0 0 1  " + std::to_string(w) + " " +
+                   std::to_string(w) + " 0 " + std::to_string(w) + "  0 1 0 1]";
+  auto disc = renderOne(orthographic(400, opts, "Surface \"constant\"\nNuPatch 3 3 [0 0 0 1 1 1] 0 1 2 2 [0 0 1 1] 0 1 " + pw + "\n"));
+  EXPECT_NEAR(alphaSum(disc) / (std::numbers::pi / 4 * 1e4), 1.0, 0.005);
+  // The arc is circular: the point at 45 degrees, radius 0.99, is covered; radius 1.02 is not.
+  EXPECT_EQ(pixel(disc, 200 + int(99 * w), 200 - int(99 * w), 3), 1.f);
+  EXPECT_EQ(pixel(disc, 200 + int(102 * w), 200 - int(102 * w), 3), 0.f);
+}
+
 TEST(Render, MatteSphereFollowsTheCosineLaw) {
   // Light along +z (from the camera toward the scene): at screen radius r on a unit sphere,
   // the normal makes cos = sqrt(1 - r^2) with the light.

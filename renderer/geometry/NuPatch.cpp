@@ -1,0 +1,115 @@
+// NuPatch (RISpec 5.4): a non-uniform rational B-spline patch, evaluated with Cox-de Boor
+// recursion on a grid over [umin, umax] x [vmin, vmax] and drawn as a polygon mesh.
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "TessellatedSurface.h"
+
+namespace ribfarm::render {
+namespace {
+
+// Grid steps per knot span in each direction.
+constexpr int kStepsPerSpan = 16;
+constexpr int kMaxGrid = 257;
+
+// The n basis functions of the given order at t (Cox-de Boor), on a clamped parameter.
+std::vector<double> basisFunctions(const rib::FloatArray& knots, int n, int order, double t) {
+  const int m = n + order;  // knots
+  std::vector<double> N(size_t(m - 1), 0.0);
+  // Order 1: the span holding t (the last non-empty span holds the right end).
+  int span = -1;
+  for (int i = 0; i + 1 < m; ++i)
+    if (knots[size_t(i)] <= t && t < knots[size_t(i + 1)]) span = i;
+  if (span < 0)
+    for (int i = m - 2; i >= 0; --i)
+      if (knots[size_t(i)] < knots[size_t(i + 1)] && t >= knots[size_t(i + 1)]) { span = i; break; }
+  if (span < 0) return std::vector<double>(size_t(n), 0.0);
+  N[size_t(span)] = 1;
+  for (int k = 2; k <= order; ++k)
+    for (int i = 0; i + k < m; ++i) {
+      double left = 0, right = 0;
+      double d1 = knots[size_t(i + k - 1)] - knots[size_t(i)], d2 = knots[size_t(i + k)] - knots[size_t(i + 1)];
+      if (d1 > 0) left = (t - knots[size_t(i)]) / d1 * N[size_t(i)];
+      if (d2 > 0) right = (knots[size_t(i + k)] - t) / d2 * N[size_t(i + 1)];
+      N[size_t(i)] = left + right;
+    }
+  N.resize(size_t(n));
+  return N;
+}
+
+}  // namespace
+
+std::unique_ptr<Shape> makeNuPatch(const rib::Request& r, const state::Attributes& attributes, const rib::DiagnosticSink& sink) {
+  auto fail = [&](std::string why) -> std::unique_ptr<Shape> {
+    rib::report(sink, r, rib::ErrorCode::Consistency, rib::Severity::Error, std::move(why) + "; primitive skipped");
+    return nullptr;
+  };
+  const int nu = r.i(0), uorder = r.i(1), nv = r.i(5), vorder = r.i(6);
+  const rib::FloatArray &uknot = r.fa(2), &vknot = r.fa(7);
+  if (uorder < 1 || vorder < 1 || nu < uorder || nv < vorder || uknot.size() != size_t(nu + uorder) ||
+      vknot.size() != size_t(nv + vorder))
+    return fail("orders, control point counts and knot vectors do not agree");
+  if (!std::is_sorted(uknot.begin(), uknot.end()) || !std::is_sorted(vknot.begin(), vknot.end()))
+    return fail("knot vectors must not decrease");
+  const rib::Parameter* P = r.param("P");
+  const rib::Parameter* Pw = P ? nullptr : r.param("Pw");
+  const int pc = Pw ? 4 : 3;
+  const rib::Parameter* positions = P ? P : Pw;
+  if (!positions || !positions->floats() || positions->floats()->size() != size_t(nu) * size_t(nv) * size_t(pc))
+    return fail("needs " + std::to_string(nu * nv) + " control points in \"P\" or \"Pw\"");
+  if (!attributes.trimCurves.empty())
+    rib::report(sink, r, rib::ErrorCode::Unimplement, rib::Severity::Warning, "TrimCurve is not applied yet; the whole patch is drawn");
+  for (const rib::Parameter& p : r.params)
+    if (p.name != "P" && p.name != "Pw") {
+      rib::report(sink, r, rib::ErrorCode::Unimplement, rib::Severity::Warning,
+                  "variables other than \"P\"/\"Pw\" are not carried onto NuPatch yet");
+      break;
+    }
+  const rib::FloatArray& cp = *positions->floats();
+  // The parameter range, within the knots where the basis sums to one.
+  const double u0 = std::max<double>(r.f(3), uknot[size_t(uorder - 1)]), u1 = std::min<double>(r.f(4), uknot[size_t(nu)]);
+  const double v0 = std::max<double>(r.f(8), vknot[size_t(vorder - 1)]), v1 = std::min<double>(r.f(9), vknot[size_t(nv)]);
+  if (!(u1 > u0) || !(v1 > v0)) return fail("the parameter range is empty");
+  const int gridU = std::min(kMaxGrid, (nu - uorder + 1) * kStepsPerSpan + 1);
+  const int gridV = std::min(kMaxGrid, (nv - vorder + 1) * kStepsPerSpan + 1);
+
+  auto evaluate = [&](double u, double v) {
+    auto bu = basisFunctions(uknot, nu, uorder, u), bv = basisFunctions(vknot, nv, vorder, v);
+    double h[4] = {0, 0, 0, 0};
+    for (int j = 0; j < nv; ++j) {
+      if (bv[size_t(j)] == 0) continue;
+      for (int i = 0; i < nu; ++i) {
+        double w = bu[size_t(i)] * bv[size_t(j)];
+        if (w == 0) continue;
+        const float* c = &cp[(size_t(j) * size_t(nu) + size_t(i)) * size_t(pc)];
+        for (int k = 0; k < pc; ++k) h[k] += w * c[k];
+      }
+    }
+    double wsum = pc == 4 ? h[3] : 1;
+    if (!(std::fabs(wsum) > 1e-30)) wsum = 1e-30;
+    return Vec3f{float(h[0] / wsum), float(h[1] / wsum), float(h[2] / wsum)};
+  };
+  rib::FloatArray outP, outN;
+  const double du = (u1 - u0) * 1e-4, dv = (v1 - v0) * 1e-4;
+  for (int gv = 0; gv < gridV; ++gv) {
+    double v = v0 + (v1 - v0) * gv / (gridV - 1);
+    for (int gu = 0; gu < gridU; ++gu) {
+      double u = u0 + (u1 - u0) * gu / (gridU - 1);
+      Vec3f p = evaluate(u, v);
+      // Derivatives by differences inside the range (one-sided at its edges).
+      double ua = std::max(u0, u - du), ub = std::min(u1, u + du), va = std::max(v0, v - dv), vb = std::min(v1, v + dv);
+      Vec3f n = normalize(cross(evaluate(ub, v) - evaluate(ua, v), evaluate(u, vb) - evaluate(u, va)));
+      outP.insert(outP.end(), {p.x, p.y, p.z});
+      outN.insert(outN.end(), {n.x, n.y, n.z});
+    }
+  }
+  rib::Request out = gridMesh(gridU, gridV, r.where);
+  out.params.push_back(floatVariable("P", "vertex point", std::move(outP)));
+  out.params.push_back(floatVariable("N", "vertex normal", std::move(outN)));
+  auto shape = std::make_unique<TessellatedSurface>(std::move(out), attributes, sink);
+  if (!shape->valid()) return nullptr;
+  return shape;
+}
+
+}  // namespace ribfarm::render

@@ -1,0 +1,53 @@
+#pragma once
+// A curved surface turned into a polygon mesh: a PointsPolygons request over a grid of
+// evaluated points, owned here because the mesh reads its variables in place.
+#include <memory>
+
+#include "Shape.h"
+
+namespace ribfarm::render {
+
+class TessellatedSurface final : public Shape {
+ public:
+  TessellatedSurface(rib::Request mesh, const state::Attributes& attributes, const rib::DiagnosticSink& sink)
+      : request_(std::move(mesh)), mesh_(makePolygonMesh(request_, attributes, sink)) {}
+  bool valid() const { return mesh_ != nullptr; }
+  unsigned attach(RTCDevice device, RTCScene scene, const state::Matrix4& toScene) override {
+    return mesh_->attach(device, scene, toScene);
+  }
+  void surface(const HitRecord& hit, SurfaceHit& out, bool wantVariables) const override {
+    mesh_->surface(hit, out, wantVariables);
+  }
+
+ private:
+  rib::Request request_;  // the PointsPolygons the surface became
+  std::unique_ptr<Shape> mesh_;
+};
+
+// A float variable for a tessellated mesh ("P", "vertex point"; "N", "vertex normal").
+inline rib::Parameter floatVariable(std::string name, const char* declaration, rib::FloatArray values) {
+  rib::Parameter p;
+  p.name = std::move(name);
+  p.decl = *rib::parseDeclaration(declaration);
+  p.token = rib::declarationText(p.decl) + " " + p.name;
+  p.value = std::move(values);
+  return p;
+}
+
+// The PointsPolygons of quads over a gridU x gridV grid of vertices (u varying fastest).
+inline rib::Request gridMesh(int gridU, int gridV, const rib::SourceLocation& where) {
+  rib::Request out;
+  out.id = rib::RequestId::PointsPolygons;
+  out.where = where;
+  rib::IntArray nverts, verts;
+  for (int gv = 0; gv + 1 < gridV; ++gv)
+    for (int gu = 0; gu + 1 < gridU; ++gu) {
+      int a = gv * gridU + gu;
+      nverts.push_back(4);
+      verts.insert(verts.end(), {a, a + 1, a + gridU + 1, a + gridU});
+    }
+  out.args = {std::move(nverts), std::move(verts)};
+  return out;
+}
+
+}  // namespace ribfarm::render
