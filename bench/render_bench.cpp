@@ -35,6 +35,22 @@ std::shared_ptr<const state::FrameScene> sceneFromRib(const std::string& text) {
   return frame;
 }
 
+// Appends a PointsPolygons request with positions to `s`.
+void appendPointsPolygons(std::string& s, const std::vector<int>& nverts, const std::vector<int>& verts,
+                          const std::vector<float>& P) {
+  s += "PointsPolygons [";
+  for (int v : nverts) s += std::to_string(v) + ' ';
+  s += "] [";
+  for (int v : verts) s += std::to_string(v) + ' ';
+  s += "] \"P\" [";
+  char buf[32];
+  for (float v : P) {
+    std::snprintf(buf, sizeof buf, "%.7g ", double(v));
+    s += buf;
+  }
+  s += "]\n";
+}
+
 // A wavy n x n grid in [-1, 1]^2 as one PointsPolygons of quads: 2 (n-1)^2 triangles.
 struct Grid {
   int n;
@@ -56,17 +72,9 @@ struct Grid {
   std::string rib(int res) const {
     std::string s = "Format " + std::to_string(res) + " " + std::to_string(res) +
                     " 1\nPixelSamples 1 1\nPixelFilter \"box\" 1 1\nProjection \"perspective\" \"fov\" 40\n"
-                    "Translate 0 0 3\nWorldBegin\nSurface \"constant\"\nPointsPolygons [";
-    for (int v : nverts) s += std::to_string(v) + ' ';
-    s += "] [";
-    for (int v : verts) s += std::to_string(v) + ' ';
-    s += "] \"P\" [";
-    char buf[32];
-    for (float v : P) {
-      std::snprintf(buf, sizeof buf, "%.7g ", double(v));
-      s += buf;
-    }
-    return s + "]\nWorldEnd\n";
+                    "Translate 0 0 3\nWorldBegin\nSurface \"constant\"\n";
+    appendPointsPolygons(s, nverts, verts, P);
+    return s + "WorldEnd\n";
   }
 };
 
@@ -154,17 +162,7 @@ std::string thesisClassCity(int meshes, int polygons) {
     face([&](float u, float v) { return std::array<float, 3>{x0, y1 - (y1 - y0) * u, h * v}; });
     face([&](float u, float v) { return std::array<float, 3>{x0 + (x1 - x0) * u, y0 + (y1 - y0) * v, h}; });
     total += int(nv.size());
-    s += "PointsPolygons [";
-    for (int v : nv) s += std::to_string(v) + ' ';
-    s += "] [";
-    for (int v : vi) s += std::to_string(v) + ' ';
-    s += "] \"P\" [";
-    char buf[32];
-    for (float v : P) {
-      std::snprintf(buf, sizeof buf, "%.6g ", double(v));
-      s += buf;
-    }
-    s += "]\n";
+    appendPointsPolygons(s, nv, vi, P);
   }
   std::fprintf(stderr, "city: %d meshes, %d polygons\n", meshes, total);
   return s + "WorldEnd\n";

@@ -52,12 +52,9 @@ std::unique_ptr<Shape> makeNuPatch(const rib::Request& r, const state::Attribute
     return fail("orders, control point counts and knot vectors do not agree");
   if (!std::is_sorted(uknot.begin(), uknot.end()) || !std::is_sorted(vknot.begin(), vknot.end()))
     return fail("knot vectors must not decrease");
-  const rib::Parameter* P = r.param("P");
-  const rib::Parameter* Pw = P ? nullptr : r.param("Pw");
-  const int pc = Pw ? 4 : 3;
-  const rib::Parameter* positions = P ? P : Pw;
-  if (!positions || !positions->floats() || positions->floats()->size() != size_t(nu) * size_t(nv) * size_t(pc))
-    return fail("needs " + std::to_string(nu * nv) + " control points in \"P\" or \"Pw\"");
+  auto points = controlPoints(r, size_t(nu) * size_t(nv));
+  if (!points) return fail("needs " + std::to_string(nu * nv) + " control points in \"P\" or \"Pw\"");
+  const int pc = points->components;
   if (!attributes.trimCurves.empty())
     rib::report(sink, r, rib::ErrorCode::Unimplement, rib::Severity::Warning, "TrimCurve is not applied yet; the whole patch is drawn");
   for (const rib::Parameter& p : r.params)
@@ -66,7 +63,7 @@ std::unique_ptr<Shape> makeNuPatch(const rib::Request& r, const state::Attribute
                   "variables other than \"P\"/\"Pw\" are not carried onto NuPatch yet");
       break;
     }
-  const rib::FloatArray& cp = *positions->floats();
+  const rib::FloatArray& cp = *points->values;
   // The parameter range, within the knots where the basis sums to one.
   const double u0 = std::max<double>(r.f(3), uknot[size_t(uorder - 1)]), u1 = std::min<double>(r.f(4), uknot[size_t(nu)]);
   const double v0 = std::max<double>(r.f(8), vknot[size_t(vorder - 1)]), v1 = std::min<double>(r.f(9), vknot[size_t(nv)]);

@@ -73,14 +73,10 @@ std::unique_ptr<Shape> makePatchMesh(const rib::Request& r, const state::Attribu
   auto va = makeAxis(nv, cubic, vPeriodic, attributes.vBasis.step);
   if (!ua || !va) return fail("the control points do not fit the basis steps");
 
-  // Positions: "P", or homogeneous "Pw" divided after evaluation.
-  const rib::Parameter* P = r.param("P");
-  const rib::Parameter* Pw = P ? nullptr : r.param("Pw");
-  const int pc = Pw ? 4 : 3;
-  const rib::Parameter* positions = P ? P : Pw;
-  if (!positions || !positions->floats() || positions->floats()->size() != size_t(nu) * size_t(nv) * size_t(pc))
-    return fail("needs " + std::to_string(nu * nv) + " control points in \"P\" or \"Pw\"");
-  const rib::FloatArray& cp = *positions->floats();
+  auto points = controlPoints(r, size_t(nu) * size_t(nv));
+  if (!points) return fail("needs " + std::to_string(nu * nv) + " control points in \"P\" or \"Pw\"");
+  const int pc = points->components;
+  const rib::FloatArray& cp = *points->values;
 
   const int T = kPatchTessellation;
   const int gridU = ua->patches * T + 1, gridV = va->patches * T + 1;

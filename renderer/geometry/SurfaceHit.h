@@ -2,6 +2,8 @@
 // What a ray hit on a surface gives the shading stage: RenderMan's shading globals that
 // come from geometry, in the space the shape was built in (world, or an object
 // definition's space for instances; the integrator moves instance hits to world space).
+#include <embree3/rtcore.h>
+
 #include <string>
 #include <vector>
 
@@ -36,6 +38,11 @@ struct HitRecord {
   Vec3f origin, direction;
   float tfar = 0;
 };
+
+// The record of an Embree hit, for a ray given in the hit geometry's scene space.
+inline HitRecord hitRecord(const RTCRayHit& rh, Vec3f origin, Vec3f direction) {
+  return {rh.hit.primID, rh.hit.u, rh.hit.v, {rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z}, origin, direction, rh.ray.tfar};
+}
 
 // For geometry Embree keeps facing the ray (points, ribbon curves): P along the ray, Embree's
 // normal, and u, v as it reports them (also the default s, t).

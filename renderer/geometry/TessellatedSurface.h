@@ -2,6 +2,7 @@
 // A curved surface turned into a polygon mesh: a PointsPolygons request over a grid of
 // evaluated points, owned here because the mesh reads its variables in place.
 #include <memory>
+#include <optional>
 
 #include "Shape.h"
 
@@ -32,6 +33,21 @@ inline rib::Parameter floatVariable(std::string name, const char* declaration, r
   p.token = rib::declarationText(p.decl) + " " + p.name;
   p.value = std::move(values);
   return p;
+}
+
+// A patch's control points: "P", or homogeneous "Pw" (divided after evaluation).
+struct ControlPoints {
+  const rib::FloatArray* values = nullptr;
+  int components = 3;  // 4 for "Pw"
+};
+// nullopt unless there are exactly `count` of them.
+inline std::optional<ControlPoints> controlPoints(const rib::Request& r, size_t count) {
+  const rib::Parameter* P = r.param("P");
+  const rib::Parameter* Pw = P ? nullptr : r.param("Pw");
+  const rib::Parameter* positions = P ? P : Pw;
+  ControlPoints c{positions ? positions->floats() : nullptr, Pw ? 4 : 3};
+  if (!c.values || c.values->size() != count * size_t(c.components)) return std::nullopt;
+  return c;
 }
 
 // The PointsPolygons of quads over a gridU x gridV grid of vertices (u varying fastest).

@@ -80,7 +80,7 @@ RaySample traceCameraRay(const RenderScene& scene, Ray ray, TraceCounters& count
 
     const SceneInstance* instance = scene.instance(rh.hit.instID[0]);
     const SceneObject& object = scene.object(instance, rh.hit.geomID);
-    HitRecord hit{rh.hit.primID, rh.hit.u, rh.hit.v, {rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z}, ray.origin, ray.direction, rh.ray.tfar};
+    HitRecord hit = hitRecord(rh, ray.origin, ray.direction);
     if (instance) {  // the shape lives in its definition's space: hand it the ray there
       hit.origin = transformPoint(instance->toObject, ray.origin);
       hit.direction = transformVector(instance->toObject, ray.direction);

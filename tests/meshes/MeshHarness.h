@@ -72,14 +72,7 @@ class MeshScene {
     rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
     rtcIntersect1(scene_, &context, &rh);
     if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return std::nullopt;
-    HitRecord hit;
-    hit.primID = rh.hit.primID;
-    hit.u = rh.hit.u;
-    hit.v = rh.hit.v;
-    hit.Ng = {rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z};
-    hit.origin = origin;
-    hit.direction = direction;
-    hit.tfar = rh.ray.tfar;
+    HitRecord hit = hitRecord(rh, origin, direction);
     SurfaceHit out;
     mesh_->surface(hit, out, wantVariables);
     return out;

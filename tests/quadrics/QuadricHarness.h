@@ -69,14 +69,7 @@ class QuadricScene {
     Hit h;
     h.t = rh.ray.tfar;
     h.raw = rh.hit;
-    HitRecord record;
-    record.primID = rh.hit.primID;
-    record.u = rh.hit.u;
-    record.v = rh.hit.v;
-    record.Ng = {rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z};
-    record.origin = org;
-    record.direction = dir;
-    record.tfar = rh.ray.tfar;
+    HitRecord record = hitRecord(rh, org, dir);
     shape_->surface(record, h.surface, wantVariables);
     return h;
   }
