@@ -26,9 +26,13 @@ find_package(embree 3 CONFIG REQUIRED)
 # OpenImageIO through pkg-config: its CMake package names OpenCV paths that need not exist.
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 find_package(TBB CONFIG REQUIRED)
+# FFmpeg for the video assembly (server/video).
+pkg_check_modules(FFMPEG REQUIRED IMPORTED_TARGET libavformat libavcodec libswscale libavutil)
 
 add_subdirectory(renderer)
 add_subdirectory(client)
+# The video library stands alone (ribfarm encode, the coordinator and tests use it).
+add_subdirectory(server/video)
 
 if(RIBFARM_TESTS)
   enable_testing()

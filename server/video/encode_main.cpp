@@ -1,0 +1,13 @@
+// ribfarm-encode: the `ribfarm encode` subcommand on its own, for scripts and tests.
+//   ribfarm-encode encode FRAMES... -o FILE [--fps N] [--crf N] [--preset P] [--codec C]
+#include <CLI/CLI.hpp>
+
+#include "EncodeCommand.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"ribfarm-encode: assemble rendered frames into a video"};
+  ribfarm::video::addEncodeCommand(app);
+  app.require_subcommand(1);
+  CLI11_PARSE(app, argc, argv);
+  return 0;
+}
