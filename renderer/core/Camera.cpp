@@ -3,18 +3,30 @@
 #include <cmath>
 #include <numbers>
 
+#include "MotionSteps.h"
+
 namespace ribfarm::render {
 
 std::optional<Camera> Camera::fromScene(const state::FrameScene& scene, std::string* error) {
   const state::Options& o = scene.options;
   Camera c;
-  c.worldToCamera_ = scene.worldToCamera.first();
-  auto inverse = c.worldToCamera_.inverse();
-  if (!inverse) {
-    if (error) *error = "the camera transform is singular";
-    return std::nullopt;
+  const state::TransformSamples& toCamera = scene.worldToCamera;
+  std::vector<state::Matrix4> steps{toCamera.first()};
+  if (toCamera.moving() && o.shutterClose > o.shutterOpen) {
+    steps.clear();
+    for (const MotionBlend& b : motionSteps(toCamera.times, o.shutterOpen, o.shutterClose))
+      steps.push_back(blend(toCamera.matrices, b));
   }
-  c.cameraToWorld_ = *inverse;
+  for (const state::Matrix4& m : steps) {
+    auto inverse = m.inverse();
+    if (!inverse) {
+      if (error) *error = "the camera transform is singular";
+      return std::nullopt;
+    }
+    c.cameraToWorldSteps_.push_back(*inverse);
+  }
+  c.cameraToWorld_ = c.cameraToWorldSteps_.front();
+  if (c.cameraToWorldSteps_.size() == 1) c.cameraToWorldSteps_.clear();
   c.perspective_ = o.projection.name == "perspective";
   float fov = 90;
   for (const auto& p : o.projection.params)
@@ -36,7 +48,7 @@ std::optional<Camera> Camera::fromScene(const state::FrameScene& scene, std::str
   return c;
 }
 
-Ray Camera::generate(float rx, float ry, float lensU, float lensV) const {
+Ray Camera::generate(float rx, float ry, float lensU, float lensV, float time) const {
   // Raster to screen: y runs down the image and up the screen.
   float sx = left_ + (right_ - left_) * rx / float(xres_);
   float sy = top_ - (top_ - bottom_) * ry / float(yres_);
@@ -57,8 +69,10 @@ Ray Camera::generate(float rx, float ry, float lensU, float lensV) const {
   // Clipping is along camera z: scale the near/far planes into distances along this ray.
   float dz = direction.z;
   Ray ray;
-  ray.origin = transformPoint(cameraToWorld_, origin);
-  ray.direction = transformVector(cameraToWorld_, direction);
+  const state::Matrix4 toWorld = moving() ? interpolateSteps(cameraToWorldSteps_, time) : cameraToWorld_;
+  ray.origin = transformPoint(toWorld, origin);
+  ray.direction = transformVector(toWorld, direction);
+  ray.time = time;
   ray.tnear = nearClip_ / dz;
   ray.tfar = std::fmin(farClip_ / dz, 1e30f);
   ray.depthPerT = dz;  // the origin lies on the z = 0 plane of camera space

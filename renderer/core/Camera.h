@@ -4,6 +4,7 @@
 // RenderMan's: left-handed, x right, y up, looking down +z.
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "FrameScene.h"
 #include "Vector.h"
@@ -13,6 +14,8 @@ namespace ribfarm::render {
 struct Ray {
   Vec3f origin, direction;
   float tnear = 0, tfar = 0;
+  // Embree's ray time: the fraction of the shutter interval, in [0,1]. The shading global
+  // `time` is shutterOpen + time * (shutterClose - shutterOpen).
   float time = 0;
   float depthPerT = 1;  // camera-space z gained per unit of t (the camera is affine)
 };
@@ -22,12 +25,16 @@ class Camera {
   // nullopt, with `error` set, when the world-to-camera transform is singular.
   static std::optional<Camera> fromScene(const state::FrameScene& scene, std::string* error);
 
-  // The world-space ray through raster position (rx, ry); lensU/V in [0,1) for depth of field.
-  Ray generate(float rx, float ry, float lensU, float lensV) const;
+  // The world-space ray through raster position (rx, ry); lensU/V in [0,1) for depth of field,
+  // `time` in [0,1] over the shutter (the camera moves when the world-to-camera transform
+  // was given in a motion block).
+  Ray generate(float rx, float ry, float lensU, float lensV, float time = 0) const;
   bool hasDepthOfField() const { return lensRadius_ > 0; }
+  bool moving() const { return cameraToWorldSteps_.size() > 1; }
 
  private:
-  state::Matrix4 cameraToWorld_, worldToCamera_;
+  state::Matrix4 cameraToWorld_;
+  std::vector<state::Matrix4> cameraToWorldSteps_;  // per Embree time step when moving
   bool perspective_ = true;
   float tanHalfFov_ = 1;
   float left_ = -1, right_ = 1, bottom_ = -1, top_ = 1;  // screen window

@@ -36,4 +36,31 @@ constexpr float sample1D(uint64_t seed, uint32_t dimension) {
   return float(h >> 40) * 0x1.0p-24f;  // 24 bits: exactly representable, never 1
 }
 
+// A permutation of [0, count) chosen by `seed`: a bijective hash on the next power of two,
+// walked until it lands in range (Kensler's cycle walking).
+constexpr uint32_t permute(uint32_t index, uint32_t count, uint64_t seed) {
+  if (count <= 1) return 0;
+  uint32_t mask = count - 1;
+  for (int shift = 1; shift < 32; shift <<= 1) mask |= mask >> shift;
+  const uint32_t key = uint32_t(mix64(seed)), odd = uint32_t(mix64(seed + 1)) | 1u;
+  do {  // each step is a bijection of [0, mask]: xor, odd multiply, masked xorshift
+    index ^= key & mask;
+    index = (index * odd) & mask;
+    index ^= index >> 3;
+    index = (index * 0x2c1b3c6du) & mask;
+    index ^= index >> 5;
+  } while (index >= count);
+  return index;
+}
+
+// Stratified in one dimension over a pixel's samples: sample `index` of `count` falls in its
+// own stratum of [0, 1), the strata shuffled per pixel (`pixelSeed`) and per dimension so that
+// dimensions do not correlate, jittered inside by the sample's own hash.
+constexpr float stratified1D(uint64_t pixelSeed, uint64_t sampleSeed, uint32_t index, uint32_t count,
+                             uint32_t dimension) {
+  uint32_t stratum = permute(index, count, mix64(pixelSeed ^ (uint64_t(dimension) << 40)));
+  float x = (float(stratum) + sample1D(sampleSeed, dimension)) / float(count);
+  return x < 1.f ? x : 0x1.fffffep-1f;
+}
+
 }  // namespace ribfarm::render

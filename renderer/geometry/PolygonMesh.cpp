@@ -191,9 +191,9 @@ Vec3f PolygonMesh::objectPosition(size_t vertex) const {
   return {p[3 * vertex], p[3 * vertex + 1], p[3 * vertex + 2]};
 }
 
-unsigned PolygonMesh::attach(RTCDevice device, RTCScene scene, const state::Matrix4& toScene) {
+bool PolygonMesh::prepare(const state::Matrix4& toScene) {
   std::optional<state::Matrix4> inverse = toScene.inverse();
-  if (!inverse) return RTC_INVALID_GEOMETRY_ID;  // a singular transform flattens every face
+  if (!inverse) return false;  // a singular transform flattens every face
   toObject_ = *inverse;
   vertices_.assign(vertexCount_ + 1, Vec3f{});
   for (size_t v = 0; v < vertexCount_; ++v) vertices_[v] = transformPoint(toScene, objectPosition(v));
@@ -215,18 +215,54 @@ unsigned PolygonMesh::attach(RTCDevice device, RTCScene scene, const state::Matr
     triangles_.shrink_to_fit();
     indices_.shrink_to_fit();
   }
-  if (kept == 0) return RTC_INVALID_GEOMETRY_ID;
+  return kept > 0;
+}
 
+unsigned PolygonMesh::commit(RTCDevice device, RTCScene scene) {
   RTCGeometry geometry = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
   if (!geometry) return RTC_INVALID_GEOMETRY_ID;
-  rtcSetSharedGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, vertices_.data(), 0, sizeof(Vec3f),
-                             vertexCount_);
+  if (motionVertices_.empty()) {
+    rtcSetSharedGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, vertices_.data(), 0,
+                               sizeof(Vec3f), vertexCount_);
+  } else {
+    rtcSetGeometryTimeStepCount(geometry, unsigned(motionVertices_.size()));
+    for (size_t step = 0; step < motionVertices_.size(); ++step)
+      rtcSetSharedGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, unsigned(step), RTC_FORMAT_FLOAT3,
+                                 motionVertices_[step].data(), 0, sizeof(Vec3f), vertexCount_);
+  }
   rtcSetSharedGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, indices_.data(), 0,
-                             3 * sizeof(uint32_t), kept);
+                             3 * sizeof(uint32_t), triangles_.size());
   rtcCommitGeometry(geometry);
   unsigned id = rtcAttachGeometry(scene, geometry);
   rtcReleaseGeometry(geometry);
   return id;
+}
+
+unsigned PolygonMesh::attach(RTCDevice device, RTCScene scene, const state::Matrix4& toScene) {
+  if (!prepare(toScene)) return RTC_INVALID_GEOMETRY_ID;
+  return commit(device, scene);
+}
+
+bool PolygonMesh::sameTopology(const Shape& other) const {
+  const auto* mesh = dynamic_cast<const PolygonMesh*>(&other);
+  return mesh && mesh->vertexCount_ == vertexCount_ && mesh->indices_ == indices_;
+}
+
+unsigned PolygonMesh::attachDeforming(RTCDevice device, RTCScene scene, const state::Matrix4& toScene,
+                                      std::span<const Shape* const> samples, const MotionSteps& steps) {
+  // Faces are kept or dropped by the first sample's shape; shading uses its normals and
+  // variables, and the hit position at the ray's time.
+  if (!prepare(toScene)) return RTC_INVALID_GEOMETRY_ID;
+  auto position = [&](size_t sample, size_t v) {
+    return transformPoint(toScene, static_cast<const PolygonMesh*>(samples[sample])->objectPosition(v));
+  };
+  motionVertices_.assign(steps.size(), std::vector<Vec3f>(vertexCount_ + 1));
+  for (size_t step = 0; step < steps.size(); ++step) {
+    const MotionBlend& b = steps[step];
+    for (size_t v = 0; v < vertexCount_; ++v)
+      motionVertices_[step][v] = position(b.a, v) * (1 - b.weight) + position(b.b, v) * b.weight;
+  }
+  return commit(device, scene);
 }
 
 std::array<float, 3> PolygonMesh::cornerValues(const MeshVariable& var, unsigned prim, int c) const {
@@ -267,6 +303,11 @@ void PolygonMesh::surface(const HitRecord& hit, SurfaceHit& out, bool wantVariab
   float b1 = hit.u, b2 = hit.v, b0 = 1 - b1 - b2;
   out.P = b0 * p0 + b1 * p1 + b2 * p2;
   out.Ng = faceNormals_[triangles_[prim].face];
+  if (!motionVertices_.empty()) {  // deforming: where the triangle was at the ray's time
+    out.P = hit.origin + hit.direction * hit.tfar;
+    Vec3f n = normalize(hit.Ng);
+    if (std::isfinite(n.x + n.y + n.z) && dot(n, n) > 0) out.Ng = dot(n, out.Ng) < 0 ? -n : n;
+  }
   out.N = out.Ng;
   if (N_) {
     Vec3f n{interpolate(*N_, prim, 0, b0, b1, b2), interpolate(*N_, prim, 1, b0, b1, b2),

@@ -61,6 +61,10 @@ class PolygonMesh final : public Shape {
   // Builds in scene space. Embree reads the shape's buffers, so attach a shape once and keep
   // it alive while its scene is in use.
   unsigned attach(RTCDevice device, RTCScene scene, const state::Matrix4& toScene) override;
+  bool canDeform() const override { return true; }
+  bool sameTopology(const Shape& other) const override;
+  unsigned attachDeforming(RTCDevice device, RTCScene scene, const state::Matrix4& toScene,
+                           std::span<const Shape* const> samples, const MotionSteps& steps) override;
   void surface(const HitRecord& hit, SurfaceHit& out, bool wantVariables) const override;
 
   size_t triangleCount() const { return triangles_.size(); }
@@ -69,6 +73,9 @@ class PolygonMesh final : public Shape {
 
  private:
   Vec3f objectPosition(size_t vertex) const;
+  // Moves the vertices to scene space and drops degenerate triangles; false when none is left.
+  bool prepare(const state::Matrix4& toScene);
+  unsigned commit(RTCDevice device, RTCScene scene);
   // The values of `var` at the triangle's three corners, component `c`.
   std::array<float, 3> cornerValues(const MeshVariable& var, unsigned prim, int c) const;
   float interpolate(const MeshVariable& var, unsigned prim, int c, float b0, float b1, float b2) const;
@@ -79,6 +86,7 @@ class PolygonMesh final : public Shape {
   std::vector<Triangle> triangles_;
   std::vector<uint32_t> indices_;   // three vertex indices a triangle: Embree's index buffer
   std::vector<Vec3f> vertices_;     // scene space, plus one padding element Embree reads into
+  std::vector<std::vector<Vec3f>> motionVertices_;  // per Embree time step when deforming
   std::vector<Vec3f> faceNormals_;  // object space until attach, then scene space and unit
   std::vector<MeshVariable> variables_;  // the user variables
   std::optional<MeshVariable> N_, Cs_, Os_, s_, t_, st_;  // "N" or "Np", and the others RISpec names

@@ -17,9 +17,11 @@
 #include <embree3/rtcore.h>
 
 #include <memory>
+#include <span>
 
 #include "Attributes.h"
 #include "Diagnostics.h"
+#include "MotionSteps.h"
 #include "Request.h"
 #include "SurfaceHit.h"
 #include "Transform.h"
@@ -32,6 +34,15 @@ class Shape {
   // Creates, commits and attaches the Embree geometry; returns its geometry id in `scene`.
   // Returns RTC_INVALID_GEOMETRY_ID when there is nothing to intersect (all faces degenerate).
   virtual unsigned attach(RTCDevice device, RTCScene scene, const state::Matrix4& toScene) = 0;
+  // Deformation motion blur: `samples` are the primitive's shapes at its motion times (this
+  // shape first), blended into Embree time steps by `steps`. Families that can deform
+  // override both; the others attach their first sample (the caller warns).
+  virtual bool canDeform() const { return false; }
+  virtual bool sameTopology(const Shape&) const { return false; }
+  virtual unsigned attachDeforming(RTCDevice device, RTCScene scene, const state::Matrix4& toScene,
+                                   std::span<const Shape* const> /*samples*/, const MotionSteps& /*steps*/) {
+    return attach(device, scene, toScene);
+  }
   // Fills `out` for a hit on this shape. `wantVariables` asks for the user variables too.
   virtual void surface(const HitRecord& hit, SurfaceHit& out, bool wantVariables) const = 0;
 };

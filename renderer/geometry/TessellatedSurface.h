@@ -3,6 +3,7 @@
 // evaluated points, owned here because the mesh reads its variables in place.
 #include <memory>
 #include <optional>
+#include <vector>
 
 #include "Shape.h"
 
@@ -15,6 +16,17 @@ class TessellatedSurface final : public Shape {
   bool valid() const { return mesh_ != nullptr; }
   unsigned attach(RTCDevice device, RTCScene scene, const state::Matrix4& toScene) override {
     return mesh_->attach(device, scene, toScene);
+  }
+  bool canDeform() const override { return true; }
+  bool sameTopology(const Shape& other) const override {
+    const auto* o = dynamic_cast<const TessellatedSurface*>(&other);
+    return o && mesh_->sameTopology(*o->mesh_);
+  }
+  unsigned attachDeforming(RTCDevice device, RTCScene scene, const state::Matrix4& toScene,
+                           std::span<const Shape* const> samples, const MotionSteps& steps) override {
+    std::vector<const Shape*> meshes;
+    for (const Shape* s : samples) meshes.push_back(static_cast<const TessellatedSurface*>(s)->mesh_.get());
+    return mesh_->attachDeforming(device, scene, toScene, meshes, steps);
   }
   void surface(const HitRecord& hit, SurfaceHit& out, bool wantVariables) const override {
     mesh_->surface(hit, out, wantVariables);

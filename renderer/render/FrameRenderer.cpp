@@ -79,8 +79,7 @@ std::optional<RenderedImage> renderFrame(const state::FrameScene& frame, const R
   // Pixels whose samples can reach a pixel centre through the filter.
   const int reachX = std::max(0, int(std::ceil(filter->xRadius() - 0.5f)));
   const int reachY = std::max(0, int(std::ceil(filter->yRadius() - 0.5f)));
-  const float shutterOpen = o.shutterOpen, shutterClose = o.shutterClose;
-  const bool lens = camera->hasDepthOfField(), moving = shutterClose > shutterOpen;
+  const bool lens = camera->hasDepthOfField(), moving = o.shutterClose > o.shutterOpen && (scene.moving() || camera->moving());
   std::atomic<uint64_t> cameraRays{0}, shadowRays{0}, shadingPoints{0}, samples{0};
 
   auto renderBucket = [&](int bx0, int bx1, int by0, int by1) {
@@ -96,10 +95,14 @@ std::optional<RenderedImage> renderFrame(const state::FrameScene& frame, const R
           uint64_t seed = SampleKey{frame.frameNumber, px, py, uint32_t(k)}.seed();
           float rx = float(px) + (float(k % xs) + sample1D(seed, kPixelX)) / float(xs);
           float ry = float(py) + (float(k / xs) + sample1D(seed, kPixelY)) / float(ys);
-          // Lens and time samples only when the scene has depth of field or an open shutter.
-          Ray ray = lens ? camera->generate(rx, ry, sample1D(seed, kLensU), sample1D(seed, kLensV))
-                         : camera->generate(rx, ry, 0, 0);
-          ray.time = shutterOpen + (moving ? (shutterClose - shutterOpen) * sample1D(seed, kTime) : 0.f);
+          // Lens and time samples only when the scene has depth of field or moves.
+          // Each stratified over the pixel's samples (a Latin hypercube with the pixel grid).
+          const uint64_t pixelSeed = SampleKey{frame.frameNumber, px, py, ~0u}.seed();
+          const uint32_t n = uint32_t(perPixel);
+          float time = moving ? stratified1D(pixelSeed, seed, uint32_t(k), n, kTime) : 0.f;
+          Ray ray = lens ? camera->generate(rx, ry, stratified1D(pixelSeed, seed, uint32_t(k), n, kLensU),
+                                            stratified1D(pixelSeed, seed, uint32_t(k), n, kLensV), time)
+                         : camera->generate(rx, ry, 0, 0, time);
           CameraSample& cs = buffer[(size_t(py - sy0) * size_t(sw) + size_t(px - sx0)) * size_t(perPixel) + size_t(k)];
           cs.x = rx;
           cs.y = ry;

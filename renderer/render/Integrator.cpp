@@ -81,18 +81,20 @@ RaySample traceCameraRay(const RenderScene& scene, Ray ray, TraceCounters& count
     const SceneInstance* instance = scene.instance(rh.hit.instID[0]);
     const SceneObject& object = scene.object(instance, rh.hit.geomID);
     HitRecord hit = hitRecord(rh, ray.origin, ray.direction);
+    SceneInstance::Placement placement;
     if (instance) {  // the shape lives in its definition's space: hand it the ray there
-      hit.origin = transformPoint(instance->toObject, ray.origin);
-      hit.direction = transformVector(instance->toObject, ray.direction);
+      placement = instance->at(ray.time);
+      hit.origin = transformPoint(placement.toObject, ray.origin);
+      hit.direction = transformVector(placement.toObject, ray.direction);
     }
     SurfaceHit s;
     object.shape->surface(hit, s, false);
     if (instance) {
-      s.P = transformPoint(instance->toWorld, s.P);
-      s.Ng = normalize(transformNormal(instance->toObject, s.Ng));
-      s.N = normalize(transformNormal(instance->toObject, s.N));
-      s.dPdu = transformVector(instance->toWorld, s.dPdu);
-      s.dPdv = transformVector(instance->toWorld, s.dPdv);
+      s.P = transformPoint(placement.toWorld, s.P);
+      s.Ng = normalize(transformNormal(placement.toObject, s.Ng));
+      s.N = normalize(transformNormal(placement.toObject, s.N));
+      s.dPdu = transformVector(placement.toWorld, s.dPdu);
+      s.dPdv = transformVector(placement.toWorld, s.dPdv);
     }
     if (object.flipNormals) {
       s.Ng = -s.Ng;

@@ -57,6 +57,64 @@ std::unique_ptr<SceneObject> RenderScene::bind(const Shape* shape, const rib::Re
   return object;
 }
 
+SceneInstance::Placement SceneInstance::at(float time) const {
+  if (toWorldSteps.empty()) return placement;
+  state::Matrix4 toWorld = interpolateSteps(toWorldSteps, time);
+  auto toObject = toWorld.inverse();  // steps were checked invertible; a blend of them rarely is not
+  return toObject ? Placement{toWorld, *toObject} : placement;
+}
+
+unsigned RenderScene::attach(RTCDevice device, RTCScene scene, Shape& shape, const rib::Request& request,
+                             const state::DeformationSamples& deformation, const state::Attributes& a,
+                             const state::Matrix4& toScene, const rib::DiagnosticSink& sink) {
+  if (deformation.requests.size() < 2 || !(shutterClose_ > shutterOpen_)) return shape.attach(device, scene, toScene);
+  std::string why;
+  std::vector<std::unique_ptr<Shape>> later;
+  std::vector<const Shape*> samples{&shape};
+  if (!shape.canDeform()) why = "deformation motion blur is not supported for " + std::string(request.name());
+  for (size_t k = 1; why.empty() && k < deformation.requests.size(); ++k) {
+    later.push_back(makeShape(deformation.requests[k], a, sink));
+    if (!later.back() || !shape.sameTopology(*later.back()))
+      why = "the motion samples differ in topology";
+    samples.push_back(later.back().get());
+  }
+  if (!why.empty()) {
+    rib::report(sink, request, rib::ErrorCode::Unimplement, rib::Severity::Warning, why + "; the first sample is rendered");
+    return shape.attach(device, scene, toScene);
+  }
+  moving_ = true;
+  return shape.attachDeforming(device, scene, toScene, samples, motionSteps(deformation.times, shutterOpen_, shutterClose_));
+}
+
+unsigned RenderScene::placeInstance(RTCDevice device, RTCScene scene, const state::TransformSamples& toWorld,
+                                    SceneInstance& placed) {
+  std::vector<state::Matrix4> steps{toWorld.first()};
+  if (toWorld.moving() && shutterClose_ > shutterOpen_) {
+    steps.clear();
+    for (const MotionBlend& b : motionSteps(toWorld.times, shutterOpen_, shutterClose_))
+      steps.push_back(blend(toWorld.matrices, b));
+  }
+  for (const state::Matrix4& m : steps)
+    if (!m.inverse()) return RTC_INVALID_GEOMETRY_ID;
+  placed.placement = {steps.front(), *steps.front().inverse()};
+  if (steps.size() > 1) placed.toWorldSteps = steps;
+
+  RTCGeometry geom = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_INSTANCE);
+  rtcSetGeometryInstancedScene(geom, scene);
+  rtcSetGeometryTimeStepCount(geom, unsigned(steps.size()));
+  for (size_t step = 0; step < steps.size(); ++step) {
+    // RenderMan's row-vector matrix, read row by row, is Embree's column-major 4x4.
+    float m[16];
+    for (int e = 0; e < 16; ++e) m[e] = float(steps[step].elements()[size_t(e)]);
+    rtcSetGeometryTransform(geom, unsigned(step), RTC_FORMAT_FLOAT4X4_COLUMN_MAJOR, m);
+  }
+  rtcCommitGeometry(geom);
+  unsigned id = rtcAttachGeometry(scene_, geom);
+  rtcReleaseGeometry(geom);
+  moving_ = moving_ || steps.size() > 1;
+  return id;
+}
+
 RenderScene::Definition& RenderScene::definition(RTCDevice device, const state::Instance& instance,
                                                  const rib::DiagnosticSink& sink) {
   auto [it, inserted] = definitions_.try_emplace(instance.object.get());
@@ -70,7 +128,12 @@ RenderScene::Definition& RenderScene::definition(RTCDevice device, const state::
     const state::Attributes& a = *instance.primitiveAttributes[k];
     auto shape = makeShape(prims[k].request, a, sink);
     if (!shape) continue;
-    unsigned id = shape->attach(device, d.scene, prims[k].objectToObjectSpace.first());
+    if (prims[k].objectToObjectSpace.moving() && shutterClose_ > shutterOpen_)
+      rib::report(sink, prims[k].request, rib::ErrorCode::Unimplement, rib::Severity::Warning,
+                  "a moving transform inside ObjectBegin is not blurred (Embree allows one instance level); "
+                  "its first sample is rendered");
+    unsigned id = attach(device, d.scene, *shape, prims[k].request, prims[k].deformation, a,
+                         prims[k].objectToObjectSpace.first(), sink);
     if (id == RTC_INVALID_GEOMETRY_ID) continue;
     store(d.shapes, id, std::move(shape));
     store(d.primitive, id, k);
@@ -79,49 +142,61 @@ RenderScene::Definition& RenderScene::definition(RTCDevice device, const state::
   return d;
 }
 
-RenderScene::RenderScene(RTCDevice device, const state::FrameScene& frame, const rib::DiagnosticSink& sink) {
+RenderScene::RenderScene(RTCDevice device, const state::FrameScene& frame, const rib::DiagnosticSink& sink)
+    : shutterOpen_(frame.options.shutterOpen), shutterClose_(frame.options.shutterClose) {
   scene_ = rtcNewScene(device);
   for (const state::Light& light : frame.lights) {
     lights_.push_back({light.area ? nullptr : makeLightShader(light), light.shadows});
     if (!light.area && !lights_.back().shader) warn(sink, {}, "LightSource", "unknown light shader \"" + light.shader.name + "\"; the light is off");
   }
   const state::Matrix4& worldToCamera = frame.worldToCamera.first();
+  const bool shutterOpen = shutterClose_ > shutterOpen_;
   for (const state::Primitive& p : frame.primitives) {
     auto shape = makeShape(p.request, *p.attributes, sink);
     if (!shape) continue;
-    unsigned id = shape->attach(device, scene_, p.objectToWorld.first());
-    if (id == RTC_INVALID_GEOMETRY_ID) continue;
-    store(objects_, id, bind(shape.get(), p.request, *p.attributes, p.objectToWorld.first() * worldToCamera, sink));
-    shapes_.push_back(std::move(shape));
+    const state::Matrix4 objectToCamera = p.objectToWorld.first() * worldToCamera;
+    if (!(shutterOpen && p.objectToWorld.moving())) {
+      unsigned id = attach(device, scene_, *shape, p.request, p.deformation, *p.attributes, p.objectToWorld.first(), sink);
+      if (id == RTC_INVALID_GEOMETRY_ID) continue;
+      store(objects_, id, bind(shape.get(), p.request, *p.attributes, objectToCamera, sink));
+      shapes_.push_back(std::move(shape));
+      continue;
+    }
+    // A moving transform: the primitive in its own space, placed by an instance with motion.
+    Definition d;
+    d.scene = rtcNewScene(device);
+    unsigned geomID = attach(device, d.scene, *shape, p.request, p.deformation, *p.attributes, state::Matrix4(), sink);
+    rtcCommitScene(d.scene);
+    auto placed = std::make_unique<SceneInstance>();
+    unsigned id = geomID == RTC_INVALID_GEOMETRY_ID ? geomID : placeInstance(device, d.scene, p.objectToWorld, *placed);
+    if (geomID != RTC_INVALID_GEOMETRY_ID && id == RTC_INVALID_GEOMETRY_ID)
+      rib::report(sink, p.request, rib::ErrorCode::Math, rib::Severity::Error,
+                  "a motion sample of the transform is singular; the primitive is not rendered");
+    if (id != RTC_INVALID_GEOMETRY_ID) {
+      store(placed->objects, geomID, bind(shape.get(), p.request, *p.attributes, objectToCamera, sink));
+      store(instances_, id, std::move(placed));
+      d.shapes.push_back(std::move(shape));
+    }
+    movingPrimitives_.push_back(std::move(d));
   }
   for (const state::Instance& inst : frame.instances) {
-    const state::Matrix4& toWorld = inst.objectToWorld.first();
-    auto toObject = toWorld.inverse();
-    if (!toObject || inst.primitiveAttributes.size() != inst.object->primitives.size()) {
+    if (inst.primitiveAttributes.size() != inst.object->primitives.size()) continue;
+    Definition& d = definition(device, inst, sink);
+    auto placed = std::make_unique<SceneInstance>();
+    unsigned id = placeInstance(device, d.scene, inst.objectToWorld, *placed);
+    if (id == RTC_INVALID_GEOMETRY_ID) {
       warn(sink, {}, "ObjectInstance", "an instance with a singular transform is not rendered");
       continue;
     }
-    Definition& d = definition(device, inst, sink);
-    auto placed = std::make_unique<SceneInstance>();
-    placed->toWorld = toWorld;
-    placed->toObject = *toObject;
-    for (unsigned id = 0; id < d.shapes.size(); ++id) {
-      if (!d.shapes[id]) continue;
-      size_t k = d.primitive[id];
+    const state::Matrix4& toWorld = inst.objectToWorld.first();
+    for (unsigned geom = 0; geom < d.shapes.size(); ++geom) {
+      if (!d.shapes[geom]) continue;
+      size_t k = d.primitive[geom];
       const state::ObjectPrimitive& prim = inst.object->primitives[k];
-      store(placed->objects, id,
-            bind(d.shapes[id].get(), prim.request, *inst.primitiveAttributes[k],
+      store(placed->objects, geom,
+            bind(d.shapes[geom].get(), prim.request, *inst.primitiveAttributes[k],
                  prim.objectToObjectSpace.first() * toWorld * worldToCamera, sink));
     }
-    RTCGeometry geom = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_INSTANCE);
-    rtcSetGeometryInstancedScene(geom, d.scene);
-    // RenderMan's row-vector matrix, read row by row, is Embree's column-major 4x4.
-    float m[16];
-    for (int e = 0; e < 16; ++e) m[e] = float(toWorld.elements()[size_t(e)]);
-    rtcSetGeometryTransform(geom, 0, RTC_FORMAT_FLOAT4X4_COLUMN_MAJOR, m);
-    rtcCommitGeometry(geom);
-    unsigned id = rtcAttachGeometry(scene_, geom);
-    rtcReleaseGeometry(geom);
     store(instances_, id, std::move(placed));
   }
   rtcCommitScene(scene_);
@@ -130,6 +205,8 @@ RenderScene::RenderScene(RTCDevice device, const state::FrameScene& frame, const
 RenderScene::~RenderScene() {
   if (scene_) rtcReleaseScene(scene_);
   for (auto& [object, d] : definitions_)
+    if (d.scene) rtcReleaseScene(d.scene);
+  for (Definition& d : movingPrimitives_)
     if (d.scene) rtcReleaseScene(d.scene);
 }
 

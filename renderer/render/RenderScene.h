@@ -36,10 +36,19 @@ struct SceneObject {
   bool castsShadows = true;  // Attribute "render" "casts_shadows": anything but "none"
 };
 
-// An ObjectInstance: where it puts its definition, and what shades each of its primitives.
+// An ObjectInstance, or a primitive whose transform moves during the shutter (placed as an
+// Embree instance with motion): where it puts its definition, and what shades each of its
+// primitives.
 struct SceneInstance {
-  state::Matrix4 toWorld, toObject;              // instance space <-> world
+  struct Placement {
+    state::Matrix4 toWorld, toObject;  // instance space <-> world
+  };
+  Placement placement;                      // at shutter open, or always when static
+  std::vector<state::Matrix4> toWorldSteps;  // per Embree time step when moving
   std::vector<std::unique_ptr<SceneObject>> objects;  // by geometry id in the definition's scene
+
+  // Where the instance is at ray time `time` (Embree's [0,1] over the shutter).
+  Placement at(float time) const;
 };
 
 class RenderScene {
@@ -59,6 +68,8 @@ class RenderScene {
     return instance ? *instance->objects[geomID] : *objects_[geomID];
   }
   bool anyTransparent() const { return anyTransparent_; }
+  // True when some geometry moves or deforms during the shutter: rays need time samples.
+  bool moving() const { return moving_; }
   // True when every object casts shadows, so a shadow ray may stop at any hit.
   bool allCastShadows() const { return allCastShadows_; }
 
@@ -70,6 +81,14 @@ class RenderScene {
     std::vector<size_t> primitive;               // by geometry id: the definition's primitive
   };
 
+  // Attaches `shape` (deforming when the primitive has motion samples and the shutter is
+  // open); returns the Embree geometry id or RTC_INVALID_GEOMETRY_ID.
+  unsigned attach(RTCDevice device, RTCScene scene, Shape& shape, const rib::Request& request,
+                  const state::DeformationSamples& deformation, const state::Attributes& a,
+                  const state::Matrix4& toScene, const rib::DiagnosticSink& sink);
+  // An Embree instance of `scene` placed by `toWorld` (moving when it has several samples).
+  unsigned placeInstance(RTCDevice device, RTCScene scene, const state::TransformSamples& toWorld,
+                         SceneInstance& placed);
   std::unique_ptr<SceneObject> bind(const Shape* shape, const rib::Request& request, const state::Attributes& a,
                                     const state::Matrix4& objectToCamera, const rib::DiagnosticSink& sink);
   Definition& definition(RTCDevice device, const state::Instance& instance, const rib::DiagnosticSink& sink);
@@ -80,9 +99,12 @@ class RenderScene {
   std::vector<std::unique_ptr<Shape>> shapes_;                                   // the frame's own primitives
   std::vector<std::unique_ptr<SceneObject>> objects_;                            // by geometry id
   std::map<const state::ObjectDefinition*, Definition> definitions_;
+  std::vector<Definition> movingPrimitives_;  // one scene each, placed by a moving instance
   std::vector<std::unique_ptr<SceneInstance>> instances_;                        // by geometry id
   bool anyTransparent_ = false;
   bool allCastShadows_ = true;
+  bool moving_ = false;
+  float shutterOpen_ = 0, shutterClose_ = 0;
 };
 
 }  // namespace ribfarm::render

@@ -29,6 +29,30 @@ TEST(SampleHash, UniformInUnitInterval) {
   for (int b : buckets) EXPECT_NEAR(double(b) / n, 0.1, 0.005);
 }
 
+TEST(SampleHash, PermutationIsABijection) {
+  for (uint32_t count : {1u, 2u, 3u, 16u, 17u, 64u, 100u}) {
+    for (uint64_t seed : {1ull, 99ull}) {
+      std::set<uint32_t> seen;
+      for (uint32_t i = 0; i < count; ++i) seen.insert(permute(i, count, seed));
+      EXPECT_EQ(seen.size(), count);
+      EXPECT_LT(*seen.rbegin(), count);
+    }
+  }
+}
+
+TEST(SampleHash, StratifiedPutsOneSampleInEachStratum) {
+  const uint32_t n = 16;
+  const uint64_t pixel = SampleKey{1, 3, 4, ~0u}.seed();
+  std::set<int> strata;
+  for (uint32_t k = 0; k < n; ++k) {
+    float x = stratified1D(pixel, SampleKey{1, 3, 4, k}.seed(), k, n, kTime);
+    ASSERT_GE(x, 0.f);
+    ASSERT_LT(x, 1.f);
+    strata.insert(int(x * float(n)));
+  }
+  EXPECT_EQ(strata.size(), n);
+}
+
 TEST(FrameSelection, ParsesListsAndRanges) {
   auto s = FrameSelection::parse("1-20,25,-3--1");
   ASSERT_TRUE(s);

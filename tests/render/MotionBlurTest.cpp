@@ -1,0 +1,134 @@
+// Motion blur checked against the time average it must equal: a pixel's coverage is the
+// fraction of the shutter during which the moving primitive covers it.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "RenderTestSupport.h"
+
+namespace ribfarm::render {
+namespace {
+
+using testing::pixel;
+using testing::renderOne;
+
+// A 160x80 orthographic view of [-4,4]x[-2,2] (20 pixels a unit), box-filtered so each
+// pixel holds only its own 64 samples, stratified in time.
+std::string view(const std::string& shutter, const std::string& world) {
+  return "Format 160 80 1\nPixelSamples 8 8\nPixelFilter \"box\" 1 1\n" + shutter +
+         "Projection \"orthographic\"\nScreenWindow -4 4 -2 2\n"
+         "WorldBegin\nTranslate 0 0 5\nSurface \"constant\"\n" + world + "WorldEnd\n";
+}
+
+// Fraction of [0, 1] during which a disc of radius r centred at (x0 + d t, 0) covers (x, y).
+double sweptCoverage(double x, double y, double r, double x0, double d) {
+  if (std::fabs(y) >= r) return 0;
+  double h = std::sqrt(r * r - y * y);
+  // |x - x0 - d t| < h  <=>  t in ((x - x0 - h)/d, (x - x0 + h)/d)
+  double a = (x - x0 - h) / d, b = (x - x0 + h) / d;
+  return std::max(0.0, std::min(b, 1.0) - std::max(a, 0.0));
+}
+
+// Mean absolute difference between the image's alpha and the analytic coverage of a unit
+// sphere swept from x = -2 to x = 2; also the peak coverage seen.
+struct Comparison {
+  double meanError = 0, maxAlpha = 0, total = 0, expectedTotal = 0;
+};
+Comparison compareSweep(const RenderedImage& im) {
+  Comparison c;
+  int n = 0;
+  for (int y = 0; y < im.height; ++y)
+    for (int x = 0; x < im.width; ++x) {
+      double wx = -4 + (x + 0.5) / 20.0, wy = 2 - (y + 0.5) / 20.0;
+      double expected = sweptCoverage(wx, wy, 1, -2, 4);
+      double alpha = pixel(im, x, y, 3);
+      c.meanError += std::fabs(alpha - expected);
+      c.maxAlpha = std::max(c.maxAlpha, alpha);
+      c.total += alpha;
+      c.expectedTotal += expected;
+      ++n;
+    }
+  c.meanError /= n;
+  return c;
+}
+
+TEST(MotionBlur, MovingSphereCoverageIsTheTimeAverage) {
+  auto im = renderOne(view("Shutter 0 1\n",
+                           "MotionBegin [0 1]\nTranslate -2 0 0\nTranslate 2 0 0\nMotionEnd\nSphere 1 -1 1 360\n"));
+  ASSERT_EQ(im.width, 160);
+  Comparison c = compareSweep(im);
+  EXPECT_NEAR(c.total / c.expectedTotal, 1.0, 0.005);
+  EXPECT_LT(c.meanError, 0.004);  // over all pixels, most of them empty
+  EXPECT_NEAR(c.maxAlpha, 0.5, 0.05);  // along the middle of the streak the sphere is there half the time
+  // Analytic coverage at the streak's centre and its tail.
+  EXPECT_NEAR(pixel(im, 80, 40, 3), 0.5, 0.04);
+  EXPECT_NEAR(pixel(im, 18, 40, 3), sweptCoverage(-4 + 18.5 / 20, -0.025, 1, -2, 4), 0.04);
+}
+
+TEST(MotionBlur, ClosedShutterRendersTheFirstSample) {
+  auto im = renderOne(view("", "MotionBegin [0 1]\nTranslate -2 0 0\nTranslate 2 0 0\nMotionEnd\nSphere 1 -1 1 360\n"));
+  EXPECT_EQ(pixel(im, 40, 40, 3), 1.f);  // x = -2: the sphere at its first position
+  EXPECT_EQ(pixel(im, 120, 40, 3), 0.f);
+}
+
+TEST(MotionBlur, DeformingMeshMatchesTheSameMotionAsATransform) {
+  // A square moving 4 units right, once as a deformation and once as a moving transform.
+  const std::string at0 = "Polygon \"P\" [-2.5 -0.5 0  -1.5 -0.5 0  -1.5 0.5 0  -2.5 0.5 0]\n";
+  const std::string at1 = "Polygon \"P\" [1.5 -0.5 0  2.5 -0.5 0  2.5 0.5 0  1.5 0.5 0]\n";
+  auto deformed = renderOne(view("Shutter 0 1\n", "MotionBegin [0 1]\n" + at0 + at1 + "MotionEnd\n"));
+  auto moved = renderOne(view("Shutter 0 1\n", "MotionBegin [0 1]\nTranslate 0 0 0\nTranslate 4 0 0\nMotionEnd\n" + at0));
+  ASSERT_EQ(deformed.width, 160);
+  ASSERT_EQ(moved.width, 160);
+  double worst = 0;
+  for (int x = 0; x < 160; ++x) {
+    double wx = -4 + (x + 0.5) / 20.0;
+    double expected = std::max(0.0, std::min((wx + 2.5) / 4, 1.0) - std::max((wx + 1.5) / 4, 0.0));
+    for (int y : {35, 40, 44}) {
+      worst = std::max(worst, std::fabs(pixel(deformed, x, y, 3) - expected));
+      EXPECT_NEAR(pixel(deformed, x, y, 3), pixel(moved, x, y, 3), 0.04) << x << "," << y;
+    }
+  }
+  EXPECT_LT(worst, 0.04);
+}
+
+TEST(MotionBlur, ShutterSubrangeAndUnevenTimes) {
+  // Motion over [0, 2] seen through a shutter of [0, 1]: the sphere only gets half way.
+  auto im = renderOne(view("Shutter 0 1\n",
+                           "MotionBegin [0 1 2]\nTranslate -2 0 0\nTranslate 0 0 0\nTranslate 2 0 0\nMotionEnd\n"
+                           "Sphere 1 -1 1 360\n"));
+  double total = 0, right = 0;
+  for (int y = 0; y < 80; ++y)
+    for (int x = 0; x < 160; ++x) {
+      total += pixel(im, x, y, 3);
+      if (x >= 100) right += pixel(im, x, y, 3);  // x > 1: never reached before t = 1
+    }
+  EXPECT_NEAR(total / 400.0, 3.14159, 0.03);  // pi r^2 in pixels (400 a unit area), / 400
+  EXPECT_LT(right, 0.5);
+}
+
+TEST(MotionBlur, MovingCameraEqualsTheOppositeObjectMotion) {
+  auto object = renderOne(view("Shutter 0 1\n",
+                               "MotionBegin [0 1]\nTranslate -2 0 0\nTranslate 2 0 0\nMotionEnd\nSphere 1 -1 1 360\n"));
+  std::string cameraMoves = "Format 160 80 1\nPixelSamples 8 8\nPixelFilter \"box\" 1 1\nShutter 0 1\n"
+                            "Projection \"orthographic\"\nScreenWindow -4 4 -2 2\n"
+                            "MotionBegin [0 1]\nTranslate 2 0 5\nTranslate -2 0 5\nMotionEnd\n"
+                            "WorldBegin\nSurface \"constant\"\nSphere 1 -1 1 360\nWorldEnd\n";
+  auto camera = renderOne(cameraMoves);
+  ASSERT_EQ(camera.width, 160);
+  Comparison a = compareSweep(object), b = compareSweep(camera);
+  EXPECT_LT(b.meanError, 0.004);
+  EXPECT_NEAR(a.total, b.total, 0.005 * a.total);
+}
+
+TEST(MotionBlur, MovingInstance) {
+  auto im = renderOne(view("Shutter 0 1\n",
+                           "ObjectBegin 1\nSphere 1 -1 1 360\nObjectEnd\n"
+                           "MotionBegin [0 1]\nTranslate -2 0 0\nTranslate 2 0 0\nMotionEnd\nObjectInstance 1\n"));
+  ASSERT_EQ(im.width, 160);
+  EXPECT_LT(compareSweep(im).meanError, 0.004);
+}
+
+}  // namespace
+}  // namespace ribfarm::render
