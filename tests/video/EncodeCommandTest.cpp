@@ -1,0 +1,66 @@
+// The encode subcommand, parsed in process the way ribfarm's main does, and the standalone
+// ribfarm-encode program.
+#include <CLI/CLI.hpp>
+
+#include "EncodeCommand.h"
+#include "VideoTestSupport.h"
+
+namespace ribfarm::video::test {
+namespace {
+
+int runEncode(std::vector<std::string> args) {
+  CLI::App app{"test"};
+  addEncodeCommand(app);
+  std::reverse(args.begin(), args.end());  // CLI11 takes the arguments last-first
+  try {
+    app.parse(args);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+  return 0;
+}
+
+TEST(EncodeCommandTest, EncodesFramesWithItsOptions) {
+  ScratchDir dir;
+  std::vector<std::string> args = {"encode"};
+  for (int i = 0; i < 6; ++i) {
+    args.push_back(dir.file("f" + std::to_string(i) + ".tif"));
+    writeImage(args.back(), syntheticFrame(40, 30, i));
+  }
+  std::string out = dir.file("out.avi");
+  for (std::string a : {"-o", out.c_str(), "--fps", "12", "--codec", "ffv1"}) args.push_back(a);
+  EXPECT_EQ(runEncode(args), 0);
+  Probe p = probe(out);
+  EXPECT_EQ(p.codec, "ffv1");
+  EXPECT_EQ(p.frames, 6);
+  EXPECT_EQ(p.frameRate, "12/1");
+  EXPECT_NEAR(p.duration, 0.5, 0.002);
+}
+
+TEST(EncodeCommandTest, FailuresReturnOneWithoutAVideo) {
+  ScratchDir dir;
+  std::string out = dir.file("out.mp4");
+  EXPECT_EQ(runEncode({"encode", dir.file("missing.png"), "-o", out}), 1);
+  EXPECT_FALSE(std::filesystem::exists(out));
+  EXPECT_NE(runEncode({"encode", dir.file("f.png"), "-o", out, "--codec", "vp9"}), 0);
+}
+
+TEST(EncodeCommandTest, StandaloneProgram) {
+  ScratchDir dir;
+  std::string command = RIBFARM_BINARY_DIR "/server/video/ribfarm-encode encode";
+  for (int i = 0; i < 3; ++i) {
+    std::string frame = dir.file("f" + std::to_string(i) + ".png");
+    writeImage(frame, syntheticFrame(64, 48, i));
+    command += " '" + frame + "'";
+  }
+  std::string out = dir.file("standalone.mp4");
+  command += " -o '" + out + "' --crf 20 --preset veryfast > /dev/null";
+  ASSERT_EQ(std::system(command.c_str()), 0);
+  Probe p = probe(out);
+  EXPECT_EQ(p.codec, "h264");
+  EXPECT_EQ(p.frames, 3);
+  EXPECT_EQ(p.width, 64);
+}
+
+}  // namespace
+}  // namespace ribfarm::video::test
