@@ -3,14 +3,16 @@
 add_library(ribfarm_render STATIC
   ${PROJECT_SOURCE_DIR}/renderer/core/Camera.cpp
   ${PROJECT_SOURCE_DIR}/renderer/core/PixelFilter.cpp
+  EmbreeDevice.cpp
   FrameRenderer.cpp
   FrameSelection.cpp
   ImageWriter.cpp
   Integrator.cpp
   LightShader.cpp
   RenderScene.cpp
+  StaticGeometryCache.cpp
   SurfaceShader.cpp
 )
 target_include_directories(ribfarm_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/renderer/core)
-target_link_libraries(ribfarm_render PUBLIC ribfarm_geometry TBB::tbb PkgConfig::OIIO)
+target_link_libraries(ribfarm_render PUBLIC ribfarm_geometry TBB::tbb PkgConfig::OIIO PRIVATE PkgConfig::SODIUM)
 ribfarm_warnings(ribfarm_render)

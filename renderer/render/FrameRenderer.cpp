@@ -9,6 +9,7 @@
 #include <cmath>
 
 #include "Camera.h"
+#include "EmbreeDevice.h"
 #include "Integrator.h"
 #include "PixelFilter.h"
 #include "RenderScene.h"
@@ -20,12 +21,6 @@ namespace {
 void report(const rib::DiagnosticSink& sink, rib::ErrorCode code, std::string_view request, std::string message) {
   rib::report(sink, {}, request, code, rib::Severity::Error, std::move(message));
 }
-
-// Owns the Embree device for one frame's render.
-struct Device {
-  RTCDevice handle = rtcNewDevice(nullptr);
-  ~Device() { rtcReleaseDevice(handle); }
-};
 
 struct CameraSample {
   float x, y;  // raster position
@@ -60,8 +55,7 @@ std::optional<RenderedImage> renderFrame(const state::FrameScene& frame, const R
   const std::array<int, 2> yRange = cropPixels(crop[2], crop[3], o.yResolution);
   const int x0 = xRange[0], x1 = xRange[1], y0 = yRange[0], y1 = yRange[1];
 
-  Device device;
-  RenderScene scene(device.handle, frame, sink);
+  RenderScene scene(embreeDevice(), frame, sink);
   const double buildSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
   RenderedImage image;

@@ -115,6 +115,20 @@ unsigned RenderScene::placeInstance(RTCDevice device, RTCScene scene, const stat
   return id;
 }
 
+void RenderScene::placeCached(RTCDevice device, std::span<const state::Primitive* const> group,
+                              const state::Matrix4& worldToCamera, const rib::DiagnosticSink& sink) {
+  std::shared_ptr<const CachedGeometry> g = StaticGeometryCache::process().get(device, group, sink);
+  auto placed = std::make_unique<SceneInstance>();
+  unsigned id = placeInstance(device, g->scene, state::TransformSamples{}, *placed);
+  for (unsigned geom = 0; geom < g->shapes.size(); ++geom) {
+    if (!g->shapes[geom]) continue;
+    const state::Primitive& p = *group[g->primitive[geom]];
+    store(placed->objects, geom, bind(g->shapes[geom].get(), p.request, *p.attributes, p.objectToWorld.first() * worldToCamera, sink));
+  }
+  store(instances_, id, std::move(placed));
+  cached_.push_back(std::move(g));
+}
+
 RenderScene::Definition& RenderScene::definition(RTCDevice device, const state::Instance& instance,
                                                  const rib::DiagnosticSink& sink) {
   auto [it, inserted] = definitions_.try_emplace(instance.object.get());
@@ -151,7 +165,20 @@ RenderScene::RenderScene(RTCDevice device, const state::FrameScene& frame, const
   }
   const state::Matrix4& worldToCamera = frame.worldToCamera.first();
   const bool shutterOpen = shutterClose_ > shutterOpen_;
+  // Runs of static primitives from one ReadArchive come from the process's cache.
+  std::vector<const state::Primitive*> archived;
+  auto placeArchived = [&] {
+    if (!archived.empty()) placeCached(device, archived, worldToCamera, sink);
+    archived.clear();
+  };
   for (const state::Primitive& p : frame.primitives) {
+    const bool moves = shutterOpen && (p.objectToWorld.moving() || p.deformation.requests.size() > 1);
+    if (p.archive && !moves) {
+      if (!archived.empty() && archived.back()->archive != p.archive) placeArchived();
+      archived.push_back(&p);
+      continue;
+    }
+    placeArchived();
     auto shape = makeShape(p.request, *p.attributes, sink);
     if (!shape) continue;
     const state::Matrix4 objectToCamera = p.objectToWorld.first() * worldToCamera;
@@ -179,6 +206,7 @@ RenderScene::RenderScene(RTCDevice device, const state::FrameScene& frame, const
     }
     movingPrimitives_.push_back(std::move(d));
   }
+  placeArchived();
   for (const state::Instance& inst : frame.instances) {
     if (inst.primitiveAttributes.size() != inst.object->primitives.size()) continue;
     Definition& d = definition(device, inst, sink);

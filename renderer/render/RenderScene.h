@@ -13,6 +13,7 @@
 #include "FrameScene.h"
 #include "LightShader.h"
 #include "Shape.h"
+#include "StaticGeometryCache.h"
 #include "SurfaceShader.h"
 
 namespace ribfarm::render {
@@ -89,6 +90,9 @@ class RenderScene {
   // An Embree instance of `scene` placed by `toWorld` (moving when it has several samples).
   unsigned placeInstance(RTCDevice device, RTCScene scene, const state::TransformSamples& toWorld,
                          SceneInstance& placed);
+  // A run of static primitives from one ReadArchive, from the process's geometry cache.
+  void placeCached(RTCDevice device, std::span<const state::Primitive* const> group,
+                   const state::Matrix4& worldToCamera, const rib::DiagnosticSink& sink);
   std::unique_ptr<SceneObject> bind(const Shape* shape, const rib::Request& request, const state::Attributes& a,
                                     const state::Matrix4& objectToCamera, const rib::DiagnosticSink& sink);
   Definition& definition(RTCDevice device, const state::Instance& instance, const rib::DiagnosticSink& sink);
@@ -100,6 +104,7 @@ class RenderScene {
   std::vector<std::unique_ptr<SceneObject>> objects_;                            // by geometry id
   std::map<const state::ObjectDefinition*, Definition> definitions_;
   std::vector<Definition> movingPrimitives_;  // one scene each, placed by a moving instance
+  std::vector<std::shared_ptr<const CachedGeometry>> cached_;  // archives this frame places
   std::vector<std::unique_ptr<SceneInstance>> instances_;                        // by geometry id
   bool anyTransparent_ = false;
   bool allCastShadows_ = true;

@@ -30,6 +30,7 @@ struct Light {
   TransformSamples lightToWorld;
   // BMRT's Attribute "light" "shadows" "on" in effect at the LightSource: trace shadows.
   bool shadows = false;
+  rib::SourceLocation where;  // the LightSource request, for diagnostics about its parameters
 };
 
 // Deformation motion blur: the same primitive request once per motion time.
@@ -43,6 +44,9 @@ struct Primitive {
   std::shared_ptr<const Attributes> attributes;
   TransformSamples objectToWorld;
   DeformationSamples deformation;
+  // The file archive (outermost ReadArchive) the primitive came from, one object per
+  // ReadArchive: renderers may keep what they built from an unchanged archive across frames.
+  std::shared_ptr<const std::string> archive;
 };
 
 // A primitive of an object definition, its transform relative to the object's space. Its

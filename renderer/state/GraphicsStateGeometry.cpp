@@ -30,7 +30,7 @@ void GraphicsState::addPrimitive(const Request& r, DeformationSamples deformatio
     objectPrimitiveEdits_.push_back(state_.objectEdits);
     return;
   }
-  scene_.primitives.push_back({r, snapshot(), state_.transform, std::move(deformation)});
+  scene_.primitives.push_back({r, snapshot(), state_.transform, std::move(deformation), archiveGroup_});
 }
 
 void GraphicsState::solidBegin(const Request& r) {
@@ -155,7 +155,10 @@ void GraphicsState::readArchiveFile(const Request& r, const std::string& name) {
   scene_.references.archives.insert(*path);
   std::error_code ec;
   std::string key = std::filesystem::weakly_canonical(*path, ec).string();
+  const bool outermost = !archiveGroup_ && !objectDefinition_;
+  if (outermost) archiveGroup_ = std::make_shared<const std::string>(ec ? *path : key);
   withinArchive(r, ec ? *path : key, [&] { readNested(*path, [&](rib::RibReader& reader) { reader.readFile(*path); }); });
+  if (outermost) archiveGroup_.reset();
 }
 
 // ---------------------------------------------------------------------------------------------

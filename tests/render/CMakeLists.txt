@@ -1,3 +1,3 @@
 ribfarm_gtest(render_tests
-  SOURCES PixelFilterTest.cpp SamplingTest.cpp RenderTest.cpp MotionBlurTest.cpp
+  SOURCES PixelFilterTest.cpp SamplingTest.cpp RenderTest.cpp MotionBlurTest.cpp GeometryCacheTest.cpp
   LIBS ribfarm_render)

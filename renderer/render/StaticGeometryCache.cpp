@@ -1,0 +1,92 @@
+#include "StaticGeometryCache.h"
+
+#include <sodium.h>
+
+#include "RibWriter.h"
+
+namespace ribfarm::render {
+
+CachedGeometry::~CachedGeometry() {
+  if (scene) rtcReleaseScene(scene);
+}
+
+GeometryKey geometryKey(std::span<const state::Primitive* const> group) {
+  crypto_generichash_state h;
+  crypto_generichash_init(&h, nullptr, 0, sizeof(GeometryKey));
+  auto add = [&](const void* data, size_t size) {
+    crypto_generichash_update(&h, static_cast<const unsigned char*>(data), size);
+  };
+  rib::WriterOptions binary;
+  binary.encoding = rib::RibEncoding::Binary;
+  rib::RibWriter writer(
+      [&](const char* data, size_t size) {
+        add(data, size);
+        return true;
+      },
+      binary);
+  for (const state::Primitive* p : group) {
+    writer.request(p->request);
+    writer.flush();
+    add(p->objectToWorld.first().elements().data(), 16 * sizeof(double));
+    const state::Attributes& a = *p->attributes;
+    add(a.color.data(), a.color.size() * sizeof(float));
+    add(a.opacity.data(), a.opacity.size() * sizeof(float));
+    for (const state::CubicBasis* b : {&a.uBasis, &a.vBasis}) {
+      add(b->matrix.data(), sizeof(b->matrix));
+      add(&b->step, sizeof(b->step));
+    }
+    for (const rib::Request& trim : a.trimCurves) writer.request(trim);
+    writer.flush();
+  }
+  GeometryKey key;
+  crypto_generichash_final(&h, reinterpret_cast<unsigned char*>(key.data()), sizeof(key));
+  return key;
+}
+
+StaticGeometryCache& StaticGeometryCache::process() {
+  static StaticGeometryCache cache;
+  return cache;
+}
+
+std::shared_ptr<const CachedGeometry> StaticGeometryCache::get(RTCDevice device,
+                                                               std::span<const state::Primitive* const> group,
+                                                               const rib::DiagnosticSink& sink, bool* built) {
+  const GeometryKey key = geometryKey(group);
+  std::lock_guard lock(mutex_);  // concurrent frames wait for one build instead of each building
+  for (auto it = entries_.begin(); it != entries_.end(); ++it)
+    if (it->first == key) {
+      entries_.splice(entries_.begin(), entries_, it);
+      ++counts_.reuses;
+      if (built) *built = false;
+      return it->second;
+    }
+  auto g = std::make_shared<CachedGeometry>();
+  g->scene = rtcNewScene(device);
+  g->requests.reserve(group.size());  // stable addresses: the shapes point into them
+  for (size_t k = 0; k < group.size(); ++k) {
+    g->requests.push_back(group[k]->request);
+    auto shape = makeShape(g->requests.back(), *group[k]->attributes, sink);
+    if (!shape) continue;
+    unsigned id = shape->attach(device, g->scene, group[k]->objectToWorld.first());
+    if (id == RTC_INVALID_GEOMETRY_ID) continue;
+    if (g->shapes.size() <= id) {
+      g->shapes.resize(id + 1);
+      g->primitive.resize(id + 1);
+    }
+    g->shapes[id] = std::move(shape);
+    g->primitive[id] = k;
+  }
+  rtcCommitScene(g->scene);
+  entries_.emplace_front(key, g);
+  if (entries_.size() > kCapacity) entries_.pop_back();
+  ++counts_.builds;
+  if (built) *built = true;
+  return g;
+}
+
+StaticGeometryCache::Counts StaticGeometryCache::counts() {
+  std::lock_guard lock(mutex_);
+  return counts_;
+}
+
+}  // namespace ribfarm::render
