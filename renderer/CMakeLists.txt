@@ -1,5 +1,7 @@
 add_subdirectory(rib)
 add_subdirectory(state)
+add_subdirectory(sl)
+add_subdirectory(atmosphere)
 add_subdirectory(geometry)
 add_subdirectory(render)
 add_subdirectory(ribrender)

@@ -1,0 +1,35 @@
+#include "Fbm.h"
+
+#include <cmath>
+
+#include "Builtins.h"
+#include "Noise.h"
+
+namespace ribfarm::sl {
+namespace {
+
+template <class Shape>
+float octaveSum(Vec3f p, Vec3f offset, float filterWidth, const FbmSettings& s, Shape shape) {
+  float amplitude = 1, width = filterWidth, sum = 0;
+  for (int i = 0; i < s.octaves; ++i) {
+    float fade = 1 - smoothstep(s.fadeStart, s.fadeEnd, width);
+    if (fade <= 0) break;  // every later octave is finer still
+    sum += amplitude * fade * shape(signedNoise(p + offset));
+    amplitude *= s.gain;
+    p *= s.lacunarity;
+    width *= s.lacunarity;
+  }
+  return sum;
+}
+
+}  // namespace
+
+float fbm(Vec3f p, Vec3f offset, float filterWidth, const FbmSettings& settings) {
+  return octaveSum(p, offset, filterWidth, settings, [](float n) { return n; });
+}
+
+float turbulence(Vec3f p, Vec3f offset, float filterWidth, const FbmSettings& settings) {
+  return octaveSum(p, offset, filterWidth, settings, [](float n) { return std::fabs(n); });
+}
+
+}  // namespace ribfarm::sl
