@@ -1,0 +1,12 @@
+# libribfarm_atmosphere: optical depth and transmittance of the thesis atmosphere (the
+# listings' forms, the exact integral, error-controlled and Gauss-Legendre quadrature, the
+# radial model), long-double references, and the image metrics of the accuracy report.
+add_library(ribfarm_atmosphere STATIC
+  BoundedStepQuadrature.cpp
+  ColorDifference.cpp
+  GaussLegendre.cpp
+  Reference.cpp
+  ShaderParameters.cpp
+)
+target_include_directories(ribfarm_atmosphere PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+ribfarm_warnings(ribfarm_atmosphere)
