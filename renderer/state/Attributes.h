@@ -17,6 +17,7 @@ struct ShaderBinding {
   std::string name;  // empty: none bound
   rib::ParamList params;
   Matrix4 shaderToWorld;
+  rib::SourceLocation where;  // the request that bound it, for diagnostics about its parameters
   bool bound() const { return !name.empty(); }
 };
 

@@ -177,7 +177,7 @@ void GraphicsState::attributeRequest(const Request& r) {
 
 void GraphicsState::applyAttribute(const Request& r, Attributes& a, const Matrix4& shaderSpace) {
   auto bind = [&](ShaderBinding& slot) {
-    slot = {r.s(0), r.params, shaderSpace};
+    slot = {r.s(0), r.params, shaderSpace, r.where};
     rib::collectReferences(r, scene_.references);
   };
   auto colorValue = [&](std::vector<float>& into) {
@@ -269,7 +269,7 @@ void GraphicsState::lightSource(const Request& r, bool area) {
   Handle handle = handleArg(r.args[1]);
   int index = int(scene_.lights.size());
   scene_.lights.push_back({{r.s(0), r.params}, handle, area, true, state_.transform,
-                           state_.attributes.stringAttribute("light", "shadows") == "on"});
+                           state_.attributes.stringAttribute("light", "shadows") == "on", r.where});
   scene_.lightHandles[handle] = index;
   rib::collectReferences(r, scene_.references);
   Attributes& a = mutableAttributes();
