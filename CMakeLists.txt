@@ -28,8 +28,17 @@ pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 find_package(TBB CONFIG REQUIRED)
 # FFmpeg for the video assembly (server/video).
 pkg_check_modules(FFMPEG REQUIRED IMPORTED_TARGET libavformat libavcodec libswscale libavutil)
+# The farm (proto/, server/, worker/, client/ribfarm): messages, transport, state, blobs.
+find_package(Protobuf REQUIRED)
+find_package(cppzmq CONFIG REQUIRED)
+find_package(SQLite3 REQUIRED)
+find_package(zstd CONFIG REQUIRED)
+pkg_check_modules(SODIUM REQUIRED IMPORTED_TARGET libsodium)
 
 add_subdirectory(renderer)
+add_subdirectory(proto)
+add_subdirectory(server)
+add_subdirectory(worker)
 add_subdirectory(client)
 # The video library stands alone (ribfarm encode, the coordinator and tests use it).
 add_subdirectory(server/video)

@@ -1,2 +1,3 @@
 add_subdirectory(ri)
 add_subdirectory(ribtool)
+add_subdirectory(ribfarm)

@@ -1,0 +1,43 @@
+#pragma once
+// A client's side of the coordinator's requests: submit a job, ask for jobs and workers,
+// cancel, pause and resume. Each call is one request and one reply; nullopt when the
+// coordinator does not answer within the timeout.
+#include <chrono>
+#include <optional>
+#include <string>
+#include <zmq.hpp>
+
+#include "ribfarm.pb.h"
+
+namespace ribfarm::client {
+
+class FarmClient {
+ public:
+  explicit FarmClient(std::string endpoint, std::chrono::milliseconds timeout = std::chrono::seconds(10));
+
+  std::optional<ribfarm::v1::Reply> submit(const ribfarm::v1::JobSubmit& job);
+  std::optional<ribfarm::v1::JobList> jobs(uint64_t job = 0);  // 0: every job
+  std::optional<ribfarm::v1::WorkerList> workers();
+  std::optional<ribfarm::v1::Reply> control(uint64_t job, ribfarm::v1::JobControl::Action action);
+  const std::string& endpoint() const { return endpoint_; }
+
+ private:
+  std::optional<ribfarm::v1::Envelope> call(ribfarm::v1::Envelope request);
+
+  std::string endpoint_;
+  std::chrono::milliseconds timeout_;
+  zmq::context_t context_;
+};
+
+// The job a RIB file makes: its bytes and every file of its tree it refers to (archives,
+// shaders, textures found next to it or on its search paths). "-" reads standard input,
+// which brings no files.
+struct JobSource {
+  std::string rib;
+  std::string sourceName;
+  std::vector<std::pair<std::string, std::string>> files;  // path in the job, contents
+  std::string error;  // set when the RIB cannot be read
+};
+JobSource readJobSource(const std::string& path);
+
+}  // namespace ribfarm::client

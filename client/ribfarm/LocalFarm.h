@@ -1,0 +1,29 @@
+#pragma once
+// The embedded farm of `ribfarm run`: a coordinator and N workers as child processes on an
+// ipc endpoint in a private temporary directory, with no configuration. The destructor
+// stops them (SIGTERM, then SIGKILL for a child that does not end) and removes the
+// directory; the children also end if this process dies.
+#include <string>
+#include <sys/types.h>
+#include <vector>
+
+namespace ribfarm::client {
+
+class LocalFarm {
+ public:
+  // Must run before this process starts any thread: the children are forked.
+  // `threadsPerWorker` 0: the cores shared out evenly. Throws std::runtime_error.
+  LocalFarm(int workers, int threadsPerWorker, bool verbose);
+  ~LocalFarm();
+  LocalFarm(const LocalFarm&) = delete;
+  LocalFarm& operator=(const LocalFarm&) = delete;
+
+  const std::string& endpoint() const { return endpoint_; }
+
+ private:
+  std::string dir_;
+  std::string endpoint_;
+  std::vector<pid_t> children_;
+};
+
+}  // namespace ribfarm::client

@@ -1,0 +1,258 @@
+// ribfarm: the render farm's command line.
+//   ribfarm run FILE [-o DIR|VIDEO] [--workers N]      a local farm for one job, then exits
+//   ribfarm submit FILE|- [--name] [--priority] [--frames] [--buckets auto|CxR] [--out DIR] [--video FILE] [--wait]
+//   ribfarm status [JOB] | watch JOB | logs JOB [FRAME] | cancel|pause|resume JOB | workers
+//   ribfarm encode FRAMES... -o FILE                   frames into a video
+// Exit codes: 0 done, 1 a job failed or was cancelled (or a request was refused),
+// 2 bad usage or input, 3 the coordinator did not answer.
+#include <CLI/CLI.hpp>
+#include <google/protobuf/util/json_util.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+
+#include "EncodeCommand.h"
+#include "EncodeFrames.h"
+#include "FarmClient.h"
+#include "JobWatch.h"
+#include "LocalFarm.h"
+#include "VideoError.h"
+
+namespace v1 = ribfarm::v1;
+namespace fs = std::filesystem;
+using ribfarm::client::FarmClient;
+
+namespace {
+
+constexpr int kDone = 0, kFailed = 1, kUsage = 2, kUnreachable = 3;
+
+int unreachable(const FarmClient& client) {
+  std::fprintf(stderr, "ribfarm: the coordinator at %s does not answer\n", client.endpoint().c_str());
+  return kUnreachable;
+}
+
+void printJson(const google::protobuf::Message& m) {
+  std::string text;
+  google::protobuf::util::JsonPrintOptions options;
+  options.always_print_primitive_fields = true;
+  google::protobuf::util::MessageToJsonString(m, &text, options);
+  std::printf("%s\n", text.c_str());
+}
+
+bool isVideoName(const std::string& path) {
+  std::string ext = fs::path(path).extension().string();
+  return ext == ".mp4" || ext == ".avi" || ext == ".mkv" || ext == ".mov";
+}
+
+struct SubmitOptions {
+  std::string file = "-", name, frames, buckets = "auto", out, video;
+  int priority = 0, retries = 0;
+};
+
+void addSubmitOptions(CLI::App* cmd, SubmitOptions& o) {
+  cmd->add_option("--name", o.name, "job name (default: the file name)");
+  cmd->add_option("--priority", o.priority, "higher runs first");
+  cmd->add_option("--frames", o.frames, "frames to render, e.g. 1-20,25");
+  cmd->add_option("--buckets", o.buckets, "auto, or COLUMNSxROWS tiles per frame (1x1: whole frames)")->capture_default_str();
+  cmd->add_option("--retries", o.retries, "attempts per task after the first (default 3)")->check(CLI::NonNegativeNumber);
+}
+
+// Submits and returns the job id, or an exit code (negated) on failure.
+int64_t submitJob(FarmClient& client, const SubmitOptions& o, bool json) {
+  ribfarm::client::JobSource source = ribfarm::client::readJobSource(o.file);
+  if (!source.error.empty()) {
+    std::fprintf(stderr, "ribfarm: %s\n", source.error.c_str());
+    return -kUsage;
+  }
+  v1::JobSubmit job;
+  job.set_name(o.name.empty() ? fs::path(source.sourceName).filename().string() : o.name);
+  job.set_priority(o.priority);
+  job.set_frames(o.frames);
+  job.set_buckets(o.buckets);
+  job.set_out_dir(fs::absolute(o.out.empty() ? fs::path(".") : fs::path(o.out)).lexically_normal().string());
+  job.set_video(o.video.empty() ? std::string() : fs::absolute(o.video).string());
+  job.set_source_name(source.sourceName);
+  job.set_retries(o.retries);
+  job.set_rib(std::move(source.rib));
+  for (auto& [path, data] : source.files) {
+    v1::AttachedFile* f = job.add_files();
+    f->set_path(path);
+    f->set_data(std::move(data));
+  }
+  auto reply = client.submit(job);
+  if (!reply) return -unreachable(client);
+  if (json) printJson(*reply);
+  if (!reply->error().empty()) {
+    std::fprintf(stderr, "ribfarm: job %llu failed: %s\n", static_cast<unsigned long long>(reply->job_id()),
+                 reply->error().c_str());
+    return -kFailed;
+  }
+  if (!json) std::printf("job %llu submitted\n", static_cast<unsigned long long>(reply->job_id()));
+  return int64_t(reply->job_id());
+}
+
+int finalCode(const v1::JobStatus& j) { return j.state() == "done" ? kDone : kFailed; }
+
+int waitJob(FarmClient& client, uint64_t id, bool json) {
+  auto final = ribfarm::client::watchJob(client, id, json);
+  if (!final) return unreachable(client);
+  if (json) printJson(*final);
+  else ribfarm::client::printJob(*final, final->state() != "done");
+  return finalCode(*final);
+}
+
+// `ribfarm run`: a local farm for one job. Frames go to DIR (or next to a video, in
+// NAME_frames/), the video is encoded from them once every frame is written.
+int runLocal(SubmitOptions o, const std::string& output, int workers, int threads, bool verbose, bool json) {
+  std::string video;
+  if (isVideoName(output)) {
+    video = output;
+    fs::path p(output);
+    o.out = (p.parent_path() / (p.stem().string() + "_frames")).string();
+  } else {
+    o.out = output;
+  }
+  ribfarm::client::LocalFarm farm(workers, threads, verbose);
+  FarmClient client(farm.endpoint());
+  int64_t id = submitJob(client, o, json);
+  if (id < 0) return int(-id);
+  auto final = ribfarm::client::watchJob(client, uint64_t(id), json);
+  if (!final) return unreachable(client);
+  if (json) printJson(*final);
+  else ribfarm::client::printJob(*final, true);
+  if (final->state() != "done") return kFailed;
+  if (!video.empty()) {
+    std::vector<std::string> files;
+    for (const v1::FrameStatus& f : final->frames())
+      if (f.files_size()) files.push_back(f.files(0));
+    try {
+      auto encoded = ribfarm::video::encodeFrames(files, video);
+      if (!json) std::printf("video %s: %d frames\n", video.c_str(), encoded.frames);
+    } catch (const ribfarm::video::VideoError& e) {
+      std::fprintf(stderr, "ribfarm: %s\n", e.what());
+      return kFailed;
+    }
+  }
+  return kDone;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"ribfarm: submit RenderMan RIB to a render farm, or render it on a local one"};
+  app.require_subcommand(1);
+  const char* env = std::getenv("RIBFARM_COORDINATOR");
+  std::string endpoint = env ? env : "tcp://127.0.0.1:7370";
+  bool json = false;
+  app.add_option("-c,--coordinator", endpoint, "the coordinator's endpoint (or $RIBFARM_COORDINATOR)")->capture_default_str();
+  app.add_flag("--json", json, "print replies as JSON for scripts");
+
+  SubmitOptions submitOptions;
+  bool wait = false;
+  auto* submit = app.add_subcommand("submit", "submit a RIB file (or - for standard input) as a job");
+  submit->add_option("file", submitOptions.file, "RIB file, or -")->required();
+  addSubmitOptions(submit, submitOptions);
+  submit->add_option("--out", submitOptions.out, "directory for the frames (relative Display names)");
+  submit->add_option("--video", submitOptions.video, "video file the frames are appended to, in order");
+  submit->add_flag("--wait", wait, "follow the job until it ends; the exit code tells how it ended");
+
+  SubmitOptions runOptions;
+  std::string runOutput = ".";
+  int workers = 2, threads = 0;
+  bool verbose = false;
+  auto* run = app.add_subcommand("run", "render a RIB file on a local farm started for it, then exit");
+  run->add_option("file", runOptions.file, "RIB file, or -")->required();
+  addSubmitOptions(run, runOptions);
+  run->add_option("-o,--output", runOutput, "directory for the frames, or a video file (.mp4, .avi, .mkv)")->capture_default_str();
+  run->add_option("-w,--workers", workers, "local workers")->check(CLI::PositiveNumber)->capture_default_str();
+  run->add_option("-t,--threads", threads, "render threads per worker (default: the cores shared out)")->check(CLI::NonNegativeNumber);
+  run->add_flag("-v,--verbose", verbose, "show the coordinator's and workers' logs");
+
+  uint64_t job = 0;
+  int frame = -1;
+  auto* status = app.add_subcommand("status", "every job, or one job with its frames");
+  status->add_option("job", job, "job id");
+  auto* watch = app.add_subcommand("watch", "follow a job until it ends");
+  watch->add_option("job", job, "job id")->required();
+  auto* logs = app.add_subcommand("logs", "a job's diagnostics and each failed attempt's error");
+  logs->add_option("job", job, "job id")->required();
+  logs->add_option("frame", frame, "only this frame");
+  auto* cancel = app.add_subcommand("cancel", "cancel a job");
+  auto* pause = app.add_subcommand("pause", "start no more tasks of a job");
+  auto* resume = app.add_subcommand("resume", "let a paused job go on");
+  for (auto* c : {cancel, pause, resume}) c->add_option("job", job, "job id")->required();
+  auto* listWorkers = app.add_subcommand("workers", "the workers and what they run");
+  ribfarm::video::addEncodeCommand(app);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+
+  if (run->parsed()) {
+    try {
+      return runLocal(runOptions, runOutput, workers, threads, verbose, json);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "ribfarm: %s\n", e.what());
+      return kFailed;
+    }
+  }
+  FarmClient client(endpoint);
+  if (submit->parsed()) {
+    int64_t id = submitJob(client, submitOptions, json);
+    if (id < 0) return int(-id);
+    return wait ? waitJob(client, uint64_t(id), json) : kDone;
+  }
+  if (watch->parsed()) return waitJob(client, job, json);
+  if (status->parsed() || logs->parsed()) {
+    auto list = client.jobs(job);
+    if (!list) return unreachable(client);
+    if (job != 0 && list->jobs_size() == 0) {
+      std::fprintf(stderr, "ribfarm: no job %llu\n", static_cast<unsigned long long>(job));
+      return kFailed;
+    }
+    if (json) {
+      printJson(*list);
+      return kDone;
+    }
+    for (const v1::JobStatus& j : list->jobs()) {
+      if (status->parsed()) {
+        ribfarm::client::printJob(j, job != 0);
+        continue;
+      }
+      if (!j.log().empty()) std::printf("%s", j.log().c_str());
+      if (!j.error().empty()) std::printf("error: %s\n", j.error().c_str());
+      for (const v1::FrameStatus& f : j.frames())
+        if (frame < 0 || f.number() == frame)
+          for (const std::string& e : f.errors()) std::printf("frame %d: %s\n", f.number(), e.c_str());
+    }
+    return kDone;
+  }
+  if (cancel->parsed() || pause->parsed() || resume->parsed()) {
+    auto action = cancel->parsed() ? v1::JobControl::CANCEL : pause->parsed() ? v1::JobControl::PAUSE : v1::JobControl::RESUME;
+    auto reply = client.control(job, action);
+    if (!reply) return unreachable(client);
+    if (json) printJson(*reply);
+    if (!reply->ok()) {
+      std::fprintf(stderr, "ribfarm: %s\n", reply->error().c_str());
+      return kFailed;
+    }
+    return kDone;
+  }
+  if (listWorkers->parsed()) {
+    auto list = client.workers();
+    if (!list) return unreachable(client);
+    if (json) {
+      printJson(*list);
+      return kDone;
+    }
+    for (const v1::WorkerInfo& w : list->workers())
+      std::printf("%s %s: %u cores, %u running, %llu done, %llu failed, last heard %.1f s ago\n", w.id().c_str(),
+                  w.host().c_str(), w.cores(), w.running(), static_cast<unsigned long long>(w.tasks_done()),
+                  static_cast<unsigned long long>(w.tasks_failed()), w.idle_seconds());
+    return kDone;
+  }
+  return kDone;  // encode ran in its callback
+}

@@ -1,0 +1,78 @@
+#include "Wire.h"
+
+#include <cerrno>
+
+namespace ribfarm::farm {
+
+bool sendEnvelope(zmq::socket_t& socket, ribfarm::v1::Envelope e, const std::string& peer) {
+  e.set_version(kProtocolVersion);
+  std::string bytes = e.SerializeAsString();
+  try {
+    if (!peer.empty() && !socket.send(zmq::buffer(peer), zmq::send_flags::sndmore | zmq::send_flags::dontwait))
+      return false;
+    return socket.send(zmq::buffer(bytes), zmq::send_flags::dontwait).has_value();
+  } catch (const zmq::error_t&) {
+    return false;
+  }
+}
+
+std::optional<Incoming> receiveEnvelope(zmq::socket_t& socket, bool router, std::string* dropped) {
+  Incoming in;
+  zmq::message_t part;
+  if (!socket.recv(part, zmq::recv_flags::dontwait)) return std::nullopt;
+  if (router) {
+    in.peer = part.to_string();
+    if (!part.more()) return std::nullopt;
+    if (!socket.recv(part, zmq::recv_flags::dontwait)) return std::nullopt;
+  }
+  // Anything past the envelope is not ours; drain it.
+  bool extra = part.more();
+  bool parsed = in.envelope.ParseFromArray(part.data(), int(part.size()));
+  while (extra) {
+    zmq::message_t rest;
+    if (!socket.recv(rest, zmq::recv_flags::dontwait)) break;
+    extra = rest.more();
+  }
+  if (!parsed) {
+    if (dropped) *dropped = "message does not parse as a ribfarm envelope";
+    return std::nullopt;
+  }
+  if (in.envelope.version() != kProtocolVersion) {
+    if (dropped) *dropped = "protocol version " + std::to_string(in.envelope.version()) + ", expected " +
+                            std::to_string(kProtocolVersion);
+    return std::nullopt;
+  }
+  return in;
+}
+
+bool pollFor(zmq::pollitem_t* items, size_t count, std::chrono::milliseconds timeout) {
+  try {
+    zmq::poll(items, count, timeout);
+    return true;
+  } catch (const zmq::error_t& e) {
+    if (e.num() == EINTR) return false;
+    throw;
+  }
+}
+
+std::optional<ribfarm::v1::Envelope> callCoordinator(zmq::context_t& context, const std::string& endpoint,
+                                                     ribfarm::v1::Envelope request,
+                                                     std::chrono::milliseconds timeout) {
+  zmq::socket_t socket(context, zmq::socket_type::dealer);
+  socket.set(zmq::sockopt::linger, 0);
+  socket.connect(endpoint);
+  request.set_version(kProtocolVersion);
+  std::string bytes = request.SerializeAsString();
+  if (!socket.send(zmq::buffer(bytes), zmq::send_flags::none)) return std::nullopt;
+  zmq::pollitem_t item{socket.handle(), 0, ZMQ_POLLIN, 0};
+  auto deadline = std::chrono::steady_clock::now() + timeout;
+  while (true) {
+    auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
+    if (left.count() <= 0) return std::nullopt;
+    if (!pollFor(&item, 1, left)) return std::nullopt;
+    if (item.revents & ZMQ_POLLIN)
+      if (auto in = receiveEnvelope(socket, false)) return std::move(in->envelope);
+  }
+}
+
+}  // namespace ribfarm::farm

@@ -1,0 +1,40 @@
+#pragma once
+// One Envelope per ZeroMQ message. A ROUTER socket prefixes the peer's identity frame; a
+// DEALER sends and receives the envelope alone. Messages of another protocol version, or
+// that do not parse, are dropped with a reason rather than acted on.
+#include <chrono>
+#include <optional>
+#include <string>
+#include <zmq.hpp>
+
+#include "ribfarm.pb.h"
+
+namespace ribfarm::farm {
+
+constexpr uint32_t kProtocolVersion = 1;
+// Paranoid Pirate: a heartbeat every second both ways; a peer silent for three is gone.
+constexpr std::chrono::milliseconds kHeartbeatInterval{1000};
+constexpr int kHeartbeatLiveness = 3;
+
+struct Incoming {
+  std::string peer;  // ROUTER: the sender's identity; DEALER: empty
+  ribfarm::v1::Envelope envelope;
+};
+
+// Sends `e` (its version set here). Returns false when the socket would block or fails.
+bool sendEnvelope(zmq::socket_t& socket, ribfarm::v1::Envelope e, const std::string& peer = {});
+// Receives one message without waiting; nullopt when none is ready or it is not ours
+// (`dropped` then says why, when set).
+std::optional<Incoming> receiveEnvelope(zmq::socket_t& socket, bool router, std::string* dropped = nullptr);
+
+// zmq::poll that returns false, instead of throwing, when a signal interrupts it (the
+// daemons stop on SIGTERM between polls).
+bool pollFor(zmq::pollitem_t* items, size_t count, std::chrono::milliseconds timeout);
+
+// A request from a client: sends `request` on a fresh DEALER connected to `endpoint` and
+// waits up to `timeout` for the reply.
+std::optional<ribfarm::v1::Envelope> callCoordinator(zmq::context_t& context, const std::string& endpoint,
+                                                     ribfarm::v1::Envelope request,
+                                                     std::chrono::milliseconds timeout);
+
+}  // namespace ribfarm::farm

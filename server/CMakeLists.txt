@@ -1,0 +1,19 @@
+# libribfarm_server: the coordinator (scheduler, state store, job intake, frame assembly,
+# transport), and the ribfarm-coordinator daemon around it.
+add_library(ribfarm_server STATIC
+  Coordinator.cpp
+  FrameAssembler.cpp
+  FrameOutputs.cpp
+  JobIntake.cpp
+  Scheduler.cpp
+  StateStore.cpp
+)
+target_include_directories(ribfarm_server PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(ribfarm_server PUBLIC ribfarm_proto ribfarm_render SQLite::SQLite3)
+ribfarm_warnings(ribfarm_server)
+
+add_executable(ribfarm-coordinator main.cpp)
+target_link_libraries(ribfarm-coordinator PRIVATE ribfarm_server CLI11::CLI11)
+ribfarm_warnings(ribfarm-coordinator)
+install(TARGETS ribfarm-coordinator RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+

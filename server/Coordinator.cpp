@@ -1,0 +1,604 @@
+#include "Coordinator.h"
+
+#include <cmath>
+#include <cstdio>
+#include <ctime>
+#include <filesystem>
+#include <set>
+
+#include "BlobHash.h"
+#include "FrameAssembler.h"
+#include "FrameOutputs.h"
+#include "FrameRenderer.h"
+#include "JobIntake.h"
+#include "JobPaths.h"
+#include "TileCodec.h"
+#include "Wire.h"
+
+namespace ribfarm::server {
+namespace fs = std::filesystem;
+namespace v1 = ribfarm::v1;
+
+namespace {
+
+std::unique_ptr<StateStore> openStore(const CoordinatorSettings& s) {
+  std::error_code ec;
+  fs::create_directories(s.stateDir, ec);
+  return std::make_unique<StateStore>(s.stateDir + "/state.sqlite");
+}
+
+double secondsSinceEpoch() { return double(std::time(nullptr)); }
+
+bool finished(const std::string& jobState) {
+  return jobState == "done" || jobState == "failed" || jobState == "cancelled";
+}
+
+// Tiles per frame for "auto": whole frames while there are at least as many frames as
+// workers; otherwise enough tiles that every worker gets two, none under 32 pixels a side.
+std::array<int, 2> autoGrid(size_t frames, size_t workers, int width, int height) {
+  if (frames >= workers || frames == 0) return {1, 1};
+  int wanted = int((2 * workers + frames - 1) / frames);
+  int columns = int(std::ceil(std::sqrt(double(wanted))));
+  int rows = (wanted + columns - 1) / columns;
+  columns = std::max(1, std::min(columns, width / 32));
+  rows = std::max(1, std::min(rows, height / 32));
+  return {columns, rows};
+}
+
+std::optional<std::array<int, 2>> parseGrid(const std::string& text) {
+  int columns = 0, rows = 0;
+  char x = 0, extra = 0;
+  if (std::sscanf(text.c_str(), "%d%c%d%c", &columns, &x, &rows, &extra) != 3 || (x != 'x' && x != 'X') || columns < 1 ||
+      rows < 1 || columns > 64 || rows > 64)
+    return std::nullopt;
+  return std::array<int, 2>{columns, rows};
+}
+
+}  // namespace
+
+Coordinator::Coordinator(CoordinatorSettings settings)
+    : settings_(std::move(settings)),
+      store_(openStore(settings_)),
+      blobs_(std::make_unique<farm::BlobStore>(settings_.stateDir + "/blobs")),
+      tileDir_(settings_.stateDir + "/tiles"),
+      scheduler_(SchedulerSettings{settings_.retries, 3, store_->maxLeaseId() + 1}),
+      router_(context_, zmq::socket_type::router) {
+  fs::create_directories(tileDir_);
+  router_.set(zmq::sockopt::linger, 0);
+  router_.set(zmq::sockopt::sndhwm, 0);
+  router_.set(zmq::sockopt::rcvhwm, 0);
+  router_.bind(settings_.endpoint);
+  restore();
+}
+
+Coordinator::~Coordinator() = default;
+
+std::string Coordinator::endpoint() const { return router_.get(zmq::sockopt::last_endpoint); }
+
+void Coordinator::log(const std::string& line) const {
+  if (settings_.verbose) std::fprintf(stderr, "ribfarm-coordinator: %s\n", line.c_str());
+}
+
+std::string Coordinator::workerName(const std::string& peer) const {
+  auto w = workers_.find(peer);
+  std::string id = farm::hexOf(peer);
+  return w == workers_.end() ? "worker " + id : "worker " + w->second.hello.host() + " (" + id + ")";
+}
+
+Coordinator::JobState* Coordinator::jobOf(JobId id) {
+  auto j = jobs_.find(id);
+  return j == jobs_.end() ? nullptr : &j->second;
+}
+
+// ---- restart ----
+
+void Coordinator::restore() {
+  store_->begin();
+  store_->expireRunningAttempts();
+  for (JobRecord& r : store_->jobs()) {
+    JobState& job = jobs_[r.id];
+    job.record = std::move(r);
+    if (!finished(job.record.state)) scheduler_.addJob(job.record.id, job.record.priority, job.record.retries);
+    if (job.record.state == "paused") scheduler_.setJobState(job.record.id, JobRunState::Paused);
+  }
+  for (FrameRecord& r : store_->frames()) {
+    JobState* job = jobOf(r.job);
+    if (!job) continue;
+    FrameState& frame = job->frames[r.number];
+    frame.record = std::move(r);
+    frame.offer.ParseFromString(frame.record.task);
+    if (auto rib = blobs_->get(frame.offer.rib().hash())) frame.outputs = frameOutputs(*rib, job->record.sourceName);
+  }
+  for (TaskRecord& r : store_->tasks()) {
+    JobState* job = jobOf(r.job);
+    if (!job || !job->frames.count(r.frame)) continue;
+    FrameState& frame = job->frames[r.frame];
+    frame.tasks.push_back(r.id);
+    TaskState& task = tasks_[r.id];
+    task.record = std::move(r);
+    // A done task whose tile is gone (the frame was written, or the tile never landed) is
+    // rendered again unless its frame is written.
+    if (task.record.state == "done" && frame.record.state == "pending" && !fs::exists(task.record.tile))
+      task.record.state = "pending";
+    if (task.record.state == "pending" && frame.record.state == "pending" && !finished(job->record.state))
+      scheduler_.addTask(task.record.id, job->record.id, task.record.attempts);
+  }
+  for (const AttemptRecord& a : store_->attempts())
+    if (!a.error.empty())
+      if (auto t = tasks_.find(a.task); t != tasks_.end())
+        t->second.errors.push_back(a.worker + ": " + a.error);
+  size_t resumed = 0;
+  for (auto& entry : jobs_) {
+    JobState& job = entry.second;
+    if (finished(job.record.state)) continue;
+    ++resumed;
+    for (auto& frameEntry : job.frames) frameTaskDone(job, frameEntry.second);
+    updateJobState(job);
+  }
+  store_->commit();
+  if (!jobs_.empty()) log("restored " + std::to_string(jobs_.size()) + " jobs, " + std::to_string(resumed) + " unfinished");
+}
+
+// ---- event loop ----
+
+void Coordinator::run(const std::atomic<bool>& stop) {
+  while (!stop.load()) {
+    zmq::pollitem_t item{router_.handle(), 0, ZMQ_POLLIN, 0};
+    if (!farm::pollFor(&item, 1, std::chrono::milliseconds(100))) continue;
+    store_->begin();
+    // A bounded batch per turn, so heartbeats and dispatch keep their pace under load.
+    for (int n = 0; n < 4096; ++n) {
+      std::string dropped;
+      auto in = farm::receiveEnvelope(router_, true, &dropped);
+      if (!in) {
+        if (!dropped.empty()) log("dropped a message: " + dropped);
+        if (!(router_.get(zmq::sockopt::events) & ZMQ_POLLIN)) break;
+        continue;
+      }
+      handle(in->peer, in->envelope);
+    }
+    dispatch();
+    heartbeat();
+    store_->commit();
+  }
+}
+
+void Coordinator::reply(const std::string& peer, v1::Envelope e) { farm::sendEnvelope(router_, std::move(e), peer); }
+
+void Coordinator::handle(const std::string& peer, const v1::Envelope& e) {
+  if (auto w = workers_.find(peer); w != workers_.end()) w->second.lastSeen = Clock::now();
+  const bool known = workers_.count(peer) != 0;
+  switch (e.body_case()) {
+    case v1::Envelope::kHello: hello(peer, e.hello()); return;
+    case v1::Envelope::kResult: result(peer, e.result()); break;
+    case v1::Envelope::kBlobRequest: blobs(peer, e.blob_request()); break;
+    case v1::Envelope::kHeartbeat: break;
+    case v1::Envelope::kSubmit: submit(peer, e.submit()); return;
+    case v1::Envelope::kControl: control(peer, e.control()); return;
+    case v1::Envelope::kStatus: {
+      v1::Envelope out;
+      for (const auto& entry : jobs_)
+        if (e.status().job_id() == 0 || e.status().job_id() == entry.first)
+          *out.mutable_jobs()->add_jobs() = status(entry.second, e.status().job_id() != 0);
+      reply(peer, std::move(out));
+      return;
+    }
+    case v1::Envelope::kListWorkers: {
+      v1::Envelope out;
+      for (const auto& [id, w] : workers_) {
+        v1::WorkerInfo* info = out.mutable_workers()->add_workers();
+        info->set_id(farm::hexOf(id));
+        info->set_host(w.hello.host());
+        info->set_cores(w.hello.cores());
+        info->set_memory_bytes(w.hello.memory_bytes());
+        info->set_tasks_done(w.done);
+        info->set_tasks_failed(w.failed);
+        info->set_idle_seconds(std::chrono::duration<double>(Clock::now() - w.lastSeen).count());
+        for (const Lease& l : scheduler_.leasesOf(id)) info->add_task_ids(l.task);
+        info->set_running(uint32_t(info->task_ids_size()));
+      }
+      reply(peer, std::move(out));
+      return;
+    }
+    default: return;
+  }
+  // A worker message from a peer we do not know: it was declared lost, or we restarted.
+  if (!known) {
+    v1::Envelope out;
+    out.mutable_reconnect()->set_reason("unknown worker: say hello again");
+    reply(peer, std::move(out));
+  }
+}
+
+// ---- workers ----
+
+void Coordinator::hello(const std::string& peer, const v1::WorkerHello& h) {
+  if (workers_.count(peer)) loseWorker(peer, "said hello again");
+  WorkerState& w = workers_[peer];
+  w.hello = h;
+  w.lastSeen = Clock::now();
+  scheduler_.addWorker(peer, int(std::max(1u, h.slots())));
+  log("worker " + h.host() + " (" + farm::hexOf(peer) + ") joined: " + std::to_string(h.cores()) + " cores, " +
+      std::to_string(h.slots()) + " slots, version " + h.version());
+}
+
+void Coordinator::loseWorker(const std::string& peer, const std::string& why) {
+  const std::string name = workerName(peer);
+  for (const Scheduler::Lost& lost : scheduler_.removeWorker(peer)) {
+    const std::string error = name + " " + why;
+    store_->finishAttempt(lost.lease.leaseId, "lost", error);
+    auto t = tasks_.find(lost.lease.task);
+    if (t == tasks_.end()) continue;
+    t->second.errors.push_back(error);
+    if (lost.verdict.kind == Verdict::Failed) taskFailed(t->second, error);
+    log("task " + std::to_string(lost.lease.task) + " requeued: " + error);
+  }
+  workers_.erase(peer);
+}
+
+void Coordinator::heartbeat() {
+  const auto now = Clock::now();
+  if (now - lastHeartbeat_ < farm::kHeartbeatInterval) return;
+  lastHeartbeat_ = now;
+  std::vector<std::string> silent;
+  for (const auto& [peer, w] : workers_) {
+    if (now - w.lastSeen > farm::kHeartbeatInterval * farm::kHeartbeatLiveness) silent.push_back(peer);
+    v1::Envelope beat;
+    beat.mutable_heartbeat();
+    reply(peer, std::move(beat));
+  }
+  for (const std::string& peer : silent) {
+    log(workerName(peer) + " lost: no heartbeat for " + std::to_string(farm::kHeartbeatLiveness) + " s");
+    loseWorker(peer, "stopped answering (no heartbeat for " + std::to_string(farm::kHeartbeatLiveness) + " s)");
+  }
+}
+
+void Coordinator::dispatch() {
+  for (auto& entry : workers_) {
+    const std::string& peer = entry.first;
+    while (auto lease = scheduler_.assign(peer)) {
+      TaskState& task = tasks_[lease->task];
+      JobState* job = jobOf(lease->job);
+      FrameState& frame = job->frames[task.record.frame];
+      task.record.attempts = lease->token;
+      store_->updateTask(task.record);
+      store_->addAttempt({lease->leaseId, lease->task, lease->token, entry.second.hello.host(), "running", {}});
+      v1::Envelope e;
+      v1::TaskOffer* offer = e.mutable_offer();
+      *offer = frame.offer;
+      offer->set_task_id(lease->task);
+      offer->set_lease_id(lease->leaseId);
+      offer->set_fencing_token(lease->token);
+      offer->set_job_id(lease->job);
+      offer->set_frame(task.record.frame);
+      offer->mutable_crop()->set_xmin(task.record.crop[0]);
+      offer->mutable_crop()->set_xmax(task.record.crop[1]);
+      offer->mutable_crop()->set_ymin(task.record.crop[2]);
+      offer->mutable_crop()->set_ymax(task.record.crop[3]);
+      if (job->record.state == "queued") {
+        job->record.state = "running";
+        store_->updateJob(job->record);
+      }
+      reply(peer, std::move(e));
+    }
+  }
+}
+
+void Coordinator::blobs(const std::string& peer, const v1::BlobRequest& r) {
+  for (const std::string& hash : r.hashes()) {
+    v1::Envelope e;
+    v1::BlobReply* b = e.mutable_blob_reply();
+    b->set_hash(hash);
+    if (auto data = blobs_->get(hash)) b->set_data(std::move(*data));
+    else b->set_missing(true);
+    reply(peer, std::move(e));
+  }
+}
+
+void Coordinator::result(const std::string& peer, const v1::TaskResult& r) {
+  v1::Envelope answer;
+  v1::TaskVerdict* verdict = answer.mutable_verdict();
+  verdict->set_task_id(r.task_id());
+  verdict->set_lease_id(r.lease_id());
+
+  bool ok = r.ok();
+  std::string error = r.error();
+  std::optional<render::RenderedImage> tile;
+  auto t = tasks_.find(r.task_id());
+  if (ok && !r.tile().rgba_zstd().empty() && t != tasks_.end()) {
+    tile = farm::decodeTile(r.tile(), error);
+    ok = tile.has_value();
+  }
+  Lease presented{r.lease_id(), r.fencing_token(), r.task_id(), 0, peer};
+  Verdict v = scheduler_.complete(presented, ok);
+  verdict->set_accepted(v.kind == Verdict::Accepted);
+  verdict->set_reason(v.reason);
+  reply(peer, std::move(answer));
+  if (v.kind == Verdict::Rejected) {
+    log("rejected a result from " + workerName(peer) + " for task " + std::to_string(r.task_id()) + ": " + v.reason);
+    return;
+  }
+  TaskState& task = t->second;
+  WorkerState* w = workers_.count(peer) ? &workers_[peer] : nullptr;
+  JobState* job = jobOf(task.record.job);
+  if (!job) return;
+  FrameState& frame = job->frames[task.record.frame];
+  if (v.kind == Verdict::Accepted) {
+    if (w) ++w->done;
+    std::string path = tileDir_ + "/" + std::to_string(task.record.id) + ".tile";
+    if (!farm::writeFileAtomically(path, r.tile().SerializeAsString())) {
+      // Without its tile the task is not done: it runs again.
+      log("cannot write " + path + "; task " + std::to_string(task.record.id) + " is queued again");
+      scheduler_.addTask(task.record.id, task.record.job, task.record.attempts);
+      store_->finishAttempt(r.lease_id(), "lost", "coordinator could not store the tile");
+      return;
+    }
+    task.record.state = "done";
+    task.record.tile = path;
+    store_->updateTask(task.record);
+    store_->finishAttempt(r.lease_id(), "done", r.warnings());
+    frame.renderSeconds += r.render_seconds();
+    frameTaskDone(*job, frame);
+    updateJobState(*job);
+    return;
+  }
+  if (w) ++w->failed;
+  const std::string attemptError = workerName(peer) + ": " + error;
+  store_->finishAttempt(r.lease_id(), "failed", error);
+  task.errors.push_back(attemptError);
+  log("task " + std::to_string(task.record.id) + " (job " + std::to_string(task.record.job) + " frame " +
+      std::to_string(task.record.frame) + ") failed on " + attemptError);
+  if (v.kind == Verdict::Failed) taskFailed(task, error);
+}
+
+// ---- jobs ----
+
+void Coordinator::taskFailed(TaskState& task, const std::string& error) {
+  task.record.state = "failed";
+  store_->updateTask(task.record);
+  JobState* job = jobOf(task.record.job);
+  if (!job) return;
+  FrameState& frame = job->frames[task.record.frame];
+  if (frame.record.state == "pending") {
+    frame.record.state = "failed";
+    store_->updateFrame(frame.record);
+    if (job->record.error.empty())
+      job->record.error = "frame " + std::to_string(frame.record.number) + ": " + error;
+  }
+  updateJobState(*job);
+}
+
+void Coordinator::frameTaskDone(JobState& job, FrameState& frame) {
+  if (frame.record.state != "pending" || frame.tasks.empty()) return;
+  for (TaskId id : frame.tasks)
+    if (tasks_[id].record.state != "done") return;
+  writeFrame(job, frame);
+}
+
+void Coordinator::writeFrame(JobState& job, FrameState& frame) {
+  std::vector<render::RenderedImage> tiles;
+  std::string error;
+  for (TaskId id : frame.tasks) {
+    v1::Tile tile;
+    auto bytes = farm::readWholeFile(tasks_[id].record.tile);
+    if (!bytes || !tile.ParseFromString(*bytes)) {
+      error = "tile of task " + std::to_string(id) + " is unreadable";
+      break;
+    }
+    auto image = farm::decodeTile(tile, error);
+    if (!image) break;
+    tiles.push_back(std::move(*image));
+  }
+  AssembledFrame written;
+  if (error.empty() && frame.outputs) written = server::writeFrame(*frame.outputs, tiles, job.record.outDir, frame.renderSeconds);
+  else if (error.empty()) written.error = "frame " + std::to_string(frame.record.number) + ": its RIB blob is missing";
+  else written.error = error;
+  frame.record.written.clear();
+  for (const std::string& f : written.files) frame.record.written += f + "\n";
+  frame.record.state = written.error.empty() ? "done" : "failed";
+  store_->updateFrame(frame.record);
+  if (!written.error.empty()) {
+    if (job.record.error.empty()) job.record.error = written.error;
+    log("job " + std::to_string(job.record.id) + ": " + written.error);
+  } else {
+    log("job " + std::to_string(job.record.id) + " frame " + std::to_string(frame.record.number) + " written" +
+        (written.files.empty() ? std::string() : ": " + written.files.front()));
+  }
+  std::error_code ec;
+  for (TaskId id : frame.tasks) fs::remove(tasks_[id].record.tile, ec);
+}
+
+void Coordinator::updateJobState(JobState& job) {
+  if (finished(job.record.state)) return;
+  int done = 0, failed = 0;
+  for (const auto& entry : job.frames) {
+    done += entry.second.record.state == "done";
+    failed += entry.second.record.state == "failed";
+  }
+  if (done + failed < int(job.frames.size())) return;
+  job.record.state = failed ? "failed" : "done";
+  store_->updateJob(job.record);
+  scheduler_.removeJob(job.record.id);
+  log("job " + std::to_string(job.record.id) + " " + job.record.state + ": " + std::to_string(done) + " of " +
+      std::to_string(job.frames.size()) + " frames written");
+}
+
+void Coordinator::submit(const std::string& peer, const v1::JobSubmit& s) {
+  v1::Envelope out;
+  v1::Reply* answer = out.mutable_reply();
+  JobRecord record;
+  record.name = s.name().empty() ? (s.source_name().empty() ? "stdin" : s.source_name()) : s.name();
+  record.priority = s.priority();
+  record.outDir = s.out_dir().empty() ? "." : s.out_dir();
+  record.video = s.video();
+  record.sourceName = s.source_name().empty() ? "<stdin>" : s.source_name();
+  record.retries = s.retries() > 0 ? s.retries() : settings_.retries;
+  record.created = secondsSinceEpoch();
+
+  // The attached files are the job's tree; each is a blob from now on.
+  std::map<std::string, std::string> tree;  // path -> hash
+  std::string error;
+  for (const v1::AttachedFile& f : s.files()) {
+    if (!farm::isSafeRelativePath(f.path())) {
+      error = "attached file \"" + f.path() + "\" is outside the job (absolute or with \"..\")";
+      break;
+    }
+    tree[fs::path(f.path()).lexically_normal().string()] = blobs_->put(f.data());
+    store_->addBlob(tree[fs::path(f.path()).lexically_normal().string()], f.data().size());
+  }
+  Intake intake;
+  if (error.empty())
+    intake = readJob(s.rib(), record.sourceName, s.frames(), [&](const std::string& path) -> std::optional<std::string> {
+      auto it = tree.find(path);
+      if (it == tree.end()) return std::nullopt;
+      return blobs_->get(it->second);
+    });
+  else
+    intake.error = error;
+
+  std::optional<std::array<int, 2>> grid;
+  if (intake.error.empty() && !s.buckets().empty() && s.buckets() != "auto") {
+    grid = parseGrid(s.buckets());
+    if (!grid) intake.error = "buckets \"" + s.buckets() + "\" is not auto or COLUMNSxROWS like 2x2";
+  }
+  record.log = intake.log;
+  record.error = intake.error;
+  record.state = intake.error.empty() ? "queued" : "failed";
+  record.id = store_->addJob(record);
+  JobState& job = jobs_[record.id];
+  job.record = record;
+  answer->set_job_id(record.id);
+  if (!intake.error.empty()) {
+    answer->set_error(intake.error);
+    log("job " + std::to_string(record.id) + " (" + record.name + ") failed at intake: " + intake.error);
+    reply(peer, std::move(out));
+    return;
+  }
+  scheduler_.addJob(record.id, record.priority, record.retries);
+  size_t taskCount = 0;
+  for (IntakeFrame& f : intake.frames) {
+    FrameState& frame = job.frames[f.number];
+    frame.outputs = f.outputs;
+    v1::TaskOffer& offer = frame.offer;
+    std::string ribHash = blobs_->put(f.rib);
+    store_->addBlob(ribHash, f.rib.size());
+    offer.mutable_rib()->set_path("frame.rib");
+    offer.mutable_rib()->set_hash(ribHash);
+    offer.mutable_rib()->set_size(f.rib.size());
+    for (const std::string& path : f.files) {
+      v1::TaskFile* file = offer.add_files();
+      file->set_path(path);
+      file->set_hash(tree[path]);
+    }
+    frame.record = {record.id, f.number, "pending", offer.SerializeAsString(), {}};
+    store_->addFrame(frame.record);
+
+    const state::Options& o = f.outputs->options;
+    std::array<int, 2> g = grid ? *grid : autoGrid(intake.frames.size(), workers_.size(), o.xResolution, o.yResolution);
+    // Tiles too small to hold a pixel are left out; a frame keeps at least its whole window.
+    std::vector<std::array<float, 4>> crops;
+    for (const std::array<float, 4>& crop : tileCrops(o.cropWindow, g[0], g[1])) {
+      auto xs = render::cropPixels(crop[0], crop[1], o.xResolution);
+      auto ys = render::cropPixels(crop[2], crop[3], o.yResolution);
+      if (xs[0] < xs[1] && ys[0] < ys[1]) crops.push_back(crop);
+    }
+    if (crops.empty()) crops.push_back(o.cropWindow);
+    for (const std::array<float, 4>& crop : crops) {
+      TaskRecord t{0, record.id, f.number, crop, "pending", 0, {}};
+      t.id = store_->addTask(t);
+      tasks_[t.id].record = t;
+      frame.tasks.push_back(t.id);
+      scheduler_.addTask(t.id, record.id);
+      ++taskCount;
+    }
+  }
+  log("job " + std::to_string(record.id) + " (" + record.name + "): " + std::to_string(intake.frames.size()) +
+      " frames, " + std::to_string(taskCount) + " tasks");
+  reply(peer, std::move(out));
+}
+
+void Coordinator::control(const std::string& peer, const v1::JobControl& c) {
+  v1::Envelope out;
+  v1::Reply* answer = out.mutable_reply();
+  answer->set_job_id(c.job_id());
+  JobState* job = jobOf(c.job_id());
+  if (!job) {
+    answer->set_error("no job " + std::to_string(c.job_id()));
+  } else if (finished(job->record.state)) {
+    answer->set_error("job " + std::to_string(c.job_id()) + " is already " + job->record.state);
+  } else {
+    switch (c.action()) {
+      case v1::JobControl::CANCEL:
+        for (const Lease& l : scheduler_.setJobState(c.job_id(), JobRunState::Cancelled))
+          store_->finishAttempt(l.leaseId, "cancelled", "job cancelled");
+        scheduler_.removeJob(c.job_id());
+        job->record.state = "cancelled";
+        break;
+      case v1::JobControl::PAUSE:
+        scheduler_.setJobState(c.job_id(), JobRunState::Paused);
+        job->record.state = "paused";
+        break;
+      case v1::JobControl::RESUME:
+        scheduler_.setJobState(c.job_id(), JobRunState::Active);
+        job->record.state = scheduler_.runningTasks() ? "running" : "queued";
+        break;
+      default: break;
+    }
+    store_->updateJob(job->record);
+    log("job " + std::to_string(c.job_id()) + " " + job->record.state);
+  }
+  answer->set_ok(answer->error().empty());
+  reply(peer, std::move(out));
+}
+
+v1::JobStatus Coordinator::status(const JobState& job, bool withFrames) const {
+  v1::JobStatus s;
+  s.set_job_id(job.record.id);
+  s.set_name(job.record.name);
+  s.set_state(job.record.state);
+  s.set_priority(job.record.priority);
+  s.set_error(job.record.error);
+  s.set_out_dir(job.record.outDir);
+  s.set_video(job.record.video);
+  s.set_log(job.record.log);
+  s.set_seconds(secondsSinceEpoch() - job.record.created);
+  int framesDone = 0, framesFailed = 0, tasksTotal = 0, tasksDone = 0, tasksRunning = 0;
+  for (const auto& [number, frame] : job.frames) {
+    framesDone += frame.record.state == "done";
+    framesFailed += frame.record.state == "failed";
+    int fDone = 0;
+    for (TaskId id : frame.tasks) {
+      const TaskState& t = tasks_.at(id);
+      fDone += t.record.state == "done" || frame.record.state == "done";
+      tasksRunning += scheduler_.liveLease(id).has_value();
+    }
+    tasksTotal += int(frame.tasks.size());
+    tasksDone += fDone;
+    if (!withFrames) continue;
+    v1::FrameStatus* fs = s.add_frames();
+    fs->set_number(number);
+    bool running = false;
+    for (TaskId id : frame.tasks) running |= scheduler_.liveLease(id).has_value();
+    fs->set_state(frame.record.state == "pending" && running ? "running" : frame.record.state);
+    fs->set_tasks(int(frame.tasks.size()));
+    fs->set_tasks_done(fDone);
+    size_t start = 0;
+    while (start < frame.record.written.size()) {
+      size_t end = frame.record.written.find('\n', start);
+      if (end == std::string::npos) end = frame.record.written.size();
+      fs->add_files(frame.record.written.substr(start, end - start));
+      start = end + 1;
+    }
+    for (TaskId id : frame.tasks)
+      for (const std::string& e : tasks_.at(id).errors) fs->add_errors("task " + std::to_string(id) + ": " + e);
+  }
+  s.set_frames_total(int(job.frames.size()));
+  s.set_frames_done(framesDone);
+  s.set_frames_failed(framesFailed);
+  s.set_tasks_total(tasksTotal);
+  s.set_tasks_done(tasksDone);
+  s.set_tasks_running(tasksRunning);
+  return s;
+}
+
+}  // namespace ribfarm::server

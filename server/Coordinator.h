@@ -1,0 +1,104 @@
+#pragma once
+// The coordinator: one ZeroMQ ROUTER socket that workers and clients both talk to, in the
+// manner of the ZeroMQ guide's Paranoid Pirate and Majordomo patterns. Workers say hello
+// with their capacity and get task leases up to their free slots; heartbeats go both ways
+// every second and a worker silent for three is lost, its leases expired and its tasks
+// queued again. Jobs, frames, tasks and attempts live in SQLite (StateStore), blobs and
+// returned tiles in files beside it, so a restart resumes every job where it was.
+#include <atomic>
+#include <chrono>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+#include <zmq.hpp>
+
+#include "BlobStore.h"
+#include "FrameScene.h"
+#include "Scheduler.h"
+#include "StateStore.h"
+#include "ribfarm.pb.h"
+
+namespace ribfarm::server {
+
+struct CoordinatorSettings {
+  std::string endpoint = "tcp://127.0.0.1:7370";  // where the ROUTER binds
+  std::string stateDir = "ribfarm-state";
+  int retries = 3;  // default attempts per task after the first
+  bool verbose = true;  // log jobs, workers and frames on standard error
+};
+
+class Coordinator {
+ public:
+  // Opens the state directory and restores what an earlier run left. Throws
+  // std::runtime_error when the state or the endpoint cannot be opened.
+  explicit Coordinator(CoordinatorSettings settings);
+  ~Coordinator();
+
+  // Serves until `stop` becomes true (checked at least every 100 ms).
+  void run(const std::atomic<bool>& stop);
+  // The endpoint as bound (tcp ports chosen by the system filled in).
+  std::string endpoint() const;
+
+ private:
+  using Clock = std::chrono::steady_clock;
+  struct WorkerState {
+    ribfarm::v1::WorkerHello hello;
+    Clock::time_point lastSeen;
+    uint64_t done = 0, failed = 0;
+  };
+  struct TaskState {
+    TaskRecord record;
+    std::vector<std::string> errors;  // one per failed attempt
+  };
+  struct FrameState {
+    FrameRecord record;
+    ribfarm::v1::TaskOffer offer;  // the frame's RIB and files; each lease adds its own fields
+    std::shared_ptr<const state::FrameScene> outputs;
+    std::vector<TaskId> tasks;
+    double renderSeconds = 0;
+  };
+  struct JobState {
+    JobRecord record;
+    std::map<int, FrameState> frames;
+    Clock::time_point started = Clock::now();
+  };
+
+  void restore();
+  void handle(const std::string& peer, const ribfarm::v1::Envelope& e);
+  void reply(const std::string& peer, ribfarm::v1::Envelope e);
+
+  // workers
+  void hello(const std::string& peer, const ribfarm::v1::WorkerHello& h);
+  void result(const std::string& peer, const ribfarm::v1::TaskResult& r);
+  void blobs(const std::string& peer, const ribfarm::v1::BlobRequest& r);
+  void loseWorker(const std::string& peer, const std::string& why);
+  void dispatch();
+  void heartbeat();
+
+  // jobs
+  void submit(const std::string& peer, const ribfarm::v1::JobSubmit& s);
+  void control(const std::string& peer, const ribfarm::v1::JobControl& c);
+  ribfarm::v1::JobStatus status(const JobState& job, bool withFrames) const;
+  void taskFailed(TaskState& task, const std::string& error);
+  void frameTaskDone(JobState& job, FrameState& frame);
+  void writeFrame(JobState& job, FrameState& frame);
+  void updateJobState(JobState& job);
+  JobState* jobOf(JobId id);
+  std::string workerName(const std::string& peer) const;
+  void log(const std::string& line) const;
+
+  CoordinatorSettings settings_;
+  std::unique_ptr<StateStore> store_;
+  std::unique_ptr<farm::BlobStore> blobs_;
+  std::string tileDir_;
+  Scheduler scheduler_;
+  zmq::context_t context_;
+  zmq::socket_t router_;
+  std::map<std::string, WorkerState> workers_;
+  std::map<JobId, JobState> jobs_;
+  std::map<TaskId, TaskState> tasks_;
+  Clock::time_point lastHeartbeat_ = Clock::now();
+};
+
+}  // namespace ribfarm::server

@@ -1,0 +1,21 @@
+#pragma once
+// Stitches a frame's tiles into its image and writes the frame's displays through the same
+// image writer ribrender uses. Files are written into a scratch directory inside the output
+// directory and renamed into place, so a frame file is either absent or complete.
+#include <string>
+#include <vector>
+
+#include "FrameRenderer.h"
+#include "FrameScene.h"
+
+namespace ribfarm::server {
+
+struct AssembledFrame {
+  std::vector<std::string> files;  // as written, inside the output directory
+  std::string error;               // empty on success
+};
+
+AssembledFrame writeFrame(const state::FrameScene& outputs, const std::vector<render::RenderedImage>& tiles,
+                          const std::string& outDir, double renderSeconds);
+
+}  // namespace ribfarm::server

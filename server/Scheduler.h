@@ -1,0 +1,119 @@
+#pragma once
+// Which task runs where, without sockets or clocks: the coordinator tells it what happened
+// (a worker came, went, asked for work, returned a result) and it answers with leases and
+// verdicts. Every lease carries a lease id (unique in the coordinator's life and beyond a
+// restart) and a fencing token (the task's attempt count); a result is accepted only for the
+// task's one live lease, so each task completes exactly once however late results arrive.
+#include <cstdint>
+#include <deque>
+#include <map>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace ribfarm::server {
+
+using JobId = uint64_t;
+using TaskId = uint64_t;
+using WorkerId = std::string;
+
+struct Lease {
+  uint64_t leaseId = 0;
+  uint64_t token = 0;  // fencing token: the attempt number of the task
+  TaskId task = 0;
+  JobId job = 0;
+  WorkerId worker;
+};
+
+struct Verdict {
+  enum Kind {
+    Accepted,  // the task is done
+    Rejected,  // not the task's live lease: thrown away
+    Retrying,  // the attempt failed; the task is queued again
+    Failed,    // the attempt failed and no retries are left
+  } kind;
+  std::string reason;  // for Rejected
+};
+
+enum class JobRunState { Active, Paused, Cancelled };
+
+struct SchedulerSettings {
+  int defaultRetries = 3;     // attempts after the first
+  int excludeAfter = 3;       // failures of one job's tasks before a worker is kept off that job
+  uint64_t firstLeaseId = 1;  // above every lease id handed out before a restart
+};
+
+class Scheduler {
+ public:
+  explicit Scheduler(SchedulerSettings settings = {});
+
+  // Jobs and their tasks. `retries` < 0 takes the default. A task restored after a restart
+  // brings the attempts it has used.
+  void addJob(JobId job, int priority, int retries = -1);
+  void addTask(TaskId task, JobId job, uint64_t attemptsUsed = 0);
+  // Pause keeps running tasks running but starts no more; cancel also revokes the leases,
+  // whose results are then rejected. Each returns the leases it revoked.
+  std::vector<Lease> setJobState(JobId job, JobRunState state);
+  bool hasJob(JobId job) const { return jobs_.count(job) != 0; }
+  void removeJob(JobId job);
+
+  // Workers. `slots`: tasks it takes at once; each result it returns frees one. Removing a worker expires its leases: their
+  // tasks go back to the front of their queues (or fail, with no retries left).
+  void addWorker(const WorkerId& worker, int slots);
+  struct Lost {
+    Lease lease;
+    Verdict verdict;
+  };
+  std::vector<Lost> removeWorker(const WorkerId& worker);
+  bool hasWorker(const WorkerId& worker) const { return workers_.count(worker) != 0; }
+
+  // The next task for `worker`, when it has a free slot and some job may use it: the highest
+  // priority first, then the job with the fewest running tasks (fair share), then the oldest.
+  std::optional<Lease> assign(const WorkerId& worker);
+
+  // A result for `presented`; it frees one of the worker's slots. A failure's text is the caller's to keep with the attempt.
+  Verdict complete(const Lease& presented, bool ok);
+
+  // Queries.
+  size_t pendingTasks() const;
+  size_t runningTasks() const { return leases_.size(); }
+  std::vector<Lease> leasesOf(const WorkerId& worker) const;
+  std::optional<Lease> liveLease(TaskId task) const;
+  uint64_t attempts(TaskId task) const;
+  bool excluded(const WorkerId& worker, JobId job) const;
+  uint64_t nextLeaseId() const { return nextLeaseId_; }
+
+ private:
+  enum class TaskState { Pending, Running, Done, Failed };
+  struct Task {
+    JobId job = 0;
+    TaskState state = TaskState::Pending;
+    uint64_t attempts = 0;  // leases handed out
+    uint64_t failures = 0;
+    uint64_t liveLease = 0;
+  };
+  struct Job {
+    int priority = 0;
+    int retries = 3;
+    JobRunState state = JobRunState::Active;
+    std::deque<TaskId> pending;
+    int running = 0;
+    std::map<WorkerId, int> failuresBy;
+  };
+  struct Worker {
+    int credit = 0;
+  };
+
+  Verdict failAttempt(Task& task, TaskId id, const WorkerId& worker, bool requeueFront);
+  void release(const Lease& lease);
+
+  SchedulerSettings settings_;
+  uint64_t nextLeaseId_;
+  std::map<JobId, Job> jobs_;
+  std::map<TaskId, Task> tasks_;
+  std::map<WorkerId, Worker> workers_;
+  std::map<uint64_t, Lease> leases_;  // live leases by id
+};
+
+}  // namespace ribfarm::server

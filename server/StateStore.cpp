@@ -1,0 +1,185 @@
+#include "StateStore.h"
+
+#include <stdexcept>
+
+namespace ribfarm::server {
+
+// A prepared statement bound by position and stepped to completion or row by row.
+class StateStore::Statement {
+ public:
+  Statement(StateStore& store, const char* sql) : store_(store) {
+    if (sqlite3_prepare_v2(store.db_, sql, -1, &stmt_, nullptr) != SQLITE_OK) store.fail(sql);
+  }
+  ~Statement() { sqlite3_finalize(stmt_); }
+  Statement(const Statement&) = delete;
+  Statement& operator=(const Statement&) = delete;
+
+  Statement& bind(int64_t v) {
+    sqlite3_bind_int64(stmt_, ++arg_, v);
+    return *this;
+  }
+  Statement& bind(double v) {
+    sqlite3_bind_double(stmt_, ++arg_, v);
+    return *this;
+  }
+  Statement& bind(const std::string& v) {
+    sqlite3_bind_blob(stmt_, ++arg_, v.data(), int(v.size()), SQLITE_TRANSIENT);
+    return *this;
+  }
+  bool step() {
+    int rc = sqlite3_step(stmt_);
+    if (rc == SQLITE_ROW) return true;
+    if (rc != SQLITE_DONE) store_.fail(sqlite3_sql(stmt_));
+    return false;
+  }
+  int64_t integer(int column) const { return sqlite3_column_int64(stmt_, column); }
+  double real(int column) const { return sqlite3_column_double(stmt_, column); }
+  std::string text(int column) const {
+    const void* data = sqlite3_column_blob(stmt_, column);
+    return data ? std::string(static_cast<const char*>(data), size_t(sqlite3_column_bytes(stmt_, column))) : std::string();
+  }
+
+ private:
+  StateStore& store_;
+  sqlite3_stmt* stmt_ = nullptr;
+  int arg_ = 0;
+};
+
+StateStore::StateStore(const std::string& path) : path_(path) {
+  if (sqlite3_open(path.c_str(), &db_) != SQLITE_OK) fail("open");
+  sqlite3_busy_timeout(db_, 5000);
+  exec("PRAGMA journal_mode=WAL");
+  exec("PRAGMA synchronous=NORMAL");
+  exec(R"(
+    CREATE TABLE IF NOT EXISTS jobs(id INTEGER PRIMARY KEY, name BLOB, priority INTEGER, state BLOB, out_dir BLOB,
+      video BLOB, source_name BLOB, error BLOB, log BLOB, retries INTEGER, created REAL);
+    CREATE TABLE IF NOT EXISTS frames(job INTEGER, number INTEGER, state BLOB, task BLOB, written BLOB,
+      PRIMARY KEY(job, number));
+    CREATE TABLE IF NOT EXISTS tasks(id INTEGER PRIMARY KEY, job INTEGER, frame INTEGER, xmin REAL, xmax REAL,
+      ymin REAL, ymax REAL, state BLOB, attempts INTEGER, tile BLOB);
+    CREATE TABLE IF NOT EXISTS attempts(lease INTEGER PRIMARY KEY, task INTEGER, token INTEGER, worker BLOB,
+      outcome BLOB, error BLOB);
+    CREATE TABLE IF NOT EXISTS blobs(hash BLOB PRIMARY KEY, size INTEGER);
+  )");
+}
+
+StateStore::~StateStore() { sqlite3_close(db_); }
+
+void StateStore::fail(const std::string& what) {
+  throw std::runtime_error(path_ + ": " + what + ": " + (db_ ? sqlite3_errmsg(db_) : "cannot open"));
+}
+
+void StateStore::exec(const char* sql) {
+  char* message = nullptr;
+  if (sqlite3_exec(db_, sql, nullptr, nullptr, &message) != SQLITE_OK) {
+    std::string text = message ? message : "failed";
+    sqlite3_free(message);
+    throw std::runtime_error(path_ + ": " + text);
+  }
+}
+
+void StateStore::begin() { exec("BEGIN"); }
+void StateStore::commit() { exec("COMMIT"); }
+
+JobId StateStore::addJob(const JobRecord& j) {
+  Statement s(*this,
+              "INSERT INTO jobs(name, priority, state, out_dir, video, source_name, error, log, retries, created) "
+              "VALUES(?,?,?,?,?,?,?,?,?,?)");
+  s.bind(j.name).bind(int64_t(j.priority)).bind(j.state).bind(j.outDir).bind(j.video).bind(j.sourceName);
+  s.bind(j.error).bind(j.log).bind(int64_t(j.retries)).bind(j.created).step();
+  return JobId(sqlite3_last_insert_rowid(db_));
+}
+
+void StateStore::updateJob(const JobRecord& j) {
+  Statement s(*this, "UPDATE jobs SET state=?, error=?, log=?, priority=? WHERE id=?");
+  s.bind(j.state).bind(j.error).bind(j.log).bind(int64_t(j.priority)).bind(int64_t(j.id)).step();
+}
+
+void StateStore::addFrame(const FrameRecord& f) {
+  Statement s(*this, "INSERT INTO frames(job, number, state, task, written) VALUES(?,?,?,?,?)");
+  s.bind(int64_t(f.job)).bind(int64_t(f.number)).bind(f.state).bind(f.task).bind(f.written).step();
+}
+
+void StateStore::updateFrame(const FrameRecord& f) {
+  Statement s(*this, "UPDATE frames SET state=?, written=? WHERE job=? AND number=?");
+  s.bind(f.state).bind(f.written).bind(int64_t(f.job)).bind(int64_t(f.number)).step();
+}
+
+TaskId StateStore::addTask(const TaskRecord& t) {
+  Statement s(*this,
+              "INSERT INTO tasks(job, frame, xmin, xmax, ymin, ymax, state, attempts, tile) VALUES(?,?,?,?,?,?,?,?,?)");
+  s.bind(int64_t(t.job)).bind(int64_t(t.frame));
+  for (float c : t.crop) s.bind(double(c));
+  s.bind(t.state).bind(int64_t(t.attempts)).bind(t.tile).step();
+  return TaskId(sqlite3_last_insert_rowid(db_));
+}
+
+void StateStore::updateTask(const TaskRecord& t) {
+  Statement s(*this, "UPDATE tasks SET state=?, attempts=?, tile=? WHERE id=?");
+  s.bind(t.state).bind(int64_t(t.attempts)).bind(t.tile).bind(int64_t(t.id)).step();
+}
+
+void StateStore::addAttempt(const AttemptRecord& a) {
+  Statement s(*this, "INSERT INTO attempts(lease, task, token, worker, outcome, error) VALUES(?,?,?,?,?,?)");
+  s.bind(int64_t(a.leaseId)).bind(int64_t(a.task)).bind(int64_t(a.token)).bind(a.worker).bind(a.outcome);
+  s.bind(a.error).step();
+}
+
+void StateStore::finishAttempt(uint64_t leaseId, const std::string& outcome, const std::string& error) {
+  Statement s(*this, "UPDATE attempts SET outcome=?, error=? WHERE lease=?");
+  s.bind(outcome).bind(error).bind(int64_t(leaseId)).step();
+}
+
+void StateStore::expireRunningAttempts() {
+  exec("UPDATE attempts SET outcome='lost', error='the coordinator restarted during the attempt' "
+       "WHERE outcome='running'");
+}
+
+void StateStore::addBlob(const std::string& hash, uint64_t size) {
+  Statement s(*this, "INSERT OR IGNORE INTO blobs(hash, size) VALUES(?,?)");
+  s.bind(hash).bind(int64_t(size)).step();
+}
+
+std::vector<JobRecord> StateStore::jobs() {
+  std::vector<JobRecord> out;
+  Statement s(*this,
+              "SELECT id, name, priority, state, out_dir, video, source_name, error, log, retries, created FROM jobs "
+              "ORDER BY id");
+  while (s.step())
+    out.push_back({JobId(s.integer(0)), s.text(1), int(s.integer(2)), s.text(3), s.text(4), s.text(5), s.text(6),
+                   s.text(7), s.text(8), int(s.integer(9)), s.real(10)});
+  return out;
+}
+
+std::vector<FrameRecord> StateStore::frames() {
+  std::vector<FrameRecord> out;
+  Statement s(*this, "SELECT job, number, state, task, written FROM frames ORDER BY job, number");
+  while (s.step()) out.push_back({JobId(s.integer(0)), int(s.integer(1)), s.text(2), s.text(3), s.text(4)});
+  return out;
+}
+
+std::vector<TaskRecord> StateStore::tasks() {
+  std::vector<TaskRecord> out;
+  Statement s(*this, "SELECT id, job, frame, xmin, xmax, ymin, ymax, state, attempts, tile FROM tasks ORDER BY id");
+  while (s.step())
+    out.push_back({TaskId(s.integer(0)), JobId(s.integer(1)), int(s.integer(2)),
+                   {float(s.real(3)), float(s.real(4)), float(s.real(5)), float(s.real(6))}, s.text(7),
+                   uint64_t(s.integer(8)), s.text(9)});
+  return out;
+}
+
+std::vector<AttemptRecord> StateStore::attempts() {
+  std::vector<AttemptRecord> out;
+  Statement s(*this, "SELECT lease, task, token, worker, outcome, error FROM attempts ORDER BY lease");
+  while (s.step())
+    out.push_back({uint64_t(s.integer(0)), TaskId(s.integer(1)), uint64_t(s.integer(2)), s.text(3), s.text(4),
+                   s.text(5)});
+  return out;
+}
+
+uint64_t StateStore::maxLeaseId() {
+  Statement s(*this, "SELECT COALESCE(MAX(lease), 0) FROM attempts");
+  return s.step() ? uint64_t(s.integer(0)) : 0;
+}
+
+}  // namespace ribfarm::server

@@ -1,0 +1,95 @@
+#pragma once
+// The coordinator's durable state in SQLite (WAL): jobs, frames, tasks, attempts and the blob
+// index. Every change is written before the coordinator acts on it, inside one transaction
+// per turn of its event loop, so a coordinator killed at any moment restarts from here
+// without re-rendering a finished frame.
+#include <sqlite3.h>
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "Scheduler.h"
+
+namespace ribfarm::server {
+
+struct JobRecord {
+  JobId id = 0;
+  std::string name;
+  int priority = 0;
+  std::string state;  // queued, running, paused, done, failed, cancelled
+  std::string outDir, video, sourceName;
+  std::string error;  // why it failed
+  std::string log;    // intake diagnostics
+  int retries = 3;
+  double created = 0;  // seconds since the epoch
+};
+
+struct FrameRecord {
+  JobId job = 0;
+  int number = 0;
+  std::string state;  // pending, done, failed
+  std::string task;   // serialized TaskOffer: the frame's RIB and files, shared by its tasks
+  std::string written;  // the files written, one a line
+};
+
+struct TaskRecord {
+  TaskId id = 0;
+  JobId job = 0;
+  int frame = 0;
+  std::array<float, 4> crop{0, 1, 0, 1};
+  std::string state;  // pending, done, failed
+  uint64_t attempts = 0;
+  std::string tile;  // path of the returned tile, until the frame is written
+};
+
+struct AttemptRecord {
+  uint64_t leaseId = 0;
+  TaskId task = 0;
+  uint64_t token = 0;
+  std::string worker;
+  std::string outcome;  // running, done, failed, lost, rejected
+  std::string error;
+};
+
+class StateStore {
+ public:
+  // Opens (creating) the database; throws std::runtime_error naming the file on failure.
+  explicit StateStore(const std::string& path);
+  ~StateStore();
+  StateStore(const StateStore&) = delete;
+  StateStore& operator=(const StateStore&) = delete;
+
+  void begin();
+  void commit();
+
+  JobId addJob(const JobRecord& job);  // returns its new id
+  void updateJob(const JobRecord& job);
+  void addFrame(const FrameRecord& frame);
+  void updateFrame(const FrameRecord& frame);
+  TaskId addTask(const TaskRecord& task);
+  void updateTask(const TaskRecord& task);
+  void addAttempt(const AttemptRecord& attempt);
+  void finishAttempt(uint64_t leaseId, const std::string& outcome, const std::string& error);
+  // Attempts still "running" after a restart are lost: their leases died with the process.
+  void expireRunningAttempts();
+  void addBlob(const std::string& hash, uint64_t size);
+
+  std::vector<JobRecord> jobs();
+  std::vector<FrameRecord> frames();
+  std::vector<TaskRecord> tasks();
+  std::vector<AttemptRecord> attempts();
+  uint64_t maxLeaseId();
+
+ private:
+  class Statement;
+  void exec(const char* sql);
+  [[noreturn]] void fail(const std::string& what);
+
+  std::string path_;
+  sqlite3* db_ = nullptr;
+};
+
+}  // namespace ribfarm::server

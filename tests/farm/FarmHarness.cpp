@@ -1,0 +1,189 @@
+#include "FarmHarness.h"
+
+#include <OpenImageIO/imageio.h>
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+#include "BlobHash.h"
+
+namespace ribfarm::test {
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string scratchDir() {
+  static std::atomic<int> counter{0};
+  return "/tmp/ribfarm-test-" + std::to_string(getpid()) + "-" + std::to_string(counter++);
+}
+
+}  // namespace
+
+FarmHarness::FarmHarness()
+    : dir_(scratchDir()), endpoint_("ipc://" + dir_ + "/coordinator"), client_(endpoint_, std::chrono::seconds(5)) {
+  fs::remove_all(dir_);
+  fs::create_directories(dir_);
+}
+
+FarmHarness::~FarmHarness() {
+  for (pid_t pid : started_) {
+    kill(pid, SIGKILL);
+    kill(pid, SIGCONT);
+    waitpid(pid, nullptr, 0);
+  }
+  std::error_code ec;
+  fs::remove_all(dir_, ec);
+}
+
+pid_t FarmHarness::spawn(const std::vector<std::string>& args, const std::string& log) {
+  pid_t pid = fork();
+  if (pid == 0) {
+    int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
+    if (fd >= 0) {
+      dup2(fd, STDERR_FILENO);
+      dup2(fd, STDOUT_FILENO);
+    }
+    std::vector<char*> argv;
+    for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    execv(argv[0], argv.data());
+    _exit(127);
+  }
+  started_.push_back(pid);
+  return pid;
+}
+
+pid_t FarmHarness::startCoordinator() {
+  return spawn({RIBFARM_COORDINATOR_BIN, "--listen", endpoint_, "--state", dir_ + "/state"}, dir_ + "/coordinator.log");
+}
+
+pid_t FarmHarness::startWorker(int threads) {
+  const int n = workers_++;
+  return spawn({RIBFARM_WORKER_BIN, "--coordinator", endpoint_, "--cache", dir_ + "/worker-" + std::to_string(n),
+                "--threads", std::to_string(threads), "--slots", "1"},
+               dir_ + "/worker-" + std::to_string(n) + ".log");
+}
+
+std::string FarmHarness::coordinatorLog() const { return farm::readWholeFile(dir_ + "/coordinator.log").value_or(""); }
+
+std::string FarmHarness::writeFile(const std::string& name, const std::string& text) const {
+  std::string path = dir_ + "/" + name;
+  fs::create_directories(fs::path(path).parent_path());
+  std::ofstream(path, std::ios::binary) << text;
+  return path;
+}
+
+uint64_t FarmHarness::submit(const std::string& rib, const std::string& outDir, const std::string& buckets) {
+  client::JobSource source = client::readJobSource(rib);
+  ribfarm::v1::JobSubmit job;
+  job.set_name(fs::path(rib).filename().string());
+  job.set_out_dir(outDir);
+  job.set_buckets(buckets);
+  job.set_source_name(rib);
+  job.set_rib(source.rib);
+  for (auto& [path, data] : source.files) {
+    auto* f = job.add_files();
+    f->set_path(path);
+    f->set_data(data);
+  }
+  auto reply = client_.submit(job);
+  return reply ? reply->job_id() : 0;
+}
+
+bool FarmHarness::waitFor(const std::function<bool()>& done, std::chrono::milliseconds timeout) {
+  auto deadline = std::chrono::steady_clock::now() + timeout;
+  while (std::chrono::steady_clock::now() < deadline) {
+    if (done()) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  return done();
+}
+
+std::optional<ribfarm::v1::JobStatus> FarmHarness::waitJob(uint64_t job, std::chrono::milliseconds timeout) {
+  std::optional<ribfarm::v1::JobStatus> last;
+  bool ended = waitFor(
+      [&] {
+        auto list = client_.jobs(job);
+        if (!list || list->jobs_size() == 0) return false;
+        last = list->jobs(0);
+        const std::string& s = last->state();
+        return s == "done" || s == "failed" || s == "cancelled";
+      },
+      timeout);
+  if (!ended) return std::nullopt;
+  return last;
+}
+
+std::map<pid_t, int> FarmHarness::runningTasksByWorker() {
+  std::map<pid_t, int> out;
+  auto list = client_.workers();
+  if (!list) return out;
+  for (const auto& w : list->workers()) {
+    auto colon = w.host().rfind(':');
+    if (colon == std::string::npos) continue;
+    out[pid_t(std::stol(w.host().substr(colon + 1)))] += int(w.running());
+  }
+  return out;
+}
+
+bool renderWithRibrender(const std::string& rib, const std::string& outDir) {
+  pid_t pid = fork();
+  if (pid == 0) {
+    int fd = open("/dev/null", O_WRONLY);
+    dup2(fd, STDERR_FILENO);
+    execl(RIBRENDER_BIN, RIBRENDER_BIN, "-o", outDir.c_str(), rib.c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  int status = 0;
+  waitpid(pid, &status, 0);
+  return WIFEXITED(status) && WEXITSTATUS(status) == 0;
+}
+
+std::string samePixels(const std::string& a, const std::string& b) {
+  auto read = [](const std::string& path, OIIO::ImageSpec& spec, std::vector<float>& pixels) {
+    auto in = OIIO::ImageInput::open(path);
+    if (!in) return false;
+    spec = in->spec();
+    pixels.resize(size_t(spec.width) * size_t(spec.height) * size_t(spec.nchannels));
+    return in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, pixels.data());
+  };
+  OIIO::ImageSpec sa, sb;
+  std::vector<float> pa, pb;
+  if (!read(a, sa, pa)) return a + ": cannot read";
+  if (!read(b, sb, pb)) return b + ": cannot read";
+  if (sa.width != sb.width || sa.height != sb.height || sa.nchannels != sb.nchannels || sa.x != sb.x || sa.y != sb.y)
+    return "sizes differ";
+  for (size_t i = 0; i < pa.size(); ++i)
+    if (pa[i] != pb[i]) return "pixel value " + std::to_string(i) + " differs";
+  return {};
+}
+
+std::string animationRib(int frames, int width, int height, int samples) {
+  std::ostringstream rib;
+  rib << "##RenderMan RIB\n";
+  rib << "Format " << width << " " << height << " 1\nPixelSamples " << samples << " " << samples << "\n";
+  rib << "Projection \"perspective\" \"fov\" 40\n";
+  for (int f = 1; f <= frames; ++f) {
+    char name[32];
+    std::snprintf(name, sizeof name, "frame.%04d.tif", f);
+    rib << "FrameBegin " << f << "\n  Display \"" << name << "\" \"file\" \"rgba\"\n";
+    rib << "  Translate 0 -0.5 " << 6 + 0.25 * f << "\n  WorldBegin\n";
+    rib << "    LightSource \"distantlight\" 1 \"from\" [1 2 -1] \"to\" [0 0 0]\n";
+    rib << "    LightSource \"ambientlight\" 2 \"intensity\" 0.2\n";
+    rib << "    Surface \"plastic\"\n    Polygon \"P\" [-4 0 -4 4 0 -4 4 0 4 -4 0 4]\n";
+    for (int s = 0; s < 5; ++s)
+      rib << "    AttributeBegin\n      Color [" << 0.2 * s << " 0.6 " << 1 - 0.15 * s << "]\n      Translate "
+          << -2 + s << " " << 0.6 + 0.1 * ((s + f) % 3) << " " << s % 2 << "\n      Sphere 0.55 -0.55 0.55 360\n    AttributeEnd\n";
+    rib << "  WorldEnd\nFrameEnd\n";
+  }
+  return rib.str();
+}
+
+}  // namespace ribfarm::test

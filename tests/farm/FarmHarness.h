@@ -1,0 +1,62 @@
+#pragma once
+// Real farm processes for the integration tests: a coordinator and workers started from
+// their binaries on an ipc endpoint in a per-test scratch directory (so tests running in
+// parallel share nothing), a client to talk to them, ribrender for reference frames, and
+// pixel comparison of written frames.
+#include <sys/types.h>
+
+#include <chrono>
+#include <functional>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "FarmClient.h"
+
+namespace ribfarm::test {
+
+class FarmHarness {
+ public:
+  FarmHarness();
+  ~FarmHarness();  // kills (and reaps) every process it started, removes the scratch directory
+
+  const std::string& dir() const { return dir_; }
+  const std::string& endpoint() const { return endpoint_; }
+  client::FarmClient& client() { return client_; }
+
+  pid_t startCoordinator();
+  pid_t startWorker(int threads = 1);
+  // Every line the coordinators have logged so far.
+  std::string coordinatorLog() const;
+
+  // Writes `text` as a file in the scratch directory and returns its path.
+  std::string writeFile(const std::string& name, const std::string& text) const;
+  // Submits a RIB file (with the files it refers to) writing frames to `outDir`.
+  uint64_t submit(const std::string& rib, const std::string& outDir, const std::string& buckets = "auto");
+  // Polls until `done` is true or `timeout` passes.
+  static bool waitFor(const std::function<bool()>& done, std::chrono::milliseconds timeout);
+  // Polls the job until it ends; nullopt on timeout.
+  std::optional<ribfarm::v1::JobStatus> waitJob(uint64_t job, std::chrono::milliseconds timeout);
+  // The workers the coordinator knows, and the tasks each holds, by pid (from the names).
+  std::map<pid_t, int> runningTasksByWorker();
+
+ private:
+  pid_t spawn(const std::vector<std::string>& args, const std::string& log);
+
+  std::string dir_, endpoint_;
+  client::FarmClient client_;
+  std::vector<pid_t> started_;
+  int workers_ = 0;
+};
+
+// Runs ribrender on `rib` with its frames written to `outDir`; true when it exits 0.
+bool renderWithRibrender(const std::string& rib, const std::string& outDir);
+// Empty when the two image files hold the same pixels (read as float); else why not.
+std::string samePixels(const std::string& a, const std::string& b);
+
+// A scene of `frames` frames "frame.NNNN.tif" of width x height pixels with `samples`^2
+// pixel samples: spheres and a ground polygon under two lights, different in every frame.
+std::string animationRib(int frames, int width, int height, int samples);
+
+}  // namespace ribfarm::test

@@ -1,0 +1,160 @@
+// The farm end to end with real processes on ipc: frames from workers are the frames
+// ribrender makes, whatever happens to the workers and the coordinator on the way.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/stat.h>
+
+#include <filesystem>
+#include <thread>
+
+#include "FarmHarness.h"
+
+using namespace ribfarm::test;
+using namespace std::chrono_literals;
+namespace fs = std::filesystem;
+
+namespace {
+
+// Every file ribrender writes for `rib` is in `farmOut` with the same pixels.
+void expectFramesMatchRibrender(const std::string& rib, const std::string& farmOut, const std::string& refOut,
+                                size_t expectedFiles) {
+  ASSERT_TRUE(renderWithRibrender(rib, refOut));
+  size_t compared = 0;
+  for (const auto& e : fs::directory_iterator(refOut)) {
+    const std::string name = e.path().filename().string();
+    SCOPED_TRACE(name);
+    ASSERT_TRUE(fs::exists(farmOut + "/" + name));
+    EXPECT_EQ(samePixels(e.path().string(), farmOut + "/" + name), "");
+    ++compared;
+  }
+  EXPECT_EQ(compared, expectedFiles);
+}
+
+std::string framesText(const ribfarm::v1::JobStatus& j) {
+  std::string text = j.state() + " " + j.error() + "\n";
+  for (const auto& f : j.frames()) {
+    text += "frame " + std::to_string(f.number()) + " " + f.state() + "\n";
+    for (const auto& e : f.errors()) text += "  " + e + "\n";
+  }
+  return text;
+}
+
+}  // namespace
+
+TEST(Farm, TwoWorkersRenderMultiFrameCorpusLikeRibrender) {
+  FarmHarness farm;
+  farm.startCoordinator();
+  farm.startWorker();
+  farm.startWorker();
+  const std::string rib = std::string(RIBFARM_SOURCE_DIR) + "/scenes/corpus/multi_frame.rib";
+  uint64_t job = farm.submit(rib, farm.dir() + "/out");
+  ASSERT_NE(job, 0u);
+  auto status = farm.waitJob(job, 60s);
+  ASSERT_TRUE(status);
+  ASSERT_EQ(status->state(), "done") << framesText(*status);
+  EXPECT_EQ(status->frames_done(), 3);
+  expectFramesMatchRibrender(rib, farm.dir() + "/out", farm.dir() + "/ref", 3);
+  // Both workers took part (three frames, two workers, one slot each).
+  auto workers = farm.client().workers();
+  ASSERT_TRUE(workers);
+  ASSERT_EQ(workers->workers_size(), 2);
+  EXPECT_EQ(workers->workers(0).tasks_done() + workers->workers(1).tasks_done(), 3u);
+}
+
+TEST(Farm, BucketedStillIsStitchedBitIdentical) {
+  FarmHarness farm;
+  farm.startCoordinator();
+  farm.startWorker();
+  farm.startWorker();
+  const std::string rib = farm.writeFile("still.rib", animationRib(1, 97, 61, 2));
+  uint64_t job = farm.submit(rib, farm.dir() + "/out", "3x2");
+  auto status = farm.waitJob(job, 60s);
+  ASSERT_TRUE(status);
+  ASSERT_EQ(status->state(), "done") << framesText(*status);
+  EXPECT_EQ(status->tasks_total(), 6);
+  expectFramesMatchRibrender(rib, farm.dir() + "/out", farm.dir() + "/ref", 1);
+}
+
+TEST(Farm, SyntaxErrorFailsOnlyItsJobWithTheLine) {
+  FarmHarness farm;
+  farm.startCoordinator();
+  farm.startWorker();
+  const std::string bad = farm.writeFile("bad.rib",
+                                         "FrameBegin 1\nDisplay \"bad.tif\" \"file\" \"rgb\"\nWorldBegin\n"
+                                         "Sphere 1 -1 1 360\nSphere 1 -1 [ 1 360\nWorldEnd\nFrameEnd\n");
+  const std::string good = farm.writeFile("good.rib", animationRib(2, 32, 24, 1));
+  uint64_t badJob = farm.submit(bad, farm.dir() + "/bad");
+  uint64_t goodJob = farm.submit(good, farm.dir() + "/good");
+  auto badStatus = farm.waitJob(badJob, 30s);
+  auto goodStatus = farm.waitJob(goodJob, 60s);
+  ASSERT_TRUE(badStatus && goodStatus);
+  EXPECT_EQ(badStatus->state(), "failed");
+  EXPECT_NE(badStatus->error().find("bad.rib:5: Sphere"), std::string::npos) << badStatus->error();
+  EXPECT_EQ(goodStatus->state(), "done") << framesText(*goodStatus);
+  EXPECT_TRUE(fs::exists(farm.dir() + "/good/frame.0002.tif"));
+  EXPECT_FALSE(fs::exists(farm.dir() + "/bad"));
+}
+
+TEST(Farm, WorkerKilledMidTaskFramesStillComplete) {
+  FarmHarness farm;
+  farm.startCoordinator();
+  pid_t victim = farm.startWorker();
+  const std::string rib = farm.writeFile("anim.rib", animationRib(4, 160, 120, 4));
+  uint64_t job = farm.submit(rib, farm.dir() + "/out");
+  // The only worker holds a task; a second joins, then the first dies mid-task.
+  ASSERT_TRUE(FarmHarness::waitFor([&] { return farm.runningTasksByWorker()[victim] > 0; }, 30s));
+  farm.startWorker();
+  kill(victim, SIGKILL);
+  auto status = farm.waitJob(job, 120s);
+  ASSERT_TRUE(status);
+  ASSERT_EQ(status->state(), "done") << framesText(*status);
+  EXPECT_NE(farm.coordinatorLog().find("lost: no heartbeat"), std::string::npos);
+  expectFramesMatchRibrender(rib, farm.dir() + "/out", farm.dir() + "/ref", 4);
+}
+
+TEST(Farm, StoppedWorkerLateResultIsRejected) {
+  FarmHarness farm;
+  farm.startCoordinator();
+  pid_t stopped = farm.startWorker();
+  const std::string rib = farm.writeFile("anim.rib", animationRib(3, 160, 120, 4));
+  uint64_t job = farm.submit(rib, farm.dir() + "/out");
+  ASSERT_TRUE(FarmHarness::waitFor([&] { return farm.runningTasksByWorker()[stopped] > 0; }, 30s));
+  kill(stopped, SIGSTOP);
+  farm.startWorker();
+  // Past its lease: the coordinator gives up on the stopped worker and its task runs elsewhere.
+  ASSERT_TRUE(FarmHarness::waitFor([&] { return farm.coordinatorLog().find("lost: no heartbeat") != std::string::npos; }, 30s));
+  kill(stopped, SIGCONT);
+  auto status = farm.waitJob(job, 120s);
+  ASSERT_TRUE(status);
+  ASSERT_EQ(status->state(), "done") << framesText(*status);
+  // The resumed worker finishes its stale render; the coordinator throws that result away.
+  EXPECT_TRUE(FarmHarness::waitFor([&] { return farm.coordinatorLog().find("rejected a result") != std::string::npos; }, 30s))
+      << farm.coordinatorLog();
+  expectFramesMatchRibrender(rib, farm.dir() + "/out", farm.dir() + "/ref", 3);
+}
+
+TEST(Farm, CoordinatorKilledAndRestartedKeepsFinishedFrames) {
+  FarmHarness farm;
+  pid_t coordinator = farm.startCoordinator();
+  farm.startWorker();
+  const std::string rib = farm.writeFile("anim.rib", animationRib(5, 160, 120, 3));
+  uint64_t job = farm.submit(rib, farm.dir() + "/out");
+  const std::string first = farm.dir() + "/out/frame.0001.tif";
+  ASSERT_TRUE(FarmHarness::waitFor([&] { return fs::exists(first); }, 60s));
+  struct stat before{};
+  ASSERT_EQ(stat(first.c_str(), &before), 0);
+  kill(coordinator, SIGKILL);
+  std::this_thread::sleep_for(500ms);
+  farm.startCoordinator();
+  auto status = farm.waitJob(job, 120s);
+  ASSERT_TRUE(status);
+  ASSERT_EQ(status->state(), "done") << framesText(*status);
+  EXPECT_EQ(status->frames_done(), 5);
+  // The frame finished before the kill was not rendered or written again.
+  struct stat after{};
+  ASSERT_EQ(stat(first.c_str(), &after), 0);
+  EXPECT_EQ(after.st_ino, before.st_ino);
+  EXPECT_EQ(after.st_mtim.tv_nsec, before.st_mtim.tv_nsec);
+  EXPECT_NE(farm.coordinatorLog().find("restored 1 jobs, 1 unfinished"), std::string::npos) << farm.coordinatorLog();
+  expectFramesMatchRibrender(rib, farm.dir() + "/out", farm.dir() + "/ref", 5);
+}

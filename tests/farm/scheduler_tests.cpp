@@ -1,0 +1,152 @@
+// The scheduler without sockets: leases and fencing tokens, exactly-once completion, expiry
+// when a worker is lost, retries, exclusion, priorities, fair share, pause and cancel.
+#include <gtest/gtest.h>
+
+#include "Scheduler.h"
+
+using namespace ribfarm::server;
+
+TEST(Scheduler, LeaseCarriesTaskAndFirstFencingToken) {
+  Scheduler s;
+  s.addJob(1, 0);
+  s.addTask(10, 1);
+  s.addWorker("w", 1);
+  auto lease = s.assign("w");
+  ASSERT_TRUE(lease);
+  EXPECT_EQ(lease->task, 10u);
+  EXPECT_EQ(lease->job, 1u);
+  EXPECT_EQ(lease->token, 1u);
+  EXPECT_EQ(lease->worker, "w");
+  EXPECT_FALSE(s.assign("w")) << "one slot, one task";
+  EXPECT_EQ(s.complete(*lease, true).kind, Verdict::Accepted);
+}
+
+TEST(Scheduler, TaskCompletesExactlyOnce) {
+  Scheduler s;
+  s.addJob(1, 0);
+  s.addTask(10, 1);
+  s.addWorker("w", 1);
+  auto lease = s.assign("w");
+  ASSERT_EQ(s.complete(*lease, true).kind, Verdict::Accepted);
+  Verdict again = s.complete(*lease, true);
+  EXPECT_EQ(again.kind, Verdict::Rejected);
+  EXPECT_NE(again.reason.find("not live"), std::string::npos) << again.reason;
+}
+
+TEST(Scheduler, WrongFencingTokenOrWorkerIsRejected) {
+  Scheduler s;
+  s.addJob(1, 0);
+  s.addTask(10, 1);
+  s.addWorker("w", 1);
+  auto lease = s.assign("w");
+  Lease forged = *lease;
+  forged.token = 7;
+  EXPECT_EQ(s.complete(forged, true).kind, Verdict::Rejected);
+  forged = *lease;
+  forged.worker = "other";
+  EXPECT_EQ(s.complete(forged, true).kind, Verdict::Rejected);
+  EXPECT_EQ(s.complete(*lease, true).kind, Verdict::Accepted) << "the real lease is still live";
+}
+
+TEST(Scheduler, LostWorkerExpiresLeaseAndLateResultIsRejected) {
+  Scheduler s;
+  s.addJob(1, 0);
+  s.addTask(10, 1);
+  s.addWorker("a", 1);
+  s.addWorker("b", 1);
+  auto first = s.assign("a");
+  ASSERT_TRUE(first);
+  auto lost = s.removeWorker("a");
+  ASSERT_EQ(lost.size(), 1u);
+  EXPECT_EQ(lost[0].verdict.kind, Verdict::Retrying);
+  EXPECT_EQ(s.pendingTasks(), 1u);
+  auto second = s.assign("b");
+  ASSERT_TRUE(second);
+  EXPECT_EQ(second->task, 10u);
+  EXPECT_EQ(second->token, 2u) << "a new attempt gets the next fencing token";
+  EXPECT_GT(second->leaseId, first->leaseId);
+  // The stopped worker comes back and says hello again under the same name: its old lease
+  // stays dead.
+  s.addWorker("a", 1);
+  EXPECT_EQ(s.complete(*first, true).kind, Verdict::Rejected);
+  EXPECT_EQ(s.complete(*second, true).kind, Verdict::Accepted);
+}
+
+TEST(Scheduler, LeaseIdsContinuePastARestart) {
+  Scheduler before;
+  before.addJob(1, 0);
+  before.addTask(10, 1);
+  before.addWorker("w", 1);
+  auto old = before.assign("w");
+  Scheduler after(SchedulerSettings{3, 3, before.nextLeaseId()});
+  after.addJob(1, 0);
+  after.addTask(10, 1, old->token);
+  after.addWorker("w", 1);
+  auto fresh = after.assign("w");
+  EXPECT_GT(fresh->leaseId, old->leaseId);
+  EXPECT_EQ(fresh->token, old->token + 1);
+  EXPECT_EQ(after.complete(*old, true).kind, Verdict::Rejected);
+}
+
+TEST(Scheduler, RetriesThenFails) {
+  Scheduler s(SchedulerSettings{2, 100, 1});
+  s.addJob(1, 0);
+  s.addTask(10, 1);
+  s.addWorker("w", 1);
+  for (int attempt = 1; attempt <= 2; ++attempt) {
+    auto lease = s.assign("w");
+    ASSERT_TRUE(lease);
+    EXPECT_EQ(s.complete(*lease, false).kind, Verdict::Retrying);
+  }
+  auto last = s.assign("w");
+  ASSERT_TRUE(last);
+  EXPECT_EQ(last->token, 3u);
+  EXPECT_EQ(s.complete(*last, false).kind, Verdict::Failed);
+  EXPECT_FALSE(s.assign("w"));
+}
+
+TEST(Scheduler, WorkerFailingAJobRepeatedlyIsExcludedFromIt) {
+  Scheduler s(SchedulerSettings{10, 3, 1});
+  s.addJob(1, 0);
+  s.addTask(10, 1);
+  s.addWorker("bad", 1);
+  for (int i = 0; i < 3; ++i) s.complete(*s.assign("bad"), false);
+  EXPECT_TRUE(s.excluded("bad", 1));
+  EXPECT_FALSE(s.assign("bad"));
+  s.addWorker("good", 1);
+  auto lease = s.assign("good");
+  ASSERT_TRUE(lease);
+  EXPECT_EQ(lease->task, 10u);
+}
+
+TEST(Scheduler, HigherPriorityFirstThenFairShare) {
+  Scheduler s;
+  s.addJob(1, 0);
+  s.addJob(2, 5);
+  s.addJob(3, 0);
+  for (TaskId t = 10; t < 13; ++t) s.addTask(t, 1);
+  s.addTask(20, 2);
+  for (TaskId t = 30; t < 33; ++t) s.addTask(t, 3);
+  s.addWorker("w", 5);
+  std::vector<JobId> order;
+  for (int i = 0; i < 5; ++i) order.push_back(s.assign("w")->job);
+  EXPECT_EQ(order, (std::vector<JobId>{2, 1, 3, 1, 3})) << "priority 5 first, then jobs 1 and 3 in turn";
+}
+
+TEST(Scheduler, PauseHoldsAndCancelRevokes) {
+  Scheduler s;
+  s.addJob(1, 0);
+  s.addTask(10, 1);
+  s.addTask(11, 1);
+  s.addWorker("w", 2);
+  auto running = s.assign("w");
+  s.setJobState(1, JobRunState::Paused);
+  EXPECT_FALSE(s.assign("w")) << "a paused job starts nothing";
+  EXPECT_EQ(s.complete(*running, true).kind, Verdict::Accepted) << "what runs may finish";
+  s.setJobState(1, JobRunState::Active);
+  auto next = s.assign("w");
+  ASSERT_TRUE(next);
+  auto revoked = s.setJobState(1, JobRunState::Cancelled);
+  ASSERT_EQ(revoked.size(), 1u);
+  EXPECT_EQ(s.complete(*next, true).kind, Verdict::Rejected);
+}

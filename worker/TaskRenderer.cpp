@@ -1,0 +1,69 @@
+#include "TaskRenderer.h"
+
+#include "BlobHash.h"
+#include "FrameRenderer.h"
+#include "GraphicsState.h"
+#include "JobPaths.h"
+#include "References.h"
+#include "TileCodec.h"
+
+namespace ribfarm::worker {
+namespace v1 = ribfarm::v1;
+
+v1::TaskResult renderTask(const v1::TaskOffer& offer, const std::string& sandbox, int threads) {
+  v1::TaskResult result;
+  result.set_task_id(offer.task_id());
+  result.set_lease_id(offer.lease_id());
+  result.set_fencing_token(offer.fencing_token());
+  const std::string framePath = sandbox + "/" + offer.rib().path();
+
+  std::string unsafe;
+  std::vector<std::string> ribs{offer.rib().path()};
+  for (const v1::TaskFile& f : offer.files())
+    if (!rib::looksLikeTextureFile(f.path())) ribs.push_back(f.path());
+  for (const std::string& path : ribs) {
+    auto text = farm::readWholeFile(sandbox + "/" + path);
+    if (!text) continue;
+    farm::ReferenceScanner scanned = farm::scanRib(*text, path);
+    for (const std::string& u : scanned.unsafe()) unsafe += u + "\n";
+  }
+  if (!unsafe.empty()) {
+    unsafe.pop_back();
+    result.set_ok(false);
+    result.set_error(unsafe);
+    return result;
+  }
+
+  std::string errors, warnings;
+  auto sink = [&](const rib::Diagnostic& d) {
+    std::string line = d.format();
+    // Diagnostics name the sandbox's frame file by the job's frame instead.
+    if (line.rfind(framePath, 0) == 0) line = "frame " + std::to_string(offer.frame()) + line.substr(framePath.size());
+    (d.severity >= rib::Severity::Error ? errors : warnings) += line + "\n";
+  };
+  render::RenderSettings settings;
+  settings.threads = threads;
+  settings.crop = std::array<float, 4>{offer.crop().xmin(), offer.crop().xmax(), offer.crop().ymin(), offer.crop().ymax()};
+  std::optional<render::RenderedImage> image;
+  render::RenderStats stats;
+  int frames = 0;
+  state::GraphicsState graphics(
+      [&](std::shared_ptr<const state::FrameScene> frame) {
+        if (frames++ == 0) image = render::renderFrame(*frame, settings, sink, &stats);
+      },
+      sink);
+  graphics.readFile(framePath);
+  result.set_warnings(warnings + errors);
+  result.set_render_seconds(stats.seconds);
+  if (!image) {
+    result.set_ok(false);
+    result.set_error(errors.empty() ? "frame " + std::to_string(offer.frame()) + ": the RIB holds no frame to render"
+                                    : errors.substr(0, errors.size() - 1));
+    return result;
+  }
+  result.set_ok(true);
+  *result.mutable_tile() = farm::encodeTile(*image);
+  return result;
+}
+
+}  // namespace ribfarm::worker

@@ -1,0 +1,15 @@
+#pragma once
+// Renders one leased task inside its sandbox: a directory holding the frame's RIB and the job
+// files it needs at their job paths, and nothing else. Before rendering, every RIB in the
+// sandbox is scanned: a name or search path that would leave the sandbox (absolute, "..")
+// fails the task instead of reading the worker's own files. RunProgram stays refused.
+#include <string>
+
+#include "ribfarm.pb.h"
+
+namespace ribfarm::worker {
+
+// `sandbox` holds "frame.rib" and the task's files. `threads` 0: every core.
+ribfarm::v1::TaskResult renderTask(const ribfarm::v1::TaskOffer& offer, const std::string& sandbox, int threads);
+
+}  // namespace ribfarm::worker

@@ -1,0 +1,268 @@
+#include "Worker.h"
+
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <thread>
+
+#include "BlobHash.h"
+#include "JobPaths.h"
+#include "TaskRenderer.h"
+#include "Wire.h"
+
+namespace ribfarm::worker {
+namespace fs = std::filesystem;
+namespace v1 = ribfarm::v1;
+
+namespace {
+
+std::string defaultHost() {
+  char name[256] = {};
+  gethostname(name, sizeof name - 1);
+  return std::string(name) + ":" + std::to_string(getpid());
+}
+
+uint64_t memoryBytes() { return uint64_t(sysconf(_SC_PHYS_PAGES)) * uint64_t(sysconf(_SC_PAGE_SIZE)); }
+
+}  // namespace
+
+Worker::Worker(WorkerSettings settings)
+    : settings_(std::move(settings)),
+      cache_(settings_.cacheDir + "/blobs", settings_.cacheBytes),
+      scratch_(settings_.cacheDir + "/tasks-" + std::to_string(getpid())),
+      wakeSend_(context_, zmq::socket_type::pair),
+      wakeReceive_(context_, zmq::socket_type::pair) {
+  if (settings_.host.empty()) settings_.host = defaultHost();
+  fs::remove_all(scratch_);
+  fs::create_directories(scratch_);
+  const std::string wake = "inproc://results-" + std::to_string(reinterpret_cast<uintptr_t>(this));
+  wakeReceive_.bind(wake);
+  wakeSend_.connect(wake);
+  renderThread_ = std::thread([this] { renderLoop(); });
+}
+
+Worker::~Worker() {
+  {
+    std::lock_guard lock(mutex_);
+    quit_ = true;
+  }
+  ready_.notify_all();
+  renderThread_.join();
+  std::error_code ec;
+  fs::remove_all(scratch_, ec);
+}
+
+void Worker::log(const std::string& line) const {
+  if (settings_.verbose) std::fprintf(stderr, "ribfarm-worker %s: %s\n", settings_.host.c_str(), line.c_str());
+}
+
+void Worker::send(v1::Envelope e) {
+  if (socket_ && farm::sendEnvelope(*socket_, std::move(e))) lastSent_ = Clock::now();
+}
+
+void Worker::connect() {
+  socket_ = std::make_unique<zmq::socket_t>(context_, zmq::socket_type::dealer);
+  socket_->set(zmq::sockopt::linger, 0);
+  socket_->set(zmq::sockopt::sndhwm, 0);
+  socket_->set(zmq::sockopt::rcvhwm, 0);
+  socket_->connect(settings_.coordinator);
+  // Tasks leased on the old connection are the coordinator's to hand out again.
+  pending_.clear();
+  {
+    std::lock_guard lock(mutex_);
+    queue_.clear();
+  }
+  v1::Envelope e;
+  v1::WorkerHello* h = e.mutable_hello();
+  h->set_host(settings_.host);
+  h->set_cores(std::thread::hardware_concurrency());
+  h->set_memory_bytes(memoryBytes());
+  h->set_version(RIBFARM_VERSION);
+  h->set_slots(uint32_t(std::max(1, settings_.slots)));
+  send(std::move(e));
+  lastHeard_ = Clock::now();
+  log("connecting to " + settings_.coordinator);
+}
+
+void Worker::run(const std::atomic<bool>& stop) {
+  connect();
+  while (!stop.load()) {
+    zmq::pollitem_t items[] = {{socket_->handle(), 0, ZMQ_POLLIN, 0}, {wakeReceive_.handle(), 0, ZMQ_POLLIN, 0}};
+    if (!farm::pollFor(items, 2, std::chrono::milliseconds(100))) continue;
+    if (items[0].revents & ZMQ_POLLIN)
+      while (auto in = farm::receiveEnvelope(*socket_, false)) {
+        lastHeard_ = Clock::now();
+        backoff_ = std::chrono::milliseconds(250);
+        if (in->envelope.has_reconnect()) {
+          log("coordinator asks for a new hello: " + in->envelope.reconnect().reason());
+          connect();
+          break;
+        }
+        handle(in->envelope);
+      }
+    if (items[1].revents & ZMQ_POLLIN) {
+      zmq::message_t m;
+      while (wakeReceive_.recv(m, zmq::recv_flags::dontwait)) {
+      }
+    }
+    std::deque<v1::TaskResult> done;
+    {
+      std::lock_guard lock(mutex_);
+      done.swap(results_);
+    }
+    for (v1::TaskResult& r : done) {
+      v1::Envelope e;
+      *e.mutable_result() = std::move(r);
+      send(std::move(e));
+    }
+    const auto now = Clock::now();
+    if (now - lastSent_ >= farm::kHeartbeatInterval) {
+      v1::Envelope beat;
+      beat.mutable_heartbeat();
+      send(std::move(beat));
+    }
+    if (now - lastHeard_ > farm::kHeartbeatInterval * farm::kHeartbeatLiveness) {
+      log("coordinator silent for " + std::to_string(farm::kHeartbeatLiveness) + " s; reconnecting in " +
+          std::to_string(backoff_.count()) + " ms");
+      std::this_thread::sleep_for(backoff_);
+      backoff_ = std::min(backoff_ * 2, std::chrono::milliseconds(4000));
+      connect();
+    }
+  }
+}
+
+void Worker::handle(const v1::Envelope& e) {
+  switch (e.body_case()) {
+    case v1::Envelope::kOffer: offer(e.offer()); break;
+    case v1::Envelope::kBlobReply: blob(e.blob_reply()); break;
+    case v1::Envelope::kVerdict:
+      if (!e.verdict().accepted())
+        log("task " + std::to_string(e.verdict().task_id()) + " result rejected: " + e.verdict().reason());
+      break;
+    default: break;
+  }
+}
+
+void Worker::fail(const v1::TaskOffer& o, const std::string& error) {
+  v1::Envelope e;
+  v1::TaskResult* r = e.mutable_result();
+  r->set_task_id(o.task_id());
+  r->set_lease_id(o.lease_id());
+  r->set_fencing_token(o.fencing_token());
+  r->set_ok(false);
+  r->set_error(error);
+  send(std::move(e));
+}
+
+void Worker::offer(const v1::TaskOffer& o) {
+  if (o.noop()) {
+    v1::Envelope e;
+    v1::TaskResult* r = e.mutable_result();
+    r->set_task_id(o.task_id());
+    r->set_lease_id(o.lease_id());
+    r->set_fencing_token(o.fencing_token());
+    r->set_ok(true);
+    send(std::move(e));
+    return;
+  }
+  Pending p{o, {}};
+  std::vector<const v1::TaskFile*> files{&o.rib()};
+  for (const v1::TaskFile& f : o.files()) files.push_back(&f);
+  v1::Envelope request;
+  for (const v1::TaskFile* f : files) {
+    if (!farm::isSafeRelativePath(f->path())) {
+      fail(o, "task file \"" + f->path() + "\" is outside the job (absolute or with \"..\")");
+      return;
+    }
+    if (!cache_.has(f->hash()) && p.missing.insert(f->hash()).second)
+      request.mutable_blob_request()->add_hashes(f->hash());
+  }
+  pending_[o.lease_id()] = std::move(p);
+  if (request.has_blob_request()) send(std::move(request));
+  startReady();
+}
+
+void Worker::blob(const v1::BlobReply& b) {
+  std::string error;
+  if (b.missing()) error = "the coordinator has no blob " + farm::hexOf(b.hash());
+  else if (!cache_.putVerified(b.hash(), b.data())) error = "blob " + farm::hexOf(b.hash()) + " does not match its hash";
+  for (auto it = pending_.begin(); it != pending_.end();) {
+    if (!it->second.missing.erase(b.hash())) {
+      ++it;
+      continue;
+    }
+    if (!error.empty()) {
+      fail(it->second.offer, error);
+      it = pending_.erase(it);
+    } else {
+      ++it;
+    }
+  }
+  startReady();
+}
+
+// Tasks with every blob at hand get their sandbox (hard links into the cache, so eviction
+// cannot pull a file from under a render) and go to the render thread.
+void Worker::startReady() {
+  for (auto it = pending_.begin(); it != pending_.end();) {
+    if (!it->second.missing.empty()) {
+      ++it;
+      continue;
+    }
+    const v1::TaskOffer& o = it->second.offer;
+    const std::string sandbox = scratch_ + "/" + std::to_string(o.lease_id());
+    std::error_code ec;
+    fs::remove_all(sandbox, ec);
+    std::string error;
+    std::vector<const v1::TaskFile*> files{&o.rib()};
+    for (const v1::TaskFile& f : o.files()) files.push_back(&f);
+    for (const v1::TaskFile* f : files) {
+      if (!cache_.has(f->hash())) {
+        error = "blob " + farm::hexOf(f->hash()) + " left the cache before its task started";
+        break;
+      }
+      cache_.touch(f->hash());
+      fs::path target = fs::path(sandbox) / f->path();
+      fs::create_directories(target.parent_path(), ec);
+      fs::create_hard_link(cache_.pathOf(f->hash()), target, ec);
+      if (ec) fs::copy_file(cache_.pathOf(f->hash()), target, fs::copy_options::overwrite_existing, ec);
+      if (ec) {
+        error = "cannot place " + f->path() + " in the task's sandbox: " + ec.message();
+        break;
+      }
+    }
+    if (!error.empty()) {
+      fail(o, error);
+      fs::remove_all(sandbox, ec);
+    } else {
+      std::lock_guard lock(mutex_);
+      queue_.emplace_back(o, sandbox);
+      ready_.notify_one();
+    }
+    it = pending_.erase(it);
+  }
+}
+
+void Worker::renderLoop() {
+  while (true) {
+    std::pair<v1::TaskOffer, std::string> task;
+    {
+      std::unique_lock lock(mutex_);
+      ready_.wait(lock, [&] { return quit_ || !queue_.empty(); });
+      if (quit_) return;
+      task = std::move(queue_.front());
+      queue_.pop_front();
+    }
+    v1::TaskResult r = renderTask(task.first, task.second, settings_.threads);
+    std::error_code ec;
+    fs::remove_all(task.second, ec);
+    {
+      std::lock_guard lock(mutex_);
+      results_.push_back(std::move(r));
+    }
+    wakeSend_.send(zmq::str_buffer("r"), zmq::send_flags::dontwait);
+  }
+}
+
+}  // namespace ribfarm::worker

@@ -1,0 +1,80 @@
+#pragma once
+// The worker daemon's connection to its coordinator: a ZeroMQ DEALER that says hello with
+// the host's capacity, sends a heartbeat every second, takes task leases up to its slots,
+// fetches the blobs a task needs that its cache lacks (verifying each hash), renders tasks
+// one after another on a render thread with every core, and returns the results. A
+// coordinator silent for three heartbeats is given up on; the worker connects again with a
+// growing pause and says hello again.
+#include <atomic>
+#include <condition_variable>
+#include <cstdint>
+#include <deque>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <set>
+#include <string>
+#include <thread>
+#include <zmq.hpp>
+
+#include "BlobStore.h"
+#include "ribfarm.pb.h"
+
+namespace ribfarm::worker {
+
+struct WorkerSettings {
+  std::string coordinator = "tcp://127.0.0.1:7370";
+  std::string cacheDir = "ribfarm-worker-cache";
+  uint64_t cacheBytes = uint64_t(2) << 30;
+  int threads = 0;  // render threads; 0: every core
+  int slots = 2;    // tasks taken at once: one rendering, the next fetching its blobs
+  std::string host;  // reported name; empty: the host name and process id
+  bool verbose = true;
+};
+
+class Worker {
+ public:
+  explicit Worker(WorkerSettings settings);
+  ~Worker();
+
+  // Serves until `stop` becomes true.
+  void run(const std::atomic<bool>& stop);
+
+ private:
+  using Clock = std::chrono::steady_clock;
+  struct Pending {
+    ribfarm::v1::TaskOffer offer;
+    std::set<std::string> missing;  // blob hashes asked for
+  };
+
+  void connect();
+  void handle(const ribfarm::v1::Envelope& e);
+  void offer(const ribfarm::v1::TaskOffer& o);
+  void blob(const ribfarm::v1::BlobReply& b);
+  void startReady();
+  void fail(const ribfarm::v1::TaskOffer& o, const std::string& error);
+  void send(ribfarm::v1::Envelope e);
+  void renderLoop();
+  void log(const std::string& line) const;
+
+  WorkerSettings settings_;
+  farm::BlobStore cache_;
+  std::string scratch_;
+  zmq::context_t context_;
+  std::unique_ptr<zmq::socket_t> socket_;
+  zmq::socket_t wakeSend_, wakeReceive_;  // the render thread's "a result is ready"
+  Clock::time_point lastHeard_, lastSent_;
+  std::chrono::milliseconds backoff_{250};
+
+  std::map<uint64_t, Pending> pending_;  // by lease id, waiting for blobs
+
+  // Shared with the render thread.
+  std::mutex mutex_;
+  std::condition_variable ready_;
+  std::deque<std::pair<ribfarm::v1::TaskOffer, std::string>> queue_;  // offer, sandbox
+  std::deque<ribfarm::v1::TaskResult> results_;
+  bool quit_ = false;
+  std::thread renderThread_;
+};
+
+}  // namespace ribfarm::worker

@@ -1,0 +1,40 @@
+// ribfarm-worker: renders tasks for a ribfarm coordinator.
+//   ribfarm-worker [--coordinator tcp://HOST:7370] [--cache DIR] [--cache-mb N] [--threads N] [--slots N]
+#include <CLI/CLI.hpp>
+
+#include <csignal>
+#include <cstdio>
+
+#include "Worker.h"
+
+namespace {
+std::atomic<bool> stopRequested{false};
+void onSignal(int) { stopRequested = true; }
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"ribfarm-worker: renders tasks for a ribfarm coordinator"};
+  ribfarm::worker::WorkerSettings settings;
+  uint64_t cacheMb = settings.cacheBytes >> 20;
+  bool quiet = false;
+  app.add_option("-c,--coordinator", settings.coordinator, "the coordinator's ZeroMQ endpoint")->capture_default_str();
+  app.add_option("--cache", settings.cacheDir, "blob cache directory, kept across restarts")->capture_default_str();
+  app.add_option("--cache-mb", cacheMb, "blob cache size bound in MiB")->check(CLI::PositiveNumber)->capture_default_str();
+  app.add_option("-t,--threads", settings.threads, "render threads (0: every core)")->check(CLI::NonNegativeNumber);
+  app.add_option("--slots", settings.slots, "tasks taken at once")->check(CLI::PositiveNumber)->capture_default_str();
+  app.add_option("--name", settings.host, "name reported to the coordinator (default: host:pid)");
+  app.add_flag("-q,--quiet", quiet, "log nothing but errors");
+  CLI11_PARSE(app, argc, argv);
+  settings.cacheBytes = cacheMb << 20;
+  settings.verbose = !quiet;
+  std::signal(SIGINT, onSignal);
+  std::signal(SIGTERM, onSignal);
+  try {
+    ribfarm::worker::Worker worker(settings);
+    worker.run(stopRequested);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "ribfarm-worker: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}
