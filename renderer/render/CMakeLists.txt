@@ -1,5 +1,5 @@
 # libribfarm_render: the renderer every tool shares (ribrender, the workers, the embedded
-# farm): camera, sampling and filtering, the integrator over the shading system, buckets, image output.
+# farm): camera, sampling and filtering, the minimal shading stage, buckets, image output.
 add_library(ribfarm_render STATIC
   ${PROJECT_SOURCE_DIR}/renderer/core/Camera.cpp
   ${PROJECT_SOURCE_DIR}/renderer/core/PixelFilter.cpp
@@ -8,8 +8,10 @@ add_library(ribfarm_render STATIC
   FrameSelection.cpp
   ImageWriter.cpp
   Integrator.cpp
+  LightShader.cpp
   RenderScene.cpp
   StaticGeometryCache.cpp
+  SurfaceShader.cpp
 )
 # libsodium's BLAKE2b keys the static-geometry cache (the farm's blob hashes use it too).
 if(NOT TARGET PkgConfig::SODIUM)
