@@ -1,5 +1,5 @@
 # libribfarm_render: the renderer every tool shares (ribrender, the workers, the embedded
-# farm): camera, sampling and filtering, the minimal shading stage, buckets, image output.
+# farm): camera, sampling and filtering, the integrator over the shading system, buckets, image output.
 add_library(ribfarm_render STATIC
   ${PROJECT_SOURCE_DIR}/renderer/core/Camera.cpp
   ${PROJECT_SOURCE_DIR}/renderer/core/PixelFilter.cpp
@@ -8,15 +8,13 @@ add_library(ribfarm_render STATIC
   FrameSelection.cpp
   ImageWriter.cpp
   Integrator.cpp
-  LightShader.cpp
   RenderScene.cpp
   StaticGeometryCache.cpp
-  SurfaceShader.cpp
 )
 # libsodium's BLAKE2b keys the static-geometry cache (the farm's blob hashes use it too).
 if(NOT TARGET PkgConfig::SODIUM)
   pkg_check_modules(SODIUM REQUIRED IMPORTED_TARGET libsodium)
 endif()
 target_include_directories(ribfarm_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/renderer/core)
-target_link_libraries(ribfarm_render PUBLIC ribfarm_geometry TBB::tbb PkgConfig::OIIO PRIVATE PkgConfig::SODIUM)
+target_link_libraries(ribfarm_render PUBLIC ribfarm_geometry ribfarm_shading TBB::tbb PkgConfig::OIIO PRIVATE PkgConfig::SODIUM)
 ribfarm_warnings(ribfarm_render)

@@ -86,7 +86,8 @@ std::optional<RenderedImage> renderFrame(const state::FrameScene& frame, const R
     for (int py = sy0; py < sy1; ++py)
       for (int px = sx0; px < sx1; ++px)
         for (int k = 0; k < perPixel; ++k) {
-          uint64_t seed = SampleKey{frame.frameNumber, px, py, uint32_t(k)}.seed();
+          const SampleKey key{frame.frameNumber, px, py, uint32_t(k)};
+          uint64_t seed = key.seed();
           float rx = float(px) + (float(k % xs) + sample1D(seed, kPixelX)) / float(xs);
           float ry = float(py) + (float(k / xs) + sample1D(seed, kPixelY)) / float(ys);
           // Lens and time samples only when the scene has depth of field or moves.
@@ -100,7 +101,7 @@ std::optional<RenderedImage> renderFrame(const state::FrameScene& frame, const R
           CameraSample& cs = buffer[(size_t(py - sy0) * size_t(sw) + size_t(px - sx0)) * size_t(perPixel) + size_t(k)];
           cs.x = rx;
           cs.y = ry;
-          cs.value = traceCameraRay(scene, ray, counters);
+          cs.value = traceCameraRay(scene, ray, key, counters);
         }
     for (int y = by0; y < by1; ++y)
       for (int x = bx0; x < bx1; ++x) {

@@ -1,12 +1,19 @@
 #include "Integrator.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
+
+#include "ShadingContext.h"
 
 namespace ribfarm::render {
 namespace {
 
+using shading::ShadingContext;
+using shading::ShadingGlobals;
+
 constexpr int kMaxLayers = 64;  // transparent surfaces a ray goes through before it stops
+constexpr float kInfinity = std::numeric_limits<float>::infinity();
 
 // Attribute colours hold ColorSamples values; the renderer works in RGB.
 Vec3f rgb(const std::vector<float>& c) {
@@ -15,7 +22,7 @@ Vec3f rgb(const std::vector<float>& c) {
   return {g, g, g};
 }
 
-RTCRayHit makeRayHit(Vec3f origin, Vec3f direction, float tnear, float tfar, float time) {
+RTCRayHit makeRayHit(Vec3f origin, Vec3f direction, float tnear, float tfar, float time, unsigned mask) {
   RTCRayHit rh{};
   rh.ray.org_x = origin.x;
   rh.ray.org_y = origin.y;
@@ -26,117 +33,220 @@ RTCRayHit makeRayHit(Vec3f origin, Vec3f direction, float tnear, float tfar, flo
   rh.ray.tnear = tnear;
   rh.ray.tfar = tfar;
   rh.ray.time = time;
-  rh.ray.mask = ~0u;
+  rh.ray.mask = mask;
   rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
   rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
   return rh;
 }
 
-// Whether something that casts shadows lies between P and the light.
-bool inShadow(const RenderScene& scene, Vec3f P, const LightSample& s, float time, TraceCounters& counters) {
-  Vec3f toLight = -s.L;
-  float lengthToLight = length(toLight);
-  if (!(lengthToLight > 0)) return false;
-  Vec3f dir = toLight / lengthToLight;
-  // Start off the surface by an amount relative to the scene's scale at P.
-  float scale = std::fmax(std::fmax(std::fabs(P.x), std::fabs(P.y)), std::fmax(std::fabs(P.z), 1.f));
-  float tnear = 1e-4f * scale;
-  float tfar = std::isfinite(s.distance) ? s.distance * (1 - 1e-4f) : std::numeric_limits<float>::infinity();
+// A start offset for rays leaving P, relative to the scene's scale there.
+float offsetAt(Vec3f P) {
+  return 1e-4f * std::fmax(std::fmax(std::fabs(P.x), std::fabs(P.y)), std::fmax(std::fabs(P.z), 1.f));
+}
+
+struct Hit {
+  const SceneObject* object = nullptr;
+  SurfaceHit surface;
+  float t = 0;
+};
+
+class SceneTracer final : public shading::RayTracer {
+ public:
+  SceneTracer(const RenderScene& scene, TraceCounters& counters) : scene_(scene), counters_(counters) {}
+
+  // The surfaces along `ray`, shaded and composited front to back.
+  RaySample along(ShadingContext& ctx, Ray ray);
+
+  Vec3f trace(ShadingContext& ctx, Vec3f P, Vec3f R) override;
+  Vec3f transmission(ShadingContext& ctx, Vec3f P, Vec3f dir, float distance) override;
+
+ private:
+  // The first surface along the ray at or beyond rh's tnear, completed in world space; false for a miss.
+  bool intersect(RTCRayHit& rh, Vec3f origin, Vec3f direction, float time, Hit& hit);
+  void globals(const Hit& hit, Vec3f eye, float time, ShadingGlobals& g) const;
+
+  const RenderScene& scene_;
+  TraceCounters& counters_;
+};
+
+bool SceneTracer::intersect(RTCRayHit& rh, Vec3f origin, Vec3f direction, float time, Hit& out) {
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
-  ++counters.shadowRays;
-  if (scene.allCastShadows()) {
-    RTCRay ray = makeRayHit(P, dir, tnear, tfar, time).ray;
-    rtcOccluded1(scene.embree(), &context, &ray);
-    return ray.tfar < 0;  // Embree marks an occluded ray with tfar = -inf
+  rtcIntersect1(scene_.embree(), &context, &rh);
+  if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return false;
+  const SceneInstance* instance = scene_.instance(rh.hit.instID[0]);
+  const SceneObject& object = scene_.object(instance, rh.hit.geomID);
+  HitRecord hit = hitRecord(rh, origin, direction);
+  SceneInstance::Placement placement;
+  if (instance) {  // the shape lives in its definition's space: hand it the ray there
+    placement = instance->at(time);
+    hit.origin = transformPoint(placement.toObject, origin);
+    hit.direction = transformVector(placement.toObject, direction);
   }
-  // Some objects do not cast shadows: walk the hits and skip them.
+  SurfaceHit& s = out.surface;
+  s = SurfaceHit{};
+  object.shape->surface(hit, s, object.shading->wantVariables);
+  if (instance) {
+    s.P = transformPoint(placement.toWorld, s.P);
+    s.Ng = normalize(transformNormal(placement.toObject, s.Ng));
+    s.N = normalize(transformNormal(placement.toObject, s.N));
+    s.dPdu = transformVector(placement.toWorld, s.dPdu);
+    s.dPdv = transformVector(placement.toWorld, s.dPdv);
+  }
+  if (object.flipNormals) {
+    s.Ng = -s.Ng;
+    s.N = -s.N;
+  }
+  out.object = &object;
+  out.t = rh.ray.tfar;
+  return true;
+}
+
+void SceneTracer::globals(const Hit& hit, Vec3f eye, float time, ShadingGlobals& g) const {
+  const SurfaceHit& s = hit.surface;
+  const state::Attributes& a = *hit.object->attributes;
+  g = ShadingGlobals{};
+  g.P = s.P;
+  g.N = s.N;
+  g.Ng = s.Ng;
+  g.E = eye;
+  g.I = s.P - eye;
+  g.s = s.s;
+  g.t = s.t;
+  g.u = s.u;
+  g.v = s.v;
+  g.dPdu = s.dPdu;
+  g.dPdv = s.dPdv;
+  g.Cs = s.hasCs ? s.Cs : rgb(a.color);
+  g.Os = s.hasOs ? s.Os : rgb(a.opacity);
+  g.time = time;
+  g.variables = s.variables;
+  // One pixel's footprint at P, in u and v.
+  const shading::FrameShading& f = scene_.shading();
+  float footprint = f.pixelSize() * (f.perspective() ? length(g.I) : 1.f);
+  float lu = length(s.dPdu), lv = length(s.dPdv);
+  g.du = lu > 0 ? std::fmin(footprint / lu, 1.f) : 0.f;
+  g.dv = lv > 0 ? std::fmin(footprint / lv, 1.f) : 0.f;
+}
+
+RaySample SceneTracer::along(ShadingContext& ctx, Ray ray) {
+  RaySample out;
+  out.depth = kInfinity;
+  Vec3f opacity;  // accumulated, per channel
+  Vec3f unitDir = normalize(ray.direction);
+  Hit hit;
+  ShadingGlobals g;
+  for (int layer = 0; layer < kMaxLayers && ray.tnear < ray.tfar; ++layer) {
+    RTCRayHit rh = makeRayHit(ray.origin, ray.direction, ray.tnear, ray.tfar, ray.time, shading::kSeenByRays);
+    bool found = intersect(rh, ray.origin, ray.direction, ray.time, hit);
+    ++(ctx.rayLevel() == 0 ? counters_.cameraRays : counters_.tracedRays);
+    if (!found) break;
+    const SceneObject& object = *hit.object;
+    // Continue past this surface from just beyond the hit, relative to the distance.
+    ray.tnear = hit.t + std::fmax(1e-5f * hit.t, 1e-6f);
+    if (object.oneSided && dot(hit.surface.Ng, unitDir) > 0) continue;
+    if (!std::isfinite(out.depth)) out.depth = hit.t * ray.depthPerT;
+    if (object.matte) break;  // a holdout: hides what is behind it and adds nothing
+    const shading::AttributeShaders& shaders = *object.shading->shaders;
+    globals(hit, ray.origin, ray.time, g);
+    ctx.setObject(object.shading.get(), g.Ng);
+    if (shaders.displacement) shaders.displacement->displace(g, ctx);
+    shaders.surface->shade(g, ctx);
+    if (shaders.atmosphere) shaders.atmosphere->shade(g, ctx);
+    ++counters_.shadingPoints;
+    Vec3f remaining = Vec3f{1, 1, 1} - opacity;
+    out.color += remaining * g.Ci;
+    opacity += remaining * g.Oi;
+    if (opacity.x >= 1 && opacity.y >= 1 && opacity.z >= 1) break;
+  }
+  out.alpha = std::clamp((opacity.x + opacity.y + opacity.z) / 3, 0.f, 1.f);
+  return out;
+}
+
+Vec3f SceneTracer::trace(ShadingContext& ctx, Vec3f P, Vec3f R) {
+  const shading::ObjectShading* from = ctx.object();
+  Vec3f fromNg = ctx.surfaceNormal();
+  Ray ray;
+  ray.origin = P;
+  ray.direction = R;
+  ray.tnear = offsetAt(P);
+  ray.tfar = kInfinity;
+  ray.time = ctx.time();
+  RaySample seen = along(ctx, ray);
+  if (!from) return seen.color;
+  // Interior or Exterior of the surface that traced: refraction goes in, reflection stays out.
+  const shading::VolumeShader* volume =
+      dot(R, fromNg) < 0 ? from->shaders->interior.get() : from->shaders->exterior.get();
+  if (!volume || !std::isfinite(seen.depth)) return seen.color;
+  ShadingGlobals g;
+  g.E = P;
+  g.P = P + R * seen.depth;  // depthPerT is 1 for a unit direction: depth is the distance
+  g.I = g.P - P;
+  g.Ci = seen.color;
+  g.Oi = Vec3f{seen.alpha, seen.alpha, seen.alpha};
+  g.time = ctx.time();
+  ctx.setObject(from, fromNg);
+  volume->shade(g, ctx);
+  return g.Ci;
+}
+
+Vec3f SceneTracer::transmission(ShadingContext& ctx, Vec3f P, Vec3f dir, float distance) {
+  const shading::FrameShading& frame = scene_.shading();
+  // Above every shadow caster and lit from above the horizon: nothing can be in the way.
+  if (dir.z >= 0 && P.z > frame.casterTop()) return {1, 1, 1};
+  float tnear = offsetAt(P);
+  float tfar = std::isfinite(distance) ? distance * (1 - 1e-4f) : kInfinity;
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  ++counters_.shadowRays;
+  if (!frame.partialCasters()) {
+    RTCRay ray = makeRayHit(P, dir, tnear, tfar, ctx.time(), shading::kOpaqueCaster).ray;
+    rtcOccluded1(scene_.embree(), &context, &ray);
+    return ray.tfar < 0 ? Vec3f{} : Vec3f{1, 1, 1};  // Embree marks an occluded ray with tfar = -inf
+  }
+  // Some casters let light through in part: walk their hits front to back.
+  Vec3f through{1, 1, 1};
+  Hit hit;
   for (int layer = 0; layer < kMaxLayers && tnear < tfar; ++layer) {
-    RTCRayHit rh = makeRayHit(P, dir, tnear, tfar, time);
-    rtcIntersect1(scene.embree(), &context, &rh);
-    if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return false;
-    if (scene.object(scene.instance(rh.hit.instID[0]), rh.hit.geomID).castsShadows) return true;
-    tnear = rh.ray.tfar + std::fmax(1e-5f * rh.ray.tfar, 1e-6f);
-    ++counters.shadowRays;
+    RTCRayHit rh = makeRayHit(P, dir, tnear, tfar, ctx.time(), shading::kOpaqueCaster | shading::kPartialCaster);
+    if (!intersect(rh, P, dir, ctx.time(), hit)) break;
+    tnear = hit.t + std::fmax(1e-5f * hit.t, 1e-6f);
+    const shading::ObjectShading& casts = *hit.object->shading;
+    Vec3f blocked;
+    switch (casts.casts) {
+      case shading::ShadowCasting::None: continue;  // inside an instance of mixed casters
+      case shading::ShadowCasting::Opaque: return {};
+      case shading::ShadowCasting::Os: {
+        if (casts.opaque) return {};
+        const state::Attributes& a = *hit.object->attributes;
+        blocked = hit.surface.hasOs ? hit.surface.Os : rgb(a.opacity);
+        break;
+      }
+      case shading::ShadowCasting::Shade: {
+        ShadingGlobals g;
+        globals(hit, P, ctx.time(), g);
+        ctx.setObject(&casts, g.Ng);
+        ctx.setForShadow(true);
+        casts.shaders->surface->shade(g, ctx);
+        ctx.setForShadow(false);
+        ++counters_.shadingPoints;
+        blocked = g.Oi;
+        break;
+      }
+    }
+    through = through * (Vec3f{1, 1, 1} - blocked);
+    if (!(through.x > 0 || through.y > 0 || through.z > 0)) return {};
+    ++counters_.shadowRays;
   }
-  return false;
+  return through;
 }
 
 }  // namespace
 
-RaySample traceCameraRay(const RenderScene& scene, Ray ray, TraceCounters& counters) {
-  RaySample out;
-  out.depth = std::numeric_limits<float>::infinity();
-  Vec3f opacity;  // accumulated, per channel
-  Vec3f unitDir = normalize(ray.direction);
-  thread_local std::vector<LightSample> lightSamples;  // reused: no allocation per ray
-  for (int layer = 0; layer < kMaxLayers && ray.tnear < ray.tfar; ++layer) {
-    RTCIntersectContext context;
-    rtcInitIntersectContext(&context);
-    RTCRayHit rh = makeRayHit(ray.origin, ray.direction, ray.tnear, ray.tfar, ray.time);
-    rtcIntersect1(scene.embree(), &context, &rh);
-    ++counters.cameraRays;
-    if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) break;
-
-    const SceneInstance* instance = scene.instance(rh.hit.instID[0]);
-    const SceneObject& object = scene.object(instance, rh.hit.geomID);
-    HitRecord hit = hitRecord(rh, ray.origin, ray.direction);
-    SceneInstance::Placement placement;
-    if (instance) {  // the shape lives in its definition's space: hand it the ray there
-      placement = instance->at(ray.time);
-      hit.origin = transformPoint(placement.toObject, ray.origin);
-      hit.direction = transformVector(placement.toObject, ray.direction);
-    }
-    SurfaceHit s;
-    object.shape->surface(hit, s, false);
-    if (instance) {
-      s.P = transformPoint(placement.toWorld, s.P);
-      s.Ng = normalize(transformNormal(placement.toObject, s.Ng));
-      s.N = normalize(transformNormal(placement.toObject, s.N));
-      s.dPdu = transformVector(placement.toWorld, s.dPdu);
-      s.dPdv = transformVector(placement.toWorld, s.dPdv);
-    }
-    if (object.flipNormals) {
-      s.Ng = -s.Ng;
-      s.N = -s.N;
-    }
-    // Continue past this surface from just beyond the hit, relative to the distance.
-    float t = rh.ray.tfar;
-    ray.tnear = t + std::fmax(1e-5f * t, 1e-6f);
-    if (object.oneSided && dot(s.Ng, unitDir) > 0) continue;
-    if (!std::isfinite(out.depth)) out.depth = t * ray.depthPerT;
-    if (object.matte) break;  // a holdout: hides what is behind it and adds nothing
-
-    ShadingGlobals g;
-    g.P = s.P;
-    g.N = s.N;
-    g.Ng = s.Ng;
-    g.I = unitDir;
-    const state::Attributes& a = *object.attributes;
-    g.Cs = s.hasCs ? s.Cs : rgb(a.color);
-    g.Os = s.hasOs ? s.Os : rgb(a.opacity);
-    g.u = s.u;
-    g.v = s.v;
-    g.s = s.s;
-    g.t = s.t;
-    // Each light once per shading point; shadows only for lights that ask for them.
-    lightSamples.clear();
-    for (const SceneLight* light : object.lights) {
-      LightSample ls = light->shader->illuminate(s.P);
-      if (light->shadows && !ls.ambient && inShadow(scene, s.P, ls, ray.time, counters)) ls.Cl = {};
-      lightSamples.push_back(ls);
-    }
-    g.lights = lightSamples;
-    Vec3f Ci, Oi;
-    object.surface->shade(g, Ci, Oi);
-    ++counters.shadingPoints;
-    Vec3f remaining = Vec3f{1, 1, 1} - opacity;
-    out.color += remaining * Ci;
-    opacity += remaining * Oi;
-    if (!object.mayBeTransparent || (opacity.x >= 1 && opacity.y >= 1 && opacity.z >= 1)) break;
-  }
-  out.alpha = (opacity.x + opacity.y + opacity.z) / 3;
-  return out;
+RaySample traceCameraRay(const RenderScene& scene, Ray ray, const SampleKey& key, TraceCounters& counters) {
+  SceneTracer tracer(scene, counters);
+  ShadingContext ctx(scene.shading(), tracer, key, ray.time);
+  return tracer.along(ctx, ray);
 }
 
 }  // namespace ribfarm::render

@@ -1,10 +1,12 @@
 #pragma once
-// What one camera ray sees: the surfaces along it shaded and composited front to back
-// (opacity below one lets the ray go on), matte objects as holdouts.
+// What one camera ray sees: the surfaces along it shaded (displacement as bump, surface,
+// atmosphere) and composited front to back (opacity below one lets the ray go on), matte
+// objects as holdouts; and, for the shaders, trace() rays and BMRT-style shadow rays.
 #include <cstdint>
 
 #include "Camera.h"
 #include "RenderScene.h"
+#include "SampleHash.h"
 
 namespace ribfarm::render {
 
@@ -18,8 +20,10 @@ struct TraceCounters {
   uint64_t cameraRays = 0;  // including continuations through transparent surfaces
   uint64_t shadowRays = 0;
   uint64_t shadingPoints = 0;
+  uint64_t tracedRays = 0;  // trace() rays of shaders (reflection, refraction)
 };
 
-RaySample traceCameraRay(const RenderScene& scene, Ray ray, TraceCounters& counters);
+// `key` is the camera sample's: shaders' random() and area-light samples derive from it only.
+RaySample traceCameraRay(const RenderScene& scene, Ray ray, const SampleKey& key, TraceCounters& counters);
 
 }  // namespace ribfarm::render

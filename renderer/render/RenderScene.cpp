@@ -36,24 +36,12 @@ std::unique_ptr<SceneObject> RenderScene::bind(const Shape* shape, const rib::Re
   auto object = std::make_unique<SceneObject>();
   object->shape = shape;
   object->attributes = &a;
-  auto [it, inserted] = surfaces_.try_emplace(&a);
-  if (inserted) {
-    it->second = makeSurfaceShader(a.surface);
-    if (!it->second) {
-      warn(sink, request.where, "Surface", "unknown surface shader \"" + a.surface.name + "\"; defaultsurface used");
-      it->second = makeSurfaceShader({});
-    }
-  }
-  object->surface = it->second.get();
-  for (int index : a.illuminatedLights)
-    if (index >= 0 && size_t(index) < lights_.size() && lights_[size_t(index)].shader) object->lights.push_back(&lights_[size_t(index)]);
+  object->shading = shading_->bind(request, a, objectToCamera * shading_->camera().toWorld, sink);
   object->flipNormals = flipsNormals(a.orientation, objectToCamera);
   object->oneSided = a.sides == 1;
   object->matte = a.matte;
   object->mayBeTransparent = !opaque(a.opacity) || request.param("Os") != nullptr;
-  object->castsShadows = a.stringAttribute("render", "casts_shadows") != "none";
   anyTransparent_ = anyTransparent_ || object->mayBeTransparent;
-  allCastShadows_ = allCastShadows_ && object->castsShadows;
   return object;
 }
 
@@ -159,10 +147,7 @@ RenderScene::Definition& RenderScene::definition(RTCDevice device, const state::
 RenderScene::RenderScene(RTCDevice device, const state::FrameScene& frame, const rib::DiagnosticSink& sink)
     : shutterOpen_(frame.options.shutterOpen), shutterClose_(frame.options.shutterClose) {
   scene_ = rtcNewScene(device);
-  for (const state::Light& light : frame.lights) {
-    lights_.push_back({light.area ? nullptr : makeLightShader(light), light.shadows});
-    if (!light.area && !lights_.back().shader) warn(sink, {}, "LightSource", "unknown light shader \"" + light.shader.name + "\"; the light is off");
-  }
+  shading_ = std::make_unique<shading::FrameShading>(frame, sink);
   const state::Matrix4& worldToCamera = frame.worldToCamera.first();
   const bool shutterOpen = shutterClose_ > shutterOpen_;
   // Runs of static primitives from one ReadArchive come from the process's cache.
@@ -227,7 +212,35 @@ RenderScene::RenderScene(RTCDevice device, const state::FrameScene& frame, const
     }
     store(instances_, id, std::move(placed));
   }
+  applyRayMasks();
   rtcCommitScene(scene_);
+}
+
+void RenderScene::applyRayMasks() {
+  auto setMask = [&](unsigned id, unsigned mask) {
+    RTCGeometry geom = rtcGetGeometry(scene_, id);
+    rtcSetGeometryMask(geom, mask);
+    rtcCommitGeometry(geom);
+  };
+  for (unsigned id = 0; id < objects_.size(); ++id)
+    if (objects_[id]) setMask(id, shading::rayMask(*objects_[id]->shading));
+  for (unsigned id = 0; id < instances_.size(); ++id) {
+    if (!instances_[id]) continue;
+    unsigned mask = 0;
+    bool some = false, all = true;  // of its objects, whether some / all cast shadows
+    for (const auto& o : instances_[id]->objects) {
+      if (!o) continue;
+      unsigned m = shading::rayMask(*o->shading);
+      mask |= m;
+      some = some || m != shading::kSeenByRays;
+      all = all && m != shading::kSeenByRays;
+    }
+    if (some && !all) {  // the instance's mask cannot tell its casters apart: shadow rays look inside
+      mask = shading::kSeenByRays | shading::kPartialCaster;
+      shading_->requireShadowWalk();
+    }
+    setMask(id, mask);
+  }
 }
 
 RenderScene::~RenderScene() {

@@ -11,30 +11,21 @@
 
 #include "Diagnostics.h"
 #include "FrameScene.h"
-#include "LightShader.h"
+#include "FrameShading.h"
 #include "Shape.h"
 #include "StaticGeometryCache.h"
-#include "SurfaceShader.h"
 
 namespace ribfarm::render {
-
-// A light bound for the frame.
-struct SceneLight {
-  std::unique_ptr<LightShader> shader;
-  bool shadows = false;  // Attribute "light" "shadows" "on"
-};
 
 // What the integrator needs about the primitive behind a geometry id.
 struct SceneObject {
   const Shape* shape = nullptr;
   const state::Attributes* attributes = nullptr;
-  const SurfaceShader* surface = nullptr;
-  std::vector<const SceneLight*> lights;
+  std::unique_ptr<shading::ObjectShading> shading;  // its shaders, lights and shadow casting
   bool flipNormals = false;  // Orientation against the handedness of the object's space
   bool oneSided = false;     // Sides 1: back faces are not seen
   bool matte = false;
   bool mayBeTransparent = false;
-  bool castsShadows = true;  // Attribute "render" "casts_shadows": anything but "none"
 };
 
 // An ObjectInstance, or a primitive whose transform moves during the shutter (placed as an
@@ -71,8 +62,8 @@ class RenderScene {
   bool anyTransparent() const { return anyTransparent_; }
   // True when some geometry moves or deforms during the shutter: rays need time samples.
   bool moving() const { return moving_; }
-  // True when every object casts shadows, so a shadow ray may stop at any hit.
-  bool allCastShadows() const { return allCastShadows_; }
+  // The frame's lights and shaders.
+  const shading::FrameShading& shading() const { return *shading_; }
 
  private:
   // One object definition as an Embree scene, shared by all its instances.
@@ -95,11 +86,12 @@ class RenderScene {
                    const state::Matrix4& worldToCamera, const rib::DiagnosticSink& sink);
   std::unique_ptr<SceneObject> bind(const Shape* shape, const rib::Request& request, const state::Attributes& a,
                                     const state::Matrix4& objectToCamera, const rib::DiagnosticSink& sink);
+  // Embree masks for the top-level geometry: shadow rays skip what casts no shadows.
+  void applyRayMasks();
   Definition& definition(RTCDevice device, const state::Instance& instance, const rib::DiagnosticSink& sink);
 
   RTCScene scene_ = nullptr;
-  std::vector<SceneLight> lights_;                                               // per FrameScene light
-  std::map<const state::Attributes*, std::unique_ptr<SurfaceShader>> surfaces_;  // per snapshot
+  std::unique_ptr<shading::FrameShading> shading_;
   std::vector<std::unique_ptr<Shape>> shapes_;                                   // the frame's own primitives
   std::vector<std::unique_ptr<SceneObject>> objects_;                            // by geometry id
   std::map<const state::ObjectDefinition*, Definition> definitions_;
@@ -107,7 +99,6 @@ class RenderScene {
   std::vector<std::shared_ptr<const CachedGeometry>> cached_;  // archives this frame places
   std::vector<std::unique_ptr<SceneInstance>> instances_;                        // by geometry id
   bool anyTransparent_ = false;
-  bool allCastShadows_ = true;
   bool moving_ = false;
   float shutterOpen_ = 0, shutterClose_ = 0;
 };

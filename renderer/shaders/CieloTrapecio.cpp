@@ -1,0 +1,77 @@
+// volume cielo_trapecio(densidad, decremento, iniciointegral, finintegral, incrementomin,
+// incrementomax, k, debug, iluminacion, colorilum): the thesis sky, "Shader 2" (Annex 3 of
+// Miranda 2001), the optical depth by an adaptive trapezoid march from P - I along I in
+// shader space (atmosphere::thesisTrapezoid, which documents the march and its quirks: the
+// emission is density times opacity, hence the factor 15 in the composite; the channel
+// factors are (1, 2.25, 21) here against (21, 2.25, 1) in cielo). As in the listing the light
+// is collected at every sample, with the shadows its lights cast (the renderer skips the
+// shadow ray for samples above every shadow caster); the first step is jittered by random().
+// `debug` printed the step count in BMRT; here it is accepted and ignored.
+#include "ShaderInstance.h"
+#include "Shaders.h"
+#include "SkyModel.h"
+#include "ThesisTrapezoid.h"
+#include "Illuminance.h"
+
+namespace ribfarm::shading {
+namespace {
+
+struct Params {
+  float densidad = 60, decremento = 400;
+  float iniciointegral = 0, finintegral = 100;
+  float incrementomin = 0.01f, incrementomax = 2.5f;
+  float k = 50, debug = 0, iluminacion = 1;
+  Vec3f colorilum{1, 1, 1};
+  std::string model = "thesis";
+};
+const ParamSpec<Params> kParams[] = {{"densidad", ParamType::Float, &Params::densidad},
+                                     {"decremento", ParamType::Float, &Params::decremento},
+                                     {"iniciointegral", ParamType::Float, &Params::iniciointegral},
+                                     {"finintegral", ParamType::Float, &Params::finintegral},
+                                     {"incrementomin", ParamType::Float, &Params::incrementomin},
+                                     {"incrementomax", ParamType::Float, &Params::incrementomax},
+                                     {"k", ParamType::Float, &Params::k},
+                                     {"debug", ParamType::Float, &Params::debug},
+                                     {"iluminacion", ParamType::Float, &Params::iluminacion},
+                                     {"colorilum", ParamType::Color, &Params::colorilum},
+                                     {"model", ParamType::String, &Params::model}};
+
+class CieloTrapecio final : public ShaderInstance<VolumeShader, Params> {
+ public:
+  CieloTrapecio(const ShaderSource& source, const rib::DiagnosticSink& sink) : ShaderInstance(kParams, source, sink) {
+    if (params().model != "thesis")
+      rib::report(sink, source.where, source.request, rib::ErrorCode::BadToken, rib::Severity::Warning,
+                  "shader \"cielo_trapecio\": unknown model \"" + params().model + "\" (thesis); the thesis listing is used");
+  }
+
+  void shade(ShadingGlobals& g, ShadingContext& ctx) const override {
+    Params scratch;
+    const Params& p = params(g, scratch);
+    Vec3f incidente = render::transformVector(worldToShader_, g.I);
+    Vec3f origin = render::transformPoint(worldToShader_, g.P - g.I);
+    Vec3f IN = render::normalize(incidente);
+    atmosphere::TrapezoidSettings<float> s{p.iniciointegral, p.finintegral, p.incrementomin, p.incrementomax, p.k};
+    float te = atmosphere::trapezoidEnd(render::length(incidente), s);
+    atmosphere::ExponentialDensity<float> air{p.densidad, p.decremento};
+    auto lightAt = [&](float t) {
+      Vec3f li = p.iluminacion > 0 ? Vec3f{} : p.colorilum;
+      if (p.iluminacion > 0)
+        illuminance(ctx, render::transformPoint(shaderToWorld_, origin + t * IN), [&](const LightSample& l) { li += l.Cl; });
+      return atmosphere::Rgb<float>{li.x, li.y, li.z};
+    };
+    auto march = atmosphere::thesisTrapezoid(air, origin.z, IN.z, te, s, ctx.random(), lightAt);
+    if (march.steps == 0) return;  // the listing leaves Ci and Oi alone when te <= iniciointegral
+    atmosphere::Rgb<float> Ci{g.Ci.x, g.Ci.y, g.Ci.z}, Oi{g.Oi.x, g.Oi.y, g.Oi.z};
+    atmosphere::compositeOver(Ci, Oi, march.volume, float(atmosphere::kTrapecioEmissionScale));
+    g.Ci = {Ci[0], Ci[1], Ci[2]};
+    g.Oi = {Oi[0], Oi[1], Oi[2]};
+  }
+};
+
+}  // namespace
+
+std::unique_ptr<Shader> makeCieloTrapecio(const ShaderSource& source, const rib::DiagnosticSink& sink) {
+  return std::make_unique<CieloTrapecio>(source, sink);
+}
+
+}  // namespace ribfarm::shading

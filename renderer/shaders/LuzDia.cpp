@@ -1,0 +1,38 @@
+// light luzdia(intensity, lightcolor, sol): the thesis sun (Annex 3 of Miranda 2001),
+// solar(transform("world", sol), PI) with Cl = intensity * lightcolor.
+// As in the listing, `sol` is declared a point, so it goes through the light's full transform
+// (a translation in effect at the LightSource shifts the direction) and its default (0,0,-1)
+// is a sun straight overhead shining down. The cone of PI admits every direction; L is the
+// axis (light travels along sol), which is what BMRT's illuminance loops saw.
+#include "ShaderInstance.h"
+#include "Shaders.h"
+
+namespace ribfarm::shading {
+namespace {
+
+struct Params {
+  float intensity = 1;
+  Vec3f lightcolor{1, 1, 1};
+  Vec3f sol{0, 0, -1};
+};
+const ParamSpec<Params> kParams[] = {{"intensity", ParamType::Float, &Params::intensity},
+                                     {"lightcolor", ParamType::Color, &Params::lightcolor},
+                                     {"sol", ParamType::Point, &Params::sol}};
+
+class LuzDia final : public ShaderInstance<LightShader, Params> {
+ public:
+  using ShaderInstance::ShaderInstance;
+  Emission illuminate(ShadingGlobals& g, ShadingContext&) const override {
+    g.L = params().sol;
+    g.Cl = params().intensity * params().lightcolor;
+    return Emission::Solar;
+  }
+};
+
+}  // namespace
+
+std::unique_ptr<Shader> makeLuzDia(const ShaderSource& source, const rib::DiagnosticSink& sink) {
+  return std::make_unique<LuzDia>(kParams, source, sink);
+}
+
+}  // namespace ribfarm::shading

@@ -1,0 +1,154 @@
+// surface nubes(Ka, Kd, densidadopacidad, densidadluz, densidadsombra, incremento,
+// incrementosombra, freqnoise, movimiento): the thesis clouds (Annex 3 of Miranda 2001). A
+// sphere's back face ray-marches a solid fBm density toward the eye, and at every sample a
+// second march toward each light gives the cloud's own shadow; the front face is transparent.
+//
+// As in the listing (model "thesis", the default):
+//  - density 0.5 + 0.5 fBm(P freqnoise + movimiento) (7 octaves, lacunarity 2, gain 0.65,
+//    octaves faded by the filter width incremento * freqnoise), raised to the power 7.28;
+//  - the march starts at P (the back face, in object space), jittered by random() *
+//    incremento, and runs 20 object-space units toward the eye whatever the sphere's size,
+//    through the noise outside the sphere too; the shadow march runs 20 units (or to the
+//    light) with step incrementosombra;
+//  - the main march's trapezoid keeps the first sample as its "previous" sample for every
+//    segment (the listing never updates ult_dtau and ult_li there; the shadow march does);
+//  - movimiento is declared a point, so it is carried from shader to world space when bound;
+//  - Ka and Kd are declared but unused.
+// One change: the loops as printed never end (once d reaches the end the step, clamped to at
+// most fin - d, is 0); here a step that no longer advances ends them.
+// model "chord" marches only the chord of the sphere (object space, centred at its origin) in
+// both marches, with a proper trapezoid: the same look where the noise is inside the sphere,
+// for a fraction of the samples.
+#include <cmath>
+#include <limits>
+
+#include "Builtins.h"
+#include "Fbm.h"
+#include "Illuminance.h"
+#include "ShaderInstance.h"
+#include "Shaders.h"
+
+namespace ribfarm::shading {
+namespace {
+
+constexpr float kMarchLength = 20;  // the listing's fin
+constexpr float kLeastStep = 0.005f;
+constexpr float kContrast = 7.28f;
+
+struct Params {
+  float Ka = 0.127f, Kd = 1;
+  float densidadopacidad = 1, densidadluz = 1, densidadsombra = 1;
+  float incremento = 0.1f, incrementosombra = 0.5f, freqnoise = 2;
+  Vec3f movimiento{0.1f, 0.1f, 0.1f};
+  std::string model = "thesis";
+};
+const ParamSpec<Params> kParams[] = {{"Ka", ParamType::Float, &Params::Ka},
+                                     {"Kd", ParamType::Float, &Params::Kd},
+                                     {"densidadopacidad", ParamType::Float, &Params::densidadopacidad},
+                                     {"densidadluz", ParamType::Float, &Params::densidadluz},
+                                     {"densidadsombra", ParamType::Float, &Params::densidadsombra},
+                                     {"incremento", ParamType::Float, &Params::incremento},
+                                     {"incrementosombra", ParamType::Float, &Params::incrementosombra},
+                                     {"freqnoise", ParamType::Float, &Params::freqnoise},
+                                     {"movimiento", ParamType::Point, &Params::movimiento},
+                                     {"model", ParamType::String, &Params::model}};
+
+// Where a ray from Q (inside a sphere of radius R about the origin) along unit w leaves it.
+float exitDistance(Vec3f Q, Vec3f w, float R) {
+  float b = dot(Q, w), c = dot(Q, Q) - R * R;
+  float disc = b * b - c;
+  return disc > 0 ? std::fmax(0.f, -b + std::sqrt(disc)) : 0.f;
+}
+
+class Nubes final : public ShaderInstance<SurfaceShader, Params> {
+ public:
+  Nubes(const ShaderSource& source, const rib::DiagnosticSink& sink) : ShaderInstance(kParams, source, sink) {
+    if (params().model == "chord") chord_ = true;
+    else if (params().model != "thesis")
+      rib::report(sink, source.where, source.request, rib::ErrorCode::BadToken, rib::Severity::Warning,
+                  "shader \"nubes\": unknown model \"" + params().model + "\" (thesis, chord); the thesis listing is used");
+  }
+
+  void shade(ShadingGlobals& g, ShadingContext& ctx) const override {
+    Params scratch;
+    const Params& p = params(g, scratch);
+    g.Ci = g.Oi = {};
+    if (!(dot(g.N, g.I) > 0)) return;  // the front face lets the ray through to the back one
+    const Space& object = ctx.object()->object;
+    Vec3f Pobj = render::transformPoint(object.fromWorld, g.P);
+    Vec3f Iobj = render::normalize(render::transformVector(object.fromWorld, -g.I));
+    float radius = render::length(Pobj);
+    float fin = chord_ ? exitDistance(Pobj, Iobj, radius) : kMarchLength;
+    auto density = [&](Vec3f q) {
+      sl::FbmSettings fbm;  // the listing's 7 octaves, lacunarity 2, gain 0.65, fade 0.2..0.75
+      float d = 0.5f + 0.5f * sl::fbm(q * p.freqnoise, p.movimiento, p.incremento * p.freqnoise, fbm);
+      return std::pow(sl::clamp(d, 0, 1), kContrast);
+    };
+    // Opacity between q and the light along Lobj (object space, its length the distance).
+    auto shadow = [&](Vec3f q, Vec3f Lobj) {
+      float llen = render::length(Lobj);
+      Vec3f w = Lobj / llen;
+      float final = chord_ ? exitDistance(q, w, radius) : kMarchLength;
+      float end = std::fmin(final, llen);
+      float opacity = 0, d = 0, ss = std::fmin(p.incrementosombra, final);
+      float last = density(q);
+      while (d <= final) {
+        ss = sl::clamp(ss, kLeastStep, end - d);
+        if (!(ss > 0)) break;
+        d += ss;
+        float dtau = density(q + d * w);
+        float tau = p.densidadsombra * ss / 2 * (dtau + last);
+        opacity += (1 - opacity) * (1 - std::exp(-tau));
+        last = dtau;
+      }
+      return opacity;
+    };
+    // The light scattered at a sample (world point W, object point q).
+    auto light = [&](Vec3f W, Vec3f q) {
+      Vec3f sum;
+      illuminance(ctx, W, [&](const LightSample& s) {
+        Vec3f c = s.Cl;
+        if (p.densidadsombra > 0) {
+          float distance = std::fmin(s.distance, 1e30f);
+          c = c * (1 - shadow(q, render::transformVector(object.fromWorld, s.L * distance)));
+        }
+        sum += c;
+      });
+      return sum;
+    };
+    auto world = [&](Vec3f q) { return render::transformPoint(object.toWorld, q); };
+
+    float d = ctx.random() * p.incremento;
+    float ss = std::fmin(p.incremento, fin - d);
+    Vec3f q = Pobj + d * Iobj;
+    float lastTau = density(q);
+    Vec3f lastLight = light(world(q), q);
+    while (d <= fin) {
+      ss = sl::clamp(ss, kLeastStep, fin - d);
+      if (!(ss > 0)) break;
+      d += ss;
+      q = Pobj + d * Iobj;
+      float dtau = density(q);
+      Vec3f li = light(world(q), q);
+      float tau = p.densidadopacidad * ss / 2 * (dtau + lastTau);
+      Vec3f luztau = p.densidadluz * ss / 2 * (li * dtau + lastLight * lastTau);
+      g.Ci += (Vec3f{1, 1, 1} - g.Oi) * luztau;
+      g.Oi += (Vec3f{1, 1, 1} - g.Oi) * (1 - std::exp(-tau));
+      if (chord_) {
+        lastTau = dtau;
+        lastLight = li;
+      }
+    }
+  }
+
+ private:
+  bool chord_ = false;
+};
+
+}  // namespace
+
+std::unique_ptr<Shader> makeNubes(const ShaderSource& source, const rib::DiagnosticSink& sink) {
+  return std::make_unique<Nubes>(source, sink);
+}
+
+}  // namespace ribfarm::shading

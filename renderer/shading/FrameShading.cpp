@@ -1,0 +1,166 @@
+#include "FrameShading.h"
+
+#include <cmath>
+#include <numbers>
+#include <sstream>
+
+#include "CasterBound.h"
+#include "ShaderRegistry.h"
+
+namespace ribfarm::shading {
+namespace {
+
+// Parameters the renderer reads from a light's list (RenderMan conventions), not the shader's.
+bool rendererLightParameter(const std::string& name) {
+  return name == "__category" || name == "__nondiffuse" || name == "__nonspecular";
+}
+
+float firstFloat(const rib::Parameter& p) {
+  if (p.floats() && !p.floats()->empty()) return p.floats()->front();
+  if (p.ints() && !p.ints()->empty()) return float(p.ints()->front());
+  return 0;
+}
+
+// The shader bound by `request` (Surface, Atmosphere, ...), or nullptr.
+template <class T>
+std::unique_ptr<T> bound(ShaderKind kind, std::string_view request, const state::ShaderBinding& b,
+                         const rib::DiagnosticSink& sink, std::string_view otherwise = "not used") {
+  if (!b.bound()) return nullptr;
+  return instantiateAs<T>(kind, {request, b.name, &b.params, b.shaderToWorld, b.where}, sink, otherwise);
+}
+
+}  // namespace
+
+ShadowCasting shadowCasting(const state::Attributes& a) {
+  std::optional<std::string> mode = a.stringAttribute("render", "casts_shadows");
+  if (!mode || *mode == "Os") return ShadowCasting::Os;
+  if (*mode == "none") return ShadowCasting::None;
+  if (*mode == "shade") return ShadowCasting::Shade;
+  return ShadowCasting::Opaque;
+}
+
+unsigned rayMask(const ObjectShading& o) {
+  switch (o.casts) {
+    case ShadowCasting::None: return kSeenByRays;
+    case ShadowCasting::Opaque: return kSeenByRays | kOpaqueCaster;
+    case ShadowCasting::Os: return kSeenByRays | (o.opaque ? kOpaqueCaster : kPartialCaster);
+    case ShadowCasting::Shade: return kSeenByRays | kPartialCaster;
+  }
+  return kSeenByRays;
+}
+
+FrameShading::FrameShading(const state::FrameScene& frame, const rib::DiagnosticSink& sink)
+    : spaces_(frame) {
+  const state::Matrix4& worldToCamera = frame.worldToCamera.first();
+  camera_ = {worldToCamera.inverse().value_or(state::Matrix4()), worldToCamera};
+  const state::Options& o = frame.options;
+  if (auto it = o.options.find("render"); it != o.options.end())
+    for (const rib::Parameter& p : it->second)
+      if (p.name == "max_raylevel") maxRayLevel_ = std::max(0, int(firstFloat(p)));
+  perspective_ = o.projection.name == "perspective";
+  nearClip_ = o.nearClip;
+  farClip_ = o.farClip > o.nearClip ? o.farClip : o.nearClip + 1;
+  auto window = o.effectiveScreenWindow();
+  pixelSize_ = (window[1] - window[0]) / float(std::max(1, o.xResolution));
+  if (perspective_) {
+    float fov = 90;
+    for (const rib::Parameter& p : o.projection.params)
+      if (p.name == "fov") fov = firstFloat(p);
+    pixelSize_ *= std::tan(fov * std::numbers::pi_v<float> / 360);
+  }
+  if (!o.imager.name.empty()) {
+    rib::SourceLocation nowhere;
+    imager_ = instantiateAs<ImagerShader>(ShaderKind::Imager, {"Imager", o.imager.name, &o.imager.params, {}, nowhere},
+                                          sink, "no imager used");
+  }
+  bindLights(frame, sink);
+  casterTop_ = shadowCasterTop(frame);
+}
+
+void FrameShading::bindLights(const state::FrameScene& frame, const rib::DiagnosticSink& sink) {
+  lights_.resize(frame.lights.size());
+  for (size_t i = 0; i < frame.lights.size(); ++i) {
+    const state::Light& light = frame.lights[i];
+    BoundLight& b = lights_[i];
+    b.index = int(i);
+    b.shadows = light.shadows;
+    rib::ParamList own;
+    for (const rib::Parameter& p : light.shader.params) {
+      if (!rendererLightParameter(p.name)) {
+        own.push_back(p);
+        continue;
+      }
+      if (p.name == "__nondiffuse") b.nonDiffuse = firstFloat(p) != 0;
+      if (p.name == "__nonspecular") b.nonSpecular = firstFloat(p) != 0;
+      if (p.name == "__category" && p.strings() && !p.strings()->empty()) {
+        std::stringstream list(p.strings()->front());
+        for (std::string c; std::getline(list, c, ',');)
+          if (!c.empty()) b.categories.push_back(c);
+      }
+    }
+    ShaderSource source{light.area ? "AreaLightSource" : "LightSource", light.shader.name, &own,
+                        light.lightToWorld.first(), light.where};
+    b.shader = instantiateAs<LightShader>(ShaderKind::Light, source, sink, "the light is off");
+    if (!light.area) continue;
+    // The area light's surface: the primitives made while it was the attribute state's area light.
+    b.emitter = std::make_unique<AreaEmitter>();
+    for (const state::Primitive& p : frame.primitives) {
+      if (p.attributes->areaLight != int(i)) continue;
+      if (!b.emitter->add(p.request, p.objectToWorld.first()))
+        rib::report(sink, p.request, rib::ErrorCode::Unimplement, rib::Severity::Warning,
+                    "this primitive cannot be sampled as the surface of area light \"" + light.shader.name +
+                        "\" (polygons, patches, disks, spheres and cylinders can)");
+      if (auto n = p.attributes->attributes.find("light"); n != p.attributes->attributes.end())
+        for (const rib::Parameter& q : n->second)
+          if (q.name == "nsamples") b.samples = std::max(1, int(firstFloat(q)));
+    }
+    if (b.emitter->empty()) {
+      rib::report(sink, light.where, "AreaLightSource", rib::ErrorCode::Consistency, rib::Severity::Warning,
+                  "area light \"" + light.shader.name + "\" has no surface to emit from; it is off");
+      b.shader.reset();
+    }
+  }
+}
+
+const AttributeShaders& FrameShading::shadersFor(const state::Attributes& a, const rib::DiagnosticSink& sink) {
+  auto [it, inserted] = byAttributes_.try_emplace(&a);
+  if (!inserted) return *it->second;
+  auto s = std::make_unique<AttributeShaders>();
+  s->surface = bound<SurfaceShader>(ShaderKind::Surface, "Surface", a.surface, sink, "defaultsurface used");
+  if (!s->surface) {
+    state::ShaderBinding fallback;
+    fallback.name = "defaultsurface";
+    s->surface = bound<SurfaceShader>(ShaderKind::Surface, "Surface", fallback, sink);
+  }
+  s->displacement = bound<DisplacementShader>(ShaderKind::Displacement, "Displacement", a.displacement, sink);
+  s->atmosphere = bound<VolumeShader>(ShaderKind::Volume, "Atmosphere", a.atmosphere, sink);
+  s->interior = bound<VolumeShader>(ShaderKind::Volume, "Interior", a.interior, sink);
+  s->exterior = bound<VolumeShader>(ShaderKind::Volume, "Exterior", a.exterior, sink);
+  it->second = std::move(s);
+  return *it->second;
+}
+
+std::unique_ptr<ObjectShading> FrameShading::bind(const rib::Request& primitive, const state::Attributes& a,
+                                                  const state::Matrix4& objectToWorld, const rib::DiagnosticSink& sink) {
+  auto o = std::make_unique<ObjectShading>();
+  o->shaders = &shadersFor(a, sink);
+  for (int index : a.illuminatedLights)
+    if (index >= 0 && size_t(index) < lights_.size() && lights_[size_t(index)].shader)
+      o->lights.push_back(&lights_[size_t(index)]);
+  o->object = {objectToWorld, objectToWorld.inverse().value_or(state::Matrix4())};
+  o->casts = shadowCasting(a);
+  bool opaque = primitive.param("Os") == nullptr;
+  for (float f : a.opacity) opaque = opaque && f >= 1;
+  o->opaque = opaque;
+  if (o->casts == ShadowCasting::Shade || (o->casts == ShadowCasting::Os && !opaque)) partialCasters_ = true;
+  const AttributeShaders& s = *o->shaders;
+  for (const rib::Parameter& p : primitive.params) {
+    for (const Shader* shader : std::initializer_list<const Shader*>{s.surface.get(), s.displacement.get(),
+                                                                       s.atmosphere.get(), s.interior.get(),
+                                                                       s.exterior.get()})
+      o->wantVariables = o->wantVariables || (shader && shader->hasParameter(p.name));
+  }
+  return o;
+}
+
+}  // namespace ribfarm::shading

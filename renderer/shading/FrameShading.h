@@ -1,0 +1,113 @@
+#pragma once
+// Everything about shading that is fixed for one frame: the lights bound once (with their
+// area-light surfaces and categories), the shader instances of each attribute state, the
+// coordinate systems, the trace depth limit, and the bound of the shadow casters. The scene
+// builder asks it for each primitive's ObjectShading; the integrator reads them.
+#include <map>
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "AreaEmitter.h"
+#include "CoordinateSystems.h"
+#include "Diagnostics.h"
+#include "FrameScene.h"
+#include "Shader.h"
+
+namespace ribfarm::shading {
+
+struct BoundLight {
+  std::unique_ptr<LightShader> shader;  // null: an unknown shader (warned about) or no surface
+  int index = 0;                        // in FrameScene::lights
+  bool shadows = false;                 // Attribute "light" "shadows" "on"
+  bool nonDiffuse = false, nonSpecular = false;  // __nondiffuse, __nonspecular
+  std::vector<std::string> categories;           // __category, split at commas
+  std::unique_ptr<AreaEmitter> emitter;          // area lights: their surface
+  int samples = 1;                               // area lights: Attribute "light" "nsamples"
+};
+
+// The shaders of one attribute state.
+struct AttributeShaders {
+  std::unique_ptr<SurfaceShader> surface;  // never null: defaultsurface when none is bound
+  std::unique_ptr<DisplacementShader> displacement;
+  std::unique_ptr<VolumeShader> atmosphere, interior, exterior;
+};
+
+// Attribute "render" "casts_shadows" (BMRT): what an object does to shadow rays.
+enum class ShadowCasting {
+  None,    // nothing
+  Opaque,  // blocks them
+  Os,      // lets 1 - Os through (the default; the same as opaque for opaque objects)
+  Shade    // lets 1 - Oi through, running its surface shader at the hit
+};
+
+// What shades one primitive.
+struct ObjectShading {
+  const AttributeShaders* shaders = nullptr;
+  std::vector<const BoundLight*> lights;  // the lights on for it (Illuminate) that can emit
+  Space object;                           // "object" space
+  ShadowCasting casts = ShadowCasting::Os;
+  bool opaque = true;          // Os is one everywhere: shadow rays may stop at it
+  bool wantVariables = false;  // a shader has a parameter the primitive gives as a variable
+};
+
+// Embree ray masks: camera and traced rays see every geometry; shadow rays test only those that
+// cast shadows, stopping at any opaque caster and walking through the partial ones.
+inline constexpr unsigned kSeenByRays = 1, kOpaqueCaster = 2, kPartialCaster = 4;
+unsigned rayMask(const ObjectShading& o);
+
+class FrameShading {
+ public:
+  FrameShading(const state::FrameScene& frame, const rib::DiagnosticSink& sink);
+  FrameShading(const FrameShading&) = delete;
+  FrameShading& operator=(const FrameShading&) = delete;
+
+  // The shading of a primitive with attributes `a` placed by `objectToWorld`.
+  std::unique_ptr<ObjectShading> bind(const rib::Request& primitive, const state::Attributes& a,
+                                      const state::Matrix4& objectToWorld, const rib::DiagnosticSink& sink);
+
+  std::span<const BoundLight> lights() const { return lights_; }
+  const CoordinateSystems& spaces() const { return spaces_; }
+  const Space& camera() const { return camera_; }
+  // Option "render" "max_raylevel": how many bounces trace() may go (BMRT's default 4).
+  int maxRayLevel() const { return maxRayLevel_; }
+  // The highest world z of any shadow-casting object: a point above it, lit from above the
+  // horizon, cannot be in shadow.
+  float casterTop() const { return casterTop_; }
+  // World size of one pixel at unit distance from the eye (perspective) or anywhere (orthographic).
+  float pixelSize() const { return pixelSize_; }
+  bool perspective() const { return perspective_; }
+  // The shading language's depth(P): camera z mapped to 0 at the near, 1 at the far clipping plane.
+  float depth(Vec3f P) const {
+    return (render::transformPoint(camera_.fromWorld, P).z - nearClip_) / (farClip_ - nearClip_);
+  }
+  // Whether some object casts shadows only in part (Os below one or "shade"): shadow rays
+  // must then walk their hits instead of stopping at the first.
+  bool partialCasters() const { return partialCasters_; }
+  const ImagerShader* imager() const { return imager_.get(); }
+  // Makes shadow rays walk their hits (an Embree instance mixes casters and non-casters).
+  void requireShadowWalk() { partialCasters_ = true; }
+
+ private:
+  const AttributeShaders& shadersFor(const state::Attributes& a, const rib::DiagnosticSink& sink);
+  void bindLights(const state::FrameScene& frame, const rib::DiagnosticSink& sink);
+  void boundCasters(const state::FrameScene& frame);
+
+  std::vector<BoundLight> lights_;
+  std::map<const state::Attributes*, std::unique_ptr<AttributeShaders>> byAttributes_;
+  CoordinateSystems spaces_;
+  Space camera_;
+  std::unique_ptr<ImagerShader> imager_;
+  int maxRayLevel_ = 4;
+  float casterTop_ = -std::numeric_limits<float>::infinity();
+  float pixelSize_ = 1;
+  float nearClip_ = 0, farClip_ = 1;
+  bool perspective_ = true;
+  bool partialCasters_ = false;
+};
+
+// Attribute "render" "casts_shadows" of an attribute state.
+ShadowCasting shadowCasting(const state::Attributes& a);
+
+}  // namespace ribfarm::shading

@@ -1,0 +1,56 @@
+#include "Illuminance.h"
+
+#include <numbers>
+
+namespace ribfarm::shading {
+
+bool inCategory(const BoundLight& light, std::string_view category) {
+  if (category.empty()) return true;
+  bool exclude = category.front() == '-';
+  if (exclude) category.remove_prefix(1);
+  bool listed = false;
+  for (const std::string& c : light.categories) listed = listed || c == category;
+  return listed != exclude;
+}
+
+Vec3f ambient(ShadingContext& ctx, Vec3f P) {
+  Vec3f c;
+  for (const LightSample& s : ctx.lights(P))
+    if (s.ambient) c += s.Cl;
+  return c;
+}
+
+Vec3f diffuse(ShadingContext& ctx, Vec3f P, Vec3f N) {
+  Vec3f c;
+  Vec3f Nn = render::normalize(N);
+  illuminance(ctx, P, Nn, std::numbers::pi_v<float> / 2, [&](const LightSample& s) {
+    if (!s.light->nonDiffuse) c += s.Cl * dot(Nn, s.L);
+  });
+  return c;
+}
+
+Vec3f specular(ShadingContext& ctx, Vec3f P, Vec3f N, Vec3f V, float roughness) {
+  Vec3f c;
+  Vec3f Nn = render::normalize(N);
+  float exponent = roughness > 0 ? 1 / roughness : 1e6f;
+  illuminance(ctx, P, Nn, std::numbers::pi_v<float> / 2, [&](const LightSample& s) {
+    if (s.light->nonSpecular) return;
+    float nh = dot(Nn, render::normalize(s.L + V));
+    if (nh > 0) c += s.Cl * std::pow(nh, exponent);
+  });
+  return c;
+}
+
+Vec3f phong(ShadingContext& ctx, Vec3f P, Vec3f N, Vec3f V, float size) {
+  Vec3f c;
+  Vec3f Nn = render::normalize(N);
+  Vec3f R = reflect(-render::normalize(V), Nn);
+  illuminance(ctx, P, Nn, std::numbers::pi_v<float> / 2, [&](const LightSample& s) {
+    if (s.light->nonSpecular) return;
+    float rl = dot(R, s.L);
+    if (rl > 0) c += s.Cl * std::pow(rl, size);
+  });
+  return c;
+}
+
+}  // namespace ribfarm::shading

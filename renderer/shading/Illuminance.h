@@ -1,0 +1,54 @@
+#pragma once
+// The shading language's light loops and the built-in functions made of them: illuminance
+// with and without a cone and with light categories, ambient(), diffuse(), specular(),
+// phong(), and the vector helpers shaders use with them (faceforward, reflect, refract).
+#include <cmath>
+#include <string_view>
+
+#include "ShadingContext.h"
+
+namespace ribfarm::shading {
+
+// Whether a light belongs to an illuminance category: "" matches every light, "name" a light
+// whose __category lists name, "-name" one whose list does not.
+bool inCategory(const BoundLight& light, std::string_view category);
+
+// illuminance(category, P, axis, angle) { body(L, Cl) }: every non-ambient light whose
+// direction L (unit, from P toward the light) lies within `angle` of `axis`.
+template <class Body>
+void illuminance(ShadingContext& ctx, Vec3f P, Vec3f axis, float angle, Body&& body, std::string_view category = {}) {
+  float cosAngle = std::cos(angle);
+  Vec3f a = render::normalize(axis);
+  for (const LightSample& s : ctx.lights(P)) {
+    if (s.ambient || !inCategory(*s.light, category)) continue;
+    if (angle < 3.14159265f && dot(s.L, a) < cosAngle) continue;
+    body(s);
+  }
+}
+
+// illuminance(category, P) { ... }: every non-ambient light, from any direction.
+template <class Body>
+void illuminance(ShadingContext& ctx, Vec3f P, Body&& body, std::string_view category = {}) {
+  for (const LightSample& s : ctx.lights(P))
+    if (!s.ambient && inCategory(*s.light, category)) body(s);
+}
+
+Vec3f ambient(ShadingContext& ctx, Vec3f P);
+// Lambert over the lights in the hemisphere around N (not __nondiffuse ones).
+Vec3f diffuse(ShadingContext& ctx, Vec3f P, Vec3f N);
+// RISpec's specular(): Blinn's half vector raised to 1/roughness (not __nonspecular lights).
+Vec3f specular(ShadingContext& ctx, Vec3f P, Vec3f N, Vec3f V, float roughness);
+// phong(): the reflected view vector raised to `size`.
+Vec3f phong(ShadingContext& ctx, Vec3f P, Vec3f N, Vec3f V, float size);
+
+inline Vec3f faceforward(Vec3f N, Vec3f I) { return dot(N, I) > 0 ? -N : N; }
+inline Vec3f reflect(Vec3f I, Vec3f N) { return I - 2 * dot(I, N) * N; }
+// The refracted direction for unit I and N and eta = inside / outside index ratio; zero on
+// total internal reflection (as RISpec's refract()).
+inline Vec3f refract(Vec3f I, Vec3f N, float eta) {
+  float IdotN = dot(I, N);
+  float k = 1 - eta * eta * (1 - IdotN * IdotN);
+  return k < 0 ? Vec3f{} : eta * I - (eta * IdotN + std::sqrt(k)) * N;
+}
+
+}  // namespace ribfarm::shading

@@ -1,0 +1,65 @@
+#pragma once
+// The shader types of the RenderMan shading language as C++ interfaces. A shader instance is
+// bound once per frame from the request that names it (Surface, LightSource, Atmosphere...),
+// with its parameters typed and checked (ShaderParameters.h), and then called from the render
+// threads: calls are const and keep their state in the globals and the context.
+#include <string_view>
+
+#include "ShadingGlobals.h"
+
+namespace ribfarm::shading {
+
+class ShadingContext;
+
+enum class ShaderKind { Surface, Displacement, Light, Volume, Imager };
+
+class Shader {
+ public:
+  virtual ~Shader() = default;
+  // Whether the shader has a parameter of this name (a primitive variable of the same name
+  // then overrides it per shading point).
+  virtual bool hasParameter(std::string_view name) const = 0;
+};
+
+// Surface shaders set g.Ci and g.Oi from the surface globals.
+class SurfaceShader : public Shader {
+ public:
+  virtual void shade(ShadingGlobals& g, ShadingContext& ctx) const = 0;
+};
+
+// Displacement shaders move g.P and g.N; this renderer ray-traces the undisplaced surface,
+// so displacement acts as bump mapping (only N is used afterwards).
+class DisplacementShader : public Shader {
+ public:
+  virtual void displace(ShadingGlobals& g, ShadingContext& ctx) const = 0;
+};
+
+// How a light shader emitted (its illuminate or solar statement, or neither: ambient).
+enum class Emission {
+  None,      // nothing reaches Ps (outside the light's cone)
+  Ambient,   // no direction: counted by ambient(), skipped by illuminance
+  Solar,     // from a direction: L is the direction light travels, from infinitely far
+  FromPoint  // from a point: L = Ps - that point
+};
+
+// Light shaders set g.L and g.Cl (and g.Ol) for the point g.Ps. Area lights are called with
+// g.P and g.N at a sample point on the light's surface.
+class LightShader : public Shader {
+ public:
+  virtual Emission illuminate(ShadingGlobals& g, ShadingContext& ctx) const = 0;
+};
+
+// Volume shaders (atmosphere, interior, exterior) change g.Ci and g.Oi, the light arriving
+// from g.P along the ray segment from g.E (= g.P - g.I).
+class VolumeShader : public Shader {
+ public:
+  virtual void shade(ShadingGlobals& g, ShadingContext& ctx) const = 0;
+};
+
+// Imager shaders change a finished pixel: premultiplied colour and alpha.
+class ImagerShader : public Shader {
+ public:
+  virtual void shade(Vec3f& Ci, float& alpha) const = 0;
+};
+
+}  // namespace ribfarm::shading

@@ -1,0 +1,95 @@
+#include "ShadingContext.h"
+
+#include <array>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+
+namespace ribfarm::shading {
+namespace {
+
+constexpr int kCachedLevels = 16;  // trace() depth with a light cache of its own (deeper ones share the last)
+
+// The lights evaluated at one point, per ray level, reused by every context of a thread.
+struct LightCache {
+  const ObjectShading* object = nullptr;
+  Vec3f P;
+  bool valid = false;
+  std::vector<LightSample> samples;
+};
+
+thread_local std::array<LightCache, kCachedLevels> caches;
+
+
+}  // namespace
+
+std::optional<Space> ShadingContext::space(std::string_view name, const Space& shader) const {
+  static const Space world;
+  if (name == "camera") return frame_.camera();
+  return frame_.spaces().find(name, object_ ? object_->object : world, shader);
+}
+
+float ShadingContext::random() { return random_.next(); }
+
+Vec3f ShadingContext::trace(Vec3f P, Vec3f R) {
+  if (level_ >= frame_.maxRayLevel()) return {};
+  const ObjectShading* saved = object_;
+  Vec3f savedNg = Ng_;
+  ++level_;
+  Vec3f c = tracer_.trace(*this, P, render::normalize(R));
+  --level_;
+  setObject(saved, savedNg);
+  return c;
+}
+
+std::span<const LightSample> ShadingContext::lights(Vec3f P) {
+  if (!object_ || forShadow_ || object_->lights.empty()) return {};
+  LightCache& cache = caches[size_t(std::min(level_, kCachedLevels - 1))];
+  if (cache.valid && cache.object == object_ && cache.P == P) return cache.samples;
+  cache.valid = false;
+  cache.samples.clear();
+  const ObjectShading* here = object_;
+  ShadingGlobals g;
+  g.Ps = P;
+  g.time = time_;
+  for (const BoundLight* light : here->lights) {
+    int n = light->emitter ? light->samples : 1;
+    for (int k = 0; k < n; ++k) {
+      g.L = g.Cl = g.Ol = {};
+      float weight = 1;
+      if (light->emitter) {
+        float u1 = areaSamples_.next();
+        light->emitter->sample(u1, areaSamples_.next(), g.P, g.N);
+        weight = light->emitter->area() / float(n);
+      }
+      Emission e = light->shader->illuminate(g, *this);
+      if (e == Emission::None) continue;
+      LightSample s;
+      s.Cl = g.Cl * weight;
+      s.Ol = g.Ol;
+      s.light = light;
+      if (e == Emission::Ambient) {
+        s.ambient = true;
+      } else {
+        float length = render::length(g.L);
+        if (!(length > 0)) continue;
+        s.L = -g.L / length;
+        s.distance = e == Emission::Solar ? std::numeric_limits<float>::infinity() : length;
+        if (light->shadows && (s.Cl.x > 0 || s.Cl.y > 0 || s.Cl.z > 0)) {
+          Vec3f savedNg = Ng_;
+          s.Cl = s.Cl * tracer_.transmission(*this, P, s.L, s.distance);
+          setObject(here, savedNg);  // a "shade" caster ran its own shader
+        }
+      }
+      cache.samples.push_back(s);
+    }
+  }
+  // The cache of this level may have been reused by a deeper trace inside a light: refill.
+  cache.object = here;
+  cache.P = P;
+  cache.valid = true;
+  return cache.samples;
+}
+
+}  // namespace ribfarm::shading

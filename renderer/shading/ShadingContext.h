@@ -1,0 +1,82 @@
+#pragma once
+// What a shader may ask of the renderer while it runs for one camera sample: the lights that
+// reach a point (evaluated once per point and cached, shadows applied), trace() along a
+// direction, random numbers that depend only on the sample, and the coordinate systems.
+// One context serves one camera sample and every ray it spawns; it allocates nothing.
+#include <cstdint>
+#include <span>
+#include <string_view>
+
+#include "FrameShading.h"
+#include "Random.h"
+
+namespace ribfarm::shading {
+
+// What one light sends to a point (after its shadow).
+struct LightSample {
+  Vec3f L;        // surface to light (the shading language's L inside illuminance); unit length
+  Vec3f Cl, Ol;
+  float distance = 0;  // to the light along L; infinite for solar lights
+  bool ambient = false;
+  const BoundLight* light = nullptr;
+};
+
+// The renderer side of trace() and of shadows: the integrator implements it.
+class RayTracer {
+ public:
+  virtual ~RayTracer() = default;
+  // The colour arriving at P from direction R (unit), one ray level below the caller.
+  virtual Vec3f trace(ShadingContext& ctx, Vec3f P, Vec3f R) = 0;
+  // What reaches P from `distance` away along unit direction `dir` through shadow casters.
+  virtual Vec3f transmission(ShadingContext& ctx, Vec3f P, Vec3f dir, float distance) = 0;
+};
+
+class ShadingContext {
+ public:
+  ShadingContext(const FrameShading& frame, RayTracer& tracer, const render::SampleKey& key, float time)
+      : frame_(frame), tracer_(tracer), random_(key, kRandomStream), areaSamples_(key, kAreaLightStream), time_(time) {}
+
+  const FrameShading& frame() const { return frame_; }
+  float time() const { return time_; }
+  int rayLevel() const { return level_; }
+
+  // The object being shaded and its geometric normal there; the integrator sets them before
+  // each shader call (trace() picks the interior or exterior volume by the normal's side).
+  const ObjectShading* object() const { return object_; }
+  Vec3f surfaceNormal() const { return Ng_; }
+  void setObject(const ObjectShading* o, Vec3f Ng) {
+    object_ = o;
+    Ng_ = Ng;
+  }
+  // Shading for a shadow ray (casts_shadows "shade"): no lights, so no shadow rays within.
+  bool forShadow() const { return forShadow_; }
+  void setForShadow(bool on) { forShadow_ = on; }
+
+  // The current object's lights at P, evaluated once per point: asking again at the same P
+  // (diffuse() after ambient(), a second illuminance loop) reuses them.
+  std::span<const LightSample> lights(Vec3f P);
+
+  // trace(): the colour seen from P along R (normalised here); black past max_raylevel.
+  Vec3f trace(Vec3f P, Vec3f R);
+
+  // random(): uniform in [0, 1), a function of the camera sample and of how many numbers this
+  // sample has drawn before (so the same for any thread or bucket).
+  float random();
+
+  // A space by name, for the shader whose own space is `shader`.
+  std::optional<Space> space(std::string_view name, const Space& shader) const;
+
+ private:
+  const FrameShading& frame_;
+  RayTracer& tracer_;
+  // random() and the area lights' sample points draw from separate streams of the sample.
+  static constexpr uint32_t kRandomStream = 0, kAreaLightStream = 1;
+  sl::ShadingRandom random_, areaSamples_;
+  float time_;
+  const ObjectShading* object_ = nullptr;
+  Vec3f Ng_;
+  int level_ = 0;
+  bool forShadow_ = false;
+};
+
+}  // namespace ribfarm::shading

@@ -1,0 +1,89 @@
+#include "Texture.h"
+
+#include <OpenImageIO/imagebufalgo.h>
+#include <OpenImageIO/texture.h>
+
+namespace ribfarm::shading {
+namespace {
+
+OIIO::TextureSystem& textureSystem() {
+  static OIIO::TextureSystem* system = [] {
+    OIIO::TextureSystem* ts = OIIO::TextureSystem::create(true);
+    // Plain images (not made by MakeTexture) are used too, MIP-mapped on the fly.
+    ts->attribute("automip", 1);
+    return ts;
+  }();
+  return *system;
+}
+
+using Handle = OIIO::TextureSystem::TextureHandle;
+
+}  // namespace
+
+TextureMap::TextureMap(const std::string& name, const rib::DiagnosticSink& sink, const rib::SourceLocation& where,
+                       std::string_view shader) {
+  if (name.empty()) return;
+  OIIO::TextureSystem& ts = textureSystem();
+  OIIO::ustring file(name);
+  Handle* handle = ts.get_texture_handle(file);
+  int channels = 0;
+  if (!handle || !ts.get_texture_info(handle, nullptr, 0, OIIO::ustring("channels"), OIIO::TypeDesc::INT, &channels)) {
+    std::string message = "shader \"";
+    message.append(shader).append("\": cannot read texture \"").append(name).append("\"");
+    std::string why = ts.geterror();
+    if (!why.empty()) message.append(": ").append(why);
+    rib::report(sink, where, "texture", rib::ErrorCode::NoFile, rib::Severity::Warning, message);
+    return;
+  }
+  handle_ = handle;
+  channels_ = channels;
+}
+
+Vec3f TextureMap::color(float s, float t, float ds, float dt) const {
+  if (!handle_) return {};
+  OIIO::TextureSystem& ts = textureSystem();
+  OIIO::TextureOpt opt;
+  float rgb[3] = {0, 0, 0};
+  int n = channels_ >= 3 ? 3 : 1;
+  ts.texture(static_cast<Handle*>(handle_), ts.get_perthread_info(), opt, s, t, ds, 0, 0, dt, n, rgb);
+  return n == 1 ? Vec3f{rgb[0], rgb[0], rgb[0]} : Vec3f{rgb[0], rgb[1], rgb[2]};
+}
+
+float TextureMap::value(float s, float t, float ds, float dt) const {
+  if (!handle_) return 0;
+  OIIO::TextureSystem& ts = textureSystem();
+  OIIO::TextureOpt opt;
+  float v = 0;
+  ts.texture(static_cast<Handle*>(handle_), ts.get_perthread_info(), opt, s, t, ds, 0, 0, dt, 1, &v);
+  return v;
+}
+
+Vec3f TextureMap::environment(Vec3f R) const {
+  if (!handle_) return {};
+  OIIO::TextureSystem& ts = textureSystem();
+  OIIO::TextureOpt opt;
+  float rgb[3] = {0, 0, 0};
+  int n = channels_ >= 3 ? 3 : 1;
+  Vec3f zero;
+  ts.environment(static_cast<Handle*>(handle_), ts.get_perthread_info(), opt, OIIO::V3fParam(R), OIIO::V3fParam(zero),
+                 OIIO::V3fParam(zero), n, rgb);
+  return n == 1 ? Vec3f{rgb[0], rgb[0], rgb[0]} : Vec3f{rgb[0], rgb[1], rgb[2]};
+}
+
+bool makeTexture(const rib::Request& request, const rib::DiagnosticSink& sink) {
+  // MakeTexture picturename texturename swrap twrap filter swidth twidth
+  OIIO::ImageSpec config;
+  config.attribute("wrapmodes", request.s(2) + "," + request.s(3));
+  config.attribute("maketx:filtername", request.s(4) == "gaussian" ? "gaussian" : request.s(4) == "box" ? "box" : "lanczos3");
+  std::ostringstream errors;
+  if (!OIIO::ImageBufAlgo::make_texture(OIIO::ImageBufAlgo::MakeTxTexture, request.s(0), request.s(1), config, &errors)) {
+    std::string why = errors.str();
+    if (why.empty()) why = OIIO::geterror();
+    rib::report(sink, request, rib::ErrorCode::NoFile, rib::Severity::Error,
+                "cannot make texture \"" + request.s(1) + "\" from \"" + request.s(0) + "\": " + why);
+    return false;
+  }
+  return true;
+}
+
+}  // namespace ribfarm::shading

@@ -1,0 +1,41 @@
+#pragma once
+// Texture and environment lookups for shaders through OpenImageIO's TextureSystem (one per
+// process, shared by every frame and thread: it caches tiles by file), and MakeTexture
+// through OIIO's make_texture (what maketx does).
+#include <string>
+
+#include "Diagnostics.h"
+#include "Request.h"
+#include "Vector.h"
+
+namespace ribfarm::shading {
+
+using render::Vec3f;
+
+// A texture file a shader instance names, resolved once when the shader is bound.
+class TextureMap {
+ public:
+  TextureMap() = default;
+  // `name` as the shader parameter gives it; empty means no texture. Reports (through `sink`,
+  // at `where`) a file that cannot be opened, and then looks up nothing.
+  TextureMap(const std::string& name, const rib::DiagnosticSink& sink, const rib::SourceLocation& where,
+             std::string_view shader);
+
+  explicit operator bool() const { return handle_ != nullptr; }
+  // Filtered lookup at (s, t) over a footprint of (ds, dt); channels beyond the file's are 0,
+  // a one-channel file gives grey.
+  Vec3f color(float s, float t, float ds, float dt) const;
+  float value(float s, float t, float ds, float dt) const;
+  // Environment lookup in world direction R.
+  Vec3f environment(Vec3f R) const;
+
+ private:
+  void* handle_ = nullptr;  // OIIO::TextureSystem::TextureHandle
+  int channels_ = 0;
+};
+
+// The MakeTexture request: `request.s(0)` into a tiled, MIP-mapped `request.s(1)` with the
+// wrap modes and filter it names. False, after reporting why, when it cannot be made.
+bool makeTexture(const rib::Request& request, const rib::DiagnosticSink& sink);
+
+}  // namespace ribfarm::shading
