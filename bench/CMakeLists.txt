@@ -6,3 +6,13 @@ ribfarm_warnings(bench_parse)
 add_executable(bench_render render_bench.cpp)
 target_link_libraries(bench_render PRIVATE ribfarm_render CLI11::CLI11)
 ribfarm_warnings(bench_render)
+
+# Report plots (PNG through OpenImageIO), shared by the benchmarks that write them.
+add_library(ribfarm_bench_plot STATIC support/Plot.cpp)
+target_include_directories(ribfarm_bench_plot PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(ribfarm_bench_plot PUBLIC PkgConfig::OIIO)
+ribfarm_warnings(ribfarm_bench_plot)
+
+add_executable(bench_sampling_error sampling_error.cpp)
+target_link_libraries(bench_sampling_error PRIVATE ribfarm_render ribfarm_bench_plot CLI11::CLI11)
+ribfarm_warnings(bench_sampling_error)

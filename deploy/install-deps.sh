@@ -17,6 +17,8 @@ packages=(
   libsqlite3-dev libcpp-httplib-dev nlohmann-json3-dev
   # video
   libavcodec-dev libavformat-dev libavutil-dev libswscale-dev ffmpeg
+  # text in benchmark plots
+  fonts-dejavu-core
   # fault and multi-host tests
   iproute2 iptables
 )
