@@ -42,6 +42,8 @@ add_subdirectory(worker)
 add_subdirectory(client)
 # The video library stands alone (ribfarm encode, the coordinator and tests use it).
 add_subdirectory(server/video)
+# The thesis scene generator (RenderMan C API program).
+add_subdirectory(scenes/thesis)
 
 if(RIBFARM_TESTS)
   enable_testing()

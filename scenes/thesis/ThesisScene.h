@@ -1,0 +1,37 @@
+#pragma once
+// The thesis animation as RIB: the static city in an archive (city.rib) and the animation
+// (thesis.rib) whose frames each read that archive, so only the sky, sun and clouds change
+// per frame: the thesis's static/dynamic split.
+#include <cstdint>
+#include <string>
+
+#include "City.h"
+#include "SkyDome.h"
+
+namespace ribfarm::thesis {
+
+struct SceneOptions {
+  int frames = 48;
+  double fps = 24;  // for the video; written into the animation as Option "user" "fps"
+  SkyModel sky = SkyModel::Thesis;
+  bool clouds = true;
+  std::string outputDir = ".";
+  int width = 600, height = 400;
+  uint32_t seed = 2001;
+};
+
+struct SceneSummary {
+  std::string archivePath, animationPath;
+  int64_t polygons = 0, vertices = 0, meshes = 0;
+};
+
+// The camera of every frame: over the avenue south of the plaza, 24 m up, looking north at
+// the main pyramid.
+Camara thesisCamera();
+// The sun of frame `index` of `frames` (0 at sunrise, frames - 1 at sunset).
+float sunTime(int index, int frames);
+
+// Writes both files through the RenderMan C API; returns where and how big.
+SceneSummary writeThesisScene(const SceneOptions& options);
+
+}  // namespace ribfarm::thesis

@@ -1,0 +1,88 @@
+#include "ThesisTestSupport.h"
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <memory>
+
+#include "RibReader.h"
+
+namespace ribfarm::thesis::test {
+
+using rib::Request;
+using rib::RequestId;
+
+namespace {
+
+struct Collect : rib::RequestHandler {
+  Requests& out;
+  explicit Collect(Requests& o) : out(o) {}
+  void request(const Request& r) override { out.all.push_back(r); }
+};
+
+}  // namespace
+
+Requests readRib(const std::string& path) {
+  Requests out;
+  Collect handler(out);
+  rib::RibReader reader(handler, [&](const rib::Diagnostic& d) { out.diagnostics.push_back(d); });
+  EXPECT_TRUE(reader.readFile(path)) << path;
+  return out;
+}
+
+std::vector<std::vector<Request>> framesOf(const Requests& rib) {
+  std::vector<std::vector<Request>> out;
+  for (const Request& r : rib.all) {
+    if (r.id == RequestId::FrameBegin) out.emplace_back();
+    if (!out.empty()) out.back().push_back(r);
+  }
+  return out;
+}
+
+const Request* find(const std::vector<Request>& requests, RequestId id, const std::string& name) {
+  for (const Request& r : requests) {
+    if (r.id == id && (name.empty() || r.s(0) == name)) return &r;
+  }
+  return nullptr;
+}
+
+std::pair<int, std::string> run(const std::string& command) {
+  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
+  if (!pipe) return {-1, "cannot run " + command};
+  std::string text;
+  char buffer[4096];
+  while (size_t n = fread(buffer, 1, sizeof buffer, pipe)) text.append(buffer, n);
+  int status = pclose(pipe);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, text};
+}
+
+state::Matrix4 worldToCamera(const std::vector<Request>& frame) {
+  state::Matrix4 m;
+  for (const Request& r : frame) {
+    if (r.id == RequestId::WorldBegin) break;
+    if (r.id == RequestId::Identity) m = state::Matrix4();
+    if (r.id == RequestId::Rotate) m = state::rotateMatrix(r.f(0), r.f(1), r.f(2), r.f(3)) * m;
+    if (r.id == RequestId::Translate) m = state::translateMatrix(r.f(0), r.f(1), r.f(2)) * m;
+  }
+  return m;
+}
+
+void ThesisTest::SetUp() {
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  dir_ = std::filesystem::path(::testing::TempDir()) /
+         ("thesis_" + std::string(info->test_suite_name()) + "_" + info->name() + "_" + std::to_string(getpid()));
+  std::filesystem::remove_all(dir_);
+}
+
+void ThesisTest::TearDown() {
+  std::error_code ignored;
+  std::filesystem::remove_all(dir_, ignored);
+}
+
+SceneSummary ThesisTest::write(SceneOptions options) {
+  options.outputDir = dir_.string();
+  return writeThesisScene(options);
+}
+
+}  // namespace ribfarm::thesis::test

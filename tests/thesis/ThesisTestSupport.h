@@ -1,0 +1,44 @@
+#pragma once
+// What the thesis scene tests share: reading RIB back, cutting it into frames, running the
+// project's commands, the camera transform a frame writes, and a scratch directory per test.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "Diagnostics.h"
+#include "Request.h"
+#include "ThesisScene.h"
+#include "Transform.h"
+
+namespace ribfarm::thesis::test {
+
+struct Requests {
+  std::vector<rib::Request> all;
+  std::vector<rib::Diagnostic> diagnostics;
+};
+Requests readRib(const std::string& path);
+
+// The requests of each frame, FrameBegin to FrameEnd.
+std::vector<std::vector<rib::Request>> framesOf(const Requests& rib);
+
+// The first request `id` in `requests` (with first argument `name` if given), or nullptr.
+const rib::Request* find(const std::vector<rib::Request>& requests, rib::RequestId id, const std::string& name = {});
+
+// Runs a shell command: its exit status and everything it printed (stdout and stderr).
+std::pair<int, std::string> run(const std::string& command);
+
+// The world-to-camera matrix of a frame: its transform requests before WorldBegin.
+state::Matrix4 worldToCamera(const std::vector<rib::Request>& frame);
+
+class ThesisTest : public ::testing::Test {
+ protected:
+  void SetUp() override;
+  void TearDown() override;
+  SceneSummary write(SceneOptions options);
+  std::filesystem::path dir_;
+};
+
+}  // namespace ribfarm::thesis::test
