@@ -16,3 +16,15 @@ ribfarm_warnings(ribfarm_bench_plot)
 add_executable(bench_sampling_error sampling_error.cpp)
 target_link_libraries(bench_sampling_error PRIVATE ribfarm_render ribfarm_bench_plot CLI11::CLI11)
 ribfarm_warnings(bench_sampling_error)
+ribfarm_warnings(bench_farm_dispatch)
+
+# The thesis frame with ribrender per sky model, and the video encoder's frames per second.
+add_executable(bench_thesis_frame thesis_frame.cpp)
+target_link_libraries(bench_thesis_frame PRIVATE ribfarm_thesis_scene CLI11::CLI11)
+target_compile_definitions(bench_thesis_frame PRIVATE RIBFARM_RIBRENDER="$<TARGET_FILE:ribrender>")
+add_dependencies(bench_thesis_frame ribrender)
+ribfarm_warnings(bench_thesis_frame)
+
+add_executable(bench_video_encode video_encode.cpp)
+target_link_libraries(bench_video_encode PRIVATE ribfarm_video CLI11::CLI11)
+ribfarm_warnings(bench_video_encode)

@@ -21,7 +21,7 @@ void writeArchive(const std::string& path, const City& city) {
 
 void writeFrame(const SceneOptions& options, const Camara& camera, int index) {
   int number = index + 1;
-  SunState sun = sunAt(sunTime(index, options.frames));
+  SunState sun = sunAt(sunTime(options, index));
   RiFrameBegin(number);
   char display[64];
   std::snprintf(display, sizeof display, "thesis.%04d.tif", number);
@@ -57,7 +57,10 @@ void writeFrame(const SceneOptions& options, const Camara& camera, int index) {
 
 Camara thesisCamera() { return Camara({-45, -160, 24}, {45, 300, -4}); }
 
-float sunTime(int index, int frames) { return frames <= 1 ? 0.5f : float(index) / float(frames - 1); }
+float sunTime(const SceneOptions& options, int index) {
+  if (options.frames <= 1) return options.dayStart;
+  return options.dayStart + (options.dayEnd - options.dayStart) * float(index) / float(options.frames - 1);
+}
 
 SceneSummary writeThesisScene(const SceneOptions& options) {
   std::filesystem::create_directories(options.outputDir);

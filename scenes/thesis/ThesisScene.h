@@ -18,6 +18,8 @@ struct SceneOptions {
   std::string outputDir = ".";
   int width = 600, height = 400;
   uint32_t seed = 2001;
+  // The part of the day the frames cover, 0 sunrise .. 1 sunset (a single frame: dayStart).
+  float dayStart = 0, dayEnd = 1;
 };
 
 struct SceneSummary {
@@ -28,8 +30,8 @@ struct SceneSummary {
 // The camera of every frame: over the avenue south of the plaza, 24 m up, looking north at
 // the main pyramid.
 Camara thesisCamera();
-// The sun of frame `index` of `frames` (0 at sunrise, frames - 1 at sunset).
-float sunTime(int index, int frames);
+// The time of day of frame `index` (0 based): dayStart for the first frame, dayEnd for the last.
+float sunTime(const SceneOptions& options, int index);
 
 // Writes both files through the RenderMan C API; returns where and how big.
 SceneSummary writeThesisScene(const SceneOptions& options);

@@ -1,6 +1,6 @@
 // thesis-scene: writes the thesis animation (thesis.rib) and its static city (city.rib).
 //   thesis-scene [-o DIR] [--frames N] [--fps N] [--sky thesis|trapezoid|corrected]
-//                [--no-clouds] [--resolution W H] [--seed N]
+//                [--no-clouds] [--resolution W H] [--seed N] [--day T] [--day-end T]
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
@@ -26,6 +26,8 @@ int main(int argc, char** argv) {
   app.add_flag("--no-clouds", noClouds, "leave out the nubes cloud spheres");
   app.add_option("--resolution", resolution, "image size instead of 600 400")->expected(2)->check(CLI::Range(1, 16384));
   app.add_option("--seed", options.seed, "seed of the city's layout")->capture_default_str();
+  app.add_option("--day", options.dayStart, "time of day of the first frame, 0 sunrise .. 1 sunset")->check(CLI::Range(0.f, 1.f))->capture_default_str();
+  app.add_option("--day-end", options.dayEnd, "time of day of the last frame")->check(CLI::Range(0.f, 1.f))->capture_default_str();
   CLI11_PARSE(app, argc, argv);
   options.clouds = !noClouds;
   if (!resolution.empty()) {
