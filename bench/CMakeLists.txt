@@ -16,7 +16,6 @@ ribfarm_warnings(ribfarm_bench_plot)
 add_executable(bench_sampling_error sampling_error.cpp)
 target_link_libraries(bench_sampling_error PRIVATE ribfarm_render ribfarm_bench_plot CLI11::CLI11)
 ribfarm_warnings(bench_sampling_error)
-ribfarm_warnings(bench_farm_dispatch)
 
 # The thesis frame with ribrender per sky model, and the video encoder's frames per second.
 add_executable(bench_thesis_frame thesis_frame.cpp)
