@@ -68,11 +68,6 @@ FrameShading::FrameShading(const state::FrameScene& frame, const rib::Diagnostic
       if (p.name == "fov") fov = firstFloat(p);
     pixelSize_ *= std::tan(fov * std::numbers::pi_v<float> / 360);
   }
-  if (!o.imager.name.empty()) {
-    rib::SourceLocation nowhere;
-    imager_ = instantiateAs<ImagerShader>(ShaderKind::Imager, {"Imager", o.imager.name, &o.imager.params, {}, nowhere},
-                                          sink, "no imager used");
-  }
   bindLights(frame, sink);
   casterTop_ = shadowCasterTop(frame);
 }

@@ -85,7 +85,6 @@ class FrameShading {
   // Whether some object casts shadows only in part (Os below one or "shade"): shadow rays
   // must then walk their hits instead of stopping at the first.
   bool partialCasters() const { return partialCasters_; }
-  const ImagerShader* imager() const { return imager_.get(); }
   // Makes shadow rays walk their hits (an Embree instance mixes casters and non-casters).
   void requireShadowWalk() { partialCasters_ = true; }
 
@@ -98,7 +97,6 @@ class FrameShading {
   std::map<const state::Attributes*, std::unique_ptr<AttributeShaders>> byAttributes_;
   CoordinateSystems spaces_;
   Space camera_;
-  std::unique_ptr<ImagerShader> imager_;
   int maxRayLevel_ = 4;
   float casterTop_ = -std::numeric_limits<float>::infinity();
   float pixelSize_ = 1;

@@ -1,0 +1,167 @@
+// The thesis shaders under their thesis names: the sky (cielo, cielo_trapecio) at noon and at
+// sunset under luzdia, the clouds (nubes), the brick wall (ladrillo) and the blue marble
+// (marmol_azul).
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "ShadingTestSupport.h"
+
+namespace ribfarm::shading {
+namespace {
+
+using testing::keepRender;
+using testing::orthographicScene;
+using testing::rgbAt;
+
+constexpr int kWidth = 200, kHeight = 150;
+
+// The thesis set-up: z up, the camera 1 above the ground looking along +y (fov 90, so the top
+// row looks 37 degrees up and the middle row at the horizon), the sky dome Sphere 2000 2000 0
+// 360 with the atmosphere bound where shader space is centred on the camera, casts_shadows
+// "none"; the sun luzdia with shadows; a ground plane.
+std::string sky(const std::string& sun, const std::string& atmosphere, const std::string& extra = "") {
+  return "Format " + std::to_string(kWidth) + " " + std::to_string(kHeight) +
+         " 1\nProjection \"perspective\" \"fov\" 90\nPixelSamples 1 1\nPixelFilter \"box\" 1 1\n"
+         "ConcatTransform [1 0 0 0 0 0 1 0 0 1 0 0 0 -1 0 1]\nWorldBegin\n"
+         "Attribute \"light\" \"shadows\" [\"on\"]\n" + sun +
+         "AttributeBegin\nAttribute \"render\" \"string casts_shadows\" [\"none\"]\nColor [0.2 0.2 0.2]\n"
+         "Surface \"constant\"\nTranslate 0 0 1\n" + atmosphere + "Translate 0 0 -1\nSphere 2000 2000 0 360\nAttributeEnd\n" +
+         extra + "Color [0.4 0.35 0.3]\nSurface \"matte\"\n"
+         "Polygon \"P\" [-3000 -3000 0 3000 -3000 0 3000 3000 0 -3000 3000 0]\nWorldEnd\n";
+}
+
+const std::string kNoon = "LightSource \"luzdia\" 1 \"sol\" [0 0 -1] \"lightcolor\" [1 1 1]\n";
+const std::string kSunset = "LightSource \"luzdia\" 1 \"sol\" [0 -1 -0.08] \"lightcolor\" [1 0.45 0.15]\n";
+const std::string kCielo = "Atmosphere \"cielo\" \"densidad\" 50 \"decremento\" 200\n";
+
+float share(Vec3f c, int channel) { return c[channel] / (c.x + c.y + c.z); }
+
+TEST(ThesisSky, BluerAtTheZenithThanAtTheHorizonAtNoon) {
+  auto im = testing::renderOne(sky(kNoon, kCielo));
+  keepRender(im, "sky_noon");
+  Vec3f up = rgbAt(im, kWidth / 2, 2), horizon = rgbAt(im, kWidth / 2, kHeight / 2 - 4);
+  EXPECT_GT(share(up, 2), share(horizon, 2) + 0.1f);
+  EXPECT_GT(up.z, up.x);
+}
+
+TEST(ThesisSky, RedderAtTheHorizonAtSunset) {
+  auto noon = testing::renderOne(sky(kNoon, kCielo));
+  auto sunset = testing::renderOne(sky(kSunset, kCielo));
+  keepRender(sunset, "sky_sunset");
+  Vec3f up = rgbAt(sunset, kWidth / 2, 2), horizon = rgbAt(sunset, kWidth / 2, kHeight / 2 - 4);
+  EXPECT_GT(share(horizon, 0), share(up, 0) + 0.1f);
+  EXPECT_GT(share(horizon, 0), share(rgbAt(noon, kWidth / 2, kHeight / 2 - 4), 0) + 0.1f);
+}
+
+TEST(ThesisSky, TrapezoidSkyIsBlueAndItsSamplesAboveEveryCasterTraceNoShadowRays) {
+  const std::string trapecio =
+      "Atmosphere \"cielo_trapecio\" \"densidad\" 50 \"decremento\" 200 \"iniciointegral\" 0 \"finintegral\" 20 "
+      "\"k\" 70 \"incrementomax\" 0.5 \"incrementomin\" 0.001\n";
+  auto frames = render::testing::scenes(sky(kNoon, trapecio));
+  ASSERT_EQ(frames.size(), 1u);
+  render::RenderStats stats;
+  auto im = render::renderFrame(*frames[0], {}, {}, &stats);
+  ASSERT_TRUE(im);
+  keepRender(*im, "sky_trapecio_noon");
+  Vec3f up = rgbAt(*im, kWidth / 2, 2);
+  EXPECT_GT(up.z, up.x);
+  // Only the ground (the lower half of the frame) sends shadow rays: every march sample of
+  // the sky lies above the ground plane, the only caster.
+  EXPECT_LE(stats.shadowRays, uint64_t(kWidth) * (kHeight / 2 + 1));
+  EXPECT_GT(stats.shadowRays, 0u);
+}
+
+TEST(ThesisSky, AnUnknownModelWarnsAndTheListingIsUsed) {
+  std::vector<std::string> messages;
+  auto listing = testing::renderOne(sky(kNoon, kCielo));
+  auto unknown = testing::renderOne(sky(kNoon, "Atmosphere \"cielo\" \"densidad\" 50 \"decremento\" 200 \"string model\" \"magic\"\n"), {}, &messages);
+  EXPECT_TRUE(testing::anyMessage(messages, "unknown model \"magic\"")) << ::testing::PrintToString(messages);
+  EXPECT_EQ(listing.rgba, unknown.rgba);
+}
+
+TEST(ThesisSky, ExactModelHasNoSeamAtTheHorizon) {
+  // Rows just above and below the horizontal ray through the dome differ smoothly under the
+  // exact model; the listing's jump at |zd| = 1e-9 is the atmosphere library's to show.
+  auto exact = testing::renderOne(sky(kNoon, "Atmosphere \"cielo\" \"densidad\" 50 \"decremento\" 200 \"string model\" \"exact\"\n"));
+  keepRender(exact, "sky_noon_exact");
+  for (int y = 2; y < kHeight / 2 - 1; ++y) {
+    Vec3f a = rgbAt(exact, kWidth / 2, y), b = rgbAt(exact, kWidth / 2, y + 1);
+    EXPECT_LT(std::fabs(a.z - b.z), 0.05f) << y;
+    EXPECT_TRUE(std::isfinite(a.x) && std::isfinite(a.y) && std::isfinite(a.z));
+  }
+}
+
+TEST(ThesisClouds, BrighterOnTheSunSide) {
+  // A cloud sphere ahead and above, the sun low on the right (+x): the cloud's right half is lit
+  // through less of the cloud than its left half.
+  const std::string cloud =
+      "AttributeBegin\nAttribute \"render\" \"string casts_shadows\" [\"none\"]\nTranslate 0 40 12\n"
+      "Surface \"nubes\" \"string model\" \"chord\" \"incremento\" 0.5 \"incrementosombra\" 1 \"freqnoise\" 0.25 "
+      "\"densidadopacidad\" 8 \"densidadluz\" 8 \"densidadsombra\" 8\nSphere 10 -10 10 360\nAttributeEnd\n";
+  const std::string sideSun = "LightSource \"luzdia\" 1 \"sol\" [-1 0 -0.3] \"lightcolor\" [1 1 1]\n";
+  auto im = testing::renderOne(sky(sideSun, kCielo, cloud));
+  auto bare = testing::renderOne(sky(sideSun, kCielo));
+  keepRender(im, "clouds");
+  // The cloud's screen box: centre column 100, row 75 - 75 * 11/40, radius about 75 * 10/40.
+  int cy = int(75 - 75 * 11.f / 40), r = int(75 * 10.f / 40);
+  double left = 0, right = 0;
+  int changed = 0;
+  for (int y = cy - r / 2; y <= cy + r / 2; ++y)
+    for (int dx = 2; dx < r - 2; ++dx) {
+      left += testing::luminance(rgbAt(im, 100 - dx, y));
+      right += testing::luminance(rgbAt(im, 100 + dx, y));
+      changed += rgbAt(im, 100 + dx, y) == rgbAt(bare, 100 + dx, y) ? 0 : 1;
+    }
+  EXPECT_GT(changed, 0);  // the cloud is there
+  EXPECT_GT(right, left * 1.1);
+}
+
+TEST(ThesisClouds, FrontFacesAreTransparent) {
+  // In the listing only the back face marches: with no density (freqnoise far out, contrast
+  // 7.28) the sphere shows what lies behind it.
+  auto im = testing::renderOne(orthographicScene(
+      20, 20, "",
+      "Surface \"nubes\" \"densidadopacidad\" 0 \"densidadluz\" 0\nSphere 1 -1 1 360\n"
+      "Color [1 0 0]\nSurface \"constant\"\nPolygon \"P\" [-4 -4 3 4 -4 3 4 4 3 -4 4 3]\n"));
+  EXPECT_NEAR(rgbAt(im, 10, 10).x, 1.f, 1e-5);
+}
+
+TEST(ThesisSurfaces, LadrilloLaysBricksWithMortarBetween) {
+  // s, t over the frame: bricks 0.25 x 0.08 with mortar 0.01; ambient light only.
+  auto im = testing::renderOne(orthographicScene(
+      400, 400, "",
+      "LightSource \"ambientlight\" 1\nSurface \"ladrillo\"\nPolygon \"P\" [-2 2 0 2 2 0 2 -2 0 -2 -2 0] \"st\" [0 0 1 0 1 1 0 1]\n"));
+  keepRender(im, "ladrillo");
+  // Pixel (x, y) has s = (x + 0.5) / 400, t = (y + 0.5) / 400.
+  auto at = [&](float s, float t) { return rgbAt(im, int(s * 400), int(t * 400)); };
+  Vec3f brick = at(0.1f, 0.04f), mortar = at(0.1f, 0.0895f);  // in the first row, and between rows
+  EXPECT_NEAR(brick.x, 0.5f, 1e-4);
+  EXPECT_NEAR(brick.y, 0.15f, 1e-4);
+  EXPECT_NEAR(mortar.y, 0.5f, 1e-4);
+  // Joints of the first row at s = 0.26 k; the second row is shifted by half a brick.
+  EXPECT_NEAR(at(0.26f, 0.04f).y, 0.5f, 1e-4);
+  EXPECT_NEAR(at(0.13f, 0.04f).y, 0.15f, 1e-4);
+  EXPECT_NEAR(at(0.13f, 0.13f).y, 0.5f, 1e-4);
+}
+
+TEST(ThesisSurfaces, MarmolAzulIsBlue) {
+  auto im = testing::renderOne(orthographicScene(
+      100, 100, "",
+      "LightSource \"ambientlight\" 1 \"intensity\" 0.3\nLightSource \"distantlight\" 1 \"from\" [-1 1 -1] \"to\" [0 0 0]\n"
+      "Surface \"marmol_azul\"\nSphere 1.8 -1.8 1.8 360\n"));
+  keepRender(im, "marmol_azul");
+  int blue = 0, covered = 0;
+  for (int y = 0; y < 100; ++y)
+    for (int x = 0; x < 100; ++x) {
+      if (testing::pixel(im, x, y, 3) < 1) continue;
+      ++covered;
+      Vec3f c = rgbAt(im, x, y);
+      blue += c.z > c.x && c.z > c.y ? 1 : 0;
+    }
+  EXPECT_GT(covered, 5000);
+  EXPECT_GT(blue, covered * 9 / 10);
+}
+
+}  // namespace
+}  // namespace ribfarm::shading
