@@ -54,7 +54,7 @@ BoundedStepResult<T> boundedStepTau(const ExponentialDensity<T>& d, const Altitu
     if (s >= r.te || lambda == 0 || !std::isfinite(q.value)) break;
     T tail = sigmaAt(s) / lambda;
     if (tail <= q.value * tolerance / 2) {
-      q.errorBound = tail / q.value;
+      q.errorBound = q.value > 0 ? tail / q.value : 0;  // both underflowed: 0 is exact
       break;
     }
   }

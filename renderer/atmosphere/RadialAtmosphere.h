@@ -68,7 +68,8 @@ PeriapsisForm<T> periapsisForm(const RadialRay<T>& ray) {
     for (auto& c : d) c /= len;
   std::array<T, 3> c = {o[1] * d[2] - o[2] * d[1], o[2] * d[0] - o[0] * d[2], o[0] * d[1] - o[1] * d[0]};
   // |o x d| is the periapsis radius without the cancellation of sqrt(|o|^2 - (o.d)^2).
-  return {std::sqrt(dot3(c, c)), dot3(o, d), len > 0 ? ray.te : T(0)};
+  if (!(len > 0)) return {std::sqrt(dot3(o, o)), 0, 0};  // no direction: a point at |o|
+  return {std::sqrt(dot3(c, c)), dot3(o, d), ray.te};
 }
 
 // integral over s in [sa, sb], 0 <= sa < sb, of exp(-B (r(s) - R)) (the density without A).

@@ -13,7 +13,15 @@ namespace {
 using Integrand = std::function<Real(Real)>;
 
 constexpr Real kPi = 3.141592653589793238462643383279502884L;
-constexpr Real kTolerance = 1e-21L;  // per panel, relative to the densest panel's size
+// A panel is done when two levels agree to kRelative of its value (ten long-double ulps) or to
+// kAbsolute times the densest panel's width (the integrand is at most 1 there, so this is
+// negligible against the whole integral).
+constexpr Real kRelative = 1e-18L;
+constexpr Real kAbsolute = 1e-21L;
+
+bool converged(Real previous, Real next, Real absTol) {
+  return std::fabs(next - previous) <= std::max(absTol, kRelative * std::fabs(next));
+}
 
 // Double-exponential (tanh-sinh) rule, halving the step until two levels agree.
 Real tanhSinh(const Integrand& f, Real a, Real b, Real absTol) {
@@ -25,7 +33,7 @@ Real tanhSinh(const Integrand& f, Real a, Real b, Real absTol) {
     Real x = std::tanh(s);
     return w * (f(mid - half * x) + f(mid + half * x));
   };
-  const Real uMax = 4;  // weights below 1e-35 beyond
+  const Real uMax = 3.25L;  // weights below 1e-32 beyond
   Real h = 0.5L, sum = f(mid) * kPi / 2;
   for (Real u = h; u <= uMax; u += h) sum += term(u);
   Real estimate = sum * h;
@@ -33,7 +41,7 @@ Real tanhSinh(const Integrand& f, Real a, Real b, Real absTol) {
     h /= 2;
     for (Real u = h; u <= uMax; u += 2 * h) sum += term(u);
     Real next = sum * h;
-    bool done = std::fabs(next - estimate) * half <= absTol && level >= 2;
+    bool done = level >= 2 && converged(estimate * half, next * half, absTol);
     estimate = next;
     if (done) break;
   }
@@ -57,7 +65,7 @@ Real romberg(const Integrand& f, Real a, Real b, Real absTol) {
       factor *= 4;
       current[size_t(k)] = current[size_t(k - 1)] + (current[size_t(k - 1)] - previous[size_t(k - 1)]) / (factor - 1);
     }
-    if (level >= 3 && std::fabs(current[size_t(level)] - previous[size_t(level - 1)]) <= absTol)
+    if (level >= 3 && converged(previous[size_t(level - 1)], current[size_t(level)], absTol))
       return current[size_t(level)];
     std::swap(previous, current);
   }
@@ -74,7 +82,7 @@ Real integratePanels(const Integrand& f, Real a, Real b, Real dense, Real rate, 
   }
   std::sort(edges.begin(), edges.end());
   edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
-  Real absTol = kTolerance * std::min(first, b - a);
+  Real absTol = kAbsolute * std::min(first, b - a);
   Real sum = 0;
   for (size_t i = 0; i + 1 < edges.size(); ++i)
     sum += rule == ReferenceRule::TanhSinh ? tanhSinh(f, edges[i], edges[i + 1], absTol)
@@ -106,6 +114,7 @@ Real radialReferenceTau(const RadialDensity<Real>& d, const RadialRay<Real>& ray
   // r(s) - r_min = (s - s*)(s + s*) / (r(s) + r_min): no cancellation near the densest point.
   Integrand shape = [&](Real t) {
     Real s = p.s0 + t, r = p.radius(s);
+    if (r + rMin == 0) return Real(1);  // at the centre itself, on a ray through it
     return std::exp(-d.B * ((s - sDense) * (s + sDense) / (r + rMin)));
   };
   return d.A * std::exp(-d.B * (rMin - d.R)) * integratePanels(shape, 0, p.te, dense, std::fabs(d.B), rule);
