@@ -10,9 +10,11 @@
 //    Cv = li Ov: clear air is opaque in the light's colour, dense air lets the dome show; with
 //    red attenuated most the sky comes out blue;
 //  - Ci = Cv + (1 - Ov) Ci, Oi = Ov + (1 - Ov) Oi.
-// model "exact" keeps all of that but the optical depth: the exact integral of
-// A exp(-B z) over the same segment (atmosphere::exactTau), with the segment length `te`
-// (default 3, the listing's) as a parameter.
+// The other models (SkyModel.h) keep all of that but the optical depth, which they integrate
+// correctly over a segment of length `te` (default 3, the listing's).
+#include <algorithm>
+
+#include "GaussLegendre.h"
 #include "OpticalDepth.h"
 #include "ShaderInstance.h"
 #include "Shaders.h"
@@ -27,6 +29,7 @@ struct Params {
   Vec3f colorilum{1, 1, 1};
   std::string model = "thesis";
   float te = float(atmosphere::kCieloRayLength);
+  float tolerance = 1e-4f, gausspoints = 16, planetradius = 100;
 };
 const ParamSpec<Params> kParams[] = {{"densidad", ParamType::Float, &Params::densidad},
                                      {"decremento", ParamType::Float, &Params::decremento},
@@ -34,22 +37,31 @@ const ParamSpec<Params> kParams[] = {{"densidad", ParamType::Float, &Params::den
                                      {"iluminacion", ParamType::Float, &Params::iluminacion},
                                      {"colorilum", ParamType::Color, &Params::colorilum},
                                      {"model", ParamType::String, &Params::model},
-                                     {"te", ParamType::Float, &Params::te}};
+                                     {"te", ParamType::Float, &Params::te},
+                                     {"tolerance", ParamType::Float, &Params::tolerance},
+                                     {"gausspoints", ParamType::Float, &Params::gausspoints},
+                                     {"planetradius", ParamType::Float, &Params::planetradius}};
 
 class Cielo final : public ShaderInstance<VolumeShader, Params> {
  public:
   Cielo(const ShaderSource& source, const rib::DiagnosticSink& sink)
-      : ShaderInstance(kParams, source, sink), model_(skyModelNamed(params().model, source, sink).value_or(SkyModel::Thesis)) {}
+      : ShaderInstance(kParams, source, sink),
+        valid_(checkSkyParameters(source, params().densidad, params().decremento, sink)) {
+    const Params& p = params();
+    model_.model = skyModelNamed(p.model, source, sink);
+    // Tolerances below float's reach and rules outside 1..64 points are brought into range.
+    model_.tolerance = std::clamp(p.tolerance, 1e-6f, 0.5f);
+    model_.gaussPoints = std::clamp(int(p.gausspoints), 1, atmosphere::kMaxGaussLegendrePoints);
+    model_.planetRadius = std::max(p.planetradius, 0.f);
+  }
 
   void shade(ShadingGlobals& g, ShadingContext& ctx) const override {
+    if (!valid_) return;
     Params scratch;
     const Params& p = params(g, scratch);
     Vec3f origin = render::transformPoint(worldToShader_, g.P - g.I);
     Vec3f IN = render::normalize(render::transformVector(worldToShader_, g.I));
-    atmosphere::ExponentialDensity<float> air{p.densidad, p.decremento};
-    float tau = model_ == SkyModel::Thesis
-                    ? atmosphere::thesisAnalyticTau(air, {origin.z, IN.z, float(atmosphere::kCieloRayLength)})
-                    : atmosphere::exactTau(air, {origin.z, IN.z, p.te});
+    float tau = skyTau(model_, p.densidad, p.decremento, origin, IN, p.te);
     Vec3f li = skyLight(ctx, p.iluminacion, p.colorilum, shaderToWorld_);
     auto v = atmosphere::cieloVolume(tau, atmosphere::Rgb<float>{li.x, li.y, li.z});
     atmosphere::Rgb<float> Ci{g.Ci.x, g.Ci.y, g.Ci.z}, Oi{g.Oi.x, g.Oi.y, g.Oi.z};
@@ -59,7 +71,8 @@ class Cielo final : public ShaderInstance<VolumeShader, Params> {
   }
 
  private:
-  SkyModel model_;
+  bool valid_;
+  SkyModelSettings model_;
 };
 
 }  // namespace

@@ -6,7 +6,8 @@
 // factors are (1, 2.25, 21) here against (21, 2.25, 1) in cielo). As in the listing the light
 // is collected at every sample, with the shadows its lights cast (the renderer skips the
 // shadow ray for samples above every shadow caster); the first step is jittered by random().
-// `debug` printed the step count in BMRT; here it is accepted and ignored.
+// `debug` printed the step count in BMRT; here it is accepted and ignored. "model" accepts
+// only "thesis": the corrected optical depths are cielo's (SkyModel.h).
 #include "ShaderInstance.h"
 #include "Shaders.h"
 #include "SkyModel.h"
@@ -38,13 +39,17 @@ const ParamSpec<Params> kParams[] = {{"densidad", ParamType::Float, &Params::den
 
 class CieloTrapecio final : public ShaderInstance<VolumeShader, Params> {
  public:
-  CieloTrapecio(const ShaderSource& source, const rib::DiagnosticSink& sink) : ShaderInstance(kParams, source, sink) {
+  CieloTrapecio(const ShaderSource& source, const rib::DiagnosticSink& sink)
+      : ShaderInstance(kParams, source, sink),
+        valid_(checkSkyParameters(source, params().densidad, params().decremento, sink)) {
     if (params().model != "thesis")
       rib::report(sink, source.where, source.request, rib::ErrorCode::BadToken, rib::Severity::Warning,
-                  "shader \"cielo_trapecio\": unknown model \"" + params().model + "\" (thesis); the thesis listing is used");
+                  "shader \"cielo_trapecio\": unknown model \"" + params().model +
+                      "\" (thesis; the corrected models are cielo's); the thesis listing is used");
   }
 
   void shade(ShadingGlobals& g, ShadingContext& ctx) const override {
+    if (!valid_) return;
     Params scratch;
     const Params& p = params(g, scratch);
     Vec3f incidente = render::transformVector(worldToShader_, g.I);
@@ -66,6 +71,9 @@ class CieloTrapecio final : public ShaderInstance<VolumeShader, Params> {
     g.Ci = {Ci[0], Ci[1], Ci[2]};
     g.Oi = {Oi[0], Oi[1], Oi[2]};
   }
+
+ private:
+  bool valid_;
 };
 
 }  // namespace

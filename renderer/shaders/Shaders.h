@@ -3,7 +3,7 @@
 #include <memory>
 
 #include "Shader.h"
-#include "ShaderParameters.h"
+#include "BoundParameters.h"
 
 namespace ribfarm::shading {
 

@@ -1,4 +1,4 @@
-#include "ShaderParameters.h"
+#include "BoundParameters.h"
 
 #include <cmath>
 

@@ -8,7 +8,7 @@ add_library(ribfarm_shading STATIC
   CoordinateSystems.cpp
   FrameShading.cpp
   Illuminance.cpp
-  ShaderParameters.cpp
+  BoundParameters.cpp
   ShaderRegistry.cpp
   ShadingContext.cpp
   Texture.cpp

@@ -1,7 +1,7 @@
 #pragma once
 // The shader types of the RenderMan shading language as C++ interfaces. A shader instance is
 // bound once per frame from the request that names it (Surface, LightSource, Atmosphere...),
-// with its parameters typed and checked (ShaderParameters.h), and then called from the render
+// with its parameters typed and checked (BoundParameters.h), and then called from the render
 // threads: calls are const and keep their state in the globals and the context.
 #include <string_view>
 

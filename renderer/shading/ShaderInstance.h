@@ -3,7 +3,7 @@
 // was bound in. A shader is `class X final : public ShaderInstance<SurfaceShader, XParams>`
 // with a table of XParams' members; its methods read `params(g, scratch)`.
 #include "Shader.h"
-#include "ShaderParameters.h"
+#include "BoundParameters.h"
 
 namespace ribfarm::shading {
 

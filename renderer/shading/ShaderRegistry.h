@@ -6,7 +6,7 @@
 #include <string_view>
 
 #include "Shader.h"
-#include "ShaderParameters.h"
+#include "BoundParameters.h"
 
 namespace ribfarm::shading {
 

@@ -92,6 +92,36 @@ TEST(ThesisSky, ExactModelHasNoSeamAtTheHorizon) {
   }
 }
 
+TEST(ThesisSky, CorrectedModelsAgreeAndStayInRange) {
+  auto render = [](const std::string& model) {
+    return testing::renderOne(sky(kNoon, "Atmosphere \"cielo\" \"densidad\" 50 \"decremento\" 200 " + model + "\n"));
+  };
+  auto exact = render("\"string model\" \"exact\"");
+  auto quadrature = render("\"string model\" \"quadrature\" \"tolerance\" 1e-5");
+  auto gauss = render("\"string model\" \"gauss\" \"gausspoints\" 64");
+  auto radial = render("\"string model\" \"radial\" \"planetradius\" 100");
+  keepRender(radial, "sky_noon_radial");
+  for (const auto* im : {&exact, &quadrature, &gauss, &radial})
+    for (float v : im->rgba) {
+      ASSERT_TRUE(std::isfinite(v));
+      ASSERT_GE(v, 0.f);
+      ASSERT_LE(v, 1.001f);
+    }
+  for (int y = 0; y < kHeight / 2 - 1; ++y)
+    for (int c = 0; c < 3; ++c)
+      EXPECT_NEAR(testing::pixel(quadrature, kWidth / 2, y, c), testing::pixel(exact, kWidth / 2, y, c), 1e-3) << y;
+  Vec3f up = rgbAt(radial, kWidth / 2, 2);
+  EXPECT_GT(up.z, up.x);
+}
+
+TEST(ThesisSky, NegativeDensityIsAnErrorAndNoAtmosphere) {
+  std::vector<std::string> messages;
+  auto im = testing::renderOne(sky(kNoon, "Atmosphere \"cielo\" \"densidad\" -5\n"), {}, &messages);
+  EXPECT_TRUE(testing::anyMessage(messages, "Atmosphere: shader \"cielo\": parameter \"densidad\" is negative"))
+      << ::testing::PrintToString(messages);
+  EXPECT_NEAR(rgbAt(im, kWidth / 2, 2).x, 0.2f, 1e-6);  // the dome's own colour
+}
+
 TEST(ThesisClouds, BrighterOnTheSunSide) {
   // A cloud sphere ahead and above, the sun low on the right (+x): the cloud's right half is lit
   // through less of the cloud than its left half.
