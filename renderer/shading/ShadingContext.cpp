@@ -30,7 +30,10 @@ std::optional<Space> ShadingContext::space(std::string_view name, const Space& s
   return frame_.spaces().find(name, object_ ? object_->object : world, shader);
 }
 
-float ShadingContext::random() { return random_.next(); }
+float ShadingContext::random() {
+  if (!random_) random_.emplace(key_, kRandomStream);
+  return random_->next();
+}
 
 Vec3f ShadingContext::trace(Vec3f P, Vec3f R) {
   if (level_ >= frame_.maxRayLevel()) return {};
@@ -59,8 +62,9 @@ std::span<const LightSample> ShadingContext::lights(Vec3f P) {
       g.L = g.Cl = g.Ol = {};
       float weight = 1;
       if (light->emitter) {
-        float u1 = areaSamples_.next();
-        light->emitter->sample(u1, areaSamples_.next(), g.P, g.N);
+        if (!areaSamples_) areaSamples_.emplace(key_, kAreaLightStream);
+        float u1 = areaSamples_->next();
+        light->emitter->sample(u1, areaSamples_->next(), g.P, g.N);
         weight = light->emitter->area() / float(n);
       }
       Emission e = light->shader->illuminate(g, *this);

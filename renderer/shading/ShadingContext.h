@@ -4,6 +4,7 @@
 // direction, random numbers that depend only on the sample, and the coordinate systems.
 // One context serves one camera sample and every ray it spawns; it allocates nothing.
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <string_view>
 
@@ -34,7 +35,7 @@ class RayTracer {
 class ShadingContext {
  public:
   ShadingContext(const FrameShading& frame, RayTracer& tracer, const render::SampleKey& key, float time)
-      : frame_(frame), tracer_(tracer), random_(key, kRandomStream), areaSamples_(key, kAreaLightStream), time_(time) {}
+      : frame_(frame), tracer_(tracer), key_(key), time_(time) {}
 
   const FrameShading& frame() const { return frame_; }
   float time() const { return time_; }
@@ -69,9 +70,11 @@ class ShadingContext {
  private:
   const FrameShading& frame_;
   RayTracer& tracer_;
-  // random() and the area lights' sample points draw from separate streams of the sample.
+  // random() and the area lights' sample points draw from separate streams of the sample,
+  // seeded when first used (most camera rays use neither).
   static constexpr uint32_t kRandomStream = 0, kAreaLightStream = 1;
-  sl::ShadingRandom random_, areaSamples_;
+  render::SampleKey key_;
+  std::optional<sl::ShadingRandom> random_, areaSamples_;
   float time_;
   const ObjectShading* object_ = nullptr;
   Vec3f Ng_;

@@ -71,7 +71,7 @@ float penumbraWidth(float radius, const std::string& name) {
   // spans x in [-radius, radius].
   auto scene = [&](bool occluded) {
     return orthographicScene(
-        200, 4, "PixelSamples 4 4\n",
+        200, 20, "PixelSamples 4 4\n",
         "AttributeBegin\nSides 1\nAttribute \"light\" \"integer nsamples\" [8]\nAttribute \"render\" \"string casts_shadows\" [\"none\"]\n"
         "Attribute \"light\" \"shadows\" [\"on\"]\nAreaLightSource \"arealight\" 1 \"intensity\" 4\nSurface \"constant\"\n"
         "Disk -2 " + std::to_string(radius) + " 360\nAttributeEnd\nIlluminate 1 1\n" +
@@ -81,7 +81,7 @@ float penumbraWidth(float radius, const std::string& name) {
   keepRender(shadowed, name);
   int partial = 0;
   for (int x = 0; x < 200; ++x) {
-    float f = rgbAt(shadowed, x, 2).x / rgbAt(open, x, 2).x;
+    float f = rgbAt(shadowed, x, 10).x / rgbAt(open, x, 10).x;
     if (f > 0.1f && f < 0.9f) ++partial;
   }
   return float(partial) * 4 / 200;

@@ -28,7 +28,7 @@ std::string sky(const std::string& sun, const std::string& atmosphere, const std
          "AttributeBegin\nAttribute \"render\" \"string casts_shadows\" [\"none\"]\nColor [0.2 0.2 0.2]\n"
          "Surface \"constant\"\nTranslate 0 0 1\n" + atmosphere + "Translate 0 0 -1\nSphere 2000 2000 0 360\nAttributeEnd\n" +
          extra + "Color [0.4 0.35 0.3]\nSurface \"matte\"\n"
-         "Polygon \"P\" [-3000 -3000 0 3000 -3000 0 3000 3000 0 -3000 3000 0]\nWorldEnd\n";
+         "Polygon \"P\" [-300 -300 0 300 -300 0 300 300 0 -300 300 0]\nWorldEnd\n";
 }
 
 const std::string kNoon = "LightSource \"luzdia\" 1 \"sol\" [0 0 -1] \"lightcolor\" [1 1 1]\n";
@@ -160,11 +160,11 @@ TEST(ThesisClouds, FrontFacesAreTransparent) {
 TEST(ThesisSurfaces, LadrilloLaysBricksWithMortarBetween) {
   // s, t over the frame: bricks 0.25 x 0.08 with mortar 0.01; ambient light only.
   auto im = testing::renderOne(orthographicScene(
-      400, 400, "",
+      200, 200, "",
       "LightSource \"ambientlight\" 1\nSurface \"ladrillo\"\nPolygon \"P\" [-2 2 0 2 2 0 2 -2 0 -2 -2 0] \"st\" [0 0 1 0 1 1 0 1]\n"));
   keepRender(im, "ladrillo");
-  // Pixel (x, y) has s = (x + 0.5) / 400, t = (y + 0.5) / 400.
-  auto at = [&](float s, float t) { return rgbAt(im, int(s * 400), int(t * 400)); };
+  // Pixel (x, y) covers s in [x, x + 1] / 200, t in [y, y + 1] / 200.
+  auto at = [&](float s, float t) { return rgbAt(im, int(s * 200), int(t * 200)); };
   Vec3f brick = at(0.1f, 0.04f), mortar = at(0.1f, 0.0895f);  // in the first row, and between rows
   EXPECT_NEAR(brick.x, 0.5f, 1e-4);
   EXPECT_NEAR(brick.y, 0.15f, 1e-4);

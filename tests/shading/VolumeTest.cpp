@@ -21,20 +21,20 @@ std::string twoSquares(const std::string& atmosphere) {
 }
 
 TEST(Volumes, FogDarkensWithDistance) {
-  auto im = testing::renderOne(orthographicScene(40, 8, "", twoSquares("Atmosphere \"fog\" \"distance\" 5\n")));
+  auto im = testing::renderOne(orthographicScene(80, 16, "", twoSquares("Atmosphere \"fog\" \"distance\" 5\n")));
   keepRender(im, "fog");
-  EXPECT_NEAR(rgbAt(im, 10, 4).x, std::exp(-1.f), 1e-4);    // 5 units: exp(-5/5)
-  EXPECT_NEAR(rgbAt(im, 30, 4).x, std::exp(-1.8f), 1e-4);   // 9 units
-  EXPECT_NEAR(testing::pixel(im, 30, 4, 3), 1.f, 1e-6);     // fog is opaque toward its background
+  EXPECT_NEAR(rgbAt(im, 20, 8).x, std::exp(-1.f), 1e-4);    // 5 units: exp(-5/5)
+  EXPECT_NEAR(rgbAt(im, 60, 8).x, std::exp(-1.8f), 1e-4);   // 9 units
+  EXPECT_NEAR(testing::pixel(im, 60, 8, 3), 1.f, 1e-6);     // fog is opaque toward its background
 }
 
 TEST(Volumes, DepthCueBlendsOverTheClippingRange) {
   // Clipping 1 21: depth() = (z - 1) / 20, so 0.2 at 5 units and 0.4 at 9.
   auto im = testing::renderOne(orthographicScene(
-      40, 8, "Clipping 1 21\n",
+      80, 16, "Clipping 1 21\n",
       twoSquares("Atmosphere \"depthcue\" \"mindistance\" 0 \"maxdistance\" 1 \"background\" [0 0 1]\n")));
   keepRender(im, "depthcue");
-  Vec3f nearer = rgbAt(im, 10, 4), farther = rgbAt(im, 30, 4);
+  Vec3f nearer = rgbAt(im, 20, 8), farther = rgbAt(im, 60, 8);
   EXPECT_NEAR(nearer.x, 0.8f, 1e-4);
   EXPECT_NEAR(farther.x, 0.6f, 1e-4);
   EXPECT_NEAR(farther.z, 1.f, 1e-4);  // blended toward the blue background
