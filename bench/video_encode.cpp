@@ -44,7 +44,7 @@ int main(int argc, char** argv) {
     const char* file;
     video::Codec codec;
   };
-  for (Case c : {Case{"h264 crf 18 medium", "h264.mp4", video::Codec::H264}, Case{"mjpeg qscale 2", "mjpeg.avi", video::Codec::Mjpeg},
+  for (Case c : {Case{"h264 crf 16 medium", "h264.mp4", video::Codec::H264}, Case{"mjpeg qscale 2", "mjpeg.avi", video::Codec::Mjpeg},
                  Case{"ffv1 lossless", "ffv1.mkv", video::Codec::Ffv1}}) {
     std::string path = (dir / c.file).string();
     video::VideoOptions options;

@@ -1,8 +1,9 @@
 #pragma once
 // The open-air city standing in for the thesis's Aztec site: stepped pyramids with stairs
 // and temples on top, platforms along an avenue, walls around a plaza, and compounds of low
-// buildings around it, z up, metres. Deterministic for a seed. In the thesis's size class:
-// about 87,000 polygons in about 550 PointsPolygons meshes with about 56,000 vertices.
+// buildings around it, z up, metres. Deterministic for a seed. In the thesis's size class
+// (87,006 polygons in 546 PointsPolygons meshes, 56,585 vertices): with the default seed
+// 88,085 polygons in 540 meshes (and the ground polygon), 51,885 vertices.
 #include <cstdint>
 #include <vector>
 

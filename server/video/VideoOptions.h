@@ -20,7 +20,9 @@ struct VideoOptions {
   Container container = Container::FromExtension;
   Codec codec = Codec::FromContainer;
   double fps = 24;
-  int crf = 18;                   // H.264 constant rate factor: 0 (lossless) .. 51
+  // H.264 constant rate factor, 0 (lossless) .. 51. 16 keeps rendered frames (sharp coloured
+  // edges, where 4:2:0 chroma loses most) at 40 dB PSNR or more in RGB.
+  int crf = 16;
   std::string preset = "medium";  // x264 preset: ultrafast .. veryslow
   int mjpegQscale = 2;            // MJPEG quantiser scale: 2 (best) .. 31
 };
