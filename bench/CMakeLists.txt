@@ -32,3 +32,8 @@ ribfarm_warnings(bench_video_encode)
 add_executable(bench_sky_accuracy sky_accuracy.cpp)
 target_link_libraries(bench_sky_accuracy PRIVATE ribfarm_atmosphere ribfarm_sl ribfarm_bench_plot CLI11::CLI11)
 ribfarm_warnings(bench_sky_accuracy)
+
+# The farm: coordinator dispatch throughput with no-op tasks.
+add_executable(bench_farm_dispatch farm_dispatch.cpp)
+target_link_libraries(bench_farm_dispatch PRIVATE ribfarm_client CLI11::CLI11)
+ribfarm_warnings(bench_farm_dispatch)

@@ -325,6 +325,14 @@ void Coordinator::result(const std::string& peer, const v1::TaskResult& r) {
   FrameState& frame = job->frames[task.record.frame];
   if (v.kind == Verdict::Accepted) {
     if (w) ++w->done;
+    if (job->record.noop) {
+      task.record.state = "done";
+      store_->updateTask(task.record);
+      store_->finishAttempt(r.lease_id(), "done", {});
+      frameTaskDone(*job, frame);
+      updateJobState(*job);
+      return;
+    }
     std::string path = tileDir_ + "/" + std::to_string(task.record.id) + ".tile";
     if (!farm::writeFileAtomically(path, r.tile().SerializeAsString())) {
       // Without its tile the task is not done: it runs again.
@@ -372,7 +380,12 @@ void Coordinator::frameTaskDone(JobState& job, FrameState& frame) {
   if (frame.record.state != "pending" || frame.tasks.empty()) return;
   for (TaskId id : frame.tasks)
     if (tasks_[id].record.state != "done") return;
-  writeFrame(job, frame);
+  if (!job.record.noop) {
+    writeFrame(job, frame);
+    return;
+  }
+  frame.record.state = "done";
+  store_->updateFrame(frame.record);
 }
 
 void Coordinator::writeFrame(JobState& job, FrameState& frame) {
@@ -434,6 +447,7 @@ void Coordinator::submit(const std::string& peer, const v1::JobSubmit& s) {
   record.sourceName = s.source_name().empty() ? "<stdin>" : s.source_name();
   record.retries = s.retries() > 0 ? s.retries() : settings_.retries;
   record.created = secondsSinceEpoch();
+  record.noop = s.noop();
 
   // The attached files are the job's tree; each is a blob from now on.
   std::map<std::string, std::string> tree;  // path -> hash
@@ -480,6 +494,7 @@ void Coordinator::submit(const std::string& peer, const v1::JobSubmit& s) {
     FrameState& frame = job.frames[f.number];
     frame.outputs = f.outputs;
     v1::TaskOffer& offer = frame.offer;
+    offer.set_noop(record.noop);
     std::string ribHash = blobs_->put(f.rib);
     store_->addBlob(ribHash, f.rib.size());
     offer.mutable_rib()->set_path("frame.rib");

@@ -52,7 +52,7 @@ StateStore::StateStore(const std::string& path) : path_(path) {
   exec("PRAGMA synchronous=NORMAL");
   exec(R"(
     CREATE TABLE IF NOT EXISTS jobs(id INTEGER PRIMARY KEY, name BLOB, priority INTEGER, state BLOB, out_dir BLOB,
-      video BLOB, source_name BLOB, error BLOB, log BLOB, retries INTEGER, created REAL);
+      video BLOB, source_name BLOB, error BLOB, log BLOB, retries INTEGER, created REAL, noop INTEGER);
     CREATE TABLE IF NOT EXISTS frames(job INTEGER, number INTEGER, state BLOB, task BLOB, written BLOB,
       PRIMARY KEY(job, number));
     CREATE TABLE IF NOT EXISTS tasks(id INTEGER PRIMARY KEY, job INTEGER, frame INTEGER, xmin REAL, xmax REAL,
@@ -83,10 +83,10 @@ void StateStore::commit() { exec("COMMIT"); }
 
 JobId StateStore::addJob(const JobRecord& j) {
   Statement s(*this,
-              "INSERT INTO jobs(name, priority, state, out_dir, video, source_name, error, log, retries, created) "
-              "VALUES(?,?,?,?,?,?,?,?,?,?)");
+              "INSERT INTO jobs(name, priority, state, out_dir, video, source_name, error, log, retries, created, noop) "
+              "VALUES(?,?,?,?,?,?,?,?,?,?,?)");
   s.bind(j.name).bind(int64_t(j.priority)).bind(j.state).bind(j.outDir).bind(j.video).bind(j.sourceName);
-  s.bind(j.error).bind(j.log).bind(int64_t(j.retries)).bind(j.created).step();
+  s.bind(j.error).bind(j.log).bind(int64_t(j.retries)).bind(j.created).bind(int64_t(j.noop)).step();
   return JobId(sqlite3_last_insert_rowid(db_));
 }
 
@@ -143,11 +143,11 @@ void StateStore::addBlob(const std::string& hash, uint64_t size) {
 std::vector<JobRecord> StateStore::jobs() {
   std::vector<JobRecord> out;
   Statement s(*this,
-              "SELECT id, name, priority, state, out_dir, video, source_name, error, log, retries, created FROM jobs "
-              "ORDER BY id");
+              "SELECT id, name, priority, state, out_dir, video, source_name, error, log, retries, created, noop "
+              "FROM jobs ORDER BY id");
   while (s.step())
     out.push_back({JobId(s.integer(0)), s.text(1), int(s.integer(2)), s.text(3), s.text(4), s.text(5), s.text(6),
-                   s.text(7), s.text(8), int(s.integer(9)), s.real(10)});
+                   s.text(7), s.text(8), int(s.integer(9)), s.real(10), s.integer(11) != 0});
   return out;
 }
 

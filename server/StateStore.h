@@ -25,6 +25,7 @@ struct JobRecord {
   std::string log;    // intake diagnostics
   int retries = 3;
   double created = 0;  // seconds since the epoch
+  bool noop = false;   // a dispatch benchmark's job: nothing rendered or written
 };
 
 struct FrameRecord {

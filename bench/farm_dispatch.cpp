@@ -1,0 +1,101 @@
+// Coordinator dispatch throughput: no-op tasks (workers answer at once, nothing rendered or
+// written) through a real coordinator and workers on ipc, each task leased, recorded in
+// SQLite, returned and accepted. Prints tasks per second; the goal is 10,000/s (Pixar's
+// Tractor advertises 500/s).
+//   bench_farm_dispatch [--tasks N] [--workers N] [--slots N]
+#include <CLI/CLI.hpp>
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <sstream>
+#include <thread>
+
+#include "Coordinator.h"
+#include "FarmClient.h"
+#include "Worker.h"
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+int main(int argc, char** argv) {
+  CLI::App app{"bench_farm_dispatch: no-op tasks dispatched per second"};
+  int tasks = 20000, workers = 2, slots = 256;
+  app.add_option("--tasks", tasks, "tasks (rounded to whole frames of 100 tiles)")->check(CLI::PositiveNumber);
+  app.add_option("--workers", workers, "workers (threads of this process)")->check(CLI::PositiveNumber);
+  app.add_option("--slots", slots, "tasks each worker takes at once")->check(CLI::PositiveNumber);
+  CLI11_PARSE(app, argc, argv);
+
+  const std::string dir = "/tmp/ribfarm-bench-dispatch-" + std::to_string(getpid());
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string endpoint = "ipc://" + dir + "/coordinator";
+  std::atomic<bool> stop{false};
+
+  ribfarm::server::CoordinatorSettings cs;
+  cs.endpoint = endpoint;
+  cs.stateDir = dir + "/state";
+  cs.verbose = false;
+  std::thread coordinator([&] { ribfarm::server::Coordinator(cs).run(stop); });
+  std::vector<std::thread> workerThreads;
+  for (int i = 0; i < workers; ++i)
+    workerThreads.emplace_back([&, i] {
+      ribfarm::worker::WorkerSettings ws;
+      ws.coordinator = endpoint;
+      ws.cacheDir = dir + "/worker-" + std::to_string(i);
+      ws.slots = slots;
+      ws.verbose = false;
+      ribfarm::worker::Worker(ws).run(stop);
+    });
+
+  ribfarm::client::FarmClient client(endpoint, std::chrono::seconds(60));
+  // Wait for every worker to say hello.
+  while (true) {
+    auto list = client.workers();
+    if (list && list->workers_size() == workers) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+
+  const int frames = std::max(1, tasks / 100);
+  std::ostringstream rib;
+  rib << "Format 640 480 1\n";
+  for (int f = 1; f <= frames; ++f) rib << "FrameBegin " << f << "\nWorldBegin\nSphere 1 -1 1 360\nWorldEnd\nFrameEnd\n";
+  ribfarm::v1::JobSubmit job;
+  job.set_name("dispatch");
+  job.set_rib(rib.str());
+  job.set_buckets("10x10");
+  job.set_noop(true);
+  job.set_out_dir(dir + "/out");
+
+  auto submitted = Clock::now();
+  auto reply = client.submit(job);
+  if (!reply || !reply->error().empty()) {
+    std::fprintf(stderr, "bench_farm_dispatch: submit failed: %s\n", reply ? reply->error().c_str() : "no answer");
+    return 1;
+  }
+  auto accepted = Clock::now();
+  int total = 0;
+  while (true) {
+    auto list = client.jobs(reply->job_id());
+    if (list && list->jobs_size() && list->jobs(0).state() == "done") {
+      total = list->jobs(0).tasks_total();
+      break;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  auto finished = Clock::now();
+  stop = true;
+  coordinator.join();
+  for (auto& t : workerThreads) t.join();
+  fs::remove_all(dir);
+
+  const double intake = std::chrono::duration<double>(accepted - submitted).count();
+  const double seconds = std::chrono::duration<double>(finished - accepted).count();
+  std::printf("dispatch: %d no-op tasks (%d frames) through %d workers x %d slots\n", total, frames, workers, slots);
+  std::printf("  intake (split, store): %.3f s\n", intake);
+  std::printf("  dispatched, returned, accepted: %.3f s = %.0f tasks/s (goal >= 10000; Tractor advertises 500)\n",
+              seconds, double(total) / seconds);
+  return 0;
+}
