@@ -4,7 +4,9 @@
 #include <cmath>
 #include <vector>
 
+#include "NurbsBasis.h"
 #include "TessellatedSurface.h"
+#include "TrimRegion.h"
 
 namespace ribfarm::render {
 namespace {
@@ -12,31 +14,6 @@ namespace {
 // Grid steps per knot span in each direction.
 constexpr int kStepsPerSpan = 16;
 constexpr int kMaxGrid = 257;
-
-// The n basis functions of the given order at t (Cox-de Boor), on a clamped parameter.
-std::vector<double> basisFunctions(const rib::FloatArray& knots, int n, int order, double t) {
-  const int m = n + order;  // knots
-  std::vector<double> N(size_t(m - 1), 0.0);
-  // Order 1: the span holding t (the last non-empty span holds the right end).
-  int span = -1;
-  for (int i = 0; i + 1 < m; ++i)
-    if (knots[size_t(i)] <= t && t < knots[size_t(i + 1)]) span = i;
-  if (span < 0)
-    for (int i = m - 2; i >= 0; --i)
-      if (knots[size_t(i)] < knots[size_t(i + 1)] && t >= knots[size_t(i + 1)]) { span = i; break; }
-  if (span < 0) return std::vector<double>(size_t(n), 0.0);
-  N[size_t(span)] = 1;
-  for (int k = 2; k <= order; ++k)
-    for (int i = 0; i + k < m; ++i) {
-      double left = 0, right = 0;
-      double d1 = knots[size_t(i + k - 1)] - knots[size_t(i)], d2 = knots[size_t(i + k)] - knots[size_t(i + 1)];
-      if (d1 > 0) left = (t - knots[size_t(i)]) / d1 * N[size_t(i)];
-      if (d2 > 0) right = (knots[size_t(i + k)] - t) / d2 * N[size_t(i + 1)];
-      N[size_t(i)] = left + right;
-    }
-  N.resize(size_t(n));
-  return N;
-}
 
 }  // namespace
 
@@ -55,8 +32,6 @@ std::unique_ptr<Shape> makeNuPatch(const rib::Request& r, const state::Attribute
   auto points = controlPoints(r, size_t(nu) * size_t(nv));
   if (!points) return fail("needs " + std::to_string(nu * nv) + " control points in \"P\" or \"Pw\"");
   const int pc = points->components;
-  if (!attributes.trimCurves.empty())
-    rib::report(sink, r, rib::ErrorCode::Unimplement, rib::Severity::Warning, "TrimCurve is not applied yet; the whole patch is drawn");
   for (const rib::Parameter& p : r.params)
     if (p.name != "P" && p.name != "Pw") {
       rib::report(sink, r, rib::ErrorCode::Unimplement, rib::Severity::Warning,
@@ -72,7 +47,7 @@ std::unique_ptr<Shape> makeNuPatch(const rib::Request& r, const state::Attribute
   const int gridV = std::min(kMaxGrid, (nv - vorder + 1) * kStepsPerSpan + 1);
 
   auto evaluate = [&](double u, double v) {
-    auto bu = basisFunctions(uknot, nu, uorder, u), bv = basisFunctions(vknot, nv, vorder, v);
+    auto bu = nurbsBasis(uknot.data(), nu, uorder, u), bv = nurbsBasis(vknot.data(), nv, vorder, v);
     double h[4] = {0, 0, 0, 0};
     for (int j = 0; j < nv; ++j) {
       if (bv[size_t(j)] == 0) continue;
@@ -106,7 +81,12 @@ std::unique_ptr<Shape> makeNuPatch(const rib::Request& r, const state::Attribute
   out.params.push_back(floatVariable("N", "vertex normal", std::move(outN)));
   auto shape = std::make_unique<TessellatedSurface>(std::move(out), attributes, sink);
   if (!shape->valid()) return nullptr;
-  return shape;
+  if (attributes.trimCurves.empty()) return shape;
+  auto region = TrimRegion::fromAttributes(attributes, sink);
+  if (!region) return shape;
+  // Hits are kept or refused by where they fall in (u, v): grid vertex (gu, gv) is at
+  // (u0 + (u1-u0) gu/(gridU-1), v0 + (v1-v0) gv/(gridV-1)).
+  return std::make_unique<TrimmedSurface>(std::move(shape), std::move(*region), GridParameters{gridU, u0, u1, gridV, v0, v1});
 }
 
 }  // namespace ribfarm::render

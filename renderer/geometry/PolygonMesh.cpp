@@ -232,6 +232,11 @@ unsigned PolygonMesh::commit(RTCDevice device, RTCScene scene) {
   }
   rtcSetSharedGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, indices_.data(), 0,
                              3 * sizeof(uint32_t), triangles_.size());
+  if (filter_) {
+    rtcSetGeometryUserData(geometry, filterData_);
+    rtcSetGeometryIntersectFilterFunction(geometry, filter_);
+    rtcSetGeometryOccludedFilterFunction(geometry, filter_);
+  }
   rtcCommitGeometry(geometry);
   unsigned id = rtcAttachGeometry(scene, geometry);
   rtcReleaseGeometry(geometry);

@@ -68,6 +68,17 @@ class PolygonMesh final : public Shape {
   void surface(const HitRecord& hit, SurfaceHit& out, bool wantVariables) const override;
 
   size_t triangleCount() const { return triangles_.size(); }
+  // Embree's vertex indices of a triangle (after attach: degenerate ones are gone).
+  std::array<uint32_t, 3> triangleVertices(unsigned prim) const {
+    const uint32_t* v = &indices_[3 * size_t(prim)];
+    return {v[0], v[1], v[2]};
+  }
+  // A filter Embree runs on every candidate hit (intersection and occlusion rays), with
+  // `userData` as its geometry user pointer; set before attach.
+  void setHitFilter(RTCFilterFunctionN filter, void* userData) {
+    filter_ = filter;
+    filterData_ = userData;
+  }
   // Bytes the shape holds (Embree's acceleration structure not included).
   size_t memoryBytes() const;
 
@@ -87,6 +98,8 @@ class PolygonMesh final : public Shape {
   std::vector<uint32_t> indices_;   // three vertex indices a triangle: Embree's index buffer
   std::vector<Vec3f> vertices_;     // scene space, plus one padding element Embree reads into
   std::vector<std::vector<Vec3f>> motionVertices_;  // per Embree time step when deforming
+  RTCFilterFunctionN filter_ = nullptr;
+  void* filterData_ = nullptr;
   std::vector<Vec3f> faceNormals_;  // object space until attach, then scene space and unit
   std::vector<MeshVariable> variables_;  // the user variables
   std::optional<MeshVariable> N_, Cs_, Os_, s_, t_, st_;  // "N" or "Np", and the others RISpec names

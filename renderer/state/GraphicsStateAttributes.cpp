@@ -235,7 +235,10 @@ void GraphicsState::applyAttribute(const Request& r, Attributes& a, const Matrix
       return;
     case RequestId::Attribute: mergeParams(a.attributes[r.s(0)], r.params); return;
     case RequestId::Basis: applyBasis(r, a); return;
-    case RequestId::TrimCurve: a.trimCurves.push_back(r); return;
+    case RequestId::TrimCurve:  // RISpec: sets *the* current trim curve; no loops clears it
+      a.trimCurves.clear();
+      if (!r.ia(0).empty()) a.trimCurves.push_back(r);
+      return;
     default: return;
   }
 }

@@ -202,6 +202,39 @@ TEST(Render, NuPatchesIncludingRationalOnes) {
   EXPECT_EQ(pixel(disc, 200 + int(102 * w), 200 - int(102 * w), 3), 0.f);
 }
 
+TEST(Render, TrimCurvesCutNuPatches) {
+  const std::string opts = "PixelSamples 2 2\nPixelFilter \"box\" 1 1\n";
+  const std::string patch = "NuPatch 2 2 [0 0 1 1] 0 1 2 2 [0 0 1 1] 0 1 \"P\" [-1 -1 0 1 -1 0 -1 1 0 1 1 0]\n";
+  // A linear loop around [0.25, 0.75]^2 in (u, v): a 1 x 1 hole in the 2 x 2 square.
+  const std::string square = "TrimCurve [1] [2] [0 0 1 2 3 4 4] [0] [4] [5] [0.25 0.75 0.75 0.25 0.25] "
+                             "[0.25 0.25 0.75 0.75 0.25] [1 1 1 1 1]\n";
+  auto holed = renderOne(orthographic(400, opts, "Surface \"constant\"\n" + square + patch));
+  EXPECT_NEAR(alphaSum(holed) / 4e4, 3.0 / 4.0, 0.005);
+  EXPECT_EQ(pixel(holed, 200, 200, 3), 0.f);  // the centre is cut away
+  EXPECT_EQ(pixel(holed, 110, 110, 3), 1.f);  // the corner stays
+  // "outside" keeps only what the loop encloses.
+  auto kept = renderOne(orthographic(400, opts, "Surface \"constant\"\nAttribute \"trimcurve\" \"sense\" \"outside\"\n" +
+                                                    square + patch));
+  EXPECT_NEAR(alphaSum(kept) / 1e4, 1.0, 0.005);
+  // A circle of radius 0.25 around (0.5, 0.5): nine-point rational quadratic, a hole of
+  // radius 0.5 in world units; its edge is as round as the trim curve, not the tessellation.
+  const double w = std::sqrt(0.5);
+  std::string cu, cv, cw;
+  const double px[9] = {0.75, 0.75, 0.5, 0.25, 0.25, 0.25, 0.5, 0.75, 0.75};
+  const double py[9] = {0.5, 0.75, 0.75, 0.75, 0.5, 0.25, 0.25, 0.25, 0.5};
+  for (int i = 0; i < 9; ++i) {
+    double wi = i % 2 ? w : 1;
+    cu += std::to_string(px[i] * wi) + " ";
+    cv += std::to_string(py[i] * wi) + " ";
+    cw += std::to_string(wi) + " ";
+  }
+  const std::string circle = "TrimCurve [1] [3] [0 0 0 1 1 2 2 3 3 4 4 4] [0] [4] [9] [" + cu + "] [" + cv + "] [" + cw + "]\n";
+  auto round = renderOne(orthographic(400, opts, "Surface \"constant\"\n" + circle + patch));
+  EXPECT_NEAR(alphaSum(round) / 1e4, 4.0 - std::numbers::pi / 4, 0.01);
+  EXPECT_EQ(pixel(round, 200 + int(48 * w), 200 - int(48 * w), 3), 0.f);  // inside the hole at 45 degrees
+  EXPECT_EQ(pixel(round, 200 + int(52 * w), 200 - int(52 * w), 3), 1.f);
+}
+
 TEST(Render, MatteSphereFollowsTheCosineLaw) {
   // Light along +z (from the camera toward the scene): at screen radius r on a unit sphere,
   // the normal makes cos = sqrt(1 - r^2) with the light.

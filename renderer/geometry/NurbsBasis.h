@@ -1,0 +1,14 @@
+#pragma once
+// Non-uniform B-spline basis functions (Cox-de Boor recursion), shared by NuPatch surfaces
+// and their trim curves.
+#include <vector>
+
+#include "Request.h"
+
+namespace ribfarm::render {
+
+// The n basis functions of the given order at t, on a clamped parameter (the last non-empty
+// span holds the right end). All zero when the knots hold no span.
+std::vector<double> nurbsBasis(const float* knots, int n, int order, double t);
+
+}  // namespace ribfarm::render
