@@ -37,3 +37,8 @@ ribfarm_warnings(bench_sky_accuracy)
 add_executable(bench_farm_dispatch farm_dispatch.cpp)
 target_link_libraries(bench_farm_dispatch PRIVATE ribfarm_client CLI11::CLI11)
 ribfarm_warnings(bench_farm_dispatch)
+
+# What each shading feature costs (no atmosphere, no volume work; no lights, no shadow marching).
+add_executable(bench_shading_cost shading_cost.cpp)
+target_link_libraries(bench_shading_cost PRIVATE ribfarm_render CLI11::CLI11)
+ribfarm_warnings(bench_shading_cost)

@@ -31,9 +31,9 @@ std::string sky(const std::string& sun, const std::string& atmosphere, const std
          "Polygon \"P\" [-300 -300 0 300 -300 0 300 300 0 -300 300 0]\nWorldEnd\n";
 }
 
-const std::string kNoon = "LightSource \"luzdia\" 1 \"sol\" [0 0 -1] \"lightcolor\" [1 1 1]\n";
-const std::string kSunset = "LightSource \"luzdia\" 1 \"sol\" [0 -1 -0.08] \"lightcolor\" [1 0.45 0.15]\n";
-const std::string kCielo = "Atmosphere \"cielo\" \"densidad\" 50 \"decremento\" 200\n";
+const std::string kNoon = "LightSource \"luzdia\" 1 \"point sol\" [0 0 -1] \"lightcolor\" [1 1 1]\n";
+const std::string kSunset = "LightSource \"luzdia\" 1 \"point sol\" [0 -1 -0.08] \"lightcolor\" [1 0.45 0.15]\n";
+const std::string kCielo = "Atmosphere \"cielo\" \"float densidad\" 50 \"float decremento\" 200\n";
 
 float share(Vec3f c, int channel) { return c[channel] / (c.x + c.y + c.z); }
 
@@ -56,8 +56,8 @@ TEST(ThesisSky, RedderAtTheHorizonAtSunset) {
 
 TEST(ThesisSky, TrapezoidSkyIsBlueAndItsSamplesAboveEveryCasterTraceNoShadowRays) {
   const std::string trapecio =
-      "Atmosphere \"cielo_trapecio\" \"densidad\" 50 \"decremento\" 200 \"iniciointegral\" 0 \"finintegral\" 20 "
-      "\"k\" 70 \"incrementomax\" 0.5 \"incrementomin\" 0.001\n";
+      "Atmosphere \"cielo_trapecio\" \"float densidad\" 50 \"float decremento\" 200 \"float iniciointegral\" 0 \"float finintegral\" 20 "
+      "\"float k\" 70 \"float incrementomax\" 0.5 \"float incrementomin\" 0.001\n";
   auto frames = render::testing::scenes(sky(kNoon, trapecio));
   ASSERT_EQ(frames.size(), 1u);
   render::RenderStats stats;
@@ -75,7 +75,7 @@ TEST(ThesisSky, TrapezoidSkyIsBlueAndItsSamplesAboveEveryCasterTraceNoShadowRays
 TEST(ThesisSky, AnUnknownModelWarnsAndTheListingIsUsed) {
   std::vector<std::string> messages;
   auto listing = testing::renderOne(sky(kNoon, kCielo));
-  auto unknown = testing::renderOne(sky(kNoon, "Atmosphere \"cielo\" \"densidad\" 50 \"decremento\" 200 \"string model\" \"magic\"\n"), {}, &messages);
+  auto unknown = testing::renderOne(sky(kNoon, "Atmosphere \"cielo\" \"float densidad\" 50 \"float decremento\" 200 \"string model\" \"magic\"\n"), {}, &messages);
   EXPECT_TRUE(testing::anyMessage(messages, "unknown model \"magic\"")) << ::testing::PrintToString(messages);
   EXPECT_EQ(listing.rgba, unknown.rgba);
 }
@@ -83,7 +83,7 @@ TEST(ThesisSky, AnUnknownModelWarnsAndTheListingIsUsed) {
 TEST(ThesisSky, ExactModelHasNoSeamAtTheHorizon) {
   // Rows just above and below the horizontal ray through the dome differ smoothly under the
   // exact model; the listing's jump at |zd| = 1e-9 is the atmosphere library's to show.
-  auto exact = testing::renderOne(sky(kNoon, "Atmosphere \"cielo\" \"densidad\" 50 \"decremento\" 200 \"string model\" \"exact\"\n"));
+  auto exact = testing::renderOne(sky(kNoon, "Atmosphere \"cielo\" \"float densidad\" 50 \"float decremento\" 200 \"string model\" \"exact\"\n"));
   keepRender(exact, "sky_noon_exact");
   for (int y = 2; y < kHeight / 2 - 1; ++y) {
     Vec3f a = rgbAt(exact, kWidth / 2, y), b = rgbAt(exact, kWidth / 2, y + 1);
@@ -94,12 +94,12 @@ TEST(ThesisSky, ExactModelHasNoSeamAtTheHorizon) {
 
 TEST(ThesisSky, CorrectedModelsAgreeAndStayInRange) {
   auto render = [](const std::string& model) {
-    return testing::renderOne(sky(kNoon, "Atmosphere \"cielo\" \"densidad\" 50 \"decremento\" 200 " + model + "\n"));
+    return testing::renderOne(sky(kNoon, "Atmosphere \"cielo\" \"float densidad\" 50 \"float decremento\" 200 " + model + "\n"));
   };
   auto exact = render("\"string model\" \"exact\"");
-  auto quadrature = render("\"string model\" \"quadrature\" \"tolerance\" 1e-5");
-  auto gauss = render("\"string model\" \"gauss\" \"gausspoints\" 64");
-  auto radial = render("\"string model\" \"radial\" \"planetradius\" 100");
+  auto quadrature = render("\"string model\" \"quadrature\" \"float tolerance\" 1e-5");
+  auto gauss = render("\"string model\" \"gauss\" \"float gausspoints\" 64");
+  auto radial = render("\"string model\" \"radial\" \"float planetradius\" 100");
   keepRender(radial, "sky_noon_radial");
   for (const auto* im : {&exact, &quadrature, &gauss, &radial})
     for (float v : im->rgba) {
@@ -116,7 +116,7 @@ TEST(ThesisSky, CorrectedModelsAgreeAndStayInRange) {
 
 TEST(ThesisSky, NegativeDensityIsAnErrorAndNoAtmosphere) {
   std::vector<std::string> messages;
-  auto im = testing::renderOne(sky(kNoon, "Atmosphere \"cielo\" \"densidad\" -5\n"), {}, &messages);
+  auto im = testing::renderOne(sky(kNoon, "Atmosphere \"cielo\" \"float densidad\" -5\n"), {}, &messages);
   EXPECT_TRUE(testing::anyMessage(messages, "Atmosphere: shader \"cielo\": parameter \"densidad\" is negative"))
       << ::testing::PrintToString(messages);
   EXPECT_NEAR(rgbAt(im, kWidth / 2, 2).x, 0.2f, 1e-6);  // the dome's own colour
@@ -127,9 +127,9 @@ TEST(ThesisClouds, BrighterOnTheSunSide) {
   // through less of the cloud than its left half.
   const std::string cloud =
       "AttributeBegin\nAttribute \"render\" \"string casts_shadows\" [\"none\"]\nTranslate 0 40 12\n"
-      "Surface \"nubes\" \"string model\" \"chord\" \"incremento\" 0.5 \"incrementosombra\" 1 \"freqnoise\" 0.25 "
-      "\"densidadopacidad\" 8 \"densidadluz\" 8 \"densidadsombra\" 8\nSphere 10 -10 10 360\nAttributeEnd\n";
-  const std::string sideSun = "LightSource \"luzdia\" 1 \"sol\" [-1 0 -0.3] \"lightcolor\" [1 1 1]\n";
+      "Surface \"nubes\" \"string model\" \"chord\" \"float incremento\" 0.5 \"float incrementosombra\" 1 \"float freqnoise\" 0.25 "
+      "\"float densidadopacidad\" 8 \"float densidadluz\" 8 \"float densidadsombra\" 8\nSphere 10 -10 10 360\nAttributeEnd\n";
+  const std::string sideSun = "LightSource \"luzdia\" 1 \"point sol\" [-1 0 -0.3] \"lightcolor\" [1 1 1]\n";
   auto im = testing::renderOne(sky(sideSun, kCielo, cloud));
   auto bare = testing::renderOne(sky(sideSun, kCielo));
   keepRender(im, "clouds");
@@ -152,7 +152,7 @@ TEST(ThesisClouds, FrontFacesAreTransparent) {
   // 7.28) the sphere shows what lies behind it.
   auto im = testing::renderOne(orthographicScene(
       20, 20, "",
-      "Surface \"nubes\" \"densidadopacidad\" 0 \"densidadluz\" 0\nSphere 1 -1 1 360\n"
+      "Surface \"nubes\" \"float densidadopacidad\" 0 \"float densidadluz\" 0\nSphere 1 -1 1 360\n"
       "Color [1 0 0]\nSurface \"constant\"\nPolygon \"P\" [-4 -4 3 4 -4 3 4 4 3 -4 4 3]\n"));
   EXPECT_NEAR(rgbAt(im, 10, 10).x, 1.f, 1e-5);
 }
