@@ -1,0 +1,155 @@
+// The shading system below the shaders: the light cache, light categories, coordinate
+// systems, and MakeTexture.
+#include <gtest/gtest.h>
+
+#include <OpenImageIO/imageio.h>
+
+#include "FrameShading.h"
+#include "Illuminance.h"
+#include "ShadingContext.h"
+#include "ShadingTestSupport.h"
+#include "Texture.h"
+
+namespace ribfarm::shading {
+namespace {
+
+// A tracer that sees nothing in the way and counts the shadow rays asked of it.
+class CountingTracer final : public RayTracer {
+ public:
+  Vec3f trace(ShadingContext&, Vec3f, Vec3f) override { return {}; }
+  Vec3f transmission(ShadingContext&, Vec3f, Vec3f, float) override {
+    ++shadowRays;
+    return {1, 1, 1};
+  }
+  int shadowRays = 0;
+};
+
+// One frame's shading and the first primitive's ObjectShading.
+struct Bound {
+  std::shared_ptr<const state::FrameScene> frame;
+  std::unique_ptr<FrameShading> shading;
+  std::unique_ptr<ObjectShading> object;
+};
+
+Bound bind(const std::string& world, const std::string& options = "") {
+  Bound b;
+  auto frames = render::testing::scenes(testing::orthographicScene(8, 8, options, world));
+  b.frame = frames.at(0);
+  b.shading = std::make_unique<FrameShading>(*b.frame, rib::DiagnosticSink{});
+  const state::Primitive& p = b.frame->primitives.at(0);
+  b.object = b.shading->bind(p.request, *p.attributes, p.objectToWorld.first(), {});
+  return b;
+}
+
+const std::string kTwoLights =
+    "Attribute \"light\" \"shadows\" [\"on\"]\n"
+    "LightSource \"distantlight\" 1 \"from\" [0 0 -1] \"to\" [0 0 0] \"string __category\" \"key,warm\"\n"
+    "LightSource \"pointlight\" 2 \"from\" [0 0 -1] \"intensity\" 2\nLightSource \"ambientlight\" 3\n"
+    "Sphere 1 -1 1 360\n";
+
+TEST(ShadingContext, LightsAreEvaluatedOncePerShadingPoint) {
+  Bound b = bind(kTwoLights);
+  CountingTracer tracer;
+  ShadingContext ctx(*b.shading, tracer, render::SampleKey{0, 1, 2, 3}, 0);
+  ctx.setObject(b.object.get(), {0, 0, -1});
+  Vec3f P{0, 0, -1e-3f}, N{0, 0, -1}, V{0, 0, -1};
+  Vec3f first = diffuse(ctx, P, N);
+  specular(ctx, P, N, V, 0.1f);
+  ambient(ctx, P);
+  EXPECT_EQ(tracer.shadowRays, 2);  // one per non-ambient light, for three loops over them
+  EXPECT_EQ(diffuse(ctx, P, N), first);
+  EXPECT_EQ(tracer.shadowRays, 2);
+  diffuse(ctx, Vec3f{0.5f, 0, 0}, N);  // another point: evaluated again
+  EXPECT_EQ(tracer.shadowRays, 4);
+}
+
+TEST(ShadingContext, IlluminanceCategories) {
+  Bound b = bind(kTwoLights);
+  CountingTracer tracer;
+  ShadingContext ctx(*b.shading, tracer, render::SampleKey{}, 0);
+  ctx.setObject(b.object.get(), {0, 0, -1});
+  auto count = [&](std::string_view category) {
+    int n = 0;
+    illuminance(ctx, Vec3f{}, [&](const LightSample&) { ++n; }, category);
+    return n;
+  };
+  EXPECT_EQ(count(""), 2);  // the ambient light is not in illuminance loops
+  EXPECT_EQ(count("warm"), 1);
+  EXPECT_EQ(count("key"), 1);
+  EXPECT_EQ(count("-warm"), 1);
+  EXPECT_EQ(count("fill"), 0);
+  // A cone of 0.1 radians around -z sees both lights straight above the point; around +x neither.
+  int inCone = 0, sideways = 0;
+  illuminance(ctx, Vec3f{}, Vec3f{0, 0, -1}, 0.1f, [&](const LightSample&) { ++inCone; });
+  illuminance(ctx, Vec3f{}, Vec3f{1, 0, 0}, 0.1f, [&](const LightSample&) { ++sideways; });
+  EXPECT_EQ(inCone, 2);
+  EXPECT_EQ(sideways, 0);
+}
+
+TEST(ShadingContext, NamedAndStandardCoordinateSystems) {
+  Bound b = bind("TransformBegin\nTranslate 1 2 3\nCoordinateSystem \"mine\"\nTransformEnd\n"
+                 "Translate 0 0 2\nSphere 1 -1 1 360\n");
+  CountingTracer tracer;
+  ShadingContext ctx(*b.shading, tracer, render::SampleKey{}, 0);
+  ctx.setObject(b.object.get(), {});
+  Space world;
+  auto to = [&](const char* name, Vec3f P) { return transformPoint(world, *ctx.space(name, world), P); };
+  EXPECT_EQ(to("mine", {1, 2, 3}), (Vec3f{0, 0, 0}));
+  EXPECT_EQ(to("object", {0, 0, 2}), (Vec3f{0, 0, 0}));
+  EXPECT_EQ(to("current", {4, 5, 6}), (Vec3f{4, 5, 6}));
+  EXPECT_EQ(to("camera", {0, 0, 0}), (Vec3f{0, 0, 5}));  // the camera is 5 behind the world origin
+  // The world origin is the centre of the 8x8 frame; NDC is [0, 1] over it.
+  Vec3f raster = to("raster", {0, 0, 0}), ndc = to("NDC", {-2, 2, 0});
+  EXPECT_NEAR(raster.x, 4, 1e-5);
+  EXPECT_NEAR(raster.y, 4, 1e-5);
+  EXPECT_NEAR(ndc.x, 0, 1e-6);
+  EXPECT_NEAR(ndc.y, 0, 1e-6);
+  EXPECT_FALSE(ctx.space("nowhere", world));
+  // Vectors ignore translations; normals stay perpendicular to what they were normal to.
+  Space stretched{state::scaleMatrix(2, 1, 1), state::scaleMatrix(0.5, 1, 1)};
+  EXPECT_EQ(transformVector(stretched, world, Vec3f{1, 0, 0}), (Vec3f{2, 0, 0}));
+  Vec3f n = transformNormal(stretched, world, render::normalize(Vec3f{1, 1, 0}));
+  EXPECT_NEAR(dot(n, transformVector(stretched, world, Vec3f{1, -1, 0})), 0, 1e-6);
+}
+
+TEST(ShadingContext, RandomDependsOnlyOnTheSample) {
+  Bound b = bind("Sphere 1 -1 1 360\n");
+  CountingTracer tracer;
+  ShadingContext a(*b.shading, tracer, render::SampleKey{3, 10, 20, 1}, 0), again(*b.shading, tracer, render::SampleKey{3, 10, 20, 1}, 0),
+      other(*b.shading, tracer, render::SampleKey{3, 10, 20, 2}, 0);
+  float x = a.random(), y = a.random();
+  EXPECT_NE(x, y);
+  EXPECT_EQ(again.random(), x);
+  EXPECT_NE(other.random(), x);
+}
+
+TEST(Textures, MakeTextureWritesATiledMipMappedFile) {
+  std::string picture = testing::writeImage("picture.tif", 64, 32, [](int x, int) {
+    float v = float(x) / 63;
+    return Vec3f{v, 0.5f, 1 - v};
+  });
+  std::string texture = (testing::scratchDir() / "picture.tx").string();
+  rib::Request r;
+  r.id = rib::RequestId::MakeTexture;
+  r.args = {picture, texture, std::string("periodic"), std::string("clamp"), std::string("gaussian"), 2.f, 2.f};
+  ASSERT_TRUE(makeTexture(r, {}));
+  auto in = OIIO::ImageInput::open(texture);
+  ASSERT_TRUE(in);
+  EXPECT_GT(in->spec().tile_width, 0);
+  int levels = 0;
+  while (in->seek_subimage(0, levels)) ++levels;
+  EXPECT_GT(levels, 1);
+  // Looked up through the texture system: the left edge blue, the right red.
+  TextureMap map(texture, {}, {}, "test");
+  ASSERT_TRUE(map);
+  EXPECT_GT(map.color(0.02f, 0.5f, 0, 0).z, 0.9f);
+  EXPECT_GT(map.color(0.98f, 0.5f, 0, 0).x, 0.9f);
+  // A picture that is not there is an error naming it.
+  std::vector<std::string> messages;
+  r.args[0] = std::string("no-such-picture.tif");
+  EXPECT_FALSE(makeTexture(r, [&](const rib::Diagnostic& d) { messages.push_back(d.format()); }));
+  EXPECT_TRUE(testing::anyMessage(messages, "cannot make texture")) << ::testing::PrintToString(messages);
+}
+
+}  // namespace
+}  // namespace ribfarm::shading
