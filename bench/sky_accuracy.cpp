@@ -6,6 +6,7 @@
 // Prints a table and writes sky-accuracy.csv and sky-accuracy.png into the output directory.
 //
 //   bench_sky_accuracy [DIR] [--rays N] [--seeds N]      (DIR defaults to out/sky-accuracy/)
+// docs/sky-accuracy.md was made with `bench_sky_accuracy docs` (Release build).
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
@@ -95,20 +96,24 @@ Row measure(std::string method, std::string precision, std::string parameter, co
   row.sd = std::sqrt(sumVar / double(n));
   row.evaluations = evals / double(n * size_t(seeds));
 
-  // Time: whole passes over the rays until 40 ms have gone by.
+  // Time: whole passes over the rays for 40 ms, five times; the fastest window counts (the
+  // others lost time to other processes on a shared machine).
   using Clock = std::chrono::steady_clock;
   volatile double sink = 0;
-  long passes = 0;
-  auto start = Clock::now();
-  double elapsed = 0;
-  do {
-    double sum = 0;
-    for (size_t i = 0; i < n; ++i) sum += double(f(i, jittered ? jitter[0][i] : T(0.5)).first);
-    sink = sink + sum;
-    ++passes;
-    elapsed = std::chrono::duration<double>(Clock::now() - start).count();
-  } while (elapsed < 0.04);
-  row.nsPerRay = elapsed * 1e9 / double(passes * long(n));
+  row.nsPerRay = 1e300;
+  for (int window = 0; window < 5; ++window) {
+    long passes = 0;
+    auto start = Clock::now();
+    double elapsed = 0;
+    do {
+      double sum = 0;
+      for (size_t i = 0; i < n; ++i) sum += double(f(i, jittered ? jitter[0][i] : T(0.5)).first);
+      sink = sink + sum;
+      ++passes;
+      elapsed = std::chrono::duration<double>(Clock::now() - start).count();
+    } while (elapsed < 0.04);
+    row.nsPerRay = std::min(row.nsPerRay, elapsed * 1e9 / double(passes * long(n)));
+  }
   return row;
 }
 
@@ -241,9 +246,9 @@ bool writeAccuracyPlot(const std::filesystem::path& path, const std::vector<Row>
       {"exact form (float)", "float", {"exact"}, false},
       {"cielo_trapecio (float)", "float", {"trapezoid-defaults", "trapezoid-dome", "trapezoid-k", "trapezoid-increment"}, false},
       {"bounded-step GL8 (double)", "double", {"bounded-step"}, true},
-      {"Gauss-Legendre n=4..64 (double)", "double", {"gauss-legendre"}, true},
-      {"radial: Chapman (double)", "double", {"radial-chapman"}, false},
-      {"radial: Gauss-Legendre (double)", "double", {"radial-gauss-legendre"}, true}};
+      {"GL n=4..64 (double)", "double", {"gauss-legendre"}, true},
+      {"radial Chapman (double)", "double", {"radial-chapman"}, false},
+      {"radial GL (double)", "double", {"radial-gauss-legendre"}, true}};
   std::vector<PlotSeries> series;
   for (const auto& f : families) {
     PlotSeries s;
