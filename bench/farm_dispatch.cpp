@@ -78,12 +78,12 @@ int main(int argc, char** argv) {
   auto accepted = Clock::now();
   int total = 0;
   while (true) {
-    auto list = client.jobs(reply->job_id());
+    auto list = client.jobs();  // every job, without their frames: a small answer
     if (list && list->jobs_size() && list->jobs(0).state() == "done") {
       total = list->jobs(0).tasks_total();
       break;
     }
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
   auto finished = Clock::now();
   stop = true;

@@ -5,6 +5,7 @@ add_library(ribfarm_server STATIC
   FrameAssembler.cpp
   FrameOutputs.cpp
   JobIntake.cpp
+  RawRibListener.cpp
   Scheduler.cpp
   StateStore.cpp
 )

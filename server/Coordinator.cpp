@@ -68,6 +68,8 @@ Coordinator::Coordinator(CoordinatorSettings settings)
   router_.set(zmq::sockopt::sndhwm, 0);
   router_.set(zmq::sockopt::rcvhwm, 0);
   router_.bind(settings_.endpoint);
+  if (settings_.ribPort >= 0)
+    ribPort_ = std::make_unique<RawRibListener>(settings_.ribHost, settings_.ribPort, settings_.maxStreamBytes);
   restore();
 }
 
@@ -157,6 +159,7 @@ void Coordinator::run(const std::atomic<bool>& stop) {
       }
       handle(in->peer, in->envelope);
     }
+    takeStreams();
     dispatch();
     heartbeat();
     store_->commit();
@@ -177,6 +180,7 @@ void Coordinator::handle(const std::string& peer, const v1::Envelope& e) {
     case v1::Envelope::kControl: control(peer, e.control()); return;
     case v1::Envelope::kStatus: {
       v1::Envelope out;
+      out.mutable_jobs();  // an empty list is still an answer
       for (const auto& entry : jobs_)
         if (e.status().job_id() == 0 || e.status().job_id() == entry.first)
           *out.mutable_jobs()->add_jobs() = status(entry.second, e.status().job_id() != 0);
@@ -185,6 +189,7 @@ void Coordinator::handle(const std::string& peer, const v1::Envelope& e) {
     }
     case v1::Envelope::kListWorkers: {
       v1::Envelope out;
+      out.mutable_workers();
       for (const auto& [id, w] : workers_) {
         v1::WorkerInfo* info = out.mutable_workers()->add_workers();
         info->set_id(farm::hexOf(id));
@@ -438,16 +443,15 @@ void Coordinator::updateJobState(JobState& job) {
 
 void Coordinator::submit(const std::string& peer, const v1::JobSubmit& s) {
   v1::Envelope out;
-  v1::Reply* answer = out.mutable_reply();
+  *out.mutable_reply() = acceptJob(s);
+  reply(peer, std::move(out));
+}
+
+v1::Reply Coordinator::acceptJob(const v1::JobSubmit& submitted) {
+  v1::Reply answer;
+  v1::JobSubmit s = submitted;
   JobRecord record;
-  record.name = s.name().empty() ? (s.source_name().empty() ? "stdin" : s.source_name()) : s.name();
-  record.priority = s.priority();
-  record.outDir = s.out_dir().empty() ? "." : s.out_dir();
-  record.video = s.video();
   record.sourceName = s.source_name().empty() ? "<stdin>" : s.source_name();
-  record.retries = s.retries() > 0 ? s.retries() : settings_.retries;
-  record.created = secondsSinceEpoch();
-  record.noop = s.noop();
 
   // The attached files are the job's tree; each is a blob from now on.
   std::map<std::string, std::string> tree;  // path -> hash
@@ -470,6 +474,26 @@ void Coordinator::submit(const std::string& peer, const v1::JobSubmit& s) {
   else
     intake.error = error;
 
+  // Option "ribfarm" in the RIB sets what the submission left at its default.
+  const auto& rib = intake.options;
+  if (s.name().empty() && rib.count("name")) s.set_name(rib.at("name"));
+  if (s.priority() == 0 && rib.count("priority")) s.set_priority(std::atoi(rib.at("priority").c_str()));
+  if ((s.buckets().empty() || s.buckets() == "auto") && rib.count("buckets")) s.set_buckets(rib.at("buckets"));
+  if (rib.count("outdir")) {
+    if (farm::isSafeRelativePath(rib.at("outdir")))
+      s.set_out_dir((fs::path(s.out_dir().empty() ? "." : s.out_dir()) / rib.at("outdir")).string());
+    else if (intake.error.empty())
+      intake.error = record.sourceName + ": Option \"ribfarm\" \"outdir\" \"" + rib.at("outdir") +
+                     "\" must be a relative path inside the output directory";
+  }
+  record.name = s.name().empty() ? (s.source_name().empty() ? "stdin" : s.source_name()) : s.name();
+  record.priority = s.priority();
+  record.outDir = s.out_dir().empty() ? "." : s.out_dir();
+  record.video = s.video();
+  record.retries = s.retries() > 0 ? s.retries() : settings_.retries;
+  record.created = secondsSinceEpoch();
+  record.noop = s.noop();
+
   std::optional<std::array<int, 2>> grid;
   if (intake.error.empty() && !s.buckets().empty() && s.buckets() != "auto") {
     grid = parseGrid(s.buckets());
@@ -481,12 +505,11 @@ void Coordinator::submit(const std::string& peer, const v1::JobSubmit& s) {
   record.id = store_->addJob(record);
   JobState& job = jobs_[record.id];
   job.record = record;
-  answer->set_job_id(record.id);
+  answer.set_job_id(record.id);
   if (!intake.error.empty()) {
-    answer->set_error(intake.error);
+    answer.set_error(intake.error);
     log("job " + std::to_string(record.id) + " (" + record.name + ") failed at intake: " + intake.error);
-    reply(peer, std::move(out));
-    return;
+    return answer;
   }
   scheduler_.addJob(record.id, record.priority, record.retries);
   size_t taskCount = 0;
@@ -529,7 +552,25 @@ void Coordinator::submit(const std::string& peer, const v1::JobSubmit& s) {
   }
   log("job " + std::to_string(record.id) + " (" + record.name + "): " + std::to_string(intake.frames.size()) +
       " frames, " + std::to_string(taskCount) + " tasks");
-  reply(peer, std::move(out));
+  answer.set_ok(true);
+  return answer;
+}
+
+void Coordinator::takeStreams() {
+  if (!ribPort_) return;
+  for (RawRibStream& stream : ribPort_->take()) {
+    if (!stream.error.empty()) {
+      RawRibListener::answer(stream, "error: " + stream.error);
+      continue;
+    }
+    v1::JobSubmit s;
+    s.set_source_name("<stream " + stream.peer + ">");
+    s.set_out_dir(settings_.streamOutDir);
+    s.set_rib(std::move(stream.rib));
+    v1::Reply r = acceptJob(s);
+    RawRibListener::answer(stream, r.error().empty() ? "job " + std::to_string(r.job_id()) + " submitted"
+                                                     : "job " + std::to_string(r.job_id()) + " failed: " + r.error());
+  }
 }
 
 void Coordinator::control(const std::string& peer, const v1::JobControl& c) {

@@ -15,6 +15,7 @@
 
 #include "BlobStore.h"
 #include "FrameScene.h"
+#include "RawRibListener.h"
 #include "Scheduler.h"
 #include "StateStore.h"
 #include "ribfarm.pb.h"
@@ -26,6 +27,11 @@ struct CoordinatorSettings {
   std::string stateDir = "ribfarm-state";
   int retries = 3;  // default attempts per task after the first
   bool verbose = true;  // log jobs, workers and frames on standard error
+  // The raw RIB port (off when < 0; 0: a port the system picks), and where its jobs write.
+  int ribPort = -1;
+  std::string ribHost = "127.0.0.1";
+  std::string streamOutDir = ".";
+  size_t maxStreamBytes = size_t(1) << 30;
 };
 
 class Coordinator {
@@ -39,6 +45,8 @@ class Coordinator {
   void run(const std::atomic<bool>& stop);
   // The endpoint as bound (tcp ports chosen by the system filled in).
   std::string endpoint() const;
+  // The raw RIB port as bound; 0 when off.
+  int ribPort() const { return ribPort_ ? ribPort_->port() : 0; }
 
  private:
   using Clock = std::chrono::steady_clock;
@@ -78,6 +86,8 @@ class Coordinator {
 
   // jobs
   void submit(const std::string& peer, const ribfarm::v1::JobSubmit& s);
+  ribfarm::v1::Reply acceptJob(const ribfarm::v1::JobSubmit& s);
+  void takeStreams();
   void control(const std::string& peer, const ribfarm::v1::JobControl& c);
   ribfarm::v1::JobStatus status(const JobState& job, bool withFrames) const;
   void taskFailed(TaskState& task, const std::string& error);
@@ -95,6 +105,7 @@ class Coordinator {
   Scheduler scheduler_;
   zmq::context_t context_;
   zmq::socket_t router_;
+  std::unique_ptr<RawRibListener> ribPort_;
   std::map<std::string, WorkerState> workers_;
   std::map<JobId, JobState> jobs_;
   std::map<TaskId, TaskState> tasks_;

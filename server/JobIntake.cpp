@@ -8,6 +8,27 @@
 
 namespace ribfarm::server {
 
+namespace {
+
+// Collects Option "ribfarm" parameters as text.
+class JobOptionScanner : public rib::RequestHandler {
+ public:
+  explicit JobOptionScanner(std::map<std::string, std::string>& out) : out_(out) {}
+  void request(const rib::Request& r) override {
+    if (r.id != rib::RequestId::Option || r.s(0) != "ribfarm") return;
+    for (const rib::Parameter& p : r.params) {
+      if (const auto* s = p.strings(); s && !s->empty()) out_[p.name] = s->front();
+      else if (const auto* i = p.ints(); i && !i->empty()) out_[p.name] = std::to_string(i->front());
+      else if (const auto* f = p.floats(); f && !f->empty()) out_[p.name] = std::to_string(int(f->front()));
+    }
+  }
+
+ private:
+  std::map<std::string, std::string>& out_;
+};
+
+}  // namespace
+
 Intake readJob(const std::string& rib, const std::string& sourceName, const std::string& frames,
                const farm::TreeReader& tree) {
   Intake intake;
@@ -31,7 +52,8 @@ Intake readJob(const std::string& rib, const std::string& sourceName, const std:
     frame.rib = std::move(chunk.rib);
     intake.frames.push_back(std::move(frame));
   });
-  rib::RequestTee both({&splitter, &scanner});
+  JobOptionScanner jobOptions(intake.options);
+  rib::RequestTee both({&splitter, &scanner, &jobOptions});
   rib::ReaderOptions options;
   options.sourceName = sourceName;
   rib::RibReader reader(both, sink, options);

@@ -4,6 +4,7 @@
 // the reader finds errors in fails as a whole, with the reader's diagnostics
 // ("FILE:LINE: REQUEST: message") as its error.
 #include <array>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -24,6 +25,9 @@ struct Intake {
   std::vector<IntakeFrame> frames;
   std::string error;  // empty when the job can run
   std::string log;    // every diagnostic, one a line
+  // Job settings the RIB gives with Option "ribfarm" ("string name", "int priority",
+  // "string buckets", "string outdir"), as text.
+  std::map<std::string, std::string> options;
 };
 
 // `frames`: a FrameSelection text ("" for all). `tree` reads the job's attached files.

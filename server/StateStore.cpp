@@ -4,13 +4,19 @@
 
 namespace ribfarm::server {
 
-// A prepared statement bound by position and stepped to completion or row by row.
+// A statement bound by position and stepped to completion or row by row. Statements are
+// prepared once per SQL text and reset after each use: preparing costs more than running.
 class StateStore::Statement {
  public:
   Statement(StateStore& store, const char* sql) : store_(store) {
-    if (sqlite3_prepare_v2(store.db_, sql, -1, &stmt_, nullptr) != SQLITE_OK) store.fail(sql);
+    sqlite3_stmt*& cached = store.prepared_[sql];
+    if (!cached && sqlite3_prepare_v2(store.db_, sql, -1, &cached, nullptr) != SQLITE_OK) store.fail(sql);
+    stmt_ = cached;
   }
-  ~Statement() { sqlite3_finalize(stmt_); }
+  ~Statement() {
+    sqlite3_reset(stmt_);
+    sqlite3_clear_bindings(stmt_);
+  }
   Statement(const Statement&) = delete;
   Statement& operator=(const Statement&) = delete;
 
@@ -63,7 +69,10 @@ StateStore::StateStore(const std::string& path) : path_(path) {
   )");
 }
 
-StateStore::~StateStore() { sqlite3_close(db_); }
+StateStore::~StateStore() {
+  for (auto& entry : prepared_) sqlite3_finalize(entry.second);
+  sqlite3_close(db_);
+}
 
 void StateStore::fail(const std::string& what) {
   throw std::runtime_error(path_ + ": " + what + ": " + (db_ ? sqlite3_errmsg(db_) : "cannot open"));

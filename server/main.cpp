@@ -1,6 +1,7 @@
 // ribfarm-coordinator: the farm's coordinator daemon. Workers and clients connect to its
 // ZeroMQ endpoint; its state directory keeps every job across restarts.
-//   ribfarm-coordinator [--listen tcp://127.0.0.1:7370] [--state DIR] [--retries N] [--quiet]
+//   ribfarm-coordinator [--listen tcp://127.0.0.1:7370] [--state DIR] [--retries N]
+//                       [--rib-port PORT [--rib-host ADDR] [--stream-out DIR]] [--quiet]
 #include <CLI/CLI.hpp>
 
 #include <csignal>
@@ -20,6 +21,9 @@ int main(int argc, char** argv) {
   app.add_option("-l,--listen", settings.endpoint, "ZeroMQ endpoint to bind (workers and clients)")->capture_default_str();
   app.add_option("-s,--state", settings.stateDir, "state directory (SQLite database, blobs, tiles)")->capture_default_str();
   app.add_option("--retries", settings.retries, "attempts per task after the first")->check(CLI::NonNegativeNumber)->capture_default_str();
+  app.add_option("--rib-port", settings.ribPort, "plain TCP port for raw RIB streams, one job each (off unless given; 0: any)");
+  app.add_option("--rib-host", settings.ribHost, "address the RIB port binds")->capture_default_str();
+  app.add_option("--stream-out", settings.streamOutDir, "output directory of jobs from the RIB port")->capture_default_str();
   app.add_flag("-q,--quiet", quiet, "log nothing but errors");
   CLI11_PARSE(app, argc, argv);
   settings.verbose = !quiet;
@@ -28,6 +32,7 @@ int main(int argc, char** argv) {
   try {
     ribfarm::server::Coordinator coordinator(settings);
     if (!quiet) std::fprintf(stderr, "ribfarm-coordinator: listening on %s, state in %s\n", coordinator.endpoint().c_str(), settings.stateDir.c_str());
+    if (!quiet && coordinator.ribPort()) std::fprintf(stderr, "ribfarm-coordinator: raw RIB on %s:%d\n", settings.ribHost.c_str(), coordinator.ribPort());
     coordinator.run(stopRequested);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "ribfarm-coordinator: %s\n", e.what());

@@ -1,5 +1,8 @@
 #include "FarmClient.h"
 
+#include <arpa/inet.h>
+#include <netdb.h>
+#include <sys/socket.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -77,6 +80,49 @@ JobSource readJobSource(const std::string& path) {
   for (const std::string& file : farm::referencedFiles(scanner.references(), scanner.searchPaths(), "", fromDisk))
     if (auto contents = fromDisk(file)) source.files.emplace_back(file, std::move(*contents));
   return source;
+}
+
+std::optional<std::string> streamRib(const std::string& host, int port, const std::string& rib, std::string& error) {
+  addrinfo hints{};
+  hints.ai_family = AF_UNSPEC;
+  hints.ai_socktype = SOCK_STREAM;
+  addrinfo* found = nullptr;
+  if (int rc = getaddrinfo(host.c_str(), std::to_string(port).c_str(), &hints, &found); rc != 0) {
+    error = host + ": " + gai_strerror(rc);
+    return std::nullopt;
+  }
+  int fd = -1;
+  for (addrinfo* a = found; a && fd < 0; a = a->ai_next) {
+    fd = socket(a->ai_family, a->ai_socktype, a->ai_protocol);
+    if (fd >= 0 && connect(fd, a->ai_addr, a->ai_addrlen) != 0) {
+      close(fd);
+      fd = -1;
+    }
+  }
+  freeaddrinfo(found);
+  if (fd < 0) {
+    error = host + ":" + std::to_string(port) + ": " + std::strerror(errno);
+    return std::nullopt;
+  }
+  size_t sent = 0;
+  while (sent < rib.size()) {
+    ssize_t n = send(fd, rib.data() + sent, rib.size() - sent, MSG_NOSIGNAL);
+    if (n <= 0) break;
+    sent += size_t(n);
+  }
+  // End of the RIB; the answer comes back on the same connection.
+  shutdown(fd, SHUT_WR);
+  std::string answer;
+  char buffer[4096];
+  ssize_t n;
+  while ((n = read(fd, buffer, sizeof buffer)) > 0) answer.append(buffer, size_t(n));
+  close(fd);
+  while (!answer.empty() && answer.back() == '\n') answer.pop_back();
+  if (sent < rib.size()) {
+    error = host + ":" + std::to_string(port) + ": the connection closed after " + std::to_string(sent) + " bytes";
+    return std::nullopt;
+  }
+  return answer;
 }
 
 }  // namespace ribfarm::client

@@ -40,4 +40,9 @@ struct JobSource {
 };
 JobSource readJobSource(const std::string& path);
 
+// Sends raw RIB to a coordinator's RIB port and returns its one-line answer ("job N
+// submitted", or "job N failed: ..."); nullopt, with `error` set, when the port cannot be
+// reached.
+std::optional<std::string> streamRib(const std::string& host, int port, const std::string& rib, std::string& error);
+
 }  // namespace ribfarm::client

@@ -2,6 +2,7 @@
 //   ribfarm run FILE [-o DIR|VIDEO] [--workers N]      a local farm for one job, then exits
 //   ribfarm submit FILE|- [--name] [--priority] [--frames] [--buckets auto|CxR] [--out DIR] [--video FILE] [--wait]
 //   ribfarm status [JOB] | watch JOB | logs JOB [FRAME] | cancel|pause|resume JOB | workers
+//   ribfarm stream [FILE|-] [--host H] [--port P]     raw RIB to the coordinator's RIB port
 //   ribfarm encode FRAMES... -o FILE                   frames into a video
 // Exit codes: 0 done, 1 a job failed or was cancelled (or a request was refused),
 // 2 bad usage or input, 3 the coordinator did not answer.
@@ -183,6 +184,12 @@ int main(int argc, char** argv) {
   auto* resume = app.add_subcommand("resume", "let a paused job go on");
   for (auto* c : {cancel, pause, resume}) c->add_option("job", job, "job id")->required();
   auto* listWorkers = app.add_subcommand("workers", "the workers and what they run");
+  std::string streamFile = "-", streamHost = "127.0.0.1";
+  int streamPort = 7371;
+  auto* stream = app.add_subcommand("stream", "send raw RIB (standard input by default) to the coordinator's RIB port");
+  stream->add_option("file", streamFile, "RIB file, or -")->capture_default_str();
+  stream->add_option("--host", streamHost, "the coordinator's host")->capture_default_str();
+  stream->add_option("--port", streamPort, "its RIB port (ribfarm-coordinator --rib-port)")->capture_default_str();
   ribfarm::video::addEncodeCommand(app);
 
   try {
@@ -198,6 +205,21 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "ribfarm: %s\n", e.what());
       return kFailed;
     }
+  }
+  if (stream->parsed()) {
+    ribfarm::client::JobSource source = ribfarm::client::readJobSource(streamFile);
+    if (!source.error.empty()) {
+      std::fprintf(stderr, "ribfarm: %s\n", source.error.c_str());
+      return kUsage;
+    }
+    std::string error;
+    auto answer = ribfarm::client::streamRib(streamHost, streamPort, source.rib, error);
+    if (!answer) {
+      std::fprintf(stderr, "ribfarm: %s\n", error.c_str());
+      return kUnreachable;
+    }
+    std::printf("%s\n", answer->c_str());
+    return answer->find(" submitted") != std::string::npos ? kDone : kFailed;
   }
   FarmClient client(endpoint);
   if (submit->parsed()) {

@@ -1,0 +1,117 @@
+#include "RawRibListener.h"
+
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <poll.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <stdexcept>
+
+namespace ribfarm::server {
+
+RawRibListener::RawRibListener(const std::string& host, int port, size_t maxBytes) : maxBytes_(maxBytes) {
+  listenFd_ = socket(AF_INET, SOCK_STREAM | SOCK_CLOEXEC, 0);
+  if (listenFd_ < 0) throw std::runtime_error(std::string("RIB port: socket: ") + std::strerror(errno));
+  int one = 1;
+  setsockopt(listenFd_, SOL_SOCKET, SO_REUSEADDR, &one, sizeof one);
+  sockaddr_in address{};
+  address.sin_family = AF_INET;
+  address.sin_port = htons(uint16_t(port));
+  if (inet_pton(AF_INET, host.c_str(), &address.sin_addr) != 1) {
+    close(listenFd_);
+    throw std::runtime_error("RIB port: \"" + host + "\" is not an IPv4 address");
+  }
+  if (bind(listenFd_, reinterpret_cast<sockaddr*>(&address), sizeof address) != 0 || listen(listenFd_, 16) != 0) {
+    std::string why = std::strerror(errno);
+    close(listenFd_);
+    throw std::runtime_error("RIB port " + host + ":" + std::to_string(port) + ": " + why);
+  }
+  socklen_t length = sizeof address;
+  getsockname(listenFd_, reinterpret_cast<sockaddr*>(&address), &length);
+  port_ = ntohs(address.sin_port);
+  acceptor_ = std::thread([this] { acceptLoop(); });
+}
+
+RawRibListener::~RawRibListener() {
+  stop_ = true;
+  acceptor_.join();
+  for (Reader& r : readers_) r.thread.join();
+  close(listenFd_);
+  for (RawRibStream& s : ready_) close(s.fd);
+}
+
+void RawRibListener::acceptLoop() {
+  while (!stop_) {
+    pollfd p{listenFd_, POLLIN, 0};
+    if (poll(&p, 1, 100) <= 0) continue;
+    sockaddr_in from{};
+    socklen_t length = sizeof from;
+    int fd = accept4(listenFd_, reinterpret_cast<sockaddr*>(&from), &length, SOCK_CLOEXEC);
+    if (fd < 0) continue;
+    char text[INET_ADDRSTRLEN] = {};
+    inet_ntop(AF_INET, &from.sin_addr, text, sizeof text);
+    std::string peer = std::string(text) + ":" + std::to_string(ntohs(from.sin_port));
+    for (auto it = readers_.begin(); it != readers_.end();) {
+      if (!it->done) {
+        ++it;
+        continue;
+      }
+      it->thread.join();
+      it = readers_.erase(it);
+    }
+    Reader& reader = readers_.emplace_back();
+    reader.thread = std::thread([this, fd, peer, &reader] { readLoop(fd, peer, reader.done); });
+  }
+}
+
+void RawRibListener::readLoop(int fd, std::string peer, std::atomic<bool>& done) {
+  RawRibStream stream{fd, std::move(peer), {}, {}};
+  char buffer[1 << 16];
+  while (!stop_) {
+    pollfd p{fd, POLLIN, 0};
+    if (poll(&p, 1, 100) <= 0) continue;
+    ssize_t n = read(fd, buffer, sizeof buffer);
+    if (n == 0) break;
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      stream.error = std::string("read: ") + std::strerror(errno);
+      break;
+    }
+    if (stream.rib.size() + size_t(n) > maxBytes_) {
+      stream.error = "the stream is larger than " + std::to_string(maxBytes_ >> 20) + " MiB";
+      break;
+    }
+    stream.rib.append(buffer, size_t(n));
+  }
+  if (stop_) {
+    close(fd);
+  } else {
+    std::lock_guard lock(mutex_);
+    ready_.push_back(std::move(stream));
+  }
+  done = true;
+}
+
+std::vector<RawRibStream> RawRibListener::take() {
+  std::lock_guard lock(mutex_);
+  std::vector<RawRibStream> out(std::make_move_iterator(ready_.begin()), std::make_move_iterator(ready_.end()));
+  ready_.clear();
+  return out;
+}
+
+void RawRibListener::answer(RawRibStream& stream, const std::string& line) {
+  std::string text = line + "\n";
+  size_t sent = 0;
+  while (sent < text.size()) {
+    ssize_t n = send(stream.fd, text.data() + sent, text.size() - sent, MSG_NOSIGNAL);
+    if (n <= 0) break;
+    sent += size_t(n);
+  }
+  close(stream.fd);
+  stream.fd = -1;
+}
+
+}  // namespace ribfarm::server
