@@ -31,8 +31,9 @@ std::shared_ptr<const state::FrameScene> sceneFromRib(const std::string& text) {
   return frame;
 }
 
-// The thesis set-up at a small scale: z up, the camera 1 above a ground of 40 boxes, looking
-// along +y; the sky dome carries `atmosphere`; `lights` and `extra` go before the geometry.
+// The thesis set-up at a small scale: z up, the camera 1 above a ground with 40 boxes, looking
+// along +y; the sky dome carries `atmosphere`; the dome and the ground cast no shadows (as the
+// thesis had them); `lights` and `extra` go before the geometry.
 std::string scene(int w, int h, const std::string& lights, const std::string& surface, const std::string& atmosphere,
                   const std::string& extra) {
   std::string s = "Format " + std::to_string(w) + " " + std::to_string(h) +
@@ -40,7 +41,8 @@ std::string scene(int w, int h, const std::string& lights, const std::string& su
                   "ConcatTransform [1 0 0 0 0 0 1 0 0 1 0 0 0 -1 0 1]\nWorldBegin\n" + lights +
                   "AttributeBegin\nAttribute \"render\" \"string casts_shadows\" [\"none\"]\nColor [0.2 0.2 0.2]\n"
                   "Surface \"constant\"\nTranslate 0 0 1\n" + atmosphere + "Translate 0 0 -1\nSphere 2000 2000 0 360\nAttributeEnd\n" +
-                  extra + surface + "\nPolygon \"P\" [-300 -300 0 300 -300 0 300 300 0 -300 300 0]\n";
+                  extra + surface + "\nAttributeBegin\nAttribute \"render\" \"string casts_shadows\" [\"none\"]\n"
+                  "Polygon \"P\" [-300 -300 0 300 -300 0 300 300 0 -300 300 0]\nAttributeEnd\n";
   for (int i = 0; i < 40; ++i) {
     float x = float(i % 8) * 6 - 21, y = float(i / 8) * 8 + 10, hgt = 1 + float(i % 5);
     s += "AttributeBegin\nTranslate " + std::to_string(x) + " " + std::to_string(y) + " 0\nScale 2 2 " +

@@ -192,14 +192,15 @@ Vec3f SceneTracer::trace(ShadingContext& ctx, Vec3f P, Vec3f R) {
 
 Vec3f SceneTracer::transmission(ShadingContext& ctx, Vec3f P, Vec3f dir, float distance) {
   const shading::FrameShading& frame = scene_.shading();
-  // Above every shadow caster and lit from above the horizon: nothing can be in the way.
-  if (dir.z >= 0 && P.z > frame.casterTop()) return {1, 1, 1};
+  float tfar = std::isfinite(distance) ? distance * (1 - 1e-4f) : kInfinity;
+  // A ray that passes by every shadow caster (a sky sample above them all, lit from above the
+  // horizon) cannot be blocked.
+  if (frame.casters().missedBy(P, dir, tfar)) return {1, 1, 1};
   // Start off the surface on the side facing the light: along the ray alone, a point computed
   // on a large triangle can sit below its own surface by more than the offset.
   float tnear = offsetAt(P);
   Vec3f Ng = ctx.surfaceNormal();
   P = P + (dot(Ng, dir) < 0 ? -Ng : Ng) * tnear;
-  float tfar = std::isfinite(distance) ? distance * (1 - 1e-4f) : kInfinity;
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
   ++counters_.shadowRays;

@@ -69,35 +69,51 @@ std::optional<Box> objectBound(const rib::Request& r) {
   return b;
 }
 
-float topThrough(const Box& b, const state::TransformSamples& toWorld) {
-  float top = -kInf;
+// Grows `into` by the box b placed by every matrix of toWorld (or to everything when b is unknown).
+void include(CasterBox& into, const std::optional<Box>& b, const state::TransformSamples& toWorld) {
   for (const state::Matrix4& m : toWorld.matrices)
     for (int corner = 0; corner < 8; ++corner) {
-      state::Point3 p{b[corner & 1], b[2 + ((corner >> 1) & 1)], b[4 + ((corner >> 2) & 1)]};
-      top = std::max(top, float(m.transformPoint(p).z));
+      state::Point3 p = b ? m.transformPoint({(*b)[corner & 1], (*b)[2 + ((corner >> 1) & 1)], (*b)[4 + ((corner >> 2) & 1)]})
+                          : state::Point3{};
+      float q[3] = {float(p.x), float(p.y), float(p.z)};
+      for (size_t c = 0; c < 3; ++c) {
+        bool known = b && std::isfinite(q[c]);
+        into.lo[c] = std::min(into.lo[c], known ? q[c] : -kInf);
+        into.hi[c] = std::max(into.hi[c], known ? q[c] : kInf);
+      }
     }
-  return top;
 }
 
-float primitiveTop(const rib::Request& request, const state::DeformationSamples& deformation,
-                   const state::TransformSamples& toWorld) {
-  float top = -kInf;
-  auto one = [&](const rib::Request& r) {
-    std::optional<Box> b = objectBound(r);
-    top = std::max(top, b ? topThrough(*b, toWorld) : kInf);
-  };
-  one(request);
-  for (const rib::Request& r : deformation.requests) one(r);
-  return std::isnan(top) ? kInf : top;
+void includePrimitive(CasterBox& into, const rib::Request& request, const state::DeformationSamples& deformation,
+                      const state::TransformSamples& toWorld) {
+  include(into, objectBound(request), toWorld);
+  for (const rib::Request& r : deformation.requests) include(into, objectBound(r), toWorld);
 }
 
 }  // namespace
 
-float shadowCasterTop(const state::FrameScene& frame) {
-  float top = -kInf;
+bool CasterBox::missedBy(render::Vec3f P, render::Vec3f dir, float tmax) const {
+  // Slabs: the parameter range inside each pair of planes, intersected.
+  float t0 = 0, t1 = tmax;
+  for (int c = 0; c < 3; ++c) {
+    float o = P[c], d = dir[c];
+    if (d == 0) {
+      if (o < lo[size_t(c)] || o > hi[size_t(c)]) return true;
+      continue;
+    }
+    float a = (lo[size_t(c)] - o) / d, b = (hi[size_t(c)] - o) / d;
+    if (a > b) std::swap(a, b);
+    t0 = std::max(t0, a);
+    t1 = std::min(t1, b);
+    if (!(t0 <= t1)) return true;  // NaN (an infinite slab met at 0 * inf) counts as a hit
+  }
+  return false;
+}
+
+CasterBox shadowCasterBox(const state::FrameScene& frame) {
+  CasterBox box{{kInf, kInf, kInf}, {-kInf, -kInf, -kInf}};
   for (const state::Primitive& p : frame.primitives)
-    if (shadowCasting(*p.attributes) != ShadowCasting::None)
-      top = std::max(top, primitiveTop(p.request, p.deformation, p.objectToWorld));
+    if (shadowCasting(*p.attributes) != ShadowCasting::None) includePrimitive(box, p.request, p.deformation, p.objectToWorld);
   for (const state::Instance& inst : frame.instances)
     for (size_t k = 0; k < inst.object->primitives.size() && k < inst.primitiveAttributes.size(); ++k) {
       if (shadowCasting(*inst.primitiveAttributes[k]) == ShadowCasting::None) continue;
@@ -106,9 +122,9 @@ float shadowCasterTop(const state::FrameScene& frame) {
       toWorld.matrices.clear();
       for (const state::Matrix4& outer : inst.objectToWorld.matrices)
         for (const state::Matrix4& inner : prim.objectToObjectSpace.matrices) toWorld.matrices.push_back(inner * outer);
-      top = std::max(top, primitiveTop(prim.request, prim.deformation, toWorld));
+      includePrimitive(box, prim.request, prim.deformation, toWorld);
     }
-  return top;
+  return box;
 }
 
 }  // namespace ribfarm::shading

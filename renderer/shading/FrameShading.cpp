@@ -4,7 +4,6 @@
 #include <numbers>
 #include <sstream>
 
-#include "CasterBound.h"
 #include "ShaderRegistry.h"
 
 namespace ribfarm::shading {
@@ -69,7 +68,7 @@ FrameShading::FrameShading(const state::FrameScene& frame, const rib::Diagnostic
     pixelSize_ *= std::tan(fov * std::numbers::pi_v<float> / 360);
   }
   bindLights(frame, sink);
-  casterTop_ = shadowCasterTop(frame);
+  casters_ = shadowCasterBox(frame);
 }
 
 void FrameShading::bindLights(const state::FrameScene& frame, const rib::DiagnosticSink& sink) {

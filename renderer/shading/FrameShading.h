@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "AreaEmitter.h"
+#include "CasterBound.h"
 #include "CoordinateSystems.h"
 #include "Diagnostics.h"
 #include "FrameScene.h"
@@ -72,9 +73,8 @@ class FrameShading {
   const Space& camera() const { return camera_; }
   // Option "render" "max_raylevel": how many bounces trace() may go (BMRT's default 4).
   int maxRayLevel() const { return maxRayLevel_; }
-  // The highest world z of any shadow-casting object: a point above it, lit from above the
-  // horizon, cannot be in shadow.
-  float casterTop() const { return casterTop_; }
+  // The box around every shadow caster: shadow rays that miss it need not be traced.
+  const CasterBox& casters() const { return casters_; }
   // World size of one pixel at unit distance from the eye (perspective) or anywhere (orthographic).
   float pixelSize() const { return pixelSize_; }
   bool perspective() const { return perspective_; }
@@ -98,7 +98,7 @@ class FrameShading {
   CoordinateSystems spaces_;
   Space camera_;
   int maxRayLevel_ = 4;
-  float casterTop_ = -std::numeric_limits<float>::infinity();
+  CasterBox casters_;
   float pixelSize_ = 1;
   float nearClip_ = 0, farClip_ = 1;
   bool perspective_ = true;
