@@ -60,8 +60,10 @@ pid_t FarmHarness::spawn(const std::vector<std::string>& args, const std::string
   return pid;
 }
 
-pid_t FarmHarness::startCoordinator() {
-  return spawn({RIBFARM_COORDINATOR_BIN, "--listen", endpoint_, "--state", dir_ + "/state"}, dir_ + "/coordinator.log");
+pid_t FarmHarness::startCoordinator(const std::vector<std::string>& extra) {
+  std::vector<std::string> args{RIBFARM_COORDINATOR_BIN, "--listen", endpoint_, "--state", dir_ + "/state"};
+  args.insert(args.end(), extra.begin(), extra.end());
+  return spawn(args, dir_ + "/coordinator.log");
 }
 
 pid_t FarmHarness::startWorker(int threads) {
@@ -131,6 +133,27 @@ std::map<pid_t, int> FarmHarness::runningTasksByWorker() {
     out[pid_t(std::stol(w.host().substr(colon + 1)))] += int(w.running());
   }
   return out;
+}
+
+int runProgram(const std::vector<std::string>& args, std::string& output) {
+  char pattern[] = "/tmp/ribfarm-test-output-XXXXXX";
+  int fd = mkstemp(pattern);
+  pid_t pid = fork();
+  if (pid == 0) {
+    dup2(fd, STDOUT_FILENO);
+    dup2(fd, STDERR_FILENO);
+    std::vector<char*> argv;
+    for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    execv(argv[0], argv.data());
+    _exit(127);
+  }
+  int status = 0;
+  waitpid(pid, &status, 0);
+  close(fd);
+  output = farm::readWholeFile(pattern).value_or("");
+  unlink(pattern);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
 }
 
 bool renderWithRibrender(const std::string& rib, const std::string& outDir) {

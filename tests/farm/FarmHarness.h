@@ -25,7 +25,7 @@ class FarmHarness {
   const std::string& endpoint() const { return endpoint_; }
   client::FarmClient& client() { return client_; }
 
-  pid_t startCoordinator();
+  pid_t startCoordinator(const std::vector<std::string>& extra = {});
   pid_t startWorker(int threads = 1);
   // Every line the coordinators have logged so far.
   std::string coordinatorLog() const;
@@ -49,6 +49,9 @@ class FarmHarness {
   std::vector<pid_t> started_;
   int workers_ = 0;
 };
+
+// Runs a program to its end; its exit status, with its standard output and error in `output`.
+int runProgram(const std::vector<std::string>& args, std::string& output);
 
 // Runs ribrender on `rib` with its frames written to `outDir`; true when it exits 0.
 bool renderWithRibrender(const std::string& rib, const std::string& outDir);

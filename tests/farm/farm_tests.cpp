@@ -95,6 +95,50 @@ TEST(Farm, SyntaxErrorFailsOnlyItsJobWithTheLine) {
   EXPECT_FALSE(fs::exists(farm.dir() + "/bad"));
 }
 
+TEST(Farm, RawRibPortTakesAStreamWithItsJobSettings) {
+  FarmHarness farm;
+  farm.startCoordinator({"--rib-port", "0", "--stream-out", farm.dir() + "/streams"});
+  farm.startWorker();
+  std::string port;
+  ASSERT_TRUE(FarmHarness::waitFor(
+      [&] {
+        std::string log = farm.coordinatorLog();
+        auto at = log.find("raw RIB on 127.0.0.1:");
+        if (at == std::string::npos) return false;
+        port = log.substr(at + 21, log.find('\n', at) - at - 21);
+        return true;
+      },
+      30s));
+  const std::string rib = farm.writeFile("stream.rib", "Option \"ribfarm\" \"string name\" [\"shot\"] \"string outdir\" [\"s1\"]\n" +
+                                                           animationRib(2, 32, 24, 1));
+  std::string output;
+  EXPECT_EQ(runProgram({RIBFARM_BIN, "stream", rib, "--port", port}, output), 0) << output;
+  EXPECT_EQ(output, "job 1 submitted\n");
+  auto status = farm.waitJob(1, 60s);
+  ASSERT_TRUE(status);
+  EXPECT_EQ(status->state(), "done") << framesText(*status);
+  EXPECT_EQ(status->name(), "shot");
+  expectFramesMatchRibrender(rib, farm.dir() + "/streams/s1", farm.dir() + "/ref", 2);
+
+  const std::string bad = farm.writeFile("bad.rib", "WorldBegin\nSphere 1 [ 2\nWorldEnd\n");
+  EXPECT_EQ(runProgram({RIBFARM_BIN, "stream", bad, "--port", port}, output), 1);
+  EXPECT_NE(output.find("job 2 failed: <stream 127.0.0.1:"), std::string::npos) << output;
+  EXPECT_NE(output.find(">:2: Sphere: "), std::string::npos) << output;
+}
+
+TEST(Farm, RunRendersOnALocalFarmAndExits) {
+  FarmHarness scratch;
+  const std::string rib = std::string(RIBFARM_SOURCE_DIR) + "/scenes/corpus/multi_frame.rib";
+  std::string output;
+  ASSERT_EQ(runProgram({RIBFARM_BIN, "run", rib, "-o", scratch.dir() + "/out", "--workers", "2"}, output), 0) << output;
+  EXPECT_NE(output.find("done, 3/3 frames"), std::string::npos) << output;
+  expectFramesMatchRibrender(rib, scratch.dir() + "/out", scratch.dir() + "/ref", 3);
+
+  const std::string bad = scratch.writeFile("bad.rib", "FrameBegin 1\nWorldBegin\nSphere 1 -1 [ 1 360\nWorldEnd\nFrameEnd\n");
+  EXPECT_EQ(runProgram({RIBFARM_BIN, "run", bad, "-o", scratch.dir() + "/bad"}, output), 1);
+  EXPECT_NE(output.find("bad.rib:3: Sphere: "), std::string::npos) << output;
+}
+
 TEST(Farm, WorkerKilledMidTaskFramesStillComplete) {
   FarmHarness farm;
   farm.startCoordinator();
