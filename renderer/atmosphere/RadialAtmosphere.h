@@ -4,7 +4,7 @@
 // a reference radius (the ground) keeps A the ground density and exp(-B r) from underflowing.
 //
 // Usage: RadialDensity<double> air{A, B, R};  RadialRay<double> ray{{ox, oy, oz}, {dx, dy, dz}, te};
-//        double tau = radialChapmanTau(air, ray);          // accurate (relative ~1e-14)
+//        double tau = radialChapmanTau(air, ray);          // accurate (relative ~1e-13)
 //        double tau16 = radialGaussLegendreTau(air, ray, 16);
 //
 // radialChapmanTau (a Chapman-function evaluation): with p the periapsis (closest point of the
@@ -74,7 +74,7 @@ PeriapsisForm<T> periapsisForm(const RadialRay<T>& ray) {
 
 // integral over s in [sa, sb], 0 <= sa < sb, of exp(-B (r(s) - R)) (the density without A).
 template <class T>
-T chapmanPiece(const PeriapsisForm<T>& p, T B, T R, T sa, T sb) {
+T chapmanPiece(const PeriapsisForm<T>& p, T B, T R, T sa, T sb, T relTol) {
   T ra = p.radius(sa), rb = p.radius(sb);
   T delta = ra + p.rp > 0 ? sa * sa / (ra + p.rp) : T(0);  // 0 / 0 for a ray through the centre
   T Y = std::sqrt(B * (sb - sa) * (sb + sa) / (ra + rb));
@@ -87,18 +87,21 @@ T chapmanPiece(const PeriapsisForm<T>& p, T B, T R, T sa, T sb) {
   T bend = std::sqrt(B * delta);
   std::array<T, 4> breaks = {0, std::min(bend, top), std::min(T(1), top), top};
   std::sort(breaks.begin(), breaks.end());
-  auto q = adaptiveGaussKronrod<T>(phi, breaks, T(1e-13), T(0), 400);
+  auto q = adaptiveGaussKronrod<T>(phi, breaks, relTol, T(0), 400);
   return std::exp(-B * (ra - R)) * q.value;
 }
 
 }  // namespace detail
 
+// relTol is the Gauss-Kronrod target on each piece (its estimate is pessimistic: the result
+// is usually far better); the float overload asks only what float can hold.
 template <class T>
-T radialChapmanTau(const RadialDensity<T>& d, const RadialRay<T>& ray) {
+T radialChapmanTau(const RadialDensity<T>& d, const RadialRay<T>& ray,
+                   T relTol = std::is_same_v<T, float> ? T(1e-9) : T(1e-13)) {
   if constexpr (std::is_same_v<T, float>) {
     RadialRay<double> wide{{ray.origin[0], ray.origin[1], ray.origin[2]},
                            {ray.direction[0], ray.direction[1], ray.direction[2]}, ray.te};
-    double tau = radialChapmanTau<double>({d.A, d.B, d.R}, wide);
+    double tau = radialChapmanTau<double>({d.A, d.B, d.R}, wide, double(relTol));
     return saturate(float(std::fmin(tau, double(saturatedTau<float>()))));
   } else {
     auto p = detail::periapsisForm(ray);
@@ -108,8 +111,8 @@ T radialChapmanTau(const RadialDensity<T>& d, const RadialRay<T>& ray) {
     T rmin = (p.s0 < 0 && p.s0 + p.te > 0) ? p.rp : std::min(p.radius(p.s0), p.radius(p.s0 + p.te));
     if (-d.B * (rmin - d.R) > std::log(saturatedTau<T>() / (d.A * p.te))) return saturatedTau<T>();
     T s0 = p.s0, s1 = p.s0 + p.te, sum = 0;
-    if (s0 < 0) sum += detail::chapmanPiece(p, d.B, d.R, std::max(T(0), -s1), -s0);
-    if (s1 > 0) sum += detail::chapmanPiece(p, d.B, d.R, std::max(T(0), s0), s1);
+    if (s0 < 0) sum += detail::chapmanPiece(p, d.B, d.R, std::max(T(0), -s1), -s0, relTol);
+    if (s1 > 0) sum += detail::chapmanPiece(p, d.B, d.R, std::max(T(0), s0), s1, relTol);
     return saturate(d.A * sum);
   }
 }

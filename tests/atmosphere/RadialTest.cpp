@@ -74,6 +74,30 @@ TEST(Radial, ChapmanMatchesTheReferenceOnGrazingRays) {
   EXPECT_EQ(checked, 4 * 3 * 13 * 2);
 }
 
+TEST(Radial, StableOnExtremeRays) {
+  // Origins from the centre to far out, every direction class, the B grid, A = 0, long rays.
+  int checked = 0;
+  for (double A : {0.0, 60.0})
+    for (double B : {0.0, 1e-9, 4.0, 400.0, 4e4})
+      for (double r : {0.0, 0.5, 1.0, 1.001, 1e3})
+        for (double degrees : {0.0, 85.0, 90.0, 91.0, 180.0})
+          for (double te : {0.0, 2.5, 1e6}) {
+            double a = degrees * kPi / 180;
+            RadialRay<double> ray{{0, 0, r}, {std::sin(a), 0, std::cos(a)}, te};
+            for (double tau : {radialChapmanTau(RadialDensity<double>{A, B, 1}, ray),
+                               radialGaussLegendreTau(RadialDensity<double>{A, B, 1}, ray, 16)}) {
+              ASSERT_TRUE(std::isfinite(tau)) << A << " " << B << " " << r << " " << degrees << " " << te;
+              ASSERT_GE(tau, 0);
+            }
+            float tauF = radialChapmanTau(RadialDensity<float>{float(A), float(B), 1},
+                                          grazingRay<float>(r - 1, degrees, te));
+            ASSERT_TRUE(std::isfinite(tauF));
+            ASSERT_GE(tauF, 0);
+            ++checked;
+          }
+  EXPECT_EQ(checked, 2 * 5 * 5 * 5 * 3);
+}
+
 TEST(Radial, ThroughTheCentreAndDegenerateRays) {
   RadialDensity<double> air{60, 4, 1};
   RadialRay<double> through{{0, 0, 2}, {0, 0, -1}, 4};  // from r = 2 through the centre to r = 2
