@@ -77,8 +77,11 @@ T exactTau(const ExponentialDensity<T>& d, const AltitudeRay<T>& r) {
     T ulo = std::fma(d.B, zhi, -uhi) + d.B * zlo;
     T scale = d.A * r.te * expm1Ratio(std::fabs(slope) * r.te);
     if (!std::isfinite(uhi)) return uhi > 0 ? T(0) : saturatedTau<T>();  // +Inf: no air; NaN, -Inf: cap
+    T e = std::exp(-uhi);
+    if (e <= std::numeric_limits<T>::max()) return saturate(scale * e * (1 - ulo));
+    // exp alone overflows; the product may still fit when scale is tiny (it rarely is).
     if (-uhi > std::log(saturatedTau<T>() / scale)) return saturatedTau<T>();
-    return saturate(scale * std::exp(-uhi) * (1 - ulo));
+    return saturate(std::exp(-uhi + std::log(scale)));
   }
 }
 

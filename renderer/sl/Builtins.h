@@ -31,6 +31,13 @@ inline float filterstep(float edge, float x, float width) {
   return std::clamp((x - edge) / width + 0.5f, 0.f, 1.f);
 }
 
+// The two-value form, filterstep(edge, s1, s2): the step box-filtered over [s1, s2] (in either
+// order); named apart because its signature is the width form's.
+inline float filterstepOver(float edge, float s1, float s2) {
+  float lo = std::min(s1, s2), hi = std::max(s1, s2);
+  return filterstep(edge, (lo + hi) / 2, hi - lo);
+}
+
 inline float mix(float a, float b, float t) { return a * (1 - t) + b * t; }
 inline Vec3f mix(Vec3f a, Vec3f b, float t) { return a * (1 - t) + b * t; }
 inline Vec3f mix(Vec3f a, Vec3f b, Vec3f t) {

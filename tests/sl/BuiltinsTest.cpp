@@ -21,6 +21,9 @@ TEST(Builtins, StepSmoothstepFilterstep) {
   EXPECT_NEAR(filterstep(0.5f, 0.55f, 0.2f), 0.75f, 1e-6f);
   EXPECT_EQ(filterstep(0.5f, 0.7f, 0.2f), 1);
   EXPECT_EQ(filterstep(0.5f, 0.4f, 0.f), 0);
+  EXPECT_NEAR(filterstepOver(0.5f, 0.4f, 0.8f), 0.75f, 1e-6f);  // [0.5, 0.8] of [0.4, 0.8]
+  EXPECT_NEAR(filterstepOver(0.5f, 0.8f, 0.4f), 0.75f, 1e-6f);
+  EXPECT_EQ(filterstepOver(0.5f, 0.6f, 0.6f), 1);
 }
 
 TEST(Builtins, ModIsNonNegativeForPositiveDivisor) {
