@@ -1,26 +1,37 @@
 #!/usr/bin/env bash
-# The main job: installs what is needed, builds ribfarm and runs it on the project's scenes.
-# Until the thesis animation lands (Step 5) it checks every scene, converts it to binary RIB
-# and back, splits the multi-frame scene into self-contained per-frame RIBs, and renders
-# the scenes with ribrender, everything under out/.
+# The main job: installs what is needed, builds ribfarm, generates the thesis animation (an
+# open-air city under a sky that follows the sun from sunrise to sunset), renders it on the
+# embedded local farm (a coordinator and local workers started for the job) and assembles
+# out/thesis.mp4 (H.264) and out/thesis.avi (MJPEG) from the frames.
+#   deploy/main-job.sh [--frames N] [--workers N] [--sky thesis|trapezoid|corrected] [--no-clouds]
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
+frames=48 workers=2 sky=thesis clouds=()
+while (($#)); do
+  case $1 in
+    --frames) frames=$2; shift 2 ;;
+    --workers) workers=$2; shift 2 ;;
+    --sky) sky=$2; shift 2 ;;
+    --no-clouds) clouds=(--no-clouds); shift ;;
+    *) echo "main-job.sh: unknown option $1" >&2; exit 2 ;;
+  esac
+done
+
 "$root/deploy/install-deps.sh"
 "$root/deploy/build.sh" "$root/build"
-ribtool=$root/build/client/ribtool/ribtool
+bin=$root/build
 out=$root/out
-mkdir -p "$out/binary" "$out/frames"
-for scene in "$root"/scenes/corpus/*.rib; do
-  name=$(basename "$scene" .rib)
-  "$ribtool" check "$scene"
-  "$ribtool" cat --binary --gzip -o "$out/binary/$name.rib.gz" "$scene"
-  "$ribtool" cat -o "$out/binary/$name.roundtrip.rib" "$out/binary/$name.rib.gz"
-done
-"$ribtool" frames "$root/scenes/corpus/multi_frame.rib"
-"$ribtool" split "$root/scenes/corpus/multi_frame.rib" -o "$out/frames"
-ribrender=$root/build/renderer/ribrender/ribrender
-mkdir -p "$out/images"
-for scene in "$root"/scenes/corpus/exporter_style.rib "$root"/scenes/corpus/multi_frame.rib; do
-  "$ribrender" --progress -o "$out/images" "$scene"
-done
-echo "main job: done; results in $out"
+mkdir -p "$out/thesis"
+
+# The scene: city.rib (static, read by every frame) and thesis.rib (the animation).
+"$bin/scenes/thesis/thesis-scene" -o "$out/thesis" --frames "$frames" --sky "$sky" "${clouds[@]}"
+
+# The farm renders the frames and appends each to the video as soon as the frames before it
+# are done; the AVI is assembled from the same frames afterwards.
+start=$(date +%s%N)
+"$bin/client/ribfarm/ribfarm" run "$out/thesis/thesis.rib" --workers "$workers" -o "$out/thesis.mp4"
+end=$(date +%s%N)
+"$bin/client/ribfarm/ribfarm" encode "$out"/thesis_frames/thesis.*.tif -o "$out/thesis.avi"
+awk -v ns=$((end - start)) -v n="$frames" -v w="$workers" \
+  'BEGIN { printf "main job: %d frames in %.1f s (%.2f s a frame) on %d local workers\n", n, ns / 1e9, ns / 1e9 / n, w }'
+echo "main job: done; $out/thesis.mp4 and $out/thesis.avi, frames in $out/thesis_frames"
