@@ -34,6 +34,7 @@ find_package(cppzmq CONFIG REQUIRED)
 find_package(SQLite3 REQUIRED)
 find_package(zstd CONFIG REQUIRED)
 pkg_check_modules(SODIUM REQUIRED IMPORTED_TARGET libsodium)
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 
 add_subdirectory(renderer)
 add_subdirectory(proto)

@@ -5,12 +5,13 @@ add_library(ribfarm_server STATIC
   FrameAssembler.cpp
   FrameOutputs.cpp
   JobIntake.cpp
+  Metrics.cpp
   RawRibListener.cpp
   Scheduler.cpp
   StateStore.cpp
 )
 target_include_directories(ribfarm_server PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(ribfarm_server PUBLIC ribfarm_proto ribfarm_render SQLite::SQLite3)
+target_link_libraries(ribfarm_server PUBLIC ribfarm_proto ribfarm_render SQLite::SQLite3 PRIVATE PkgConfig::HTTPLIB)
 ribfarm_warnings(ribfarm_server)
 
 add_executable(ribfarm-coordinator main.cpp)

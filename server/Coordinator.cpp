@@ -70,6 +70,8 @@ Coordinator::Coordinator(CoordinatorSettings settings)
   router_.bind(settings_.endpoint);
   if (settings_.ribPort >= 0)
     ribPort_ = std::make_unique<RawRibListener>(settings_.ribHost, settings_.ribPort, settings_.maxStreamBytes);
+  if (settings_.metricsPort >= 0)
+    metrics_ = std::make_unique<MetricsServer>(settings_.metricsHost, settings_.metricsPort, counters_);
   restore();
 }
 
@@ -162,6 +164,9 @@ void Coordinator::run(const std::atomic<bool>& stop) {
     takeStreams();
     dispatch();
     heartbeat();
+    counters_.pendingTasks = scheduler_.pendingTasks();
+    counters_.runningTasks = scheduler_.runningTasks();
+    counters_.workers = workers_.size();
     store_->commit();
   }
 }
@@ -231,6 +236,7 @@ void Coordinator::loseWorker(const std::string& peer, const std::string& why) {
   const std::string name = workerName(peer);
   for (const Scheduler::Lost& lost : scheduler_.removeWorker(peer)) {
     const std::string error = name + " " + why;
+    ++counters_.tasksFailed;
     store_->finishAttempt(lost.lease.leaseId, "lost", error);
     auto t = tasks_.find(lost.lease.task);
     if (t == tasks_.end()) continue;
@@ -253,6 +259,7 @@ void Coordinator::heartbeat() {
     reply(peer, std::move(beat));
   }
   for (const std::string& peer : silent) {
+    ++counters_.workersLost;
     log(workerName(peer) + " lost: no heartbeat for " + std::to_string(farm::kHeartbeatLiveness) + " s");
     loseWorker(peer, "stopped answering (no heartbeat for " + std::to_string(farm::kHeartbeatLiveness) + " s)");
   }
@@ -284,6 +291,7 @@ void Coordinator::dispatch() {
         job->record.state = "running";
         store_->updateJob(job->record);
       }
+      ++counters_.tasksDispatched;
       reply(peer, std::move(e));
     }
   }
@@ -294,8 +302,13 @@ void Coordinator::blobs(const std::string& peer, const v1::BlobRequest& r) {
     v1::Envelope e;
     v1::BlobReply* b = e.mutable_blob_reply();
     b->set_hash(hash);
-    if (auto data = blobs_->get(hash)) b->set_data(std::move(*data));
-    else b->set_missing(true);
+    if (auto data = blobs_->get(hash)) {
+      ++counters_.blobsServed;
+      counters_.blobBytesShipped += data->size();
+      b->set_data(std::move(*data));
+    } else {
+      b->set_missing(true);
+    }
     reply(peer, std::move(e));
   }
 }
@@ -320,6 +333,7 @@ void Coordinator::result(const std::string& peer, const v1::TaskResult& r) {
   verdict->set_reason(v.reason);
   reply(peer, std::move(answer));
   if (v.kind == Verdict::Rejected) {
+    ++counters_.resultsRejected;
     log("rejected a result from " + workerName(peer) + " for task " + std::to_string(r.task_id()) + ": " + v.reason);
     return;
   }
@@ -329,6 +343,7 @@ void Coordinator::result(const std::string& peer, const v1::TaskResult& r) {
   if (!job) return;
   FrameState& frame = job->frames[task.record.frame];
   if (v.kind == Verdict::Accepted) {
+    ++counters_.tasksDone;
     if (w) ++w->done;
     if (job->record.noop) {
       task.record.state = "done";
@@ -356,6 +371,7 @@ void Coordinator::result(const std::string& peer, const v1::TaskResult& r) {
     return;
   }
   if (w) ++w->failed;
+  ++counters_.tasksFailed;
   const std::string attemptError = workerName(peer) + ": " + error;
   store_->finishAttempt(r.lease_id(), "failed", error);
   task.errors.push_back(attemptError);
@@ -503,6 +519,7 @@ v1::Reply Coordinator::acceptJob(const v1::JobSubmit& submitted) {
   record.error = intake.error;
   record.state = intake.error.empty() ? "queued" : "failed";
   record.id = store_->addJob(record);
+  ++counters_.jobsSubmitted;
   JobState& job = jobs_[record.id];
   job.record = record;
   answer.set_job_id(record.id);

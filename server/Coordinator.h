@@ -15,6 +15,7 @@
 
 #include "BlobStore.h"
 #include "FrameScene.h"
+#include "Metrics.h"
 #include "RawRibListener.h"
 #include "Scheduler.h"
 #include "StateStore.h"
@@ -32,6 +33,9 @@ struct CoordinatorSettings {
   std::string ribHost = "127.0.0.1";
   std::string streamOutDir = ".";
   size_t maxStreamBytes = size_t(1) << 30;
+  // Prometheus metrics over HTTP (off when < 0; 0: a port the system picks).
+  int metricsPort = -1;
+  std::string metricsHost = "127.0.0.1";
 };
 
 class Coordinator {
@@ -47,6 +51,7 @@ class Coordinator {
   std::string endpoint() const;
   // The raw RIB port as bound; 0 when off.
   int ribPort() const { return ribPort_ ? ribPort_->port() : 0; }
+  int metricsPort() const { return metrics_ ? metrics_->port() : 0; }
 
  private:
   using Clock = std::chrono::steady_clock;
@@ -110,6 +115,8 @@ class Coordinator {
   std::map<JobId, JobState> jobs_;
   std::map<TaskId, TaskState> tasks_;
   Clock::time_point lastHeartbeat_ = Clock::now();
+  FarmCounters counters_;
+  std::unique_ptr<MetricsServer> metrics_;  // after counters_, which it reads
 };
 
 }  // namespace ribfarm::server

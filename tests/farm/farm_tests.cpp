@@ -1,6 +1,7 @@
 // The farm end to end with real processes on ipc: frames from workers are the frames
 // ribrender makes, whatever happens to the workers and the coordinator on the way.
 #include <gtest/gtest.h>
+#include <httplib.h>
 #include <signal.h>
 #include <sys/stat.h>
 
@@ -137,6 +138,43 @@ TEST(Farm, RunRendersOnALocalFarmAndExits) {
   const std::string bad = scratch.writeFile("bad.rib", "FrameBegin 1\nWorldBegin\nSphere 1 -1 [ 1 360\nWorldEnd\nFrameEnd\n");
   EXPECT_EQ(runProgram({RIBFARM_BIN, "run", bad, "-o", scratch.dir() + "/bad"}, output), 1);
   EXPECT_NE(output.find("bad.rib:3: Sphere: "), std::string::npos) << output;
+}
+
+TEST(Farm, SharedArchiveCrossesTheWireOncePerWorkerAndMetricsSayIt) {
+  FarmHarness farm;
+  farm.startCoordinator({"--metrics-port", "0"});
+  farm.startWorker();
+  std::string port;
+  ASSERT_TRUE(FarmHarness::waitFor(
+      [&] {
+        std::string log = farm.coordinatorLog();
+        auto at = log.find("metrics on http://127.0.0.1:");
+        if (at == std::string::npos) return false;
+        port = log.substr(at + 28, log.find('/', at + 28) - at - 28);
+        return true;
+      },
+      30s));
+  farm.writeFile("props/city.rib", "AttributeBegin\nTranslate 0 0.5 0\nSphere 0.5 -0.5 0.5 360\nAttributeEnd\n");
+  std::string rib = "Option \"searchpath\" \"archive\" [\"props:&\"]\nFormat 48 32 1\n";
+  for (int f = 1; f <= 4; ++f)
+    rib += "FrameBegin " + std::to_string(f) + "\nDisplay \"city." + std::to_string(f) +
+           ".tif\" \"file\" \"rgb\"\nTranslate 0 0 " + std::to_string(3 + f) +
+           "\nWorldBegin\nSurface \"matte\"\nReadArchive \"city.rib\"\nWorldEnd\nFrameEnd\n";
+  const std::string path = farm.writeFile("city_anim.rib", rib);
+  auto status = farm.waitJob(farm.submit(path, farm.dir() + "/out"), 60s);
+  ASSERT_TRUE(status);
+  ASSERT_EQ(status->state(), "done") << framesText(*status);
+  expectFramesMatchRibrender(path, farm.dir() + "/out", farm.dir() + "/ref", 4);
+
+  httplib::Client http("127.0.0.1", std::stoi(port));
+  auto response = http.Get("/metrics");
+  ASSERT_TRUE(response);
+  EXPECT_EQ(response->status, 200);
+  // Four frame RIBs and the archive once: the worker's cache had it for frames 2 to 4.
+  EXPECT_NE(response->body.find("ribfarm_blobs_served_total 5\n"), std::string::npos) << response->body;
+  EXPECT_NE(response->body.find("ribfarm_tasks_done_total 4\n"), std::string::npos) << response->body;
+  EXPECT_NE(response->body.find("ribfarm_workers 1\n"), std::string::npos) << response->body;
+  EXPECT_NE(response->body.find("ribfarm_results_rejected_total 0\n"), std::string::npos) << response->body;
 }
 
 TEST(Farm, WorkerKilledMidTaskFramesStillComplete) {

@@ -1,0 +1,38 @@
+#pragma once
+// The coordinator's Prometheus metrics: counters its loop keeps (atomics, so the HTTP
+// thread reads them without a lock) and a cpp-httplib server answering GET /metrics with
+// them in the Prometheus text format.
+#include <atomic>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <thread>
+
+namespace httplib {
+class Server;
+}
+
+namespace ribfarm::server {
+
+struct FarmCounters {
+  std::atomic<uint64_t> pendingTasks{0}, runningTasks{0}, workers{0};  // gauges
+  std::atomic<uint64_t> jobsSubmitted{0}, tasksDispatched{0}, tasksDone{0}, tasksFailed{0};
+  std::atomic<uint64_t> resultsRejected{0}, workersLost{0}, blobsServed{0}, blobBytesShipped{0};
+};
+
+std::string prometheusText(const FarmCounters& c);
+
+class MetricsServer {
+ public:
+  // Serves on host:port (0: a port the system picks). Throws std::runtime_error.
+  MetricsServer(const std::string& host, int port, const FarmCounters& counters);
+  ~MetricsServer();
+  int port() const { return port_; }
+
+ private:
+  std::unique_ptr<httplib::Server> server_;
+  int port_ = 0;
+  std::thread thread_;
+};
+
+}  // namespace ribfarm::server
