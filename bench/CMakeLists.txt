@@ -42,3 +42,8 @@ ribfarm_warnings(bench_farm_dispatch)
 add_executable(bench_shading_cost shading_cost.cpp)
 target_link_libraries(bench_shading_cost PRIVATE ribfarm_render CLI11::CLI11)
 ribfarm_warnings(bench_shading_cost)
+
+# The farm: parallel efficiency of 1 vs 2 workers, and time from a worker's death to its rerun.
+add_executable(bench_farm_scaling farm_scaling.cpp)
+target_link_libraries(bench_farm_scaling PRIVATE ribfarm_client CLI11::CLI11)
+ribfarm_warnings(bench_farm_scaling)

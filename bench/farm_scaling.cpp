@@ -1,0 +1,158 @@
+// The farm's parallel efficiency and recovery, on local farms of real processes:
+//  - a multi-frame job and a single-frame job (cut into buckets) on 1 worker, then on 2,
+//    each worker rendering with one thread: efficiency = T1 / (2 T2), goal >= 0.9 on 2 cores;
+//  - time from a worker's death (SIGKILL mid-task) to its task running on another worker,
+//    goal <= 5 s (OpenCue's default marks a host down after 300 s).
+//   bench_farm_scaling [--frames N] [--size WxH] [--samples N]
+#include <CLI/CLI.hpp>
+#include <signal.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <set>
+#include <sstream>
+#include <thread>
+
+#include "FarmClient.h"
+#include "LocalFarm.h"
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+using ribfarm::client::FarmClient;
+
+namespace {
+
+std::string sceneRib(int frames, int width, int height, int samples) {
+  std::ostringstream rib;
+  rib << "Format " << width << " " << height << " 1\nPixelSamples " << samples << " " << samples
+      << "\nProjection \"perspective\" \"fov\" 40\n";
+  for (int f = 1; f <= frames; ++f) {
+    rib << "FrameBegin " << f << "\nDisplay \"scaling." << f << ".tif\" \"file\" \"rgba\"\nTranslate 0 -0.5 " << 6 + 0.2 * f
+        << "\nWorldBegin\nLightSource \"distantlight\" 1\nLightSource \"ambientlight\" 2 \"intensity\" 0.2\n"
+        << "Surface \"plastic\"\nPolygon \"P\" [-4 0 -4 4 0 -4 4 0 4 -4 0 4]\n";
+    for (int s = 0; s < 12; ++s)
+      rib << "AttributeBegin\nTranslate " << -2.75 + 0.5 * s << " " << 0.4 + 0.1 * ((s + f) % 4) << " " << s % 3
+          << "\nSphere 0.3 -0.3 0.3 360\nAttributeEnd\n";
+    rib << "WorldEnd\nFrameEnd\n";
+  }
+  return rib.str();
+}
+
+ribfarm::v1::JobSubmit job(const std::string& rib, const std::string& out) {
+  ribfarm::v1::JobSubmit j;
+  j.set_name("scaling");
+  j.set_rib(rib);
+  j.set_out_dir(out);
+  return j;
+}
+
+void waitWorkers(FarmClient& client, int n) {
+  while (true) {
+    auto list = client.workers();
+    if (list && list->workers_size() == n) return;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+}
+
+bool waitDone(FarmClient& client, uint64_t id) {
+  while (true) {
+    auto list = client.jobs(id);
+    if (list && list->jobs_size()) {
+      const std::string& s = list->jobs(0).state();
+      if (s == "done") return true;
+      if (s == "failed" || s == "cancelled") return false;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+}
+
+// Seconds a job takes on a fresh local farm of `workers` one-thread workers.
+double timeJob(const std::string& rib, int workers, const std::string& out) {
+  ribfarm::client::LocalFarm farm(workers, 1, false);
+  FarmClient client(farm.endpoint(), std::chrono::seconds(60));
+  waitWorkers(client, workers);
+  auto start = Clock::now();
+  auto reply = client.submit(job(rib, out));
+  if (!reply || !reply->error().empty() || !waitDone(client, reply->job_id())) return -1;
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+// Seconds from SIGKILL of the worker holding a task to that task leased to the other worker.
+double timeRecovery(const std::string& rib, const std::string& out) {
+  ribfarm::client::LocalFarm farm(2, 1, false);
+  FarmClient client(farm.endpoint(), std::chrono::seconds(60));
+  waitWorkers(client, 2);
+  auto reply = client.submit(job(rib, out));
+  if (!reply || !reply->error().empty()) return -1;
+  // The first worker in the list holding a task is the victim; its pid is in its name.
+  uint64_t task = 0;
+  std::string victim;
+  while (!task) {
+    auto list = client.workers();
+    if (list)
+      for (const auto& w : list->workers())
+        if (w.task_ids_size()) {
+          task = w.task_ids(0);
+          victim = w.id();
+          break;
+        }
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  auto list = client.workers();
+  pid_t pid = 0;
+  for (const auto& w : list->workers())
+    if (w.id() == victim) {
+      // LocalFarm names its workers local-I, in the order of farm.workers().
+      pid = farm.workers()[size_t(std::stoi(w.host().substr(6)))];
+    }
+  kill(pid, SIGKILL);
+  auto killed = Clock::now();
+  while (true) {
+    auto now = client.workers();
+    if (now)
+      for (const auto& w : now->workers())
+        if (w.id() != victim)
+          for (uint64_t t : w.task_ids())
+            if (t == task) return std::chrono::duration<double>(Clock::now() - killed).count();
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"bench_farm_scaling: parallel efficiency of 1 vs 2 workers, and recovery from a worker's death"};
+  int frames = 8, samples = 4;
+  std::string size = "240x180";
+  app.add_option("--frames", frames, "frames of the multi-frame job")->check(CLI::PositiveNumber)->capture_default_str();
+  app.add_option("--size", size, "frame size WxH")->capture_default_str();
+  app.add_option("--samples", samples, "pixel samples per axis")->check(CLI::PositiveNumber)->capture_default_str();
+  CLI11_PARSE(app, argc, argv);
+  int width = 0, height = 0;
+  if (std::sscanf(size.c_str(), "%dx%d", &width, &height) != 2 || width < 1 || height < 1) {
+    std::fprintf(stderr, "bench_farm_scaling: --size \"%s\" is not WxH\n", size.c_str());
+    return 2;
+  }
+  const std::string dir = "/tmp/ribfarm-bench-scaling-" + std::to_string(getpid());
+  fs::create_directories(dir);
+  std::printf("cores: %u (the efficiency goal assumes 2 otherwise idle cores)\n", std::thread::hardware_concurrency());
+
+  const std::string animation = sceneRib(frames, width, height, samples);
+  const std::string still = sceneRib(1, width * 2, height * 2, samples);
+  for (const auto& [name, rib] : {std::pair{"multi-frame", animation}, std::pair{"single-frame bucketed", still}}) {
+    double t1 = timeJob(rib, 1, dir + "/one");
+    double t2 = timeJob(rib, 2, dir + "/two");
+    if (t1 < 0 || t2 < 0) {
+      std::fprintf(stderr, "bench_farm_scaling: the %s job failed\n", name);
+      return 1;
+    }
+    std::printf("%s job: 1 worker %.2f s, 2 workers %.2f s, efficiency %.2f (goal >= 0.9)\n", name, t1, t2,
+                t1 / (2 * t2));
+  }
+  double recovery = timeRecovery(sceneRib(4, width, height, samples * 2), dir + "/recovery");
+  std::printf("worker death to its task running elsewhere: %.2f s (goal <= 5 s; heartbeat 1 s, lost after 3)\n", recovery);
+  fs::remove_all(dir);
+  return 0;
+}
