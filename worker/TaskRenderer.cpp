@@ -37,8 +37,10 @@ v1::TaskResult renderTask(const v1::TaskOffer& offer, const std::string& sandbox
   std::string errors, warnings;
   auto sink = [&](const rib::Diagnostic& d) {
     std::string line = d.format();
-    // Diagnostics name the sandbox's frame file by the job's frame instead.
+    // Diagnostics name files as the job knows them: the frame by its number, archives by
+    // their paths in the job, not in this worker's sandbox.
     if (line.rfind(framePath, 0) == 0) line = "frame " + std::to_string(offer.frame()) + line.substr(framePath.size());
+    else if (line.rfind(sandbox + "/", 0) == 0) line.erase(0, sandbox.size() + 1);
     (d.severity >= rib::Severity::Error ? errors : warnings) += line + "\n";
   };
   render::RenderSettings settings;
