@@ -1,9 +1,12 @@
 // Image error against render time for PixelSamples 1x1 .. 8x8 on a scene that needs every
 // kind of sampling ribrender does: depth of field, motion blur and an area light (soft
 // shadows), beside a point-sampled distant light. The reference is the same scene at 16x16.
-// Prints a table and writes sampling-error.csv and sampling-error.png into the output folder.
+// Prints a table and writes sampling-error.csv, sampling-error.png and the reference picture
+// sampling-reference.png into the output folder.
 //   bench_sampling_error [-o DIR] [--width 240] [--height 160] [--threads N]
 #include <CLI/CLI.hpp>
+#include <OpenImageIO/imagebuf.h>
+#include <OpenImageIO/imagebufalgo.h>
 
 #include <chrono>
 #include <cmath>
@@ -127,6 +130,12 @@ int main(int argc, char** argv) {
   Result reference = renderScene(scene(width, height, 16), threads);
   if (reference.image.rgba.empty()) return 1;
   std::printf("reference 16x16: %.2f s, %.2f Mrays\n", reference.seconds, reference.rays / 1e6);
+  {  // the reference picture, for the report
+    const auto& im = reference.image;
+    OIIO::ImageBuf linear(OIIO::ImageSpec(im.width, im.height, 4, OIIO::TypeDesc::FLOAT), const_cast<float*>(im.rgba.data()));
+    OIIO::ImageBuf srgb = OIIO::ImageBufAlgo::colorconvert(linear, "linear", "sRGB");
+    srgb.write(out + "/sampling-reference.png", OIIO::TypeDesc::UINT8);
+  }
   std::printf("%-8s %10s %12s %12s %14s\n", "samples", "seconds", "Mrays", "RMSE", "RMSE*sqrt(t)");
   std::ofstream csv(out + "/sampling-error.csv");
   csv << "pixel_samples,samples_per_pixel,seconds,rays,rmse_linear_rgb\n";

@@ -92,7 +92,7 @@ std::optional<RenderedImage> renderFrame(const state::FrameScene& frame, const R
           float ry = float(py) + (float(k / xs) + sample1D(seed, kPixelY)) / float(ys);
           // Lens and time samples only when the scene has depth of field or moves.
           // Each stratified over the pixel's samples (a Latin hypercube with the pixel grid).
-          const uint64_t pixelSeed = SampleKey{frame.frameNumber, px, py, ~0u}.seed();
+          const uint64_t pixelSeed = lens || moving ? SampleKey{frame.frameNumber, px, py, ~0u}.seed() : 0;
           const uint32_t n = uint32_t(perPixel);
           float time = moving ? stratified1D(pixelSeed, seed, uint32_t(k), n, kTime) : 0.f;
           Ray ray = lens ? camera->generate(rx, ry, stratified1D(pixelSeed, seed, uint32_t(k), n, kLensU),
