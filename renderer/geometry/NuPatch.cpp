@@ -11,13 +11,13 @@
 namespace ribfarm::render {
 namespace {
 
-// Grid steps per knot span in each direction.
-constexpr int kStepsPerSpan = 16;
-constexpr int kMaxGrid = 257;
+// Grid vertices along each direction at most.
+constexpr int kMaxGrid = 1025;
 
 }  // namespace
 
-std::unique_ptr<Shape> makeNuPatch(const rib::Request& r, const state::Attributes& attributes, const rib::DiagnosticSink& sink) {
+std::unique_ptr<Shape> makeNuPatch(const rib::Request& r, const state::Attributes& attributes, const rib::DiagnosticSink& sink,
+                                   const Tessellation& tessellation) {
   auto fail = [&](std::string why) -> std::unique_ptr<Shape> {
     rib::report(sink, r, rib::ErrorCode::Consistency, rib::Severity::Error, std::move(why) + "; primitive skipped");
     return nullptr;
@@ -43,8 +43,11 @@ std::unique_ptr<Shape> makeNuPatch(const rib::Request& r, const state::Attribute
   const double u0 = std::max<double>(r.f(3), uknot[size_t(uorder - 1)]), u1 = std::min<double>(r.f(4), uknot[size_t(nu)]);
   const double v0 = std::max<double>(r.f(8), vknot[size_t(vorder - 1)]), v1 = std::min<double>(r.f(9), vknot[size_t(nv)]);
   if (!(u1 > u0) || !(v1 > v0)) return fail("the parameter range is empty");
-  const int gridU = std::min(kMaxGrid, (nu - uorder + 1) * kStepsPerSpan + 1);
-  const int gridV = std::min(kMaxGrid, (nv - vorder + 1) * kStepsPerSpan + 1);
+  // Grid steps per knot span, from the patch's size on the image.
+  const int spansU = nu - uorder + 1, spansV = nv - vorder + 1;
+  const int steps = tessellation.segments(controlPositions(*points), std::max(spansU, spansV));
+  const int gridU = std::min(kMaxGrid, spansU * steps + 1);
+  const int gridV = std::min(kMaxGrid, spansV * steps + 1);
 
   auto evaluate = [&](double u, double v) {
     auto bu = nurbsBasis(uknot.data(), nu, uorder, u), bv = nurbsBasis(vknot.data(), nv, vorder, v);

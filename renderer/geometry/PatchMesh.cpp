@@ -52,7 +52,7 @@ std::optional<Axis> makeAxis(int n, bool cubic, bool periodic, int step) {
 }  // namespace
 
 std::unique_ptr<Shape> makePatchMesh(const rib::Request& r, const state::Attributes& attributes,
-                                     const rib::DiagnosticSink& sink) {
+                                     const rib::DiagnosticSink& sink, const Tessellation& tessellation) {
   auto fail = [&](std::string why) -> std::unique_ptr<Shape> {
     rib::report(sink, r, rib::ErrorCode::Consistency, rib::Severity::Error, std::move(why) + "; primitive skipped");
     return nullptr;
@@ -78,7 +78,8 @@ std::unique_ptr<Shape> makePatchMesh(const rib::Request& r, const state::Attribu
   const int pc = points->components;
   const rib::FloatArray& cp = *points->values;
 
-  const int T = kPatchTessellation;
+  // Grid segments along each edge of every patch, from the mesh's size on the image.
+  const int T = tessellation.segments(controlPositions(*points), std::max(ua->patches, va->patches));
   const int gridU = ua->patches * T + 1, gridV = va->patches * T + 1;
   rib::FloatArray outP, outN;
   outP.reserve(size_t(gridU) * size_t(gridV) * 3);

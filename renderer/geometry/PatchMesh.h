@@ -7,8 +7,4 @@
 
 namespace ribfarm::render {
 
-// Grid vertices along each edge of one patch: fine enough that a patch of a few hundred
-// pixels shows no facets.
-inline constexpr int kPatchTessellation = 16;
-
 }  // namespace ribfarm::render

@@ -24,6 +24,7 @@
 #include "MotionSteps.h"
 #include "Request.h"
 #include "SurfaceHit.h"
+#include "Tessellation.h"
 #include "Transform.h"
 
 namespace ribfarm::render {
@@ -49,9 +50,9 @@ class Shape {
 
 // The shape for a primitive request, or nullptr after reporting (through `sink`, naming the
 // request) why it cannot be rendered. `attributes` gives the colour and opacity defaults
-// and the basis for patches.
+// and the basis for patches; `tessellation` how finely curved surfaces are cut.
 std::unique_ptr<Shape> makeShape(const rib::Request& request, const state::Attributes& attributes,
-                                 const rib::DiagnosticSink& sink);
+                                 const rib::DiagnosticSink& sink, const Tessellation& tessellation = {});
 
 // The families, each in its own files.
 std::unique_ptr<Shape> makeQuadric(const rib::Request& request, const state::Attributes& attributes,
@@ -59,13 +60,13 @@ std::unique_ptr<Shape> makeQuadric(const rib::Request& request, const state::Att
 std::unique_ptr<Shape> makePolygonMesh(const rib::Request& request, const state::Attributes& attributes,
                                        const rib::DiagnosticSink& sink);
 std::unique_ptr<Shape> makePatchMesh(const rib::Request& request, const state::Attributes& attributes,
-                                     const rib::DiagnosticSink& sink);
+                                     const rib::DiagnosticSink& sink, const Tessellation& tessellation);
 std::unique_ptr<Shape> makeSubdivisionMesh(const rib::Request& request, const state::Attributes& attributes,
                                            const rib::DiagnosticSink& sink);
 std::unique_ptr<Shape> makeCurves(const rib::Request& request, const state::Attributes& attributes,
                                   const rib::DiagnosticSink& sink);
 std::unique_ptr<Shape> makeNuPatch(const rib::Request& request, const state::Attributes& attributes,
-                                   const rib::DiagnosticSink& sink);
+                                   const rib::DiagnosticSink& sink, const Tessellation& tessellation);
 std::unique_ptr<Shape> makePoints(const rib::Request& request, const state::Attributes& attributes,
                                   const rib::DiagnosticSink& sink);
 

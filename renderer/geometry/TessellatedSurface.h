@@ -64,6 +64,17 @@ inline std::optional<ControlPoints> controlPoints(const rib::Request& r, size_t 
   return c;
 }
 
+// The control points as positions (divided by w), for judging a surface's size.
+inline std::vector<Vec3f> controlPositions(const ControlPoints& c) {
+  std::vector<Vec3f> out;
+  const rib::FloatArray& v = *c.values;
+  for (size_t i = 0; i + size_t(c.components) <= v.size(); i += size_t(c.components)) {
+    float w = c.components == 4 && v[i + 3] != 0 ? v[i + 3] : 1.f;
+    out.push_back(Vec3f{v[i], v[i + 1], v[i + 2]} / w);
+  }
+  return out;
+}
+
 // The PointsPolygons of quads over a gridU x gridV grid of vertices (u varying fastest).
 inline rib::Request gridMesh(int gridU, int gridV, const rib::SourceLocation& where) {
   rib::Request out;

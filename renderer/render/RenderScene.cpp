@@ -1,5 +1,7 @@
 #include "RenderScene.h"
 
+#include <limits>
+
 namespace ribfarm::render {
 namespace {
 
@@ -54,14 +56,15 @@ SceneInstance::Placement SceneInstance::at(float time) const {
 
 unsigned RenderScene::attach(RTCDevice device, RTCScene scene, Shape& shape, const rib::Request& request,
                              const state::DeformationSamples& deformation, const state::Attributes& a,
-                             const state::Matrix4& toScene, const rib::DiagnosticSink& sink) {
+                             const state::Matrix4& toScene, const Tessellation& tessellation,
+                             const rib::DiagnosticSink& sink) {
   if (deformation.requests.size() < 2 || !(shutterClose_ > shutterOpen_)) return shape.attach(device, scene, toScene);
   std::string why;
   std::vector<std::unique_ptr<Shape>> later;
   std::vector<const Shape*> samples{&shape};
   if (!shape.canDeform()) why = "deformation motion blur is not supported for " + std::string(request.name());
   for (size_t k = 1; why.empty() && k < deformation.requests.size(); ++k) {
-    later.push_back(makeShape(deformation.requests[k], a, sink));
+    later.push_back(makeShape(deformation.requests[k], a, sink, tessellation));
     if (!later.back() || !shape.sameTopology(*later.back()))
       why = "the motion samples differ in topology";
     samples.push_back(later.back().get());
@@ -105,7 +108,7 @@ unsigned RenderScene::placeInstance(RTCDevice device, RTCScene scene, const stat
 
 void RenderScene::placeCached(RTCDevice device, std::span<const state::Primitive* const> group,
                               const state::Matrix4& worldToCamera, const rib::DiagnosticSink& sink) {
-  std::shared_ptr<const CachedGeometry> g = StaticGeometryCache::process().get(device, group, sink);
+  std::shared_ptr<const CachedGeometry> g = StaticGeometryCache::process().get(device, group, tessellation_, sink);
   auto placed = std::make_unique<SceneInstance>();
   unsigned id = placeInstance(device, g->scene, state::TransformSamples{}, *placed);
   for (unsigned geom = 0; geom < g->shapes.size(); ++geom) {
@@ -128,14 +131,15 @@ RenderScene::Definition& RenderScene::definition(RTCDevice device, const state::
   const auto& prims = instance.object->primitives;
   for (size_t k = 0; k < prims.size(); ++k) {
     const state::Attributes& a = *instance.primitiveAttributes[k];
-    auto shape = makeShape(prims[k].request, a, sink);
+    const Tessellation tessellation = tessellation_.placed(prims[k].objectToObjectSpace.first() * instance.objectToWorld.first());
+    auto shape = makeShape(prims[k].request, a, sink, tessellation);
     if (!shape) continue;
     if (prims[k].objectToObjectSpace.moving() && shutterClose_ > shutterOpen_)
       rib::report(sink, prims[k].request, rib::ErrorCode::Unimplement, rib::Severity::Warning,
                   "a moving transform inside ObjectBegin is not blurred (Embree allows one instance level); "
                   "its first sample is rendered");
     unsigned id = attach(device, d.scene, *shape, prims[k].request, prims[k].deformation, a,
-                         prims[k].objectToObjectSpace.first(), sink);
+                         prims[k].objectToObjectSpace.first(), tessellation, sink);
     if (id == RTC_INVALID_GEOMETRY_ID) continue;
     store(d.shapes, id, std::move(shape));
     store(d.primitive, id, k);
@@ -145,7 +149,11 @@ RenderScene::Definition& RenderScene::definition(RTCDevice device, const state::
 }
 
 RenderScene::RenderScene(RTCDevice device, const state::FrameScene& frame, const rib::DiagnosticSink& sink)
-    : shutterOpen_(frame.options.shutterOpen), shutterClose_(frame.options.shutterClose) {
+    : shutterOpen_(frame.options.shutterOpen),
+      shutterClose_(frame.options.shutterClose),
+      tessellation_(frame.worldToCamera.first(), frame.screen.cameraToRaster(),
+                    frame.options.projection.name == "perspective" ? frame.options.nearClip
+                                                                   : -std::numeric_limits<float>::infinity()) {
   scene_ = rtcNewScene(device);
   shading_ = std::make_unique<shading::FrameShading>(frame, sink);
   const state::Matrix4& worldToCamera = frame.worldToCamera.first();
@@ -164,11 +172,13 @@ RenderScene::RenderScene(RTCDevice device, const state::FrameScene& frame, const
       continue;
     }
     placeArchived();
-    auto shape = makeShape(p.request, *p.attributes, sink);
+    const Tessellation tessellation = tessellation_.placed(p.objectToWorld.first());
+    auto shape = makeShape(p.request, *p.attributes, sink, tessellation);
     if (!shape) continue;
     const state::Matrix4 objectToCamera = p.objectToWorld.first() * worldToCamera;
     if (!(shutterOpen && p.objectToWorld.moving())) {
-      unsigned id = attach(device, scene_, *shape, p.request, p.deformation, *p.attributes, p.objectToWorld.first(), sink);
+      unsigned id = attach(device, scene_, *shape, p.request, p.deformation, *p.attributes, p.objectToWorld.first(),
+                           tessellation, sink);
       if (id == RTC_INVALID_GEOMETRY_ID) continue;
       store(objects_, id, bind(shape.get(), p.request, *p.attributes, objectToCamera, sink));
       shapes_.push_back(std::move(shape));
@@ -177,7 +187,8 @@ RenderScene::RenderScene(RTCDevice device, const state::FrameScene& frame, const
     // A moving transform: the primitive in its own space, placed by an instance with motion.
     Definition d;
     d.scene = rtcNewScene(device);
-    unsigned geomID = attach(device, d.scene, *shape, p.request, p.deformation, *p.attributes, state::Matrix4(), sink);
+    unsigned geomID =
+        attach(device, d.scene, *shape, p.request, p.deformation, *p.attributes, state::Matrix4(), tessellation, sink);
     rtcCommitScene(d.scene);
     auto placed = std::make_unique<SceneInstance>();
     unsigned id = geomID == RTC_INVALID_GEOMETRY_ID ? geomID : placeInstance(device, d.scene, p.objectToWorld, *placed);

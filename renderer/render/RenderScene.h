@@ -77,7 +77,7 @@ class RenderScene {
   // open); returns the Embree geometry id or RTC_INVALID_GEOMETRY_ID.
   unsigned attach(RTCDevice device, RTCScene scene, Shape& shape, const rib::Request& request,
                   const state::DeformationSamples& deformation, const state::Attributes& a,
-                  const state::Matrix4& toScene, const rib::DiagnosticSink& sink);
+                  const state::Matrix4& toScene, const Tessellation& tessellation, const rib::DiagnosticSink& sink);
   // An Embree instance of `scene` placed by `toWorld` (moving when it has several samples).
   unsigned placeInstance(RTCDevice device, RTCScene scene, const state::TransformSamples& toWorld,
                          SceneInstance& placed);
@@ -101,6 +101,7 @@ class RenderScene {
   bool anyTransparent_ = false;
   bool moving_ = false;
   float shutterOpen_ = 0, shutterClose_ = 0;
+  Tessellation tessellation_;  // the frame's camera, for curved surfaces
 };
 
 }  // namespace ribfarm::render

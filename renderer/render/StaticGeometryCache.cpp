@@ -10,7 +10,7 @@ CachedGeometry::~CachedGeometry() {
   if (scene) rtcReleaseScene(scene);
 }
 
-GeometryKey geometryKey(std::span<const state::Primitive* const> group) {
+GeometryKey geometryKey(std::span<const state::Primitive* const> group, const Tessellation& tessellation) {
   crypto_generichash_state h;
   crypto_generichash_init(&h, nullptr, 0, sizeof(GeometryKey));
   auto add = [&](const void* data, size_t size) {
@@ -25,6 +25,10 @@ GeometryKey geometryKey(std::span<const state::Primitive* const> group) {
       },
       binary);
   for (const state::Primitive* p : group) {
+    using rib::RequestId;
+    const RequestId id = p->request.id;
+    if (id == RequestId::Patch || id == RequestId::PatchMesh || id == RequestId::NuPatch)
+      add(tessellation.worldToCamera().elements().data(), 16 * sizeof(double));
     writer.request(p->request);
     writer.flush();
     add(p->objectToWorld.first().elements().data(), 16 * sizeof(double));
@@ -50,8 +54,9 @@ StaticGeometryCache& StaticGeometryCache::process() {
 
 std::shared_ptr<const CachedGeometry> StaticGeometryCache::get(RTCDevice device,
                                                                std::span<const state::Primitive* const> group,
+                                                               const Tessellation& tessellation,
                                                                const rib::DiagnosticSink& sink, bool* built) {
-  const GeometryKey key = geometryKey(group);
+  const GeometryKey key = geometryKey(group, tessellation);
   std::lock_guard lock(mutex_);  // concurrent frames wait for one build instead of each building
   for (auto it = entries_.begin(); it != entries_.end(); ++it)
     if (it->first == key) {
@@ -65,7 +70,7 @@ std::shared_ptr<const CachedGeometry> StaticGeometryCache::get(RTCDevice device,
   g->requests.reserve(group.size());  // stable addresses: the shapes point into them
   for (size_t k = 0; k < group.size(); ++k) {
     g->requests.push_back(group[k]->request);
-    auto shape = makeShape(g->requests.back(), *group[k]->attributes, sink);
+    auto shape = makeShape(g->requests.back(), *group[k]->attributes, sink, tessellation.placed(group[k]->objectToWorld.first()));
     if (!shape) continue;
     unsigned id = shape->attach(device, g->scene, group[k]->objectToWorld.first());
     if (id == RTC_INVALID_GEOMETRY_ID) continue;

@@ -32,8 +32,9 @@ struct CachedGeometry {
 
 using GeometryKey = std::array<uint64_t, 2>;
 
-// A hash of what the shapes of `group` are built from.
-GeometryKey geometryKey(std::span<const state::Primitive* const> group);
+// A hash of what the shapes of `group` are built from (the camera too when the group holds
+// curved surfaces, whose tessellation follows their size on the image).
+GeometryKey geometryKey(std::span<const state::Primitive* const> group, const Tessellation& tessellation);
 
 class StaticGeometryCache {
  public:
@@ -42,7 +43,8 @@ class StaticGeometryCache {
 
   // The entry for `group`, built (with diagnostics to `sink`) when there is none.
   std::shared_ptr<const CachedGeometry> get(RTCDevice device, std::span<const state::Primitive* const> group,
-                                            const rib::DiagnosticSink& sink, bool* built = nullptr);
+                                            const Tessellation& tessellation, const rib::DiagnosticSink& sink,
+                                            bool* built = nullptr);
 
   // Entries kept: the archives of the frames being rendered now and just before.
   static constexpr size_t kCapacity = 8;

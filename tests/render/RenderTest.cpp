@@ -235,6 +235,33 @@ TEST(Render, TrimCurvesCutNuPatches) {
   EXPECT_EQ(pixel(round, 200 + int(52 * w), 200 - int(52 * w), 3), 1.f);
 }
 
+TEST(Render, CurvedSurfacesAreTessellatedForTheirSizeOnTheImage) {
+  // The rational quarter disc's arc seen 2000 pixels to the unit (a 0.2-unit window around
+  // its 45-degree point): 16 segments a span would leave chords 2.4 pixels inside the circle;
+  // tessellation by image size keeps them within a fraction of a pixel.
+  const double w = std::sqrt(0.5);
+  std::string pw = "\"Pw\" [0 0 0 1  0 0 0 " + std::to_string(w) + "  0 0 0 1  1 0 0 1  " + std::to_string(w) + " " +
+                   std::to_string(w) + " 0 " + std::to_string(w) + "  0 1 0 1]";
+  const double x0 = w - 0.1, y1 = w + 0.1;  // the window [x0, x0 + 0.2] x [y1 - 0.2, y1]
+  auto im = renderOne("Format 400 400 1\nPixelSamples 2 2\nPixelFilter \"box\" 1 1\nProjection \"orthographic\"\n"
+                      "ScreenWindow " + std::to_string(x0) + " " + std::to_string(x0 + 0.2) + " " + std::to_string(y1 - 0.2) +
+                      " " + std::to_string(y1) + "\nWorldBegin\nTranslate 0 0 5\nSurface \"constant\"\n"
+                      "NuPatch 3 3 [0 0 0 1 1 1] 0 1 2 2 [0 0 1 1] 0 1 " + pw + "\nWorldEnd\n");
+  ASSERT_EQ(im.width, 400);
+  const double unitsPerPixel = 0.2 / 400;
+  int checked = 0;
+  for (double degrees = 40; degrees <= 50; degrees += 0.25) {
+    double a = degrees * std::numbers::pi / 180;
+    for (double r : {1 - 1.5 * unitsPerPixel, 1 + 1.5 * unitsPerPixel}) {
+      int x = int((r * std::cos(a) - x0) / unitsPerPixel), y = int((y1 - r * std::sin(a)) / unitsPerPixel);
+      if (x < 0 || y < 0 || x >= 400 || y >= 400) continue;
+      EXPECT_EQ(pixel(im, x, y, 3), r < 1 ? 1.f : 0.f) << degrees << " degrees, r " << r;
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 70);
+}
+
 TEST(Render, MatteSphereFollowsTheCosineLaw) {
   // Light along +z (from the camera toward the scene): at screen radius r on a unit sphere,
   // the normal makes cos = sqrt(1 - r^2) with the light.

@@ -1,0 +1,46 @@
+#pragma once
+// How finely curved surfaces (patches, NuPatch) are cut into triangles. With a camera, the
+// number of segments follows the surface's size on the image: its control points' bounds are
+// projected to raster space and each segment spans at most kPixelsPerSegment pixels there
+// (silhouette chords then deviate from the curve by a small fraction of a pixel); surfaces
+// reaching behind the eye get the most segments. Without a camera (tools, tests) a fixed rate.
+#include <span>
+
+#include "Transform.h"
+#include "Vector.h"
+
+namespace ribfarm::render {
+
+class Tessellation {
+ public:
+  static constexpr int kFixedSegments = 16;  // per patch or knot span, without a camera
+  static constexpr float kPixelsPerSegment = 4;
+  static constexpr int kMinSegments = 4, kMaxSegments = 64;
+
+  Tessellation() = default;
+  // worldToRaster: the frame's camera; nearZ: camera-space depth below which a point counts as
+  // at the eye.
+  Tessellation(const state::Matrix4& worldToCamera, const state::Matrix4& cameraToRaster, float nearZ)
+      : worldToCamera_(worldToCamera), cameraToRaster_(cameraToRaster), nearZ_(nearZ), camera_(true) {}
+
+  // The same camera for a primitive placed by objectToWorld.
+  Tessellation placed(const state::Matrix4& objectToWorld) const {
+    Tessellation t = *this;
+    t.objectToWorld_ = objectToWorld;
+    return t;
+  }
+
+  bool hasCamera() const { return camera_; }
+  // Segments for each of `pieces` pieces (patches, knot spans) along the longest image
+  // extent of `objectPoints`.
+  int segments(std::span<const Vec3f> objectPoints, int pieces) const;
+
+  const state::Matrix4& worldToCamera() const { return worldToCamera_; }
+
+ private:
+  state::Matrix4 worldToCamera_, cameraToRaster_, objectToWorld_;
+  float nearZ_ = 0;
+  bool camera_ = false;
+};
+
+}  // namespace ribfarm::render
