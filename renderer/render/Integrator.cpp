@@ -23,7 +23,7 @@ Vec3f rgb(const std::vector<float>& c) {
 }
 
 RTCRayHit makeRayHit(Vec3f origin, Vec3f direction, float tnear, float tfar, float time, unsigned mask) {
-  RTCRayHit rh{};
+  RTCRayHit rh;  // every field Embree reads is set (no clearing of the whole record per ray)
   rh.ray.org_x = origin.x;
   rh.ray.org_y = origin.y;
   rh.ray.org_z = origin.z;
@@ -34,6 +34,8 @@ RTCRayHit makeRayHit(Vec3f origin, Vec3f direction, float tnear, float tfar, flo
   rh.ray.tfar = tfar;
   rh.ray.time = time;
   rh.ray.mask = mask;
+  rh.ray.id = 0;
+  rh.ray.flags = 0;
   rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
   rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
   return rh;
@@ -83,8 +85,7 @@ bool SceneTracer::intersect(RTCRayHit& rh, Vec3f origin, Vec3f direction, float 
     hit.origin = transformPoint(placement.toObject, origin);
     hit.direction = transformVector(placement.toObject, direction);
   }
-  SurfaceHit& s = out.surface;
-  s = SurfaceHit{};
+  SurfaceHit& s = out.surface;  // fresh: the caller makes a Hit per surface
   object.shape->surface(hit, s, object.shading->wantVariables);
   if (instance) {
     s.P = transformPoint(placement.toWorld, s.P);
@@ -105,7 +106,7 @@ bool SceneTracer::intersect(RTCRayHit& rh, Vec3f origin, Vec3f direction, float 
 void SceneTracer::globals(const Hit& hit, Vec3f eye, float time, ShadingGlobals& g) const {
   const SurfaceHit& s = hit.surface;
   const state::Attributes& a = *hit.object->attributes;
-  g = ShadingGlobals{};
+  // Every field is set (no clearing of the whole struct per hit); Ps, L, Cl, Ol are the lights'.
   g.P = s.P;
   g.N = s.N;
   g.Ng = s.Ng;
@@ -119,6 +120,7 @@ void SceneTracer::globals(const Hit& hit, Vec3f eye, float time, ShadingGlobals&
   g.dPdv = s.dPdv;
   g.Cs = s.hasCs ? s.Cs : rgb(a.color);
   g.Os = s.hasOs ? s.Os : rgb(a.opacity);
+  g.Ci = g.Oi = {};
   g.time = time;
   g.variables = s.variables;
   // One pixel's footprint at P, in u and v.
@@ -134,9 +136,9 @@ RaySample SceneTracer::along(ShadingContext& ctx, Ray ray) {
   out.depth = kInfinity;
   Vec3f opacity;  // accumulated, per channel
   Vec3f unitDir = normalize(ray.direction);
-  Hit hit;
   ShadingGlobals g;
   for (int layer = 0; layer < kMaxLayers && ray.tnear < ray.tfar; ++layer) {
+    Hit hit;
     RTCRayHit rh = makeRayHit(ray.origin, ray.direction, ray.tnear, ray.tfar, ray.time, shading::kSeenByRays);
     bool found = intersect(rh, ray.origin, ray.direction, ray.time, hit);
     ++(ctx.rayLevel() == 0 ? counters_.cameraRays : counters_.tracedRays);
@@ -211,8 +213,8 @@ Vec3f SceneTracer::transmission(ShadingContext& ctx, Vec3f P, Vec3f dir, float d
   }
   // Some casters let light through in part: walk their hits front to back.
   Vec3f through{1, 1, 1};
-  Hit hit;
   for (int layer = 0; layer < kMaxLayers && tnear < tfar; ++layer) {
+    Hit hit;
     RTCRayHit rh = makeRayHit(P, dir, tnear, tfar, ctx.time(), shading::kOpaqueCaster | shading::kPartialCaster);
     if (!intersect(rh, P, dir, ctx.time(), hit)) break;
     tnear = hit.t + std::fmax(1e-5f * hit.t, 1e-6f);
