@@ -14,6 +14,7 @@
 #include "ImageWriter.h"
 #include "ProgressBar.h"
 #include "RequestTee.h"
+#include "Texture.h"
 #include "RibReader.h"
 #include "Validator.h"
 
@@ -74,7 +75,8 @@ int main(int argc, char** argv) {
   };
   rib::Validator validator(sink);
   ribfarm::state::GraphicsState state(onFrame, sink);
-  rib::RequestTee both({&validator, &state});
+  ribfarm::shading::TextureMaker textures(sink);
+  rib::RequestTee both({&validator, &state, &textures});
   rib::RibReader reader(both, sink);
   state.setStopCallback([&] { reader.stop(); });
   reader.readFile(input);

@@ -6,6 +6,7 @@
 
 #include "Diagnostics.h"
 #include "Request.h"
+#include "RequestHandler.h"
 #include "Vector.h"
 
 namespace ribfarm::shading {
@@ -37,5 +38,16 @@ class TextureMap {
 // The MakeTexture request: `request.s(0)` into a tiled, MIP-mapped `request.s(1)` with the
 // wrap modes and filter it names. False, after reporting why, when it cannot be made.
 bool makeTexture(const rib::Request& request, const rib::DiagnosticSink& sink);
+
+// Runs the MakeTexture requests of a stream as they arrive (beside the graphics state, which
+// only records the files they make), so the frames after them find their textures.
+class TextureMaker final : public rib::RequestHandler {
+ public:
+  explicit TextureMaker(rib::DiagnosticSink sink) : sink_(std::move(sink)) {}
+  void MakeTexture(const rib::Request& r) override { makeTexture(r, sink_); }
+
+ private:
+  rib::DiagnosticSink sink_;
+};
 
 }  // namespace ribfarm::shading

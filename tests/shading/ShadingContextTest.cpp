@@ -6,6 +6,7 @@
 
 #include "FrameShading.h"
 #include "Illuminance.h"
+#include "RibReader.h"
 #include "ShadingContext.h"
 #include "ShadingTestSupport.h"
 #include "Texture.h"
@@ -149,6 +150,17 @@ TEST(Textures, MakeTextureWritesATiledMipMappedFile) {
   r.args[0] = std::string("no-such-picture.tif");
   EXPECT_FALSE(makeTexture(r, [&](const rib::Diagnostic& d) { messages.push_back(d.format()); }));
   EXPECT_TRUE(testing::anyMessage(messages, "cannot make texture")) << ::testing::PrintToString(messages);
+}
+
+TEST(Textures, MakeTextureRequestsRunAsTheStreamIsRead) {
+  std::string picture = testing::writeImage("stream-picture.tif", 16, 16, [](int, int) { return Vec3f{0.5f, 0.5f, 0.5f}; });
+  std::string texture = (testing::scratchDir() / "stream-picture.tx").string();
+  std::string rib = "MakeTexture \"" + picture + "\" \"" + texture + "\" \"periodic\" \"periodic\" \"box\" 1 1\n";
+  TextureMaker maker({});
+  rib::RibReader reader(maker, {});
+  reader.feed(rib.data(), rib.size());
+  reader.finish();
+  EXPECT_TRUE(std::filesystem::exists(texture));
 }
 
 }  // namespace
