@@ -5,7 +5,9 @@
 //
 // As in the listing (model "thesis", the default):
 //  - density 0.5 + 0.5 fBm(P freqnoise + movimiento) (7 octaves, lacunarity 2, gain 0.65,
-//    octaves faded by the filter width incremento * freqnoise), raised to the power 7.28;
+//    octaves faded by the filter width: the march's step times freqnoise), raised to the power
+//    7.28; the shadow march passes its own step, incrementosombra, so with the defaults
+//    (0.5 * 2 = 1, past the fade's end) it sees no octave at all: a uniform density;
 //  - the march starts at P (the back face, in object space), jittered by random() *
 //    incremento, and runs 20 object-space units toward the eye whatever the sphere's size,
 //    through the noise outside the sphere too; the shadow march runs 20 units (or to the
@@ -79,9 +81,10 @@ class Nubes final : public ShaderInstance<SurfaceShader, Params> {
     Vec3f Iobj = render::normalize(render::transformVector(object.fromWorld, -g.I));
     float radius = render::length(Pobj);
     float fin = chord_ ? exitDistance(Pobj, Iobj, radius) : kMarchLength;
-    auto density = [&](Vec3f q) {
+    // The density with octaves faded by a march's step (the listing's densidadvolumen).
+    auto density = [&](Vec3f q, float step) {
       sl::FbmSettings fbm;  // the listing's 7 octaves, lacunarity 2, gain 0.65, fade 0.2..0.75
-      float d = 0.5f + 0.5f * sl::fbm(q * p.freqnoise, p.movimiento, p.incremento * p.freqnoise, fbm);
+      float d = 0.5f + 0.5f * sl::fbm(q * p.freqnoise, p.movimiento, step * p.freqnoise, fbm);
       return std::pow(sl::clamp(d, 0, 1), kContrast);
     };
     // Opacity between q and the light along Lobj (object space, its length the distance).
@@ -91,12 +94,12 @@ class Nubes final : public ShaderInstance<SurfaceShader, Params> {
       float final = chord_ ? exitDistance(q, w, radius) : kMarchLength;
       float end = std::fmin(final, llen);
       float opacity = 0, d = 0, ss = std::fmin(p.incrementosombra, final);
-      float last = density(q);
+      float last = density(q, p.incrementosombra);
       while (d <= final) {
         ss = sl::clamp(ss, kLeastStep, end - d);
         if (!(ss > 0)) break;
         d += ss;
-        float dtau = density(q + d * w);
+        float dtau = density(q + d * w, p.incrementosombra);
         float tau = p.densidadsombra * ss / 2 * (dtau + last);
         opacity += (1 - opacity) * (1 - std::exp(-tau));
         last = dtau;
@@ -121,14 +124,14 @@ class Nubes final : public ShaderInstance<SurfaceShader, Params> {
     float d = ctx.random() * p.incremento;
     float ss = std::fmin(p.incremento, fin - d);
     Vec3f q = Pobj + d * Iobj;
-    float lastTau = density(q);
+    float lastTau = density(q, p.incremento);
     Vec3f lastLight = light(world(q), q);
     while (d <= fin) {
       ss = sl::clamp(ss, kLeastStep, fin - d);
       if (!(ss > 0)) break;
       d += ss;
       q = Pobj + d * Iobj;
-      float dtau = density(q);
+      float dtau = density(q, p.incremento);
       Vec3f li = light(world(q), q);
       float tau = p.densidadopacidad * ss / 2 * (dtau + lastTau);
       Vec3f luztau = p.densidadluz * ss / 2 * (li * dtau + lastLight * lastTau);
