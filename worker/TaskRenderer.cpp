@@ -1,5 +1,7 @@
 #include "TaskRenderer.h"
 
+#include <filesystem>
+
 #include "BlobHash.h"
 #include "FrameRenderer.h"
 #include "GraphicsState.h"
@@ -9,6 +11,7 @@
 
 namespace ribfarm::worker {
 namespace v1 = ribfarm::v1;
+namespace fs = std::filesystem;
 
 v1::TaskResult renderTask(const v1::TaskOffer& offer, const std::string& sandbox, int threads) {
   v1::TaskResult result;
@@ -54,7 +57,14 @@ v1::TaskResult renderTask(const v1::TaskOffer& offer, const std::string& sandbox
         if (frames++ == 0) image = render::renderFrame(*frame, settings, sink, &stats);
       },
       sink);
+  // Textures and made textures are opened by name from the working directory, as ribrender
+  // opens them from where it runs: here that is the sandbox. Only the render thread changes
+  // it; the rest of the worker uses absolute paths.
+  std::error_code ec;
+  const fs::path previous = fs::current_path(ec);
+  fs::current_path(sandbox, ec);
   graphics.readFile(framePath);
+  if (!previous.empty()) fs::current_path(previous, ec);
   result.set_warnings(warnings + errors);
   result.set_render_seconds(stats.seconds);
   if (!image) {

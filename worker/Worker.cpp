@@ -23,12 +23,19 @@ std::string defaultHost() {
   return std::string(name) + ":" + std::to_string(getpid());
 }
 
+// The render thread changes the working directory during a render: every path the worker
+// keeps must be absolute.
+WorkerSettings absoluteCache(WorkerSettings s) {
+  s.cacheDir = fs::absolute(s.cacheDir).lexically_normal().string();
+  return s;
+}
+
 uint64_t memoryBytes() { return uint64_t(sysconf(_SC_PHYS_PAGES)) * uint64_t(sysconf(_SC_PAGE_SIZE)); }
 
 }  // namespace
 
 Worker::Worker(WorkerSettings settings)
-    : settings_(std::move(settings)),
+    : settings_(absoluteCache(std::move(settings))),
       cache_(settings_.cacheDir + "/blobs", settings_.cacheBytes),
       scratch_(settings_.cacheDir + "/tasks-" + std::to_string(getpid())),
       wakeSend_(context_, zmq::socket_type::pair),

@@ -161,6 +161,8 @@ bool renderWithRibrender(const std::string& rib, const std::string& outDir) {
   if (pid == 0) {
     int fd = open("/dev/null", O_WRONLY);
     dup2(fd, STDERR_FILENO);
+    // From the RIB's directory, the job's root, where textures are opened by name.
+    if (chdir(fs::path(rib).parent_path().c_str()) != 0) _exit(126);
     execl(RIBRENDER_BIN, RIBRENDER_BIN, "-o", outDir.c_str(), rib.c_str(), static_cast<char*>(nullptr));
     _exit(127);
   }

@@ -53,7 +53,8 @@ class FarmHarness {
 // Runs a program to its end; its exit status, with its standard output and error in `output`.
 int runProgram(const std::vector<std::string>& args, std::string& output);
 
-// Runs ribrender on `rib` with its frames written to `outDir`; true when it exits 0.
+// Runs ribrender on `rib`, from the RIB's directory, with its frames written to `outDir`
+// (absolute); true when it exits 0.
 bool renderWithRibrender(const std::string& rib, const std::string& outDir);
 // Empty when the two image files hold the same pixels (read as float); else why not.
 std::string samePixels(const std::string& a, const std::string& b);

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <thread>
 
+#include "BlobHash.h"
 #include "FarmHarness.h"
 
 using namespace ribfarm::test;
@@ -175,6 +176,29 @@ TEST(Farm, SharedArchiveCrossesTheWireOncePerWorkerAndMetricsSayIt) {
   EXPECT_NE(response->body.find("ribfarm_tasks_done_total 4\n"), std::string::npos) << response->body;
   EXPECT_NE(response->body.find("ribfarm_workers 1\n"), std::string::npos) << response->body;
   EXPECT_NE(response->body.find("ribfarm_results_rejected_total 0\n"), std::string::npos) << response->body;
+}
+
+TEST(Farm, TextureTravelsWithTheJob) {
+  FarmHarness farm;
+  farm.startCoordinator();
+  farm.startWorker();
+  // A texture: a frame ribrender made.
+  ASSERT_TRUE(renderWithRibrender(farm.writeFile("paint/source.rib", animationRib(1, 32, 24, 1)), farm.dir() + "/maps"));
+  fs::rename(farm.dir() + "/maps/frame.0001.tif", farm.dir() + "/maps/paint.tif");
+  const std::string rib = farm.writeFile(
+      "textured.rib",
+      "Format 64 48 1\nDisplay \"textured.tif\" \"file\" \"rgb\"\nProjection \"perspective\" \"fov\" 45\n"
+      "Translate 0 0 3\nWorldBegin\nLightSource \"ambientlight\" 1 \"intensity\" 1\n"
+      "Surface \"paintedplastic\" \"string texturename\" \"maps/paint.tif\" \"float Ka\" 1\n"
+      "Polygon \"P\" [-1 -1 0 1 -1 0 1 1 0 -1 1 0] \"st\" [0 0 1 0 1 1 0 1]\nWorldEnd\n");
+  auto status = farm.waitJob(farm.submit(rib, farm.dir() + "/out"), 60s);
+  ASSERT_TRUE(status);
+  ASSERT_EQ(status->state(), "done") << framesText(*status);
+  expectFramesMatchRibrender(rib, farm.dir() + "/out", farm.dir() + "/ref", 1);
+  // Without its texture the square would be plain: the picture is not that.
+  const std::string plain = farm.writeFile("plain/textured.rib", ribfarm::farm::readWholeFile(rib).value());
+  ASSERT_TRUE(renderWithRibrender(plain, farm.dir() + "/plain-out"));
+  EXPECT_NE(samePixels(farm.dir() + "/plain-out/textured.tif", farm.dir() + "/out/textured.tif"), "");
 }
 
 TEST(Farm, WorkerKilledMidTaskFramesStillComplete) {
