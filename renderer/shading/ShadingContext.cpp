@@ -13,6 +13,7 @@ constexpr int kCachedLevels = 16;  // trace() depth with a light cache of its ow
 
 // The lights evaluated at one point, per ray level, reused by every context of a thread.
 struct LightCache {
+  uint64_t generation = 0;  // of the context that filled it
   const ObjectShading* object = nullptr;
   Vec3f P;
   bool valid = false;
@@ -20,9 +21,12 @@ struct LightCache {
 };
 
 thread_local std::array<LightCache, kCachedLevels> caches;
+thread_local uint64_t generations = 0;
 
 
 }  // namespace
+
+uint64_t ShadingContext::nextGeneration() { return ++generations; }
 
 std::optional<Space> ShadingContext::space(std::string_view name, const Space& shader) const {
   static const Space world;
@@ -49,7 +53,7 @@ Vec3f ShadingContext::trace(Vec3f P, Vec3f R) {
 std::span<const LightSample> ShadingContext::lights(Vec3f P) {
   if (!object_ || forShadow_ || object_->lights.empty()) return {};
   LightCache& cache = caches[size_t(std::min(level_, kCachedLevels - 1))];
-  if (cache.valid && cache.object == object_ && cache.P == P) return cache.samples;
+  if (cache.valid && cache.generation == generation_ && cache.object == object_ && cache.P == P) return cache.samples;
   cache.valid = false;
   cache.samples.clear();
   const ObjectShading* here = object_;
@@ -90,6 +94,7 @@ std::span<const LightSample> ShadingContext::lights(Vec3f P) {
     }
   }
   // The cache of this level may have been reused by a deeper trace inside a light: refill.
+  cache.generation = generation_;
   cache.object = here;
   cache.P = P;
   cache.valid = true;

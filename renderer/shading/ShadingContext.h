@@ -35,7 +35,7 @@ class RayTracer {
 class ShadingContext {
  public:
   ShadingContext(const FrameShading& frame, RayTracer& tracer, const render::SampleKey& key, float time)
-      : frame_(frame), tracer_(tracer), key_(key), time_(time) {}
+      : frame_(frame), tracer_(tracer), key_(key), time_(time), generation_(nextGeneration()) {}
 
   const FrameShading& frame() const { return frame_; }
   float time() const { return time_; }
@@ -76,6 +76,10 @@ class ShadingContext {
   render::SampleKey key_;
   std::optional<sl::ShadingRandom> random_, areaSamples_;
   float time_;
+  // Tells this context's cached lights from those of earlier camera samples on the thread
+  // (area lights sample differently per camera sample, even at the same point).
+  static uint64_t nextGeneration();
+  uint64_t generation_;
   const ObjectShading* object_ = nullptr;
   Vec3f Ng_;
   int level_ = 0;

@@ -94,5 +94,23 @@ TEST(Shadows, AreaLightPenumbraGrowsWithTheLight) {
   EXPECT_NEAR(large / small, 2.f, 0.5f);
 }
 
+TEST(Shadows, AreaLightSamplesAreTheSameForAnyThreadsAndBuckets) {
+  // Area-light points and random() derive from the camera sample only.
+  const std::string rib = orthographicScene(
+      48, 24, "PixelSamples 2 2\n",
+      "AttributeBegin\nSides 1\nAttribute \"render\" \"string casts_shadows\" [\"none\"]\nAttribute \"light\" \"shadows\" [\"on\"]\n"
+      "AreaLightSource \"arealight\" 1 \"intensity\" 4\nSurface \"constant\"\nDisk -2 0.5 360\nAttributeEnd\nIlluminate 1 1\n"
+      "AttributeBegin\nSides 1\nPolygon \"P\" [0 -4 -1 4 -4 -1 4 4 -1 0 4 -1]\nAttributeEnd\n"
+      "AttributeBegin\nTranslate -1 0 -2\nSurface \"nubes\" \"float incremento\" 0.5\nSphere 0.5 -0.5 0.5 360\nAttributeEnd\n" + kFloor);
+  render::RenderSettings one, many;
+  one.threads = 1;
+  one.bucketSize = 16;
+  many.threads = 2;
+  many.bucketSize = 5;
+  auto a = testing::renderOne(rib, one), b = testing::renderOne(rib, many);
+  ASSERT_EQ(a.rgba.size(), b.rgba.size());
+  EXPECT_EQ(a.rgba, b.rgba);
+}
+
 }  // namespace
 }  // namespace ribfarm::shading
