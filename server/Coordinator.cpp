@@ -344,6 +344,8 @@ void Coordinator::result(const std::string& peer, const v1::TaskResult& r) {
   FrameState& frame = job->frames[task.record.frame];
   if (v.kind == Verdict::Accepted) {
     ++counters_.tasksDone;
+    for (const Lease& other : v.superseded)
+      store_->finishAttempt(other.leaseId, "superseded", "another attempt of the task finished first");
     if (w) ++w->done;
     if (job->record.noop) {
       task.record.state = "done";
@@ -643,7 +645,7 @@ v1::JobStatus Coordinator::status(const JobState& job, bool withFrames) const {
     for (TaskId id : frame.tasks) {
       const TaskState& t = tasks_.at(id);
       fDone += t.record.state == "done" || frame.record.state == "done";
-      tasksRunning += scheduler_.liveLease(id).has_value();
+      tasksRunning += !scheduler_.liveLeases(id).empty();
     }
     tasksTotal += int(frame.tasks.size());
     tasksDone += fDone;
@@ -651,7 +653,7 @@ v1::JobStatus Coordinator::status(const JobState& job, bool withFrames) const {
     v1::FrameStatus* fs = s.add_frames();
     fs->set_number(number);
     bool running = false;
-    for (TaskId id : frame.tasks) running |= scheduler_.liveLease(id).has_value();
+    for (TaskId id : frame.tasks) running |= !scheduler_.liveLeases(id).empty();
     fs->set_state(frame.record.state == "pending" && running ? "running" : frame.record.state);
     fs->set_tasks(int(frame.tasks.size()));
     fs->set_tasks_done(fDone);

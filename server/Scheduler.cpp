@@ -21,6 +21,8 @@ void Scheduler::addTask(TaskId task, JobId job, uint64_t attemptsUsed) {
 
 void Scheduler::release(const Lease& lease) {
   leases_.erase(lease.leaseId);
+  if (auto t = tasks_.find(lease.task); t != tasks_.end())
+    std::erase(t->second.liveLeases, lease.leaseId);
   if (auto j = jobs_.find(lease.job); j != jobs_.end()) --j->second.running;
 }
 
@@ -31,12 +33,11 @@ std::vector<Lease> Scheduler::setJobState(JobId job, JobRunState state) {
   j->second.state = state;
   if (state != JobRunState::Cancelled) return revoked;
   for (auto it = leases_.begin(); it != leases_.end();) {
-    Lease lease = (it++)->second;
-    if (lease.job != job) continue;
-    tasks_[lease.task].liveLease = 0;
-    tasks_[lease.task].state = TaskState::Failed;
-    release(lease);
-    revoked.push_back(lease);
+    Lease live = (it++)->second;
+    if (live.job != job) continue;
+    tasks_[live.task].state = TaskState::Failed;
+    release(live);
+    revoked.push_back(live);
   }
   j->second.pending.clear();
   return revoked;
@@ -53,11 +54,10 @@ void Scheduler::addWorker(const WorkerId& worker, int slots) { workers_[worker].
 
 std::vector<Scheduler::Lost> Scheduler::removeWorker(const WorkerId& worker) {
   std::vector<Lost> lost;
-  for (const Lease& lease : leasesOf(worker)) {
-    Task& t = tasks_[lease.task];
-    release(lease);
-    t.liveLease = 0;
-    lost.push_back({lease, failAttempt(t, lease.task, worker, true)});
+  for (const Lease& l : leasesOf(worker)) {
+    Task& t = tasks_[l.task];
+    release(l);
+    lost.push_back({l, failAttempt(t, l.task, worker, true)});
   }
   workers_.erase(worker);
   return lost;
@@ -67,9 +67,11 @@ Verdict Scheduler::failAttempt(Task& task, TaskId id, const WorkerId& worker, bo
   Job& job = jobs_[task.job];
   ++task.failures;
   ++job.failuresBy[worker];
+  // A speculative copy still runs: it may yet finish the task.
+  if (!task.liveLeases.empty()) return {Verdict::Retrying, {}, {}};
   if (task.failures > uint64_t(job.retries)) {
     task.state = TaskState::Failed;
-    return {Verdict::Failed, {}};
+    return {Verdict::Failed, {}, {}};
   }
   task.state = TaskState::Pending;
   if (job.state != JobRunState::Cancelled) {
@@ -78,7 +80,7 @@ Verdict Scheduler::failAttempt(Task& task, TaskId id, const WorkerId& worker, bo
     else
       job.pending.push_back(id);
   }
-  return {Verdict::Retrying, {}};
+  return {Verdict::Retrying, {}, {}};
 }
 
 bool Scheduler::excluded(const WorkerId& worker, JobId job) const {
@@ -86,6 +88,17 @@ bool Scheduler::excluded(const WorkerId& worker, JobId job) const {
   if (j == jobs_.end()) return false;
   auto f = j->second.failuresBy.find(worker);
   return f != j->second.failuresBy.end() && f->second >= settings_.excludeAfter;
+}
+
+Lease Scheduler::lease(TaskId id, Task& task, JobId job, const WorkerId& worker) {
+  task.state = TaskState::Running;
+  ++task.attempts;
+  Lease l{nextLeaseId_++, task.attempts, id, job, worker};
+  task.liveLeases.push_back(l.leaseId);
+  leases_[l.leaseId] = l;
+  ++jobs_[job].running;
+  --workers_[worker].credit;
+  return l;
 }
 
 std::optional<Lease> Scheduler::assign(const WorkerId& worker) {
@@ -100,35 +113,49 @@ std::optional<Lease> Scheduler::assign(const WorkerId& worker) {
       bestId = id;
     }
   }
-  if (!best) return std::nullopt;
+  if (!best) return speculate(worker);
   TaskId id = best->pending.front();
   best->pending.pop_front();
-  Task& t = tasks_[id];
-  t.state = TaskState::Running;
-  ++t.attempts;
-  Lease lease{nextLeaseId_++, t.attempts, id, bestId, worker};
-  t.liveLease = lease.leaseId;
-  leases_[lease.leaseId] = lease;
-  ++best->running;
-  --w->second.credit;
-  return lease;
+  return lease(id, tasks_[id], bestId, worker);
+}
+
+std::optional<Lease> Scheduler::speculate(const WorkerId& worker) {
+  // Only an idle worker speculates: it holds nothing, and nothing waits anywhere.
+  if (!leasesOf(worker).empty()) return std::nullopt;
+  for (const auto& entry : leases_) {  // by lease id: the oldest first
+    const Lease& running = entry.second;
+    Task& t = tasks_[running.task];
+    const Job& job = jobs_[running.job];
+    if (running.worker == worker || t.liveLeases.size() != 1 || job.state != JobRunState::Active ||
+        excluded(worker, running.job))
+      continue;
+    return lease(running.task, t, running.job, worker);
+  }
+  return std::nullopt;
 }
 
 Verdict Scheduler::complete(const Lease& presented, bool ok) {
   // Any result, even a rejected one, means the worker has finished something: a slot is free.
   if (auto w = workers_.find(presented.worker); w != workers_.end()) ++w->second.credit;
   auto live = leases_.find(presented.leaseId);
-  if (live == leases_.end()) return {Verdict::Rejected, "lease " + std::to_string(presented.leaseId) + " is not live (expired, superseded or finished)"};
+  if (live == leases_.end())
+    return {Verdict::Rejected, "lease " + std::to_string(presented.leaseId) + " is not live (expired, superseded or finished)", {}};
   const Lease lease = live->second;
   if (lease.task != presented.task || lease.token != presented.token || lease.worker != presented.worker)
-    return {Verdict::Rejected, "lease " + std::to_string(presented.leaseId) + " does not match task " +
-                                   std::to_string(presented.task) + " with fencing token " + std::to_string(presented.token)};
+    return {Verdict::Rejected,
+            "lease " + std::to_string(presented.leaseId) + " does not match task " + std::to_string(presented.task) +
+                " with fencing token " + std::to_string(presented.token),
+            {}};
   Task& t = tasks_[lease.task];
   release(lease);
-  t.liveLease = 0;
   if (ok) {
     t.state = TaskState::Done;
-    return {Verdict::Accepted, {}};
+    Verdict v{Verdict::Accepted, {}, {}};
+    for (uint64_t other : std::vector<uint64_t>(t.liveLeases)) {
+      v.superseded.push_back(leases_.at(other));
+      release(leases_.at(other));
+    }
+    return v;
   }
   return failAttempt(t, lease.task, lease.worker, false);
 }
@@ -146,10 +173,11 @@ std::vector<Lease> Scheduler::leasesOf(const WorkerId& worker) const {
   return out;
 }
 
-std::optional<Lease> Scheduler::liveLease(TaskId task) const {
-  auto t = tasks_.find(task);
-  if (t == tasks_.end() || t->second.liveLease == 0) return std::nullopt;
-  return leases_.at(t->second.liveLease);
+std::vector<Lease> Scheduler::liveLeases(TaskId task) const {
+  std::vector<Lease> out;
+  if (auto t = tasks_.find(task); t != tasks_.end())
+    for (uint64_t id : t->second.liveLeases) out.push_back(leases_.at(id));
+  return out;
 }
 
 uint64_t Scheduler::attempts(TaskId task) const {

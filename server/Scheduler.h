@@ -3,7 +3,10 @@
 // (a worker came, went, asked for work, returned a result) and it answers with leases and
 // verdicts. Every lease carries a lease id (unique in the coordinator's life and beyond a
 // restart) and a fencing token (the task's attempt count); a result is accepted only for the
-// task's one live lease, so each task completes exactly once however late results arrive.
+// live lease of the task and only until the task is done, so each task completes exactly
+// once however late results arrive. When a job has nothing left to start, an idle worker
+// re-runs one of its running tasks speculatively (a second lease); the first valid result
+// wins and supersedes the other lease.
 #include <cstdint>
 #include <deque>
 #include <map>
@@ -29,11 +32,12 @@ struct Lease {
 struct Verdict {
   enum Kind {
     Accepted,  // the task is done
-    Rejected,  // not the task's live lease: thrown away
-    Retrying,  // the attempt failed; the task is queued again
+    Rejected,  // not a live lease of the task: thrown away
+    Retrying,  // the attempt failed; the task is queued again (or its other lease goes on)
     Failed,    // the attempt failed and no retries are left
   } kind;
   std::string reason;  // for Rejected
+  std::vector<Lease> superseded;  // Accepted: the task's other live lease, now revoked
 };
 
 enum class JobRunState { Active, Paused, Cancelled };
@@ -70,6 +74,8 @@ class Scheduler {
 
   // The next task for `worker`, when it has a free slot and some job may use it: the highest
   // priority first, then the job with the fewest running tasks (fair share), then the oldest.
+  // With nothing pending anywhere, a speculative second lease on the oldest running task of
+  // another worker.
   std::optional<Lease> assign(const WorkerId& worker);
 
   // A result for `presented`; it frees one of the worker's slots. A failure's text is the caller's to keep with the attempt.
@@ -79,7 +85,7 @@ class Scheduler {
   size_t pendingTasks() const;
   size_t runningTasks() const { return leases_.size(); }
   std::vector<Lease> leasesOf(const WorkerId& worker) const;
-  std::optional<Lease> liveLease(TaskId task) const;
+  std::vector<Lease> liveLeases(TaskId task) const;
   uint64_t attempts(TaskId task) const;
   bool excluded(const WorkerId& worker, JobId job) const;
   uint64_t nextLeaseId() const { return nextLeaseId_; }
@@ -91,7 +97,7 @@ class Scheduler {
     TaskState state = TaskState::Pending;
     uint64_t attempts = 0;  // leases handed out
     uint64_t failures = 0;
-    uint64_t liveLease = 0;
+    std::vector<uint64_t> liveLeases;  // one, or two while a speculative copy runs
   };
   struct Job {
     int priority = 0;
@@ -107,6 +113,8 @@ class Scheduler {
 
   Verdict failAttempt(Task& task, TaskId id, const WorkerId& worker, bool requeueFront);
   void release(const Lease& lease);
+  Lease lease(TaskId id, Task& task, JobId job, const WorkerId& worker);
+  std::optional<Lease> speculate(const WorkerId& worker);
 
   SchedulerSettings settings_;
   uint64_t nextLeaseId_;

@@ -214,7 +214,9 @@ TEST(Farm, WorkerKilledMidTaskFramesStillComplete) {
   auto status = farm.waitJob(job, 120s);
   ASSERT_TRUE(status);
   ASSERT_EQ(status->state(), "done") << framesText(*status);
-  EXPECT_NE(farm.coordinatorLog().find("lost: no heartbeat"), std::string::npos);
+  // The job may end first (the other worker re-runs the dead one's task once nothing else is
+  // left); the coordinator gives up on the dead worker within its three heartbeats anyway.
+  EXPECT_TRUE(FarmHarness::waitFor([&] { return farm.coordinatorLog().find("lost: no heartbeat") != std::string::npos; }, 30s));
   expectFramesMatchRibrender(rib, farm.dir() + "/out", farm.dir() + "/ref", 4);
 }
 

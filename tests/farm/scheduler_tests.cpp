@@ -150,3 +150,38 @@ TEST(Scheduler, PauseHoldsAndCancelRevokes) {
   ASSERT_EQ(revoked.size(), 1u);
   EXPECT_EQ(s.complete(*next, true).kind, Verdict::Rejected);
 }
+
+TEST(Scheduler, IdleWorkerRunsAStragglerSpeculativelyAndTheFirstResultWins) {
+  Scheduler s;
+  s.addJob(1, 0);
+  s.addTask(10, 1);
+  s.addWorker("slow", 1);
+  s.addWorker("idle", 1);
+  auto original = s.assign("slow");
+  auto copy = s.assign("idle");
+  ASSERT_TRUE(copy) << "nothing pending: the idle worker takes a second lease on the running task";
+  EXPECT_EQ(copy->task, 10u);
+  EXPECT_EQ(copy->token, 2u);
+  EXPECT_EQ(s.liveLeases(10).size(), 2u);
+  s.addWorker("third", 1);
+  EXPECT_FALSE(s.assign("third")) << "one speculative copy per task";
+  Verdict first = s.complete(*copy, true);
+  EXPECT_EQ(first.kind, Verdict::Accepted);
+  ASSERT_EQ(first.superseded.size(), 1u);
+  EXPECT_EQ(first.superseded[0].leaseId, original->leaseId);
+  EXPECT_EQ(s.complete(*original, true).kind, Verdict::Rejected) << "the straggler's result comes too late";
+}
+
+TEST(Scheduler, FailedSpeculativeCopyLeavesTheOriginalRunning) {
+  Scheduler s;
+  s.addJob(1, 0);
+  s.addTask(10, 1);
+  s.addWorker("a", 1);
+  s.addWorker("b", 1);
+  auto original = s.assign("a");
+  auto copy = s.assign("b");
+  ASSERT_TRUE(copy);
+  EXPECT_EQ(s.complete(*copy, false).kind, Verdict::Retrying);
+  EXPECT_EQ(s.pendingTasks(), 0u) << "not queued again while the original runs";
+  EXPECT_EQ(s.complete(*original, true).kind, Verdict::Accepted);
+}
