@@ -123,6 +123,15 @@ std::optional<ribfarm::v1::JobStatus> FarmHarness::waitJob(uint64_t job, std::ch
   return last;
 }
 
+bool FarmHarness::waitWorkers(int n, std::chrono::milliseconds timeout) {
+  return waitFor(
+      [&] {
+        auto list = client_.workers();
+        return list && list->workers_size() == n;
+      },
+      timeout);
+}
+
 std::map<pid_t, int> FarmHarness::runningTasksByWorker() {
   std::map<pid_t, int> out;
   auto list = client_.workers();

@@ -38,6 +38,8 @@ class FarmHarness {
   static bool waitFor(const std::function<bool()>& done, std::chrono::milliseconds timeout);
   // Polls the job until it ends; nullopt on timeout.
   std::optional<ribfarm::v1::JobStatus> waitJob(uint64_t job, std::chrono::milliseconds timeout);
+  // Waits until the coordinator knows `n` workers.
+  bool waitWorkers(int n, std::chrono::milliseconds timeout);
   // The workers the coordinator knows, and the tasks each holds, by pid (from the names).
   std::map<pid_t, int> runningTasksByWorker();
 

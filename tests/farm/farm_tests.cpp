@@ -48,6 +48,7 @@ TEST(Farm, TwoWorkersRenderMultiFrameCorpusLikeRibrender) {
   farm.startCoordinator();
   farm.startWorker();
   farm.startWorker();
+  ASSERT_TRUE(farm.waitWorkers(2, 30s));
   const std::string rib = std::string(RIBFARM_SOURCE_DIR) + "/scenes/corpus/multi_frame.rib";
   uint64_t job = farm.submit(rib, farm.dir() + "/out");
   ASSERT_NE(job, 0u);
@@ -56,11 +57,10 @@ TEST(Farm, TwoWorkersRenderMultiFrameCorpusLikeRibrender) {
   ASSERT_EQ(status->state(), "done") << framesText(*status);
   EXPECT_EQ(status->frames_done(), 3);
   expectFramesMatchRibrender(rib, farm.dir() + "/out", farm.dir() + "/ref", 3);
-  // Both workers took part (three frames, two workers, one slot each).
+  // Both workers took part: each had a slot when the three frames were queued.
   auto workers = farm.client().workers();
   ASSERT_TRUE(workers);
-  ASSERT_EQ(workers->workers_size(), 2);
-  EXPECT_EQ(workers->workers(0).tasks_done() + workers->workers(1).tasks_done(), 3u);
+  for (const auto& w : workers->workers()) EXPECT_GE(w.tasks_done(), 1u) << w.host();
 }
 
 TEST(Farm, BucketedStillIsStitchedBitIdentical) {
@@ -68,6 +68,7 @@ TEST(Farm, BucketedStillIsStitchedBitIdentical) {
   farm.startCoordinator();
   farm.startWorker();
   farm.startWorker();
+  ASSERT_TRUE(farm.waitWorkers(2, 30s));
   const std::string rib = farm.writeFile("still.rib", animationRib(1, 97, 61, 2));
   uint64_t job = farm.submit(rib, farm.dir() + "/out", "3x2");
   auto status = farm.waitJob(job, 60s);
