@@ -79,7 +79,7 @@ struct Grid {
 };
 
 // The same rays through a bare Embree triangle mesh of the same quads, one thread.
-double bareEmbreeRaysPerSecond(const Grid& g, const state::FrameScene& frame, int res, size_t* hits) {
+double bareEmbreeRaysPerSecond(const Grid& g, const state::FrameScene& frame, int res, size_t* hits, bool packets) {
   RTCDevice device = rtcNewDevice(nullptr);
   RTCScene scene = rtcNewScene(device);
   RTCGeometry geom = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
@@ -105,17 +105,44 @@ double bareEmbreeRaysPerSecond(const Grid& g, const state::FrameScene& frame, in
   auto camera = render::Camera::fromScene(frame, nullptr);
   double t0 = now();
   *hits = 0;
-  for (int y = 0; y < res; ++y)
-    for (int x = 0; x < res; ++x) {
-      render::Ray r = camera->generate(float(x) + 0.5f, float(y) + 0.5f, 0, 0);
-      RTCIntersectContext ctx;
-      rtcInitIntersectContext(&ctx);
-      RTCRayHit rh{};
-      rh.ray = {r.origin.x, r.origin.y, r.origin.z, r.tnear, r.direction.x, r.direction.y, r.direction.z, 0, r.tfar, ~0u, 0, 0};
-      rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-      rtcIntersect1(scene, &ctx, &rh);
-      *hits += rh.hit.geomID != RTC_INVALID_GEOMETRY_ID;
-    }
+  if (!packets) {
+    for (int y = 0; y < res; ++y)
+      for (int x = 0; x < res; ++x) {
+        render::Ray r = camera->generate(float(x) + 0.5f, float(y) + 0.5f, 0, 0);
+        RTCIntersectContext ctx;
+        rtcInitIntersectContext(&ctx);
+        RTCRayHit rh{};
+        rh.ray = {r.origin.x, r.origin.y, r.origin.z, r.tnear, r.direction.x, r.direction.y, r.direction.z, 0, r.tfar, ~0u, 0, 0};
+        rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+        rtcIntersect1(scene, &ctx, &rh);
+        *hits += rh.hit.geomID != RTC_INVALID_GEOMETRY_ID;
+      }
+  } else {  // the same rays as 4x4 pixel packets
+    for (int ty = 0; ty < res; ty += 4)
+      for (int tx = 0; tx < res; tx += 4) {
+        alignas(64) RTCRayHit16 rh{};
+        alignas(64) int valid[16];
+        for (int k = 0; k < 16; ++k) {
+          int x = tx + k % 4, y = ty + k / 4;
+          valid[k] = x < res && y < res ? -1 : 0;
+          render::Ray r = camera->generate(float(x) + 0.5f, float(y) + 0.5f, 0, 0);
+          rh.ray.org_x[k] = r.origin.x;
+          rh.ray.org_y[k] = r.origin.y;
+          rh.ray.org_z[k] = r.origin.z;
+          rh.ray.dir_x[k] = r.direction.x;
+          rh.ray.dir_y[k] = r.direction.y;
+          rh.ray.dir_z[k] = r.direction.z;
+          rh.ray.tnear[k] = r.tnear;
+          rh.ray.tfar[k] = r.tfar;
+          rh.ray.mask[k] = ~0u;
+          rh.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
+        }
+        RTCIntersectContext ctx;
+        rtcInitIntersectContext(&ctx);
+        rtcIntersect16(valid, scene, &ctx, &rh);
+        for (int k = 0; k < 16; ++k) *hits += valid[k] && rh.hit.geomID[k] != RTC_INVALID_GEOMETRY_ID;
+      }
+  }
   double seconds = now() - t0;
   rtcReleaseScene(scene);
   rtcReleaseDevice(device);
@@ -184,7 +211,9 @@ int main(int argc, char** argv) {
   auto frame = sceneFromRib(grid.rib(res));
   if (!frame) return 1;
   size_t bareHits = 0;
-  double bare = bareEmbreeRaysPerSecond(grid, *frame, res, &bareHits);
+  double bare = bareEmbreeRaysPerSecond(grid, *frame, res, &bareHits, false);
+  size_t packetHits = 0;
+  double packet = bareEmbreeRaysPerSecond(grid, *frame, res, &packetHits, true);
   render::RenderSettings one;
   one.threads = 1;
   render::RenderStats stats;
@@ -193,6 +222,7 @@ int main(int argc, char** argv) {
   double ours = double(stats.cameraRays) / (stats.seconds - stats.buildSeconds);
   std::printf("primary visibility, %zu triangles, %dx%d rays, 1 thread:\n", 2 * grid.nverts.size(), res, res);
   std::printf("  bare Embree rtcIntersect1 loop  %8.2f Mrays/s  (%zu hits)\n", bare / 1e6, bareHits);
+  std::printf("  bare Embree rtcIntersect16 4x4  %8.2f Mrays/s  (%zu hits)\n", packet / 1e6, packetHits);
   std::printf("  ribrender (constant shader)     %8.2f Mrays/s  ratio %.2f  (build %.2f s, total %.2f s)\n", ours / 1e6,
               ours / bare, stats.buildSeconds, stats.seconds);
 
