@@ -35,10 +35,10 @@ void printJob(const v1::JobStatus& j, bool frames) {
   }
 }
 
-std::optional<v1::JobStatus> watchJob(FarmClient& client, uint64_t job, bool quiet) {
+std::optional<v1::JobStatus> watchJob(FarmClient& client, uint64_t job, bool quiet, const std::atomic<bool>* stop) {
   const bool terminal = isatty(STDERR_FILENO) && !quiet;
   std::set<int> reported;
-  while (true) {
+  while (!stop || !stop->load()) {
     auto list = client.jobs(job);
     if (!list || list->jobs_size() == 0) return std::nullopt;
     const v1::JobStatus& j = list->jobs(0);
@@ -59,6 +59,8 @@ std::optional<v1::JobStatus> watchJob(FarmClient& client, uint64_t job, bool qui
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(200));
   }
+  if (terminal) std::fprintf(stderr, "\n");
+  return std::nullopt;
 }
 
 }  // namespace ribfarm::client

@@ -5,10 +5,12 @@
 //   ribfarm stream [FILE|-] [--host H] [--port P]     raw RIB to the coordinator's RIB port
 //   ribfarm encode FRAMES... -o FILE                   frames into a video
 // Exit codes: 0 done, 1 a job failed or was cancelled (or a request was refused),
-// 2 bad usage or input, 3 the coordinator did not answer.
+// 2 bad usage or input, 3 the coordinator did not answer, 130 interrupted (run).
 #include <CLI/CLI.hpp>
 #include <google/protobuf/util/json_util.h>
 
+#include <atomic>
+#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -26,7 +28,11 @@ using ribfarm::client::FarmClient;
 
 namespace {
 
-constexpr int kDone = 0, kFailed = 1, kUsage = 2, kUnreachable = 3;
+constexpr int kDone = 0, kFailed = 1, kUsage = 2, kUnreachable = 3, kInterrupted = 130;
+
+// Ctrl-C or SIGTERM during `ribfarm run`: stop watching, so the local farm is taken down.
+std::atomic<bool> interrupted{false};
+void onInterrupt(int) { interrupted = true; }
 
 int unreachable(const FarmClient& client) {
   std::fprintf(stderr, "ribfarm: the coordinator at %s does not answer\n", client.endpoint().c_str());
@@ -115,10 +121,16 @@ int runLocal(SubmitOptions o, const std::string& output, int workers, int thread
     o.out = output;
   }
   ribfarm::client::LocalFarm farm(workers, threads, verbose);
+  std::signal(SIGINT, onInterrupt);
+  std::signal(SIGTERM, onInterrupt);
   FarmClient client(farm.endpoint());
   int64_t id = submitJob(client, o, json);
   if (id < 0) return int(-id);
-  auto final = ribfarm::client::watchJob(client, uint64_t(id), json);
+  auto final = ribfarm::client::watchJob(client, uint64_t(id), json, &interrupted);
+  if (interrupted) {
+    std::fprintf(stderr, "ribfarm: interrupted; stopping the local farm\n");
+    return kInterrupted;
+  }
   if (!final) return unreachable(client);
   if (json) printJson(*final);
   else ribfarm::client::printJob(*final, true);
