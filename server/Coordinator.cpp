@@ -437,6 +437,8 @@ void Coordinator::writeFrame(JobState& job, FrameState& frame) {
     if (job.record.error.empty()) job.record.error = written.error;
     log("job " + std::to_string(job.record.id) + ": " + written.error);
   } else {
+    // Hook for the video (Step 5): a job with record.video appends this frame's first file
+    // here, in frame order (server/video's OrderedFrameAppender).
     log("job " + std::to_string(job.record.id) + " frame " + std::to_string(frame.record.number) + " written" +
         (written.files.empty() ? std::string() : ": " + written.files.front()));
   }
