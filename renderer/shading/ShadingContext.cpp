@@ -18,6 +18,7 @@ struct LightCache {
   Vec3f P;
   bool valid = false;
   std::vector<LightSample> samples;
+  ShadingGlobals globals;  // what the light shaders are called with, kept to spare its clearing
 };
 
 thread_local std::array<LightCache, kCachedLevels> caches;
@@ -57,7 +58,7 @@ std::span<const LightSample> ShadingContext::lights(Vec3f P) {
   cache.valid = false;
   cache.samples.clear();
   const ObjectShading* here = object_;
-  ShadingGlobals g;
+  ShadingGlobals& g = cache.globals;
   g.Ps = P;
   g.time = time_;
   for (const BoundLight* light : here->lights) {
