@@ -19,7 +19,7 @@ void Scheduler::addTask(TaskId task, JobId job, uint64_t attemptsUsed) {
   jobs_[job].pending.push_back(task);
 }
 
-void Scheduler::release(const Lease& lease) {
+void Scheduler::release(Lease lease) {
   leases_.erase(lease.leaseId);
   if (auto t = tasks_.find(lease.task); t != tasks_.end())
     std::erase(t->second.liveLeases, lease.leaseId);

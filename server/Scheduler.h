@@ -112,7 +112,7 @@ class Scheduler {
   };
 
   Verdict failAttempt(Task& task, TaskId id, const WorkerId& worker, bool requeueFront);
-  void release(const Lease& lease);
+  void release(Lease lease);  // by value: the caller may pass the stored lease it erases
   Lease lease(TaskId id, Task& task, JobId job, const WorkerId& worker);
   std::optional<Lease> speculate(const WorkerId& worker);
 
