@@ -29,6 +29,11 @@ std::unique_ptr<StateStore> openStore(const CoordinatorSettings& s) {
 
 double secondsSinceEpoch() { return double(std::time(nullptr)); }
 
+// The scheduler's clock: steady seconds.
+double clockSeconds() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
 bool finished(const std::string& jobState) {
   return jobState == "done" || jobState == "failed" || jobState == "cancelled";
 }
@@ -268,7 +273,7 @@ void Coordinator::heartbeat() {
 void Coordinator::dispatch() {
   for (auto& entry : workers_) {
     const std::string& peer = entry.first;
-    while (auto lease = scheduler_.assign(peer)) {
+    while (auto lease = scheduler_.assign(peer, clockSeconds())) {
       TaskState& task = tasks_[lease->task];
       JobState* job = jobOf(lease->job);
       FrameState& frame = job->frames[task.record.frame];
@@ -328,7 +333,7 @@ void Coordinator::result(const std::string& peer, const v1::TaskResult& r) {
     ok = tile.has_value();
   }
   Lease presented{r.lease_id(), r.fencing_token(), r.task_id(), 0, peer};
-  Verdict v = scheduler_.complete(presented, ok);
+  Verdict v = scheduler_.complete(presented, ok, clockSeconds());
   verdict->set_accepted(v.kind == Verdict::Accepted);
   verdict->set_reason(v.reason);
   reply(peer, std::move(answer));

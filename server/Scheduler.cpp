@@ -90,10 +90,10 @@ bool Scheduler::excluded(const WorkerId& worker, JobId job) const {
   return f != j->second.failuresBy.end() && f->second >= settings_.excludeAfter;
 }
 
-Lease Scheduler::lease(TaskId id, Task& task, JobId job, const WorkerId& worker) {
+Lease Scheduler::lease(TaskId id, Task& task, JobId job, const WorkerId& worker, double now) {
   task.state = TaskState::Running;
   ++task.attempts;
-  Lease l{nextLeaseId_++, task.attempts, id, job, worker};
+  Lease l{nextLeaseId_++, task.attempts, id, job, worker, now};
   task.liveLeases.push_back(l.leaseId);
   leases_[l.leaseId] = l;
   ++jobs_[job].running;
@@ -101,7 +101,7 @@ Lease Scheduler::lease(TaskId id, Task& task, JobId job, const WorkerId& worker)
   return l;
 }
 
-std::optional<Lease> Scheduler::assign(const WorkerId& worker) {
+std::optional<Lease> Scheduler::assign(const WorkerId& worker, double now) {
   auto w = workers_.find(worker);
   if (w == workers_.end() || w->second.credit <= 0) return std::nullopt;
   Job* best = nullptr;
@@ -113,13 +113,13 @@ std::optional<Lease> Scheduler::assign(const WorkerId& worker) {
       bestId = id;
     }
   }
-  if (!best) return speculate(worker);
+  if (!best) return speculate(worker, now);
   TaskId id = best->pending.front();
   best->pending.pop_front();
-  return lease(id, tasks_[id], bestId, worker);
+  return lease(id, tasks_[id], bestId, worker, now);
 }
 
-std::optional<Lease> Scheduler::speculate(const WorkerId& worker) {
+std::optional<Lease> Scheduler::speculate(const WorkerId& worker, double now) {
   // Only an idle worker speculates: it holds nothing, and nothing waits anywhere.
   if (!leasesOf(worker).empty()) return std::nullopt;
   for (const auto& entry : leases_) {  // by lease id: the oldest first
@@ -127,14 +127,15 @@ std::optional<Lease> Scheduler::speculate(const WorkerId& worker) {
     Task& t = tasks_[running.task];
     const Job& job = jobs_[running.job];
     if (running.worker == worker || t.liveLeases.size() != 1 || job.state != JobRunState::Active ||
-        excluded(worker, running.job))
+        excluded(worker, running.job) || job.finished == 0 ||
+        now - running.started < 1.5 * job.seconds / job.finished)
       continue;
-    return lease(running.task, t, running.job, worker);
+    return lease(running.task, t, running.job, worker, now);
   }
   return std::nullopt;
 }
 
-Verdict Scheduler::complete(const Lease& presented, bool ok) {
+Verdict Scheduler::complete(const Lease& presented, bool ok, double now) {
   // Any result, even a rejected one, means the worker has finished something: a slot is free.
   if (auto w = workers_.find(presented.worker); w != workers_.end()) ++w->second.credit;
   auto live = leases_.find(presented.leaseId);
@@ -150,6 +151,9 @@ Verdict Scheduler::complete(const Lease& presented, bool ok) {
   release(lease);
   if (ok) {
     t.state = TaskState::Done;
+    Job& job = jobs_[lease.job];
+    ++job.finished;
+    job.seconds += now - lease.started;
     Verdict v{Verdict::Accepted, {}, {}};
     for (uint64_t other : std::vector<uint64_t>(t.liveLeases)) {
       v.superseded.push_back(leases_.at(other));

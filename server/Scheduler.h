@@ -5,8 +5,8 @@
 // restart) and a fencing token (the task's attempt count); a result is accepted only for the
 // live lease of the task and only until the task is done, so each task completes exactly
 // once however late results arrive. When a job has nothing left to start, an idle worker
-// re-runs one of its running tasks speculatively (a second lease); the first valid result
-// wins and supersedes the other lease.
+// re-runs one of its straggling tasks speculatively (a second lease); the first valid result
+// wins and supersedes the other lease. Time comes in as seconds from the caller's clock.
 #include <cstdint>
 #include <deque>
 #include <map>
@@ -27,6 +27,7 @@ struct Lease {
   TaskId task = 0;
   JobId job = 0;
   WorkerId worker;
+  double started = 0;  // the caller's clock at assign()
 };
 
 struct Verdict {
@@ -75,11 +76,12 @@ class Scheduler {
   // The next task for `worker`, when it has a free slot and some job may use it: the highest
   // priority first, then the job with the fewest running tasks (fair share), then the oldest.
   // With nothing pending anywhere, a speculative second lease on the oldest running task of
-  // another worker.
-  std::optional<Lease> assign(const WorkerId& worker);
+  // another worker, once it has run 1.5 times as long as the job's finished tasks took on
+  // average (a straggler, not just the last task).
+  std::optional<Lease> assign(const WorkerId& worker, double now = 0);
 
   // A result for `presented`; it frees one of the worker's slots. A failure's text is the caller's to keep with the attempt.
-  Verdict complete(const Lease& presented, bool ok);
+  Verdict complete(const Lease& presented, bool ok, double now = 0);
 
   // Queries.
   size_t pendingTasks() const;
@@ -106,6 +108,8 @@ class Scheduler {
     std::deque<TaskId> pending;
     int running = 0;
     std::map<WorkerId, int> failuresBy;
+    int finished = 0;  // tasks done, and the seconds they took in all
+    double seconds = 0;
   };
   struct Worker {
     int credit = 0;
@@ -113,8 +117,8 @@ class Scheduler {
 
   Verdict failAttempt(Task& task, TaskId id, const WorkerId& worker, bool requeueFront);
   void release(Lease lease);  // by value: the caller may pass the stored lease it erases
-  Lease lease(TaskId id, Task& task, JobId job, const WorkerId& worker);
-  std::optional<Lease> speculate(const WorkerId& worker);
+  Lease lease(TaskId id, Task& task, JobId job, const WorkerId& worker, double now);
+  std::optional<Lease> speculate(const WorkerId& worker, double now);
 
   SchedulerSettings settings_;
   uint64_t nextLeaseId_;

@@ -155,33 +155,39 @@ TEST(Scheduler, IdleWorkerRunsAStragglerSpeculativelyAndTheFirstResultWins) {
   Scheduler s;
   s.addJob(1, 0);
   s.addTask(10, 1);
+  s.addTask(11, 1);
   s.addWorker("slow", 1);
   s.addWorker("idle", 1);
-  auto original = s.assign("slow");
-  auto copy = s.assign("idle");
-  ASSERT_TRUE(copy) << "nothing pending: the idle worker takes a second lease on the running task";
+  auto original = s.assign("slow", 0);
+  auto quick = s.assign("idle", 0);
+  ASSERT_EQ(s.complete(*quick, true, 1.0).kind, Verdict::Accepted);  // tasks take 1 s
+  EXPECT_FALSE(s.assign("idle", 1.2)) << "1.2 s is not yet a straggler";
+  auto copy = s.assign("idle", 2.0);
+  ASSERT_TRUE(copy) << "nothing pending and 2 s > 1.5 x 1 s: a second lease on the straggler";
   EXPECT_EQ(copy->task, 10u);
   EXPECT_EQ(copy->token, 2u);
   EXPECT_EQ(s.liveLeases(10).size(), 2u);
   s.addWorker("third", 1);
-  EXPECT_FALSE(s.assign("third")) << "one speculative copy per task";
-  Verdict first = s.complete(*copy, true);
+  EXPECT_FALSE(s.assign("third", 5.0)) << "one speculative copy per task";
+  Verdict first = s.complete(*copy, true, 2.5);
   EXPECT_EQ(first.kind, Verdict::Accepted);
   ASSERT_EQ(first.superseded.size(), 1u);
   EXPECT_EQ(first.superseded[0].leaseId, original->leaseId);
-  EXPECT_EQ(s.complete(*original, true).kind, Verdict::Rejected) << "the straggler's result comes too late";
+  EXPECT_EQ(s.complete(*original, true, 3.0).kind, Verdict::Rejected) << "the straggler's result comes too late";
 }
 
 TEST(Scheduler, FailedSpeculativeCopyLeavesTheOriginalRunning) {
   Scheduler s;
   s.addJob(1, 0);
   s.addTask(10, 1);
+  s.addTask(11, 1);
   s.addWorker("a", 1);
   s.addWorker("b", 1);
-  auto original = s.assign("a");
-  auto copy = s.assign("b");
+  auto original = s.assign("a", 0);
+  s.complete(*s.assign("b", 0), true, 1.0);
+  auto copy = s.assign("b", 10.0);
   ASSERT_TRUE(copy);
-  EXPECT_EQ(s.complete(*copy, false).kind, Verdict::Retrying);
+  EXPECT_EQ(s.complete(*copy, false, 11.0).kind, Verdict::Retrying);
   EXPECT_EQ(s.pendingTasks(), 0u) << "not queued again while the original runs";
-  EXPECT_EQ(s.complete(*original, true).kind, Verdict::Accepted);
+  EXPECT_EQ(s.complete(*original, true, 12.0).kind, Verdict::Accepted);
 }
