@@ -82,6 +82,7 @@ std::unique_ptr<Shape> makeNuPatch(const rib::Request& r, const state::Attribute
   rib::Request out = gridMesh(gridU, gridV, r.where);
   out.params.push_back(floatVariable("P", "vertex point", std::move(outP)));
   out.params.push_back(floatVariable("N", "vertex normal", std::move(outN)));
+  out.params.push_back(gridTextureCoordinates(attributes, gridU, gridV));
   auto shape = std::make_unique<TessellatedSurface>(std::move(out), attributes, sink);
   if (!shape->valid()) return nullptr;
   if (attributes.trimCurves.empty()) return shape;

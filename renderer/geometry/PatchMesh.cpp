@@ -130,6 +130,7 @@ std::unique_ptr<Shape> makePatchMesh(const rib::Request& r, const state::Attribu
     for (int gu = 0; gu + 1 < gridU; ++gu) patchOfQuad.push_back((gv / T) * ua->patches + gu / T);
   out.params.push_back(floatVariable("P", "vertex point", std::move(outP)));
   if (!r.param("N")) out.params.push_back(floatVariable("N", "vertex normal", std::move(outN)));
+  if (!r.param("st") && !r.param("s") && !r.param("t")) out.params.push_back(gridTextureCoordinates(attributes, gridU, gridV));
 
   // The patch's own variables on the grid: vertex values through the basis like P, varying
   // (and facevarying) bilinearly between the patch's corners, uniform per patch, constant as is.

@@ -49,6 +49,26 @@ inline rib::Parameter floatVariable(std::string name, const char* declaration, r
   return p;
 }
 
+// RISpec's default texture coordinates for a patch or NuPatch tessellated on a gridU x gridV
+// grid: the surface's (u, v) over [0,1]^2, mapped bilinearly through TextureCoordinates
+// (which gives (s, t) at the four corners of parameter space). Without them the mesh would
+// report each triangle's barycentrics as u, v and s, t.
+inline rib::Parameter gridTextureCoordinates(const state::Attributes& a, int gridU, int gridV) {
+  const auto& c = a.textureCoordinates;  // s1 t1 (u0 v0), s2 t2 (u1 v0), s3 t3 (u0 v1), s4 t4 (u1 v1)
+  rib::FloatArray st;
+  st.reserve(size_t(gridU) * size_t(gridV) * 2);
+  for (int gv = 0; gv < gridV; ++gv) {
+    float v = float(gv) / float(gridV - 1);
+    for (int gu = 0; gu < gridU; ++gu) {
+      float u = float(gu) / float(gridU - 1);
+      for (int k = 0; k < 2; ++k)
+        st.push_back((1 - u) * (1 - v) * c[size_t(k)] + u * (1 - v) * c[size_t(2 + k)] + (1 - u) * v * c[size_t(4 + k)] +
+                     u * v * c[size_t(6 + k)]);
+    }
+  }
+  return floatVariable("st", "vertex float[2]", std::move(st));
+}
+
 // A patch's control points: "P", or homogeneous "Pw" (divided after evaluation).
 struct ControlPoints {
   const rib::FloatArray* values = nullptr;
