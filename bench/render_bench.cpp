@@ -16,24 +16,17 @@
 #include "FrameRenderer.h"
 #include "GraphicsState.h"
 #include "RibReader.h"
+#include "support/SceneFromRib.h"
 
 namespace rib = ribfarm::rib;
 namespace render = ribfarm::render;
 namespace state = ribfarm::state;
 
+using ribfarm::bench::sceneFromRib;
+
 namespace {
 
 double now() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
-
-std::shared_ptr<const state::FrameScene> sceneFromRib(const std::string& text) {
-  std::shared_ptr<const state::FrameScene> frame;
-  state::GraphicsState gs([&](std::shared_ptr<const state::FrameScene> f) { frame = std::move(f); }, rib::printDiagnostic);
-  rib::RibReader reader(gs);
-  reader.feed(text.data(), text.size());
-  reader.finish();
-  gs.finish();
-  return frame;
-}
 
 // Appends a PointsPolygons request with positions to `s`.
 void appendPointsPolygons(std::string& s, const std::vector<int>& nverts, const std::vector<int>& verts,

@@ -20,6 +20,7 @@
 #include "GraphicsState.h"
 #include "RibReader.h"
 #include "support/Plot.h"
+#include "support/SceneFromRib.h"
 
 using namespace ribfarm;
 
@@ -80,15 +81,10 @@ struct Result {
 };
 
 Result renderScene(const std::string& rib, int threads) {
-  std::shared_ptr<const state::FrameScene> frame;
   auto quiet = [](const rib::Diagnostic& d) {
     if (d.severity >= rib::Severity::Error) std::fprintf(stderr, "%s\n", d.format().c_str());
   };
-  state::GraphicsState gs([&](std::shared_ptr<const state::FrameScene> f) { frame = std::move(f); }, quiet);
-  rib::RibReader reader(gs, quiet);
-  reader.feed(rib.data(), rib.size());
-  reader.finish();
-  gs.finish();
+  std::shared_ptr<const state::FrameScene> frame = bench::sceneFromRib(rib, quiet);
   Result r;
   if (!frame) return r;
   render::RenderSettings settings;

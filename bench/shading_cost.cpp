@@ -14,22 +14,15 @@
 #include "FrameRenderer.h"
 #include "GraphicsState.h"
 #include "RibReader.h"
+#include "support/SceneFromRib.h"
 
 namespace rib = ribfarm::rib;
 namespace render = ribfarm::render;
 namespace state = ribfarm::state;
 
-namespace {
+using ribfarm::bench::sceneFromRib;
 
-std::shared_ptr<const state::FrameScene> sceneFromRib(const std::string& text) {
-  std::shared_ptr<const state::FrameScene> frame;
-  state::GraphicsState gs([&](std::shared_ptr<const state::FrameScene> f) { frame = std::move(f); }, rib::printDiagnostic);
-  rib::RibReader reader(gs);
-  reader.feed(text.data(), text.size());
-  reader.finish();
-  gs.finish();
-  return frame;
-}
+namespace {
 
 // The thesis set-up at a small scale: z up, the camera 1 above a ground with 40 boxes, looking
 // along +y; the sky dome carries `atmosphere`; the dome and the ground cast no shadows (as the
