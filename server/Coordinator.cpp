@@ -8,6 +8,7 @@
 
 #include "BlobHash.h"
 #include "FrameAssembler.h"
+#include "VideoError.h"
 #include "FrameOutputs.h"
 #include "FrameRenderer.h"
 #include "JobIntake.h"
@@ -441,14 +442,52 @@ void Coordinator::writeFrame(JobState& job, FrameState& frame) {
   if (!written.error.empty()) {
     if (job.record.error.empty()) job.record.error = written.error;
     log("job " + std::to_string(job.record.id) + ": " + written.error);
+    if (job.video) job.video->frameFailed(frame.record.number, written.error);
   } else {
-    // Hook for the video (Step 5): a job with record.video appends this frame's first file
-    // here, in frame order (server/video's OrderedFrameAppender).
     log("job " + std::to_string(job.record.id) + " frame " + std::to_string(frame.record.number) + " written" +
         (written.files.empty() ? std::string() : ": " + written.files.front()));
+    if (!job.record.video.empty() && !written.files.empty())
+      appendToVideo(job, frame.record.number, written.files.front());
   }
   std::error_code ec;
   for (TaskId id : frame.tasks) fs::remove(tasks_[id].record.tile, ec);
+}
+
+namespace {
+
+// The first file a frame wrote (its record lists them one a line).
+std::string firstWritten(const FrameRecord& frame) { return frame.written.substr(0, frame.written.find('\n')); }
+
+}  // namespace
+
+void Coordinator::appendToVideo(JobState& job, int frame, const std::string& file) {
+  try {
+    if (!job.video) {
+      std::vector<int> numbers;
+      for (const auto& entry : job.frames) numbers.push_back(entry.first);
+      job.video = std::make_unique<video::OrderedFrameAppender>(job.record.video, numbers);
+      for (const auto& entry : job.frames)  // written before a coordinator restart
+        if (entry.first != frame && entry.second.record.state == "done" && !entry.second.record.written.empty())
+          job.video->frameDone(entry.first, firstWritten(entry.second.record));
+    }
+    job.video->frameDone(frame, file);
+  } catch (const video::VideoError& e) {
+    if (job.record.error.empty()) job.record.error = std::string("video: ") + e.what();
+    log("job " + std::to_string(job.record.id) + ": video: " + e.what());
+  }
+}
+
+void Coordinator::finishVideo(JobState& job) {
+  if (!job.video) return;
+  try {
+    job.video->finish();
+    log("job " + std::to_string(job.record.id) + ": video " + job.record.video + ": " +
+        std::to_string(job.video->appended()) + " frames");
+  } catch (const video::VideoError& e) {
+    if (job.record.error.empty()) job.record.error = std::string("video: ") + e.what();
+    log("job " + std::to_string(job.record.id) + ": video: " + e.what());
+  }
+  job.video.reset();
 }
 
 void Coordinator::updateJobState(JobState& job) {
@@ -459,7 +498,13 @@ void Coordinator::updateJobState(JobState& job) {
     failed += entry.second.record.state == "failed";
   }
   if (done + failed < int(job.frames.size())) return;
-  job.record.state = failed ? "failed" : "done";
+  if (!failed && !job.record.video.empty()) {
+    if (!job.video && done > 0) appendToVideo(job, job.frames.begin()->first, firstWritten(job.frames.begin()->second.record));
+    finishVideo(job);
+  }
+  job.video.reset();  // a failed job's video is removed
+  const bool videoFailed = !job.record.video.empty() && job.record.error.rfind("video: ", 0) == 0;
+  job.record.state = failed || videoFailed ? "failed" : "done";
   store_->updateJob(job.record);
   scheduler_.removeJob(job.record.id);
   log("job " + std::to_string(job.record.id) + " " + job.record.state + ": " + std::to_string(done) + " of " +

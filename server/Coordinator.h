@@ -15,6 +15,7 @@
 
 #include "BlobStore.h"
 #include "FrameScene.h"
+#include "OrderedFrameAppender.h"
 #include "Metrics.h"
 #include "RawRibListener.h"
 #include "Scheduler.h"
@@ -75,8 +76,14 @@ class Coordinator {
     JobRecord record;
     std::map<int, FrameState> frames;
     Clock::time_point started = Clock::now();
+    // The job's video (record.video), fed in frame order as frames are written.
+    std::unique_ptr<video::OrderedFrameAppender> video;
   };
 
+  // Appends a written frame to the job's video, opening it (with the frames written before
+  // a restart) on the first; a video error fails the job, the frames stay.
+  void appendToVideo(JobState& job, int frame, const std::string& file);
+  void finishVideo(JobState& job);
   void restore();
   void handle(const std::string& peer, const ribfarm::v1::Envelope& e);
   void reply(const std::string& peer, ribfarm::v1::Envelope e);

@@ -16,11 +16,9 @@
 #include <filesystem>
 
 #include "EncodeCommand.h"
-#include "EncodeFrames.h"
 #include "FarmClient.h"
 #include "JobWatch.h"
 #include "LocalFarm.h"
-#include "VideoError.h"
 
 namespace v1 = ribfarm::v1;
 namespace fs = std::filesystem;
@@ -110,13 +108,15 @@ int waitJob(FarmClient& client, uint64_t id, bool json) {
 }
 
 // `ribfarm run`: a local farm for one job. Frames go to DIR (or next to a video, in
-// NAME_frames/), the video is encoded from them once every frame is written.
+// NAME_frames/); the coordinator appends each to the video as soon as the frames before it
+// are written.
 int runLocal(SubmitOptions o, const std::string& output, int workers, int threads, bool verbose, bool json) {
   std::string video;
   if (isVideoName(output)) {
     video = output;
     fs::path p(output);
     o.out = (p.parent_path() / (p.stem().string() + "_frames")).string();
+    o.video = video;
   } else {
     o.out = output;
   }
@@ -135,18 +135,7 @@ int runLocal(SubmitOptions o, const std::string& output, int workers, int thread
   if (json) printJson(*final);
   else ribfarm::client::printJob(*final, true);
   if (final->state() != "done") return kFailed;
-  if (!video.empty()) {
-    std::vector<std::string> files;
-    for (const v1::FrameStatus& f : final->frames())
-      if (f.files_size()) files.push_back(f.files(0));
-    try {
-      auto encoded = ribfarm::video::encodeFrames(files, video);
-      if (!json) std::printf("video %s: %d frames\n", video.c_str(), encoded.frames);
-    } catch (const ribfarm::video::VideoError& e) {
-      std::fprintf(stderr, "ribfarm: %s\n", e.what());
-      return kFailed;
-    }
-  }
+  if (!video.empty() && !json) std::printf("video %s: %d frames\n", video.c_str(), final->frames_size());
   return kDone;
 }
 

@@ -142,6 +142,31 @@ TEST(Farm, RunRendersOnALocalFarmAndExits) {
   EXPECT_NE(output.find("bad.rib:3: Sphere: "), std::string::npos) << output;
 }
 
+TEST(Farm, RunAppendsEveryFrameToTheVideoInOrder) {
+  FarmHarness scratch;
+  const std::string rib = scratch.writeFile("anim.rib", animationRib(4, 64, 48, 1));
+  const std::string video = scratch.dir() + "/anim.mkv";  // FFV1: lossless
+  std::string output;
+  ASSERT_EQ(runProgram({RIBFARM_BIN, "run", rib, "-o", video, "--workers", "2"}, output), 0) << output;
+  ASSERT_TRUE(fs::exists(video)) << output;
+  std::string probe;
+  ASSERT_EQ(runProgram({"/usr/bin/ffprobe", "-v", "error", "-count_frames", "-select_streams", "v:0", "-show_entries",
+                        "stream=codec_name,width,height,nb_read_frames", "-of", "csv=p=0", video},
+                       probe),
+            0)
+      << probe;
+  EXPECT_NE(probe.find("ffv1,64,48,4"), std::string::npos) << probe;
+  expectFramesMatchRibrender(rib, scratch.dir() + "/anim_frames", scratch.dir() + "/ref", 4);
+
+  // Frames of different sizes cannot share a video: the job fails naming the frame, its frames stay.
+  const std::string mixed = std::string(RIBFARM_SOURCE_DIR) + "/scenes/corpus/multi_frame.rib";
+  EXPECT_EQ(runProgram({RIBFARM_BIN, "run", mixed, "-o", scratch.dir() + "/mixed.mp4"}, output), 1);
+  EXPECT_NE(output.find("video: "), std::string::npos) << output;
+  EXPECT_NE(output.find("frame 2"), std::string::npos) << output;
+  EXPECT_FALSE(fs::exists(scratch.dir() + "/mixed.mp4"));
+  EXPECT_TRUE(fs::exists(scratch.dir() + "/mixed_frames/frame.0001.tif"));
+}
+
 TEST(Farm, SharedArchiveCrossesTheWireOncePerWorkerAndMetricsSayIt) {
   FarmHarness farm;
   farm.startCoordinator({"--metrics-port", "0"});
