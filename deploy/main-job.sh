@@ -27,7 +27,9 @@ mkdir -p "$out/thesis"
 "$bin/scenes/thesis/thesis-scene" -o "$out/thesis" --frames "$frames" --sky "$sky" "${clouds[@]}"
 
 # The farm renders the frames and appends each to the video as soon as the frames before it
-# are done; the AVI is assembled from the same frames afterwards.
+# are done; the AVI is assembled from the same frames afterwards. A previous run's frames go
+# first, so the videos hold exactly this run's.
+rm -rf "$out/thesis_frames" "$out/thesis.mp4" "$out/thesis.avi"
 start=$(date +%s%N)
 "$bin/client/ribfarm/ribfarm" run "$out/thesis/thesis.rib" --workers "$workers" -o "$out/thesis.mp4"
 end=$(date +%s%N)
