@@ -149,7 +149,7 @@ void planarRows(std::vector<Row>& rows, int rayCount, int seeds, const char* pre
     p += " max=";
     p += std::to_string(double(s.maxStep)).substr(0, 5);
     add(name, p, true, [&, s](size_t i, T u) {
-      auto m = atmosphere::thesisTrapezoid(air, z0, zd[i], te, s, u, white);
+      auto m = atmosphere::thesisTrapezoid(air, z0, zd[i], te, s, u, white, atmosphere::TrapezoidOutput::VolumeAndTau);
       return std::pair{m.tau, m.steps};
     }, label);
   };

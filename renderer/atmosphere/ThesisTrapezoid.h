@@ -48,40 +48,63 @@ T trapezoidEnd(T rayLength, const TrapezoidSettings<T>& s) {
 template <class T>
 struct TrapezoidMarch {
   Volume<T> volume;  // Cv, Ov
-  T tau = 0;         // sum of the segment optical depths: the trapezoid's estimate of tau
-  int steps = 0;     // the listing's nincrementos
+  T tau = 0;         // sum of the segment optical depths: the trapezoid's estimate of tau (TrapezoidOutput::VolumeAndTau)
+  int steps = 0;     // samples taken: the listing's nincrementos up to where the march ended
 };
 
+// What the caller needs: a shader only Cv and Ov, so its march ends once the air is opaque in
+// every channel; the accuracy benchmark also the trapezoid's tau, which goes on growing.
+enum class TrapezoidOutput { Volume, VolumeAndTau };
+
+// The listing's march, with the work that cannot change a bit of its result left out:
+//  - the light is collected only where it enters, li g (1 - Ov): not where the density has
+//    underflowed to 0 (in float once B z > 104: the empty air above, where most of the
+//    listing's samples and their shadow rays fall) nor once Ov is 1 in every channel;
+//  - the march ends at a zero density on a ray going up (zd >= 0: every later density is 0
+//    too, so every later segment adds 0 to Cv, Ov and tau), and, for TrapezoidOutput::Volume,
+//    once Ov is 1 in every channel ((1 - Ov) is then 0 in both updates);
+//  - the segment's transmittances are not evaluated once Ov is 1 in every channel.
+// tests/atmosphere/ThesisTrapezoidTest.cpp compares it with a sample-by-sample transcription
+// of the listing.
 template <class T, class LightAt>
 TrapezoidMarch<T> thesisTrapezoid(const ExponentialDensity<T>& d, T z0, T zd, T te, const TrapezoidSettings<T>& s,
-                                  T jitter, LightAt&& lightAt) {
+                                  T jitter, LightAt&& lightAt, TrapezoidOutput output = TrapezoidOutput::Volume) {
   TrapezoidMarch<T> m;
+  Rgb<T>& Cv = m.volume.color;
+  Rgb<T>& Ov = m.volume.opacity;
   auto density = [&](T t) { return saturate(d.A * std::exp(-d.B * (z0 + t * zd))); };
   auto step = [&](T g) { return std::min(std::max(1 / (s.k * g + T(0.001)), s.minStep), s.maxStep); };
+  auto opaque = [&] { return Ov[0] == 1 && Ov[1] == 1 && Ov[2] == 1; };
   T t = s.start;
   if (!(t < te)) return m;
   T g = density(t);
-  Rgb<T> li = lightAt(t);
+  Rgb<T> li = g > 0 ? lightAt(t) : Rgb<T>{};
   T ss = jitter * std::min(step(g), te - t);
   t += ss;
   m.steps = 1;
+  if (g == 0 && zd >= 0) return m;
   while (t <= te) {
     T gLast = g;
     Rgb<T> liLast = li;
     g = density(t);
-    li = lightAt(t);
     T tau = T(0.5) * ss * (g + gLast);
     m.tau += tau;
-    Rgb<T> kept = transmittance(tau, kTrapecioChannelFactors);
-    for (size_t c = 0; c < 3; ++c) {
-      T dO = 1 - kept[c];
-      T dC = T(0.5) * ss * (li[c] * g + liLast[c] * gLast) * dO;
-      m.volume.color[c] += (1 - m.volume.opacity[c]) * dC;
-      m.volume.opacity[c] += (1 - m.volume.opacity[c]) * dO;
+    ++m.steps;
+    if (!opaque()) {
+      li = g > 0 ? lightAt(t) : Rgb<T>{};
+      Rgb<T> kept = transmittance(tau, kTrapecioChannelFactors);
+      for (size_t c = 0; c < 3; ++c) {
+        T dO = 1 - kept[c];
+        T dC = T(0.5) * ss * (li[c] * g + liLast[c] * gLast) * dO;
+        Cv[c] += (1 - Ov[c]) * dC;
+        Ov[c] += (1 - Ov[c]) * dO;
+      }
+    } else if (output == TrapezoidOutput::Volume) {
+      break;
     }
+    if (g == 0 && zd >= 0) break;
     ss = std::max(std::min(step(g), te - t), T(kTrapecioLeastStep));
     T next = t + ss;
-    ++m.steps;
     if (!(next > t)) break;
     t = next;
   }

@@ -19,6 +19,7 @@ class AmbientLight final : public ShaderInstance<LightShader, Params> {
     g.Cl = params().intensity * params().lightcolor;
     return Emission::Ambient;
   }
+  bool sameAtEveryPoint() const override { return true; }
 };
 
 }  // namespace

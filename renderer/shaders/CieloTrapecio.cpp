@@ -4,15 +4,16 @@
 // shader space (atmosphere::thesisTrapezoid, which documents the march and its quirks: the
 // emission is density times opacity, hence the factor 15 in the composite; the channel
 // factors are (1, 2.25, 21) here against (21, 2.25, 1) in cielo). As in the listing the light
-// is collected at every sample, with the shadows its lights cast (the renderer skips the
-// shadow ray for samples above every shadow caster); the first step is jittered by random().
+// is collected at every sample, with the shadows its lights cast (MarchLight reuses one
+// evaluation along the ray where that provably changes nothing: a sun whose shadow rays are
+// certified clear); the first step is jittered by random().
 // `debug` printed the step count in BMRT; here it is accepted and ignored. "model" accepts
 // only "thesis": the corrected optical depths are cielo's (SkyModel.h).
 #include "ShaderInstance.h"
 #include "Shaders.h"
 #include "SkyModel.h"
 #include "ThesisTrapezoid.h"
-#include "Illuminance.h"
+#include "MarchLight.h"
 
 namespace ribfarm::shading {
 namespace {
@@ -58,10 +59,9 @@ class CieloTrapecio final : public ShaderInstance<VolumeShader, Params> {
     atmosphere::TrapezoidSettings<float> s{p.iniciointegral, p.finintegral, p.incrementomin, p.incrementomax, p.k};
     float te = atmosphere::trapezoidEnd(render::length(incidente), s);
     atmosphere::ExponentialDensity<float> air{p.densidad, p.decremento};
+    MarchLight light(ctx);
     auto lightAt = [&](float t) {
-      Vec3f li = p.iluminacion > 0 ? Vec3f{} : p.colorilum;
-      if (p.iluminacion > 0)
-        illuminance(ctx, render::transformPoint(shaderToWorld_, origin + t * IN), [&](const LightSample& l) { li += l.Cl; });
+      Vec3f li = p.iluminacion > 0 ? light.at(render::transformPoint(shaderToWorld_, origin + t * IN)) : p.colorilum;
       return atmosphere::Rgb<float>{li.x, li.y, li.z};
     };
     auto march = atmosphere::thesisTrapezoid(air, origin.z, IN.z, te, s, ctx.random(), lightAt);

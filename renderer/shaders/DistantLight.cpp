@@ -24,6 +24,7 @@ class DistantLight final : public ShaderInstance<LightShader, Params> {
     g.Cl = params().intensity * params().lightcolor;
     return Emission::Solar;
   }
+  bool sameAtEveryPoint() const override { return true; }
 
  private:
   Vec3f direction_;

@@ -27,6 +27,7 @@ class LuzDia final : public ShaderInstance<LightShader, Params> {
     g.Cl = params().intensity * params().lightcolor;
     return Emission::Solar;
   }
+  bool sameAtEveryPoint() const override { return true; }
 };
 
 }  // namespace

@@ -8,6 +8,7 @@ add_library(ribfarm_shading STATIC
   CoordinateSystems.cpp
   FrameShading.cpp
   Illuminance.cpp
+  MarchLight.cpp
   BoundParameters.cpp
   ShaderRegistry.cpp
   ShadingContext.cpp

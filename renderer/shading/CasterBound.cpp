@@ -69,8 +69,9 @@ std::optional<Box> objectBound(const rib::Request& r) {
   return b;
 }
 
-// Grows `into` by the box b placed by every matrix of toWorld (or to everything when b is unknown).
-void include(CasterBox& into, const std::optional<Box>& b, const state::TransformSamples& toWorld) {
+// The world box of b placed by every matrix of toWorld (infinite where b is unknown).
+Box worldBox(const std::optional<Box>& b, const state::TransformSamples& toWorld) {
+  Box into{kInf, -kInf, kInf, -kInf, kInf, -kInf};
   for (const state::Matrix4& m : toWorld.matrices)
     for (int corner = 0; corner < 8; ++corner) {
       state::Point3 p = b ? m.transformPoint({(*b)[corner & 1], (*b)[2 + ((corner >> 1) & 1)], (*b)[4 + ((corner >> 2) & 1)]})
@@ -78,42 +79,136 @@ void include(CasterBox& into, const std::optional<Box>& b, const state::Transfor
       float q[3] = {float(p.x), float(p.y), float(p.z)};
       for (size_t c = 0; c < 3; ++c) {
         bool known = b && std::isfinite(q[c]);
-        into.lo[c] = std::min(into.lo[c], known ? q[c] : -kInf);
-        into.hi[c] = std::max(into.hi[c], known ? q[c] : kInf);
+        into[2 * c] = std::min(into[2 * c], known ? q[c] : -kInf);
+        into[2 * c + 1] = std::max(into[2 * c + 1], known ? q[c] : kInf);
       }
     }
+  return into;
 }
 
-void includePrimitive(CasterBox& into, const rib::Request& request, const state::DeformationSamples& deformation,
-                      const state::TransformSamples& toWorld) {
-  include(into, objectBound(request), toWorld);
-  for (const rib::Request& r : deformation.requests) include(into, objectBound(r), toWorld);
+void grow(Box& into, const Box& b) {
+  for (size_t c = 0; c < 3; ++c) {
+    into[2 * c] = std::min(into[2 * c], b[2 * c]);
+    into[2 * c + 1] = std::max(into[2 * c + 1], b[2 * c + 1]);
+  }
+}
+
+// A primitive's world box over its transform and deformation samples.
+Box primitiveBox(const rib::Request& request, const state::DeformationSamples& deformation, const state::TransformSamples& toWorld) {
+  Box b = worldBox(objectBound(request), toWorld);
+  for (const rib::Request& r : deformation.requests) grow(b, worldBox(objectBound(r), toWorld));
+  return b;
+}
+
+// The shadow ray's start offset at P (the integrator's offsetAt): the grid's growth must exceed it.
+float startOffset(render::Vec3f P) {
+  return 1e-4f * std::fmax(std::fmax(std::fabs(P.x), std::fabs(P.y)), std::fmax(std::fabs(P.z), 1.f));
+}
+
+constexpr int kMaxCellsPerSide = 256;
+
+// Slabs: the parameter range [t0, t1] of the segment inside box b grown by `grow`; false when
+// the segment misses it.
+bool insideRange(const Box& b, float grow, render::Vec3f P, render::Vec3f dir, float tmax, float& t0, float& t1) {
+  t0 = 0;
+  t1 = tmax;
+  for (int c = 0; c < 3; ++c) {
+    float o = P[c], d = dir[c];
+    float lo = b[size_t(2 * c)] - grow, hi = b[size_t(2 * c + 1)] + grow;
+    if (d == 0) {
+      if (o < lo || o > hi) return false;
+      continue;
+    }
+    float u = (lo - o) / d, v = (hi - o) / d;
+    if (u > v) std::swap(u, v);
+    t0 = std::max(t0, u);
+    t1 = std::min(t1, v);
+    if (!(t0 <= t1)) return false;  // NaN (an infinite slab met at 0 * inf) counts as a hit
+  }
+  return true;
 }
 
 }  // namespace
 
-bool CasterBox::missedBy(render::Vec3f P, render::Vec3f dir, float tmax) const {
-  // Slabs: the parameter range inside each pair of planes, intersected.
-  float t0 = 0, t1 = tmax;
-  for (int c = 0; c < 3; ++c) {
-    float o = P[c], d = dir[c];
-    if (d == 0) {
-      if (o < lo[size_t(c)] || o > hi[size_t(c)]) return true;
-      continue;
-    }
-    float a = (lo[size_t(c)] - o) / d, b = (hi[size_t(c)] - o) / d;
-    if (a > b) std::swap(a, b);
-    t0 = std::max(t0, a);
-    t1 = std::min(t1, b);
-    if (!(t0 <= t1)) return true;  // NaN (an infinite slab met at 0 * inf) counts as a hit
+CasterBound::CasterBound() : box_{kInf, -kInf, kInf, -kInf, kInf, -kInf} {}
+
+void CasterBound::buildGrid(const std::vector<Box>& casters) {
+  float w = box_[1] - box_[0], h = box_[3] - box_[2];
+  if (casters.empty() || !std::isfinite(w) || !std::isfinite(h)) return;
+  for (const Box& b : casters)
+    for (float v : b)
+      if (!std::isfinite(v)) return;
+  // About four cells per caster, square, at most kMaxCellsPerSide a side.
+  float area = std::max(w * h, 1e-12f);
+  cell_ = std::max({std::sqrt(area / (4 * float(casters.size()))), w / kMaxCellsPerSide, h / kMaxCellsPerSide, 1e-6f});
+  nx_ = std::clamp(int(std::ceil(w / cell_)), 1, kMaxCellsPerSide);
+  ny_ = std::clamp(int(std::ceil(h / cell_)), 1, kMaxCellsPerSide);
+  cellZ_.assign(size_t(nx_) * size_t(ny_), {kInf, -kInf});
+  auto index = [&](float v, float origin, int n) { return std::clamp(int(std::floor((v - origin) / cell_)), 0, n - 1); };
+  for (const Box& b : casters) {
+    int x0 = index(b[0] - cell_, box_[0], nx_), x1 = index(b[1] + cell_, box_[0], nx_);
+    int y0 = index(b[2] - cell_, box_[2], ny_), y1 = index(b[3] + cell_, box_[2], ny_);
+    for (int y = y0; y <= y1; ++y)
+      for (int x = x0; x <= x1; ++x) {
+        std::array<float, 2>& z = cellZ_[size_t(y) * size_t(nx_) + size_t(x)];
+        z[0] = std::min(z[0], b[4] - cell_);
+        z[1] = std::max(z[1], b[5] + cell_);
+      }
   }
-  return false;
 }
 
-CasterBox shadowCasterBox(const state::FrameScene& frame) {
-  CasterBox box{{kInf, kInf, kInf}, {-kInf, -kInf, -kInf}};
+bool CasterBound::missedBy(render::Vec3f P, render::Vec3f dir, float tmax) const {
+  if (nx_ > 0 && startOffset(P) < cell_) return gridMissedBy(P, dir, tmax, 0);
+  float t0, t1;
+  return !insideRange(box_, 0, P, dir, tmax, t0, t1);
+}
+
+// Every caster's cells hold it grown by one cell: a ray from P that misses them all passes no
+// closer than a cell to any caster, so does every parallel ray starting less than a cell away.
+CasterBound::ClearTube CasterBound::clearTube(render::Vec3f P, render::Vec3f dir) const {
+  if (nx_ == 0 || !gridMissedBy(P, dir, kInf, cell_)) return {P, 0};
+  return {P, cell_};
+}
+
+bool CasterBound::ClearTube::holds(render::Vec3f Q) const {
+  float d = std::fmax(std::fmax(std::fabs(Q.x - P.x), std::fabs(Q.y - P.y)), std::fabs(Q.z - P.z));
+  return d + startOffset(Q) < radius;
+}
+
+// Walks the cells the segment's xy shadow crosses inside the box grown by `grow` (indices
+// clamped to the grid, whose edge cells hold the casters grown past the box), comparing the
+// segment's z range within each cell with the cell's casters.
+bool CasterBound::gridMissedBy(render::Vec3f P, render::Vec3f dir, float tmax, float grow) const {
+  float t0, t1;
+  if (!insideRange(box_, grow, P, dir, tmax, t0, t1)) return true;
+  auto index = [&](float v, float origin, int n) { return std::clamp(int(std::floor((v - origin) / cell_)), 0, n - 1); };
+  int ix = index(P.x + t0 * dir.x, box_[0], nx_), iy = index(P.y + t0 * dir.y, box_[2], ny_);
+  int stepX = dir.x > 0 ? 1 : -1, stepY = dir.y > 0 ? 1 : -1;
+  // The parameter at which the segment leaves the current cell across x or y; none past the
+  // grid's last cell (clamped: it stands for everything beyond).
+  auto exitAt = [&](int i, int step, int n, float origin, float o, float d) {
+    if (d == 0 || (step > 0 ? i == n - 1 : i == 0)) return kInf;
+    return (origin + float(step > 0 ? i + 1 : i) * cell_ - o) / d;
+  };
+  float t = t0;
+  for (;;) {
+    float tx = exitAt(ix, stepX, nx_, box_[0], P.x, dir.x), ty = exitAt(iy, stepY, ny_, box_[2], P.y, dir.y);
+    float tn = std::min({tx, ty, t1});
+    float za = P.z + t * dir.z, zb = P.z + tn * dir.z;
+    const std::array<float, 2>& z = cellZ_[size_t(iy) * size_t(nx_) + size_t(ix)];
+    if (std::min(za, zb) <= z[1] && std::max(za, zb) >= z[0]) return false;
+    if (!(tn < t1)) return true;
+    if (tx <= tn) ix += stepX;
+    if (ty <= tn) iy += stepY;
+    t = tn;
+  }
+}
+
+CasterBound shadowCasterBound(const state::FrameScene& frame) {
+  CasterBound bound;
+  std::vector<CasterBound::Box> casters;
   for (const state::Primitive& p : frame.primitives)
-    if (shadowCasting(*p.attributes) != ShadowCasting::None) includePrimitive(box, p.request, p.deformation, p.objectToWorld);
+    if (shadowCasting(*p.attributes) != ShadowCasting::None) casters.push_back(primitiveBox(p.request, p.deformation, p.objectToWorld));
   for (const state::Instance& inst : frame.instances)
     for (size_t k = 0; k < inst.object->primitives.size() && k < inst.primitiveAttributes.size(); ++k) {
       if (shadowCasting(*inst.primitiveAttributes[k]) == ShadowCasting::None) continue;
@@ -122,9 +217,11 @@ CasterBox shadowCasterBox(const state::FrameScene& frame) {
       toWorld.matrices.clear();
       for (const state::Matrix4& outer : inst.objectToWorld.matrices)
         for (const state::Matrix4& inner : prim.objectToObjectSpace.matrices) toWorld.matrices.push_back(inner * outer);
-      includePrimitive(box, prim.request, prim.deformation, toWorld);
+      casters.push_back(primitiveBox(prim.request, prim.deformation, toWorld));
     }
-  return box;
+  for (const CasterBound::Box& b : casters) grow(bound.box_, b);
+  bound.buildGrid(casters);
+  return bound;
 }
 
 }  // namespace ribfarm::shading

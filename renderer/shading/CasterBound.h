@@ -1,22 +1,55 @@
 #pragma once
-// The world-space box around every shadow-casting primitive of a frame, from each primitive's
-// object-space bound (its control points, or a quadric's extent) through its transforms. A
-// shadow ray that misses the box cannot be blocked: a sky sample above every caster, lit from
-// above the horizon, needs no ray at all.
+// Where a frame's shadow casters can be: the world-space box around them all and, inside it, a
+// grid over x and y whose cells hold the z range of the casters standing over them, both from
+// each primitive's object-space bound (its control points, or a quadric's extent) through its
+// transforms. A shadow ray that misses the box, or passes every cell it crosses above or below
+// that cell's casters, cannot be blocked: a sky sample above every caster, lit from above the
+// horizon, needs no ray, and neither does one above the open ground between buildings.
 #include <array>
+#include <vector>
 
 #include "FrameScene.h"
 #include "Vector.h"
 
 namespace ribfarm::shading {
 
-struct CasterBox {
-  std::array<float, 3> lo, hi;  // empty (lo > hi) when nothing casts; infinite when a caster's extent is unknown
+class CasterBound {
+ public:
+  CasterBound();  // nothing casts
 
-  // Whether the segment from P along unit `dir` up to `tmax` misses the box.
+  // Whether the segment from P along unit `dir` up to `tmax`, or the same segment moved by up
+  // to 1e-4 max(|P|, 1) (the offset a shadow ray starts at), misses every caster.
   bool missedBy(render::Vec3f P, render::Vec3f dir, float tmax) const;
+
+  // Rays along one direction certified to miss every caster: those starting (after their
+  // start offset) within `radius` of P in every coordinate. Empty (radius 0) when the ray from P
+  // along dir may be blocked.
+  struct ClearTube {
+    render::Vec3f P;
+    float radius = 0;
+    // Whether the shadow ray from Q along the tube's direction is certified clear.
+    bool holds(render::Vec3f Q) const;
+  };
+  ClearTube clearTube(render::Vec3f P, render::Vec3f dir) const;
+
+  friend CasterBound shadowCasterBound(const state::FrameScene& frame);
+
+ private:
+  using Box = std::array<float, 6>;  // xmin xmax ymin ymax zmin zmax; infinite where a caster's extent is unknown
+  void buildGrid(const std::vector<Box>& casters);
+  // The grid walk inside the box grown by `grow` on every side.
+  bool gridMissedBy(render::Vec3f P, render::Vec3f dir, float tmax, float grow) const;
+
+  Box box_;  // empty (min > max) when nothing casts
+  // Cells of side cell_ from (box_[0], box_[2]), nx_ by ny_, row-major; each holds the z range
+  // of the casters whose box, grown by one cell on every side, overlaps it (empty: min > max).
+  // The growth covers the shadow ray's start offset and the rounding of the walk. No grid
+  // (nx_ = 0) when a caster's extent is unknown or the box is unbounded.
+  float cell_ = 0;
+  int nx_ = 0, ny_ = 0;
+  std::vector<std::array<float, 2>> cellZ_;
 };
 
-CasterBox shadowCasterBox(const state::FrameScene& frame);
+CasterBound shadowCasterBound(const state::FrameScene& frame);
 
 }  // namespace ribfarm::shading

@@ -68,7 +68,7 @@ FrameShading::FrameShading(const state::FrameScene& frame, const rib::Diagnostic
     pixelSize_ *= std::tan(fov * std::numbers::pi_v<float> / 360);
   }
   bindLights(frame, sink);
-  casters_ = shadowCasterBox(frame);
+  casters_ = shadowCasterBound(frame);
 }
 
 void FrameShading::bindLights(const state::FrameScene& frame, const rib::DiagnosticSink& sink) {

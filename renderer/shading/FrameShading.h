@@ -74,7 +74,7 @@ class FrameShading {
   // Option "render" "max_raylevel": how many bounces trace() may go (BMRT's default 4).
   int maxRayLevel() const { return maxRayLevel_; }
   // The box around every shadow caster: shadow rays that miss it need not be traced.
-  const CasterBox& casters() const { return casters_; }
+  const CasterBound& casters() const { return casters_; }
   // World size of one pixel at unit distance from the eye (perspective) or anywhere (orthographic).
   float pixelSize() const { return pixelSize_; }
   bool perspective() const { return perspective_; }
@@ -98,7 +98,7 @@ class FrameShading {
   CoordinateSystems spaces_;
   Space camera_;
   int maxRayLevel_ = 4;
-  CasterBox casters_;
+  CasterBound casters_;
   float pixelSize_ = 1;
   float nearClip_ = 0, farClip_ = 1;
   bool perspective_ = true;

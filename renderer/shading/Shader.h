@@ -47,6 +47,10 @@ enum class Emission {
 class LightShader : public Shader {
  public:
   virtual Emission illuminate(ShadingGlobals& g, ShadingContext& ctx) const = 0;
+  // Whether illuminate() sets the same L, Cl and emission at every Ps (a solar light with
+  // uniform parameters): a volume march may then reuse one evaluation wherever the shadows
+  // are known to be clear (CasterBound::clearTube).
+  virtual bool sameAtEveryPoint() const { return false; }
 };
 
 // Volume shaders (atmosphere, interior, exterior) change g.Ci and g.Oi, the light arriving

@@ -41,7 +41,7 @@ void checkGrid() {
 
     TrapezoidSettings<T> s;
     auto march = thesisTrapezoid(air, ray.z0, ray.zd, trapezoidEnd(ray.te, s), s, T(0.5),
-                                 [](T) { return Rgb<T>{1, 1, 1}; });
+                                 [](T) { return Rgb<T>{1, 1, 1}; }, TrapezoidOutput::VolumeAndTau);
     expectSane(march.tau, "thesisTrapezoid", A, B, z0, zd, te);
     for (size_t c = 0; c < 3; ++c) {
       ASSERT_TRUE(std::isfinite(march.volume.color[c]));

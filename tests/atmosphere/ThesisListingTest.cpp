@@ -95,7 +95,7 @@ TEST(TrapecioListing, ConvergesToTheIntegralWithFineSteps) {
   TrapezoidSettings<double> s{0, 100, 1e-3, 1e-3, 50};
   auto white = [](double) { return Rgb<double>{1, 1, 1}; };
   double te = trapezoidEnd(3.0, s);
-  auto m = thesisTrapezoid(air, 0.0, 1.0, te, s, 1.0, white);
+  auto m = thesisTrapezoid(air, 0.0, 1.0, te, s, 1.0, white, TrapezoidOutput::VolumeAndTau);
   double exact = exactTau<double>(air, {0, 1, te});
   // Trapezoid error (h lambda)^2 / 12 relative, h = 1e-3, lambda = 4; the last step is shorter.
   EXPECT_NEAR(m.tau / exact, 1, 1e-5);
@@ -110,8 +110,8 @@ TEST(TrapecioListing, JitterMovesOnlyTheFirstStepAndDomeDefaults) {
   float te = trapezoidEnd(2000.f, s);
   EXPECT_FLOAT_EQ(te, 19.9999f);
   auto white = [](float) { return Rgb<float>{1, 1, 1}; };
-  auto a = thesisTrapezoid(air, 0.f, 0.2f, te, s, 0.f, white);
-  auto b = thesisTrapezoid(air, 0.f, 0.2f, te, s, 0.999f, white);
+  auto a = thesisTrapezoid(air, 0.f, 0.2f, te, s, 0.f, white, TrapezoidOutput::VolumeAndTau);
+  auto b = thesisTrapezoid(air, 0.f, 0.2f, te, s, 0.999f, white, TrapezoidOutput::VolumeAndTau);
   EXPECT_GT(a.steps, 40);
   EXPECT_NE(a.tau, b.tau);
   EXPECT_NEAR(a.tau / b.tau, 1, 0.05);

@@ -1,3 +1,3 @@
 ribfarm_gtest(shading_tests
-  SOURCES ParameterTest.cpp ShadingContextTest.cpp LightTest.cpp SurfaceTest.cpp ShadowTest.cpp VolumeTest.cpp SkyTest.cpp
+  SOURCES CasterBoundTest.cpp ParameterTest.cpp ShadingContextTest.cpp LightTest.cpp SurfaceTest.cpp ShadowTest.cpp VolumeTest.cpp SkyTest.cpp
   LIBS ribfarm_render PkgConfig::OIIO)

@@ -1,0 +1,35 @@
+#pragma once
+// The light a volume march collects at its samples (illuminance(P) { li += Cl; } at every
+// sample of a ray), evaluated once and reused along the ray wherever that provably gives the
+// same bits: every light of the object is the same at every point (LightShader::sameAtEveryPoint)
+// and, for those with shadows, the sample's shadow ray lies in a tube the casters' grid
+// certifies clear (CasterBound::clearTube). Elsewhere each sample evaluates its lights.
+//
+// Usage (one per shader call, the march's sample points in world space):
+//   MarchLight light(ctx);
+//   Vec3f li = light.at(P);
+#include <limits>
+
+#include "CasterBound.h"
+#include "ShadingContext.h"
+
+namespace ribfarm::shading {
+
+class MarchLight {
+ public:
+  explicit MarchLight(ShadingContext& ctx);
+
+  // Sum of Cl over the non-ambient lights reaching world point P.
+  Vec3f at(Vec3f P);
+
+ private:
+  ShadingContext& ctx_;
+  bool reusable_;  // every light of the object is the same at every point
+  bool held_ = false;
+  Vec3f heldLi_;
+  // Around the evaluated point: where each shadowing light's ray is certified clear (the
+  // smallest of their tubes, all centred there); infinite without shadowing lights.
+  CasterBound::ClearTube tube_;
+};
+
+}  // namespace ribfarm::shading
