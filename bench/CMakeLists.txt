@@ -29,7 +29,7 @@ target_link_libraries(bench_video_encode PRIVATE ribfarm_video CLI11::CLI11)
 ribfarm_warnings(bench_video_encode)
 
 # Optical-depth error against time for the thesis sky methods (table, CSV, PNG).
-add_executable(bench_sky_accuracy sky_accuracy.cpp)
+add_executable(bench_sky_accuracy sky_accuracy.cpp sky_image_accuracy.cpp)
 target_link_libraries(bench_sky_accuracy PRIVATE ribfarm_atmosphere ribfarm_sl ribfarm_bench_plot CLI11::CLI11)
 ribfarm_warnings(bench_sky_accuracy)
 

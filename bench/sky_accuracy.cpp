@@ -5,7 +5,8 @@
 // rays. Errors are against the long-double references of renderer/atmosphere/Reference.h.
 // Prints a table and writes sky-accuracy.csv and sky-accuracy.png into the output directory.
 //
-//   bench_sky_accuracy [DIR] [--rays N] [--seeds N]      (DIR defaults to out/sky-accuracy/)
+//   bench_sky_accuracy [DIR] [--rays N] [--seeds N] [--image-seeds N] [--no-image]   (DIR defaults to out/sky-accuracy/)
+// and then the image-level table (sky_image_accuracy.cpp): sky-image-accuracy.csv and .png.
 // docs/sky-accuracy.md was made with `bench_sky_accuracy docs` (Release build).
 #include <CLI/CLI.hpp>
 
@@ -29,6 +30,7 @@
 #include "Reference.h"
 #include "ThesisTrapezoid.h"
 #include "Transmittance.h"
+#include "sky_image_accuracy.h"
 #include "support/Plot.h"
 
 namespace ribfarm::bench {
@@ -279,6 +281,10 @@ int main(int argc, char** argv) {
   app.add_option("dir", dir, "output directory for sky-accuracy.csv and sky-accuracy.png");
   app.add_option("--rays", rays, "rays per method")->check(CLI::Range(16, 1 << 20));
   app.add_option("--seeds", seeds, "jitter seeds for the trapezoid march")->check(CLI::Range(1, 1024));
+  SkyImageOptions image;
+  bool noImage = false;
+  app.add_option("--image-seeds", image.seeds, "jitter seeds for the trapezoid images")->check(CLI::Range(1, 1024));
+  app.add_flag("--no-image", noImage, "only the per-ray table (no 600x400 images)");
   CLI11_PARSE(app, argc, argv);
 
   std::error_code ec;
@@ -317,5 +323,6 @@ int main(int argc, char** argv) {
     return 1;
   }
   std::printf("wrote %s and %s\n", (out / "sky-accuracy.csv").c_str(), (out / "sky-accuracy.png").c_str());
+  if (!noImage && !runSkyImageAccuracy(out, image)) return 1;
   return 0;
 }
