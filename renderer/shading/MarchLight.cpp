@@ -25,8 +25,9 @@ Vec3f MarchLight::at(Vec3f P) {
   float radius = std::numeric_limits<float>::infinity();
   illuminance(ctx_, P, [&](const LightSample& s) {
     li += s.Cl;
-    if (reusable_ && s.light->shadows && (s.Cl.x > 0 || s.Cl.y > 0 || s.Cl.z > 0))
-      radius = std::min(radius, ctx_.frame().casters().clearTube(P, s.L).radius);
+    // Whatever its Cl here (a shadowed sample's is 0): a later sample may only reuse it
+    // inside a tube certified clear.
+    if (reusable_ && s.light->shadows) radius = std::min(radius, ctx_.frame().casters().clearTube(P, s.L).radius);
   });
   held_ = reusable_ && radius > 0;
   heldLi_ = li;

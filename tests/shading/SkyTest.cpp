@@ -72,6 +72,31 @@ TEST(ThesisSky, TrapezoidSkyIsBlueAndItsSamplesAboveEveryCasterTraceNoShadowRays
   EXPECT_GT(stats.shadowRays, 0u);
 }
 
+TEST(ThesisSky, TrapezoidReusesTheSunOnlyWhereItsShadowIsCertifiedClear) {
+  // The sun behind the camera, 45 degrees up; a slab behind and above the camera shadows the
+  // first metre or so of the march (the dense air), the rest is lit. MarchLight reuses one
+  // light evaluation only inside a tube the casters' grid certifies clear; a pointlight of
+  // intensity 0 (not the same at every point) turns the reuse off and adds exactly 0, so both
+  // renders must agree bit for bit, and the shadow must show against a render without the slab.
+  const std::string trapecio =
+      "Atmosphere \"cielo_trapecio\" \"float densidad\" 50 \"float decremento\" 200 \"float finintegral\" 20 "
+      "\"float k\" 70 \"float incrementomax\" 0.5 \"float incrementomin\" 0.001\n";
+  const std::string sun = "LightSource \"luzdia\" 1 \"point sol\" [0 1 -1] \"lightcolor\" [1 1 1]\n";
+  const std::string off = "LightSource \"pointlight\" 2 \"intensity\" 0 \"from\" [0 0 5]\n";
+  const std::string slab = "Polygon \"P\" [-3 -1.5 2 3 -1.5 2 3 -0.5 2 -3 -0.5 2]\n";
+  auto reused = testing::renderOne(sky(sun, trapecio, slab));
+  auto evaluated = testing::renderOne(sky(sun + off, trapecio, slab));
+  auto open = testing::renderOne(sky(sun, trapecio));
+  int shadowed = 0;
+  for (int y = 0; y < kHeight / 2 - 1; ++y)
+    for (int x = 0; x < kWidth; ++x) {
+      Vec3f a = rgbAt(reused, x, y), b = rgbAt(evaluated, x, y);
+      ASSERT_EQ(a, b) << x << " " << y;
+      if (std::fabs(a.z - rgbAt(open, x, y).z) > 1e-3f) ++shadowed;
+    }
+  EXPECT_GT(shadowed, kWidth * kHeight / 8);  // the slab's shadow in the air shows in the sky
+}
+
 TEST(ThesisSky, AnUnknownModelWarnsAndTheListingIsUsed) {
   std::vector<std::string> messages;
   auto listing = testing::renderOne(sky(kNoon, kCielo));
