@@ -100,11 +100,6 @@ Box primitiveBox(const rib::Request& request, const state::DeformationSamples& d
   return b;
 }
 
-// The shadow ray's start offset at P (the integrator's offsetAt): the grid's growth must exceed it.
-float startOffset(render::Vec3f P) {
-  return 1e-4f * std::fmax(std::fmax(std::fabs(P.x), std::fabs(P.y)), std::fmax(std::fabs(P.z), 1.f));
-}
-
 constexpr int kMaxCellsPerSide = 256;
 
 // Slabs: the parameter range [t0, t1] of the segment inside box b grown by `grow`; false when
@@ -158,7 +153,7 @@ void CasterBound::buildGrid(const std::vector<Box>& casters) {
 }
 
 bool CasterBound::missedBy(render::Vec3f P, render::Vec3f dir, float tmax) const {
-  if (nx_ > 0 && startOffset(P) < cell_) return gridMissedBy(P, dir, tmax, 0);
+  if (nx_ > 0 && shadowRayStartOffset(P) < cell_) return gridMissedBy(P, dir, tmax, 0);
   float t0, t1;
   return !insideRange(box_, 0, P, dir, tmax, t0, t1);
 }
@@ -168,11 +163,6 @@ bool CasterBound::missedBy(render::Vec3f P, render::Vec3f dir, float tmax) const
 CasterBound::ClearTube CasterBound::clearTube(render::Vec3f P, render::Vec3f dir) const {
   if (nx_ == 0 || !gridMissedBy(P, dir, kInf, cell_)) return {P, 0};
   return {P, cell_};
-}
-
-bool CasterBound::ClearTube::holds(render::Vec3f Q) const {
-  float d = std::fmax(std::fmax(std::fabs(Q.x - P.x), std::fabs(Q.y - P.y)), std::fabs(Q.z - P.z));
-  return d + startOffset(Q) < radius;
 }
 
 // Walks the cells the segment's xy shadow crosses inside the box grown by `grow` (indices

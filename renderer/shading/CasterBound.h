@@ -6,12 +6,19 @@
 // that cell's casters, cannot be blocked: a sky sample above every caster, lit from above the
 // horizon, needs no ray, and neither does one above the open ground between buildings.
 #include <array>
+#include <cmath>
 #include <vector>
 
 #include "FrameScene.h"
 #include "Vector.h"
 
 namespace ribfarm::shading {
+
+// The offset a shadow ray from P starts at (the integrator's offsetAt): the grid's growth must
+// exceed it for the casters' bound to speak for the ray actually traced.
+inline float shadowRayStartOffset(render::Vec3f P) {
+  return 1e-4f * std::fmax(std::fmax(std::fabs(P.x), std::fabs(P.y)), std::fmax(std::fabs(P.z), 1.f));
+}
 
 class CasterBound {
  public:
@@ -28,7 +35,10 @@ class CasterBound {
     render::Vec3f P;
     float radius = 0;
     // Whether the shadow ray from Q along the tube's direction is certified clear.
-    bool holds(render::Vec3f Q) const;
+    bool holds(render::Vec3f Q) const {
+      float d = std::fmax(std::fmax(std::fabs(Q.x - P.x), std::fabs(Q.y - P.y)), std::fabs(Q.z - P.z));
+      return d + shadowRayStartOffset(Q) < radius;
+    }
   };
   ClearTube clearTube(render::Vec3f P, render::Vec3f dir) const;
 

@@ -19,8 +19,7 @@ bool everyLightSameEverywhere(const ShadingContext& ctx) {
 
 MarchLight::MarchLight(ShadingContext& ctx) : ctx_(ctx), reusable_(everyLightSameEverywhere(ctx)) {}
 
-Vec3f MarchLight::at(Vec3f P) {
-  if (held_ && tube_.holds(P)) return heldLi_;
+Vec3f MarchLight::evaluate(Vec3f P) {
   Vec3f li;
   float radius = std::numeric_limits<float>::infinity();
   illuminance(ctx_, P, [&](const LightSample& s) {

@@ -20,9 +20,11 @@ class MarchLight {
   explicit MarchLight(ShadingContext& ctx);
 
   // Sum of Cl over the non-ambient lights reaching world point P.
-  Vec3f at(Vec3f P);
+  Vec3f at(Vec3f P) { return held_ && tube_.holds(P) ? heldLi_ : evaluate(P); }
 
  private:
+  Vec3f evaluate(Vec3f P);
+
   ShadingContext& ctx_;
   bool reusable_;  // every light of the object is the same at every point
   bool held_ = false;
