@@ -4,17 +4,21 @@
 //     loop over the same rays and the same triangles. Goal: >= 0.8 of the bare loop.
 //  2. A thesis-class frame: 600x400, ~87,000 polygons in ~550 PointsPolygons meshes, one
 //     distant light with ray-traced shadows, matte surfaces, on every core. Goal: < 1 s.
-//   bench_render [--triangles 1000000] [--threads N]
+// Each side is timed in CPU time of the thread that traces (so other processes on a shared
+// machine do not count) and the best of --repeats interleaved runs is kept.
+//   bench_render [--triangles 1000000] [--threads N] [--repeats 3]
 #include <CLI/CLI.hpp>
 #include <embree3/rtcore.h>
 
-#include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 
 #include "Camera.h"
+#include "EmbreeDevice.h"
 #include "FrameRenderer.h"
 #include "GraphicsState.h"
+#include "RenderScene.h"
 #include "RibReader.h"
 #include "support/SceneFromRib.h"
 
@@ -26,7 +30,11 @@ using ribfarm::bench::sceneFromRib;
 
 namespace {
 
-double now() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
+double threadCpuSeconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
+}
 
 // Appends a PointsPolygons request with positions to `s`.
 void appendPointsPolygons(std::string& s, const std::vector<int>& nverts, const std::vector<int>& verts,
@@ -71,9 +79,8 @@ struct Grid {
   }
 };
 
-// The same rays through a bare Embree triangle mesh of the same quads, one thread.
-double bareEmbreeRaysPerSecond(const Grid& g, const state::FrameScene& frame, int res, size_t* hits, bool packets) {
-  RTCDevice device = rtcNewDevice(nullptr);
+// A bare Embree triangle mesh of the grid's quads, in world space.
+RTCScene bareEmbreeScene(RTCDevice device, const Grid& g, const state::FrameScene& frame) {
   RTCScene scene = rtcNewScene(device);
   RTCGeometry geom = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
   auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), g.P.size() / 3));
@@ -95,8 +102,13 @@ double bareEmbreeRaysPerSecond(const Grid& g, const state::FrameScene& frame, in
   rtcAttachGeometry(scene, geom);
   rtcReleaseGeometry(geom);
   rtcCommitScene(scene);
+  return scene;
+}
+
+// The camera's pixel-centre rays through `scene` in a bare loop, one thread: rays per CPU second.
+double bareRaysPerSecond(RTCScene scene, const state::FrameScene& frame, int res, size_t* hits, bool packets) {
   auto camera = render::Camera::fromScene(frame, nullptr);
-  double t0 = now();
+  double t0 = threadCpuSeconds();
   *hits = 0;
   if (!packets) {
     for (int y = 0; y < res; ++y)
@@ -136,10 +148,7 @@ double bareEmbreeRaysPerSecond(const Grid& g, const state::FrameScene& frame, in
         for (int k = 0; k < 16; ++k) *hits += valid[k] && rh.hit.geomID[k] != RTC_INVALID_GEOMETRY_ID;
       }
   }
-  double seconds = now() - t0;
-  rtcReleaseScene(scene);
-  rtcReleaseDevice(device);
-  return double(res) * res / seconds;
+  return double(res) * res / (threadCpuSeconds() - t0);
 }
 
 // Buildings on a ground plane: `meshes` PointsPolygons boxes, each face cut into a grid so
@@ -192,10 +201,11 @@ std::string thesisClassCity(int meshes, int polygons) {
 
 int main(int argc, char** argv) {
   CLI::App app{"render benchmarks"};
-  int triangles = 1000000, threads = 0;
+  int triangles = 1000000, threads = 0, repeats = 3;
   std::string cityFile;
   app.add_option("--triangles", triangles, "triangles in the primary-visibility mesh");
   app.add_option("--threads", threads, "threads for the city frame (default: every core)");
+  app.add_option("--repeats", repeats, "interleaved runs of each primary-visibility measure; the best is kept")->check(CLI::PositiveNumber);
   app.add_option("--write-city", cityFile, "also write the city frame's RIB to this file (to look at with ribrender)");
   CLI11_PARSE(app, argc, argv);
 
@@ -203,20 +213,30 @@ int main(int argc, char** argv) {
   Grid grid(int(std::sqrt(triangles / 2.0)) + 1);
   auto frame = sceneFromRib(grid.rib(res));
   if (!frame) return 1;
-  size_t bareHits = 0;
-  double bare = bareEmbreeRaysPerSecond(grid, *frame, res, &bareHits, false);
-  size_t packetHits = 0;
-  double packet = bareEmbreeRaysPerSecond(grid, *frame, res, &packetHits, true);
-  render::RenderSettings one;
-  one.threads = 1;
+  size_t bareHits = 0, packetHits = 0, sceneHits = 0;
+  double bare = 0, packet = 0, overScene = 0, ours = 0;
   render::RenderStats stats;
-  auto image = render::renderFrame(*frame, one, rib::printDiagnostic, &stats);
-  if (!image) return 1;
-  double ours = double(stats.cameraRays) / (stats.seconds - stats.buildSeconds);
-  std::printf("primary visibility, %zu triangles, %dx%d rays, 1 thread:\n", 2 * grid.nverts.size(), res, res);
+  RTCScene bareScene = bareEmbreeScene(render::embreeDevice(), grid, *frame);
+  for (int run = 0; run < repeats; ++run) {
+    bare = std::max(bare, bareRaysPerSecond(bareScene, *frame, res, &bareHits, false));
+    packet = std::max(packet, bareRaysPerSecond(bareScene, *frame, res, &packetHits, true));
+    render::RenderSettings one;
+    one.threads = 1;
+    if (!render::renderFrame(*frame, one, rib::printDiagnostic, &stats)) return 1;
+    ours = std::max(ours, double(stats.cameraRays) / stats.bucketCpuSeconds);
+  }
+  rtcReleaseScene(bareScene);
+  {  // The bare loop over ribrender's own Embree scene: tells scene differences from per-ray work.
+    render::RenderScene scene(render::embreeDevice(), *frame, rib::printDiagnostic);
+    for (int run = 0; run < repeats; ++run)
+      overScene = std::max(overScene, bareRaysPerSecond(scene.embree(), *frame, res, &sceneHits, false));
+  }
+  std::printf("primary visibility, %zu triangles, %dx%d rays, 1 thread, best of %d (thread CPU time):\n",
+              2 * grid.nverts.size(), res, res, repeats);
   std::printf("  bare Embree rtcIntersect1 loop  %8.2f Mrays/s  (%zu hits)\n", bare / 1e6, bareHits);
   std::printf("  bare Embree rtcIntersect16 4x4  %8.2f Mrays/s  (%zu hits)\n", packet / 1e6, packetHits);
-  std::printf("  ribrender (constant shader)     %8.2f Mrays/s  ratio %.2f  (build %.2f s, total %.2f s)\n", ours / 1e6,
+  std::printf("  bare loop, ribrender's scene    %8.2f Mrays/s  (%zu hits)\n", overScene / 1e6, sceneHits);
+  std::printf("  ribrender (constant shader)     %8.2f Mrays/s  ratio %.2f  (build %.2f s, total %.2f s wall)\n", ours / 1e6,
               ours / bare, stats.buildSeconds, stats.seconds);
 
   std::string cityRib = thesisClassCity(546, 87000);

@@ -50,7 +50,7 @@ unsigned CurveSet::attach(RTCDevice device, RTCScene scene, const state::Matrix4
   return id;
 }
 
-void CurveSet::surface(const HitRecord& hit, SurfaceHit& out, bool) const {
+void CurveSet::surface(const HitRecord& hit, SurfaceHit& out, SurfaceNeeds) const {
   fillFacingHit(hit, out);
   out.hasCs = hasCs_;
   out.Cs = segments_[hit.primID].color;

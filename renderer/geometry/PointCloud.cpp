@@ -57,7 +57,7 @@ unsigned PointCloud::attach(RTCDevice device, RTCScene scene, const state::Matri
   return id;
 }
 
-void PointCloud::surface(const HitRecord& hit, SurfaceHit& out, bool) const {
+void PointCloud::surface(const HitRecord& hit, SurfaceHit& out, SurfaceNeeds) const {
   fillFacingHit(hit, out);
   size_t i = hit.primID;
   out.hasCs = !cs_.empty();

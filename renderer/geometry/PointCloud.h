@@ -12,7 +12,7 @@ class PointCloud final : public Shape {
   PointCloud(std::vector<Vec3f> positions, std::vector<float> radii, std::vector<Vec3f> cs, std::vector<Vec3f> os,
              Vec3f color, Vec3f opacity);
   unsigned attach(RTCDevice device, RTCScene scene, const state::Matrix4& toScene) override;
-  void surface(const HitRecord& hit, SurfaceHit& out, bool wantVariables) const override;
+  void surface(const HitRecord& hit, SurfaceHit& out, SurfaceNeeds needs) const override;
 
  private:
   std::vector<Vec3f> positions_;

@@ -300,31 +300,10 @@ Vec3f PolygonMesh::interpolateColor(const MeshVariable& var, unsigned prim, floa
   return rgb(c, size_t(n));
 }
 
-void PolygonMesh::surface(const HitRecord& hit, SurfaceHit& out, bool wantVariables) const {
-  unsigned prim = hit.primID;
-  if (prim >= triangles_.size()) return;
-  const uint32_t* v = &indices_[3 * size_t(prim)];
-  Vec3f p0 = vertices_[v[0]], p1 = vertices_[v[1]], p2 = vertices_[v[2]];
-  float b1 = hit.u, b2 = hit.v, b0 = 1 - b1 - b2;
-  out.P = b0 * p0 + b1 * p1 + b2 * p2;
-  out.Ng = faceNormals_[triangles_[prim].face];
-  if (!motionVertices_.empty()) {  // deforming: where the triangle was at the ray's time
-    out.P = hit.origin + hit.direction * hit.tfar;
-    Vec3f n = normalize(hit.Ng);
-    if (std::isfinite(n.x + n.y + n.z) && dot(n, n) > 0) out.Ng = dot(n, out.Ng) < 0 ? -n : n;
-  }
-  out.N = out.Ng;
-  if (N_) {
-    Vec3f n{interpolate(*N_, prim, 0, b0, b1, b2), interpolate(*N_, prim, 1, b0, b1, b2),
-            interpolate(*N_, prim, 2, b0, b1, b2)};
-    n = normalize(transformNormal(toObject_, n));
-    if (std::isfinite(n.x + n.y + n.z) && dot(n, n) > 0) out.N = n;
-  }
-  out.hasCs = Cs_.has_value();
-  out.Cs = Cs_ ? interpolateColor(*Cs_, prim, b0, b1, b2) : color_;
-  out.hasOs = Os_.has_value();
-  out.Os = Os_ ? interpolateColor(*Os_, prim, b0, b1, b2) : opacity_;
-
+// u, v, s, t and P's derivatives along them for a hit at barycentrics (b0, b1, b2) of a
+// triangle with edges e1 = P1 - P0, e2 = P2 - P0.
+void PolygonMesh::parameters(unsigned prim, float b0, float b1, float b2, Vec3f e1, Vec3f e2, const HitRecord& hit,
+                             SurfaceHit& out) const {
   std::optional<std::array<float, 3>> s, t;
   if (st_) {
     s = cornerValues(*st_, prim, 0);
@@ -334,7 +313,6 @@ void PolygonMesh::surface(const HitRecord& hit, SurfaceHit& out, bool wantVariab
     if (t_) t = cornerValues(*t_, prim, 0);
   }
   auto blend = [&](const std::array<float, 3>& x) { return b0 * x[0] + b1 * x[1] + b2 * x[2]; };
-  Vec3f e1 = p1 - p0, e2 = p2 - p0;
   out.u = hit.u;
   out.v = hit.v;
   out.dPdu = e1;
@@ -352,9 +330,43 @@ void PolygonMesh::surface(const HitRecord& hit, SurfaceHit& out, bool wantVariab
   }
   out.s = s ? blend(*s) : out.u;
   out.t = t ? blend(*t) : out.v;
+}
 
+void PolygonMesh::surface(const HitRecord& hit, SurfaceHit& out, SurfaceNeeds needs) const {
+  unsigned prim = hit.primID;
+  if (prim >= triangles_.size()) return;
+  float b1 = hit.u, b2 = hit.v, b0 = 1 - b1 - b2;
+  if (needs & (kNeedsPosition | kNeedsParameters)) {
+    const uint32_t* v = &indices_[3 * size_t(prim)];
+    Vec3f p0 = vertices_[v[0]], p1 = vertices_[v[1]], p2 = vertices_[v[2]];
+    out.P = motionVertices_.empty() ? b0 * p0 + b1 * p1 + b2 * p2
+                                    : hit.origin + hit.direction * hit.tfar;  // deforming: where it was at the ray's time
+    if (needs & kNeedsParameters) parameters(prim, b0, b1, b2, p1 - p0, p2 - p0, hit, out);
+  }
+  if (needs & (kNeedsNg | kNeedsNormal)) {
+    out.Ng = faceNormals_[triangles_[prim].face];
+    if (!motionVertices_.empty()) {
+      Vec3f n = normalize(hit.Ng);
+      if (std::isfinite(n.x + n.y + n.z) && dot(n, n) > 0) out.Ng = dot(n, out.Ng) < 0 ? -n : n;
+    }
+  }
+  if (needs & kNeedsNormal) {
+    out.N = out.Ng;
+    if (N_) {
+      Vec3f n{interpolate(*N_, prim, 0, b0, b1, b2), interpolate(*N_, prim, 1, b0, b1, b2),
+              interpolate(*N_, prim, 2, b0, b1, b2)};
+      n = normalize(transformNormal(toObject_, n));
+      if (std::isfinite(n.x + n.y + n.z) && dot(n, n) > 0) out.N = n;
+    }
+  }
+  if (needs & kNeedsColors) {
+    out.hasCs = Cs_.has_value();
+    out.Cs = Cs_ ? interpolateColor(*Cs_, prim, b0, b1, b2) : color_;
+    out.hasOs = Os_.has_value();
+    out.Os = Os_ ? interpolateColor(*Os_, prim, b0, b1, b2) : opacity_;
+  }
   out.variables.clear();
-  if (!wantVariables) return;
+  if (!(needs & kNeedsVariables)) return;
   for (const MeshVariable& var : variables_) {
     HitVariable& hv = out.variables.emplace_back();
     hv.name = &var.param->name;

@@ -65,7 +65,7 @@ class PolygonMesh final : public Shape {
   bool sameTopology(const Shape& other) const override;
   unsigned attachDeforming(RTCDevice device, RTCScene scene, const state::Matrix4& toScene,
                            std::span<const Shape* const> samples, const MotionSteps& steps) override;
-  void surface(const HitRecord& hit, SurfaceHit& out, bool wantVariables) const override;
+  void surface(const HitRecord& hit, SurfaceHit& out, SurfaceNeeds needs) const override;
 
   size_t triangleCount() const { return triangles_.size(); }
   // Embree's vertex indices of a triangle (after attach: degenerate ones are gone).
@@ -91,6 +91,8 @@ class PolygonMesh final : public Shape {
   std::array<float, 3> cornerValues(const MeshVariable& var, unsigned prim, int c) const;
   float interpolate(const MeshVariable& var, unsigned prim, int c, float b0, float b1, float b2) const;
   Vec3f interpolateColor(const MeshVariable& var, unsigned prim, float b0, float b1, float b2) const;
+  void parameters(unsigned prim, float b0, float b1, float b2, Vec3f e1, Vec3f e2, const HitRecord& hit,
+                  SurfaceHit& out) const;
 
   const rib::Parameter& positions_;
   size_t vertexCount_;

@@ -49,7 +49,7 @@ class Quadric final : public Shape {
 
   // The shape must outlive the geometry: Embree calls back with `this` as user data.
   unsigned attach(RTCDevice device, RTCScene scene, const state::Matrix4& toScene) override;
-  void surface(const HitRecord& hit, SurfaceHit& out, bool wantVariables) const override;
+  void surface(const HitRecord& hit, SurfaceHit& out, SurfaceNeeds needs) const override;
 
  private:
   struct Candidate {
@@ -219,7 +219,7 @@ void Quadric::occluded(const RTCOccludedFunctionNArguments* args) {
   });
 }
 
-void Quadric::surface(const HitRecord& hit, SurfaceHit& out, bool wantVariables) const {
+void Quadric::surface(const HitRecord& hit, SurfaceHit& out, SurfaceNeeds needs) const {
   const float u = hit.u, v = hit.v;
   QuadricFrame f = surface_->frame(u, v);
   state::Point3 P = toScene_.transformPoint({f.P.x, f.P.y, f.P.z});
@@ -250,7 +250,7 @@ void Quadric::surface(const HitRecord& hit, SurfaceHit& out, bool wantVariables)
   out.Os = os_ ? rgb(at(os_), os_->components) : opacity_;
 
   out.variables.clear();
-  if (!wantVariables) return;
+  if (!(needs & kNeedsVariables)) return;
   for (const QuadricVariable& var : variables_) {
     if (&var == cs_ || &var == os_ || &var == n_ || &var == st_ || &var == s_ || &var == t_) continue;
     HitVariable h{&var.name, std::vector<float>(size_t(var.components))};

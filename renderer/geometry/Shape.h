@@ -44,8 +44,8 @@ class Shape {
                                    std::span<const Shape* const> /*samples*/, const MotionSteps& /*steps*/) {
     return attach(device, scene, toScene);
   }
-  // Fills `out` for a hit on this shape. `wantVariables` asks for the user variables too.
-  virtual void surface(const HitRecord& hit, SurfaceHit& out, bool wantVariables) const = 0;
+  // Fills `out` for a hit on this shape: at least what `needs` asks for (SurfaceHit.h).
+  virtual void surface(const HitRecord& hit, SurfaceHit& out, SurfaceNeeds needs) const = 0;
 };
 
 // The shape for a primitive request, or nullptr after reporting (through `sink`, naming the

@@ -73,7 +73,7 @@ unsigned SubdivisionSurface::attach(RTCDevice device, RTCScene scene, const stat
   return id;
 }
 
-void SubdivisionSurface::surface(const HitRecord& hit, SurfaceHit& out, bool) const {
+void SubdivisionSurface::surface(const HitRecord& hit, SurfaceHit& out, SurfaceNeeds) const {
   float P[3], dPdu[3], dPdv[3];
   RTCInterpolateArguments args{};
   args.geometry = geometry_;

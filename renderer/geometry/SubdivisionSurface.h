@@ -24,7 +24,7 @@ class SubdivisionSurface final : public Shape {
   SubdivisionSurface& operator=(const SubdivisionSurface&) = delete;
 
   unsigned attach(RTCDevice device, RTCScene scene, const state::Matrix4& toScene) override;
-  void surface(const HitRecord& hit, SurfaceHit& out, bool wantVariables) const override;
+  void surface(const HitRecord& hit, SurfaceHit& out, SurfaceNeeds needs) const override;
 
  private:
   Topology topology_;

@@ -30,6 +30,19 @@ struct SurfaceHit {
   std::vector<HitVariable> variables;  // the other variables, when the shader asks (see Shape::surface)
 };
 
+// What the shaders bound to a primitive read of its hits (Shader::reads()): a shape may leave
+// the other fields of a SurfaceHit as they were. Completing a hit reads the mesh's vertices,
+// faces and normals, which cost a constant-shaded camera ray more than Embree's traversal.
+using SurfaceNeeds = unsigned;
+inline constexpr SurfaceNeeds kNeedsPosition = 1;    // P (and the globals I, E)
+inline constexpr SurfaceNeeds kNeedsNg = 2;          // Ng
+inline constexpr SurfaceNeeds kNeedsNormal = 4;      // N
+inline constexpr SurfaceNeeds kNeedsParameters = 8;  // u, v, s, t, dPdu, dPdv (and the globals du, dv)
+inline constexpr SurfaceNeeds kNeedsColors = 16;     // Cs, Os, hasCs, hasOs
+inline constexpr SurfaceNeeds kNeedsVariables = 32;  // the user variables
+inline constexpr SurfaceNeeds kNeedsGeometry =
+    kNeedsPosition | kNeedsNg | kNeedsNormal | kNeedsParameters | kNeedsColors;
+
 // Embree's report of a hit, in the scene space of the geometry that was hit.
 struct HitRecord {
   unsigned primID = 0;

@@ -30,8 +30,8 @@ class TessellatedSurface final : public Shape {
     for (const Shape* s : samples) meshes.push_back(static_cast<const TessellatedSurface*>(s)->mesh_.get());
     return mesh_->attachDeforming(device, scene, toScene, meshes, steps);
   }
-  void surface(const HitRecord& hit, SurfaceHit& out, bool wantVariables) const override {
-    mesh_->surface(hit, out, wantVariables);
+  void surface(const HitRecord& hit, SurfaceHit& out, SurfaceNeeds needs) const override {
+    mesh_->surface(hit, out, needs);
   }
 
  private:

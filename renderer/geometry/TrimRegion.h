@@ -43,8 +43,8 @@ class TrimmedSurface final : public Shape {
  public:
   TrimmedSurface(std::unique_ptr<TessellatedSurface> surface, TrimRegion region, GridParameters grid);
   unsigned attach(RTCDevice device, RTCScene scene, const state::Matrix4& toScene) override;
-  void surface(const HitRecord& hit, SurfaceHit& out, bool wantVariables) const override {
-    surface_->surface(hit, out, wantVariables);
+  void surface(const HitRecord& hit, SurfaceHit& out, SurfaceNeeds needs) const override {
+    surface_->surface(hit, out, needs);
   }
 
   // Whether the hit at barycentrics (b1, b2) of triangle `prim` is trimmed away.

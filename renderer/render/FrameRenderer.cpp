@@ -7,6 +7,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <ctime>
 
 #include "Camera.h"
 #include "EmbreeDevice.h"
@@ -20,6 +21,13 @@ namespace {
 
 void report(const rib::DiagnosticSink& sink, rib::ErrorCode code, std::string_view request, std::string message) {
   rib::report(sink, {}, request, code, rib::Severity::Error, std::move(message));
+}
+
+// The calling thread's CPU time: bucket work measured apart from time lost to other processes.
+double threadCpuSeconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
 }
 
 struct CameraSample {
@@ -74,22 +82,24 @@ std::optional<RenderedImage> renderFrame(const state::FrameScene& frame, const R
   const int reachX = std::max(0, int(std::ceil(filter->xRadius() - 0.5f)));
   const int reachY = std::max(0, int(std::ceil(filter->yRadius() - 0.5f)));
   const bool lens = camera->hasDepthOfField(), moving = o.shutterClose > o.shutterOpen && (scene.moving() || camera->moving());
-  std::atomic<uint64_t> cameraRays{0}, shadowRays{0}, shadingPoints{0}, samples{0};
+  std::atomic<uint64_t> cameraRays{0}, shadowRays{0}, shadingPoints{0}, samples{0}, bucketCpuNanoseconds{0};
 
   auto renderBucket = [&](int bx0, int bx1, int by0, int by1) {
+    const double cpuStart = threadCpuSeconds();
     // Samples of the bucket and of the border its filter reaches (computed again by the
     // neighbouring bucket: identical values, which is what makes buckets independent).
     const int sx0 = bx0 - reachX, sx1 = bx1 + reachX, sy0 = by0 - reachY, sy1 = by1 + reachY;
     const int sw = sx1 - sx0;
     std::vector<CameraSample> buffer(size_t(sw) * size_t(sy1 - sy0) * size_t(perPixel));
     TraceCounters counters;
+    CameraRayTracer tracer(scene, counters);
     for (int py = sy0; py < sy1; ++py)
       for (int px = sx0; px < sx1; ++px)
-        for (int k = 0; k < perPixel; ++k) {
+        for (int k = 0, row = 0, column = 0; k < perPixel; ++k, column = column + 1 < xs ? column + 1 : (++row, 0)) {
           const SampleKey key{frame.frameNumber, px, py, uint32_t(k)};
           uint64_t seed = key.seed();
-          float rx = float(px) + (float(k % xs) + sample1D(seed, kPixelX)) / float(xs);
-          float ry = float(py) + (float(k / xs) + sample1D(seed, kPixelY)) / float(ys);
+          float rx = float(px) + (float(column) + sample1D(seed, kPixelX)) / float(xs);
+          float ry = float(py) + (float(row) + sample1D(seed, kPixelY)) / float(ys);
           // Lens and time samples only when the scene has depth of field or moves.
           // Each stratified over the pixel's samples (a Latin hypercube with the pixel grid).
           const uint64_t pixelSeed = lens || moving ? SampleKey{frame.frameNumber, px, py, ~0u}.seed() : 0;
@@ -101,7 +111,7 @@ std::optional<RenderedImage> renderFrame(const state::FrameScene& frame, const R
           CameraSample& cs = buffer[(size_t(py - sy0) * size_t(sw) + size_t(px - sx0)) * size_t(perPixel) + size_t(k)];
           cs.x = rx;
           cs.y = ry;
-          cs.value = traceCameraRay(scene, ray, key, counters);
+          cs.value = tracer.trace(ray, key);
         }
     for (int y = by0; y < by1; ++y)
       for (int x = bx0; x < bx1; ++x) {
@@ -131,6 +141,7 @@ std::optional<RenderedImage> renderFrame(const state::FrameScene& frame, const R
     shadowRays += counters.shadowRays;
     shadingPoints += counters.shadingPoints;
     samples += buffer.size();
+    bucketCpuNanoseconds += uint64_t(std::llround((threadCpuSeconds() - cpuStart) * 1e9));
   };
 
   // Buckets of exactly bucketSize pixels (smaller at the window's right and bottom edges).
@@ -152,6 +163,7 @@ std::optional<RenderedImage> renderFrame(const state::FrameScene& frame, const R
     stats->shadowRays = shadowRays;
     stats->shadingPoints = shadingPoints;
     stats->samples = samples;
+    stats->bucketCpuSeconds = double(bucketCpuNanoseconds) * 1e-9;
   }
   return image;
 }

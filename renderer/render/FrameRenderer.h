@@ -25,6 +25,7 @@ struct RenderSettings {
 struct RenderStats {
   double seconds = 0;       // everything: scene build, rays, filtering
   double buildSeconds = 0;  // of which building the Embree scene
+  double bucketCpuSeconds = 0;  // CPU time of the threads inside buckets (rays, shading, filtering)
   uint64_t cameraRays = 0;
   uint64_t shadowRays = 0;
   uint64_t shadingPoints = 0;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <deque>
 #include <limits>
 
 #include "ShadingContext.h"
@@ -52,26 +53,57 @@ struct Hit {
   float t = 0;
 };
 
-class SceneTracer final : public shading::RayTracer {
+// What one ray in flight works on. Fields the shaders do not read keep stale values.
+struct Scratch {
+  Hit hit;
+  ShadingGlobals globals;
+};
+
+}  // namespace
+
+class CameraRayTracer::SceneTracer final : public shading::RayTracer {
  public:
   SceneTracer(const RenderScene& scene, TraceCounters& counters) : scene_(scene), counters_(counters) {}
 
   // The surfaces along `ray`, shaded and composited front to back.
   RaySample along(ShadingContext& ctx, Ray ray);
+  const shading::FrameShading& scene() const { return scene_.shading(); }
 
   Vec3f trace(ShadingContext& ctx, Vec3f P, Vec3f R) override;
   Vec3f transmission(ShadingContext& ctx, Vec3f P, Vec3f dir, float distance) override;
 
  private:
-  // The first surface along the ray at or beyond rh's tnear, completed in world space; false for a miss.
-  bool intersect(RTCRayHit& rh, Vec3f origin, Vec3f direction, float time, Hit& hit);
+  // The scratch of one nesting level (a shader's trace() or shadow ray inside another ray's
+  // shading); a deque keeps the outer levels' references valid as it grows.
+  class Level {
+   public:
+    explicit Level(SceneTracer& t) : tracer_(t) {
+      if (t.depth_ == t.scratch_.size()) t.scratch_.emplace_back();
+      scratch_ = &t.scratch_[t.depth_++];
+    }
+    ~Level() { --tracer_.depth_; }
+    Level(const Level&) = delete;
+    Level& operator=(const Level&) = delete;
+    Scratch& operator*() const { return *scratch_; }
+
+   private:
+    SceneTracer& tracer_;
+    Scratch* scratch_;
+  };
+
+  // The first surface along the ray at or beyond rh's tnear, completed in world space with
+  // what its shaders read and `extra`; false for a miss.
+  bool intersect(RTCRayHit& rh, Vec3f origin, Vec3f direction, float time, SurfaceNeeds extra, Hit& hit);
   void globals(const Hit& hit, Vec3f eye, float time, ShadingGlobals& g) const;
 
   const RenderScene& scene_;
   TraceCounters& counters_;
+  std::deque<Scratch> scratch_;
+  size_t depth_ = 0;
 };
 
-bool SceneTracer::intersect(RTCRayHit& rh, Vec3f origin, Vec3f direction, float time, Hit& out) {
+bool CameraRayTracer::SceneTracer::intersect(RTCRayHit& rh, Vec3f origin, Vec3f direction, float time,
+                                             SurfaceNeeds extra, Hit& out) {
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
   rtcIntersect1(scene_.embree(), &context, &rh);
@@ -85,14 +117,17 @@ bool SceneTracer::intersect(RTCRayHit& rh, Vec3f origin, Vec3f direction, float 
     hit.origin = transformPoint(placement.toObject, origin);
     hit.direction = transformVector(placement.toObject, direction);
   }
-  SurfaceHit& s = out.surface;  // fresh: the caller makes a Hit per surface
-  object.shape->surface(hit, s, object.shading->wantVariables);
+  SurfaceHit& s = out.surface;
+  const SurfaceNeeds needs = object.shading->needs | extra | (object.oneSided ? kNeedsNg : 0);
+  object.shape->surface(hit, s, needs);
   if (instance) {
-    s.P = transformPoint(placement.toWorld, s.P);
-    s.Ng = normalize(transformNormal(placement.toObject, s.Ng));
-    s.N = normalize(transformNormal(placement.toObject, s.N));
-    s.dPdu = transformVector(placement.toWorld, s.dPdu);
-    s.dPdv = transformVector(placement.toWorld, s.dPdv);
+    if (needs & kNeedsPosition) s.P = transformPoint(placement.toWorld, s.P);
+    if (needs & kNeedsNg) s.Ng = normalize(transformNormal(placement.toObject, s.Ng));
+    if (needs & kNeedsNormal) s.N = normalize(transformNormal(placement.toObject, s.N));
+    if (needs & kNeedsParameters) {
+      s.dPdu = transformVector(placement.toWorld, s.dPdu);
+      s.dPdv = transformVector(placement.toWorld, s.dPdv);
+    }
   }
   if (object.flipNormals) {
     s.Ng = -s.Ng;
@@ -103,44 +138,52 @@ bool SceneTracer::intersect(RTCRayHit& rh, Vec3f origin, Vec3f direction, float 
   return true;
 }
 
-void SceneTracer::globals(const Hit& hit, Vec3f eye, float time, ShadingGlobals& g) const {
+void CameraRayTracer::SceneTracer::globals(const Hit& hit, Vec3f eye, float time, ShadingGlobals& g) const {
   const SurfaceHit& s = hit.surface;
   const state::Attributes& a = *hit.object->attributes;
-  // Every field is set (no clearing of the whole struct per hit); Ps, L, Cl, Ol are the lights'.
-  g.P = s.P;
-  g.N = s.N;
-  g.Ng = s.Ng;
-  g.E = eye;
-  g.I = s.P - eye;
-  g.s = s.s;
-  g.t = s.t;
-  g.u = s.u;
-  g.v = s.v;
-  g.dPdu = s.dPdu;
-  g.dPdv = s.dPdv;
-  g.Cs = s.hasCs ? s.Cs : rgb(a.color);
-  g.Os = s.hasOs ? s.Os : rgb(a.opacity);
+  const SurfaceNeeds needs = hit.object->shading->needs;
+  // What the shaders read is set (the rest keeps stale values); Ps, L, Cl, Ol are the lights'.
   g.Ci = g.Oi = {};
   g.time = time;
   g.variables = s.variables;
-  // One pixel's footprint at P, in u and v.
-  const shading::FrameShading& f = scene_.shading();
-  float footprint = f.pixelSize() * (f.perspective() ? length(g.I) : 1.f);
-  float lu = length(s.dPdu), lv = length(s.dPdv);
-  g.du = lu > 0 ? std::fmin(footprint / lu, 1.f) : 0.f;
-  g.dv = lv > 0 ? std::fmin(footprint / lv, 1.f) : 0.f;
+  if (needs & kNeedsPosition) {
+    g.P = s.P;
+    g.E = eye;
+    g.I = s.P - eye;
+  }
+  if (needs & kNeedsNg) g.Ng = s.Ng;
+  if (needs & kNeedsNormal) g.N = s.N;
+  if (needs & kNeedsColors) {
+    g.Cs = s.hasCs ? s.Cs : rgb(a.color);
+    g.Os = s.hasOs ? s.Os : rgb(a.opacity);
+  }
+  if (needs & kNeedsParameters) {
+    g.s = s.s;
+    g.t = s.t;
+    g.u = s.u;
+    g.v = s.v;
+    g.dPdu = s.dPdu;
+    g.dPdv = s.dPdv;
+    // One pixel's footprint at P, in u and v.
+    const shading::FrameShading& f = scene_.shading();
+    float footprint = f.pixelSize() * (f.perspective() ? length(s.P - eye) : 1.f);
+    float lu = length(s.dPdu), lv = length(s.dPdv);
+    g.du = lu > 0 ? std::fmin(footprint / lu, 1.f) : 0.f;
+    g.dv = lv > 0 ? std::fmin(footprint / lv, 1.f) : 0.f;
+  }
 }
 
-RaySample SceneTracer::along(ShadingContext& ctx, Ray ray) {
+RaySample CameraRayTracer::SceneTracer::along(ShadingContext& ctx, Ray ray) {
   RaySample out;
   out.depth = kInfinity;
   Vec3f opacity;  // accumulated, per channel
   Vec3f unitDir = normalize(ray.direction);
-  ShadingGlobals g;
+  Level level(*this);
+  Hit& hit = (*level).hit;
+  ShadingGlobals& g = (*level).globals;
   for (int layer = 0; layer < kMaxLayers && ray.tnear < ray.tfar; ++layer) {
-    Hit hit;
     RTCRayHit rh = makeRayHit(ray.origin, ray.direction, ray.tnear, ray.tfar, ray.time, shading::kSeenByRays);
-    bool found = intersect(rh, ray.origin, ray.direction, ray.time, hit);
+    bool found = intersect(rh, ray.origin, ray.direction, ray.time, 0, hit);
     ++(ctx.rayLevel() == 0 ? counters_.cameraRays : counters_.tracedRays);
     if (!found) break;
     const SceneObject& object = *hit.object;
@@ -165,7 +208,7 @@ RaySample SceneTracer::along(ShadingContext& ctx, Ray ray) {
   return out;
 }
 
-Vec3f SceneTracer::trace(ShadingContext& ctx, Vec3f P, Vec3f R) {
+Vec3f CameraRayTracer::SceneTracer::trace(ShadingContext& ctx, Vec3f P, Vec3f R) {
   const shading::ObjectShading* from = ctx.object();
   Vec3f fromNg = ctx.surfaceNormal();
   Ray ray;
@@ -192,7 +235,7 @@ Vec3f SceneTracer::trace(ShadingContext& ctx, Vec3f P, Vec3f R) {
   return g.Ci;
 }
 
-Vec3f SceneTracer::transmission(ShadingContext& ctx, Vec3f P, Vec3f dir, float distance) {
+Vec3f CameraRayTracer::SceneTracer::transmission(ShadingContext& ctx, Vec3f P, Vec3f dir, float distance) {
   const shading::FrameShading& frame = scene_.shading();
   float tfar = std::isfinite(distance) ? distance * (1 - 1e-4f) : kInfinity;
   // A ray that passes by every shadow caster (a sky sample above them all, lit from above the
@@ -213,10 +256,11 @@ Vec3f SceneTracer::transmission(ShadingContext& ctx, Vec3f P, Vec3f dir, float d
   }
   // Some casters let light through in part: walk their hits front to back.
   Vec3f through{1, 1, 1};
+  Level level(*this);
+  Hit& hit = (*level).hit;
   for (int layer = 0; layer < kMaxLayers && tnear < tfar; ++layer) {
-    Hit hit;
     RTCRayHit rh = makeRayHit(P, dir, tnear, tfar, ctx.time(), shading::kOpaqueCaster | shading::kPartialCaster);
-    if (!intersect(rh, P, dir, ctx.time(), hit)) break;
+    if (!intersect(rh, P, dir, ctx.time(), kNeedsColors, hit)) break;
     tnear = hit.t + std::fmax(1e-5f * hit.t, 1e-6f);
     const shading::ObjectShading& casts = *hit.object->shading;
     Vec3f blocked;
@@ -230,7 +274,7 @@ Vec3f SceneTracer::transmission(ShadingContext& ctx, Vec3f P, Vec3f dir, float d
         break;
       }
       case shading::ShadowCasting::Shade: {
-        ShadingGlobals g;
+        ShadingGlobals& g = (*level).globals;
         globals(hit, P, ctx.time(), g);
         ctx.setObject(&casts, g.Ng);
         ctx.setForShadow(true);
@@ -248,12 +292,14 @@ Vec3f SceneTracer::transmission(ShadingContext& ctx, Vec3f P, Vec3f dir, float d
   return through;
 }
 
-}  // namespace
+CameraRayTracer::CameraRayTracer(const RenderScene& scene, TraceCounters& counters)
+    : tracer_(std::make_unique<SceneTracer>(scene, counters)) {}
 
-RaySample traceCameraRay(const RenderScene& scene, Ray ray, const SampleKey& key, TraceCounters& counters) {
-  SceneTracer tracer(scene, counters);
-  ShadingContext ctx(scene.shading(), tracer, key, ray.time);
-  return tracer.along(ctx, ray);
+CameraRayTracer::~CameraRayTracer() = default;
+
+RaySample CameraRayTracer::trace(Ray ray, const SampleKey& key) {
+  ShadingContext ctx(tracer_->scene(), *tracer_, key, ray.time);
+  return tracer_->along(ctx, ray);
 }
 
 }  // namespace ribfarm::render

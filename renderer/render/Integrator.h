@@ -3,6 +3,7 @@
 // atmosphere) and composited front to back (opacity below one lets the ray go on), matte
 // objects as holdouts; and, for the shaders, trace() rays and BMRT-style shadow rays.
 #include <cstdint>
+#include <memory>
 
 #include "Camera.h"
 #include "RenderScene.h"
@@ -23,7 +24,22 @@ struct TraceCounters {
   uint64_t tracedRays = 0;  // trace() rays of shaders (reflection, refraction)
 };
 
-// `key` is the camera sample's: shaders' random() and area-light samples derive from it only.
-RaySample traceCameraRay(const RenderScene& scene, Ray ray, const SampleKey& key, TraceCounters& counters);
+// Traces the camera rays of one thread (a bucket at a time). It keeps the hits and shading
+// globals of the rays in flight from one sample to the next rather than clearing them per ray:
+// with what a constant shader reads, clearing them cost more than completing the hit.
+class CameraRayTracer {
+ public:
+  CameraRayTracer(const RenderScene& scene, TraceCounters& counters);
+  ~CameraRayTracer();
+  CameraRayTracer(const CameraRayTracer&) = delete;
+  CameraRayTracer& operator=(const CameraRayTracer&) = delete;
+
+  // `key` is the camera sample's: shaders' random() and area-light samples derive from it only.
+  RaySample trace(Ray ray, const SampleKey& key);
+
+ private:
+  class SceneTracer;
+  std::unique_ptr<SceneTracer> tracer_;
+};
 
 }  // namespace ribfarm::render

@@ -148,11 +148,14 @@ std::unique_ptr<ObjectShading> FrameShading::bind(const rib::Request& primitive,
   o->opaque = opaque;
   if (o->casts == ShadowCasting::Shade || (o->casts == ShadowCasting::Os && !opaque)) partialCasters_ = true;
   const AttributeShaders& s = *o->shaders;
+  // Interior and exterior shaders act on traced rays, not on this surface's globals.
+  for (const Shader* shader : std::initializer_list<const Shader*>{s.surface.get(), s.displacement.get(), s.atmosphere.get()})
+    if (shader) o->needs |= shader->reads();
   for (const rib::Parameter& p : primitive.params) {
     for (const Shader* shader : std::initializer_list<const Shader*>{s.surface.get(), s.displacement.get(),
                                                                        s.atmosphere.get(), s.interior.get(),
                                                                        s.exterior.get()})
-      o->wantVariables = o->wantVariables || (shader && shader->hasParameter(p.name));
+      if (shader && shader->hasParameter(p.name)) o->needs |= render::kNeedsVariables;
   }
   return o;
 }

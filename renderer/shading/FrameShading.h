@@ -50,7 +50,9 @@ struct ObjectShading {
   Space object;                           // "object" space
   ShadowCasting casts = ShadowCasting::Os;
   bool opaque = true;          // Os is one everywhere: shadow rays may stop at it
-  bool wantVariables = false;  // a shader has a parameter the primitive gives as a variable
+  // What its shaders read of its hits; kNeedsVariables when a shader has a parameter the
+  // primitive gives as a variable.
+  render::SurfaceNeeds needs = 0;
 };
 
 // Embree ray masks: camera and traced rays see every geometry; shadow rays test only those that

@@ -19,6 +19,10 @@ class Shader {
   // Whether the shader has a parameter of this name (a primitive variable of the same name
   // then overrides it per shading point).
   virtual bool hasParameter(std::string_view name) const = 0;
+  // What the shader reads of a surface's hit (SurfaceHit.h): the renderer computes only what
+  // the shaders of a primitive read. All of it unless it says less; a shader that traces rays
+  // or asks for lights reads P and Ng.
+  virtual render::SurfaceNeeds reads() const { return render::kNeedsGeometry; }
 };
 
 // Surface shaders set g.Ci and g.Oi from the surface globals.

@@ -61,6 +61,10 @@ class MeshScene {
 
   // The completed hit of the ray, or nullopt for a miss.
   std::optional<SurfaceHit> cast(Vec3f origin, Vec3f direction, bool wantVariables = false) const {
+    return castFor(origin, direction, kNeedsGeometry | (wantVariables ? kNeedsVariables : 0), SurfaceHit{});
+  }
+  // The hit completed with only `needs`, over `start` (so a test sees which fields were left alone).
+  std::optional<SurfaceHit> castFor(Vec3f origin, Vec3f direction, SurfaceNeeds needs, SurfaceHit start) const {
     RTCIntersectContext context;
     rtcInitIntersectContext(&context);
     RTCRayHit rh{};
@@ -73,9 +77,8 @@ class MeshScene {
     rtcIntersect1(scene_, &context, &rh);
     if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return std::nullopt;
     HitRecord hit = hitRecord(rh, origin, direction);
-    SurfaceHit out;
-    mesh_->surface(hit, out, wantVariables);
-    return out;
+    mesh_->surface(hit, start, needs);
+    return start;
   }
   // Straight down the z axis onto the plane z = 0 from above.
   std::optional<SurfaceHit> castDown(float x, float y) const { return cast({x, y, 5}, {0, 0, -1}); }

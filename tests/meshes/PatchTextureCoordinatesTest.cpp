@@ -26,7 +26,7 @@ std::pair<float, float> stAt(Shape& shape, float x, float y) {
   rtcIntersect1(scene, &context, &rh);
   EXPECT_NE(rh.hit.geomID, RTC_INVALID_GEOMETRY_ID);
   SurfaceHit s;
-  shape.surface(hitRecord(rh, {x, y, 5}, {0, 0, -1}), s, false);
+  shape.surface(hitRecord(rh, {x, y, 5}, {0, 0, -1}), s, render::kNeedsGeometry);
   rtcReleaseScene(scene);
   rtcReleaseDevice(device);
   return {s.s, s.t};

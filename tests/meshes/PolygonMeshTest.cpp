@@ -166,6 +166,38 @@ TEST(MeshVariables, UniformColourAndUserVariables) {
   EXPECT_TRUE(hit->variables.empty());
 }
 
+// A constant-shaded ray asks for the colours only: the mesh computes them alone, exactly as
+// in a full completion, and leaves position, normals and parameters as they were.
+TEST(MeshNeeds, OnlyWhatTheShadersReadIsComputed) {
+  rib::Request r = parseRequest(R"(Polygon "P" [0 0 0  2 0 0  2 2 0  0 2 0] "Cs" [1 0 0  0 1 0  0 0 1  1 1 1] "st" [0 0 1 0 1 1 0 1])");
+  auto mesh = makeMesh(r);
+  MeshScene scene;
+  ASSERT_NE(scene.add(*mesh), RTC_INVALID_GEOMETRY_ID);
+  const Vec3f origin{0.7f, 1.3f, 5}, down{0, 0, -1};
+  auto full = scene.cast(origin, down);
+  ASSERT_TRUE(full);
+  SurfaceHit sentinel;
+  sentinel.P = sentinel.N = sentinel.Ng = sentinel.dPdu = {-7, -7, -7};
+  sentinel.s = sentinel.u = -7;
+  auto colours = scene.castFor(origin, down, kNeedsColors, sentinel);
+  ASSERT_TRUE(colours);
+  EXPECT_EQ(colours->Cs.x, full->Cs.x);
+  EXPECT_EQ(colours->Cs.y, full->Cs.y);
+  EXPECT_EQ(colours->Cs.z, full->Cs.z);
+  EXPECT_TRUE(colours->hasCs);
+  EXPECT_EQ(colours->P.x, -7);
+  EXPECT_EQ(colours->Ng.z, -7);
+  EXPECT_EQ(colours->s, -7);
+  EXPECT_EQ(colours->dPdu.x, -7);
+  auto position = scene.castFor(origin, down, kNeedsPosition | kNeedsNg, sentinel);
+  ASSERT_TRUE(position);
+  EXPECT_EQ(position->P.x, full->P.x);
+  EXPECT_EQ(position->P.y, full->P.y);
+  EXPECT_EQ(position->Ng.z, full->Ng.z);
+  EXPECT_EQ(position->N.x, -7);
+  EXPECT_NEAR(full->s, 0.35f, 1e-5f);  // and the full completion did compute them
+}
+
 TEST(MeshNormals, WindingDecidesNgAndAllTrianglesOfAFaceAgree) {
   rib::Request ccw = parseRequest(R"(Polygon "P" [0 0 0  1 0 0  1 1 0  0 1 0])");
   rib::Request cw = parseRequest(R"(Polygon "P" [0 0 0  0 1 0  1 1 0  1 0 0])");

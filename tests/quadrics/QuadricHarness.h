@@ -70,7 +70,7 @@ class QuadricScene {
     h.t = rh.ray.tfar;
     h.raw = rh.hit;
     HitRecord record = hitRecord(rh, org, dir);
-    shape_->surface(record, h.surface, wantVariables);
+    shape_->surface(record, h.surface, kNeedsGeometry | (wantVariables ? kNeedsVariables : 0));
     return h;
   }
 
@@ -89,7 +89,7 @@ class QuadricScene {
     record.u = u;
     record.v = v;
     SurfaceHit s;
-    shape_->surface(record, s, false);
+    shape_->surface(record, s, render::kNeedsGeometry);
     return s;
   }
 
