@@ -5,6 +5,7 @@
 // transforms. A shadow ray that misses the box, or passes every cell it crosses above or below
 // that cell's casters, cannot be blocked: a sky sample above every caster, lit from above the
 // horizon, needs no ray, and neither does one above the open ground between buildings.
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <vector>
@@ -16,8 +17,9 @@ namespace ribfarm::shading {
 
 // The offset a shadow ray from P starts at (the integrator's offsetAt): the grid's growth must
 // exceed it for the casters' bound to speak for the ray actually traced.
+// (std::max, not fmax, which is a libm call here: the same for finite P.)
 inline float shadowRayStartOffset(render::Vec3f P) {
-  return 1e-4f * std::fmax(std::fmax(std::fabs(P.x), std::fabs(P.y)), std::fmax(std::fabs(P.z), 1.f));
+  return 1e-4f * std::max({std::fabs(P.x), std::fabs(P.y), std::fabs(P.z), 1.f});
 }
 
 class CasterBound {
@@ -36,8 +38,8 @@ class CasterBound {
     float radius = 0;
     // Whether the shadow ray from Q along the tube's direction is certified clear.
     bool holds(render::Vec3f Q) const {
-      float d = std::fmax(std::fmax(std::fabs(Q.x - P.x), std::fabs(Q.y - P.y)), std::fabs(Q.z - P.z));
-      return d + shadowRayStartOffset(Q) < radius;
+      float off = shadowRayStartOffset(Q);  // each comparison is false for a NaN coordinate
+      return std::fabs(Q.x - P.x) + off < radius && std::fabs(Q.y - P.y) + off < radius && std::fabs(Q.z - P.z) + off < radius;
     }
   };
   ClearTube clearTube(render::Vec3f P, render::Vec3f dir) const;
