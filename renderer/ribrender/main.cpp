@@ -66,6 +66,7 @@ int main(int argc, char** argv) {
     auto files = render::writeDisplays(*frame, *image, {outputDir, stats.seconds}, sink);
     ++rendered;
     total.seconds += stats.seconds;
+    total.bucketCpuSeconds += stats.bucketCpuSeconds;
     total.cameraRays += stats.cameraRays;
     total.shadowRays += stats.shadowRays;
     total.shadingPoints += stats.shadingPoints;
@@ -85,9 +86,9 @@ int main(int argc, char** argv) {
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
   std::fprintf(stderr,
-               "ribrender: %d frame%s, %.2f s rendering, %llu camera rays, %llu shadow rays, %llu shading points, "
-               "%.1f MB peak memory\n",
-               rendered, rendered == 1 ? "" : "s", total.seconds, static_cast<unsigned long long>(total.cameraRays),
+               "ribrender: %d frame%s, %.2f s rendering (%.2f s CPU in buckets), %llu camera rays, %llu shadow rays, "
+               "%llu shading points, %.1f MB peak memory\n",
+               rendered, rendered == 1 ? "" : "s", total.seconds, total.bucketCpuSeconds, static_cast<unsigned long long>(total.cameraRays),
                static_cast<unsigned long long>(total.shadowRays), static_cast<unsigned long long>(total.shadingPoints),
                double(usage.ru_maxrss) / 1024.0);
   return errors == 0 ? 0 : 1;
