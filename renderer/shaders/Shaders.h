@@ -13,6 +13,7 @@ RIBFARM_SHADER(makeDefaultSurface);
 RIBFARM_SHADER(makeMatte);
 RIBFARM_SHADER(makeMetal);
 RIBFARM_SHADER(makeShinyMetal);
+RIBFARM_SHADER(makeGlass);
 RIBFARM_SHADER(makePlastic);
 RIBFARM_SHADER(makePaintedPlastic);
 RIBFARM_SHADER(makeAmbientLight);

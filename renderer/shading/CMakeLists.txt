@@ -23,6 +23,7 @@ add_library(ribfarm_shading STATIC
   ../shaders/DefaultSurface.cpp
   ../shaders/DistantLight.cpp
   ../shaders/Fog.cpp
+  ../shaders/Glass.cpp
   ../shaders/Ladrillo.cpp
   ../shaders/LuzDia.cpp
   ../shaders/MarmolAzul.cpp

@@ -1,7 +1,7 @@
 #pragma once
 // The shading language's light loops and the built-in functions made of them: illuminance
 // with and without a cone and with light categories, ambient(), diffuse(), specular(),
-// phong(), and the vector helpers shaders use with them (faceforward, reflect, refract).
+// phong(), and the vector helpers shaders use with them (faceforward, reflect, refract, fresnel).
 #include <cmath>
 #include <string_view>
 
@@ -49,6 +49,25 @@ inline Vec3f refract(Vec3f I, Vec3f N, float eta) {
   float IdotN = dot(I, N);
   float k = 1 - eta * eta * (1 - IdotN * IdotN);
   return k < 0 ? Vec3f{} : eta * I - (eta * IdotN + std::sqrt(k)) * N;
+}
+
+// fresnel(I, N, eta, Kr, Kt, R, T): the unpolarised Fresnel reflectance and transmittance of a
+// dielectric for unit I and N facing it, with refract()'s eta; on total internal reflection
+// Kr = 1, Kt = 0 and T is zero.
+struct Fresnel {
+  float Kr = 1, Kt = 0;
+  Vec3f R, T;
+};
+inline Fresnel fresnel(Vec3f I, Vec3f N, float eta) {
+  Fresnel f;
+  f.R = reflect(I, N);
+  f.T = refract(I, N, eta);
+  if (dot(f.T, f.T) == 0) return f;
+  float cosI = -dot(I, N), cosT = -dot(f.T, N);
+  float rs = (eta * cosI - cosT) / (eta * cosI + cosT), rp = (cosI - eta * cosT) / (cosI + eta * cosT);
+  f.Kr = 0.5f * (rs * rs + rp * rp);
+  f.Kt = 1 - f.Kr;
+  return f;
 }
 
 }  // namespace ribfarm::shading

@@ -16,6 +16,7 @@ constexpr ShaderEntry kShaders[] = {
     {"matte", K::Surface, makeMatte},
     {"metal", K::Surface, makeMetal},
     {"shinymetal", K::Surface, makeShinyMetal},
+    {"glass", K::Surface, makeGlass},
     {"plastic", K::Surface, makePlastic},
     {"paintedplastic", K::Surface, makePaintedPlastic},
     {"ambientlight", K::Light, makeAmbientLight},

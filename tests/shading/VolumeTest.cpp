@@ -63,6 +63,30 @@ TEST(Volumes, ExteriorActsOnReflectionsOfTheSurfaceThatTraced) {
   EXPECT_NEAR(rgbAt(inside, 4, 4).x, 1.f, 1e-5);
 }
 
+// A glass sphere of radius 1 at the origin before a white backdrop at z = 4.
+std::string glassSphere(const std::string& glassAttributes, float eta) {
+  return "AttributeBegin\nSurface \"constant\"\nPolygon \"P\" [-9 -9 4 9 -9 4 9 9 4 -9 9 4]\nAttributeEnd\n" +
+         glassAttributes + "Surface \"glass\" \"Ka\" 0 \"Ks\" 0 \"Kr\" 0 \"eta\" " + std::to_string(eta) +
+         "\nSphere 1 -1 1 360\n";
+}
+
+TEST(Volumes, InteriorActsOnTheRefractedRayInsideTheSurface) {
+  const std::string options = "PixelSamples 1 1\n";
+  // With eta 1 the refracted ray goes straight through: the backdrop, then the chord of 2
+  // through an interior fog of distance 2 that absorbs toward black.
+  auto clear = testing::renderOne(orthographicScene(41, 41, options, glassSphere("", 1)));
+  EXPECT_NEAR(rgbAt(clear, 20, 20).x, 1.f, 1e-5);
+  auto fogged = testing::renderOne(orthographicScene(41, 41, options, glassSphere("Interior \"fog\" \"distance\" 2\n", 1)));
+  keepRender(fogged, "glass-interior");
+  EXPECT_NEAR(rgbAt(fogged, 20, 20).x, std::exp(-1.f), 2e-3);
+  // The glass's Exterior is what the rays leaving it cross: fog there darkens the view more.
+  auto outside = testing::renderOne(orthographicScene(41, 41, options, glassSphere("Exterior \"fog\" \"distance\" 2\n", 1)));
+  EXPECT_LT(rgbAt(outside, 20, 20).x, 0.5f);
+  // At normal incidence glass of index 1.5 passes (1 - 0.04) at each of its two faces.
+  auto glass = testing::renderOne(orthographicScene(41, 41, options, glassSphere("", 1.5f)));
+  EXPECT_NEAR(rgbAt(glass, 20, 20).x, 0.96f * 0.96f, 2e-3);
+}
+
 TEST(Volumes, NoAtmosphereNoVolumeWork) {
   // Without volume shaders a ray's colour is its surface's, exactly.
   auto im = testing::renderOne(orthographicScene(40, 8, "", twoSquares("")));
