@@ -1,11 +1,14 @@
 #include "BlobStore.h"
 
 #include <algorithm>
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
 #include <stdexcept>
 #include <vector>
 
 #include "BlobHash.h"
+#include "StorageFault.h"
 
 namespace ribfarm::farm {
 namespace fs = std::filesystem;
@@ -51,7 +54,8 @@ void BlobStore::store(const std::string& hash, std::string_view data) {
     touch(hash);
     return;
   }
-  if (!writeFileAtomically(pathOf(hash), data)) throw std::runtime_error(pathOf(hash) + ": cannot write blob");
+  if (!writeFileAtomically(pathOf(hash), data))
+    throw StorageFault(pathOf(hash) + ": cannot write blob: " + std::strerror(errno ? errno : EIO));
   entries_[hash] = {data.size(), ++clock_};
   bytes_ += data.size();
   evict(hash);

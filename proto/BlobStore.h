@@ -16,7 +16,8 @@ class BlobStore {
   // maxBytes 0: no bound. Creates the directory; throws std::runtime_error when it cannot.
   explicit BlobStore(std::string dir, uint64_t maxBytes = 0);
 
-  // Stores `data` (unless present) and returns its raw hash.
+  // Stores `data` (unless present) and returns its raw hash. This and putVerified throw
+  // StorageFault when the blob cannot be written.
   std::string put(std::string_view data);
   // Stores data that should have hash `hash`; false, storing nothing, when it has not.
   bool putVerified(const std::string& hash, std::string_view data);

@@ -4,6 +4,7 @@ add_library(ribfarm_proto STATIC
   BlobHash.cpp
   BlobStore.cpp
   JobPaths.cpp
+  StorageFault.cpp
   TileCodec.cpp
   Wire.cpp
 )

@@ -13,6 +13,7 @@
 #include "FrameRenderer.h"
 #include "JobIntake.h"
 #include "JobPaths.h"
+#include "StorageFault.h"
 #include "TileCodec.h"
 #include "Wire.h"
 
@@ -104,7 +105,21 @@ Coordinator::JobState* Coordinator::jobOf(JobId id) {
 
 void Coordinator::restore() {
   store_->begin();
-  store_->expireRunningAttempts();
+  store_->expireRunningAttempts(UINT64_MAX, "the coordinator restarted during the attempt");
+  load();
+  size_t resumed = 0;
+  for (auto& entry : jobs_) {
+    JobState& job = entry.second;
+    if (finished(job.record.state)) continue;
+    ++resumed;
+    for (auto& frameEntry : job.frames) frameTaskDone(job, frameEntry.second);
+    updateJobState(job);
+  }
+  store_->commit();
+  if (!jobs_.empty()) log("restored " + std::to_string(jobs_.size()) + " jobs, " + std::to_string(resumed) + " unfinished");
+}
+
+void Coordinator::load() {
   for (JobRecord& r : store_->jobs()) {
     JobState& job = jobs_[r.id];
     job.record = std::move(r);
@@ -137,16 +152,6 @@ void Coordinator::restore() {
     if (!a.error.empty())
       if (auto t = tasks_.find(a.task); t != tasks_.end())
         t->second.errors.push_back(a.worker + ": " + a.error);
-  size_t resumed = 0;
-  for (auto& entry : jobs_) {
-    JobState& job = entry.second;
-    if (finished(job.record.state)) continue;
-    ++resumed;
-    for (auto& frameEntry : job.frames) frameTaskDone(job, frameEntry.second);
-    updateJobState(job);
-  }
-  store_->commit();
-  if (!jobs_.empty()) log("restored " + std::to_string(jobs_.size()) + " jobs, " + std::to_string(resumed) + " unfinished");
 }
 
 // ---- event loop ----
@@ -155,29 +160,48 @@ void Coordinator::run(const std::atomic<bool>& stop) {
   while (!stop.load()) {
     zmq::pollitem_t item{router_.handle(), 0, ZMQ_POLLIN, 0};
     if (!farm::pollFor(&item, 1, std::chrono::milliseconds(100))) continue;
-    store_->begin();
-    // A bounded batch per turn, so heartbeats and dispatch keep their pace under load.
-    for (int n = 0; n < 4096; ++n) {
-      std::string dropped;
-      auto in = farm::receiveEnvelope(router_, true, &dropped);
-      if (!in) {
-        if (!dropped.empty()) log("dropped a message: " + dropped);
-        if (!(router_.get(zmq::sockopt::events) & ZMQ_POLLIN)) break;
-        continue;
+    std::string requester;  // the client whose request is being handled
+    try {
+      store_->begin();
+      if (staleLeasesBelow_)
+        store_->expireRunningAttempts(staleLeasesBelow_, "the coordinator dropped the lease when its storage failed");
+      // A bounded batch per turn, so heartbeats and dispatch keep their pace under load.
+      for (int n = 0; n < 4096; ++n) {
+        std::string dropped;
+        auto in = farm::receiveEnvelope(router_, true, &dropped);
+        if (!in) {
+          if (!dropped.empty()) log("dropped a message: " + dropped);
+          if (!(router_.get(zmq::sockopt::events) & ZMQ_POLLIN)) break;
+          continue;
+        }
+        const bool changesJobs = in->envelope.has_submit() || in->envelope.has_control();
+        if (changesJobs) requester = in->peer;
+        handle(in->peer, in->envelope);
+        if (changesJobs) requester.clear();
       }
-      handle(in->peer, in->envelope);
+      takeStreams();
+      dispatch();
+      heartbeat();
+      counters_.pendingTasks = scheduler_.pendingTasks();
+      counters_.runningTasks = scheduler_.runningTasks();
+      counters_.workers = workers_.size();
+      store_->commit();
+      staleLeasesBelow_ = 0;
+      sendOutbox();
+    } catch (const farm::StorageFault& e) {
+      storageFailed(e.what(), requester);
     }
-    takeStreams();
-    dispatch();
-    heartbeat();
-    counters_.pendingTasks = scheduler_.pendingTasks();
-    counters_.runningTasks = scheduler_.runningTasks();
-    counters_.workers = workers_.size();
-    store_->commit();
   }
 }
 
-void Coordinator::reply(const std::string& peer, v1::Envelope e) { farm::sendEnvelope(router_, std::move(e), peer); }
+// Answers wait for the turn's commit: nothing is promised (a job accepted, a lease handed
+// out) that a failed commit would take back.
+void Coordinator::reply(const std::string& peer, v1::Envelope e) { outbox_.emplace_back(peer, std::move(e)); }
+
+void Coordinator::sendOutbox() {
+  for (auto& [peer, e] : outbox_) farm::sendEnvelope(router_, std::move(e), peer);
+  outbox_.clear();
+}
 
 void Coordinator::handle(const std::string& peer, const v1::Envelope& e) {
   if (auto w = workers_.find(peer); w != workers_.end()) w->second.lastSeen = Clock::now();
@@ -367,6 +391,9 @@ void Coordinator::result(const std::string& peer, const v1::TaskResult& r) {
       log("cannot write " + path + "; task " + std::to_string(task.record.id) + " is queued again");
       scheduler_.addTask(task.record.id, task.record.job, task.record.attempts);
       store_->finishAttempt(r.lease_id(), "lost", "coordinator could not store the tile");
+      if (auto problem = farm::storageProblem(tileDir_, r.tile().ByteSizeLong()))
+        pauseForStorage(*job, "tile of task " + std::to_string(task.record.id) + " (frame " +
+                                  std::to_string(frame.record.number) + "): cannot write " + *problem);
       return;
     }
     task.record.state = "done";
@@ -435,6 +462,11 @@ void Coordinator::writeFrame(JobState& job, FrameState& frame) {
   if (error.empty() && frame.outputs) written = server::writeFrame(*frame.outputs, tiles, job.record.outDir, frame.renderSeconds);
   else if (error.empty()) written.error = "frame " + std::to_string(frame.record.number) + ": its RIB blob is missing";
   else written.error = error;
+  if (error.empty() && !written.error.empty()) {
+    size_t imageBytes = 0;  // what the frame's files need, about: its pixels as floats
+    for (const render::RenderedImage& t : tiles) imageBytes += (t.rgba.size() + t.depth.size()) * sizeof(float);
+    if (frameStorageFailed(job, frame, imageBytes, written.error)) return;
+  }
   frame.record.written.clear();
   for (const std::string& f : written.files) frame.record.written += f + "\n";
   frame.record.state = written.error.empty() ? "done" : "failed";
@@ -668,6 +700,7 @@ void Coordinator::control(const std::string& peer, const v1::JobControl& c) {
       case v1::JobControl::RESUME:
         scheduler_.setJobState(c.job_id(), JobRunState::Active);
         job->record.state = scheduler_.runningTasks() ? "running" : "queued";
+        resumeAfterStorage(*job);
         break;
       default: break;
     }

@@ -85,8 +85,24 @@ class Coordinator {
   void appendToVideo(JobState& job, int frame, const std::string& file);
   void finishVideo(JobState& job);
   void restore();
+  // Jobs, frames, tasks and attempts from the state database into memory and the scheduler;
+  // reads only.
+  void load();
   void handle(const std::string& peer, const ribfarm::v1::Envelope& e);
   void reply(const std::string& peer, ribfarm::v1::Envelope e);
+  void sendOutbox();
+
+  // storage faults (CoordinatorStorage.cpp): a full or failing disk pauses jobs, never ends
+  // the coordinator or loses a finished frame.
+  // The state database failed mid-turn: the turn is rolled back, memory reloaded from what
+  // was committed, every unfinished job paused; `requester` hears its request was not applied.
+  void storageFailed(const std::string& what, const std::string& requester);
+  void pauseForStorage(JobState& job, const std::string& what);
+  // A frame's image could not be written: true (the job paused, the tiles kept) when its
+  // output directory cannot take the bytes now, false when the failure is the frame's own.
+  bool frameStorageFailed(JobState& job, FrameState& frame, size_t imageBytes, const std::string& error);
+  // On resume: a storage pause's error is cleared and frames whose tiles all arrived are written.
+  void resumeAfterStorage(JobState& job);
 
   // workers
   void hello(const std::string& peer, const ribfarm::v1::WorkerHello& h);
@@ -121,6 +137,8 @@ class Coordinator {
   std::map<std::string, WorkerState> workers_;
   std::map<JobId, JobState> jobs_;
   std::map<TaskId, TaskState> tasks_;
+  std::vector<std::pair<std::string, ribfarm::v1::Envelope>> outbox_;  // sent after the turn's commit
+  uint64_t staleLeasesBelow_ = 0;  // leases dropped with a failed turn, marked lost at the next
   Clock::time_point lastHeartbeat_ = Clock::now();
   FarmCounters counters_;
   std::unique_ptr<MetricsServer> metrics_;  // after counters_, which it reads

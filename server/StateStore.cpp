@@ -1,6 +1,10 @@
 #include "StateStore.h"
 
-#include <stdexcept>
+#include <algorithm>
+#include <cstdint>
+#include <cstring>
+
+#include "StorageFault.h"
 
 namespace ribfarm::server {
 
@@ -75,20 +79,27 @@ StateStore::~StateStore() {
 }
 
 void StateStore::fail(const std::string& what) {
-  throw std::runtime_error(path_ + ": " + what + ": " + (db_ ? sqlite3_errmsg(db_) : "cannot open"));
+  std::string why = db_ ? sqlite3_errmsg(db_) : "cannot open";
+  if (int system = db_ ? sqlite3_system_errno(db_) : 0) why += std::string(" (") + std::strerror(system) + ")";
+  throw farm::StorageFault("state database " + path_ + ": " + what + ": " + why);
 }
 
 void StateStore::exec(const char* sql) {
   char* message = nullptr;
   if (sqlite3_exec(db_, sql, nullptr, nullptr, &message) != SQLITE_OK) {
-    std::string text = message ? message : "failed";
     sqlite3_free(message);
-    throw std::runtime_error(path_ + ": " + text);
+    fail(sql);
   }
 }
 
 void StateStore::begin() { exec("BEGIN"); }
 void StateStore::commit() { exec("COMMIT"); }
+
+void StateStore::rollback() noexcept {
+  // After SQLITE_FULL or an I/O error SQLite may have rolled back already; then this fails
+  // harmlessly (the SQLite documentation's advice for those errors).
+  sqlite3_exec(db_, "ROLLBACK", nullptr, nullptr, nullptr);
+}
 
 JobId StateStore::addJob(const JobRecord& j) {
   Statement s(*this,
@@ -139,9 +150,9 @@ void StateStore::finishAttempt(uint64_t leaseId, const std::string& outcome, con
   s.bind(outcome).bind(error).bind(int64_t(leaseId)).step();
 }
 
-void StateStore::expireRunningAttempts() {
-  exec("UPDATE attempts SET outcome='lost', error='the coordinator restarted during the attempt' "
-       "WHERE outcome='running'");
+void StateStore::expireRunningAttempts(uint64_t belowLease, const std::string& why) {
+  Statement s(*this, "UPDATE attempts SET outcome='lost', error=? WHERE outcome='running' AND lease<?");
+  s.bind(why).bind(int64_t(std::min<uint64_t>(belowLease, uint64_t(INT64_MAX)))).step();
 }
 
 void StateStore::addBlob(const std::string& hash, uint64_t size) {

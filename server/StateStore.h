@@ -58,7 +58,9 @@ struct AttemptRecord {
 
 class StateStore {
  public:
-  // Opens (creating) the database; throws std::runtime_error naming the file on failure.
+  // Opens (creating) the database. Every failure throws farm::StorageFault naming the file,
+  // the statement and SQLite's (and the system's) reason: the SQL is fixed, so a failure is
+  // the storage's (full, unwritable), never the caller's.
   explicit StateStore(const std::string& path);
   ~StateStore();
   StateStore(const StateStore&) = delete;
@@ -66,6 +68,7 @@ class StateStore {
 
   void begin();
   void commit();
+  void rollback() noexcept;
 
   JobId addJob(const JobRecord& job);  // returns its new id
   void updateJob(const JobRecord& job);
@@ -75,8 +78,9 @@ class StateStore {
   void updateTask(const TaskRecord& task);
   void addAttempt(const AttemptRecord& attempt);
   void finishAttempt(uint64_t leaseId, const std::string& outcome, const std::string& error);
-  // Attempts still "running" after a restart are lost: their leases died with the process.
-  void expireRunningAttempts();
+  // Attempts still "running" with a lease id below `belowLease` are lost, for `why`: their
+  // leases died with the process (a restart) or with the state the coordinator dropped.
+  void expireRunningAttempts(uint64_t belowLease, const std::string& why);
   void addBlob(const std::string& hash, uint64_t size);
 
   std::vector<JobRecord> jobs();

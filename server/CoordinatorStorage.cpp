@@ -1,0 +1,92 @@
+// The coordinator's answer to a full or failing disk (issue 5, "Disk full on the
+// coordinator"): the jobs that need the storage pause with an error naming what failed
+// (state database or frame file, its path, the system's reason), what was committed and
+// written stays, the coordinator keeps serving, and `ribfarm resume JOB` goes on once
+// there is space again.
+#include "Coordinator.h"
+#include "StorageFault.h"
+#include "Wire.h"
+
+namespace ribfarm::server {
+namespace v1 = ribfarm::v1;
+
+namespace {
+
+const std::string kPausedPrefix = "paused: ";
+
+}  // namespace
+
+void Coordinator::pauseForStorage(JobState& job, const std::string& what) {
+  if (job.record.state == "done" || job.record.state == "failed" || job.record.state == "cancelled") return;
+  scheduler_.setJobState(job.record.id, JobRunState::Paused);  // running tasks finish; no new ones
+  job.record.state = "paused";
+  // The first cause is kept: tasks still running when the job paused fail the same way.
+  if (job.record.error.rfind(kPausedPrefix, 0) != 0)
+    job.record.error = kPausedPrefix + what + "; free space, then: ribfarm resume " + std::to_string(job.record.id);
+  store_->updateJob(job.record);
+  log("job " + std::to_string(job.record.id) + " " + job.record.error);
+}
+
+void Coordinator::storageFailed(const std::string& what, const std::string& requester) {
+  store_->rollback();
+  log("storage failed, the turn is rolled back: " + what);
+  // What the turn would have answered: offers and verdicts named leases and results the
+  // rollback took back, so they go nowhere; a job request is answered "not applied"; the
+  // rest (status, worker lists, blobs, heartbeats) read nothing the rollback changed.
+  std::vector<std::pair<std::string, v1::Envelope>> answers;
+  answers.swap(outbox_);
+  auto notApplied = [&](const std::string& peer, uint64_t job) {
+    v1::Envelope e;
+    e.mutable_reply()->set_job_id(job);
+    e.mutable_reply()->set_error("not applied: " + what);
+    farm::sendEnvelope(router_, std::move(e), peer);
+  };
+  bool requesterAnswered = requester.empty();
+  for (auto& [peer, e] : answers) {
+    if (e.has_offer() || e.has_verdict()) continue;
+    if (e.has_reply()) {
+      notApplied(peer, e.reply().job_id());
+      requesterAnswered |= peer == requester;
+      continue;
+    }
+    farm::sendEnvelope(router_, std::move(e), peer);
+  }
+  if (!requesterAnswered) notApplied(requester, 0);
+
+  // Memory again as committed. Leases live on workers are forgotten: their results are
+  // rejected and the tasks run again; new lease ids stay above every id handed out.
+  const uint64_t nextLease = std::max(scheduler_.nextLeaseId(), store_->maxLeaseId() + 1);
+  staleLeasesBelow_ = nextLease;
+  jobs_.clear();
+  tasks_.clear();
+  scheduler_ = Scheduler(SchedulerSettings{settings_.retries, 3, nextLease});
+  for (const auto& [peer, w] : workers_) scheduler_.addWorker(peer, int(std::max(1u, w.hello.slots())));
+  load();
+
+  // Every unfinished job needs the state database, so each pauses (one paused already says
+  // why it cannot resume now). The pause is kept when
+  // the database takes it, and in memory when not (a restart then resumes the jobs).
+  try {
+    store_->begin();
+    for (auto& entry : jobs_) pauseForStorage(entry.second, what);
+    store_->commit();
+  } catch (const farm::StorageFault& e) {
+    store_->rollback();
+    log("the pauses are kept in memory only: " + std::string(e.what()));
+  }
+}
+
+bool Coordinator::frameStorageFailed(JobState& job, FrameState& frame, size_t imageBytes, const std::string& error) {
+  auto problem = farm::storageProblem(job.record.outDir.empty() ? "." : job.record.outDir, imageBytes);
+  if (!problem) return false;
+  pauseForStorage(job, "frame " + std::to_string(frame.record.number) + ": cannot write " + *problem + " (" + error + ")");
+  return true;
+}
+
+void Coordinator::resumeAfterStorage(JobState& job) {
+  if (job.record.error.rfind(kPausedPrefix, 0) == 0) job.record.error.clear();
+  for (auto& entry : job.frames) frameTaskDone(job, entry.second);
+  updateJobState(job);
+}
+
+}  // namespace ribfarm::server

@@ -1,0 +1,181 @@
+// A full disk on the coordinator (issue 5, "Bad input and faults"): the job pauses with an
+// error naming what failed, finished frames stay, the coordinator keeps serving, and
+// `ribfarm resume` finishes the job once there is space. The full disk is a real one: a
+// small tmpfs filled to the last page (root is needed to mount it; the tests skip without).
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/mount.h>
+
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <optional>
+#include <thread>
+
+#include "FarmHarness.h"
+
+using namespace ribfarm::test;
+using namespace std::chrono_literals;
+namespace fs = std::filesystem;
+namespace v1 = ribfarm::v1;
+
+namespace {
+
+class Tmpfs {
+ public:
+  Tmpfs(std::string dir, const std::string& size) : dir_(std::move(dir)) {
+    fs::create_directories(dir_);
+    mounted_ = mount("tmpfs", dir_.c_str(), "tmpfs", 0, ("size=" + size).c_str()) == 0;
+    if (!mounted_) why_ = std::strerror(errno);
+  }
+  ~Tmpfs() {
+    if (mounted_) umount2(dir_.c_str(), MNT_DETACH);
+  }
+  bool mounted() const { return mounted_; }
+  const std::string& why() const { return why_; }
+  const std::string& dir() const { return dir_; }
+
+  // Writes a file until the file system has no page left; its path.
+  std::string fill() const {
+    const std::string path = dir_ + "/filler";
+    std::FILE* f = std::fopen(path.c_str(), "wb");
+    std::vector<char> block(1 << 16, 'x');
+    if (f) {
+      std::setvbuf(f, nullptr, _IONBF, 0);
+      for (size_t n = block.size(); n > 0;)
+        if (std::fwrite(block.data(), 1, n, f) != n) n /= 2;
+      std::fclose(f);
+    }
+    return path;
+  }
+
+ private:
+  std::string dir_, why_;
+  bool mounted_ = false;
+};
+
+std::optional<v1::JobStatus> statusOf(FarmHarness& farm, uint64_t job) {
+  auto jobs = farm.client().jobs(job);
+  if (!jobs || jobs->jobs_size() != 1) return std::nullopt;
+  return jobs->jobs(0);
+}
+
+// Polls the job's status until `wanted` holds for it; the last status seen.
+std::optional<v1::JobStatus> waitStatus(FarmHarness& farm, uint64_t job, const std::function<bool(const v1::JobStatus&)>& wanted,
+                                        std::chrono::milliseconds timeout) {
+  std::optional<v1::JobStatus> last;
+  FarmHarness::waitFor(
+      [&] {
+        last = statusOf(farm, job);
+        return last && wanted(*last);
+      },
+      timeout);
+  return last;
+}
+
+void expectSameFramesAsRibrender(const std::string& rib, const std::string& farmOut, const std::string& refOut, size_t files) {
+  ASSERT_TRUE(renderWithRibrender(rib, refOut));
+  size_t compared = 0;
+  for (const auto& e : fs::directory_iterator(refOut)) {
+    SCOPED_TRACE(e.path().filename().string());
+    EXPECT_EQ(samePixels(e.path().string(), farmOut + "/" + e.path().filename().string()), "");
+    ++compared;
+  }
+  EXPECT_EQ(compared, files);
+}
+
+bool isPaused(const v1::JobStatus& s) { return s.state() == "paused" && !s.error().empty(); }
+
+}  // namespace
+
+TEST(FarmStorage, FullOutputDiskPausesTheJobAndResumeFinishesIt) {
+  FarmHarness farm;
+  Tmpfs out(farm.dir() + "/out", "1m");
+  if (!out.mounted()) GTEST_SKIP() << "cannot mount a tmpfs at " << out.dir() << ": " << out.why();
+  const pid_t coordinator = farm.startCoordinator();
+  farm.startWorker();
+  ASSERT_TRUE(farm.waitWorkers(1, 30s));
+  const std::string filler = out.fill();
+  const std::string rib = farm.writeFile("anim.rib", animationRib(3, 64, 48, 2));
+
+  const uint64_t job = farm.submit(rib, out.dir());
+  auto paused = waitStatus(farm, job, isPaused, 120s);
+  ASSERT_TRUE(paused);
+  ASSERT_EQ(paused->state(), "paused") << paused->error();
+  EXPECT_EQ(paused->error().rfind("paused: frame ", 0), 0u) << paused->error();
+  EXPECT_NE(paused->error().find(": cannot write " + out.dir() + ": No space left on device"), std::string::npos)
+      << paused->error();
+  EXPECT_NE(paused->error().find("ribfarm resume " + std::to_string(job)), std::string::npos) << paused->error();
+  EXPECT_EQ(paused->frames_failed(), 0);
+
+  // The coordinator goes on serving: a job writing elsewhere completes meanwhile.
+  const uint64_t other = farm.submit(rib, farm.dir() + "/elsewhere");
+  auto otherDone = farm.waitJob(other, 120s);
+  ASSERT_TRUE(otherDone);
+  EXPECT_EQ(otherDone->state(), "done") << otherDone->error();
+  EXPECT_EQ(kill(coordinator, 0), 0);
+  EXPECT_EQ(statusOf(farm, job)->state(), "paused");
+
+  fs::remove(filler);
+  std::string output;
+  EXPECT_EQ(runProgram({RIBFARM_BIN, "--coordinator", farm.endpoint(), "resume", std::to_string(job)}, output), 0) << output;
+  auto done = farm.waitJob(job, 120s);
+  ASSERT_TRUE(done);
+  EXPECT_EQ(done->state(), "done") << done->error();
+  EXPECT_EQ(done->error(), "");
+  EXPECT_EQ(done->frames_done(), 3);
+  expectSameFramesAsRibrender(rib, out.dir(), farm.dir() + "/ref", 3);
+}
+
+TEST(FarmStorage, FullStateDiskPausesTheJobKeepingFinishedFrames) {
+  FarmHarness farm;
+  Tmpfs state(farm.dir() + "/state", "16m");  // where the harness's coordinator keeps its state
+  if (!state.mounted()) GTEST_SKIP() << "cannot mount a tmpfs at " << state.dir() << ": " << state.why();
+  const pid_t coordinator = farm.startCoordinator();
+  farm.startWorker();
+  ASSERT_TRUE(farm.waitWorkers(1, 30s));
+  const int frames = 8;
+  const std::string rib = farm.writeFile("anim.rib", animationRib(frames, 96, 72, 2));
+  const std::string outDir = farm.dir() + "/out";
+
+  // Some frames finish, then the job is held while the disk fills.
+  const uint64_t job = farm.submit(rib, outDir);
+  auto some = waitStatus(farm, job, [](const v1::JobStatus& s) { return s.frames_done() >= 1; }, 120s);
+  ASSERT_TRUE(some && some->frames_done() >= 1);
+  ASSERT_TRUE(farm.client().control(job, v1::JobControl::PAUSE).has_value());
+  auto held = waitStatus(farm, job, [](const v1::JobStatus& s) { return s.tasks_running() == 0; }, 60s);
+  ASSERT_TRUE(held);
+  const int finishedBefore = held->frames_done();
+  if (finishedBefore == frames) GTEST_SKIP() << "every frame finished before the disk could be filled";
+  const std::string filler = state.fill();
+
+  // Resumed on the full disk, the job pauses again, saying why; whether the resume itself
+  // or a later write (a tile, the state database) is the one that fails depends on where
+  // SQLite finds room, so either answer is right, never a crash or a lost frame.
+  auto resumed = farm.client().control(job, v1::JobControl::RESUME);
+  ASSERT_TRUE(resumed);
+  if (!resumed->error().empty()) {
+    EXPECT_EQ(resumed->error().rfind("not applied: ", 0), 0u) << resumed->error();
+  }
+  auto paused = waitStatus(farm, job, [](const v1::JobStatus& s) { return isPaused(s); }, 120s);
+  ASSERT_TRUE(paused);
+  ASSERT_EQ(paused->state(), "paused") << paused->error();
+  EXPECT_NE(paused->error().find(state.dir()), std::string::npos) << paused->error();
+  const bool full = paused->error().find("No space left on device") != std::string::npos ||
+                    paused->error().find("database or disk is full") != std::string::npos;
+  EXPECT_TRUE(full) << paused->error();
+  EXPECT_GE(paused->frames_done(), finishedBefore);
+  EXPECT_EQ(paused->frames_failed(), 0);
+  EXPECT_EQ(kill(coordinator, 0), 0) << farm.coordinatorLog();
+
+  fs::remove(filler);
+  std::string output;
+  EXPECT_EQ(runProgram({RIBFARM_BIN, "--coordinator", farm.endpoint(), "resume", std::to_string(job)}, output), 0) << output;
+  auto done = farm.waitJob(job, 180s);
+  ASSERT_TRUE(done);
+  EXPECT_EQ(done->state(), "done") << done->error() << "\n" << farm.coordinatorLog();
+  EXPECT_EQ(done->frames_done(), frames);
+  expectSameFramesAsRibrender(rib, outDir, farm.dir() + "/ref", frames);
+}
