@@ -497,7 +497,10 @@ void Coordinator::appendToVideo(JobState& job, int frame, const std::string& fil
     if (!job.video) {
       std::vector<int> numbers;
       for (const auto& entry : job.frames) numbers.push_back(entry.first);
-      job.video = std::make_unique<video::OrderedFrameAppender>(job.record.video, numbers);
+      video::VideoOptions options;  // the scene's frame rate, else the default
+      if (const auto& first = job.frames.begin()->second.outputs)
+        options.fps = videoFrameRate(*first).value_or(options.fps);
+      job.video = std::make_unique<video::OrderedFrameAppender>(job.record.video, numbers, options);
       for (const auto& entry : job.frames)  // written before a coordinator restart
         if (entry.first != frame && entry.second.record.state == "done" && !entry.second.record.written.empty())
           job.video->frameDone(entry.first, firstWritten(entry.second.record));

@@ -50,4 +50,19 @@ std::optional<std::string> displayOutsideOutput(const state::FrameScene& frame) 
   return std::nullopt;
 }
 
+std::optional<double> videoFrameRate(const state::FrameScene& frame) {
+  for (const char* option : {"ribfarm", "user"}) {
+    auto list = frame.options.options.find(option);
+    if (list == frame.options.options.end()) continue;
+    for (const rib::Parameter& p : list->second) {
+      if (p.name != "fps") continue;
+      double fps = 0;
+      if (const auto* f = p.floats(); f && !f->empty()) fps = f->front();
+      else if (const auto* i = p.ints(); i && !i->empty()) fps = i->front();
+      if (fps > 0) return fps;
+    }
+  }
+  return std::nullopt;
+}
+
 }  // namespace ribfarm::server

@@ -17,4 +17,8 @@ std::shared_ptr<const state::FrameScene> frameOutputs(const std::string& rib, co
 // (an absolute name, or one with ".."); nullopt when every display stays inside.
 std::optional<std::string> displayOutsideOutput(const state::FrameScene& frame);
 
+// The frame rate the scene asks its video to play at: Option "ribfarm" "fps", else Option
+// "user" "fps" (what scenes/thesis writes); nullopt when neither gives a positive number.
+std::optional<double> videoFrameRate(const state::FrameScene& frame);
+
 }  // namespace ribfarm::server

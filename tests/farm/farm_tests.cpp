@@ -167,6 +167,28 @@ TEST(Farm, RunAppendsEveryFrameToTheVideoInOrder) {
   EXPECT_TRUE(fs::exists(scratch.dir() + "/mixed_frames/frame.0001.tif"));
 }
 
+// The video plays at the scene's frame rate: Option "user" "fps" as scenes/thesis writes it,
+// overridden by Option "ribfarm" "fps".
+TEST(Farm, VideoFrameRateFollowsTheScene) {
+  FarmHarness scratch;
+  auto frameRate = [&](const std::string& options) {
+    const std::string rib = scratch.writeFile("fps.rib", options + animationRib(3, 32, 24, 1));
+    const std::string video = scratch.dir() + "/fps.mkv";
+    std::string output;
+    EXPECT_EQ(runProgram({RIBFARM_BIN, "run", rib, "-o", video, "--workers", "1"}, output), 0) << output;
+    std::string probe;
+    EXPECT_EQ(runProgram({"/usr/bin/ffprobe", "-v", "error", "-select_streams", "v:0", "-show_entries",
+                          "stream=r_frame_rate", "-of", "csv=p=0", video},
+                         probe),
+              0)
+        << probe;
+    return probe;
+  };
+  EXPECT_EQ(frameRate(""), "24/1\n");
+  EXPECT_EQ(frameRate("Option \"user\" \"uniform float fps\" [12]\n"), "12/1\n");
+  EXPECT_EQ(frameRate("Option \"user\" \"float fps\" [12]\nOption \"ribfarm\" \"int fps\" [30]\n"), "30/1\n");
+}
+
 TEST(Farm, SharedArchiveCrossesTheWireOncePerWorkerAndMetricsSayIt) {
   FarmHarness farm;
   farm.startCoordinator({"--metrics-port", "0"});
