@@ -2,6 +2,7 @@
 # transport), and the ribfarm-coordinator daemon around it.
 add_library(ribfarm_server STATIC
   Coordinator.cpp
+  CoordinatorFetch.cpp
   CoordinatorStorage.cpp
   FrameAssembler.cpp
   FrameOutputs.cpp

@@ -213,6 +213,7 @@ void Coordinator::handle(const std::string& peer, const v1::Envelope& e) {
     case v1::Envelope::kHeartbeat: break;
     case v1::Envelope::kSubmit: submit(peer, e.submit()); return;
     case v1::Envelope::kControl: control(peer, e.control()); return;
+    case v1::Envelope::kFetch: fetch(peer, e.fetch()); return;
     case v1::Envelope::kStatus: {
       v1::Envelope out;
       out.mutable_jobs();  // an empty list is still an answer

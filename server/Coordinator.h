@@ -117,6 +117,8 @@ class Coordinator {
   ribfarm::v1::Reply acceptJob(const ribfarm::v1::JobSubmit& s);
   void takeStreams();
   void control(const std::string& peer, const ribfarm::v1::JobControl& c);
+  // ribfarm fetch (CoordinatorFetch.cpp): the list of a job's written files, or a chunk of one.
+  void fetch(const std::string& peer, const ribfarm::v1::FetchRequest& r);
   ribfarm::v1::JobStatus status(const JobState& job, bool withFrames) const;
   void taskFailed(TaskState& task, const std::string& error);
   void frameTaskDone(JobState& job, FrameState& frame);

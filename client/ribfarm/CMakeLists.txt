@@ -1,6 +1,7 @@
 # ribfarm: the farm's command line (submit, status, watch, ..., run: the embedded local farm).
 add_library(ribfarm_client STATIC
   FarmClient.cpp
+  JobFetch.cpp
   JobWatch.cpp
   LocalFarm.cpp
 )

@@ -57,6 +57,18 @@ std::optional<v1::Reply> FarmClient::control(uint64_t job, v1::JobControl::Actio
   return answer->reply();
 }
 
+std::optional<v1::FetchReply> FarmClient::fetch(uint64_t job, const std::string& name, uint64_t offset, uint64_t maxBytes) {
+  v1::Envelope e;
+  v1::FetchRequest* r = e.mutable_fetch();
+  r->set_job_id(job);
+  r->set_name(name);
+  r->set_offset(offset);
+  r->set_max_bytes(maxBytes);
+  auto answer = call(std::move(e));
+  if (!answer || !answer->has_fetched()) return std::nullopt;
+  return answer->fetched();
+}
+
 JobSource readJobSource(const std::string& path) {
   JobSource source;
   if (path == "-") {

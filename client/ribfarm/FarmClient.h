@@ -19,6 +19,9 @@ class FarmClient {
   std::optional<ribfarm::v1::JobList> jobs(uint64_t job = 0);  // 0: every job
   std::optional<ribfarm::v1::WorkerList> workers();
   std::optional<ribfarm::v1::Reply> control(uint64_t job, ribfarm::v1::JobControl::Action action);
+  // The list of a job's files (empty name), or `maxBytes` (0: the coordinator's chunk) of one from `offset`.
+  std::optional<ribfarm::v1::FetchReply> fetch(uint64_t job, const std::string& name = {}, uint64_t offset = 0,
+                                               uint64_t maxBytes = 0);
   const std::string& endpoint() const { return endpoint_; }
 
  private:

@@ -3,6 +3,7 @@
 //   ribfarm submit FILE|- [--name] [--priority] [--frames] [--buckets auto|CxR] [--out DIR] [--video FILE] [--wait]
 //   ribfarm status [JOB] | watch JOB | logs JOB [FRAME] | cancel|pause|resume JOB | workers
 //   ribfarm stream [FILE|-] [--host H] [--port P]     raw RIB to the coordinator's RIB port
+//   ribfarm fetch JOB -o DIR                           a job's frames and video from the coordinator
 //   ribfarm encode FRAMES... -o FILE                   frames into a video
 // Exit codes: 0 done, 1 a job failed or was cancelled (or a request was refused),
 // 2 bad usage or input, 3 the coordinator did not answer, 130 interrupted (run).
@@ -17,6 +18,7 @@
 
 #include "EncodeCommand.h"
 #include "FarmClient.h"
+#include "JobFetch.h"
 #include "JobWatch.h"
 #include "LocalFarm.h"
 
@@ -191,6 +193,10 @@ int main(int argc, char** argv) {
   stream->add_option("file", streamFile, "RIB file, or -")->capture_default_str();
   stream->add_option("--host", streamHost, "the coordinator's host")->capture_default_str();
   stream->add_option("--port", streamPort, "its RIB port (ribfarm-coordinator --rib-port)")->capture_default_str();
+  std::string fetchDir = ".";
+  auto* fetch = app.add_subcommand("fetch", "copy a job's frames and video from the coordinator into a directory");
+  fetch->add_option("job", job, "job id")->required();
+  fetch->add_option("-o,--output", fetchDir, "directory for the files")->capture_default_str();
   ribfarm::video::addEncodeCommand(app);
 
   try {
@@ -260,6 +266,16 @@ int main(int argc, char** argv) {
     if (json) printJson(*reply);
     if (!reply->ok()) {
       std::fprintf(stderr, "ribfarm: %s\n", reply->error().c_str());
+      return kFailed;
+    }
+    return kDone;
+  }
+  if (fetch->parsed()) {
+    auto fetched = ribfarm::client::fetchJob(client, job, fetchDir);
+    for (const std::string& f : fetched.files) std::printf("%s\n", f.c_str());
+    if (fetched.unreachable) return unreachable(client);
+    if (!fetched.error.empty()) {
+      std::fprintf(stderr, "ribfarm: %s\n", fetched.error.c_str());
       return kFailed;
     }
     return kDone;

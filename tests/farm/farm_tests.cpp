@@ -10,6 +10,7 @@
 
 #include "BlobHash.h"
 #include "FarmHarness.h"
+#include "JobFetch.h"
 
 using namespace ribfarm::test;
 using namespace std::chrono_literals;
@@ -187,6 +188,49 @@ TEST(Farm, VideoFrameRateFollowsTheScene) {
   EXPECT_EQ(frameRate(""), "24/1\n");
   EXPECT_EQ(frameRate("Option \"user\" \"uniform float fps\" [12]\n"), "12/1\n");
   EXPECT_EQ(frameRate("Option \"user\" \"float fps\" [12]\nOption \"ribfarm\" \"int fps\" [30]\n"), "30/1\n");
+}
+
+// ribfarm fetch copies a job's frames and video out of the coordinator over its socket:
+// byte for byte, in one chunk or in many.
+TEST(Farm, FetchCopiesAJobsFramesAndVideo) {
+  FarmHarness farm;
+  farm.startCoordinator();
+  farm.startWorker();
+  const std::string rib = farm.writeFile("anim.rib", animationRib(3, 48, 32, 1));
+  const std::string out = farm.dir() + "/out";
+  std::string output;
+  ASSERT_EQ(runProgram({RIBFARM_BIN, "-c", farm.endpoint(), "submit", rib, "--out", out, "--video", out + "/anim.mkv", "--wait"},
+                       output),
+            0)
+      << output;
+  std::vector<std::string> names{"anim.mkv", "frame.0001.tif", "frame.0002.tif", "frame.0003.tif"};
+  auto expectCopies = [&](const std::string& dir) {
+    size_t files = 0;
+    for (const auto& e : fs::directory_iterator(dir)) {
+      ++files;
+      EXPECT_NE(std::find(names.begin(), names.end(), e.path().filename().string()), names.end()) << e.path();
+    }
+    EXPECT_EQ(files, names.size());
+    for (const std::string& name : names) {
+      SCOPED_TRACE(name);
+      auto original = ribfarm::farm::readWholeFile(out + "/" + name);
+      ASSERT_TRUE(original);
+      EXPECT_EQ(ribfarm::farm::readWholeFile(dir + "/" + name), original);
+    }
+  };
+  ASSERT_EQ(runProgram({RIBFARM_BIN, "-c", farm.endpoint(), "fetch", "1", "-o", farm.dir() + "/fetched"}, output), 0) << output;
+  expectCopies(farm.dir() + "/fetched");
+  auto chunked = ribfarm::client::fetchJob(farm.client(), 1, farm.dir() + "/chunked", 1000);
+  EXPECT_EQ(chunked.error, "");
+  EXPECT_EQ(chunked.files.size(), names.size());
+  expectCopies(farm.dir() + "/chunked");
+
+  EXPECT_EQ(runProgram({RIBFARM_BIN, "-c", farm.endpoint(), "fetch", "7", "-o", farm.dir() + "/none"}, output), 1);
+  EXPECT_NE(output.find("ribfarm: no job 7"), std::string::npos) << output;
+  auto made_up = farm.client().fetch(1, "../state/state.sqlite");
+  ASSERT_TRUE(made_up);
+  EXPECT_EQ(made_up->error(), "job 1 has no file \"../state/state.sqlite\"");
+  EXPECT_EQ(made_up->files_size(), 0);
 }
 
 TEST(Farm, SharedArchiveCrossesTheWireOncePerWorkerAndMetricsSayIt) {
