@@ -1,0 +1,38 @@
+# The fault-injection suite and the soak: real coordinator and worker processes in network
+# namespaces (needs root; skipped otherwise). Label "faults": the full suite
+# (tests/faults/run-faults.sh); label "unit": a bounded subset with short faults for CI.
+add_library(ribfarm_fault_farm STATIC
+  NetnsTopology.cpp NetnsFarm.cpp FarmCommands.cpp FarmLedger.cpp FaultReport.cpp ReferenceFrames.cpp
+  ${PROJECT_SOURCE_DIR}/tests/farm/FarmHarness.cpp)
+target_include_directories(ribfarm_fault_farm PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests/farm)
+target_link_libraries(ribfarm_fault_farm PUBLIC ribfarm_client PkgConfig::OIIO SQLite::SQLite3)
+target_compile_definitions(ribfarm_fault_farm PRIVATE
+  RIBFARM_COORDINATOR_BIN="$<TARGET_FILE:ribfarm-coordinator>"
+  RIBFARM_WORKER_BIN="$<TARGET_FILE:ribfarm-worker>"
+  RIBRENDER_BIN="$<TARGET_FILE:ribrender>")
+add_dependencies(ribfarm_fault_farm ribfarm-coordinator ribfarm-worker ribrender)
+ribfarm_warnings(ribfarm_fault_farm)
+
+add_executable(fault_tests fault_tests.cpp)
+target_link_libraries(fault_tests PRIVATE ribfarm_fault_farm GTest::gtest_main)
+target_compile_definitions(fault_tests PRIVATE RIBFARM_BINARY_DIR="${PROJECT_BINARY_DIR}")
+ribfarm_warnings(fault_tests)
+
+# One ctest entry per case, so cases run in parallel and each has its own time limit.
+set(fault_cases
+  WorkerSigkillAtRandomMoments WorkerSigstopPastLeaseThenSigcont WorkerPartitionedThenHealed
+  PacketLossOnAWorkersLink CoordinatorSigkillMidJobThenRestart CoordinatorDiskFullPausesThenResumes
+  CorruptedWorkerBlobCacheIsRefetched)
+foreach(case ${fault_cases})
+  add_test(NAME faults.${case} COMMAND fault_tests --gtest_filter=FaultSuite.${case})
+  set_tests_properties(faults.${case} PROPERTIES LABELS faults TIMEOUT 600
+    ENVIRONMENT "RIBFARM_FAULTS_KILLS=5;RIBFARM_FAULTS_PARTITION_S=30")
+endforeach()
+# CI: fewer kills, a 5 s partition.
+set(ci_cases WorkerSigkillAtRandomMoments WorkerSigstopPastLeaseThenSigcont WorkerPartitionedThenHealed
+  PacketLossOnAWorkersLink CoordinatorSigkillMidJobThenRestart)
+foreach(case ${ci_cases})
+  add_test(NAME faults.ci.${case} COMMAND fault_tests --gtest_filter=FaultSuite.${case})
+  set_tests_properties(faults.ci.${case} PROPERTIES LABELS unit TIMEOUT 300
+    ENVIRONMENT "RIBFARM_FAULTS_KILLS=2;RIBFARM_FAULTS_PARTITION_S=5")
+endforeach()

@@ -1,0 +1,27 @@
+#pragma once
+// What a run did, counted from the coordinator's own records: its state database (tasks and
+// every attempt with its outcome) and its log (each frame written). A duplicate completion
+// is a task with two attempts accepted as done, or a frame written twice.
+#include <cstdint>
+#include <set>
+#include <string>
+
+namespace ribfarm::faults {
+
+struct FarmLedger {
+  int tasks = 0;
+  int tasksDone = 0;
+  int attempts = 0;
+  int attemptsRedone = 0;     // attempts that did not end done (lost, superseded, failed): work redone
+  int tasksRerun = 0;         // tasks with more than one attempt
+  int duplicateCompletions = 0;
+  int resultsRejected = 0;    // late results the coordinator refused (log)
+};
+
+// Reads the ledger of job `job` from the state directory and the coordinator's log text.
+// Throws std::runtime_error when the database cannot be read.
+FarmLedger readLedger(const std::string& stateDir, uint64_t job, const std::string& coordinatorLog);
+// The subset of `tasks` the state database records as done.
+std::set<uint64_t> tasksDone(const std::string& stateDir, const std::set<uint64_t>& tasks);
+
+}  // namespace ribfarm::faults

@@ -1,0 +1,78 @@
+#pragma once
+// A farm spread over network namespaces (NetnsTopology): the coordinator in the hub, worker
+// i in spoke i, each reaching the coordinator over its own veth link over TCP, and a client
+// in the test's namespace. Every process it starts dies with the test (PR_SET_PDEATHSIG),
+// and the destructor kills and reaps them, unmounts what it mounted and removes the
+// namespaces and the scratch directory, so a failing or timed-out case leaves nothing.
+#include <sys/types.h>
+
+#include <chrono>
+#include <map>
+#include <memory>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "FarmClient.h"
+#include "NetnsTopology.h"
+
+namespace ribfarm::faults {
+
+constexpr int kCoordinatorPort = 7370;
+
+class NetnsFarm {
+ public:
+  explicit NetnsFarm(int workers);
+  ~NetnsFarm();
+  NetnsFarm(const NetnsFarm&) = delete;
+  NetnsFarm& operator=(const NetnsFarm&) = delete;
+
+  NetnsTopology& net() { return net_; }
+  client::FarmClient& client() { return *client_; }
+  const std::string& dir() const { return dir_; }
+  const std::string& stateDir() const { return stateDir_; }
+  // Where the coordinator keeps its state from its next start (default: DIR/state).
+  void useStateDir(std::string path) { stateDir_ = std::move(path); }
+  std::string cacheDir(int worker) const { return dir_ + "/worker-" + std::to_string(worker); }
+  int workerCount() const { return net_.spokeCount(); }
+
+  void startCoordinator();
+  void killCoordinator();  // SIGKILL, reaped
+  pid_t coordinatorPid() const { return coordinator_; }
+  void startWorker(int i, int threads = 1, int slots = 1);
+  void killWorker(int i);  // SIGKILL, reaped
+  void signalWorker(int i, int signal);
+  pid_t workerPid(int i) const;
+  bool workerRunning(int i) const { return workerPid(i) > 0; }
+
+  // A tmpfs of `bytes` at `path` (created), unmounted by the destructor.
+  void mountTmpfs(const std::string& path, size_t bytes);
+  std::string coordinatorLog() const;
+  // The coordinator's log and every worker's, headed by their names (for failure messages).
+  std::string logs() const;
+
+  // Submits RIB text as a job writing its frames to `outDir`; 0 when refused or unanswered.
+  uint64_t submit(const std::string& name, const std::string& rib, const std::string& outDir,
+                  const std::string& buckets);
+  bool waitWorkers(int n, std::chrono::milliseconds timeout);
+  std::optional<ribfarm::v1::JobStatus> job(uint64_t id);
+  std::optional<ribfarm::v1::JobStatus> waitJob(uint64_t id, std::chrono::milliseconds timeout);
+  // The tasks worker i holds now, as the coordinator lists them (by the pid in its name).
+  std::set<uint64_t> tasksHeldBy(int i);
+  // Every task some worker holds now, and which worker index holds it (-1: not ours).
+  std::map<uint64_t, int> taskHolders();
+
+ private:
+  pid_t spawn(const std::string& netns, const std::vector<std::string>& args, const std::string& log);
+  void reap(pid_t& pid);
+
+  NetnsTopology net_;
+  std::string dir_, stateDir_;
+  std::unique_ptr<client::FarmClient> client_;
+  pid_t coordinator_ = 0;
+  std::vector<pid_t> workers_;
+  std::vector<std::string> mounts_;
+};
+
+}  // namespace ribfarm::faults

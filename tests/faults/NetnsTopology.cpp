@@ -1,0 +1,163 @@
+#include "NetnsTopology.h"
+
+#include <signal.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <cerrno>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+#include <stdexcept>
+
+#include "FarmHarness.h"
+
+namespace ribfarm::faults {
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr const char* kIp = "/usr/sbin/ip";
+constexpr const char* kIptables = "/usr/sbin/iptables";
+constexpr const char* kUmount = "/usr/bin/umount";
+
+bool processGone(pid_t pid) { return kill(pid, 0) != 0 && errno == ESRCH; }
+
+// The test's link to the hub gets a /30 of 198.18.0.0/15 (the benchmarking range) chosen
+// by the process id (pid_max is 32768 here, so every process has its own).
+std::string rootSubnetAddress(int host) {
+  const uint32_t base = (198u << 24) | (18u << 16);
+  const uint32_t a = base + (uint32_t(getpid()) % 32768u) * 4u + uint32_t(host);
+  return std::to_string(a >> 24) + "." + std::to_string((a >> 16) & 255) + "." + std::to_string((a >> 8) & 255) +
+         "." + std::to_string(a & 255);
+}
+
+std::atomic<int> liveTopologies{0};
+
+}  // namespace
+
+int runIn(const std::string& netns, const std::vector<std::string>& args, std::string& output) {
+  std::vector<std::string> full;
+  if (!netns.empty()) full = {kIp, "netns", "exec", netns};
+  full.insert(full.end(), args.begin(), args.end());
+  return test::runProgram(full, output);
+}
+
+void mustRun(const std::string& netns, const std::vector<std::string>& args) {
+  std::string output;
+  if (runIn(netns, args, output) == 0) return;
+  std::string command = netns.empty() ? "" : "[netns " + netns + "] ";
+  for (const std::string& a : args) command += a + " ";
+  throw std::runtime_error(command + "failed: " + output);
+}
+
+std::string NetnsTopology::runPrefix() { return "ribfarm-faults-" + std::to_string(getpid()); }
+
+NetnsTopology::NetnsTopology(int spokes) {
+  // One at a time per process: the test's link uses the process's one /30.
+  if (liveTopologies.fetch_add(1) != 0) {
+    liveTopologies.fetch_sub(1);
+    throw std::runtime_error("one NetnsTopology per process at a time");
+  }
+  static std::atomic<int> runs{0};
+  const std::string run = std::to_string(runs++);
+  const std::string prefix = runPrefix() + "-" + run;
+  hub_ = prefix + "-hub";
+  char link[16];  // interface names hold 15 characters
+  std::snprintf(link, sizeof link, "rf%dx%s", int(getpid()), run.c_str());
+  rootLink_ = link;
+  hubFromTest_ = rootSubnetAddress(2);
+  try {
+    mustRun({}, {kIp, "netns", "add", hub_});
+    mustRun({}, {kIp, "-n", hub_, "link", "set", "lo", "up"});
+    mustRun({}, {kIp, "link", "add", rootLink_, "type", "veth", "peer", "name", "test0", "netns", hub_});
+    mustRun({}, {kIp, "addr", "add", rootSubnetAddress(1) + "/30", "dev", rootLink_});
+    mustRun({}, {kIp, "link", "set", rootLink_, "up"});
+    mustRun({}, {kIp, "-n", hub_, "addr", "add", hubFromTest_ + "/30", "dev", "test0"});
+    mustRun({}, {kIp, "-n", hub_, "link", "set", "test0", "up"});
+    for (int i = 0; i < spokes; ++i) {
+      const std::string ns = prefix + "-w" + std::to_string(i);
+      const std::string hubSide = "w" + std::to_string(i);
+      mustRun({}, {kIp, "netns", "add", ns});
+      spokes_.push_back(ns);
+      loss_.push_back(0);
+      mustRun({}, {kIp, "-n", ns, "link", "set", "lo", "up"});
+      mustRun({}, {kIp, "-n", hub_, "link", "add", hubSide, "type", "veth", "peer", "name", "eth0", "netns", ns});
+      mustRun({}, {kIp, "-n", hub_, "addr", "add", hubAddressFromSpoke(i) + "/24", "dev", hubSide});
+      mustRun({}, {kIp, "-n", hub_, "link", "set", hubSide, "up"});
+      mustRun({}, {kIp, "-n", ns, "addr", "add", "10.0." + std::to_string(i) + ".2/24", "dev", "eth0"});
+      mustRun({}, {kIp, "-n", ns, "link", "set", "eth0", "up"});
+    }
+  } catch (...) {
+    teardown();
+    throw;
+  }
+}
+
+NetnsTopology::~NetnsTopology() { teardown(); }
+
+void NetnsTopology::teardown() {
+  if (hub_.empty()) return;
+  std::string ignored;
+  for (const std::string& ns : spokes_) runIn({}, {kIp, "netns", "del", ns}, ignored);
+  spokes_.clear();
+  runIn({}, {kIp, "netns", "del", hub_}, ignored);  // takes the test's link with it
+  hub_.clear();
+  liveTopologies.fetch_sub(1);
+}
+
+std::string NetnsTopology::hubAddressFromSpoke(int i) const { return "10.0." + std::to_string(i) + ".1"; }
+
+void NetnsTopology::setSpokeLink(int i, bool up) {
+  mustRun({}, {kIp, "-n", spoke(i), "link", "set", "eth0", up ? "up" : "down"});
+}
+
+void NetnsTopology::setSpokeLoss(int i, double probability) {
+  auto rules = [&](const char* action, double p) {
+    std::ostringstream ps;
+    ps << p;
+    for (const char* chain : {"INPUT", "OUTPUT"})
+      mustRun(spoke(i), {kIptables, action, chain, "-m", "statistic", "--mode", "random", "--probability", ps.str(),
+                         "-j", "DROP"});
+  };
+  if (loss_.at(size_t(i)) > 0) rules("-D", loss_[size_t(i)]);
+  loss_[size_t(i)] = 0;
+  if (probability > 0) rules("-A", probability);
+  loss_[size_t(i)] = probability;
+}
+
+void NetnsTopology::sweepStale() {
+  static const std::regex owned("^ribfarm-faults-([0-9]+)-");
+  std::string ignored;
+  // Scratch mounts first (a tmpfs standing in for a full disk), then the namespaces.
+  std::ifstream mounts("/proc/mounts");
+  std::string device, point, rest;
+  std::vector<std::string> stale;
+  while (mounts >> device >> point && std::getline(mounts, rest)) {
+    std::smatch m;
+    if (point.rfind("/tmp/", 0) != 0) continue;
+    const std::string name = point.substr(5);
+    if (std::regex_search(name, m, owned) && processGone(pid_t(std::stol(m[1])))) stale.push_back(point);
+  }
+  for (const std::string& p : stale) runIn({}, {kUmount, "-l", p}, ignored);
+  std::string list;
+  runIn({}, {kIp, "netns", "list"}, list);
+  std::istringstream lines(list);
+  std::string line;
+  while (std::getline(lines, line)) {
+    const std::string name = line.substr(0, line.find(' '));
+    std::smatch m;
+    if (std::regex_search(name, m, owned) && processGone(pid_t(std::stol(m[1]))))
+      runIn({}, {kIp, "netns", "del", name}, ignored);
+  }
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator("/tmp", ec)) {
+    std::smatch m;
+    const std::string name = entry.path().filename().string();
+    if (std::regex_search(name, m, owned) && processGone(pid_t(std::stol(m[1])))) fs::remove_all(entry.path(), ec);
+  }
+}
+
+}  // namespace ribfarm::faults
