@@ -159,7 +159,7 @@ void Coordinator::load() {
 void Coordinator::run(const std::atomic<bool>& stop) {
   while (!stop.load()) {
     zmq::pollitem_t item{router_.handle(), 0, ZMQ_POLLIN, 0};
-    if (!farm::pollFor(&item, 1, std::chrono::milliseconds(100))) continue;
+    if (!farm::pollFor(&item, 1, std::chrono::milliseconds(100)) && !(ribPort_ && ribPort_->pending())) continue;
     std::string requester;  // the client whose request is being handled
     try {
       store_->begin();
@@ -527,7 +527,7 @@ void Coordinator::finishVideo(JobState& job) {
 }
 
 void Coordinator::updateJobState(JobState& job) {
-  if (finished(job.record.state)) return;
+  if (finished(job.record.state) || job.receiving) return;
   int done = 0, failed = 0;
   for (const auto& entry : job.frames) {
     done += entry.second.record.state == "done";
@@ -555,14 +555,10 @@ void Coordinator::submit(const std::string& peer, const v1::JobSubmit& s) {
 
 v1::Reply Coordinator::acceptJob(const v1::JobSubmit& submitted) {
   v1::Reply answer;
-  v1::JobSubmit s = submitted;
-  JobRecord record;
-  record.sourceName = s.source_name().empty() ? "<stdin>" : s.source_name();
-
   // The attached files are the job's tree; each is a blob from now on.
   std::map<std::string, std::string> tree;  // path -> hash
   std::string error;
-  for (const v1::AttachedFile& f : s.files()) {
+  for (const v1::AttachedFile& f : submitted.files()) {
     if (!farm::isSafeRelativePath(f.path())) {
       error = "attached file \"" + f.path() + "\" is outside the job (absolute or with \"..\")";
       break;
@@ -570,27 +566,44 @@ v1::Reply Coordinator::acceptJob(const v1::JobSubmit& submitted) {
     tree[fs::path(f.path()).lexically_normal().string()] = blobs_->put(f.data());
     store_->addBlob(tree[fs::path(f.path()).lexically_normal().string()], f.data().size());
   }
+  const std::string sourceName = submitted.source_name().empty() ? "<stdin>" : submitted.source_name();
   Intake intake;
   if (error.empty())
-    intake = readJob(s.rib(), record.sourceName, s.frames(), [&](const std::string& path) -> std::optional<std::string> {
+    intake = readJob(submitted.rib(), sourceName, submitted.frames(), [&](const std::string& path) -> std::optional<std::string> {
       auto it = tree.find(path);
       if (it == tree.end()) return std::nullopt;
       return blobs_->get(it->second);
     });
   else
     intake.error = error;
+  JobState& job = createJob(submitted, intake.settings, intake.log, intake.error);
+  answer.set_job_id(job.record.id);
+  if (job.record.state == "failed") {
+    answer.set_error(job.record.error);
+    return answer;
+  }
+  addFrames(job, intake.frames, tree, intake.frames.size());
+  answer.set_ok(true);
+  return answer;
+}
 
-  // Option "ribfarm" in the RIB sets what the submission left at its default.
-  const auto& rib = intake.options;
-  if (s.name().empty() && rib.count("name")) s.set_name(rib.at("name"));
-  if (s.priority() == 0 && rib.count("priority")) s.set_priority(std::atoi(rib.at("priority").c_str()));
-  if ((s.buckets().empty() || s.buckets() == "auto") && rib.count("buckets")) s.set_buckets(rib.at("buckets"));
-  if (rib.count("outdir")) {
-    if (farm::isSafeRelativePath(rib.at("outdir")))
-      s.set_out_dir((fs::path(s.out_dir().empty() ? "." : s.out_dir()) / rib.at("outdir")).string());
-    else if (intake.error.empty())
-      intake.error = record.sourceName + ": Option \"ribfarm\" \"outdir\" \"" + rib.at("outdir") +
-                     "\" must be a relative path inside the output directory";
+Coordinator::JobState& Coordinator::createJob(const v1::JobSubmit& submitted, const RibJobSettings& rib,
+                                              const std::string& intakeLog, std::string error) {
+  // The submission (the CLI) wins, then Option "ribfarm" in the RIB, then its ## comments.
+  v1::JobSubmit s = submitted;
+  JobRecord record;
+  record.sourceName = s.source_name().empty() ? "<stdin>" : s.source_name();
+  const auto& options = rib.options;
+  if (s.name().empty() && options.count("name")) s.set_name(options.at("name"));
+  if (s.name().empty() && rib.structure.count("Scene")) s.set_name(rib.structure.at("Scene"));
+  if (s.priority() == 0 && options.count("priority")) s.set_priority(std::atoi(options.at("priority").c_str()));
+  if ((s.buckets().empty() || s.buckets() == "auto") && options.count("buckets")) s.set_buckets(options.at("buckets"));
+  if (options.count("outdir")) {
+    if (farm::isSafeRelativePath(options.at("outdir")))
+      s.set_out_dir((fs::path(s.out_dir().empty() ? "." : s.out_dir()) / options.at("outdir")).string());
+    else if (error.empty())
+      error = record.sourceName + ": Option \"ribfarm\" \"outdir\" \"" + options.at("outdir") +
+              "\" must be a relative path inside the output directory";
   }
   record.name = s.name().empty() ? (s.source_name().empty() ? "stdin" : s.source_name()) : s.name();
   record.priority = s.priority();
@@ -599,32 +612,36 @@ v1::Reply Coordinator::acceptJob(const v1::JobSubmit& submitted) {
   record.retries = s.retries() > 0 ? s.retries() : settings_.retries;
   record.created = secondsSinceEpoch();
   record.noop = s.noop();
-
   std::optional<std::array<int, 2>> grid;
-  if (intake.error.empty() && !s.buckets().empty() && s.buckets() != "auto") {
+  if (error.empty() && !s.buckets().empty() && s.buckets() != "auto") {
     grid = parseGrid(s.buckets());
-    if (!grid) intake.error = "buckets \"" + s.buckets() + "\" is not auto or COLUMNSxROWS like 2x2";
+    if (!grid) error = "buckets \"" + s.buckets() + "\" is not auto or COLUMNSxROWS like 2x2";
   }
-  record.log = intake.log;
-  record.error = intake.error;
-  record.state = intake.error.empty() ? "queued" : "failed";
+  record.log = intakeLog;
+  record.error = error;
+  record.state = error.empty() ? "queued" : "failed";
   record.id = store_->addJob(record);
   ++counters_.jobsSubmitted;
   JobState& job = jobs_[record.id];
   job.record = record;
-  answer.set_job_id(record.id);
-  if (!intake.error.empty()) {
-    answer.set_error(intake.error);
-    log("job " + std::to_string(record.id) + " (" + record.name + ") failed at intake: " + intake.error);
-    return answer;
+  job.grid = grid;
+  if (rib.structure.count("Frames")) job.expectedFrames = std::max(0, std::atoi(rib.structure.at("Frames").c_str()));
+  if (!error.empty()) {
+    log("job " + std::to_string(record.id) + " (" + record.name + ") failed at intake: " + error);
+    return job;
   }
   scheduler_.addJob(record.id, record.priority, record.retries);
+  return job;
+}
+
+void Coordinator::addFrames(JobState& job, std::vector<IntakeFrame>& frames, const std::map<std::string, std::string>& tree,
+                            size_t jobFrames) {
   size_t taskCount = 0;
-  for (IntakeFrame& f : intake.frames) {
+  for (IntakeFrame& f : frames) {
     FrameState& frame = job.frames[f.number];
     frame.outputs = f.outputs;
     v1::TaskOffer& offer = frame.offer;
-    offer.set_noop(record.noop);
+    offer.set_noop(job.record.noop);
     std::string ribHash = blobs_->put(f.rib);
     store_->addBlob(ribHash, f.rib.size());
     offer.mutable_rib()->set_path("frame.rib");
@@ -633,13 +650,13 @@ v1::Reply Coordinator::acceptJob(const v1::JobSubmit& submitted) {
     for (const std::string& path : f.files) {
       v1::TaskFile* file = offer.add_files();
       file->set_path(path);
-      file->set_hash(tree[path]);
+      file->set_hash(tree.at(path));
     }
-    frame.record = {record.id, f.number, "pending", offer.SerializeAsString(), {}};
+    frame.record = {job.record.id, f.number, "pending", offer.SerializeAsString(), {}};
     store_->addFrame(frame.record);
 
     const state::Options& o = f.outputs->options;
-    std::array<int, 2> g = grid ? *grid : autoGrid(intake.frames.size(), workers_.size(), o.xResolution, o.yResolution);
+    std::array<int, 2> g = job.grid ? *job.grid : autoGrid(jobFrames, workers_.size(), o.xResolution, o.yResolution);
     // Tiles too small to hold a pixel are left out; a frame keeps at least its whole window.
     std::vector<std::array<float, 4>> crops;
     for (const std::array<float, 4>& crop : tileCrops(o.cropWindow, g[0], g[1])) {
@@ -649,34 +666,65 @@ v1::Reply Coordinator::acceptJob(const v1::JobSubmit& submitted) {
     }
     if (crops.empty()) crops.push_back(o.cropWindow);
     for (const std::array<float, 4>& crop : crops) {
-      TaskRecord t{0, record.id, f.number, crop, "pending", 0, {}};
+      TaskRecord t{0, job.record.id, f.number, crop, "pending", 0, {}};
       t.id = store_->addTask(t);
       tasks_[t.id].record = t;
       frame.tasks.push_back(t.id);
-      scheduler_.addTask(t.id, record.id);
+      scheduler_.addTask(t.id, job.record.id);
       ++taskCount;
     }
   }
-  log("job " + std::to_string(record.id) + " (" + record.name + "): " + std::to_string(intake.frames.size()) +
+  log("job " + std::to_string(job.record.id) + " (" + job.record.name + "): " + std::to_string(frames.size()) +
       " frames, " + std::to_string(taskCount) + " tasks");
-  answer.set_ok(true);
-  return answer;
 }
 
 void Coordinator::takeStreams() {
   if (!ribPort_) return;
-  for (RawRibStream& stream : ribPort_->take()) {
-    if (!stream.error.empty()) {
-      RawRibListener::answer(stream, "error: " + stream.error);
-      continue;
+  for (RawRibStream& chunk : ribPort_->take()) {
+    OpenStream& open = streams_[chunk.id];
+    const std::string sourceName = "<stream " + chunk.peer + ">";
+    if (!open.intake)  // a raw stream brings no files: its archives are inline or absent
+      open.intake = std::make_unique<IntakeStream>(sourceName, "", [](const std::string&) { return std::optional<std::string>(); });
+    std::vector<IntakeFrame> frames = open.intake->feed(chunk.rib);
+    if (chunk.ended)
+      for (IntakeFrame& f : open.intake->finish()) frames.push_back(std::move(f));
+    std::string error = chunk.error.empty() ? open.intake->error() : chunk.error;
+    if (error.empty() && chunk.ended && open.intake->framesRead() == 0) error = sourceName + ": no frames to render";
+    // The job begins with its first frame, when the header's settings have been read.
+    if (!open.job && (!frames.empty() || !error.empty() || chunk.ended)) {
+      v1::JobSubmit s;
+      s.set_source_name(sourceName);
+      s.set_out_dir(settings_.streamOutDir);
+      JobState& job = createJob(s, open.intake->settings(), open.intake->log(), error);
+      job.receiving = true;
+      open.job = job.record.id;
     }
-    v1::JobSubmit s;
-    s.set_source_name("<stream " + stream.peer + ">");
-    s.set_out_dir(settings_.streamOutDir);
-    s.set_rib(std::move(stream.rib));
-    v1::Reply r = acceptJob(s);
-    RawRibListener::answer(stream, r.error().empty() ? "job " + std::to_string(r.job_id()) + " submitted"
-                                                     : "job " + std::to_string(r.job_id()) + " failed: " + r.error());
+    JobState* job = jobOf(open.job);
+    if (!job) continue;
+    if (!error.empty() && !finished(job->record.state)) {
+      // A stream that goes wrong fails its job; frames already written stay.
+      for (const Lease& l : scheduler_.setJobState(job->record.id, JobRunState::Cancelled))
+        store_->finishAttempt(l.leaseId, "cancelled", "the stream failed");
+      scheduler_.removeJob(job->record.id);
+      job->record.state = "failed";
+      job->record.error = error;
+      job->record.log = open.intake->log();
+      store_->updateJob(job->record);
+      log("job " + std::to_string(job->record.id) + " failed: " + error);
+    }
+    if (error.empty() && !frames.empty()) {
+      // Whole frames unless ##Frames says there are fewer frames than workers.
+      addFrames(*job, frames, {}, job->expectedFrames ? size_t(job->expectedFrames) : std::max(frames.size(), workers_.size()));
+    }
+    if (!chunk.ended) continue;
+    job->receiving = false;
+    job->record.log = open.intake->log();
+    store_->updateJob(job->record);
+    updateJobState(*job);
+    RawRibListener::answer(chunk, job->record.error.empty()
+                                      ? "job " + std::to_string(job->record.id) + " submitted"
+                                      : "job " + std::to_string(job->record.id) + " failed: " + job->record.error);
+    streams_.erase(chunk.id);
   }
 }
 
@@ -757,6 +805,8 @@ v1::JobStatus Coordinator::status(const JobState& job, bool withFrames) const {
       for (const std::string& e : tasks_.at(id).errors) fs->add_errors("task " + std::to_string(id) + ": " + e);
   }
   s.set_frames_total(int(job.frames.size()));
+  s.set_frames_expected(job.expectedFrames);
+  s.set_receiving(job.receiving);
   s.set_frames_done(framesDone);
   s.set_frames_failed(framesFailed);
   s.set_tasks_total(tasksTotal);

@@ -8,6 +8,7 @@
 #include <atomic>
 #include <chrono>
 #include <map>
+#include <optional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -15,6 +16,7 @@
 
 #include "BlobStore.h"
 #include "FrameScene.h"
+#include "JobIntake.h"
 #include "OrderedFrameAppender.h"
 #include "Metrics.h"
 #include "RawRibListener.h"
@@ -78,6 +80,14 @@ class Coordinator {
     Clock::time_point started = Clock::now();
     // The job's video (record.video), fed in frame order as frames are written.
     std::unique_ptr<video::OrderedFrameAppender> video;
+    std::optional<std::array<int, 2>> grid;  // tiles per frame when the job says; else auto
+    int expectedFrames = 0;  // ##Frames, when the RIB gives it (ETA, and tiles of a streamed job)
+    bool receiving = false;  // its RIB is still arriving on the raw port: more frames may come
+  };
+  // A raw RIB connection still sending: its reader, and its job once the first frame came.
+  struct OpenStream {
+    std::unique_ptr<IntakeStream> intake;
+    JobId job = 0;
   };
 
   // Appends a written frame to the job's video, opening it (with the frames written before
@@ -115,6 +125,12 @@ class Coordinator {
   // jobs
   void submit(const std::string& peer, const ribfarm::v1::JobSubmit& s);
   ribfarm::v1::Reply acceptJob(const ribfarm::v1::JobSubmit& s);
+  // A job record from a submission and the RIB's own settings; failed at once with `error`.
+  JobState& createJob(const ribfarm::v1::JobSubmit& s, const RibJobSettings& rib, const std::string& intakeLog,
+                      std::string error);
+  // Frames, their offers and tasks; `jobFrames` is how many frames the job has, for auto tiles.
+  void addFrames(JobState& job, std::vector<IntakeFrame>& frames, const std::map<std::string, std::string>& tree,
+                 size_t jobFrames);
   void takeStreams();
   void control(const std::string& peer, const ribfarm::v1::JobControl& c);
   // ribfarm fetch (CoordinatorFetch.cpp): the list of a job's written files, or a chunk of one.
@@ -139,6 +155,7 @@ class Coordinator {
   std::map<std::string, WorkerState> workers_;
   std::map<JobId, JobState> jobs_;
   std::map<TaskId, TaskState> tasks_;
+  std::map<uint64_t, OpenStream> streams_;  // by the listener's stream id
   std::vector<std::pair<std::string, ribfarm::v1::Envelope>> outbox_;  // sent after the turn's commit
   uint64_t staleLeasesBelow_ = 0;  // leases dropped with a failed turn, marked lost at the next
   Clock::time_point lastHeartbeat_ = Clock::now();

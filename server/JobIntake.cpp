@@ -1,77 +1,106 @@
 #include "JobIntake.h"
 
 #include "FrameOutputs.h"
-#include "FrameSelection.h"
-#include "FrameSplitter.h"
-#include "RequestTee.h"
-#include "RibReader.h"
 
 namespace ribfarm::server {
 
-namespace {
-
-// Collects Option "ribfarm" parameters as text.
-class JobOptionScanner : public rib::RequestHandler {
+// Collects Option "ribfarm" parameters as text, and the header's structure comments.
+class IntakeStream::SettingsScanner : public rib::RequestHandler {
  public:
-  explicit JobOptionScanner(std::map<std::string, std::string>& out) : out_(out) {}
+  explicit SettingsScanner(RibJobSettings& out) : out_(out) {}
   void request(const rib::Request& r) override {
+    if (r.id == rib::RequestId::FrameBegin || r.id == rib::RequestId::WorldBegin) inHeader_ = false;
     if (r.id != rib::RequestId::Option || r.s(0) != "ribfarm") return;
     for (const rib::Parameter& p : r.params) {
-      if (const auto* s = p.strings(); s && !s->empty()) out_[p.name] = s->front();
-      else if (const auto* i = p.ints(); i && !i->empty()) out_[p.name] = std::to_string(i->front());
-      else if (const auto* f = p.floats(); f && !f->empty()) out_[p.name] = std::to_string(int(f->front()));
+      if (const auto* s = p.strings(); s && !s->empty()) out_.options[p.name] = s->front();
+      else if (const auto* i = p.ints(); i && !i->empty()) out_.options[p.name] = std::to_string(i->front());
+      else if (const auto* f = p.floats(); f && !f->empty()) out_.options[p.name] = std::to_string(int(f->front()));
     }
+  }
+  // "##Scene shot 12" -> structure["Scene"] = "shot 12"; only the header's, the first of each.
+  void comment(std::string_view text, bool structure, const rib::SourceLocation&) override {
+    if (!structure || !inHeader_) return;
+    const size_t end = text.find_first_of(" \t");
+    std::string key(text.substr(0, end));
+    std::string_view value = end == std::string_view::npos ? std::string_view() : text.substr(end);
+    const size_t first = value.find_first_not_of(" \t"), last = value.find_last_not_of(" \t\r");
+    value = first == std::string_view::npos ? std::string_view() : value.substr(first, last - first + 1);
+    if (!key.empty()) out_.structure.emplace(std::move(key), std::string(value));
   }
 
  private:
-  std::map<std::string, std::string>& out_;
+  RibJobSettings& out_;
+  bool inHeader_ = true;
 };
 
-}  // namespace
+IntakeStream::IntakeStream(std::string sourceName, const std::string& frames, farm::TreeReader tree)
+    : sourceName_(std::move(sourceName)),
+      tree_(std::move(tree)),
+      selection_(frames.empty() ? render::FrameSelection::all() : render::FrameSelection::parse(frames)),
+      settingsScanner_(std::make_unique<SettingsScanner>(settings_)),
+      splitter_([this](rib::FrameChunk&& chunk) {
+        ++framesRead_;
+        if (!selection_->contains(chunk.number)) return;
+        IntakeFrame frame;
+        frame.number = chunk.number;
+        frame.files = farm::referencedFiles(chunk.references, scanner_.searchPaths(), "", tree_);
+        frame.outputs = frameOutputs(chunk.rib, sourceName_);
+        frame.rib = std::move(chunk.rib);
+        if (!frame.outputs) errors_ += sourceName_ + ": frame " + std::to_string(frame.number) + " has no world to render\n";
+        else if (auto bad = displayOutsideOutput(*frame.outputs))
+          errors_ += sourceName_ + ": frame " + std::to_string(frame.number) + ": " + *bad + "\n";
+        ready_.push_back(std::move(frame));
+      }) {
+  if (!selection_) {
+    errors_ = "frames \"" + frames + "\" is not a list of frames like 1-20,25\n";
+    return;
+  }
+  tee_ = std::make_unique<rib::RequestTee>(std::vector<rib::RequestHandler*>{&splitter_, &scanner_, settingsScanner_.get()});
+  rib::ReaderOptions options;
+  options.sourceName = sourceName_;
+  reader_ = std::make_unique<rib::RibReader>(
+      *tee_,
+      [this](const rib::Diagnostic& d) {
+        log_ += d.format() + "\n";
+        if (d.severity >= rib::Severity::Error) errors_ += d.format() + "\n";
+      },
+      options);
+}
+
+IntakeStream::~IntakeStream() = default;
+
+std::vector<IntakeFrame> IntakeStream::feed(std::string_view bytes) {
+  if (reader_) reader_->feed(bytes.data(), bytes.size());
+  return std::move(ready_);
+}
+
+std::vector<IntakeFrame> IntakeStream::finish() {
+  if (reader_) {
+    reader_->finish();
+    splitter_.finish();
+    reader_.reset();
+  }
+  return std::move(ready_);
+}
+
+std::string IntakeStream::error() const {
+  std::string all = errors_;
+  for (const std::string& u : scanner_.unsafe()) all += u + "\n";
+  if (!all.empty()) all.pop_back();
+  return all;
+}
 
 Intake readJob(const std::string& rib, const std::string& sourceName, const std::string& frames,
                const farm::TreeReader& tree) {
+  IntakeStream stream(sourceName, frames, tree);
   Intake intake;
-  auto selection = frames.empty() ? render::FrameSelection::all() : render::FrameSelection::parse(frames);
-  if (!selection) {
-    intake.error = "frames \"" + frames + "\" is not a list of frames like 1-20,25";
-    return intake;
-  }
-  std::string errors;
-  auto sink = [&](const rib::Diagnostic& d) {
-    intake.log += d.format() + "\n";
-    if (d.severity >= rib::Severity::Error) errors += d.format() + "\n";
-  };
-  farm::ReferenceScanner scanner;
-  rib::FrameSplitter splitter([&](rib::FrameChunk&& chunk) {
-    if (!selection->contains(chunk.number)) return;
-    IntakeFrame frame;
-    frame.number = chunk.number;
-    frame.files = farm::referencedFiles(chunk.references, scanner.searchPaths(), "", tree);
-    frame.outputs = frameOutputs(chunk.rib, sourceName);
-    frame.rib = std::move(chunk.rib);
-    intake.frames.push_back(std::move(frame));
-  });
-  JobOptionScanner jobOptions(intake.options);
-  rib::RequestTee both({&splitter, &scanner, &jobOptions});
-  rib::ReaderOptions options;
-  options.sourceName = sourceName;
-  rib::RibReader reader(both, sink, options);
-  reader.feed(rib.data(), rib.size());
-  reader.finish();
-  splitter.finish();
-
-  for (const std::string& u : scanner.unsafe()) errors += u + "\n";
-  for (const IntakeFrame& f : intake.frames) {
-    if (!f.outputs) errors += sourceName + ": frame " + std::to_string(f.number) + " has no world to render\n";
-    else if (auto bad = displayOutsideOutput(*f.outputs)) errors += sourceName + ": frame " + std::to_string(f.number) + ": " + *bad + "\n";
-  }
-  if (errors.empty() && intake.frames.empty()) errors = sourceName + ": no frames to render\n";
-  if (!errors.empty()) {
-    errors.pop_back();
-    intake.error = std::move(errors);
-    intake.frames.clear();
-  }
+  intake.frames = stream.feed(rib);
+  for (IntakeFrame& f : stream.finish()) intake.frames.push_back(std::move(f));
+  intake.error = stream.error();
+  if (intake.error.empty() && intake.frames.empty()) intake.error = sourceName + ": no frames to render";
+  if (!intake.error.empty()) intake.frames.clear();
+  intake.log = stream.log();
+  intake.settings = stream.settings();
   return intake;
 }
 

@@ -2,15 +2,21 @@
 // A submitted RIB becomes frames: the stream is read once, cut by FrameSplitter into
 // self-contained per-frame RIBs, and each frame gets the list of job files it needs. A RIB
 // the reader finds errors in fails as a whole, with the reader's diagnostics
-// ("FILE:LINE: REQUEST: message") as its error.
+// ("FILE:LINE: REQUEST: message") as its error. IntakeStream does it as the bytes arrive (the
+// raw RIB port dispatches each frame at its FrameEnd); readJob does it for a whole RIB.
 #include <array>
 #include <map>
 #include <memory>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "FrameScene.h"
+#include "FrameSelection.h"
+#include "FrameSplitter.h"
 #include "JobPaths.h"
+#include "RequestTee.h"
+#include "RibReader.h"
 
 namespace ribfarm::server {
 
@@ -21,16 +27,59 @@ struct IntakeFrame {
   std::shared_ptr<const state::FrameScene> outputs;  // options only (FrameOutputs)
 };
 
+// Job settings a RIB carries, as text: Option "ribfarm" parameters ("string name", "int
+// priority", "string buckets", "string outdir", "fps") and the RIB structuring conventions'
+// header comments (##Scene, ##Frames, ##For, ##CreationDate, ...) by keyword.
+struct RibJobSettings {
+  std::map<std::string, std::string> options;
+  std::map<std::string, std::string> structure;
+};
+
+class IntakeStream {
+ public:
+  // `frames`: a FrameSelection text ("" for all). `tree` reads the job's attached files.
+  IntakeStream(std::string sourceName, const std::string& frames, farm::TreeReader tree);
+  ~IntakeStream();
+  IntakeStream(const IntakeStream&) = delete;
+  IntakeStream& operator=(const IntakeStream&) = delete;
+
+  // More of the RIB; the frames it completed. A frame is complete once the request after its
+  // FrameEnd has begun (RIB requests end where the next one starts) or the stream ends.
+  std::vector<IntakeFrame> feed(std::string_view bytes);
+  // The end of the RIB: the frames still open.
+  std::vector<IntakeFrame> finish();
+
+  // Every error so far, one a line; empty while the job can run.
+  std::string error() const;
+  const std::string& log() const { return log_; }  // every diagnostic, one a line
+  const RibJobSettings& settings() const { return settings_; }
+  int framesRead() const { return framesRead_; }
+
+ private:
+  class SettingsScanner;
+
+  std::string sourceName_;
+  farm::TreeReader tree_;
+  std::optional<render::FrameSelection> selection_;
+  std::string errors_, log_;
+  RibJobSettings settings_;
+  int framesRead_ = 0;
+  std::vector<IntakeFrame> ready_;
+  farm::ReferenceScanner scanner_;
+  std::unique_ptr<SettingsScanner> settingsScanner_;
+  rib::FrameSplitter splitter_;
+  std::unique_ptr<rib::RequestTee> tee_;
+  std::unique_ptr<rib::RibReader> reader_;
+};
+
 struct Intake {
   std::vector<IntakeFrame> frames;
   std::string error;  // empty when the job can run
   std::string log;    // every diagnostic, one a line
-  // Job settings the RIB gives with Option "ribfarm" ("string name", "int priority",
-  // "string buckets", "string outdir"), as text.
-  std::map<std::string, std::string> options;
+  RibJobSettings settings;
 };
 
-// `frames`: a FrameSelection text ("" for all). `tree` reads the job's attached files.
+// A whole RIB (IntakeStream fed once); a RIB without frames is an error.
 Intake readJob(const std::string& rib, const std::string& sourceName, const std::string& frames,
                const farm::TreeReader& tree);
 

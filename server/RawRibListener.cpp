@@ -40,7 +40,8 @@ RawRibListener::~RawRibListener() {
   acceptor_.join();
   for (Reader& r : readers_) r.thread.join();
   close(listenFd_);
-  for (RawRibStream& s : ready_) close(s.fd);
+  for (RawRibStream& s : ready_)
+    if (s.ended) close(s.fd);
 }
 
 void RawRibListener::acceptLoop() {
@@ -63,12 +64,13 @@ void RawRibListener::acceptLoop() {
       it = readers_.erase(it);
     }
     Reader& reader = readers_.emplace_back();
-    reader.thread = std::thread([this, fd, peer, &reader] { readLoop(fd, peer, reader.done); });
+    reader.thread = std::thread([this, id = nextId_++, fd, peer, &reader] { readLoop(id, fd, peer, reader.done); });
   }
 }
 
-void RawRibListener::readLoop(int fd, std::string peer, std::atomic<bool>& done) {
-  RawRibStream stream{fd, std::move(peer), {}, {}};
+void RawRibListener::readLoop(uint64_t id, int fd, std::string peer, std::atomic<bool>& done) {
+  RawRibStream last{id, fd, std::move(peer), {}, true, {}};
+  size_t total = 0;
   char buffer[1 << 16];
   while (!stop_) {
     pollfd p{fd, POLLIN, 0};
@@ -77,28 +79,34 @@ void RawRibListener::readLoop(int fd, std::string peer, std::atomic<bool>& done)
     if (n == 0) break;
     if (n < 0) {
       if (errno == EINTR) continue;
-      stream.error = std::string("read: ") + std::strerror(errno);
+      last.error = std::string("read: ") + std::strerror(errno);
       break;
     }
-    if (stream.rib.size() + size_t(n) > maxBytes_) {
-      stream.error = "the stream is larger than " + std::to_string(maxBytes_ >> 20) + " MiB";
+    total += size_t(n);
+    if (total > maxBytes_) {
+      last.error = "the stream is larger than " + std::to_string(maxBytes_ >> 20) + " MiB";
       break;
     }
-    stream.rib.append(buffer, size_t(n));
+    hand({id, fd, last.peer, std::string(buffer, size_t(n)), false, {}});
   }
-  if (stop_) {
-    close(fd);
-  } else {
-    std::lock_guard lock(mutex_);
-    ready_.push_back(std::move(stream));
-  }
+  if (stop_) close(fd);
+  else hand(std::move(last));
   done = true;
+}
+
+void RawRibListener::hand(RawRibStream piece) {
+  std::lock_guard lock(mutex_);
+  // Consecutive pieces of one stream travel as one.
+  if (!ready_.empty() && ready_.back().id == piece.id && !ready_.back().ended && !piece.ended) ready_.back().rib += piece.rib;
+  else ready_.push_back(std::move(piece));
+  pending_ = true;
 }
 
 std::vector<RawRibStream> RawRibListener::take() {
   std::lock_guard lock(mutex_);
   std::vector<RawRibStream> out(std::make_move_iterator(ready_.begin()), std::make_move_iterator(ready_.end()));
   ready_.clear();
+  pending_ = false;
   return out;
 }
 

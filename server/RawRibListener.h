@@ -1,9 +1,11 @@
 #pragma once
 // The coordinator's plain TCP port for raw RIB: what a modeler or `cat scene.rib | nc HOST
-// PORT` sends. Each connection is one job; its bytes are read to the end of the stream on a
-// thread of this listener and handed to the coordinator's loop, which answers on the same
-// connection ("job N submitted" or the error) and closes it.
+// PORT` sends. Each connection is one job; its bytes are read on a thread of this listener
+// and handed to the coordinator's loop as they arrive (so frames render while the rest of the
+// stream is still coming); at the end of the stream the loop answers on the same connection
+// ("job N submitted" or the error) and closes it.
 #include <atomic>
+#include <cstdint>
 #include <deque>
 #include <list>
 #include <mutex>
@@ -13,11 +15,14 @@
 
 namespace ribfarm::server {
 
+// A piece of one connection's stream, in arrival order.
 struct RawRibStream {
-  int fd = -1;       // the connection, for the answer; the taker closes it
+  uint64_t id = 0;   // the connection, unique in the listener's life
+  int fd = -1;       // the connection, for the answer; the taker of the last piece closes it
   std::string peer;  // "HOST:PORT"
-  std::string rib;
-  std::string error;  // set when the stream was cut short (too large, read error)
+  std::string rib;   // the bytes of this piece
+  bool ended = false;  // the last piece: the stream ended (or was cut short)
+  std::string error;   // set when the stream was cut short (too large, read error)
 };
 
 class RawRibListener {
@@ -29,19 +34,23 @@ class RawRibListener {
   RawRibListener& operator=(const RawRibListener&) = delete;
 
   int port() const { return port_; }
-  // The streams read to their end since the last call.
+  // The pieces read since the last call.
   std::vector<RawRibStream> take();
+  bool pending() const { return pending_.load(); }
   // Answers a stream with one line and closes it.
   static void answer(RawRibStream& stream, const std::string& line);
 
  private:
   void acceptLoop();
-  void readLoop(int fd, std::string peer, std::atomic<bool>& done);
+  void readLoop(uint64_t id, int fd, std::string peer, std::atomic<bool>& done);
+  void hand(RawRibStream piece);
 
   int listenFd_ = -1;
   int port_ = 0;
   size_t maxBytes_;
   std::atomic<bool> stop_{false};
+  std::atomic<bool> pending_{false};
+  uint64_t nextId_ = 1;
   std::mutex mutex_;
   std::deque<RawRibStream> ready_;
   struct Reader {

@@ -2,7 +2,11 @@
 // ribrender makes, whatever happens to the workers and the coordinator on the way.
 #include <gtest/gtest.h>
 #include <httplib.h>
+#include <arpa/inet.h>
+#include <netinet/in.h>
 #include <signal.h>
+#include <sys/socket.h>
+#include <unistd.h>
 #include <sys/stat.h>
 
 #include <filesystem>
@@ -31,6 +35,21 @@ void expectFramesMatchRibrender(const std::string& rib, const std::string& farmO
     ++compared;
   }
   EXPECT_EQ(compared, expectedFiles);
+}
+
+// The coordinator's raw RIB port, from its log; empty when it did not say in time.
+std::string ribPortOf(FarmHarness& farm) {
+  std::string port;
+  FarmHarness::waitFor(
+      [&] {
+        std::string log = farm.coordinatorLog();
+        auto at = log.find("raw RIB on 127.0.0.1:");
+        if (at == std::string::npos) return false;
+        port = log.substr(at + 21, log.find('\n', at) - at - 21);
+        return true;
+      },
+      30s);
+  return port;
 }
 
 std::string framesText(const ribfarm::v1::JobStatus& j) {
@@ -103,17 +122,10 @@ TEST(Farm, RawRibPortTakesAStreamWithItsJobSettings) {
   FarmHarness farm;
   farm.startCoordinator({"--rib-port", "0", "--stream-out", farm.dir() + "/streams"});
   farm.startWorker();
-  std::string port;
-  ASSERT_TRUE(FarmHarness::waitFor(
-      [&] {
-        std::string log = farm.coordinatorLog();
-        auto at = log.find("raw RIB on 127.0.0.1:");
-        if (at == std::string::npos) return false;
-        port = log.substr(at + 21, log.find('\n', at) - at - 21);
-        return true;
-      },
-      30s));
-  const std::string rib = farm.writeFile("stream.rib", "Option \"ribfarm\" \"string name\" [\"shot\"] \"string outdir\" [\"s1\"]\n" +
+  const std::string port = ribPortOf(farm);
+  ASSERT_NE(port, "");
+  // Option "ribfarm" wins over the ## structure comments.
+  const std::string rib = farm.writeFile("stream.rib", "##Scene other\nOption \"ribfarm\" \"string name\" [\"shot\"] \"string outdir\" [\"s1\"]\n" +
                                                            animationRib(2, 32, 24, 1));
   std::string output;
   EXPECT_EQ(runProgram({RIBFARM_BIN, "stream", rib, "--port", port}, output), 0) << output;
@@ -128,6 +140,68 @@ TEST(Farm, RawRibPortTakesAStreamWithItsJobSettings) {
   EXPECT_EQ(runProgram({RIBFARM_BIN, "stream", bad, "--port", port}, output), 1);
   EXPECT_NE(output.find("job 2 failed: <stream 127.0.0.1:"), std::string::npos) << output;
   EXPECT_NE(output.find(">:2: Sphere: "), std::string::npos) << output;
+}
+
+// A modeler streaming an animation: each frame renders as soon as its FrameEnd is in, while
+// the connection is still open; the job ends with the stream.
+TEST(Farm, RawRibPortRendersFramesWhileTheStreamIsOpen) {
+  FarmHarness farm;
+  farm.startCoordinator({"--rib-port", "0", "--stream-out", farm.dir() + "/streams"});
+  farm.startWorker();
+  const std::string port = ribPortOf(farm);
+  ASSERT_NE(port, "");
+  std::string rib = animationRib(2, 32, 24, 1);
+  rib.insert(rib.find('\n') + 1, "##Scene streamed shot\n##Frames 2\n");
+  const std::string path = farm.writeFile("stream.rib", rib);
+  // Up to the start of frame 2: a RIB request ends where the next begins.
+  const size_t cut = rib.find("FrameBegin 2\n") + std::string("FrameBegin 2\n").size();
+
+  int fd = socket(AF_INET, SOCK_STREAM, 0);
+  sockaddr_in address{};
+  address.sin_family = AF_INET;
+  address.sin_port = htons(uint16_t(std::stoi(port)));
+  inet_pton(AF_INET, "127.0.0.1", &address.sin_addr);
+  ASSERT_EQ(connect(fd, reinterpret_cast<sockaddr*>(&address), sizeof address), 0);
+  ASSERT_EQ(send(fd, rib.data(), cut, MSG_NOSIGNAL), ssize_t(cut));
+  std::optional<ribfarm::v1::JobStatus> open;
+  FarmHarness::waitFor(
+      [&] {
+        auto jobs = farm.client().jobs(1);
+        if (jobs && jobs->jobs_size() == 1) open = jobs->jobs(0);
+        return open && open->frames_done() == 1;
+      },
+      60s);
+  ASSERT_TRUE(open);
+  EXPECT_EQ(open->frames_done(), 1) << open->state() << " " << open->error();
+  EXPECT_TRUE(open->receiving());
+  EXPECT_EQ(open->state(), "running");
+  EXPECT_EQ(open->frames_total(), 1);
+  EXPECT_EQ(open->frames_expected(), 2);  // ##Frames
+  EXPECT_EQ(open->name(), "streamed shot");  // ##Scene
+  EXPECT_TRUE(fs::exists(farm.dir() + "/streams/frame.0001.tif"));
+
+  ASSERT_EQ(send(fd, rib.data() + cut, rib.size() - cut, MSG_NOSIGNAL), ssize_t(rib.size() - cut));
+  shutdown(fd, SHUT_WR);
+  std::string answer;
+  char buffer[256];
+  for (ssize_t n; (n = read(fd, buffer, sizeof buffer)) > 0;) answer.append(buffer, size_t(n));
+  close(fd);
+  EXPECT_EQ(answer, "job 1 submitted\n");
+  auto status = farm.waitJob(1, 60s);
+  ASSERT_TRUE(status);
+  EXPECT_EQ(status->state(), "done") << framesText(*status);
+  EXPECT_FALSE(status->receiving());
+  expectFramesMatchRibrender(path, farm.dir() + "/streams", farm.dir() + "/ref", 2);
+
+  // The command line wins over Option "ribfarm" and ##Scene.
+  const std::string named = farm.writeFile("named.rib", "##Scene scene\nOption \"ribfarm\" \"string name\" [\"option\"]\n" +
+                                                          animationRib(1, 16, 12, 1));
+  std::string output;
+  ASSERT_EQ(runProgram({RIBFARM_BIN, "-c", farm.endpoint(), "submit", named, "--name", "cli", "--out", farm.dir() + "/n", "--wait"},
+                       output),
+            0)
+      << output;
+  EXPECT_EQ(farm.client().jobs(2)->jobs(0).name(), "cli");
 }
 
 TEST(Farm, RunRendersOnALocalFarmAndExits) {
