@@ -1,6 +1,7 @@
 # libribfarm-ri: the RenderMan Interface C API (ri.h), writing RIB through ribfarm_rib.
 add_library(ribfarm-ri SHARED
   ri.cpp
+  CoordinatorSocket.cpp
   RiBasis.cpp
   RiCall.cpp
   RiContext.cpp

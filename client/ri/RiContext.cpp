@@ -99,6 +99,7 @@ void Context::verbatim(std::string_view text) {
 void Context::end() {
   bool ok = writer_.close();
   ok = out_->close() && ok;
+  if (!ok && !out_->refusal().empty()) throw RiError(RIE_SYSTEM, RIE_SEVERE, out_->refusal());
   if (!ok && !writeFailureReported_) throw RiError(RIE_SYSTEM, RIE_SEVERE, "could not write all of the RIB output");
   if (!blocks_.empty())
     throw RiError(RIE_NESTING, RIE_WARNING, std::to_string(blocks_.size()) + " block(s) left open, the innermost " + name(blocks_.back().opener));

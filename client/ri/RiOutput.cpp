@@ -6,6 +6,7 @@
 #include <cerrno>
 #include <cstring>
 
+#include "CoordinatorSocket.h"
 #include "RiError.h"
 
 namespace ribfarm::ri {
@@ -14,6 +15,14 @@ RibOutput::RibOutput(const std::string& name, bool gzip) {
   bool toStdout = name.empty() || name == "-";
   if (toStdout) {
     file_ = stdout;
+  } else if (name.starts_with(kCoordinatorScheme)) {
+    int fd = connectToCoordinator(name);
+    file_ = fdopen(fd, "wb");
+    if (!file_) {
+      ::close(fd);
+      throw RiError(RIE_SYSTEM, RIE_SEVERE, "\"" + name + "\": " + std::strerror(errno));
+    }
+    ownsFile_ = toCoordinator_ = true;
   } else {
     file_ = std::fopen(name.c_str(), "wb");
     if (!file_) throw RiError(RIE_NOFILE, RIE_SEVERE, "cannot open \"" + name + "\": " + std::strerror(errno));
@@ -65,6 +74,13 @@ bool RibOutput::close() {
   }
   if (file_) {
     if (std::fflush(file_) != 0) failed_ = true;
+    if (toCoordinator_ && !failed_) {
+      std::string answer = coordinatorAnswer(fileno(file_));
+      if (answer.find(" submitted") == std::string::npos) {
+        failed_ = true;
+        refusal_ = "the coordinator did not take the RIB: " + (answer.empty() ? std::string("no answer") : answer);
+      }
+    }
     if (ownsFile_ && std::fclose(file_) != 0) failed_ = true;
     file_ = nullptr;
   }

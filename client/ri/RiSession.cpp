@@ -24,8 +24,6 @@ Session& session() {
   return s;
 }
 
-constexpr std::string_view kCoordinatorScheme = "ribfarm://";
-
 // The word a "rib" option value points at. RISpec passes a string as a pointer to an RtString,
 // but `RiOption("rib", "format", &"binary", RI_NULL)` in C points at the characters
 // themselves. The characters are compared with the known words first, byte by byte up to the
@@ -49,8 +47,6 @@ Context& currentContext() {
 
 void beginContext(RtToken name) {
   std::string target = name ? name : "";
-  if (target.starts_with(kCoordinatorScheme))
-    throw RiError(RIE_UNIMPLEMENT, RIE_ERROR, "\"" + target + "\": streaming to a coordinator is not available yet");
   OutputOptions options = session().next;
   if (target.ends_with(".gz")) options.gzip = true;
   Session& s = session();

@@ -154,7 +154,10 @@ RI_API RtVoid RiProcFree(RtPointer data);
 /* ---- contexts --------------------------------------------------------------------------- */
 
 /* name: RI_NULL or "-" for standard output, or a file name (a ".gz" ending turns on gzip);
- * "ribfarm://HOST:PORT" (streaming to a coordinator) is refused with RIE_UNIMPLEMENT for now.
+ * "ribfarm://HOST:PORT": streamed to a coordinator's raw RIB port (ribfarm-coordinator
+ * --rib-port) as it is written, each frame rendering once the next request has begun; RiEnd
+ * reports RIE_SYSTEM with the coordinator's answer when it refused the job, RiBegin RIE_NOFILE
+ * when it cannot connect.
  * The encoding is chosen beforehand, for the contexts opened afterwards:
  *   RtString format = "binary", compression = "gzip";
  *   RiOption("rib", "format", &format, "compression", &compression, RI_NULL);

@@ -75,6 +75,20 @@ pid_t FarmHarness::startWorker(int threads) {
 
 std::string FarmHarness::coordinatorLog() const { return farm::readWholeFile(dir_ + "/coordinator.log").value_or(""); }
 
+std::string FarmHarness::ribPort() const {
+  std::string port;
+  waitFor(
+      [&] {
+        std::string log = coordinatorLog();
+        auto at = log.find("raw RIB on 127.0.0.1:");
+        if (at == std::string::npos) return false;
+        port = log.substr(at + 21, log.find('\n', at) - at - 21);
+        return true;
+      },
+      std::chrono::seconds(30));
+  return port;
+}
+
 std::string FarmHarness::writeFile(const std::string& name, const std::string& text) const {
   std::string path = dir_ + "/" + name;
   fs::create_directories(fs::path(path).parent_path());

@@ -29,6 +29,8 @@ class FarmHarness {
   pid_t startWorker(int threads = 1);
   // Every line the coordinators have logged so far.
   std::string coordinatorLog() const;
+  // The raw RIB port a coordinator started with --rib-port logged; empty if it did not in time.
+  std::string ribPort() const;
 
   // Writes `text` as a file in the scratch directory and returns its path.
   std::string writeFile(const std::string& name, const std::string& text) const;

@@ -37,21 +37,6 @@ void expectFramesMatchRibrender(const std::string& rib, const std::string& farmO
   EXPECT_EQ(compared, expectedFiles);
 }
 
-// The coordinator's raw RIB port, from its log; empty when it did not say in time.
-std::string ribPortOf(FarmHarness& farm) {
-  std::string port;
-  FarmHarness::waitFor(
-      [&] {
-        std::string log = farm.coordinatorLog();
-        auto at = log.find("raw RIB on 127.0.0.1:");
-        if (at == std::string::npos) return false;
-        port = log.substr(at + 21, log.find('\n', at) - at - 21);
-        return true;
-      },
-      30s);
-  return port;
-}
-
 std::string framesText(const ribfarm::v1::JobStatus& j) {
   std::string text = j.state() + " " + j.error() + "\n";
   for (const auto& f : j.frames()) {
@@ -122,7 +107,7 @@ TEST(Farm, RawRibPortTakesAStreamWithItsJobSettings) {
   FarmHarness farm;
   farm.startCoordinator({"--rib-port", "0", "--stream-out", farm.dir() + "/streams"});
   farm.startWorker();
-  const std::string port = ribPortOf(farm);
+  const std::string port = farm.ribPort();
   ASSERT_NE(port, "");
   // Option "ribfarm" wins over the ## structure comments.
   const std::string rib = farm.writeFile("stream.rib", "##Scene other\nOption \"ribfarm\" \"string name\" [\"shot\"] \"string outdir\" [\"s1\"]\n" +
@@ -148,7 +133,7 @@ TEST(Farm, RawRibPortRendersFramesWhileTheStreamIsOpen) {
   FarmHarness farm;
   farm.startCoordinator({"--rib-port", "0", "--stream-out", farm.dir() + "/streams"});
   farm.startWorker();
-  const std::string port = ribPortOf(farm);
+  const std::string port = farm.ribPort();
   ASSERT_NE(port, "");
   std::string rib = animationRib(2, 32, 24, 1);
   rib.insert(rib.find('\n') + 1, "##Scene streamed shot\n##Frames 2\n");

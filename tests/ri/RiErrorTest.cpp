@@ -38,9 +38,9 @@ TEST_F(RiErrorTest, CallsBeforeRiBeginAreNotStarted) {
   }
 }
 
-TEST_F(RiErrorTest, CoordinatorStreamingIsRefused) {
-  RiBegin("ribfarm://localhost:7000");
-  expectOneError(RIE_UNIMPLEMENT, "streaming to a coordinator is not available yet");
+TEST_F(RiErrorTest, UnreachableCoordinatorIsNoFile) {
+  RiBegin("ribfarm://127.0.0.1:1");  // nothing listens on port 1
+  expectOneError(RIE_NOFILE, "\"ribfarm://127.0.0.1:1\": Connection refused");
   EXPECT_EQ(RiGetContext(), nullptr);
   RiWorldBegin();
   expectOneError(RIE_NOTSTARTED, "RiWorldBegin");
