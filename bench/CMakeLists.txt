@@ -47,3 +47,10 @@ ribfarm_warnings(bench_shading_cost)
 add_executable(bench_farm_scaling farm_scaling.cpp)
 target_link_libraries(bench_farm_scaling PRIVATE ribfarm_client CLI11::CLI11)
 ribfarm_warnings(bench_farm_scaling)
+
+# The coordinator against a simulated fleet of 100 to 2,000 no-op workers (docs/scaling.md).
+add_executable(bench_fleet_sim fleet_sim.cpp)
+target_link_libraries(bench_fleet_sim PRIVATE ribfarm_client CLI11::CLI11)
+target_compile_definitions(bench_fleet_sim PRIVATE RIBFARM_COORDINATOR_BIN="$<TARGET_FILE:ribfarm-coordinator>")
+add_dependencies(bench_fleet_sim ribfarm-coordinator)
+ribfarm_warnings(bench_fleet_sim)

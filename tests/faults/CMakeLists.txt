@@ -36,3 +36,13 @@ foreach(case ${ci_cases})
   set_tests_properties(faults.ci.${case} PROPERTIES LABELS unit TIMEOUT 300
     ENVIRONMENT "RIBFARM_FAULTS_KILLS=2;RIBFARM_FAULTS_PARTITION_S=5")
 endforeach()
+
+# The soak: many small jobs from several clients while workers come and go.
+add_executable(faults_soak soak.cpp)
+target_link_libraries(faults_soak PRIVATE ribfarm_fault_farm CLI11::CLI11)
+target_compile_definitions(faults_soak PRIVATE RIBFARM_BINARY_DIR="${PROJECT_BINARY_DIR}")
+ribfarm_warnings(faults_soak)
+add_test(NAME faults.soak COMMAND faults_soak --minutes 15)
+set_tests_properties(faults.soak PROPERTIES LABELS faults TIMEOUT 1500 SKIP_RETURN_CODE 77)
+add_test(NAME faults.ci.soak COMMAND faults_soak --minutes 1)
+set_tests_properties(faults.ci.soak PROPERTIES LABELS unit TIMEOUT 300 SKIP_RETURN_CODE 77)

@@ -50,12 +50,12 @@ std::string text(sqlite3_stmt* s, int column) {
 FarmLedger readLedger(const std::string& stateDir, uint64_t job, const std::string& coordinatorLog) {
   FarmLedger l;
   ReadOnlyDb db(stateDir + "/state.sqlite");
-  db.query("SELECT state FROM tasks WHERE job=?", int64_t(job), [&](sqlite3_stmt* s) {
+  db.query("SELECT state FROM tasks WHERE ?1 = 0 OR job = ?1", int64_t(job), [&](sqlite3_stmt* s) {
     ++l.tasks;
     if (text(s, 0) == "done") ++l.tasksDone;
   });
   std::map<int64_t, std::pair<int, int>> perTask;  // attempts, done attempts
-  db.query("SELECT a.task, a.outcome FROM attempts a JOIN tasks t ON a.task = t.id WHERE t.job=?", int64_t(job),
+  db.query("SELECT a.task, a.outcome FROM attempts a JOIN tasks t ON a.task = t.id WHERE ?1 = 0 OR t.job = ?1", int64_t(job),
            [&](sqlite3_stmt* s) {
              auto& [attempts, done] = perTask[sqlite3_column_int64(s, 0)];
              ++attempts;
@@ -69,11 +69,11 @@ FarmLedger readLedger(const std::string& stateDir, uint64_t job, const std::stri
   }
   // "job J frame F written": a frame written twice (before and after a restart, say) is a
   // duplicate completion too.
-  const std::regex written("job " + std::to_string(job) + " frame (-?[0-9]+) written");
+  const std::regex written("job ([0-9]+) frame (-?[0-9]+) written");
   std::map<std::string, int> writes;
   for (auto it = std::sregex_iterator(coordinatorLog.begin(), coordinatorLog.end(), written);
        it != std::sregex_iterator(); ++it)
-    if (++writes[(*it)[1]] > 1) ++l.duplicateCompletions;
+    if ((job == 0 || (*it)[1] == std::to_string(job)) && ++writes[(*it)[0]] > 1) ++l.duplicateCompletions;
   for (size_t at = coordinatorLog.find("rejected a result"); at != std::string::npos;
        at = coordinatorLog.find("rejected a result", at + 1))
     ++l.resultsRejected;

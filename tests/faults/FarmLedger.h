@@ -18,7 +18,7 @@ struct FarmLedger {
   int resultsRejected = 0;    // late results the coordinator refused (log)
 };
 
-// Reads the ledger of job `job` from the state directory and the coordinator's log text.
+// Reads the ledger of job `job` (0: every job) from the state directory and the coordinator's log text.
 // Throws std::runtime_error when the database cannot be read.
 FarmLedger readLedger(const std::string& stateDir, uint64_t job, const std::string& coordinatorLog);
 // The subset of `tasks` the state database records as done.
