@@ -26,15 +26,15 @@ set(fault_cases
 foreach(case ${fault_cases})
   add_test(NAME faults.${case} COMMAND fault_tests --gtest_filter=FaultSuite.${case})
   set_tests_properties(faults.${case} PROPERTIES LABELS faults TIMEOUT 600
-    ENVIRONMENT "RIBFARM_FAULTS_KILLS=5;RIBFARM_FAULTS_PARTITION_S=30")
+    ENVIRONMENT "RIBFARM_FAULTS_KILLS=5;RIBFARM_FAULTS_PARTITION_S=30;RIBFARM_FAULTS_FRAMES=24")
 endforeach()
-# CI: fewer kills, a 5 s partition.
+# CI (under AddressSanitizer, so the renders are slower): fewer kills, a 5 s partition, 6 frames.
 set(ci_cases WorkerSigkillAtRandomMoments WorkerSigstopPastLeaseThenSigcont WorkerPartitionedThenHealed
   PacketLossOnAWorkersLink CoordinatorSigkillMidJobThenRestart)
 foreach(case ${ci_cases})
   add_test(NAME faults.ci.${case} COMMAND fault_tests --gtest_filter=FaultSuite.${case})
   set_tests_properties(faults.ci.${case} PROPERTIES LABELS unit TIMEOUT 300
-    ENVIRONMENT "RIBFARM_FAULTS_KILLS=2;RIBFARM_FAULTS_PARTITION_S=5")
+    ENVIRONMENT "RIBFARM_FAULTS_KILLS=2;RIBFARM_FAULTS_PARTITION_S=5;RIBFARM_FAULTS_FRAMES=6")
 endforeach()
 
 # The soak: many small jobs from several clients while workers come and go.

@@ -128,12 +128,13 @@ class FaultSuite : public ::testing::Test {
     report.recoverSeconds = recoverSeconds;
     report.recoverMeaning = recoverMeaning;
     auto status = farm_->waitJob(job, kJobTimeout);
-    ASSERT_TRUE(status.has_value()) << "job did not end in time\n" << farm_->logs();
     report.jobSeconds = secondsSince(submitted_);
     const auto lost = reference_->lostFrames(outDir);
     report.framesLost = int(lost.size());
     report.ledger = readLedger(farm_->stateDir(), job, farm_->coordinatorLog());
+    if (!status) report.fault += " [job did not end]";
     publish(report);
+    ASSERT_TRUE(status.has_value()) << "job did not end in time\n" << farm_->logs();
     EXPECT_EQ(status->state(), "done") << status->error() << "\n" << farm_->logs();
     for (const std::string& l : lost) ADD_FAILURE() << "lost frame " << l;
     EXPECT_EQ(report.ledger.duplicateCompletions, 0);

@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cstdlib>
 #include <cstdio>
 #include <fstream>
 #include <mutex>
@@ -180,12 +181,20 @@ int main(int argc, char** argv) {
               jobs.size(), done, failed, refused, seconds, ledger.tasks, ledger.attemptsRedone);
   std::printf("soak: workers churned: %d SIGKILL, %d SIGTERM, %d started; late results rejected %d\n", kills, terms,
               starts, ledger.resultsRejected);
-  std::printf("soak: tasks lost %d | duplicate completions %d | frames lost %d\n", tasksLost,
-              ledger.duplicateCompletions, framesLost);
-  std::printf("soak: coordinator RSS first %.1f MB (after %zu s warm-up) | last %.1f MB | max %.1f MB | "
-              "%.1f KB per job | %s\n",
-              first / 1024.0, warm, last / 1024.0, max / 1024.0,
-              jobs.empty() ? 0.0 : double(last - first) / double(jobs.size()), flat ? "flat" : "GROWING");
+  char summary[512];
+  std::snprintf(summary, sizeof summary,
+                "SOAK %.1f min, %zu jobs from %d clients, %d worker SIGKILL/%d SIGTERM/%d starts | tasks lost %d | "
+                "duplicate completions %d | frames lost %d",
+                minutes, jobs.size(), clients, kills, terms, starts, tasksLost, ledger.duplicateCompletions, framesLost);
+  std::printf("%s\n", summary);
+  if (const char* path = std::getenv("RIBFARM_FAULTS_REPORT")) std::ofstream(path, std::ios::app) << summary << "\n";
+  std::snprintf(summary, sizeof summary,
+                "SOAK coordinator RSS first %.1f MB (after %zu s warm-up) | last %.1f MB | max %.1f MB | "
+                "%.1f KB per job | %s",
+                first / 1024.0, warm, last / 1024.0, max / 1024.0,
+                jobs.empty() ? 0.0 : double(last - first) / double(jobs.size()), flat ? "flat" : "GROWING");
+  std::printf("%s\n", summary);
+  if (const char* path = std::getenv("RIBFARM_FAULTS_REPORT")) std::ofstream(path, std::ios::app) << summary << "\n";
   const bool ok = failed == 0 && tasksLost == 0 && ledger.duplicateCompletions == 0 && framesLost == 0 && flat &&
                   !jobs.empty();
   if (!ok) std::printf("soak: FAILED\n");
