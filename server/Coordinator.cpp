@@ -700,7 +700,13 @@ void Coordinator::takeStreams() {
       open.job = job.record.id;
     }
     JobState* job = jobOf(open.job);
-    if (!job) continue;
+    if (!job) {  // its creation was rolled back with a failed turn (CoordinatorStorage.cpp)
+      if (chunk.ended) {
+        RawRibListener::answer(chunk, "error: the coordinator could not store the job; send it again");
+        streams_.erase(chunk.id);
+      }
+      continue;
+    }
     if (!error.empty() && !finished(job->record.state)) {
       // A stream that goes wrong fails its job; frames already written stay.
       for (const Lease& l : scheduler_.setJobState(job->record.id, JobRunState::Cancelled))

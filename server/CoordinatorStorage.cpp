@@ -62,6 +62,8 @@ void Coordinator::storageFailed(const std::string& what, const std::string& requ
   scheduler_ = Scheduler(SchedulerSettings{settings_.retries, 3, nextLease});
   for (const auto& [peer, w] : workers_) scheduler_.addWorker(peer, int(std::max(1u, w.hello.slots())));
   load();
+  for (const auto& [id, open] : streams_)  // their RIB is still arriving
+    if (JobState* job = jobOf(open.job)) job->receiving = true;
 
   // Every unfinished job needs the state database, so each pauses (one paused already says
   // why it cannot resume now). The pause is kept when
