@@ -94,6 +94,21 @@ void NetnsFarm::startWorker(int i, int threads, int slots) {
 
 void NetnsFarm::killWorker(int i) { reap(workers_.at(size_t(i))); }
 
+void NetnsFarm::stopWorker(int i, std::chrono::milliseconds grace) {
+  pid_t& pid = workers_.at(size_t(i));
+  if (pid <= 0) return;
+  kill(pid, SIGTERM);
+  const auto deadline = std::chrono::steady_clock::now() + grace;
+  while (std::chrono::steady_clock::now() < deadline) {
+    if (waitpid(pid, nullptr, WNOHANG) == pid) {
+      pid = 0;
+      return;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  reap(pid);
+}
+
 void NetnsFarm::signalWorker(int i, int signal) {
   if (workers_.at(size_t(i)) > 0) kill(workers_[size_t(i)], signal);
 }

@@ -42,6 +42,8 @@ class NetnsFarm {
   pid_t coordinatorPid() const { return coordinator_; }
   void startWorker(int i, int threads = 1, int slots = 1);
   void killWorker(int i);  // SIGKILL, reaped
+  // SIGTERM, reaped; SIGKILL if it has not exited within `grace`.
+  void stopWorker(int i, std::chrono::milliseconds grace);
   void signalWorker(int i, int signal);
   pid_t workerPid(int i) const;
   bool workerRunning(int i) const { return workerPid(i) > 0; }

@@ -6,7 +6,6 @@
 // Prints the counts and first/last/max RSS; exits 0 when all holds. Needs root (netns).
 //   faults_soak [--minutes 15] [--clients 3] [--workers 3] [--seed N]
 #include <CLI/CLI.hpp>
-#include <signal.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -132,8 +131,7 @@ int main(int argc, char** argv) {
           farm.killWorker(i);
           ++kills;
         } else {
-          farm.signalWorker(i, SIGTERM);  // a clean leave: reaped and restarted on its next turn
-          farm.killWorker(i);
+          farm.stopWorker(i, 3s);  // a clean leave
           ++terms;
         }
       }
