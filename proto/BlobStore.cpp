@@ -83,16 +83,30 @@ void BlobStore::touch(const std::string& hash) {
   if (auto e = entries_.find(hash); e != entries_.end()) e->second.lastUse = ++clock_;
 }
 
+bool BlobStore::intact(const std::string& hash) {
+  if (!has(hash)) return false;
+  auto data = readWholeFile(pathOf(hash));
+  if (data && blobHash(*data) == hash) return true;
+  drop(hash);
+  return false;
+}
+
+void BlobStore::drop(const std::string& hash) {
+  auto entry = entries_.find(hash);
+  if (entry == entries_.end()) return;
+  std::error_code ec;
+  fs::remove(pathOf(hash), ec);
+  bytes_ -= entry->second.size;
+  entries_.erase(entry);
+}
+
 void BlobStore::evict(const std::string& keep) {
   while (maxBytes_ != 0 && bytes_ > maxBytes_ && entries_.size() > 1) {
     auto oldest = entries_.end();
     for (auto it = entries_.begin(); it != entries_.end(); ++it)
       if (it->first != keep && (oldest == entries_.end() || it->second.lastUse < oldest->second.lastUse)) oldest = it;
     if (oldest == entries_.end()) return;
-    std::error_code ec;
-    fs::remove(pathOf(oldest->first), ec);
-    bytes_ -= oldest->second.size;
-    entries_.erase(oldest);
+    drop(oldest->first);
   }
 }
 

@@ -23,6 +23,9 @@ class BlobStore {
   bool putVerified(const std::string& hash, std::string_view data);
   std::optional<std::string> get(const std::string& hash);
   bool has(const std::string& hash) const { return entries_.count(hash) != 0; }
+  // Stored and its file still hashes to `hash`. A blob whose file changed on disk (bit rot,
+  // another tool, a write cut short) is dropped, so it is fetched again, never used.
+  bool intact(const std::string& hash);
   // The file holding a blob (valid while it is stored).
   std::string pathOf(const std::string& hash) const;
   // Marks a blob used now, so eviction spares it the longest.
@@ -34,6 +37,7 @@ class BlobStore {
  private:
   void store(const std::string& hash, std::string_view data);
   void evict(const std::string& keep);
+  void drop(const std::string& hash);  // its file and its entry
 
   struct Entry {
     uint64_t size = 0;

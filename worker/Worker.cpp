@@ -182,7 +182,8 @@ void Worker::offer(const v1::TaskOffer& o) {
       fail(o, "task file \"" + f->path() + "\" is outside the job (absolute or with \"..\")");
       return;
     }
-    if (!cache_.has(f->hash()) && p.missing.insert(f->hash()).second)
+    // Checked against its hash each time: a cached file changed on disk is fetched again.
+    if (!cache_.intact(f->hash()) && p.missing.insert(f->hash()).second)
       request.mutable_blob_request()->add_hashes(f->hash());
   }
   pending_[o.lease_id()] = std::move(p);

@@ -1,6 +1,12 @@
-// Tiles on the wire and the crop windows a frame is cut into.
+// Tiles on the wire, the crop windows a frame is cut into, and the blob cache's integrity.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
+#include <filesystem>
+#include <fstream>
+
+#include "BlobHash.h"
+#include "BlobStore.h"
 #include "FrameRenderer.h"
 #include "JobIntake.h"
 #include "JobPaths.h"
@@ -92,4 +98,20 @@ TEST(JobPaths, ArchivesFoundOnSearchPathsAndFollowed) {
                                      });
   std::sort(files.begin(), files.end());
   EXPECT_EQ(files, (std::vector<std::string>{"props/pebble.rib", "props/rocks.rib"}));
+}
+
+TEST(BlobStore, ABlobChangedOnDiskIsDroppedNotUsed) {
+  const std::string dir = ::testing::TempDir() + "/blobstore-" + std::to_string(getpid());
+  std::filesystem::remove_all(dir);
+  ribfarm::farm::BlobStore store(dir);
+  const std::string good = store.put("ReadArchive \"city.rib\"\n"), bad = store.put("Sphere 1 -1 1 360\n");
+  EXPECT_TRUE(store.intact(good));
+  std::ofstream(store.pathOf(bad), std::ios::binary | std::ios::trunc) << "Sphere 1 -1 1 36O\n";  // one byte rotted
+  EXPECT_FALSE(store.intact(bad));
+  EXPECT_FALSE(store.has(bad));
+  EXPECT_FALSE(std::filesystem::exists(store.pathOf(bad)));
+  EXPECT_EQ(store.count(), 1u);
+  EXPECT_TRUE(store.intact(good));
+  EXPECT_FALSE(store.intact(ribfarm::farm::blobHash("never stored")));
+  std::filesystem::remove_all(dir);
 }
