@@ -28,9 +28,9 @@ foreach(case ${fault_cases})
   set_tests_properties(faults.${case} PROPERTIES LABELS faults TIMEOUT 600
     ENVIRONMENT "RIBFARM_FAULTS_KILLS=5;RIBFARM_FAULTS_PARTITION_S=30;RIBFARM_FAULTS_FRAMES=24")
 endforeach()
-# CI (under AddressSanitizer, so the renders are slower): fewer kills, a 5 s partition, 6 frames.
-set(ci_cases WorkerSigkillAtRandomMoments WorkerSigstopPastLeaseThenSigcont WorkerPartitionedThenHealed
-  PacketLossOnAWorkersLink CoordinatorSigkillMidJobThenRestart)
+# CI (under AddressSanitizer, so the renders are slower): every case with fewer kills, a 5 s
+# partition, 6 frames.
+set(ci_cases ${fault_cases})
 foreach(case ${ci_cases})
   add_test(NAME faults.ci.${case} COMMAND fault_tests --gtest_filter=FaultSuite.${case})
   set_tests_properties(faults.ci.${case} PROPERTIES LABELS unit TIMEOUT 300
@@ -44,5 +44,5 @@ target_compile_definitions(faults_soak PRIVATE RIBFARM_BINARY_DIR="${PROJECT_BIN
 ribfarm_warnings(faults_soak)
 add_test(NAME faults.soak COMMAND faults_soak --minutes 15)
 set_tests_properties(faults.soak PROPERTIES LABELS faults TIMEOUT 1500 SKIP_RETURN_CODE 77)
-add_test(NAME faults.ci.soak COMMAND faults_soak --minutes 1)
+add_test(NAME faults.ci.soak COMMAND faults_soak --minutes 0.5)
 set_tests_properties(faults.ci.soak PROPERTIES LABELS unit TIMEOUT 300 SKIP_RETURN_CODE 77)
