@@ -16,12 +16,16 @@ class BlobStore {
   // maxBytes 0: no bound. Creates the directory; throws std::runtime_error when it cannot.
   explicit BlobStore(std::string dir, uint64_t maxBytes = 0);
 
-  // Stores `data` (unless present) and returns its raw hash.
+  // Stores `data` (unless present) and returns its raw hash. This and putVerified throw
+  // StorageFault when the blob cannot be written.
   std::string put(std::string_view data);
   // Stores data that should have hash `hash`; false, storing nothing, when it has not.
   bool putVerified(const std::string& hash, std::string_view data);
   std::optional<std::string> get(const std::string& hash);
   bool has(const std::string& hash) const { return entries_.count(hash) != 0; }
+  // Stored and its file still hashes to `hash`. A blob whose file changed on disk (bit rot,
+  // another tool, a write cut short) is dropped, so it is fetched again, never used.
+  bool intact(const std::string& hash);
   // The file holding a blob (valid while it is stored).
   std::string pathOf(const std::string& hash) const;
   // Marks a blob used now, so eviction spares it the longest.
@@ -33,6 +37,7 @@ class BlobStore {
  private:
   void store(const std::string& hash, std::string_view data);
   void evict(const std::string& keep);
+  void drop(const std::string& hash);  // its file and its entry
 
   struct Entry {
     uint64_t size = 0;

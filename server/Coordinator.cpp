@@ -13,6 +13,7 @@
 #include "FrameRenderer.h"
 #include "JobIntake.h"
 #include "JobPaths.h"
+#include "StorageFault.h"
 #include "TileCodec.h"
 #include "Wire.h"
 
@@ -104,7 +105,21 @@ Coordinator::JobState* Coordinator::jobOf(JobId id) {
 
 void Coordinator::restore() {
   store_->begin();
-  store_->expireRunningAttempts();
+  store_->expireRunningAttempts(UINT64_MAX, "the coordinator restarted during the attempt");
+  load();
+  size_t resumed = 0;
+  for (auto& entry : jobs_) {
+    JobState& job = entry.second;
+    if (finished(job.record.state)) continue;
+    ++resumed;
+    for (auto& frameEntry : job.frames) frameTaskDone(job, frameEntry.second);
+    updateJobState(job);
+  }
+  store_->commit();
+  if (!jobs_.empty()) log("restored " + std::to_string(jobs_.size()) + " jobs, " + std::to_string(resumed) + " unfinished");
+}
+
+void Coordinator::load() {
   for (JobRecord& r : store_->jobs()) {
     JobState& job = jobs_[r.id];
     job.record = std::move(r);
@@ -137,16 +152,6 @@ void Coordinator::restore() {
     if (!a.error.empty())
       if (auto t = tasks_.find(a.task); t != tasks_.end())
         t->second.errors.push_back(a.worker + ": " + a.error);
-  size_t resumed = 0;
-  for (auto& entry : jobs_) {
-    JobState& job = entry.second;
-    if (finished(job.record.state)) continue;
-    ++resumed;
-    for (auto& frameEntry : job.frames) frameTaskDone(job, frameEntry.second);
-    updateJobState(job);
-  }
-  store_->commit();
-  if (!jobs_.empty()) log("restored " + std::to_string(jobs_.size()) + " jobs, " + std::to_string(resumed) + " unfinished");
 }
 
 // ---- event loop ----
@@ -154,30 +159,49 @@ void Coordinator::restore() {
 void Coordinator::run(const std::atomic<bool>& stop) {
   while (!stop.load()) {
     zmq::pollitem_t item{router_.handle(), 0, ZMQ_POLLIN, 0};
-    if (!farm::pollFor(&item, 1, std::chrono::milliseconds(100))) continue;
-    store_->begin();
-    // A bounded batch per turn, so heartbeats and dispatch keep their pace under load.
-    for (int n = 0; n < 4096; ++n) {
-      std::string dropped;
-      auto in = farm::receiveEnvelope(router_, true, &dropped);
-      if (!in) {
-        if (!dropped.empty()) log("dropped a message: " + dropped);
-        if (!(router_.get(zmq::sockopt::events) & ZMQ_POLLIN)) break;
-        continue;
+    if (!farm::pollFor(&item, 1, std::chrono::milliseconds(100)) && !(ribPort_ && ribPort_->pending())) continue;
+    std::string requester;  // the client whose request is being handled
+    try {
+      store_->begin();
+      if (staleLeasesBelow_)
+        store_->expireRunningAttempts(staleLeasesBelow_, "the coordinator dropped the lease when its storage failed");
+      // A bounded batch per turn, so heartbeats and dispatch keep their pace under load.
+      for (int n = 0; n < 4096; ++n) {
+        std::string dropped;
+        auto in = farm::receiveEnvelope(router_, true, &dropped);
+        if (!in) {
+          if (!dropped.empty()) log("dropped a message: " + dropped);
+          if (!(router_.get(zmq::sockopt::events) & ZMQ_POLLIN)) break;
+          continue;
+        }
+        const bool changesJobs = in->envelope.has_submit() || in->envelope.has_control();
+        if (changesJobs) requester = in->peer;
+        handle(in->peer, in->envelope);
+        if (changesJobs) requester.clear();
       }
-      handle(in->peer, in->envelope);
+      takeStreams();
+      dispatch();
+      heartbeat();
+      counters_.pendingTasks = scheduler_.pendingTasks();
+      counters_.runningTasks = scheduler_.runningTasks();
+      counters_.workers = workers_.size();
+      store_->commit();
+      staleLeasesBelow_ = 0;
+      sendOutbox();
+    } catch (const farm::StorageFault& e) {
+      storageFailed(e.what(), requester);
     }
-    takeStreams();
-    dispatch();
-    heartbeat();
-    counters_.pendingTasks = scheduler_.pendingTasks();
-    counters_.runningTasks = scheduler_.runningTasks();
-    counters_.workers = workers_.size();
-    store_->commit();
   }
 }
 
-void Coordinator::reply(const std::string& peer, v1::Envelope e) { farm::sendEnvelope(router_, std::move(e), peer); }
+// Answers wait for the turn's commit: nothing is promised (a job accepted, a lease handed
+// out) that a failed commit would take back.
+void Coordinator::reply(const std::string& peer, v1::Envelope e) { outbox_.emplace_back(peer, std::move(e)); }
+
+void Coordinator::sendOutbox() {
+  for (auto& [peer, e] : outbox_) farm::sendEnvelope(router_, std::move(e), peer);
+  outbox_.clear();
+}
 
 void Coordinator::handle(const std::string& peer, const v1::Envelope& e) {
   if (auto w = workers_.find(peer); w != workers_.end()) w->second.lastSeen = Clock::now();
@@ -189,6 +213,7 @@ void Coordinator::handle(const std::string& peer, const v1::Envelope& e) {
     case v1::Envelope::kHeartbeat: break;
     case v1::Envelope::kSubmit: submit(peer, e.submit()); return;
     case v1::Envelope::kControl: control(peer, e.control()); return;
+    case v1::Envelope::kFetch: fetch(peer, e.fetch()); return;
     case v1::Envelope::kStatus: {
       v1::Envelope out;
       out.mutable_jobs();  // an empty list is still an answer
@@ -367,6 +392,9 @@ void Coordinator::result(const std::string& peer, const v1::TaskResult& r) {
       log("cannot write " + path + "; task " + std::to_string(task.record.id) + " is queued again");
       scheduler_.addTask(task.record.id, task.record.job, task.record.attempts);
       store_->finishAttempt(r.lease_id(), "lost", "coordinator could not store the tile");
+      if (auto problem = farm::storageProblem(tileDir_, r.tile().ByteSizeLong()))
+        pauseForStorage(*job, "tile of task " + std::to_string(task.record.id) + " (frame " +
+                                  std::to_string(frame.record.number) + "): cannot write " + *problem);
       return;
     }
     task.record.state = "done";
@@ -435,6 +463,11 @@ void Coordinator::writeFrame(JobState& job, FrameState& frame) {
   if (error.empty() && frame.outputs) written = server::writeFrame(*frame.outputs, tiles, job.record.outDir, frame.renderSeconds);
   else if (error.empty()) written.error = "frame " + std::to_string(frame.record.number) + ": its RIB blob is missing";
   else written.error = error;
+  if (error.empty() && !written.error.empty()) {
+    size_t imageBytes = 0;  // what the frame's files need, about: its pixels as floats
+    for (const render::RenderedImage& t : tiles) imageBytes += (t.rgba.size() + t.depth.size()) * sizeof(float);
+    if (frameStorageFailed(job, frame, imageBytes, written.error)) return;
+  }
   frame.record.written.clear();
   for (const std::string& f : written.files) frame.record.written += f + "\n";
   frame.record.state = written.error.empty() ? "done" : "failed";
@@ -465,7 +498,10 @@ void Coordinator::appendToVideo(JobState& job, int frame, const std::string& fil
     if (!job.video) {
       std::vector<int> numbers;
       for (const auto& entry : job.frames) numbers.push_back(entry.first);
-      job.video = std::make_unique<video::OrderedFrameAppender>(job.record.video, numbers);
+      video::VideoOptions options;  // the scene's frame rate, else the default
+      if (const auto& first = job.frames.begin()->second.outputs)
+        options.fps = videoFrameRate(*first).value_or(options.fps);
+      job.video = std::make_unique<video::OrderedFrameAppender>(job.record.video, numbers, options);
       for (const auto& entry : job.frames)  // written before a coordinator restart
         if (entry.first != frame && entry.second.record.state == "done" && !entry.second.record.written.empty())
           job.video->frameDone(entry.first, firstWritten(entry.second.record));
@@ -491,7 +527,7 @@ void Coordinator::finishVideo(JobState& job) {
 }
 
 void Coordinator::updateJobState(JobState& job) {
-  if (finished(job.record.state)) return;
+  if (finished(job.record.state) || job.receiving) return;
   int done = 0, failed = 0;
   for (const auto& entry : job.frames) {
     done += entry.second.record.state == "done";
@@ -519,14 +555,10 @@ void Coordinator::submit(const std::string& peer, const v1::JobSubmit& s) {
 
 v1::Reply Coordinator::acceptJob(const v1::JobSubmit& submitted) {
   v1::Reply answer;
-  v1::JobSubmit s = submitted;
-  JobRecord record;
-  record.sourceName = s.source_name().empty() ? "<stdin>" : s.source_name();
-
   // The attached files are the job's tree; each is a blob from now on.
   std::map<std::string, std::string> tree;  // path -> hash
   std::string error;
-  for (const v1::AttachedFile& f : s.files()) {
+  for (const v1::AttachedFile& f : submitted.files()) {
     if (!farm::isSafeRelativePath(f.path())) {
       error = "attached file \"" + f.path() + "\" is outside the job (absolute or with \"..\")";
       break;
@@ -534,27 +566,44 @@ v1::Reply Coordinator::acceptJob(const v1::JobSubmit& submitted) {
     tree[fs::path(f.path()).lexically_normal().string()] = blobs_->put(f.data());
     store_->addBlob(tree[fs::path(f.path()).lexically_normal().string()], f.data().size());
   }
+  const std::string sourceName = submitted.source_name().empty() ? "<stdin>" : submitted.source_name();
   Intake intake;
   if (error.empty())
-    intake = readJob(s.rib(), record.sourceName, s.frames(), [&](const std::string& path) -> std::optional<std::string> {
+    intake = readJob(submitted.rib(), sourceName, submitted.frames(), [&](const std::string& path) -> std::optional<std::string> {
       auto it = tree.find(path);
       if (it == tree.end()) return std::nullopt;
       return blobs_->get(it->second);
     });
   else
     intake.error = error;
+  JobState& job = createJob(submitted, intake.settings, intake.log, intake.error);
+  answer.set_job_id(job.record.id);
+  if (job.record.state == "failed") {
+    answer.set_error(job.record.error);
+    return answer;
+  }
+  addFrames(job, intake.frames, tree, intake.frames.size());
+  answer.set_ok(true);
+  return answer;
+}
 
-  // Option "ribfarm" in the RIB sets what the submission left at its default.
-  const auto& rib = intake.options;
-  if (s.name().empty() && rib.count("name")) s.set_name(rib.at("name"));
-  if (s.priority() == 0 && rib.count("priority")) s.set_priority(std::atoi(rib.at("priority").c_str()));
-  if ((s.buckets().empty() || s.buckets() == "auto") && rib.count("buckets")) s.set_buckets(rib.at("buckets"));
-  if (rib.count("outdir")) {
-    if (farm::isSafeRelativePath(rib.at("outdir")))
-      s.set_out_dir((fs::path(s.out_dir().empty() ? "." : s.out_dir()) / rib.at("outdir")).string());
-    else if (intake.error.empty())
-      intake.error = record.sourceName + ": Option \"ribfarm\" \"outdir\" \"" + rib.at("outdir") +
-                     "\" must be a relative path inside the output directory";
+Coordinator::JobState& Coordinator::createJob(const v1::JobSubmit& submitted, const RibJobSettings& rib,
+                                              const std::string& intakeLog, std::string error) {
+  // The submission (the CLI) wins, then Option "ribfarm" in the RIB, then its ## comments.
+  v1::JobSubmit s = submitted;
+  JobRecord record;
+  record.sourceName = s.source_name().empty() ? "<stdin>" : s.source_name();
+  const auto& options = rib.options;
+  if (s.name().empty() && options.count("name")) s.set_name(options.at("name"));
+  if (s.name().empty() && rib.structure.count("Scene")) s.set_name(rib.structure.at("Scene"));
+  if (s.priority() == 0 && options.count("priority")) s.set_priority(std::atoi(options.at("priority").c_str()));
+  if ((s.buckets().empty() || s.buckets() == "auto") && options.count("buckets")) s.set_buckets(options.at("buckets"));
+  if (options.count("outdir")) {
+    if (farm::isSafeRelativePath(options.at("outdir")))
+      s.set_out_dir((fs::path(s.out_dir().empty() ? "." : s.out_dir()) / options.at("outdir")).string());
+    else if (error.empty())
+      error = record.sourceName + ": Option \"ribfarm\" \"outdir\" \"" + options.at("outdir") +
+              "\" must be a relative path inside the output directory";
   }
   record.name = s.name().empty() ? (s.source_name().empty() ? "stdin" : s.source_name()) : s.name();
   record.priority = s.priority();
@@ -563,32 +612,36 @@ v1::Reply Coordinator::acceptJob(const v1::JobSubmit& submitted) {
   record.retries = s.retries() > 0 ? s.retries() : settings_.retries;
   record.created = secondsSinceEpoch();
   record.noop = s.noop();
-
   std::optional<std::array<int, 2>> grid;
-  if (intake.error.empty() && !s.buckets().empty() && s.buckets() != "auto") {
+  if (error.empty() && !s.buckets().empty() && s.buckets() != "auto") {
     grid = parseGrid(s.buckets());
-    if (!grid) intake.error = "buckets \"" + s.buckets() + "\" is not auto or COLUMNSxROWS like 2x2";
+    if (!grid) error = "buckets \"" + s.buckets() + "\" is not auto or COLUMNSxROWS like 2x2";
   }
-  record.log = intake.log;
-  record.error = intake.error;
-  record.state = intake.error.empty() ? "queued" : "failed";
+  record.log = intakeLog;
+  record.error = error;
+  record.state = error.empty() ? "queued" : "failed";
   record.id = store_->addJob(record);
   ++counters_.jobsSubmitted;
   JobState& job = jobs_[record.id];
   job.record = record;
-  answer.set_job_id(record.id);
-  if (!intake.error.empty()) {
-    answer.set_error(intake.error);
-    log("job " + std::to_string(record.id) + " (" + record.name + ") failed at intake: " + intake.error);
-    return answer;
+  job.grid = grid;
+  if (rib.structure.count("Frames")) job.expectedFrames = std::max(0, std::atoi(rib.structure.at("Frames").c_str()));
+  if (!error.empty()) {
+    log("job " + std::to_string(record.id) + " (" + record.name + ") failed at intake: " + error);
+    return job;
   }
   scheduler_.addJob(record.id, record.priority, record.retries);
+  return job;
+}
+
+void Coordinator::addFrames(JobState& job, std::vector<IntakeFrame>& frames, const std::map<std::string, std::string>& tree,
+                            size_t jobFrames) {
   size_t taskCount = 0;
-  for (IntakeFrame& f : intake.frames) {
+  for (IntakeFrame& f : frames) {
     FrameState& frame = job.frames[f.number];
     frame.outputs = f.outputs;
     v1::TaskOffer& offer = frame.offer;
-    offer.set_noop(record.noop);
+    offer.set_noop(job.record.noop);
     std::string ribHash = blobs_->put(f.rib);
     store_->addBlob(ribHash, f.rib.size());
     offer.mutable_rib()->set_path("frame.rib");
@@ -597,13 +650,13 @@ v1::Reply Coordinator::acceptJob(const v1::JobSubmit& submitted) {
     for (const std::string& path : f.files) {
       v1::TaskFile* file = offer.add_files();
       file->set_path(path);
-      file->set_hash(tree[path]);
+      file->set_hash(tree.at(path));
     }
-    frame.record = {record.id, f.number, "pending", offer.SerializeAsString(), {}};
+    frame.record = {job.record.id, f.number, "pending", offer.SerializeAsString(), {}};
     store_->addFrame(frame.record);
 
     const state::Options& o = f.outputs->options;
-    std::array<int, 2> g = grid ? *grid : autoGrid(intake.frames.size(), workers_.size(), o.xResolution, o.yResolution);
+    std::array<int, 2> g = job.grid ? *job.grid : autoGrid(jobFrames, workers_.size(), o.xResolution, o.yResolution);
     // Tiles too small to hold a pixel are left out; a frame keeps at least its whole window.
     std::vector<std::array<float, 4>> crops;
     for (const std::array<float, 4>& crop : tileCrops(o.cropWindow, g[0], g[1])) {
@@ -613,34 +666,71 @@ v1::Reply Coordinator::acceptJob(const v1::JobSubmit& submitted) {
     }
     if (crops.empty()) crops.push_back(o.cropWindow);
     for (const std::array<float, 4>& crop : crops) {
-      TaskRecord t{0, record.id, f.number, crop, "pending", 0, {}};
+      TaskRecord t{0, job.record.id, f.number, crop, "pending", 0, {}};
       t.id = store_->addTask(t);
       tasks_[t.id].record = t;
       frame.tasks.push_back(t.id);
-      scheduler_.addTask(t.id, record.id);
+      scheduler_.addTask(t.id, job.record.id);
       ++taskCount;
     }
   }
-  log("job " + std::to_string(record.id) + " (" + record.name + "): " + std::to_string(intake.frames.size()) +
+  log("job " + std::to_string(job.record.id) + " (" + job.record.name + "): " + std::to_string(frames.size()) +
       " frames, " + std::to_string(taskCount) + " tasks");
-  answer.set_ok(true);
-  return answer;
 }
 
 void Coordinator::takeStreams() {
   if (!ribPort_) return;
-  for (RawRibStream& stream : ribPort_->take()) {
-    if (!stream.error.empty()) {
-      RawRibListener::answer(stream, "error: " + stream.error);
+  for (RawRibStream& chunk : ribPort_->take()) {
+    OpenStream& open = streams_[chunk.id];
+    const std::string sourceName = "<stream " + chunk.peer + ">";
+    if (!open.intake)  // a raw stream brings no files: its archives are inline or absent
+      open.intake = std::make_unique<IntakeStream>(sourceName, "", [](const std::string&) { return std::optional<std::string>(); });
+    std::vector<IntakeFrame> frames = open.intake->feed(chunk.rib);
+    if (chunk.ended)
+      for (IntakeFrame& f : open.intake->finish()) frames.push_back(std::move(f));
+    std::string error = chunk.error.empty() ? open.intake->error() : chunk.error;
+    if (error.empty() && chunk.ended && open.intake->framesRead() == 0) error = sourceName + ": no frames to render";
+    // The job begins with its first frame, when the header's settings have been read.
+    if (!open.job && (!frames.empty() || !error.empty() || chunk.ended)) {
+      v1::JobSubmit s;
+      s.set_source_name(sourceName);
+      s.set_out_dir(settings_.streamOutDir);
+      JobState& job = createJob(s, open.intake->settings(), open.intake->log(), error);
+      job.receiving = true;
+      open.job = job.record.id;
+    }
+    JobState* job = jobOf(open.job);
+    if (!job) {  // its creation was rolled back with a failed turn (CoordinatorStorage.cpp)
+      if (chunk.ended) {
+        RawRibListener::answer(chunk, "error: the coordinator could not store the job; send it again");
+        streams_.erase(chunk.id);
+      }
       continue;
     }
-    v1::JobSubmit s;
-    s.set_source_name("<stream " + stream.peer + ">");
-    s.set_out_dir(settings_.streamOutDir);
-    s.set_rib(std::move(stream.rib));
-    v1::Reply r = acceptJob(s);
-    RawRibListener::answer(stream, r.error().empty() ? "job " + std::to_string(r.job_id()) + " submitted"
-                                                     : "job " + std::to_string(r.job_id()) + " failed: " + r.error());
+    if (!error.empty() && !finished(job->record.state)) {
+      // A stream that goes wrong fails its job; frames already written stay.
+      for (const Lease& l : scheduler_.setJobState(job->record.id, JobRunState::Cancelled))
+        store_->finishAttempt(l.leaseId, "cancelled", "the stream failed");
+      scheduler_.removeJob(job->record.id);
+      job->record.state = "failed";
+      job->record.error = error;
+      job->record.log = open.intake->log();
+      store_->updateJob(job->record);
+      log("job " + std::to_string(job->record.id) + " failed: " + error);
+    }
+    if (error.empty() && !frames.empty()) {
+      // Whole frames unless ##Frames says there are fewer frames than workers.
+      addFrames(*job, frames, {}, job->expectedFrames ? size_t(job->expectedFrames) : std::max(frames.size(), workers_.size()));
+    }
+    if (!chunk.ended) continue;
+    job->receiving = false;
+    job->record.log = open.intake->log();
+    store_->updateJob(job->record);
+    updateJobState(*job);
+    RawRibListener::answer(chunk, job->record.error.empty()
+                                      ? "job " + std::to_string(job->record.id) + " submitted"
+                                      : "job " + std::to_string(job->record.id) + " failed: " + job->record.error);
+    streams_.erase(chunk.id);
   }
 }
 
@@ -668,6 +758,7 @@ void Coordinator::control(const std::string& peer, const v1::JobControl& c) {
       case v1::JobControl::RESUME:
         scheduler_.setJobState(c.job_id(), JobRunState::Active);
         job->record.state = scheduler_.runningTasks() ? "running" : "queued";
+        resumeAfterStorage(*job);
         break;
       default: break;
     }
@@ -720,6 +811,8 @@ v1::JobStatus Coordinator::status(const JobState& job, bool withFrames) const {
       for (const std::string& e : tasks_.at(id).errors) fs->add_errors("task " + std::to_string(id) + ": " + e);
   }
   s.set_frames_total(int(job.frames.size()));
+  s.set_frames_expected(job.expectedFrames);
+  s.set_receiving(job.receiving);
   s.set_frames_done(framesDone);
   s.set_frames_failed(framesFailed);
   s.set_tasks_total(tasksTotal);

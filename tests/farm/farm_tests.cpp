@@ -2,7 +2,11 @@
 // ribrender makes, whatever happens to the workers and the coordinator on the way.
 #include <gtest/gtest.h>
 #include <httplib.h>
+#include <arpa/inet.h>
+#include <netinet/in.h>
 #include <signal.h>
+#include <sys/socket.h>
+#include <unistd.h>
 #include <sys/stat.h>
 
 #include <filesystem>
@@ -10,6 +14,7 @@
 
 #include "BlobHash.h"
 #include "FarmHarness.h"
+#include "JobFetch.h"
 
 using namespace ribfarm::test;
 using namespace std::chrono_literals;
@@ -102,17 +107,10 @@ TEST(Farm, RawRibPortTakesAStreamWithItsJobSettings) {
   FarmHarness farm;
   farm.startCoordinator({"--rib-port", "0", "--stream-out", farm.dir() + "/streams"});
   farm.startWorker();
-  std::string port;
-  ASSERT_TRUE(FarmHarness::waitFor(
-      [&] {
-        std::string log = farm.coordinatorLog();
-        auto at = log.find("raw RIB on 127.0.0.1:");
-        if (at == std::string::npos) return false;
-        port = log.substr(at + 21, log.find('\n', at) - at - 21);
-        return true;
-      },
-      30s));
-  const std::string rib = farm.writeFile("stream.rib", "Option \"ribfarm\" \"string name\" [\"shot\"] \"string outdir\" [\"s1\"]\n" +
+  const std::string port = farm.ribPort();
+  ASSERT_NE(port, "");
+  // Option "ribfarm" wins over the ## structure comments.
+  const std::string rib = farm.writeFile("stream.rib", "##Scene other\nOption \"ribfarm\" \"string name\" [\"shot\"] \"string outdir\" [\"s1\"]\n" +
                                                            animationRib(2, 32, 24, 1));
   std::string output;
   EXPECT_EQ(runProgram({RIBFARM_BIN, "stream", rib, "--port", port}, output), 0) << output;
@@ -127,6 +125,68 @@ TEST(Farm, RawRibPortTakesAStreamWithItsJobSettings) {
   EXPECT_EQ(runProgram({RIBFARM_BIN, "stream", bad, "--port", port}, output), 1);
   EXPECT_NE(output.find("job 2 failed: <stream 127.0.0.1:"), std::string::npos) << output;
   EXPECT_NE(output.find(">:2: Sphere: "), std::string::npos) << output;
+}
+
+// A modeler streaming an animation: each frame renders as soon as its FrameEnd is in, while
+// the connection is still open; the job ends with the stream.
+TEST(Farm, RawRibPortRendersFramesWhileTheStreamIsOpen) {
+  FarmHarness farm;
+  farm.startCoordinator({"--rib-port", "0", "--stream-out", farm.dir() + "/streams"});
+  farm.startWorker();
+  const std::string port = farm.ribPort();
+  ASSERT_NE(port, "");
+  std::string rib = animationRib(2, 32, 24, 1);
+  rib.insert(rib.find('\n') + 1, "##Scene streamed shot\n##Frames 2\n");
+  const std::string path = farm.writeFile("stream.rib", rib);
+  // Up to the start of frame 2: a RIB request ends where the next begins.
+  const size_t cut = rib.find("FrameBegin 2\n") + std::string("FrameBegin 2\n").size();
+
+  int fd = socket(AF_INET, SOCK_STREAM, 0);
+  sockaddr_in address{};
+  address.sin_family = AF_INET;
+  address.sin_port = htons(uint16_t(std::stoi(port)));
+  inet_pton(AF_INET, "127.0.0.1", &address.sin_addr);
+  ASSERT_EQ(connect(fd, reinterpret_cast<sockaddr*>(&address), sizeof address), 0);
+  ASSERT_EQ(send(fd, rib.data(), cut, MSG_NOSIGNAL), ssize_t(cut));
+  std::optional<ribfarm::v1::JobStatus> open;
+  FarmHarness::waitFor(
+      [&] {
+        auto jobs = farm.client().jobs(1);
+        if (jobs && jobs->jobs_size() == 1) open = jobs->jobs(0);
+        return open && open->frames_done() == 1;
+      },
+      60s);
+  ASSERT_TRUE(open);
+  EXPECT_EQ(open->frames_done(), 1) << open->state() << " " << open->error();
+  EXPECT_TRUE(open->receiving());
+  EXPECT_EQ(open->state(), "running");
+  EXPECT_EQ(open->frames_total(), 1);
+  EXPECT_EQ(open->frames_expected(), 2);  // ##Frames
+  EXPECT_EQ(open->name(), "streamed shot");  // ##Scene
+  EXPECT_TRUE(fs::exists(farm.dir() + "/streams/frame.0001.tif"));
+
+  ASSERT_EQ(send(fd, rib.data() + cut, rib.size() - cut, MSG_NOSIGNAL), ssize_t(rib.size() - cut));
+  shutdown(fd, SHUT_WR);
+  std::string answer;
+  char buffer[256];
+  for (ssize_t n; (n = read(fd, buffer, sizeof buffer)) > 0;) answer.append(buffer, size_t(n));
+  close(fd);
+  EXPECT_EQ(answer, "job 1 submitted\n");
+  auto status = farm.waitJob(1, 60s);
+  ASSERT_TRUE(status);
+  EXPECT_EQ(status->state(), "done") << framesText(*status);
+  EXPECT_FALSE(status->receiving());
+  expectFramesMatchRibrender(path, farm.dir() + "/streams", farm.dir() + "/ref", 2);
+
+  // The command line wins over Option "ribfarm" and ##Scene.
+  const std::string named = farm.writeFile("named.rib", "##Scene scene\nOption \"ribfarm\" \"string name\" [\"option\"]\n" +
+                                                          animationRib(1, 16, 12, 1));
+  std::string output;
+  ASSERT_EQ(runProgram({RIBFARM_BIN, "-c", farm.endpoint(), "submit", named, "--name", "cli", "--out", farm.dir() + "/n", "--wait"},
+                       output),
+            0)
+      << output;
+  EXPECT_EQ(farm.client().jobs(2)->jobs(0).name(), "cli");
 }
 
 TEST(Farm, RunRendersOnALocalFarmAndExits) {
@@ -165,6 +225,71 @@ TEST(Farm, RunAppendsEveryFrameToTheVideoInOrder) {
   EXPECT_NE(output.find("frame 2"), std::string::npos) << output;
   EXPECT_FALSE(fs::exists(scratch.dir() + "/mixed.mp4"));
   EXPECT_TRUE(fs::exists(scratch.dir() + "/mixed_frames/frame.0001.tif"));
+}
+
+// The video plays at the scene's frame rate: Option "user" "fps" as scenes/thesis writes it,
+// overridden by Option "ribfarm" "fps".
+TEST(Farm, VideoFrameRateFollowsTheScene) {
+  FarmHarness scratch;
+  auto frameRate = [&](const std::string& options) {
+    const std::string rib = scratch.writeFile("fps.rib", options + animationRib(3, 32, 24, 1));
+    const std::string video = scratch.dir() + "/fps.mkv";
+    std::string output;
+    EXPECT_EQ(runProgram({RIBFARM_BIN, "run", rib, "-o", video, "--workers", "1"}, output), 0) << output;
+    std::string probe;
+    EXPECT_EQ(runProgram({"/usr/bin/ffprobe", "-v", "error", "-select_streams", "v:0", "-show_entries",
+                          "stream=r_frame_rate", "-of", "csv=p=0", video},
+                         probe),
+              0)
+        << probe;
+    return probe;
+  };
+  EXPECT_EQ(frameRate(""), "24/1\n");
+  EXPECT_EQ(frameRate("Option \"user\" \"uniform float fps\" [12]\n"), "12/1\n");
+  EXPECT_EQ(frameRate("Option \"user\" \"float fps\" [12]\nOption \"ribfarm\" \"int fps\" [30]\n"), "30/1\n");
+}
+
+// ribfarm fetch copies a job's frames and video out of the coordinator over its socket:
+// byte for byte, in one chunk or in many.
+TEST(Farm, FetchCopiesAJobsFramesAndVideo) {
+  FarmHarness farm;
+  farm.startCoordinator();
+  farm.startWorker();
+  const std::string rib = farm.writeFile("anim.rib", animationRib(3, 48, 32, 1));
+  const std::string out = farm.dir() + "/out";
+  std::string output;
+  ASSERT_EQ(runProgram({RIBFARM_BIN, "-c", farm.endpoint(), "submit", rib, "--out", out, "--video", out + "/anim.mkv", "--wait"},
+                       output),
+            0)
+      << output;
+  std::vector<std::string> names{"anim.mkv", "frame.0001.tif", "frame.0002.tif", "frame.0003.tif"};
+  auto expectCopies = [&](const std::string& dir) {
+    size_t files = 0;
+    for (const auto& e : fs::directory_iterator(dir)) {
+      ++files;
+      EXPECT_NE(std::find(names.begin(), names.end(), e.path().filename().string()), names.end()) << e.path();
+    }
+    EXPECT_EQ(files, names.size());
+    for (const std::string& name : names) {
+      SCOPED_TRACE(name);
+      auto original = ribfarm::farm::readWholeFile(out + "/" + name);
+      ASSERT_TRUE(original);
+      EXPECT_EQ(ribfarm::farm::readWholeFile(dir + "/" + name), original);
+    }
+  };
+  ASSERT_EQ(runProgram({RIBFARM_BIN, "-c", farm.endpoint(), "fetch", "1", "-o", farm.dir() + "/fetched"}, output), 0) << output;
+  expectCopies(farm.dir() + "/fetched");
+  auto chunked = ribfarm::client::fetchJob(farm.client(), 1, farm.dir() + "/chunked", 1000);
+  EXPECT_EQ(chunked.error, "");
+  EXPECT_EQ(chunked.files.size(), names.size());
+  expectCopies(farm.dir() + "/chunked");
+
+  EXPECT_EQ(runProgram({RIBFARM_BIN, "-c", farm.endpoint(), "fetch", "7", "-o", farm.dir() + "/none"}, output), 1);
+  EXPECT_NE(output.find("ribfarm: no job 7"), std::string::npos) << output;
+  auto made_up = farm.client().fetch(1, "../state/state.sqlite");
+  ASSERT_TRUE(made_up);
+  EXPECT_EQ(made_up->error(), "job 1 has no file \"../state/state.sqlite\"");
+  EXPECT_EQ(made_up->files_size(), 0);
 }
 
 TEST(Farm, SharedArchiveCrossesTheWireOncePerWorkerAndMetricsSayIt) {
