@@ -3,6 +3,7 @@
 add_library(ribfarm_proto STATIC
   BlobHash.cpp
   BlobStore.cpp
+  CurveKeys.cpp
   JobPaths.cpp
   TileCodec.cpp
   Wire.cpp

@@ -57,9 +57,11 @@ bool pollFor(zmq::pollitem_t* items, size_t count, std::chrono::milliseconds tim
 
 std::optional<ribfarm::v1::Envelope> callCoordinator(zmq::context_t& context, const std::string& endpoint,
                                                      ribfarm::v1::Envelope request,
-                                                     std::chrono::milliseconds timeout) {
+                                                     std::chrono::milliseconds timeout,
+                                                     const CurveClientKeys* curve) {
   zmq::socket_t socket(context, zmq::socket_type::dealer);
   socket.set(zmq::sockopt::linger, 0);
+  if (curve) applyCurveClient(socket, *curve);
   socket.connect(endpoint);
   request.set_version(kProtocolVersion);
   std::string bytes = request.SerializeAsString();

@@ -7,6 +7,7 @@
 #include <string>
 #include <zmq.hpp>
 
+#include "CurveKeys.h"
 #include "ribfarm.pb.h"
 
 namespace ribfarm::farm {
@@ -31,10 +32,11 @@ std::optional<Incoming> receiveEnvelope(zmq::socket_t& socket, bool router, std:
 // daemons stop on SIGTERM between polls).
 bool pollFor(zmq::pollitem_t* items, size_t count, std::chrono::milliseconds timeout);
 
-// A request from a client: sends `request` on a fresh DEALER connected to `endpoint` and
-// waits up to `timeout` for the reply.
+// A request from a client: sends `request` on a fresh DEALER connected to `endpoint` (with
+// CURVE when `curve` is given) and waits up to `timeout` for the reply.
 std::optional<ribfarm::v1::Envelope> callCoordinator(zmq::context_t& context, const std::string& endpoint,
                                                      ribfarm::v1::Envelope request,
-                                                     std::chrono::milliseconds timeout);
+                                                     std::chrono::milliseconds timeout,
+                                                     const CurveClientKeys* curve = nullptr);
 
 }  // namespace ribfarm::farm

@@ -2,11 +2,14 @@
 # transport), and the ribfarm-coordinator daemon around it.
 add_library(ribfarm_server STATIC
   Coordinator.cpp
+  CurveAuth.cpp
   FrameAssembler.cpp
   FrameOutputs.cpp
   JobIntake.cpp
+  JobLimits.cpp
   Metrics.cpp
   RawRibListener.cpp
+  RibPortAccess.cpp
   Scheduler.cpp
   StateStore.cpp
 )

@@ -73,9 +73,14 @@ Coordinator::Coordinator(CoordinatorSettings settings)
   router_.set(zmq::sockopt::linger, 0);
   router_.set(zmq::sockopt::sndhwm, 0);
   router_.set(zmq::sockopt::rcvhwm, 0);
+  // A message over the job byte limit (with room for the envelope) drops its connection
+  // before it is read into memory; one within it gets the limit's error at intake.
+  router_.set(zmq::sockopt::maxmsgsize, int64_t(settings_.limits.ribBytes + (uint64_t(1) << 20)));
+  auth_ = secureRouter(context_, router_, settings_.endpoint, settings_.curve, [this](const std::string& l) { log(l); });
   router_.bind(settings_.endpoint);
   if (settings_.ribPort >= 0)
-    ribPort_ = std::make_unique<RawRibListener>(settings_.ribHost, settings_.ribPort, settings_.maxStreamBytes);
+    ribPort_ = std::make_unique<RawRibListener>(settings_.ribHost, settings_.ribPort, settings_.limits.ribBytes,
+                                                settings_.ribAccess, [this](const std::string& l) { log(l); });
   if (settings_.metricsPort >= 0)
     metrics_ = std::make_unique<MetricsServer>(settings_.metricsHost, settings_.metricsPort, counters_);
   restore();
@@ -269,6 +274,27 @@ void Coordinator::heartbeat() {
     log(workerName(peer) + " lost: no heartbeat for " + std::to_string(farm::kHeartbeatLiveness) + " s");
     loseWorker(peer, "stopped answering (no heartbeat for " + std::to_string(farm::kHeartbeatLiveness) + " s)");
   }
+  enforceTaskSeconds();
+}
+
+// An attempt past --max-task-seconds fails like any failed attempt (retried while retries
+// last, since a slower host may be the cause); the worker's late result is then rejected.
+void Coordinator::enforceTaskSeconds() {
+  const double now = clockSeconds();
+  for (const auto& entry : workers_)
+    for (const Lease& lease : scheduler_.leasesOf(entry.first)) {
+      auto t = tasks_.find(lease.task);
+      if (t == tasks_.end()) continue;
+      const std::string error = checkTaskSeconds(settings_.limits, t->second.record.frame, lease.task,
+                                                 now - lease.started, workerName(entry.first));
+      if (error.empty()) continue;
+      const Verdict v = scheduler_.complete(lease, false, now);
+      ++counters_.tasksFailed;
+      store_->finishAttempt(lease.leaseId, "failed", error);
+      t->second.errors.push_back(error);
+      log("job " + std::to_string(lease.job) + " " + error);
+      if (v.kind == Verdict::Failed) taskFailed(t->second, error);
+    }
 }
 
 void Coordinator::dispatch() {
@@ -525,8 +551,11 @@ v1::Reply Coordinator::acceptJob(const v1::JobSubmit& submitted) {
 
   // The attached files are the job's tree; each is a blob from now on.
   std::map<std::string, std::string> tree;  // path -> hash
-  std::string error;
+  uint64_t jobBytes = s.rib().size();
+  for (const v1::AttachedFile& f : s.files()) jobBytes += f.data().size();
+  std::string error = checkJobBytes(settings_.limits, jobBytes);
   for (const v1::AttachedFile& f : s.files()) {
+    if (!error.empty()) break;
     if (!farm::isSafeRelativePath(f.path())) {
       error = "attached file \"" + f.path() + "\" is outside the job (absolute or with \"..\")";
       break;
@@ -569,6 +598,16 @@ v1::Reply Coordinator::acceptJob(const v1::JobSubmit& submitted) {
     grid = parseGrid(s.buckets());
     if (!grid) intake.error = "buckets \"" + s.buckets() + "\" is not auto or COLUMNSxROWS like 2x2";
   }
+  if (intake.error.empty()) intake.error = checkFrameCount(settings_.limits, intake.frames.size());
+  size_t plannedTasks = 0;
+  for (const IntakeFrame& f : intake.frames) {
+    if (!intake.error.empty()) break;
+    const state::Options& o = f.outputs->options;
+    intake.error = checkResolution(settings_.limits, f.number, o.xResolution, o.yResolution);
+    const std::array<int, 2> g = grid ? *grid : autoGrid(intake.frames.size(), workers_.size(), o.xResolution, o.yResolution);
+    plannedTasks += size_t(g[0]) * size_t(g[1]);
+  }
+  if (intake.error.empty()) intake.error = checkTaskCount(settings_.limits, plannedTasks);
   record.log = intake.log;
   record.error = intake.error;
   record.state = intake.error.empty() ? "queued" : "failed";
@@ -631,6 +670,7 @@ void Coordinator::takeStreams() {
   if (!ribPort_) return;
   for (RawRibStream& stream : ribPort_->take()) {
     if (!stream.error.empty()) {
+      log("RIB stream from " + stream.peer + ": " + stream.error);
       RawRibListener::answer(stream, "error: " + stream.error);
       continue;
     }

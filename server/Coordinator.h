@@ -14,7 +14,9 @@
 #include <zmq.hpp>
 
 #include "BlobStore.h"
+#include "CurveAuth.h"
 #include "FrameScene.h"
+#include "JobLimits.h"
 #include "OrderedFrameAppender.h"
 #include "Metrics.h"
 #include "RawRibListener.h"
@@ -33,7 +35,10 @@ struct CoordinatorSettings {
   int ribPort = -1;
   std::string ribHost = "127.0.0.1";
   std::string streamOutDir = ".";
-  size_t maxStreamBytes = size_t(1) << 30;
+  RibPortAccess ribAccess;
+  // CURVE on the endpoint (required unless it is ipc or loopback), and the limits per job.
+  CurveServerSettings curve;
+  JobLimits limits;
   // Prometheus metrics over HTTP (off when < 0; 0: a port the system picks).
   int metricsPort = -1;
   std::string metricsHost = "127.0.0.1";
@@ -95,6 +100,7 @@ class Coordinator {
   void loseWorker(const std::string& peer, const std::string& why);
   void dispatch();
   void heartbeat();
+  void enforceTaskSeconds();
 
   // jobs
   void submit(const std::string& peer, const ribfarm::v1::JobSubmit& s);
@@ -116,6 +122,7 @@ class Coordinator {
   std::string tileDir_;
   Scheduler scheduler_;
   zmq::context_t context_;
+  std::unique_ptr<CurveAuth> auth_;  // the ZAP handler, when CURVE is on; closed before context_
   zmq::socket_t router_;
   std::unique_ptr<RawRibListener> ribPort_;
   std::map<std::string, WorkerState> workers_;

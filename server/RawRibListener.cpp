@@ -7,12 +7,14 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <chrono>
 #include <cstring>
 #include <stdexcept>
 
 namespace ribfarm::server {
 
-RawRibListener::RawRibListener(const std::string& host, int port, size_t maxBytes) : maxBytes_(maxBytes) {
+RawRibListener::RawRibListener(const std::string& host, int port, size_t maxBytes, RibPortAccess access, Log log)
+    : maxBytes_(maxBytes), access_(std::move(access)), log_(std::move(log)) {
   listenFd_ = socket(AF_INET, SOCK_STREAM | SOCK_CLOEXEC, 0);
   if (listenFd_ < 0) throw std::runtime_error(std::string("RIB port: socket: ") + std::strerror(errno));
   int one = 1;
@@ -62,18 +64,42 @@ void RawRibListener::acceptLoop() {
       it->thread.join();
       it = readers_.erase(it);
     }
+    if (int(readers_.size()) >= access_.maxConnections) {
+      refuse(fd, peer, "too many RIB streams at once (limit " + std::to_string(access_.maxConnections) + ")");
+      continue;
+    }
+    const bool allowed = access_.allows(ntohl(from.sin_addr.s_addr));
+    if (!allowed && access_.token.empty()) {
+      refuse(fd, peer, std::string(text) + " is not in a network allowed to send RIB (--rib-allow)");
+      continue;
+    }
     Reader& reader = readers_.emplace_back();
-    reader.thread = std::thread([this, fd, peer, &reader] { readLoop(fd, peer, reader.done); });
+    reader.thread = std::thread([this, fd, peer, allowed, &reader] { readLoop(fd, peer, !allowed, reader.done); });
   }
 }
 
-void RawRibListener::readLoop(int fd, std::string peer, std::atomic<bool>& done) {
+void RawRibListener::refuse(int fd, const std::string& peer, const std::string& why) {
+  if (log_) log_("RIB port: refused " + peer + ": " + why);
+  RawRibStream stream{fd, peer, {}, {}};
+  answer(stream, "error: refused: " + why);
+}
+
+void RawRibListener::readLoop(int fd, std::string peer, bool needsToken, std::atomic<bool>& done) {
   RawRibStream stream{fd, std::move(peer), {}, {}};
   char buffer[1 << 16];
+  auto lastData = std::chrono::steady_clock::now();
+  const size_t tokenLineMax = std::string(kRibTokenPrefix).size() + access_.token.size() + 2;
   while (!stop_) {
     pollfd p{fd, POLLIN, 0};
-    if (poll(&p, 1, 100) <= 0) continue;
+    if (poll(&p, 1, 100) <= 0) {
+      if (std::chrono::steady_clock::now() - lastData > std::chrono::seconds(access_.idleSeconds)) {
+        stream.error = "no data for " + std::to_string(access_.idleSeconds) + " s; the stream is cut off";
+        break;
+      }
+      continue;
+    }
     ssize_t n = read(fd, buffer, sizeof buffer);
+    lastData = std::chrono::steady_clock::now();
     if (n == 0) break;
     if (n < 0) {
       if (errno == EINTR) continue;
@@ -81,10 +107,25 @@ void RawRibListener::readLoop(int fd, std::string peer, std::atomic<bool>& done)
       break;
     }
     if (stream.rib.size() + size_t(n) > maxBytes_) {
-      stream.error = "the stream is larger than " + std::to_string(maxBytes_ >> 20) + " MiB";
+      stream.error = "limit --max-rib-bytes: the stream is over the limit of " + std::to_string(maxBytes_) + " bytes";
       break;
     }
     stream.rib.append(buffer, size_t(n));
+    if (needsToken) {
+      // A peer outside the allowed networks: its first line must be the token line.
+      const size_t end = stream.rib.find('\n');
+      if (end == std::string::npos && stream.rib.size() < tokenLineMax) continue;
+      std::string line = stream.rib.substr(0, end);
+      if (!line.empty() && line.back() == '\r') line.pop_back();
+      if (end == std::string::npos || !access_.tokenMatches(line)) {
+        stream.rib.clear();
+        stream.error = "refused: the stream does not start with a valid ##ribfarm-token line";
+        if (log_) log_("RIB port: refused " + stream.peer + ": no valid ##ribfarm-token line");
+        break;
+      }
+      stream.rib.erase(0, end + 1);
+      needsToken = false;
+    }
   }
   if (stop_) {
     close(fd);

@@ -2,14 +2,18 @@
 // The coordinator's plain TCP port for raw RIB: what a modeler or `cat scene.rib | nc HOST
 // PORT` sends. Each connection is one job; its bytes are read to the end of the stream on a
 // thread of this listener and handed to the coordinator's loop, which answers on the same
-// connection ("job N submitted" or the error) and closes it.
+// connection ("job N submitted" or the error) and closes it. Who may connect, how many at
+// once and how long one may stay silent are RibPortAccess's; refusals are logged.
 #include <atomic>
+#include <functional>
 #include <deque>
 #include <list>
 #include <mutex>
 #include <string>
 #include <thread>
 #include <vector>
+
+#include "RibPortAccess.h"
 
 namespace ribfarm::server {
 
@@ -22,8 +26,9 @@ struct RawRibStream {
 
 class RawRibListener {
  public:
+  using Log = std::function<void(const std::string&)>;
   // Binds `host`:`port` (0: a port the system picks). Throws std::runtime_error.
-  RawRibListener(const std::string& host, int port, size_t maxBytes);
+  RawRibListener(const std::string& host, int port, size_t maxBytes, RibPortAccess access = {}, Log log = {});
   ~RawRibListener();
   RawRibListener(const RawRibListener&) = delete;
   RawRibListener& operator=(const RawRibListener&) = delete;
@@ -36,11 +41,15 @@ class RawRibListener {
 
  private:
   void acceptLoop();
-  void readLoop(int fd, std::string peer, std::atomic<bool>& done);
+  void readLoop(int fd, std::string peer, bool needsToken, std::atomic<bool>& done);
+  // Answers and closes a connection refused before it is read, and logs why.
+  void refuse(int fd, const std::string& peer, const std::string& why);
 
   int listenFd_ = -1;
   int port_ = 0;
   size_t maxBytes_;
+  RibPortAccess access_;
+  Log log_;
   std::atomic<bool> stop_{false};
   std::mutex mutex_;
   std::deque<RawRibStream> ready_;

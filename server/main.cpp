@@ -3,6 +3,8 @@
 //   ribfarm-coordinator [--listen tcp://127.0.0.1:7370] [--state DIR] [--retries N]
 //                       [--rib-port PORT [--rib-host ADDR] [--stream-out DIR]]
 //                       [--metrics-port PORT [--metrics-host ADDR]] [--quiet]
+//                       [--curve-key FILE --authorized-keys DIR|FILE...] [--allow-plain]
+//                       [--rib-allow CIDR...] [--rib-token-file FILE] [--max-...] [--config FILE]
 #include <CLI/CLI.hpp>
 
 #include <csignal>
@@ -28,7 +30,32 @@ int main(int argc, char** argv) {
   app.add_option("--metrics-port", settings.metricsPort, "HTTP port for Prometheus metrics at /metrics (off unless given; 0: any)");
   app.add_option("--metrics-host", settings.metricsHost, "address the metrics port binds")->capture_default_str();
   app.add_flag("-q,--quiet", quiet, "log nothing but errors");
+  auto& curve = settings.curve;
+  app.add_option("--curve-key", curve.secretKeyFile, "this coordinator's CURVE secret key file (ribfarm keygen)");
+  app.add_option("--authorized-keys", curve.authorizedKeys, "worker and client public keys: *.pub files in a directory, or key files");
+  app.add_flag("--allow-plain", curve.allowPlain, "no CURVE on an endpoint other hosts reach (private test networks only)");
+  std::vector<std::string> ribAllow;
+  std::string ribTokenFile;
+  int ribConnections = settings.ribAccess.maxConnections, ribIdle = settings.ribAccess.idleSeconds;
+  app.add_option("--rib-allow", ribAllow, "IPv4 networks (CIDR) that may send to the RIB port (default: loopback only)");
+  app.add_option("--rib-token-file", ribTokenFile, "a file holding the token a \"##ribfarm-token TOKEN\" first line must give");
+  app.add_option("--rib-max-connections", ribConnections, "RIB streams read at once")->check(CLI::PositiveNumber)->capture_default_str();
+  app.add_option("--rib-idle-seconds", ribIdle, "a silent RIB stream is cut off after this")->check(CLI::PositiveNumber)->capture_default_str();
+  auto& limits = settings.limits;
+  app.add_option("--max-rib-bytes", limits.ribBytes, "a job's RIB and attached files together")->check(CLI::PositiveNumber)->capture_default_str();
+  app.add_option("--max-resolution", limits.resolution, "pixels on either side of a frame")->check(CLI::PositiveNumber)->capture_default_str();
+  app.add_option("--max-frames", limits.frames, "frames of a job")->check(CLI::PositiveNumber)->capture_default_str();
+  app.add_option("--max-tasks", limits.tasks, "tasks (buckets of every frame) of a job")->check(CLI::PositiveNumber)->capture_default_str();
+  app.add_option("--max-task-seconds", limits.taskSeconds, "wall time of one task attempt")->check(CLI::PositiveNumber)->capture_default_str();
+  app.set_config("--config", "", "a file of these options, one \"name = value\" a line (TOML or INI)");
   CLI11_PARSE(app, argc, argv);
+  std::string accessError;
+  auto access = ribfarm::server::RibPortAccess::make(ribAllow, ribTokenFile, ribConnections, ribIdle, accessError);
+  if (!access) {
+    std::fprintf(stderr, "ribfarm-coordinator: %s\n", accessError.c_str());
+    return 2;
+  }
+  settings.ribAccess = *access;
   settings.verbose = !quiet;
   std::signal(SIGINT, onSignal);
   std::signal(SIGTERM, onSignal);

@@ -73,6 +73,7 @@ void Worker::connect() {
   socket_->set(zmq::sockopt::linger, 0);
   socket_->set(zmq::sockopt::sndhwm, 0);
   socket_->set(zmq::sockopt::rcvhwm, 0);
+  if (settings_.curve) farm::applyCurveClient(*socket_, *settings_.curve);
   socket_->connect(settings_.coordinator);
   // Tasks leased on the old connection are the coordinator's to hand out again.
   pending_.clear();

@@ -12,12 +12,14 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <set>
 #include <string>
 #include <thread>
 #include <zmq.hpp>
 
 #include "BlobStore.h"
+#include "CurveKeys.h"
 #include "ribfarm.pb.h"
 
 namespace ribfarm::worker {
@@ -30,6 +32,7 @@ struct WorkerSettings {
   int slots = 2;    // tasks taken at once: one rendering, the next fetching its blobs
   std::string host;  // reported name; empty: the host name and process id
   bool verbose = true;
+  std::optional<farm::CurveClientKeys> curve;  // CURVE to the coordinator; none: plain
 };
 
 class Worker {

@@ -1,5 +1,6 @@
 // ribfarm-worker: renders tasks for a ribfarm coordinator.
 //   ribfarm-worker [--coordinator tcp://HOST:7370] [--cache DIR] [--cache-mb N] [--threads N] [--slots N]
+//                  [--coordinator-key FILE.pub --key FILE.key]
 #include <CLI/CLI.hpp>
 
 #include <csignal>
@@ -24,7 +25,23 @@ int main(int argc, char** argv) {
   app.add_option("--slots", settings.slots, "tasks taken at once")->check(CLI::PositiveNumber)->capture_default_str();
   app.add_option("--name", settings.host, "name reported to the coordinator (default: host:pid)");
   app.add_flag("-q,--quiet", quiet, "log nothing but errors");
+  std::string coordinatorKey, ownKey;
+  app.add_option("--coordinator-key", coordinatorKey, "the coordinator's CURVE public key file: talk CURVE");
+  app.add_option("--key", ownKey, "this worker's CURVE secret key file (its public key must be authorised)");
+  app.set_config("--config", "", "a file of these options, one \"name = value\" a line (TOML or INI)");
   CLI11_PARSE(app, argc, argv);
+  if (coordinatorKey.empty() != ownKey.empty()) {
+    std::fprintf(stderr, "ribfarm-worker: --coordinator-key and --key go together\n");
+    return 2;
+  }
+  if (!coordinatorKey.empty()) {
+    std::string error;
+    settings.curve = ribfarm::farm::loadCurveClientKeys(coordinatorKey, ownKey, error);
+    if (!settings.curve) {
+      std::fprintf(stderr, "ribfarm-worker: %s\n", error.c_str());
+      return 2;
+    }
+  }
   settings.cacheBytes = cacheMb << 20;
   settings.verbose = !quiet;
   std::signal(SIGINT, onSignal);

@@ -2,10 +2,11 @@
 add_library(ribfarm_client STATIC
   FarmClient.cpp
   JobWatch.cpp
+  KeygenCommand.cpp
   LocalFarm.cpp
 )
 target_include_directories(ribfarm_client PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(ribfarm_client PUBLIC ribfarm_proto ribfarm_server ribfarm_worker)
+target_link_libraries(ribfarm_client PUBLIC ribfarm_proto ribfarm_server ribfarm_worker CLI11::CLI11)
 ribfarm_warnings(ribfarm_client)
 
 add_executable(ribfarm main.cpp)

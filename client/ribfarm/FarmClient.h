@@ -7,6 +7,7 @@
 #include <string>
 #include <zmq.hpp>
 
+#include "CurveKeys.h"
 #include "ribfarm.pb.h"
 
 namespace ribfarm::client {
@@ -20,12 +21,15 @@ class FarmClient {
   std::optional<ribfarm::v1::WorkerList> workers();
   std::optional<ribfarm::v1::Reply> control(uint64_t job, ribfarm::v1::JobControl::Action action);
   const std::string& endpoint() const { return endpoint_; }
+  // Talks CURVE from now on (the coordinator's public key and this client's pair).
+  void useCurve(farm::CurveClientKeys keys) { curve_ = std::move(keys); }
 
  private:
   std::optional<ribfarm::v1::Envelope> call(ribfarm::v1::Envelope request);
 
   std::string endpoint_;
   std::chrono::milliseconds timeout_;
+  std::optional<farm::CurveClientKeys> curve_;
   zmq::context_t context_;
 };
 

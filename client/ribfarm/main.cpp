@@ -4,6 +4,9 @@
 //   ribfarm status [JOB] | watch JOB | logs JOB [FRAME] | cancel|pause|resume JOB | workers
 //   ribfarm stream [FILE|-] [--host H] [--port P]     raw RIB to the coordinator's RIB port
 //   ribfarm encode FRAMES... -o FILE                   frames into a video
+//   ribfarm keygen [-o NAME]                           a CURVE key pair: NAME.key, NAME.pub
+// With --coordinator-key and --key (or $RIBFARM_COORDINATOR_KEY and $RIBFARM_KEY) requests
+// go over CURVE.
 // Exit codes: 0 done, 1 a job failed or was cancelled (or a request was refused),
 // 2 bad usage or input, 3 the coordinator did not answer, 130 interrupted (run).
 #include <CLI/CLI.hpp>
@@ -14,10 +17,12 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 
 #include "EncodeCommand.h"
 #include "FarmClient.h"
 #include "JobWatch.h"
+#include "KeygenCommand.h"
 #include "LocalFarm.h"
 
 namespace v1 = ribfarm::v1;
@@ -149,6 +154,11 @@ int main(int argc, char** argv) {
   bool json = false;
   app.add_option("-c,--coordinator", endpoint, "the coordinator's endpoint (or $RIBFARM_COORDINATOR)")->capture_default_str();
   app.add_flag("--json", json, "print replies as JSON for scripts");
+  const char* keyEnv = std::getenv("RIBFARM_COORDINATOR_KEY");
+  const char* ownKeyEnv = std::getenv("RIBFARM_KEY");
+  std::string coordinatorKey = keyEnv ? keyEnv : "", ownKey = ownKeyEnv ? ownKeyEnv : "";
+  app.add_option("--coordinator-key", coordinatorKey, "the coordinator's CURVE public key file (or $RIBFARM_COORDINATOR_KEY)");
+  app.add_option("--key", ownKey, "this client's CURVE secret key file (or $RIBFARM_KEY)");
 
   SubmitOptions submitOptions;
   bool wait = false;
@@ -191,7 +201,10 @@ int main(int argc, char** argv) {
   stream->add_option("file", streamFile, "RIB file, or -")->capture_default_str();
   stream->add_option("--host", streamHost, "the coordinator's host")->capture_default_str();
   stream->add_option("--port", streamPort, "its RIB port (ribfarm-coordinator --rib-port)")->capture_default_str();
+  std::string streamTokenFile;
+  stream->add_option("--token-file", streamTokenFile, "a file holding the RIB port's token (--rib-token-file)");
   ribfarm::video::addEncodeCommand(app);
+  ribfarm::client::addKeygenCommand(app);
 
   try {
     app.parse(argc, argv);
@@ -213,6 +226,15 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "ribfarm: %s\n", source.error.c_str());
       return kUsage;
     }
+    if (!streamTokenFile.empty()) {
+      std::ifstream in(streamTokenFile);
+      std::string token;
+      if (!std::getline(in, token) || token.empty()) {
+        std::fprintf(stderr, "ribfarm: --token-file %s: cannot be read\n", streamTokenFile.c_str());
+        return kUsage;
+      }
+      source.rib = "##ribfarm-token " + token + "\n" + source.rib;
+    }
     std::string error;
     auto answer = ribfarm::client::streamRib(streamHost, streamPort, source.rib, error);
     if (!answer) {
@@ -223,6 +245,19 @@ int main(int argc, char** argv) {
     return answer->find(" submitted") != std::string::npos ? kDone : kFailed;
   }
   FarmClient client(endpoint);
+  if (coordinatorKey.empty() != ownKey.empty()) {
+    std::fprintf(stderr, "ribfarm: --coordinator-key and --key go together\n");
+    return kUsage;
+  }
+  if (!coordinatorKey.empty()) {
+    std::string error;
+    auto keys = ribfarm::farm::loadCurveClientKeys(coordinatorKey, ownKey, error);
+    if (!keys) {
+      std::fprintf(stderr, "ribfarm: %s\n", error.c_str());
+      return kUsage;
+    }
+    client.useCurve(*keys);
+  }
   if (submit->parsed()) {
     int64_t id = submitJob(client, submitOptions, json);
     if (id < 0) return int(-id);
@@ -277,5 +312,5 @@ int main(int argc, char** argv) {
                   static_cast<unsigned long long>(w.tasks_failed()), w.idle_seconds());
     return kDone;
   }
-  return kDone;  // encode ran in its callback
+  return kDone;  // encode and keygen ran in their callbacks
 }

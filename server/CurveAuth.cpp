@@ -1,0 +1,152 @@
+#include "CurveAuth.h"
+
+#include <filesystem>
+#include <stdexcept>
+
+#include "CurveKeys.h"
+
+namespace ribfarm::server {
+namespace fs = std::filesystem;
+
+namespace {
+
+long long modified(const std::string& path) {
+  std::error_code ec;
+  auto t = fs::last_write_time(path, ec);
+  return ec ? -1 : static_cast<long long>(t.time_since_epoch().count());
+}
+
+}  // namespace
+
+CurveAuth::CurveAuth(zmq::context_t& context, zmq::socket_t& router, std::vector<std::string> authorized, Log log)
+    : socket_(context, zmq::socket_type::rep),
+      monitor_(context, zmq::socket_type::pair),
+      paths_(std::move(authorized)),
+      log_(std::move(log)) {
+  std::string error;
+  if (!reload(error)) throw std::runtime_error("authorised keys: " + error);
+  socket_.set(zmq::sockopt::linger, 0);
+  socket_.bind("inproc://zeromq.zap.01");
+  const std::string monitor = "inproc://ribfarm-handshakes-" + std::to_string(reinterpret_cast<uintptr_t>(this));
+  if (zmq_socket_monitor(router.handle(), monitor.c_str(), ZMQ_EVENT_HANDSHAKE_FAILED_PROTOCOL) != 0)
+    throw std::runtime_error("cannot watch the router's handshakes: " + std::string(zmq_strerror(zmq_errno())));
+  monitor_.set(zmq::sockopt::linger, 0);
+  monitor_.connect(monitor);
+  thread_ = std::thread([this] { serve(); });
+}
+
+CurveAuth::~CurveAuth() {
+  stop_ = true;
+  thread_.join();
+}
+
+bool CurveAuth::reload(std::string& error) {
+  std::map<std::string, long long> stamps;
+  for (const std::string& p : paths_) {
+    stamps[p] = modified(p);
+    if (fs::is_directory(p))
+      for (const auto& entry : fs::directory_iterator(p)) stamps[entry.path().string()] = modified(entry.path().string());
+  }
+  std::lock_guard lock(mutex_);
+  if (stamps == stamps_) return true;
+  std::set<std::string> keys;
+  for (const std::string& p : paths_) {
+    auto read = farm::readAuthorizedKeys(p, error);
+    if (!error.empty()) return false;
+    for (auto& entry : read) keys.insert(entry.first);
+  }
+  keys_ = std::move(keys);
+  stamps_ = std::move(stamps);
+  return true;
+}
+
+bool CurveAuth::authorized(const std::string& z85Key) {
+  std::string error;
+  // A key file broken while the coordinator runs leaves the keys read before in force.
+  if (!reload(error)) log_("authorised keys not reloaded: " + error);
+  std::lock_guard lock(mutex_);
+  return keys_.count(z85Key) != 0;
+}
+
+void CurveAuth::serve() {
+  while (!stop_) {
+    zmq::pollitem_t items[] = {{socket_.handle(), 0, ZMQ_POLLIN, 0}, {monitor_.handle(), 0, ZMQ_POLLIN, 0}};
+    try {
+      if (zmq::poll(items, 2, std::chrono::milliseconds(100)) <= 0) continue;
+    } catch (const zmq::error_t&) {
+      continue;
+    }
+    if (items[0].revents & ZMQ_POLLIN) answerZap();
+    if (items[1].revents & ZMQ_POLLIN) readMonitor();
+  }
+}
+
+void CurveAuth::readMonitor() {
+  // An event: 16-bit event and 32-bit value, then the connection's address.
+  zmq::message_t event, address;
+  if (!monitor_.recv(event, zmq::recv_flags::dontwait) || !event.more()) return;
+  if (!monitor_.recv(address, zmq::recv_flags::dontwait)) return;
+  refusal("a connection to " + address.to_string() + " that does not speak CURVE (a client or worker without keys)");
+}
+
+void CurveAuth::refusal(const std::string& what) {
+  ++refused_;
+  const auto now = std::chrono::steady_clock::now();
+  auto it = refusals_.find(what);
+  if (it != refusals_.end() && now - it->second.at < std::chrono::seconds(10)) {
+    ++it->second.since;
+    return;
+  }
+  const uint64_t repeats = it == refusals_.end() ? 0 : it->second.since;
+  log_("refused " + what + (repeats ? " (" + std::to_string(repeats) + " more times before)" : std::string()));
+  refusals_[what] = {now, 0};
+}
+
+void CurveAuth::answerZap() {
+  // RFC 27: version, request id, domain, address, routing id, mechanism, credentials.
+  std::vector<std::string> frames;
+  zmq::message_t part;
+  do {
+    if (!socket_.recv(part, zmq::recv_flags::dontwait)) break;
+    frames.push_back(part.to_string());
+  } while (part.more());
+  if (frames.size() < 6) return;  // only libzmq writes here
+  const std::string& mechanism = frames[5];
+  std::string key = mechanism == "CURVE" && frames.size() >= 7 ? farm::z85OfKey(frames[6]) : std::string();
+  const bool ok = !key.empty() && authorized(key);
+  if (ok)
+    ++accepted_;
+  else
+    refusal((key.empty() ? "a " + mechanism + " handshake" : "CURVE key " + key) + " from " +
+            (frames[3].empty() ? std::string("an unknown address") : frames[3]) + ": not an authorised key");
+  const std::string reply[] = {"1.0", frames[1], ok ? "200" : "400", ok ? "OK" : "key not authorised", ok ? key : "", ""};
+  for (size_t i = 0; i < 6; ++i)
+    socket_.send(zmq::buffer(reply[i]), i + 1 < 6 ? zmq::send_flags::sndmore : zmq::send_flags::none);
+}
+
+}  // namespace ribfarm::server
+
+namespace ribfarm::server {
+
+std::unique_ptr<CurveAuth> secureRouter(zmq::context_t& context, zmq::socket_t& router, const std::string& endpoint,
+                                        const CurveServerSettings& settings, CurveAuth::Log log) {
+  if (settings.secretKeyFile.empty()) {
+    if (!farm::isLocalEndpoint(endpoint) && !settings.allowPlain)
+      throw std::runtime_error(endpoint + " is reachable from other hosts: give --curve-key and --authorized-keys "
+                               "(ribfarm keygen makes the keys), or --allow-plain on a private network");
+    return nullptr;
+  }
+  if (!farm::curveAvailable()) throw std::runtime_error("--curve-key: this libzmq has no CURVE support");
+  if (settings.authorizedKeys.empty())
+    throw std::runtime_error("--curve-key needs --authorized-keys: the worker and client public keys to accept");
+  std::string error;
+  auto pair = farm::readSecretKeyFile(settings.secretKeyFile, error);
+  if (!pair) throw std::runtime_error("--curve-key " + error);
+  auto auth = std::make_unique<CurveAuth>(context, router, settings.authorizedKeys, std::move(log));
+  router.set(zmq::sockopt::curve_server, 1);
+  router.set(zmq::sockopt::curve_secretkey, pair->secretKey);
+  router.set(zmq::sockopt::zap_domain, "ribfarm");
+  return auth;
+}
+
+}  // namespace ribfarm::server

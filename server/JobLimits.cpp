@@ -1,0 +1,39 @@
+#include "JobLimits.h"
+
+#include <cstdio>
+
+namespace ribfarm::server {
+
+std::string checkJobBytes(const JobLimits& limits, uint64_t bytes) {
+  if (bytes <= limits.ribBytes) return {};
+  return "limit --max-rib-bytes: the job's RIB and files are " + std::to_string(bytes) + " bytes, over the limit of " +
+         std::to_string(limits.ribBytes);
+}
+
+std::string checkResolution(const JobLimits& limits, int frame, int width, int height) {
+  if (width <= limits.resolution && height <= limits.resolution) return {};
+  return "frame " + std::to_string(frame) + ": limit --max-resolution: " + std::to_string(width) + "x" +
+         std::to_string(height) + " pixels, over the limit of " + std::to_string(limits.resolution) + " on a side";
+}
+
+std::string checkFrameCount(const JobLimits& limits, size_t frames) {
+  if (frames <= size_t(limits.frames)) return {};
+  return "limit --max-frames: the job has " + std::to_string(frames) + " frames, over the limit of " +
+         std::to_string(limits.frames);
+}
+
+std::string checkTaskCount(const JobLimits& limits, size_t tasks) {
+  if (tasks <= size_t(limits.tasks)) return {};
+  return "limit --max-tasks: the job has " + std::to_string(tasks) + " tasks, over the limit of " +
+         std::to_string(limits.tasks);
+}
+
+std::string checkTaskSeconds(const JobLimits& limits, int frame, uint64_t task, double seconds, const std::string& worker) {
+  if (seconds <= limits.taskSeconds) return {};
+  char text[64];
+  std::snprintf(text, sizeof text, "%.1f s, over the limit of %g s", seconds, limits.taskSeconds);
+  return "frame " + std::to_string(frame) + " task " + std::to_string(task) + ": limit --max-task-seconds: ran " + text +
+         " on " + worker;
+}
+
+}  // namespace ribfarm::server

@@ -1,0 +1,26 @@
+#pragma once
+// Per-job limits the coordinator enforces, so one job cannot take the farm: the bytes of a
+// job's RIB and attached files, the pixels of a frame on each side, the frames and tasks of
+// a job, and the wall time of one task attempt on a worker. Each check gives the error that
+// fails the job (or the task), naming the limit by its flag, the value and the limit; empty
+// when within.
+#include <cstdint>
+#include <string>
+
+namespace ribfarm::server {
+
+struct JobLimits {
+  uint64_t ribBytes = uint64_t(1) << 30;  // --max-rib-bytes: RIB plus attached files
+  int resolution = 16384;                 // --max-resolution: pixels on either side of a frame
+  int frames = 100000;                    // --max-frames
+  int tasks = 200000;                     // --max-tasks: buckets of every frame together
+  double taskSeconds = 24 * 3600;         // --max-task-seconds: one attempt's wall time on a worker
+};
+
+std::string checkJobBytes(const JobLimits& limits, uint64_t bytes);
+std::string checkResolution(const JobLimits& limits, int frame, int width, int height);
+std::string checkFrameCount(const JobLimits& limits, size_t frames);
+std::string checkTaskCount(const JobLimits& limits, size_t tasks);
+std::string checkTaskSeconds(const JobLimits& limits, int frame, uint64_t task, double seconds, const std::string& worker);
+
+}  // namespace ribfarm::server
