@@ -1,6 +1,7 @@
 #include "Wire.h"
 
 #include <cerrno>
+#include <cstdio>
 
 namespace ribfarm::farm {
 
@@ -43,6 +44,36 @@ std::optional<Incoming> receiveEnvelope(zmq::socket_t& socket, bool router, std:
     return std::nullopt;
   }
   return in;
+}
+
+std::string utf8Text(std::string_view text) {
+  std::string out;
+  out.reserve(text.size());
+  size_t i = 0;
+  while (i < text.size()) {
+    const auto byte = [&](size_t k) { return static_cast<unsigned char>(text[k]); };
+    const unsigned char b = byte(i);
+    size_t length = b < 0x80 ? 1 : (b >> 5) == 0x6 ? 2 : (b >> 4) == 0xE ? 3 : (b >> 3) == 0x1E ? 4 : 0;
+    bool valid = length != 0 && i + length <= text.size();
+    for (size_t k = 1; valid && k < length; ++k) valid = (byte(i + k) & 0xC0) == 0x80;
+    if (valid && length > 1) {
+      // Overlong forms, surrogates and code points past U+10FFFF are not UTF-8 either.
+      uint32_t cp = b & (0x7F >> length);
+      for (size_t k = 1; k < length; ++k) cp = (cp << 6) | (byte(i + k) & 0x3F);
+      static constexpr uint32_t kSmallest[] = {0, 0, 0x80, 0x800, 0x10000};
+      valid = cp >= kSmallest[length] && cp <= 0x10FFFF && (cp < 0xD800 || cp > 0xDFFF);
+    }
+    if (valid) {
+      out.append(text.substr(i, length));
+      i += length;
+    } else {
+      char escaped[5];
+      std::snprintf(escaped, sizeof escaped, "\\x%02X", b);
+      out += escaped;
+      ++i;
+    }
+  }
+  return out;
 }
 
 bool pollFor(zmq::pollitem_t* items, size_t count, std::chrono::milliseconds timeout) {

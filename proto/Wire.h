@@ -5,6 +5,7 @@
 #include <chrono>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <zmq.hpp>
 
 #include "CurveKeys.h"
@@ -27,6 +28,11 @@ bool sendEnvelope(zmq::socket_t& socket, ribfarm::v1::Envelope e, const std::str
 // Receives one message without waiting; nullopt when none is ready or it is not ours
 // (`dropped` then says why, when set).
 std::optional<Incoming> receiveEnvelope(zmq::socket_t& socket, bool router, std::string* dropped = nullptr);
+
+// `text` with every byte that is not part of valid UTF-8 written as "\xNN". Protobuf string
+// fields must hold UTF-8, or the receiving side drops the whole message; diagnostics quote
+// the RIB they complain about, which may be any bytes.
+std::string utf8Text(std::string_view text);
 
 // zmq::poll that returns false, instead of throwing, when a signal interrupts it (the
 // daemons stop on SIGTERM between polls).

@@ -617,7 +617,7 @@ v1::Reply Coordinator::acceptJob(const v1::JobSubmit& submitted) {
   job.record = record;
   answer.set_job_id(record.id);
   if (!intake.error.empty()) {
-    answer.set_error(intake.error);
+    answer.set_error(farm::utf8Text(intake.error));
     log("job " + std::to_string(record.id) + " (" + record.name + ") failed at intake: " + intake.error);
     return answer;
   }
@@ -721,13 +721,13 @@ void Coordinator::control(const std::string& peer, const v1::JobControl& c) {
 v1::JobStatus Coordinator::status(const JobState& job, bool withFrames) const {
   v1::JobStatus s;
   s.set_job_id(job.record.id);
-  s.set_name(job.record.name);
+  s.set_name(farm::utf8Text(job.record.name));
   s.set_state(job.record.state);
   s.set_priority(job.record.priority);
-  s.set_error(job.record.error);
+  s.set_error(farm::utf8Text(job.record.error));
   s.set_out_dir(job.record.outDir);
   s.set_video(job.record.video);
-  s.set_log(job.record.log);
+  s.set_log(farm::utf8Text(job.record.log));
   s.set_seconds(secondsSinceEpoch() - job.record.created);
   int framesDone = 0, framesFailed = 0, tasksTotal = 0, tasksDone = 0, tasksRunning = 0;
   for (const auto& [number, frame] : job.frames) {
@@ -757,7 +757,7 @@ v1::JobStatus Coordinator::status(const JobState& job, bool withFrames) const {
       start = end + 1;
     }
     for (TaskId id : frame.tasks)
-      for (const std::string& e : tasks_.at(id).errors) fs->add_errors("task " + std::to_string(id) + ": " + e);
+      for (const std::string& e : tasks_.at(id).errors) fs->add_errors(farm::utf8Text("task " + std::to_string(id) + ": " + e));
   }
   s.set_frames_total(int(job.frames.size()));
   s.set_frames_done(framesDone);

@@ -28,7 +28,7 @@ CurveAuth::CurveAuth(zmq::context_t& context, zmq::socket_t& router, std::vector
   socket_.set(zmq::sockopt::linger, 0);
   socket_.bind("inproc://zeromq.zap.01");
   const std::string monitor = "inproc://ribfarm-handshakes-" + std::to_string(reinterpret_cast<uintptr_t>(this));
-  if (zmq_socket_monitor(router.handle(), monitor.c_str(), ZMQ_EVENT_HANDSHAKE_FAILED_PROTOCOL) != 0)
+  if (zmq_socket_monitor(router.handle(), monitor.c_str(), ZMQ_EVENT_HANDSHAKE_FAILED_PROTOCOL | ZMQ_EVENT_HANDSHAKE_FAILED_NO_DETAIL) != 0)
     throw std::runtime_error("cannot watch the router's handshakes: " + std::string(zmq_strerror(zmq_errno())));
   monitor_.set(zmq::sockopt::linger, 0);
   monitor_.connect(monitor);

@@ -8,6 +8,7 @@
 #include "JobPaths.h"
 #include "References.h"
 #include "TileCodec.h"
+#include "Wire.h"
 
 namespace ribfarm::worker {
 namespace v1 = ribfarm::v1;
@@ -33,7 +34,7 @@ v1::TaskResult renderTask(const v1::TaskOffer& offer, const std::string& sandbox
   if (!unsafe.empty()) {
     unsafe.pop_back();
     result.set_ok(false);
-    result.set_error(unsafe);
+    result.set_error(farm::utf8Text(unsafe));
     return result;
   }
 
@@ -65,12 +66,12 @@ v1::TaskResult renderTask(const v1::TaskOffer& offer, const std::string& sandbox
   fs::current_path(sandbox, ec);
   graphics.readFile(framePath);
   if (!previous.empty()) fs::current_path(previous, ec);
-  result.set_warnings(warnings + errors);
+  result.set_warnings(farm::utf8Text(warnings + errors));
   result.set_render_seconds(stats.seconds);
   if (!image) {
     result.set_ok(false);
     result.set_error(errors.empty() ? "frame " + std::to_string(offer.frame()) + ": the RIB holds no frame to render"
-                                    : errors.substr(0, errors.size() - 1));
+                                    : farm::utf8Text(errors.substr(0, errors.size() - 1)));
     return result;
   }
   result.set_ok(true);

@@ -66,11 +66,12 @@ pid_t FarmHarness::startCoordinator(const std::vector<std::string>& extra) {
   return spawn(args, dir_ + "/coordinator.log");
 }
 
-pid_t FarmHarness::startWorker(int threads) {
+pid_t FarmHarness::startWorker(int threads, const std::vector<std::string>& extra) {
   const int n = workers_++;
-  return spawn({RIBFARM_WORKER_BIN, "--coordinator", endpoint_, "--cache", dir_ + "/worker-" + std::to_string(n),
-                "--threads", std::to_string(threads), "--slots", "1"},
-               dir_ + "/worker-" + std::to_string(n) + ".log");
+  std::vector<std::string> args{RIBFARM_WORKER_BIN, "--coordinator", endpoint_, "--cache", dir_ + "/worker-" + std::to_string(n),
+                                "--threads", std::to_string(threads), "--slots", "1"};
+  args.insert(args.end(), extra.begin(), extra.end());
+  return spawn(args, dir_ + "/worker-" + std::to_string(n) + ".log");
 }
 
 std::string FarmHarness::coordinatorLog() const { return farm::readWholeFile(dir_ + "/coordinator.log").value_or(""); }

@@ -26,7 +26,7 @@ class FarmHarness {
   client::FarmClient& client() { return client_; }
 
   pid_t startCoordinator(const std::vector<std::string>& extra = {});
-  pid_t startWorker(int threads = 1);
+  pid_t startWorker(int threads = 1, const std::vector<std::string>& extra = {});
   // Every line the coordinators have logged so far.
   std::string coordinatorLog() const;
 

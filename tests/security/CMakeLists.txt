@@ -1,0 +1,13 @@
+# Security: keys, access checks, limits, the worker's refusals (unit); the farm under abuse
+# with real processes (abuse_tests: loopback and ipc, each case bounded).
+ribfarm_gtest(security_unit_tests SOURCES security_unit_tests.cpp LIBS ribfarm_server ribfarm_worker)
+
+ribfarm_gtest(abuse_tests SOURCES abuse_tests.cpp ${PROJECT_SOURCE_DIR}/tests/farm/FarmHarness.cpp
+              LIBS ribfarm_client PkgConfig::OIIO)
+target_include_directories(abuse_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/farm)
+add_dependencies(abuse_tests ribfarm-coordinator ribfarm-worker ribfarm ribrender)
+target_compile_definitions(abuse_tests PRIVATE
+  RIBFARM_COORDINATOR_BIN="$<TARGET_FILE:ribfarm-coordinator>"
+  RIBFARM_WORKER_BIN="$<TARGET_FILE:ribfarm-worker>"
+  RIBFARM_BIN="$<TARGET_FILE:ribfarm>"
+  RIBRENDER_BIN="$<TARGET_FILE:ribrender>")

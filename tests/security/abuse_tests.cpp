@@ -1,0 +1,408 @@
+// The farm under abuse, with real coordinator and worker processes on ipc and loopback:
+// peers without keys or with unknown keys, fuzzed RIB at the intake, jobs over each limit,
+// the raw RIB port from outside its networks, endless streams and many connections. In
+// every case the coordinator stays up and another client's job still completes.
+#include <arpa/inet.h>
+#include <gtest/gtest.h>
+#include <netinet/in.h>
+#include <poll.h>
+#include <signal.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <regex>
+#include <thread>
+
+#include "BlobHash.h"
+#include "CurveKeys.h"
+#include "FarmHarness.h"
+#include "Wire.h"
+
+using namespace ribfarm;
+using namespace ribfarm::test;
+using namespace std::chrono_literals;
+namespace fs = std::filesystem;
+
+namespace {
+
+bool alive(pid_t pid) { return kill(pid, 0) == 0; }
+
+// Writes a fresh key pair NAME.key / NAME.pub in the harness's directory; returns NAME.
+std::string keyPair(const FarmHarness& farm, const std::string& name, farm::CurveKeyPair* pair = nullptr) {
+  const std::string base = farm.dir() + "/" + name;
+  farm::CurveKeyPair p = farm::generateCurveKeyPair();
+  EXPECT_EQ(farm::writeCurveKeyPair(base, p), "");
+  if (pair) *pair = p;
+  return base;
+}
+
+farm::CurveClientKeys clientKeys(const std::string& coordinator, const std::string& own) {
+  std::string error;
+  auto keys = farm::loadCurveClientKeys(coordinator + ".pub", own + ".key", error);
+  EXPECT_TRUE(keys) << error;
+  return keys.value_or(farm::CurveClientKeys{});
+}
+
+// Waits for a line of the coordinator's log containing `text`.
+bool logged(const FarmHarness& farm, const std::string& text, std::chrono::milliseconds timeout = 20s) {
+  return FarmHarness::waitFor([&] { return farm.coordinatorLog().find(text) != std::string::npos; }, timeout);
+}
+
+int ribPortOf(const FarmHarness& farm) {
+  int port = 0;
+  FarmHarness::waitFor(
+      [&] {
+        const std::string log = farm.coordinatorLog();
+        const auto at = log.find("raw RIB on 127.0.0.1:");
+        if (at != std::string::npos) port = std::atoi(log.c_str() + at + 21);
+        return port != 0;
+      },
+      30s);
+  return port;
+}
+
+int connectTo(int port) {
+  int fd = socket(AF_INET, SOCK_STREAM | SOCK_CLOEXEC, 0);
+  sockaddr_in a{};
+  a.sin_family = AF_INET;
+  a.sin_port = htons(uint16_t(port));
+  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  if (connect(fd, reinterpret_cast<sockaddr*>(&a), sizeof a) != 0) {
+    close(fd);
+    return -1;
+  }
+  return fd;
+}
+
+// What the coordinator answers on a RIB connection before closing it (up to `timeout`).
+std::string answerOf(int fd, std::chrono::milliseconds timeout = 30s) {
+  std::string text;
+  char buffer[4096];
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  while (std::chrono::steady_clock::now() < deadline) {
+    pollfd p{fd, POLLIN, 0};
+    if (poll(&p, 1, 50) <= 0) continue;
+    ssize_t n = read(fd, buffer, sizeof buffer);
+    if (n <= 0) break;
+    text.append(buffer, size_t(n));
+  }
+  return text;
+}
+
+// Sends a whole RIB to the port and returns the answer.
+std::string streamTo(int port, const std::string& rib) {
+  int fd = connectTo(port);
+  if (fd < 0) return "cannot connect";
+  send(fd, rib.data(), rib.size(), MSG_NOSIGNAL);
+  shutdown(fd, SHUT_WR);
+  std::string answer = answerOf(fd);
+  close(fd);
+  return answer;
+}
+
+// A small good job that must still complete while the farm is abused.
+void expectGoodJobCompletes(FarmHarness& farm, const std::string& name) {
+  const std::string rib = farm.writeFile(name + ".rib", animationRib(2, 24, 16, 1));
+  const uint64_t id = farm.submit(rib, farm.dir() + "/" + name);
+  ASSERT_NE(id, 0u);
+  auto status = farm.waitJob(id, 120s);
+  ASSERT_TRUE(status);
+  EXPECT_EQ(status->state(), "done") << status->error();
+  EXPECT_TRUE(fs::exists(farm.dir() + "/" + name + "/frame.0002.tif"));
+}
+
+ribfarm::v1::JobStatus submitAndWait(FarmHarness& farm, const std::string& rib, bool noop = false) {
+  ribfarm::v1::JobSubmit job;
+  job.set_source_name("abuse.rib");
+  job.set_rib(rib);
+  job.set_out_dir(farm.dir() + "/out");
+  job.set_noop(noop);
+  auto reply = farm.client().submit(job);
+  EXPECT_TRUE(reply);
+  if (!reply) return {};
+  auto status = farm.waitJob(reply->job_id(), 120s);
+  EXPECT_TRUE(status) << "job " << reply->job_id() << " did not end";
+  return status.value_or(ribfarm::v1::JobStatus{});
+}
+
+}  // namespace
+
+TEST(Abuse, PlainEndpointOtherHostsReachIsRefusedAtStart) {
+  FarmHarness farm;
+  std::string output;
+  EXPECT_EQ(runProgram({RIBFARM_COORDINATOR_BIN, "--listen", "tcp://0.0.0.0:*", "--state", farm.dir() + "/s"}, output), 1);
+  EXPECT_NE(output.find("tcp://0.0.0.0:* is reachable from other hosts: give --curve-key and --authorized-keys"),
+            std::string::npos)
+      << output;
+  const std::string coordinator = keyPair(farm, "coordinator");
+  EXPECT_EQ(runProgram({RIBFARM_COORDINATOR_BIN, "--listen", "tcp://0.0.0.0:*", "--state", farm.dir() + "/s", "--curve-key",
+                        coordinator + ".key"},
+                       output),
+            1);
+  EXPECT_NE(output.find("--curve-key needs --authorized-keys"), std::string::npos) << output;
+}
+
+TEST(Abuse, CurveAdmitsOnlyAuthorisedWorkersAndClients) {
+  FarmHarness farm;
+  farm::CurveKeyPair stranger, intruder;
+  const std::string coordinator = keyPair(farm, "coordinator");
+  const std::string worker = keyPair(farm, "worker"), client = keyPair(farm, "client");
+  const std::string unknownWorker = keyPair(farm, "unknown-worker", &stranger), unknownClient = keyPair(farm, "unknown-client", &intruder);
+  fs::create_directories(farm.dir() + "/authorized");
+  fs::copy_file(worker + ".pub", farm.dir() + "/authorized/worker.pub");
+  fs::copy_file(client + ".pub", farm.dir() + "/authorized/client.pub");
+  const pid_t c = farm.startCoordinator({"--curve-key", coordinator + ".key", "--authorized-keys", farm.dir() + "/authorized"});
+  farm.startWorker(1, {"--coordinator-key", coordinator + ".pub", "--key", unknownWorker + ".key"});
+
+  ASSERT_TRUE(logged(farm, "listening on"));
+  // No keys at all: the handshake fails, nothing is answered, the attempt is logged.
+  client::FarmClient plain(farm.endpoint(), 2s);
+  EXPECT_FALSE(plain.jobs());
+  EXPECT_TRUE(logged(farm, "that does not speak CURVE")) << farm.coordinatorLog();
+  // A client key the coordinator does not list.
+  client::FarmClient stranger2(farm.endpoint(), 2s);
+  stranger2.useCurve(clientKeys(coordinator, unknownClient));
+  EXPECT_FALSE(stranger2.jobs());
+  EXPECT_TRUE(logged(farm, "refused CURVE key " + intruder.publicKey + " from ")) << farm.coordinatorLog();
+  // The unknown worker is refused and never joins.
+  EXPECT_TRUE(logged(farm, "refused CURVE key " + stranger.publicKey + " from ")) << farm.coordinatorLog();
+
+  farm.client().useCurve(clientKeys(coordinator, client));
+  farm.startWorker(1, {"--coordinator-key", coordinator + ".pub", "--key", worker + ".key"});
+  ASSERT_TRUE(farm.waitWorkers(1, 30s));
+  expectGoodJobCompletes(farm, "authorised");
+  auto workers = farm.client().workers();
+  ASSERT_TRUE(workers);
+  ASSERT_EQ(workers->workers_size(), 1);  // still only the authorised one
+  EXPECT_EQ(farm.coordinatorLog().find("worker " + std::string("unknown")), std::string::npos);
+  EXPECT_TRUE(alive(c));
+}
+
+TEST(Abuse, FuzzedRibsAtTheIntakeFailAloneWithTheirErrors) {
+  FarmHarness farm;
+  const pid_t c = farm.startCoordinator();
+  farm.startWorker();
+  ASSERT_TRUE(farm.waitWorkers(1, 30s));
+  // The fuzzer's regression inputs and the scene corpus as they are, then bounded random
+  // damage (byte flips, cuts, repeated spans) to corpus RIBs, seeded so a failure replays.
+  std::vector<std::string> inputs;
+  std::vector<std::string> seeds;
+  for (const char* dir : {"/tests/fuzz/regressions", "/scenes/corpus"})
+    for (const auto& e : fs::directory_iterator(std::string(RIBFARM_SOURCE_DIR) + dir))
+      if (e.is_regular_file()) {
+        inputs.push_back(farm::readWholeFile(e.path().string()).value_or(""));
+        if (std::string(dir) == "/scenes/corpus") seeds.push_back(inputs.back());
+      }
+  ASSERT_FALSE(seeds.empty());
+  std::mt19937 random(20261213);
+  for (int i = 0; i < 40; ++i) {
+    std::string rib = seeds[random() % seeds.size()];
+    for (int edits = 1 + int(random() % 4); edits > 0 && !rib.empty(); --edits) {
+      const size_t at = random() % rib.size();
+      switch (random() % 4) {
+        case 0: rib[at] = char(random() % 256); break;
+        case 1: rib.resize(at); break;
+        case 2: rib.insert(at, rib.substr(at, std::min<size_t>(64, rib.size() - at))); break;
+        default: rib.insert(at, "[ \"\0\377 ]] 1e39 \n", 14); break;
+      }
+    }
+    inputs.push_back(std::move(rib));
+  }
+  size_t failed = 0;
+  for (size_t i = 0; i < inputs.size(); ++i) {
+    SCOPED_TRACE("input " + std::to_string(i));
+    // No-op jobs: the intake reads and splits every frame; workers answer without rendering.
+    ribfarm::v1::JobStatus s = submitAndWait(farm, inputs[i], true);
+    ASSERT_TRUE(s.state() == "done" || s.state() == "failed") << s.state();
+    if (s.state() == "failed") {
+      ++failed;
+      EXPECT_FALSE(s.error().empty());
+      // The error names the source and where: "abuse.rib:N: ..." (a line), "abuse.rib:byte
+      // N: ..." (binary RIB), or "abuse.rib: ..." for the whole file ("no frames to render").
+      EXPECT_TRUE(std::regex_search(s.error(), std::regex("^abuse\\.rib(:(byte )?[0-9]+)?: [^ ]"))) << s.error();
+    }
+    ASSERT_TRUE(alive(c)) << "the coordinator died on input " << i;
+  }
+  EXPECT_GT(failed, 0u);
+  expectGoodJobCompletes(farm, "after-fuzz");
+}
+
+TEST(Abuse, EachJobLimitFailsItsJobNamingTheLimit) {
+  FarmHarness farm;
+  const pid_t c = farm.startCoordinator({"--max-rib-bytes", "4000", "--max-resolution", "64", "--max-frames", "3",
+                                         "--max-tasks", "6", "--max-task-seconds", "1", "--retries", "0"});
+  farm.startWorker();
+  ASSERT_TRUE(farm.waitWorkers(1, 30s));
+
+  ribfarm::v1::JobStatus big = submitAndWait(farm, animationRib(1, 24, 16, 1) + std::string(4000, '\n'));
+  EXPECT_EQ(big.state(), "failed");
+  EXPECT_NE(big.error().find("limit --max-rib-bytes: the job's RIB and files are "), std::string::npos) << big.error();
+
+  ribfarm::v1::JobStatus wide = submitAndWait(farm, animationRib(1, 65, 16, 1));
+  EXPECT_EQ(wide.state(), "failed");
+  EXPECT_EQ(wide.error(), "frame 1: limit --max-resolution: 65x16 pixels, over the limit of 64 on a side");
+
+  ribfarm::v1::JobStatus many = submitAndWait(farm, animationRib(4, 8, 8, 1));
+  EXPECT_EQ(many.state(), "failed");
+  EXPECT_EQ(many.error(), "limit --max-frames: the job has 4 frames, over the limit of 3");
+
+  ribfarm::v1::JobSubmit tiled;
+  tiled.set_source_name("tiled.rib");
+  tiled.set_rib(animationRib(1, 64, 64, 1));
+  tiled.set_buckets("3x3");
+  auto reply = farm.client().submit(tiled);
+  ASSERT_TRUE(reply);
+  EXPECT_EQ(reply->error(), "limit --max-tasks: the job has 9 tasks, over the limit of 6");
+
+  // One task rendering far past a second: its attempt fails naming the limit; no retries.
+  ribfarm::v1::JobStatus slow = submitAndWait(farm, animationRib(1, 64, 64, 64));
+  EXPECT_EQ(slow.state(), "failed");
+  EXPECT_NE(slow.error().find("frame 1: frame 1 task "), std::string::npos) << slow.error();
+  EXPECT_NE(slow.error().find(": limit --max-task-seconds: ran "), std::string::npos) << slow.error();
+  EXPECT_NE(slow.error().find(" s, over the limit of 1 s on worker "), std::string::npos) << slow.error();
+  EXPECT_TRUE(alive(c));
+}
+
+TEST(Abuse, RibPortAdmitsOnlyItsNetworksOrTheToken) {
+  FarmHarness farm;
+  const std::string token = farm.writeFile("rib.token", "s3cret-token-0123456789\n");
+  const pid_t c = farm.startCoordinator({"--rib-port", "0", "--stream-out", farm.dir() + "/streams", "--rib-allow",
+                                         "10.0.0.0/8", "--rib-token-file", token});
+  farm.startWorker();
+  const int port = ribPortOf(farm);
+  ASSERT_GT(port, 0);
+  const std::string rib = animationRib(1, 16, 16, 1);
+  EXPECT_EQ(streamTo(port, rib), "error: refused: the stream does not start with a valid ##ribfarm-token line\n");
+  EXPECT_EQ(streamTo(port, "##ribfarm-token wrong-token-0123456789\n" + rib),
+            "error: refused: the stream does not start with a valid ##ribfarm-token line\n");
+  EXPECT_TRUE(logged(farm, "RIB port: refused 127.0.0.1:")) << farm.coordinatorLog();
+  EXPECT_EQ(streamTo(port, "##ribfarm-token s3cret-token-0123456789\n" + rib), "job 1 submitted\n");
+  auto done = farm.waitJob(1, 60s);
+  ASSERT_TRUE(done);
+  EXPECT_EQ(done->state(), "done") << done->error();
+  // Through the client, with the token from a file.
+  std::string output;
+  const std::string file = farm.writeFile("job.rib", rib);
+  EXPECT_EQ(runProgram({RIBFARM_BIN, "stream", file, "--port", std::to_string(port), "--token-file", token}, output), 0) << output;
+  EXPECT_EQ(output, "job 2 submitted\n");
+  EXPECT_TRUE(alive(c));
+
+  // Networks alone, with no token: loopback is outside them and refused at once.
+  FarmHarness closed;
+  closed.startCoordinator({"--rib-port", "0", "--rib-allow", "192.168.7.0/24"});
+  const int closedPort = ribPortOf(closed);
+  ASSERT_GT(closedPort, 0);
+  EXPECT_EQ(streamTo(closedPort, rib),
+            "error: refused: 127.0.0.1 is not in a network allowed to send RIB (--rib-allow)\n");
+}
+
+TEST(Abuse, EndlessStreamsAndManyConnectionsHitLimitsWhileOthersAreServed) {
+  FarmHarness farm;
+  const pid_t c = farm.startCoordinator({"--rib-port", "0", "--stream-out", farm.dir() + "/streams", "--max-rib-bytes",
+                                         "1000000", "--rib-max-connections", "3", "--rib-idle-seconds", "2"});
+  farm.startWorker();
+  ASSERT_TRUE(farm.waitWorkers(1, 30s));
+  const int port = ribPortOf(farm);
+  ASSERT_GT(port, 0);
+
+  // An endless RIB: written until the coordinator cuts it off at the byte limit.
+  std::string endless;
+  std::thread writer([&] {
+    int fd = connectTo(port);
+    const std::string chunk = std::string(4096, ' ') + "\nAttributeBegin AttributeEnd\n";
+    for (int i = 0; i < 100000; ++i)
+      if (send(fd, chunk.data(), chunk.size(), MSG_NOSIGNAL) <= 0) break;
+    endless = answerOf(fd);
+    close(fd);
+  });
+  writer.join();
+  EXPECT_EQ(endless, "error: limit --max-rib-bytes: the stream is over the limit of 1000000 bytes\n");
+
+  // Connections held open and silent: the ones past the limit are refused at once, the rest
+  // cut off when idle. Meanwhile 200 ZeroMQ clients connect and ask without reading.
+  std::vector<int> held;
+  for (int i = 0; i < 3; ++i) held.push_back(connectTo(port));
+  std::this_thread::sleep_for(300ms);
+  const int extra = connectTo(port);
+  EXPECT_EQ(answerOf(extra, 10s), "error: refused: too many RIB streams at once (limit 3)\n");
+  close(extra);
+  zmq::context_t context;
+  std::vector<zmq::socket_t> flood;
+  for (int i = 0; i < 200; ++i) {
+    zmq::socket_t& s = flood.emplace_back(context, zmq::socket_type::dealer);
+    s.set(zmq::sockopt::linger, 0);
+    s.connect(farm.endpoint());
+    ribfarm::v1::Envelope e;
+    e.mutable_status();
+    farm::sendEnvelope(s, e);
+  }
+  expectGoodJobCompletes(farm, "served");
+  for (int fd : held) {
+    EXPECT_EQ(answerOf(fd, 15s), "error: no data for 2 s; the stream is cut off\n");
+    close(fd);
+  }
+  EXPECT_EQ(streamTo(port, animationRib(1, 16, 16, 1)).rfind("job ", 0), 0u);  // the port serves again
+  EXPECT_TRUE(alive(c));
+}
+
+// The worker against a coordinator that lies: a task file outside the job, and a blob whose
+// bytes do not match its hash. Each task fails with its reason; nothing is rendered.
+TEST(WorkerRefusals, TaskFilesOutsideTheJobAndBlobsThatDoNotMatchTheirHash) {
+  FarmHarness farm;
+  zmq::context_t context;
+  zmq::socket_t router(context, zmq::socket_type::router);
+  router.set(zmq::sockopt::linger, 0);
+  router.bind(farm.endpoint());
+  farm.startWorker();
+  auto next = [&](ribfarm::v1::Envelope::BodyCase kind) -> std::optional<farm::Incoming> {
+    const auto deadline = std::chrono::steady_clock::now() + 30s;
+    while (std::chrono::steady_clock::now() < deadline) {
+      zmq::pollitem_t item{router.handle(), 0, ZMQ_POLLIN, 0};
+      farm::pollFor(&item, 1, 100ms);
+      while (auto in = farm::receiveEnvelope(router, true))
+        if (in->envelope.body_case() == kind) return in;
+    }
+    return std::nullopt;
+  };
+  auto hello = next(ribfarm::v1::Envelope::kHello);
+  ASSERT_TRUE(hello);
+  const std::string worker = hello->peer;
+
+  const std::string rib = animationRib(1, 8, 8, 1);
+  ribfarm::v1::Envelope escaping;
+  auto* o = escaping.mutable_offer();
+  o->set_task_id(1);
+  o->set_lease_id(1);
+  o->set_fencing_token(1);
+  o->set_frame(1);
+  o->mutable_rib()->set_path("frame.rib");
+  o->mutable_rib()->set_hash(farm::blobHash(rib));
+  o->add_files()->set_path("../../etc/passwd");
+  o->mutable_files(0)->set_hash(farm::blobHash("x"));
+  farm::sendEnvelope(router, escaping, worker);
+  auto first = next(ribfarm::v1::Envelope::kResult);
+  ASSERT_TRUE(first);
+  EXPECT_EQ(first->envelope.result().lease_id(), 1u);
+  EXPECT_FALSE(first->envelope.result().ok());
+  EXPECT_EQ(first->envelope.result().error(), "task file \"../../etc/passwd\" is outside the job (absolute or with \"..\")");
+
+  ribfarm::v1::Envelope forged = escaping;
+  forged.mutable_offer()->set_lease_id(2);
+  forged.mutable_offer()->clear_files();
+  farm::sendEnvelope(router, forged, worker);
+  auto request = next(ribfarm::v1::Envelope::kBlobRequest);
+  ASSERT_TRUE(request);
+  ASSERT_EQ(request->envelope.blob_request().hashes_size(), 1);
+  ribfarm::v1::Envelope lie;
+  lie.mutable_blob_reply()->set_hash(farm::blobHash(rib));
+  lie.mutable_blob_reply()->set_data(rib + "Sphere 1 -1 1 360\n");
+  farm::sendEnvelope(router, lie, worker);
+  auto second = next(ribfarm::v1::Envelope::kResult);
+  ASSERT_TRUE(second);
+  EXPECT_EQ(second->envelope.result().lease_id(), 2u);
+  EXPECT_FALSE(second->envelope.result().ok());
+  EXPECT_EQ(second->envelope.result().error(), "blob " + farm::hexOf(farm::blobHash(rib)) + " does not match its hash");
+}

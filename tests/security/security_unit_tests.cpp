@@ -1,0 +1,212 @@
+// Keys, endpoint and network checks, job limits, and the worker's refusals inside a task's
+// sandbox (RunProgram, archive names leaving the job).
+#include <gtest/gtest.h>
+#include <sys/stat.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "CurveKeys.h"
+#include "JobLimits.h"
+#include "RibPortAccess.h"
+#include "TaskRenderer.h"
+#include "Wire.h"
+
+namespace fs = std::filesystem;
+using namespace ribfarm;
+
+namespace {
+
+struct ScratchDir {
+  std::string path;
+  ScratchDir() {
+    char pattern[] = "/tmp/ribfarm-security-XXXXXX";
+    path = mkdtemp(pattern);
+  }
+  ~ScratchDir() { fs::remove_all(path); }
+  std::string write(const std::string& name, const std::string& text, mode_t mode = 0644) const {
+    const std::string file = path + "/" + name;
+    fs::create_directories(fs::path(file).parent_path());
+    std::ofstream(file) << text;
+    chmod(file.c_str(), mode);
+    return file;
+  }
+};
+
+mode_t modeOf(const std::string& path) {
+  struct stat st {};
+  stat(path.c_str(), &st);
+  return st.st_mode & 0777;
+}
+
+}  // namespace
+
+TEST(CurveKeys, KeygenWritesASecretOnlyItsOwnerReadsAndAPublicKeyThatMatches) {
+  ASSERT_TRUE(farm::curveAvailable());
+  ScratchDir dir;
+  const farm::CurveKeyPair pair = farm::generateCurveKeyPair();
+  ASSERT_EQ(farm::writeCurveKeyPair(dir.path + "/node", pair), "");
+  EXPECT_EQ(modeOf(dir.path + "/node.key"), 0600u);
+  EXPECT_EQ(modeOf(dir.path + "/node.pub"), 0644u);
+  std::string error;
+  auto secret = farm::readSecretKeyFile(dir.path + "/node.key", error);
+  ASSERT_TRUE(secret) << error;
+  EXPECT_EQ(secret->secretKey, pair.secretKey);
+  EXPECT_EQ(secret->publicKey, pair.publicKey);  // derived from the secret
+  EXPECT_EQ(farm::readPublicKeyFile(dir.path + "/node.pub", error).value_or(""), pair.publicKey);
+  // Never overwritten: a second keygen under the same name would lock every peer out.
+  EXPECT_EQ(farm::writeCurveKeyPair(dir.path + "/node", farm::generateCurveKeyPair()), dir.path + "/node.key exists; not overwritten");
+  EXPECT_EQ(farm::readPublicKeyFile(dir.path + "/node.pub", error).value_or(""), pair.publicKey);
+}
+
+TEST(CurveKeys, RefusesSecretsOthersCanReadAndMalformedKeysByLine) {
+  ScratchDir dir;
+  const farm::CurveKeyPair pair = farm::generateCurveKeyPair();
+  std::string error;
+  const std::string open = dir.write("open.key", pair.secretKey + "\n", 0640);
+  EXPECT_FALSE(farm::readSecretKeyFile(open, error));
+  EXPECT_EQ(error, open + ": a secret key file must not be readable by group or others (chmod 600)");
+  const std::string bad = dir.write("bad.pub", "# a comment\n\nnot-a-key\n");
+  EXPECT_FALSE(farm::readPublicKeyFile(bad, error));
+  EXPECT_EQ(error, bad + ":3: not a CURVE key (40 Z85 characters)");
+  const std::string empty = dir.write("empty.pub", "# nothing\n");
+  EXPECT_FALSE(farm::readPublicKeyFile(empty, error));
+  EXPECT_EQ(error, empty + ": holds no key");
+}
+
+TEST(CurveKeys, AuthorisedKeysAreEveryPubFileOfADirectory) {
+  ScratchDir dir;
+  const auto a = farm::generateCurveKeyPair(), b = farm::generateCurveKeyPair();
+  dir.write("keys/a.pub", a.publicKey + "\n");
+  dir.write("keys/b.pub", "# two keys\n" + b.publicKey + "\n" + a.publicKey + "\n");
+  dir.write("keys/notes.txt", "not read\n");
+  std::string error;
+  auto keys = farm::readAuthorizedKeys(dir.path + "/keys", error);
+  EXPECT_EQ(error, "");
+  ASSERT_EQ(keys.size(), 3u);
+  std::set<std::string> distinct;
+  for (const auto& k : keys) distinct.insert(k.first);
+  EXPECT_EQ(distinct, (std::set<std::string>{a.publicKey, b.publicKey}));
+}
+
+TEST(CurveKeys, OnlyIpcAndLoopbackCountAsLocal) {
+  EXPECT_TRUE(farm::isLocalEndpoint("ipc:///tmp/x/coordinator"));
+  EXPECT_TRUE(farm::isLocalEndpoint("inproc://x"));
+  EXPECT_TRUE(farm::isLocalEndpoint("tcp://127.0.0.1:7370"));
+  EXPECT_TRUE(farm::isLocalEndpoint("tcp://127.1.2.3:7370"));
+  EXPECT_TRUE(farm::isLocalEndpoint("tcp://localhost:7370"));
+  EXPECT_TRUE(farm::isLocalEndpoint("tcp://[::1]:7370"));
+  EXPECT_FALSE(farm::isLocalEndpoint("tcp://0.0.0.0:7370"));
+  EXPECT_FALSE(farm::isLocalEndpoint("tcp://*:7370"));
+  EXPECT_FALSE(farm::isLocalEndpoint("tcp://10.0.0.5:7370"));
+  EXPECT_FALSE(farm::isLocalEndpoint("tcp://eth0:7370"));
+}
+
+TEST(RibPortAccess, NetworksTokensAndTheLoopbackDefault) {
+  auto net = server::parseIpv4Network("10.1.0.0/16");
+  ASSERT_TRUE(net);
+  EXPECT_TRUE(net->contains(0x0A01FF01));
+  EXPECT_FALSE(net->contains(0x0A020001));
+  EXPECT_FALSE(server::parseIpv4Network("10.1.0.0/33"));
+  EXPECT_FALSE(server::parseIpv4Network("10.1.0/8"));
+  EXPECT_FALSE(server::parseIpv4Network("10.1.0.0/"));
+  EXPECT_TRUE(server::parseIpv4Network("0.0.0.0/0")->contains(0xC0A80001));
+
+  std::string error;
+  auto loopbackOnly = server::RibPortAccess::make({}, "", 16, 60, error);
+  ASSERT_TRUE(loopbackOnly);
+  EXPECT_TRUE(loopbackOnly->allows(0x7F000001));
+  EXPECT_FALSE(loopbackOnly->allows(0x0A000001));
+
+  EXPECT_FALSE(server::RibPortAccess::make({"10.0.0.0/8", "nonsense"}, "", 16, 60, error));
+  EXPECT_EQ(error, "--rib-allow \"nonsense\" is not an IPv4 network like 10.0.0.0/8");
+
+  ScratchDir dir;
+  const std::string shortToken = dir.write("short", "abc\n");
+  EXPECT_FALSE(server::RibPortAccess::make({}, shortToken, 16, 60, error));
+  EXPECT_EQ(error, "--rib-token-file " + shortToken + ": the token must be at least 16 characters");
+  auto withToken = server::RibPortAccess::make({"10.0.0.0/8"}, dir.write("token", "0123456789abcdefXYZ\n"), 16, 60, error);
+  ASSERT_TRUE(withToken) << error;
+  EXPECT_FALSE(withToken->allows(0x7F000001));  // networks given: loopback is no longer implied
+  EXPECT_TRUE(withToken->allows(0x0A0B0C0D));
+  EXPECT_TRUE(withToken->tokenMatches("##ribfarm-token 0123456789abcdefXYZ"));
+  EXPECT_FALSE(withToken->tokenMatches("##ribfarm-token 0123456789abcdefXYz"));
+  EXPECT_FALSE(withToken->tokenMatches("##ribfarm-token 0123456789abcdef"));
+  EXPECT_FALSE(withToken->tokenMatches("WorldBegin"));
+}
+
+TEST(JobLimits, EachErrorNamesItsLimitTheValueAndTheFrame) {
+  server::JobLimits limits;
+  limits.ribBytes = 1000;
+  limits.resolution = 64;
+  limits.frames = 3;
+  limits.tasks = 8;
+  limits.taskSeconds = 2;
+  EXPECT_EQ(server::checkJobBytes(limits, 1000), "");
+  EXPECT_EQ(server::checkJobBytes(limits, 1001), "limit --max-rib-bytes: the job's RIB and files are 1001 bytes, over the limit of 1000");
+  EXPECT_EQ(server::checkResolution(limits, 7, 64, 64), "");
+  EXPECT_EQ(server::checkResolution(limits, 7, 65, 10), "frame 7: limit --max-resolution: 65x10 pixels, over the limit of 64 on a side");
+  EXPECT_EQ(server::checkFrameCount(limits, 4), "limit --max-frames: the job has 4 frames, over the limit of 3");
+  EXPECT_EQ(server::checkTaskCount(limits, 9), "limit --max-tasks: the job has 9 tasks, over the limit of 8");
+  EXPECT_EQ(server::checkTaskSeconds(limits, 2, 11, 1.5, "worker w1"), "");
+  EXPECT_EQ(server::checkTaskSeconds(limits, 2, 11, 3.25, "worker w1"),
+            "frame 2 task 11: limit --max-task-seconds: ran 3.2 s, over the limit of 2 s on worker w1");
+}
+
+namespace {
+
+// A task whose frame RIB is `rib`, rendered by the worker's task renderer in a sandbox.
+v1::TaskResult renderInSandbox(const ScratchDir& dir, const std::string& rib) {
+  dir.write("sandbox/frame.rib", rib);
+  v1::TaskOffer offer;
+  offer.set_task_id(1);
+  offer.set_frame(1);
+  offer.mutable_rib()->set_path("frame.rib");
+  offer.mutable_crop()->set_xmax(1);
+  offer.mutable_crop()->set_ymax(1);
+  return worker::renderTask(offer, dir.path + "/sandbox", 1);
+}
+
+std::string frameRib(const std::string& world) {
+  return "Format 8 8 1\nDisplay \"out.tif\" \"file\" \"rgba\"\nFrameBegin 1\nWorldBegin\n" + world +
+         "Sphere 1 -1 1 360\nWorldEnd\nFrameEnd\n";
+}
+
+}  // namespace
+
+TEST(WorkerRefusals, RunProgramIsNeverRun) {
+  ScratchDir dir;
+  const std::string marker = dir.path + "/ran";
+  v1::TaskResult r = renderInSandbox(
+      dir, frameRib("Procedural \"RunProgram\" [\"/usr/bin/touch " + marker + "\" \"\"] [-1 1 -1 1 -1 1]\n"));
+  EXPECT_FALSE(fs::exists(marker));
+  EXPECT_NE(r.warnings().find("RunProgram \"/usr/bin/touch " + marker + "\" refused: running programs named in a RIB is disabled"),
+            std::string::npos)
+      << r.warnings();
+}
+
+TEST(WorkerRefusals, ArchivesOutsideTheJobFailTheTaskByName) {
+  ScratchDir dir;
+  dir.write("secret.rib", "Sphere 1 -1 1 360\n");
+  for (const std::string& name : {std::string("../secret.rib"), dir.path + "/secret.rib", std::string("a/../../secret.rib")}) {
+    v1::TaskResult r = renderInSandbox(dir, frameRib("ReadArchive \"" + name + "\"\n"));
+    EXPECT_FALSE(r.ok()) << name;
+    EXPECT_NE(r.error().find("frame.rib:5: ReadArchive: "), std::string::npos) << r.error();
+    EXPECT_NE(r.error().find(name), std::string::npos) << r.error();
+    EXPECT_FALSE(r.has_tile());
+  }
+  v1::TaskResult inside = renderInSandbox(dir, frameRib(""));
+  EXPECT_TRUE(inside.ok()) << inside.error();
+}
+
+TEST(WireText, InvalidUtf8IsEscapedSoMessagesStillParse) {
+  EXPECT_EQ(farm::utf8Text("abuse.rib:1: unknown request 'Wor\xFFld' \xC3\xA9"), "abuse.rib:1: unknown request 'Wor\\xFFld' \xC3\xA9");
+  EXPECT_EQ(farm::utf8Text("\xC0\x80"), "\\xC0\\x80");          // overlong NUL
+  EXPECT_EQ(farm::utf8Text("\xED\xA0\x80"), "\\xED\\xA0\\x80");  // a surrogate
+  EXPECT_EQ(farm::utf8Text("\xF0\x9F\x8E\xA5 cut \xE2\x82"), "\xF0\x9F\x8E\xA5 cut \\xE2\\x82");
+  v1::JobStatus status;
+  status.set_log(farm::utf8Text(std::string("line \0\xFE\xFF end", 12)));
+  v1::JobStatus back;
+  EXPECT_TRUE(back.ParseFromString(status.SerializeAsString()));
+  EXPECT_EQ(back.log(), std::string("line \0\\xFE\\xFF end", 18));
+}
