@@ -21,6 +21,8 @@ packages=(
   fonts-dejavu-core
   # fault and multi-host tests
   iproute2 iptables
+  # deploy/validate.sh: systemd units and the Kubernetes and compose YAML
+  systemd python3-yaml
 )
 
 SUDO=""

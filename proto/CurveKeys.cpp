@@ -78,8 +78,9 @@ std::optional<std::string> readPublicKeyFile(const std::string& path, std::strin
 
 std::optional<CurveKeyPair> readSecretKeyFile(const std::string& path, std::string& error) {
   struct stat st {};
-  if (stat(path.c_str(), &st) == 0 && (st.st_mode & 077)) {
-    error = path + ": a secret key file must not be readable by group or others (chmod 600)";
+  // Group-readable is allowed: Kubernetes hands Secrets to a pod's fsGroup that way.
+  if (stat(path.c_str(), &st) == 0 && (st.st_mode & 007)) {
+    error = path + ": a secret key file must not be readable by others (chmod 600)";
     return std::nullopt;
   }
   auto keys = keyLines(path, error);

@@ -2,7 +2,7 @@
 // CURVE keys for the farm's ZeroMQ sockets (libzmq's CurveZMQ, through libsodium): key
 // pairs in Z85 text, the key files `ribfarm keygen` writes, and the socket options of each
 // side. A secret key file holds the secret key alone (its public key is derived from it)
-// and must not be readable by group or others; a public key file holds the public key.
+// and must not be accessible to others; a public key file holds the public key.
 // Both take one key a line; blank lines and lines starting with '#' are ignored.
 #include <optional>
 #include <string>
@@ -27,7 +27,7 @@ std::string writeCurveKeyPair(const std::string& name, const CurveKeyPair& pair)
 // The key a public key file holds; nullopt with `error` ("FILE: ...") when it does not.
 std::optional<std::string> readPublicKeyFile(const std::string& path, std::string& error);
 // The pair a secret key file gives; nullopt with `error` when the file is unreadable,
-// malformed, or readable by group or others.
+// malformed, or accessible to others (not owner or group).
 std::optional<CurveKeyPair> readSecretKeyFile(const std::string& path, std::string& error);
 // Every public key file (*.pub) in a directory, or the keys of one file: (key, file) pairs.
 std::vector<std::pair<std::string, std::string>> readAuthorizedKeys(const std::string& path, std::string& error);

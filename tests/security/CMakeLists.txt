@@ -11,3 +11,7 @@ target_compile_definitions(abuse_tests PRIVATE
   RIBFARM_WORKER_BIN="$<TARGET_FILE:ribfarm-worker>"
   RIBFARM_BIN="$<TARGET_FILE:ribfarm>"
   RIBRENDER_BIN="$<TARGET_FILE:ribrender>")
+
+# The deployment files: systemd units verified, manifests and compose file checked.
+add_test(NAME deploy_files_valid COMMAND bash ${PROJECT_SOURCE_DIR}/deploy/validate.sh ${PROJECT_BINARY_DIR})
+set_tests_properties(deploy_files_valid PROPERTIES LABELS unit)

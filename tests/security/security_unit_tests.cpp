@@ -63,9 +63,11 @@ TEST(CurveKeys, RefusesSecretsOthersCanReadAndMalformedKeysByLine) {
   ScratchDir dir;
   const farm::CurveKeyPair pair = farm::generateCurveKeyPair();
   std::string error;
-  const std::string open = dir.write("open.key", pair.secretKey + "\n", 0640);
+  const std::string open = dir.write("open.key", pair.secretKey + "\n", 0644);
   EXPECT_FALSE(farm::readSecretKeyFile(open, error));
-  EXPECT_EQ(error, open + ": a secret key file must not be readable by group or others (chmod 600)");
+  EXPECT_EQ(error, open + ": a secret key file must not be readable by others (chmod 600)");
+  // Group-readable, as a Kubernetes Secret mounted for the pod's fsGroup is: accepted.
+  EXPECT_TRUE(farm::readSecretKeyFile(dir.write("group.key", pair.secretKey + "\n", 0440), error)) << error;
   const std::string bad = dir.write("bad.pub", "# a comment\n\nnot-a-key\n");
   EXPECT_FALSE(farm::readPublicKeyFile(bad, error));
   EXPECT_EQ(error, bad + ":3: not a CURVE key (40 Z85 characters)");
