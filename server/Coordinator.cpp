@@ -73,9 +73,9 @@ Coordinator::Coordinator(CoordinatorSettings settings)
   router_.set(zmq::sockopt::linger, 0);
   router_.set(zmq::sockopt::sndhwm, 0);
   router_.set(zmq::sockopt::rcvhwm, 0);
-  // A message over the job byte limit (with room for the envelope) drops its connection
-  // before it is read into memory; one within it gets the limit's error at intake.
-  router_.set(zmq::sockopt::maxmsgsize, int64_t(settings_.limits.ribBytes + (uint64_t(1) << 20)));
+  // A message larger than any submission or result within the limits drops its connection
+  // before it is read into memory; a submission within it gets the limit's error at intake.
+  router_.set(zmq::sockopt::maxmsgsize, int64_t(largestMessage(settings_.limits)));
   auth_ = secureRouter(context_, router_, settings_.endpoint, settings_.curve, [this](const std::string& l) { log(l); });
   router_.bind(settings_.endpoint);
   if (settings_.ribPort >= 0)

@@ -1,8 +1,14 @@
 #include "JobLimits.h"
 
+#include <algorithm>
 #include <cstdio>
 
 namespace ribfarm::server {
+
+uint64_t largestMessage(const JobLimits& limits) {
+  const uint64_t side = uint64_t(limits.resolution);
+  return std::max(limits.ribBytes, side * side * 5 * sizeof(float)) + (uint64_t(1) << 20);
+}
 
 std::string checkJobBytes(const JobLimits& limits, uint64_t bytes) {
   if (bytes <= limits.ribBytes) return {};

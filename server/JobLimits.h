@@ -17,6 +17,11 @@ struct JobLimits {
   double taskSeconds = 24 * 3600;         // --max-task-seconds: one attempt's wall time on a worker
 };
 
+// The largest message the coordinator's socket reads: a submission within --max-rib-bytes
+// or a worker's result for a whole frame within --max-resolution (RGBA and depth floats,
+// before compression), with room for the envelope.
+uint64_t largestMessage(const JobLimits& limits);
+
 std::string checkJobBytes(const JobLimits& limits, uint64_t bytes);
 std::string checkResolution(const JobLimits& limits, int frame, int width, int height);
 std::string checkFrameCount(const JobLimits& limits, size_t frames);

@@ -120,7 +120,6 @@ void RawRibListener::readLoop(int fd, std::string peer, bool needsToken, std::at
       if (end == std::string::npos || !access_.tokenMatches(line)) {
         stream.rib.clear();
         stream.error = "refused: the stream does not start with a valid ##ribfarm-token line";
-        if (log_) log_("RIB port: refused " + stream.peer + ": no valid ##ribfarm-token line");
         break;
       }
       stream.rib.erase(0, end + 1);

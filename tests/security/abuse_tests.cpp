@@ -278,7 +278,8 @@ TEST(Abuse, RibPortAdmitsOnlyItsNetworksOrTheToken) {
   EXPECT_EQ(streamTo(port, rib), "error: refused: the stream does not start with a valid ##ribfarm-token line\n");
   EXPECT_EQ(streamTo(port, "##ribfarm-token wrong-token-0123456789\n" + rib),
             "error: refused: the stream does not start with a valid ##ribfarm-token line\n");
-  EXPECT_TRUE(logged(farm, "RIB port: refused 127.0.0.1:")) << farm.coordinatorLog();
+  EXPECT_TRUE(logged(farm, "refused: the stream does not start with a valid ##ribfarm-token line")) << farm.coordinatorLog();
+  EXPECT_NE(farm.coordinatorLog().find("RIB stream from 127.0.0.1:"), std::string::npos) << farm.coordinatorLog();
   EXPECT_EQ(streamTo(port, "##ribfarm-token s3cret-token-0123456789\n" + rib), "job 1 submitted\n");
   auto done = farm.waitJob(1, 60s);
   ASSERT_TRUE(done);
@@ -297,6 +298,7 @@ TEST(Abuse, RibPortAdmitsOnlyItsNetworksOrTheToken) {
   ASSERT_GT(closedPort, 0);
   EXPECT_EQ(streamTo(closedPort, rib),
             "error: refused: 127.0.0.1 is not in a network allowed to send RIB (--rib-allow)\n");
+  EXPECT_TRUE(logged(closed, "RIB port: refused 127.0.0.1:")) << closed.coordinatorLog();
 }
 
 TEST(Abuse, EndlessStreamsAndManyConnectionsHitLimitsWhileOthersAreServed) {
@@ -320,6 +322,7 @@ TEST(Abuse, EndlessStreamsAndManyConnectionsHitLimitsWhileOthersAreServed) {
   });
   writer.join();
   EXPECT_EQ(endless, "error: limit --max-rib-bytes: the stream is over the limit of 1000000 bytes\n");
+  EXPECT_TRUE(logged(farm, ": limit --max-rib-bytes: the stream is over the limit of 1000000 bytes")) << farm.coordinatorLog();
 
   // Connections held open and silent: the ones past the limit are refused at once, the rest
   // cut off when idle. Meanwhile 200 ZeroMQ clients connect and ask without reading.
@@ -328,6 +331,7 @@ TEST(Abuse, EndlessStreamsAndManyConnectionsHitLimitsWhileOthersAreServed) {
   std::this_thread::sleep_for(300ms);
   const int extra = connectTo(port);
   EXPECT_EQ(answerOf(extra, 10s), "error: refused: too many RIB streams at once (limit 3)\n");
+  EXPECT_TRUE(logged(farm, ": too many RIB streams at once (limit 3)")) << farm.coordinatorLog();
   close(extra);
   zmq::context_t context;
   std::vector<zmq::socket_t> flood;
