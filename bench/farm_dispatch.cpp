@@ -2,7 +2,8 @@
 // written) through a real coordinator and workers on ipc, each task leased, recorded in
 // SQLite, returned and accepted. Prints tasks per second; the goal is 10,000/s (Pixar's
 // Tractor advertises 500/s).
-//   bench_farm_dispatch [--tasks N] [--workers N] [--slots N]
+// With --curve every connection is CURVE-encrypted and authenticated, as across hosts.
+//   bench_farm_dispatch [--tasks N] [--workers N] [--slots N] [--curve]
 #include <CLI/CLI.hpp>
 #include <unistd.h>
 
@@ -26,6 +27,8 @@ int main(int argc, char** argv) {
   app.add_option("--tasks", tasks, "tasks (rounded to whole frames of 100 tiles)")->check(CLI::PositiveNumber);
   app.add_option("--workers", workers, "workers (threads of this process)")->check(CLI::PositiveNumber);
   app.add_option("--slots", slots, "tasks each worker takes at once")->check(CLI::PositiveNumber);
+  bool curve = false;
+  app.add_flag("--curve", curve, "CURVE on every connection (keys made for the run)");
   CLI11_PARSE(app, argc, argv);
 
   const std::string dir = "/tmp/ribfarm-bench-dispatch-" + std::to_string(getpid());
@@ -38,6 +41,20 @@ int main(int argc, char** argv) {
   cs.endpoint = endpoint;
   cs.stateDir = dir + "/state";
   cs.verbose = false;
+  std::optional<ribfarm::farm::CurveClientKeys> keys;
+  if (curve) {
+    // One pair for the coordinator, one shared by the workers and the client.
+    fs::create_directories(dir + "/authorized");
+    std::string error = ribfarm::farm::writeCurveKeyPair(dir + "/coordinator", ribfarm::farm::generateCurveKeyPair());
+    if (error.empty()) error = ribfarm::farm::writeCurveKeyPair(dir + "/authorized/peer", ribfarm::farm::generateCurveKeyPair());
+    if (error.empty()) keys = ribfarm::farm::loadCurveClientKeys(dir + "/coordinator.pub", dir + "/authorized/peer.key", error);
+    if (!keys) {
+      std::fprintf(stderr, "bench_farm_dispatch: %s\n", error.c_str());
+      return 1;
+    }
+    cs.curve.secretKeyFile = dir + "/coordinator.key";
+    cs.curve.authorizedKeys = {dir + "/authorized"};
+  }
   std::thread coordinator([&] { ribfarm::server::Coordinator(cs).run(stop); });
   std::vector<std::thread> workerThreads;
   for (int i = 0; i < workers; ++i)
@@ -47,10 +64,12 @@ int main(int argc, char** argv) {
       ws.cacheDir = dir + "/worker-" + std::to_string(i);
       ws.slots = slots;
       ws.verbose = false;
+      ws.curve = keys;
       ribfarm::worker::Worker(ws).run(stop);
     });
 
   ribfarm::client::FarmClient client(endpoint, std::chrono::seconds(60));
+  if (keys) client.useCurve(*keys);
   // Wait for every worker to say hello.
   while (true) {
     auto list = client.workers();
@@ -93,7 +112,8 @@ int main(int argc, char** argv) {
 
   const double intake = std::chrono::duration<double>(accepted - submitted).count();
   const double seconds = std::chrono::duration<double>(finished - accepted).count();
-  std::printf("dispatch: %d no-op tasks (%d frames) through %d workers x %d slots\n", total, frames, workers, slots);
+  std::printf("dispatch: %d no-op tasks (%d frames) through %d workers x %d slots%s\n", total, frames, workers, slots,
+              curve ? ", CURVE" : "");
   std::printf("  intake (split, store): %.3f s\n", intake);
   std::printf("  dispatched, returned, accepted: %.3f s = %.0f tasks/s (goal >= 10000; Tractor advertises 500)\n",
               seconds, double(total) / seconds);
