@@ -41,13 +41,15 @@ CurveAuth::~CurveAuth() {
 }
 
 bool CurveAuth::reload(std::string& error) {
+  const auto now = std::chrono::steady_clock::now();
+  if (!stamps_.empty() && now - checked_ < std::chrono::seconds(1)) return true;
+  checked_ = now;
   std::map<std::string, long long> stamps;
   for (const std::string& p : paths_) {
     stamps[p] = modified(p);
     if (fs::is_directory(p))
       for (const auto& entry : fs::directory_iterator(p)) stamps[entry.path().string()] = modified(entry.path().string());
   }
-  std::lock_guard lock(mutex_);
   if (stamps == stamps_) return true;
   std::set<std::string> keys;
   for (const std::string& p : paths_) {
@@ -64,7 +66,6 @@ bool CurveAuth::authorized(const std::string& z85Key) {
   std::string error;
   // A key file broken while the coordinator runs leaves the keys read before in force.
   if (!reload(error)) log_("authorised keys not reloaded: " + error);
-  std::lock_guard lock(mutex_);
   return keys_.count(z85Key) != 0;
 }
 
@@ -98,6 +99,9 @@ void CurveAuth::refusal(const std::string& what) {
     return;
   }
   const uint64_t repeats = it == refusals_.end() ? 0 : it->second.since;
+  if (refusals_.size() > 1000)
+    for (auto old = refusals_.begin(); old != refusals_.end();)
+      old = now - old->second.at >= std::chrono::seconds(10) ? refusals_.erase(old) : std::next(old);
   log_("refused " + what + (repeats ? " (" + std::to_string(repeats) + " more times before)" : std::string()));
   refusals_[what] = {now, 0};
 }

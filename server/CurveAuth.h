@@ -12,7 +12,6 @@
 #include <functional>
 #include <map>
 #include <memory>
-#include <mutex>
 #include <set>
 #include <string>
 #include <thread>
@@ -36,23 +35,26 @@ class CurveAuth {
   uint64_t refused() const { return refused_; }
 
  private:
+  // The handler's thread, the only one touching what follows after construction.
   void serve();
   void answerZap();
   void readMonitor();
   bool authorized(const std::string& z85Key);
-  // Reads the keys again when a path's modification time changed; false with `error`.
+  // Reads the keys again when a path's modification time changed (looked at once a second
+  // at most, so a thousand workers connecting at once cost a few directory scans); false
+  // with `error`.
   bool reload(std::string& error);
   // Logs a refusal; the same one again within 10 s is only counted, so a peer retrying in a
-  // loop cannot flood the log.
+  // loop cannot flood the log (nor, with ever new keys, the memory that remembers them).
   void refusal(const std::string& what);
 
   zmq::socket_t socket_;
   zmq::socket_t monitor_;
   std::vector<std::string> paths_;
   Log log_;
-  std::mutex mutex_;
   std::set<std::string> keys_;
   std::map<std::string, long long> stamps_;  // path -> modification time seen
+  std::chrono::steady_clock::time_point checked_{};  // when stamps_ were last compared
   struct Logged {
     std::chrono::steady_clock::time_point at;
     uint64_t since = 0;  // repeats not logged

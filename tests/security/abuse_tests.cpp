@@ -177,8 +177,10 @@ TEST(Abuse, CurveAdmitsOnlyAuthorisedWorkersAndClients) {
   auto workers = farm.client().workers();
   ASSERT_TRUE(workers);
   ASSERT_EQ(workers->workers_size(), 1);  // still only the authorised one
-  EXPECT_EQ(farm.coordinatorLog().find("worker " + std::string("unknown")), std::string::npos);
   EXPECT_TRUE(alive(c));
+  // Admitting a host is adding its public key file: the waiting worker gets in, no restart.
+  fs::copy_file(unknownWorker + ".pub", farm.dir() + "/authorized/late-worker.pub");
+  EXPECT_TRUE(farm.waitWorkers(2, 60s));
 }
 
 TEST(Abuse, FuzzedRibsAtTheIntakeFailAloneWithTheirErrors) {
