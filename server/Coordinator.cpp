@@ -285,14 +285,13 @@ void Coordinator::enforceTaskSeconds() {
     for (const Lease& lease : scheduler_.leasesOf(entry.first)) {
       auto t = tasks_.find(lease.task);
       if (t == tasks_.end()) continue;
-      const std::string error = checkTaskSeconds(settings_.limits, t->second.record.frame, lease.task,
-                                                 now - lease.started, workerName(entry.first));
+      const std::string error = checkTaskSeconds(settings_.limits, lease.task, now - lease.started, workerName(entry.first));
       if (error.empty()) continue;
       const Verdict v = scheduler_.complete(lease, false, now);
       ++counters_.tasksFailed;
       store_->finishAttempt(lease.leaseId, "failed", error);
       t->second.errors.push_back(error);
-      log("job " + std::to_string(lease.job) + " " + error);
+      log("job " + std::to_string(lease.job) + " frame " + std::to_string(t->second.record.frame) + " " + error);
       if (v.kind == Verdict::Failed) taskFailed(t->second, error);
     }
 }

@@ -34,11 +34,11 @@ std::string checkTaskCount(const JobLimits& limits, size_t tasks) {
          std::to_string(limits.tasks);
 }
 
-std::string checkTaskSeconds(const JobLimits& limits, int frame, uint64_t task, double seconds, const std::string& worker) {
+std::string checkTaskSeconds(const JobLimits& limits, uint64_t task, double seconds, const std::string& worker) {
   if (seconds <= limits.taskSeconds) return {};
   char text[64];
   std::snprintf(text, sizeof text, "%.1f s, over the limit of %g s", seconds, limits.taskSeconds);
-  return "frame " + std::to_string(frame) + " task " + std::to_string(task) + ": limit --max-task-seconds: ran " + text +
+  return "task " + std::to_string(task) + ": limit --max-task-seconds: ran " + text +
          " on " + worker;
 }
 

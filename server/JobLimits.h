@@ -26,6 +26,7 @@ std::string checkJobBytes(const JobLimits& limits, uint64_t bytes);
 std::string checkResolution(const JobLimits& limits, int frame, int width, int height);
 std::string checkFrameCount(const JobLimits& limits, size_t frames);
 std::string checkTaskCount(const JobLimits& limits, size_t tasks);
-std::string checkTaskSeconds(const JobLimits& limits, int frame, uint64_t task, double seconds, const std::string& worker);
+// The task's error; the job's error adds the frame ("frame F: task T: ...").
+std::string checkTaskSeconds(const JobLimits& limits, uint64_t task, double seconds, const std::string& worker);
 
 }  // namespace ribfarm::server

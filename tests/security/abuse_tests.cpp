@@ -262,7 +262,7 @@ TEST(Abuse, EachJobLimitFailsItsJobNamingTheLimit) {
   // One task rendering far past a second: its attempt fails naming the limit; no retries.
   ribfarm::v1::JobStatus slow = submitAndWait(farm, animationRib(1, 64, 64, 64));
   EXPECT_EQ(slow.state(), "failed");
-  EXPECT_NE(slow.error().find("frame 1: frame 1 task "), std::string::npos) << slow.error();
+  EXPECT_EQ(slow.error().rfind("frame 1: task ", 0), 0u) << slow.error();
   EXPECT_NE(slow.error().find(": limit --max-task-seconds: ran "), std::string::npos) << slow.error();
   EXPECT_NE(slow.error().find(" s, over the limit of 1 s on worker "), std::string::npos) << slow.error();
   EXPECT_TRUE(alive(c));

@@ -150,9 +150,9 @@ TEST(JobLimits, EachErrorNamesItsLimitTheValueAndTheFrame) {
   EXPECT_EQ(server::checkResolution(limits, 7, 65, 10), "frame 7: limit --max-resolution: 65x10 pixels, over the limit of 64 on a side");
   EXPECT_EQ(server::checkFrameCount(limits, 4), "limit --max-frames: the job has 4 frames, over the limit of 3");
   EXPECT_EQ(server::checkTaskCount(limits, 9), "limit --max-tasks: the job has 9 tasks, over the limit of 8");
-  EXPECT_EQ(server::checkTaskSeconds(limits, 2, 11, 1.5, "worker w1"), "");
-  EXPECT_EQ(server::checkTaskSeconds(limits, 2, 11, 3.25, "worker w1"),
-            "frame 2 task 11: limit --max-task-seconds: ran 3.2 s, over the limit of 2 s on worker w1");
+  EXPECT_EQ(server::checkTaskSeconds(limits, 11, 1.5, "worker w1"), "");
+  EXPECT_EQ(server::checkTaskSeconds(limits, 11, 3.25, "worker w1"),
+            "task 11: limit --max-task-seconds: ran 3.2 s, over the limit of 2 s on worker w1");
 }
 
 namespace {
