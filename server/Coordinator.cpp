@@ -358,6 +358,11 @@ void Coordinator::result(const std::string& peer, const v1::TaskResult& r) {
     tile = farm::decodeTile(r.tile(), error);
     ok = tile.has_value();
   }
+  // Measured after the render (it cannot be stopped midway): the attempt fails like any other.
+  if (ok) {
+    error = checkTaskMemory(settings_.limits, r.task_id(), r.peak_memory_bytes(), workerName(peer));
+    ok = error.empty();
+  }
   Lease presented{r.lease_id(), r.fencing_token(), r.task_id(), 0, peer};
   Verdict v = scheduler_.complete(presented, ok, clockSeconds());
   verdict->set_accepted(v.kind == Verdict::Accepted);

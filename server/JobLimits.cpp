@@ -42,4 +42,10 @@ std::string checkTaskSeconds(const JobLimits& limits, uint64_t task, double seco
          " on " + worker;
 }
 
+std::string checkTaskMemory(const JobLimits& limits, uint64_t task, uint64_t bytes, const std::string& worker) {
+  if (bytes <= limits.taskMemoryBytes) return {};
+  return "task " + std::to_string(task) + ": limit --max-task-memory: the render took " + std::to_string(bytes) +
+         " bytes, over the limit of " + std::to_string(limits.taskMemoryBytes) + " on " + worker;
+}
+
 }  // namespace ribfarm::server

@@ -1,7 +1,7 @@
 #pragma once
 // Per-job limits the coordinator enforces, so one job cannot take the farm: the bytes of a
 // job's RIB and attached files, the pixels of a frame on each side, the frames and tasks of
-// a job, and the wall time of one task attempt on a worker. Each check gives the error that
+// a job, the wall time of one task attempt on a worker and the memory it took there. Each check gives the error that
 // fails the job (or the task), naming the limit by its flag, the value and the limit; empty
 // when within.
 #include <cstdint>
@@ -15,6 +15,7 @@ struct JobLimits {
   int frames = 100000;                    // --max-frames
   int tasks = 200000;                     // --max-tasks: buckets of every frame together
   double taskSeconds = 24 * 3600;         // --max-task-seconds: one attempt's wall time on a worker
+  uint64_t taskMemoryBytes = uint64_t(64) << 30;  // --max-task-memory: a worker's memory growth for one task
 };
 
 // The largest message the coordinator's socket reads: a submission within --max-rib-bytes
@@ -28,5 +29,6 @@ std::string checkFrameCount(const JobLimits& limits, size_t frames);
 std::string checkTaskCount(const JobLimits& limits, size_t tasks);
 // The task's error; the job's error adds the frame ("frame F: task T: ...").
 std::string checkTaskSeconds(const JobLimits& limits, uint64_t task, double seconds, const std::string& worker);
+std::string checkTaskMemory(const JobLimits& limits, uint64_t task, uint64_t bytes, const std::string& worker);
 
 }  // namespace ribfarm::server

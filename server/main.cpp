@@ -47,6 +47,7 @@ int main(int argc, char** argv) {
   app.add_option("--max-frames", limits.frames, "frames of a job")->check(CLI::PositiveNumber)->capture_default_str();
   app.add_option("--max-tasks", limits.tasks, "tasks (buckets of every frame) of a job")->check(CLI::PositiveNumber)->capture_default_str();
   app.add_option("--max-task-seconds", limits.taskSeconds, "wall time of one task attempt")->check(CLI::PositiveNumber)->capture_default_str();
+  app.add_option("--max-task-memory", limits.taskMemoryBytes, "bytes a worker's memory may grow by for one task")->check(CLI::PositiveNumber)->capture_default_str();
   app.set_config("--config", "", "a file of these options, one \"name = value\" a line (TOML or INI)");
   CLI11_PARSE(app, argc, argv);
   std::string accessError;

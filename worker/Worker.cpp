@@ -8,6 +8,7 @@
 
 #include "BlobHash.h"
 #include "JobPaths.h"
+#include "TaskMemory.h"
 #include "TaskRenderer.h"
 #include "Wire.h"
 
@@ -262,7 +263,9 @@ void Worker::renderLoop() {
       task = std::move(queue_.front());
       queue_.pop_front();
     }
+    TaskMemory memory;
     v1::TaskResult r = renderTask(task.first, task.second, settings_.threads);
+    r.set_peak_memory_bytes(memory.peakGrowth());
     std::error_code ec;
     fs::remove_all(task.second, ec);
     {

@@ -268,6 +268,19 @@ TEST(Abuse, EachJobLimitFailsItsJobNamingTheLimit) {
   EXPECT_TRUE(alive(c));
 }
 
+TEST(Abuse, TaskMemoryLimitFailsTheTaskNamingIt) {
+  FarmHarness farm;
+  const pid_t c = farm.startCoordinator({"--max-task-memory", "4096", "--retries", "0"});
+  farm.startWorker();
+  ASSERT_TRUE(farm.waitWorkers(1, 30s));
+  ribfarm::v1::JobStatus hungry = submitAndWait(farm, animationRib(1, 64, 48, 2));
+  EXPECT_EQ(hungry.state(), "failed");
+  EXPECT_TRUE(std::regex_search(hungry.error(), std::regex("^frame 1: task [0-9]+: limit --max-task-memory: the render took "
+                                                           "[0-9]+ bytes, over the limit of 4096 on worker ")))
+      << hungry.error();
+  EXPECT_TRUE(alive(c));
+}
+
 TEST(Abuse, RibPortAdmitsOnlyItsNetworksOrTheToken) {
   FarmHarness farm;
   const std::string token = farm.writeFile("rib.token", "s3cret-token-0123456789\n");

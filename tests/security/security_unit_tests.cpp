@@ -9,6 +9,7 @@
 #include "CurveKeys.h"
 #include "JobLimits.h"
 #include "RibPortAccess.h"
+#include "TaskMemory.h"
 #include "TaskRenderer.h"
 #include "Wire.h"
 
@@ -150,6 +151,10 @@ TEST(JobLimits, EachErrorNamesItsLimitTheValueAndTheFrame) {
   EXPECT_EQ(server::checkResolution(limits, 7, 65, 10), "frame 7: limit --max-resolution: 65x10 pixels, over the limit of 64 on a side");
   EXPECT_EQ(server::checkFrameCount(limits, 4), "limit --max-frames: the job has 4 frames, over the limit of 3");
   EXPECT_EQ(server::checkTaskCount(limits, 9), "limit --max-tasks: the job has 9 tasks, over the limit of 8");
+  limits.taskMemoryBytes = 1000;
+  EXPECT_EQ(server::checkTaskMemory(limits, 11, 1000, "worker w1"), "");
+  EXPECT_EQ(server::checkTaskMemory(limits, 11, 4096, "worker w1"),
+            "task 11: limit --max-task-memory: the render took 4096 bytes, over the limit of 1000 on worker w1");
   EXPECT_EQ(server::checkTaskSeconds(limits, 11, 1.5, "worker w1"), "");
   EXPECT_EQ(server::checkTaskSeconds(limits, 11, 3.25, "worker w1"),
             "task 11: limit --max-task-seconds: ran 3.2 s, over the limit of 2 s on worker w1");
@@ -211,4 +216,18 @@ TEST(WireText, InvalidUtf8IsEscapedSoMessagesStillParse) {
   v1::JobStatus back;
   EXPECT_TRUE(back.ParseFromString(status.SerializeAsString()));
   EXPECT_EQ(back.log(), std::string("line \0\\xFE\\xFF end", 18));
+}
+
+TEST(TaskMemory, MeasuresThePeakGrowthEvenWhenTheMemoryIsGivenBack) {
+  worker::TaskMemory memory;
+  {
+    std::vector<char> block(size_t(64) << 20);
+    for (size_t i = 0; i < block.size(); i += 4096) block[i] = char(i);  // resident, not just reserved
+    EXPECT_EQ(block[4096], char(4096));
+  }
+  const uint64_t growth = memory.peakGrowth();
+  EXPECT_GE(growth, uint64_t(60) << 20);
+  EXPECT_LT(growth, uint64_t(1) << 30);
+  worker::TaskMemory idle;
+  EXPECT_LT(idle.peakGrowth(), uint64_t(8) << 20);
 }
