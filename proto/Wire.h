@@ -5,8 +5,10 @@
 #include <chrono>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <zmq.hpp>
 
+#include "CurveKeys.h"
 #include "ribfarm.pb.h"
 
 namespace ribfarm::farm {
@@ -27,14 +29,20 @@ bool sendEnvelope(zmq::socket_t& socket, ribfarm::v1::Envelope e, const std::str
 // (`dropped` then says why, when set).
 std::optional<Incoming> receiveEnvelope(zmq::socket_t& socket, bool router, std::string* dropped = nullptr);
 
+// `text` with every byte that is not part of valid UTF-8 written as "\xNN". Protobuf string
+// fields must hold UTF-8, or the receiving side drops the whole message; diagnostics quote
+// the RIB they complain about, which may be any bytes.
+std::string utf8Text(std::string_view text);
+
 // zmq::poll that returns false, instead of throwing, when a signal interrupts it (the
 // daemons stop on SIGTERM between polls).
 bool pollFor(zmq::pollitem_t* items, size_t count, std::chrono::milliseconds timeout);
 
-// A request from a client: sends `request` on a fresh DEALER connected to `endpoint` and
-// waits up to `timeout` for the reply.
+// A request from a client: sends `request` on a fresh DEALER connected to `endpoint` (with
+// CURVE when `curve` is given) and waits up to `timeout` for the reply.
 std::optional<ribfarm::v1::Envelope> callCoordinator(zmq::context_t& context, const std::string& endpoint,
                                                      ribfarm::v1::Envelope request,
-                                                     std::chrono::milliseconds timeout);
+                                                     std::chrono::milliseconds timeout,
+                                                     const CurveClientKeys* curve = nullptr);
 
 }  // namespace ribfarm::farm

@@ -4,11 +4,14 @@ add_library(ribfarm_server STATIC
   Coordinator.cpp
   CoordinatorFetch.cpp
   CoordinatorStorage.cpp
+  CurveAuth.cpp
   FrameAssembler.cpp
   FrameOutputs.cpp
   JobIntake.cpp
+  JobLimits.cpp
   Metrics.cpp
   RawRibListener.cpp
+  RibPortAccess.cpp
   Scheduler.cpp
   StateStore.cpp
 )

@@ -74,9 +74,14 @@ Coordinator::Coordinator(CoordinatorSettings settings)
   router_.set(zmq::sockopt::linger, 0);
   router_.set(zmq::sockopt::sndhwm, 0);
   router_.set(zmq::sockopt::rcvhwm, 0);
+  // A message larger than any submission or result within the limits drops its connection
+  // before it is read into memory; a submission within it gets the limit's error at intake.
+  router_.set(zmq::sockopt::maxmsgsize, int64_t(largestMessage(settings_.limits)));
+  auth_ = secureRouter(context_, router_, settings_.endpoint, settings_.curve, [this](const std::string& l) { log(l); });
   router_.bind(settings_.endpoint);
   if (settings_.ribPort >= 0)
-    ribPort_ = std::make_unique<RawRibListener>(settings_.ribHost, settings_.ribPort, settings_.maxStreamBytes);
+    ribPort_ = std::make_unique<RawRibListener>(settings_.ribHost, settings_.ribPort, settings_.limits.ribBytes,
+                                                settings_.ribAccess, [this](const std::string& l) { log(l); });
   if (settings_.metricsPort >= 0)
     metrics_ = std::make_unique<MetricsServer>(settings_.metricsHost, settings_.metricsPort, counters_);
   restore();
@@ -294,6 +299,26 @@ void Coordinator::heartbeat() {
     log(workerName(peer) + " lost: no heartbeat for " + std::to_string(farm::kHeartbeatLiveness) + " s");
     loseWorker(peer, "stopped answering (no heartbeat for " + std::to_string(farm::kHeartbeatLiveness) + " s)");
   }
+  enforceTaskSeconds();
+}
+
+// An attempt past --max-task-seconds fails like any failed attempt (retried while retries
+// last, since a slower host may be the cause); the worker's late result is then rejected.
+void Coordinator::enforceTaskSeconds() {
+  const double now = clockSeconds();
+  for (const auto& entry : workers_)
+    for (const Lease& lease : scheduler_.leasesOf(entry.first)) {
+      auto t = tasks_.find(lease.task);
+      if (t == tasks_.end()) continue;
+      const std::string error = checkTaskSeconds(settings_.limits, lease.task, now - lease.started, workerName(entry.first));
+      if (error.empty()) continue;
+      const Verdict v = scheduler_.complete(lease, false, now);
+      ++counters_.tasksFailed;
+      store_->finishAttempt(lease.leaseId, "failed", error);
+      t->second.errors.push_back(error);
+      log("job " + std::to_string(lease.job) + " frame " + std::to_string(t->second.record.frame) + " " + error);
+      if (v.kind == Verdict::Failed) taskFailed(t->second, error);
+    }
 }
 
 void Coordinator::dispatch() {
@@ -357,6 +382,11 @@ void Coordinator::result(const std::string& peer, const v1::TaskResult& r) {
   if (ok && !r.tile().rgba_zstd().empty() && t != tasks_.end()) {
     tile = farm::decodeTile(r.tile(), error);
     ok = tile.has_value();
+  }
+  // Measured after the render (it cannot be stopped midway): the attempt fails like any other.
+  if (ok) {
+    error = checkTaskMemory(settings_.limits, r.task_id(), r.peak_memory_bytes(), workerName(peer));
+    ok = error.empty();
   }
   Lease presented{r.lease_id(), r.fencing_token(), r.task_id(), 0, peer};
   Verdict v = scheduler_.complete(presented, ok, clockSeconds());
@@ -557,8 +587,11 @@ v1::Reply Coordinator::acceptJob(const v1::JobSubmit& submitted) {
   v1::Reply answer;
   // The attached files are the job's tree; each is a blob from now on.
   std::map<std::string, std::string> tree;  // path -> hash
-  std::string error;
+  uint64_t jobBytes = submitted.rib().size();
+  for (const v1::AttachedFile& f : submitted.files()) jobBytes += f.data().size();
+  std::string error = checkJobBytes(settings_.limits, jobBytes);
   for (const v1::AttachedFile& f : submitted.files()) {
+    if (!error.empty()) break;
     if (!farm::isSafeRelativePath(f.path())) {
       error = "attached file \"" + f.path() + "\" is outside the job (absolute or with \"..\")";
       break;
@@ -578,8 +611,12 @@ v1::Reply Coordinator::acceptJob(const v1::JobSubmit& submitted) {
     intake.error = error;
   JobState& job = createJob(submitted, intake.settings, intake.log, intake.error);
   answer.set_job_id(job.record.id);
+  if (job.record.state != "failed") {
+    std::string limit = limitsError(job, intake.frames, intake.frames.size());
+    if (!limit.empty()) failJob(job, limit);
+  }
   if (job.record.state == "failed") {
-    answer.set_error(job.record.error);
+    answer.set_error(farm::utf8Text(job.record.error));
     return answer;
   }
   addFrames(job, intake.frames, tree, intake.frames.size());
@@ -634,6 +671,30 @@ Coordinator::JobState& Coordinator::createJob(const v1::JobSubmit& submitted, co
   return job;
 }
 
+std::string Coordinator::limitsError(const JobState& job, const std::vector<IntakeFrame>& frames, size_t jobFrames) const {
+  std::string error = checkFrameCount(settings_.limits, job.frames.size() + frames.size());
+  size_t tasks = 0;
+  for (const auto& [number, frame] : job.frames) tasks += frame.tasks.size();
+  for (const IntakeFrame& f : frames) {
+    if (!error.empty()) return error;
+    const state::Options& o = f.outputs->options;
+    error = checkResolution(settings_.limits, f.number, o.xResolution, o.yResolution);
+    const std::array<int, 2> g = job.grid ? *job.grid : autoGrid(jobFrames, workers_.size(), o.xResolution, o.yResolution);
+    tasks += size_t(g[0]) * size_t(g[1]);
+  }
+  return error.empty() ? checkTaskCount(settings_.limits, tasks) : error;
+}
+
+void Coordinator::failJob(JobState& job, const std::string& error) {
+  for (const Lease& l : scheduler_.setJobState(job.record.id, JobRunState::Cancelled))
+    store_->finishAttempt(l.leaseId, "cancelled", error);
+  scheduler_.removeJob(job.record.id);
+  job.record.state = "failed";
+  job.record.error = error;
+  store_->updateJob(job.record);
+  log("job " + std::to_string(job.record.id) + " (" + job.record.name + ") failed: " + error);
+}
+
 void Coordinator::addFrames(JobState& job, std::vector<IntakeFrame>& frames, const std::map<std::string, std::string>& tree,
                             size_t jobFrames) {
   size_t taskCount = 0;
@@ -683,6 +744,15 @@ void Coordinator::takeStreams() {
   for (RawRibStream& chunk : ribPort_->take()) {
     OpenStream& open = streams_[chunk.id];
     const std::string sourceName = "<stream " + chunk.peer + ">";
+    if (!chunk.error.empty()) {
+      // The listener cut the stream short (refused, over the limit, silent): frames that came
+      // already stay, its job fails, and the sender hears why.
+      log("RIB stream from " + chunk.peer + ": " + chunk.error);
+      if (JobState* job = jobOf(open.job); job && !finished(job->record.state)) failJob(*job, chunk.error);
+      RawRibListener::answer(chunk, "error: " + chunk.error);
+      streams_.erase(chunk.id);
+      continue;
+    }
     if (!open.intake)  // a raw stream brings no files: its archives are inline or absent
       open.intake = std::make_unique<IntakeStream>(sourceName, "", [](const std::string&) { return std::optional<std::string>(); });
     std::vector<IntakeFrame> frames = open.intake->feed(chunk.rib);
@@ -707,21 +777,15 @@ void Coordinator::takeStreams() {
       }
       continue;
     }
+    // Whole frames unless ##Frames says there are fewer frames than workers.
+    const size_t jobFrames = job->expectedFrames ? size_t(job->expectedFrames) : std::max(frames.size(), workers_.size());
+    if (error.empty() && !frames.empty()) error = limitsError(*job, frames, jobFrames);
     if (!error.empty() && !finished(job->record.state)) {
       // A stream that goes wrong fails its job; frames already written stay.
-      for (const Lease& l : scheduler_.setJobState(job->record.id, JobRunState::Cancelled))
-        store_->finishAttempt(l.leaseId, "cancelled", "the stream failed");
-      scheduler_.removeJob(job->record.id);
-      job->record.state = "failed";
-      job->record.error = error;
       job->record.log = open.intake->log();
-      store_->updateJob(job->record);
-      log("job " + std::to_string(job->record.id) + " failed: " + error);
+      failJob(*job, error);
     }
-    if (error.empty() && !frames.empty()) {
-      // Whole frames unless ##Frames says there are fewer frames than workers.
-      addFrames(*job, frames, {}, job->expectedFrames ? size_t(job->expectedFrames) : std::max(frames.size(), workers_.size()));
-    }
+    if (error.empty() && !frames.empty()) addFrames(*job, frames, {}, jobFrames);
     if (!chunk.ended) continue;
     job->receiving = false;
     job->record.log = open.intake->log();
@@ -772,13 +836,13 @@ void Coordinator::control(const std::string& peer, const v1::JobControl& c) {
 v1::JobStatus Coordinator::status(const JobState& job, bool withFrames) const {
   v1::JobStatus s;
   s.set_job_id(job.record.id);
-  s.set_name(job.record.name);
+  s.set_name(farm::utf8Text(job.record.name));
   s.set_state(job.record.state);
   s.set_priority(job.record.priority);
-  s.set_error(job.record.error);
+  s.set_error(farm::utf8Text(job.record.error));
   s.set_out_dir(job.record.outDir);
   s.set_video(job.record.video);
-  s.set_log(job.record.log);
+  s.set_log(farm::utf8Text(job.record.log));
   s.set_seconds(secondsSinceEpoch() - job.record.created);
   int framesDone = 0, framesFailed = 0, tasksTotal = 0, tasksDone = 0, tasksRunning = 0;
   for (const auto& [number, frame] : job.frames) {
@@ -808,7 +872,7 @@ v1::JobStatus Coordinator::status(const JobState& job, bool withFrames) const {
       start = end + 1;
     }
     for (TaskId id : frame.tasks)
-      for (const std::string& e : tasks_.at(id).errors) fs->add_errors("task " + std::to_string(id) + ": " + e);
+      for (const std::string& e : tasks_.at(id).errors) fs->add_errors(farm::utf8Text("task " + std::to_string(id) + ": " + e));
   }
   s.set_frames_total(int(job.frames.size()));
   s.set_frames_expected(job.expectedFrames);

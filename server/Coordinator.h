@@ -15,8 +15,10 @@
 #include <zmq.hpp>
 
 #include "BlobStore.h"
+#include "CurveAuth.h"
 #include "FrameScene.h"
 #include "JobIntake.h"
+#include "JobLimits.h"
 #include "OrderedFrameAppender.h"
 #include "Metrics.h"
 #include "RawRibListener.h"
@@ -35,7 +37,10 @@ struct CoordinatorSettings {
   int ribPort = -1;
   std::string ribHost = "127.0.0.1";
   std::string streamOutDir = ".";
-  size_t maxStreamBytes = size_t(1) << 30;
+  RibPortAccess ribAccess;
+  // CURVE on the endpoint (required unless it is ipc or loopback), and the limits per job.
+  CurveServerSettings curve;
+  JobLimits limits;
   // Prometheus metrics over HTTP (off when < 0; 0: a port the system picks).
   int metricsPort = -1;
   std::string metricsHost = "127.0.0.1";
@@ -121,6 +126,7 @@ class Coordinator {
   void loseWorker(const std::string& peer, const std::string& why);
   void dispatch();
   void heartbeat();
+  void enforceTaskSeconds();
 
   // jobs
   void submit(const std::string& peer, const ribfarm::v1::JobSubmit& s);
@@ -128,6 +134,10 @@ class Coordinator {
   // A job record from a submission and the RIB's own settings; failed at once with `error`.
   JobState& createJob(const ribfarm::v1::JobSubmit& s, const RibJobSettings& rib, const std::string& intakeLog,
                       std::string error);
+  // The per-job limit (frames, resolution, tasks) that adding `frames` would pass, or "".
+  std::string limitsError(const JobState& job, const std::vector<IntakeFrame>& frames, size_t jobFrames) const;
+  // Fails a job that has begun: its leases are cancelled, finished frames stay.
+  void failJob(JobState& job, const std::string& error);
   // Frames, their offers and tasks; `jobFrames` is how many frames the job has, for auto tiles.
   void addFrames(JobState& job, std::vector<IntakeFrame>& frames, const std::map<std::string, std::string>& tree,
                  size_t jobFrames);
@@ -150,6 +160,7 @@ class Coordinator {
   std::string tileDir_;
   Scheduler scheduler_;
   zmq::context_t context_;
+  std::unique_ptr<CurveAuth> auth_;  // the ZAP handler, when CURVE is on; closed before context_
   zmq::socket_t router_;
   std::unique_ptr<RawRibListener> ribPort_;
   std::map<std::string, WorkerState> workers_;

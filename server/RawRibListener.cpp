@@ -7,12 +7,14 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <chrono>
 #include <cstring>
 #include <stdexcept>
 
 namespace ribfarm::server {
 
-RawRibListener::RawRibListener(const std::string& host, int port, size_t maxBytes) : maxBytes_(maxBytes) {
+RawRibListener::RawRibListener(const std::string& host, int port, size_t maxBytes, RibPortAccess access, Log log)
+    : maxBytes_(maxBytes), access_(std::move(access)), log_(std::move(log)) {
   listenFd_ = socket(AF_INET, SOCK_STREAM | SOCK_CLOEXEC, 0);
   if (listenFd_ < 0) throw std::runtime_error(std::string("RIB port: socket: ") + std::strerror(errno));
   int one = 1;
@@ -63,19 +65,47 @@ void RawRibListener::acceptLoop() {
       it->thread.join();
       it = readers_.erase(it);
     }
+    if (int(readers_.size()) >= access_.maxConnections) {
+      refuse(fd, peer, "too many RIB streams at once (limit " + std::to_string(access_.maxConnections) + ")");
+      continue;
+    }
+    const bool allowed = access_.allows(ntohl(from.sin_addr.s_addr));
+    if (!allowed && access_.token.empty()) {
+      refuse(fd, peer, std::string(text) + " is not in a network allowed to send RIB (--rib-allow)");
+      continue;
+    }
     Reader& reader = readers_.emplace_back();
-    reader.thread = std::thread([this, id = nextId_++, fd, peer, &reader] { readLoop(id, fd, peer, reader.done); });
+    reader.thread = std::thread(
+        [this, id = nextId_++, fd, peer, allowed, &reader] { readLoop(id, fd, peer, !allowed, reader.done); });
   }
 }
 
-void RawRibListener::readLoop(uint64_t id, int fd, std::string peer, std::atomic<bool>& done) {
+void RawRibListener::refuse(int fd, const std::string& peer, const std::string& why) {
+  if (log_) log_("RIB port: refused " + peer + ": " + why);
+  RawRibStream stream{0, fd, peer, {}, true, {}};
+  answer(stream, "error: refused: " + why);
+}
+
+void RawRibListener::readLoop(uint64_t id, int fd, std::string peer, bool needsToken, std::atomic<bool>& done) {
   RawRibStream last{id, fd, std::move(peer), {}, true, {}};
   size_t total = 0;
   char buffer[1 << 16];
+  auto lastData = std::chrono::steady_clock::now();
+  // A peer outside the allowed networks must open with the token line; its bytes wait here
+  // until that line is complete.
+  std::string head;
+  const size_t tokenLineMax = std::string(kRibTokenPrefix).size() + access_.token.size() + 2;
   while (!stop_) {
     pollfd p{fd, POLLIN, 0};
-    if (poll(&p, 1, 100) <= 0) continue;
+    if (poll(&p, 1, 100) <= 0) {
+      if (std::chrono::steady_clock::now() - lastData > std::chrono::seconds(access_.idleSeconds)) {
+        last.error = "no data for " + std::to_string(access_.idleSeconds) + " s; the stream is cut off";
+        break;
+      }
+      continue;
+    }
     ssize_t n = read(fd, buffer, sizeof buffer);
+    lastData = std::chrono::steady_clock::now();
     if (n == 0) break;
     if (n < 0) {
       if (errno == EINTR) continue;
@@ -84,10 +114,24 @@ void RawRibListener::readLoop(uint64_t id, int fd, std::string peer, std::atomic
     }
     total += size_t(n);
     if (total > maxBytes_) {
-      last.error = "the stream is larger than " + std::to_string(maxBytes_ >> 20) + " MiB";
+      last.error = "limit --max-rib-bytes: the stream is over the limit of " + std::to_string(maxBytes_) + " bytes";
       break;
     }
-    hand({id, fd, last.peer, std::string(buffer, size_t(n)), false, {}});
+    std::string piece(buffer, size_t(n));
+    if (needsToken) {
+      head += piece;
+      const size_t end = head.find('\n');
+      if (end == std::string::npos && head.size() < tokenLineMax) continue;
+      std::string line = head.substr(0, end);
+      if (!line.empty() && line.back() == '\r') line.pop_back();
+      if (end == std::string::npos || !access_.tokenMatches(line)) {
+        last.error = "refused: the stream does not start with a valid ##ribfarm-token line";
+        break;
+      }
+      piece = head.substr(end + 1);
+      needsToken = false;
+    }
+    if (!piece.empty()) hand({id, fd, last.peer, std::move(piece), false, {}});
   }
   if (stop_) close(fd);
   else hand(std::move(last));

@@ -3,15 +3,19 @@
 // PORT` sends. Each connection is one job; its bytes are read on a thread of this listener
 // and handed to the coordinator's loop as they arrive (so frames render while the rest of the
 // stream is still coming); at the end of the stream the loop answers on the same connection
-// ("job N submitted" or the error) and closes it.
+// ("job N submitted" or the error) and closes it. Who may connect, how many at once and how
+// long one may stay silent are RibPortAccess's; refusals are logged.
 #include <atomic>
 #include <cstdint>
 #include <deque>
+#include <functional>
 #include <list>
 #include <mutex>
 #include <string>
 #include <thread>
 #include <vector>
+
+#include "RibPortAccess.h"
 
 namespace ribfarm::server {
 
@@ -27,8 +31,9 @@ struct RawRibStream {
 
 class RawRibListener {
  public:
+  using Log = std::function<void(const std::string&)>;
   // Binds `host`:`port` (0: a port the system picks). Throws std::runtime_error.
-  RawRibListener(const std::string& host, int port, size_t maxBytes);
+  RawRibListener(const std::string& host, int port, size_t maxBytes, RibPortAccess access = {}, Log log = {});
   ~RawRibListener();
   RawRibListener(const RawRibListener&) = delete;
   RawRibListener& operator=(const RawRibListener&) = delete;
@@ -42,12 +47,16 @@ class RawRibListener {
 
  private:
   void acceptLoop();
-  void readLoop(uint64_t id, int fd, std::string peer, std::atomic<bool>& done);
+  void readLoop(uint64_t id, int fd, std::string peer, bool needsToken, std::atomic<bool>& done);
   void hand(RawRibStream piece);
+  // Answers and closes a connection refused before it is read, and logs why.
+  void refuse(int fd, const std::string& peer, const std::string& why);
 
   int listenFd_ = -1;
   int port_ = 0;
   size_t maxBytes_;
+  RibPortAccess access_;
+  Log log_;
   std::atomic<bool> stop_{false};
   std::atomic<bool> pending_{false};
   uint64_t nextId_ = 1;

@@ -8,6 +8,7 @@
 
 #include "BlobHash.h"
 #include "JobPaths.h"
+#include "TaskMemory.h"
 #include "TaskRenderer.h"
 #include "Wire.h"
 
@@ -73,6 +74,7 @@ void Worker::connect() {
   socket_->set(zmq::sockopt::linger, 0);
   socket_->set(zmq::sockopt::sndhwm, 0);
   socket_->set(zmq::sockopt::rcvhwm, 0);
+  if (settings_.curve) farm::applyCurveClient(*socket_, *settings_.curve);
   socket_->connect(settings_.coordinator);
   // Tasks leased on the old connection are the coordinator's to hand out again.
   pending_.clear();
@@ -262,7 +264,9 @@ void Worker::renderLoop() {
       task = std::move(queue_.front());
       queue_.pop_front();
     }
+    TaskMemory memory;
     v1::TaskResult r = renderTask(task.first, task.second, settings_.threads);
+    r.set_peak_memory_bytes(memory.peakGrowth());
     std::error_code ec;
     fs::remove_all(task.second, ec);
     {

@@ -7,6 +7,7 @@
 #include <string>
 #include <zmq.hpp>
 
+#include "CurveKeys.h"
 #include "ribfarm.pb.h"
 
 namespace ribfarm::client {
@@ -23,12 +24,15 @@ class FarmClient {
   std::optional<ribfarm::v1::FetchReply> fetch(uint64_t job, const std::string& name = {}, uint64_t offset = 0,
                                                uint64_t maxBytes = 0);
   const std::string& endpoint() const { return endpoint_; }
+  // Talks CURVE from now on (the coordinator's public key and this client's pair).
+  void useCurve(farm::CurveClientKeys keys) { curve_ = std::move(keys); }
 
  private:
   std::optional<ribfarm::v1::Envelope> call(ribfarm::v1::Envelope request);
 
   std::string endpoint_;
   std::chrono::milliseconds timeout_;
+  std::optional<farm::CurveClientKeys> curve_;
   zmq::context_t context_;
 };
 

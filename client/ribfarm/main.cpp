@@ -5,6 +5,9 @@
 //   ribfarm stream [FILE|-] [--host H] [--port P]     raw RIB to the coordinator's RIB port
 //   ribfarm fetch JOB -o DIR                           a job's frames and video from the coordinator
 //   ribfarm encode FRAMES... -o FILE                   frames into a video
+//   ribfarm keygen [-o NAME]                           a CURVE key pair: NAME.key, NAME.pub
+// With --coordinator-key and --key (or $RIBFARM_COORDINATOR_KEY and $RIBFARM_KEY) requests
+// go over CURVE.
 // Exit codes: 0 done, 1 a job failed or was cancelled (or a request was refused),
 // 2 bad usage or input, 3 the coordinator did not answer, 130 interrupted (run).
 #include <CLI/CLI.hpp>
@@ -15,11 +18,13 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 
 #include "EncodeCommand.h"
 #include "FarmClient.h"
 #include "JobFetch.h"
 #include "JobWatch.h"
+#include "KeygenCommand.h"
 #include "LocalFarm.h"
 
 namespace v1 = ribfarm::v1;
@@ -151,6 +156,11 @@ int main(int argc, char** argv) {
   bool json = false;
   app.add_option("-c,--coordinator", endpoint, "the coordinator's endpoint (or $RIBFARM_COORDINATOR)")->capture_default_str();
   app.add_flag("--json", json, "print replies as JSON for scripts");
+  const char* keyEnv = std::getenv("RIBFARM_COORDINATOR_KEY");
+  const char* ownKeyEnv = std::getenv("RIBFARM_KEY");
+  std::string coordinatorKey = keyEnv ? keyEnv : "", ownKey = ownKeyEnv ? ownKeyEnv : "";
+  app.add_option("--coordinator-key", coordinatorKey, "the coordinator's CURVE public key file (or $RIBFARM_COORDINATOR_KEY)");
+  app.add_option("--key", ownKey, "this client's CURVE secret key file (or $RIBFARM_KEY)");
 
   SubmitOptions submitOptions;
   bool wait = false;
@@ -197,7 +207,10 @@ int main(int argc, char** argv) {
   auto* fetch = app.add_subcommand("fetch", "copy a job's frames and video from the coordinator into a directory");
   fetch->add_option("job", job, "job id")->required();
   fetch->add_option("-o,--output", fetchDir, "directory for the files")->capture_default_str();
+  std::string streamTokenFile;
+  stream->add_option("--token-file", streamTokenFile, "a file holding the RIB port's token (--rib-token-file)");
   ribfarm::video::addEncodeCommand(app);
+  ribfarm::client::addKeygenCommand(app);
 
   try {
     app.parse(argc, argv);
@@ -219,6 +232,15 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "ribfarm: %s\n", source.error.c_str());
       return kUsage;
     }
+    if (!streamTokenFile.empty()) {
+      std::ifstream in(streamTokenFile);
+      std::string token;
+      if (!std::getline(in, token) || token.empty()) {
+        std::fprintf(stderr, "ribfarm: --token-file %s: cannot be read\n", streamTokenFile.c_str());
+        return kUsage;
+      }
+      source.rib = "##ribfarm-token " + token + "\n" + source.rib;
+    }
     std::string error;
     auto answer = ribfarm::client::streamRib(streamHost, streamPort, source.rib, error);
     if (!answer) {
@@ -229,6 +251,19 @@ int main(int argc, char** argv) {
     return answer->find(" submitted") != std::string::npos ? kDone : kFailed;
   }
   FarmClient client(endpoint);
+  if (coordinatorKey.empty() != ownKey.empty()) {
+    std::fprintf(stderr, "ribfarm: --coordinator-key and --key go together\n");
+    return kUsage;
+  }
+  if (!coordinatorKey.empty()) {
+    std::string error;
+    auto keys = ribfarm::farm::loadCurveClientKeys(coordinatorKey, ownKey, error);
+    if (!keys) {
+      std::fprintf(stderr, "ribfarm: %s\n", error.c_str());
+      return kUsage;
+    }
+    client.useCurve(*keys);
+  }
   if (submit->parsed()) {
     int64_t id = submitJob(client, submitOptions, json);
     if (id < 0) return int(-id);
@@ -293,5 +328,5 @@ int main(int argc, char** argv) {
                   static_cast<unsigned long long>(w.tasks_failed()), w.idle_seconds());
     return kDone;
   }
-  return kDone;  // encode ran in its callback
+  return kDone;  // encode and keygen ran in their callbacks
 }

@@ -18,7 +18,10 @@ void appendFromEnvironment(std::vector<std::string>& args, const char* variable)
 }  // namespace
 
 std::vector<std::string> coordinatorCommand(const std::string& listen, const std::string& stateDir) {
-  std::vector<std::string> args{RIBFARM_COORDINATOR_BIN, "--listen", listen, "--state", stateDir};
+  // The namespaces' addresses are not loopback, so the coordinator would insist on CURVE: the
+  // faults under test are the network's and the processes', and CURVE is tested on its own
+  // (tests/security), so these runs go plain.
+  std::vector<std::string> args{RIBFARM_COORDINATOR_BIN, "--listen", listen, "--state", stateDir, "--allow-plain"};
   appendFromEnvironment(args, "RIBFARM_FAULTS_COORDINATOR_ARGS");
   return args;
 }
