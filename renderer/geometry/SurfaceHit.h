@@ -42,6 +42,8 @@ inline constexpr SurfaceNeeds kNeedsColors = 16;     // Cs, Os, hasCs, hasOs
 inline constexpr SurfaceNeeds kNeedsVariables = 32;  // the user variables
 inline constexpr SurfaceNeeds kNeedsGeometry =
     kNeedsPosition | kNeedsNg | kNeedsNormal | kNeedsParameters | kNeedsColors;
+// What a lit surface without textures reads: lights and traced rays start from P off Ng.
+inline constexpr SurfaceNeeds kNeedsLit = kNeedsPosition | kNeedsNg | kNeedsNormal | kNeedsColors;
 
 // Embree's report of a hit, in the scene space of the geometry that was hit.
 struct HitRecord {

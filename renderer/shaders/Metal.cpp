@@ -31,6 +31,9 @@ class Metal final : public ShaderInstance<SurfaceShader, Params> {
         traced_(params().texturename == "raytrace" || params().texturename == "reflection"),
         environment_(shiny && !traced_ ? TextureMap(params().texturename, sink, source.where, source.name) : TextureMap()) {}
 
+  // An environment map is looked up by direction only.
+  render::SurfaceNeeds reads() const override { return render::kNeedsLit; }
+
   void shade(ShadingGlobals& g, ShadingContext& ctx) const override {
     Params scratch;
     const Params& p = params(g, scratch);

@@ -31,6 +31,9 @@ class Plastic final : public ShaderInstance<SurfaceShader, Params> {
   Plastic(std::span<const ParamSpec<Params>> specs, const ShaderSource& source, const rib::DiagnosticSink& sink)
       : ShaderInstance(specs, source, sink), paint_(params().texturename, sink, source.where, source.name) {}
 
+  // paintedplastic's texture is looked up at (s, t) over (du, dv).
+  render::SurfaceNeeds reads() const override { return paint_ ? render::kNeedsGeometry : render::kNeedsLit; }
+
   void shade(ShadingGlobals& g, ShadingContext& ctx) const override {
     Params scratch;
     const Params& p = params(g, scratch);
