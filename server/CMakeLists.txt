@@ -4,6 +4,7 @@ add_library(ribfarm_server STATIC
   Coordinator.cpp
   CoordinatorFetch.cpp
   CoordinatorStorage.cpp
+  CoordinatorUnrunnable.cpp
   FrameAssembler.cpp
   FrameOutputs.cpp
   JobIntake.cpp

@@ -294,6 +294,7 @@ void Coordinator::heartbeat() {
     log(workerName(peer) + " lost: no heartbeat for " + std::to_string(farm::kHeartbeatLiveness) + " s");
     loseWorker(peer, "stopped answering (no heartbeat for " + std::to_string(farm::kHeartbeatLiveness) + " s)");
   }
+  failUnrunnable(clockSeconds());
 }
 
 void Coordinator::dispatch() {

@@ -121,6 +121,8 @@ class Coordinator {
   void loseWorker(const std::string& peer, const std::string& why);
   void dispatch();
   void heartbeat();
+  // Fails the pending tasks every connected worker is excluded from (CoordinatorUnrunnable.cpp).
+  void failUnrunnable(double now);
 
   // jobs
   void submit(const std::string& peer, const ribfarm::v1::JobSubmit& s);

@@ -164,6 +164,27 @@ Verdict Scheduler::complete(const Lease& presented, bool ok, double now) {
   return failAttempt(t, lease.task, lease.worker, false);
 }
 
+std::vector<Scheduler::Unrunnable> Scheduler::failUnrunnable(double now, double grace) {
+  std::vector<Unrunnable> out;
+  for (auto& [id, job] : jobs_) {
+    const bool blocked = job.state == JobRunState::Active && !job.pending.empty() && !workers_.empty() &&
+                         std::all_of(workers_.begin(), workers_.end(), [&, jobId = id](const auto& w) { return excluded(w.first, jobId); });
+    if (!blocked) {
+      job.blockedSince.reset();
+      continue;
+    }
+    if (!job.blockedSince) job.blockedSince = now;
+    if (now - *job.blockedSince < grace) continue;
+    Unrunnable u{id, {job.pending.begin(), job.pending.end()}, {}};
+    for (const auto& w : workers_) u.excludedWorkers.push_back(w.first);
+    for (TaskId t : u.tasks) tasks_[t].state = TaskState::Failed;
+    job.pending.clear();
+    job.blockedSince.reset();
+    out.push_back(std::move(u));
+  }
+  return out;
+}
+
 size_t Scheduler::pendingTasks() const {
   size_t n = 0;
   for (const auto& entry : jobs_) n += entry.second.pending.size();

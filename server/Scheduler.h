@@ -83,6 +83,17 @@ class Scheduler {
   // A result for `presented`; it frees one of the worker's slots. A failure's text is the caller's to keep with the attempt.
   Verdict complete(const Lease& presented, bool ok, double now = 0);
 
+  // Pending tasks that no worker will ever take: every connected worker is excluded from
+  // their job, and has been for `grace` seconds (the time a joining worker has to show up,
+  // the heartbeat expiry). They fail, with no attempt, and come back by job with the workers
+  // that excluded it. With no worker connected, tasks wait: a farm may start empty.
+  struct Unrunnable {
+    JobId job = 0;
+    std::vector<TaskId> tasks;
+    std::vector<WorkerId> excludedWorkers;
+  };
+  std::vector<Unrunnable> failUnrunnable(double now, double grace);
+
   // Queries.
   size_t pendingTasks() const;
   size_t runningTasks() const { return leases_.size(); }
@@ -110,6 +121,7 @@ class Scheduler {
     std::map<WorkerId, int> failuresBy;
     int finished = 0;  // tasks done, and the seconds they took in all
     double seconds = 0;
+    std::optional<double> blockedSince;  // when every connected worker became excluded
   };
   struct Worker {
     int credit = 0;

@@ -9,6 +9,7 @@
 #include <unistd.h>
 #include <sys/stat.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <thread>
 
@@ -88,7 +89,7 @@ TEST(Farm, SyntaxErrorFailsOnlyItsJobWithTheLine) {
   farm.startCoordinator();
   farm.startWorker();
   const std::string bad = farm.writeFile("bad.rib",
-                                         "FrameBegin 1\nDisplay \"bad.tif\" \"file\" \"rgb\"\nWorldBegin\n"
+                                         "FrameBegin 1\nDisplay \"bad.tif\" \"file\" \"rgb\"\n"
                                          "Sphere 1 -1 1 360\nSphere 1 -1 [ 1 360\nWorldEnd\nFrameEnd\n");
   const std::string good = farm.writeFile("good.rib", animationRib(2, 32, 24, 1));
   uint64_t badJob = farm.submit(bad, farm.dir() + "/bad");
@@ -101,6 +102,29 @@ TEST(Farm, SyntaxErrorFailsOnlyItsJobWithTheLine) {
   EXPECT_EQ(goodStatus->state(), "done") << framesText(*goodStatus);
   EXPECT_TRUE(fs::exists(farm.dir() + "/good/frame.0002.tif"));
   EXPECT_FALSE(fs::exists(farm.dir() + "/bad"));
+}
+
+TEST(Farm, FrameEveryWorkerFailsFailsWithTheWorkersErrorInsteadOfWaiting) {
+  // Intake takes the frame (its options are sound), the worker fails to render it (a
+  // singular camera). After three failures the only worker is excluded from the job while
+  // the task has a retry left: the job fails with the worker's last error rather than wait.
+  FarmHarness farm;
+  farm.startCoordinator();
+  farm.startWorker();
+  ASSERT_TRUE(farm.waitWorkers(1, 30s));
+  const std::string bad = farm.writeFile("unrenderable.rib",
+                                         "FrameBegin 1\nDisplay \"bad.tif\" \"file\" \"rgb\"\nScale 0 0 0\n"
+                                         "WorldBegin\nSphere 1 -1 1 360\nWorldEnd\nFrameEnd\n");
+  uint64_t job = farm.submit(bad, farm.dir() + "/bad", "1x1");
+  auto status = farm.waitJob(job, 60s);
+  ASSERT_TRUE(status) << "the job waited for a worker that may run it";
+  EXPECT_EQ(status->state(), "failed") << framesText(*status);
+  EXPECT_EQ(status->error().rfind("frame 1: every worker failed it: worker ", 0), 0u) << status->error();
+  EXPECT_NE(status->error().find("frame 1 not rendered"), std::string::npos) << status->error();
+  ASSERT_EQ(status->frames_size(), 1);
+  EXPECT_EQ(status->frames(0).state(), "failed");
+  EXPECT_EQ(status->frames(0).errors_size(), 3) << "three attempts, then excluded: " << framesText(*status);
+  EXPECT_NE(farm.coordinatorLog().find("every worker is excluded from the job"), std::string::npos);
 }
 
 TEST(Farm, RawRibPortTakesAStreamWithItsJobSettings) {

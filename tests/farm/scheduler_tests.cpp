@@ -119,6 +119,78 @@ TEST(Scheduler, WorkerFailingAJobRepeatedlyIsExcludedFromIt) {
   EXPECT_EQ(lease->task, 10u);
 }
 
+namespace {
+
+// A scheduler where job 1 (tasks 10 and 11) has excluded workers a and b, and job 2 (task 20)
+// excluded no one: each worker failed task 10 three times (ten retries, so it never fails).
+Scheduler excludedEverywhere() {
+  Scheduler s(SchedulerSettings{10, 3, 1});
+  s.addJob(1, 1);
+  s.addTask(10, 1);
+  s.addTask(11, 1);
+  s.addJob(2, 0);
+  s.addTask(20, 2);
+  for (const char* w : {"a", "b"}) {
+    s.addWorker(w, 1);
+    for (int i = 0; i < 3; ++i) {
+      auto lease = s.assign(w);
+      EXPECT_TRUE(lease && lease->job == 1u);
+      EXPECT_EQ(s.complete(*lease, false).kind, Verdict::Retrying);
+    }
+    s.removeWorker(w);
+  }
+  s.addWorker("a", 1);
+  s.addWorker("b", 1);
+  return s;
+}
+
+}  // namespace
+
+TEST(Scheduler, TasksEveryConnectedWorkerIsExcludedFromFailAfterTheGrace) {
+  Scheduler s = excludedEverywhere();
+  ASSERT_TRUE(s.excluded("a", 1) && s.excluded("b", 1));
+  EXPECT_TRUE(s.failUnrunnable(100, 3).empty()) << "blocked from now: a joining worker has 3 s";
+  EXPECT_TRUE(s.failUnrunnable(102.5, 3).empty());
+  auto failed = s.failUnrunnable(103, 3);
+  ASSERT_EQ(failed.size(), 1u);
+  EXPECT_EQ(failed[0].job, 1u);
+  EXPECT_EQ(failed[0].tasks, (std::vector<TaskId>{10, 11}));
+  EXPECT_EQ(failed[0].excludedWorkers, (std::vector<WorkerId>{"a", "b"}));
+  EXPECT_EQ(s.pendingTasks(), 1u) << "job 2 still waits for its worker";
+  auto other = s.assign("a");
+  ASSERT_TRUE(other);
+  EXPECT_EQ(other->task, 20u);
+  EXPECT_TRUE(s.failUnrunnable(200, 3).empty()) << "each task fails once";
+}
+
+TEST(Scheduler, AWorkerJoiningInTheGraceTakesTheTasksAndLeavingStartsItAgain) {
+  Scheduler s = excludedEverywhere();
+  s.complete(*s.assign("a"), true);  // job 2's task, out of the way
+  EXPECT_TRUE(s.failUnrunnable(100, 3).empty());
+  s.addWorker("c", 1);
+  EXPECT_TRUE(s.failUnrunnable(102, 3).empty());
+  EXPECT_TRUE(s.failUnrunnable(110, 3).empty()) << "c may run job 1";
+  s.removeWorker("c");
+  EXPECT_TRUE(s.failUnrunnable(111, 3).empty()) << "the grace starts again when c leaves";
+  EXPECT_TRUE(s.failUnrunnable(113.5, 3).empty());
+  auto failed = s.failUnrunnable(114, 3);
+  ASSERT_EQ(failed.size(), 1u);
+  EXPECT_EQ(failed[0].tasks.size(), 2u);
+}
+
+TEST(Scheduler, TasksWaitWhileNoWorkerIsConnectedOrTheJobIsPaused) {
+  Scheduler s = excludedEverywhere();
+  s.setJobState(1, JobRunState::Paused);
+  EXPECT_TRUE(s.failUnrunnable(100, 3).empty());
+  EXPECT_TRUE(s.failUnrunnable(200, 3).empty()) << "a paused job starts nothing: nothing to decide";
+  s.setJobState(1, JobRunState::Active);
+  s.removeWorker("a");
+  s.removeWorker("b");
+  EXPECT_TRUE(s.failUnrunnable(300, 3).empty());
+  EXPECT_TRUE(s.failUnrunnable(400, 3).empty()) << "an empty farm may yet get workers";
+  EXPECT_EQ(s.pendingTasks(), 3u);
+}
+
 TEST(Scheduler, HigherPriorityFirstThenFairShare) {
   Scheduler s;
   s.addJob(1, 0);
