@@ -3,6 +3,7 @@
 add_library(ribfarm_server STATIC
   Coordinator.cpp
   CoordinatorFetch.cpp
+  CoordinatorFinishedJobs.cpp
   CoordinatorStorage.cpp
   CoordinatorUnrunnable.cpp
   FrameAssembler.cpp

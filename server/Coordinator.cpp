@@ -36,10 +36,6 @@ double clockSeconds() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
-bool finished(const std::string& jobState) {
-  return jobState == "done" || jobState == "failed" || jobState == "cancelled";
-}
-
 // Tiles per frame for "auto": whole frames while there are at least as many frames as
 // workers; otherwise enough tiles that every worker gets two, none under 32 pixels a side.
 std::array<int, 2> autoGrid(size_t frames, size_t workers, int width, int height) {
@@ -107,51 +103,38 @@ void Coordinator::restore() {
   store_->begin();
   store_->expireRunningAttempts(UINT64_MAX, "the coordinator restarted during the attempt");
   load();
-  size_t resumed = 0;
+  const size_t resumed = jobs_.size();  // only unfinished jobs are loaded
   for (auto& entry : jobs_) {
     JobState& job = entry.second;
-    if (finished(job.record.state)) continue;
-    ++resumed;
     for (auto& frameEntry : job.frames) frameTaskDone(job, frameEntry.second);
     updateJobState(job);
   }
   store_->commit();
-  if (!jobs_.empty()) log("restored " + std::to_string(jobs_.size()) + " jobs, " + std::to_string(resumed) + " unfinished");
+  if (resumed) log("restored " + std::to_string(resumed) + " unfinished job(s)");
 }
 
 void Coordinator::load() {
   for (JobRecord& r : store_->jobs()) {
+    if (r.finished()) continue;  // read back when asked for (CoordinatorFinishedJobs.cpp)
     JobState& job = jobs_[r.id];
     job.record = std::move(r);
-    if (!finished(job.record.state)) scheduler_.addJob(job.record.id, job.record.priority, job.record.retries);
+    scheduler_.addJob(job.record.id, job.record.priority, job.record.retries);
     if (job.record.state == "paused") scheduler_.setJobState(job.record.id, JobRunState::Paused);
+    readStoredJob(job, tasks_);
+    for (auto& [number, frame] : job.frames) {
+      frame.offer.ParseFromString(frame.record.task);
+      if (auto rib = blobs_->get(frame.offer.rib().hash())) frame.outputs = frameOutputs(*rib, job.record.sourceName);
+      for (TaskId id : frame.tasks) {
+        TaskState& task = tasks_[id];
+        // A done task whose tile is gone (the frame was written, or the tile never landed) is
+        // rendered again unless its frame is written.
+        if (task.record.state == "done" && frame.record.state == "pending" && !fs::exists(task.record.tile))
+          task.record.state = "pending";
+        if (task.record.state == "pending" && frame.record.state == "pending")
+          scheduler_.addTask(task.record.id, job.record.id, task.record.attempts);
+      }
+    }
   }
-  for (FrameRecord& r : store_->frames()) {
-    JobState* job = jobOf(r.job);
-    if (!job) continue;
-    FrameState& frame = job->frames[r.number];
-    frame.record = std::move(r);
-    frame.offer.ParseFromString(frame.record.task);
-    if (auto rib = blobs_->get(frame.offer.rib().hash())) frame.outputs = frameOutputs(*rib, job->record.sourceName);
-  }
-  for (TaskRecord& r : store_->tasks()) {
-    JobState* job = jobOf(r.job);
-    if (!job || !job->frames.count(r.frame)) continue;
-    FrameState& frame = job->frames[r.frame];
-    frame.tasks.push_back(r.id);
-    TaskState& task = tasks_[r.id];
-    task.record = std::move(r);
-    // A done task whose tile is gone (the frame was written, or the tile never landed) is
-    // rendered again unless its frame is written.
-    if (task.record.state == "done" && frame.record.state == "pending" && !fs::exists(task.record.tile))
-      task.record.state = "pending";
-    if (task.record.state == "pending" && frame.record.state == "pending" && !finished(job->record.state))
-      scheduler_.addTask(task.record.id, job->record.id, task.record.attempts);
-  }
-  for (const AttemptRecord& a : store_->attempts())
-    if (!a.error.empty())
-      if (auto t = tasks_.find(a.task); t != tasks_.end())
-        t->second.errors.push_back(a.worker + ": " + a.error);
 }
 
 // ---- event loop ----
@@ -187,6 +170,9 @@ void Coordinator::run(const std::atomic<bool>& stop) {
       counters_.workers = workers_.size();
       store_->commit();
       staleLeasesBelow_ = 0;
+      forgetFinishedJobs();
+      counters_.jobsInMemory = jobs_.size();
+      counters_.tasksInMemory = tasks_.size();
       sendOutbox();
     } catch (const farm::StorageFault& e) {
       storageFailed(e.what(), requester);
@@ -214,15 +200,7 @@ void Coordinator::handle(const std::string& peer, const v1::Envelope& e) {
     case v1::Envelope::kSubmit: submit(peer, e.submit()); return;
     case v1::Envelope::kControl: control(peer, e.control()); return;
     case v1::Envelope::kFetch: fetch(peer, e.fetch()); return;
-    case v1::Envelope::kStatus: {
-      v1::Envelope out;
-      out.mutable_jobs();  // an empty list is still an answer
-      for (const auto& entry : jobs_)
-        if (e.status().job_id() == 0 || e.status().job_id() == entry.first)
-          *out.mutable_jobs()->add_jobs() = status(entry.second, e.status().job_id() != 0);
-      reply(peer, std::move(out));
-      return;
-    }
+    case v1::Envelope::kStatus: reply(peer, jobsStatus(e.status().job_id())); return;
     case v1::Envelope::kListWorkers: {
       v1::Envelope out;
       out.mutable_workers();
@@ -528,7 +506,7 @@ void Coordinator::finishVideo(JobState& job) {
 }
 
 void Coordinator::updateJobState(JobState& job) {
-  if (finished(job.record.state) || job.receiving) return;
+  if (job.record.finished() || job.receiving) return;
   int done = 0, failed = 0;
   for (const auto& entry : job.frames) {
     done += entry.second.record.state == "done";
@@ -708,7 +686,7 @@ void Coordinator::takeStreams() {
       }
       continue;
     }
-    if (!error.empty() && !finished(job->record.state)) {
+    if (!error.empty() && !job->record.finished()) {
       // A stream that goes wrong fails its job; frames already written stay.
       for (const Lease& l : scheduler_.setJobState(job->record.id, JobRunState::Cancelled))
         store_->finishAttempt(l.leaseId, "cancelled", "the stream failed");
@@ -741,8 +719,10 @@ void Coordinator::control(const std::string& peer, const v1::JobControl& c) {
   answer->set_job_id(c.job_id());
   JobState* job = jobOf(c.job_id());
   if (!job) {
+    auto stored = store_->job(c.job_id());  // finished jobs are only there
     answer->set_error("no job " + std::to_string(c.job_id()));
-  } else if (finished(job->record.state)) {
+    if (stored) answer->set_error("job " + std::to_string(c.job_id()) + " is already " + stored->state);
+  } else if (job->record.finished()) {
     answer->set_error("job " + std::to_string(c.job_id()) + " is already " + job->record.state);
   } else {
     switch (c.action()) {
@@ -770,24 +750,29 @@ void Coordinator::control(const std::string& peer, const v1::JobControl& c) {
   reply(peer, std::move(out));
 }
 
-v1::JobStatus Coordinator::status(const JobState& job, bool withFrames) const {
+v1::JobStatus Coordinator::recordStatus(const JobRecord& record) {
   v1::JobStatus s;
-  s.set_job_id(job.record.id);
-  s.set_name(job.record.name);
-  s.set_state(job.record.state);
-  s.set_priority(job.record.priority);
-  s.set_error(job.record.error);
-  s.set_out_dir(job.record.outDir);
-  s.set_video(job.record.video);
-  s.set_log(job.record.log);
-  s.set_seconds(secondsSinceEpoch() - job.record.created);
+  s.set_job_id(record.id);
+  s.set_name(record.name);
+  s.set_state(record.state);
+  s.set_priority(record.priority);
+  s.set_error(record.error);
+  s.set_out_dir(record.outDir);
+  s.set_video(record.video);
+  s.set_log(record.log);
+  s.set_seconds(secondsSinceEpoch() - record.created);
+  return s;
+}
+
+v1::JobStatus Coordinator::status(const JobState& job, const std::map<TaskId, TaskState>& tasks, bool withFrames) const {
+  v1::JobStatus s = recordStatus(job.record);
   int framesDone = 0, framesFailed = 0, tasksTotal = 0, tasksDone = 0, tasksRunning = 0;
   for (const auto& [number, frame] : job.frames) {
     framesDone += frame.record.state == "done";
     framesFailed += frame.record.state == "failed";
     int fDone = 0;
     for (TaskId id : frame.tasks) {
-      const TaskState& t = tasks_.at(id);
+      const TaskState& t = tasks.at(id);
       fDone += t.record.state == "done" || frame.record.state == "done";
       tasksRunning += !scheduler_.liveLeases(id).empty();
     }
@@ -809,7 +794,7 @@ v1::JobStatus Coordinator::status(const JobState& job, bool withFrames) const {
       start = end + 1;
     }
     for (TaskId id : frame.tasks)
-      for (const std::string& e : tasks_.at(id).errors) fs->add_errors("task " + std::to_string(id) + ": " + e);
+      for (const std::string& e : tasks.at(id).errors) fs->add_errors("task " + std::to_string(id) + ": " + e);
   }
   s.set_frames_total(int(job.frames.size()));
   s.set_frames_expected(job.expectedFrames);

@@ -137,7 +137,20 @@ class Coordinator {
   void control(const std::string& peer, const ribfarm::v1::JobControl& c);
   // ribfarm fetch (CoordinatorFetch.cpp): the list of a job's written files, or a chunk of one.
   void fetch(const std::string& peer, const ribfarm::v1::FetchRequest& r);
-  ribfarm::v1::JobStatus status(const JobState& job, bool withFrames) const;
+  static ribfarm::v1::JobStatus recordStatus(const JobRecord& record);  // what the job's record says
+  ribfarm::v1::JobStatus status(const JobState& job, const std::map<TaskId, TaskState>& tasks, bool withFrames) const;
+  // finished jobs (CoordinatorFinishedJobs.cpp): they leave memory once committed and are read
+  // back from the state database when a client asks about them.
+  struct StoredJob {
+    JobState job;
+    std::map<TaskId, TaskState> tasks;
+  };
+  // The job's frames, tasks and attempt errors from the database into `job` and `tasks`.
+  void readStoredJob(JobState& job, std::map<TaskId, TaskState>& tasks);
+  std::optional<StoredJob> storedJob(JobId id);
+  void forgetFinishedJobs();
+  // `status` for one job (with its frames) or, for 0, every job.
+  ribfarm::v1::Envelope jobsStatus(JobId only);
   void taskFailed(TaskState& task, const std::string& error);
   void frameTaskDone(JobState& job, FrameState& frame);
   void writeFrame(JobState& job, FrameState& frame);

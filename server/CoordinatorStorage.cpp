@@ -17,7 +17,7 @@ const std::string kPausedPrefix = "paused: ";
 }  // namespace
 
 void Coordinator::pauseForStorage(JobState& job, const std::string& what) {
-  if (job.record.state == "done" || job.record.state == "failed" || job.record.state == "cancelled") return;
+  if (job.record.finished()) return;
   scheduler_.setJobState(job.record.id, JobRunState::Paused);  // running tasks finish; no new ones
   job.record.state = "paused";
   // The first cause is kept: tasks still running when the job paused fail the same way.

@@ -16,6 +16,9 @@ std::string prometheusText(const FarmCounters& c) {
   metric("ribfarm_tasks_pending", "gauge", "Tasks waiting for a worker (queue depth).", c.pendingTasks);
   metric("ribfarm_tasks_running", "gauge", "Tasks leased to workers.", c.runningTasks);
   metric("ribfarm_workers", "gauge", "Workers connected.", c.workers);
+  metric("ribfarm_jobs_in_memory", "gauge", "Jobs the coordinator holds in memory (finished ones stay in SQLite only).",
+         c.jobsInMemory);
+  metric("ribfarm_tasks_in_memory", "gauge", "Tasks the coordinator holds in memory.", c.tasksInMemory);
   metric("ribfarm_jobs_submitted_total", "counter", "Jobs submitted.", c.jobsSubmitted);
   metric("ribfarm_tasks_dispatched_total", "counter", "Task leases handed out.", c.tasksDispatched);
   metric("ribfarm_tasks_done_total", "counter", "Task results accepted.", c.tasksDone);

@@ -16,6 +16,7 @@ namespace ribfarm::server {
 
 struct FarmCounters {
   std::atomic<uint64_t> pendingTasks{0}, runningTasks{0}, workers{0};  // gauges
+  std::atomic<uint64_t> jobsInMemory{0}, tasksInMemory{0};  // unfinished, or finished this turn
   std::atomic<uint64_t> jobsSubmitted{0}, tasksDispatched{0}, tasksDone{0}, tasksFailed{0};
   std::atomic<uint64_t> resultsRejected{0}, workersLost{0}, blobsServed{0}, blobBytesShipped{0};
 };

@@ -70,6 +70,8 @@ StateStore::StateStore(const std::string& path) : path_(path) {
     CREATE TABLE IF NOT EXISTS attempts(lease INTEGER PRIMARY KEY, task INTEGER, token INTEGER, worker BLOB,
       outcome BLOB, error BLOB);
     CREATE TABLE IF NOT EXISTS blobs(hash BLOB PRIMARY KEY, size INTEGER);
+    CREATE INDEX IF NOT EXISTS tasks_by_job ON tasks(job);
+    CREATE INDEX IF NOT EXISTS attempts_by_task ON attempts(task);
   )");
 }
 
@@ -151,7 +153,7 @@ void StateStore::finishAttempt(uint64_t leaseId, const std::string& outcome, con
 }
 
 void StateStore::expireRunningAttempts(uint64_t belowLease, const std::string& why) {
-  Statement s(*this, "UPDATE attempts SET outcome='lost', error=? WHERE outcome='running' AND lease<?");
+  Statement s(*this, "UPDATE attempts SET outcome='lost', error=? WHERE CAST(outcome AS TEXT)='running' AND lease<?");
   s.bind(why).bind(int64_t(std::min<uint64_t>(belowLease, uint64_t(INT64_MAX)))).step();
 }
 
@@ -160,40 +162,110 @@ void StateStore::addBlob(const std::string& hash, uint64_t size) {
   s.bind(hash).bind(int64_t(size)).step();
 }
 
+// The columns each table's SELECTs read, in the order its row reader takes them (macros: the
+// SQL must stay one literal, prepared statements are cached by its address).
+#define RIBFARM_JOB_COLUMNS "id, name, priority, state, out_dir, video, source_name, error, log, retries, created, noop"
+#define RIBFARM_FRAME_COLUMNS "job, number, state, task, written"
+#define RIBFARM_TASK_COLUMNS "id, job, frame, xmin, xmax, ymin, ymax, state, attempts, tile"
+#define RIBFARM_ATTEMPT_COLUMNS "lease, task, token, worker, outcome, error"
+
+JobRecord StateStore::jobRow(const Statement& s) {
+  return {JobId(s.integer(0)), s.text(1), int(s.integer(2)), s.text(3), s.text(4), s.text(5), s.text(6),
+          s.text(7), s.text(8), int(s.integer(9)), s.real(10), s.integer(11) != 0};
+}
+
+FrameRecord StateStore::frameRow(const Statement& s) {
+  return {JobId(s.integer(0)), int(s.integer(1)), s.text(2), s.text(3), s.text(4)};
+}
+
+TaskRecord StateStore::taskRow(const Statement& s) {
+  return {TaskId(s.integer(0)), JobId(s.integer(1)), int(s.integer(2)),
+          {float(s.real(3)), float(s.real(4)), float(s.real(5)), float(s.real(6))}, s.text(7),
+          uint64_t(s.integer(8)), s.text(9)};
+}
+
+AttemptRecord StateStore::attemptRow(const Statement& s) {
+  return {uint64_t(s.integer(0)), TaskId(s.integer(1)), uint64_t(s.integer(2)), s.text(3), s.text(4), s.text(5)};
+}
+
 std::vector<JobRecord> StateStore::jobs() {
   std::vector<JobRecord> out;
-  Statement s(*this,
-              "SELECT id, name, priority, state, out_dir, video, source_name, error, log, retries, created, noop "
-              "FROM jobs ORDER BY id");
-  while (s.step())
-    out.push_back({JobId(s.integer(0)), s.text(1), int(s.integer(2)), s.text(3), s.text(4), s.text(5), s.text(6),
-                   s.text(7), s.text(8), int(s.integer(9)), s.real(10), s.integer(11) != 0});
+  Statement s(*this, "SELECT " RIBFARM_JOB_COLUMNS " FROM jobs ORDER BY id");
+  while (s.step()) out.push_back(jobRow(s));
   return out;
 }
 
 std::vector<FrameRecord> StateStore::frames() {
   std::vector<FrameRecord> out;
-  Statement s(*this, "SELECT job, number, state, task, written FROM frames ORDER BY job, number");
-  while (s.step()) out.push_back({JobId(s.integer(0)), int(s.integer(1)), s.text(2), s.text(3), s.text(4)});
+  Statement s(*this, "SELECT " RIBFARM_FRAME_COLUMNS " FROM frames ORDER BY job, number");
+  while (s.step()) out.push_back(frameRow(s));
   return out;
 }
 
 std::vector<TaskRecord> StateStore::tasks() {
   std::vector<TaskRecord> out;
-  Statement s(*this, "SELECT id, job, frame, xmin, xmax, ymin, ymax, state, attempts, tile FROM tasks ORDER BY id");
-  while (s.step())
-    out.push_back({TaskId(s.integer(0)), JobId(s.integer(1)), int(s.integer(2)),
-                   {float(s.real(3)), float(s.real(4)), float(s.real(5)), float(s.real(6))}, s.text(7),
-                   uint64_t(s.integer(8)), s.text(9)});
+  Statement s(*this, "SELECT " RIBFARM_TASK_COLUMNS " FROM tasks ORDER BY id");
+  while (s.step()) out.push_back(taskRow(s));
   return out;
 }
 
 std::vector<AttemptRecord> StateStore::attempts() {
   std::vector<AttemptRecord> out;
-  Statement s(*this, "SELECT lease, task, token, worker, outcome, error FROM attempts ORDER BY lease");
-  while (s.step())
-    out.push_back({uint64_t(s.integer(0)), TaskId(s.integer(1)), uint64_t(s.integer(2)), s.text(3), s.text(4),
-                   s.text(5)});
+  Statement s(*this, "SELECT " RIBFARM_ATTEMPT_COLUMNS " FROM attempts ORDER BY lease");
+  while (s.step()) out.push_back(attemptRow(s));
+  return out;
+}
+
+std::optional<JobRecord> StateStore::job(JobId id) {
+  Statement s(*this, "SELECT " RIBFARM_JOB_COLUMNS " FROM jobs WHERE id=?");
+  s.bind(int64_t(id));
+  if (!s.step()) return std::nullopt;
+  return jobRow(s);
+}
+
+std::vector<FrameRecord> StateStore::frames(JobId job) {
+  std::vector<FrameRecord> out;
+  Statement s(*this, "SELECT " RIBFARM_FRAME_COLUMNS " FROM frames WHERE job=? ORDER BY number");
+  s.bind(int64_t(job));
+  while (s.step()) out.push_back(frameRow(s));
+  return out;
+}
+
+std::vector<TaskRecord> StateStore::tasks(JobId job) {
+  std::vector<TaskRecord> out;
+  Statement s(*this, "SELECT " RIBFARM_TASK_COLUMNS " FROM tasks WHERE job=? ORDER BY id");
+  s.bind(int64_t(job));
+  while (s.step()) out.push_back(taskRow(s));
+  return out;
+}
+
+std::vector<AttemptRecord> StateStore::attempts(JobId job) {
+  std::vector<AttemptRecord> out;
+  Statement s(*this, "SELECT " RIBFARM_ATTEMPT_COLUMNS " FROM attempts WHERE task IN (SELECT id FROM tasks WHERE job=?) "
+                     "ORDER BY lease");
+  s.bind(int64_t(job));
+  while (s.step()) out.push_back(attemptRow(s));
+  return out;
+}
+
+// Values are bound as blobs, which never equal a text literal: states are compared as text.
+std::map<JobId, JobCounts> StateStore::jobCounts() {
+  std::map<JobId, JobCounts> out;
+  Statement frames(*this, "SELECT job, COUNT(*), SUM(CAST(state AS TEXT)='done'), SUM(CAST(state AS TEXT)='failed') FROM frames GROUP BY job");
+  while (frames.step()) {
+    JobCounts& c = out[JobId(frames.integer(0))];
+    c.frames = int(frames.integer(1));
+    c.framesDone = int(frames.integer(2));
+    c.framesFailed = int(frames.integer(3));
+  }
+  Statement tasks(*this,
+                  "SELECT t.job, COUNT(*), SUM(CAST(t.state AS TEXT)='done' OR CAST(f.state AS TEXT)='done') FROM tasks t "
+                  "JOIN frames f ON f.job=t.job AND f.number=t.frame GROUP BY t.job");
+  while (tasks.step()) {
+    JobCounts& c = out[JobId(tasks.integer(0))];
+    c.tasks = int(tasks.integer(1));
+    c.tasksDone = int(tasks.integer(2));
+  }
   return out;
 }
 

@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -27,6 +28,7 @@ struct JobRecord {
   int retries = 3;
   double created = 0;  // seconds since the epoch
   bool noop = false;   // a dispatch benchmark's job: nothing rendered or written
+  bool finished() const { return state == "done" || state == "failed" || state == "cancelled"; }
 };
 
 struct FrameRecord {
@@ -54,6 +56,12 @@ struct AttemptRecord {
   std::string worker;
   std::string outcome;  // running, done, failed, lost, rejected
   std::string error;
+};
+
+// What a job's frames and tasks came to, counted in the database (a finished job's summary).
+struct JobCounts {
+  int frames = 0, framesDone = 0, framesFailed = 0;
+  int tasks = 0, tasksDone = 0;  // done: the task's tile arrived, or its frame was written
 };
 
 class StateStore {
@@ -87,10 +95,20 @@ class StateStore {
   std::vector<FrameRecord> frames();
   std::vector<TaskRecord> tasks();
   std::vector<AttemptRecord> attempts();
+  // One job's records, for a job the coordinator no longer keeps in memory.
+  std::optional<JobRecord> job(JobId id);
+  std::vector<FrameRecord> frames(JobId job);
+  std::vector<TaskRecord> tasks(JobId job);
+  std::vector<AttemptRecord> attempts(JobId job);
+  std::map<JobId, JobCounts> jobCounts();
   uint64_t maxLeaseId();
 
  private:
   class Statement;
+  static JobRecord jobRow(const Statement& s);
+  static FrameRecord frameRow(const Statement& s);
+  static TaskRecord taskRow(const Statement& s);
+  static AttemptRecord attemptRow(const Statement& s);
   void exec(const char* sql);
   [[noreturn]] void fail(const std::string& what);
 

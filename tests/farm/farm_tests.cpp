@@ -38,6 +38,26 @@ void expectFramesMatchRibrender(const std::string& rib, const std::string& farmO
   EXPECT_EQ(compared, expectedFiles);
 }
 
+// The metrics port a coordinator started with --metrics-port 0 logged; 0 if it did not in time.
+int metricsPort(const FarmHarness& farm) {
+  int port = 0;
+  FarmHarness::waitFor(
+      [&] {
+        std::string log = farm.coordinatorLog();
+        auto at = log.find("metrics on http://127.0.0.1:");
+        if (at != std::string::npos) port = std::atoi(log.c_str() + at + 28);
+        return port > 0;
+      },
+      30s);
+  return port;
+}
+
+// A gauge's or counter's value in a Prometheus text page; -1 when it is not there.
+long metric(const std::string& page, const std::string& name) {
+  auto at = page.find("\n" + name + " ");
+  return at == std::string::npos ? -1 : std::atol(page.c_str() + at + name.size() + 2);
+}
+
 std::string framesText(const ribfarm::v1::JobStatus& j) {
   std::string text = j.state() + " " + j.error() + "\n";
   for (const auto& f : j.frames()) {
@@ -89,7 +109,7 @@ TEST(Farm, SyntaxErrorFailsOnlyItsJobWithTheLine) {
   farm.startCoordinator();
   farm.startWorker();
   const std::string bad = farm.writeFile("bad.rib",
-                                         "FrameBegin 1\nDisplay \"bad.tif\" \"file\" \"rgb\"\n"
+                                         "FrameBegin 1\nDisplay \"bad.tif\" \"file\" \"rgb\"\nWorldBegin\n"
                                          "Sphere 1 -1 1 360\nSphere 1 -1 [ 1 360\nWorldEnd\nFrameEnd\n");
   const std::string good = farm.writeFile("good.rib", animationRib(2, 32, 24, 1));
   uint64_t badJob = farm.submit(bad, farm.dir() + "/bad");
@@ -320,16 +340,8 @@ TEST(Farm, SharedArchiveCrossesTheWireOncePerWorkerAndMetricsSayIt) {
   FarmHarness farm;
   farm.startCoordinator({"--metrics-port", "0"});
   farm.startWorker();
-  std::string port;
-  ASSERT_TRUE(FarmHarness::waitFor(
-      [&] {
-        std::string log = farm.coordinatorLog();
-        auto at = log.find("metrics on http://127.0.0.1:");
-        if (at == std::string::npos) return false;
-        port = log.substr(at + 28, log.find('/', at + 28) - at - 28);
-        return true;
-      },
-      30s));
+  const int port = metricsPort(farm);
+  ASSERT_GT(port, 0);
   farm.writeFile("props/city.rib", "AttributeBegin\nTranslate 0 0.5 0\nSphere 0.5 -0.5 0.5 360\nAttributeEnd\n");
   std::string rib = "Option \"searchpath\" \"archive\" [\"props:&\"]\nFormat 48 32 1\n";
   for (int f = 1; f <= 4; ++f)
@@ -342,7 +354,7 @@ TEST(Farm, SharedArchiveCrossesTheWireOncePerWorkerAndMetricsSayIt) {
   ASSERT_EQ(status->state(), "done") << framesText(*status);
   expectFramesMatchRibrender(path, farm.dir() + "/out", farm.dir() + "/ref", 4);
 
-  httplib::Client http("127.0.0.1", std::stoi(port));
+  httplib::Client http("127.0.0.1", port);
   auto response = http.Get("/metrics");
   ASSERT_TRUE(response);
   EXPECT_EQ(response->status, 200);
@@ -351,6 +363,64 @@ TEST(Farm, SharedArchiveCrossesTheWireOncePerWorkerAndMetricsSayIt) {
   EXPECT_NE(response->body.find("ribfarm_tasks_done_total 4\n"), std::string::npos) << response->body;
   EXPECT_NE(response->body.find("ribfarm_workers 1\n"), std::string::npos) << response->body;
   EXPECT_NE(response->body.find("ribfarm_results_rejected_total 0\n"), std::string::npos) << response->body;
+}
+
+TEST(Farm, FinishedJobsLeaveMemoryAndAreReadBackFromTheStateDatabase) {
+  FarmHarness farm;
+  farm.startCoordinator({"--metrics-port", "0"});
+  farm.startWorker();
+  const int port = metricsPort(farm);
+  ASSERT_GT(port, 0);
+  httplib::Client http("127.0.0.1", port);
+  auto inMemory = [&] {
+    auto page = http.Get("/metrics");
+    return page ? std::make_pair(metric(page->body, "ribfarm_jobs_in_memory"), metric(page->body, "ribfarm_tasks_in_memory"))
+                : std::make_pair(-1L, -1L);
+  };
+  const std::string rib = farm.writeFile("anim.rib", animationRib(2, 16, 12, 1));
+  auto first = farm.waitJob(farm.submit(rib, farm.dir() + "/out1"), 60s);
+  ASSERT_TRUE(first);
+  ASSERT_EQ(first->state(), "done") << framesText(*first);
+  const auto afterOne = inMemory();
+  EXPECT_EQ(afterOne, std::make_pair(0L, 0L)) << "nothing is left of a finished job";
+  for (int n = 2; n <= 6; ++n) {
+    auto next = farm.waitJob(farm.submit(rib, farm.dir() + "/out" + std::to_string(n)), 60s);
+    ASSERT_TRUE(next);
+    ASSERT_EQ(next->state(), "done") << framesText(*next);
+  }
+  EXPECT_EQ(inMemory(), afterOne) << "six finished jobs leave what one left";
+
+  // From SQLite: the first job with its frames, every job in the list, fetch and control.
+  auto again = farm.client().jobs(first->job_id());
+  ASSERT_TRUE(again);
+  ASSERT_EQ(again->jobs_size(), 1);
+  const auto& old = again->jobs(0);
+  EXPECT_EQ(old.state(), "done");
+  EXPECT_EQ(old.frames_total(), 2);
+  EXPECT_EQ(old.frames_done(), 2);
+  EXPECT_EQ(old.tasks_done(), old.tasks_total());
+  ASSERT_EQ(old.frames_size(), 2);
+  EXPECT_EQ(old.frames(1).state(), "done");
+  ASSERT_EQ(old.frames(1).files_size(), 1);
+  EXPECT_EQ(old.frames(1).files(0), farm.dir() + "/out1/frame.0002.tif");
+  auto all = farm.client().jobs(0);
+  ASSERT_TRUE(all);
+  ASSERT_EQ(all->jobs_size(), 6);
+  for (const auto& j : all->jobs()) {
+    EXPECT_EQ(j.state(), "done");
+    EXPECT_EQ(j.frames_done(), 2) << "job " << j.job_id();
+    EXPECT_EQ(j.frames_size(), 0) << "the list carries no frames";
+  }
+  auto fetched = farm.client().fetch(first->job_id());
+  ASSERT_TRUE(fetched);
+  EXPECT_EQ(fetched->error(), "");
+  EXPECT_EQ(fetched->files_size(), 2);
+  auto cancel = farm.client().control(first->job_id(), ribfarm::v1::JobControl::CANCEL);
+  ASSERT_TRUE(cancel);
+  EXPECT_EQ(cancel->error(), "job " + std::to_string(first->job_id()) + " is already done");
+  auto none = farm.client().control(99, ribfarm::v1::JobControl::CANCEL);
+  ASSERT_TRUE(none);
+  EXPECT_EQ(none->error(), "no job 99");
 }
 
 TEST(Farm, TextureTravelsWithTheJob) {
@@ -438,6 +508,6 @@ TEST(Farm, CoordinatorKilledAndRestartedKeepsFinishedFrames) {
   ASSERT_EQ(stat(first.c_str(), &after), 0);
   EXPECT_EQ(after.st_ino, before.st_ino);
   EXPECT_EQ(after.st_mtim.tv_nsec, before.st_mtim.tv_nsec);
-  EXPECT_NE(farm.coordinatorLog().find("restored 1 jobs, 1 unfinished"), std::string::npos) << farm.coordinatorLog();
+  EXPECT_NE(farm.coordinatorLog().find("restored 1 unfinished job(s)"), std::string::npos) << farm.coordinatorLog();
   expectFramesMatchRibrender(rib, farm.dir() + "/out", farm.dir() + "/ref", 5);
 }
