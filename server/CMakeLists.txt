@@ -3,8 +3,10 @@
 add_library(ribfarm_server STATIC
   Coordinator.cpp
   CoordinatorFetch.cpp
+  CoordinatorFinishedJobs.cpp
   CoordinatorStorage.cpp
   CurveAuth.cpp
+  CoordinatorUnrunnable.cpp
   FrameAssembler.cpp
   FrameOutputs.cpp
   JobIntake.cpp

@@ -138,6 +138,12 @@ std::optional<ribfarm::v1::JobStatus> FarmHarness::waitJob(uint64_t job, std::ch
   return last;
 }
 
+std::optional<ribfarm::v1::JobStatus> FarmHarness::jobStatus(uint64_t job) {
+  auto list = client_.jobs(job);
+  if (!list || list->jobs_size() == 0) return std::nullopt;
+  return list->jobs(0);
+}
+
 bool FarmHarness::waitWorkers(int n, std::chrono::milliseconds timeout) {
   return waitFor(
       [&] {
