@@ -1,4 +1,4 @@
-// Finished jobs leave the coordinator's memory (FAULTS-NEEDS item 3): a farm that runs jobs
+// Finished jobs leave the coordinator's memory: a farm that runs jobs
 // for months keeps only the unfinished ones, whose tasks it schedules; a done, failed or
 // cancelled job's frames, tasks and attempts stay in SQLite, and `status`, `logs` and `fetch`
 // read them back from there when asked. A job leaves once its end is committed (a failed

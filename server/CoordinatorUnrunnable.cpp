@@ -1,4 +1,4 @@
-// Tasks no connected worker may run (FAULTS-NEEDS item 2): when every worker has been
+// Tasks no connected worker may run: when every worker has been
 // excluded from a job for failing its tasks, waiting would keep the job "running" for ever.
 // Once that has lasted a heartbeat expiry (time enough for a worker that is starting to say
 // hello), the tasks fail and so do their frames, with each worker's last error, so `status`
