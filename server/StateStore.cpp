@@ -188,32 +188,25 @@ AttemptRecord StateStore::attemptRow(const Statement& s) {
   return {uint64_t(s.integer(0)), TaskId(s.integer(1)), uint64_t(s.integer(2)), s.text(3), s.text(4), s.text(5)};
 }
 
-std::vector<JobRecord> StateStore::jobs() {
-  std::vector<JobRecord> out;
-  Statement s(*this, "SELECT " RIBFARM_JOB_COLUMNS " FROM jobs ORDER BY id");
-  while (s.step()) out.push_back(jobRow(s));
+template <class Record>
+std::vector<Record> StateStore::rows(const char* sql, Record (*row)(const Statement&), std::optional<JobId> job) {
+  std::vector<Record> out;
+  Statement s(*this, sql);
+  if (job) s.bind(int64_t(*job));
+  while (s.step()) out.push_back(row(s));
   return out;
 }
+
+std::vector<JobRecord> StateStore::jobs() { return rows("SELECT " RIBFARM_JOB_COLUMNS " FROM jobs ORDER BY id", jobRow); }
 
 std::vector<FrameRecord> StateStore::frames() {
-  std::vector<FrameRecord> out;
-  Statement s(*this, "SELECT " RIBFARM_FRAME_COLUMNS " FROM frames ORDER BY job, number");
-  while (s.step()) out.push_back(frameRow(s));
-  return out;
+  return rows("SELECT " RIBFARM_FRAME_COLUMNS " FROM frames ORDER BY job, number", frameRow);
 }
 
-std::vector<TaskRecord> StateStore::tasks() {
-  std::vector<TaskRecord> out;
-  Statement s(*this, "SELECT " RIBFARM_TASK_COLUMNS " FROM tasks ORDER BY id");
-  while (s.step()) out.push_back(taskRow(s));
-  return out;
-}
+std::vector<TaskRecord> StateStore::tasks() { return rows("SELECT " RIBFARM_TASK_COLUMNS " FROM tasks ORDER BY id", taskRow); }
 
 std::vector<AttemptRecord> StateStore::attempts() {
-  std::vector<AttemptRecord> out;
-  Statement s(*this, "SELECT " RIBFARM_ATTEMPT_COLUMNS " FROM attempts ORDER BY lease");
-  while (s.step()) out.push_back(attemptRow(s));
-  return out;
+  return rows("SELECT " RIBFARM_ATTEMPT_COLUMNS " FROM attempts ORDER BY lease", attemptRow);
 }
 
 std::optional<JobRecord> StateStore::job(JobId id) {
@@ -224,28 +217,17 @@ std::optional<JobRecord> StateStore::job(JobId id) {
 }
 
 std::vector<FrameRecord> StateStore::frames(JobId job) {
-  std::vector<FrameRecord> out;
-  Statement s(*this, "SELECT " RIBFARM_FRAME_COLUMNS " FROM frames WHERE job=? ORDER BY number");
-  s.bind(int64_t(job));
-  while (s.step()) out.push_back(frameRow(s));
-  return out;
+  return rows("SELECT " RIBFARM_FRAME_COLUMNS " FROM frames WHERE job=? ORDER BY number", frameRow, job);
 }
 
 std::vector<TaskRecord> StateStore::tasks(JobId job) {
-  std::vector<TaskRecord> out;
-  Statement s(*this, "SELECT " RIBFARM_TASK_COLUMNS " FROM tasks WHERE job=? ORDER BY id");
-  s.bind(int64_t(job));
-  while (s.step()) out.push_back(taskRow(s));
-  return out;
+  return rows("SELECT " RIBFARM_TASK_COLUMNS " FROM tasks WHERE job=? ORDER BY id", taskRow, job);
 }
 
 std::vector<AttemptRecord> StateStore::attempts(JobId job) {
-  std::vector<AttemptRecord> out;
-  Statement s(*this, "SELECT " RIBFARM_ATTEMPT_COLUMNS " FROM attempts WHERE task IN (SELECT id FROM tasks WHERE job=?) "
-                     "ORDER BY lease");
-  s.bind(int64_t(job));
-  while (s.step()) out.push_back(attemptRow(s));
-  return out;
+  return rows("SELECT " RIBFARM_ATTEMPT_COLUMNS " FROM attempts WHERE task IN (SELECT id FROM tasks WHERE job=?) "
+              "ORDER BY lease",
+              attemptRow, job);
 }
 
 // Values are bound as blobs, which never equal a text literal: states are compared as text.

@@ -109,6 +109,9 @@ class StateStore {
   static FrameRecord frameRow(const Statement& s);
   static TaskRecord taskRow(const Statement& s);
   static AttemptRecord attemptRow(const Statement& s);
+  // Every row of `sql` read by `row`; `job` binds the query's one parameter when given.
+  template <class Record>
+  std::vector<Record> rows(const char* sql, Record (*row)(const Statement&), std::optional<JobId> job = {});
   void exec(const char* sql);
   [[noreturn]] void fail(const std::string& what);
 
