@@ -6,7 +6,7 @@
 //     distant light with ray-traced shadows, matte surfaces, on every core. Goal: < 1 s.
 // Each side is timed in CPU time of the thread that traces (so other processes on a shared
 // machine do not count) and the best of --repeats interleaved runs is kept.
-//   bench_render [--triangles 1000000] [--threads N] [--repeats 3]
+//   bench_render [--triangles 1000000] [--threads N] [--repeats 3] [--no-city]
 #include <CLI/CLI.hpp>
 #include <embree3/rtcore.h>
 
@@ -206,6 +206,8 @@ int main(int argc, char** argv) {
   app.add_option("--triangles", triangles, "triangles in the primary-visibility mesh");
   app.add_option("--threads", threads, "threads for the city frame (default: every core)");
   app.add_option("--repeats", repeats, "interleaved runs of each primary-visibility measure; the best is kept")->check(CLI::PositiveNumber);
+  bool noCity = false;
+  app.add_flag("--no-city", noCity, "measure primary visibility only");
   app.add_option("--write-city", cityFile, "also write the city frame's RIB to this file (to look at with ribrender)");
   CLI11_PARSE(app, argc, argv);
 
@@ -239,6 +241,7 @@ int main(int argc, char** argv) {
   std::printf("  ribrender (constant shader)     %8.2f Mrays/s  ratio %.2f  (build %.2f s, total %.2f s wall)\n", ours / 1e6,
               ours / bare, stats.buildSeconds, stats.seconds);
 
+  if (noCity) return 0;
   std::string cityRib = thesisClassCity(546, 87000);
   if (!cityFile.empty()) {
     std::FILE* f = std::fopen(cityFile.c_str(), "w");

@@ -27,6 +27,10 @@ std::optional<Camera> Camera::fromScene(const state::FrameScene& scene, std::str
   }
   c.cameraToWorld_ = c.cameraToWorldSteps_.front();
   if (c.cameraToWorldSteps_.size() == 1) c.cameraToWorldSteps_.clear();
+  const state::Matrix4& m = c.cameraToWorld_;  // row vectors: the projective column is 3, 7, 11, 15
+  if (!c.moving() && m(0, 3) == 0 && m(1, 3) == 0 && m(2, 3) == 0 && m(3, 3) == 1)
+    c.affineToWorld_ = AffineFrame{transformPoint(m, {0, 0, 0}), transformVector(m, {1, 0, 0}), transformVector(m, {0, 1, 0}),
+                                   transformVector(m, {0, 0, 1})};
   c.perspective_ = o.projection.name == "perspective";
   float fov = 90;
   for (const auto& p : o.projection.params)
@@ -37,8 +41,8 @@ std::optional<Camera> Camera::fromScene(const state::FrameScene& scene, std::str
   c.right_ = w[1];
   c.bottom_ = w[2];
   c.top_ = w[3];
-  c.xres_ = o.xResolution;
-  c.yres_ = o.yResolution;
+  c.screenPerPixelX_ = (c.right_ - c.left_) / float(o.xResolution);
+  c.screenPerPixelY_ = (c.top_ - c.bottom_) / float(o.yResolution);
   c.nearClip_ = o.nearClip;
   c.farClip_ = o.farClip;
   if (c.perspective_ && std::isfinite(o.fStop) && o.fStop > 0 && o.focalLength > 0 && o.focalDistance > 0) {
@@ -50,8 +54,8 @@ std::optional<Camera> Camera::fromScene(const state::FrameScene& scene, std::str
 
 Ray Camera::generate(float rx, float ry, float lensU, float lensV, float time) const {
   // Raster to screen: y runs down the image and up the screen.
-  float sx = left_ + (right_ - left_) * rx / float(xres_);
-  float sy = top_ - (top_ - bottom_) * ry / float(yres_);
+  float sx = left_ + rx * screenPerPixelX_;
+  float sy = top_ - ry * screenPerPixelY_;
   Vec3f origin, direction;
   if (perspective_) {
     direction = {sx * tanHalfFov_, sy * tanHalfFov_, 1};
@@ -69,12 +73,22 @@ Ray Camera::generate(float rx, float ry, float lensU, float lensV, float time) c
   // Clipping is along camera z: scale the near/far planes into distances along this ray.
   float dz = direction.z;
   Ray ray;
-  const state::Matrix4 toWorld = moving() ? interpolateSteps(cameraToWorldSteps_, time) : cameraToWorld_;
-  ray.origin = transformPoint(toWorld, origin);
-  ray.direction = transformVector(toWorld, direction);
+  if (affineToWorld_) {
+    ray.origin = affineToWorld_->point(origin);
+    ray.direction = affineToWorld_->vector(direction);
+  } else {
+    const state::Matrix4 toWorld = moving() ? interpolateSteps(cameraToWorldSteps_, time) : cameraToWorld_;
+    ray.origin = transformPoint(toWorld, origin);
+    ray.direction = transformVector(toWorld, direction);
+  }
   ray.time = time;
-  ray.tnear = nearClip_ / dz;
-  ray.tfar = std::fmin(farClip_ / dz, 1e30f);
+  if (dz == 1) {  // every ray but those of a lens: the planes are the distances (x / 1 is x)
+    ray.tnear = nearClip_;
+    ray.tfar = std::fmin(farClip_, 1e30f);
+  } else {
+    ray.tnear = nearClip_ / dz;
+    ray.tfar = std::fmin(farClip_ / dz, 1e30f);
+  }
   ray.depthPerT = dz;  // the origin lies on the z = 0 plane of camera space
   return ray;
 }

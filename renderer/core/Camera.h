@@ -34,11 +34,19 @@ class Camera {
 
  private:
   state::Matrix4 cameraToWorld_;
+  // cameraToWorld_ in float as origin and axes, when it is affine (every rigid camera): a
+  // ray then costs a few multiply-adds instead of a double-precision homogeneous transform.
+  struct AffineFrame {
+    Vec3f origin, x, y, z;
+    Vec3f point(Vec3f p) const { return origin + x * p.x + y * p.y + z * p.z; }
+    Vec3f vector(Vec3f v) const { return x * v.x + y * v.y + z * v.z; }
+  };
+  std::optional<AffineFrame> affineToWorld_;
   std::vector<state::Matrix4> cameraToWorldSteps_;  // per Embree time step when moving
   bool perspective_ = true;
   float tanHalfFov_ = 1;
   float left_ = -1, right_ = 1, bottom_ = -1, top_ = 1;  // screen window
-  int xres_ = 1, yres_ = 1;
+  float screenPerPixelX_ = 1, screenPerPixelY_ = 1;  // screen units per raster pixel
   float nearClip_ = 0, farClip_ = 0;
   float lensRadius_ = 0, focalDistance_ = 0;
 };

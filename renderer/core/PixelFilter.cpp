@@ -60,11 +60,4 @@ float PixelFilter::profile(float t) const {
   return 0;
 }
 
-float PixelFilter::operator()(float x, float y) const {
-  float tx = x / xRadius(), ty = y / yRadius();
-  if (separable_) return profile(tx) * profile(ty);
-  float r = std::sqrt(tx * tx + ty * ty);
-  return profile(r);
-}
-
 }  // namespace ribfarm::render

@@ -1,6 +1,7 @@
 #pragma once
 // The pixel filters of PixelFilter (RISpec 3.2 appendix E), as the renderer weights samples.
 // Widths are full widths in pixels; the support is [-xwidth/2, xwidth/2] x [-ywidth/2, ywidth/2].
+#include <cmath>
 #include <optional>
 #include <string_view>
 
@@ -13,7 +14,12 @@ class PixelFilter {
   // nullopt for an unknown name. "separable-X" gives X evaluated as f(x) * f(y).
   static std::optional<PixelFilter> named(std::string_view name, float xwidth, float ywidth);
 
-  float operator()(float x, float y) const;
+  float operator()(float x, float y) const {
+    const float tx = x / xRadius(), ty = y / yRadius();
+    // The box, the commonest filter, without a call: one inside the support.
+    if (kind_ == FilterKind::Box) return std::fabs(tx) > 1 || std::fabs(ty) > 1 ? 0.f : 1.f;
+    return separable_ ? profile(tx) * profile(ty) : profile(std::sqrt(tx * tx + ty * ty));
+  }
   float xRadius() const { return xwidth_ * 0.5f; }
   float yRadius() const { return ywidth_ * 0.5f; }
   FilterKind kind() const { return kind_; }

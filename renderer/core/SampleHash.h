@@ -23,11 +23,14 @@ struct SampleKey {
   int32_t x = 0, y = 0;  // pixel (may lie outside the image: filters reach past its edge)
   uint32_t index = 0;    // sample number within the pixel
 
-  constexpr uint64_t seed() const {
-    uint64_t h = mix64(uint64_t(uint32_t(frame)) ^ 0x9e3779b97f4a7c15ull);
-    h = mix64(h ^ (uint64_t(uint32_t(x)) << 32 | uint32_t(y)));
-    return mix64(h ^ index);
+  constexpr uint64_t seed() const { return hashSample(hashPixel(hashFrame(frame), x, y), index); }
+
+  // seed() in its three steps, for loops over many samples that share a frame or a pixel.
+  static constexpr uint64_t hashFrame(int32_t frame) { return mix64(uint64_t(uint32_t(frame)) ^ 0x9e3779b97f4a7c15ull); }
+  static constexpr uint64_t hashPixel(uint64_t frameHash, int32_t x, int32_t y) {
+    return mix64(frameHash ^ (uint64_t(uint32_t(x)) << 32 | uint32_t(y)));
   }
+  static constexpr uint64_t hashSample(uint64_t pixelHash, uint32_t index) { return mix64(pixelHash ^ index); }
 };
 
 // A uniform float in [0, 1) for one dimension of one sample.

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "Color.h"
+
 
 namespace ribfarm::render {
 namespace {
@@ -12,7 +14,6 @@ Vec3f rgbAt(const rib::FloatArray& v, size_t index, int components) {
   return {c[0], c[0], c[0]};
 }
 
-Vec3f rgb(const std::vector<float>& c) { return c.size() >= 3 ? Vec3f{c[0], c[1], c[2]} : Vec3f{1, 1, 1}; }
 
 // Per-point colours from a varying/vertex "Cs" or "Os", or one constant/uniform value for all.
 std::vector<Vec3f> perPoint(const rib::Request& r, const char* name, size_t n, int components) {

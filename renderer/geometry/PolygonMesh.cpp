@@ -3,6 +3,7 @@
 #include <cmath>
 #include <span>
 
+#include "Color.h"
 #include "PolygonTriangulation.h"
 #include "PrimitiveCounts.h"
 
@@ -13,12 +14,6 @@ using rib::StorageClass;
 
 void report(const rib::DiagnosticSink& sink, const rib::Request& r, rib::ErrorCode code, std::string message) {
   rib::report(sink, r, code, rib::Severity::Error, std::move(message) + "; primitive skipped");
-}
-
-// A colour of ColorSamples components as RGB: the first three, or grey from the first.
-Vec3f rgb(const float* c, size_t n) {
-  if (n >= 3) return {c[0], c[1], c[2]};
-  return n > 0 ? Vec3f{c[0], c[0], c[0]} : Vec3f{1, 1, 1};
 }
 
 // The faces of a polygon request, or nullopt with the reason in `why`.

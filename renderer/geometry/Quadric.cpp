@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 
+#include "Color.h"
 #include "QuadricSurface.h"
 #include "QuadricVariables.h"
 #include "Shape.h"
@@ -19,11 +20,6 @@ Vec3d objectVector(const state::Matrix4& m, double x, double y, double z) {
   return {x * m(0, 0) + y * m(1, 0) + z * m(2, 0), x * m(0, 1) + y * m(1, 1) + z * m(2, 1),
           x * m(0, 2) + y * m(1, 2) + z * m(2, 2)};
 }
-
-// An RGB triple from a colour of n >= 1 components (ColorSamples may change n).
-Vec3f rgb(const float* c, int n) { return {c[0], c[std::min(1, n - 1)], c[std::min(2, n - 1)]}; }
-
-Vec3f rgb(const std::vector<float>& c) { return c.empty() ? Vec3f{1, 1, 1} : rgb(c.data(), int(c.size())); }
 
 class Quadric final : public Shape {
  public:
@@ -246,8 +242,8 @@ void Quadric::surface(const HitRecord& hit, SurfaceHit& out, SurfaceNeeds needs)
   out.t = st_ ? at(st_)[1] : t_ ? at(t_)[0] : v;
   out.hasCs = cs_ != nullptr;
   out.hasOs = os_ != nullptr;
-  out.Cs = cs_ ? rgb(at(cs_), cs_->components) : color_;
-  out.Os = os_ ? rgb(at(os_), os_->components) : opacity_;
+  out.Cs = cs_ ? rgb(at(cs_), size_t(cs_->components)) : color_;
+  out.Os = os_ ? rgb(at(os_), size_t(os_->components)) : opacity_;
 
   out.variables.clear();
   if (!(needs & kNeedsVariables)) return;

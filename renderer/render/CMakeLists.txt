@@ -3,6 +3,7 @@
 add_library(ribfarm_render STATIC
   ${PROJECT_SOURCE_DIR}/renderer/core/Camera.cpp
   ${PROJECT_SOURCE_DIR}/renderer/core/PixelFilter.cpp
+  CameraSampler.cpp
   EmbreeDevice.cpp
   FrameRenderer.cpp
   FrameSelection.cpp

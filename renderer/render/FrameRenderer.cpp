@@ -10,6 +10,7 @@
 #include <ctime>
 
 #include "Camera.h"
+#include "CameraSampler.h"
 #include "EmbreeDevice.h"
 #include "Integrator.h"
 #include "PixelFilter.h"
@@ -29,11 +30,6 @@ double threadCpuSeconds() {
   clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
   return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
 }
-
-struct CameraSample {
-  float x, y;  // raster position
-  RaySample value;
-};
 
 }  // namespace
 
@@ -82,6 +78,7 @@ std::optional<RenderedImage> renderFrame(const state::FrameScene& frame, const R
   const int reachX = std::max(0, int(std::ceil(filter->xRadius() - 0.5f)));
   const int reachY = std::max(0, int(std::ceil(filter->yRadius() - 0.5f)));
   const bool lens = camera->hasDepthOfField(), moving = o.shutterClose > o.shutterOpen && (scene.moving() || camera->moving());
+  const CameraSampler sampler(*camera, frame.frameNumber, xs, ys, lens, moving);
   std::atomic<uint64_t> cameraRays{0}, shadowRays{0}, shadingPoints{0}, samples{0}, bucketCpuNanoseconds{0};
 
   auto renderBucket = [&](int bx0, int bx1, int by0, int by1) {
@@ -90,57 +87,50 @@ std::optional<RenderedImage> renderFrame(const state::FrameScene& frame, const R
     // neighbouring bucket: identical values, which is what makes buckets independent).
     const int sx0 = bx0 - reachX, sx1 = bx1 + reachX, sy0 = by0 - reachY, sy1 = by1 + reachY;
     const int sw = sx1 - sx0;
-    std::vector<CameraSample> buffer(size_t(sw) * size_t(sy1 - sy0) * size_t(perPixel));
+    const size_t rowSamples = size_t(sw) * size_t(perPixel), count = rowSamples * size_t(sy1 - sy0);
+    // Sample i of pixel (px, py) is at ((py - sy0) * sw + px - sx0) * perPixel + i.
+    std::vector<SamplePosition> positions(count);
+    std::vector<RaySample> values(count);
     TraceCounters counters;
     CameraRayTracer tracer(scene, counters);
-    for (int py = sy0; py < sy1; ++py)
-      for (int px = sx0; px < sx1; ++px)
-        for (int k = 0, row = 0, column = 0; k < perPixel; ++k, column = column + 1 < xs ? column + 1 : (++row, 0)) {
-          const SampleKey key{frame.frameNumber, px, py, uint32_t(k)};
-          uint64_t seed = key.seed();
-          float rx = float(px) + (float(column) + sample1D(seed, kPixelX)) / float(xs);
-          float ry = float(py) + (float(row) + sample1D(seed, kPixelY)) / float(ys);
-          // Lens and time samples only when the scene has depth of field or moves.
-          // Each stratified over the pixel's samples (a Latin hypercube with the pixel grid).
-          const uint64_t pixelSeed = lens || moving ? SampleKey{frame.frameNumber, px, py, ~0u}.seed() : 0;
-          const uint32_t n = uint32_t(perPixel);
-          float time = moving ? stratified1D(pixelSeed, seed, uint32_t(k), n, kTime) : 0.f;
-          Ray ray = lens ? camera->generate(rx, ry, stratified1D(pixelSeed, seed, uint32_t(k), n, kLensU),
-                                            stratified1D(pixelSeed, seed, uint32_t(k), n, kLensV), time)
-                         : camera->generate(rx, ry, 0, 0, time);
-          CameraSample& cs = buffer[(size_t(py - sy0) * size_t(sw) + size_t(px - sx0)) * size_t(perPixel) + size_t(k)];
-          cs.x = rx;
-          cs.y = ry;
-          cs.value = tracer.trace(ray, key);
-        }
+    std::vector<CameraRay> rays(rowSamples);
+    // A row of the bucket's samples at a time: its rays are made, then traced as one batch.
+    for (int py = sy0; py < sy1; ++py) {
+      const size_t rowStart = size_t(py - sy0) * rowSamples;
+      sampler.row(py, sx0, sx1, rays, &positions[rowStart]);
+      tracer.trace(rays, std::span(values).subspan(rowStart, rowSamples));
+    }
     for (int y = by0; y < by1; ++y)
       for (int x = bx0; x < bx1; ++x) {
         float sum[4] = {0, 0, 0, 0}, weight = 0;
-        float cx = float(x) + 0.5f, cy = float(y) + 0.5f;
-        for (int py = y - reachY; py <= y + reachY; ++py)
-          for (int px = x - reachX; px <= x + reachX; ++px)
-            for (int k = 0; k < perPixel; ++k) {
-              const CameraSample& cs = buffer[(size_t(py - sy0) * size_t(sw) + size_t(px - sx0)) * size_t(perPixel) + size_t(k)];
-              float w = (*filter)(cs.x - cx, cs.y - cy);
-              if (w == 0) continue;
-              sum[0] += w * cs.value.color.x;
-              sum[1] += w * cs.value.color.y;
-              sum[2] += w * cs.value.color.z;
-              sum[3] += w * cs.value.alpha;
-              weight += w;
-            }
-        size_t at = size_t(y - y0) * size_t(image.width) + size_t(x - x0);
-        for (int c = 0; c < 4; ++c) image.rgba[at * 4 + size_t(c)] = weight != 0 ? sum[c] / weight : 0.f;
+        const float cx = float(x) + 0.5f, cy = float(y) + 0.5f;
+        for (int py = y - reachY; py <= y + reachY; ++py) {
+          const size_t first = (size_t(py - sy0) * size_t(sw) + size_t(x - reachX - sx0)) * size_t(perPixel);
+          const size_t last = first + size_t(2 * reachX + 1) * size_t(perPixel);
+          for (size_t i = first; i < last; ++i) {
+            float w = (*filter)(positions[i].x - cx, positions[i].y - cy);
+            if (w == 0) continue;
+            const RaySample& v = values[i];
+            sum[0] += w * v.color.x;
+            sum[1] += w * v.color.y;
+            sum[2] += w * v.color.z;
+            sum[3] += w * v.alpha;
+            weight += w;
+          }
+        }
+        float* out = &image.rgba[(size_t(y - y0) * size_t(image.width) + size_t(x - x0)) * 4];
+        // x / 1 is x: a box filter's lone sample needs no division.
+        for (int c = 0; c < 4; ++c) out[c] = weight == 1 ? sum[c] : weight != 0 ? sum[c] / weight : 0.f;
         // Depth is not filtered: the nearest surface among the pixel's own samples.
+        const size_t own = (size_t(y - sy0) * size_t(sw) + size_t(x - sx0)) * size_t(perPixel);
         float z = std::numeric_limits<float>::infinity();
-        for (int k = 0; k < perPixel; ++k)
-          z = std::fmin(z, buffer[(size_t(y - sy0) * size_t(sw) + size_t(x - sx0)) * size_t(perPixel) + size_t(k)].value.depth);
-        image.depth[at] = z;
+        for (int k = 0; k < perPixel; ++k) z = std::fmin(z, values[own + size_t(k)].depth);
+        image.depth[size_t(y - y0) * size_t(image.width) + size_t(x - x0)] = z;
       }
     cameraRays += counters.cameraRays;
     shadowRays += counters.shadowRays;
     shadingPoints += counters.shadingPoints;
-    samples += buffer.size();
+    samples += count;
     bucketCpuNanoseconds += uint64_t(std::llround((threadCpuSeconds() - cpuStart) * 1e9));
   };
 

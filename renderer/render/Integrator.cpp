@@ -16,13 +16,6 @@ using shading::ShadingGlobals;
 constexpr int kMaxLayers = 64;  // transparent surfaces a ray goes through before it stops
 constexpr float kInfinity = std::numeric_limits<float>::infinity();
 
-// Attribute colours hold ColorSamples values; the renderer works in RGB.
-Vec3f rgb(const std::vector<float>& c) {
-  if (c.size() >= 3) return {c[0], c[1], c[2]};
-  float g = c.empty() ? 1.f : c[0];
-  return {g, g, g};
-}
-
 RTCRayHit makeRayHit(Vec3f origin, Vec3f direction, float tnear, float tfar, float time, unsigned mask) {
   RTCRayHit rh;  // every field Embree reads is set (no clearing of the whole record per ray)
   rh.ray.org_x = origin.x;
@@ -65,9 +58,11 @@ class CameraRayTracer::SceneTracer final : public shading::RayTracer {
  public:
   SceneTracer(const RenderScene& scene, TraceCounters& counters) : scene_(scene), counters_(counters) {}
 
-  // The surfaces along `ray`, shaded and composited front to back.
-  RaySample along(ShadingContext& ctx, Ray ray);
+  // The surfaces along `ray`, shaded and composited front to back. `first`, when given, is
+  // the ray's first intersection, already found (rtcIntersect1 of makeRayHit(ray)).
+  RaySample along(ShadingContext& ctx, Ray ray, const RTCRayHit* first = nullptr);
   const shading::FrameShading& scene() const { return scene_.shading(); }
+  RTCScene embree() const { return scene_.embree(); }
 
   Vec3f trace(ShadingContext& ctx, Vec3f P, Vec3f R) override;
   Vec3f transmission(ShadingContext& ctx, Vec3f P, Vec3f dir, float distance) override;
@@ -94,6 +89,8 @@ class CameraRayTracer::SceneTracer final : public shading::RayTracer {
   // The first surface along the ray at or beyond rh's tnear, completed in world space with
   // what its shaders read and `extra`; false for a miss.
   bool intersect(RTCRayHit& rh, Vec3f origin, Vec3f direction, float time, SurfaceNeeds extra, Hit& hit);
+  // The hit Embree reported in rh (not a miss), completed as intersect() does.
+  void complete(const RTCRayHit& rh, Vec3f origin, Vec3f direction, float time, SurfaceNeeds extra, Hit& hit) const;
   void globals(const Hit& hit, Vec3f eye, float time, ShadingGlobals& g) const;
 
   const RenderScene& scene_;
@@ -108,19 +105,22 @@ bool CameraRayTracer::SceneTracer::intersect(RTCRayHit& rh, Vec3f origin, Vec3f 
   rtcInitIntersectContext(&context);
   rtcIntersect1(scene_.embree(), &context, &rh);
   if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return false;
+  complete(rh, origin, direction, time, extra, out);
+  return true;
+}
+
+void CameraRayTracer::SceneTracer::complete(const RTCRayHit& rh, Vec3f origin, Vec3f direction, float time,
+                                            SurfaceNeeds extra, Hit& out) const {
   const SceneInstance* instance = scene_.instance(rh.hit.instID[0]);
   const SceneObject& object = scene_.object(instance, rh.hit.geomID);
-  HitRecord hit = hitRecord(rh, origin, direction);
-  SceneInstance::Placement placement;
-  if (instance) {  // the shape lives in its definition's space: hand it the ray there
-    placement = instance->at(time);
-    hit.origin = transformPoint(placement.toObject, origin);
-    hit.direction = transformVector(placement.toObject, direction);
-  }
+  const SurfaceNeeds needs = object.needs | extra | (object.oneSided ? kNeedsNg : 0);
   SurfaceHit& s = out.surface;
-  const SurfaceNeeds needs = object.shading->needs | extra | (object.oneSided ? kNeedsNg : 0);
-  object.shape->surface(hit, s, needs);
-  if (instance) {
+  if (!instance) {
+    object.shape->surface(hitRecord(rh, origin, direction), s, needs);
+  } else {  // the shape lives in its definition's space: hand it the ray there
+    const SceneInstance::Placement placement = instance->at(time);
+    object.shape->surface(hitRecord(rh, transformPoint(placement.toObject, origin), transformVector(placement.toObject, direction)),
+                          s, needs);
     if (needs & kNeedsPosition) s.P = transformPoint(placement.toWorld, s.P);
     if (needs & kNeedsNg) s.Ng = normalize(transformNormal(placement.toObject, s.Ng));
     if (needs & kNeedsNormal) s.N = normalize(transformNormal(placement.toObject, s.N));
@@ -135,13 +135,11 @@ bool CameraRayTracer::SceneTracer::intersect(RTCRayHit& rh, Vec3f origin, Vec3f 
   }
   out.object = &object;
   out.t = rh.ray.tfar;
-  return true;
 }
 
 void CameraRayTracer::SceneTracer::globals(const Hit& hit, Vec3f eye, float time, ShadingGlobals& g) const {
   const SurfaceHit& s = hit.surface;
-  const state::Attributes& a = *hit.object->attributes;
-  const SurfaceNeeds needs = hit.object->shading->needs;
+  const SurfaceNeeds needs = hit.object->needs;
   // What the shaders read is set (the rest keeps stale values); Ps, L, Cl, Ol are the lights'.
   g.Ci = g.Oi = {};
   g.time = time;
@@ -154,8 +152,8 @@ void CameraRayTracer::SceneTracer::globals(const Hit& hit, Vec3f eye, float time
   if (needs & kNeedsNg) g.Ng = s.Ng;
   if (needs & kNeedsNormal) g.N = s.N;
   if (needs & kNeedsColors) {
-    g.Cs = s.hasCs ? s.Cs : rgb(a.color);
-    g.Os = s.hasOs ? s.Os : rgb(a.opacity);
+    g.Cs = s.hasCs ? s.Cs : hit.object->color;
+    g.Os = s.hasOs ? s.Os : hit.object->opacity;
   }
   if (needs & kNeedsParameters) {
     g.s = s.s;
@@ -173,23 +171,28 @@ void CameraRayTracer::SceneTracer::globals(const Hit& hit, Vec3f eye, float time
   }
 }
 
-RaySample CameraRayTracer::SceneTracer::along(ShadingContext& ctx, Ray ray) {
+RaySample CameraRayTracer::SceneTracer::along(ShadingContext& ctx, Ray ray, const RTCRayHit* first) {
   RaySample out;
   out.depth = kInfinity;
   Vec3f opacity;  // accumulated, per channel
-  Vec3f unitDir = normalize(ray.direction);
   Level level(*this);
   Hit& hit = (*level).hit;
   ShadingGlobals& g = (*level).globals;
   for (int layer = 0; layer < kMaxLayers && ray.tnear < ray.tfar; ++layer) {
-    RTCRayHit rh = makeRayHit(ray.origin, ray.direction, ray.tnear, ray.tfar, ray.time, shading::kSeenByRays);
-    bool found = intersect(rh, ray.origin, ray.direction, ray.time, 0, hit);
+    bool found;
+    if (layer == 0 && first) {
+      found = first->hit.geomID != RTC_INVALID_GEOMETRY_ID;
+      if (found) complete(*first, ray.origin, ray.direction, ray.time, 0, hit);
+    } else {
+      RTCRayHit rh = makeRayHit(ray.origin, ray.direction, ray.tnear, ray.tfar, ray.time, shading::kSeenByRays);
+      found = intersect(rh, ray.origin, ray.direction, ray.time, 0, hit);
+    }
     ++(ctx.rayLevel() == 0 ? counters_.cameraRays : counters_.tracedRays);
     if (!found) break;
     const SceneObject& object = *hit.object;
     // Continue past this surface from just beyond the hit, relative to the distance.
     ray.tnear = hit.t + std::fmax(1e-5f * hit.t, 1e-6f);
-    if (object.oneSided && dot(hit.surface.Ng, unitDir) > 0) continue;
+    if (object.oneSided && dot(hit.surface.Ng, ray.direction) > 0) continue;  // facing away
     if (!std::isfinite(out.depth)) out.depth = hit.t * ray.depthPerT;
     if (object.matte) break;  // a holdout: hides what is behind it and adds nothing
     const shading::AttributeShaders& shaders = *object.shading->shaders;
@@ -269,8 +272,7 @@ Vec3f CameraRayTracer::SceneTracer::transmission(ShadingContext& ctx, Vec3f P, V
       case shading::ShadowCasting::Opaque: return {};
       case shading::ShadowCasting::Os: {
         if (casts.opaque) return {};
-        const state::Attributes& a = *hit.object->attributes;
-        blocked = hit.surface.hasOs ? hit.surface.Os : rgb(a.opacity);
+        blocked = hit.surface.hasOs ? hit.surface.Os : hit.object->opacity;
         break;
       }
       case shading::ShadowCasting::Shade: {
@@ -297,9 +299,21 @@ CameraRayTracer::CameraRayTracer(const RenderScene& scene, TraceCounters& counte
 
 CameraRayTracer::~CameraRayTracer() = default;
 
-RaySample CameraRayTracer::trace(Ray ray, const SampleKey& key) {
-  ShadingContext ctx(tracer_->scene(), *tracer_, key, ray.time);
-  return tracer_->along(ctx, ray);
+void CameraRayTracer::trace(std::span<const CameraRay> rays, std::span<RaySample> out) {
+  firstHits_.resize(rays.size());
+  RTCScene scene = tracer_->embree();
+  for (size_t i = 0; i < rays.size(); ++i) {
+    const Ray& r = rays[i].ray;
+    firstHits_[i] = makeRayHit(r.origin, r.direction, r.tnear, r.tfar, r.time, shading::kSeenByRays);
+    if (!(r.tnear < r.tfar)) continue;  // along() traces nothing for it either
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
+    rtcIntersect1(scene, &context, &firstHits_[i]);
+  }
+  for (size_t i = 0; i < rays.size(); ++i) {
+    ShadingContext ctx(tracer_->scene(), *tracer_, rays[i].key, rays[i].ray.time);
+    out[i] = tracer_->along(ctx, rays[i].ray, &firstHits_[i]);
+  }
 }
 
 }  // namespace ribfarm::render

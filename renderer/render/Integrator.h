@@ -4,6 +4,8 @@
 // objects as holdouts; and, for the shaders, trace() rays and BMRT-style shadow rays.
 #include <cstdint>
 #include <memory>
+#include <span>
+#include <vector>
 
 #include "Camera.h"
 #include "RenderScene.h"
@@ -24,9 +26,20 @@ struct TraceCounters {
   uint64_t tracedRays = 0;  // trace() rays of shaders (reflection, refraction)
 };
 
-// Traces the camera rays of one thread (a bucket at a time). It keeps the hits and shading
-// globals of the rays in flight from one sample to the next rather than clearing them per ray:
-// with what a constant shader reads, clearing them cost more than completing the hit.
+// A camera sample to trace: its ray, and its key (shaders' random() and area-light samples
+// derive from the key only).
+struct CameraRay {
+  Ray ray;
+  SampleKey key;
+};
+
+// Traces the camera rays of one thread (a bucket at a time). A batch of rays is intersected
+// first, in a loop that does nothing else, and shaded afterwards: Embree's traversal then
+// runs back to back as in a bare loop, and shading works on hits already in memory. Each ray
+// is still intersected on its own (rtcIntersect1), so its hit does not depend on the batch.
+// It keeps the hits and shading globals of the rays in flight from one sample to the next
+// rather than clearing them per ray: with what a constant shader reads, clearing them cost
+// more than completing the hit.
 class CameraRayTracer {
  public:
   CameraRayTracer(const RenderScene& scene, TraceCounters& counters);
@@ -34,12 +47,13 @@ class CameraRayTracer {
   CameraRayTracer(const CameraRayTracer&) = delete;
   CameraRayTracer& operator=(const CameraRayTracer&) = delete;
 
-  // `key` is the camera sample's: shaders' random() and area-light samples derive from it only.
-  RaySample trace(Ray ray, const SampleKey& key);
+  // out[i] is what rays[i] sees; the spans have the same length.
+  void trace(std::span<const CameraRay> rays, std::span<RaySample> out);
 
  private:
   class SceneTracer;
   std::unique_ptr<SceneTracer> tracer_;
+  std::vector<RTCRayHit> firstHits_;
 };
 
 }  // namespace ribfarm::render

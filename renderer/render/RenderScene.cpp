@@ -2,6 +2,8 @@
 
 #include <limits>
 
+#include "Color.h"
+
 namespace ribfarm::render {
 namespace {
 
@@ -39,6 +41,9 @@ std::unique_ptr<SceneObject> RenderScene::bind(const Shape* shape, const rib::Re
   object->shape = shape;
   object->attributes = &a;
   object->shading = shading_->bind(request, a, objectToCamera * shading_->camera().toWorld, sink);
+  object->needs = object->shading->needs;
+  object->color = rgb(a.color);
+  object->opacity = rgb(a.opacity);
   object->flipNormals = flipsNormals(a.orientation, objectToCamera);
   object->oneSided = a.sides == 1;
   object->matte = a.matte;

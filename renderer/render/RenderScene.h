@@ -22,6 +22,10 @@ struct SceneObject {
   const Shape* shape = nullptr;
   const state::Attributes* attributes = nullptr;
   std::unique_ptr<shading::ObjectShading> shading;  // its shaders, lights and shadow casting
+  // Copied out of shading and attributes, as every hit reads them: what the shaders read of
+  // a hit, and the attribute colour and opacity in RGB.
+  SurfaceNeeds needs = 0;
+  Vec3f color{1, 1, 1}, opacity{1, 1, 1};
   bool flipNormals = false;  // Orientation against the handedness of the object's space
   bool oneSided = false;     // Sides 1: back faces are not seen
   bool matte = false;
