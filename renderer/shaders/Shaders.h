@@ -18,6 +18,7 @@ RIBFARM_SHADER(makePlastic);
 RIBFARM_SHADER(makePaintedPlastic);
 RIBFARM_SHADER(makeAmbientLight);
 RIBFARM_SHADER(makeDistantLight);
+RIBFARM_SHADER(makeBroadSolar);
 RIBFARM_SHADER(makePointLight);
 RIBFARM_SHADER(makeSpotLight);
 RIBFARM_SHADER(makeAreaLight);

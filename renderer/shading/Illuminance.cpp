@@ -13,6 +13,21 @@ bool inCategory(const BoundLight& light, std::string_view category) {
   return listed != exclude;
 }
 
+Vec3f nearestInCone(Vec3f axis, float angle, Vec3f toward) {
+  float cosBetween = dot(axis, toward);
+  if (cosBetween >= std::cos(angle) || angle >= std::numbers::pi_v<float>) return toward;
+  // Turn the axis toward `toward` by the cone's angle, in the plane of the two.
+  Vec3f side = toward - cosBetween * axis;
+  float sideLength = render::length(side);
+  if (sideLength > 0) {
+    side = side / sideLength;
+  } else {  // `toward` is opposite the axis: every edge direction is as near; take a fixed one
+    Vec3f other = std::fabs(axis.x) < 0.9f ? Vec3f{1, 0, 0} : Vec3f{0, 1, 0};
+    side = render::normalize(cross(axis, other));
+  }
+  return std::cos(angle) * axis + std::sin(angle) * side;
+}
+
 Vec3f ambient(ShadingContext& ctx, Vec3f P) {
   Vec3f c;
   for (const LightSample& s : ctx.lights(P))

@@ -13,24 +13,40 @@ namespace ribfarm::shading {
 // whose __category lists name, "-name" one whose list does not.
 bool inCategory(const BoundLight& light, std::string_view category);
 
+// The unit direction within `angle` of unit `axis` nearest to unit `toward`: `toward` itself
+// inside the cone, else the cone's edge turned toward it.
+Vec3f nearestInCone(Vec3f axis, float angle, Vec3f toward);
+
 // illuminance(category, P, axis, angle) { body(L, Cl) }: every non-ambient light whose
-// direction L (unit, from P toward the light) lies within `angle` of `axis`.
+// direction L (unit, from P toward the light) lies within `angle` of `axis`. A broad solar
+// light (solar(axis, angle > 0)) is seen from the direction of its cone nearest `axis`, as in
+// PRMan, and is skipped when the two cones do not meet; its shadow is traced along that L.
 template <class Body>
 void illuminance(ShadingContext& ctx, Vec3f P, Vec3f axis, float angle, Body&& body, std::string_view category = {}) {
   float cosAngle = std::cos(angle);
   Vec3f a = render::normalize(axis);
   for (const LightSample& s : ctx.lights(P)) {
     if (s.ambient || !inCategory(*s.light, category)) continue;
-    if (angle < 3.14159265f && dot(s.L, a) < cosAngle) continue;
-    body(s);
+    Vec3f L = s.spread > 0 ? nearestInCone(s.L, s.spread, a) : s.L;
+    if (angle < 3.14159265f && dot(L, a) < cosAngle) continue;
+    if (s.spread > 0)
+      body(ctx.along(P, s, L));
+    else
+      body(s);
   }
 }
 
-// illuminance(category, P) { ... }: every non-ambient light, from any direction.
+// illuminance(category, P) { ... }: every non-ambient light, from any direction (a broad
+// solar light from its cone's axis, the one direction no loop axis favours).
 template <class Body>
 void illuminance(ShadingContext& ctx, Vec3f P, Body&& body, std::string_view category = {}) {
-  for (const LightSample& s : ctx.lights(P))
-    if (!s.ambient && inCategory(*s.light, category)) body(s);
+  for (const LightSample& s : ctx.lights(P)) {
+    if (s.ambient || !inCategory(*s.light, category)) continue;
+    if (s.spread > 0)
+      body(ctx.along(P, s, s.L));
+    else
+      body(s);
+  }
 }
 
 Vec3f ambient(ShadingContext& ctx, Vec3f P);

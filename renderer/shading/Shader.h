@@ -39,11 +39,19 @@ class DisplacementShader : public Shader {
 };
 
 // How a light shader emitted (its illuminate or solar statement, or neither: ambient).
-enum class Emission {
-  None,      // nothing reaches Ps (outside the light's cone)
-  Ambient,   // no direction: counted by ambient(), skipped by illuminance
-  Solar,     // from a direction: L is the direction light travels, from infinitely far
-  FromPoint  // from a point: L = Ps - that point
+struct Emission {
+  enum Kind {
+    None,      // nothing reaches Ps (outside the light's cone)
+    Ambient,   // no direction: counted by ambient(), skipped by illuminance
+    Solar,     // from infinitely far: L is the direction light travels (solar's axis)
+    FromPoint  // from a point: L = Ps - that point
+  };
+  Kind kind;
+  // Solar: the half-angle of solar(axis, angle), the cone around L that light arrives through
+  // (0: along L alone). Illuminance loops see such a "broad" light from the direction of its
+  // cone nearest their axis (Illuminance.h).
+  float angle = 0;
+  constexpr Emission(Kind k, float coneAngle = 0) : kind(k), angle(coneAngle) {}
 };
 
 // Light shaders set g.L and g.Cl (and g.Ol) for the point g.Ps. Area lights are called with

@@ -28,6 +28,8 @@ constexpr ShaderEntry kShaders[] = {
     {"depthcue", K::Volume, makeDepthCue},
     {"bumpy", K::Displacement, makeBumpy},
     {"background", K::Imager, makeBackground},
+    // PRMan's "broad solar light": distantlight through a cone of directions.
+    {"broadsolar", K::Light, makeBroadSolar},
     // The thesis (Miranda 2001), under its names.
     {"cielo", K::Volume, makeCielo},
     {"cielo_trapecio", K::Volume, makeCieloTrapecio},

@@ -3,6 +3,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <vector>
 
 
@@ -51,6 +52,28 @@ Vec3f ShadingContext::trace(Vec3f P, Vec3f R) {
   return c;
 }
 
+Vec3f ShadingContext::shadowed(const BoundLight& light, Vec3f P, Vec3f L, float distance, Vec3f Cl) {
+  if (!light.shadows || !(Cl.x > 0 || Cl.y > 0 || Cl.z > 0)) return Cl;
+  const ObjectShading* here = object_;
+  Vec3f savedNg = Ng_;
+  Vec3f through = Cl * tracer_.transmission(*this, P, L, distance);
+  setObject(here, savedNg);  // a "shade" caster ran its own shader
+  return through;
+}
+
+LightSample ShadingContext::along(Vec3f P, const LightSample& broad, Vec3f L) {
+  if (!broad.traced || !(broad.tracedL == L)) {
+    broad.tracedCl = shadowed(*broad.light, P, L, broad.distance, broad.Cl);
+    broad.tracedL = L;
+    broad.traced = true;
+  }
+  LightSample s = broad;
+  s.L = L;
+  s.Cl = broad.tracedCl;
+  s.spread = 0;
+  return s;
+}
+
 std::span<const LightSample> ShadingContext::lights(Vec3f P) {
   if (!object_ || forShadow_ || object_->lights.empty()) return {};
   LightCache& cache = caches[size_t(std::min(level_, kCachedLevels - 1))];
@@ -73,23 +96,23 @@ std::span<const LightSample> ShadingContext::lights(Vec3f P) {
         weight = light->emitter->area() / float(n);
       }
       Emission e = light->shader->illuminate(g, *this);
-      if (e == Emission::None) continue;
+      if (e.kind == Emission::None) continue;
       LightSample s;
       s.Cl = g.Cl * weight;
       s.Ol = g.Ol;
       s.light = light;
-      if (e == Emission::Ambient) {
+      if (e.kind == Emission::Ambient) {
         s.ambient = true;
       } else {
         float length = render::length(g.L);
         if (!(length > 0)) continue;
         s.L = -g.L / length;
-        s.distance = e == Emission::Solar ? std::numeric_limits<float>::infinity() : length;
-        if (light->shadows && (s.Cl.x > 0 || s.Cl.y > 0 || s.Cl.z > 0)) {
-          Vec3f savedNg = Ng_;
-          s.Cl = s.Cl * tracer_.transmission(*this, P, s.L, s.distance);
-          setObject(here, savedNg);  // a "shade" caster ran its own shader
-        }
+        s.distance = e.kind == Emission::Solar ? std::numeric_limits<float>::infinity() : length;
+        // A broad solar light's shadow waits for the direction an illuminance loop picks.
+        if (e.kind == Emission::Solar && e.angle > 0)
+          s.spread = std::min(e.angle, std::numbers::pi_v<float>);
+        else
+          s.Cl = shadowed(*light, P, s.L, s.distance, s.Cl);
       }
       cache.samples.push_back(s);
     }

@@ -20,6 +20,14 @@ struct LightSample {
   float distance = 0;  // to the light along L; infinite for solar lights
   bool ambient = false;
   const BoundLight* light = nullptr;
+  // A broad solar light (solar(axis, angle > 0)): light arrives from every direction within
+  // `spread` of L. Its direction depends on the illuminance loop, so Cl is the light before
+  // its shadow until ShadingContext::along() picks one.
+  float spread = 0;
+  // The last direction along() shadowed this light at this point, and what came through:
+  // diffuse() and specular() ask for the same one, traced once.
+  mutable Vec3f tracedL, tracedCl;
+  mutable bool traced = false;
 };
 
 // The renderer side of trace() and of shadows: the integrator implements it.
@@ -57,6 +65,10 @@ class ShadingContext {
   // (diffuse() after ambient(), a second illuminance loop) reuses them.
   std::span<const LightSample> lights(Vec3f P);
 
+  // A broad solar light's sample of lights(P) (spread > 0) seen from unit direction L within
+  // its cone: that L, and Cl through the light's shadow along it.
+  LightSample along(Vec3f P, const LightSample& broad, Vec3f L);
+
   // trace(): the colour seen from P along R (normalised here); black past max_raylevel.
   Vec3f trace(Vec3f P, Vec3f R);
 
@@ -79,6 +91,9 @@ class ShadingContext {
   // Tells this context's cached lights from those of earlier camera samples on the thread
   // (area lights sample differently per camera sample, even at the same point).
   static uint64_t nextGeneration();
+  // Cl of `light` after its shadow on the way from `distance` away along L to the point being
+  // lit, P (nothing to trace for lights without shadows or without light).
+  Vec3f shadowed(const BoundLight& light, Vec3f P, Vec3f L, float distance, Vec3f Cl);
   uint64_t generation_;
   const ObjectShading* object_ = nullptr;
   Vec3f Ng_;
