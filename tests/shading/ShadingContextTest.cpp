@@ -18,11 +18,13 @@ namespace {
 class CountingTracer final : public RayTracer {
  public:
   Vec3f trace(ShadingContext&, Vec3f, Vec3f) override { return {}; }
-  Vec3f transmission(ShadingContext&, Vec3f, Vec3f, float) override {
+  Vec3f transmission(ShadingContext&, Vec3f, Vec3f dir, float) override {
     ++shadowRays;
+    lastDirection = dir;
     return {1, 1, 1};
   }
   int shadowRays = 0;
+  Vec3f lastDirection;
 };
 
 // One frame's shading and the first primitive's ObjectShading.
@@ -85,6 +87,39 @@ TEST(ShadingContext, IlluminanceCategories) {
   illuminance(ctx, Vec3f{}, Vec3f{1, 0, 0}, 0.1f, [&](const LightSample&) { ++sideways; });
   EXPECT_EQ(inCone, 2);
   EXPECT_EQ(sideways, 0);
+}
+
+TEST(ShadingContext, ABroadSolarLightIsSeenFromItsConesNearestDirectionAndShadowedOncePerDirection) {
+  // A cone of 60 degrees around the zenith (-z, toward the camera).
+  Bound b = bind("Attribute \"light\" \"shadows\" [\"on\"]\n"
+                 "LightSource \"broadsolar\" 1 \"from\" [0 0 -1] \"to\" [0 0 0] \"coneangle\" 1.0471976\n"
+                 "Sphere 1 -1 1 360\n");
+  CountingTracer tracer;
+  ShadingContext ctx(*b.shading, tracer, render::SampleKey{}, 0);
+  ctx.setObject(b.object.get(), {0, 0, -1});
+  Vec3f P{0, 0, -1}, N = render::normalize(Vec3f{1, 0, -1});  // N 45 degrees off the zenith: inside the cone
+  Vec3f lit = diffuse(ctx, P, N);
+  EXPECT_NEAR(lit.x, 1, 1e-6);
+  specular(ctx, P, N, N, 0.1f);
+  EXPECT_EQ(tracer.shadowRays, 1);  // diffuse and specular looked the same way: one shadow ray
+  EXPECT_NEAR(dot(tracer.lastDirection, N), 1, 1e-6);  // traced along the chosen L, not the cone's axis
+  // A loop around +x, 90 degrees off the zenith, with a cone of 0.1 radians: the cones are 30
+  // degrees apart, so the light is skipped and nothing is traced.
+  int seen = 0;
+  illuminance(ctx, P, Vec3f{1, 0, 0}, 0.1f, [&](const LightSample&) { ++seen; });
+  EXPECT_EQ(seen, 0);
+  EXPECT_EQ(tracer.shadowRays, 1);
+  // With a cone of 0.6 radians (34 degrees) they meet: L is the light's cone edge toward +x.
+  Vec3f L;
+  illuminance(ctx, P, Vec3f{1, 0, 0}, 0.6f, [&](const LightSample& s) { L = s.L; });
+  EXPECT_NEAR(L.x, std::sin(1.0471976f), 1e-6);
+  EXPECT_NEAR(L.y, 0, 1e-6);
+  EXPECT_NEAR(L.z, -std::cos(1.0471976f), 1e-6);
+  EXPECT_EQ(tracer.shadowRays, 2);
+  EXPECT_NEAR(dot(tracer.lastDirection, L), 1, 1e-6);
+  // A loop with no axis sees it from the cone's axis.
+  illuminance(ctx, P, [&](const LightSample& s) { L = s.L; });
+  EXPECT_EQ(L, (Vec3f{0, 0, -1}));
 }
 
 TEST(ShadingContext, NamedAndStandardCoordinateSystems) {
