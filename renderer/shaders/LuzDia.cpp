@@ -2,8 +2,10 @@
 // solar(transform("world", sol), PI) with Cl = intensity * lightcolor.
 // As in the listing, `sol` is declared a point, so it goes through the light's full transform
 // (a translation in effect at the LightSource shifts the direction) and its default (0,0,-1)
-// is a sun straight overhead shining down. The cone of PI admits every direction; L is the
-// axis (light travels along sol), which is what BMRT's illuminance loops saw.
+// is a sun straight overhead shining down. The cone of PI is not passed on as a broad solar
+// light (Emission::angle): BMRT's illuminance loops saw L along the axis (light travels along
+// sol), which is the thesis look (a sun whose direction shades and shadows the city); PRMan's
+// broad-light rule would light every surface head on from a cone of PI.
 #include "ShaderInstance.h"
 #include "Shaders.h"
 
