@@ -122,6 +122,23 @@ TEST(ShadingContext, ABroadSolarLightIsSeenFromItsConesNearestDirectionAndShadow
   EXPECT_EQ(L, (Vec3f{0, 0, -1}));
 }
 
+TEST(ShadingContext, IlluminatesConeDecidesWhichPointsTheLightReaches) {
+  // illuminate((0, 0, -2), +z, 30 degrees): a spotlight 2 above the origin shining down.
+  Bound b = bind("Attribute \"light\" \"shadows\" [\"on\"]\n"
+                 "LightSource \"spotlight\" 1 \"from\" [0 0 -2] \"to\" [0 0 0] \"coneangle\" 0.5235988\n"
+                 "Sphere 1 -1 1 360\n");
+  CountingTracer tracer;
+  ShadingContext ctx(*b.shading, tracer, render::SampleKey{}, 0);
+  ctx.setObject(b.object.get(), {0, 0, -1});
+  // 1 off the axis at distance 2 is 26.6 degrees: inside; 1.5 off is 36.9: outside, and
+  // nothing is traced for it.
+  ASSERT_EQ(ctx.lights(Vec3f{1, 0, 0}).size(), 1u);
+  EXPECT_EQ(tracer.shadowRays, 1);
+  EXPECT_NEAR(dot(ctx.lights(Vec3f{1, 0, 0})[0].L, render::normalize(Vec3f{-1, 0, -2})), 1, 1e-6);
+  EXPECT_TRUE(ctx.lights(Vec3f{1.5f, 0, 0}).empty());
+  EXPECT_EQ(tracer.shadowRays, 1);
+}
+
 TEST(ShadingContext, NamedAndStandardCoordinateSystems) {
   Bound b = bind("TransformBegin\nTranslate 1 2 3\nCoordinateSystem \"mine\"\nTransformEnd\n"
                  "Translate 0 0 2\nSphere 1 -1 1 360\n");
@@ -140,6 +157,14 @@ TEST(ShadingContext, NamedAndStandardCoordinateSystems) {
   EXPECT_NEAR(raster.y, 4, 1e-5);
   EXPECT_NEAR(ndc.x, 0, 1e-6);
   EXPECT_NEAR(ndc.y, 0, 1e-6);
+  EXPECT_EQ(to("world", {4, 5, 6}), (Vec3f{4, 5, 6}));
+  // Orthographic "screen" is camera x and y over the screen window [-2, 2]^2: its corner.
+  Vec3f screen = to("screen", {-2, 2, 0});
+  EXPECT_NEAR(screen.x, -2, 1e-5);
+  EXPECT_NEAR(screen.y, 2, 1e-5);
+  // "shader" is the asking shader's own space.
+  Space shifted{state::translateMatrix(0, 0, 1), state::translateMatrix(0, 0, -1)};
+  EXPECT_EQ(transformPoint(world, *ctx.space("shader", shifted), Vec3f{0, 0, 1}), (Vec3f{0, 0, 0}));
   EXPECT_FALSE(ctx.space("nowhere", world));
   // Vectors ignore translations; normals stay perpendicular to what they were normal to.
   Space stretched{state::scaleMatrix(2, 1, 1), state::scaleMatrix(0.5, 1, 1)};
