@@ -14,6 +14,7 @@ bool inCategory(const BoundLight& light, std::string_view category) {
 }
 
 Vec3f nearestInCone(Vec3f axis, float angle, Vec3f toward) {
+  if (!(dot(toward, toward) > 0)) return axis;  // no direction to be near (a degenerate normal)
   float cosBetween = dot(axis, toward);
   if (cosBetween >= std::cos(angle) || angle >= std::numbers::pi_v<float>) return toward;
   // Turn the axis toward `toward` by the cone's angle, in the plane of the two.

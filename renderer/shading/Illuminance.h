@@ -14,7 +14,7 @@ namespace ribfarm::shading {
 bool inCategory(const BoundLight& light, std::string_view category);
 
 // The unit direction within `angle` of unit `axis` nearest to unit `toward`: `toward` itself
-// inside the cone, else the cone's edge turned toward it.
+// inside the cone, else the cone's edge turned toward it (the axis when `toward` is zero).
 Vec3f nearestInCone(Vec3f axis, float angle, Vec3f toward);
 
 // illuminance(category, P, axis, angle) { body(L, Cl) }: every non-ambient light whose

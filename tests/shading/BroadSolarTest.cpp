@@ -7,6 +7,7 @@
 #include <fstream>
 #include <numbers>
 
+#include "Illuminance.h"
 #include "ShadingTestSupport.h"
 
 namespace ribfarm::shading {
@@ -91,6 +92,21 @@ TEST(BroadSolar, ANegativeConeIsAParallelLightAndDistantLightHasNoConeAngle) {
   testing::renderOne(orthographicScene(8, 8, "", "LightSource \"distantlight\" 1 \"coneangle\" 0.5\n" + tiltedPlane(0)), {},
                      &messages);
   EXPECT_TRUE(testing::anyMessage(messages, "shader \"distantlight\" has no parameter \"coneangle\"")) << ::testing::PrintToString(messages);
+}
+
+TEST(BroadSolar, NearestDirectionInACone) {
+  Vec3f z{0, 0, 1};
+  float a = 30 * kDegree;
+  EXPECT_EQ(nearestInCone(z, a, render::normalize(Vec3f{0.1f, 0, 1})), render::normalize(Vec3f{0.1f, 0, 1}));
+  Vec3f edge = nearestInCone(z, a, Vec3f{1, 0, 0});
+  EXPECT_NEAR(edge.x, 0.5f, 1e-6f);
+  EXPECT_NEAR(edge.z, std::cos(a), 1e-6f);
+  // Straight opposite the axis every edge direction is as near: one of them, unit length, a from the axis.
+  Vec3f opposite = nearestInCone(z, a, -z);
+  EXPECT_NEAR(render::length(opposite), 1, 1e-6f);
+  EXPECT_NEAR(dot(opposite, z), std::cos(a), 1e-6f);
+  // No direction to be near: the axis, never a NaN.
+  EXPECT_EQ(nearestInCone(z, a, Vec3f{}), z);
 }
 
 // The image-level test, through ribrender: a broad sun 35 degrees from the zenith with a cone
