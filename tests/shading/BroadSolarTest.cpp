@@ -119,8 +119,8 @@ class BroadSolarImage : public ::testing::Test {
   static constexpr int kSize = 100;  // pixels across [-2, 2]
   static int column(float x) { return int((x + 2) / 4 * float(kSize)); }
 
-  // The RIB rendered by ribrender, read back (float RGB).
-  std::vector<float> render(const std::string& name, const std::string& light) {
+  // The RIB rendered by ribrender, read back (float RGB; alpha 1), kept as NAME.png.
+  testing::RenderedImage render(const std::string& name, const std::string& light) {
     auto dir = testing::scratchDir() / "broadsolar";
     std::filesystem::create_directories(dir);
     std::string rib = "Display \"" + name + ".tif\" \"file\" \"rgb\"\nQuantize \"rgba\" 0 0 0 0\n" +
@@ -134,30 +134,34 @@ class BroadSolarImage : public ::testing::Test {
                                               "' '" + path + "'");
     EXPECT_EQ(status, 0) << text;
     EXPECT_EQ(text.find("warning"), std::string::npos) << text;
-    std::vector<float> rgb;
+    testing::RenderedImage im;
     auto in = OIIO::ImageInput::open((dir / (name + ".tif")).string());
     if (!in) {
       ADD_FAILURE() << OIIO::geterror();
-      return rgb;
+      return im;
     }
-    EXPECT_EQ(in->spec().width, kSize);
-    EXPECT_EQ(in->spec().height, kSize);
-    rgb.resize(size_t(kSize) * kSize * 3);
+    im.width = im.fullWidth = in->spec().width;
+    im.height = im.fullHeight = in->spec().height;
+    EXPECT_EQ(im.width, kSize);
+    EXPECT_EQ(im.height, kSize);
+    std::vector<float> rgb(size_t(im.width) * size_t(im.height) * 3);
     EXPECT_TRUE(in->read_image(0, 0, 0, 3, OIIO::TypeDesc::FLOAT, rgb.data()));
-    return rgb;
+    im.rgba.resize(size_t(im.width) * size_t(im.height) * 4, 1.f);
+    for (size_t i = 0; i < rgb.size() / 3; ++i)
+      for (size_t c = 0; c < 3; ++c) im.rgba[i * 4 + c] = rgb[i * 3 + c];
+    testing::keepRender(im, name);
+    return im;
   }
-  // Red at world (x, y) on the frame (y up).
-  static float at(const std::vector<float>& rgb, float x, float y) {
-    return rgb.at((size_t(kSize - 1 - column(y)) * kSize + size_t(column(x))) * 3);
-  }
+  // Red at world (x, y) on the floor's plane (y up).
+  static float at(const testing::RenderedImage& im, float x, float y) { return rgbAt(im, column(x), kSize - 1 - column(y)).x; }
 };
 
 TEST_F(BroadSolarImage, TheShadowFollowsTheChosenDirection) {
-  auto broad = render("broadsolar", broadSolar(35, 20));
-  auto distant = render("distantlight", "LightSource \"distantlight\" 1 \"from\" [" + std::to_string(std::sin(35 * kDegree)) +
+  auto broad = render("broadsolar_shadow", broadSolar(35, 20));
+  auto distant = render("broadsolar_control", "LightSource \"distantlight\" 1 \"from\" [" + std::to_string(std::sin(35 * kDegree)) +
                                             " 0 " + std::to_string(-std::cos(35 * kDegree)) + "] \"to\" [0 0 0]\n");
-  ASSERT_FALSE(broad.empty());
-  ASSERT_FALSE(distant.empty());
+  ASSERT_EQ(broad.rgba.size(), size_t(kSize) * kSize * 4);
+  ASSERT_EQ(distant.rgba.size(), size_t(kSize) * kSize * 4);
   float nearShadow = -2 * std::tan(15 * kDegree), farShadow = -2 * std::tan(35 * kDegree);
   // The open floor: cos 15 under the broad light (its nearest direction), cos 35 under the parallel one.
   EXPECT_NEAR(at(broad, 1.5f, 1.5f), std::cos(15 * kDegree), 1e-5f);
