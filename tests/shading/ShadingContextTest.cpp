@@ -18,11 +18,13 @@ namespace {
 class CountingTracer final : public RayTracer {
  public:
   Vec3f trace(ShadingContext&, Vec3f, Vec3f) override { return {}; }
-  Vec3f transmission(ShadingContext&, Vec3f, Vec3f, float) override {
+  Vec3f transmission(ShadingContext&, Vec3f, Vec3f dir, float) override {
     ++shadowRays;
+    lastDirection = dir;
     return {1, 1, 1};
   }
   int shadowRays = 0;
+  Vec3f lastDirection;
 };
 
 // One frame's shading and the first primitive's ObjectShading.
@@ -87,6 +89,56 @@ TEST(ShadingContext, IlluminanceCategories) {
   EXPECT_EQ(sideways, 0);
 }
 
+TEST(ShadingContext, ABroadSolarLightIsSeenFromItsConesNearestDirectionAndShadowedOncePerDirection) {
+  // A cone of 60 degrees around the zenith (-z, toward the camera).
+  Bound b = bind("Attribute \"light\" \"shadows\" [\"on\"]\n"
+                 "LightSource \"broadsolar\" 1 \"from\" [0 0 -1] \"to\" [0 0 0] \"coneangle\" 1.0471976\n"
+                 "Sphere 1 -1 1 360\n");
+  CountingTracer tracer;
+  ShadingContext ctx(*b.shading, tracer, render::SampleKey{}, 0);
+  ctx.setObject(b.object.get(), {0, 0, -1});
+  Vec3f P{0, 0, -1}, N = render::normalize(Vec3f{1, 0, -1});  // N 45 degrees off the zenith: inside the cone
+  Vec3f lit = diffuse(ctx, P, N);
+  EXPECT_NEAR(lit.x, 1, 1e-6);
+  specular(ctx, P, N, N, 0.1f);
+  EXPECT_EQ(tracer.shadowRays, 1);  // diffuse and specular looked the same way: one shadow ray
+  EXPECT_NEAR(dot(tracer.lastDirection, N), 1, 1e-6);  // traced along the chosen L, not the cone's axis
+  // A loop around +x, 90 degrees off the zenith, with a cone of 0.1 radians: the cones are 30
+  // degrees apart, so the light is skipped and nothing is traced.
+  int seen = 0;
+  illuminance(ctx, P, Vec3f{1, 0, 0}, 0.1f, [&](const LightSample&) { ++seen; });
+  EXPECT_EQ(seen, 0);
+  EXPECT_EQ(tracer.shadowRays, 1);
+  // With a cone of 0.6 radians (34 degrees) they meet: L is the light's cone edge toward +x.
+  Vec3f L;
+  illuminance(ctx, P, Vec3f{1, 0, 0}, 0.6f, [&](const LightSample& s) { L = s.L; });
+  EXPECT_NEAR(L.x, std::sin(1.0471976f), 1e-6);
+  EXPECT_NEAR(L.y, 0, 1e-6);
+  EXPECT_NEAR(L.z, -std::cos(1.0471976f), 1e-6);
+  EXPECT_EQ(tracer.shadowRays, 2);
+  EXPECT_NEAR(dot(tracer.lastDirection, L), 1, 1e-6);
+  // A loop with no axis sees it from the cone's axis.
+  illuminance(ctx, P, [&](const LightSample& s) { L = s.L; });
+  EXPECT_EQ(L, (Vec3f{0, 0, -1}));
+}
+
+TEST(ShadingContext, IlluminatesConeDecidesWhichPointsTheLightReaches) {
+  // illuminate((0, 0, -2), +z, 30 degrees): a spotlight 2 above the origin shining down.
+  Bound b = bind("Attribute \"light\" \"shadows\" [\"on\"]\n"
+                 "LightSource \"spotlight\" 1 \"from\" [0 0 -2] \"to\" [0 0 0] \"coneangle\" 0.5235988\n"
+                 "Sphere 1 -1 1 360\n");
+  CountingTracer tracer;
+  ShadingContext ctx(*b.shading, tracer, render::SampleKey{}, 0);
+  ctx.setObject(b.object.get(), {0, 0, -1});
+  // 1 off the axis at distance 2 is 26.6 degrees: inside; 1.5 off is 36.9: outside, and
+  // nothing is traced for it.
+  ASSERT_EQ(ctx.lights(Vec3f{1, 0, 0}).size(), 1u);
+  EXPECT_EQ(tracer.shadowRays, 1);
+  EXPECT_NEAR(dot(ctx.lights(Vec3f{1, 0, 0})[0].L, render::normalize(Vec3f{-1, 0, -2})), 1, 1e-6);
+  EXPECT_TRUE(ctx.lights(Vec3f{1.5f, 0, 0}).empty());
+  EXPECT_EQ(tracer.shadowRays, 1);
+}
+
 TEST(ShadingContext, NamedAndStandardCoordinateSystems) {
   Bound b = bind("TransformBegin\nTranslate 1 2 3\nCoordinateSystem \"mine\"\nTransformEnd\n"
                  "Translate 0 0 2\nSphere 1 -1 1 360\n");
@@ -105,6 +157,14 @@ TEST(ShadingContext, NamedAndStandardCoordinateSystems) {
   EXPECT_NEAR(raster.y, 4, 1e-5);
   EXPECT_NEAR(ndc.x, 0, 1e-6);
   EXPECT_NEAR(ndc.y, 0, 1e-6);
+  EXPECT_EQ(to("world", {4, 5, 6}), (Vec3f{4, 5, 6}));
+  // Orthographic "screen" is camera x and y over the screen window [-2, 2]^2: its corner.
+  Vec3f screen = to("screen", {-2, 2, 0});
+  EXPECT_NEAR(screen.x, -2, 1e-5);
+  EXPECT_NEAR(screen.y, 2, 1e-5);
+  // "shader" is the asking shader's own space.
+  Space shifted{state::translateMatrix(0, 0, 1), state::translateMatrix(0, 0, -1)};
+  EXPECT_EQ(transformPoint(world, *ctx.space("shader", shifted), Vec3f{0, 0, 1}), (Vec3f{0, 0, 0}));
   EXPECT_FALSE(ctx.space("nowhere", world));
   // Vectors ignore translations; normals stay perpendicular to what they were normal to.
   Space stretched{state::scaleMatrix(2, 1, 1), state::scaleMatrix(0.5, 1, 1)};
