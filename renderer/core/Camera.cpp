@@ -1,5 +1,6 @@
 #include "Camera.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -84,10 +85,10 @@ Ray Camera::generate(float rx, float ry, float lensU, float lensV, float time) c
   ray.time = time;
   if (dz == 1) {  // every ray but those of a lens: the planes are the distances (x / 1 is x)
     ray.tnear = nearClip_;
-    ray.tfar = std::fmin(farClip_, 1e30f);
+    ray.tfar = std::min(farClip_, 1e30f);
   } else {
     ray.tnear = nearClip_ / dz;
-    ray.tfar = std::fmin(farClip_ / dz, 1e30f);
+    ray.tfar = std::min(farClip_ / dz, 1e30f);
   }
   ray.depthPerT = dz;  // the origin lies on the z = 0 plane of camera space
   return ray;

@@ -31,6 +31,50 @@ double threadCpuSeconds() {
   return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
 }
 
+// A bucket's samples: those of pixels [sx0, sx0 + sw) of rows from sy0, perPixel each, sample
+// k of pixel (px, py) at ((py - sy0) * sw + px - sx0) * perPixel + k.
+struct BucketSamples {
+  int sx0, sy0, sw, perPixel;
+  int reachX, reachY;  // pixels whose samples reach a pixel centre through the filter
+  const SamplePosition* positions;
+  const RaySample* values;
+};
+
+// Pixels [bx0, bx1) x [by0, by1) of `image` from the samples: each the filter-weighted mean of
+// the samples within the filter's reach, and the nearest depth among its own samples.
+void filterBucket(const PixelFilter& filter, const BucketSamples b, int bx0, int bx1, int by0, int by1, RenderedImage& image) {
+  const size_t perPixel = size_t(b.perPixel), reachSamples = size_t(2 * b.reachX + 1) * perPixel;
+  const size_t width = size_t(image.width);
+  for (int y = by0; y < by1; ++y) {
+    float* rgba = &image.rgba[size_t(y - image.y0) * width * 4];
+    float* depth = &image.depth[size_t(y - image.y0) * width];
+    for (int x = bx0; x < bx1; ++x) {
+      float sum[4] = {0, 0, 0, 0}, weight = 0;
+      const float cx = float(x) + 0.5f, cy = float(y) + 0.5f;
+      for (int py = y - b.reachY; py <= y + b.reachY; ++py) {
+        const size_t first = (size_t(py - b.sy0) * size_t(b.sw) + size_t(x - b.reachX - b.sx0)) * perPixel;
+        for (size_t i = first; i < first + reachSamples; ++i) {
+          const float w = filter(b.positions[i].x - cx, b.positions[i].y - cy);
+          if (w == 0) continue;
+          const RaySample& v = b.values[i];
+          sum[0] += w * v.color.x;
+          sum[1] += w * v.color.y;
+          sum[2] += w * v.color.z;
+          sum[3] += w * v.alpha;
+          weight += w;
+        }
+      }
+      float* out = &rgba[size_t(x - image.x0) * 4];
+      // x / 1 is x: a box filter's lone sample needs no division.
+      for (int c = 0; c < 4; ++c) out[c] = weight == 1 ? sum[c] : weight != 0 ? sum[c] / weight : 0.f;
+      const RaySample* own = &b.values[(size_t(y - b.sy0) * size_t(b.sw) + size_t(x - b.sx0)) * perPixel];
+      float z = std::numeric_limits<float>::infinity();
+      for (size_t k = 0; k < perPixel; ++k) z = std::min(z, own[k].depth);  // depths are never NaN
+      depth[x - image.x0] = z;
+    }
+  }
+}
+
 }  // namespace
 
 std::array<int, 2> cropPixels(float from, float to, int resolution) {
@@ -100,33 +144,7 @@ std::optional<RenderedImage> renderFrame(const state::FrameScene& frame, const R
       sampler.row(py, sx0, sx1, rays, &positions[rowStart]);
       tracer.trace(rays, std::span(values).subspan(rowStart, rowSamples));
     }
-    for (int y = by0; y < by1; ++y)
-      for (int x = bx0; x < bx1; ++x) {
-        float sum[4] = {0, 0, 0, 0}, weight = 0;
-        const float cx = float(x) + 0.5f, cy = float(y) + 0.5f;
-        for (int py = y - reachY; py <= y + reachY; ++py) {
-          const size_t first = (size_t(py - sy0) * size_t(sw) + size_t(x - reachX - sx0)) * size_t(perPixel);
-          const size_t last = first + size_t(2 * reachX + 1) * size_t(perPixel);
-          for (size_t i = first; i < last; ++i) {
-            float w = (*filter)(positions[i].x - cx, positions[i].y - cy);
-            if (w == 0) continue;
-            const RaySample& v = values[i];
-            sum[0] += w * v.color.x;
-            sum[1] += w * v.color.y;
-            sum[2] += w * v.color.z;
-            sum[3] += w * v.alpha;
-            weight += w;
-          }
-        }
-        float* out = &image.rgba[(size_t(y - y0) * size_t(image.width) + size_t(x - x0)) * 4];
-        // x / 1 is x: a box filter's lone sample needs no division.
-        for (int c = 0; c < 4; ++c) out[c] = weight == 1 ? sum[c] : weight != 0 ? sum[c] / weight : 0.f;
-        // Depth is not filtered: the nearest surface among the pixel's own samples.
-        const size_t own = (size_t(y - sy0) * size_t(sw) + size_t(x - sx0)) * size_t(perPixel);
-        float z = std::numeric_limits<float>::infinity();
-        for (int k = 0; k < perPixel; ++k) z = std::fmin(z, values[own + size_t(k)].depth);
-        image.depth[size_t(y - y0) * size_t(image.width) + size_t(x - x0)] = z;
-      }
+    filterBucket(*filter, {sx0, sy0, sw, perPixel, reachX, reachY, positions.data(), values.data()}, bx0, bx1, by0, by1, image);
     cameraRays += counters.cameraRays;
     shadowRays += counters.shadowRays;
     shadingPoints += counters.shadingPoints;

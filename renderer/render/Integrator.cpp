@@ -2,8 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <deque>
 #include <limits>
+#include <memory>
+#include <vector>
 
 #include "ShadingContext.h"
 
@@ -69,12 +70,13 @@ class CameraRayTracer::SceneTracer final : public shading::RayTracer {
 
  private:
   // The scratch of one nesting level (a shader's trace() or shadow ray inside another ray's
-  // shading); a deque keeps the outer levels' references valid as it grows.
+  // shading); each level is allocated once and stays put, so outer levels' references stay
+  // valid as nesting deepens (a vector of pointers: a deque's indexing cost more per ray).
   class Level {
    public:
     explicit Level(SceneTracer& t) : tracer_(t) {
-      if (t.depth_ == t.scratch_.size()) t.scratch_.emplace_back();
-      scratch_ = &t.scratch_[t.depth_++];
+      if (t.depth_ == t.scratch_.size()) t.scratch_.push_back(std::make_unique<Scratch>());
+      scratch_ = t.scratch_[t.depth_++].get();
     }
     ~Level() { --tracer_.depth_; }
     Level(const Level&) = delete;
@@ -95,7 +97,7 @@ class CameraRayTracer::SceneTracer final : public shading::RayTracer {
 
   const RenderScene& scene_;
   TraceCounters& counters_;
-  std::deque<Scratch> scratch_;
+  std::vector<std::unique_ptr<Scratch>> scratch_;
   size_t depth_ = 0;
 };
 
