@@ -24,8 +24,12 @@ std::string frameName(int f) {
 
 ReferenceFrames::ReferenceFrames(const FaultScene& scene, const std::string& cacheDir)
     : scene_(scene), rib_(test::animationRib(scene.frames, scene.width, scene.height, scene.samples)) {
-  char name[64];
-  std::snprintf(name, sizeof name, "f%d-%dx%d-s%d", scene.frames, scene.width, scene.height, scene.samples);
+  // Named by the scene and by the ribrender that rendered it: a rebuilt renderer may change
+  // pixels, and its references must not be those of the binary before.
+  const auto built = fs::last_write_time(RIBRENDER_BIN).time_since_epoch().count();
+  char name[96];
+  std::snprintf(name, sizeof name, "f%d-%dx%d-s%d-r%llx", scene.frames, scene.width, scene.height, scene.samples,
+                static_cast<unsigned long long>(built));
   dir_ = cacheDir + "/" + name;
   if (fs::exists(dir_)) return;
   // Rendered aside and renamed into place whole, so a parallel case never sees half of it.

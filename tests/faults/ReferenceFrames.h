@@ -14,8 +14,8 @@ struct FaultScene {
 
 class ReferenceFrames {
  public:
-  // The frames of `scene` in a folder of `cacheDir` named by the scene, rendered with
-  // ribrender unless an earlier run left them. Throws std::runtime_error on failure.
+  // The frames of `scene` in a folder of `cacheDir` named by the scene and the ribrender
+  // binary, rendered with it unless an earlier run of the same binary left them. Throws std::runtime_error on failure.
   ReferenceFrames(const FaultScene& scene, const std::string& cacheDir);
 
   const std::string& rib() const { return rib_; }
