@@ -1,12 +1,12 @@
 // The ribtool command as a user runs it: exit status and output text.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
 
 #include "RecordingHandler.h"
+#include "support/ShellCommand.h"
 
 namespace ribfarm::rib {
 namespace {
@@ -19,15 +19,8 @@ struct CommandResult {
 };
 
 CommandResult ribtool(const std::string& args) {
-  std::string cmd = std::string(RIBTOOL_PATH) + " " + args + " 2>&1";
-  CommandResult r{-1, {}};
-  std::FILE* p = popen(cmd.c_str(), "r");
-  char buf[4096];
-  size_t n;
-  while ((n = std::fread(buf, 1, sizeof buf, p)) > 0) r.output.append(buf, n);
-  int st = pclose(p);
-  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  return r;
+  auto [status, output] = ribfarm::test::runShell(std::string(RIBTOOL_PATH) + " " + args);
+  return {status, output};
 }
 
 // A path of this test process's own: test binaries run in parallel and share TempDir().

@@ -9,6 +9,7 @@
 
 #include "Illuminance.h"
 #include "ShadingTestSupport.h"
+#include "support/ShellCommand.h"
 
 namespace ribfarm::shading {
 namespace {
@@ -130,7 +131,7 @@ class BroadSolarImage : public ::testing::Test {
                                             "AttributeEnd\n" + tiltedPlane(0));
     std::string path = (dir / (name + ".rib")).string();
     std::ofstream(path) << rib;
-    auto [status, text] = testing::runCommand(RIBFARM_BINARY_DIR "/renderer/ribrender/ribrender -t 2 -o '" + dir.string() +
+    auto [status, text] = ribfarm::test::runShell(RIBFARM_BINARY_DIR "/renderer/ribrender/ribrender -t 2 -o '" + dir.string() +
                                               "' '" + path + "'");
     EXPECT_EQ(status, 0) << text;
     EXPECT_EQ(text.find("warning"), std::string::npos) << text;

@@ -3,11 +3,9 @@
 // helpers, small images written as textures, and the renders kept as PNGs (under the build
 // directory, shading-renders/; docs/shaders/ holds copies of them).
 #include <OpenImageIO/imageio.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
-#include <cstdio>
 #include <cmath>
 #include <filesystem>
 #include <functional>
@@ -81,17 +79,6 @@ inline void keepRender(const RenderedImage& im, const std::string& name) {
     out->write_image(OIIO::TypeDesc::UINT8, px.data());
     out->close();
   }
-}
-
-// Runs a shell command; its exit status and what it wrote to stdout and stderr.
-inline std::pair<int, std::string> runCommand(const std::string& command) {
-  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
-  if (!pipe) return {-1, "cannot run " + command};
-  std::string text;
-  char buffer[4096];
-  while (size_t n = fread(buffer, 1, sizeof buffer, pipe)) text.append(buffer, n);
-  int status = pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, text};
 }
 
 inline bool anyMessage(const std::vector<std::string>& messages, const std::string& part) {

@@ -71,7 +71,7 @@ TEST_F(ThesisRenderTest, ThreeFramesRenderWithShadows) {
   std::ofstream((dir_ / "control.rib").string()) << noShadows;
 
   std::string ribrender = RIBFARM_BINARY_DIR "/renderer/ribrender/ribrender -o '" + (dir_ / "frames").string() + "' ";
-  auto [status, text] = run(ribrender + "'" + s.animationPath + "'");
+  auto [status, text] = runShell(ribrender + "'" + s.animationPath + "'");
   ASSERT_EQ(status, 0) << text;
   EXPECT_EQ(text.find("error"), std::string::npos) << text;
   for (int frame = 1; frame <= 3; ++frame) {
@@ -82,7 +82,7 @@ TEST_F(ThesisRenderTest, ThreeFramesRenderWithShadows) {
   if (text.find("unknown light shader \"luzdia\"") != std::string::npos) {
     GTEST_SKIP() << "ribrender has no luzdia light shader yet: the sun is off, so no shadows to check";
   }
-  auto [controlStatus, controlText] = run(ribrender + "'" + (dir_ / "control.rib").string() + "'");
+  auto [controlStatus, controlText] = runShell(ribrender + "'" + (dir_ / "control.rib").string() + "'");
   ASSERT_EQ(controlStatus, 0) << controlText;
 
   // Sunrise (frame 1): the sun low in the east (+x) throws the corner pyramid at (85, -35)

@@ -65,7 +65,7 @@ TEST_F(ThesisSceneTest, CityIsTheSameForTheSameSeed) {
 TEST_F(ThesisSceneTest, RibtoolChecksTheAnimationAndItsArchiveClean) {
   SceneSummary s = write({.frames = 4});
   std::string check = std::string(RIBFARM_BINARY_DIR "/client/ribtool/ribtool check '") + s.animationPath + "'";
-  auto [status, text] = run(check);
+  auto [status, text] = runShell(check);
   EXPECT_EQ(status, 0) << text;
   EXPECT_NE(text.find("thesis.rib: 0 errors, 0 warnings"), std::string::npos) << text;
   // ribtool check takes ReadArchive as a reference, not expanding it; the archive is checked
@@ -73,7 +73,7 @@ TEST_F(ThesisSceneTest, RibtoolChecksTheAnimationAndItsArchiveClean) {
   std::string inWorld = (dir_ / "city-in-world.rib").string();
   auto checkArchive = [&] {
     std::ofstream(inWorld) << "WorldBegin\n" << std::ifstream(s.archivePath).rdbuf() << "WorldEnd\n";
-    return run(std::string(RIBFARM_BINARY_DIR "/client/ribtool/ribtool check '") + inWorld + "'");
+    return runShell(std::string(RIBFARM_BINARY_DIR "/client/ribtool/ribtool check '") + inWorld + "'");
   };
   auto [archiveStatus, archiveText] = checkArchive();
   EXPECT_EQ(archiveStatus, 0) << archiveText;
@@ -296,7 +296,7 @@ TEST_F(ThesisSceneTest, CloudsDriftThroughMovimientoAndCanBeLeftOut) {
 }
 
 TEST_F(ThesisSceneTest, GeneratorCommandPrintsTheCounts) {
-  auto [status, text] = run(std::string(RIBFARM_BINARY_DIR "/scenes/thesis/thesis-scene -o '") + dir_.string() +
+  auto [status, text] = runShell(std::string(RIBFARM_BINARY_DIR "/scenes/thesis/thesis-scene -o '") + dir_.string() +
                             "' --frames 5 --fps 30 --sky trapezoid --no-clouds --resolution 120 80");
   ASSERT_EQ(status, 0) << text;
   EXPECT_NE(text.find("PointsPolygons meshes"), std::string::npos) << text;
@@ -304,7 +304,7 @@ TEST_F(ThesisSceneTest, GeneratorCommandPrintsTheCounts) {
   auto f = frames(readRib((dir_ / "thesis.rib").string()));
   EXPECT_EQ(f.size(), 5u);
   EXPECT_EQ(find(f.at(0), RequestId::Atmosphere)->s(0), "cielo_trapecio");
-  EXPECT_NE(run(std::string(RIBFARM_BINARY_DIR "/scenes/thesis/thesis-scene --sky cloudy -o '") + dir_.string() + "'").first, 0);
+  EXPECT_NE(runShell(std::string(RIBFARM_BINARY_DIR "/scenes/thesis/thesis-scene --sky cloudy -o '") + dir_.string() + "'").first, 0);
 }
 
 }  // namespace

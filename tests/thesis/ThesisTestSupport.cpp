@@ -1,9 +1,7 @@
 #include "ThesisTestSupport.h"
 
-#include <sys/wait.h>
 #include <unistd.h>
 
-#include <cstdio>
 #include <memory>
 
 #include "RibReader.h"
@@ -45,16 +43,6 @@ const Request* find(const std::vector<Request>& requests, RequestId id, const st
     if (r.id == id && (name.empty() || r.s(0) == name)) return &r;
   }
   return nullptr;
-}
-
-std::pair<int, std::string> run(const std::string& command) {
-  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
-  if (!pipe) return {-1, "cannot run " + command};
-  std::string text;
-  char buffer[4096];
-  while (size_t n = fread(buffer, 1, sizeof buffer, pipe)) text.append(buffer, n);
-  int status = pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, text};
 }
 
 state::Matrix4 worldToCamera(const std::vector<Request>& frame) {

@@ -11,6 +11,7 @@
 #include "Diagnostics.h"
 #include "Request.h"
 #include "ThesisScene.h"
+#include "support/ShellCommand.h"
 #include "Transform.h"
 
 namespace ribfarm::thesis::test {
@@ -27,8 +28,7 @@ std::vector<std::vector<rib::Request>> framesOf(const Requests& rib);
 // The first request `id` in `requests` (with first argument `name` if given), or nullptr.
 const rib::Request* find(const std::vector<rib::Request>& requests, rib::RequestId id, const std::string& name = {});
 
-// Runs a shell command: its exit status and everything it printed (stdout and stderr).
-std::pair<int, std::string> run(const std::string& command);
+using ribfarm::test::runShell;
 
 // The world-to-camera matrix of a frame: its transform requests before WorldBegin.
 state::Matrix4 worldToCamera(const std::vector<rib::Request>& frame);
