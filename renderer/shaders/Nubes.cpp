@@ -87,23 +87,40 @@ class Nubes final : public ShaderInstance<SurfaceShader, Params> {
       float d = 0.5f + 0.5f * sl::fbm(q * p.freqnoise, p.movimiento, step * p.freqnoise, fbm);
       return std::pow(sl::clamp(d, 0, 1), kContrast);
     };
+    // With the listing's defaults the shadow march's step fades out every octave: its density
+    // is the same everywhere, so a march depends only on where it ends, and the marches of a
+    // shading point (one per main-march sample and light) mostly repeat one another. The
+    // values are computed as the march would, once: the same bits, without the 40 pow() and
+    // exp() of every march.
+    const bool flatShadow = sl::octavesFadedOut(p.incrementosombra * p.freqnoise);
+    const float flatDensity = flatShadow ? density(Pobj, p.incrementosombra) : 0.f;
+    struct Memo {
+      float final = -1, end = -1, opacity = 0;
+    } lastMarch;
     // Opacity between q and the light along Lobj (object space, its length the distance).
     auto shadow = [&](Vec3f q, Vec3f Lobj) {
       float llen = render::length(Lobj);
       Vec3f w = Lobj / llen;
       float final = chord_ ? exitDistance(q, w, radius) : kMarchLength;
       float end = std::fmin(final, llen);
+      if (flatShadow && final == lastMarch.final && end == lastMarch.end) return lastMarch.opacity;
       float opacity = 0, d = 0, ss = std::fmin(p.incrementosombra, final);
-      float last = density(q, p.incrementosombra);
+      float last = flatShadow ? flatDensity : density(q, p.incrementosombra);
+      float lastTau = -1, lastTransmission = 1;  // exp(-tau) of the step before, for equal steps
       while (d <= final) {
         ss = sl::clamp(ss, kLeastStep, end - d);
         if (!(ss > 0)) break;
         d += ss;
-        float dtau = density(q + d * w, p.incrementosombra);
+        float dtau = flatShadow ? flatDensity : density(q + d * w, p.incrementosombra);
         float tau = p.densidadsombra * ss / 2 * (dtau + last);
-        opacity += (1 - opacity) * (1 - std::exp(-tau));
+        if (tau != lastTau) {
+          lastTau = tau;
+          lastTransmission = std::exp(-tau);
+        }
+        opacity += (1 - opacity) * (1 - lastTransmission);
         last = dtau;
       }
+      if (flatShadow) lastMarch = {final, end, opacity};
       return opacity;
     };
     // The light scattered at a sample (world point W, object point q).

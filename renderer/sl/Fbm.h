@@ -27,6 +27,10 @@ struct FbmSettings {
 // as the thesis adds `movimiento` (so clouds drift by the same distance in every octave).
 float fbm(Vec3f p, Vec3f offset, float filterWidth, const FbmSettings& settings = {});
 
+// Whether every octave is faded out at this filter width: fbm() and turbulence() are then 0
+// wherever they are evaluated, and a caller may evaluate what depends on them once.
+bool octavesFadedOut(float filterWidth, const FbmSettings& settings = {});
+
 // The same sum of |snoise|: non-negative, creased.
 float turbulence(Vec3f p, Vec3f offset, float filterWidth, const FbmSettings& settings = {});
 

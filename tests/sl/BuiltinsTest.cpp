@@ -66,6 +66,28 @@ TEST(Fbm, ThesisCloudOctavesAndFilterFade) {
   EXPECT_LE(std::fabs(fbm(p, move, 0, s)), 1 / (1 - 0.65f));
 }
 
+// nubes evaluates its shadow march's density once when octavesFadedOut() says the noise is
+// gone at that step: it must be exactly when fbm() is 0 everywhere.
+TEST(Fbm, OctavesFadedOutExactlyWhenTheSumIsZeroEverywhere) {
+  FbmSettings s;
+  const Vec3f move(0.1f, 0.1f, 0.1f);
+  auto zeroAtEveryPoint = [&](float width) {
+    for (int i = 0; i < 64; ++i) {
+      Vec3f p(0.37f * float(i) - 5, 0.11f * float(i * i % 17), -0.53f * float(i % 7));
+      if (fbm(p, move, width, s) != 0 || turbulence(p, move, width, s) != 0) return false;
+    }
+    return true;
+  };
+  for (float width : {0.f, 0.2f, 0.5f, 0.74f, 0.75f, 1.f, 40.f}) {
+    EXPECT_EQ(octavesFadedOut(width, s), zeroAtEveryPoint(width)) << "width " << width;
+  }
+  EXPECT_TRUE(octavesFadedOut(1.f, s));   // the thesis shadow step: 0.5 * freqnoise 2
+  EXPECT_FALSE(octavesFadedOut(0.2f, s));  // its main step: 0.1 * 2
+  FbmSettings none;
+  none.octaves = 0;
+  EXPECT_TRUE(octavesFadedOut(0, none));
+}
+
 TEST(ShadingRandom, DeterministicPerSampleAndStream) {
   render::SampleKey key{3, 10, 20, 1};
   ShadingRandom a(key, 0), b(key, 0), c(key, 1), d(render::SampleKey{3, 10, 21, 1}, 0);
