@@ -69,21 +69,17 @@ float gradientDot<2>(uint64_t h, const Coords<2>& d) {
 }
 template <>
 float gradientDot<3>(uint64_t h, const Coords<3>& d) {
-  // The 12 cube edge directions of Perlin's improved noise.
-  switch ((h >> 32) % 12) {
-    case 0: return d[0] + d[1];
-    case 1: return -d[0] + d[1];
-    case 2: return d[0] - d[1];
-    case 3: return -d[0] - d[1];
-    case 4: return d[0] + d[2];
-    case 5: return -d[0] + d[2];
-    case 6: return d[0] - d[2];
-    case 7: return -d[0] - d[2];
-    case 8: return d[1] + d[2];
-    case 9: return -d[1] + d[2];
-    case 10: return d[1] - d[2];
-    default: return -d[1] - d[2];
-  }
+  // The 12 cube edge directions of Perlin's improved noise, each (+-d[a]) + (+-d[b]): looked
+  // up rather than switched on, since the hash makes a switch's branch unpredictable.
+  struct Edge {
+    uint8_t a, b;
+    float signA, signB;
+  };
+  static constexpr std::array<Edge, 12> edges = {{{0, 1, 1, 1}, {0, 1, -1, 1}, {0, 1, 1, -1}, {0, 1, -1, -1},
+                                                  {0, 2, 1, 1}, {0, 2, -1, 1}, {0, 2, 1, -1}, {0, 2, -1, -1},
+                                                  {1, 2, 1, 1}, {1, 2, -1, 1}, {1, 2, 1, -1}, {1, 2, -1, -1}}};
+  const Edge& e = edges[(h >> 32) % 12];
+  return e.signA * d[e.a] + e.signB * d[e.b];
 }
 template <>
 float gradientDot<4>(uint64_t h, const Coords<4>& d) {
