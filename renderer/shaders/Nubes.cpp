@@ -27,6 +27,7 @@
 #include "Builtins.h"
 #include "Fbm.h"
 #include "Illuminance.h"
+#include "MarchLight.h"
 #include "ShaderInstance.h"
 #include "Shaders.h"
 
@@ -123,10 +124,12 @@ class Nubes final : public ShaderInstance<SurfaceShader, Params> {
       if (flatShadow) lastMarch = {final, end, opacity};
       return opacity;
     };
-    // The light scattered at a sample (world point W, object point q).
+    // The light scattered at a sample (world point W, object point q); each light's sample is
+    // evaluated once and reused along the march where MarchLight proves it the same.
+    MarchLight lights(ctx);
     auto light = [&](Vec3f W, Vec3f q) {
       Vec3f sum;
-      illuminance(ctx, W, [&](const LightSample& s) {
+      lights.each(W, [&](const LightSample& s) {
         Vec3f c = s.Cl;
         if (p.densidadsombra > 0) {
           float distance = std::fmin(s.distance, 1e30f);

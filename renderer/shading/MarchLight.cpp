@@ -22,8 +22,10 @@ MarchLight::MarchLight(ShadingContext& ctx) : ctx_(ctx), reusable_(everyLightSam
 Vec3f MarchLight::evaluate(Vec3f P) {
   Vec3f li;
   float radius = std::numeric_limits<float>::infinity();
+  heldSamples_.clear();
   illuminance(ctx_, P, [&](const LightSample& s) {
     li += s.Cl;
+    heldSamples_.push_back(s);
     // Whatever its Cl here (a shadowed sample's is 0): a later sample may only reuse it
     // inside a tube certified clear.
     if (reusable_ && s.light->shadows) radius = std::min(radius, ctx_.frame().casters().clearTube(P, s.L).radius);

@@ -8,7 +8,9 @@
 // Usage (one per shader call, the march's sample points in world space):
 //   MarchLight light(ctx);
 //   Vec3f li = light.at(P);
+//   light.each(P, [&](const LightSample& s) { ... s.Cl, s.L ... });  // per light
 #include <limits>
+#include <vector>
 
 #include "CasterBound.h"
 #include "ShadingContext.h"
@@ -21,6 +23,13 @@ class MarchLight {
 
   // Sum of Cl over the non-ambient lights reaching world point P.
   Vec3f at(Vec3f P) { return held_ && tube_.holds(P) ? heldLi_ : evaluate(P); }
+  // What illuminance(P) without a cone hands its body, light by light (a march that weighs
+  // each light apart, by its own shadow through the volume).
+  template <class Body>
+  void each(Vec3f P, Body&& body) {
+    if (!(held_ && tube_.holds(P))) evaluate(P);
+    for (const LightSample& s : heldSamples_) body(s);
+  }
 
  private:
   Vec3f evaluate(Vec3f P);
@@ -29,6 +38,7 @@ class MarchLight {
   bool reusable_;  // every light of the object is the same at every point
   bool held_ = false;
   Vec3f heldLi_;
+  std::vector<LightSample> heldSamples_;  // of the evaluated point, as illuminance gave them
   // Around the evaluated point: where each shadowing light's ray is certified clear (the
   // smallest of their tubes, all centred there); infinite without shadowing lights.
   CasterBound::ClearTube tube_;
