@@ -172,6 +172,28 @@ TEST(ThesisClouds, BrighterOnTheSunSide) {
   EXPECT_GT(right, left * 1.1);
 }
 
+TEST(ThesisClouds, ReusedSunlightIsTheEvaluatedOneAndShadowsStillFall) {
+  // nubes takes each march sample's lights from MarchLight, which reuses one evaluation only
+  // where the casters' grid certifies the shadow ray clear; a pointlight of intensity 0 (not
+  // the same at every point) turns the reuse off and adds exactly 0. With the listing's
+  // defaults the cloud's own shadow marches take their shortcut too. Both renders must agree
+  // bit for bit, and a slab between the sun and the cloud must still shadow part of it.
+  const std::string cloud =
+      "AttributeBegin\nAttribute \"render\" \"string casts_shadows\" [\"none\"]\nTranslate 0 40 12\n"
+      "Surface \"nubes\" \"float incremento\" 0.5\nSphere 10 -10 10 360\nAttributeEnd\n";
+  const std::string slab = "Polygon \"P\" [15 25 2 15 45 2 15 45 12 15 25 12]\n";
+  const std::string sideSun = "LightSource \"luzdia\" 1 \"point sol\" [-1 0 -0.3] \"lightcolor\" [1 1 1]\n";
+  const std::string off = "LightSource \"pointlight\" 2 \"intensity\" 0 \"from\" [0 0 5]\n";
+  auto reused = testing::renderOne(sky(sideSun, kCielo, cloud + slab));
+  auto evaluated = testing::renderOne(sky(sideSun + off, kCielo, cloud + slab));
+  auto open = testing::renderOne(sky(sideSun, kCielo, cloud));
+  ASSERT_EQ(reused.rgba, evaluated.rgba);
+  int cy = int(75 - 75 * 11.f / 40), r = int(75 * 10.f / 40), shadowed = 0;
+  for (int y = cy - r; y <= cy + r; ++y)
+    for (int x = 100 - r; x <= 100 + r; ++x) shadowed += rgbAt(reused, x, y) == rgbAt(open, x, y) ? 0 : 1;
+  EXPECT_GT(shadowed, 0);
+}
+
 TEST(ThesisClouds, FrontFacesAreTransparent) {
   // In the listing only the back face marches: with no density (freqnoise far out, contrast
   // 7.28) the sphere shows what lies behind it.
