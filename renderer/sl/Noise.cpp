@@ -111,18 +111,27 @@ float gradientNoise(Coords<N> p, const Periods<N>& period, uint64_t salt) {
     frac[k] = x - f;
     w[k] = fade(frac[k]);
   }
+  // Without periods a corner's lattice sum is the cell's plus one multiplier per axis it steps
+  // up (exact in 64-bit wrap-around arithmetic): the same hashes with fewer multiplies.
+  bool periodic = false;
+  for (int64_t axisPeriod : period) periodic = periodic || axisPeriod > 0;
+  uint64_t cellSum = salt;
+  for (size_t k = 0; k < size_t(N); ++k) cellSum += uint64_t(cell[k]) * kAxisMultipliers[k];
   float sum = 0;
   for (unsigned corner = 0; corner < (1u << N); ++corner) {
     std::array<int64_t, N> c;
     Coords<N> d;
     float weight = 1;
+    uint64_t cornerSum = cellSum;
     for (size_t k = 0; k < size_t(N); ++k) {
       bool up = (corner >> k) & 1;
       c[k] = wrap(cell[k] + (up ? 1 : 0), period[k]);
+      if (up) cornerSum += kAxisMultipliers[k];
       d[k] = up ? frac[k] - 1 : frac[k];
       weight *= up ? w[k] : 1 - w[k];
     }
-    sum += weight * gradientDot<N>(latticeHash<N>(c, salt), d);
+    const uint64_t h = periodic ? latticeHash<N>(c, salt) : mix64(cornerSum);
+    sum += weight * gradientDot<N>(h, d);
   }
   // |sum| <= |g|max * sqrt(N) / 2 (Jensen on the fade weights); see Noise.h.
   return sum / (kGradientLength<N> * std::sqrt(float(N)) * 0.5f);
