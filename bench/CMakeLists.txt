@@ -33,6 +33,11 @@ add_executable(bench_sky_accuracy sky_accuracy.cpp sky_image_accuracy.cpp)
 target_link_libraries(bench_sky_accuracy PRIVATE ribfarm_atmosphere ribfarm_sl ribfarm_bench_plot CLI11::CLI11)
 ribfarm_warnings(bench_sky_accuracy)
 
+# Where a farm benchmark's processes spent their CPU time.
+add_library(ribfarm_bench_process_cpu STATIC support/ProcessCpu.cpp)
+target_include_directories(ribfarm_bench_process_cpu PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
+ribfarm_warnings(ribfarm_bench_process_cpu)
+
 # The farm: coordinator dispatch throughput with no-op tasks.
 add_executable(bench_farm_dispatch farm_dispatch.cpp)
 target_link_libraries(bench_farm_dispatch PRIVATE ribfarm_client CLI11::CLI11)
@@ -45,12 +50,12 @@ ribfarm_warnings(bench_shading_cost)
 
 # The farm: parallel efficiency of 1 vs 2 workers, and time from a worker's death to its rerun.
 add_executable(bench_farm_scaling farm_scaling.cpp)
-target_link_libraries(bench_farm_scaling PRIVATE ribfarm_client CLI11::CLI11)
+target_link_libraries(bench_farm_scaling PRIVATE ribfarm_client ribfarm_bench_process_cpu CLI11::CLI11)
 ribfarm_warnings(bench_farm_scaling)
 
 # The coordinator against a simulated fleet of 100 to 2,000 no-op workers (docs/scaling.md).
 add_executable(bench_fleet_sim fleet_sim.cpp)
-target_link_libraries(bench_fleet_sim PRIVATE ribfarm_client CLI11::CLI11)
+target_link_libraries(bench_fleet_sim PRIVATE ribfarm_client ribfarm_bench_process_cpu CLI11::CLI11)
 target_compile_definitions(bench_fleet_sim PRIVATE RIBFARM_COORDINATOR_BIN="$<TARGET_FILE:ribfarm-coordinator>")
 add_dependencies(bench_fleet_sim ribfarm-coordinator)
 ribfarm_warnings(bench_fleet_sim)

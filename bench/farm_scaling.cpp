@@ -1,11 +1,14 @@
 // The farm's parallel efficiency and recovery, on local farms of real processes:
 //  - a multi-frame job and a single-frame job (cut into buckets) on 1 worker, then on 2,
 //    each worker rendering with one thread: efficiency = T1 / (2 T2), goal >= 0.9 on 2 cores;
+//    with each process's CPU seconds over the job and each worker's time on tasks and idle
+//    between them, so a shortfall can be put down to its cause;
 //  - time from a worker's death (SIGKILL mid-task) to its task running on another worker,
 //    goal <= 5 s (OpenCue's default marks a host down after 300 s).
 //   bench_farm_scaling [--frames N] [--size WxH] [--samples N]
 #include <CLI/CLI.hpp>
 #include <signal.h>
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -14,12 +17,15 @@
 #include <set>
 #include <sstream>
 #include <thread>
+#include <vector>
 
 #include "FarmClient.h"
 #include "LocalFarm.h"
+#include "ProcessCpu.h"
 
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
+using ribfarm::bench::cpuSeconds;
 using ribfarm::client::FarmClient;
 
 namespace {
@@ -68,15 +74,59 @@ bool waitDone(FarmClient& client, uint64_t id) {
   }
 }
 
-// Seconds a job takes on a fresh local farm of `workers` one-thread workers.
-double timeJob(const std::string& rib, int workers, const std::string& out) {
+// Where a job's time went on a local farm: its wall time, each process's CPU seconds over
+// the job, and what each worker reported of its time on tasks and idle between them.
+struct JobTiming {
+  double seconds = -1;  // from submission to done; < 0: the job failed
+  double coordinatorCpu = 0, clientCpu = 0;
+  std::vector<double> workerCpu, taskSeconds, waitSeconds;  // per worker, in farm.workers() order
+  double workersCpu() const {
+    double sum = 0;
+    for (double c : workerCpu) sum += c;
+    return sum;
+  }
+};
+
+double selfCpuSeconds() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return double(u.ru_utime.tv_sec + u.ru_stime.tv_sec) + 1e-6 * double(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
+
+// A job on a fresh local farm of `workers` one-thread workers.
+JobTiming timeJob(const std::string& rib, int workers, const std::string& out) {
   ribfarm::client::LocalFarm farm(workers, 1, false);
   FarmClient client(farm.endpoint(), std::chrono::seconds(60));
   waitWorkers(client, workers);
+  JobTiming timing;
+  const std::vector<pid_t> pids = farm.workers();
+  const double coordinatorStart = cpuSeconds(farm.coordinator()), clientStart = selfCpuSeconds();
+  std::vector<double> workerStart;
+  for (pid_t pid : pids) workerStart.push_back(cpuSeconds(pid));
   auto start = Clock::now();
   auto reply = client.submit(job(rib, out));
-  if (!reply || !reply->error().empty() || !waitDone(client, reply->job_id())) return -1;
-  return std::chrono::duration<double>(Clock::now() - start).count();
+  if (!reply || !reply->error().empty() || !waitDone(client, reply->job_id())) return timing;
+  timing.seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  timing.coordinatorCpu = cpuSeconds(farm.coordinator()) - coordinatorStart;
+  timing.clientCpu = selfCpuSeconds() - clientStart;
+  for (size_t i = 0; i < pids.size(); ++i) timing.workerCpu.push_back(cpuSeconds(pids[i]) - workerStart[i]);
+  timing.taskSeconds.assign(pids.size(), 0);
+  timing.waitSeconds.assign(pids.size(), 0);
+  if (auto list = client.workers())
+    for (const auto& w : list->workers()) {
+      const size_t i = size_t(std::stoi(w.host().substr(6)));  // LocalFarm names them local-I
+      timing.taskSeconds[i] = w.task_seconds();
+      timing.waitSeconds[i] = w.wait_seconds();
+    }
+  return timing;
+}
+
+void printTiming(const char* label, const JobTiming& t) {
+  std::printf("  %s: %.2f s; CPU s: coordinator %.2f, this client %.2f, workers", label, t.seconds, t.coordinatorCpu,
+              t.clientCpu);
+  for (size_t i = 0; i < t.workerCpu.size(); ++i)
+    std::printf(" %.2f (on tasks %.2f, idle between tasks %.2f)", t.workerCpu[i], t.taskSeconds[i], t.waitSeconds[i]);
+  std::printf("\n");
 }
 
 // Seconds from SIGKILL of the worker holding a task to that task leased to the other worker.
@@ -89,7 +139,10 @@ double timeRecovery(const std::string& rib, const std::string& out) {
   // The first worker in the list holding a task is the victim; its pid is in its name.
   uint64_t task = 0;
   std::string victim;
+  // Tasks too short to be seen leased leave nothing to time.
+  const auto giveUp = Clock::now() + std::chrono::seconds(60);
   while (!task) {
+    if (Clock::now() > giveUp) return -1;
     auto list = client.workers();
     if (list)
       for (const auto& w : list->workers())
@@ -109,7 +162,7 @@ double timeRecovery(const std::string& rib, const std::string& out) {
     }
   kill(pid, SIGKILL);
   auto killed = Clock::now();
-  while (true) {
+  while (Clock::now() < killed + std::chrono::seconds(60)) {
     auto now = client.workers();
     if (now)
       for (const auto& w : now->workers())
@@ -118,6 +171,7 @@ double timeRecovery(const std::string& rib, const std::string& out) {
             if (t == task) return std::chrono::duration<double>(Clock::now() - killed).count();
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
+  return -1;
 }
 
 }  // namespace
@@ -142,17 +196,27 @@ int main(int argc, char** argv) {
   const std::string animation = sceneRib(frames, width, height, samples);
   const std::string still = sceneRib(1, width * 2, height * 2, samples);
   for (const auto& [name, rib] : {std::pair{"multi-frame", animation}, std::pair{"single-frame bucketed", still}}) {
-    double t1 = timeJob(rib, 1, dir + "/one");
-    double t2 = timeJob(rib, 2, dir + "/two");
-    if (t1 < 0 || t2 < 0) {
+    const JobTiming t1 = timeJob(rib, 1, dir + "/one");
+    const JobTiming t2 = timeJob(rib, 2, dir + "/two");
+    if (t1.seconds < 0 || t2.seconds < 0) {
       std::fprintf(stderr, "bench_farm_scaling: the %s job failed\n", name);
       return 1;
     }
-    std::printf("%s job: 1 worker %.2f s, 2 workers %.2f s, efficiency %.2f (goal >= 0.9)\n", name, t1, t2,
-                t1 / (2 * t2));
+    // The CPU figure holds under load from other processes: the work the workers did for the
+    // job with 1 against 2 of them (1.0: splitting it cost them nothing).
+    std::printf("%s job: 1 worker %.2f s, 2 workers %.2f s, efficiency %.2f (goal >= 0.9); worker CPU %.2f s vs %.2f s, "
+                "CPU efficiency %.2f\n",
+                name, t1.seconds, t2.seconds, t1.seconds / (2 * t2.seconds), t1.workersCpu(), t2.workersCpu(),
+                t1.workersCpu() / t2.workersCpu());
+    printTiming("1 worker", t1);
+    printTiming("2 workers", t2);
   }
   double recovery = timeRecovery(sceneRib(4, width, height, samples * 2), dir + "/recovery");
-  std::printf("worker death to its task running elsewhere: %.2f s (goal <= 5 s; heartbeat 1 s, lost after 3)\n", recovery);
+  if (recovery < 0)
+    std::printf("worker death to its task running elsewhere: not measured (no task was seen leased, or it never ran "
+                "elsewhere, within 60 s)\n");
+  else
+    std::printf("worker death to its task running elsewhere: %.2f s (goal <= 5 s; heartbeat 1 s, lost after 3)\n", recovery);
   fs::remove_all(dir);
   return 0;
 }

@@ -21,6 +21,7 @@
 #include <zmq.hpp>
 
 #include "FarmClient.h"
+#include "ProcessCpu.h"
 #include "Wire.h"
 
 namespace fs = std::filesystem;
@@ -28,25 +29,9 @@ namespace v1 = ribfarm::v1;
 using Clock = std::chrono::steady_clock;
 using namespace std::chrono_literals;
 
-namespace {
+using ribfarm::bench::cpuSeconds;
 
-// CPU seconds (user + system) a process has used, from /proc.
-double cpuSeconds(pid_t pid) {
-  std::ifstream stat("/proc/" + std::to_string(pid) + "/stat");
-  std::string line;
-  std::getline(stat, line);
-  std::istringstream fields(line.substr(line.rfind(')') + 2));
-  std::string f;
-  unsigned long utime = 0, stime = 0;
-  for (int i = 3; fields >> f; ++i) {
-    if (i == 14) utime = std::stoul(f);
-    if (i == 15) {
-      stime = std::stoul(f);
-      break;
-    }
-  }
-  return double(utime + stime) / double(sysconf(_SC_CLK_TCK));
-}
+namespace {
 
 pid_t startCoordinator(const std::string& endpoint, const std::string& state) {
   pid_t pid = fork();

@@ -37,10 +37,12 @@ double clockSeconds() {
 }
 
 // Tiles per frame for "auto": whole frames while there are at least as many frames as
-// workers; otherwise enough tiles that every worker gets two, none under 32 pixels a side.
+// workers; otherwise enough tiles that every worker gets four, none under 32 pixels a side.
+// Four, not two: parts of a frame differ in cost, and with two uneven tiles each one worker
+// finishes long after the other (bench_farm_scaling's still: 0.57 s against 0.73 s).
 std::array<int, 2> autoGrid(size_t frames, size_t workers, int width, int height) {
   if (frames >= workers || frames == 0) return {1, 1};
-  int wanted = int((2 * workers + frames - 1) / frames);
+  int wanted = int((4 * workers + frames - 1) / frames);
   int columns = int(std::ceil(std::sqrt(double(wanted))));
   int rows = (wanted + columns - 1) / columns;
   columns = std::max(1, std::min(columns, width / 32));
@@ -217,6 +219,8 @@ void Coordinator::handle(const std::string& peer, const v1::Envelope& e) {
         info->set_memory_bytes(w.hello.memory_bytes());
         info->set_tasks_done(w.done);
         info->set_tasks_failed(w.failed);
+        info->set_task_seconds(w.taskSeconds);
+        info->set_wait_seconds(w.waitSeconds);
         info->set_idle_seconds(std::chrono::duration<double>(Clock::now() - w.lastSeen).count());
         for (const Lease& l : scheduler_.leasesOf(id)) info->add_task_ids(l.task);
         info->set_running(uint32_t(info->task_ids_size()));
@@ -372,6 +376,10 @@ void Coordinator::result(const std::string& peer, const v1::TaskResult& r) {
   verdict->set_accepted(v.kind == Verdict::Accepted);
   verdict->set_reason(v.reason);
   reply(peer, std::move(answer));
+  if (auto w = workers_.find(peer); w != workers_.end()) {  // its time was spent either way
+    w->second.taskSeconds += r.task_seconds();
+    w->second.waitSeconds += r.wait_seconds();
+  }
   if (v.kind == Verdict::Rejected) {
     ++counters_.resultsRejected;
     log("rejected a result from " + workerName(peer) + " for task " + std::to_string(r.task_id()) + ": " + v.reason);

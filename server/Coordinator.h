@@ -67,6 +67,7 @@ class Coordinator {
     ribfarm::v1::WorkerHello hello;
     Clock::time_point lastSeen;
     uint64_t done = 0, failed = 0;
+    double taskSeconds = 0, waitSeconds = 0;  // what its results report, summed
   };
   struct TaskState {
     TaskRecord record;

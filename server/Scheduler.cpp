@@ -50,7 +50,10 @@ void Scheduler::removeJob(JobId job) {
   jobs_.erase(job);
 }
 
-void Scheduler::addWorker(const WorkerId& worker, int slots) { workers_[worker].credit = std::max(0, slots); }
+void Scheduler::addWorker(const WorkerId& worker, int slots) {
+  Worker& w = workers_[worker];
+  w.slots = w.credit = std::max(0, slots);
+}
 
 std::vector<Scheduler::Lost> Scheduler::removeWorker(const WorkerId& worker) {
   std::vector<Lost> lost;
@@ -114,6 +117,11 @@ std::optional<Lease> Scheduler::assign(const WorkerId& worker, double now) {
     }
   }
   if (!best) return speculate(worker, now);
+  // A worker renders its tasks one after another: a second one it holds is a prefetch,
+  // fetched while the first renders. The last tasks are not prefetched, so none waits in a
+  // busy worker's queue while another worker sits idle; they go to whichever frees up first.
+  const bool holdsOne = w->second.credit < w->second.slots;  // results it still owes, revoked ones too
+  if (holdsOne && pendingFor(worker) <= workers_.size()) return std::nullopt;
   TaskId id = best->pending.front();
   best->pending.pop_front();
   return lease(id, tasks_[id], bestId, worker, now);
@@ -183,6 +191,13 @@ std::vector<Scheduler::Unrunnable> Scheduler::failUnrunnable(double now, double 
     out.push_back(std::move(u));
   }
   return out;
+}
+
+size_t Scheduler::pendingFor(const WorkerId& worker) const {
+  size_t n = 0;
+  for (const auto& [id, job] : jobs_)
+    if (job.state == JobRunState::Active && !excluded(worker, id)) n += job.pending.size();
+  return n;
 }
 
 size_t Scheduler::pendingTasks() const {

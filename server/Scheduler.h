@@ -77,7 +77,8 @@ class Scheduler {
   // priority first, then the job with the fewest running tasks (fair share), then the oldest.
   // With nothing pending anywhere, a speculative second lease on the oldest running task of
   // another worker, once it has run 1.5 times as long as the job's finished tasks took on
-  // average (a straggler, not just the last task).
+  // average (a straggler, not just the last task). A worker already holding a task gets
+  // another only while more tasks it may take are pending than there are workers.
   std::optional<Lease> assign(const WorkerId& worker, double now = 0);
 
   // A result for `presented`; it frees one of the worker's slots. A failure's text is the caller's to keep with the attempt.
@@ -124,13 +125,15 @@ class Scheduler {
     std::optional<double> blockedSince;  // when every connected worker became excluded
   };
   struct Worker {
-    int credit = 0;
+    int slots = 0;
+    int credit = 0;  // slots free: each lease takes one, each result gives one back
   };
 
   Verdict failAttempt(Task& task, TaskId id, const WorkerId& worker, bool requeueFront);
   void release(Lease lease);  // by value: the caller may pass the stored lease it erases
   Lease lease(TaskId id, Task& task, JobId job, const WorkerId& worker, double now);
   std::optional<Lease> speculate(const WorkerId& worker, double now);
+  size_t pendingFor(const WorkerId& worker) const;  // in active jobs it is not excluded from
 
   SchedulerSettings settings_;
   uint64_t nextLeaseId_;

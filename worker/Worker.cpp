@@ -255,6 +255,7 @@ void Worker::startReady() {
 }
 
 void Worker::renderLoop() {
+  std::optional<Clock::time_point> previousEnd;  // of the last task: the idle gap since
   while (true) {
     std::pair<v1::TaskOffer, std::string> task;
     {
@@ -264,11 +265,16 @@ void Worker::renderLoop() {
       task = std::move(queue_.front());
       queue_.pop_front();
     }
+    const auto start = Clock::now();
+    const double waited = previousEnd ? std::chrono::duration<double>(start - *previousEnd).count() : 0;
     TaskMemory memory;
     v1::TaskResult r = renderTask(task.first, task.second, settings_.threads);
     r.set_peak_memory_bytes(memory.peakGrowth());
     std::error_code ec;
     fs::remove_all(task.second, ec);
+    previousEnd = Clock::now();
+    r.set_task_seconds(std::chrono::duration<double>(*previousEnd - start).count());
+    r.set_wait_seconds(waited);
     {
       std::lock_guard lock(mutex_);
       results_.push_back(std::move(r));

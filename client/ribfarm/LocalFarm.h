@@ -19,6 +19,8 @@ class LocalFarm {
   LocalFarm& operator=(const LocalFarm&) = delete;
 
   const std::string& endpoint() const { return endpoint_; }
+  // The coordinator process (benchmarks read its CPU time).
+  pid_t coordinator() const { return children_.front(); }
   // The worker processes, in the order started (benchmarks kill one to time the recovery).
   std::vector<pid_t> workers() const { return {children_.begin() + 1, children_.end()}; }
 

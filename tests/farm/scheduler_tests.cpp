@@ -263,3 +263,23 @@ TEST(Scheduler, FailedSpeculativeCopyLeavesTheOriginalRunning) {
   EXPECT_EQ(s.pendingTasks(), 0u) << "not queued again while the original runs";
   EXPECT_EQ(s.complete(*original, true, 12.0).kind, Verdict::Accepted);
 }
+
+TEST(Scheduler, TheLastTasksAreNotPrefetchedButGoToTheFirstWorkerFree) {
+  Scheduler s;
+  s.addJob(1, 0);
+  for (TaskId t = 10; t < 14; ++t) s.addTask(t, 1);
+  s.addWorker("a", 2);
+  s.addWorker("b", 2);
+  auto a1 = s.assign("a");
+  auto a2 = s.assign("a");
+  ASSERT_TRUE(a1 && a2) << "3 pending for 2 workers: a prefetches one";
+  auto b1 = s.assign("b");
+  ASSERT_TRUE(b1);
+  EXPECT_FALSE(s.assign("b")) << "1 pending for 2 workers: no prefetch, b has a free slot all the same";
+  ASSERT_EQ(s.complete(*a1, true).kind, Verdict::Accepted);
+  EXPECT_FALSE(s.assign("a")) << "a still renders its prefetched task";
+  ASSERT_EQ(s.complete(*b1, true).kind, Verdict::Accepted);
+  auto last = s.assign("b");
+  ASSERT_TRUE(last) << "the last task goes to the worker holding nothing";
+  EXPECT_EQ(last->task, 13u);
+}
