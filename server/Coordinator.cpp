@@ -114,6 +114,16 @@ void Coordinator::restore() {
   for (auto& entry : jobs_) {
     JobState& job = entry.second;
     for (auto& frameEntry : job.frames) frameTaskDone(job, frameEntry.second);
+    if (job.record.receiving) {
+      // Its RIB connection ended with the coordinator: the rest of the scene is not coming,
+      // and a job of part of a scene is not what the sender asked for. It fails as a stream
+      // cut short does; the frames written stay.
+      job.record.receiving = false;
+      failJob(job, "its RIB stream " + job.record.sourceName + " was cut off by a coordinator restart after " +
+                       std::to_string(job.frames.size()) + " frame(s) had arrived; the frames written stay; send "
+                       "the scene again");
+      continue;
+    }
     updateJobState(job);
   }
   store_->commit();
@@ -177,6 +187,7 @@ void Coordinator::run(const std::atomic<bool>& stop) {
       counters_.workers = workers_.size();
       store_->commit();
       staleLeasesBelow_ = 0;
+      streamsCommitted();
       forgetFinishedJobs();
       counters_.jobsInMemory = jobs_.size();
       counters_.tasksInMemory = tasks_.size();
@@ -525,9 +536,23 @@ void Coordinator::appendToVideo(JobState& job, int frame, const std::string& fil
     }
     job.video->frameDone(frame, file);
   } catch (const video::VideoError& e) {
-    if (job.record.error.empty()) job.record.error = std::string("video: ") + e.what();
-    log("job " + std::to_string(job.record.id) + ": video: " + e.what());
+    std::error_code ec;
+    const auto frameBytes = fs::file_size(file, ec);
+    videoFailed(job, e.what(), ec ? size_t(1) << 20 : size_t(frameBytes));
   }
+}
+
+void Coordinator::videoFailed(JobState& job, const std::string& error, size_t bytes) {
+  const std::string dir = fs::path(job.record.video).parent_path().string();
+  if (auto problem = farm::storageProblem(dir.empty() ? "." : dir, bytes)) {
+    // Like a frame that cannot be written: the job waits for space, and the video is made
+    // again from the written frames (the unfinished one is removed with its appender).
+    job.video.reset();
+    pauseForStorage(job, "video " + job.record.video + ": cannot write " + *problem + " (" + error + ")");
+    return;
+  }
+  if (job.record.error.empty()) job.record.error = "video: " + error;
+  log("job " + std::to_string(job.record.id) + ": video: " + error);
 }
 
 void Coordinator::finishVideo(JobState& job) {
@@ -537,14 +562,13 @@ void Coordinator::finishVideo(JobState& job) {
     log("job " + std::to_string(job.record.id) + ": video " + job.record.video + ": " +
         std::to_string(job.video->appended()) + " frames");
   } catch (const video::VideoError& e) {
-    if (job.record.error.empty()) job.record.error = std::string("video: ") + e.what();
-    log("job " + std::to_string(job.record.id) + ": video: " + e.what());
+    videoFailed(job, e.what(), size_t(1) << 16);  // what is left to write: the file's trailer
   }
   job.video.reset();
 }
 
 void Coordinator::updateJobState(JobState& job) {
-  if (job.record.finished() || job.receiving) return;
+  if (job.record.finished() || job.record.receiving) return;
   int done = 0, failed = 0;
   for (const auto& entry : job.frames) {
     done += entry.second.record.state == "done";
@@ -554,8 +578,10 @@ void Coordinator::updateJobState(JobState& job) {
   if (!failed && !job.record.video.empty()) {
     if (!job.video && done > 0) appendToVideo(job, job.frames.begin()->first, firstWritten(job.frames.begin()->second.record));
     finishVideo(job);
+    if (pausedForStorage(job)) return;  // the video waits for space and `ribfarm resume`
   }
   job.video.reset();  // a failed job's video is removed
+  clearStoragePause(job);  // every frame is written: nothing waits for space any more
   const bool videoFailed = !job.record.video.empty() && job.record.error.rfind("video: ", 0) == 0;
   job.record.state = failed || videoFailed ? "failed" : "done";
   store_->updateJob(job.record);
@@ -730,58 +756,85 @@ void Coordinator::takeStreams() {
   if (!ribPort_) return;
   for (RawRibStream& chunk : ribPort_->take()) {
     OpenStream& open = streams_[chunk.id];
-    const std::string sourceName = "<stream " + chunk.peer + ">";
-    if (!chunk.error.empty()) {
-      // The listener cut the stream short (refused, over the limit, silent): frames that came
-      // already stay, its job fails, and the sender hears why.
-      log("RIB stream from " + chunk.peer + ": " + chunk.error);
-      if (JobState* job = jobOf(open.job); job && !job->record.finished()) failJob(*job, chunk.error);
-      RawRibListener::answer(chunk, "error: " + chunk.error);
-      streams_.erase(chunk.id);
-      continue;
-    }
+    open.peer = chunk.peer;
     if (!open.intake)  // a raw stream brings no files: its archives are inline or absent
-      open.intake = std::make_unique<IntakeStream>(sourceName, "", [](const std::string&) { return std::optional<std::string>(); });
-    std::vector<IntakeFrame> frames = open.intake->feed(chunk.rib);
-    if (chunk.ended)
-      for (IntakeFrame& f : open.intake->finish()) frames.push_back(std::move(f));
-    std::string error = chunk.error.empty() ? open.intake->error() : chunk.error;
-    if (error.empty() && chunk.ended && open.intake->framesRead() == 0) error = sourceName + ": no frames to render";
-    // The job begins with its first frame, when the header's settings have been read.
-    if (!open.job && (!frames.empty() || !error.empty() || chunk.ended)) {
-      v1::JobSubmit s;
-      s.set_source_name(sourceName);
-      s.set_out_dir(settings_.streamOutDir);
-      JobState& job = createJob(s, open.intake->settings(), open.intake->log(), error);
-      job.receiving = true;
-      open.job = job.record.id;
+      open.intake = std::make_unique<IntakeStream>("<stream " + chunk.peer + ">", "",
+                                                   [](const std::string&) { return std::optional<std::string>(); });
+    if (chunk.error.empty()) {
+      for (IntakeFrame& f : open.intake->feed(chunk.rib)) open.unstored.push_back(std::move(f));
+      if (chunk.ended)
+        for (IntakeFrame& f : open.intake->finish()) open.unstored.push_back(std::move(f));
+    } else {
+      log("RIB stream from " + chunk.peer + ": " + chunk.error);
     }
-    JobState* job = jobOf(open.job);
-    if (!job) {  // its creation was rolled back with a failed turn (CoordinatorStorage.cpp)
-      if (chunk.ended) {
-        RawRibListener::answer(chunk, "error: the coordinator could not store the job; send it again");
-        streams_.erase(chunk.id);
-      }
+    if (chunk.ended || !chunk.error.empty()) open.end = std::move(chunk);
+  }
+  for (auto& entry : streams_) storeStream(entry.second);
+}
+
+void Coordinator::storeStream(OpenStream& open) {
+  if (open.ending || Clock::now() < open.heldUntil) return;
+  const std::string sourceName = "<stream " + open.peer + ">";
+  // The listener cut the stream short (refused, over the limit, silent), or its RIB is bad:
+  // frames that came already stay, its job fails, and the sender hears why.
+  const bool cut = open.end && !open.end->error.empty();
+  std::string error = cut ? open.end->error : open.intake->error();
+  if (error.empty() && open.end && open.intake->framesRead() == 0) error = sourceName + ": no frames to render";
+  JobState* job = jobOf(open.job);
+  if (!job) {
+    if (cut) {  // before its first frame: no job, only the answer
+      open.ending = true;
+      return;
+    }
+    // The job begins with its first frame, when the header's settings have been read.
+    if (open.unstored.empty() && error.empty() && !open.end) return;
+    v1::JobSubmit s;
+    s.set_source_name(sourceName);
+    s.set_out_dir(settings_.streamOutDir);
+    job = &createJob(s, open.intake->settings(), open.intake->log(), error);
+    job->record.receiving = !job->record.finished();
+    store_->updateJob(job->record);
+    open.job = job->record.id;
+  }
+  if (pausedForStorage(*job)) return;  // its frames wait here for `ribfarm resume`
+  // Whole frames unless ##Frames says there are fewer frames than workers.
+  const size_t jobFrames =
+      job->expectedFrames ? size_t(job->expectedFrames) : std::max(open.unstored.size(), workers_.size());
+  if (error.empty() && !open.unstored.empty()) error = limitsError(*job, open.unstored, jobFrames);
+  if (!error.empty() && !job->record.finished()) {
+    job->record.log = open.intake->log();
+    failJob(*job, error);
+  }
+  if (job->record.finished()) {
+    open.unstored.clear();
+  } else if (!open.unstored.empty()) {
+    addFrames(*job, open.unstored, {}, jobFrames);
+    for (IntakeFrame& f : open.unstored) open.storing.push_back(std::move(f));
+    open.unstored.clear();
+  }
+  if (!open.end) return;
+  job->record.receiving = false;
+  job->record.log = open.intake->log();
+  store_->updateJob(job->record);
+  updateJobState(*job);
+  open.ending = true;
+}
+
+void Coordinator::streamsCommitted() {
+  for (auto it = streams_.begin(); it != streams_.end();) {
+    OpenStream& open = it->second;
+    open.storing.clear();
+    if (!open.ending) {
+      ++it;
       continue;
     }
-    // Whole frames unless ##Frames says there are fewer frames than workers.
-    const size_t jobFrames = job->expectedFrames ? size_t(job->expectedFrames) : std::max(frames.size(), workers_.size());
-    if (error.empty() && !frames.empty()) error = limitsError(*job, frames, jobFrames);
-    if (!error.empty() && !job->record.finished()) {
-      // A stream that goes wrong fails its job; frames already written stay.
-      job->record.log = open.intake->log();
-      failJob(*job, error);
-    }
-    if (error.empty() && !frames.empty()) addFrames(*job, frames, {}, jobFrames);
-    if (!chunk.ended) continue;
-    job->receiving = false;
-    job->record.log = open.intake->log();
-    store_->updateJob(job->record);
-    updateJobState(*job);
-    RawRibListener::answer(chunk, job->record.error.empty()
-                                      ? "job " + std::to_string(job->record.id) + " submitted"
-                                      : "job " + std::to_string(job->record.id) + " failed: " + job->record.error);
-    streams_.erase(chunk.id);
+    const JobState* job = jobOf(open.job);
+    const std::string error = job ? job->record.error : std::string();
+    const std::string id = std::to_string(open.job);
+    RawRibListener::answer(*open.end, !open.end->error.empty() ? "error: " + open.end->error
+                                      : error.empty()           ? "job " + id + " submitted"
+                                                                : "job " + id + " failed: " + error);
+    it = streams_.erase(it);
   }
 }
 
@@ -870,7 +923,7 @@ v1::JobStatus Coordinator::status(const JobState& job, const std::map<TaskId, Ta
   }
   s.set_frames_total(int(job.frames.size()));
   s.set_frames_expected(job.expectedFrames);
-  s.set_receiving(job.receiving);
+  s.set_receiving(job.record.receiving);
   s.set_frames_done(framesDone);
   s.set_frames_failed(framesFailed);
   s.set_tasks_total(tasksTotal);

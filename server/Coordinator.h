@@ -88,18 +88,28 @@ class Coordinator {
     std::unique_ptr<video::OrderedFrameAppender> video;
     std::optional<std::array<int, 2>> grid;  // tiles per frame when the job says; else auto
     int expectedFrames = 0;  // ##Frames, when the RIB gives it (ETA, and tiles of a streamed job)
-    bool receiving = false;  // its RIB is still arriving on the raw port: more frames may come
   };
-  // A raw RIB connection still sending: its reader, and its job once the first frame came.
+  // A raw RIB connection: its reader, and its job once the first frame came. What it brings
+  // stays here until a turn's commit has stored it, so a failed turn (a full disk) loses no
+  // frame the sender has sent: the next turn, or `ribfarm resume`, stores them.
   struct OpenStream {
     std::unique_ptr<IntakeStream> intake;
     JobId job = 0;
+    std::string peer;
+    std::vector<IntakeFrame> unstored;  // read, not yet added to the job
+    std::vector<IntakeFrame> storing;   // added in this turn, until its commit
+    std::optional<RawRibStream> end;    // its last piece (ended or cut short): answered once stored
+    bool ending = false;                // its end was recorded in this turn, until its commit
+    Clock::time_point heldUntil;        // its job could not be created: tried again from then
   };
 
   // Appends a written frame to the job's video, opening it (with the frames written before
   // a restart) on the first; a video error fails the job, the frames stay.
   void appendToVideo(JobState& job, int frame, const std::string& file);
   void finishVideo(JobState& job);
+  // A video error: on a disk that cannot take `bytes` more now, the job pauses for storage
+  // (its video made again on resume); otherwise the job's error, which fails it at its end.
+  void videoFailed(JobState& job, const std::string& error, size_t bytes);
   void restore();
   // Jobs, frames, tasks and attempts from the state database into memory and the scheduler;
   // reads only.
@@ -114,6 +124,8 @@ class Coordinator {
   // was committed, every unfinished job paused; `requester` hears its request was not applied.
   void storageFailed(const std::string& what, const std::string& requester);
   void pauseForStorage(JobState& job, const std::string& what);
+  static bool pausedForStorage(const JobState& job);
+  static void clearStoragePause(JobState& job);  // its "paused: ..." error, once nothing waits
   // A frame's image could not be written: true (the job paused, the tiles kept) when its
   // output directory cannot take the bytes now, false when the failure is the frame's own.
   bool frameStorageFailed(JobState& job, FrameState& frame, size_t imageBytes, const std::string& error);
@@ -145,6 +157,10 @@ class Coordinator {
   void addFrames(JobState& job, std::vector<IntakeFrame>& frames, const std::map<std::string, std::string>& tree,
                  size_t jobFrames);
   void takeStreams();
+  // Gives a stream's job what has arrived: its creation, frames, failure or end.
+  void storeStream(OpenStream& open);
+  // After a turn's commit: streams' frames are stored, ended streams answered and closed.
+  void streamsCommitted();
   void control(const std::string& peer, const ribfarm::v1::JobControl& c);
   // ribfarm fetch (CoordinatorFetch.cpp): the list of a job's written files, or a chunk of one.
   void fetch(const std::string& peer, const ribfarm::v1::FetchRequest& r);

@@ -27,6 +27,10 @@ void Coordinator::pauseForStorage(JobState& job, const std::string& what) {
   log("job " + std::to_string(job.record.id) + " " + job.record.error);
 }
 
+bool Coordinator::pausedForStorage(const JobState& job) {
+  return job.record.state == "paused" && job.record.error.rfind(kPausedPrefix, 0) == 0;
+}
+
 void Coordinator::storageFailed(const std::string& what, const std::string& requester) {
   store_->rollback();
   log("storage failed, the turn is rolled back: " + what);
@@ -62,8 +66,19 @@ void Coordinator::storageFailed(const std::string& what, const std::string& requ
   scheduler_ = Scheduler(SchedulerSettings{settings_.retries, 3, nextLease});
   for (const auto& [peer, w] : workers_) scheduler_.addWorker(peer, int(std::max(1u, w.hello.slots())));
   load();
-  for (const auto& [id, open] : streams_)  // their RIB is still arriving
-    if (JobState* job = jobOf(open.job)) job->receiving = true;
+  // What the streams brought in this turn is not stored: it is stored again, in order, once
+  // the job may go on. A stream whose job's creation was rolled back makes a new one (its id
+  // may go to another job now), a heartbeat later rather than on every turn.
+  for (auto& [id, open] : streams_) {
+    open.unstored.insert(open.unstored.begin(), std::make_move_iterator(open.storing.begin()),
+                         std::make_move_iterator(open.storing.end()));
+    open.storing.clear();
+    open.ending = false;
+    if (!jobOf(open.job)) {
+      open.job = 0;
+      open.heldUntil = Clock::now() + farm::kHeartbeatInterval;
+    }
+  }
 
   // Every unfinished job needs the state database, so each pauses (one paused already says
   // why it cannot resume now). The pause is kept when
@@ -85,8 +100,12 @@ bool Coordinator::frameStorageFailed(JobState& job, FrameState& frame, size_t im
   return true;
 }
 
-void Coordinator::resumeAfterStorage(JobState& job) {
+void Coordinator::clearStoragePause(JobState& job) {
   if (job.record.error.rfind(kPausedPrefix, 0) == 0) job.record.error.clear();
+}
+
+void Coordinator::resumeAfterStorage(JobState& job) {
+  clearStoragePause(job);
   for (auto& entry : job.frames) frameTaskDone(job, entry.second);
   updateJobState(job);
 }

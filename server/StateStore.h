@@ -28,6 +28,7 @@ struct JobRecord {
   int retries = 3;
   double created = 0;  // seconds since the epoch
   bool noop = false;   // a dispatch benchmark's job: nothing rendered or written
+  bool receiving = false;  // its RIB is still arriving on the raw port: more frames may come
   bool finished() const { return state == "done" || state == "failed" || state == "cancelled"; }
 };
 

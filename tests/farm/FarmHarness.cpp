@@ -1,6 +1,9 @@
 #include "FarmHarness.h"
 
 #include <OpenImageIO/imageio.h>
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
 #include <fcntl.h>
 #include <signal.h>
 #include <sys/wait.h>
@@ -72,6 +75,40 @@ pid_t FarmHarness::startWorker(int threads, const std::vector<std::string>& extr
                                 "--threads", std::to_string(threads), "--slots", "1"};
   args.insert(args.end(), extra.begin(), extra.end());
   return spawn(args, dir_ + "/worker-" + std::to_string(n) + ".log");
+}
+
+RibConnection::RibConnection(const std::string& port) {
+  fd_ = socket(AF_INET, SOCK_STREAM, 0);
+  sockaddr_in address{};
+  address.sin_family = AF_INET;
+  address.sin_port = htons(uint16_t(std::stoi(port.empty() ? "0" : port)));
+  inet_pton(AF_INET, "127.0.0.1", &address.sin_addr);
+  // An answer that never comes fails the test instead of hanging it.
+  timeval timeout{60, 0};
+  if (fd_ >= 0) setsockopt(fd_, SOL_SOCKET, SO_RCVTIMEO, &timeout, sizeof timeout);
+  if (fd_ >= 0 && connect(fd_, reinterpret_cast<sockaddr*>(&address), sizeof address) != 0) {
+    close(fd_);
+    fd_ = -1;
+  }
+}
+
+RibConnection::~RibConnection() {
+  if (fd_ >= 0) close(fd_);
+}
+
+bool RibConnection::send(std::string_view bytes) {
+  return fd_ >= 0 && ::send(fd_, bytes.data(), bytes.size(), MSG_NOSIGNAL) == ssize_t(bytes.size());
+}
+
+void RibConnection::end() {
+  if (fd_ >= 0) shutdown(fd_, SHUT_WR);
+}
+
+std::string RibConnection::answer() {
+  std::string text;
+  char buffer[256];
+  for (ssize_t n; fd_ >= 0 && (n = read(fd_, buffer, sizeof buffer)) > 0;) text.append(buffer, size_t(n));
+  return text;
 }
 
 std::string FarmHarness::coordinatorLog() const { return farm::readWholeFile(dir_ + "/coordinator.log").value_or(""); }

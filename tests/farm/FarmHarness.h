@@ -10,6 +10,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "FarmClient.h"
@@ -54,6 +55,22 @@ class FarmHarness {
   client::FarmClient client_;
   std::vector<pid_t> started_;
   int workers_ = 0;
+};
+
+// A raw RIB connection to a coordinator's --rib-port on loopback, as a modeler's.
+class RibConnection {
+ public:
+  explicit RibConnection(const std::string& port);
+  ~RibConnection();
+  RibConnection(const RibConnection&) = delete;
+  RibConnection& operator=(const RibConnection&) = delete;
+  bool connected() const { return fd_ >= 0; }
+  bool send(std::string_view bytes);
+  void end();           // the stream ends: the coordinator answers once it has stored the job
+  std::string answer();  // the coordinator's answer, read to the connection's close (60 s at most)
+
+ private:
+  int fd_ = -1;
 };
 
 // Runs a program to its end; its exit status, with its standard output and error in `output`.

@@ -2,10 +2,7 @@
 // ribrender makes, whatever happens to the workers and the coordinator on the way.
 #include <gtest/gtest.h>
 #include <httplib.h>
-#include <arpa/inet.h>
-#include <netinet/in.h>
 #include <signal.h>
-#include <sys/socket.h>
 #include <unistd.h>
 #include <sys/stat.h>
 
@@ -185,13 +182,9 @@ TEST(Farm, RawRibPortRendersFramesWhileTheStreamIsOpen) {
   // Up to the start of frame 2: a RIB request ends where the next begins.
   const size_t cut = rib.find("FrameBegin 2\n") + std::string("FrameBegin 2\n").size();
 
-  int fd = socket(AF_INET, SOCK_STREAM, 0);
-  sockaddr_in address{};
-  address.sin_family = AF_INET;
-  address.sin_port = htons(uint16_t(std::stoi(port)));
-  inet_pton(AF_INET, "127.0.0.1", &address.sin_addr);
-  ASSERT_EQ(connect(fd, reinterpret_cast<sockaddr*>(&address), sizeof address), 0);
-  ASSERT_EQ(send(fd, rib.data(), cut, MSG_NOSIGNAL), ssize_t(cut));
+  RibConnection stream(port);
+  ASSERT_TRUE(stream.connected());
+  ASSERT_TRUE(stream.send(std::string_view(rib).substr(0, cut)));
   std::optional<ribfarm::v1::JobStatus> open;
   FarmHarness::waitFor(
       [&] {
@@ -209,13 +202,9 @@ TEST(Farm, RawRibPortRendersFramesWhileTheStreamIsOpen) {
   EXPECT_EQ(open->name(), "streamed shot");  // ##Scene
   EXPECT_TRUE(fs::exists(farm.dir() + "/streams/frame.0001.tif"));
 
-  ASSERT_EQ(send(fd, rib.data() + cut, rib.size() - cut, MSG_NOSIGNAL), ssize_t(rib.size() - cut));
-  shutdown(fd, SHUT_WR);
-  std::string answer;
-  char buffer[256];
-  for (ssize_t n; (n = read(fd, buffer, sizeof buffer)) > 0;) answer.append(buffer, size_t(n));
-  close(fd);
-  EXPECT_EQ(answer, "job 1 submitted\n");
+  ASSERT_TRUE(stream.send(std::string_view(rib).substr(cut)));
+  stream.end();
+  EXPECT_EQ(stream.answer(), "job 1 submitted\n");
   auto status = farm.waitJob(1, 60s);
   ASSERT_TRUE(status);
   EXPECT_EQ(status->state(), "done") << framesText(*status);
@@ -231,6 +220,41 @@ TEST(Farm, RawRibPortRendersFramesWhileTheStreamIsOpen) {
             0)
       << output;
   EXPECT_EQ(farm.client().jobs(2)->jobs(0).name(), "cli");
+}
+
+// A stream open when the coordinator dies is cut: its sender's connection is gone and the
+// rest of the scene will not come. After the restart its job says so and has failed; the
+// frames written before stay.
+TEST(Farm, StreamCutByACoordinatorRestartFailsItsJobSayingSo) {
+  FarmHarness farm;
+  const std::vector<std::string> ribPort{"--rib-port", "0", "--stream-out", farm.dir() + "/streams"};
+  const pid_t coordinator = farm.startCoordinator(ribPort);
+  farm.startWorker();
+  const std::string port = farm.ribPort();
+  ASSERT_NE(port, "");
+  const std::string rib = animationRib(3, 32, 24, 1);
+  RibConnection stream(port);
+  ASSERT_TRUE(stream.connected());
+  ASSERT_TRUE(stream.send(rib.substr(0, rib.find("FrameBegin 2\n") + std::string("FrameBegin 2\n").size())));
+  ASSERT_TRUE(FarmHarness::waitFor(
+      [&] {
+        auto s = farm.jobStatus(1);
+        return s && s->frames_done() == 1;
+      },
+      60s));
+  EXPECT_TRUE(farm.jobStatus(1)->receiving());
+  kill(coordinator, SIGKILL);
+  std::this_thread::sleep_for(500ms);
+  farm.startCoordinator(ribPort);
+  auto status = farm.waitJob(1, 60s);
+  ASSERT_TRUE(status);
+  EXPECT_EQ(status->state(), "failed");
+  EXPECT_FALSE(status->receiving());
+  EXPECT_EQ(status->error().rfind("its RIB stream <stream 127.0.0.1:", 0), 0u) << status->error();
+  EXPECT_NE(status->error().find("> was cut off by a coordinator restart after 1 frame(s) had arrived"), std::string::npos)
+      << status->error();
+  EXPECT_EQ(status->frames_done(), 1);
+  EXPECT_TRUE(fs::exists(farm.dir() + "/streams/frame.0001.tif"));
 }
 
 TEST(Farm, RunRendersOnALocalFarmAndExits) {

@@ -179,3 +179,123 @@ TEST(FarmStorage, FullStateDiskPausesTheJobKeepingFinishedFrames) {
   EXPECT_EQ(done->frames_done(), frames);
   expectSameFramesAsRibrender(rib, outDir, farm.dir() + "/ref", frames);
 }
+
+// A streamed job on a full state disk: the frames that arrive cannot be stored, so they wait
+// in the coordinator while the job is paused; none is lost, and after `ribfarm resume` the
+// job renders every frame and the sender hears it was submitted.
+TEST(FarmStorage, StreamedFramesSurviveAFullStateDiskAndRenderAfterResume) {
+  FarmHarness farm;
+  Tmpfs state(farm.dir() + "/state", "16m");
+  if (!state.mounted()) GTEST_SKIP() << "cannot mount a tmpfs at " << state.dir() << ": " << state.why();
+  const std::string outDir = farm.dir() + "/streams";
+  farm.startCoordinator({"--rib-port", "0", "--stream-out", outDir});
+  farm.startWorker();
+  ASSERT_TRUE(farm.waitWorkers(1, 30s));
+  const std::string port = farm.ribPort();
+  ASSERT_NE(port, "");
+  const int frames = 3;
+  const std::string rib = animationRib(frames, 48, 36, 1);
+  const size_t cut = rib.find("FrameBegin 2\n") + std::string("FrameBegin 2\n").size();
+  RibConnection stream(port);
+  ASSERT_TRUE(stream.connected());
+  ASSERT_TRUE(stream.send(std::string_view(rib).substr(0, cut)));
+  auto first = waitStatus(farm, 1, [](const v1::JobStatus& s) { return s.frames_done() == 1; }, 60s);
+  ASSERT_TRUE(first && first->frames_done() == 1);
+
+  // The rest arrives on a full disk: its frames' blobs cannot be written.
+  const std::string filler = state.fill();
+  ASSERT_TRUE(stream.send(std::string_view(rib).substr(cut)));
+  stream.end();
+  auto paused = waitStatus(farm, 1, isPaused, 60s);
+  ASSERT_TRUE(paused);
+  ASSERT_EQ(paused->state(), "paused") << paused->error() << "\n" << farm.coordinatorLog();
+  EXPECT_NE(paused->error().find(state.dir()), std::string::npos) << paused->error();
+  EXPECT_NE(paused->error().find("No space left on device"), std::string::npos) << paused->error();
+  EXPECT_EQ(paused->frames_done(), 1);
+  EXPECT_EQ(paused->frames_failed(), 0);
+
+  fs::remove(filler);
+  std::string output;
+  EXPECT_EQ(runProgram({RIBFARM_BIN, "--coordinator", farm.endpoint(), "resume", "1"}, output), 0) << output;
+  EXPECT_EQ(stream.answer(), "job 1 submitted\n");
+  auto done = farm.waitJob(1, 120s);
+  ASSERT_TRUE(done);
+  EXPECT_EQ(done->state(), "done") << done->error() << "\n" << farm.coordinatorLog();
+  EXPECT_EQ(done->error(), "");
+  EXPECT_EQ(done->frames_done(), frames);
+  const std::string path = farm.writeFile("stream.rib", rib);
+  expectSameFramesAsRibrender(path, outDir, farm.dir() + "/ref", frames);
+}
+
+// A job whose last frame waited for space and is written when the coordinator restarts ends
+// done, without the pause's "free space, then resume" text.
+TEST(FarmStorage, AJobFinishingWhilePausedForStorageLosesThePauseText) {
+  FarmHarness farm;
+  Tmpfs out(farm.dir() + "/out", "1m");
+  if (!out.mounted()) GTEST_SKIP() << "cannot mount a tmpfs at " << out.dir() << ": " << out.why();
+  const pid_t coordinator = farm.startCoordinator();
+  farm.startWorker();
+  ASSERT_TRUE(farm.waitWorkers(1, 30s));
+  const std::string filler = out.fill();
+  const std::string rib = farm.writeFile("still.rib", animationRib(1, 64, 48, 2));
+  const uint64_t job = farm.submit(rib, out.dir(), "1x1");
+  auto paused = waitStatus(farm, job, isPaused, 120s);
+  ASSERT_TRUE(paused);
+  ASSERT_EQ(paused->state(), "paused") << paused->error();
+
+  fs::remove(filler);
+  kill(coordinator, SIGKILL);
+  std::this_thread::sleep_for(500ms);
+  farm.startCoordinator();  // writes the frame from its stored tile as it restores the job
+  auto done = farm.waitJob(job, 60s);
+  ASSERT_TRUE(done);
+  EXPECT_EQ(done->state(), "done") << done->error();
+  EXPECT_EQ(done->error(), "");
+  EXPECT_EQ(done->frames_done(), 1);
+  expectSameFramesAsRibrender(rib, out.dir(), farm.dir() + "/ref", 1);
+}
+
+// The video's disk full: the job pauses as it does for frames (not failing), the frames stay,
+// and after `ribfarm resume` the video is made with every frame.
+TEST(FarmStorage, FullVideoDiskPausesTheJobAndResumeMakesTheVideo) {
+  FarmHarness farm;
+  Tmpfs videos(farm.dir() + "/videos", "1m");
+  if (!videos.mounted()) GTEST_SKIP() << "cannot mount a tmpfs at " << videos.dir() << ": " << videos.why();
+  farm.startCoordinator();
+  farm.startWorker();
+  ASSERT_TRUE(farm.waitWorkers(1, 30s));
+  const std::string filler = videos.fill();
+  const int frames = 3;
+  const std::string rib = animationRib(frames, 64, 48, 1);
+  const std::string video = videos.dir() + "/anim.mkv";
+  v1::JobSubmit submit;
+  submit.set_rib(rib);
+  submit.set_out_dir(farm.dir() + "/out");
+  submit.set_video(video);
+  auto reply = farm.client().submit(submit);
+  ASSERT_TRUE(reply && reply->ok()) << (reply ? reply->error() : "no answer");
+  const uint64_t job = reply->job_id();
+  auto paused = waitStatus(farm, job, isPaused, 120s);
+  ASSERT_TRUE(paused);
+  ASSERT_EQ(paused->state(), "paused") << paused->error();
+  EXPECT_EQ(paused->error().rfind("paused: video " + video + ": cannot write " + videos.dir() + ": No space left on device", 0),
+            0u)
+      << paused->error();
+  EXPECT_EQ(paused->frames_failed(), 0);
+
+  fs::remove(filler);
+  std::string output;
+  EXPECT_EQ(runProgram({RIBFARM_BIN, "--coordinator", farm.endpoint(), "resume", std::to_string(job)}, output), 0) << output;
+  auto done = farm.waitJob(job, 120s);
+  ASSERT_TRUE(done);
+  EXPECT_EQ(done->state(), "done") << done->error() << "\n" << farm.coordinatorLog();
+  EXPECT_EQ(done->error(), "");
+  EXPECT_EQ(done->frames_done(), frames);
+  std::string probe;
+  ASSERT_EQ(runProgram({"/usr/bin/ffprobe", "-v", "error", "-count_frames", "-select_streams", "v:0", "-show_entries",
+                        "stream=nb_read_frames", "-of", "csv=p=0", video},
+                       probe),
+            0)
+      << probe;
+  EXPECT_EQ(probe, "3\n");
+}
