@@ -495,7 +495,16 @@ TEST(Farm, StoppedWorkerLateResultIsRejected) {
   pid_t stopped = farm.startWorker();
   const std::string rib = farm.writeFile("anim.rib", animationRib(3, 160, 120, 4));
   uint64_t job = farm.submit(rib, farm.dir() + "/out");
-  ASSERT_TRUE(FarmHarness::waitFor([&] { return farm.runningTasksByWorker()[stopped] > 0; }, 30s));
+  // Stopped while rendering, not merely leased: an offer it has not read yet, or a task still
+  // waiting for its blobs, is dropped when it reconnects, and then no late result comes. The
+  // task's sandbox appears as its blobs are in and the render thread takes it.
+  const std::string sandboxes = farm.dir() + "/worker-0/tasks-" + std::to_string(stopped);
+  ASSERT_TRUE(FarmHarness::waitFor(
+      [&] {
+        std::error_code ec;
+        return farm.runningTasksByWorker()[stopped] > 0 && !fs::is_empty(sandboxes, ec) && !ec;
+      },
+      30s));
   kill(stopped, SIGSTOP);
   farm.startWorker();
   // Past its lease: the coordinator gives up on the stopped worker and its task runs elsewhere.
