@@ -39,7 +39,6 @@ std::unique_ptr<SceneObject> RenderScene::bind(const Shape* shape, const rib::Re
                                                const state::Matrix4& objectToCamera, const rib::DiagnosticSink& sink) {
   auto object = std::make_unique<SceneObject>();
   object->shape = shape;
-  object->attributes = &a;
   object->shading = shading_->bind(request, a, objectToCamera * shading_->camera().toWorld, sink);
   object->needs = object->shading->needs;
   object->color = rgb(a.color);

@@ -20,7 +20,6 @@ namespace ribfarm::render {
 // What the integrator needs about the primitive behind a geometry id.
 struct SceneObject {
   const Shape* shape = nullptr;
-  const state::Attributes* attributes = nullptr;
   std::unique_ptr<shading::ObjectShading> shading;  // its shaders, lights and shadow casting
   // Copied out of shading and attributes, as every hit reads them: what the shaders read of
   // a hit, and the attribute colour and opacity in RGB.
