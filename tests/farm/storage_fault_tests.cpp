@@ -88,6 +88,15 @@ void expectSameFramesAsRibrender(const std::string& rib, const std::string& farm
 
 bool isPaused(const v1::JobStatus& s) { return s.state() == "paused" && !s.error().empty(); }
 
+// Waits for `job` to end and expects it done with `frames` frames and no error left over.
+void expectDone(FarmHarness& farm, uint64_t job, int frames, std::chrono::seconds timeout) {
+  auto done = farm.waitJob(job, timeout);
+  ASSERT_TRUE(done);
+  EXPECT_EQ(done->state(), "done") << done->error() << "\n" << farm.coordinatorLog();
+  EXPECT_EQ(done->error(), "");
+  EXPECT_EQ(done->frames_done(), frames);
+}
+
 }  // namespace
 
 TEST(FarmStorage, FullOutputDiskPausesTheJobAndResumeFinishesIt) {
@@ -121,11 +130,7 @@ TEST(FarmStorage, FullOutputDiskPausesTheJobAndResumeFinishesIt) {
   fs::remove(filler);
   std::string output;
   EXPECT_EQ(runProgram({RIBFARM_BIN, "--coordinator", farm.endpoint(), "resume", std::to_string(job)}, output), 0) << output;
-  auto done = farm.waitJob(job, 120s);
-  ASSERT_TRUE(done);
-  EXPECT_EQ(done->state(), "done") << done->error();
-  EXPECT_EQ(done->error(), "");
-  EXPECT_EQ(done->frames_done(), 3);
+  expectDone(farm, job, 3, 120s);
   expectSameFramesAsRibrender(rib, out.dir(), farm.dir() + "/ref", 3);
 }
 
@@ -173,10 +178,7 @@ TEST(FarmStorage, FullStateDiskPausesTheJobKeepingFinishedFrames) {
   fs::remove(filler);
   std::string output;
   EXPECT_EQ(runProgram({RIBFARM_BIN, "--coordinator", farm.endpoint(), "resume", std::to_string(job)}, output), 0) << output;
-  auto done = farm.waitJob(job, 180s);
-  ASSERT_TRUE(done);
-  EXPECT_EQ(done->state(), "done") << done->error() << "\n" << farm.coordinatorLog();
-  EXPECT_EQ(done->frames_done(), frames);
+  expectDone(farm, job, frames, 180s);
   expectSameFramesAsRibrender(rib, outDir, farm.dir() + "/ref", frames);
 }
 
@@ -218,11 +220,7 @@ TEST(FarmStorage, StreamedFramesSurviveAFullStateDiskAndRenderAfterResume) {
   std::string output;
   EXPECT_EQ(runProgram({RIBFARM_BIN, "--coordinator", farm.endpoint(), "resume", "1"}, output), 0) << output;
   EXPECT_EQ(stream.answer(), "job 1 submitted\n");
-  auto done = farm.waitJob(1, 120s);
-  ASSERT_TRUE(done);
-  EXPECT_EQ(done->state(), "done") << done->error() << "\n" << farm.coordinatorLog();
-  EXPECT_EQ(done->error(), "");
-  EXPECT_EQ(done->frames_done(), frames);
+  expectDone(farm, 1, frames, 120s);
   const std::string path = farm.writeFile("stream.rib", rib);
   expectSameFramesAsRibrender(path, outDir, farm.dir() + "/ref", frames);
 }
@@ -247,11 +245,7 @@ TEST(FarmStorage, AJobFinishingWhilePausedForStorageLosesThePauseText) {
   kill(coordinator, SIGKILL);
   std::this_thread::sleep_for(500ms);
   farm.startCoordinator();  // writes the frame from its stored tile as it restores the job
-  auto done = farm.waitJob(job, 60s);
-  ASSERT_TRUE(done);
-  EXPECT_EQ(done->state(), "done") << done->error();
-  EXPECT_EQ(done->error(), "");
-  EXPECT_EQ(done->frames_done(), 1);
+  expectDone(farm, job, 1, 60s);
   expectSameFramesAsRibrender(rib, out.dir(), farm.dir() + "/ref", 1);
 }
 
@@ -286,11 +280,7 @@ TEST(FarmStorage, FullVideoDiskPausesTheJobAndResumeMakesTheVideo) {
   fs::remove(filler);
   std::string output;
   EXPECT_EQ(runProgram({RIBFARM_BIN, "--coordinator", farm.endpoint(), "resume", std::to_string(job)}, output), 0) << output;
-  auto done = farm.waitJob(job, 120s);
-  ASSERT_TRUE(done);
-  EXPECT_EQ(done->state(), "done") << done->error() << "\n" << farm.coordinatorLog();
-  EXPECT_EQ(done->error(), "");
-  EXPECT_EQ(done->frames_done(), frames);
+  expectDone(farm, job, frames, 120s);
   std::string probe;
   ASSERT_EQ(runProgram({"/usr/bin/ffprobe", "-v", "error", "-count_frames", "-select_streams", "v:0", "-show_entries",
                         "stream=nb_read_frames", "-of", "csv=p=0", video},
