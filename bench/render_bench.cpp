@@ -1,7 +1,9 @@
 // Render benchmarks, each printed beside a baseline measured in the same run.
 //  1. Primary visibility: camera rays per second through ribrender's path (scene from RIB,
 //     constant shader, 1 sample per pixel, box filter) against a bare Embree rtcIntersect1
-//     loop over the same rays and the same triangles. Goal: >= 0.8 of the bare loop.
+//     loop over the same rays (ribrender's CameraSampler makes them for both) and the same
+//     triangles. Goal: >= 0.8 of the bare loop. Also printed: the bare loop over pixel
+//     centres (no sample hashing), and as 4x4 packets.
 //  2. A thesis-class frame: 600x400, ~87,000 polygons in ~550 PointsPolygons meshes, one
 //     distant light with ray-traced shadows, matte surfaces, on every core. Goal: < 1 s.
 // Each side is timed in CPU time of the thread that traces (so other processes on a shared
@@ -15,6 +17,7 @@
 #include <ctime>
 
 #include "Camera.h"
+#include "CameraSampler.h"
 #include "EmbreeDevice.h"
 #include "FrameRenderer.h"
 #include "GraphicsState.h"
@@ -105,12 +108,33 @@ RTCScene bareEmbreeScene(RTCDevice device, const Grid& g, const state::FrameScen
   return scene;
 }
 
-// The camera's pixel-centre rays through `scene` in a bare loop, one thread: rays per CPU second.
-double bareRaysPerSecond(RTCScene scene, const state::FrameScene& frame, int res, size_t* hits, bool packets) {
+// How a bare loop makes its rays: the camera's pixel centres, or ribrender's own camera samples
+// (CameraSampler: the same jittered rays ribrender traces), one at a time or as 4x4 packets.
+enum class BareRays { PixelCentres, RibrenderSamples, Packets };
+
+// Those rays through `scene` in a bare loop, one thread: rays per CPU second.
+double bareRaysPerSecond(RTCScene scene, const state::FrameScene& frame, int res, size_t* hits, BareRays mode) {
   auto camera = render::Camera::fromScene(frame, nullptr);
   double t0 = threadCpuSeconds();
   *hits = 0;
-  if (!packets) {
+  if (mode == BareRays::RibrenderSamples) {
+    const render::CameraSampler sampler(*camera, frame.frameNumber, 1, 1, false, false);
+    std::vector<render::CameraRay> rays(static_cast<size_t>(res));
+    std::vector<render::SamplePosition> positions(static_cast<size_t>(res));
+    for (int y = 0; y < res; ++y) {
+      sampler.row(y, 0, res, rays, positions.data());
+      for (const render::CameraRay& c : rays) {
+        const render::Ray& r = c.ray;
+        RTCIntersectContext ctx;
+        rtcInitIntersectContext(&ctx);
+        RTCRayHit rh{};
+        rh.ray = {r.origin.x, r.origin.y, r.origin.z, r.tnear, r.direction.x, r.direction.y, r.direction.z, 0, r.tfar, ~0u, 0, 0};
+        rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+        rtcIntersect1(scene, &ctx, &rh);
+        *hits += rh.hit.geomID != RTC_INVALID_GEOMETRY_ID;
+      }
+    }
+  } else if (mode == BareRays::PixelCentres) {
     for (int y = 0; y < res; ++y)
       for (int x = 0; x < res; ++x) {
         render::Ray r = camera->generate(float(x) + 0.5f, float(y) + 0.5f, 0, 0);
@@ -215,13 +239,14 @@ int main(int argc, char** argv) {
   Grid grid(int(std::sqrt(triangles / 2.0)) + 1);
   auto frame = sceneFromRib(grid.rib(res));
   if (!frame) return 1;
-  size_t bareHits = 0, packetHits = 0, sceneHits = 0;
-  double bare = 0, packet = 0, overScene = 0, ours = 0;
+  size_t bareHits = 0, centreHits = 0, packetHits = 0, sceneHits = 0;
+  double bare = 0, centres = 0, packet = 0, overScene = 0, ours = 0;
   render::RenderStats stats;
   RTCScene bareScene = bareEmbreeScene(render::embreeDevice(), grid, *frame);
   for (int run = 0; run < repeats; ++run) {
-    bare = std::max(bare, bareRaysPerSecond(bareScene, *frame, res, &bareHits, false));
-    packet = std::max(packet, bareRaysPerSecond(bareScene, *frame, res, &packetHits, true));
+    bare = std::max(bare, bareRaysPerSecond(bareScene, *frame, res, &bareHits, BareRays::RibrenderSamples));
+    centres = std::max(centres, bareRaysPerSecond(bareScene, *frame, res, &centreHits, BareRays::PixelCentres));
+    packet = std::max(packet, bareRaysPerSecond(bareScene, *frame, res, &packetHits, BareRays::Packets));
     render::RenderSettings one;
     one.threads = 1;
     if (!render::renderFrame(*frame, one, rib::printDiagnostic, &stats)) return 1;
@@ -231,15 +256,17 @@ int main(int argc, char** argv) {
   {  // The bare loop over ribrender's own Embree scene: tells scene differences from per-ray work.
     render::RenderScene scene(render::embreeDevice(), *frame, rib::printDiagnostic);
     for (int run = 0; run < repeats; ++run)
-      overScene = std::max(overScene, bareRaysPerSecond(scene.embree(), *frame, res, &sceneHits, false));
+      overScene = std::max(overScene, bareRaysPerSecond(scene.embree(), *frame, res, &sceneHits, BareRays::RibrenderSamples));
   }
   std::printf("primary visibility, %zu triangles, %dx%d rays, 1 thread, best of %d (thread CPU time):\n",
               2 * grid.nverts.size(), res, res, repeats);
-  std::printf("  bare Embree rtcIntersect1 loop  %8.2f Mrays/s  (%zu hits)\n", bare / 1e6, bareHits);
-  std::printf("  bare Embree rtcIntersect16 4x4  %8.2f Mrays/s  (%zu hits)\n", packet / 1e6, packetHits);
-  std::printf("  bare loop, ribrender's scene    %8.2f Mrays/s  (%zu hits)\n", overScene / 1e6, sceneHits);
-  std::printf("  ribrender (constant shader)     %8.2f Mrays/s  ratio %.2f  (build %.2f s, total %.2f s wall)\n", ours / 1e6,
-              ours / bare, stats.buildSeconds, stats.seconds);
+  std::printf("  bare Embree rtcIntersect1 loop, ribrender's camera samples  %8.2f Mrays/s  (%zu hits)\n", bare / 1e6, bareHits);
+  std::printf("  bare Embree rtcIntersect1 loop, pixel centres               %8.2f Mrays/s  (%zu hits)\n", centres / 1e6, centreHits);
+  std::printf("  bare Embree rtcIntersect16 4x4 packets, pixel centres       %8.2f Mrays/s  (%zu hits)\n", packet / 1e6, packetHits);
+  std::printf("  bare loop, camera samples, over ribrender's Embree scene    %8.2f Mrays/s  (%zu hits)\n", overScene / 1e6, sceneHits);
+  std::printf("  ribrender (constant shader)                                 %8.2f Mrays/s  ratio %.2f to the same rays, %.2f to pixel centres"
+              "  (build %.2f s, total %.2f s wall)\n",
+              ours / 1e6, ours / bare, ours / centres, stats.buildSeconds, stats.seconds);
 
   if (noCity) return 0;
   std::string cityRib = thesisClassCity(546, 87000);
