@@ -118,7 +118,7 @@ TEST(FarmThesis, ShortAnimationShowsTheSunMovingAndShipsTheCityOncePerWorker) {
   // shadows fall west, to the left of what casts them; at sunset east, to the right.
   EXPECT_LT(shadowX[0] + 5, shadowX[2]) << shadowX[0] << " " << shadowX[1] << " " << shadowX[2];
 
-  // Every frame reads the city archive; each worker fetched it once, whatever it rendered.
+  // Every frame reads the city archive; each worker fetched it at most once.
   std::string port = farm.coordinatorLog();
   port = port.substr(port.find("metrics on http://127.0.0.1:") + 28);
   port = port.substr(0, port.find('/'));
@@ -130,12 +130,26 @@ TEST(FarmThesis, ShortAnimationShowsTheSunMovingAndShipsTheCityOncePerWorker) {
   ASSERT_TRUE(workers);
   for (const auto& w : workers->workers()) workersThatRendered += w.tasks_done() > 0;
   const uint64_t archive = fs::file_size(scene.archivePath);
+  // A worker that fetched the archive holds it in its blob cache (blobs are stored as sent).
+  // It may have fetched it for a speculative copy of a straggling frame that another worker
+  // won, and so have rendered nothing.
+  int workersWithArchive = 0;
+  for (int n = 0; n < 2; ++n) {
+    std::error_code ec;
+    for (const auto& blob : fs::directory_iterator(farm.dir() + "/worker-" + std::to_string(n) + "/blobs", ec))
+      if (blob.is_regular_file() && blob.file_size() == archive) {
+        ++workersWithArchive;
+        break;
+      }
+  }
   const uint64_t served = metric(response->body, "ribfarm_blobs_served_total");
   const uint64_t shipped = metric(response->body, "ribfarm_blob_bytes_shipped_total");
-  // The frames' own RIBs, and the archive once per worker that rendered.
-  EXPECT_EQ(served, uint64_t(kFrames + workersThatRendered)) << response->body;
-  EXPECT_GE(shipped, archive * uint64_t(workersThatRendered));
-  EXPECT_LT(shipped, archive * uint64_t(workersThatRendered + 1)) << "archive " << archive << ", shipped " << shipped;
+  // The frames' own RIBs (a speculative copy fetches its frame's again), and the archive once
+  // per worker that fetched it: never twice to one worker.
+  EXPECT_GE(workersWithArchive, workersThatRendered);
+  EXPECT_GE(served, uint64_t(kFrames + workersWithArchive)) << response->body;
+  EXPECT_GE(shipped, archive * uint64_t(workersWithArchive));
+  EXPECT_LT(shipped, archive * uint64_t(workersWithArchive + 1)) << "archive " << archive << ", shipped " << shipped;
   std::printf("thesis through the farm: %d frames %dx%d, %d workers rendered, %llu bytes shipped (%.0f per frame; archive %llu)\n"
               "sky %.3f %.3f %.3f, shadow pixels %d %d %d, shadow mean column %.1f %.1f %.1f\n",
               kFrames, kWidth, kHeight, workersThatRendered, static_cast<unsigned long long>(shipped),
