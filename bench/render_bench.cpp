@@ -112,6 +112,17 @@ RTCScene bareEmbreeScene(RTCDevice device, const Grid& g, const state::FrameScen
 // (CameraSampler: the same jittered rays ribrender traces), one at a time or as 4x4 packets.
 enum class BareRays { PixelCentres, RibrenderSamples, Packets };
 
+// One ray through `scene` as a bare Embree loop traces it: whether it hit.
+bool bareHit(RTCScene scene, const render::Ray& r) {
+  RTCIntersectContext ctx;
+  rtcInitIntersectContext(&ctx);
+  RTCRayHit rh{};
+  rh.ray = {r.origin.x, r.origin.y, r.origin.z, r.tnear, r.direction.x, r.direction.y, r.direction.z, 0, r.tfar, ~0u, 0, 0};
+  rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+  rtcIntersect1(scene, &ctx, &rh);
+  return rh.hit.geomID != RTC_INVALID_GEOMETRY_ID;
+}
+
 // Those rays through `scene` in a bare loop, one thread: rays per CPU second.
 double bareRaysPerSecond(RTCScene scene, const state::FrameScene& frame, int res, size_t* hits, BareRays mode) {
   auto camera = render::Camera::fromScene(frame, nullptr);
@@ -123,29 +134,11 @@ double bareRaysPerSecond(RTCScene scene, const state::FrameScene& frame, int res
     std::vector<render::SamplePosition> positions(static_cast<size_t>(res));
     for (int y = 0; y < res; ++y) {
       sampler.row(y, 0, res, rays, positions.data());
-      for (const render::CameraRay& c : rays) {
-        const render::Ray& r = c.ray;
-        RTCIntersectContext ctx;
-        rtcInitIntersectContext(&ctx);
-        RTCRayHit rh{};
-        rh.ray = {r.origin.x, r.origin.y, r.origin.z, r.tnear, r.direction.x, r.direction.y, r.direction.z, 0, r.tfar, ~0u, 0, 0};
-        rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-        rtcIntersect1(scene, &ctx, &rh);
-        *hits += rh.hit.geomID != RTC_INVALID_GEOMETRY_ID;
-      }
+      for (const render::CameraRay& c : rays) *hits += bareHit(scene, c.ray);
     }
   } else if (mode == BareRays::PixelCentres) {
     for (int y = 0; y < res; ++y)
-      for (int x = 0; x < res; ++x) {
-        render::Ray r = camera->generate(float(x) + 0.5f, float(y) + 0.5f, 0, 0);
-        RTCIntersectContext ctx;
-        rtcInitIntersectContext(&ctx);
-        RTCRayHit rh{};
-        rh.ray = {r.origin.x, r.origin.y, r.origin.z, r.tnear, r.direction.x, r.direction.y, r.direction.z, 0, r.tfar, ~0u, 0, 0};
-        rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-        rtcIntersect1(scene, &ctx, &rh);
-        *hits += rh.hit.geomID != RTC_INVALID_GEOMETRY_ID;
-      }
+      for (int x = 0; x < res; ++x) *hits += bareHit(scene, camera->generate(float(x) + 0.5f, float(y) + 0.5f, 0, 0));
   } else {  // the same rays as 4x4 pixel packets
     for (int ty = 0; ty < res; ty += 4)
       for (int tx = 0; tx < res; tx += 4) {
