@@ -35,6 +35,8 @@ class Tmpfs {
   }
   bool mounted() const { return mounted_; }
   const std::string& why() const { return why_; }
+  // What a test skipped for want of the mount says.
+  std::string skipReason() const { return "cannot mount a tmpfs at " + dir_ + ": " + why_; }
   const std::string& dir() const { return dir_; }
 
   // Writes a file until the file system has no page left; its path.
@@ -55,6 +57,14 @@ class Tmpfs {
   std::string dir_, why_;
   bool mounted_ = false;
 };
+
+// A coordinator (with `args`) and one worker that has said hello; the coordinator's pid, or
+// 0 when the worker did not come.
+pid_t startWithOneWorker(FarmHarness& farm, const std::vector<std::string>& args = {}) {
+  const pid_t coordinator = farm.startCoordinator(args);
+  farm.startWorker();
+  return farm.waitWorkers(1, 30s) ? coordinator : 0;
+}
 
 std::optional<v1::JobStatus> statusOf(FarmHarness& farm, uint64_t job) {
   auto jobs = farm.client().jobs(job);
@@ -102,10 +112,9 @@ void expectDone(FarmHarness& farm, uint64_t job, int frames, std::chrono::second
 TEST(FarmStorage, FullOutputDiskPausesTheJobAndResumeFinishesIt) {
   FarmHarness farm;
   Tmpfs out(farm.dir() + "/out", "1m");
-  if (!out.mounted()) GTEST_SKIP() << "cannot mount a tmpfs at " << out.dir() << ": " << out.why();
-  const pid_t coordinator = farm.startCoordinator();
-  farm.startWorker();
-  ASSERT_TRUE(farm.waitWorkers(1, 30s));
+  if (!out.mounted()) GTEST_SKIP() << out.skipReason();
+  const pid_t coordinator = startWithOneWorker(farm);
+  ASSERT_NE(coordinator, 0);
   const std::string filler = out.fill();
   const std::string rib = farm.writeFile("anim.rib", animationRib(3, 64, 48, 2));
 
@@ -137,10 +146,9 @@ TEST(FarmStorage, FullOutputDiskPausesTheJobAndResumeFinishesIt) {
 TEST(FarmStorage, FullStateDiskPausesTheJobKeepingFinishedFrames) {
   FarmHarness farm;
   Tmpfs state(farm.dir() + "/state", "16m");  // where the harness's coordinator keeps its state
-  if (!state.mounted()) GTEST_SKIP() << "cannot mount a tmpfs at " << state.dir() << ": " << state.why();
-  const pid_t coordinator = farm.startCoordinator();
-  farm.startWorker();
-  ASSERT_TRUE(farm.waitWorkers(1, 30s));
+  if (!state.mounted()) GTEST_SKIP() << state.skipReason();
+  const pid_t coordinator = startWithOneWorker(farm);
+  ASSERT_NE(coordinator, 0);
   const int frames = 8;
   const std::string rib = farm.writeFile("anim.rib", animationRib(frames, 96, 72, 2));
   const std::string outDir = farm.dir() + "/out";
@@ -188,11 +196,9 @@ TEST(FarmStorage, FullStateDiskPausesTheJobKeepingFinishedFrames) {
 TEST(FarmStorage, StreamedFramesSurviveAFullStateDiskAndRenderAfterResume) {
   FarmHarness farm;
   Tmpfs state(farm.dir() + "/state", "16m");
-  if (!state.mounted()) GTEST_SKIP() << "cannot mount a tmpfs at " << state.dir() << ": " << state.why();
+  if (!state.mounted()) GTEST_SKIP() << state.skipReason();
   const std::string outDir = farm.dir() + "/streams";
-  farm.startCoordinator({"--rib-port", "0", "--stream-out", outDir});
-  farm.startWorker();
-  ASSERT_TRUE(farm.waitWorkers(1, 30s));
+  ASSERT_NE(startWithOneWorker(farm, {"--rib-port", "0", "--stream-out", outDir}), 0);
   const std::string port = farm.ribPort();
   ASSERT_NE(port, "");
   const int frames = 3;
@@ -230,10 +236,9 @@ TEST(FarmStorage, StreamedFramesSurviveAFullStateDiskAndRenderAfterResume) {
 TEST(FarmStorage, AJobFinishingWhilePausedForStorageLosesThePauseText) {
   FarmHarness farm;
   Tmpfs out(farm.dir() + "/out", "1m");
-  if (!out.mounted()) GTEST_SKIP() << "cannot mount a tmpfs at " << out.dir() << ": " << out.why();
-  const pid_t coordinator = farm.startCoordinator();
-  farm.startWorker();
-  ASSERT_TRUE(farm.waitWorkers(1, 30s));
+  if (!out.mounted()) GTEST_SKIP() << out.skipReason();
+  const pid_t coordinator = startWithOneWorker(farm);
+  ASSERT_NE(coordinator, 0);
   const std::string filler = out.fill();
   const std::string rib = farm.writeFile("still.rib", animationRib(1, 64, 48, 2));
   const uint64_t job = farm.submit(rib, out.dir(), "1x1");
@@ -254,10 +259,8 @@ TEST(FarmStorage, AJobFinishingWhilePausedForStorageLosesThePauseText) {
 TEST(FarmStorage, FullVideoDiskPausesTheJobAndResumeMakesTheVideo) {
   FarmHarness farm;
   Tmpfs videos(farm.dir() + "/videos", "1m");
-  if (!videos.mounted()) GTEST_SKIP() << "cannot mount a tmpfs at " << videos.dir() << ": " << videos.why();
-  farm.startCoordinator();
-  farm.startWorker();
-  ASSERT_TRUE(farm.waitWorkers(1, 30s));
+  if (!videos.mounted()) GTEST_SKIP() << videos.skipReason();
+  ASSERT_NE(startWithOneWorker(farm), 0);
   const std::string filler = videos.fill();
   const int frames = 3;
   const std::string rib = animationRib(frames, 64, 48, 1);
