@@ -66,6 +66,9 @@ class PolygonMesh final : public Shape {
   unsigned attachDeforming(RTCDevice device, RTCScene scene, const state::Matrix4& toScene,
                            std::span<const Shape* const> samples, const MotionSteps& steps) override;
   void surface(const HitRecord& hit, SurfaceHit& out, SurfaceNeeds needs) const override;
+  SurfaceNeeds sameEverywhere() const override {
+    return (Cs_ || Os_ ? 0 : kNeedsColors) | (variables_.empty() ? kNeedsVariables : 0);
+  }
 
   size_t triangleCount() const { return triangles_.size(); }
   // Embree's vertex indices of a triangle (after attach: degenerate ones are gone).

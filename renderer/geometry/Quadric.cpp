@@ -46,6 +46,7 @@ class Quadric final : public Shape {
   // The shape must outlive the geometry: Embree calls back with `this` as user data.
   unsigned attach(RTCDevice device, RTCScene scene, const state::Matrix4& toScene) override;
   void surface(const HitRecord& hit, SurfaceHit& out, SurfaceNeeds needs) const override;
+  SurfaceNeeds sameEverywhere() const override { return cs_ || os_ ? 0 : kNeedsColors; }
 
  private:
   struct Candidate {

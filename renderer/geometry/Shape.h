@@ -46,6 +46,11 @@ class Shape {
   }
   // Fills `out` for a hit on this shape: at least what `needs` asks for (SurfaceHit.h).
   virtual void surface(const HitRecord& hit, SurfaceHit& out, SurfaceNeeds needs) const = 0;
+  // The parts of a hit that are the same at every point of this shape, which a hit then need
+  // not ask it for: kNeedsColors when it has no "Cs" or "Os" of its own (the attribute colour
+  // and opacity hold, and SurfaceHit's hasCs and hasOs are false), kNeedsVariables when it has
+  // no user variables.
+  virtual SurfaceNeeds sameEverywhere() const { return 0; }
 };
 
 // The shape for a primitive request, or nullptr after reporting (through `sink`, naming the

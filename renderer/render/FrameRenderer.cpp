@@ -40,8 +40,18 @@ struct BucketSamples {
   const RaySample* values;
 };
 
+// Whether every sample of a pixel weighs one and no other sample reaches it: the box filter
+// one pixel wide (the commonest with one sample a pixel). Samples lie in [px, px + 1], which
+// the box's support [-0.5, 0.5] about the centre holds whole.
+bool averagesOwnSamples(const PixelFilter& filter) {
+  return filter.kind() == FilterKind::Box && filter.xRadius() == 0.5f && filter.yRadius() == 0.5f;
+}
+
 // Pixels [bx0, bx1) x [by0, by1) of `image` from the samples: each the filter-weighted mean of
-// the samples within the filter's reach, and the nearest depth among its own samples.
+// the samples within the filter's reach, and the nearest depth among its own samples. With
+// kAverage (averagesOwnSamples()), the plain mean of its own samples, without weighing them:
+// the same sums, so the same bits.
+template <bool kAverage>
 void filterBucket(const PixelFilter& filter, const BucketSamples b, int bx0, int bx1, int by0, int by1, RenderedImage& image) {
   const size_t perPixel = size_t(b.perPixel), reachSamples = size_t(2 * b.reachX + 1) * perPixel;
   const size_t width = size_t(image.width);
@@ -50,24 +60,29 @@ void filterBucket(const PixelFilter& filter, const BucketSamples b, int bx0, int
     float* depth = &image.depth[size_t(y - image.y0) * width];
     for (int x = bx0; x < bx1; ++x) {
       float sum[4] = {0, 0, 0, 0}, weight = 0;
-      const float cx = float(x) + 0.5f, cy = float(y) + 0.5f;
-      for (int py = y - b.reachY; py <= y + b.reachY; ++py) {
-        const size_t first = (size_t(py - b.sy0) * size_t(b.sw) + size_t(x - b.reachX - b.sx0)) * perPixel;
-        for (size_t i = first; i < first + reachSamples; ++i) {
-          const float w = filter(b.positions[i].x - cx, b.positions[i].y - cy);
-          if (w == 0) continue;
-          const RaySample& v = b.values[i];
-          sum[0] += w * v.color.x;
-          sum[1] += w * v.color.y;
-          sum[2] += w * v.color.z;
-          sum[3] += w * v.alpha;
-          weight += w;
+      const RaySample* own = &b.values[(size_t(y - b.sy0) * size_t(b.sw) + size_t(x - b.sx0)) * perPixel];
+      auto add = [&](float w, const RaySample& v) {
+        sum[0] += w * v.color.x;
+        sum[1] += w * v.color.y;
+        sum[2] += w * v.color.z;
+        sum[3] += w * v.alpha;
+        weight += w;
+      };
+      if constexpr (kAverage) {
+        for (size_t k = 0; k < perPixel; ++k) add(1.f, own[k]);
+      } else {
+        const float cx = float(x) + 0.5f, cy = float(y) + 0.5f;
+        for (int py = y - b.reachY; py <= y + b.reachY; ++py) {
+          const size_t first = (size_t(py - b.sy0) * size_t(b.sw) + size_t(x - b.reachX - b.sx0)) * perPixel;
+          for (size_t i = first; i < first + reachSamples; ++i) {
+            const float w = filter(b.positions[i].x - cx, b.positions[i].y - cy);
+            if (w != 0) add(w, b.values[i]);
+          }
         }
       }
       float* out = &rgba[size_t(x - image.x0) * 4];
       // x / 1 is x: a box filter's lone sample needs no division.
       for (int c = 0; c < 4; ++c) out[c] = weight == 1 ? sum[c] : weight != 0 ? sum[c] / weight : 0.f;
-      const RaySample* own = &b.values[(size_t(y - b.sy0) * size_t(b.sw) + size_t(x - b.sx0)) * perPixel];
       float z = std::numeric_limits<float>::infinity();
       for (size_t k = 0; k < perPixel; ++k) z = std::min(z, own[k].depth);  // depths are never NaN
       depth[x - image.x0] = z;
@@ -121,6 +136,7 @@ std::optional<RenderedImage> renderFrame(const state::FrameScene& frame, const R
   // Pixels whose samples can reach a pixel centre through the filter.
   const int reachX = std::max(0, int(std::ceil(filter->xRadius() - 0.5f)));
   const int reachY = std::max(0, int(std::ceil(filter->yRadius() - 0.5f)));
+  const bool averages = averagesOwnSamples(*filter);
   const bool lens = camera->hasDepthOfField(), moving = o.shutterClose > o.shutterOpen && (scene.moving() || camera->moving());
   const CameraSampler sampler(*camera, frame.frameNumber, xs, ys, lens, moving);
   std::atomic<uint64_t> cameraRays{0}, shadowRays{0}, shadingPoints{0}, samples{0}, bucketCpuNanoseconds{0};
@@ -144,7 +160,8 @@ std::optional<RenderedImage> renderFrame(const state::FrameScene& frame, const R
       sampler.row(py, sx0, sx1, rays, &positions[rowStart]);
       tracer.trace(rays, std::span(values).subspan(rowStart, rowSamples));
     }
-    filterBucket(*filter, {sx0, sy0, sw, perPixel, reachX, reachY, positions.data(), values.data()}, bx0, bx1, by0, by1, image);
+    (averages ? filterBucket<true> : filterBucket<false>)(
+        *filter, {sx0, sy0, sw, perPixel, reachX, reachY, positions.data(), values.data()}, bx0, bx1, by0, by1, image);
     cameraRays += counters.cameraRays;
     shadowRays += counters.shadowRays;
     shadingPoints += counters.shadingPoints;

@@ -115,9 +115,13 @@ void CameraRayTracer::SceneTracer::complete(const RTCRayHit& rh, Vec3f origin, V
                                             SurfaceNeeds extra, Hit& out) const {
   const SceneInstance* instance = scene_.instance(rh.hit.instID[0]);
   const SceneObject& object = scene_.object(instance, rh.hit.geomID);
-  const SurfaceNeeds needs = object.needs | extra | (object.oneSided ? kNeedsNg : 0);
+  const SurfaceNeeds wanted = object.needs | extra | (object.oneSided ? kNeedsNg : 0);
+  const SurfaceNeeds needs = wanted & ~object.sameEverywhere;
   SurfaceHit& s = out.surface;
-  if (!instance) {
+  if (wanted & object.sameEverywhere & kNeedsColors) s.hasCs = s.hasOs = false;  // the object's colour and opacity
+  if (!needs) {
+    s.variables.clear();  // a constant-coloured surface under a shader that reads nothing else
+  } else if (!instance) {
     object.shape->surface(hitRecord(rh, origin, direction), s, needs);
   } else {  // the shape lives in its definition's space: hand it the ray there
     const SceneInstance::Placement placement = instance->at(time);

@@ -41,6 +41,7 @@ std::unique_ptr<SceneObject> RenderScene::bind(const Shape* shape, const rib::Re
   object->shape = shape;
   object->shading = shading_->bind(request, a, objectToCamera * shading_->camera().toWorld, sink);
   object->needs = object->shading->needs;
+  object->sameEverywhere = shape->sameEverywhere();
   object->color = rgb(a.color);
   object->opacity = rgb(a.opacity);
   object->flipNormals = flipsNormals(a.orientation, objectToCamera);

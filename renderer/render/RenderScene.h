@@ -24,6 +24,7 @@ struct SceneObject {
   // Copied out of shading and attributes, as every hit reads them: what the shaders read of
   // a hit, and the attribute colour and opacity in RGB.
   SurfaceNeeds needs = 0;
+  SurfaceNeeds sameEverywhere = 0;  // Shape::sameEverywhere(): what a hit need not ask the shape for
   Vec3f color{1, 1, 1}, opacity{1, 1, 1};
   bool flipNormals = false;  // Orientation against the handedness of the object's space
   bool oneSided = false;     // Sides 1: back faces are not seen

@@ -45,6 +45,51 @@ TEST(Render, PointsAreDiscsOfTheirWidth) {
   EXPECT_EQ(pixel(im, 300 + 30, 200, 3), 0.f);    // outside the smaller disc
 }
 
+// A box filter one pixel wide makes each pixel the mean of its own samples alone (the
+// renderer then skips weighing them): along a hard diagonal edge, with 4x4 samples, every
+// pixel is a whole number of sixteenths and those off the edge are exactly 0 or 1. The edge
+// runs along the diagonal of the pixels it cuts: 6 of their strata lie wholly on each side and
+// the 4 it crosses go either way, so 6 to 10 samples of 16 are covered.
+TEST(Render, BoxFilterOnePixelWideAveragesEachPixelsOwnSamples) {
+  // The half plane x > y of the screen: in raster terms px + py > 32, through pixel corners.
+  auto im = renderOne(orthographic(32, "PixelSamples 4 4\nPixelFilter \"box\" 1 1\n",
+                                   "Surface \"constant\"\nPolygon \"P\" [-20 -20 0 20 20 0 20 -20 0]\n"));
+  ASSERT_EQ(im.width, 32);
+  double onTheEdge = 0;
+  for (int y = 0; y < 32; ++y)
+    for (int x = 0; x < 32; ++x) {
+      const float a = pixel(im, x, y, 3);
+      ASSERT_EQ(a * 16, std::round(a * 16)) << x << "," << y;
+      if (x + y + 1 == 32) {
+        ASSERT_GE(a, 6.f / 16) << x << "," << y;
+        ASSERT_LE(a, 10.f / 16) << x << "," << y;
+        onTheEdge += a;
+      } else {
+        ASSERT_EQ(a, x + y + 1 > 32 ? 1.f : 0.f) << x << "," << y;
+      }
+    }
+  EXPECT_NEAR(onTheEdge / 32, 0.5, 0.1);
+}
+
+// A surface with its own "Cs" and one with only the attribute colour, hit in turn along every
+// row: the second is not asked for its colour (the same everywhere) and must not show the
+// first one's.
+TEST(Render, AttributeColouredSurfacesBesideVertexColouredOnesKeepTheirColour) {
+  auto im = renderOne(orthographic(16, "PixelSamples 1 1\nPixelFilter \"box\" 1 1\n",
+                                   "Surface \"constant\"\nPolygon \"P\" [-2 -2 0 0 -2 0 0 2 0 -2 2 0] \"Cs\" [1 0 0 1 0 0 1 0 0 1 0 0]\n"
+                                   "Color [0 0 1]\nSphere 0.8 -0.8 0.8 360\nTranslate 1 0 0\nPolygon \"P\" [0 -2 0 1 -2 0 1 2 0 0 2 0]\n"));
+  ASSERT_EQ(im.width, 16);
+  for (int y = 0; y < 16; ++y) {
+    EXPECT_FLOAT_EQ(pixel(im, 2, y, 0), 1.f) << y;  // the "Cs" polygon (interpolated: within rounding)
+    for (int x : {13, 14}) {                  // the attribute-coloured one
+      EXPECT_EQ(pixel(im, x, y, 0), 0.f) << x << "," << y;
+      EXPECT_EQ(pixel(im, x, y, 2), 1.f) << x << "," << y;
+    }
+  }
+  EXPECT_EQ(pixel(im, 8, 8, 0), 0.f);  // the sphere, also blue
+  EXPECT_EQ(pixel(im, 8, 8, 2), 1.f);
+}
+
 // Control points of a flat 4x4 grid at x, y in {-1, -1/3, 1/3, 1}.
 std::string flatGrid() {
   std::string p = "\"P\" [";
