@@ -58,6 +58,10 @@ struct HitRecord {
 inline HitRecord hitRecord(const RTCRayHit& rh, Vec3f origin, Vec3f direction) {
   return {rh.hit.primID, rh.hit.u, rh.hit.v, {rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z}, origin, direction, rh.ray.tfar};
 }
+// The record of an Embree hit for the ray in rh itself.
+inline HitRecord hitRecord(const RTCRayHit& rh) {
+  return hitRecord(rh, {rh.ray.org_x, rh.ray.org_y, rh.ray.org_z}, {rh.ray.dir_x, rh.ray.dir_y, rh.ray.dir_z});
+}
 
 // For geometry Embree keeps facing the ray (points, ribbon curves): P along the ray, Embree's
 // normal, and u, v as it reports them (also the default s, t).

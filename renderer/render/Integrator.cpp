@@ -61,7 +61,7 @@ class CameraRayTracer::SceneTracer final : public shading::RayTracer {
 
   // The surfaces along `ray`, shaded and composited front to back. `first`, when given, is
   // the ray's first intersection, already found (rtcIntersect1 of makeRayHit(ray)).
-  RaySample along(ShadingContext& ctx, Ray ray, const RTCRayHit* first = nullptr);
+  RaySample along(ShadingContext& ctx, const Ray& ray, const RTCRayHit* first = nullptr);
   const shading::FrameShading& scene() const { return scene_.shading(); }
   RTCScene embree() const { return scene_.embree(); }
 
@@ -90,10 +90,12 @@ class CameraRayTracer::SceneTracer final : public shading::RayTracer {
 
   // The first surface along the ray at or beyond rh's tnear, completed in world space with
   // what its shaders read and `extra`; false for a miss.
-  bool intersect(RTCRayHit& rh, Vec3f origin, Vec3f direction, float time, SurfaceNeeds extra, Hit& hit);
+  // The ray is rh's own (origin, direction, time); vectors go by reference, as handing them
+  // over in registers packed them through memory in a way that stalled every camera ray.
+  bool intersect(RTCRayHit& rh, SurfaceNeeds extra, Hit& hit);
   // The hit Embree reported in rh (not a miss), completed as intersect() does.
-  void complete(const RTCRayHit& rh, Vec3f origin, Vec3f direction, float time, SurfaceNeeds extra, Hit& hit) const;
-  void globals(const Hit& hit, Vec3f eye, float time, ShadingGlobals& g) const;
+  void complete(const RTCRayHit& rh, SurfaceNeeds extra, Hit& hit) const;
+  void globals(const Hit& hit, const Vec3f& eye, float time, ShadingGlobals& g) const;
 
   const RenderScene& scene_;
   TraceCounters& counters_;
@@ -101,18 +103,16 @@ class CameraRayTracer::SceneTracer final : public shading::RayTracer {
   size_t depth_ = 0;
 };
 
-bool CameraRayTracer::SceneTracer::intersect(RTCRayHit& rh, Vec3f origin, Vec3f direction, float time,
-                                             SurfaceNeeds extra, Hit& out) {
+bool CameraRayTracer::SceneTracer::intersect(RTCRayHit& rh, SurfaceNeeds extra, Hit& out) {
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
   rtcIntersect1(scene_.embree(), &context, &rh);
   if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return false;
-  complete(rh, origin, direction, time, extra, out);
+  complete(rh, extra, out);
   return true;
 }
 
-void CameraRayTracer::SceneTracer::complete(const RTCRayHit& rh, Vec3f origin, Vec3f direction, float time,
-                                            SurfaceNeeds extra, Hit& out) const {
+void CameraRayTracer::SceneTracer::complete(const RTCRayHit& rh, SurfaceNeeds extra, Hit& out) const {
   const SceneInstance* instance = scene_.instance(rh.hit.instID[0]);
   const SceneObject& object = scene_.object(instance, rh.hit.geomID);
   const SurfaceNeeds wanted = object.needs | extra | (object.oneSided ? kNeedsNg : 0);
@@ -122,9 +122,10 @@ void CameraRayTracer::SceneTracer::complete(const RTCRayHit& rh, Vec3f origin, V
   if (!needs) {
     s.variables.clear();  // a constant-coloured surface under a shader that reads nothing else
   } else if (!instance) {
-    object.shape->surface(hitRecord(rh, origin, direction), s, needs);
+    object.shape->surface(hitRecord(rh), s, needs);
   } else {  // the shape lives in its definition's space: hand it the ray there
-    const SceneInstance::Placement placement = instance->at(time);
+    const Vec3f origin{rh.ray.org_x, rh.ray.org_y, rh.ray.org_z}, direction{rh.ray.dir_x, rh.ray.dir_y, rh.ray.dir_z};
+    const SceneInstance::Placement placement = instance->at(rh.ray.time);
     object.shape->surface(hitRecord(rh, transformPoint(placement.toObject, origin), transformVector(placement.toObject, direction)),
                           s, needs);
     if (needs & kNeedsPosition) s.P = transformPoint(placement.toWorld, s.P);
@@ -143,7 +144,7 @@ void CameraRayTracer::SceneTracer::complete(const RTCRayHit& rh, Vec3f origin, V
   out.t = rh.ray.tfar;
 }
 
-void CameraRayTracer::SceneTracer::globals(const Hit& hit, Vec3f eye, float time, ShadingGlobals& g) const {
+void CameraRayTracer::SceneTracer::globals(const Hit& hit, const Vec3f& eye, float time, ShadingGlobals& g) const {
   const SurfaceHit& s = hit.surface;
   const SurfaceNeeds needs = hit.object->needs;
   // What the shaders read is set (the rest keeps stale values); Ps, L, Cl, Ol are the lights'.
@@ -177,27 +178,28 @@ void CameraRayTracer::SceneTracer::globals(const Hit& hit, Vec3f eye, float time
   }
 }
 
-RaySample CameraRayTracer::SceneTracer::along(ShadingContext& ctx, Ray ray, const RTCRayHit* first) {
+RaySample CameraRayTracer::SceneTracer::along(ShadingContext& ctx, const Ray& ray, const RTCRayHit* first) {
   RaySample out;
   out.depth = kInfinity;
   Vec3f opacity;  // accumulated, per channel
   Level level(*this);
   Hit& hit = (*level).hit;
   ShadingGlobals& g = (*level).globals;
-  for (int layer = 0; layer < kMaxLayers && ray.tnear < ray.tfar; ++layer) {
+  float tnear = ray.tnear;
+  for (int layer = 0; layer < kMaxLayers && tnear < ray.tfar; ++layer) {
     bool found;
     if (layer == 0 && first) {
       found = first->hit.geomID != RTC_INVALID_GEOMETRY_ID;
-      if (found) complete(*first, ray.origin, ray.direction, ray.time, 0, hit);
+      if (found) complete(*first, 0, hit);
     } else {
-      RTCRayHit rh = makeRayHit(ray.origin, ray.direction, ray.tnear, ray.tfar, ray.time, shading::kSeenByRays);
-      found = intersect(rh, ray.origin, ray.direction, ray.time, 0, hit);
+      RTCRayHit rh = makeRayHit(ray.origin, ray.direction, tnear, ray.tfar, ray.time, shading::kSeenByRays);
+      found = intersect(rh, 0, hit);
     }
     ++(ctx.rayLevel() == 0 ? counters_.cameraRays : counters_.tracedRays);
     if (!found) break;
     const SceneObject& object = *hit.object;
     // Continue past this surface from just beyond the hit, relative to the distance.
-    ray.tnear = hit.t + std::fmax(1e-5f * hit.t, 1e-6f);
+    tnear = hit.t + std::fmax(1e-5f * hit.t, 1e-6f);
     if (object.oneSided && dot(hit.surface.Ng, ray.direction) > 0) continue;  // facing away
     if (!std::isfinite(out.depth)) out.depth = hit.t * ray.depthPerT;
     if (object.matte) break;  // a holdout: hides what is behind it and adds nothing
@@ -269,7 +271,7 @@ Vec3f CameraRayTracer::SceneTracer::transmission(ShadingContext& ctx, Vec3f P, V
   Hit& hit = (*level).hit;
   for (int layer = 0; layer < kMaxLayers && tnear < tfar; ++layer) {
     RTCRayHit rh = makeRayHit(P, dir, tnear, tfar, ctx.time(), shading::kOpaqueCaster | shading::kPartialCaster);
-    if (!intersect(rh, P, dir, ctx.time(), kNeedsColors, hit)) break;
+    if (!intersect(rh, kNeedsColors, hit)) break;
     tnear = hit.t + std::fmax(1e-5f * hit.t, 1e-6f);
     const shading::ObjectShading& casts = *hit.object->shading;
     Vec3f blocked;
