@@ -59,9 +59,11 @@ class CameraRayTracer::SceneTracer final : public shading::RayTracer {
  public:
   SceneTracer(const RenderScene& scene, TraceCounters& counters) : scene_(scene), counters_(counters) {}
 
-  // The surfaces along `ray`, shaded and composited front to back. `first`, when given, is
-  // the ray's first intersection, already found (rtcIntersect1 of makeRayHit(ray)).
-  RaySample along(ShadingContext& ctx, const Ray& ray, const RTCRayHit* first = nullptr);
+  // The surfaces along `ray`, shaded and composited front to back, into `seen`. `first`, when
+  // given, is the ray's first intersection, already found (rtcIntersect1 of makeRayHit(ray)).
+  // An out-parameter, not a return value: the caller's copy of a returned RaySample read it
+  // back wider than it was written, a store-forwarding stall on every camera ray.
+  void along(ShadingContext& ctx, const Ray& ray, const RTCRayHit* first, RaySample& seen);
   const shading::FrameShading& scene() const { return scene_.shading(); }
   RTCScene embree() const { return scene_.embree(); }
 
@@ -178,7 +180,7 @@ void CameraRayTracer::SceneTracer::globals(const Hit& hit, const Vec3f& eye, flo
   }
 }
 
-RaySample CameraRayTracer::SceneTracer::along(ShadingContext& ctx, const Ray& ray, const RTCRayHit* first) {
+void CameraRayTracer::SceneTracer::along(ShadingContext& ctx, const Ray& ray, const RTCRayHit* first, RaySample& seen) {
   RaySample out;
   out.depth = kInfinity;
   Vec3f opacity;  // accumulated, per channel
@@ -216,7 +218,7 @@ RaySample CameraRayTracer::SceneTracer::along(ShadingContext& ctx, const Ray& ra
     if (opacity.x >= 1 && opacity.y >= 1 && opacity.z >= 1) break;
   }
   out.alpha = std::clamp((opacity.x + opacity.y + opacity.z) / 3, 0.f, 1.f);
-  return out;
+  seen = out;
 }
 
 Vec3f CameraRayTracer::SceneTracer::trace(ShadingContext& ctx, Vec3f P, Vec3f R) {
@@ -228,7 +230,8 @@ Vec3f CameraRayTracer::SceneTracer::trace(ShadingContext& ctx, Vec3f P, Vec3f R)
   ray.tnear = offsetAt(P);
   ray.tfar = kInfinity;
   ray.time = ctx.time();
-  RaySample seen = along(ctx, ray);
+  RaySample seen;
+  along(ctx, ray, nullptr, seen);
   if (!from) return seen.color;
   // Interior or Exterior of the surface that traced: refraction goes in, reflection stays out.
   const shading::VolumeShader* volume =
@@ -320,7 +323,7 @@ void CameraRayTracer::trace(std::span<const CameraRay> rays, std::span<RaySample
   }
   for (size_t i = 0; i < rays.size(); ++i) {
     ShadingContext ctx(tracer_->scene(), *tracer_, rays[i].key, rays[i].ray.time);
-    out[i] = tracer_->along(ctx, rays[i].ray, &firstHits_[i]);
+    tracer_->along(ctx, rays[i].ray, &firstHits_[i], out[i]);
   }
 }
 
