@@ -217,7 +217,9 @@ void CameraRayTracer::SceneTracer::along(ShadingContext& ctx, const Ray& ray, co
     opacity += remaining * g.Oi;
     if (opacity.x >= 1 && opacity.y >= 1 && opacity.z >= 1) break;
   }
-  out.alpha = std::clamp((opacity.x + opacity.y + opacity.z) / 3, 0.f, 1.f);
+  // The clamp gives an opaque ray 1: saying so up front spares most rays waiting on the division.
+  const float opacities = opacity.x + opacity.y + opacity.z;
+  out.alpha = opacities >= 3 ? 1.f : std::clamp(opacities / 3, 0.f, 1.f);
   seen = out;
 }
 
