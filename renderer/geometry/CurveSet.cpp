@@ -54,6 +54,8 @@ void CurveSet::surface(const HitRecord& hit, SurfaceHit& out, SurfaceNeeds) cons
   fillFacingHit(hit, out);
   out.hasCs = hasCs_;
   out.Cs = segments_[hit.primID].color;
+  out.hasOs = false;  // curves carry no "Os" of their own, nor user variables
+  out.variables.clear();
 }
 
 std::unique_ptr<Shape> makeCurves(const rib::Request& r, const state::Attributes& attributes, const rib::DiagnosticSink& sink) {

@@ -20,6 +20,7 @@ class CurveSet final : public Shape {
   CurveSet(std::vector<Segment> segments, bool hasCs) : segments_(std::move(segments)), hasCs_(hasCs) {}
   unsigned attach(RTCDevice device, RTCScene scene, const state::Matrix4& toScene) override;
   void surface(const HitRecord& hit, SurfaceHit& out, SurfaceNeeds needs) const override;
+  SurfaceNeeds sameEverywhere() const override { return (hasCs_ ? 0 : kNeedsColors) | kNeedsVariables; }
 
  private:
   std::vector<Segment> segments_;

@@ -65,6 +65,7 @@ void PointCloud::surface(const HitRecord& hit, SurfaceHit& out, SurfaceNeeds) co
   out.hasOs = !os_.empty();
   out.Cs = out.hasCs ? cs_[i] : color_;
   out.Os = out.hasOs ? os_[i] : opacity_;
+  out.variables.clear();  // points carry no user variables
 }
 
 std::unique_ptr<Shape> makePoints(const rib::Request& request, const state::Attributes& attributes,

@@ -13,6 +13,7 @@ class PointCloud final : public Shape {
              Vec3f color, Vec3f opacity);
   unsigned attach(RTCDevice device, RTCScene scene, const state::Matrix4& toScene) override;
   void surface(const HitRecord& hit, SurfaceHit& out, SurfaceNeeds needs) const override;
+  SurfaceNeeds sameEverywhere() const override { return (cs_.empty() && os_.empty() ? kNeedsColors : 0) | kNeedsVariables; }
 
  private:
   std::vector<Vec3f> positions_;

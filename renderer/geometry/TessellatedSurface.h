@@ -33,6 +33,7 @@ class TessellatedSurface final : public Shape {
   void surface(const HitRecord& hit, SurfaceHit& out, SurfaceNeeds needs) const override {
     mesh_->surface(hit, out, needs);
   }
+  SurfaceNeeds sameEverywhere() const override { return mesh_->sameEverywhere(); }
 
  private:
   rib::Request request_;  // the PointsPolygons the surface became

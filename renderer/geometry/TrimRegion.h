@@ -46,6 +46,7 @@ class TrimmedSurface final : public Shape {
   void surface(const HitRecord& hit, SurfaceHit& out, SurfaceNeeds needs) const override {
     surface_->surface(hit, out, needs);
   }
+  SurfaceNeeds sameEverywhere() const override { return surface_->sameEverywhere(); }
 
   // Whether the hit at barycentrics (b1, b2) of triangle `prim` is trimmed away.
   bool removes(unsigned prim, float b1, float b2) const;

@@ -90,6 +90,21 @@ TEST(Render, AttributeColouredSurfacesBesideVertexColouredOnesKeepTheirColour) {
   EXPECT_EQ(pixel(im, 8, 8, 2), 1.f);
 }
 
+// Curves have no "Os": hit after a point with one, a curve is still as opaque as its
+// attribute says (the hit used to keep the point's opacity).
+TEST(Render, CurvesHitAfterTranslucentPointsKeepTheirOwnOpacity) {
+  auto im = renderOne(orthographic(16, "PixelSamples 1 1\nPixelFilter \"box\" 1 1\n",
+                                   "Surface \"constant\"\nPoints \"P\" [-1 0 0] \"width\" [3] \"Os\" [0.5 0.5 0.5]\n"
+                                   "Curves \"linear\" [2] \"nonperiodic\" \"P\" [1 -2 0 1 2 0] \"constantwidth\" [0.5] "
+                                   "\"uniform color Cs\" [0 1 0]\n"));
+  ASSERT_EQ(im.width, 16);
+  EXPECT_FLOAT_EQ(pixel(im, 4, 8, 3), 0.5f);  // the point
+  for (int y = 0; y < 16; ++y) {
+    EXPECT_EQ(pixel(im, 12, y, 3), 1.f) << y;  // the curve, in rows through the point and beyond
+    EXPECT_EQ(pixel(im, 12, y, 1), 1.f) << y;
+  }
+}
+
 // Control points of a flat 4x4 grid at x, y in {-1, -1/3, 1/3, 1}.
 std::string flatGrid() {
   std::string p = "\"P\" [";
