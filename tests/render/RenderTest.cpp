@@ -19,6 +19,11 @@ std::string orthographic(int res, const std::string& options, const std::string&
          "ScreenWindow -2 2 -2 2\n" + options + "Translate 0 0 5\nWorldBegin\n" + world + "WorldEnd\n";
 }
 
+// Options for n x n samples a pixel through the box filter one pixel wide.
+std::string boxSamples(int n) {
+  return "PixelSamples " + std::to_string(n) + " " + std::to_string(n) + "\nPixelFilter \"box\" 1 1\n";
+}
+
 double alphaSum(const RenderedImage& im) {
   double s = 0;
   for (size_t i = 3; i < im.rgba.size(); i += 4) s += im.rgba[i];
@@ -27,7 +32,7 @@ double alphaSum(const RenderedImage& im) {
 
 TEST(Render, OrthographicSphereCoversPiRSquared) {
   // 400 pixels over 4 units: a unit sphere covers pi * 100^2 pixels.
-  auto im = renderOne(orthographic(400, "PixelSamples 2 2\nPixelFilter \"box\" 1 1\n", "Surface \"constant\"\nSphere 1 -1 1 360\n"));
+  auto im = renderOne(orthographic(400, boxSamples(2), "Surface \"constant\"\nSphere 1 -1 1 360\n"));
   ASSERT_EQ(im.width, 400);
   double expected = std::numbers::pi * 100.0 * 100.0;
   EXPECT_NEAR(alphaSum(im) / expected, 1.0, 0.005);
@@ -35,7 +40,7 @@ TEST(Render, OrthographicSphereCoversPiRSquared) {
 
 TEST(Render, PointsAreDiscsOfTheirWidth) {
   // Discs of width 1 (radius 50 pixels) and width 0.5 (radius 25), coloured per point.
-  auto im = renderOne(orthographic(400, "PixelSamples 2 2\nPixelFilter \"box\" 1 1\n",
+  auto im = renderOne(orthographic(400, boxSamples(2),
                                    "Surface \"constant\"\nPoints \"P\" [-1 0 0 1 0 0] \"width\" [1 0.5] \"Cs\" [1 0 0 0 1 0]\n"));
   ASSERT_EQ(im.width, 400);
   double expected = std::numbers::pi * (50.0 * 50.0 + 25.0 * 25.0);
@@ -52,7 +57,7 @@ TEST(Render, PointsAreDiscsOfTheirWidth) {
 // the 4 it crosses go either way, so 6 to 10 samples of 16 are covered.
 TEST(Render, BoxFilterOnePixelWideAveragesEachPixelsOwnSamples) {
   // The half plane x > y of the screen: in raster terms px + py > 32, through pixel corners.
-  auto im = renderOne(orthographic(32, "PixelSamples 4 4\nPixelFilter \"box\" 1 1\n",
+  auto im = renderOne(orthographic(32, boxSamples(4),
                                    "Surface \"constant\"\nPolygon \"P\" [-20 -20 0 20 20 0 20 -20 0]\n"));
   ASSERT_EQ(im.width, 32);
   double onTheEdge = 0;
@@ -75,7 +80,7 @@ TEST(Render, BoxFilterOnePixelWideAveragesEachPixelsOwnSamples) {
 // row: the second is not asked for its colour (the same everywhere) and must not show the
 // first one's.
 TEST(Render, AttributeColouredSurfacesBesideVertexColouredOnesKeepTheirColour) {
-  auto im = renderOne(orthographic(16, "PixelSamples 1 1\nPixelFilter \"box\" 1 1\n",
+  auto im = renderOne(orthographic(16, boxSamples(1),
                                    "Surface \"constant\"\nPolygon \"P\" [-2 -2 0 0 -2 0 0 2 0 -2 2 0] \"Cs\" [1 0 0 1 0 0 1 0 0 1 0 0]\n"
                                    "Color [0 0 1]\nSphere 0.8 -0.8 0.8 360\nTranslate 1 0 0\nPolygon \"P\" [0 -2 0 1 -2 0 1 2 0 0 2 0]\n"));
   ASSERT_EQ(im.width, 16);
@@ -93,7 +98,7 @@ TEST(Render, AttributeColouredSurfacesBesideVertexColouredOnesKeepTheirColour) {
 // Curves have no "Os": hit after a point with one, a curve is still as opaque as its
 // attribute says (the hit used to keep the point's opacity).
 TEST(Render, CurvesHitAfterTranslucentPointsKeepTheirOwnOpacity) {
-  auto im = renderOne(orthographic(16, "PixelSamples 1 1\nPixelFilter \"box\" 1 1\n",
+  auto im = renderOne(orthographic(16, boxSamples(1),
                                    "Surface \"constant\"\nPoints \"P\" [-1 0 0] \"width\" [3] \"Os\" [0.5 0.5 0.5]\n"
                                    "Curves \"linear\" [2] \"nonperiodic\" \"P\" [1 -2 0 1 2 0] \"constantwidth\" [0.5] "
                                    "\"uniform color Cs\" [0 1 0]\n"));
@@ -114,7 +119,7 @@ std::string flatGrid() {
 }
 
 TEST(Render, PatchesCoverWhatTheirBasisSpans) {
-  const std::string opts = "PixelSamples 2 2\nPixelFilter \"box\" 1 1\n";
+  const std::string opts = boxSamples(2);
   // A bilinear unit square: 100 x 100 pixels.
   auto bilinear = renderOne(orthographic(400, opts, "Surface \"constant\"\nPatch \"bilinear\" \"P\" [0 0 0 1 0 0 0 1 0 1 1 0]\n"));
   EXPECT_NEAR(alphaSum(bilinear) / 1e4, 1.0, 0.005);
@@ -135,7 +140,7 @@ TEST(Render, PatchesCoverWhatTheirBasisSpans) {
 }
 
 TEST(Render, PatchVaryingColourIsBilinear) {
-  auto im = renderOne(orthographic(400, "PixelSamples 1 1\nPixelFilter \"box\" 1 1\n",
+  auto im = renderOne(orthographic(400, boxSamples(1),
                                    "Surface \"constant\"\nPatch \"bilinear\" \"P\" [-2 -2 0 2 -2 0 -2 2 0 2 2 0] "
                                    "\"Cs\" [0 0 0 1 0 0 0 1 0 1 1 0]\n"));
   ASSERT_EQ(im.width, 400);
@@ -148,7 +153,7 @@ TEST(Render, PatchVaryingColourIsBilinear) {
 TEST(Render, ObjectInstancesPlaceTheirDefinitionWithTheirOwnAttributes) {
   // One definition (a unit sphere scaled by half) placed twice, each instance with its own
   // colour; the second instance is scaled by 2.
-  auto im = renderOne(orthographic(400, "PixelSamples 2 2\nPixelFilter \"box\" 1 1\n",
+  auto im = renderOne(orthographic(400, boxSamples(2),
                                    "Surface \"constant\"\n"
                                    "ObjectBegin \"blob\"\n  Scale 0.5 0.5 0.5\n  Sphere 1 -1 1 360\nObjectEnd\n"
                                    "AttributeBegin\n  Translate -1 0 0\n  Color [1 0 0]\n  ObjectInstance \"blob\"\nAttributeEnd\n"
@@ -164,7 +169,7 @@ TEST(Render, ObjectInstancesPlaceTheirDefinitionWithTheirOwnAttributes) {
 TEST(Render, InstancedMeshesAreShadedInWorldSpace) {
   // A unit square in a definition, instanced rotated by 90 degrees about z and moved: same
   // coverage, and a matte surface lit along +z stays fully lit (normals carried to world).
-  auto im = renderOne(orthographic(400, "PixelSamples 2 2\nPixelFilter \"box\" 1 1\n",
+  auto im = renderOne(orthographic(400, boxSamples(2),
                                    "LightSource \"distantlight\" 1 \"from\" [0 0 0] \"to\" [0 0 1]\n"
                                    "Surface \"matte\" \"Ka\" 0 \"Kd\" 1\n"
                                    "ObjectBegin 7\n  Polygon \"P\" [0 0 0 1 0 0 1 1 0 0 1 0]\nObjectEnd\n"
@@ -183,7 +188,7 @@ std::string subdivisionCube(const std::string& tags) {
 }
 
 TEST(Render, SubdivisionCreasesAndBoundaries) {
-  const std::string opts = "PixelSamples 2 2\nPixelFilter \"box\" 1 1\n";
+  const std::string opts = boxSamples(2);
   // Smooth: the limit surface lies well inside the cube's 2 x 2 silhouette.
   auto smooth = renderOne(orthographic(400, opts, "Surface \"constant\"\n" + subdivisionCube("")));
   double smoothArea = alphaSum(smooth) / 1e4;
@@ -225,7 +230,7 @@ TEST(Render, NonFiniteGeometryIsSkippedNotFatal) {
 }
 
 TEST(Render, CurvesAreRibbonsOfTheirWidthInEveryBasis) {
-  const std::string opts = "PixelSamples 2 2\nPixelFilter \"box\" 1 1\n";
+  const std::string opts = boxSamples(2);
   // A straight line from x = -1 to 1, width 0.2: 200 x 20 pixels, whether linear or bezier.
   auto linear = renderOne(orthographic(400, opts, "Surface \"constant\"\nCurves \"linear\" [2] \"nonperiodic\" \"P\" [-1 0 0 1 0 0] \"constantwidth\" 0.2\n"));
   EXPECT_NEAR(alphaSum(linear) / 4000, 1.0, 0.02);
@@ -236,7 +241,7 @@ TEST(Render, CurvesAreRibbonsOfTheirWidthInEveryBasis) {
                                                    "Curves \"cubic\" [4] \"nonperiodic\" \"P\" [-1.5 0 0 -0.5 0 0 0.5 0 0 1.5 0 0] \"constantwidth\" 0.2\n"));
   EXPECT_NEAR(alphaSum(bspline) / 2000, 1.0, 0.03);
   // Two curves, each its own uniform colour; varying width tapering from 0.4 to 0.
-  auto two = renderOne(orthographic(400, "PixelSamples 1 1\nPixelFilter \"box\" 1 1\n",
+  auto two = renderOne(orthographic(400, boxSamples(1),
                                     "Surface \"constant\"\nCurves \"linear\" [2 2] \"nonperiodic\" \"P\" [-1 1 0 1 1 0 -1 -1 0 1 -1 0] "
                                     "\"uniform color Cs\" [1 0 0 0 1 0] \"width\" [0.4 0.4 0.4 0]\n"));
   EXPECT_FLOAT_EQ(pixel(two, 200, 100, 0), 1.f);   // the red curve at y = 1
@@ -245,7 +250,7 @@ TEST(Render, CurvesAreRibbonsOfTheirWidthInEveryBasis) {
 }
 
 TEST(Render, NuPatchesIncludingRationalOnes) {
-  const std::string opts = "PixelSamples 2 2\nPixelFilter \"box\" 1 1\n";
+  const std::string opts = boxSamples(2);
   // Order 2 (bilinear) over a 2 x 2 square: 200 x 200 pixels.
   auto bilinear = renderOne(orthographic(400, opts, "Surface \"constant\"\nNuPatch 2 2 [0 0 1 1] 0 1 2 2 [0 0 1 1] 0 1 "
                                                     "\"P\" [-1 -1 0 1 -1 0 -1 1 0 1 1 0]\n"));
@@ -263,7 +268,7 @@ TEST(Render, NuPatchesIncludingRationalOnes) {
 }
 
 TEST(Render, TrimCurvesCutNuPatches) {
-  const std::string opts = "PixelSamples 2 2\nPixelFilter \"box\" 1 1\n";
+  const std::string opts = boxSamples(2);
   const std::string patch = "NuPatch 2 2 [0 0 1 1] 0 1 2 2 [0 0 1 1] 0 1 \"P\" [-1 -1 0 1 -1 0 -1 1 0 1 1 0]\n";
   // A linear loop around [0.25, 0.75]^2 in (u, v): a 1 x 1 hole in the 2 x 2 square.
   const std::string square = "TrimCurve [1] [2] [0 0 1 2 3 4 4] [0] [4] [5] [0.25 0.75 0.75 0.25 0.25] "
@@ -325,7 +330,7 @@ TEST(Render, CurvedSurfacesAreTessellatedForTheirSizeOnTheImage) {
 TEST(Render, MatteSphereFollowsTheCosineLaw) {
   // Light along +z (from the camera toward the scene): at screen radius r on a unit sphere,
   // the normal makes cos = sqrt(1 - r^2) with the light.
-  auto im = renderOne(orthographic(200, "PixelSamples 4 4\nPixelFilter \"box\" 1 1\n",
+  auto im = renderOne(orthographic(200, boxSamples(4),
                                    "LightSource \"distantlight\" 1 \"intensity\" 1 \"from\" [0 0 0] \"to\" [0 0 1]\n"
                                    "Surface \"matte\" \"Ka\" 0 \"Kd\" 1\nSphere 1 -1 1 360\n"));
   ASSERT_EQ(im.width, 200);
@@ -418,7 +423,7 @@ TEST(Render, CropPixelsAreContiguous) {
 
 TEST(Render, TransparentSurfacesCompositeFrontToBack) {
   // A half-opaque red square in front of an opaque blue one: 0.5 red + 0.5 * blue.
-  auto im = renderOne(orthographic(8, "PixelSamples 1 1\nPixelFilter \"box\" 1 1\n",
+  auto im = renderOne(orthographic(8, boxSamples(1),
                                    "Surface \"constant\"\nColor [1 0 0]\nOpacity [0.5 0.5 0.5]\n"
                                    "Polygon \"P\" [-9 -9 0 9 -9 0 9 9 0 -9 9 0]\n"
                                    "Color [0 0 1]\nOpacity [1 1 1]\nPolygon \"P\" [-9 -9 1 9 -9 1 9 9 1 -9 9 1]\n"));
@@ -429,7 +434,7 @@ TEST(Render, TransparentSurfacesCompositeFrontToBack) {
 }
 
 TEST(Render, MatteObjectsHoldOut) {
-  auto im = renderOne(orthographic(8, "PixelSamples 1 1\nPixelFilter \"box\" 1 1\n",
+  auto im = renderOne(orthographic(8, boxSamples(1),
                                    "Surface \"constant\"\nAttributeBegin\nMatte 1\nPolygon \"P\" [-9 -9 0 9 -9 0 9 9 0 -9 9 0]\nAttributeEnd\n"
                                    "Polygon \"P\" [-9 -9 1 9 -9 1 9 9 1 -9 9 1]\n"));
   ASSERT_EQ(im.width, 8);
