@@ -251,16 +251,12 @@ bool writeAccuracyPlot(const std::filesystem::path& path, const std::vector<Row>
       {"GL n=4..64 (double)", "double", {"gauss-legendre"}, true},
       {"radial Chapman (double)", "double", {"radial-chapman"}, false},
       {"radial GL (double)", "double", {"radial-gauss-legendre"}, true}};
-  std::vector<PlotSeries> series;
-  for (const auto& f : families) {
-    PlotSeries s;
-    s.name = f.name;
-    s.connect = f.connect;
-    for (const auto& r : rows)
-      if (r.precision == f.precision && std::find(f.methods.begin(), f.methods.end(), r.method) != f.methods.end())
-        s.points.push_back({r.nsPerRay, std::max(r.maxRel, 1e-17), r.label});
-    if (!s.points.empty()) series.push_back(std::move(s));
-  }
+  const std::vector<PlotSeries> series = seriesByFamily(
+      families, rows,
+      [](const Family& f, const auto& r) {
+        return r.precision == f.precision && std::find(f.methods.begin(), f.methods.end(), r.method) != f.methods.end();
+      },
+      [](const auto& r) { return PlotPoint{r.nsPerRay, std::max(r.maxRel, 1e-17), r.label}; });
   PlotOptions options;
   options.title = "Optical depth: max relative error against time per ray (thesis dome, te = 20)";
   options.xLabel = "ns per ray (x 240,000 for a 600x400 frame)";

@@ -198,16 +198,9 @@ bool writePlotFile(const std::filesystem::path& path, const std::vector<ImageRow
                              {"bounded-step (float)", "bounded-step", "float", true},
                              {"bounded-step (double)", "bounded-step", "double", true},
                              {"Gauss-Legendre n=4,16,64 (double)", "gauss-legendre", "double", true}};
-  std::vector<PlotSeries> series;
-  for (const auto& f : families) {
-    PlotSeries s;
-    s.name = f.name;
-    s.connect = f.connect;
-    for (const auto& r : rows)
-      if (r.method == f.method && r.precision == f.precision)
-        s.points.push_back({std::max(r.msPerImage, 1e-3), std::max(r.d.meanDeltaE, 1e-9), r.parameter});
-    if (!s.points.empty()) series.push_back(std::move(s));
-  }
+  const std::vector<PlotSeries> series = seriesByFamily(
+      families, rows, [](const Family& f, const ImageRow& r) { return r.method == f.method && r.precision == f.precision; },
+      [](const ImageRow& r) { return PlotPoint{std::max(r.msPerImage, 1e-3), std::max(r.d.meanDeltaE, 1e-9), r.parameter}; });
   PlotOptions options;
   options.title = "Thesis sky frame 600x400: mean CIEDE2000 against the reference image, by time per image";
   options.xLabel = "ms per image (the sky integral alone, one thread)";

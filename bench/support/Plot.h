@@ -25,6 +25,20 @@ struct PlotOptions {
   int width = 900, height = 600;
 };
 
+// One series for each family that has rows (families have a `name` and `connect`): its points
+// are toPoint(r) for the rows r with belongs(family, r), in the rows' order.
+template <class Families, class Rows, class Belongs, class ToPoint>
+std::vector<PlotSeries> seriesByFamily(const Families& families, const Rows& rows, Belongs belongs, ToPoint toPoint) {
+  std::vector<PlotSeries> series;
+  for (const auto& f : families) {
+    PlotSeries s{f.name, {}, f.connect};
+    for (const auto& r : rows)
+      if (belongs(f, r)) s.points.push_back(toPoint(r));
+    if (!s.points.empty()) series.push_back(std::move(s));
+  }
+  return series;
+}
+
 // Writes the plot; false with `error` set when the file cannot be written.
 bool writePlot(const std::string& path, const std::vector<PlotSeries>& series, const PlotOptions& options,
                std::string* error = nullptr);
