@@ -120,16 +120,19 @@ const AttributeShaders& FrameShading::shadersFor(const state::Attributes& a, con
   auto [it, inserted] = byAttributes_.try_emplace(&a);
   if (!inserted) return *it->second;
   auto s = std::make_unique<AttributeShaders>();
-  s->surface = bound<SurfaceShader>(ShaderKind::Surface, "Surface", a.surface, sink, "defaultsurface used");
+  const rib::DiagnosticSink once = [this, sink](const rib::Diagnostic& d) {
+    if (bindingReports_.insert(d.format()).second) sink(d);
+  };
+  s->surface = bound<SurfaceShader>(ShaderKind::Surface, "Surface", a.surface, once, "defaultsurface used");
   if (!s->surface) {
     state::ShaderBinding fallback;
     fallback.name = "defaultsurface";
-    s->surface = bound<SurfaceShader>(ShaderKind::Surface, "Surface", fallback, sink);
+    s->surface = bound<SurfaceShader>(ShaderKind::Surface, "Surface", fallback, once);
   }
-  s->displacement = bound<DisplacementShader>(ShaderKind::Displacement, "Displacement", a.displacement, sink);
-  s->atmosphere = bound<VolumeShader>(ShaderKind::Volume, "Atmosphere", a.atmosphere, sink);
-  s->interior = bound<VolumeShader>(ShaderKind::Volume, "Interior", a.interior, sink);
-  s->exterior = bound<VolumeShader>(ShaderKind::Volume, "Exterior", a.exterior, sink);
+  s->displacement = bound<DisplacementShader>(ShaderKind::Displacement, "Displacement", a.displacement, once);
+  s->atmosphere = bound<VolumeShader>(ShaderKind::Volume, "Atmosphere", a.atmosphere, once);
+  s->interior = bound<VolumeShader>(ShaderKind::Volume, "Interior", a.interior, once);
+  s->exterior = bound<VolumeShader>(ShaderKind::Volume, "Exterior", a.exterior, once);
   it->second = std::move(s);
   return *it->second;
 }

@@ -5,6 +5,7 @@
 // builder asks it for each primitive's ObjectShading; the integrator reads them.
 #include <map>
 #include <memory>
+#include <set>
 #include <span>
 #include <string>
 #include <vector>
@@ -97,6 +98,9 @@ class FrameShading {
 
   std::vector<BoundLight> lights_;
   std::map<const state::Attributes*, std::unique_ptr<AttributeShaders>> byAttributes_;
+  // What binding shaders has reported this frame. One Surface request is bound again for every
+  // attribute block under it (each has its own attribute state); it is reported once.
+  std::set<std::string> bindingReports_;
   CoordinateSystems spaces_;
   Space camera_;
   int maxRayLevel_ = 4;

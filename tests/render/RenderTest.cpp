@@ -452,5 +452,18 @@ TEST(Render, UnknownShadersWarnAndTheFrameStillRenders) {
   EXPECT_GT(alphaSum(im), 1.0);
 }
 
+// A Surface request over many attribute blocks (each its own attribute state, as exporters
+// write them) is bound for each; an unknown shader there is reported once, not per block.
+TEST(Render, AnUnknownShaderIsReportedOnceHoweverManyBlocksUseIt) {
+  std::vector<std::string> messages;
+  std::string blocks;
+  for (int k = 0; k < 5; ++k) blocks += "AttributeBegin\nColor [1 0 0]\nSphere 1 -1 1 360\nAttributeEnd\n";
+  auto im = renderOne(orthographic(8, "", "Surface \"nosuchshader\"\n" + blocks), {}, &messages);
+  ASSERT_EQ(im.width, 8);
+  size_t reports = 0;
+  for (const std::string& m : messages) reports += m.find("unknown surface shader \"nosuchshader\"") != std::string::npos;
+  EXPECT_EQ(reports, 1u) << ::testing::PrintToString(messages);
+}
+
 }  // namespace
 }  // namespace ribfarm::render
