@@ -65,7 +65,12 @@ class CameraRayTracer::SceneTracer final : public shading::RayTracer {
   // back wider than it was written, a store-forwarding stall on every camera ray.
   void along(ShadingContext& ctx, const Ray& ray, const RTCRayHit* first, RaySample& seen);
   const shading::FrameShading& scene() const { return scene_.shading(); }
-  RTCScene embree() const { return scene_.embree(); }
+  // Embree's nearest hit for the ray in rh (rh.hit.geomID stays invalid for a miss).
+  void nearestHit(RTCRayHit& rh) const {
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
+    rtcIntersect1(scene_.embree(), &context, &rh);
+  }
 
   Vec3f trace(ShadingContext& ctx, Vec3f P, Vec3f R) override;
   Vec3f transmission(ShadingContext& ctx, Vec3f P, Vec3f dir, float distance) override;
@@ -106,9 +111,7 @@ class CameraRayTracer::SceneTracer final : public shading::RayTracer {
 };
 
 bool CameraRayTracer::SceneTracer::intersect(RTCRayHit& rh, SurfaceNeeds extra, Hit& out) {
-  RTCIntersectContext context;
-  rtcInitIntersectContext(&context);
-  rtcIntersect1(scene_.embree(), &context, &rh);
+  nearestHit(rh);
   if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return false;
   complete(rh, extra, out);
   return true;
@@ -314,14 +317,10 @@ CameraRayTracer::~CameraRayTracer() = default;
 
 void CameraRayTracer::trace(std::span<const CameraRay> rays, std::span<RaySample> out) {
   firstHits_.resize(rays.size());
-  RTCScene scene = tracer_->embree();
   for (size_t i = 0; i < rays.size(); ++i) {
     const Ray& r = rays[i].ray;
     firstHits_[i] = makeRayHit(r.origin, r.direction, r.tnear, r.tfar, r.time, shading::kSeenByRays);
-    if (!(r.tnear < r.tfar)) continue;  // along() traces nothing for it either
-    RTCIntersectContext context;
-    rtcInitIntersectContext(&context);
-    rtcIntersect1(scene, &context, &firstHits_[i]);
+    if (r.tnear < r.tfar) tracer_->nearestHit(firstHits_[i]);  // else along() traces nothing for it either
   }
   for (size_t i = 0; i < rays.size(); ++i) {
     ShadingContext ctx(tracer_->scene(), *tracer_, rays[i].key, rays[i].ray.time);
