@@ -4,16 +4,8 @@
 
 #include "Color.h"
 
-
 namespace ribfarm::render {
 namespace {
-
-Vec3f rgbAt(const rib::FloatArray& v, size_t index, int components) {
-  const float* c = v.data() + index * size_t(components);
-  if (components >= 3) return {c[0], c[1], c[2]};
-  return {c[0], c[0], c[0]};
-}
-
 
 // Per-point colours from a varying/vertex "Cs" or "Os", or one constant/uniform value for all.
 std::vector<Vec3f> perPoint(const rib::Request& r, const char* name, size_t n, int components) {
@@ -23,7 +15,7 @@ std::vector<Vec3f> perPoint(const rib::Request& r, const char* name, size_t n, i
   std::vector<Vec3f> out(n);
   bool each = v.size() >= n * size_t(components);
   if (!each && v.size() < size_t(components)) return {};
-  for (size_t i = 0; i < n; ++i) out[i] = rgbAt(v, each ? i : 0, components);
+  for (size_t i = 0; i < n; ++i) out[i] = rgb(v.data() + (each ? i : 0) * size_t(components), size_t(components));
   return out;
 }
 

@@ -17,6 +17,16 @@ bool inCategory(const BoundLight& light, std::string_view category);
 // inside the cone, else the cone's edge turned toward it (the axis when `toward` is zero).
 Vec3f nearestInCone(Vec3f axis, float angle, Vec3f toward);
 
+// body(s) for light sample s seen from unit direction L: a broad solar light (spread > 0) as
+// ShadingContext::along() gives it from L, any other as it is (L is its own).
+template <class Body>
+void seenFrom(ShadingContext& ctx, Vec3f P, const LightSample& s, Vec3f L, Body& body) {
+  if (s.spread > 0)
+    body(ctx.along(P, s, L));
+  else
+    body(s);
+}
+
 // illuminance(category, P, axis, angle) { body(L, Cl) }: every non-ambient light whose
 // direction L (unit, from P toward the light) lies within `angle` of `axis`. A broad solar
 // light (solar(axis, angle > 0)) is seen from the direction of its cone nearest `axis`, as in
@@ -29,10 +39,7 @@ void illuminance(ShadingContext& ctx, Vec3f P, Vec3f axis, float angle, Body&& b
     if (s.ambient || !inCategory(*s.light, category)) continue;
     Vec3f L = s.spread > 0 ? nearestInCone(s.L, s.spread, a) : s.L;
     if (angle < 3.14159265f && dot(L, a) < cosAngle) continue;
-    if (s.spread > 0)
-      body(ctx.along(P, s, L));
-    else
-      body(s);
+    seenFrom(ctx, P, s, L, body);
   }
 }
 
@@ -42,10 +49,7 @@ template <class Body>
 void illuminance(ShadingContext& ctx, Vec3f P, Body&& body, std::string_view category = {}) {
   for (const LightSample& s : ctx.lights(P)) {
     if (s.ambient || !inCategory(*s.light, category)) continue;
-    if (s.spread > 0)
-      body(ctx.along(P, s, s.L));
-    else
-      body(s);
+    seenFrom(ctx, P, s, s.L, body);
   }
 }
 

@@ -43,11 +43,17 @@ int64_t periodOf(float period) {
   return std::max<int64_t>(1, std::llround(period));
 }
 
+// The lattice point's sum of its axes' multiples, before mixing (64-bit wrap-around).
 template <int N>
-uint64_t latticeHash(const std::array<int64_t, N>& cell, uint64_t salt) {
+uint64_t latticeSum(const std::array<int64_t, N>& cell, uint64_t salt) {
   uint64_t h = salt;
   for (int k = 0; k < N; ++k) h += uint64_t(cell[size_t(k)]) * kAxisMultipliers[size_t(k)];
-  return mix64(h);
+  return h;
+}
+
+template <int N>
+uint64_t latticeHash(const std::array<int64_t, N>& cell, uint64_t salt) {
+  return mix64(latticeSum<N>(cell, salt));
 }
 
 // The gradient picked by a hash, dotted with the offset from its lattice point, and the
@@ -115,8 +121,7 @@ float gradientNoise(Coords<N> p, const Periods<N>& period, uint64_t salt) {
   // up (exact in 64-bit wrap-around arithmetic): the same hashes with fewer multiplies.
   bool periodic = false;
   for (int64_t axisPeriod : period) periodic = periodic || axisPeriod > 0;
-  uint64_t cellSum = salt;
-  for (size_t k = 0; k < size_t(N); ++k) cellSum += uint64_t(cell[k]) * kAxisMultipliers[k];
+  const uint64_t cellSum = latticeSum<N>(cell, salt);
   float sum = 0;
   for (unsigned corner = 0; corner < (1u << N); ++corner) {
     std::array<int64_t, N> c;
