@@ -756,10 +756,11 @@ void Coordinator::takeStreams() {
   if (!ribPort_) return;
   for (RawRibStream& chunk : ribPort_->take()) {
     OpenStream& open = streams_[chunk.id];
-    open.peer = chunk.peer;
-    if (!open.intake)  // a raw stream brings no files: its archives are inline or absent
-      open.intake = std::make_unique<IntakeStream>("<stream " + chunk.peer + ">", "",
+    if (!open.intake) {  // a raw stream brings no files: its archives are inline or absent
+      open.sourceName = "<stream " + chunk.peer + ">";
+      open.intake = std::make_unique<IntakeStream>(open.sourceName, "",
                                                    [](const std::string&) { return std::optional<std::string>(); });
+    }
     if (chunk.error.empty()) {
       for (IntakeFrame& f : open.intake->feed(chunk.rib)) open.unstored.push_back(std::move(f));
       if (chunk.ended)
@@ -774,7 +775,7 @@ void Coordinator::takeStreams() {
 
 void Coordinator::storeStream(OpenStream& open) {
   if (open.ending || Clock::now() < open.heldUntil) return;
-  const std::string sourceName = "<stream " + open.peer + ">";
+  const std::string& sourceName = open.sourceName;
   // The listener cut the stream short (refused, over the limit, silent), or its RIB is bad:
   // frames that came already stay, its job fails, and the sender hears why.
   const bool cut = open.end && !open.end->error.empty();

@@ -95,7 +95,7 @@ class Coordinator {
   struct OpenStream {
     std::unique_ptr<IntakeStream> intake;
     JobId job = 0;
-    std::string peer;
+    std::string sourceName;             // "<stream HOST:PORT>", its job's and its messages'
     std::vector<IntakeFrame> unstored;  // read, not yet added to the job
     std::vector<IntakeFrame> storing;   // added in this turn, until its commit
     std::optional<RawRibStream> end;    // its last piece (ended or cut short): answered once stored
