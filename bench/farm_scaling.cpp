@@ -8,7 +8,6 @@
 //   bench_farm_scaling [--frames N] [--size WxH] [--samples N]
 #include <CLI/CLI.hpp>
 #include <signal.h>
-#include <sys/resource.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -87,12 +86,6 @@ struct JobTiming {
   }
 };
 
-double selfCpuSeconds() {
-  rusage u{};
-  getrusage(RUSAGE_SELF, &u);
-  return double(u.ru_utime.tv_sec + u.ru_stime.tv_sec) + 1e-6 * double(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
-}
-
 // A job on a fresh local farm of `workers` one-thread workers.
 JobTiming timeJob(const std::string& rib, int workers, const std::string& out) {
   ribfarm::client::LocalFarm farm(workers, 1, false);
@@ -100,7 +93,7 @@ JobTiming timeJob(const std::string& rib, int workers, const std::string& out) {
   waitWorkers(client, workers);
   JobTiming timing;
   const std::vector<pid_t> pids = farm.workers();
-  const double coordinatorStart = cpuSeconds(farm.coordinator()), clientStart = selfCpuSeconds();
+  const double coordinatorStart = cpuSeconds(farm.coordinator()), clientStart = cpuSeconds(getpid());
   std::vector<double> workerStart;
   for (pid_t pid : pids) workerStart.push_back(cpuSeconds(pid));
   auto start = Clock::now();
@@ -108,7 +101,7 @@ JobTiming timeJob(const std::string& rib, int workers, const std::string& out) {
   if (!reply || !reply->error().empty() || !waitDone(client, reply->job_id())) return timing;
   timing.seconds = std::chrono::duration<double>(Clock::now() - start).count();
   timing.coordinatorCpu = cpuSeconds(farm.coordinator()) - coordinatorStart;
-  timing.clientCpu = selfCpuSeconds() - clientStart;
+  timing.clientCpu = cpuSeconds(getpid()) - clientStart;
   for (size_t i = 0; i < pids.size(); ++i) timing.workerCpu.push_back(cpuSeconds(pids[i]) - workerStart[i]);
   timing.taskSeconds.assign(pids.size(), 0);
   timing.waitSeconds.assign(pids.size(), 0);

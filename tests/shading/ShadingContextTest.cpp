@@ -44,6 +44,13 @@ Bound bind(const std::string& world, const std::string& options = "") {
   return b;
 }
 
+// A shading context on b's object (its surface normal Ng), its rays through `tracer`.
+ShadingContext contextOn(const Bound& b, RayTracer& tracer, Vec3f Ng = {0, 0, -1}, render::SampleKey key = {}) {
+  ShadingContext ctx(*b.shading, tracer, key, 0);
+  ctx.setObject(b.object.get(), Ng);
+  return ctx;
+}
+
 const std::string kTwoLights =
     "Attribute \"light\" \"shadows\" [\"on\"]\n"
     "LightSource \"distantlight\" 1 \"from\" [0 0 -1] \"to\" [0 0 0] \"string __category\" \"key,warm\"\n"
@@ -53,8 +60,7 @@ const std::string kTwoLights =
 TEST(ShadingContext, LightsAreEvaluatedOncePerShadingPoint) {
   Bound b = bind(kTwoLights);
   CountingTracer tracer;
-  ShadingContext ctx(*b.shading, tracer, render::SampleKey{0, 1, 2, 3}, 0);
-  ctx.setObject(b.object.get(), {0, 0, -1});
+  ShadingContext ctx = contextOn(b, tracer, {0, 0, -1}, {0, 1, 2, 3});
   Vec3f P{0, 0, -1e-3f}, N{0, 0, -1}, V{0, 0, -1};
   Vec3f first = diffuse(ctx, P, N);
   specular(ctx, P, N, V, 0.1f);
@@ -69,8 +75,7 @@ TEST(ShadingContext, LightsAreEvaluatedOncePerShadingPoint) {
 TEST(ShadingContext, IlluminanceCategories) {
   Bound b = bind(kTwoLights);
   CountingTracer tracer;
-  ShadingContext ctx(*b.shading, tracer, render::SampleKey{}, 0);
-  ctx.setObject(b.object.get(), {0, 0, -1});
+  ShadingContext ctx = contextOn(b, tracer);
   auto count = [&](std::string_view category) {
     int n = 0;
     illuminance(ctx, Vec3f{}, [&](const LightSample&) { ++n; }, category);
@@ -95,8 +100,7 @@ TEST(ShadingContext, ABroadSolarLightIsSeenFromItsConesNearestDirectionAndShadow
                  "LightSource \"broadsolar\" 1 \"from\" [0 0 -1] \"to\" [0 0 0] \"coneangle\" 1.0471976\n"
                  "Sphere 1 -1 1 360\n");
   CountingTracer tracer;
-  ShadingContext ctx(*b.shading, tracer, render::SampleKey{}, 0);
-  ctx.setObject(b.object.get(), {0, 0, -1});
+  ShadingContext ctx = contextOn(b, tracer);
   Vec3f P{0, 0, -1}, N = render::normalize(Vec3f{1, 0, -1});  // N 45 degrees off the zenith: inside the cone
   Vec3f lit = diffuse(ctx, P, N);
   EXPECT_NEAR(lit.x, 1, 1e-6);
@@ -128,8 +132,7 @@ TEST(ShadingContext, IlluminatesConeDecidesWhichPointsTheLightReaches) {
                  "LightSource \"spotlight\" 1 \"from\" [0 0 -2] \"to\" [0 0 0] \"coneangle\" 0.5235988\n"
                  "Sphere 1 -1 1 360\n");
   CountingTracer tracer;
-  ShadingContext ctx(*b.shading, tracer, render::SampleKey{}, 0);
-  ctx.setObject(b.object.get(), {0, 0, -1});
+  ShadingContext ctx = contextOn(b, tracer);
   // 1 off the axis at distance 2 is 26.6 degrees: inside; 1.5 off is 36.9: outside, and
   // nothing is traced for it.
   ASSERT_EQ(ctx.lights(Vec3f{1, 0, 0}).size(), 1u);
@@ -143,8 +146,7 @@ TEST(ShadingContext, NamedAndStandardCoordinateSystems) {
   Bound b = bind("TransformBegin\nTranslate 1 2 3\nCoordinateSystem \"mine\"\nTransformEnd\n"
                  "Translate 0 0 2\nSphere 1 -1 1 360\n");
   CountingTracer tracer;
-  ShadingContext ctx(*b.shading, tracer, render::SampleKey{}, 0);
-  ctx.setObject(b.object.get(), {});
+  ShadingContext ctx = contextOn(b, tracer, {});
   Space world;
   auto to = [&](const char* name, Vec3f P) { return transformPoint(world, *ctx.space(name, world), P); };
   EXPECT_EQ(to("mine", {1, 2, 3}), (Vec3f{0, 0, 0}));
