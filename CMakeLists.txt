@@ -22,6 +22,7 @@ include(cmake/Sanitizers.cmake)
 find_package(ZLIB REQUIRED)
 find_package(PkgConfig REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
+find_package(fmt CONFIG REQUIRED)
 find_package(embree 3 CONFIG REQUIRED)
 # OpenImageIO through pkg-config: its CMake package names OpenCV paths that need not exist.
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)

@@ -1,0 +1,186 @@
+#include "BuiltinSignatures.h"
+
+#include <map>
+#include <memory>
+#include <stdexcept>
+
+namespace ribfarm::slcomp {
+namespace {
+
+// The table, one overload per line in a compact notation:
+//   "R name(A, B, ...)"  with types f c p v n m s (float color point vector normal matrix
+//   string, '-' void), "T" standing for each type of the line's set after '|', "oX" an output argument,
+//   "?" any type, "S" a texture name with an optional channel, "X[]" an array of any length,
+//   "X..." more of X at the end, "..." a name-value parameter list; a trailing "!" marks
+//   results varying whatever the arguments, "~" varying unless stored in a uniform variable
+//   (random), "*" the functions that read lights.
+const char* const kTable[] = {
+    // 15.1 mathematical functions
+    "f radians(f)", "f degrees(f)", "f sin(f)", "f asin(f)", "f cos(f)", "f acos(f)", "f tan(f)",
+    "f atan(f)", "f atan(f,f)", "f pow(f,f)", "T pow(T,f) |cpvn", "T pow(T,T) |cpvn", "f exp(f)", "T exp(T) |cpvn",
+    "f sqrt(f)", "T sqrt(T) |cpvn", "f inversesqrt(f)", "f log(f)", "f log(f,f)", "f mod(f,f)", "T mod(T,f) |cpvn",
+    "T mod(T,T) |cpvn", "f abs(f)", "T abs(T) |cpvn", "f sign(f)", "T sign(T) |cpvn", "f floor(f)", "T floor(T) |cpvn",
+    "f ceil(f)", "T ceil(T) |cpvn", "f round(f)", "T round(T) |cpvn",
+    "T min(T,T...) |fcpvn", "T max(T,T...) |fcpvn", "T clamp(T,T,T) |fcpvn", "T clamp(T,f,f) |cpvn",
+    "T mix(T,T,f) |fcpvn", "T mix(T,T,T) |cpvn",
+    "f step(f,f)", "f smoothstep(f,f,f)", "T smoothstep(T,T,T) |cpvn",
+    "f filterstep(f,f,...)!", "f filterstep(f,f,f,...)!",
+    "T spline(f,T,T,T,T...) |fcpvn", "T spline(s,f,T,T,T,T...) |fcpvn", "T spline(f,T[]) |fcpvn",
+    "T spline(s,f,T[]) |fcpvn",
+    "T Du(T)! |fcpvn", "T Dv(T)! |fcpvn", "T Deriv(T,f)! |fcpvn",
+    "f random()~", "c random()~", "p random()~", "v random()~", "n random()~",
+    "f noise(f)", "c noise(f)", "p noise(f)", "v noise(f)", "n noise(f)",
+    "f noise(f,f)", "c noise(f,f)", "p noise(f,f)", "v noise(f,f)", "n noise(f,f)",
+    "f noise(p)", "c noise(p)", "p noise(p)", "v noise(p)", "n noise(p)",
+    "f noise(p,f)", "c noise(p,f)", "p noise(p,f)", "v noise(p,f)", "n noise(p,f)",
+    "f pnoise(f,f)", "c pnoise(f,f)", "p pnoise(f,f)", "v pnoise(f,f)", "n pnoise(f,f)",
+    "f pnoise(f,f,f,f)", "c pnoise(f,f,f,f)", "p pnoise(f,f,f,f)", "v pnoise(f,f,f,f)", "n pnoise(f,f,f,f)",
+    "f pnoise(p,p)", "c pnoise(p,p)", "p pnoise(p,p)", "v pnoise(p,p)", "n pnoise(p,p)",
+    "f pnoise(p,f,p,f)", "c pnoise(p,f,p,f)", "p pnoise(p,f,p,f)", "v pnoise(p,f,p,f)", "n pnoise(p,f,p,f)",
+    "f cellnoise(f)", "c cellnoise(f)", "p cellnoise(f)", "v cellnoise(f)", "n cellnoise(f)",
+    "f cellnoise(f,f)", "c cellnoise(f,f)", "p cellnoise(f,f)", "v cellnoise(f,f)", "n cellnoise(f,f)",
+    "f cellnoise(p)", "c cellnoise(p)", "p cellnoise(p)", "v cellnoise(p)", "n cellnoise(p)",
+    "f cellnoise(p,f)", "c cellnoise(p,f)", "p cellnoise(p,f)", "v cellnoise(p,f)", "n cellnoise(p,f)",
+    // 15.2 geometric functions
+    "f xcomp(p)", "f ycomp(p)", "f zcomp(p)", "- setxcomp(op,f)", "- setycomp(op,f)", "- setzcomp(op,f)",
+    "f length(v)", "T normalize(T) |vn", "f distance(p,p)", "f ptlined(p,p,p)", "p rotate(p,f,p,p)",
+    "f area(p)!", "v faceforward(v,v)", "v faceforward(v,v,v)", "v reflect(v,v)", "v refract(v,v,f)",
+    "v fresnel(v,v,f,of,of)", "v fresnel(v,v,f,of,of,ov,ov)",
+    "p transform(s,p)", "p transform(s,s,p)", "p transform(m,p)", "p transform(s,m,p)",
+    "v vtransform(s,v)", "v vtransform(s,s,v)", "v vtransform(m,v)", "v vtransform(s,m,v)",
+    "n ntransform(s,n)", "n ntransform(s,s,n)", "n ntransform(m,n)", "n ntransform(s,m,n)",
+    "f depth(p)", "n calculatenormal(p)!",
+    // 15.3 colour functions
+    "f comp(c,f)", "- setcomp(oc,f,f)", "c ctransform(s,c)", "c ctransform(s,s,c)",
+    // 15.4 matrix functions
+    "f comp(m,f,f)", "- setcomp(om,f,f,f)", "f determinant(m)", "m translate(m,v)", "m rotate(m,f,v)",
+    "m scale(m,p)",
+    // 15.5 string functions
+    "s concat(s,s...)", "- printf(s,?...)", "s format(s,?...)", "f match(s,s)",
+    // 15.6 shading and lighting functions
+    "c ambient()!*", "c diffuse(n)!*", "c specular(n,v,f)!*", "c specularbrdf(v,n,v,f)", "c phong(n,v,f)!*",
+    "c trace(p,v)!", "f trace(p,v)!",
+    // 15.7 texture mapping functions
+    "f texture(S,...)!", "c texture(S,...)!", "f texture(S,f,f,...)", "c texture(S,f,f,...)",
+    "f texture(S,f,f,f,f,f,f,f,f,...)", "c texture(S,f,f,f,f,f,f,f,f,...)",
+    "f environment(S,v,...)", "c environment(S,v,...)", "f environment(S,v,v,v,v,...)",
+    "c environment(S,v,v,v,v,...)", "f shadow(S,p,...)", "c shadow(S,p,...)", "f shadow(S,p,p,p,p,...)",
+    "c shadow(S,p,p,p,p,...)", "f textureinfo(s,s,o?)",
+    // 15.8 message passing and information functions
+    "f atmosphere(s,o?)", "f displacement(s,o?)", "f incident(s,o?)", "f opposite(s,o?)", "f lightsource(s,o?)",
+    "f surface(s,o?)", "f attribute(s,o?)", "f option(s,o?)", "f rendererinfo(s,o?)", "s shadername()",
+    "s shadername(s)", "f arraylength(?)",
+    // Ray tracing and global illumination (BMRT, PRMan, Pixie)
+    "f occlusion(p,n,f,...)!", "f occlusion(p,n,...)!", "c indirectdiffuse(p,n,f,...)!", "c indirectdiffuse(p,n,...)!",
+    "f raylevel()", "f isshadowray()", "f isindirectray()", "c visibility(p,p)!", "c transmission(p,p,...)!",
+    "f rayhittest(p,v,op,ov)!", "f fulltrace(p,v,oc,of,op,ov,op,op)!", "f fulltrace(p,v,oc,of,op,ov)!",
+    "f isbaking()", "- bake(s,f,f,?)",
+};
+
+struct Table {
+  std::vector<std::unique_ptr<BuiltinSignature>> all;
+  std::map<std::string, std::vector<const BuiltinSignature*>, std::less<>> byName;
+};
+
+Type typeOfLetter(char c, char t) {
+  if (c == 'T') c = t;
+  switch (c) {
+    case 'f': return {BasicType::Float, 0};
+    case 'c': return {BasicType::Color, 0};
+    case 'p': return {BasicType::Point, 0};
+    case 'v': return {BasicType::Vector, 0};
+    case 'n': return {BasicType::Normal, 0};
+    case 'm': return {BasicType::Matrix, 0};
+    case 's': return {BasicType::String, 0};
+    case '-': return {BasicType::Void, 0};
+  }
+  throw std::logic_error(std::string("builtin table: bad type letter ") + c);
+}
+
+void addLine(Table& table, std::string_view line, char t) {
+  auto sig = std::make_unique<BuiltinSignature>();
+  size_t space = line.find(' '), open = line.find('('), close = line.find(')');
+  if (space == std::string_view::npos || open == std::string_view::npos || close == std::string_view::npos)
+    throw std::logic_error("builtin table: bad line " + std::string(line));
+  std::string_view result = line.substr(0, space);
+  sig->result = typeOfLetter(result[0], t);
+  sig->name = std::string(line.substr(space + 1, open - space - 1));
+  std::string_view args = line.substr(open + 1, close - open - 1);
+  std::string_view flags = line.substr(close + 1);
+  sig->alwaysVarying = flags.find('!') != std::string_view::npos;
+  sig->readsLights = flags.find('*') != std::string_view::npos;
+  sig->varyingUnlessStoredUniform = flags.find('~') != std::string_view::npos;
+  while (!args.empty()) {
+    size_t comma = args.find(',');
+    std::string_view a = args.substr(0, comma);
+    args = comma == std::string_view::npos ? std::string_view{} : args.substr(comma + 1);
+    if (a == "...") {
+      sig->rest = BuiltinSignature::Rest::ParameterList;
+      continue;
+    }
+    BuiltinArgument arg;
+    if (a.ends_with("...")) {
+      sig->rest = BuiltinSignature::Rest::Repeat;
+      a.remove_suffix(3);
+    }
+    if (a.starts_with('o')) {
+      arg.output = true;
+      a.remove_prefix(1);
+    }
+    if (a == "?") {
+      arg.kind = BuiltinArgument::Kind::Any;
+    } else if (a == "S") {
+      arg.kind = BuiltinArgument::Kind::TextureName;
+      arg.type = {BasicType::String, 0};
+    } else {
+      arg.type = typeOfLetter(a[0], t);
+      if (a.ends_with("[]")) arg.type.arrayLength = -1;
+    }
+    sig->arguments.push_back(arg);
+  }
+  auto spell = [](const Type& ty) { return ty.name(); };
+  sig->spelled = spell(sig->result) + " " + sig->name + "(";
+  for (size_t i = 0; i < sig->arguments.size(); ++i) {
+    const BuiltinArgument& a = sig->arguments[i];
+    sig->spelled += (i ? ", " : "") + std::string(a.output ? "output " : "") +
+                    (a.kind == BuiltinArgument::Kind::Any ? std::string("any") : spell(a.type));
+  }
+  if (sig->rest == BuiltinSignature::Rest::Repeat) sig->spelled += ", ...";
+  if (sig->rest == BuiltinSignature::Rest::ParameterList) sig->spelled += ", \"name\", value ...";
+  sig->spelled += ")";
+  table.byName[sig->name].push_back(sig.get());
+  table.all.push_back(std::move(sig));
+}
+
+const Table& table() {
+  static const Table t = [] {
+    Table built;
+    for (std::string_view line : kTable) {
+      size_t bar = line.find(" |");
+      if (bar == std::string_view::npos) {
+        addLine(built, line, 'f');
+        continue;
+      }
+      for (char t : line.substr(bar + 2)) addLine(built, line.substr(0, bar), t);
+    }
+    return built;
+  }();
+  return t;
+}
+
+}  // namespace
+
+std::span<const BuiltinSignature* const> builtinOverloads(std::string_view name) {
+  const Table& t = table();
+  auto found = t.byName.find(name);
+  if (found == t.byName.end()) return {};
+  return found->second;
+}
+
+std::vector<std::string> builtinNames() {
+  std::vector<std::string> names;
+  for (const auto& [name, overloads] : table().byName) names.push_back(name);
+  return names;
+}
+
+}  // namespace ribfarm::slcomp

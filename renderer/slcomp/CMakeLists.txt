@@ -1,0 +1,17 @@
+# libribfarm_slcomp: the shading-language compiler (preprocessor, parser, checker and the
+# compiled form), used by ribslc and by the renderer's shader binding.
+add_library(ribfarm_slcomp STATIC
+  BuiltinSignatures.cpp
+  Checker.cpp
+  CompiledShader.cpp
+  Compiler.cpp
+  Diagnostics.cpp
+  Lexer.cpp
+  Parser.cpp
+  Preprocessor.cpp
+  ShaderInterface.cpp
+  Type.cpp
+)
+target_include_directories(ribfarm_slcomp PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(ribfarm_slcomp PUBLIC fmt::fmt PRIVATE PkgConfig::SODIUM)
+ribfarm_warnings(ribfarm_slcomp)

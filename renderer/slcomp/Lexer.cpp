@@ -1,0 +1,186 @@
+#include "Lexer.h"
+
+#include <algorithm>
+#include <array>
+#include <cctype>
+
+#include <fmt/format.h>
+
+namespace ribfarm::slcomp {
+
+bool Token::hides(std::string_view macro) const {
+  return hideSet && std::find(hideSet->begin(), hideSet->end(), macro) != hideSet->end();
+}
+
+namespace {
+
+// Longest first, so that "+=" is read before "+".
+constexpr std::array<std::string_view, 40> kPunctuators = {
+    "<<=", ">>=", "...", "+=", "-=", "*=", "/=", "==", "!=", "<=", ">=", "&&", "||", "<<",
+    ">>", "##", "++", "--", "+", "-", "*", "/", "%", "^", ".", "=", "<", ">", "!", "?",
+    ":", ";", ",", "(", ")", "{", "}", "[", "]", "#"};
+
+class Lexer {
+ public:
+  Lexer(std::string_view text, const std::string* file, Diagnostics& d) : text_(text), file_(file), diagnostics_(d) {}
+
+  std::vector<Token> run() {
+    std::vector<Token> tokens;
+    bool lineStart = true, space = false;
+    for (;;) {
+      char c = peek();
+      if (c == '\0' && at_ >= text_.size()) break;
+      if (c == '\n') {
+        advance();
+        lineStart = true;
+        space = false;
+        continue;
+      }
+      if (c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v') {
+        advance();
+        space = true;
+        continue;
+      }
+      if (c == '/' && peek(1) == '/') {
+        while (at_ < text_.size() && peek() != '\n') advance();
+        continue;
+      }
+      if (c == '/' && peek(1) == '*') {
+        SourceLocation opened = here();
+        advance(), advance();
+        while (at_ < text_.size() && !(peek() == '*' && peek(1) == '/')) advance();
+        if (at_ >= text_.size()) {
+          diagnostics_.error(opened, "this comment is never closed (no */ before the end of the file)");
+          break;
+        }
+        advance(), advance();
+        space = true;
+        continue;
+      }
+      Token t;
+      t.where = here();
+      t.startsLine = lineStart;
+      t.spaceBefore = space;
+      lineStart = space = false;
+      if (std::isalpha(static_cast<unsigned char>(c)) || c == '_') {
+        t.kind = TokenKind::Identifier;
+        while (std::isalnum(static_cast<unsigned char>(peek())) || peek() == '_') t.text += advance();
+      } else if (std::isdigit(static_cast<unsigned char>(c)) || (c == '.' && std::isdigit(static_cast<unsigned char>(peek(1))))) {
+        t.kind = TokenKind::Number;
+        readNumber(t.text);
+      } else if (c == '"') {
+        t.kind = TokenKind::String;
+        if (!readString(t.text)) {
+          diagnostics_.error(t.where, "this string is never closed (no \" before the end of the line)");
+        }
+      } else if (auto p = std::find_if(kPunctuators.begin(), kPunctuators.end(),
+                                       [&](std::string_view p) { return text_.substr(at_).starts_with(p); });
+                 p != kPunctuators.end()) {
+        t.kind = TokenKind::Punctuator;
+        for (size_t i = 0; i < p->size(); ++i) t.text += advance();
+      } else {
+        unsigned char byte = static_cast<unsigned char>(advance());
+        diagnostics_.error(t.where, std::isprint(byte) ? fmt::format("unexpected character '{}'", char(byte))
+                                                       : fmt::format("unexpected byte 0x{:02x}", byte));
+        continue;
+      }
+      tokens.push_back(std::move(t));
+    }
+    Token end;
+    end.where = here();
+    end.startsLine = true;
+    tokens.push_back(std::move(end));
+    return tokens;
+  }
+
+ private:
+  // A backslash at the end of a line joins it to the next (phase 2): skipped wherever it is.
+  void skipSplices() {
+    while (at_ < text_.size() && text_[at_] == '\\') {
+      size_t n = at_ + 1;
+      if (n < text_.size() && text_[n] == '\r') ++n;
+      if (n < text_.size() && text_[n] == '\n') {
+        at_ = n + 1;
+        ++line_;
+        lineBegin_ = at_;
+      } else {
+        break;
+      }
+    }
+  }
+  char peek(size_t ahead = 0) {
+    skipSplices();
+    // A splice inside the look-ahead of two characters is read as written (no shader splits
+    // "+=" or "1e-5" across lines).
+    size_t i = at_ + ahead;
+    return i < text_.size() ? text_[i] : '\0';
+  }
+  char advance() {
+    skipSplices();
+    if (at_ >= text_.size()) return '\0';
+    char c = text_[at_++];
+    if (c == '\n') {
+      ++line_;
+      lineBegin_ = at_;
+    }
+    return c;
+  }
+  SourceLocation here() {
+    skipSplices();
+    return {file_, line_, static_cast<int>(at_ - lineBegin_) + 1};
+  }
+  void readNumber(std::string& out) {
+    while (std::isdigit(static_cast<unsigned char>(peek()))) out += advance();
+    if (peek() == '.') {
+      out += advance();
+      while (std::isdigit(static_cast<unsigned char>(peek()))) out += advance();
+    }
+    if ((peek() == 'e' || peek() == 'E') &&
+        (std::isdigit(static_cast<unsigned char>(peek(1))) ||
+         ((peek(1) == '+' || peek(1) == '-') && std::isdigit(static_cast<unsigned char>(peek(2)))))) {
+      out += advance();
+      if (peek() == '+' || peek() == '-') out += advance();
+      while (std::isdigit(static_cast<unsigned char>(peek()))) out += advance();
+    }
+    // C's float suffix, which some shaders carry over.
+    if (peek() == 'f' || peek() == 'F') advance();
+  }
+  bool readString(std::string& out) {
+    advance();  // the opening quote
+    for (;;) {
+      char c = peek();
+      if (at_ >= text_.size() || c == '\n') return false;
+      advance();
+      if (c == '"') return true;
+      if (c != '\\') {
+        out += c;
+        continue;
+      }
+      char e = advance();
+      switch (e) {
+        case 'n': out += '\n'; break;
+        case 't': out += '\t'; break;
+        case 'r': out += '\r'; break;
+        case '\\': out += '\\'; break;
+        case '"': out += '"'; break;
+        case '\'': out += '\''; break;
+        case '\0': return false;
+        default: out += '\\', out += e; break;
+      }
+    }
+  }
+
+  std::string_view text_;
+  const std::string* file_;
+  Diagnostics& diagnostics_;
+  size_t at_ = 0, lineBegin_ = 0;
+  int line_ = 1;
+};
+
+}  // namespace
+
+std::vector<Token> lex(std::string_view text, const std::string* file, Diagnostics& diagnostics) {
+  return Lexer(text, file, diagnostics).run();
+}
+
+}  // namespace ribfarm::slcomp
