@@ -88,7 +88,7 @@ std::vector<std::string> writeDisplays(const state::FrameScene& frame, const Ren
   std::unique_ptr<shading::ImagerShader> imager;
   if (!o.imager.name.empty())
     imager = shading::instantiateAs<shading::ImagerShader>(
-        shading::ShaderKind::Imager, {"Imager", o.imager.name, &o.imager.params, {}, {}}, sink, "no imager used");
+        shading::ShaderKind::Imager, {"Imager", o.imager.name, &o.imager.params, {}, {}, {}}, sink, "no imager used", nullptr);
   const state::Quantizer rgba = o.quantizers.count("rgba") ? o.quantizers.at("rgba") : state::Quantizer{255, 0, 255, 0.5f};
 
   std::vector<std::string> written;

@@ -3,6 +3,7 @@
 #include <limits>
 
 #include "Color.h"
+#include "LanguageShaders.h"
 
 namespace ribfarm::render {
 namespace {
@@ -160,7 +161,7 @@ RenderScene::RenderScene(RTCDevice device, const state::FrameScene& frame, const
                     frame.options.projection.name == "perspective" ? frame.options.nearClip
                                                                    : -std::numeric_limits<float>::infinity()) {
   scene_ = rtcNewScene(device);
-  shading_ = std::make_unique<shading::FrameShading>(frame, sink);
+  shading_ = std::make_unique<shading::FrameShading>(frame, sink, &slexec::languageShaders());
   const state::Matrix4& worldToCamera = frame.worldToCamera.first();
   const bool shutterOpen = shutterClose_ > shutterOpen_;
   // Runs of static primitives from one ReadArchive come from the process's cache.

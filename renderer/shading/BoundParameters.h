@@ -28,6 +28,7 @@ struct ShaderSource {
   const rib::ParamList* params = nullptr;
   state::Matrix4 shaderToWorld;
   rib::SourceLocation where;
+  std::string_view searchPath;  // Option "searchpath" "shader" of the frame ("@" when not set)
 };
 
 template <class P>

@@ -20,15 +20,15 @@ float firstFloat(const rib::Parameter& p) {
   return 0;
 }
 
-// The shader bound by `request` (Surface, Atmosphere, ...), or nullptr.
-template <class T>
-std::unique_ptr<T> bound(ShaderKind kind, std::string_view request, const state::ShaderBinding& b,
-                         const rib::DiagnosticSink& sink, std::string_view otherwise = "not used") {
-  if (!b.bound()) return nullptr;
-  return instantiateAs<T>(kind, {request, b.name, &b.params, b.shaderToWorld, b.where}, sink, otherwise);
-}
-
 }  // namespace
+
+template <class T>
+std::unique_ptr<T> FrameShading::bound(ShaderKind kind, std::string_view request, const state::ShaderBinding& b,
+                                       const rib::DiagnosticSink& sink, std::string_view otherwise) const {
+  if (!b.bound()) return nullptr;
+  return instantiateAs<T>(kind, {request, b.name, &b.params, b.shaderToWorld, b.where, shaderSearchPath_}, sink, otherwise,
+                          finder_);
+}
 
 ShadowCasting shadowCasting(const state::Attributes& a) {
   std::optional<std::string> mode = a.stringAttribute("render", "casts_shadows");
@@ -48,8 +48,8 @@ unsigned rayMask(const ObjectShading& o) {
   return kSeenByRays;
 }
 
-FrameShading::FrameShading(const state::FrameScene& frame, const rib::DiagnosticSink& sink)
-    : spaces_(frame) {
+FrameShading::FrameShading(const state::FrameScene& frame, const rib::DiagnosticSink& sink, const ShaderFinder* finder)
+    : finder_(finder), shaderSearchPath_(frame.shaderSearchPath), spaces_(frame) {
   const state::Matrix4& worldToCamera = frame.worldToCamera.first();
   camera_ = {worldToCamera.inverse().value_or(state::Matrix4()), worldToCamera};
   const state::Options& o = frame.options;
@@ -93,8 +93,8 @@ void FrameShading::bindLights(const state::FrameScene& frame, const rib::Diagnos
       }
     }
     ShaderSource source{light.area ? "AreaLightSource" : "LightSource", light.shader.name, &own,
-                        light.lightToWorld.first(), light.where};
-    b.shader = instantiateAs<LightShader>(ShaderKind::Light, source, sink, "the light is off");
+                        light.lightToWorld.first(), light.where, shaderSearchPath_};
+    b.shader = instantiateAs<LightShader>(ShaderKind::Light, source, sink, "the light is off", finder_);
     if (!light.area) continue;
     // The area light's surface: the primitives made while it was the attribute state's area light.
     b.emitter = std::make_unique<AreaEmitter>();
@@ -127,12 +127,12 @@ const AttributeShaders& FrameShading::shadersFor(const state::Attributes& a, con
   if (!s->surface) {
     state::ShaderBinding fallback;
     fallback.name = "defaultsurface";
-    s->surface = bound<SurfaceShader>(ShaderKind::Surface, "Surface", fallback, once);
+    s->surface = bound<SurfaceShader>(ShaderKind::Surface, "Surface", fallback, once, "not used");
   }
-  s->displacement = bound<DisplacementShader>(ShaderKind::Displacement, "Displacement", a.displacement, once);
-  s->atmosphere = bound<VolumeShader>(ShaderKind::Volume, "Atmosphere", a.atmosphere, once);
-  s->interior = bound<VolumeShader>(ShaderKind::Volume, "Interior", a.interior, once);
-  s->exterior = bound<VolumeShader>(ShaderKind::Volume, "Exterior", a.exterior, once);
+  s->displacement = bound<DisplacementShader>(ShaderKind::Displacement, "Displacement", a.displacement, once, "not used");
+  s->atmosphere = bound<VolumeShader>(ShaderKind::Volume, "Atmosphere", a.atmosphere, once, "not used");
+  s->interior = bound<VolumeShader>(ShaderKind::Volume, "Interior", a.interior, once, "not used");
+  s->exterior = bound<VolumeShader>(ShaderKind::Volume, "Exterior", a.exterior, once, "not used");
   it->second = std::move(s);
   return *it->second;
 }

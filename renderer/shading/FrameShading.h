@@ -13,6 +13,7 @@
 #include "AreaEmitter.h"
 #include "CasterBound.h"
 #include "CoordinateSystems.h"
+#include "ShaderRegistry.h"
 #include "Diagnostics.h"
 #include "FrameScene.h"
 #include "Shader.h"
@@ -63,7 +64,8 @@ unsigned rayMask(const ObjectShading& o);
 
 class FrameShading {
  public:
-  FrameShading(const state::FrameScene& frame, const rib::DiagnosticSink& sink);
+  // `finder` supplies the shaders written in the shading language (null: only C++ ones).
+  FrameShading(const state::FrameScene& frame, const rib::DiagnosticSink& sink, const ShaderFinder* finder = nullptr);
   FrameShading(const FrameShading&) = delete;
   FrameShading& operator=(const FrameShading&) = delete;
 
@@ -93,9 +95,15 @@ class FrameShading {
 
  private:
   const AttributeShaders& shadersFor(const state::Attributes& a, const rib::DiagnosticSink& sink);
+  // The shader bound by `request` (Surface, Atmosphere, ...), or nullptr.
+  template <class T>
+  std::unique_ptr<T> bound(ShaderKind kind, std::string_view request, const state::ShaderBinding& b,
+                           const rib::DiagnosticSink& sink, std::string_view otherwise) const;
   void bindLights(const state::FrameScene& frame, const rib::DiagnosticSink& sink);
   void boundCasters(const state::FrameScene& frame);
 
+  const ShaderFinder* finder_;
+  std::string shaderSearchPath_;
   std::vector<BoundLight> lights_;
   std::map<const state::Attributes*, std::unique_ptr<AttributeShaders>> byAttributes_;
   // What binding shaders has reported this frame. One Surface request is bound again for every

@@ -61,7 +61,9 @@ const ShaderEntry* findShader(std::string_view name) {
 }
 
 std::unique_ptr<Shader> instantiate(ShaderKind kind, const ShaderSource& source, const rib::DiagnosticSink& sink,
-                                    std::string_view otherwise) {
+                                    std::string_view otherwise, const ShaderFinder* finder) {
+  if (finder)
+    if (std::optional<std::unique_ptr<Shader>> found = finder->find(kind, source, sink, otherwise)) return std::move(*found);
   const ShaderEntry* e = findShader(source.name);
   if (!e || e->kind != kind) {
     std::string message = "unknown ";

@@ -39,20 +39,22 @@ TextureMap::TextureMap(const std::string& name, const rib::DiagnosticSink& sink,
   channels_ = channels;
 }
 
-Vec3f TextureMap::color(float s, float t, float ds, float dt) const {
+Vec3f TextureMap::color(float s, float t, float ds, float dt, int first) const {
   if (!handle_) return {};
   OIIO::TextureSystem& ts = textureSystem();
   OIIO::TextureOpt opt;
+  opt.firstchannel = first;
   float rgb[3] = {0, 0, 0};
-  int n = channels_ >= 3 ? 3 : 1;
+  int n = channels_ - first >= 3 ? 3 : 1;
   ts.texture(static_cast<Handle*>(handle_), ts.get_perthread_info(), opt, s, t, ds, 0, 0, dt, n, rgb);
   return n == 1 ? Vec3f{rgb[0], rgb[0], rgb[0]} : Vec3f{rgb[0], rgb[1], rgb[2]};
 }
 
-float TextureMap::value(float s, float t, float ds, float dt) const {
+float TextureMap::value(float s, float t, float ds, float dt, int first) const {
   if (!handle_) return 0;
   OIIO::TextureSystem& ts = textureSystem();
   OIIO::TextureOpt opt;
+  opt.firstchannel = first;
   float v = 0;
   ts.texture(static_cast<Handle*>(handle_), ts.get_perthread_info(), opt, s, t, ds, 0, 0, dt, 1, &v);
   return v;

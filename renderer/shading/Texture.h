@@ -23,10 +23,11 @@ class TextureMap {
              std::string_view shader);
 
   explicit operator bool() const { return handle_ != nullptr; }
-  // Filtered lookup at (s, t) over a footprint of (ds, dt); channels beyond the file's are 0,
-  // a one-channel file gives grey.
-  Vec3f color(float s, float t, float ds, float dt) const;
-  float value(float s, float t, float ds, float dt) const;
+  // Filtered lookup at (s, t) over a footprint of (ds, dt), from channel `first` on (the
+  // shading language's "name"[first]); channels beyond the file's are 0, a one-channel file
+  // gives grey.
+  Vec3f color(float s, float t, float ds, float dt, int first = 0) const;
+  float value(float s, float t, float ds, float dt, int first = 0) const;
   // Environment lookup in world direction R.
   Vec3f environment(Vec3f R) const;
 

@@ -5,7 +5,7 @@ add_library(ribfarm_slcomp STATIC
   Checker.cpp
   CompiledShader.cpp
   Compiler.cpp
-  Diagnostics.cpp
+  CompileDiagnostics.cpp
   Lexer.cpp
   Parser.cpp
   Preprocessor.cpp

@@ -5,7 +5,7 @@
 // no varying value stored in a uniform variable, loops for break and continue. Warnings for
 // parameters and variables never used and for variables read before they are set.
 #include "Ast.h"
-#include "Diagnostics.h"
+#include "CompileDiagnostics.h"
 #include "Symbol.h"
 
 namespace ribfarm::slcomp {

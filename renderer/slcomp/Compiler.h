@@ -6,7 +6,7 @@
 #include <string>
 
 #include "Ast.h"
-#include "Diagnostics.h"
+#include "CompileDiagnostics.h"
 #include "Parser.h"
 #include "Preprocessor.h"
 #include "Symbol.h"

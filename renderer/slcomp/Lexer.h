@@ -5,7 +5,7 @@
 #include <string_view>
 #include <vector>
 
-#include "Diagnostics.h"
+#include "CompileDiagnostics.h"
 #include "Token.h"
 
 namespace ribfarm::slcomp {

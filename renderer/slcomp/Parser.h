@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "Ast.h"
-#include "Diagnostics.h"
+#include "CompileDiagnostics.h"
 #include "Token.h"
 
 namespace ribfarm::slcomp {

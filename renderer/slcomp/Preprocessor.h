@@ -13,7 +13,7 @@
 #include <utility>
 #include <vector>
 
-#include "Diagnostics.h"
+#include "CompileDiagnostics.h"
 #include "Token.h"
 
 namespace ribfarm::slcomp {

@@ -88,6 +88,7 @@ struct FrameScene {
   // "screen", "NDC", "raster".
   std::map<std::string, TransformSamples> coordinateSystems;
   References references;
+  std::string shaderSearchPath = "@";  // Option "searchpath" "shader", '&' expanded
 };
 
 using FrameCallback = std::function<void(std::shared_ptr<const FrameScene>)>;

@@ -381,6 +381,7 @@ void GraphicsState::emitFrame() {
   frame->frameNumber = scene_.frameNumber;
   frame->explicitFrame = scene_.explicitFrame;
   frame->options = scene_.options;
+  frame->shaderSearchPath = scene_.searchPaths.get("shader");
   frame->worldToCamera = scene_.worldToCamera;
   frame->screen = screenSpaces(scene_.options);
   frame->lights = scene_.lights;

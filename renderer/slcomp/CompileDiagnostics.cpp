@@ -1,4 +1,4 @@
-#include "Diagnostics.h"
+#include "CompileDiagnostics.h"
 
 #include <fmt/format.h>
 

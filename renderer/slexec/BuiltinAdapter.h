@@ -1,0 +1,89 @@
+#pragma once
+// Builtins written as plain per-point C++ functions, run over a batch: lanewise<F> reads F's
+// arguments from the instruction's slots at each active point (float, Vec3f, Matrix16, a
+// string, or float* / Vec3f* for outputs), and stores its result. A first parameter of type
+// Lane gives the function its point's globals and shading context.
+#include <string>
+#include <tuple>
+#include <type_traits>
+#include <utility>
+
+#include "Exec.h"
+
+namespace ribfarm::slexec {
+
+struct Lane {
+  Exec& x;
+  const Instruction& in;
+  int lane;
+  ShadingContext& ctx() const { return x.ctx(lane); }
+  ShadingGlobals& g() const { return x.g(lane); }
+};
+
+namespace detail {
+
+// Values by value, strings by reference to their register.
+template <class T>
+using ArgumentOf = std::conditional_t<std::is_same_v<std::remove_cvref_t<T>, std::string>, const std::string&, std::remove_cvref_t<T>>;
+
+template <class T>
+ArgumentOf<T> argument(Exec& x, int slot, int lane) {
+  using U = std::remove_cvref_t<T>;
+  if constexpr (std::is_same_v<U, float>) return x.f(slot, lane);
+  else if constexpr (std::is_same_v<U, Vec3f>) return x.v(slot, lane);
+  else if constexpr (std::is_same_v<U, Matrix16>) return x.m(slot, lane);
+  else if constexpr (std::is_same_v<U, std::string>) return x.str(slot);
+  else if constexpr (std::is_same_v<U, float*>) return x.at(slot, lane);
+  else if constexpr (std::is_same_v<U, Vec3f*>) return reinterpret_cast<Vec3f*>(x.at(slot, lane));
+  else static_assert(sizeof(U) == 0, "unsupported builtin argument type");
+}
+
+template <class R>
+void store(Exec& x, int slot, int lane, const R& value) {
+  if constexpr (std::is_same_v<R, float>) x.setF(slot, lane, value);
+  else if constexpr (std::is_same_v<R, Vec3f>) x.setV(slot, lane, value);
+  else if constexpr (std::is_same_v<R, Matrix16>) x.setM(slot, lane, value);
+  else if constexpr (std::is_same_v<R, std::string>) x.setStr(slot, value);
+  else static_assert(sizeof(R) == 0, "unsupported builtin result type");
+}
+
+template <class F>
+struct Traits;
+template <class R, class... A>
+struct Traits<R (*)(A...)> {
+  using Result = R;
+  using Args = std::tuple<A...>;
+};
+
+template <auto F, class R, class... A, size_t... I>
+void callAt(Exec& x, const Instruction& in, int lane, std::index_sequence<I...>) {
+  constexpr bool withLane = sizeof...(A) > 0 && std::is_same_v<std::remove_cvref_t<std::tuple_element_t<0, std::tuple<A..., int>>>, Lane>;
+  if constexpr (withLane) {
+    Lane env{x, in, lane};
+    if constexpr (std::is_void_v<R>)
+      F(env, argument<std::tuple_element_t<I + 1, std::tuple<A...>>>(x, in.args[I], lane)...);
+    else
+      store(x, in.dst, lane, F(env, argument<std::tuple_element_t<I + 1, std::tuple<A...>>>(x, in.args[I], lane)...));
+  } else {
+    if constexpr (std::is_void_v<R>)
+      F(argument<A>(x, in.args[I], lane)...);
+    else
+      store(x, in.dst, lane, F(argument<A>(x, in.args[I], lane)...));
+  }
+}
+
+template <auto F, class R, class... A>
+void lanewiseImpl(Exec& x, const Instruction& in, Mask m, R (*)(A...)) {
+  constexpr bool withLane = sizeof...(A) > 0 && std::is_same_v<std::remove_cvref_t<std::tuple_element_t<0, std::tuple<A..., int>>>, Lane>;
+  constexpr size_t n = withLane ? sizeof...(A) - 1 : sizeof...(A);
+  forResult(x, in, m, [&](int lane) { callAt<F, R, A...>(x, in, lane, std::make_index_sequence<n>{}); });
+}
+
+}  // namespace detail
+
+template <auto F>
+void lanewise(Exec& x, const Instruction& in, Mask m) {
+  detail::lanewiseImpl<F>(x, in, m, F);
+}
+
+}  // namespace ribfarm::slexec

@@ -1,0 +1,31 @@
+#pragma once
+// The runtime's side of the builtin table (slcomp/BuiltinSignatures.h): the operation for
+// each typed signature. Arguments arrive as the signature lists them, converted to its
+// types; a texture name comes as two slots, the string and its channel; optional parameter
+// lists as name and value slots after the fixed arguments.
+#include <string_view>
+#include <vector>
+
+#include "BuiltinSignatures.h"
+#include "Program.h"
+
+namespace ribfarm::slexec {
+
+// The operation for a signature, or nullptr when the runtime has none (the code generator
+// then reports it at the call).
+Operation builtinOperation(const slcomp::BuiltinSignature& signature);
+
+// Registers the operations of one group of builtins (each BuiltinsX.cpp has one), by the
+// signature's spelling ("float sin(float)").
+struct BuiltinEntry {
+  std::string_view spelled;
+  Operation run;
+};
+std::vector<BuiltinEntry> mathBuiltins();
+// The forms the table writes with "T", for one triple type ("color", "point" ...).
+std::vector<BuiltinEntry> tripleMathBuiltins(const std::string& type);
+std::vector<BuiltinEntry> geometryBuiltins();
+std::vector<BuiltinEntry> colorAndStringBuiltins();
+std::vector<BuiltinEntry> shadingBuiltins();
+
+}  // namespace ribfarm::slexec

@@ -1,0 +1,129 @@
+#pragma once
+// One batch in flight: the registers of a program for up to kMaxBatch shading points, each
+// point's globals and shading context, and the masks of control flow (which points have left
+// a loop or a function). Operations read and write registers through the accessors here.
+#include <array>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "Program.h"
+#include "Shader.h"
+#include "ShadingContext.h"
+#include "ShadingGlobals.h"
+#include "Texture.h"
+
+namespace ribfarm::slexec {
+
+using render::Vec3f;
+using shading::ShadingContext;
+using shading::ShadingGlobals;
+
+struct Matrix16 {
+  std::array<float, 16> m{};  // row-major, as RIB writes matrices
+  static Matrix16 identity(float d = 1) {
+    Matrix16 r;
+    r.m[0] = r.m[5] = r.m[10] = r.m[15] = d;
+    return r;
+  }
+  state::Matrix4 toMatrix4() const { return state::Matrix4::fromFloats(m.data()); }
+  static Matrix16 of(const state::Matrix4& a) {
+    Matrix16 r;
+    for (size_t i = 0; i < 16; ++i) r.m[i] = float(a.elements()[i]);
+    return r;
+  }
+};
+
+// What a bound shader instance supplies to every batch: its space, its bound parameters (the
+// uniform arena and the strings as binding left them, varying parameters' values apart) and
+// the texture files its strings name, opened when it was bound.
+struct InstanceData {
+  shading::Space shaderSpace;
+  std::vector<float> uniformArena;
+  std::vector<std::string> strings;
+  std::vector<std::pair<int, std::vector<float>>> varyingParameters;  // (slot, value)
+  std::vector<size_t> perBatchDefaults;  // parameters whose defaults read globals
+  std::map<std::string, std::unique_ptr<shading::TextureMap>, std::less<>> textures;
+};
+
+struct Exec {
+  const Program* program = nullptr;
+  const InstanceData* instance = nullptr;
+  int n = 0;  // points in this batch
+  std::vector<float> arena;
+  std::vector<std::string> strings;
+  const InstanceData* stringsOf = nullptr;  // whose strings `strings` holds
+  std::array<ShadingGlobals*, kMaxBatch> globals{};
+  std::array<ShadingContext*, kMaxBatch> contexts{};
+
+  // Points that left through break, continue or return, per enclosing loop or function.
+  struct Frame {
+    bool function = false;
+    Mask broken = 0, continued = 0, returned = 0;
+  };
+  std::vector<Frame> frames;
+
+  // Light shaders: how each point was lit by illuminate or solar (None outside a cone).
+  std::array<shading::Emission::Kind, kMaxBatch> emission{};
+  std::array<float, kMaxBatch> emissionAngle{};
+  Mask exited() const {
+    Mask m = 0;
+    for (const Frame& f : frames) m |= f.broken | f.continued | f.returned;
+    return m;
+  }
+
+  const Slot& slot(int s) const { return program->slots[size_t(s)]; }
+  float* at(int s, int lane) {
+    const Slot& sl = program->slots[size_t(s)];
+    return arena.data() + sl.offset + (sl.varying ? lane * sl.floats : 0);
+  }
+  float f(int s, int lane) { return *at(s, lane); }
+  Vec3f v(int s, int lane) {
+    const float* p = at(s, lane);
+    return {p[0], p[1], p[2]};
+  }
+  Matrix16 m(int s, int lane) {
+    Matrix16 r;
+    const float* p = at(s, lane);
+    for (size_t i = 0; i < 16; ++i) r.m[i] = p[i];
+    return r;
+  }
+  const std::string& str(int s) { return strings[size_t(program->slots[size_t(s)].string)]; }
+  void setF(int s, int lane, float value) { *at(s, lane) = value; }
+  void setV(int s, int lane, Vec3f value) {
+    float* p = at(s, lane);
+    p[0] = value.x, p[1] = value.y, p[2] = value.z;
+  }
+  void setM(int s, int lane, const Matrix16& value) {
+    float* p = at(s, lane);
+    for (size_t i = 0; i < 16; ++i) p[i] = value.m[i];
+  }
+  void setStr(int s, std::string value) { strings[size_t(program->slots[size_t(s)].string)] = std::move(value); }
+
+  ShadingGlobals& g(int lane) { return *globals[size_t(lane)]; }
+  ShadingContext& ctx(int lane) { return *contexts[size_t(lane)]; }
+};
+
+// Calls f(lane) for each point of `m`, lowest first.
+template <class F>
+inline void forEachLane(Mask m, F&& f) {
+  while (m) {
+    f(__builtin_ctzll(m));
+    m &= m - 1;
+  }
+}
+inline int firstLane(Mask m) { return __builtin_ctzll(m); }
+
+// Runs f(lane) where the instruction's result goes: once for a uniform result (its operands
+// are uniform too), else for every active point.
+template <class F>
+inline void forResult(Exec& x, const Instruction& in, Mask m, F&& f) {
+  if (in.dst >= 0 && !x.slot(in.dst).varying) f(firstLane(m));
+  else forEachLane(m, f);
+}
+
+// Runs a block over the points of `mask`.
+void runBlock(Exec& x, const Block& block, Mask mask);
+
+}  // namespace ribfarm::slexec

@@ -1,0 +1,381 @@
+#include "LanguageShader.h"
+
+#include <algorithm>
+#include <cmath>
+#include <unordered_map>
+
+#include <fmt/format.h>
+
+#include "Exec.h"
+#include "Operations.h"
+
+namespace ribfarm::slexec {
+namespace {
+
+using shading::ShaderKind;
+using slcomp::ShaderType;
+
+ShaderType typeFor(ShaderKind k) {
+  switch (k) {
+    case ShaderKind::Surface: return ShaderType::Surface;
+    case ShaderKind::Displacement: return ShaderType::Displacement;
+    case ShaderKind::Light: return ShaderType::Light;
+    case ShaderKind::Volume: return ShaderType::Volume;
+    case ShaderKind::Imager: return ShaderType::Imager;
+  }
+  return ShaderType::Surface;
+}
+
+// The Execs of one thread, by program: a stack per program, as a shader's trace() may shade
+// another point with the same program before this one finishes.
+class ExecPool {
+ public:
+  static Exec& acquire(const LoadedShader& s) {
+    Stack& stack = pool()[s.serial];
+    if (stack.inUse == stack.execs.size()) {
+      auto x = std::make_unique<Exec>();
+      x->program = s.program.get();
+      x->arena.assign(size_t(s.program->arenaFloatsUniform + s.program->arenaFloatsVarying), 0.f);
+      x->strings.resize(size_t(s.program->strings));
+      stack.execs.push_back(std::move(x));
+    }
+    return *stack.execs[stack.inUse++];
+  }
+  static void release(const LoadedShader& s) { --pool()[s.serial].inUse; }
+
+ private:
+  struct Stack {
+    std::vector<std::unique_ptr<Exec>> execs;
+    size_t inUse = 0;
+  };
+  static std::unordered_map<uint64_t, Stack>& pool() {
+    thread_local std::unordered_map<uint64_t, Stack> p;
+    return p;
+  }
+};
+
+struct Acquired {
+  const LoadedShader& shader;
+  Exec& x;
+  explicit Acquired(const LoadedShader& s) : shader(s), x(ExecPool::acquire(s)) {}
+  ~Acquired() { ExecPool::release(shader); }
+};
+
+bool finite(Vec3f v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+Vec3f finiteOr(Vec3f v, Vec3f otherwise) { return finite(v) ? v : otherwise; }
+
+// How a RIB parameter's declared type reads to the shader: the same basic type, or one RSL
+// converts (points, vectors, normals and hpoints into one another; integers into floats).
+bool compatible(const rib::Declaration& d, const slcomp::Type& t) {
+  using VT = rib::ValueType;
+  switch (t.basic) {
+    case BasicType::Float: return d.type == VT::Float || d.type == VT::Integer;
+    case BasicType::String: return d.type == VT::String;
+    case BasicType::Color: return d.type == VT::Color;
+    case BasicType::Point:
+    case BasicType::Vector:
+    case BasicType::Normal: return d.type == VT::Point || d.type == VT::Vector || d.type == VT::Normal || d.type == VT::HPoint;
+    case BasicType::Matrix: return d.type == VT::Matrix;
+    default: return false;
+  }
+}
+
+class Binding {
+ public:
+  Binding(std::shared_ptr<const LoadedShader> s, const shading::ShaderSource& source, const rib::DiagnosticSink& sink)
+      : shader_(std::move(s)) {
+    const Program& p = *shader_->program;
+    instance_.shaderSpace = {source.shaderToWorld, source.shaderToWorld.inverse().value_or(state::Matrix4())};
+    bindDefaults(p);
+    if (source.params) bindRequest(p, source, sink);
+    for (int slot : p.textureNames) {
+      const std::string& name = instance_.strings[size_t(p.slots[size_t(slot)].string)];
+      if (!name.empty() && !instance_.textures.count(name))
+        instance_.textures.emplace(name, std::make_unique<shading::TextureMap>(name, sink, source.where, source.name));
+    }
+  }
+
+  bool hasParameter(std::string_view name) const { return parameter(name) != nullptr; }
+  const Program& program() const { return *shader_->program; }
+
+  // Runs the program for one point: `setup` loads the globals, `finish` stores the results.
+  template <class Setup, class Finish>
+  void run(ShadingGlobals& g, ShadingContext* ctx, Setup&& setup, Finish&& finish) const {
+    Acquired a(*shader_);
+    Exec& x = a.x;
+    const Program& p = *shader_->program;
+    x.instance = &instance_;
+    x.n = 1;
+    x.globals[0] = &g;
+    x.contexts[0] = ctx;
+    std::copy(instance_.uniformArena.begin(), instance_.uniformArena.end(), x.arena.begin());
+    if (x.stringsOf != &instance_ || p.writesStrings) {
+      std::copy(instance_.strings.begin(), instance_.strings.end(), x.strings.begin());
+      x.stringsOf = &instance_;
+    }
+    for (const auto& [slot, values] : instance_.varyingParameters) std::copy(values.begin(), values.end(), x.at(slot, 0));
+    for (size_t k : instance_.perBatchDefaults) runBlock(x, p.parameters[k].initialize, 1);
+    for (const render::HitVariable& var : g.variables) {
+      const ParameterSlot* ps = parameter(*var.name);
+      if (!ps || var.values.empty() || ps->info.type.basic == BasicType::String) continue;
+      const int floats = p.slots[size_t(ps->slot)].floats;
+      float* into = x.at(ps->slot, 0);
+      if (int(var.values.size()) >= floats) std::copy(var.values.begin(), var.values.begin() + floats, into);
+      else if (var.values.size() == 1) std::fill(into, into + floats, var.values[0]);  // a grey colour
+    }
+    setup(x, p.globals);
+    x.frames.clear();
+    x.frames.push_back({true});
+    runBlock(x, p.body, 1);
+    x.frames.clear();
+    finish(x, p.globals);
+  }
+
+ private:
+  const ParameterSlot* parameter(std::string_view name) const {
+    for (const ParameterSlot& ps : shader_->program->parameters)
+      if (ps.info.name == name) return &ps;
+    return nullptr;
+  }
+
+  // The defaults that need no shading point, computed once in an Exec of their own.
+  void bindDefaults(const Program& p) {
+    Exec x;
+    x.program = &p;
+    x.instance = &instance_;
+    x.n = 1;
+    x.arena.assign(size_t(p.arenaFloatsUniform + p.arenaFloatsVarying), 0.f);
+    for (const auto& [slot, values] : p.constantFloats) std::copy(values.begin(), values.end(), x.at(slot, 0));
+    x.strings = p.constantStrings;
+    ShadingGlobals none;
+    x.globals[0] = &none;
+    for (size_t k = 0; k < p.parameters.size(); ++k) {
+      const ParameterSlot& ps = p.parameters[k];
+      if (ps.defaultPerBatch) {
+        instance_.perBatchDefaults.push_back(k);
+        continue;
+      }
+      x.frames.assign(1, {true});
+      runBlock(x, ps.initialize, 1);
+    }
+    instance_.uniformArena.assign(x.arena.begin(), x.arena.begin() + p.arenaFloatsUniform);
+    instance_.strings = x.strings;
+    for (const ParameterSlot& ps : p.parameters) {
+      const Slot& s = p.slots[size_t(ps.slot)];
+      if (s.varying && !ps.defaultPerBatch) instance_.varyingParameters.push_back({ps.slot, std::vector<float>(x.at(ps.slot, 0), x.at(ps.slot, 0) + s.floats)});
+    }
+  }
+
+  void report(const rib::DiagnosticSink& sink, const shading::ShaderSource& source, rib::Severity severity, std::string message) {
+    shading::detail::reportParam(sink, source, severity, std::move(message));
+  }
+
+  // The request's parameter list over the defaults: typed by the shader's declarations,
+  // points, vectors and normals carried from the shader's space to "current" space.
+  void bindRequest(const Program& p, const shading::ShaderSource& source, const rib::DiagnosticSink& sink) {
+    for (const rib::Parameter& rp : *source.params) {
+      const ParameterSlot* ps = parameter(rp.name);
+      if (!ps) {
+        report(sink, source, rib::Severity::Warning,
+               fmt::format("shader \"{}\" ({}) has no parameter \"{}\"; ignored", source.name, shader_->file, rp.name));
+        continue;
+      }
+      const slcomp::Type& type = ps->info.type;
+      if (rp.declared && !compatible(rp.decl, type)) {
+        report(sink, source, rib::Severity::Error,
+               fmt::format("shader \"{}\" ({}) declares \"{}\" as {}, and the RIB gives a {}; the default is used", source.name,
+                           shader_->file, rp.name, type.name(), rib::typeText(rp.decl)));
+        continue;
+      }
+      const Slot& slot = p.slots[size_t(ps->slot)];
+      if (type.basic == BasicType::String) {
+        const rib::StringArray* strings = rp.strings();
+        if (!strings || strings->empty()) {
+          report(sink, source, rib::Severity::Warning,
+                 fmt::format("shader \"{}\" parameter \"{}\" needs a string; ignored", source.name, rp.name));
+          continue;
+        }
+        for (size_t i = 0; i < strings->size() && i < size_t(std::max(1, slot.arrayLength)); ++i)
+          instance_.strings[size_t(slot.string) + i] = (*strings)[i];
+        std::erase(instance_.perBatchDefaults, size_t(ps - p.parameters.data()));
+        continue;
+      }
+      std::vector<float> values;
+      if (rp.floats()) values.assign(rp.floats()->begin(), rp.floats()->end());
+      if (rp.ints()) values.assign(rp.ints()->begin(), rp.ints()->end());
+      if (values.size() == 1 && type.basic == BasicType::Color) values.assign(3, values[0]);  // a grey
+      if (int(values.size()) < slot.floats) {
+        report(sink, source, rib::Severity::Warning,
+               fmt::format("shader \"{}\" parameter \"{}\" ({}) needs {} numbers, got {}; ignored", source.name, rp.name,
+                           type.name(), slot.floats, values.size()));
+        continue;
+      }
+      values.resize(size_t(slot.floats));
+      if (std::any_of(values.begin(), values.end(), [](float v) { return !std::isfinite(v); })) {
+        report(sink, source, rib::Severity::Error,
+               fmt::format("shader \"{}\" parameter \"{}\" is not finite (NaN or infinity); the default is used", source.name, rp.name));
+        continue;
+      }
+      toCurrentSpace(type.basic, values);
+      std::erase(instance_.perBatchDefaults, size_t(ps - p.parameters.data()));
+      if (slot.varying) {
+        std::erase_if(instance_.varyingParameters, [&](const auto& v) { return v.first == ps->slot; });
+        instance_.varyingParameters.push_back({ps->slot, values});
+      } else {
+        std::copy(values.begin(), values.end(), instance_.uniformArena.begin() + slot.offset);
+      }
+    }
+  }
+
+  void toCurrentSpace(BasicType b, std::vector<float>& values) const {
+    const shading::Space& s = instance_.shaderSpace;
+    for (size_t i = 0; i + 2 < values.size(); i += 3) {
+      Vec3f v{values[i], values[i + 1], values[i + 2]};
+      if (b == BasicType::Point) v = render::transformPoint(s.toWorld, v);
+      else if (b == BasicType::Vector) v = render::transformVector(s.toWorld, v);
+      else if (b == BasicType::Normal) v = render::transformNormal(s.fromWorld, v);
+      else return;
+      values[i] = v.x, values[i + 1] = v.y, values[i + 2] = v.z;
+    }
+  }
+
+  std::shared_ptr<const LoadedShader> shader_;
+  InstanceData instance_;
+};
+
+// Loads the surface globals the program reads from g.
+void loadSurfaceGlobals(Exec& x, const GlobalSlots& s, const ShadingGlobals& g) {
+  auto v = [&](int slot, Vec3f value) {
+    if (slot >= 0) x.setV(slot, 0, value);
+  };
+  auto f = [&](int slot, float value) {
+    if (slot >= 0) x.setF(slot, 0, value);
+  };
+  v(s.P, g.P), v(s.N, g.N), v(s.Ng, g.Ng), v(s.I, g.I), v(s.E, g.E), v(s.dPdu, g.dPdu), v(s.dPdv, g.dPdv);
+  v(s.Cs, g.Cs), v(s.Os, g.Os), v(s.Ps, g.Ps), v(s.L, g.L), v(s.Cl, g.Cl), v(s.Ol, g.Ol), v(s.dPdtime, {});
+  f(s.s, g.s), f(s.t, g.t), f(s.u, g.u), f(s.v, g.v), f(s.du, g.du), f(s.dv, g.dv), f(s.time, g.time), f(s.dtime, 0);
+  v(s.Ci, g.Ci), v(s.Oi, g.Oi);
+}
+
+render::SurfaceNeeds needsOf(const Program& p) {
+  const GlobalSlots& s = p.globals;
+  render::SurfaceNeeds n = render::kNeedsNg | render::kNeedsColors;
+  if (s.P >= 0 || s.I >= 0 || s.E >= 0 || p.usesLights || p.usesRayTracing) n |= render::kNeedsPosition;
+  if (s.N >= 0) n |= render::kNeedsNormal;
+  if (s.s >= 0 || s.t >= 0 || s.u >= 0 || s.v >= 0 || s.du >= 0 || s.dv >= 0 || s.dPdu >= 0 || s.dPdv >= 0 ||
+      !p.textureNames.empty())
+    n |= render::kNeedsParameters;
+  return n;
+}
+
+class LanguageSurface final : public shading::SurfaceShader {
+ public:
+  explicit LanguageSurface(Binding b) : b_(std::move(b)) {}
+  bool hasParameter(std::string_view name) const override { return b_.hasParameter(name); }
+  render::SurfaceNeeds reads() const override { return needsOf(b_.program()); }
+  void shade(ShadingGlobals& g, ShadingContext& ctx) const override {
+    b_.run(
+        g, &ctx,
+        [&](Exec& x, const GlobalSlots& s) {
+          g.Ci = {};
+          g.Oi = g.Os;  // what a shader that never sets Oi leaves: the surface's opacity
+          loadSurfaceGlobals(x, s, g);
+        },
+        [&](Exec& x, const GlobalSlots& s) {
+          if (s.Ci >= 0) g.Ci = finiteOr(x.v(s.Ci, 0), {});
+          if (s.Oi >= 0) g.Oi = finiteOr(x.v(s.Oi, 0), {1, 1, 1});
+        });
+  }
+
+ private:
+  Binding b_;
+};
+
+class LanguageDisplacement final : public shading::DisplacementShader {
+ public:
+  explicit LanguageDisplacement(Binding b) : b_(std::move(b)) {}
+  bool hasParameter(std::string_view name) const override { return b_.hasParameter(name); }
+  render::SurfaceNeeds reads() const override { return needsOf(b_.program()) | render::kNeedsPosition | render::kNeedsNormal; }
+  void displace(ShadingGlobals& g, ShadingContext& ctx) const override {
+    b_.run(
+        g, &ctx, [&](Exec& x, const GlobalSlots& s) { loadSurfaceGlobals(x, s, g); },
+        [&](Exec& x, const GlobalSlots& s) {
+          if (s.P >= 0) g.P = finiteOr(x.v(s.P, 0), g.P);
+          if (s.N >= 0) g.N = render::normalize(finiteOr(x.v(s.N, 0), g.N));
+        });
+  }
+
+ private:
+  Binding b_;
+};
+
+class LanguageLight final : public shading::LightShader {
+ public:
+  explicit LanguageLight(Binding b) : b_(std::move(b)) {}
+  bool hasParameter(std::string_view name) const override { return b_.hasParameter(name); }
+  shading::Emission illuminate(ShadingGlobals& g, ShadingContext& ctx) const override {
+    shading::Emission e(shading::Emission::Ambient);
+    const bool emits = b_.program().emits;
+    b_.run(
+        g, &ctx,
+        [&](Exec& x, const GlobalSlots& s) {
+          g.L = g.Cl = g.Ol = {};
+          loadSurfaceGlobals(x, s, g);
+          x.emission[0] = emits ? shading::Emission::None : shading::Emission::Ambient;
+          x.emissionAngle[0] = 0;
+        },
+        [&](Exec& x, const GlobalSlots& s) {
+          if (s.L >= 0) g.L = finiteOr(x.v(s.L, 0), {});
+          if (s.Cl >= 0) g.Cl = finiteOr(x.v(s.Cl, 0), {});
+          if (s.Ol >= 0) g.Ol = finiteOr(x.v(s.Ol, 0), {});
+          e = shading::Emission(x.emission[0], x.emissionAngle[0]);
+        });
+    return e;
+  }
+
+ private:
+  Binding b_;
+};
+
+class LanguageVolume final : public shading::VolumeShader {
+ public:
+  explicit LanguageVolume(Binding b) : b_(std::move(b)) {}
+  bool hasParameter(std::string_view name) const override { return b_.hasParameter(name); }
+  void shade(ShadingGlobals& g, ShadingContext& ctx) const override {
+    b_.run(
+        g, &ctx, [&](Exec& x, const GlobalSlots& s) { loadSurfaceGlobals(x, s, g); },
+        [&](Exec& x, const GlobalSlots& s) {
+          if (s.Ci >= 0) g.Ci = finiteOr(x.v(s.Ci, 0), g.Ci);
+          if (s.Oi >= 0) g.Oi = finiteOr(x.v(s.Oi, 0), g.Oi);
+        });
+  }
+
+ private:
+  Binding b_;
+};
+
+}  // namespace
+
+std::unique_ptr<shading::Shader> bindLanguageShader(std::shared_ptr<const LoadedShader> shader, ShaderKind kind,
+                                                    const shading::ShaderSource& source, const rib::DiagnosticSink& sink,
+                                                    std::string_view otherwise) {
+  const ShaderType type = shader->program->type;
+  if (type != typeFor(kind) || kind == ShaderKind::Imager) {
+    rib::report(sink, source.where, source.request, rib::ErrorCode::NoShader, rib::Severity::Warning,
+                fmt::format("shader \"{}\" ({}) is a {} shader{}; {}", source.name, shader->file, slcomp::shaderTypeName(type),
+                            kind == ShaderKind::Imager && type == ShaderType::Imager ? ", and imager shaders run only in C++ yet" : "",
+                            otherwise));
+    return nullptr;
+  }
+  Binding b(std::move(shader), source, sink);
+  switch (kind) {
+    case ShaderKind::Surface: return std::make_unique<LanguageSurface>(std::move(b));
+    case ShaderKind::Displacement: return std::make_unique<LanguageDisplacement>(std::move(b));
+    case ShaderKind::Light: return std::make_unique<LanguageLight>(std::move(b));
+    case ShaderKind::Volume: return std::make_unique<LanguageVolume>(std::move(b));
+    case ShaderKind::Imager: break;
+  }
+  return nullptr;
+}
+
+}  // namespace ribfarm::slexec

@@ -1,0 +1,19 @@
+#pragma once
+// A shading-language shader bound by a RIB request: the renderer's Shader interfaces
+// (Shader.h) over a LoadedShader's program, with the request's parameters typed by the
+// shader's declarations. Each call runs the program over one shading point.
+#include <memory>
+
+#include "BoundParameters.h"
+#include "LoadedShader.h"
+#include "Shader.h"
+
+namespace ribfarm::slexec {
+
+// The instance of `shader` for `source`, as a `kind` shader; nullptr after a warning when the
+// shader is of another kind (or of one the runtime does not run yet: imager, transformation).
+std::unique_ptr<shading::Shader> bindLanguageShader(std::shared_ptr<const LoadedShader> shader, shading::ShaderKind kind,
+                                                    const shading::ShaderSource& source, const rib::DiagnosticSink& sink,
+                                                    std::string_view otherwise);
+
+}  // namespace ribfarm::slexec

@@ -1,0 +1,91 @@
+// The light loops over a batch. illuminance runs its body once per light, for the points that
+// light reaches inside the loop's cone, with L (surface to light) and Cl set as the renderer's
+// light loop gives them (shadows, broad solar lights, categories: Illuminance.h).
+// illuminate and solar, in light shaders, set L and say how each point is lit.
+#include <cmath>
+#include <numbers>
+#include <vector>
+
+#include "Exec.h"
+#include "Illuminance.h"
+#include "Operations.h"
+
+namespace ribfarm::slexec::ops {
+namespace {
+
+constexpr float kPi = std::numbers::pi_v<float>;
+
+void runIlluminance(Exec& x, const Instruction& in, Mask m) {
+  const size_t first = size_t(in.aux);
+  const std::string category = first ? x.str(in.args[0]) : std::string();
+  const int P = in.args[first];
+  const bool cone = in.args.size() - first == 3;
+  const GlobalSlots& gs = x.program->globals;
+  // Each point's lights, copied: the body may trace rays that shade (and light) other points.
+  std::array<std::vector<shading::LightSample>, kMaxBatch> lights;
+  size_t most = 0;
+  forEachLane(m, [&](int lane) {
+    std::span<const shading::LightSample> seen = x.ctx(lane).lights(x.v(P, lane));
+    lights[size_t(lane)].assign(seen.begin(), seen.end());
+    most = std::max(most, seen.size());
+  });
+  for (size_t k = 0; k < most; ++k) {
+    Mask active = 0;
+    forEachLane(m, [&](int lane) {
+      const std::vector<shading::LightSample>& all = lights[size_t(lane)];
+      if (k >= all.size()) return;
+      const shading::LightSample& s = all[k];
+      if (s.ambient || !s.light || !shading::inCategory(*s.light, category)) return;
+      Vec3f L = s.L;
+      if (cone) {
+        Vec3f axis = render::normalize(x.v(in.args[first + 1], lane));
+        float angle = x.f(in.args[first + 2], lane);
+        if (s.spread > 0) L = shading::nearestInCone(s.L, s.spread, axis);
+        if (angle < kPi && dot(L, axis) < std::cos(angle)) return;
+      }
+      shading::LightSample seen = s.spread > 0 ? x.ctx(lane).along(x.v(P, lane), s, L) : s;
+      x.setV(gs.L, lane, std::isfinite(seen.distance) && seen.distance > 0 ? seen.L * seen.distance : seen.L);
+      x.setV(gs.Cl, lane, seen.Cl);
+      if (gs.Ol >= 0) x.setV(gs.Ol, lane, seen.Ol);
+      active |= Mask{1} << lane;
+    });
+    if (active) runBlock(x, in.blocks[0], active);
+  }
+}
+
+void runIlluminate(Exec& x, const Instruction& in, Mask m) {
+  const GlobalSlots& gs = x.program->globals;
+  const bool cone = in.args.size() == 3;
+  Mask lit = 0;
+  forEachLane(m, [&](int lane) {
+    Vec3f L = x.v(gs.Ps, lane) - x.v(in.args[0], lane);
+    x.setV(gs.L, lane, L);
+    x.emission[size_t(lane)] = shading::Emission::None;
+    if (cone) {
+      Vec3f axis = render::normalize(x.v(in.args[1], lane));
+      float angle = x.f(in.args[2], lane);
+      if (angle < kPi && dot(render::normalize(L), axis) < std::cos(angle)) return;
+    }
+    x.emission[size_t(lane)] = shading::Emission::FromPoint;
+    lit |= Mask{1} << lane;
+  });
+  if (lit) runBlock(x, in.blocks[0], lit);
+}
+
+void runSolar(Exec& x, const Instruction& in, Mask m) {
+  const GlobalSlots& gs = x.program->globals;
+  forEachLane(m, [&](int lane) {
+    x.setV(gs.L, lane, render::normalize(x.v(in.args[0], lane)));
+    x.emission[size_t(lane)] = shading::Emission::Solar;
+    x.emissionAngle[size_t(lane)] = std::max(0.f, x.f(in.args[1], lane));
+  });
+  runBlock(x, in.blocks[0], m);
+}
+
+}  // namespace
+
+Operation illuminance() { return runIlluminance; }
+Operation illuminate() { return runIlluminate; }
+Operation solar() { return runSolar; }
+
+}  // namespace ribfarm::slexec::ops

@@ -1,0 +1,94 @@
+// RISpec 3.2 sections 15.6-15.8: lighting (through the renderer's light loops, Illuminance.h),
+// texture lookups, ray tracing and what shaders may ask of the renderer. The lighting
+// functions receive the surface point P as a last, hidden argument.
+#include <cmath>
+
+#include "BuiltinAdapter.h"
+#include "BuiltinOperations.h"
+#include "Illuminance.h"
+#include "TextureLookup.h"
+
+namespace ribfarm::slexec {
+namespace {
+
+float luminance(Vec3f c) { return 0.2126f * c.x + 0.7152f * c.y + 0.0722f * c.z; }
+
+void runShaderName(Exec& x, const Instruction& in, Mask) { x.setStr(in.dst, x.program->name); }
+
+// The information functions answer for what this renderer knows; 0 ("no such name") leaves
+// the output unchanged, as RISpec asks.
+void runRendererInfo(Exec& x, const Instruction& in, Mask m) {
+  const std::string& what = x.str(in.args[0]);
+  const Slot& out = x.slot(in.args[1]);
+  float found = 0;
+  if (what == "renderer" && out.basic == BasicType::String) {
+    x.setStr(in.args[1], "ribfarm");
+    found = 1;
+  } else if (what == "version" && out.floats == 4) {
+    forEachLane(m, [&](int lane) {
+      float* v = x.at(in.args[1], lane);
+      v[0] = 1, v[1] = v[2] = v[3] = 0;
+    });
+    found = 1;
+  }
+  forResult(x, in, m, [&](int lane) { x.setF(in.dst, lane, found); });
+}
+
+void runNotFound(Exec& x, const Instruction& in, Mask m) {
+  forResult(x, in, m, [&](int lane) { x.setF(in.dst, lane, 0); });
+}
+
+}  // namespace
+
+std::vector<BuiltinEntry> shadingBuiltins() {
+  return {
+      {"color ambient()", lanewise<+[](Lane l, Vec3f P) { return shading::ambient(l.ctx(), P); }>},
+      {"color diffuse(normal)", lanewise<+[](Lane l, Vec3f N, Vec3f P) { return shading::diffuse(l.ctx(), P, N); }>},
+      {"color specular(normal, vector, float)", lanewise<+[](Lane l, Vec3f N, Vec3f V, float roughness, Vec3f P) {
+         return shading::specular(l.ctx(), P, N, V, roughness);
+       }>},
+      {"color specularbrdf(vector, normal, vector, float)", lanewise<+[](Vec3f L, Vec3f N, Vec3f V, float roughness) {
+         float k = shading::specularbrdf(render::normalize(L), N, V, roughness);
+         return Vec3f{k, k, k};
+       }>},
+      {"color phong(normal, vector, float)", lanewise<+[](Lane l, Vec3f N, Vec3f V, float size, Vec3f P) {
+         return shading::phong(l.ctx(), P, N, V, size);
+       }>},
+      {"color trace(point, vector)", lanewise<+[](Lane l, Vec3f P, Vec3f R) { return l.ctx().trace(P, R); }>},
+      {"float trace(point, vector)", lanewise<+[](Lane l, Vec3f P, Vec3f R) { return luminance(l.ctx().trace(P, R)); }>},
+      {"float raylevel()", lanewise<+[](Lane l) { return float(l.ctx().rayLevel()); }>},
+      {"float isshadowray()", lanewise<+[](Lane l) { return l.ctx().forShadow() ? 1.f : 0.f; }>},
+      {"float isindirectray()", lanewise<+[](Lane l) { return l.ctx().rayLevel() > 0 ? 1.f : 0.f; }>},
+      {"float isbaking()", lanewise<+[]() { return 0.f; }>},
+      {"string shadername()", runShaderName},
+      {"string shadername(string)", runShaderName},
+      {"float rendererinfo(string, output any)", runRendererInfo},
+      {"float option(string, output any)", runNotFound},
+      {"float attribute(string, output any)", runNotFound},
+      {"float textureinfo(string, string, output any)", runNotFound},
+      {"float atmosphere(string, output any)", runNotFound},
+      {"float displacement(string, output any)", runNotFound},
+      {"float incident(string, output any)", runNotFound},
+      {"float opposite(string, output any)", runNotFound},
+      {"float lightsource(string, output any)", runNotFound},
+      {"float surface(string, output any)", runNotFound},
+      {"float texture(string, \"name\", value ...)", textureLookup<float, TextureForm::Globals>},
+      {"color texture(string, \"name\", value ...)", textureLookup<Vec3f, TextureForm::Globals>},
+      {"float texture(string, float, float, \"name\", value ...)", textureLookup<float, TextureForm::Point>},
+      {"color texture(string, float, float, \"name\", value ...)", textureLookup<Vec3f, TextureForm::Point>},
+      {"float texture(string, float, float, float, float, float, float, float, float, \"name\", value ...)",
+       textureLookup<float, TextureForm::Quad>},
+      {"color texture(string, float, float, float, float, float, float, float, float, \"name\", value ...)",
+       textureLookup<Vec3f, TextureForm::Quad>},
+      {"float environment(string, vector, \"name\", value ...)", environmentLookup<float>},
+      {"color environment(string, vector, \"name\", value ...)", environmentLookup<Vec3f>},
+      {"float environment(string, vector, vector, vector, vector, \"name\", value ...)", environmentLookup<float>},
+      {"color environment(string, vector, vector, vector, vector, \"name\", value ...)", environmentLookup<Vec3f>},
+      {"float shadow(string, point, \"name\", value ...)", shadowLookup<float>},
+      {"color shadow(string, point, \"name\", value ...)", shadowLookup<Vec3f>},
+      {"float shadow(string, point, point, point, point, \"name\", value ...)", shadowLookup<float>},
+      {"color shadow(string, point, point, point, point, \"name\", value ...)", shadowLookup<Vec3f>},
+  };
+}
+
+}  // namespace ribfarm::slexec
