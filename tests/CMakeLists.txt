@@ -22,7 +22,7 @@ function(ribfarm_gtest name)
   gtest_discover_tests(${name} PROPERTIES LABELS "${T_LABELS}" DISCOVERY_TIMEOUT 120)
 endfunction()
 
-foreach(suite rib state ri fuzz quadrics meshes render sl atmosphere video thesis farm shading faults security)
+foreach(suite rib state ri fuzz quadrics meshes render sl slcomp slexec atmosphere video thesis farm shading faults security)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${suite}/CMakeLists.txt)
     add_subdirectory(${suite})
   endif()

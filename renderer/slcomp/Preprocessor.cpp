@@ -428,7 +428,7 @@ class Preprocessor {
         stop(t);
         return;
       }
-      produced_ += replacement.size() / 4;  // expansion work counts too, so self-feeding macros stop
+      produced_ += replacement.size();  // expansion work counts too, so self-feeding macros stop
       input.insert(input.begin(), replacement.begin(), replacement.end());
     }
   }

@@ -38,7 +38,7 @@ struct PreprocessorOptions {
   SourceReader read = readSourceFile;
   // Bounds for hostile input: nested includes and the tokens all macro expansion may produce.
   int maxIncludeDepth = 64;
-  size_t maxTokens = size_t{1} << 22;
+  size_t maxTokens = size_t{1} << 20;
 };
 
 // The tokens of `file` (its text `text`) after preprocessing; the last one is EndOfInput.
