@@ -27,5 +27,9 @@ std::vector<BuiltinEntry> tripleMathBuiltins(const std::string& type);
 std::vector<BuiltinEntry> geometryBuiltins();
 std::vector<BuiltinEntry> colorAndStringBuiltins();
 std::vector<BuiltinEntry> shadingBuiltins();
+std::vector<BuiltinEntry> derivativeBuiltins();
+
+// The step of a derivative where the surface gives none (du or dv of 0).
+inline constexpr float kDerivativeStep = 1e-3f;
 
 }  // namespace ribfarm::slexec

@@ -16,6 +16,7 @@ Operation builtinOperation(const slcomp::BuiltinSignature& signature) {
     add(geometryBuiltins());
     add(colorAndStringBuiltins());
     add(shadingBuiltins());
+    add(derivativeBuiltins());
     return t;
   }();
   auto found = table.find(signature.spelled);

@@ -7,6 +7,7 @@ add_library(ribfarm_slexec STATIC
   CodeGenerator.cpp
   ColorSpaces.cpp
   ColorStringBuiltins.cpp
+  Derivatives.cpp
   GeometryBuiltins.cpp
   Interpreter.cpp
   LanguageShader.cpp

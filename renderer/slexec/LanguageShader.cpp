@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include "BuiltinOperations.h"
 #include "Exec.h"
 #include "Operations.h"
 
@@ -80,6 +81,38 @@ bool compatible(const rib::Declaration& d, const slcomp::Type& t) {
   }
 }
 
+// The shading point one derivative step along u (or v): the position moved along dPdu (or
+// dPdv), and s and t with u and v (as they are without texture coordinates).
+ShadingGlobals stepped(const ShadingGlobals& g, bool alongU) {
+  ShadingGlobals n = g;
+  const float step = (alongU ? g.du : g.dv) != 0 ? (alongU ? g.du : g.dv) : kDerivativeStep;
+  if (alongU) {
+    n.P = g.P + g.dPdu * step;
+    n.u += step;
+    n.s += step;
+  } else {
+    n.P = g.P + g.dPdv * step;
+    n.v += step;
+    n.t += step;
+  }
+  n.I = n.P - g.E;
+  return n;
+}
+
+// Loads the globals the program reads from g into `lane`.
+void loadGlobals(Exec& x, const GlobalSlots& s, const ShadingGlobals& g, int lane) {
+  auto v = [&](int slot, Vec3f value) {
+    if (slot >= 0) x.setV(slot, lane, value);
+  };
+  auto f = [&](int slot, float value) {
+    if (slot >= 0) x.setF(slot, lane, value);
+  };
+  v(s.P, g.P), v(s.N, g.N), v(s.Ng, g.Ng), v(s.I, g.I), v(s.E, g.E), v(s.dPdu, g.dPdu), v(s.dPdv, g.dPdv);
+  v(s.Cs, g.Cs), v(s.Os, g.Os), v(s.Ps, g.Ps), v(s.L, g.L), v(s.Cl, g.Cl), v(s.Ol, g.Ol), v(s.dPdtime, {});
+  f(s.s, g.s), f(s.t, g.t), f(s.u, g.u), f(s.v, g.v), f(s.du, g.du), f(s.dv, g.dv), f(s.time, g.time), f(s.dtime, 0);
+  v(s.Ci, g.Ci), v(s.Oi, g.Oi);
+}
+
 class Binding {
  public:
   Binding(std::shared_ptr<const LoadedShader> s, const shading::ShaderSource& source, const rib::DiagnosticSink& sink)
@@ -98,35 +131,50 @@ class Binding {
   bool hasParameter(std::string_view name) const { return parameter(name) != nullptr; }
   const Program& program() const { return *shader_->program; }
 
-  // Runs the program for one point: `setup` loads the globals, `finish` stores the results.
-  template <class Setup, class Finish>
-  void run(ShadingGlobals& g, ShadingContext* ctx, Setup&& setup, Finish&& finish) const {
+  // Runs the program for one point: `prepare` sets what the globals start as, `finish`
+  // stores the results. A program that takes derivatives runs the point's group of three
+  // lanes (Derivatives.cpp): the point, and the point a step along u and along v.
+  template <class Prepare, class Finish>
+  void run(ShadingGlobals& g, ShadingContext* ctx, Prepare&& prepare, Finish&& finish) const {
     Acquired a(*shader_);
     Exec& x = a.x;
     const Program& p = *shader_->program;
-    x.instance = &instance_;
-    x.n = 1;
+    prepare(g);
+    std::array<ShadingGlobals, 2> neighbours;
+    x.n = p.usesDerivatives ? 3 : 1;
     x.globals[0] = &g;
-    x.contexts[0] = ctx;
+    for (int lane = 0; lane < x.n; ++lane) x.contexts[size_t(lane)] = ctx;
+    if (x.n == 3) {
+      neighbours = {stepped(g, true), stepped(g, false)};
+      x.globals[1] = &neighbours[0];
+      x.globals[2] = &neighbours[1];
+    }
+    const Mask all = (Mask{1} << x.n) - 1;
+    x.instance = &instance_;
     std::copy(instance_.uniformArena.begin(), instance_.uniformArena.end(), x.arena.begin());
     if (x.stringsOf != &instance_ || p.writesStrings) {
       std::copy(instance_.strings.begin(), instance_.strings.end(), x.strings.begin());
       x.stringsOf = &instance_;
     }
-    for (const auto& [slot, values] : instance_.varyingParameters) std::copy(values.begin(), values.end(), x.at(slot, 0));
-    for (size_t k : instance_.perBatchDefaults) runBlock(x, p.parameters[k].initialize, 1);
+    for (int lane = 0; lane < x.n; ++lane) {
+      for (const auto& [slot, values] : instance_.varyingParameters) std::copy(values.begin(), values.end(), x.at(slot, lane));
+      loadGlobals(x, p.globals, x.g(lane), lane);
+      x.emission[size_t(lane)] = p.emits ? shading::Emission::None : shading::Emission::Ambient;
+      x.emissionAngle[size_t(lane)] = 0;
+    }
+    x.frames.assign(1, {true});
+    for (size_t k : instance_.perBatchDefaults) runBlock(x, p.parameters[k].initialize, all);
     for (const render::HitVariable& var : g.variables) {
       const ParameterSlot* ps = parameter(*var.name);
       if (!ps || var.values.empty() || ps->info.type.basic == BasicType::String) continue;
       const int floats = p.slots[size_t(ps->slot)].floats;
-      float* into = x.at(ps->slot, 0);
-      if (int(var.values.size()) >= floats) std::copy(var.values.begin(), var.values.begin() + floats, into);
-      else if (var.values.size() == 1) std::fill(into, into + floats, var.values[0]);  // a grey colour
+      for (int lane = 0; lane < x.n; ++lane) {
+        float* into = x.at(ps->slot, lane);
+        if (int(var.values.size()) >= floats) std::copy(var.values.begin(), var.values.begin() + floats, into);
+        else if (var.values.size() == 1) std::fill(into, into + floats, var.values[0]);  // a grey colour
+      }
     }
-    setup(x, p.globals);
-    x.frames.clear();
-    x.frames.push_back({true});
-    runBlock(x, p.body, 1);
+    runBlock(x, p.body, all);
     x.frames.clear();
     finish(x, p.globals);
   }
@@ -243,27 +291,13 @@ class Binding {
   InstanceData instance_;
 };
 
-// Loads the surface globals the program reads from g.
-void loadSurfaceGlobals(Exec& x, const GlobalSlots& s, const ShadingGlobals& g) {
-  auto v = [&](int slot, Vec3f value) {
-    if (slot >= 0) x.setV(slot, 0, value);
-  };
-  auto f = [&](int slot, float value) {
-    if (slot >= 0) x.setF(slot, 0, value);
-  };
-  v(s.P, g.P), v(s.N, g.N), v(s.Ng, g.Ng), v(s.I, g.I), v(s.E, g.E), v(s.dPdu, g.dPdu), v(s.dPdv, g.dPdv);
-  v(s.Cs, g.Cs), v(s.Os, g.Os), v(s.Ps, g.Ps), v(s.L, g.L), v(s.Cl, g.Cl), v(s.Ol, g.Ol), v(s.dPdtime, {});
-  f(s.s, g.s), f(s.t, g.t), f(s.u, g.u), f(s.v, g.v), f(s.du, g.du), f(s.dv, g.dv), f(s.time, g.time), f(s.dtime, 0);
-  v(s.Ci, g.Ci), v(s.Oi, g.Oi);
-}
-
 render::SurfaceNeeds needsOf(const Program& p) {
   const GlobalSlots& s = p.globals;
   render::SurfaceNeeds n = render::kNeedsNg | render::kNeedsColors;
   if (s.P >= 0 || s.I >= 0 || s.E >= 0 || p.usesLights || p.usesRayTracing) n |= render::kNeedsPosition;
   if (s.N >= 0) n |= render::kNeedsNormal;
   if (s.s >= 0 || s.t >= 0 || s.u >= 0 || s.v >= 0 || s.du >= 0 || s.dv >= 0 || s.dPdu >= 0 || s.dPdv >= 0 ||
-      !p.textureNames.empty())
+      !p.textureNames.empty() || p.usesDerivatives)
     n |= render::kNeedsParameters;
   return n;
 }
@@ -276,10 +310,9 @@ class LanguageSurface final : public shading::SurfaceShader {
   void shade(ShadingGlobals& g, ShadingContext& ctx) const override {
     b_.run(
         g, &ctx,
-        [&](Exec& x, const GlobalSlots& s) {
-          g.Ci = {};
-          g.Oi = g.Os;  // what a shader that never sets Oi leaves: the surface's opacity
-          loadSurfaceGlobals(x, s, g);
+        [](ShadingGlobals& start) {
+          start.Ci = {};
+          start.Oi = start.Os;  // what a shader that never sets Oi leaves: the surface's opacity
         },
         [&](Exec& x, const GlobalSlots& s) {
           if (s.Ci >= 0) g.Ci = finiteOr(x.v(s.Ci, 0), {});
@@ -298,7 +331,7 @@ class LanguageDisplacement final : public shading::DisplacementShader {
   render::SurfaceNeeds reads() const override { return needsOf(b_.program()) | render::kNeedsPosition | render::kNeedsNormal; }
   void displace(ShadingGlobals& g, ShadingContext& ctx) const override {
     b_.run(
-        g, &ctx, [&](Exec& x, const GlobalSlots& s) { loadSurfaceGlobals(x, s, g); },
+        g, &ctx, [](ShadingGlobals&) {},
         [&](Exec& x, const GlobalSlots& s) {
           if (s.P >= 0) g.P = finiteOr(x.v(s.P, 0), g.P);
           if (s.N >= 0) g.N = render::normalize(finiteOr(x.v(s.N, 0), g.N));
@@ -315,15 +348,8 @@ class LanguageLight final : public shading::LightShader {
   bool hasParameter(std::string_view name) const override { return b_.hasParameter(name); }
   shading::Emission illuminate(ShadingGlobals& g, ShadingContext& ctx) const override {
     shading::Emission e(shading::Emission::Ambient);
-    const bool emits = b_.program().emits;
     b_.run(
-        g, &ctx,
-        [&](Exec& x, const GlobalSlots& s) {
-          g.L = g.Cl = g.Ol = {};
-          loadSurfaceGlobals(x, s, g);
-          x.emission[0] = emits ? shading::Emission::None : shading::Emission::Ambient;
-          x.emissionAngle[0] = 0;
-        },
+        g, &ctx, [](ShadingGlobals& start) { start.L = start.Cl = start.Ol = {}; },
         [&](Exec& x, const GlobalSlots& s) {
           if (s.L >= 0) g.L = finiteOr(x.v(s.L, 0), {});
           if (s.Cl >= 0) g.Cl = finiteOr(x.v(s.Cl, 0), {});
@@ -343,7 +369,7 @@ class LanguageVolume final : public shading::VolumeShader {
   bool hasParameter(std::string_view name) const override { return b_.hasParameter(name); }
   void shade(ShadingGlobals& g, ShadingContext& ctx) const override {
     b_.run(
-        g, &ctx, [&](Exec& x, const GlobalSlots& s) { loadSurfaceGlobals(x, s, g); },
+        g, &ctx, [](ShadingGlobals&) {},
         [&](Exec& x, const GlobalSlots& s) {
           if (s.Ci >= 0) g.Ci = finiteOr(x.v(s.Ci, 0), g.Ci);
           if (s.Oi >= 0) g.Oi = finiteOr(x.v(s.Oi, 0), g.Oi);
