@@ -1,3 +1,3 @@
 ribfarm_gtest(slexec_tests
-  SOURCES CorpusTest.cpp
+  SOURCES CorpusTest.cpp RuntimeTest.cpp
   LIBS ribfarm_slexec)

@@ -45,7 +45,7 @@ TEST(Corpus, EverySharedShaderCompilesAndRunsOrSaysWhatItLacks) {
       ++runs;
       continue;
     }
-    refused << f.lexically_relative(RIBFARM_SHARED_DIR).string() << ": " << errors;
+    refused << errors;
     EXPECT_TRUE(errors.find("the runtime cannot run") != std::string::npos || errors.find("cannot find include file") != std::string::npos)
         << errors;
   }
