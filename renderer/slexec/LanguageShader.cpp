@@ -123,6 +123,8 @@ class Binding {
     if (source.params) bindRequest(p, source, sink);
     for (int slot : p.textureNames) {
       const std::string& name = instance_.strings[size_t(p.slots[size_t(slot)].string)];
+      // "raytrace" and "reflection" name no file: BMRT's shaders trace instead of looking up.
+      if (name == "raytrace" || name == "reflection") continue;
       if (!name.empty() && !instance_.textures.count(name))
         instance_.textures.emplace(name, std::make_unique<shading::TextureMap>(name, sink, source.where, source.name));
     }

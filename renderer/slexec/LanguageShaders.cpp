@@ -61,7 +61,8 @@ std::optional<std::unique_ptr<shading::Shader>> LanguageShaders::find(shading::S
     const Cached& c = cache().get(*path, std::move(*text));
     if (!c.shader) {
       rib::report(sink, source.where, source.request, rib::ErrorCode::BadFile, rib::Severity::Error,
-                  fmt::format("shader \"{}\" ({}) does not compile; {}:\n{}", source.name, *path, otherwise, c.errors));
+                  fmt::format("shader \"{}\" ({}) does not compile; {}:\n{}", source.name, *path, otherwise,
+                              std::string_view(c.errors).substr(0, c.errors.find_last_not_of('\n') + 1)));
       return std::unique_ptr<shading::Shader>();
     }
     return bindLanguageShader(c.shader, kind, source, sink, otherwise);

@@ -1,3 +1,5 @@
 ribfarm_gtest(slexec_tests
-  SOURCES CorpusTest.cpp RuntimeTest.cpp
-  LIBS ribfarm_slexec)
+  SOURCES BindingTest.cpp CorpusTest.cpp RuntimeTest.cpp StandardShadersTest.cpp
+  LIBS ribfarm_slexec ribfarm_render)
+add_dependencies(slexec_tests ribslc)  # BindingTest compiles with it
+target_compile_definitions(slexec_tests PRIVATE RIBSLC="$<TARGET_FILE:ribslc>")

@@ -1,0 +1,6 @@
+/* pointlight: light from a point, falling off as 1/d^2. */
+light pointlight(float intensity = 1; color lightcolor = 1; point from = point "shader" (0, 0, 0))
+{
+  illuminate(from)
+    Cl = intensity * lightcolor / (L . L);
+}

@@ -1,0 +1,83 @@
+// The standard shaders in the shading language (shaders/*.sl) against the same shaders written
+// in C++: the same scene, lit by the four standard lights, rendered with each. The .sl
+// shaders compute the same operations in the same order, so the pixels are identical.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "render/RenderTestSupport.h"
+
+namespace ribfarm::slexec {
+namespace {
+
+using render::RenderedImage;
+
+std::string scene(const std::string& lights, const std::string& attributes) {
+  return "Format 96 72 1\nPixelSamples 2 2\nProjection \"perspective\" \"fov\" 40\nTranslate 0 0 5\nWorldBegin\n" + lights +
+         "AttributeBegin\nColor [0.9 0.5 0.3]\n" + attributes + "Sphere 1 -1 1 360\nAttributeEnd\n"
+         "AttributeBegin\nTranslate 0 -1 0\nRotate 90 1 0 0\nSurface \"matte\"\nDisk 0 4 360\nAttributeEnd\nWorldEnd\n";
+}
+
+const std::string kLights =
+    "LightSource \"ambientlight\" 1 \"intensity\" 0.1\n"
+    "LightSource \"distantlight\" 2 \"intensity\" 0.8 \"from\" [0 0 0] \"to\" [1 -1 1]\n"
+    "LightSource \"pointlight\" 3 \"intensity\" 6 \"from\" [-2 2 -2]\n"
+    "LightSource \"spotlight\" 4 \"intensity\" 12 \"from\" [2 3 -1] \"to\" [0 0 0] \"coneangle\" 0.4\n";
+
+// Peak signal to noise over RGBA, peak 1; infinite for identical images.
+double psnr(const RenderedImage& a, const RenderedImage& b) {
+  if (a.rgba.size() != b.rgba.size() || a.rgba.empty()) return 0;
+  double se = 0;
+  for (size_t i = 0; i < a.rgba.size(); ++i) {
+    double d = double(std::clamp(a.rgba[i], 0.f, 1.f)) - double(std::clamp(b.rgba[i], 0.f, 1.f));
+    se += d * d;
+  }
+  return se == 0 ? INFINITY : 10 * std::log10(double(a.rgba.size()) / se);
+}
+
+struct Pair {
+  RenderedImage native, language;
+  std::vector<std::string> messages;
+};
+
+Pair renderBoth(const std::string& rib) {
+  Pair p;
+  p.native = render::testing::renderOne(rib);
+  const std::string path = "Option \"searchpath\" \"shader\" [\"" RIBFARM_SOURCE_DIR "/shaders\"]\n";
+  p.language = render::testing::renderOne(path + rib, {}, &p.messages);
+  return p;
+}
+
+struct Case {
+  const char* name;
+  std::string attributes;
+  double minimumPsnr;  // infinity: bit-identical
+};
+
+class StandardShaders : public ::testing::TestWithParam<Case> {};
+
+TEST_P(StandardShaders, RenderAsTheirCppCounterparts) {
+  const Case& c = GetParam();
+  Pair p = renderBoth(scene(kLights, c.attributes));
+  EXPECT_TRUE(p.messages.empty()) << p.messages.front();
+  double db = psnr(p.native, p.language);
+  std::cout << "[   PSNR   ] " << c.name << ": " << db << " dB\n";
+  EXPECT_GE(db, c.minimumPsnr) << c.name;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Surfaces, StandardShaders,
+    ::testing::Values(
+        Case{"plastic", "Surface \"plastic\" \"roughness\" 0.2 \"Ks\" 0.6\n", INFINITY},
+        Case{"matte", "Surface \"matte\" \"Kd\" 0.8\n", INFINITY},
+        Case{"metal", "Surface \"metal\" \"roughness\" 0.15\n", INFINITY},
+        Case{"shinymetal", "Surface \"shinymetal\" \"texturename\" \"raytrace\" \"Kr\" 0.5\n", INFINITY},
+        Case{"constant", "Surface \"constant\"\n", INFINITY},
+        Case{"defaultsurface", "Surface \"defaultsurface\"\n", INFINITY},
+        Case{"fog", "Surface \"plastic\"\nAtmosphere \"fog\" \"distance\" 6 \"background\" [0.2 0.3 0.4]\n", INFINITY},
+        Case{"depthcue", "Surface \"matte\"\nAtmosphere \"depthcue\" \"mindistance\" 0.3 \"maxdistance\" 0.9\n", INFINITY}),
+    [](const ::testing::TestParamInfo<Case>& info) { return std::string(info.param.name); });
+
+}  // namespace
+}  // namespace ribfarm::slexec
