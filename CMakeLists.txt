@@ -38,6 +38,7 @@ pkg_check_modules(SODIUM REQUIRED IMPORTED_TARGET libsodium)
 pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 
 add_subdirectory(renderer)
+add_subdirectory(shaders)
 add_subdirectory(proto)
 add_subdirectory(server)
 add_subdirectory(worker)

@@ -59,3 +59,12 @@ target_link_libraries(bench_fleet_sim PRIVATE ribfarm_client ribfarm_bench_proce
 target_compile_definitions(bench_fleet_sim PRIVATE RIBFARM_COORDINATOR_BIN="$<TARGET_FILE:ribfarm-coordinator>")
 add_dependencies(bench_fleet_sim ribfarm-coordinator)
 ribfarm_warnings(bench_fleet_sim)
+
+# The shading language against the C++ shaders, batched against one point, ribslc against sdrc.
+add_executable(bench_shading_language shading_language.cpp)
+target_link_libraries(bench_shading_language PRIVATE ribfarm_render ribfarm_slexec CLI11::CLI11)
+target_include_directories(bench_shading_language PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_compile_definitions(bench_shading_language PRIVATE RIBFARM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  RIBFARM_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared" RIBFARM_RIBSLC="$<TARGET_FILE:ribslc>")
+add_dependencies(bench_shading_language ribslc standard_shaders)
+ribfarm_warnings(bench_shading_language)

@@ -1,5 +1,7 @@
 // Control flow over masks: each block runs for the points still active; points that break,
 // continue or return are recorded in the enclosing frame and drop out of the rest.
+#include <cstdio>
+
 #include "Exec.h"
 #include "Operations.h"
 
@@ -32,11 +34,26 @@ void runIf(Exec& x, const Instruction& in, Mask m) {
   if (in.blocks.size() > 1 && (m & ~yes)) runBlock(x, in.blocks[1], m & ~yes & ~x.exited());
 }
 
+// A loop that runs this many turns for one batch is stopped there, so a shader that loops for
+// ever (the thesis clouds as printed: a step clamped to 0) cannot hang a render; the first
+// time, stderr says which shader and loop.
+constexpr long kMaxLoopTurns = 1'000'000;
+
+void reportRunaway(Exec& x, const Instruction& in) {
+  if (x.program->runawayReported.exchange(true)) return;
+  std::fprintf(stderr, "ribfarm: shader \"%s\": the loop at %s ran %ld times for one batch of points; stopped there\n",
+               x.program->name.c_str(), in.where.format().c_str(), kMaxLoopTurns);
+}
+
 void runLoop(Exec& x, const Instruction& in, Mask m) {
   x.frames.push_back({});
   const size_t frame = x.frames.size() - 1;
   Mask active = m;
-  for (;;) {
+  for (long turn = 0;; ++turn) {
+    if (turn == kMaxLoopTurns) {
+      reportRunaway(x, in);
+      break;
+    }
     if (!in.args.empty()) {
       runBlock(x, in.blocks[0], active);
       active &= truth(x, in.args[0], active);

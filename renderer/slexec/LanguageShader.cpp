@@ -133,25 +133,38 @@ class Binding {
   bool hasParameter(std::string_view name) const { return parameter(name) != nullptr; }
   const Program& program() const { return *shader_->program; }
 
-  // Runs the program for one point: `prepare` sets what the globals start as, `finish`
-  // stores the results. A program that takes derivatives runs the point's group of three
-  // lanes (Derivatives.cpp): the point, and the point a step along u and along v.
+  // How many shading points one batch holds: a program that takes derivatives runs each
+  // point as a group of three lanes (Derivatives.cpp): the point, and the point a step along
+  // u and along v.
+  int pointsPerBatch() const { return program().usesDerivatives ? kMaxBatch / 3 : kMaxBatch; }
+
+  // Runs the program over `points` (at most pointsPerBatch()), each with its context:
+  // `prepare(g)` sets what a point's globals start as, `finish(x, slots, lane, g)` stores its
+  // results.
   template <class Prepare, class Finish>
-  void run(ShadingGlobals& g, ShadingContext* ctx, Prepare&& prepare, Finish&& finish) const {
+  void run(std::span<ShadingGlobals* const> points, std::span<ShadingContext* const> contexts, Prepare&& prepare,
+           Finish&& finish) const {
     Acquired a(*shader_);
     Exec& x = a.x;
     const Program& p = *shader_->program;
-    prepare(g);
-    std::array<ShadingGlobals, 2> neighbours;
-    x.n = p.usesDerivatives ? 3 : 1;
-    x.globals[0] = &g;
-    for (int lane = 0; lane < x.n; ++lane) x.contexts[size_t(lane)] = ctx;
-    if (x.n == 3) {
-      neighbours = {stepped(g, true), stepped(g, false)};
-      x.globals[1] = &neighbours[0];
-      x.globals[2] = &neighbours[1];
+    const int group = p.usesDerivatives ? 3 : 1;
+    thread_local std::vector<ShadingGlobals> neighbours;
+    if (group == 3) neighbours.resize(2 * points.size());
+    x.n = int(points.size()) * group;
+    for (size_t i = 0; i < points.size(); ++i) {
+      ShadingGlobals& g = *points[i];
+      prepare(g);
+      const size_t lane = i * size_t(group);
+      x.globals[lane] = &g;
+      if (group == 3) {
+        neighbours[2 * i] = stepped(g, true);
+        neighbours[2 * i + 1] = stepped(g, false);
+        x.globals[lane + 1] = &neighbours[2 * i];
+        x.globals[lane + 2] = &neighbours[2 * i + 1];
+      }
+      for (size_t k = 0; k < size_t(group); ++k) x.contexts[lane + k] = contexts[i];
     }
-    const Mask all = (Mask{1} << x.n) - 1;
+    const Mask all = x.n >= kMaxBatch ? ~Mask{0} : (Mask{1} << x.n) - 1;
     x.instance = &instance_;
     std::copy(instance_.uniformArena.begin(), instance_.uniformArena.end(), x.arena.begin());
     if (x.stringsOf != &instance_ || p.writesStrings) {
@@ -166,22 +179,34 @@ class Binding {
     }
     x.frames.assign(1, {true});
     for (size_t k : instance_.perBatchDefaults) runBlock(x, p.parameters[k].initialize, all);
-    for (const render::HitVariable& var : g.variables) {
-      const ParameterSlot* ps = parameter(*var.name);
-      if (!ps || var.values.empty() || ps->info.type.basic == BasicType::String) continue;
-      const int floats = p.slots[size_t(ps->slot)].floats;
-      for (int lane = 0; lane < x.n; ++lane) {
-        float* into = x.at(ps->slot, lane);
-        if (int(var.values.size()) >= floats) std::copy(var.values.begin(), var.values.begin() + floats, into);
-        else if (var.values.size() == 1) std::fill(into, into + floats, var.values[0]);  // a grey colour
-      }
-    }
+    for (int lane = 0; lane < x.n; ++lane) primitiveVariables(x, lane);
     runBlock(x, p.body, all);
     x.frames.clear();
-    finish(x, p.globals);
+    for (size_t i = 0; i < points.size(); ++i) finish(x, p.globals, int(i) * group, *points[i]);
+  }
+
+  // One point.
+  template <class Prepare, class Finish>
+  void run(ShadingGlobals& g, ShadingContext* ctx, Prepare&& prepare, Finish&& finish) const {
+    ShadingGlobals* points[1] = {&g};
+    ShadingContext* contexts[1] = {ctx};
+    run(std::span<ShadingGlobals* const>(points), std::span<ShadingContext* const>(contexts), prepare, finish);
   }
 
  private:
+  // The primitive's variables of the parameters' names override them at this point.
+  void primitiveVariables(Exec& x, int lane) const {
+    const Program& p = *shader_->program;
+    for (const render::HitVariable& var : x.g(lane).variables) {
+      const ParameterSlot* ps = parameter(*var.name);
+      if (!ps || var.values.empty() || ps->info.type.basic == BasicType::String) continue;
+      const int floats = p.slots[size_t(ps->slot)].floats;
+      float* into = x.at(ps->slot, lane);
+      if (int(var.values.size()) >= floats) std::copy(var.values.begin(), var.values.begin() + floats, into);
+      else if (var.values.size() == 1) std::fill(into, into + floats, var.values[0]);  // a grey colour
+    }
+  }
+
   const ParameterSlot* parameter(std::string_view name) const {
     for (const ParameterSlot& ps : shader_->program->parameters)
       if (ps.info.name == name) return &ps;
@@ -304,22 +329,27 @@ render::SurfaceNeeds needsOf(const Program& p) {
   return n;
 }
 
+void startSurface(ShadingGlobals& g) {
+  g.Ci = {};
+  g.Oi = g.Os;  // what a shader that never sets Oi leaves: the surface's opacity
+}
+void storeSurface(Exec& x, const GlobalSlots& s, int lane, ShadingGlobals& out) {
+  if (s.Ci >= 0) out.Ci = finiteOr(x.v(s.Ci, lane), {});
+  if (s.Oi >= 0) out.Oi = finiteOr(x.v(s.Oi, lane), {1, 1, 1});
+}
+
 class LanguageSurface final : public shading::SurfaceShader {
  public:
   explicit LanguageSurface(Binding b) : b_(std::move(b)) {}
   bool hasParameter(std::string_view name) const override { return b_.hasParameter(name); }
   render::SurfaceNeeds reads() const override { return needsOf(b_.program()); }
-  void shade(ShadingGlobals& g, ShadingContext& ctx) const override {
-    b_.run(
-        g, &ctx,
-        [](ShadingGlobals& start) {
-          start.Ci = {};
-          start.Oi = start.Os;  // what a shader that never sets Oi leaves: the surface's opacity
-        },
-        [&](Exec& x, const GlobalSlots& s) {
-          if (s.Ci >= 0) g.Ci = finiteOr(x.v(s.Ci, 0), {});
-          if (s.Oi >= 0) g.Oi = finiteOr(x.v(s.Oi, 0), {1, 1, 1});
-        });
+  void shade(ShadingGlobals& g, ShadingContext& ctx) const override { b_.run(g, &ctx, startSurface, storeSurface); }
+  void shadeBatches(std::span<ShadingGlobals* const> points, std::span<ShadingContext* const> contexts) const {
+    const size_t batch = size_t(b_.pointsPerBatch());
+    for (size_t i = 0; i < points.size(); i += batch) {
+      const size_t n = std::min(batch, points.size() - i);
+      b_.run(points.subspan(i, n), contexts.subspan(i, n), startSurface, storeSurface);
+    }
   }
 
  private:
@@ -334,9 +364,9 @@ class LanguageDisplacement final : public shading::DisplacementShader {
   void displace(ShadingGlobals& g, ShadingContext& ctx) const override {
     b_.run(
         g, &ctx, [](ShadingGlobals&) {},
-        [&](Exec& x, const GlobalSlots& s) {
-          if (s.P >= 0) g.P = finiteOr(x.v(s.P, 0), g.P);
-          if (s.N >= 0) g.N = render::normalize(finiteOr(x.v(s.N, 0), g.N));
+        [](Exec& x, const GlobalSlots& s, int lane, ShadingGlobals& out) {
+          if (s.P >= 0) out.P = finiteOr(x.v(s.P, lane), out.P);
+          if (s.N >= 0) out.N = render::normalize(finiteOr(x.v(s.N, lane), out.N));
         });
   }
 
@@ -352,11 +382,11 @@ class LanguageLight final : public shading::LightShader {
     shading::Emission e(shading::Emission::Ambient);
     b_.run(
         g, &ctx, [](ShadingGlobals& start) { start.L = start.Cl = start.Ol = {}; },
-        [&](Exec& x, const GlobalSlots& s) {
-          if (s.L >= 0) g.L = finiteOr(x.v(s.L, 0), {});
-          if (s.Cl >= 0) g.Cl = finiteOr(x.v(s.Cl, 0), {});
-          if (s.Ol >= 0) g.Ol = finiteOr(x.v(s.Ol, 0), {});
-          e = shading::Emission(x.emission[0], x.emissionAngle[0]);
+        [&](Exec& x, const GlobalSlots& s, int lane, ShadingGlobals& out) {
+          if (s.L >= 0) out.L = finiteOr(x.v(s.L, lane), {});
+          if (s.Cl >= 0) out.Cl = finiteOr(x.v(s.Cl, lane), {});
+          if (s.Ol >= 0) out.Ol = finiteOr(x.v(s.Ol, lane), {});
+          e = shading::Emission(x.emission[size_t(lane)], x.emissionAngle[size_t(lane)]);
         });
     return e;
   }
@@ -372,9 +402,9 @@ class LanguageVolume final : public shading::VolumeShader {
   void shade(ShadingGlobals& g, ShadingContext& ctx) const override {
     b_.run(
         g, &ctx, [](ShadingGlobals&) {},
-        [&](Exec& x, const GlobalSlots& s) {
-          if (s.Ci >= 0) g.Ci = finiteOr(x.v(s.Ci, 0), g.Ci);
-          if (s.Oi >= 0) g.Oi = finiteOr(x.v(s.Oi, 0), g.Oi);
+        [](Exec& x, const GlobalSlots& s, int lane, ShadingGlobals& out) {
+          if (s.Ci >= 0) out.Ci = finiteOr(x.v(s.Ci, lane), out.Ci);
+          if (s.Oi >= 0) out.Oi = finiteOr(x.v(s.Oi, lane), out.Oi);
         });
   }
 
@@ -383,6 +413,14 @@ class LanguageVolume final : public shading::VolumeShader {
 };
 
 }  // namespace
+
+bool shadeSurfaces(const shading::SurfaceShader& shader, std::span<ShadingGlobals* const> points,
+                   std::span<ShadingContext* const> contexts) {
+  const auto* language = dynamic_cast<const LanguageSurface*>(&shader);
+  if (!language) return false;
+  language->shadeBatches(points, contexts);
+  return true;
+}
 
 std::unique_ptr<shading::Shader> bindLanguageShader(std::shared_ptr<const LoadedShader> shader, ShaderKind kind,
                                                     const shading::ShaderSource& source, const rib::DiagnosticSink& sink,

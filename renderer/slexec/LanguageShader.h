@@ -3,6 +3,7 @@
 // (Shader.h) over a LoadedShader's program, with the request's parameters typed by the
 // shader's declarations. Each call runs the program over one shading point.
 #include <memory>
+#include <span>
 
 #include "BoundParameters.h"
 #include "LoadedShader.h"
@@ -15,5 +16,10 @@ namespace ribfarm::slexec {
 std::unique_ptr<shading::Shader> bindLanguageShader(std::shared_ptr<const LoadedShader> shader, shading::ShaderKind kind,
                                                     const shading::ShaderSource& source, const rib::DiagnosticSink& sink,
                                                     std::string_view otherwise);
+
+// Shades many points with a surface shader made by bindLanguageShader, as many at a time as
+// a batch holds (shade() is one point): false for any other shader.
+bool shadeSurfaces(const shading::SurfaceShader& shader, std::span<shading::ShadingGlobals* const> points,
+                   std::span<shading::ShadingContext* const> contexts);
 
 }  // namespace ribfarm::slexec

@@ -72,12 +72,17 @@ void runIlluminate(Exec& x, const Instruction& in, Mask m) {
   if (lit) runBlock(x, in.blocks[0], lit);
 }
 
+// solar(axis, angle): light travelling along axis, through every direction within `angle` of it
+// (PRMan's broad solar light). A cone of PI or more is read as BMRT read it, light along the
+// axis alone: the thesis sun (luzdia) is solar(sol, PI), and lit every surface head on under
+// the broad reading (docs/shaders/README.md).
 void runSolar(Exec& x, const Instruction& in, Mask m) {
   const GlobalSlots& gs = x.program->globals;
   forEachLane(m, [&](int lane) {
     x.setV(gs.L, lane, render::normalize(x.v(in.args[0], lane)));
     x.emission[size_t(lane)] = shading::Emission::Solar;
-    x.emissionAngle[size_t(lane)] = std::max(0.f, x.f(in.args[1], lane));
+    const float angle = x.f(in.args[1], lane);
+    x.emissionAngle[size_t(lane)] = angle > 0 && angle < kPi * (1 - 1e-6f) ? angle : 0.f;
   });
   runBlock(x, in.blocks[0], m);
 }

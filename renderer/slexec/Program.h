@@ -3,6 +3,7 @@
 // whole batch (uniform) or one per shading point (varying), and blocks of instructions that
 // each run over every active point of the batch at once. Control flow is structured (if,
 // loops, light loops), carried out with masks of the active points.
+#include <atomic>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -85,6 +86,7 @@ struct Program {
   bool emits = false;            // a light shader with illuminate or solar (else ambient)
   bool writesStrings = false;    // string registers change as it runs
   std::vector<int> textureNames; // string slots that name texture files
+  mutable std::atomic<bool> runawayReported{false};  // a loop was stopped (Interpreter.cpp)
 };
 
 }  // namespace ribfarm::slexec

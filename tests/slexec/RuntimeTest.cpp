@@ -204,3 +204,21 @@ TEST(Runtime, StiffInputLeavesNoNaNOrInfinity) {
 
 }  // namespace
 }  // namespace ribfarm::slexec
+
+namespace ribfarm::slexec {
+namespace {
+
+TEST(Runtime, ALoopThatNeverEndsIsStopped) {
+  // The thesis clouds' march as printed: the step is clamped to at most fin - d, which is 0
+  // once d reaches fin, and the loop runs while d <= fin.
+  auto e = testing::evaluate(
+      "surface t() { float d = 0, fin = 1, ss = 0.3, turns = 0;\n"
+      "  while (d <= fin) { ss = clamp(ss, 0.005, fin - d); d += ss; turns += 1; }\n"
+      "  Ci = turns; }");
+  ASSERT_TRUE(e.shader) << e.errors;
+  EXPECT_EQ(e.f("turns"), 1'000'000.f);
+  EXPECT_TRUE(e.shader->program->runawayReported);
+}
+
+}  // namespace
+}  // namespace ribfarm::slexec

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <string>
 
 #include "render/RenderTestSupport.h"
@@ -41,10 +42,10 @@ struct Pair {
   std::vector<std::string> messages;
 };
 
-Pair renderBoth(const std::string& rib) {
+Pair renderBoth(const std::string& rib, const std::string& shaderPath) {
   Pair p;
   p.native = render::testing::renderOne(rib);
-  const std::string path = "Option \"searchpath\" \"shader\" [\"" RIBFARM_SOURCE_DIR "/shaders\"]\n";
+  const std::string path = "Option \"searchpath\" \"shader\" [\"" + shaderPath + "\"]\n";
   p.language = render::testing::renderOne(path + rib, {}, &p.messages);
   return p;
 }
@@ -53,13 +54,25 @@ struct Case {
   const char* name;
   std::string attributes;
   double minimumPsnr;  // infinity: bit-identical
+  std::string lights = kLights;
+  bool dome = false;  // the attributes go on a sky dome over a ground (the thesis set-up)
 };
+
+// The thesis set-up, small: z up, the camera 1 above a ground, the dome of radius 2000 under
+// `attributes` (its atmosphere), the sun among `lights`.
+std::string domeScene(const std::string& lights, const std::string& attributes) {
+  return "Format 64 48 1\nProjection \"perspective\" \"fov\" 70\nPixelSamples 1 1\nPixelFilter \"box\" 1 1\n"
+         "ConcatTransform [1 0 0 0 0 0 1 0 0 1 0 0 0 -1 0 1]\nWorldBegin\n" + lights +
+         "AttributeBegin\nAttribute \"render\" \"string casts_shadows\" [\"none\"]\nColor [0.2 0.2 0.2]\n" + attributes +
+         "Sphere 2000 2000 0 360\nAttributeEnd\nSurface \"matte\"\n"
+         "Polygon \"P\" [-300 -300 0 300 -300 0 300 300 0 -300 300 0]\nWorldEnd\n";
+}
 
 class StandardShaders : public ::testing::TestWithParam<Case> {};
 
 TEST_P(StandardShaders, RenderAsTheirCppCounterparts) {
   const Case& c = GetParam();
-  Pair p = renderBoth(scene(kLights, c.attributes));
+  Pair p = renderBoth(scene(c.lights, c.attributes), RIBFARM_SOURCE_DIR "/shaders");
   EXPECT_TRUE(p.messages.empty()) << p.messages.front();
   double db = psnr(p.native, p.language);
   std::cout << "[   PSNR   ] " << c.name << ": " << db << " dB\n";
@@ -76,7 +89,41 @@ INSTANTIATE_TEST_SUITE_P(
         Case{"constant", "Surface \"constant\"\n", INFINITY},
         Case{"defaultsurface", "Surface \"defaultsurface\"\n", INFINITY},
         Case{"fog", "Surface \"plastic\"\nAtmosphere \"fog\" \"distance\" 6 \"background\" [0.2 0.3 0.4]\n", INFINITY},
-        Case{"depthcue", "Surface \"matte\"\nAtmosphere \"depthcue\" \"mindistance\" 0.3 \"maxdistance\" 0.9\n", INFINITY}),
+        Case{"depthcue", "Surface \"matte\"\nAtmosphere \"depthcue\" \"mindistance\" 0.3 \"maxdistance\" 0.9\n", INFINITY},
+        Case{"broadsolar", "Surface \"plastic\"\n", INFINITY,
+             "LightSource \"broadsolar\" 1 \"from\" [0 0 0] \"to\" [0 -1 1] \"coneangle\" 0.5\n"}),
+    [](const ::testing::TestParamInfo<Case>& info) { return std::string(info.param.name); });
+
+// The thesis shaders as printed in its listings (../shared/thesis/shaders), against their C++
+// transcriptions: the sun (luzdia), the brick and marble surfaces and the two skies on a dome.
+// The clouds (nubes) are left out: their loops as printed never end (the runtime stops them
+// after RuntimeTest's turn limit), where the C++ transcription ends a march that stops moving.
+class ThesisShaders : public ::testing::TestWithParam<Case> {};
+
+TEST_P(ThesisShaders, RenderAsTheirCppTranscriptions) {
+  const std::string listings = RIBFARM_SHARED_DIR "/thesis/shaders";
+  if (!std::filesystem::exists(listings)) GTEST_SKIP() << "no " << listings;
+  const Case& c = GetParam();
+  Pair p = renderBoth(c.dome ? domeScene(c.lights, c.attributes) : scene(c.lights, c.attributes),
+                     listings + ":" RIBFARM_SOURCE_DIR "/shaders");
+  EXPECT_TRUE(p.messages.empty()) << p.messages.front();
+  double db = psnr(p.native, p.language);
+  std::cout << "[   PSNR   ] " << c.name << ": " << db << " dB\n";
+  EXPECT_GE(db, c.minimumPsnr) << c.name;
+}
+
+const std::string kSun = "LightSource \"luzdia\" 1 \"point sol\" [0.3 -0.5 1]\nLightSource \"ambientlight\" 2 \"intensity\" 0.1\n";
+const std::string kSkySun = "LightSource \"luzdia\" 1 \"point sol\" [0.3 0.5 -1]\n";
+
+INSTANTIATE_TEST_SUITE_P(
+    Listings, ThesisShaders,
+    ::testing::Values(Case{"ladrillo", "Surface \"ladrillo\"\n", INFINITY, kSun},
+                      Case{"marmol_azul", "Surface \"marmol_azul\"\n", INFINITY, kSun},
+                      Case{"cielo", "Surface \"constant\"\nAtmosphere \"cielo\" \"float densidad\" 50 \"float decremento\" 200\n", INFINITY,
+                           kSkySun, true},
+                      Case{"cielo_trapecio",
+                           "Surface \"constant\"\nAtmosphere \"cielo_trapecio\" \"float densidad\" 50 \"float decremento\" 200 \"float finintegral\" 20\n",
+                           INFINITY, kSkySun, true}),
     [](const ::testing::TestParamInfo<Case>& info) { return std::string(info.param.name); });
 
 }  // namespace

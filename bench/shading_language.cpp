@@ -1,0 +1,239 @@
+// The shading language against C++, side by side in one run:
+//   1. frame time of scenes shaded by the standard shaders (shaders/*.sl) and the thesis
+//      shaders (../shared/thesis/shaders/*.sl) against the same frames shaded by the C++
+//      shaders, the two renders alternated, the median of --repeats each, with the PSNR
+//      between the two images;
+//   2. a noise-heavy shader run over many points batched (as many as a batch holds) against one
+//      point at a time;
+//   3. ribslc's compile time for the Aqsis shader set against Pixie's sdrc, one process per
+//      file as users run them (where ../shared has them).
+//   bench_shading_language [--width 240] [--height 180] [--repeats 5] [--points 200000]
+#include <CLI/CLI.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "Compiler.h"
+#include "FrameRenderer.h"
+#include "LanguageShader.h"
+#include "LoadedShader.h"
+#include "Preprocessor.h"
+#include "shading/PixiePeer.h"
+#include "support/SceneFromRib.h"
+#include "support/ShellCommand.h"
+
+namespace fs = std::filesystem;
+namespace render = ribfarm::render;
+namespace rib = ribfarm::rib;
+namespace shading = ribfarm::shading;
+namespace slexec = ribfarm::slexec;
+
+using ribfarm::bench::sceneFromRib;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+double seconds(Clock::time_point since) { return std::chrono::duration<double>(Clock::now() - since).count(); }
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+const rib::DiagnosticSink quiet = [](const rib::Diagnostic&) {};
+
+struct Frame {
+  double seconds;
+  render::RenderedImage image;
+};
+
+Frame renderOnce(const std::string& rib) {
+  auto frame = sceneFromRib(rib, quiet);
+  render::RenderSettings settings;
+  settings.threads = 1;
+  render::RenderStats stats;
+  auto image = render::renderFrame(*frame, settings, quiet, &stats);
+  return {stats.seconds, image ? *image : render::RenderedImage{}};
+}
+
+double psnr(const render::RenderedImage& a, const render::RenderedImage& b) {
+  if (a.rgba.size() != b.rgba.size() || a.rgba.empty()) return 0;
+  double se = 0;
+  for (size_t i = 0; i < a.rgba.size(); ++i) {
+    double d = double(std::clamp(a.rgba[i], 0.f, 1.f)) - double(std::clamp(b.rgba[i], 0.f, 1.f));
+    se += d * d;
+  }
+  return se == 0 ? INFINITY : 10 * std::log10(double(a.rgba.size()) / se);
+}
+
+// A sphere over a ground, lit by the four standard lights, the sphere under `surface`.
+std::string objectScene(int w, int h, const std::string& surface) {
+  return "Format " + std::to_string(w) + " " + std::to_string(h) +
+         " 1\nPixelSamples 2 2\nProjection \"perspective\" \"fov\" 40\nTranslate 0 0 5\nWorldBegin\n"
+         "LightSource \"ambientlight\" 1 \"intensity\" 0.1\n"
+         "LightSource \"distantlight\" 2 \"intensity\" 0.8 \"from\" [0 0 0] \"to\" [1 -1 1]\n"
+         "LightSource \"pointlight\" 3 \"intensity\" 6 \"from\" [-2 2 -2]\n"
+         "LightSource \"spotlight\" 4 \"intensity\" 12 \"from\" [2 3 -1] \"to\" [0 0 0] \"coneangle\" 0.4\n"
+         "AttributeBegin\nColor [0.9 0.5 0.3]\n" + surface +
+         "\nSphere 1 -1 1 360\nAttributeEnd\nAttributeBegin\nTranslate 0 -1 0\nRotate 90 1 0 0\n" + surface +
+         "\nDisk 0 4 360\nAttributeEnd\nWorldEnd\n";
+}
+
+// The thesis set-up, small: the sun (luzdia) over a ground with boxes under the cielo sky dome.
+std::string skyScene(int w, int h) {
+  std::string s = "Format " + std::to_string(w) + " " + std::to_string(h) +
+                  " 1\nProjection \"perspective\" \"fov\" 70\nPixelSamples 1 1\nPixelFilter \"box\" 1 1\n"
+                  "ConcatTransform [1 0 0 0 0 0 1 0 0 1 0 0 0 -1 0 1]\nWorldBegin\n"
+                  "LightSource \"luzdia\" 1 \"point sol\" [0.3 0.5 -1]\n"
+                  "AttributeBegin\nAttribute \"render\" \"string casts_shadows\" [\"none\"]\nColor [0.2 0.2 0.2]\n"
+                  "Surface \"constant\"\nAtmosphere \"cielo\" \"float densidad\" 50 \"float decremento\" 200\n"
+                  "Sphere 2000 2000 0 360\nAttributeEnd\nSurface \"matte\"\n"
+                  "Polygon \"P\" [-300 -300 0 300 -300 0 300 300 0 -300 300 0]\n";
+  for (int i = 0; i < 16; ++i) {
+    float x = float(i % 4) * 6 - 9, y = float(i / 4) * 8 + 10;
+    s += "AttributeBegin\nTranslate " + std::to_string(x) + " " + std::to_string(y) +
+         " 0\nScale 2 2 3\nPointsPolygons [4 4 4 4 4] [0 1 2 3 4 5 6 7 0 1 5 4 1 2 6 5 3 0 4 7] "
+         "\"P\" [0 0 0 1 0 0 1 1 0 0 1 0 0 0 1 1 0 1 1 1 1 0 1 1]\nAttributeEnd\n";
+  }
+  return s + "WorldEnd\n";
+}
+
+void frameTimes(int w, int h, int repeats) {
+  const std::string standard = std::string(RIBFARM_SOURCE_DIR) + "/shaders";
+  const std::string thesis = std::string(RIBFARM_SHARED_DIR) + "/thesis/shaders";
+  struct Case {
+    std::string name, rib, path;
+  };
+  std::vector<Case> cases = {
+      {"plastic", objectScene(w, h, "Surface \"plastic\" \"roughness\" 0.2"), standard},
+      {"matte", objectScene(w, h, "Surface \"matte\""), standard},
+      {"metal", objectScene(w, h, "Surface \"metal\" \"roughness\" 0.15"), standard},
+  };
+  if (fs::exists(thesis)) {
+    cases.push_back({"ladrillo (thesis)", objectScene(w, h, "Surface \"ladrillo\""), thesis});
+    cases.push_back({"marmol_azul (thesis)", objectScene(w, h, "Surface \"marmol_azul\""), thesis});
+    cases.push_back({"cielo sky + luzdia (thesis)", skyScene(w, h), thesis + ":" + standard});
+  }
+  std::printf("1. Frame time, 1 thread, %dx%d, median of %d, the two renders alternated\n", w, h, repeats);
+  std::printf("   %-30s %10s %10s %8s %10s\n", "scene", "C++ (s)", ".sl (s)", ".sl/C++", "PSNR (dB)");
+  for (const Case& c : cases) {
+    const std::string language = "Option \"searchpath\" \"shader\" [\"" + c.path + "\"]\n" + c.rib;
+    std::vector<double> native, sl;
+    Frame a, b;
+    for (int r = 0; r < repeats; ++r) {
+      a = renderOnce(c.rib);
+      native.push_back(a.seconds);
+      b = renderOnce(language);
+      sl.push_back(b.seconds);
+    }
+    std::printf("   %-30s %10.3f %10.3f %8.2f %10.1f\n", c.name.c_str(), median(native), median(sl),
+                median(sl) / median(native), psnr(a.image, b.image));
+  }
+}
+
+// fBm turbulence of six octaves into a marble ramp: what noise-heavy shaders spend their time on.
+const char* const kNoisy =
+    "surface noisy(float octaves = 6; float scale = 4)\n"
+    "{\n"
+    "  point PP = P * scale;\n"
+    "  float sum = 0, amplitude = 1, i;\n"
+    "  for (i = 0; i < octaves; i += 1) {\n"
+    "    sum += amplitude * abs(2 * noise(PP) - 1);\n"
+    "    PP *= 2.03;\n"
+    "    amplitude *= 0.5;\n"
+    "  }\n"
+    "  float m = sin(xcomp(P) * 10 + sum * 4) * 0.5 + 0.5;\n"
+    "  Oi = Os;\n"
+    "  Ci = Os * mix(color(0.1, 0.1, 0.3), color(0.9, 0.9, 1), smoothstep(0.2, 0.8, m));\n"
+    "}\n";
+
+void batching(int points) {
+  std::string errors;
+  auto loaded = slexec::loadShader("noisy.sl", kNoisy, errors);
+  if (!loaded) {
+    std::printf("2. (the noise shader does not compile: %s)\n", errors.c_str());
+    return;
+  }
+  shading::ShaderSource source{"Surface", "noisy", nullptr, {}, {}, {}};
+  auto shader = slexec::bindLanguageShader(loaded, shading::ShaderKind::Surface, source, quiet, "");
+  const auto& surface = static_cast<const shading::SurfaceShader&>(*shader);
+  std::vector<shading::ShadingGlobals> globals{size_t(points)};
+  for (int i = 0; i < points; ++i) {
+    shading::ShadingGlobals& g = globals[size_t(i)];
+    g.P = {float(i % 1000) / 1000.f, float(i / 1000) / 1000.f, 0.5f};
+    g.N = g.Ng = {0, 0, 1};
+  }
+  std::vector<shading::ShadingGlobals*> pointers;
+  std::vector<shading::ShadingContext*> contexts(size_t(points), nullptr);  // the shader asks nothing of them
+  for (auto& g : globals) pointers.push_back(&g);
+  std::vector<double> one, batched;
+  for (int r = 0; r < 3; ++r) {
+    auto start = Clock::now();
+    for (auto* g : pointers) slexec::shadeSurfaces(surface, std::span(&g, 1), std::span(contexts.data(), 1));
+    one.push_back(seconds(start));
+    start = Clock::now();
+    slexec::shadeSurfaces(surface, pointers, contexts);
+    batched.push_back(seconds(start));
+  }
+  std::printf("\n2. A noise-heavy shader (6 octaves of noise), %d points, median of 3\n", points);
+  std::printf("   one point at a time %8.3f s (%.0f ns a point)\n", median(one), median(one) / points * 1e9);
+  std::printf("   batched             %8.3f s (%.0f ns a point), %.2fx faster\n", median(batched),
+              median(batched) / points * 1e9, median(one) / median(batched));
+}
+
+void compileTimes() {
+  const fs::path aqsis = fs::path(RIBFARM_SHARED_DIR) / "sl" / "aqsis";
+  if (!fs::exists(aqsis)) {
+    std::printf("\n3. (no Aqsis shader set under %s)\n", aqsis.c_str());
+    return;
+  }
+  const fs::path scratch = fs::temp_directory_path() / ("bench-sl-" + std::to_string(::getpid()));
+  fs::create_directories(scratch);
+  std::vector<fs::path> sources;
+  for (const auto& e : fs::recursive_directory_iterator(aqsis)) {
+    if (e.path().extension() != ".sl" || e.path().parent_path().filename() == "include") continue;
+    fs::path copy = scratch / e.path().filename();
+    fs::copy_file(e.path(), copy, fs::copy_options::overwrite_existing);
+    sources.push_back(copy);
+  }
+  for (const char* header : {"surface/DPProctext.h", "surface/cddiffract.h", "include/patterns.sl"})
+    fs::copy_file(aqsis / header, scratch / fs::path(header).filename(), fs::copy_options::overwrite_existing);
+  auto start = Clock::now();
+  int ok = 0;
+  for (const fs::path& s : sources)
+    ok += ribfarm::test::runShell(std::string(RIBFARM_RIBSLC) + " -q -o " + scratch.string() + " " + s.string()).first == 0;
+  const double ribslc = seconds(start);
+  std::printf("\n3. Compiling the Aqsis set (%zu shaders), one process per file\n", sources.size());
+  std::printf("   ribslc %7.3f s (%d compiled)\n", ribslc, ok);
+  auto pixie = shading::testing::PixiePeer::find(scratch);
+  if (!pixie) {
+    std::printf("   sdrc   (Pixie is not under %s)\n", RIBFARM_SHARED_DIR);
+  } else {
+    start = Clock::now();
+    int pixieOk = 0;
+    for (const fs::path& s : sources) pixieOk += pixie->compile(s);
+    const double sdrc = seconds(start);
+    std::printf("   sdrc   %7.3f s (%d compiled); ribslc/sdrc %.2f\n", sdrc, pixieOk, ribslc / sdrc);
+  }
+  fs::remove_all(scratch);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"The shading language against C++: frame times, batching, compile times"};
+  int width = 240, height = 180, repeats = 5, points = 200000;
+  app.add_option("--width", width)->check(CLI::Range(8, 4096));
+  app.add_option("--height", height)->check(CLI::Range(8, 4096));
+  app.add_option("--repeats", repeats)->check(CLI::Range(1, 100));
+  app.add_option("--points", points)->check(CLI::Range(64, 10000000));
+  CLI11_PARSE(app, argc, argv);
+  frameTimes(width, height, repeats);
+  batching(points);
+  compileTimes();
+}
