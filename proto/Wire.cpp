@@ -33,7 +33,8 @@ bool choseRoutingId(const std::string& peer, zmq::message_t& part) {
 
 }  // namespace
 
-std::optional<Incoming> receiveEnvelope(zmq::socket_t& socket, bool router, std::string* dropped) {
+std::optional<Incoming> receiveEnvelope(zmq::socket_t& socket, bool router, std::string* dropped,
+                                        const AdmitMessage& admit) {
   Incoming in;
   zmq::message_t part;
   if (!socket.recv(part, zmq::recv_flags::dontwait)) return std::nullopt;
@@ -52,6 +53,13 @@ std::optional<Incoming> receiveEnvelope(zmq::socket_t& socket, bool router, std:
   if (router && choseRoutingId(in.peer, part)) {
     if (dropped) *dropped = "the peer chose its own routing id (ZMQ_ROUTING_ID), which ribfarm peers never do";
     return std::nullopt;
+  }
+  if (admit) {
+    std::string why = admit(in.peer, std::string_view(static_cast<const char*>(part.data()), part.size()));
+    if (!why.empty()) {
+      if (dropped) *dropped = std::move(why);
+      return std::nullopt;
+    }
   }
   if (!in.envelope.ParseFromArray(part.data(), int(part.size()))) {
     if (dropped) *dropped = "message does not parse as a ribfarm envelope";

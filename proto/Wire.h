@@ -3,6 +3,7 @@
 // DEALER sends and receives the envelope alone. Messages of another protocol version, or
 // that do not parse, are dropped with a reason rather than acted on.
 #include <chrono>
+#include <functional>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -27,7 +28,11 @@ struct Incoming {
 bool sendEnvelope(zmq::socket_t& socket, ribfarm::v1::Envelope e, const std::string& peer = {});
 // Receives one message without waiting; nullopt when none is ready or it is not ours
 // (`dropped` then says why, when set).
-std::optional<Incoming> receiveEnvelope(zmq::socket_t& socket, bool router, std::string* dropped = nullptr);
+// `admit`, when given, sees the sender and the message's bytes before they are parsed: what it
+// returns (not "") drops the message unparsed, for that reason.
+using AdmitMessage = std::function<std::string(const std::string& peer, std::string_view bytes)>;
+std::optional<Incoming> receiveEnvelope(zmq::socket_t& socket, bool router, std::string* dropped = nullptr,
+                                        const AdmitMessage& admit = {});
 
 // `text` with every byte that is not part of valid UTF-8 written as "\xNN". Protobuf string
 // fields must hold UTF-8, or the receiving side drops the whole message; diagnostics quote

@@ -11,6 +11,8 @@ add_library(ribfarm_server STATIC
   FrameOutputs.cpp
   JobIntake.cpp
   JobLimits.cpp
+  MessageLimits.cpp
+  OutputRoots.cpp
   Metrics.cpp
   RawRibListener.cpp
   RibPortAccess.cpp
@@ -18,7 +20,7 @@ add_library(ribfarm_server STATIC
   StateStore.cpp
 )
 target_include_directories(ribfarm_server PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(ribfarm_server PUBLIC ribfarm_proto ribfarm_render ribfarm_video SQLite::SQLite3 PRIVATE PkgConfig::HTTPLIB)
+target_link_libraries(ribfarm_server PUBLIC ribfarm_proto ribfarm_render ribfarm_video SQLite::SQLite3)
 ribfarm_warnings(ribfarm_server)
 
 add_executable(ribfarm-coordinator main.cpp)

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <ctime>
 #include <filesystem>
 #include <set>
@@ -16,8 +17,10 @@
 #include "VideoError.h"
 #include "FrameOutputs.h"
 #include "FrameRenderer.h"
+#include "ImageWriter.h"
 #include "JobIntake.h"
 #include "JobPaths.h"
+#include "MessageLimits.h"
 #include "Random.h"
 #include "StorageFault.h"
 #include "TileCodec.h"
@@ -89,14 +92,35 @@ std::string outputDirectoryError(const JobRecord& job) {
 
 }  // namespace
 
+namespace {
+
+// The output roots a coordinator is given; none: --stream-out's directory, else ".".
+std::vector<std::string> rootsOf(const CoordinatorSettings& s) {
+  if (!s.outputRoots.empty()) return s.outputRoots;
+  return {s.streamOutDir.empty() ? std::string(".") : s.streamOutDir};
+}
+
+// --stream-out resolved inside the roots (its default: the first root).
+std::string streamOutOf(const CoordinatorSettings& s, const OutputRoots& roots) {
+  if (s.streamOutDir.empty()) return roots.roots().front().string();
+  std::string resolved;
+  const std::string error = roots.resolve(s.streamOutDir, "--stream-out", resolved);
+  if (!error.empty()) throw std::runtime_error(error);
+  return resolved;
+}
+
+}  // namespace
+
 Coordinator::Coordinator(CoordinatorSettings settings)
     : settings_(std::move(settings)),
+      roots_(rootsOf(settings_)),
       stateLock_(settings_.stateDir),
       store_(std::make_unique<StateStore>(settings_.stateDir + "/state.sqlite")),
       blobs_(std::make_unique<farm::BlobStore>(settings_.stateDir + "/blobs")),
       tileDir_(settings_.stateDir + "/tiles"),
       scheduler_(SchedulerSettings{settings_.retries, 3, store_->maxLeaseId() + 1}),
       router_(routerSocket(context_)) {
+  settings_.streamOutDir = streamOutOf(settings_, roots_);
   fs::create_directories(tileDir_);
   router_.set(zmq::sockopt::linger, 0);
   router_.set(zmq::sockopt::sndhwm, 0);
@@ -196,7 +220,10 @@ void Coordinator::run(const std::atomic<bool>& stop) {
       // A bounded batch per turn, so heartbeats and dispatch keep their pace under load.
       for (int n = 0; n < 4096; ++n) {
         std::string dropped;
-        auto in = farm::receiveEnvelope(router_, true, &dropped);
+        auto in = farm::receiveEnvelope(router_, true, &dropped,
+                                        [this](const std::string& peer, std::string_view bytes) { return oversized(peer, bytes); });
+        for (auto& [peer, head, why] : oversizedResults_) result(peer, head, why);
+        oversizedResults_.clear();
         if (!in) {
           if (!dropped.empty()) logDropped(dropped);
           if (!(router_.get(zmq::sockopt::events) & ZMQ_POLLIN)) break;
@@ -304,6 +331,51 @@ void Coordinator::hello(const std::string& peer, const v1::WorkerHello& h) {
   scheduler_.addWorker(peer, int(w.hello.slots()));
   log("worker " + w.hello.host() + " (" + w.id + ") joined: " + std::to_string(h.cores()) + " cores, " +
       std::to_string(w.hello.slots()) + " slots, version " + w.hello.version());
+  if (h.has_crashed()) taskKilledWorker(peer, h.crashed());
+}
+
+void Coordinator::taskKilledWorker(const std::string& peer, const v1::TaskCrash& crash) {
+  const int signal = crash.signal();
+  const char* abbrev = signal > 0 && signal < 65 ? sigabbrev_np(signal) : nullptr;
+  const std::string what = "task killed its worker (signal " + std::to_string(signal) +
+                           (abbrev ? std::string(", SIG") + abbrev : std::string()) + ")";
+  for (const Lease& lease : scheduler_.liveLeases(crash.task_id())) {
+    if (lease.leaseId != crash.lease_id() || lease.token != crash.fencing_token() || lease.secret != crash.lease_token())
+      continue;
+    const std::string dead = lease.worker;
+    const std::string error = workerName(dead) + ": " + what;
+    const Verdict v = scheduler_.complete(lease, false, clockSeconds());
+    ++counters_.tasksFailed;
+    store_->finishAttempt(lease.leaseId, "failed", error);
+    auto t = tasks_.find(lease.task);
+    log("task " + std::to_string(lease.task) + ": " + error);
+    if (t != tasks_.end()) {
+      t->second.errors.push_back(error);
+      if (v.kind == Verdict::Failed) taskFailed(t->second, error);
+    }
+    if (dead != peer && workers_.count(dead)) loseWorker(dead, "was restarted after a " + what);
+    return;
+  }
+  // The dead session was given up on first ("stopped answering"): its attempt's error is
+  // rewritten, and its job's when that error became the job's.
+  auto lost = lostLeases_.find(crash.lease_id());
+  if (lost == lostLeases_.end() || lost->second.secret != crash.lease_token() || lost->second.task != crash.task_id()) return;
+  const LostLease l = lost->second;
+  lostLeases_.erase(lost);
+  const std::string error = l.name + ": " + what;
+  store_->finishAttempt(crash.lease_id(), "lost", error);
+  log("task " + std::to_string(l.task) + ": " + error);
+  if (auto t = tasks_.find(l.task); t != tasks_.end())
+    for (std::string& e : t->second.errors)
+      if (e == l.error) e = error;
+  JobState* job = jobOf(l.job);
+  std::optional<JobRecord> stored = job ? std::optional<JobRecord>(job->record) : store_->job(l.job);
+  if (!stored) return;
+  const size_t at = stored->error.find(": " + l.error);
+  if (at == std::string::npos || at + 2 + l.error.size() != stored->error.size()) return;
+  stored->error = stored->error.substr(0, at + 2) + error;
+  if (job) job->record.error = stored->error;
+  store_->updateJob(*stored);
 }
 
 void Coordinator::loseWorker(const std::string& peer, const std::string& why) {
@@ -312,6 +384,8 @@ void Coordinator::loseWorker(const std::string& peer, const std::string& why) {
     const std::string error = name + " " + why;
     ++counters_.tasksFailed;
     store_->finishAttempt(lost.lease.leaseId, "lost", error);
+    lostLeases_[lost.lease.leaseId] = {lost.lease.secret, lost.lease.task, lost.lease.job, name, error};
+    while (lostLeases_.size() > 4096) lostLeases_.erase(lostLeases_.begin());
     auto t = tasks_.find(lost.lease.task);
     if (t == tasks_.end()) continue;
     t->second.errors.push_back(error);
@@ -349,8 +423,11 @@ void Coordinator::enforceTaskSeconds() {
     for (const Lease& lease : scheduler_.leasesOf(entry.first)) {
       auto t = tasks_.find(lease.task);
       if (t == tasks_.end()) continue;
-      const std::string error = checkTaskSeconds(settings_.limits, lease.task, now - lease.started, workerName(entry.first));
+      const JobState* job = jobOf(lease.job);
+      const std::string error = checkTaskSeconds(settings_.limits, lease.task, now - lease.started, workerName(entry.first),
+                                                 job ? job->record.taskSeconds : 0);
       if (error.empty()) continue;
+      scheduler_.leaseExpired(entry.first);
       const Verdict v = scheduler_.complete(lease, false, now);
       ++counters_.tasksFailed;
       store_->finishAttempt(lease.leaseId, "failed", error);
@@ -443,14 +520,59 @@ std::string Coordinator::tileWindowError(const v1::Tile& tile, const TaskRecord&
          std::to_string(o.yResolution);
 }
 
-void Coordinator::result(const std::string& peer, const v1::TaskResult& r) {
+std::string Coordinator::oversized(const std::string& peer, std::string_view bytes) {
+  if (bytes.size() <= kSmallMessageBytes) return {};
+  const int body = envelopeBody(bytes);
+  uint64_t limit = kSmallMessageBytes;
+  std::string what = "the most for a message other than a job submission or a result";
+  std::optional<v1::TaskResult> head;
+  if (body == v1::Envelope::kSubmit) {
+    limit = settings_.limits.ribBytes + kSmallMessageBytes;
+    what = "the most for a job submission (--max-rib-bytes " + std::to_string(settings_.limits.ribBytes) + " plus 1 MiB)";
+  } else if (body == v1::Envelope::kResult) {
+    head = resultHead(bytes);
+    const uint64_t pixels = head ? leasedPixels(peer, *head) : 0;
+    limit = resultBytesFor(pixels);
+    what = pixels ? "the most for a result of task " + std::to_string(head->task_id()) + " (its window's " +
+                        std::to_string(pixels) + " pixels at 20 bytes, plus 1 MiB)"
+                  : "the most for a result of no task the sender holds";
+  }
+  if (bytes.size() <= limit) return {};
+  const std::string why = "message of " + std::to_string(bytes.size()) + " bytes dropped unread: over " +
+                          std::to_string(limit) + " bytes, " + what;
+  if (head) {
+    oversizedResults_.emplace_back(peer, std::move(*head), why);  // its verdict says why
+  } else {
+    v1::Envelope out;
+    out.mutable_reply()->set_error(why);
+    reply(peer, std::move(out));
+  }
+  return why;
+}
+
+uint64_t Coordinator::leasedPixels(const std::string& peer, const v1::TaskResult& r) {
+  for (const Lease& l : scheduler_.leasesOf(peer)) {
+    if (l.task != r.task_id()) continue;
+    auto t = tasks_.find(l.task);
+    const FrameState* frame = frameOf(l.task);
+    if (t == tasks_.end() || !frame || !frame->outputs) return 0;
+    const state::Options& o = frame->outputs->options;
+    const auto& crop = t->second.record.crop;
+    const auto xs = render::cropPixels(crop[0], crop[1], o.xResolution);
+    const auto ys = render::cropPixels(crop[2], crop[3], o.yResolution);
+    return uint64_t(std::max(0, xs[1] - xs[0])) * uint64_t(std::max(0, ys[1] - ys[0]));
+  }
+  return 0;
+}
+
+void Coordinator::result(const std::string& peer, const v1::TaskResult& r, const std::string& dropped) {
   v1::Envelope answer;
   v1::TaskVerdict* verdict = answer.mutable_verdict();
   verdict->set_task_id(r.task_id());
   verdict->set_lease_id(r.lease_id());
 
-  bool ok = r.ok();
-  std::string error = r.error();
+  bool ok = r.ok() && dropped.empty();
+  std::string error = dropped.empty() ? r.error() : dropped;
   auto t = tasks_.find(r.task_id());
   Lease presented{r.lease_id(), r.fencing_token(), r.task_id(), 0, peer, 0, r.lease_token()};
   // Pixels are looked at only for a live lease, and only once the tile's window is the
@@ -467,7 +589,7 @@ void Coordinator::result(const std::string& peer, const v1::TaskResult& r) {
   }
   Verdict v = scheduler_.complete(presented, ok, clockSeconds());
   verdict->set_accepted(v.kind == Verdict::Accepted);
-  verdict->set_reason(v.reason);
+  verdict->set_reason(v.reason.empty() ? dropped : v.reason);
   reply(peer, std::move(answer));
   if (auto w = workers_.find(peer); w != workers_.end()) {  // its time was spent either way
     w->second.taskSeconds += r.task_seconds();
@@ -570,7 +692,8 @@ void Coordinator::writeFrame(JobState& job, FrameState& frame) {
     tiles.push_back(std::move(*image));
   }
   AssembledFrame written;
-  if (error.empty() && frame.outputs) written = server::writeFrame(*frame.outputs, tiles, job.record.outDir, frame.renderSeconds);
+  if (error.empty() && frame.outputs) written = server::writeFrame(*frame.outputs, tiles, job.record.outDir, frame.renderSeconds,
+                                                                       frame.record.number);
   else if (error.empty()) written.error = "frame " + std::to_string(frame.record.number) + ": its RIB blob is missing";
   else written.error = error;
   if (error.empty() && !written.error.empty()) {
@@ -668,6 +791,7 @@ void Coordinator::updateJobState(JobState& job) {
   job.record.state = failed || videoFailed ? "failed" : "done";
   job.record.ended = secondsSinceEpoch();
   store_->updateJob(job.record);
+  if (!job.record.noop) keepWrittenOutputs(job);
   scheduler_.removeJob(job.record.id);
   log("job " + std::to_string(job.record.id) + " " + job.record.state + ": " + std::to_string(done) + " of " +
       std::to_string(job.frames.size()) + " frames written");
@@ -686,6 +810,7 @@ v1::Reply Coordinator::acceptJob(const v1::JobSubmit& submitted) {
   uint64_t jobBytes = submitted.rib().size();
   for (const v1::AttachedFile& f : submitted.files()) jobBytes += f.data().size();
   std::string error = checkJobBytes(settings_.limits, jobBytes);
+  if (error.empty()) error = checkBlobStore(settings_.limits, blobs_->bytes(), jobBytes);
   for (const v1::AttachedFile& f : submitted.files()) {
     if (!error.empty()) break;
     if (!farm::isSafeRelativePath(f.path())) {
@@ -709,6 +834,8 @@ v1::Reply Coordinator::acceptJob(const v1::JobSubmit& submitted) {
   answer.set_job_id(job.record.id);
   if (job.record.state != "failed") {
     std::string limit = limitsError(job, intake.frames, intake.frames.size());
+    if (limit.empty()) limit = outputsError(job, intake.frames);
+    if (limit.empty()) limit = blobStoreError(intake.frames);
     if (!limit.empty()) failJob(job, limit);
   }
   std::set<std::string> attached;  // kept only while a frame needs them
@@ -749,11 +876,22 @@ Coordinator::JobState& Coordinator::createJob(const v1::JobSubmit& submitted, co
   record.retries = s.retries() > 0 ? s.retries() : settings_.retries;
   record.created = secondsSinceEpoch();
   record.noop = s.noop();
+  // A job's own task time (a 4K frame may need more than the farm's default); 30 days at most.
+  if (std::isfinite(s.max_task_seconds()) && s.max_task_seconds() > 0)
+    record.taskSeconds = std::min(s.max_task_seconds(), 30.0 * 24 * 3600);
   std::optional<std::array<int, 2>> grid;
   if (error.empty() && !s.buckets().empty() && s.buckets() != "auto") {
     grid = parseGrid(s.buckets());
     if (!grid) error = "buckets \"" + s.buckets() + "\" is not auto or COLUMNSxROWS like 2x2";
   }
+  // Inside the output roots, resolved (links and "..") before anything is made there.
+  if (error.empty() && !record.noop) error = roots_.resolve(record.outDir, "output directory", record.outDir);
+  if (error.empty() && !record.noop && !record.video.empty())
+    error = roots_.resolve(record.video, "video", record.video);
+  if (error.empty() && !record.noop && !record.video.empty())
+    if (auto owner = store_->outputOwner(record.video))
+      error = "video " + record.video + " is job " + std::to_string(*owner) +
+              "'s (a job never writes over another job's files): give this job another --video";
   if (error.empty() && !record.noop) error = outputDirectoryError(record);
   record.log = intakeLog;
   record.error = error;
@@ -806,6 +944,43 @@ void Coordinator::endEarly(JobState& job, const std::string& state, const std::s
   job.record.state = state;
   job.record.ended = secondsSinceEpoch();
   store_->updateJob(job.record);
+  keepWrittenOutputs(job);
+}
+
+void Coordinator::keepWrittenOutputs(const JobState& job) {
+  // An ended job keeps the files it wrote; what it would have written is free again.
+  store_->releaseOutputs(job.record.id);
+  for (const auto& [number, frame] : job.frames) {
+    size_t start = 0;
+    while (start < frame.record.written.size()) {
+      size_t end = frame.record.written.find('\n', start);
+      if (end == std::string::npos) end = frame.record.written.size();
+      if (end > start) store_->claimOutput(frame.record.written.substr(start, end - start), job.record.id);
+      start = end + 1;
+    }
+  }
+  if (job.record.state == "done" && !job.record.video.empty()) store_->claimOutput(job.record.video, job.record.id);
+}
+
+std::string Coordinator::blobStoreError(const std::vector<IntakeFrame>& frames) const {
+  uint64_t bytes = 0;
+  for (const IntakeFrame& f : frames) bytes += f.rib.size();
+  return checkBlobStore(settings_.limits, blobs_->bytes(), bytes);
+}
+
+std::string Coordinator::outputsError(const JobState& job, const std::vector<IntakeFrame>& frames) {
+  if (job.record.noop) return {};
+  for (const IntakeFrame& f : frames) {
+    if (!f.outputs) continue;
+    for (const std::string& file : render::displayFiles(*f.outputs, job.record.outDir)) {
+      auto owner = store_->outputOwner(file);
+      if (owner && *owner != job.record.id)
+        return "frame " + std::to_string(f.number) + ": " + file + " is job " + std::to_string(*owner) +
+               "'s (a job never writes over another job's files): give this job another " +
+               (job.record.receiving ? "directory (Option \"ribfarm\" \"outdir\" \"NAME\" in the stream)" : "--out");
+    }
+  }
+  return {};
 }
 
 void Coordinator::failJob(JobState& job, const std::string& error) {
@@ -817,6 +992,7 @@ void Coordinator::failJob(JobState& job, const std::string& error) {
 void Coordinator::addFrames(JobState& job, std::vector<IntakeFrame>& frames, const std::map<std::string, std::string>& tree,
                             size_t jobFrames) {
   size_t taskCount = 0;
+  if (!job.record.noop && !job.record.video.empty()) store_->claimOutput(job.record.video, job.record.id);
   for (IntakeFrame& f : frames) {
     FrameState& frame = job.frames[f.number];
     frame.outputs = f.outputs;
@@ -834,6 +1010,9 @@ void Coordinator::addFrames(JobState& job, std::vector<IntakeFrame>& frames, con
     }
     frame.record = {job.record.id, f.number, "pending", offer.SerializeAsString(), {}};
     store_->addFrame(frame.record);
+    if (!job.record.noop && f.outputs)
+      for (const std::string& file : render::displayFiles(*f.outputs, job.record.outDir))
+        store_->claimOutput(file, job.record.id);
 
     const state::Options& o = f.outputs->options;
     std::array<int, 2> g = job.grid ? *job.grid : autoGrid(jobFrames, workers_.size(), o.xResolution, o.yResolution);
@@ -908,6 +1087,8 @@ void Coordinator::storeStream(OpenStream& open) {
   const size_t jobFrames =
       job->expectedFrames ? size_t(job->expectedFrames) : std::max(open.unstored.size(), workers_.size());
   if (error.empty() && !open.unstored.empty()) error = limitsError(*job, open.unstored, jobFrames);
+  if (error.empty() && !open.unstored.empty()) error = outputsError(*job, open.unstored);
+  if (error.empty() && !open.unstored.empty()) error = blobStoreError(open.unstored);
   if (!error.empty() && !job->record.finished()) {
     job->record.log = open.intake->log();
     failJob(*job, error);

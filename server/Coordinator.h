@@ -11,6 +11,8 @@
 #include <optional>
 #include <memory>
 #include <string>
+#include <string_view>
+#include <tuple>
 #include <vector>
 #include <zmq.hpp>
 
@@ -22,6 +24,7 @@
 #include "JobLimits.h"
 #include "OrderedFrameAppender.h"
 #include "Metrics.h"
+#include "OutputRoots.h"
 #include "RawRibListener.h"
 #include "Scheduler.h"
 #include "StateStore.h"
@@ -37,7 +40,9 @@ struct CoordinatorSettings {
   // The raw RIB port (off when < 0; 0: a port the system picks), and where its jobs write.
   int ribPort = -1;
   std::string ribHost = "127.0.0.1";
-  std::string streamOutDir = ".";
+  std::string streamOutDir;  // "": the first output root
+  // Where jobs may write (OutputRoots.h); none given: --stream-out, else the working directory.
+  std::vector<std::string> outputRoots;
   RibPortAccess ribAccess;
   // CURVE on the endpoint (required unless it is ipc or loopback), and the limits per job.
   CurveServerSettings curve;
@@ -140,11 +145,22 @@ class Coordinator {
 
   // workers
   void hello(const std::string& peer, const ribfarm::v1::WorkerHello& h);
-  void result(const std::string& peer, const ribfarm::v1::TaskResult& r);
+  // `dropped`: the result was too large to read (`r` holds its small fields); the attempt fails
+  // for that reason, which the verdict gives.
+  void result(const std::string& peer, const ribfarm::v1::TaskResult& r, const std::string& dropped = {});
+  // Why a message of `bytes` from `peer` is over its type's size (MessageLimits.h), or "" to
+  // read it; the sender is told (a reply, or a failed result's verdict).
+  std::string oversized(const std::string& peer, std::string_view bytes);
+  // The pixels of the window of the task `r` is for, when `peer` holds a lease of it; else 0.
+  uint64_t leasedPixels(const std::string& peer, const ribfarm::v1::TaskResult& r);
   // Why `tile` is not the window the task was leased for (its frame's size, its crop), or "".
   std::string tileWindowError(const ribfarm::v1::Tile& tile, const TaskRecord& task);
   void blobs(const std::string& peer, const ribfarm::v1::BlobRequest& r);
   void loseWorker(const std::string& peer, const std::string& why);
+  // A worker's hello says its process before died of a signal rendering a lease: the attempt
+  // fails with "task killed its worker (signal N, NAME)" (its error rewritten, when the old
+  // session was already given up on), and the dead session goes.
+  void taskKilledWorker(const std::string& peer, const ribfarm::v1::TaskCrash& crash);
   void dispatch();
   void heartbeat();
   void enforceTaskSeconds();
@@ -159,6 +175,12 @@ class Coordinator {
                       std::string error);
   // The per-job limit (frames, resolution, tasks) that adding `frames` would pass, or "".
   std::string limitsError(const JobState& job, const std::vector<IntakeFrame>& frames, size_t jobFrames) const;
+  // Why a job's frames (or its video) would write over a file another job owns, or "".
+  std::string outputsError(const JobState& job, const std::vector<IntakeFrame>& frames);
+  // Why the frames' RIBs would pass --max-blob-store-bytes, or "".
+  std::string blobStoreError(const std::vector<IntakeFrame>& frames) const;
+  // An ended job's claims on its outputs: only the files it wrote (and its video, when done).
+  void keepWrittenOutputs(const JobState& job);
   // Fails a job that has begun: its leases are cancelled, finished frames stay.
   void failJob(JobState& job, const std::string& error);
   // A job ends before its frames did (failed, cancelled): it leaves the scheduler, its live
@@ -201,6 +223,7 @@ class Coordinator {
   void log(const std::string& line) const;
 
   CoordinatorSettings settings_;
+  OutputRoots roots_;
   farm::DirectoryLock stateLock_;  // one coordinator a state directory
   std::unique_ptr<StateStore> store_;
   std::unique_ptr<farm::BlobStore> blobs_;
@@ -219,6 +242,16 @@ class Coordinator {
   Clock::time_point lastHeartbeat_ = Clock::now();
   Clock::time_point droppedLogged_{};
   uint64_t droppedSince_ = 0;
+  // Leases of sessions given up on, for a crash report that comes after: by lease id, the
+  // secret, the task and the error recorded (the most recent 4096).
+  struct LostLease {
+    std::string secret;
+    TaskId task = 0;
+    JobId job = 0;
+    std::string name, error;  // "worker HOST (ID)", what its attempt says
+  };
+  std::map<uint64_t, LostLease> lostLeases_;
+  std::vector<std::tuple<std::string, ribfarm::v1::TaskResult, std::string>> oversizedResults_;  // peer, head, why
   FarmCounters counters_;
   std::unique_ptr<MetricsServer> metrics_;  // after counters_, which it reads
 };

@@ -59,7 +59,10 @@ void Coordinator::collectBlobs(std::set<std::string> candidates) {
       candidates.erase(frame.offer.rib().hash());
       for (const v1::TaskFile& f : frame.offer.files()) candidates.erase(f.hash());
     }
-  for (const std::string& hash : candidates) blobs_->erase(hash);
+  for (const std::string& hash : candidates) {
+    blobs_->erase(hash);
+    store_->removeBlob(hash);
+  }
 }
 
 v1::Envelope Coordinator::jobsStatus(JobId only) {

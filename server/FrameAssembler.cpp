@@ -11,9 +11,9 @@ namespace ribfarm::server {
 namespace fs = std::filesystem;
 
 AssembledFrame writeFrame(const state::FrameScene& outputs, const std::vector<render::RenderedImage>& tiles,
-                          const std::string& outDir, double renderSeconds) {
+                          const std::string& outDir, double renderSeconds, int number) {
   AssembledFrame result;
-  const std::string frameName = "frame " + std::to_string(outputs.frameNumber);
+  const std::string frameName = "frame " + std::to_string(number);
   if (tiles.empty()) {
     result.error = frameName + ": no tiles to assemble";
     return result;
@@ -51,9 +51,15 @@ AssembledFrame writeFrame(const state::FrameScene& outputs, const std::vector<re
   auto sink = [&](const rib::Diagnostic& d) {
     if (d.severity >= rib::Severity::Error) diagnostics += d.format() + "\n";
   };
-  std::vector<std::string> written = render::writeDisplays(outputs, image, {scratch.string(), renderSeconds}, sink);
+  // Displays in subdirectories ("sub/frame.tif") get theirs in the scratch directory first.
+  std::vector<std::string> written;
+  if (render::prepareDisplays(outputs, scratch.string(), sink))
+    written = render::writeDisplays(outputs, image, {scratch.string(), renderSeconds}, sink);
   if (!diagnostics.empty()) {
     diagnostics.pop_back();
+    // The scratch directory is the coordinator's own: messages name the output directory.
+    const std::string hidden = scratch.string();
+    for (size_t at; (at = diagnostics.find(hidden)) != std::string::npos;) diagnostics.replace(at, hidden.size(), out.string());
     result.error = frameName + ": " + diagnostics;
     fs::remove_all(scratch, ec);
     return result;

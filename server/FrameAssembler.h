@@ -15,7 +15,8 @@ struct AssembledFrame {
   std::string error;               // empty on success
 };
 
+// `number`: the frame's number in its job (a world outside FrameBegin is numbered there).
 AssembledFrame writeFrame(const state::FrameScene& outputs, const std::vector<render::RenderedImage>& tiles,
-                          const std::string& outDir, double renderSeconds);
+                          const std::string& outDir, double renderSeconds, int number);
 
 }  // namespace ribfarm::server

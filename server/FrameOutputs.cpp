@@ -40,12 +40,14 @@ std::shared_ptr<const state::FrameScene> frameOutputs(const std::string& rib, co
   return frame;
 }
 
-std::optional<std::string> displayOutsideOutput(const state::FrameScene& frame) {
+std::optional<std::string> displayOutsideOutput(const state::FrameScene& frame, std::string_view rib) {
   for (const state::Display& d : frame.options.displays) {
     std::string name = d.name;
     if (!name.empty() && name[0] == '+') name.erase(0, 1);
     if (!name.empty() && !farm::isSafeRelativePath(name))
-      return "Display: \"" + d.name + "\" would be written outside the job's output directory";
+      // As the RIB gives it: an added display's '+' is not kept in its name.
+      return "Display: \"" + std::string(rib.find("\"+" + d.name + "\"") != std::string_view::npos ? "+" : "") + d.name +
+             "\" would be written outside the job's output directory";
   }
   return std::nullopt;
 }

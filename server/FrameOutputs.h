@@ -5,6 +5,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
 
 #include "FrameScene.h"
 
@@ -15,7 +16,8 @@ std::shared_ptr<const state::FrameScene> frameOutputs(const std::string& rib, co
 
 // An error text when a Display of `frame` would be written outside the output directory
 // (an absolute name, or one with ".."); nullopt when every display stays inside.
-std::optional<std::string> displayOutsideOutput(const state::FrameScene& frame);
+// `rib`: the frame's RIB, where an added display ("+name") is named with its '+'.
+std::optional<std::string> displayOutsideOutput(const state::FrameScene& frame, std::string_view rib = {});
 
 // The frame rate the scene asks its video to play at: Option "ribfarm" "fps", else Option
 // "user" "fps" (what scenes/thesis writes); nullopt when neither gives a positive number.

@@ -53,7 +53,7 @@ IntakeStream::IntakeStream(std::string sourceName, const std::string& frames, fa
         frame.outputs = frameOutputs(chunk.rib, sourceName_);
         frame.rib = std::move(chunk.rib);
         if (!frame.outputs) errors_ += sourceName_ + ": frame " + std::to_string(frame.number) + " has no world to render\n";
-        else if (auto bad = displayOutsideOutput(*frame.outputs))
+        else if (auto bad = displayOutsideOutput(*frame.outputs, frame.rib))
           errors_ += sourceName_ + ": frame " + std::to_string(frame.number) + ": " + *bad + "\n";
         ready_.push_back(std::move(frame));
       }) {

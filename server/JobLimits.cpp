@@ -46,12 +46,21 @@ std::string checkTaskCount(const JobLimits& limits, size_t tasks) {
          std::to_string(limits.tasks);
 }
 
-std::string checkTaskSeconds(const JobLimits& limits, uint64_t task, double seconds, const std::string& worker) {
-  if (seconds <= limits.taskSeconds) return {};
+std::string checkBlobStore(const JobLimits& limits, uint64_t held, uint64_t adding) {
+  if (held + adding <= limits.blobStoreBytes) return {};
+  return "limit --max-blob-store-bytes: the coordinator's blob store holds " + std::to_string(held) +
+         " bytes of unfinished jobs' files; this job's " + std::to_string(adding) + " more would pass the limit of " +
+         std::to_string(limits.blobStoreBytes) + "; submit again once jobs have finished";
+}
+
+std::string checkTaskSeconds(const JobLimits& limits, uint64_t task, double seconds, const std::string& worker,
+                             double jobSeconds) {
+  const double limit = jobSeconds > 0 ? jobSeconds : limits.taskSeconds;
+  if (seconds <= limit) return {};
   char text[64];
-  std::snprintf(text, sizeof text, "%.1f s, over the limit of %g s", seconds, limits.taskSeconds);
-  return "task " + std::to_string(task) + ": limit --max-task-seconds: ran " + text +
-         " on " + worker;
+  std::snprintf(text, sizeof text, "%.1f s, over the limit of %g s", seconds, limit);
+  return "task " + std::to_string(task) + ": limit --max-task-seconds" + (jobSeconds > 0 ? " (the job's)" : "") +
+         ": ran " + text + " on " + worker;
 }
 
 std::string checkTaskMemory(const JobLimits& limits, uint64_t task, uint64_t bytes, const std::string& worker) {

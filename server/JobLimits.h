@@ -14,8 +14,9 @@ struct JobLimits {
   int resolution = 16384;                 // --max-resolution: pixels on either side of a frame
   int frames = 100000;                    // --max-frames
   int tasks = 200000;                     // --max-tasks: buckets of every frame together
-  double taskSeconds = 24 * 3600;         // --max-task-seconds: one attempt's wall time on a worker
+  double taskSeconds = 3600;              // --max-task-seconds: one attempt's wall time on a worker (a job may set its own)
   uint64_t taskMemoryBytes = uint64_t(64) << 30;  // --max-task-memory: a worker's memory growth for one task
+  uint64_t blobStoreBytes = uint64_t(256) << 30;  // --max-blob-store-bytes: every unfinished job's blobs together
 };
 
 // The largest message the coordinator's socket reads: a submission within --max-rib-bytes
@@ -31,8 +32,12 @@ std::string checkFrameRibBytes(const JobLimits& limits, uint64_t bytes);
 std::string checkResolution(const JobLimits& limits, int frame, int width, int height);
 std::string checkFrameCount(const JobLimits& limits, size_t frames);
 std::string checkTaskCount(const JobLimits& limits, size_t tasks);
+// `adding` more bytes of blobs to a store that holds `held` (what unfinished jobs still name).
+std::string checkBlobStore(const JobLimits& limits, uint64_t held, uint64_t adding);
 // The task's error; the job's error adds the frame ("frame F: task T: ...").
-std::string checkTaskSeconds(const JobLimits& limits, uint64_t task, double seconds, const std::string& worker);
+// `jobSeconds` > 0: the job's own limit (submit --max-task-seconds), which replaces the coordinator's.
+std::string checkTaskSeconds(const JobLimits& limits, uint64_t task, double seconds, const std::string& worker,
+                             double jobSeconds = 0);
 std::string checkTaskMemory(const JobLimits& limits, uint64_t task, uint64_t bytes, const std::string& worker);
 
 }  // namespace ribfarm::server

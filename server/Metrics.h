@@ -1,16 +1,14 @@
 #pragma once
 // The coordinator's Prometheus metrics: counters its loop keeps (atomics, so the HTTP
-// thread reads them without a lock) and a cpp-httplib server answering GET /metrics with
-// them in the Prometheus text format.
+// thread reads them without a lock) and a small HTTP server answering GET /metrics with them
+// in the Prometheus text format. One thread polls every connection; each has 2 s from its
+// accept to send its request and take the answer, and at most 256 are open (the oldest goes
+// first), so slow or idle connections cannot keep the answer from others.
 #include <atomic>
 #include <cstdint>
 #include <memory>
 #include <string>
 #include <thread>
-
-namespace httplib {
-class Server;
-}
 
 namespace ribfarm::server {
 
@@ -31,8 +29,12 @@ class MetricsServer {
   int port() const { return port_; }
 
  private:
-  std::unique_ptr<httplib::Server> server_;
+  void serve();
+
+  const FarmCounters& counters_;
+  int listenFd_ = -1;
   int port_ = 0;
+  std::atomic<bool> stop_{false};
   std::thread thread_;
 };
 

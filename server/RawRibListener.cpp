@@ -21,6 +21,8 @@ constexpr int kMaxStreamsPerAddress = 4;
 // How long a peer that needs the token has to send its line: a peer that does not know it
 // must not hold a slot for the idle cut-off.
 constexpr auto kTokenDeadline = std::chrono::seconds(5);
+// From when a stream is let in, how long before its average rate must reach the minimum.
+constexpr auto kRateGrace = std::chrono::seconds(10);
 
 }  // namespace
 
@@ -115,8 +117,20 @@ void RawRibListener::readLoop(uint64_t id, int fd, std::string peer, bool needsT
   // until that line is complete.
   std::string head;
   const size_t tokenLineMax = std::string(kRibTokenPrefix).size() + access_.token.size() + 2;
+  auto admitted = accepted;  // let in: its network, else its token line
+  size_t admittedBytes = 0;   // read since
   while (!stop_) {
-    if (needsToken && std::chrono::steady_clock::now() - accepted > kTokenDeadline) {
+    const auto now = std::chrono::steady_clock::now();
+    if (!needsToken && access_.minBytesPerSecond > 0 && now - admitted >= kRateGrace) {
+      const double seconds = std::chrono::duration<double>(now - admitted).count();
+      if (double(admittedBytes) < seconds * access_.minBytesPerSecond) {
+        last.error = "sent " + std::to_string(admittedBytes) + " bytes in " + std::to_string(int(seconds)) +
+                     " s, under the minimum of " + std::to_string(access_.minBytesPerSecond) +
+                     " bytes a second (--rib-min-rate); the stream is cut off";
+        break;
+      }
+    }
+    if (needsToken && now - accepted > kTokenDeadline) {
       last.error = "refused: no ##ribfarm-token line within " + std::to_string(kTokenDeadline.count()) + " s";
       break;
     }
@@ -141,6 +155,7 @@ void RawRibListener::readLoop(uint64_t id, int fd, std::string peer, bool needsT
       break;
     }
     total += size_t(n);
+    if (!needsToken) admittedBytes += size_t(n);
     if (total > maxBytes_) {
       last.error = "limit --max-rib-bytes: the stream is over the limit of " + std::to_string(maxBytes_) + " bytes";
       break;
@@ -158,6 +173,8 @@ void RawRibListener::readLoop(uint64_t id, int fd, std::string peer, bool needsT
       }
       piece = head.substr(end + 1);
       needsToken = false;
+      admitted = std::chrono::steady_clock::now();
+      admittedBytes = piece.size();
     }
     if (!piece.empty()) hand({id, fd, last.peer, std::move(piece), false, {}});
   }

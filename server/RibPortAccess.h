@@ -26,6 +26,9 @@ struct RibPortAccess {
   std::string token;                  // empty: no token accepted
   int maxConnections = 16;            // streams being read at once; more are refused
   int idleSeconds = 60;               // a stream silent this long is cut off
+  // Once let in (token or network), a stream must average this many bytes a second from its
+  // 10th second on, or it is cut off (0: no minimum): a trickle cannot hold a slot.
+  int minBytesPerSecond = 1024;
 
   // Reads the CIDR list and the token file; nullopt with `error` when either is unusable.
   static std::optional<RibPortAccess> make(const std::vector<std::string>& networks, const std::string& tokenFile,

@@ -57,6 +57,15 @@ void Scheduler::addWorker(const WorkerId& worker, int slots) {
   w.slots = w.credit = std::max(0, slots);
 }
 
+void Scheduler::leaseExpired(const WorkerId& worker) {
+  if (auto w = workers_.find(worker); w != workers_.end()) w->second.halvings = std::min(w->second.halvings + 1, 30);
+}
+
+int Scheduler::effectiveSlots(const WorkerId& worker) const {
+  auto w = workers_.find(worker);
+  return w == workers_.end() ? 0 : std::max(1, w->second.slots >> w->second.halvings);
+}
+
 std::vector<Scheduler::Lost> Scheduler::removeWorker(const WorkerId& worker) {
   std::vector<Lost> lost;
   for (const Lease& l : leasesOf(worker)) {
@@ -111,6 +120,7 @@ Lease Scheduler::lease(TaskId id, Task& task, JobId job, const WorkerId& worker,
 std::optional<Lease> Scheduler::assign(const WorkerId& worker, double now) {
   auto w = workers_.find(worker);
   if (w == workers_.end() || w->second.credit <= 0) return std::nullopt;
+  if (w->second.slots - w->second.credit >= effectiveSlots(worker)) return std::nullopt;
   Job* best = nullptr;
   JobId bestId = 0;
   for (auto& [id, job] : jobs_) {
@@ -166,6 +176,7 @@ Verdict Scheduler::complete(const Lease& presented, bool ok, double now) {
   Task& t = tasks_[lease.task];
   release(lease);
   if (ok) {
+    if (auto w = workers_.find(lease.worker); w != workers_.end()) w->second.halvings = 0;
     t.state = TaskState::Done;
     Job& job = jobs_[lease.job];
     ++job.finished;

@@ -75,6 +75,11 @@ class Scheduler {
   };
   std::vector<Lost> removeWorker(const WorkerId& worker);
   bool hasWorker(const WorkerId& worker) const { return workers_.count(worker) != 0; }
+  // A lease of `worker` expired (--max-task-seconds): the slots it may use at once halve (1 at
+  // least) until a result of it is accepted, so a worker that takes tasks and never finishes
+  // them holds fewer and fewer.
+  void leaseExpired(const WorkerId& worker);
+  int effectiveSlots(const WorkerId& worker) const;
 
   // The next task for `worker`, when it has a free slot and some job may use it: the highest
   // priority first, then the job with the fewest running tasks (fair share), then the oldest.
@@ -135,6 +140,7 @@ class Scheduler {
   struct Worker {
     int slots = 0;
     int credit = 0;  // slots free: each lease takes one, its result gives it back
+    int halvings = 0;  // leases of it that expired since its last accepted result
     std::set<uint64_t> owed;  // leases handed to it whose results have not come
   };
 

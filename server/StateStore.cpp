@@ -70,6 +70,8 @@ StateStore::StateStore(const std::string& path) : path_(path) {
     CREATE TABLE IF NOT EXISTS attempts(lease INTEGER PRIMARY KEY, task INTEGER, token INTEGER, worker BLOB,
       outcome BLOB, error BLOB);
     CREATE TABLE IF NOT EXISTS blobs(hash BLOB PRIMARY KEY, size INTEGER);
+    CREATE TABLE IF NOT EXISTS outputs(path BLOB PRIMARY KEY, job INTEGER);
+    CREATE INDEX IF NOT EXISTS outputs_by_job ON outputs(job);
     CREATE INDEX IF NOT EXISTS tasks_by_job ON tasks(job);
     CREATE INDEX IF NOT EXISTS attempts_by_task ON attempts(task);
   )");
@@ -78,6 +80,8 @@ StateStore::StateStore(const std::string& path) : path_(path) {
   if (!hasReceiving) exec("ALTER TABLE jobs ADD COLUMN receiving INTEGER NOT NULL DEFAULT 0");
   const bool hasEnded = Statement(*this, "SELECT 1 FROM pragma_table_info('jobs') WHERE name='ended'").step();
   if (!hasEnded) exec("ALTER TABLE jobs ADD COLUMN ended REAL NOT NULL DEFAULT 0");
+  const bool hasTaskSeconds = Statement(*this, "SELECT 1 FROM pragma_table_info('jobs') WHERE name='task_seconds'").step();
+  if (!hasTaskSeconds) exec("ALTER TABLE jobs ADD COLUMN task_seconds REAL NOT NULL DEFAULT 0");
 }
 
 StateStore::~StateStore() {
@@ -111,10 +115,10 @@ void StateStore::rollback() noexcept {
 JobId StateStore::addJob(const JobRecord& j) {
   Statement s(*this,
               "INSERT INTO jobs(name, priority, state, out_dir, video, source_name, error, log, retries, created, noop, "
-              "receiving, ended) VALUES(?,?,?,?,?,?,?,?,?,?,?,?,?)");
+              "receiving, ended, task_seconds) VALUES(?,?,?,?,?,?,?,?,?,?,?,?,?,?)");
   s.bind(j.name).bind(int64_t(j.priority)).bind(j.state).bind(j.outDir).bind(j.video).bind(j.sourceName);
   s.bind(j.error).bind(j.log).bind(int64_t(j.retries)).bind(j.created).bind(int64_t(j.noop)).bind(int64_t(j.receiving));
-  s.bind(j.ended);
+  s.bind(j.ended).bind(j.taskSeconds);
   s.step();
   return JobId(sqlite3_last_insert_rowid(db_));
 }
@@ -170,17 +174,46 @@ void StateStore::addBlob(const std::string& hash, uint64_t size) {
   s.bind(hash).bind(int64_t(size)).step();
 }
 
+std::optional<JobId> StateStore::outputOwner(const std::string& path) {
+  Statement s(*this, "SELECT job FROM outputs WHERE path=?");
+  s.bind(path);
+  if (!s.step()) return std::nullopt;
+  return JobId(s.integer(0));
+}
+
+void StateStore::claimOutput(const std::string& path, JobId job) {
+  Statement s(*this, "INSERT OR IGNORE INTO outputs(path, job) VALUES(?,?)");
+  s.bind(path).bind(int64_t(job)).step();
+}
+
+void StateStore::removeBlob(const std::string& hash) {
+  Statement s(*this, "DELETE FROM blobs WHERE hash=?");
+  s.bind(hash).step();
+}
+
+size_t StateStore::blobRows() {
+  Statement s(*this, "SELECT COUNT(*) FROM blobs");
+  return s.step() ? size_t(s.integer(0)) : 0;
+}
+
+void StateStore::releaseOutputs(JobId job) {
+  Statement s(*this, "DELETE FROM outputs WHERE job=?");
+  s.bind(int64_t(job)).step();
+}
+
 // The columns each table's SELECTs read, in the order its row reader takes them (macros: the
 // SQL must stay one literal, prepared statements are cached by its address).
 #define RIBFARM_JOB_COLUMNS \
-  "id, name, priority, state, out_dir, video, source_name, error, log, retries, created, noop, receiving, ended"
+  "id, name, priority, state, out_dir, video, source_name, error, log, retries, created, noop, receiving, ended, " \
+  "task_seconds"
 #define RIBFARM_FRAME_COLUMNS "job, number, state, task, written"
 #define RIBFARM_TASK_COLUMNS "id, job, frame, xmin, xmax, ymin, ymax, state, attempts, tile"
 #define RIBFARM_ATTEMPT_COLUMNS "lease, task, token, worker, outcome, error"
 
 JobRecord StateStore::jobRow(const Statement& s) {
   return {JobId(s.integer(0)), s.text(1), int(s.integer(2)), s.text(3), s.text(4), s.text(5), s.text(6),
-          s.text(7), s.text(8), int(s.integer(9)), s.real(10), s.integer(11) != 0, s.integer(12) != 0, s.real(13)};
+          s.text(7), s.text(8), int(s.integer(9)), s.real(10), s.integer(11) != 0, s.integer(12) != 0, s.real(13),
+          s.real(14)};
 }
 
 FrameRecord StateStore::frameRow(const Statement& s) {

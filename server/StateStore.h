@@ -30,6 +30,7 @@ struct JobRecord {
   bool noop = false;   // a dispatch benchmark's job: nothing rendered or written
   bool receiving = false;  // its RIB is still arriving on the raw port: more frames may come
   double ended = 0;  // seconds since the epoch when it finished; 0 until then
+  double taskSeconds = 0;  // its own --max-task-seconds (submit --max-task-seconds); 0: the coordinator's
   bool finished() const { return state == "done" || state == "failed" || state == "cancelled"; }
 };
 
@@ -92,6 +93,12 @@ class StateStore {
   // leases died with the process (a restart) or with the state the coordinator dropped.
   void expireRunningAttempts(uint64_t belowLease, const std::string& why);
   void addBlob(const std::string& hash, uint64_t size);
+  // The files jobs write (frames, videos), by their resolved path: a path has one owner.
+  std::optional<JobId> outputOwner(const std::string& path);
+  void claimOutput(const std::string& path, JobId job);  // kept when another job has it
+  void releaseOutputs(JobId job);
+  void removeBlob(const std::string& hash);
+  size_t blobRows();
 
   std::vector<JobRecord> jobs();
   std::vector<FrameRecord> frames();

@@ -1,7 +1,7 @@
 // ribfarm-coordinator: the farm's coordinator daemon. Workers and clients connect to its
 // ZeroMQ endpoint; its state directory keeps every job across restarts.
 //   ribfarm-coordinator [--listen tcp://127.0.0.1:7370] [--state DIR] [--retries N]
-//                       [--rib-port PORT [--rib-host ADDR] [--stream-out DIR]]
+//                       [--output-root DIR...] [--rib-port PORT [--rib-host ADDR] [--stream-out DIR]]
 //                       [--metrics-port PORT [--metrics-host ADDR]] [--quiet]
 //                       [--curve-key FILE --authorized-keys DIR|FILE...] [--allow-plain]
 //                       [--rib-allow CIDR...] [--rib-token-file FILE] [--max-...] [--config FILE]
@@ -30,7 +30,9 @@ int main(int argc, char** argv) {
   app.add_option("--retries", settings.retries, "attempts per task after the first")->check(CLI::NonNegativeNumber)->capture_default_str();
   app.add_option("--rib-port", settings.ribPort, "plain TCP port for raw RIB streams, one job each (off unless given; 0: any)");
   app.add_option("--rib-host", settings.ribHost, "address the RIB port binds")->capture_default_str();
-  app.add_option("--stream-out", settings.streamOutDir, "output directory of jobs from the RIB port")->capture_default_str();
+  app.add_option("--output-root", settings.outputRoots,
+                 "a directory jobs may write in (repeatable; a relative --out lies in the first; default: --stream-out, else the working directory)");
+  app.add_option("--stream-out", settings.streamOutDir, "output directory of jobs from the RIB port (default: the first --output-root)");
   app.add_option("--metrics-port", settings.metricsPort, "HTTP port for Prometheus metrics at /metrics (off unless given; 0: any)");
   app.add_option("--metrics-host", settings.metricsHost, "address the metrics port binds")->capture_default_str();
   app.add_flag("-q,--quiet", quiet, "log nothing but errors");
@@ -45,6 +47,9 @@ int main(int argc, char** argv) {
   app.add_option("--rib-token-file", ribTokenFile, "a file holding the token a \"##ribfarm-token TOKEN\" first line must give");
   app.add_option("--rib-max-connections", ribConnections, "RIB streams read at once")->check(CLI::PositiveNumber)->capture_default_str();
   app.add_option("--rib-idle-seconds", ribIdle, "a silent RIB stream is cut off after this")->check(CLI::PositiveNumber)->capture_default_str();
+  int ribMinRate = settings.ribAccess.minBytesPerSecond;
+  app.add_option("--rib-min-rate", ribMinRate, "bytes a second a RIB stream must average from its 10th second on (0: no minimum)")
+      ->check(CLI::NonNegativeNumber)->capture_default_str();
   auto& limits = settings.limits;
   app.add_option("--max-rib-bytes", limits.ribBytes, "a job's RIB and attached files together")->check(CLI::PositiveNumber)->capture_default_str();
   app.add_option("--max-resolution", limits.resolution, "pixels on either side of a frame")->check(CLI::PositiveNumber)->capture_default_str();
@@ -52,6 +57,8 @@ int main(int argc, char** argv) {
   app.add_option("--max-tasks", limits.tasks, "tasks (buckets of every frame) of a job")->check(CLI::PositiveNumber)->capture_default_str();
   app.add_option("--max-task-seconds", limits.taskSeconds, "wall time of one task attempt")->check(CLI::PositiveNumber)->capture_default_str();
   app.add_option("--max-task-memory", limits.taskMemoryBytes, "bytes a worker's memory may grow by for one task")->check(CLI::PositiveNumber)->capture_default_str();
+  app.add_option("--max-blob-store-bytes", limits.blobStoreBytes, "the blobs (RIBs, files) of every unfinished job together")
+      ->check(CLI::PositiveNumber)->capture_default_str();
   app.set_config("--config", "", "a file of these options, one \"name = value\" a line (TOML or INI)");
   if (auto code = ribfarm::cli::parse(app, argc, argv)) return *code;
   std::string accessError;
@@ -61,6 +68,7 @@ int main(int argc, char** argv) {
     return ribfarm::cli::kExitUsage;
   }
   settings.ribAccess = *access;
+  settings.ribAccess.minBytesPerSecond = ribMinRate;
   settings.verbose = !quiet;
   std::signal(SIGINT, onSignal);
   std::signal(SIGTERM, onSignal);

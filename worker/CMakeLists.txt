@@ -1,6 +1,7 @@
 # libribfarm_worker: the worker's connection, blob fetching and task rendering, and the
 # ribfarm-worker daemon around it.
 add_library(ribfarm_worker STATIC
+  CrashRecord.cpp
   TaskMemory.cpp
   TaskRenderer.cpp
   Worker.cpp

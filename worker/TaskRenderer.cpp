@@ -27,6 +27,17 @@ v1::TaskResult renderTask(const v1::TaskOffer& offer, const std::string& sandbox
   v1::TaskResult result = resultFor(offer);
   const std::string framePath = sandbox + "/" + offer.rib().path();
 
+  // Diagnostics name files as the job knows them: the frame by its number, archives by their
+  // paths in the job, never this worker's sandbox (anywhere in the line).
+  const std::string frameName = "frame " + std::to_string(offer.frame());
+  auto jobNames = [&](std::string line) {
+    if (line.rfind(framePath, 0) == 0) line = frameName + line.substr(framePath.size());
+    else if (line.rfind(offer.rib().path() + ":", 0) == 0) line = frameName + line.substr(offer.rib().path().size());
+    for (size_t at; (at = line.find(framePath)) != std::string::npos;) line.replace(at, framePath.size(), frameName);
+    for (size_t at; (at = line.find(sandbox + "/")) != std::string::npos;) line.erase(at, sandbox.size() + 1);
+    for (size_t at; (at = line.find(sandbox)) != std::string::npos;) line.replace(at, sandbox.size(), ".");
+    return line;
+  };
   std::string unsafe;
   std::vector<std::string> ribs{offer.rib().path()};
   for (const v1::TaskFile& f : offer.files())
@@ -35,7 +46,7 @@ v1::TaskResult renderTask(const v1::TaskOffer& offer, const std::string& sandbox
     auto text = farm::readWholeFile(sandbox + "/" + path);
     if (!text) continue;
     farm::ReferenceScanner scanned = farm::scanRib(*text, path);
-    for (const std::string& u : scanned.unsafe()) unsafe += u + "\n";
+    for (const std::string& u : scanned.unsafe()) unsafe += jobNames(u) + "\n";
   }
   if (!unsafe.empty()) {
     unsafe.pop_back();
@@ -46,11 +57,7 @@ v1::TaskResult renderTask(const v1::TaskOffer& offer, const std::string& sandbox
 
   std::string errors, warnings;
   auto sink = [&](const rib::Diagnostic& d) {
-    std::string line = d.format();
-    // Diagnostics name files as the job knows them: the frame by its number, archives by
-    // their paths in the job, not in this worker's sandbox.
-    if (line.rfind(framePath, 0) == 0) line = "frame " + std::to_string(offer.frame()) + line.substr(framePath.size());
-    else if (line.rfind(sandbox + "/", 0) == 0) line.erase(0, sandbox.size() + 1);
+    const std::string line = jobNames(d.format());
     (d.severity >= rib::Severity::Error ? errors : warnings) += line + "\n";
   };
   render::RenderSettings settings;

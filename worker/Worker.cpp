@@ -7,6 +7,7 @@
 #include <thread>
 
 #include "BlobHash.h"
+#include "CrashRecord.h"
 #include "JobPaths.h"
 #include "TaskMemory.h"
 #include "TaskRenderer.h"
@@ -42,6 +43,10 @@ Worker::Worker(WorkerSettings settings)
       wakeSend_(context_, zmq::socket_type::pair),
       wakeReceive_(context_, zmq::socket_type::pair) {
   if (settings_.host.empty()) settings_.host = defaultHost();
+  crashed_ = takeCrashRecord(settings_.cacheDir + "/crashed-task");
+  if (crashed_)
+    log("the worker before this one on " + settings_.cacheDir + " died rendering task " +
+        std::to_string(crashed_->task_id()) + " (" + signalText(crashed_->signal()) + ")");
   fs::remove_all(scratch_);
   fs::create_directories(scratch_);
   const std::string wake = "inproc://results-" + std::to_string(reinterpret_cast<uintptr_t>(this));
@@ -89,6 +94,7 @@ void Worker::connect() {
   h->set_memory_bytes(memoryBytes());
   h->set_version(RIBFARM_VERSION);
   h->set_slots(uint32_t(std::max(1, settings_.slots)));
+  if (crashed_) *h->mutable_crashed() = *crashed_;  // until the coordinator has heard it once
   send(std::move(e));
   lastHeard_ = Clock::now();
   log("connecting to " + settings_.coordinator);
@@ -142,6 +148,7 @@ void Worker::run(const std::atomic<bool>& stop) {
 }
 
 void Worker::handle(const v1::Envelope& e) {
+  crashed_.reset();  // the coordinator answers: it has the hello that told it
   switch (e.body_case()) {
     case v1::Envelope::kOffer: offer(e.offer()); break;
     case v1::Envelope::kBlobReply: blob(e.blob_reply()); break;
@@ -264,7 +271,9 @@ void Worker::renderLoop() {
     const auto start = Clock::now();
     const double waited = previousEnd ? std::chrono::duration<double>(start - *previousEnd).count() : 0;
     TaskMemory memory;
+    if (!task.first.noop()) renderingTask(task.first);
     v1::TaskResult r = renderTask(task.first, task.second, settings_.threads);
+    renderingDone();
     r.set_peak_memory_bytes(memory.peakGrowth());
     std::error_code ec;
     fs::remove_all(task.second, ec);

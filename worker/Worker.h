@@ -78,6 +78,7 @@ class Worker {
   std::deque<ribfarm::v1::TaskResult> results_;
   bool quit_ = false;
   std::thread renderThread_;
+  std::optional<ribfarm::v1::TaskCrash> crashed_;  // an earlier process's note: told in the first hello
 };
 
 }  // namespace ribfarm::worker

@@ -5,8 +5,10 @@
 
 #include <csignal>
 #include <cstdio>
+#include <filesystem>
 
 #include "CommandLine.h"
+#include "CrashRecord.h"
 #include "Endpoint.h"
 #include "Worker.h"
 
@@ -51,6 +53,9 @@ int main(int argc, char** argv) {
   std::signal(SIGINT, onSignal);
   std::signal(SIGTERM, onSignal);
   try {
+    // A render that kills this process leaves its task's lease here for the next one to report.
+    std::filesystem::create_directories(settings.cacheDir);
+    ribfarm::worker::installCrashRecorder(std::filesystem::absolute(settings.cacheDir).string() + "/crashed-task");
     ribfarm::worker::Worker worker(settings);
     worker.run(stopRequested);
   } catch (const std::exception& e) {

@@ -89,6 +89,9 @@ LocalFarm::LocalFarm(int workers, int threadsPerWorker, bool verbose) {
   server::CoordinatorSettings c;
   c.endpoint = endpoint_;
   c.stateDir = dir_ + "/state";
+  // The farm is this user's alone (its socket in a 0700 directory): it may write wherever the
+  // user can, as ribrender would; jobs still never write over each other's files.
+  c.outputRoots = {"/"};
   c.verbose = verbose;
   children_.push_back(spawn([&] { server::Coordinator(c).run(childStop); }));
   for (int i = 0; i < workers; ++i) {

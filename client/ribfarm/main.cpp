@@ -61,6 +61,7 @@ bool isVideoName(const std::string& path) {
 struct SubmitOptions {
   std::string file = "-", name, frames, buckets = "auto", out, video;
   int priority = 0, retries = 0;
+  double maxTaskSeconds = 0;
 };
 
 void addSubmitOptions(CLI::App* cmd, SubmitOptions& o) {
@@ -69,6 +70,8 @@ void addSubmitOptions(CLI::App* cmd, SubmitOptions& o) {
   cmd->add_option("--frames", o.frames, "frames to render, e.g. 1-20,25");
   cmd->add_option("--buckets", o.buckets, "auto, or COLUMNSxROWS tiles per frame (1x1: whole frames)")->capture_default_str();
   cmd->add_option("--retries", o.retries, "attempts per task after the first (default 3)")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--max-task-seconds", o.maxTaskSeconds, "wall time of one task attempt (default: the coordinator's)")
+      ->check(CLI::PositiveNumber);
 }
 
 // Submits and returns the job id, or an exit code (negated) on failure.
@@ -87,6 +90,7 @@ int64_t submitJob(FarmClient& client, const SubmitOptions& o, bool json) {
   job.set_video(o.video.empty() ? std::string() : fs::absolute(o.video).string());
   job.set_source_name(source.sourceName);
   job.set_retries(o.retries);
+  job.set_max_task_seconds(o.maxTaskSeconds);
   job.set_rib(std::move(source.rib));
   for (auto& [path, data] : source.files) {
     v1::AttachedFile* f = job.add_files();

@@ -20,6 +20,7 @@ services:
       - --state=/var/lib/ribfarm/state
       - --curve-key=/run/ribfarm/keys/coordinator.key
       - --authorized-keys=/run/ribfarm/keys/authorized
+      - --output-root=/srv/ribfarm
       - --metrics-port=9370
       - --metrics-host=0.0.0.0
     volumes:

@@ -47,6 +47,7 @@ spec:
             - --state=/var/lib/ribfarm/state
             - --curve-key=/run/ribfarm/coordinator/coordinator.key
             - --authorized-keys=/run/ribfarm/authorized
+            - --output-root=/srv/ribfarm
             - --metrics-port=9370
             - --metrics-host=0.0.0.0
           ports:

@@ -62,6 +62,12 @@ fs::path displayPath(const state::Display& d, const std::string& outputDir) {
 
 }  // namespace
 
+std::vector<std::string> displayFiles(const state::FrameScene& frame, const std::string& outputDir) {
+  std::vector<std::string> files;
+  for (const state::Display& d : displaysOf(frame)) files.push_back(displayPath(d, outputDir).lexically_normal().string());
+  return files;
+}
+
 bool prepareDisplays(const state::FrameScene& frame, const std::string& outputDir, const rib::DiagnosticSink& sink) {
   bool ok = true;
   for (const state::Display& d : displaysOf(frame)) {

@@ -18,6 +18,10 @@ struct ImageWriteInfo {
 // for nothing. False when one cannot be written, reported naming the display.
 bool prepareDisplays(const state::FrameScene& frame, const std::string& outputDir, const rib::DiagnosticSink& sink);
 
+// The files writeDisplays writes for `frame` under `outputDir` (relative names inside it), in
+// the order it writes them.
+std::vector<std::string> displayFiles(const state::FrameScene& frame, const std::string& outputDir);
+
 // Writes every display of the frame (a frame without Display gets "ribrender.tif").
 // Returns the files written; failures are reported naming the display.
 std::vector<std::string> writeDisplays(const state::FrameScene& frame, const RenderedImage& image,

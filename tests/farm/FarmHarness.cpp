@@ -9,6 +9,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <filesystem>
 #include <fstream>
@@ -74,6 +75,8 @@ pid_t FarmHarness::spawn(const std::vector<std::string>& args, const std::string
 
 pid_t FarmHarness::startCoordinator(const std::vector<std::string>& extra) {
   std::vector<std::string> args{RIBFARM_COORDINATOR_BIN, "--listen", endpoint_, "--state", dir_ + "/state"};
+  // Jobs write inside the scratch directory unless the test names its own roots.
+  if (std::find(extra.begin(), extra.end(), "--output-root") == extra.end()) args.insert(args.end(), {"--output-root", dir_});
   args.insert(args.end(), extra.begin(), extra.end());
   return spawn(args, dir_ + "/coordinator.log");
 }

@@ -1,6 +1,7 @@
 #include "FarmCommands.h"
 
 #include <cstdlib>
+#include <filesystem>
 #include <sstream>
 
 namespace ribfarm::faults {
@@ -22,6 +23,8 @@ std::vector<std::string> coordinatorCommand(const std::string& listen, const std
   // faults under test are the network's and the processes', and CURVE is tested on its own
   // (tests/security), so these runs go plain.
   std::vector<std::string> args{RIBFARM_COORDINATOR_BIN, "--listen", listen, "--state", stateDir, "--allow-plain"};
+  // Jobs write beside the state, in the farm's scratch directory.
+  args.insert(args.end(), {"--output-root", std::filesystem::path(stateDir).parent_path().string()});
   appendFromEnvironment(args, "RIBFARM_FAULTS_COORDINATOR_ARGS");
   return args;
 }

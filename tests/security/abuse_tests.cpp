@@ -3,6 +3,7 @@
 // the raw RIB port from outside its networks, endless streams and many connections. In
 // every case the coordinator stays up and another client's job still completes.
 #include <arpa/inet.h>
+#include <fcntl.h>
 #include <gtest/gtest.h>
 #include <netinet/in.h>
 #include <poll.h>
@@ -10,10 +11,12 @@
 #include <sys/socket.h>
 #include <sys/wait.h>
 #include <unistd.h>
+#include <sqlite3.h>
 #include <zlib.h>
 
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <random>
 #include <regex>
 #include <thread>
@@ -168,10 +171,11 @@ void expectGoodJobCompletes(FarmHarness& farm, const std::string& name) {
 }
 
 ribfarm::v1::JobStatus submitAndWait(FarmHarness& farm, const std::string& rib, bool noop = false) {
+  static int jobs = 0;  // each job its own directory: a job never writes over another's files
   ribfarm::v1::JobSubmit job;
   job.set_source_name("abuse.rib");
   job.set_rib(rib);
-  job.set_out_dir(farm.dir() + "/out");
+  job.set_out_dir(farm.dir() + "/out-" + std::to_string(++jobs));
   job.set_noop(noop);
   auto reply = farm.client().submit(job);
   EXPECT_TRUE(reply);
@@ -565,10 +569,438 @@ TEST(Abuse, BlobsOfEndedJobsAreCollected) {
     return n;
   };
   EXPECT_TRUE(FarmHarness::waitFor([&] { return blobFiles() == 0; }, 5s)) << blobFiles() << " blobs left";
+  sqlite3* db = nullptr;
+  ASSERT_EQ(sqlite3_open_v2((farm.dir() + "/state/state.sqlite").c_str(), &db, SQLITE_OPEN_READONLY, nullptr), SQLITE_OK);
+  sqlite3_stmt* count = nullptr;
+  ASSERT_EQ(sqlite3_prepare_v2(db, "SELECT COUNT(*) FROM blobs", -1, &count, nullptr), SQLITE_OK);
+  ASSERT_EQ(sqlite3_step(count), SQLITE_ROW);
+  EXPECT_EQ(sqlite3_column_int(count, 0), 0) << "the blobs table keeps rows of collected blobs";
+  sqlite3_finalize(count);
+  sqlite3_close(db);
   EXPECT_TRUE(fs::exists(farm.dir() + "/out/frame.0002.tif"));
   auto fetched = farm.client().fetch(reply->job_id(), "frame.0002.tif");
   ASSERT_TRUE(fetched);
   EXPECT_EQ(fetched->error(), "");
+}
+
+// A submission's reply (nullopt: none came) for a small scene writing to `out` (and `video`).
+std::optional<ribfarm::v1::Reply> submitTo(FarmHarness& farm, const std::string& out, const std::string& video = {}) {
+  ribfarm::v1::JobSubmit job;
+  job.set_source_name("roots.rib");
+  job.set_rib(animationRib(1, 16, 12, 1));
+  job.set_out_dir(out);
+  job.set_video(video);
+  return farm.client().submit(job);
+}
+
+TEST(Abuse, JobsWriteOnlyInsideTheOutputRoots) {
+  FarmHarness farm;
+  const std::string root = farm.dir() + "/root", outside = farm.dir() + "/outside";
+  farm.startCoordinator({"--output-root", root});
+  farm.startWorker();
+  ASSERT_TRUE(farm.waitWorkers(1, 30s));
+  fs::create_directories(outside);
+  fs::create_directory_symlink(outside, root + "/link");
+  const std::string refused = "is outside the coordinator's output roots (" + root + ")";
+  for (const std::string& out : {outside + "/frames", root + "/../outside/up", root + "/link/frames", std::string("/tmp"),
+                                 root + "/missing/../link/frames", std::string("../outside/rel")}) {
+    auto reply = submitTo(farm, out);
+    ASSERT_TRUE(reply) << out;
+    EXPECT_FALSE(reply->ok()) << out;
+    EXPECT_NE(reply->error().find(refused), std::string::npos) << out << ": " << reply->error();
+  }
+  auto video = submitTo(farm, root + "/frames", outside + "/movie.mp4");
+  ASSERT_TRUE(video);
+  EXPECT_NE(video->error().find("video " + outside + "/movie.mp4 " + refused), std::string::npos) << video->error();
+  EXPECT_TRUE(fs::is_empty(outside)) << "a refused job made something outside the roots";
+  // A relative path lies inside the first root; a path inside a root is written as given.
+  for (const auto& [out, written] : {std::pair<std::string, std::string>{"rel/frames", root + "/rel/frames"},
+                                     {root + "/abs", root + "/abs"}}) {
+    auto reply = submitTo(farm, out);
+    ASSERT_TRUE(reply && reply->ok()) << out << ": " << (reply ? reply->error() : "no reply");
+    auto status = farm.waitJob(reply->job_id(), 60s);
+    ASSERT_TRUE(status);
+    EXPECT_EQ(status->state(), "done") << status->error();
+    EXPECT_EQ(status->out_dir(), written);
+    EXPECT_TRUE(fs::exists(written + "/frame.0001.tif")) << written;
+  }
+  // A --stream-out outside the roots stops the coordinator at its start.
+  std::string output;
+  EXPECT_EQ(runProgram({RIBFARM_COORDINATOR_BIN, "--listen", "ipc://" + farm.dir() + "/other", "--state", farm.dir() + "/s2",
+                        "--output-root", root, "--stream-out", outside},
+                       output),
+            1);
+  EXPECT_NE(output.find("--stream-out " + outside + " " + refused), std::string::npos) << output;
+}
+
+TEST(Abuse, AJobCannotWriteOverAnotherJobsFiles) {
+  FarmHarness farm;
+  farm.startCoordinator();
+  const std::string out = farm.dir() + "/shot";
+  // Before any worker: the first job stays unfinished, and owns its frames already.
+  auto first = submitTo(farm, out);
+  ASSERT_TRUE(first && first->ok()) << (first ? first->error() : "no reply");
+  const std::string owned = "is job " + std::to_string(first->job_id()) + "'s (a job never writes over another job's files)";
+  auto over = submitTo(farm, out);
+  ASSERT_TRUE(over);
+  EXPECT_FALSE(over->ok());
+  EXPECT_NE(over->error().find("frame 1: " + out + "/frame.0001.tif " + owned), std::string::npos) << over->error();
+  auto asVideo = submitTo(farm, farm.dir() + "/elsewhere", out + "/frame.0001.tif");
+  ASSERT_TRUE(asVideo);
+  EXPECT_NE(asVideo->error().find("video " + out + "/frame.0001.tif " + owned), std::string::npos) << asVideo->error();
+  farm.startWorker();
+  auto done = farm.waitJob(first->job_id(), 60s);
+  ASSERT_TRUE(done);
+  ASSERT_EQ(done->state(), "done") << done->error();
+  const auto written = fs::last_write_time(out + "/frame.0001.tif");
+  // Finished, it still owns what it wrote; the refused jobs wrote nothing.
+  auto again = submitTo(farm, out);
+  ASSERT_TRUE(again);
+  EXPECT_NE(again->error().find(owned), std::string::npos) << again->error();
+  std::this_thread::sleep_for(500ms);
+  EXPECT_EQ(fs::last_write_time(out + "/frame.0001.tif"), written);
+  EXPECT_FALSE(fs::exists(farm.dir() + "/elsewhere/frame.0001.tif"));
+  // A cancelled job gives back what it had not written.
+  ribfarm::v1::JobSubmit paused;
+  paused.set_source_name("paused.rib");
+  paused.set_rib(animationRib(1, 16, 12, 1));
+  paused.set_out_dir(farm.dir() + "/later");
+  auto cancelled = farm.client().submit(paused);
+  ASSERT_TRUE(cancelled && cancelled->ok());
+  farm.client().control(cancelled->job_id(), ribfarm::v1::JobControl::CANCEL);
+  auto cancelledStatus = farm.waitJob(cancelled->job_id(), 30s);
+  ASSERT_TRUE(cancelledStatus);
+  if (cancelledStatus->state() == "cancelled" && !fs::exists(farm.dir() + "/later/frame.0001.tif")) {
+    auto after = submitTo(farm, farm.dir() + "/later");
+    ASSERT_TRUE(after);
+    EXPECT_TRUE(after->ok()) << after->error();
+  }
+}
+
+// The first envelope on `socket` within 20 s that `wanted` accepts (heartbeating while it waits).
+std::optional<ribfarm::v1::Envelope> awaitEnvelope(zmq::socket_t& socket,
+                                                   const std::function<bool(const ribfarm::v1::Envelope&)>& wanted) {
+  std::optional<ribfarm::v1::Envelope> got;
+  FarmHarness::waitFor(
+      [&] {
+        ribfarm::v1::Envelope beat;
+        beat.mutable_heartbeat();
+        farm::sendEnvelope(socket, beat);
+        zmq::pollitem_t item{socket.handle(), 0, ZMQ_POLLIN, 0};
+        farm::pollFor(&item, 1, 100ms);
+        while (auto in = farm::receiveEnvelope(socket, false))
+          if (!got && wanted(in->envelope)) got = in->envelope;
+        return got.has_value();
+      },
+      20s);
+  return got;
+}
+
+// Once a 200 MB message was read and parsed whatever it was. Each type has its size: a
+// submission --max-rib-bytes, a result its task's window, anything else 1 MiB; a message over
+// it is dropped before it is parsed, and its sender hears why.
+TEST(Abuse, OversizedMessagesAreDroppedUnreadAndTheSenderIsTold) {
+  FarmHarness farm;
+  const pid_t c = farm.startCoordinator({"--max-rib-bytes", "10000000"});
+  constexpr size_t kBig = 200u << 20;
+  zmq::context_t context;
+  zmq::socket_t client(context, zmq::socket_type::dealer);
+  client.set(zmq::sockopt::linger, 0);
+  client.connect(farm.endpoint());
+  auto replyError = [](const ribfarm::v1::Envelope& e) { return e.has_reply() && !e.reply().error().empty(); };
+  {
+    // A status request behind 200 MB of a field no message has.
+    ribfarm::v1::Envelope status;
+    status.set_version(farm::kProtocolVersion);
+    status.mutable_status();
+    std::string bytes = status.SerializeAsString();
+    const uint64_t tag = (99u << 3) | 2;
+    for (uint64_t v : {tag, uint64_t(kBig)}) {
+      for (; v >= 0x80; v >>= 7) bytes.push_back(char(v | 0x80));
+      bytes.push_back(char(v));
+    }
+    bytes.append(kBig, 'j');
+    ASSERT_TRUE(client.send(zmq::buffer(bytes), zmq::send_flags::none));
+    auto told = awaitEnvelope(client, replyError);
+    ASSERT_TRUE(told);
+    EXPECT_NE(told->reply().error().find("message of " + std::to_string(bytes.size()) +
+                                         " bytes dropped unread: over 1048576 bytes, the most for a message other than"),
+              std::string::npos)
+        << told->reply().error();
+  }
+  {
+    ribfarm::v1::Envelope submit;
+    submit.mutable_submit()->set_source_name("big.rib");
+    submit.mutable_submit()->set_rib(std::string(kBig, '#'));
+    ASSERT_TRUE(farm::sendEnvelope(client, submit));
+    auto told = awaitEnvelope(client, replyError);
+    ASSERT_TRUE(told);
+    EXPECT_NE(told->reply().error().find("the most for a job submission (--max-rib-bytes 10000000 plus 1 MiB)"),
+              std::string::npos)
+        << told->reply().error();
+  }
+  auto jobs = farm.client().jobs(0);
+  ASSERT_TRUE(jobs);
+  EXPECT_EQ(jobs->jobs_size(), 0) << "a dropped submission became a job";
+  // A worker's result over its task's window (16x12 pixels): its attempt fails, saying so.
+  zmq::socket_t fake(context, zmq::socket_type::dealer);
+  ASSERT_TRUE(helloAsWorker(farm, fake, "oversized"));
+  ASSERT_TRUE(farm.waitWorkers(1, 20s));
+  const uint64_t job = farm.submit(farm.writeFile("scene.rib", animationRib(1, 16, 12, 1)), farm.dir() + "/out");
+  ASSERT_NE(job, 0u);
+  auto offer = offerTo(fake, true);
+  ASSERT_TRUE(offer);
+  ribfarm::v1::Envelope big;
+  ribfarm::v1::TaskResult* r = big.mutable_result();
+  r->set_task_id(offer->task_id());
+  r->set_lease_id(offer->lease_id());
+  r->set_fencing_token(offer->fencing_token());
+  r->set_lease_token(offer->lease_token());
+  r->set_ok(true);
+  r->mutable_tile()->set_rgba_zstd(std::string(kBig, 'p'));
+  ASSERT_TRUE(farm::sendEnvelope(fake, big));
+  auto verdict = awaitEnvelope(fake, [](const ribfarm::v1::Envelope& e) { return e.has_verdict(); });
+  ASSERT_TRUE(verdict);
+  EXPECT_FALSE(verdict->verdict().accepted());
+  EXPECT_NE(verdict->verdict().reason().find("the most for a result of task " + std::to_string(offer->task_id()) +
+                                             " (its window's 192 pixels at 20 bytes, plus 1 MiB)"),
+            std::string::npos)
+      << verdict->verdict().reason();
+  auto status = farm.jobStatus(job);
+  ASSERT_TRUE(status);
+  bool named = false;
+  for (const auto& f : status->frames())
+    for (const auto& e : f.errors()) named |= e.find("dropped unread") != std::string::npos;
+  EXPECT_TRUE(named) << "the failed attempt does not say why";
+  EXPECT_TRUE(logged(farm, "dropped a message: message of "));
+  EXPECT_TRUE(alive(c));
+}
+
+// Fake workers that take tasks and never finish them held every task of a job for a day (the
+// default --max-task-seconds). The default is an hour, a job sets its own, and a worker whose
+// leases expire may hold half as many tasks after each, until a result of it is accepted.
+TEST(Abuse, WorkersWhoseLeasesExpireHoldFewerTasks) {
+  FarmHarness farm;
+  farm.startCoordinator();
+  zmq::context_t context;
+  zmq::socket_t fake(context, zmq::socket_type::dealer);
+  ASSERT_TRUE(helloAsWorker(farm, fake, "hoarder", 8));
+  ASSERT_TRUE(farm.waitWorkers(1, 20s));
+  ribfarm::v1::JobSubmit s;
+  s.set_source_name("hoarded.rib");
+  s.set_rib(animationRib(1, 64, 64, 1));
+  s.set_buckets("8x8");
+  s.set_noop(true);
+  s.set_max_task_seconds(1.5);
+  auto reply = farm.client().submit(s);
+  ASSERT_TRUE(reply && reply->ok()) << (reply ? reply->error() : "no reply");
+  std::vector<ribfarm::v1::TaskOffer> offers;
+  auto held = [&] {
+    auto list = farm.client().workers();
+    return list && list->workers_size() == 1 ? int(list->workers(0).running()) : -1;
+  };
+  auto takeOffers = [&](std::chrono::milliseconds during) {
+    const auto end = std::chrono::steady_clock::now() + during;
+    int most = 0;
+    while (std::chrono::steady_clock::now() < end) {
+      ribfarm::v1::Envelope beat;
+      beat.mutable_heartbeat();
+      farm::sendEnvelope(fake, beat);
+      zmq::pollitem_t item{fake.handle(), 0, ZMQ_POLLIN, 0};
+      farm::pollFor(&item, 1, 100ms);
+      while (auto in = farm::receiveEnvelope(fake, false))
+        if (in->envelope.has_offer()) offers.push_back(in->envelope.offer());
+      most = std::max(most, held());
+    }
+    return most;
+  };
+  EXPECT_EQ(takeOffers(1000ms), 8) << "before any lease expired it holds what it asked for";
+  EXPECT_TRUE(logged(farm, "limit --max-task-seconds (the job's): ran "));
+  takeOffers(1000ms);
+  // Kept off that job (its failures there), it takes another job's tasks one at a time.
+  s.set_source_name("next.rib");
+  s.clear_max_task_seconds();
+  reply = farm.client().submit(s);
+  ASSERT_TRUE(reply && reply->ok()) << (reply ? reply->error() : "no reply");
+  offers.clear();
+  EXPECT_LE(takeOffers(2500ms), 1) << "its leases expired: it holds one task at a time";
+  // A result accepted gives it its slots back.
+  ASSERT_FALSE(offers.empty());
+  std::optional<int> more;
+  for (auto it = offers.rbegin(); it != offers.rend() && !more; ++it) {
+    ribfarm::v1::Envelope done;
+    ribfarm::v1::TaskResult* r = done.mutable_result();
+    r->set_task_id(it->task_id());
+    r->set_lease_id(it->lease_id());
+    r->set_fencing_token(it->fencing_token());
+    r->set_lease_token(it->lease_token());
+    r->set_ok(true);
+    farm::sendEnvelope(fake, done);
+    const int most = takeOffers(700ms);
+    if (most > 1) more = most;
+  }
+  EXPECT_TRUE(more) << "an accepted result did not give its slots back";
+}
+
+// Unfinished jobs' blobs had no bound of their own. The store has one: a submission that would
+// pass it is refused, naming the limit, until jobs end and their blobs are collected.
+TEST(Abuse, TheBlobStoreHasABound) {
+  FarmHarness farm;
+  farm.startCoordinator({"--max-blob-store-bytes", "3000000"});  // no worker: jobs stay queued
+  auto jobWithArchive = [&](char fill) {
+    ribfarm::v1::JobSubmit s;
+    s.set_source_name("held.rib");
+    s.set_rib("FrameBegin 1\nWorldBegin\nReadArchive \"big.rib\"\nWorldEnd\nFrameEnd\n");
+    s.set_out_dir(farm.dir() + "/out-" + std::string(1, fill));
+    s.add_files()->set_path("big.rib");
+    s.mutable_files(0)->set_data("#" + std::string(2000000, fill) + "\n");
+    return farm.client().submit(s);
+  };
+  auto first = jobWithArchive('a');
+  ASSERT_TRUE(first && first->ok()) << (first ? first->error() : "no reply");
+  auto second = jobWithArchive('b');
+  ASSERT_TRUE(second);
+  EXPECT_FALSE(second->ok());
+  EXPECT_NE(second->error().find("limit --max-blob-store-bytes: the coordinator's blob store holds "), std::string::npos)
+      << second->error();
+  ASSERT_TRUE(farm.client().control(first->job_id(), ribfarm::v1::JobControl::CANCEL));
+  auto third = jobWithArchive('c');
+  ASSERT_TRUE(third);
+  EXPECT_TRUE(third->ok()) << third->error();
+}
+
+// Starts `args` with its output in `log`; the caller reaps it.
+pid_t startProcess(const std::vector<std::string>& args, const std::string& log) {
+  const pid_t pid = fork();
+  if (pid == 0) {
+    const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
+    if (fd >= 0) {
+      dup2(fd, STDERR_FILENO);
+      dup2(fd, STDOUT_FILENO);
+    }
+    std::vector<char*> argv;
+    for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    execv(argv[0], argv.data());
+    _exit(127);
+  }
+  return pid;
+}
+
+// Poison RIBs killed every worker that took their task, and the job said only "stopped
+// answering". A worker killed by a signal while it renders leaves the task's lease in its
+// cache; the next worker on that cache reports it, and the attempt fails naming the signal.
+TEST(Abuse, ATaskThatKillsItsWorkerFailsNamingTheSignal) {
+  FarmHarness farm;
+  farm.startCoordinator({"--retries", "0"});
+  const std::string cache = farm.dir() + "/crashing-cache";
+  auto startCrashing = [&] {
+    return startProcess({RIBFARM_WORKER_BIN, "--coordinator", farm.endpoint(), "--cache", cache, "--threads", "1",
+                         "--slots", "1"},
+                        farm.dir() + "/crashing.log");
+  };
+  const pid_t first = startCrashing();
+  ASSERT_TRUE(farm.waitWorkers(1, 30s));
+  const uint64_t job = farm.submit(farm.writeFile("slow.rib", animationRib(1, 160, 120, 32)), farm.dir() + "/slow");
+  ASSERT_NE(job, 0u);
+  ASSERT_TRUE(FarmHarness::waitFor(
+      [&] {
+        auto s = farm.jobStatus(job);
+        return s && s->tasks_running() == 1;
+      },
+      30s));
+  std::this_thread::sleep_for(1500ms);  // its blobs fetched, the render under way
+  kill(first, SIGSEGV);  // what a poison RIB did to the renderer
+  int status = 0;
+  ASSERT_EQ(waitpid(first, &status, 0), first);
+  ASSERT_TRUE(WIFSIGNALED(status));
+  EXPECT_EQ(WTERMSIG(status), SIGSEGV);
+  ASSERT_TRUE(fs::exists(cache + "/crashed-task")) << "the dying worker left no note of its task";
+  const pid_t second = startCrashing();
+  auto failed = farm.waitJob(job, 60s);
+  kill(second, SIGKILL);
+  waitpid(second, nullptr, 0);
+  ASSERT_TRUE(failed);
+  EXPECT_EQ(failed->state(), "failed");
+  EXPECT_NE(failed->error().find(": task killed its worker (signal 11, SIGSEGV)"), std::string::npos) << failed->error();
+  EXPECT_FALSE(fs::exists(cache + "/crashed-task")) << "the note is reported once";
+}
+
+// 16 connections at a byte a second held every RIB slot, and 64 slow connections made /metrics
+// unresponsive. A stream let in must average --rib-min-rate (1 KiB/s) from its 10th second, and
+// /metrics answers at once with 64 slow connections open on each port.
+TEST(Abuse, SlowConnectionsAreCutOffAndMetricsStillAnswer) {
+  FarmHarness farm;
+  farm.startCoordinator({"--rib-port", "0", "--metrics-port", "0"});
+  const int port = ribPortOf(farm);
+  ASSERT_GT(port, 0);
+  int metrics = 0;
+  ASSERT_TRUE(FarmHarness::waitFor(
+      [&] {
+        const std::string log = farm.coordinatorLog();
+        const auto at = log.find("metrics on http://127.0.0.1:");
+        if (at != std::string::npos) metrics = std::atoi(log.c_str() + at + 28);
+        return metrics != 0;
+      },
+      30s));
+  const auto start = std::chrono::steady_clock::now();
+  const int trickle = connectTo(port);  // first: one address may hold 4 streams
+  ASSERT_GE(trickle, 0);
+  std::vector<int> slow;
+  for (int i = 0; i < 64; ++i) {
+    slow.push_back(connectTo(metrics));
+    slow.push_back(connectTo(port));
+  }
+  auto scrape = [&] {
+    const auto start = std::chrono::steady_clock::now();
+    const int fd = connectTo(metrics);
+    const std::string request = "GET /metrics HTTP/1.1\r\nHost: x\r\n\r\n";
+    send(fd, request.data(), request.size(), MSG_NOSIGNAL);
+    const std::string text = answerOf(fd, 5s);
+    close(fd);
+    EXPECT_NE(text.find("HTTP/1.1 200 OK"), std::string::npos) << text;
+    EXPECT_NE(text.find("ribfarm_workers "), std::string::npos) << text;
+    return std::chrono::steady_clock::now() - start;
+  };
+  std::string answer;
+  while (answer.empty() && std::chrono::steady_clock::now() - start < 20s) {
+    for (int fd : slow)
+      if (fd >= 0) send(fd, "G", 1, MSG_NOSIGNAL);
+    send(trickle, "#", 1, MSG_NOSIGNAL);
+    EXPECT_LT(scrape(), 1500ms) << "/metrics is slow with 128 slow connections open";
+    pollfd p{trickle, POLLIN, 0};
+    if (poll(&p, 1, 1000) > 0) answer = answerOf(trickle, 2s);
+  }
+  const auto cut = std::chrono::steady_clock::now() - start;
+  EXPECT_NE(answer.find("bytes a second (--rib-min-rate); the stream is cut off"), std::string::npos) << answer;
+  EXPECT_GE(cut, 9s);
+  EXPECT_LT(cut, 16s);
+  close(trickle);
+  for (int fd : slow)
+    if (fd >= 0) close(fd);
+}
+
+// "+../up.tif" was reported as "../up.tif"; a Display in a subdirectory failed naming the
+// coordinator's private scratch directory, and called frame 1 "frame 0".
+TEST(Abuse, DisplayMessagesNameWhatTheRibSays) {
+  FarmHarness farm;
+  farm.startCoordinator();
+  farm.startWorker();
+  ASSERT_TRUE(farm.waitWorkers(1, 30s));
+  auto scene = [](const std::string& display) {
+    return "Format 16 12 1\nDisplay \"" + display + "\" \"file\" \"rgba\"\nWorldBegin\nSphere 1 -1 1 360\nWorldEnd\n";
+  };
+  ribfarm::v1::JobStatus up = submitAndWait(farm, scene("+../up.tif"));
+  EXPECT_EQ(up.state(), "failed");
+  EXPECT_NE(up.error().find("frame 1: Display: \"+../up.tif\" would be written outside the job's output directory"),
+            std::string::npos)
+      << up.error();
+  const uint64_t sub = farm.submit(farm.writeFile("sub.rib", scene("sub/frame.tif")), farm.dir() + "/subdir");
+  auto status = farm.waitJob(sub, 60s);
+  ASSERT_TRUE(status);
+  EXPECT_EQ(status->state(), "done") << status->error();
+  EXPECT_EQ(status->error().find(".ribfarm-frame-"), std::string::npos) << status->error();
+  EXPECT_TRUE(fs::exists(farm.dir() + "/subdir/sub/frame.tif"));
 }
 
 TEST(Abuse, FuzzedRibsAtTheIntakeFailAloneWithTheirErrors) {
@@ -837,7 +1269,8 @@ TEST(Abuse, RibPortAdmitsOnlyItsNetworksOrTheToken) {
   EXPECT_EQ(done->state(), "done") << done->error();
   // Through the client, with the token from a file.
   std::string output;
-  const std::string file = farm.writeFile("job.rib", rib);
+  // (in a directory of its own: the first stream's job owns the frame it wrote)
+  const std::string file = farm.writeFile("job.rib", "Option \"ribfarm\" \"string outdir\" [\"second\"]\n" + rib);
   EXPECT_EQ(runProgram({RIBFARM_BIN, "stream", file, "--port", std::to_string(port), "--token-file", token}, output), 0) << output;
   EXPECT_EQ(output, "job 2 submitted\n");
   EXPECT_TRUE(alive(c));

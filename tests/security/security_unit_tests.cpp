@@ -8,6 +8,9 @@
 
 #include "CurveKeys.h"
 #include "JobLimits.h"
+#include "MessageLimits.h"
+#include "OutputRoots.h"
+#include "Scheduler.h"
 #include "RibPortAccess.h"
 #include "TaskMemory.h"
 #include "TaskRenderer.h"
@@ -174,6 +177,65 @@ TEST(JobLimits, EachErrorNamesItsLimitTheValueAndTheFrame) {
   EXPECT_EQ(server::checkTaskSeconds(limits, 11, 1.5, "worker w1"), "");
   EXPECT_EQ(server::checkTaskSeconds(limits, 11, 3.25, "worker w1"),
             "task 11: limit --max-task-seconds: ran 3.2 s, over the limit of 2 s on worker w1");
+  EXPECT_EQ(server::checkTaskSeconds(limits, 11, 3.25, "worker w1", 4), "");
+  EXPECT_EQ(server::checkTaskSeconds(limits, 11, 4.5, "worker w1", 4),
+            "task 11: limit --max-task-seconds (the job's): ran 4.5 s, over the limit of 4 s on worker w1");
+  EXPECT_EQ(server::JobLimits{}.taskSeconds, 3600) << "the default a studio would choose: an hour";
+}
+
+TEST(Limits, AWorkerWhoseLeasesExpireGetsHalfItsSlotsUntilAResultIsAccepted) {
+  server::Scheduler s(server::SchedulerSettings{3, 100, 1});  // never kept off the job: its slots alone
+  s.addJob(1, 0);
+  for (server::TaskId t = 1; t <= 40; ++t) s.addTask(t, 1);
+  s.addWorker("w", 8);
+  std::vector<server::Lease> held;
+  while (auto l = s.assign("w")) held.push_back(*l);
+  EXPECT_EQ(held.size(), 8u);
+  EXPECT_EQ(s.effectiveSlots("w"), 8);
+  s.leaseExpired("w");
+  s.complete(held.back(), false);
+  held.pop_back();
+  EXPECT_EQ(s.effectiveSlots("w"), 4);
+  EXPECT_FALSE(s.assign("w")) << "7 held, 4 allowed";
+  for (int i = 0; i < 3; ++i) {
+    s.leaseExpired("w");
+    s.complete(held.back(), false);
+    held.pop_back();
+  }
+  EXPECT_EQ(s.effectiveSlots("w"), 1) << "never below one";
+  EXPECT_FALSE(s.assign("w"));
+  EXPECT_TRUE(s.complete(held.back(), true).kind == server::Verdict::Accepted);
+  held.pop_back();
+  EXPECT_EQ(s.effectiveSlots("w"), 8);
+  int more = 0;
+  while (s.assign("w")) ++more;
+  EXPECT_EQ(more, 5) << "3 held, 8 allowed again";
+}
+
+TEST(Limits, MessageSizesAreReadFromFieldHeadersAlone) {
+  v1::Envelope e;
+  e.set_version(farm::kProtocolVersion);
+  v1::TaskResult* r = e.mutable_result();
+  r->set_task_id(7);
+  r->set_lease_id(9);
+  r->set_lease_token(std::string(16, 's'));
+  r->set_error(std::string(10000, 'e'));
+  r->mutable_tile()->set_rgba_zstd(std::string(100000, 'p'));
+  const std::string bytes = e.SerializeAsString();
+  EXPECT_EQ(server::envelopeBody(bytes), v1::Envelope::kResult);
+  auto head = server::resultHead(bytes);
+  ASSERT_TRUE(head);
+  EXPECT_EQ(head->task_id(), 7u);
+  EXPECT_EQ(head->lease_id(), 9u);
+  EXPECT_EQ(head->lease_token(), std::string(16, 's'));
+  EXPECT_FALSE(head->has_tile());
+  EXPECT_EQ(head->error(), "") << "fields over 4 KiB are left out";
+  v1::Envelope submit;
+  submit.mutable_submit()->set_rib("x");
+  EXPECT_EQ(server::envelopeBody(submit.SerializeAsString()), v1::Envelope::kSubmit);
+  EXPECT_EQ(server::envelopeBody("\xff\xff"), -1);
+  EXPECT_EQ(server::envelopeBody(""), 0);
+  EXPECT_EQ(server::resultBytesFor(100), 2000u + 15u + (1u << 20));
 }
 
 namespace {
@@ -214,7 +276,10 @@ TEST(WorkerRefusals, ArchivesOutsideTheJobFailTheTaskByName) {
   for (const std::string& name : {std::string("../secret.rib"), dir.path + "/secret.rib", std::string("a/../../secret.rib")}) {
     v1::TaskResult r = renderInSandbox(dir, frameRib("ReadArchive \"" + name + "\"\n"));
     EXPECT_FALSE(r.ok()) << name;
-    EXPECT_NE(r.error().find("frame.rib:5: ReadArchive: "), std::string::npos) << r.error();
+    // Named as the job knows the file (the frame by its number), not by the sandbox's frame.rib.
+    EXPECT_EQ(r.error().rfind("frame 1:5: ReadArchive: ", 0), 0u) << r.error();
+    EXPECT_EQ(r.error().find("frame.rib"), std::string::npos) << r.error();
+    EXPECT_EQ(r.error().find(dir.path + "/sandbox"), std::string::npos) << r.error();
     EXPECT_NE(r.error().find(name), std::string::npos) << r.error();
     EXPECT_FALSE(r.has_tile());
   }
