@@ -924,6 +924,38 @@ TEST(Abuse, ATaskThatKillsItsWorkerFailsNamingTheSignal) {
   EXPECT_EQ(failed->state(), "failed");
   EXPECT_NE(failed->error().find(": task killed its worker (signal 11, SIGSEGV)"), std::string::npos) << failed->error();
   EXPECT_FALSE(fs::exists(cache + "/crashed-task")) << "the note is reported once";
+  // A worker restarted after its session was given up on ("stopped answering"): the attempt's
+  // error, and the job's, are rewritten to say what happened.
+  const pid_t third = startCrashing();
+  ASSERT_TRUE(FarmHarness::waitFor(  // the killed one given up on, the new one in
+      [&] {
+        auto list = farm.client().workers();
+        return list && list->workers_size() == 1 && list->workers(0).host().ends_with(":" + std::to_string(third));
+      },
+      30s));
+  const uint64_t again = farm.submit(farm.writeFile("slow2.rib", animationRib(1, 160, 120, 32)), farm.dir() + "/slow2");
+  ASSERT_TRUE(FarmHarness::waitFor(
+      [&] {
+        auto s = farm.jobStatus(again);
+        return s && s->tasks_running() == 1;
+      },
+      30s));
+  std::this_thread::sleep_for(1500ms);
+  kill(third, SIGSEGV);
+  ASSERT_EQ(waitpid(third, &status, 0), third);
+  auto lost = farm.waitJob(again, 30s);
+  ASSERT_TRUE(lost);
+  EXPECT_NE(lost->error().find("stopped answering"), std::string::npos) << lost->error();
+  const pid_t fourth = startCrashing();
+  EXPECT_TRUE(FarmHarness::waitFor(
+      [&] {
+        auto s = farm.jobStatus(again);
+        return s && s->error().find(": task killed its worker (signal 11, SIGSEGV)") != std::string::npos;
+      },
+      30s))
+      << farm.coordinatorLog();
+  kill(fourth, SIGKILL);
+  waitpid(fourth, nullptr, 0);
 }
 
 // 16 connections at a byte a second held every RIB slot, and 64 slow connections made /metrics
@@ -1273,6 +1305,10 @@ TEST(Abuse, RibPortAdmitsOnlyItsNetworksOrTheToken) {
   const std::string file = farm.writeFile("job.rib", "Option \"ribfarm\" \"string outdir\" [\"second\"]\n" + rib);
   EXPECT_EQ(runProgram({RIBFARM_BIN, "stream", file, "--port", std::to_string(port), "--token-file", token}, output), 0) << output;
   EXPECT_EQ(output, "job 2 submitted\n");
+  // The same scene again writes over job 1's frame: refused, saying how to name another directory.
+  EXPECT_EQ(streamTo(port, "##ribfarm-token s3cret-token-0123456789\n" + rib),
+            "job 3 failed: frame 1: " + farm.dir() + "/streams/frame.0001.tif is job 1's (a job never writes over another "
+            "job's files): give this job another directory (Option \"ribfarm\" \"outdir\" \"NAME\" in the stream)\n");
   EXPECT_TRUE(alive(c));
 
   // Networks alone, with no token: loopback is outside them and refused at once.
