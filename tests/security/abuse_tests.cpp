@@ -748,16 +748,16 @@ TEST(Abuse, OversizedMessagesAreDroppedUnreadAndTheSenderIsTold) {
   ASSERT_TRUE(farm.waitWorkers(1, 20s));
   const uint64_t job = farm.submit(farm.writeFile("scene.rib", animationRib(1, 16, 12, 1)), farm.dir() + "/out");
   ASSERT_NE(job, 0u);
+  ribfarm::v1::Envelope big;  // made before the lease, so that it is sent while the lease is live
+  ribfarm::v1::TaskResult* r = big.mutable_result();
+  r->mutable_tile()->set_rgba_zstd(std::string(kBig, 'p'));
   auto offer = offerTo(fake, true);
   ASSERT_TRUE(offer);
-  ribfarm::v1::Envelope big;
-  ribfarm::v1::TaskResult* r = big.mutable_result();
   r->set_task_id(offer->task_id());
   r->set_lease_id(offer->lease_id());
   r->set_fencing_token(offer->fencing_token());
   r->set_lease_token(offer->lease_token());
   r->set_ok(true);
-  r->mutable_tile()->set_rgba_zstd(std::string(kBig, 'p'));
   ASSERT_TRUE(farm::sendEnvelope(fake, big));
   auto verdict = awaitEnvelope(fake, [](const ribfarm::v1::Envelope& e) { return e.has_verdict(); });
   ASSERT_TRUE(verdict);
