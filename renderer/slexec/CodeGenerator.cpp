@@ -1,6 +1,7 @@
 #include "CodeGenerator.h"
 
 #include <map>
+#include <set>
 #include <numbers>
 
 #include <fmt/format.h>
@@ -58,9 +59,16 @@ class CodeGenerator {
   }
 
  private:
-  // Whether computing `e` needs a shading point's context: a call or a named space.
+  // Whether computing `e` needs a shading point's context: a named space, a user function or
+  // a builtin other than the pure ones (math, components, strings).
   static bool asksRenderer(const Expression& e) {
-    if (e.kind == K::Call || (e.kind == K::Cast && e.hasSpace && e.castType != BasicType::Color)) return true;
+    static const std::set<std::string, std::less<>> kPure = {
+        "radians", "degrees", "sin", "asin", "cos", "acos", "tan", "atan", "pow", "exp", "sqrt", "inversesqrt", "log",
+        "mod", "abs", "sign", "floor", "ceil", "round", "min", "max", "clamp", "mix", "step", "smoothstep", "spline",
+        "noise", "pnoise", "cellnoise", "xcomp", "ycomp", "zcomp", "length", "normalize", "distance", "ptlined", "rotate",
+        "reflect", "refract", "comp", "ctransform", "determinant", "translate", "scale", "concat", "format", "match"};
+    if (e.kind == K::Call && (e.function || !kPure.count(e.text))) return true;
+    if (e.kind == K::Cast && e.hasSpace && e.castType != BasicType::Color) return true;
     for (const auto& o : e.operands)
       if (asksRenderer(*o)) return true;
     return false;

@@ -32,7 +32,7 @@ ShaderType typeFor(ShaderKind k) {
 class ExecPool {
  public:
   static Exec& acquire(const LoadedShader& s) {
-    Stack& stack = pool()[s.serial];
+    Stack& stack = stackOf(s.serial);
     if (stack.inUse == stack.execs.size()) {
       auto x = std::make_unique<Exec>();
       x->program = s.program.get();
@@ -42,16 +42,23 @@ class ExecPool {
     }
     return *stack.execs[stack.inUse++];
   }
-  static void release(const LoadedShader& s) { --pool()[s.serial].inUse; }
+  static void release(const LoadedShader& s) { --stackOf(s.serial).inUse; }
 
  private:
   struct Stack {
     std::vector<std::unique_ptr<Exec>> execs;
     size_t inUse = 0;
   };
-  static std::unordered_map<uint64_t, Stack>& pool() {
-    thread_local std::unordered_map<uint64_t, Stack> p;
-    return p;
+  // The last program's stack is kept at hand: a surface and its lights alternate, so two.
+  static Stack& stackOf(uint64_t serial) {
+    thread_local std::unordered_map<uint64_t, Stack> pool;
+    thread_local std::pair<uint64_t, Stack*> recent[2] = {{0, nullptr}, {0, nullptr}};
+    for (auto& r : recent)
+      if (r.first == serial) return *r.second;
+    Stack* stack = &pool[serial];  // node-based: the address stays as the map grows
+    recent[1] = recent[0];
+    recent[0] = {serial, stack};
+    return *stack;
   }
 };
 
@@ -99,24 +106,42 @@ ShadingGlobals stepped(const ShadingGlobals& g, bool alongU) {
   return n;
 }
 
-// Loads the globals the program reads from g into `lane`.
-void loadGlobals(Exec& x, const GlobalSlots& s, const ShadingGlobals& g, int lane) {
-  auto v = [&](int slot, Vec3f value) {
-    if (slot >= 0) x.setV(slot, lane, value);
-  };
-  auto f = [&](int slot, float value) {
-    if (slot >= 0) x.setF(slot, lane, value);
-  };
-  v(s.P, g.P), v(s.N, g.N), v(s.Ng, g.Ng), v(s.I, g.I), v(s.E, g.E), v(s.dPdu, g.dPdu), v(s.dPdv, g.dPdv);
-  v(s.Cs, g.Cs), v(s.Os, g.Os), v(s.Ps, g.Ps), v(s.L, g.L), v(s.Cl, g.Cl), v(s.Ol, g.Ol), v(s.dPdtime, {});
-  f(s.s, g.s), f(s.t, g.t), f(s.u, g.u), f(s.v, g.v), f(s.du, g.du), f(s.dv, g.dv), f(s.time, g.time), f(s.dtime, 0);
-  v(s.Ci, g.Ci), v(s.Oi, g.Oi);
-}
+// The globals a program reads, as (slot, member) pairs: loading a point's globals walks only
+// these.
+struct GlobalLoads {
+  std::vector<std::pair<int, Vec3f ShadingGlobals::*>> triples;
+  std::vector<std::pair<int, float ShadingGlobals::*>> floats;
+  std::vector<int> zeros;  // dPdtime, dtime: not tracked by the renderer
+
+  explicit GlobalLoads(const GlobalSlots& s) {
+    const std::pair<int, Vec3f ShadingGlobals::*> t[] = {
+        {s.P, &ShadingGlobals::P},   {s.N, &ShadingGlobals::N},       {s.Ng, &ShadingGlobals::Ng},
+        {s.I, &ShadingGlobals::I},   {s.E, &ShadingGlobals::E},       {s.dPdu, &ShadingGlobals::dPdu},
+        {s.dPdv, &ShadingGlobals::dPdv}, {s.Cs, &ShadingGlobals::Cs}, {s.Os, &ShadingGlobals::Os},
+        {s.Ps, &ShadingGlobals::Ps}, {s.L, &ShadingGlobals::L},       {s.Cl, &ShadingGlobals::Cl},
+        {s.Ol, &ShadingGlobals::Ol}, {s.Ci, &ShadingGlobals::Ci},     {s.Oi, &ShadingGlobals::Oi}};
+    const std::pair<int, float ShadingGlobals::*> f[] = {
+        {s.s, &ShadingGlobals::s},   {s.t, &ShadingGlobals::t},   {s.u, &ShadingGlobals::u},       {s.v, &ShadingGlobals::v},
+        {s.du, &ShadingGlobals::du}, {s.dv, &ShadingGlobals::dv}, {s.time, &ShadingGlobals::time}};
+    for (const auto& e : t)
+      if (e.first >= 0) triples.push_back(e);
+    for (const auto& e : f)
+      if (e.first >= 0) floats.push_back(e);
+    for (int z : {s.dPdtime, s.dtime})
+      if (z >= 0) zeros.push_back(z);
+  }
+
+  void load(Exec& x, const ShadingGlobals& g, int lane) const {
+    for (const auto& [slot, member] : triples) x.setV(slot, lane, g.*member);
+    for (const auto& [slot, member] : floats) x.setF(slot, lane, g.*member);
+    for (int slot : zeros) std::fill_n(x.at(slot, lane), x.slot(slot).floats, 0.f);
+  }
+};
 
 class Binding {
  public:
   Binding(std::shared_ptr<const LoadedShader> s, const shading::ShaderSource& source, const rib::DiagnosticSink& sink)
-      : shader_(std::move(s)) {
+      : shader_(std::move(s)), loads_(shader_->program->globals) {
     const Program& p = *shader_->program;
     instance_.shaderSpace = {source.shaderToWorld, source.shaderToWorld.inverse().value_or(state::Matrix4())};
     bindDefaults(p);
@@ -173,7 +198,7 @@ class Binding {
     }
     for (int lane = 0; lane < x.n; ++lane) {
       for (const auto& [slot, values] : instance_.varyingParameters) std::copy(values.begin(), values.end(), x.at(slot, lane));
-      loadGlobals(x, p.globals, x.g(lane), lane);
+      loads_.load(x, x.g(lane), lane);
       x.emission[size_t(lane)] = p.emits ? shading::Emission::None : shading::Emission::Ambient;
       x.emissionAngle[size_t(lane)] = 0;
     }
@@ -315,6 +340,7 @@ class Binding {
   }
 
   std::shared_ptr<const LoadedShader> shader_;
+  GlobalLoads loads_;
   InstanceData instance_;
 };
 
