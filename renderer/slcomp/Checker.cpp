@@ -179,6 +179,8 @@ class Checker {
   void shader(ShaderDefinition& s) {
     shaderType_ = s.type;
     inFunctionBody_ = 0;
+    FunctionContext context;
+    functions_.push_back(&context);  // the defaults may read globals too
     pushScope();
     declareGlobals(s.type);
     pushScope();
@@ -195,14 +197,12 @@ class Checker {
       p.symbol = declare(Symbol::Kind::ShaderParameter, p, varying);
       usage_[p.symbol].initialized = true;
     }
-    FunctionContext context;
-    functions_.push_back(&context);
     pushScope();
     statements(s.body);
     popScope();
+    popScope();
+    popScope();
     functions_.pop_back();
-    popScope();
-    popScope();
   }
 
   void defineFunction(FunctionDefinition& f) {
