@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <set>
+#include <sstream>
 
 #include "RibReader.h"
 
@@ -97,6 +98,20 @@ std::vector<std::string> candidatePaths(const std::string& name, const std::stri
   return out;
 }
 
+std::vector<std::string> includedFiles(const std::string& source) {
+  std::vector<std::string> out;
+  std::istringstream lines(source);
+  for (std::string line; std::getline(lines, line);) {
+    size_t at = line.find_first_not_of(" \t");
+    if (at == std::string::npos || line[at] != '#') continue;
+    at = line.find_first_not_of(" \t", at + 1);
+    if (at == std::string::npos || line.compare(at, 7, "include") != 0) continue;
+    size_t open = line.find('"', at + 7), close = open == std::string::npos ? open : line.find('"', open + 1);
+    if (close != std::string::npos) out.push_back(line.substr(open + 1, close - open - 1));
+  }
+  return out;
+}
+
 std::vector<std::string> referencedFiles(const rib::References& refs, const state::SearchPaths& paths,
                                          const std::string& includingDir, const TreeReader& read) {
   std::vector<std::string> files;
@@ -130,7 +145,26 @@ std::vector<std::string> referencedFiles(const rib::References& refs, const stat
         }
     };
     take(item.refs.archives, "archive", true);
-    take(item.refs.shaders, "shader", false);
+    // A shader is a shading-language file, NAME.sl or NAME.rso; a .sl brings the files its
+    // #include "..." lines name from its own folder.
+    std::set<std::string> shaderFiles;
+    for (const std::string& name : item.refs.shaders) {
+      if (name.ends_with(".sl") || name.ends_with(".rso")) {
+        shaderFiles.insert(name);
+      } else {
+        shaderFiles.insert(name + ".sl");
+        shaderFiles.insert(name + ".rso");
+      }
+    }
+    const size_t before = files.size();
+    take(shaderFiles, "shader", false);
+    for (size_t k = before; k < files.size(); ++k) {
+      if (!files[k].ends_with(".sl")) continue;
+      const std::string dir = fs::path(files[k]).parent_path().string();
+      for (const std::string& included : includedFiles(read(files[k]).value_or("")))
+        if (isSafeRelativePath(included) && read(joined(dir, included)) && seen.insert(joined(dir, included)).second)
+          files.push_back(joined(dir, included));
+    }
     std::set<std::string> shipped;
     for (const std::string& t : item.refs.textures)
       if (!item.refs.texturesMade.count(t)) shipped.insert(t);

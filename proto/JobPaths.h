@@ -46,9 +46,13 @@ std::vector<std::string> candidatePaths(const std::string& name, const std::stri
 // Finds a file of the tree by path; `read` gives its contents (nullopt: not there).
 using TreeReader = std::function<std::optional<std::string>(const std::string& path)>;
 
+// The files a shading-language source names in its #include "..." lines.
+std::vector<std::string> includedFiles(const std::string& source);
+
 // The paths of every file in the tree that `refs` (made by a RIB at `includingDir` with
-// `paths`) needs, following archives into the archives they read. Names found nowhere (inline
-// archives, textures made by the frame) are left out.
+// `paths`) needs, following archives into the archives they read; a shader name stands for
+// NAME.sl (with the files it includes) or NAME.rso. Names found nowhere (inline archives,
+// textures made by the frame, shaders written in C++) are left out.
 std::vector<std::string> referencedFiles(const rib::References& refs, const state::SearchPaths& paths,
                                          const std::string& includingDir, const TreeReader& read);
 

@@ -600,3 +600,25 @@ TEST(Farm, FrameMissingAnArchiveFailsAsInRibrender) {
   EXPECT_NE(status->error().find("ReadArchive: cannot find archive \"city.rib\""), std::string::npos) << status->error();
   EXPECT_FALSE(fs::exists(farm.dir() + "/out/f.tif"));
 }
+
+TEST(Farm, ShaderSourceTravelsWithTheJob) {
+  FarmHarness farm;
+  farm.startCoordinator();
+  farm.startWorker();
+  // A shading-language shader beside the RIB, on a relative search path, with an include.
+  farm.writeFile("looks/tint.h", "#define TINT color(0.25, 0.5, 1)\n");
+  farm.writeFile("looks/tint.sl", "#include \"tint.h\"\nsurface tint() { Oi = Os; Ci = Os * TINT; }\n");
+  const std::string rib = farm.writeFile(
+      "tinted.rib",
+      "Option \"searchpath\" \"shader\" [\"looks:@\"]\nFormat 32 24 1\nDisplay \"tinted.tif\" \"file\" \"rgb\"\n"
+      "Projection \"orthographic\"\nWorldBegin\nSurface \"tint\"\nTranslate 0 0 3\n"
+      "Polygon \"P\" [-2 -2 0 2 -2 0 2 2 0 -2 2 0]\nWorldEnd\n");
+  auto status = farm.waitJob(farm.submit(rib, farm.dir() + "/out"), 60s);
+  ASSERT_TRUE(status);
+  ASSERT_EQ(status->state(), "done") << framesText(*status);
+  expectFramesMatchRibrender(rib, farm.dir() + "/out", farm.dir() + "/ref", 1);
+  // Without its shader the square would be defaultsurface's grey: the picture is the tint.
+  const std::string alone = farm.writeFile("alone/tinted.rib", ribfarm::farm::readWholeFile(rib).value());
+  ASSERT_TRUE(renderWithRibrender(alone, farm.dir() + "/alone-out"));
+  EXPECT_NE(samePixels(farm.dir() + "/alone-out/tinted.tif", farm.dir() + "/out/tinted.tif"), "");
+}
