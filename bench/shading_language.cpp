@@ -109,10 +109,17 @@ void frameTimes(int w, int h, int repeats) {
   struct Case {
     std::string name, rib, path;
   };
+  // The surfaces alone from .sl, under the C++ lights: a folder holding only them.
+  const fs::path surfacesOnly = fs::temp_directory_path() / ("bench-sl-surfaces-" + std::to_string(::getpid()));
+  fs::create_directories(surfacesOnly);
+  for (const char* name : {"plastic.sl", "matte.sl"})
+    fs::copy_file(fs::path(standard) / name, surfacesOnly / name, fs::copy_options::overwrite_existing);
   std::vector<Case> cases = {
       {"plastic", objectScene(w, h, "Surface \"plastic\" \"roughness\" 0.2"), standard},
       {"matte", objectScene(w, h, "Surface \"matte\""), standard},
       {"metal", objectScene(w, h, "Surface \"metal\" \"roughness\" 0.15"), standard},
+      {"plastic, C++ lights", objectScene(w, h, "Surface \"plastic\" \"roughness\" 0.2"), surfacesOnly.string()},
+      {"matte, C++ lights", objectScene(w, h, "Surface \"matte\""), surfacesOnly.string()},
   };
   if (fs::exists(thesis)) {
     cases.push_back({"ladrillo (thesis)", objectScene(w, h, "Surface \"ladrillo\""), thesis});
@@ -134,6 +141,7 @@ void frameTimes(int w, int h, int repeats) {
     std::printf("   %-30s %10.3f %10.3f %8.2f %10.1f\n", c.name.c_str(), median(native), median(sl),
                 median(sl) / median(native), psnr(a.image, b.image));
   }
+  fs::remove_all(surfacesOnly);
 }
 
 // fBm turbulence of six octaves into a marble ramp: what noise-heavy shaders spend their time on.
