@@ -1,11 +1,13 @@
 #include "Integrator.h"
 
 #include <algorithm>
+#include <deque>
 #include <cmath>
 #include <limits>
 #include <memory>
 #include <vector>
 
+#include "LanguageShader.h"
 #include "ShadingContext.h"
 
 namespace ribfarm::render {
@@ -63,7 +65,15 @@ class CameraRayTracer::SceneTracer final : public shading::RayTracer {
   // given, is the ray's first intersection, already found (rtcIntersect1 of makeRayHit(ray)).
   // An out-parameter, not a return value: the caller's copy of a returned RaySample read it
   // back wider than it was written, a store-forwarding stall on every camera ray.
-  void along(ShadingContext& ctx, const Ray& ray, const RTCRayHit* first, RaySample& seen);
+  // `shaded`, when given, is the first layer already shaded (shadeFirstLayers()).
+  void along(ShadingContext& ctx, const Ray& ray, const RTCRayHit* first, RaySample& seen,
+             const Scratch* shaded = nullptr);
+  // Shades, in batches by surface shader, the first hits of the rays whose first layer is a
+  // plain surface under a shading-language shader (no displacement, atmosphere or matte, not
+  // a one-sided back): shaded[i] is set for those. The same pixels as along() shading each.
+  void shadeFirstLayers(std::span<const CameraRay> rays, std::span<const RTCRayHit> hits, std::deque<ShadingContext>& contexts);
+  // Ray i's first layer as shadeFirstLayers() shaded it, or null.
+  const Scratch* shadedFirstLayer(size_t i) const { return batchShaded_[i] ? &batchScratch_[i] : nullptr; }
   const shading::FrameShading& scene() const { return scene_.shading(); }
   // Embree's nearest hit for the ray in rh (rh.hit.geomID stays invalid for a miss).
   void nearestHit(RTCRayHit& rh) const {
@@ -108,6 +118,8 @@ class CameraRayTracer::SceneTracer final : public shading::RayTracer {
   TraceCounters& counters_;
   std::vector<std::unique_ptr<Scratch>> scratch_;
   size_t depth_ = 0;
+  std::vector<Scratch> batchScratch_;  // the first layers shaded in batches, by ray
+  std::vector<bool> batchShaded_;
 };
 
 bool CameraRayTracer::SceneTracer::intersect(RTCRayHit& rh, SurfaceNeeds extra, Hit& out) {
@@ -183,7 +195,46 @@ void CameraRayTracer::SceneTracer::globals(const Hit& hit, const Vec3f& eye, flo
   }
 }
 
-void CameraRayTracer::SceneTracer::along(ShadingContext& ctx, const Ray& ray, const RTCRayHit* first, RaySample& seen) {
+void CameraRayTracer::SceneTracer::shadeFirstLayers(std::span<const CameraRay> rays, std::span<const RTCRayHit> hits,
+                                                    std::deque<ShadingContext>& contexts) {
+  std::vector<bool>& shaded = batchShaded_;
+  std::vector<Scratch>& scratch = batchScratch_;
+  shaded.assign(rays.size(), false);
+  if (scratch.size() < rays.size()) scratch.resize(rays.size());
+  // Rays by the surface shader of their first hit, in ray order within each.
+  std::vector<std::pair<const shading::SurfaceShader*, size_t>> batchable;
+  for (size_t i = 0; i < rays.size(); ++i) {
+    const RTCRayHit& rh = hits[i];
+    if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID || !(rays[i].ray.tnear < rays[i].ray.tfar)) continue;
+    const SceneObject& object = scene_.object(scene_.instance(rh.hit.instID[0]), rh.hit.geomID);
+    const shading::AttributeShaders& shaders = *object.shading->shaders;
+    if (object.matte || shaders.displacement || shaders.atmosphere || !slexec::isLanguageSurface(*shaders.surface)) continue;
+    Scratch& sc = scratch[i];
+    complete(rh, 0, sc.hit);
+    if (object.oneSided && dot(sc.hit.surface.Ng, rays[i].ray.direction) > 0) continue;  // along() passes it by
+    globals(sc.hit, rays[i].ray.origin, rays[i].ray.time, sc.globals);
+    contexts[i].setObject(object.shading.get(), sc.globals.Ng);
+    batchable.push_back({shaders.surface.get(), i});
+  }
+  std::stable_sort(batchable.begin(), batchable.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::vector<ShadingGlobals*> points;
+  std::vector<ShadingContext*> ctxs;
+  for (size_t k = 0; k < batchable.size();) {
+    size_t end = k;
+    points.clear();
+    ctxs.clear();
+    for (; end < batchable.size() && batchable[end].first == batchable[k].first; ++end) {
+      points.push_back(&scratch[batchable[end].second].globals);
+      ctxs.push_back(&contexts[batchable[end].second]);
+      shaded[batchable[end].second] = true;
+    }
+    slexec::shadeSurfaces(*batchable[k].first, points, ctxs);
+    k = end;
+  }
+}
+
+void CameraRayTracer::SceneTracer::along(ShadingContext& ctx, const Ray& ray, const RTCRayHit* first, RaySample& seen,
+                                         const Scratch* shaded) {
   RaySample out;
   out.depth = kInfinity;
   Vec3f opacity;  // accumulated, per channel
@@ -192,6 +243,20 @@ void CameraRayTracer::SceneTracer::along(ShadingContext& ctx, const Ray& ray, co
   ShadingGlobals& g = (*level).globals;
   float tnear = ray.tnear;
   for (int layer = 0; layer < kMaxLayers && tnear < ray.tfar; ++layer) {
+    if (layer == 0 && shaded) {  // found, intersected and shaded in a batch
+      hit = shaded->hit;
+      g.Ci = shaded->globals.Ci;
+      g.Oi = shaded->globals.Oi;
+      ++counters_.cameraRays;
+      ++counters_.shadingPoints;
+      tnear = hit.t + std::fmax(1e-5f * hit.t, 1e-6f);
+      out.depth = hit.t * ray.depthPerT;
+      Vec3f remaining = Vec3f{1, 1, 1} - opacity;
+      out.color += remaining * g.Ci;
+      opacity += remaining * g.Oi;
+      if (opacity.x >= 1 && opacity.y >= 1 && opacity.z >= 1) break;
+      continue;
+    }
     bool found;
     if (layer == 0 && first) {
       found = first->hit.geomID != RTC_INVALID_GEOMETRY_ID;
@@ -322,10 +387,13 @@ void CameraRayTracer::trace(std::span<const CameraRay> rays, std::span<RaySample
     firstHits_[i] = makeRayHit(r.origin, r.direction, r.tnear, r.tfar, r.time, shading::kSeenByRays);
     if (r.tnear < r.tfar) tracer_->nearestHit(firstHits_[i]);  // else along() traces nothing for it either
   }
-  for (size_t i = 0; i < rays.size(); ++i) {
-    ShadingContext ctx(tracer_->scene(), *tracer_, rays[i].key, rays[i].ray.time);
-    tracer_->along(ctx, rays[i].ray, &firstHits_[i], out[i]);
-  }
+  // Each ray keeps its own context (its random numbers, its lights) from its batched first
+  // layer through the rest of its path.
+  std::deque<ShadingContext> contexts;
+  for (const CameraRay& r : rays) contexts.emplace_back(tracer_->scene(), *tracer_, r.key, r.ray.time);
+  tracer_->shadeFirstLayers(rays, firstHits_, contexts);
+  for (size_t i = 0; i < rays.size(); ++i)
+    tracer_->along(contexts[i], rays[i].ray, &firstHits_[i], out[i], tracer_->shadedFirstLayer(i));
 }
 
 }  // namespace ribfarm::render

@@ -440,6 +440,10 @@ class LanguageVolume final : public shading::VolumeShader {
 
 }  // namespace
 
+bool isLanguageSurface(const shading::SurfaceShader& shader) {
+  return dynamic_cast<const LanguageSurface*>(&shader) != nullptr;
+}
+
 bool shadeSurfaces(const shading::SurfaceShader& shader, std::span<ShadingGlobals* const> points,
                    std::span<ShadingContext* const> contexts) {
   const auto* language = dynamic_cast<const LanguageSurface*>(&shader);

@@ -17,6 +17,9 @@ std::unique_ptr<shading::Shader> bindLanguageShader(std::shared_ptr<const Loaded
                                                     const shading::ShaderSource& source, const rib::DiagnosticSink& sink,
                                                     std::string_view otherwise);
 
+// Whether `shader` was made by bindLanguageShader (shadeSurfaces() takes it).
+bool isLanguageSurface(const shading::SurfaceShader& shader);
+
 // Shades many points with a surface shader made by bindLanguageShader, as many at a time as
 // a batch holds (shade() is one point): false for any other shader.
 bool shadeSurfaces(const shading::SurfaceShader& shader, std::span<shading::ShadingGlobals* const> points,
