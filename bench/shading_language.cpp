@@ -20,6 +20,7 @@
 
 #include "Compiler.h"
 #include "FrameRenderer.h"
+#include "ImageDifference.h"
 #include "LanguageShader.h"
 #include "LoadedShader.h"
 #include "Preprocessor.h"
@@ -61,15 +62,6 @@ Frame renderOnce(const std::string& rib) {
   return {stats.seconds, image ? *image : render::RenderedImage{}};
 }
 
-double psnr(const render::RenderedImage& a, const render::RenderedImage& b) {
-  if (a.rgba.size() != b.rgba.size() || a.rgba.empty()) return 0;
-  double se = 0;
-  for (size_t i = 0; i < a.rgba.size(); ++i) {
-    double d = double(std::clamp(a.rgba[i], 0.f, 1.f)) - double(std::clamp(b.rgba[i], 0.f, 1.f));
-    se += d * d;
-  }
-  return se == 0 ? INFINITY : 10 * std::log10(double(a.rgba.size()) / se);
-}
 
 // A sphere over a ground, lit by the four standard lights, the sphere under `surface`.
 std::string objectScene(int w, int h, const std::string& surface) {
@@ -139,7 +131,7 @@ void frameTimes(int w, int h, int repeats) {
       sl.push_back(b.seconds);
     }
     std::printf("   %-30s %10.3f %10.3f %8.2f %10.1f\n", c.name.c_str(), median(native), median(sl),
-                median(sl) / median(native), psnr(a.image, b.image));
+                median(sl) / median(native), render::peakSignalToNoise(a.image, b.image));
   }
   fs::remove_all(surfacesOnly);
 }

@@ -7,6 +7,7 @@ add_library(ribfarm_render STATIC
   EmbreeDevice.cpp
   FrameRenderer.cpp
   FrameSelection.cpp
+  ImageDifference.cpp
   ImageWriter.cpp
   Integrator.cpp
   RenderScene.cpp

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "render/RenderTestSupport.h"
+#include "ImageDifference.h"
 
 namespace ribfarm::slexec {
 namespace {
@@ -26,16 +27,6 @@ const std::string kLights =
     "LightSource \"pointlight\" 3 \"intensity\" 6 \"from\" [-2 2 -2]\n"
     "LightSource \"spotlight\" 4 \"intensity\" 12 \"from\" [2 3 -1] \"to\" [0 0 0] \"coneangle\" 0.4\n";
 
-// Peak signal to noise over RGBA, peak 1; infinite for identical images.
-double psnr(const RenderedImage& a, const RenderedImage& b) {
-  if (a.rgba.size() != b.rgba.size() || a.rgba.empty()) return 0;
-  double se = 0;
-  for (size_t i = 0; i < a.rgba.size(); ++i) {
-    double d = double(std::clamp(a.rgba[i], 0.f, 1.f)) - double(std::clamp(b.rgba[i], 0.f, 1.f));
-    se += d * d;
-  }
-  return se == 0 ? INFINITY : 10 * std::log10(double(a.rgba.size()) / se);
-}
 
 struct Pair {
   RenderedImage native, language;
@@ -74,7 +65,7 @@ TEST_P(StandardShaders, RenderAsTheirCppCounterparts) {
   const Case& c = GetParam();
   Pair p = renderBoth(scene(c.lights, c.attributes), RIBFARM_SOURCE_DIR "/shaders");
   EXPECT_TRUE(p.messages.empty()) << p.messages.front();
-  double db = psnr(p.native, p.language);
+  double db = render::peakSignalToNoise(p.native, p.language);
   std::cout << "[   PSNR   ] " << c.name << ": " << db << " dB\n";
   EXPECT_GE(db, c.minimumPsnr) << c.name;
 }
@@ -107,7 +98,7 @@ TEST_P(ThesisShaders, RenderAsTheirCppTranscriptions) {
   Pair p = renderBoth(c.dome ? domeScene(c.lights, c.attributes) : scene(c.lights, c.attributes),
                      listings + ":" RIBFARM_SOURCE_DIR "/shaders");
   EXPECT_TRUE(p.messages.empty()) << p.messages.front();
-  double db = psnr(p.native, p.language);
+  double db = render::peakSignalToNoise(p.native, p.language);
   std::cout << "[   PSNR   ] " << c.name << ": " << db << " dB\n";
   EXPECT_GE(db, c.minimumPsnr) << c.name;
 }

@@ -1,0 +1,18 @@
+#include "ImageDifference.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace ribfarm::render {
+
+double peakSignalToNoise(const RenderedImage& a, const RenderedImage& b) {
+  if (a.rgba.size() != b.rgba.size() || a.rgba.empty()) return 0;
+  double squares = 0;
+  for (size_t i = 0; i < a.rgba.size(); ++i) {
+    double d = double(std::clamp(a.rgba[i], 0.f, 1.f)) - double(std::clamp(b.rgba[i], 0.f, 1.f));
+    squares += d * d;
+  }
+  return squares == 0 ? INFINITY : 10 * std::log10(double(a.rgba.size()) / squares);
+}
+
+}  // namespace ribfarm::render

@@ -1,0 +1,11 @@
+#pragma once
+// How far apart two renders of the same window are: the peak signal-to-noise ratio over every
+// channel, each clamped to [0, 1] (peak 1), in dB; infinite for identical pixels, 0 for images
+// of different sizes.
+#include "FrameRenderer.h"
+
+namespace ribfarm::render {
+
+double peakSignalToNoise(const RenderedImage& a, const RenderedImage& b);
+
+}  // namespace ribfarm::render
