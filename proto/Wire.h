@@ -41,11 +41,53 @@ std::string peerText(std::string_view text, size_t maxBytes = 256);
 // daemons stop on SIGTERM between polls).
 bool pollFor(zmq::pollitem_t* items, size_t count, std::chrono::milliseconds timeout);
 
+// Why a connection to the coordinator gets nowhere, as a client or worker can tell within a
+// second or two instead of waiting out a timeout.
+struct ConnectFailure {
+  enum Kind {
+    kNoAnswer,         // connected, but no reply within the timeout
+    kNothingListening, // a plain TCP (or ipc) connect to the endpoint fails
+    kKeysRefused,      // the CURVE handshake failed: the key is not admitted, or the coordinator's key is wrong
+    kCurveRequired,    // a peer without keys, and the coordinator talks only CURVE
+    kCurveUnexpected,  // a peer with keys, and the coordinator talks plain
+    kNotZeroMq,        // something else listens there (the handshake failed or was closed)
+  };
+  Kind kind = kNoAnswer;
+  std::string message;  // names the endpoint and what to do
+};
+
+// Watches a DEALER's connections with a ZeroMQ socket monitor. Made before the socket
+// connects; `monitor()` is polled with the socket, and `read()` says what went wrong (a
+// failed TCP connect is checked with a plain connect to the endpoint, which gives the
+// system's reason). `peer` names the one connecting in messages ("client", "worker").
+class ConnectionWatch {
+ public:
+  ConnectionWatch(zmq::context_t& context, zmq::socket_t& socket, std::string endpoint, bool curve, std::string peer);
+  ConnectionWatch(const ConnectionWatch&) = delete;
+  ConnectionWatch& operator=(const ConnectionWatch&) = delete;
+  zmq::socket_t& monitor() { return monitor_; }
+  // Reads the events that are ready: the failure they show, if any; `handshook` is set when
+  // a handshake succeeded.
+  std::optional<ConnectFailure> read(bool* handshook = nullptr);
+
+ private:
+  zmq::socket_t monitor_;
+  std::string endpoint_;
+  bool curve_;
+  std::string peer_;
+  std::optional<std::string> mechanism_;  // the peer's, once asked for
+};
+
 // A request from a client: sends `request` on a fresh DEALER connected to `endpoint` (with
-// CURVE when `curve` is given) and waits up to `timeout` for the reply.
+// CURVE when `curve` is given) and waits up to `timeout` for the reply. Without one,
+// `failure` (when given) says why: keys refused and CURVE required as soon as the handshake
+// shows them, nothing listening once connects have failed for 1.5 s (a coordinator just
+// started gets that long to bind; a connect that hangs counts as failed), and only a
+// connection that works but is not answered waits out the timeout.
 std::optional<ribfarm::v1::Envelope> callCoordinator(zmq::context_t& context, const std::string& endpoint,
                                                      ribfarm::v1::Envelope request,
                                                      std::chrono::milliseconds timeout,
-                                                     const CurveClientKeys* curve = nullptr);
+                                                     const CurveClientKeys* curve = nullptr,
+                                                     ConnectFailure* failure = nullptr);
 
 }  // namespace ribfarm::farm

@@ -1024,8 +1024,22 @@ v1::JobStatus Coordinator::status(const JobState& job, const std::map<TaskId, Ta
       fs->add_files(frame.record.written.substr(start, end - start));
       start = end + 1;
     }
+    // Every bucket task of a frame renders the whole frame's RIB, so each says the frame's
+    // warnings again: a line is shown once a frame, with the first task that said it.
+    std::set<std::string> said;
     for (TaskId id : frame.tasks)
-      for (const std::string& e : tasks.at(id).errors) fs->add_errors(farm::utf8Text("task " + std::to_string(id) + ": " + e));
+      for (const std::string& e : tasks.at(id).errors) {
+        const size_t colon = e.find(": ");  // after the worker's name
+        const std::string worker = colon == std::string::npos ? std::string() : e.substr(0, colon + 2);
+        std::string lines;
+        for (size_t at = worker.size(); at < e.size();) {
+          size_t end = std::min(e.find('\n', at), e.size());
+          std::string line = e.substr(at, end - at);
+          if (!line.empty() && said.insert(line).second) lines += (lines.empty() ? "" : "\n") + line;
+          at = end + 1;
+        }
+        if (!lines.empty()) fs->add_errors(farm::utf8Text("task " + std::to_string(id) + ": " + worker + lines));
+      }
   }
   s.set_frames_total(int(job.frames.size()));
   s.set_frames_expected(job.expectedFrames);

@@ -56,7 +56,8 @@ IntakeStream::IntakeStream(std::string sourceName, const std::string& frames, fa
         else if (auto bad = displayOutsideOutput(*frame.outputs))
           errors_ += sourceName_ + ": frame " + std::to_string(frame.number) + ": " + *bad + "\n";
         ready_.push_back(std::move(frame));
-      }) {
+      },
+                /*encoding=*/{}, /*sourceMarkers=*/true) {
   if (!selection_) {
     errors_ = "frames \"" + frames + "\" is not a list of frames like 1-20,25\n";
     return;

@@ -70,11 +70,14 @@ void Worker::send(v1::Envelope e) {
 }
 
 void Worker::connect() {
+  watch_.reset();
   socket_ = std::make_unique<zmq::socket_t>(context_, zmq::socket_type::dealer);
   socket_->set(zmq::sockopt::linger, 0);
   socket_->set(zmq::sockopt::sndhwm, 0);
   socket_->set(zmq::sockopt::rcvhwm, 0);
   if (settings_.curve) farm::applyCurveClient(*socket_, *settings_.curve);
+  watch_ = std::make_unique<farm::ConnectionWatch>(context_, *socket_, settings_.coordinator, settings_.curve.has_value(),
+                                                   "worker");
   socket_->connect(settings_.coordinator);
   // Tasks leased on the old connection are the coordinator's to hand out again.
   pending_.clear();
@@ -97,12 +100,26 @@ void Worker::connect() {
 void Worker::run(const std::atomic<bool>& stop) {
   connect();
   while (!stop.load()) {
-    zmq::pollitem_t items[] = {{socket_->handle(), 0, ZMQ_POLLIN, 0}, {wakeReceive_.handle(), 0, ZMQ_POLLIN, 0}};
-    if (!farm::pollFor(items, 2, std::chrono::milliseconds(100))) continue;
+    zmq::pollitem_t items[] = {{socket_->handle(), 0, ZMQ_POLLIN, 0},
+                               {wakeReceive_.handle(), 0, ZMQ_POLLIN, 0},
+                               {watch_->monitor().handle(), 0, ZMQ_POLLIN, 0}};
+    if (!farm::pollFor(items, 3, std::chrono::milliseconds(100))) continue;
+    if (items[2].revents & ZMQ_POLLIN)
+      if (auto failure = watch_->read(); failure && failure->message != problem_) {
+        problem_ = failure->message;
+        // A refused handshake is said even with --quiet: the worker cannot work until
+        // someone fixes it. Nothing listening may be a coordinator restarting.
+        if (settings_.verbose || failure->kind != farm::ConnectFailure::kNothingListening)
+          std::fprintf(stderr, "ribfarm-worker %s: %s; trying again\n", settings_.host.c_str(), problem_.c_str());
+      }
     if (items[0].revents & ZMQ_POLLIN)
       while (auto in = farm::receiveEnvelope(*socket_, false)) {
         lastHeard_ = Clock::now();
         backoff_ = std::chrono::milliseconds(250);
+        if (!problem_.empty()) {
+          problem_.clear();
+          log("connected to " + settings_.coordinator);
+        }
         if (in->envelope.has_reconnect()) {
           log("coordinator asks for a new hello: " + in->envelope.reconnect().reason());
           connect();
@@ -132,8 +149,10 @@ void Worker::run(const std::atomic<bool>& stop) {
       send(std::move(beat));
     }
     if (now - lastHeard_ > farm::kHeartbeatInterval * farm::kHeartbeatLiveness) {
-      log("coordinator silent for " + std::to_string(farm::kHeartbeatLiveness) + " s; reconnecting in " +
-          std::to_string(backoff_.count()) + " ms");
+      // Silence is news only when the connection did not say why.
+      if (problem_.empty())
+        log("coordinator silent for " + std::to_string(farm::kHeartbeatLiveness) + " s; reconnecting in " +
+            std::to_string(backoff_.count()) + " ms");
       std::this_thread::sleep_for(backoff_);
       backoff_ = std::min(backoff_ * 2, std::chrono::milliseconds(4000));
       connect();

@@ -4,7 +4,9 @@
 // fetches the blobs a task needs that its cache lacks (verifying each hash), renders tasks
 // one after another on a render thread with every core, and returns the results. A
 // coordinator silent for three heartbeats is given up on; the worker connects again with a
-// growing pause and says hello again.
+// growing pause and says hello again. Why a connection fails (nothing listening, its key
+// refused, CURVE required) is logged as soon as the connection shows it, once until it
+// changes.
 #include <atomic>
 #include <condition_variable>
 #include <cstdint>
@@ -20,6 +22,7 @@
 
 #include "BlobStore.h"
 #include "CurveKeys.h"
+#include "Wire.h"
 #include "ribfarm.pb.h"
 
 namespace ribfarm::worker {
@@ -65,6 +68,8 @@ class Worker {
   std::string scratch_;
   zmq::context_t context_;
   std::unique_ptr<zmq::socket_t> socket_;
+  std::unique_ptr<farm::ConnectionWatch> watch_;  // socket_'s connections
+  std::string problem_;  // why the coordinator cannot be reached, as last logged; empty: none known
   zmq::socket_t wakeSend_, wakeReceive_;  // the render thread's "a result is ready"
   Clock::time_point lastHeard_, lastSent_;
   std::chrono::milliseconds backoff_{250};

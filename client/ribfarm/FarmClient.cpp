@@ -21,7 +21,9 @@ FarmClient::FarmClient(std::string endpoint, std::chrono::milliseconds timeout)
     : endpoint_(std::move(endpoint)), timeout_(timeout) {}
 
 std::optional<v1::Envelope> FarmClient::call(v1::Envelope request) {
-  return farm::callCoordinator(context_, endpoint_, std::move(request), timeout_, curve_ ? &*curve_ : nullptr);
+  failure_ = {};
+  return farm::callCoordinator(context_, endpoint_, std::move(request), timeout_, curve_ ? &*curve_ : nullptr,
+                               &failure_);
 }
 
 std::optional<v1::Reply> FarmClient::submit(const v1::JobSubmit& job) {

@@ -1,13 +1,15 @@
 #pragma once
 // A client's side of the coordinator's requests: submit a job, ask for jobs and workers,
 // cancel, pause and resume. Each call is one request and one reply; nullopt when the
-// coordinator does not answer within the timeout.
+// coordinator does not answer within the timeout, or sooner when the connection shows why
+// it cannot (failure() says which: nothing listening, keys refused, CURVE required).
 #include <chrono>
 #include <optional>
 #include <string>
 #include <zmq.hpp>
 
 #include "CurveKeys.h"
+#include "Wire.h"
 #include "ribfarm.pb.h"
 
 namespace ribfarm::client {
@@ -26,6 +28,8 @@ class FarmClient {
   const std::string& endpoint() const { return endpoint_; }
   // Talks CURVE from now on (the coordinator's public key and this client's pair).
   void useCurve(farm::CurveClientKeys keys) { curve_ = std::move(keys); }
+  // Why the last call got no reply.
+  const farm::ConnectFailure& failure() const { return failure_; }
 
  private:
   std::optional<ribfarm::v1::Envelope> call(ribfarm::v1::Envelope request);
@@ -33,6 +37,7 @@ class FarmClient {
   std::string endpoint_;
   std::chrono::milliseconds timeout_;
   std::optional<farm::CurveClientKeys> curve_;
+  farm::ConnectFailure failure_;
   zmq::context_t context_;
 };
 

@@ -13,7 +13,7 @@ FetchResult fetchJob(FarmClient& client, uint64_t job, const std::string& dir, u
   auto list = client.fetch(job);
   if (!list) {
     result.unreachable = true;
-    result.error = client.endpoint() + ": the coordinator did not answer";
+    result.error = client.failure().message;
     return result;
   }
   if (!list->error().empty()) {
@@ -38,7 +38,7 @@ FetchResult fetchJob(FarmClient& client, uint64_t job, const std::string& dir, u
     do {
       auto chunk = client.fetch(job, listed.name(), offset, chunkBytes);
       std::string why;
-      if (!chunk) why = client.endpoint() + ": the coordinator did not answer";
+      if (!chunk) why = client.failure().message;
       else if (!chunk->error().empty()) why = chunk->error();
       else if (chunk->files_size() != 1 || chunk->files(0).offset() != offset) why = "a chunk of " + listed.name() + " out of order";
       else if (chunk->files(0).data().empty() && offset < chunk->files(0).size()) why = listed.name() + ": an empty chunk";

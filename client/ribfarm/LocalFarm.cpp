@@ -91,6 +91,13 @@ LocalFarm::LocalFarm(int workers, int threadsPerWorker, bool verbose) {
   c.stateDir = dir_ + "/state";
   c.verbose = verbose;
   children_.push_back(spawn([&] { server::Coordinator(c).run(childStop); }));
+  // The job is submitted at once: until the coordinator's socket is there, a request would
+  // find nothing listening (and say so after 1.5 s).
+  for (int i = 0; i < 3000 && !fs::exists(dir_ + socketName); ++i) {
+    siginfo_t ended{};  // looked at, not reaped: the destructor does that
+    if (waitid(P_PID, id_t(children_.back()), &ended, WEXITED | WNOHANG | WNOWAIT) != 0 || ended.si_pid != 0) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
   for (int i = 0; i < workers; ++i) {
     worker::WorkerSettings w;
     w.coordinator = endpoint_;

@@ -46,8 +46,14 @@ void onInterrupt(int signal) {
   interrupted = true;
 }
 
+// Why the coordinator gave no reply: nothing listening, keys refused, CURVE required, or
+// (after the timeout) no answer.
 int unreachable(const FarmClient& client) {
-  if (!interrupted) std::fprintf(stderr, "ribfarm: the coordinator at %s does not answer\n", client.endpoint().c_str());
+  if (!interrupted) {
+    const std::string& why = client.failure().message;
+    std::fprintf(stderr, "ribfarm: %s\n",
+                 why.empty() ? ("the coordinator at " + client.endpoint() + " does not answer").c_str() : why.c_str());
+  }
   return kExitUnreachable;
 }
 

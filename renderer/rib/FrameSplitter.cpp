@@ -4,8 +4,21 @@
 
 namespace ribfarm::rib {
 
-FrameSplitter::FrameSplitter(FrameCallback onFrame, WriterOptions encoding)
-    : onFrame_(std::move(onFrame)), encoding_(encoding) {}
+FrameSplitter::FrameSplitter(FrameCallback onFrame, WriterOptions encoding, bool sourceMarkers)
+    : onFrame_(std::move(onFrame)),
+      encoding_(encoding),
+      markers_(sourceMarkers && encoding.encoding == RibEncoding::Ascii && !encoding.gzip) {}
+
+void FrameSplitter::mark(const SourceLocation& where) {
+  if (!markers_ || where.line <= 0) return;
+  writer_->flush();  // so that linesWritten_ counts everything before this
+  if (where.file == markFile_ && markLine_ > 0 && where.line == markLine_ + (linesWritten_ - markAt_)) return;
+  writer_->comment(sourceMarker(where.file, where.line), true, where);
+  writer_->flush();
+  markFile_ = where.file;
+  markLine_ = where.line;
+  markAt_ = linesWritten_;
+}
 
 void FrameSplitter::openFrame(int number, bool implicit) {
   inFrame_ = true;
@@ -15,17 +28,24 @@ void FrameSplitter::openFrame(int number, bool implicit) {
   chunk_.number = number;
   chunk_.implicit = implicit;
   chunk_.references = headerRefs_;
+  linesWritten_ = 0;
+  markFile_.clear();
+  markLine_ = markAt_ = 0;
   writer_ = std::make_unique<RibWriter>(
       [this](const char* d, size_t n) {
         chunk_.rib.append(d, n);
+        linesWritten_ += std::count(d, d + n, '\n');
         return true;
       },
       encoding_);
   SourceLocation nowhere;
   for (const HeaderItem& item : header_) {
-    if (const auto* r = std::get_if<Request>(&item)) writer_->dispatch(*r);
-    else {
+    if (const auto* r = std::get_if<Request>(&item)) {
+      mark(r->where);
+      writer_->dispatch(*r);
+    } else {
       const auto& c = std::get<Comment>(item);
+      mark(c.where);
       writer_->comment(c.text, c.structure, nowhere);
     }
   }
@@ -59,6 +79,7 @@ void FrameSplitter::request(const Request& r) {
     }
   }
   collectReferences(r, chunk_.references);
+  mark(r.where);
   writer_->dispatch(r);
   RequestId opens = implicit_ ? RequestId::WorldBegin : RequestId::FrameBegin;
   RequestId closes = implicit_ ? RequestId::WorldEnd : RequestId::FrameEnd;
@@ -67,8 +88,12 @@ void FrameSplitter::request(const Request& r) {
 }
 
 void FrameSplitter::comment(std::string_view text, bool structure, const SourceLocation& where) {
-  if (inFrame_) writer_->comment(text, structure, where);
-  else header_.emplace_back(Comment{std::string(text), structure});
+  if (inFrame_) {
+    mark(where);
+    writer_->comment(text, structure, where);
+  } else {
+    header_.emplace_back(Comment{std::string(text), structure, where});
+  }
 }
 
 void FrameSplitter::finish() {

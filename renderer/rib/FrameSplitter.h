@@ -23,7 +23,10 @@ struct FrameChunk {
 class FrameSplitter : public RequestHandler {
  public:
   using FrameCallback = std::function<void(FrameChunk&&)>;
-  explicit FrameSplitter(FrameCallback onFrame, WriterOptions encoding = {});
+  // With `sourceMarkers` (ASCII without gzip only), each frame carries ##ribfarm-source
+  // markers (Request.h) wherever its lines stop following the input's, so a reader of the
+  // frame alone reports the input's file names and lines.
+  explicit FrameSplitter(FrameCallback onFrame, WriterOptions encoding = {}, bool sourceMarkers = false);
 
   void request(const Request& r) override;
   void comment(std::string_view text, bool structure, const SourceLocation& where) override;
@@ -35,11 +38,14 @@ class FrameSplitter : public RequestHandler {
   struct Comment {
     std::string text;
     bool structure;
+    SourceLocation where;
   };
   using HeaderItem = std::variant<Request, Comment>;
 
   void openFrame(int number, bool implicit);
   void closeFrame();
+  // Before what came from `where` is written: a marker when the frame's next line is not that.
+  void mark(const SourceLocation& where);
 
   FrameCallback onFrame_;
   WriterOptions encoding_;
@@ -55,6 +61,12 @@ class FrameSplitter : public RequestHandler {
   std::unique_ptr<RibWriter> writer_;
   int implicitCount_ = 0;
   int emitted_ = 0;
+  // Source markers: the frame's lines written so far, and the place its next line maps to
+  // under the last marker (file, line and the frame's line count when it was written).
+  bool markers_ = false;
+  int64_t linesWritten_ = 0;
+  std::string markFile_;
+  int64_t markLine_ = 0, markAt_ = 0;
 };
 
 }  // namespace ribfarm::rib

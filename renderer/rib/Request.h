@@ -2,7 +2,9 @@
 // One RIB request as the reader delivers it: positional arguments normalised to the request's
 // signature (Requests.def), then its parameter list.
 #include <cstdint>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <variant>
 #include <vector>
 
@@ -25,6 +27,17 @@ struct SourceLocation {
   int64_t line = 0;
   int64_t offset = 0;
 };
+
+// A structure comment that says where the lines after it come from, as C's #line does:
+//   ##ribfarm-source 57 "shot.rib"
+// means the next line is line 57 of shot.rib. FrameSplitter writes them into the frames it
+// cuts, so diagnostics from a worker's render of one frame name the submitted file's lines;
+// the parser takes them for itself (its handler never sees them).
+constexpr std::string_view kSourceMarker = "ribfarm-source ";
+// The marker's text (without the leading "##") for line `line` of `file`.
+std::string sourceMarker(const std::string& file, int64_t line);
+// The place a marker's text names; nullopt when `text` is not one.
+std::optional<SourceLocation> parseSourceMarker(std::string_view text);
 
 struct Parameter {
   std::string token;  // as written: "Kd", "uniform float Kd"

@@ -468,6 +468,13 @@ const char* RibParser::lexBinary(const char* p, const char* end) {
 void RibParser::onComment(std::string_view text) {
   bool structure = !text.empty() && text.front() == '#';
   if (structure) text.remove_prefix(1);
+  if (structure)
+    if (auto where = parseSourceMarker(text)) {
+      // The newline that ends this comment makes the next line the marker's.
+      sourceName_ = std::move(where->file);
+      line_ = where->line - 1;
+      return;
+    }
   if (phase_ == Phase::Idle || phase_ == Phase::Skipping) {
     SourceLocation where{sourceName_, sawBinary_ ? 0 : line_, offset_ + (tokenStart_ - bufBegin_)};
     handler_.comment(text, structure, where);

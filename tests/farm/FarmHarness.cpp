@@ -75,7 +75,23 @@ pid_t FarmHarness::spawn(const std::vector<std::string>& args, const std::string
 pid_t FarmHarness::startCoordinator(const std::vector<std::string>& extra) {
   std::vector<std::string> args{RIBFARM_COORDINATOR_BIN, "--listen", endpoint_, "--state", dir_ + "/state"};
   args.insert(args.end(), extra.begin(), extra.end());
-  return spawn(args, dir_ + "/coordinator.log");
+  const auto listening = [&] {
+    const std::string log = coordinatorLog();
+    size_t n = 0;
+    for (size_t at = log.find("listening on"); at != std::string::npos; at = log.find("listening on", at + 1)) ++n;
+    return n;
+  };
+  const size_t before = listening();
+  const pid_t pid = spawn(args, dir_ + "/coordinator.log");
+  // Until it listens, a client finds nothing there (and says so after 1.5 s, as it should to
+  // a user); a coordinator that ends instead is left to the test, unreaped.
+  waitFor(
+      [&] {
+        siginfo_t info{};
+        return listening() > before || waitid(P_PID, id_t(pid), &info, WEXITED | WNOHANG | WNOWAIT) != 0 || info.si_pid != 0;
+      },
+      std::chrono::seconds(30));
+  return pid;
 }
 
 pid_t FarmHarness::startWorker(int threads, const std::vector<std::string>& extra) {

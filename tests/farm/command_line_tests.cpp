@@ -102,6 +102,87 @@ TEST(CommandLine, CoordinatorSaysCurveIsOnAndHowManyKeysItAdmits) {
       << farm.coordinatorLog();
 }
 
+// A client runs `args` (the ribfarm command line after the program); its exit status, what
+// it printed, and how long it took.
+struct Timed {
+  int status;
+  std::string output;
+  double seconds;
+};
+Timed timedRun(const std::vector<std::string>& args) {
+  std::vector<std::string> command{RIBFARM_BIN};
+  command.insert(command.end(), args.begin(), args.end());
+  const auto start = std::chrono::steady_clock::now();
+  Timed t{};
+  t.status = runProgram(command, t.output);
+  t.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return t;
+}
+
+// What a worker started with `args` logs in its first 2.5 s.
+std::string workerLog(const FarmHarness& farm, const std::string& args) {
+  return runShell("timeout 2.5 " RIBFARM_WORKER_BIN " --cache " + farm.dir() + "/cache " + args).second;
+}
+
+// Nothing listening, keys refused and CURVE required are three messages, each within about
+// a second (the request's timeout is 10 s): a client names the case and exits 3, a worker
+// logs it at once instead of "coordinator silent".
+TEST(CommandLine, UnreachableCoordinatorsSayWhyAtOnce) {
+  const std::string nowhere = "127.0.0.1:" + std::to_string(freeTcpPort());
+  Timed t = timedRun({"-c", nowhere, "status"});
+  EXPECT_EQ(t.status, 3) << t.output;
+  EXPECT_NE(t.output.find("ribfarm: nothing listens at " + nowhere + " (Connection refused)"), std::string::npos) << t.output;
+  EXPECT_LT(t.seconds, 5) << t.output;
+  FarmHarness scratch;
+  EXPECT_NE(workerLog(scratch, "-c " + nowhere).find("nothing listens at " + nowhere + " (Connection refused)"),
+            std::string::npos);
+
+  const std::string address = "127.0.0.1:" + std::to_string(freeTcpPort());
+  FarmHarness farm(address);
+  fs::create_directories(farm.dir() + "/authorized");
+  std::string output;
+  for (const std::string name : {"coordinator", "authorized/artist", "stranger"})
+    ASSERT_EQ(runProgram({RIBFARM_BIN, "keygen", "-o", farm.dir() + "/" + name}, output), 0) << output;
+  farm.startCoordinator({"--curve-key", farm.dir() + "/coordinator.key", "--authorized-keys", farm.dir() + "/authorized"});
+  ASSERT_TRUE(FarmHarness::waitFor([&] { return farm.coordinatorLog().find("listening on") != std::string::npos; }, 30s));
+  const std::string at = "the coordinator at tcp://" + address;
+  const std::string coordinatorKey = farm.dir() + "/coordinator.pub";
+
+  t = timedRun({"-c", address, "status"});
+  EXPECT_EQ(t.status, 3) << t.output;
+  EXPECT_NE(t.output.find("ribfarm: " + at + " requires CURVE: give --coordinator-key"), std::string::npos) << t.output;
+  EXPECT_LT(t.seconds, 5) << t.output;
+
+  t = timedRun({"-c", address, "--coordinator-key", coordinatorKey, "--key", farm.dir() + "/stranger.key", "status"});
+  EXPECT_EQ(t.status, 3) << t.output;
+  EXPECT_NE(t.output.find("ribfarm: " + at + " refused this client's CURVE key (status 400): its public key must be among "
+                          "the coordinator's --authorized-keys"),
+            std::string::npos)
+      << t.output;
+  EXPECT_LT(t.seconds, 5) << t.output;
+
+  // A key taken for the coordinator's that is not: the coordinator cannot open the box.
+  t = timedRun({"-c", address, "--coordinator-key", farm.dir() + "/stranger.pub", "--key",
+                farm.dir() + "/authorized/artist.key", "status"});
+  EXPECT_EQ(t.status, 3) << t.output;
+  EXPECT_NE(t.output.find("ribfarm: " + at + " ended the CURVE handshake: is --coordinator-key its public key"),
+            std::string::npos)
+      << t.output;
+  EXPECT_LT(t.seconds, 5) << t.output;
+
+  EXPECT_EQ(timedRun({"-c", address, "--coordinator-key", coordinatorKey, "--key", farm.dir() + "/authorized/artist.key",
+                      "status"})
+                .status,
+            0);
+
+  std::string log = workerLog(farm, "-c " + address);
+  EXPECT_NE(log.find(at + " requires CURVE"), std::string::npos) << log;
+  EXPECT_EQ(log.find("coordinator silent"), std::string::npos) << log;
+  log = workerLog(farm, "-c " + address + " --coordinator-key " + coordinatorKey + " --key " + farm.dir() + "/stranger.key");
+  EXPECT_NE(log.find(at + " refused this worker's CURVE key (status 400)"), std::string::npos) << log;
+  EXPECT_EQ(log.find("coordinator silent"), std::string::npos) << log;
+}
+
 // CLI11 ends a bad parse with its own codes (109 for an extra argument, 105 for a failed
 // check, 114 for too few values); the programs exit 2 for all of them.
 TEST(CommandLine, ParseErrorsExitTwo) {

@@ -600,3 +600,63 @@ TEST(Farm, FrameMissingAnArchiveFailsAsInRibrender) {
   EXPECT_NE(status->error().find("ReadArchive: cannot find archive \"city.rib\""), std::string::npos) << status->error();
   EXPECT_FALSE(fs::exists(farm.dir() + "/out/f.tif"));
 }
+
+// A worker renders a frame cut out of the submitted RIB; what it says about the frame names
+// the submitted file and its lines (the cut frame carries ##ribfarm-source markers), not
+// "frame 2:" and the cut frame's own line numbers.
+TEST(Farm, DiagnosticsNameTheSubmittedFileAndLine) {
+  FarmHarness farm;
+  farm.startCoordinator({"--retries", "0"});
+  farm.startWorker();
+  ASSERT_TRUE(farm.waitWorkers(1, 30s));
+  const std::string frames = "Format 32 24 1\nDisplay \"f.tif\" \"file\" \"rgba\"\n"   // lines 1-2
+                             "FrameBegin 1\nWorldBegin\nSphere 1 -1 1 360\nWorldEnd\nFrameEnd\n"  // 3-7
+                             "FrameBegin 2\nWorldBegin\n\n# the shader nobody wrote\n"  // 8-11
+                             "Surface \"nosuchshader\"\n";                              // 12
+  const std::string warned = farm.writeFile("warned.rib", frames + "Sphere 1 -1 1 360\nWorldEnd\nFrameEnd\n");
+  const uint64_t job = farm.submit(warned, farm.dir() + "/out");
+  ASSERT_NE(job, 0u);
+  auto status = farm.waitJob(job, 60s);
+  ASSERT_TRUE(status);
+  EXPECT_EQ(status->state(), "done") << framesText(*status);
+  ASSERT_EQ(status->frames_size(), 2) << framesText(*status);
+  EXPECT_NE(framesText(*status).find(warned + ":12: Surface: warning: unknown surface shader \"nosuchshader\""),
+            std::string::npos)
+      << framesText(*status);
+  EXPECT_EQ(framesText(*status).find("frame 2:"), std::string::npos) << framesText(*status);
+
+  const std::string failing = farm.writeFile("failing.rib", frames + "ReadArchive \"city.rib\"\nWorldEnd\nFrameEnd\n");
+  const uint64_t second = farm.submit(failing, farm.dir() + "/out2");
+  ASSERT_NE(second, 0u);
+  status = farm.waitJob(second, 60s);
+  ASSERT_TRUE(status);
+  EXPECT_EQ(status->state(), "failed") << framesText(*status);
+  EXPECT_NE(status->error().find(failing + ":13: ReadArchive: cannot find archive \"city.rib\""), std::string::npos)
+      << status->error();
+}
+
+// Each bucket task of a frame renders the frame's whole RIB and says its warnings again;
+// the job's status says each once a frame.
+TEST(Farm, WarningsAreReportedOncePerFrameNotPerBucket) {
+  FarmHarness farm;
+  farm.startCoordinator();
+  farm.startWorker();
+  ASSERT_TRUE(farm.waitWorkers(1, 30s));
+  std::string text = "Format 32 24 1\nDisplay \"f.#.tif\" \"file\" \"rgba\"\n";
+  for (int f = 1; f <= 2; ++f)
+    text += "FrameBegin " + std::to_string(f) + "\nWorldBegin\nSurface \"nosuchshader\"\nSphere 1 -1 1 360\nWorldEnd\nFrameEnd\n";
+  const uint64_t job = farm.submit(farm.writeFile("buckets.rib", text), farm.dir() + "/out", "2x2");
+  ASSERT_NE(job, 0u);
+  auto status = farm.waitJob(job, 60s);
+  ASSERT_TRUE(status);
+  EXPECT_EQ(status->state(), "done") << framesText(*status);
+  ASSERT_EQ(status->frames_size(), 2);
+  for (const auto& frame : status->frames()) {
+    EXPECT_EQ(frame.tasks(), 4);
+    int said = 0;
+    for (const std::string& e : frame.errors())
+      for (size_t at = e.find("unknown surface shader"); at != std::string::npos; at = e.find("unknown surface shader", at + 1))
+        ++said;
+    EXPECT_EQ(said, 1) << framesText(*status);
+  }
+}
