@@ -10,6 +10,7 @@
 #include <cerrno>
 #include <chrono>
 #include <cstring>
+#include <optional>
 #include <stdexcept>
 
 namespace ribfarm::server {
@@ -21,6 +22,15 @@ constexpr int kMaxStreamsPerAddress = 4;
 // How long a peer that needs the token has to send its line: a peer that does not know it
 // must not hold a slot for the idle cut-off.
 constexpr auto kTokenDeadline = std::chrono::seconds(5);
+
+// A ZeroMQ peer (ZMTP 2 and 3, RFC 23) opens with a signature: 0xFF, eight bytes, 0x7F. No
+// RIB starts with 0xFF (not ASCII, and not a binary RIB token). Yes when `head` is one;
+// nullopt while too few bytes have come to tell.
+std::optional<bool> zmtpSignature(const std::string& head) {
+  if (head.empty() || static_cast<unsigned char>(head[0]) != 0xFF) return false;
+  if (head.size() < 10) return std::nullopt;
+  return head[9] == 0x7F;
+}
 
 }  // namespace
 
@@ -115,6 +125,9 @@ void RawRibListener::readLoop(uint64_t id, int fd, std::string peer, bool needsT
   // until that line is complete.
   std::string head;
   const size_t tokenLineMax = std::string(kRibTokenPrefix).size() + access_.token.size() + 2;
+  // The stream's first bytes wait until they show whether a ZeroMQ client sent them.
+  std::string first;
+  bool started = false;
   while (!stop_) {
     if (needsToken && std::chrono::steady_clock::now() - accepted > kTokenDeadline) {
       last.error = "refused: no ##ribfarm-token line within " + std::to_string(kTokenDeadline.count()) + " s";
@@ -133,6 +146,7 @@ void RawRibListener::readLoop(uint64_t id, int fd, std::string peer, bool needsT
     if (n == 0) {
       // A stream that ends before its token line is a refusal, so it leaves no job behind.
       if (needsToken) last.error = "refused: the stream does not start with a valid ##ribfarm-token line";
+      if (!started && !first.empty()) hand({id, fd, last.peer, std::move(first), false, {}});
       break;
     }
     if (n < 0) {
@@ -158,6 +172,21 @@ void RawRibListener::readLoop(uint64_t id, int fd, std::string peer, bool needsT
       }
       piece = head.substr(end + 1);
       needsToken = false;
+    }
+    if (!started && !piece.empty()) {
+      // A ZeroMQ client pointed at this port (the coordinator's --listen endpoint is
+      // another): refused before anything becomes a job. It waits for a greeting and never
+      // reads the answer, but a person with nc does.
+      first += piece;
+      const std::optional<bool> zmq = zmtpSignature(first);
+      if (!zmq) continue;
+      if (*zmq) {
+        last.error = "refused: a ZeroMQ client (its ZMTP greeting): this is the raw RIB port; ribfarm and workers "
+                     "connect to the coordinator's --listen endpoint";
+        break;
+      }
+      started = true;
+      piece = std::move(first);
     }
     if (!piece.empty()) hand({id, fd, last.peer, std::move(piece), false, {}});
   }

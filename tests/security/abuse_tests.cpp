@@ -852,6 +852,33 @@ TEST(Abuse, RibPortAdmitsOnlyItsNetworksOrTheToken) {
   EXPECT_TRUE(logged(closed, "RIB port: refused 127.0.0.1:")) << closed.coordinatorLog();
 }
 
+// A ZeroMQ client pointed at the raw RIB port (from an allowed network) once left a failed
+// job whose RIB was its greeting. The port knows the ZMTP signature, refuses it with nothing
+// recorded, and the client says what it reached instead of waiting for an answer.
+TEST(Abuse, ZeroMqClientAtTheRibPortLeavesNoJob) {
+  FarmHarness farm;
+  const pid_t c = farm.startCoordinator({"--rib-port", "0", "--stream-out", farm.dir() + "/streams"});
+  const int port = ribPortOf(farm);
+  ASSERT_GT(port, 0);
+  std::string output;
+  const auto start = std::chrono::steady_clock::now();
+  EXPECT_EQ(runProgram({RIBFARM_BIN, "-c", "127.0.0.1:" + std::to_string(port), "status"}, output), 3) << output;
+  EXPECT_LT(std::chrono::steady_clock::now() - start, 5s) << output;
+  EXPECT_NE(output.find("is that the coordinator's --listen endpoint (not its --rib-port)?"), std::string::npos) << output;
+  // The signature alone, as libzmq sends it before it waits for the peer's.
+  const std::string signature("\xFF\0\0\0\0\0\0\0\x01\x7F", 10);
+  EXPECT_EQ(streamTo(port, signature),
+            "error: refused: a ZeroMQ client (its ZMTP greeting): this is the raw RIB port; ribfarm and workers connect "
+            "to the coordinator's --listen endpoint\n");
+  EXPECT_TRUE(logged(farm, "refused: a ZeroMQ client (its ZMTP greeting)")) << farm.coordinatorLog();
+  auto jobs = farm.client().jobs();
+  ASSERT_TRUE(jobs);
+  EXPECT_EQ(jobs->jobs_size(), 0) << farm.coordinatorLog();
+  // RIB still comes in on the port.
+  EXPECT_EQ(streamTo(port, animationRib(1, 16, 16, 1)), "job 1 submitted\n");
+  EXPECT_TRUE(alive(c));
+}
+
 // The raw port from outside its networks, without the token: connecting and closing once left
 // a failed job each time, a byte a second held a slot until the idle cut-off, and one address
 // could hold every slot. Now no job is recorded, the trickle is cut within seconds, and an
