@@ -511,6 +511,8 @@ void Coordinator::result(const std::string& peer, const v1::TaskResult& r) {
     task.record.tile = path;
     store_->updateTask(task.record);
     store_->finishAttempt(r.lease_id(), "done", r.warnings());
+    // As the stored attempt says them once the job has left memory.
+    if (!r.warnings().empty()) task.errors.push_back(workerName(peer) + ": " + r.warnings());
     frame.renderSeconds += r.render_seconds();
     frameTaskDone(*job, frame);
     updateJobState(*job);
@@ -1025,21 +1027,27 @@ v1::JobStatus Coordinator::status(const JobState& job, const std::map<TaskId, Ta
       start = end + 1;
     }
     // Every bucket task of a frame renders the whole frame's RIB, so each says the frame's
-    // warnings again: a line is shown once a frame, with the first task that said it.
-    std::set<std::string> said;
-    for (TaskId id : frame.tasks)
+    // warnings again: a line is shown once a frame, with the first task that said it (each
+    // attempt of that task keeps its whole text).
+    std::set<std::string> said, saying;
+    for (TaskId id : frame.tasks) {
       for (const std::string& e : tasks.at(id).errors) {
         const size_t colon = e.find(": ");  // after the worker's name
         const std::string worker = colon == std::string::npos ? std::string() : e.substr(0, colon + 2);
         std::string lines;
         for (size_t at = worker.size(); at < e.size();) {
-          size_t end = std::min(e.find('\n', at), e.size());
+          const size_t end = std::min(e.find('\n', at), e.size());
           std::string line = e.substr(at, end - at);
-          if (!line.empty() && said.insert(line).second) lines += (lines.empty() ? "" : "\n") + line;
           at = end + 1;
+          if (line.empty() || said.count(line)) continue;
+          lines += (lines.empty() ? "" : "\n") + line;
+          saying.insert(std::move(line));
         }
         if (!lines.empty()) fs->add_errors(farm::utf8Text("task " + std::to_string(id) + ": " + worker + lines));
       }
+      said.merge(saying);
+      saying.clear();
+    }
   }
   s.set_frames_total(int(job.frames.size()));
   s.set_frames_expected(job.expectedFrames);

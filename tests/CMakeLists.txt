@@ -1,5 +1,5 @@
 # Test suites. Labels: "unit" (fast, always in CI), "fuzz" (bounded fuzzing run, in CI),
-# "slow" (long runs, not in CI by default).
+# "slow" (long runs, not in CI by default). tests/docs runs the README's commands (unit).
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
@@ -22,7 +22,7 @@ function(ribfarm_gtest name)
   gtest_discover_tests(${name} PROPERTIES LABELS "${T_LABELS}" DISCOVERY_TIMEOUT 120)
 endfunction()
 
-foreach(suite rib state ri fuzz quadrics meshes render sl atmosphere video thesis farm shading faults security)
+foreach(suite rib state ri fuzz quadrics meshes render sl atmosphere video thesis farm shading faults security docs)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${suite}/CMakeLists.txt)
     add_subdirectory(${suite})
   endif()

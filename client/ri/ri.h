@@ -157,7 +157,10 @@ RI_API RtVoid RiProcFree(RtPointer data);
  * "ribfarm://HOST:PORT": streamed to a coordinator's raw RIB port (ribfarm-coordinator
  * --rib-port) as it is written, each frame rendering once the next request has begun; RiEnd
  * reports RIE_SYSTEM with the coordinator's answer when it refused the job, RiBegin RIE_NOFILE
- * when it cannot connect.
+ * when it cannot connect. The port takes the RIB alone: files the RIB reads (ReadArchive,
+ * textures, shaders) cannot travel with it and must be inline (RiArchiveBegin) or on the
+ * coordinator's side; to send them, write a file and `ribfarm submit` it, which attaches them
+ * (docs/operations.md, "The raw RIB port").
  * The encoding is chosen beforehand, for the contexts opened afterwards:
  *   RtString format = "binary", compression = "gzip";
  *   RiOption("rib", "format", &format, "compression", &compression, RI_NULL);

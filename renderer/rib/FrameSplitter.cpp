@@ -13,7 +13,8 @@ void FrameSplitter::mark(const SourceLocation& where) {
   if (!markers_ || where.line <= 0) return;
   writer_->flush();  // so that linesWritten_ counts everything before this
   if (where.file == markFile_ && markLine_ > 0 && where.line == markLine_ + (linesWritten_ - markAt_)) return;
-  writer_->comment(sourceMarker(where.file, where.line), true, where);
+  writer_->comment(sourceMarker(where.file == markFile_ && markLine_ > 0 ? std::string() : where.file, where.line), true,
+                   where);
   writer_->flush();
   markFile_ = where.file;
   markLine_ = where.line;

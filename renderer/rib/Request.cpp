@@ -13,7 +13,9 @@ const Parameter* Request::param(std::string_view name) const {
 }
 
 std::string sourceMarker(const std::string& file, int64_t line) {
-  std::string text = std::string(kSourceMarker) + std::to_string(line) + " \"";
+  std::string text = std::string(kSourceMarker) + std::to_string(line);
+  if (file.empty()) return text;
+  text += " \"";
   for (char c : file) {
     if (c == '"' || c == '\\') text += '\\';
     if (c == '\n') text += "\\n";  // a comment ends at a newline
@@ -28,7 +30,9 @@ std::optional<SourceLocation> parseSourceMarker(std::string_view text) {
   SourceLocation where;
   size_t i = 0;
   while (i < text.size() && text[i] >= '0' && text[i] <= '9' && i < 18) where.line = where.line * 10 + (text[i++] - '0');
-  if (i == 0 || where.line < 1 || i + 2 > text.size() || text[i] != ' ' || text[i + 1] != '"') return std::nullopt;
+  if (i == 0 || where.line < 1) return std::nullopt;
+  if (i == text.size()) return where;  // the file named before
+  if (i + 2 > text.size() || text[i] != ' ' || text[i + 1] != '"') return std::nullopt;
   for (i += 2; i < text.size() && text[i] != '"'; ++i) {
     if (text[i] == '\\' && i + 1 < text.size()) {
       ++i;

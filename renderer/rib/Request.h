@@ -30,13 +30,16 @@ struct SourceLocation {
 
 // A structure comment that says where the lines after it come from, as C's #line does:
 //   ##ribfarm-source 57 "shot.rib"
-// means the next line is line 57 of shot.rib. FrameSplitter writes them into the frames it
-// cuts, so diagnostics from a worker's render of one frame name the submitted file's lines;
-// the parser takes them for itself (its handler never sees them).
+// means the next line is line 57 of shot.rib ("##ribfarm-source 80" alone: line 80 of the
+// file named last). FrameSplitter writes them into the frames it cuts, so diagnostics from a
+// worker's render of one frame name the submitted file's lines; the parser takes them for
+// itself (its handler never sees them).
 constexpr std::string_view kSourceMarker = "ribfarm-source ";
-// The marker's text (without the leading "##") for line `line` of `file`.
+// The marker's text (without the leading "##") for line `line` of `file` (empty: the same
+// file as the marker before).
 std::string sourceMarker(const std::string& file, int64_t line);
-// The place a marker's text names; nullopt when `text` is not one.
+// The place a marker's text names (file empty when it names none); nullopt when `text` is
+// not one.
 std::optional<SourceLocation> parseSourceMarker(std::string_view text);
 
 struct Parameter {

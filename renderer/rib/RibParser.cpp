@@ -471,7 +471,7 @@ void RibParser::onComment(std::string_view text) {
   if (structure)
     if (auto where = parseSourceMarker(text)) {
       // The newline that ends this comment makes the next line the marker's.
-      sourceName_ = std::move(where->file);
+      if (!where->file.empty()) sourceName_ = std::move(where->file);
       line_ = where->line - 1;
       return;
     }

@@ -22,6 +22,41 @@ std::vector<std::string> requestNames(const std::string& rib) {
   return n;
 }
 
+// With source markers, a frame read alone gives every request (and diagnostic) the input's
+// own file name and line, however the header and the frame were put together.
+TEST(FrameSplitter, SourceMarkersKeepTheInputsLines) {
+  const std::string text =
+      "Format 32 24 1\n"                                  // 1
+      "\n# a comment line\n"                              // 2-3
+      "Display \"f.tif\" \"file\" \"rgba\"\n"             // 4
+      "FrameBegin 1\nWorldBegin\nSphere 1 -1 1 360\nWorldEnd\nFrameEnd\n"  // 5-9
+      "FrameBegin 2\n\n\nWorldBegin\n"                    // 10-13
+      "Sphere 1 -1 1 360 \"bogus\" [1]\n"                  // 14
+      "WorldEnd\nFrameEnd\n";                              // 15-16
+  std::vector<FrameChunk> frames;
+  FrameSplitter splitter([&](FrameChunk&& f) { frames.push_back(std::move(f)); }, {}, true);
+  RibReader reader(splitter, [](const Diagnostic&) {}, {{}, "shot \"7\".rib"});
+  reader.feed(text.data(), text.size());
+  reader.finish();
+  splitter.finish();
+  ASSERT_EQ(frames.size(), 2u);
+  EXPECT_NE(frames[1].rib.find("##ribfarm-source 1 \"shot \\\"7\\\".rib\"\n"), std::string::npos) << frames[1].rib;
+  auto f2 = testing::parse(frames[1].rib, 0, "frame 2");
+  ASSERT_FALSE(f2.requests.empty());
+  std::vector<std::pair<std::string, int64_t>> where, expected{{"Format", 1},     {"Display", 4},  {"FrameBegin", 10},
+                                                               {"WorldBegin", 13}, {"Sphere", 14}, {"WorldEnd", 15},
+                                                               {"FrameEnd", 16}};
+  for (const Request& r : f2.requests) {
+    EXPECT_EQ(r.where.file, "shot \"7\".rib");
+    where.emplace_back(std::string(r.name()), r.where.line);
+  }
+  EXPECT_EQ(where, expected);
+  // The markers are the reader's: its handler sees the input's own comment only.
+  EXPECT_EQ(f2.comments, (std::vector<std::pair<std::string, bool>>{{" a comment line", false}}));
+  ASSERT_FALSE(f2.diagnostics.empty());
+  EXPECT_EQ(f2.messages()[0].rfind("shot \"7\".rib:14: Sphere", 0), 0u) << f2.messages()[0];
+}
+
 TEST(FrameSplitter, EachFrameCarriesTheHeaderBeforeIt) {
   auto frames = split(testing::readFileBytes(RIBFARM_SOURCE_DIR "/scenes/corpus/multi_frame.rib"));
   ASSERT_EQ(frames.size(), 3u);

@@ -686,12 +686,14 @@ TEST(Abuse, RibBytesLimitCountsTheRibDecompressedAndEveryFrameRib) {
 
 TEST(Abuse, EachJobLimitFailsItsJobNamingTheLimit) {
   FarmHarness farm;
-  const pid_t c = farm.startCoordinator({"--max-rib-bytes", "4000", "--max-resolution", "64", "--max-frames", "3",
+  // The bytes leave room for four small frames' RIBs, each with the header and its
+  // ##ribfarm-source lines.
+  const pid_t c = farm.startCoordinator({"--max-rib-bytes", "5000", "--max-resolution", "64", "--max-frames", "3",
                                          "--max-tasks", "6", "--max-task-seconds", "1", "--retries", "0"});
   farm.startWorker();
   ASSERT_TRUE(farm.waitWorkers(1, 30s));
 
-  ribfarm::v1::JobStatus big = submitAndWait(farm, animationRib(1, 24, 16, 1) + std::string(4000, '\n'));
+  ribfarm::v1::JobStatus big = submitAndWait(farm, animationRib(1, 24, 16, 1) + std::string(5000, '\n'));
   EXPECT_EQ(big.state(), "failed");
   EXPECT_NE(big.error().find("limit --max-rib-bytes: the job's RIB and files are "), std::string::npos) << big.error();
 
@@ -765,7 +767,8 @@ TEST(Abuse, PoisonCameraFilterAndSamplingRequestsAreRefusedNotFatal) {
       {"PixelSamples 1e5 1e5", "PixelSamples: pixel samples over the limit of 32 on either axis; ignored"}};
   for (const auto& [poison, refusal] : poisons) {
     SCOPED_TRACE(farm::utf8Text(poison));
-    EXPECT_EQ(render("poison", scene(poison)), "failed frame 1: frame 1:5: " + refusal);
+    // The worker's refusal names the submitted file's line (the cut frame carries it).
+    EXPECT_EQ(render("poison", scene(poison)), "failed frame 1: " + farm.dir() + "/poison.rib:5: " + refusal);
     ASSERT_TRUE(alive(w)) << "the worker died";
   }
   EXPECT_EQ(render("clean", scene("")), "done ");  // the same worker, after every poison
