@@ -274,6 +274,13 @@ std::optional<ConnectFailure> ConnectionWatch::read(bool* handshook) {
     std::memcpy(&id, event.data(), 2);
     std::memcpy(&value, static_cast<const char*>(event.data()) + 2, 4);
     ConnectFailure f;
+    const auto mismatch = [&] {  // the two sides' mechanisms differ
+      if (curve_) return ConnectFailure{ConnectFailure::kCurveUnexpected,
+                                        at + " does not talk CURVE: leave out --coordinator-key and --key"};
+      return ConnectFailure{ConnectFailure::kCurveRequired,
+                            at + " requires CURVE: give --coordinator-key (its public key, coordinator.pub) and --key (this " +
+                                peer_ + "'s secret key, whose public key the coordinator admits)"};
+    };
     switch (id) {
       case ZMQ_EVENT_HANDSHAKE_SUCCEEDED:
         if (handshook) *handshook = true;
@@ -294,13 +301,8 @@ std::optional<ConnectFailure> ConnectionWatch::read(bool* handshook) {
                     "): its public key must be among the coordinator's --authorized-keys";
         return f;
       case ZMQ_EVENT_HANDSHAKE_FAILED_PROTOCOL:
-        if (value == ZMQ_PROTOCOL_ERROR_ZMTP_MECHANISM_MISMATCH && !curve_) {
-          f.kind = ConnectFailure::kCurveRequired;
-          f.message = at + " requires CURVE: give --coordinator-key (its public key, coordinator.pub) and --key (this " +
-                      peer_ + "'s secret key, whose public key the coordinator admits)";
-        } else if (value == ZMQ_PROTOCOL_ERROR_ZMTP_MECHANISM_MISMATCH) {
-          f.kind = ConnectFailure::kCurveUnexpected;
-          f.message = at + " does not talk CURVE: leave out --coordinator-key and --key";
+        if (value == ZMQ_PROTOCOL_ERROR_ZMTP_MECHANISM_MISMATCH) {
+          f = mismatch();
         } else if (curve_ && value >= ZMQ_PROTOCOL_ERROR_ZMTP_CRYPTOGRAPHIC && value < 0x20000000) {
           f.kind = ConnectFailure::kKeysRefused;
           f.message = at + ": the CURVE handshake failed (protocol error " + std::to_string(value) +
@@ -320,16 +322,11 @@ std::optional<ConnectFailure> ConnectionWatch::read(bool* handshook) {
         // for alone, tells which.
         if (!mechanism_) mechanism_ = greetingMechanism(endpoint_);  // once: libzmq retries many times a second
         const std::string& mechanism = *mechanism_;
-        if (mechanism == "CURVE" && !curve_) {
-          f.kind = ConnectFailure::kCurveRequired;
-          f.message = at + " requires CURVE: give --coordinator-key (its public key, coordinator.pub) and --key (this " +
-                      peer_ + "'s secret key, whose public key the coordinator admits)";
+        if (!mechanism.empty() && (mechanism == "CURVE") != curve_) {
+          f = mismatch();
         } else if (mechanism == "CURVE") {
           f.kind = ConnectFailure::kKeysRefused;
           f.message = at + " ended the CURVE handshake: is --coordinator-key its public key (coordinator.pub)?";
-        } else if (!mechanism.empty() && curve_) {
-          f.kind = ConnectFailure::kCurveUnexpected;
-          f.message = at + " does not talk CURVE: leave out --coordinator-key and --key";
         } else {
           f.kind = ConnectFailure::kNotZeroMq;
           f.message = addressOf(endpoint_) +

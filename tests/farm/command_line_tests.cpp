@@ -54,6 +54,16 @@ TEST(CommandLine, EndpointsWithoutASchemeAreTcp) {
                         " gave no RIB port's answer: is it the coordinator's --rib-port?"),
             std::string::npos)
       << output;
+  // Keys for a coordinator without CURVE: said, not waited on.
+  ASSERT_EQ(runProgram({RIBFARM_BIN, "keygen", "-o", farm.dir() + "/artist"}, output), 0) << output;
+  EXPECT_EQ(runProgram({RIBFARM_BIN, "-c", address, "--coordinator-key", farm.dir() + "/artist.pub", "--key",
+                        farm.dir() + "/artist.key", "status"},
+                       output),
+            3);
+  EXPECT_NE(output.find("ribfarm: the coordinator at tcp://" + address +
+                        " does not talk CURVE: leave out --coordinator-key and --key"),
+            std::string::npos)
+      << output;
   // The common options follow the subcommand as the README shows them.
   ASSERT_EQ(runProgram({RIBFARM_BIN, "workers", "--json", "-c", address}, output), 0) << output;
   EXPECT_NE(output.find("{\"workers\":[{"), std::string::npos) << output;
