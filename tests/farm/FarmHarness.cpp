@@ -78,7 +78,23 @@ pid_t FarmHarness::startCoordinator(const std::vector<std::string>& extra) {
   // Jobs write inside the scratch directory unless the test names its own roots.
   if (std::find(extra.begin(), extra.end(), "--output-root") == extra.end()) args.insert(args.end(), {"--output-root", dir_});
   args.insert(args.end(), extra.begin(), extra.end());
-  return spawn(args, dir_ + "/coordinator.log");
+  const auto listening = [&] {
+    const std::string log = coordinatorLog();
+    size_t n = 0;
+    for (size_t at = log.find("listening on"); at != std::string::npos; at = log.find("listening on", at + 1)) ++n;
+    return n;
+  };
+  const size_t before = listening();
+  const pid_t pid = spawn(args, dir_ + "/coordinator.log");
+  // Until it listens, a client finds nothing there (and says so after 1.5 s, as it should to
+  // a user); a coordinator that ends instead is left to the test, unreaped.
+  waitFor(
+      [&] {
+        siginfo_t info{};
+        return listening() > before || waitid(P_PID, id_t(pid), &info, WEXITED | WNOHANG | WNOWAIT) != 0 || info.si_pid != 0;
+      },
+      std::chrono::seconds(30));
+  return pid;
 }
 
 pid_t FarmHarness::startWorker(int threads, const std::vector<std::string>& extra) {

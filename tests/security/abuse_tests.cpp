@@ -1150,12 +1150,14 @@ TEST(Abuse, RibBytesLimitCountsTheRibDecompressedAndEveryFrameRib) {
 
 TEST(Abuse, EachJobLimitFailsItsJobNamingTheLimit) {
   FarmHarness farm;
-  const pid_t c = farm.startCoordinator({"--max-rib-bytes", "4000", "--max-resolution", "64", "--max-frames", "3",
+  // The bytes leave room for four small frames' RIBs, each with the header and its
+  // ##ribfarm-source lines.
+  const pid_t c = farm.startCoordinator({"--max-rib-bytes", "5000", "--max-resolution", "64", "--max-frames", "3",
                                          "--max-tasks", "6", "--max-task-seconds", "1", "--retries", "0"});
   farm.startWorker();
   ASSERT_TRUE(farm.waitWorkers(1, 30s));
 
-  ribfarm::v1::JobStatus big = submitAndWait(farm, animationRib(1, 24, 16, 1) + std::string(4000, '\n'));
+  ribfarm::v1::JobStatus big = submitAndWait(farm, animationRib(1, 24, 16, 1) + std::string(5000, '\n'));
   EXPECT_EQ(big.state(), "failed");
   EXPECT_NE(big.error().find("limit --max-rib-bytes: the job's RIB and files are "), std::string::npos) << big.error();
 
@@ -1229,7 +1231,8 @@ TEST(Abuse, PoisonCameraFilterAndSamplingRequestsAreRefusedNotFatal) {
       {"PixelSamples 1e5 1e5", "PixelSamples: pixel samples over the limit of 32 on either axis; ignored"}};
   for (const auto& [poison, refusal] : poisons) {
     SCOPED_TRACE(farm::utf8Text(poison));
-    EXPECT_EQ(render("poison", scene(poison)), "failed frame 1: frame 1:5: " + refusal);
+    // The worker's refusal names the submitted file's line (the cut frame carries it).
+    EXPECT_EQ(render("poison", scene(poison)), "failed frame 1: " + farm.dir() + "/poison.rib:5: " + refusal);
     ASSERT_TRUE(alive(w)) << "the worker died";
   }
   EXPECT_EQ(render("clean", scene("")), "done ");  // the same worker, after every poison
@@ -1319,6 +1322,33 @@ TEST(Abuse, RibPortAdmitsOnlyItsNetworksOrTheToken) {
   EXPECT_EQ(streamTo(closedPort, rib),
             "error: refused: 127.0.0.1 is not in a network allowed to send RIB (--rib-allow)\n");
   EXPECT_TRUE(logged(closed, "RIB port: refused 127.0.0.1:")) << closed.coordinatorLog();
+}
+
+// A ZeroMQ client pointed at the raw RIB port (from an allowed network) once left a failed
+// job whose RIB was its greeting. The port knows the ZMTP signature, refuses it with nothing
+// recorded, and the client says what it reached instead of waiting for an answer.
+TEST(Abuse, ZeroMqClientAtTheRibPortLeavesNoJob) {
+  FarmHarness farm;
+  const pid_t c = farm.startCoordinator({"--rib-port", "0", "--stream-out", farm.dir() + "/streams"});
+  const int port = ribPortOf(farm);
+  ASSERT_GT(port, 0);
+  std::string output;
+  const auto start = std::chrono::steady_clock::now();
+  EXPECT_EQ(runProgram({RIBFARM_BIN, "-c", "127.0.0.1:" + std::to_string(port), "status"}, output), 3) << output;
+  EXPECT_LT(std::chrono::steady_clock::now() - start, 5s) << output;
+  EXPECT_NE(output.find("is that the coordinator's --listen endpoint (not its --rib-port)?"), std::string::npos) << output;
+  // The signature alone, as libzmq sends it before it waits for the peer's.
+  const std::string signature("\xFF\0\0\0\0\0\0\0\x01\x7F", 10);
+  EXPECT_EQ(streamTo(port, signature),
+            "error: refused: a ZeroMQ client (its ZMTP greeting): this is the raw RIB port; ribfarm and workers connect "
+            "to the coordinator's --listen endpoint\n");
+  EXPECT_TRUE(logged(farm, "refused: a ZeroMQ client (its ZMTP greeting)")) << farm.coordinatorLog();
+  auto jobs = farm.client().jobs();
+  ASSERT_TRUE(jobs);
+  EXPECT_EQ(jobs->jobs_size(), 0) << farm.coordinatorLog();
+  // RIB still comes in on the port.
+  EXPECT_EQ(streamTo(port, animationRib(1, 16, 16, 1)), "job 1 submitted\n");
+  EXPECT_TRUE(alive(c));
 }
 
 // The raw port from outside its networks, without the token: connecting and closing once left
