@@ -9,7 +9,7 @@ add_library(ribfarm_client STATIC
 )
 find_package(nlohmann_json CONFIG REQUIRED)
 target_include_directories(ribfarm_client PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(ribfarm_client PUBLIC ribfarm_proto ribfarm_server ribfarm_worker CLI11::CLI11 PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(ribfarm_client PUBLIC ribfarm_proto ribfarm_server ribfarm_worker CLI11::CLI11 PRIVATE ribfarm_slcomp nlohmann_json::nlohmann_json)
 ribfarm_warnings(ribfarm_client)
 
 add_executable(ribfarm main.cpp)

@@ -10,6 +10,7 @@
 #include <filesystem>
 
 #include "BlobHash.h"
+#include "Compiler.h"
 #include "JobPaths.h"
 #include "Wire.h"
 
@@ -71,6 +72,27 @@ std::optional<v1::FetchReply> FarmClient::fetch(uint64_t job, const std::string&
   return answer->fetched();
 }
 
+namespace {
+
+// The compiler's errors for the shading-language sources a job ships, so that a shader that
+// does not compile fails the submission, not once on every worker. Empty when all compile.
+std::string shaderErrors(const std::vector<std::pair<std::string, std::string>>& files, const fs::path& root) {
+  std::string errors;
+  slcomp::CompileOptions options;
+  options.preprocessor.read = [&](const fs::path& p) { return slcomp::readSourceFile(p.is_absolute() ? p : root / p); };
+  for (const auto& [name, text] : files) {
+    if (!name.ends_with(".sl")) continue;
+    auto c = slcomp::compileSource(root / name, text, options);
+    if (c->ok()) continue;
+    errors += (errors.empty() ? "" : "\n") + (root / name).string() + " does not compile:";
+    for (const slcomp::Diagnostic& d : c->diagnostics.all())
+      if (d.level == slcomp::DiagnosticLevel::Error) errors += "\n" + d.format();
+  }
+  return errors;
+}
+
+}  // namespace
+
 JobSource readJobSource(const std::string& path) {
   JobSource source;
   if (path == "-") {
@@ -93,6 +115,7 @@ JobSource readJobSource(const std::string& path) {
   auto fromDisk = [&](const std::string& relative) { return farm::readWholeFile((root / relative).string()); };
   for (const std::string& file : farm::referencedFiles(scanner.references(), scanner.searchPaths(), "", fromDisk))
     if (auto contents = fromDisk(file)) source.files.emplace_back(file, std::move(*contents));
+  source.error = shaderErrors(source.files, root);
   return source;
 }
 

@@ -286,3 +286,20 @@ TEST(CommandLine, RunKeepsItsDirectoryUnderTmpdirAndCleansUp) {
 }
 
 }  // namespace
+
+// A job whose shader does not compile is refused when it is submitted, with the compiler's
+// messages, before anything reaches the farm (`ribfarm run` and `submit` read it alike).
+TEST(CommandLine, AShaderThatDoesNotCompileFailsTheSubmission) {
+  FarmHarness farm;
+  farm.writeFile("looks/broken.sl", "surface broken()\n{\n  Ci = 1 +;\n}\n");
+  const std::string rib = farm.writeFile(
+      "broken.rib", "Option \"searchpath\" \"shader\" [\"looks:@\"]\nFormat 8 8 1\nDisplay \"b.tif\" \"file\" \"rgb\"\n"
+                    "WorldBegin\nSurface \"broken\"\nSphere 1 -1 1 360\nWorldEnd\n");
+  auto [status, output] = runShell("timeout 60 " RIBFARM_BIN " run " + rib + " -o " + farm.dir() + "/out");
+  EXPECT_EQ(status, 2) << output;
+  EXPECT_NE(output.find("ribfarm: " + farm.dir() + "/looks/broken.sl does not compile:\n" + farm.dir() +
+                        "/looks/broken.sl:3:11: error: expected an expression, found ';'"),
+            std::string::npos)
+      << output;
+  EXPECT_FALSE(fs::exists(farm.dir() + "/out/b.tif"));
+}
