@@ -13,28 +13,29 @@ namespace ribfarm::slexec {
 namespace {
 
 struct Cached {
-  std::string text;
   std::shared_ptr<const LoadedShader> shader;
   std::string errors;
 };
 
-// One compilation per file contents: every frame, thread and attribute state shares it.
+// One compilation per file contents: every frame, thread and attribute state shares it, and so
+// do copies of one file at other paths (a worker's task folders), under the first one's name.
 class ShaderCache {
  public:
-  const Cached& get(const std::string& path, std::string text) {
+  const Cached& get(const std::string& path, const std::string& text) {
     std::lock_guard lock(mutex_);
-    Cached& c = byPath_[path];
-    if ((!c.shader && c.errors.empty()) || c.text != text) {
-      c.errors.clear();
-      c.shader = loadShader(path, text, c.errors);
-      c.text = std::move(text);
-    }
-    return c;
+    // A long-lived worker sees the shaders of many jobs: past the bound, those no frame holds
+    // any more are let go.
+    if (byContents_.size() >= kKept)
+      std::erase_if(byContents_, [](const auto& e) { return !e.second.shader || e.second.shader.use_count() == 1; });
+    auto [it, inserted] = byContents_.try_emplace(text);
+    if (inserted) it->second.shader = loadShader(path, text, it->second.errors);
+    return it->second;
   }
 
  private:
+  static constexpr size_t kKept = 256;
   std::mutex mutex_;
-  std::map<std::string, Cached> byPath_;
+  std::map<std::string, Cached, std::less<>> byContents_;
 };
 
 ShaderCache& cache() {
@@ -58,7 +59,7 @@ std::optional<std::unique_ptr<shading::Shader>> LanguageShaders::find(shading::S
     if (!path) continue;
     std::optional<std::string> text = slcomp::readSourceFile(*path);
     if (!text) continue;
-    const Cached& c = cache().get(*path, std::move(*text));
+    const Cached& c = cache().get(*path, *text);
     if (!c.shader) {
       rib::report(sink, source.where, source.request, rib::ErrorCode::BadFile, rib::Severity::Error,
                   fmt::format("shader \"{}\" ({}) does not compile; {}:\n{}", source.name, *path, otherwise,
