@@ -21,7 +21,8 @@ struct Cached {
 // do copies of one file at other paths (a worker's task folders), under the first one's name.
 class ShaderCache {
  public:
-  const Cached& get(const std::string& path, const std::string& text) {
+  // A copy: another thread may let the entry go once the lock is released.
+  Cached get(const std::string& path, const std::string& text) {
     std::lock_guard lock(mutex_);
     // A long-lived worker sees the shaders of many jobs: past the bound, those no frame holds
     // any more are let go.
@@ -59,7 +60,7 @@ std::optional<std::unique_ptr<shading::Shader>> LanguageShaders::find(shading::S
     if (!path) continue;
     std::optional<std::string> text = slcomp::readSourceFile(*path);
     if (!text) continue;
-    const Cached& c = cache().get(*path, *text);
+    const Cached c = cache().get(*path, *text);
     if (!c.shader) {
       rib::report(sink, source.where, source.request, rib::ErrorCode::BadFile, rib::Severity::Error,
                   fmt::format("shader \"{}\" ({}) does not compile; {}:\n{}", source.name, *path, otherwise,
