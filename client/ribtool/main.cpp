@@ -17,6 +17,7 @@
 
 #include "CommandLine.h"
 #include "FrameShading.h"
+#include "LanguageShaders.h"
 #include "FrameSplitter.h"
 #include "GraphicsState.h"
 #include "JobPaths.h"
@@ -67,7 +68,7 @@ int runCat(const std::string& input, const std::string& output, bool binary, boo
 // Binds every shader of a frame as the renderer does before it renders, which reports unknown
 // shaders, bad parameters and textures that cannot be read, each at its RIB line.
 void checkShading(const ribfarm::state::FrameScene& frame, const rib::DiagnosticSink& sink) {
-  ribfarm::shading::FrameShading shading(frame, sink);
+  ribfarm::shading::FrameShading shading(frame, sink, &ribfarm::slexec::languageShaders());
   for (const auto& p : frame.primitives) shading.bind(p.request, *p.attributes, p.objectToWorld.first(), sink);
   for (const auto& instance : frame.instances)
     for (size_t k = 0; k < instance.object->primitives.size(); ++k)

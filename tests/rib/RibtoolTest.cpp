@@ -160,5 +160,24 @@ TEST(Ribtool, UsageErrors) {
   EXPECT_NE(ribtool("cat --ascii --binary x.rib").status, 0);
 }
 
+// check finds shading-language shaders along the shader search path as ribrender does: one
+// that compiles is no unknown shader; one that does not is an error with the compiler's line.
+TEST(Ribtool, CheckCompilesTheShadingLanguageShadersItFinds) {
+  const std::string folder = scratch("shaders");
+  std::filesystem::create_directories(folder);
+  std::ofstream(folder + "/tint.sl") << "surface tint(color c = 1) { Oi = Os; Ci = c; }\n";
+  std::ofstream(folder + "/broken.sl") << "surface broken()\n{\n  Ci = 1 +;\n}\n";
+  std::string path = tempFile("sl.rib", "Option \"searchpath\" \"shader\" [\"" + folder +
+                                            "\"]\nWorldBegin\nSurface \"tint\" \"color c\" [1 0 0]\nSphere 1 -1 1 360\n"
+                                            "Surface \"broken\"\nSphere 1 -1 1 360\nWorldEnd\n");
+  CommandResult r = ribtool("check " + path);
+  EXPECT_EQ(r.status, 1) << r.output;
+  EXPECT_EQ(r.output.find("unknown surface shader \"tint\""), std::string::npos) << r.output;
+  const std::string broken = (std::filesystem::path(folder) / "broken.sl").lexically_normal().string();
+  EXPECT_NE(r.output.find(path + ":5: Surface: shader \"broken\" (" + broken + ") does not compile"), std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find(broken + ":3:11: error: expected an expression, found ';'"), std::string::npos) << r.output;
+}
+
 }  // namespace
 }  // namespace ribfarm::rib
