@@ -9,6 +9,7 @@
 #include "BlobHash.h"
 #include "CrashRecord.h"
 #include "JobPaths.h"
+#include "LanguageShader.h"
 #include "TaskMemory.h"
 #include "TaskRenderer.h"
 #include "Wire.h"
@@ -43,6 +44,7 @@ Worker::Worker(WorkerSettings settings)
       wakeSend_(context_, zmq::socket_type::pair),
       wakeReceive_(context_, zmq::socket_type::pair) {
   if (settings_.host.empty()) settings_.host = defaultHost();
+  slexec::confineShaderFilesToTheJob();  // workers read nothing from their disk but the job's files
   crashed_ = takeCrashRecord(settings_.cacheDir + "/crashed-task");
   if (crashed_)
     log("the worker before this one on " + settings_.cacheDir + " died rendering task " +

@@ -1,6 +1,8 @@
 #include "LanguageShader.h"
 
 #include <algorithm>
+#include <atomic>
+#include <filesystem>
 #include <cmath>
 #include <unordered_map>
 
@@ -12,6 +14,16 @@
 
 namespace ribfarm::slexec {
 namespace {
+
+std::atomic<bool> confinedToTheJob{false};
+
+bool insideTheJob(const std::string& name) {
+  const std::filesystem::path p(name);
+  if (p.is_absolute()) return false;
+  for (const auto& part : p)
+    if (part == "..") return false;
+  return true;
+}
 
 using shading::ShaderKind;
 using slcomp::ShaderType;
@@ -150,6 +162,10 @@ class Binding {
       const std::string& name = instance_.strings[size_t(p.slots[size_t(slot)].string)];
       // "raytrace" and "reflection" name no file: BMRT's shaders trace instead of looking up.
       if (name == "raytrace" || name == "reflection") continue;
+      if (confinedToTheJob && !name.empty() && !insideTheJob(name)) {
+        refuseOutside(sink, source, name);
+        continue;
+      }
       if (!name.empty() && !instance_.textures.count(name))
         instance_.textures.emplace(name, std::make_unique<shading::TextureMap>(name, sink, source.where, source.name));
     }
@@ -157,6 +173,12 @@ class Binding {
 
   bool hasParameter(std::string_view name) const { return parameter(name) != nullptr; }
   const Program& program() const { return *shader_->program; }
+
+  void refuseOutside(const rib::DiagnosticSink& sink, const shading::ShaderSource& source, const std::string& name) {
+    rib::report(sink, source.where, source.request, rib::ErrorCode::NoFile, rib::Severity::Error,
+                fmt::format("shader \"{}\" ({}): texture \"{}\" is outside the job (absolute or with \"..\"); not read",
+                            source.name, shader_->file, name));
+  }
 
   // How many shading points one batch holds: a program that takes derivatives runs each
   // point as a group of three lanes (Derivatives.cpp): the point, and the point a step along
@@ -439,6 +461,8 @@ class LanguageVolume final : public shading::VolumeShader {
 };
 
 }  // namespace
+
+void confineShaderFilesToTheJob() { confinedToTheJob = true; }
 
 bool isLanguageSurface(const shading::SurfaceShader& shader) {
   return dynamic_cast<const LanguageSurface*>(&shader) != nullptr;

@@ -17,6 +17,11 @@ std::unique_ptr<shading::Shader> bindLanguageShader(std::shared_ptr<const Loaded
                                                     const shading::ShaderSource& source, const rib::DiagnosticSink& sink,
                                                     std::string_view otherwise);
 
+// For farm workers: from now on, a texture a shading-language shader names (in its code or
+// through the RIB, which the farm has checked already) is read only when its name is a
+// relative path inside the job (not absolute, no ".."); others are errors and read nothing.
+void confineShaderFilesToTheJob();
+
 // Whether `shader` was made by bindLanguageShader (shadeSurfaces() takes it).
 bool isLanguageSurface(const shading::SurfaceShader& shader);
 

@@ -682,3 +682,23 @@ TEST(Farm, WarningsAreReportedOncePerFrameNotPerBucket) {
     EXPECT_EQ(said, 1) << framesText(*status);
   }
 }
+
+// A worker reads nothing from its own disk but the job's files: a texture named in a shipped
+// shader's code by an absolute path is refused on the worker, naming it.
+TEST(Farm, AShippedShaderCannotReadTheWorkersOwnFiles) {
+  FarmHarness farm;
+  farm.startCoordinator({"--retries", "0"});
+  farm.startWorker();
+  const std::string secret = farm.dir() + "/secret.tif";
+  ASSERT_TRUE(renderWithRibrender(farm.writeFile("secretsource/s.rib", animationRib(1, 8, 8, 1)), farm.dir() + "/made"));
+  fs::rename(farm.dir() + "/made/frame.0001.tif", secret);
+  farm.writeFile("looks/peek.sl", "surface peek() { Oi = Os; Ci = color texture(\"" + secret + "\"); }\n");
+  const std::string rib = farm.writeFile(
+      "peek.rib", "Option \"searchpath\" \"shader\" [\"looks:@\"]\nFormat 8 8 1\nDisplay \"peek.tif\" \"file\" \"rgb\"\n"
+                  "WorldBegin\nSurface \"peek\"\nTranslate 0 0 3\nPolygon \"P\" [-2 -2 0 2 -2 0 2 2 0 -2 2 0]\nWorldEnd\n");
+  auto status = farm.waitJob(farm.submit(rib, farm.dir() + "/out"), 60s);
+  ASSERT_TRUE(status);
+  EXPECT_NE(framesText(*status).find("texture \"" + secret + "\" is outside the job (absolute or with \"..\"); not read"),
+            std::string::npos)
+      << framesText(*status);
+}
