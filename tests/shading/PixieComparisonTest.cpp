@@ -205,5 +205,62 @@ TEST_F(PixieComparison, RibToolsChairAndSimpleMugUnderTheDefaultSurface) {
   EXPECT_LT(compareRibTools("Chair.rib", "ri.tif"), 32);  // Pixie's default surface is another
 }
 
+// Shaders of the shared Aqsis set, from their .sl sources on both sides: compiled here by the
+// shading-language runtime and by Pixie's sdrc, the same scene rendered by each. Printed per
+// shader; the floor is a few dB under what was measured (2026-12-20): plastic 46.2, matte
+// 51.1, metal 43.6 (Pixie's 10/roughness), show_st 48.5, show_N 26.1, uvtest 46.9, pointlight
+// 49.1, spotlight 46.6, fog 48.1.
+struct SharedShader {
+  const char* file;   // under ../shared/sl/aqsis
+  std::string world;  // what the scene binds
+  double floor;       // dB
+};
+
+class SharedShadersAgainstPixie : public PixieComparison, public ::testing::WithParamInterface<SharedShader> {};
+
+TEST_P(SharedShadersAgainstPixie, AgreeFromTheirSources) {
+  const SharedShader& c = GetParam();
+  // The scene's other shaders come from the set too: on its search path Pixie finds no others.
+  for (const std::string& file : {std::string(c.file), std::string("surface/matte.sl"), std::string("light/ambientlight.sl"),
+                                 std::string("light/distantlight.sl")}) {
+    const fs::path source = ribfarm::test::sharedFile("sl/aqsis/" + file);
+    if (!fs::exists(source)) GTEST_SKIP() << "no " << source;
+    fs::copy_file(source, dir_ / source.filename(), fs::copy_options::overwrite_existing);
+    ASSERT_TRUE(pixie_->compile(dir_ / source.filename())) << file;
+  }
+  const std::string path = "Option \"searchpath\" \"shader\" [\"" + dir_.string() + "\"]\n";
+  const std::string rib =
+      path + "Format 120 90 1\nPixelSamples 4 4\nQuantize \"rgba\" 0 0 0 0\nProjection \"perspective\" \"fov\" 40\n"
+             "Display \"pixie.tif\" \"file\" \"rgba\"\nTranslate 0 -0.3 4\nRotate -20 1 0 0\nWorldBegin\n" + c.world + "WorldEnd\n";
+  EXPECT_GT(compare(rib, rib, "pixie.tif"), c.floor) << c.file;
+}
+
+const std::string kSharedLights =
+    "LightSource \"ambientlight\" 1 \"intensity\" 0.2\n"
+    "LightSource \"distantlight\" 2 \"from\" [1 2 -2] \"to\" [0 0 0] \"intensity\" 0.9\n";
+
+INSTANTIATE_TEST_SUITE_P(
+    Aqsis, SharedShadersAgainstPixie,
+    ::testing::Values(
+        SharedShader{"surface/plastic.sl", kSharedLights + "Color [0.8 0.3 0.1]\nSurface \"plastic\"\n" + kSphere + kFloor, 43},
+        SharedShader{"surface/matte.sl", kSharedLights + "Color [0.8 0.3 0.1]\nSurface \"matte\"\n" + kSphere + kFloor, 48},
+        SharedShader{"surface/metal.sl", kSharedLights + "Color [0.9 0.7 0.3]\nSurface \"metal\"\n" + kSphere + kFloor, 40},
+        SharedShader{"surface/show_st.sl", "Surface \"show_st\"\n" + kSphere, 45},
+        // "current" space is world space here (BMRT) and camera space in Pixie: N's colours differ.
+        SharedShader{"surface/show_N.sl", "Surface \"show_N\"\n" + kSphere, 23},
+        SharedShader{"surface/uvtest.sl", kSharedLights + "Surface \"uvtest\"\n" + kSphere, 43},
+        SharedShader{"light/pointlight.sl",
+                     "LightSource \"pointlight\" 1 \"from\" [1 1.5 -1] \"intensity\" 3\nSurface \"matte\"\n" + kSphere + kFloor, 46},
+        SharedShader{"light/spotlight.sl",
+                     "LightSource \"spotlight\" 1 \"from\" [0 3 0] \"to\" [0 0 0] \"intensity\" 8 \"coneangle\" 0.5\n"
+                     "Surface \"matte\"\nSphere 0.6 -0.6 0.6 360\n" + kFloor, 43},
+        SharedShader{"volume/fog.sl",
+                     kSharedLights + "Atmosphere \"fog\" \"distance\" 3 \"background\" [0.5 0.6 0.7]\nSurface \"matte\"\n" + kSphere + kFloor,
+                     45}),
+    [](const ::testing::TestParamInfo<SharedShader>& info) {
+      std::string name = fs::path(info.param.file).stem().string();
+      return name;
+    });
+
 }  // namespace
 }  // namespace ribfarm::shading
