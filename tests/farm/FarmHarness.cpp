@@ -55,10 +55,10 @@ FarmHarness::~FarmHarness() {
   fs::remove_all(dir_, ec);
 }
 
-pid_t FarmHarness::spawn(const std::vector<std::string>& args, const std::string& log) {
-  pid_t pid = fork();
+pid_t startProcess(const std::vector<std::string>& args, const std::string& log) {
+  const pid_t pid = fork();
   if (pid == 0) {
-    int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
+    const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
     if (fd >= 0) {
       dup2(fd, STDERR_FILENO);
       dup2(fd, STDOUT_FILENO);
@@ -69,6 +69,11 @@ pid_t FarmHarness::spawn(const std::vector<std::string>& args, const std::string
     execv(argv[0], argv.data());
     _exit(127);
   }
+  return pid;
+}
+
+pid_t FarmHarness::spawn(const std::vector<std::string>& args, const std::string& log) {
+  const pid_t pid = startProcess(args, log);
   started_.push_back(pid);
   return pid;
 }

@@ -88,4 +88,7 @@ std::string samePixels(const std::string& a, const std::string& b);
 // pixel samples: spheres and a ground polygon under two lights, different in every frame.
 std::string animationRib(int frames, int width, int height, int samples);
 
+// Starts `args` (argv[0] a path) with its output appended to `log`; the caller reaps it.
+pid_t startProcess(const std::vector<std::string>& args, const std::string& log);
+
 }  // namespace ribfarm::test

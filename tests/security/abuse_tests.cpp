@@ -869,24 +869,6 @@ TEST(Abuse, TheBlobStoreHasABound) {
   EXPECT_TRUE(third->ok()) << third->error();
 }
 
-// Starts `args` with its output in `log`; the caller reaps it.
-pid_t startProcess(const std::vector<std::string>& args, const std::string& log) {
-  const pid_t pid = fork();
-  if (pid == 0) {
-    const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
-    if (fd >= 0) {
-      dup2(fd, STDERR_FILENO);
-      dup2(fd, STDOUT_FILENO);
-    }
-    std::vector<char*> argv;
-    for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-    argv.push_back(nullptr);
-    execv(argv[0], argv.data());
-    _exit(127);
-  }
-  return pid;
-}
-
 // Poison RIBs killed every worker that took their task, and the job said only "stopped
 // answering". A worker killed by a signal while it renders leaves the task's lease in its
 // cache; the next worker on that cache reports it, and the attempt fails naming the signal.
