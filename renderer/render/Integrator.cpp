@@ -75,6 +75,7 @@ class CameraRayTracer::SceneTracer final : public shading::RayTracer {
   // Ray i's first layer as shadeFirstLayers() shaded it, or null.
   const Scratch* shadedFirstLayer(size_t i) const { return batchShaded_[i] ? &batchScratch_[i] : nullptr; }
   const shading::FrameShading& scene() const { return scene_.shading(); }
+  const RenderScene& renderScene() const { return scene_; }
   // Embree's nearest hit for the ray in rh (rh.hit.geomID stays invalid for a miss).
   void nearestHit(RTCRayHit& rh) const {
     RTCIntersectContext context;
@@ -207,14 +208,13 @@ void CameraRayTracer::SceneTracer::shadeFirstLayers(std::span<const CameraRay> r
     const RTCRayHit& rh = hits[i];
     if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID || !(rays[i].ray.tnear < rays[i].ray.tfar)) continue;
     const SceneObject& object = scene_.object(scene_.instance(rh.hit.instID[0]), rh.hit.geomID);
-    const shading::AttributeShaders& shaders = *object.shading->shaders;
-    if (object.matte || shaders.displacement || shaders.atmosphere || !slexec::isLanguageSurface(*shaders.surface)) continue;
+    if (!object.shadedInBatches) continue;
     Scratch& sc = scratch[i];
     complete(rh, 0, sc.hit);
     if (object.oneSided && dot(sc.hit.surface.Ng, rays[i].ray.direction) > 0) continue;  // along() passes it by
     globals(sc.hit, rays[i].ray.origin, rays[i].ray.time, sc.globals);
     contexts[i].setObject(object.shading.get(), sc.globals.Ng);
-    batchable.push_back({shaders.surface.get(), i});
+    batchable.push_back({object.shading->shaders->surface.get(), i});
   }
   std::stable_sort(batchable.begin(), batchable.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
   std::vector<ShadingGlobals*> points;
@@ -386,6 +386,13 @@ void CameraRayTracer::trace(std::span<const CameraRay> rays, std::span<RaySample
     const Ray& r = rays[i].ray;
     firstHits_[i] = makeRayHit(r.origin, r.direction, r.tnear, r.tfar, r.time, shading::kSeenByRays);
     if (r.tnear < r.tfar) tracer_->nearestHit(firstHits_[i]);  // else along() traces nothing for it either
+  }
+  if (!tracer_->renderScene().anyShadedInBatches()) {  // a scene pays for batches only when it has them
+    for (size_t i = 0; i < rays.size(); ++i) {
+      ShadingContext ctx(tracer_->scene(), *tracer_, rays[i].key, rays[i].ray.time);
+      tracer_->along(ctx, rays[i].ray, &firstHits_[i], out[i]);
+    }
+    return;
   }
   // Each ray keeps its own context (its random numbers, its lights) from its batched first
   // layer through the rest of its path.

@@ -3,6 +3,7 @@
 #include <limits>
 
 #include "Color.h"
+#include "LanguageShader.h"
 #include "LanguageShaders.h"
 
 namespace ribfarm::render {
@@ -50,6 +51,10 @@ std::unique_ptr<SceneObject> RenderScene::bind(const Shape* shape, const rib::Re
   object->matte = a.matte;
   object->mayBeTransparent = !opaque(a.opacity) || request.param("Os") != nullptr;
   anyTransparent_ = anyTransparent_ || object->mayBeTransparent;
+  const shading::AttributeShaders& shaders = *object->shading->shaders;
+  object->shadedInBatches =
+      !a.matte && !shaders.displacement && !shaders.atmosphere && slexec::isLanguageSurface(*shaders.surface);
+  anyShadedInBatches_ = anyShadedInBatches_ || object->shadedInBatches;
   return object;
 }
 

@@ -30,6 +30,9 @@ struct SceneObject {
   bool oneSided = false;     // Sides 1: back faces are not seen
   bool matte = false;
   bool mayBeTransparent = false;
+  // A plain surface (no displacement, atmosphere or matte) under a shading-language shader:
+  // camera rays' first hits on it are shaded in batches (Integrator.cpp).
+  bool shadedInBatches = false;
 };
 
 // An ObjectInstance, or a primitive whose transform moves during the shutter (placed as an
@@ -64,6 +67,8 @@ class RenderScene {
     return instance ? *instance->objects[geomID] : *objects_[geomID];
   }
   bool anyTransparent() const { return anyTransparent_; }
+  // Whether some object is shadedInBatches: else camera rays are shaded one at a time.
+  bool anyShadedInBatches() const { return anyShadedInBatches_; }
   // True when some geometry moves or deforms during the shutter: rays need time samples.
   bool moving() const { return moving_; }
   // The frame's lights and shaders.
@@ -103,6 +108,7 @@ class RenderScene {
   std::vector<std::shared_ptr<const CachedGeometry>> cached_;  // archives this frame places
   std::vector<std::unique_ptr<SceneInstance>> instances_;                        // by geometry id
   bool anyTransparent_ = false;
+  bool anyShadedInBatches_ = false;
   bool moving_ = false;
   float shutterOpen_ = 0, shutterClose_ = 0;
   Tessellation tessellation_;  // the frame's camera, for curved surfaces
