@@ -89,10 +89,6 @@ int conversionCost(const Expression& from, const Type& to) {
   return -1;
 }
 
-struct UserFunction {
-  FunctionDefinition* definition;
-};
-
 class Checker {
  public:
   Checker(SymbolTable& s, Diagnostics& d) : symbols_(s), diagnostics_(d) {}
@@ -719,11 +715,6 @@ class Checker {
   }
 
   // --- calls
-  struct Candidate {
-    int cost = 0;
-    int resultPenalty = 0;
-  };
-
   // The cost of passing `args` to `sig`, or nullopt when they do not fit.
   std::optional<int> fit(const BuiltinSignature& sig, std::vector<ExpressionPtr>& args) {
     const size_t fixed = sig.arguments.size();

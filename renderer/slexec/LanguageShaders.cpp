@@ -1,5 +1,6 @@
 #include "LanguageShaders.h"
 
+#include <filesystem>
 #include <map>
 #include <mutex>
 
@@ -21,6 +22,28 @@ struct Cached {
 // do copies of one file at other paths (a worker's task folders), under the first one's name.
 class ShaderCache {
  public:
+  // The shader at `path`, read again only when its size or time changed: one Surface request
+  // is bound under every attribute state that inherits it. nullopt when it cannot be read.
+  std::optional<Cached> at(const std::string& path) {
+    std::error_code ec;
+    const auto size = std::filesystem::file_size(path, ec);
+    const auto time = std::filesystem::last_write_time(path, ec);
+    if (ec) return std::nullopt;
+    {
+      std::lock_guard lock(mutex_);
+      auto seen = byPath_.find(path);
+      if (seen != byPath_.end() && seen->second.size == size && seen->second.time == time) return seen->second.cached;
+    }
+    std::optional<std::string> text = slcomp::readSourceFile(path);
+    if (!text) return std::nullopt;
+    Cached c = get(path, *text);
+    std::lock_guard lock(mutex_);
+    if (byPath_.size() >= kKept) byPath_.clear();  // stale stamps cost a read, nothing more
+    byPath_[path] = {size, time, c};
+    return c;
+  }
+
+ private:
   // A copy: another thread may let the entry go once the lock is released.
   Cached get(const std::string& path, const std::string& text) {
     std::lock_guard lock(mutex_);
@@ -33,10 +56,15 @@ class ShaderCache {
     return it->second;
   }
 
- private:
+  struct Stamped {
+    uintmax_t size;
+    std::filesystem::file_time_type time;
+    Cached cached;
+  };
   static constexpr size_t kKept = 256;
   std::mutex mutex_;
   std::map<std::string, Cached, std::less<>> byContents_;
+  std::map<std::string, Stamped, std::less<>> byPath_;
 };
 
 ShaderCache& cache() {
@@ -58,9 +86,9 @@ std::optional<std::unique_ptr<shading::Shader>> LanguageShaders::find(shading::S
   for (const std::string& candidate : candidates(source.name)) {
     std::optional<std::string> path = state::resolveArchive(candidate, source.where.file, searchPath);
     if (!path) continue;
-    std::optional<std::string> text = slcomp::readSourceFile(*path);
-    if (!text) continue;
-    const Cached c = cache().get(*path, *text);
+    std::optional<Cached> found = cache().at(*path);
+    if (!found) continue;
+    const Cached& c = *found;
     if (!c.shader) {
       rib::report(sink, source.where, source.request, rib::ErrorCode::BadFile, rib::Severity::Error,
                   fmt::format("shader \"{}\" ({}) does not compile; {}:\n{}", source.name, *path, otherwise,
