@@ -174,10 +174,10 @@ void batching(int points) {
   std::vector<double> one, batched;
   for (int r = 0; r < 3; ++r) {
     auto start = Clock::now();
-    for (auto* g : pointers) slexec::shadeSurfaces(surface, std::span(&g, 1), std::span(contexts.data(), 1));
+    for (auto* g : pointers) surface.shadeBatch(std::span(&g, 1), std::span(contexts.data(), 1));
     one.push_back(seconds(start));
     start = Clock::now();
-    slexec::shadeSurfaces(surface, pointers, contexts);
+    surface.shadeBatch(pointers, contexts);
     batched.push_back(seconds(start));
   }
   std::printf("\n2. A noise-heavy shader (6 octaves of noise), %d points, median of 3\n", points);

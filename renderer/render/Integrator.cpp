@@ -7,7 +7,6 @@
 #include <memory>
 #include <vector>
 
-#include "LanguageShader.h"
 #include "ShadingContext.h"
 
 namespace ribfarm::render {
@@ -202,8 +201,8 @@ void CameraRayTracer::SceneTracer::shadeFirstLayers(std::span<const CameraRay> r
   std::vector<Scratch>& scratch = batchScratch_;
   shaded.assign(rays.size(), false);
   if (scratch.size() < rays.size()) scratch.resize(rays.size());
-  // Rays by the surface shader of their first hit, in ray order within each.
-  std::vector<std::pair<const shading::SurfaceShader*, size_t>> batchable;
+  // Rays by the shaders of their first hit, in ray order within each.
+  std::vector<std::pair<const shading::AttributeShaders*, size_t>> batchable;
   for (size_t i = 0; i < rays.size(); ++i) {
     const RTCRayHit& rh = hits[i];
     if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID || !(rays[i].ray.tnear < rays[i].ray.tfar)) continue;
@@ -214,7 +213,7 @@ void CameraRayTracer::SceneTracer::shadeFirstLayers(std::span<const CameraRay> r
     if (object.oneSided && dot(sc.hit.surface.Ng, rays[i].ray.direction) > 0) continue;  // along() passes it by
     globals(sc.hit, rays[i].ray.origin, rays[i].ray.time, sc.globals);
     contexts[i].setObject(object.shading.get(), sc.globals.Ng);
-    batchable.push_back({object.shading->shaders->surface.get(), i});
+    batchable.push_back({object.shading->shaders, i});
   }
   std::stable_sort(batchable.begin(), batchable.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
   std::vector<ShadingGlobals*> points;
@@ -228,7 +227,10 @@ void CameraRayTracer::SceneTracer::shadeFirstLayers(std::span<const CameraRay> r
       ctxs.push_back(&contexts[batchable[end].second]);
       shaded[batchable[end].second] = true;
     }
-    slexec::shadeSurfaces(*batchable[k].first, points, ctxs);
+    const shading::AttributeShaders& shaders = *batchable[k].first;
+    if (shaders.displacement) shaders.displacement->displaceBatch(points, ctxs);
+    shaders.surface->shadeBatch(points, ctxs);
+    if (shaders.atmosphere) shaders.atmosphere->shadeBatch(points, ctxs);
     k = end;
   }
 }

@@ -3,7 +3,6 @@
 #include <limits>
 
 #include "Color.h"
-#include "LanguageShader.h"
 #include "LanguageShaders.h"
 
 namespace ribfarm::render {
@@ -52,8 +51,7 @@ std::unique_ptr<SceneObject> RenderScene::bind(const Shape* shape, const rib::Re
   object->mayBeTransparent = !opaque(a.opacity) || request.param("Os") != nullptr;
   anyTransparent_ = anyTransparent_ || object->mayBeTransparent;
   const shading::AttributeShaders& shaders = *object->shading->shaders;
-  object->shadedInBatches =
-      !a.matte && !shaders.displacement && !shaders.atmosphere && slexec::isLanguageSurface(*shaders.surface);
+  object->shadedInBatches = !a.matte && shaders.surface->runsInBatches();
   anyShadedInBatches_ = anyShadedInBatches_ || object->shadedInBatches;
   return object;
 }

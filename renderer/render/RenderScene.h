@@ -30,8 +30,9 @@ struct SceneObject {
   bool oneSided = false;     // Sides 1: back faces are not seen
   bool matte = false;
   bool mayBeTransparent = false;
-  // A plain surface (no displacement, atmosphere or matte) under a shading-language shader:
-  // camera rays' first hits on it are shaded in batches (Integrator.cpp).
+  // Not a matte, and its surface shader runs in batches (Shader::runsInBatches): camera rays'
+  // first hits on it are shaded in batches, its displacement and atmosphere with it
+  // (Integrator.cpp).
   bool shadedInBatches = false;
 };
 

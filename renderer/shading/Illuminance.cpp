@@ -30,17 +30,17 @@ Vec3f nearestInCone(Vec3f axis, float angle, Vec3f toward) {
   return std::cos(angle) * axis + std::sin(angle) * side;
 }
 
-Vec3f ambient(ShadingContext& ctx, Vec3f P) {
+Vec3f ambient(std::span<const LightSample> lights) {
   Vec3f c;
-  for (const LightSample& s : ctx.lights(P))
+  for (const LightSample& s : lights)
     if (s.ambient) c += s.Cl;
   return c;
 }
 
-Vec3f diffuse(ShadingContext& ctx, Vec3f P, Vec3f N) {
+Vec3f diffuse(ShadingContext& ctx, Vec3f P, std::span<const LightSample> lights, Vec3f N) {
   Vec3f c;
   Vec3f Nn = render::normalize(N);
-  illuminance(ctx, P, Nn, std::numbers::pi_v<float> / 2, [&](const LightSample& s) {
+  illuminance(ctx, P, lights, Nn, std::numbers::pi_v<float> / 2, [&](const LightSample& s) {
     if (!s.light->nonDiffuse) c += s.Cl * dot(Nn, s.L);
   });
   return c;
@@ -53,20 +53,20 @@ float specularbrdf(Vec3f L, Vec3f N, Vec3f V, float roughness) {
   return nh > 0 ? std::pow(std::min(nh, 1.0f), exponent) : 0.0f;
 }
 
-Vec3f specular(ShadingContext& ctx, Vec3f P, Vec3f N, Vec3f V, float roughness) {
+Vec3f specular(ShadingContext& ctx, Vec3f P, std::span<const LightSample> lights, Vec3f N, Vec3f V, float roughness) {
   Vec3f c;
   Vec3f Nn = render::normalize(N);
-  illuminance(ctx, P, Nn, std::numbers::pi_v<float> / 2, [&](const LightSample& s) {
+  illuminance(ctx, P, lights, Nn, std::numbers::pi_v<float> / 2, [&](const LightSample& s) {
     if (!s.light->nonSpecular) c += s.Cl * specularbrdf(s.L, Nn, V, roughness);
   });
   return c;
 }
 
-Vec3f phong(ShadingContext& ctx, Vec3f P, Vec3f N, Vec3f V, float size) {
+Vec3f phong(ShadingContext& ctx, Vec3f P, std::span<const LightSample> lights, Vec3f N, Vec3f V, float size) {
   Vec3f c;
   Vec3f Nn = render::normalize(N);
   Vec3f R = reflect(-render::normalize(V), Nn);
-  illuminance(ctx, P, Nn, std::numbers::pi_v<float> / 2, [&](const LightSample& s) {
+  illuminance(ctx, P, lights, Nn, std::numbers::pi_v<float> / 2, [&](const LightSample& s) {
     if (s.light->nonSpecular) return;
     float rl = dot(R, s.L);
     if (rl > 0) c += s.Cl * std::pow(rl, size);

@@ -3,6 +3,7 @@
 // with and without a cone and with light categories, ambient(), diffuse(), specular(),
 // phong(), and the vector helpers shaders use with them (faceforward, reflect, refract, fresnel).
 #include <cmath>
+#include <span>
 #include <string_view>
 
 #include "ShadingContext.h"
@@ -31,16 +32,22 @@ void seenFrom(ShadingContext& ctx, Vec3f P, const LightSample& s, Vec3f L, Body&
 // direction L (unit, from P toward the light) lies within `angle` of `axis`. A broad solar
 // light (solar(axis, angle > 0)) is seen from the direction of its cone nearest `axis`, as in
 // PRMan, and is skipped when the two cones do not meet; its shadow is traced along that L.
+// `lights` are the lights at P (ctx.lights(P), or a batch's: ShadingContext::lightsOfBatch).
 template <class Body>
-void illuminance(ShadingContext& ctx, Vec3f P, Vec3f axis, float angle, Body&& body, std::string_view category = {}) {
+void illuminance(ShadingContext& ctx, Vec3f P, std::span<const LightSample> lights, Vec3f axis, float angle, Body&& body,
+                 std::string_view category = {}) {
   float cosAngle = std::cos(angle);
   Vec3f a = render::normalize(axis);
-  for (const LightSample& s : ctx.lights(P)) {
+  for (const LightSample& s : lights) {
     if (s.ambient || !inCategory(*s.light, category)) continue;
     Vec3f L = s.spread > 0 ? nearestInCone(s.L, s.spread, a) : s.L;
     if (angle < 3.14159265f && dot(L, a) < cosAngle) continue;
     seenFrom(ctx, P, s, L, body);
   }
+}
+template <class Body>
+void illuminance(ShadingContext& ctx, Vec3f P, Vec3f axis, float angle, Body&& body, std::string_view category = {}) {
+  illuminance(ctx, P, ctx.lights(P), axis, angle, body, category);
 }
 
 // illuminance(category, P) { ... }: every non-ambient light, from any direction (a broad
@@ -53,9 +60,12 @@ void illuminance(ShadingContext& ctx, Vec3f P, Body&& body, std::string_view cat
   }
 }
 
-Vec3f ambient(ShadingContext& ctx, Vec3f P);
+// The lighting functions, of the lights at P (`lights`: as illuminance's), and of ctx.lights(P).
+Vec3f ambient(std::span<const LightSample> lights);
+inline Vec3f ambient(ShadingContext& ctx, Vec3f P) { return ambient(ctx.lights(P)); }
 // Lambert over the lights in the hemisphere around N (not __nondiffuse ones).
-Vec3f diffuse(ShadingContext& ctx, Vec3f P, Vec3f N);
+Vec3f diffuse(ShadingContext& ctx, Vec3f P, std::span<const LightSample> lights, Vec3f N);
+inline Vec3f diffuse(ShadingContext& ctx, Vec3f P, Vec3f N) { return diffuse(ctx, P, ctx.lights(P), N); }
 // The highlight's exponent is kBmrtSpecularScale / roughness, as BMRT and PRMan evaluate
 // specular() (Aqsis does the same to match BMRT; Pixie uses 10 / roughness). The RISpec text
 // writes 1 / roughness, which makes the default roughness 0.1 highlight about eight times
@@ -66,9 +76,13 @@ inline constexpr float kBmrtSpecularScale = 8;
 float specularbrdf(Vec3f L, Vec3f N, Vec3f V, float roughness);
 // specular(N, V, roughness): Cl * specularbrdf over the lights in the hemisphere around N
 // (not __nonspecular lights).
-Vec3f specular(ShadingContext& ctx, Vec3f P, Vec3f N, Vec3f V, float roughness);
+Vec3f specular(ShadingContext& ctx, Vec3f P, std::span<const LightSample> lights, Vec3f N, Vec3f V, float roughness);
+inline Vec3f specular(ShadingContext& ctx, Vec3f P, Vec3f N, Vec3f V, float roughness) {
+  return specular(ctx, P, ctx.lights(P), N, V, roughness);
+}
 // phong(): the reflected view vector raised to `size`.
-Vec3f phong(ShadingContext& ctx, Vec3f P, Vec3f N, Vec3f V, float size);
+Vec3f phong(ShadingContext& ctx, Vec3f P, std::span<const LightSample> lights, Vec3f N, Vec3f V, float size);
+inline Vec3f phong(ShadingContext& ctx, Vec3f P, Vec3f N, Vec3f V, float size) { return phong(ctx, P, ctx.lights(P), N, V, size); }
 
 // faceforward(N, I, Nref): N turned to face against I, judged by Nref (RISpec: Ng, the true
 // surface side, so an interpolated normal that tilts past the silhouette is not flipped).

@@ -3,6 +3,7 @@
 // bound once per frame from the request that names it (Surface, LightSource, Atmosphere...),
 // with its parameters typed and checked (BoundParameters.h), and then called from the render
 // threads: calls are const and keep their state in the globals and the context.
+#include <span>
 #include <string_view>
 
 #include "ShadingGlobals.h"
@@ -23,12 +24,22 @@ class Shader {
   // the shaders of a primitive read. All of it unless it says less; a shader that traces rays
   // or asks for lights reads P and Ng.
   virtual render::SurfaceNeeds reads() const { return render::kNeedsGeometry; }
+  // Whether its batch calls (shadeBatch, displaceBatch, illuminateBatch) run many points at
+  // once faster than one at a time; else they loop over the points.
+  virtual bool runsInBatches() const { return false; }
 };
+
+// The points of a batch call, each with its own context (camera sample).
+using ShadingPoints = std::span<ShadingGlobals* const>;
+using ShadingContexts = std::span<ShadingContext* const>;
 
 // Surface shaders set g.Ci and g.Oi from the surface globals.
 class SurfaceShader : public Shader {
  public:
   virtual void shade(ShadingGlobals& g, ShadingContext& ctx) const = 0;
+  virtual void shadeBatch(ShadingPoints points, ShadingContexts contexts) const {
+    for (size_t i = 0; i < points.size(); ++i) shade(*points[i], *contexts[i]);
+  }
 };
 
 // Displacement shaders move g.P and g.N; this renderer ray-traces the undisplaced surface,
@@ -36,6 +47,9 @@ class SurfaceShader : public Shader {
 class DisplacementShader : public Shader {
  public:
   virtual void displace(ShadingGlobals& g, ShadingContext& ctx) const = 0;
+  virtual void displaceBatch(ShadingPoints points, ShadingContexts contexts) const {
+    for (size_t i = 0; i < points.size(); ++i) displace(*points[i], *contexts[i]);
+  }
 };
 
 // How a light shader emitted (its illuminate or solar statement, or neither: ambient).
@@ -46,11 +60,12 @@ struct Emission {
     Solar,     // from infinitely far: L is the direction light travels (solar's axis)
     FromPoint  // from a point: L = Ps - that point
   };
-  Kind kind;
+  Kind kind = None;
   // Solar: the half-angle of solar(axis, angle), the cone around L that light arrives through
   // (0: along L alone). Illuminance loops see such a "broad" light from the direction of its
   // cone nearest their axis (Illuminance.h).
   float angle = 0;
+  constexpr Emission() = default;
   constexpr Emission(Kind k, float coneAngle = 0) : kind(k), angle(coneAngle) {}
 };
 
@@ -59,6 +74,10 @@ struct Emission {
 class LightShader : public Shader {
  public:
   virtual Emission illuminate(ShadingGlobals& g, ShadingContext& ctx) const = 0;
+  // illuminate() for many points at once: out[i] for points[i].
+  virtual void illuminateBatch(ShadingPoints points, ShadingContexts contexts, std::span<Emission> out) const {
+    for (size_t i = 0; i < points.size(); ++i) out[i] = illuminate(*points[i], *contexts[i]);
+  }
   // Whether illuminate() sets the same L, Cl and emission at every Ps (a solar light with
   // uniform parameters): a volume march may then reuse one evaluation wherever the shadows
   // are known to be clear (CasterBound::clearTube).
@@ -70,6 +89,9 @@ class LightShader : public Shader {
 class VolumeShader : public Shader {
  public:
   virtual void shade(ShadingGlobals& g, ShadingContext& ctx) const = 0;
+  virtual void shadeBatch(ShadingPoints points, ShadingContexts contexts) const {
+    for (size_t i = 0; i < points.size(); ++i) shade(*points[i], *contexts[i]);
+  }
 };
 
 // Imager shaders change a finished pixel: premultiplied colour and alpha.

@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cmath>
+#include <deque>
 #include <limits>
 #include <numbers>
 #include <vector>
@@ -10,7 +11,8 @@
 namespace ribfarm::shading {
 namespace {
 
-constexpr int kCachedLevels = 16;  // trace() depth with a light cache of its own (deeper ones share the last)
+constexpr int kCachedLevels = 16;
+constexpr size_t kMostLitTogether = 64;  // points lightsOfBatch groups at once (a mask's bits)  // trace() depth with a light cache of its own (deeper ones share the last)
 
 // The lights evaluated at one point, per ray level, reused by every context of a thread.
 struct LightCache {
@@ -19,7 +21,6 @@ struct LightCache {
   Vec3f P;
   bool valid = false;
   std::vector<LightSample> samples;
-  ShadingGlobals globals;  // what the light shaders are called with, kept to spare its clearing
 };
 
 thread_local std::array<LightCache, kCachedLevels> caches;
@@ -79,50 +80,122 @@ std::span<const LightSample> ShadingContext::lights(Vec3f P) {
   LightCache& cache = caches[size_t(std::min(level_, kCachedLevels - 1))];
   if (cache.valid && cache.generation == generation_ && cache.object == object_ && cache.P == P) return cache.samples;
   cache.valid = false;
-  cache.samples.clear();
   const ObjectShading* here = object_;
-  ShadingGlobals& g = cache.globals;
-  g.Ps = P;
-  g.time = time_;
-  for (const BoundLight* light : here->lights) {
-    int n = light->emitter ? light->samples : 1;
-    for (int k = 0; k < n; ++k) {
-      g.L = g.Cl = g.Ol = {};
-      float weight = 1;
-      if (light->emitter) {
-        if (!areaSamples_) areaSamples_.emplace(key_, kAreaLightStream);
-        float u1 = areaSamples_->next();
-        light->emitter->sample(u1, areaSamples_->next(), g.P, g.N);
-        weight = light->emitter->area() / float(n);
-      }
-      Emission e = light->shader->illuminate(g, *this);
-      if (e.kind == Emission::None) continue;
-      LightSample s;
-      s.Cl = g.Cl * weight;
-      s.Ol = g.Ol;
-      s.light = light;
-      if (e.kind == Emission::Ambient) {
-        s.ambient = true;
-      } else {
-        float length = render::length(g.L);
-        if (!(length > 0)) continue;
-        s.L = -g.L / length;
-        s.distance = e.kind == Emission::Solar ? std::numeric_limits<float>::infinity() : length;
-        // A broad solar light's shadow waits for the direction an illuminance loop picks.
-        if (e.kind == Emission::Solar && e.angle > 0)
-          s.spread = std::min(e.angle, std::numbers::pi_v<float>);
-        else
-          s.Cl = shadowed(*light, P, s.L, s.distance, s.Cl);
-      }
-      cache.samples.push_back(s);
-    }
-  }
+  ShadingContext* self = this;
+  std::vector<LightSample>* into = &cache.samples;
+  lightsOfBatch(std::span(&self, 1), std::span(&P, 1), std::span(&into, 1));
   // The cache of this level may have been reused by a deeper trace inside a light: refill.
   cache.generation = generation_;
   cache.object = here;
   cache.P = P;
   cache.valid = true;
   return cache.samples;
+}
+
+void ShadingContext::lightsOfBatch(std::span<ShadingContext* const> contexts, std::span<const Vec3f> P,
+                                   std::span<std::vector<LightSample>* const> out) {
+  // Points are grouped by object (its lights), in the order of their first point.
+  for (size_t first = 0; first < contexts.size(); first += kMostLitTogether) {
+    const size_t n = std::min(kMostLitTogether, contexts.size() - first);
+    uint64_t grouped = 0;
+    for (size_t i = 0; i < n; ++i) {
+      out[first + i]->clear();
+      const ShadingContext& c = *contexts[first + i];
+      if (!c.object_ || c.forShadow_ || c.object_->lights.empty()) grouped |= uint64_t{1} << i;
+    }
+    std::array<size_t, kMostLitTogether> lanes;
+    for (size_t i = 0; i < n; ++i) {
+      if (grouped >> i & 1) continue;
+      size_t count = 0;
+      for (size_t j = i; j < n; ++j)
+        if (!(grouped >> j & 1) && contexts[first + j]->object_ == contexts[first + i]->object_) {
+          lanes[count++] = first + j;
+          grouped |= uint64_t{1} << j;
+        }
+      lightsOfObject(contexts, P, out, std::span(lanes.data(), count));
+    }
+  }
+}
+
+void ShadingContext::lightsOfObject(std::span<ShadingContext* const> contexts, std::span<const Vec3f> P,
+                                    std::span<std::vector<LightSample>* const> out, std::span<const size_t> lanes) {
+  // What the light shaders are called with, one set per nesting (a light may trace, and the
+  // shaders hit run light loops of their own), kept to spare their clearing.
+  struct Scratch {
+    std::vector<ShadingGlobals> globals;
+    std::vector<ShadingGlobals*> points;
+    std::vector<ShadingContext*> contexts;
+    std::vector<Emission> emissions;
+    std::vector<float> areaDraws;  // per point, its area lights' sample numbers in order
+  };
+  thread_local std::deque<Scratch> scratches;  // references stay valid as it grows
+  thread_local size_t depth = 0;
+  if (scratches.size() == depth) scratches.emplace_back();
+  Scratch& w = scratches[depth];
+  struct Nesting {
+    size_t& depth;
+    explicit Nesting(size_t& d) : depth(++d) {}
+    ~Nesting() { --depth; }
+  } nesting(depth);
+  const ObjectShading* here = contexts[lanes[0]]->object_;
+  const size_t n = lanes.size();
+  w.globals.resize(n);
+  w.points.resize(n);
+  w.contexts.resize(n);
+  w.emissions.resize(n);
+  size_t draws = 0;  // area light numbers a point draws
+  for (const BoundLight* light : here->lights)
+    if (light->emitter) draws += 2 * size_t(light->samples);
+  // Each point draws its area lights' numbers in the order one point at a time would.
+  w.areaDraws.resize(n * draws);
+  for (size_t j = 0; j < n; ++j) {
+    ShadingContext& c = *contexts[lanes[j]];
+    w.points[j] = &w.globals[j];
+    w.contexts[j] = &c;
+    w.globals[j].Ps = P[lanes[j]];
+    w.globals[j].time = c.time_;
+    if (draws && !c.areaSamples_) c.areaSamples_.emplace(c.key_, kAreaLightStream);
+    for (size_t d = 0; d < draws; ++d) w.areaDraws[j * draws + d] = c.areaSamples_->next();
+  }
+  size_t drawn = 0;
+  for (const BoundLight* light : here->lights) {
+    const int samples = light->emitter ? light->samples : 1;
+    for (int k = 0; k < samples; ++k, drawn += light->emitter ? 2 : 0) {
+      float weight = 1;
+      for (size_t j = 0; j < n; ++j) {
+        ShadingGlobals& g = w.globals[j];
+        g.L = g.Cl = g.Ol = {};
+        if (light->emitter) {
+          light->emitter->sample(w.areaDraws[j * draws + drawn], w.areaDraws[j * draws + drawn + 1], g.P, g.N);
+          weight = light->emitter->area() / float(samples);
+        }
+      }
+      light->shader->illuminateBatch(w.points, w.contexts, w.emissions);
+      for (size_t j = 0; j < n; ++j) {
+        const Emission e = w.emissions[j];
+        if (e.kind == Emission::None) continue;
+        const ShadingGlobals& g = w.globals[j];
+        LightSample s;
+        s.Cl = g.Cl * weight;
+        s.Ol = g.Ol;
+        s.light = light;
+        if (e.kind == Emission::Ambient) {
+          s.ambient = true;
+        } else {
+          float length = render::length(g.L);
+          if (!(length > 0)) continue;
+          s.L = -g.L / length;
+          s.distance = e.kind == Emission::Solar ? std::numeric_limits<float>::infinity() : length;
+          // A broad solar light's shadow waits for the direction an illuminance loop picks.
+          if (e.kind == Emission::Solar && e.angle > 0)
+            s.spread = std::min(e.angle, std::numbers::pi_v<float>);
+          else
+            s.Cl = w.contexts[j]->shadowed(*light, P[lanes[j]], s.L, s.distance, s.Cl);
+        }
+        out[lanes[j]]->push_back(s);
+      }
+    }
+  }
 }
 
 }  // namespace ribfarm::shading

@@ -7,6 +7,7 @@
 #include <optional>
 #include <span>
 #include <string_view>
+#include <vector>
 
 #include "FrameShading.h"
 #include "Random.h"
@@ -65,6 +66,12 @@ class ShadingContext {
   // (diffuse() after ambient(), a second illuminance loop) reuses them.
   std::span<const LightSample> lights(Vec3f P);
 
+  // lights(P) for many points at once, each with its own context (camera sample): into
+  // *out[i] the lights at P[i] seen through contexts[i]. Each light shader runs once over the
+  // points of one object (LightShader::illuminateBatch); shadows are traced point by point.
+  static void lightsOfBatch(std::span<ShadingContext* const> contexts, std::span<const Vec3f> P,
+                            std::span<std::vector<LightSample>* const> out);
+
   // A broad solar light's sample of lights(P) (spread > 0) seen from unit direction L within
   // its cone: that L, and Cl through the light's shadow along it.
   LightSample along(Vec3f P, const LightSample& broad, Vec3f L);
@@ -94,6 +101,9 @@ class ShadingContext {
   // Cl of `light` after its shadow on the way from `distance` away along L to the point being
   // lit, P (nothing to trace for lights without shadows or without light).
   Vec3f shadowed(const BoundLight& light, Vec3f P, Vec3f L, float distance, Vec3f Cl);
+  // The lights of this context's object at the points of `lanes` (contexts[i] share it).
+  static void lightsOfObject(std::span<ShadingContext* const> contexts, std::span<const Vec3f> P,
+                             std::span<std::vector<LightSample>* const> out, std::span<const size_t> lanes);
   uint64_t generation_;
   const ObjectShading* object_ = nullptr;
   Vec3f Ng_;

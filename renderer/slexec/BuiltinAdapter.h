@@ -18,6 +18,8 @@ struct Lane {
   int lane;
   ShadingContext& ctx() const { return x.ctx(lane); }
   ShadingGlobals& g() const { return x.g(lane); }
+  // The lights at the point (after lightPoints).
+  std::span<const shading::LightSample> lights() const { return x.lights[size_t(lane)]; }
 };
 
 namespace detail {

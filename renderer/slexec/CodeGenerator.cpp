@@ -592,8 +592,10 @@ std::unique_ptr<Program> generate(slcomp::Compilation& c, const slcomp::ShaderDe
   CodeGenerator(*p, c.diagnostics).shader(shader);
   if (c.diagnostics.errorCount() > errorsBefore) return nullptr;
   // Varying slots follow the uniform ones in one arena.
-  for (Slot& s : p->slots)
+  for (Slot& s : p->slots) {
     if (s.varying) s.offset += p->arenaFloatsUniform;
+    p->places.push_back({s.offset, s.varying ? s.floats : 0});
+  }
   return p;
 }
 

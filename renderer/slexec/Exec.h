@@ -2,6 +2,7 @@
 // One batch in flight: the registers of a program for up to kMaxBatch shading points, each
 // point's globals and shading context, and the masks of control flow (which points have left
 // a loop or a function). Operations read and write registers through the accessors here.
+#include <algorithm>
 #include <array>
 #include <map>
 #include <memory>
@@ -48,7 +49,16 @@ struct InstanceData {
 };
 
 struct Exec {
-  const Program* program = nullptr;
+  // Registers for `p`, its constants set.
+  explicit Exec(const Program& p)
+      : program(&p), arena(size_t(p.arenaFloatsUniform + p.arenaFloatsVarying), 0.f), strings(p.constantStrings),
+        places_(p.places.data()), base_(arena.data()) {
+    for (const auto& [slot, values] : p.constantFloats) std::copy(values.begin(), values.end(), at(slot, 0));
+  }
+  Exec(const Exec&) = delete;
+  Exec& operator=(const Exec&) = delete;
+
+  const Program* program;
   const InstanceData* instance = nullptr;
   int n = 0;  // points in this batch
   std::vector<float> arena;
@@ -64,6 +74,15 @@ struct Exec {
   };
   std::vector<Frame> frames;
 
+  // Surfaces: the lights at each point, evaluated for the batch when a light loop or lighting
+  // function first needs them (lightPoints), and the position they were evaluated at.
+  std::array<std::vector<shading::LightSample>, kMaxBatch> lights;
+  std::array<Vec3f, kMaxBatch> litAt;
+  Mask lit = 0;
+  // Each illuminance loop's own copy of its points' lights (its body may light other points).
+  std::vector<std::array<std::vector<shading::LightSample>, kMaxBatch>> loopLights;
+  int loopDepth = 0;
+
   // Light shaders: how each point was lit by illuminate or solar (None outside a cone).
   std::array<shading::Emission::Kind, kMaxBatch> emission{};
   std::array<float, kMaxBatch> emissionAngle{};
@@ -75,8 +94,8 @@ struct Exec {
 
   const Slot& slot(int s) const { return program->slots[size_t(s)]; }
   float* at(int s, int lane) {
-    const Slot& sl = program->slots[size_t(s)];
-    return arena.data() + sl.offset + (sl.varying ? lane * sl.floats : 0);
+    const SlotPlace& p = places_[s];
+    return base_ + p.offset + lane * p.stride;
   }
   float f(int s, int lane) { return *at(s, lane); }
   Vec3f v(int s, int lane) {
@@ -103,6 +122,10 @@ struct Exec {
 
   ShadingGlobals& g(int lane) { return *globals[size_t(lane)]; }
   ShadingContext& ctx(int lane) { return *contexts[size_t(lane)]; }
+
+ private:
+  const SlotPlace* places_;
+  float* base_;  // arena.data(): the arena keeps its size
 };
 
 // Calls f(lane) for each point of `m`, lowest first.
@@ -122,6 +145,10 @@ inline void forResult(Exec& x, const Instruction& in, Mask m, F&& f) {
   if (in.dst >= 0 && !x.slot(in.dst).varying) f(firstLane(m));
   else forEachLane(m, f);
 }
+
+// Makes x.lights[lane] the lights at slot P's position for every point of `m`, evaluating
+// together the points whose lights are not known there yet (LightLoops.cpp).
+void lightPoints(Exec& x, int P, Mask m);
 
 // Runs a block over the points of `mask`.
 void runBlock(Exec& x, const Block& block, Mask mask);

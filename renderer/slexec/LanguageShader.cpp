@@ -46,11 +46,7 @@ class ExecPool {
   static Exec& acquire(const LoadedShader& s) {
     Stack& stack = stackOf(s.serial);
     if (stack.inUse == stack.execs.size()) {
-      auto x = std::make_unique<Exec>();
-      x->program = s.program.get();
-      x->arena.assign(size_t(s.program->arenaFloatsUniform + s.program->arenaFloatsVarying), 0.f);
-      x->strings.resize(size_t(s.program->strings));
-      stack.execs.push_back(std::move(x));
+      stack.execs.push_back(std::make_unique<Exec>(*s.program));
     }
     return *stack.execs[stack.inUse++];
   }
@@ -185,12 +181,31 @@ class Binding {
   // u and along v.
   int pointsPerBatch() const { return program().usesDerivatives ? kMaxBatch / 3 : kMaxBatch; }
 
-  // Runs the program over `points` (at most pointsPerBatch()), each with its context:
+  // Runs the program over `points`, each with its context, in batches of pointsPerBatch():
   // `prepare(g)` sets what a point's globals start as, `finish(x, slots, lane, g)` stores its
-  // results.
+  // results (called for the points in order).
   template <class Prepare, class Finish>
   void run(std::span<ShadingGlobals* const> points, std::span<ShadingContext* const> contexts, Prepare&& prepare,
            Finish&& finish) const {
+    const size_t batch = size_t(pointsPerBatch());
+    for (size_t i = 0; i < points.size(); i += batch) {
+      const size_t n = std::min(batch, points.size() - i);
+      runBatch(points.subspan(i, n), contexts.subspan(i, n), prepare, finish);
+    }
+  }
+
+  // One point.
+  template <class Prepare, class Finish>
+  void run(ShadingGlobals& g, ShadingContext* ctx, Prepare&& prepare, Finish&& finish) const {
+    ShadingGlobals* points[1] = {&g};
+    ShadingContext* contexts[1] = {ctx};
+    runBatch(std::span<ShadingGlobals* const>(points), std::span<ShadingContext* const>(contexts), prepare, finish);
+  }
+
+ private:
+  template <class Prepare, class Finish>
+  void runBatch(std::span<ShadingGlobals* const> points, std::span<ShadingContext* const> contexts, Prepare&& prepare,
+                Finish&& finish) const {
     Acquired a(*shader_);
     Exec& x = a.x;
     const Program& p = *shader_->program;
@@ -225,6 +240,7 @@ class Binding {
       x.emissionAngle[size_t(lane)] = 0;
     }
     x.frames.assign(1, {true});
+    x.lit = 0;
     for (size_t k : instance_.perBatchDefaults) runBlock(x, p.parameters[k].initialize, all);
     for (int lane = 0; lane < x.n; ++lane) primitiveVariables(x, lane);
     runBlock(x, p.body, all);
@@ -232,15 +248,6 @@ class Binding {
     for (size_t i = 0; i < points.size(); ++i) finish(x, p.globals, int(i) * group, *points[i]);
   }
 
-  // One point.
-  template <class Prepare, class Finish>
-  void run(ShadingGlobals& g, ShadingContext* ctx, Prepare&& prepare, Finish&& finish) const {
-    ShadingGlobals* points[1] = {&g};
-    ShadingContext* contexts[1] = {ctx};
-    run(std::span<ShadingGlobals* const>(points), std::span<ShadingContext* const>(contexts), prepare, finish);
-  }
-
- private:
   // The primitive's variables of the parameters' names override them at this point.
   void primitiveVariables(Exec& x, int lane) const {
     const Program& p = *shader_->program;
@@ -262,13 +269,9 @@ class Binding {
 
   // The defaults that need no shading point, computed once in an Exec of their own.
   void bindDefaults(const Program& p) {
-    Exec x;
-    x.program = &p;
+    Exec x(p);
     x.instance = &instance_;
     x.n = 1;
-    x.arena.assign(size_t(p.arenaFloatsUniform + p.arenaFloatsVarying), 0.f);
-    for (const auto& [slot, values] : p.constantFloats) std::copy(values.begin(), values.end(), x.at(slot, 0));
-    x.strings = p.constantStrings;
     ShadingGlobals none;
     x.globals[0] = &none;
     for (size_t k = 0; k < p.parameters.size(); ++k) {
@@ -385,96 +388,84 @@ void storeSurface(Exec& x, const GlobalSlots& s, int lane, ShadingGlobals& out) 
   if (s.Ci >= 0) out.Ci = finiteOr(x.v(s.Ci, lane), {});
   if (s.Oi >= 0) out.Oi = finiteOr(x.v(s.Oi, lane), {1, 1, 1});
 }
+void startAsIs(ShadingGlobals&) {}
+void storeDisplaced(Exec& x, const GlobalSlots& s, int lane, ShadingGlobals& out) {
+  if (s.P >= 0) out.P = finiteOr(x.v(s.P, lane), out.P);
+  if (s.N >= 0) out.N = render::normalize(finiteOr(x.v(s.N, lane), out.N));
+}
+void storeVolume(Exec& x, const GlobalSlots& s, int lane, ShadingGlobals& out) {
+  if (s.Ci >= 0) out.Ci = finiteOr(x.v(s.Ci, lane), out.Ci);
+  if (s.Oi >= 0) out.Oi = finiteOr(x.v(s.Oi, lane), out.Oi);
+}
 
-class LanguageSurface final : public shading::SurfaceShader {
+// What every language shader answers alike, over the renderer's interface `Base`.
+template <class Base>
+class LanguageShaderOf : public Base {
  public:
-  explicit LanguageSurface(Binding b) : b_(std::move(b)) {}
-  bool hasParameter(std::string_view name) const override { return b_.hasParameter(name); }
+  explicit LanguageShaderOf(Binding b) : b_(std::move(b)) {}
+  bool hasParameter(std::string_view name) const final { return b_.hasParameter(name); }
   render::SurfaceNeeds reads() const override { return needsOf(b_.program()); }
+  bool runsInBatches() const final { return true; }
+
+ protected:
+  Binding b_;
+};
+
+class LanguageSurface final : public LanguageShaderOf<shading::SurfaceShader> {
+ public:
+  using LanguageShaderOf::LanguageShaderOf;
   void shade(ShadingGlobals& g, ShadingContext& ctx) const override { b_.run(g, &ctx, startSurface, storeSurface); }
-  void shadeBatches(std::span<ShadingGlobals* const> points, std::span<ShadingContext* const> contexts) const {
-    const size_t batch = size_t(b_.pointsPerBatch());
-    for (size_t i = 0; i < points.size(); i += batch) {
-      const size_t n = std::min(batch, points.size() - i);
-      b_.run(points.subspan(i, n), contexts.subspan(i, n), startSurface, storeSurface);
-    }
+  void shadeBatch(shading::ShadingPoints points, shading::ShadingContexts contexts) const override {
+    b_.run(points, contexts, startSurface, storeSurface);
   }
-
- private:
-  Binding b_;
 };
 
-class LanguageDisplacement final : public shading::DisplacementShader {
+class LanguageDisplacement final : public LanguageShaderOf<shading::DisplacementShader> {
  public:
-  explicit LanguageDisplacement(Binding b) : b_(std::move(b)) {}
-  bool hasParameter(std::string_view name) const override { return b_.hasParameter(name); }
+  using LanguageShaderOf::LanguageShaderOf;
   render::SurfaceNeeds reads() const override { return needsOf(b_.program()) | render::kNeedsPosition | render::kNeedsNormal; }
-  void displace(ShadingGlobals& g, ShadingContext& ctx) const override {
-    b_.run(
-        g, &ctx, [](ShadingGlobals&) {},
-        [](Exec& x, const GlobalSlots& s, int lane, ShadingGlobals& out) {
-          if (s.P >= 0) out.P = finiteOr(x.v(s.P, lane), out.P);
-          if (s.N >= 0) out.N = render::normalize(finiteOr(x.v(s.N, lane), out.N));
-        });
+  void displace(ShadingGlobals& g, ShadingContext& ctx) const override { b_.run(g, &ctx, startAsIs, storeDisplaced); }
+  void displaceBatch(shading::ShadingPoints points, shading::ShadingContexts contexts) const override {
+    b_.run(points, contexts, startAsIs, storeDisplaced);
   }
-
- private:
-  Binding b_;
 };
 
-class LanguageLight final : public shading::LightShader {
+class LanguageLight final : public LanguageShaderOf<shading::LightShader> {
  public:
-  explicit LanguageLight(Binding b) : b_(std::move(b)) {}
-  bool hasParameter(std::string_view name) const override { return b_.hasParameter(name); }
+  using LanguageShaderOf::LanguageShaderOf;
   shading::Emission illuminate(ShadingGlobals& g, ShadingContext& ctx) const override {
-    shading::Emission e(shading::Emission::Ambient);
-    b_.run(
-        g, &ctx, [](ShadingGlobals& start) { start.L = start.Cl = start.Ol = {}; },
-        [&](Exec& x, const GlobalSlots& s, int lane, ShadingGlobals& out) {
-          if (s.L >= 0) out.L = finiteOr(x.v(s.L, lane), {});
-          if (s.Cl >= 0) out.Cl = finiteOr(x.v(s.Cl, lane), {});
-          if (s.Ol >= 0) out.Ol = finiteOr(x.v(s.Ol, lane), {});
-          e = shading::Emission(x.emission[size_t(lane)], x.emissionAngle[size_t(lane)]);
-        });
+    shading::Emission e;
+    ShadingGlobals* points[1] = {&g};
+    ShadingContext* contexts[1] = {&ctx};
+    illuminateBatch(points, contexts, std::span(&e, 1));
     return e;
   }
-
- private:
-  Binding b_;
-};
-
-class LanguageVolume final : public shading::VolumeShader {
- public:
-  explicit LanguageVolume(Binding b) : b_(std::move(b)) {}
-  bool hasParameter(std::string_view name) const override { return b_.hasParameter(name); }
-  void shade(ShadingGlobals& g, ShadingContext& ctx) const override {
+  void illuminateBatch(shading::ShadingPoints points, shading::ShadingContexts contexts,
+                       std::span<shading::Emission> out) const override {
+    size_t next = 0;  // finish runs for the points in order
     b_.run(
-        g, &ctx, [](ShadingGlobals&) {},
-        [](Exec& x, const GlobalSlots& s, int lane, ShadingGlobals& out) {
-          if (s.Ci >= 0) out.Ci = finiteOr(x.v(s.Ci, lane), out.Ci);
-          if (s.Oi >= 0) out.Oi = finiteOr(x.v(s.Oi, lane), out.Oi);
+        points, contexts, [](ShadingGlobals& start) { start.L = start.Cl = start.Ol = {}; },
+        [&](Exec& x, const GlobalSlots& s, int lane, ShadingGlobals& lit) {
+          if (s.L >= 0) lit.L = finiteOr(x.v(s.L, lane), {});
+          if (s.Cl >= 0) lit.Cl = finiteOr(x.v(s.Cl, lane), {});
+          if (s.Ol >= 0) lit.Ol = finiteOr(x.v(s.Ol, lane), {});
+          out[next++] = shading::Emission(x.emission[size_t(lane)], x.emissionAngle[size_t(lane)]);
         });
   }
+};
 
- private:
-  Binding b_;
+class LanguageVolume final : public LanguageShaderOf<shading::VolumeShader> {
+ public:
+  using LanguageShaderOf::LanguageShaderOf;
+  void shade(ShadingGlobals& g, ShadingContext& ctx) const override { b_.run(g, &ctx, startAsIs, storeVolume); }
+  void shadeBatch(shading::ShadingPoints points, shading::ShadingContexts contexts) const override {
+    b_.run(points, contexts, startAsIs, storeVolume);
+  }
 };
 
 }  // namespace
 
 void confineShaderFilesToTheJob() { confinedToTheJob = true; }
-
-bool isLanguageSurface(const shading::SurfaceShader& shader) {
-  return dynamic_cast<const LanguageSurface*>(&shader) != nullptr;
-}
-
-bool shadeSurfaces(const shading::SurfaceShader& shader, std::span<ShadingGlobals* const> points,
-                   std::span<ShadingContext* const> contexts) {
-  const auto* language = dynamic_cast<const LanguageSurface*>(&shader);
-  if (!language) return false;
-  language->shadeBatches(points, contexts);
-  return true;
-}
 
 std::unique_ptr<shading::Shader> bindLanguageShader(std::shared_ptr<const LoadedShader> shader, ShaderKind kind,
                                                     const shading::ShaderSource& source, const rib::DiagnosticSink& sink,

@@ -1,7 +1,7 @@
 #pragma once
 // A shading-language shader bound by a RIB request: the renderer's Shader interfaces
 // (Shader.h) over a LoadedShader's program, with the request's parameters typed by the
-// shader's declarations. Each call runs the program over one shading point.
+// shader's declarations. Each batch call (Shader.h) runs the program over many points at once.
 #include <memory>
 #include <span>
 
@@ -21,13 +21,5 @@ std::unique_ptr<shading::Shader> bindLanguageShader(std::shared_ptr<const Loaded
 // through the RIB, which the farm has checked already) is read only when its name is a
 // relative path inside the job (not absolute, no ".."); others are errors and read nothing.
 void confineShaderFilesToTheJob();
-
-// Whether `shader` was made by bindLanguageShader (shadeSurfaces() takes it).
-bool isLanguageSurface(const shading::SurfaceShader& shader);
-
-// Shades many points with a surface shader made by bindLanguageShader, as many at a time as
-// a batch holds (shade() is one point): false for any other shader.
-bool shadeSurfaces(const shading::SurfaceShader& shader, std::span<shading::ShadingGlobals* const> points,
-                   std::span<shading::ShadingContext* const> contexts);
 
 }  // namespace ribfarm::slexec

@@ -10,7 +10,27 @@
 #include "Illuminance.h"
 #include "Operations.h"
 
-namespace ribfarm::slexec::ops {
+namespace ribfarm::slexec {
+
+void lightPoints(Exec& x, int P, Mask m) {
+  std::array<ShadingContext*, kMaxBatch> contexts;
+  std::array<Vec3f, kMaxBatch> positions;
+  std::array<std::vector<shading::LightSample>*, kMaxBatch> into;
+  size_t n = 0;
+  forEachLane(m, [&](int lane) {
+    const Vec3f at = x.v(P, lane);
+    if ((x.lit >> lane & 1) && x.litAt[size_t(lane)] == at) return;
+    contexts[n] = &x.ctx(lane);
+    positions[n] = at;
+    into[n] = &x.lights[size_t(lane)];
+    x.litAt[size_t(lane)] = at;
+    x.lit |= Mask{1} << lane;
+    ++n;
+  });
+  if (n) ShadingContext::lightsOfBatch(std::span(contexts.data(), n), std::span(positions.data(), n), std::span(into.data(), n));
+}
+
+namespace ops {
 namespace {
 
 constexpr float kPi = std::numbers::pi_v<float>;
@@ -21,13 +41,19 @@ void runIlluminance(Exec& x, const Instruction& in, Mask m) {
   const int P = in.args[first];
   const bool cone = in.args.size() - first == 3;
   const GlobalSlots& gs = x.program->globals;
-  // Each point's lights, copied: the body may trace rays that shade (and light) other points.
-  std::array<std::vector<shading::LightSample>, kMaxBatch> lights;
+  // Each point's lights, copied: the body may ask for lights at other positions.
+  lightPoints(x, P, m);
+  if (x.loopLights.size() == size_t(x.loopDepth)) x.loopLights.emplace_back();
+  auto& lights = x.loopLights[size_t(x.loopDepth)];
+  struct Nesting {
+    int& depth;
+    explicit Nesting(int& d) : depth(++d) {}
+    ~Nesting() { --depth; }
+  } nesting(x.loopDepth);
   size_t most = 0;
   forEachLane(m, [&](int lane) {
-    std::span<const shading::LightSample> seen = x.ctx(lane).lights(x.v(P, lane));
-    lights[size_t(lane)].assign(seen.begin(), seen.end());
-    most = std::max(most, seen.size());
+    lights[size_t(lane)] = x.lights[size_t(lane)];
+    most = std::max(most, lights[size_t(lane)].size());
   });
   for (size_t k = 0; k < most; ++k) {
     Mask active = 0;
@@ -93,4 +119,5 @@ Operation illuminance() { return runIlluminance; }
 Operation illuminate() { return runIlluminate; }
 Operation solar() { return runSolar; }
 
-}  // namespace ribfarm::slexec::ops
+}  // namespace ops
+}  // namespace ribfarm::slexec

@@ -33,6 +33,11 @@ struct Slot {
   std::string name;    // for messages: the variable, or empty for a temporary
 };
 
+// Where a slot's value for a point starts in the arena: offset + lane * stride (0 when uniform).
+struct SlotPlace {
+  int offset = 0, stride = 0;
+};
+
 struct Exec;
 struct Instruction;
 using Block = std::vector<Instruction>;
@@ -72,6 +77,7 @@ struct Program {
   std::string name;
   std::string hash;  // the compiled form's content hash
   std::vector<Slot> slots;
+  std::vector<SlotPlace> places;  // of each slot, at hand for the operations
   int arenaFloatsUniform = 0;  // floats of the uniform slots
   int arenaFloatsVarying = 0;  // floats per point of the varying slots
   int strings = 0;

@@ -34,6 +34,14 @@ void runRendererInfo(Exec& x, const Instruction& in, Mask m) {
   forResult(x, in, m, [&](int lane) { x.setF(in.dst, lane, found); });
 }
 
+// A lighting function: the lights at every point first, evaluated together (its hidden last
+// argument is P), then F point by point over them.
+template <auto F>
+void litLanewise(Exec& x, const Instruction& in, Mask m) {
+  lightPoints(x, in.args.back(), m);
+  lanewise<F>(x, in, m);
+}
+
 void runNotFound(Exec& x, const Instruction& in, Mask m) {
   forResult(x, in, m, [&](int lane) { x.setF(in.dst, lane, 0); });
 }
@@ -42,17 +50,17 @@ void runNotFound(Exec& x, const Instruction& in, Mask m) {
 
 std::vector<BuiltinEntry> shadingBuiltins() {
   return {
-      {"color ambient()", lanewise<+[](Lane l, Vec3f P) { return shading::ambient(l.ctx(), P); }>},
-      {"color diffuse(normal)", lanewise<+[](Lane l, Vec3f N, Vec3f P) { return shading::diffuse(l.ctx(), P, N); }>},
-      {"color specular(normal, vector, float)", lanewise<+[](Lane l, Vec3f N, Vec3f V, float roughness, Vec3f P) {
-         return shading::specular(l.ctx(), P, N, V, roughness);
+      {"color ambient()", litLanewise<+[](Lane l, Vec3f) { return shading::ambient(l.lights()); }>},
+      {"color diffuse(normal)", litLanewise<+[](Lane l, Vec3f N, Vec3f P) { return shading::diffuse(l.ctx(), P, l.lights(), N); }>},
+      {"color specular(normal, vector, float)", litLanewise<+[](Lane l, Vec3f N, Vec3f V, float roughness, Vec3f P) {
+         return shading::specular(l.ctx(), P, l.lights(), N, V, roughness);
        }>},
       {"color specularbrdf(vector, normal, vector, float)", lanewise<+[](Vec3f L, Vec3f N, Vec3f V, float roughness) {
          float k = shading::specularbrdf(render::normalize(L), N, V, roughness);
          return Vec3f{k, k, k};
        }>},
-      {"color phong(normal, vector, float)", lanewise<+[](Lane l, Vec3f N, Vec3f V, float size, Vec3f P) {
-         return shading::phong(l.ctx(), P, N, V, size);
+      {"color phong(normal, vector, float)", litLanewise<+[](Lane l, Vec3f N, Vec3f V, float size, Vec3f P) {
+         return shading::phong(l.ctx(), P, l.lights(), N, V, size);
        }>},
       {"color trace(point, vector)", lanewise<+[](Lane l, Vec3f P, Vec3f R) { return l.ctx().trace(P, R); }>},
       {"float trace(point, vector)", lanewise<+[](Lane l, Vec3f P, Vec3f R) { return luminance(l.ctx().trace(P, R)); }>},

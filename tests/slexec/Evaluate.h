@@ -36,14 +36,10 @@ inline Evaluation evaluate(const std::string& source, std::vector<ShadingGlobals
   if (!e.shader) return e;
   const Program& p = *e.shader->program;
   e.points = std::move(points);
-  e.x = std::make_unique<Exec>();
+  e.x = std::make_unique<Exec>(p);
   Exec& x = *e.x;
-  x.program = &p;
   x.instance = &e.instance;
   x.n = int(e.points.size());
-  x.arena.assign(size_t(p.arenaFloatsUniform + p.arenaFloatsVarying), 0.f);
-  x.strings = p.constantStrings;
-  for (const auto& [slot, values] : p.constantFloats) std::copy(values.begin(), values.end(), x.at(slot, 0));
   const GlobalSlots& g = p.globals;
   for (int lane = 0; lane < x.n; ++lane) {
     ShadingGlobals& pt = e.points[size_t(lane)];

@@ -3,6 +3,7 @@
 // shaders compute the same operations in the same order, so the pixels are identical.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <string>
@@ -27,6 +28,10 @@ const std::string kLights =
     "LightSource \"pointlight\" 3 \"intensity\" 6 \"from\" [-2 2 -2]\n"
     "LightSource \"spotlight\" 4 \"intensity\" 12 \"from\" [2 3 -1] \"to\" [0 0 0] \"coneangle\" 0.4\n";
 
+const std::string kAreaLight =
+    "AttributeBegin\nAttribute \"light\" \"integer nsamples\" [4]\nAttribute \"light\" \"shadows\" [\"on\"]\n"
+    "AreaLightSource \"arealight\" 9 \"intensity\" 8\nTranslate 0 3 0\nRotate 90 1 0 0\nDisk 0 1 360\nAttributeEnd\n"
+    "Illuminate 9 1\n";
 
 struct Pair {
   RenderedImage native, language;
@@ -61,10 +66,18 @@ std::string domeScene(const std::string& lights, const std::string& attributes) 
 
 class StandardShaders : public ::testing::TestWithParam<Case> {};
 
+// The brightest channel of the image: a lit scene is not black.
+float brightest(const RenderedImage& image) {
+  float most = 0;
+  for (size_t i = 0; i < image.rgba.size(); i += 4) most = std::max({most, image.rgba[i], image.rgba[i + 1], image.rgba[i + 2]});
+  return most;
+}
+
 TEST_P(StandardShaders, RenderAsTheirCppCounterparts) {
   const Case& c = GetParam();
   Pair p = renderBoth(scene(c.lights, c.attributes), RIBFARM_SOURCE_DIR "/shaders");
   EXPECT_TRUE(p.messages.empty()) << p.messages.front();
+  EXPECT_GT(brightest(p.language), 0.05f) << c.name;
   double db = render::peakSignalToNoise(p.native, p.language);
   std::cout << "[   PSNR   ] " << c.name << ": " << db << " dB\n";
   EXPECT_GE(db, c.minimumPsnr) << c.name;
@@ -82,7 +95,12 @@ INSTANTIATE_TEST_SUITE_P(
         Case{"fog", "Surface \"plastic\"\nAtmosphere \"fog\" \"distance\" 6 \"background\" [0.2 0.3 0.4]\n", INFINITY},
         Case{"depthcue", "Surface \"matte\"\nAtmosphere \"depthcue\" \"mindistance\" 0.3 \"maxdistance\" 0.9\n", INFINITY},
         Case{"broadsolar", "Surface \"plastic\"\n", INFINITY,
-             "LightSource \"broadsolar\" 1 \"from\" [0 0 0] \"to\" [0 -1 1] \"coneangle\" 0.5\n"}),
+             "LightSource \"broadsolar\" 1 \"from\" [0 0 0] \"to\" [0 -1 1] \"coneangle\" 0.5\n"},
+        // A disk light above the view with shadows: the points of a batch draw their samples
+        // on it as one point at a time does.
+        Case{"arealight", "Surface \"plastic\"\n", INFINITY, kAreaLight},
+        Case{"shadowedpointlight", "Surface \"matte\"\n", INFINITY,
+             "Attribute \"light\" \"shadows\" [\"on\"]\nLightSource \"pointlight\" 1 \"intensity\" 6 \"from\" [-2 2 -2]\n"}),
     [](const ::testing::TestParamInfo<Case>& info) { return std::string(info.param.name); });
 
 // The thesis shaders as printed in its listings (../shared/thesis/shaders), against their C++
