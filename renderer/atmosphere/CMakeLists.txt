@@ -7,6 +7,7 @@ add_library(ribfarm_atmosphere STATIC
   GaussLegendre.cpp
   Reference.cpp
   ShaderParameters.cpp
+  SkyOpticalDepth.cpp
 )
 target_include_directories(ribfarm_atmosphere PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 ribfarm_warnings(ribfarm_atmosphere)

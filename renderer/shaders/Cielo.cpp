@@ -10,11 +10,8 @@
 //    Cv = li Ov: clear air is opaque in the light's colour, dense air lets the dome show; with
 //    red attenuated most the sky comes out blue;
 //  - Ci = Cv + (1 - Ov) Ci, Oi = Ov + (1 - Ov) Oi.
-// The other models (SkyModel.h) keep all of that but the optical depth, which they integrate
+// The other models (SkyOpticalDepth.h) keep all of that but the optical depth, which they integrate
 // correctly over a segment of length `te` (default 3, the listing's).
-#include <algorithm>
-
-#include "GaussLegendre.h"
 #include "OpticalDepth.h"
 #include "ShaderInstance.h"
 #include "Shaders.h"
@@ -48,11 +45,7 @@ class Cielo final : public ShaderInstance<VolumeShader, Params> {
       : ShaderInstance(kParams, source, sink),
         valid_(checkSkyParameters(source, params().densidad, params().decremento, sink)) {
     const Params& p = params();
-    model_.model = skyModelNamed(p.model, source, sink);
-    // Tolerances below float's reach and rules outside 1..64 points are brought into range.
-    model_.tolerance = std::clamp(p.tolerance, 1e-6f, 0.5f);
-    model_.gaussPoints = std::clamp(int(p.gausspoints), 1, atmosphere::kMaxGaussLegendrePoints);
-    model_.planetRadius = std::max(p.planetradius, 0.f);
+    model_ = atmosphere::SkyModelSettings::of(skyModelNamed(p.model, source, sink), p.tolerance, p.gausspoints, p.planetradius);
   }
 
   void shade(ShadingGlobals& g, ShadingContext& ctx) const override {
@@ -61,7 +54,7 @@ class Cielo final : public ShaderInstance<VolumeShader, Params> {
     const Params& p = params(g, scratch);
     Vec3f origin = render::transformPoint(worldToShader_, g.P - g.I);
     Vec3f IN = render::normalize(render::transformVector(worldToShader_, g.I));
-    float tau = skyTau(model_, p.densidad, p.decremento, origin, IN, p.te);
+    float tau = atmosphere::skyTau(model_, p.densidad, p.decremento, {origin.x, origin.y, origin.z}, {IN.x, IN.y, IN.z}, p.te);
     Vec3f li = skyLight(ctx, p.iluminacion, p.colorilum, shaderToWorld_);
     auto v = atmosphere::cieloVolume(tau, atmosphere::Rgb<float>{li.x, li.y, li.z});
     atmosphere::Rgb<float> Ci{g.Ci.x, g.Ci.y, g.Ci.z}, Oi{g.Oi.x, g.Oi.y, g.Oi.z};
@@ -72,7 +65,7 @@ class Cielo final : public ShaderInstance<VolumeShader, Params> {
 
  private:
   bool valid_;
-  SkyModelSettings model_;
+  atmosphere::SkyModelSettings model_;
 };
 
 }  // namespace

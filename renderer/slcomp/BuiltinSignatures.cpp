@@ -75,6 +75,8 @@ const char* const kTable[] = {
     "f raylevel()", "f isshadowray()", "f isindirectray()", "c visibility(p,p)!", "c transmission(p,p,...)!",
     "f rayhittest(p,v,op,ov)!", "f fulltrace(p,v,oc,of,op,ov,op,op)!", "f fulltrace(p,v,oc,of,op,ov)!",
     "f isbaking()", "- bake(s,f,f,?)",
+    // ribfarm's numerics for the thesis sky (slexec/AtmosphereBuiltins.cpp)
+    "f skyopticaldepth(s,f,f,p,v,f,f,f,f)",
 };
 
 struct Table {

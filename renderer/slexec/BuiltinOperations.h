@@ -28,6 +28,7 @@ std::vector<BuiltinEntry> geometryBuiltins();
 std::vector<BuiltinEntry> colorAndStringBuiltins();
 std::vector<BuiltinEntry> shadingBuiltins();
 std::vector<BuiltinEntry> derivativeBuiltins();
+std::vector<BuiltinEntry> atmosphereBuiltins();
 
 // The step of a derivative where the surface gives none (du or dv of 0).
 inline constexpr float kDerivativeStep = 1e-3f;

@@ -17,6 +17,7 @@ Operation builtinOperation(const slcomp::BuiltinSignature& signature) {
     add(colorAndStringBuiltins());
     add(shadingBuiltins());
     add(derivativeBuiltins());
+    add(atmosphereBuiltins());
     return t;
   }();
   auto found = table.find(signature.spelled);

@@ -3,6 +3,7 @@
 # LightLoops and the builtins), bound to RIB requests as the renderer's shaders
 # (LanguageShader) and found along the shader search path (LanguageShaders).
 add_library(ribfarm_slexec STATIC
+  AtmosphereBuiltins.cpp
   BuiltinTable.cpp
   CodeGenerator.cpp
   ColorSpaces.cpp
@@ -19,5 +20,5 @@ add_library(ribfarm_slexec STATIC
   ShadingBuiltins.cpp
 )
 target_include_directories(ribfarm_slexec PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(ribfarm_slexec PUBLIC ribfarm_slcomp ribfarm_shading ribfarm_sl)
+target_link_libraries(ribfarm_slexec PUBLIC ribfarm_slcomp ribfarm_shading ribfarm_sl PRIVATE ribfarm_atmosphere)
 ribfarm_warnings(ribfarm_slexec)

@@ -187,6 +187,36 @@ TEST(Runtime, DerivativesOfKnownFields) {
   EXPECT_NEAR(e.f("A"), du * 2 * dv, 1e-7);
 }
 
+TEST(Runtime, SkyOpticalDepthIsTheClosedFormByItsModels) {
+  // sigma = A exp(-B z) from altitude s along (0, 0.6, 0.8) over te = 2: A / (B dz) (exp(-B z0)
+  // - exp(-B (z0 + dz te))) exactly; the quadratures within their tolerance; "thesis" and an
+  // unknown name the listing's formula; stiff densities finite.
+  auto e = evaluate(
+      "surface t() {\n"
+      "  point o = point(0, 0, s);\n"
+      "  vector d = vector(0, 0.6, 0.8);\n"
+      "  float exact = skyopticaldepth(\"exact\", 50, 2, o, d, 2, 1e-4, 16, 100);\n"
+      "  float quadrature = skyopticaldepth(\"quadrature\", 50, 2, o, d, 2, 1e-5, 16, 100);\n"
+      "  float gauss = skyopticaldepth(\"gauss\", 50, 2, o, d, 2, 1e-4, 12, 100);\n"
+      "  float thesis = skyopticaldepth(\"thesis\", 50, 2, o, d, 2, 1e-4, 16, 100);\n"
+      "  float unknown = skyopticaldepth(\"no such model\", 50, 2, o, d, 2, 1e-4, 16, 100);\n"
+      "  float stiff = skyopticaldepth(\"quadrature\", 1e30, 1e30, o, d, 1e30, 0, 1e9, -1);\n"
+      "  Ci = exact + quadrature + gauss + thesis + unknown + stiff;\n"
+      "}\n",
+      ramp(4));
+  ASSERT_TRUE(e.shader) << e.errors;
+  for (int lane = 0; lane < 4; ++lane) {
+    const double z0 = double(lane) / 4, A = 50, B = 2, dz = 0.8, te = 2;
+    const double tau = A / (B * dz) * (std::exp(-B * z0) - std::exp(-B * (z0 + dz * te)));
+    EXPECT_NEAR(e.f("exact", lane), tau, 1e-5 * tau) << lane;
+    EXPECT_NEAR(e.f("quadrature", lane), tau, 2e-5 * tau) << lane;
+    EXPECT_NEAR(e.f("gauss", lane), tau, 1e-4 * tau) << lane;
+    EXPECT_EQ(e.f("unknown", lane), e.f("thesis", lane)) << lane;
+    EXPECT_NE(e.f("thesis", lane), e.f("exact", lane)) << lane;  // the listing's formula is not the integral
+    EXPECT_TRUE(std::isfinite(e.f("stiff", lane))) << lane;
+  }
+}
+
 TEST(Runtime, StiffInputLeavesNoNaNOrInfinity) {
   auto e = evaluate(
       "surface t() {\n"

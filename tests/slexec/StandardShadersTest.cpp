@@ -103,37 +103,58 @@ INSTANTIATE_TEST_SUITE_P(
              "Attribute \"light\" \"shadows\" [\"on\"]\nLightSource \"pointlight\" 1 \"intensity\" 6 \"from\" [-2 2 -2]\n"}),
     [](const ::testing::TestParamInfo<Case>& info) { return std::string(info.param.name); });
 
-// The thesis shaders as printed in its listings (../shared/thesis/shaders), against their C++
-// transcriptions: the sun (luzdia), the brick and marble surfaces and the two skies on a dome.
-// The clouds (nubes) are left out: their loops as printed never end (the runtime stops them
-// after RuntimeTest's turn limit), where the C++ transcription ends a march that stops moving.
-class ThesisShaders : public ::testing::TestWithParam<Case> {};
-
-TEST_P(ThesisShaders, RenderAsTheirCppTranscriptions) {
-  const std::string listings = RIBFARM_SHARED_DIR "/thesis/shaders";
-  if (!std::filesystem::exists(listings)) GTEST_SKIP() << "no " << listings;
-  const Case& c = GetParam();
-  Pair p = renderBoth(c.dome ? domeScene(c.lights, c.attributes) : scene(c.lights, c.attributes),
-                     listings + ":" RIBFARM_SOURCE_DIR "/shaders");
+// A case's scene rendered with the C++ shaders and with the .sl ones along `path`: the same
+// pixels (or within the case's PSNR), with no message.
+void expectAsCpp(const Case& c, const std::string& path) {
+  Pair p = renderBoth(c.dome ? domeScene(c.lights, c.attributes) : scene(c.lights, c.attributes), path);
   EXPECT_TRUE(p.messages.empty()) << p.messages.front();
+  EXPECT_GT(brightest(p.language), 0.05f) << c.name;
   double db = render::peakSignalToNoise(p.native, p.language);
   std::cout << "[   PSNR   ] " << c.name << ": " << db << " dB\n";
   EXPECT_GE(db, c.minimumPsnr) << c.name;
 }
 
+// The thesis shaders as printed in its listings (../shared/thesis/shaders), and as the project
+// has them (shaders/thesis), against their C++ transcriptions: the sun (luzdia), the brick
+// and marble surfaces and the two skies on a dome. The clouds (nubes) are left out: their
+// loops as printed never end (the runtime stops them after RuntimeTest's turn limit), where
+// the C++ transcription ends a march that stops moving.
+class ThesisListings : public ::testing::TestWithParam<Case> {};
+class ThesisShaders : public ::testing::TestWithParam<Case> {};
+
+TEST_P(ThesisListings, RenderAsTheirCppTranscriptions) {
+  const std::string listings = RIBFARM_SHARED_DIR "/thesis/shaders";
+  if (!std::filesystem::exists(listings)) GTEST_SKIP() << "no " << listings;
+  expectAsCpp(GetParam(), listings + ":" RIBFARM_SOURCE_DIR "/shaders");
+}
+
+TEST_P(ThesisShaders, RenderAsTheirCppTranscriptions) {
+  expectAsCpp(GetParam(), RIBFARM_SOURCE_DIR "/shaders/thesis:" RIBFARM_SOURCE_DIR "/shaders");
+}
+
 const std::string kSun = "LightSource \"luzdia\" 1 \"point sol\" [0.3 -0.5 1]\nLightSource \"ambientlight\" 2 \"intensity\" 0.1\n";
 const std::string kSkySun = "LightSource \"luzdia\" 1 \"point sol\" [0.3 0.5 -1]\n";
+const std::string kSky = "Surface \"constant\"\nAtmosphere \"cielo\" \"float densidad\" 50 \"float decremento\" 200";
 
+const auto kThesisCases = ::testing::Values(
+    Case{"ladrillo", "Surface \"ladrillo\"\n", INFINITY, kSun}, Case{"marmol_azul", "Surface \"marmol_azul\"\n", INFINITY, kSun},
+    Case{"cielo", kSky + "\n", INFINITY, kSkySun, true},
+    Case{"cielo_trapecio",
+         "Surface \"constant\"\nAtmosphere \"cielo_trapecio\" \"float densidad\" 50 \"float decremento\" 200 \"float finintegral\" 20\n",
+         INFINITY, kSkySun, true});
+const auto caseName = [](const ::testing::TestParamInfo<Case>& info) { return std::string(info.param.name); };
+
+INSTANTIATE_TEST_SUITE_P(AsPrinted, ThesisListings, kThesisCases, caseName);
+INSTANTIATE_TEST_SUITE_P(AsPrinted, ThesisShaders, kThesisCases, caseName);
+// The corrected optical depths behind cielo's "model" (skyopticaldepth).
 INSTANTIATE_TEST_SUITE_P(
-    Listings, ThesisShaders,
-    ::testing::Values(Case{"ladrillo", "Surface \"ladrillo\"\n", INFINITY, kSun},
-                      Case{"marmol_azul", "Surface \"marmol_azul\"\n", INFINITY, kSun},
-                      Case{"cielo", "Surface \"constant\"\nAtmosphere \"cielo\" \"float densidad\" 50 \"float decremento\" 200\n", INFINITY,
-                           kSkySun, true},
-                      Case{"cielo_trapecio",
-                           "Surface \"constant\"\nAtmosphere \"cielo_trapecio\" \"float densidad\" 50 \"float decremento\" 200 \"float finintegral\" 20\n",
-                           INFINITY, kSkySun, true}),
-    [](const ::testing::TestParamInfo<Case>& info) { return std::string(info.param.name); });
+    SkyModels, ThesisShaders,
+    ::testing::Values(Case{"exact", kSky + " \"string model\" \"exact\"\n", INFINITY, kSkySun, true},
+                      Case{"quadrature", kSky + " \"string model\" \"quadrature\" \"float tolerance\" 1e-5\n", INFINITY, kSkySun, true},
+                      Case{"gauss", kSky + " \"string model\" \"gauss\" \"float gausspoints\" 6\n", INFINITY, kSkySun, true},
+                      Case{"radial", kSky + " \"string model\" \"radial\" \"float planetradius\" 50\n", INFINITY, kSkySun, true},
+                      Case{"longerray", kSky + " \"string model\" \"exact\" \"float te\" 40\n", INFINITY, kSkySun, true}),
+    caseName);
 
 }  // namespace
 }  // namespace ribfarm::slexec
