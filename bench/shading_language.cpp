@@ -7,7 +7,8 @@
 //      point at a time;
 //   3. ribslc's compile time for the Aqsis shader set against Pixie's sdrc, one process per
 //      file as users run them (where ../shared has them).
-//   bench_shading_language [--width 240] [--height 180] [--repeats 5] [--points 200000]
+//   1b. the thesis frame (thesis-scene) with ribrender, its shaders in C++ and from .sl;
+//   bench_shading_language [--width 240] [--height 180] [--repeats 5] [--points 200000] [-t 1]
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
@@ -15,6 +16,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -24,6 +26,7 @@
 #include "LanguageShader.h"
 #include "LoadedShader.h"
 #include "Preprocessor.h"
+#include "ThesisScene.h"
 #include "shading/PixiePeer.h"
 #include "support/SceneFromRib.h"
 #include "support/ShellCommand.h"
@@ -136,6 +139,52 @@ void frameTimes(int w, int h, int repeats) {
   fs::remove_all(surfacesOnly);
 }
 
+// The seconds of rendering ribrender reports on its last line ("N s rendering"), or -1.
+double renderingSeconds(const std::string& report) {
+  const size_t at = report.rfind(" s rendering");
+  if (at == std::string::npos) return -1;
+  const size_t from = report.rfind(' ', at - 1);
+  return std::stod(report.substr(from + 1, at - from - 1));
+}
+
+// The thesis frame (thesis-scene, 600x400, the sun's shadows, the dome, one frame at
+// mid-morning) with ribrender, its shaders in C++ and from shaders/thesis and shaders/, the
+// two alternated; the clouds are left out (nubes has no project .sl yet).
+void thesisFrame(int repeats, int threads) {
+  const fs::path dir = fs::temp_directory_path() / ("bench-sl-thesis-" + std::to_string(::getpid()));
+  std::printf("\n1b. The thesis frame, 600x400, no clouds, ribrender -t %d, rendering seconds, median of %d\n", threads,
+              repeats);
+  std::printf("   %-30s %10s %10s %8s\n", "sky", "C++ (s)", ".sl (s)", ".sl/C++");
+  const std::string path = std::string(RIBFARM_SOURCE_DIR) + "/shaders/thesis:" + RIBFARM_SOURCE_DIR + "/shaders";
+  for (auto [name, sky] : {std::pair{"analytic (cielo)", ribfarm::thesis::SkyModel::Thesis},
+                           std::pair{"corrected (cielo exact)", ribfarm::thesis::SkyModel::Corrected},
+                           std::pair{"trapezoid (cielo_trapecio)", ribfarm::thesis::SkyModel::Trapezoid}}) {
+    ribfarm::thesis::SceneOptions options;
+    options.frames = 1;
+    options.sky = sky;
+    options.clouds = false;
+    options.outputDir = (dir / std::to_string(int(sky))).string();
+    options.dayStart = options.dayEnd = 0.3f;
+    const auto scene = ribfarm::thesis::writeThesisScene(options);
+    const fs::path language = fs::path(options.outputDir) / "language.rib";
+    {
+      std::ifstream in(scene.animationPath);
+      std::ofstream out(language);
+      out << "Option \"searchpath\" \"shader\" [\"" << path << "\"]\n" << in.rdbuf();
+    }
+    std::vector<double> native, sl;
+    for (int r = 0; r < repeats; ++r) {
+      for (auto [rib, into] : {std::pair{fs::path(scene.animationPath), &native}, std::pair{language, &sl}}) {
+        auto [status, text] = ribfarm::test::runShell(std::string(RIBFARM_RIBRENDER) + " -t " + std::to_string(threads) +
+                                                      " -o " + options.outputDir + " " + rib.string());
+        into->push_back(status == 0 ? renderingSeconds(text) : -1);
+      }
+    }
+    std::printf("   %-30s %10.3f %10.3f %8.2f\n", name, median(native), median(sl), median(sl) / median(native));
+  }
+  fs::remove_all(dir);
+}
+
 // fBm turbulence of six octaves into a marble ramp: what noise-heavy shaders spend their time on.
 const char* const kNoisy =
     "surface noisy(float octaves = 6; float scale = 4)\n"
@@ -227,13 +276,15 @@ void compileTimes() {
 
 int main(int argc, char** argv) {
   CLI::App app{"The shading language against C++: frame times, batching, compile times"};
-  int width = 240, height = 180, repeats = 5, points = 200000;
+  int width = 240, height = 180, repeats = 5, points = 200000, threads = 1;
   app.add_option("--width", width)->check(CLI::Range(8, 4096));
   app.add_option("--height", height)->check(CLI::Range(8, 4096));
   app.add_option("--repeats", repeats)->check(CLI::Range(1, 100));
   app.add_option("--points", points)->check(CLI::Range(64, 10000000));
+  app.add_option("-t,--threads", threads, "ribrender threads for the thesis frame")->check(CLI::Range(1, 256));
   CLI11_PARSE(app, argc, argv);
   frameTimes(width, height, repeats);
+  thesisFrame(repeats, threads);
   batching(points);
   compileTimes();
 }

@@ -6,33 +6,36 @@
 
 namespace ribfarm::shading {
 
-namespace {
-
-bool everyLightSameEverywhere(const ShadingContext& ctx) {
-  if (!ctx.object()) return false;
-  for (const BoundLight* l : ctx.object()->lights)
+bool lightsSameEverywhere(const ObjectShading* object) {
+  if (!object) return false;
+  for (const BoundLight* l : object->lights)
     if (!l->shader || l->emitter || !l->shader->sameAtEveryPoint()) return false;
   return true;
 }
 
-}  // namespace
+CasterBound::ClearTube reuseTube(const FrameShading& frame, Vec3f P, std::span<const LightSample> samples) {
+  float radius = std::numeric_limits<float>::infinity();
+  for (const LightSample& s : samples) {
+    if (s.spread > 0) return {P, 0};
+    // Whatever its Cl here (a shadowed sample's is 0): another point may only reuse it inside
+    // a tube certified clear.
+    if (!s.ambient && s.light->shadows) radius = std::min(radius, frame.casters().clearTube(P, s.L).radius);
+  }
+  return {P, radius};
+}
 
-MarchLight::MarchLight(ShadingContext& ctx) : ctx_(ctx), reusable_(everyLightSameEverywhere(ctx)) {}
+MarchLight::MarchLight(ShadingContext& ctx) : ctx_(ctx), reusable_(lightsSameEverywhere(ctx.object())) {}
 
 Vec3f MarchLight::evaluate(Vec3f P) {
   Vec3f li;
-  float radius = std::numeric_limits<float>::infinity();
   heldSamples_.clear();
   illuminance(ctx_, P, [&](const LightSample& s) {
     li += s.Cl;
     heldSamples_.push_back(s);
-    // Whatever its Cl here (a shadowed sample's is 0): a later sample may only reuse it
-    // inside a tube certified clear.
-    if (reusable_ && s.light->shadows) radius = std::min(radius, ctx_.frame().casters().clearTube(P, s.L).radius);
   });
-  held_ = reusable_ && radius > 0;
+  tube_ = reusable_ ? reuseTube(ctx_.frame(), P, heldSamples_) : CasterBound::ClearTube{P, 0};
+  held_ = reusable_ && tube_.radius > 0;
   heldLi_ = li;
-  tube_ = {P, radius};
   return li;
 }
 

@@ -10,12 +10,23 @@
 //   Vec3f li = light.at(P);
 //   light.each(P, [&](const LightSample& s) { ... s.Cl, s.L ... });  // per light
 #include <limits>
+#include <span>
 #include <vector>
 
 #include "CasterBound.h"
 #include "ShadingContext.h"
 
 namespace ribfarm::shading {
+
+// Whether every light of `object` is the same at every point (LightShader::sameAtEveryPoint,
+// no area lights): the lights evaluated at one point then serve another where reuseTube says.
+bool lightsSameEverywhere(const ObjectShading* object);
+
+// Around P, where the lights evaluated there (`samples`, of an object whose lights are the same
+// everywhere) give the same bits: the smallest of the shadowing lights' tubes certified clear,
+// infinite without shadowing lights; empty (radius 0) where one may be blocked or a broad
+// solar light waits for its direction.
+CasterBound::ClearTube reuseTube(const FrameShading& frame, Vec3f P, std::span<const LightSample> samples);
 
 class MarchLight {
  public:

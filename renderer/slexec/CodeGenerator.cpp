@@ -75,12 +75,25 @@ class CodeGenerator {
   }
 
   // --- slots
-  int newSlot(const Type& t, bool varying, std::string name = {}) {
+  // A new register; a temporary (no name, not a constant, a string or an array) reuses one
+  // that an earlier statement left: fewer registers, and a batch's working set stays in cache.
+  int newSlot(const Type& t, bool varying, std::string name = {}, bool reusable = true) {
     Slot s;
     s.basic = t.basic;
     s.arrayLength = t.arrayLength > 0 ? t.arrayLength : 0;
     s.floats = widthOf(t.basic) * std::max(1, s.arrayLength);
     s.varying = varying && t.basic != BasicType::String;
+    const bool temporary = reusable && name.empty() && t.basic != BasicType::String && s.arrayLength == 0;
+    const TemporaryKind kind{s.basic, s.varying};
+    if (temporary) {
+      std::vector<int>& unused = unusedTemporaries_[kind];
+      if (!unused.empty()) {
+        const int slot = unused.back();
+        unused.pop_back();
+        temporaries_.push_back({slot, kind});
+        return slot;
+      }
+    }
     s.name = std::move(name);
     if (t.basic == BasicType::String) {
       s.string = p_.strings;
@@ -94,13 +107,23 @@ class CodeGenerator {
       p_.arenaFloatsUniform += s.floats;
     }
     p_.slots.push_back(std::move(s));
-    return int(p_.slots.size()) - 1;
+    const int slot = int(p_.slots.size()) - 1;
+    if (temporary) temporaries_.push_back({slot, kind});
+    return slot;
+  }
+
+  // The temporaries made since `mark` are dead once their statement is generated: a later
+  // statement may reuse them (a compound statement's condition and arguments stay live
+  // through its body, which is generated before the compound releases them).
+  void releaseTemporaries(size_t mark) {
+    for (size_t i = mark; i < temporaries_.size(); ++i) unusedTemporaries_[temporaries_[i].second].push_back(temporaries_[i].first);
+    temporaries_.resize(mark);
   }
 
   int floatConstant(float v) {
     auto [it, inserted] = floatConstants_.try_emplace(v, -1);
     if (inserted) {
-      it->second = newSlot(kFloat, false);
+      it->second = newSlot(kFloat, false, {}, false);
       p_.constantFloats.push_back({it->second, {v}});
     }
     return it->second;
@@ -177,10 +200,19 @@ class CodeGenerator {
     return slot;  // triples into triples: the same three floats
   }
 
-  // Copies `value` (of `valueType`) into slot `dst` (of `dstType`).
+  // Copies `value` (of `valueType`) into slot `dst` (of `dstType`): a temporary that the last
+  // instruction just computed is computed into dst instead.
   void copyInto(int dst, const Type& dstType, int value, const Type& valueType, Block& out, const slcomp::SourceLocation& where) {
     int v = converted(value, valueType, dstType, out, where);
-    if (v != dst) emit(out, ops::copy(), dst, {v}, where);
+    if (v == dst) return;
+    const Slot& from = p_.slots[size_t(v)];
+    const Slot& to = p_.slots[size_t(dst)];
+    if (!out.empty() && out.back().dst == v && out.back().blocks.empty() && from.name.empty() && from.varying == to.varying &&
+        from.floats == to.floats && from.basic != BasicType::String && to.basic != BasicType::String) {
+      out.back().dst = dst;
+      return;
+    }
+    emit(out, ops::copy(), dst, {v}, where);
   }
 
   void initialize(const slcomp::VariableDeclaration& d, int slot, Block& out) {
@@ -410,6 +442,7 @@ class CodeGenerator {
     for (const char* n : kLights) p_.usesLights = p_.usesLights || name == n;
     for (const char* n : kDerivatives) p_.usesDerivatives = p_.usesDerivatives || name == n;
     for (const char* n : kRays) p_.usesRayTracing = p_.usesRayTracing || name == n;
+    p_.usesRandom = p_.usesRandom || name == "random";
   }
 
   int inlineCall(const Expression& e, Block& out) {
@@ -456,6 +489,12 @@ class CodeGenerator {
   }
 
   void statement(const Statement& s, Block& out) {
+    const size_t mark = temporaries_.size();
+    statementOf(s, out);
+    releaseTemporaries(mark);
+  }
+
+  void statementOf(const Statement& s, Block& out) {
     using SK = Statement::Kind;
     switch (s.kind) {
       case SK::Block: statements(s.body, out); break;
@@ -529,7 +568,7 @@ class CodeGenerator {
       in.aux = int(first);
     } else if (s.kind == SK::Illuminate) {
       in.run = ops::illuminate();
-      p_.emits = true;
+      p_.emits = p_.illuminates = true;
     } else if (s.kind == SK::Solar && !s.arguments.empty()) {
       in.run = ops::solar();
       p_.emits = true;
@@ -547,17 +586,25 @@ class CodeGenerator {
       }
       in.args.push_back(v);
     }
-    // The loop's globals: L and Cl (and Ol) are set for each light, P and N read by lights.
-    if (s.kind == SK::Illuminance) {
-      globalByName("L", {BasicType::Vector, 0});
-      globalByName("Cl", {BasicType::Color, 0});
-    } else {
-      globalByName("L", {BasicType::Vector, 0});
-      globalByName("Ps", {BasicType::Point, 0});
-    }
+    // The loop's globals: L and Cl (and Ol) are set for each light; illuminate reads Ps.
+    globalByName("L", {BasicType::Vector, 0});
+    if (s.kind == SK::Illuminance) globalByName("Cl", {BasicType::Color, 0});
+    if (s.kind == SK::Illuminate) globalByName("Ps", {BasicType::Point, 0});
     in.blocks.resize(s.body.size());
     for (size_t i = 0; i < s.body.size(); ++i) statement(*s.body[i], in.blocks[i]);
+    // An illuminance whose body asks for lights itself must keep its own copy of them.
+    if (s.kind == SK::Illuminance) in.constant = asksForLights(in.blocks) ? 1.f : 0.f;
     out.push_back(std::move(in));
+  }
+
+  static bool asksForLights(const std::vector<Block>& blocks) {
+    for (const Block& b : blocks)
+      for (const Instruction& in : b) {
+        if (in.run == ops::illuminance()) return true;
+        if (in.data && static_cast<const slcomp::BuiltinSignature*>(in.data)->readsLights) return true;  // a builtin
+        if (asksForLights(in.blocks)) return true;
+      }
+    return false;
   }
 
   int globalByName(const char* name, const Type& type) {
@@ -581,6 +628,9 @@ class CodeGenerator {
   std::map<std::string, int> stringConstants_;
   std::map<std::string, int> globals_;
   std::map<const Expression*, int> pendingIndex_;
+  using TemporaryKind = std::pair<BasicType, bool>;  // basic type, varying
+  std::vector<std::pair<int, TemporaryKind>> temporaries_;  // live, in the order made
+  std::map<TemporaryKind, std::vector<int>> unusedTemporaries_;
   size_t readGlobals_ = 0;
 };
 
@@ -596,6 +646,13 @@ std::unique_ptr<Program> generate(slcomp::Compilation& c, const slcomp::ShaderDe
     if (s.varying) s.offset += p->arenaFloatsUniform;
     p->places.push_back({s.offset, s.varying ? s.floats : 0});
   }
+  const GlobalSlots& g = p->globals;
+  bool readsNoPoint = true;
+  for (int slot : {g.P, g.N, g.Ng, g.I, g.E, g.s, g.t, g.u, g.v, g.du, g.dv, g.dPdu, g.dPdv, g.Cs, g.Os, g.Ci, g.Oi, g.Ps,
+                   g.alpha, g.time, g.dtime, g.ncomps, g.dPdtime})
+    readsNoPoint = readsNoPoint && slot < 0;
+  p->sameAtEveryPoint = p->type == slcomp::ShaderType::Light && !p->illuminates && readsNoPoint &&
+                        !p->usesRandom && !p->usesLights && !p->usesRayTracing && !p->usesDerivatives && p->textureNames.empty();
   return p;
 }
 

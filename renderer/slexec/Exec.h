@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "CasterBound.h"
 #include "Program.h"
 #include "Shader.h"
 #include "ShadingContext.h"
@@ -79,6 +80,10 @@ struct Exec {
   std::array<std::vector<shading::LightSample>, kMaxBatch> lights;
   std::array<Vec3f, kMaxBatch> litAt;
   Mask lit = 0;
+  // Where each point's lights serve other positions unchanged (MarchLight.h's reuseTube): a
+  // march that asks for light at every step evaluates it only where that may change it.
+  std::array<shading::CasterBound::ClearTube, kMaxBatch> litAround;
+  Mask lightsReusable = 0;
   // Each illuminance loop's own copy of its points' lights (its body may light other points).
   std::vector<std::array<std::vector<shading::LightSample>, kMaxBatch>> loopLights;
   int loopDepth = 0;

@@ -240,7 +240,7 @@ class Binding {
       x.emissionAngle[size_t(lane)] = 0;
     }
     x.frames.assign(1, {true});
-    x.lit = 0;
+    x.lit = x.lightsReusable = 0;
     for (size_t k : instance_.perBatchDefaults) runBlock(x, p.parameters[k].initialize, all);
     for (int lane = 0; lane < x.n; ++lane) primitiveVariables(x, lane);
     runBlock(x, p.body, all);
@@ -433,6 +433,7 @@ class LanguageDisplacement final : public LanguageShaderOf<shading::Displacement
 class LanguageLight final : public LanguageShaderOf<shading::LightShader> {
  public:
   using LanguageShaderOf::LanguageShaderOf;
+  bool sameAtEveryPoint() const override { return b_.program().sameAtEveryPoint; }
   shading::Emission illuminate(ShadingGlobals& g, ShadingContext& ctx) const override {
     shading::Emission e;
     ShadingGlobals* points[1] = {&g};

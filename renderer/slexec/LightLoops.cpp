@@ -8,6 +8,7 @@
 
 #include "Exec.h"
 #include "Illuminance.h"
+#include "MarchLight.h"
 #include "Operations.h"
 
 namespace ribfarm::slexec {
@@ -16,18 +17,35 @@ void lightPoints(Exec& x, int P, Mask m) {
   std::array<ShadingContext*, kMaxBatch> contexts;
   std::array<Vec3f, kMaxBatch> positions;
   std::array<std::vector<shading::LightSample>*, kMaxBatch> into;
+  std::array<int, kMaxBatch> lanes;
   size_t n = 0;
   forEachLane(m, [&](int lane) {
     const Vec3f at = x.v(P, lane);
-    if ((x.lit >> lane & 1) && x.litAt[size_t(lane)] == at) return;
+    const Mask bit = Mask{1} << lane;
+    if (x.lit & bit) {
+      if (x.litAt[size_t(lane)] == at) return;
+      if ((x.lightsReusable & bit) && x.litAround[size_t(lane)].holds(at)) {
+        x.litAt[size_t(lane)] = at;
+        return;
+      }
+    }
     contexts[n] = &x.ctx(lane);
     positions[n] = at;
     into[n] = &x.lights[size_t(lane)];
+    lanes[n] = lane;
     x.litAt[size_t(lane)] = at;
-    x.lit |= Mask{1} << lane;
+    x.lit |= bit;
     ++n;
   });
-  if (n) ShadingContext::lightsOfBatch(std::span(contexts.data(), n), std::span(positions.data(), n), std::span(into.data(), n));
+  if (!n) return;
+  ShadingContext::lightsOfBatch(std::span(contexts.data(), n), std::span(positions.data(), n), std::span(into.data(), n));
+  for (size_t i = 0; i < n; ++i) {
+    const Mask bit = Mask{1} << lanes[i];
+    x.lightsReusable &= ~bit;
+    if (!shading::lightsSameEverywhere(contexts[i]->object())) continue;
+    x.litAround[size_t(lanes[i])] = shading::reuseTube(contexts[i]->frame(), positions[i], *into[i]);
+    if (x.litAround[size_t(lanes[i])].radius > 0) x.lightsReusable |= bit;
+  }
 }
 
 namespace ops {
@@ -41,10 +59,11 @@ void runIlluminance(Exec& x, const Instruction& in, Mask m) {
   const int P = in.args[first];
   const bool cone = in.args.size() - first == 3;
   const GlobalSlots& gs = x.program->globals;
-  // Each point's lights, copied: the body may ask for lights at other positions.
   lightPoints(x, P, m);
-  if (x.loopLights.size() == size_t(x.loopDepth)) x.loopLights.emplace_back();
-  auto& lights = x.loopLights[size_t(x.loopDepth)];
+  // Each point's lights, copied when the body asks for lights itself (at other positions).
+  const bool copied = in.constant != 0;
+  if (copied && x.loopLights.size() == size_t(x.loopDepth)) x.loopLights.emplace_back();
+  auto& lights = copied ? x.loopLights[size_t(x.loopDepth)] : x.lights;
   struct Nesting {
     int& depth;
     explicit Nesting(int& d) : depth(++d) {}
@@ -52,7 +71,7 @@ void runIlluminance(Exec& x, const Instruction& in, Mask m) {
   } nesting(x.loopDepth);
   size_t most = 0;
   forEachLane(m, [&](int lane) {
-    lights[size_t(lane)] = x.lights[size_t(lane)];
+    if (copied) lights[size_t(lane)] = x.lights[size_t(lane)];
     most = std::max(most, lights[size_t(lane)].size());
   });
   for (size_t k = 0; k < most; ++k) {

@@ -90,6 +90,11 @@ struct Program {
   bool usesDerivatives = false;  // Du, Dv, Deriv, area, calculatenormal
   bool usesRayTracing = false;   // trace, occlusion, ...
   bool emits = false;            // a light shader with illuminate or solar (else ambient)
+  bool illuminates = false;      // ... with illuminate: from a point
+  bool usesRandom = false;       // random()
+  // A light whose L, Cl and Ol are the same at every point: solar or ambient, reading no global but
+  // its own outputs, nothing random, textured or traced (LightShader::sameAtEveryPoint).
+  bool sameAtEveryPoint = false;
   bool writesStrings = false;    // string registers change as it runs
   std::vector<int> textureNames; // string slots that name texture files
   mutable std::atomic<bool> runawayReported{false};  // a loop was stopped (Interpreter.cpp)

@@ -205,13 +205,26 @@ TEST_F(PixieComparison, RibToolsChairAndSimpleMugUnderTheDefaultSurface) {
   EXPECT_LT(compareRibTools("Chair.rib", "ri.tif"), 32);  // Pixie's default surface is another
 }
 
-// Shaders of the shared Aqsis set, from their .sl sources on both sides: compiled here by the
-// shading-language runtime and by Pixie's sdrc, the same scene rendered by each. Printed per
-// shader; the floor is a few dB under what was measured (2026-12-20): plastic 46.2, matte
-// 51.1, metal 43.6 (Pixie's 10/roughness), show_st 48.5, show_N 26.1, uvtest 46.9, pointlight
-// 49.1, spotlight 46.6, fog 48.1.
+// Shaders of the shared sets (the Aqsis set and Pixie's own), from their .sl sources on both
+// sides: compiled here by the shading-language runtime and by Pixie's sdrc, the same scene
+// rendered by each; the scene's other shaders (matte, the lights, plastic under a
+// displacement) come from the same set. Printed per shader; each floor is about 3 dB under what
+// was measured (2026-12-20). Two renderers agree to 40-51 dB where they compute the same thing;
+// lower figures are differences of convention or of capability, named beside the case:
+//  - "current" space is world space here (BMRT) and camera space in Pixie: show_N (26.1 dB)
+//    colours normals, mtorDirectionalLight (14.4) takes its default direction (0,0,1) there;
+//  - each renderer's cellnoise hashes cells its own way (cellnoisetest 23.5), and noise-driven
+//    displacements differ in their noise too (dented 29.8, asteroid 22.6, micro_bumps 21.2);
+//  - displacement is bump mapping here and true displacement in Pixie (until Step 9): the
+//    silhouettes of wavy (9.0) and borg_metal (8.6) move in Pixie's only;
+//  - glass (19.5) traces refraction through the sphere in both, with other ray depths and
+//    offsets (not looked into further).
+// Not compared: randgrid, expensive, SpaceTest, DPBlueMarble and pinkGranite (Pixie's sdrc
+// refuses them; ribslc compiles them, CorpusTest), bumpy (Pixie fails on its empty bump map
+// name), raypoint and raydistant (transmission(): refused by this runtime until Step 9).
 struct SharedShader {
-  const char* file;   // under ../shared/sl/aqsis
+  const char* set;    // under ../shared
+  const char* file;   // under the set
   std::string world;  // what the scene binds
   double floor;       // dB
 };
@@ -220,10 +233,14 @@ class SharedShadersAgainstPixie : public PixieComparison, public ::testing::With
 
 TEST_P(SharedShadersAgainstPixie, AgreeFromTheirSources) {
   const SharedShader& c = GetParam();
-  // The scene's other shaders come from the set too: on its search path Pixie finds no others.
-  for (const std::string& file : {std::string(c.file), std::string("surface/matte.sl"), std::string("light/ambientlight.sl"),
-                                 std::string("light/distantlight.sl")}) {
-    const fs::path source = ribfarm::test::sharedFile("sl/aqsis/" + file);
+  const bool aqsis = std::string(c.set) == "sl/aqsis";
+  // On its search path Pixie finds no other shaders: the scene's others are compiled too.
+  std::vector<std::string> files = {c.file};
+  for (const char* other : {"matte.sl", "ambientlight.sl", "distantlight.sl", "plastic.sl"})
+    files.push_back(aqsis ? std::string(std::string(other) == "matte.sl" || std::string(other) == "plastic.sl" ? "surface/" : "light/") + other
+                          : std::string(other));
+  for (const std::string& file : files) {
+    const fs::path source = ribfarm::test::sharedFile(std::string(c.set) + "/" + file);
     if (!fs::exists(source)) GTEST_SKIP() << "no " << source;
     fs::copy_file(source, dir_ / source.filename(), fs::copy_options::overwrite_existing);
     ASSERT_TRUE(pixie_->compile(dir_ / source.filename())) << file;
@@ -238,29 +255,82 @@ TEST_P(SharedShadersAgainstPixie, AgreeFromTheirSources) {
 const std::string kSharedLights =
     "LightSource \"ambientlight\" 1 \"intensity\" 0.2\n"
     "LightSource \"distantlight\" 2 \"from\" [1 2 -2] \"to\" [0 0 0] \"intensity\" 0.9\n";
+const std::string kAmbient = "LightSource \"ambientlight\" 1 \"intensity\" 0.2\n";
+const std::string kOrange = "Color [0.8 0.3 0.1]\n";
+
+std::string surfaceScene(const std::string& name) { return kSharedLights + kOrange + "Surface \"" + name + "\"\n" + kSphere + kFloor; }
+std::string displacementScene(const std::string& name) {
+  return kSharedLights + "AttributeBegin\nAttribute \"displacementbound\" \"sphere\" [0.3]\n" + kOrange +
+         "Surface \"plastic\"\nDisplacement \"" + name + "\"\n" + kSphere + "AttributeEnd\n" + kFloor;
+}
+std::string lightScene(const std::string& light) { return kAmbient + light + "Surface \"matte\"\n" + kSphere + kFloor; }
+
+const auto sharedName = [](const ::testing::TestParamInfo<SharedShader>& info) {
+  return fs::path(info.param.file).stem().string();
+};
 
 INSTANTIATE_TEST_SUITE_P(
     Aqsis, SharedShadersAgainstPixie,
     ::testing::Values(
-        SharedShader{"surface/plastic.sl", kSharedLights + "Color [0.8 0.3 0.1]\nSurface \"plastic\"\n" + kSphere + kFloor, 43},
-        SharedShader{"surface/matte.sl", kSharedLights + "Color [0.8 0.3 0.1]\nSurface \"matte\"\n" + kSphere + kFloor, 48},
-        SharedShader{"surface/metal.sl", kSharedLights + "Color [0.9 0.7 0.3]\nSurface \"metal\"\n" + kSphere + kFloor, 40},
-        SharedShader{"surface/show_st.sl", "Surface \"show_st\"\n" + kSphere, 45},
-        // "current" space is world space here (BMRT) and camera space in Pixie: N's colours differ.
-        SharedShader{"surface/show_N.sl", "Surface \"show_N\"\n" + kSphere, 23},
-        SharedShader{"surface/uvtest.sl", kSharedLights + "Surface \"uvtest\"\n" + kSphere, 43},
-        SharedShader{"light/pointlight.sl",
-                     "LightSource \"pointlight\" 1 \"from\" [1 1.5 -1] \"intensity\" 3\nSurface \"matte\"\n" + kSphere + kFloor, 46},
-        SharedShader{"light/spotlight.sl",
-                     "LightSource \"spotlight\" 1 \"from\" [0 3 0] \"to\" [0 0 0] \"intensity\" 8 \"coneangle\" 0.5\n"
-                     "Surface \"matte\"\nSphere 0.6 -0.6 0.6 360\n" + kFloor, 43},
-        SharedShader{"volume/fog.sl",
-                     kSharedLights + "Atmosphere \"fog\" \"distance\" 3 \"background\" [0.5 0.6 0.7]\nSurface \"matte\"\n" + kSphere + kFloor,
-                     45}),
-    [](const ::testing::TestParamInfo<SharedShader>& info) {
-      std::string name = fs::path(info.param.file).stem().string();
-      return name;
-    });
+        SharedShader{"sl/aqsis", "surface/plastic.sl", surfaceScene("plastic"), 43},
+        SharedShader{"sl/aqsis", "surface/matte.sl", surfaceScene("matte"), 48},
+        SharedShader{"sl/aqsis", "surface/metal.sl", kSharedLights + "Color [0.9 0.7 0.3]\nSurface \"metal\"\n" + kSphere + kFloor, 40},
+        SharedShader{"sl/aqsis", "surface/constant.sl", surfaceScene("constant"), 47},
+        SharedShader{"sl/aqsis", "surface/paintedplastic.sl", surfaceScene("paintedplastic"), 43},
+        SharedShader{"sl/aqsis", "surface/shinymetal.sl", surfaceScene("shinymetal"), 43},
+        SharedShader{"sl/aqsis", "surface/show_st.sl", "Surface \"show_st\"\n" + kSphere, 45},
+        SharedShader{"sl/aqsis", "surface/show_N.sl", "Surface \"show_N\"\n" + kSphere, 23},
+        SharedShader{"sl/aqsis", "surface/uvtest.sl", kSharedLights + "Surface \"uvtest\"\n" + kSphere, 43},
+        SharedShader{"sl/aqsis", "surface/cellnoisetest.sl", surfaceScene("cellnoisetest"), 20},
+        SharedShader{"sl/aqsis", "surface/face_plastic.sl", surfaceScene("face_plastic"), 42},
+        SharedShader{"sl/aqsis", "surface/microscope.sl", surfaceScene("microscope"), 47},
+        SharedShader{"sl/aqsis", "displacement/dented.sl", displacementScene("dented"), 26},
+        SharedShader{"sl/aqsis", "displacement/wavy.sl", displacementScene("wavy"), 6},
+        SharedShader{"sl/aqsis", "displacement/asteroid.sl", displacementScene("asteroid"), 19},
+        SharedShader{"sl/aqsis", "displacement/micro_bumps.sl", displacementScene("micro_bumps"), 18},
+        SharedShader{"sl/aqsis", "displacement/borg_metal.sl", displacementScene("borg_metal"), 5},
+        SharedShader{"sl/aqsis", "light/pointlight.sl", lightScene("LightSource \"pointlight\" 2 \"from\" [1 1.5 -1] \"intensity\" 3\n"), 45},
+        SharedShader{"sl/aqsis", "light/spotlight.sl",
+                     lightScene("LightSource \"spotlight\" 2 \"from\" [0 3 0] \"to\" [0 0 0] \"intensity\" 8 \"coneangle\" 0.5\n"), 41},
+        SharedShader{"sl/aqsis", "light/shadowspot.sl",
+                     lightScene("LightSource \"shadowspot\" 2 \"from\" [0 3 0] \"to\" [0 0 0] \"intensity\" 8 \"coneangle\" 0.5\n"), 40},
+        SharedShader{"sl/aqsis", "light/shadowpoint.sl", lightScene("LightSource \"shadowpoint\" 2 \"from\" [1 1.5 -1] \"intensity\" 3\n"), 44},
+        SharedShader{"sl/aqsis", "light/shadowdistant.sl",
+                     lightScene("LightSource \"shadowdistant\" 2 \"from\" [1 2 -2] \"to\" [0 0 0] \"intensity\" 0.9\n"), 42},
+        SharedShader{"sl/aqsis", "volume/fog.sl",
+                     kSharedLights + "Atmosphere \"fog\" \"distance\" 3 \"background\" [0.5 0.6 0.7]\nSurface \"matte\"\n" + kSphere + kFloor, 45},
+        SharedShader{"sl/aqsis", "volume/depthcue.sl",
+                     kSharedLights + "Atmosphere \"depthcue\" \"mindistance\" 0.4 \"maxdistance\" 0.9\nSurface \"matte\"\n" + kSphere + kFloor, 42}),
+    sharedName);
+
+const char* const kPixieSet = "peers/pixie-2.2.6/shaders";
+
+INSTANTIATE_TEST_SUITE_P(
+    Pixie, SharedShadersAgainstPixie,
+    ::testing::Values(
+        SharedShader{kPixieSet, "plastic.sl", surfaceScene("plastic"), 43},
+        SharedShader{kPixieSet, "matte.sl", surfaceScene("matte"), 48},
+        SharedShader{kPixieSet, "metal.sl", surfaceScene("metal"), 42},
+        SharedShader{kPixieSet, "constant.sl", surfaceScene("constant"), 47},
+        SharedShader{kPixieSet, "paintedplastic.sl", surfaceScene("paintedplastic"), 43},
+        SharedShader{kPixieSet, "paintedmatte.sl", surfaceScene("paintedmatte"), 48},
+        SharedShader{kPixieSet, "mirror.sl", surfaceScene("mirror"), 43},
+        SharedShader{kPixieSet, "glass.sl", surfaceScene("glass"), 16},
+        SharedShader{kPixieSet, "normdir.sl", surfaceScene("normdir"), 42},
+        SharedShader{kPixieSet, "mtorLambert.sl", surfaceScene("mtorLambert"), 47},
+        SharedShader{kPixieSet, "mtorPhong.sl", surfaceScene("mtorPhong"), 38},
+        SharedShader{kPixieSet, "pointlight.sl", lightScene("LightSource \"pointlight\" 2 \"from\" [1 1.5 -1] \"intensity\" 3\n"), 45},
+        SharedShader{kPixieSet, "spotlight.sl",
+                     lightScene("LightSource \"spotlight\" 2 \"from\" [0 3 0] \"to\" [0 0 0] \"intensity\" 8 \"coneangle\" 0.5\n"), 41},
+        SharedShader{kPixieSet, "mtorDirectionalLight.sl", lightScene("LightSource \"mtorDirectionalLight\" 2\n"), 11},
+        SharedShader{kPixieSet, "shadowspot.sl",
+                     lightScene("LightSource \"shadowspot\" 2 \"from\" [0 3 0] \"to\" [0 0 0] \"intensity\" 8 \"coneangle\" 0.5\n"), 41},
+        SharedShader{kPixieSet, "shadowpoint.sl", lightScene("LightSource \"shadowpoint\" 2 \"from\" [1 1.5 -1] \"intensity\" 3\n"), 45},
+        SharedShader{kPixieSet, "shadowdistant.sl",
+                     lightScene("LightSource \"shadowdistant\" 2 \"from\" [1 2 -2] \"to\" [0 0 0] \"intensity\" 0.9\n"), 42},
+        SharedShader{kPixieSet, "fog.sl",
+                     kSharedLights + "Atmosphere \"fog\" \"distance\" 3 \"background\" [0.5 0.6 0.7]\nSurface \"matte\"\n" + kSphere + kFloor, 45}),
+    sharedName);
 
 }  // namespace
 }  // namespace ribfarm::shading

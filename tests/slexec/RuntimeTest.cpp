@@ -252,3 +252,26 @@ TEST(Runtime, ALoopThatNeverEndsIsStopped) {
 
 }  // namespace
 }  // namespace ribfarm::slexec
+
+namespace ribfarm::slexec {
+namespace {
+
+// A light is the same at every point (its evaluation reused along a march) only when nothing
+// it computes depends on the point lit.
+TEST(Runtime, OnlyAPointFreeSolarLightIsTheSameAtEveryPoint) {
+  auto sameEverywhere = [](const std::string& source) {
+    std::string errors;
+    auto shader = loadShader("light.sl", source, errors);
+    EXPECT_TRUE(shader) << errors;
+    return shader && shader->program->sameAtEveryPoint;
+  };
+  EXPECT_TRUE(sameEverywhere("light sun(float intensity = 1; point sol = (0, 0, -1)) {\n"
+                             "  solar(transform(\"world\", sol), PI) Cl = intensity; }"));
+  EXPECT_FALSE(sameEverywhere("light bulb(point from = (0, 0, 0)) { illuminate(from) Cl = 1 / (L . L); }"));
+  EXPECT_FALSE(sameEverywhere("light fading() { solar(vector(0, 0, 1), 0) Cl = zcomp(Ps); }"));
+  EXPECT_FALSE(sameEverywhere("light flicker() { solar(vector(0, 0, 1), 0) Cl = random(); }"));
+  EXPECT_FALSE(sameEverywhere("surface s() { Ci = 1; }"));
+}
+
+}  // namespace
+}  // namespace ribfarm::slexec
