@@ -8,6 +8,7 @@ add_library(ribfarm_render STATIC
   FrameRenderer.cpp
   FrameSelection.cpp
   ImageDifference.cpp
+  ImagerPass.cpp
   ImageWriter.cpp
   Integrator.cpp
   RenderScene.cpp

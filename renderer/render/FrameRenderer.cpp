@@ -12,6 +12,7 @@
 #include "Camera.h"
 #include "CameraSampler.h"
 #include "EmbreeDevice.h"
+#include "ImagerPass.h"
 #include "Integrator.h"
 #include "PixelFilter.h"
 #include "RenderScene.h"
@@ -119,6 +120,7 @@ std::optional<RenderedImage> renderFrame(const state::FrameScene& frame, const R
   const int x0 = xRange[0], x1 = xRange[1], y0 = yRange[0], y1 = yRange[1];
 
   RenderScene scene(embreeDevice(), frame, sink);
+  const ImagerPass imager(frame, scene.shading(), sink);
   const double buildSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
   RenderedImage image;
@@ -162,6 +164,7 @@ std::optional<RenderedImage> renderFrame(const state::FrameScene& frame, const R
     }
     (averages ? filterBucket<true> : filterBucket<false>)(
         *filter, {sx0, sy0, sw, perPixel, reachX, reachY, positions.data(), values.data()}, bx0, bx1, by0, by1, image);
+    if (imager) imager.run(bx0, bx1, by0, by1, image);
     cameraRays += counters.cameraRays;
     shadowRays += counters.shadowRays;
     shadingPoints += counters.shadingPoints;

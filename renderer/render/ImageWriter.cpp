@@ -10,8 +10,6 @@
 #include <filesystem>
 
 #include "SampleHash.h"
-#include "ShaderRegistry.h"
-#include "Vector.h"
 
 namespace ribfarm::render {
 namespace {
@@ -90,11 +88,6 @@ std::vector<std::string> writeDisplays(const state::FrameScene& frame, const Ren
                                        const ImageWriteInfo& info, const rib::DiagnosticSink& sink) {
   const state::Options& o = frame.options;
 
-  // The imager shader (Imager "background" and the like) runs on each finished pixel.
-  std::unique_ptr<shading::ImagerShader> imager;
-  if (!o.imager.name.empty())
-    imager = shading::instantiateAs<shading::ImagerShader>(
-        shading::ShaderKind::Imager, {"Imager", o.imager.name, &o.imager.params, {}, {}, {}}, sink, "no imager used", nullptr);
   const state::Quantizer rgba = o.quantizers.count("rgba") ? o.quantizers.at("rgba") : state::Quantizer{255, 0, 255, 0.5f};
 
   std::vector<std::string> written;
@@ -137,13 +130,6 @@ std::vector<std::string> writeDisplays(const state::FrameScene& frame, const Ren
         size_t at = size_t(y) * size_t(image.width) + size_t(x);
         const float* p = &image.rgba[at * 4];
         float c[4] = {p[0], p[1], p[2], p[3]};
-        if (imager) {
-          Vec3f Ci{c[0], c[1], c[2]};
-          imager->shade(Ci, c[3]);
-          c[0] = Ci.x;
-          c[1] = Ci.y;
-          c[2] = Ci.z;
-        }
         for (int k = 0; k < 3; ++k) {
           float v = o.gain * c[k];
           c[k] = o.gamma != 1 && v > 0 ? std::pow(v, 1 / o.gamma) : v;

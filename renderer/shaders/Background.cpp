@@ -16,7 +16,7 @@ const ParamSpec<Params> kParams[] = {{"bgcolor", ParamType::Color, &Params::bgco
 class Background final : public ShaderInstance<ImagerShader, Params> {
  public:
   using ShaderInstance::ShaderInstance;
-  void shade(Vec3f& Ci, float& alpha) const override { Ci += (1 - alpha) * params().bgcolor; }
+  void shade(ShadingGlobals& g, ShadingContext&) const override { g.Ci += (1 - g.alpha) * params().bgcolor; }
 };
 
 }  // namespace

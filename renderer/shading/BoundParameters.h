@@ -17,6 +17,10 @@
 #include "ShadingGlobals.h"
 #include "Transform.h"
 
+namespace ribfarm::state {
+struct Options;
+}
+
 namespace ribfarm::shading {
 
 enum class ParamType { Float, Color, Point, Vector, Normal, String, Matrix };
@@ -29,6 +33,7 @@ struct ShaderSource {
   state::Matrix4 shaderToWorld;
   rib::SourceLocation where;
   std::string_view searchPath;  // Option "searchpath" "shader" of the frame ("@" when not set)
+  const state::Options* options = nullptr;  // the frame's, for option() (none: not answered)
 };
 
 template <class P>

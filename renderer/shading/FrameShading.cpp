@@ -26,8 +26,8 @@ template <class T>
 std::unique_ptr<T> FrameShading::bound(ShaderKind kind, std::string_view request, const state::ShaderBinding& b,
                                        const rib::DiagnosticSink& sink, std::string_view otherwise) const {
   if (!b.bound()) return nullptr;
-  return instantiateAs<T>(kind, {request, b.name, &b.params, b.shaderToWorld, b.where, shaderSearchPath_}, sink, otherwise,
-                          finder_);
+  return instantiateAs<T>(kind, {request, b.name, &b.params, b.shaderToWorld, b.where, shaderSearchPath_, options_}, sink,
+                          otherwise, finder_);
 }
 
 ShadowCasting shadowCasting(const state::Attributes& a) {
@@ -49,7 +49,7 @@ unsigned rayMask(const ObjectShading& o) {
 }
 
 FrameShading::FrameShading(const state::FrameScene& frame, const rib::DiagnosticSink& sink, const ShaderFinder* finder)
-    : finder_(finder), shaderSearchPath_(frame.shaderSearchPath), spaces_(frame) {
+    : finder_(finder), shaderSearchPath_(frame.shaderSearchPath), options_(&frame.options), spaces_(frame) {
   const state::Matrix4& worldToCamera = frame.worldToCamera.first();
   camera_ = {worldToCamera.inverse().value_or(state::Matrix4()), worldToCamera};
   const state::Options& o = frame.options;
@@ -93,7 +93,7 @@ void FrameShading::bindLights(const state::FrameScene& frame, const rib::Diagnos
       }
     }
     ShaderSource source{light.area ? "AreaLightSource" : "LightSource", light.shader.name, &own,
-                        light.lightToWorld.first(), light.where, shaderSearchPath_};
+                        light.lightToWorld.first(), light.where, shaderSearchPath_, options_};
     b.shader = instantiateAs<LightShader>(ShaderKind::Light, source, sink, "the light is off", finder_);
     if (!light.area) continue;
     // The area light's surface: the primitives made while it was the attribute state's area light.

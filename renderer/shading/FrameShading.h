@@ -104,6 +104,7 @@ class FrameShading {
 
   const ShaderFinder* finder_;
   std::string shaderSearchPath_;
+  const state::Options* options_;
   std::vector<BoundLight> lights_;
   std::map<const state::Attributes*, std::unique_ptr<AttributeShaders>> byAttributes_;
   // What binding shaders has reported this frame. One Surface request is bound again for every

@@ -94,10 +94,14 @@ class VolumeShader : public Shader {
   }
 };
 
-// Imager shaders change a finished pixel: premultiplied colour and alpha.
+// Imager shaders change a finished pixel: g.Ci its premultiplied colour, g.alpha its coverage
+// (g.Oi the same as a colour), g.P its raster position (the pixel's centre in the full image).
 class ImagerShader : public Shader {
  public:
-  virtual void shade(Vec3f& Ci, float& alpha) const = 0;
+  virtual void shade(ShadingGlobals& g, ShadingContext& ctx) const = 0;
+  virtual void shadeBatch(ShadingPoints points, ShadingContexts contexts) const {
+    for (size_t i = 0; i < points.size(); ++i) shade(*points[i], *contexts[i]);
+  }
 };
 
 }  // namespace ribfarm::shading

@@ -1,8 +1,8 @@
 #pragma once
 // The shading language's global variables (RISpec 3.2 section 12.1), one set for every shader
 // type: surface, displacement and volume shaders read the surface's globals and write Ci, Oi
-// (displacement: P, N); light shaders read Ps and write L, Cl, Ol. Everything is in "current"
-// space, which is world space (as in BMRT).
+// (displacement: P, N); light shaders read Ps and write L, Cl, Ol; imager shaders change a
+// pixel's Ci and alpha. Everything is in "current" space, which is world space (as in BMRT).
 #include <span>
 
 #include "SurfaceHit.h"
@@ -25,6 +25,7 @@ struct ShadingGlobals {
   Vec3f Ps;         // light shaders: the surface point being lit
   Vec3f L, Cl, Ol;  // light shaders: from the light to Ps, and what arrives there
   float time = 0;   // the ray's time in the shutter interval
+  float alpha = 0;  // imager shaders: the pixel's coverage
   int ncomps = 3;
   // The primitive's other variables at P, when one of the shaders has a parameter of the same
   // name (it then takes the varying value from here instead of its bound one).

@@ -6,6 +6,7 @@
 #include <array>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -47,6 +48,9 @@ struct InstanceData {
   std::vector<std::pair<int, std::vector<float>>> varyingParameters;  // (slot, value)
   std::vector<size_t> perBatchDefaults;  // parameters whose defaults read globals
   std::map<std::string, std::unique_ptr<shading::TextureMap>, std::less<>> textures;
+  // What option() answers: "Format" (x and y resolution, pixel aspect ratio), when the shader
+  // was bound with the frame's options.
+  std::optional<std::array<float, 3>> format;
 };
 
 struct Exec {

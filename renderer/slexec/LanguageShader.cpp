@@ -130,7 +130,8 @@ struct GlobalLoads {
         {s.Ol, &ShadingGlobals::Ol}, {s.Ci, &ShadingGlobals::Ci},     {s.Oi, &ShadingGlobals::Oi}};
     const std::pair<int, float ShadingGlobals::*> f[] = {
         {s.s, &ShadingGlobals::s},   {s.t, &ShadingGlobals::t},   {s.u, &ShadingGlobals::u},       {s.v, &ShadingGlobals::v},
-        {s.du, &ShadingGlobals::du}, {s.dv, &ShadingGlobals::dv}, {s.time, &ShadingGlobals::time}};
+        {s.du, &ShadingGlobals::du}, {s.dv, &ShadingGlobals::dv}, {s.time, &ShadingGlobals::time},
+        {s.alpha, &ShadingGlobals::alpha}};
     for (const auto& e : t)
       if (e.first >= 0) triples.push_back(e);
     for (const auto& e : f)
@@ -152,6 +153,8 @@ class Binding {
       : shader_(std::move(s)), loads_(shader_->program->globals) {
     const Program& p = *shader_->program;
     instance_.shaderSpace = {source.shaderToWorld, source.shaderToWorld.inverse().value_or(state::Matrix4())};
+    if (source.options)
+      instance_.format = {float(source.options->xResolution), float(source.options->yResolution), source.options->pixelAspectRatio};
     bindDefaults(p);
     if (source.params) bindRequest(p, source, sink);
     for (int slot : p.textureNames) {
@@ -455,6 +458,27 @@ class LanguageLight final : public LanguageShaderOf<shading::LightShader> {
   }
 };
 
+// An imager's results: Ci, and alpha as the shader sets it (or as its Oi, averaged, when it
+// sets only that, as Aqsis's imagers do).
+void storeImaged(Exec& x, const GlobalSlots& s, int lane, ShadingGlobals& out) {
+  if (s.Ci >= 0) out.Ci = finiteOr(x.v(s.Ci, lane), out.Ci);
+  if (s.alpha >= 0) {
+    out.alpha = x.f(s.alpha, lane);
+  } else if (s.Oi >= 0) {
+    const Vec3f Oi = x.v(s.Oi, lane);
+    out.alpha = (Oi.x + Oi.y + Oi.z) / 3;
+  }
+}
+
+class LanguageImager final : public LanguageShaderOf<shading::ImagerShader> {
+ public:
+  using LanguageShaderOf::LanguageShaderOf;
+  void shade(ShadingGlobals& g, ShadingContext& ctx) const override { b_.run(g, &ctx, startAsIs, storeImaged); }
+  void shadeBatch(shading::ShadingPoints points, shading::ShadingContexts contexts) const override {
+    b_.run(points, contexts, startAsIs, storeImaged);
+  }
+};
+
 class LanguageVolume final : public LanguageShaderOf<shading::VolumeShader> {
  public:
   using LanguageShaderOf::LanguageShaderOf;
@@ -472,11 +496,9 @@ std::unique_ptr<shading::Shader> bindLanguageShader(std::shared_ptr<const Loaded
                                                     const shading::ShaderSource& source, const rib::DiagnosticSink& sink,
                                                     std::string_view otherwise) {
   const ShaderType type = shader->program->type;
-  if (type != typeFor(kind) || kind == ShaderKind::Imager) {
+  if (type != typeFor(kind)) {
     rib::report(sink, source.where, source.request, rib::ErrorCode::NoShader, rib::Severity::Warning,
-                fmt::format("shader \"{}\" ({}) is a {} shader{}; {}", source.name, shader->file, slcomp::shaderTypeName(type),
-                            kind == ShaderKind::Imager && type == ShaderType::Imager ? ", and imager shaders run only in C++ yet" : "",
-                            otherwise));
+                fmt::format("shader \"{}\" ({}) is a {} shader; {}", source.name, shader->file, slcomp::shaderTypeName(type), otherwise));
     return nullptr;
   }
   Binding b(std::move(shader), source, sink);
@@ -485,7 +507,7 @@ std::unique_ptr<shading::Shader> bindLanguageShader(std::shared_ptr<const Loaded
     case ShaderKind::Displacement: return std::make_unique<LanguageDisplacement>(std::move(b));
     case ShaderKind::Light: return std::make_unique<LanguageLight>(std::move(b));
     case ShaderKind::Volume: return std::make_unique<LanguageVolume>(std::move(b));
-    case ShaderKind::Imager: break;
+    case ShaderKind::Imager: return std::make_unique<LanguageImager>(std::move(b));
   }
   return nullptr;
 }

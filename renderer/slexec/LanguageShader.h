@@ -12,7 +12,7 @@
 namespace ribfarm::slexec {
 
 // The instance of `shader` for `source`, as a `kind` shader; nullptr after a warning when the
-// shader is of another kind (or of one the runtime does not run yet: imager, transformation).
+// shader is of another kind.
 std::unique_ptr<shading::Shader> bindLanguageShader(std::shared_ptr<const LoadedShader> shader, shading::ShaderKind kind,
                                                     const shading::ShaderSource& source, const rib::DiagnosticSink& sink,
                                                     std::string_view otherwise);

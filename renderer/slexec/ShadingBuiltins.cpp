@@ -1,6 +1,7 @@
 // RISpec 3.2 sections 15.6-15.8: lighting (through the renderer's light loops, Illuminance.h),
 // texture lookups, ray tracing and what shaders may ask of the renderer. The lighting
 // functions receive the surface point P as a last, hidden argument.
+#include <algorithm>
 #include <cmath>
 
 #include "BuiltinAdapter.h"
@@ -42,6 +43,18 @@ void litLanewise(Exec& x, const Instruction& in, Mask m) {
   lanewise<F>(x, in, m);
 }
 
+// option(name, out): "Format" into a float array of three or more (x and y resolution, pixel
+// aspect ratio); any other name is not found (0, out unchanged).
+void runOption(Exec& x, const Instruction& in, Mask m) {
+  const Slot& out = x.slot(in.args[1]);
+  const bool format = x.str(in.args[0]) == "Format" && x.instance && x.instance->format && out.basic == BasicType::Float &&
+                      out.floats >= 3;
+  if (format) {
+    forEachLane(m, [&](int lane) { std::copy_n(x.instance->format->begin(), 3, x.at(in.args[1], lane)); });
+  }
+  forResult(x, in, m, [&](int lane) { x.setF(in.dst, lane, format ? 1.f : 0.f); });
+}
+
 void runNotFound(Exec& x, const Instruction& in, Mask m) {
   forResult(x, in, m, [&](int lane) { x.setF(in.dst, lane, 0); });
 }
@@ -71,7 +84,7 @@ std::vector<BuiltinEntry> shadingBuiltins() {
       {"string shadername()", runShaderName},
       {"string shadername(string)", runShaderName},
       {"float rendererinfo(string, output any)", runRendererInfo},
-      {"float option(string, output any)", runNotFound},
+      {"float option(string, output any)", runOption},
       {"float attribute(string, output any)", runNotFound},
       {"float textureinfo(string, string, output any)", runNotFound},
       {"float atmosphere(string, output any)", runNotFound},

@@ -221,7 +221,9 @@ TEST_F(PixieComparison, RibToolsChairAndSimpleMugUnderTheDefaultSurface) {
 //    offsets (not looked into further).
 // Not compared: randgrid, expensive, SpaceTest, DPBlueMarble and pinkGranite (Pixie's sdrc
 // refuses them; ribslc compiles them, CorpusTest), bumpy (Pixie fails on its empty bump map
-// name), raypoint and raydistant (transmission(): refused by this runtime until Step 9).
+// name), raypoint and raydistant (transmission(): refused by this runtime until Step 9), and
+// the imagers (Pixie 2.2.6 runs none: "Imager shaders are not currently supported"; tests/slexec
+// ImagerTest checks them against closed forms).
 struct SharedShader {
   const char* set;    // under ../shared
   const char* file;   // under the set
