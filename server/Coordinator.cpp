@@ -90,6 +90,16 @@ std::string outputDirectoryError(const JobRecord& job) {
   return {};
 }
 
+// Why a job control request is refused before its job is looked at, or "": without an
+// action (0, what an unset field reads as) or with one this coordinator does not know,
+// nothing is done to the job.
+std::string actionError(const v1::JobControl& c) {
+  const std::string job = "job " + std::to_string(c.job_id());
+  if (c.action() == v1::JobControl::ACTION_UNSPECIFIED) return job + ": the request names no action (cancel, pause or resume)";
+  if (!v1::JobControl::Action_IsValid(c.action())) return job + ": unknown action " + std::to_string(int(c.action()));
+  return {};
+}
+
 }  // namespace
 
 namespace {
@@ -1133,7 +1143,9 @@ void Coordinator::control(const std::string& peer, const v1::JobControl& c) {
   v1::Reply* answer = out.mutable_reply();
   answer->set_job_id(c.job_id());
   JobState* job = jobOf(c.job_id());
-  if (!job) {
+  if (std::string why = actionError(c); !why.empty()) {
+    answer->set_error(std::move(why));
+  } else if (!job) {
     auto stored = store_->job(c.job_id());  // finished jobs are only there
     answer->set_error("no job " + std::to_string(c.job_id()));
     if (stored) answer->set_error("job " + std::to_string(c.job_id()) + " is already " + stored->state);
@@ -1154,7 +1166,7 @@ void Coordinator::control(const std::string& peer, const v1::JobControl& c) {
         job->record.state = scheduler_.runningTasks() ? "running" : "queued";
         resumeAfterStorage(*job);
         break;
-      default: break;
+      default: break;  // refused above
     }
     store_->updateJob(job->record);
     log("job " + std::to_string(c.job_id()) + " " + job->record.state);

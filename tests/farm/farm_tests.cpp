@@ -583,6 +583,36 @@ TEST(Farm, EndedJobsClocksStopAndCancelledFramesSaySo) {
   EXPECT_EQ(farm.jobStatus(queued)->seconds(), cancelled->seconds());
 }
 
+// A control request without an action (proto3 sends no field for 0) is refused and leaves the
+// job as it was: before ACTION_UNSPECIFIED, 0 was CANCEL and such a request cancelled it.
+TEST(Farm, AJobControlWithoutAnActionIsRefusedAndCancelsNothing) {
+  FarmHarness farm;
+  farm.startCoordinator();
+  const std::string rib = farm.writeFile("anim.rib", animationRib(2, 32, 24, 1));
+  const uint64_t job = farm.submit(rib, farm.dir() + "/out");  // no worker: it stays queued
+  ASSERT_NE(job, 0u);
+  const std::string id = std::to_string(job);
+
+  auto unset = farm.client().control(job, ribfarm::v1::JobControl::ACTION_UNSPECIFIED);
+  ASSERT_TRUE(unset);
+  EXPECT_FALSE(unset->ok());
+  EXPECT_EQ(unset->error(), "job " + id + ": the request names no action (cancel, pause or resume)");
+  auto unknown = farm.client().control(job, static_cast<ribfarm::v1::JobControl::Action>(7));
+  ASSERT_TRUE(unknown);
+  EXPECT_FALSE(unknown->ok());
+  EXPECT_EQ(unknown->error(), "job " + id + ": unknown action 7");
+
+  auto status = farm.jobStatus(job);
+  ASSERT_TRUE(status);
+  EXPECT_EQ(status->state(), "queued");
+  ASSERT_EQ(status->frames_size(), 2);
+  for (const auto& f : status->frames()) EXPECT_EQ(f.state(), "pending") << framesText(*status);
+  farm.startWorker();  // and it still runs to its end
+  auto finished = farm.waitJob(job, 60s);
+  ASSERT_TRUE(finished);
+  EXPECT_EQ(finished->state(), "done") << framesText(*finished);
+}
+
 // A frame that misses an archive it reads fails, as ribrender exits 1 for it, rather than
 // ending done with the archive's geometry missing.
 TEST(Farm, FrameMissingAnArchiveFailsAsInRibrender) {
