@@ -161,7 +161,7 @@ std::string Coordinator::workerName(const std::string& peer) const {
   return w == workers_.end() ? "an unknown worker" : "worker " + w->second.hello.host() + " (" + w->second.id + ")";
 }
 
-Coordinator::JobState* Coordinator::jobOf(JobId id) {
+Coordinator::Job* Coordinator::jobOf(JobId id) {
   auto j = jobs_.find(id);
   return j == jobs_.end() ? nullptr : &j->second;
 }
@@ -174,7 +174,7 @@ void Coordinator::restore() {
   load();
   const size_t resumed = jobs_.size();  // only unfinished jobs are loaded
   for (auto& entry : jobs_) {
-    JobState& job = entry.second;
+    Job& job = entry.second;
     for (auto& frameEntry : job.frames) frameTaskDone(job, frameEntry.second);
     if (job.record.receiving) {
       // Its RIB connection ended with the coordinator: the rest of the scene is not coming,
@@ -195,7 +195,7 @@ void Coordinator::restore() {
 void Coordinator::load() {
   for (JobRecord& r : store_->jobs()) {
     if (r.finished()) continue;  // read back when asked for (CoordinatorFinishedJobs.cpp)
-    JobState& job = jobs_[r.id];
+    Job& job = jobs_[r.id];
     job.record = std::move(r);
     scheduler_.addJob(job.record.id, job.record.priority, job.record.retries);
     if (job.record.state == "paused") scheduler_.setJobState(job.record.id, JobRunState::Paused);
@@ -204,7 +204,7 @@ void Coordinator::load() {
       frame.offer.ParseFromString(frame.record.task);
       if (auto rib = blobs_->get(frame.offer.rib().hash())) frame.outputs = frameOutputs(*rib, job.record.sourceName);
       for (TaskId id : frame.tasks) {
-        TaskState& task = tasks_[id];
+        Task& task = tasks_[id];
         // A done task whose tile is gone (the frame was written, or the tile never landed) is
         // rendered again unless its frame is written.
         if (task.record.state == "done" && frame.record.state == "pending" && !fs::exists(task.record.tile))
@@ -378,7 +378,7 @@ void Coordinator::taskKilledWorker(const std::string& peer, const v1::TaskCrash&
   if (auto t = tasks_.find(l.task); t != tasks_.end())
     for (std::string& e : t->second.errors)
       if (e == l.error) e = error;
-  JobState* job = jobOf(l.job);
+  Job* job = jobOf(l.job);
   std::optional<JobRecord> stored = job ? std::optional<JobRecord>(job->record) : store_->job(l.job);
   if (!stored) return;
   const size_t at = stored->error.find(": " + l.error);
@@ -433,7 +433,7 @@ void Coordinator::enforceTaskSeconds() {
     for (const Lease& lease : scheduler_.leasesOf(entry.first)) {
       auto t = tasks_.find(lease.task);
       if (t == tasks_.end()) continue;
-      const JobState* job = jobOf(lease.job);
+      const Job* job = jobOf(lease.job);
       const std::string error = checkTaskSeconds(settings_.limits, lease.task, now - lease.started, workerName(entry.first),
                                                  job ? job->record.taskSeconds : 0);
       if (error.empty()) continue;
@@ -451,9 +451,9 @@ void Coordinator::dispatch() {
   for (auto& entry : workers_) {
     const std::string& peer = entry.first;
     while (auto lease = scheduler_.assign(peer, clockSeconds())) {
-      TaskState& task = tasks_[lease->task];
-      JobState* job = jobOf(lease->job);
-      FrameState& frame = job->frames[task.record.frame];
+      Task& task = tasks_[lease->task];
+      Job* job = jobOf(lease->job);
+      Frame& frame = job->frames[task.record.frame];
       task.record.attempts = lease->token;
       store_->updateTask(task.record);
       store_->addAttempt({lease->leaseId, lease->task, lease->token, entry.second.hello.host(), "running", {}});
@@ -485,7 +485,7 @@ void Coordinator::blobs(const std::string& peer, const v1::BlobRequest& r) {
   // files, and no reply bigger than what it asked for.
   std::set<std::string> leased;
   for (const Lease& l : scheduler_.leasesOf(peer))
-    if (const FrameState* frame = frameOf(l.task)) {
+    if (const Frame* frame = frameOf(l.task)) {
       leased.insert(frame->offer.rib().hash());
       for (const v1::TaskFile& f : frame->offer.files()) leased.insert(f.hash());
     }
@@ -504,16 +504,16 @@ void Coordinator::blobs(const std::string& peer, const v1::BlobRequest& r) {
   }
 }
 
-Coordinator::FrameState* Coordinator::frameOf(TaskId id) {
+Coordinator::Frame* Coordinator::frameOf(TaskId id) {
   auto t = tasks_.find(id);
-  JobState* job = t == tasks_.end() ? nullptr : jobOf(t->second.record.job);
+  Job* job = t == tasks_.end() ? nullptr : jobOf(t->second.record.job);
   if (!job) return nullptr;
   auto f = job->frames.find(t->second.record.frame);
   return f == job->frames.end() ? nullptr : &f->second;
 }
 
 std::string Coordinator::tileWindowError(const v1::Tile& tile, const TaskRecord& task) {
-  const FrameState* frame = frameOf(task.id);
+  const Frame* frame = frameOf(task.id);
   if (!frame || !frame->outputs) return "the task's frame has no RIB to check its tile by";
   const state::Options& o = frame->outputs->options;
   const auto xs = render::cropPixels(task.crop[0], task.crop[1], o.xResolution);
@@ -564,7 +564,7 @@ uint64_t Coordinator::leasedPixels(const std::string& peer, const v1::TaskResult
   for (const Lease& l : scheduler_.leasesOf(peer)) {
     if (l.task != r.task_id()) continue;
     auto t = tasks_.find(l.task);
-    const FrameState* frame = frameOf(l.task);
+    const Frame* frame = frameOf(l.task);
     if (t == tasks_.end() || !frame || !frame->outputs) return 0;
     const state::Options& o = frame->outputs->options;
     const auto& crop = t->second.record.crop;
@@ -610,11 +610,11 @@ void Coordinator::result(const std::string& peer, const v1::TaskResult& r, const
     log("rejected a result from " + workerName(peer) + " for task " + std::to_string(r.task_id()) + ": " + v.reason);
     return;
   }
-  TaskState& task = t->second;
+  Task& task = t->second;
   WorkerState* w = workers_.count(peer) ? &workers_[peer] : nullptr;
-  JobState* job = jobOf(task.record.job);
+  Job* job = jobOf(task.record.job);
   if (!job) return;
-  FrameState& frame = job->frames[task.record.frame];
+  Frame& frame = job->frames[task.record.frame];
   if (v.kind == Verdict::Accepted) {
     ++counters_.tasksDone;
     for (const Lease& other : v.superseded)
@@ -662,12 +662,12 @@ void Coordinator::result(const std::string& peer, const v1::TaskResult& r, const
 
 // ---- jobs ----
 
-void Coordinator::taskFailed(TaskState& task, const std::string& error) {
+void Coordinator::taskFailed(Task& task, const std::string& error) {
   task.record.state = "failed";
   store_->updateTask(task.record);
-  JobState* job = jobOf(task.record.job);
+  Job* job = jobOf(task.record.job);
   if (!job) return;
-  FrameState& frame = job->frames[task.record.frame];
+  Frame& frame = job->frames[task.record.frame];
   if (frame.record.state == "pending") {
     frame.record.state = "failed";
     store_->updateFrame(frame.record);
@@ -677,7 +677,7 @@ void Coordinator::taskFailed(TaskState& task, const std::string& error) {
   updateJobState(*job);
 }
 
-void Coordinator::frameTaskDone(JobState& job, FrameState& frame) {
+void Coordinator::frameTaskDone(Job& job, Frame& frame) {
   if (frame.record.state != "pending" || frame.tasks.empty()) return;
   for (TaskId id : frame.tasks)
     if (tasks_[id].record.state != "done") return;
@@ -689,7 +689,7 @@ void Coordinator::frameTaskDone(JobState& job, FrameState& frame) {
   store_->updateFrame(frame.record);
 }
 
-void Coordinator::writeFrame(JobState& job, FrameState& frame) {
+void Coordinator::writeFrame(Job& job, Frame& frame) {
   std::vector<render::RenderedImage> tiles;
   std::string error;
   for (TaskId id : frame.tasks) {
@@ -738,7 +738,7 @@ std::string firstWritten(const FrameRecord& frame) { return frame.written.substr
 
 }  // namespace
 
-void Coordinator::appendToVideo(JobState& job, int frame, const std::string& file) {
+void Coordinator::appendToVideo(Job& job, int frame, const std::string& file) {
   try {
     if (!job.video) {
       std::vector<int> numbers;
@@ -759,7 +759,7 @@ void Coordinator::appendToVideo(JobState& job, int frame, const std::string& fil
   }
 }
 
-void Coordinator::videoFailed(JobState& job, const std::string& error, size_t bytes) {
+void Coordinator::videoFailed(Job& job, const std::string& error, size_t bytes) {
   const std::string dir = fs::path(job.record.video).parent_path().string();
   if (auto problem = farm::storageProblem(dir.empty() ? "." : dir, bytes)) {
     // Like a frame that cannot be written: the job waits for space, and the video is made
@@ -772,7 +772,7 @@ void Coordinator::videoFailed(JobState& job, const std::string& error, size_t by
   log("job " + std::to_string(job.record.id) + ": video: " + error);
 }
 
-void Coordinator::finishVideo(JobState& job) {
+void Coordinator::finishVideo(Job& job) {
   if (!job.video) return;
   try {
     job.video->finish();
@@ -784,7 +784,7 @@ void Coordinator::finishVideo(JobState& job) {
   job.video.reset();
 }
 
-void Coordinator::updateJobState(JobState& job) {
+void Coordinator::updateJobState(Job& job) {
   if (job.record.finished() || job.record.receiving) return;
   int done = 0, failed = 0;
   for (const auto& entry : job.frames) {
@@ -842,7 +842,7 @@ v1::Reply Coordinator::acceptJob(const v1::JobSubmit& submitted) {
     }, settings_.limits);
   else
     intake.error = error;
-  JobState& job = createJob(submitted, intake.settings, intake.log, intake.error);
+  Job& job = createJob(submitted, intake.settings, intake.log, intake.error);
   answer.set_job_id(job.record.id);
   if (job.record.state != "failed") {
     std::string limit = limitsError(job, intake.frames, intake.frames.size());
@@ -863,8 +863,8 @@ v1::Reply Coordinator::acceptJob(const v1::JobSubmit& submitted) {
   return answer;
 }
 
-Coordinator::JobState& Coordinator::createJob(const v1::JobSubmit& submitted, const RibJobSettings& rib,
-                                              const std::string& intakeLog, std::string error) {
+Coordinator::Job& Coordinator::createJob(const v1::JobSubmit& submitted, const RibJobSettings& rib,
+                                         const std::string& intakeLog, std::string error) {
   // The submission (the CLI) wins, then Option "ribfarm" in the RIB, then its ## comments.
   v1::JobSubmit s = submitted;
   JobRecord record;
@@ -911,7 +911,7 @@ Coordinator::JobState& Coordinator::createJob(const v1::JobSubmit& submitted, co
   if (!error.empty()) record.ended = record.created;
   record.id = store_->addJob(record);
   ++counters_.jobsSubmitted;
-  JobState& job = jobs_[record.id];
+  Job& job = jobs_[record.id];
   job.record = record;
   job.grid = grid;
   if (rib.structure.count("Frames")) job.expectedFrames = std::max(0, std::atoi(rib.structure.at("Frames").c_str()));
@@ -923,7 +923,7 @@ Coordinator::JobState& Coordinator::createJob(const v1::JobSubmit& submitted, co
   return job;
 }
 
-std::string Coordinator::limitsError(const JobState& job, const std::vector<IntakeFrame>& frames, size_t jobFrames) const {
+std::string Coordinator::limitsError(const Job& job, const std::vector<IntakeFrame>& frames, size_t jobFrames) const {
   std::string error = checkFrameCount(settings_.limits, job.frames.size() + frames.size());
   size_t tasks = 0;
   for (const auto& [number, frame] : job.frames) tasks += frame.tasks.size();
@@ -937,7 +937,7 @@ std::string Coordinator::limitsError(const JobState& job, const std::vector<Inta
   return error.empty() ? checkTaskCount(settings_.limits, tasks) : error;
 }
 
-void Coordinator::endEarly(JobState& job, const std::string& state, const std::string& why) {
+void Coordinator::endEarly(Job& job, const std::string& state, const std::string& why) {
   for (const Lease& l : scheduler_.setJobState(job.record.id, JobRunState::Cancelled))
     store_->finishAttempt(l.leaseId, "cancelled", why);
   scheduler_.removeJob(job.record.id);
@@ -959,7 +959,7 @@ void Coordinator::endEarly(JobState& job, const std::string& state, const std::s
   keepWrittenOutputs(job);
 }
 
-void Coordinator::keepWrittenOutputs(const JobState& job) {
+void Coordinator::keepWrittenOutputs(const Job& job) {
   // An ended job keeps the files it wrote; what it would have written is free again.
   store_->releaseOutputs(job.record.id);
   for (const auto& [number, frame] : job.frames) {
@@ -980,7 +980,7 @@ std::string Coordinator::blobStoreError(const std::vector<IntakeFrame>& frames) 
   return checkBlobStore(settings_.limits, blobs_->bytes(), bytes);
 }
 
-std::string Coordinator::outputsError(const JobState& job, const std::vector<IntakeFrame>& frames) {
+std::string Coordinator::outputsError(const Job& job, const std::vector<IntakeFrame>& frames) {
   if (job.record.noop) return {};
   for (const IntakeFrame& f : frames) {
     if (!f.outputs) continue;
@@ -995,18 +995,18 @@ std::string Coordinator::outputsError(const JobState& job, const std::vector<Int
   return {};
 }
 
-void Coordinator::failJob(JobState& job, const std::string& error) {
+void Coordinator::failJob(Job& job, const std::string& error) {
   job.record.error = error;
   endEarly(job, "failed", error);
   log("job " + std::to_string(job.record.id) + " (" + job.record.name + ") failed: " + error);
 }
 
-void Coordinator::addFrames(JobState& job, std::vector<IntakeFrame>& frames, const std::map<std::string, std::string>& tree,
+void Coordinator::addFrames(Job& job, std::vector<IntakeFrame>& frames, const std::map<std::string, std::string>& tree,
                             size_t jobFrames) {
   size_t taskCount = 0;
   if (!job.record.noop && !job.record.video.empty()) store_->claimOutput(job.record.video, job.record.id);
   for (IntakeFrame& f : frames) {
-    FrameState& frame = job.frames[f.number];
+    Frame& frame = job.frames[f.number];
     frame.outputs = f.outputs;
     v1::TaskOffer& offer = frame.offer;
     offer.set_noop(job.record.noop);
@@ -1078,7 +1078,7 @@ void Coordinator::storeStream(OpenStream& open) {
   const bool cut = open.end && !open.end->error.empty();
   std::string error = cut ? open.end->error : open.intake->error();
   if (error.empty() && open.end && open.intake->framesRead() == 0) error = sourceName + ": no frames to render";
-  JobState* job = jobOf(open.job);
+  Job* job = jobOf(open.job);
   if (!job) {
     if (cut) {  // before its first frame: no job, only the answer
       open.ending = true;
@@ -1128,7 +1128,7 @@ void Coordinator::streamsCommitted() {
       ++it;
       continue;
     }
-    const JobState* job = jobOf(open.job);
+    const Job* job = jobOf(open.job);
     const std::string error = job ? job->record.error : std::string();
     const std::string id = std::to_string(open.job);
     RawRibListener::answer(*open.end, !open.end->error.empty() ? "error: " + open.end->error
@@ -1142,7 +1142,7 @@ void Coordinator::control(const std::string& peer, const v1::JobControl& c) {
   v1::Envelope out;
   v1::Reply* answer = out.mutable_reply();
   answer->set_job_id(c.job_id());
-  JobState* job = jobOf(c.job_id());
+  Job* job = jobOf(c.job_id());
   if (std::string why = actionError(c); !why.empty()) {
     answer->set_error(std::move(why));
   } else if (!job) {
@@ -1190,7 +1190,7 @@ v1::JobStatus Coordinator::recordStatus(const JobRecord& record) {
   return s;
 }
 
-v1::JobStatus Coordinator::status(const JobState& job, const std::map<TaskId, TaskState>& tasks, bool withFrames) const {
+v1::JobStatus Coordinator::status(const Job& job, const std::map<TaskId, Task>& tasks, bool withFrames) const {
   v1::JobStatus s = recordStatus(job.record);
   int framesDone = 0, framesFailed = 0, tasksTotal = 0, tasksDone = 0, tasksRunning = 0;
   for (const auto& [number, frame] : job.frames) {
@@ -1198,7 +1198,7 @@ v1::JobStatus Coordinator::status(const JobState& job, const std::map<TaskId, Ta
     framesFailed += frame.record.state == "failed";
     int fDone = 0;
     for (TaskId id : frame.tasks) {
-      const TaskState& t = tasks.at(id);
+      const Task& t = tasks.at(id);
       fDone += t.record.state == "done" || frame.record.state == "done";
       tasksRunning += !scheduler_.liveLeases(id).empty();
     }

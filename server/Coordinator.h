@@ -77,20 +77,20 @@ class Coordinator {
     uint64_t done = 0, failed = 0;
     double taskSeconds = 0, waitSeconds = 0;  // what its results report, summed
   };
-  struct TaskState {
+  struct Task {
     TaskRecord record;
     std::vector<std::string> errors;  // one per failed attempt
   };
-  struct FrameState {
+  struct Frame {
     FrameRecord record;
     ribfarm::v1::TaskOffer offer;  // the frame's RIB and files; each lease adds its own fields
     std::shared_ptr<const state::FrameScene> outputs;
     std::vector<TaskId> tasks;
     double renderSeconds = 0;
   };
-  struct JobState {
+  struct Job {
     JobRecord record;
-    std::map<int, FrameState> frames;
+    std::map<int, Frame> frames;
     Clock::time_point started = Clock::now();
     // The job's video (record.video), fed in frame order as frames are written.
     std::unique_ptr<video::OrderedFrameAppender> video;
@@ -113,11 +113,11 @@ class Coordinator {
 
   // Appends a written frame to the job's video, opening it (with the frames written before
   // a restart) on the first; a video error fails the job, the frames stay.
-  void appendToVideo(JobState& job, int frame, const std::string& file);
-  void finishVideo(JobState& job);
+  void appendToVideo(Job& job, int frame, const std::string& file);
+  void finishVideo(Job& job);
   // A video error: on a disk that cannot take `bytes` more now, the job pauses for storage
   // (its video made again on resume); otherwise the job's error, which fails it at its end.
-  void videoFailed(JobState& job, const std::string& error, size_t bytes);
+  void videoFailed(Job& job, const std::string& error, size_t bytes);
   void restore();
   // Jobs, frames, tasks and attempts from the state database into memory and the scheduler;
   // reads only.
@@ -134,14 +134,14 @@ class Coordinator {
   // The state database failed mid-turn: the turn is rolled back, memory reloaded from what
   // was committed, every unfinished job paused; `requester` hears its request was not applied.
   void storageFailed(const std::string& what, const std::string& requester);
-  void pauseForStorage(JobState& job, const std::string& what);
-  static bool pausedForStorage(const JobState& job);
-  static void clearStoragePause(JobState& job);  // its "paused: ..." error, once nothing waits
+  void pauseForStorage(Job& job, const std::string& what);
+  static bool pausedForStorage(const Job& job);
+  static void clearStoragePause(Job& job);  // its "paused: ..." error, once nothing waits
   // A frame's image could not be written: true (the job paused, the tiles kept) when its
   // output directory cannot take the bytes now, false when the failure is the frame's own.
-  bool frameStorageFailed(JobState& job, FrameState& frame, size_t imageBytes, const std::string& error);
+  bool frameStorageFailed(Job& job, Frame& frame, size_t imageBytes, const std::string& error);
   // On resume: a storage pause's error is cleared and frames whose tiles all arrived are written.
-  void resumeAfterStorage(JobState& job);
+  void resumeAfterStorage(Job& job);
 
   // workers
   void hello(const std::string& peer, const ribfarm::v1::WorkerHello& h);
@@ -171,23 +171,23 @@ class Coordinator {
   void submit(const std::string& peer, const ribfarm::v1::JobSubmit& s);
   ribfarm::v1::Reply acceptJob(const ribfarm::v1::JobSubmit& s);
   // A job record from a submission and the RIB's own settings; failed at once with `error`.
-  JobState& createJob(const ribfarm::v1::JobSubmit& s, const RibJobSettings& rib, const std::string& intakeLog,
-                      std::string error);
+  Job& createJob(const ribfarm::v1::JobSubmit& s, const RibJobSettings& rib, const std::string& intakeLog,
+                 std::string error);
   // The per-job limit (frames, resolution, tasks) that adding `frames` would pass, or "".
-  std::string limitsError(const JobState& job, const std::vector<IntakeFrame>& frames, size_t jobFrames) const;
+  std::string limitsError(const Job& job, const std::vector<IntakeFrame>& frames, size_t jobFrames) const;
   // Why a job's frames (or its video) would write over a file another job owns, or "".
-  std::string outputsError(const JobState& job, const std::vector<IntakeFrame>& frames);
+  std::string outputsError(const Job& job, const std::vector<IntakeFrame>& frames);
   // Why the frames' RIBs would pass --max-blob-store-bytes, or "".
   std::string blobStoreError(const std::vector<IntakeFrame>& frames) const;
   // An ended job's claims on its outputs: only the files it wrote (and its video, when done).
-  void keepWrittenOutputs(const JobState& job);
+  void keepWrittenOutputs(const Job& job);
   // Fails a job that has begun: its leases are cancelled, finished frames stay.
-  void failJob(JobState& job, const std::string& error);
+  void failJob(Job& job, const std::string& error);
   // A job ends before its frames did (failed, cancelled): it leaves the scheduler, its live
   // leases are cancelled, its frames and tasks not done are "cancelled", its clock stops.
-  void endEarly(JobState& job, const std::string& state, const std::string& why);
+  void endEarly(Job& job, const std::string& state, const std::string& why);
   // Frames, their offers and tasks; `jobFrames` is how many frames the job has, for auto tiles.
-  void addFrames(JobState& job, std::vector<IntakeFrame>& frames, const std::map<std::string, std::string>& tree,
+  void addFrames(Job& job, std::vector<IntakeFrame>& frames, const std::map<std::string, std::string>& tree,
                  size_t jobFrames);
   void takeStreams();
   // Gives a stream's job what has arrived: its creation, frames, failure or end.
@@ -198,27 +198,27 @@ class Coordinator {
   // ribfarm fetch (CoordinatorFetch.cpp): the list of a job's written files, or a chunk of one.
   void fetch(const std::string& peer, const ribfarm::v1::FetchRequest& r);
   static ribfarm::v1::JobStatus recordStatus(const JobRecord& record);  // what the job's record says
-  ribfarm::v1::JobStatus status(const JobState& job, const std::map<TaskId, TaskState>& tasks, bool withFrames) const;
+  ribfarm::v1::JobStatus status(const Job& job, const std::map<TaskId, Task>& tasks, bool withFrames) const;
   // finished jobs (CoordinatorFinishedJobs.cpp): they leave memory once committed and are read
   // back from the state database when a client asks about them.
   struct StoredJob {
-    JobState job;
-    std::map<TaskId, TaskState> tasks;
+    Job job;
+    std::map<TaskId, Task> tasks;
   };
   // The job's frames, tasks and attempt errors from the database into `job` and `tasks`.
-  void readStoredJob(JobState& job, std::map<TaskId, TaskState>& tasks);
+  void readStoredJob(Job& job, std::map<TaskId, Task>& tasks);
   std::optional<StoredJob> storedJob(JobId id);
   void forgetFinishedJobs();
   // Removes the blobs among `candidates` that no job in memory (every unfinished one) names.
   void collectBlobs(std::set<std::string> candidates);
   // `status` for one job (with its frames) or, for 0, every job.
   ribfarm::v1::Envelope jobsStatus(JobId only);
-  void taskFailed(TaskState& task, const std::string& error);
-  void frameTaskDone(JobState& job, FrameState& frame);
-  void writeFrame(JobState& job, FrameState& frame);
-  void updateJobState(JobState& job);
-  JobState* jobOf(JobId id);
-  FrameState* frameOf(TaskId id);  // the task's frame, while its job is in memory
+  void taskFailed(Task& task, const std::string& error);
+  void frameTaskDone(Job& job, Frame& frame);
+  void writeFrame(Job& job, Frame& frame);
+  void updateJobState(Job& job);
+  Job* jobOf(JobId id);
+  Frame* frameOf(TaskId id);  // the task's frame, while its job is in memory
   std::string workerName(const std::string& peer) const;
   void log(const std::string& line) const;
 
@@ -234,8 +234,8 @@ class Coordinator {
   zmq::socket_t router_;
   std::unique_ptr<RawRibListener> ribPort_;
   std::map<std::string, WorkerState> workers_;
-  std::map<JobId, JobState> jobs_;
-  std::map<TaskId, TaskState> tasks_;
+  std::map<JobId, Job> jobs_;
+  std::map<TaskId, Task> tasks_;
   std::map<uint64_t, OpenStream> streams_;  // by the listener's stream id
   std::vector<std::pair<std::string, ribfarm::v1::Envelope>> outbox_;  // sent after the turn's commit
   uint64_t staleLeasesBelow_ = 0;  // leases dropped with a failed turn, marked lost at the next

@@ -71,7 +71,7 @@ void Coordinator::fetch(const std::string& peer, const v1::FetchRequest& r) {
   v1::FetchReply* answer = out.mutable_fetched();
   answer->set_job_id(r.job_id());
   std::optional<StoredJob> stored;  // a finished job, read back from the database
-  const JobState* job = jobOf(r.job_id());
+  const Job* job = jobOf(r.job_id());
   if (!job && (stored = storedJob(r.job_id()))) job = &stored->job;
   if (!job) {
     answer->set_error("no job " + std::to_string(r.job_id()));

@@ -10,7 +10,7 @@
 namespace ribfarm::server {
 namespace v1 = ribfarm::v1;
 
-void Coordinator::readStoredJob(JobState& job, std::map<TaskId, TaskState>& tasks) {
+void Coordinator::readStoredJob(Job& job, std::map<TaskId, Task>& tasks) {
   const JobId id = job.record.id;
   for (FrameRecord& r : store_->frames(id)) job.frames[r.number].record = std::move(r);
   for (TaskRecord& r : store_->tasks(id)) {
@@ -69,7 +69,7 @@ v1::Envelope Coordinator::jobsStatus(JobId only) {
   v1::Envelope out;
   v1::JobList* list = out.mutable_jobs();  // an empty list is still an answer
   if (only) {
-    if (const JobState* job = jobOf(only))
+    if (const Job* job = jobOf(only))
       *list->add_jobs() = status(*job, tasks_, true);
     else if (auto stored = storedJob(only))
       *list->add_jobs() = status(stored->job, stored->tasks, true);
@@ -78,7 +78,7 @@ v1::Envelope Coordinator::jobsStatus(JobId only) {
   // Every job in id order: unfinished ones from memory, finished ones summed up by SQLite.
   const std::map<JobId, JobCounts> counts = store_->jobCounts();
   for (const JobRecord& record : store_->jobs()) {
-    if (const JobState* job = jobOf(record.id)) {
+    if (const Job* job = jobOf(record.id)) {
       *list->add_jobs() = status(*job, tasks_, false);
       continue;
     }

@@ -25,7 +25,7 @@ std::string storageAdvice(const std::string& what) {
 
 }  // namespace
 
-void Coordinator::pauseForStorage(JobState& job, const std::string& what) {
+void Coordinator::pauseForStorage(Job& job, const std::string& what) {
   if (job.record.finished()) return;
   scheduler_.setJobState(job.record.id, JobRunState::Paused);  // running tasks finish; no new ones
   job.record.state = "paused";
@@ -36,7 +36,7 @@ void Coordinator::pauseForStorage(JobState& job, const std::string& what) {
   log("job " + std::to_string(job.record.id) + " " + job.record.error);
 }
 
-bool Coordinator::pausedForStorage(const JobState& job) {
+bool Coordinator::pausedForStorage(const Job& job) {
   return job.record.state == "paused" && job.record.error.rfind(kPausedPrefix, 0) == 0;
 }
 
@@ -102,18 +102,18 @@ void Coordinator::storageFailed(const std::string& what, const std::string& requ
   }
 }
 
-bool Coordinator::frameStorageFailed(JobState& job, FrameState& frame, size_t imageBytes, const std::string& error) {
+bool Coordinator::frameStorageFailed(Job& job, Frame& frame, size_t imageBytes, const std::string& error) {
   auto problem = farm::storageProblem(job.record.outDir.empty() ? "." : job.record.outDir, imageBytes);
   if (!problem) return false;
   pauseForStorage(job, "frame " + std::to_string(frame.record.number) + ": cannot write " + *problem + " (" + error + ")");
   return true;
 }
 
-void Coordinator::clearStoragePause(JobState& job) {
+void Coordinator::clearStoragePause(Job& job) {
   if (job.record.error.rfind(kPausedPrefix, 0) == 0) job.record.error.clear();
 }
 
-void Coordinator::resumeAfterStorage(JobState& job) {
+void Coordinator::resumeAfterStorage(Job& job) {
   clearStoragePause(job);
   for (auto& entry : job.frames) frameTaskDone(job, entry.second);
   updateJobState(job);

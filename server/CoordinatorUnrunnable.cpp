@@ -22,13 +22,13 @@ const std::string* lastErrorOf(const std::vector<std::string>& errors, const std
 void Coordinator::failUnrunnable(double now) {
   const double grace = std::chrono::duration<double>(farm::kHeartbeatInterval * farm::kHeartbeatLiveness).count();
   for (const Scheduler::Unrunnable& u : scheduler_.failUnrunnable(now, grace)) {
-    JobState* job = jobOf(u.job);
+    Job* job = jobOf(u.job);
     if (!job) continue;
     for (TaskId id : u.tasks) {
       auto task = tasks_.find(id);
       if (task == tasks_.end()) continue;
       // An error from the frame's own tasks, else from the job's others.
-      const FrameState& frame = job->frames[task->second.record.frame];
+      const Frame& frame = job->frames[task->second.record.frame];
       std::string why;
       for (const WorkerId& worker : u.excludedWorkers) {
         const std::string name = workerName(worker);
