@@ -18,6 +18,7 @@ add_library(ribfarm_server STATIC
   RibPortAccess.cpp
   Scheduler.cpp
   StateStore.cpp
+  WorkStates.cpp
 )
 target_include_directories(ribfarm_server PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ribfarm_server PUBLIC ribfarm_proto ribfarm_render ribfarm_video SQLite::SQLite3)

@@ -198,7 +198,7 @@ void Coordinator::load() {
     Job& job = jobs_[r.id];
     job.record = std::move(r);
     scheduler_.addJob(job.record.id, job.record.priority, job.record.retries);
-    if (job.record.state == "paused") scheduler_.setJobState(job.record.id, JobRunState::Paused);
+    if (job.record.state == JobState::Paused) scheduler_.setJobState(job.record.id, JobRunState::Paused);
     readStoredJob(job, tasks_);
     for (auto& [number, frame] : job.frames) {
       frame.offer.ParseFromString(frame.record.task);
@@ -207,9 +207,9 @@ void Coordinator::load() {
         Task& task = tasks_[id];
         // A done task whose tile is gone (the frame was written, or the tile never landed) is
         // rendered again unless its frame is written.
-        if (task.record.state == "done" && frame.record.state == "pending" && !fs::exists(task.record.tile))
-          task.record.state = "pending";
-        if (task.record.state == "pending" && frame.record.state == "pending")
+        if (task.record.state == TaskState::Done && frame.record.state == FrameState::Pending && !fs::exists(task.record.tile))
+          task.record.state = TaskState::Pending;
+        if (task.record.state == TaskState::Pending && frame.record.state == FrameState::Pending)
           scheduler_.addTask(task.record.id, job.record.id, task.record.attempts);
       }
     }
@@ -470,8 +470,8 @@ void Coordinator::dispatch() {
       offer->mutable_crop()->set_xmax(task.record.crop[1]);
       offer->mutable_crop()->set_ymin(task.record.crop[2]);
       offer->mutable_crop()->set_ymax(task.record.crop[3]);
-      if (job->record.state == "queued") {
-        job->record.state = "running";
+      if (job->record.state == JobState::Queued) {
+        job->record.state = JobState::Running;
         store_->updateJob(job->record);
       }
       ++counters_.tasksDispatched;
@@ -621,7 +621,7 @@ void Coordinator::result(const std::string& peer, const v1::TaskResult& r, const
       store_->finishAttempt(other.leaseId, "superseded", "another attempt of the task finished first");
     if (w) ++w->done;
     if (job->record.noop) {
-      task.record.state = "done";
+      task.record.state = TaskState::Done;
       store_->updateTask(task.record);
       store_->finishAttempt(r.lease_id(), "done", {});
       frameTaskDone(*job, frame);
@@ -639,7 +639,7 @@ void Coordinator::result(const std::string& peer, const v1::TaskResult& r, const
                                   std::to_string(frame.record.number) + "): cannot write " + *problem);
       return;
     }
-    task.record.state = "done";
+    task.record.state = TaskState::Done;
     task.record.tile = path;
     store_->updateTask(task.record);
     store_->finishAttempt(r.lease_id(), "done", r.warnings());
@@ -663,13 +663,13 @@ void Coordinator::result(const std::string& peer, const v1::TaskResult& r, const
 // ---- jobs ----
 
 void Coordinator::taskFailed(Task& task, const std::string& error) {
-  task.record.state = "failed";
+  task.record.state = TaskState::Failed;
   store_->updateTask(task.record);
   Job* job = jobOf(task.record.job);
   if (!job) return;
   Frame& frame = job->frames[task.record.frame];
-  if (frame.record.state == "pending") {
-    frame.record.state = "failed";
+  if (frame.record.state == FrameState::Pending) {
+    frame.record.state = FrameState::Failed;
     store_->updateFrame(frame.record);
     if (job->record.error.empty())
       job->record.error = "frame " + std::to_string(frame.record.number) + ": " + error;
@@ -678,14 +678,14 @@ void Coordinator::taskFailed(Task& task, const std::string& error) {
 }
 
 void Coordinator::frameTaskDone(Job& job, Frame& frame) {
-  if (frame.record.state != "pending" || frame.tasks.empty()) return;
+  if (frame.record.state != FrameState::Pending || frame.tasks.empty()) return;
   for (TaskId id : frame.tasks)
-    if (tasks_[id].record.state != "done") return;
+    if (tasks_[id].record.state != TaskState::Done) return;
   if (!job.record.noop) {
     writeFrame(job, frame);
     return;
   }
-  frame.record.state = "done";
+  frame.record.state = FrameState::Done;
   store_->updateFrame(frame.record);
 }
 
@@ -715,7 +715,7 @@ void Coordinator::writeFrame(Job& job, Frame& frame) {
   }
   frame.record.written.clear();
   for (const std::string& f : written.files) frame.record.written += f + "\n";
-  frame.record.state = written.error.empty() ? "done" : "failed";
+  frame.record.state = written.error.empty() ? FrameState::Done : FrameState::Failed;
   store_->updateFrame(frame.record);
   if (!written.error.empty()) {
     if (job.record.error.empty()) job.record.error = written.error;
@@ -748,7 +748,7 @@ void Coordinator::appendToVideo(Job& job, int frame, const std::string& file) {
         options.fps = videoFrameRate(*first).value_or(options.fps);
       job.video = std::make_unique<video::OrderedFrameAppender>(job.record.video, numbers, options);
       for (const auto& entry : job.frames)  // written before a coordinator restart
-        if (entry.first != frame && entry.second.record.state == "done" && !entry.second.record.written.empty())
+        if (entry.first != frame && entry.second.record.state == FrameState::Done && !entry.second.record.written.empty())
           job.video->frameDone(entry.first, firstWritten(entry.second.record));
     }
     job.video->frameDone(frame, file);
@@ -788,8 +788,8 @@ void Coordinator::updateJobState(Job& job) {
   if (job.record.finished() || job.record.receiving) return;
   int done = 0, failed = 0;
   for (const auto& entry : job.frames) {
-    done += entry.second.record.state == "done";
-    failed += entry.second.record.state == "failed";
+    done += entry.second.record.state == FrameState::Done;
+    failed += entry.second.record.state == FrameState::Failed;
   }
   if (done + failed < int(job.frames.size())) return;
   if (!failed && !job.record.video.empty()) {
@@ -800,12 +800,12 @@ void Coordinator::updateJobState(Job& job) {
   job.video.reset();  // a failed job's video is removed
   clearStoragePause(job);  // every frame is written: nothing waits for space any more
   const bool videoFailed = !job.record.video.empty() && job.record.error.rfind("video: ", 0) == 0;
-  job.record.state = failed || videoFailed ? "failed" : "done";
+  job.record.state = failed || videoFailed ? JobState::Failed : JobState::Done;
   job.record.ended = secondsSinceEpoch();
   store_->updateJob(job.record);
   if (!job.record.noop) keepWrittenOutputs(job);
   scheduler_.removeJob(job.record.id);
-  log("job " + std::to_string(job.record.id) + " " + job.record.state + ": " + std::to_string(done) + " of " +
+  log("job " + std::to_string(job.record.id) + " " + toText(job.record.state) + ": " + std::to_string(done) + " of " +
       std::to_string(job.frames.size()) + " frames written");
 }
 
@@ -844,7 +844,7 @@ v1::Reply Coordinator::acceptJob(const v1::JobSubmit& submitted) {
     intake.error = error;
   Job& job = createJob(submitted, intake.settings, intake.log, intake.error);
   answer.set_job_id(job.record.id);
-  if (job.record.state != "failed") {
+  if (job.record.state != JobState::Failed) {
     std::string limit = limitsError(job, intake.frames, intake.frames.size());
     if (limit.empty()) limit = outputsError(job, intake.frames);
     if (limit.empty()) limit = blobStoreError(intake.frames);
@@ -852,7 +852,7 @@ v1::Reply Coordinator::acceptJob(const v1::JobSubmit& submitted) {
   }
   std::set<std::string> attached;  // kept only while a frame needs them
   for (const auto& [path, hash] : tree) attached.insert(hash);
-  if (job.record.state == "failed") {
+  if (job.record.state == JobState::Failed) {
     collectBlobs(attached);
     answer.set_error(farm::utf8Text(job.record.error));
     return answer;
@@ -907,7 +907,7 @@ Coordinator::Job& Coordinator::createJob(const v1::JobSubmit& submitted, const R
   if (error.empty() && !record.noop) error = outputDirectoryError(record);
   record.log = intakeLog;
   record.error = error;
-  record.state = error.empty() ? "queued" : "failed";
+  record.state = error.empty() ? JobState::Queued : JobState::Failed;
   if (!error.empty()) record.ended = record.created;
   record.id = store_->addJob(record);
   ++counters_.jobsSubmitted;
@@ -937,18 +937,18 @@ std::string Coordinator::limitsError(const Job& job, const std::vector<IntakeFra
   return error.empty() ? checkTaskCount(settings_.limits, tasks) : error;
 }
 
-void Coordinator::endEarly(Job& job, const std::string& state, const std::string& why) {
+void Coordinator::endEarly(Job& job, JobState state, const std::string& why) {
   for (const Lease& l : scheduler_.setJobState(job.record.id, JobRunState::Cancelled))
     store_->finishAttempt(l.leaseId, "cancelled", why);
   scheduler_.removeJob(job.record.id);
   for (auto& [number, frame] : job.frames) {
-    if (frame.record.state != "pending") continue;
-    frame.record.state = "cancelled";
+    if (frame.record.state != FrameState::Pending) continue;
+    frame.record.state = FrameState::Cancelled;
     store_->updateFrame(frame.record);
     for (TaskId id : frame.tasks) {
       TaskRecord& task = tasks_[id].record;
-      if (task.state != "pending") continue;
-      task.state = "cancelled";
+      if (task.state != TaskState::Pending) continue;
+      task.state = TaskState::Cancelled;
       store_->updateTask(task);
     }
   }
@@ -971,7 +971,7 @@ void Coordinator::keepWrittenOutputs(const Job& job) {
       start = end + 1;
     }
   }
-  if (job.record.state == "done" && !job.record.video.empty()) store_->claimOutput(job.record.video, job.record.id);
+  if (job.record.state == JobState::Done && !job.record.video.empty()) store_->claimOutput(job.record.video, job.record.id);
 }
 
 std::string Coordinator::blobStoreError(const std::vector<IntakeFrame>& frames) const {
@@ -997,7 +997,7 @@ std::string Coordinator::outputsError(const Job& job, const std::vector<IntakeFr
 
 void Coordinator::failJob(Job& job, const std::string& error) {
   job.record.error = error;
-  endEarly(job, "failed", error);
+  endEarly(job, JobState::Failed, error);
   log("job " + std::to_string(job.record.id) + " (" + job.record.name + ") failed: " + error);
 }
 
@@ -1020,7 +1020,7 @@ void Coordinator::addFrames(Job& job, std::vector<IntakeFrame>& frames, const st
       file->set_path(path);
       file->set_hash(tree.at(path));
     }
-    frame.record = {job.record.id, f.number, "pending", offer.SerializeAsString(), {}};
+    frame.record = {job.record.id, f.number, FrameState::Pending, offer.SerializeAsString(), {}};
     store_->addFrame(frame.record);
     if (!job.record.noop && f.outputs)
       for (const std::string& file : render::displayFiles(*f.outputs, job.record.outDir))
@@ -1037,7 +1037,7 @@ void Coordinator::addFrames(Job& job, std::vector<IntakeFrame>& frames, const st
     }
     if (crops.empty()) crops.push_back(o.cropWindow);
     for (const std::array<float, 4>& crop : crops) {
-      TaskRecord t{0, job.record.id, f.number, crop, "pending", 0, {}};
+      TaskRecord t{0, job.record.id, f.number, crop, TaskState::Pending, 0, {}};
       t.id = store_->addTask(t);
       tasks_[t.id].record = t;
       frame.tasks.push_back(t.id);
@@ -1148,28 +1148,28 @@ void Coordinator::control(const std::string& peer, const v1::JobControl& c) {
   } else if (!job) {
     auto stored = store_->job(c.job_id());  // finished jobs are only there
     answer->set_error("no job " + std::to_string(c.job_id()));
-    if (stored) answer->set_error("job " + std::to_string(c.job_id()) + " is already " + stored->state);
+    if (stored) answer->set_error("job " + std::to_string(c.job_id()) + " is already " + toText(stored->state));
   } else if (job->record.finished()) {
-    answer->set_error("job " + std::to_string(c.job_id()) + " is already " + job->record.state);
+    answer->set_error("job " + std::to_string(c.job_id()) + " is already " + toText(job->record.state));
   } else {
     switch (c.action()) {
       case v1::JobControl::CANCEL:
         clearStoragePause(*job);  // nothing waits for space any more
-        endEarly(*job, "cancelled", "job cancelled");
+        endEarly(*job, JobState::Cancelled, "job cancelled");
         break;
       case v1::JobControl::PAUSE:
         scheduler_.setJobState(c.job_id(), JobRunState::Paused);
-        job->record.state = "paused";
+        job->record.state = JobState::Paused;
         break;
       case v1::JobControl::RESUME:
         scheduler_.setJobState(c.job_id(), JobRunState::Active);
-        job->record.state = scheduler_.runningTasks() ? "running" : "queued";
+        job->record.state = scheduler_.runningTasks() ? JobState::Running : JobState::Queued;
         resumeAfterStorage(*job);
         break;
       default: break;  // refused above
     }
     store_->updateJob(job->record);
-    log("job " + std::to_string(c.job_id()) + " " + job->record.state);
+    log("job " + std::to_string(c.job_id()) + " " + toText(job->record.state));
   }
   answer->set_ok(answer->error().empty());
   reply(peer, std::move(out));
@@ -1179,7 +1179,7 @@ v1::JobStatus Coordinator::recordStatus(const JobRecord& record) {
   v1::JobStatus s;
   s.set_job_id(record.id);
   s.set_name(farm::utf8Text(record.name));
-  s.set_state(record.state);
+  s.set_state(toText(record.state));
   s.set_priority(record.priority);
   s.set_error(farm::utf8Text(record.error));
   s.set_out_dir(record.outDir);
@@ -1194,12 +1194,12 @@ v1::JobStatus Coordinator::status(const Job& job, const std::map<TaskId, Task>& 
   v1::JobStatus s = recordStatus(job.record);
   int framesDone = 0, framesFailed = 0, tasksTotal = 0, tasksDone = 0, tasksRunning = 0;
   for (const auto& [number, frame] : job.frames) {
-    framesDone += frame.record.state == "done";
-    framesFailed += frame.record.state == "failed";
+    framesDone += frame.record.state == FrameState::Done;
+    framesFailed += frame.record.state == FrameState::Failed;
     int fDone = 0;
     for (TaskId id : frame.tasks) {
       const Task& t = tasks.at(id);
-      fDone += t.record.state == "done" || frame.record.state == "done";
+      fDone += t.record.state == TaskState::Done || frame.record.state == FrameState::Done;
       tasksRunning += !scheduler_.liveLeases(id).empty();
     }
     tasksTotal += int(frame.tasks.size());
@@ -1209,7 +1209,8 @@ v1::JobStatus Coordinator::status(const Job& job, const std::map<TaskId, Task>& 
     fs->set_number(number);
     bool running = false;
     for (TaskId id : frame.tasks) running |= !scheduler_.liveLeases(id).empty();
-    fs->set_state(frame.record.state == "pending" && running ? "running" : frame.record.state);
+    // "running" is no stored state: a pending frame some of whose tasks run says it to clients.
+    fs->set_state(frame.record.state == FrameState::Pending && running ? "running" : toText(frame.record.state));
     fs->set_tasks(int(frame.tasks.size()));
     fs->set_tasks_done(fDone);
     size_t start = 0;

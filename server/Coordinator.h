@@ -185,7 +185,7 @@ class Coordinator {
   void failJob(Job& job, const std::string& error);
   // A job ends before its frames did (failed, cancelled): it leaves the scheduler, its live
   // leases are cancelled, its frames and tasks not done are "cancelled", its clock stops.
-  void endEarly(Job& job, const std::string& state, const std::string& why);
+  void endEarly(Job& job, JobState state, const std::string& why);
   // Frames, their offers and tasks; `jobFrames` is how many frames the job has, for auto tiles.
   void addFrames(Job& job, std::vector<IntakeFrame>& frames, const std::map<std::string, std::string>& tree,
                  size_t jobFrames);

@@ -82,12 +82,12 @@ void Coordinator::fetch(const std::string& peer, const v1::FetchRequest& r) {
   std::vector<std::pair<std::string, std::string>> files;
   const fs::path outDir = job->record.outDir.empty() ? "." : job->record.outDir;
   for (const auto& [number, frame] : job->frames) {
-    if (frame.record.state != "done") continue;
+    if (frame.record.state != FrameState::Done) continue;
     std::istringstream lines(frame.record.written);
     for (std::string file; std::getline(lines, file);)
       if (!file.empty()) files.emplace_back(fs::path(file).lexically_relative(outDir).string(), file);
   }
-  if (job->record.state == "done" && !job->record.video.empty() && fs::exists(job->record.video))
+  if (job->record.state == JobState::Done && !job->record.video.empty() && fs::exists(job->record.video))
     files.emplace_back(fs::path(job->record.video).filename().string(), job->record.video);
 
   if (r.name().empty()) {

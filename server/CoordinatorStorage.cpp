@@ -28,7 +28,7 @@ std::string storageAdvice(const std::string& what) {
 void Coordinator::pauseForStorage(Job& job, const std::string& what) {
   if (job.record.finished()) return;
   scheduler_.setJobState(job.record.id, JobRunState::Paused);  // running tasks finish; no new ones
-  job.record.state = "paused";
+  job.record.state = JobState::Paused;
   // The first cause is kept: tasks still running when the job paused fail the same way.
   if (job.record.error.rfind(kPausedPrefix, 0) != 0)
     job.record.error = kPausedPrefix + what + "; " + storageAdvice(what) + ", then: ribfarm resume " + std::to_string(job.record.id);
@@ -37,7 +37,7 @@ void Coordinator::pauseForStorage(Job& job, const std::string& what) {
 }
 
 bool Coordinator::pausedForStorage(const Job& job) {
-  return job.record.state == "paused" && job.record.error.rfind(kPausedPrefix, 0) == 0;
+  return job.record.state == JobState::Paused && job.record.error.rfind(kPausedPrefix, 0) == 0;
 }
 
 void Coordinator::storageFailed(const std::string& what, const std::string& requester) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdint>
 #include <cstring>
+#include <string_view>
 
 #include "StorageFault.h"
 
@@ -36,6 +37,9 @@ class StateStore::Statement {
     sqlite3_bind_blob(stmt_, ++arg_, v.data(), int(v.size()), SQLITE_TRANSIENT);
     return *this;
   }
+  // States go in as text, which their columns' CHECK compares (a blob never equals text).
+  Statement& bind(JobState v) { return bindState(toText(v)); }
+  Statement& bind(TaskState v) { return bindState(toText(v)); }
   bool step() {
     int rc = sqlite3_step(stmt_);
     if (rc == SQLITE_ROW) return true;
@@ -48,32 +52,86 @@ class StateStore::Statement {
     const void* data = sqlite3_column_blob(stmt_, column);
     return data ? std::string(static_cast<const char*>(data), size_t(sqlite3_column_bytes(stmt_, column))) : std::string();
   }
+  JobState jobState(int column) const { return state(column, parseJobState); }
+  TaskState taskState(int column) const { return state(column, parseTaskState); }
 
  private:
+  Statement& bindState(const char* text) {
+    sqlite3_bind_text(stmt_, ++arg_, text, -1, SQLITE_STATIC);  // toText gives literals
+    return *this;
+  }
+  // The CHECK keeps other texts out; one that is there anyway is the database's damage.
+  template <class State>
+  State state(int column, std::optional<State> (*parse)(std::string_view)) const {
+    const std::string stored = text(column);
+    if (std::optional<State> s = parse(stored)) return *s;
+    throw farm::StorageFault("state database " + store_.path_ + ": " + sqlite3_sql(stmt_) + ": no state is called \"" +
+                             stored + "\"");
+  }
+
   StateStore& store_;
   sqlite3_stmt* stmt_ = nullptr;
   int arg_ = 0;
 };
+
+// The columns each table's SELECTs read, in the order its row reader takes them (macros: the
+// SQL must stay one literal, prepared statements are cached by its address).
+#define RIBFARM_JOB_COLUMNS \
+  "id, name, priority, state, out_dir, video, source_name, error, log, retries, created, noop, receiving, ended, " \
+  "task_seconds"
+#define RIBFARM_FRAME_COLUMNS "job, number, state, task, written"
+#define RIBFARM_TASK_COLUMNS "id, job, frame, xmin, xmax, ymin, ymax, state, attempts, tile"
+#define RIBFARM_ATTEMPT_COLUMNS "lease, task, token, worker, outcome, error"
+
+namespace {
+
+// "'queued', 'running', ...": the texts of `states` for a CHECK.
+template <class State, size_t N>
+std::string sqlTexts(const std::array<State, N>& states) {
+  std::string out;
+  for (State s : states) out += (out.empty() ? "'" : ", '") + std::string(toText(s)) + "'";
+  return out;
+}
+
+// The tables with a state column, as they are made now: with its values checked.
+struct StateTable {
+  const char* name;
+  const char* columns;  // every column
+  std::string create;
+};
+
+std::vector<StateTable> stateTables() {
+  const std::string jobStates = "state TEXT NOT NULL CHECK (state IN (" + sqlTexts(kJobStates) + "))";
+  const std::string taskStates = "state TEXT NOT NULL CHECK (state IN (" + sqlTexts(kTaskStates) + "))";
+  return {
+      {"jobs", RIBFARM_JOB_COLUMNS,
+       "CREATE TABLE IF NOT EXISTS jobs(id INTEGER PRIMARY KEY, name BLOB, priority INTEGER, " + jobStates +
+           ", out_dir BLOB, video BLOB, source_name BLOB, error BLOB, log BLOB, retries INTEGER, created REAL, "
+           "noop INTEGER, receiving INTEGER NOT NULL DEFAULT 0, ended REAL NOT NULL DEFAULT 0, "
+           "task_seconds REAL NOT NULL DEFAULT 0)"},
+      {"frames", RIBFARM_FRAME_COLUMNS,
+       "CREATE TABLE IF NOT EXISTS frames(job INTEGER, number INTEGER, " + taskStates +
+           ", task BLOB, written BLOB, PRIMARY KEY(job, number))"},
+      {"tasks", RIBFARM_TASK_COLUMNS,
+       "CREATE TABLE IF NOT EXISTS tasks(id INTEGER PRIMARY KEY, job INTEGER, frame INTEGER, xmin REAL, xmax REAL, "
+       "ymin REAL, ymax REAL, " + taskStates + ", attempts INTEGER, tile BLOB)"},
+  };
+}
+
+}  // namespace
 
 StateStore::StateStore(const std::string& path) : path_(path) {
   if (sqlite3_open(path.c_str(), &db_) != SQLITE_OK) fail("open");
   sqlite3_busy_timeout(db_, 5000);
   exec("PRAGMA journal_mode=WAL");
   exec("PRAGMA synchronous=NORMAL");
+  const std::vector<StateTable> stateTables = server::stateTables();
+  for (const StateTable& t : stateTables) exec(t.create.c_str());
   exec(R"(
-    CREATE TABLE IF NOT EXISTS jobs(id INTEGER PRIMARY KEY, name BLOB, priority INTEGER, state BLOB, out_dir BLOB,
-      video BLOB, source_name BLOB, error BLOB, log BLOB, retries INTEGER, created REAL, noop INTEGER);
-    CREATE TABLE IF NOT EXISTS frames(job INTEGER, number INTEGER, state BLOB, task BLOB, written BLOB,
-      PRIMARY KEY(job, number));
-    CREATE TABLE IF NOT EXISTS tasks(id INTEGER PRIMARY KEY, job INTEGER, frame INTEGER, xmin REAL, xmax REAL,
-      ymin REAL, ymax REAL, state BLOB, attempts INTEGER, tile BLOB);
     CREATE TABLE IF NOT EXISTS attempts(lease INTEGER PRIMARY KEY, task INTEGER, token INTEGER, worker BLOB,
       outcome BLOB, error BLOB);
     CREATE TABLE IF NOT EXISTS blobs(hash BLOB PRIMARY KEY, size INTEGER);
     CREATE TABLE IF NOT EXISTS outputs(path BLOB PRIMARY KEY, job INTEGER);
-    CREATE INDEX IF NOT EXISTS outputs_by_job ON outputs(job);
-    CREATE INDEX IF NOT EXISTS tasks_by_job ON tasks(job);
-    CREATE INDEX IF NOT EXISTS attempts_by_task ON attempts(task);
   )");
   // Added after the first release: a state directory from before has the table without it.
   const bool hasReceiving = Statement(*this, "SELECT 1 FROM pragma_table_info('jobs') WHERE name='receiving'").step();
@@ -82,6 +140,34 @@ StateStore::StateStore(const std::string& path) : path_(path) {
   if (!hasEnded) exec("ALTER TABLE jobs ADD COLUMN ended REAL NOT NULL DEFAULT 0");
   const bool hasTaskSeconds = Statement(*this, "SELECT 1 FROM pragma_table_info('jobs') WHERE name='task_seconds'").step();
   if (!hasTaskSeconds) exec("ALTER TABLE jobs ADD COLUMN task_seconds REAL NOT NULL DEFAULT 0");
+  for (const StateTable& t : stateTables) checkStates(t.name, t.columns, t.create);
+  // After the rebuilds, which drop the indexes of the tables they replace.
+  exec(R"(
+    CREATE INDEX IF NOT EXISTS outputs_by_job ON outputs(job);
+    CREATE INDEX IF NOT EXISTS tasks_by_job ON tasks(job);
+    CREATE INDEX IF NOT EXISTS attempts_by_task ON attempts(task);
+  )");
+}
+
+void StateStore::checkStates(const std::string& name, const std::string& columns, const std::string& create) {
+  Statement checked(*this,
+                    "SELECT 1 FROM sqlite_master WHERE type='table' AND name=CAST(? AS TEXT) AND instr(sql, 'CHECK') > 0");
+  if (checked.bind(name).step()) return;
+  // A table from before the CHECK: SQLite adds a constraint only by building the table again.
+  // Its states were stored as blobs, with the texts toText gives.
+  const std::string old = name + "_unchecked";
+  exec("BEGIN");
+  try {
+    exec(("ALTER TABLE " + name + " RENAME TO " + old).c_str());
+    exec(("UPDATE " + old + " SET state=CAST(state AS TEXT)").c_str());
+    exec(create.c_str());
+    exec(("INSERT INTO " + name + "(" + columns + ") SELECT " + columns + " FROM " + old).c_str());
+    exec(("DROP TABLE " + old).c_str());
+    exec("COMMIT");
+  } catch (...) {
+    rollback();
+    throw;
+  }
 }
 
 StateStore::~StateStore() {
@@ -201,28 +287,19 @@ void StateStore::releaseOutputs(JobId job) {
   s.bind(int64_t(job)).step();
 }
 
-// The columns each table's SELECTs read, in the order its row reader takes them (macros: the
-// SQL must stay one literal, prepared statements are cached by its address).
-#define RIBFARM_JOB_COLUMNS \
-  "id, name, priority, state, out_dir, video, source_name, error, log, retries, created, noop, receiving, ended, " \
-  "task_seconds"
-#define RIBFARM_FRAME_COLUMNS "job, number, state, task, written"
-#define RIBFARM_TASK_COLUMNS "id, job, frame, xmin, xmax, ymin, ymax, state, attempts, tile"
-#define RIBFARM_ATTEMPT_COLUMNS "lease, task, token, worker, outcome, error"
-
 JobRecord StateStore::jobRow(const Statement& s) {
-  return {JobId(s.integer(0)), s.text(1), int(s.integer(2)), s.text(3), s.text(4), s.text(5), s.text(6),
+  return {JobId(s.integer(0)), s.text(1), int(s.integer(2)), s.jobState(3), s.text(4), s.text(5), s.text(6),
           s.text(7), s.text(8), int(s.integer(9)), s.real(10), s.integer(11) != 0, s.integer(12) != 0, s.real(13),
           s.real(14)};
 }
 
 FrameRecord StateStore::frameRow(const Statement& s) {
-  return {JobId(s.integer(0)), int(s.integer(1)), s.text(2), s.text(3), s.text(4)};
+  return {JobId(s.integer(0)), int(s.integer(1)), s.taskState(2), s.text(3), s.text(4)};
 }
 
 TaskRecord StateStore::taskRow(const Statement& s) {
   return {TaskId(s.integer(0)), JobId(s.integer(1)), int(s.integer(2)),
-          {float(s.real(3)), float(s.real(4)), float(s.real(5)), float(s.real(6))}, s.text(7),
+          {float(s.real(3)), float(s.real(4)), float(s.real(5)), float(s.real(6))}, s.taskState(7),
           uint64_t(s.integer(8)), s.text(9)};
 }
 
@@ -272,19 +349,19 @@ std::vector<AttemptRecord> StateStore::attempts(JobId job) {
               attemptRow, job);
 }
 
-// Values are bound as blobs, which never equal a text literal: states are compared as text.
 std::map<JobId, JobCounts> StateStore::jobCounts() {
   std::map<JobId, JobCounts> out;
-  Statement frames(*this, "SELECT job, COUNT(*), SUM(CAST(state AS TEXT)='done'), SUM(CAST(state AS TEXT)='failed') FROM frames GROUP BY job");
+  Statement frames(*this, "SELECT job, COUNT(*), SUM(state=?), SUM(state=?) FROM frames GROUP BY job");
+  frames.bind(FrameState::Done).bind(FrameState::Failed);
   while (frames.step()) {
     JobCounts& c = out[JobId(frames.integer(0))];
     c.frames = int(frames.integer(1));
     c.framesDone = int(frames.integer(2));
     c.framesFailed = int(frames.integer(3));
   }
-  Statement tasks(*this,
-                  "SELECT t.job, COUNT(*), SUM(CAST(t.state AS TEXT)='done' OR CAST(f.state AS TEXT)='done') FROM tasks t "
-                  "JOIN frames f ON f.job=t.job AND f.number=t.frame GROUP BY t.job");
+  Statement tasks(*this, "SELECT t.job, COUNT(*), SUM(t.state=?1 OR f.state=?1) FROM tasks t "
+                         "JOIN frames f ON f.job=t.job AND f.number=t.frame GROUP BY t.job");
+  tasks.bind(TaskState::Done);
   while (tasks.step()) {
     JobCounts& c = out[JobId(tasks.integer(0))];
     c.tasks = int(tasks.integer(1));

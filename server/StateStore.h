@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "Scheduler.h"
+#include "WorkStates.h"
 
 namespace ribfarm::server {
 
@@ -21,7 +22,7 @@ struct JobRecord {
   JobId id = 0;
   std::string name;
   int priority = 0;
-  std::string state;  // queued, running, paused, done, failed, cancelled
+  JobState state = JobState::Queued;
   std::string outDir, video, sourceName;
   std::string error;  // why it failed
   std::string log;    // intake diagnostics
@@ -31,13 +32,13 @@ struct JobRecord {
   bool receiving = false;  // its RIB is still arriving on the raw port: more frames may come
   double ended = 0;  // seconds since the epoch when it finished; 0 until then
   double taskSeconds = 0;  // its own --max-task-seconds (submit --max-task-seconds); 0: the coordinator's
-  bool finished() const { return state == "done" || state == "failed" || state == "cancelled"; }
+  bool finished() const { return server::finished(state); }
 };
 
 struct FrameRecord {
   JobId job = 0;
   int number = 0;
-  std::string state;  // pending, done, failed, cancelled (its job ended first)
+  FrameState state = FrameState::Pending;
   std::string task;   // serialized TaskOffer: the frame's RIB and files, shared by its tasks
   std::string written;  // the files written, one a line
 };
@@ -47,7 +48,7 @@ struct TaskRecord {
   JobId job = 0;
   int frame = 0;
   std::array<float, 4> crop{0, 1, 0, 1};
-  std::string state;  // pending, done, failed, cancelled
+  TaskState state = TaskState::Pending;
   uint64_t attempts = 0;
   std::string tile;  // path of the returned tile, until the frame is written
 };
@@ -71,7 +72,8 @@ class StateStore {
  public:
   // Opens (creating) the database. Every failure throws farm::StorageFault naming the file,
   // the statement and SQLite's (and the system's) reason: the SQL is fixed, so a failure is
-  // the storage's (full, unwritable), never the caller's.
+  // the storage's (full, unwritable), never the caller's. A database of an earlier schema
+  // gets the columns and CHECKs it lacks, its rows kept.
   explicit StateStore(const std::string& path);
   ~StateStore();
   StateStore(const StateStore&) = delete;
@@ -122,6 +124,9 @@ class StateStore {
   template <class Record>
   std::vector<Record> rows(const char* sql, Record (*row)(const Statement&), std::optional<JobId> job = {});
   void exec(const char* sql);
+  // Builds `table` again with `create` (its state column checked) when it was made before the
+  // CHECK, keeping its rows.
+  void checkStates(const std::string& table, const std::string& columns, const std::string& create);
   [[noreturn]] void fail(const std::string& what);
 
   std::string path_;

@@ -1,46 +1,154 @@
-// StateStore against a state directory from before a column was added: it opens, reads the
-// old rows with the new field's default, and keeps the new field from then on.
+// StateStore against state directories of earlier schemas: a database from before a column was
+// added, or from before states were checked, opens, reads its old rows, and has the new
+// column or CHECK from then on.
 #include <gtest/gtest.h>
 #include <sqlite3.h>
 #include <unistd.h>
 
+#include <cstdint>
 #include <filesystem>
+#include <string>
 
 #include "StateStore.h"
 
 using namespace ribfarm::server;
 namespace fs = std::filesystem;
 
-TEST(StateStore, ADatabaseWithoutTheReceivingColumnOpensAndKeepsItFromThenOn) {
+namespace {
+
+// A database file in a directory of its own, removed at the end.
+struct StateFile {
   const std::string dir = "/tmp/ribfarm-state-store-test-" + std::to_string(getpid());
-  fs::create_directories(dir);
   const std::string path = dir + "/state.sqlite";
-  sqlite3* db = nullptr;
-  ASSERT_EQ(sqlite3_open(path.c_str(), &db), SQLITE_OK);
-  ASSERT_EQ(sqlite3_exec(db,
-                         "CREATE TABLE jobs(id INTEGER PRIMARY KEY, name BLOB, priority INTEGER, state BLOB, out_dir BLOB, "
-                         "video BLOB, source_name BLOB, error BLOB, log BLOB, retries INTEGER, created REAL, noop INTEGER);"
-                         "INSERT INTO jobs(name, priority, state, out_dir, video, source_name, error, log, retries, created, noop) "
-                         "VALUES('old', 0, 'running', '.', '', '<stream 127.0.0.1:1>', '', '', 3, 0, 0);",
-                         nullptr, nullptr, nullptr),
+  StateFile() {
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+  }
+  ~StateFile() { fs::remove_all(dir); }
+
+  // Runs `sql` on the file with SQLite alone (no StateStore): its result code.
+  int exec(const std::string& sql) const {
+    sqlite3* db = nullptr;
+    int rc = sqlite3_open(path.c_str(), &db);
+    if (rc == SQLITE_OK) rc = sqlite3_exec(db, sql.c_str(), nullptr, nullptr, nullptr);
+    sqlite3_close(db);
+    return rc;
+  }
+  // The one number a SELECT of `sql` gives; -1 when it gives none.
+  int64_t number(const std::string& sql) const {
+    sqlite3* db = nullptr;
+    sqlite3_stmt* s = nullptr;
+    int64_t out = -1;
+    if (sqlite3_open(path.c_str(), &db) == SQLITE_OK && sqlite3_prepare_v2(db, sql.c_str(), -1, &s, nullptr) == SQLITE_OK &&
+        sqlite3_step(s) == SQLITE_ROW)
+      out = sqlite3_column_int64(s, 0);
+    sqlite3_finalize(s);
+    sqlite3_close(db);
+    return out;
+  }
+};
+
+}  // namespace
+
+TEST(StateStore, ADatabaseWithoutTheReceivingColumnOpensAndKeepsItFromThenOn) {
+  StateFile file;
+  ASSERT_EQ(file.exec("CREATE TABLE jobs(id INTEGER PRIMARY KEY, name BLOB, priority INTEGER, state BLOB, out_dir BLOB, "
+                      "video BLOB, source_name BLOB, error BLOB, log BLOB, retries INTEGER, created REAL, noop INTEGER);"
+                      "INSERT INTO jobs(name, priority, state, out_dir, video, source_name, error, log, retries, created, noop) "
+                      "VALUES('old', 0, 'running', '.', '', '<stream 127.0.0.1:1>', '', '', 3, 0, 0);"),
             SQLITE_OK);
-  sqlite3_close(db);
   {
-    StateStore store(path);
+    StateStore store(file.path);
     auto old = store.job(1);
     ASSERT_TRUE(old);
     EXPECT_EQ(old->name, "old");
     EXPECT_FALSE(old->receiving);
     JobRecord streamed;
     streamed.name = "streamed";
-    streamed.state = "queued";
+    streamed.state = JobState::Queued;
     streamed.receiving = true;
     store.begin();
     const JobId id = store.addJob(streamed);
     store.commit();
     EXPECT_TRUE(store.job(id)->receiving);
   }
-  StateStore reopened(path);  // the column is there now: no second ALTER TABLE
+  StateStore reopened(file.path);  // the column is there now: no second ALTER TABLE
   EXPECT_TRUE(reopened.jobs().back().receiving);
-  fs::remove_all(dir);
+}
+
+// The tables as the first release made them, states bound as blobs as it bound them.
+TEST(StateStore, ADatabaseFromBeforeTheStateCheckKeepsItsStatesAndRefusesOthersFromThenOn) {
+  StateFile file;
+  ASSERT_EQ(file.exec(R"(
+    CREATE TABLE jobs(id INTEGER PRIMARY KEY, name BLOB, priority INTEGER, state BLOB, out_dir BLOB,
+      video BLOB, source_name BLOB, error BLOB, log BLOB, retries INTEGER, created REAL, noop INTEGER);
+    CREATE TABLE frames(job INTEGER, number INTEGER, state BLOB, task BLOB, written BLOB, PRIMARY KEY(job, number));
+    CREATE TABLE tasks(id INTEGER PRIMARY KEY, job INTEGER, frame INTEGER, xmin REAL, xmax REAL,
+      ymin REAL, ymax REAL, state BLOB, attempts INTEGER, tile BLOB);
+    CREATE INDEX tasks_by_job ON tasks(job);
+    INSERT INTO jobs(name, priority, state, retries, created, noop) VALUES
+      ('paused one', 0, CAST('paused' AS BLOB), 3, 0, 0), ('done one', 0, CAST('done' AS BLOB), 3, 0, 0);
+    INSERT INTO frames(job, number, state, written) VALUES
+      (1, 1, CAST('pending' AS BLOB), ''), (1, 2, CAST('done' AS BLOB), 'frame.0002.tif'),
+      (2, 1, CAST('done' AS BLOB), 'frame.0001.tif');
+    INSERT INTO tasks(job, frame, xmin, xmax, ymin, ymax, state, attempts, tile) VALUES
+      (1, 1, 0, 1, 0, 1, CAST('pending' AS BLOB), 1, ''), (1, 2, 0, 1, 0, 1, CAST('done' AS BLOB), 1, ''),
+      (2, 1, 0, 1, 0, 1, CAST('done' AS BLOB), 2, '');
+  )"),
+            SQLITE_OK);
+  {
+    StateStore store(file.path);
+    const auto jobs = store.jobs();
+    ASSERT_EQ(jobs.size(), 2u);
+    EXPECT_EQ(jobs[0].state, JobState::Paused);
+    EXPECT_EQ(jobs[1].state, JobState::Done);
+    EXPECT_EQ(jobs[1].name, "done one");
+    const auto frames = store.frames(1);
+    ASSERT_EQ(frames.size(), 2u);
+    EXPECT_EQ(frames[0].state, FrameState::Pending);
+    EXPECT_EQ(frames[1].state, FrameState::Done);
+    EXPECT_EQ(frames[1].written, "frame.0002.tif");
+    const auto tasks = store.tasks();
+    ASSERT_EQ(tasks.size(), 3u);
+    EXPECT_EQ(tasks[0].state, TaskState::Pending);
+    EXPECT_EQ(tasks[2].state, TaskState::Done);
+    EXPECT_EQ(tasks[2].attempts, 2u);
+    const auto counts = store.jobCounts();  // counts compare the migrated states
+    EXPECT_EQ(counts.at(1).framesDone, 1);
+    EXPECT_EQ(counts.at(1).tasksDone, 1);
+    EXPECT_EQ(counts.at(2).framesDone, 1);
+    // A change made now is there after a restart.
+    JobRecord cancelled = jobs[0];
+    cancelled.state = JobState::Cancelled;
+    store.begin();
+    store.updateJob(cancelled);
+    store.commit();
+  }
+  EXPECT_EQ(file.exec("UPDATE jobs SET state='lost' WHERE id=1"), SQLITE_CONSTRAINT);
+  EXPECT_EQ(file.exec("UPDATE frames SET state='running' WHERE job=1"), SQLITE_CONSTRAINT);
+  EXPECT_EQ(file.exec("UPDATE tasks SET state=CAST('done' AS BLOB) WHERE id=1"), SQLITE_CONSTRAINT);
+  EXPECT_EQ(file.number("SELECT COUNT(*) FROM sqlite_master WHERE name LIKE '%unchecked'"), 0);  // none left behind
+  EXPECT_EQ(file.number("SELECT COUNT(*) FROM sqlite_master WHERE type='index' AND name='tasks_by_job'"), 1);
+  StateStore reopened(file.path);
+  EXPECT_EQ(reopened.job(1)->state, JobState::Cancelled);
+  EXPECT_EQ(reopened.tasks(2).front().state, TaskState::Done);
+}
+
+TEST(StateStore, ANewDatabaseRefusesAStateNoEnumHas) {
+  StateFile file;
+  {
+    StateStore store(file.path);
+    JobRecord job;
+    job.name = "new";
+    store.begin();
+    store.addJob(job);
+    store.commit();
+  }
+  EXPECT_EQ(file.exec("UPDATE jobs SET state='queued' WHERE id=1"), SQLITE_OK);
+  EXPECT_EQ(file.exec("UPDATE jobs SET state='pending' WHERE id=1"), SQLITE_CONSTRAINT);
+  // Its tables are checked already, so opening it again builds none anew (which would drop
+  // an index made on it).
+  ASSERT_EQ(file.exec("CREATE INDEX jobs_by_name ON jobs(name)"), SQLITE_OK);
+  EXPECT_EQ(StateStore(file.path).job(1)->state, JobState::Queued);
+  EXPECT_EQ(file.number("SELECT COUNT(*) FROM sqlite_master WHERE type='index' AND name='jobs_by_name'"), 1);
 }

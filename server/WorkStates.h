@@ -1,0 +1,33 @@
+#pragma once
+// The states of a job, its frames and their tasks. The coordinator compares these; their
+// texts are for the edges only: the state database (whose CHECK lists them), the messages
+// clients read, and the log. The texts are those the database held before, so old rows read.
+#include <array>
+#include <optional>
+#include <string_view>
+
+namespace ribfarm::server {
+
+enum class JobState { Queued, Running, Paused, Done, Failed, Cancelled };
+
+// A frame and its tasks go through the same states: pending, then done, failed, or
+// cancelled when their job ended first.
+enum class TaskState { Pending, Done, Failed, Cancelled };
+using FrameState = TaskState;
+
+// Every value, for the parsers and the database's CHECK.
+inline constexpr std::array kJobStates{JobState::Queued, JobState::Running, JobState::Paused,
+                                       JobState::Done,   JobState::Failed,  JobState::Cancelled};
+inline constexpr std::array kTaskStates{TaskState::Pending, TaskState::Done, TaskState::Failed, TaskState::Cancelled};
+
+// The state's text, a literal.
+const char* toText(JobState state);
+const char* toText(TaskState state);
+// The state a text names; nullopt for any other text.
+std::optional<JobState> parseJobState(std::string_view text);
+std::optional<TaskState> parseTaskState(std::string_view text);
+
+// Done, failed or cancelled: nothing more happens to the job.
+bool finished(JobState state);
+
+}  // namespace ribfarm::server
