@@ -356,7 +356,7 @@ void Coordinator::taskKilledWorker(const std::string& peer, const v1::TaskCrash&
     const std::string error = workerName(dead) + ": " + what;
     const Verdict v = scheduler_.complete(lease, false, clockSeconds());
     ++counters_.tasksFailed;
-    store_->finishAttempt(lease.leaseId, "failed", error);
+    store_->finishAttempt(lease.leaseId, AttemptOutcome::Failed, error);
     auto t = tasks_.find(lease.task);
     log("task " + std::to_string(lease.task) + ": " + error);
     if (t != tasks_.end()) {
@@ -373,7 +373,7 @@ void Coordinator::taskKilledWorker(const std::string& peer, const v1::TaskCrash&
   const LostLease l = lost->second;
   lostLeases_.erase(lost);
   const std::string error = l.name + ": " + what;
-  store_->finishAttempt(crash.lease_id(), "lost", error);
+  store_->finishAttempt(crash.lease_id(), AttemptOutcome::Lost, error);
   log("task " + std::to_string(l.task) + ": " + error);
   if (auto t = tasks_.find(l.task); t != tasks_.end())
     for (std::string& e : t->second.errors)
@@ -393,7 +393,7 @@ void Coordinator::loseWorker(const std::string& peer, const std::string& why) {
   for (const Scheduler::Lost& lost : scheduler_.removeWorker(peer)) {
     const std::string error = name + " " + why;
     ++counters_.tasksFailed;
-    store_->finishAttempt(lost.lease.leaseId, "lost", error);
+    store_->finishAttempt(lost.lease.leaseId, AttemptOutcome::Lost, error);
     lostLeases_[lost.lease.leaseId] = {lost.lease.secret, lost.lease.task, lost.lease.job, name, error};
     while (lostLeases_.size() > 4096) lostLeases_.erase(lostLeases_.begin());
     auto t = tasks_.find(lost.lease.task);
@@ -440,7 +440,7 @@ void Coordinator::enforceTaskSeconds() {
       scheduler_.leaseExpired(entry.first);
       const Verdict v = scheduler_.complete(lease, false, now);
       ++counters_.tasksFailed;
-      store_->finishAttempt(lease.leaseId, "failed", error);
+      store_->finishAttempt(lease.leaseId, AttemptOutcome::Failed, error);
       t->second.errors.push_back(error);
       log("job " + std::to_string(lease.job) + " frame " + std::to_string(t->second.record.frame) + " " + error);
       if (v.kind == Verdict::Failed) taskFailed(t->second, error);
@@ -456,7 +456,8 @@ void Coordinator::dispatch() {
       Frame& frame = job->frames[task.record.frame];
       task.record.attempts = lease->token;
       store_->updateTask(task.record);
-      store_->addAttempt({lease->leaseId, lease->task, lease->token, entry.second.hello.host(), "running", {}});
+      store_->addAttempt(
+          {lease->leaseId, lease->task, lease->token, entry.second.hello.host(), AttemptOutcome::Running, {}});
       v1::Envelope e;
       v1::TaskOffer* offer = e.mutable_offer();
       *offer = frame.offer;
@@ -618,12 +619,12 @@ void Coordinator::result(const std::string& peer, const v1::TaskResult& r, const
   if (v.kind == Verdict::Accepted) {
     ++counters_.tasksDone;
     for (const Lease& other : v.superseded)
-      store_->finishAttempt(other.leaseId, "superseded", "another attempt of the task finished first");
+      store_->finishAttempt(other.leaseId, AttemptOutcome::Superseded, "another attempt of the task finished first");
     if (w) ++w->done;
     if (job->record.noop) {
       task.record.state = TaskState::Done;
       store_->updateTask(task.record);
-      store_->finishAttempt(r.lease_id(), "done", {});
+      store_->finishAttempt(r.lease_id(), AttemptOutcome::Done, {});
       frameTaskDone(*job, frame);
       updateJobState(*job);
       return;
@@ -633,7 +634,7 @@ void Coordinator::result(const std::string& peer, const v1::TaskResult& r, const
       // Without its tile the task is not done: it runs again.
       log("cannot write " + path + "; task " + std::to_string(task.record.id) + " is queued again");
       scheduler_.addTask(task.record.id, task.record.job, task.record.attempts);
-      store_->finishAttempt(r.lease_id(), "lost", "coordinator could not store the tile");
+      store_->finishAttempt(r.lease_id(), AttemptOutcome::Lost, "coordinator could not store the tile");
       if (auto problem = farm::storageProblem(tileDir_, r.tile().ByteSizeLong()))
         pauseForStorage(*job, "tile of task " + std::to_string(task.record.id) + " (frame " +
                                   std::to_string(frame.record.number) + "): cannot write " + *problem);
@@ -642,7 +643,7 @@ void Coordinator::result(const std::string& peer, const v1::TaskResult& r, const
     task.record.state = TaskState::Done;
     task.record.tile = path;
     store_->updateTask(task.record);
-    store_->finishAttempt(r.lease_id(), "done", r.warnings());
+    store_->finishAttempt(r.lease_id(), AttemptOutcome::Done, r.warnings());
     // As the stored attempt says them once the job has left memory.
     if (!r.warnings().empty()) task.errors.push_back(workerName(peer) + ": " + r.warnings());
     frame.renderSeconds += r.render_seconds();
@@ -653,7 +654,7 @@ void Coordinator::result(const std::string& peer, const v1::TaskResult& r, const
   if (w) ++w->failed;
   ++counters_.tasksFailed;
   const std::string attemptError = workerName(peer) + ": " + error;
-  store_->finishAttempt(r.lease_id(), "failed", error);
+  store_->finishAttempt(r.lease_id(), AttemptOutcome::Failed, error);
   task.errors.push_back(attemptError);
   log("task " + std::to_string(task.record.id) + " (job " + std::to_string(task.record.job) + " frame " +
       std::to_string(task.record.frame) + ") failed on " + attemptError);
@@ -939,7 +940,7 @@ std::string Coordinator::limitsError(const Job& job, const std::vector<IntakeFra
 
 void Coordinator::endEarly(Job& job, JobState state, const std::string& why) {
   for (const Lease& l : scheduler_.setJobState(job.record.id, JobRunState::Cancelled))
-    store_->finishAttempt(l.leaseId, "cancelled", why);
+    store_->finishAttempt(l.leaseId, AttemptOutcome::Cancelled, why);
   scheduler_.removeJob(job.record.id);
   for (auto& [number, frame] : job.frames) {
     if (frame.record.state != FrameState::Pending) continue;

@@ -40,6 +40,7 @@ class StateStore::Statement {
   // States go in as text, which their columns' CHECK compares (a blob never equals text).
   Statement& bind(JobState v) { return bindState(toText(v)); }
   Statement& bind(TaskState v) { return bindState(toText(v)); }
+  Statement& bind(AttemptOutcome v) { return bindState(toText(v)); }
   bool step() {
     int rc = sqlite3_step(stmt_);
     if (rc == SQLITE_ROW) return true;
@@ -54,6 +55,7 @@ class StateStore::Statement {
   }
   JobState jobState(int column) const { return state(column, parseJobState); }
   TaskState taskState(int column) const { return state(column, parseTaskState); }
+  AttemptOutcome attemptOutcome(int column) const { return state(column, parseAttemptOutcome); }
 
  private:
   Statement& bindState(const char* text) {
@@ -85,51 +87,53 @@ class StateStore::Statement {
 
 namespace {
 
-// "'queued', 'running', ...": the texts of `states` for a CHECK.
+// The definition of a column holding one of `states` as its text:
+// "state TEXT NOT NULL CHECK (state IN ('queued', 'running', ...))".
 template <class State, size_t N>
-std::string sqlTexts(const std::array<State, N>& states) {
-  std::string out;
-  for (State s : states) out += (out.empty() ? "'" : ", '") + std::string(toText(s)) + "'";
-  return out;
+std::string checkedColumn(const std::string& column, const std::array<State, N>& states) {
+  std::string texts;
+  for (State s : states) texts += (texts.empty() ? "'" : ", '") + std::string(toText(s)) + "'";
+  return column + " TEXT NOT NULL CHECK (" + column + " IN (" + texts + "))";
 }
 
-// The tables with a state column, as they are made now: with its values checked.
-struct StateTable {
+}  // namespace
+
+struct StateStore::StateTable {
   const char* name;
   const char* columns;  // every column
+  const char* column;   // the checked one
   std::string create;
 };
 
-std::vector<StateTable> stateTables() {
-  const std::string jobStates = "state TEXT NOT NULL CHECK (state IN (" + sqlTexts(kJobStates) + "))";
-  const std::string taskStates = "state TEXT NOT NULL CHECK (state IN (" + sqlTexts(kTaskStates) + "))";
+std::vector<StateStore::StateTable> StateStore::stateTables() {
+  const std::string jobStates = checkedColumn("state", kJobStates), taskStates = checkedColumn("state", kTaskStates);
+  const std::string outcomes = checkedColumn("outcome", kAttemptOutcomes);
   return {
-      {"jobs", RIBFARM_JOB_COLUMNS,
+      {"jobs", RIBFARM_JOB_COLUMNS, "state",
        "CREATE TABLE IF NOT EXISTS jobs(id INTEGER PRIMARY KEY, name BLOB, priority INTEGER, " + jobStates +
            ", out_dir BLOB, video BLOB, source_name BLOB, error BLOB, log BLOB, retries INTEGER, created REAL, "
            "noop INTEGER, receiving INTEGER NOT NULL DEFAULT 0, ended REAL NOT NULL DEFAULT 0, "
            "task_seconds REAL NOT NULL DEFAULT 0)"},
-      {"frames", RIBFARM_FRAME_COLUMNS,
+      {"frames", RIBFARM_FRAME_COLUMNS, "state",
        "CREATE TABLE IF NOT EXISTS frames(job INTEGER, number INTEGER, " + taskStates +
            ", task BLOB, written BLOB, PRIMARY KEY(job, number))"},
-      {"tasks", RIBFARM_TASK_COLUMNS,
+      {"tasks", RIBFARM_TASK_COLUMNS, "state",
        "CREATE TABLE IF NOT EXISTS tasks(id INTEGER PRIMARY KEY, job INTEGER, frame INTEGER, xmin REAL, xmax REAL, "
        "ymin REAL, ymax REAL, " + taskStates + ", attempts INTEGER, tile BLOB)"},
+      {"attempts", RIBFARM_ATTEMPT_COLUMNS, "outcome",
+       "CREATE TABLE IF NOT EXISTS attempts(lease INTEGER PRIMARY KEY, task INTEGER, token INTEGER, worker BLOB, " +
+           outcomes + ", error BLOB)"},
   };
 }
-
-}  // namespace
 
 StateStore::StateStore(const std::string& path) : path_(path) {
   if (sqlite3_open(path.c_str(), &db_) != SQLITE_OK) fail("open");
   sqlite3_busy_timeout(db_, 5000);
   exec("PRAGMA journal_mode=WAL");
   exec("PRAGMA synchronous=NORMAL");
-  const std::vector<StateTable> stateTables = server::stateTables();
-  for (const StateTable& t : stateTables) exec(t.create.c_str());
+  const std::vector<StateTable> checked = stateTables();
+  for (const StateTable& t : checked) exec(t.create.c_str());
   exec(R"(
-    CREATE TABLE IF NOT EXISTS attempts(lease INTEGER PRIMARY KEY, task INTEGER, token INTEGER, worker BLOB,
-      outcome BLOB, error BLOB);
     CREATE TABLE IF NOT EXISTS blobs(hash BLOB PRIMARY KEY, size INTEGER);
     CREATE TABLE IF NOT EXISTS outputs(path BLOB PRIMARY KEY, job INTEGER);
   )");
@@ -140,7 +144,7 @@ StateStore::StateStore(const std::string& path) : path_(path) {
   if (!hasEnded) exec("ALTER TABLE jobs ADD COLUMN ended REAL NOT NULL DEFAULT 0");
   const bool hasTaskSeconds = Statement(*this, "SELECT 1 FROM pragma_table_info('jobs') WHERE name='task_seconds'").step();
   if (!hasTaskSeconds) exec("ALTER TABLE jobs ADD COLUMN task_seconds REAL NOT NULL DEFAULT 0");
-  for (const StateTable& t : stateTables) checkStates(t.name, t.columns, t.create);
+  for (const StateTable& t : checked) checkStates(t);
   // After the rebuilds, which drop the indexes of the tables they replace.
   exec(R"(
     CREATE INDEX IF NOT EXISTS outputs_by_job ON outputs(job);
@@ -149,18 +153,18 @@ StateStore::StateStore(const std::string& path) : path_(path) {
   )");
 }
 
-void StateStore::checkStates(const std::string& name, const std::string& columns, const std::string& create) {
+void StateStore::checkStates(const StateTable& t) {
+  const std::string name = t.name, old = name + "_unchecked", column = t.column, columns = t.columns;
   Statement checked(*this,
                     "SELECT 1 FROM sqlite_master WHERE type='table' AND name=CAST(? AS TEXT) AND instr(sql, 'CHECK') > 0");
   if (checked.bind(name).step()) return;
   // A table from before the CHECK: SQLite adds a constraint only by building the table again.
   // Its states were stored as blobs, with the texts toText gives.
-  const std::string old = name + "_unchecked";
   exec("BEGIN");
   try {
     exec(("ALTER TABLE " + name + " RENAME TO " + old).c_str());
-    exec(("UPDATE " + old + " SET state=CAST(state AS TEXT)").c_str());
-    exec(create.c_str());
+    exec(("UPDATE " + old + " SET " + column + "=CAST(" + column + " AS TEXT)").c_str());
+    exec(t.create.c_str());
     exec(("INSERT INTO " + name + "(" + columns + ") SELECT " + columns + " FROM " + old).c_str());
     exec(("DROP TABLE " + old).c_str());
     exec("COMMIT");
@@ -245,14 +249,15 @@ void StateStore::addAttempt(const AttemptRecord& a) {
   s.bind(a.error).step();
 }
 
-void StateStore::finishAttempt(uint64_t leaseId, const std::string& outcome, const std::string& error) {
+void StateStore::finishAttempt(uint64_t leaseId, AttemptOutcome outcome, const std::string& error) {
   Statement s(*this, "UPDATE attempts SET outcome=?, error=? WHERE lease=?");
   s.bind(outcome).bind(error).bind(int64_t(leaseId)).step();
 }
 
 void StateStore::expireRunningAttempts(uint64_t belowLease, const std::string& why) {
-  Statement s(*this, "UPDATE attempts SET outcome='lost', error=? WHERE CAST(outcome AS TEXT)='running' AND lease<?");
-  s.bind(why).bind(int64_t(std::min<uint64_t>(belowLease, uint64_t(INT64_MAX)))).step();
+  Statement s(*this, "UPDATE attempts SET outcome=?, error=? WHERE outcome=? AND lease<?");
+  s.bind(AttemptOutcome::Lost).bind(why).bind(AttemptOutcome::Running);
+  s.bind(int64_t(std::min<uint64_t>(belowLease, uint64_t(INT64_MAX)))).step();
 }
 
 void StateStore::addBlob(const std::string& hash, uint64_t size) {
@@ -304,7 +309,7 @@ TaskRecord StateStore::taskRow(const Statement& s) {
 }
 
 AttemptRecord StateStore::attemptRow(const Statement& s) {
-  return {uint64_t(s.integer(0)), TaskId(s.integer(1)), uint64_t(s.integer(2)), s.text(3), s.text(4), s.text(5)};
+  return {uint64_t(s.integer(0)), TaskId(s.integer(1)), uint64_t(s.integer(2)), s.text(3), s.attemptOutcome(4), s.text(5)};
 }
 
 template <class Record>

@@ -58,7 +58,7 @@ struct AttemptRecord {
   TaskId task = 0;
   uint64_t token = 0;
   std::string worker;
-  std::string outcome;  // running, done, failed, lost, rejected
+  AttemptOutcome outcome = AttemptOutcome::Running;
   std::string error;
 };
 
@@ -90,7 +90,7 @@ class StateStore {
   TaskId addTask(const TaskRecord& task);
   void updateTask(const TaskRecord& task);
   void addAttempt(const AttemptRecord& attempt);
-  void finishAttempt(uint64_t leaseId, const std::string& outcome, const std::string& error);
+  void finishAttempt(uint64_t leaseId, AttemptOutcome outcome, const std::string& error);
   // Attempts still "running" with a lease id below `belowLease` are lost, for `why`: their
   // leases died with the process (a restart) or with the state the coordinator dropped.
   void expireRunningAttempts(uint64_t belowLease, const std::string& why);
@@ -124,9 +124,11 @@ class StateStore {
   template <class Record>
   std::vector<Record> rows(const char* sql, Record (*row)(const Statement&), std::optional<JobId> job = {});
   void exec(const char* sql);
-  // Builds `table` again with `create` (its state column checked) when it was made before the
-  // CHECK, keeping its rows.
-  void checkStates(const std::string& table, const std::string& columns, const std::string& create);
+  // A table with a state column, as it is made now: that column's values CHECKed.
+  struct StateTable;
+  static std::vector<StateTable> stateTables();
+  // Builds the table again when it was made before its CHECK, keeping its rows.
+  void checkStates(const StateTable& table);
   [[noreturn]] void fail(const std::string& what);
 
   std::string path_;

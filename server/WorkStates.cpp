@@ -34,8 +34,21 @@ const char* toText(TaskState state) {
   return "unknown";  // not reached: every value has its case
 }
 
+const char* toText(AttemptOutcome outcome) {
+  switch (outcome) {
+    case AttemptOutcome::Running: return "running";
+    case AttemptOutcome::Done: return "done";
+    case AttemptOutcome::Failed: return "failed";
+    case AttemptOutcome::Lost: return "lost";
+    case AttemptOutcome::Superseded: return "superseded";
+    case AttemptOutcome::Cancelled: return "cancelled";
+  }
+  return "unknown";  // not reached: every value has its case
+}
+
 std::optional<JobState> parseJobState(std::string_view text) { return parseAmong(kJobStates, text); }
 std::optional<TaskState> parseTaskState(std::string_view text) { return parseAmong(kTaskStates, text); }
+std::optional<AttemptOutcome> parseAttemptOutcome(std::string_view text) { return parseAmong(kAttemptOutcomes, text); }
 
 bool finished(JobState state) {
   return state == JobState::Done || state == JobState::Failed || state == JobState::Cancelled;

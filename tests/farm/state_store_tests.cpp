@@ -85,7 +85,9 @@ TEST(StateStore, ADatabaseFromBeforeTheStateCheckKeepsItsStatesAndRefusesOthersF
     CREATE TABLE frames(job INTEGER, number INTEGER, state BLOB, task BLOB, written BLOB, PRIMARY KEY(job, number));
     CREATE TABLE tasks(id INTEGER PRIMARY KEY, job INTEGER, frame INTEGER, xmin REAL, xmax REAL,
       ymin REAL, ymax REAL, state BLOB, attempts INTEGER, tile BLOB);
+    CREATE TABLE attempts(lease INTEGER PRIMARY KEY, task INTEGER, token INTEGER, worker BLOB, outcome BLOB, error BLOB);
     CREATE INDEX tasks_by_job ON tasks(job);
+    CREATE INDEX attempts_by_task ON attempts(task);
     INSERT INTO jobs(name, priority, state, retries, created, noop) VALUES
       ('paused one', 0, CAST('paused' AS BLOB), 3, 0, 0), ('done one', 0, CAST('done' AS BLOB), 3, 0, 0);
     INSERT INTO frames(job, number, state, written) VALUES
@@ -94,6 +96,10 @@ TEST(StateStore, ADatabaseFromBeforeTheStateCheckKeepsItsStatesAndRefusesOthersF
     INSERT INTO tasks(job, frame, xmin, xmax, ymin, ymax, state, attempts, tile) VALUES
       (1, 1, 0, 1, 0, 1, CAST('pending' AS BLOB), 1, ''), (1, 2, 0, 1, 0, 1, CAST('done' AS BLOB), 1, ''),
       (2, 1, 0, 1, 0, 1, CAST('done' AS BLOB), 2, '');
+    INSERT INTO attempts(lease, task, token, worker, outcome, error) VALUES
+      (1, 1, 1, 'a', CAST('running' AS BLOB), ''), (2, 2, 1, 'a', CAST('done' AS BLOB), ''),
+      (3, 3, 1, 'b', CAST('superseded' AS BLOB), 'another attempt of the task finished first'),
+      (4, 3, 2, 'a', CAST('done' AS BLOB), '');
   )"),
             SQLITE_OK);
   {
@@ -117,21 +123,37 @@ TEST(StateStore, ADatabaseFromBeforeTheStateCheckKeepsItsStatesAndRefusesOthersF
     EXPECT_EQ(counts.at(1).framesDone, 1);
     EXPECT_EQ(counts.at(1).tasksDone, 1);
     EXPECT_EQ(counts.at(2).framesDone, 1);
+    const auto attempts = store.attempts();
+    ASSERT_EQ(attempts.size(), 4u);
+    EXPECT_EQ(attempts[0].outcome, AttemptOutcome::Running);
+    EXPECT_EQ(attempts[2].outcome, AttemptOutcome::Superseded);
+    EXPECT_EQ(attempts[2].error, "another attempt of the task finished first");
+    EXPECT_EQ(attempts[3].outcome, AttemptOutcome::Done);
+    EXPECT_EQ(store.maxLeaseId(), 4u);
     // A change made now is there after a restart.
     JobRecord cancelled = jobs[0];
     cancelled.state = JobState::Cancelled;
     store.begin();
     store.updateJob(cancelled);
+    store.expireRunningAttempts(5, "the coordinator restarted");  // finds the migrated "running"
     store.commit();
   }
   EXPECT_EQ(file.exec("UPDATE jobs SET state='lost' WHERE id=1"), SQLITE_CONSTRAINT);
   EXPECT_EQ(file.exec("UPDATE frames SET state='running' WHERE job=1"), SQLITE_CONSTRAINT);
   EXPECT_EQ(file.exec("UPDATE tasks SET state=CAST('done' AS BLOB) WHERE id=1"), SQLITE_CONSTRAINT);
+  EXPECT_EQ(file.exec("UPDATE attempts SET outcome='rejected' WHERE lease=1"), SQLITE_CONSTRAINT);
   EXPECT_EQ(file.number("SELECT COUNT(*) FROM sqlite_master WHERE name LIKE '%unchecked'"), 0);  // none left behind
-  EXPECT_EQ(file.number("SELECT COUNT(*) FROM sqlite_master WHERE type='index' AND name='tasks_by_job'"), 1);
+  EXPECT_EQ(file.number("SELECT COUNT(*) FROM sqlite_master WHERE type='index' AND name IN ('tasks_by_job', "
+                        "'attempts_by_task')"),
+            2);
   StateStore reopened(file.path);
   EXPECT_EQ(reopened.job(1)->state, JobState::Cancelled);
   EXPECT_EQ(reopened.tasks(2).front().state, TaskState::Done);
+  const auto attempts = reopened.attempts(1);
+  ASSERT_EQ(attempts.size(), 2u);
+  EXPECT_EQ(attempts[0].outcome, AttemptOutcome::Lost);
+  EXPECT_EQ(attempts[0].error, "the coordinator restarted");
+  EXPECT_EQ(attempts[1].outcome, AttemptOutcome::Done);
 }
 
 TEST(StateStore, ANewDatabaseRefusesAStateNoEnumHas) {

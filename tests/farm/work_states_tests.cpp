@@ -1,5 +1,5 @@
-// The states' texts are what the state database held before they were enums, so every old
-// row parses, and nothing else parses.
+// The states' and outcomes' texts are what the state database held before they were enums,
+// so every old row parses, and nothing else parses.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -31,6 +31,16 @@ TEST(WorkStates, TaskStatesReadAsTheTextsStoredBefore) {
   // A frame's "running" is what status says of it while its tasks run; it is never stored.
   EXPECT_EQ(parseTaskState("running"), std::nullopt);
   EXPECT_EQ(parseTaskState("done "), std::nullopt);
+}
+
+TEST(WorkStates, AttemptOutcomesReadAsTheTextsStoredBefore) {
+  std::vector<std::string> texts;
+  for (AttemptOutcome o : kAttemptOutcomes) {
+    texts.emplace_back(toText(o));
+    EXPECT_EQ(parseAttemptOutcome(toText(o)), o) << toText(o);
+  }
+  EXPECT_EQ(texts, (std::vector<std::string>{"running", "done", "failed", "lost", "superseded", "cancelled"}));
+  EXPECT_EQ(parseAttemptOutcome("rejected"), std::nullopt);  // a rejected result's lease goes on
 }
 
 TEST(WorkStates, OnlyDoneFailedAndCancelledJobsAreFinished) {
