@@ -76,8 +76,9 @@ class StateStore::Statement {
   int arg_ = 0;
 };
 
-// The columns each table's SELECTs read, in the order its row reader takes them (macros: the
-// SQL must stay one literal, prepared statements are cached by its address).
+// The columns each table's SELECTs read (every column, so a rebuild copies them too), in the
+// order its row reader takes them (macros: the SQL must stay one literal, prepared
+// statements are cached by its address).
 #define RIBFARM_JOB_COLUMNS \
   "id, name, priority, state, out_dir, video, source_name, error, log, retries, created, noop, receiving, ended, " \
   "task_seconds"

@@ -1,7 +1,8 @@
 #pragma once
 // The states of a job, its frames and their tasks, and what became of each attempt of a task.
-// The coordinator compares these; their texts are for the edges only: the state database (whose CHECK lists them), the messages
-// clients read, and the log. The texts are those the database held before, so old rows read.
+// The coordinator compares these; their texts are for the edges only: the state database
+// (whose CHECKs list them), the messages clients read, and the log. The texts are those the
+// database held before, so old rows read.
 #include <array>
 #include <optional>
 #include <string_view>
@@ -15,8 +16,9 @@ enum class JobState { Queued, Running, Paused, Done, Failed, Cancelled };
 enum class TaskState { Pending, Done, Failed, Cancelled };
 using FrameState = TaskState;
 
-// One lease of a task: running until its result (done, failed), its loss (its worker gone,
-// its time up, its tile not stored), the task's other lease finishing first, or its job's end.
+// One lease of a task: running until its result (done; failed, also past its time), its loss
+// (its worker gone, its tile not stored), the task's other lease finishing first, or its
+// job's end.
 enum class AttemptOutcome { Running, Done, Failed, Lost, Superseded, Cancelled };
 
 // Every value, for the parsers and the database's CHECK.
