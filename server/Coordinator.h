@@ -91,7 +91,6 @@ class Coordinator {
   struct Job {
     JobRecord record;
     std::map<int, Frame> frames;
-    Clock::time_point started = Clock::now();
     // The job's video (record.video), fed in frame order as frames are written.
     std::unique_ptr<video::OrderedFrameAppender> video;
     std::optional<std::array<int, 2>> grid;  // tiles per frame when the job says; else auto
