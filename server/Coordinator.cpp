@@ -90,6 +90,16 @@ std::string outputDirectoryError(const JobRecord& job) {
   return {};
 }
 
+// Why a job control request is refused before its job is looked at, or "": without an
+// action (0, what an unset field reads as) or with one this coordinator does not know,
+// nothing is done to the job.
+std::string actionError(const v1::JobControl& c) {
+  const std::string job = "job " + std::to_string(c.job_id());
+  if (c.action() == v1::JobControl::ACTION_UNSPECIFIED) return job + ": the request names no action (cancel, pause or resume)";
+  if (!v1::JobControl::Action_IsValid(c.action())) return job + ": unknown action " + std::to_string(int(c.action()));
+  return {};
+}
+
 }  // namespace
 
 namespace {
@@ -151,7 +161,7 @@ std::string Coordinator::workerName(const std::string& peer) const {
   return w == workers_.end() ? "an unknown worker" : "worker " + w->second.hello.host() + " (" + w->second.id + ")";
 }
 
-Coordinator::JobState* Coordinator::jobOf(JobId id) {
+Coordinator::Job* Coordinator::jobOf(JobId id) {
   auto j = jobs_.find(id);
   return j == jobs_.end() ? nullptr : &j->second;
 }
@@ -164,7 +174,7 @@ void Coordinator::restore() {
   load();
   const size_t resumed = jobs_.size();  // only unfinished jobs are loaded
   for (auto& entry : jobs_) {
-    JobState& job = entry.second;
+    Job& job = entry.second;
     for (auto& frameEntry : job.frames) frameTaskDone(job, frameEntry.second);
     if (job.record.receiving) {
       // Its RIB connection ended with the coordinator: the rest of the scene is not coming,
@@ -185,21 +195,21 @@ void Coordinator::restore() {
 void Coordinator::load() {
   for (JobRecord& r : store_->jobs()) {
     if (r.finished()) continue;  // read back when asked for (CoordinatorFinishedJobs.cpp)
-    JobState& job = jobs_[r.id];
+    Job& job = jobs_[r.id];
     job.record = std::move(r);
     scheduler_.addJob(job.record.id, job.record.priority, job.record.retries);
-    if (job.record.state == "paused") scheduler_.setJobState(job.record.id, JobRunState::Paused);
+    if (job.record.state == JobState::Paused) scheduler_.setJobState(job.record.id, JobRunState::Paused);
     readStoredJob(job, tasks_);
     for (auto& [number, frame] : job.frames) {
       frame.offer.ParseFromString(frame.record.task);
       if (auto rib = blobs_->get(frame.offer.rib().hash())) frame.outputs = frameOutputs(*rib, job.record.sourceName);
       for (TaskId id : frame.tasks) {
-        TaskState& task = tasks_[id];
+        Task& task = tasks_[id];
         // A done task whose tile is gone (the frame was written, or the tile never landed) is
         // rendered again unless its frame is written.
-        if (task.record.state == "done" && frame.record.state == "pending" && !fs::exists(task.record.tile))
-          task.record.state = "pending";
-        if (task.record.state == "pending" && frame.record.state == "pending")
+        if (task.record.state == TaskState::Done && frame.record.state == FrameState::Pending && !fs::exists(task.record.tile))
+          task.record.state = TaskState::Pending;
+        if (task.record.state == TaskState::Pending && frame.record.state == FrameState::Pending)
           scheduler_.addTask(task.record.id, job.record.id, task.record.attempts);
       }
     }
@@ -346,7 +356,7 @@ void Coordinator::taskKilledWorker(const std::string& peer, const v1::TaskCrash&
     const std::string error = workerName(dead) + ": " + what;
     const Verdict v = scheduler_.complete(lease, false, clockSeconds());
     ++counters_.tasksFailed;
-    store_->finishAttempt(lease.leaseId, "failed", error);
+    store_->finishAttempt(lease.leaseId, AttemptOutcome::Failed, error);
     auto t = tasks_.find(lease.task);
     log("task " + std::to_string(lease.task) + ": " + error);
     if (t != tasks_.end()) {
@@ -363,12 +373,12 @@ void Coordinator::taskKilledWorker(const std::string& peer, const v1::TaskCrash&
   const LostLease l = lost->second;
   lostLeases_.erase(lost);
   const std::string error = l.name + ": " + what;
-  store_->finishAttempt(crash.lease_id(), "lost", error);
+  store_->finishAttempt(crash.lease_id(), AttemptOutcome::Lost, error);
   log("task " + std::to_string(l.task) + ": " + error);
   if (auto t = tasks_.find(l.task); t != tasks_.end())
     for (std::string& e : t->second.errors)
       if (e == l.error) e = error;
-  JobState* job = jobOf(l.job);
+  Job* job = jobOf(l.job);
   std::optional<JobRecord> stored = job ? std::optional<JobRecord>(job->record) : store_->job(l.job);
   if (!stored) return;
   const size_t at = stored->error.find(": " + l.error);
@@ -383,7 +393,7 @@ void Coordinator::loseWorker(const std::string& peer, const std::string& why) {
   for (const Scheduler::Lost& lost : scheduler_.removeWorker(peer)) {
     const std::string error = name + " " + why;
     ++counters_.tasksFailed;
-    store_->finishAttempt(lost.lease.leaseId, "lost", error);
+    store_->finishAttempt(lost.lease.leaseId, AttemptOutcome::Lost, error);
     lostLeases_[lost.lease.leaseId] = {lost.lease.secret, lost.lease.task, lost.lease.job, name, error};
     while (lostLeases_.size() > 4096) lostLeases_.erase(lostLeases_.begin());
     auto t = tasks_.find(lost.lease.task);
@@ -423,14 +433,14 @@ void Coordinator::enforceTaskSeconds() {
     for (const Lease& lease : scheduler_.leasesOf(entry.first)) {
       auto t = tasks_.find(lease.task);
       if (t == tasks_.end()) continue;
-      const JobState* job = jobOf(lease.job);
+      const Job* job = jobOf(lease.job);
       const std::string error = checkTaskSeconds(settings_.limits, lease.task, now - lease.started, workerName(entry.first),
                                                  job ? job->record.taskSeconds : 0);
       if (error.empty()) continue;
       scheduler_.leaseExpired(entry.first);
       const Verdict v = scheduler_.complete(lease, false, now);
       ++counters_.tasksFailed;
-      store_->finishAttempt(lease.leaseId, "failed", error);
+      store_->finishAttempt(lease.leaseId, AttemptOutcome::Failed, error);
       t->second.errors.push_back(error);
       log("job " + std::to_string(lease.job) + " frame " + std::to_string(t->second.record.frame) + " " + error);
       if (v.kind == Verdict::Failed) taskFailed(t->second, error);
@@ -441,12 +451,13 @@ void Coordinator::dispatch() {
   for (auto& entry : workers_) {
     const std::string& peer = entry.first;
     while (auto lease = scheduler_.assign(peer, clockSeconds())) {
-      TaskState& task = tasks_[lease->task];
-      JobState* job = jobOf(lease->job);
-      FrameState& frame = job->frames[task.record.frame];
+      Task& task = tasks_[lease->task];
+      Job* job = jobOf(lease->job);
+      Frame& frame = job->frames[task.record.frame];
       task.record.attempts = lease->token;
       store_->updateTask(task.record);
-      store_->addAttempt({lease->leaseId, lease->task, lease->token, entry.second.hello.host(), "running", {}});
+      store_->addAttempt(
+          {lease->leaseId, lease->task, lease->token, entry.second.hello.host(), AttemptOutcome::Running, {}});
       v1::Envelope e;
       v1::TaskOffer* offer = e.mutable_offer();
       *offer = frame.offer;
@@ -460,8 +471,8 @@ void Coordinator::dispatch() {
       offer->mutable_crop()->set_xmax(task.record.crop[1]);
       offer->mutable_crop()->set_ymin(task.record.crop[2]);
       offer->mutable_crop()->set_ymax(task.record.crop[3]);
-      if (job->record.state == "queued") {
-        job->record.state = "running";
+      if (job->record.state == JobState::Queued) {
+        job->record.state = JobState::Running;
         store_->updateJob(job->record);
       }
       ++counters_.tasksDispatched;
@@ -475,7 +486,7 @@ void Coordinator::blobs(const std::string& peer, const v1::BlobRequest& r) {
   // files, and no reply bigger than what it asked for.
   std::set<std::string> leased;
   for (const Lease& l : scheduler_.leasesOf(peer))
-    if (const FrameState* frame = frameOf(l.task)) {
+    if (const Frame* frame = frameOf(l.task)) {
       leased.insert(frame->offer.rib().hash());
       for (const v1::TaskFile& f : frame->offer.files()) leased.insert(f.hash());
     }
@@ -494,16 +505,16 @@ void Coordinator::blobs(const std::string& peer, const v1::BlobRequest& r) {
   }
 }
 
-Coordinator::FrameState* Coordinator::frameOf(TaskId id) {
+Coordinator::Frame* Coordinator::frameOf(TaskId id) {
   auto t = tasks_.find(id);
-  JobState* job = t == tasks_.end() ? nullptr : jobOf(t->second.record.job);
+  Job* job = t == tasks_.end() ? nullptr : jobOf(t->second.record.job);
   if (!job) return nullptr;
   auto f = job->frames.find(t->second.record.frame);
   return f == job->frames.end() ? nullptr : &f->second;
 }
 
 std::string Coordinator::tileWindowError(const v1::Tile& tile, const TaskRecord& task) {
-  const FrameState* frame = frameOf(task.id);
+  const Frame* frame = frameOf(task.id);
   if (!frame || !frame->outputs) return "the task's frame has no RIB to check its tile by";
   const state::Options& o = frame->outputs->options;
   const auto xs = render::cropPixels(task.crop[0], task.crop[1], o.xResolution);
@@ -554,7 +565,7 @@ uint64_t Coordinator::leasedPixels(const std::string& peer, const v1::TaskResult
   for (const Lease& l : scheduler_.leasesOf(peer)) {
     if (l.task != r.task_id()) continue;
     auto t = tasks_.find(l.task);
-    const FrameState* frame = frameOf(l.task);
+    const Frame* frame = frameOf(l.task);
     if (t == tasks_.end() || !frame || !frame->outputs) return 0;
     const state::Options& o = frame->outputs->options;
     const auto& crop = t->second.record.crop;
@@ -600,20 +611,20 @@ void Coordinator::result(const std::string& peer, const v1::TaskResult& r, const
     log("rejected a result from " + workerName(peer) + " for task " + std::to_string(r.task_id()) + ": " + v.reason);
     return;
   }
-  TaskState& task = t->second;
+  Task& task = t->second;
   WorkerState* w = workers_.count(peer) ? &workers_[peer] : nullptr;
-  JobState* job = jobOf(task.record.job);
+  Job* job = jobOf(task.record.job);
   if (!job) return;
-  FrameState& frame = job->frames[task.record.frame];
+  Frame& frame = job->frames[task.record.frame];
   if (v.kind == Verdict::Accepted) {
     ++counters_.tasksDone;
     for (const Lease& other : v.superseded)
-      store_->finishAttempt(other.leaseId, "superseded", "another attempt of the task finished first");
+      store_->finishAttempt(other.leaseId, AttemptOutcome::Superseded, "another attempt of the task finished first");
     if (w) ++w->done;
     if (job->record.noop) {
-      task.record.state = "done";
+      task.record.state = TaskState::Done;
       store_->updateTask(task.record);
-      store_->finishAttempt(r.lease_id(), "done", {});
+      store_->finishAttempt(r.lease_id(), AttemptOutcome::Done, {});
       frameTaskDone(*job, frame);
       updateJobState(*job);
       return;
@@ -623,16 +634,16 @@ void Coordinator::result(const std::string& peer, const v1::TaskResult& r, const
       // Without its tile the task is not done: it runs again.
       log("cannot write " + path + "; task " + std::to_string(task.record.id) + " is queued again");
       scheduler_.addTask(task.record.id, task.record.job, task.record.attempts);
-      store_->finishAttempt(r.lease_id(), "lost", "coordinator could not store the tile");
+      store_->finishAttempt(r.lease_id(), AttemptOutcome::Lost, "coordinator could not store the tile");
       if (auto problem = farm::storageProblem(tileDir_, r.tile().ByteSizeLong()))
         pauseForStorage(*job, "tile of task " + std::to_string(task.record.id) + " (frame " +
                                   std::to_string(frame.record.number) + "): cannot write " + *problem);
       return;
     }
-    task.record.state = "done";
+    task.record.state = TaskState::Done;
     task.record.tile = path;
     store_->updateTask(task.record);
-    store_->finishAttempt(r.lease_id(), "done", r.warnings());
+    store_->finishAttempt(r.lease_id(), AttemptOutcome::Done, r.warnings());
     // As the stored attempt says them once the job has left memory.
     if (!r.warnings().empty()) task.errors.push_back(workerName(peer) + ": " + r.warnings());
     frame.renderSeconds += r.render_seconds();
@@ -643,7 +654,7 @@ void Coordinator::result(const std::string& peer, const v1::TaskResult& r, const
   if (w) ++w->failed;
   ++counters_.tasksFailed;
   const std::string attemptError = workerName(peer) + ": " + error;
-  store_->finishAttempt(r.lease_id(), "failed", error);
+  store_->finishAttempt(r.lease_id(), AttemptOutcome::Failed, error);
   task.errors.push_back(attemptError);
   log("task " + std::to_string(task.record.id) + " (job " + std::to_string(task.record.job) + " frame " +
       std::to_string(task.record.frame) + ") failed on " + attemptError);
@@ -652,14 +663,14 @@ void Coordinator::result(const std::string& peer, const v1::TaskResult& r, const
 
 // ---- jobs ----
 
-void Coordinator::taskFailed(TaskState& task, const std::string& error) {
-  task.record.state = "failed";
+void Coordinator::taskFailed(Task& task, const std::string& error) {
+  task.record.state = TaskState::Failed;
   store_->updateTask(task.record);
-  JobState* job = jobOf(task.record.job);
+  Job* job = jobOf(task.record.job);
   if (!job) return;
-  FrameState& frame = job->frames[task.record.frame];
-  if (frame.record.state == "pending") {
-    frame.record.state = "failed";
+  Frame& frame = job->frames[task.record.frame];
+  if (frame.record.state == FrameState::Pending) {
+    frame.record.state = FrameState::Failed;
     store_->updateFrame(frame.record);
     if (job->record.error.empty())
       job->record.error = "frame " + std::to_string(frame.record.number) + ": " + error;
@@ -667,19 +678,19 @@ void Coordinator::taskFailed(TaskState& task, const std::string& error) {
   updateJobState(*job);
 }
 
-void Coordinator::frameTaskDone(JobState& job, FrameState& frame) {
-  if (frame.record.state != "pending" || frame.tasks.empty()) return;
+void Coordinator::frameTaskDone(Job& job, Frame& frame) {
+  if (frame.record.state != FrameState::Pending || frame.tasks.empty()) return;
   for (TaskId id : frame.tasks)
-    if (tasks_[id].record.state != "done") return;
+    if (tasks_[id].record.state != TaskState::Done) return;
   if (!job.record.noop) {
     writeFrame(job, frame);
     return;
   }
-  frame.record.state = "done";
+  frame.record.state = FrameState::Done;
   store_->updateFrame(frame.record);
 }
 
-void Coordinator::writeFrame(JobState& job, FrameState& frame) {
+void Coordinator::writeFrame(Job& job, Frame& frame) {
   std::vector<render::RenderedImage> tiles;
   std::string error;
   for (TaskId id : frame.tasks) {
@@ -705,7 +716,7 @@ void Coordinator::writeFrame(JobState& job, FrameState& frame) {
   }
   frame.record.written.clear();
   for (const std::string& f : written.files) frame.record.written += f + "\n";
-  frame.record.state = written.error.empty() ? "done" : "failed";
+  frame.record.state = written.error.empty() ? FrameState::Done : FrameState::Failed;
   store_->updateFrame(frame.record);
   if (!written.error.empty()) {
     if (job.record.error.empty()) job.record.error = written.error;
@@ -728,7 +739,7 @@ std::string firstWritten(const FrameRecord& frame) { return frame.written.substr
 
 }  // namespace
 
-void Coordinator::appendToVideo(JobState& job, int frame, const std::string& file) {
+void Coordinator::appendToVideo(Job& job, int frame, const std::string& file) {
   try {
     if (!job.video) {
       std::vector<int> numbers;
@@ -738,7 +749,7 @@ void Coordinator::appendToVideo(JobState& job, int frame, const std::string& fil
         options.fps = videoFrameRate(*first).value_or(options.fps);
       job.video = std::make_unique<video::OrderedFrameAppender>(job.record.video, numbers, options);
       for (const auto& entry : job.frames)  // written before a coordinator restart
-        if (entry.first != frame && entry.second.record.state == "done" && !entry.second.record.written.empty())
+        if (entry.first != frame && entry.second.record.state == FrameState::Done && !entry.second.record.written.empty())
           job.video->frameDone(entry.first, firstWritten(entry.second.record));
     }
     job.video->frameDone(frame, file);
@@ -749,7 +760,7 @@ void Coordinator::appendToVideo(JobState& job, int frame, const std::string& fil
   }
 }
 
-void Coordinator::videoFailed(JobState& job, const std::string& error, size_t bytes) {
+void Coordinator::videoFailed(Job& job, const std::string& error, size_t bytes) {
   const std::string dir = fs::path(job.record.video).parent_path().string();
   if (auto problem = farm::storageProblem(dir.empty() ? "." : dir, bytes)) {
     // Like a frame that cannot be written: the job waits for space, and the video is made
@@ -762,7 +773,7 @@ void Coordinator::videoFailed(JobState& job, const std::string& error, size_t by
   log("job " + std::to_string(job.record.id) + ": video: " + error);
 }
 
-void Coordinator::finishVideo(JobState& job) {
+void Coordinator::finishVideo(Job& job) {
   if (!job.video) return;
   try {
     job.video->finish();
@@ -774,12 +785,12 @@ void Coordinator::finishVideo(JobState& job) {
   job.video.reset();
 }
 
-void Coordinator::updateJobState(JobState& job) {
+void Coordinator::updateJobState(Job& job) {
   if (job.record.finished() || job.record.receiving) return;
   int done = 0, failed = 0;
   for (const auto& entry : job.frames) {
-    done += entry.second.record.state == "done";
-    failed += entry.second.record.state == "failed";
+    done += entry.second.record.state == FrameState::Done;
+    failed += entry.second.record.state == FrameState::Failed;
   }
   if (done + failed < int(job.frames.size())) return;
   if (!failed && !job.record.video.empty()) {
@@ -790,12 +801,12 @@ void Coordinator::updateJobState(JobState& job) {
   job.video.reset();  // a failed job's video is removed
   clearStoragePause(job);  // every frame is written: nothing waits for space any more
   const bool videoFailed = !job.record.video.empty() && job.record.error.rfind("video: ", 0) == 0;
-  job.record.state = failed || videoFailed ? "failed" : "done";
+  job.record.state = failed || videoFailed ? JobState::Failed : JobState::Done;
   job.record.ended = secondsSinceEpoch();
   store_->updateJob(job.record);
   if (!job.record.noop) keepWrittenOutputs(job);
   scheduler_.removeJob(job.record.id);
-  log("job " + std::to_string(job.record.id) + " " + job.record.state + ": " + std::to_string(done) + " of " +
+  log("job " + std::to_string(job.record.id) + " " + toText(job.record.state) + ": " + std::to_string(done) + " of " +
       std::to_string(job.frames.size()) + " frames written");
 }
 
@@ -832,9 +843,9 @@ v1::Reply Coordinator::acceptJob(const v1::JobSubmit& submitted) {
     }, settings_.limits);
   else
     intake.error = error;
-  JobState& job = createJob(submitted, intake.settings, intake.log, intake.error);
+  Job& job = createJob(submitted, intake.settings, intake.log, intake.error);
   answer.set_job_id(job.record.id);
-  if (job.record.state != "failed") {
+  if (job.record.state != JobState::Failed) {
     std::string limit = limitsError(job, intake.frames, intake.frames.size());
     if (limit.empty()) limit = outputsError(job, intake.frames);
     if (limit.empty()) limit = blobStoreError(intake.frames);
@@ -842,7 +853,7 @@ v1::Reply Coordinator::acceptJob(const v1::JobSubmit& submitted) {
   }
   std::set<std::string> attached;  // kept only while a frame needs them
   for (const auto& [path, hash] : tree) attached.insert(hash);
-  if (job.record.state == "failed") {
+  if (job.record.state == JobState::Failed) {
     collectBlobs(attached);
     answer.set_error(farm::utf8Text(job.record.error));
     return answer;
@@ -853,8 +864,8 @@ v1::Reply Coordinator::acceptJob(const v1::JobSubmit& submitted) {
   return answer;
 }
 
-Coordinator::JobState& Coordinator::createJob(const v1::JobSubmit& submitted, const RibJobSettings& rib,
-                                              const std::string& intakeLog, std::string error) {
+Coordinator::Job& Coordinator::createJob(const v1::JobSubmit& submitted, const RibJobSettings& rib,
+                                         const std::string& intakeLog, std::string error) {
   // The submission (the CLI) wins, then Option "ribfarm" in the RIB, then its ## comments.
   v1::JobSubmit s = submitted;
   JobRecord record;
@@ -897,11 +908,11 @@ Coordinator::JobState& Coordinator::createJob(const v1::JobSubmit& submitted, co
   if (error.empty() && !record.noop) error = outputDirectoryError(record);
   record.log = intakeLog;
   record.error = error;
-  record.state = error.empty() ? "queued" : "failed";
+  record.state = error.empty() ? JobState::Queued : JobState::Failed;
   if (!error.empty()) record.ended = record.created;
   record.id = store_->addJob(record);
   ++counters_.jobsSubmitted;
-  JobState& job = jobs_[record.id];
+  Job& job = jobs_[record.id];
   job.record = record;
   job.grid = grid;
   if (rib.structure.count("Frames")) job.expectedFrames = std::max(0, std::atoi(rib.structure.at("Frames").c_str()));
@@ -913,7 +924,7 @@ Coordinator::JobState& Coordinator::createJob(const v1::JobSubmit& submitted, co
   return job;
 }
 
-std::string Coordinator::limitsError(const JobState& job, const std::vector<IntakeFrame>& frames, size_t jobFrames) const {
+std::string Coordinator::limitsError(const Job& job, const std::vector<IntakeFrame>& frames, size_t jobFrames) const {
   std::string error = checkFrameCount(settings_.limits, job.frames.size() + frames.size());
   size_t tasks = 0;
   for (const auto& [number, frame] : job.frames) tasks += frame.tasks.size();
@@ -927,18 +938,18 @@ std::string Coordinator::limitsError(const JobState& job, const std::vector<Inta
   return error.empty() ? checkTaskCount(settings_.limits, tasks) : error;
 }
 
-void Coordinator::endEarly(JobState& job, const std::string& state, const std::string& why) {
+void Coordinator::endEarly(Job& job, JobState state, const std::string& why) {
   for (const Lease& l : scheduler_.setJobState(job.record.id, JobRunState::Cancelled))
-    store_->finishAttempt(l.leaseId, "cancelled", why);
+    store_->finishAttempt(l.leaseId, AttemptOutcome::Cancelled, why);
   scheduler_.removeJob(job.record.id);
   for (auto& [number, frame] : job.frames) {
-    if (frame.record.state != "pending") continue;
-    frame.record.state = "cancelled";
+    if (frame.record.state != FrameState::Pending) continue;
+    frame.record.state = FrameState::Cancelled;
     store_->updateFrame(frame.record);
     for (TaskId id : frame.tasks) {
       TaskRecord& task = tasks_[id].record;
-      if (task.state != "pending") continue;
-      task.state = "cancelled";
+      if (task.state != TaskState::Pending) continue;
+      task.state = TaskState::Cancelled;
       store_->updateTask(task);
     }
   }
@@ -949,7 +960,7 @@ void Coordinator::endEarly(JobState& job, const std::string& state, const std::s
   keepWrittenOutputs(job);
 }
 
-void Coordinator::keepWrittenOutputs(const JobState& job) {
+void Coordinator::keepWrittenOutputs(const Job& job) {
   // An ended job keeps the files it wrote; what it would have written is free again.
   store_->releaseOutputs(job.record.id);
   for (const auto& [number, frame] : job.frames) {
@@ -961,7 +972,7 @@ void Coordinator::keepWrittenOutputs(const JobState& job) {
       start = end + 1;
     }
   }
-  if (job.record.state == "done" && !job.record.video.empty()) store_->claimOutput(job.record.video, job.record.id);
+  if (job.record.state == JobState::Done && !job.record.video.empty()) store_->claimOutput(job.record.video, job.record.id);
 }
 
 std::string Coordinator::blobStoreError(const std::vector<IntakeFrame>& frames) const {
@@ -970,7 +981,7 @@ std::string Coordinator::blobStoreError(const std::vector<IntakeFrame>& frames) 
   return checkBlobStore(settings_.limits, blobs_->bytes(), bytes);
 }
 
-std::string Coordinator::outputsError(const JobState& job, const std::vector<IntakeFrame>& frames) {
+std::string Coordinator::outputsError(const Job& job, const std::vector<IntakeFrame>& frames) {
   if (job.record.noop) return {};
   for (const IntakeFrame& f : frames) {
     if (!f.outputs) continue;
@@ -985,18 +996,18 @@ std::string Coordinator::outputsError(const JobState& job, const std::vector<Int
   return {};
 }
 
-void Coordinator::failJob(JobState& job, const std::string& error) {
+void Coordinator::failJob(Job& job, const std::string& error) {
   job.record.error = error;
-  endEarly(job, "failed", error);
+  endEarly(job, JobState::Failed, error);
   log("job " + std::to_string(job.record.id) + " (" + job.record.name + ") failed: " + error);
 }
 
-void Coordinator::addFrames(JobState& job, std::vector<IntakeFrame>& frames, const std::map<std::string, std::string>& tree,
+void Coordinator::addFrames(Job& job, std::vector<IntakeFrame>& frames, const std::map<std::string, std::string>& tree,
                             size_t jobFrames) {
   size_t taskCount = 0;
   if (!job.record.noop && !job.record.video.empty()) store_->claimOutput(job.record.video, job.record.id);
   for (IntakeFrame& f : frames) {
-    FrameState& frame = job.frames[f.number];
+    Frame& frame = job.frames[f.number];
     frame.outputs = f.outputs;
     v1::TaskOffer& offer = frame.offer;
     offer.set_noop(job.record.noop);
@@ -1010,7 +1021,7 @@ void Coordinator::addFrames(JobState& job, std::vector<IntakeFrame>& frames, con
       file->set_path(path);
       file->set_hash(tree.at(path));
     }
-    frame.record = {job.record.id, f.number, "pending", offer.SerializeAsString(), {}};
+    frame.record = {job.record.id, f.number, FrameState::Pending, offer.SerializeAsString(), {}};
     store_->addFrame(frame.record);
     if (!job.record.noop && f.outputs)
       for (const std::string& file : render::displayFiles(*f.outputs, job.record.outDir))
@@ -1027,7 +1038,7 @@ void Coordinator::addFrames(JobState& job, std::vector<IntakeFrame>& frames, con
     }
     if (crops.empty()) crops.push_back(o.cropWindow);
     for (const std::array<float, 4>& crop : crops) {
-      TaskRecord t{0, job.record.id, f.number, crop, "pending", 0, {}};
+      TaskRecord t{0, job.record.id, f.number, crop, TaskState::Pending, 0, {}};
       t.id = store_->addTask(t);
       tasks_[t.id].record = t;
       frame.tasks.push_back(t.id);
@@ -1068,7 +1079,7 @@ void Coordinator::storeStream(OpenStream& open) {
   const bool cut = open.end && !open.end->error.empty();
   std::string error = cut ? open.end->error : open.intake->error();
   if (error.empty() && open.end && open.intake->framesRead() == 0) error = sourceName + ": no frames to render";
-  JobState* job = jobOf(open.job);
+  Job* job = jobOf(open.job);
   if (!job) {
     if (cut) {  // before its first frame: no job, only the answer
       open.ending = true;
@@ -1118,7 +1129,7 @@ void Coordinator::streamsCommitted() {
       ++it;
       continue;
     }
-    const JobState* job = jobOf(open.job);
+    const Job* job = jobOf(open.job);
     const std::string error = job ? job->record.error : std::string();
     const std::string id = std::to_string(open.job);
     RawRibListener::answer(*open.end, !open.end->error.empty() ? "error: " + open.end->error
@@ -1132,32 +1143,34 @@ void Coordinator::control(const std::string& peer, const v1::JobControl& c) {
   v1::Envelope out;
   v1::Reply* answer = out.mutable_reply();
   answer->set_job_id(c.job_id());
-  JobState* job = jobOf(c.job_id());
-  if (!job) {
+  Job* job = jobOf(c.job_id());
+  if (std::string why = actionError(c); !why.empty()) {
+    answer->set_error(std::move(why));
+  } else if (!job) {
     auto stored = store_->job(c.job_id());  // finished jobs are only there
     answer->set_error("no job " + std::to_string(c.job_id()));
-    if (stored) answer->set_error("job " + std::to_string(c.job_id()) + " is already " + stored->state);
+    if (stored) answer->set_error("job " + std::to_string(c.job_id()) + " is already " + toText(stored->state));
   } else if (job->record.finished()) {
-    answer->set_error("job " + std::to_string(c.job_id()) + " is already " + job->record.state);
+    answer->set_error("job " + std::to_string(c.job_id()) + " is already " + toText(job->record.state));
   } else {
     switch (c.action()) {
       case v1::JobControl::CANCEL:
         clearStoragePause(*job);  // nothing waits for space any more
-        endEarly(*job, "cancelled", "job cancelled");
+        endEarly(*job, JobState::Cancelled, "job cancelled");
         break;
       case v1::JobControl::PAUSE:
         scheduler_.setJobState(c.job_id(), JobRunState::Paused);
-        job->record.state = "paused";
+        job->record.state = JobState::Paused;
         break;
       case v1::JobControl::RESUME:
         scheduler_.setJobState(c.job_id(), JobRunState::Active);
-        job->record.state = scheduler_.runningTasks() ? "running" : "queued";
+        job->record.state = scheduler_.runningTasks() ? JobState::Running : JobState::Queued;
         resumeAfterStorage(*job);
         break;
-      default: break;
+      default: break;  // refused above
     }
     store_->updateJob(job->record);
-    log("job " + std::to_string(c.job_id()) + " " + job->record.state);
+    log("job " + std::to_string(c.job_id()) + " " + toText(job->record.state));
   }
   answer->set_ok(answer->error().empty());
   reply(peer, std::move(out));
@@ -1167,7 +1180,7 @@ v1::JobStatus Coordinator::recordStatus(const JobRecord& record) {
   v1::JobStatus s;
   s.set_job_id(record.id);
   s.set_name(farm::utf8Text(record.name));
-  s.set_state(record.state);
+  s.set_state(toText(record.state));
   s.set_priority(record.priority);
   s.set_error(farm::utf8Text(record.error));
   s.set_out_dir(record.outDir);
@@ -1178,16 +1191,16 @@ v1::JobStatus Coordinator::recordStatus(const JobRecord& record) {
   return s;
 }
 
-v1::JobStatus Coordinator::status(const JobState& job, const std::map<TaskId, TaskState>& tasks, bool withFrames) const {
+v1::JobStatus Coordinator::status(const Job& job, const std::map<TaskId, Task>& tasks, bool withFrames) const {
   v1::JobStatus s = recordStatus(job.record);
   int framesDone = 0, framesFailed = 0, tasksTotal = 0, tasksDone = 0, tasksRunning = 0;
   for (const auto& [number, frame] : job.frames) {
-    framesDone += frame.record.state == "done";
-    framesFailed += frame.record.state == "failed";
+    framesDone += frame.record.state == FrameState::Done;
+    framesFailed += frame.record.state == FrameState::Failed;
     int fDone = 0;
     for (TaskId id : frame.tasks) {
-      const TaskState& t = tasks.at(id);
-      fDone += t.record.state == "done" || frame.record.state == "done";
+      const Task& t = tasks.at(id);
+      fDone += t.record.state == TaskState::Done || frame.record.state == FrameState::Done;
       tasksRunning += !scheduler_.liveLeases(id).empty();
     }
     tasksTotal += int(frame.tasks.size());
@@ -1197,7 +1210,8 @@ v1::JobStatus Coordinator::status(const JobState& job, const std::map<TaskId, Ta
     fs->set_number(number);
     bool running = false;
     for (TaskId id : frame.tasks) running |= !scheduler_.liveLeases(id).empty();
-    fs->set_state(frame.record.state == "pending" && running ? "running" : frame.record.state);
+    // "running" is no stored state: a pending frame some of whose tasks run says it to clients.
+    fs->set_state(frame.record.state == FrameState::Pending && running ? "running" : toText(frame.record.state));
     fs->set_tasks(int(frame.tasks.size()));
     fs->set_tasks_done(fDone);
     size_t start = 0;

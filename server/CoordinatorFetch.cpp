@@ -71,7 +71,7 @@ void Coordinator::fetch(const std::string& peer, const v1::FetchRequest& r) {
   v1::FetchReply* answer = out.mutable_fetched();
   answer->set_job_id(r.job_id());
   std::optional<StoredJob> stored;  // a finished job, read back from the database
-  const JobState* job = jobOf(r.job_id());
+  const Job* job = jobOf(r.job_id());
   if (!job && (stored = storedJob(r.job_id()))) job = &stored->job;
   if (!job) {
     answer->set_error("no job " + std::to_string(r.job_id()));
@@ -82,12 +82,12 @@ void Coordinator::fetch(const std::string& peer, const v1::FetchRequest& r) {
   std::vector<std::pair<std::string, std::string>> files;
   const fs::path outDir = job->record.outDir.empty() ? "." : job->record.outDir;
   for (const auto& [number, frame] : job->frames) {
-    if (frame.record.state != "done") continue;
+    if (frame.record.state != FrameState::Done) continue;
     std::istringstream lines(frame.record.written);
     for (std::string file; std::getline(lines, file);)
       if (!file.empty()) files.emplace_back(fs::path(file).lexically_relative(outDir).string(), file);
   }
-  if (job->record.state == "done" && !job->record.video.empty() && fs::exists(job->record.video))
+  if (job->record.state == JobState::Done && !job->record.video.empty() && fs::exists(job->record.video))
     files.emplace_back(fs::path(job->record.video).filename().string(), job->record.video);
 
   if (r.name().empty()) {
