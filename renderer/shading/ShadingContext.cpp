@@ -170,7 +170,16 @@ void ShadingContext::lightsOfObject(std::span<ShadingContext* const> contexts, s
           weight = light->emitter->area() / float(samples);
         }
       }
-      light->shader->illuminateBatch(w.points, w.contexts, w.emissions);
+      // A light the same at every point runs for the first and is copied to the others.
+      const size_t runs = light->shader->sameAtEveryPoint() && !light->emitter ? 1 : n;
+      light->shader->illuminateBatch(std::span(w.points.data(), runs), std::span(w.contexts.data(), runs),
+                                     std::span(w.emissions.data(), runs));
+      for (size_t j = runs; j < n; ++j) {
+        w.globals[j].L = w.globals[0].L;
+        w.globals[j].Cl = w.globals[0].Cl;
+        w.globals[j].Ol = w.globals[0].Ol;
+        w.emissions[j] = w.emissions[0];
+      }
       for (size_t j = 0; j < n; ++j) {
         const Emission e = w.emissions[j];
         if (e.kind == Emission::None) continue;
