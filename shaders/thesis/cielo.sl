@@ -7,8 +7,8 @@
       zero in BMRT), not the sample;
     - Ov = exp(-tau (21, 2.25, 1)) is used as the opacity although it is a transmittance, and
       Cv = li Ov; with red attenuated most the sky comes out blue.
-   The other models keep all of that but the optical depth, which skyopticaldepth integrates
-   correctly over a segment of length te: "exact", "quadrature" (relative error tolerance),
+   The other models keep all of that but the optical depth, which skyopticaldepth (the listing's
+   formula for "thesis") integrates correctly over a segment of length te: "exact", "quadrature" (relative error tolerance),
    "gauss" (gausspoints nodes), "radial" (a planet of radius planetradius below the origin).
    k is the listing's and unused. */
 volume cielo(float densidad = 60, decremento = 400; float k = 50; float iluminacion = 1; color colorilum = 1;
@@ -16,17 +16,11 @@ volume cielo(float densidad = 60, decremento = 400; float k = 50; float iluminac
 {
   point origen = transform("shader", P - I);
   vector IN = normalize(vtransform("shader", I));
-  float z0 = zcomp(origen), zd = zcomp(IN);
-  float tau;
-  if (model == "thesis") {
-    float largo = 3;  /* the listing's te */
-    if (abs(zd) > 0.000000001)
-      tau = abs((densidad * largo) * (exp(-(z0 + zd * largo)) - exp(-z0)) / (decremento / zd));
-    else
-      tau = abs(densidad * largo * exp(-(decremento * z0)));
-  } else {
-    tau = skyopticaldepth(model, densidad, decremento, origen, IN, te, tolerance, gausspoints, planetradius);
-  }
+  /* As printed (model "thesis"), with te = 3:
+       tau = abs(zd) > 1e-9 ? abs((densidad te) (exp(-(z0 + zd te)) - exp(-z0)) / (decremento / zd))
+                            : abs(densidad te exp(-(decremento z0)));
+     skyopticaldepth computes the same bits for "thesis", in one call. */
+  float tau = skyopticaldepth(model, densidad, decremento, origen, IN, te, tolerance, gausspoints, planetradius);
   color li = 0;
   if (iluminacion > 0) {
     point PW = transform("shader", "current", point(0, 0, 0));
