@@ -85,9 +85,12 @@ struct Exec {
   std::array<Vec3f, kMaxBatch> litAt;
   Mask lit = 0;
   // Where each point's lights serve other positions unchanged (MarchLight.h's reuseTube): a
-  // march that asks for light at every step evaluates it only where that may change it.
+  // march that asks for light at every step evaluates it only where that may change it. The
+  // tube around the position they were evaluated at is found when a second position asks.
+  std::array<Vec3f, kMaxBatch> evaluatedAt;
   std::array<shading::CasterBound::ClearTube, kMaxBatch> litAround;
-  Mask lightsReusable = 0;
+  Mask lightsReusable = 0;  // the point's lights are the same everywhere (lightsSameEverywhere)
+  Mask tubeKnown = 0;       // litAround is that of the point's last evaluation
   // Each illuminance loop's own copy of its points' lights (its body may light other points).
   std::vector<std::array<std::vector<shading::LightSample>, kMaxBatch>> loopLights;
   int loopDepth = 0;

@@ -243,7 +243,7 @@ class Binding {
       x.emissionAngle[size_t(lane)] = 0;
     }
     x.frames.assign(1, {true});
-    x.lit = x.lightsReusable = 0;
+    x.lit = x.lightsReusable = x.tubeKnown = 0;
     for (size_t k : instance_.perBatchDefaults) runBlock(x, p.parameters[k].initialize, all);
     for (int lane = 0; lane < x.n; ++lane) primitiveVariables(x, lane);
     runBlock(x, p.body, all);

@@ -22,29 +22,35 @@ void lightPoints(Exec& x, int P, Mask m) {
   forEachLane(m, [&](int lane) {
     const Vec3f at = x.v(P, lane);
     const Mask bit = Mask{1} << lane;
+    const size_t l = size_t(lane);
     if (x.lit & bit) {
-      if (x.litAt[size_t(lane)] == at) return;
-      if ((x.lightsReusable & bit) && x.litAround[size_t(lane)].holds(at)) {
-        x.litAt[size_t(lane)] = at;
-        return;
+      if (x.litAt[l] == at) return;
+      if (x.lightsReusable & bit) {
+        if (!(x.tubeKnown & bit)) {
+          x.litAround[l] = shading::reuseTube(x.ctx(lane).frame(), x.evaluatedAt[l], x.lights[l]);
+          x.tubeKnown |= bit;
+        }
+        if (x.litAround[l].radius > 0 && x.litAround[l].holds(at)) {
+          x.litAt[l] = at;
+          return;
+        }
       }
     }
     contexts[n] = &x.ctx(lane);
     positions[n] = at;
-    into[n] = &x.lights[size_t(lane)];
+    into[n] = &x.lights[l];
     lanes[n] = lane;
-    x.litAt[size_t(lane)] = at;
+    x.litAt[l] = x.evaluatedAt[l] = at;
     x.lit |= bit;
+    x.tubeKnown &= ~bit;
     ++n;
   });
   if (!n) return;
   ShadingContext::lightsOfBatch(std::span(contexts.data(), n), std::span(positions.data(), n), std::span(into.data(), n));
   for (size_t i = 0; i < n; ++i) {
     const Mask bit = Mask{1} << lanes[i];
-    x.lightsReusable &= ~bit;
-    if (!shading::lightsSameEverywhere(contexts[i]->object())) continue;
-    x.litAround[size_t(lanes[i])] = shading::reuseTube(contexts[i]->frame(), positions[i], *into[i]);
-    if (x.litAround[size_t(lanes[i])].radius > 0) x.lightsReusable |= bit;
+    if (shading::lightsSameEverywhere(contexts[i]->object())) x.lightsReusable |= bit;
+    else x.lightsReusable &= ~bit;
   }
 }
 
