@@ -1,12 +1,15 @@
 # libribfarm_rib: reading, writing and checking RIB. Shared by ribrender, the farm and ribtool.
 add_library(ribfarm_rib STATIC
+  BinaryRibDecoder.cpp
   Declaration.cpp
   Diagnostics.cpp
   FrameSplitter.cpp
   PrimitiveCounts.cpp
   References.cpp
   Request.cpp
+  RequestAssembler.cpp
   RequestId.cpp
+  RibLexer.cpp
   RibParser.cpp
   RibReader.cpp
   RibWriter.cpp
