@@ -289,17 +289,7 @@ void RequestAssembler::real(double value) {
 
 void RequestAssembler::string(std::string_view text) {
   if (array_ != ArrayKind::None) {
-    if (array_ == ArrayKind::Undecided) {
-      array_ = ArrayKind::Strings;
-      if (param_) strings_ = &param_->value.emplace<StringArray>();
-      else strings_ = &std::get<StringArray>(cur_.args.back() = StringArray{});
-    }
-    if (array_ != ArrayKind::Strings) {
-      if (!arrayDiscard_) error(ErrorCode::Syntax, "string \"" + std::string(text) + "\" in a numeric array");
-      arrayDiscard_ = true;
-      return;
-    }
-    if (makeRoom(1, text.size() + sizeof(std::string))) strings_->emplace_back(text);
+    appendString(text);
     return;
   }
   switch (phase_) {
@@ -309,18 +299,39 @@ void RequestAssembler::string(std::string_view text) {
     case Phase::Skipping: return;
     case Phase::ParamName: beginParameter(text); return;
     case Phase::ParamValue:
-      if (param_) {
-        if (param_->declared && param_->decl.storage() != Storage::Strings) {
-          error(ErrorCode::Syntax, "parameter \"" + param_->token + "\" takes " + std::string(valueTypeName(param_->decl.type)) + " values, not a string");
-        } else {
-          param_->value.emplace<StringArray>().emplace_back(text);
-          countValue(text.size());
-        }
-      }
+      if (param_) setStringValue(text);
       phase_ = Phase::ParamName;
       return;
     case Phase::Positional: break;
   }
+  acceptPositionalString(text);
+}
+
+void RequestAssembler::appendString(std::string_view text) {
+  if (array_ == ArrayKind::Undecided) {
+    array_ = ArrayKind::Strings;
+    if (param_) strings_ = &param_->value.emplace<StringArray>();
+    else strings_ = &std::get<StringArray>(cur_.args.back() = StringArray{});
+  }
+  if (array_ != ArrayKind::Strings) {
+    if (!arrayDiscard_) error(ErrorCode::Syntax, "string \"" + std::string(text) + "\" in a numeric array");
+    arrayDiscard_ = true;
+    return;
+  }
+  if (makeRoom(1, text.size() + sizeof(std::string))) strings_->emplace_back(text);
+}
+
+// An unbracketed string value ("name" "a"): a one-element array.
+void RequestAssembler::setStringValue(std::string_view text) {
+  if (param_->declared && param_->decl.storage() != Storage::Strings) {
+    error(ErrorCode::Syntax, "parameter \"" + param_->token + "\" takes " + std::string(valueTypeName(param_->decl.type)) + " values, not a string");
+    return;
+  }
+  param_->value.emplace<StringArray>().emplace_back(text);
+  countValue(text.size());
+}
+
+void RequestAssembler::acceptPositionalString(std::string_view text) {
   if (looseOpen_) advanceSlot();
   if (!formsAccept(kStringToken)) {
     const Slot* s = currentSlot();
@@ -397,29 +408,30 @@ void RequestAssembler::acceptPositionalNumber(double value, bool isInteger, std:
       break;
     case SlotKind::FloatArray:
     case SlotKind::Basis:
-    case SlotKind::IntArray: {
-      // Loose numbers fill an array slot ("Color 1 0 0", "ConcatTransform 1 0 0 0 ...").
-      if (!looseOpen_) {
-        if (s->kind == SlotKind::IntArray) cur_.args.emplace_back(IntArray{});
-        else cur_.args.emplace_back(FloatArray{});
-        looseOpen_ = true;
-        looseCount_ = 0;
-      }
-      ArrayKind saved = array_;
-      array_ = s->kind == SlotKind::IntArray ? ArrayKind::Ints : ArrayKind::Floats;
-      floats_ = std::get_if<FloatArray>(&cur_.args.back());
-      ints_ = std::get_if<IntArray>(&cur_.args.back());
-      arrayCount_ = looseCount_;
-      appendNumber(value, isInteger, text, width);
-      array_ = saved;
-      ++looseCount_;
-      int fixed = s->kind == SlotKind::Basis ? 16 : s->fixedCount;
-      if (fixed > 0 && looseCount_ == size_t(fixed)) advanceSlot();
-      break;
-    }
+    case SlotKind::IntArray: appendLooseNumber(*s, value, isInteger, text, width); break;
     default: break;
   }
   maybeCompleteFixed();
+}
+
+// Loose numbers fill an array slot ("Color 1 0 0", "ConcatTransform 1 0 0 0 ...").
+void RequestAssembler::appendLooseNumber(const Slot& slot, double value, bool isInteger, std::string_view text, int width) {
+  if (!looseOpen_) {
+    if (slot.kind == SlotKind::IntArray) cur_.args.emplace_back(IntArray{});
+    else cur_.args.emplace_back(FloatArray{});
+    looseOpen_ = true;
+    looseCount_ = 0;
+  }
+  ArrayKind saved = array_;
+  array_ = slot.kind == SlotKind::IntArray ? ArrayKind::Ints : ArrayKind::Floats;
+  floats_ = std::get_if<FloatArray>(&cur_.args.back());
+  ints_ = std::get_if<IntArray>(&cur_.args.back());
+  arrayCount_ = looseCount_;
+  appendNumber(value, isInteger, text, width);
+  array_ = saved;
+  ++looseCount_;
+  int fixed = slot.kind == SlotKind::Basis ? 16 : slot.fixedCount;
+  if (fixed > 0 && looseCount_ == size_t(fixed)) advanceSlot();
 }
 
 void RequestAssembler::floatArray(const unsigned char* bigEndian, size_t count) {
@@ -570,14 +582,18 @@ void RequestAssembler::arrayEnd() {
     return;
   }
   if (phase_ != Phase::Positional) return;
-  // Scalar slots given as one-element arrays become scalars.
-  const Slot* s = currentSlot();
-  Arg& a = cur_.args.back();
+  unwrapScalar(*currentSlot(), cur_.args.back());
+  advanceSlot();
+  maybeCompleteFixed();
+}
+
+// Scalar slots given as one-element arrays become scalars.
+void RequestAssembler::unwrapScalar(const Slot& slot, Arg& a) {
   auto expectOne = [&](size_t n) {
-    if (n != 1) error(ErrorCode::Syntax, "expected " + std::string(slotName(s->kind)) + ", got an array of " + std::to_string(n));
+    if (n != 1) error(ErrorCode::Syntax, "expected " + std::string(slotName(slot.kind)) + ", got an array of " + std::to_string(n));
     return n == 1;
   };
-  switch (s->kind) {
+  switch (slot.kind) {
     case SlotKind::Float: {
       auto& v = std::get<FloatArray>(a);
       float x = expectOne(v.size()) ? v[0] : 0.f;
@@ -612,8 +628,6 @@ void RequestAssembler::arrayEnd() {
       break;
     default: break;
   }
-  advanceSlot();
-  maybeCompleteFixed();
 }
 
 void RequestAssembler::closeArray() {
@@ -660,38 +674,8 @@ void RequestAssembler::completeRequest() {
     return;
   }
   if (phase_ == Phase::ParamValue) error(ErrorCode::Syntax, "parameter \"" + (param_ ? param_->token : std::string()) + "\" has no value");
-  // Check that some form is complete.
-  if (!bad_ && phase_ == Phase::Positional) {
-    size_t filled = slot_ + (looseOpen_ ? 1 : 0);
-    bool complete = false;
-    for (size_t f = 0; f < sig_->forms.size(); ++f) {
-      if (formAlive_[f] && filled == sig_->forms[f].positionalCount()) complete = true;
-    }
-    if (!complete) {
-      const auto& form = sig_->forms[0];
-      error(ErrorCode::Syntax, "expected " + std::to_string(form.positionalCount()) + " arguments, got " + std::to_string(filled));
-    }
-  }
-  if (!bad_) {
-    // Fixed-size arrays: exactly n elements; a basis is a name or 16 floats.
-    const SignatureForm* form = nullptr;
-    for (size_t f = 0; f < sig_->forms.size(); ++f)
-      if (formAlive_[f] && sig_->forms[f].positionalCount() == cur_.args.size()) { form = &sig_->forms[f]; break; }
-    if (form) {
-      for (size_t k = 0; k < cur_.args.size() && !bad_; ++k) {
-        const Slot& s = form->slots[k];
-        if (s.kind == SlotKind::FloatArray && s.fixedCount > 0) {
-          const auto* v = std::get_if<FloatArray>(&cur_.args[k]);
-          if (v && v->size() != size_t(s.fixedCount))
-            error(ErrorCode::Syntax, "argument " + std::to_string(k + 1) + " needs " + std::to_string(s.fixedCount) + " numbers, got " + std::to_string(v->size()));
-        }
-        if (s.kind == SlotKind::Basis) {
-          const auto* v = std::get_if<FloatArray>(&cur_.args[k]);
-          if (v && v->size() != 16) error(ErrorCode::Syntax, "a basis matrix needs 16 numbers, got " + std::to_string(v->size()));
-        }
-      }
-    }
-  }
+  if (!bad_ && phase_ == Phase::Positional) checkArgumentCount();
+  if (!bad_) checkFixedArrays();
   if (!bad_ && cur_.id == RequestId::Declare) {
     if (!decls_.declare(cur_.s(0), cur_.s(1)))
       error(ErrorCode::Syntax, "malformed declaration \"" + cur_.s(1) + "\" for \"" + cur_.s(0) + "\"");
@@ -701,6 +685,31 @@ void RequestAssembler::completeRequest() {
   param_ = nullptr;
   if (!bad_ && !deep) handler_.dispatch(cur_);
   flushHeldComments();
+}
+
+// Some form must be complete.
+void RequestAssembler::checkArgumentCount() {
+  size_t filled = slot_ + (looseOpen_ ? 1 : 0);
+  for (size_t f = 0; f < sig_->forms.size(); ++f)
+    if (formAlive_[f] && filled == sig_->forms[f].positionalCount()) return;
+  error(ErrorCode::Syntax, "expected " + std::to_string(sig_->forms[0].positionalCount()) + " arguments, got " + std::to_string(filled));
+}
+
+// Fixed-size arrays: exactly n elements; a basis is a name or 16 floats.
+void RequestAssembler::checkFixedArrays() {
+  const SignatureForm* form = nullptr;
+  for (size_t f = 0; f < sig_->forms.size(); ++f)
+    if (formAlive_[f] && sig_->forms[f].positionalCount() == cur_.args.size()) { form = &sig_->forms[f]; break; }
+  if (!form) return;
+  for (size_t k = 0; k < cur_.args.size() && !bad_; ++k) {
+    const Slot& s = form->slots[k];
+    const auto* v = std::get_if<FloatArray>(&cur_.args[k]);
+    if (!v) continue;
+    if (s.kind == SlotKind::FloatArray && s.fixedCount > 0 && v->size() != size_t(s.fixedCount))
+      error(ErrorCode::Syntax, "argument " + std::to_string(k + 1) + " needs " + std::to_string(s.fixedCount) + " numbers, got " + std::to_string(v->size()));
+    if (s.kind == SlotKind::Basis && v->size() != 16)
+      error(ErrorCode::Syntax, "a basis matrix needs 16 numbers, got " + std::to_string(v->size()));
+  }
 }
 
 bool RequestAssembler::tooDeep() {

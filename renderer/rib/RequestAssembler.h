@@ -52,6 +52,8 @@ class RequestAssembler final : public TokenSink {
 
   void beginRequest(RequestId id);
   void completeRequest();
+  void checkArgumentCount();
+  void checkFixedArrays();
   // Tracks block depth; true for a request inside blocks deeper than the limit.
   bool tooDeep();
   void dropRequest();
@@ -60,9 +62,14 @@ class RequestAssembler final : public TokenSink {
   void advanceSlot();
   bool formsAccept(SlotKind token) const;
   void acceptPositionalNumber(double value, bool isInteger, std::string_view text, int width);
+  void appendLooseNumber(const Slot& slot, double value, bool isInteger, std::string_view text, int width);
+  void appendString(std::string_view text);
+  void setStringValue(std::string_view text);
+  void acceptPositionalString(std::string_view text);
   void openArray(ArrayKind kind);
   void appendNumber(double value, bool isInteger, std::string_view text, int width);
   void closeArray();
+  void unwrapScalar(const Slot& slot, Arg& a);
   void beginParameter(std::string_view token);
   void maybeCompleteFixed();
   bool countValue(size_t bytes);
