@@ -5,6 +5,7 @@
 #include <cctype>
 #include <cstdio>
 #include <cstring>
+#include <vector>
 
 #include "NumberText.h"
 
@@ -41,6 +42,46 @@ inline bool isNumberChar(unsigned char c) {
 inline bool isIdentChar(unsigned char c) {
   uint8_t k = kClass[c];
   return k == kAlpha || k == kDigit;
+}
+
+bool fastNumber(const NumberText& n, float& out) { return fastFloat(n, out); }
+bool fastNumber(const NumberText& n, int32_t& out) { return fastInt(n, out); }
+
+struct NumberRunScan {
+  size_t taken = 0;
+  int64_t lines = 0;
+};
+
+// The loop of RibLexer::lexNumberRun, for one element type. It counts in locals, which the
+// pushes cannot alias, so that they stay in registers.
+template <class T>
+const char* scanNumberRun(std::vector<T>& out, size_t room, const char* p, const char* end, bool atEof,
+                          NumberRunScan& result) {
+  size_t taken = 0;
+  int64_t lines = 0;
+  while (p < end && taken < room) {
+    const uint8_t k = kClass[static_cast<unsigned char>(*p)];
+    if (k == kSpace) {
+      ++p;
+      continue;
+    }
+    if (k == kNewline) {
+      ++lines;
+      ++p;
+      continue;
+    }
+    if (k != kDigit && k != kSign && k != kDot) break;
+    NumberText number;
+    const char* q = scanNumberText(p, end, number);
+    if (q == p || (q == end && !atEof) || (q < end && isNumberChar(static_cast<unsigned char>(*q)))) break;
+    T value;
+    if (!fastNumber(number, value)) break;
+    out.push_back(value);
+    ++taken;
+    p = q;
+  }
+  result = {taken, lines};
+  return p;
 }
 
 }  // namespace
@@ -168,37 +209,12 @@ const char* RibLexer::lexNumber(const char* p, const char* end, bool atEof) {
 // buffer, or a limit that the general path then reports.
 const char* RibLexer::lexNumberRun(const NumberRun& run, const char* p, const char* end, bool atEof) {
   const size_t room = std::min(run.elementRoom, run.byteRoom / 4);
-  size_t taken = 0;
-  while (p < end && taken < room) {
-    const unsigned char c = static_cast<unsigned char>(*p);
-    const uint8_t k = kClass[c];
-    if (k == kSpace) {
-      ++p;
-      continue;
-    }
-    if (k == kNewline) {
-      ++line_;
-      ++p;
-      continue;
-    }
-    if (k != kDigit && k != kSign && k != kDot) break;
-    NumberText number;
-    const char* q = scanNumberText(p, end, number);
-    if (q == p || (q == end && !atEof) || (q < end && isNumberChar(static_cast<unsigned char>(*q)))) break;
-    if (run.floats) {
-      float f;
-      if (!fastFloat(number, f)) break;
-      run.floats->push_back(f);
-    } else {
-      int32_t i;
-      if (!fastInt(number, i)) break;
-      run.ints->push_back(i);
-    }
-    ++taken;
-    p = q;
-  }
-  if (taken > 0) tokens_.numberRunDone(taken, false);
-  return p;
+  NumberRunScan scan;
+  const char* q = run.floats ? scanNumberRun(*run.floats, room, p, end, atEof, scan)
+                             : scanNumberRun(*run.ints, room, p, end, atEof, scan);
+  line_ += scan.lines;
+  if (scan.taken > 0) tokens_.numberRunDone(scan.taken, false);
+  return q;
 }
 
 // A quoted ASCII string with C escapes. Returns the byte after the closing quote, or nullptr
