@@ -1,7 +1,7 @@
 // RISpec 3.2 sections 15.3-15.5: colour components and colour spaces, matrices, strings.
 #include <cmath>
 #include <cstdio>
-#include <regex>
+#include <regex.h>
 
 #include <fmt/format.h>
 
@@ -38,11 +38,23 @@ Matrix16 times(const Matrix16& a, const state::Matrix4& b) { return Matrix16::of
 
 // The shading language's format: %f %d %i %g %e (floats), %s (strings), %c %p %v %n (triples,
 // "a b c"), %m (a matrix), %% (a percent sign).
+// The longest string a shader makes: concat(s, s) in a loop would otherwise double it until
+// the worker runs out of memory.
+constexpr size_t kMaxStringLength = size_t(1) << 16;
+// The most lines printf writes for one shader in a process: a printf in a loop must not flood
+// a worker's log. The next one says so, once.
+constexpr int kMaxPrintedLines = 1000;
+
+std::string bounded(std::string s) {
+  if (s.size() > kMaxStringLength) s.resize(kMaxStringLength);
+  return s;
+}
+
 std::string formatted(Exec& x, const Instruction& in, int lane, size_t first) {
   const std::string& f = x.str(in.args[first]);
   std::string out;
   size_t arg = first + 1;
-  for (size_t i = 0; i < f.size(); ++i) {
+  for (size_t i = 0; i < f.size() && out.size() <= kMaxStringLength; ++i) {
     if (f[i] != '%' || i + 1 >= f.size()) {
       out += f[i];
       continue;
@@ -70,29 +82,40 @@ std::string formatted(Exec& x, const Instruction& in, int lane, size_t first) {
     const float* v = x.at(s, lane);
     for (int k = 0; k < slot.floats; ++k) out += fmt::format("{}{}", k ? " " : "", v[k]);
   }
-  return out;
+  return bounded(std::move(out));
 }
 
 void runPrintf(Exec& x, const Instruction& in, Mask m) {
-  forEachLane(m, [&](int lane) { std::fputs(formatted(x, in, lane, 0).c_str(), stdout); });
+  forEachLane(m, [&](int lane) {
+    if (x.program->printedLines.load() > kMaxPrintedLines) return;
+    const int line = x.program->printedLines.fetch_add(1);
+    if (line < kMaxPrintedLines) std::fputs(formatted(x, in, lane, 0).c_str(), stdout);
+    else if (line == kMaxPrintedLines)
+      std::fprintf(stderr, "ribfarm: shader \"%s\" printed %d lines; its further printf output is not shown\n",
+                   x.program->name.c_str(), kMaxPrintedLines);
+  });
 }
 
 void runFormat(Exec& x, const Instruction& in, Mask m) { x.setStr(in.dst, formatted(x, in, firstLane(m), 0)); }
 
 void runConcat(Exec& x, const Instruction& in, Mask) {
   std::string s;
-  for (int a : in.args) s += x.str(a);
-  x.setStr(in.dst, s);
+  for (int a : in.args) {
+    s += x.str(a);
+    if (s.size() > kMaxStringLength) break;
+  }
+  x.setStr(in.dst, bounded(std::move(s)));
 }
 
-// match(pattern, subject): 1 when the regular expression (POSIX extended) finds a match.
+// match(pattern, subject): 1 when the regular expression (POSIX extended) finds a match. The C
+// library's matcher: std::regex recurses per character and a long subject overflows the stack.
 void runMatch(Exec& x, const Instruction& in, Mask m) {
   float found = 0;
-  try {
-    found = std::regex_search(x.str(in.args[1]), std::regex(x.str(in.args[0]), std::regex::extended)) ? 1.f : 0.f;
-  } catch (const std::regex_error&) {
-    found = 0;  // a malformed pattern matches nothing
-  }
+  regex_t pattern;
+  if (regcomp(&pattern, x.str(in.args[0]).c_str(), REG_EXTENDED | REG_NOSUB) == 0) {
+    found = regexec(&pattern, x.str(in.args[1]).c_str(), 0, nullptr, 0) == 0 ? 1.f : 0.f;
+    regfree(&pattern);
+  }  // a malformed pattern matches nothing
   forResult(x, in, m, [&](int lane) { x.setF(in.dst, lane, found); });
 }
 

@@ -98,6 +98,7 @@ struct Program {
   bool writesStrings = false;    // string registers change as it runs
   std::vector<int> textureNames; // string slots that name texture files
   mutable std::atomic<bool> runawayReported{false};  // a loop was stopped (Interpreter.cpp)
+  mutable std::atomic<int> printedLines{0};           // printf's so far (ColorStringBuiltins.cpp)
 };
 
 }  // namespace ribfarm::slexec

@@ -275,3 +275,33 @@ TEST(Runtime, OnlyAPointFreeSolarLightIsTheSameAtEveryPoint) {
 
 }  // namespace
 }  // namespace ribfarm::slexec
+
+namespace ribfarm::slexec {
+namespace {
+
+// A shader cannot grow a string without bound (concat(s, s) doubles it each turn), and match()
+// neither overflows the stack on a long subject nor hangs on a pathological pattern.
+TEST(Runtime, StringsAreBoundedAndMatchIsSafe) {
+  auto e = testing::evaluate(
+      "surface t() {\n"
+      "  string s = \"ab\";\n"
+      "  float i;\n"
+      "  for (i = 0; i < 40; i += 1) s = concat(s, s);\n"
+      "  string f = format(\"%s%s\", s, s);\n"
+      "  float plain = match(\"^a+b$\", \"aaab\"), broken = match(\"(\", \"(\"), found = match(\"(ab)+$\", s);\n"
+      "  float hard = match(\"(a|aa)*c\", s);\n"
+      "  Ci = plain + broken + found + hard;\n"
+      "}\n");
+  ASSERT_TRUE(e.shader) << e.errors;
+  const std::string& s = e.x->str(e.slotNamed("s"));
+  EXPECT_EQ(s.size(), size_t(1) << 16);
+  EXPECT_EQ(s.substr(0, 4), "abab");
+  EXPECT_LE(e.x->str(e.slotNamed("f")).size(), size_t(1) << 16);
+  EXPECT_EQ(e.f("plain"), 1);
+  EXPECT_EQ(e.f("broken"), 0);
+  EXPECT_EQ(e.f("found"), 1);
+  EXPECT_EQ(e.f("hard"), 0);
+}
+
+}  // namespace
+}  // namespace ribfarm::slexec
