@@ -62,6 +62,17 @@ Vec3f ShadingContext::shadowed(const BoundLight& light, Vec3f P, Vec3f L, float 
   return through;
 }
 
+Vec3f ShadingContext::transmission(Vec3f from, Vec3f to) {
+  const Vec3f d = to - from;
+  const float distance = render::length(d);
+  if (!(distance > 0) || !std::isfinite(distance)) return {1, 1, 1};
+  const ObjectShading* here = object_;
+  Vec3f savedNg = Ng_;
+  Vec3f through = tracer_.transmission(*this, from, d / distance, distance);
+  setObject(here, savedNg);  // a "shade" caster ran its own shader
+  return through;
+}
+
 LightSample ShadingContext::along(Vec3f P, const LightSample& broad, Vec3f L) {
   if (!broad.traced || !(broad.tracedL == L)) {
     broad.tracedCl = shadowed(*broad.light, P, L, broad.distance, broad.Cl);

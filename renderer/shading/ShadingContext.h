@@ -79,6 +79,10 @@ class ShadingContext {
   // trace(): the colour seen from P along R (normalised here); black past max_raylevel.
   Vec3f trace(Vec3f P, Vec3f R);
 
+  // transmission(), visibility(): what passes from `from` to `to` through the shadow casters
+  // (1 where nothing is in the way), as a shadow ray sees them.
+  Vec3f transmission(Vec3f from, Vec3f to);
+
   // random(): uniform in [0, 1), a function of the camera sample and of how many numbers this
   // sample has drawn before (so the same for any thread or bucket).
   float random();

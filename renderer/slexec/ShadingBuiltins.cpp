@@ -77,6 +77,10 @@ std::vector<BuiltinEntry> shadingBuiltins() {
        }>},
       {"color trace(point, vector)", lanewise<+[](Lane l, Vec3f P, Vec3f R) { return l.ctx().trace(P, R); }>},
       {"float trace(point, vector)", lanewise<+[](Lane l, Vec3f P, Vec3f R) { return luminance(l.ctx().trace(P, R)); }>},
+      // One shadow ray; the optional parameters (samples, cone, bias ...) are not read.
+      {"color transmission(point, point, \"name\", value ...)",
+       lanewise<+[](Lane l, Vec3f from, Vec3f to) { return l.ctx().transmission(from, to); }>},
+      {"color visibility(point, point)", lanewise<+[](Lane l, Vec3f from, Vec3f to) { return l.ctx().transmission(from, to); }>},
       {"float raylevel()", lanewise<+[](Lane l) { return float(l.ctx().rayLevel()); }>},
       {"float isshadowray()", lanewise<+[](Lane l) { return l.ctx().forShadow() ? 1.f : 0.f; }>},
       {"float isindirectray()", lanewise<+[](Lane l) { return l.ctx().rayLevel() > 0 ? 1.f : 0.f; }>},

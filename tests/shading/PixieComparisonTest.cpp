@@ -221,8 +221,7 @@ TEST_F(PixieComparison, RibToolsChairAndSimpleMugUnderTheDefaultSurface) {
 //    offsets (not looked into further).
 // Not compared: randgrid, expensive, SpaceTest, DPBlueMarble and pinkGranite (Pixie's sdrc
 // refuses them; ribslc compiles them, CorpusTest), bumpy (Pixie fails on its empty bump map
-// name), raypoint and raydistant (transmission(): refused by this runtime until Step 9), and
-// the imagers (Pixie 2.2.6 runs none: "Imager shaders are not currently supported"; tests/slexec
+// name), and the imagers (Pixie 2.2.6 runs none: "Imager shaders are not currently supported"; tests/slexec
 // ImagerTest checks them against closed forms).
 struct SharedShader {
   const char* set;    // under ../shared
@@ -259,6 +258,8 @@ const std::string kSharedLights =
     "LightSource \"distantlight\" 2 \"from\" [1 2 -2] \"to\" [0 0 0] \"intensity\" 0.9\n";
 const std::string kAmbient = "LightSource \"ambientlight\" 1 \"intensity\" 0.2\n";
 const std::string kOrange = "Color [0.8 0.3 0.1]\n";
+// Pixie traces shadow rays only against objects visible to them; here every object casts.
+const std::string kCastsShadows = "Attribute \"visibility\" \"integer transmission\" [1]\n";
 
 std::string surfaceScene(const std::string& name) { return kSharedLights + kOrange + "Surface \"" + name + "\"\n" + kSphere + kFloor; }
 std::string displacementScene(const std::string& name) {
@@ -330,6 +331,14 @@ INSTANTIATE_TEST_SUITE_P(
         SharedShader{kPixieSet, "shadowpoint.sl", lightScene("LightSource \"shadowpoint\" 2 \"from\" [1 1.5 -1] \"intensity\" 3\n"), 45},
         SharedShader{kPixieSet, "shadowdistant.sl",
                      lightScene("LightSource \"shadowdistant\" 2 \"from\" [1 2 -2] \"to\" [0 0 0] \"intensity\" 0.9\n"), 42},
+        // Pixie's visibility() lights floor points whose ray to the light meets the sphere
+        // (worked by hand at pixel (10, 70)); here they are in the shadow a shadowed
+        // pointlight casts too.
+        SharedShader{kPixieSet, "raypoint.sl",
+                     kCastsShadows + lightScene("LightSource \"raypoint\" 2 \"from\" [1 1.5 -1] \"intensity\" 3\n"), 20},
+        SharedShader{kPixieSet, "raydistant.sl",
+                     kCastsShadows + lightScene("LightSource \"raydistant\" 2 \"from\" [1 2 -2] \"to\" [0 0 0] \"intensity\" 0.9\n"),
+                     36},
         SharedShader{kPixieSet, "fog.sl",
                      kSharedLights + "Atmosphere \"fog\" \"distance\" 3 \"background\" [0.5 0.6 0.7]\nSurface \"matte\"\n" + kSphere + kFloor, 45}),
     sharedName);

@@ -2,10 +2,12 @@
 // in C++: the same scene, lit by the four standard lights, rendered with each. The .sl
 // shaders compute the same operations in the same order, so the pixels are identical.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <string>
 
 #include "render/RenderTestSupport.h"
@@ -155,6 +157,38 @@ INSTANTIATE_TEST_SUITE_P(
                       Case{"radial", kSky + " \"string model\" \"radial\" \"float planetradius\" 50\n", INFINITY, kSkySun, true},
                       Case{"longerray", kSky + " \"string model\" \"exact\" \"float te\" 40\n", INFINITY, kSkySun, true}),
     caseName);
+
+}  // namespace
+}  // namespace ribfarm::slexec
+
+namespace ribfarm::slexec {
+namespace {
+
+// visibility() and transmission() trace the shadow ray a shadowed light's C++ evaluation
+// traces: a point light that multiplies by them casts the shadows of pointlight with
+// Attribute "light" "shadows" "on" (the same rays; the products differ in their last bits).
+TEST(RayTracedLights, VisibilityCastsTheShadowsOfAShadowedLight) {
+  const auto dir = std::filesystem::temp_directory_path() / ("slexec-visibility-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "vispoint.sl") << "light vispoint(float intensity = 1; point from = point \"shader\" (0, 0, 0)) {\n"
+                                        "  illuminate(from) Cl = visibility(Ps, from) * intensity / (L . L); }\n";
+  std::ofstream(dir / "transpoint.sl") << "light transpoint(float intensity = 1; point from = point \"shader\" (0, 0, 0)) {\n"
+                                          "  illuminate(from) Cl = transmission(Ps, from) * intensity / (L . L); }\n";
+  const std::string path = "Option \"searchpath\" \"shader\" [\"" + dir.string() + "\"]\n";
+  const std::string light = " 1 \"intensity\" 6 \"from\" [-2 2 -2]\n";
+  const RenderedImage native =
+      render::testing::renderOne(scene("Attribute \"light\" \"shadows\" [\"on\"]\nLightSource \"pointlight\"" + light, "Surface \"matte\"\n"));
+  for (const char* name : {"vispoint", "transpoint"}) {
+    std::vector<std::string> messages;
+    const RenderedImage traced =
+        render::testing::renderOne(path + scene(std::string("LightSource \"") + name + "\"" + light, "Surface \"matte\"\n"), {}, &messages);
+    EXPECT_TRUE(messages.empty()) << messages.front();
+    EXPECT_GT(render::peakSignalToNoise(native, traced), 90) << name;
+  }
+  const RenderedImage unshadowed = render::testing::renderOne(scene("LightSource \"pointlight\"" + light, "Surface \"matte\"\n"));
+  EXPECT_LT(render::peakSignalToNoise(native, unshadowed), 60);  // the scene has a shadow to find
+  std::filesystem::remove_all(dir);
+}
 
 }  // namespace
 }  // namespace ribfarm::slexec
