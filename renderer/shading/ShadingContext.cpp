@@ -73,6 +73,26 @@ Vec3f ShadingContext::transmission(Vec3f from, Vec3f to) {
   return through;
 }
 
+float ShadingContext::occlusion(Vec3f P, Vec3f N, int samples, float maxDistance) {
+  const Vec3f n = render::normalize(N);
+  if (!(dot(n, n) > 0) || samples < 1) return 0;
+  // A basis about n (Duff et al.'s branchless construction).
+  const float sign = std::copysign(1.f, n.z), a = -1 / (sign + n.z), b = n.x * n.y * a;
+  const Vec3f t{1 + sign * n.x * n.x * a, sign * b, -sign * n.x}, s{b, sign + n.y * n.y * a, -n.y};
+  const ObjectShading* here = object_;
+  Vec3f savedNg = Ng_;
+  float hidden = 0;
+  for (int k = 0; k < samples; ++k) {
+    const float u1 = random(), u2 = random();
+    const float r = std::sqrt(u1), phi = 2 * std::numbers::pi_v<float> * u2;
+    const Vec3f dir = render::normalize(t * (r * std::cos(phi)) + s * (r * std::sin(phi)) + n * std::sqrt(1 - u1));
+    const Vec3f through = tracer_.transmission(*this, P, dir, maxDistance);
+    hidden += 1 - (through.x + through.y + through.z) / 3;
+    setObject(here, savedNg);
+  }
+  return hidden / float(samples);
+}
+
 LightSample ShadingContext::along(Vec3f P, const LightSample& broad, Vec3f L) {
   if (!broad.traced || !(broad.tracedL == L)) {
     broad.tracedCl = shadowed(*broad.light, P, L, broad.distance, broad.Cl);

@@ -83,6 +83,11 @@ class ShadingContext {
   // (1 where nothing is in the way), as a shadow ray sees them.
   Vec3f transmission(Vec3f from, Vec3f to);
 
+  // occlusion(): the fraction of the hemisphere around unit N at P that the shadow casters
+  // hide within maxDistance, by `samples` cosine-weighted shadow rays whose directions draw
+  // on random() (so the same for any thread or bucket).
+  float occlusion(Vec3f P, Vec3f N, int samples, float maxDistance);
+
   // random(): uniform in [0, 1), a function of the camera sample and of how many numbers this
   // sample has drawn before (so the same for any thread or bucket).
   float random();

@@ -3,6 +3,7 @@
 // functions receive the surface point P as a last, hidden argument.
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "BuiltinAdapter.h"
 #include "BuiltinOperations.h"
@@ -55,6 +56,25 @@ void runOption(Exec& x, const Instruction& in, Mask m) {
   forResult(x, in, m, [&](int lane) { x.setF(in.dst, lane, format ? 1.f : 0.f); });
 }
 
+// occlusion(P, N [, samples] [, "maxdist", d, ...]): the other optional parameters (bias,
+// adaptive, hitsides ...) are not read.
+constexpr int kDefaultOcclusionSamples = 16, kMostOcclusionSamples = 1024;
+
+void runOcclusion(Exec& x, const Instruction& in, Mask m) {
+  const size_t fixed = size_t(in.aux);  // the signature's arguments: 2, or 3 with samples
+  forResult(x, in, m, [&](int lane) {
+    const float wanted = fixed >= 3 ? x.f(in.args[2], lane) : float(kDefaultOcclusionSamples);
+    const int samples = std::isfinite(wanted) ? std::clamp(int(wanted), 1, kMostOcclusionSamples) : kDefaultOcclusionSamples;
+    float maxDistance = std::numeric_limits<float>::infinity();
+    for (size_t k = fixed; k + 1 < in.args.size(); k += 2)
+      if (x.slot(in.args[k]).basic == BasicType::String && x.str(in.args[k]) == "maxdist") {
+        const float d = x.f(in.args[k + 1], lane);
+        if (d > 0) maxDistance = d;
+      }
+    x.setF(in.dst, lane, x.ctx(lane).occlusion(x.v(in.args[0], lane), x.v(in.args[1], lane), samples, maxDistance));
+  });
+}
+
 void runNotFound(Exec& x, const Instruction& in, Mask m) {
   forResult(x, in, m, [&](int lane) { x.setF(in.dst, lane, 0); });
 }
@@ -81,6 +101,8 @@ std::vector<BuiltinEntry> shadingBuiltins() {
       {"color transmission(point, point, \"name\", value ...)",
        lanewise<+[](Lane l, Vec3f from, Vec3f to) { return l.ctx().transmission(from, to); }>},
       {"color visibility(point, point)", lanewise<+[](Lane l, Vec3f from, Vec3f to) { return l.ctx().transmission(from, to); }>},
+      {"float occlusion(point, normal, float, \"name\", value ...)", runOcclusion},
+      {"float occlusion(point, normal, \"name\", value ...)", runOcclusion},
       {"float raylevel()", lanewise<+[](Lane l) { return float(l.ctx().rayLevel()); }>},
       {"float isshadowray()", lanewise<+[](Lane l) { return l.ctx().forShadow() ? 1.f : 0.f; }>},
       {"float isindirectray()", lanewise<+[](Lane l) { return l.ctx().rayLevel() > 0 ? 1.f : 0.f; }>},

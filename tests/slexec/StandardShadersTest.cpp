@@ -192,3 +192,34 @@ TEST(RayTracedLights, VisibilityCastsTheShadowsOfAShadowedLight) {
 
 }  // namespace
 }  // namespace ribfarm::slexec
+
+namespace ribfarm::slexec {
+namespace {
+
+// occlusion() against its closed form: from a point on a floor, a sphere of radius R whose
+// centre is d straight above hides sin^2 of its half-angle, (R / d)^2, of the cosine-weighted
+// hemisphere; an open floor hides nothing. 1024 rays: the estimate's deviation is about 0.01.
+TEST(RayTracing, OcclusionUnderASphereIsItsCosineWeightedSolidAngle) {
+  const auto dir = std::filesystem::temp_directory_path() / ("slexec-occlusion-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "occ.sl") << "surface occ() { Ci = occlusion(P, normal(0, 1, 0), 1024); Oi = 1; }\n";
+  // One pixel, looking up at the floor point (0, -1, 0) from below it.
+  auto occlusionBelow = [&](const std::string& above) {
+    const std::string rib = "Option \"searchpath\" \"shader\" [\"" + dir.string() + "\"]\n"
+                            "Format 1 1 1\nPixelSamples 1 1\nPixelFilter \"box\" 1 1\nProjection \"orthographic\"\n"
+                            "ScreenWindow -0.01 0.01 -0.01 0.01\nRotate 90 1 0 0\nTranslate 0 5 0\nWorldBegin\n"
+                            "AttributeBegin\nSides 2\nSurface \"occ\"\nPolygon \"P\" [-50 -1 -50 50 -1 -50 50 -1 50 -50 -1 50]\n"
+                            "AttributeEnd\n" + above + "WorldEnd\n";
+    std::vector<std::string> messages;
+    const RenderedImage image = render::testing::renderOne(rib, {}, &messages);
+    EXPECT_TRUE(messages.empty()) << messages.front();
+    return image.rgba.empty() ? -1.f : image.rgba[0];
+  };
+  EXPECT_EQ(occlusionBelow(""), 0);
+  EXPECT_NEAR(occlusionBelow("Translate 0 0.5 0\nSphere 0.5 -0.5 0.5 360\n"), 1.0 / 9, 0.04);   // d = 1.5
+  EXPECT_NEAR(occlusionBelow("Translate 0 2 0\nSphere 0.5 -0.5 0.5 360\n"), 1.0 / 36, 0.02);    // d = 3
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace ribfarm::slexec
