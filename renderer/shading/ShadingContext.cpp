@@ -73,24 +73,38 @@ Vec3f ShadingContext::transmission(Vec3f from, Vec3f to) {
   return through;
 }
 
-float ShadingContext::occlusion(Vec3f P, Vec3f N, int samples, float maxDistance) {
+template <class F>
+void ShadingContext::hemisphere(Vec3f N, int samples, F&& f) {
   const Vec3f n = render::normalize(N);
-  if (!(dot(n, n) > 0) || samples < 1) return 0;
+  if (!(dot(n, n) > 0)) return;
   // A basis about n (Duff et al.'s branchless construction).
   const float sign = std::copysign(1.f, n.z), a = -1 / (sign + n.z), b = n.x * n.y * a;
   const Vec3f t{1 + sign * n.x * n.x * a, sign * b, -sign * n.x}, s{b, sign + n.y * n.y * a, -n.y};
-  const ObjectShading* here = object_;
-  Vec3f savedNg = Ng_;
-  float hidden = 0;
   for (int k = 0; k < samples; ++k) {
     const float u1 = random(), u2 = random();
     const float r = std::sqrt(u1), phi = 2 * std::numbers::pi_v<float> * u2;
-    const Vec3f dir = render::normalize(t * (r * std::cos(phi)) + s * (r * std::sin(phi)) + n * std::sqrt(1 - u1));
+    f(render::normalize(t * (r * std::cos(phi)) + s * (r * std::sin(phi)) + n * std::sqrt(1 - u1)));
+  }
+}
+
+float ShadingContext::occlusion(Vec3f P, Vec3f N, int samples, float maxDistance) {
+  if (samples < 1) return 0;
+  const ObjectShading* here = object_;
+  Vec3f savedNg = Ng_;
+  float hidden = 0;
+  hemisphere(N, samples, [&](Vec3f dir) {
     const Vec3f through = tracer_.transmission(*this, P, dir, maxDistance);
     hidden += 1 - (through.x + through.y + through.z) / 3;
     setObject(here, savedNg);
-  }
+  });
   return hidden / float(samples);
+}
+
+Vec3f ShadingContext::indirectDiffuse(Vec3f P, Vec3f N, int samples) {
+  if (samples < 1) return {};
+  Vec3f sum;
+  hemisphere(N, samples, [&](Vec3f dir) { sum += trace(P, dir); });
+  return sum / float(samples);
 }
 
 LightSample ShadingContext::along(Vec3f P, const LightSample& broad, Vec3f L) {

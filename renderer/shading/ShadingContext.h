@@ -87,6 +87,9 @@ class ShadingContext {
   // hide within maxDistance, by `samples` cosine-weighted shadow rays whose directions draw
   // on random() (so the same for any thread or bucket).
   float occlusion(Vec3f P, Vec3f N, int samples, float maxDistance);
+  // indirectdiffuse(): the light arriving at P over the hemisphere around unit N, cosine
+  // weighted: the mean of trace() along `samples` directions drawn as occlusion()'s are.
+  Vec3f indirectDiffuse(Vec3f P, Vec3f N, int samples);
 
   // random(): uniform in [0, 1), a function of the camera sample and of how many numbers this
   // sample has drawn before (so the same for any thread or bucket).
@@ -110,6 +113,9 @@ class ShadingContext {
   // Cl of `light` after its shadow on the way from `distance` away along L to the point being
   // lit, P (nothing to trace for lights without shadows or without light).
   Vec3f shadowed(const BoundLight& light, Vec3f P, Vec3f L, float distance, Vec3f Cl);
+  // Calls f(direction) for `samples` cosine-weighted directions about N (none for a zero N).
+  template <class F>
+  void hemisphere(Vec3f N, int samples, F&& f);
   // The lights of this context's object at the points of `lanes` (contexts[i] share it).
   static void lightsOfObject(std::span<ShadingContext* const> contexts, std::span<const Vec3f> P,
                              std::span<std::vector<LightSample>* const> out, std::span<const size_t> lanes);

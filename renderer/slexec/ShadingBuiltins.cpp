@@ -58,13 +58,25 @@ void runOption(Exec& x, const Instruction& in, Mask m) {
 
 // occlusion(P, N [, samples] [, "maxdist", d, ...]): the other optional parameters (bias,
 // adaptive, hitsides ...) are not read.
-constexpr int kDefaultOcclusionSamples = 16, kMostOcclusionSamples = 1024;
+constexpr int kDefaultHemisphereSamples = 16, kMostHemisphereSamples = 1024;
+
+// The samples an occlusion() or indirectdiffuse() call asks for (its third argument, if any).
+int samplesOf(Exec& x, const Instruction& in, int lane) {
+  const float wanted = in.aux >= 3 ? x.f(in.args[2], lane) : float(kDefaultHemisphereSamples);
+  return std::isfinite(wanted) ? std::clamp(int(wanted), 1, kMostHemisphereSamples) : kDefaultHemisphereSamples;
+}
+
+// indirectdiffuse(P, N [, samples] ...): the other optional parameters are not read.
+void runIndirectDiffuse(Exec& x, const Instruction& in, Mask m) {
+  forResult(x, in, m, [&](int lane) {
+    x.setV(in.dst, lane, x.ctx(lane).indirectDiffuse(x.v(in.args[0], lane), x.v(in.args[1], lane), samplesOf(x, in, lane)));
+  });
+}
 
 void runOcclusion(Exec& x, const Instruction& in, Mask m) {
   const size_t fixed = size_t(in.aux);  // the signature's arguments: 2, or 3 with samples
   forResult(x, in, m, [&](int lane) {
-    const float wanted = fixed >= 3 ? x.f(in.args[2], lane) : float(kDefaultOcclusionSamples);
-    const int samples = std::isfinite(wanted) ? std::clamp(int(wanted), 1, kMostOcclusionSamples) : kDefaultOcclusionSamples;
+    const int samples = samplesOf(x, in, lane);
     float maxDistance = std::numeric_limits<float>::infinity();
     for (size_t k = fixed; k + 1 < in.args.size(); k += 2)
       if (x.slot(in.args[k]).basic == BasicType::String && x.str(in.args[k]) == "maxdist") {
@@ -103,6 +115,8 @@ std::vector<BuiltinEntry> shadingBuiltins() {
       {"color visibility(point, point)", lanewise<+[](Lane l, Vec3f from, Vec3f to) { return l.ctx().transmission(from, to); }>},
       {"float occlusion(point, normal, float, \"name\", value ...)", runOcclusion},
       {"float occlusion(point, normal, \"name\", value ...)", runOcclusion},
+      {"color indirectdiffuse(point, normal, float, \"name\", value ...)", runIndirectDiffuse},
+      {"color indirectdiffuse(point, normal, \"name\", value ...)", runIndirectDiffuse},
       {"float raylevel()", lanewise<+[](Lane l) { return float(l.ctx().rayLevel()); }>},
       {"float isshadowray()", lanewise<+[](Lane l) { return l.ctx().forShadow() ? 1.f : 0.f; }>},
       {"float isindirectray()", lanewise<+[](Lane l) { return l.ctx().rayLevel() > 0 ? 1.f : 0.f; }>},

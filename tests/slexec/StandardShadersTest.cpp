@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -218,6 +219,42 @@ TEST(RayTracing, OcclusionUnderASphereIsItsCosineWeightedSolidAngle) {
   EXPECT_EQ(occlusionBelow(""), 0);
   EXPECT_NEAR(occlusionBelow("Translate 0 0.5 0\nSphere 0.5 -0.5 0.5 360\n"), 1.0 / 9, 0.04);   // d = 1.5
   EXPECT_NEAR(occlusionBelow("Translate 0 2 0\nSphere 0.5 -0.5 0.5 360\n"), 1.0 / 36, 0.02);    // d = 3
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace ribfarm::slexec
+
+namespace ribfarm::slexec {
+namespace {
+
+// indirectdiffuse() inside a closed box whose walls show 0.5 everywhere: every ray about the
+// floor's normal sees 0.5, so the cosine-weighted mean is 0.5 exactly; an open sky is black.
+TEST(RayTracing, IndirectDiffuseIsTheMeanOfWhatTheHemisphereSees) {
+  const auto dir = std::filesystem::temp_directory_path() / ("slexec-indirect-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "ind.sl") << "surface ind() { Ci = indirectdiffuse(P, normal(0, 1, 0), 64); Oi = 1; }\n";
+  auto seenBelow = [&](const std::string& box) {
+    const std::string rib = "Option \"searchpath\" \"shader\" [\"" + dir.string() + "\"]\n"
+                            "Format 1 1 1\nPixelSamples 1 1\nPixelFilter \"box\" 1 1\nProjection \"orthographic\"\n"
+                            "ScreenWindow -0.01 0.01 -0.01 0.01\nRotate 90 1 0 0\nTranslate 0 5 0\nWorldBegin\nSides 2\n"
+                            "AttributeBegin\nSurface \"ind\"\nPolygon \"P\" [-2 -1 -2 2 -1 -2 2 -1 2 -2 -1 2]\nAttributeEnd\n" + box +
+                            "WorldEnd\n";
+    std::vector<std::string> messages;
+    const RenderedImage image = render::testing::renderOne(rib, {}, &messages);
+    EXPECT_TRUE(messages.empty()) << messages.front();
+    if (image.rgba.empty()) return std::array<float, 3>{-1, -1, -1};
+    return std::array<float, 3>{image.rgba[0], image.rgba[1], image.rgba[2]};
+  };
+  const std::string walls =
+      "Color [0.5 0.5 0.5]\nSurface \"constant\"\n"
+      "Polygon \"P\" [-2 1 -2 2 1 -2 2 1 2 -2 1 2]\n"
+      "Polygon \"P\" [-2 -1 -2 2 -1 -2 2 1 -2 -2 1 -2]\nPolygon \"P\" [-2 -1 2 2 -1 2 2 1 2 -2 1 2]\n"
+      "Polygon \"P\" [-2 -1 -2 -2 -1 2 -2 1 2 -2 1 -2]\nPolygon \"P\" [2 -1 -2 2 -1 2 2 1 2 2 1 -2]\n";
+  const std::array<float, 3> inside = seenBelow(walls);
+  EXPECT_FLOAT_EQ(inside[0], 0.5f);
+  EXPECT_FLOAT_EQ(inside[2], 0.5f);
+  EXPECT_EQ(seenBelow("")[1], 0);
   std::filesystem::remove_all(dir);
 }
 
