@@ -68,7 +68,7 @@ void runIlluminance(Exec& x, const Instruction& in, Mask m) {
   lightPoints(x, P, m);
   // Each point's lights, copied when the body asks for lights itself (at other positions).
   const bool copied = in.constant != 0;
-  if (copied && x.loopLights.size() == size_t(x.loopDepth)) x.loopLights.emplace_back();
+  while (copied && x.loopLights.size() <= size_t(x.loopDepth)) x.loopLights.emplace_back();
   auto& lights = copied ? x.loopLights[size_t(x.loopDepth)] : x.lights;
   struct Nesting {
     int& depth;
