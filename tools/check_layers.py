@@ -96,6 +96,8 @@ def read_baseline(path):
     entries = {}
     for number, line in enumerate(path.read_text().splitlines(), 1):
         entry = line.split("#", 1)[0].split()
+        if entry and len(entry) != 2:
+            raise SystemExit(f"{path}:{number}: expected FILE INCLUDE  # reason")
         if entry:
             entries[(entry[0], entry[1])] = number
     return entries
