@@ -1,8 +1,8 @@
 # libribfarm_render: the renderer every tool shares (ribrender, the workers, the embedded
 # farm): camera, sampling and filtering, the integrator over the shading system, buckets, image output.
 add_library(ribfarm_render STATIC
-  ${PROJECT_SOURCE_DIR}/renderer/core/Camera.cpp
   ${PROJECT_SOURCE_DIR}/renderer/core/PixelFilter.cpp
+  Camera.cpp
   CameraSampler.cpp
   EmbreeDevice.cpp
   FrameRenderer.cpp
