@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "PrimitiveCounts.h"
+#include "VectorTransforms.h"
 
 namespace ribfarm::render {
 namespace {

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "Color.h"
+#include "VectorTransforms.h"
 
 namespace ribfarm::render {
 namespace {

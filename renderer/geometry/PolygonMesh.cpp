@@ -6,6 +6,7 @@
 #include "Color.h"
 #include "PolygonTriangulation.h"
 #include "PrimitiveCounts.h"
+#include "VectorTransforms.h"
 
 namespace ribfarm::render {
 namespace {

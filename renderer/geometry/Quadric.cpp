@@ -9,6 +9,7 @@
 #include "QuadricSurface.h"
 #include "QuadricVariables.h"
 #include "Shape.h"
+#include "VectorTransforms.h"
 
 namespace ribfarm::render {
 

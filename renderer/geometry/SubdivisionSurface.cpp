@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "PrimitiveCounts.h"
+#include "VectorTransforms.h"
 
 namespace ribfarm::render {
 namespace {

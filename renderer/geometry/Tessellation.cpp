@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "VectorTransforms.h"
+
 namespace ribfarm::render {
 
 int Tessellation::segments(std::span<const Vec3f> objectPoints, int pieces) const {

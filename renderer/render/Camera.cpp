@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "MotionSteps.h"
+#include "VectorTransforms.h"
 
 namespace ribfarm::render {
 

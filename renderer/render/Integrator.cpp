@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "ShadingContext.h"
+#include "VectorTransforms.h"
 
 namespace ribfarm::render {
 namespace {

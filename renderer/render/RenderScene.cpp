@@ -4,6 +4,7 @@
 
 #include "Color.h"
 #include "LanguageShaders.h"
+#include "VectorTransforms.h"
 
 namespace ribfarm::render {
 namespace {

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "VectorTransforms.h"
+
 namespace ribfarm::shading {
 namespace {
 

@@ -16,6 +16,7 @@
 #include "Diagnostics.h"
 #include "ShadingGlobals.h"
 #include "Transform.h"
+#include "VectorTransforms.h"
 
 namespace ribfarm::state {
 struct Options;

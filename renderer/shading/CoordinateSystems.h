@@ -10,6 +10,7 @@
 
 #include "FrameScene.h"
 #include "Vector.h"
+#include "VectorTransforms.h"
 
 namespace ribfarm::shading {
 

@@ -17,6 +17,7 @@
 #include "Diagnostics.h"
 #include "FrameScene.h"
 #include "Shader.h"
+#include "VectorTransforms.h"
 
 namespace ribfarm::shading {
 

@@ -6,6 +6,4 @@ add_library(ribfarm_sl STATIC
   Spline.cpp
 )
 target_include_directories(ribfarm_sl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/renderer/core)
-# Vector.h (renderer/core) includes the graphics state's Transform.h.
-target_link_libraries(ribfarm_sl PUBLIC ribfarm_state)
 ribfarm_warnings(ribfarm_sl)

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "MeshHarness.h"
+#include "VectorTransforms.h"
 
 namespace ribfarm::render {
 namespace {
