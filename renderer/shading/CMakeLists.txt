@@ -32,6 +32,7 @@ add_library(ribfarm_shading STATIC
   ../shaders/Nubes.cpp
   ../shaders/Plastic.cpp
   ../shaders/PointLight.cpp
+  ../shaders/ShaderTable.cpp
   ../shaders/SkyModel.cpp
   ../shaders/SpotLight.cpp
 )

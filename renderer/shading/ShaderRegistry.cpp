@@ -1,43 +1,9 @@
 #include "ShaderRegistry.h"
 
-#include <array>
-
-#include "Shaders.h"
-
 namespace ribfarm::shading {
 namespace {
 
 using K = ShaderKind;
-
-constexpr ShaderEntry kShaders[] = {
-    // RISpec 3.2 appendix A, the standard shaders.
-    {"constant", K::Surface, makeConstant},
-    {"defaultsurface", K::Surface, makeDefaultSurface},
-    {"matte", K::Surface, makeMatte},
-    {"metal", K::Surface, makeMetal},
-    {"shinymetal", K::Surface, makeShinyMetal},
-    {"glass", K::Surface, makeGlass},
-    {"plastic", K::Surface, makePlastic},
-    {"paintedplastic", K::Surface, makePaintedPlastic},
-    {"ambientlight", K::Light, makeAmbientLight},
-    {"distantlight", K::Light, makeDistantLight},
-    {"pointlight", K::Light, makePointLight},
-    {"spotlight", K::Light, makeSpotLight},
-    {"arealight", K::Light, makeAreaLight},
-    {"fog", K::Volume, makeFog},
-    {"depthcue", K::Volume, makeDepthCue},
-    {"bumpy", K::Displacement, makeBumpy},
-    {"background", K::Imager, makeBackground},
-    // PRMan's "broad solar light": distantlight through a cone of directions.
-    {"broadsolar", K::Light, makeBroadSolar},
-    // The thesis (Miranda 2001), under its names.
-    {"cielo", K::Volume, makeCielo},
-    {"cielo_trapecio", K::Volume, makeCieloTrapecio},
-    {"luzdia", K::Light, makeLuzDia},
-    {"nubes", K::Surface, makeNubes},
-    {"ladrillo", K::Surface, makeLadrillo},
-    {"marmol_azul", K::Surface, makeMarmolAzul},
-};
 
 std::string_view kindName(ShaderKind k) {
   switch (k) {
@@ -52,10 +18,8 @@ std::string_view kindName(ShaderKind k) {
 
 }  // namespace
 
-std::span<const ShaderEntry> registeredShaders() { return kShaders; }
-
 const ShaderEntry* findShader(std::string_view name) {
-  for (const ShaderEntry& e : kShaders)
+  for (const ShaderEntry& e : registeredShaders())
     if (e.name == name) return &e;
   return nullptr;
 }

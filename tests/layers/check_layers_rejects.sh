@@ -22,9 +22,9 @@ case $case in
     expected="$file:$(wc -l <"$copy/$file"): #include \"FrameRenderer.h\" runs up: renderer/core may not include renderer/render"
     ;;
   stale_baseline)
-    file=renderer/shading/ShaderRegistry.cpp
-    sed -i '/#include "Shaders.h"/d' "$copy/$file"
-    expected="$file Shaders.h no longer occurs: remove it from the baseline"
+    file=bench/sky_accuracy.cpp
+    sed -i '/#include "Random.h"/d' "$copy/$file"
+    expected="$file Random.h no longer occurs: remove it from the baseline"
     ;;
   *) echo "unknown case $case"; exit 2 ;;
 esac
