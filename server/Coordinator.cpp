@@ -886,7 +886,7 @@ Coordinator::Job& Coordinator::createJob(const v1::JobSubmit& submitted, const R
   record.priority = s.priority();
   record.outDir = s.out_dir().empty() ? "." : s.out_dir();
   record.video = s.video();
-  record.retries = s.retries() > 0 ? s.retries() : settings_.retries;
+  record.retries = s.has_retries() && s.retries() >= 0 ? s.retries() : settings_.retries;
   record.created = secondsSinceEpoch();
   record.noop = s.noop();
   // A job's own task time (a 4K frame may need more than the farm's default); 30 days at most.

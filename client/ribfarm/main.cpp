@@ -17,6 +17,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 
 #include "CommandLine.h"
 #include "EncodeCommand.h"
@@ -66,7 +67,8 @@ bool isVideoName(const std::string& path) {
 
 struct SubmitOptions {
   std::string file = "-", name, frames, buckets = "auto", out, video;
-  int priority = 0, retries = 0;
+  int priority = 0;
+  std::optional<int> retries;  // unset: the coordinator's --retries
   double maxTaskSeconds = 0;
 };
 
@@ -75,7 +77,7 @@ void addSubmitOptions(CLI::App* cmd, SubmitOptions& o) {
   cmd->add_option("--priority", o.priority, "higher runs first");
   cmd->add_option("--frames", o.frames, "frames to render, e.g. 1-20,25");
   cmd->add_option("--buckets", o.buckets, "auto, or COLUMNSxROWS tiles per frame (1x1: whole frames)")->capture_default_str();
-  cmd->add_option("--retries", o.retries, "attempts per task after the first (default 3)")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--retries", o.retries, "attempts per task after the first; 0: none (default: the coordinator's)")->check(CLI::NonNegativeNumber);
   cmd->add_option("--max-task-seconds", o.maxTaskSeconds, "wall time of one task attempt (default: the coordinator's)")
       ->check(CLI::PositiveNumber);
 }
@@ -95,7 +97,7 @@ int64_t submitJob(FarmClient& client, const SubmitOptions& o, bool json) {
   job.set_out_dir(fs::absolute(o.out.empty() ? fs::path(".") : fs::path(o.out)).lexically_normal().string());
   job.set_video(o.video.empty() ? std::string() : fs::absolute(o.video).string());
   job.set_source_name(source.sourceName);
-  job.set_retries(o.retries);
+  if (o.retries) job.set_retries(*o.retries);
   job.set_max_task_seconds(o.maxTaskSeconds);
   job.set_rib(std::move(source.rib));
   for (auto& [path, data] : source.files) {

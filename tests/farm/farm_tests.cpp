@@ -631,6 +631,34 @@ TEST(Farm, FrameMissingAnArchiveFailsAsInRibrender) {
   EXPECT_FALSE(fs::exists(farm.dir() + "/out/f.tif"));
 }
 
+// `ribfarm submit --retries 0` asks for no retries (0 is not "the default"), while a client
+// that leaves retries unset still gets the coordinator's --retries.
+TEST(Farm, RetriesZeroFailsAJobAfterOneAttempt) {
+  FarmHarness farm;
+  farm.startCoordinator({"--retries", "1"});
+  farm.startWorker();
+  ASSERT_TRUE(farm.waitWorkers(1, 30s));
+  const std::string rib = farm.writeFile("scene.rib", "FrameBegin 1\nFormat 32 24 1\nDisplay \"f.tif\" \"file\" \"rgba\"\n"
+                                                      "WorldBegin\nReadArchive \"city.rib\"\nWorldEnd\nFrameEnd\n");
+  std::string output;
+  ASSERT_EQ(runProgram({RIBFARM_BIN, "-c", farm.endpoint(), "submit", rib, "--out", farm.dir() + "/out", "--retries", "0",
+                        "--wait"},
+                       output),
+            1)
+      << output;
+  auto noRetries = farm.waitJob(1, 60s);
+  ASSERT_TRUE(noRetries);
+  EXPECT_EQ(noRetries->state(), "failed") << framesText(*noRetries);
+  ASSERT_EQ(noRetries->frames_size(), 1) << framesText(*noRetries);
+  EXPECT_EQ(noRetries->frames(0).errors_size(), 1) << framesText(*noRetries);
+
+  auto unset = farm.waitJob(farm.submit(rib, farm.dir() + "/out2"), 60s);
+  ASSERT_TRUE(unset);
+  EXPECT_EQ(unset->state(), "failed") << framesText(*unset);
+  ASSERT_EQ(unset->frames_size(), 1) << framesText(*unset);
+  EXPECT_EQ(unset->frames(0).errors_size(), 2) << framesText(*unset);
+}
+
 TEST(Farm, ShaderSourceTravelsWithTheJob) {
   FarmHarness farm;
   farm.startCoordinator();
