@@ -5,6 +5,7 @@ add_library(ribfarm_rib STATIC
   Diagnostics.cpp
   FrameSplitter.cpp
   PrimitiveCounts.cpp
+  PrintableText.cpp
   References.cpp
   Request.cpp
   RequestAssembler.cpp

@@ -1,5 +1,7 @@
 #include "Diagnostics.h"
 
+#include "PrintableText.h"
+
 namespace ribfarm::rib {
 
 std::string_view errorCodeName(ErrorCode c) {
@@ -64,7 +66,8 @@ std::string Diagnostic::format() const {
     out += ": ";
   }
   out += message;
-  return out;
+  // Escaped here, where every diagnostic's text is made, whoever quoted the input in it.
+  return printableText(out);
 }
 
 void report(const DiagnosticSink& sink, const SourceLocation& where, std::string_view request, ErrorCode code,

@@ -31,7 +31,8 @@ struct Diagnostic {
   std::string request;  // the request being read, or empty
   std::string message;
 
-  // "FILE:LINE: REQUEST: message" (byte offset instead of line for binary data).
+  // "FILE:LINE: REQUEST: message" (byte offset instead of line for binary data), with the
+  // input bytes it quotes escaped (printableText).
   std::string format() const;
 };
 

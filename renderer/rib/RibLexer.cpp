@@ -170,9 +170,7 @@ size_t RibLexer::lex(const char* begin, const char* end, bool atEof) {
         break;
       }
       default: {
-        char what[8] = {char(c), 0};
-        if (!std::isprint(c)) std::snprintf(what, sizeof what, "\\x%02X", unsigned(c));
-        tokens_.unreadable(ErrorCode::Syntax, std::string("unexpected character '") + what + "'");
+        tokens_.unreadable(ErrorCode::Syntax, "unexpected character '" + std::string(1, char(c)) + "'");
         ++p;
         break;
       }

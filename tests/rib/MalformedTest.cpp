@@ -183,5 +183,15 @@ TEST(Malformed, UnprintableCharactersAreShownAsTwoHexDigits) {
   EXPECT_EQ(m[1], "test.rib:2: unexpected character '\\x01'");
 }
 
+// A diagnostic quoting the input shows its control characters and bytes past ASCII as
+// "\xNN", so a RIB cannot write terminal escapes or invalid UTF-8 into a log or a terminal.
+TEST(Malformed, QuotedInputIsEscapedInDiagnostics) {
+  auto p = parse("Format \"6\x1b[2J\x80\xff\" 480 1\nTranslate 1 2 \"a\x07\xc3\xa9\"\n");
+  EXPECT_EQ(p.messages(), (std::vector<std::string>{
+                              "test.rib:1: Format: expected an integer, got string \"6\\x1B[2J\\x80\\xFF\"",
+                              "test.rib:2: Translate: expected a float, got string \"a\\x07\\xC3\\xA9\"",
+                          }));
+}
+
 }  // namespace
 }  // namespace ribfarm::rib
