@@ -1,6 +1,12 @@
 #include "CurveAuth.h"
 
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <sys/un.h>
+
 #include <filesystem>
+#include <cstring>
 #include <stdexcept>
 
 #include "CurveKeys.h"
@@ -14,6 +20,25 @@ long long modified(const std::string& path) {
   std::error_code ec;
   auto t = fs::last_write_time(path, ec);
   return ec ? -1 : static_cast<long long>(t.time_since_epoch().count());
+}
+
+// Who is at the other end of an accepted connection: the IP address on TCP (without the
+// port, as ZAP gives it, so a peer retrying from new ports is one peer to the log), the
+// process on a Unix socket; empty when the connection is already gone.
+std::string peerAddress(int fd) {
+  sockaddr_storage address{};
+  socklen_t size = sizeof address;
+  if (getpeername(fd, reinterpret_cast<sockaddr*>(&address), &size) != 0) return {};
+  char text[INET6_ADDRSTRLEN] = {};
+  if (address.ss_family == AF_INET)
+    return inet_ntop(AF_INET, &reinterpret_cast<sockaddr_in*>(&address)->sin_addr, text, sizeof text) ? text : "";
+  if (address.ss_family == AF_INET6)
+    return inet_ntop(AF_INET6, &reinterpret_cast<sockaddr_in6*>(&address)->sin6_addr, text, sizeof text) ? text : "";
+  ucred peer{};
+  socklen_t credSize = sizeof peer;
+  if (address.ss_family == AF_UNIX && getsockopt(fd, SOL_SOCKET, SO_PEERCRED, &peer, &credSize) == 0)
+    return "pid " + std::to_string(peer.pid) + " (uid " + std::to_string(peer.uid) + ")";
+  return {};
 }
 
 }  // namespace
@@ -30,7 +55,9 @@ CurveAuth::CurveAuth(zmq::context_t& context, zmq::socket_t& router, std::vector
   socket_.set(zmq::sockopt::linger, 0);
   socket_.bind("inproc://zeromq.zap.01");
   const std::string monitor = "inproc://ribfarm-handshakes-" + std::to_string(reinterpret_cast<uintptr_t>(this));
-  if (zmq_socket_monitor(router.handle(), monitor.c_str(), ZMQ_EVENT_HANDSHAKE_FAILED_PROTOCOL | ZMQ_EVENT_HANDSHAKE_FAILED_NO_DETAIL) != 0)
+  if (zmq_socket_monitor(router.handle(), monitor.c_str(),
+                         ZMQ_EVENT_ACCEPTED | ZMQ_EVENT_DISCONNECTED | ZMQ_EVENT_HANDSHAKE_FAILED_PROTOCOL |
+                             ZMQ_EVENT_HANDSHAKE_FAILED_NO_DETAIL) != 0)
     throw std::runtime_error("cannot watch the router's handshakes: " + std::string(zmq_strerror(zmq_errno())));
   monitor_.set(zmq::sockopt::linger, 0);
   monitor_.connect(monitor);
@@ -90,11 +117,33 @@ void CurveAuth::serve() {
 }
 
 void CurveAuth::readMonitor() {
-  // An event: 16-bit event and 32-bit value, then the connection's address.
+  // An event: 16-bit event and 32-bit value, then the connection's address (the router's own
+  // endpoint for an accepted connection, so the peer's is read from its socket).
   zmq::message_t event, address;
   if (!monitor_.recv(event, zmq::recv_flags::dontwait) || !event.more()) return;
-  if (!monitor_.recv(address, zmq::recv_flags::dontwait)) return;
-  refusal("a connection to " + address.to_string() + " that does not speak CURVE (a client or worker without keys)");
+  if (!monitor_.recv(address, zmq::recv_flags::dontwait) || event.size() < 6) return;
+  uint16_t kind = 0;
+  uint32_t value = 0;
+  std::memcpy(&kind, event.data(), sizeof kind);
+  std::memcpy(&value, static_cast<const char*>(event.data()) + sizeof kind, sizeof value);
+  // The value of ACCEPTED and DISCONNECTED is the connection's descriptor. A failed handshake
+  // names none, but libzmq reports it just before disconnecting that connection: the
+  // refusal is logged at the disconnection, with the address read at the acceptance (a
+  // connection refused before its acceptance is read here is "an unknown address").
+  const int fd = int(value);
+  if (kind == ZMQ_EVENT_ACCEPTED) {
+    peers_[fd] = peerAddress(fd);
+  } else if (kind == ZMQ_EVENT_DISCONNECTED) {
+    auto peer = peers_.find(fd);
+    const std::string from = peer == peers_.end() || peer->second.empty() ? "an unknown address" : peer->second;
+    if (peer != peers_.end()) peers_.erase(peer);
+    if (handshakeFailed_)
+      refusal("a connection from " + from + " to " + address.to_string() +
+              " that does not speak CURVE (a client or worker without keys)");
+    handshakeFailed_ = false;
+  } else {
+    handshakeFailed_ = true;
+  }
 }
 
 void CurveAuth::refusal(const std::string& what) {

@@ -6,7 +6,8 @@
 // key files (*.pub) in a directory, or files of keys one a line; they are read again when a
 // file or directory changes, so a worker's key is added without a restart. A peer that does
 // not speak CURVE at all (a plain client) never reaches ZAP: the router's monitor reports
-// its failed handshake, which is logged too.
+// its failed handshake, which is logged too, with the address (TCP) or process (ipc) of the
+// peer read from the connection's socket when it was accepted.
 #include <atomic>
 #include <chrono>
 #include <functional>
@@ -60,6 +61,8 @@ class CurveAuth {
     uint64_t since = 0;  // repeats not logged
   };
   std::map<std::string, Logged> refusals_;
+  std::map<int, std::string> peers_;  // open connections: descriptor -> peer address
+  bool handshakeFailed_ = false;      // the next disconnection is a refused handshake's
   std::atomic<bool> stop_{false};
   std::atomic<uint64_t> accepted_{0}, refused_{0};
   std::thread thread_;

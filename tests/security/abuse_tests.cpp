@@ -215,10 +215,13 @@ TEST(Abuse, CurveAdmitsOnlyAuthorisedWorkersAndClients) {
   farm.startWorker(1, {"--coordinator-key", coordinator + ".pub", "--key", unknownWorker + ".key"});
 
   ASSERT_TRUE(logged(farm, "listening on"));
-  // No keys at all: the handshake fails, nothing is answered, the attempt is logged.
+  // No keys at all: the handshake fails, nothing is answered, the attempt is logged with
+  // the peer's address (on ipc, the process: this test's).
   client::FarmClient plain(farm.endpoint(), 2s);
   EXPECT_FALSE(plain.jobs());
-  EXPECT_TRUE(logged(farm, "that does not speak CURVE")) << farm.coordinatorLog();
+  EXPECT_TRUE(logged(farm, "refused a connection from pid " + std::to_string(getpid()) + " (uid " + std::to_string(getuid()) +
+                               ") to " + farm.endpoint() + " that does not speak CURVE"))
+      << farm.coordinatorLog();
   // A client key the coordinator does not list.
   client::FarmClient stranger2(farm.endpoint(), 2s);
   stranger2.useCurve(clientKeys(coordinator, unknownClient));
