@@ -2,7 +2,8 @@
 // Renders one leased task inside its sandbox: a directory holding the frame's RIB and the job
 // files it needs at their job paths, and nothing else. Before rendering, every RIB in the
 // sandbox is scanned: a name or search path that would leave the sandbox (absolute, "..")
-// fails the task instead of reading the worker's own files. RunProgram stays refused. The
+// fails the task instead of reading the worker's own files. RunProgram stays refused, and
+// its refusal (an error) fails the task rather than leave the frame without its geometry. The
 // render runs with the sandbox as working directory (textures are opened from there), so
 // one task renders at a time per process.
 #include <string>

@@ -259,15 +259,18 @@ std::string frameRib(const std::string& world) {
 
 }  // namespace
 
-TEST(WorkerRefusals, RunProgramIsNeverRun) {
+// Nor is the task a success without the geometry the program would have made: it fails
+// with the refusal, as a frame missing an archive does.
+TEST(WorkerRefusals, RunProgramIsNeverRunAndFailsTheTask) {
   ScratchDir dir;
   const std::string marker = dir.path + "/ran";
   v1::TaskResult r = renderInSandbox(
       dir, frameRib("Procedural \"RunProgram\" [\"/usr/bin/touch " + marker + "\" \"\"] [-1 1 -1 1 -1 1]\n"));
   EXPECT_FALSE(fs::exists(marker));
-  EXPECT_NE(r.warnings().find("RunProgram \"/usr/bin/touch " + marker + "\" refused: running programs named in a RIB is disabled"),
-            std::string::npos)
-      << r.warnings();
+  EXPECT_FALSE(r.ok());
+  EXPECT_FALSE(r.has_tile());
+  EXPECT_EQ(r.error(), "frame 1:5: Procedural: RunProgram \"/usr/bin/touch " + marker +
+                           "\" refused: running programs named in a RIB is disabled (GraphicsStateSettings::allowRunProgram)");
 }
 
 TEST(WorkerRefusals, ArchivesOutsideTheJobFailTheTaskByName) {
