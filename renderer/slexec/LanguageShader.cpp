@@ -414,14 +414,6 @@ class LanguageShaderOf : public Base {
   Binding b_;
 };
 
-class LanguageSurface final : public LanguageShaderOf<shading::SurfaceShader> {
- public:
-  using LanguageShaderOf::LanguageShaderOf;
-  void shade(ShadingGlobals& g, ShadingContext& ctx) const override { b_.run(g, &ctx, startSurface, storeSurface); }
-  void shadeBatch(shading::ShadingPoints points, shading::ShadingContexts contexts) const override {
-    b_.run(points, contexts, startSurface, storeSurface);
-  }
-};
 
 class LanguageDisplacement final : public LanguageShaderOf<shading::DisplacementShader> {
  public:
@@ -470,23 +462,21 @@ void storeImaged(Exec& x, const GlobalSlots& s, int lane, ShadingGlobals& out) {
   }
 }
 
-class LanguageImager final : public LanguageShaderOf<shading::ImagerShader> {
- public:
-  using LanguageShaderOf::LanguageShaderOf;
-  void shade(ShadingGlobals& g, ShadingContext& ctx) const override { b_.run(g, &ctx, startAsIs, storeImaged); }
-  void shadeBatch(shading::ShadingPoints points, shading::ShadingContexts contexts) const override {
-    b_.run(points, contexts, startAsIs, storeImaged);
-  }
-};
 
-class LanguageVolume final : public LanguageShaderOf<shading::VolumeShader> {
+// A shader whose calls are shade() and shadeBatch(): its globals start as `Start` sets them and
+// its results are stored by `Store`.
+template <class Base, void (*Start)(ShadingGlobals&), void (*Store)(Exec&, const GlobalSlots&, int, ShadingGlobals&)>
+class LanguageShaded final : public LanguageShaderOf<Base> {
  public:
-  using LanguageShaderOf::LanguageShaderOf;
-  void shade(ShadingGlobals& g, ShadingContext& ctx) const override { b_.run(g, &ctx, startAsIs, storeVolume); }
+  using LanguageShaderOf<Base>::LanguageShaderOf;
+  void shade(ShadingGlobals& g, ShadingContext& ctx) const override { this->b_.run(g, &ctx, Start, Store); }
   void shadeBatch(shading::ShadingPoints points, shading::ShadingContexts contexts) const override {
-    b_.run(points, contexts, startAsIs, storeVolume);
+    this->b_.run(points, contexts, Start, Store);
   }
 };
+using LanguageSurface = LanguageShaded<shading::SurfaceShader, startSurface, storeSurface>;
+using LanguageImager = LanguageShaded<shading::ImagerShader, startAsIs, storeImaged>;
+using LanguageVolume = LanguageShaded<shading::VolumeShader, startAsIs, storeVolume>;
 
 }  // namespace
 
