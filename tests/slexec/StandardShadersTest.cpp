@@ -165,97 +165,84 @@ INSTANTIATE_TEST_SUITE_P(
 namespace ribfarm::slexec {
 namespace {
 
+// A folder of shaders written by a test, removed with it; search() names it for a RIB.
+struct ScratchShaders {
+  std::filesystem::path dir;
+  explicit ScratchShaders(const std::string& name)
+      : dir(std::filesystem::temp_directory_path() / ("slexec-" + name + "-" + std::to_string(::getpid()))) {
+    std::filesystem::create_directories(dir);
+  }
+  ~ScratchShaders() { std::filesystem::remove_all(dir); }
+  void write(const std::string& file, const std::string& source) const { std::ofstream(dir / file) << source; }
+  std::string search() const { return "Option \"searchpath\" \"shader\" [\"" + dir.string() + "\"]\n"; }
+};
+
+// One pixel, looking up from below at the floor point (0, -1, 0): the floor (shaded by
+// `floor`, the rest of its RIB) and `world` above it; the pixel's colour, with no message.
+std::array<float, 3> lookingUpAt(const ScratchShaders& shaders, const std::string& floor, const std::string& world) {
+  const std::string rib = shaders.search() +
+                          "Format 1 1 1\nPixelSamples 1 1\nPixelFilter \"box\" 1 1\nProjection \"orthographic\"\n"
+                          "ScreenWindow -0.01 0.01 -0.01 0.01\nRotate 90 1 0 0\nTranslate 0 5 0\nWorldBegin\nSides 2\n"
+                          "AttributeBegin\n" + floor + "AttributeEnd\n" + world + "WorldEnd\n";
+  std::vector<std::string> messages;
+  const RenderedImage image = render::testing::renderOne(rib, {}, &messages);
+  EXPECT_TRUE(messages.empty()) << messages.front();
+  if (image.rgba.empty()) return {-1, -1, -1};
+  return {image.rgba[0], image.rgba[1], image.rgba[2]};
+}
+
 // visibility() and transmission() trace the shadow ray a shadowed light's C++ evaluation
 // traces: a point light that multiplies by them casts the shadows of pointlight with
 // Attribute "light" "shadows" "on" (the same rays; the products differ in their last bits).
 TEST(RayTracedLights, VisibilityCastsTheShadowsOfAShadowedLight) {
-  const auto dir = std::filesystem::temp_directory_path() / ("slexec-visibility-" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
-  std::ofstream(dir / "vispoint.sl") << "light vispoint(float intensity = 1; point from = point \"shader\" (0, 0, 0)) {\n"
-                                        "  illuminate(from) Cl = visibility(Ps, from) * intensity / (L . L); }\n";
-  std::ofstream(dir / "transpoint.sl") << "light transpoint(float intensity = 1; point from = point \"shader\" (0, 0, 0)) {\n"
-                                          "  illuminate(from) Cl = transmission(Ps, from) * intensity / (L . L); }\n";
-  const std::string path = "Option \"searchpath\" \"shader\" [\"" + dir.string() + "\"]\n";
+  const ScratchShaders shaders("visibility");
+  for (const char* call : {"visibility", "transmission"})
+    shaders.write(std::string(call) + "point.sl", std::string("light ") + call +
+                                                      "point(float intensity = 1; point from = point \"shader\" (0, 0, 0)) {\n"
+                                                      "  illuminate(from) Cl = " + call + "(Ps, from) * intensity / (L . L); }\n");
   const std::string light = " 1 \"intensity\" 6 \"from\" [-2 2 -2]\n";
   const RenderedImage native =
       render::testing::renderOne(scene("Attribute \"light\" \"shadows\" [\"on\"]\nLightSource \"pointlight\"" + light, "Surface \"matte\"\n"));
-  for (const char* name : {"vispoint", "transpoint"}) {
+  for (const char* name : {"visibilitypoint", "transmissionpoint"}) {
     std::vector<std::string> messages;
-    const RenderedImage traced =
-        render::testing::renderOne(path + scene(std::string("LightSource \"") + name + "\"" + light, "Surface \"matte\"\n"), {}, &messages);
+    const RenderedImage traced = render::testing::renderOne(
+        shaders.search() + scene(std::string("LightSource \"") + name + "\"" + light, "Surface \"matte\"\n"), {}, &messages);
     EXPECT_TRUE(messages.empty()) << messages.front();
     EXPECT_GT(render::peakSignalToNoise(native, traced), 90) << name;
   }
   const RenderedImage unshadowed = render::testing::renderOne(scene("LightSource \"pointlight\"" + light, "Surface \"matte\"\n"));
   EXPECT_LT(render::peakSignalToNoise(native, unshadowed), 60);  // the scene has a shadow to find
-  std::filesystem::remove_all(dir);
 }
-
-}  // namespace
-}  // namespace ribfarm::slexec
-
-namespace ribfarm::slexec {
-namespace {
 
 // occlusion() against its closed form: from a point on a floor, a sphere of radius R whose
 // centre is d straight above hides sin^2 of its half-angle, (R / d)^2, of the cosine-weighted
 // hemisphere; an open floor hides nothing. 1024 rays: the estimate's deviation is about 0.01.
 TEST(RayTracing, OcclusionUnderASphereIsItsCosineWeightedSolidAngle) {
-  const auto dir = std::filesystem::temp_directory_path() / ("slexec-occlusion-" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
-  std::ofstream(dir / "occ.sl") << "surface occ() { Ci = occlusion(P, normal(0, 1, 0), 1024); Oi = 1; }\n";
-  // One pixel, looking up at the floor point (0, -1, 0) from below it.
+  const ScratchShaders shaders("occlusion");
+  shaders.write("occ.sl", "surface occ() { Ci = occlusion(P, normal(0, 1, 0), 1024); Oi = 1; }\n");
   auto occlusionBelow = [&](const std::string& above) {
-    const std::string rib = "Option \"searchpath\" \"shader\" [\"" + dir.string() + "\"]\n"
-                            "Format 1 1 1\nPixelSamples 1 1\nPixelFilter \"box\" 1 1\nProjection \"orthographic\"\n"
-                            "ScreenWindow -0.01 0.01 -0.01 0.01\nRotate 90 1 0 0\nTranslate 0 5 0\nWorldBegin\n"
-                            "AttributeBegin\nSides 2\nSurface \"occ\"\nPolygon \"P\" [-50 -1 -50 50 -1 -50 50 -1 50 -50 -1 50]\n"
-                            "AttributeEnd\n" + above + "WorldEnd\n";
-    std::vector<std::string> messages;
-    const RenderedImage image = render::testing::renderOne(rib, {}, &messages);
-    EXPECT_TRUE(messages.empty()) << messages.front();
-    return image.rgba.empty() ? -1.f : image.rgba[0];
+    return lookingUpAt(shaders, "Surface \"occ\"\nPolygon \"P\" [-50 -1 -50 50 -1 -50 50 -1 50 -50 -1 50]\n", above)[0];
   };
   EXPECT_EQ(occlusionBelow(""), 0);
   EXPECT_NEAR(occlusionBelow("Translate 0 0.5 0\nSphere 0.5 -0.5 0.5 360\n"), 1.0 / 9, 0.04);   // d = 1.5
   EXPECT_NEAR(occlusionBelow("Translate 0 2 0\nSphere 0.5 -0.5 0.5 360\n"), 1.0 / 36, 0.02);    // d = 3
-  std::filesystem::remove_all(dir);
 }
-
-}  // namespace
-}  // namespace ribfarm::slexec
-
-namespace ribfarm::slexec {
-namespace {
 
 // indirectdiffuse() inside a closed box whose walls show 0.5 everywhere: every ray about the
 // floor's normal sees 0.5, so the cosine-weighted mean is 0.5 exactly; an open sky is black.
 TEST(RayTracing, IndirectDiffuseIsTheMeanOfWhatTheHemisphereSees) {
-  const auto dir = std::filesystem::temp_directory_path() / ("slexec-indirect-" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
-  std::ofstream(dir / "ind.sl") << "surface ind() { Ci = indirectdiffuse(P, normal(0, 1, 0), 64); Oi = 1; }\n";
-  auto seenBelow = [&](const std::string& box) {
-    const std::string rib = "Option \"searchpath\" \"shader\" [\"" + dir.string() + "\"]\n"
-                            "Format 1 1 1\nPixelSamples 1 1\nPixelFilter \"box\" 1 1\nProjection \"orthographic\"\n"
-                            "ScreenWindow -0.01 0.01 -0.01 0.01\nRotate 90 1 0 0\nTranslate 0 5 0\nWorldBegin\nSides 2\n"
-                            "AttributeBegin\nSurface \"ind\"\nPolygon \"P\" [-2 -1 -2 2 -1 -2 2 -1 2 -2 -1 2]\nAttributeEnd\n" + box +
-                            "WorldEnd\n";
-    std::vector<std::string> messages;
-    const RenderedImage image = render::testing::renderOne(rib, {}, &messages);
-    EXPECT_TRUE(messages.empty()) << messages.front();
-    if (image.rgba.empty()) return std::array<float, 3>{-1, -1, -1};
-    return std::array<float, 3>{image.rgba[0], image.rgba[1], image.rgba[2]};
-  };
+  const ScratchShaders shaders("indirect");
+  shaders.write("ind.sl", "surface ind() { Ci = indirectdiffuse(P, normal(0, 1, 0), 64); Oi = 1; }\n");
+  const std::string floor = "Surface \"ind\"\nPolygon \"P\" [-2 -1 -2 2 -1 -2 2 -1 2 -2 -1 2]\n";
   const std::string walls =
       "Color [0.5 0.5 0.5]\nSurface \"constant\"\n"
       "Polygon \"P\" [-2 1 -2 2 1 -2 2 1 2 -2 1 2]\n"
       "Polygon \"P\" [-2 -1 -2 2 -1 -2 2 1 -2 -2 1 -2]\nPolygon \"P\" [-2 -1 2 2 -1 2 2 1 2 -2 1 2]\n"
       "Polygon \"P\" [-2 -1 -2 -2 -1 2 -2 1 2 -2 1 -2]\nPolygon \"P\" [2 -1 -2 2 -1 2 2 1 2 2 1 -2]\n";
-  const std::array<float, 3> inside = seenBelow(walls);
+  const std::array<float, 3> inside = lookingUpAt(shaders, floor, walls);
   EXPECT_FLOAT_EQ(inside[0], 0.5f);
   EXPECT_FLOAT_EQ(inside[2], 0.5f);
-  EXPECT_EQ(seenBelow("")[1], 0);
-  std::filesystem::remove_all(dir);
+  EXPECT_EQ(lookingUpAt(shaders, floor, "")[1], 0);
 }
 
 }  // namespace
