@@ -215,13 +215,20 @@ TEST(Abuse, CurveAdmitsOnlyAuthorisedWorkersAndClients) {
   farm.startWorker(1, {"--coordinator-key", coordinator + ".pub", "--key", unknownWorker + ".key"});
 
   ASSERT_TRUE(logged(farm, "listening on"));
-  // No keys at all: the handshake fails, nothing is answered, the attempt is logged with
-  // the peer's address (on ipc, the process: this test's).
-  client::FarmClient plain(farm.endpoint(), 2s);
-  EXPECT_FALSE(plain.jobs());
-  EXPECT_TRUE(logged(farm, "refused a connection from pid " + std::to_string(getpid()) + " (uid " + std::to_string(getuid()) +
-                               ") to " + farm.endpoint() + " that does not speak CURVE"))
-      << farm.coordinatorLog();
+  // No keys at all: the handshake fails, nothing is answered, and the attempt is logged with
+  // the peer's address (on ipc, the process: this test's). The address is read from the
+  // connection when the coordinator's watcher hears of it, which on a loaded machine can be
+  // after the refused peer has gone ("an unknown address"), and libzmq does not retry a
+  // refused handshake: so fresh attempts, a bounded number, until one is read in time.
+  const std::string refusedPlain = " to " + farm.endpoint() + " that does not speak CURVE";
+  const std::string fromThisProcess =
+      "refused a connection from pid " + std::to_string(getpid()) + " (uid " + std::to_string(getuid()) + ")" + refusedPlain;
+  for (int attempt = 0; attempt < 10 && !logged(farm, fromThisProcess, 0s); ++attempt) {
+    client::FarmClient plain(farm.endpoint(), 1s);
+    EXPECT_FALSE(plain.jobs());
+    EXPECT_TRUE(logged(farm, refusedPlain)) << farm.coordinatorLog();
+  }
+  EXPECT_TRUE(logged(farm, fromThisProcess, 1s)) << farm.coordinatorLog();
   // A client key the coordinator does not list.
   client::FarmClient stranger2(farm.endpoint(), 2s);
   stranger2.useCurve(clientKeys(coordinator, unknownClient));
