@@ -48,6 +48,10 @@ add_subdirectory(server/video)
 # The thesis scene generator (RenderMan C API program).
 add_subdirectory(scenes/thesis)
 
+# The C++ reference shaders that tests and benchmarks check the shading language against.
+if(RIBFARM_TESTS OR RIBFARM_BENCH)
+  add_subdirectory(tests/support/reference)
+endif()
 if(RIBFARM_TESTS)
   enable_testing()
   add_subdirectory(tests)

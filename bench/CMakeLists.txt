@@ -4,7 +4,7 @@ target_link_libraries(bench_parse PRIVATE ribfarm_rib CLI11::CLI11)
 ribfarm_warnings(bench_parse)
 
 add_executable(bench_render render_bench.cpp)
-target_link_libraries(bench_render PRIVATE ribfarm_render CLI11::CLI11)
+target_link_libraries(bench_render PRIVATE ribfarm_render ribfarm_slexec CLI11::CLI11)
 ribfarm_warnings(bench_render)
 
 # Report plots (PNG through OpenImageIO), shared by the benchmarks that write them.
@@ -62,10 +62,9 @@ ribfarm_warnings(bench_fleet_sim)
 
 # The shading language against the C++ shaders, batched against one point, ribslc against sdrc.
 add_executable(bench_shading_language shading_language.cpp)
-target_link_libraries(bench_shading_language PRIVATE ribfarm_render ribfarm_slexec ribfarm_thesis_scene CLI11::CLI11)
+target_link_libraries(bench_shading_language PRIVATE ribfarm_render ribfarm_slexec ribfarm_reference_shaders ribfarm_thesis_scene CLI11::CLI11)
 target_include_directories(bench_shading_language PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(bench_shading_language PRIVATE RIBFARM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  RIBFARM_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared" RIBFARM_RIBSLC="$<TARGET_FILE:ribslc>"
-  RIBFARM_RIBRENDER="$<TARGET_FILE:ribrender>")
-add_dependencies(bench_shading_language ribslc ribrender standard_shaders)
+  RIBFARM_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared" RIBFARM_RIBSLC="$<TARGET_FILE:ribslc>")
+add_dependencies(bench_shading_language ribslc)
 ribfarm_warnings(bench_shading_language)

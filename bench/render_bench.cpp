@@ -21,6 +21,7 @@
 #include "EmbreeDevice.h"
 #include "FrameRenderer.h"
 #include "GraphicsState.h"
+#include "LanguageShaders.h"
 #include "RenderScene.h"
 #include "RibReader.h"
 #include "support/SceneFromRib.h"
@@ -247,7 +248,7 @@ int main(int argc, char** argv) {
   }
   rtcReleaseScene(bareScene);
   {  // The bare loop over ribrender's own Embree scene: tells scene differences from per-ray work.
-    render::RenderScene scene(render::embreeDevice(), *frame, rib::printDiagnostic);
+    render::RenderScene scene(render::embreeDevice(), *frame, rib::printDiagnostic, ribfarm::slexec::languageShaders());
     for (int run = 0; run < repeats; ++run)
       overScene = std::max(overScene, bareRaysPerSecond(scene.embree(), *frame, res, &sceneHits, BareRays::RibrenderSamples));
   }

@@ -1,13 +1,13 @@
 // The shading language against C++, side by side in one run:
 //   1. frame time of scenes shaded by the standard shaders (shaders/*.sl) and the thesis
 //      shaders (../shared/thesis/shaders/*.sl) against the same frames shaded by the C++
-//      shaders, the two renders alternated, the median of --repeats each, with the PSNR
-//      between the two images;
+//      reference shaders (tests/support/reference), the two renders alternated, the median of
+//      --repeats each, with the PSNR between the two images;
 //   2. a noise-heavy shader run over many points batched (as many as a batch holds) against one
 //      point at a time;
 //   3. ribslc's compile time for the Aqsis shader set against Pixie's sdrc, one process per
 //      file as users run them (where ../shared has them).
-//   1b. the thesis frame (thesis-scene) with ribrender, its shaders in C++ and from .sl;
+//   1b. the thesis frame (thesis-scene), its shaders in C++ and the built-in .sl ones;
 //   bench_shading_language [--width 240] [--height 180] [--repeats 5] [--points 200000] [-t 1]
 #include <CLI/CLI.hpp>
 
@@ -26,6 +26,7 @@
 #include "LanguageShader.h"
 #include "LoadedShader.h"
 #include "Preprocessor.h"
+#include "ReferenceShaders.h"
 #include "ThesisScene.h"
 #include "shading/PixiePeer.h"
 #include "support/SceneFromRib.h"
@@ -35,6 +36,7 @@ namespace fs = std::filesystem;
 namespace render = ribfarm::render;
 namespace rib = ribfarm::rib;
 namespace shading = ribfarm::shading;
+namespace state = ribfarm::state;
 namespace slexec = ribfarm::slexec;
 
 using ribfarm::bench::sceneFromRib;
@@ -56,14 +58,17 @@ struct Frame {
   render::RenderedImage image;
 };
 
-Frame renderOnce(const std::string& rib) {
-  auto frame = sceneFromRib(rib, quiet);
+// The frame's shaders from `shaders` (null: the renderer's own, the .sl ones).
+Frame renderOnce(const state::FrameScene& frame, const shading::ShaderFinder* shaders, int threads = 1) {
   render::RenderSettings settings;
-  settings.threads = 1;
+  settings.threads = threads;
+  settings.shaders = shaders;
   render::RenderStats stats;
-  auto image = render::renderFrame(*frame, settings, quiet, &stats);
+  auto image = render::renderFrame(frame, settings, quiet, &stats);
   return {stats.seconds, image ? *image : render::RenderedImage{}};
 }
+
+Frame renderOnce(const std::string& rib, const shading::ShaderFinder* shaders) { return renderOnce(*sceneFromRib(rib, quiet), shaders); }
 
 
 // A sphere over a ground, lit by the four standard lights, the sphere under `surface`.
@@ -104,17 +109,10 @@ void frameTimes(int w, int h, int repeats) {
   struct Case {
     std::string name, rib, path;
   };
-  // The surfaces alone from .sl, under the C++ lights: a folder holding only them.
-  const fs::path surfacesOnly = fs::temp_directory_path() / ("bench-sl-surfaces-" + std::to_string(::getpid()));
-  fs::create_directories(surfacesOnly);
-  for (const char* name : {"plastic.sl", "matte.sl"})
-    fs::copy_file(fs::path(standard) / name, surfacesOnly / name, fs::copy_options::overwrite_existing);
   std::vector<Case> cases = {
       {"plastic", objectScene(w, h, "Surface \"plastic\" \"roughness\" 0.2"), standard},
       {"matte", objectScene(w, h, "Surface \"matte\""), standard},
       {"metal", objectScene(w, h, "Surface \"metal\" \"roughness\" 0.15"), standard},
-      {"plastic, C++ lights", objectScene(w, h, "Surface \"plastic\" \"roughness\" 0.2"), surfacesOnly.string()},
-      {"matte, C++ lights", objectScene(w, h, "Surface \"matte\""), surfacesOnly.string()},
   };
   if (fs::exists(thesis)) {
     cases.push_back({"ladrillo (thesis)", objectScene(w, h, "Surface \"ladrillo\""), thesis});
@@ -128,59 +126,50 @@ void frameTimes(int w, int h, int repeats) {
     std::vector<double> native, sl;
     Frame a, b;
     for (int r = 0; r < repeats; ++r) {
-      a = renderOnce(c.rib);
+      a = renderOnce(c.rib, &shading::referenceShaders());
       native.push_back(a.seconds);
-      b = renderOnce(language);
+      b = renderOnce(language, nullptr);
       sl.push_back(b.seconds);
     }
     std::printf("   %-30s %10.3f %10.3f %8.2f %10.1f\n", c.name.c_str(), median(native), median(sl),
                 median(sl) / median(native), render::peakSignalToNoise(a.image, b.image));
   }
-  fs::remove_all(surfacesOnly);
-}
-
-// The seconds of rendering ribrender reports on its last line ("N s rendering"), or -1.
-double renderingSeconds(const std::string& report) {
-  const size_t at = report.rfind(" s rendering");
-  if (at == std::string::npos) return -1;
-  const size_t from = report.rfind(' ', at - 1);
-  return std::stod(report.substr(from + 1, at - from - 1));
 }
 
 // The thesis frame (thesis-scene, 600x400, the sun's shadows, the dome, one frame at
-// mid-morning) with ribrender, its shaders in C++ and from shaders/thesis and shaders/, the
-// two alternated; the clouds are left out (nubes has no project .sl yet).
+// mid-morning), its shaders in C++ and the .sl ones built into the renderer, the two
+// alternated; with and without the clouds.
 void thesisFrame(int repeats, int threads) {
   const fs::path dir = fs::temp_directory_path() / ("bench-sl-thesis-" + std::to_string(::getpid()));
-  std::printf("\n1b. The thesis frame, 600x400, no clouds, ribrender -t %d, rendering seconds, median of %d\n", threads,
-              repeats);
-  std::printf("   %-30s %10s %10s %8s\n", "sky", "C++ (s)", ".sl (s)", ".sl/C++");
-  const std::string path = std::string(RIBFARM_SOURCE_DIR) + "/shaders/thesis:" + RIBFARM_SOURCE_DIR + "/shaders";
-  for (auto [name, sky] : {std::pair{"analytic (cielo)", ribfarm::thesis::SkyModel::Thesis},
-                           std::pair{"corrected (cielo exact)", ribfarm::thesis::SkyModel::Corrected},
-                           std::pair{"trapezoid (cielo_trapecio)", ribfarm::thesis::SkyModel::Trapezoid}}) {
+  std::printf("\n1b. The thesis frame, 600x400, %d thread(s), rendering seconds, median of %d\n", threads, repeats);
+  std::printf("   %-30s %10s %10s %8s %10s\n", "sky", "C++ (s)", ".sl (s)", ".sl/C++", "PSNR (dB)");
+  struct Variant {
+    const char* name;
+    ribfarm::thesis::SkyModel sky;
+    bool clouds;
+  };
+  for (const Variant& v : {Variant{"analytic (cielo)", ribfarm::thesis::SkyModel::Thesis, false},
+                           Variant{"corrected (cielo exact)", ribfarm::thesis::SkyModel::Corrected, false},
+                           Variant{"trapezoid (cielo_trapecio)", ribfarm::thesis::SkyModel::Trapezoid, false},
+                           Variant{"analytic, clouds (nubes)", ribfarm::thesis::SkyModel::Thesis, true}}) {
     ribfarm::thesis::SceneOptions options;
     options.frames = 1;
-    options.sky = sky;
-    options.clouds = false;
-    options.outputDir = (dir / std::to_string(int(sky))).string();
+    options.sky = v.sky;
+    options.clouds = v.clouds;
+    options.outputDir = (dir / v.name).string();
     options.dayStart = options.dayEnd = 0.3f;
     const auto scene = ribfarm::thesis::writeThesisScene(options);
-    const fs::path language = fs::path(options.outputDir) / "language.rib";
-    {
-      std::ifstream in(scene.animationPath);
-      std::ofstream out(language);
-      out << "Option \"searchpath\" \"shader\" [\"" << path << "\"]\n" << in.rdbuf();
-    }
+    const auto frame = ribfarm::bench::sceneFromRibFile(scene.animationPath, quiet);
     std::vector<double> native, sl;
+    Frame a, b;
     for (int r = 0; r < repeats; ++r) {
-      for (auto [rib, into] : {std::pair{fs::path(scene.animationPath), &native}, std::pair{language, &sl}}) {
-        auto [status, text] = ribfarm::test::runShell(std::string(RIBFARM_RIBRENDER) + " -t " + std::to_string(threads) +
-                                                      " -o " + options.outputDir + " " + rib.string());
-        into->push_back(status == 0 ? renderingSeconds(text) : -1);
-      }
+      a = renderOnce(*frame, &shading::referenceShaders(), threads);
+      native.push_back(a.seconds);
+      b = renderOnce(*frame, nullptr, threads);
+      sl.push_back(b.seconds);
     }
-    std::printf("   %-30s %10.3f %10.3f %8.2f\n", name, median(native), median(sl), median(sl) / median(native));
+    std::printf("   %-30s %10.3f %10.3f %8.2f %10.1f\n", v.name, median(native), median(sl), median(sl) / median(native),
+                render::peakSignalToNoise(a.image, b.image));
   }
   fs::remove_all(dir);
 }

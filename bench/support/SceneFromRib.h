@@ -1,6 +1,6 @@
 #pragma once
-// The last frame of a RIB text, as the benchmarks build their scenes: read in memory and run
-// through the graphics state, diagnostics to `sink` (printed by default).
+// The last frame of a RIB text or file, as the benchmarks build their scenes: run through the
+// graphics state, diagnostics to `sink` (printed by default).
 #include <memory>
 #include <string>
 
@@ -11,15 +11,28 @@
 
 namespace ribfarm::bench {
 
-inline std::shared_ptr<const state::FrameScene> sceneFromRib(const std::string& text,
-                                                             const rib::DiagnosticSink& sink = rib::printDiagnostic) {
+template <class Read>
+std::shared_ptr<const state::FrameScene> lastFrame(const rib::DiagnosticSink& sink, Read read) {
   std::shared_ptr<const state::FrameScene> frame;
   state::GraphicsState gs([&](std::shared_ptr<const state::FrameScene> f) { frame = std::move(f); }, sink);
   rib::RibReader reader(gs, sink);
-  reader.feed(text.data(), text.size());
-  reader.finish();
+  read(reader);
   gs.finish();
   return frame;
+}
+
+inline std::shared_ptr<const state::FrameScene> sceneFromRib(const std::string& text,
+                                                             const rib::DiagnosticSink& sink = rib::printDiagnostic) {
+  return lastFrame(sink, [&](rib::RibReader& reader) {
+    reader.feed(text.data(), text.size());
+    reader.finish();
+  });
+}
+
+// Archives and shaders named relative to the file are found beside it.
+inline std::shared_ptr<const state::FrameScene> sceneFromRibFile(const std::string& path,
+                                                                 const rib::DiagnosticSink& sink = rib::printDiagnostic) {
+  return lastFrame(sink, [&](rib::RibReader& reader) { reader.readFile(path); });
 }
 
 }  // namespace ribfarm::bench

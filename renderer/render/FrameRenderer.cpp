@@ -13,6 +13,7 @@
 #include "CameraSampler.h"
 #include "EmbreeDevice.h"
 #include "ImagerPass.h"
+#include "LanguageShaders.h"
 #include "Integrator.h"
 #include "PixelFilter.h"
 #include "RenderScene.h"
@@ -119,7 +120,7 @@ std::optional<RenderedImage> renderFrame(const state::FrameScene& frame, const R
   const std::array<int, 2> yRange = cropPixels(crop[2], crop[3], o.yResolution);
   const int x0 = xRange[0], x1 = xRange[1], y0 = yRange[0], y1 = yRange[1];
 
-  RenderScene scene(embreeDevice(), frame, sink);
+  RenderScene scene(embreeDevice(), frame, sink, settings.shaders ? *settings.shaders : slexec::languageShaders());
   const ImagerPass imager(frame, scene.shading(), sink);
   const double buildSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 

@@ -12,6 +12,10 @@
 #include "Diagnostics.h"
 #include "FrameScene.h"
 
+namespace ribfarm::shading {
+class ShaderFinder;
+}
+
 namespace ribfarm::render {
 
 struct RenderSettings {
@@ -20,6 +24,9 @@ struct RenderSettings {
   std::optional<std::array<float, 4>> crop;  // overrides CropWindow (xmin xmax ymin ymax)
   // Called from the render threads after each bucket with (buckets done, buckets in all).
   std::function<void(int, int)> onBucketDone;
+  // Finds the shaders the RIB names; null: the shading language's (the search path, then the
+  // shaders built into the renderer).
+  const shading::ShaderFinder* shaders = nullptr;
 };
 
 struct RenderStats {

@@ -4,7 +4,6 @@
 #include <deque>
 #include <vector>
 
-#include "LanguageShaders.h"
 #include "SampleHash.h"
 #include "ShaderRegistry.h"
 #include "ShadingContext.h"
@@ -33,7 +32,7 @@ ImagerPass::ImagerPass(const state::FrameScene& frame, const shading::FrameShadi
   if (call.name.empty()) return;
   shader_ = shading::instantiateAs<shading::ImagerShader>(
       shading::ShaderKind::Imager, {"Imager", call.name, &call.params, {}, {}, frame.shaderSearchPath, &frame.options}, sink,
-      "no imager used", &slexec::languageShaders());
+      "no imager used", shading.finder());
 }
 
 void ImagerPass::run(int x0, int x1, int y0, int y1, RenderedImage& image) const {

@@ -3,7 +3,6 @@
 #include <limits>
 
 #include "Color.h"
-#include "LanguageShaders.h"
 #include "VectorTransforms.h"
 
 namespace ribfarm::render {
@@ -158,14 +157,15 @@ RenderScene::Definition& RenderScene::definition(RTCDevice device, const state::
   return d;
 }
 
-RenderScene::RenderScene(RTCDevice device, const state::FrameScene& frame, const rib::DiagnosticSink& sink)
+RenderScene::RenderScene(RTCDevice device, const state::FrameScene& frame, const rib::DiagnosticSink& sink,
+                         const shading::ShaderFinder& shaders)
     : shutterOpen_(frame.options.shutterOpen),
       shutterClose_(frame.options.shutterClose),
       tessellation_(frame.worldToCamera.first(), frame.screen.cameraToRaster(),
                     frame.options.projection.name == "perspective" ? frame.options.nearClip
                                                                    : -std::numeric_limits<float>::infinity()) {
   scene_ = rtcNewScene(device);
-  shading_ = std::make_unique<shading::FrameShading>(frame, sink, &slexec::languageShaders());
+  shading_ = std::make_unique<shading::FrameShading>(frame, sink, &shaders);
   const state::Matrix4& worldToCamera = frame.worldToCamera.first();
   const bool shutterOpen = shutterClose_ > shutterOpen_;
   // Runs of static primitives from one ReadArchive come from the process's cache.

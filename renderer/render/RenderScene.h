@@ -53,7 +53,8 @@ struct SceneInstance {
 
 class RenderScene {
  public:
-  RenderScene(RTCDevice device, const state::FrameScene& frame, const rib::DiagnosticSink& sink);
+  RenderScene(RTCDevice device, const state::FrameScene& frame, const rib::DiagnosticSink& sink,
+              const shading::ShaderFinder& shaders);
   ~RenderScene();
   RenderScene(const RenderScene&) = delete;
   RenderScene& operator=(const RenderScene&) = delete;

@@ -65,9 +65,10 @@ unsigned rayMask(const ObjectShading& o);
 
 class FrameShading {
  public:
-  // `finder` supplies the shaders written in the shading language (null: only C++ ones).
+  // `finder` supplies the shaders by name (null: none, every shader request is refused).
   FrameShading(const state::FrameScene& frame, const rib::DiagnosticSink& sink, const ShaderFinder* finder = nullptr);
   FrameShading(const FrameShading&) = delete;
+  const ShaderFinder* finder() const { return finder_; }
   FrameShading& operator=(const FrameShading&) = delete;
 
   // The shading of a primitive with attributes `a` placed by `objectToWorld`.

@@ -1,11 +1,9 @@
 #pragma once
-// Shaders by name: those in the shading language found along the shader search path (through
-// a ShaderFinder, which the shading-language runtime implements), then the standard
-// RenderMan shaders and the thesis shaders written in C++ under renderer/shaders/. Binding
-// looks the name up here and checks its kind.
+// Shaders by name, through a ShaderFinder: the shading-language runtime's finds them along the
+// shader search path, then among the project's shaders built into the renderer. Binding looks
+// the name up there and checks its kind.
 #include <memory>
 #include <optional>
-#include <span>
 #include <string_view>
 
 #include "Shader.h"
@@ -13,28 +11,18 @@
 
 namespace ribfarm::shading {
 
-struct ShaderEntry {
-  std::string_view name;
-  ShaderKind kind;
-  std::unique_ptr<Shader> (*make)(const ShaderSource&, const rib::DiagnosticSink&);
-};
-
-std::span<const ShaderEntry> registeredShaders();
-const ShaderEntry* findShader(std::string_view name);
-
-// Shaders that are files on the search path rather than C++ classes.
 class ShaderFinder {
  public:
   virtual ~ShaderFinder() = default;
-  // nullopt when no shader file of that name is on `source.searchPath`; else its instance as a
-  // `kind` shader, or nullptr after reporting why it cannot be used (and `otherwise`).
+  // nullopt when it knows no shader of that name; else its instance as a `kind` shader, or
+  // nullptr after reporting why it cannot be used (and `otherwise`).
   virtual std::optional<std::unique_ptr<Shader>> find(ShaderKind kind, const ShaderSource& source,
                                                       const rib::DiagnosticSink& sink, std::string_view otherwise) const = 0;
 };
 
-// The instance of shader `source.name` as a `kind` shader (a file `finder` finds first, then
-// one written in C++), or nullptr after a warning naming it and saying what happens instead
-// (`otherwise`, e.g. "defaultsurface used") when there is no such shader of that kind.
+// The instance of shader `source.name` as a `kind` shader from `finder`, or nullptr after a
+// warning naming it and saying what happens instead (`otherwise`, e.g. "defaultsurface used")
+// when there is no such shader of that kind.
 std::unique_ptr<Shader> instantiate(ShaderKind kind, const ShaderSource& source, const rib::DiagnosticSink& sink,
                                     std::string_view otherwise, const ShaderFinder* finder);
 

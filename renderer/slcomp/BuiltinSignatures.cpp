@@ -57,6 +57,8 @@ const char* const kTable[] = {
     "m scale(m,p)",
     // 15.5 string functions
     "s concat(s,s...)", "- printf(s,?...)", "s format(s,?...)", "f match(s,s)",
+    // OSL's messages: to the diagnostics of the request that bound the shader, once each
+    "- warning(s,?...)", "- error(s,?...)",
     // 15.6 shading and lighting functions
     "c ambient()!*", "c diffuse(n)!*", "c specular(n,v,f)!*", "c specularbrdf(v,n,v,f)", "c phong(n,v,f)!*",
     "c trace(p,v)!", "f trace(p,v)!",

@@ -96,6 +96,13 @@ void runPrintf(Exec& x, const Instruction& in, Mask m) {
   });
 }
 
+// warning() and error(): formatted as printf is, to the RIB line that bound the shader.
+template <rib::Severity severity>
+void runMessage(Exec& x, const Instruction& in, Mask m) {
+  if (!x.instance || !x.instance->messages) return;
+  forEachLane(m, [&](int lane) { x.instance->messages->report(severity, formatted(x, in, lane, 0)); });
+}
+
 void runFormat(Exec& x, const Instruction& in, Mask m) { x.setStr(in.dst, formatted(x, in, firstLane(m), 0)); }
 
 void runConcat(Exec& x, const Instruction& in, Mask) {
@@ -154,6 +161,8 @@ std::vector<BuiltinEntry> colorAndStringBuiltins() {
       {"matrix scale(matrix, point)", lanewise<+[](Matrix16 m, Vec3f s) { return times(m, state::scaleMatrix(s.x, s.y, s.z)); }>},
       {"string concat(string, string, ...)", runConcat},
       {"void printf(string, any, ...)", runPrintf},
+      {"void warning(string, any, ...)", runMessage<rib::Severity::Warning>},
+      {"void error(string, any, ...)", runMessage<rib::Severity::Error>},
       {"string format(string, any, ...)", runFormat},
       {"float match(string, string)", runMatch},
   };

@@ -13,6 +13,7 @@
 #include "CasterBound.h"
 #include "Program.h"
 #include "Shader.h"
+#include "ShaderMessages.h"
 #include "ShadingContext.h"
 #include "ShadingGlobals.h"
 #include "Texture.h"
@@ -51,6 +52,7 @@ struct InstanceData {
   // What option() answers: "Format" (x and y resolution, pixel aspect ratio), when the shader
   // was bound with the frame's options.
   std::optional<std::array<float, 3>> format;
+  std::shared_ptr<ShaderMessages> messages;  // warning() and error()
 };
 
 struct Exec {

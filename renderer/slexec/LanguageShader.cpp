@@ -153,6 +153,8 @@ class Binding {
       : shader_(std::move(s)), loads_(shader_->program->globals) {
     const Program& p = *shader_->program;
     instance_.shaderSpace = {source.shaderToWorld, source.shaderToWorld.inverse().value_or(state::Matrix4())};
+    instance_.messages = std::make_shared<ShaderMessages>(sink, source.where, std::string(source.request),
+                                                          fmt::format("shader \"{}\" ({})", source.name, shader_->file));
     if (source.options)
       instance_.format = {float(source.options->xResolution), float(source.options->yResolution), source.options->pixelAspectRatio};
     bindDefaults(p);
@@ -193,7 +195,11 @@ class Binding {
     const size_t batch = size_t(pointsPerBatch());
     for (size_t i = 0; i < points.size(); i += batch) {
       const size_t n = std::min(batch, points.size() - i);
-      runBatch(points.subspan(i, n), contexts.subspan(i, n), prepare, finish);
+      if (!uniformsDiffer(points.subspan(i, n))) {
+        runBatch(points.subspan(i, n), contexts.subspan(i, n), prepare, finish);
+        continue;
+      }
+      for (size_t k = i; k < i + n; ++k) runBatch(points.subspan(k, 1), contexts.subspan(k, 1), prepare, finish);
     }
   }
 
@@ -206,6 +212,22 @@ class Binding {
   }
 
  private:
+  // Whether primitive variables give a uniform parameter different values at two of the
+  // points (a "varying float Kd" on a shader's uniform Kd, or two primitives' constants): the
+  // program computes with a uniform once a batch, so such points run one at a time.
+  bool uniformsDiffer(std::span<ShadingGlobals* const> points) const {
+    const Program& p = *shader_->program;
+    const auto& first = points[0]->variables;
+    for (const ShadingGlobals* g : points)
+      for (const render::HitVariable& var : g->variables) {
+        const ParameterSlot* ps = parameter(*var.name);
+        if (!ps || p.slots[size_t(ps->slot)].varying) continue;
+        auto same = std::find_if(first.begin(), first.end(), [&](const render::HitVariable& v) { return *v.name == *var.name; });
+        if (same == first.end() || same->values != var.values) return true;
+      }
+    return false;
+  }
+
   template <class Prepare, class Finish>
   void runBatch(std::span<ShadingGlobals* const> points, std::span<ShadingContext* const> contexts, Prepare&& prepare,
                 Finish&& finish) const {
@@ -245,18 +267,20 @@ class Binding {
     x.frames.assign(1, {true});
     x.lit = x.lightsReusable = x.tubeKnown = 0;
     for (size_t k : instance_.perBatchDefaults) runBlock(x, p.parameters[k].initialize, all);
-    for (int lane = 0; lane < x.n; ++lane) primitiveVariables(x, lane);
+    for (int lane = 0; lane < x.n; ++lane) primitiveVariables(x, lane, lane % group == 0);
     runBlock(x, p.body, all);
     x.frames.clear();
     for (size_t i = 0; i < points.size(); ++i) finish(x, p.globals, int(i) * group, *points[i]);
   }
 
-  // The primitive's variables of the parameters' names override them at this point.
-  void primitiveVariables(Exec& x, int lane) const {
+  // The primitive's variables of the parameters' names override them at this point (a
+  // uniform parameter's from the shading point, not the neighbours that derivatives add).
+  void primitiveVariables(Exec& x, int lane, bool shadingPoint) const {
     const Program& p = *shader_->program;
     for (const render::HitVariable& var : x.g(lane).variables) {
       const ParameterSlot* ps = parameter(*var.name);
       if (!ps || var.values.empty() || ps->info.type.basic == BasicType::String) continue;
+      if (!shadingPoint && !p.slots[size_t(ps->slot)].varying) continue;
       const int floats = p.slots[size_t(ps->slot)].floats;
       float* into = x.at(ps->slot, lane);
       if (int(var.values.size()) >= floats) std::copy(var.values.begin(), var.values.begin() + floats, into);

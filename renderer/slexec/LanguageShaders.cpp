@@ -9,6 +9,7 @@
 #include "ArchiveResolver.h"
 #include "LanguageShader.h"
 #include "Preprocessor.h"
+#include "StandardShaders.h"
 
 namespace ribfarm::slexec {
 namespace {
@@ -42,6 +43,9 @@ class ShaderCache {
     byPath_[path] = {size, time, c};
     return c;
   }
+
+  // A shader built into the renderer, compiled once per process.
+  Cached standard(const shaders::StandardShader& s) { return get(std::string(s.source), std::string(s.compiled)); }
 
  private:
   // A copy: another thread may let the entry go once the lock is released.
@@ -83,20 +87,20 @@ std::optional<std::unique_ptr<shading::Shader>> LanguageShaders::find(shading::S
                                                                        const rib::DiagnosticSink& sink,
                                                                        std::string_view otherwise) const {
   const std::string searchPath = source.searchPath.empty() ? std::string("@") : std::string(source.searchPath);
+  auto bind = [&](const Cached& c, std::string_view path) -> std::unique_ptr<shading::Shader> {
+    if (c.shader) return bindLanguageShader(c.shader, kind, source, sink, otherwise);
+    rib::report(sink, source.where, source.request, rib::ErrorCode::BadFile, rib::Severity::Error,
+                fmt::format("shader \"{}\" ({}) does not compile; {}:\n{}", source.name, path, otherwise,
+                            std::string_view(c.errors).substr(0, c.errors.find_last_not_of('\n') + 1)));
+    return nullptr;
+  };
   for (const std::string& candidate : candidates(source.name)) {
     std::optional<std::string> path = state::resolveArchive(candidate, source.where.file, searchPath);
     if (!path) continue;
-    std::optional<Cached> found = cache().at(*path);
-    if (!found) continue;
-    const Cached& c = *found;
-    if (!c.shader) {
-      rib::report(sink, source.where, source.request, rib::ErrorCode::BadFile, rib::Severity::Error,
-                  fmt::format("shader \"{}\" ({}) does not compile; {}:\n{}", source.name, *path, otherwise,
-                              std::string_view(c.errors).substr(0, c.errors.find_last_not_of('\n') + 1)));
-      return std::unique_ptr<shading::Shader>();
-    }
-    return bindLanguageShader(c.shader, kind, source, sink, otherwise);
+    if (std::optional<Cached> found = cache().at(*path)) return bind(*found, *path);
   }
+  if (const shaders::StandardShader* standard = shaders::findStandardShader(source.name))
+    return bind(cache().standard(*standard), standard->source);
   return std::nullopt;
 }
 

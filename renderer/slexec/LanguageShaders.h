@@ -1,7 +1,8 @@
 #pragma once
 // The shaders written in the shading language, found by name along Option "searchpath"
 // "shader" (NAME.sl, then NAME.rso; a relative entry next to the RIB first, as archives are)
-// and compiled once per process for each file's contents. The renderer's ShaderFinder.
+// and compiled once per process for each file's contents; then the project's shaders built into
+// the renderer (StandardShaders.h). The renderer's ShaderFinder.
 #include "ShaderRegistry.h"
 
 namespace ribfarm::slexec {

@@ -10,26 +10,33 @@
    The other models keep all of that but the optical depth, which skyopticaldepth (the listing's
    formula for "thesis") integrates correctly over a segment of length te: "exact", "quadrature" (relative error tolerance),
    "gauss" (gausspoints nodes), "radial" (a planet of radius planetradius below the origin).
-   k is the listing's and unused. */
+   k is the listing's and unused. A negative densidad is refused (no atmosphere), and an unknown
+   model warned of. */
 volume cielo(float densidad = 60, decremento = 400; float k = 50; float iluminacion = 1; color colorilum = 1;
              string model = "thesis"; float te = 3, tolerance = 1e-4, gausspoints = 16, planetradius = 100)
 {
-  point origen = transform("shader", P - I);
-  vector IN = normalize(vtransform("shader", I));
-  /* As printed (model "thesis"), with te = 3:
-       tau = abs(zd) > 1e-9 ? abs((densidad te) (exp(-(z0 + zd te)) - exp(-z0)) / (decremento / zd))
-                            : abs(densidad te exp(-(decremento z0)));
-     skyopticaldepth computes the same bits for "thesis", in one call. */
-  float tau = skyopticaldepth(model, densidad, decremento, origen, IN, te, tolerance, gausspoints, planetradius);
-  color li = 0;
-  if (iluminacion > 0) {
-    point PW = transform("shader", "current", point(0, 0, 0));
-    illuminance(PW) { li += Cl; }
+  if (model != "thesis" && model != "exact" && model != "quadrature" && model != "gauss" && model != "radial")
+    warning("unknown model \"%s\" (thesis, exact, quadrature, gauss, radial); the thesis listing is used", model);
+  if (densidad < 0) {
+    error("parameter \"densidad\" is negative (%f); a density must be >= 0; the atmosphere is not applied", densidad);
   } else {
-    li = colorilum;
+    point origen = transform("shader", P - I);
+    vector IN = normalize(vtransform("shader", I));
+    /* As printed (model "thesis"), with te = 3:
+         tau = abs(zd) > 1e-9 ? abs((densidad te) (exp(-(z0 + zd te)) - exp(-z0)) / (decremento / zd))
+                              : abs(densidad te exp(-(decremento z0)));
+       skyopticaldepth computes the same bits for "thesis", in one call. */
+    float tau = skyopticaldepth(model, densidad, decremento, origen, IN, te, tolerance, gausspoints, planetradius);
+    color li = 0;
+    if (iluminacion > 0) {
+      point PW = transform("shader", "current", point(0, 0, 0));
+      illuminance(PW) { li += Cl; }
+    } else {
+      li = colorilum;
+    }
+    color Ov = color(exp(-tau * 21), exp(-tau * 2.25), exp(-tau));
+    color Cv = li * Ov;
+    Ci = Cv + (1 - Ov) * Ci;
+    Oi = Ov + (1 - Ov) * Oi;
   }
-  color Ov = color(exp(-tau * 21), exp(-tau * 2.25), exp(-tau));
-  color Cv = li * Ov;
-  Ci = Cv + (1 - Ov) * Ci;
-  Oi = Ov + (1 - Ov) * Oi;
 }

@@ -5,7 +5,8 @@
       one jittered by random(), the march ends at min(length(I), finintegral) - 0.0001;
     - the emission is density times opacity, hence the factor 15 in the composite;
     - the channel factors are (1, 2.25, 21), against (21, 2.25, 1) in cielo;
-    - debug > 0 prints the step count. */
+    - debug > 0 prints the step count.
+   A negative densidad is refused (no atmosphere). */
 #define DENSIDAD_ATMOSFERICA(PP, densidad, decremento, iluminacion, g, li, colorilum) \
   li = 0; \
   g = densidad * exp(-decremento * zcomp(PP)); \
@@ -29,7 +30,9 @@ volume cielo_trapecio(float densidad = 60, decremento = 400; float iniciointegra
   float ss, dtau, ult_dtau, tau;
   color li, ult_li, luztau, dC, dO;
   point PP;
-  if (t < te) {
+  if (densidad < 0)
+    error("parameter \"densidad\" is negative (%f); a density must be >= 0; the atmosphere is not applied", densidad);
+  else if (t < te) {
     PP = origen + t * IN;
     DENSIDAD_ATMOSFERICA(PP, densidad, decremento, iluminacion, dtau, li, colorilum);
     ss = random() * min(clamp(1 / (k * dtau + .001), incrementomin, incrementomax), te - t);

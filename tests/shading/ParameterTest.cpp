@@ -2,8 +2,8 @@
 // non-finite values reported at the RIB line, varying values from primitive variables.
 #include <gtest/gtest.h>
 
-#include "ShaderRegistry.h"
 #include "ShadingTestSupport.h"
+#include "StandardShaders.h"
 
 namespace ribfarm::shading {
 namespace {
@@ -29,7 +29,7 @@ TEST(ShaderParameters, DefaultsAndGivenValues) {
 TEST(ShaderParameters, UnknownParameterWarnsNamingShaderParameterAndLine) {
   std::vector<std::string> messages;
   auto im = testing::renderOne(orthographicScene(8, 8, "", litSquare("Surface \"plastic\" \"Kx\" 1")), {}, &messages);
-  EXPECT_TRUE(anyMessage(messages, ":8: Surface: warning: shader \"plastic\" has no parameter \"Kx\"; ignored"))
+  EXPECT_TRUE(anyMessage(messages, ":8: Surface: warning: shader \"plastic\" (shaders/plastic.sl) has no parameter \"Kx\"; ignored"))
       << ::testing::PrintToString(messages);
   EXPECT_GT(rgbAt(im, 4, 4).x, 0.f);  // still shaded, with the defaults
 }
@@ -37,7 +37,7 @@ TEST(ShaderParameters, UnknownParameterWarnsNamingShaderParameterAndLine) {
 TEST(ShaderParameters, WrongTypeIsAWarningAndKeepsTheDefault) {
   std::vector<std::string> messages;
   auto im = testing::renderOne(orthographicScene(8, 8, "", litSquare("Surface \"matte\" \"string Kd\" \"high\"")), {}, &messages);
-  EXPECT_TRUE(anyMessage(messages, "shader \"matte\" parameter \"Kd\" needs 1 numbers, got 0; ignored"))
+  EXPECT_TRUE(anyMessage(messages, "shader \"matte\" (shaders/matte.sl) declares \"Kd\" as float, and the RIB gives a string; the default is used"))
       << ::testing::PrintToString(messages);
   EXPECT_NEAR(rgbAt(im, 4, 4).x, 1.f, 1e-5);
 }
@@ -66,19 +66,21 @@ TEST(ShaderParameters, VaryingValuesComeFromPrimitiveVariables) {
   }
 }
 
-TEST(ShaderParameters, EveryShaderIsRegisteredOnceUnderItsName) {
+TEST(ShaderParameters, EveryProjectShaderIsBuiltInOnceUnderItsName) {
   std::vector<std::string_view> names;
-  for (const ShaderEntry& e : registeredShaders()) names.push_back(e.name);
-  for (std::string_view n : {"constant", "matte", "metal", "shinymetal", "plastic", "paintedplastic", "ambientlight",
-                             "distantlight", "pointlight", "spotlight", "fog", "depthcue", "bumpy", "background",
-                             "cielo", "cielo_trapecio", "luzdia", "nubes", "ladrillo", "marmol_azul"})
+  for (const shaders::StandardShader& s : shaders::standardShaders()) names.push_back(s.name);
+  for (std::string_view n : {"constant", "defaultsurface", "matte", "metal", "shinymetal", "plastic", "paintedplastic",
+                             "glass", "ambientlight", "distantlight", "pointlight", "spotlight", "arealight", "broadsolar",
+                             "fog", "depthcue", "bumpy", "background", "cielo", "cielo_trapecio", "luzdia", "nubes",
+                             "ladrillo", "marmol_azul"})
     EXPECT_EQ(std::count(names.begin(), names.end(), n), 1) << n;
+  EXPECT_EQ(names.size(), 24u);
 }
 
 TEST(ShaderParameters, AShaderOfAnotherKindIsRefused) {
   std::vector<std::string> messages;
   testing::renderOne(orthographicScene(8, 8, "", litSquare("Surface \"spotlight\"")), {}, &messages);
-  EXPECT_TRUE(anyMessage(messages, "unknown surface shader \"spotlight\" (it is a light shader); defaultsurface used"))
+  EXPECT_TRUE(anyMessage(messages, "shader \"spotlight\" (shaders/spotlight.sl) is a light shader; defaultsurface used"))
       << ::testing::PrintToString(messages);
 }
 

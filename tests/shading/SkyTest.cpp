@@ -142,7 +142,7 @@ TEST(ThesisSky, CorrectedModelsAgreeAndStayInRange) {
 TEST(ThesisSky, NegativeDensityIsAnErrorAndNoAtmosphere) {
   std::vector<std::string> messages;
   auto im = testing::renderOne(sky(kNoon, "Atmosphere \"cielo\" \"float densidad\" -5\n"), {}, &messages);
-  EXPECT_TRUE(testing::anyMessage(messages, "Atmosphere: shader \"cielo\": parameter \"densidad\" is negative"))
+  EXPECT_TRUE(testing::anyMessage(messages, "Atmosphere: shader \"cielo\" (shaders/thesis/cielo.sl): parameter \"densidad\" is negative"))
       << ::testing::PrintToString(messages);
   EXPECT_NEAR(rgbAt(im, kWidth / 2, 2).x, 0.2f, 1e-6);  // the dome's own colour
 }

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <string>
 
+#include "ReferenceShaders.h"
 #include "render/RenderTestSupport.h"
 #include "support/SharedFiles.h"
 
@@ -28,7 +29,9 @@ const float* pixel(const RenderedImage& image, int x, int y) { return &image.rgb
 TEST(Imagers, BackgroundIsItsCppCounterpartForAnySplit) {
   const std::string imager = "\"background\" \"color bgcolor\" [0.2 0.3 0.9]";
   std::vector<std::string> messages;
-  const RenderedImage native = render::testing::renderOne(scene(imager));
+  render::RenderSettings reference;
+  reference.shaders = &shading::referenceShaders();
+  const RenderedImage native = render::testing::renderOne(scene(imager), reference);
   render::RenderSettings split;
   split.threads = 2;
   split.bucketSize = 5;

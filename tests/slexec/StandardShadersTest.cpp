@@ -13,6 +13,7 @@
 
 #include "render/RenderTestSupport.h"
 #include "ImageDifference.h"
+#include "ReferenceShaders.h"
 
 namespace ribfarm::slexec {
 namespace {
@@ -41,9 +42,12 @@ struct Pair {
   std::vector<std::string> messages;
 };
 
+// The C++ reference shaders, and the .sl ones found along `shaderPath`.
 Pair renderBoth(const std::string& rib, const std::string& shaderPath) {
   Pair p;
-  p.native = render::testing::renderOne(rib);
+  render::RenderSettings reference;
+  reference.shaders = &shading::referenceShaders();
+  p.native = render::testing::renderOne(rib, reference);
   const std::string path = "Option \"searchpath\" \"shader\" [\"" + shaderPath + "\"]\n";
   p.language = render::testing::renderOne(path + rib, {}, &p.messages);
   return p;
@@ -95,6 +99,9 @@ INSTANTIATE_TEST_SUITE_P(
         Case{"shinymetal", "Surface \"shinymetal\" \"texturename\" \"raytrace\" \"Kr\" 0.5\n", INFINITY},
         Case{"constant", "Surface \"constant\"\n", INFINITY},
         Case{"defaultsurface", "Surface \"defaultsurface\"\n", INFINITY},
+        // The same rays to the last bits of their directions (refract() and fresnel() round
+        // their products in their own order).
+        Case{"glass", "Surface \"glass\" \"float eta\" 1.4\n", 140},
         Case{"fog", "Surface \"plastic\"\nAtmosphere \"fog\" \"distance\" 6 \"background\" [0.2 0.3 0.4]\n", INFINITY},
         Case{"depthcue", "Surface \"matte\"\nAtmosphere \"depthcue\" \"mindistance\" 0.3 \"maxdistance\" 0.9\n", INFINITY},
         Case{"broadsolar", "Surface \"plastic\"\n", INFINITY,
@@ -119,9 +126,8 @@ void expectAsCpp(const Case& c, const std::string& path) {
 
 // The thesis shaders as printed in its listings (../shared/thesis/shaders), and as the project
 // has them (shaders/thesis), against their C++ transcriptions: the sun (luzdia), the brick
-// and marble surfaces and the two skies on a dome. The clouds (nubes) are left out: their
-// loops as printed never end (the runtime stops them after RuntimeTest's turn limit), where
-// the C++ transcription ends a march that stops moving.
+// and marble surfaces and the two skies on a dome. The clouds (nubes) are the project's only:
+// their loops as printed never end (the runtime stops them after RuntimeTest's turn limit).
 class ThesisListings : public ::testing::TestWithParam<Case> {};
 class ThesisShaders : public ::testing::TestWithParam<Case> {};
 
@@ -149,6 +155,15 @@ const auto caseName = [](const ::testing::TestParamInfo<Case>& info) { return st
 
 INSTANTIATE_TEST_SUITE_P(AsPrinted, ThesisListings, kThesisCases, caseName);
 INSTANTIATE_TEST_SUITE_P(AsPrinted, ThesisShaders, kThesisCases, caseName);
+// The clouds, with a longer step than the listing's 0.1 to keep the test short, and marched
+// over the sphere's chord.
+INSTANTIATE_TEST_SUITE_P(
+    Clouds, ThesisShaders,
+    ::testing::Values(Case{"nubes", "Surface \"nubes\" \"float incremento\" 0.5 \"point movimiento\" [0.3 0.1 0.2]\n", INFINITY, kSun},
+                      // The chord's ends from the light's direction normalised, where the C++
+                      // scales it by the light's distance first: the last bits differ.
+                      Case{"chord", "Surface \"nubes\" \"string model\" \"chord\"\n", 88, kSun}),
+    caseName);
 // The corrected optical depths behind cielo's "model" (skyopticaldepth).
 INSTANTIATE_TEST_SUITE_P(
     SkyModels, ThesisShaders,

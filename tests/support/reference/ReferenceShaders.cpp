@@ -1,6 +1,8 @@
-// The table of the shaders written in C++, by name: a new C++ shader is its file, its line in
-// Shaders.h and its line here (ShaderRegistry.h declares registeredShaders()).
-#include "ShaderRegistry.h"
+#include "ReferenceShaders.h"
+
+#include <algorithm>
+
+#include "LanguageShaders.h"
 #include "Shaders.h"
 
 namespace ribfarm::shading {
@@ -8,7 +10,7 @@ namespace {
 
 using K = ShaderKind;
 
-constexpr ShaderEntry kShaders[] = {
+constexpr ReferenceShader kShaders[] = {
     // RISpec 3.2 appendix A, the standard shaders.
     {"constant", K::Surface, makeConstant},
     {"defaultsurface", K::Surface, makeDefaultSurface},
@@ -40,6 +42,18 @@ constexpr ShaderEntry kShaders[] = {
 
 }  // namespace
 
-std::span<const ShaderEntry> registeredShaders() { return kShaders; }
+std::span<const ReferenceShader> referenceShaderTable() { return kShaders; }
+
+std::optional<std::unique_ptr<Shader>> ReferenceShaders::find(ShaderKind kind, const ShaderSource& source,
+                                                              const rib::DiagnosticSink& sink, std::string_view otherwise) const {
+  auto it = std::find_if(std::begin(kShaders), std::end(kShaders), [&](const ReferenceShader& e) { return e.name == source.name; });
+  if (it != std::end(kShaders) && it->kind == kind) return it->make(source, sink);
+  return slexec::languageShaders().find(kind, source, sink, otherwise);
+}
+
+const ReferenceShaders& referenceShaders() {
+  static const ReferenceShaders finder;
+  return finder;
+}
 
 }  // namespace ribfarm::shading

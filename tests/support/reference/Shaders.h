@@ -1,5 +1,5 @@
 #pragma once
-// The shaders written in C++, one file each; ShaderTable.cpp lists them by name.
+// The reference shaders written in C++, one file each; ReferenceShaders.cpp lists them by name.
 #include <memory>
 
 #include "Shader.h"
