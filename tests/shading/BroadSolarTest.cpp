@@ -92,7 +92,7 @@ TEST(BroadSolar, ANegativeConeIsAParallelLightAndDistantLightHasNoConeAngle) {
   std::vector<std::string> messages;
   testing::renderOne(orthographicScene(8, 8, "", "LightSource \"distantlight\" 1 \"coneangle\" 0.5\n" + tiltedPlane(0)), {},
                      &messages);
-  EXPECT_TRUE(testing::anyMessage(messages, "shader \"distantlight\" has no parameter \"coneangle\"")) << ::testing::PrintToString(messages);
+  EXPECT_TRUE(testing::anyMessage(messages, "shader \"distantlight\" (shaders/distantlight.sl) has no parameter \"coneangle\"")) << ::testing::PrintToString(messages);
 }
 
 TEST(BroadSolar, NearestDirectionInACone) {

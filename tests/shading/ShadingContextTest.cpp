@@ -6,6 +6,7 @@
 
 #include "FrameShading.h"
 #include "Illuminance.h"
+#include "LanguageShaders.h"
 #include "RibReader.h"
 #include "ShadingContext.h"
 #include "ShadingTestSupport.h"
@@ -38,7 +39,7 @@ Bound bind(const std::string& world, const std::string& options = "") {
   Bound b;
   auto frames = render::testing::scenes(testing::orthographicScene(8, 8, options, world));
   b.frame = frames.at(0);
-  b.shading = std::make_unique<FrameShading>(*b.frame, rib::DiagnosticSink{});
+  b.shading = std::make_unique<FrameShading>(*b.frame, [](const rib::Diagnostic&) {}, &slexec::languageShaders());
   const state::Primitive& p = b.frame->primitives.at(0);
   b.object = b.shading->bind(p.request, *p.attributes, p.objectToWorld.first(), {});
   return b;
