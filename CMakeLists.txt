@@ -29,7 +29,7 @@ pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 find_package(TBB CONFIG REQUIRED)
 # FFmpeg for the video assembly (server/video).
 pkg_check_modules(FFMPEG REQUIRED IMPORTED_TARGET libavformat libavcodec libswscale libavutil)
-# The farm (proto/, server/, worker/, client/ribfarm): messages, transport, state, blobs.
+# The farm (proto/, farm/, server/, worker/, client/ribfarm): messages, transport, state, blobs.
 find_package(Protobuf REQUIRED)
 find_package(cppzmq CONFIG REQUIRED)
 find_package(SQLite3 REQUIRED)
@@ -40,6 +40,7 @@ pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 add_subdirectory(renderer)
 add_subdirectory(shaders)
 add_subdirectory(proto)
+add_subdirectory(farm)
 add_subdirectory(server)
 add_subdirectory(worker)
 add_subdirectory(client)

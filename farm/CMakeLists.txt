@@ -1,0 +1,17 @@
+# libribfarm_farm: what the farm's processes share besides the protocol: blob hashes and
+# stores, directory locks, storage faults, the job's file tree (read from RIB) and the tile
+# codec. It reads RIB through the graphics state and links no renderer library.
+add_library(ribfarm_farm STATIC
+  BlobHash.cpp
+  BlobStore.cpp
+  DirectoryLock.cpp
+  JobPaths.cpp
+  StorageFault.cpp
+  TileCodec.cpp
+)
+target_include_directories(ribfarm_farm PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# TileCodec packs the renderer's RenderedImage, a plain struct of FrameRenderer.h (a known
+# break of the layers): its header is read, nothing of the renderer is linked.
+target_include_directories(ribfarm_farm PRIVATE ${PROJECT_SOURCE_DIR}/renderer/render)
+target_link_libraries(ribfarm_farm PUBLIC ribfarm_proto ribfarm_state PRIVATE PkgConfig::SODIUM zstd::libzstd_shared)
+ribfarm_warnings(ribfarm_farm)
