@@ -27,7 +27,7 @@ find_package(embree 3 CONFIG REQUIRED)
 # OpenImageIO through pkg-config: its CMake package names OpenCV paths that need not exist.
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 find_package(TBB CONFIG REQUIRED)
-# FFmpeg for the video assembly (server/video).
+# FFmpeg for the video assembly (video/).
 pkg_check_modules(FFMPEG REQUIRED IMPORTED_TARGET libavformat libavcodec libswscale libavutil)
 # The farm (proto/, farm/, server/, worker/, client/ribfarm): messages, transport, state, blobs.
 find_package(Protobuf REQUIRED)
@@ -41,11 +41,11 @@ add_subdirectory(renderer)
 add_subdirectory(shaders)
 add_subdirectory(proto)
 add_subdirectory(farm)
+# Frames into video: a component of its own (ribfarm encode and the coordinator use it).
+add_subdirectory(video)
 add_subdirectory(server)
 add_subdirectory(worker)
 add_subdirectory(client)
-# The video library stands alone (ribfarm encode, the coordinator and tests use it).
-add_subdirectory(server/video)
 # The thesis scene generator (RenderMan C API program).
 add_subdirectory(scenes/thesis)
 

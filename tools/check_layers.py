@@ -19,7 +19,7 @@ import re
 import sys
 from pathlib import Path
 
-SOURCE_FOLDERS = ["renderer", "shaders", "proto", "farm", "server", "worker", "client", "scenes", "bench", "tests"]
+SOURCE_FOLDERS = ["renderer", "shaders", "proto", "farm", "video", "server", "worker", "client", "scenes", "bench", "tests"]
 SOURCE_SUFFIXES = {".h", ".hpp", ".c", ".cc", ".cpp", ".def", ".inc"}
 INCLUDE = re.compile(r'^\s*#\s*include\s+"([^"]+)"')
 TOOLS = Path(__file__).resolve().parent

@@ -1,4 +1,4 @@
-# Tests of the video assembly (server/video): ffprobe on the outputs, every frame decoded
+# Tests of the video assembly (video/): ffprobe on the outputs, every frame decoded
 # back with libavcodec and compared against its source.
 find_package(nlohmann_json CONFIG REQUIRED)
 ribfarm_gtest(video_tests

@@ -62,7 +62,7 @@ TEST(EncodeCommandTest, RefusesToOverwriteWithoutForce) {
 
 TEST(EncodeCommandTest, StandaloneProgram) {
   ScratchDir dir;
-  std::string command = RIBFARM_BINARY_DIR "/server/video/ribfarm-encode encode";
+  std::string command = RIBFARM_BINARY_DIR "/video/ribfarm-encode encode";
   for (int i = 0; i < 3; ++i) {
     std::string frame = dir.file("f" + std::to_string(i) + ".png");
     writeImage(frame, syntheticFrame(64, 48, i));
@@ -81,12 +81,12 @@ TEST(EncodeCommandTest, StandaloneProgramCountsOneFrameInTheSingular) {
   ScratchDir dir;
   const std::string frame = dir.file("f.png"), out = dir.file("one.mkv");
   writeImage(frame, syntheticFrame(32, 24, 0));
-  auto [status, output] = ribfarm::test::runShell(RIBFARM_BINARY_DIR "/server/video/ribfarm-encode encode '" + frame +
+  auto [status, output] = ribfarm::test::runShell(RIBFARM_BINARY_DIR "/video/ribfarm-encode encode '" + frame +
                                                   "' -o '" + out + "'");
   EXPECT_EQ(status, 0) << output;
   EXPECT_NE(output.find(out + ": 1 frame, 32x24, ffv1 in mkv"), std::string::npos) << output;
   // Again: the file exists now, so the program refuses, naming the option that overwrites.
-  std::tie(status, output) = ribfarm::test::runShell(RIBFARM_BINARY_DIR "/server/video/ribfarm-encode encode '" + frame +
+  std::tie(status, output) = ribfarm::test::runShell(RIBFARM_BINARY_DIR "/video/ribfarm-encode encode '" + frame +
                                                      "' -o '" + out + "'");
   EXPECT_EQ(status, 2) << output;
   EXPECT_NE(output.find("ribfarm encode: " + out + " exists; give --force to overwrite it"), std::string::npos) << output;
