@@ -29,6 +29,9 @@ using ribfarm::client::FarmClient;
 
 namespace {
 
+// The daemons of this build.
+const ribfarm::client::FarmPrograms kPrograms{RIBFARM_COORDINATOR_BIN, RIBFARM_WORKER_BIN};
+
 std::string sceneRib(int frames, int width, int height, int samples) {
   std::ostringstream rib;
   rib << "Format " << width << " " << height << " 1\nPixelSamples " << samples << " " << samples
@@ -88,7 +91,7 @@ struct JobTiming {
 
 // A job on a fresh local farm of `workers` one-thread workers.
 JobTiming timeJob(const std::string& rib, int workers, const std::string& out) {
-  ribfarm::client::LocalFarm farm(workers, 1, false);
+  ribfarm::client::LocalFarm farm(kPrograms, workers, 1, false);
   FarmClient client(farm.endpoint(), std::chrono::seconds(60));
   waitWorkers(client, workers);
   JobTiming timing;
@@ -124,7 +127,7 @@ void printTiming(const char* label, const JobTiming& t) {
 
 // Seconds from SIGKILL of the worker holding a task to that task leased to the other worker.
 double timeRecovery(const std::string& rib, const std::string& out) {
-  ribfarm::client::LocalFarm farm(2, 1, false);
+  ribfarm::client::LocalFarm farm(kPrograms, 2, 1, false);
   FarmClient client(farm.endpoint(), std::chrono::seconds(60));
   waitWorkers(client, 2);
   auto reply = client.submit(job(rib, out));

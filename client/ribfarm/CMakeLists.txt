@@ -1,6 +1,7 @@
-# ribfarm: the farm's command line (submit, status, watch, ..., run: the embedded local farm).
+# ribfarm: the farm's command line (submit, status, watch, ..., run: a local farm of daemons).
 add_library(ribfarm_client STATIC
   FarmClient.cpp
+  FarmPrograms.cpp
   JobFetch.cpp
   JobWatch.cpp
   JsonOutput.cpp
@@ -9,10 +10,17 @@ add_library(ribfarm_client STATIC
 )
 find_package(nlohmann_json CONFIG REQUIRED)
 target_include_directories(ribfarm_client PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(ribfarm_client PUBLIC ribfarm_proto ribfarm_server ribfarm_worker CLI11::CLI11 PRIVATE ribfarm_slcomp nlohmann_json::nlohmann_json)
+target_link_libraries(ribfarm_client PUBLIC ribfarm_proto ribfarm_farm CLI11::CLI11 PRIVATE ribfarm_slcomp nlohmann_json::nlohmann_json)
 ribfarm_warnings(ribfarm_client)
 
 add_executable(ribfarm main.cpp)
 target_link_libraries(ribfarm PRIVATE ribfarm_client ribfarm_video ribfarm_cli)
 ribfarm_warnings(ribfarm)
+# `ribfarm run` starts the daemons beside it: installed, they are in one bin directory; in the
+# build tree, links beside ribfarm point at them.
+add_dependencies(ribfarm ribfarm-coordinator ribfarm-worker)
+foreach(daemon ribfarm-coordinator ribfarm-worker)
+  add_custom_command(TARGET ribfarm POST_BUILD
+                     COMMAND ${CMAKE_COMMAND} -E create_symlink $<TARGET_FILE:${daemon}> $<TARGET_FILE_DIR:ribfarm>/${daemon})
+endforeach()
 install(TARGETS ribfarm RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

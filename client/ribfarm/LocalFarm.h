@@ -1,24 +1,24 @@
 #pragma once
-// The embedded farm of `ribfarm run`: a coordinator and N workers as child processes on an
+// The local farm of `ribfarm run`: a ribfarm-coordinator and N ribfarm-worker processes on an
 // ipc endpoint in a private directory ribfarm-run-XXXXXX under $TMPDIR (or /tmp), with no
 // configuration. The destructor stops them (SIGTERM, then SIGKILL for a child that does not
-// end) and removes the directory; the children also end if this process dies. The directory
-// stays locked while its farm lives, so the next farm removes those of farms killed before
-// they could.
+// end) and removes the directory; the children also end if this process dies, however it
+// dies. The directory stays locked while its farm lives, so the next farm removes those of
+// farms killed before they could.
 #include <memory>
 #include <string>
 #include <sys/types.h>
 #include <vector>
 
 #include "DirectoryLock.h"
+#include "FarmPrograms.h"
 
 namespace ribfarm::client {
 
 class LocalFarm {
  public:
-  // Must run before this process starts any thread: the children are forked.
   // `threadsPerWorker` 0: the cores shared out evenly. Throws std::runtime_error.
-  LocalFarm(int workers, int threadsPerWorker, bool verbose);
+  LocalFarm(const FarmPrograms& programs, int workers, int threadsPerWorker, bool verbose);
   ~LocalFarm();
   LocalFarm(const LocalFarm&) = delete;
   LocalFarm& operator=(const LocalFarm&) = delete;
@@ -30,6 +30,10 @@ class LocalFarm {
   std::vector<pid_t> workers() const { return {children_.begin() + 1, children_.end()}; }
 
  private:
+  void start(const FarmPrograms& programs, int workers, int threads, bool verbose);
+  // Stops the children started so far and removes the directory.
+  void stop();
+
   std::string dir_;
   std::unique_ptr<farm::DirectoryLock> lock_;
   std::string endpoint_;

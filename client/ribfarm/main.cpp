@@ -140,12 +140,13 @@ int runLocal(SubmitOptions o, const std::string& output, int workers, int thread
   } else {
     o.out = output;
   }
-  ribfarm::client::LocalFarm farm(workers, threads, verbose);
+  // From here a signal only sets `interrupted`, so the local farm is always taken down.
   std::signal(SIGINT, onInterrupt);
   std::signal(SIGTERM, onInterrupt);
+  ribfarm::client::LocalFarm farm(ribfarm::client::findFarmPrograms(), workers, threads, verbose);
   FarmClient client(farm.endpoint());
   // A signal may come during the submission too: its request then ends unanswered.
-  const int64_t id = submitJob(client, o, json);
+  const int64_t id = interrupted ? 0 : submitJob(client, o, json);
   std::optional<v1::JobStatus> final;
   if (id > 0) final = ribfarm::client::watchJob(client, uint64_t(id), json, &interrupted);
   if (interrupted) {
