@@ -10,12 +10,14 @@
 #include <cerrno>
 #include <chrono>
 #include <csignal>
+#include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
 #include <thread>
 
 #include "FarmHarness.h"
+#include "support/ShellCommand.h"
 
 namespace ribfarm::test {
 namespace {
@@ -119,6 +121,25 @@ TEST_F(RunDaemons, EndWithAJobDoneOrFailed) {
   EXPECT_TRUE(childrenOf(getpid()).empty());
   const std::string bad = scratch_.writeFile("bad.rib", "FrameBegin 1\nWorldBegin\nSphere 1 -1 [ 1 360\nWorldEnd\nFrameEnd\n");
   EXPECT_EQ(runProgram({RIBFARM_BIN, "run", bad, "-o", scratch_.dir() + "/bad"}, output), 1) << output;
+  EXPECT_TRUE(childrenOf(getpid()).empty());
+}
+
+// A ribfarm without the daemons beside it finds them on PATH, and says where it looked when
+// they are nowhere.
+TEST_F(RunDaemons, AreFoundBesideRibfarmOrOnPath) {
+  namespace fs = std::filesystem;
+  const std::string alone = scratch_.dir() + "/bin/ribfarm";
+  fs::create_directories(scratch_.dir() + "/bin");
+  fs::copy_file(RIBFARM_BIN, alone);
+  const std::string rib = scratch_.writeFile("small.rib", animationRib(1, 16, 12, 1));
+  const std::string run = alone + " run " + rib + " -o " + scratch_.dir() + "/out";
+  auto [status, output] = runShell("PATH=/nonexistent " + run);
+  EXPECT_EQ(status, 1) << output;
+  EXPECT_NE(output.find("ribfarm-coordinator is neither beside " + alone + " nor on PATH"), std::string::npos) << output;
+  const std::string daemons = fs::path(RIBFARM_COORDINATOR_BIN).parent_path().string() + ":" +
+                              fs::path(RIBFARM_WORKER_BIN).parent_path().string();
+  std::tie(status, output) = runShell("PATH=/nonexistent:" + daemons + " " + run);
+  EXPECT_EQ(status, 0) << output;
   EXPECT_TRUE(childrenOf(getpid()).empty());
 }
 
