@@ -8,7 +8,7 @@ set -euo pipefail
 case=$1 source=$2 python=$3
 copy=$(mktemp -d)
 trap 'rm -rf "$copy"' EXIT
-for folder in renderer proto farm video server worker client scenes bench tests tools; do
+for folder in renderer shaders proto farm video server worker client scenes bench tests tools; do
   cp -r "$source/$folder" "$copy/"
 done
 check() { "$python" "$copy/tools/check_layers.py" --root "$copy"; }
