@@ -27,9 +27,9 @@ find_package(embree 3 CONFIG REQUIRED)
 # OpenImageIO through pkg-config: its CMake package names OpenCV paths that need not exist.
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 find_package(TBB CONFIG REQUIRED)
-# FFmpeg for the video assembly (server/video).
+# FFmpeg for the video assembly (video/).
 pkg_check_modules(FFMPEG REQUIRED IMPORTED_TARGET libavformat libavcodec libswscale libavutil)
-# The farm (proto/, server/, worker/, client/ribfarm): messages, transport, state, blobs.
+# The farm (proto/, farm/, server/, worker/, client/ribfarm): messages, transport, state, blobs.
 find_package(Protobuf REQUIRED)
 find_package(cppzmq CONFIG REQUIRED)
 find_package(SQLite3 REQUIRED)
@@ -40,11 +40,12 @@ pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 add_subdirectory(renderer)
 add_subdirectory(shaders)
 add_subdirectory(proto)
+add_subdirectory(farm)
+# Frames into video: a component of its own (ribfarm encode and the coordinator use it).
+add_subdirectory(video)
 add_subdirectory(server)
 add_subdirectory(worker)
 add_subdirectory(client)
-# The video library stands alone (ribfarm encode, the coordinator and tests use it).
-add_subdirectory(server/video)
 # The thesis scene generator (RenderMan C API program).
 add_subdirectory(scenes/thesis)
 
