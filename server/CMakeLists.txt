@@ -1,5 +1,6 @@
-# libribfarm_server: the coordinator (scheduler, state store, job intake, frame assembly,
-# transport), and the ribfarm-coordinator daemon around it.
+# libribfarm_server: the coordinator (its parts: scheduler, worker sessions, job book, storage
+# pauses, state store, job intake, frame assembly, transport), and the ribfarm-coordinator
+# daemon around it.
 add_library(ribfarm_server STATIC
   Coordinator.cpp
   CoordinatorFetch.cpp
@@ -9,6 +10,7 @@ add_library(ribfarm_server STATIC
   CoordinatorUnrunnable.cpp
   FrameAssembler.cpp
   FrameOutputs.cpp
+  JobBook.cpp
   JobIntake.cpp
   JobLimits.cpp
   MessageLimits.cpp
@@ -18,6 +20,8 @@ add_library(ribfarm_server STATIC
   RibPortAccess.cpp
   Scheduler.cpp
   StateStore.cpp
+  StoragePause.cpp
+  WorkerSessions.cpp
   WorkStates.cpp
 )
 target_include_directories(ribfarm_server PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

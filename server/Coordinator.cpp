@@ -23,6 +23,7 @@
 #include "MessageLimits.h"
 #include "Random.h"
 #include "StorageFault.h"
+#include "StoragePause.h"
 #include "TileCodec.h"
 #include "Wire.h"
 
@@ -31,10 +32,6 @@ namespace fs = std::filesystem;
 namespace v1 = ribfarm::v1;
 
 namespace {
-
-// The most slots a worker may ask for (tasks it holds at once): renderers use two, the
-// dispatch benchmark's no-op workers 256; without a bound a peer could hoard every task.
-constexpr uint32_t kMaxWorkerSlots = 1024;
 
 // libzmq numbers a ROUTER's peers from rand(), which it never seeds: every coordinator would
 // give out the same routing ids, and a peer that named the next ones in advance would abort
@@ -129,7 +126,8 @@ Coordinator::Coordinator(CoordinatorSettings settings)
       blobs_(std::make_unique<farm::BlobStore>(settings_.stateDir + "/blobs")),
       tileDir_(settings_.stateDir + "/tiles"),
       scheduler_(SchedulerSettings{settings_.retries, 3, store_->maxLeaseId() + 1}),
-      router_(routerSocket(context_)) {
+      router_(routerSocket(context_)),
+      workers_(std::chrono::duration<double>(farm::kHeartbeatInterval).count(), farm::kHeartbeatLiveness, clockSeconds()) {
   settings_.streamOutDir = streamOutOf(settings_, roots_);
   fs::create_directories(tileDir_);
   router_.set(zmq::sockopt::linger, 0);
@@ -156,25 +154,15 @@ void Coordinator::log(const std::string& line) const {
   if (settings_.verbose) std::fprintf(stderr, "ribfarm-coordinator: %s\n", line.c_str());
 }
 
-std::string Coordinator::workerName(const std::string& peer) const {
-  auto w = workers_.find(peer);
-  return w == workers_.end() ? "an unknown worker" : "worker " + w->second.hello.host() + " (" + w->second.id + ")";
-}
-
-Coordinator::Job* Coordinator::jobOf(JobId id) {
-  auto j = jobs_.find(id);
-  return j == jobs_.end() ? nullptr : &j->second;
-}
-
 // ---- restart ----
 
 void Coordinator::restore() {
   store_->begin();
   store_->expireRunningAttempts(UINT64_MAX, "the coordinator restarted during the attempt");
   load();
-  const size_t resumed = jobs_.size();  // only unfinished jobs are loaded
-  for (auto& entry : jobs_) {
-    Job& job = entry.second;
+  const size_t resumed = book_.jobs().size();  // only unfinished jobs are loaded
+  for (auto& entry : book_.jobs()) {
+    JobEntry& job = entry.second;
     for (auto& frameEntry : job.frames) frameTaskDone(job, frameEntry.second);
     if (job.record.receiving) {
       // Its RIB connection ended with the coordinator: the rest of the scene is not coming,
@@ -195,22 +183,20 @@ void Coordinator::restore() {
 void Coordinator::load() {
   for (JobRecord& r : store_->jobs()) {
     if (r.finished()) continue;  // read back when asked for (CoordinatorFinishedJobs.cpp)
-    Job& job = jobs_[r.id];
-    job.record = std::move(r);
+    JobEntry& job = readStoredJob(std::move(r), book_);
     scheduler_.addJob(job.record.id, job.record.priority, job.record.retries);
     if (job.record.state == JobState::Paused) scheduler_.setJobState(job.record.id, JobRunState::Paused);
-    readStoredJob(job, tasks_);
     for (auto& [number, frame] : job.frames) {
       frame.offer.ParseFromString(frame.record.task);
       if (auto rib = blobs_->get(frame.offer.rib().hash())) frame.outputs = frameOutputs(*rib, job.record.sourceName);
       for (TaskId id : frame.tasks) {
-        Task& task = tasks_[id];
+        TaskRecord& task = book_.task(id)->record;
         // A done task whose tile is gone (the frame was written, or the tile never landed) is
         // rendered again unless its frame is written.
-        if (task.record.state == TaskState::Done && frame.record.state == FrameState::Pending && !fs::exists(task.record.tile))
-          task.record.state = TaskState::Pending;
-        if (task.record.state == TaskState::Pending && frame.record.state == FrameState::Pending)
-          scheduler_.addTask(task.record.id, job.record.id, task.record.attempts);
+        if (task.state == TaskState::Done && frame.record.state == FrameState::Pending && !fs::exists(task.tile))
+          task.state = TaskState::Pending;
+        if (task.state == TaskState::Pending && frame.record.state == FrameState::Pending)
+          scheduler_.addTask(task.id, job.record.id, task.attempts);
       }
     }
   }
@@ -254,8 +240,8 @@ void Coordinator::run(const std::atomic<bool>& stop) {
       staleLeasesBelow_ = 0;
       streamsCommitted();
       forgetFinishedJobs();
-      counters_.jobsInMemory = jobs_.size();
-      counters_.tasksInMemory = tasks_.size();
+      counters_.jobsInMemory = book_.jobs().size();
+      counters_.tasksInMemory = book_.tasks().size();
       sendOutbox();
     } catch (const farm::StorageFault& e) {
       storageFailed(e.what(), requester);
@@ -285,8 +271,8 @@ void Coordinator::sendOutbox() {
 }
 
 void Coordinator::handle(const std::string& peer, const v1::Envelope& e) {
-  if (auto w = workers_.find(peer); w != workers_.end()) w->second.lastSeen = Clock::now();
-  const bool known = workers_.count(peer) != 0;
+  workers_.heard(peer, clockSeconds());
+  const bool known = workers_.has(peer);
   switch (e.body_case()) {
     case v1::Envelope::kHello: hello(peer, e.hello()); return;
     case v1::Envelope::kResult: result(peer, e.result()); break;
@@ -298,21 +284,7 @@ void Coordinator::handle(const std::string& peer, const v1::Envelope& e) {
     case v1::Envelope::kStatus: reply(peer, jobsStatus(e.status().job_id())); return;
     case v1::Envelope::kListWorkers: {
       v1::Envelope out;
-      out.mutable_workers();
-      for (const auto& [id, w] : workers_) {
-        v1::WorkerInfo* info = out.mutable_workers()->add_workers();
-        info->set_id(w.id);
-        info->set_host(w.hello.host());
-        info->set_cores(w.hello.cores());
-        info->set_memory_bytes(w.hello.memory_bytes());
-        info->set_tasks_done(w.done);
-        info->set_tasks_failed(w.failed);
-        info->set_task_seconds(w.taskSeconds);
-        info->set_wait_seconds(w.waitSeconds);
-        info->set_idle_seconds(std::chrono::duration<double>(Clock::now() - w.lastSeen).count());
-        for (const Lease& l : scheduler_.leasesOf(id)) info->add_task_ids(l.task);
-        info->set_running(uint32_t(info->task_ids_size()));
-      }
+      *out.mutable_workers() = workers_.list(scheduler_, clockSeconds());
       reply(peer, std::move(out));
       return;
     }
@@ -329,15 +301,8 @@ void Coordinator::handle(const std::string& peer, const v1::Envelope& e) {
 // ---- workers ----
 
 void Coordinator::hello(const std::string& peer, const v1::WorkerHello& h) {
-  if (workers_.count(peer)) loseWorker(peer, "said hello again");
-  WorkerState& w = workers_[peer];
-  w.id = farm::hexOf(farm::randomBytes(8));
-  w.hello = h;
-  // What it says of itself is logged, listed and quoted in job errors: bounded and escaped.
-  w.hello.set_host(farm::peerText(h.host()));
-  w.hello.set_version(farm::peerText(h.version(), 64));
-  w.hello.set_slots(std::clamp(h.slots(), 1u, kMaxWorkerSlots));
-  w.lastSeen = Clock::now();
+  if (workers_.has(peer)) loseWorker(peer, "said hello again");
+  const WorkerSession& w = workers_.join(peer, h, farm::hexOf(farm::randomBytes(8)), clockSeconds());
   scheduler_.addWorker(peer, int(w.hello.slots()));
   log("worker " + w.hello.host() + " (" + w.id + ") joined: " + std::to_string(h.cores()) + " cores, " +
       std::to_string(w.hello.slots()) + " slots, version " + w.hello.version());
@@ -353,17 +318,16 @@ void Coordinator::taskKilledWorker(const std::string& peer, const v1::TaskCrash&
     if (lease.leaseId != crash.lease_id() || lease.token != crash.fencing_token() || lease.secret != crash.lease_token())
       continue;
     const std::string dead = lease.worker;
-    const std::string error = workerName(dead) + ": " + what;
+    const std::string error = workers_.name(dead) + ": " + what;
     const Verdict v = scheduler_.complete(lease, false, clockSeconds());
     ++counters_.tasksFailed;
     store_->finishAttempt(lease.leaseId, AttemptOutcome::Failed, error);
-    auto t = tasks_.find(lease.task);
     log("task " + std::to_string(lease.task) + ": " + error);
-    if (t != tasks_.end()) {
-      t->second.errors.push_back(error);
-      if (v.kind == Verdict::Failed) taskFailed(t->second, error);
+    if (TaskEntry* t = book_.task(lease.task)) {
+      t->errors.push_back(error);
+      if (v.kind == Verdict::Failed) taskFailed(*t, error);
     }
-    if (dead != peer && workers_.count(dead)) loseWorker(dead, "was restarted after a " + what);
+    if (dead != peer && workers_.has(dead)) loseWorker(dead, "was restarted after a " + what);
     return;
   }
   // The dead session was given up on first ("stopped answering"): its attempt's error is
@@ -375,10 +339,10 @@ void Coordinator::taskKilledWorker(const std::string& peer, const v1::TaskCrash&
   const std::string error = l.name + ": " + what;
   store_->finishAttempt(crash.lease_id(), AttemptOutcome::Lost, error);
   log("task " + std::to_string(l.task) + ": " + error);
-  if (auto t = tasks_.find(l.task); t != tasks_.end())
-    for (std::string& e : t->second.errors)
+  if (TaskEntry* t = book_.task(l.task))
+    for (std::string& e : t->errors)
       if (e == l.error) e = error;
-  Job* job = jobOf(l.job);
+  JobEntry* job = book_.job(l.job);
   std::optional<JobRecord> stored = job ? std::optional<JobRecord>(job->record) : store_->job(l.job);
   if (!stored) return;
   const size_t at = stored->error.find(": " + l.error);
@@ -389,71 +353,69 @@ void Coordinator::taskKilledWorker(const std::string& peer, const v1::TaskCrash&
 }
 
 void Coordinator::loseWorker(const std::string& peer, const std::string& why) {
-  const std::string name = workerName(peer);
+  const std::string name = workers_.name(peer);
   for (const Scheduler::Lost& lost : scheduler_.removeWorker(peer)) {
     const std::string error = name + " " + why;
     ++counters_.tasksFailed;
     store_->finishAttempt(lost.lease.leaseId, AttemptOutcome::Lost, error);
     lostLeases_[lost.lease.leaseId] = {lost.lease.secret, lost.lease.task, lost.lease.job, name, error};
     while (lostLeases_.size() > 4096) lostLeases_.erase(lostLeases_.begin());
-    auto t = tasks_.find(lost.lease.task);
-    if (t == tasks_.end()) continue;
-    t->second.errors.push_back(error);
-    if (lost.verdict.kind == Verdict::Failed) taskFailed(t->second, error);
+    TaskEntry* t = book_.task(lost.lease.task);
+    if (!t) continue;
+    t->errors.push_back(error);
+    if (lost.verdict.kind == Verdict::Failed) taskFailed(*t, error);
     log("task " + std::to_string(lost.lease.task) + " requeued: " + error);
   }
-  workers_.erase(peer);
+  workers_.leave(peer);
 }
 
 void Coordinator::heartbeat() {
-  const auto now = Clock::now();
-  if (now - lastHeartbeat_ < farm::kHeartbeatInterval) return;
-  lastHeartbeat_ = now;
-  std::vector<std::string> silent;
-  for (const auto& [peer, w] : workers_) {
-    if (now - w.lastSeen > farm::kHeartbeatInterval * farm::kHeartbeatLiveness) silent.push_back(peer);
+  const double now = clockSeconds();
+  if (!workers_.heartbeatDue(now)) return;
+  for (const auto& entry : workers_.all()) {
     v1::Envelope beat;
     beat.mutable_heartbeat();
-    reply(peer, std::move(beat));
+    reply(entry.first, std::move(beat));
   }
-  for (const std::string& peer : silent) {
+  const std::string silence = "no heartbeat for " + std::to_string(int(workers_.expirySeconds())) + " s";
+  for (const WorkerId& peer : workers_.silent(now)) {
     ++counters_.workersLost;
-    log(workerName(peer) + " lost: no heartbeat for " + std::to_string(farm::kHeartbeatLiveness) + " s");
-    loseWorker(peer, "stopped answering (no heartbeat for " + std::to_string(farm::kHeartbeatLiveness) + " s)");
+    log(workers_.name(peer) + " lost: " + silence);
+    loseWorker(peer, "stopped answering (" + silence + ")");
   }
   enforceTaskSeconds();
-  failUnrunnable(clockSeconds());
+  failUnrunnable(now);
 }
 
 // An attempt past --max-task-seconds fails like any failed attempt (retried while retries
 // last, since a slower host may be the cause); the worker's late result is then rejected.
 void Coordinator::enforceTaskSeconds() {
   const double now = clockSeconds();
-  for (const auto& entry : workers_)
+  for (const auto& entry : workers_.all())
     for (const Lease& lease : scheduler_.leasesOf(entry.first)) {
-      auto t = tasks_.find(lease.task);
-      if (t == tasks_.end()) continue;
-      const Job* job = jobOf(lease.job);
-      const std::string error = checkTaskSeconds(settings_.limits, lease.task, now - lease.started, workerName(entry.first),
+      TaskEntry* t = book_.task(lease.task);
+      if (!t) continue;
+      const JobEntry* job = book_.job(lease.job);
+      const std::string error = checkTaskSeconds(settings_.limits, lease.task, now - lease.started, workers_.name(entry.first),
                                                  job ? job->record.taskSeconds : 0);
       if (error.empty()) continue;
       scheduler_.leaseExpired(entry.first);
       const Verdict v = scheduler_.complete(lease, false, now);
       ++counters_.tasksFailed;
       store_->finishAttempt(lease.leaseId, AttemptOutcome::Failed, error);
-      t->second.errors.push_back(error);
-      log("job " + std::to_string(lease.job) + " frame " + std::to_string(t->second.record.frame) + " " + error);
-      if (v.kind == Verdict::Failed) taskFailed(t->second, error);
+      t->errors.push_back(error);
+      log("job " + std::to_string(lease.job) + " frame " + std::to_string(t->record.frame) + " " + error);
+      if (v.kind == Verdict::Failed) taskFailed(*t, error);
     }
 }
 
 void Coordinator::dispatch() {
-  for (auto& entry : workers_) {
+  for (const auto& entry : workers_.all()) {
     const std::string& peer = entry.first;
     while (auto lease = scheduler_.assign(peer, clockSeconds())) {
-      Task& task = tasks_[lease->task];
-      Job* job = jobOf(lease->job);
-      Frame& frame = job->frames[task.record.frame];
+      TaskEntry& task = *book_.task(lease->task);
+      JobEntry* job = book_.job(lease->job);
+      FrameEntry& frame = job->frames[task.record.frame];
       task.record.attempts = lease->token;
       store_->updateTask(task.record);
       store_->addAttempt(
@@ -486,7 +448,7 @@ void Coordinator::blobs(const std::string& peer, const v1::BlobRequest& r) {
   // files, and no reply bigger than what it asked for.
   std::set<std::string> leased;
   for (const Lease& l : scheduler_.leasesOf(peer))
-    if (const Frame* frame = frameOf(l.task)) {
+    if (const FrameEntry* frame = book_.frameOf(l.task)) {
       leased.insert(frame->offer.rib().hash());
       for (const v1::TaskFile& f : frame->offer.files()) leased.insert(f.hash());
     }
@@ -505,16 +467,8 @@ void Coordinator::blobs(const std::string& peer, const v1::BlobRequest& r) {
   }
 }
 
-Coordinator::Frame* Coordinator::frameOf(TaskId id) {
-  auto t = tasks_.find(id);
-  Job* job = t == tasks_.end() ? nullptr : jobOf(t->second.record.job);
-  if (!job) return nullptr;
-  auto f = job->frames.find(t->second.record.frame);
-  return f == job->frames.end() ? nullptr : &f->second;
-}
-
 std::string Coordinator::tileWindowError(const v1::Tile& tile, const TaskRecord& task) {
-  const Frame* frame = frameOf(task.id);
+  const FrameEntry* frame = book_.frameOf(task.id);
   if (!frame || !frame->outputs) return "the task's frame has no RIB to check its tile by";
   const state::Options& o = frame->outputs->options;
   const auto xs = render::cropPixels(task.crop[0], task.crop[1], o.xResolution);
@@ -564,11 +518,11 @@ std::string Coordinator::oversized(const std::string& peer, std::string_view byt
 uint64_t Coordinator::leasedPixels(const std::string& peer, const v1::TaskResult& r) {
   for (const Lease& l : scheduler_.leasesOf(peer)) {
     if (l.task != r.task_id()) continue;
-    auto t = tasks_.find(l.task);
-    const Frame* frame = frameOf(l.task);
-    if (t == tasks_.end() || !frame || !frame->outputs) return 0;
+    const TaskEntry* t = book_.task(l.task);
+    const FrameEntry* frame = book_.frameOf(l.task);
+    if (!t || !frame || !frame->outputs) return 0;
     const state::Options& o = frame->outputs->options;
-    const auto& crop = t->second.record.crop;
+    const auto& crop = t->record.crop;
     const auto xs = render::cropPixels(crop[0], crop[1], o.xResolution);
     const auto ys = render::cropPixels(crop[2], crop[3], o.yResolution);
     return uint64_t(std::max(0, xs[1] - xs[0])) * uint64_t(std::max(0, ys[1] - ys[0]));
@@ -584,43 +538,39 @@ void Coordinator::result(const std::string& peer, const v1::TaskResult& r, const
 
   bool ok = r.ok() && dropped.empty();
   std::string error = dropped.empty() ? r.error() : dropped;
-  auto t = tasks_.find(r.task_id());
+  TaskEntry* t = book_.task(r.task_id());
   Lease presented{r.lease_id(), r.fencing_token(), r.task_id(), 0, peer, 0, r.lease_token()};
   // Pixels are looked at only for a live lease, and only once the tile's window is the
   // task's: its header alone must not make the coordinator allocate.
-  if (ok && !r.tile().rgba_zstd().empty() && t != tasks_.end() && scheduler_.holds(presented)) {
-    error = tileWindowError(r.tile(), t->second.record);
+  if (ok && !r.tile().rgba_zstd().empty() && t && scheduler_.holds(presented)) {
+    error = tileWindowError(r.tile(), t->record);
     if (error.empty()) farm::decodeTile(r.tile(), error);
     ok = error.empty();
   }
   // Measured after the render (it cannot be stopped midway): the attempt fails like any other.
   if (ok) {
-    error = checkTaskMemory(settings_.limits, r.task_id(), r.peak_memory_bytes(), workerName(peer));
+    error = checkTaskMemory(settings_.limits, r.task_id(), r.peak_memory_bytes(), workers_.name(peer));
     ok = error.empty();
   }
   Verdict v = scheduler_.complete(presented, ok, clockSeconds());
   verdict->set_accepted(v.kind == Verdict::Accepted);
   verdict->set_reason(v.reason.empty() ? dropped : v.reason);
   reply(peer, std::move(answer));
-  if (auto w = workers_.find(peer); w != workers_.end()) {  // its time was spent either way
-    w->second.taskSeconds += r.task_seconds();
-    w->second.waitSeconds += r.wait_seconds();
-  }
+  workers_.spent(peer, r.task_seconds(), r.wait_seconds());
   if (v.kind == Verdict::Rejected) {
     ++counters_.resultsRejected;
-    log("rejected a result from " + workerName(peer) + " for task " + std::to_string(r.task_id()) + ": " + v.reason);
+    log("rejected a result from " + workers_.name(peer) + " for task " + std::to_string(r.task_id()) + ": " + v.reason);
     return;
   }
-  Task& task = t->second;
-  WorkerState* w = workers_.count(peer) ? &workers_[peer] : nullptr;
-  Job* job = jobOf(task.record.job);
+  TaskEntry& task = *t;
+  JobEntry* job = book_.job(task.record.job);
   if (!job) return;
-  Frame& frame = job->frames[task.record.frame];
+  FrameEntry& frame = job->frames[task.record.frame];
   if (v.kind == Verdict::Accepted) {
     ++counters_.tasksDone;
     for (const Lease& other : v.superseded)
       store_->finishAttempt(other.leaseId, AttemptOutcome::Superseded, "another attempt of the task finished first");
-    if (w) ++w->done;
+    workers_.finished(peer, true);
     if (job->record.noop) {
       task.record.state = TaskState::Done;
       store_->updateTask(task.record);
@@ -645,15 +595,15 @@ void Coordinator::result(const std::string& peer, const v1::TaskResult& r, const
     store_->updateTask(task.record);
     store_->finishAttempt(r.lease_id(), AttemptOutcome::Done, r.warnings());
     // As the stored attempt says them once the job has left memory.
-    if (!r.warnings().empty()) task.errors.push_back(workerName(peer) + ": " + r.warnings());
+    if (!r.warnings().empty()) task.errors.push_back(workers_.name(peer) + ": " + r.warnings());
     frame.renderSeconds += r.render_seconds();
     frameTaskDone(*job, frame);
     updateJobState(*job);
     return;
   }
-  if (w) ++w->failed;
+  workers_.finished(peer, false);
   ++counters_.tasksFailed;
-  const std::string attemptError = workerName(peer) + ": " + error;
+  const std::string attemptError = workers_.name(peer) + ": " + error;
   store_->finishAttempt(r.lease_id(), AttemptOutcome::Failed, error);
   task.errors.push_back(attemptError);
   log("task " + std::to_string(task.record.id) + " (job " + std::to_string(task.record.job) + " frame " +
@@ -663,25 +613,22 @@ void Coordinator::result(const std::string& peer, const v1::TaskResult& r, const
 
 // ---- jobs ----
 
-void Coordinator::taskFailed(Task& task, const std::string& error) {
+void Coordinator::taskFailed(TaskEntry& task, const std::string& error) {
   task.record.state = TaskState::Failed;
   store_->updateTask(task.record);
-  Job* job = jobOf(task.record.job);
+  JobEntry* job = book_.job(task.record.job);
   if (!job) return;
-  Frame& frame = job->frames[task.record.frame];
+  FrameEntry& frame = job->frames[task.record.frame];
   if (frame.record.state == FrameState::Pending) {
     frame.record.state = FrameState::Failed;
     store_->updateFrame(frame.record);
-    if (job->record.error.empty())
-      job->record.error = "frame " + std::to_string(frame.record.number) + ": " + error;
+    recordFailure(job->record, "frame " + std::to_string(frame.record.number) + ": " + error);
   }
   updateJobState(*job);
 }
 
-void Coordinator::frameTaskDone(Job& job, Frame& frame) {
-  if (frame.record.state != FrameState::Pending || frame.tasks.empty()) return;
-  for (TaskId id : frame.tasks)
-    if (tasks_[id].record.state != TaskState::Done) return;
+void Coordinator::frameTaskDone(JobEntry& job, FrameEntry& frame) {
+  if (frame.record.state != FrameState::Pending || !book_.tilesIn(frame)) return;
   if (!job.record.noop) {
     writeFrame(job, frame);
     return;
@@ -690,12 +637,12 @@ void Coordinator::frameTaskDone(Job& job, Frame& frame) {
   store_->updateFrame(frame.record);
 }
 
-void Coordinator::writeFrame(Job& job, Frame& frame) {
+void Coordinator::writeFrame(JobEntry& job, FrameEntry& frame) {
   std::vector<render::RenderedImage> tiles;
   std::string error;
   for (TaskId id : frame.tasks) {
     v1::Tile tile;
-    auto bytes = farm::readWholeFile(tasks_[id].record.tile);
+    auto bytes = farm::readWholeFile(book_.task(id)->record.tile);
     if (!bytes || !tile.ParseFromString(*bytes)) {
       error = "tile of task " + std::to_string(id) + " is unreadable";
       break;
@@ -719,7 +666,7 @@ void Coordinator::writeFrame(Job& job, Frame& frame) {
   frame.record.state = written.error.empty() ? FrameState::Done : FrameState::Failed;
   store_->updateFrame(frame.record);
   if (!written.error.empty()) {
-    if (job.record.error.empty()) job.record.error = written.error;
+    recordFailure(job.record, written.error);
     log("job " + std::to_string(job.record.id) + ": " + written.error);
     if (job.video) job.video->frameFailed(frame.record.number, written.error);
   } else {
@@ -729,7 +676,7 @@ void Coordinator::writeFrame(Job& job, Frame& frame) {
       appendToVideo(job, frame.record.number, written.files.front());
   }
   std::error_code ec;
-  for (TaskId id : frame.tasks) fs::remove(tasks_[id].record.tile, ec);
+  for (TaskId id : frame.tasks) fs::remove(book_.task(id)->record.tile, ec);
 }
 
 namespace {
@@ -739,7 +686,7 @@ std::string firstWritten(const FrameRecord& frame) { return frame.written.substr
 
 }  // namespace
 
-void Coordinator::appendToVideo(Job& job, int frame, const std::string& file) {
+void Coordinator::appendToVideo(JobEntry& job, int frame, const std::string& file) {
   try {
     if (!job.video) {
       std::vector<int> numbers;
@@ -760,7 +707,7 @@ void Coordinator::appendToVideo(Job& job, int frame, const std::string& file) {
   }
 }
 
-void Coordinator::videoFailed(Job& job, const std::string& error, size_t bytes) {
+void Coordinator::videoFailed(JobEntry& job, const std::string& error, size_t bytes) {
   const std::string dir = fs::path(job.record.video).parent_path().string();
   if (auto problem = farm::storageProblem(dir.empty() ? "." : dir, bytes)) {
     // Like a frame that cannot be written: the job waits for space, and the video is made
@@ -769,11 +716,11 @@ void Coordinator::videoFailed(Job& job, const std::string& error, size_t bytes) 
     pauseForStorage(job, "video " + job.record.video + ": cannot write " + *problem + " (" + error + ")");
     return;
   }
-  if (job.record.error.empty()) job.record.error = "video: " + error;
+  recordFailure(job.record, "video: " + error);
   log("job " + std::to_string(job.record.id) + ": video: " + error);
 }
 
-void Coordinator::finishVideo(Job& job) {
+void Coordinator::finishVideo(JobEntry& job) {
   if (!job.video) return;
   try {
     job.video->finish();
@@ -785,28 +732,24 @@ void Coordinator::finishVideo(Job& job) {
   job.video.reset();
 }
 
-void Coordinator::updateJobState(Job& job) {
+void Coordinator::updateJobState(JobEntry& job) {
   if (job.record.finished() || job.record.receiving) return;
-  int done = 0, failed = 0;
-  for (const auto& entry : job.frames) {
-    done += entry.second.record.state == FrameState::Done;
-    failed += entry.second.record.state == FrameState::Failed;
-  }
-  if (done + failed < int(job.frames.size())) return;
-  if (!failed && !job.record.video.empty()) {
-    if (!job.video && done > 0) appendToVideo(job, job.frames.begin()->first, firstWritten(job.frames.begin()->second.record));
+  const FrameTally frames = book_.tally(job);
+  if (!frames.allEnded()) return;
+  if (!frames.failed && !job.record.video.empty()) {
+    if (!job.video && frames.done > 0) appendToVideo(job, job.frames.begin()->first, firstWritten(job.frames.begin()->second.record));
     finishVideo(job);
-    if (pausedForStorage(job)) return;  // the video waits for space and `ribfarm resume`
+    if (pausedForStorage(job.record)) return;  // the video waits for space and `ribfarm resume`
   }
   job.video.reset();  // a failed job's video is removed
-  clearStoragePause(job);  // every frame is written: nothing waits for space any more
+  clearStoragePause(job.record);  // every frame is written: nothing waits for space any more
   const bool videoFailed = !job.record.video.empty() && job.record.error.rfind("video: ", 0) == 0;
-  job.record.state = failed || videoFailed ? JobState::Failed : JobState::Done;
+  job.record.state = frames.failed || videoFailed ? JobState::Failed : JobState::Done;
   job.record.ended = secondsSinceEpoch();
   store_->updateJob(job.record);
   if (!job.record.noop) keepWrittenOutputs(job);
   scheduler_.removeJob(job.record.id);
-  log("job " + std::to_string(job.record.id) + " " + toText(job.record.state) + ": " + std::to_string(done) + " of " +
+  log("job " + std::to_string(job.record.id) + " " + toText(job.record.state) + ": " + std::to_string(frames.done) + " of " +
       std::to_string(job.frames.size()) + " frames written");
 }
 
@@ -843,7 +786,7 @@ v1::Reply Coordinator::acceptJob(const v1::JobSubmit& submitted) {
     }, settings_.limits);
   else
     intake.error = error;
-  Job& job = createJob(submitted, intake.settings, intake.log, intake.error);
+  JobEntry& job = createJob(submitted, intake.settings, intake.log, intake.error);
   answer.set_job_id(job.record.id);
   if (job.record.state != JobState::Failed) {
     std::string limit = limitsError(job, intake.frames, intake.frames.size());
@@ -864,7 +807,7 @@ v1::Reply Coordinator::acceptJob(const v1::JobSubmit& submitted) {
   return answer;
 }
 
-Coordinator::Job& Coordinator::createJob(const v1::JobSubmit& submitted, const RibJobSettings& rib,
+JobEntry& Coordinator::createJob(const v1::JobSubmit& submitted, const RibJobSettings& rib,
                                          const std::string& intakeLog, std::string error) {
   // The submission (the CLI) wins, then Option "ribfarm" in the RIB, then its ## comments.
   v1::JobSubmit s = submitted;
@@ -912,8 +855,7 @@ Coordinator::Job& Coordinator::createJob(const v1::JobSubmit& submitted, const R
   if (!error.empty()) record.ended = record.created;
   record.id = store_->addJob(record);
   ++counters_.jobsSubmitted;
-  Job& job = jobs_[record.id];
-  job.record = record;
+  JobEntry& job = book_.add(record);
   job.grid = grid;
   if (rib.structure.count("Frames")) job.expectedFrames = std::max(0, std::atoi(rib.structure.at("Frames").c_str()));
   if (!error.empty()) {
@@ -924,7 +866,7 @@ Coordinator::Job& Coordinator::createJob(const v1::JobSubmit& submitted, const R
   return job;
 }
 
-std::string Coordinator::limitsError(const Job& job, const std::vector<IntakeFrame>& frames, size_t jobFrames) const {
+std::string Coordinator::limitsError(const JobEntry& job, const std::vector<IntakeFrame>& frames, size_t jobFrames) const {
   std::string error = checkFrameCount(settings_.limits, job.frames.size() + frames.size());
   size_t tasks = 0;
   for (const auto& [number, frame] : job.frames) tasks += frame.tasks.size();
@@ -938,7 +880,7 @@ std::string Coordinator::limitsError(const Job& job, const std::vector<IntakeFra
   return error.empty() ? checkTaskCount(settings_.limits, tasks) : error;
 }
 
-void Coordinator::endEarly(Job& job, JobState state, const std::string& why) {
+void Coordinator::endEarly(JobEntry& job, JobState state, const std::string& why) {
   for (const Lease& l : scheduler_.setJobState(job.record.id, JobRunState::Cancelled))
     store_->finishAttempt(l.leaseId, AttemptOutcome::Cancelled, why);
   scheduler_.removeJob(job.record.id);
@@ -947,20 +889,21 @@ void Coordinator::endEarly(Job& job, JobState state, const std::string& why) {
     frame.record.state = FrameState::Cancelled;
     store_->updateFrame(frame.record);
     for (TaskId id : frame.tasks) {
-      TaskRecord& task = tasks_[id].record;
+      TaskRecord& task = book_.task(id)->record;
       if (task.state != TaskState::Pending) continue;
       task.state = TaskState::Cancelled;
       store_->updateTask(task);
     }
   }
   job.video.reset();
+  clearStoragePause(job.record);  // nothing waits for space any more
   job.record.state = state;
   job.record.ended = secondsSinceEpoch();
   store_->updateJob(job.record);
   keepWrittenOutputs(job);
 }
 
-void Coordinator::keepWrittenOutputs(const Job& job) {
+void Coordinator::keepWrittenOutputs(const JobEntry& job) {
   // An ended job keeps the files it wrote; what it would have written is free again.
   store_->releaseOutputs(job.record.id);
   for (const auto& [number, frame] : job.frames) {
@@ -981,7 +924,7 @@ std::string Coordinator::blobStoreError(const std::vector<IntakeFrame>& frames) 
   return checkBlobStore(settings_.limits, blobs_->bytes(), bytes);
 }
 
-std::string Coordinator::outputsError(const Job& job, const std::vector<IntakeFrame>& frames) {
+std::string Coordinator::outputsError(const JobEntry& job, const std::vector<IntakeFrame>& frames) {
   if (job.record.noop) return {};
   for (const IntakeFrame& f : frames) {
     if (!f.outputs) continue;
@@ -996,18 +939,18 @@ std::string Coordinator::outputsError(const Job& job, const std::vector<IntakeFr
   return {};
 }
 
-void Coordinator::failJob(Job& job, const std::string& error) {
+void Coordinator::failJob(JobEntry& job, const std::string& error) {
   job.record.error = error;
   endEarly(job, JobState::Failed, error);
   log("job " + std::to_string(job.record.id) + " (" + job.record.name + ") failed: " + error);
 }
 
-void Coordinator::addFrames(Job& job, std::vector<IntakeFrame>& frames, const std::map<std::string, std::string>& tree,
+void Coordinator::addFrames(JobEntry& job, std::vector<IntakeFrame>& frames, const std::map<std::string, std::string>& tree,
                             size_t jobFrames) {
   size_t taskCount = 0;
   if (!job.record.noop && !job.record.video.empty()) store_->claimOutput(job.record.video, job.record.id);
   for (IntakeFrame& f : frames) {
-    Frame& frame = job.frames[f.number];
+    FrameEntry& frame = job.frames[f.number];
     frame.outputs = f.outputs;
     v1::TaskOffer& offer = frame.offer;
     offer.set_noop(job.record.noop);
@@ -1040,7 +983,7 @@ void Coordinator::addFrames(Job& job, std::vector<IntakeFrame>& frames, const st
     for (const std::array<float, 4>& crop : crops) {
       TaskRecord t{0, job.record.id, f.number, crop, TaskState::Pending, 0, {}};
       t.id = store_->addTask(t);
-      tasks_[t.id].record = t;
+      book_.addTask(t);
       frame.tasks.push_back(t.id);
       scheduler_.addTask(t.id, job.record.id);
       ++taskCount;
@@ -1079,7 +1022,7 @@ void Coordinator::storeStream(OpenStream& open) {
   const bool cut = open.end && !open.end->error.empty();
   std::string error = cut ? open.end->error : open.intake->error();
   if (error.empty() && open.end && open.intake->framesRead() == 0) error = sourceName + ": no frames to render";
-  Job* job = jobOf(open.job);
+  JobEntry* job = book_.job(open.job);
   if (!job) {
     if (cut) {  // before its first frame: no job, only the answer
       open.ending = true;
@@ -1095,7 +1038,7 @@ void Coordinator::storeStream(OpenStream& open) {
     store_->updateJob(job->record);
     open.job = job->record.id;
   }
-  if (pausedForStorage(*job)) return;  // its frames wait here for `ribfarm resume`
+  if (pausedForStorage(job->record)) return;  // its frames wait here for `ribfarm resume`
   // Whole frames unless ##Frames says there are fewer frames than workers.
   const size_t jobFrames =
       job->expectedFrames ? size_t(job->expectedFrames) : std::max(open.unstored.size(), workers_.size());
@@ -1129,8 +1072,8 @@ void Coordinator::streamsCommitted() {
       ++it;
       continue;
     }
-    const Job* job = jobOf(open.job);
-    const std::string error = job ? job->record.error : std::string();
+    const JobEntry* job = book_.job(open.job);
+    const std::string error = job ? shownError(job->record) : std::string();
     const std::string id = std::to_string(open.job);
     RawRibListener::answer(*open.end, !open.end->error.empty() ? "error: " + open.end->error
                                       : error.empty()           ? "job " + id + " submitted"
@@ -1143,7 +1086,7 @@ void Coordinator::control(const std::string& peer, const v1::JobControl& c) {
   v1::Envelope out;
   v1::Reply* answer = out.mutable_reply();
   answer->set_job_id(c.job_id());
-  Job* job = jobOf(c.job_id());
+  JobEntry* job = book_.job(c.job_id());
   if (std::string why = actionError(c); !why.empty()) {
     answer->set_error(std::move(why));
   } else if (!job) {
@@ -1155,7 +1098,6 @@ void Coordinator::control(const std::string& peer, const v1::JobControl& c) {
   } else {
     switch (c.action()) {
       case v1::JobControl::CANCEL:
-        clearStoragePause(*job);  // nothing waits for space any more
         endEarly(*job, JobState::Cancelled, "job cancelled");
         break;
       case v1::JobControl::PAUSE:
@@ -1182,7 +1124,7 @@ v1::JobStatus Coordinator::recordStatus(const JobRecord& record) {
   s.set_name(farm::utf8Text(record.name));
   s.set_state(toText(record.state));
   s.set_priority(record.priority);
-  s.set_error(farm::utf8Text(record.error));
+  s.set_error(farm::utf8Text(shownError(record)));
   s.set_out_dir(record.outDir);
   s.set_video(record.video);
   s.set_log(farm::utf8Text(record.log));
@@ -1191,7 +1133,7 @@ v1::JobStatus Coordinator::recordStatus(const JobRecord& record) {
   return s;
 }
 
-v1::JobStatus Coordinator::status(const Job& job, const std::map<TaskId, Task>& tasks, bool withFrames) const {
+v1::JobStatus Coordinator::status(const JobEntry& job, const JobBook& book, bool withFrames) const {
   v1::JobStatus s = recordStatus(job.record);
   int framesDone = 0, framesFailed = 0, tasksTotal = 0, tasksDone = 0, tasksRunning = 0;
   for (const auto& [number, frame] : job.frames) {
@@ -1199,7 +1141,7 @@ v1::JobStatus Coordinator::status(const Job& job, const std::map<TaskId, Task>& 
     framesFailed += frame.record.state == FrameState::Failed;
     int fDone = 0;
     for (TaskId id : frame.tasks) {
-      const Task& t = tasks.at(id);
+      const TaskEntry& t = book.task(id);
       fDone += t.record.state == TaskState::Done || frame.record.state == FrameState::Done;
       tasksRunning += !scheduler_.liveLeases(id).empty();
     }
@@ -1226,7 +1168,7 @@ v1::JobStatus Coordinator::status(const Job& job, const std::map<TaskId, Task>& 
     // attempt of that task keeps its whole text).
     std::set<std::string> said, saying;
     for (TaskId id : frame.tasks) {
-      for (const std::string& e : tasks.at(id).errors) {
+      for (const std::string& e : book.task(id).errors) {
         const size_t colon = e.find(": ");  // after the worker's name
         const std::string worker = colon == std::string::npos ? std::string() : e.substr(0, colon + 2);
         std::string lines;

@@ -5,6 +5,10 @@
 // every second and a worker silent for three is lost, its leases expired and its tasks
 // queued again. Jobs, frames, tasks and attempts live in SQLite (StateStore), blobs and
 // returned tiles in files beside it, so a restart resumes every job where it was.
+// The decisions are made by parts that know no sockets or clocks: Scheduler (leases),
+// WorkerSessions (who is connected, heartbeats), JobBook (the jobs in memory), StoragePause
+// (a job waiting for space); this class owns the sockets, the files and the turn's
+// transaction, and routes each message to them.
 #include <atomic>
 #include <chrono>
 #include <map>
@@ -19,15 +23,15 @@
 #include "BlobStore.h"
 #include "CurveAuth.h"
 #include "DirectoryLock.h"
-#include "FrameScene.h"
+#include "JobBook.h"
 #include "JobIntake.h"
 #include "JobLimits.h"
-#include "OrderedFrameAppender.h"
 #include "Metrics.h"
 #include "OutputRoots.h"
 #include "RawRibListener.h"
 #include "Scheduler.h"
 #include "StateStore.h"
+#include "WorkerSessions.h"
 #include "ribfarm.pb.h"
 
 namespace ribfarm::server {
@@ -70,32 +74,6 @@ class Coordinator {
 
  private:
   using Clock = std::chrono::steady_clock;
-  struct WorkerState {
-    std::string id;  // shown for it in logs and lists: random, never its routing id
-    ribfarm::v1::WorkerHello hello;
-    Clock::time_point lastSeen;
-    uint64_t done = 0, failed = 0;
-    double taskSeconds = 0, waitSeconds = 0;  // what its results report, summed
-  };
-  struct Task {
-    TaskRecord record;
-    std::vector<std::string> errors;  // one per failed attempt
-  };
-  struct Frame {
-    FrameRecord record;
-    ribfarm::v1::TaskOffer offer;  // the frame's RIB and files; each lease adds its own fields
-    std::shared_ptr<const state::FrameScene> outputs;
-    std::vector<TaskId> tasks;
-    double renderSeconds = 0;
-  };
-  struct Job {
-    JobRecord record;
-    std::map<int, Frame> frames;
-    // The job's video (record.video), fed in frame order as frames are written.
-    std::unique_ptr<video::OrderedFrameAppender> video;
-    std::optional<std::array<int, 2>> grid;  // tiles per frame when the job says; else auto
-    int expectedFrames = 0;  // ##Frames, when the RIB gives it (ETA, and tiles of a streamed job)
-  };
   // A raw RIB connection: its reader, and its job once the first frame came. What it brings
   // stays here until a turn's commit has stored it, so a failed turn (a full disk) loses no
   // frame the sender has sent: the next turn, or `ribfarm resume`, stores them.
@@ -112,11 +90,11 @@ class Coordinator {
 
   // Appends a written frame to the job's video, opening it (with the frames written before
   // a restart) on the first; a video error fails the job, the frames stay.
-  void appendToVideo(Job& job, int frame, const std::string& file);
-  void finishVideo(Job& job);
+  void appendToVideo(JobEntry& job, int frame, const std::string& file);
+  void finishVideo(JobEntry& job);
   // A video error: on a disk that cannot take `bytes` more now, the job pauses for storage
   // (its video made again on resume); otherwise the job's error, which fails it at its end.
-  void videoFailed(Job& job, const std::string& error, size_t bytes);
+  void videoFailed(JobEntry& job, const std::string& error, size_t bytes);
   void restore();
   // Jobs, frames, tasks and attempts from the state database into memory and the scheduler;
   // reads only.
@@ -133,14 +111,13 @@ class Coordinator {
   // The state database failed mid-turn: the turn is rolled back, memory reloaded from what
   // was committed, every unfinished job paused; `requester` hears its request was not applied.
   void storageFailed(const std::string& what, const std::string& requester);
-  void pauseForStorage(Job& job, const std::string& what);
-  static bool pausedForStorage(const Job& job);
-  static void clearStoragePause(Job& job);  // its "paused: ..." error, once nothing waits
+  // The job waits for space (StoragePause.h): no new tasks start, running ones finish.
+  void pauseForStorage(JobEntry& job, const std::string& what);
   // A frame's image could not be written: true (the job paused, the tiles kept) when its
   // output directory cannot take the bytes now, false when the failure is the frame's own.
-  bool frameStorageFailed(Job& job, Frame& frame, size_t imageBytes, const std::string& error);
+  bool frameStorageFailed(JobEntry& job, FrameEntry& frame, size_t imageBytes, const std::string& error);
   // On resume: a storage pause's error is cleared and frames whose tiles all arrived are written.
-  void resumeAfterStorage(Job& job);
+  void resumeAfterStorage(JobEntry& job);
 
   // workers
   void hello(const std::string& peer, const ribfarm::v1::WorkerHello& h);
@@ -170,23 +147,23 @@ class Coordinator {
   void submit(const std::string& peer, const ribfarm::v1::JobSubmit& s);
   ribfarm::v1::Reply acceptJob(const ribfarm::v1::JobSubmit& s);
   // A job record from a submission and the RIB's own settings; failed at once with `error`.
-  Job& createJob(const ribfarm::v1::JobSubmit& s, const RibJobSettings& rib, const std::string& intakeLog,
+  JobEntry& createJob(const ribfarm::v1::JobSubmit& s, const RibJobSettings& rib, const std::string& intakeLog,
                  std::string error);
   // The per-job limit (frames, resolution, tasks) that adding `frames` would pass, or "".
-  std::string limitsError(const Job& job, const std::vector<IntakeFrame>& frames, size_t jobFrames) const;
+  std::string limitsError(const JobEntry& job, const std::vector<IntakeFrame>& frames, size_t jobFrames) const;
   // Why a job's frames (or its video) would write over a file another job owns, or "".
-  std::string outputsError(const Job& job, const std::vector<IntakeFrame>& frames);
+  std::string outputsError(const JobEntry& job, const std::vector<IntakeFrame>& frames);
   // Why the frames' RIBs would pass --max-blob-store-bytes, or "".
   std::string blobStoreError(const std::vector<IntakeFrame>& frames) const;
   // An ended job's claims on its outputs: only the files it wrote (and its video, when done).
-  void keepWrittenOutputs(const Job& job);
+  void keepWrittenOutputs(const JobEntry& job);
   // Fails a job that has begun: its leases are cancelled, finished frames stay.
-  void failJob(Job& job, const std::string& error);
+  void failJob(JobEntry& job, const std::string& error);
   // A job ends before its frames did (failed, cancelled): it leaves the scheduler, its live
   // leases are cancelled, its frames and tasks not done are "cancelled", its clock stops.
-  void endEarly(Job& job, JobState state, const std::string& why);
+  void endEarly(JobEntry& job, JobState state, const std::string& why);
   // Frames, their offers and tasks; `jobFrames` is how many frames the job has, for auto tiles.
-  void addFrames(Job& job, std::vector<IntakeFrame>& frames, const std::map<std::string, std::string>& tree,
+  void addFrames(JobEntry& job, std::vector<IntakeFrame>& frames, const std::map<std::string, std::string>& tree,
                  size_t jobFrames);
   void takeStreams();
   // Gives a stream's job what has arrived: its creation, frames, failure or end.
@@ -197,28 +174,22 @@ class Coordinator {
   // ribfarm fetch (CoordinatorFetch.cpp): the list of a job's written files, or a chunk of one.
   void fetch(const std::string& peer, const ribfarm::v1::FetchRequest& r);
   static ribfarm::v1::JobStatus recordStatus(const JobRecord& record);  // what the job's record says
-  ribfarm::v1::JobStatus status(const Job& job, const std::map<TaskId, Task>& tasks, bool withFrames) const;
+  ribfarm::v1::JobStatus status(const JobEntry& job, const JobBook& book, bool withFrames) const;
   // finished jobs (CoordinatorFinishedJobs.cpp): they leave memory once committed and are read
   // back from the state database when a client asks about them.
-  struct StoredJob {
-    Job job;
-    std::map<TaskId, Task> tasks;
-  };
-  // The job's frames, tasks and attempt errors from the database into `job` and `tasks`.
-  void readStoredJob(Job& job, std::map<TaskId, Task>& tasks);
-  std::optional<StoredJob> storedJob(JobId id);
+  // The job's frames, tasks and attempt errors from the database into `book`.
+  JobEntry& readStoredJob(JobRecord record, JobBook& book);
+  // A book of the one finished job, or nullopt when there is no such job.
+  std::optional<JobBook> storedJob(JobId id);
   void forgetFinishedJobs();
   // Removes the blobs among `candidates` that no job in memory (every unfinished one) names.
   void collectBlobs(std::set<std::string> candidates);
   // `status` for one job (with its frames) or, for 0, every job.
   ribfarm::v1::Envelope jobsStatus(JobId only);
-  void taskFailed(Task& task, const std::string& error);
-  void frameTaskDone(Job& job, Frame& frame);
-  void writeFrame(Job& job, Frame& frame);
-  void updateJobState(Job& job);
-  Job* jobOf(JobId id);
-  Frame* frameOf(TaskId id);  // the task's frame, while its job is in memory
-  std::string workerName(const std::string& peer) const;
+  void taskFailed(TaskEntry& task, const std::string& error);
+  void frameTaskDone(JobEntry& job, FrameEntry& frame);
+  void writeFrame(JobEntry& job, FrameEntry& frame);
+  void updateJobState(JobEntry& job);
   void log(const std::string& line) const;
 
   CoordinatorSettings settings_;
@@ -232,13 +203,11 @@ class Coordinator {
   std::unique_ptr<CurveAuth> auth_;  // the ZAP handler, when CURVE is on; closed before context_
   zmq::socket_t router_;
   std::unique_ptr<RawRibListener> ribPort_;
-  std::map<std::string, WorkerState> workers_;
-  std::map<JobId, Job> jobs_;
-  std::map<TaskId, Task> tasks_;
+  WorkerSessions workers_;
+  JobBook book_;
   std::map<uint64_t, OpenStream> streams_;  // by the listener's stream id
   std::vector<std::pair<std::string, ribfarm::v1::Envelope>> outbox_;  // sent after the turn's commit
   uint64_t staleLeasesBelow_ = 0;  // leases dropped with a failed turn, marked lost at the next
-  Clock::time_point lastHeartbeat_ = Clock::now();
   Clock::time_point droppedLogged_{};
   uint64_t droppedSince_ = 0;
   // Leases of sessions given up on, for a crash report that comes after: by lease id, the

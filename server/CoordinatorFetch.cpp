@@ -70,9 +70,9 @@ void Coordinator::fetch(const std::string& peer, const v1::FetchRequest& r) {
   v1::Envelope out;
   v1::FetchReply* answer = out.mutable_fetched();
   answer->set_job_id(r.job_id());
-  std::optional<StoredJob> stored;  // a finished job, read back from the database
-  const Job* job = jobOf(r.job_id());
-  if (!job && (stored = storedJob(r.job_id()))) job = &stored->job;
+  std::optional<JobBook> stored;  // a finished job, read back from the database
+  const JobEntry* job = book_.job(r.job_id());
+  if (!job && (stored = storedJob(r.job_id()))) job = stored->job(r.job_id());
   if (!job) {
     answer->set_error("no job " + std::to_string(r.job_id()));
     reply(peer, std::move(out));

@@ -10,51 +10,51 @@
 namespace ribfarm::server {
 namespace v1 = ribfarm::v1;
 
-void Coordinator::readStoredJob(Job& job, std::map<TaskId, Task>& tasks) {
-  const JobId id = job.record.id;
+JobEntry& Coordinator::readStoredJob(JobRecord record, JobBook& book) {
+  const JobId id = record.id;
+  JobEntry& job = book.add(std::move(record));
   for (FrameRecord& r : store_->frames(id)) job.frames[r.number].record = std::move(r);
   for (TaskRecord& r : store_->tasks(id)) {
     auto frame = job.frames.find(r.frame);
     if (frame == job.frames.end()) continue;
     frame->second.tasks.push_back(r.id);
-    tasks[r.id].record = std::move(r);
+    book.addTask(std::move(r));
   }
   for (const AttemptRecord& a : store_->attempts(id))
     if (!a.error.empty())
-      if (auto t = tasks.find(a.task); t != tasks.end()) t->second.errors.push_back(a.worker + ": " + a.error);
+      if (TaskEntry* t = book.task(a.task)) t->errors.push_back(a.worker + ": " + a.error);
+  return job;
 }
 
-std::optional<Coordinator::StoredJob> Coordinator::storedJob(JobId id) {
+std::optional<JobBook> Coordinator::storedJob(JobId id) {
   auto record = store_->job(id);
   if (!record) return std::nullopt;
-  StoredJob stored;
-  stored.job.record = std::move(*record);
-  readStoredJob(stored.job, stored.tasks);
+  std::optional<JobBook> stored(std::in_place);
+  readStoredJob(std::move(*record), *stored);
   return stored;
 }
 
 void Coordinator::forgetFinishedJobs() {
   std::set<std::string> unused;
-  for (auto job = jobs_.begin(); job != jobs_.end();) {
-    const bool streamed = std::any_of(streams_.begin(), streams_.end(), [&](const auto& s) { return s.second.job == job->first; });
-    if (!job->second.record.finished() || streamed) {
-      ++job;
-      continue;
-    }
-    for (const auto& [number, frame] : job->second.frames) {
-      for (TaskId id : frame.tasks) tasks_.erase(id);
+  std::vector<JobId> finished;
+  for (const auto& entry : book_.jobs()) {
+    const JobId id = entry.first;
+    const bool streamed = std::any_of(streams_.begin(), streams_.end(), [&](const auto& s) { return s.second.job == id; });
+    if (!entry.second.record.finished() || streamed) continue;
+    finished.push_back(id);
+    for (const auto& [number, frame] : entry.second.frames) {
       unused.insert(frame.offer.rib().hash());
       for (const v1::TaskFile& f : frame.offer.files()) unused.insert(f.hash());
     }
-    job = jobs_.erase(job);
   }
+  for (JobId id : finished) book_.forget(id);
   collectBlobs(unused);
 }
 
 void Coordinator::collectBlobs(std::set<std::string> candidates) {
   // A finished job's end is committed before it leaves memory, and a restart loads only
   // unfinished jobs: what none of them names is never read again.
-  for (const auto& [id, job] : jobs_)
+  for (const auto& [id, job] : book_.jobs())
     for (const auto& [number, frame] : job.frames) {
       candidates.erase(frame.offer.rib().hash());
       for (const v1::TaskFile& f : frame.offer.files()) candidates.erase(f.hash());
@@ -69,17 +69,17 @@ v1::Envelope Coordinator::jobsStatus(JobId only) {
   v1::Envelope out;
   v1::JobList* list = out.mutable_jobs();  // an empty list is still an answer
   if (only) {
-    if (const Job* job = jobOf(only))
-      *list->add_jobs() = status(*job, tasks_, true);
+    if (const JobEntry* job = book_.job(only))
+      *list->add_jobs() = status(*job, book_, true);
     else if (auto stored = storedJob(only))
-      *list->add_jobs() = status(stored->job, stored->tasks, true);
+      *list->add_jobs() = status(*stored->job(only), *stored, true);
     return out;
   }
   // Every job in id order: unfinished ones from memory, finished ones summed up by SQLite.
   const std::map<JobId, JobCounts> counts = store_->jobCounts();
   for (const JobRecord& record : store_->jobs()) {
-    if (const Job* job = jobOf(record.id)) {
-      *list->add_jobs() = status(*job, tasks_, false);
+    if (const JobEntry* job = book_.job(record.id)) {
+      *list->add_jobs() = status(*job, book_, false);
       continue;
     }
     v1::JobStatus s = recordStatus(record);

@@ -5,39 +5,18 @@
 // there is space again.
 #include "Coordinator.h"
 #include "StorageFault.h"
+#include "StoragePause.h"
 #include "Wire.h"
 
 namespace ribfarm::server {
 namespace v1 = ribfarm::v1;
 
-namespace {
-
-const std::string kPausedPrefix = "paused: ";
-
-// What the user can do about `what`, from the system's reason in it.
-std::string storageAdvice(const std::string& what) {
-  for (const char* full : {"No space left on device", "Disk quota exceeded", "database or disk is full"})
-    if (what.find(full) != std::string::npos) return "free space";
-  for (const char* locked : {"Read-only file system", "Permission denied", "Operation not permitted"})
-    if (what.find(locked) != std::string::npos) return "make it writable";
-  return "fix it";
-}
-
-}  // namespace
-
-void Coordinator::pauseForStorage(Job& job, const std::string& what) {
+void Coordinator::pauseForStorage(JobEntry& job, const std::string& what) {
   if (job.record.finished()) return;
-  scheduler_.setJobState(job.record.id, JobRunState::Paused);  // running tasks finish; no new ones
-  job.record.state = JobState::Paused;
-  // The first cause is kept: tasks still running when the job paused fail the same way.
-  if (job.record.error.rfind(kPausedPrefix, 0) != 0)
-    job.record.error = kPausedPrefix + what + "; " + storageAdvice(what) + ", then: ribfarm resume " + std::to_string(job.record.id);
+  scheduler_.setJobState(job.record.id, JobRunState::Paused);
+  server::pauseForStorage(job.record, what);
   store_->updateJob(job.record);
-  log("job " + std::to_string(job.record.id) + " " + job.record.error);
-}
-
-bool Coordinator::pausedForStorage(const Job& job) {
-  return job.record.state == JobState::Paused && job.record.error.rfind(kPausedPrefix, 0) == 0;
+  log("job " + std::to_string(job.record.id) + " " + job.record.storagePause);
 }
 
 void Coordinator::storageFailed(const std::string& what, const std::string& requester) {
@@ -70,10 +49,9 @@ void Coordinator::storageFailed(const std::string& what, const std::string& requ
   // rejected and the tasks run again; new lease ids stay above every id handed out.
   const uint64_t nextLease = std::max(scheduler_.nextLeaseId(), store_->maxLeaseId() + 1);
   staleLeasesBelow_ = nextLease;
-  jobs_.clear();
-  tasks_.clear();
+  book_.clear();
   scheduler_ = Scheduler(SchedulerSettings{settings_.retries, 3, nextLease});
-  for (const auto& [peer, w] : workers_) scheduler_.addWorker(peer, int(std::max(1u, w.hello.slots())));
+  for (const auto& [peer, w] : workers_.all()) scheduler_.addWorker(peer, int(std::max(1u, w.hello.slots())));
   load();
   // What the streams brought in this turn is not stored: it is stored again, in order, once
   // the job may go on. A stream whose job's creation was rolled back makes a new one (its id
@@ -83,7 +61,7 @@ void Coordinator::storageFailed(const std::string& what, const std::string& requ
                          std::make_move_iterator(open.storing.end()));
     open.storing.clear();
     open.ending = false;
-    if (!jobOf(open.job)) {
+    if (!book_.job(open.job)) {
       open.job = 0;
       open.heldUntil = Clock::now() + farm::kHeartbeatInterval;
     }
@@ -94,7 +72,7 @@ void Coordinator::storageFailed(const std::string& what, const std::string& requ
   // the database takes it, and in memory when not (a restart then resumes the jobs).
   try {
     store_->begin();
-    for (auto& entry : jobs_) pauseForStorage(entry.second, what);
+    for (auto& entry : book_.jobs()) pauseForStorage(entry.second, what);
     store_->commit();
   } catch (const farm::StorageFault& e) {
     store_->rollback();
@@ -102,19 +80,15 @@ void Coordinator::storageFailed(const std::string& what, const std::string& requ
   }
 }
 
-bool Coordinator::frameStorageFailed(Job& job, Frame& frame, size_t imageBytes, const std::string& error) {
+bool Coordinator::frameStorageFailed(JobEntry& job, FrameEntry& frame, size_t imageBytes, const std::string& error) {
   auto problem = farm::storageProblem(job.record.outDir.empty() ? "." : job.record.outDir, imageBytes);
   if (!problem) return false;
   pauseForStorage(job, "frame " + std::to_string(frame.record.number) + ": cannot write " + *problem + " (" + error + ")");
   return true;
 }
 
-void Coordinator::clearStoragePause(Job& job) {
-  if (job.record.error.rfind(kPausedPrefix, 0) == 0) job.record.error.clear();
-}
-
-void Coordinator::resumeAfterStorage(Job& job) {
-  clearStoragePause(job);
+void Coordinator::resumeAfterStorage(JobEntry& job) {
+  clearStoragePause(job.record);
   for (auto& entry : job.frames) frameTaskDone(job, entry.second);
   updateJobState(job);
 }

@@ -22,27 +22,27 @@ const std::string* lastErrorOf(const std::vector<std::string>& errors, const std
 void Coordinator::failUnrunnable(double now) {
   const double grace = std::chrono::duration<double>(farm::kHeartbeatInterval * farm::kHeartbeatLiveness).count();
   for (const Scheduler::Unrunnable& u : scheduler_.failUnrunnable(now, grace)) {
-    Job* job = jobOf(u.job);
+    JobEntry* job = book_.job(u.job);
     if (!job) continue;
     for (TaskId id : u.tasks) {
-      auto task = tasks_.find(id);
-      if (task == tasks_.end()) continue;
+      TaskEntry* task = book_.task(id);
+      if (!task) continue;
       // An error from the frame's own tasks, else from the job's others.
-      const Frame& frame = job->frames[task->second.record.frame];
+      const FrameEntry& frame = job->frames[task->record.frame];
       std::string why;
       for (const WorkerId& worker : u.excludedWorkers) {
-        const std::string name = workerName(worker);
+        const std::string name = workers_.name(worker);
         const std::string* last = nullptr;
         for (TaskId sibling : frame.tasks)
-          if (const std::string* e = lastErrorOf(tasks_[sibling].errors, name)) last = e;
+          if (const std::string* e = lastErrorOf(book_.task(sibling)->errors, name)) last = e;
         for (auto f = job->frames.begin(); !last && f != job->frames.end(); ++f)
           for (TaskId other : f->second.tasks)
-            if (const std::string* e = lastErrorOf(tasks_[other].errors, name)) last = e;
+            if (const std::string* e = lastErrorOf(book_.task(other)->errors, name)) last = e;
         why += (why.empty() ? "" : "; ") + (last ? *last : name + ": excluded");
       }
       log("task " + std::to_string(id) + " (job " + std::to_string(u.job) + " frame " +
-          std::to_string(task->second.record.frame) + ") failed: every worker is excluded from the job");
-      taskFailed(task->second, "every worker failed it: " + why);
+          std::to_string(task->record.frame) + ") failed: every worker is excluded from the job");
+      taskFailed(*task, "every worker failed it: " + why);
     }
   }
 }

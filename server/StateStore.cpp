@@ -81,7 +81,7 @@ class StateStore::Statement {
 // statements are cached by its address).
 #define RIBFARM_JOB_COLUMNS \
   "id, name, priority, state, out_dir, video, source_name, error, log, retries, created, noop, receiving, ended, " \
-  "task_seconds"
+  "task_seconds, storage_pause"
 #define RIBFARM_FRAME_COLUMNS "job, number, state, task, written"
 #define RIBFARM_TASK_COLUMNS "id, job, frame, xmin, xmax, ymin, ymax, state, attempts, tile"
 #define RIBFARM_ATTEMPT_COLUMNS "lease, task, token, worker, outcome, error"
@@ -114,7 +114,7 @@ std::vector<StateStore::StateTable> StateStore::stateTables() {
        "CREATE TABLE IF NOT EXISTS jobs(id INTEGER PRIMARY KEY, name BLOB, priority INTEGER, " + jobStates +
            ", out_dir BLOB, video BLOB, source_name BLOB, error BLOB, log BLOB, retries INTEGER, created REAL, "
            "noop INTEGER, receiving INTEGER NOT NULL DEFAULT 0, ended REAL NOT NULL DEFAULT 0, "
-           "task_seconds REAL NOT NULL DEFAULT 0)"},
+           "task_seconds REAL NOT NULL DEFAULT 0, storage_pause BLOB NOT NULL DEFAULT x'')"},
       {"frames", RIBFARM_FRAME_COLUMNS, "state",
        "CREATE TABLE IF NOT EXISTS frames(job INTEGER, number INTEGER, " + taskStates +
            ", task BLOB, written BLOB, PRIMARY KEY(job, number))"},
@@ -145,6 +145,12 @@ StateStore::StateStore(const std::string& path) : path_(path) {
   if (!hasEnded) exec("ALTER TABLE jobs ADD COLUMN ended REAL NOT NULL DEFAULT 0");
   const bool hasTaskSeconds = Statement(*this, "SELECT 1 FROM pragma_table_info('jobs') WHERE name='task_seconds'").step();
   if (!hasTaskSeconds) exec("ALTER TABLE jobs ADD COLUMN task_seconds REAL NOT NULL DEFAULT 0");
+  const bool hasStoragePause = Statement(*this, "SELECT 1 FROM pragma_table_info('jobs') WHERE name='storage_pause'").step();
+  if (!hasStoragePause) {
+    // Before its column a storage pause was the job's error text, whose prefix said so.
+    exec("ALTER TABLE jobs ADD COLUMN storage_pause BLOB NOT NULL DEFAULT x''");
+    exec("UPDATE jobs SET storage_pause=error, error=CAST('' AS BLOB) WHERE CAST(substr(error, 1, 8) AS TEXT)='paused: '");
+  }
   for (const StateTable& t : checked) checkStates(t);
   // After the rebuilds, which drop the indexes of the tables they replace.
   exec(R"(
@@ -206,18 +212,19 @@ void StateStore::rollback() noexcept {
 JobId StateStore::addJob(const JobRecord& j) {
   Statement s(*this,
               "INSERT INTO jobs(name, priority, state, out_dir, video, source_name, error, log, retries, created, noop, "
-              "receiving, ended, task_seconds) VALUES(?,?,?,?,?,?,?,?,?,?,?,?,?,?)");
+              "receiving, ended, task_seconds, storage_pause) VALUES(?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)");
   s.bind(j.name).bind(int64_t(j.priority)).bind(j.state).bind(j.outDir).bind(j.video).bind(j.sourceName);
   s.bind(j.error).bind(j.log).bind(int64_t(j.retries)).bind(j.created).bind(int64_t(j.noop)).bind(int64_t(j.receiving));
-  s.bind(j.ended).bind(j.taskSeconds);
+  s.bind(j.ended).bind(j.taskSeconds).bind(j.storagePause);
   s.step();
   return JobId(sqlite3_last_insert_rowid(db_));
 }
 
 void StateStore::updateJob(const JobRecord& j) {
-  Statement s(*this, "UPDATE jobs SET state=?, error=?, log=?, priority=?, receiving=?, ended=? WHERE id=?");
+  Statement s(*this,
+              "UPDATE jobs SET state=?, error=?, log=?, priority=?, receiving=?, ended=?, storage_pause=? WHERE id=?");
   s.bind(j.state).bind(j.error).bind(j.log).bind(int64_t(j.priority)).bind(int64_t(j.receiving)).bind(j.ended);
-  s.bind(int64_t(j.id)).step();
+  s.bind(j.storagePause).bind(int64_t(j.id)).step();
 }
 
 void StateStore::addFrame(const FrameRecord& f) {
@@ -296,7 +303,7 @@ void StateStore::releaseOutputs(JobId job) {
 JobRecord StateStore::jobRow(const Statement& s) {
   return {JobId(s.integer(0)), s.text(1), int(s.integer(2)), s.jobState(3), s.text(4), s.text(5), s.text(6),
           s.text(7), s.text(8), int(s.integer(9)), s.real(10), s.integer(11) != 0, s.integer(12) != 0, s.real(13),
-          s.real(14)};
+          s.real(14), s.text(15)};
 }
 
 FrameRecord StateStore::frameRow(const Statement& s) {

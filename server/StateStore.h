@@ -32,6 +32,9 @@ struct JobRecord {
   bool receiving = false;  // its RIB is still arriving on the raw port: more frames may come
   double ended = 0;  // seconds since the epoch when it finished; 0 until then
   double taskSeconds = 0;  // its own --max-task-seconds (submit --max-task-seconds); 0: the coordinator's
+  // While it waits for storage: what clients read instead of `error` ("paused: ...",
+  // StoragePause.h). Apart from `error`, so a failure meanwhile is not lost with the pause.
+  std::string storagePause;
   bool finished() const { return server::finished(state); }
 };
 

@@ -23,7 +23,7 @@ function(ribfarm_gtest name)
   gtest_discover_tests(${name} PROPERTIES LABELS "${T_LABELS}" DISCOVERY_TIMEOUT 120)
 endfunction()
 
-foreach(suite rib state ri fuzz quadrics meshes render sl slcomp slexec atmosphere video thesis farm shading faults security docs layers)
+foreach(suite rib state ri fuzz quadrics meshes render sl slcomp slexec atmosphere video thesis server farm shading faults security docs layers)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${suite}/CMakeLists.txt)
     add_subdirectory(${suite})
   endif()

@@ -1,5 +1,4 @@
-ribfarm_gtest(farm_unit_tests SOURCES scheduler_tests.cpp tile_tests.cpp state_store_tests.cpp work_states_tests.cpp
-              LIBS ribfarm_server)
+ribfarm_gtest(farm_unit_tests SOURCES tile_tests.cpp LIBS ribfarm_server)
 
 # Real coordinator and worker processes on ipc, compared with ribrender.
 ribfarm_gtest(farm_tests SOURCES farm_tests.cpp storage_fault_tests.cpp ri_stream_tests.cpp thesis_farm_tests.cpp

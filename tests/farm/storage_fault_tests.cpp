@@ -232,6 +232,45 @@ TEST(FarmStorage, StreamedFramesSurviveAFullStateDiskAndRenderAfterResume) {
   expectSameFramesAsRibrender(path, outDir, farm.dir() + "/ref", frames);
 }
 
+// A frame failing while another waits for space: the job shows the pause meanwhile and,
+// once resumed, ends failed with the failure's own error (its frame, and the task and worker
+// in the frame's errors), never an empty one.
+TEST(FarmStorage, AFrameFailingWhilePausedForStorageIsTheJobsErrorAfterResume) {
+  FarmHarness farm;
+  Tmpfs out(farm.dir() + "/out", "1m");
+  if (!out.mounted()) GTEST_SKIP() << out.skipReason();
+  ASSERT_NE(startWithOneWorker(farm, {"--retries", "0"}), 0);
+  farm.startWorker();  // one task each, both leased before either comes back
+  ASSERT_TRUE(farm.waitWorkers(2, 30s));
+  const std::string filler = out.fill();
+  const std::string rib = farm.writeFile("half.rib",
+                                         "Format 32 24 1\n"
+                                         "FrameBegin 1\nDisplay \"f1.tif\" \"file\" \"rgba\"\nWorldBegin\n"
+                                         "Sphere 1 -1 1 360\nWorldEnd\nFrameEnd\n"
+                                         "FrameBegin 2\nDisplay \"f2.tif\" \"file\" \"rgba\"\nWorldBegin\n"
+                                         "ReadArchive \"city.rib\"\nWorldEnd\nFrameEnd\n");
+  const uint64_t job = farm.submit(rib, out.dir(), "1x1");
+  auto paused = waitStatus(farm, job, [](const v1::JobStatus& s) { return isPaused(s) && s.frames_failed() == 1; }, 120s);
+  ASSERT_TRUE(paused);
+  ASSERT_EQ(paused->frames_failed(), 1) << paused->state() << ": " << paused->error() << "\n" << farm.coordinatorLog();
+  EXPECT_EQ(paused->error().rfind("paused: frame 1: cannot write " + out.dir(), 0), 0u) << paused->error();
+
+  fs::remove(filler);
+  std::string output;
+  EXPECT_EQ(runProgram({RIBFARM_BIN, "--coordinator", farm.endpoint(), "resume", std::to_string(job)}, output), 0) << output;
+  auto failed = farm.waitJob(job, 60s);
+  ASSERT_TRUE(failed);
+  EXPECT_EQ(failed->state(), "failed");
+  EXPECT_EQ(failed->error().rfind("frame 2: ", 0), 0u) << failed->error();
+  EXPECT_NE(failed->error().find("ReadArchive: cannot find archive \"city.rib\""), std::string::npos) << failed->error();
+  EXPECT_EQ(failed->frames_done(), 1);
+  bool named = false;  // the failed attempt, with its task and worker
+  for (const auto& f : failed->frames())
+    for (const std::string& e : f.errors())
+      named |= f.number() == 2 && e.rfind("task ", 0) == 0 && e.find(": worker ") != std::string::npos;
+  EXPECT_TRUE(named) << failed->DebugString();
+}
+
 // A job whose last frame waited for space and is written when the coordinator restarts ends
 // done, without the pause's "free space, then resume" text.
 TEST(FarmStorage, AJobFinishingWhilePausedForStorageLosesThePauseText) {

@@ -174,3 +174,35 @@ TEST(StateStore, ANewDatabaseRefusesAStateNoEnumHas) {
   EXPECT_EQ(StateStore(file.path).job(1)->state, JobState::Queued);
   EXPECT_EQ(file.number("SELECT COUNT(*) FROM sqlite_master WHERE type='index' AND name='jobs_by_name'"), 1);
 }
+
+// A job paused for storage before the pause had a column of its own: its error held the
+// pause's text, which moves to the pause, leaving the error for a failure.
+TEST(StateStore, ADatabaseWithoutTheStoragePauseColumnMovesThePauseOutOfTheError) {
+  StateFile file;
+  ASSERT_EQ(file.exec("CREATE TABLE jobs(id INTEGER PRIMARY KEY, name BLOB, priority INTEGER, state BLOB, out_dir BLOB, "
+                      "video BLOB, source_name BLOB, error BLOB, log BLOB, retries INTEGER, created REAL, noop INTEGER);"
+                      "INSERT INTO jobs(name, priority, state, error, retries, created, noop) VALUES"
+                      "('waits', 0, 'paused', CAST('paused: frame 1: cannot write /out: No space left on device; free "
+                      "space, then: ribfarm resume 1' AS BLOB), 3, 0, 0),"
+                      "('failed', 0, 'failed', CAST('frame 2: it broke' AS BLOB), 3, 0, 0);"),
+            SQLITE_OK);
+  {
+    StateStore store(file.path);
+    const auto jobs = store.jobs();
+    ASSERT_EQ(jobs.size(), 2u);
+    EXPECT_EQ(jobs[0].error, "");
+    EXPECT_EQ(jobs[0].storagePause,
+              "paused: frame 1: cannot write /out: No space left on device; free space, then: ribfarm resume 1");
+    EXPECT_EQ(jobs[1].error, "frame 2: it broke");
+    EXPECT_EQ(jobs[1].storagePause, "");
+    JobRecord resumed = jobs[0];
+    resumed.storagePause.clear();
+    resumed.error = "frame 1: task 3: worker w (1) stopped answering";
+    store.begin();
+    store.updateJob(resumed);
+    store.commit();
+  }
+  StateStore reopened(file.path);  // the column is there now: nothing moves again
+  EXPECT_EQ(reopened.job(1)->storagePause, "");
+  EXPECT_EQ(reopened.job(1)->error, "frame 1: task 3: worker w (1) stopped answering");
+}

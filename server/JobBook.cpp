@@ -1,0 +1,76 @@
+#include "JobBook.h"
+
+namespace ribfarm::server {
+
+JobEntry& JobBook::add(JobRecord record) {
+  JobEntry& job = jobs_[record.id];
+  job.record = std::move(record);
+  return job;
+}
+
+TaskEntry& JobBook::addTask(TaskRecord record) {
+  TaskEntry& task = tasks_[record.id];
+  task.record = std::move(record);
+  return task;
+}
+
+JobEntry* JobBook::job(JobId id) {
+  auto j = jobs_.find(id);
+  return j == jobs_.end() ? nullptr : &j->second;
+}
+
+const JobEntry* JobBook::job(JobId id) const {
+  auto j = jobs_.find(id);
+  return j == jobs_.end() ? nullptr : &j->second;
+}
+
+TaskEntry* JobBook::task(TaskId id) {
+  auto t = tasks_.find(id);
+  return t == tasks_.end() ? nullptr : &t->second;
+}
+
+const TaskEntry& JobBook::task(TaskId id) const { return tasks_.at(id); }
+
+FrameEntry* JobBook::frameOf(TaskId id) {
+  const TaskEntry* t = task(id);
+  JobEntry* j = t ? job(t->record.job) : nullptr;
+  if (!j) return nullptr;
+  auto f = j->frames.find(t->record.frame);
+  return f == j->frames.end() ? nullptr : &f->second;
+}
+
+bool JobBook::tilesIn(const FrameEntry& frame) const {
+  if (frame.tasks.empty()) return false;
+  for (TaskId id : frame.tasks)
+    if (task(id).record.state != TaskState::Done) return false;
+  return true;
+}
+
+FrameTally JobBook::tally(const JobEntry& job) const {
+  FrameTally t;
+  t.total = int(job.frames.size());
+  for (const auto& [number, frame] : job.frames) {
+    t.done += frame.record.state == FrameState::Done;
+    t.failed += frame.record.state == FrameState::Failed;
+  }
+  return t;
+}
+
+void JobBook::forget(JobId id) {
+  auto j = jobs_.find(id);
+  if (j == jobs_.end()) return;
+  for (const auto& [number, frame] : j->second.frames)
+    for (TaskId t : frame.tasks) tasks_.erase(t);
+  jobs_.erase(j);
+}
+
+void JobBook::clear() {
+  jobs_.clear();
+  tasks_.clear();
+}
+
+void recordFailure(JobRecord& job, const std::string& error) {
+  if (job.error.empty()) job.error = error;
+}
+
+}  // namespace ribfarm::server

@@ -1,0 +1,106 @@
+// Worker sessions without sockets or clocks: what a worker says of itself is bounded, a
+// worker silent past the heartbeat expiry is found, heartbeats are due once an interval, and
+// its results add up in the list `ribfarm workers` shows.
+#include <gtest/gtest.h>
+
+#include "WorkerSessions.h"
+
+using namespace ribfarm::server;
+namespace v1 = ribfarm::v1;
+
+namespace {
+
+v1::WorkerHello hello(const std::string& host, uint32_t slots) {
+  v1::WorkerHello h;
+  h.set_host(host);
+  h.set_version("1.0");
+  h.set_cores(8);
+  h.set_slots(slots);
+  return h;
+}
+
+}  // namespace
+
+TEST(WorkerSessions, WhatAWorkerSaysOfItselfIsBoundedAndEscaped) {
+  WorkerSessions sessions(1, 3, 0);
+  const WorkerSession& w = sessions.join("peer", hello(std::string(1000, 'h') + "\n", 0), "abcd", 10);
+  EXPECT_LE(w.hello.host().size(), 300u);
+  EXPECT_EQ(w.hello.host().find('\n'), std::string::npos);
+  EXPECT_EQ(w.hello.slots(), 1u) << "no slots asked for: one";
+  EXPECT_EQ(sessions.join("hoarder", hello("h", 1u << 30), "ef", 10).hello.slots(), WorkerSessions::kMaxSlots);
+  EXPECT_EQ(sessions.size(), 2u);
+}
+
+TEST(WorkerSessions, NamedByHostAndIdNeverByRoutingId) {
+  WorkerSessions sessions(1, 3, 0);
+  sessions.join("routing-id", hello("render7", 2), "0a1b", 0);
+  EXPECT_EQ(sessions.name("routing-id"), "worker render7 (0a1b)");
+  EXPECT_EQ(sessions.name("someone"), "an unknown worker");
+  sessions.leave("routing-id");
+  EXPECT_FALSE(sessions.has("routing-id"));
+  EXPECT_EQ(sessions.name("routing-id"), "an unknown worker");
+}
+
+TEST(WorkerSessions, AWorkerSilentPastTheExpiryIsFound) {
+  WorkerSessions sessions(1, 3, 0);
+  sessions.join("a", hello("a", 2), "1", 100);
+  sessions.join("b", hello("b", 2), "2", 100);
+  sessions.heard("b", 102);
+  sessions.heard("unknown", 102);  // no session made for it
+  EXPECT_TRUE(sessions.silent(103).empty()) << "three seconds is not past the expiry";
+  EXPECT_EQ(sessions.silent(103.5), std::vector<WorkerId>{"a"});
+  EXPECT_EQ(sessions.silent(105.5), (std::vector<WorkerId>{"a", "b"}));
+  EXPECT_EQ(sessions.size(), 2u);
+}
+
+TEST(WorkerSessions, HeartbeatsAreDueOnceAnInterval) {
+  WorkerSessions sessions(1, 3, 50);
+  EXPECT_FALSE(sessions.heartbeatDue(50.5)) << "the first an interval after the start";
+  EXPECT_TRUE(sessions.heartbeatDue(51));
+  EXPECT_FALSE(sessions.heartbeatDue(51.9));
+  EXPECT_TRUE(sessions.heartbeatDue(52.2));
+  EXPECT_FALSE(sessions.heartbeatDue(53.1)) << "counted from the last one sent";
+  EXPECT_DOUBLE_EQ(sessions.expirySeconds(), 3);
+}
+
+TEST(WorkerSessions, TheListShowsResultsLeasesAndIdleTime) {
+  WorkerSessions sessions(1, 3, 0);
+  Scheduler scheduler;
+  sessions.join("w", hello("render1", 2), "ff", 10);
+  scheduler.addWorker("w", 2);
+  scheduler.addJob(1, 0);
+  scheduler.addTask(7, 1);
+  ASSERT_TRUE(scheduler.assign("w", 10));
+  sessions.finished("w", true);
+  sessions.finished("w", false);
+  sessions.finished("w", true);
+  sessions.spent("w", 2.5, 0.5);
+  sessions.spent("w", 1.0, 0.25);
+  sessions.heard("w", 12);
+  const v1::WorkerList list = sessions.list(scheduler, 15);
+  ASSERT_EQ(list.workers_size(), 1);
+  const v1::WorkerInfo& info = list.workers(0);
+  EXPECT_EQ(info.id(), "ff");
+  EXPECT_EQ(info.host(), "render1");
+  EXPECT_EQ(info.cores(), 8u);
+  EXPECT_EQ(info.tasks_done(), 2u);
+  EXPECT_EQ(info.tasks_failed(), 1u);
+  EXPECT_DOUBLE_EQ(info.task_seconds(), 3.5);
+  EXPECT_DOUBLE_EQ(info.wait_seconds(), 0.75);
+  EXPECT_DOUBLE_EQ(info.idle_seconds(), 3);
+  ASSERT_EQ(info.task_ids_size(), 1);
+  EXPECT_EQ(info.task_ids(0), 7u);
+  EXPECT_EQ(info.running(), 1u);
+}
+
+TEST(WorkerSessions, SayingHelloAgainStartsAFreshSession) {
+  WorkerSessions sessions(1, 3, 0);
+  sessions.join("w", hello("render1", 2), "old", 0);
+  sessions.finished("w", true);
+  sessions.leave("w");
+  const WorkerSession& again = sessions.join("w", hello("render1", 4), "new", 5);
+  EXPECT_EQ(again.id, "new");
+  EXPECT_EQ(again.done, 0u);
+  EXPECT_EQ(again.hello.slots(), 4u);
+  EXPECT_DOUBLE_EQ(again.lastSeen, 5);
+}
