@@ -570,7 +570,7 @@ void Coordinator::result(const std::string& peer, const v1::TaskResult& r, const
     ++counters_.tasksDone;
     for (const Lease& other : v.superseded)
       store_->finishAttempt(other.leaseId, AttemptOutcome::Superseded, "another attempt of the task finished first");
-    workers_.finished(peer, true);
+    workers_.attemptEnded(peer, true);
     if (job->record.noop) {
       task.record.state = TaskState::Done;
       store_->updateTask(task.record);
@@ -601,7 +601,7 @@ void Coordinator::result(const std::string& peer, const v1::TaskResult& r, const
     updateJobState(*job);
     return;
   }
-  workers_.finished(peer, false);
+  workers_.attemptEnded(peer, false);
   ++counters_.tasksFailed;
   const std::string attemptError = workers_.name(peer) + ": " + error;
   store_->finishAttempt(r.lease_id(), AttemptOutcome::Failed, error);

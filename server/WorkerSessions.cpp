@@ -36,7 +36,7 @@ void WorkerSessions::spent(const WorkerId& peer, double taskSeconds, double wait
   }
 }
 
-void WorkerSessions::finished(const WorkerId& peer, bool done) {
+void WorkerSessions::attemptEnded(const WorkerId& peer, bool done) {
   if (auto w = sessions_.find(peer); w != sessions_.end()) ++(done ? w->second.done : w->second.failed);
 }
 

@@ -44,7 +44,7 @@ class WorkerSessions {
   // A result of `peer`'s: its time was spent whether or not the result counts.
   void spent(const WorkerId& peer, double taskSeconds, double waitSeconds);
   // An attempt of `peer`'s was accepted (done) or failed.
-  void finished(const WorkerId& peer, bool done);
+  void attemptEnded(const WorkerId& peer, bool done);
 
   // True once an interval: the turn that sends the heartbeats and looks for silent workers.
   bool heartbeatDue(double now);

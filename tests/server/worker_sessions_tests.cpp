@@ -71,9 +71,9 @@ TEST(WorkerSessions, TheListShowsResultsLeasesAndIdleTime) {
   scheduler.addJob(1, 0);
   scheduler.addTask(7, 1);
   ASSERT_TRUE(scheduler.assign("w", 10));
-  sessions.finished("w", true);
-  sessions.finished("w", false);
-  sessions.finished("w", true);
+  sessions.attemptEnded("w", true);
+  sessions.attemptEnded("w", false);
+  sessions.attemptEnded("w", true);
   sessions.spent("w", 2.5, 0.5);
   sessions.spent("w", 1.0, 0.25);
   sessions.heard("w", 12);
@@ -96,7 +96,7 @@ TEST(WorkerSessions, TheListShowsResultsLeasesAndIdleTime) {
 TEST(WorkerSessions, SayingHelloAgainStartsAFreshSession) {
   WorkerSessions sessions(1, 3, 0);
   sessions.join("w", hello("render1", 2), "old", 0);
-  sessions.finished("w", true);
+  sessions.attemptEnded("w", true);
   sessions.leave("w");
   const WorkerSession& again = sessions.join("w", hello("render1", 4), "new", 5);
   EXPECT_EQ(again.id, "new");
