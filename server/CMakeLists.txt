@@ -1,6 +1,6 @@
 # libribfarm_server: the coordinator (its parts: scheduler, worker sessions, job book, storage
-# pauses, state store, job intake, frame assembly, transport), and the ribfarm-coordinator
-# daemon around it.
+# pauses, stream intake, state store, job intake, frame assembly, transport), and the
+# ribfarm-coordinator daemon around it.
 add_library(ribfarm_server STATIC
   Coordinator.cpp
   CoordinatorFetch.cpp
@@ -21,6 +21,7 @@ add_library(ribfarm_server STATIC
   Scheduler.cpp
   StateStore.cpp
   StoragePause.cpp
+  StreamIntake.cpp
   WorkerSessions.cpp
   WorkStates.cpp
 )

@@ -43,11 +43,6 @@ zmq::socket_t routerSocket(zmq::context_t& context) {
 
 double secondsSinceEpoch() { return double(std::time(nullptr)); }
 
-// The scheduler's clock: steady seconds.
-double clockSeconds() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
-
 // Tiles per frame for "auto": whole frames while there are at least as many frames as
 // workers; otherwise enough tiles that every worker gets four, none under 32 pixels a side.
 // Four, not two: parts of a frame differ in cost, and with two uneven tiles each one worker
@@ -127,7 +122,8 @@ Coordinator::Coordinator(CoordinatorSettings settings)
       tileDir_(settings_.stateDir + "/tiles"),
       scheduler_(SchedulerSettings{settings_.retries, 3, store_->maxLeaseId() + 1}),
       router_(routerSocket(context_)),
-      workers_(std::chrono::duration<double>(farm::kHeartbeatInterval).count(), farm::kHeartbeatLiveness, clockSeconds()) {
+      workers_(std::chrono::duration<double>(farm::kHeartbeatInterval).count(), farm::kHeartbeatLiveness, steadySeconds()),
+      streams_(settings_.limits) {
   settings_.streamOutDir = streamOutOf(settings_, roots_);
   fs::create_directories(tileDir_);
   router_.set(zmq::sockopt::linger, 0);
@@ -147,6 +143,8 @@ Coordinator::Coordinator(CoordinatorSettings settings)
 }
 
 Coordinator::~Coordinator() = default;
+
+double Coordinator::steadySeconds() { return std::chrono::duration<double>(Clock::now().time_since_epoch()).count(); }
 
 std::string Coordinator::endpoint() const { return router_.get(zmq::sockopt::last_endpoint); }
 
@@ -271,7 +269,7 @@ void Coordinator::sendOutbox() {
 }
 
 void Coordinator::handle(const std::string& peer, const v1::Envelope& e) {
-  workers_.heard(peer, clockSeconds());
+  workers_.heard(peer, steadySeconds());
   const bool known = workers_.has(peer);
   switch (e.body_case()) {
     case v1::Envelope::kHello: hello(peer, e.hello()); return;
@@ -284,7 +282,7 @@ void Coordinator::handle(const std::string& peer, const v1::Envelope& e) {
     case v1::Envelope::kStatus: reply(peer, jobsStatus(e.status().job_id())); return;
     case v1::Envelope::kListWorkers: {
       v1::Envelope out;
-      *out.mutable_workers() = workers_.list(scheduler_, clockSeconds());
+      *out.mutable_workers() = workers_.list(scheduler_, steadySeconds());
       reply(peer, std::move(out));
       return;
     }
@@ -302,7 +300,7 @@ void Coordinator::handle(const std::string& peer, const v1::Envelope& e) {
 
 void Coordinator::hello(const std::string& peer, const v1::WorkerHello& h) {
   if (workers_.has(peer)) loseWorker(peer, "said hello again");
-  const WorkerSession& w = workers_.join(peer, h, farm::hexOf(farm::randomBytes(8)), clockSeconds());
+  const WorkerSession& w = workers_.join(peer, h, farm::hexOf(farm::randomBytes(8)), steadySeconds());
   scheduler_.addWorker(peer, int(w.hello.slots()));
   log("worker " + w.hello.host() + " (" + w.id + ") joined: " + std::to_string(h.cores()) + " cores, " +
       std::to_string(w.hello.slots()) + " slots, version " + w.hello.version());
@@ -319,7 +317,7 @@ void Coordinator::taskKilledWorker(const std::string& peer, const v1::TaskCrash&
       continue;
     const std::string dead = lease.worker;
     const std::string error = workers_.name(dead) + ": " + what;
-    const Verdict v = scheduler_.complete(lease, false, clockSeconds());
+    const Verdict v = scheduler_.complete(lease, false, steadySeconds());
     ++counters_.tasksFailed;
     store_->finishAttempt(lease.leaseId, AttemptOutcome::Failed, error);
     log("task " + std::to_string(lease.task) + ": " + error);
@@ -370,7 +368,7 @@ void Coordinator::loseWorker(const std::string& peer, const std::string& why) {
 }
 
 void Coordinator::heartbeat() {
-  const double now = clockSeconds();
+  const double now = steadySeconds();
   if (!workers_.heartbeatDue(now)) return;
   for (const auto& entry : workers_.all()) {
     v1::Envelope beat;
@@ -390,7 +388,7 @@ void Coordinator::heartbeat() {
 // An attempt past --max-task-seconds fails like any failed attempt (retried while retries
 // last, since a slower host may be the cause); the worker's late result is then rejected.
 void Coordinator::enforceTaskSeconds() {
-  const double now = clockSeconds();
+  const double now = steadySeconds();
   for (const auto& entry : workers_.all())
     for (const Lease& lease : scheduler_.leasesOf(entry.first)) {
       TaskEntry* t = book_.task(lease.task);
@@ -412,7 +410,7 @@ void Coordinator::enforceTaskSeconds() {
 void Coordinator::dispatch() {
   for (const auto& entry : workers_.all()) {
     const std::string& peer = entry.first;
-    while (auto lease = scheduler_.assign(peer, clockSeconds())) {
+    while (auto lease = scheduler_.assign(peer, steadySeconds())) {
       TaskEntry& task = *book_.task(lease->task);
       JobEntry* job = book_.job(lease->job);
       FrameEntry& frame = job->frames[task.record.frame];
@@ -552,7 +550,7 @@ void Coordinator::result(const std::string& peer, const v1::TaskResult& r, const
     error = checkTaskMemory(settings_.limits, r.task_id(), r.peak_memory_bytes(), workers_.name(peer));
     ok = error.empty();
   }
-  Verdict v = scheduler_.complete(presented, ok, clockSeconds());
+  Verdict v = scheduler_.complete(presented, ok, steadySeconds());
   verdict->set_accepted(v.kind == Verdict::Accepted);
   verdict->set_reason(v.reason.empty() ? dropped : v.reason);
   reply(peer, std::move(answer));
@@ -995,27 +993,13 @@ void Coordinator::addFrames(JobEntry& job, std::vector<IntakeFrame>& frames, con
 
 void Coordinator::takeStreams() {
   if (!ribPort_) return;
-  for (RawRibStream& chunk : ribPort_->take()) {
-    OpenStream& open = streams_[chunk.id];
-    if (!open.intake) {  // a raw stream brings no files: its archives are inline or absent
-      open.sourceName = "<stream " + chunk.peer + ">";
-      open.intake = std::make_unique<IntakeStream>(
-          open.sourceName, "", [](const std::string&) { return std::optional<std::string>(); }, settings_.limits);
-    }
-    if (chunk.error.empty()) {
-      for (IntakeFrame& f : open.intake->feed(chunk.rib)) open.unstored.push_back(std::move(f));
-      if (chunk.ended)
-        for (IntakeFrame& f : open.intake->finish()) open.unstored.push_back(std::move(f));
-    } else {
-      log("RIB stream from " + chunk.peer + ": " + chunk.error);
-    }
-    if (chunk.ended || !chunk.error.empty()) open.end = std::move(chunk);
-  }
-  for (auto& entry : streams_) storeStream(entry.second);
+  for (const std::string& line : streams_.take(ribPort_->take())) log(line);
+  const double now = steadySeconds();
+  for (auto& entry : streams_.streams()) storeStream(entry.second, now);
 }
 
-void Coordinator::storeStream(OpenStream& open) {
-  if (open.ending || Clock::now() < open.heldUntil) return;
+void Coordinator::storeStream(OpenStream& open, double now) {
+  if (open.waiting(now)) return;
   const std::string& sourceName = open.sourceName;
   // The listener cut the stream short (refused, over the limit, silent), or its RIB is bad:
   // frames that came already stay, its job fails, and the sender hears why.
@@ -1053,8 +1037,7 @@ void Coordinator::storeStream(OpenStream& open) {
     open.unstored.clear();
   } else if (!open.unstored.empty()) {
     addFrames(*job, open.unstored, {}, jobFrames);
-    for (IntakeFrame& f : open.unstored) open.storing.push_back(std::move(f));
-    open.unstored.clear();
+    open.stored();
   }
   if (!open.end) return;
   job->record.receiving = false;
@@ -1065,20 +1048,9 @@ void Coordinator::storeStream(OpenStream& open) {
 }
 
 void Coordinator::streamsCommitted() {
-  for (auto it = streams_.begin(); it != streams_.end();) {
-    OpenStream& open = it->second;
-    open.storing.clear();
-    if (!open.ending) {
-      ++it;
-      continue;
-    }
-    const JobEntry* job = book_.job(open.job);
-    const std::string error = job ? shownError(job->record) : std::string();
-    const std::string id = std::to_string(open.job);
-    RawRibListener::answer(*open.end, !open.end->error.empty() ? "error: " + open.end->error
-                                      : error.empty()           ? "job " + id + " submitted"
-                                                                : "job " + id + " failed: " + error);
-    it = streams_.erase(it);
+  for (EndedStream& ended : streams_.committed()) {
+    const JobEntry* job = book_.job(ended.job);
+    RawRibListener::answer(ended.end, streamAnswer(ended, job ? shownError(job->record) : std::string()));
   }
 }
 

@@ -31,6 +31,7 @@
 #include "RawRibListener.h"
 #include "Scheduler.h"
 #include "StateStore.h"
+#include "StreamIntake.h"
 #include "WorkerSessions.h"
 #include "ribfarm.pb.h"
 
@@ -74,19 +75,8 @@ class Coordinator {
 
  private:
   using Clock = std::chrono::steady_clock;
-  // A raw RIB connection: its reader, and its job once the first frame came. What it brings
-  // stays here until a turn's commit has stored it, so a failed turn (a full disk) loses no
-  // frame the sender has sent: the next turn, or `ribfarm resume`, stores them.
-  struct OpenStream {
-    std::unique_ptr<IntakeStream> intake;
-    JobId job = 0;
-    std::string sourceName;             // "<stream HOST:PORT>", its job's and its messages'
-    std::vector<IntakeFrame> unstored;  // read, not yet added to the job
-    std::vector<IntakeFrame> storing;   // added in this turn, until its commit
-    std::optional<RawRibStream> end;    // its last piece (ended or cut short): answered once stored
-    bool ending = false;                // its end was recorded in this turn, until its commit
-    Clock::time_point heldUntil;        // its job could not be created: tried again from then
-  };
+  // The steady clock in seconds: the time the parts are given.
+  static double steadySeconds();
 
   // Appends a written frame to the job's video, opening it (with the frames written before
   // a restart) on the first; a video error fails the job, the frames stay.
@@ -167,7 +157,7 @@ class Coordinator {
                  size_t jobFrames);
   void takeStreams();
   // Gives a stream's job what has arrived: its creation, frames, failure or end.
-  void storeStream(OpenStream& open);
+  void storeStream(OpenStream& open, double now);
   // After a turn's commit: streams' frames are stored, ended streams answered and closed.
   void streamsCommitted();
   void control(const std::string& peer, const ribfarm::v1::JobControl& c);
@@ -205,7 +195,7 @@ class Coordinator {
   std::unique_ptr<RawRibListener> ribPort_;
   WorkerSessions workers_;
   JobBook book_;
-  std::map<uint64_t, OpenStream> streams_;  // by the listener's stream id
+  StreamIntake streams_;
   std::vector<std::pair<std::string, ribfarm::v1::Envelope>> outbox_;  // sent after the turn's commit
   uint64_t staleLeasesBelow_ = 0;  // leases dropped with a failed turn, marked lost at the next
   Clock::time_point droppedLogged_{};

@@ -3,8 +3,6 @@
 // cancelled job's frames, tasks and attempts stay in SQLite, and `status`, `logs` and `fetch`
 // read them back from there when asked. A job leaves once its end is committed (a failed
 // turn reloads memory from the database anyway) and once no RIB stream still feeds it.
-#include <algorithm>
-
 #include "Coordinator.h"
 
 namespace ribfarm::server {
@@ -39,8 +37,7 @@ void Coordinator::forgetFinishedJobs() {
   std::vector<JobId> finished;
   for (const auto& entry : book_.jobs()) {
     const JobId id = entry.first;
-    const bool streamed = std::any_of(streams_.begin(), streams_.end(), [&](const auto& s) { return s.second.job == id; });
-    if (!entry.second.record.finished() || streamed) continue;
+    if (!entry.second.record.finished() || streams_.feeds(id)) continue;
     finished.push_back(id);
     for (const auto& [number, frame] : entry.second.frames) {
       unused.insert(frame.offer.rib().hash());

@@ -56,16 +56,8 @@ void Coordinator::storageFailed(const std::string& what, const std::string& requ
   // What the streams brought in this turn is not stored: it is stored again, in order, once
   // the job may go on. A stream whose job's creation was rolled back makes a new one (its id
   // may go to another job now), a heartbeat later rather than on every turn.
-  for (auto& [id, open] : streams_) {
-    open.unstored.insert(open.unstored.begin(), std::make_move_iterator(open.storing.begin()),
-                         std::make_move_iterator(open.storing.end()));
-    open.storing.clear();
-    open.ending = false;
-    if (!book_.job(open.job)) {
-      open.job = 0;
-      open.heldUntil = Clock::now() + farm::kHeartbeatInterval;
-    }
-  }
+  streams_.rolledBack([this](JobId job) { return book_.job(job) != nullptr; },
+                      steadySeconds() + std::chrono::duration<double>(farm::kHeartbeatInterval).count());
 
   // Every unfinished job needs the state database, so each pauses (one paused already says
   // why it cannot resume now). The pause is kept when

@@ -264,10 +264,12 @@ TEST(FarmStorage, AFrameFailingWhilePausedForStorageIsTheJobsErrorAfterResume) {
   EXPECT_EQ(failed->error().rfind("frame 2: ", 0), 0u) << failed->error();
   EXPECT_NE(failed->error().find("ReadArchive: cannot find archive \"city.rib\""), std::string::npos) << failed->error();
   EXPECT_EQ(failed->frames_done(), 1);
-  bool named = false;  // the failed attempt, with its task and worker
+  bool named = false;  // the failed attempt: "task T: HOST: RIB:LINE: ...", its task and its worker
   for (const auto& f : failed->frames())
-    for (const std::string& e : f.errors())
-      named |= f.number() == 2 && e.rfind("task ", 0) == 0 && e.find(": worker ") != std::string::npos;
+    for (const std::string& e : f.errors()) {
+      const size_t ribAt = e.find(": " + rib + ":11: ReadArchive");
+      named |= f.number() == 2 && e.rfind("task ", 0) == 0 && ribAt != std::string::npos && ribAt > e.find(": ");
+    }
   EXPECT_TRUE(named) << failed->DebugString();
 }
 
