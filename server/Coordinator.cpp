@@ -741,8 +741,7 @@ void Coordinator::updateJobState(JobEntry& job) {
   }
   job.video.reset();  // a failed job's video is removed
   clearStoragePause(job.record);  // every frame is written: nothing waits for space any more
-  const bool videoFailed = !job.record.video.empty() && job.record.error.rfind("video: ", 0) == 0;
-  job.record.state = frames.failed || videoFailed ? JobState::Failed : JobState::Done;
+  job.record.state = endState(frames, job.record);
   job.record.ended = secondsSinceEpoch();
   store_->updateJob(job.record);
   if (!job.record.noop) keepWrittenOutputs(job);

@@ -7,8 +7,8 @@
 // returned tiles in files beside it, so a restart resumes every job where it was.
 // The decisions are made by parts that know no sockets or clocks: Scheduler (leases),
 // WorkerSessions (who is connected, heartbeats), JobBook (the jobs in memory), StoragePause
-// (a job waiting for space); this class owns the sockets, the files and the turn's
-// transaction, and routes each message to them.
+// (a job waiting for space), StreamIntake (raw RIB streams); this class owns the sockets,
+// the files and the turn's transaction, and routes each message to them.
 #include <atomic>
 #include <chrono>
 #include <map>

@@ -73,4 +73,8 @@ void recordFailure(JobRecord& job, const std::string& error) {
   if (job.error.empty()) job.error = error;
 }
 
+JobState endState(const FrameTally& frames, const JobRecord& job) {
+  return frames.failed || !job.error.empty() ? JobState::Failed : JobState::Done;
+}
+
 }  // namespace ribfarm::server

@@ -75,5 +75,8 @@ class JobBook {
 // The job's error is its first failure: later ones (tasks still running, the video) do not
 // replace what ended it.
 void recordFailure(JobRecord& job, const std::string& error);
+// How a job whose frames have all ended ends: failed when a frame or its video failed (its
+// error holds nothing else), else done.
+JobState endState(const FrameTally& frames, const JobRecord& job);
 
 }  // namespace ribfarm::server

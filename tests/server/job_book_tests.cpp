@@ -100,6 +100,18 @@ TEST(JobBook, AJobsErrorIsItsFirstFailure) {
   EXPECT_EQ(job.error, "frame 2: worker render3 (0a1b) stopped answering");
 }
 
+TEST(JobBook, AJobEndsFailedWhenAFrameOrItsVideoFailed) {
+  JobRecord job = jobRecord(1);
+  EXPECT_EQ(endState({2, 0, 2}, job), JobState::Done);
+  EXPECT_EQ(endState({1, 1, 2}, job), JobState::Failed);
+  recordFailure(job, "video: cannot encode frame 2");
+  EXPECT_EQ(endState({2, 0, 2}, job), JobState::Failed);
+  JobRecord paused = jobRecord(2);
+  pauseForStorage(paused, "video /v/m.mp4: cannot write /v: No space left on device");
+  clearStoragePause(paused);
+  EXPECT_EQ(endState({2, 0, 2}, paused), JobState::Done) << "a pause over is no failure";
+}
+
 // The failure a job ends with survives a storage pause in either order: a task failing while
 // the job waits for space, and a pause coming after the failure. Clients read the pause
 // meanwhile, and the failure (the host and the task) once the pause is over.
