@@ -20,6 +20,8 @@ include(cmake/Warnings.cmake)
 include(cmake/Sanitizers.cmake)
 
 find_package(ZLIB REQUIRED)
+# The request tables and the C API are generated from renderer/rib/Requests.ri.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
 find_package(PkgConfig REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(fmt CONFIG REQUIRED)

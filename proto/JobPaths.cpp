@@ -5,6 +5,7 @@
 #include <set>
 #include <sstream>
 
+#include "ArgumentViews.h"
 #include "RibReader.h"
 
 namespace ribfarm::farm {
@@ -54,7 +55,7 @@ void ReferenceScanner::request(const rib::Request& r) {
   check(found.textures);
   check(found.texturesMade);
   refs_.merge(found);
-  if (r.id == rib::RequestId::Option && r.s(0) == "searchpath") {
+  if (r.id == rib::RequestId::Option && r.arg<rib::OptionArgs>().name() == "searchpath") {
     for (const rib::Parameter& p : r.params) {
       const rib::StringArray* values = p.strings();
       if (!values || values->empty()) continue;

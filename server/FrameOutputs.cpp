@@ -13,9 +13,9 @@ class WorldSkipper : public rib::RequestHandler {
  public:
   explicit WorldSkipper(rib::RequestHandler& next) : next_(next) {}
   void request(const rib::Request& r) override {
-    if (r.id == rib::RequestId::WorldBegin && depth_++ == 0) next_.dispatch(r);
-    else if (r.id == rib::RequestId::WorldEnd && depth_ > 0 && --depth_ == 0) next_.dispatch(r);
-    else if (depth_ == 0 && r.id != rib::RequestId::ReadArchive && r.id != rib::RequestId::Procedural) next_.dispatch(r);
+    if (r.id == rib::RequestId::WorldBegin && depth_++ == 0) next_.request(r);
+    else if (r.id == rib::RequestId::WorldEnd && depth_ > 0 && --depth_ == 0) next_.request(r);
+    else if (depth_ == 0 && r.id != rib::RequestId::ReadArchive && r.id != rib::RequestId::Procedural) next_.request(r);
   }
 
  private:

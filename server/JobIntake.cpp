@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "ArgumentViews.h"
 #include "FrameOutputs.h"
 
 namespace ribfarm::server {
@@ -12,7 +13,7 @@ class IntakeStream::SettingsScanner : public rib::RequestHandler {
   explicit SettingsScanner(RibJobSettings& out) : out_(out) {}
   void request(const rib::Request& r) override {
     if (r.id == rib::RequestId::FrameBegin || r.id == rib::RequestId::WorldBegin) inHeader_ = false;
-    if (r.id != rib::RequestId::Option || r.s(0) != "ribfarm") return;
+    if (r.id != rib::RequestId::Option || r.arg<rib::OptionArgs>().name() != "ribfarm") return;
     for (const rib::Parameter& p : r.params) {
       if (const auto* s = p.strings(); s && !s->empty()) out_.options[p.name] = s->front();
       else if (const auto* i = p.ints(); i && !i->empty()) out_.options[p.name] = std::to_string(i->front());

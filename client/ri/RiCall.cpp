@@ -1,5 +1,8 @@
 #include "RiCall.h"
 
+#include "RiBasis.h"
+#include "RiFilters.h"
+
 namespace ribfarm::ri {
 namespace {
 
@@ -30,6 +33,23 @@ rib::StringArray strings(const RtToken* v, RtInt n) {
   rib::StringArray out;
   for (RtInt k = 0; k < n; ++k) out.push_back(text(v[k]));
   return out;
+}
+
+rib::FloatArray matrix(RtFloat (*m)[4]) {
+  if (!m) throw RiError(RIE_MISSINGDATA, RIE_ERROR, "NULL instead of a matrix");
+  return floats(&m[0][0], 16);
+}
+
+rib::Arg basis(RtFloat (*m)[4]) {
+  if (!m) throw RiError(RIE_MISSINGDATA, RIE_ERROR, "NULL instead of a basis matrix");
+  if (auto name = standardBasisName(m)) return std::string(*name);
+  return matrix(m);
+}
+
+std::string filter(RtFilterFunc f) {
+  auto name = standardFilterName(f);
+  if (!name) throw RiError(RIE_INCAPABLE, RIE_ERROR, "only the standard filter functions (RiGaussianFilter ...) can be written to RIB");
+  return std::string(*name);
 }
 
 RtInt total(const RtInt* counts, RtInt n) {

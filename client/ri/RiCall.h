@@ -22,6 +22,11 @@ std::string text(RtToken s);
 rib::FloatArray floats(const RtFloat* v, RtInt n);
 rib::IntArray ints(const RtInt* v, RtInt n);
 rib::StringArray strings(const RtToken* v, RtInt n);
+// A 4x4 matrix as 16 floats, a basis as its standard name or its matrix, a filter function
+// as its standard name (RIB can name no other).
+rib::FloatArray matrix(RtFloat (*m)[4]);
+rib::Arg basis(RtFloat (*m)[4]);
+std::string filter(RtFilterFunc f);
 // The sum of n counts (how many elements an array indexed by them holds); throws RiError for
 // a negative count.
 RtInt total(const RtInt* counts, RtInt n);

@@ -1,36 +1,12 @@
 #include "RiContext.h"
 
+#include "ArgumentViews.h"
 #include "RiError.h"
 
 namespace ribfarm::ri {
 namespace {
 
 using rib::RequestId;
-
-struct BlockPair {
-  RequestId open;
-  RequestId close;
-};
-
-constexpr BlockPair kBlocks[] = {
-    {RequestId::FrameBegin, RequestId::FrameEnd},         {RequestId::WorldBegin, RequestId::WorldEnd},
-    {RequestId::AttributeBegin, RequestId::AttributeEnd}, {RequestId::TransformBegin, RequestId::TransformEnd},
-    {RequestId::SolidBegin, RequestId::SolidEnd},         {RequestId::ObjectBegin, RequestId::ObjectEnd},
-    {RequestId::MotionBegin, RequestId::MotionEnd},       {RequestId::ArchiveBegin, RequestId::ArchiveEnd},
-    {RequestId::IfBegin, RequestId::IfEnd},               {RequestId::ResourceBegin, RequestId::ResourceEnd},
-};
-
-const BlockPair* blockOpenedBy(RequestId id) {
-  for (const auto& b : kBlocks)
-    if (b.open == id) return &b;
-  return nullptr;
-}
-
-const BlockPair* blockClosedBy(RequestId id) {
-  for (const auto& b : kBlocks)
-    if (b.close == id) return &b;
-  return nullptr;
-}
 
 std::string name(RequestId id) { return std::string(rib::requestName(id)); }
 
@@ -49,27 +25,31 @@ Context::Context(const std::string& name, OutputOptions options)
 }
 
 void Context::checkNesting(const rib::Request& r) {
-  if (const BlockPair* b = blockClosedBy(r.id)) {
-    if (blocks_.empty()) throw RiError(RIE_NESTING, RIE_ERROR, "no " + name(b->open) + " block to end");
-    if (blocks_.back().opener != b->open)
-      throw RiError(RIE_NESTING, RIE_ERROR, "the innermost open block is " + name(blocks_.back().opener) + ", not " + name(b->open));
+  if (rib::closesBlock(r.id)) {
+    const RequestId opener = rib::blockPartner(r.id);
+    if (blocks_.empty()) throw RiError(RIE_NESTING, RIE_ERROR, "no " + name(opener) + " block to end");
+    if (blocks_.back().opener != opener)
+      throw RiError(RIE_NESTING, RIE_ERROR, "the innermost open block is " + name(blocks_.back().opener) + ", not " + name(opener));
   }
-  if ((r.id == RequestId::ElseIf || r.id == RequestId::Else) && (blocks_.empty() || blocks_.back().opener != RequestId::IfBegin))
+  if (rib::requestScope(r.id) == rib::RequestScope::If && (blocks_.empty() || blocks_.back().opener != RequestId::IfBegin))
     throw RiError(RIE_NESTING, RIE_ERROR, "not inside an IfBegin block");
 }
 
 void Context::write(const rib::Request& r) {
   checkNesting(r);
-  if (blockClosedBy(r.id)) {
+  if (rib::closesBlock(r.id)) {
     const Block& b = blocks_.back();
     // Attributes are saved by attribute, world and frame blocks; options by frames only.
     if (b.opener == RequestId::AttributeBegin || b.opener == RequestId::WorldBegin) state_.basis = b.saved.basis;
     if (b.opener == RequestId::FrameBegin) state_ = b.saved;
     blocks_.pop_back();
   }
-  if (blockOpenedBy(r.id)) blocks_.push_back({r.id, state_});
-  if (r.id == RequestId::Basis) state_.basis = {r.i(1), r.i(3)};
-  if (r.id == RequestId::ColorSamples) state_.colorComponents = int(r.fa(0).size() / 3);
+  if (rib::opensBlock(r.id)) blocks_.push_back({r.id, state_});
+  if (r.id == RequestId::Basis) {
+    const auto basis = r.arg<rib::BasisArgs>();
+    state_.basis = {basis.ustep(), basis.vstep()};
+  }
+  if (r.id == RequestId::ColorSamples) state_.colorComponents = int(r.arg<rib::ColorSamplesArgs>().nRGB().size() / 3);
   writer_.request(r);
   // A finished world or frame goes out at once, so a renderer reading a pipe can start on it.
   if (r.id == RequestId::WorldEnd || r.id == RequestId::FrameEnd) {

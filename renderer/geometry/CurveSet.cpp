@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "ArgumentViews.h"
 #include "PrimitiveCounts.h"
 #include "VectorTransforms.h"
 
@@ -70,7 +71,8 @@ std::unique_ptr<Shape> makeCurves(const rib::Request& r, const state::Attributes
   if (!counts) return fail(why);
   const rib::Parameter* P = r.param("P");
   if (!P || !P->floats() || P->floats()->size() != counts->vertex * 3) return fail("needs \"P\" for every vertex");
-  const bool cubic = r.s(0) == "cubic", periodic = r.s(2) == "periodic";
+  const auto curves = r.arg<rib::CurvesArgs>();
+  const bool cubic = curves.type() == "cubic", periodic = curves.wrap() == "periodic";
   const rib::FloatArray& p = *P->floats();
   auto point = [&](size_t i) { return Vec3f{p[3 * i], p[3 * i + 1], p[3 * i + 2]}; };
   // Widths: "width" per varying value, "constantwidth", or 1.
@@ -80,14 +82,14 @@ std::unique_ptr<Shape> makeCurves(const rib::Request& r, const state::Attributes
   if (const rib::Parameter* c = r.param("constantwidth"); c && c->floats() && !c->floats()->empty()) constantWidth = c->floats()->front();
   const rib::Parameter* cs = r.param("Cs");
   const bool uniformCs = cs && cs->floats() && cs->decl.storageClass == rib::StorageClass::Uniform &&
-                         cs->floats()->size() >= 3 * r.ia(1).size();
+                         cs->floats()->size() >= 3 * curves.nvertices().size();
   const bool constantCs = cs && cs->floats() && cs->decl.storageClass == rib::StorageClass::Constant && cs->floats()->size() >= 3;
   Vec3f attributeColor = attributes.color.size() >= 3 ? Vec3f{attributes.color[0], attributes.color[1], attributes.color[2]} : Vec3f{1, 1, 1};
 
   std::vector<CurveSet::Segment> segments;
   size_t vertexBase = 0, varyingBase = 0;
-  for (size_t curve = 0; curve < r.ia(1).size(); ++curve) {
-    const size_t n = size_t(r.ia(1)[curve]);
+  for (size_t curve = 0; curve < curves.nvertices().size(); ++curve) {
+    const size_t n = size_t(curves.nvertices()[curve]);
     const size_t step = cubic ? size_t(std::max(basis.step, 1)) : 1;
     const size_t count = cubic ? (periodic ? n / step : (n - 4) / step + 1) : (periodic ? n : n - 1);
     const size_t varyingCount = cubic ? (periodic ? count : count + 1) : n;

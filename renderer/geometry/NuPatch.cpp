@@ -4,6 +4,7 @@
 #include <cmath>
 #include <vector>
 
+#include "ArgumentViews.h"
 #include "NurbsBasis.h"
 #include "TessellatedSurface.h"
 #include "TrimRegion.h"
@@ -22,8 +23,9 @@ std::unique_ptr<Shape> makeNuPatch(const rib::Request& r, const state::Attribute
     rib::report(sink, r, rib::ErrorCode::Consistency, rib::Severity::Error, std::move(why) + "; primitive skipped");
     return nullptr;
   };
-  const int nu = r.i(0), uorder = r.i(1), nv = r.i(5), vorder = r.i(6);
-  const rib::FloatArray &uknot = r.fa(2), &vknot = r.fa(7);
+  const auto patch = r.arg<rib::NuPatchArgs>();
+  const int nu = patch.nu(), uorder = patch.uorder(), nv = patch.nv(), vorder = patch.vorder();
+  const rib::FloatArray &uknot = patch.uknot(), &vknot = patch.vknot();
   if (uorder < 1 || vorder < 1 || nu < uorder || nv < vorder || uknot.size() != size_t(nu + uorder) ||
       vknot.size() != size_t(nv + vorder))
     return fail("orders, control point counts and knot vectors do not agree");
@@ -40,8 +42,8 @@ std::unique_ptr<Shape> makeNuPatch(const rib::Request& r, const state::Attribute
     }
   const rib::FloatArray& cp = *points->values;
   // The parameter range, within the knots where the basis sums to one.
-  const double u0 = std::max<double>(r.f(3), uknot[size_t(uorder - 1)]), u1 = std::min<double>(r.f(4), uknot[size_t(nu)]);
-  const double v0 = std::max<double>(r.f(8), vknot[size_t(vorder - 1)]), v1 = std::min<double>(r.f(9), vknot[size_t(nv)]);
+  const double u0 = std::max<double>(patch.umin(), uknot[size_t(uorder - 1)]), u1 = std::min<double>(patch.umax(), uknot[size_t(nu)]);
+  const double v0 = std::max<double>(patch.vmin(), vknot[size_t(vorder - 1)]), v1 = std::min<double>(patch.vmax(), vknot[size_t(nv)]);
   if (!(u1 > u0) || !(v1 > v0)) return fail("the parameter range is empty");
   // Grid steps per knot span, from the patch's size on the image.
   const int spansU = nu - uorder + 1, spansV = nv - vorder + 1;

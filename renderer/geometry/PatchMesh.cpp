@@ -3,6 +3,7 @@
 #include <array>
 #include <cmath>
 
+#include "ArgumentViews.h"
 #include "PrimitiveCounts.h"
 #include "TessellatedSurface.h"
 
@@ -58,16 +59,17 @@ std::unique_ptr<Shape> makePatchMesh(const rib::Request& r, const state::Attribu
     return nullptr;
   };
   const bool mesh = r.id == rib::RequestId::PatchMesh;
-  const std::string& type = r.s(0);
+  const std::string& type = mesh ? r.arg<rib::PatchMeshArgs>().type() : r.arg<rib::PatchArgs>().type();
   if (type != "bilinear" && type != "bicubic") return fail("patch type must be \"bilinear\" or \"bicubic\"");
   const bool cubic = type == "bicubic";
   int nu = cubic ? 4 : 2, nv = nu;
   bool uPeriodic = false, vPeriodic = false;
   if (mesh) {
-    nu = r.i(1);
-    nv = r.i(3);
-    uPeriodic = r.s(2) == "periodic";
-    vPeriodic = r.s(4) == "periodic";
+    const auto m = r.arg<rib::PatchMeshArgs>();
+    nu = m.nu();
+    nv = m.nv();
+    uPeriodic = m.uwrap() == "periodic";
+    vPeriodic = m.vwrap() == "periodic";
   }
   auto ua = makeAxis(nu, cubic, uPeriodic, attributes.uBasis.step);
   auto va = makeAxis(nv, cubic, vPeriodic, attributes.vBasis.step);
@@ -124,7 +126,7 @@ std::unique_ptr<Shape> makePatchMesh(const rib::Request& r, const state::Attribu
   }
 
   rib::Request out = gridMesh(gridU, gridV, r.where);
-  const size_t quads = out.ia(0).size();
+  const size_t quads = out.arg<rib::PointsPolygonsArgs>().nvertices().size();
   rib::IntArray patchOfQuad;  // the patch each quad of the grid lies in, for uniform variables
   for (int gv = 0; gv + 1 < gridV; ++gv)
     for (int gu = 0; gu + 1 < gridU; ++gu) patchOfQuad.push_back((gv / T) * ua->patches + gu / T);

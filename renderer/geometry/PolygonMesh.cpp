@@ -3,6 +3,7 @@
 #include <cmath>
 #include <span>
 
+#include "ArgumentViews.h"
 #include "Color.h"
 #include "PolygonTriangulation.h"
 #include "PrimitiveCounts.h"
@@ -30,19 +31,23 @@ std::optional<PolygonFaces> polygonFaces(const rib::Request& r, size_t vertexCou
       loopSizes = {&polygonSize, 1};
       break;
     case rib::RequestId::GeneralPolygon:
-      loopsPerFace = {int32_t(r.ia(0).size())};
-      loopSizes = r.ia(0);
+      loopSizes = r.arg<rib::GeneralPolygonArgs>().nvertices();
+      loopsPerFace = {int32_t(loopSizes.size())};
       break;
-    case rib::RequestId::PointsPolygons:
-      loopsPerFace.assign(r.ia(0).size(), 1);
-      loopSizes = r.ia(0);
-      verts = r.ia(1);
+    case rib::RequestId::PointsPolygons: {
+      const auto p = r.arg<rib::PointsPolygonsArgs>();
+      loopsPerFace.assign(p.nvertices().size(), 1);
+      loopSizes = p.nvertices();
+      verts = p.vertices();
       break;
-    case rib::RequestId::PointsGeneralPolygons:
-      loopsPerFace = r.ia(0);
-      loopSizes = r.ia(1);
-      verts = r.ia(2);
+    }
+    case rib::RequestId::PointsGeneralPolygons: {
+      const auto p = r.arg<rib::PointsGeneralPolygonsArgs>();
+      loopsPerFace = p.nloops();
+      loopSizes = p.nvertices();
+      verts = p.vertices();
       break;
+    }
     default:
       *why = "not a polygon request";
       return std::nullopt;

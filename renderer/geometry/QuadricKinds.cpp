@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "ArgumentViews.h"
 #include "QuadricRoots.h"
 #include "QuadricSurface.h"
 
@@ -327,13 +328,34 @@ class Torus final : public QuadricSurface {
 std::unique_ptr<QuadricSurface> makeQuadricSurface(const rib::Request& q) {
   using rib::RequestId;
   switch (q.id) {
-    case RequestId::Sphere: return std::make_unique<Sphere>(q.f(0), q.f(1), q.f(2), q.f(3));
-    case RequestId::Cylinder: return std::make_unique<Cylinder>(q.f(0), q.f(1), q.f(2), q.f(3));
-    case RequestId::Cone: return std::make_unique<Cone>(q.f(0), q.f(1), q.f(2));
-    case RequestId::Paraboloid: return std::make_unique<Paraboloid>(q.f(0), q.f(1), q.f(2), q.f(3));
-    case RequestId::Disk: return std::make_unique<Disk>(q.f(0), q.f(1), q.f(2));
-    case RequestId::Hyperboloid: return std::make_unique<Hyperboloid>(q.fa(0), q.fa(1), q.f(2));
-    case RequestId::Torus: return std::make_unique<Torus>(q.f(0), q.f(1), q.f(2), q.f(3), q.f(4));
+    case RequestId::Sphere: {
+      const auto a = q.arg<rib::SphereArgs>();
+      return std::make_unique<Sphere>(a.radius(), a.zmin(), a.zmax(), a.thetamax());
+    }
+    case RequestId::Cylinder: {
+      const auto a = q.arg<rib::CylinderArgs>();
+      return std::make_unique<Cylinder>(a.radius(), a.zmin(), a.zmax(), a.thetamax());
+    }
+    case RequestId::Cone: {
+      const auto a = q.arg<rib::ConeArgs>();
+      return std::make_unique<Cone>(a.height(), a.radius(), a.thetamax());
+    }
+    case RequestId::Paraboloid: {
+      const auto a = q.arg<rib::ParaboloidArgs>();
+      return std::make_unique<Paraboloid>(a.rmax(), a.zmin(), a.zmax(), a.thetamax());
+    }
+    case RequestId::Disk: {
+      const auto a = q.arg<rib::DiskArgs>();
+      return std::make_unique<Disk>(a.height(), a.radius(), a.thetamax());
+    }
+    case RequestId::Hyperboloid: {
+      const auto a = q.arg<rib::HyperboloidArgs>();
+      return std::make_unique<Hyperboloid>(a.point1(), a.point2(), a.thetamax());
+    }
+    case RequestId::Torus: {
+      const auto a = q.arg<rib::TorusArgs>();
+      return std::make_unique<Torus>(a.majorradius(), a.minorradius(), a.phimin(), a.phimax(), a.thetamax());
+    }
     default: return nullptr;
   }
 }

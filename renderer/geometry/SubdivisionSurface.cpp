@@ -5,6 +5,7 @@
 #include <cstring>
 #include <limits>
 
+#include "ArgumentViews.h"
 #include "PrimitiveCounts.h"
 #include "VectorTransforms.h"
 
@@ -115,19 +116,20 @@ std::unique_ptr<Shape> makeSubdivisionMesh(const rib::Request& r, const state::A
   std::string why;
   auto counts = rib::primitiveCounts(r, {}, &why);
   if (!counts) return fail(why);
-  if (r.s(0) != "catmull-clark")
+  const auto mesh = r.arg<rib::SubdivisionMeshArgs>();
+  if (mesh.scheme() != "catmull-clark")
     rib::report(sink, r, rib::ErrorCode::Unimplement, rib::Severity::Warning,
-                "scheme \"" + r.s(0) + "\" is rendered as catmull-clark");
+                "scheme \"" + mesh.scheme() + "\" is rendered as catmull-clark");
   const rib::Parameter* P = r.param("P");
   if (!P || !P->floats() || P->floats()->size() < counts->vertex * 3) return fail("needs \"P\" for every vertex");
   SubdivisionSurface::Topology t;
-  for (int32_t n : r.ia(1)) t.faces.push_back(unsigned(n));
-  for (int32_t v : r.ia(2)) t.indices.push_back(unsigned(v));
-  if (r.args.size() >= 7) {
-    const rib::StringArray& tags = r.sa(3);
-    const rib::IntArray& nargs = r.ia(4);
-    const rib::IntArray& ints = r.ia(5);
-    const rib::FloatArray& floats = r.fa(6);
+  for (int32_t n : mesh.nvertices()) t.faces.push_back(unsigned(n));
+  for (int32_t v : mesh.vertices()) t.indices.push_back(unsigned(v));
+  if (mesh.full()) {
+    const rib::StringArray& tags = mesh.tags();
+    const rib::IntArray& nargs = mesh.nargs();
+    const rib::IntArray& ints = mesh.intargs();
+    const rib::FloatArray& floats = mesh.floatargs();
     size_t ia = 0, fa = 0;
     for (size_t k = 0; k < tags.size() && 2 * k + 1 < nargs.size(); ++k) {
       size_t ni = size_t(std::max(nargs[2 * k], 0)), nf = size_t(std::max(nargs[2 * k + 1], 0));

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "ArgumentViews.h"
 #include "NurbsBasis.h"
 #include "PolygonMesh.h"
 
@@ -31,8 +32,9 @@ std::optional<TrimRegion> TrimRegion::fromAttributes(const state::Attributes& at
       rib::report(sink, r, rib::ErrorCode::Consistency, rib::Severity::Warning, std::string(why) + "; the patch is not trimmed");
       return std::nullopt;
     };
-    const rib::IntArray &ncurves = r.ia(0), &order = r.ia(1), &n = r.ia(5);
-    const rib::FloatArray &knot = r.fa(2), &tmin = r.fa(3), &tmax = r.fa(4), &u = r.fa(6), &v = r.fa(7), &w = r.fa(8);
+    const auto trim = r.arg<rib::TrimCurveArgs>();
+    const rib::IntArray &ncurves = trim.ncurves(), &order = trim.order(), &n = trim.n();
+    const rib::FloatArray &knot = trim.knot(), &tmin = trim.min(), &tmax = trim.max(), &u = trim.u(), &v = trim.v(), &w = trim.w();
     size_t curve = 0, knotAt = 0, pointAt = 0;
     for (int32_t loopCurves : ncurves) {
       for (int32_t c = 0; c < loopCurves; ++c, ++curve) {

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "ArgumentViews.h"
+
 namespace ribfarm::rib {
 
 FrameSplitter::FrameSplitter(FrameCallback onFrame, WriterOptions encoding, bool sourceMarkers)
@@ -43,7 +45,7 @@ void FrameSplitter::openFrame(int number, bool implicit) {
   for (const HeaderItem& item : header_) {
     if (const auto* r = std::get_if<Request>(&item)) {
       mark(r->where);
-      writer_->dispatch(*r);
+      writer_->request(*r);
     } else {
       const auto& c = std::get<Comment>(item);
       mark(c.where);
@@ -52,11 +54,11 @@ void FrameSplitter::openFrame(int number, bool implicit) {
   }
   // A world block outside any frame is written as the frame it is numbered, so that the frame
   // read on its own has the number (and the samples) it has in the whole file.
-  if (implicit) writer_->dispatch(Request{RequestId::FrameBegin, {int32_t(number)}, {}, nowhere});
+  if (implicit) writer_->request(Request{RequestId::FrameBegin, {int32_t(number)}, {}, nowhere});
 }
 
 void FrameSplitter::closeFrame() {
-  if (implicit_) writer_->dispatch(Request{RequestId::FrameEnd, {}, {}, {}});
+  if (implicit_) writer_->request(Request{RequestId::FrameEnd, {}, {}, {}});
   writer_->close();
   writer_.reset();
   inFrame_ = false;
@@ -67,10 +69,10 @@ void FrameSplitter::closeFrame() {
 }
 
 void FrameSplitter::request(const Request& r) {
-  if (r.id == RequestId::ArchiveBegin) inlineArchives_.push_back(r.s(0));
+  if (r.id == RequestId::ArchiveBegin) inlineArchives_.push_back(r.arg<ArchiveBeginArgs>().name());
   if (!inFrame_) {
     if (r.id == RequestId::FrameBegin) {
-      openFrame(r.i(0), false);
+      openFrame(r.arg<FrameBeginArgs>().frame(), false);
     } else if (r.id == RequestId::WorldBegin) {
       openFrame(++implicitCount_, true);
     } else {
@@ -81,7 +83,7 @@ void FrameSplitter::request(const Request& r) {
   }
   collectReferences(r, chunk_.references);
   mark(r.where);
-  writer_->dispatch(r);
+  writer_->request(r);
   RequestId opens = implicit_ ? RequestId::WorldBegin : RequestId::FrameBegin;
   RequestId closes = implicit_ ? RequestId::WorldEnd : RequestId::FrameEnd;
   if (r.id == opens) ++depth_;

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <numeric>
 
+#include "ArgumentViews.h"
+
 namespace ribfarm::rib {
 namespace {
 
@@ -60,19 +62,6 @@ size_t PrimitiveCounts::of(StorageClass c) const {
   return 1;
 }
 
-bool isPrimitive(RequestId id) {
-  switch (id) {
-    case RequestId::Polygon: case RequestId::GeneralPolygon: case RequestId::PointsPolygons:
-    case RequestId::PointsGeneralPolygons: case RequestId::Patch: case RequestId::PatchMesh:
-    case RequestId::NuPatch: case RequestId::SubdivisionMesh: case RequestId::Sphere:
-    case RequestId::Cone: case RequestId::Cylinder: case RequestId::Hyperboloid:
-    case RequestId::Paraboloid: case RequestId::Disk: case RequestId::Torus:
-    case RequestId::Points: case RequestId::Curves: case RequestId::Blobby:
-      return true;
-    default: return false;
-  }
-}
-
 size_t expectedValueCount(const Declaration& d, const PrimitiveCounts& counts, int colorComponents) {
   return counts.of(d.storageClass) * size_t(d.componentsPerElement(colorComponents));
 }
@@ -84,6 +73,22 @@ std::optional<PrimitiveCounts> primitiveCounts(const Request& r, BasisSteps step
     return std::nullopt;
   };
   PrimitiveCounts c;
+  if (primitiveFamily(r.id) == PrimitiveFamily::Quadric) {
+    c.varying = c.vertex = c.faceVarying = 4;
+    return c;
+  }
+  // The faces, their vertex counts and the vertex indices of a mesh.
+  auto mesh = [&](const IntArray& faces, const IntArray& nverts, const IntArray& verts, bool general) -> std::optional<PrimitiveCounts> {
+    if (anyNegative(faces) || anyNegative(nverts) || anyNegative(verts)) return fail("negative count or vertex index");
+    if (general && sum(faces) != nverts.size())
+      return fail("nloops adds up to " + std::to_string(sum(faces)) + " loops but nverts has " + std::to_string(nverts.size()));
+    if (sum(nverts) != verts.size())
+      return fail("nverts adds up to " + std::to_string(sum(nverts)) + " vertices but the index array has " + std::to_string(verts.size()));
+    c.uniform = faces.size();
+    c.varying = c.vertex = referencedVertices(verts);
+    c.faceVarying = verts.size();
+    return c;
+  };
   switch (r.id) {
     case RequestId::Polygon:
     case RequestId::Points: {
@@ -93,33 +98,25 @@ std::optional<PrimitiveCounts> primitiveCounts(const Request& r, BasisSteps step
       return c;
     }
     case RequestId::GeneralPolygon: {
-      const IntArray& nverts = r.ia(0);
+      const IntArray& nverts = r.arg<GeneralPolygonArgs>().nvertices();
       if (anyNegative(nverts)) return fail("negative vertex count");
       c.varying = c.vertex = c.faceVarying = sum(nverts);
       return c;
     }
-    case RequestId::PointsPolygons:
-    case RequestId::PointsGeneralPolygons:
+    case RequestId::PointsPolygons: {
+      const auto p = r.arg<PointsPolygonsArgs>();
+      return mesh(p.nvertices(), p.nvertices(), p.vertices(), false);
+    }
+    case RequestId::PointsGeneralPolygons: {
+      const auto p = r.arg<PointsGeneralPolygonsArgs>();
+      return mesh(p.nloops(), p.nvertices(), p.vertices(), true);
+    }
     case RequestId::SubdivisionMesh: {
-      // PointsPolygons nverts verts; PointsGeneralPolygons nloops nverts verts;
-      // SubdivisionMesh scheme nverts verts.
-      bool general = r.id == RequestId::PointsGeneralPolygons;
-      size_t first = r.id == RequestId::SubdivisionMesh ? 1 : 0;
-      const IntArray& faces = r.ia(first);
-      const IntArray& nverts = r.ia(first + (general ? 1 : 0));
-      const IntArray& verts = r.ia(first + (general ? 2 : 1));
-      if (anyNegative(faces) || anyNegative(nverts) || anyNegative(verts)) return fail("negative count or vertex index");
-      if (general && sum(faces) != nverts.size())
-        return fail("nloops adds up to " + std::to_string(sum(faces)) + " loops but nverts has " + std::to_string(nverts.size()));
-      if (sum(nverts) != verts.size())
-        return fail("nverts adds up to " + std::to_string(sum(nverts)) + " vertices but the index array has " + std::to_string(verts.size()));
-      c.uniform = faces.size();
-      c.varying = c.vertex = referencedVertices(verts);
-      c.faceVarying = verts.size();
-      return c;
+      const auto s = r.arg<SubdivisionMeshArgs>();
+      return mesh(s.nvertices(), s.nvertices(), s.vertices(), false);
     }
     case RequestId::Patch: {
-      const std::string& type = r.s(0);
+      const std::string& type = r.arg<PatchArgs>().type();
       if (type == "bilinear") c.vertex = 4;
       else if (type == "bicubic") c.vertex = 16;
       else return fail("patch type must be \"bilinear\" or \"bicubic\", not \"" + type + "\"");
@@ -127,9 +124,10 @@ std::optional<PrimitiveCounts> primitiveCounts(const Request& r, BasisSteps step
       return c;
     }
     case RequestId::PatchMesh: {
-      const std::string& type = r.s(0);
-      int nu = r.i(1), nv = r.i(3);
-      const std::string &uwrap = r.s(2), &vwrap = r.s(4);
+      const auto m = r.arg<PatchMeshArgs>();
+      const std::string& type = m.type();
+      int nu = m.nu(), nv = m.nv();
+      const std::string &uwrap = m.uwrap(), &vwrap = m.vwrap();
       for (const auto* w : {&uwrap, &vwrap})
         if (*w != "periodic" && *w != "nonperiodic") return fail("wrap mode must be \"periodic\" or \"nonperiodic\", not \"" + *w + "\"");
       if (nu < 1 || nv < 1) return fail("nu and nv must be positive");
@@ -154,19 +152,21 @@ std::optional<PrimitiveCounts> primitiveCounts(const Request& r, BasisSteps step
       return c;
     }
     case RequestId::NuPatch: {
-      int nu = r.i(0), uorder = r.i(1), nv = r.i(5), vorder = r.i(6);
+      const auto p = r.arg<NuPatchArgs>();
+      int nu = p.nu(), uorder = p.uorder(), nv = p.nv(), vorder = p.vorder();
       if (uorder < 1 || vorder < 1 || nu < uorder || nv < vorder) return fail("needs order >= 1 and at least order control points in each direction");
-      if (r.fa(2).size() != size_t(nu + uorder)) return fail("uknot needs nu+uorder = " + std::to_string(nu + uorder) + " values, got " + std::to_string(r.fa(2).size()));
-      if (r.fa(7).size() != size_t(nv + vorder)) return fail("vknot needs nv+vorder = " + std::to_string(nv + vorder) + " values, got " + std::to_string(r.fa(7).size()));
+      if (p.uknot().size() != size_t(nu + uorder)) return fail("uknot needs nu+uorder = " + std::to_string(nu + uorder) + " values, got " + std::to_string(p.uknot().size()));
+      if (p.vknot().size() != size_t(nv + vorder)) return fail("vknot needs nv+vorder = " + std::to_string(nv + vorder) + " values, got " + std::to_string(p.vknot().size()));
       c.uniform = size_t(nu - uorder + 1) * size_t(nv - vorder + 1);
       c.varying = c.faceVarying = size_t(nu - uorder + 2) * size_t(nv - vorder + 2);
       c.vertex = size_t(nu) * size_t(nv);
       return c;
     }
     case RequestId::Curves: {
-      const std::string& type = r.s(0);
-      const IntArray& nverts = r.ia(1);
-      const std::string& wrap = r.s(2);
+      const auto curves = r.arg<CurvesArgs>();
+      const std::string& type = curves.type();
+      const IntArray& nverts = curves.nvertices();
+      const std::string& wrap = curves.wrap();
       if (wrap != "periodic" && wrap != "nonperiodic") return fail("wrap mode must be \"periodic\" or \"nonperiodic\", not \"" + wrap + "\"");
       if (anyNegative(nverts)) return fail("negative vertex count");
       bool periodic = wrap == "periodic";
@@ -188,15 +188,11 @@ std::optional<PrimitiveCounts> primitiveCounts(const Request& r, BasisSteps step
       return c;
     }
     case RequestId::Blobby: {
-      int n = r.i(0);
+      int n = r.arg<BlobbyArgs>().nleaf();
       if (n < 0) return fail("negative leaf count");
       c.varying = c.vertex = c.faceVarying = size_t(n);
       return c;
     }
-    case RequestId::Sphere: case RequestId::Cone: case RequestId::Cylinder: case RequestId::Hyperboloid:
-    case RequestId::Paraboloid: case RequestId::Disk: case RequestId::Torus:
-      c.varying = c.vertex = c.faceVarying = 4;
-      return c;
     default:
       return c;
   }

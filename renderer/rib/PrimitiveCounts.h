@@ -23,9 +23,6 @@ struct BasisSteps {
   int v = 3;
 };
 
-// True for the requests that are geometric primitives with per-vertex data.
-bool isPrimitive(RequestId id);
-
 // Counts for a primitive request. `vertexCount` is the number of vertices of a Polygon or
 // Points when the caller already knows it (the C API); otherwise it is taken from "P", "Pw"
 // or "Pz". Returns nullopt, with the reason in `why`, when the positional arguments are

@@ -4,6 +4,8 @@
 #include <array>
 #include <cctype>
 
+#include "ArgumentViews.h"
+
 namespace ribfarm::rib {
 
 void References::merge(const References& o) {
@@ -25,26 +27,19 @@ bool looksLikeTextureFile(std::string_view name) {
 }
 
 void collectReferences(const Request& r, References& out) {
-  switch (r.id) {
-    case RequestId::ReadArchive: out.archives.insert(r.s(0)); break;
-    case RequestId::Procedural:
-      if (r.s(0) == "DelayedReadArchive" && !r.sa(1).empty()) out.archives.insert(r.sa(1)[0]);
-      break;
-    case RequestId::Surface: case RequestId::Displacement: case RequestId::Atmosphere:
-    case RequestId::Interior: case RequestId::Exterior: case RequestId::Imager:
-    case RequestId::LightSource: case RequestId::AreaLightSource: case RequestId::Deformation:
-      out.shaders.insert(r.s(0));
-      break;
-    case RequestId::MakeTexture: case RequestId::MakeBump: case RequestId::MakeLatLongEnvironment:
-    case RequestId::MakeShadow:
-      out.textures.insert(r.s(0));
-      out.texturesMade.insert(r.s(1));
-      break;
-    case RequestId::MakeCubeFaceEnvironment:
-      for (size_t k = 0; k < 6; ++k) out.textures.insert(r.s(k));
-      out.texturesMade.insert(r.s(6));
-      break;
-    default: break;
+  for (const FileArgument& file : fileArguments(r.id)) {
+    const std::string& name = std::get<std::string>(r.args[file.slot]);
+    switch (file.role) {
+      case FileRole::Shader: out.shaders.insert(name); break;
+      case FileRole::Archive: out.archives.insert(name); break;
+      case FileRole::TextureRead: out.textures.insert(name); break;
+      case FileRole::TextureMade: out.texturesMade.insert(name); break;
+    }
+  }
+  if (r.id == RequestId::Procedural) {
+    const auto procedural = r.arg<ProceduralArgs>();
+    if (procedural.subdivfunc() == "DelayedReadArchive" && !procedural.data().empty())
+      out.archives.insert(procedural.data()[0]);
   }
   for (const Parameter& p : r.params)
     if (const StringArray* s = p.strings())

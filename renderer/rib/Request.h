@@ -1,6 +1,6 @@
 #pragma once
 // One RIB request as the reader delivers it: positional arguments normalised to the request's
-// signature (Requests.def), then its parameter list.
+// signature (Requests.ri), then its parameter list.
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -66,7 +66,13 @@ struct Request {
 
   std::string_view name() const { return requestName(id); }
 
-  // Typed access to positional arguments; the reader guarantees they match the signature.
+  // The positional arguments by name: r.arg<SphereArgs>().radius() (ArgumentViews.h, generated
+  // from Requests.ri). The reader guarantees they match the signature.
+  template <class View>
+  View arg() const {
+    return View{*this};
+  }
+  // By position, for tests that build or inspect requests slot by slot.
   float f(size_t i) const { return std::get<float>(args[i]); }
   int32_t i(size_t i) const { return std::get<int32_t>(args[i]); }
   const std::string& s(size_t i) const { return std::get<std::string>(args[i]); }

@@ -7,6 +7,7 @@
 #include <cstring>
 #include <limits>
 
+#include "ArgumentViews.h"
 #include "BigEndian.h"
 #include "NumberText.h"
 
@@ -677,13 +678,14 @@ void RequestAssembler::completeRequest() {
   if (!bad_ && phase_ == Phase::Positional) checkArgumentCount();
   if (!bad_) checkFixedArrays();
   if (!bad_ && cur_.id == RequestId::Declare) {
-    if (!decls_.declare(cur_.s(0), cur_.s(1)))
-      error(ErrorCode::Syntax, "malformed declaration \"" + cur_.s(1) + "\" for \"" + cur_.s(0) + "\"");
+    const auto declare = cur_.arg<DeclareArgs>();
+    if (!decls_.declare(declare.name(), declare.declaration()))
+      error(ErrorCode::Syntax, "malformed declaration \"" + declare.declaration() + "\" for \"" + declare.name() + "\"");
   }
   const bool deep = tooDeep();
   phase_ = Phase::Idle;
   param_ = nullptr;
-  if (!bad_ && !deep) handler_.dispatch(cur_);
+  if (!bad_ && !deep) handler_.request(cur_);
   flushHeldComments();
 }
 

@@ -1,6 +1,6 @@
 #pragma once
 // Assembles tokens into requests: fits positional arguments to the request's signature
-// (Requests.def), types parameter values by their declarations, and emits each request to
+// (Requests.ri), types parameter values by their declarations, and emits each request to
 // the handler once it is known to be complete. Errors drop the request they are in, and
 // reading goes on at the next request.
 #include <array>

@@ -7,16 +7,22 @@
 namespace ribfarm::rib {
 namespace {
 
-struct Entry {
+struct RequestEntry {
   std::string_view name;
   std::string_view signature;
+  RequestCategory category;
+  PrimitiveFamily family;
+  RequestScope scope;
+  BlockRole block;
+  RequestId partner;  // the other end of its block; itself when it is no block's end
+  bool motion;
+  std::span<const FileArgument> files;
+  std::span<const ValueSet> values;
 };
 
-constexpr std::array<Entry, kRequestCount> kEntries = {{
-#define RIB_REQUEST(name, signature) {#name, signature},
-#include "Requests.def"
-#undef RIB_REQUEST
-}};
+#include "RequestTable.inc"
+
+const RequestEntry& entry(RequestId id) { return kEntries[size_t(id)]; }
 
 // Name -> id, sorted once, looked up by binary search on every request keyword.
 const auto& sortedNames() {
@@ -31,28 +37,18 @@ const auto& sortedNames() {
 
 }  // namespace
 
-std::string_view requestName(RequestId id) { return kEntries[size_t(id)].name; }
-std::string_view requestSignature(RequestId id) { return kEntries[size_t(id)].signature; }
-
-bool opensBlock(RequestId id) {
-  switch (id) {
-    case RequestId::FrameBegin: case RequestId::WorldBegin: case RequestId::AttributeBegin:
-    case RequestId::TransformBegin: case RequestId::SolidBegin: case RequestId::ObjectBegin:
-    case RequestId::MotionBegin: case RequestId::ArchiveBegin: case RequestId::IfBegin:
-    case RequestId::ResourceBegin: return true;
-    default: return false;
-  }
-}
-
-bool closesBlock(RequestId id) {
-  switch (id) {
-    case RequestId::FrameEnd: case RequestId::WorldEnd: case RequestId::AttributeEnd:
-    case RequestId::TransformEnd: case RequestId::SolidEnd: case RequestId::ObjectEnd:
-    case RequestId::MotionEnd: case RequestId::ArchiveEnd: case RequestId::IfEnd:
-    case RequestId::ResourceEnd: return true;
-    default: return false;
-  }
-}
+std::string_view requestName(RequestId id) { return entry(id).name; }
+std::string_view requestSignature(RequestId id) { return entry(id).signature; }
+RequestCategory requestCategory(RequestId id) { return entry(id).category; }
+PrimitiveFamily primitiveFamily(RequestId id) { return entry(id).family; }
+RequestScope requestScope(RequestId id) { return entry(id).scope; }
+bool isPrimitive(RequestId id) { return entry(id).family != PrimitiveFamily::None; }
+bool allowedInMotion(RequestId id) { return entry(id).motion; }
+bool opensBlock(RequestId id) { return entry(id).block == BlockRole::Opens; }
+bool closesBlock(RequestId id) { return entry(id).block == BlockRole::Closes; }
+RequestId blockPartner(RequestId id) { return entry(id).partner; }
+std::span<const FileArgument> fileArguments(RequestId id) { return entry(id).files; }
+std::span<const ValueSet> valueSets(RequestId id) { return entry(id).values; }
 
 std::optional<RequestId> findRequest(std::string_view name) {
   const auto& t = sortedNames();

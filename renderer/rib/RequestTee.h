@@ -11,7 +11,7 @@ class RequestTee : public RequestHandler {
  public:
   explicit RequestTee(std::vector<RequestHandler*> handlers) : handlers_(std::move(handlers)) {}
   void request(const Request& r) override {
-    for (RequestHandler* h : handlers_) h->dispatch(r);
+    for (RequestHandler* h : handlers_) h->request(r);
   }
   void comment(std::string_view text, bool structure, const SourceLocation& where) override {
     for (RequestHandler* h : handlers_) h->comment(text, structure, where);

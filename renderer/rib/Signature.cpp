@@ -27,7 +27,7 @@ SignatureForm parseForm(std::string_view text) {
       case 'S': slot.kind = SlotKind::StringArray; break;
       case 'B': slot.kind = SlotKind::Basis; break;
       case 'P': slot.kind = SlotKind::Params; break;
-      default: throw std::logic_error("bad signature in Requests.def: " + std::string(text));
+      default: throw std::logic_error("bad signature in Requests.ri: " + std::string(text));
     }
     size_t end = i;
     while (end < text.size() && text[end] >= '0' && text[end] <= '9') ++end;

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "ArgumentViews.h"
+
 namespace ribfarm::rib {
 namespace {
 
@@ -26,13 +28,14 @@ void Validator::error(const Request& r, ErrorCode code, std::string message) {
   if (sink_) sink_(d);
 }
 
-void Validator::checkEnum(const Request& r, size_t arg, std::initializer_list<std::string_view> allowed,
-                          std::string_view what) {
-  const std::string& v = r.s(arg);
-  if (std::find(allowed.begin(), allowed.end(), v) != allowed.end()) return;
+void Validator::checkValue(const Request& r, const ValueSet& set) {
+  if (set.slot >= r.args.size()) return;  // the short form of a request without it
+  const std::string& v = std::get<std::string>(r.args[set.slot]);
+  if (v.empty() && set.emptyAllowed) return;
+  if (std::find(set.values.begin(), set.values.end(), v) != set.values.end()) return;
   std::string list;
-  for (auto a : allowed) list += (list.empty() ? "\"" : ", \"") + std::string(a) + "\"";
-  error(r, ErrorCode::BadToken, std::string(what) + " \"" + v + "\" is not one of " + list);
+  for (auto a : set.values) list += (list.empty() ? "\"" : ", \"") + std::string(a) + "\"";
+  error(r, ErrorCode::BadToken, std::string(set.what) + " \"" + v + "\" is not one of " + list);
 }
 
 void Validator::request(const Request& r) {
@@ -41,14 +44,18 @@ void Validator::request(const Request& r) {
     case RequestId::AttributeEnd:
       if (basis_.size() > 1) basis_.pop_back();
       break;
-    case RequestId::Basis:
+    case RequestId::Basis: {
       // Only tracked here: the graphics state reports bad basis names and steps.
-      basis_.back() = BasisSteps{std::max(r.i(1), 1), std::max(r.i(3), 1)};
+      const auto basis = r.arg<BasisArgs>();
+      basis_.back() = BasisSteps{std::max(basis.ustep(), 1), std::max(basis.vstep(), 1)};
       break;
-    case RequestId::ColorSamples:
-      if (!r.fa(0).empty() && r.fa(0).size() % 3 == 0 && r.fa(0).size() == r.fa(1).size())
-        colorComponents_ = int(r.fa(0).size() / 3);
+    }
+    case RequestId::ColorSamples: {
+      const auto samples = r.arg<ColorSamplesArgs>();
+      const size_t n = samples.nRGB().size();
+      if (n != 0 && n % 3 == 0 && n == samples.RGBn().size()) colorComponents_ = int(n / 3);
       break;
+    }
     default: break;
   }
   checkValues(r);
@@ -56,23 +63,23 @@ void Validator::request(const Request& r) {
 }
 
 void Validator::checkValues(const Request& r) {
+  for (const ValueSet& set : valueSets(r.id)) checkValue(r, set);
   switch (r.id) {
-    case RequestId::PixelFilter:
-      checkEnum(r, 0, {"box", "triangle", "catmull-rom", "gaussian", "sinc", "separable-catmull-rom", "separable-gaussian", "separable-sinc", "separable-box", "separable-triangle", "blackman-harris", "mitchell", "disk", "bessel", "lanczos"}, "filter");
-      if (!(r.f(1) > 0) || !(r.f(2) > 0)) error(r, ErrorCode::Range, "filter widths must be positive");
+    case RequestId::PixelFilter: {
+      const auto filter = r.arg<PixelFilterArgs>();
+      if (!(filter.xwidth() > 0) || !(filter.ywidth() > 0)) error(r, ErrorCode::Range, "filter widths must be positive");
       break;
-    case RequestId::Projection:
-      if (!r.s(0).empty()) checkEnum(r, 0, {"perspective", "orthographic", "null"}, "projection");
-      break;
+    }
     case RequestId::GeometricApproximation:
-      if (r.f(1) < 0) error(r, ErrorCode::Range, "approximation value must not be negative");
+      if (r.arg<GeometricApproximationArgs>().value() < 0) error(r, ErrorCode::Range, "approximation value must not be negative");
       break;
     case RequestId::SubdivisionMesh: checkSubdivisionTags(r); break;
     case RequestId::TrimCurve: {
-      const IntArray &ncurves = r.ia(0), &order = r.ia(1), &n = r.ia(5);
+      const auto trim = r.arg<TrimCurveArgs>();
+      const IntArray &ncurves = trim.ncurves(), &order = trim.order(), &n = trim.n();
       size_t curves = 0;
       for (int32_t c : ncurves) curves += size_t(std::max(c, 0));
-      if (order.size() != curves || n.size() != curves || r.fa(3).size() != curves || r.fa(4).size() != curves)
+      if (order.size() != curves || n.size() != curves || trim.min().size() != curves || trim.max().size() != curves)
         error(r, ErrorCode::Consistency, "order, min, max and n need one value per curve (" + std::to_string(curves) + ")");
       break;
     }
@@ -81,9 +88,10 @@ void Validator::checkValues(const Request& r) {
 }
 
 void Validator::checkSubdivisionTags(const Request& r) {
-  if (r.args.size() < 7) return;  // the short form without tags
-  const StringArray& tags = r.sa(3);
-  const IntArray& nargs = r.ia(4);
+  const auto mesh = r.arg<SubdivisionMeshArgs>();
+  if (!mesh.full()) return;  // the short form without tags
+  const StringArray& tags = mesh.tags();
+  const IntArray& nargs = mesh.nargs();
   if (nargs.size() != 2 * tags.size()) {
     error(r, ErrorCode::Consistency, "nargs needs 2 values per tag (" + std::to_string(2 * tags.size()) + "), got " + std::to_string(nargs.size()));
     return;
@@ -94,10 +102,9 @@ void Validator::checkSubdivisionTags(const Request& r) {
     ints += size_t(std::max(nargs[2 * k], 0));
     floats += size_t(std::max(nargs[2 * k + 1], 0));
   }
-  if (ints != r.ia(5).size() || floats != r.fa(6).size())
-    error(r, ErrorCode::Consistency, "tags need " + std::to_string(ints) + " integer and " + std::to_string(floats) + " float arguments, got " + std::to_string(r.ia(5).size()) + " and " + std::to_string(r.fa(6).size()));
-  if (r.s(0) != "catmull-clark" && r.s(0) != "loop" && r.s(0) != "bilinear")
-    error(r, ErrorCode::BadToken, "unknown subdivision scheme \"" + r.s(0) + "\"");
+  const size_t givenInts = mesh.intargs().size(), givenFloats = mesh.floatargs().size();
+  if (ints != givenInts || floats != givenFloats)
+    error(r, ErrorCode::Consistency, "tags need " + std::to_string(ints) + " integer and " + std::to_string(floats) + " float arguments, got " + std::to_string(givenInts) + " and " + std::to_string(givenFloats));
 }
 
 void Validator::checkParams(const Request& r) {
@@ -110,10 +117,10 @@ void Validator::checkParams(const Request& r) {
       error(r, ErrorCode::Consistency, why);
       return;
     }
-    bool needsP = r.id != RequestId::Blobby && r.id != RequestId::Sphere && r.id != RequestId::Cone &&
-                  r.id != RequestId::Cylinder && r.id != RequestId::Hyperboloid && r.id != RequestId::Paraboloid &&
-                  r.id != RequestId::Disk && r.id != RequestId::Torus;
-    if (needsP && !r.param("P") && !r.param("Pw") && !(r.param("Pz") && (r.id == RequestId::Patch || r.id == RequestId::PatchMesh)))
+    // Quadrics have their shape in their arguments, blobs in their code.
+    const PrimitiveFamily family = primitiveFamily(r.id);
+    bool needsP = family != PrimitiveFamily::Quadric && family != PrimitiveFamily::Blobby;
+    if (needsP && !r.param("P") && !r.param("Pw") && !(r.param("Pz") && family == PrimitiveFamily::Patch))
       error(r, ErrorCode::MissingData, "no \"P\" (or \"Pw\") positions given");
   }
   for (const Parameter& p : r.params) {

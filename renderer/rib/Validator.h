@@ -1,7 +1,8 @@
 #pragma once
 // Checks what the graphics-state machine takes as given: each primitive's data against its
 // shape (variable lengths per storage class, index counts, subdivision tags, trim curves,
-// required positions) and the names it passes on uninterpreted (filters, projections).
+// required positions) and the names it passes on uninterpreted (the value sets of
+// Requests.ri: filters, projections, subdivision schemes).
 // Option and attribute values, nesting, scopes and handles are checked by the graphics state
 // (renderer/state), which refuses what it cannot use; `ribtool check` runs both.
 #include <vector>
@@ -25,7 +26,8 @@ class Validator : public RequestHandler {
   void checkParams(const Request& r);
   void checkValues(const Request& r);
   void checkSubdivisionTags(const Request& r);
-  void checkEnum(const Request& r, size_t arg, std::initializer_list<std::string_view> allowed, std::string_view what);
+  // The values Requests.ri allows a string argument.
+  void checkValue(const Request& r, const ValueSet& set);
 
   DiagnosticSink sink_;
   ReaderLimits limits_;

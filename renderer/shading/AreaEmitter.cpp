@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+
+#include "ArgumentViews.h"
 #include <numbers>
 
 #include "VectorTransforms.h"
@@ -59,7 +61,8 @@ bool AreaEmitter::add(const rib::Request& r, const state::Matrix4& toWorld) {
       if (!P) return false;
       std::vector<int32_t> all(P->size() / 3);
       for (size_t k = 0; k < all.size(); ++k) all[k] = int32_t(k);
-      if (r.id == rib::RequestId::GeneralPolygon && !r.ia(1).empty()) all.resize(size_t(r.ia(1)[0]));
+      if (r.id == rib::RequestId::GeneralPolygon && !r.arg<rib::GeneralPolygonArgs>().nvertices().empty())
+        all.resize(size_t(r.arg<rib::GeneralPolygonArgs>().nvertices()[0]));
       fan(*P, all);
       break;
     }
@@ -67,9 +70,11 @@ bool AreaEmitter::add(const rib::Request& r, const state::Matrix4& toWorld) {
     case rib::RequestId::PointsGeneralPolygons: {
       if (!P) return false;
       bool general = r.id == rib::RequestId::PointsGeneralPolygons;
-      const rib::IntArray& nverts = r.ia(general ? 1 : 0);
-      const rib::IntArray& verts = r.ia(general ? 2 : 1);
-      const rib::IntArray* nloops = general ? &r.ia(0) : nullptr;
+      const rib::IntArray& nverts =
+          general ? r.arg<rib::PointsGeneralPolygonsArgs>().nvertices() : r.arg<rib::PointsPolygonsArgs>().nvertices();
+      const rib::IntArray& verts =
+          general ? r.arg<rib::PointsGeneralPolygonsArgs>().vertices() : r.arg<rib::PointsPolygonsArgs>().vertices();
+      const rib::IntArray* nloops = general ? &r.arg<rib::PointsGeneralPolygonsArgs>().nloops() : nullptr;
       size_t at = 0, loop = 0;
       for (size_t face = 0; face < (general ? nloops->size() : nverts.size()); ++face) {
         size_t loops = general ? size_t((*nloops)[face]) : 1;
@@ -86,30 +91,34 @@ bool AreaEmitter::add(const rib::Request& r, const state::Matrix4& toWorld) {
       if (!P) return false;
       size_t n = P->size() / 3;
       if (n < 4) return false;
-      size_t c3 = n - 1, c2 = r.s(0) == "bilinear" ? 2 : n - 4, c1 = r.s(0) == "bilinear" ? 1 : 3;
+      const bool bilinear = r.arg<rib::PatchArgs>().type() == "bilinear";
+      size_t c3 = n - 1, c2 = bilinear ? 2 : n - 4, c1 = bilinear ? 1 : 3;
       addTriangle(world(point(*P, 0)), world(point(*P, c1)), world(point(*P, c3)));
       addTriangle(world(point(*P, 0)), world(point(*P, c3)), world(point(*P, c2)));
       break;
     }
     case rib::RequestId::Disk: {
-      float height = r.f(0), radius = r.f(1);
-      revolve(r.f(2), [&](float v) { return std::pair{radius * (1 - v), height}; });
+      const auto disk = r.arg<rib::DiskArgs>();
+      float height = disk.height(), radius = disk.radius();
+      revolve(disk.thetamax(), [&](float v) { return std::pair{radius * (1 - v), height}; });
       break;
     }
     case rib::RequestId::Sphere: {
-      float radius = r.f(0);
-      float zmin = std::clamp(std::min(r.f(1), r.f(2)), -radius, radius);
-      float zmax = std::clamp(std::max(r.f(1), r.f(2)), -radius, radius);
+      const auto sphere = r.arg<rib::SphereArgs>();
+      float radius = sphere.radius();
+      float zmin = std::clamp(std::min(sphere.zmin(), sphere.zmax()), -radius, radius);
+      float zmax = std::clamp(std::max(sphere.zmin(), sphere.zmax()), -radius, radius);
       float a0 = std::asin(zmin / radius), a1 = std::asin(zmax / radius);
-      revolve(r.f(3), [&](float v) {
+      revolve(sphere.thetamax(), [&](float v) {
         float a = a0 + (a1 - a0) * v;
         return std::pair{radius * std::cos(a), radius * std::sin(a)};
       });
       break;
     }
     case rib::RequestId::Cylinder: {
-      float radius = r.f(0), z0 = r.f(1), z1 = r.f(2);
-      revolve(r.f(3), [&](float v) { return std::pair{radius, z0 + (z1 - z0) * v}; });
+      const auto cylinder = r.arg<rib::CylinderArgs>();
+      float radius = cylinder.radius(), z0 = cylinder.zmin(), z1 = cylinder.zmax();
+      revolve(cylinder.thetamax(), [&](float v) { return std::pair{radius, z0 + (z1 - z0) * v}; });
       break;
     }
     default: return false;

@@ -6,6 +6,7 @@
 #include <limits>
 #include <optional>
 
+#include "ArgumentViews.h"
 #include "FrameShading.h"
 
 namespace ribfarm::shading {
@@ -27,18 +28,34 @@ std::optional<Box> objectBound(const rib::Request& r) {
   using rib::RequestId;
   auto quadric = [](float rx, float z0, float z1) { return Box{-rx, rx, -rx, rx, std::min(z0, z1), std::max(z0, z1)}; };
   switch (r.id) {
-    case RequestId::Sphere: return quadric(std::fabs(r.f(0)), std::max(-std::fabs(r.f(0)), std::min(r.f(1), r.f(2))),
-                                           std::min(std::fabs(r.f(0)), std::max(r.f(1), r.f(2))));
-    case RequestId::Cone: return quadric(std::fabs(r.f(1)), 0, r.f(0));
-    case RequestId::Cylinder: return quadric(std::fabs(r.f(0)), r.f(1), r.f(2));
-    case RequestId::Paraboloid: return quadric(std::fabs(r.f(0)), r.f(1), r.f(2));
-    case RequestId::Disk: return quadric(std::fabs(r.f(1)), r.f(0), r.f(0));
+    case RequestId::Sphere: {
+      const auto s = r.arg<rib::SphereArgs>();
+      const float radius = std::fabs(s.radius());
+      return quadric(radius, std::max(-radius, std::min(s.zmin(), s.zmax())), std::min(radius, std::max(s.zmin(), s.zmax())));
+    }
+    case RequestId::Cone: {
+      const auto c = r.arg<rib::ConeArgs>();
+      return quadric(std::fabs(c.radius()), 0, c.height());
+    }
+    case RequestId::Cylinder: {
+      const auto c = r.arg<rib::CylinderArgs>();
+      return quadric(std::fabs(c.radius()), c.zmin(), c.zmax());
+    }
+    case RequestId::Paraboloid: {
+      const auto p = r.arg<rib::ParaboloidArgs>();
+      return quadric(std::fabs(p.rmax()), p.zmin(), p.zmax());
+    }
+    case RequestId::Disk: {
+      const auto d = r.arg<rib::DiskArgs>();
+      return quadric(std::fabs(d.radius()), d.height(), d.height());
+    }
     case RequestId::Torus: {
-      float outer = std::fabs(r.f(0)) + std::fabs(r.f(1));
-      return quadric(outer, -std::fabs(r.f(1)), std::fabs(r.f(1)));
+      const auto t = r.arg<rib::TorusArgs>();
+      float outer = std::fabs(t.majorradius()) + std::fabs(t.minorradius());
+      return quadric(outer, -std::fabs(t.minorradius()), std::fabs(t.minorradius()));
     }
     case RequestId::Hyperboloid: {
-      const rib::FloatArray& p = r.fa(0);
+      const rib::FloatArray& p = r.arg<rib::HyperboloidArgs>().point1();
       if (p.size() < 6) return std::nullopt;
       float radius = std::max(std::hypot(p[0], p[1]), std::hypot(p[3], p[4]));
       return quadric(radius, std::min(p[2], p[5]), std::max(p[2], p[5]));

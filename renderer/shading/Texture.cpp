@@ -3,6 +3,8 @@
 #include <OpenImageIO/imagebufalgo.h>
 #include <OpenImageIO/texture.h>
 
+#include "ArgumentViews.h"
+
 namespace ribfarm::shading {
 namespace {
 
@@ -73,16 +75,17 @@ Vec3f TextureMap::environment(Vec3f R) const {
 }
 
 bool makeTexture(const rib::Request& request, const rib::DiagnosticSink& sink) {
-  // MakeTexture picturename texturename swrap twrap filter swidth twidth
+  const auto make = request.arg<rib::MakeTextureArgs>();
   OIIO::ImageSpec config;
-  config.attribute("wrapmodes", request.s(2) + "," + request.s(3));
-  config.attribute("maketx:filtername", request.s(4) == "gaussian" ? "gaussian" : request.s(4) == "box" ? "box" : "lanczos3");
+  config.attribute("wrapmodes", make.swrap() + "," + make.twrap());
+  const std::string& filter = make.filterfunc();
+  config.attribute("maketx:filtername", filter == "gaussian" ? "gaussian" : filter == "box" ? "box" : "lanczos3");
   std::ostringstream errors;
-  if (!OIIO::ImageBufAlgo::make_texture(OIIO::ImageBufAlgo::MakeTxTexture, request.s(0), request.s(1), config, &errors)) {
+  if (!OIIO::ImageBufAlgo::make_texture(OIIO::ImageBufAlgo::MakeTxTexture, make.picturename(), make.texturename(), config, &errors)) {
     std::string why = errors.str();
     if (why.empty()) why = OIIO::geterror();
     rib::report(sink, request, rib::ErrorCode::NoFile, rib::Severity::Error,
-                "cannot make texture \"" + request.s(1) + "\" from \"" + request.s(0) + "\": " + why);
+                "cannot make texture \"" + make.texturename() + "\" from \"" + make.picturename() + "\": " + why);
     return false;
   }
   return true;

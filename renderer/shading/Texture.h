@@ -36,7 +36,7 @@ class TextureMap {
   int channels_ = 0;
 };
 
-// The MakeTexture request: `request.s(0)` into a tiled, MIP-mapped `request.s(1)` with the
+// The MakeTexture request: its picturename into a tiled, MIP-mapped texturename with the
 // wrap modes and filter it names. False, after reporting why, when it cannot be made.
 bool makeTexture(const rib::Request& request, const rib::DiagnosticSink& sink);
 
@@ -45,7 +45,9 @@ bool makeTexture(const rib::Request& request, const rib::DiagnosticSink& sink);
 class TextureMaker final : public rib::RequestHandler {
  public:
   explicit TextureMaker(rib::DiagnosticSink sink) : sink_(std::move(sink)) {}
-  void MakeTexture(const rib::Request& r) override { makeTexture(r, sink_); }
+  void request(const rib::Request& r) override {
+    if (r.id == rib::RequestId::MakeTexture) makeTexture(r, sink_);
+  }
 
  private:
   rib::DiagnosticSink sink_;

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "ArgumentViews.h"
 #include "RibReader.h"
 
 namespace ribfarm::state {
@@ -31,12 +32,6 @@ std::optional<size_t> nonFiniteArgument(const Request& r) {
 }
 
 }  // namespace
-
-std::string_view GraphicsState::beginName(BlockKind kind) {
-  static constexpr std::string_view kNames[] = {"FrameBegin", "WorldBegin", "AttributeBegin", "TransformBegin",
-                                                "SolidBegin", "ObjectBegin", "ResourceBegin"};
-  return kNames[size_t(kind)];
-}
 
 GraphicsState::GraphicsState(FrameCallback onFrame, rib::DiagnosticSink sink, GraphicsStateSettings settings)
     : onFrame_(std::move(onFrame)), sink_(std::move(sink)), settings_(std::move(settings)) {}
@@ -83,7 +78,7 @@ bool GraphicsState::handleConditional(const Request& r) {
   switch (r.id) {
     case RequestId::IfBegin: {
       Conditional c{active, false, false, false, r.where};
-      if (active) c.taken = c.active = evaluate(r.s(0));
+      if (active) c.taken = c.active = evaluate(r.arg<rib::IfBeginArgs>().condition());
       else c.taken = true;  // inside a false branch no branch of this one runs
       conditionals_.push_back(c);
       return true;
@@ -101,7 +96,8 @@ bool GraphicsState::handleConditional(const Request& r) {
       }
       c.sawElse = r.id == RequestId::Else;
       c.active = false;
-      if (c.parentActive && !c.taken) c.taken = c.active = r.id == RequestId::Else || evaluate(r.s(0));
+      if (c.parentActive && !c.taken)
+        c.taken = c.active = r.id == RequestId::Else || evaluate(r.arg<rib::ElseIfArgs>().condition());
       return true;
     }
     case RequestId::IfEnd:
@@ -138,69 +134,46 @@ std::optional<ExpressionValue> GraphicsState::lookupVariable(std::string_view na
 }
 
 void GraphicsState::execute(const Request& r) {
-  if (r.id != RequestId::version && r.id != RequestId::Declare && r.id != RequestId::ErrorHandler)
-    sawContent_ = true;
+  const rib::RequestCategory category = rib::requestCategory(r.id);
+  if (category != rib::RequestCategory::Control || r.id == RequestId::ReadArchive) sawContent_ = true;
+  if (rib::requestScope(r.id) == rib::RequestScope::OutsideWorld && inWorld_) {
+    report(r, ErrorCode::NotOptions, std::string(r.name()) + " is an option and cannot be set inside WorldBegin/WorldEnd");
+    return;
+  }
+  // The requests with a meaning of their own; the rest go by their category below.
   switch (r.id) {
     case RequestId::version: return;
-    case RequestId::Declare: declarations_.declare(r.s(0), r.s(1)); return;
+    case RequestId::Declare: {
+      const auto declare = r.arg<rib::DeclareArgs>();
+      declarations_.declare(declare.name(), declare.declaration());
+      return;
+    }
     case RequestId::FrameBegin: frameBegin(r); return;
     case RequestId::FrameEnd: frameEnd(r); return;
     case RequestId::WorldBegin: worldBegin(r); return;
     case RequestId::WorldEnd: worldEnd(r); return;
-    case RequestId::Format: case RequestId::FrameAspectRatio: case RequestId::ScreenWindow:
-    case RequestId::CropWindow: case RequestId::Projection: case RequestId::Clipping:
-    case RequestId::ClippingPlane: case RequestId::DepthOfField: case RequestId::Shutter:
-    case RequestId::PixelVariance: case RequestId::PixelSamples: case RequestId::PixelFilter:
-    case RequestId::Exposure: case RequestId::Imager: case RequestId::Quantize: case RequestId::Display:
-    case RequestId::DisplayChannel: case RequestId::Hider: case RequestId::ColorSamples:
-    case RequestId::RelativeDetail: case RequestId::Option: case RequestId::Camera:
-      setOption(r);
-      return;
-    case RequestId::AttributeBegin: beginBlock(r, BlockKind::Attribute); return;
+    case RequestId::AttributeBegin: beginBlock(r); return;
     case RequestId::AttributeEnd:
-      if (auto b = endBlock(r, BlockKind::Attribute)) restoreBlock(*b);
+      if (auto b = endBlock(r)) restoreBlock(*b);
       return;
     case RequestId::LightSource: lightSource(r, false); return;
     case RequestId::AreaLightSource: lightSource(r, true); return;
-    case RequestId::Color: case RequestId::Opacity: case RequestId::TextureCoordinates:
-    case RequestId::Illuminate: case RequestId::Surface: case RequestId::Displacement:
-    case RequestId::Atmosphere: case RequestId::Interior: case RequestId::Exterior:
-    case RequestId::ShadingRate: case RequestId::ShadingInterpolation: case RequestId::Matte:
-    case RequestId::Bound: case RequestId::Detail: case RequestId::DetailRange:
-    case RequestId::GeometricApproximation: case RequestId::Orientation: case RequestId::ReverseOrientation:
-    case RequestId::Sides: case RequestId::Attribute: case RequestId::Basis: case RequestId::TrimCurve:
-      attributeRequest(r);
-      return;
-    case RequestId::Identity: case RequestId::Transform: case RequestId::ConcatTransform:
-    case RequestId::Perspective: case RequestId::Translate: case RequestId::Rotate: case RequestId::Scale:
-    case RequestId::Skew: case RequestId::CoordinateSystem: case RequestId::ScopedCoordinateSystem:
-    case RequestId::CoordSysTransform:
-      transformRequest(r);
-      return;
     case RequestId::Deformation:
       rib::collectReferences(r, scene_.references);
       report(r, ErrorCode::Unimplement, "deformation shaders are not supported; ignored", Severity::Warning);
       return;
-    case RequestId::TransformBegin: beginBlock(r, BlockKind::Transform); return;
+    case RequestId::TransformBegin: beginBlock(r); return;
     case RequestId::TransformEnd:
-      if (auto b = endBlock(r, BlockKind::Transform)) restoreBlock(*b);
-      return;
-    case RequestId::Polygon: case RequestId::GeneralPolygon: case RequestId::PointsPolygons:
-    case RequestId::PointsGeneralPolygons: case RequestId::Patch: case RequestId::PatchMesh:
-    case RequestId::NuPatch: case RequestId::SubdivisionMesh: case RequestId::Sphere: case RequestId::Cone:
-    case RequestId::Cylinder: case RequestId::Hyperboloid: case RequestId::Paraboloid: case RequestId::Disk:
-    case RequestId::Torus: case RequestId::Points: case RequestId::Curves: case RequestId::Blobby:
-    case RequestId::Geometry:
-      addPrimitive(r, {});
+      if (auto b = endBlock(r)) restoreBlock(*b);
       return;
     case RequestId::Procedural: procedural(r); return;
     case RequestId::SolidBegin: solidBegin(r); return;
-    case RequestId::SolidEnd: endBlock(r, BlockKind::Solid); return;
+    case RequestId::SolidEnd: endBlock(r); return;
     case RequestId::ObjectBegin: objectBegin(r); return;
     case RequestId::ObjectEnd: objectEnd(r); return;
     case RequestId::ObjectInstance: objectInstance(r); return;
     case RequestId::MotionBegin: {
-      const rib::FloatArray& times = r.fa(0);
+      const rib::FloatArray& times = r.arg<rib::MotionBeginArgs>().times();
       bool increasing = std::adjacent_find(times.begin(), times.end(), std::greater_equal<float>()) == times.end();
       if (times.empty() || !increasing) {
         report(r, ErrorCode::BadMotion, "motion times must be one or more increasing values");
@@ -211,27 +184,35 @@ void GraphicsState::execute(const Request& r) {
       return;
     }
     case RequestId::MotionEnd: report(r, ErrorCode::Nesting, "MotionEnd without MotionBegin"); return;
-    case RequestId::MakeTexture: case RequestId::MakeBump: case RequestId::MakeLatLongEnvironment:
-    case RequestId::MakeShadow:
-    case RequestId::MakeCubeFaceEnvironment:
-      rib::collectReferences(r, scene_.references);
+    case RequestId::ErrorHandler: {
+      const std::string& handler = r.arg<rib::ErrorHandlerArgs>().handler();
+      if (handler == "ignore") errorMode_ = ErrorMode::Ignore;
+      else if (handler == "print") errorMode_ = ErrorMode::Print;
+      else if (handler == "abort") errorMode_ = ErrorMode::Abort;
+      else report(r, ErrorCode::BadToken, "unknown error handler \"" + handler + "\" (ignore, print or abort)");
       return;
-    case RequestId::ErrorHandler:
-      if (r.s(0) == "ignore") errorMode_ = ErrorMode::Ignore;
-      else if (r.s(0) == "print") errorMode_ = ErrorMode::Print;
-      else if (r.s(0) == "abort") errorMode_ = ErrorMode::Abort;
-      else report(r, ErrorCode::BadToken, "unknown error handler \"" + r.s(0) + "\" (ignore, print or abort)");
-      return;
+    }
     case RequestId::ReadArchive: readArchive(r); return;
-    case RequestId::ArchiveBegin: recording_ = ArchiveRecording{r.s(0), {}, 0, r.where}; return;
+    case RequestId::ArchiveBegin: recording_ = ArchiveRecording{r.arg<rib::ArchiveBeginArgs>().name(), {}, 0, r.where}; return;
     case RequestId::ArchiveEnd: report(r, ErrorCode::Nesting, "ArchiveEnd without ArchiveBegin"); return;
     case RequestId::IfBegin: case RequestId::ElseIf: case RequestId::Else: case RequestId::IfEnd:
       return;  // handled by handleConditional
     case RequestId::Resource: resource(r); return;
-    case RequestId::ResourceBegin: beginBlock(r, BlockKind::Resource); return;
+    case RequestId::ResourceBegin: beginBlock(r); return;
     case RequestId::ResourceEnd:
-      if (auto b = endBlock(r, BlockKind::Resource)) restoreBlock(*b);
+      if (auto b = endBlock(r)) restoreBlock(*b);
       return;
+    default: break;
+  }
+  switch (category) {
+    case rib::RequestCategory::Option: setOption(r); return;
+    case rib::RequestCategory::Attribute: attributeRequest(r); return;
+    case rib::RequestCategory::Transform: transformRequest(r); return;
+    case rib::RequestCategory::Primitive: addPrimitive(r, {}); return;
+    case rib::RequestCategory::Texture: rib::collectReferences(r, scene_.references); return;
+    case rib::RequestCategory::Block:
+    case rib::RequestCategory::Resource:
+    case rib::RequestCategory::Control: return;
   }
 }
 
@@ -270,21 +251,22 @@ void GraphicsState::abort() {
 // ---------------------------------------------------------------------------------------------
 // blocks and frames
 
-void GraphicsState::beginBlock(const Request& r, BlockKind kind) {
-  Block b{kind, r.where, state_, nullptr, inWorld_};
-  if (kind == BlockKind::Frame || kind == BlockKind::World) b.scene = std::make_unique<SceneState>(scene_);
+void GraphicsState::beginBlock(const Request& r) {
+  Block b{r.id, r.where, state_, nullptr, inWorld_};
+  if (r.id == RequestId::FrameBegin || r.id == RequestId::WorldBegin) b.scene = std::make_unique<SceneState>(scene_);
   blocks_.push_back(std::move(b));
 }
 
-std::optional<GraphicsState::Block> GraphicsState::endBlock(const Request& r, BlockKind kind) {
-  bool anyOpen = std::any_of(blocks_.begin(), blocks_.end(), [&](const Block& b) { return b.kind == kind; });
+std::optional<GraphicsState::Block> GraphicsState::endBlock(const Request& r) {
+  const RequestId kind = rib::blockPartner(r.id);
+  bool anyOpen = std::any_of(blocks_.begin(), blocks_.end(), [&](const Block& b) { return b.opener == kind; });
   if (!anyOpen) {
-    report(r, ErrorCode::Nesting, std::string(r.name()) + " without " + std::string(beginName(kind)));
+    report(r, ErrorCode::Nesting, std::string(r.name()) + " without " + std::string(rib::requestName(kind)));
     return std::nullopt;
   }
-  if (blocks_.back().kind != kind) {
+  if (blocks_.back().opener != kind) {
     const Block& open = blocks_.back();
-    report(r, ErrorCode::Nesting, std::string(r.name()) + " does not match " + std::string(beginName(open.kind)) +
+    report(r, ErrorCode::Nesting, std::string(r.name()) + " does not match " + std::string(rib::requestName(open.opener)) +
                                       " at " + at(open.where));
     return std::nullopt;
   }
@@ -294,37 +276,38 @@ std::optional<GraphicsState::Block> GraphicsState::endBlock(const Request& r, Bl
 }
 
 void GraphicsState::restoreBlock(Block& b) {
-  switch (b.kind) {
-    case BlockKind::Transform:
+  switch (b.opener) {
+    case RequestId::TransformBegin:
       state_.transform = std::move(b.saved.transform);
       state_.scopedCoordinateSystems = std::move(b.saved.scopedCoordinateSystems);
       return;
-    case BlockKind::Resource: state_.resources = std::move(b.saved.resources); return;
-    case BlockKind::Solid: return;
-    case BlockKind::Frame:
-    case BlockKind::World:
+    case RequestId::ResourceBegin: state_.resources = std::move(b.saved.resources); return;
+    case RequestId::SolidBegin: return;
+    case RequestId::FrameBegin:
+    case RequestId::WorldBegin:
       scene_ = std::move(*b.scene);
       inWorld_ = b.wasInWorld;
       [[fallthrough]];
-    case BlockKind::Attribute:
-    case BlockKind::Object: state_ = std::move(b.saved); return;
+    case RequestId::AttributeBegin:
+    case RequestId::ObjectBegin: state_ = std::move(b.saved); return;
+    default: return;  // beginBlock opens no other
   }
 }
 
 void GraphicsState::frameBegin(const Request& r) {
   if (!blocks_.empty()) {
-    report(r, ErrorCode::Nesting, "FrameBegin inside " + std::string(beginName(blocks_.back().kind)) + " at " +
+    report(r, ErrorCode::Nesting, "FrameBegin inside " + std::string(rib::requestName(blocks_.back().opener)) + " at " +
                                       at(blocks_.back().where) + " (frames do not nest)");
     return;
   }
-  beginBlock(r, BlockKind::Frame);
-  scene_.frameNumber = r.i(0);
+  beginBlock(r);
+  scene_.frameNumber = r.arg<rib::FrameBeginArgs>().frame();
   scene_.explicitFrame = true;
   frameEmitted_ = false;
 }
 
 void GraphicsState::frameEnd(const Request& r) {
-  auto b = endBlock(r, BlockKind::Frame);
+  auto b = endBlock(r);
   if (!b) return;
   if (!frameEmitted_) {
     scene_.worldToCamera = state_.transform;
@@ -334,14 +317,14 @@ void GraphicsState::frameEnd(const Request& r) {
 }
 
 void GraphicsState::worldBegin(const Request& r) {
-  if (!blocks_.empty() && blocks_.back().kind != BlockKind::Frame) {
-    report(r, ErrorCode::Nesting, "WorldBegin inside " + std::string(beginName(blocks_.back().kind)) + " at " +
+  if (!blocks_.empty() && blocks_.back().opener != RequestId::FrameBegin) {
+    report(r, ErrorCode::Nesting, "WorldBegin inside " + std::string(rib::requestName(blocks_.back().opener)) + " at " +
                                       at(blocks_.back().where));
     return;
   }
   const bool implicitFrame = blocks_.empty();
   if (implicitFrame) frameEmitted_ = false;
-  beginBlock(r, BlockKind::World);
+  beginBlock(r);
   if (implicitFrame) {
     scene_.frameNumber = ++implicitFrames_;
     scene_.explicitFrame = false;
@@ -353,7 +336,7 @@ void GraphicsState::worldBegin(const Request& r) {
 }
 
 void GraphicsState::worldEnd(const Request& r) {
-  auto b = endBlock(r, BlockKind::World);
+  auto b = endBlock(r);
   if (!b) return;
   emitFrame();
   restoreBlock(*b);
@@ -423,12 +406,12 @@ void GraphicsState::finish() {
   while (!blocks_.empty() && !aborted_) {
     Block b = std::move(blocks_.back());
     blocks_.pop_back();
-    unclosed(beginName(b.kind), b.where, ErrorCode::Nesting, "");
-    if ((b.kind == BlockKind::World || b.kind == BlockKind::Frame) && !frameEmitted_) {
-      if (b.kind == BlockKind::Frame) scene_.worldToCamera = state_.transform;
+    unclosed(rib::requestName(b.opener), b.where, ErrorCode::Nesting, "");
+    if ((b.opener == RequestId::WorldBegin || b.opener == RequestId::FrameBegin) && !frameEmitted_) {
+      if (b.opener == RequestId::FrameBegin) scene_.worldToCamera = state_.transform;
       emitFrame();
     }
-    if (b.kind == BlockKind::Object) objectDefinition_.reset();
+    if (b.opener == RequestId::ObjectBegin) objectDefinition_.reset();
     restoreBlock(b);
   }
   // RIB that never opened a world (texture making, say) is one frame of options.

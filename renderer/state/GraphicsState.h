@@ -62,9 +62,6 @@ class GraphicsState : public rib::RequestHandler {
   void request(const rib::Request& r) override;
 
  private:
-  enum class BlockKind { Frame, World, Attribute, Transform, Solid, Object, Resource };
-  static std::string_view beginName(BlockKind kind);  // "AttributeBegin"
-
   // An attribute request made inside an object definition, with the object-space transform
   // it was made in (the space shaders bound by it live in).
   struct AttributeEdit {
@@ -113,7 +110,7 @@ class GraphicsState : public rib::RequestHandler {
   };
 
   struct Block {
-    BlockKind kind;
+    rib::RequestId opener;  // the request that opened it
     rib::SourceLocation where;
     AttributeState saved;
     std::unique_ptr<SceneState> scene;  // Frame and World
@@ -158,9 +155,10 @@ class GraphicsState : public rib::RequestHandler {
   void frameEnd(const rib::Request& r);
   void worldBegin(const rib::Request& r);
   void worldEnd(const rib::Request& r);
-  void beginBlock(const rib::Request& r, BlockKind kind);
-  // Pops the innermost block when it is of `kind`; otherwise reports RIE_NESTING.
-  std::optional<Block> endBlock(const rib::Request& r, BlockKind kind);
+  // Opens the block that `r` begins.
+  void beginBlock(const rib::Request& r);
+  // Pops the innermost block when `r` ends it; otherwise reports RIE_NESTING.
+  std::optional<Block> endBlock(const rib::Request& r);
   void restoreBlock(Block& b);
   void emitFrame();
   void moveCameraSpaceToWorld();

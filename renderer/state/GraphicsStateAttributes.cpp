@@ -1,6 +1,7 @@
 // Options, attributes, lights, transforms and motion blocks.
 #include <algorithm>
 
+#include "ArgumentViews.h"
 #include "GraphicsState.h"
 #include "PrimitiveCounts.h"
 #include "RequestArgs.h"
@@ -36,41 +37,44 @@ std::shared_ptr<const Attributes> GraphicsState::snapshot() {
 // options
 
 void GraphicsState::setOption(const Request& r) {
-  if (inWorld_) {
-    report(r, ErrorCode::NotOptions, std::string(r.name()) + " is an option and cannot be set inside WorldBegin/WorldEnd");
-    return;
-  }
   Options& o = scene_.options;
   switch (r.id) {
     case RequestId::Format: {
+      const auto format = r.arg<rib::FormatArgs>();
+      const int32_t x = format.xresolution(), y = format.yresolution();
       int64_t limit = settings_.limits.maxImageDimension;
-      if (r.i(0) > limit || r.i(1) > limit) {
-        report(r, ErrorCode::Limit, "resolution " + std::to_string(r.i(0)) + "x" + std::to_string(r.i(1)) +
+      if (x > limit || y > limit) {
+        report(r, ErrorCode::Limit, "resolution " + std::to_string(x) + "x" + std::to_string(y) +
                                         " exceeds the limit of " + std::to_string(limit) + " pixels a side; ignored");
-      } else if (r.i(0) <= 0 || r.i(1) <= 0 || r.f(2) <= 0) {
+      } else if (x <= 0 || y <= 0 || format.pixelaspectratio() <= 0) {
         report(r, ErrorCode::Range, "resolution and pixel aspect ratio must be positive; ignored");
       } else {
-        o.xResolution = r.i(0);
-        o.yResolution = r.i(1);
-        o.pixelAspectRatio = r.f(2);
+        o.xResolution = x;
+        o.yResolution = y;
+        o.pixelAspectRatio = format.pixelaspectratio();
       }
       return;
     }
-    case RequestId::FrameAspectRatio:
-      if (r.f(0) <= 0) report(r, ErrorCode::Range, "frame aspect ratio must be positive; ignored");
-      else o.frameAspectRatio = r.f(0);
+    case RequestId::FrameAspectRatio: {
+      const float ratio = r.arg<rib::FrameAspectRatioArgs>().frameaspectratio();
+      if (ratio <= 0) report(r, ErrorCode::Range, "frame aspect ratio must be positive; ignored");
+      else o.frameAspectRatio = ratio;
       return;
-    case RequestId::ScreenWindow:
-      if (r.f(0) == r.f(1) || r.f(2) == r.f(3)) {
+    }
+    case RequestId::ScreenWindow: {
+      const auto w = r.arg<rib::ScreenWindowArgs>();
+      if (w.left() == w.right() || w.bottom() == w.top()) {
         report(r, ErrorCode::Range, "screen window is empty; ignored");
       } else {
-        o.screenWindow = {r.f(0), r.f(1), r.f(2), r.f(3)};
+        o.screenWindow = {w.left(), w.right(), w.bottom(), w.top()};
         o.explicitScreenWindow = true;
       }
       return;
+    }
     case RequestId::CropWindow: {
-      std::array<float, 4> c{std::clamp(r.f(0), 0.f, 1.f), std::clamp(r.f(1), 0.f, 1.f), std::clamp(r.f(2), 0.f, 1.f),
-                             std::clamp(r.f(3), 0.f, 1.f)};
+      const auto w = r.arg<rib::CropWindowArgs>();
+      std::array<float, 4> c{std::clamp(w.xmin(), 0.f, 1.f), std::clamp(w.xmax(), 0.f, 1.f), std::clamp(w.ymin(), 0.f, 1.f),
+                             std::clamp(w.ymax(), 0.f, 1.f)};
       if (c[0] >= c[1] || c[2] >= c[3]) report(r, ErrorCode::Range, "crop window is empty; ignored");
       else o.cropWindow = c;
       return;
@@ -83,99 +87,122 @@ void GraphicsState::setOption(const Request& r) {
           return;
         }
       // RISpec: the projection starts camera space, so the current transform is reset.
-      o.projection = {r.s(0), r.params};
+      o.projection = {r.arg<rib::ProjectionArgs>().name(), r.params};
       state_.transform = TransformSamples();
       return;
-    case RequestId::Clipping:
-      if (r.f(0) < kRiEpsilon || r.f(1) <= r.f(0))
+    case RequestId::Clipping: {
+      const auto clip = r.arg<rib::ClippingArgs>();
+      if (clip.hither() < kRiEpsilon || clip.yon() <= clip.hither())
         report(r, ErrorCode::Range, "clipping planes need epsilon <= near < far; ignored");
       else {
-        o.nearClip = r.f(0);
-        o.farClip = r.f(1);
+        o.nearClip = clip.hither();
+        o.farClip = clip.yon();
       }
       return;
-    case RequestId::ClippingPlane:
-      o.clippingPlanes.push_back({{r.f(0), r.f(1), r.f(2)}, {r.f(3), r.f(4), r.f(5)}});
+    }
+    case RequestId::ClippingPlane: {
+      const auto plane = r.arg<rib::ClippingPlaneArgs>();
+      o.clippingPlanes.push_back({{plane.x(), plane.y(), plane.z()}, {plane.nx(), plane.ny(), plane.nz()}});
       return;
-    case RequestId::DepthOfField:
-      if (r.args.empty()) {
+    }
+    case RequestId::DepthOfField: {
+      const auto dof = r.arg<rib::DepthOfFieldArgs>();
+      if (!dof.full()) {
         o.fStop = std::numeric_limits<float>::infinity();  // the argument-less form: a pinhole again
-      } else if (r.f(0) <= 0 || r.f(1) <= 0 || r.f(2) <= 0) {
+      } else if (dof.fstop() <= 0 || dof.focallength() <= 0 || dof.focaldistance() <= 0) {
         report(r, ErrorCode::Range, "f-stop, focal length and focal distance must be positive; ignored");
       } else {
-        o.fStop = r.f(0);
-        o.focalLength = r.f(1);
-        o.focalDistance = r.f(2);
+        o.fStop = dof.fstop();
+        o.focalLength = dof.focallength();
+        o.focalDistance = dof.focaldistance();
       }
       return;
-    case RequestId::Shutter:
-      if (r.f(1) < r.f(0)) report(r, ErrorCode::Range, "shutter closes before it opens; ignored");
+    }
+    case RequestId::Shutter: {
+      const auto shutter = r.arg<rib::ShutterArgs>();
+      if (shutter.closetime() < shutter.opentime()) report(r, ErrorCode::Range, "shutter closes before it opens; ignored");
       else {
-        o.shutterOpen = r.f(0);
-        o.shutterClose = r.f(1);
+        o.shutterOpen = shutter.opentime();
+        o.shutterClose = shutter.closetime();
       }
       return;
-    case RequestId::PixelVariance: o.pixelVariance = r.f(0); return;
+    }
+    case RequestId::PixelVariance: o.pixelVariance = r.arg<rib::PixelVarianceArgs>().variation(); return;
     case RequestId::PixelSamples: {
+      const auto samples = r.arg<rib::PixelSamplesArgs>();
+      const float x = samples.xsamples(), y = samples.ysamples();
       const int limit = settings_.limits.maxPixelSamples;
-      if (r.f(0) < 1 || r.f(1) < 1) report(r, ErrorCode::Range, "pixel samples must be at least 1; ignored");
-      else if (r.f(0) > limit || r.f(1) > limit)
+      if (x < 1 || y < 1) report(r, ErrorCode::Range, "pixel samples must be at least 1; ignored");
+      else if (x > limit || y > limit)
         report(r, ErrorCode::Limit, "pixel samples over the limit of " + std::to_string(limit) + " on either axis; ignored");
       else {
-        o.xSamples = r.f(0);
-        o.ySamples = r.f(1);
+        o.xSamples = x;
+        o.ySamples = y;
       }
       return;
     }
     case RequestId::PixelFilter: {
+      const auto filter = r.arg<rib::PixelFilterArgs>();
+      const float x = filter.xwidth(), y = filter.ywidth();
       const int limit = settings_.limits.maxFilterWidth;
-      if (!(r.f(1) > 0) || !(r.f(2) > 0)) report(r, ErrorCode::Range, "filter widths must be positive; ignored");
-      else if (r.f(1) > limit || r.f(2) > limit)
+      if (!(x > 0) || !(y > 0)) report(r, ErrorCode::Range, "filter widths must be positive; ignored");
+      else if (x > limit || y > limit)
         report(r, ErrorCode::Limit, "filter width over the limit of " + std::to_string(limit) + " pixels; ignored");
       else {
-        o.pixelFilter = r.s(0);
-        o.filterXWidth = r.f(1);
-        o.filterYWidth = r.f(2);
+        o.pixelFilter = filter.filterfunc();
+        o.filterXWidth = x;
+        o.filterYWidth = y;
       }
       return;
     }
-    case RequestId::Exposure:
-      o.gain = r.f(0);
-      o.gamma = r.f(1);
-      return;
-    case RequestId::Imager:
-      o.imager = {r.s(0), r.params};
-      rib::collectReferences(r, scene_.references);
-      return;
-    case RequestId::Quantize: o.quantizers[r.s(0)] = {r.i(1), r.i(2), r.i(3), r.f(4)}; return;
-    case RequestId::Display: {
-      // "+name" adds an output; a plain name replaces all of them.
-      bool add = r.s(0).starts_with('+');
-      if (!add) o.displays.clear();
-      o.displays.push_back({add ? r.s(0).substr(1) : r.s(0), r.s(1), r.s(2), r.params});
+    case RequestId::Exposure: {
+      const auto exposure = r.arg<rib::ExposureArgs>();
+      o.gain = exposure.gain();
+      o.gamma = exposure.gamma();
       return;
     }
-    case RequestId::DisplayChannel: o.displayChannels.push_back({r.s(0), r.params}); return;
-    case RequestId::Hider: o.hider = {r.s(0), r.params}; return;
+    case RequestId::Imager:
+      o.imager = {r.arg<rib::ImagerArgs>().name(), r.params};
+      rib::collectReferences(r, scene_.references);
+      return;
+    case RequestId::Quantize: {
+      const auto q = r.arg<rib::QuantizeArgs>();
+      o.quantizers[q.type()] = {q.one(), q.min(), q.max(), q.ditheramplitude()};
+      return;
+    }
+    case RequestId::Display: {
+      // "+name" adds an output; a plain name replaces all of them.
+      const auto display = r.arg<rib::DisplayArgs>();
+      const std::string& name = display.name();
+      bool add = name.starts_with('+');
+      if (!add) o.displays.clear();
+      o.displays.push_back({add ? name.substr(1) : name, display.type(), display.mode(), r.params});
+      return;
+    }
+    case RequestId::DisplayChannel: o.displayChannels.push_back({r.arg<rib::DisplayChannelArgs>().channel(), r.params}); return;
+    case RequestId::Hider: o.hider = {r.arg<rib::HiderArgs>().type(), r.params}; return;
     case RequestId::ColorSamples: {
-      size_t n = r.fa(0).size();
-      if (n == 0 || n % 3 != 0 || r.fa(1).size() != n) {
+      const auto samples = r.arg<rib::ColorSamplesArgs>();
+      size_t n = samples.nRGB().size();
+      if (n == 0 || n % 3 != 0 || samples.RGBn().size() != n) {
         report(r, ErrorCode::Consistency, "ColorSamples needs two matrices of n*3 values; ignored");
         return;
       }
       o.colorSamples = int(n / 3);
-      o.colorToRgb = r.fa(0);
-      o.rgbToColor = r.fa(1);
+      o.colorToRgb = samples.nRGB();
+      o.rgbToColor = samples.RGBn();
       return;
     }
-    case RequestId::RelativeDetail: o.relativeDetail = r.f(0); return;
-    case RequestId::Option:
-      mergeParams(o.options[r.s(0)], r.params);
-      if (r.s(0) == "searchpath")
+    case RequestId::RelativeDetail: o.relativeDetail = r.arg<rib::RelativeDetailArgs>().relativedetail(); return;
+    case RequestId::Option: {
+      const std::string& name = r.arg<rib::OptionArgs>().name();
+      mergeParams(o.options[name], r.params);
+      if (name == "searchpath")
         for (const rib::Parameter& p : r.params)
           if (p.strings() && !p.strings()->empty()) scene_.searchPaths.set(p.name, p.strings()->front());
       return;
-    case RequestId::Camera: o.cameras.push_back({r.s(0), r.params, state_.transform}); return;
+    }
+    case RequestId::Camera: o.cameras.push_back({r.arg<rib::CameraArgs>().name(), r.params, state_.transform}); return;
     default: return;
   }
 }
@@ -193,89 +220,100 @@ void GraphicsState::attributeRequest(const Request& r) {
 }
 
 void GraphicsState::applyAttribute(const Request& r, Attributes& a, const Matrix4& shaderSpace) {
-  auto bind = [&](ShaderBinding& slot) {
-    slot = {r.s(0), r.params, shaderSpace, r.where};
+  auto bind = [&](ShaderBinding& slot, const std::string& name) {
+    slot = {name, r.params, shaderSpace, r.where};
     rib::collectReferences(r, scene_.references);
   };
-  auto colorValue = [&](std::vector<float>& into) {
-    if (r.fa(0).size() != size_t(scene_.options.colorSamples))
+  auto colorValue = [&](std::vector<float>& into, const rib::FloatArray& color) {
+    if (color.size() != size_t(scene_.options.colorSamples))
       report(r, ErrorCode::Consistency, "needs " + std::to_string(scene_.options.colorSamples) + " values (ColorSamples), got " +
-                                            std::to_string(r.fa(0).size()) + "; ignored");
-    else into = r.fa(0);
+                                            std::to_string(color.size()) + "; ignored");
+    else into = color;
   };
   switch (r.id) {
-    case RequestId::Color: colorValue(a.color); return;
-    case RequestId::Opacity: colorValue(a.opacity); return;
-    case RequestId::TextureCoordinates: a.textureCoordinates = fixedFloats<8>(r.fa(0)); return;
+    case RequestId::Color: colorValue(a.color, r.arg<rib::ColorArgs>().color()); return;
+    case RequestId::Opacity: colorValue(a.opacity, r.arg<rib::OpacityArgs>().color()); return;
+    case RequestId::TextureCoordinates: a.textureCoordinates = fixedFloats<8>(r.arg<rib::TextureCoordinatesArgs>().st()); return;
     case RequestId::Illuminate: illuminate(r, a); return;
-    case RequestId::Surface: bind(a.surface); return;
-    case RequestId::Displacement: bind(a.displacement); return;
-    case RequestId::Atmosphere: bind(a.atmosphere); return;
-    case RequestId::Interior: bind(a.interior); return;
-    case RequestId::Exterior: bind(a.exterior); return;
-    case RequestId::ShadingRate:
-      if (r.f(0) <= 0) report(r, ErrorCode::Range, "shading rate must be positive; ignored");
-      else a.shadingRate = r.f(0);
+    case RequestId::Surface: bind(a.surface, r.arg<rib::SurfaceArgs>().name()); return;
+    case RequestId::Displacement: bind(a.displacement, r.arg<rib::DisplacementArgs>().name()); return;
+    case RequestId::Atmosphere: bind(a.atmosphere, r.arg<rib::AtmosphereArgs>().name()); return;
+    case RequestId::Interior: bind(a.interior, r.arg<rib::InteriorArgs>().name()); return;
+    case RequestId::Exterior: bind(a.exterior, r.arg<rib::ExteriorArgs>().name()); return;
+    case RequestId::ShadingRate: {
+      const float size = r.arg<rib::ShadingRateArgs>().size();
+      if (size <= 0) report(r, ErrorCode::Range, "shading rate must be positive; ignored");
+      else a.shadingRate = size;
       return;
-    case RequestId::ShadingInterpolation:
-      if (r.s(0) != "constant" && r.s(0) != "smooth")
-        report(r, ErrorCode::BadToken, "unknown interpolation \"" + r.s(0) + "\" (constant or smooth)");
-      else a.shadingInterpolation = r.s(0);
+    }
+    case RequestId::ShadingInterpolation: {
+      const std::string& type = r.arg<rib::ShadingInterpolationArgs>().type();
+      if (type != "constant" && type != "smooth")
+        report(r, ErrorCode::BadToken, "unknown interpolation \"" + type + "\" (constant or smooth)");
+      else a.shadingInterpolation = type;
       return;
-    case RequestId::Matte: a.matte = r.i(0) != 0; return;
-    case RequestId::Bound: a.bound = fixedFloats<6>(r.fa(0)); return;
-    case RequestId::Detail: a.detail = fixedFloats<6>(r.fa(0)); return;
+    }
+    case RequestId::Matte: a.matte = r.arg<rib::MatteArgs>().onoff() != 0; return;
+    case RequestId::Bound: a.bound = fixedFloats<6>(r.arg<rib::BoundArgs>().bound()); return;
+    case RequestId::Detail: a.detail = fixedFloats<6>(r.arg<rib::DetailArgs>().bound()); return;
     case RequestId::DetailRange: {
-      const rib::FloatArray& d = r.fa(0);
+      const rib::FloatArray& d = r.arg<rib::DetailRangeArgs>().range();
       if (!std::is_sorted(d.begin(), d.end())) report(r, ErrorCode::Range, "detail range must not decrease; ignored");
       else a.detailRange = fixedFloats<4>(d);
       return;
     }
-    case RequestId::GeometricApproximation:
-      a.approximation = r.s(0);
-      a.approximationValue = r.f(1);
+    case RequestId::GeometricApproximation: {
+      const auto approximation = r.arg<rib::GeometricApproximationArgs>();
+      a.approximation = approximation.type();
+      a.approximationValue = approximation.value();
       return;
-    case RequestId::Orientation:
-      if (r.s(0) != "outside" && r.s(0) != "inside" && r.s(0) != "lh" && r.s(0) != "rh")
-        report(r, ErrorCode::BadToken, "unknown orientation \"" + r.s(0) + "\" (outside, inside, lh or rh)");
-      else a.orientation = r.s(0);
+    }
+    case RequestId::Orientation: {
+      const std::string& orientation = r.arg<rib::OrientationArgs>().orientation();
+      if (orientation != "outside" && orientation != "inside" && orientation != "lh" && orientation != "rh")
+        report(r, ErrorCode::BadToken, "unknown orientation \"" + orientation + "\" (outside, inside, lh or rh)");
+      else a.orientation = orientation;
       return;
+    }
     case RequestId::ReverseOrientation: {
       static const std::map<std::string, std::string> kReversed{
           {"outside", "inside"}, {"inside", "outside"}, {"lh", "rh"}, {"rh", "lh"}};
       a.orientation = kReversed.at(a.orientation);
       return;
     }
-    case RequestId::Sides:
-      if (r.i(0) != 1 && r.i(0) != 2) report(r, ErrorCode::Range, "sides must be 1 or 2; ignored");
-      else a.sides = r.i(0);
+    case RequestId::Sides: {
+      const int32_t sides = r.arg<rib::SidesArgs>().nsides();
+      if (sides != 1 && sides != 2) report(r, ErrorCode::Range, "sides must be 1 or 2; ignored");
+      else a.sides = sides;
       return;
-    case RequestId::Attribute: mergeParams(a.attributes[r.s(0)], r.params); return;
+    }
+    case RequestId::Attribute: mergeParams(a.attributes[r.arg<rib::AttributeArgs>().name()], r.params); return;
     case RequestId::Basis: applyBasis(r, a); return;
     case RequestId::TrimCurve:  // RISpec: sets *the* current trim curve; no loops clears it
       a.trimCurves.clear();
-      if (!r.ia(0).empty()) a.trimCurves.push_back(r);
+      if (!r.arg<rib::TrimCurveArgs>().ncurves().empty()) a.trimCurves.push_back(r);
       return;
     default: return;
   }
 }
 
 void GraphicsState::applyBasis(const Request& r, Attributes& a) {
-  auto basis = [&](size_t slot) -> std::optional<CubicBasis> {
-    int step = r.i(slot + 1);
+  // A basis is a standard one's name or a matrix.
+  auto basis = [&](const rib::Arg& given, int step) -> std::optional<CubicBasis> {
     if (step <= 0) {
       report(r, ErrorCode::Range, "basis step must be positive; ignored");
       return std::nullopt;
     }
-    if (r.isString(slot)) {
-      std::optional<CubicBasis> b = standardBasis(r.s(slot));
-      if (!b) report(r, ErrorCode::BadToken, "unknown basis \"" + r.s(slot) + "\"; ignored");
+    if (const auto* name = std::get_if<std::string>(&given)) {
+      std::optional<CubicBasis> b = standardBasis(*name);
+      if (!b) report(r, ErrorCode::BadToken, "unknown basis \"" + *name + "\"; ignored");
       else b->step = step;
       return b;
     }
-    return CubicBasis{{}, fixedFloats<16>(r.fa(slot)), step};
+    return CubicBasis{{}, fixedFloats<16>(std::get<rib::FloatArray>(given)), step};
   };
-  std::optional<CubicBasis> u = basis(0), v = basis(2);
+  const auto b = r.arg<rib::BasisArgs>();
+  std::optional<CubicBasis> u = basis(b.ubasis(), b.ustep()), v = basis(b.vbasis(), b.vstep());
   if (!u || !v) return;
   a.uBasis = *u;
   a.vBasis = *v;
@@ -286,9 +324,10 @@ void GraphicsState::lightSource(const Request& r, bool area) {
     report(r, ErrorCode::IllState, std::string(r.name()) + " inside ObjectBegin: object definitions hold only geometry and attributes");
     return;
   }
-  Handle handle = handleArg(r.args[1]);
+  const std::string& name = area ? r.arg<rib::AreaLightSourceArgs>().name() : r.arg<rib::LightSourceArgs>().name();
+  Handle handle = handleArg(area ? r.arg<rib::AreaLightSourceArgs>().light() : r.arg<rib::LightSourceArgs>().light());
   int index = int(scene_.lights.size());
-  scene_.lights.push_back({{r.s(0), r.params}, handle, area, true, state_.transform,
+  scene_.lights.push_back({{name, r.params}, handle, area, true, state_.transform,
                            state_.attributes.stringAttribute("light", "shadows") == "on", r.where});
   scene_.lightHandles[handle] = index;
   rib::collectReferences(r, scene_.references);
@@ -298,7 +337,8 @@ void GraphicsState::lightSource(const Request& r, bool area) {
 }
 
 void GraphicsState::illuminate(const Request& r, Attributes& a) {
-  Handle handle = handleArg(r.args[0]);
+  const auto illuminate = r.arg<rib::IlluminateArgs>();
+  Handle handle = handleArg(illuminate.light());
   auto it = scene_.lightHandles.find(handle);
   if (it == scene_.lightHandles.end()) {
     report(r, ErrorCode::BadHandle, "unknown light handle " + handleText(handle));
@@ -307,8 +347,8 @@ void GraphicsState::illuminate(const Request& r, Attributes& a) {
   auto& on = a.illuminatedLights;
   auto pos = std::lower_bound(on.begin(), on.end(), it->second);
   bool present = pos != on.end() && *pos == it->second;
-  if (r.i(1) != 0 && !present) on.insert(pos, it->second);
-  if (r.i(1) == 0 && present) on.erase(pos);
+  if (illuminate.onoff() != 0 && !present) on.insert(pos, it->second);
+  if (illuminate.onoff() == 0 && present) on.erase(pos);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -316,19 +356,30 @@ void GraphicsState::illuminate(const Request& r, Attributes& a) {
 
 std::optional<Matrix4> GraphicsState::transformMatrix(const Request& r) {
   switch (r.id) {
-    case RequestId::Transform:
-    case RequestId::ConcatTransform: return Matrix4::fromFloats(r.fa(0).data());
-    case RequestId::Perspective:
-      if (r.f(0) <= 0 || r.f(0) >= 180) {
+    case RequestId::Transform: return Matrix4::fromFloats(r.arg<rib::TransformArgs>().transform().data());
+    case RequestId::ConcatTransform: return Matrix4::fromFloats(r.arg<rib::ConcatTransformArgs>().transform().data());
+    case RequestId::Perspective: {
+      const float fov = r.arg<rib::PerspectiveArgs>().fov();
+      if (fov <= 0 || fov >= 180) {
         report(r, ErrorCode::Range, "field of view must be between 0 and 180 degrees; ignored");
         return std::nullopt;
       }
-      return perspectiveMatrix(r.f(0));
-    case RequestId::Translate: return translateMatrix(r.f(0), r.f(1), r.f(2));
-    case RequestId::Rotate: return rotateMatrix(r.f(0), r.f(1), r.f(2), r.f(3));
-    case RequestId::Scale: return scaleMatrix(r.f(0), r.f(1), r.f(2));
+      return perspectiveMatrix(fov);
+    }
+    case RequestId::Translate: {
+      const auto t = r.arg<rib::TranslateArgs>();
+      return translateMatrix(t.dx(), t.dy(), t.dz());
+    }
+    case RequestId::Rotate: {
+      const auto t = r.arg<rib::RotateArgs>();
+      return rotateMatrix(t.angle(), t.dx(), t.dy(), t.dz());
+    }
+    case RequestId::Scale: {
+      const auto t = r.arg<rib::ScaleArgs>();
+      return scaleMatrix(t.sx(), t.sy(), t.sz());
+    }
     case RequestId::Skew: {
-      const rib::FloatArray& s = r.fa(0);
+      const rib::FloatArray& s = r.arg<rib::SkewArgs>().skew();
       auto m = skewMatrix(s[0], s[1], s[2], s[3], s[4], s[5], s[6]);
       if (!m) report(r, ErrorCode::Range, "skew angle turns the first vector past the second; ignored");
       return m;
@@ -340,12 +391,16 @@ std::optional<Matrix4> GraphicsState::transformMatrix(const Request& r) {
 void GraphicsState::transformRequest(const Request& r) {
   switch (r.id) {
     case RequestId::Identity: state_.transform = TransformSamples(); return;
-    case RequestId::CoordinateSystem: scene_.coordinateSystems[r.s(0)] = state_.transform; return;
-    case RequestId::ScopedCoordinateSystem: state_.scopedCoordinateSystems[r.s(0)] = state_.transform; return;
-    case RequestId::CoordSysTransform:
-      if (auto space = namedSpace(r.s(0))) state_.transform = *space;
-      else report(r, ErrorCode::BadHandle, "unknown coordinate system \"" + r.s(0) + "\"");
+    case RequestId::CoordinateSystem: scene_.coordinateSystems[r.arg<rib::CoordinateSystemArgs>().space()] = state_.transform; return;
+    case RequestId::ScopedCoordinateSystem:
+      state_.scopedCoordinateSystems[r.arg<rib::ScopedCoordinateSystemArgs>().space()] = state_.transform;
       return;
+    case RequestId::CoordSysTransform: {
+      const std::string& space = r.arg<rib::CoordSysTransformArgs>().space();
+      if (auto samples = namedSpace(space)) state_.transform = *samples;
+      else report(r, ErrorCode::BadHandle, "unknown coordinate system \"" + space + "\"");
+      return;
+    }
     default: break;
   }
   std::optional<Matrix4> m = transformMatrix(r);
@@ -386,13 +441,10 @@ void GraphicsState::bufferMotion(const Request& r) {
     finishMotion();
     return;
   }
-  bool transform = r.id == RequestId::Transform || r.id == RequestId::ConcatTransform ||
-                   r.id == RequestId::Perspective || r.id == RequestId::Translate || r.id == RequestId::Rotate ||
-                   r.id == RequestId::Scale || r.id == RequestId::Skew;
   if (r.id == RequestId::MotionBegin) {
     report(r, ErrorCode::BadMotion, "MotionBegin inside MotionBegin at line " + std::to_string(m.where.line));
     m.failed = true;
-  } else if (!transform && !rib::isPrimitive(r.id)) {
+  } else if (!rib::allowedInMotion(r.id)) {
     report(r, ErrorCode::BadMotion, std::string(r.name()) + " is not allowed inside MotionBegin/MotionEnd; ignored");
   } else if (!m.requests.empty() && m.requests.front().id != r.id) {
     report(r, ErrorCode::BadMotion, std::string(r.name()) + " mixed with " + std::string(m.requests.front().name()) +
@@ -442,8 +494,9 @@ void GraphicsState::finishMotion() {
 // resources
 
 void GraphicsState::resource(const Request& r) {
-  if (r.s(1) != "attributes") {
-    report(r, ErrorCode::BadToken, "unknown resource type \"" + r.s(1) + "\" (only \"attributes\")");
+  const auto resource = r.arg<rib::ResourceArgs>();
+  if (resource.type() != "attributes") {
+    report(r, ErrorCode::BadToken, "unknown resource type \"" + resource.type() + "\" (only \"attributes\")");
     return;
   }
   std::string operation = firstString(r.params, "operation", "");
@@ -453,11 +506,11 @@ void GraphicsState::resource(const Request& r) {
     return;
   }
   if (operation == "save") {
-    state_.resources[r.s(0)] = {state_.attributes, state_.transform};
+    state_.resources[resource.handle()] = {state_.attributes, state_.transform};
   } else if (operation == "restore") {
-    auto it = state_.resources.find(r.s(0));
+    auto it = state_.resources.find(resource.handle());
     if (it == state_.resources.end()) {
-      report(r, ErrorCode::BadHandle, "no saved resource \"" + r.s(0) + "\"");
+      report(r, ErrorCode::BadHandle, "no saved resource \"" + resource.handle() + "\"");
       return;
     }
     SavedResource saved = it->second;  // a copy: the map may be the one the attributes hold

@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <filesystem>
 
+#include "ArgumentViews.h"
 #include "GraphicsState.h"
 #include "RequestArgs.h"
 #include "RibReader.h"
@@ -35,12 +36,12 @@ void GraphicsState::addPrimitive(const Request& r, DeformationSamples deformatio
 
 void GraphicsState::solidBegin(const Request& r) {
   if (!primitivesAllowed(r)) return;
-  const std::string& op = r.s(0);
+  const std::string& op = r.arg<rib::SolidBeginArgs>().operation();
   if (op != "primitive" && op != "union" && op != "intersection" && op != "difference") {
     report(r, ErrorCode::BadSolid, "unknown solid operation \"" + op + "\" (primitive, union, intersection or difference)");
     return;
   }
-  beginBlock(r, BlockKind::Solid);
+  beginBlock(r);
 }
 
 void GraphicsState::objectBegin(const Request& r) {
@@ -48,16 +49,16 @@ void GraphicsState::objectBegin(const Request& r) {
     report(r, ErrorCode::Nesting, "ObjectBegin inside another ObjectBegin (definitions do not nest)");
     return;
   }
-  beginBlock(r, BlockKind::Object);
+  beginBlock(r);
   objectDefinition_ = std::make_shared<ObjectDefinition>();
-  objectDefinition_->handle = handleArg(r.args[0]);
+  objectDefinition_->handle = handleArg(r.arg<rib::ObjectBeginArgs>().handle());
   objectPrimitiveEdits_.clear();
   state_.transform = TransformSamples();  // the object's own space
   state_.objectEdits = std::make_shared<const EditLog>();
 }
 
 void GraphicsState::objectEnd(const Request& r) {
-  auto b = endBlock(r, BlockKind::Object);
+  auto b = endBlock(r);
   if (!b) return;
   Handle handle = objectDefinition_->handle;
   scene_.objects[handle] = {std::move(objectDefinition_), std::move(objectPrimitiveEdits_)};
@@ -75,7 +76,7 @@ void GraphicsState::objectInstance(const Request& r) {
     report(r, ErrorCode::IllState, "ObjectInstance inside ObjectBegin: nested instancing is not supported");
     return;
   }
-  Handle handle = handleArg(r.args[0]);
+  Handle handle = handleArg(r.arg<rib::ObjectInstanceArgs>().handle());
   auto it = scene_.objects.find(handle);
   if (it == scene_.objects.end()) {
     report(r, ErrorCode::BadHandle, "unknown object handle " + handleText(handle));
@@ -132,12 +133,12 @@ void GraphicsState::readNested(const std::string& sourceName, const std::functio
 }
 
 void GraphicsState::readArchive(const Request& r) {
-  const std::string& name = r.s(0);
+  const std::string& name = r.arg<rib::ReadArchiveArgs>().name();
   if (auto it = scene_.inlineArchives.find(name); it != scene_.inlineArchives.end()) {
     std::shared_ptr<const std::vector<Request>> requests = it->second;  // kept alive while it plays
     scene_.references.archives.insert(name);
     withinArchive(r, "inline archive \"" + name + "\"", [&] {
-      for (const Request& q : *requests) dispatch(q);
+      for (const Request& q : *requests) request(q);
     });
     return;
   }
@@ -169,7 +170,7 @@ void GraphicsState::isolated(const Request& r, const std::function<void()>& body
   AttributeState saved = state_;
   body();
   while (blocks_.size() > depth) {
-    report(r, ErrorCode::Nesting, r.s(0) + " left " + std::string(beginName(blocks_.back().kind)) + " at " +
+    report(r, ErrorCode::Nesting, r.arg<rib::ProceduralArgs>().subdivfunc() + " left " + std::string(rib::requestName(blocks_.back().opener)) + " at " +
                                       blocks_.back().where.file + ":" + std::to_string(blocks_.back().where.line) +
                                       " open; closed");
     Block b = std::move(blocks_.back());
@@ -181,8 +182,9 @@ void GraphicsState::isolated(const Request& r, const std::function<void()>& body
 
 void GraphicsState::procedural(const Request& r) {
   if (!primitivesAllowed(r)) return;
-  const std::string& kind = r.s(0);
-  const rib::StringArray& args = r.sa(1);
+  const auto procedural = r.arg<rib::ProceduralArgs>();
+  const std::string& kind = procedural.subdivfunc();
+  const rib::StringArray& args = procedural.data();
   if (kind == "DelayedReadArchive") {
     if (args.empty()) report(r, ErrorCode::MissingData, "DelayedReadArchive needs a file name");
     else isolated(r, [&] { readArchiveFile(r, args[0]); });
@@ -197,7 +199,8 @@ void GraphicsState::procedural(const Request& r) {
 }
 
 void GraphicsState::runProgram(const Request& r) {
-  const rib::StringArray& args = r.sa(1);
+  const auto procedural = r.arg<rib::ProceduralArgs>();
+  const rib::StringArray& args = procedural.data();
   std::string program = args.empty() ? std::string() : args[0];
   if (!settings_.allowRunProgram) {
     report(r, ErrorCode::Incapable, "RunProgram \"" + program +
@@ -210,7 +213,7 @@ void GraphicsState::runProgram(const Request& r) {
     return;
   }
   std::string programArgs = args.size() > 1 ? args[1] : std::string();
-  ProgramOutput out = runProgramProcedural(program, rasterArea(fixedFloats<6>(r.fa(2))), programArgs,
+  ProgramOutput out = runProgramProcedural(program, rasterArea(fixedFloats<6>(procedural.bound())), programArgs,
                                            settings_.limits.maxRequestBytes);
   if (!out.error.empty()) {
     report(r, ErrorCode::System, out.error);

@@ -20,7 +20,7 @@ struct Collector : rib::RequestHandler {
 std::string write(const std::vector<rib::Request>& requests, rib::RibEncoding encoding) {
   std::string out;
   rib::RibWriter w([&](const char* d, size_t n) { out.append(d, n); return true; }, {encoding, false, false});
-  for (const auto& r : requests) w.dispatch(r);
+  for (const auto& r : requests) w.request(r);
   w.close();
   return out;
 }
@@ -51,7 +51,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     Both(Collector& cc, rib::Validator& vv) : c(cc), v(vv) {}
     void request(const rib::Request& r) override {
       c.request(r);
-      v.dispatch(r);
+      v.request(r);
     }
   } both(c, validator);
   rib::RibReader reader(both, nullptr, {limits, "fuzz"});

@@ -77,7 +77,7 @@ TEST(Binary, NegativeIndicesRoundTrip) {
   std::string out;
   {
     RibWriter w([&](const char* d, size_t n) { out.append(d, n); return true; }, {RibEncoding::Binary, false, false});
-    w.dispatch(p.requests[0]);
+    w.request(p.requests[0]);
   }
   auto back = parse(out);
   ASSERT_EQ(back.requests.size(), 1u);

@@ -1,5 +1,5 @@
 ribfarm_gtest(rib_tests
-  SOURCES ReaderTest.cpp BinaryTest.cpp LexerTest.cpp MalformedTest.cpp RoundTripTest.cpp ValidatorTest.cpp
+  SOURCES ReaderTest.cpp BinaryTest.cpp LexerTest.cpp MalformedTest.cpp RoundTripTest.cpp RequestTableTest.cpp ValidatorTest.cpp
           FrameSplitterTest.cpp RibtoolTest.cpp
   LIBS ribfarm_rib)
 target_compile_definitions(rib_tests PRIVATE RIBTOOL_PATH="$<TARGET_FILE:ribtool>")

@@ -29,7 +29,7 @@ std::vector<std::string> corpus() {
 std::string write(const std::vector<Request>& requests, WriterOptions options) {
   std::string out;
   RibWriter w([&](const char* d, size_t n) { out.append(d, n); return true; }, options);
-  for (const auto& r : requests) w.dispatch(r);
+  for (const auto& r : requests) w.request(r);
   EXPECT_TRUE(w.close());
   return out;
 }
@@ -130,7 +130,7 @@ TEST(RoundTrip, AsciiOutputIsIndentedAndReadable) {
 TEST(RoundTrip, WriterReportsAFailingSink) {
   RibWriter w([](const char*, size_t) { return false; });
   auto p = parse("WorldBegin\nWorldEnd\n");
-  for (const auto& r : p.requests) w.dispatch(r);
+  for (const auto& r : p.requests) w.request(r);
   EXPECT_FALSE(w.close());
   EXPECT_TRUE(w.failed());
 }
