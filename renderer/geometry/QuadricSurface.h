@@ -86,8 +86,8 @@ class QuadricSurface {
   AngleRange sweep_;
 };
 
-// The surface of a Sphere, Cone, Cylinder, Hyperboloid, Paraboloid, Disk or Torus request
-// (arguments as Requests.def types them); nullptr for any other request.
+// The surface of a quadric request (a primitive of the quadric family in Requests.ri);
+// nullptr for any other request.
 std::unique_ptr<QuadricSurface> makeQuadricSurface(const rib::Request& request);
 
 }  // namespace ribfarm::render

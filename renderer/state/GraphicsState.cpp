@@ -152,23 +152,14 @@ void GraphicsState::execute(const Request& r) {
     case RequestId::FrameEnd: frameEnd(r); return;
     case RequestId::WorldBegin: worldBegin(r); return;
     case RequestId::WorldEnd: worldEnd(r); return;
-    case RequestId::AttributeBegin: beginBlock(r); return;
-    case RequestId::AttributeEnd:
-      if (auto b = endBlock(r)) restoreBlock(*b);
-      return;
     case RequestId::LightSource: lightSource(r, false); return;
     case RequestId::AreaLightSource: lightSource(r, true); return;
     case RequestId::Deformation:
       rib::collectReferences(r, scene_.references);
       report(r, ErrorCode::Unimplement, "deformation shaders are not supported; ignored", Severity::Warning);
       return;
-    case RequestId::TransformBegin: beginBlock(r); return;
-    case RequestId::TransformEnd:
-      if (auto b = endBlock(r)) restoreBlock(*b);
-      return;
     case RequestId::Procedural: procedural(r); return;
     case RequestId::SolidBegin: solidBegin(r); return;
-    case RequestId::SolidEnd: endBlock(r); return;
     case RequestId::ObjectBegin: objectBegin(r); return;
     case RequestId::ObjectEnd: objectEnd(r); return;
     case RequestId::ObjectInstance: objectInstance(r); return;
@@ -198,10 +189,6 @@ void GraphicsState::execute(const Request& r) {
     case RequestId::IfBegin: case RequestId::ElseIf: case RequestId::Else: case RequestId::IfEnd:
       return;  // handled by handleConditional
     case RequestId::Resource: resource(r); return;
-    case RequestId::ResourceBegin: beginBlock(r); return;
-    case RequestId::ResourceEnd:
-      if (auto b = endBlock(r)) restoreBlock(*b);
-      return;
     default: break;
   }
   switch (category) {
@@ -210,7 +197,10 @@ void GraphicsState::execute(const Request& r) {
     case rib::RequestCategory::Transform: transformRequest(r); return;
     case rib::RequestCategory::Primitive: addPrimitive(r, {}); return;
     case rib::RequestCategory::Texture: rib::collectReferences(r, scene_.references); return;
-    case rib::RequestCategory::Block:
+    case rib::RequestCategory::Block:  // one that only saves state and puts it back at its end
+      if (rib::opensBlock(r.id)) beginBlock(r);
+      else if (auto b = endBlock(r)) restoreBlock(*b);
+      return;
     case rib::RequestCategory::Resource:
     case rib::RequestCategory::Control: return;
   }
