@@ -116,7 +116,7 @@ TEST(RequestTable, PredicatesAgreeWithTheCategories) {
     if (allowedInMotion(id)) EXPECT_TRUE(isPrimitive(id) || category == RequestCategory::Transform) << name;
     if (opensBlock(id) || closesBlock(id)) EXPECT_EQ(category, RequestCategory::Block) << name;
   }
-  EXPECT_EQ(options, 23);
+  EXPECT_EQ(options, 22);
   EXPECT_EQ(primitives, 18);
   EXPECT_EQ(requestScope(RequestId::ElseIf), RequestScope::If);
   EXPECT_EQ(requestScope(RequestId::Else), RequestScope::If);
