@@ -1,6 +1,7 @@
 #include "Integrator.h"
 
 #include <algorithm>
+#include <array>
 #include <deque>
 #include <cmath>
 #include <limits>
@@ -17,6 +18,9 @@ using shading::ShadingContext;
 using shading::ShadingGlobals;
 
 constexpr int kMaxLayers = 64;  // transparent surfaces a ray goes through before it stops
+// Layers shaded in batches: the first hit, and what a transparent first hit lets through (a
+// cloud's back face behind its front one, a sky dome behind a window).
+constexpr size_t kBatchedLayers = 2;
 constexpr float kInfinity = std::numeric_limits<float>::infinity();
 
 RTCRayHit makeRayHit(Vec3f origin, Vec3f direction, float tnear, float tfar, float time, unsigned mask) {
@@ -65,15 +69,19 @@ class CameraRayTracer::SceneTracer final : public shading::RayTracer {
   // given, is the ray's first intersection, already found (rtcIntersect1 of makeRayHit(ray)).
   // An out-parameter, not a return value: the caller's copy of a returned RaySample read it
   // back wider than it was written, a store-forwarding stall on every camera ray.
-  // `shaded`, when given, is the first layer already shaded (shadeFirstLayers()).
-  void along(ShadingContext& ctx, const Ray& ray, const RTCRayHit* first, RaySample& seen,
-             const Scratch* shaded = nullptr);
-  // Shades, in batches by surface shader, the first hits of the rays whose first layer is a
-  // plain surface under a shading-language shader (no displacement, atmosphere or matte, not
-  // a one-sided back): shaded[i] is set for those. The same pixels as along() shading each.
+  // `shaded[k]`, where not null, is layer k already shaded (shadeFirstLayers()).
+  using ShadedLayers = std::array<const Scratch*, kBatchedLayers>;
+  void along(ShadingContext& ctx, const Ray& ray, const RTCRayHit* first, RaySample& seen, ShadedLayers shaded = {});
+  // Shades, in batches by shaders, the first kBatchedLayers layers of the rays where each is
+  // a surface that batches (shadedInBatches, not a one-sided back): the first hits, then the
+  // next hits of those that let light through. The same pixels as along() shading each.
   void shadeFirstLayers(std::span<const CameraRay> rays, std::span<const RTCRayHit> hits, std::deque<ShadingContext>& contexts);
-  // Ray i's first layer as shadeFirstLayers() shaded it, or null.
-  const Scratch* shadedFirstLayer(size_t i) const { return batchShaded_[i] ? &batchScratch_[i] : nullptr; }
+  // Ray i's layers as shadeFirstLayers() shaded them.
+  ShadedLayers shadedLayers(size_t i) const {
+    ShadedLayers layers{};
+    for (size_t k = 0; k < kBatchedLayers && batchShaded_[k][i]; ++k) layers[k] = &batchScratch_[k][i];
+    return layers;
+  }
   const shading::FrameShading& scene() const { return scene_.shading(); }
   const RenderScene& renderScene() const { return scene_; }
   // Embree's nearest hit for the ray in rh (rh.hit.geomID stays invalid for a miss).
@@ -119,8 +127,12 @@ class CameraRayTracer::SceneTracer final : public shading::RayTracer {
   TraceCounters& counters_;
   std::vector<std::unique_ptr<Scratch>> scratch_;
   size_t depth_ = 0;
-  std::vector<Scratch> batchScratch_;  // the first layers shaded in batches, by ray
-  std::vector<bool> batchShaded_;
+  // The rays' `batchable` points, in groups by their shaders.
+  void shadeGroups(std::vector<std::pair<const shading::AttributeShaders*, size_t>>& batchable, std::vector<Scratch>& scratch,
+                   std::deque<ShadingContext>& contexts, std::vector<bool>& shaded);
+
+  std::array<std::vector<Scratch>, kBatchedLayers> batchScratch_;  // the layers shaded in batches, by ray
+  std::array<std::vector<bool>, kBatchedLayers> batchShaded_;
 };
 
 bool CameraRayTracer::SceneTracer::intersect(RTCRayHit& rh, SurfaceNeeds extra, Hit& out) {
@@ -198,10 +210,10 @@ void CameraRayTracer::SceneTracer::globals(const Hit& hit, const Vec3f& eye, flo
 
 void CameraRayTracer::SceneTracer::shadeFirstLayers(std::span<const CameraRay> rays, std::span<const RTCRayHit> hits,
                                                     std::deque<ShadingContext>& contexts) {
-  std::vector<bool>& shaded = batchShaded_;
-  std::vector<Scratch>& scratch = batchScratch_;
-  shaded.assign(rays.size(), false);
-  if (scratch.size() < rays.size()) scratch.resize(rays.size());
+  for (size_t k = 0; k < kBatchedLayers; ++k) {
+    batchShaded_[k].assign(rays.size(), false);
+    if (batchScratch_[k].size() < rays.size()) batchScratch_[k].resize(rays.size());
+  }
   // Rays by the shaders of their first hit, in ray order within each.
   std::vector<std::pair<const shading::AttributeShaders*, size_t>> batchable;
   for (size_t i = 0; i < rays.size(); ++i) {
@@ -209,13 +221,40 @@ void CameraRayTracer::SceneTracer::shadeFirstLayers(std::span<const CameraRay> r
     if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID || !(rays[i].ray.tnear < rays[i].ray.tfar)) continue;
     const SceneObject& object = scene_.object(scene_.instance(rh.hit.instID[0]), rh.hit.geomID);
     if (!object.shadedInBatches) continue;
-    Scratch& sc = scratch[i];
+    Scratch& sc = batchScratch_[0][i];
     complete(rh, 0, sc.hit);
     if (object.oneSided && dot(sc.hit.surface.Ng, rays[i].ray.direction) > 0) continue;  // along() passes it by
     globals(sc.hit, rays[i].ray.origin, rays[i].ray.time, sc.globals);
     contexts[i].setObject(object.shading.get(), sc.globals.Ng);
     batchable.push_back({object.shading->shaders, i});
   }
+  shadeGroups(batchable, batchScratch_[0], contexts, batchShaded_[0]);
+  // The next layer of the rays whose shaded layer lets light through, found as along() finds it.
+  for (size_t k = 1; k < kBatchedLayers; ++k) {
+    batchable.clear();
+    for (size_t i = 0; i < rays.size(); ++i) {
+      if (!batchShaded_[k - 1][i]) continue;
+      const Scratch& before = batchScratch_[k - 1][i];
+      const Ray& ray = rays[i].ray;
+      const Vec3f opacity = before.globals.Oi;  // k == 1: what the first layer left
+      const float tnear = before.hit.t + std::fmax(1e-5f * before.hit.t, 1e-6f);
+      if ((opacity.x >= 1 && opacity.y >= 1 && opacity.z >= 1) || !(tnear < ray.tfar)) continue;
+      Scratch& sc = batchScratch_[k][i];
+      RTCRayHit rh = makeRayHit(ray.origin, ray.direction, tnear, ray.tfar, ray.time, shading::kSeenByRays);
+      if (!intersect(rh, 0, sc.hit)) continue;
+      const SceneObject& object = *sc.hit.object;
+      if (!object.shadedInBatches || (object.oneSided && dot(sc.hit.surface.Ng, ray.direction) > 0)) continue;
+      globals(sc.hit, ray.origin, ray.time, sc.globals);
+      contexts[i].setObject(object.shading.get(), sc.globals.Ng);
+      batchable.push_back({object.shading->shaders, i});
+    }
+    shadeGroups(batchable, batchScratch_[k], contexts, batchShaded_[k]);
+  }
+}
+
+void CameraRayTracer::SceneTracer::shadeGroups(std::vector<std::pair<const shading::AttributeShaders*, size_t>>& batchable,
+                                               std::vector<Scratch>& scratch, std::deque<ShadingContext>& contexts,
+                                               std::vector<bool>& shaded) {
   std::stable_sort(batchable.begin(), batchable.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
   std::vector<ShadingGlobals*> points;
   std::vector<ShadingContext*> ctxs;
@@ -237,7 +276,7 @@ void CameraRayTracer::SceneTracer::shadeFirstLayers(std::span<const CameraRay> r
 }
 
 void CameraRayTracer::SceneTracer::along(ShadingContext& ctx, const Ray& ray, const RTCRayHit* first, RaySample& seen,
-                                         const Scratch* shaded) {
+                                         ShadedLayers shaded) {
   RaySample out;
   out.depth = kInfinity;
   Vec3f opacity;  // accumulated, per channel
@@ -246,14 +285,15 @@ void CameraRayTracer::SceneTracer::along(ShadingContext& ctx, const Ray& ray, co
   ShadingGlobals& g = (*level).globals;
   float tnear = ray.tnear;
   for (int layer = 0; layer < kMaxLayers && tnear < ray.tfar; ++layer) {
-    if (layer == 0 && shaded) {  // found, intersected and shaded in a batch
-      hit = shaded->hit;
-      g.Ci = shaded->globals.Ci;
-      g.Oi = shaded->globals.Oi;
+    if (size_t(layer) < kBatchedLayers && shaded[size_t(layer)]) {  // found, intersected and shaded in a batch
+      const Scratch& done = *shaded[size_t(layer)];
+      hit = done.hit;
+      g.Ci = done.globals.Ci;
+      g.Oi = done.globals.Oi;
       ++counters_.cameraRays;
       ++counters_.shadingPoints;
       tnear = hit.t + std::fmax(1e-5f * hit.t, 1e-6f);
-      out.depth = hit.t * ray.depthPerT;
+      if (!std::isfinite(out.depth)) out.depth = hit.t * ray.depthPerT;
       Vec3f remaining = Vec3f{1, 1, 1} - opacity;
       out.color += remaining * g.Ci;
       opacity += remaining * g.Oi;
@@ -403,7 +443,7 @@ void CameraRayTracer::trace(std::span<const CameraRay> rays, std::span<RaySample
   for (const CameraRay& r : rays) contexts.emplace_back(tracer_->scene(), *tracer_, r.key, r.ray.time);
   tracer_->shadeFirstLayers(rays, firstHits_, contexts);
   for (size_t i = 0; i < rays.size(); ++i)
-    tracer_->along(contexts[i], rays[i].ray, &firstHits_[i], out[i], tracer_->shadedFirstLayer(i));
+    tracer_->along(contexts[i], rays[i].ray, &firstHits_[i], out[i], tracer_->shadedLayers(i));
 }
 
 }  // namespace ribfarm::render
