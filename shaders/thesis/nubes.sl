@@ -80,6 +80,22 @@ float shadowopacity(point q; vector w; float radius, chord, flat, flatdensity;
     return opacity;
 }
 
+/* The light scattered at object point q: each light's, shadowed by the cloud between. */
+color lightat(point q; float radius, chord, flat, flatdensity;
+              float densidadsombra, incrementosombra, freqnoise; point movimiento;
+              output float memofinal, memoopacity)
+{
+    color sum = 0;
+    illuminance(transform("object", "current", q)) {
+        color c = Cl;
+        if (densidadsombra > 0)
+            c *= 1 - shadowopacity(q, normalize(vtransform("object", L)), radius, chord, flat, flatdensity,
+                                   densidadsombra, incrementosombra, freqnoise, movimiento, memofinal, memoopacity);
+        sum += c;
+    }
+    return sum;
+}
+
 surface nubes(float Ka = 0.127, Kd = 1;
               float densidadopacidad = 1, densidadluz = 1, densidadsombra = 1;
               float incremento = 0.1, incrementosombra = 0.5;
@@ -105,14 +121,8 @@ surface nubes(float Ka = 0.127, Kd = 1;
         float ss = min(incremento, fin - d);
         point q = Pobj + d * Iobj;
         float lasttau = nubesdensity(q, movimiento, freqnoise, incremento);
-        color lastlight = 0;
-        illuminance(transform("object", "current", q)) {
-            color c = Cl;
-            if (densidadsombra > 0)
-                c *= 1 - shadowopacity(q, normalize(vtransform("object", L)), radius, chord, flat, flatdensity,
-                                       densidadsombra, incrementosombra, freqnoise, movimiento, memofinal, memoopacity);
-            lastlight += c;
-        }
+        color lastlight = lightat(q, radius, chord, flat, flatdensity, densidadsombra, incrementosombra, freqnoise,
+                                  movimiento, memofinal, memoopacity);
         while (d <= fin) {
             ss = clamp(ss, LEASTSTEP, fin - d);
             if (!(ss > 0))
@@ -120,14 +130,8 @@ surface nubes(float Ka = 0.127, Kd = 1;
             d += ss;
             q = Pobj + d * Iobj;
             float dtau = nubesdensity(q, movimiento, freqnoise, incremento);
-            color li = 0;
-            illuminance(transform("object", "current", q)) {
-                color c = Cl;
-                if (densidadsombra > 0)
-                    c *= 1 - shadowopacity(q, normalize(vtransform("object", L)), radius, chord, flat, flatdensity,
-                                           densidadsombra, incrementosombra, freqnoise, movimiento, memofinal, memoopacity);
-                li += c;
-            }
+            color li = lightat(q, radius, chord, flat, flatdensity, densidadsombra, incrementosombra, freqnoise,
+                               movimiento, memofinal, memoopacity);
             float tau = densidadopacidad * ss / 2 * (dtau + lasttau);
             color luztau = densidadluz * ss / 2 * (li * dtau + lastlight * lasttau);
             Ci += (1 - Oi) * luztau;
