@@ -133,6 +133,7 @@ class CameraRayTracer::SceneTracer final : public shading::RayTracer {
 
   std::array<std::vector<Scratch>, kBatchedLayers> batchScratch_;  // the layers shaded in batches, by ray
   std::array<std::vector<bool>, kBatchedLayers> batchShaded_;
+  std::vector<Vec3f> batchOpacity_;
 };
 
 bool CameraRayTracer::SceneTracer::intersect(RTCRayHit& rh, SurfaceNeeds extra, Hit& out) {
@@ -229,16 +230,19 @@ void CameraRayTracer::SceneTracer::shadeFirstLayers(std::span<const CameraRay> r
     batchable.push_back({object.shading->shaders, i});
   }
   shadeGroups(batchable, batchScratch_[0], contexts, batchShaded_[0]);
-  // The next layer of the rays whose shaded layer lets light through, found as along() finds it.
+  // The next layer of the rays whose shaded layers let light through, found as along() finds
+  // it, and their opacity so far composited as along() composites it.
+  std::vector<Vec3f>& opacity = batchOpacity_;
+  opacity.assign(rays.size(), Vec3f{});
   for (size_t k = 1; k < kBatchedLayers; ++k) {
     batchable.clear();
     for (size_t i = 0; i < rays.size(); ++i) {
       if (!batchShaded_[k - 1][i]) continue;
       const Scratch& before = batchScratch_[k - 1][i];
       const Ray& ray = rays[i].ray;
-      const Vec3f opacity = before.globals.Oi;  // k == 1: what the first layer left
+      opacity[i] += (Vec3f{1, 1, 1} - opacity[i]) * before.globals.Oi;
       const float tnear = before.hit.t + std::fmax(1e-5f * before.hit.t, 1e-6f);
-      if ((opacity.x >= 1 && opacity.y >= 1 && opacity.z >= 1) || !(tnear < ray.tfar)) continue;
+      if ((opacity[i].x >= 1 && opacity[i].y >= 1 && opacity[i].z >= 1) || !(tnear < ray.tfar)) continue;
       Scratch& sc = batchScratch_[k][i];
       RTCRayHit rh = makeRayHit(ray.origin, ray.direction, tnear, ray.tfar, ray.time, shading::kSeenByRays);
       if (!intersect(rh, 0, sc.hit)) continue;
