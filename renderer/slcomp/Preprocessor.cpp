@@ -71,7 +71,23 @@ class ConditionEvaluator {
     }
     return false;
   }
+  // Parentheses, unary operators and ?: nest by recursion: past kMostNesting the condition is
+  // an error, not a stack overflow.
+  static constexpr int kMostNesting = 512;
+  struct Nested {
+    explicit Nested(int& depth) : depth_(depth) { ++depth_; }
+    ~Nested() { --depth_; }
+    int& depth_;
+  };
+  bool tooDeep(const Token& at) {
+    if (depth_ <= kMostNesting) return false;
+    fail(at, fmt::format("#if nests deeper than {} levels", kMostNesting));
+    return true;
+  }
+
   long long conditional() {
+    const Nested nested(depth_);
+    if (tooDeep(at_ < tokens_.size() ? tokens_[at_] : tokens_.empty() ? Token{} : tokens_.back())) return 0;
     long long c = binary(0);
     if (!accept("?")) return c;
     long long a = conditional();
@@ -125,6 +141,8 @@ class ConditionEvaluator {
       return 0;
     }
     const Token& t = tokens_[at_++];
+    const Nested nested(depth_);
+    if (tooDeep(t)) return 0;
     if (t.is("!")) return !unary();
     if (t.is("-")) return static_cast<long long>(0ull - static_cast<unsigned long long>(unary()));
     if (t.is("+")) return unary();
@@ -153,6 +171,7 @@ class ConditionEvaluator {
   Diagnostics& diagnostics_;
   size_t at_ = 0;
   bool failed_ = false;
+  int depth_ = 0;
 };
 
 class Preprocessor {

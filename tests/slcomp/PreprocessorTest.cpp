@@ -69,6 +69,11 @@ TEST(Preprocessor, HostileInputEndsInAnError) {
   std::string out = tokensOf(bomb, {}, {}, 10000);
   EXPECT_NE(out.find("macro expansion produced more than 10000 tokens"), std::string::npos) << out.substr(out.size() - 200);
   EXPECT_NE(tokensOf("#if 1/0\n#endif").find("division by zero in #if"), std::string::npos);
+  // Nesting is recursion: 5000 parentheses or unary operators end in an error, not a stack overflow.
+  EXPECT_NE(tokensOf("#if " + std::string(5000, '(') + "1" + std::string(5000, ')') + "\n#endif").find("#if nests deeper than 512 levels"),
+            std::string::npos);
+  EXPECT_NE(tokensOf("#if " + std::string(5000, '!') + "1\n#endif").find("#if nests deeper than 512 levels"), std::string::npos);
+  EXPECT_EQ(tokensOf("#if " + std::string(200, '(') + "1" + std::string(200, ')') + "\nyes\n#endif").find("error"), std::string::npos);
   EXPECT_NE(tokensOf("#if 1\nx").find("this #if has no #endif"), std::string::npos);
   EXPECT_NE(tokensOf("#endif").find("#endif without #if"), std::string::npos);
   EXPECT_NE(tokensOf("#frobnicate").find("unknown preprocessor directive #frobnicate"), std::string::npos);
