@@ -3,7 +3,11 @@
 add_library(ribfarm_sl STATIC
   Fbm.cpp
   Noise.cpp
+  NoiseLanes.cpp
   Spline.cpp
 )
 target_include_directories(ribfarm_sl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/renderer/core)
 ribfarm_warnings(ribfarm_sl)
+# The one-point noise and its many-point kernels give the same bits on every instruction set
+# only if no multiply and add is fused.
+set_source_files_properties(Noise.cpp NoiseLanes.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)

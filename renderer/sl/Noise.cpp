@@ -5,32 +5,20 @@
 #include <cmath>
 #include <cstdint>
 
+#include "NoiseLattice.h"
 #include "SampleHash.h"
 
 namespace ribfarm::sl {
 namespace {
 
-using render::mix64;
+using namespace lattice;
 
-// Independent streams: the float result, the three components of a vector result, cells.
-constexpr uint64_t kFloatSalt = 0x5851f42d4c957f2dull;
-constexpr std::array<uint64_t, 3> kComponentSalts = {0x14057b7ef767814full, 0x2545f4914f6cdd1dull,
-                                                     0x9e3779b97f4a7c15ull};
-constexpr uint64_t kCellSalt = 0xda942042e4dd58b5ull;
-// Odd multipliers that spread each lattice axis over the whole 64-bit word before mixing.
-constexpr std::array<uint64_t, 4> kAxisMultipliers = {0xd1b54a32d192ed03ull, 0xaef17502108ef2d9ull,
-                                                      0xbf58476d1ce4e5b9ull, 0x94d049bb133111ebull};
-constexpr float kLatticeWrap = 1073741824.f;  // 2^30
+using render::mix64;
 
 template <int N>
 using Coords = std::array<float, N>;
 template <int N>
 using Periods = std::array<int64_t, N>;  // 0: not periodic
-
-float latticeCoordinate(float x) {
-  if (!std::isfinite(x)) return 0;
-  return std::fabs(x) < kLatticeWrap ? x : std::fmod(x, kLatticeWrap);
-}
 
 int64_t wrap(int64_t i, int64_t period) {
   if (period <= 0) return i;
@@ -100,11 +88,6 @@ float gradientDot<4>(uint64_t h, const Coords<4>& d) {
   return sum;
 }
 
-template <int N>
-constexpr float kGradientLength = N == 1 ? 1.f : N == 2 ? 1.f : N == 3 ? 1.41421356f : 1.73205081f;
-
-float fade(float t) { return t * t * t * (t * (t * 6 - 15) + 10); }
-
 // Raw gradient noise normalised to [-1, 1].
 template <int N>
 float gradientNoise(Coords<N> p, const Periods<N>& period, uint64_t salt) {
@@ -138,8 +121,7 @@ float gradientNoise(Coords<N> p, const Periods<N>& period, uint64_t salt) {
     const uint64_t h = periodic ? latticeHash<N>(c, salt) : mix64(cornerSum);
     sum += weight * gradientDot<N>(h, d);
   }
-  // |sum| <= |g|max * sqrt(N) / 2 (Jensen on the fade weights); see Noise.h.
-  return sum / (kGradientLength<N> * std::sqrt(float(N)) * 0.5f);
+  return sum / noiseBound<N>();
 }
 
 template <int N>

@@ -3,6 +3,8 @@
 // arguments from the instruction's slots at each active point (float, Vec3f, Matrix16, a
 // string, or float* / Vec3f* for outputs), and stores its result. A first parameter of type
 // Lane gives the function its point's globals and shading context.
+#include <array>
+#include <span>
 #include <string>
 #include <tuple>
 #include <type_traits>
@@ -86,6 +88,22 @@ void lanewiseImpl(Exec& x, const Instruction& in, Mask m, R (*)(A...)) {
 template <auto F>
 void lanewise(Exec& x, const Instruction& in, Mask m) {
   detail::lanewiseImpl<F>(x, in, m, F);
+}
+
+// Builtins of one argument written as a kernel over many points (a vectorised loop):
+// F(arguments, results) gets the active points' arguments in lane order, once a batch.
+template <class A, class R, void (*F)(std::span<const A>, std::span<R>)>
+void overLanes(Exec& x, const Instruction& in, Mask m) {
+  std::array<A, kMaxBatch> arguments;
+  std::array<R, kMaxBatch> results;
+  std::array<int, kMaxBatch> lanes;
+  size_t n = 0;
+  forResult(x, in, m, [&](int lane) {
+    lanes[n] = lane;
+    arguments[n++] = detail::argument<A>(x, in.args[0], lane);
+  });
+  F(std::span<const A>(arguments.data(), n), std::span<R>(results.data(), n));
+  for (size_t i = 0; i < n; ++i) detail::store(x, in.dst, lanes[i], results[i]);
 }
 
 }  // namespace ribfarm::slexec

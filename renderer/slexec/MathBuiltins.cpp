@@ -11,6 +11,7 @@
 #include "BuiltinOperations.h"
 #include "Builtins.h"
 #include "Noise.h"
+#include "NoiseLanes.h"
 #include "Spline.h"
 
 namespace ribfarm::slexec {
@@ -129,7 +130,7 @@ std::vector<BuiltinEntry> mathBuiltins() {
       // Noise: float results, and triples (any of color, point, vector, normal) from noise3.
       {"float noise(float)", lanewise<+[](float a) { return sl::noise(a); }>},
       {"float noise(float, float)", lanewise<+[](float a, float b) { return sl::noise(a, b); }>},
-      {"float noise(point)", lanewise<+[](Vec3f p) { return sl::noise(p); }>},
+      {"float noise(point)", overLanes<Vec3f, float, sl::noiseLanes>},
       {"float noise(point, float)", lanewise<+[](Vec3f p, float t) { return sl::noise(p, t); }>},
       {"float pnoise(float, float)", lanewise<+[](float a, float p) { return sl::pnoise(a, p); }>},
       {"float pnoise(float, float, float, float)",
@@ -196,7 +197,7 @@ std::vector<BuiltinEntry> tripleMathBuiltins(const std::string& t) {
         }>),
       e("T noise(float)", lanewise<+[](float a) { return sl::noise3(a); }>),
       e("T noise(float, float)", lanewise<+[](float a, float b) { return sl::noise3(a, b); }>),
-      e("T noise(point)", lanewise<+[](Vec3f p) { return sl::noise3(p); }>),
+      e("T noise(point)", overLanes<Vec3f, Vec3f, sl::noise3Lanes>),
       e("T noise(point, float)", lanewise<+[](Vec3f p, float t) { return sl::noise3(p, t); }>),
       e("T pnoise(float, float)", lanewise<+[](float a, float p) { return sl::pnoise3(a, p); }>),
       e("T pnoise(float, float, float, float)",

@@ -1,3 +1,3 @@
 ribfarm_gtest(sl_tests
-  SOURCES NoiseTest.cpp SplineTest.cpp BuiltinsTest.cpp
+  SOURCES NoiseTest.cpp NoiseLanesTest.cpp SplineTest.cpp BuiltinsTest.cpp
   LIBS ribfarm_sl)
