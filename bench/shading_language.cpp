@@ -9,6 +9,7 @@
 //      file as users run them (where ../shared has them).
 //   1b. the thesis frame (thesis-scene), its shaders in C++ and the built-in .sl ones;
 //   bench_shading_language [--width 240] [--height 180] [--repeats 5] [--points 200000] [-t 1]
+//                          [--sections 1 1b 2 3]
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
@@ -271,9 +272,13 @@ int main(int argc, char** argv) {
   app.add_option("--repeats", repeats)->check(CLI::Range(1, 100));
   app.add_option("--points", points)->check(CLI::Range(64, 10000000));
   app.add_option("-t,--threads", threads, "ribrender threads for the thesis frame")->check(CLI::Range(1, 256));
+  std::vector<std::string> sections = {"1", "1b", "2", "3"};
+  app.add_option("--sections", sections, "which sections to run (1 1b 2 3)")
+      ->check(CLI::IsMember({"1", "1b", "2", "3"}));
   CLI11_PARSE(app, argc, argv);
-  frameTimes(width, height, repeats);
-  thesisFrame(repeats, threads);
-  batching(points);
-  compileTimes();
+  const auto runs = [&](const char* s) { return std::find(sections.begin(), sections.end(), s) != sections.end(); };
+  if (runs("1")) frameTimes(width, height, repeats);
+  if (runs("1b")) thesisFrame(repeats, threads);
+  if (runs("2")) batching(points);
+  if (runs("3")) compileTimes();
 }
