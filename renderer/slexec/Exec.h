@@ -4,6 +4,7 @@
 // a loop or a function). Operations read and write registers through the accessors here.
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <map>
 #include <memory>
 #include <optional>
@@ -53,6 +54,25 @@ struct InstanceData {
   // was bound with the frame's options.
   std::optional<std::array<float, 3>> format;
   std::shared_ptr<ShaderMessages> messages;  // warning() and error()
+};
+
+// A slot's values in one batch: point `lane`'s value starts at base + lane * stride (stride
+// 0 when the slot is uniform). Operations take their operands once, before their loop over
+// the points, so the loop does no lookups.
+struct Operand {
+  float* base;
+  int stride;
+  float* at(int lane) const { return base + lane * stride; }
+  float f(int lane) const { return *at(lane); }
+  Vec3f v(int lane) const {
+    const float* p = at(lane);
+    return {p[0], p[1], p[2]};
+  }
+  void setF(int lane, float value) const { *at(lane) = value; }
+  void setV(int lane, Vec3f value) const {
+    float* p = at(lane);
+    p[0] = value.x, p[1] = value.y, p[2] = value.z;
+  }
 };
 
 struct Exec {
@@ -107,6 +127,10 @@ struct Exec {
   }
 
   const Slot& slot(int s) const { return program->slots[size_t(s)]; }
+  Operand operand(int s) const {
+    const SlotPlace& p = places_[s];
+    return {base_ + p.offset, p.stride};
+  }
   float* at(int s, int lane) {
     const SlotPlace& p = places_[s];
     return base_ + p.offset + lane * p.stride;
@@ -145,6 +169,16 @@ struct Exec {
 // Calls f(lane) for each point of `m`, lowest first.
 template <class F>
 inline void forEachLane(Mask m, F&& f) {
+  if ((m & (m + 1)) == 0) {  // lanes 0 to n-1, as most batches are: a plain loop
+    const int n = std::popcount(m);
+    // Kept rolled: unrolled and vectorised copies in every operation make the code that one
+    // point at a time runs through (many operations, once each) too large for the caches.
+#if defined(__clang__)
+#pragma clang loop unroll(disable) vectorize(disable)
+#endif
+    for (int lane = 0; lane < n; ++lane) f(lane);
+    return;
+  }
   while (m) {
     f(__builtin_ctzll(m));
     m &= m - 1;

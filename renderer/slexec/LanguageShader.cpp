@@ -267,7 +267,8 @@ class Binding {
     x.frames.assign(1, {true});
     x.lit = x.lightsReusable = x.tubeKnown = 0;
     for (size_t k : instance_.perBatchDefaults) runBlock(x, p.parameters[k].initialize, all);
-    for (int lane = 0; lane < x.n; ++lane) primitiveVariables(x, lane, lane % group == 0);
+    for (int lane = 0; lane < x.n; ++lane)
+      if (!x.g(lane).variables.empty()) primitiveVariables(x, lane, lane % group == 0);
     runBlock(x, p.body, all);
     x.frames.clear();
     for (size_t i = 0; i < points.size(); ++i) finish(x, p.globals, int(i) * group, *points[i]);

@@ -107,15 +107,26 @@ void runIlluminance(Exec& x, const Instruction& in, Mask m) {
 void runIlluminate(Exec& x, const Instruction& in, Mask m) {
   const GlobalSlots& gs = x.program->globals;
   const bool cone = in.args.size() == 3;
+  // A cone is most often the same at every point (a spotlight's parameters): its axis and
+  // cosine are then computed once.
+  struct Cone {
+    Vec3f axis;
+    float angle = 0, cosine = 0;
+  };
+  const auto coneAt = [&](int lane) {
+    const float angle = x.f(in.args[2], lane);
+    return Cone{render::normalize(x.v(in.args[1], lane)), angle, std::cos(angle)};
+  };
+  const bool uniformCone = cone && !x.slot(in.args[1]).varying && !x.slot(in.args[2]).varying;
+  const Cone shared = uniformCone ? coneAt(firstLane(m)) : Cone{};
   Mask lit = 0;
   forEachLane(m, [&](int lane) {
     Vec3f L = x.v(gs.Ps, lane) - x.v(in.args[0], lane);
     x.setV(gs.L, lane, L);
     x.emission[size_t(lane)] = shading::Emission::None;
     if (cone) {
-      Vec3f axis = render::normalize(x.v(in.args[1], lane));
-      float angle = x.f(in.args[2], lane);
-      if (angle < kPi && dot(render::normalize(L), axis) < std::cos(angle)) return;
+      const Cone c = uniformCone ? shared : coneAt(lane);
+      if (c.angle < kPi && dot(render::normalize(L), c.axis) < c.cosine) return;
     }
     x.emission[size_t(lane)] = shading::Emission::FromPoint;
     lit |= Mask{1} << lane;

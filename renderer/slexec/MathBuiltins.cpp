@@ -65,6 +65,7 @@ void runSpline(Exec& x, const Instruction& in, Mask m) {
                                       : sl::SplineBasis::CatmullRom;
   const size_t first = named ? 2 : 1;
   const int valueSlot = in.args[named ? 1 : 0];
+  const detail::Argument result = detail::argumentOf(x, in.dst);
   forResult(x, in, m, [&](int lane) {
     std::vector<T> knots;
     for (size_t k = first; k < in.args.size(); ++k) {
@@ -77,10 +78,10 @@ void runSpline(Exec& x, const Instruction& in, Mask m) {
       }
     }
     if (sl::splineKnotError(basis, knots.size())) {  // too few knots: the first, or zero
-      detail::store(x, in.dst, lane, knots.empty() ? T{} : knots.front());
+      detail::store(x, result, lane, knots.empty() ? T{} : knots.front());
       return;
     }
-    detail::store(x, in.dst, lane, sl::spline(basis, x.f(valueSlot, lane), knots));
+    detail::store(x, result, lane, sl::spline(basis, x.f(valueSlot, lane), knots));
   });
 }
 

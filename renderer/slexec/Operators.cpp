@@ -29,9 +29,10 @@ void runCopy(Exec& x, const Instruction& in, Mask m) {
     return;
   }
   const int n = d.floats;
+  const Operand a = x.operand(in.args[0]), r = x.operand(in.dst);
   forResult(x, in, m, [&](int lane) {
-    const float* src = x.at(in.args[0], lane);
-    std::copy(src, src + n, x.at(in.dst, lane));
+    const float* src = a.at(lane);
+    std::copy(src, src + n, r.at(lane));
   });
 }
 
@@ -63,7 +64,8 @@ float scalar(float a, float b) {
 
 template <char Op>
 void runFF(Exec& x, const Instruction& in, Mask m) {
-  forResult(x, in, m, [&](int lane) { x.setF(in.dst, lane, scalar<Op>(x.f(in.args[0], lane), x.f(in.args[1], lane))); });
+  const Operand a = x.operand(in.args[0]), b = x.operand(in.args[1]), r = x.operand(in.dst);
+  forResult(x, in, m, [&](int lane) { r.setF(lane, scalar<Op>(a.f(lane), b.f(lane))); });
 }
 
 template <char Op>
@@ -73,31 +75,36 @@ Vec3f componentwise(Vec3f a, Vec3f b) {
 
 template <char Op>
 void runTT(Exec& x, const Instruction& in, Mask m) {
-  forResult(x, in, m, [&](int lane) { x.setV(in.dst, lane, componentwise<Op>(x.v(in.args[0], lane), x.v(in.args[1], lane))); });
+  const Operand a = x.operand(in.args[0]), b = x.operand(in.args[1]), r = x.operand(in.dst);
+  forResult(x, in, m, [&](int lane) { r.setV(lane, componentwise<Op>(a.v(lane), b.v(lane))); });
 }
 
 template <char Op>
 void runTF(Exec& x, const Instruction& in, Mask m) {
+  const Operand a = x.operand(in.args[0]), b = x.operand(in.args[1]), r = x.operand(in.dst);
   forResult(x, in, m, [&](int lane) {
-    float b = x.f(in.args[1], lane);
-    x.setV(in.dst, lane, componentwise<Op>(x.v(in.args[0], lane), {b, b, b}));
+    const float s = b.f(lane);
+    r.setV(lane, componentwise<Op>(a.v(lane), {s, s, s}));
   });
 }
 
 template <char Op>
 void runFT(Exec& x, const Instruction& in, Mask m) {
+  const Operand a = x.operand(in.args[0]), b = x.operand(in.args[1]), r = x.operand(in.dst);
   forResult(x, in, m, [&](int lane) {
-    float a = x.f(in.args[0], lane);
-    x.setV(in.dst, lane, componentwise<Op>({a, a, a}, x.v(in.args[1], lane)));
+    const float s = a.f(lane);
+    r.setV(lane, componentwise<Op>({s, s, s}, b.v(lane)));
   });
 }
 
 void runDot(Exec& x, const Instruction& in, Mask m) {
-  forResult(x, in, m, [&](int lane) { x.setF(in.dst, lane, dot(x.v(in.args[0], lane), x.v(in.args[1], lane))); });
+  const Operand a = x.operand(in.args[0]), b = x.operand(in.args[1]), r = x.operand(in.dst);
+  forResult(x, in, m, [&](int lane) { r.setF(lane, dot(a.v(lane), b.v(lane))); });
 }
 
 void runCross(Exec& x, const Instruction& in, Mask m) {
-  forResult(x, in, m, [&](int lane) { x.setV(in.dst, lane, cross(x.v(in.args[0], lane), x.v(in.args[1], lane))); });
+  const Operand a = x.operand(in.args[0]), b = x.operand(in.args[1]), r = x.operand(in.dst);
+  forResult(x, in, m, [&](int lane) { r.setV(lane, cross(a.v(lane), b.v(lane))); });
 }
 
 Matrix16 multiply(const Matrix16& a, const Matrix16& b) {
@@ -139,16 +146,18 @@ void runMF(Exec& x, const Instruction& in, Mask m) {
 
 void runNegate(Exec& x, const Instruction& in, Mask m) {
   const int n = x.slot(in.dst).floats;
+  const Operand a = x.operand(in.args[0]), r = x.operand(in.dst);
   forResult(x, in, m, [&](int lane) {
-    const float* a = x.at(in.args[0], lane);
-    float* d = x.at(in.dst, lane);
-    for (int i = 0; i < n; ++i) d[i] = -a[i];
+    const float* from = a.at(lane);
+    float* d = r.at(lane);
+    for (int i = 0; i < n; ++i) d[i] = -from[i];
   });
 }
 
 template <class Cmp>
 void runCompareFloats(Exec& x, const Instruction& in, Mask m) {
-  forResult(x, in, m, [&](int lane) { x.setF(in.dst, lane, Cmp{}(x.f(in.args[0], lane), x.f(in.args[1], lane)) ? 1.f : 0.f); });
+  const Operand a = x.operand(in.args[0]), b = x.operand(in.args[1]), r = x.operand(in.dst);
+  forResult(x, in, m, [&](int lane) { r.setF(lane, Cmp{}(a.f(lane), b.f(lane)) ? 1.f : 0.f); });
 }
 
 template <bool Equal>
