@@ -10,8 +10,5 @@ add_library(ribfarm_farm STATIC
   TileCodec.cpp
 )
 target_include_directories(ribfarm_farm PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-# TileCodec packs the renderer's RenderedImage, a plain struct of FrameRenderer.h (a known
-# break of the layers): its header is read, nothing of the renderer is linked.
-target_include_directories(ribfarm_farm PRIVATE ${PROJECT_SOURCE_DIR}/renderer/render)
-target_link_libraries(ribfarm_farm PUBLIC ribfarm_proto ribfarm_state PRIVATE PkgConfig::SODIUM zstd::libzstd_shared)
+target_link_libraries(ribfarm_farm PUBLIC ribfarm_proto ribfarm_state ribfarm_image PRIVATE PkgConfig::SODIUM zstd::libzstd_shared)
 ribfarm_warnings(ribfarm_farm)

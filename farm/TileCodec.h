@@ -5,7 +5,7 @@
 #include <optional>
 #include <string>
 
-#include "FrameRenderer.h"
+#include "RenderedImage.h"
 #include "ribfarm.pb.h"
 
 namespace ribfarm::farm {

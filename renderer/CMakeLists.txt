@@ -1,6 +1,8 @@
 add_subdirectory(cli)
 add_subdirectory(rib)
 add_subdirectory(state)
+add_subdirectory(image)
+add_subdirectory(display)
 add_subdirectory(sl)
 add_subdirectory(slcomp)
 add_subdirectory(atmosphere)

@@ -26,7 +26,7 @@ add_library(ribfarm_server STATIC
   WorkStates.cpp
 )
 target_include_directories(ribfarm_server PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(ribfarm_server PUBLIC ribfarm_proto ribfarm_farm ribfarm_render ribfarm_video SQLite::SQLite3)
+target_link_libraries(ribfarm_server PUBLIC ribfarm_proto ribfarm_farm ribfarm_display ribfarm_video SQLite::SQLite3)
 ribfarm_warnings(ribfarm_server)
 
 add_executable(ribfarm-coordinator main.cpp)

@@ -13,15 +13,16 @@
 #include <set>
 
 #include "BlobHash.h"
+#include "CropWindow.h"
 #include "FrameAssembler.h"
 #include "VideoError.h"
 #include "FrameOutputs.h"
-#include "FrameRenderer.h"
 #include "ImageWriter.h"
 #include "JobIntake.h"
 #include "JobPaths.h"
 #include "MessageLimits.h"
 #include "Random.h"
+#include "RenderedImage.h"
 #include "StorageFault.h"
 #include "StoragePause.h"
 #include "TileCodec.h"

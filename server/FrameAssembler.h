@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "FrameRenderer.h"
 #include "FrameScene.h"
+#include "RenderedImage.h"
 
 namespace ribfarm::server {
 

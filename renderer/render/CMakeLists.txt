@@ -1,15 +1,12 @@
 # libribfarm_render: the renderer every tool shares (ribrender, the workers, the embedded
-# farm): camera, sampling and filtering, the integrator over the shading system, buckets, image output.
+# farm): camera, sampling and filtering, the integrator over the shading system, buckets.
 add_library(ribfarm_render STATIC
   ${PROJECT_SOURCE_DIR}/renderer/core/PixelFilter.cpp
   Camera.cpp
   CameraSampler.cpp
   EmbreeDevice.cpp
   FrameRenderer.cpp
-  FrameSelection.cpp
-  ImageDifference.cpp
   ImagerPass.cpp
-  ImageWriter.cpp
   Integrator.cpp
   RenderScene.cpp
   StaticGeometryCache.cpp
@@ -19,5 +16,5 @@ if(NOT TARGET PkgConfig::SODIUM)
   pkg_check_modules(SODIUM REQUIRED IMPORTED_TARGET libsodium)
 endif()
 target_include_directories(ribfarm_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/renderer/core)
-target_link_libraries(ribfarm_render PUBLIC ribfarm_geometry ribfarm_shading TBB::tbb PkgConfig::OIIO PRIVATE ribfarm_slexec PkgConfig::SODIUM)
+target_link_libraries(ribfarm_render PUBLIC ribfarm_geometry ribfarm_shading ribfarm_image TBB::tbb PRIVATE ribfarm_slexec PkgConfig::SODIUM)
 ribfarm_warnings(ribfarm_render)

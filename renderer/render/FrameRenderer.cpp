@@ -11,6 +11,7 @@
 
 #include "Camera.h"
 #include "CameraSampler.h"
+#include "CropWindow.h"
 #include "EmbreeDevice.h"
 #include "ImagerPass.h"
 #include "LanguageShaders.h"
@@ -93,11 +94,6 @@ void filterBucket(const PixelFilter& filter, const BucketSamples b, int bx0, int
 }
 
 }  // namespace
-
-std::array<int, 2> cropPixels(float from, float to, int resolution) {
-  auto edge = [&](float f) { return std::clamp(int(std::ceil(float(resolution) * f - 0.5f)), 0, resolution); };
-  return {edge(from), edge(to)};
-}
 
 std::optional<RenderedImage> renderFrame(const state::FrameScene& frame, const RenderSettings& settings,
                                          const rib::DiagnosticSink& sink, RenderStats* stats) {

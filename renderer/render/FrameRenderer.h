@@ -7,10 +7,10 @@
 #include <cstdint>
 #include <functional>
 #include <optional>
-#include <vector>
 
 #include "Diagnostics.h"
 #include "FrameScene.h"
+#include "RenderedImage.h"
 
 namespace ribfarm::shading {
 class ShaderFinder;
@@ -38,18 +38,6 @@ struct RenderStats {
   uint64_t shadingPoints = 0;
   uint64_t samples = 0;
 };
-
-// The rendered pixels of the crop window: RGBA (premultiplied) and camera-space z.
-struct RenderedImage {
-  int fullWidth = 0, fullHeight = 0;  // Format
-  int x0 = 0, y0 = 0;                 // the window's first pixel in the full image
-  int width = 0, height = 0;          // the window's size
-  std::vector<float> rgba;            // width * height * 4
-  std::vector<float> depth;           // width * height
-};
-
-// Pixel range [begin, end) of a crop window along an axis of `resolution` pixels.
-std::array<int, 2> cropPixels(float from, float to, int resolution);
 
 // nullopt, after reporting why, when the frame cannot be rendered (singular camera, bad filter).
 std::optional<RenderedImage> renderFrame(const state::FrameScene& frame, const RenderSettings& settings,

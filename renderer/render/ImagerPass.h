@@ -5,9 +5,9 @@
 #include <memory>
 
 #include "Diagnostics.h"
-#include "FrameRenderer.h"
 #include "FrameScene.h"
 #include "FrameShading.h"
+#include "RenderedImage.h"
 #include "Shader.h"
 
 namespace ribfarm::render {

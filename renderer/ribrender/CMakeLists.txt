@@ -1,5 +1,5 @@
 # ribrender: renders every frame of a RIB file to its displays.
 add_executable(ribrender main.cpp)
-target_link_libraries(ribrender PRIVATE ribfarm_render ribfarm_cli)
+target_link_libraries(ribrender PRIVATE ribfarm_render ribfarm_display ribfarm_cli)
 ribfarm_warnings(ribrender)
 install(TARGETS ribrender RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

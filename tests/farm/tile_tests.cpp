@@ -7,9 +7,10 @@
 
 #include "BlobHash.h"
 #include "BlobStore.h"
-#include "FrameRenderer.h"
+#include "CropWindow.h"
 #include "JobIntake.h"
 #include "JobPaths.h"
+#include "RenderedImage.h"
 #include "TileCodec.h"
 
 using namespace ribfarm;

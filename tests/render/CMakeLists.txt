@@ -1,7 +1,7 @@
 ribfarm_gtest(render_tests
   SOURCES PixelFilterTest.cpp SamplingTest.cpp RenderTest.cpp MotionBlurTest.cpp GeometryCacheTest.cpp
           RibrenderCommandTest.cpp
-  LIBS ribfarm_render)
+  LIBS ribfarm_render PkgConfig::OIIO)
 # RibrenderCommandTest runs the command.
 add_dependencies(render_tests ribrender)
 target_compile_definitions(render_tests PRIVATE RIBRENDER_BIN="$<TARGET_FILE:ribrender>")

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "CropWindow.h"
 #include "RenderTestSupport.h"
 
 namespace ribfarm::render {

@@ -4,8 +4,8 @@
 #include <string>
 
 #include "Diagnostics.h"
-#include "FrameRenderer.h"
 #include "FrameScene.h"
+#include "RenderedImage.h"
 
 namespace ribfarm::render {
 

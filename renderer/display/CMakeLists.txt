@@ -1,0 +1,9 @@
+# libribfarm_display: writing a frame's Display outputs through OpenImageIO, as the frame
+# scene describes them (exposure, quantizing, modes, file names). ribrender and the
+# coordinator write frames through it.
+add_library(ribfarm_display STATIC
+  ImageWriter.cpp
+)
+target_include_directories(ribfarm_display PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} PRIVATE ${PROJECT_SOURCE_DIR}/renderer/core)
+target_link_libraries(ribfarm_display PUBLIC ribfarm_image ribfarm_state PRIVATE PkgConfig::OIIO)
+ribfarm_warnings(ribfarm_display)
