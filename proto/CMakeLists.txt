@@ -3,7 +3,7 @@
 add_library(ribfarm_proto STATIC
   CurveKeys.cpp
   Endpoint.cpp
-  Random.cpp
+  SecureRandom.cpp
   Wire.cpp
 )
 protobuf_generate(TARGET ribfarm_proto LANGUAGE cpp PROTOS ${CMAKE_CURRENT_SOURCE_DIR}/ribfarm.proto

@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "Random.h"
+#include "SecureRandom.h"
 
 namespace ribfarm::server {
 

@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # tools/check_layers.py must reject a copy of the tree that breaks its layers: with an include
-# planted in renderer/core that runs up to renderer/render (planted_violation), or with an
-# include of the baseline fixed while its entry stays (stale_baseline). The copy passes
-# before the change, so the failure is the change's.
+# planted in renderer/core that runs up to renderer/render (planted_violation), or with a
+# baseline entry whose include does not occur (stale_baseline, as when a fixed include's
+# entry stays). The copy passes before the change, so the failure is the change's.
 #   check_layers_rejects.sh planted_violation|stale_baseline SOURCE_DIR PYTHON
 set -euo pipefail
 case=$1 source=$2 python=$3
@@ -22,9 +22,9 @@ case $case in
     expected="$file:$(wc -l <"$copy/$file"): #include \"FrameRenderer.h\" runs up: renderer/core may not include renderer/render"
     ;;
   stale_baseline)
-    file=bench/sky_accuracy.cpp
-    sed -i '/#include "Random.h"/d' "$copy/$file"
-    expected="$file Random.h no longer occurs: remove it from the baseline"
+    file=renderer/core/Color.h
+    echo "$file FrameRenderer.h  # planted" >>"$copy/tools/layers-baseline.txt"
+    expected="$file FrameRenderer.h no longer occurs: remove it from the baseline"
     ;;
   *) echo "unknown case $case"; exit 2 ;;
 esac

@@ -1,4 +1,4 @@
-#include "Random.h"
+#include "SecureRandom.h"
 
 #include <sodium.h>
 
