@@ -1,6 +1,6 @@
 # Test suites. Labels: "unit" (fast, always in CI), "fuzz" (bounded fuzzing run, in CI),
 # "slow" (long runs, not in CI by default). tests/docs runs the README's commands and tests/layers
-# the layer check (unit).
+# the layer check (unit), tests/linkage what the daemons load (unit).
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
@@ -23,7 +23,7 @@ function(ribfarm_gtest name)
   gtest_discover_tests(${name} PROPERTIES LABELS "${T_LABELS}" DISCOVERY_TIMEOUT 120)
 endfunction()
 
-foreach(suite rib state ri fuzz quadrics meshes render sl slcomp slexec atmosphere video thesis server farm shading faults security docs layers)
+foreach(suite rib state ri fuzz quadrics meshes render sl slcomp slexec atmosphere video thesis server farm shading faults security docs layers linkage)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${suite}/CMakeLists.txt)
     add_subdirectory(${suite})
   endif()
