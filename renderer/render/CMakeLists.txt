@@ -1,7 +1,6 @@
 # libribfarm_render: the renderer every tool shares (ribrender, the workers, the embedded
 # farm): camera, sampling and filtering, the integrator over the shading system, buckets.
 add_library(ribfarm_render STATIC
-  ${PROJECT_SOURCE_DIR}/renderer/core/PixelFilter.cpp
   Camera.cpp
   CameraSampler.cpp
   EmbreeDevice.cpp
@@ -15,6 +14,6 @@ add_library(ribfarm_render STATIC
 if(NOT TARGET PkgConfig::SODIUM)
   pkg_check_modules(SODIUM REQUIRED IMPORTED_TARGET libsodium)
 endif()
-target_include_directories(ribfarm_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/renderer/core)
-target_link_libraries(ribfarm_render PUBLIC ribfarm_geometry ribfarm_shading ribfarm_image TBB::tbb PRIVATE ribfarm_slexec PkgConfig::SODIUM)
+target_include_directories(ribfarm_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(ribfarm_render PUBLIC ribfarm_core ribfarm_geometry ribfarm_shading ribfarm_image TBB::tbb PRIVATE ribfarm_slexec PkgConfig::SODIUM)
 ribfarm_warnings(ribfarm_render)

@@ -5,5 +5,6 @@ add_library(ribfarm_sl STATIC
   Noise.cpp
   Spline.cpp
 )
-target_include_directories(ribfarm_sl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/renderer/core)
+target_include_directories(ribfarm_sl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(ribfarm_sl PUBLIC ribfarm_core)
 ribfarm_warnings(ribfarm_sl)
