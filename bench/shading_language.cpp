@@ -28,7 +28,7 @@
 #include "Preprocessor.h"
 #include "ReferenceShaders.h"
 #include "ThesisScene.h"
-#include "shading/PixiePeer.h"
+#include "support/PixiePeer.h"
 #include "support/SceneFromRib.h"
 #include "support/ShellCommand.h"
 
@@ -248,7 +248,7 @@ void compileTimes() {
   const double ribslc = seconds(start);
   std::printf("\n3. Compiling the Aqsis set (%zu shaders), one process per file\n", sources.size());
   std::printf("   ribslc %7.3f s (%d compiled)\n", ribslc, ok);
-  auto pixie = shading::testing::PixiePeer::find(scratch);
+  auto pixie = ribfarm::test::PixiePeer::find(scratch);
   if (!pixie) {
     std::printf("   sdrc   (Pixie is not under %s)\n", RIBFARM_SHARED_DIR);
   } else {

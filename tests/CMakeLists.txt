@@ -23,6 +23,9 @@ function(ribfarm_gtest name)
   gtest_discover_tests(${name} PROPERTIES LABELS "${T_LABELS}" DISCOVERY_TIMEOUT 120)
 endfunction()
 
+# What several suites share (tests/support); each suite links the part it uses.
+add_subdirectory(support/farm)
+
 foreach(suite rib state ri fuzz quadrics meshes render sl slcomp slexec atmosphere video thesis server farm shading faults security docs layers)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${suite}/CMakeLists.txt)
     add_subdirectory(${suite})

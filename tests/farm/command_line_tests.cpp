@@ -11,7 +11,7 @@
 #include <filesystem>
 #include <string>
 
-#include "FarmHarness.h"
+#include "support/farm/FarmHarness.h"
 #include "support/ShellCommand.h"
 
 using namespace ribfarm::test;

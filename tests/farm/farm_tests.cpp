@@ -11,8 +11,8 @@
 #include <thread>
 
 #include "BlobHash.h"
-#include "FarmHarness.h"
 #include "JobFetch.h"
+#include "support/farm/FarmHarness.h"
 
 using namespace ribfarm::test;
 using namespace std::chrono_literals;

@@ -16,7 +16,7 @@
 #include <sstream>
 #include <thread>
 
-#include "FarmHarness.h"
+#include "support/farm/FarmHarness.h"
 #include "support/ShellCommand.h"
 
 namespace ribfarm::test {

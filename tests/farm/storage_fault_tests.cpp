@@ -14,7 +14,7 @@
 #include <optional>
 #include <thread>
 
-#include "FarmHarness.h"
+#include "support/farm/FarmHarness.h"
 #include "support/ShellCommand.h"
 
 using namespace ribfarm::test;

@@ -8,7 +8,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "FarmHarness.h"
+#include "support/farm/FarmHarness.h"
 // After the protobuf headers FarmHarness.h brings: OpenImageIO's byte-swap helpers hide the
 // glibc macros protobuf's port.h expects when it comes first.
 #include <OpenImageIO/imageio.h>

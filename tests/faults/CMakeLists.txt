@@ -2,10 +2,9 @@
 # namespaces (needs root; skipped otherwise). Label "faults": the full suite
 # (tests/faults/run-faults.sh); label "unit": a bounded subset with short faults for CI.
 add_library(ribfarm_fault_farm STATIC
-  NetnsTopology.cpp NetnsFarm.cpp FarmCommands.cpp FarmLedger.cpp FaultReport.cpp ReferenceFrames.cpp
-  ${PROJECT_SOURCE_DIR}/tests/farm/FarmHarness.cpp)
-target_include_directories(ribfarm_fault_farm PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests/farm)
-target_link_libraries(ribfarm_fault_farm PUBLIC ribfarm_client PkgConfig::OIIO SQLite::SQLite3)
+  NetnsTopology.cpp NetnsFarm.cpp FarmCommands.cpp FarmLedger.cpp FaultReport.cpp ReferenceFrames.cpp)
+target_include_directories(ribfarm_fault_farm PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(ribfarm_fault_farm PUBLIC ribfarm_test_farm ribfarm_client PkgConfig::OIIO SQLite::SQLite3)
 target_compile_definitions(ribfarm_fault_farm PRIVATE
   RIBFARM_COORDINATOR_BIN="$<TARGET_FILE:ribfarm-coordinator>"
   RIBFARM_WORKER_BIN="$<TARGET_FILE:ribfarm-worker>"

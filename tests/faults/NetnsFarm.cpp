@@ -13,8 +13,8 @@
 #include <thread>
 
 #include "FarmCommands.h"
-#include "FarmHarness.h"
 #include "BlobHash.h"
+#include "support/farm/FarmHarness.h"
 
 namespace ribfarm::faults {
 namespace fs = std::filesystem;

@@ -12,7 +12,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "FarmHarness.h"
+#include "support/farm/FarmHarness.h"
 
 namespace ribfarm::faults {
 namespace fs = std::filesystem;

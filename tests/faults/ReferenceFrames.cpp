@@ -7,7 +7,7 @@
 #include <fstream>
 #include <stdexcept>
 
-#include "FarmHarness.h"
+#include "support/farm/FarmHarness.h"
 
 namespace ribfarm::faults {
 namespace fs = std::filesystem;

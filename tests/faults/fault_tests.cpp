@@ -23,11 +23,11 @@
 #include <thread>
 
 #include "BlobHash.h"
-#include "FarmHarness.h"
 #include "FarmLedger.h"
 #include "FaultReport.h"
 #include "NetnsFarm.h"
 #include "ReferenceFrames.h"
+#include "support/farm/FarmHarness.h"
 
 namespace ribfarm::faults {
 namespace {

@@ -9,8 +9,8 @@
 #include <fstream>
 #include <string>
 
-#include "RenderTestSupport.h"
 #include "StaticGeometryCache.h"
+#include "support/render/InMemoryRender.h"
 
 namespace ribfarm::render {
 namespace {

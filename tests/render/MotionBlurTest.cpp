@@ -6,7 +6,7 @@
 #include <cmath>
 #include <string>
 
-#include "RenderTestSupport.h"
+#include "support/render/InMemoryRender.h"
 
 namespace ribfarm::render {
 namespace {

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "RenderTestSupport.h"
+#include "support/render/InMemoryRender.h"
 
 namespace ribfarm::render {
 namespace {

@@ -2,9 +2,8 @@
 # with real processes (abuse_tests: loopback and ipc, each case bounded).
 ribfarm_gtest(security_unit_tests SOURCES security_unit_tests.cpp LIBS ribfarm_server ribfarm_worker)
 
-ribfarm_gtest(abuse_tests SOURCES abuse_tests.cpp ${PROJECT_SOURCE_DIR}/tests/farm/FarmHarness.cpp
-              LIBS ribfarm_client ribfarm_render PkgConfig::OIIO ZLIB::ZLIB SQLite::SQLite3)
-target_include_directories(abuse_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/farm)
+ribfarm_gtest(abuse_tests SOURCES abuse_tests.cpp
+              LIBS ribfarm_test_farm ribfarm_client ribfarm_render PkgConfig::OIIO ZLIB::ZLIB SQLite::SQLite3)
 add_dependencies(abuse_tests ribfarm-coordinator ribfarm-worker ribfarm ribrender)
 target_compile_definitions(abuse_tests PRIVATE
   RIBFARM_COORDINATOR_BIN="$<TARGET_FILE:ribfarm-coordinator>"

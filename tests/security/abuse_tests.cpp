@@ -23,9 +23,9 @@
 
 #include "BlobHash.h"
 #include "CurveKeys.h"
-#include "FarmHarness.h"
 #include "TileCodec.h"
 #include "Wire.h"
+#include "support/farm/FarmHarness.h"
 
 using namespace ribfarm;
 using namespace ribfarm::test;

@@ -16,15 +16,15 @@
 #include <vector>
 #include <sstream>
 
-#include "PixiePeer.h"
-#include "support/SharedFiles.h"
 #include "ShadingTestSupport.h"
+#include "support/PixiePeer.h"
+#include "support/SharedFiles.h"
 
 namespace ribfarm::shading {
 namespace {
 
 namespace fs = std::filesystem;
-using testing::PixiePeer;
+using ribfarm::test::PixiePeer;
 
 // Pixar's defaultsurface under a name of its own: Pixie reserves "defaultsurface" for its
 // built-in (Cs |N.I|), so both renderers get the squared facing ratio this way.

@@ -1,7 +1,7 @@
 #pragma once
-// Scenes for the shading tests: RIB text rendered in memory (render/RenderTestSupport.h), pixel
-// helpers, small images written as textures, and the renders kept as PNGs (under the build
-// directory, shading-renders/; docs/shaders/ holds copies of them).
+// Scenes for the shading tests: RIB text rendered in memory (support/render/InMemoryRender.h),
+// pixel helpers, small images written as textures, and the renders kept as PNGs (under the
+// build directory, shading-renders/; docs/shaders/ holds copies of them).
 #include <OpenImageIO/imageio.h>
 #include <unistd.h>
 
@@ -14,7 +14,7 @@
 
 #include "ImageWriter.h"
 #include "Vector.h"
-#include "render/RenderTestSupport.h"
+#include "support/render/InMemoryRender.h"
 
 namespace ribfarm::shading {
 using render::Vec3f;

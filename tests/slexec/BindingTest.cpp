@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "render/RenderTestSupport.h"
+#include "support/render/InMemoryRender.h"
 
 namespace ribfarm::slexec {
 namespace {

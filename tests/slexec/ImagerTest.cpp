@@ -8,7 +8,7 @@
 #include <string>
 
 #include "ReferenceShaders.h"
-#include "render/RenderTestSupport.h"
+#include "support/render/InMemoryRender.h"
 #include "support/SharedFiles.h"
 
 namespace ribfarm::slexec {

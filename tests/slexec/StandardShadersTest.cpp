@@ -11,9 +11,9 @@
 #include <fstream>
 #include <string>
 
-#include "render/RenderTestSupport.h"
 #include "ImageDifference.h"
 #include "ReferenceShaders.h"
+#include "support/render/InMemoryRender.h"
 
 namespace ribfarm::slexec {
 namespace {

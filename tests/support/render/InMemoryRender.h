@@ -10,11 +10,6 @@
 
 namespace ribfarm::render::testing {
 
-struct Rendered {
-  std::vector<std::shared_ptr<const state::FrameScene>> frames;
-  std::vector<std::string> messages;
-};
-
 inline std::vector<std::shared_ptr<const state::FrameScene>> scenes(const std::string& rib, std::vector<std::string>* messages = nullptr) {
   std::vector<std::shared_ptr<const state::FrameScene>> frames;
   auto sink = [&](const rib::Diagnostic& d) {

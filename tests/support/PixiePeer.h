@@ -11,7 +11,7 @@
 
 #include "support/ShellCommand.h"
 
-namespace ribfarm::shading::testing {
+namespace ribfarm::test {
 
 class PixiePeer {
  public:
@@ -43,15 +43,15 @@ class PixiePeer {
   bool compile(const std::filesystem::path& source) const {
     std::filesystem::path sdrc = home_ / "bin" / ".sdrc";
     if (!std::filesystem::exists(sdrc)) sdrc = home_ / "bin" / "sdrc";
-    return ribfarm::test::runShell("cd " + quoted(source.parent_path()) + " && " + environment() + " " +
-                                   quoted(sdrc) + " " + quoted(source.filename()))
+    return runShell("cd " + quoted(source.parent_path()) + " && " + environment() + " " + quoted(sdrc) + " " +
+                    quoted(source.filename()))
                .first == 0;
   }
 
   // Renders `rib` in its own folder, where its output lands and where it finds shaders first.
   std::pair<int, std::string> render(const std::filesystem::path& rib) const {
-    return ribfarm::test::runShell("cd " + quoted(rib.parent_path()) + " && " + environment() + " " +
-                                   quoted(binary_) + " -t:2 " + quoted(rib.filename()));
+    return runShell("cd " + quoted(rib.parent_path()) + " && " + environment() + " " + quoted(binary_) + " -t:2 " +
+                    quoted(rib.filename()));
   }
 
  private:
@@ -71,4 +71,4 @@ class PixiePeer {
   std::filesystem::path home_, binary_, libraries_;
 };
 
-}  // namespace ribfarm::shading::testing
+}  // namespace ribfarm::test
