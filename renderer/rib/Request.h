@@ -72,14 +72,6 @@ struct Request {
   View arg() const {
     return View{*this};
   }
-  // By position, for tests that build or inspect requests slot by slot.
-  float f(size_t i) const { return std::get<float>(args[i]); }
-  int32_t i(size_t i) const { return std::get<int32_t>(args[i]); }
-  const std::string& s(size_t i) const { return std::get<std::string>(args[i]); }
-  const FloatArray& fa(size_t i) const { return std::get<FloatArray>(args[i]); }
-  const IntArray& ia(size_t i) const { return std::get<IntArray>(args[i]); }
-  const StringArray& sa(size_t i) const { return std::get<StringArray>(args[i]); }
-  bool isString(size_t i) const { return std::holds_alternative<std::string>(args[i]); }
 
   const Parameter* param(std::string_view name) const;
 

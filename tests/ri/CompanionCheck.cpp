@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "ArgumentViews.h"
 #include "RibReader.h"
 
 using namespace ribfarm::rib;
@@ -46,7 +47,7 @@ int main(int argc, char** argv) {
   } else {
     const Parameter* p = rec.requests[17].param("P");
     const Parameter* mesh = rec.requests[22].param("P");
-    ok = ok && p && p->size() == 12 && mesh && mesh->size() == 48 && rec.requests[21].s(0) == "bezier";
+    ok = ok && p && p->size() == 12 && mesh && mesh->size() == 48 && rec.requests[21].arg<BasisArgs>().ubasis() == Arg("bezier");
     if (!ok) std::fprintf(stderr, "Polygon or PatchMesh positions have the wrong size\n");
   }
   return ok ? 0 : 1;

@@ -4,6 +4,7 @@
 #include <fstream>
 #include <limits>
 
+#include "ArgumentViews.h"
 #include "RiTestSupport.h"
 
 namespace ribfarm::ri::test {
@@ -116,9 +117,9 @@ TEST_F(RiEncodingTest, AsciiFloatsRoundTripExactly) {
   ReadBack rb = readBack(path);
   ASSERT_EQ(rb.requests.size(), std::size(values) + 3);
   for (size_t k = 0; k < std::size(values); ++k) {
-    const rib::Request& s = rb.requests[k + 2];
-    EXPECT_EQ(std::bit_cast<uint32_t>(s.f(0)), std::bit_cast<uint32_t>(values[k])) << values[k];
-    EXPECT_EQ(s.f(1), -values[k]);
+    const auto sphere = rb.requests[k + 2].arg<rib::SphereArgs>();
+    EXPECT_EQ(std::bit_cast<uint32_t>(sphere.radius()), std::bit_cast<uint32_t>(values[k])) << values[k];
+    EXPECT_EQ(sphere.zmin(), -values[k]);
   }
 }
 

@@ -3,6 +3,7 @@
 // ColorSamples in force, declarations and handles.
 #include <numeric>
 
+#include "ArgumentViews.h"
 #include "RiTestSupport.h"
 
 namespace ribfarm::ri::test {
@@ -30,6 +31,11 @@ class Cursor {
     const rib::Request& r = requests_[at_++];
     EXPECT_EQ(r.name(), rib::requestName(id)) << "request " << at_ - 1;
     return r;
+  }
+  // The next request's arguments by name; fails the test when it is another request.
+  template <class View>
+  View next() {
+    return View{next(View::id)};
   }
   bool done() const { return at_ == requests_.size(); }
 
@@ -76,42 +82,42 @@ TEST_F(RiSceneTest, OptionsLightsAndPolygons) {
   ASSERT_FALSE(rb.comments.empty());
   EXPECT_EQ(rb.comments[0], std::make_pair(std::string("RenderMan RIB"), true));
   Cursor c(rb.requests);
-  EXPECT_EQ(c.next(RequestId::version).f(0), 3.04f);
-  const auto& format = c.next(RequestId::Format);
-  EXPECT_EQ(format.i(0), 640);
-  EXPECT_EQ(format.i(1), 480);
-  EXPECT_EQ(format.f(2), 1.0f);
+  EXPECT_EQ(c.next<rib::versionArgs>().version(), 3.04f);
+  const auto format = c.next<rib::FormatArgs>();
+  EXPECT_EQ(format.xresolution(), 640);
+  EXPECT_EQ(format.yresolution(), 480);
+  EXPECT_EQ(format.pixelaspectratio(), 1.0f);
   const auto& projection = c.next(RequestId::Projection);
-  EXPECT_EQ(projection.s(0), "perspective");
+  EXPECT_EQ(projection.arg<rib::ProjectionArgs>().name(), "perspective");
   EXPECT_EQ(floatParam(projection, "fov"), FloatArray{45});
-  const auto& display = c.next(RequestId::Display);
-  EXPECT_EQ(display.s(0), "out.tif");
-  EXPECT_EQ(display.s(1), "file");
-  EXPECT_EQ(display.s(2), "rgba");
-  const auto& filter = c.next(RequestId::PixelFilter);
-  EXPECT_EQ(filter.s(0), "catmull-rom");
-  EXPECT_EQ(filter.f(1), 3.f);
+  const auto display = c.next<rib::DisplayArgs>();
+  EXPECT_EQ(display.name(), "out.tif");
+  EXPECT_EQ(display.type(), "file");
+  EXPECT_EQ(display.mode(), "rgba");
+  const auto filter = c.next<rib::PixelFilterArgs>();
+  EXPECT_EQ(filter.filterfunc(), "catmull-rom");
+  EXPECT_EQ(filter.xwidth(), 3.f);
   c.next(RequestId::WorldBegin);
   const auto& amb = c.next(RequestId::LightSource);
-  EXPECT_EQ(amb.s(0), "ambientlight");
-  EXPECT_EQ(amb.i(1), 1);
+  EXPECT_EQ(amb.arg<rib::LightSourceArgs>().name(), "ambientlight");
+  EXPECT_EQ(amb.arg<rib::LightSourceArgs>().light(), rib::Arg(1));
   EXPECT_EQ(floatParam(amb, "intensity"), FloatArray{0.25f});
   const auto& sp = c.next(RequestId::LightSource);
-  EXPECT_EQ(sp.i(1), 2);
+  EXPECT_EQ(sp.arg<rib::LightSourceArgs>().light(), rib::Arg(2));
   EXPECT_EQ(reinterpret_cast<intptr_t>(spot), 2);
   EXPECT_EQ(floatParam(sp, "from"), (FloatArray{1, 2, 3}));
   EXPECT_EQ(floatParam(sp, "to"), (FloatArray{0, 0, 0}));
   EXPECT_EQ(floatParam(sp, "coneangle"), FloatArray{0.5f});
-  const auto& illum = c.next(RequestId::Illuminate);
-  EXPECT_EQ(illum.i(0), 1);
-  EXPECT_EQ(illum.i(1), 0);
+  const auto illum = c.next<rib::IlluminateArgs>();
+  EXPECT_EQ(illum.light(), rib::Arg(1));
+  EXPECT_EQ(illum.onoff(), 0);
   c.next(RequestId::AttributeBegin);
-  const auto& declare = c.next(RequestId::Declare);
-  EXPECT_EQ(declare.s(0), "bumpscale");
-  EXPECT_EQ(declare.s(1), "uniform float");
+  const auto declare = c.next<rib::DeclareArgs>();
+  EXPECT_EQ(declare.name(), "bumpscale");
+  EXPECT_EQ(declare.declaration(), "uniform float");
   EXPECT_STREQ(declared, "bumpscale");
   const auto& surface = c.next(RequestId::Surface);
-  EXPECT_EQ(surface.s(0), "plastic");
+  EXPECT_EQ(surface.arg<rib::SurfaceArgs>().name(), "plastic");
   ASSERT_EQ(surface.params.size(), 3u);
   EXPECT_EQ(floatParam(surface, "Kd"), FloatArray{0.7f});
   EXPECT_EQ(floatParam(surface, "bumpscale"), FloatArray{2});
@@ -124,11 +130,11 @@ TEST_F(RiSceneTest, OptionsLightsAndPolygons) {
   EXPECT_EQ(floatParam(polygon, "Cs"), Cs);
   EXPECT_EQ(floatParam(polygon, "st"), st);
   const auto& general = c.next(RequestId::GeneralPolygon);
-  EXPECT_EQ(general.ia(0), (IntArray{4, 3}));
+  EXPECT_EQ(general.arg<rib::GeneralPolygonArgs>().nvertices(), (IntArray{4, 3}));
   EXPECT_EQ(floatParam(general, "P"), gp);
   const auto& mesh = c.next(RequestId::PointsPolygons);
-  EXPECT_EQ(mesh.ia(0), (IntArray{3, 3}));
-  EXPECT_EQ(mesh.ia(1), (IntArray{0, 1, 2, 2, 1, 3}));
+  EXPECT_EQ(mesh.arg<rib::PointsPolygonsArgs>().nvertices(), (IntArray{3, 3}));
+  EXPECT_EQ(mesh.arg<rib::PointsPolygonsArgs>().vertices(), (IntArray{0, 1, 2, 2, 1, 3}));
   EXPECT_EQ(floatParam(mesh, "P"), pp);  // 4 vertices: the largest index is 3
   EXPECT_EQ(floatParam(mesh, "Cf"), faceColor);  // one color per face
   c.next(RequestId::AttributeEnd);
@@ -178,43 +184,44 @@ TEST_F(RiSceneTest, PatchesFollowTheBasisInForce) {
   c.next(RequestId::version);
   c.next(RequestId::WorldBegin);
   const auto& m1 = c.next(RequestId::PatchMesh);
-  EXPECT_EQ(m1.s(0), "bicubic");
-  EXPECT_EQ(m1.i(1), 7);
-  EXPECT_EQ(m1.s(2), "nonperiodic");
+  EXPECT_EQ(m1.arg<rib::PatchMeshArgs>().type(), "bicubic");
+  EXPECT_EQ(m1.arg<rib::PatchMeshArgs>().nu(), 7);
+  EXPECT_EQ(m1.arg<rib::PatchMeshArgs>().uwrap(), "nonperiodic");
   EXPECT_EQ(floatParam(m1, "P"), P1);
   EXPECT_EQ(floatParam(m1, "Cs"), C1);
   c.next(RequestId::AttributeBegin);
-  const auto& basis = c.next(RequestId::Basis);
-  EXPECT_EQ(basis.s(0), "b-spline");
-  EXPECT_EQ(basis.i(1), 1);
-  EXPECT_EQ(basis.s(2), "catmull-rom");
+  const auto basis = c.next<rib::BasisArgs>();
+  EXPECT_EQ(basis.ubasis(), rib::Arg("b-spline"));
+  EXPECT_EQ(basis.ustep(), 1);
+  EXPECT_EQ(basis.vbasis(), rib::Arg("catmull-rom"));
   const auto& m2 = c.next(RequestId::PatchMesh);
   EXPECT_EQ(floatParam(m2, "P"), P2);
   EXPECT_EQ(floatParam(m2, "s"), s2);
   const auto& curves = c.next(RequestId::Curves);
-  EXPECT_EQ(curves.s(0), "cubic");
-  EXPECT_EQ(curves.ia(1), (IntArray{4, 7}));
+  EXPECT_EQ(curves.arg<rib::CurvesArgs>().type(), "cubic");
+  EXPECT_EQ(curves.arg<rib::CurvesArgs>().nvertices(), (IntArray{4, 7}));
   EXPECT_EQ(floatParam(curves, "P"), cp);
   EXPECT_EQ(floatParam(curves, "width"), width);
-  const auto& customBasis = c.next(RequestId::Basis);
-  EXPECT_EQ(customBasis.fa(0), iota(16, 1));
-  EXPECT_EQ(customBasis.i(1), 2);
-  EXPECT_EQ(customBasis.s(2), "power");
+  const auto customBasis = c.next<rib::BasisArgs>();
+  EXPECT_EQ(customBasis.ubasis(), rib::Arg(iota(16, 1)));
+  EXPECT_EQ(customBasis.ustep(), 2);
+  EXPECT_EQ(customBasis.vbasis(), rib::Arg("power"));
   c.next(RequestId::AttributeEnd);
   const auto& m3 = c.next(RequestId::PatchMesh);
   EXPECT_EQ(floatParam(m3, "Cs"), C3);
   EXPECT_EQ(floatParam(c.next(RequestId::Patch), "P"), bp);
   const auto& nu = c.next(RequestId::NuPatch);
-  EXPECT_EQ(nu.i(0), 4);
-  EXPECT_EQ(nu.fa(2), FloatArray(uknot, uknot + 8));
-  EXPECT_EQ(nu.fa(7), FloatArray(vknot, vknot + 4));
-  EXPECT_EQ(nu.f(9), 1.f);
+  const auto nuArgs = nu.arg<rib::NuPatchArgs>();
+  EXPECT_EQ(nuArgs.nu(), 4);
+  EXPECT_EQ(nuArgs.uknot(), FloatArray(uknot, uknot + 8));
+  EXPECT_EQ(nuArgs.vknot(), FloatArray(vknot, vknot + 4));
+  EXPECT_EQ(nuArgs.vmax(), 1.f);
   EXPECT_EQ(floatParam(nu, "Pw"), Pw);
   EXPECT_EQ(floatParam(nu, "id"), FloatArray{7});
-  const auto& trim = c.next(RequestId::TrimCurve);
-  EXPECT_EQ(trim.ia(0), IntArray{1});
-  EXPECT_EQ(trim.fa(2), FloatArray(knot, knot + 5));
-  EXPECT_EQ(trim.fa(8), FloatArray(w, w + 3));
+  const auto trim = c.next<rib::TrimCurveArgs>();
+  EXPECT_EQ(trim.ncurves(), IntArray{1});
+  EXPECT_EQ(trim.knot(), FloatArray(knot, knot + 5));
+  EXPECT_EQ(trim.w(), FloatArray(w, w + 3));
   c.next(RequestId::WorldEnd);
   EXPECT_TRUE(c.done());
   EXPECT_TRUE(reportedErrors().empty());
@@ -289,36 +296,37 @@ TEST_F(RiSceneTest, QuadricsSubdivisionPointsObjectsMotionProcedurals) {
   EXPECT_EQ(c.next(RequestId::Disk).args, (std::vector<rib::Arg>{0.5f, 1.f, 360.f}));
   EXPECT_EQ(c.next(RequestId::Torus).args, (std::vector<rib::Arg>{2.f, 0.5f, 0.f, 360.f, 360.f}));
   const auto& subdiv = c.next(RequestId::SubdivisionMesh);
-  EXPECT_EQ(subdiv.s(0), "catmull-clark");
-  EXPECT_EQ(subdiv.sa(3), (StringArray{"interpolateboundary", "crease"}));
-  EXPECT_EQ(subdiv.ia(4), (IntArray{0, 0, 2, 1}));
-  EXPECT_EQ(subdiv.ia(5), (IntArray{0, 1}));
-  EXPECT_EQ(subdiv.fa(6), FloatArray{2.5f});
+  const auto subdivArgs = subdiv.arg<rib::SubdivisionMeshArgs>();
+  EXPECT_EQ(subdivArgs.scheme(), "catmull-clark");
+  EXPECT_EQ(subdivArgs.tags(), (StringArray{"interpolateboundary", "crease"}));
+  EXPECT_EQ(subdivArgs.nargs(), (IntArray{0, 0, 2, 1}));
+  EXPECT_EQ(subdivArgs.intargs(), (IntArray{0, 1}));
+  EXPECT_EQ(subdivArgs.floatargs(), FloatArray{2.5f});
   EXPECT_EQ(floatParam(subdiv, "uv"), uv);
   const auto& loop = c.next(RequestId::SubdivisionMesh);
   EXPECT_EQ(loop.args.size(), 3u);  // no tags: the short form
   const auto& points = c.next(RequestId::Points);
   EXPECT_EQ(floatParam(points, "P"), pts);
   EXPECT_EQ(floatParam(points, "constantwidth"), FloatArray{0.1f});
-  const auto& blobby = c.next(RequestId::Blobby);
-  EXPECT_EQ(blobby.i(0), 1);
-  EXPECT_EQ(blobby.ia(1), (IntArray{1001, 0}));
-  EXPECT_EQ(blobby.fa(2).size(), 16u);
-  EXPECT_EQ(c.next(RequestId::ObjectBegin).i(0), 1);
+  const auto blobby = c.next<rib::BlobbyArgs>();
+  EXPECT_EQ(blobby.nleaf(), 1);
+  EXPECT_EQ(blobby.code(), (IntArray{1001, 0}));
+  EXPECT_EQ(blobby.flt().size(), 16u);
+  EXPECT_EQ(c.next<rib::ObjectBeginArgs>().handle(), rib::Arg(1));
   c.next(RequestId::Sphere);
   c.next(RequestId::ObjectEnd);
-  EXPECT_EQ(c.next(RequestId::ObjectInstance).i(0), 1);
-  EXPECT_EQ(c.next(RequestId::MotionBegin).fa(0), (FloatArray{0, 1}));
+  EXPECT_EQ(c.next<rib::ObjectInstanceArgs>().handle(), rib::Arg(1));
+  EXPECT_EQ(c.next<rib::MotionBeginArgs>().times(), (FloatArray{0, 1}));
   c.next(RequestId::Translate);
   EXPECT_EQ(c.next(RequestId::Translate).args, (std::vector<rib::Arg>{1.f, 0.f, 0.f}));
   c.next(RequestId::MotionEnd);
-  const auto& procedural = c.next(RequestId::Procedural);
-  EXPECT_EQ(procedural.s(0), "DelayedReadArchive");
-  EXPECT_EQ(procedural.sa(1), StringArray{"sub.rib"});
-  EXPECT_EQ(procedural.fa(2), FloatArray(bound, bound + 6));
+  const auto procedural = c.next<rib::ProceduralArgs>();
+  EXPECT_EQ(procedural.subdivfunc(), "DelayedReadArchive");
+  EXPECT_EQ(procedural.data(), StringArray{"sub.rib"});
+  EXPECT_EQ(procedural.bound(), FloatArray(bound, bound + 6));
   // A subdivide function of the program's own runs at once, in its own attribute block.
   c.next(RequestId::AttributeBegin);
-  EXPECT_EQ(c.next(RequestId::Sphere).f(0), 3.f);
+  EXPECT_EQ(c.next<rib::SphereArgs>().radius(), 3.f);
   c.next(RequestId::AttributeEnd);
   c.next(RequestId::WorldEnd);
   EXPECT_TRUE(c.done());
@@ -348,17 +356,17 @@ TEST_F(RiSceneTest, ColorSamplesSetTheSizeOfColors) {
   EXPECT_TRUE(rb.diagnostics.empty());
   Cursor c(rb.requests);
   c.next(RequestId::version);
-  EXPECT_EQ(c.next(RequestId::FrameBegin).i(0), 1);
-  const auto& samples = c.next(RequestId::ColorSamples);
-  EXPECT_EQ(samples.fa(0), FloatArray(nRGB, nRGB + 6));
-  EXPECT_EQ(samples.fa(1), FloatArray(RGBn, RGBn + 6));
+  EXPECT_EQ(c.next<rib::FrameBeginArgs>().frame(), 1);
+  const auto samples = c.next<rib::ColorSamplesArgs>();
+  EXPECT_EQ(samples.nRGB(), FloatArray(nRGB, nRGB + 6));
+  EXPECT_EQ(samples.RGBn(), FloatArray(RGBn, RGBn + 6));
   c.next(RequestId::WorldBegin);
-  EXPECT_EQ(c.next(RequestId::Color).fa(0), (FloatArray{0.25f, 0.75f}));
-  EXPECT_EQ(c.next(RequestId::Opacity).fa(0), (FloatArray{0.25f, 0.75f}));
+  EXPECT_EQ(c.next<rib::ColorArgs>().color(), (FloatArray{0.25f, 0.75f}));
+  EXPECT_EQ(c.next<rib::OpacityArgs>().color(), (FloatArray{0.25f, 0.75f}));
   EXPECT_EQ(floatParam(c.next(RequestId::Polygon), "Cs"), Cs);
   c.next(RequestId::WorldEnd);
   c.next(RequestId::FrameEnd);
-  EXPECT_EQ(c.next(RequestId::Color).fa(0), (FloatArray{1, 0, 0}));
+  EXPECT_EQ(c.next<rib::ColorArgs>().color(), (FloatArray{1, 0, 0}));
   EXPECT_TRUE(c.done());
 }
 
@@ -412,36 +420,36 @@ TEST_F(RiSceneTest, TransformsAttributesAndTextureUtilities) {
   c.next(RequestId::Exposure);
   EXPECT_EQ(c.next(RequestId::Quantize).args, (std::vector<rib::Arg>{std::string("rgba"), 255, 0, 255, 0.5f}));
   const auto& option = c.next(RequestId::Option);
-  EXPECT_EQ(option.s(0), "limits");
+  EXPECT_EQ(option.arg<rib::OptionArgs>().name(), "limits");
   ASSERT_EQ(option.params.size(), 1u);
   EXPECT_EQ(*option.params[0].ints(), (IntArray{32, 32}));
-  EXPECT_EQ(c.next(RequestId::Hider).s(0), "hidden");
+  EXPECT_EQ(c.next<rib::HiderArgs>().type(), "hidden");
   c.next(RequestId::WorldBegin);
   c.next(RequestId::TransformBegin);
-  EXPECT_EQ(c.next(RequestId::ConcatTransform).fa(0), (FloatArray{1, 0, 0, 0, 0, 2, 0, 0, 0, 0, 3, 0, 4, 5, 6, 1}));
+  EXPECT_EQ(c.next<rib::ConcatTransformArgs>().transform(), (FloatArray{1, 0, 0, 0, 0, 2, 0, 0, 0, 0, 3, 0, 4, 5, 6, 1}));
   c.next(RequestId::Rotate);
   c.next(RequestId::Scale);
-  EXPECT_EQ(c.next(RequestId::Skew).fa(0), (FloatArray{45, 0, 1, 0, 1, 0, 0}));
-  EXPECT_EQ(c.next(RequestId::CoordinateSystem).s(0), "mine");
+  EXPECT_EQ(c.next<rib::SkewArgs>().skew(), (FloatArray{45, 0, 1, 0, 1, 0, 0}));
+  EXPECT_EQ(c.next<rib::CoordinateSystemArgs>().space(), "mine");
   c.next(RequestId::TransformEnd);
   const auto& attribute = c.next(RequestId::Attribute);
-  EXPECT_EQ(attribute.s(0), "identifier");
+  EXPECT_EQ(attribute.arg<rib::AttributeArgs>().name(), "identifier");
   ASSERT_EQ(attribute.params.size(), 1u);
   EXPECT_EQ(*attribute.params[0].strings(), StringArray{"hero"});
-  EXPECT_EQ(c.next(RequestId::Bound).fa(0), FloatArray(b, b + 6));
-  EXPECT_EQ(c.next(RequestId::DetailRange).fa(0), (FloatArray{0, 1, 10, 20}));
-  EXPECT_EQ(c.next(RequestId::TextureCoordinates).fa(0), (FloatArray{0, 0, 1, 0, 0, 1, 1, 1}));
-  EXPECT_EQ(c.next(RequestId::Sides).i(0), 2);
-  EXPECT_EQ(c.next(RequestId::Orientation).s(0), "rh");
-  EXPECT_EQ(c.next(RequestId::Matte).i(0), 1);
+  EXPECT_EQ(c.next<rib::BoundArgs>().bound(), FloatArray(b, b + 6));
+  EXPECT_EQ(c.next<rib::DetailRangeArgs>().range(), (FloatArray{0, 1, 10, 20}));
+  EXPECT_EQ(c.next<rib::TextureCoordinatesArgs>().st(), (FloatArray{0, 0, 1, 0, 0, 1, 1, 1}));
+  EXPECT_EQ(c.next<rib::SidesArgs>().nsides(), 2);
+  EXPECT_EQ(c.next<rib::OrientationArgs>().orientation(), "rh");
+  EXPECT_EQ(c.next<rib::MatteArgs>().onoff(), 1);
   c.next(RequestId::ShadingRate);
-  EXPECT_EQ(c.next(RequestId::ShadingInterpolation).s(0), "smooth");
+  EXPECT_EQ(c.next<rib::ShadingInterpolationArgs>().type(), "smooth");
   c.next(RequestId::GeometricApproximation);
-  const auto& texture = c.next(RequestId::MakeTexture);
-  EXPECT_EQ(texture.s(2), "periodic");
-  EXPECT_EQ(texture.s(4), "gaussian");
+  const auto texture = c.next<rib::MakeTextureArgs>();
+  EXPECT_EQ(texture.swrap(), "periodic");
+  EXPECT_EQ(texture.filterfunc(), "gaussian");
   c.next(RequestId::MakeShadow);
-  EXPECT_EQ(c.next(RequestId::ReadArchive).s(0), "part.rib");
+  EXPECT_EQ(c.next<rib::ReadArchiveArgs>().name(), "part.rib");
   c.next(RequestId::WorldEnd);
   EXPECT_TRUE(c.done());
   EXPECT_TRUE(reportedErrors().empty());
@@ -464,8 +472,8 @@ TEST_F(RiSceneTest, ArchiveRecordsAndErrorHandlerRequests) {
   EXPECT_EQ(rb.comments, comments);
   Cursor c(rb.requests);
   c.next(RequestId::version);
-  EXPECT_EQ(c.next(RequestId::Sphere).f(0), 2.f);
-  EXPECT_EQ(c.next(RequestId::ErrorHandler).s(0), "ignore");
+  EXPECT_EQ(c.next<rib::SphereArgs>().radius(), 2.f);
+  EXPECT_EQ(c.next<rib::ErrorHandlerArgs>().handler(), "ignore");
   EXPECT_TRUE(c.done());
 }
 
@@ -496,9 +504,9 @@ TEST_F(RiSceneTest, ContextsAreIndependentAndSwitchable) {
   ReadBack ra = readBack(first), rb = readBack(second);
   ASSERT_EQ(ra.requests.size(), 3u);
   EXPECT_EQ(ra.requests[1].id, RequestId::Declare);
-  EXPECT_EQ(ra.requests[2].f(0), 1.f);
+  EXPECT_EQ(ra.requests[2].arg<rib::SphereArgs>().radius(), 1.f);
   ASSERT_EQ(rb.requests.size(), 4u);
-  EXPECT_EQ(rb.requests[1].f(0), 2.f);
+  EXPECT_EQ(rb.requests[1].arg<rib::SphereArgs>().radius(), 2.f);
   EXPECT_EQ(rb.requests[2].params.size(), 0u);
   EXPECT_EQ(rb.requests[3].id, RequestId::Cone);
 }

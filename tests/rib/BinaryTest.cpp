@@ -1,6 +1,7 @@
 // Binary RIB as RISpec 3.2 appendix C encodes it, written byte by byte.
 #include <gtest/gtest.h>
 
+#include "ArgumentViews.h"
 #include "RecordingHandler.h"
 #include "RibWriter.h"
 
@@ -33,15 +34,16 @@ TEST(Binary, NumbersStringsAndRequests) {
   ASSERT_EQ(p.requests.size(), 2u);
   const Request& s = p.requests[0];
   EXPECT_EQ(s.id, RequestId::Sphere);
-  EXPECT_EQ(s.f(0), 1.f);
-  EXPECT_EQ(s.f(1), -1.f);
-  EXPECT_EQ(s.f(2), 1.f);
-  EXPECT_EQ(s.f(3), 360.f);
+  const auto sphere = s.arg<SphereArgs>();
+  EXPECT_EQ(sphere.radius(), 1.f);
+  EXPECT_EQ(sphere.zmin(), -1.f);
+  EXPECT_EQ(sphere.zmax(), 1.f);
+  EXPECT_EQ(sphere.thetamax(), 360.f);
   ASSERT_EQ(s.params.size(), 1u);
   EXPECT_EQ(s.params[0].token, "Kd");
   EXPECT_EQ(*s.params[0].floats(), FloatArray{0.5f});
-  EXPECT_EQ(p.requests[1].i(0), 640);
-  EXPECT_EQ(p.requests[1].i(1), 480);
+  EXPECT_EQ(p.requests[1].arg<FormatArgs>().xresolution(), 640);
+  EXPECT_EQ(p.requests[1].arg<FormatArgs>().yresolution(), 480);
 }
 
 TEST(Binary, FloatArraysAndLongStrings) {
@@ -65,8 +67,8 @@ TEST(Binary, IntegerArraysAcceptSignedAndUnsignedWriters) {
                     "[" + bytes({0201, 0, 200}) + "]" + bytes({0221}) + "P" + bytes({0310, 0});
   auto p = parse(rib);
   ASSERT_EQ(p.requests.size(), 2u) << ::testing::PrintToString(p.messages());
-  EXPECT_EQ(p.requests[0].ia(0), IntArray{200});
-  EXPECT_EQ(p.requests[1].ia(0), IntArray{200});
+  EXPECT_EQ(p.requests[0].arg<GeneralPolygonArgs>().nvertices(), IntArray{200});
+  EXPECT_EQ(p.requests[1].arg<GeneralPolygonArgs>().nvertices(), IntArray{200});
 }
 
 // A negative index is invalid, but it must survive a binary round trip so tools can report it:
@@ -81,7 +83,7 @@ TEST(Binary, NegativeIndicesRoundTrip) {
   }
   auto back = parse(out);
   ASSERT_EQ(back.requests.size(), 1u);
-  EXPECT_EQ(back.requests[0].ia(0), (IntArray{-1, 3, 200, -70000}));
+  EXPECT_EQ(back.requests[0].arg<GeneralPolygonArgs>().nvertices(), (IntArray{-1, 3, 200, -70000}));
 }
 
 TEST(Binary, MixesWithAscii) {
@@ -90,9 +92,10 @@ TEST(Binary, MixesWithAscii) {
   auto p = parse(rib, 1);
   ASSERT_TRUE(p.ok) << ::testing::PrintToString(p.messages());
   ASSERT_EQ(p.requests.size(), 3u);
-  EXPECT_EQ(p.requests[1].f(0), 1.f);
-  EXPECT_EQ(p.requests[1].f(1), 2.f);
-  EXPECT_EQ(p.requests[1].f(2), 3.f);
+  const auto translate = p.requests[1].arg<TranslateArgs>();
+  EXPECT_EQ(translate.dx(), 1.f);
+  EXPECT_EQ(translate.dy(), 2.f);
+  EXPECT_EQ(translate.dz(), 3.f);
 }
 
 TEST(Binary, UndefinedCodesAreErrorsNotCrashes) {

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 #include <zlib.h>
 
+#include "ArgumentViews.h"
 #include "RecordingHandler.h"
 
 namespace ribfarm::rib {
@@ -164,7 +165,7 @@ TEST(Malformed, AHandleGivenAsABinaryFloatArrayMustBeOneWholeNumber) {
   ASSERT_EQ(m.size(), 1u);
   EXPECT_NE(m[0].find("LightSource: expected an integer, got 1.5"), std::string::npos) << m[0];
   ASSERT_EQ(names(p), std::vector<std::string>{"LightSource"});
-  EXPECT_EQ(p.requests[0].i(1), 2);
+  EXPECT_EQ(p.requests[0].arg<LightSourceArgs>().light(), Arg(2));
 }
 
 TEST(Malformed, UnexpectedCharacters) {

@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "ArgumentViews.h"
 #include "RecordingHandler.h"
 
 namespace ribfarm::rib {
@@ -15,14 +16,15 @@ TEST(Reader, PositionalArgumentsFollowTheSignature) {
   ASSERT_TRUE(p.ok) << ::testing::PrintToString(p.messages());
   ASSERT_EQ(p.requests.size(), 5u);
   EXPECT_EQ(p.requests[0].id, RequestId::Sphere);
-  EXPECT_EQ(p.requests[0].f(0), 1.f);
-  EXPECT_EQ(p.requests[0].f(1), -1.f);
-  EXPECT_EQ(p.requests[0].f(3), 360.f);
-  EXPECT_EQ(p.requests[1].i(0), 640);
-  EXPECT_EQ(p.requests[1].i(1), 480);
-  EXPECT_EQ(p.requests[2].fa(0), (FloatArray{1, 0.5f, 0}));
-  EXPECT_EQ(p.requests[3].fa(0), (FloatArray{0.25f, 0.5f, 1}));
-  EXPECT_EQ(p.requests[4].fa(0).size(), 6u);
+  const auto sphere = p.requests[0].arg<SphereArgs>();
+  EXPECT_EQ(sphere.radius(), 1.f);
+  EXPECT_EQ(sphere.zmin(), -1.f);
+  EXPECT_EQ(sphere.thetamax(), 360.f);
+  EXPECT_EQ(p.requests[1].arg<FormatArgs>().xresolution(), 640);
+  EXPECT_EQ(p.requests[1].arg<FormatArgs>().yresolution(), 480);
+  EXPECT_EQ(p.requests[2].arg<ColorArgs>().color(), (FloatArray{1, 0.5f, 0}));
+  EXPECT_EQ(p.requests[3].arg<ColorArgs>().color(), (FloatArray{0.25f, 0.5f, 1}));
+  EXPECT_EQ(p.requests[4].arg<BoundArgs>().bound().size(), 6u);
 }
 
 TEST(Reader, ParametersAreTypedByDeclarations) {
@@ -40,8 +42,8 @@ TEST(Reader, ParametersAreTypedByDeclarations) {
   EXPECT_EQ(s.param("base")->token, "uniform color base");
   EXPECT_EQ((*s.param("map")->strings())[0], "a.tex");
   const Request& pp = p.requests[2];
-  EXPECT_EQ(pp.ia(0), IntArray{3});
-  EXPECT_EQ(pp.ia(1), (IntArray{0, 1, 2}));
+  EXPECT_EQ(pp.arg<PointsPolygonsArgs>().nvertices(), IntArray{3});
+  EXPECT_EQ(pp.arg<PointsPolygonsArgs>().vertices(), (IntArray{0, 1, 2}));
   EXPECT_EQ(pp.param("P")->decl.storageClass, StorageClass::Vertex);
   EXPECT_EQ(pp.param("uv")->decl.storageClass, StorageClass::FaceVarying);
   EXPECT_EQ(pp.param("uv")->floats()->size(), 6u);
@@ -81,10 +83,11 @@ TEST(Reader, StringEscapes) {
 TEST(Reader, NumberForms) {
   auto p = parse("Translate .5 -2.5e1 +3\nRotate 1e-3 0 0 1\n");
   ASSERT_TRUE(p.ok);
-  EXPECT_FLOAT_EQ(p.requests[0].f(0), 0.5f);
-  EXPECT_FLOAT_EQ(p.requests[0].f(1), -25.f);
-  EXPECT_FLOAT_EQ(p.requests[0].f(2), 3.f);
-  EXPECT_FLOAT_EQ(p.requests[1].f(0), 0.001f);
+  const auto translate = p.requests[0].arg<TranslateArgs>();
+  EXPECT_FLOAT_EQ(translate.dx(), 0.5f);
+  EXPECT_FLOAT_EQ(translate.dy(), -25.f);
+  EXPECT_FLOAT_EQ(translate.dz(), 3.f);
+  EXPECT_FLOAT_EQ(p.requests[1].arg<RotateArgs>().angle(), 0.001f);
 }
 
 TEST(Reader, AlternativeFormsOfARequest) {
@@ -101,18 +104,18 @@ TEST(Reader, AlternativeFormsOfARequest) {
   EXPECT_EQ(p.requests[2].args.size(), 3u);
   EXPECT_EQ(p.requests[2].params.size(), 1u);
   EXPECT_EQ(p.requests[3].args.size(), 7u);
-  EXPECT_EQ(p.requests[3].sa(3), StringArray{"crease"});
-  EXPECT_EQ(p.requests[4].s(1), "key");
-  EXPECT_EQ(p.requests[5].i(1), 2);
-  EXPECT_EQ(p.requests[6].s(0), "bezier");
-  EXPECT_EQ(p.requests[6].fa(2).size(), 16u);
+  EXPECT_EQ(p.requests[3].arg<SubdivisionMeshArgs>().tags(), StringArray{"crease"});
+  EXPECT_EQ(p.requests[4].arg<LightSourceArgs>().light(), Arg("key"));
+  EXPECT_EQ(p.requests[5].arg<LightSourceArgs>().light(), Arg(2));
+  EXPECT_EQ(p.requests[6].arg<BasisArgs>().ubasis(), Arg("bezier"));
+  EXPECT_EQ(std::get<FloatArray>(p.requests[6].arg<BasisArgs>().vbasis()).size(), 16u);
 }
 
 TEST(Reader, OneElementArraysFillScalarSlots) {
   auto p = parse("Sphere [1] [-1] [1] [360]\nFrameBegin [7]\n");
   ASSERT_TRUE(p.ok) << ::testing::PrintToString(p.messages());
-  EXPECT_EQ(p.requests[0].f(0), 1.f);
-  EXPECT_EQ(p.requests[1].i(0), 7);
+  EXPECT_EQ(p.requests[0].arg<SphereArgs>().radius(), 1.f);
+  EXPECT_EQ(p.requests[1].arg<FrameBeginArgs>().frame(), 7);
 }
 
 TEST(Reader, OutOfRangeNumbersKeepTheirSign) {
@@ -125,7 +128,8 @@ TEST(Reader, OutOfRangeNumbersKeepTheirSign) {
   EXPECT_TRUE(v[3] == 0.f && std::signbit(v[3]));
   EXPECT_TRUE(std::isinf(v[4]));
   EXPECT_EQ(v[5], 0.f);
-  EXPECT_TRUE(std::isinf(p.requests[1].f(0)) && p.requests[1].f(0) < 0);
+  const float dx = p.requests[1].arg<TranslateArgs>().dx();
+  EXPECT_TRUE(std::isinf(dx) && dx < 0);
 }
 
 // Any chunking of the stream gives the same requests and the same diagnostics.
@@ -181,7 +185,7 @@ TEST(Reader, ConcatenatedGzipMembersAreOneStream) {
   auto p = parse(gzipped("WorldBegin\nSphere 1 -1 ") + gzipped("1 360\nWorldEnd\n"), 3);
   ASSERT_TRUE(p.ok) << ::testing::PrintToString(p.messages());
   ASSERT_EQ(p.requests.size(), 3u);
-  EXPECT_EQ(p.requests[1].f(3), 360.f);
+  EXPECT_EQ(p.requests[1].arg<SphereArgs>().thetamax(), 360.f);
 }
 
 }  // namespace

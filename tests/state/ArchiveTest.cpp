@@ -6,6 +6,7 @@
 #include <fstream>
 
 #include "ArchiveResolver.h"
+#include "ArgumentViews.h"
 #include "StateHarness.h"
 
 namespace ribfarm::state {
@@ -200,7 +201,7 @@ TEST_F(ArchiveFiles, RunProgramIsRefusedUnlessEnabled) {
   ASSERT_TRUE(ran.errors().empty()) << ran.errors().front();
   const auto& prims = ran.frame().primitives;
   ASSERT_EQ(prims.size(), 2u);
-  EXPECT_FLOAT_EQ(prims[0].request.f(0), 2);
+  EXPECT_FLOAT_EQ(prims[0].request.arg<rib::SphereArgs>().radius(), 2);
   // The bound, 1 to 3 units in front of a 90 degree camera, fills the 100x100 image at its
   // near face: the detail the program was told is the whole image's area.
   const rib::ParamList& user = prims[1].attributes->attributes.at("user");

@@ -2,6 +2,7 @@
 
 #include <set>
 
+#include "ArgumentViews.h"
 #include "StateHarness.h"
 
 namespace ribfarm::state {
@@ -424,7 +425,7 @@ WorldEnd
   EXPECT_TRUE(moving.deformation.requests.empty());
   const Primitive& deforming = f.primitives.at(1);
   ASSERT_EQ(deforming.deformation.requests.size(), 2u);
-  EXPECT_FLOAT_EQ(deforming.deformation.requests[1].f(0), 2);
+  EXPECT_FLOAT_EQ(deforming.deformation.requests[1].arg<rib::SphereArgs>().radius(), 2);
   // Concatenated onto the moving transform sample by sample.
   EXPECT_NEAR(deforming.objectToWorld.matrices[1].transformPoint({0, 0, 0}).x, 1, 1e-9);
   EXPECT_NEAR(deforming.objectToWorld.matrices[1].transformPoint({0, 0, 0}).y, 1, 1e-9);

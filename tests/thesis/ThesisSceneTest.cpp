@@ -20,7 +20,7 @@ class ThesisSceneTest : public ThesisTest {
 std::vector<std::array<double, 3>> towardSun(const std::vector<std::vector<Request>>& frames) {
   std::vector<std::array<double, 3>> out;
   for (const auto& f : frames) {
-    const Request* light = find(f, RequestId::LightSource, "luzdia");
+    const Request* light = findNamed<rib::LightSourceArgs>(f, "luzdia");
     if (!light || !light->param("sol") || !light->param("sol")->floats()) {
       ADD_FAILURE() << "a frame without luzdia's sol";
       continue;
@@ -39,7 +39,7 @@ TEST_F(ThesisSceneTest, CityIsInTheThesisSizeClass) {
   for (const Request& r : city.all) {
     if (r.id == RequestId::PointsPolygons) {
       ++meshes;
-      polygons += int64_t(r.ia(0).size());
+      polygons += int64_t(r.arg<rib::PointsPolygonsArgs>().nvertices().size());
       vertices += int64_t(r.param("P")->floats()->size() / 3);
     } else if (r.id == RequestId::Polygon) {
       polygons += 1;
@@ -103,7 +103,7 @@ TEST_F(ThesisSceneTest, GroundAndDomeCastNoShadowsTheBuildingsDo) {
     for (const Request& r : rib.all) {
       if (r.id == RequestId::AttributeBegin) castsShadows.push_back(castsShadows.back());
       if (r.id == RequestId::AttributeEnd) castsShadows.pop_back();
-      if (r.id == RequestId::Attribute && r.s(0) == "render" && r.param("casts_shadows")) {
+      if (r.id == RequestId::Attribute && r.arg<rib::AttributeArgs>().name() == "render" && r.param("casts_shadows")) {
         castsShadows.back() = r.param("casts_shadows")->strings()->at(0);
       }
       if (r.id == RequestId::Polygon) {
@@ -114,7 +114,7 @@ TEST_F(ThesisSceneTest, GroundAndDomeCastNoShadowsTheBuildingsDo) {
         ++meshes;
         EXPECT_NE(castsShadows.back(), "none") << "a building";
       }
-      if (r.id == RequestId::Sphere && r.f(0) == 2000) {
+      if (r.id == RequestId::Sphere && r.arg<rib::SphereArgs>().radius() == 2000) {
         ++dome;
         EXPECT_EQ(castsShadows.back(), "none") << "the sky dome";
       }
@@ -134,12 +134,12 @@ TEST_F(ThesisSceneTest, EveryFrameReadsTheArchive) {
   auto f = frames(rib);
   ASSERT_EQ(f.size(), 48u);
   for (size_t i = 0; i < f.size(); ++i) {
-    EXPECT_EQ(f[i].front().i(0), int(i) + 1);
+    EXPECT_EQ(f[i].front().arg<rib::FrameBeginArgs>().frame(), int(i) + 1);
     int archives = 0;
     for (const Request& r : f[i]) {
       if (r.id == RequestId::ReadArchive) {
         ++archives;
-        EXPECT_EQ(r.s(0), "city.rib");
+        EXPECT_EQ(r.arg<rib::ReadArchiveArgs>().name(), "city.rib");
       }
       EXPECT_NE(r.id, RequestId::PointsPolygons) << "frame " << i + 1 << " has geometry of its own";
     }
@@ -147,7 +147,7 @@ TEST_F(ThesisSceneTest, EveryFrameReadsTheArchive) {
   }
   // The dynamic part is all that repeats: the 48 frames together are a small fraction of the city.
   EXPECT_LT(std::filesystem::file_size(s.animationPath), std::filesystem::file_size(s.archivePath) / 10);
-  const Request* fps = find(rib.all, RequestId::Option, "user");
+  const Request* fps = findNamed<rib::OptionArgs>(rib.all, "user");
   ASSERT_TRUE(fps);
   EXPECT_EQ(fps->param("fps")->floats()->at(0), 24.f);
 }
@@ -158,27 +158,27 @@ TEST_F(ThesisSceneTest, FrameOptionsAreTheThesis) {
   ASSERT_EQ(f.size(), 2u);
   const Request* format = find(f[0], RequestId::Format);
   ASSERT_TRUE(format);
-  EXPECT_EQ(format->i(0), 600);
-  EXPECT_EQ(format->i(1), 400);
+  EXPECT_EQ(format->arg<rib::FormatArgs>().xresolution(), 600);
+  EXPECT_EQ(format->arg<rib::FormatArgs>().yresolution(), 400);
   const Request* samples = find(f[0], RequestId::PixelSamples);
   ASSERT_TRUE(samples);
-  EXPECT_EQ(samples->f(0), 1.f);
-  EXPECT_EQ(samples->f(1), 1.f);
+  EXPECT_EQ(samples->arg<rib::PixelSamplesArgs>().xsamples(), 1.f);
+  EXPECT_EQ(samples->arg<rib::PixelSamplesArgs>().ysamples(), 1.f);
   // Shadows are turned on right before the sun, after the ambient light.
   size_t shadowsOn = 0, sun = 0, ambient = 0;
   for (size_t i = 0; i < f[0].size(); ++i) {
     const Request& r = f[0][i];
-    if (r.id == RequestId::Attribute && r.s(0) == "light") {
+    if (r.id == RequestId::Attribute && r.arg<rib::AttributeArgs>().name() == "light") {
       EXPECT_EQ(r.param("shadows")->strings()->at(0), "on");
       shadowsOn = i;
     }
-    if (r.id == RequestId::LightSource) (r.s(0) == "luzdia" ? sun : ambient) = i;
+    if (r.id == RequestId::LightSource) (r.arg<rib::LightSourceArgs>().name() == "luzdia" ? sun : ambient) = i;
   }
   EXPECT_LT(ambient, shadowsOn);
   EXPECT_EQ(shadowsOn + 1, sun);
   const Request* display = find(f[1], RequestId::Display);
   ASSERT_TRUE(display);
-  EXPECT_EQ(display->s(0), "thesis.0002.tif");
+  EXPECT_EQ(display->arg<rib::DisplayArgs>().name(), "thesis.0002.tif");
 }
 
 TEST_F(ThesisSceneTest, CameraLooksWhereTheCamaraSays) {
@@ -230,8 +230,9 @@ TEST_F(ThesisSceneTest, SunMovesFromSunriseToSunsetAndWarmsAtTheEnds) {
   // Light and dome warmer (more red than blue) at dawn and dusk than at noon.
   auto color = [&](size_t frame, RequestId id, const char* name) {
     for (const Request& r : f[frame]) {
-      if (r.id == id && id == RequestId::LightSource && r.s(0) == "luzdia") return *r.param("lightcolor")->floats();
-      if (r.id == id && id == RequestId::Color && name == nullptr) return r.fa(0);
+      if (r.id == id && id == RequestId::LightSource && r.arg<rib::LightSourceArgs>().name() == "luzdia")
+        return *r.param("lightcolor")->floats();
+      if (r.id == id && id == RequestId::Color && name == nullptr) return r.arg<rib::ColorArgs>().color();
     }
     ADD_FAILURE() << "no colour in frame " << frame + 1;
     return rib::FloatArray{0, 0, 0};
@@ -261,7 +262,7 @@ TEST_F(ThesisSceneTest, DomeCarriesTheChosenSkyModel) {
     auto f = frames(readRib(s.animationPath));
     const Request* atmosphere = find(f.at(0), RequestId::Atmosphere);
     ASSERT_TRUE(atmosphere);
-    EXPECT_EQ(atmosphere->s(0), c.shader);
+    EXPECT_EQ(atmosphere->arg<rib::AtmosphereArgs>().name(), c.shader);
     EXPECT_EQ(atmosphere->param("densidad")->floats()->at(0), 50.f);
     EXPECT_EQ(atmosphere->param("decremento")->floats()->at(0), 200.f);
     if (c.model == SkyModel::Trapezoid) {
@@ -289,7 +290,7 @@ TEST_F(ThesisSceneTest, CloudsDriftThroughMovimientoAndCanBeLeftOut) {
   for (const auto& frame : f) {
     int clouds = 0;
     for (const Request& r : frame) {
-      if (r.id == RequestId::Surface && r.s(0) == "nubes") {
+      if (r.id == RequestId::Surface && r.arg<rib::SurfaceArgs>().name() == "nubes") {
         if (clouds++ == 0) movimiento.push_back(*r.param("movimiento")->floats());
       }
     }
@@ -301,7 +302,7 @@ TEST_F(ThesisSceneTest, CloudsDriftThroughMovimientoAndCanBeLeftOut) {
 
   SceneSummary clear = write({.frames = 1, .clouds = false});
   auto g = frames(readRib(clear.animationPath));
-  EXPECT_FALSE(find(g.at(0), RequestId::Surface, "nubes"));
+  EXPECT_FALSE(findNamed<rib::SurfaceArgs>(g.at(0), "nubes"));
 }
 
 TEST_F(ThesisSceneTest, GeneratorCommandPrintsTheCounts) {
@@ -312,7 +313,7 @@ TEST_F(ThesisSceneTest, GeneratorCommandPrintsTheCounts) {
   EXPECT_NE(text.find("5 frames at 30 fps, 120x80"), std::string::npos) << text;
   auto f = frames(readRib((dir_ / "thesis.rib").string()));
   EXPECT_EQ(f.size(), 5u);
-  EXPECT_EQ(find(f.at(0), RequestId::Atmosphere)->s(0), "cielo_trapecio");
+  EXPECT_EQ(find(f.at(0), RequestId::Atmosphere)->arg<rib::AtmosphereArgs>().name(), "cielo_trapecio");
   EXPECT_NE(runShell(std::string(RIBFARM_BINARY_DIR "/scenes/thesis/thesis-scene --sky cloudy -o '") + dir_.string() + "'").first, 0);
 }
 

@@ -38,9 +38,9 @@ std::vector<std::vector<Request>> framesOf(const Requests& rib) {
   return out;
 }
 
-const Request* find(const std::vector<Request>& requests, RequestId id, const std::string& name) {
+const Request* find(const std::vector<Request>& requests, RequestId id) {
   for (const Request& r : requests) {
-    if (r.id == id && (name.empty() || r.s(0) == name)) return &r;
+    if (r.id == id) return &r;
   }
   return nullptr;
 }
@@ -50,8 +50,14 @@ state::Matrix4 worldToCamera(const std::vector<Request>& frame) {
   for (const Request& r : frame) {
     if (r.id == RequestId::WorldBegin) break;
     if (r.id == RequestId::Identity) m = state::Matrix4();
-    if (r.id == RequestId::Rotate) m = state::rotateMatrix(r.f(0), r.f(1), r.f(2), r.f(3)) * m;
-    if (r.id == RequestId::Translate) m = state::translateMatrix(r.f(0), r.f(1), r.f(2)) * m;
+    if (r.id == RequestId::Rotate) {
+      const auto rotate = r.arg<rib::RotateArgs>();
+      m = state::rotateMatrix(rotate.angle(), rotate.dx(), rotate.dy(), rotate.dz()) * m;
+    }
+    if (r.id == RequestId::Translate) {
+      const auto translate = r.arg<rib::TranslateArgs>();
+      m = state::translateMatrix(translate.dx(), translate.dy(), translate.dz()) * m;
+    }
   }
   return m;
 }

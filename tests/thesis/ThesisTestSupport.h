@@ -8,6 +8,7 @@
 #include <utility>
 #include <vector>
 
+#include "ArgumentViews.h"
 #include "Diagnostics.h"
 #include "Request.h"
 #include "ThesisScene.h"
@@ -25,8 +26,16 @@ Requests readRib(const std::string& path);
 // The requests of each frame, FrameBegin to FrameEnd.
 std::vector<std::vector<rib::Request>> framesOf(const Requests& rib);
 
-// The first request `id` in `requests` (with first argument `name` if given), or nullptr.
-const rib::Request* find(const std::vector<rib::Request>& requests, rib::RequestId id, const std::string& name = {});
+// The first request `id` in `requests`, or nullptr.
+const rib::Request* find(const std::vector<rib::Request>& requests, rib::RequestId id);
+// The first request of View's kind whose name argument is `name` (LightSource "luzdia"), or nullptr.
+template <class View>
+const rib::Request* findNamed(const std::vector<rib::Request>& requests, const std::string& name) {
+  for (const rib::Request& r : requests) {
+    if (r.id == View::id && r.arg<View>().name() == name) return &r;
+  }
+  return nullptr;
+}
 
 using ribfarm::test::runShell;
 
