@@ -36,175 +36,187 @@ std::shared_ptr<const Attributes> GraphicsState::snapshot() {
 // ---------------------------------------------------------------------------------------------
 // options
 
+namespace {
+
+// Why an option request is ignored: what GraphicsState::report is told. Nothing: it was set.
+struct Ignored {
+  ErrorCode code;
+  std::string message;
+};
+using OptionOutcome = std::optional<Ignored>;
+
+OptionOutcome setFormat(Options& o, rib::FormatArgs format, int64_t limit) {
+  const int32_t x = format.xresolution(), y = format.yresolution();
+  if (x > limit || y > limit)
+    return Ignored{ErrorCode::Limit, "resolution " + std::to_string(x) + "x" + std::to_string(y) + " exceeds the limit of " +
+                                         std::to_string(limit) + " pixels a side; ignored"};
+  if (x <= 0 || y <= 0 || format.pixelaspectratio() <= 0)
+    return Ignored{ErrorCode::Range, "resolution and pixel aspect ratio must be positive; ignored"};
+  o.xResolution = x;
+  o.yResolution = y;
+  o.pixelAspectRatio = format.pixelaspectratio();
+  return {};
+}
+
+OptionOutcome setFrameAspectRatio(Options& o, rib::FrameAspectRatioArgs args) {
+  const float ratio = args.frameaspectratio();
+  if (ratio <= 0) return Ignored{ErrorCode::Range, "frame aspect ratio must be positive; ignored"};
+  o.frameAspectRatio = ratio;
+  return {};
+}
+
+OptionOutcome setScreenWindow(Options& o, rib::ScreenWindowArgs w) {
+  if (w.left() == w.right() || w.bottom() == w.top()) return Ignored{ErrorCode::Range, "screen window is empty; ignored"};
+  o.screenWindow = {w.left(), w.right(), w.bottom(), w.top()};
+  o.explicitScreenWindow = true;
+  return {};
+}
+
+// The window is clamped to the image; what is left of it must hold some of it.
+OptionOutcome setCropWindow(Options& o, rib::CropWindowArgs w) {
+  std::array<float, 4> c{std::clamp(w.xmin(), 0.f, 1.f), std::clamp(w.xmax(), 0.f, 1.f), std::clamp(w.ymin(), 0.f, 1.f),
+                         std::clamp(w.ymax(), 0.f, 1.f)};
+  if (c[0] >= c[1] || c[2] >= c[3]) return Ignored{ErrorCode::Range, "crop window is empty; ignored"};
+  o.cropWindow = c;
+  return {};
+}
+
+OptionOutcome setProjection(Options& o, const Request& r) {
+  for (const rib::Parameter& p : r.params)
+    if (p.name == "fov" && p.floats() &&
+        std::any_of(p.floats()->begin(), p.floats()->end(), [](float fov) { return !(fov > 0 && fov < 180); }))
+      return Ignored{ErrorCode::Range, "field of view must be between 0 and 180 degrees; ignored"};
+  o.projection = {r.arg<rib::ProjectionArgs>().name(), r.params};
+  return {};
+}
+
+OptionOutcome setClipping(Options& o, rib::ClippingArgs clip) {
+  if (clip.hither() < kRiEpsilon || clip.yon() <= clip.hither())
+    return Ignored{ErrorCode::Range, "clipping planes need epsilon <= near < far; ignored"};
+  o.nearClip = clip.hither();
+  o.farClip = clip.yon();
+  return {};
+}
+
+OptionOutcome setDepthOfField(Options& o, rib::DepthOfFieldArgs dof) {
+  if (!dof.full()) {
+    o.fStop = std::numeric_limits<float>::infinity();  // the argument-less form: a pinhole again
+    return {};
+  }
+  if (dof.fstop() <= 0 || dof.focallength() <= 0 || dof.focaldistance() <= 0)
+    return Ignored{ErrorCode::Range, "f-stop, focal length and focal distance must be positive; ignored"};
+  o.fStop = dof.fstop();
+  o.focalLength = dof.focallength();
+  o.focalDistance = dof.focaldistance();
+  return {};
+}
+
+OptionOutcome setShutter(Options& o, rib::ShutterArgs shutter) {
+  if (shutter.closetime() < shutter.opentime()) return Ignored{ErrorCode::Range, "shutter closes before it opens; ignored"};
+  o.shutterOpen = shutter.opentime();
+  o.shutterClose = shutter.closetime();
+  return {};
+}
+
+OptionOutcome setPixelSamples(Options& o, rib::PixelSamplesArgs samples, int limit) {
+  const float x = samples.xsamples(), y = samples.ysamples();
+  if (x < 1 || y < 1) return Ignored{ErrorCode::Range, "pixel samples must be at least 1; ignored"};
+  if (x > limit || y > limit)
+    return Ignored{ErrorCode::Limit, "pixel samples over the limit of " + std::to_string(limit) + " on either axis; ignored"};
+  o.xSamples = x;
+  o.ySamples = y;
+  return {};
+}
+
+OptionOutcome setPixelFilter(Options& o, rib::PixelFilterArgs filter, int limit) {
+  const float x = filter.xwidth(), y = filter.ywidth();
+  if (!(x > 0) || !(y > 0)) return Ignored{ErrorCode::Range, "filter widths must be positive; ignored"};
+  if (x > limit || y > limit)
+    return Ignored{ErrorCode::Limit, "filter width over the limit of " + std::to_string(limit) + " pixels; ignored"};
+  o.pixelFilter = filter.filterfunc();
+  o.filterXWidth = x;
+  o.filterYWidth = y;
+  return {};
+}
+
+// "+name" adds an output; a plain name replaces all of them.
+void addDisplay(Options& o, const Request& r) {
+  const auto display = r.arg<rib::DisplayArgs>();
+  const std::string& name = display.name();
+  const bool add = name.starts_with('+');
+  if (!add) o.displays.clear();
+  o.displays.push_back({add ? name.substr(1) : name, display.type(), display.mode(), r.params});
+}
+
+OptionOutcome setColorSamples(Options& o, rib::ColorSamplesArgs samples) {
+  const size_t n = samples.nRGB().size();
+  if (n == 0 || n % 3 != 0 || samples.RGBn().size() != n)
+    return Ignored{ErrorCode::Consistency, "ColorSamples needs two matrices of n*3 values; ignored"};
+  o.colorSamples = int(n / 3);
+  o.colorToRgb = samples.nRGB();
+  o.rgbToColor = samples.RGBn();
+  return {};
+}
+
+}  // namespace
+
 void GraphicsState::setOption(const Request& r) {
   Options& o = scene_.options;
+  const rib::ReaderLimits& limits = settings_.limits;
+  OptionOutcome ignored;
   switch (r.id) {
-    case RequestId::Format: {
-      const auto format = r.arg<rib::FormatArgs>();
-      const int32_t x = format.xresolution(), y = format.yresolution();
-      int64_t limit = settings_.limits.maxImageDimension;
-      if (x > limit || y > limit) {
-        report(r, ErrorCode::Limit, "resolution " + std::to_string(x) + "x" + std::to_string(y) +
-                                        " exceeds the limit of " + std::to_string(limit) + " pixels a side; ignored");
-      } else if (x <= 0 || y <= 0 || format.pixelaspectratio() <= 0) {
-        report(r, ErrorCode::Range, "resolution and pixel aspect ratio must be positive; ignored");
-      } else {
-        o.xResolution = x;
-        o.yResolution = y;
-        o.pixelAspectRatio = format.pixelaspectratio();
-      }
-      return;
-    }
-    case RequestId::FrameAspectRatio: {
-      const float ratio = r.arg<rib::FrameAspectRatioArgs>().frameaspectratio();
-      if (ratio <= 0) report(r, ErrorCode::Range, "frame aspect ratio must be positive; ignored");
-      else o.frameAspectRatio = ratio;
-      return;
-    }
-    case RequestId::ScreenWindow: {
-      const auto w = r.arg<rib::ScreenWindowArgs>();
-      if (w.left() == w.right() || w.bottom() == w.top()) {
-        report(r, ErrorCode::Range, "screen window is empty; ignored");
-      } else {
-        o.screenWindow = {w.left(), w.right(), w.bottom(), w.top()};
-        o.explicitScreenWindow = true;
-      }
-      return;
-    }
-    case RequestId::CropWindow: {
-      const auto w = r.arg<rib::CropWindowArgs>();
-      std::array<float, 4> c{std::clamp(w.xmin(), 0.f, 1.f), std::clamp(w.xmax(), 0.f, 1.f), std::clamp(w.ymin(), 0.f, 1.f),
-                             std::clamp(w.ymax(), 0.f, 1.f)};
-      if (c[0] >= c[1] || c[2] >= c[3]) report(r, ErrorCode::Range, "crop window is empty; ignored");
-      else o.cropWindow = c;
-      return;
-    }
+    case RequestId::Format: ignored = setFormat(o, r.arg<rib::FormatArgs>(), limits.maxImageDimension); break;
+    case RequestId::FrameAspectRatio: ignored = setFrameAspectRatio(o, r.arg<rib::FrameAspectRatioArgs>()); break;
+    case RequestId::ScreenWindow: ignored = setScreenWindow(o, r.arg<rib::ScreenWindowArgs>()); break;
+    case RequestId::CropWindow: ignored = setCropWindow(o, r.arg<rib::CropWindowArgs>()); break;
     case RequestId::Projection:
-      for (const rib::Parameter& p : r.params)
-        if (p.name == "fov" && p.floats() && std::any_of(p.floats()->begin(), p.floats()->end(),
-                                                         [](float fov) { return !(fov > 0 && fov < 180); })) {
-          report(r, ErrorCode::Range, "field of view must be between 0 and 180 degrees; ignored");
-          return;
-        }
+      ignored = setProjection(o, r);
       // RISpec: the projection starts camera space, so the current transform is reset.
-      o.projection = {r.arg<rib::ProjectionArgs>().name(), r.params};
-      state_.transform = TransformSamples();
-      return;
-    case RequestId::Clipping: {
-      const auto clip = r.arg<rib::ClippingArgs>();
-      if (clip.hither() < kRiEpsilon || clip.yon() <= clip.hither())
-        report(r, ErrorCode::Range, "clipping planes need epsilon <= near < far; ignored");
-      else {
-        o.nearClip = clip.hither();
-        o.farClip = clip.yon();
-      }
-      return;
-    }
+      if (!ignored) state_.transform = TransformSamples();
+      break;
+    case RequestId::Clipping: ignored = setClipping(o, r.arg<rib::ClippingArgs>()); break;
     case RequestId::ClippingPlane: {
       const auto plane = r.arg<rib::ClippingPlaneArgs>();
       o.clippingPlanes.push_back({{plane.x(), plane.y(), plane.z()}, {plane.nx(), plane.ny(), plane.nz()}});
-      return;
+      break;
     }
-    case RequestId::DepthOfField: {
-      const auto dof = r.arg<rib::DepthOfFieldArgs>();
-      if (!dof.full()) {
-        o.fStop = std::numeric_limits<float>::infinity();  // the argument-less form: a pinhole again
-      } else if (dof.fstop() <= 0 || dof.focallength() <= 0 || dof.focaldistance() <= 0) {
-        report(r, ErrorCode::Range, "f-stop, focal length and focal distance must be positive; ignored");
-      } else {
-        o.fStop = dof.fstop();
-        o.focalLength = dof.focallength();
-        o.focalDistance = dof.focaldistance();
-      }
-      return;
-    }
-    case RequestId::Shutter: {
-      const auto shutter = r.arg<rib::ShutterArgs>();
-      if (shutter.closetime() < shutter.opentime()) report(r, ErrorCode::Range, "shutter closes before it opens; ignored");
-      else {
-        o.shutterOpen = shutter.opentime();
-        o.shutterClose = shutter.closetime();
-      }
-      return;
-    }
-    case RequestId::PixelVariance: o.pixelVariance = r.arg<rib::PixelVarianceArgs>().variation(); return;
-    case RequestId::PixelSamples: {
-      const auto samples = r.arg<rib::PixelSamplesArgs>();
-      const float x = samples.xsamples(), y = samples.ysamples();
-      const int limit = settings_.limits.maxPixelSamples;
-      if (x < 1 || y < 1) report(r, ErrorCode::Range, "pixel samples must be at least 1; ignored");
-      else if (x > limit || y > limit)
-        report(r, ErrorCode::Limit, "pixel samples over the limit of " + std::to_string(limit) + " on either axis; ignored");
-      else {
-        o.xSamples = x;
-        o.ySamples = y;
-      }
-      return;
-    }
-    case RequestId::PixelFilter: {
-      const auto filter = r.arg<rib::PixelFilterArgs>();
-      const float x = filter.xwidth(), y = filter.ywidth();
-      const int limit = settings_.limits.maxFilterWidth;
-      if (!(x > 0) || !(y > 0)) report(r, ErrorCode::Range, "filter widths must be positive; ignored");
-      else if (x > limit || y > limit)
-        report(r, ErrorCode::Limit, "filter width over the limit of " + std::to_string(limit) + " pixels; ignored");
-      else {
-        o.pixelFilter = filter.filterfunc();
-        o.filterXWidth = x;
-        o.filterYWidth = y;
-      }
-      return;
-    }
+    case RequestId::DepthOfField: ignored = setDepthOfField(o, r.arg<rib::DepthOfFieldArgs>()); break;
+    case RequestId::Shutter: ignored = setShutter(o, r.arg<rib::ShutterArgs>()); break;
+    case RequestId::PixelVariance: o.pixelVariance = r.arg<rib::PixelVarianceArgs>().variation(); break;
+    case RequestId::PixelSamples: ignored = setPixelSamples(o, r.arg<rib::PixelSamplesArgs>(), limits.maxPixelSamples); break;
+    case RequestId::PixelFilter: ignored = setPixelFilter(o, r.arg<rib::PixelFilterArgs>(), limits.maxFilterWidth); break;
     case RequestId::Exposure: {
       const auto exposure = r.arg<rib::ExposureArgs>();
       o.gain = exposure.gain();
       o.gamma = exposure.gamma();
-      return;
+      break;
     }
     case RequestId::Imager:
       o.imager = {r.arg<rib::ImagerArgs>().name(), r.params};
       rib::collectReferences(r, scene_.references);
-      return;
+      break;
     case RequestId::Quantize: {
       const auto q = r.arg<rib::QuantizeArgs>();
       o.quantizers[q.type()] = {q.one(), q.min(), q.max(), q.ditheramplitude()};
-      return;
+      break;
     }
-    case RequestId::Display: {
-      // "+name" adds an output; a plain name replaces all of them.
-      const auto display = r.arg<rib::DisplayArgs>();
-      const std::string& name = display.name();
-      bool add = name.starts_with('+');
-      if (!add) o.displays.clear();
-      o.displays.push_back({add ? name.substr(1) : name, display.type(), display.mode(), r.params});
-      return;
-    }
-    case RequestId::DisplayChannel: o.displayChannels.push_back({r.arg<rib::DisplayChannelArgs>().channel(), r.params}); return;
-    case RequestId::Hider: o.hider = {r.arg<rib::HiderArgs>().type(), r.params}; return;
-    case RequestId::ColorSamples: {
-      const auto samples = r.arg<rib::ColorSamplesArgs>();
-      size_t n = samples.nRGB().size();
-      if (n == 0 || n % 3 != 0 || samples.RGBn().size() != n) {
-        report(r, ErrorCode::Consistency, "ColorSamples needs two matrices of n*3 values; ignored");
-        return;
-      }
-      o.colorSamples = int(n / 3);
-      o.colorToRgb = samples.nRGB();
-      o.rgbToColor = samples.RGBn();
-      return;
-    }
-    case RequestId::RelativeDetail: o.relativeDetail = r.arg<rib::RelativeDetailArgs>().relativedetail(); return;
+    case RequestId::Display: addDisplay(o, r); break;
+    case RequestId::DisplayChannel: o.displayChannels.push_back({r.arg<rib::DisplayChannelArgs>().channel(), r.params}); break;
+    case RequestId::Hider: o.hider = {r.arg<rib::HiderArgs>().type(), r.params}; break;
+    case RequestId::ColorSamples: ignored = setColorSamples(o, r.arg<rib::ColorSamplesArgs>()); break;
+    case RequestId::RelativeDetail: o.relativeDetail = r.arg<rib::RelativeDetailArgs>().relativedetail(); break;
     case RequestId::Option: {
       const std::string& name = r.arg<rib::OptionArgs>().name();
       mergeParams(o.options[name], r.params);
       if (name == "searchpath")
         for (const rib::Parameter& p : r.params)
           if (p.strings() && !p.strings()->empty()) scene_.searchPaths.set(p.name, p.strings()->front());
-      return;
+      break;
     }
-    case RequestId::Camera: o.cameras.push_back({r.arg<rib::CameraArgs>().name(), r.params, state_.transform}); return;
-    default: return;
+    case RequestId::Camera: o.cameras.push_back({r.arg<rib::CameraArgs>().name(), r.params, state_.transform}); break;
+    default: break;
   }
+  if (ignored) report(r, ignored->code, std::move(ignored->message));
 }
 
 // ---------------------------------------------------------------------------------------------

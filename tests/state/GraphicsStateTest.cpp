@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <set>
 
 #include "ArgumentViews.h"
@@ -198,6 +199,83 @@ WorldEnd
   const rib::ParamList& limits = o.options.at("limits");
   ASSERT_EQ(limits.size(), 2u);
   EXPECT_EQ(*limits[0].ints(), (rib::IntArray{32, 32}));
+}
+
+// Each option a RIB gives out of its range is reported at its line and leaves the value before it.
+TEST(StateChecks, OptionsOutOfRangeAreRefusedAndKeepTheValueBefore) {
+  StateRun run;
+  run.read(R"(FrameAspectRatio 2
+FrameAspectRatio 0
+ScreenWindow -1 1 -1 1
+ScreenWindow 1 1 -1 1
+CropWindow 0.25 0.75 0 1
+CropWindow 0.5 0.5 0 1
+CropWindow 2 3 0 1
+Clipping 1 10
+Clipping 0 10
+Clipping 5 1
+DepthOfField 8 0.05 3
+DepthOfField 0 0.05 3
+Shutter 0 1
+Shutter 1 0
+PixelSamples 3 3
+PixelSamples 0.5 2
+ColorSamples [1 0 0] [1 0 0 0 1 0]
+WorldBegin
+WorldEnd
+)");
+  EXPECT_EQ(run.errors(), (std::vector<std::string>{
+                              "test.rib:2: FrameAspectRatio: frame aspect ratio must be positive; ignored",
+                              "test.rib:4: ScreenWindow: screen window is empty; ignored",
+                              "test.rib:6: CropWindow: crop window is empty; ignored",
+                              "test.rib:7: CropWindow: crop window is empty; ignored",
+                              "test.rib:9: Clipping: clipping planes need epsilon <= near < far; ignored",
+                              "test.rib:10: Clipping: clipping planes need epsilon <= near < far; ignored",
+                              "test.rib:12: DepthOfField: f-stop, focal length and focal distance must be positive; ignored",
+                              "test.rib:14: Shutter: shutter closes before it opens; ignored",
+                              "test.rib:16: PixelSamples: pixel samples must be at least 1; ignored",
+                              "test.rib:17: ColorSamples: ColorSamples needs two matrices of n*3 values; ignored",
+                          }));
+  const Options& o = run.frame().options;
+  EXPECT_EQ(o.frameAspectRatio, 2.f);
+  EXPECT_EQ(o.effectiveScreenWindow(), (std::array<float, 4>{-1, 1, -1, 1}));
+  EXPECT_EQ(o.cropWindow, (std::array<float, 4>{0.25f, 0.75f, 0, 1}));
+  EXPECT_EQ(o.nearClip, 1.f);
+  EXPECT_EQ(o.farClip, 10.f);
+  EXPECT_EQ(o.fStop, 8.f);
+  EXPECT_EQ(o.shutterClose, 1.f);
+  EXPECT_EQ(o.xSamples, 3.f);
+  EXPECT_EQ(o.colorSamples, 3);
+}
+
+// A crop window is clamped to the image; DepthOfField without arguments is a pinhole again;
+// clipping planes, display channels and cameras add up.
+TEST(Options, CropWindowsClampAndPlanesChannelsAndCamerasAccumulate) {
+  StateRun run;
+  run.read(R"(CropWindow -1 0.5 0.25 2
+DepthOfField 8 0.05 3
+DepthOfField
+ClippingPlane 0 0 1 0 0 -1
+ClippingPlane 1 0 0 -1 0 0
+DisplayChannel "color Ci"
+DisplayChannel "float z"
+Translate 0 0 5
+Camera "left"
+WorldBegin
+WorldEnd
+)");
+  ASSERT_TRUE(run.errors().empty()) << run.errors().front();
+  const Options& o = run.frame().options;
+  EXPECT_EQ(o.cropWindow, (std::array<float, 4>{0, 0.5f, 0.25f, 1}));
+  EXPECT_TRUE(std::isinf(o.fStop));
+  ASSERT_EQ(o.clippingPlanes.size(), 2u);
+  EXPECT_EQ(o.clippingPlanes[1].point, (std::array<float, 3>{1, 0, 0}));
+  EXPECT_EQ(o.clippingPlanes[1].normal, (std::array<float, 3>{-1, 0, 0}));
+  ASSERT_EQ(o.displayChannels.size(), 2u);
+  EXPECT_EQ(o.displayChannels[1].name, "float z");
+  ASSERT_EQ(o.cameras.size(), 1u);
+  EXPECT_EQ(o.cameras[0].name, "left");
+  EXPECT_EQ(o.cameras[0].worldToCamera.first().transformPoint({0, 0, 0}).z, 5);  // the transform in force
 }
 
 TEST(Options, DefaultScreenWindowFollowsTheFrameAspect) {
