@@ -164,6 +164,223 @@ int runLocal(SubmitOptions o, const std::string& output, int workers, int thread
   return kExitOk;
 }
 
+struct StreamOptions {
+  std::string file = "-", host = "127.0.0.1", tokenFile;
+  int port = 7371;
+};
+
+// What the command line asks for: each option's value, and the subcommands, to tell which
+// one was given.
+struct Invocation {
+  std::string endpoint = "tcp://127.0.0.1:7370", coordinatorKey, ownKey;
+  bool json = false;
+  SubmitOptions submit;
+  bool wait = false;
+  SubmitOptions run;
+  std::string runOutput = ".";
+  int workers = 2, threads = 0;
+  bool verbose = false;
+  uint64_t job = 0;
+  int frame = -1;
+  StreamOptions stream;
+  std::string fetchDir = ".";
+  struct {
+    CLI::App *submit, *run, *status, *watch, *logs, *cancel, *pause, *resume, *workers, *stream, *fetch;
+  } command{};
+};
+
+void addConnectionOptions(CLI::App& app, Invocation& in) {
+  app.add_option("-c,--coordinator", in.endpoint, "the coordinator's endpoint (or $RIBFARM_COORDINATOR)")
+      ->envname("RIBFARM_COORDINATOR")
+      ->transform(ribfarm::farm::endpointOption())
+      ->capture_default_str();
+  app.add_flag("--json", in.json, "print replies as JSON for scripts");
+  app.add_option("--coordinator-key", in.coordinatorKey, "the coordinator's CURVE public key file (or $RIBFARM_COORDINATOR_KEY)")
+      ->envname("RIBFARM_COORDINATOR_KEY");
+  app.add_option("--key", in.ownKey, "this client's CURVE secret key file (or $RIBFARM_KEY)")->envname("RIBFARM_KEY");
+}
+
+void addSubmitCommands(CLI::App& app, Invocation& in) {
+  auto* submit = in.command.submit = app.add_subcommand("submit", "submit a RIB file (or - for standard input) as a job");
+  submit->add_option("file", in.submit.file, "RIB file, or -")->required();
+  addSubmitOptions(submit, in.submit);
+  submit->add_option("--out", in.submit.out, "directory for the frames (relative Display names)");
+  submit->add_option("--video", in.submit.video, "video file the frames are appended to, in order");
+  submit->add_flag("--wait", in.wait, "follow the job until it ends; the exit code tells how it ended");
+
+  auto* run = in.command.run = app.add_subcommand("run", "render a RIB file on a local farm started for it, then exit");
+  run->add_option("file", in.run.file, "RIB file, or -")->required();
+  addSubmitOptions(run, in.run);
+  run->add_option("-o,--output", in.runOutput, "directory for the frames, or a video file (.mp4, .avi, .mkv)")->capture_default_str();
+  run->add_option("-w,--workers", in.workers, "local workers")->check(CLI::PositiveNumber)->capture_default_str();
+  run->add_option("-t,--threads", in.threads, "render threads per worker (default: the cores shared out)")->check(CLI::NonNegativeNumber);
+  run->add_flag("-v,--verbose", in.verbose, "show the coordinator's and workers' logs");
+}
+
+void addJobCommands(CLI::App& app, Invocation& in) {
+  auto& command = in.command;
+  command.status = app.add_subcommand("status", "every job, or one job with its frames");
+  command.status->add_option("job", in.job, "job id");
+  command.watch = app.add_subcommand("watch", "follow a job until it ends");
+  command.watch->add_option("job", in.job, "job id")->required();
+  command.logs = app.add_subcommand("logs", "a job's diagnostics and each failed attempt's error");
+  command.logs->add_option("job", in.job, "job id")->required();
+  command.logs->add_option("frame", in.frame, "only this frame");
+  command.cancel = app.add_subcommand("cancel", "cancel a job");
+  command.pause = app.add_subcommand("pause", "start no more tasks of a job");
+  command.resume = app.add_subcommand("resume", "let a paused job go on");
+  for (auto* c : {command.cancel, command.pause, command.resume}) c->add_option("job", in.job, "job id")->required();
+  command.workers = app.add_subcommand("workers", "the workers and what they run");
+}
+
+void addTransferCommands(CLI::App& app, Invocation& in) {
+  auto* stream = in.command.stream =
+      app.add_subcommand("stream", "send raw RIB (standard input by default) to the coordinator's RIB port");
+  stream->add_option("file", in.stream.file, "RIB file, or -")->capture_default_str();
+  stream->add_option("--host", in.stream.host, "the coordinator's host")->capture_default_str();
+  stream->add_option("--port", in.stream.port, "its RIB port (ribfarm-coordinator --rib-port)")->capture_default_str();
+  stream->add_option("--token-file", in.stream.tokenFile, "a file holding the RIB port's token (--rib-token-file)");
+  auto* fetch = in.command.fetch = app.add_subcommand("fetch", "copy a job's frames and video from the coordinator into a directory");
+  fetch->add_option("job", in.job, "job id")->required();
+  fetch->add_option("-o,--output", in.fetchDir, "directory for the files")->capture_default_str();
+}
+
+// `ribfarm stream`: the RIB, after the token when there is one, to the coordinator's RIB port.
+int streamCommand(const StreamOptions& o) {
+  ribfarm::client::JobSource source = ribfarm::client::readJobSource(o.file);
+  if (!source.error.empty()) {
+    std::fprintf(stderr, "ribfarm: %s\n", source.error.c_str());
+    return kExitUsage;
+  }
+  if (!o.tokenFile.empty()) {
+    std::ifstream in(o.tokenFile);
+    std::string token;
+    if (!std::getline(in, token) || token.empty()) {
+      std::fprintf(stderr, "ribfarm: --token-file %s: cannot be read\n", o.tokenFile.c_str());
+      return kExitUsage;
+    }
+    source.rib = "##ribfarm-token " + token + "\n" + source.rib;
+  }
+  std::string error;
+  auto answer = ribfarm::client::streamRib(o.host, o.port, source.rib, error);
+  if (!answer) {
+    std::fprintf(stderr, "ribfarm: %s\n", error.c_str());
+    return kExitUnreachable;
+  }
+  // The RIB port answers "job N ..." or "error: ..."; anything else (nothing, a ZeroMQ
+  // greeting) is another service.
+  if (answer->rfind("job ", 0) != 0 && answer->rfind("error: ", 0) != 0) {
+    std::fprintf(stderr, "ribfarm: %s:%d gave no RIB port's answer: is it the coordinator's --rib-port?\n", o.host.c_str(),
+                 o.port);
+    return kExitUnreachable;
+  }
+  std::printf("%s\n", answer->c_str());
+  return answer->find(" submitted") != std::string::npos ? kExitOk : kExitFailed;
+}
+
+// Puts the client on CURVE when both key files are given; an exit code when they do not go
+// together or cannot be read.
+std::optional<int> useKeys(FarmClient& client, const std::string& coordinatorKey, const std::string& ownKey) {
+  if (coordinatorKey.empty() != ownKey.empty()) {
+    std::fprintf(stderr, "ribfarm: --coordinator-key and --key go together\n");
+    return kExitUsage;
+  }
+  if (coordinatorKey.empty()) return std::nullopt;
+  std::string error;
+  auto keys = ribfarm::farm::loadCurveClientKeys(coordinatorKey, ownKey, error);
+  if (!keys) {
+    std::fprintf(stderr, "ribfarm: %s\n", error.c_str());
+    return kExitUsage;
+  }
+  client.useCurve(*keys);
+  return std::nullopt;
+}
+
+// A job's log, its error and each failed attempt's (of one frame when `frame` is not -1).
+void printLogs(const v1::JobStatus& j, int frame) {
+  if (!j.log().empty()) std::printf("%s", j.log().c_str());
+  if (!j.error().empty()) std::printf("error: %s\n", j.error().c_str());
+  for (const v1::FrameStatus& f : j.frames())
+    if (frame < 0 || f.number() == frame)
+      for (const std::string& e : f.errors()) std::printf("frame %d: %s\n", f.number(), e.c_str());
+}
+
+// `ribfarm status` and `ribfarm logs`: every job (job 0) or one.
+int showJobs(FarmClient& client, uint64_t job, bool logs, int frame, bool json) {
+  auto list = client.jobs(job);
+  if (!list) return unreachable(client);
+  if (job != 0 && list->jobs_size() == 0) {
+    std::fprintf(stderr, "ribfarm: no job %llu\n", static_cast<unsigned long long>(job));
+    return kExitFailed;
+  }
+  if (json) {
+    printJson(*list);
+    return kExitOk;
+  }
+  for (const v1::JobStatus& j : list->jobs()) {
+    if (logs) printLogs(j, frame);
+    else ribfarm::client::printJob(j, job != 0);
+  }
+  return kExitOk;
+}
+
+int controlJob(FarmClient& client, uint64_t job, v1::JobControl::Action action, bool json) {
+  auto reply = client.control(job, action);
+  if (!reply) return unreachable(client);
+  if (json) printJson(*reply);
+  if (!reply->ok()) {
+    std::fprintf(stderr, "ribfarm: %s\n", reply->error().c_str());
+    return kExitFailed;
+  }
+  return kExitOk;
+}
+
+int fetchCommand(FarmClient& client, uint64_t job, const std::string& dir) {
+  auto fetched = ribfarm::client::fetchJob(client, job, dir);
+  for (const std::string& f : fetched.files) std::printf("%s\n", f.c_str());
+  if (fetched.unreachable) return unreachable(client);
+  if (!fetched.error.empty()) {
+    std::fprintf(stderr, "ribfarm: %s\n", fetched.error.c_str());
+    return kExitFailed;
+  }
+  return kExitOk;
+}
+
+int showWorkers(FarmClient& client, bool json) {
+  auto list = client.workers();
+  if (!list) return unreachable(client);
+  if (json) {
+    printJson(*list);
+    return kExitOk;
+  }
+  for (const v1::WorkerInfo& w : list->workers())
+    std::printf("%s %s: %u cores, %u running, %llu done, %llu failed, last heard %.1f s ago\n", w.id().c_str(),
+                w.host().c_str(), w.cores(), w.running(), static_cast<unsigned long long>(w.tasks_done()),
+                static_cast<unsigned long long>(w.tasks_failed()), w.idle_seconds());
+  return kExitOk;
+}
+
+// The subcommands that talk to a running coordinator.
+int coordinatorCommand(const Invocation& in) {
+  FarmClient client(in.endpoint);
+  if (auto code = useKeys(client, in.coordinatorKey, in.ownKey)) return *code;
+  const auto& command = in.command;
+  if (command.submit->parsed()) {
+    int64_t id = submitJob(client, in.submit, in.json);
+    if (id < 0) return int(-id);
+    return in.wait ? waitJob(client, uint64_t(id), in.json) : kExitOk;
+  }
+  if (command.watch->parsed()) return waitJob(client, in.job, in.json);
+  if (command.status->parsed() || command.logs->parsed())
+    return showJobs(client, in.job, command.logs->parsed(), in.frame, in.json);
+  if (command.cancel->parsed()) return controlJob(client, in.job, v1::JobControl::CANCEL, in.json);
+  if (command.pause->parsed()) return controlJob(client, in.job, v1::JobControl::PAUSE, in.json);
+  if (command.resume->parsed()) return controlJob(client, in.job, v1::JobControl::RESUME, in.json);
+  if (command.fetch->parsed()) return fetchCommand(client, in.job, in.fetchDir);
+  if (command.workers->parsed()) return showWorkers(client, in.json);
+  return kExitOk;  // encode and keygen ran in their callbacks
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -171,186 +388,24 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   // The common options may follow the subcommand too (`ribfarm workers --json`).
   app.fallthrough();
-  std::string endpoint = "tcp://127.0.0.1:7370";
-  bool json = false;
-  app.add_option("-c,--coordinator", endpoint, "the coordinator's endpoint (or $RIBFARM_COORDINATOR)")
-      ->envname("RIBFARM_COORDINATOR")
-      ->transform(ribfarm::farm::endpointOption())
-      ->capture_default_str();
-  app.add_flag("--json", json, "print replies as JSON for scripts");
-  std::string coordinatorKey, ownKey;
-  app.add_option("--coordinator-key", coordinatorKey, "the coordinator's CURVE public key file (or $RIBFARM_COORDINATOR_KEY)")
-      ->envname("RIBFARM_COORDINATOR_KEY");
-  app.add_option("--key", ownKey, "this client's CURVE secret key file (or $RIBFARM_KEY)")->envname("RIBFARM_KEY");
-
-  SubmitOptions submitOptions;
-  bool wait = false;
-  auto* submit = app.add_subcommand("submit", "submit a RIB file (or - for standard input) as a job");
-  submit->add_option("file", submitOptions.file, "RIB file, or -")->required();
-  addSubmitOptions(submit, submitOptions);
-  submit->add_option("--out", submitOptions.out, "directory for the frames (relative Display names)");
-  submit->add_option("--video", submitOptions.video, "video file the frames are appended to, in order");
-  submit->add_flag("--wait", wait, "follow the job until it ends; the exit code tells how it ended");
-
-  SubmitOptions runOptions;
-  std::string runOutput = ".";
-  int workers = 2, threads = 0;
-  bool verbose = false;
-  auto* run = app.add_subcommand("run", "render a RIB file on a local farm started for it, then exit");
-  run->add_option("file", runOptions.file, "RIB file, or -")->required();
-  addSubmitOptions(run, runOptions);
-  run->add_option("-o,--output", runOutput, "directory for the frames, or a video file (.mp4, .avi, .mkv)")->capture_default_str();
-  run->add_option("-w,--workers", workers, "local workers")->check(CLI::PositiveNumber)->capture_default_str();
-  run->add_option("-t,--threads", threads, "render threads per worker (default: the cores shared out)")->check(CLI::NonNegativeNumber);
-  run->add_flag("-v,--verbose", verbose, "show the coordinator's and workers' logs");
-
-  uint64_t job = 0;
-  int frame = -1;
-  auto* status = app.add_subcommand("status", "every job, or one job with its frames");
-  status->add_option("job", job, "job id");
-  auto* watch = app.add_subcommand("watch", "follow a job until it ends");
-  watch->add_option("job", job, "job id")->required();
-  auto* logs = app.add_subcommand("logs", "a job's diagnostics and each failed attempt's error");
-  logs->add_option("job", job, "job id")->required();
-  logs->add_option("frame", frame, "only this frame");
-  auto* cancel = app.add_subcommand("cancel", "cancel a job");
-  auto* pause = app.add_subcommand("pause", "start no more tasks of a job");
-  auto* resume = app.add_subcommand("resume", "let a paused job go on");
-  for (auto* c : {cancel, pause, resume}) c->add_option("job", job, "job id")->required();
-  auto* listWorkers = app.add_subcommand("workers", "the workers and what they run");
-  std::string streamFile = "-", streamHost = "127.0.0.1";
-  int streamPort = 7371;
-  auto* stream = app.add_subcommand("stream", "send raw RIB (standard input by default) to the coordinator's RIB port");
-  stream->add_option("file", streamFile, "RIB file, or -")->capture_default_str();
-  stream->add_option("--host", streamHost, "the coordinator's host")->capture_default_str();
-  stream->add_option("--port", streamPort, "its RIB port (ribfarm-coordinator --rib-port)")->capture_default_str();
-  std::string fetchDir = ".";
-  auto* fetch = app.add_subcommand("fetch", "copy a job's frames and video from the coordinator into a directory");
-  fetch->add_option("job", job, "job id")->required();
-  fetch->add_option("-o,--output", fetchDir, "directory for the files")->capture_default_str();
-  std::string streamTokenFile;
-  stream->add_option("--token-file", streamTokenFile, "a file holding the RIB port's token (--rib-token-file)");
+  Invocation in;
+  addConnectionOptions(app, in);
+  addSubmitCommands(app, in);
+  addJobCommands(app, in);
+  addTransferCommands(app, in);
   ribfarm::video::addEncodeCommand(app);
   ribfarm::client::addKeygenCommand(app);
 
   if (auto code = ribfarm::cli::parse(app, argc, argv)) return *code;
 
-  if (run->parsed()) {
+  if (in.command.run->parsed()) {
     try {
-      return runLocal(runOptions, runOutput, workers, threads, verbose, json);
+      return runLocal(in.run, in.runOutput, in.workers, in.threads, in.verbose, in.json);
     } catch (const std::exception& e) {
       std::fprintf(stderr, "ribfarm: %s\n", e.what());
       return kExitFailed;
     }
   }
-  if (stream->parsed()) {
-    ribfarm::client::JobSource source = ribfarm::client::readJobSource(streamFile);
-    if (!source.error.empty()) {
-      std::fprintf(stderr, "ribfarm: %s\n", source.error.c_str());
-      return kExitUsage;
-    }
-    if (!streamTokenFile.empty()) {
-      std::ifstream in(streamTokenFile);
-      std::string token;
-      if (!std::getline(in, token) || token.empty()) {
-        std::fprintf(stderr, "ribfarm: --token-file %s: cannot be read\n", streamTokenFile.c_str());
-        return kExitUsage;
-      }
-      source.rib = "##ribfarm-token " + token + "\n" + source.rib;
-    }
-    std::string error;
-    auto answer = ribfarm::client::streamRib(streamHost, streamPort, source.rib, error);
-    if (!answer) {
-      std::fprintf(stderr, "ribfarm: %s\n", error.c_str());
-      return kExitUnreachable;
-    }
-    // The RIB port answers "job N ..." or "error: ..."; anything else (nothing, a ZeroMQ
-    // greeting) is another service.
-    if (answer->rfind("job ", 0) != 0 && answer->rfind("error: ", 0) != 0) {
-      std::fprintf(stderr, "ribfarm: %s:%d gave no RIB port's answer: is it the coordinator's --rib-port?\n",
-                   streamHost.c_str(), streamPort);
-      return kExitUnreachable;
-    }
-    std::printf("%s\n", answer->c_str());
-    return answer->find(" submitted") != std::string::npos ? kExitOk : kExitFailed;
-  }
-  FarmClient client(endpoint);
-  if (coordinatorKey.empty() != ownKey.empty()) {
-    std::fprintf(stderr, "ribfarm: --coordinator-key and --key go together\n");
-    return kExitUsage;
-  }
-  if (!coordinatorKey.empty()) {
-    std::string error;
-    auto keys = ribfarm::farm::loadCurveClientKeys(coordinatorKey, ownKey, error);
-    if (!keys) {
-      std::fprintf(stderr, "ribfarm: %s\n", error.c_str());
-      return kExitUsage;
-    }
-    client.useCurve(*keys);
-  }
-  if (submit->parsed()) {
-    int64_t id = submitJob(client, submitOptions, json);
-    if (id < 0) return int(-id);
-    return wait ? waitJob(client, uint64_t(id), json) : kExitOk;
-  }
-  if (watch->parsed()) return waitJob(client, job, json);
-  if (status->parsed() || logs->parsed()) {
-    auto list = client.jobs(job);
-    if (!list) return unreachable(client);
-    if (job != 0 && list->jobs_size() == 0) {
-      std::fprintf(stderr, "ribfarm: no job %llu\n", static_cast<unsigned long long>(job));
-      return kExitFailed;
-    }
-    if (json) {
-      printJson(*list);
-      return kExitOk;
-    }
-    for (const v1::JobStatus& j : list->jobs()) {
-      if (status->parsed()) {
-        ribfarm::client::printJob(j, job != 0);
-        continue;
-      }
-      if (!j.log().empty()) std::printf("%s", j.log().c_str());
-      if (!j.error().empty()) std::printf("error: %s\n", j.error().c_str());
-      for (const v1::FrameStatus& f : j.frames())
-        if (frame < 0 || f.number() == frame)
-          for (const std::string& e : f.errors()) std::printf("frame %d: %s\n", f.number(), e.c_str());
-    }
-    return kExitOk;
-  }
-  if (cancel->parsed() || pause->parsed() || resume->parsed()) {
-    auto action = cancel->parsed() ? v1::JobControl::CANCEL : pause->parsed() ? v1::JobControl::PAUSE : v1::JobControl::RESUME;
-    auto reply = client.control(job, action);
-    if (!reply) return unreachable(client);
-    if (json) printJson(*reply);
-    if (!reply->ok()) {
-      std::fprintf(stderr, "ribfarm: %s\n", reply->error().c_str());
-      return kExitFailed;
-    }
-    return kExitOk;
-  }
-  if (fetch->parsed()) {
-    auto fetched = ribfarm::client::fetchJob(client, job, fetchDir);
-    for (const std::string& f : fetched.files) std::printf("%s\n", f.c_str());
-    if (fetched.unreachable) return unreachable(client);
-    if (!fetched.error.empty()) {
-      std::fprintf(stderr, "ribfarm: %s\n", fetched.error.c_str());
-      return kExitFailed;
-    }
-    return kExitOk;
-  }
-  if (listWorkers->parsed()) {
-    auto list = client.workers();
-    if (!list) return unreachable(client);
-    if (json) {
-      printJson(*list);
-      return kExitOk;
-    }
-    for (const v1::WorkerInfo& w : list->workers())
-      std::printf("%s %s: %u cores, %u running, %llu done, %llu failed, last heard %.1f s ago\n", w.id().c_str(),
-                  w.host().c_str(), w.cores(), w.running(), static_cast<unsigned long long>(w.tasks_done()),
-                  static_cast<unsigned long long>(w.tasks_failed()), w.idle_seconds());
-    return kExitOk;
-  }
-  return kExitOk;  // encode and keygen ran in their callbacks
+  if (in.command.stream->parsed()) return streamCommand(in.stream);
+  return coordinatorCommand(in);
 }

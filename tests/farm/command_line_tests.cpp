@@ -285,6 +285,44 @@ TEST(CommandLine, RunKeepsItsDirectoryUnderTmpdirAndCleansUp) {
   close(live);
 }
 
+// Usage the client tells without a coordinator: half a key pair, a token file it cannot read.
+TEST(CommandLine, HalfAKeyPairAndAnUnreadableTokenFileAreBadUsage) {
+  std::string output;
+  EXPECT_EQ(runProgram({RIBFARM_BIN, "--coordinator-key", "coordinator.pub", "status"}, output), 2);
+  EXPECT_NE(output.find("ribfarm: --coordinator-key and --key go together"), std::string::npos) << output;
+  FarmHarness scratch;
+  const std::string rib = scratch.writeFile("one.rib", animationRib(1, 8, 8, 1));
+  const std::string missing = scratch.dir() + "/no-token";
+  EXPECT_EQ(runProgram({RIBFARM_BIN, "stream", rib, "--token-file", missing}, output), 2);
+  EXPECT_NE(output.find("ribfarm: --token-file " + missing + ": cannot be read"), std::string::npos) << output;
+}
+
+// pause, resume and cancel act on the job they name (one no worker runs), watch follows it to
+// its end, logs prints the job's diagnostics; a job the coordinator does not know is a failure.
+TEST(CommandLine, JobCommandsActOnTheJobTheyName) {
+  FarmHarness farm;
+  farm.startCoordinator();
+  std::string rib = animationRib(2, 16, 16, 1);
+  const std::string world = "WorldBegin\n";
+  rib.insert(rib.find(world) + world.size(), "Attribute \"user\" \"nosuchparam\" [1]\n");  // a warning in its log
+  ASSERT_EQ(farm.submit(farm.writeFile("anim.rib", rib), farm.dir() + "/out"), 1u);
+  const std::string at = farm.endpoint();
+  std::string output;
+  EXPECT_EQ(runProgram({RIBFARM_BIN, "-c", at, "pause", "1"}, output), 0) << output;
+  EXPECT_EQ(farm.jobStatus(1)->state(), "paused");
+  EXPECT_EQ(runProgram({RIBFARM_BIN, "-c", at, "resume", "1"}, output), 0) << output;
+  EXPECT_EQ(farm.jobStatus(1)->state(), "queued");
+  EXPECT_EQ(runProgram({RIBFARM_BIN, "-c", at, "cancel", "1"}, output), 0) << output;
+  EXPECT_EQ(runProgram({RIBFARM_BIN, "-c", at, "watch", "1"}, output), 1) << output;
+  EXPECT_NE(output.find("cancelled"), std::string::npos) << output;
+  EXPECT_EQ(runProgram({RIBFARM_BIN, "-c", at, "logs", "1"}, output), 0) << output;
+  EXPECT_NE(output.find("warning: undeclared parameter \"nosuchparam\""), std::string::npos) << output;
+  EXPECT_EQ(runProgram({RIBFARM_BIN, "-c", at, "status", "7"}, output), 1) << output;
+  EXPECT_NE(output.find("ribfarm: no job 7"), std::string::npos) << output;
+  EXPECT_EQ(runProgram({RIBFARM_BIN, "-c", at, "cancel", "7"}, output), 1) << output;
+  EXPECT_NE(output.find("ribfarm: no job 7"), std::string::npos) << output;
+}
+
 }  // namespace
 
 // A job whose shader does not compile is refused when it is submitted, with the compiler's
