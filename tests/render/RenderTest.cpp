@@ -6,7 +6,7 @@
 #include <numbers>
 
 #include "CropWindow.h"
-#include "RenderTestSupport.h"
+#include "support/render/InMemoryRender.h"
 
 namespace ribfarm::render {
 namespace {
