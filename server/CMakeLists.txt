@@ -10,9 +10,14 @@ add_library(ribfarm_server STATIC
   CoordinatorUnrunnable.cpp
   FrameAssembler.cpp
   FrameOutputs.cpp
+  FrameTiling.cpp
   JobBook.cpp
+  JobControls.cpp
   JobIntake.cpp
   JobLimits.cpp
+  JobStatusReport.cpp
+  JobSubmission.cpp
+  JobVideo.cpp
   MessageLimits.cpp
   OutputRoots.cpp
   Metrics.cpp
@@ -22,6 +27,7 @@ add_library(ribfarm_server STATIC
   StateStore.cpp
   StoragePause.cpp
   StreamIntake.cpp
+  TaskResults.cpp
   WorkerSessions.cpp
   WorkStates.cpp
 )

@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <cerrno>
-#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -16,14 +15,20 @@
 #include "FrameAssembler.h"
 #include "VideoError.h"
 #include "FrameOutputs.h"
+#include "FrameTiling.h"
 #include "FrameRenderer.h"
 #include "ImageWriter.h"
+#include "JobControls.h"
 #include "JobIntake.h"
 #include "JobPaths.h"
+#include "JobStatusReport.h"
+#include "JobSubmission.h"
+#include "JobVideo.h"
 #include "MessageLimits.h"
 #include "Random.h"
 #include "StorageFault.h"
 #include "StoragePause.h"
+#include "TaskResults.h"
 #include "TileCodec.h"
 #include "Wire.h"
 
@@ -41,31 +46,6 @@ zmq::socket_t routerSocket(zmq::context_t& context) {
   return zmq::socket_t(context, zmq::socket_type::router);
 }
 
-double secondsSinceEpoch() { return double(std::time(nullptr)); }
-
-// Tiles per frame for "auto": whole frames while there are at least as many frames as
-// workers; otherwise enough tiles that every worker gets four, none under 32 pixels a side.
-// Four, not two: parts of a frame differ in cost, and with two uneven tiles each one worker
-// finishes long after the other (bench_farm_scaling's still: 0.57 s against 0.73 s).
-std::array<int, 2> autoGrid(size_t frames, size_t workers, int width, int height) {
-  if (frames >= workers || frames == 0) return {1, 1};
-  int wanted = int((4 * workers + frames - 1) / frames);
-  int columns = int(std::ceil(std::sqrt(double(wanted))));
-  int rows = (wanted + columns - 1) / columns;
-  columns = std::max(1, std::min(columns, width / 32));
-  rows = std::max(1, std::min(rows, height / 32));
-  return {columns, rows};
-}
-
-std::optional<std::array<int, 2>> parseGrid(const std::string& text) {
-  int columns = 0, rows = 0;
-  char x = 0, extra = 0;
-  if (std::sscanf(text.c_str(), "%d%c%d%c", &columns, &x, &rows, &extra) != 3 || (x != 'x' && x != 'X') || columns < 1 ||
-      rows < 1 || columns > 64 || rows > 64)
-    return std::nullopt;
-  return std::array<int, 2>{columns, rows};
-}
-
 // A job's output directory and its video's are made at intake, so a path that cannot be one
 // (a plain file on the way, no permission) fails the job at once instead of pausing it at
 // its first frame.
@@ -81,20 +61,6 @@ std::string outputDirectoryError(const JobRecord& job) {
   }
   return {};
 }
-
-// Why a job control request is refused before its job is looked at, or "": without an
-// action (0, what an unset field reads as) or with one this coordinator does not know,
-// nothing is done to the job.
-std::string actionError(const v1::JobControl& c) {
-  const std::string job = "job " + std::to_string(c.job_id());
-  if (c.action() == v1::JobControl::ACTION_UNSPECIFIED) return job + ": the request names no action (cancel, pause or resume)";
-  if (!v1::JobControl::Action_IsValid(c.action())) return job + ": unknown action " + std::to_string(int(c.action()));
-  return {};
-}
-
-}  // namespace
-
-namespace {
 
 // The output roots a coordinator is given; none: --stream-out's directory, else ".".
 std::vector<std::string> rootsOf(const CoordinatorSettings& s) {
@@ -145,6 +111,8 @@ Coordinator::Coordinator(CoordinatorSettings settings)
 Coordinator::~Coordinator() = default;
 
 double Coordinator::steadySeconds() { return std::chrono::duration<double>(Clock::now().time_since_epoch()).count(); }
+
+double Coordinator::epochSeconds() { return double(std::time(nullptr)); }
 
 std::string Coordinator::endpoint() const { return router_.get(zmq::sockopt::last_endpoint); }
 
@@ -465,24 +433,6 @@ void Coordinator::blobs(const std::string& peer, const v1::BlobRequest& r) {
   }
 }
 
-std::string Coordinator::tileWindowError(const v1::Tile& tile, const TaskRecord& task) {
-  const FrameEntry* frame = book_.frameOf(task.id);
-  if (!frame || !frame->outputs) return "the task's frame has no RIB to check its tile by";
-  const state::Options& o = frame->outputs->options;
-  const auto xs = render::cropPixels(task.crop[0], task.crop[1], o.xResolution);
-  const auto ys = render::cropPixels(task.crop[2], task.crop[3], o.yResolution);
-  auto window = [](int64_t w, int64_t h, int64_t x, int64_t y) {
-    return std::to_string(w) + "x" + std::to_string(h) + " at " + std::to_string(x) + "," + std::to_string(y);
-  };
-  if (tile.full_width() == o.xResolution && tile.full_height() == o.yResolution && tile.x0() == xs[0] &&
-      tile.y0() == ys[0] && tile.width() == xs[1] - xs[0] && tile.height() == ys[1] - ys[0])
-    return {};
-  return "tile window " + window(tile.width(), tile.height(), tile.x0(), tile.y0()) + " of " +
-         std::to_string(tile.full_width()) + "x" + std::to_string(tile.full_height()) + " is not the task's window " +
-         window(xs[1] - xs[0], ys[1] - ys[0], xs[0], ys[0]) + " of " + std::to_string(o.xResolution) + "x" +
-         std::to_string(o.yResolution);
-}
-
 std::string Coordinator::oversized(const std::string& peer, std::string_view bytes) {
   if (bytes.size() <= kSmallMessageBytes) return {};
   const int body = envelopeBody(bytes);
@@ -494,7 +444,7 @@ std::string Coordinator::oversized(const std::string& peer, std::string_view byt
     what = "the most for a job submission (--max-rib-bytes " + std::to_string(settings_.limits.ribBytes) + " plus 1 MiB)";
   } else if (body == v1::Envelope::kResult) {
     head = resultHead(bytes);
-    const uint64_t pixels = head ? leasedPixels(peer, *head) : 0;
+    const uint64_t pixels = head ? leasedPixels(scheduler_, book_, peer, *head) : 0;
     limit = resultBytesFor(pixels);
     what = pixels ? "the most for a result of task " + std::to_string(head->task_id()) + " (its window's " +
                         std::to_string(pixels) + " pixels at 20 bytes, plus 1 MiB)"
@@ -513,100 +463,75 @@ std::string Coordinator::oversized(const std::string& peer, std::string_view byt
   return why;
 }
 
-uint64_t Coordinator::leasedPixels(const std::string& peer, const v1::TaskResult& r) {
-  for (const Lease& l : scheduler_.leasesOf(peer)) {
-    if (l.task != r.task_id()) continue;
-    const TaskEntry* t = book_.task(l.task);
-    const FrameEntry* frame = book_.frameOf(l.task);
-    if (!t || !frame || !frame->outputs) return 0;
-    const state::Options& o = frame->outputs->options;
-    const auto& crop = t->record.crop;
-    const auto xs = render::cropPixels(crop[0], crop[1], o.xResolution);
-    const auto ys = render::cropPixels(crop[2], crop[3], o.yResolution);
-    return uint64_t(std::max(0, xs[1] - xs[0])) * uint64_t(std::max(0, ys[1] - ys[0]));
-  }
-  return 0;
-}
-
 void Coordinator::result(const std::string& peer, const v1::TaskResult& r, const std::string& dropped) {
+  const ResultJudgement judged =
+      judgeResult(scheduler_, book_, peer, r, dropped, settings_.limits, workers_.name(peer), steadySeconds());
   v1::Envelope answer;
-  v1::TaskVerdict* verdict = answer.mutable_verdict();
-  verdict->set_task_id(r.task_id());
-  verdict->set_lease_id(r.lease_id());
-
-  bool ok = r.ok() && dropped.empty();
-  std::string error = dropped.empty() ? r.error() : dropped;
-  TaskEntry* t = book_.task(r.task_id());
-  Lease presented{r.lease_id(), r.fencing_token(), r.task_id(), 0, peer, 0, r.lease_token()};
-  // Pixels are looked at only for a live lease, and only once the tile's window is the
-  // task's: its header alone must not make the coordinator allocate.
-  if (ok && !r.tile().rgba_zstd().empty() && t && scheduler_.holds(presented)) {
-    error = tileWindowError(r.tile(), t->record);
-    if (error.empty()) farm::decodeTile(r.tile(), error);
-    ok = error.empty();
-  }
-  // Measured after the render (it cannot be stopped midway): the attempt fails like any other.
-  if (ok) {
-    error = checkTaskMemory(settings_.limits, r.task_id(), r.peak_memory_bytes(), workers_.name(peer));
-    ok = error.empty();
-  }
-  Verdict v = scheduler_.complete(presented, ok, steadySeconds());
-  verdict->set_accepted(v.kind == Verdict::Accepted);
-  verdict->set_reason(v.reason.empty() ? dropped : v.reason);
+  *answer.mutable_verdict() = judged.answer;
   reply(peer, std::move(answer));
   workers_.spent(peer, r.task_seconds(), r.wait_seconds());
-  if (v.kind == Verdict::Rejected) {
+  if (judged.verdict.kind == Verdict::Rejected) {
     ++counters_.resultsRejected;
-    log("rejected a result from " + workers_.name(peer) + " for task " + std::to_string(r.task_id()) + ": " + v.reason);
+    log("rejected a result from " + workers_.name(peer) + " for task " + std::to_string(r.task_id()) + ": " +
+        judged.verdict.reason);
     return;
   }
-  TaskEntry& task = *t;
+  TaskEntry& task = *book_.task(r.task_id());
   JobEntry* job = book_.job(task.record.job);
   if (!job) return;
-  FrameEntry& frame = job->frames[task.record.frame];
-  if (v.kind == Verdict::Accepted) {
-    ++counters_.tasksDone;
-    for (const Lease& other : v.superseded)
-      store_->finishAttempt(other.leaseId, AttemptOutcome::Superseded, "another attempt of the task finished first");
-    workers_.attemptEnded(peer, true);
-    if (job->record.noop) {
-      task.record.state = TaskState::Done;
-      store_->updateTask(task.record);
-      store_->finishAttempt(r.lease_id(), AttemptOutcome::Done, {});
-      frameTaskDone(*job, frame);
-      updateJobState(*job);
-      return;
-    }
-    std::string path = tileDir_ + "/" + std::to_string(task.record.id) + ".tile";
-    if (!farm::writeFileAtomically(path, r.tile().SerializeAsString())) {
-      // Without its tile the task is not done: it runs again.
-      log("cannot write " + path + "; task " + std::to_string(task.record.id) + " is queued again");
-      scheduler_.addTask(task.record.id, task.record.job, task.record.attempts);
-      store_->finishAttempt(r.lease_id(), AttemptOutcome::Lost, "coordinator could not store the tile");
-      if (auto problem = farm::storageProblem(tileDir_, r.tile().ByteSizeLong()))
-        pauseForStorage(*job, "tile of task " + std::to_string(task.record.id) + " (frame " +
-                                  std::to_string(frame.record.number) + "): cannot write " + *problem);
-      return;
-    }
+  if (judged.verdict.kind == Verdict::Accepted)
+    resultAccepted(peer, r, judged.verdict, *job, task);
+  else
+    attemptFailed(peer, r, judged, task);
+}
+
+void Coordinator::resultAccepted(const std::string& peer, const v1::TaskResult& r, const Verdict& v, JobEntry& job,
+                                 TaskEntry& task) {
+  FrameEntry& frame = job.frames[task.record.frame];
+  ++counters_.tasksDone;
+  for (const Lease& other : v.superseded)
+    store_->finishAttempt(other.leaseId, AttemptOutcome::Superseded, "another attempt of the task finished first");
+  workers_.attemptEnded(peer, true);
+  if (job.record.noop) {
     task.record.state = TaskState::Done;
-    task.record.tile = path;
     store_->updateTask(task.record);
-    store_->finishAttempt(r.lease_id(), AttemptOutcome::Done, r.warnings());
-    // As the stored attempt says them once the job has left memory.
-    if (!r.warnings().empty()) task.errors.push_back(workers_.name(peer) + ": " + r.warnings());
-    frame.renderSeconds += r.render_seconds();
-    frameTaskDone(*job, frame);
-    updateJobState(*job);
+    store_->finishAttempt(r.lease_id(), AttemptOutcome::Done, {});
+    frameTaskDone(job, frame);
+    updateJobState(job);
     return;
   }
+  std::string path = tileDir_ + "/" + std::to_string(task.record.id) + ".tile";
+  if (!farm::writeFileAtomically(path, r.tile().SerializeAsString())) {
+    // Without its tile the task is not done: it runs again.
+    log("cannot write " + path + "; task " + std::to_string(task.record.id) + " is queued again");
+    scheduler_.addTask(task.record.id, task.record.job, task.record.attempts);
+    store_->finishAttempt(r.lease_id(), AttemptOutcome::Lost, "coordinator could not store the tile");
+    if (auto problem = farm::storageProblem(tileDir_, r.tile().ByteSizeLong()))
+      pauseForStorage(job, "tile of task " + std::to_string(task.record.id) + " (frame " +
+                               std::to_string(frame.record.number) + "): cannot write " + *problem);
+    return;
+  }
+  task.record.state = TaskState::Done;
+  task.record.tile = path;
+  store_->updateTask(task.record);
+  store_->finishAttempt(r.lease_id(), AttemptOutcome::Done, r.warnings());
+  // As the stored attempt says them once the job has left memory.
+  if (!r.warnings().empty()) task.errors.push_back(workers_.name(peer) + ": " + r.warnings());
+  frame.renderSeconds += r.render_seconds();
+  frameTaskDone(job, frame);
+  updateJobState(job);
+}
+
+void Coordinator::attemptFailed(const std::string& peer, const v1::TaskResult& r, const ResultJudgement& judged,
+                                TaskEntry& task) {
   workers_.attemptEnded(peer, false);
   ++counters_.tasksFailed;
-  const std::string attemptError = workers_.name(peer) + ": " + error;
-  store_->finishAttempt(r.lease_id(), AttemptOutcome::Failed, error);
+  const std::string attemptError = workers_.name(peer) + ": " + judged.error;
+  store_->finishAttempt(r.lease_id(), AttemptOutcome::Failed, judged.error);
   task.errors.push_back(attemptError);
   log("task " + std::to_string(task.record.id) + " (job " + std::to_string(task.record.job) + " frame " +
       std::to_string(task.record.frame) + ") failed on " + attemptError);
-  if (v.kind == Verdict::Failed) taskFailed(task, error);
+  if (judged.verdict.kind == Verdict::Failed) taskFailed(task, judged.error);
 }
 
 // ---- jobs ----
@@ -677,25 +602,12 @@ void Coordinator::writeFrame(JobEntry& job, FrameEntry& frame) {
   for (TaskId id : frame.tasks) fs::remove(book_.task(id)->record.tile, ec);
 }
 
-namespace {
-
-// The first file a frame wrote (its record lists them one a line).
-std::string firstWritten(const FrameRecord& frame) { return frame.written.substr(0, frame.written.find('\n')); }
-
-}  // namespace
-
 void Coordinator::appendToVideo(JobEntry& job, int frame, const std::string& file) {
   try {
     if (!job.video) {
-      std::vector<int> numbers;
-      for (const auto& entry : job.frames) numbers.push_back(entry.first);
-      video::VideoOptions options;  // the scene's frame rate, else the default
-      if (const auto& first = job.frames.begin()->second.outputs)
-        options.fps = videoFrameRate(*first).value_or(options.fps);
-      job.video = std::make_unique<video::OrderedFrameAppender>(job.record.video, numbers, options);
-      for (const auto& entry : job.frames)  // written before a coordinator restart
-        if (entry.first != frame && entry.second.record.state == FrameState::Done && !entry.second.record.written.empty())
-          job.video->frameDone(entry.first, firstWritten(entry.second.record));
+      VideoStart start = videoStart(job, frame);
+      job.video = std::make_unique<video::OrderedFrameAppender>(job.record.video, std::move(start.frames), start.options);
+      for (const auto& [number, image] : start.written) job.video->frameDone(number, image);
     }
     job.video->frameDone(frame, file);
   } catch (const video::VideoError& e) {
@@ -731,18 +643,21 @@ void Coordinator::finishVideo(JobEntry& job) {
 }
 
 void Coordinator::updateJobState(JobEntry& job) {
-  if (job.record.finished() || job.record.receiving) return;
   const FrameTally frames = book_.tally(job);
-  if (!frames.allEnded()) return;
-  if (!frames.failed && !job.record.video.empty()) {
-    if (!job.video && frames.done > 0) appendToVideo(job, job.frames.begin()->first, firstWritten(job.frames.begin()->second.record));
+  const JobProgress progress = jobProgress(job.record, frames);
+  if (progress == JobProgress::Continues) return;
+  if (progress == JobProgress::FinishVideo) {
+    if (!job.video && frames.done > 0) {
+      const auto [frame, image] = firstFrameImage(job);
+      appendToVideo(job, frame, image);
+    }
     finishVideo(job);
     if (pausedForStorage(job.record)) return;  // the video waits for space and `ribfarm resume`
   }
   job.video.reset();  // a failed job's video is removed
   clearStoragePause(job.record);  // every frame is written: nothing waits for space any more
   job.record.state = endState(frames, job.record);
-  job.record.ended = secondsSinceEpoch();
+  job.record.ended = epochSeconds();
   store_->updateJob(job.record);
   if (!job.record.noop) keepWrittenOutputs(job);
   scheduler_.removeJob(job.record.id);
@@ -806,37 +721,9 @@ v1::Reply Coordinator::acceptJob(const v1::JobSubmit& submitted) {
 
 JobEntry& Coordinator::createJob(const v1::JobSubmit& submitted, const RibJobSettings& rib,
                                          const std::string& intakeLog, std::string error) {
-  // The submission (the CLI) wins, then Option "ribfarm" in the RIB, then its ## comments.
-  v1::JobSubmit s = submitted;
-  JobRecord record;
-  record.sourceName = s.source_name().empty() ? "<stdin>" : s.source_name();
-  const auto& options = rib.options;
-  if (s.name().empty() && options.count("name")) s.set_name(options.at("name"));
-  if (s.name().empty() && rib.structure.count("Scene")) s.set_name(rib.structure.at("Scene"));
-  if (s.priority() == 0 && options.count("priority")) s.set_priority(std::atoi(options.at("priority").c_str()));
-  if ((s.buckets().empty() || s.buckets() == "auto") && options.count("buckets")) s.set_buckets(options.at("buckets"));
-  if (options.count("outdir")) {
-    if (farm::isSafeRelativePath(options.at("outdir")))
-      s.set_out_dir((fs::path(s.out_dir().empty() ? "." : s.out_dir()) / options.at("outdir")).string());
-    else if (error.empty())
-      error = record.sourceName + ": Option \"ribfarm\" \"outdir\" \"" + options.at("outdir") +
-              "\" must be a relative path inside the output directory";
-  }
-  record.name = s.name().empty() ? (s.source_name().empty() ? "stdin" : s.source_name()) : s.name();
-  record.priority = s.priority();
-  record.outDir = s.out_dir().empty() ? "." : s.out_dir();
-  record.video = s.video();
-  record.retries = s.has_retries() && s.retries() >= 0 ? s.retries() : settings_.retries;
-  record.created = secondsSinceEpoch();
-  record.noop = s.noop();
-  // A job's own task time (a 4K frame may need more than the farm's default); 30 days at most.
-  if (std::isfinite(s.max_task_seconds()) && s.max_task_seconds() > 0)
-    record.taskSeconds = std::min(s.max_task_seconds(), 30.0 * 24 * 3600);
-  std::optional<std::array<int, 2>> grid;
-  if (error.empty() && !s.buckets().empty() && s.buckets() != "auto") {
-    grid = parseGrid(s.buckets());
-    if (!grid) error = "buckets \"" + s.buckets() + "\" is not auto or COLUMNSxROWS like 2x2";
-  }
+  JobDraft draft = draftJob(submitted, rib, settings_.retries, epochSeconds(), std::move(error));
+  JobRecord& record = draft.record;
+  error = std::move(draft.error);
   // Inside the output roots, resolved (links and "..") before anything is made there.
   if (error.empty() && !record.noop) error = roots_.resolve(record.outDir, "output directory", record.outDir);
   if (error.empty() && !record.noop && !record.video.empty())
@@ -853,8 +740,8 @@ JobEntry& Coordinator::createJob(const v1::JobSubmit& submitted, const RibJobSet
   record.id = store_->addJob(record);
   ++counters_.jobsSubmitted;
   JobEntry& job = book_.add(record);
-  job.grid = grid;
-  if (rib.structure.count("Frames")) job.expectedFrames = std::max(0, std::atoi(rib.structure.at("Frames").c_str()));
+  job.grid = draft.grid;
+  job.expectedFrames = draft.expectedFrames;
   if (!error.empty()) {
     log("job " + std::to_string(record.id) + " (" + record.name + ") failed at intake: " + error);
     return job;
@@ -871,7 +758,7 @@ std::string Coordinator::limitsError(const JobEntry& job, const std::vector<Inta
     if (!error.empty()) return error;
     const state::Options& o = f.outputs->options;
     error = checkResolution(settings_.limits, f.number, o.xResolution, o.yResolution);
-    const std::array<int, 2> g = job.grid ? *job.grid : autoGrid(jobFrames, workers_.size(), o.xResolution, o.yResolution);
+    const Grid g = frameGrid(job.grid, jobFrames, workers_.size(), o);
     tasks += size_t(g[0]) * size_t(g[1]);
   }
   return error.empty() ? checkTaskCount(settings_.limits, tasks) : error;
@@ -895,7 +782,7 @@ void Coordinator::endEarly(JobEntry& job, JobState state, const std::string& why
   job.video.reset();
   clearStoragePause(job.record);  // nothing waits for space any more
   job.record.state = state;
-  job.record.ended = secondsSinceEpoch();
+  job.record.ended = epochSeconds();
   store_->updateJob(job.record);
   keepWrittenOutputs(job);
 }
@@ -903,15 +790,8 @@ void Coordinator::endEarly(JobEntry& job, JobState state, const std::string& why
 void Coordinator::keepWrittenOutputs(const JobEntry& job) {
   // An ended job keeps the files it wrote; what it would have written is free again.
   store_->releaseOutputs(job.record.id);
-  for (const auto& [number, frame] : job.frames) {
-    size_t start = 0;
-    while (start < frame.record.written.size()) {
-      size_t end = frame.record.written.find('\n', start);
-      if (end == std::string::npos) end = frame.record.written.size();
-      if (end > start) store_->claimOutput(frame.record.written.substr(start, end - start), job.record.id);
-      start = end + 1;
-    }
-  }
+  for (const auto& [number, frame] : job.frames)
+    for (const std::string& file : writtenFiles(frame.record)) store_->claimOutput(file, job.record.id);
   if (job.record.state == JobState::Done && !job.record.video.empty()) store_->claimOutput(job.record.video, job.record.id);
 }
 
@@ -968,16 +848,7 @@ void Coordinator::addFrames(JobEntry& job, std::vector<IntakeFrame>& frames, con
         store_->claimOutput(file, job.record.id);
 
     const state::Options& o = f.outputs->options;
-    std::array<int, 2> g = job.grid ? *job.grid : autoGrid(jobFrames, workers_.size(), o.xResolution, o.yResolution);
-    // Tiles too small to hold a pixel are left out; a frame keeps at least its whole window.
-    std::vector<std::array<float, 4>> crops;
-    for (const std::array<float, 4>& crop : tileCrops(o.cropWindow, g[0], g[1])) {
-      auto xs = render::cropPixels(crop[0], crop[1], o.xResolution);
-      auto ys = render::cropPixels(crop[2], crop[3], o.yResolution);
-      if (xs[0] < xs[1] && ys[0] < ys[1]) crops.push_back(crop);
-    }
-    if (crops.empty()) crops.push_back(o.cropWindow);
-    for (const std::array<float, 4>& crop : crops) {
+    for (const std::array<float, 4>& crop : taskCrops(o, frameGrid(job.grid, jobFrames, workers_.size(), o))) {
       TaskRecord t{0, job.record.id, f.number, crop, TaskState::Pending, 0, {}};
       t.id = store_->addTask(t);
       book_.addTask(t);
@@ -1058,15 +929,11 @@ void Coordinator::control(const std::string& peer, const v1::JobControl& c) {
   v1::Reply* answer = out.mutable_reply();
   answer->set_job_id(c.job_id());
   JobEntry* job = book_.job(c.job_id());
-  if (std::string why = actionError(c); !why.empty()) {
-    answer->set_error(std::move(why));
-  } else if (!job) {
-    auto stored = store_->job(c.job_id());  // finished jobs are only there
-    answer->set_error("no job " + std::to_string(c.job_id()));
-    if (stored) answer->set_error("job " + std::to_string(c.job_id()) + " is already " + toText(stored->state));
-  } else if (job->record.finished()) {
-    answer->set_error("job " + std::to_string(c.job_id()) + " is already " + toText(job->record.state));
-  } else {
+  std::optional<JobState> state;
+  if (job) state = job->record.state;
+  else if (auto stored = store_->job(c.job_id())) state = stored->state;  // a finished job is only there
+  answer->set_error(controlRefusal(c, state));
+  if (answer->error().empty() && job) {
     switch (c.action()) {
       case v1::JobControl::CANCEL:
         endEarly(*job, JobState::Cancelled, "job cancelled");
@@ -1087,85 +954,6 @@ void Coordinator::control(const std::string& peer, const v1::JobControl& c) {
   }
   answer->set_ok(answer->error().empty());
   reply(peer, std::move(out));
-}
-
-v1::JobStatus Coordinator::recordStatus(const JobRecord& record) {
-  v1::JobStatus s;
-  s.set_job_id(record.id);
-  s.set_name(farm::utf8Text(record.name));
-  s.set_state(toText(record.state));
-  s.set_priority(record.priority);
-  s.set_error(farm::utf8Text(shownError(record)));
-  s.set_out_dir(record.outDir);
-  s.set_video(record.video);
-  s.set_log(farm::utf8Text(record.log));
-  // A job finished before its end was recorded keeps counting: its end is not known.
-  s.set_seconds((record.finished() && record.ended > 0 ? record.ended : secondsSinceEpoch()) - record.created);
-  return s;
-}
-
-v1::JobStatus Coordinator::status(const JobEntry& job, const JobBook& book, bool withFrames) const {
-  v1::JobStatus s = recordStatus(job.record);
-  int framesDone = 0, framesFailed = 0, tasksTotal = 0, tasksDone = 0, tasksRunning = 0;
-  for (const auto& [number, frame] : job.frames) {
-    framesDone += frame.record.state == FrameState::Done;
-    framesFailed += frame.record.state == FrameState::Failed;
-    int fDone = 0;
-    for (TaskId id : frame.tasks) {
-      const TaskEntry& t = book.task(id);
-      fDone += t.record.state == TaskState::Done || frame.record.state == FrameState::Done;
-      tasksRunning += !scheduler_.liveLeases(id).empty();
-    }
-    tasksTotal += int(frame.tasks.size());
-    tasksDone += fDone;
-    if (!withFrames) continue;
-    v1::FrameStatus* fs = s.add_frames();
-    fs->set_number(number);
-    bool running = false;
-    for (TaskId id : frame.tasks) running |= !scheduler_.liveLeases(id).empty();
-    // "running" is no stored state: a pending frame some of whose tasks run says it to clients.
-    fs->set_state(frame.record.state == FrameState::Pending && running ? "running" : toText(frame.record.state));
-    fs->set_tasks(int(frame.tasks.size()));
-    fs->set_tasks_done(fDone);
-    size_t start = 0;
-    while (start < frame.record.written.size()) {
-      size_t end = frame.record.written.find('\n', start);
-      if (end == std::string::npos) end = frame.record.written.size();
-      fs->add_files(frame.record.written.substr(start, end - start));
-      start = end + 1;
-    }
-    // Every bucket task of a frame renders the whole frame's RIB, so each says the frame's
-    // warnings again: a line is shown once a frame, with the first task that said it (each
-    // attempt of that task keeps its whole text).
-    std::set<std::string> said, saying;
-    for (TaskId id : frame.tasks) {
-      for (const std::string& e : book.task(id).errors) {
-        const size_t colon = e.find(": ");  // after the worker's name
-        const std::string worker = colon == std::string::npos ? std::string() : e.substr(0, colon + 2);
-        std::string lines;
-        for (size_t at = worker.size(); at < e.size();) {
-          const size_t end = std::min(e.find('\n', at), e.size());
-          std::string line = e.substr(at, end - at);
-          at = end + 1;
-          if (line.empty() || said.count(line)) continue;
-          lines += (lines.empty() ? "" : "\n") + line;
-          saying.insert(std::move(line));
-        }
-        if (!lines.empty()) fs->add_errors(farm::utf8Text("task " + std::to_string(id) + ": " + worker + lines));
-      }
-      said.merge(saying);
-      saying.clear();
-    }
-  }
-  s.set_frames_total(int(job.frames.size()));
-  s.set_frames_expected(job.expectedFrames);
-  s.set_receiving(job.record.receiving);
-  s.set_frames_done(framesDone);
-  s.set_frames_failed(framesFailed);
-  s.set_tasks_total(tasksTotal);
-  s.set_tasks_done(tasksDone);
-  s.set_tasks_running(tasksRunning);
-  return s;
 }
 
 }  // namespace ribfarm::server

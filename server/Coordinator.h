@@ -6,9 +6,12 @@
 // queued again. Jobs, frames, tasks and attempts live in SQLite (StateStore), blobs and
 // returned tiles in files beside it, so a restart resumes every job where it was.
 // The decisions are made by parts that know no sockets or clocks: Scheduler (leases),
-// WorkerSessions (who is connected, heartbeats), JobBook (the jobs in memory), StoragePause
-// (a job waiting for space), StreamIntake (raw RIB streams); this class owns the sockets,
-// the files and the turn's transaction, and routes each message to them.
+// WorkerSessions (who is connected, heartbeats), JobBook (the jobs in memory), JobSubmission
+// (a job's record from a submission), FrameTiling (a frame's tasks), TaskResults (what a
+// result comes to), JobVideo (when a video begins and ends), JobControls (cancel, pause,
+// resume refused), JobStatusReport (status), StoragePause (a job waiting for space),
+// StreamIntake (raw RIB streams); this class owns the sockets, the files and the turn's
+// transaction, and routes each message to them.
 #include <atomic>
 #include <chrono>
 #include <map>
@@ -32,6 +35,7 @@
 #include "Scheduler.h"
 #include "StateStore.h"
 #include "StreamIntake.h"
+#include "TaskResults.h"
 #include "WorkerSessions.h"
 #include "ribfarm.pb.h"
 
@@ -77,6 +81,8 @@ class Coordinator {
   using Clock = std::chrono::steady_clock;
   // The steady clock in seconds: the time the parts are given.
   static double steadySeconds();
+  // Seconds since the epoch: when jobs were created and ended.
+  static double epochSeconds();
 
   // Appends a written frame to the job's video, opening it (with the frames written before
   // a restart) on the first; a video error fails the job, the frames stay.
@@ -112,15 +118,17 @@ class Coordinator {
   // workers
   void hello(const std::string& peer, const ribfarm::v1::WorkerHello& h);
   // `dropped`: the result was too large to read (`r` holds its small fields); the attempt fails
-  // for that reason, which the verdict gives.
+  // for that reason, which the verdict gives. Judged by TaskResults, then stored:
   void result(const std::string& peer, const ribfarm::v1::TaskResult& r, const std::string& dropped = {});
+  // its tile kept and its frame written once whole;
+  void resultAccepted(const std::string& peer, const ribfarm::v1::TaskResult& r, const Verdict& v, JobEntry& job,
+                      TaskEntry& task);
+  // the attempt's error kept, the task failed when no retries are left.
+  void attemptFailed(const std::string& peer, const ribfarm::v1::TaskResult& r, const ResultJudgement& judged,
+                     TaskEntry& task);
   // Why a message of `bytes` from `peer` is over its type's size (MessageLimits.h), or "" to
   // read it; the sender is told (a reply, or a failed result's verdict).
   std::string oversized(const std::string& peer, std::string_view bytes);
-  // The pixels of the window of the task `r` is for, when `peer` holds a lease of it; else 0.
-  uint64_t leasedPixels(const std::string& peer, const ribfarm::v1::TaskResult& r);
-  // Why `tile` is not the window the task was leased for (its frame's size, its crop), or "".
-  std::string tileWindowError(const ribfarm::v1::Tile& tile, const TaskRecord& task);
   void blobs(const std::string& peer, const ribfarm::v1::BlobRequest& r);
   void loseWorker(const std::string& peer, const std::string& why);
   // A worker's hello says its process before died of a signal rendering a lease: the attempt
@@ -163,8 +171,6 @@ class Coordinator {
   void control(const std::string& peer, const ribfarm::v1::JobControl& c);
   // ribfarm fetch (CoordinatorFetch.cpp): the list of a job's written files, or a chunk of one.
   void fetch(const std::string& peer, const ribfarm::v1::FetchRequest& r);
-  static ribfarm::v1::JobStatus recordStatus(const JobRecord& record);  // what the job's record says
-  ribfarm::v1::JobStatus status(const JobEntry& job, const JobBook& book, bool withFrames) const;
   // finished jobs (CoordinatorFinishedJobs.cpp): they leave memory once committed and are read
   // back from the state database when a client asks about them.
   // The job's frames, tasks and attempt errors from the database into `book`.

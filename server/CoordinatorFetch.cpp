@@ -10,7 +10,6 @@
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
-#include <sstream>
 
 #include "Coordinator.h"
 
@@ -83,9 +82,8 @@ void Coordinator::fetch(const std::string& peer, const v1::FetchRequest& r) {
   const fs::path outDir = job->record.outDir.empty() ? "." : job->record.outDir;
   for (const auto& [number, frame] : job->frames) {
     if (frame.record.state != FrameState::Done) continue;
-    std::istringstream lines(frame.record.written);
-    for (std::string file; std::getline(lines, file);)
-      if (!file.empty()) files.emplace_back(fs::path(file).lexically_relative(outDir).string(), file);
+    for (const std::string& file : writtenFiles(frame.record))
+      files.emplace_back(fs::path(file).lexically_relative(outDir).string(), file);
   }
   if (job->record.state == JobState::Done && !job->record.video.empty() && fs::exists(job->record.video))
     files.emplace_back(fs::path(job->record.video).filename().string(), job->record.video);

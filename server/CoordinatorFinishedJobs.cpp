@@ -4,6 +4,7 @@
 // read them back from there when asked. A job leaves once its end is committed (a failed
 // turn reloads memory from the database anyway) and once no RIB stream still feeds it.
 #include "Coordinator.h"
+#include "JobStatusReport.h"
 
 namespace ribfarm::server {
 namespace v1 = ribfarm::v1;
@@ -67,19 +68,19 @@ v1::Envelope Coordinator::jobsStatus(JobId only) {
   v1::JobList* list = out.mutable_jobs();  // an empty list is still an answer
   if (only) {
     if (const JobEntry* job = book_.job(only))
-      *list->add_jobs() = status(*job, book_, true);
+      *list->add_jobs() = jobStatus(*job, book_, scheduler_, true, epochSeconds());
     else if (auto stored = storedJob(only))
-      *list->add_jobs() = status(*stored->job(only), *stored, true);
+      *list->add_jobs() = jobStatus(*stored->job(only), *stored, scheduler_, true, epochSeconds());
     return out;
   }
   // Every job in id order: unfinished ones from memory, finished ones summed up by SQLite.
   const std::map<JobId, JobCounts> counts = store_->jobCounts();
   for (const JobRecord& record : store_->jobs()) {
     if (const JobEntry* job = book_.job(record.id)) {
-      *list->add_jobs() = status(*job, book_, false);
+      *list->add_jobs() = jobStatus(*job, book_, scheduler_, false, epochSeconds());
       continue;
     }
-    v1::JobStatus s = recordStatus(record);
+    v1::JobStatus s = recordStatus(record, epochSeconds());
     if (auto c = counts.find(record.id); c != counts.end()) {
       s.set_frames_total(c->second.frames);
       s.set_frames_done(c->second.framesDone);

@@ -1,5 +1,7 @@
 #include "JobBook.h"
 
+#include <algorithm>
+
 namespace ribfarm::server {
 
 JobEntry& JobBook::add(JobRecord record) {
@@ -32,10 +34,14 @@ TaskEntry* JobBook::task(TaskId id) {
 const TaskEntry& JobBook::task(TaskId id) const { return tasks_.at(id); }
 
 FrameEntry* JobBook::frameOf(TaskId id) {
-  const TaskEntry* t = task(id);
-  JobEntry* j = t ? job(t->record.job) : nullptr;
+  return const_cast<FrameEntry*>(static_cast<const JobBook&>(*this).frameOf(id));
+}
+
+const FrameEntry* JobBook::frameOf(TaskId id) const {
+  auto t = tasks_.find(id);
+  const JobEntry* j = t == tasks_.end() ? nullptr : job(t->second.record.job);
   if (!j) return nullptr;
-  auto f = j->frames.find(t->record.frame);
+  auto f = j->frames.find(t->second.record.frame);
   return f == j->frames.end() ? nullptr : &f->second;
 }
 
@@ -67,6 +73,16 @@ void JobBook::forget(JobId id) {
 void JobBook::clear() {
   jobs_.clear();
   tasks_.clear();
+}
+
+std::vector<std::string> writtenFiles(const FrameRecord& frame) {
+  std::vector<std::string> files;
+  for (size_t start = 0; start < frame.written.size();) {
+    const size_t end = std::min(frame.written.find('\n', start), frame.written.size());
+    if (end > start) files.push_back(frame.written.substr(start, end - start));
+    start = end + 1;
+  }
+  return files;
 }
 
 void recordFailure(JobRecord& job, const std::string& error) {

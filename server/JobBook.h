@@ -56,6 +56,7 @@ class JobBook {
   const TaskEntry& task(TaskId id) const;  // one of a frame's tasks: always in the book
   // The task's frame, while its job is in the book.
   FrameEntry* frameOf(TaskId id);
+  const FrameEntry* frameOf(TaskId id) const;
   // Every tile of the frame is in: it is ready to be written.
   bool tilesIn(const FrameEntry& frame) const;
   FrameTally tally(const JobEntry& job) const;
@@ -71,6 +72,9 @@ class JobBook {
   std::map<JobId, JobEntry> jobs_;
   std::map<TaskId, TaskEntry> tasks_;
 };
+
+// The files a frame wrote, in order (its record keeps them one a line).
+std::vector<std::string> writtenFiles(const FrameRecord& frame);
 
 // The job's error is its first failure: later ones (tasks still running, the video) do not
 // replace what ended it.
