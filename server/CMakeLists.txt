@@ -6,6 +6,7 @@ add_library(ribfarm_server STATIC
   CoordinatorFetch.cpp
   CoordinatorFinishedJobs.cpp
   CoordinatorStorage.cpp
+  CrashReports.cpp
   CurveAuth.cpp
   CoordinatorUnrunnable.cpp
   FrameAssembler.cpp

@@ -12,6 +12,7 @@
 #include <set>
 
 #include "BlobHash.h"
+#include "CrashReports.h"
 #include "FrameAssembler.h"
 #include "VideoError.h"
 #include "FrameOutputs.h"
@@ -276,10 +277,7 @@ void Coordinator::hello(const std::string& peer, const v1::WorkerHello& h) {
 }
 
 void Coordinator::taskKilledWorker(const std::string& peer, const v1::TaskCrash& crash) {
-  const int signal = crash.signal();
-  const char* abbrev = signal > 0 && signal < 65 ? sigabbrev_np(signal) : nullptr;
-  const std::string what = "task killed its worker (signal " + std::to_string(signal) +
-                           (abbrev ? std::string(", SIG") + abbrev : std::string()) + ")";
+  const std::string what = killedWorkerText(crash.signal());
   for (const Lease& lease : scheduler_.liveLeases(crash.task_id())) {
     if (lease.leaseId != crash.lease_id() || lease.token != crash.fencing_token() || lease.secret != crash.lease_token())
       continue;
@@ -298,10 +296,9 @@ void Coordinator::taskKilledWorker(const std::string& peer, const v1::TaskCrash&
   }
   // The dead session was given up on first ("stopped answering"): its attempt's error is
   // rewritten, and its job's when that error became the job's.
-  auto lost = lostLeases_.find(crash.lease_id());
-  if (lost == lostLeases_.end() || lost->second.secret != crash.lease_token() || lost->second.task != crash.task_id()) return;
-  const LostLease l = lost->second;
-  lostLeases_.erase(lost);
+  const std::optional<LostLease> lost = lostLeases_.claim(crash);
+  if (!lost) return;
+  const LostLease& l = *lost;
   const std::string error = l.name + ": " + what;
   store_->finishAttempt(crash.lease_id(), AttemptOutcome::Lost, error);
   log("task " + std::to_string(l.task) + ": " + error);
@@ -311,9 +308,9 @@ void Coordinator::taskKilledWorker(const std::string& peer, const v1::TaskCrash&
   JobEntry* job = book_.job(l.job);
   std::optional<JobRecord> stored = job ? std::optional<JobRecord>(job->record) : store_->job(l.job);
   if (!stored) return;
-  const size_t at = stored->error.find(": " + l.error);
-  if (at == std::string::npos || at + 2 + l.error.size() != stored->error.size()) return;
-  stored->error = stored->error.substr(0, at + 2) + error;
+  auto rewritten = rewrittenJobError(stored->error, l.error, error);
+  if (!rewritten) return;
+  stored->error = std::move(*rewritten);
   if (job) job->record.error = stored->error;
   store_->updateJob(*stored);
 }
@@ -324,8 +321,7 @@ void Coordinator::loseWorker(const std::string& peer, const std::string& why) {
     const std::string error = name + " " + why;
     ++counters_.tasksFailed;
     store_->finishAttempt(lost.lease.leaseId, AttemptOutcome::Lost, error);
-    lostLeases_[lost.lease.leaseId] = {lost.lease.secret, lost.lease.task, lost.lease.job, name, error};
-    while (lostLeases_.size() > 4096) lostLeases_.erase(lostLeases_.begin());
+    lostLeases_.add(lost.lease.leaseId, {lost.lease.secret, lost.lease.task, lost.lease.job, name, error});
     TaskEntry* t = book_.task(lost.lease.task);
     if (!t) continue;
     t->errors.push_back(error);

@@ -9,9 +9,9 @@
 // WorkerSessions (who is connected, heartbeats), JobBook (the jobs in memory), JobSubmission
 // (a job's record from a submission), FrameTiling (a frame's tasks), TaskResults (what a
 // result comes to), JobVideo (when a video begins and ends), JobControls (cancel, pause,
-// resume refused), JobStatusReport (status), StoragePause (a job waiting for space),
-// StreamIntake (raw RIB streams); this class owns the sockets, the files and the turn's
-// transaction, and routes each message to them.
+// resume refused), JobStatusReport (status), CrashReports (a worker killed by a task),
+// StoragePause (a job waiting for space), StreamIntake (raw RIB streams); this class owns
+// the sockets, the files and the turn's transaction, and routes each message to them.
 #include <atomic>
 #include <chrono>
 #include <map>
@@ -24,6 +24,7 @@
 #include <zmq.hpp>
 
 #include "BlobStore.h"
+#include "CrashReports.h"
 #include "CurveAuth.h"
 #include "DirectoryLock.h"
 #include "JobBook.h"
@@ -206,15 +207,7 @@ class Coordinator {
   uint64_t staleLeasesBelow_ = 0;  // leases dropped with a failed turn, marked lost at the next
   Clock::time_point droppedLogged_{};
   uint64_t droppedSince_ = 0;
-  // Leases of sessions given up on, for a crash report that comes after: by lease id, the
-  // secret, the task and the error recorded (the most recent 4096).
-  struct LostLease {
-    std::string secret;
-    TaskId task = 0;
-    JobId job = 0;
-    std::string name, error;  // "worker HOST (ID)", what its attempt says
-  };
-  std::map<uint64_t, LostLease> lostLeases_;
+  LostLeases lostLeases_;  // of sessions given up on, for a crash report that comes after
   std::vector<std::tuple<std::string, ribfarm::v1::TaskResult, std::string>> oversizedResults_;  // peer, head, why
   FarmCounters counters_;
   std::unique_ptr<MetricsServer> metrics_;  // after counters_, which it reads
