@@ -25,10 +25,8 @@ std::string tileWindowError(const v1::Tile& tile, const TaskRecord& task, const 
   if (!frame || !frame->outputs) return "the task's frame has no RIB to check its tile by";
   const state::Options& o = frame->outputs->options;
   const PixelWindow leased = pixelWindow(task.crop, o);
-  const PixelWindow sent{int(tile.x0()), int(tile.y0()), int(tile.width()), int(tile.height())};
-  if (tile.full_width() == o.xResolution && tile.full_height() == o.yResolution && tile.x0() == leased.x0 &&
-      tile.y0() == leased.y0 && tile.width() == leased.width && tile.height() == leased.height)
-    return {};
+  const PixelWindow sent{tile.x0(), tile.y0(), tile.width(), tile.height()};
+  if (tile.full_width() == o.xResolution && tile.full_height() == o.yResolution && sent == leased) return {};
   return "tile window " + windowText(sent) + " of " + std::to_string(tile.full_width()) + "x" +
          std::to_string(tile.full_height()) + " is not the task's window " + windowText(leased) + " of " +
          std::to_string(o.xResolution) + "x" + std::to_string(o.yResolution);
