@@ -6,13 +6,19 @@ add_library(ribfarm_server STATIC
   CoordinatorFetch.cpp
   CoordinatorFinishedJobs.cpp
   CoordinatorStorage.cpp
+  CrashReports.cpp
   CurveAuth.cpp
   CoordinatorUnrunnable.cpp
   FrameAssembler.cpp
   FrameOutputs.cpp
+  FrameTiling.cpp
   JobBook.cpp
+  JobControls.cpp
   JobIntake.cpp
   JobLimits.cpp
+  JobStatusReport.cpp
+  JobSubmission.cpp
+  JobVideo.cpp
   MessageLimits.cpp
   OutputRoots.cpp
   Metrics.cpp
@@ -22,6 +28,7 @@ add_library(ribfarm_server STATIC
   StateStore.cpp
   StoragePause.cpp
   StreamIntake.cpp
+  TaskResults.cpp
   WorkerSessions.cpp
   WorkStates.cpp
 )
