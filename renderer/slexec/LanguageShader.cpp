@@ -140,10 +140,18 @@ struct GlobalLoads {
       if (z >= 0) zeros.push_back(z);
   }
 
-  void load(Exec& x, const ShadingGlobals& g, int lane) const {
-    for (const auto& [slot, member] : triples) x.setV(slot, lane, g.*member);
-    for (const auto& [slot, member] : floats) x.setF(slot, lane, g.*member);
-    for (int slot : zeros) std::fill_n(x.at(slot, lane), x.slot(slot).floats, 0.f);
+  // Into the first `lanes` points of `x`, from their globals.
+  void load(Exec& x, int lanes) const {
+    for (const auto& [slot, member] : triples) {
+      const Operand into = x.operand(slot);
+      for (int lane = 0; lane < lanes; ++lane) into.setV(lane, x.g(lane).*member);
+    }
+    for (const auto& [slot, member] : floats) {
+      const Operand into = x.operand(slot);
+      for (int lane = 0; lane < lanes; ++lane) into.setF(lane, x.g(lane).*member);
+    }
+    for (int slot : zeros)
+      for (int lane = 0; lane < lanes; ++lane) std::fill_n(x.at(slot, lane), x.slot(slot).floats, 0.f);
   }
 };
 
@@ -258,12 +266,13 @@ class Binding {
       std::copy(instance_.strings.begin(), instance_.strings.end(), x.strings.begin());
       x.stringsOf = &instance_;
     }
-    for (int lane = 0; lane < x.n; ++lane) {
-      for (const auto& [slot, values] : instance_.varyingParameters) std::copy(values.begin(), values.end(), x.at(slot, lane));
-      loads_.load(x, x.g(lane), lane);
-      x.emission[size_t(lane)] = p.emits ? shading::Emission::None : shading::Emission::Ambient;
-      x.emissionAngle[size_t(lane)] = 0;
+    for (const auto& [slot, values] : instance_.varyingParameters) {
+      const Operand into = x.operand(slot);
+      for (int lane = 0; lane < x.n; ++lane) std::copy(values.begin(), values.end(), into.at(lane));
     }
+    loads_.load(x, x.n);
+    std::fill_n(x.emission.begin(), x.n, p.emits ? shading::Emission::None : shading::Emission::Ambient);
+    std::fill_n(x.emissionAngle.begin(), x.n, 0.f);
     x.frames.assign(1, {true});
     x.lit = x.lightsReusable = x.tubeKnown = 0;
     for (size_t k : instance_.perBatchDefaults) runBlock(x, p.parameters[k].initialize, all);

@@ -19,8 +19,9 @@ void lightPoints(Exec& x, int P, Mask m) {
   std::array<std::vector<shading::LightSample>*, kMaxBatch> into;
   std::array<int, kMaxBatch> lanes;
   size_t n = 0;
+  const Operand position = x.operand(P);
   forEachLane(m, [&](int lane) {
-    const Vec3f at = x.v(P, lane);
+    const Vec3f at = position.v(lane);
     const Mask bit = Mask{1} << lane;
     const size_t l = size_t(lane);
     if (x.lit & bit) {
@@ -120,9 +121,10 @@ void runIlluminate(Exec& x, const Instruction& in, Mask m) {
   const bool uniformCone = cone && !x.slot(in.args[1]).varying && !x.slot(in.args[2]).varying;
   const Cone shared = uniformCone ? coneAt(firstLane(m)) : Cone{};
   Mask lit = 0;
+  const Operand Ps = x.operand(gs.Ps), from = x.operand(in.args[0]), toLight = x.operand(gs.L);
   forEachLane(m, [&](int lane) {
-    Vec3f L = x.v(gs.Ps, lane) - x.v(in.args[0], lane);
-    x.setV(gs.L, lane, L);
+    Vec3f L = Ps.v(lane) - from.v(lane);
+    toLight.setV(lane, L);
     x.emission[size_t(lane)] = shading::Emission::None;
     if (cone) {
       const Cone c = uniformCone ? shared : coneAt(lane);
