@@ -39,6 +39,11 @@ find_package(zstd CONFIG REQUIRED)
 pkg_check_modules(SODIUM REQUIRED IMPORTED_TARGET libsodium)
 pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 
+# One include root: a header of ours is included by its path from the repository root
+# ("renderer/rib/Request.h"), a generated one by the path under the build root that mirrors
+# its source folder ("renderer/rib/RequestIds.h", "proto/ribfarm.pb.h", "client/ri/ri.h").
+include_directories(${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+
 add_subdirectory(renderer)
 add_subdirectory(shaders)
 add_subdirectory(proto)

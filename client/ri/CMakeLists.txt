@@ -1,19 +1,19 @@
 # libribfarm-ri: the RenderMan Interface C API (ri.h), writing RIB through ribfarm_rib.
-# ri.h and the requests' entry points are generated from renderer/rib/Requests.ri.
-set(RI_GENERATED_DIR ${CMAKE_CURRENT_BINARY_DIR}/generated)
+# ri.h and the requests' entry points are generated from renderer/rib/Requests.ri, into this
+# folder's place under the build root: the project includes "client/ri/ri.h".
 set(RI_DESCRIPTION ${PROJECT_SOURCE_DIR}/renderer/rib/Requests.ri)
 set(RI_GENERATOR ${PROJECT_SOURCE_DIR}/renderer/rib/generate_requests.py)
 add_custom_command(
-  OUTPUT ${RI_GENERATED_DIR}/ri.h ${RI_GENERATED_DIR}/RiRequests.cpp
+  OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/ri.h ${CMAKE_CURRENT_BINARY_DIR}/RiRequests.cpp
   COMMAND Python3::Interpreter ${RI_GENERATOR} c-api ${RI_DESCRIPTION} ${CMAKE_CURRENT_SOURCE_DIR}/ri.h.in
-          ${RI_GENERATED_DIR}
+          ${CMAKE_CURRENT_BINARY_DIR}
   DEPENDS ${RI_GENERATOR} ${RI_DESCRIPTION} ri.h.in
   COMMENT "Generating ri.h and the RI entry points from Requests.ri"
   VERBATIM)
 
 add_library(ribfarm-ri SHARED
-  ${RI_GENERATED_DIR}/ri.h
-  ${RI_GENERATED_DIR}/RiRequests.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/ri.h
+  ${CMAKE_CURRENT_BINARY_DIR}/RiRequests.cpp
   ri.cpp
   CoordinatorSocket.cpp
   RiBasis.cpp
@@ -29,7 +29,7 @@ add_library(ribfarm-ri SHARED
 )
 target_include_directories(ribfarm-ri PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
-  $<BUILD_INTERFACE:${RI_GENERATED_DIR}>
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/ribfarm>)
 target_link_libraries(ribfarm-ri PRIVATE ribfarm_rib)
 # Only the C API is exported: the C++ inside (ours and ribfarm_rib's, linked in statically)
@@ -49,5 +49,5 @@ string(REGEX REPLACE "/$" "" RI_PC_TO_PREFIX "${RI_PC_TO_PREFIX}")
 configure_file(ribfarm-ri.pc.in ${CMAKE_CURRENT_BINARY_DIR}/ribfarm-ri.pc @ONLY)
 
 install(TARGETS ribfarm-ri LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(FILES ${RI_GENERATED_DIR}/ri.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/ribfarm)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/ri.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/ribfarm)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/ribfarm-ri.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)

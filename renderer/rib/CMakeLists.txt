@@ -1,14 +1,14 @@
 # libribfarm_rib: reading, writing and checking RIB. Shared by ribrender, the farm and ribtool.
-# The request ids, their table and the named argument views, from the description.
-set(RIB_GENERATED_DIR ${CMAKE_CURRENT_BINARY_DIR}/generated)
+# The request ids, their table and the named argument views, from the description; written
+# to this folder's place under the build root, so they are included as "renderer/rib/NAME".
 set(RIB_GENERATED
-  ${RIB_GENERATED_DIR}/RequestIds.h
-  ${RIB_GENERATED_DIR}/RequestTable.inc
-  ${RIB_GENERATED_DIR}/ArgumentViews.h)
+  ${CMAKE_CURRENT_BINARY_DIR}/RequestIds.h
+  ${CMAKE_CURRENT_BINARY_DIR}/RequestTable.inc
+  ${CMAKE_CURRENT_BINARY_DIR}/ArgumentViews.h)
 add_custom_command(
   OUTPUT ${RIB_GENERATED}
   COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/generate_requests.py tables
-          ${CMAKE_CURRENT_SOURCE_DIR}/Requests.ri ${RIB_GENERATED_DIR}
+          ${CMAKE_CURRENT_SOURCE_DIR}/Requests.ri ${CMAKE_CURRENT_BINARY_DIR}
   DEPENDS generate_requests.py Requests.ri
   COMMENT "Generating the request tables from Requests.ri"
   VERBATIM)
@@ -32,6 +32,6 @@ add_library(ribfarm_rib STATIC
   Signature.cpp
   Validator.cpp
 )
-target_include_directories(ribfarm_rib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${RIB_GENERATED_DIR})
+target_include_directories(ribfarm_rib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(ribfarm_rib PUBLIC ZLIB::ZLIB)
 ribfarm_warnings(ribfarm_rib)

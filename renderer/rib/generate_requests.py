@@ -242,7 +242,7 @@ def write_views(requests, out):
     lines = [HEADER, "#pragma once",
              "// A request's positional arguments by their RISpec names: request.arg<SphereArgs>().radius().",
              "// The reader has matched them to the signature, so each is of the type its name says.",
-             "#include <variant>", "", '#include "Request.h"', "", "namespace ribfarm::rib {", ""]
+             "#include <variant>", "", '#include "renderer/rib/Request.h"', "", "namespace ribfarm::rib {", ""]
     for r in requests:
         slots = r.positional()
         if not slots:
@@ -415,7 +415,8 @@ def write_c_api(requests, template, out_dir):
     lines = [HEADER.rstrip(),
              "// The C entry point of each request not marked custom: its C arguments as the request's",
              "// positional arguments (RiCall.h), and the vararg form collecting its pairs for the V form.",
-             "#include <cstdarg>", "#include <vector>", "", '#include "RiCall.h"', '#include "ri.h"', "",
+             "#include <cstdarg>", "#include <vector>", "",
+             '#include "client/ri/RiCall.h"', '#include "client/ri/ri.h"', "",
              "// RISpec puts a float parameter before \"...\" (RiSphere, RiCone): va_start on it is fine on",
              "// every ABI this builds for, but clang warns about the promotion.",
              "#if defined(__clang__)", '#pragma clang diagnostic ignored "-Wvarargs"', "#endif", "",
