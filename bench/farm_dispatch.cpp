@@ -14,9 +14,9 @@
 #include <sstream>
 #include <thread>
 
-#include "Coordinator.h"
-#include "FarmClient.h"
-#include "Worker.h"
+#include "client/ribfarm/FarmClient.h"
+#include "server/Coordinator.h"
+#include "worker/Worker.h"
 
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;

@@ -18,9 +18,9 @@
 #include <thread>
 #include <vector>
 
-#include "FarmClient.h"
-#include "LocalFarm.h"
-#include "ProcessCpu.h"
+#include "bench/support/ProcessCpu.h"
+#include "client/ribfarm/FarmClient.h"
+#include "client/ribfarm/LocalFarm.h"
 
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;

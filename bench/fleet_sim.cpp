@@ -20,9 +20,9 @@
 #include <thread>
 #include <zmq.hpp>
 
-#include "FarmClient.h"
-#include "ProcessCpu.h"
-#include "Wire.h"
+#include "bench/support/ProcessCpu.h"
+#include "client/ribfarm/FarmClient.h"
+#include "proto/Wire.h"
 
 namespace fs = std::filesystem;
 namespace v1 = ribfarm::v1;

@@ -16,8 +16,8 @@
 #include <filesystem>
 #include <random>
 
-#include "RibReader.h"
-#include "RibWriter.h"
+#include "renderer/rib/RibReader.h"
+#include "renderer/rib/RibWriter.h"
 
 namespace rib = ribfarm::rib;
 namespace fs = std::filesystem;

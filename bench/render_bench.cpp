@@ -16,15 +16,15 @@
 #include <cstdio>
 #include <ctime>
 
-#include "Camera.h"
-#include "CameraSampler.h"
-#include "EmbreeDevice.h"
-#include "FrameRenderer.h"
-#include "GraphicsState.h"
-#include "LanguageShaders.h"
-#include "RenderScene.h"
-#include "RibReader.h"
-#include "support/SceneFromRib.h"
+#include "bench/support/SceneFromRib.h"
+#include "renderer/render/Camera.h"
+#include "renderer/render/CameraSampler.h"
+#include "renderer/render/EmbreeDevice.h"
+#include "renderer/render/FrameRenderer.h"
+#include "renderer/render/RenderScene.h"
+#include "renderer/rib/RibReader.h"
+#include "renderer/slexec/LanguageShaders.h"
+#include "renderer/state/GraphicsState.h"
 
 namespace rib = ribfarm::rib;
 namespace render = ribfarm::render;

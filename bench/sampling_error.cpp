@@ -16,11 +16,11 @@
 #include <string>
 #include <vector>
 
-#include "FrameRenderer.h"
-#include "GraphicsState.h"
-#include "RibReader.h"
-#include "support/Plot.h"
-#include "support/SceneFromRib.h"
+#include "bench/support/Plot.h"
+#include "bench/support/SceneFromRib.h"
+#include "renderer/render/FrameRenderer.h"
+#include "renderer/rib/RibReader.h"
+#include "renderer/state/GraphicsState.h"
 
 using namespace ribfarm;
 

@@ -11,10 +11,10 @@
 #include <cstdio>
 #include <string>
 
-#include "FrameRenderer.h"
-#include "GraphicsState.h"
-#include "RibReader.h"
-#include "support/SceneFromRib.h"
+#include "bench/support/SceneFromRib.h"
+#include "renderer/render/FrameRenderer.h"
+#include "renderer/rib/RibReader.h"
+#include "renderer/state/GraphicsState.h"
 
 namespace rib = ribfarm::rib;
 namespace render = ribfarm::render;

@@ -21,17 +21,17 @@
 #include <string>
 #include <vector>
 
-#include "Compiler.h"
-#include "FrameRenderer.h"
-#include "ImageDifference.h"
-#include "LanguageShader.h"
-#include "LoadedShader.h"
-#include "Preprocessor.h"
-#include "ReferenceShaders.h"
-#include "ThesisScene.h"
-#include "support/PixiePeer.h"
-#include "support/SceneFromRib.h"
-#include "support/ShellCommand.h"
+#include "bench/support/SceneFromRib.h"
+#include "renderer/image/ImageDifference.h"
+#include "renderer/render/FrameRenderer.h"
+#include "renderer/slcomp/Compiler.h"
+#include "renderer/slcomp/Preprocessor.h"
+#include "renderer/slexec/LanguageShader.h"
+#include "renderer/slexec/LoadedShader.h"
+#include "scenes/thesis/ThesisScene.h"
+#include "tests/support/PixiePeer.h"
+#include "tests/support/ShellCommand.h"
+#include "tests/support/reference/ReferenceShaders.h"
 
 namespace fs = std::filesystem;
 namespace render = ribfarm::render;

@@ -22,16 +22,16 @@
 #include <utility>
 #include <vector>
 
-#include "BoundedStepQuadrature.h"
-#include "GaussLegendre.h"
-#include "OpticalDepth.h"
-#include "RadialAtmosphere.h"
-#include "Random.h"
-#include "Reference.h"
-#include "ThesisTrapezoid.h"
-#include "Transmittance.h"
-#include "sky_image_accuracy.h"
-#include "support/Plot.h"
+#include "bench/sky_image_accuracy.h"
+#include "bench/support/Plot.h"
+#include "renderer/atmosphere/BoundedStepQuadrature.h"
+#include "renderer/atmosphere/GaussLegendre.h"
+#include "renderer/atmosphere/OpticalDepth.h"
+#include "renderer/atmosphere/RadialAtmosphere.h"
+#include "renderer/atmosphere/Reference.h"
+#include "renderer/atmosphere/ThesisTrapezoid.h"
+#include "renderer/atmosphere/Transmittance.h"
+#include "renderer/sl/Random.h"
 
 namespace ribfarm::bench {
 namespace {

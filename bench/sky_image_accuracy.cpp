@@ -14,7 +14,7 @@
 // image and sd the RMS over pixels of the per-pixel spread over seeds. Time: computing one
 // image's tau (for the trapezoid: its march as the shader runs it), the fastest of three
 // passes, one thread.
-#include "sky_image_accuracy.h"
+#include "bench/sky_image_accuracy.h"
 
 #include <algorithm>
 #include <array>
@@ -25,15 +25,15 @@
 #include <functional>
 #include <vector>
 
-#include "BoundedStepQuadrature.h"
-#include "ColorDifference.h"
-#include "GaussLegendre.h"
-#include "OpticalDepth.h"
-#include "Random.h"
-#include "Reference.h"
-#include "ThesisTrapezoid.h"
-#include "Transmittance.h"
-#include "support/Plot.h"
+#include "bench/support/Plot.h"
+#include "renderer/atmosphere/BoundedStepQuadrature.h"
+#include "renderer/atmosphere/ColorDifference.h"
+#include "renderer/atmosphere/GaussLegendre.h"
+#include "renderer/atmosphere/OpticalDepth.h"
+#include "renderer/atmosphere/Reference.h"
+#include "renderer/atmosphere/ThesisTrapezoid.h"
+#include "renderer/atmosphere/Transmittance.h"
+#include "renderer/sl/Random.h"
 
 namespace ribfarm::bench {
 namespace {

@@ -10,7 +10,7 @@
 #include <filesystem>
 #include <string>
 
-#include "ThesisScene.h"
+#include "scenes/thesis/ThesisScene.h"
 
 namespace thesis = ribfarm::thesis;
 

@@ -9,7 +9,7 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "VideoEncoder.h"
+#include "video/VideoEncoder.h"
 
 namespace video = ribfarm::video;
 

@@ -1,4 +1,4 @@
-#include "BlobHash.h"
+#include "farm/BlobHash.h"
 
 #include <sodium.h>
 #include <unistd.h>

@@ -1,4 +1,4 @@
-#include "BlobStore.h"
+#include "farm/BlobStore.h"
 
 #include <algorithm>
 #include <cerrno>
@@ -7,8 +7,8 @@
 #include <stdexcept>
 #include <vector>
 
-#include "BlobHash.h"
-#include "StorageFault.h"
+#include "farm/BlobHash.h"
+#include "farm/StorageFault.h"
 
 namespace ribfarm::farm {
 namespace fs = std::filesystem;

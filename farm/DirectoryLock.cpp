@@ -1,4 +1,4 @@
-#include "DirectoryLock.h"
+#include "farm/DirectoryLock.h"
 
 #include <fcntl.h>
 #include <sys/file.h>

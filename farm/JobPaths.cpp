@@ -1,12 +1,12 @@
-#include "JobPaths.h"
+#include "farm/JobPaths.h"
 
 #include <algorithm>
 #include <filesystem>
 #include <set>
 #include <sstream>
 
-#include "ArgumentViews.h"
-#include "RibReader.h"
+#include "renderer/rib/ArgumentViews.h"
+#include "renderer/rib/RibReader.h"
 
 namespace ribfarm::farm {
 namespace fs = std::filesystem;

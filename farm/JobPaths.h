@@ -9,9 +9,9 @@
 #include <string>
 #include <vector>
 
-#include "ArchiveResolver.h"
-#include "References.h"
-#include "RequestHandler.h"
+#include "renderer/rib/References.h"
+#include "renderer/rib/RequestHandler.h"
+#include "renderer/state/ArchiveResolver.h"
 
 namespace ribfarm::farm {
 

@@ -1,4 +1,4 @@
-#include "StorageFault.h"
+#include "farm/StorageFault.h"
 
 #include <fcntl.h>
 #include <unistd.h>

@@ -1,4 +1,4 @@
-#include "TileCodec.h"
+#include "farm/TileCodec.h"
 
 #include <zstd.h>
 

@@ -5,8 +5,8 @@
 #include <optional>
 #include <string>
 
-#include "RenderedImage.h"
-#include "ribfarm.pb.h"
+#include "proto/ribfarm.pb.h"
+#include "renderer/image/RenderedImage.h"
 
 namespace ribfarm::farm {
 

@@ -1,4 +1,4 @@
-#include "CurveKeys.h"
+#include "proto/CurveKeys.h"
 
 #include <sys/stat.h>
 

@@ -1,4 +1,4 @@
-#include "Endpoint.h"
+#include "proto/Endpoint.h"
 
 #include <charconv>
 

@@ -1,4 +1,4 @@
-#include "SecureRandom.h"
+#include "proto/SecureRandom.h"
 
 #include <sodium.h>
 

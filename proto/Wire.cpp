@@ -1,4 +1,4 @@
-#include "Wire.h"
+#include "proto/Wire.h"
 
 #include <fcntl.h>
 #include <netdb.h>

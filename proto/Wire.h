@@ -9,8 +9,8 @@
 #include <string_view>
 #include <zmq.hpp>
 
-#include "CurveKeys.h"
-#include "ribfarm.pb.h"
+#include "proto/CurveKeys.h"
+#include "proto/ribfarm.pb.h"
 
 namespace ribfarm::farm {
 

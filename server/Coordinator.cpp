@@ -1,4 +1,4 @@
-#include "Coordinator.h"
+#include "server/Coordinator.h"
 
 #include <unistd.h>
 
@@ -11,28 +11,28 @@
 #include <filesystem>
 #include <set>
 
-#include "BlobHash.h"
-#include "CrashReports.h"
-#include "CropWindow.h"
-#include "FrameAssembler.h"
-#include "VideoError.h"
-#include "FrameOutputs.h"
-#include "FrameTiling.h"
-#include "ImageWriter.h"
-#include "JobControls.h"
-#include "JobIntake.h"
-#include "JobPaths.h"
-#include "JobStatusReport.h"
-#include "JobSubmission.h"
-#include "JobVideo.h"
-#include "MessageLimits.h"
-#include "RenderedImage.h"
-#include "SecureRandom.h"
-#include "StorageFault.h"
-#include "StoragePause.h"
-#include "TaskResults.h"
-#include "TileCodec.h"
-#include "Wire.h"
+#include "farm/BlobHash.h"
+#include "server/CrashReports.h"
+#include "renderer/image/CropWindow.h"
+#include "server/FrameAssembler.h"
+#include "video/VideoError.h"
+#include "server/FrameOutputs.h"
+#include "server/FrameTiling.h"
+#include "renderer/display/ImageWriter.h"
+#include "server/JobControls.h"
+#include "server/JobIntake.h"
+#include "farm/JobPaths.h"
+#include "server/JobStatusReport.h"
+#include "server/JobSubmission.h"
+#include "server/JobVideo.h"
+#include "server/MessageLimits.h"
+#include "renderer/image/RenderedImage.h"
+#include "proto/SecureRandom.h"
+#include "farm/StorageFault.h"
+#include "server/StoragePause.h"
+#include "server/TaskResults.h"
+#include "farm/TileCodec.h"
+#include "proto/Wire.h"
 
 namespace ribfarm::server {
 namespace fs = std::filesystem;

@@ -23,22 +23,22 @@
 #include <vector>
 #include <zmq.hpp>
 
-#include "BlobStore.h"
-#include "CrashReports.h"
-#include "CurveAuth.h"
-#include "DirectoryLock.h"
-#include "JobBook.h"
-#include "JobIntake.h"
-#include "JobLimits.h"
-#include "Metrics.h"
-#include "OutputRoots.h"
-#include "RawRibListener.h"
-#include "Scheduler.h"
-#include "StateStore.h"
-#include "StreamIntake.h"
-#include "TaskResults.h"
-#include "WorkerSessions.h"
-#include "ribfarm.pb.h"
+#include "farm/BlobStore.h"
+#include "farm/DirectoryLock.h"
+#include "proto/ribfarm.pb.h"
+#include "server/CrashReports.h"
+#include "server/CurveAuth.h"
+#include "server/JobBook.h"
+#include "server/JobIntake.h"
+#include "server/JobLimits.h"
+#include "server/Metrics.h"
+#include "server/OutputRoots.h"
+#include "server/RawRibListener.h"
+#include "server/Scheduler.h"
+#include "server/StateStore.h"
+#include "server/StreamIntake.h"
+#include "server/TaskResults.h"
+#include "server/WorkerSessions.h"
 
 namespace ribfarm::server {
 

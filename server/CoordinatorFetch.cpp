@@ -11,7 +11,7 @@
 #include <cstring>
 #include <filesystem>
 
-#include "Coordinator.h"
+#include "server/Coordinator.h"
 
 namespace ribfarm::server {
 namespace fs = std::filesystem;

@@ -3,8 +3,8 @@
 // cancelled job's frames, tasks and attempts stay in SQLite, and `status`, `logs` and `fetch`
 // read them back from there when asked. A job leaves once its end is committed (a failed
 // turn reloads memory from the database anyway) and once no RIB stream still feeds it.
-#include "Coordinator.h"
-#include "JobStatusReport.h"
+#include "server/Coordinator.h"
+#include "server/JobStatusReport.h"
 
 namespace ribfarm::server {
 namespace v1 = ribfarm::v1;

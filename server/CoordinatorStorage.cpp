@@ -3,10 +3,10 @@
 // (state database or frame file, its path, the system's reason), what was committed and
 // written stays, the coordinator keeps serving, and `ribfarm resume JOB` goes on once
 // there is space again.
-#include "Coordinator.h"
-#include "StorageFault.h"
-#include "StoragePause.h"
-#include "Wire.h"
+#include "farm/StorageFault.h"
+#include "proto/Wire.h"
+#include "server/Coordinator.h"
+#include "server/StoragePause.h"
 
 namespace ribfarm::server {
 namespace v1 = ribfarm::v1;

@@ -3,8 +3,8 @@
 // Once that has lasted a heartbeat expiry (time enough for a worker that is starting to say
 // hello), the tasks fail and so do their frames, with each worker's last error, so `status`
 // and `logs` say why. A worker joining before then runs them; an empty farm fails nothing.
-#include "Coordinator.h"
-#include "Wire.h"
+#include "proto/Wire.h"
+#include "server/Coordinator.h"
 
 namespace ribfarm::server {
 

@@ -1,4 +1,4 @@
-#include "CrashReports.h"
+#include "server/CrashReports.h"
 
 #include <cstring>
 

@@ -10,8 +10,8 @@
 #include <optional>
 #include <string>
 
-#include "Scheduler.h"
-#include "ribfarm.pb.h"
+#include "proto/ribfarm.pb.h"
+#include "server/Scheduler.h"
 
 namespace ribfarm::server {
 

@@ -1,4 +1,4 @@
-#include "CurveAuth.h"
+#include "server/CurveAuth.h"
 
 #include <arpa/inet.h>
 #include <netinet/in.h>
@@ -9,7 +9,7 @@
 #include <cstring>
 #include <stdexcept>
 
-#include "CurveKeys.h"
+#include "proto/CurveKeys.h"
 
 namespace ribfarm::server {
 namespace fs = std::filesystem;

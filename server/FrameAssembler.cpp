@@ -1,11 +1,11 @@
-#include "FrameAssembler.h"
+#include "server/FrameAssembler.h"
 
 #include <unistd.h>
 
 #include <filesystem>
 
-#include "ImageWriter.h"
-#include "TileCodec.h"
+#include "farm/TileCodec.h"
+#include "renderer/display/ImageWriter.h"
 
 namespace ribfarm::server {
 namespace fs = std::filesystem;

@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "FrameScene.h"
-#include "RenderedImage.h"
+#include "renderer/image/RenderedImage.h"
+#include "renderer/state/FrameScene.h"
 
 namespace ribfarm::server {
 

@@ -1,8 +1,8 @@
-#include "FrameOutputs.h"
+#include "server/FrameOutputs.h"
 
-#include "GraphicsState.h"
-#include "JobPaths.h"
-#include "RibReader.h"
+#include "farm/JobPaths.h"
+#include "renderer/rib/RibReader.h"
+#include "renderer/state/GraphicsState.h"
 
 namespace ribfarm::server {
 namespace {

@@ -7,7 +7,7 @@
 #include <string>
 #include <string_view>
 
-#include "FrameScene.h"
+#include "renderer/state/FrameScene.h"
 
 namespace ribfarm::server {
 

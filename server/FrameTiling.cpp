@@ -1,11 +1,11 @@
-#include "FrameTiling.h"
+#include "server/FrameTiling.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 
-#include "CropWindow.h"
-#include "JobIntake.h"
+#include "renderer/image/CropWindow.h"
+#include "server/JobIntake.h"
 
 namespace ribfarm::server {
 

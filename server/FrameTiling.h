@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "Options.h"
+#include "renderer/state/Options.h"
 
 namespace ribfarm::server {
 

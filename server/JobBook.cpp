@@ -1,4 +1,4 @@
-#include "JobBook.h"
+#include "server/JobBook.h"
 
 #include <algorithm>
 

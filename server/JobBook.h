@@ -11,10 +11,10 @@
 #include <string>
 #include <vector>
 
-#include "FrameScene.h"
-#include "OrderedFrameAppender.h"
-#include "StateStore.h"
-#include "ribfarm.pb.h"
+#include "proto/ribfarm.pb.h"
+#include "renderer/state/FrameScene.h"
+#include "server/StateStore.h"
+#include "video/OrderedFrameAppender.h"
 
 namespace ribfarm::server {
 

@@ -1,4 +1,4 @@
-#include "JobControls.h"
+#include "server/JobControls.h"
 
 namespace ribfarm::server {
 namespace v1 = ribfarm::v1;

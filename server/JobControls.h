@@ -5,8 +5,8 @@
 #include <optional>
 #include <string>
 
-#include "WorkStates.h"
-#include "ribfarm.pb.h"
+#include "proto/ribfarm.pb.h"
+#include "server/WorkStates.h"
 
 namespace ribfarm::server {
 

@@ -1,9 +1,9 @@
-#include "JobIntake.h"
+#include "server/JobIntake.h"
 
 #include <algorithm>
 
-#include "ArgumentViews.h"
-#include "FrameOutputs.h"
+#include "renderer/rib/ArgumentViews.h"
+#include "server/FrameOutputs.h"
 
 namespace ribfarm::server {
 

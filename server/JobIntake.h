@@ -11,13 +11,13 @@
 #include <string_view>
 #include <vector>
 
-#include "FrameScene.h"
-#include "FrameSelection.h"
-#include "FrameSplitter.h"
-#include "JobLimits.h"
-#include "JobPaths.h"
-#include "RequestTee.h"
-#include "RibReader.h"
+#include "farm/JobPaths.h"
+#include "renderer/image/FrameSelection.h"
+#include "renderer/rib/FrameSplitter.h"
+#include "renderer/rib/RequestTee.h"
+#include "renderer/rib/RibReader.h"
+#include "renderer/state/FrameScene.h"
+#include "server/JobLimits.h"
 
 namespace ribfarm::server {
 

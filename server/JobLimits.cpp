@@ -1,4 +1,4 @@
-#include "JobLimits.h"
+#include "server/JobLimits.h"
 
 #include <algorithm>
 #include <cstdio>

@@ -1,10 +1,10 @@
-#include "JobStatusReport.h"
+#include "server/JobStatusReport.h"
 
 #include <algorithm>
 #include <set>
 
-#include "StoragePause.h"
-#include "Wire.h"
+#include "proto/Wire.h"
+#include "server/StoragePause.h"
 
 namespace ribfarm::server {
 namespace v1 = ribfarm::v1;

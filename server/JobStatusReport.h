@@ -3,10 +3,10 @@
 // without sockets or clocks: the job's state and error as clients read them, its frames and
 // tasks counted, and per frame its files and the attempts' errors, each line once a frame.
 // Time comes in as seconds since the epoch, for the job's running time.
-#include "JobBook.h"
-#include "Scheduler.h"
-#include "StateStore.h"
-#include "ribfarm.pb.h"
+#include "proto/ribfarm.pb.h"
+#include "server/JobBook.h"
+#include "server/Scheduler.h"
+#include "server/StateStore.h"
 
 namespace ribfarm::server {
 

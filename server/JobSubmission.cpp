@@ -1,11 +1,11 @@
-#include "JobSubmission.h"
+#include "server/JobSubmission.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 
-#include "JobPaths.h"
+#include "farm/JobPaths.h"
 
 namespace ribfarm::server {
 namespace fs = std::filesystem;

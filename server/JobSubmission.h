@@ -7,10 +7,10 @@
 #include <optional>
 #include <string>
 
-#include "FrameTiling.h"
-#include "JobIntake.h"
-#include "StateStore.h"
-#include "ribfarm.pb.h"
+#include "proto/ribfarm.pb.h"
+#include "server/FrameTiling.h"
+#include "server/JobIntake.h"
+#include "server/StateStore.h"
 
 namespace ribfarm::server {
 

@@ -1,6 +1,6 @@
-#include "JobVideo.h"
+#include "server/JobVideo.h"
 
-#include "FrameOutputs.h"
+#include "server/FrameOutputs.h"
 
 namespace ribfarm::server {
 

@@ -8,8 +8,8 @@
 #include <utility>
 #include <vector>
 
-#include "JobBook.h"
-#include "VideoOptions.h"
+#include "server/JobBook.h"
+#include "video/VideoOptions.h"
 
 namespace ribfarm::server {
 

@@ -1,4 +1,4 @@
-#include "MessageLimits.h"
+#include "server/MessageLimits.h"
 
 #include <string>
 

@@ -7,7 +7,7 @@
 #include <optional>
 #include <string_view>
 
-#include "ribfarm.pb.h"
+#include "proto/ribfarm.pb.h"
 
 namespace ribfarm::server {
 

@@ -1,4 +1,4 @@
-#include "OutputRoots.h"
+#include "server/OutputRoots.h"
 
 #include <stdexcept>
 

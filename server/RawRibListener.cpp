@@ -1,4 +1,4 @@
-#include "RawRibListener.h"
+#include "server/RawRibListener.h"
 
 #include <arpa/inet.h>
 #include <netinet/in.h>

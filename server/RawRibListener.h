@@ -15,7 +15,7 @@
 #include <thread>
 #include <vector>
 
-#include "RibPortAccess.h"
+#include "server/RibPortAccess.h"
 
 namespace ribfarm::server {
 

@@ -1,4 +1,4 @@
-#include "RibPortAccess.h"
+#include "server/RibPortAccess.h"
 
 #include <arpa/inet.h>
 #include <sodium.h>

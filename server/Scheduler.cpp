@@ -1,8 +1,8 @@
-#include "Scheduler.h"
+#include "server/Scheduler.h"
 
 #include <algorithm>
 
-#include "SecureRandom.h"
+#include "proto/SecureRandom.h"
 
 namespace ribfarm::server {
 

@@ -1,11 +1,11 @@
-#include "StateStore.h"
+#include "server/StateStore.h"
 
 #include <algorithm>
 #include <cstdint>
 #include <cstring>
 #include <string_view>
 
-#include "StorageFault.h"
+#include "farm/StorageFault.h"
 
 namespace ribfarm::server {
 

@@ -13,8 +13,8 @@
 #include <string>
 #include <vector>
 
-#include "Scheduler.h"
-#include "WorkStates.h"
+#include "server/Scheduler.h"
+#include "server/WorkStates.h"
 
 namespace ribfarm::server {
 

@@ -1,4 +1,4 @@
-#include "StoragePause.h"
+#include "server/StoragePause.h"
 
 namespace ribfarm::server {
 namespace {

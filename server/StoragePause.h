@@ -5,7 +5,7 @@
 // apart from the job's error, so a task that fails meanwhile still says why the job failed.
 #include <string>
 
-#include "StateStore.h"
+#include "server/StateStore.h"
 
 namespace ribfarm::server {
 

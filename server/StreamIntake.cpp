@@ -1,4 +1,4 @@
-#include "StreamIntake.h"
+#include "server/StreamIntake.h"
 
 #include <algorithm>
 #include <iterator>

@@ -12,10 +12,10 @@
 #include <string>
 #include <vector>
 
-#include "JobIntake.h"
-#include "JobLimits.h"
-#include "RawRibListener.h"
-#include "Scheduler.h"
+#include "server/JobIntake.h"
+#include "server/JobLimits.h"
+#include "server/RawRibListener.h"
+#include "server/Scheduler.h"
 
 namespace ribfarm::server {
 

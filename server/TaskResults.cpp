@@ -1,7 +1,7 @@
-#include "TaskResults.h"
+#include "server/TaskResults.h"
 
-#include "FrameTiling.h"
-#include "TileCodec.h"
+#include "farm/TileCodec.h"
+#include "server/FrameTiling.h"
 
 namespace ribfarm::server {
 namespace v1 = ribfarm::v1;

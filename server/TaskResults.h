@@ -8,10 +8,10 @@
 #include <cstdint>
 #include <string>
 
-#include "JobBook.h"
-#include "JobLimits.h"
-#include "Scheduler.h"
-#include "ribfarm.pb.h"
+#include "proto/ribfarm.pb.h"
+#include "server/JobBook.h"
+#include "server/JobLimits.h"
+#include "server/Scheduler.h"
 
 namespace ribfarm::server {
 

@@ -1,4 +1,4 @@
-#include "WorkStates.h"
+#include "server/WorkStates.h"
 
 namespace ribfarm::server {
 namespace {

@@ -1,8 +1,8 @@
-#include "WorkerSessions.h"
+#include "server/WorkerSessions.h"
 
 #include <algorithm>
 
-#include "Wire.h"
+#include "proto/Wire.h"
 
 namespace ribfarm::server {
 namespace v1 = ribfarm::v1;

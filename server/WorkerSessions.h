@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "Scheduler.h"
-#include "ribfarm.pb.h"
+#include "proto/ribfarm.pb.h"
+#include "server/Scheduler.h"
 
 namespace ribfarm::server {
 

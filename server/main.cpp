@@ -10,9 +10,9 @@
 #include <csignal>
 #include <cstdio>
 
-#include "CommandLine.h"
-#include "Coordinator.h"
-#include "Endpoint.h"
+#include "proto/Endpoint.h"
+#include "renderer/cli/CommandLine.h"
+#include "server/Coordinator.h"
 
 namespace {
 std::atomic<bool> stopRequested{false};

@@ -1,12 +1,12 @@
-#include "EncodeCommand.h"
+#include "video/EncodeCommand.h"
 
 #include <cstdio>
 #include <filesystem>
 #include <memory>
 
-#include "CommandLine.h"
-#include "EncodeFrames.h"
-#include "VideoError.h"
+#include "renderer/cli/CommandLine.h"
+#include "video/EncodeFrames.h"
+#include "video/VideoError.h"
 
 namespace ribfarm::video {
 namespace {

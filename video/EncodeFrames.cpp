@@ -1,8 +1,8 @@
-#include "EncodeFrames.h"
+#include "video/EncodeFrames.h"
 
-#include "FramePixels.h"
-#include "VideoEncoder.h"
-#include "VideoError.h"
+#include "video/FramePixels.h"
+#include "video/VideoEncoder.h"
+#include "video/VideoError.h"
 
 namespace ribfarm::video {
 

@@ -3,7 +3,7 @@
 #include <string>
 #include <vector>
 
-#include "VideoOptions.h"
+#include "video/VideoOptions.h"
 
 namespace ribfarm::video {
 

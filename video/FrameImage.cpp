@@ -1,7 +1,7 @@
 #include <OpenImageIO/imageio.h>
 
-#include "FramePixels.h"
-#include "VideoError.h"
+#include "video/FramePixels.h"
+#include "video/VideoError.h"
 
 namespace ribfarm::video {
 namespace {

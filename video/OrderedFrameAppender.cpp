@@ -1,8 +1,8 @@
-#include "OrderedFrameAppender.h"
+#include "video/OrderedFrameAppender.h"
 
 #include <algorithm>
 
-#include "VideoError.h"
+#include "video/VideoError.h"
 
 namespace ribfarm::video {
 

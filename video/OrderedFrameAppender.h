@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "VideoEncoder.h"
+#include "video/VideoEncoder.h"
 
 namespace ribfarm::video {
 

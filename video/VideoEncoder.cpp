@@ -1,4 +1,4 @@
-#include "VideoEncoder.h"
+#include "video/VideoEncoder.h"
 
 #include <algorithm>
 #include <array>
@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <mutex>
 
-#include "VideoError.h"
+#include "video/VideoError.h"
 
 extern "C" {
 #include <libavcodec/avcodec.h>

@@ -16,8 +16,8 @@
 #include <memory>
 #include <string>
 
-#include "FramePixels.h"
-#include "VideoOptions.h"
+#include "video/FramePixels.h"
+#include "video/VideoOptions.h"
 
 namespace ribfarm::video {
 

@@ -1,4 +1,4 @@
-#include "VideoError.h"
+#include "video/VideoError.h"
 
 extern "C" {
 #include <libavutil/error.h>

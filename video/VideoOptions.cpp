@@ -1,9 +1,9 @@
-#include "VideoOptions.h"
+#include "video/VideoOptions.h"
 
 #include <algorithm>
 #include <filesystem>
 
-#include "VideoError.h"
+#include "video/VideoError.h"
 
 namespace ribfarm::video {
 namespace {

@@ -2,8 +2,8 @@
 //   ribfarm-encode encode FRAMES... -o FILE [--fps N] [--crf N] [--preset P] [--codec C] [--force]
 #include <CLI/CLI.hpp>
 
-#include "CommandLine.h"
-#include "EncodeCommand.h"
+#include "renderer/cli/CommandLine.h"
+#include "video/EncodeCommand.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"ribfarm-encode: assemble rendered frames into a video"};

@@ -1,4 +1,4 @@
-#include "CrashRecord.h"
+#include "worker/CrashRecord.h"
 
 #include <fcntl.h>
 #include <signal.h>
@@ -12,7 +12,7 @@
 #include <sstream>
 #include <vector>
 
-#include "BlobHash.h"
+#include "farm/BlobHash.h"
 
 namespace ribfarm::worker {
 namespace {

@@ -8,7 +8,7 @@
 #include <optional>
 #include <string>
 
-#include "ribfarm.pb.h"
+#include "proto/ribfarm.pb.h"
 
 namespace ribfarm::worker {
 

@@ -1,4 +1,4 @@
-#include "TaskMemory.h"
+#include "worker/TaskMemory.h"
 
 #include <fstream>
 #include <string>

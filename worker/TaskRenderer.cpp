@@ -1,14 +1,14 @@
-#include "TaskRenderer.h"
+#include "worker/TaskRenderer.h"
 
 #include <filesystem>
 
-#include "BlobHash.h"
-#include "FrameRenderer.h"
-#include "GraphicsState.h"
-#include "JobPaths.h"
-#include "References.h"
-#include "TileCodec.h"
-#include "Wire.h"
+#include "farm/BlobHash.h"
+#include "farm/JobPaths.h"
+#include "farm/TileCodec.h"
+#include "proto/Wire.h"
+#include "renderer/render/FrameRenderer.h"
+#include "renderer/rib/References.h"
+#include "renderer/state/GraphicsState.h"
 
 namespace ribfarm::worker {
 namespace v1 = ribfarm::v1;

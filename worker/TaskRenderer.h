@@ -8,7 +8,7 @@
 // one task renders at a time per process.
 #include <string>
 
-#include "ribfarm.pb.h"
+#include "proto/ribfarm.pb.h"
 
 namespace ribfarm::worker {
 

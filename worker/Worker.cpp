@@ -1,4 +1,4 @@
-#include "Worker.h"
+#include "worker/Worker.h"
 
 #include <unistd.h>
 
@@ -6,13 +6,13 @@
 #include <filesystem>
 #include <thread>
 
-#include "BlobHash.h"
-#include "CrashRecord.h"
-#include "JobPaths.h"
-#include "LanguageShader.h"
-#include "TaskMemory.h"
-#include "TaskRenderer.h"
-#include "Wire.h"
+#include "farm/BlobHash.h"
+#include "farm/JobPaths.h"
+#include "proto/Wire.h"
+#include "renderer/slexec/LanguageShader.h"
+#include "worker/CrashRecord.h"
+#include "worker/TaskMemory.h"
+#include "worker/TaskRenderer.h"
 
 namespace ribfarm::worker {
 namespace fs = std::filesystem;

@@ -20,10 +20,10 @@
 #include <thread>
 #include <zmq.hpp>
 
-#include "BlobStore.h"
-#include "CurveKeys.h"
-#include "Wire.h"
-#include "ribfarm.pb.h"
+#include "farm/BlobStore.h"
+#include "proto/CurveKeys.h"
+#include "proto/Wire.h"
+#include "proto/ribfarm.pb.h"
 
 namespace ribfarm::worker {
 

@@ -7,10 +7,10 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "CommandLine.h"
-#include "CrashRecord.h"
-#include "Endpoint.h"
-#include "Worker.h"
+#include "proto/Endpoint.h"
+#include "renderer/cli/CommandLine.h"
+#include "worker/CrashRecord.h"
+#include "worker/Worker.h"
 
 namespace {
 std::atomic<bool> stopRequested{false};

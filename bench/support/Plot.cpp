@@ -1,4 +1,4 @@
-#include "Plot.h"
+#include "bench/support/Plot.h"
 
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>

@@ -1,4 +1,4 @@
-#include "ProcessCpu.h"
+#include "bench/support/ProcessCpu.h"
 
 #include <unistd.h>
 

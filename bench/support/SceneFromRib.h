@@ -4,10 +4,10 @@
 #include <memory>
 #include <string>
 
-#include "Diagnostics.h"
-#include "FrameScene.h"
-#include "GraphicsState.h"
-#include "RibReader.h"
+#include "renderer/rib/Diagnostics.h"
+#include "renderer/rib/RibReader.h"
+#include "renderer/state/FrameScene.h"
+#include "renderer/state/GraphicsState.h"
 
 namespace ribfarm::bench {
 

@@ -1,4 +1,4 @@
-#include "CoordinatorSocket.h"
+#include "client/ri/CoordinatorSocket.h"
 
 #include <netdb.h>
 #include <sys/socket.h>
@@ -7,7 +7,7 @@
 #include <cerrno>
 #include <cstring>
 
-#include "RiError.h"
+#include "client/ri/RiError.h"
 
 namespace ribfarm::ri {
 

@@ -1,4 +1,4 @@
-#include "RiBasis.h"
+#include "client/ri/RiBasis.h"
 
 #include <algorithm>
 #include <utility>

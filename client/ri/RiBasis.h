@@ -3,7 +3,7 @@
 #include <optional>
 #include <string_view>
 
-#include "ri.h"
+#include "client/ri/ri.h"
 
 namespace ribfarm::ri {
 

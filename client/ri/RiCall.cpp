@@ -1,7 +1,7 @@
-#include "RiCall.h"
+#include "client/ri/RiCall.h"
 
-#include "RiBasis.h"
-#include "RiFilters.h"
+#include "client/ri/RiBasis.h"
+#include "client/ri/RiFilters.h"
 
 namespace ribfarm::ri {
 namespace {

@@ -7,11 +7,11 @@
 #include <type_traits>
 #include <vector>
 
-#include "Request.h"
-#include "RiContext.h"
-#include "RiError.h"
-#include "RiParams.h"
-#include "RiSession.h"
+#include "client/ri/RiContext.h"
+#include "client/ri/RiError.h"
+#include "client/ri/RiParams.h"
+#include "client/ri/RiSession.h"
+#include "renderer/rib/Request.h"
 
 namespace ribfarm::ri {
 

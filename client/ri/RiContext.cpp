@@ -1,7 +1,7 @@
-#include "RiContext.h"
+#include "client/ri/RiContext.h"
 
-#include "ArgumentViews.h"
-#include "RiError.h"
+#include "client/ri/RiError.h"
+#include "renderer/rib/ArgumentViews.h"
 
 namespace ribfarm::ri {
 namespace {

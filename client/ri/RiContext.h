@@ -7,11 +7,11 @@
 #include <string_view>
 #include <vector>
 
-#include "Declaration.h"
-#include "PrimitiveCounts.h"
-#include "RibWriter.h"
-#include "RiOutput.h"
-#include "ri.h"
+#include "renderer/rib/Declaration.h"
+#include "renderer/rib/PrimitiveCounts.h"
+#include "renderer/rib/RibWriter.h"
+#include "client/ri/RiOutput.h"
+#include "client/ri/ri.h"
 
 namespace ribfarm::ri {
 

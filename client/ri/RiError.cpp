@@ -1,9 +1,9 @@
-#include "RiError.h"
+#include "client/ri/RiError.h"
 
 #include <cstdio>
 #include <cstdlib>
 
-#include "Diagnostics.h"
+#include "renderer/rib/Diagnostics.h"
 
 // The RIE_ values of ri.h are the RISpec codes that the reader reports as well.
 static_assert(RIE_BADTOKEN == int(ribfarm::rib::ErrorCode::BadToken) &&

@@ -8,7 +8,7 @@
 #include <string>
 #include <string_view>
 
-#include "ri.h"
+#include "client/ri/ri.h"
 
 namespace ribfarm::ri {
 

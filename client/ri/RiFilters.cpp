@@ -1,4 +1,4 @@
-#include "RiFilters.h"
+#include "client/ri/RiFilters.h"
 
 #include <cmath>
 #include <numbers>

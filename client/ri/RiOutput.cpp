@@ -1,4 +1,4 @@
-#include "RiOutput.h"
+#include "client/ri/RiOutput.h"
 
 #include <unistd.h>
 
@@ -6,8 +6,8 @@
 #include <cerrno>
 #include <cstring>
 
-#include "CoordinatorSocket.h"
-#include "RiError.h"
+#include "client/ri/CoordinatorSocket.h"
+#include "client/ri/RiError.h"
 
 namespace ribfarm::ri {
 

@@ -9,7 +9,7 @@
 #include <memory>
 #include <string>
 
-#include "RibWriter.h"
+#include "renderer/rib/RibWriter.h"
 
 namespace ribfarm::ri {
 

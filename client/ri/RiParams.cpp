@@ -1,9 +1,9 @@
-#include "RiParams.h"
+#include "client/ri/RiParams.h"
 
 #include <new>
 #include <string>
 
-#include "RiError.h"
+#include "client/ri/RiError.h"
 
 namespace ribfarm::ri {
 

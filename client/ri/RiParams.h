@@ -6,10 +6,10 @@
 #include <string_view>
 #include <vector>
 
-#include "Declaration.h"
-#include "PrimitiveCounts.h"
-#include "Request.h"
-#include "ri.h"
+#include "client/ri/ri.h"
+#include "renderer/rib/Declaration.h"
+#include "renderer/rib/PrimitiveCounts.h"
+#include "renderer/rib/Request.h"
 
 namespace ribfarm::ri {
 

@@ -1,10 +1,10 @@
-#include "RiProcedurals.h"
+#include "client/ri/RiProcedurals.h"
 
 #include <cstdlib>
 #include <optional>
 #include <string_view>
 
-#include "RiCall.h"
+#include "client/ri/RiCall.h"
 
 namespace ribfarm::ri {
 namespace {

@@ -2,7 +2,7 @@
 // Procedural primitives in a RIB stream: the three standard procedurals become Procedural
 // requests for the renderer to run; a subdivide function of the program's own cannot travel
 // in RIB, so it is run here and its output written in its place.
-#include "ri.h"
+#include "client/ri/ri.h"
 
 namespace ribfarm::ri {
 

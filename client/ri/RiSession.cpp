@@ -1,4 +1,4 @@
-#include "RiSession.h"
+#include "client/ri/RiSession.h"
 
 #include <algorithm>
 #include <cstring>
@@ -7,7 +7,7 @@
 #include <string_view>
 #include <vector>
 
-#include "RiError.h"
+#include "client/ri/RiError.h"
 
 namespace ribfarm::ri {
 namespace {

@@ -1,9 +1,9 @@
 #pragma once
 // The contexts RiBegin has opened in this process, the one the calls go to, and the output
 // options (RiOption "rib") that the next RiBegin uses.
-#include "RiContext.h"
-#include "RiParams.h"
-#include "ri.h"
+#include "client/ri/RiContext.h"
+#include "client/ri/RiParams.h"
+#include "client/ri/ri.h"
 
 namespace ribfarm::ri {
 

@@ -1,5 +1,5 @@
 // The standard tokens of ri.h: each is the name it stands for.
-#include "ri.h"
+#include "client/ri/ri.h"
 
 extern "C" {
 

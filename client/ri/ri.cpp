@@ -5,9 +5,9 @@
 #include <string>
 #include <unordered_set>
 
-#include "RiCall.h"
-#include "RiProcedurals.h"
-#include "ri.h"
+#include "client/ri/RiCall.h"
+#include "client/ri/RiProcedurals.h"
+#include "client/ri/ri.h"
 
 namespace ribfarm::ri {
 namespace {

@@ -1,4 +1,4 @@
-#include "FarmClient.h"
+#include "client/ribfarm/FarmClient.h"
 
 #include <arpa/inet.h>
 #include <netdb.h>
@@ -9,10 +9,10 @@
 #include <cstring>
 #include <filesystem>
 
-#include "BlobHash.h"
-#include "Compiler.h"
-#include "JobPaths.h"
-#include "Wire.h"
+#include "farm/BlobHash.h"
+#include "farm/JobPaths.h"
+#include "proto/Wire.h"
+#include "renderer/slcomp/Compiler.h"
 
 namespace ribfarm::client {
 namespace v1 = ribfarm::v1;

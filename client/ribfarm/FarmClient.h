@@ -8,9 +8,9 @@
 #include <string>
 #include <zmq.hpp>
 
-#include "CurveKeys.h"
-#include "Wire.h"
-#include "ribfarm.pb.h"
+#include "proto/CurveKeys.h"
+#include "proto/Wire.h"
+#include "proto/ribfarm.pb.h"
 
 namespace ribfarm::client {
 

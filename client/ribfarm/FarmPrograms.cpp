@@ -1,4 +1,4 @@
-#include "FarmPrograms.h"
+#include "client/ribfarm/FarmPrograms.h"
 
 #include <unistd.h>
 

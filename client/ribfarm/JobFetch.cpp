@@ -1,9 +1,9 @@
-#include "JobFetch.h"
+#include "client/ribfarm/JobFetch.h"
 
 #include <filesystem>
 #include <fstream>
 
-#include "JobPaths.h"
+#include "farm/JobPaths.h"
 
 namespace ribfarm::client {
 namespace fs = std::filesystem;

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "FarmClient.h"
+#include "client/ribfarm/FarmClient.h"
 
 namespace ribfarm::client {
 

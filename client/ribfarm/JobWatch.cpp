@@ -1,4 +1,4 @@
-#include "JobWatch.h"
+#include "client/ribfarm/JobWatch.h"
 
 #include <unistd.h>
 

@@ -7,7 +7,7 @@
 #include <cstdint>
 #include <optional>
 
-#include "FarmClient.h"
+#include "client/ribfarm/FarmClient.h"
 
 namespace ribfarm::client {
 

@@ -1,4 +1,4 @@
-#include "JsonOutput.h"
+#include "client/ribfarm/JsonOutput.h"
 
 #include <google/protobuf/descriptor.h>
 #include <google/protobuf/util/json_util.h>

@@ -1,10 +1,10 @@
-#include "KeygenCommand.h"
+#include "client/ribfarm/KeygenCommand.h"
 
 #include <cstdio>
 #include <memory>
 #include <stdexcept>
 
-#include "CurveKeys.h"
+#include "proto/CurveKeys.h"
 
 namespace ribfarm::client {
 

@@ -1,4 +1,4 @@
-#include "LocalFarm.h"
+#include "client/ribfarm/LocalFarm.h"
 
 #include <fcntl.h>
 #include <sys/prctl.h>

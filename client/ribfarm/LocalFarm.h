@@ -10,8 +10,8 @@
 #include <sys/types.h>
 #include <vector>
 
-#include "DirectoryLock.h"
-#include "FarmPrograms.h"
+#include "client/ribfarm/FarmPrograms.h"
+#include "farm/DirectoryLock.h"
 
 namespace ribfarm::client {
 

@@ -19,15 +19,15 @@
 #include <fstream>
 #include <optional>
 
-#include "CommandLine.h"
-#include "EncodeCommand.h"
-#include "Endpoint.h"
-#include "FarmClient.h"
-#include "JobFetch.h"
-#include "JobWatch.h"
-#include "JsonOutput.h"
-#include "KeygenCommand.h"
-#include "LocalFarm.h"
+#include "client/ribfarm/FarmClient.h"
+#include "client/ribfarm/JobFetch.h"
+#include "client/ribfarm/JobWatch.h"
+#include "client/ribfarm/JsonOutput.h"
+#include "client/ribfarm/KeygenCommand.h"
+#include "client/ribfarm/LocalFarm.h"
+#include "proto/Endpoint.h"
+#include "renderer/cli/CommandLine.h"
+#include "video/EncodeCommand.h"
 
 namespace v1 = ribfarm::v1;
 namespace fs = std::filesystem;

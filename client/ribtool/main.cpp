@@ -15,16 +15,16 @@
 #include <optional>
 #include <set>
 
-#include "CommandLine.h"
-#include "FrameShading.h"
-#include "LanguageShaders.h"
-#include "FrameSplitter.h"
-#include "GraphicsState.h"
-#include "JobPaths.h"
-#include "RequestTee.h"
-#include "RibReader.h"
-#include "RibWriter.h"
-#include "Validator.h"
+#include "renderer/cli/CommandLine.h"
+#include "renderer/shading/FrameShading.h"
+#include "renderer/slexec/LanguageShaders.h"
+#include "renderer/rib/FrameSplitter.h"
+#include "renderer/state/GraphicsState.h"
+#include "farm/JobPaths.h"
+#include "renderer/rib/RequestTee.h"
+#include "renderer/rib/RibReader.h"
+#include "renderer/rib/RibWriter.h"
+#include "renderer/rib/Validator.h"
 
 namespace rib = ribfarm::rib;
 namespace fs = std::filesystem;

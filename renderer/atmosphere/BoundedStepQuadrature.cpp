@@ -1,4 +1,4 @@
-#include "BoundedStepQuadrature.h"
+#include "renderer/atmosphere/BoundedStepQuadrature.h"
 
 #include <cmath>
 

@@ -17,8 +17,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "ExponentialDensity.h"
-#include "GaussLegendre.h"
+#include "renderer/atmosphere/ExponentialDensity.h"
+#include "renderer/atmosphere/GaussLegendre.h"
 
 namespace ribfarm::atmosphere {
 

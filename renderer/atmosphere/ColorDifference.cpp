@@ -1,4 +1,4 @@
-#include "ColorDifference.h"
+#include "renderer/atmosphere/ColorDifference.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "GaussLegendre.h"
+#include "renderer/atmosphere/GaussLegendre.h"
 
 #include <array>
 #include <cmath>

@@ -9,7 +9,7 @@
 // large) the density lives in a sliver of the segment the nodes do not resolve.
 #include <span>
 
-#include "ExponentialDensity.h"
+#include "renderer/atmosphere/ExponentialDensity.h"
 
 namespace ribfarm::atmosphere {
 

@@ -9,7 +9,7 @@
 #include <cmath>
 #include <type_traits>
 
-#include "ExponentialDensity.h"
+#include "renderer/atmosphere/ExponentialDensity.h"
 
 namespace ribfarm::atmosphere {
 

@@ -23,9 +23,9 @@
 #include <cmath>
 #include <type_traits>
 
-#include "AdaptiveQuadrature.h"
-#include "ExponentialDensity.h"
-#include "GaussLegendre.h"
+#include "renderer/atmosphere/AdaptiveQuadrature.h"
+#include "renderer/atmosphere/ExponentialDensity.h"
+#include "renderer/atmosphere/GaussLegendre.h"
 
 namespace ribfarm::atmosphere {
 

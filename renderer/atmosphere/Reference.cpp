@@ -1,11 +1,11 @@
-#include "Reference.h"
+#include "renderer/atmosphere/Reference.h"
 
 #include <algorithm>
 #include <cmath>
 #include <functional>
 #include <vector>
 
-#include "OpticalDepth.h"
+#include "renderer/atmosphere/OpticalDepth.h"
 
 namespace ribfarm::atmosphere {
 namespace {

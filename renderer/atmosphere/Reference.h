@@ -8,8 +8,8 @@
 // Usage: long double ref = planarReferenceTau(A, B, z0, zd, te);     // the exact form
 //        long double q = planarQuadratureTau(A, B, z0, zd, te, ReferenceRule::TanhSinh);
 //        long double r = radialReferenceTau(air, ray, ReferenceRule::Romberg);
-#include "ExponentialDensity.h"
-#include "RadialAtmosphere.h"
+#include "renderer/atmosphere/ExponentialDensity.h"
+#include "renderer/atmosphere/RadialAtmosphere.h"
 
 namespace ribfarm::atmosphere {
 

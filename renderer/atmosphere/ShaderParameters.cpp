@@ -1,4 +1,4 @@
-#include "ShaderParameters.h"
+#include "renderer/atmosphere/ShaderParameters.h"
 
 #include <cmath>
 

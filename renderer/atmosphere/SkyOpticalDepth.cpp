@@ -1,12 +1,12 @@
-#include "SkyOpticalDepth.h"
+#include "renderer/atmosphere/SkyOpticalDepth.h"
 
 #include <algorithm>
 #include <cmath>
 
-#include "BoundedStepQuadrature.h"
-#include "GaussLegendre.h"
-#include "OpticalDepth.h"
-#include "RadialAtmosphere.h"
+#include "renderer/atmosphere/BoundedStepQuadrature.h"
+#include "renderer/atmosphere/GaussLegendre.h"
+#include "renderer/atmosphere/OpticalDepth.h"
+#include "renderer/atmosphere/RadialAtmosphere.h"
 
 namespace ribfarm::atmosphere {
 

@@ -20,8 +20,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "ExponentialDensity.h"
-#include "Transmittance.h"
+#include "renderer/atmosphere/ExponentialDensity.h"
+#include "renderer/atmosphere/Transmittance.h"
 
 namespace ribfarm::atmosphere {
 

@@ -3,7 +3,7 @@
 #include <cstddef>
 #include <vector>
 
-#include "Vector.h"
+#include "renderer/core/Vector.h"
 
 namespace ribfarm::render {
 

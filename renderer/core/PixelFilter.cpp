@@ -1,4 +1,4 @@
-#include "PixelFilter.h"
+#include "renderer/core/PixelFilter.h"
 
 #include <cmath>
 #include <numbers>

@@ -1,4 +1,4 @@
-#include "ImageWriter.h"
+#include "renderer/display/ImageWriter.h"
 
 #include <OpenImageIO/imageio.h>
 
@@ -9,7 +9,7 @@
 #include <cmath>
 #include <filesystem>
 
-#include "SampleHash.h"
+#include "renderer/core/SampleHash.h"
 
 namespace ribfarm::render {
 namespace {

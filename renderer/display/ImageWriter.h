@@ -3,9 +3,9 @@
 // gamma), Imager "background", Quantize with dither, modes rgb/rgba/z/rgbz, and metadata.
 #include <string>
 
-#include "Diagnostics.h"
-#include "FrameScene.h"
-#include "RenderedImage.h"
+#include "renderer/image/RenderedImage.h"
+#include "renderer/rib/Diagnostics.h"
+#include "renderer/state/FrameScene.h"
 
 namespace ribfarm::render {
 

@@ -1,10 +1,10 @@
-#include "CurveSet.h"
+#include "renderer/geometry/CurveSet.h"
 
 #include <cmath>
 
-#include "ArgumentViews.h"
-#include "PrimitiveCounts.h"
-#include "VectorTransforms.h"
+#include "renderer/geometry/VectorTransforms.h"
+#include "renderer/rib/ArgumentViews.h"
+#include "renderer/rib/PrimitiveCounts.h"
 
 namespace ribfarm::render {
 namespace {

@@ -6,7 +6,7 @@
 #include <array>
 #include <vector>
 
-#include "Shape.h"
+#include "renderer/geometry/Shape.h"
 
 namespace ribfarm::render {
 

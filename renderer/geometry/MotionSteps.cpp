@@ -1,4 +1,4 @@
-#include "MotionSteps.h"
+#include "renderer/geometry/MotionSteps.h"
 
 #include <algorithm>
 #include <cmath>

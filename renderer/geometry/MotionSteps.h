@@ -8,7 +8,7 @@
 #include <span>
 #include <vector>
 
-#include "Transform.h"
+#include "renderer/state/Transform.h"
 
 namespace ribfarm::render {
 

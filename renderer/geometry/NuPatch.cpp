@@ -4,10 +4,10 @@
 #include <cmath>
 #include <vector>
 
-#include "ArgumentViews.h"
-#include "NurbsBasis.h"
-#include "TessellatedSurface.h"
-#include "TrimRegion.h"
+#include "renderer/geometry/NurbsBasis.h"
+#include "renderer/geometry/TessellatedSurface.h"
+#include "renderer/geometry/TrimRegion.h"
+#include "renderer/rib/ArgumentViews.h"
 
 namespace ribfarm::render {
 namespace {

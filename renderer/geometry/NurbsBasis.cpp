@@ -1,4 +1,4 @@
-#include "NurbsBasis.h"
+#include "renderer/geometry/NurbsBasis.h"
 
 namespace ribfarm::render {
 

@@ -3,7 +3,7 @@
 // and their trim curves.
 #include <vector>
 
-#include "Request.h"
+#include "renderer/rib/Request.h"
 
 namespace ribfarm::render {
 

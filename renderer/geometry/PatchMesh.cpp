@@ -1,11 +1,11 @@
-#include "PatchMesh.h"
+#include "renderer/geometry/PatchMesh.h"
 
 #include <array>
 #include <cmath>
 
-#include "ArgumentViews.h"
-#include "PrimitiveCounts.h"
-#include "TessellatedSurface.h"
+#include "renderer/geometry/TessellatedSurface.h"
+#include "renderer/rib/ArgumentViews.h"
+#include "renderer/rib/PrimitiveCounts.h"
 
 namespace ribfarm::render {
 namespace {

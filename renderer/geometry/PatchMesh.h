@@ -3,7 +3,7 @@
 // periodic wrapping, tessellated into a polygon mesh. The tessellated mesh is an ordinary
 // PointsPolygons request with the patch's variables carried over (vertex and varying
 // values evaluated at the grid, uniform per patch), so one mesh implementation serves both.
-#include "Shape.h"
+#include "renderer/geometry/Shape.h"
 
 namespace ribfarm::render {
 

@@ -1,9 +1,9 @@
-#include "PointCloud.h"
+#include "renderer/geometry/PointCloud.h"
 
 #include <cmath>
 
-#include "Color.h"
-#include "VectorTransforms.h"
+#include "renderer/core/Color.h"
+#include "renderer/geometry/VectorTransforms.h"
 
 namespace ribfarm::render {
 namespace {

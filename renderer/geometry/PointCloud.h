@@ -2,7 +2,7 @@
 // RiPoints: each point a disc facing the viewer (RISpec 5.6), as Embree disc points.
 #include <vector>
 
-#include "Shape.h"
+#include "renderer/geometry/Shape.h"
 
 namespace ribfarm::render {
 

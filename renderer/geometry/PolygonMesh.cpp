@@ -1,13 +1,13 @@
-#include "PolygonMesh.h"
+#include "renderer/geometry/PolygonMesh.h"
 
 #include <cmath>
 #include <span>
 
-#include "ArgumentViews.h"
-#include "Color.h"
-#include "PolygonTriangulation.h"
-#include "PrimitiveCounts.h"
-#include "VectorTransforms.h"
+#include "renderer/core/Color.h"
+#include "renderer/geometry/PolygonTriangulation.h"
+#include "renderer/geometry/VectorTransforms.h"
+#include "renderer/rib/ArgumentViews.h"
+#include "renderer/rib/PrimitiveCounts.h"
 
 namespace ribfarm::render {
 namespace {

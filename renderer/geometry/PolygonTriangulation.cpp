@@ -1,4 +1,4 @@
-#include "PolygonTriangulation.h"
+#include "renderer/geometry/PolygonTriangulation.h"
 
 #include <algorithm>
 #include <cmath>

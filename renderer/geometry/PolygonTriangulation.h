@@ -9,7 +9,7 @@
 #include <span>
 #include <vector>
 
-#include "Vector.h"
+#include "renderer/core/Vector.h"
 
 namespace ribfarm::render {
 

@@ -5,11 +5,11 @@
 #include <cmath>
 #include <limits>
 
-#include "Color.h"
-#include "QuadricSurface.h"
-#include "QuadricVariables.h"
-#include "Shape.h"
-#include "VectorTransforms.h"
+#include "renderer/core/Color.h"
+#include "renderer/geometry/QuadricSurface.h"
+#include "renderer/geometry/QuadricVariables.h"
+#include "renderer/geometry/Shape.h"
+#include "renderer/geometry/VectorTransforms.h"
 
 namespace ribfarm::render {
 

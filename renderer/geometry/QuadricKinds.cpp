@@ -4,9 +4,9 @@
 #include <cmath>
 #include <numbers>
 
-#include "ArgumentViews.h"
-#include "QuadricRoots.h"
-#include "QuadricSurface.h"
+#include "renderer/geometry/QuadricRoots.h"
+#include "renderer/geometry/QuadricSurface.h"
+#include "renderer/rib/ArgumentViews.h"
 
 namespace ribfarm::render {
 

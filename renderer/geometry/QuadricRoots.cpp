@@ -1,4 +1,4 @@
-#include "QuadricRoots.h"
+#include "renderer/geometry/QuadricRoots.h"
 
 #include <array>
 #include <cassert>

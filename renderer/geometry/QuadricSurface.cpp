@@ -1,4 +1,4 @@
-#include "QuadricSurface.h"
+#include "renderer/geometry/QuadricSurface.h"
 
 #include <algorithm>
 #include <cmath>

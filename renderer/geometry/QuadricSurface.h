@@ -7,7 +7,7 @@
 #include <memory>
 #include <optional>
 
-#include "Request.h"
+#include "renderer/rib/Request.h"
 
 namespace ribfarm::render {
 

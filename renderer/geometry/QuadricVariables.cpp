@@ -1,4 +1,4 @@
-#include "QuadricVariables.h"
+#include "renderer/geometry/QuadricVariables.h"
 
 namespace ribfarm::render {
 

@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "Diagnostics.h"
-#include "Request.h"
+#include "renderer/rib/Diagnostics.h"
+#include "renderer/rib/Request.h"
 
 namespace ribfarm::render {
 

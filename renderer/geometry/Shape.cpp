@@ -1,4 +1,4 @@
-#include "Shape.h"
+#include "renderer/geometry/Shape.h"
 
 namespace ribfarm::render {
 

@@ -19,13 +19,13 @@
 #include <memory>
 #include <span>
 
-#include "Attributes.h"
-#include "Diagnostics.h"
-#include "MotionSteps.h"
-#include "Request.h"
-#include "SurfaceHit.h"
-#include "Tessellation.h"
-#include "Transform.h"
+#include "renderer/geometry/MotionSteps.h"
+#include "renderer/geometry/SurfaceHit.h"
+#include "renderer/geometry/Tessellation.h"
+#include "renderer/rib/Diagnostics.h"
+#include "renderer/rib/Request.h"
+#include "renderer/state/Attributes.h"
+#include "renderer/state/Transform.h"
 
 namespace ribfarm::render {
 

@@ -1,13 +1,13 @@
-#include "SubdivisionSurface.h"
+#include "renderer/geometry/SubdivisionSurface.h"
 
 #include <array>
 #include <cmath>
 #include <cstring>
 #include <limits>
 
-#include "ArgumentViews.h"
-#include "PrimitiveCounts.h"
-#include "VectorTransforms.h"
+#include "renderer/geometry/VectorTransforms.h"
+#include "renderer/rib/ArgumentViews.h"
+#include "renderer/rib/PrimitiveCounts.h"
 
 namespace ribfarm::render {
 namespace {

@@ -3,7 +3,7 @@
 // geometry, with the "crease", "corner", "hole" and "interpolateboundary" tags.
 #include <vector>
 
-#include "Shape.h"
+#include "renderer/geometry/Shape.h"
 
 namespace ribfarm::render {
 

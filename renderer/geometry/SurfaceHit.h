@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "Vector.h"
+#include "renderer/core/Vector.h"
 
 namespace ribfarm::render {
 

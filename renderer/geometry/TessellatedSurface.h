@@ -5,8 +5,8 @@
 #include <optional>
 #include <vector>
 
-#include "PolygonMesh.h"
-#include "Shape.h"
+#include "renderer/geometry/PolygonMesh.h"
+#include "renderer/geometry/Shape.h"
 
 namespace ribfarm::render {
 

@@ -1,10 +1,10 @@
-#include "Tessellation.h"
+#include "renderer/geometry/Tessellation.h"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
-#include "VectorTransforms.h"
+#include "renderer/geometry/VectorTransforms.h"
 
 namespace ribfarm::render {
 

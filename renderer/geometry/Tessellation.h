@@ -6,8 +6,8 @@
 // reaching behind the eye get the most segments. Without a camera (tools, tests) a fixed rate.
 #include <span>
 
-#include "Transform.h"
-#include "Vector.h"
+#include "renderer/core/Vector.h"
+#include "renderer/state/Transform.h"
 
 namespace ribfarm::render {
 

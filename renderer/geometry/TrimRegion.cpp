@@ -1,11 +1,11 @@
-#include "TrimRegion.h"
+#include "renderer/geometry/TrimRegion.h"
 
 #include <algorithm>
 #include <cmath>
 
-#include "ArgumentViews.h"
-#include "NurbsBasis.h"
-#include "PolygonMesh.h"
+#include "renderer/geometry/NurbsBasis.h"
+#include "renderer/geometry/PolygonMesh.h"
+#include "renderer/rib/ArgumentViews.h"
 
 namespace ribfarm::render {
 namespace {

@@ -9,8 +9,8 @@
 #include <optional>
 #include <vector>
 
-#include "Shape.h"
-#include "TessellatedSurface.h"
+#include "renderer/geometry/Shape.h"
+#include "renderer/geometry/TessellatedSurface.h"
 
 namespace ribfarm::render {
 

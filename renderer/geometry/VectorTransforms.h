@@ -1,8 +1,8 @@
 #pragma once
 // The renderer's float vectors (Vec3f) through the graphics state's double matrices: the
 // step where a scene's transforms meet the renderer's hot paths.
-#include "Transform.h"
-#include "Vector.h"
+#include "renderer/core/Vector.h"
+#include "renderer/state/Transform.h"
 
 namespace ribfarm::render {
 

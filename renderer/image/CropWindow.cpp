@@ -1,4 +1,4 @@
-#include "CropWindow.h"
+#include "renderer/image/CropWindow.h"
 
 #include <algorithm>
 #include <cmath>

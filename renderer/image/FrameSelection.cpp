@@ -1,4 +1,4 @@
-#include "FrameSelection.h"
+#include "renderer/image/FrameSelection.h"
 
 #include <charconv>
 #include <string_view>

@@ -1,4 +1,4 @@
-#include "ImageDifference.h"
+#include "renderer/image/ImageDifference.h"
 
 #include <algorithm>
 #include <cmath>

@@ -2,7 +2,7 @@
 // How far apart two renders of the same window are: the peak signal-to-noise ratio over every
 // channel, each clamped to [0, 1] (peak 1), in dB; infinite for identical pixels, 0 for images
 // of different sizes.
-#include "RenderedImage.h"
+#include "renderer/image/RenderedImage.h"
 
 namespace ribfarm::render {
 

@@ -1,11 +1,11 @@
-#include "Camera.h"
+#include "renderer/render/Camera.h"
 
 #include <algorithm>
 #include <cmath>
 #include <numbers>
 
-#include "MotionSteps.h"
-#include "VectorTransforms.h"
+#include "renderer/geometry/MotionSteps.h"
+#include "renderer/geometry/VectorTransforms.h"
 
 namespace ribfarm::render {
 

@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "FrameScene.h"
-#include "Vector.h"
+#include "renderer/core/Vector.h"
+#include "renderer/state/FrameScene.h"
 
 namespace ribfarm::render {
 

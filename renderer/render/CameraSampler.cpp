@@ -1,4 +1,4 @@
-#include "CameraSampler.h"
+#include "renderer/render/CameraSampler.h"
 
 namespace ribfarm::render {
 namespace {

@@ -6,8 +6,8 @@
 #include <cstdint>
 #include <span>
 
-#include "Camera.h"
-#include "Integrator.h"
+#include "renderer/render/Camera.h"
+#include "renderer/render/Integrator.h"
 
 namespace ribfarm::render {
 

@@ -1,4 +1,4 @@
-#include "EmbreeDevice.h"
+#include "renderer/render/EmbreeDevice.h"
 
 #include <memory>
 

@@ -1,4 +1,4 @@
-#include "FrameRenderer.h"
+#include "renderer/render/FrameRenderer.h"
 
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
@@ -9,16 +9,16 @@
 #include <cmath>
 #include <ctime>
 
-#include "Camera.h"
-#include "CameraSampler.h"
-#include "CropWindow.h"
-#include "EmbreeDevice.h"
-#include "ImagerPass.h"
-#include "LanguageShaders.h"
-#include "Integrator.h"
-#include "PixelFilter.h"
-#include "RenderScene.h"
-#include "SampleHash.h"
+#include "renderer/render/Camera.h"
+#include "renderer/render/CameraSampler.h"
+#include "renderer/image/CropWindow.h"
+#include "renderer/render/EmbreeDevice.h"
+#include "renderer/render/ImagerPass.h"
+#include "renderer/slexec/LanguageShaders.h"
+#include "renderer/render/Integrator.h"
+#include "renderer/core/PixelFilter.h"
+#include "renderer/render/RenderScene.h"
+#include "renderer/core/SampleHash.h"
 
 namespace ribfarm::render {
 namespace {

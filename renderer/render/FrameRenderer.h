@@ -8,9 +8,9 @@
 #include <functional>
 #include <optional>
 
-#include "Diagnostics.h"
-#include "FrameScene.h"
-#include "RenderedImage.h"
+#include "renderer/image/RenderedImage.h"
+#include "renderer/rib/Diagnostics.h"
+#include "renderer/state/FrameScene.h"
 
 namespace ribfarm::shading {
 class ShaderFinder;

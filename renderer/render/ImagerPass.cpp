@@ -1,12 +1,12 @@
-#include "ImagerPass.h"
+#include "renderer/render/ImagerPass.h"
 
 #include <cmath>
 #include <deque>
 #include <vector>
 
-#include "SampleHash.h"
-#include "ShaderRegistry.h"
-#include "ShadingContext.h"
+#include "renderer/core/SampleHash.h"
+#include "renderer/shading/ShaderRegistry.h"
+#include "renderer/shading/ShadingContext.h"
 
 namespace ribfarm::render {
 namespace {

@@ -4,11 +4,11 @@
 // frame run it alike (an imager sees one pixel at a time), and the coordinator runs no shader.
 #include <memory>
 
-#include "Diagnostics.h"
-#include "FrameScene.h"
-#include "FrameShading.h"
-#include "RenderedImage.h"
-#include "Shader.h"
+#include "renderer/image/RenderedImage.h"
+#include "renderer/rib/Diagnostics.h"
+#include "renderer/shading/FrameShading.h"
+#include "renderer/shading/Shader.h"
+#include "renderer/state/FrameScene.h"
 
 namespace ribfarm::render {
 

@@ -1,4 +1,4 @@
-#include "Integrator.h"
+#include "renderer/render/Integrator.h"
 
 #include <algorithm>
 #include <array>
@@ -8,8 +8,8 @@
 #include <memory>
 #include <vector>
 
-#include "ShadingContext.h"
-#include "VectorTransforms.h"
+#include "renderer/geometry/VectorTransforms.h"
+#include "renderer/shading/ShadingContext.h"
 
 namespace ribfarm::render {
 namespace {

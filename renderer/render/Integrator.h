@@ -7,9 +7,9 @@
 #include <span>
 #include <vector>
 
-#include "Camera.h"
-#include "RenderScene.h"
-#include "SampleHash.h"
+#include "renderer/core/SampleHash.h"
+#include "renderer/render/Camera.h"
+#include "renderer/render/RenderScene.h"
 
 namespace ribfarm::render {
 

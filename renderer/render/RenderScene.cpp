@@ -1,9 +1,9 @@
-#include "RenderScene.h"
+#include "renderer/render/RenderScene.h"
 
 #include <limits>
 
-#include "Color.h"
-#include "VectorTransforms.h"
+#include "renderer/core/Color.h"
+#include "renderer/geometry/VectorTransforms.h"
 
 namespace ribfarm::render {
 namespace {

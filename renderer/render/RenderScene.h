@@ -9,11 +9,11 @@
 #include <memory>
 #include <vector>
 
-#include "Diagnostics.h"
-#include "FrameScene.h"
-#include "FrameShading.h"
-#include "Shape.h"
-#include "StaticGeometryCache.h"
+#include "renderer/geometry/Shape.h"
+#include "renderer/render/StaticGeometryCache.h"
+#include "renderer/rib/Diagnostics.h"
+#include "renderer/shading/FrameShading.h"
+#include "renderer/state/FrameScene.h"
 
 namespace ribfarm::render {
 

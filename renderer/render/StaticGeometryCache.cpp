@@ -1,8 +1,8 @@
-#include "StaticGeometryCache.h"
+#include "renderer/render/StaticGeometryCache.h"
 
 #include <sodium.h>
 
-#include "RibWriter.h"
+#include "renderer/rib/RibWriter.h"
 
 namespace ribfarm::render {
 

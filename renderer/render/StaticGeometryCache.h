@@ -15,9 +15,9 @@
 #include <span>
 #include <vector>
 
-#include "Diagnostics.h"
-#include "FrameScene.h"
-#include "Shape.h"
+#include "renderer/geometry/Shape.h"
+#include "renderer/rib/Diagnostics.h"
+#include "renderer/state/FrameScene.h"
 
 namespace ribfarm::render {
 

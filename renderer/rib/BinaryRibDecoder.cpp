@@ -1,9 +1,9 @@
-#include "BinaryRibDecoder.h"
+#include "renderer/rib/BinaryRibDecoder.h"
 
 #include <bit>
 #include <cstdint>
 
-#include "BigEndian.h"
+#include "renderer/rib/BigEndian.h"
 
 namespace ribfarm::rib {
 

@@ -7,8 +7,8 @@
 #include <string_view>
 #include <unordered_map>
 
-#include "ReaderLimits.h"
-#include "TokenSink.h"
+#include "renderer/rib/ReaderLimits.h"
+#include "renderer/rib/TokenSink.h"
 
 namespace ribfarm::rib {
 

@@ -1,4 +1,4 @@
-#include "Declaration.h"
+#include "renderer/rib/Declaration.h"
 
 #include <array>
 #include <charconv>

@@ -1,6 +1,6 @@
-#include "Diagnostics.h"
+#include "renderer/rib/Diagnostics.h"
 
-#include "PrintableText.h"
+#include "renderer/rib/PrintableText.h"
 
 namespace ribfarm::rib {
 

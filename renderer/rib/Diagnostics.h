@@ -3,7 +3,7 @@
 #include <functional>
 #include <string>
 
-#include "Request.h"
+#include "renderer/rib/Request.h"
 
 namespace ribfarm::rib {
 

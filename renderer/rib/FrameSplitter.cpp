@@ -1,8 +1,8 @@
-#include "FrameSplitter.h"
+#include "renderer/rib/FrameSplitter.h"
 
 #include <algorithm>
 
-#include "ArgumentViews.h"
+#include "renderer/rib/ArgumentViews.h"
 
 namespace ribfarm::rib {
 

@@ -7,9 +7,9 @@
 #include <variant>
 #include <vector>
 
-#include "References.h"
-#include "RequestHandler.h"
-#include "RibWriter.h"
+#include "renderer/rib/References.h"
+#include "renderer/rib/RequestHandler.h"
+#include "renderer/rib/RibWriter.h"
 
 namespace ribfarm::rib {
 

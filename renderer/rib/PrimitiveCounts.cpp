@@ -1,9 +1,9 @@
-#include "PrimitiveCounts.h"
+#include "renderer/rib/PrimitiveCounts.h"
 
 #include <algorithm>
 #include <numeric>
 
-#include "ArgumentViews.h"
+#include "renderer/rib/ArgumentViews.h"
 
 namespace ribfarm::rib {
 namespace {

@@ -4,7 +4,7 @@
 #include <optional>
 #include <string>
 
-#include "Request.h"
+#include "renderer/rib/Request.h"
 
 namespace ribfarm::rib {
 

@@ -1,4 +1,4 @@
-#include "PrintableText.h"
+#include "renderer/rib/PrintableText.h"
 
 namespace ribfarm::rib {
 

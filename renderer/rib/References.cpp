@@ -1,10 +1,10 @@
-#include "References.h"
+#include "renderer/rib/References.h"
 
 #include <algorithm>
 #include <array>
 #include <cctype>
 
-#include "ArgumentViews.h"
+#include "renderer/rib/ArgumentViews.h"
 
 namespace ribfarm::rib {
 

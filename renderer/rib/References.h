@@ -4,7 +4,7 @@
 #include <set>
 #include <string>
 
-#include "Request.h"
+#include "renderer/rib/Request.h"
 
 namespace ribfarm::rib {
 

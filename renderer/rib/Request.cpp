@@ -1,4 +1,4 @@
-#include "Request.h"
+#include "renderer/rib/Request.h"
 
 namespace ribfarm::rib {
 

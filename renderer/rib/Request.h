@@ -8,8 +8,8 @@
 #include <variant>
 #include <vector>
 
-#include "Declaration.h"
-#include "RequestId.h"
+#include "renderer/rib/Declaration.h"
+#include "renderer/rib/RequestId.h"
 
 namespace ribfarm::rib {
 

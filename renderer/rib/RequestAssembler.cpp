@@ -1,4 +1,4 @@
-#include "RequestAssembler.h"
+#include "renderer/rib/RequestAssembler.h"
 
 #include <algorithm>
 #include <charconv>
@@ -7,9 +7,9 @@
 #include <cstring>
 #include <limits>
 
-#include "ArgumentViews.h"
-#include "BigEndian.h"
-#include "NumberText.h"
+#include "renderer/rib/ArgumentViews.h"
+#include "renderer/rib/BigEndian.h"
+#include "renderer/rib/NumberText.h"
 
 namespace ribfarm::rib {
 namespace {

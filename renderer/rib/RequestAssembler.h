@@ -9,14 +9,14 @@
 #include <string>
 #include <vector>
 
-#include "Declaration.h"
-#include "Diagnostics.h"
-#include "ReaderLimits.h"
-#include "Request.h"
-#include "RequestHandler.h"
-#include "RibLexer.h"
-#include "Signature.h"
-#include "TokenSink.h"
+#include "renderer/rib/Declaration.h"
+#include "renderer/rib/Diagnostics.h"
+#include "renderer/rib/ReaderLimits.h"
+#include "renderer/rib/Request.h"
+#include "renderer/rib/RequestHandler.h"
+#include "renderer/rib/RibLexer.h"
+#include "renderer/rib/Signature.h"
+#include "renderer/rib/TokenSink.h"
 
 namespace ribfarm::rib {
 

@@ -3,7 +3,7 @@
 // farm's scanners each take every request through one method and tell them apart by id.
 #include <string_view>
 
-#include "Request.h"
+#include "renderer/rib/Request.h"
 
 namespace ribfarm::rib {
 

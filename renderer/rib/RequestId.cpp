@@ -1,4 +1,4 @@
-#include "RequestId.h"
+#include "renderer/rib/RequestId.h"
 
 #include <algorithm>
 #include <array>
@@ -20,7 +20,7 @@ struct RequestEntry {
   std::span<const ValueSet> values;
 };
 
-#include "RequestTable.inc"
+#include "renderer/rib/RequestTable.inc"
 
 const RequestEntry& entry(RequestId id) { return kEntries[size_t(id)]; }
 

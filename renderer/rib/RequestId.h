@@ -6,7 +6,7 @@
 #include <span>
 #include <string_view>
 
-#include "RequestIds.h"
+#include "renderer/rib/RequestIds.h"
 
 namespace ribfarm::rib {
 

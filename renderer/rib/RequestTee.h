@@ -3,7 +3,7 @@
 // graphics-state machine reading the same stream).
 #include <vector>
 
-#include "RequestHandler.h"
+#include "renderer/rib/RequestHandler.h"
 
 namespace ribfarm::rib {
 

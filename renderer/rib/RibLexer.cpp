@@ -1,4 +1,4 @@
-#include "RibLexer.h"
+#include "renderer/rib/RibLexer.h"
 
 #include <algorithm>
 #include <array>
@@ -7,7 +7,7 @@
 #include <cstring>
 #include <vector>
 
-#include "NumberText.h"
+#include "renderer/rib/NumberText.h"
 
 namespace ribfarm::rib {
 namespace {

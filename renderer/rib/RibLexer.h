@@ -5,10 +5,10 @@
 #include <cstdint>
 #include <string>
 
-#include "BinaryRibDecoder.h"
-#include "ReaderLimits.h"
-#include "Request.h"
-#include "TokenSink.h"
+#include "renderer/rib/BinaryRibDecoder.h"
+#include "renderer/rib/ReaderLimits.h"
+#include "renderer/rib/Request.h"
+#include "renderer/rib/TokenSink.h"
 
 namespace ribfarm::rib {
 

@@ -1,4 +1,4 @@
-#include "RibParser.h"
+#include "renderer/rib/RibParser.h"
 
 namespace ribfarm::rib {
 

@@ -6,12 +6,12 @@
 #include <cstdint>
 #include <string>
 
-#include "Declaration.h"
-#include "Diagnostics.h"
-#include "ReaderLimits.h"
-#include "RequestAssembler.h"
-#include "RequestHandler.h"
-#include "RibLexer.h"
+#include "renderer/rib/Declaration.h"
+#include "renderer/rib/Diagnostics.h"
+#include "renderer/rib/ReaderLimits.h"
+#include "renderer/rib/RequestAssembler.h"
+#include "renderer/rib/RequestHandler.h"
+#include "renderer/rib/RibLexer.h"
 
 namespace ribfarm::rib {
 

@@ -1,4 +1,4 @@
-#include "RibReader.h"
+#include "renderer/rib/RibReader.h"
 
 #include <fcntl.h>
 #include <unistd.h>
@@ -9,7 +9,7 @@
 #include <cstring>
 #include <vector>
 
-#include "RibParser.h"
+#include "renderer/rib/RibParser.h"
 
 namespace ribfarm::rib {
 

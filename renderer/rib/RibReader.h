@@ -5,10 +5,10 @@
 #include <memory>
 #include <string>
 
-#include "Declaration.h"
-#include "Diagnostics.h"
-#include "ReaderLimits.h"
-#include "RequestHandler.h"
+#include "renderer/rib/Declaration.h"
+#include "renderer/rib/Diagnostics.h"
+#include "renderer/rib/ReaderLimits.h"
+#include "renderer/rib/RequestHandler.h"
 
 namespace ribfarm::rib {
 

@@ -1,4 +1,4 @@
-#include "RibWriter.h"
+#include "renderer/rib/RibWriter.h"
 
 #include <zlib.h>
 

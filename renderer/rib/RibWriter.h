@@ -9,7 +9,7 @@
 #include <string>
 #include <unordered_map>
 
-#include "RequestHandler.h"
+#include "renderer/rib/RequestHandler.h"
 
 namespace ribfarm::rib {
 

@@ -1,4 +1,4 @@
-#include "Signature.h"
+#include "renderer/rib/Signature.h"
 
 #include <array>
 #include <charconv>

@@ -9,7 +9,7 @@
 // loose numbers ("Color 1 0 0"), as real exporters write both.
 #include <vector>
 
-#include "RequestId.h"
+#include "renderer/rib/RequestId.h"
 
 namespace ribfarm::rib {
 

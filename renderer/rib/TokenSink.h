@@ -6,8 +6,8 @@
 #include <string>
 #include <string_view>
 
-#include "Diagnostics.h"
-#include "Request.h"
+#include "renderer/rib/Diagnostics.h"
+#include "renderer/rib/Request.h"
 
 namespace ribfarm::rib {
 

@@ -1,8 +1,8 @@
-#include "Validator.h"
+#include "renderer/rib/Validator.h"
 
 #include <algorithm>
 
-#include "ArgumentViews.h"
+#include "renderer/rib/ArgumentViews.h"
 
 namespace ribfarm::rib {
 namespace {

@@ -7,10 +7,10 @@
 // (renderer/state), which refuses what it cannot use; `ribtool check` runs both.
 #include <vector>
 
-#include "Diagnostics.h"
-#include "PrimitiveCounts.h"
-#include "ReaderLimits.h"
-#include "RequestHandler.h"
+#include "renderer/rib/Diagnostics.h"
+#include "renderer/rib/PrimitiveCounts.h"
+#include "renderer/rib/ReaderLimits.h"
+#include "renderer/rib/RequestHandler.h"
 
 namespace ribfarm::rib {
 

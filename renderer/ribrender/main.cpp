@@ -8,16 +8,16 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "CommandLine.h"
-#include "FrameRenderer.h"
-#include "FrameSelection.h"
-#include "GraphicsState.h"
-#include "ImageWriter.h"
-#include "ProgressBar.h"
-#include "RequestTee.h"
-#include "Texture.h"
-#include "RibReader.h"
-#include "Validator.h"
+#include "renderer/cli/CommandLine.h"
+#include "renderer/render/FrameRenderer.h"
+#include "renderer/image/FrameSelection.h"
+#include "renderer/state/GraphicsState.h"
+#include "renderer/display/ImageWriter.h"
+#include "renderer/ribrender/ProgressBar.h"
+#include "renderer/rib/RequestTee.h"
+#include "renderer/shading/Texture.h"
+#include "renderer/rib/RibReader.h"
+#include "renderer/rib/Validator.h"
 
 namespace rib = ribfarm::rib;
 namespace render = ribfarm::render;

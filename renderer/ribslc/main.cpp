@@ -9,10 +9,10 @@
 
 #include <fmt/format.h>
 
-#include "CommandLine.h"
-#include "CompiledShader.h"
-#include "Compiler.h"
-#include "ShaderInterface.h"
+#include "renderer/cli/CommandLine.h"
+#include "renderer/slcomp/CompiledShader.h"
+#include "renderer/slcomp/Compiler.h"
+#include "renderer/slcomp/ShaderInterface.h"
 
 using namespace ribfarm;
 

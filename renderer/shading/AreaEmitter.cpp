@@ -1,12 +1,12 @@
-#include "AreaEmitter.h"
+#include "renderer/shading/AreaEmitter.h"
 
 #include <algorithm>
 #include <cmath>
 
-#include "ArgumentViews.h"
+#include "renderer/rib/ArgumentViews.h"
 #include <numbers>
 
-#include "VectorTransforms.h"
+#include "renderer/geometry/VectorTransforms.h"
 
 namespace ribfarm::shading {
 namespace {

@@ -7,8 +7,8 @@
 #include <span>
 #include <vector>
 
-#include "FrameScene.h"
-#include "Vector.h"
+#include "renderer/core/Vector.h"
+#include "renderer/state/FrameScene.h"
 
 namespace ribfarm::shading {
 

@@ -1,4 +1,4 @@
-#include "BoundParameters.h"
+#include "renderer/shading/BoundParameters.h"
 
 #include <cmath>
 

@@ -13,10 +13,10 @@
 #include <string_view>
 #include <variant>
 
-#include "Diagnostics.h"
-#include "ShadingGlobals.h"
-#include "Transform.h"
-#include "VectorTransforms.h"
+#include "renderer/geometry/VectorTransforms.h"
+#include "renderer/rib/Diagnostics.h"
+#include "renderer/shading/ShadingGlobals.h"
+#include "renderer/state/Transform.h"
 
 namespace ribfarm::state {
 struct Options;

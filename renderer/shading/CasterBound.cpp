@@ -1,4 +1,4 @@
-#include "CasterBound.h"
+#include "renderer/shading/CasterBound.h"
 
 #include <algorithm>
 #include <array>
@@ -6,8 +6,8 @@
 #include <limits>
 #include <optional>
 
-#include "ArgumentViews.h"
-#include "FrameShading.h"
+#include "renderer/rib/ArgumentViews.h"
+#include "renderer/shading/FrameShading.h"
 
 namespace ribfarm::shading {
 namespace {

@@ -10,8 +10,8 @@
 #include <cmath>
 #include <vector>
 
-#include "FrameScene.h"
-#include "Vector.h"
+#include "renderer/core/Vector.h"
+#include "renderer/state/FrameScene.h"
 
 namespace ribfarm::shading {
 

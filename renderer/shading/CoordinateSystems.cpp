@@ -1,4 +1,4 @@
-#include "CoordinateSystems.h"
+#include "renderer/shading/CoordinateSystems.h"
 
 namespace ribfarm::shading {
 

@@ -8,9 +8,9 @@
 #include <string>
 #include <string_view>
 
-#include "FrameScene.h"
-#include "Vector.h"
-#include "VectorTransforms.h"
+#include "renderer/core/Vector.h"
+#include "renderer/geometry/VectorTransforms.h"
+#include "renderer/state/FrameScene.h"
 
 namespace ribfarm::shading {
 

@@ -1,10 +1,10 @@
-#include "FrameShading.h"
+#include "renderer/shading/FrameShading.h"
 
 #include <cmath>
 #include <numbers>
 #include <sstream>
 
-#include "ShaderRegistry.h"
+#include "renderer/shading/ShaderRegistry.h"
 
 namespace ribfarm::shading {
 namespace {

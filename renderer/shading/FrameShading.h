@@ -10,14 +10,14 @@
 #include <string>
 #include <vector>
 
-#include "AreaEmitter.h"
-#include "CasterBound.h"
-#include "CoordinateSystems.h"
-#include "ShaderRegistry.h"
-#include "Diagnostics.h"
-#include "FrameScene.h"
-#include "Shader.h"
-#include "VectorTransforms.h"
+#include "renderer/shading/AreaEmitter.h"
+#include "renderer/shading/CasterBound.h"
+#include "renderer/shading/CoordinateSystems.h"
+#include "renderer/shading/ShaderRegistry.h"
+#include "renderer/rib/Diagnostics.h"
+#include "renderer/state/FrameScene.h"
+#include "renderer/shading/Shader.h"
+#include "renderer/geometry/VectorTransforms.h"
 
 namespace ribfarm::shading {
 

@@ -1,4 +1,4 @@
-#include "Illuminance.h"
+#include "renderer/shading/Illuminance.h"
 
 #include <algorithm>
 #include <numbers>

@@ -6,7 +6,7 @@
 #include <span>
 #include <string_view>
 
-#include "ShadingContext.h"
+#include "renderer/shading/ShadingContext.h"
 
 namespace ribfarm::shading {
 

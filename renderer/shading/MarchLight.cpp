@@ -1,8 +1,8 @@
-#include "MarchLight.h"
+#include "renderer/shading/MarchLight.h"
 
 #include <algorithm>
 
-#include "Illuminance.h"
+#include "renderer/shading/Illuminance.h"
 
 namespace ribfarm::shading {
 

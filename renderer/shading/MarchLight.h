@@ -13,8 +13,8 @@
 #include <span>
 #include <vector>
 
-#include "CasterBound.h"
-#include "ShadingContext.h"
+#include "renderer/shading/CasterBound.h"
+#include "renderer/shading/ShadingContext.h"
 
 namespace ribfarm::shading {
 

@@ -6,7 +6,7 @@
 #include <span>
 #include <string_view>
 
-#include "ShadingGlobals.h"
+#include "renderer/shading/ShadingGlobals.h"
 
 namespace ribfarm::shading {
 

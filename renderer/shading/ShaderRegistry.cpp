@@ -1,4 +1,4 @@
-#include "ShaderRegistry.h"
+#include "renderer/shading/ShaderRegistry.h"
 
 namespace ribfarm::shading {
 namespace {

@@ -6,8 +6,8 @@
 #include <optional>
 #include <string_view>
 
-#include "Shader.h"
-#include "BoundParameters.h"
+#include "renderer/shading/Shader.h"
+#include "renderer/shading/BoundParameters.h"
 
 namespace ribfarm::shading {
 

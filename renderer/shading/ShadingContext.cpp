@@ -1,4 +1,4 @@
-#include "ShadingContext.h"
+#include "renderer/shading/ShadingContext.h"
 
 #include <array>
 #include <cmath>

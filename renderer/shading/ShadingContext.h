@@ -9,8 +9,8 @@
 #include <string_view>
 #include <vector>
 
-#include "FrameShading.h"
-#include "Random.h"
+#include "renderer/shading/FrameShading.h"
+#include "renderer/sl/Random.h"
 
 namespace ribfarm::shading {
 

@@ -5,8 +5,8 @@
 // pixel's Ci and alpha. Everything is in "current" space, which is world space (as in BMRT).
 #include <span>
 
-#include "SurfaceHit.h"
-#include "Vector.h"
+#include "renderer/core/Vector.h"
+#include "renderer/geometry/SurfaceHit.h"
 
 namespace ribfarm::shading {
 

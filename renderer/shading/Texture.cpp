@@ -1,9 +1,9 @@
-#include "Texture.h"
+#include "renderer/shading/Texture.h"
 
 #include <OpenImageIO/imagebufalgo.h>
 #include <OpenImageIO/texture.h>
 
-#include "ArgumentViews.h"
+#include "renderer/rib/ArgumentViews.h"
 
 namespace ribfarm::shading {
 namespace {

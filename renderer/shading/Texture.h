@@ -4,10 +4,10 @@
 // through OIIO's make_texture (what maketx does).
 #include <string>
 
-#include "Diagnostics.h"
-#include "Request.h"
-#include "RequestHandler.h"
-#include "Vector.h"
+#include "renderer/core/Vector.h"
+#include "renderer/rib/Diagnostics.h"
+#include "renderer/rib/Request.h"
+#include "renderer/rib/RequestHandler.h"
 
 namespace ribfarm::shading {
 

@@ -7,7 +7,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "Vector.h"
+#include "renderer/core/Vector.h"
 
 namespace ribfarm::sl {
 

@@ -1,9 +1,9 @@
-#include "Fbm.h"
+#include "renderer/sl/Fbm.h"
 
 #include <cmath>
 
-#include "Builtins.h"
-#include "Noise.h"
+#include "renderer/sl/Builtins.h"
+#include "renderer/sl/Noise.h"
 
 namespace ribfarm::sl {
 namespace {

@@ -9,7 +9,7 @@
 // Each octave i adds gain^i * snoise(p * lacunarity^i + offset), faded by
 // 1 - smoothstep(fadeStart, fadeEnd, width * lacunarity^i): an octave whose features are
 // smaller than the filter width would alias, so it fades to its mean (0) instead.
-#include "Vector.h"
+#include "renderer/core/Vector.h"
 
 namespace ribfarm::sl {
 

@@ -1,12 +1,12 @@
-#include "Noise.h"
+#include "renderer/sl/Noise.h"
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
 
-#include "NoiseLattice.h"
-#include "SampleHash.h"
+#include "renderer/core/SampleHash.h"
+#include "renderer/sl/NoiseLattice.h"
 
 namespace ribfarm::sl {
 namespace {

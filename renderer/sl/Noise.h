@@ -14,7 +14,7 @@
 // noise, so results lie in [0,1] without clipping. Periods are rounded to integers, at
 // least 1 (the lattice is integer). Non-finite coordinates read as 0; coordinates beyond
 // 2^30 wrap (float has no fraction there, so the pattern is meaningless anyway).
-#include "Vector.h"
+#include "renderer/core/Vector.h"
 
 namespace ribfarm::sl {
 

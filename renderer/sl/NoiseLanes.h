@@ -10,7 +10,7 @@
 #include <span>
 #include <string_view>
 
-#include "Vector.h"
+#include "renderer/core/Vector.h"
 
 namespace ribfarm::sl {
 

@@ -9,8 +9,8 @@
 //   float u = rng.next();      Vec3f c = rng.next3();   // "color random()"
 #include <cstdint>
 
-#include "SampleHash.h"
-#include "Vector.h"
+#include "renderer/core/SampleHash.h"
+#include "renderer/core/Vector.h"
 
 namespace ribfarm::sl {
 

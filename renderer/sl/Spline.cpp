@@ -1,4 +1,4 @@
-#include "Spline.h"
+#include "renderer/sl/Spline.h"
 
 #include <algorithm>
 #include <array>

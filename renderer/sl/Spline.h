@@ -18,7 +18,7 @@
 #include <string>
 #include <string_view>
 
-#include "Vector.h"
+#include "renderer/core/Vector.h"
 
 namespace ribfarm::sl {
 

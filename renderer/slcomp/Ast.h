@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "SourceLocation.h"
-#include "Type.h"
+#include "renderer/slcomp/SourceLocation.h"
+#include "renderer/slcomp/Type.h"
 
 namespace ribfarm::slcomp {
 

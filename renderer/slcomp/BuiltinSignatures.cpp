@@ -1,4 +1,4 @@
-#include "BuiltinSignatures.h"
+#include "renderer/slcomp/BuiltinSignatures.h"
 
 #include <map>
 #include <memory>

@@ -8,7 +8,7 @@
 #include <string_view>
 #include <vector>
 
-#include "Type.h"
+#include "renderer/slcomp/Type.h"
 
 namespace ribfarm::slcomp {
 

@@ -1,4 +1,4 @@
-#include "Checker.h"
+#include "renderer/slcomp/Checker.h"
 
 #include <algorithm>
 #include <map>
@@ -7,7 +7,7 @@
 
 #include <fmt/format.h>
 
-#include "BuiltinSignatures.h"
+#include "renderer/slcomp/BuiltinSignatures.h"
 
 namespace ribfarm::slcomp {
 namespace {

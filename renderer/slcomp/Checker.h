@@ -4,9 +4,9 @@
 // language's rules checked: what each shader type may read and write, lvalues for outputs,
 // no varying value stored in a uniform variable, loops for break and continue. Warnings for
 // parameters and variables never used and for variables read before they are set.
-#include "Ast.h"
-#include "CompileDiagnostics.h"
-#include "Symbol.h"
+#include "renderer/slcomp/Ast.h"
+#include "renderer/slcomp/CompileDiagnostics.h"
+#include "renderer/slcomp/Symbol.h"
 
 namespace ribfarm::slcomp {
 

@@ -1,4 +1,4 @@
-#include "CompileDiagnostics.h"
+#include "renderer/slcomp/CompileDiagnostics.h"
 
 #include <fmt/format.h>
 

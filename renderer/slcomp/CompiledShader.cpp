@@ -1,10 +1,10 @@
-#include "CompiledShader.h"
+#include "renderer/slcomp/CompiledShader.h"
 
 #include <sodium.h>
 
 #include <fmt/format.h>
 
-#include "Compiler.h"
+#include "renderer/slcomp/Compiler.h"
 
 namespace ribfarm::slcomp {
 namespace {

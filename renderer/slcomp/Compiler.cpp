@@ -1,9 +1,9 @@
-#include "Compiler.h"
+#include "renderer/slcomp/Compiler.h"
 
 #include <fmt/format.h>
 
-#include "Checker.h"
-#include "CompiledShader.h"
+#include "renderer/slcomp/Checker.h"
+#include "renderer/slcomp/CompiledShader.h"
 
 namespace ribfarm::slcomp {
 

@@ -5,11 +5,11 @@
 #include <memory>
 #include <string>
 
-#include "Ast.h"
-#include "CompileDiagnostics.h"
-#include "Parser.h"
-#include "Preprocessor.h"
-#include "Symbol.h"
+#include "renderer/slcomp/Ast.h"
+#include "renderer/slcomp/CompileDiagnostics.h"
+#include "renderer/slcomp/Parser.h"
+#include "renderer/slcomp/Preprocessor.h"
+#include "renderer/slcomp/Symbol.h"
 
 namespace ribfarm::slcomp {
 

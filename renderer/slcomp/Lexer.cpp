@@ -1,4 +1,4 @@
-#include "Lexer.h"
+#include "renderer/slcomp/Lexer.h"
 
 #include <algorithm>
 #include <array>

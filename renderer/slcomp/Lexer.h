@@ -5,8 +5,8 @@
 #include <string_view>
 #include <vector>
 
-#include "CompileDiagnostics.h"
-#include "Token.h"
+#include "renderer/slcomp/CompileDiagnostics.h"
+#include "renderer/slcomp/Token.h"
 
 namespace ribfarm::slcomp {
 

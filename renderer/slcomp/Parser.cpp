@@ -1,4 +1,4 @@
-#include "Parser.h"
+#include "renderer/slcomp/Parser.h"
 
 #include <cstdlib>
 

@@ -6,9 +6,9 @@
 // error.
 #include <vector>
 
-#include "Ast.h"
-#include "CompileDiagnostics.h"
-#include "Token.h"
+#include "renderer/slcomp/Ast.h"
+#include "renderer/slcomp/CompileDiagnostics.h"
+#include "renderer/slcomp/Token.h"
 
 namespace ribfarm::slcomp {
 

@@ -1,4 +1,4 @@
-#include "Preprocessor.h"
+#include "renderer/slcomp/Preprocessor.h"
 
 #include <cstdlib>
 #include <fstream>
@@ -7,7 +7,7 @@
 
 #include <fmt/format.h>
 
-#include "Lexer.h"
+#include "renderer/slcomp/Lexer.h"
 
 namespace ribfarm::slcomp {
 

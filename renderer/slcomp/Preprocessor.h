@@ -13,8 +13,8 @@
 #include <utility>
 #include <vector>
 
-#include "CompileDiagnostics.h"
-#include "Token.h"
+#include "renderer/slcomp/CompileDiagnostics.h"
+#include "renderer/slcomp/Token.h"
 
 namespace ribfarm::slcomp {
 

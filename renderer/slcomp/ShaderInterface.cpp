@@ -1,4 +1,4 @@
-#include "ShaderInterface.h"
+#include "renderer/slcomp/ShaderInterface.h"
 
 #include <cmath>
 

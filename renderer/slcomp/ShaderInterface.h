@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "Ast.h"
+#include "renderer/slcomp/Ast.h"
 
 namespace ribfarm::slcomp {
 

@@ -5,8 +5,8 @@
 #include <deque>
 #include <string>
 
-#include "SourceLocation.h"
-#include "Type.h"
+#include "renderer/slcomp/SourceLocation.h"
+#include "renderer/slcomp/Type.h"
 
 namespace ribfarm::slcomp {
 

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "SourceLocation.h"
+#include "renderer/slcomp/SourceLocation.h"
 
 namespace ribfarm::slcomp {
 

@@ -1,4 +1,4 @@
-#include "Type.h"
+#include "renderer/slcomp/Type.h"
 
 #include <array>
 

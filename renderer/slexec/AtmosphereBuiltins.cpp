@@ -4,9 +4,9 @@
 //                         vector direction; float te, tolerance, gausspoints, planetradius)
 // is the optical depth of sigma = densidad exp(-decremento z) from origin along the unit
 // direction over te, by the model named (SkyOpticalDepth.h; an unknown name is "thesis").
-#include "BuiltinAdapter.h"
-#include "BuiltinOperations.h"
-#include "SkyOpticalDepth.h"
+#include "renderer/atmosphere/SkyOpticalDepth.h"
+#include "renderer/slexec/BuiltinAdapter.h"
+#include "renderer/slexec/BuiltinOperations.h"
 
 namespace ribfarm::slexec {
 namespace {

@@ -10,7 +10,7 @@
 #include <type_traits>
 #include <utility>
 
-#include "Exec.h"
+#include "renderer/slexec/Exec.h"
 
 namespace ribfarm::slexec {
 

@@ -6,8 +6,8 @@
 #include <string_view>
 #include <vector>
 
-#include "BuiltinSignatures.h"
-#include "Program.h"
+#include "renderer/slcomp/BuiltinSignatures.h"
+#include "renderer/slexec/Program.h"
 
 namespace ribfarm::slexec {
 

@@ -1,7 +1,7 @@
 #include <map>
 #include <string>
 
-#include "BuiltinOperations.h"
+#include "renderer/slexec/BuiltinOperations.h"
 
 namespace ribfarm::slexec {
 

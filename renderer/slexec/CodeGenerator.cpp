@@ -1,4 +1,4 @@
-#include "CodeGenerator.h"
+#include "renderer/slexec/CodeGenerator.h"
 
 #include <map>
 #include <set>
@@ -6,10 +6,10 @@
 
 #include <fmt/format.h>
 
-#include "BuiltinOperations.h"
-#include "ColorSpaces.h"
-#include "CompiledShader.h"
-#include "Operations.h"
+#include "renderer/slcomp/CompiledShader.h"
+#include "renderer/slexec/BuiltinOperations.h"
+#include "renderer/slexec/ColorSpaces.h"
+#include "renderer/slexec/Operations.h"
 
 namespace ribfarm::slexec {
 namespace {

@@ -5,8 +5,8 @@
 // the compilation's diagnostics.
 #include <memory>
 
-#include "Compiler.h"
-#include "Program.h"
+#include "renderer/slcomp/Compiler.h"
+#include "renderer/slexec/Program.h"
 
 namespace ribfarm::slexec {
 

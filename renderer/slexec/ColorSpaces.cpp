@@ -1,4 +1,4 @@
-#include "ColorSpaces.h"
+#include "renderer/slexec/ColorSpaces.h"
 
 #include <algorithm>
 #include <cmath>

@@ -4,7 +4,7 @@
 #include <optional>
 #include <string_view>
 
-#include "Vector.h"
+#include "renderer/core/Vector.h"
 
 namespace ribfarm::slexec {
 

@@ -5,9 +5,9 @@
 
 #include <fmt/format.h>
 
-#include "BuiltinAdapter.h"
-#include "BuiltinOperations.h"
-#include "ColorSpaces.h"
+#include "renderer/slexec/BuiltinAdapter.h"
+#include "renderer/slexec/BuiltinOperations.h"
+#include "renderer/slexec/ColorSpaces.h"
 
 namespace ribfarm::slexec {
 namespace {

@@ -6,8 +6,8 @@
 // stale, as derivatives under varying conditions are in other renderers.
 #include <cmath>
 
-#include "BuiltinOperations.h"
-#include "Exec.h"
+#include "renderer/slexec/BuiltinOperations.h"
+#include "renderer/slexec/Exec.h"
 
 namespace ribfarm::slexec {
 namespace {

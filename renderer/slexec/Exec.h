@@ -11,13 +11,13 @@
 #include <string>
 #include <vector>
 
-#include "CasterBound.h"
-#include "Program.h"
-#include "Shader.h"
-#include "ShaderMessages.h"
-#include "ShadingContext.h"
-#include "ShadingGlobals.h"
-#include "Texture.h"
+#include "renderer/shading/CasterBound.h"
+#include "renderer/shading/Shader.h"
+#include "renderer/shading/ShadingContext.h"
+#include "renderer/shading/ShadingGlobals.h"
+#include "renderer/shading/Texture.h"
+#include "renderer/slexec/Program.h"
+#include "renderer/slexec/ShaderMessages.h"
 
 namespace ribfarm::slexec {
 

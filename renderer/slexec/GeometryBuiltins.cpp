@@ -3,10 +3,10 @@
 #include <cmath>
 #include <optional>
 
-#include "BuiltinAdapter.h"
-#include "BuiltinOperations.h"
-#include "FrameShading.h"
-#include "Illuminance.h"
+#include "renderer/shading/FrameShading.h"
+#include "renderer/shading/Illuminance.h"
+#include "renderer/slexec/BuiltinAdapter.h"
+#include "renderer/slexec/BuiltinOperations.h"
 
 namespace ribfarm::slexec {
 namespace {

@@ -2,8 +2,8 @@
 // continue or return are recorded in the enclosing frame and drop out of the rest.
 #include <cstdio>
 
-#include "Exec.h"
-#include "Operations.h"
+#include "renderer/slexec/Exec.h"
+#include "renderer/slexec/Operations.h"
 
 namespace ribfarm::slexec {
 

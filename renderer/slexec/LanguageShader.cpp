@@ -1,4 +1,4 @@
-#include "LanguageShader.h"
+#include "renderer/slexec/LanguageShader.h"
 
 #include <algorithm>
 #include <atomic>
@@ -8,9 +8,9 @@
 
 #include <fmt/format.h>
 
-#include "BuiltinOperations.h"
-#include "Exec.h"
-#include "Operations.h"
+#include "renderer/slexec/BuiltinOperations.h"
+#include "renderer/slexec/Exec.h"
+#include "renderer/slexec/Operations.h"
 
 namespace ribfarm::slexec {
 namespace {

@@ -5,9 +5,9 @@
 #include <memory>
 #include <span>
 
-#include "BoundParameters.h"
-#include "LoadedShader.h"
-#include "Shader.h"
+#include "renderer/shading/BoundParameters.h"
+#include "renderer/shading/Shader.h"
+#include "renderer/slexec/LoadedShader.h"
 
 namespace ribfarm::slexec {
 

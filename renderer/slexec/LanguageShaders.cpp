@@ -1,4 +1,4 @@
-#include "LanguageShaders.h"
+#include "renderer/slexec/LanguageShaders.h"
 
 #include <filesystem>
 #include <map>
@@ -6,10 +6,10 @@
 
 #include <fmt/format.h>
 
-#include "ArchiveResolver.h"
-#include "LanguageShader.h"
-#include "Preprocessor.h"
-#include "StandardShaders.h"
+#include "renderer/slcomp/Preprocessor.h"
+#include "renderer/slexec/LanguageShader.h"
+#include "renderer/state/ArchiveResolver.h"
+#include "shaders/StandardShaders.h"
 
 namespace ribfarm::slexec {
 namespace {

@@ -3,7 +3,7 @@
 // "shader" (NAME.sl, then NAME.rso; a relative entry next to the RIB first, as archives are)
 // and compiled once per process for each file's contents; then the project's shaders built into
 // the renderer (StandardShaders.h). The renderer's ShaderFinder.
-#include "ShaderRegistry.h"
+#include "renderer/shading/ShaderRegistry.h"
 
 namespace ribfarm::slexec {
 

@@ -6,10 +6,10 @@
 #include <numbers>
 #include <vector>
 
-#include "Exec.h"
-#include "Illuminance.h"
-#include "MarchLight.h"
-#include "Operations.h"
+#include "renderer/shading/Illuminance.h"
+#include "renderer/shading/MarchLight.h"
+#include "renderer/slexec/Exec.h"
+#include "renderer/slexec/Operations.h"
 
 namespace ribfarm::slexec {
 

@@ -1,9 +1,9 @@
-#include "LoadedShader.h"
+#include "renderer/slexec/LoadedShader.h"
 
 #include <atomic>
 
-#include "CodeGenerator.h"
-#include "CompiledShader.h"
+#include "renderer/slcomp/CompiledShader.h"
+#include "renderer/slexec/CodeGenerator.h"
 
 namespace ribfarm::slexec {
 

@@ -4,8 +4,8 @@
 #include <cstdint>
 #include <memory>
 
-#include "Compiler.h"
-#include "Program.h"
+#include "renderer/slcomp/Compiler.h"
+#include "renderer/slexec/Program.h"
 
 namespace ribfarm::slexec {
 

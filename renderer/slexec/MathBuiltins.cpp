@@ -7,12 +7,12 @@
 #include <numbers>
 #include <vector>
 
-#include "BuiltinAdapter.h"
-#include "BuiltinOperations.h"
-#include "Builtins.h"
-#include "Noise.h"
-#include "NoiseLanes.h"
-#include "Spline.h"
+#include "renderer/sl/Builtins.h"
+#include "renderer/sl/Noise.h"
+#include "renderer/sl/NoiseLanes.h"
+#include "renderer/sl/Spline.h"
+#include "renderer/slexec/BuiltinAdapter.h"
+#include "renderer/slexec/BuiltinOperations.h"
 
 namespace ribfarm::slexec {
 namespace {

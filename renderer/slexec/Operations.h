@@ -4,7 +4,7 @@
 // functions are in BuiltinOperations.h. The code generator picks the variant for the types.
 #include <string_view>
 
-#include "Program.h"
+#include "renderer/slexec/Program.h"
 
 namespace ribfarm::slexec {
 

@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
-#include "ColorSpaces.h"
-#include "Exec.h"
-#include "Operations.h"
+#include "renderer/slexec/ColorSpaces.h"
+#include "renderer/slexec/Exec.h"
+#include "renderer/slexec/Operations.h"
 
 namespace ribfarm::slexec {
 

@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "Ast.h"
-#include "ShaderInterface.h"
+#include "renderer/slcomp/Ast.h"
+#include "renderer/slcomp/ShaderInterface.h"
 
 namespace ribfarm::slexec {
 

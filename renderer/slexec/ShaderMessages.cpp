@@ -1,4 +1,4 @@
-#include "ShaderMessages.h"
+#include "renderer/slexec/ShaderMessages.h"
 
 namespace ribfarm::slexec {
 

@@ -6,7 +6,7 @@
 #include <set>
 #include <string>
 
-#include "Diagnostics.h"
+#include "renderer/rib/Diagnostics.h"
 
 namespace ribfarm::slexec {
 

@@ -5,10 +5,10 @@
 #include <cmath>
 #include <limits>
 
-#include "BuiltinAdapter.h"
-#include "BuiltinOperations.h"
-#include "Illuminance.h"
-#include "TextureLookup.h"
+#include "renderer/shading/Illuminance.h"
+#include "renderer/slexec/BuiltinAdapter.h"
+#include "renderer/slexec/BuiltinOperations.h"
+#include "renderer/slexec/TextureLookup.h"
 
 namespace ribfarm::slexec {
 namespace {

@@ -7,8 +7,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "Exec.h"
-#include "Texture.h"
+#include "renderer/shading/Texture.h"
+#include "renderer/slexec/Exec.h"
 
 namespace ribfarm::slexec {
 

@@ -1,4 +1,4 @@
-#include "ArchiveResolver.h"
+#include "renderer/state/ArchiveResolver.h"
 
 #include <filesystem>
 #include <vector>

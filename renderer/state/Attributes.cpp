@@ -1,4 +1,4 @@
-#include "Attributes.h"
+#include "renderer/state/Attributes.h"
 
 namespace ribfarm::state {
 

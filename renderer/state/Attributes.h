@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "ParamLists.h"
-#include "Transform.h"
+#include "renderer/state/ParamLists.h"
+#include "renderer/state/Transform.h"
 
 namespace ribfarm::state {
 

@@ -1,4 +1,4 @@
-#include "ConditionalExpression.h"
+#include "renderer/state/ConditionalExpression.h"
 
 #include <regex.h>
 

@@ -1,4 +1,4 @@
-#include "FrameScene.h"
+#include "renderer/state/FrameScene.h"
 
 namespace ribfarm::state {
 

@@ -9,12 +9,12 @@
 #include <variant>
 #include <vector>
 
-#include "Attributes.h"
-#include "Options.h"
-#include "Request.h"
-#include "ScreenSpaces.h"
-#include "References.h"
-#include "Transform.h"
+#include "renderer/state/Attributes.h"
+#include "renderer/state/Options.h"
+#include "renderer/rib/Request.h"
+#include "renderer/state/ScreenSpaces.h"
+#include "renderer/rib/References.h"
+#include "renderer/state/Transform.h"
 
 namespace ribfarm::state {
 

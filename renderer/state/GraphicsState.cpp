@@ -1,11 +1,11 @@
 // The gate every request passes, diagnostics, the block structure and frame hand-off.
-#include "GraphicsState.h"
+#include "renderer/state/GraphicsState.h"
 
 #include <algorithm>
 #include <cmath>
 
-#include "ArgumentViews.h"
-#include "RibReader.h"
+#include "renderer/rib/ArgumentViews.h"
+#include "renderer/rib/RibReader.h"
 
 namespace ribfarm::state {
 

@@ -12,13 +12,13 @@
 #include <string>
 #include <vector>
 
-#include "ArchiveResolver.h"
-#include "ConditionalExpression.h"
-#include "Declaration.h"
-#include "Diagnostics.h"
-#include "FrameScene.h"
-#include "ReaderLimits.h"
-#include "RequestHandler.h"
+#include "renderer/rib/Declaration.h"
+#include "renderer/rib/Diagnostics.h"
+#include "renderer/rib/ReaderLimits.h"
+#include "renderer/rib/RequestHandler.h"
+#include "renderer/state/ArchiveResolver.h"
+#include "renderer/state/ConditionalExpression.h"
+#include "renderer/state/FrameScene.h"
 
 namespace ribfarm::rib {
 class RibReader;

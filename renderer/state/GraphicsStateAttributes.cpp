@@ -1,10 +1,10 @@
 // Options, attributes, lights, transforms and motion blocks.
 #include <algorithm>
 
-#include "ArgumentViews.h"
-#include "GraphicsState.h"
-#include "PrimitiveCounts.h"
-#include "RequestArgs.h"
+#include "renderer/rib/ArgumentViews.h"
+#include "renderer/rib/PrimitiveCounts.h"
+#include "renderer/state/GraphicsState.h"
+#include "renderer/state/RequestArgs.h"
 
 namespace ribfarm::state {
 

@@ -2,11 +2,11 @@
 #include <algorithm>
 #include <filesystem>
 
-#include "ArgumentViews.h"
-#include "GraphicsState.h"
-#include "RequestArgs.h"
-#include "RibReader.h"
-#include "RunProgram.h"
+#include "renderer/rib/ArgumentViews.h"
+#include "renderer/rib/RibReader.h"
+#include "renderer/state/GraphicsState.h"
+#include "renderer/state/RequestArgs.h"
+#include "renderer/state/RunProgram.h"
 
 namespace ribfarm::state {
 

@@ -1,4 +1,4 @@
-#include "Options.h"
+#include "renderer/state/Options.h"
 
 namespace ribfarm::state {
 

@@ -1,4 +1,4 @@
-#include "ParamLists.h"
+#include "renderer/state/ParamLists.h"
 
 #include <algorithm>
 

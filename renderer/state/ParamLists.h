@@ -4,7 +4,7 @@
 #include <map>
 #include <string>
 
-#include "Request.h"
+#include "renderer/rib/Request.h"
 
 namespace ribfarm::state {
 

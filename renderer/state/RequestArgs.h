@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <array>
 
-#include "FrameScene.h"
-#include "Request.h"
+#include "renderer/rib/Request.h"
+#include "renderer/state/FrameScene.h"
 
 namespace ribfarm::state {
 

@@ -1,4 +1,4 @@
-#include "RunProgram.h"
+#include "renderer/state/RunProgram.h"
 
 #include <fcntl.h>
 #include <signal.h>

@@ -1,4 +1,4 @@
-#include "ScreenSpaces.h"
+#include "renderer/state/ScreenSpaces.h"
 
 #include <cmath>
 #include <numbers>

@@ -1,8 +1,8 @@
 #pragma once
 // The camera-side standard spaces (RISpec 3.2 section 4.1.1): screen from the projection and
 // clipping range, NDC from the screen window, raster from the resolution.
-#include "Options.h"
-#include "Transform.h"
+#include "renderer/state/Options.h"
+#include "renderer/state/Transform.h"
 
 namespace ribfarm::state {
 

@@ -1,4 +1,4 @@
-#include "Transform.h"
+#include "renderer/state/Transform.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,9 +1,9 @@
-#include "Camara.h"
+#include "scenes/thesis/Camara.h"
 
 #include <cmath>
 #include <numbers>
 
-#include "ri.h"
+#include <ri.h>
 
 namespace ribfarm::thesis {
 

@@ -3,7 +3,7 @@
 // two rotations (about x, then y) and a translation, on top of a 90-degree turn that makes
 // the z-up world y-up (Annex 5, camara.C). Position and direction are given here in the
 // z-up world; the thesis's own (y-up) values are (x, z, -y) of these.
-#include "MeshBuilder.h"
+#include "scenes/thesis/MeshBuilder.h"
 
 namespace ribfarm::thesis {
 

@@ -1,9 +1,9 @@
-#include "City.h"
+#include "scenes/thesis/City.h"
 
 #include <algorithm>
 #include <random>
 
-#include "ri.h"
+#include <ri.h>
 
 namespace ribfarm::thesis {
 namespace {

@@ -7,7 +7,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "MeshBuilder.h"
+#include "scenes/thesis/MeshBuilder.h"
 
 namespace ribfarm::thesis {
 

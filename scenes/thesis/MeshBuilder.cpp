@@ -1,4 +1,4 @@
-#include "MeshBuilder.h"
+#include "scenes/thesis/MeshBuilder.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,6 +1,6 @@
-#include "SkyDome.h"
+#include "scenes/thesis/SkyDome.h"
 
-#include "ri.h"
+#include <ri.h>
 
 namespace ribfarm::thesis {
 namespace {

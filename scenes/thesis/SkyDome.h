@@ -3,7 +3,7 @@
 // carrying the atmosphere shader, whose shader space is moved onto the camera (so altitude
 // in the shader is height above the eye) and turned to the camera's heading; the dome casts
 // no shadows. Clouds are spheres with the `nubes` surface drifting through `movimiento`.
-#include "Camara.h"
+#include "scenes/thesis/Camara.h"
 
 namespace ribfarm::thesis {
 

@@ -1,4 +1,4 @@
-#include "SunPath.h"
+#include "scenes/thesis/SunPath.h"
 
 #include <algorithm>
 #include <cmath>

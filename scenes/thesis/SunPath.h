@@ -4,7 +4,7 @@
 // like the real sun's: low at both ends, highest at noon. Colours follow its elevation: the
 // light whiter at noon, redder and yellower at dawn and dusk; the sky dome's 0.2 grey pushed
 // toward reds and yellows likewise.
-#include "MeshBuilder.h"
+#include "scenes/thesis/MeshBuilder.h"
 
 namespace ribfarm::thesis {
 

@@ -1,10 +1,10 @@
-#include "ThesisScene.h"
+#include "scenes/thesis/ThesisScene.h"
 
 #include <cstdio>
 #include <filesystem>
 
-#include "SunPath.h"
-#include "ri.h"
+#include "scenes/thesis/SunPath.h"
+#include <ri.h>
 
 namespace ribfarm::thesis {
 namespace {

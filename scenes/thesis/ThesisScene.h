@@ -5,8 +5,8 @@
 #include <cstdint>
 #include <string>
 
-#include "City.h"
-#include "SkyDome.h"
+#include "scenes/thesis/City.h"
+#include "scenes/thesis/SkyDome.h"
 
 namespace ribfarm::thesis {
 

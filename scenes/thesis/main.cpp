@@ -6,8 +6,8 @@
 #include <cstdio>
 #include <map>
 
-#include "CommandLine.h"
-#include "ThesisScene.h"
+#include "renderer/cli/CommandLine.h"
+#include "scenes/thesis/ThesisScene.h"
 
 namespace thesis = ribfarm::thesis;
 

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <vector>
 
-#include "ColorDifference.h"
+#include "renderer/atmosphere/ColorDifference.h"
 
 namespace ribfarm::atmosphere {
 namespace {

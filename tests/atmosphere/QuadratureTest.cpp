@@ -5,11 +5,11 @@
 #include <stdexcept>
 #include <vector>
 
-#include "AdaptiveQuadrature.h"
-#include "BoundedStepQuadrature.h"
-#include "GaussLegendre.h"
-#include "Reference.h"
-#include "StabilityGrid.h"
+#include "renderer/atmosphere/AdaptiveQuadrature.h"
+#include "renderer/atmosphere/BoundedStepQuadrature.h"
+#include "renderer/atmosphere/GaussLegendre.h"
+#include "renderer/atmosphere/Reference.h"
+#include "tests/atmosphere/StabilityGrid.h"
 
 namespace ribfarm::atmosphere {
 namespace {

@@ -5,8 +5,8 @@
 #include <cmath>
 #include <limits>
 
-#include "RadialAtmosphere.h"
-#include "Reference.h"
+#include "renderer/atmosphere/RadialAtmosphere.h"
+#include "renderer/atmosphere/Reference.h"
 
 namespace ribfarm::atmosphere {
 namespace {

@@ -5,9 +5,9 @@
 #include <cmath>
 #include <limits>
 
-#include "OpticalDepth.h"
-#include "Reference.h"
-#include "StabilityGrid.h"
+#include "renderer/atmosphere/OpticalDepth.h"
+#include "renderer/atmosphere/Reference.h"
+#include "tests/atmosphere/StabilityGrid.h"
 
 namespace ribfarm::atmosphere {
 namespace {

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <vector>
 
-#include "ShaderParameters.h"
+#include "renderer/atmosphere/ShaderParameters.h"
 
 namespace ribfarm::atmosphere {
 namespace {

@@ -4,12 +4,12 @@
 
 #include <cmath>
 
-#include "BoundedStepQuadrature.h"
-#include "GaussLegendre.h"
-#include "OpticalDepth.h"
-#include "StabilityGrid.h"
-#include "ThesisTrapezoid.h"
-#include "Transmittance.h"
+#include "renderer/atmosphere/BoundedStepQuadrature.h"
+#include "renderer/atmosphere/GaussLegendre.h"
+#include "renderer/atmosphere/OpticalDepth.h"
+#include "renderer/atmosphere/ThesisTrapezoid.h"
+#include "renderer/atmosphere/Transmittance.h"
+#include "tests/atmosphere/StabilityGrid.h"
 
 namespace ribfarm::atmosphere {
 namespace {

@@ -4,9 +4,9 @@
 
 #include <cmath>
 
-#include "OpticalDepth.h"
-#include "ThesisTrapezoid.h"
-#include "Transmittance.h"
+#include "renderer/atmosphere/OpticalDepth.h"
+#include "renderer/atmosphere/ThesisTrapezoid.h"
+#include "renderer/atmosphere/Transmittance.h"
 
 namespace ribfarm::atmosphere {
 namespace {

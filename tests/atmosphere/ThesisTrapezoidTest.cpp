@@ -6,7 +6,7 @@
 #include <cmath>
 #include <vector>
 
-#include "ThesisTrapezoid.h"
+#include "renderer/atmosphere/ThesisTrapezoid.h"
 
 namespace ribfarm::atmosphere {
 namespace {

@@ -11,8 +11,8 @@
 #include <filesystem>
 #include <string>
 
-#include "support/farm/FarmHarness.h"
-#include "support/ShellCommand.h"
+#include "tests/support/farm/FarmHarness.h"
+#include "tests/support/ShellCommand.h"
 
 using namespace ribfarm::test;
 using namespace std::chrono_literals;

@@ -10,9 +10,9 @@
 #include <filesystem>
 #include <thread>
 
-#include "BlobHash.h"
-#include "JobFetch.h"
-#include "support/farm/FarmHarness.h"
+#include "client/ribfarm/JobFetch.h"
+#include "farm/BlobHash.h"
+#include "tests/support/farm/FarmHarness.h"
 
 using namespace ribfarm::test;
 using namespace std::chrono_literals;

@@ -6,8 +6,8 @@
 #include <filesystem>
 #include <string>
 
-#include "ri.h"
-#include "support/farm/FarmHarness.h"
+#include "client/ri/ri.h"
+#include "tests/support/farm/FarmHarness.h"
 
 using namespace ribfarm::test;
 using namespace std::chrono_literals;

@@ -16,8 +16,8 @@
 #include <sstream>
 #include <thread>
 
-#include "support/farm/FarmHarness.h"
-#include "support/ShellCommand.h"
+#include "tests/support/farm/FarmHarness.h"
+#include "tests/support/ShellCommand.h"
 
 namespace ribfarm::test {
 namespace {

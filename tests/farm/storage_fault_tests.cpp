@@ -14,8 +14,8 @@
 #include <optional>
 #include <thread>
 
-#include "support/farm/FarmHarness.h"
-#include "support/ShellCommand.h"
+#include "tests/support/farm/FarmHarness.h"
+#include "tests/support/ShellCommand.h"
 
 using namespace ribfarm::test;
 using namespace std::chrono_literals;

@@ -8,13 +8,13 @@
 #include <fstream>
 #include <sstream>
 
-#include "support/farm/FarmHarness.h"
+#include "tests/support/farm/FarmHarness.h"
 // After the protobuf headers FarmHarness.h brings: OpenImageIO's byte-swap helpers hide the
 // glibc macros protobuf's port.h expects when it comes first.
 #include <OpenImageIO/imageio.h>
 #include <httplib.h>
-#include "SunPath.h"
-#include "ThesisScene.h"
+#include "scenes/thesis/SunPath.h"
+#include "scenes/thesis/ThesisScene.h"
 
 using namespace ribfarm::test;
 using namespace std::chrono_literals;

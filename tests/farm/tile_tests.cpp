@@ -5,13 +5,13 @@
 #include <filesystem>
 #include <fstream>
 
-#include "BlobHash.h"
-#include "BlobStore.h"
-#include "CropWindow.h"
-#include "JobIntake.h"
-#include "JobPaths.h"
-#include "RenderedImage.h"
-#include "TileCodec.h"
+#include "farm/BlobHash.h"
+#include "farm/BlobStore.h"
+#include "farm/JobPaths.h"
+#include "farm/TileCodec.h"
+#include "renderer/image/CropWindow.h"
+#include "renderer/image/RenderedImage.h"
+#include "server/JobIntake.h"
 
 using namespace ribfarm;
 

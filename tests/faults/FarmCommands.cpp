@@ -1,4 +1,4 @@
-#include "FarmCommands.h"
+#include "tests/faults/FarmCommands.h"
 
 #include <cstdlib>
 #include <filesystem>

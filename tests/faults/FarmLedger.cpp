@@ -1,4 +1,4 @@
-#include "FarmLedger.h"
+#include "tests/faults/FarmLedger.h"
 
 #include <sqlite3.h>
 

@@ -1,4 +1,4 @@
-#include "FaultReport.h"
+#include "tests/faults/FaultReport.h"
 
 #include <cstdio>
 #include <cstdlib>

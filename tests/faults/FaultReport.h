@@ -4,7 +4,7 @@
 // RIBFARM_FAULTS_REPORT (run-faults.sh collects the suite's report there).
 #include <string>
 
-#include "FarmLedger.h"
+#include "tests/faults/FarmLedger.h"
 
 namespace ribfarm::faults {
 

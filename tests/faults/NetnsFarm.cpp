@@ -1,4 +1,4 @@
-#include "NetnsFarm.h"
+#include "tests/faults/NetnsFarm.h"
 
 #include <fcntl.h>
 #include <sched.h>
@@ -12,9 +12,9 @@
 #include <stdexcept>
 #include <thread>
 
-#include "FarmCommands.h"
-#include "BlobHash.h"
-#include "support/farm/FarmHarness.h"
+#include "tests/faults/FarmCommands.h"
+#include "farm/BlobHash.h"
+#include "tests/support/farm/FarmHarness.h"
 
 namespace ribfarm::faults {
 namespace fs = std::filesystem;

@@ -14,8 +14,8 @@
 #include <string>
 #include <vector>
 
-#include "FarmClient.h"
-#include "NetnsTopology.h"
+#include "client/ribfarm/FarmClient.h"
+#include "tests/faults/NetnsTopology.h"
 
 namespace ribfarm::faults {
 

@@ -1,4 +1,4 @@
-#include "NetnsTopology.h"
+#include "tests/faults/NetnsTopology.h"
 
 #include <signal.h>
 #include <unistd.h>
@@ -12,7 +12,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "support/farm/FarmHarness.h"
+#include "tests/support/farm/FarmHarness.h"
 
 namespace ribfarm::faults {
 namespace fs = std::filesystem;

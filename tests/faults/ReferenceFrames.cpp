@@ -1,4 +1,4 @@
-#include "ReferenceFrames.h"
+#include "tests/faults/ReferenceFrames.h"
 
 #include <unistd.h>
 
@@ -7,7 +7,7 @@
 #include <fstream>
 #include <stdexcept>
 
-#include "support/farm/FarmHarness.h"
+#include "tests/support/farm/FarmHarness.h"
 
 namespace ribfarm::faults {
 namespace fs = std::filesystem;

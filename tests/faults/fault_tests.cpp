@@ -22,12 +22,12 @@
 #include <random>
 #include <thread>
 
-#include "BlobHash.h"
-#include "FarmLedger.h"
-#include "FaultReport.h"
-#include "NetnsFarm.h"
-#include "ReferenceFrames.h"
-#include "support/farm/FarmHarness.h"
+#include "farm/BlobHash.h"
+#include "tests/faults/FarmLedger.h"
+#include "tests/faults/FaultReport.h"
+#include "tests/faults/NetnsFarm.h"
+#include "tests/faults/ReferenceFrames.h"
+#include "tests/support/farm/FarmHarness.h"
 
 namespace ribfarm::faults {
 namespace {

@@ -18,9 +18,9 @@
 #include <random>
 #include <thread>
 
-#include "FarmLedger.h"
-#include "NetnsFarm.h"
-#include "ReferenceFrames.h"
+#include "tests/faults/FarmLedger.h"
+#include "tests/faults/NetnsFarm.h"
+#include "tests/faults/ReferenceFrames.h"
 
 namespace {
 

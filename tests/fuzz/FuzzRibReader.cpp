@@ -4,9 +4,9 @@
 #include <cstdlib>
 #include <string>
 
-#include "RibReader.h"
-#include "RibWriter.h"
-#include "Validator.h"
+#include "renderer/rib/RibReader.h"
+#include "renderer/rib/RibWriter.h"
+#include "renderer/rib/Validator.h"
 
 namespace rib = ribfarm::rib;
 

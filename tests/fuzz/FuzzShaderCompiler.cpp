@@ -4,9 +4,9 @@
 #include <cstdint>
 #include <string>
 
-#include "CompiledShader.h"
-#include "Compiler.h"
-#include "LoadedShader.h"
+#include "renderer/slcomp/CompiledShader.h"
+#include "renderer/slcomp/Compiler.h"
+#include "renderer/slexec/LoadedShader.h"
 
 namespace slcomp = ribfarm::slcomp;
 

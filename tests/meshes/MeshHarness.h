@@ -10,8 +10,8 @@
 #include <string_view>
 #include <vector>
 
-#include "PolygonMesh.h"
-#include "RibReader.h"
+#include "renderer/geometry/PolygonMesh.h"
+#include "renderer/rib/RibReader.h"
 
 namespace ribfarm::render::testing {
 

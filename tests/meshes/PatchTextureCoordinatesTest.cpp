@@ -3,8 +3,8 @@
 #include <embree3/rtcore.h>
 #include <gtest/gtest.h>
 
-#include "MeshHarness.h"
-#include "Shape.h"
+#include "renderer/geometry/Shape.h"
+#include "tests/meshes/MeshHarness.h"
 
 namespace ribfarm::render {
 namespace {

@@ -2,8 +2,8 @@
 
 #include <cmath>
 
-#include "MeshHarness.h"
-#include "VectorTransforms.h"
+#include "renderer/geometry/VectorTransforms.h"
+#include "tests/meshes/MeshHarness.h"
 
 namespace ribfarm::render {
 namespace {

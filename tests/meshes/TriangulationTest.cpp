@@ -5,7 +5,7 @@
 #include <set>
 #include <vector>
 
-#include "PolygonTriangulation.h"
+#include "renderer/geometry/PolygonTriangulation.h"
 
 namespace ribfarm::render {
 namespace {

@@ -7,7 +7,7 @@
 #include <optional>
 #include <vector>
 
-#include "Shape.h"
+#include "renderer/geometry/Shape.h"
 
 namespace ribfarm::render::test {
 

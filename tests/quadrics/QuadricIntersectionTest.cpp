@@ -4,7 +4,7 @@
 #include <numbers>
 #include <random>
 
-#include "QuadricHarness.h"
+#include "tests/quadrics/QuadricHarness.h"
 
 namespace ribfarm::render::test {
 namespace {

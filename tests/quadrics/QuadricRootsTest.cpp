@@ -3,7 +3,7 @@
 #include <array>
 #include <cmath>
 
-#include "QuadricRoots.h"
+#include "renderer/geometry/QuadricRoots.h"
 
 namespace ribfarm::render {
 namespace {

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "QuadricHarness.h"
+#include "tests/quadrics/QuadricHarness.h"
 
 namespace ribfarm::render::test {
 namespace {

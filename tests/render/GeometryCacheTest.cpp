@@ -9,8 +9,8 @@
 #include <fstream>
 #include <string>
 
-#include "StaticGeometryCache.h"
-#include "support/render/InMemoryRender.h"
+#include "renderer/render/StaticGeometryCache.h"
+#include "tests/support/render/InMemoryRender.h"
 
 namespace ribfarm::render {
 namespace {

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <string>
 
-#include "support/render/InMemoryRender.h"
+#include "tests/support/render/InMemoryRender.h"
 
 namespace ribfarm::render {
 namespace {

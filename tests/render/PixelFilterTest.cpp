@@ -1,6 +1,6 @@
 #include <gtest/gtest.h>
 
-#include "PixelFilter.h"
+#include "renderer/core/PixelFilter.h"
 
 namespace ribfarm::render {
 namespace {

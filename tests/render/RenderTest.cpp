@@ -5,8 +5,8 @@
 #include <cmath>
 #include <numbers>
 
-#include "CropWindow.h"
-#include "support/render/InMemoryRender.h"
+#include "renderer/image/CropWindow.h"
+#include "tests/support/render/InMemoryRender.h"
 
 namespace ribfarm::render {
 namespace {

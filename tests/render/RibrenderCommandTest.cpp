@@ -8,7 +8,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "support/ShellCommand.h"
+#include "tests/support/ShellCommand.h"
 
 namespace {
 

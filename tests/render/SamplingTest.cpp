@@ -2,8 +2,8 @@
 
 #include <set>
 
-#include "FrameSelection.h"
-#include "SampleHash.h"
+#include "renderer/core/SampleHash.h"
+#include "renderer/image/FrameSelection.h"
 
 namespace ribfarm::render {
 namespace {

@@ -4,8 +4,8 @@
 #include <string>
 #include <vector>
 
-#include "ArgumentViews.h"
-#include "RibReader.h"
+#include "renderer/rib/ArgumentViews.h"
+#include "renderer/rib/RibReader.h"
 
 using namespace ribfarm::rib;
 

@@ -4,8 +4,8 @@
 #include <fstream>
 #include <limits>
 
-#include "ArgumentViews.h"
-#include "RiTestSupport.h"
+#include "renderer/rib/ArgumentViews.h"
+#include "tests/ri/RiTestSupport.h"
 
 namespace ribfarm::ri::test {
 namespace {

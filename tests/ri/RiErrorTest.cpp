@@ -2,7 +2,7 @@
 // and severity, and leave the stream (and the process) intact.
 #include <string>
 
-#include "RiTestSupport.h"
+#include "tests/ri/RiTestSupport.h"
 
 namespace ribfarm::ri::test {
 namespace {

@@ -3,8 +3,8 @@
 // ColorSamples in force, declarations and handles.
 #include <numeric>
 
-#include "ArgumentViews.h"
-#include "RiTestSupport.h"
+#include "renderer/rib/ArgumentViews.h"
+#include "tests/ri/RiTestSupport.h"
 
 namespace ribfarm::ri::test {
 namespace {

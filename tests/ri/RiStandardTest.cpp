@@ -2,7 +2,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "RiTestSupport.h"
+#include "tests/ri/RiTestSupport.h"
 
 namespace ribfarm::ri::test {
 namespace {

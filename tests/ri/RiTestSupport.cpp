@@ -1,4 +1,4 @@
-#include "RiTestSupport.h"
+#include "tests/ri/RiTestSupport.h"
 
 #include <unistd.h>
 

@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "RibReader.h"
-#include "ri.h"
+#include "client/ri/ri.h"
+#include "renderer/rib/RibReader.h"
 
 namespace ribfarm::ri::test {
 

@@ -1,9 +1,9 @@
 // Binary RIB as RISpec 3.2 appendix C encodes it, written byte by byte.
 #include <gtest/gtest.h>
 
-#include "ArgumentViews.h"
-#include "RecordingHandler.h"
-#include "RibWriter.h"
+#include "renderer/rib/ArgumentViews.h"
+#include "renderer/rib/RibWriter.h"
+#include "tests/rib/RecordingHandler.h"
 
 namespace ribfarm::rib {
 namespace {

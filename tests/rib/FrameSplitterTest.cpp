@@ -1,7 +1,7 @@
 #include <gtest/gtest.h>
 
-#include "FrameSplitter.h"
-#include "RecordingHandler.h"
+#include "renderer/rib/FrameSplitter.h"
+#include "tests/rib/RecordingHandler.h"
 
 namespace ribfarm::rib {
 namespace {

@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "NumberText.h"
-#include "RibLexer.h"
+#include "renderer/rib/NumberText.h"
+#include "renderer/rib/RibLexer.h"
 
 namespace ribfarm::rib {
 namespace {

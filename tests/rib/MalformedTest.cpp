@@ -2,8 +2,8 @@
 #include <gtest/gtest.h>
 #include <zlib.h>
 
-#include "ArgumentViews.h"
-#include "RecordingHandler.h"
+#include "renderer/rib/ArgumentViews.h"
+#include "tests/rib/RecordingHandler.h"
 
 namespace ribfarm::rib {
 namespace {

@@ -3,8 +3,8 @@
 
 #include <cmath>
 
-#include "ArgumentViews.h"
-#include "RecordingHandler.h"
+#include "renderer/rib/ArgumentViews.h"
+#include "tests/rib/RecordingHandler.h"
 
 namespace ribfarm::rib {
 namespace {

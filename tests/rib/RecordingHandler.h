@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "RibReader.h"
+#include "renderer/rib/RibReader.h"
 
 namespace ribfarm::rib::testing {
 

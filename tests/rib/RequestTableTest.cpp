@@ -2,10 +2,10 @@
 // both encodings, and the categories, blocks, scopes and views say what RISpec says.
 #include <gtest/gtest.h>
 
-#include "ArgumentViews.h"
-#include "RecordingHandler.h"
-#include "RibWriter.h"
-#include "Signature.h"
+#include "renderer/rib/ArgumentViews.h"
+#include "renderer/rib/RibWriter.h"
+#include "renderer/rib/Signature.h"
+#include "tests/rib/RecordingHandler.h"
 
 namespace ribfarm::rib {
 namespace {

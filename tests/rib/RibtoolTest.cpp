@@ -5,9 +5,9 @@
 #include <filesystem>
 #include <fstream>
 
-#include "RecordingHandler.h"
-#include "support/SharedFiles.h"
-#include "support/ShellCommand.h"
+#include "tests/rib/RecordingHandler.h"
+#include "tests/support/SharedFiles.h"
+#include "tests/support/ShellCommand.h"
 
 namespace ribfarm::rib {
 namespace {

@@ -5,9 +5,9 @@
 #include <filesystem>
 #include <set>
 
-#include "RecordingHandler.h"
-#include "RibWriter.h"
-#include "support/SharedFiles.h"
+#include "renderer/rib/RibWriter.h"
+#include "tests/rib/RecordingHandler.h"
+#include "tests/support/SharedFiles.h"
 
 namespace ribfarm::rib {
 namespace {

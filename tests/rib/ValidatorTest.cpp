@@ -1,7 +1,7 @@
 #include <gtest/gtest.h>
 
-#include "RecordingHandler.h"
-#include "Validator.h"
+#include "renderer/rib/Validator.h"
+#include "tests/rib/RecordingHandler.h"
 
 namespace ribfarm::rib {
 namespace {

@@ -21,11 +21,11 @@
 #include <regex>
 #include <thread>
 
-#include "BlobHash.h"
-#include "CurveKeys.h"
-#include "TileCodec.h"
-#include "Wire.h"
-#include "support/farm/FarmHarness.h"
+#include "farm/BlobHash.h"
+#include "farm/TileCodec.h"
+#include "proto/CurveKeys.h"
+#include "proto/Wire.h"
+#include "tests/support/farm/FarmHarness.h"
 
 using namespace ribfarm;
 using namespace ribfarm::test;

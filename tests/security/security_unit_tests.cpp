@@ -6,15 +6,15 @@
 #include <filesystem>
 #include <fstream>
 
-#include "CurveKeys.h"
-#include "JobLimits.h"
-#include "MessageLimits.h"
-#include "OutputRoots.h"
-#include "Scheduler.h"
-#include "RibPortAccess.h"
-#include "TaskMemory.h"
-#include "TaskRenderer.h"
-#include "Wire.h"
+#include "proto/CurveKeys.h"
+#include "server/JobLimits.h"
+#include "server/MessageLimits.h"
+#include "server/OutputRoots.h"
+#include "server/Scheduler.h"
+#include "server/RibPortAccess.h"
+#include "worker/TaskMemory.h"
+#include "worker/TaskRenderer.h"
+#include "proto/Wire.h"
 
 namespace fs = std::filesystem;
 using namespace ribfarm;

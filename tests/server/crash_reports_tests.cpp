@@ -6,7 +6,7 @@
 
 #include <csignal>
 
-#include "CrashReports.h"
+#include "server/CrashReports.h"
 
 using namespace ribfarm::server;
 namespace v1 = ribfarm::v1;

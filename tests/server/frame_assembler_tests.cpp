@@ -6,8 +6,8 @@
 #include <filesystem>
 #include <fstream>
 
-#include "FrameAssembler.h"
-#include "FrameOutputs.h"
+#include "server/FrameAssembler.h"
+#include "server/FrameOutputs.h"
 
 using namespace ribfarm::server;
 namespace fs = std::filesystem;

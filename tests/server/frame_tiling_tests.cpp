@@ -3,7 +3,7 @@
 // crop's pixel window is the renderer's.
 #include <gtest/gtest.h>
 
-#include "FrameTiling.h"
+#include "server/FrameTiling.h"
 
 using namespace ribfarm::server;
 

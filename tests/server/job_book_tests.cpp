@@ -3,8 +3,8 @@
 // error staying its first failure.
 #include <gtest/gtest.h>
 
-#include "JobBook.h"
-#include "StoragePause.h"
+#include "server/JobBook.h"
+#include "server/StoragePause.h"
 
 using namespace ribfarm::server;
 

@@ -3,7 +3,7 @@
 // its job, nor does one for a job that is not there or has ended.
 #include <gtest/gtest.h>
 
-#include "JobControls.h"
+#include "server/JobControls.h"
 
 using namespace ribfarm::server;
 namespace v1 = ribfarm::v1;

@@ -4,8 +4,8 @@
 // error, and the job's time stopping at its end.
 #include <gtest/gtest.h>
 
-#include "JobStatusReport.h"
-#include "StoragePause.h"
+#include "server/JobStatusReport.h"
+#include "server/StoragePause.h"
 
 using namespace ribfarm::server;
 namespace v1 = ribfarm::v1;

@@ -5,7 +5,7 @@
 
 #include <cmath>
 
-#include "JobSubmission.h"
+#include "server/JobSubmission.h"
 
 using namespace ribfarm::server;
 namespace v1 = ribfarm::v1;

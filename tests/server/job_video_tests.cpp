@@ -3,8 +3,8 @@
 // restart is handed the frames written before it, in the scene's frame rate.
 #include <gtest/gtest.h>
 
-#include "FrameOutputs.h"
-#include "JobVideo.h"
+#include "server/FrameOutputs.h"
+#include "server/JobVideo.h"
 
 using namespace ribfarm::server;
 

@@ -2,7 +2,7 @@
 // when a worker is lost, retries, exclusion, priorities, fair share, pause and cancel.
 #include <gtest/gtest.h>
 
-#include "Scheduler.h"
+#include "server/Scheduler.h"
 
 using namespace ribfarm::server;
 

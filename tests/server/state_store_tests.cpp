@@ -9,7 +9,7 @@
 #include <filesystem>
 #include <string>
 
-#include "StateStore.h"
+#include "server/StateStore.h"
 
 using namespace ribfarm::server;
 namespace fs = std::filesystem;

@@ -2,7 +2,7 @@
 // to do, the first cause stays, a finished job is not paused, and the pause ends cleanly.
 #include <gtest/gtest.h>
 
-#include "StoragePause.h"
+#include "server/StoragePause.h"
 
 using namespace ribfarm::server;
 

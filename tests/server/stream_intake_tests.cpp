@@ -3,7 +3,7 @@
 // back, an ended stream leaves once committed, and its sender's answer says what happened.
 #include <gtest/gtest.h>
 
-#include "StreamIntake.h"
+#include "server/StreamIntake.h"
 
 using namespace ribfarm::server;
 

@@ -4,8 +4,8 @@
 // fails its attempt with the reason it was dropped.
 #include <gtest/gtest.h>
 
-#include "TaskResults.h"
-#include "TileCodec.h"
+#include "farm/TileCodec.h"
+#include "server/TaskResults.h"
 
 using namespace ribfarm::server;
 namespace v1 = ribfarm::v1;

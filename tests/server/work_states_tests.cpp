@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "WorkStates.h"
+#include "server/WorkStates.h"
 
 using namespace ribfarm::server;
 

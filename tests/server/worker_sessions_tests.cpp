@@ -3,7 +3,7 @@
 // its results add up in the list `ribfarm workers` shows.
 #include <gtest/gtest.h>
 
-#include "WorkerSessions.h"
+#include "server/WorkerSessions.h"
 
 using namespace ribfarm::server;
 namespace v1 = ribfarm::v1;

@@ -7,9 +7,9 @@
 #include <fstream>
 #include <numbers>
 
-#include "Illuminance.h"
-#include "ShadingTestSupport.h"
-#include "support/ShellCommand.h"
+#include "renderer/shading/Illuminance.h"
+#include "tests/shading/ShadingTestSupport.h"
+#include "tests/support/ShellCommand.h"
 
 namespace ribfarm::shading {
 namespace {

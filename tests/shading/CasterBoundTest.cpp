@@ -9,8 +9,8 @@
 #include <sstream>
 #include <vector>
 
-#include "CasterBound.h"
-#include "ShadingTestSupport.h"
+#include "renderer/shading/CasterBound.h"
+#include "tests/shading/ShadingTestSupport.h"
 
 namespace ribfarm::shading {
 namespace {

@@ -11,8 +11,8 @@
 #include <limits>
 #include <vector>
 
-#include "Illuminance.h"
-#include "ShadingTestSupport.h"
+#include "renderer/shading/Illuminance.h"
+#include "tests/shading/ShadingTestSupport.h"
 
 namespace ribfarm::shading {
 namespace {

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "ShadingTestSupport.h"
+#include "tests/shading/ShadingTestSupport.h"
 
 namespace ribfarm::shading {
 namespace {

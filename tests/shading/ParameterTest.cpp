@@ -2,8 +2,8 @@
 // non-finite values reported at the RIB line, varying values from primitive variables.
 #include <gtest/gtest.h>
 
-#include "ShadingTestSupport.h"
-#include "StandardShaders.h"
+#include "shaders/StandardShaders.h"
+#include "tests/shading/ShadingTestSupport.h"
 
 namespace ribfarm::shading {
 namespace {

@@ -16,9 +16,9 @@
 #include <vector>
 #include <sstream>
 
-#include "ShadingTestSupport.h"
-#include "support/PixiePeer.h"
-#include "support/SharedFiles.h"
+#include "tests/shading/ShadingTestSupport.h"
+#include "tests/support/PixiePeer.h"
+#include "tests/support/SharedFiles.h"
 
 namespace ribfarm::shading {
 namespace {

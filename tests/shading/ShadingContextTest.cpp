@@ -4,13 +4,13 @@
 
 #include <OpenImageIO/imageio.h>
 
-#include "FrameShading.h"
-#include "Illuminance.h"
-#include "LanguageShaders.h"
-#include "RibReader.h"
-#include "ShadingContext.h"
-#include "ShadingTestSupport.h"
-#include "Texture.h"
+#include "renderer/rib/RibReader.h"
+#include "renderer/shading/FrameShading.h"
+#include "renderer/shading/Illuminance.h"
+#include "renderer/shading/ShadingContext.h"
+#include "renderer/shading/Texture.h"
+#include "renderer/slexec/LanguageShaders.h"
+#include "tests/shading/ShadingTestSupport.h"
 
 namespace ribfarm::shading {
 namespace {

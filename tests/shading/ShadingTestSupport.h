@@ -12,9 +12,9 @@
 #include <string>
 #include <vector>
 
-#include "ImageWriter.h"
-#include "Vector.h"
-#include "support/render/InMemoryRender.h"
+#include "renderer/core/Vector.h"
+#include "renderer/display/ImageWriter.h"
+#include "tests/support/render/InMemoryRender.h"
 
 namespace ribfarm::shading {
 using render::Vec3f;

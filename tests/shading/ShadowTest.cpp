@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "ShadingTestSupport.h"
+#include "tests/shading/ShadingTestSupport.h"
 
 namespace ribfarm::shading {
 namespace {

@@ -2,10 +2,10 @@
 
 #include <cmath>
 
-#include "Builtins.h"
-#include "Fbm.h"
-#include "Noise.h"
-#include "Random.h"
+#include "renderer/sl/Builtins.h"
+#include "renderer/sl/Fbm.h"
+#include "renderer/sl/Noise.h"
+#include "renderer/sl/Random.h"
 
 namespace ribfarm::sl {
 namespace {

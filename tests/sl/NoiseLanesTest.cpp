@@ -5,8 +5,8 @@
 #include <limits>
 #include <vector>
 
-#include "Noise.h"
-#include "NoiseLanes.h"
+#include "renderer/sl/Noise.h"
+#include "renderer/sl/NoiseLanes.h"
 
 namespace ribfarm::sl {
 namespace {

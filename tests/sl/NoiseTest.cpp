@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "Noise.h"
+#include "renderer/sl/Noise.h"
 
 namespace ribfarm::sl {
 namespace {

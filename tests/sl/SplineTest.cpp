@@ -3,7 +3,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "Spline.h"
+#include "renderer/sl/Spline.h"
 
 namespace ribfarm::sl {
 namespace {

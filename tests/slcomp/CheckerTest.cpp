@@ -1,7 +1,7 @@
 #include <gtest/gtest.h>
 
-#include "BuiltinSignatures.h"
-#include "CompileHelpers.h"
+#include "renderer/slcomp/BuiltinSignatures.h"
+#include "tests/slcomp/CompileHelpers.h"
 
 namespace ribfarm::slcomp {
 namespace {

@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "Compiler.h"
+#include "renderer/slcomp/Compiler.h"
 
 namespace ribfarm::slcomp::testing {
 

@@ -4,9 +4,9 @@
 #include <filesystem>
 #include <fstream>
 
-#include "CompileHelpers.h"
-#include "CompiledShader.h"
-#include "ShaderInterface.h"
+#include "renderer/slcomp/CompiledShader.h"
+#include "renderer/slcomp/ShaderInterface.h"
+#include "tests/slcomp/CompileHelpers.h"
 
 namespace ribfarm::slcomp {
 namespace {

@@ -1,6 +1,6 @@
 #include <gtest/gtest.h>
 
-#include "CompileHelpers.h"
+#include "tests/slcomp/CompileHelpers.h"
 
 namespace ribfarm::slcomp {
 namespace {

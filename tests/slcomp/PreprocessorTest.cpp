@@ -1,7 +1,7 @@
 #include <gtest/gtest.h>
 
-#include "CompileHelpers.h"
-#include "Preprocessor.h"
+#include "renderer/slcomp/Preprocessor.h"
+#include "tests/slcomp/CompileHelpers.h"
 
 namespace ribfarm::slcomp {
 namespace {

@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "support/render/InMemoryRender.h"
+#include "tests/support/render/InMemoryRender.h"
 
 namespace ribfarm::slexec {
 namespace {

@@ -7,8 +7,8 @@
 #include <iostream>
 #include <sstream>
 
-#include "LoadedShader.h"
-#include "Preprocessor.h"
+#include "renderer/slcomp/Preprocessor.h"
+#include "renderer/slexec/LoadedShader.h"
 
 namespace ribfarm::slexec {
 namespace {

@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "Exec.h"
-#include "LoadedShader.h"
+#include "renderer/slexec/Exec.h"
+#include "renderer/slexec/LoadedShader.h"
 
 namespace ribfarm::slexec::testing {
 

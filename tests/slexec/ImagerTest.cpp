@@ -7,9 +7,9 @@
 #include <filesystem>
 #include <string>
 
-#include "ReferenceShaders.h"
-#include "support/render/InMemoryRender.h"
-#include "support/SharedFiles.h"
+#include "tests/support/reference/ReferenceShaders.h"
+#include "tests/support/render/InMemoryRender.h"
+#include "tests/support/SharedFiles.h"
 
 namespace ribfarm::slexec {
 namespace {

@@ -5,9 +5,9 @@
 #include <cmath>
 #include <numbers>
 
-#include "ColorSpaces.h"
-#include "Evaluate.h"
-#include "Noise.h"
+#include "renderer/sl/Noise.h"
+#include "renderer/slexec/ColorSpaces.h"
+#include "tests/slexec/Evaluate.h"
 
 namespace ribfarm::slexec {
 namespace {

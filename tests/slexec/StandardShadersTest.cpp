@@ -11,9 +11,9 @@
 #include <fstream>
 #include <string>
 
-#include "ImageDifference.h"
-#include "ReferenceShaders.h"
-#include "support/render/InMemoryRender.h"
+#include "renderer/image/ImageDifference.h"
+#include "tests/support/reference/ReferenceShaders.h"
+#include "tests/support/render/InMemoryRender.h"
 
 namespace ribfarm::slexec {
 namespace {

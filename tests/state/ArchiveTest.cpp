@@ -5,9 +5,9 @@
 #include <filesystem>
 #include <fstream>
 
-#include "ArchiveResolver.h"
-#include "ArgumentViews.h"
-#include "StateHarness.h"
+#include "renderer/rib/ArgumentViews.h"
+#include "renderer/state/ArchiveResolver.h"
+#include "tests/state/StateHarness.h"
 
 namespace ribfarm::state {
 namespace {

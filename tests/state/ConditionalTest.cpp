@@ -1,7 +1,7 @@
 #include <gtest/gtest.h>
 
-#include "ConditionalExpression.h"
-#include "StateHarness.h"
+#include "renderer/state/ConditionalExpression.h"
+#include "tests/state/StateHarness.h"
 
 namespace ribfarm::state {
 namespace {

@@ -3,8 +3,8 @@
 #include <cmath>
 #include <set>
 
-#include "ArgumentViews.h"
-#include "StateHarness.h"
+#include "renderer/rib/ArgumentViews.h"
+#include "tests/state/StateHarness.h"
 
 namespace ribfarm::state {
 namespace {

@@ -4,8 +4,8 @@
 
 #include <set>
 
-#include "StateHarness.h"
-#include "support/SharedFiles.h"
+#include "tests/state/StateHarness.h"
+#include "tests/support/SharedFiles.h"
 
 namespace ribfarm::state {
 namespace {

@@ -4,8 +4,8 @@
 #include <string>
 #include <vector>
 
-#include "GraphicsState.h"
-#include "RibReader.h"
+#include "renderer/rib/RibReader.h"
+#include "renderer/state/GraphicsState.h"
 
 namespace ribfarm::state::testing {
 

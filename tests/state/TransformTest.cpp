@@ -1,7 +1,7 @@
 #include <gtest/gtest.h>
 
-#include "StateHarness.h"
-#include "Transform.h"
+#include "renderer/state/Transform.h"
+#include "tests/state/StateHarness.h"
 
 namespace ribfarm::state {
 namespace {

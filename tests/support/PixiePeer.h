@@ -9,7 +9,7 @@
 #include <sstream>
 #include <string>
 
-#include "support/ShellCommand.h"
+#include "tests/support/ShellCommand.h"
 
 namespace ribfarm::test {
 

@@ -6,7 +6,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "ThesisTestSupport.h"
+#include "tests/thesis/ThesisTestSupport.h"
 
 namespace ribfarm::thesis::test {
 namespace {

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <fstream>
 
-#include "ThesisTestSupport.h"
+#include "tests/thesis/ThesisTestSupport.h"
 
 namespace ribfarm::thesis::test {
 namespace {

@@ -1,10 +1,10 @@
-#include "ThesisTestSupport.h"
+#include "tests/thesis/ThesisTestSupport.h"
 
 #include <unistd.h>
 
 #include <memory>
 
-#include "RibReader.h"
+#include "renderer/rib/RibReader.h"
 
 namespace ribfarm::thesis::test {
 

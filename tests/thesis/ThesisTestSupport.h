@@ -8,12 +8,12 @@
 #include <utility>
 #include <vector>
 
-#include "ArgumentViews.h"
-#include "Diagnostics.h"
-#include "Request.h"
-#include "ThesisScene.h"
-#include "support/ShellCommand.h"
-#include "Transform.h"
+#include "renderer/rib/ArgumentViews.h"
+#include "renderer/rib/Diagnostics.h"
+#include "renderer/rib/Request.h"
+#include "scenes/thesis/ThesisScene.h"
+#include "tests/support/ShellCommand.h"
+#include "renderer/state/Transform.h"
 
 namespace ribfarm::thesis::test {
 

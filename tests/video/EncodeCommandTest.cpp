@@ -4,9 +4,9 @@
 
 #include <fstream>
 
-#include "EncodeCommand.h"
-#include "VideoTestSupport.h"
-#include "support/ShellCommand.h"
+#include "tests/support/ShellCommand.h"
+#include "tests/video/VideoTestSupport.h"
+#include "video/EncodeCommand.h"
 
 namespace ribfarm::video::test {
 namespace {

@@ -4,9 +4,9 @@
 #include <random>
 #include <thread>
 
-#include "OrderedFrameAppender.h"
-#include "VideoError.h"
-#include "VideoTestSupport.h"
+#include "tests/video/VideoTestSupport.h"
+#include "video/OrderedFrameAppender.h"
+#include "video/VideoError.h"
 
 namespace ribfarm::video::test {
 namespace {

@@ -4,9 +4,9 @@
 #include <fstream>
 #include <iterator>
 
-#include "VideoEncoder.h"
-#include "VideoError.h"
-#include "VideoTestSupport.h"
+#include "tests/video/VideoTestSupport.h"
+#include "video/VideoEncoder.h"
+#include "video/VideoError.h"
 
 namespace ribfarm::video::test {
 namespace {

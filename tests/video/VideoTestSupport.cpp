@@ -1,4 +1,4 @@
-#include "VideoTestSupport.h"
+#include "tests/video/VideoTestSupport.h"
 
 #include <OpenImageIO/imageio.h>
 #include <unistd.h>

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "FramePixels.h"
+#include "video/FramePixels.h"
 
 namespace ribfarm::video::test {
 

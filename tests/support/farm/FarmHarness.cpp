@@ -1,4 +1,4 @@
-#include "FarmHarness.h"
+#include "tests/support/farm/FarmHarness.h"
 
 #include <OpenImageIO/imageio.h>
 #include <arpa/inet.h>
@@ -16,8 +16,8 @@
 #include <sstream>
 #include <thread>
 
-#include "BlobHash.h"
-#include "Endpoint.h"
+#include "farm/BlobHash.h"
+#include "proto/Endpoint.h"
 
 namespace ribfarm::test {
 namespace fs = std::filesystem;

@@ -13,7 +13,7 @@
 #include <string_view>
 #include <vector>
 
-#include "FarmClient.h"
+#include "client/ribfarm/FarmClient.h"
 
 namespace ribfarm::test {
 

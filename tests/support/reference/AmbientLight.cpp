@@ -1,6 +1,6 @@
 // light ambientlight(intensity, lightcolor): light without a direction, counted by ambient().
-#include "ShaderInstance.h"
-#include "Shaders.h"
+#include "tests/support/reference/ShaderInstance.h"
+#include "tests/support/reference/Shaders.h"
 
 namespace ribfarm::shading {
 namespace {

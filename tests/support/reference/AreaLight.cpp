@@ -4,8 +4,8 @@
 // the light the whole surface sends.
 #include <cmath>
 
-#include "ShaderInstance.h"
-#include "Shaders.h"
+#include "tests/support/reference/ShaderInstance.h"
+#include "tests/support/reference/Shaders.h"
 
 namespace ribfarm::shading {
 namespace {

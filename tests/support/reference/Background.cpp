@@ -1,7 +1,7 @@
 // imager background(bgcolor): the colour behind everything, where the pixel is not covered.
 // "color" and "background" are accepted for it too (exporters write either).
-#include "ShaderInstance.h"
-#include "Shaders.h"
+#include "tests/support/reference/ShaderInstance.h"
+#include "tests/support/reference/Shaders.h"
 
 namespace ribfarm::shading {
 namespace {

@@ -2,9 +2,9 @@
 // (s, t); as this renderer traces the undisplaced surface, only the normal of the displaced
 // surface is kept (bump mapping): N = dP'/du x dP'/dv with P' = P + h N, h's derivatives taken
 // by differences over a small step of the texture coordinates (s, t taken to follow u, v).
-#include "ShaderInstance.h"
-#include "Shaders.h"
-#include "Texture.h"
+#include "renderer/shading/Texture.h"
+#include "tests/support/reference/ShaderInstance.h"
+#include "tests/support/reference/Shaders.h"
 
 namespace ribfarm::shading {
 namespace {

@@ -12,11 +12,11 @@
 //  - Ci = Cv + (1 - Ov) Ci, Oi = Ov + (1 - Ov) Oi.
 // The other models (SkyOpticalDepth.h) keep all of that but the optical depth, which they integrate
 // correctly over a segment of length `te` (default 3, the listing's).
-#include "OpticalDepth.h"
-#include "ShaderInstance.h"
-#include "Shaders.h"
-#include "SkyModel.h"
-#include "Transmittance.h"
+#include "renderer/atmosphere/OpticalDepth.h"
+#include "renderer/atmosphere/Transmittance.h"
+#include "tests/support/reference/ShaderInstance.h"
+#include "tests/support/reference/Shaders.h"
+#include "tests/support/reference/SkyModel.h"
 
 namespace ribfarm::shading {
 namespace {

@@ -9,11 +9,11 @@
 // certified clear); the first step is jittered by random().
 // `debug` printed the step count in BMRT; here it is accepted and ignored. "model" accepts
 // only "thesis": the corrected optical depths are cielo's (SkyModel.h).
-#include "ShaderInstance.h"
-#include "Shaders.h"
-#include "SkyModel.h"
-#include "ThesisTrapezoid.h"
-#include "MarchLight.h"
+#include "tests/support/reference/ShaderInstance.h"
+#include "tests/support/reference/Shaders.h"
+#include "tests/support/reference/SkyModel.h"
+#include "renderer/atmosphere/ThesisTrapezoid.h"
+#include "renderer/shading/MarchLight.h"
 
 namespace ribfarm::shading {
 namespace {

@@ -1,6 +1,6 @@
 // surface constant(): the surface colour, unlit.
-#include "Shaders.h"
-#include "ShaderInstance.h"
+#include "tests/support/reference/Shaders.h"
+#include "tests/support/reference/ShaderInstance.h"
 
 namespace ribfarm::shading {
 namespace {

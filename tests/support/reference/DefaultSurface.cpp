@@ -1,8 +1,8 @@
 // surface defaultsurface(Kd, Ka): what RenderMan shades with when no Surface is given, the
 // squared facing ratio of Pixar's standard defaultsurface (Ka + Kd (N.I)^2, unit N and I), so
 // that shapes read without any light. Pixie shades Cs |N.I| instead (docs/shaders/README.md).
-#include "ShaderInstance.h"
-#include "Shaders.h"
+#include "tests/support/reference/ShaderInstance.h"
+#include "tests/support/reference/Shaders.h"
 
 namespace ribfarm::shading {
 namespace {

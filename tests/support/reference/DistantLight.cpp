@@ -5,8 +5,8 @@
 // cone nearest their axis (Illuminance.h). With coneangle 0 it is distantlight.
 #include <numbers>
 
-#include "ShaderInstance.h"
-#include "Shaders.h"
+#include "tests/support/reference/ShaderInstance.h"
+#include "tests/support/reference/Shaders.h"
 
 namespace ribfarm::shading {
 namespace {

@@ -4,10 +4,10 @@
 // plane).
 #include <cmath>
 
-#include "Builtins.h"
-#include "ShaderInstance.h"
-#include "ShadingContext.h"
-#include "Shaders.h"
+#include "renderer/sl/Builtins.h"
+#include "tests/support/reference/ShaderInstance.h"
+#include "renderer/shading/ShadingContext.h"
+#include "tests/support/reference/Shaders.h"
 
 namespace ribfarm::shading {
 namespace {

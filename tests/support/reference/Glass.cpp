@@ -2,9 +2,9 @@
 // dielectric that reflects and refracts by the Fresnel equations, traced both ways, with a
 // plastic-like highlight; the refracted ray runs through the surface's Interior volume going in
 // and its Exterior coming out (the integrator picks by the side the ray leaves on).
-#include "Illuminance.h"
-#include "ShaderInstance.h"
-#include "Shaders.h"
+#include "renderer/shading/Illuminance.h"
+#include "tests/support/reference/ShaderInstance.h"
+#include "tests/support/reference/Shaders.h"
 
 namespace ribfarm::shading {
 namespace {

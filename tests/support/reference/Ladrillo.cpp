@@ -3,10 +3,10 @@
 // a brick, matte lit. As in the listing the pattern is not antialiased (step, not filterstep).
 #include <cmath>
 
-#include "Builtins.h"
-#include "Illuminance.h"
-#include "ShaderInstance.h"
-#include "Shaders.h"
+#include "renderer/shading/Illuminance.h"
+#include "renderer/sl/Builtins.h"
+#include "tests/support/reference/ShaderInstance.h"
+#include "tests/support/reference/Shaders.h"
 
 namespace ribfarm::shading {
 namespace {

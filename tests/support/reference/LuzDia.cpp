@@ -6,8 +6,8 @@
 // light (Emission::angle): BMRT's illuminance loops saw L along the axis (light travels along
 // sol), which is the thesis look (a sun whose direction shades and shadows the city); PRMan's
 // broad-light rule would light every surface head on from a cone of PI.
-#include "ShaderInstance.h"
-#include "Shaders.h"
+#include "tests/support/reference/ShaderInstance.h"
+#include "tests/support/reference/Shaders.h"
 
 namespace ribfarm::shading {
 namespace {

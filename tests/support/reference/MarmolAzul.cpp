@@ -5,12 +5,12 @@
 // knots; the highlight is added uncoloured (not multiplied by a specular colour).
 #include <array>
 
-#include "Builtins.h"
-#include "Illuminance.h"
-#include "Noise.h"
-#include "ShaderInstance.h"
-#include "Shaders.h"
-#include "Spline.h"
+#include "renderer/shading/Illuminance.h"
+#include "renderer/sl/Builtins.h"
+#include "renderer/sl/Noise.h"
+#include "renderer/sl/Spline.h"
+#include "tests/support/reference/ShaderInstance.h"
+#include "tests/support/reference/Shaders.h"
 
 namespace ribfarm::shading {
 namespace {

@@ -1,7 +1,7 @@
 // surface matte(Ka, Kd): Lambertian.
-#include "Illuminance.h"
-#include "ShaderInstance.h"
-#include "Shaders.h"
+#include "renderer/shading/Illuminance.h"
+#include "tests/support/reference/ShaderInstance.h"
+#include "tests/support/reference/Shaders.h"
 
 namespace ribfarm::shading {
 namespace {

@@ -1,10 +1,10 @@
 // surface metal(Ka, Ks, roughness) and shinymetal(Ka, Ks, Kr, roughness, texturename): specular
 // only, tinted by the surface colour; shinymetal adds a mirror reflection from an environment
 // map, or ray traced when texturename is "raytrace" or "reflection" (BMRT's convention).
-#include "Illuminance.h"
-#include "ShaderInstance.h"
-#include "Shaders.h"
-#include "Texture.h"
+#include "renderer/shading/Illuminance.h"
+#include "renderer/shading/Texture.h"
+#include "tests/support/reference/ShaderInstance.h"
+#include "tests/support/reference/Shaders.h"
 
 namespace ribfarm::shading {
 namespace {

@@ -24,12 +24,12 @@
 #include <cmath>
 #include <limits>
 
-#include "Builtins.h"
-#include "Fbm.h"
-#include "Illuminance.h"
-#include "MarchLight.h"
-#include "ShaderInstance.h"
-#include "Shaders.h"
+#include "renderer/shading/Illuminance.h"
+#include "renderer/shading/MarchLight.h"
+#include "renderer/sl/Builtins.h"
+#include "renderer/sl/Fbm.h"
+#include "tests/support/reference/ShaderInstance.h"
+#include "tests/support/reference/Shaders.h"
 
 namespace ribfarm::shading {
 namespace {

@@ -1,10 +1,10 @@
 // surface plastic(Ka, Kd, Ks, roughness, specularcolor) and paintedplastic(..., texturename):
 // diffuse in the surface colour plus a highlight in the specular colour; paintedplastic
 // multiplies the surface colour by a texture at (s, t).
-#include "Illuminance.h"
-#include "ShaderInstance.h"
-#include "Shaders.h"
-#include "Texture.h"
+#include "renderer/shading/Illuminance.h"
+#include "renderer/shading/Texture.h"
+#include "tests/support/reference/ShaderInstance.h"
+#include "tests/support/reference/Shaders.h"
 
 namespace ribfarm::shading {
 namespace {

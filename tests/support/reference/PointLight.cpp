@@ -1,6 +1,6 @@
 // light pointlight(intensity, lightcolor, from): illuminate(from), falling off as 1/d^2.
-#include "ShaderInstance.h"
-#include "Shaders.h"
+#include "tests/support/reference/ShaderInstance.h"
+#include "tests/support/reference/Shaders.h"
 
 namespace ribfarm::shading {
 namespace {

@@ -1,9 +1,9 @@
-#include "ReferenceShaders.h"
+#include "tests/support/reference/ReferenceShaders.h"
 
 #include <algorithm>
 
-#include "LanguageShaders.h"
-#include "Shaders.h"
+#include "renderer/slexec/LanguageShaders.h"
+#include "tests/support/reference/Shaders.h"
 
 namespace ribfarm::shading {
 namespace {

@@ -7,7 +7,7 @@
 #include <span>
 #include <string_view>
 
-#include "ShaderRegistry.h"
+#include "renderer/shading/ShaderRegistry.h"
 
 namespace ribfarm::shading {
 

@@ -2,8 +2,8 @@
 // The common part of every shader written in C++ here: its bound parameters and the space it
 // was bound in. A shader is `class X final : public ShaderInstance<SurfaceShader, XParams>`
 // with a table of XParams' members; its methods read `params(g, scratch)`.
-#include "Shader.h"
-#include "BoundParameters.h"
+#include "renderer/shading/Shader.h"
+#include "renderer/shading/BoundParameters.h"
 
 namespace ribfarm::shading {
 

@@ -2,8 +2,8 @@
 // The reference shaders written in C++, one file each; ReferenceShaders.cpp lists them by name.
 #include <memory>
 
-#include "Shader.h"
-#include "BoundParameters.h"
+#include "renderer/shading/Shader.h"
+#include "renderer/shading/BoundParameters.h"
 
 namespace ribfarm::shading {
 

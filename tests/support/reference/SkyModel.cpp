@@ -1,7 +1,7 @@
-#include "SkyModel.h"
+#include "tests/support/reference/SkyModel.h"
 
-#include "Illuminance.h"
-#include "ShaderParameters.h"  // ribfarm_atmosphere's checks
+#include "renderer/atmosphere/ShaderParameters.h"  // ribfarm_atmosphere's checks
+#include "renderer/shading/Illuminance.h"
 
 namespace ribfarm::shading {
 

@@ -5,10 +5,10 @@
 #include <optional>
 #include <string>
 
-#include "Diagnostics.h"
-#include "BoundParameters.h"
-#include "ShadingContext.h"
-#include "SkyOpticalDepth.h"
+#include "renderer/rib/Diagnostics.h"
+#include "renderer/shading/BoundParameters.h"
+#include "renderer/shading/ShadingContext.h"
+#include "renderer/atmosphere/SkyOpticalDepth.h"
 
 namespace ribfarm::shading {
 

@@ -4,9 +4,9 @@
 #include <cmath>
 #include <numbers>
 
-#include "Builtins.h"
-#include "ShaderInstance.h"
-#include "Shaders.h"
+#include "renderer/sl/Builtins.h"
+#include "tests/support/reference/ShaderInstance.h"
+#include "tests/support/reference/Shaders.h"
 
 namespace ribfarm::shading {
 namespace {

@@ -4,9 +4,9 @@
 #include <string>
 #include <vector>
 
-#include "FrameRenderer.h"
-#include "GraphicsState.h"
-#include "RibReader.h"
+#include "renderer/render/FrameRenderer.h"
+#include "renderer/rib/RibReader.h"
+#include "renderer/state/GraphicsState.h"
 
 namespace ribfarm::render::testing {
 
