@@ -9,7 +9,6 @@ ribfarm_warnings(bench_render)
 
 # Report plots (PNG through OpenImageIO), shared by the benchmarks that write them.
 add_library(ribfarm_bench_plot STATIC support/Plot.cpp)
-target_include_directories(ribfarm_bench_plot PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ribfarm_bench_plot PUBLIC PkgConfig::OIIO)
 ribfarm_warnings(ribfarm_bench_plot)
 
@@ -35,7 +34,6 @@ ribfarm_warnings(bench_sky_accuracy)
 
 # Where a farm benchmark's processes spent their CPU time.
 add_library(ribfarm_bench_process_cpu STATIC support/ProcessCpu.cpp)
-target_include_directories(ribfarm_bench_process_cpu PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
 ribfarm_warnings(ribfarm_bench_process_cpu)
 
 # The farm: coordinator dispatch throughput with no-op tasks.
@@ -66,7 +64,6 @@ ribfarm_warnings(bench_fleet_sim)
 # The shading language against the C++ shaders, batched against one point, ribslc against sdrc.
 add_executable(bench_shading_language shading_language.cpp)
 target_link_libraries(bench_shading_language PRIVATE ribfarm_render ribfarm_slexec ribfarm_reference_shaders ribfarm_thesis_scene CLI11::CLI11)
-target_include_directories(bench_shading_language PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(bench_shading_language PRIVATE RIBFARM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   RIBFARM_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared" RIBFARM_RIBSLC="$<TARGET_FILE:ribslc>")
 add_dependencies(bench_shading_language ribslc)

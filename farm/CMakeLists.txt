@@ -9,6 +9,5 @@ add_library(ribfarm_farm STATIC
   StorageFault.cpp
   TileCodec.cpp
 )
-target_include_directories(ribfarm_farm PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ribfarm_farm PUBLIC ribfarm_proto ribfarm_state ribfarm_image PRIVATE PkgConfig::SODIUM zstd::libzstd_shared)
 ribfarm_warnings(ribfarm_farm)

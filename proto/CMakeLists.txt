@@ -9,6 +9,5 @@ add_library(ribfarm_proto STATIC
 protobuf_generate(TARGET ribfarm_proto LANGUAGE cpp PROTOS ${CMAKE_CURRENT_SOURCE_DIR}/ribfarm.proto
                   IMPORT_DIRS ${CMAKE_CURRENT_SOURCE_DIR} PROTOC_OUT_DIR ${CMAKE_CURRENT_BINARY_DIR})
 target_sources(ribfarm_proto PRIVATE ribfarm.proto)
-target_include_directories(ribfarm_proto PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(ribfarm_proto PUBLIC protobuf::libprotobuf cppzmq PkgConfig::SODIUM CLI11::CLI11)
 ribfarm_warnings(ribfarm_proto)

@@ -32,7 +32,6 @@ add_library(ribfarm_server STATIC
   WorkerSessions.cpp
   WorkStates.cpp
 )
-target_include_directories(ribfarm_server PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ribfarm_server PUBLIC ribfarm_proto ribfarm_farm ribfarm_display ribfarm_video SQLite::SQLite3)
 ribfarm_warnings(ribfarm_server)
 

@@ -39,5 +39,4 @@ add_custom_command(OUTPUT ${table}
   DEPENDS ${compiled_shaders} ${CMAKE_CURRENT_SOURCE_DIR}/EmbedShaders.cmake
   COMMENT "the table of the standard shaders" VERBATIM)
 add_library(ribfarm_standard_shaders STATIC ${table})
-target_include_directories(ribfarm_standard_shaders PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 ribfarm_warnings(ribfarm_standard_shaders)

@@ -14,7 +14,6 @@ function(ribfarm_gtest name)
   endif()
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE GTest::gtest_main GTest::gmock ${T_LIBS})
-  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_FUNCTION_LIST_DIR})
   target_compile_definitions(${name} PRIVATE
     RIBFARM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     RIBFARM_SHARED_DIR="${RIBFARM_SHARED_DIR}"

@@ -9,7 +9,6 @@ add_library(ribfarm_video STATIC
   VideoError.cpp
   VideoOptions.cpp
 )
-target_include_directories(ribfarm_video PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ribfarm_video PUBLIC ribfarm_cli PRIVATE PkgConfig::FFMPEG PkgConfig::OIIO)
 ribfarm_warnings(ribfarm_video)
 

@@ -6,7 +6,6 @@ add_library(ribfarm_worker STATIC
   TaskRenderer.cpp
   Worker.cpp
 )
-target_include_directories(ribfarm_worker PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ribfarm_worker PUBLIC ribfarm_proto ribfarm_farm ribfarm_render PRIVATE ribfarm_slexec)
 target_compile_definitions(ribfarm_worker PRIVATE RIBFARM_VERSION="${PROJECT_VERSION}")
 ribfarm_warnings(ribfarm_worker)

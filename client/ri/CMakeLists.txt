@@ -27,8 +27,9 @@ add_library(ribfarm-ri SHARED
   RiSession.cpp
   RiTokens.cpp
 )
+# A program that links the C API includes <ri.h>, as it does from an install; the project's
+# own sources include "client/ri/ri.h" over the include root.
 target_include_directories(ribfarm-ri PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
   $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/ribfarm>)
 target_link_libraries(ribfarm-ri PRIVATE ribfarm_rib)

@@ -9,7 +9,6 @@ add_library(ribfarm_client STATIC
   LocalFarm.cpp
 )
 find_package(nlohmann_json CONFIG REQUIRED)
-target_include_directories(ribfarm_client PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ribfarm_client PUBLIC ribfarm_proto ribfarm_farm CLI11::CLI11 PRIVATE ribfarm_slcomp nlohmann_json::nlohmann_json)
 ribfarm_warnings(ribfarm_client)
 

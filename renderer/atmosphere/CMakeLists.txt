@@ -9,5 +9,4 @@ add_library(ribfarm_atmosphere STATIC
   ShaderParameters.cpp
   SkyOpticalDepth.cpp
 )
-target_include_directories(ribfarm_atmosphere PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 ribfarm_warnings(ribfarm_atmosphere)

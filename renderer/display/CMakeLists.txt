@@ -4,6 +4,5 @@
 add_library(ribfarm_display STATIC
   ImageWriter.cpp
 )
-target_include_directories(ribfarm_display PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ribfarm_display PUBLIC ribfarm_image ribfarm_state PRIVATE ribfarm_core PkgConfig::OIIO)
 ribfarm_warnings(ribfarm_display)

@@ -3,6 +3,5 @@
 include(Quadrics.cmake)
 include(PolygonMeshes.cmake)
 add_library(ribfarm_geometry STATIC Shape.cpp MotionSteps.cpp CurveSet.cpp NuPatch.cpp NurbsBasis.cpp TrimRegion.cpp Tessellation.cpp PatchMesh.cpp PointCloud.cpp SubdivisionSurface.cpp ${RIBFARM_QUADRIC_SOURCES} ${RIBFARM_POLYGON_MESH_SOURCES})
-target_include_directories(ribfarm_geometry PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ribfarm_geometry PUBLIC ribfarm_state ribfarm_core embree)
 ribfarm_warnings(ribfarm_geometry)

@@ -6,5 +6,4 @@ add_library(ribfarm_image STATIC
   FrameSelection.cpp
   ImageDifference.cpp
 )
-target_include_directories(ribfarm_image PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 ribfarm_warnings(ribfarm_image)

@@ -14,6 +14,5 @@ add_library(ribfarm_render STATIC
 if(NOT TARGET PkgConfig::SODIUM)
   pkg_check_modules(SODIUM REQUIRED IMPORTED_TARGET libsodium)
 endif()
-target_include_directories(ribfarm_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ribfarm_render PUBLIC ribfarm_core ribfarm_geometry ribfarm_shading ribfarm_image TBB::tbb PRIVATE ribfarm_slexec PkgConfig::SODIUM)
 ribfarm_warnings(ribfarm_render)

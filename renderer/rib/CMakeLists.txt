@@ -32,6 +32,5 @@ add_library(ribfarm_rib STATIC
   Signature.cpp
   Validator.cpp
 )
-target_include_directories(ribfarm_rib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(ribfarm_rib PUBLIC ZLIB::ZLIB)
 ribfarm_warnings(ribfarm_rib)

@@ -14,6 +14,5 @@ add_library(ribfarm_shading STATIC
   ShadingContext.cpp
   Texture.cpp
 )
-target_include_directories(ribfarm_shading PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ribfarm_shading PUBLIC ribfarm_geometry ribfarm_sl PRIVATE PkgConfig::OIIO)
 ribfarm_warnings(ribfarm_shading)

@@ -6,7 +6,6 @@ add_library(ribfarm_sl STATIC
   NoiseLanes.cpp
   Spline.cpp
 )
-target_include_directories(ribfarm_sl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ribfarm_sl PUBLIC ribfarm_core)
 ribfarm_warnings(ribfarm_sl)
 # The one-point noise and its many-point kernels give the same bits on every instruction set

@@ -12,6 +12,5 @@ add_library(ribfarm_slcomp STATIC
   ShaderInterface.cpp
   Type.cpp
 )
-target_include_directories(ribfarm_slcomp PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ribfarm_slcomp PUBLIC fmt::fmt PRIVATE PkgConfig::SODIUM)
 ribfarm_warnings(ribfarm_slcomp)

@@ -20,6 +20,5 @@ add_library(ribfarm_slexec STATIC
   ShaderMessages.cpp
   ShadingBuiltins.cpp
 )
-target_include_directories(ribfarm_slexec PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ribfarm_slexec PUBLIC ribfarm_slcomp ribfarm_shading ribfarm_sl PRIVATE ribfarm_atmosphere ribfarm_standard_shaders)
 ribfarm_warnings(ribfarm_slexec)

@@ -14,6 +14,5 @@ add_library(ribfarm_state STATIC
   ScreenSpaces.cpp
   Transform.cpp
 )
-target_include_directories(ribfarm_state PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ribfarm_state PUBLIC ribfarm_rib)
 ribfarm_warnings(ribfarm_state)

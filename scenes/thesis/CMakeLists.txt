@@ -8,7 +8,6 @@ add_library(ribfarm_thesis_scene STATIC
   SunPath.cpp
   ThesisScene.cpp
 )
-target_include_directories(ribfarm_thesis_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ribfarm_thesis_scene PUBLIC ribfarm-ri)
 ribfarm_warnings(ribfarm_thesis_scene)
 

@@ -3,7 +3,6 @@
 # (tests/faults/run-faults.sh); label "unit": a bounded subset with short faults for CI.
 add_library(ribfarm_fault_farm STATIC
   NetnsTopology.cpp NetnsFarm.cpp FarmCommands.cpp FarmLedger.cpp FaultReport.cpp ReferenceFrames.cpp)
-target_include_directories(ribfarm_fault_farm PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ribfarm_fault_farm PUBLIC ribfarm_test_farm ribfarm_client PkgConfig::OIIO SQLite::SQLite3)
 target_compile_definitions(ribfarm_fault_farm PRIVATE
   RIBFARM_COORDINATOR_BIN="$<TARGET_FILE:ribfarm-coordinator>"

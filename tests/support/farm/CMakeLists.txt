@@ -1,7 +1,6 @@
 # libribfarm_test_farm: real coordinator and worker processes for the suites that run the farm
 # (farm, faults, security), with ribrender for reference frames (FarmHarness.h).
 add_library(ribfarm_test_farm STATIC FarmHarness.cpp)
-target_include_directories(ribfarm_test_farm PUBLIC ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(ribfarm_test_farm PUBLIC ribfarm_client PRIVATE PkgConfig::OIIO)
 target_compile_definitions(ribfarm_test_farm PRIVATE
   RIBFARM_COORDINATOR_BIN="$<TARGET_FILE:ribfarm-coordinator>"

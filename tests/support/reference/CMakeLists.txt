@@ -24,6 +24,5 @@ add_library(ribfarm_reference_shaders STATIC
   SkyModel.cpp
   SpotLight.cpp
 )
-target_include_directories(ribfarm_reference_shaders PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ribfarm_reference_shaders PUBLIC ribfarm_shading PRIVATE ribfarm_slexec ribfarm_atmosphere)
 ribfarm_warnings(ribfarm_reference_shaders)
