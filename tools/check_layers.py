@@ -1,13 +1,16 @@
 #!/usr/bin/env python3
-"""Fails on any #include "..." that runs up a layer or sideways between peers.
+"""Fails on any #include "..." that runs up a layer, sideways between peers, or not from the root.
 
-Reads every quoted include under the source folders, resolves it to the folder that holds
-the included file, and checks it against the layer map (tools/layers.txt). Includes are bare
-names over several -I paths today, so a name is resolved the way the compiler would find it:
-beside the including file first, else by searching the source folders; a name that two
-folders hold is reported as ambiguous. The violations that exist today are listed in the
-baseline (tools/layers-baseline.txt), which may only shrink: an entry that no longer occurs
-fails too.
+Reads every quoted include under the source folders and checks the folder that holds the
+included file against the layer map (tools/layers.txt). The build has one include root (the
+repository and, for generated headers, the build folder), so an include names its file by
+its path from the root: "renderer/rib/Request.h", or a generated header that the map lists
+("renderer/rib/RequestIds.h"). An include that does not (a bare name, or a path relative to
+the including file, which the compiler looks for beside that file first) is a problem that
+the baseline does not excuse, reported with the path to write. Angle-bracket includes are
+third-party headers, or the C API's <ri.h> as its users include it, and are not read. The
+layer violations that exist today are listed in the baseline (tools/layers-baseline.txt),
+which may only shrink: an entry that no longer occurs fails too.
 
     tools/check_layers.py [--root DIR] [--map FILE] [--baseline FILE]
 
@@ -31,7 +34,7 @@ class LayerMap:
     def __init__(self, path):
         self.reach = {}  # layer -> the layers it may include, itself left out
         self.wildcards = {}  # "tests" -> reach of every folder under tests/
-        self.generated = {}  # header name -> owning layer
+        self.generated = {}  # generated header's path from the build root -> owning layer
         for number, line in enumerate(path.read_text().splitlines(), 1):
             line = line.split("#", 1)[0].strip()
             if not line:
@@ -79,17 +82,18 @@ def source_files(root):
                 yield (Path(folder) / name).relative_to(root)
 
 
-def resolve(include, includer, files_by_name):
-    """The folders that could hold `include` as written in `includer` (one unless ambiguous)."""
+def resolve(include, includer, index):
+    """The folder that holds `include` as written in `includer`, or why it names none."""
     beside = os.path.normpath(includer.parent / include)
-    if beside in files_by_name["paths"]:
-        return [os.path.dirname(beside)]
-    found = {
-        os.path.dirname(path)
-        for path in files_by_name["names"].get(os.path.basename(include), [])
-        if path == include or path.endswith("/" + include)
-    }
-    return sorted(found)
+    # The compiler looks beside the including file before the include root.
+    if beside in index["paths"]:
+        return None, f'is not path-qualified: write "{beside}"'
+    if include in index["paths"] or include in index["generated"]:
+        return os.path.dirname(include), None
+    meant = [path for path in index["names"].get(os.path.basename(include), []) if path.endswith("/" + include)]
+    if meant:
+        return None, "is not path-qualified: write " + " or ".join(f'"{path}"' for path in sorted(meant))
+    return None, "names no file of the source folders and no generated header of the map"
 
 
 def read_baseline(path):
@@ -105,9 +109,9 @@ def read_baseline(path):
 
 def findings(root, layers, baseline):
     all_files = list(source_files(root))
-    index = {"paths": {str(p) for p in all_files}, "names": {}}
-    for path in all_files:
-        index["names"].setdefault(path.name, []).append(str(path))
+    index = {"paths": {str(p) for p in all_files}, "names": {}, "generated": layers.generated}
+    for path in [*map(str, all_files), *layers.generated]:
+        index["names"].setdefault(os.path.basename(path), []).append(path)
     problems, seen = [], set()
     for path in all_files:
         if path.suffix not in SOURCE_SUFFIXES:
@@ -123,20 +127,15 @@ def findings(root, layers, baseline):
             include = match.group(1)
             where = f'{path}:{number}: #include "{include}"'
             key = (str(path), include)
-            folders = resolve(include, path, index)
-            if not folders and include in layers.generated:
-                folders = [layers.generated[include]]
-            if not folders:
-                problems.append(f"{where} names no file of the source folders")
+            folder, why = resolve(include, path, index)
+            if folder is None:
+                problems.append(f"{where} {why}")
                 continue
-            if len(folders) > 1:
-                problem = f"{where} is ambiguous: {', '.join(folders)} hold it"
-            else:
-                lower = layers.layer_of(folders[0])
-                if lower is None or layers.may_include(upper, lower):
-                    continue
-                direction = "up" if layers.may_include(lower, upper) else "sideways"
-                problem = f"{where} runs {direction}: {upper} may not include {lower}"
+            lower = layers.generated.get(include) or layers.layer_of(folder)
+            if lower is None or layers.may_include(upper, lower):
+                continue
+            direction = "up" if layers.may_include(lower, upper) else "sideways"
+            problem = f"{where} runs {direction}: {upper} may not include {lower}"
             if key in baseline:
                 seen.add(key)
             else:

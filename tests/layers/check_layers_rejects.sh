@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
 # tools/check_layers.py must reject a copy of the tree that breaks its layers: with an include
-# planted in renderer/core that runs up to renderer/render (planted_violation), or with a
+# planted in renderer/core that runs up to renderer/render (planted_violation), with a
 # baseline entry whose include does not occur (stale_baseline, as when a fixed include's
-# entry stays). The copy passes before the change, so the failure is the change's.
-#   check_layers_rejects.sh planted_violation|stale_baseline SOURCE_DIR PYTHON
+# entry stays), or with an include that a layer may make but that does not name its path from
+# the root: a bare name (bare_name) or a path from the includer (relative_path). The copy
+# passes before the change, so the failure is the change's.
+#   check_layers_rejects.sh planted_violation|stale_baseline|bare_name|relative_path SOURCE_DIR PYTHON
 set -euo pipefail
 case=$1 source=$2 python=$3
 copy=$(mktemp -d)
@@ -18,13 +20,23 @@ check >/dev/null || { echo "FAIL: the unchanged copy does not pass"; check; exit
 case $case in
   planted_violation)
     file=renderer/core/Color.h
-    echo '#include "FrameRenderer.h"' >>"$copy/$file"
-    expected="$file:$(wc -l <"$copy/$file"): #include \"FrameRenderer.h\" runs up: renderer/core may not include renderer/render"
+    echo '#include "renderer/render/FrameRenderer.h"' >>"$copy/$file"
+    expected="$file:$(wc -l <"$copy/$file"): #include \"renderer/render/FrameRenderer.h\" runs up: renderer/core may not include renderer/render"
     ;;
   stale_baseline)
     file=renderer/core/Color.h
-    echo "$file FrameRenderer.h  # planted" >>"$copy/tools/layers-baseline.txt"
-    expected="$file FrameRenderer.h no longer occurs: remove it from the baseline"
+    echo "$file renderer/render/FrameRenderer.h  # planted" >>"$copy/tools/layers-baseline.txt"
+    expected="$file renderer/render/FrameRenderer.h no longer occurs: remove it from the baseline"
+    ;;
+  bare_name)
+    file=renderer/state/Attributes.h
+    echo '#include "Request.h"' >>"$copy/$file"
+    expected="$file:$(wc -l <"$copy/$file"): #include \"Request.h\" is not path-qualified: write \"renderer/rib/Request.h\""
+    ;;
+  relative_path)
+    file=renderer/state/Attributes.h
+    echo '#include "../rib/Request.h"' >>"$copy/$file"
+    expected="$file:$(wc -l <"$copy/$file"): #include \"../rib/Request.h\" is not path-qualified: write \"renderer/rib/Request.h\""
     ;;
   *) echo "unknown case $case"; exit 2 ;;
 esac
