@@ -52,7 +52,7 @@ bool JobBook::tilesIn(const FrameEntry& frame) const {
   return true;
 }
 
-FrameTally JobBook::tally(const JobEntry& job) const {
+FrameTally JobBook::tally(const JobEntry& job) {
   FrameTally t;
   t.total = int(job.frames.size());
   for (const auto& [number, frame] : job.frames) {

@@ -59,7 +59,7 @@ class JobBook {
   const FrameEntry* frameOf(TaskId id) const;
   // Every tile of the frame is in: it is ready to be written.
   bool tilesIn(const FrameEntry& frame) const;
-  FrameTally tally(const JobEntry& job) const;
+  static FrameTally tally(const JobEntry& job);
 
   // A finished job leaves with its tasks.
   void forget(JobId id);

@@ -23,39 +23,29 @@ JobEntry jobWithFrames(const std::vector<std::pair<int, FrameState>>& frames, co
   return job;
 }
 
-FrameTally tally(const JobEntry& job) {
-  FrameTally t;
-  t.total = int(job.frames.size());
-  for (const auto& [number, frame] : job.frames) {
-    t.done += frame.record.state == FrameState::Done;
-    t.failed += frame.record.state == FrameState::Failed;
-  }
-  return t;
-}
-
 }  // namespace
 
 TEST(JobVideo, AJobGoesOnWhileFramesRunOrMayArrive) {
   JobEntry job = jobWithFrames({{1, FrameState::Done}, {2, FrameState::Pending}});
-  EXPECT_EQ(jobProgress(job.record, tally(job)), JobProgress::Continues);
+  EXPECT_EQ(jobProgress(job.record, JobBook::tally(job)), JobProgress::Continues);
   job.frames[2].record.state = FrameState::Done;
   job.record.receiving = true;
-  EXPECT_EQ(jobProgress(job.record, tally(job)), JobProgress::Continues) << "its stream may bring more";
+  EXPECT_EQ(jobProgress(job.record, JobBook::tally(job)), JobProgress::Continues) << "its stream may bring more";
   job.record.receiving = false;
   job.record.state = JobState::Cancelled;
-  EXPECT_EQ(jobProgress(job.record, tally(job)), JobProgress::Continues) << "it has ended already";
+  EXPECT_EQ(jobProgress(job.record, JobBook::tally(job)), JobProgress::Continues) << "it has ended already";
 }
 
 TEST(JobVideo, EveryFrameWrittenFinishesTheVideoFirst) {
   JobEntry job = jobWithFrames({{1, FrameState::Done}, {2, FrameState::Done}});
-  EXPECT_EQ(jobProgress(job.record, tally(job)), JobProgress::FinishVideo);
+  EXPECT_EQ(jobProgress(job.record, JobBook::tally(job)), JobProgress::FinishVideo);
   job.record.video.clear();
-  EXPECT_EQ(jobProgress(job.record, tally(job)), JobProgress::Ends) << "no video asked for";
+  EXPECT_EQ(jobProgress(job.record, JobBook::tally(job)), JobProgress::Ends) << "no video asked for";
 }
 
 TEST(JobVideo, AFailedFrameEndsTheJobWithoutItsVideo) {
   JobEntry job = jobWithFrames({{1, FrameState::Done}, {2, FrameState::Failed}});
-  EXPECT_EQ(jobProgress(job.record, tally(job)), JobProgress::Ends);
+  EXPECT_EQ(jobProgress(job.record, JobBook::tally(job)), JobProgress::Ends);
 }
 
 TEST(JobVideo, AVideoBegunLateIsHandedTheFramesWrittenBefore) {
