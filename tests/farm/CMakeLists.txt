@@ -4,9 +4,5 @@ ribfarm_gtest(farm_unit_tests SOURCES tile_tests.cpp LIBS ribfarm_server)
 ribfarm_gtest(farm_tests SOURCES farm_tests.cpp storage_fault_tests.cpp ri_stream_tests.cpp thesis_farm_tests.cpp
               command_line_tests.cpp run_daemons_tests.cpp
               LIBS ribfarm_test_farm ribfarm_client ribfarm-ri ribfarm_thesis_scene PkgConfig::OIIO PkgConfig::HTTPLIB)
-add_dependencies(farm_tests ribfarm-coordinator ribfarm-worker ribfarm ribrender)
-target_compile_definitions(farm_tests PRIVATE
-  RIBFARM_COORDINATOR_BIN="$<TARGET_FILE:ribfarm-coordinator>"
-  RIBFARM_WORKER_BIN="$<TARGET_FILE:ribfarm-worker>"
-  RIBFARM_BIN="$<TARGET_FILE:ribfarm>"
-  RIBRENDER_BIN="$<TARGET_FILE:ribrender>")
+add_dependencies(farm_tests ribfarm)
+target_compile_definitions(farm_tests PRIVATE RIBFARM_BIN="$<TARGET_FILE:ribfarm>")

@@ -4,11 +4,6 @@
 add_library(ribfarm_fault_farm STATIC
   NetnsTopology.cpp NetnsFarm.cpp FarmCommands.cpp FarmLedger.cpp FaultReport.cpp ReferenceFrames.cpp)
 target_link_libraries(ribfarm_fault_farm PUBLIC ribfarm_test_farm ribfarm_client PkgConfig::OIIO SQLite::SQLite3)
-target_compile_definitions(ribfarm_fault_farm PRIVATE
-  RIBFARM_COORDINATOR_BIN="$<TARGET_FILE:ribfarm-coordinator>"
-  RIBFARM_WORKER_BIN="$<TARGET_FILE:ribfarm-worker>"
-  RIBRENDER_BIN="$<TARGET_FILE:ribrender>")
-add_dependencies(ribfarm_fault_farm ribfarm-coordinator ribfarm-worker ribrender)
 ribfarm_warnings(ribfarm_fault_farm)
 
 add_executable(fault_tests fault_tests.cpp)

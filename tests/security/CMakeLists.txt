@@ -4,12 +4,8 @@ ribfarm_gtest(security_unit_tests SOURCES security_unit_tests.cpp LIBS ribfarm_s
 
 ribfarm_gtest(abuse_tests SOURCES abuse_tests.cpp
               LIBS ribfarm_test_farm ribfarm_client ribfarm_render PkgConfig::OIIO ZLIB::ZLIB SQLite::SQLite3)
-add_dependencies(abuse_tests ribfarm-coordinator ribfarm-worker ribfarm ribrender)
-target_compile_definitions(abuse_tests PRIVATE
-  RIBFARM_COORDINATOR_BIN="$<TARGET_FILE:ribfarm-coordinator>"
-  RIBFARM_WORKER_BIN="$<TARGET_FILE:ribfarm-worker>"
-  RIBFARM_BIN="$<TARGET_FILE:ribfarm>"
-  RIBRENDER_BIN="$<TARGET_FILE:ribrender>")
+add_dependencies(abuse_tests ribfarm)
+target_compile_definitions(abuse_tests PRIVATE RIBFARM_BIN="$<TARGET_FILE:ribfarm>")
 
 # The deployment files: systemd units verified, manifests and compose file checked.
 add_test(NAME deploy_files_valid COMMAND bash ${PROJECT_SOURCE_DIR}/deploy/validate.sh ${PROJECT_BINARY_DIR})

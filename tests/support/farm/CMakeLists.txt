@@ -2,7 +2,8 @@
 # (farm, faults, security), with ribrender for reference frames (FarmHarness.h).
 add_library(ribfarm_test_farm STATIC FarmHarness.cpp)
 target_link_libraries(ribfarm_test_farm PUBLIC ribfarm_client PRIVATE PkgConfig::OIIO)
-target_compile_definitions(ribfarm_test_farm PRIVATE
+# The programs' paths are PUBLIC: every suite that runs the farm starts them too.
+target_compile_definitions(ribfarm_test_farm PUBLIC
   RIBFARM_COORDINATOR_BIN="$<TARGET_FILE:ribfarm-coordinator>"
   RIBFARM_WORKER_BIN="$<TARGET_FILE:ribfarm-worker>"
   RIBRENDER_BIN="$<TARGET_FILE:ribrender>")
