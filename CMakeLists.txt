@@ -28,6 +28,8 @@ find_package(fmt CONFIG REQUIRED)
 find_package(embree 3 CONFIG REQUIRED)
 # OpenImageIO through pkg-config: its CMake package names OpenCV paths that need not exist.
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
+# libtiff for the colour TIFF files most renders write, without OpenImageIO's load.
+pkg_check_modules(TIFF REQUIRED IMPORTED_TARGET libtiff-4)
 find_package(TBB CONFIG REQUIRED)
 # FFmpeg for the video assembly (video/).
 pkg_check_modules(FFMPEG REQUIRED IMPORTED_TARGET libavformat libavcodec libswscale libavutil)

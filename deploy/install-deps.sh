@@ -11,7 +11,7 @@ packages=(
   zlib1g-dev libzstd-dev libfmt-dev libspdlog-dev libcli11-dev
   libgtest-dev libgmock-dev
   # renderer
-  libembree-dev libopenimageio-dev openimageio-tools libtbb-dev
+  libembree-dev libopenimageio-dev openimageio-tools libtiff-dev libtbb-dev
   # farm
   libzmq3-dev cppzmq-dev libsodium-dev libprotobuf-dev protobuf-compiler
   libsqlite3-dev libcpp-httplib-dev nlohmann-json3-dev

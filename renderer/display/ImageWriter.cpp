@@ -10,6 +10,7 @@
 
 #include "renderer/core/SampleHash.h"
 #include "renderer/imageio/ImageModule.h"
+#include "renderer/imageio/WriteImage.h"
 #include "renderer/state/ScreenSpaces.h"
 
 namespace ribfarm::display {
@@ -188,10 +189,9 @@ std::vector<std::string> writeDisplays(const state::FrameScene& frame, const ima
         if (channels->alpha) put(c[3], 3);
         if (channels->depth) out[n++] = image.depth[at];
       }
-    const imageio::ImageLibrary& library = imageio::imageLibrary();
     if (d.type == "shadow") {
       // The depth as a tiled, MIP-mapped shadow map, as MakeShadow makes of a zfile.
-      const std::string why = library.makeTexture(imageio::TextureMode::Shadow, {layout, attributes, pixels.data()},
+      const std::string why = imageio::imageLibrary().makeTexture(imageio::TextureMode::Shadow, {layout, attributes, pixels.data()},
                                                   path.string(), {formatFor(d, path), {}, {}, {}});
       if (why.empty())
         written.push_back(path.string());
@@ -203,12 +203,12 @@ std::vector<std::string> writeDisplays(const state::FrameScene& frame, const ima
     imageio::WriteResult result;
     if (format == imageio::PixelType::UInt8) {
       std::vector<uint8_t> q(pixels.begin(), pixels.end());
-      result = library.write(path.string(), formatFor(d, path), layout, attributes, format, q.data());
+      result = imageio::writeImage(path.string(), formatFor(d, path), layout, attributes, format, q.data());
     } else if (format == imageio::PixelType::UInt16) {
       std::vector<uint16_t> q(pixels.begin(), pixels.end());
-      result = library.write(path.string(), formatFor(d, path), layout, attributes, format, q.data());
+      result = imageio::writeImage(path.string(), formatFor(d, path), layout, attributes, format, q.data());
     } else {
-      result = library.write(path.string(), formatFor(d, path), layout, attributes, format, pixels.data());
+      result = imageio::writeImage(path.string(), formatFor(d, path), layout, attributes, format, pixels.data());
     }
     if (!result.opened) {
       report(sink, rib::Severity::Error, rib::ErrorCode::System, "cannot write display \"" + d.name + "\" to " + path.string() + ": " + result.error);

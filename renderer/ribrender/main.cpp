@@ -52,10 +52,13 @@ int main(int argc, char** argv) {
   app.add_flag("--progress", progress, "show a progress bar with the time left (on a terminal), then each file written");
   app.add_option("-o,--output-dir", outputDir, "directory for relative display names");
   if (auto code = cli::parse(app, argc, argv)) return *code;
-  // A render writes images: the image module is loaded now, before the render threads start.
-  // Loaded later, from a process with threads, its libraries' thread-local storage is what
-  // LeakSanitizer (LLVM 15, glibc 2.36) misreads at exit and crashes on in the test builds.
+#if RIBFARM_SANITIZED
+  // The test builds load the image module now, before the render threads start: loaded later,
+  // from a process with threads, its libraries' thread-local storage is what LeakSanitizer
+  // (LLVM 15, glibc 2.36) misreads at exit and crashes on. Other builds load it when a
+  // render first needs it (a texture, a map, a file other than a colour TIFF).
   ribfarm::imageio::imageLibrary();
+#endif
 
   auto selection = frames.empty() ? image::FrameSelection::all() : image::FrameSelection::parse(frames);
   if (!selection) {

@@ -19,9 +19,12 @@ foreach(program ribrender ribfarm-worker ribfarm-coordinator ribfarm ribtool)
 endforeach()
 add_test(NAME image_module_loads_image_library
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_needed.sh $<TARGET_FILE:ribfarm-oiio> present libOpenImageIO)
-# The installed ribrender finds the installed module, and says where it looked without it.
+# The installed ribrender finds the installed module when a render needs it, and says where it
+# looked without it; a colour TIFF is written without it (but the sanitizer builds load it at
+# start: renderer/ribrender/main.cpp).
 add_test(NAME installed_ribrender_loads_image_module
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/installed_image_module.sh ${CMAKE_COMMAND} ${PROJECT_BINARY_DIR})
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/installed_image_module.sh ${CMAKE_COMMAND} ${PROJECT_BINARY_DIR}
+                 $<IF:$<BOOL:${RIBFARM_SANITIZE}>,sanitized,plain>)
 set_tests_properties(coordinator_loads_no_renderer worker_loads_renderer ribslc_loads_no_cxx_library
                      ${image_tests} image_module_loads_image_library
                      installed_ribrender_loads_image_module

@@ -1,10 +1,12 @@
 #!/usr/bin/env bash
 # Installs the build like a user would and checks where ribrender finds the image library's
-# module (ribfarm-oiio.so, in lib/ribfarm): a render writes its TIFF through it, --help
-# loads no OpenImageIO, and without the module a render stops naming it and where it looked.
-#   installed_image_module.sh CMAKE BUILD_DIR
+# module (ribfarm-oiio.so, in lib/ribfarm): --help loads no OpenImageIO; a colour TIFF is
+# written without it (libtiff alone) but a PNG through it; without the module a PNG render
+# stops naming it and where it looked. A sanitized build loads the module at every render's
+# start (renderer/ribrender/main.cpp says why), so there the TIFF render needs it too.
+#   installed_image_module.sh CMAKE BUILD_DIR plain|sanitized
 set -euo pipefail
-cmake=$1 build=$2
+cmake=$1 build=$2 kind=$3
 
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
@@ -13,9 +15,10 @@ prefix=$work/prefix
 module=$(find "$prefix" -name ribfarm-oiio.so)
 [[ $module == "$prefix"/lib*/ribfarm/ribfarm-oiio.so ]] || { echo "module installed as '$module'" >&2; exit 1; }
 
-cat >"$work/sphere.rib" <<'RIB'
+scene() {  # scene FILE TYPE: a small sphere displayed to FILE
+  cat <<RIB
 Format 16 12 1
-Display "sphere.tif" "file" "rgba"
+Display "$1" "file" "rgba"
 Projection "perspective" "fov" 40
 Translate 0 0 5
 WorldBegin
@@ -23,22 +26,38 @@ Surface "matte"
 Sphere 1 -1 1 360
 WorldEnd
 RIB
+}
+scene sphere.tif >"$work/tiff.rib"
+scene sphere.png >"$work/png.rib"
+loads_oiio() { grep -q "calling init: .*libOpenImageIO" "$1"; }
+
 cd "$work"
 LD_DEBUG=libs "$prefix/bin/ribrender" --help >/dev/null 2>"$work/help.log"
 if grep -q "libOpenImageIO" "$work/help.log"; then
   echo "ribrender --help loaded OpenImageIO" >&2
   exit 1
 fi
-LD_DEBUG=libs "$prefix/bin/ribrender" sphere.rib 2>"$work/render.log"
-grep -q "calling init: .*libOpenImageIO" "$work/render.log" || { echo "the render did not load OpenImageIO" >&2; exit 1; }
+LD_DEBUG=libs "$prefix/bin/ribrender" tiff.rib 2>"$work/tiff.log"
 test -s sphere.tif
+if [[ $kind == plain ]] && loads_oiio "$work/tiff.log"; then
+  echo "the TIFF render loaded OpenImageIO" >&2
+  exit 1
+fi
+LD_DEBUG=libs "$prefix/bin/ribrender" png.rib 2>"$work/png.log"
+loads_oiio "$work/png.log" || { echo "the PNG render did not load OpenImageIO" >&2; exit 1; }
+test -s sphere.png
 
-rm "$module" sphere.tif
-if "$prefix/bin/ribrender" sphere.rib 2>"$work/missing.log"; then
-  echo "ribrender rendered without its image module" >&2
+rm "$module" sphere.png
+if "$prefix/bin/ribrender" png.rib 2>"$work/missing.log"; then
+  echo "ribrender rendered a PNG without its image module" >&2
   exit 1
 fi
 grep -F "cannot load the image library ribfarm-oiio.so" "$work/missing.log" >/dev/null
 grep -F "$(dirname "$module")" "$work/missing.log" >/dev/null || { cat "$work/missing.log" >&2; exit 1; }
-test ! -e sphere.tif
-echo "installed ribrender loads its image module when it writes an image, and says where it looked without it"
+test ! -e sphere.png
+if [[ $kind == plain ]]; then
+  rm sphere.tif
+  "$prefix/bin/ribrender" tiff.rib 2>"$work/tiff-alone.log" || { cat "$work/tiff-alone.log" >&2; exit 1; }
+  test -s sphere.tif
+fi
+echo "installed ribrender ($kind build) loads its image module when an image needs it, and says where it looked without it"
