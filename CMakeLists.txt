@@ -70,6 +70,15 @@ add_subdirectory(client)
 # The thesis scene generator (RenderMan C API program).
 add_subdirectory(scenes/thesis)
 
+# The benchmarks' plots are matplotlib scripts (bench/plots/), run by the benchmarks and by
+# their tests (tests/plots) with Debian's python3, to which deploy/install-deps.sh gives
+# python3-matplotlib: a python3 earlier on PATH (pyenv's, a virtualenv's) may lack it.
+# Without matplotlib a benchmark prints the command that draws its plot.
+find_program(RIBFARM_PLOT_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(NOT RIBFARM_PLOT_PYTHON)
+  set(RIBFARM_PLOT_PYTHON ${Python3_EXECUTABLE})
+endif()
+
 # The C++ reference shaders that tests and benchmarks check the shading language against.
 if(RIBFARM_TESTS OR RIBFARM_BENCH)
   add_subdirectory(tests/support/reference)

@@ -7,18 +7,20 @@ add_executable(bench_render render_bench.cpp)
 target_link_libraries(bench_render PRIVATE ribfarm_render ribfarm_slexec CLI11::CLI11)
 ribfarm_warnings(bench_render)
 
-# Report plots (PNG through OpenImageIO), shared by the benchmarks that write them.
-add_library(ribfarm_bench_plot STATIC support/Plot.cpp)
-target_link_libraries(ribfarm_bench_plot PUBLIC PkgConfig::OIIO)
+# Report plots: the benchmarks that write them run their script in bench/plots/ (matplotlib)
+# on the CSV they wrote.
+add_library(ribfarm_bench_plot STATIC support/PlotScript.cpp)
+target_compile_definitions(ribfarm_bench_plot PRIVATE RIBFARM_PLOT_PYTHON="${RIBFARM_PLOT_PYTHON}"
+                           RIBFARM_PLOT_SCRIPTS="${CMAKE_CURRENT_SOURCE_DIR}/plots")
 ribfarm_warnings(ribfarm_bench_plot)
 
 add_executable(bench_sampling_error sampling_error.cpp)
-target_link_libraries(bench_sampling_error PRIVATE ribfarm_render ribfarm_bench_plot CLI11::CLI11)
+target_link_libraries(bench_sampling_error PRIVATE ribfarm_render ribfarm_bench_plot PkgConfig::OIIO CLI11::CLI11)
 ribfarm_warnings(bench_sampling_error)
 
 # The irradiance cache's error against time on the Cornell box, against brute force (CSV, PNG).
 add_executable(bench_gi_accuracy gi_accuracy.cpp)
-target_link_libraries(bench_gi_accuracy PRIVATE ribfarm_render ribfarm_bench_plot CLI11::CLI11)
+target_link_libraries(bench_gi_accuracy PRIVATE ribfarm_render ribfarm_bench_plot PkgConfig::OIIO CLI11::CLI11)
 target_compile_definitions(bench_gi_accuracy PRIVATE RIBFARM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 ribfarm_warnings(bench_gi_accuracy)
 

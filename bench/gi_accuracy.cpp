@@ -9,7 +9,8 @@
 // record is ever close enough to another point), not from random() as the brute-force rows
 // do, so its rays are not theirs; its own noise is estimated from a second reference with
 // half the rays (the RMSE between them is sqrt(3) times the reference's). Prints a table and
-// writes gi-accuracy.csv, gi-accuracy.png and the cached picture gi-cornell.png.
+// writes gi-accuracy.csv, the cached picture gi-cornell.png and, from the CSV, the plot
+// gi-accuracy.png (bench/plots/gi_accuracy.py).
 //   bench_gi_accuracy [-o DIR] [--size 96] [--samples 1] [--reference-rays 1024] [--threads N]
 // docs/gi-accuracy.md was made with `bench_gi_accuracy -o docs` (Release build).
 #include <CLI/CLI.hpp>
@@ -24,7 +25,7 @@
 #include <string>
 #include <vector>
 
-#include "bench/support/Plot.h"
+#include "bench/support/PlotScript.h"
 #include "bench/support/SceneFromRib.h"
 #include "renderer/image/ImageDifference.h"
 #include "renderer/render/FrameRenderer.h"
@@ -110,7 +111,6 @@ int main(int argc, char** argv) {
   csv << "method,maxerror,rays,seconds,prepass_seconds,records,rmse_linear_rgb,psnr_db\n";
   csv << "\"reference noise (estimated)\"," << 0 << "," << referenceRays << "," << reference.seconds << "," << reference.prepassSeconds
       << "," << reference.records << "," << referenceNoise << "," << 20 * std::log10(1 / referenceNoise) << "\n";
-  std::vector<std::pair<Setting, std::pair<double, double>>> rows;  // (seconds, rmse)
   for (const Setting& s : settings) {
     const Result r = renderScene(scene(s), threads);
     if (r.image.rgba.size() != reference.image.rgba.size()) return 1;
@@ -119,32 +119,10 @@ int main(int argc, char** argv) {
                 r.prepassSeconds, static_cast<unsigned long long>(r.records), e, psnr);
     csv << '"' << s.family << "\"," << s.maxError << "," << s.rays << "," << r.seconds << "," << r.prepassSeconds << "," << r.records
         << "," << e << "," << psnr << "\n";
-    rows.push_back({s, {r.seconds, e}});
     if (s.family == "cache, 256 rays" && s.maxError == 0.1f) writePicture(r.image, out + "/gi-cornell.png");
   }
-  struct Family {
-    std::string name;
-    bool connect;
-  };
-  const std::vector<Family> families{{"brute force", true}, {"cache, 64 rays", true}, {"cache, 256 rays", true}};
-  const auto series = bench::seriesByFamily(
-      families, rows, [](const Family& f, const auto& row) { return row.first.family == f.name; },
-      [](const auto& row) {
-        char label[32];
-        if (row.first.maxError > 0) std::snprintf(label, sizeof label, "e=%.2g", double(row.first.maxError));
-        else std::snprintf(label, sizeof label, "%d", row.first.rays);
-        return bench::PlotPoint{row.second.first, row.second.second, label};
-      });
-  bench::PlotOptions options;
-  options.title = "Cornell box " + std::to_string(size) + "x" + std::to_string(size) + ": RMSE against brute force, " +
-                  std::to_string(referenceRays) + " rays";
-  options.xLabel = "render time (s)";
-  options.yLabel = "RMSE (linear RGB)";
-  std::string error;
-  if (!bench::writePlot(out + "/gi-accuracy.png", series, options, &error)) {
-    std::fprintf(stderr, "%s\n", error.c_str());
-    return 1;
-  }
-  std::printf("wrote %s/gi-accuracy.csv, gi-accuracy.png and gi-cornell.png\n", out.c_str());
+  csv.close();
+  std::printf("wrote %s/gi-accuracy.csv and gi-cornell.png\n", out.c_str());
+  bench::drawPlot("gi_accuracy", out + "/gi-accuracy.csv", out + "/gi-accuracy.png", {"--size", std::to_string(size)});
   return 0;
 }

@@ -1,8 +1,9 @@
 // Image error against render time for PixelSamples 1x1 .. 8x8 on a scene that needs every
 // kind of sampling ribrender does: depth of field, motion blur and an area light (soft
 // shadows), beside a point-sampled distant light. The reference is the same scene at 16x16.
-// Prints a table and writes sampling-error.csv, sampling-error.png and the reference picture
-// sampling-reference.png into the output folder.
+// Prints a table and writes sampling-error.csv and the reference picture sampling-reference.png
+// into the output folder, and from the CSV the plot sampling-error.png
+// (bench/plots/sampling_error.py).
 //   bench_sampling_error [-o DIR] [--width 240] [--height 160] [--threads N]
 #include <CLI/CLI.hpp>
 #include <OpenImageIO/imagebuf.h>
@@ -16,7 +17,7 @@
 #include <string>
 #include <vector>
 
-#include "bench/support/Plot.h"
+#include "bench/support/PlotScript.h"
 #include "bench/support/SceneFromRib.h"
 #include "renderer/image/ImageDifference.h"
 #include "renderer/render/FrameRenderer.h"
@@ -124,24 +125,16 @@ int main(int argc, char** argv) {
   std::printf("%-8s %10s %12s %12s %14s\n", "samples", "seconds", "Mrays", "RMSE", "RMSE*sqrt(t)");
   std::ofstream csv(out + "/sampling-error.csv");
   csv << "pixel_samples,samples_per_pixel,seconds,rays,rmse_linear_rgb\n";
-  bench::PlotSeries series{"DOF + motion + area light", {}, true};
   for (int n = 1; n <= 8; ++n) {
     Result r = renderScene(scene(width, height, n), threads);
     if (r.image.rgba.size() != reference.image.rgba.size()) return 1;
     double e = image::colourRootMeanSquareError(r.image, reference.image);
     std::printf("%dx%-6d %10.3f %12.2f %12.5f %14.5f\n", n, n, r.seconds, r.rays / 1e6, e, e * std::sqrt(r.seconds));
     csv << n << "x" << n << "," << n * n << "," << r.seconds << "," << r.rays << "," << e << "\n";
-    series.points.push_back({r.seconds, e, std::to_string(n) + "x" + std::to_string(n)});
   }
-  bench::PlotOptions options;
-  options.title = "Image RMSE against a 16x16 reference, " + std::to_string(width) + "x" + std::to_string(height);
-  options.xLabel = "render time (s)";
-  options.yLabel = "RMSE (linear RGB)";
-  std::string error;
-  if (!bench::writePlot(out + "/sampling-error.png", {series}, options, &error)) {
-    std::fprintf(stderr, "%s\n", error.c_str());
-    return 1;
-  }
-  std::printf("wrote %s/sampling-error.csv and %s/sampling-error.png\n", out.c_str(), out.c_str());
+  csv.close();
+  std::printf("wrote %s/sampling-error.csv\n", out.c_str());
+  bench::drawPlot("sampling_error", out + "/sampling-error.csv", out + "/sampling-error.png",
+                  {"--size", std::to_string(width) + "x" + std::to_string(height)});
   return 0;
 }

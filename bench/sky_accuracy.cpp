@@ -3,7 +3,8 @@
 // sweeps; jittered, so bias and spread over seeds), the bounded-step quadrature at several
 // tolerances, Gauss-Legendre n = 4..64, in float and double; and the radial model on grazing
 // rays. Errors are against the long-double references of renderer/atmosphere/Reference.h.
-// Prints a table and writes sky-accuracy.csv and sky-accuracy.png into the output directory.
+// Prints a table and writes sky-accuracy.csv into the output directory, and from it
+// sky-accuracy.png (bench/plots/sky_accuracy.py, when python3 has matplotlib).
 //
 //   bench_sky_accuracy [DIR] [--rays N] [--seeds N] [--image-seeds N] [--no-image]   (DIR defaults to out/sky-accuracy/)
 // and then the image-level table (sky_image_accuracy.cpp): sky-image-accuracy.csv and .png.
@@ -23,7 +24,7 @@
 #include <vector>
 
 #include "bench/sky_image_accuracy.h"
-#include "bench/support/Plot.h"
+#include "bench/support/PlotScript.h"
 #include "renderer/atmosphere/BoundedStepQuadrature.h"
 #include "renderer/atmosphere/GaussLegendre.h"
 #include "renderer/atmosphere/OpticalDepth.h"
@@ -48,7 +49,6 @@ constexpr double kA = 50, kB = 200, kZ0 = 0, kTe = 19.9999;
 
 struct Row {
   std::string method, precision, parameter;
-  std::string label;  // short, beside the point in the plot
   double nsPerRay = 0, evaluations = 0;
   double maxRel = 0, meanRel = 0, bias = 0, sd = 0;
   std::array<double, 3> maxT{};  // |T - T_ref| per channel, factors (1, 2.25, 21)
@@ -135,16 +135,15 @@ void planarRows(std::vector<Row>& rows, int rayCount, int seeds, const char* pre
     for (size_t i = 0; i < zd.size(); ++i)
       jitter[size_t(s)][i] = T(sl::ShadingRandom(core::SampleKey{0, int(i), 0, uint32_t(s)}, 0).next());
 
-  auto add = [&](const char* method, std::string parameter, bool jittered, Method<T> f, std::string label = "") {
+  auto add = [&](const char* method, std::string parameter, bool jittered, Method<T> f) {
     rows.push_back(measure<T>(method, precision, std::move(parameter), problem, jitter, jittered, f));
-    rows.back().label = label.empty() ? rows.back().parameter : label;
   };
   add("thesis-analytic", "listing", false, [&](size_t i, T) {
     return std::pair{atmosphere::thesisAnalyticTau(air, {z0, zd[i], te}), 1};
   });
   add("exact", "", false, [&](size_t i, T) { return std::pair{atmosphere::exactTau(air, {z0, zd[i], te}), 1}; });
   auto white = [](T) { return Rgb<T>{1, 1, 1}; };
-  auto trapezoid = [&](const char* name, atmosphere::TrapezoidSettings<T> s, std::string label) {
+  auto trapezoid = [&](const char* name, atmosphere::TrapezoidSettings<T> s) {
     std::string p = "k=" + std::to_string(int(s.k));
     p += " min=";
     p += std::to_string(double(s.minStep)).substr(0, 7);
@@ -153,20 +152,20 @@ void planarRows(std::vector<Row>& rows, int rayCount, int seeds, const char* pre
     add(name, p, true, [&, s](size_t i, T u) {
       auto m = atmosphere::thesisTrapezoid(air, z0, zd[i], te, s, u, white, atmosphere::TrapezoidOutput::VolumeAndTau);
       return std::pair{m.tau, m.steps};
-    }, label);
+    });
   };
-  trapezoid("trapezoid-defaults", atmosphere::TrapezoidSettings<T>{}, "defaults");
-  trapezoid("trapezoid-dome", atmosphere::TrapezoidSettings<T>::dome(), "dome");
+  trapezoid("trapezoid-defaults", atmosphere::TrapezoidSettings<T>{});
+  trapezoid("trapezoid-dome", atmosphere::TrapezoidSettings<T>::dome());
   for (T k : {T(10), T(200), T(1000)}) {
     auto s = atmosphere::TrapezoidSettings<T>::dome();
     s.k = k;
-    trapezoid("trapezoid-k", s, "k=" + std::to_string(int(k)));
+    trapezoid("trapezoid-k", s);
   }
   for (auto [lo, hi] : {std::pair{T(1e-4), T(0.1)}, std::pair{T(1e-5), T(0.02)}}) {
     auto s = atmosphere::TrapezoidSettings<T>::dome();
     s.minStep = lo;
     s.maxStep = hi;
-    trapezoid("trapezoid-increment", s, "steps " + std::to_string(double(lo)).substr(0, 7) + ".." + std::to_string(double(hi)).substr(0, 4));
+    trapezoid("trapezoid-increment", s);
   }
   for (double tol : {1e-2, 1e-4, 1e-6, 1e-9, 1e-12}) {
     if (sizeof(T) == sizeof(float) && tol < 1e-6) continue;  // below float rounding
@@ -200,13 +199,11 @@ void radialRows(std::vector<Row>& rows, int rayCount) {
   rows.push_back(measure<double>("radial-chapman", "double", "", problem, noJitter, false, [&](size_t i, double) {
     return std::pair{atmosphere::radialChapmanTau(air, rays[i]), 0};
   }));
-  rows.back().label = "radial Chapman";
   for (int n : {8, 16, 32, 64}) {
     rows.push_back(measure<double>("radial-gauss-legendre", "double", "n=" + std::to_string(n), problem, noJitter,
                                    false, [&, n](size_t i, double) {
                                      return std::pair{atmosphere::radialGaussLegendreTau(air, rays[i], n), n};
                                    }));
-    rows.back().label = "radial n=" + std::to_string(n);
   }
 }
 
@@ -233,39 +230,6 @@ bool writeCsv(const std::filesystem::path& path, const std::vector<Row>& rows) {
   return bool(out);
 }
 
-bool writeAccuracyPlot(const std::filesystem::path& path, const std::vector<Row>& rows, std::string& error) {
-  // Eight series at most (the palette's size): the thesis shaders in float as SL runs them,
-  // the corrected methods in double; the table and CSV have every precision.
-  struct Family {
-    const char* name;
-    const char* precision;
-    std::vector<std::string> methods;
-    bool connect;
-  };
-  const Family families[] = {
-      {"cielo listing (float)", "float", {"thesis-analytic"}, false},
-      {"exact form (double)", "double", {"exact"}, false},
-      {"exact form (float)", "float", {"exact"}, false},
-      {"cielo_trapecio (float)", "float", {"trapezoid-defaults", "trapezoid-dome", "trapezoid-k", "trapezoid-increment"}, false},
-      {"bounded-step GL8 (double)", "double", {"bounded-step"}, true},
-      {"GL n=4..64 (double)", "double", {"gauss-legendre"}, true},
-      {"radial Chapman (double)", "double", {"radial-chapman"}, false},
-      {"radial GL (double)", "double", {"radial-gauss-legendre"}, true}};
-  const std::vector<PlotSeries> series = seriesByFamily(
-      families, rows,
-      [](const Family& f, const auto& r) {
-        return r.precision == f.precision && std::find(f.methods.begin(), f.methods.end(), r.method) != f.methods.end();
-      },
-      [](const auto& r) { return PlotPoint{r.nsPerRay, std::max(r.maxRel, 1e-17), r.label}; });
-  PlotOptions options;
-  options.title = "Optical depth: max relative error against time per ray (thesis dome, te = 20)";
-  options.xLabel = "ns per ray (x 240,000 for a 600x400 frame)";
-  options.yLabel = "max |relative error of tau|";
-  options.width = 1200;
-  options.height = 800;
-  return writePlot(path.string(), series, options, &error);
-}
-
 }  // namespace
 }  // namespace ribfarm::bench
 
@@ -274,7 +238,7 @@ int main(int argc, char** argv) {
   CLI::App app{"Optical-depth accuracy against time for the thesis sky methods"};
   std::string dir = "out/sky-accuracy/";
   int rays = 2048, seeds = 16;
-  app.add_option("dir", dir, "output directory for sky-accuracy.csv and sky-accuracy.png");
+  app.add_option("dir", dir, "output directory for sky-accuracy.csv and .png, sky-image-accuracy.csv and .png");
   app.add_option("--rays", rays, "rays per method")->check(CLI::Range(16, 1 << 20));
   app.add_option("--seeds", seeds, "jitter seeds for the trapezoid march")->check(CLI::Range(1, 1024));
   SkyImageOptions image;
@@ -313,12 +277,8 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "bench_sky_accuracy: cannot write %s\n", (out / "sky-accuracy.csv").c_str());
     return 1;
   }
-  std::string error;
-  if (!writeAccuracyPlot(out / "sky-accuracy.png", rows, error)) {
-    std::fprintf(stderr, "bench_sky_accuracy: cannot write %s: %s\n", (out / "sky-accuracy.png").c_str(), error.c_str());
-    return 1;
-  }
-  std::printf("wrote %s and %s\n", (out / "sky-accuracy.csv").c_str(), (out / "sky-accuracy.png").c_str());
+  std::printf("wrote %s\n", (out / "sky-accuracy.csv").c_str());
+  drawPlot("sky_accuracy", out / "sky-accuracy.csv", out / "sky-accuracy.png");
   if (!noImage && !runSkyImageAccuracy(out, image)) return 1;
   return 0;
 }

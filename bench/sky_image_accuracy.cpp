@@ -25,7 +25,7 @@
 #include <functional>
 #include <vector>
 
-#include "bench/support/Plot.h"
+#include "bench/support/PlotScript.h"
 #include "renderer/atmosphere/BoundedStepQuadrature.h"
 #include "renderer/atmosphere/ColorDifference.h"
 #include "renderer/atmosphere/GaussLegendre.h"
@@ -184,32 +184,6 @@ bool writeCsv(const std::filesystem::path& path, const std::vector<ImageRow>& ro
   return bool(out);
 }
 
-bool writePlotFile(const std::filesystem::path& path, const std::vector<ImageRow>& rows, std::string& error) {
-  struct Family {
-    const char* name;
-    const char* method;
-    const char* precision;
-    bool connect;
-  };
-  const Family families[] = {{"cielo listing (float)", "thesis-analytic", "float", false},
-                             {"exact form (float)", "exact", "float", false},
-                             {"exact form (double)", "exact", "double", false},
-                             {"cielo_trapecio march (float)", "trapezoid", "float", false},
-                             {"bounded-step (float)", "bounded-step", "float", true},
-                             {"bounded-step (double)", "bounded-step", "double", true},
-                             {"Gauss-Legendre n=4,16,64 (double)", "gauss-legendre", "double", true}};
-  const std::vector<PlotSeries> series = seriesByFamily(
-      families, rows, [](const Family& f, const ImageRow& r) { return r.method == f.method && r.precision == f.precision; },
-      [](const ImageRow& r) { return PlotPoint{std::max(r.msPerImage, 1e-3), std::max(r.d.meanDeltaE, 1e-9), r.parameter}; });
-  PlotOptions options;
-  options.title = "Thesis sky frame 600x400: mean CIEDE2000 against the reference image, by time per image";
-  options.xLabel = "ms per image (the sky integral alone, one thread)";
-  options.yLabel = "mean Delta E 2000 (tone-mapped, exposure 1)";
-  options.width = 1200;
-  options.height = 800;
-  return writePlot(path.string(), series, options, &error);
-}
-
 }  // namespace
 
 bool runSkyImageAccuracy(const std::filesystem::path& dir, const SkyImageOptions& options) {
@@ -231,12 +205,8 @@ bool runSkyImageAccuracy(const std::filesystem::path& dir, const SkyImageOptions
     std::fprintf(stderr, "bench_sky_accuracy: cannot write %s\n", (dir / "sky-image-accuracy.csv").c_str());
     return false;
   }
-  std::string error;
-  if (!writePlotFile(dir / "sky-image-accuracy.png", rows, error)) {
-    std::fprintf(stderr, "bench_sky_accuracy: cannot write %s: %s\n", (dir / "sky-image-accuracy.png").c_str(), error.c_str());
-    return false;
-  }
-  std::printf("wrote %s and %s\n", (dir / "sky-image-accuracy.csv").c_str(), (dir / "sky-image-accuracy.png").c_str());
+  std::printf("wrote %s\n", (dir / "sky-image-accuracy.csv").c_str());
+  drawPlot("sky_image_accuracy", dir / "sky-image-accuracy.csv", dir / "sky-image-accuracy.png");
   return true;
 }
 

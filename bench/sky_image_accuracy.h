@@ -11,8 +11,9 @@ struct SkyImageOptions {
   int seeds = 16;  // for the jittered trapezoid
 };
 
-// Prints the table and writes sky-image-accuracy.csv and sky-image-accuracy.png into dir;
-// false (after a message) when a file cannot be written.
+// Prints the table and writes sky-image-accuracy.csv into dir, and from it
+// sky-image-accuracy.png (bench/plots/sky_image_accuracy.py); false (after a message) when
+// the CSV cannot be written.
 bool runSkyImageAccuracy(const std::filesystem::path& dir, const SkyImageOptions& options);
 
 }  // namespace ribfarm::bench

@@ -20,8 +20,8 @@ packages=(
   libpq-dev postgresql util-linux
   # video
   libavcodec-dev libavformat-dev libavutil-dev libswscale-dev ffmpeg
-  # text in benchmark plots
-  fonts-dejavu-core
+  # the benchmarks' plots (bench/plots/*.py)
+  python3-matplotlib
   # fault and multi-host tests
   iproute2 iptables
   # deploy/validate.sh: systemd units and the Kubernetes and compose YAML
