@@ -255,9 +255,13 @@ std::atomic<uint64_t> nextWatch{1};
 
 }  // namespace
 
-ConnectionWatch::ConnectionWatch(zmq::context_t& context, zmq::socket_t& socket, std::string endpoint, bool curve,
-                                 std::string peer)
-    : monitor_(context, zmq::socket_type::pair), endpoint_(std::move(endpoint)), curve_(curve), peer_(std::move(peer)) {
+ConnectionWatch::ConnectionWatch(zmq::context_t& context, zmq::socket_t& socket, std::string endpoint,
+                                 const CurveClientKeys* curve, std::string peer)
+    : monitor_(context, zmq::socket_type::pair),
+      endpoint_(std::move(endpoint)),
+      curve_(curve != nullptr),
+      publicKey_(curve ? curve->own.publicKey : std::string()),
+      peer_(std::move(peer)) {
   const std::string address = "inproc://ribfarm-connection-" + std::to_string(nextWatch++);
   if (zmq_socket_monitor(socket.handle(), address.c_str(),
                          ZMQ_EVENT_CONNECT_RETRIED | ZMQ_EVENT_HANDSHAKE_SUCCEEDED | ZMQ_EVENT_HANDSHAKE_FAILED_NO_DETAIL |
@@ -305,8 +309,8 @@ std::optional<ConnectFailure> ConnectionWatch::read(bool* handshook) {
       }
       case ZMQ_EVENT_HANDSHAKE_FAILED_AUTH:
         f.kind = ConnectFailure::kKeysRefused;
-        f.message = at + " refused this " + peer_ + "'s CURVE key (status " + std::to_string(value) +
-                    "): its public key must be among the coordinator's --authorized-keys";
+        f.message = at + " refused this " + peer_ + "'s CURVE key (status " + std::to_string(value) + "): its public key " +
+                    publicKey_ + " must be among the coordinator's --authorized-keys";
         return f;
       case ZMQ_EVENT_HANDSHAKE_FAILED_PROTOCOL:
         if (value == ZMQ_PROTOCOL_ERROR_ZMTP_MECHANISM_MISMATCH) {
@@ -355,7 +359,7 @@ std::optional<ribfarm::v1::Envelope> callCoordinator(zmq::context_t& context, co
   zmq::socket_t socket(context, zmq::socket_type::dealer);
   socket.set(zmq::sockopt::linger, 0);
   if (curve) applyCurveClient(socket, *curve);
-  ConnectionWatch watch(context, socket, endpoint, curve != nullptr, "client");
+  ConnectionWatch watch(context, socket, endpoint, curve, "client");
   socket.connect(endpoint);
   request.set_version(kProtocolVersion);
   std::string bytes = request.SerializeAsString();

@@ -64,10 +64,12 @@ struct ConnectFailure {
 // Watches a DEALER's connections with a ZeroMQ socket monitor. Made before the socket
 // connects; `monitor()` is polled with the socket, and `read()` says what went wrong (a
 // failed TCP connect is checked with a plain connect to the endpoint, which gives the
-// system's reason). `peer` names the one connecting in messages ("client", "worker").
+// system's reason). `curve` is the socket's CURVE keys (null: plain), whose public key a
+// refusal names; `peer` names the one connecting in messages ("client", "worker").
 class ConnectionWatch {
  public:
-  ConnectionWatch(zmq::context_t& context, zmq::socket_t& socket, std::string endpoint, bool curve, std::string peer);
+  ConnectionWatch(zmq::context_t& context, zmq::socket_t& socket, std::string endpoint, const CurveClientKeys* curve,
+                  std::string peer);
   ConnectionWatch(const ConnectionWatch&) = delete;
   ConnectionWatch& operator=(const ConnectionWatch&) = delete;
   zmq::socket_t& monitor() { return monitor_; }
@@ -79,6 +81,7 @@ class ConnectionWatch {
   zmq::socket_t monitor_;
   std::string endpoint_;
   bool curve_;
+  std::string publicKey_;  // this side's, with CURVE
   std::string peer_;
   std::optional<std::string> mechanism_;  // the peer's, once asked for
 };

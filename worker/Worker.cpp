@@ -89,8 +89,8 @@ void Worker::connect() {
   socket_->set(zmq::sockopt::sndhwm, 0);
   socket_->set(zmq::sockopt::rcvhwm, 0);
   if (settings_.curve) proto::applyCurveClient(*socket_, *settings_.curve);
-  watch_ = std::make_unique<proto::ConnectionWatch>(context_, *socket_, settings_.coordinator, settings_.curve.has_value(),
-                                                   "worker");
+  watch_ = std::make_unique<proto::ConnectionWatch>(context_, *socket_, settings_.coordinator,
+                                                   settings_.curve ? &*settings_.curve : nullptr, "worker");
   socket_->connect(settings_.coordinator);
   // Tasks leased on the old connection are the coordinator's to hand out again.
   pending_.clear();

@@ -9,7 +9,8 @@
 // With --coordinator-key and --key (or $RIBFARM_COORDINATOR_KEY and $RIBFARM_KEY) requests
 // go over CURVE.
 // Exit codes (docs/operations.md): 0 done, 1 a job failed or was cancelled (or a request was
-// refused), 2 bad usage or input, 3 the coordinator did not answer, 130/143 interrupted (run).
+// refused), 2 bad usage or input, 3 the coordinator did not answer, 4 it refused the keys, 5
+// CURVE on one side only, 130/143 interrupted (run).
 #include <CLI/CLI.hpp>
 
 #include <atomic>
@@ -32,7 +33,9 @@
 namespace v1 = ribfarm::v1;
 namespace fs = std::filesystem;
 using ribfarm::farmclient::FarmClient;
+using ribfarm::cli::kExitCurveMismatch;
 using ribfarm::cli::kExitFailed;
+using ribfarm::cli::kExitKeysRefused;
 using ribfarm::cli::kExitOk;
 using ribfarm::cli::kExitUnreachable;
 using ribfarm::cli::kExitUsage;
@@ -48,14 +51,21 @@ void onInterrupt(int signal) {
 }
 
 // Why the coordinator gave no reply: nothing listening, keys refused, CURVE required, or
-// (after the timeout) no answer.
+// (after the timeout) no answer; the keys' two cases have exit codes of their own, since
+// no retry mends them.
 int unreachable(const FarmClient& client) {
+  const ribfarm::proto::ConnectFailure& failure = client.failure();
   if (!interrupted) {
-    const std::string& why = client.failure().message;
     std::fprintf(stderr, "ribfarm: %s\n",
-                 why.empty() ? ("the coordinator at " + client.endpoint() + " does not answer").c_str() : why.c_str());
+                 failure.message.empty() ? ("the coordinator at " + client.endpoint() + " does not answer").c_str()
+                                         : failure.message.c_str());
   }
-  return kExitUnreachable;
+  switch (failure.kind) {
+    case ribfarm::proto::ConnectFailure::kKeysRefused: return kExitKeysRefused;
+    case ribfarm::proto::ConnectFailure::kCurveRequired:
+    case ribfarm::proto::ConnectFailure::kCurveUnexpected: return kExitCurveMismatch;
+    default: return kExitUnreachable;
+  }
 }
 
 void printJson(const google::protobuf::Message& m) { std::printf("%s\n", ribfarm::farmclient::jsonText(m).c_str()); }

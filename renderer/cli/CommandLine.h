@@ -9,9 +9,11 @@
 namespace ribfarm::cli {
 
 constexpr int kExitOk = 0;
-constexpr int kExitFailed = 1;       // the work failed, or a request was refused
-constexpr int kExitUsage = 2;        // bad options or input
-constexpr int kExitUnreachable = 3;  // the coordinator did not answer
+constexpr int kExitFailed = 1;         // the work failed, or a request was refused
+constexpr int kExitUsage = 2;          // bad options or input
+constexpr int kExitUnreachable = 3;    // the coordinator did not answer
+constexpr int kExitKeysRefused = 4;    // the coordinator's CURVE handshake refused this side's keys
+constexpr int kExitCurveMismatch = 5;  // CURVE on one side only: the coordinator requires it, or talks plain
 // A program stopped by a signal exits as a shell reports it: 130 for SIGINT, 143 for SIGTERM.
 constexpr int exitForSignal(int signal) { return 128 + signal; }
 

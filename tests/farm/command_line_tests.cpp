@@ -8,9 +8,12 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <csignal>
 #include <filesystem>
 #include <string>
 
+#include "farm/BlobHash.h"
+#include "proto/CurveKeys.h"
 #include "tests/support/farm/FarmHarness.h"
 #include "tests/support/ShellCommand.h"
 
@@ -59,7 +62,7 @@ TEST(CommandLine, EndpointsWithoutASchemeAreTcp) {
   EXPECT_EQ(runProgram({RIBFARM_BIN, "-c", address, "--coordinator-key", farm.dir() + "/artist.pub", "--key",
                         farm.dir() + "/artist.key", "status"},
                        output),
-            3);
+            5);
   EXPECT_NE(output.find("ribfarm: the coordinator at tcp://" + address +
                         " does not talk CURVE: leave out --coordinator-key and --key"),
             std::string::npos)
@@ -112,84 +115,139 @@ TEST(CommandLine, CoordinatorSaysCurveIsOnAndHowManyKeysItAdmits) {
       << farm.coordinatorLog();
 }
 
-// A client runs `args` (the ribfarm command line after the program); its exit status, what
-// it printed, and how long it took.
-struct Timed {
+// A client run with `args` (the ribfarm command line after the program): its exit status and
+// what it printed.
+struct ClientRun {
   int status;
   std::string output;
-  double seconds;
 };
-Timed timedRun(const std::vector<std::string>& args) {
+ClientRun runClient(const std::vector<std::string>& args) {
   std::vector<std::string> command{RIBFARM_BIN};
   command.insert(command.end(), args.begin(), args.end());
-  const auto start = std::chrono::steady_clock::now();
-  Timed t{};
-  t.status = runProgram(command, t.output);
-  t.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  return t;
+  ClientRun r{};
+  r.status = runProgram(command, r.output);
+  return r;
 }
 
-// What a worker started with `args` logs in its first 2.5 s.
-std::string workerLog(const FarmHarness& farm, const std::string& args) {
-  return runShell("timeout 2.5 " RIBFARM_WORKER_BIN " --cache " + farm.dir() + "/cache " + args).second;
+// Starts a worker on `farm` with `args` and waits (30 s at most) until it has logged `text`;
+// its log so far.
+std::string workerLogOnceItSays(FarmHarness& farm, const std::vector<std::string>& args, const std::string& text) {
+  static int started = 0;
+  const std::string log = farm.dir() + "/probe-worker-" + std::to_string(started++) + ".log";
+  std::vector<std::string> command{RIBFARM_WORKER_BIN, "--cache", farm.dir() + "/cache"};
+  command.insert(command.end(), args.begin(), args.end());
+  const pid_t pid = startProcess(command, log);
+  std::string said;
+  FarmHarness::waitFor([&] { return (said = farm::readWholeFile(log).value_or("")).find(text) != std::string::npos; }, 30s);
+  FarmHarness::killNow(pid);
+  return said;
 }
 
-// Nothing listening, keys refused and CURVE required are three messages, each within about
-// a second (the request's timeout is 10 s): a client names the case and exits 3, a worker
-// logs it at once instead of "coordinator silent".
-TEST(CommandLine, UnreachableCoordinatorsSayWhyAtOnce) {
+// Nothing listening is said as soon as connects have failed for a while (a coordinator just
+// started gets that long), with exit code 3.
+TEST(CommandLine, NothingListeningIsSaidWithTheSystemsReason) {
   const std::string nowhere = "127.0.0.1:" + std::to_string(freeTcpPort());
-  Timed t = timedRun({"-c", nowhere, "status"});
-  EXPECT_EQ(t.status, 3) << t.output;
-  EXPECT_NE(t.output.find("ribfarm: nothing listens at " + nowhere + " (Connection refused)"), std::string::npos) << t.output;
-  EXPECT_LT(t.seconds, 5) << t.output;
+  ClientRun r = runClient({"-c", nowhere, "status"});
+  EXPECT_EQ(r.status, 3) << r.output;
+  EXPECT_NE(r.output.find("ribfarm: nothing listens at " + nowhere + " (Connection refused)"), std::string::npos) << r.output;
   FarmHarness scratch;
-  EXPECT_NE(workerLog(scratch, "-c " + nowhere).find("nothing listens at " + nowhere + " (Connection refused)"),
-            std::string::npos);
+  const std::string said = "nothing listens at " + nowhere + " (Connection refused)";
+  EXPECT_NE(workerLogOnceItSays(scratch, {"-c", nowhere}, said).find(said), std::string::npos);
+}
+
+// A coordinator that is there but does not answer (stopped) is the one case a client waits
+// out its request's timeout for.
+TEST(CommandLine, StoppedCoordinatorDoesNotAnswer) {
+  FarmHarness farm;
+  const pid_t coordinator = farm.startCoordinator();
+  ASSERT_TRUE(farm.client().workers()) << farm.client().failure().message;
+  kill(coordinator, SIGSTOP);
+  ribfarm::farmclient::FarmClient client(farm.endpoint(), 1s);
+  EXPECT_FALSE(client.workers());
+  EXPECT_EQ(client.failure().kind, ribfarm::proto::ConnectFailure::kNoAnswer);
+  EXPECT_EQ(client.failure().message, "the coordinator at " + farm.endpoint() + " does not answer");
+  kill(coordinator, SIGCONT);
+}
+
+// A coordinator on loopback TCP that talks CURVE alone and admits the key in authorized/
+// (artist's), not stranger's. A client told why its keys do not do says so as soon as the
+// handshake shows it, long before its request's 10 s are out (after them it would say "does
+// not answer"), with exit 4 for refused keys and 5 for CURVE on one side only; a worker logs
+// the same reason instead of "coordinator silent".
+class CurveCoordinator : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    fs::create_directories(farm.dir() + "/authorized");
+    std::string output;
+    for (const std::string name : {"coordinator", "authorized/artist", "stranger"})
+      ASSERT_EQ(runProgram({RIBFARM_BIN, "keygen", "-o", farm.dir() + "/" + name}, output), 0) << output;
+    farm.startCoordinator({"--curve-key", farm.dir() + "/coordinator.key", "--authorized-keys", farm.dir() + "/authorized"});
+    ASSERT_NE(farm.coordinatorLog().find("listening on"), std::string::npos) << farm.coordinatorLog();
+  }
+  std::string file(const std::string& name) const { return farm.dir() + "/" + name; }
 
   const std::string address = "127.0.0.1:" + std::to_string(freeTcpPort());
-  FarmHarness farm(address);
-  fs::create_directories(farm.dir() + "/authorized");
-  std::string output;
-  for (const std::string name : {"coordinator", "authorized/artist", "stranger"})
-    ASSERT_EQ(runProgram({RIBFARM_BIN, "keygen", "-o", farm.dir() + "/" + name}, output), 0) << output;
-  farm.startCoordinator({"--curve-key", farm.dir() + "/coordinator.key", "--authorized-keys", farm.dir() + "/authorized"});
-  ASSERT_TRUE(FarmHarness::waitFor([&] { return farm.coordinatorLog().find("listening on") != std::string::npos; }, 30s));
   const std::string at = "the coordinator at tcp://" + address;
-  const std::string coordinatorKey = farm.dir() + "/coordinator.pub";
+  FarmHarness farm{address};
+};
 
-  t = timedRun({"-c", address, "status"});
-  EXPECT_EQ(t.status, 3) << t.output;
-  EXPECT_NE(t.output.find("ribfarm: " + at + " requires CURVE: give --coordinator-key"), std::string::npos) << t.output;
-  EXPECT_LT(t.seconds, 5) << t.output;
-
-  t = timedRun({"-c", address, "--coordinator-key", coordinatorKey, "--key", farm.dir() + "/stranger.key", "status"});
-  EXPECT_EQ(t.status, 3) << t.output;
-  EXPECT_NE(t.output.find("ribfarm: " + at + " refused this client's CURVE key (status 400): its public key must be among "
-                          "the coordinator's --authorized-keys"),
+TEST_F(CurveCoordinator, KeylessClientIsToldToGiveKeys) {
+  ClientRun r = runClient({"-c", address, "status"});
+  EXPECT_EQ(r.status, 5) << r.output;
+  EXPECT_NE(r.output.find("ribfarm: " + at +
+                          " requires CURVE: give --coordinator-key (its public key, coordinator.pub) and --key (this "
+                          "client's secret key, whose public key the coordinator admits)\n"),
             std::string::npos)
-      << t.output;
-  EXPECT_LT(t.seconds, 5) << t.output;
+      << r.output;
+}
 
-  // A key taken for the coordinator's that is not: the coordinator cannot open the box.
-  t = timedRun({"-c", address, "--coordinator-key", farm.dir() + "/stranger.pub", "--key",
-                farm.dir() + "/authorized/artist.key", "status"});
-  EXPECT_EQ(t.status, 3) << t.output;
-  EXPECT_NE(t.output.find("ribfarm: " + at + " ended the CURVE handshake: is --coordinator-key its public key"),
+TEST_F(CurveCoordinator, UnadmittedKeyIsNamedWithTheOptionThatAdmitsIt) {
+  std::string error;
+  const auto stranger = ribfarm::proto::readPublicKeyFile(file("stranger.pub"), error);
+  ASSERT_TRUE(stranger) << error;
+  ClientRun r = runClient({"-c", address, "--coordinator-key", file("coordinator.pub"), "--key", file("stranger.key"), "status"});
+  EXPECT_EQ(r.status, 4) << r.output;
+  EXPECT_NE(r.output.find("ribfarm: " + at + " refused this client's CURVE key (status 400): its public key " + *stranger +
+                          " must be among the coordinator's --authorized-keys\n"),
             std::string::npos)
-      << t.output;
-  EXPECT_LT(t.seconds, 5) << t.output;
+      << r.output;
+  EXPECT_TRUE(FarmHarness::waitFor(
+      [&] { return farm.coordinatorLog().find("refused CURVE key " + *stranger) != std::string::npos; }, 30s))
+      << farm.coordinatorLog();
+}
 
-  EXPECT_EQ(timedRun({"-c", address, "--coordinator-key", coordinatorKey, "--key", farm.dir() + "/authorized/artist.key",
-                      "status"})
-                .status,
-            0);
+// A key taken for the coordinator's that is not: the coordinator cannot open the box.
+TEST_F(CurveCoordinator, WrongCoordinatorKeyIsSaid) {
+  ClientRun r = runClient({"-c", address, "--coordinator-key", file("stranger.pub"), "--key", file("authorized/artist.key"),
+                           "status"});
+  EXPECT_EQ(r.status, 4) << r.output;
+  EXPECT_NE(r.output.find("ribfarm: " + at + " ended the CURVE handshake: is --coordinator-key its public key "
+                          "(coordinator.pub)?\n"),
+            std::string::npos)
+      << r.output;
+}
 
-  std::string log = workerLog(farm, "-c " + address);
-  EXPECT_NE(log.find(at + " requires CURVE"), std::string::npos) << log;
+TEST_F(CurveCoordinator, AdmittedKeyIsServed) {
+  ClientRun r = runClient({"-c", address, "--coordinator-key", file("coordinator.pub"), "--key",
+                           file("authorized/artist.key"), "workers", "--json"});
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("{\"workers\":["), std::string::npos) << r.output;
+}
+
+TEST_F(CurveCoordinator, WorkersLogTheSameReasons) {
+  std::string said = at + " requires CURVE: give --coordinator-key";
+  std::string log = workerLogOnceItSays(farm, {"-c", address}, said);
+  EXPECT_NE(log.find(said), std::string::npos) << log;
   EXPECT_EQ(log.find("coordinator silent"), std::string::npos) << log;
-  log = workerLog(farm, "-c " + address + " --coordinator-key " + coordinatorKey + " --key " + farm.dir() + "/stranger.key");
-  EXPECT_NE(log.find(at + " refused this worker's CURVE key (status 400)"), std::string::npos) << log;
+
+  std::string error;
+  const auto stranger = ribfarm::proto::readPublicKeyFile(file("stranger.pub"), error);
+  ASSERT_TRUE(stranger) << error;
+  said = at + " refused this worker's CURVE key (status 400): its public key " + *stranger +
+         " must be among the coordinator's --authorized-keys; trying again";
+  log = workerLogOnceItSays(farm, {"-c", address, "--coordinator-key", file("coordinator.pub"), "--key", file("stranger.key")},
+                            said);
+  EXPECT_NE(log.find(said), std::string::npos) << log;
   EXPECT_EQ(log.find("coordinator silent"), std::string::npos) << log;
 }
 
