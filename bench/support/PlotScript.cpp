@@ -4,6 +4,7 @@
 #include <sys/wait.h>
 
 #include <cstdio>
+#include <vector>
 
 extern char** environ;
 
@@ -16,7 +17,7 @@ constexpr int kNoMatplotlib = 77;
 
 }  // namespace
 
-bool drawPlot(const std::string& name, const std::string& csv, const std::string& png,
+void drawPlot(const std::string& name, const std::string& csv, const std::string& png,
               const std::vector<std::string>& options) {
   std::vector<std::string> args{RIBFARM_PLOT_PYTHON, RIBFARM_PLOT_SCRIPTS "/" + name + ".py", csv, png};
   args.insert(args.end(), options.begin(), options.end());
@@ -27,20 +28,20 @@ bool drawPlot(const std::string& name, const std::string& csv, const std::string
     argv.push_back(a.data());
   }
   argv.push_back(nullptr);
+  std::fflush(stdout);  // the table before whatever the script says
   pid_t pid = 0;
   int status = -1;
   const bool started = posix_spawn(&pid, argv[0], nullptr, nullptr, argv.data(), environ) == 0;
   if (started) waitpid(pid, &status, 0);
   if (started && WIFEXITED(status) && WEXITSTATUS(status) == 0) {
     std::printf("drew %s (bench/plots/%s.py)\n", png.c_str(), name.c_str());
-    return true;
+    return;
   }
   const std::string why = !started ? "no " RIBFARM_PLOT_PYTHON
                           : WIFEXITED(status) && WEXITSTATUS(status) == kNoMatplotlib
                               ? "no matplotlib: install python3-matplotlib"
                               : "bench/plots/" + name + ".py failed";
   std::fprintf(stderr, "%s not drawn (%s); draw it with: %s\n", png.c_str(), why.c_str(), command.c_str());
-  return false;
 }
 
 }  // namespace ribfarm::bench

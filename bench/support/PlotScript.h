@@ -7,9 +7,10 @@
 
 namespace ribfarm::bench {
 
-// Runs bench/plots/`name`.py on `csv`, writing `png`; true when it did. Otherwise it says why
-// (no python3, no matplotlib, the script failed) and prints the command that draws the plot.
-bool drawPlot(const std::string& name, const std::string& csv, const std::string& png,
+// Runs bench/plots/`name`.py on `csv`, writing `png`. When it cannot, says why (no python3,
+// no matplotlib, the script failed) and prints the command that draws the plot: the CSV is
+// the benchmark's result, and a plot that cannot be drawn fails no benchmark.
+void drawPlot(const std::string& name, const std::string& csv, const std::string& png,
               const std::vector<std::string>& options = {});
 
 }  // namespace ribfarm::bench

@@ -173,7 +173,7 @@ TEST(CommandLine, StoppedCoordinatorDoesNotAnswer) {
 // (artist's), not stranger's. A client told why its keys do not do says so as soon as the
 // handshake shows it, long before its request's 10 s are out (after them it would say "does
 // not answer"), with exit 4 for refused keys and 5 for CURVE on one side only; a worker logs
-// the same reason instead of "coordinator silent".
+// the same reason and tries again.
 class CurveCoordinator : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -235,10 +235,10 @@ TEST_F(CurveCoordinator, AdmittedKeyIsServed) {
 }
 
 TEST_F(CurveCoordinator, WorkersLogTheSameReasons) {
-  std::string said = at + " requires CURVE: give --coordinator-key";
+  std::string said = at + " requires CURVE: give --coordinator-key (its public key, coordinator.pub) and --key (this "
+                          "worker's secret key, whose public key the coordinator admits); trying again";
   std::string log = workerLogOnceItSays(farm, {"-c", address}, said);
   EXPECT_NE(log.find(said), std::string::npos) << log;
-  EXPECT_EQ(log.find("coordinator silent"), std::string::npos) << log;
 
   std::string error;
   const auto stranger = ribfarm::proto::readPublicKeyFile(file("stranger.pub"), error);
@@ -248,7 +248,6 @@ TEST_F(CurveCoordinator, WorkersLogTheSameReasons) {
   log = workerLogOnceItSays(farm, {"-c", address, "--coordinator-key", file("coordinator.pub"), "--key", file("stranger.key")},
                             said);
   EXPECT_NE(log.find(said), std::string::npos) << log;
-  EXPECT_EQ(log.find("coordinator silent"), std::string::npos) << log;
 }
 
 // CLI11 ends a bad parse with its own codes (109 for an extra argument, 105 for a failed
