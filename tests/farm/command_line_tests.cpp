@@ -138,7 +138,7 @@ std::string workerLogOnceItSays(FarmHarness& farm, const std::vector<std::string
   command.insert(command.end(), args.begin(), args.end());
   const pid_t pid = startProcess(command, log);
   std::string said;
-  FarmHarness::waitFor([&] { return (said = farm::readWholeFile(log).value_or("")).find(text) != std::string::npos; }, 30s);
+  FarmHarness::waitFor([&] { return (said = ribfarm::farm::readWholeFile(log).value_or("")).find(text) != std::string::npos; }, 30s);
   FarmHarness::killNow(pid);
   return said;
 }
