@@ -8,9 +8,9 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
-#include <csignal>
 #include <filesystem>
 #include <string>
+#include <zmq.hpp>
 
 #include "farm/BlobHash.h"
 #include "proto/CurveKeys.h"
@@ -155,18 +155,21 @@ TEST(CommandLine, NothingListeningIsSaidWithTheSystemsReason) {
   EXPECT_NE(workerLogOnceItSays(scratch, {"-c", nowhere}, said).find(said), std::string::npos);
 }
 
-// A coordinator that is there but does not answer (stopped) is the one case a client waits
-// out its request's timeout for.
-TEST(CommandLine, StoppedCoordinatorDoesNotAnswer) {
-  FarmHarness farm;
-  const pid_t coordinator = farm.startCoordinator();
-  ASSERT_TRUE(farm.client().workers()) << farm.client().failure().message;
-  kill(coordinator, SIGSTOP);
-  ribfarm::farmclient::FarmClient client(farm.endpoint(), 1s);
+// A coordinator that takes a request and never answers (hung) is the one case a client waits
+// out its request's timeout for: here a ZeroMQ router on loopback that reads and stays silent.
+TEST(CommandLine, SilentCoordinatorDoesNotAnswer) {
+  zmq::context_t context;
+  zmq::socket_t silent(context, zmq::socket_type::router);
+  silent.set(zmq::sockopt::linger, 0);
+  silent.bind("tcp://127.0.0.1:*");
+  const std::string endpoint = silent.get(zmq::sockopt::last_endpoint);
+  ribfarm::farmclient::FarmClient client(endpoint, 1s);
   EXPECT_FALSE(client.workers());
   EXPECT_EQ(client.failure().kind, ribfarm::proto::ConnectFailure::kNoAnswer);
-  EXPECT_EQ(client.failure().message, "the coordinator at " + farm.endpoint() + " does not answer");
-  kill(coordinator, SIGCONT);
+  EXPECT_EQ(client.failure().message, "the coordinator at " + endpoint + " does not answer");
+  // The request got there: the handshake worked, and only the answer is missing.
+  zmq::message_t peer;
+  EXPECT_TRUE(silent.recv(peer, zmq::recv_flags::dontwait));
 }
 
 // A coordinator on loopback TCP that talks CURVE alone and admits the key in authorized/
