@@ -26,6 +26,11 @@ packages=(
   iproute2 iptables
   # deploy/validate.sh: systemd units and the Kubernetes and compose YAML
   systemd python3-yaml
+  # the Python package's tests (client/python: pytest, its two modules, frames read back) and
+  # the fresh virtual environment one of them pip-installs it into
+  python3-pytest python3-zmq python3-protobuf python3-openimageio python3-venv
+  # the Blender add-on (client/blender) and its headless tests
+  blender
 )
 
 SUDO=""

@@ -7,6 +7,8 @@
   generate_requests.py c-api DESCRIPTION RI_H_TEMPLATE OUTDIR
       ri.h (the template with the request prototypes in place of @RI_REQUESTS@) and
       RiRequests.cpp (the entry points of every request not marked custom)
+  generate_requests.py python DESCRIPTION OUTFILE
+      the request table of the Python package's ribfarm.ri (client/python/ribfarm/_requests.py)
 
 Requests.ri describes its own format. Python 3 without packages, like tools/.
 """
@@ -430,6 +432,47 @@ def write_c_api(requests, template, out_dir):
     (out_dir / "RiRequests.cpp").write_text("\n".join(lines))
 
 
+# ---- the Python package's table -----------------------------------------------------------
+
+def python_request(r):
+    """One Request(...) row: the Python arguments (the C arguments the RIB carries, in C order,
+    packed floats one by one), the RIB's positional order, and what else the writer needs."""
+    rib_by_name = {a.name: a for a in r.rib_args if a.slot and a.slot != "P"}
+    args, rib = [], []
+    for a in r.c_args:
+        if a.packed:
+            args += [(p, "f") for p in a.packed]
+        elif a.name in rib_by_name and not a.made_handle:
+            args.append((a.name, rib_by_name[a.name].slot))
+    for a in r.rib_args:
+        if a.made_handle:
+            rib.append("->" + a.name)
+        elif a.packed:
+            rib.append(tuple(a.packed))
+        elif a.slot and a.slot != "P":
+            rib.append(a.name)
+    short = int(r.flags["or-first"]) if "or-first" in r.flags else None
+    return (f"    Request({r.name!r}, {tuple(args)!r}, {tuple(rib)!r}, params={r.has_params}, "
+            f"short={short!r}, opens={r.flags.get('opens')!r}, floats={r.flag('varargs') == 'floats'}),")
+
+
+def write_python(requests, out):
+    lines = [HEADER.replace("//", "#").rstrip(),
+             '"""Every request of the RenderMan Interface as ribfarm.ri writes it.',
+             "",
+             "args: the Python function's positional arguments, (name, RIB slot); rib: the RIB's",
+             "positional order (a tuple packs loose floats into one array, \"->name\" is a handle the",
+             "call makes); params: it takes a parameter list; short: the RIB also takes the first",
+             "`short` arguments alone; opens: the request that closes the block it opens; floats:",
+             "its last array may come as loose floats.\"\"\"",
+             "from collections import namedtuple", "",
+             'Request = namedtuple("Request", "name args rib params short opens floats")', "",
+             "REQUESTS = ("]
+    lines += [python_request(r) for r in requests]
+    lines += [")", ""]
+    Path(out).write_text("\n".join(lines))
+
+
 def main(argv):
     try:
         if len(argv) == 4 and argv[1] == "tables":
@@ -444,6 +487,8 @@ def main(argv):
             out = Path(argv[4])
             out.mkdir(parents=True, exist_ok=True)
             write_c_api(requests, argv[3], out)
+        elif len(argv) == 4 and argv[1] == "python":
+            write_python(parse(argv[2]), argv[3])
         else:
             sys.exit(__doc__)
     except DescriptionError as e:

@@ -1,0 +1,133 @@
+"""ribfarm.Client against a real coordinator and worker on loopback, over CURVE with the key
+files of `ribfarm keygen`: submit (a file with the archive it reads, a stream), watch, logs,
+pause, resume, cancel, fetch, and the coordinator's refusals as exceptions."""
+import os
+
+import pytest
+
+from farm_support import free_port, keygen, pixels, program
+from ribfarm import RibFarmError, Unreachable, ri
+
+pytest.importorskip("zmq", reason="ribfarm.Client needs pyzmq (Debian: python3-zmq)")
+import ribfarm  # noqa: E402
+
+
+def write_job(folder, frames, size=32):
+    """A RIB of `frames` frames reading an archive next to it: a sphere that moves right."""
+    os.makedirs(folder, exist_ok=True)
+    with open(os.path.join(folder, "ball.rib"), "w") as f:
+        f.write('Surface "matte"\nColor [1 0.5 0]\nSphere 1 -1 1 360\n')
+    ri.Begin(os.path.join(folder, "scene.rib"))
+    for n in range(1, frames + 1):
+        ri.FrameBegin(n)
+        ri.Format(size, size, 1)
+        ri.Display(f"ball.{n}.tif", ri.RI_FILE, ri.RI_RGBA)
+        ri.Projection(ri.RI_PERSPECTIVE, fov=45)
+        ri.Translate(0, 0, 5)
+        ri.WorldBegin()
+        ri.LightSource(ri.RI_AMBIENTLIGHT, intensity=1)
+        ri.Translate(-1 + 0.5 * n, 0, 0)
+        ri.ReadArchive("ball.rib")
+        ri.WorldEnd()
+        ri.FrameEnd()
+    ri.End()
+    return os.path.join(folder, "scene.rib")
+
+
+def test_submit_watch_fetch(farm, tmp_path):
+    rib = write_job(str(tmp_path / "job"), 3)
+    job = farm.client.submit(rib, out_dir=os.path.join(farm.root, "out"), buckets="1x1")
+    seen = []
+    final = farm.client.watch(job, progress=seen.append, timeout=120)
+    assert final.state == "done", farm.client.logs(job)
+    assert (final.frames_done, final.frames_total) == (3, 3)
+    assert seen[-1] is final and seen[-1].tasks_done == seen[-1].tasks_total == 3
+    assert [f.number for f in final.frames] == [1, 2, 3]
+    files = farm.client.fetch(job, str(tmp_path / "fetched"))
+    assert sorted(os.path.basename(f) for f in files) == ["ball.1.tif", "ball.2.tif", "ball.3.tif"]
+    # The archive travelled with the job: the ball is there, further right each frame.
+    lit = []
+    for n in (1, 2, 3):
+        width, _, _, p = pixels(str(tmp_path / "fetched" / f"ball.{n}.tif"))
+        row = [p[(16 * width + x) * 4 + 3] for x in range(width)]
+        lit.append(sum(x for x in range(width) if row[x] > 0.5) / max(1, sum(1 for a in row if a > 0.5)))
+    assert lit[0] < lit[1] < lit[2]
+    assert any(j.job_id == job for j in farm.client.jobs())
+
+
+def test_pause_resume_cancel_and_refusals(farm, tmp_path):
+    rib = write_job(str(tmp_path / "job"), 12, size=96)
+    job = farm.client.submit(rib, out_dir=os.path.join(farm.root, "out"))
+    farm.client.pause(job)
+    assert farm.client.status(job).state == "paused"
+    farm.client.resume(job)
+    assert farm.client.status(job).state in ("queued", "running", "done")
+    farm.client.cancel(job)
+    assert farm.client.watch(job, timeout=60).state == "cancelled"
+    with pytest.raises(RibFarmError, match=f"^job {job} is already cancelled$"):
+        farm.client.resume(job)
+    with pytest.raises(RibFarmError, match="^no job 987654$"):
+        farm.client.cancel(987654)
+    with pytest.raises(RibFarmError, match="^no job 987654$"):
+        farm.client.status(987654)
+
+
+def test_a_job_the_coordinator_refuses_says_why(farm):
+    with pytest.raises(RibFarmError) as refused:
+        farm.client.submit_rib(b'WorldBegin\nSphere 1 -1 1\nWorldEnd\n', name="broken")
+    assert "Sphere" in str(refused.value)
+
+
+def test_logs_name_the_failed_frames(farm, tmp_path):
+    rib = tmp_path / "missing.rib"
+    rib.write_text('Format 16 16 1\nDisplay "m.tif" "file" "rgba"\nWorldBegin\nReadArchive "not-there.rib"\n'
+                   'Sphere 1 -1 1 360\nWorldEnd\n')
+    try:
+        job = farm.client.submit(str(rib), out_dir=os.path.join(farm.root, "out"), retries=0)
+    except RibFarmError as e:  # refused at intake: the words name the archive
+        assert "not-there.rib" in str(e)
+        return
+    final = farm.client.watch(job, timeout=60)
+    assert "not-there.rib" in farm.client.logs(job), final
+
+
+def test_stream_to_the_rib_port(farm):
+    ri.Begin(f"ribfarm://127.0.0.1:{farm.rib_port}")
+    for n in (1, 2):
+        ri.FrameBegin(n)
+        ri.Format(16, 16, 1)
+        ri.Display(f"streamed.{n}.tif", ri.RI_FILE, ri.RI_RGBA)
+        ri.WorldBegin()
+        ri.Translate(0, 0, 3)
+        ri.Sphere(1, -1, 1, 360)
+        ri.WorldEnd()
+        ri.FrameEnd()
+    answer = ri.End()
+    job = ribfarm.rib_output.job_of_answer(answer)
+    assert answer == f"job {job} submitted"
+    final = farm.client.watch(job, timeout=60)
+    assert (final.state, final.frames_done) == ("done", 2)
+    again = farm.client.stream(b'Format 16 16 1\nDisplay "again.tif" "file" "rgba"\nWorldBegin\nWorldEnd\n',
+                               port=farm.rib_port)
+    assert farm.client.watch(again, timeout=60).state == "done"
+    with pytest.raises(RibFarmError, match="^error: "):
+        farm.client.stream(b"WorldBegin\nSphere 1\n", port=farm.rib_port)
+
+
+def test_curve_failures_are_told(farm, tmp_path):
+    with pytest.raises(Unreachable, match="requires CURVE"):
+        ribfarm.Client(farm.endpoint, timeout=5).jobs()
+    stranger_key, _ = keygen(program("ribfarm"), str(tmp_path / "stranger"))
+    with pytest.raises(Unreachable, match="refused this client's CURVE key"):
+        ribfarm.Client(farm.endpoint, coordinator_key=farm.coordinator_pub, key=stranger_key, timeout=5).jobs()
+    with pytest.raises(RibFarmError, match="a public key file .* where a secret key file"):
+        ribfarm.Client(farm.endpoint, coordinator_key=farm.coordinator_pub, key=farm.coordinator_pub)
+    os.chmod(stranger_key, 0o644)
+    with pytest.raises(RibFarmError, match=r"must not be readable by others \(chmod 600\)"):
+        ribfarm.Client(farm.endpoint, coordinator_key=farm.coordinator_pub, key=stranger_key)
+
+
+def test_nothing_listening_is_told(tmp_path):
+    port = free_port()
+    with pytest.raises(Unreachable, match=f"nothing listens at 127.0.0.1:{port}"):
+        ribfarm.Client(f"tcp://127.0.0.1:{port}", timeout=5).jobs()
