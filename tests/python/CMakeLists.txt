@@ -14,7 +14,8 @@ if(NOT RIBFARM_PYTEST_PYTHON)
   endforeach()
 endif()
 
-set(PYTHON_TESTS ${PROJECT_SOURCE_DIR}/client/python/tests)
+# Internal cache entries: tests/blender's tests use them too.
+set(PYTHON_TESTS ${PROJECT_SOURCE_DIR}/client/python/tests CACHE INTERNAL "")
 set(PYTHON_TEST_ENVIRONMENT
   RIBFARM_SOURCE_DIR=${PROJECT_SOURCE_DIR}
   RIBFARM_BIN_RIBFARM=$<TARGET_FILE:ribfarm>
@@ -24,12 +25,18 @@ set(PYTHON_TEST_ENVIRONMENT
   RIBFARM_BIN_RIBRENDER=$<TARGET_FILE:ribrender>
   RIBFARM_BIN_THESIS_SCENE=$<TARGET_FILE:thesis-scene>
   RIBFARM_BIN_PROTOC=${Protobuf_PROTOC_EXECUTABLE}
-  PYTHONDONTWRITEBYTECODE=1)
+  PYTHONDONTWRITEBYTECODE=1
+  CACHE INTERNAL "")
+set(RIBFARM_PYTEST_FOUND ${RIBFARM_PYTEST_PYTHON} CACHE INTERNAL "")
 
-# ribfarm_pytest(NAME FILE LABEL [TIMEOUT]): one test file of the package as one ctest test.
+# ribfarm_pytest(NAME FILE LABEL TIMEOUT): one pytest file (under client/python/tests, or a
+# full path) as one ctest test. A function of the parent scope, for tests/blender too.
 function(ribfarm_pytest name file label timeout)
-  if(RIBFARM_PYTEST_PYTHON)
-    add_test(NAME ${name} COMMAND ${RIBFARM_PYTEST_PYTHON} -m pytest -q -rs -p no:cacheprovider ${PYTHON_TESTS}/${file})
+  if(NOT IS_ABSOLUTE ${file})
+    set(file ${PYTHON_TESTS}/${file})
+  endif()
+  if(RIBFARM_PYTEST_FOUND)
+    add_test(NAME ${name} COMMAND ${RIBFARM_PYTEST_FOUND} -m pytest -q -rs -p no:cacheprovider ${file})
     set_tests_properties(${name} PROPERTIES ENVIRONMENT "${PYTHON_TEST_ENVIRONMENT}")
   else()
     add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} -E echo

@@ -36,10 +36,34 @@ def _plain_connect_fails(endpoint):
         return getattr(e, "strerror", None) or str(e)
 
 
+def _greeting_mechanism(endpoint):
+    """The security mechanism ("NULL", "CURVE") the ZeroMQ peer at a tcp:// endpoint greets
+    with (ZMTP 3): sent after our signature and major version alone, before it sees ours. ""
+    when what answers is not ZeroMQ, or nothing does."""
+    if not endpoint.startswith("tcp://"):
+        return ""
+    host, _, port = _address(endpoint).rpartition(":")
+    greeting = b""
+    try:
+        with plain_socket.create_connection((host.strip("[]"), int(port)), timeout=0.5) as s:
+            s.sendall(bytes([0xFF, 0, 0, 0, 0, 0, 0, 0, 1, 0x7F, 3]))
+            while len(greeting) < 32:
+                chunk = s.recv(64)
+                if not chunk:
+                    break
+                greeting += chunk
+    except (OSError, ValueError):
+        pass
+    if len(greeting) < 32 or greeting[0] != 0xFF or greeting[9] != 0x7F:
+        return ""
+    return greeting[12:32].rstrip(b"\0").decode("ascii", "replace")
+
+
 class _Watch:
     def __init__(self, endpoint, curve):
         self.endpoint, self.curve = endpoint, curve
         self.at = f"the coordinator at {endpoint}"
+        self.mechanism = None  # the peer's, once asked for
 
     def mismatch(self):
         if self.curve:
@@ -67,11 +91,17 @@ class _Watch:
             return ("other", f"the ZeroMQ handshake with {_address(self.endpoint)} failed (protocol error "
                              f"0x{value:08X}): is that the coordinator's --listen endpoint (not its --rib-port)?")
         if event == zmq.EVENT_HANDSHAKE_FAILED_NO_DETAIL:
-            if self.curve:
+            # The peer closed during the handshake: a CURVE server does so when a client's box
+            # does not open with its key, and on a client without keys; its greeting tells which.
+            if self.mechanism is None:
+                self.mechanism = _greeting_mechanism(self.endpoint)  # once: libzmq retries often
+            if self.mechanism and (self.mechanism == "CURVE") != self.curve:
+                return ("mismatch", self.mismatch())
+            if self.mechanism == "CURVE":
                 return ("refused", f"{self.at} ended the CURVE handshake: is the coordinator key its public key "
-                                   "(coordinator.pub), and does it talk CURVE?")
-            return ("mismatch", f"{_address(self.endpoint)} closed the connection during the ZeroMQ handshake: "
-                                "does the coordinator require CURVE, or is that its --rib-port?")
+                                   "(coordinator.pub)?")
+            return ("other", f"{_address(self.endpoint)} closed the connection during the ZeroMQ handshake: is that "
+                             "the coordinator's --listen endpoint (not its --rib-port)?")
         return None
 
 

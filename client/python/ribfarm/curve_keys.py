@@ -6,6 +6,7 @@ import os
 import stat
 
 import zmq
+from zmq.utils import z85
 
 from ribfarm.errors import RibFarmError
 
@@ -14,7 +15,7 @@ def _is_z85_key(text):
     if len(text) != 40:
         return False
     try:
-        zmq.utils.z85.decode(text.encode())
+        z85.decode(text.encode())
         return True
     except (ValueError, KeyError, IndexError):
         return False

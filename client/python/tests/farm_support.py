@@ -112,3 +112,13 @@ class Farm:
             except subprocess.TimeoutExpired:
                 p.kill()
                 p.wait()
+
+
+@pytest.fixture
+def farm(tmp_path):
+    """A Farm in the test's folder, stopped after the test."""
+    pytest.importorskip("zmq", reason="ribfarm.Client needs pyzmq (Debian: python3-zmq)")
+    pytest.importorskip("google.protobuf", reason="ribfarm.Client needs protobuf (Debian: python3-protobuf)")
+    f = Farm(str(tmp_path))
+    yield f
+    f.stop()

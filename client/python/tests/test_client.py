@@ -73,22 +73,18 @@ def test_pause_resume_cancel_and_refusals(farm, tmp_path):
 
 
 def test_a_job_the_coordinator_refuses_says_why(farm):
-    with pytest.raises(RibFarmError) as refused:
+    with pytest.raises(RibFarmError, match=r"^job \d+ failed: <stream>:2: Sphere: expected 4 arguments, got 3$"):
         farm.client.submit_rib(b'WorldBegin\nSphere 1 -1 1\nWorldEnd\n', name="broken")
-    assert "Sphere" in str(refused.value)
 
 
 def test_logs_name_the_failed_frames(farm, tmp_path):
     rib = tmp_path / "missing.rib"
     rib.write_text('Format 16 16 1\nDisplay "m.tif" "file" "rgba"\nWorldBegin\nReadArchive "not-there.rib"\n'
                    'Sphere 1 -1 1 360\nWorldEnd\n')
-    try:
-        job = farm.client.submit(str(rib), out_dir=os.path.join(farm.root, "out"), retries=0)
-    except RibFarmError as e:  # refused at intake: the words name the archive
-        assert "not-there.rib" in str(e)
-        return
-    final = farm.client.watch(job, timeout=60)
-    assert "not-there.rib" in farm.client.logs(job), final
+    job = farm.client.submit(str(rib), out_dir=os.path.join(farm.root, "out"), retries=0)
+    assert farm.client.watch(job, timeout=60).state == "failed"
+    logs = farm.client.logs(job).splitlines()
+    assert f'frame 1: task 1: pytest-0: {rib}:4: ReadArchive: cannot find archive "not-there.rib" (search path "@")' in logs
 
 
 def test_stream_to_the_rib_port(farm):
@@ -110,7 +106,7 @@ def test_stream_to_the_rib_port(farm):
     again = farm.client.stream(b'Format 16 16 1\nDisplay "again.tif" "file" "rgba"\nWorldBegin\nWorldEnd\n',
                                port=farm.rib_port)
     assert farm.client.watch(again, timeout=60).state == "done"
-    with pytest.raises(RibFarmError, match="^error: "):
+    with pytest.raises(RibFarmError, match=r"^job \d+ failed: <stream 127.0.0.1:\d+>:2: Sphere: expected 4 arguments, got 1$"):
         farm.client.stream(b"WorldBegin\nSphere 1\n", port=farm.rib_port)
 
 
