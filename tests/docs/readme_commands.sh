@@ -64,6 +64,10 @@ while IFS= read -r line || [[ -n $line ]]; do
     "bash deploy/"*) skip "$n" "$command: installs packages as root and builds everything (CI runs deploy/test.sh)" ;;
     "cmake --install"*) skip "$n" "$command: installs into /usr/local (root); the test ri_companion_pkgconfig installs and runs it" ;;
     "cc "*) skip "$n" "$command: needs your prog.c; the test ri_companion_pkgconfig builds one exactly so" ;;
+    "python3 -m venv venv && venv/bin/pip install ./client/python")
+      skip "$n" "$command: installs from PyPI; the test python_readme_script does exactly so in a venv of its own" ;;
+    "python3 client/blender/build_addon.py "*)
+      skip "$n" "$command: writes the zip here; the test blender_addon builds it so and installs it into Blender" ;;
     build/bench/*)
       program=${command%% *}
       if [[ -x $build/${program#build/} ]]; then

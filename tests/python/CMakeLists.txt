@@ -30,7 +30,7 @@ set(PYTHON_TEST_ENVIRONMENT
 set(RIBFARM_PYTEST_FOUND ${RIBFARM_PYTEST_PYTHON} CACHE INTERNAL "")
 
 # ribfarm_pytest(NAME FILE LABEL TIMEOUT): one pytest file (under client/python/tests, or a
-# full path) as one ctest test. A function of the parent scope, for tests/blender too.
+# full path) as one ctest test (CMake functions are global: tests/blender uses it too).
 function(ribfarm_pytest name file label timeout)
   if(NOT IS_ABSOLUTE ${file})
     set(file ${PYTHON_TESTS}/${file})

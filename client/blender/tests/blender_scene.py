@@ -108,7 +108,9 @@ def expectations(scene):
 
 
 def main():
+    global WIDTH, HEIGHT
     settings = json.load(open(sys.argv[sys.argv.index("--") + 1]))
+    WIDTH, HEIGHT = settings.get("resolution", (WIDTH, HEIGHT))
     scene = build_scene()  # factory settings first: they turn add-ons off
     bpy.ops.preferences.addon_install(filepath=settings["addon"])
     bpy.ops.preferences.addon_enable(module="ribfarm_blender")
@@ -117,7 +119,7 @@ def main():
     ribfarm = scene.ribfarm
     ribfarm.mode = settings["mode"].upper()
     ribfarm.image = settings["image"]
-    ribfarm.pixel_samples = 2
+    ribfarm.pixel_samples = settings.get("pixel_samples", 2)
     for key in ("rib_path", "rib_port", "coordinator", "coordinator_key", "key"):
         if key in settings:
             setattr(ribfarm, key, settings[key])
