@@ -13,6 +13,7 @@ import os
 import shutil
 
 import bpy
+from mathutils import Vector
 
 from ribfarm import ri
 
@@ -107,7 +108,7 @@ def write_light(obj):
     light = obj.data
     m = obj.matrix_world
     position = list(m.translation)
-    direction = list((m.to_3x3() @ _vector((0, 0, -1))).normalized())
+    direction = list((m.to_3x3() @ Vector((0, 0, -1))).normalized())
     colour = list(light.color)
     # Blender's watts over the sphere, as RenderMan's intensity a unit from the light.
     spread = light.energy / (4 * math.pi)
@@ -135,12 +136,6 @@ def write_light(obj):
         ri.Illuminate(handle, 1)
         return handle
     return None
-
-
-def _vector(v):
-    from mathutils import Vector
-
-    return Vector(v)
 
 
 # ---- materials ---------------------------------------------------------------------------------
@@ -243,7 +238,6 @@ class MeshSample:
                     self.params["facevarying color Cs"] = [c for i in loops for c in values[i]]
                 else:
                     self.params["vertex color Cs"] = [c for v in values for c in v]
-            self.material_of_face = [p.material_index for p in mesh.polygons]
         finally:
             evaluated.to_mesh_clear()
 

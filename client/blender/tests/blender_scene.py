@@ -76,8 +76,10 @@ def build_scene():
     return scene
 
 
-def animate_for_motion_blur(scene):
-    """Object motion (the sphere turns) and a deforming mesh (a wave runs over the plane)."""
+def add_the_rest(scene):
+    """What the written scene has besides: motion blur with object motion (the sphere turns)
+    and a deforming mesh (a wave runs over the plane), depth of field, point, spot and area
+    lights, and vertex colours on the cube (which has UVs)."""
     scene.render.use_motion_blur = True
     scene.render.motion_blur_shutter = 0.5
     sphere = scene.objects["sphere"]
@@ -91,6 +93,19 @@ def animate_for_motion_blur(scene):
     bpy.ops.object.mode_set(mode="OBJECT")
     wave = plane.modifiers.new("wave", "WAVE")
     wave.height, wave.width, wave.speed = 0.1, 1.0, 0.5
+    camera = scene.camera.data
+    camera.dof.use_dof, camera.dof.aperture_fstop, camera.dof.focus_object = True, 2.8, scene.objects["cube"]
+    for kind, location in (("POINT", (-2, -2, 3)), ("SPOT", (3, -3, 4)), ("AREA", (0, 3, 4))):
+        light = bpy.data.objects.new(kind.lower(), bpy.data.lights.new(kind.lower(), kind))
+        light.data.energy = 50
+        light.location = location
+        light.rotation_euler = (Vector((0, 0, 0)) - Vector(location)).to_track_quat("-Z", "Y").to_euler()
+        scene.collection.objects.link(light)
+    cube = scene.objects["cube"].data
+    colours = cube.color_attributes.new("paint", "FLOAT_COLOR", "CORNER")
+    for k, value in enumerate(colours.data):
+        value.color = (k % 2, 0.5, 1 - k % 2, 1)
+    cube.color_attributes.active_color = colours
 
 
 def pixel(scene, point):
@@ -115,7 +130,7 @@ def main():
     bpy.ops.preferences.addon_install(filepath=settings["addon"])
     bpy.ops.preferences.addon_enable(module="ribfarm_blender")
     if settings["mode"] == "write":
-        animate_for_motion_blur(scene)
+        add_the_rest(scene)
     ribfarm = scene.ribfarm
     ribfarm.mode = settings["mode"].upper()
     ribfarm.image = settings["image"]

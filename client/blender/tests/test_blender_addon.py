@@ -97,7 +97,7 @@ def test_the_streamed_scene_renders_where_the_camera_says(farm, tmp_path):
         assert math.hypot(found[0] - projected[0], found[1] - projected[1]) < 2, centroids
 
 
-def test_motion_blur_writes_motion_blocks_the_reader_reads(tmp_path):
+def test_the_written_scene_has_motion_blocks_the_reader_reads(tmp_path):
     rib = tmp_path / "scene.rib"
     expect, _ = run_blender(tmp_path, {"mode": "write", "image": "blur.{frame}.tif", "rib_path": str(rib)})
     assert expect["result"] == ["FINISHED"], expect["status"]
@@ -109,3 +109,7 @@ def test_motion_blur_writes_motion_blocks_the_reader_reads(tmp_path):
     assert "ConcatTransform" in blocks  # the camera and the turning sphere
     assert "PointsPolygons" in blocks  # the plane under its wave
     assert "SubdivisionMesh" in text  # the sphere's subdivision surface, left to the renderer
+    for written in ('"pointlight"', '"spotlight"', '"distantlight"', 'AreaLightSource "arealight"', "DepthOfField 2.8",
+                    '"facevarying float[2] st"', '"facevarying color Cs"', '"facevarying normal N"',
+                    'Surface "plastic"', 'Surface "matte"'):
+        assert written in text, written
