@@ -115,13 +115,17 @@ class Client:
 
     def watch(self, job, progress=None, interval=0.2, timeout=None):
         """Follows a job until it ends (done, failed, cancelled, or stuck); calls
-        progress(JobStatus) at each look. Returns the last JobStatus; TimeoutError after
-        `timeout` seconds."""
+        progress(JobStatus) with the first status and each one that shows a change (state,
+        frames, tasks, error). Returns the last JobStatus; TimeoutError after `timeout` s."""
         end = None if timeout is None else time.monotonic() + timeout
+        shown = None
         while True:
             s = self.status(job)
-            if progress:
+            seen = (s.state, s.frames_done, s.frames_failed, s.frames_total, s.tasks_done, s.tasks_running,
+                    s.tasks_total, s.error)
+            if progress and seen != shown:
                 progress(s)
+                shown = seen
             if s.state in ENDED or stuck(s):
                 return s
             if end is not None and time.monotonic() >= end:
