@@ -16,7 +16,7 @@ def program(name):
     """The path of a project program, or a skip naming what is missing."""
     path = os.environ.get("RIBFARM_BIN_" + name.upper().replace("-", "_"))
     if not path or not os.access(path, os.X_OK):
-        pytest.skip(f"{name} is not built (ctest gives its path as RIBFARM_BIN_{name.upper().replace('-', '_')})")
+        pytest.skip(f"{name} is not found (ctest gives its path as RIBFARM_BIN_{name.upper().replace('-', '_')})")
     return path
 
 
