@@ -211,7 +211,8 @@ def last_subsurf(obj):
 
 
 class MeshSample:
-    """A mesh at one time: its topology and the parameter list that goes with it."""
+    """A mesh at one time: its faces (and each face's material slot), its vertex data, and its
+    data per face corner ("facevarying", in face order)."""
 
     def __init__(self, obj, depsgraph, subdivide):
         evaluated = obj.evaluated_get(depsgraph)
@@ -219,39 +220,70 @@ class MeshSample:
         try:
             self.nvertices = [len(p.vertices) for p in mesh.polygons]
             self.vertices = [v for p in mesh.polygons for v in p.vertices]
+            self.materials = [p.material_index for p in mesh.polygons]
             self.P = [c for v in mesh.vertices for c in v.co]
-            self.params = {"P": self.P}
+            self.vertex = {"P": self.P}
+            self.corner = {}  # token: (values a corner, values)
             loops = [i for p in mesh.polygons for i in p.loop_indices]
             if not subdivide:
                 if hasattr(mesh, "calc_normals_split"):
                     mesh.calc_normals_split()
-                self.params["facevarying normal N"] = [c for i in loops for c in mesh.loops[i].normal]
+                self.corner["facevarying normal N"] = (3, [c for i in loops for c in mesh.loops[i].normal])
             uv = mesh.uv_layers.active
             if uv is not None:
-                self.params["facevarying float[2] st"] = [c for i in loops
-                                                          for c in (uv.data[i].uv[0], 1 - uv.data[i].uv[1])]
+                self.corner["facevarying float[2] st"] = (2, [c for i in loops
+                                                              for c in (uv.data[i].uv[0], 1 - uv.data[i].uv[1])])
             colours = getattr(mesh, "color_attributes", None)
             active = colours.active_color if colours is not None else None
             if active is not None and active.domain in ("CORNER", "POINT"):
                 values = [list(d.color)[:3] for d in active.data]
                 if active.domain == "CORNER":
-                    self.params["facevarying color Cs"] = [c for i in loops for c in values[i]]
+                    self.corner["facevarying color Cs"] = (3, [c for i in loops for c in values[i]])
                 else:
-                    self.params["vertex color Cs"] = [c for v in values for c in v]
+                    self.vertex["vertex color Cs"] = [c for v in values for c in v]
         finally:
             evaluated.to_mesh_clear()
 
     def same_topology(self, other):
         return self.nvertices == other.nvertices and self.vertices == other.vertices
 
+    def part(self, material=None):
+        """(nvertices, vertices, parameter list) of the faces of one material slot (None: all),
+        with the vertices those faces use, numbered anew (a reader counts vertices by the
+        highest index)."""
+        if material is None:
+            params = dict(self.vertex)
+            params.update({token: values for token, (_, values) in self.corner.items()})
+            return self.nvertices, self.vertices, params
+        nvertices, vertices, corners = [], [], []
+        start = 0
+        for n, m in zip(self.nvertices, self.materials):
+            if m == material:
+                nvertices.append(n)
+                vertices += self.vertices[start:start + n]
+                corners += range(start, start + n)
+            start += n
+        used = sorted(set(vertices))
+        number = {v: k for k, v in enumerate(used)}
+        vertices = [number[v] for v in vertices]
+        count = len(self.P) // 3
+        params = {}
+        for token, values in self.vertex.items():
+            width = len(values) // count
+            params[token] = [values[v * width + c] for v in used for c in range(width)]
+        for token, (width, values) in self.corner.items():
+            params[token] = [values[k * width + c] for k in corners for c in range(width)]
+        return nvertices, vertices, params
 
-def write_mesh(samples, subdivide, blur):
+
+def write_mesh(samples, subdivide, blur, material=None):
     def one(sample):
+        nvertices, vertices, params = sample.part(material)
         if subdivide:
-            ri.SubdivisionMesh(ri.RI_CATMULLCLARK, sample.nvertices, sample.vertices, [ri.RI_INTERPOLATEBOUNDARY],
-                               [0, 0], [], [], sample.params)
+            ri.SubdivisionMesh(ri.RI_CATMULLCLARK, nvertices, vertices, [ri.RI_INTERPOLATEBOUNDARY], [0, 0], [], [],
+                               params)
         else:
-            ri.PointsPolygons(sample.nvertices, sample.vertices, sample.params)
+            ri.PointsPolygons(nvertices, vertices, params)
 
     if len(samples) > 1 and samples[1].P != samples[0].P and samples[0].same_topology(samples[1]):
         ri.MotionBegin([0, blur])
@@ -260,6 +292,23 @@ def write_mesh(samples, subdivide, blur):
         ri.MotionEnd()
     else:
         one(samples[0])
+
+
+def write_object_geometry(obj, samples, subdivide, blur, settings):
+    """The mesh with its materials: one mesh per material slot its faces use, each in its own
+    attribute block; a subdivision surface keeps its first material, as splitting it would
+    open seams."""
+    slots = [s.material for s in obj.material_slots] or [None]
+    used = sorted(set(samples[0].materials)) if not subdivide else []
+    if len(used) <= 1:
+        write_material(slots[min(used[0], len(slots) - 1)] if used else slots[0], settings)
+        write_mesh(samples, subdivide, blur)
+        return
+    for index in used:
+        ri.AttributeBegin()
+        write_material(slots[min(index, len(slots) - 1)], settings)
+        write_mesh(samples, subdivide, blur, index)
+        ri.AttributeEnd()
 
 
 def mesh_objects(scene):
@@ -322,8 +371,7 @@ def write_frame(scene, frame, settings):
         ri.AttributeBegin()
         ri.Attribute("identifier", {"string name": o.name})
         write_transforms(matrices[o.name], blur)
-        write_material(o.material_slots[0].material if o.material_slots else None, settings)
-        write_mesh(geometry[o.name], o.name in subdivided, blur)
+        write_object_geometry(o, geometry[o.name], o.name in subdivided, blur, settings)
         ri.AttributeEnd()
     ri.WorldEnd()
     ri.FrameEnd()

@@ -79,7 +79,7 @@ def build_scene():
 def add_the_rest(scene):
     """What the written scene has besides: motion blur with object motion (the sphere turns)
     and a deforming mesh (a wave runs over the plane), depth of field, point, spot and area
-    lights, and vertex colours on the cube (which has UVs)."""
+    lights, and vertex colours and a second material on the cube (which has UVs)."""
     scene.render.use_motion_blur = True
     scene.render.motion_blur_shutter = 0.5
     sphere = scene.objects["sphere"]
@@ -102,6 +102,8 @@ def add_the_rest(scene):
         light.rotation_euler = (Vector((0, 0, 0)) - Vector(location)).to_track_quat("-Z", "Y").to_euler()
         scene.collection.objects.link(light)
     cube = scene.objects["cube"].data
+    cube.materials.append(material("gold", (0.9, 0.7, 0.2), metallic=1.0))
+    cube.polygons[0].material_index = 1  # one face of another material
     colours = cube.color_attributes.new("paint", "FLOAT_COLOR", "CORNER")
     for k, value in enumerate(colours.data):
         value.color = (k % 2, 0.5, 1 - k % 2, 1)

@@ -109,7 +109,11 @@ def test_the_written_scene_has_motion_blocks_the_reader_reads(tmp_path):
     assert "ConcatTransform" in blocks  # the camera and the turning sphere
     assert "PointsPolygons" in blocks  # the plane under its wave
     assert "SubdivisionMesh" in text  # the sphere's subdivision surface, left to the renderer
+    # The cube's metal face and its five blue ones, each with their own face corners' data.
+    assert re.search(r'Surface "metal".*\n\s*PointsPolygons \[4\] \[\d+ \d+ \d+ \d+\] "P" \[[^]]*\] '
+                     r'"facevarying normal N" \[(\S+ ){11}\S+\]', text)
+    assert re.search(r'PointsPolygons \[4 4 4 4 4\] ', text)
     for written in ('"pointlight"', '"spotlight"', '"distantlight"', 'AreaLightSource "arealight"', "DepthOfField 2.8",
                     '"facevarying float[2] st"', '"facevarying color Cs"', '"facevarying normal N"',
-                    'Surface "plastic"', 'Surface "matte"'):
+                    'Surface "plastic"', 'Surface "matte"', 'Surface "metal"'):
         assert written in text, written
