@@ -47,5 +47,6 @@ function(ribfarm_pytest name file label timeout)
 endfunction()
 
 ribfarm_pytest(python_ri test_ri.py unit 120)
+ribfarm_pytest(python_job_source test_job_source.py unit 60)
 ribfarm_pytest(python_client test_client.py unit 300)
 ribfarm_pytest(python_readme_script test_readme_script.py unit 600)
