@@ -55,10 +55,11 @@ def keygen(ribfarm, name):
 
 
 class Farm:
-    """A coordinator and `workers` workers on loopback, CURVE on, the RIB port open; its output
-    root is `root`. Stop it with stop() (the fixture does)."""
+    """A coordinator and `workers` workers on loopback, CURVE on, the RIB port open (to streams
+    that give `rib_token` only, when there is one); its output root is `root`. Stop it with
+    stop() (the fixture does)."""
 
-    def __init__(self, root, workers=1, threads=2):
+    def __init__(self, root, workers=1, threads=2, rib_token=None):
         import ribfarm
 
         self.root = root
@@ -75,9 +76,14 @@ class Farm:
         self.rib_port = free_port()
         self.processes = []
         self.logs = []
+        token = []
+        if rib_token:
+            with open(os.path.join(keys, "rib-token"), "w") as f:
+                f.write(rib_token + "\n")
+            token = ["--rib-token-file", f.name]
         self._start([program("ribfarm-coordinator"), "--listen", self.endpoint, "--state", os.path.join(root, "state"),
                      "--output-root", root, "--rib-port", str(self.rib_port), "--curve-key", coordinator_key,
-                     "--authorized-keys", authorized, "--quiet"], "coordinator")
+                     "--authorized-keys", authorized, "--quiet"] + token, "coordinator")
         for k in range(workers):
             self._start([program("ribfarm-worker"), "--coordinator", self.endpoint, "--cache",
                          os.path.join(root, f"cache-{k}"), "--threads", str(threads), "--name", f"pytest-{k}",

@@ -110,6 +110,21 @@ def test_stream_to_the_rib_port(farm):
         farm.client.stream(b"WorldBegin\nSphere 1\n", port=farm.rib_port)
 
 
+def test_a_rib_port_with_a_token_takes_streams_that_give_it(tmp_path):
+    from farm_support import Farm
+
+    farm = Farm(str(tmp_path), rib_token="a-token-of-20-chars")
+    try:
+        rib = b'Format 16 16 1\nDisplay "token.tif" "file" "rgba"\nWorldBegin\nWorldEnd\n'
+        with pytest.raises(RibFarmError, match="^error: refused: the stream does not start with a valid "
+                                               "##ribfarm-token line$"):
+            farm.client.stream(rib, port=farm.rib_port)
+        job = farm.client.stream(rib, port=farm.rib_port, token="a-token-of-20-chars")
+        assert farm.client.watch(job, timeout=60).state == "done"
+    finally:
+        farm.stop()
+
+
 def test_curve_failures_are_told(farm, tmp_path):
     with pytest.raises(Unreachable, match="requires CURVE"):
         ribfarm.Client(farm.endpoint, timeout=5).jobs()
