@@ -36,7 +36,10 @@ function(ribfarm_pytest name file label timeout)
     set(file ${PYTHON_TESTS}/${file})
   endif()
   if(RIBFARM_PYTEST_FOUND)
-    add_test(NAME ${name} COMMAND ${RIBFARM_PYTEST_FOUND} -m pytest -q -rs -p no:cacheprovider ${file})
+    # A folder of its own for each test's files: pytest prunes the shared default one, under
+    # suites that run at the same time too.
+    add_test(NAME ${name} COMMAND ${RIBFARM_PYTEST_FOUND} -m pytest -q -rs -p no:cacheprovider
+             --basetemp=${CMAKE_CURRENT_BINARY_DIR}/${name}.tmp ${file})
     set_tests_properties(${name} PROPERTIES ENVIRONMENT "${PYTHON_TEST_ENVIRONMENT}")
   else()
     add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} -E echo
