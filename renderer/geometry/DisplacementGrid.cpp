@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "renderer/geometry/DicedPolygons.h"
+#include "renderer/geometry/DicedSubdivision.h"
 #include "renderer/geometry/QuadricSurface.h"
 #include "renderer/geometry/QuadricVariables.h"
 #include "renderer/geometry/Shape.h"
@@ -98,29 +100,85 @@ std::optional<rib::Request> diceQuadric(const rib::Request& r, const state::Attr
   return mesh;
 }
 
-}  // namespace
+Vec3f at(const rib::FloatArray& values, size_t i) { return {values[3 * i], values[3 * i + 1], values[3 * i + 2]}; }
 
-bool dicedForDisplacement(const rib::Request& request, const state::Attributes& attributes) {
-  using rib::PrimitiveFamily;
-  const PrimitiveFamily f = rib::primitiveFamily(request.id);
-  return f == PrimitiveFamily::Quadric || f == PrimitiveFamily::Patch ||
-         (f == PrimitiveFamily::Nupatch && attributes.trimCurves.empty());
+// The grid's vertices along u (the mesh is gridMesh's quads, u varying fastest).
+size_t gridWidth(const rib::Request& mesh, size_t vertices) {
+  const auto* verts = std::get_if<rib::IntArray>(&mesh.args[1]);
+  if (!verts || verts->size() < 4) return 0;
+  const int width = std::max((*verts)[1], (*verts)[3]) - (*verts)[0];
+  return width >= 2 && vertices % size_t(width) == 0 ? size_t(width) : 0;
 }
 
-std::optional<rib::Request> diceForDisplacement(const rib::Request& request, const state::Attributes& attributes,
-                                                const rib::DiagnosticSink& sink, const Tessellation& tessellation) {
+// A grid mesh as a diced surface: u and v over the grid, P's derivatives by central
+// differences (one-sided at its edges), the normals its own "N" or its quads'.
+std::optional<DicedSurface> gridSurface(rib::Request mesh) {
+  const rib::Parameter* positions = mesh.param("P");
+  const rib::FloatArray* P = positions ? positions->floats() : nullptr;
+  const size_t vertices = P ? P->size() / 3 : 0;
+  const size_t width = gridWidth(mesh, vertices);
+  if (!P || width == 0) return std::nullopt;
+  const size_t height = vertices / width;
+  DicedSurface out;
+  out.N.assign(vertices, Vec3f{});
+  if (const rib::Parameter* given = mesh.param("N");
+      given && given->floats() && given->floats()->size() == P->size() && given->decl.storageClass == rib::StorageClass::Vertex)
+    for (size_t i = 0; i < vertices; ++i) out.N[i] = normalize(at(*given->floats(), i));
+  else
+    meshNormals(mesh, *P, out.N);
+  const float du = 1.f / float(width - 1), dv = 1.f / float(height - 1);
+  out.du.assign(vertices, du);
+  out.dv.assign(vertices, dv);
+  for (size_t i = 0; i < vertices; ++i) {
+    const size_t gu = i % width, gv = i / width;
+    out.u.push_back(float(gu) * du);
+    out.v.push_back(float(gv) * dv);
+    const size_t u0 = gu > 0 ? i - 1 : i, u1 = gu + 1 < width ? i + 1 : i;
+    const size_t v0 = gv > 0 ? i - width : i, v1 = gv + 1 < height ? i + width : i;
+    out.dPdu.push_back((at(*P, u1) - at(*P, u0)) / (float(u1 - u0) * du));
+    out.dPdv.push_back((at(*P, v1) - at(*P, v0)) / (float((v1 - v0) / width) * dv));
+  }
+  std::erase_if(mesh.params, [](const rib::Parameter& p) { return p.name == "N"; });
+  out.mesh = std::move(mesh);
+  return out;
+}
+
+}  // namespace
+
+bool dicedForDisplacement(const rib::Request& request) {
   using rib::PrimitiveFamily;
-  const Tessellation fine = tessellation.diced(std::sqrt(std::fmax(attributes.shadingRate, 1e-4f)));
+  const PrimitiveFamily f = rib::primitiveFamily(request.id);
+  return f == PrimitiveFamily::Quadric || f == PrimitiveFamily::Patch || f == PrimitiveFamily::Polygon ||
+         f == PrimitiveFamily::Subdivision ||
+         f == PrimitiveFamily::Nupatch;
+}
+
+std::optional<DicedSurface> diceForDisplacement(const rib::Request& request, const state::Attributes& attributes,
+                                                const rib::DiagnosticSink& sink, const Tessellation& tessellation,
+                                                RTCDevice device) {
+  using rib::PrimitiveFamily;
+  const float side = std::sqrt(std::fmax(attributes.shadingRate, 1e-4f));
+  const Tessellation fine = tessellation.diced(side);
   std::unique_ptr<Shape> tessellated;
   switch (rib::primitiveFamily(request.id)) {
-    case PrimitiveFamily::Quadric: return diceQuadric(request, attributes, sink, tessellation);
+    case PrimitiveFamily::Quadric: {
+      std::optional<rib::Request> grid = diceQuadric(request, attributes, sink, tessellation);
+      return grid ? gridSurface(std::move(*grid)) : std::nullopt;
+    }
+    case PrimitiveFamily::Polygon: return dicePolygons(request, attributes, sink, tessellation, std::clamp(side, 0.25f, 64.f));
+    case PrimitiveFamily::Subdivision:
+      return diceSubdivision(request, attributes, sink, tessellation, std::clamp(side, 0.25f, 64.f), device);
     case PrimitiveFamily::Patch: tessellated = makePatchMesh(request, attributes, sink, fine); break;
     case PrimitiveFamily::Nupatch: tessellated = makeNuPatch(request, attributes, sink, fine); break;
     default: return std::nullopt;
   }
   const auto* surface = dynamic_cast<const TessellatedSurface*>(tessellated.get());
+  const auto* trimmed = dynamic_cast<const TrimmedSurface*>(tessellated.get());
+  if (trimmed) surface = &trimmed->tessellated();
   if (!surface) return std::nullopt;
-  return surface->request();
+  std::optional<DicedSurface> grid = gridSurface(surface->request());
+  if (grid && trimmed) grid->trim = DicedSurface::Trim{trimmed->region(), trimmed->grid()};
+  return grid;
 }
 
 }  // namespace ribfarm::geometry

@@ -192,6 +192,14 @@ Vec3f PolygonMesh::objectPosition(size_t vertex) const {
   return {p[3 * vertex], p[3 * vertex + 1], p[3 * vertex + 2]};
 }
 
+std::vector<MeshVariable> PolygonMesh::allVariables() const {
+  std::vector<MeshVariable> all;
+  for (const std::optional<MeshVariable>& v : {N_, Cs_, Os_, s_, t_, st_})
+    if (v) all.push_back(*v);
+  all.insert(all.end(), variables_.begin(), variables_.end());
+  return all;
+}
+
 bool PolygonMesh::prepare(const state::Matrix4& toScene) {
   std::optional<state::Matrix4> inverse = toScene.inverse();
   if (!inverse) return false;  // a singular transform flattens every face

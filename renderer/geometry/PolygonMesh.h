@@ -73,6 +73,13 @@ class PolygonMesh final : public Shape {
   }
 
   size_t triangleCount() const { return triangles_.size(); }
+  // Before attach (DicedPolygons reads the mesh as it was given): the triangles in object
+  // space, their faces' normals, the positions and every variable but "P" and "Pw".
+  const std::vector<Triangle>& triangles() const { return triangles_; }
+  Vec3f faceNormal(uint32_t face) const { return faceNormals_[face]; }
+  Vec3f objectPosition(size_t vertex) const;
+  std::vector<MeshVariable> allVariables() const;
+  float interpolate(const MeshVariable& var, unsigned prim, int c, float b0, float b1, float b2) const;
   // Embree's vertex indices of a triangle (after attach: degenerate ones are gone).
   std::array<uint32_t, 3> triangleVertices(unsigned prim) const {
     const uint32_t* v = &indices_[3 * size_t(prim)];
@@ -88,13 +95,11 @@ class PolygonMesh final : public Shape {
   size_t memoryBytes() const;
 
  private:
-  Vec3f objectPosition(size_t vertex) const;
   // Moves the vertices to scene space and drops degenerate triangles; false when none is left.
   bool prepare(const state::Matrix4& toScene);
   unsigned commit(RTCDevice device, RTCScene scene);
   // The values of `var` at the triangle's three corners, component `c`.
   std::array<float, 3> cornerValues(const MeshVariable& var, unsigned prim, int c) const;
-  float interpolate(const MeshVariable& var, unsigned prim, int c, float b0, float b1, float b2) const;
   Vec3f interpolateColor(const MeshVariable& var, unsigned prim, float b0, float b1, float b2) const;
   void parameters(unsigned prim, float b0, float b1, float b2, Vec3f e1, Vec3f e2, const HitRecord& hit,
                   SurfaceHit& out) const;

@@ -100,6 +100,26 @@ unsigned SubdivisionSurface::attachSteps(RTCDevice device, RTCScene scene, const
   return id;
 }
 
+void SubdivisionSurface::limit(unsigned face, float u, float v, Vec3f& P, Vec3f& dPdu, Vec3f& dPdv) const {
+  RTCInterpolateArguments args{};
+  args.geometry = geometry_;
+  args.primID = face;
+  args.u = u;
+  args.v = v;
+  args.bufferType = RTC_BUFFER_TYPE_VERTEX;
+  args.P = &P.x;
+  args.dPdu = &dPdu.x;
+  args.dPdv = &dPdv.x;
+  args.valueCount = 3;
+  rtcInterpolate(&args);
+}
+
+Vec3f SubdivisionSurface::limitColor(unsigned face, float u, float v) const {
+  float c[3];
+  rtcInterpolate0(geometry_, face, u, v, RTC_BUFFER_TYPE_VERTEX_ATTRIBUTE, 0, c, 3);
+  return {c[0], c[1], c[2]};
+}
+
 void SubdivisionSurface::surface(const HitRecord& hit, SurfaceHit& out, SurfaceNeeds) const {
   // The limit surface at the time steps around the ray's time, blended as Embree blends them.
   auto at = [&](unsigned slot, Vec3f& P, Vec3f& dPdu, Vec3f& dPdv) {

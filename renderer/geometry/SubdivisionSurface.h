@@ -33,6 +33,15 @@ class SubdivisionSurface final : public Shape {
                            std::span<const Shape* const> samples, const MotionSteps& steps) override;
   void surface(const HitRecord& hit, SurfaceHit& out, SurfaceNeeds needs) const override;
 
+  const Topology& topology() const { return topology_; }
+  size_t vertexCount() const { return positions_.size(); }
+  bool hasColors() const { return !vertexColors_.empty(); }
+  // After attach: the limit surface at (u, v) of `face` (Embree's parameters: a quad's own,
+  // other faces' N quads at U = 2 (i % 4) + 0.5 + a, V = 2 (i / 4) + 0.5 + b), in the space
+  // it was attached in, and its "Cs" there.
+  void limit(unsigned face, float u, float v, Vec3f& P, Vec3f& dPdu, Vec3f& dPdv) const;
+  Vec3f limitColor(unsigned face, float u, float v) const;
+
  private:
   // Attaches the mesh at each time step: the blend of `samples` (this mesh first) `steps` give.
   unsigned attachSteps(RTCDevice device, RTCScene scene, const state::Matrix4& toScene,

@@ -51,6 +51,11 @@ class TrimmedSurface final : public Shape {
   // Whether the hit at barycentrics (b1, b2) of triangle `prim` is trimmed away.
   bool removes(unsigned prim, float b1, float b2) const;
 
+  // What it was made of (a displaced NuPatch moves the grid and trims it alike).
+  const TessellatedSurface& tessellated() const { return *surface_; }
+  const TrimRegion& region() const { return region_; }
+  const GridParameters& grid() const { return grid_; }
+
  private:
   std::unique_ptr<TessellatedSurface> surface_;
   TrimRegion region_;

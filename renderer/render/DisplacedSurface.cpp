@@ -12,6 +12,7 @@
 #include "renderer/geometry/DisplacementGrid.h"
 #include "renderer/geometry/TessellatedSurface.h"
 #include "renderer/geometry/VectorTransforms.h"
+#include "renderer/render/EmbreeDevice.h"
 #include "renderer/shading/ShadingContext.h"
 #include "renderer/state/DisplacementBound.h"
 
@@ -49,36 +50,11 @@ rib::Parameter* parameter(rib::Request& r, std::string_view name) {
   return nullptr;
 }
 
-// A vertex colour of the grid with three components a vertex, or nullptr.
-const rib::FloatArray* vertexColor(rib::Request& mesh, std::string_view name, size_t vertices) {
-  const rib::Parameter* p = parameter(mesh, name);
-  const rib::FloatArray* f = p ? p->floats() : nullptr;
-  return f && p->decl.storageClass == rib::StorageClass::Vertex && f->size() == 3 * vertices ? f : nullptr;
-}
-
-// The grid's vertices along u (the mesh is geometry::gridMesh's quads, u varying fastest).
-size_t gridWidth(const rib::Request& mesh, size_t vertices) {
-  const auto* verts = std::get_if<rib::IntArray>(&mesh.args[1]);
-  if (!verts || verts->size() < 4) return 0;
-  const int width = std::max((*verts)[1], (*verts)[3]) - (*verts)[0];
-  return width >= 2 && vertices % size_t(width) == 0 ? size_t(width) : 0;
-}
-
-// Area-weighted normals of the quads around each vertex, in the quads' winding; where they
-// cancel (a point where the surface folds onto itself), `otherwise`.
-void gridNormals(const rib::Request& mesh, const rib::FloatArray& P, rib::FloatArray& N) {
-  const auto& verts = std::get<rib::IntArray>(mesh.args[1]);
-  const size_t n = P.size() / 3;
-  std::vector<Vec3f> sum(n);
-  for (size_t q = 0; q + 3 < verts.size(); q += 4) {
-    const size_t a = size_t(verts[q]), b = size_t(verts[q + 1]), c = size_t(verts[q + 2]), d = size_t(verts[q + 3]);
-    const Vec3f face = cross(at(P, c) - at(P, a), at(P, d) - at(P, b));
-    for (size_t v : {a, b, c, d}) sum[v] += face;
-  }
-  for (size_t i = 0; i < n; ++i) {
-    const float l = length(sum[i]);
-    if (l > 0 && std::isfinite(l)) put(N, i, sum[i] / l);
-  }
+// A vertex colour of the diced surface (three components a value), or nullptr.
+const rib::Parameter* colorOf(const geometry::DicedSurface& diced, std::string_view name) {
+  const rib::Parameter* p = diced.mesh.param(name);
+  const size_t need = p && p->decl.storageClass == rib::StorageClass::FaceVarying ? 0 : 3 * diced.vertexCount();
+  return p && p->floats() && p->decl.componentsPerElement() == 3 && (need == 0 || p->floats()->size() == need) ? p : nullptr;
 }
 
 }  // namespace
@@ -91,28 +67,21 @@ std::unique_ptr<geometry::Shape> displacedSurface(const rib::Request& request, c
   const shading::DisplacementShader* shader = shading.shaders ? shading.shaders->displacement.get() : nullptr;
   const auto toObject = objectToWorld.inverse();
   if (!shader || !toObject) return nullptr;
-  std::optional<rib::Request> diced = geometry::diceForDisplacement(request, a, sink, tessellation);
+  std::optional<geometry::DicedSurface> diced = geometry::diceForDisplacement(request, a, sink, tessellation, embreeDevice());
   if (!diced) return nullptr;
-  rib::Request& mesh = *diced;
+  rib::Request& mesh = diced->mesh;
   rib::Parameter* positions = parameter(mesh, "P");
   rib::FloatArray* P = positions ? std::get_if<rib::FloatArray>(&positions->value) : nullptr;
-  const size_t vertices = P ? P->size() / 3 : 0;
-  const size_t width = gridWidth(mesh, vertices);
-  if (!P || width == 0) return nullptr;
-  const size_t height = vertices / width;
-
-  // The grid's outward normals, RISpec's as the mesh winds (the primitive's own N if it gave one).
-  rib::FloatArray N(P->size(), 0.f);
-  if (const rib::Parameter* given = parameter(mesh, "N");
-      given && given->floats() && given->floats()->size() == P->size() && given->decl.storageClass == rib::StorageClass::Vertex)
-    N = *given->floats();
-  else
-    gridNormals(mesh, *P, N);
-  std::erase_if(mesh.params, [](const rib::Parameter& p) { return p.name == "N"; });
-  const rib::Parameter* stParam = parameter(mesh, "st");
-  const rib::FloatArray* st = stParam && stParam->floats() && stParam->floats()->size() == 2 * vertices ? stParam->floats() : nullptr;
-  const rib::FloatArray* Cs = vertexColor(mesh, "Cs", vertices);
-  const rib::FloatArray* Os = vertexColor(mesh, "Os", vertices);
+  const size_t vertices = diced->vertexCount();
+  if (!P || P->size() != 3 * vertices) return nullptr;
+  const rib::Parameter* stParam = diced->mesh.param("st");
+  if (stParam && !(stParam->floats() && stParam->decl.componentsPerElement() == 2)) stParam = nullptr;
+  const rib::Parameter* Cs = colorOf(*diced, "Cs");
+  const rib::Parameter* Os = colorOf(*diced, "Os");
+  // The primitive's other variables, for shader parameters of the same names.
+  std::vector<const rib::Parameter*> variables;
+  for (const rib::Parameter& p : mesh.params)
+    if (p.declared && p.floats() && p.name != "P" && p.name != "st" && p.name != "Cs" && p.name != "Os") variables.push_back(&p);
 
   const state::DisplacementBound bound = state::displacementBound(a);
   const shading::Space shaderSpace{a.displacement.shaderToWorld, a.displacement.shaderToWorld.inverse().value_or(state::Matrix4())};
@@ -135,7 +104,6 @@ std::unique_ptr<geometry::Shape> displacedSurface(const rib::Request& request, c
   const Vec3f eye = geometry::transformPoint(frame.camera().toWorld, Vec3f{});
 
   SceneNotBuilt noScene;
-  const float du = 1.f / float(width - 1), dv = 1.f / float(height - 1);
   // Chunks of points in parallel, each into its own vertices: the same result on any thread.
   const size_t chunks = (vertices + kPointsPerCall - 1) / kPointsPerCall;
   std::vector<float> measuredIn(chunks, 0.f);
@@ -144,32 +112,41 @@ std::unique_ptr<geometry::Shape> displacedSurface(const rib::Request& request, c
   tbb::parallel_for(size_t(0), chunks, [&](size_t chunk) {
     const size_t first = chunk * kPointsPerCall, count = std::min(kPointsPerCall, vertices - first);
     std::vector<ShadingGlobals> globals(count);
+    std::vector<std::vector<geometry::HitVariable>> pointVariables(variables.empty() ? 0 : count);
     std::vector<ShadingContext> contexts;
     contexts.reserve(count);  // none moves once made: the points hold pointers
     std::vector<ShadingGlobals*> points;
     std::vector<ShadingContext*> pointContexts;
     for (size_t k = 0; k < count; ++k) {
-      const size_t i = first + k, gu = i % width, gv = i / width;
+      const size_t i = first + k;
       ShadingGlobals& g = globals[k];
       g.P = world[i];
-      const Vec3f n = normalize(geometry::transformNormal(*toObject, at(N, i)));
+      const Vec3f n = normalize(geometry::transformNormal(*toObject, diced->N[i]));
       g.N = g.Ng = flipNormals ? -n : n;
       g.E = eye;
       g.I = g.P - eye;
-      g.u = float(gu) * du;
-      g.v = float(gv) * dv;
-      g.s = st ? (*st)[2 * i] : g.u;
-      g.t = st ? (*st)[2 * i + 1] : g.v;
-      g.du = du;
-      g.dv = dv;
-      // Central differences over the grid (one-sided at its edges), per unit of u and v.
-      const size_t u0 = gu > 0 ? i - 1 : i, u1 = gu + 1 < width ? i + 1 : i;
-      const size_t v0 = gv > 0 ? i - width : i, v1 = gv + 1 < height ? i + width : i;
-      g.dPdu = (world[u1] - world[u0]) / (float(u1 - u0) * du);
-      g.dPdv = (world[v1] - world[v0]) / (float((v1 - v0) / width) * dv);
-      g.Cs = Cs ? at(*Cs, i) : core::rgb(a.color);
-      g.Os = Os ? at(*Os, i) : core::rgb(a.opacity);
-      contexts.emplace_back(frame, noScene, core::SampleKey{0, int32_t(gu), int32_t(gv), uint32_t(request.where.line)}, 0.f);
+      g.u = diced->u[i];
+      g.v = diced->v[i];
+      g.s = stParam ? (*stParam->floats())[2 * diced->element(*stParam, i)] : g.u;
+      g.t = stParam ? (*stParam->floats())[2 * diced->element(*stParam, i) + 1] : g.v;
+      g.du = diced->du[i];
+      g.dv = diced->dv[i];
+      g.dPdu = geometry::transformVector(objectToWorld, diced->dPdu[i]);
+      g.dPdv = geometry::transformVector(objectToWorld, diced->dPdv[i]);
+      g.Cs = Cs ? at(*Cs->floats(), diced->element(*Cs, i)) : core::rgb(a.color);
+      g.Os = Os ? at(*Os->floats(), diced->element(*Os, i)) : core::rgb(a.opacity);
+      if (!variables.empty()) {
+        for (const rib::Parameter* p : variables) {
+          const size_t comps = size_t(p->decl.componentsPerElement(a.color.empty() ? 3 : int(a.color.size())));
+          const size_t e = p->decl.storageClass == rib::StorageClass::Constant ? 0 : diced->element(*p, i);
+          if ((e + 1) * comps > p->floats()->size()) continue;
+          geometry::HitVariable& hv = pointVariables[k].emplace_back();
+          hv.name = &p->name;
+          hv.values.assign(p->floats()->begin() + std::ptrdiff_t(e * comps), p->floats()->begin() + std::ptrdiff_t((e + 1) * comps));
+        }
+        g.variables = pointVariables[k];
+      }
+      contexts.emplace_back(frame, noScene, core::SampleKey{0, int32_t(i % 65536), int32_t(i / 65536), uint32_t(request.where.line)}, 0.f);
       contexts.back().setObject(&shading, g.Ng);
       points.push_back(&g);
       pointContexts.push_back(&contexts.back());
@@ -195,7 +172,11 @@ std::unique_ptr<geometry::Shape> displacedSurface(const rib::Request& request, c
     refused += refusedIn[c];
     objectReach = std::fmax(objectReach, reachIn[c]);
   }
-  gridNormals(mesh, *P, N);
+  std::vector<Vec3f> normals = diced->N;
+  geometry::meshNormals(mesh, *P, normals);
+  rib::FloatArray N;
+  N.reserve(3 * vertices);
+  for (Vec3f n : normals) N.insert(N.end(), {n.x, n.y, n.z});
   mesh.params.push_back(geometry::floatVariable("N", "vertex normal", std::move(N)));
 
   if (refused > 0)
@@ -208,8 +189,9 @@ std::unique_ptr<geometry::Shape> displacedSurface(const rib::Request& request, c
                 fmt::format("the displacement reaches {:.4g} in \"{}\" space, past Attribute \"displacementbound\" "
                             "\"sphere\" {:.4g}; the surface is displaced by all of it",
                             measured, bound.space, bound.sphere));
-  auto shape = std::make_unique<geometry::TessellatedSurface>(std::move(mesh), a, sink);
+  auto shape = std::make_unique<geometry::TessellatedSurface>(std::move(diced->mesh), a, sink);
   if (!shape->valid()) return nullptr;
+  if (diced->trim) return std::make_unique<geometry::TrimmedSurface>(std::move(shape), std::move(diced->trim->region), diced->trim->grid);
   return shape;
 }
 

@@ -1,6 +1,6 @@
 #pragma once
 // True displacement: a primitive under a displacement shader, diced into micropolygons of
-// about ShadingRate pixels (geometry::diceForDisplacement), its grid points shaded in batches
+// about ShadingRate pixels (geometry::diceForDisplacement), its points shaded in batches
 // by the displacement shader as camera hits are (the same ShadingGlobals and ShadingContext,
 // with no scene to trace yet: trace() sees nothing and shadows let everything through), P
 // moved, the normals taken from the moved grid, and the mesh handed to Embree. What the

@@ -97,10 +97,10 @@ std::unique_ptr<Shape> RenderScene::shapeOf(const rib::Request& request, const r
   displacing_ = true;
   const std::unique_ptr<shading::ObjectShading> shading = shading_->bind(request, a, objectToWorld, sink);
   if (!shading->shaders->displacement) return geometry::makeShape(request, a, sink, tessellation);  // refused when bound
-  if (!geometry::dicedForDisplacement(request, a)) {
+  if (!geometry::dicedForDisplacement(request)) {
     rib::report(sink, request, rib::ErrorCode::Unimplement, rib::Severity::Warning,
-                "the displacement shader does not move a " + std::string(request.name()) +
-                    " yet; it changes the shading normal only (bump)");
+                "the displacement shader does not move " + std::string(request.name()) +
+                    " primitives; it changes the shading normal only (bump)");
     return geometry::makeShape(request, a, sink, tessellation);
   }
   const bool flip = flipsNormals(a.orientation, objectToWorld * shading_->camera().fromWorld);

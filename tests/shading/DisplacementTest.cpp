@@ -206,10 +206,10 @@ TEST(Displacement, ADeformingPatchIsDisplacedAtEachSample) {
 TEST(Displacement, AFamilyNotDicedKeepsTheBumpAndSaysSo) {
   std::vector<std::string> messages;
   auto im = testing::renderOne(
-      orthographicScene(40, 40, shaderPath(), "Displacement \"push\"\nPolygon \"P\" [-1 -1 0 1 -1 0 1 1 0 -1 1 0]\n"), {}, &messages);
-  auto warned = warningsAbout(messages, "does not move a Polygon yet");
+      orthographicScene(40, 40, shaderPath(), "Displacement \"push\"\nPoints \"P\" [0 0 0] \"constantwidth\" [2]\n"), {}, &messages);
+  auto warned = warningsAbout(messages, "does not move Points primitives");
   ASSERT_EQ(warned.size(), 1u);
-  EXPECT_NEAR(coverage(im), 20 * 20, 1);  // not grown
+  EXPECT_NEAR(coverage(im), 3.14159 * 10 * 10, 15);  // a disc of radius 1 (10 pixels), not grown
 }
 
 }  // namespace

@@ -1,0 +1,209 @@
+// True displacement of polygon meshes, subdivision meshes and trimmed NuPatch
+// (geometry/DicedPolygons.h, geometry/DicedSubdivision.h, geometry/PatchNet.h): the surfaces
+// move, closed meshes stay closed, bounds are checked and no NaN reaches a pixel.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+
+#include "tests/shading/ShadingTestSupport.h"
+
+namespace ribfarm::shading {
+namespace {
+
+using render::RenderSettings;
+using testing::orthographicScene;
+using testing::pixel;
+
+std::string shaderPath() {
+  const std::string dir = testing::scratchDir().string();
+  std::ofstream(dir + "/meshpush.sl") << "displacement meshpush(float Km = 0.25) {\n  P += Km * normalize(N);\n"
+                                         "  N = calculatenormal(P);\n}\n";
+  std::ofstream(dir + "/meshridges.sl") << "displacement meshridges(float Km = 0.1; float freq = 5) {\n"
+                                           "  P += Km * abs(sin((s + t) * freq * PI)) * normalize(N);\n  N = calculatenormal(P);\n}\n";
+  std::ofstream(dir + "/meshexplode.sl") << "displacement meshexplode(float Km = 1e30) {\n  P += Km * normalize(N);\n}\n";
+  std::ofstream(dir + "/meshdivide.sl") << "displacement meshdivide(float zero = 0) {\n  P += normalize(N) / zero;\n}\n";
+  std::ofstream(dir + "/meshlift.sl") << "displacement meshlift(float height = 0) {\n  P += height * normalize(N);\n}\n";
+  return "Option \"searchpath\" \"shader\" [\"" + dir + ":&\"]\n";
+}
+
+double coverage(const image::RenderedImage& im) {
+  double sum = 0;
+  for (int y = 0; y < im.height; ++y)
+    for (int x = 0; x < im.width; ++x) sum += pixel(im, x, y, 3);
+  return sum;
+}
+
+// Pixels inside the silhouette, row by row, that are not fully covered: background seen
+// through a crack (the pixels at each row's ends are the silhouette's own edge).
+int holes(const image::RenderedImage& im) {
+  int n = 0;
+  for (int y = 0; y < im.height; ++y) {
+    int first = -1, last = -1;
+    for (int x = 0; x < im.width; ++x)
+      if (pixel(im, x, y, 3) > 0) {
+        if (first < 0) first = x;
+        last = x;
+      }
+    for (int x = first + 2; first >= 0 && x < last - 1; ++x) n += pixel(im, x, y, 3) < 0.999f;
+  }
+  return n;
+}
+
+// A cube of side 2 around the origin, its faces wound outward, the vertices shared.
+const std::string kCubePoints = "\"P\" [-1 -1 -1  1 -1 -1  -1 1 -1  1 1 -1  -1 -1 1  1 -1 1  -1 1 1  1 1 1]";
+const std::string kCubeFaces = "[0 2 3 1  4 5 7 6  0 4 6 2  1 3 7 5  0 1 5 4  2 6 7 3]";
+const std::string kCube = "PointsPolygons [4 4 4 4 4 4] " + kCubeFaces + " " + kCubePoints + "\n";
+
+// The same cube as six polygons of their own vertices: nothing tells them their edges meet.
+std::string separateFaces() {
+  const float corner[8][3] = {{-1, -1, -1}, {1, -1, -1}, {-1, 1, -1}, {1, 1, -1}, {-1, -1, 1}, {1, -1, 1}, {-1, 1, 1}, {1, 1, 1}};
+  const int faces[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 4, 6, 2}, {1, 3, 7, 5}, {0, 1, 5, 4}, {2, 6, 7, 3}};
+  std::string out;
+  for (const auto& f : faces) {
+    out += "Polygon \"P\" [";
+    for (int k : f) out += std::to_string(corner[k][0]) + " " + std::to_string(corner[k][1]) + " " + std::to_string(corner[k][2]) + " ";
+    out += "]\n";
+  }
+  return out;
+}
+
+const std::string kSubdivisionCube = "SubdivisionMesh \"catmull-clark\" [4 4 4 4 4 4] " + kCubeFaces + " [] [] [] [] " + kCubePoints + "\n";
+// A square pyramid: one quad and four triangles (Embree's split of faces other than quads).
+const std::string kSubdivisionPyramid =
+    "SubdivisionMesh \"catmull-clark\" [4 3 3 3 3] [0 1 3 2  0 4 1  1 4 3  3 4 2  2 4 0] [] [] [] [] "
+    "\"P\" [-1 -1 -1  1 -1 -1  -1 -1 1  1 -1 1  0 1 0]\n";
+
+// 100 x 100 pixels over [-2, 2]^2 (25 a unit), one-sided so that a crack shows background.
+std::string meshScene(const std::string& attributes, const std::string& primitive, const std::string& turn = "") {
+  return orthographicScene(100, 100, shaderPath() + "PixelSamples 4 4\n",
+                           "Surface \"matte\"\nSides 1\n" + turn + attributes + primitive);
+}
+
+const std::string kTurned = "Rotate 35 1 0 0\nRotate 40 0 1 0\nScale 0.8 0.8 0.8\n";
+const std::string kPush = "Attribute \"displacementbound\" \"sphere\" [0.3]\nDisplacement \"meshpush\"\n";
+
+std::vector<std::string> warningsAbout(const std::vector<std::string>& messages, const std::string& words) {
+  std::vector<std::string> found;
+  for (const std::string& m : messages)
+    if (m.find(words) != std::string::npos) found.push_back(m);
+  return found;
+}
+
+TEST(MeshDisplacement, ACubeMeshSilhouetteGrowsByTheDisplacement) {
+  std::vector<std::string> messages;
+  auto plain = testing::renderOne(meshScene("", kCube));
+  auto pushed = testing::renderOne(meshScene(kPush, kCube), {}, &messages);
+  testing::keepRender(pushed, "displaced-cube-mesh");
+  EXPECT_TRUE(warningsAbout(messages, "bump").empty()) << (messages.empty() ? "" : messages[0]);
+  EXPECT_NEAR(coverage(plain), 50 * 50, 50);
+  // Seen face on, the side faces' middles move out to x = +-1.25 and y = +-1.25.
+  for (auto [x, y] : {std::pair{80, 50}, std::pair{19, 50}, std::pair{50, 80}, std::pair{50, 19}}) {
+    EXPECT_EQ(pixel(plain, x, y, 3), 0.f) << x << "," << y;
+    EXPECT_EQ(pixel(pushed, x, y, 3), 1.f) << x << "," << y;
+  }
+  EXPECT_EQ(pixel(pushed, 83, 50, 3), 0.f);  // x = 1.34: past the displacement
+  EXPECT_GT(coverage(pushed), 1.4 * coverage(plain));
+}
+
+TEST(MeshDisplacement, ADisplacedClosedMeshHasNoCracks) {
+  auto shared = testing::renderOne(meshScene(kPush, kCube, kTurned));
+  testing::keepRender(shared, "displaced-cube-turned");
+  EXPECT_EQ(holes(shared), 0);
+  EXPECT_GT(coverage(shared), 1.2 * coverage(testing::renderOne(meshScene("", kCube, kTurned))));
+  // Faces that share no vertices part along their edges: the check sees the background.
+  auto parted = testing::renderOne(meshScene(kPush, separateFaces(), kTurned));
+  EXPECT_GT(holes(parted), 20);
+}
+
+TEST(MeshDisplacement, SubdivisionMeshesMoveOnTheirLimitSurface) {
+  for (const std::string& mesh : {kSubdivisionCube, kSubdivisionPyramid}) {
+    std::vector<std::string> messages;
+    auto plain = testing::renderOne(meshScene("", mesh, kTurned));
+    // Not moved at all, the diced limit surface covers what Embree's own does.
+    auto still = testing::renderOne(meshScene(kPush + "Displacement \"meshpush\" \"Km\" 0\n", mesh, kTurned), {}, &messages);
+    EXPECT_TRUE(warningsAbout(messages, "bump").empty()) << (messages.empty() ? "" : messages[0]);
+    ASSERT_GT(coverage(plain), 500) << mesh;
+    EXPECT_NEAR(coverage(still), coverage(plain), 0.01 * coverage(plain)) << mesh;
+    auto pushed = testing::renderOne(meshScene(kPush, mesh, kTurned));
+    testing::keepRender(pushed, mesh == kSubdivisionCube ? "displaced-subdivision-cube" : "displaced-subdivision-pyramid");
+    EXPECT_GT(coverage(pushed), 1.2 * coverage(plain)) << mesh;
+    EXPECT_EQ(holes(pushed), 0) << mesh;
+  }
+}
+
+TEST(MeshDisplacement, ABoundSmallerThanTheMeshDisplacementWarns) {
+  std::vector<std::string> messages;
+  testing::renderOne(meshScene("Attribute \"displacementbound\" \"sphere\" [0.1]\nDisplacement \"meshpush\"\n", kCube), {}, &messages);
+  auto warned = warningsAbout(messages, "displacementbound");
+  ASSERT_EQ(warned.size(), 1u);
+  EXPECT_NE(warned[0].find("PointsPolygons: warning: the displacement reaches 0.25 in \"object\" space"), std::string::npos)
+      << warned[0];
+}
+
+TEST(MeshDisplacement, PrimitiveVariablesReachTheDisplacementShader) {
+  const std::string square = "Polygon \"P\" [-1 -1 0  -1 1 0  1 1 0  1 -1 0]";
+  const std::string bound = "Attribute \"displacementbound\" \"sphere\" [0.5]\nDisplacement \"meshlift\"\n";
+  auto flat = testing::renderOne(meshScene(bound, square + "\n"));
+  auto lifted = testing::renderOne(meshScene(bound, square + " \"vertex float height\" [0.25 0.25 0.25 0.25]\n"));
+  auto tilted = testing::renderOne(meshScene(bound, square + " \"facevarying float height\" [0 0 0.5 0.5]\n"));
+  const float at = flat.depth[50 * 100 + 50];
+  EXPECT_NEAR(at, 5.f, 1e-4f);
+  EXPECT_NEAR(std::fabs(lifted.depth[50 * 100 + 50] - at), 0.25f, 1e-3f);
+  // Height 0 along x = -1, 0.5 along x = 1: a quarter at x = 0, the ends a half and none.
+  EXPECT_NEAR(std::fabs(tilted.depth[50 * 100 + 50] - at), 0.25f, 0.02f);
+  EXPECT_NEAR(std::fabs(tilted.depth[50 * 100 + 74] - at), 0.5f, 0.03f);
+  EXPECT_NEAR(std::fabs(tilted.depth[50 * 100 + 26] - at), 0.f, 0.03f);
+}
+
+TEST(MeshDisplacement, ATrimmedNuPatchMovesAndKeepsItsHole) {
+  const std::string patch = "NuPatch 2 2 [0 0 1 1] 0 1 2 2 [0 0 1 1] 0 1 \"P\" [-1 -1 0 1 -1 0 -1 1 0 1 1 0]\n";
+  const std::string square = "TrimCurve [1] [2] [0 0 1 2 3 4 4] [0] [4] [5] [0.25 0.75 0.75 0.25 0.25] "
+                             "[0.25 0.25 0.75 0.75 0.25] [1 1 1 1 1]\n";
+  std::vector<std::string> messages;
+  auto plain = testing::renderOne(meshScene("", square + patch));
+  auto pushed = testing::renderOne(meshScene(kPush, square + patch), {}, &messages);
+  EXPECT_TRUE(warningsAbout(messages, "bump").empty()) << (messages.empty() ? "" : messages[0]);
+  EXPECT_NEAR(coverage(pushed), coverage(plain), 0.01 * coverage(plain));
+  EXPECT_EQ(pixel(pushed, 50, 50, 3), 0.f);  // the hole
+  EXPECT_EQ(pixel(pushed, 30, 30, 3), 1.f);
+  EXPECT_NEAR(std::fabs(pushed.depth[30 * 100 + 30] - plain.depth[30 * 100 + 30]), 0.25f, 1e-3f);
+}
+
+TEST(MeshDisplacement, ThreadsAndBucketSizesGiveIdenticalPixels) {
+  const std::string rib = orthographicScene(
+      64, 64, shaderPath() + "PixelSamples 2 2\n",
+      "Attribute \"light\" \"shadows\" \"on\"\nLightSource \"distantlight\" 1 \"from\" [-3 1 -1] \"to\" [0 0 0]\n"
+      "Surface \"plastic\"\nAttribute \"displacementbound\" \"sphere\" [0.3]\nDisplacement \"meshridges\"\n" + kTurned +
+      "AttributeBegin\nTranslate -1 0 0\n" + kCube + "AttributeEnd\nAttributeBegin\nTranslate 1.2 0 0\n" + kSubdivisionPyramid +
+      "AttributeEnd\n");
+  RenderSettings base;
+  base.threads = 1;
+  base.bucketSize = 16;
+  auto reference = testing::renderOne(rib, base);
+  ASSERT_EQ(reference.width, 64);
+  for (int threads : {2, 4})
+    for (int bucket : {7, 32}) {
+      RenderSettings s;
+      s.threads = threads;
+      s.bucketSize = bucket;
+      auto im = testing::renderOne(rib, s);
+      EXPECT_EQ(im.rgba, reference.rgba) << threads << " threads, bucket " << bucket;
+      EXPECT_EQ(im.depth, reference.depth) << threads << " threads, bucket " << bucket;
+    }
+}
+
+TEST(MeshDisplacement, HugeAndUndefinedDisplacementLeavesFinitePixels) {
+  for (const std::string& mesh : {kCube, kSubdivisionPyramid})
+    for (const char* shader : {"meshexplode", "meshdivide"}) {
+      std::vector<std::string> messages;
+      auto im = testing::renderOne(meshScene(std::string("Displacement \"") + shader + "\"\n", mesh, kTurned), {}, &messages);
+      ASSERT_EQ(im.width, 100) << shader;
+      for (float v : im.rgba) ASSERT_TRUE(std::isfinite(v)) << shader;
+      EXPECT_GT(coverage(im), 0) << shader;
+      EXPECT_EQ(warningsAbout(messages, "they stay undisplaced").size(), 1u) << shader;
+    }
+}
+
+}  // namespace
+}  // namespace ribfarm::shading
