@@ -87,8 +87,8 @@ int main(int argc, char** argv) {
     for (int k = 0; k < 2; ++k)
       std::printf("  %-30s %9.3f %9.3f %12.3f\n", (std::string(c.name) + ", " + names[k]).c_str(), median(seconds[k]),
                   median(build[k]), median(cpu[k]));
-    std::printf("  %s: displaced / bump only %.2f (frame), %.2f (build)\n", c.name, median(seconds[0]) / median(seconds[1]),
-                median(build[0]) / std::max(median(build[1]), 1e-9));
+    std::printf("  %s: displaced / bump only %.2f (frame), build +%.3f s\n", c.name, median(seconds[0]) / median(seconds[1]),
+                median(build[0]) - median(build[1]));
   }
   fs::remove_all(dir);
   return 0;
