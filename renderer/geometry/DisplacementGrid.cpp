@@ -149,7 +149,7 @@ bool dicedForDisplacement(const rib::Request& request) {
   using rib::PrimitiveFamily;
   const PrimitiveFamily f = rib::primitiveFamily(request.id);
   return f == PrimitiveFamily::Quadric || f == PrimitiveFamily::Patch || f == PrimitiveFamily::Polygon ||
-         f == PrimitiveFamily::Subdivision ||
+         f == PrimitiveFamily::Subdivision || f == PrimitiveFamily::Blobby ||
          f == PrimitiveFamily::Nupatch;
 }
 
@@ -168,6 +168,11 @@ std::optional<DicedSurface> diceForDisplacement(const rib::Request& request, con
     case PrimitiveFamily::Polygon: return dicePolygons(request, attributes, sink, tessellation, std::clamp(side, 0.25f, 64.f));
     case PrimitiveFamily::Subdivision:
       return diceSubdivision(request, attributes, sink, tessellation, std::clamp(side, 0.25f, 64.f), device);
+    case PrimitiveFamily::Blobby: {  // its iso-surface mesh, diced as a polygon mesh
+      const std::unique_ptr<Shape> blobby = makeBlobby(request, attributes, sink, tessellation);
+      const auto* mesh = dynamic_cast<const TessellatedSurface*>(blobby.get());
+      return mesh ? dicePolygons(mesh->request(), attributes, sink, tessellation, std::clamp(side, 0.25f, 64.f)) : std::nullopt;
+    }
     case PrimitiveFamily::Patch: tessellated = makePatchMesh(request, attributes, sink, fine); break;
     case PrimitiveFamily::Nupatch: tessellated = makeNuPatch(request, attributes, sink, fine); break;
     default: return std::nullopt;

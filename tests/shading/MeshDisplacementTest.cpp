@@ -1,4 +1,4 @@
-// True displacement of polygon meshes, subdivision meshes and trimmed NuPatch
+// True displacement of polygon meshes, subdivision meshes, blobbies and trimmed NuPatch
 // (geometry/DicedPolygons.h, geometry/DicedSubdivision.h, geometry/PatchNet.h): the surfaces
 // move, closed meshes stay closed, bounds are checked and no NaN reaches a pixel.
 #include <gtest/gtest.h>
@@ -146,6 +146,19 @@ TEST(MeshDisplacement, SubdivisionMeshesMoveOnTheirLimitSurface) {
     EXPECT_GT(coverage(pushed), 1.5 * coverage(still)) << mesh;
     EXPECT_EQ(holes(pushed), 0) << mesh;
   }
+}
+
+// A lone blob's iso-surface, a sphere of radius 0.5, pushed out to 0.75: 12.5 and 18.75 pixels.
+TEST(MeshDisplacement, ABlobbyIsDisplacedAsItsIsoSurfaceMesh) {
+  const std::string blob = "Blobby 1 [1001 0] [1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1] [\"\"]\n";
+  std::vector<std::string> messages;
+  auto plain = testing::renderOne(meshScene("", blob));
+  auto pushed = testing::renderOne(meshScene(kPush, blob), {}, &messages);
+  EXPECT_TRUE(warningsAbout(messages, "bump").empty()) << (messages.empty() ? "" : messages[0]);
+  const double pi = 3.14159265358979;
+  EXPECT_NEAR(coverage(plain), pi * 12.5 * 12.5, 0.03 * pi * 12.5 * 12.5);
+  EXPECT_NEAR(coverage(pushed), pi * 18.75 * 18.75, 0.03 * pi * 18.75 * 18.75);
+  EXPECT_EQ(holes(pushed), 0);
 }
 
 TEST(MeshDisplacement, ABoundSmallerThanTheMeshDisplacementWarns) {
