@@ -25,6 +25,7 @@ std::pair<float, float> sidePoint(int side, float t) {
 
 DicedNet diceNet(std::span<const NetPatch> patches, const std::function<float(size_t, int)>& sidePixels,
                  float pixelsPerSegment, int maxSegments, size_t maxVertices) {
+  const float firstPerSegment = std::fmax(pixelsPerSegment, 1e-3f), longest = float(maxSegments) * firstPerSegment;
   // The edges, each named by its corner points (smaller first), in the order patches reach them.
   std::map<std::pair<uint32_t, uint32_t>, size_t> edgeOf;
   std::vector<float> edgePixels;
@@ -33,7 +34,9 @@ DicedNet diceNet(std::span<const NetPatch> patches, const std::function<float(si
     for (int s = 0; s < 4; ++s) {
       const uint32_t from = patches[p][size_t(kSideCorners[size_t(s)][0])], to = patches[p][size_t(kSideCorners[size_t(s)][1])];
       auto [it, added] = edgeOf.try_emplace(std::minmax(from, to), edgePixels.size());
-      if (added) edgePixels.push_back(sidePixels(p, s));
+      // An edge reaching behind the eye (infinite or NaN) counts as the longest allowed, and
+      // coarsens with the others when the net is over its vertices.
+      if (added) edgePixels.push_back(std::fmin(sidePixels(p, s), longest));
       patchEdges[p][size_t(s)] = it->second;
     }
 
@@ -42,11 +45,9 @@ DicedNet diceNet(std::span<const NetPatch> patches, const std::function<float(si
     const auto& e = patchEdges[p];
     return std::pair{std::max(segments[e[0]], segments[e[2]]), std::max(segments[e[1]], segments[e[3]])};
   };
-  for (float perSegment = std::fmax(pixelsPerSegment, 1e-3f);; perSegment *= 1.25f) {
-    for (size_t e = 0; e < edgePixels.size(); ++e) {
-      const float n = std::isfinite(edgePixels[e]) ? std::ceil(edgePixels[e] / perSegment) : float(maxSegments);
-      segments[e] = int(std::clamp(n, 1.f, float(maxSegments)));
-    }
+  for (float perSegment = firstPerSegment;; perSegment *= 1.25f) {
+    for (size_t e = 0; e < edgePixels.size(); ++e)
+      segments[e] = int(std::clamp(std::ceil(edgePixels[e] / perSegment), 1.f, float(maxSegments)));
     double total = 0;
     for (size_t p = 0; p < patches.size(); ++p) {
       auto [lu, lv] = gridOf(p);

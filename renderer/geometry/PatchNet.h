@@ -30,7 +30,7 @@ struct DicedNet {
 };
 
 // The sides of a patch: 0 (0,0)-(1,0), 1 (1,0)-(1,1), 2 (0,1)-(1,1), 3 (0,0)-(0,1).
-// `sidePixels(patch, side)`: the side's length on the image (infinite: as fine as allowed).
+// `sidePixels(patch, side)`: the side's length on the image (infinite or NaN: as fine as allowed).
 // Edges are cut into pieces of about `pixelsPerSegment`, at most `maxSegments` an edge; the
 // pieces grow until the net has at most `maxVertices` vertices.
 DicedNet diceNet(std::span<const NetPatch> patches, const std::function<float(size_t, int)>& sidePixels,

@@ -161,6 +161,20 @@ TEST(MeshDisplacement, ABlobbyIsDisplacedAsItsIsoSurfaceMesh) {
   EXPECT_EQ(holes(pushed), 0);
 }
 
+// A floor running behind the eye: its edges there have no length on the image, and the mesh
+// is diced as finely as the vertex budget allows, in bounded time.
+TEST(MeshDisplacement, AMeshReachingBehindTheEyeIsDicedWithinItsBudget) {
+  std::vector<std::string> messages;
+  auto im = testing::renderOne("Format 64 48 1\nProjection \"perspective\" \"fov\" 60\n" + shaderPath() +
+                                   "Translate 0 -1 0\nWorldBegin\nSurface \"matte\"\n" + kPush +
+                                   "Polygon \"P\" [-20 0 -20  -20 0 20  20 0 20  20 0 -20]\nWorldEnd\n",
+                               {}, &messages);
+  ASSERT_EQ(im.width, 64);
+  EXPECT_TRUE(warningsAbout(messages, "bump").empty()) << (messages.empty() ? "" : messages[0]);
+  EXPECT_EQ(pixel(im, 32, 47, 3), 1.f);  // the floor below the horizon
+  EXPECT_EQ(pixel(im, 32, 0, 3), 0.f);   // the sky above it
+}
+
 TEST(MeshDisplacement, ABoundSmallerThanTheMeshDisplacementWarns) {
   std::vector<std::string> messages;
   testing::renderOne(meshScene("Attribute \"displacementbound\" \"sphere\" [0.1]\nDisplacement \"meshpush\"\n", kCube), {}, &messages);
