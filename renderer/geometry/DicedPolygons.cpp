@@ -2,7 +2,6 @@
 
 #include <array>
 #include <cmath>
-#include <limits>
 #include <map>
 
 #include "renderer/geometry/DisplacementGrid.h"
@@ -15,8 +14,9 @@ namespace {
 
 using Barycentric = std::array<float, 3>;
 
-// Segments an edge gets without a camera.
+// Segments an edge gets without a camera; points a side is measured through.
 constexpr int kSegmentsWithoutCamera = 8;
+constexpr size_t kSideSamples = 9;
 
 Barycentric corner(int k) {
   Barycentric b{};
@@ -83,14 +83,18 @@ std::optional<DicedSurface> dicePolygons(const rib::Request& request, const stat
     const std::array<uint32_t, 3> v = polygons.triangleVertices(q.triangle);
     return b[0] * polygons.objectPosition(v[0]) + b[1] * polygons.objectPosition(v[1]) + b[2] * polygons.objectPosition(v[2]);
   };
+  // Sides measured through samples along them, so that a side crossing the eye's plane counts
+  // its part in front (one behind the eye altogether gets one segment).
   auto sidePixels = [&](size_t p, int side) {
     if (!tessellation.hasCamera()) return kSegmentsWithoutCamera * pixelsPerSegment;
     static constexpr std::array<std::array<float, 4>, 4> kEnds{{{0, 0, 1, 0}, {1, 0, 1, 1}, {0, 1, 1, 1}, {0, 0, 0, 1}}};
     const auto& e = kEnds[size_t(side)];
-    const auto from = tessellation.raster(position({uint32_t(p), e[0], e[1]}));
-    const auto to = tessellation.raster(position({uint32_t(p), e[2], e[3]}));
-    if (!from || !to) return std::numeric_limits<float>::infinity();
-    return std::hypot(to->x - from->x, to->y - from->y);
+    std::array<Vec3f, kSideSamples> along;
+    for (size_t k = 0; k < along.size(); ++k) {
+      const float t = float(k) / float(along.size() - 1);
+      along[k] = position({uint32_t(p), e[0] + t * (e[2] - e[0]), e[1] + t * (e[3] - e[1])});
+    }
+    return tessellation.rasterLength(along);
   };
   const DicedNet net = diceNet(patches, sidePixels, pixelsPerSegment, Tessellation::kMaxDicedSide, kMaxDicedVertices);
 

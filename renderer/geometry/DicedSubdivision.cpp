@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <limits>
 #include <map>
 #include <tuple>
 
@@ -16,6 +15,7 @@ namespace ribfarm::geometry {
 namespace {
 
 constexpr int kSegmentsWithoutCamera = 8;
+constexpr size_t kSideSamples = 5;
 
 // A patch of a face: the face and the map from the patch's (a, b) to the face's parameters.
 struct FacePatch {
@@ -113,19 +113,18 @@ std::optional<DicedSurface> diceSubdivision(const rib::Request& request, const s
     surface.limit(fp.face, l.u, l.v, l.P, l.dPdu, l.dPdv);
     return l;
   };
+  // Sides measured through samples along the limit surface (its edges curve), counting their
+  // part in front of the eye.
   auto sidePixels = [&](size_t p, int side) {
     if (!tessellation.hasCamera()) return kSegmentsWithoutCamera * pixelsPerSegment;
     static constexpr std::array<std::array<float, 4>, 4> kEnds{{{0, 0, 1, 0}, {1, 0, 1, 1}, {0, 1, 1, 1}, {0, 0, 0, 1}}};
     const auto& e = kEnds[size_t(side)];
-    float length = 0;
-    std::optional<Vec3f> last;
-    for (float t : {0.f, 0.5f, 1.f}) {  // through the middle: the limit surface's edges curve
-      const auto r = tessellation.raster(limit({uint32_t(p), e[0] + t * (e[2] - e[0]), e[1] + t * (e[3] - e[1])}).P);
-      if (!r) return std::numeric_limits<float>::infinity();
-      if (last) length += std::hypot(r->x - last->x, r->y - last->y);
-      last = r;
+    std::array<Vec3f, kSideSamples> along;
+    for (size_t k = 0; k < along.size(); ++k) {
+      const float t = float(k) / float(along.size() - 1);
+      along[k] = limit({uint32_t(p), e[0] + t * (e[2] - e[0]), e[1] + t * (e[3] - e[1])}).P;
     }
-    return length;
+    return tessellation.rasterLength(along);
   };
   const DicedNet net = diceNet(patches, sidePixels, pixelsPerSegment, Tessellation::kMaxDicedSide, kMaxDicedVertices);
 

@@ -23,6 +23,17 @@ std::optional<Vec3f> Tessellation::raster(Vec3f objectPoint) const {
   return Vec3f{r.x, r.y, c.z};
 }
 
+float Tessellation::rasterLength(std::span<const Vec3f> objectPoints) const {
+  float length = 0;
+  std::optional<Vec3f> last;
+  for (Vec3f p : objectPoints) {
+    const std::optional<Vec3f> r = raster(p);
+    if (r && last) length += std::hypot(r->x - last->x, r->y - last->y);
+    last = r;
+  }
+  return length;
+}
+
 int Tessellation::segments(std::span<const Vec3f> objectPoints, int pieces) const {
   pieces = std::max(pieces, 1);
   const int most = diced_ ? std::max(kMinSegments, kMaxDicedSide / pieces) : kMaxSegments;

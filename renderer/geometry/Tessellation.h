@@ -44,6 +44,9 @@ class Tessellation {
   // Where an object-space point lands in raster space (z: camera depth); nullopt without a
   // camera or at or behind the eye.
   std::optional<Vec3f> raster(Vec3f objectPoint) const;
+  // The length on the image of the polyline through `objectPoints`, counting only its pieces
+  // whose ends are both in front of the eye (0 without a camera).
+  float rasterLength(std::span<const Vec3f> objectPoints) const;
   // Segments for each of `pieces` pieces (patches, knot spans) along the longest image
   // extent of `objectPoints`.
   int segments(std::span<const Vec3f> objectPoints, int pieces) const;

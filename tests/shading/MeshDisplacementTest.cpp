@@ -161,8 +161,8 @@ TEST(MeshDisplacement, ABlobbyIsDisplacedAsItsIsoSurfaceMesh) {
   EXPECT_EQ(holes(pushed), 0);
 }
 
-// A floor running behind the eye: its edges there have no length on the image, and the mesh
-// is diced as finely as the vertex budget allows, in bounded time.
+// A floor running behind the eye: its edges are measured by their part in front of it, and
+// the mesh is diced within its vertex budget.
 TEST(MeshDisplacement, AMeshReachingBehindTheEyeIsDicedWithinItsBudget) {
   std::vector<std::string> messages;
   auto im = testing::renderOne("Format 64 48 1\nProjection \"perspective\" \"fov\" 60\n" + shaderPath() +
