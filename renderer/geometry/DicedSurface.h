@@ -2,8 +2,8 @@
 // A primitive diced for displacement: a PointsPolygons mesh in object space whose "P" the
 // displacement shader moves, and what the shader sees at each of its vertices (the surface's
 // normal, parameters and derivatives before it moves). The mesh's other variables are vertex
-// values, or facevarying ones where faces that share a vertex disagree (a polygon mesh's
-// texture seams); a vertex's facevarying values are read at cornerOfVertex. A trimmed
+// values, or facevarying ones (a polygon mesh's: faces that share a vertex may disagree, as at
+// texture seams), a vertex's then read at the corner cornerOfVertex names. A trimmed
 // NuPatch's grid keeps its trim region, applied to the moved grid's hits.
 #include <cstdint>
 #include <optional>

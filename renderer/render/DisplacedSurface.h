@@ -2,11 +2,11 @@
 // True displacement: a primitive under a displacement shader, diced into micropolygons of
 // about ShadingRate pixels (geometry::diceForDisplacement), its points shaded in batches
 // by the displacement shader as camera hits are (the same ShadingGlobals and ShadingContext,
-// with no scene to trace yet: trace() sees nothing and shadows let everything through), P
-// moved, the normals taken from the moved grid, and the mesh handed to Embree. What the
+// with no scene to trace yet: trace() sees nothing and shadows let everything through; the
+// primitive's variables reach parameters of the same names, as at hits), P moved, the normals taken from the moved mesh, and the mesh handed to Embree. What the
 // displacement reaches is measured against `Attribute "displacementbound"` and a primitive
 // that exceeds it is warned about once, with the measured bound, at its RIB line. A moved
-// point that is not finite, or that goes further than kFarthestDisplacement times the grid's
+// point that is not finite, or that goes further than kFarthestDisplacement times the mesh's
 // size, stays where it was (warned too): no NaN or infinity reaches Embree.
 #include <memory>
 
