@@ -6,6 +6,7 @@ add_library(ribfarm_server STATIC
   CoordinatorFetch.cpp
   CoordinatorFinishedJobs.cpp
   CoordinatorFrameInputs.cpp
+  CoordinatorRetry.cpp
   CoordinatorStorage.cpp
   CrashReports.cpp
   CurveAuth.cpp
@@ -34,6 +35,7 @@ add_library(ribfarm_server STATIC
   StoragePause.cpp
   StreamIntake.cpp
   TaskResults.cpp
+  TaskStatusReport.cpp
   WorkerSessions.cpp
   WorkStates.cpp
 )
@@ -45,5 +47,6 @@ if(RIBFARM_POSTGRESQL)
 endif()
 ribfarm_warnings(ribfarm_server)
 
+add_subdirectory(web)
 add_subdirectory(ribfarm-coordinator)
 

@@ -103,6 +103,7 @@ Coordinator::Coordinator(CoordinatorSettings settings)
   router_.set(zmq::sockopt::maxmsgsize, int64_t(largestMessage(settings_.limits)));
   auth_ = secureRouter(context_, router_, settings_.endpoint, settings_.curve, [this](const std::string& l) { log(l); });
   router_.bind(settings_.endpoint);
+  router_.bind(kInprocEndpoint);
   if (settings_.ribPort >= 0)
     ribPort_ = std::make_unique<RawRibListener>(settings_.ribHost, settings_.ribPort, settings_.limits.ribBytes,
                                                 settings_.ribAccess, [this](const std::string& l) { log(l); });
@@ -266,7 +267,7 @@ void Coordinator::handle(const std::string& peer, const v1::Envelope& e) {
     case v1::Envelope::kSubmit: submit(peer, e.submit()); return;
     case v1::Envelope::kControl: control(peer, e.control()); return;
     case v1::Envelope::kFetch: fetch(peer, e.fetch()); return;
-    case v1::Envelope::kStatus: reply(peer, jobsStatus(e.status().job_id())); return;
+    case v1::Envelope::kStatus: reply(peer, jobsStatus(e.status().job_id(), e.status().tasks())); return;
     case v1::Envelope::kListWorkers: {
       v1::Envelope out;
       *out.mutable_workers() = workers_.list(scheduler_, steadySeconds());
@@ -570,7 +571,7 @@ void Coordinator::resultAccepted(const std::string& peer, const v1::TaskResult& 
 
 void Coordinator::attemptFailed(const std::string& peer, const v1::TaskResult& r, const ResultJudgement& judged,
                                 TaskEntry& task) {
-  workers_.attemptEnded(peer, false);
+  workers_.attemptEnded(peer, false, judged.error);
   ++counters_.tasksFailed;
   const std::string attemptError = workers_.name(peer) + ": " + judged.error;
   store_->finishAttempt(r.lease_id(), AttemptOutcome::Failed, judged.error);
@@ -993,6 +994,11 @@ void Coordinator::control(const std::string& peer, const v1::JobControl& c) {
         scheduler_.setJobState(c.job_id(), JobRunState::Active);
         job->record.state = scheduler_.runningTasks() ? JobState::Running : JobState::Queued;
         resumeAfterStorage(*job);
+        break;
+      case v1::JobControl::RETRY_FRAME: answer->set_error(retryFrame(*job, c)); break;
+      case v1::JobControl::SET_PRIORITY:
+        scheduler_.setPriority(c.job_id(), c.priority());
+        job->record.priority = c.priority();
         break;
       default: break;  // refused above
     }

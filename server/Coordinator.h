@@ -80,6 +80,10 @@ class Coordinator {
   // The raw RIB port as bound; 0 when off.
   int ribPort() const { return ribPort_ ? ribPort_->port() : 0; }
   int metricsPort() const { return metrics_ ? metrics_->port() : 0; }
+  // In-process clients (the web monitor, server/web) reach the loop on this endpoint of the
+  // ROUTER in context(), the protocol without transport security (inproc has none to give).
+  static constexpr const char* kInprocEndpoint = "inproc://ribfarm-coordinator";
+  zmq::context_t& context() { return context_; }
 
  private:
   using Clock = std::chrono::steady_clock;
@@ -177,6 +181,8 @@ class Coordinator {
   // After a turn's commit: streams' frames are stored, ended streams answered and closed.
   void streamsCommitted();
   void control(const std::string& peer, const ribfarm::v1::JobControl& c);
+  // A failed frame renders again (CoordinatorRetry.cpp): "" when it does, else why not.
+  std::string retryFrame(JobEntry& job, const ribfarm::v1::JobControl& c);
   // ribfarm fetch (CoordinatorFetch.cpp): the list of a job's written files, or a chunk of one.
   void fetch(const std::string& peer, const ribfarm::v1::FetchRequest& r);
   // finished jobs (CoordinatorFinishedJobs.cpp): they leave memory once committed and are read
@@ -188,8 +194,8 @@ class Coordinator {
   void forgetFinishedJobs();
   // Removes the blobs among `candidates` that no job in memory (every unfinished one) names.
   void collectBlobs(std::set<std::string> candidates);
-  // `status` for one job (with its frames) or, for 0, every job.
-  ribfarm::v1::Envelope jobsStatus(JobId only);
+  // `status` for one job (with its frames, and their tasks when `tasks`) or, for 0, every job.
+  ribfarm::v1::Envelope jobsStatus(JobId only, bool tasks = false);
   // frames that read earlier frames' files (CoordinatorFrameInputs.cpp):
   // The frame takes the files it reads from frames now written and, once it has them all,
   // queues its tasks; a frame it reads from that failed or was cancelled fails it.

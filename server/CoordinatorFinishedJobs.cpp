@@ -5,6 +5,7 @@
 // turn reloads memory from the database anyway) and once no RIB stream still feeds it.
 #include "server/Coordinator.h"
 #include "server/JobStatusReport.h"
+#include "server/TaskStatusReport.h"
 
 namespace ribfarm::server {
 namespace v1 = ribfarm::v1;
@@ -67,14 +68,19 @@ void Coordinator::collectBlobs(std::set<std::string> candidates) {
   }
 }
 
-v1::Envelope Coordinator::jobsStatus(JobId only) {
+v1::Envelope Coordinator::jobsStatus(JobId only, bool tasks) {
   v1::Envelope out;
   v1::JobList* list = out.mutable_jobs();  // an empty list is still an answer
   if (only) {
-    if (const JobEntry* job = book_.job(only))
-      *list->add_jobs() = jobStatus(*job, book_, scheduler_, true, epochSeconds());
-    else if (auto stored = storedJob(only))
-      *list->add_jobs() = jobStatus(*stored->job(only), *stored, scheduler_, true, epochSeconds());
+    std::optional<JobBook> stored;
+    const JobBook* book = book_.job(only) ? &book_ : (stored = storedJob(only)) ? &*stored : nullptr;
+    if (!book) return out;
+    const JobEntry& job = *book->job(only);
+    v1::JobStatus* s = list->add_jobs();
+    *s = jobStatus(job, *book, scheduler_, true, epochSeconds());
+    if (tasks)
+      for (v1::FrameStatus& frame : *s->mutable_frames())
+        addTaskStatuses(job.frames.at(frame.number()), *book, scheduler_, workers_, frame);
     return out;
   }
   // Every job in id order: unfinished ones from memory, finished ones summed up by SQLite.

@@ -21,6 +21,22 @@ void Scheduler::addTask(TaskId task, JobId job, uint64_t attemptsUsed) {
   jobs_[job].pending.push_back(task);
 }
 
+void Scheduler::setPriority(JobId job, int priority) {
+  if (auto j = jobs_.find(job); j != jobs_.end()) j->second.priority = priority;
+}
+
+void Scheduler::retryTask(TaskId task, JobId job, uint64_t attemptsUsed) {
+  auto known = tasks_.find(task);
+  if (known != tasks_.end() && (known->second.state == TaskState::Pending || known->second.state == TaskState::Running))
+    return;  // queued or leased already
+  Task& t = tasks_[task];  // a failed task restored after a restart is not known yet
+  t.job = job;
+  t.attempts = std::max(t.attempts, attemptsUsed);
+  t.failures = 0;
+  t.state = TaskState::Pending;
+  jobs_[job].pending.push_back(task);
+}
+
 void Scheduler::release(Lease lease) {
   leases_.erase(lease.leaseId);
   if (auto t = tasks_.find(lease.task); t != tasks_.end())

@@ -64,6 +64,11 @@ class Scheduler {
   // whose results are then rejected. Each returns the leases it revoked.
   std::vector<Lease> setJobState(JobId job, JobRunState state);
   bool hasJob(JobId job) const { return jobs_.count(job) != 0; }
+  // The job's tasks start in this priority's place from the next assignment on.
+  void setPriority(JobId job, int priority);
+  // A failed (or done, its tile lost) task is pending again with its retries renewed; its
+  // attempts go on counting, so fencing tokens keep rising.
+  void retryTask(TaskId task, JobId job, uint64_t attemptsUsed);
   // Forgets the job; returns the leases it revoked (as a cancel does).
   std::vector<Lease> removeJob(JobId job);
 

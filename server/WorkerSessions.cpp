@@ -36,8 +36,13 @@ void WorkerSessions::spent(const WorkerId& peer, double taskSeconds, double wait
   }
 }
 
-void WorkerSessions::attemptEnded(const WorkerId& peer, bool done) {
-  if (auto w = sessions_.find(peer); w != sessions_.end()) ++(done ? w->second.done : w->second.failed);
+void WorkerSessions::attemptEnded(const WorkerId& peer, bool done, const std::string& error) {
+  auto w = sessions_.find(peer);
+  if (w == sessions_.end()) return;
+  ++(done ? w->second.done : w->second.failed);
+  if (done) return;
+  w->second.recentErrors.push_back(error);
+  if (w->second.recentErrors.size() > kRecentErrors) w->second.recentErrors.pop_front();
 }
 
 bool WorkerSessions::heartbeatDue(double now) {
@@ -72,6 +77,7 @@ v1::WorkerList WorkerSessions::list(const Scheduler& scheduler, double now) cons
     info->set_wait_seconds(w.waitSeconds);
     info->set_idle_seconds(now - w.lastSeen);
     for (const Lease& l : scheduler.leasesOf(peer)) info->add_task_ids(l.task);
+    for (const std::string& e : w.recentErrors) info->add_recent_errors(proto::utf8Text(e));
     info->set_running(uint32_t(info->task_ids_size()));
   }
   return list;

@@ -4,6 +4,7 @@
 // to. Heartbeats go out every interval; a worker silent for `liveness` intervals is lost.
 // Time comes in as seconds from the caller's clock.
 #include <cstdint>
+#include <deque>
 #include <map>
 #include <string>
 #include <vector>
@@ -19,6 +20,7 @@ struct WorkerSession {
   double lastSeen = 0;
   uint64_t done = 0, failed = 0;
   double taskSeconds = 0, waitSeconds = 0;  // what its results report, summed
+  std::deque<std::string> recentErrors;  // its latest failed attempts' errors, oldest first
 };
 
 class WorkerSessions {
@@ -26,6 +28,8 @@ class WorkerSessions {
   // The most slots a worker may ask for (tasks it holds at once): renderers use two, the
   // dispatch benchmark's no-op workers 256; without a bound a peer could hoard every task.
   static constexpr uint32_t kMaxSlots = 1024;
+  // The failed attempts' errors a session keeps for the worker list (the web monitor).
+  static constexpr size_t kRecentErrors = 5;
 
   // The first heartbeat is due an interval after `now`.
   WorkerSessions(double heartbeatSeconds, int liveness, double now);
@@ -43,8 +47,8 @@ class WorkerSessions {
   void heard(const WorkerId& peer, double now);
   // A result of `peer`'s: its time was spent whether or not the result counts.
   void spent(const WorkerId& peer, double taskSeconds, double waitSeconds);
-  // An attempt of `peer`'s was accepted (done) or failed.
-  void attemptEnded(const WorkerId& peer, bool done);
+  // An attempt of `peer`'s was accepted (done) or failed, for `error`.
+  void attemptEnded(const WorkerId& peer, bool done, const std::string& error = {});
 
   // True once an interval: the turn that sends the heartbeats and looks for silent workers.
   bool heartbeatDue(double now);

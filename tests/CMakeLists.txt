@@ -25,7 +25,7 @@ endfunction()
 # What several suites share (tests/support); each suite links the part it uses.
 add_subdirectory(support/farm)
 
-foreach(suite rib state ri fuzz quadrics meshes render solids sl slcomp slexec atmosphere video thesis server farm shading faults security docs layers linkage)
+foreach(suite rib state ri fuzz quadrics meshes render solids sl slcomp slexec atmosphere video thesis server farm web shading faults security docs layers linkage)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${suite}/CMakeLists.txt)
     add_subdirectory(${suite})
   endif()

@@ -1,5 +1,5 @@
 # ribfarm-coordinator: the coordinator daemon around libribfarm_server.
 add_executable(ribfarm-coordinator main.cpp)
-target_link_libraries(ribfarm-coordinator PRIVATE ribfarm_server ribfarm_imageio ribfarm_cli)
+target_link_libraries(ribfarm-coordinator PRIVATE ribfarm_server ribfarm_web ribfarm_imageio ribfarm_cli)
 ribfarm_warnings(ribfarm-coordinator)
 install(TARGETS ribfarm-coordinator RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

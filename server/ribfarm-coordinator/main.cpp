@@ -3,17 +3,20 @@
 //   ribfarm-coordinator [--listen tcp://127.0.0.1:7370] [--state DIR|postgresql://... [--state-files DIR]] [--retries N]
 //                       [--output-root DIR...] [--rib-port PORT [--rib-host ADDR] [--stream-out DIR]]
 //                       [--metrics-port PORT [--metrics-host ADDR]] [--quiet]
+//                       [--http-port PORT [--http-host ADDR] [--http-token-file FILE] [--http-cert PEM --http-key PEM]]
 //                       [--curve-key FILE --authorized-keys DIR|FILE...] [--allow-plain]
 //                       [--rib-allow CIDR...] [--rib-token-file FILE] [--max-...] [--config FILE]
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
+#include <optional>
 
 #include "proto/Endpoint.h"
 #include "renderer/cli/CommandLine.h"
 #include "renderer/cli/StopSignals.h"
 #include "renderer/imageio/ImageModule.h"
 #include "server/Coordinator.h"
+#include "server/web/WebServer.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"ribfarm-coordinator: the ribfarm render farm's coordinator"};
@@ -35,6 +38,13 @@ int main(int argc, char** argv) {
   app.add_option("--stream-out", settings.streamOutDir, "output directory of jobs from the RIB port (default: the first --output-root)");
   app.add_option("--metrics-port", settings.metricsPort, "HTTP port for Prometheus metrics at /metrics (off unless given; 0: any)");
   app.add_option("--metrics-host", settings.metricsHost, "address the metrics port binds")->capture_default_str();
+  ribfarm::web::WebSettings web;
+  app.add_option("--http-port", web.port, "HTTP port of the web monitor and its JSON API (docs/api.md; off unless given; 0: any)");
+  app.add_option("--http-host", web.host, "address the web monitor binds (beyond loopback it needs --http-token-file)")
+      ->capture_default_str();
+  app.add_option("--http-token-file", web.tokenFile, "a file whose first line is the token the web monitor asks for");
+  app.add_option("--http-cert", web.certFile, "the web monitor's TLS certificate (PEM): HTTPS");
+  app.add_option("--http-key", web.keyFile, "the private key of --http-cert (PEM)");
   app.add_flag("-q,--quiet", quiet, "log nothing but errors");
   auto& curve = settings.curve;
   app.add_option("--curve-key", curve.secretKeyFile, "this coordinator's CURVE secret key file (ribfarm keygen)");
@@ -78,6 +88,13 @@ int main(int argc, char** argv) {
     return ribfarm::cli::kExitUsage;
   }
   settings.ribAccess = *access;
+  std::string webError;
+  ribfarm::web::webToken(web, webError);
+  if (!webError.empty()) {
+    std::fprintf(stderr, "ribfarm-coordinator: %s\n", webError.c_str());
+    return ribfarm::cli::kExitUsage;
+  }
+  web.cacheDir = settings.stateDir + "/thumbnails";
   settings.ribAccess.minBytesPerSecond = ribMinRate;
   settings.verbose = !quiet;
   const std::atomic<bool>& stopRequested = ribfarm::cli::stopOnSignals();
@@ -88,6 +105,11 @@ int main(int argc, char** argv) {
     ribfarm::server::Coordinator coordinator(settings);
     if (!quiet) std::fprintf(stderr, "ribfarm-coordinator: listening on %s, state in %s\n", coordinator.endpoint().c_str(), coordinator.stateName().c_str());
     if (!quiet && coordinator.metricsPort()) std::fprintf(stderr, "ribfarm-coordinator: metrics on http://%s:%d/metrics\n", settings.metricsHost.c_str(), coordinator.metricsPort());
+    std::optional<ribfarm::web::WebServer> monitor;  // after the coordinator, whose context it uses
+    if (web.port >= 0) monitor.emplace(web, coordinator.context(), ribfarm::server::Coordinator::kInprocEndpoint);
+    if (!quiet && monitor)
+      std::fprintf(stderr, "ribfarm-coordinator: web monitor on %s://%s:%d/\n", monitor->tls() ? "https" : "http",
+                   web.host.c_str(), monitor->port());
     if (!quiet && coordinator.ribPort()) std::fprintf(stderr, "ribfarm-coordinator: raw RIB on %s:%d\n", settings.ribHost.c_str(), coordinator.ribPort());
     coordinator.run(stopRequested);
   } catch (const std::exception& e) {

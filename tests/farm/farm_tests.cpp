@@ -660,7 +660,7 @@ TEST(Farm, AJobControlWithoutAnActionIsRefusedAndCancelsNothing) {
   auto unset = farm.client().control(job, ribfarm::v1::JobControl::ACTION_UNSPECIFIED);
   ASSERT_TRUE(unset);
   EXPECT_FALSE(unset->ok());
-  EXPECT_EQ(unset->error(), "job " + id + ": the request names no action (cancel, pause or resume)");
+  EXPECT_EQ(unset->error(), "job " + id + ": the request names no action (cancel, pause, resume, retry a frame, set the priority)");
   auto unknown = farm.client().control(job, static_cast<ribfarm::v1::JobControl::Action>(7));
   ASSERT_TRUE(unknown);
   EXPECT_FALSE(unknown->ok());

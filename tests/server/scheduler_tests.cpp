@@ -318,3 +318,45 @@ TEST(Scheduler, TheLastTasksAreNotPrefetchedButGoToTheFirstWorkerFree) {
   ASSERT_TRUE(last) << "the last task goes to the worker holding nothing";
   EXPECT_EQ(last->task, 13u);
 }
+
+TEST(Scheduler, PriorityChangeReordersPendingJobs) {
+  Scheduler s;
+  s.addJob(1, 5);
+  s.addJob(2, 0);
+  s.addTask(10, 1);
+  s.addTask(20, 2);
+  s.addWorker("w", 1);
+  s.setPriority(2, 9);
+  auto lease = s.assign("w");
+  ASSERT_TRUE(lease);
+  EXPECT_EQ(lease->job, 2u) << "job 2 now outranks job 1";
+}
+
+TEST(Scheduler, RetriedTaskRunsAgainWithRenewedRetriesAndRisingToken) {
+  Scheduler s;
+  s.addJob(1, 0, 0);  // no retries: the first failure fails the task
+  s.addTask(10, 1);
+  s.addWorker("w", 1);
+  auto first = s.assign("w");
+  ASSERT_TRUE(first);
+  ASSERT_EQ(s.complete(*first, false).kind, Verdict::Failed);
+  EXPECT_FALSE(s.assign("w")) << "a failed task is not offered";
+  s.retryTask(10, 1, 1);
+  auto second = s.assign("w");
+  ASSERT_TRUE(second);
+  EXPECT_EQ(second->task, 10u);
+  EXPECT_EQ(second->token, 2u) << "attempts go on counting";
+  s.retryTask(10, 1, 2);  // leased already: not queued twice
+  EXPECT_EQ(s.pendingTasks(), 0u);
+  EXPECT_EQ(s.complete(*second, true).kind, Verdict::Accepted);
+}
+
+TEST(Scheduler, RetryOfATaskItNeverHadQueuesIt) {
+  Scheduler s;  // a failed task restored after a restart is not added to the scheduler
+  s.addJob(1, 0);
+  s.retryTask(10, 1, 4);
+  s.addWorker("w", 1);
+  auto lease = s.assign("w");
+  ASSERT_TRUE(lease);
+  EXPECT_EQ(lease->token, 5u);
+}

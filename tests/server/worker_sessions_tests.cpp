@@ -104,3 +104,17 @@ TEST(WorkerSessions, SayingHelloAgainStartsAFreshSession) {
   EXPECT_EQ(again.hello.slots(), 4u);
   EXPECT_DOUBLE_EQ(again.lastSeen, 5);
 }
+
+TEST(WorkerSessions, TheListKeepsTheLatestFailuresOnly) {
+  WorkerSessions sessions(1, 3, 0);
+  Scheduler scheduler;
+  sessions.join("w", hello("render1", 2), "ff", 0);
+  for (size_t n = 1; n <= WorkerSessions::kRecentErrors + 2; ++n)
+    sessions.attemptEnded("w", false, "task " + std::to_string(n) + ": cannot open \xff.tex");
+  sessions.attemptEnded("w", true);
+  const v1::WorkerInfo info = sessions.list(scheduler, 0).workers(0);
+  ASSERT_EQ(size_t(info.recent_errors_size()), WorkerSessions::kRecentErrors);
+  EXPECT_EQ(info.recent_errors(0), "task 3: cannot open \\xff.tex") << "the oldest two went; bytes escaped";
+  EXPECT_EQ(info.recent_errors(4), "task 7: cannot open \\xff.tex");
+  EXPECT_EQ(info.tasks_failed(), WorkerSessions::kRecentErrors + 2);
+}

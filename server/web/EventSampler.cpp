@@ -1,0 +1,63 @@
+#include "server/web/EventSampler.h"
+
+namespace ribfarm::web {
+namespace v1 = ribfarm::v1;
+
+EventSampler::EventSampler(CoordinatorLink& link, EventHub& hub) : link_(link), hub_(hub), thread_([this] { run(); }) {}
+
+EventSampler::~EventSampler() {
+  {
+    std::lock_guard lock(mutex_);
+    stop_ = true;
+  }
+  wake_.notify_all();
+  thread_.join();
+}
+
+void EventSampler::watching(int change) {
+  {
+    std::lock_guard lock(mutex_);
+    watchers_ += change;
+  }
+  wake_.notify_all();
+}
+
+void EventSampler::run() {
+  std::unique_lock lock(mutex_);
+  while (!stop_) {
+    wake_.wait(lock, [&] { return stop_ || watchers_ > 0; });
+    if (stop_) break;
+    lock.unlock();
+    sample();
+    lock.lock();
+    wake_.wait_for(lock, kInterval, [&] { return stop_; });
+  }
+}
+
+void EventSampler::sample() {
+  v1::Envelope ask;
+  ask.mutable_status();
+  auto jobs = link_.ask(ask);
+  if (!jobs || !jobs->has_jobs()) return;
+  std::vector<uint64_t> changed;
+  std::vector<Change> changes = diff_.jobs(jobs->jobs(), changed);
+  for (uint64_t id : changed) {
+    v1::Envelope one;
+    one.mutable_status()->set_job_id(id);
+    one.mutable_status()->set_tasks(true);
+    auto detail = link_.ask(one);
+    if (!detail || !detail->has_jobs() || detail->jobs().jobs_size() != 1) continue;
+    const v1::JobStatus& job = detail->jobs().jobs(0);
+    for (Change& c : diff_.job(job)) changes.push_back(std::move(c));
+    const std::string& s = job.state();
+    if (s == "done" || s == "failed" || s == "cancelled") diff_.forget(id);
+  }
+  v1::Envelope list;
+  list.mutable_list_workers();
+  if (auto workers = link_.ask(list); workers && workers->has_workers())
+    for (Change& c : diff_.workers(workers->workers())) changes.push_back(std::move(c));
+  diff_.sampled();
+  for (Change& c : changes) hub_.publish(std::move(c.type), std::move(c.data));
+}
+
+}  // namespace ribfarm::web

@@ -1,0 +1,40 @@
+#pragma once
+// Where the web monitor's events come from: while at least one event stream is open, a
+// thread asks the coordinator four times a second for its job list and workers, and for the
+// frames and tasks of each job whose counts changed, and publishes what StateDiff finds. The
+// loop's share is answering those requests; with no page open nothing is asked.
+#include <condition_variable>
+#include <mutex>
+#include <thread>
+
+#include "server/web/CoordinatorLink.h"
+#include "server/web/EventHub.h"
+#include "server/web/StateDiff.h"
+
+namespace ribfarm::web {
+
+class EventSampler {
+ public:
+  static constexpr std::chrono::milliseconds kInterval{250};
+
+  EventSampler(CoordinatorLink& link, EventHub& hub);
+  ~EventSampler();
+
+  // An event stream opened (+1) or closed (-1).
+  void watching(int change);
+
+ private:
+  void run();
+  void sample();
+
+  CoordinatorLink& link_;
+  EventHub& hub_;
+  StateDiff diff_;
+  std::mutex mutex_;
+  std::condition_variable wake_;
+  int watchers_ = 0;
+  bool stop_ = false;
+  std::thread thread_;
+};
+
+}  // namespace ribfarm::web
