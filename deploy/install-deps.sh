@@ -15,6 +15,9 @@ packages=(
   # farm
   libzmq3-dev cppzmq-dev libsodium-dev libprotobuf-dev protobuf-compiler
   libsqlite3-dev libcpp-httplib-dev nlohmann-json3-dev
+  # the web monitor's HTTPS (cpp-httplib as Debian builds it, with OpenSSL), its tests' certificate
+  # and browser
+  libssl-dev openssl chromium chromium-driver python3-selenium
   # the coordinator's state on PostgreSQL (libpq), and the server its tests start (util-linux's
   # setpriv runs it as nobody when the tests run as root)
   libpq-dev postgresql util-linux

@@ -1,5 +1,8 @@
 #include "server/web/EventSampler.h"
 
+#include <map>
+#include <string>
+
 namespace ribfarm::web {
 namespace v1 = ribfarm::v1;
 
@@ -41,7 +44,13 @@ void EventSampler::sample() {
   if (!jobs || !jobs->has_jobs()) return;
   std::vector<uint64_t> changed;
   std::vector<Change> changes = diff_.jobs(jobs->jobs(), changed);
+  std::map<uint64_t, std::string> states;
+  for (const v1::JobStatus& j : jobs->jobs()) states[j.job_id()] = j.state();
+  const auto finished = [](const std::string& s) { return s == "done" || s == "failed" || s == "cancelled"; };
   for (uint64_t id : changed) {
+    // The first sample reads no job that has ended: a farm's history is not read back from
+    // the database because a page opened.
+    if (diff_.first() && finished(states[id])) continue;
     v1::Envelope one;
     one.mutable_status()->set_job_id(id);
     one.mutable_status()->set_tasks(true);
@@ -49,8 +58,7 @@ void EventSampler::sample() {
     if (!detail || !detail->has_jobs() || detail->jobs().jobs_size() != 1) continue;
     const v1::JobStatus& job = detail->jobs().jobs(0);
     for (Change& c : diff_.job(job)) changes.push_back(std::move(c));
-    const std::string& s = job.state();
-    if (s == "done" || s == "failed" || s == "cancelled") diff_.forget(id);
+    if (finished(job.state())) diff_.forget(id);
   }
   v1::Envelope list;
   list.mutable_list_workers();

@@ -33,6 +33,7 @@ class StateDiff {
   }
   // Ends the first sample: from now on differences are events.
   void sampled() { first_ = false; }
+  bool first() const { return first_; }
 
  private:
   bool first_ = true;

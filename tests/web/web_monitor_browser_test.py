@@ -29,7 +29,6 @@ try:
     from selenium import webdriver
     from selenium.webdriver.chrome.options import Options
     from selenium.webdriver.chrome.service import Service
-    from selenium.webdriver.common.by import By
 except ImportError:
     skip("python3-selenium is not installed for " + sys.executable + " (deploy/install-deps.sh)")
 
@@ -98,7 +97,14 @@ def main():
         browser = webdriver.Chrome(service=Service(driver_bin), options=options)
         browser.set_page_load_timeout(30)
         browser.get(base + "/")
-        wait_for("the event stream", lambda: browser.find_element(By.ID, "connection").get_attribute("data-state") == "open", 30)
+
+        # The page redraws as events come, so elements are found and used in one script each.
+        def js(script):
+            return browser.execute_script(script)
+
+        def click(selector):
+            return js("const e = document.querySelector('%s'); if (e) e.click(); return !!e;" % selector)
+        wait_for("the event stream", lambda: js("return document.getElementById('connection').dataset.state") == "open", 30)
 
         name = "<img src=x onerror=\"document.title='pwned'\"> shot & <b>1</b>"
         submitted = subprocess.run([args.ribfarm, "-c", endpoint, "submit", args.scene, "--out", scratch + "/out",
@@ -108,49 +114,52 @@ def main():
         row = '#jobs tr[data-job-id="%d"]' % job
 
         # The job appears from the event stream (no reload), its name as text, not markup.
-        cells = wait_for("the job's row", lambda: browser.find_elements(By.CSS_SELECTOR, row + " td"), 30)
-        assert cells[1].text == name, cells[1].text
-        assert not browser.find_elements(By.CSS_SELECTOR, "#jobs img"), "a job name became markup"
+        def row_state():
+            return js("const r = document.querySelector('%s'); return r && r.dataset.state;" % row)
+        wait_for("the job's row", row_state, 30)
+        shown = js("return document.querySelector('%s td:nth-child(2)').textContent" % row)
+        assert shown == name, shown
+        assert not js("return document.querySelectorAll('#jobs img, #job-title *').length"), "a job name became markup"
         assert browser.title != "pwned"
 
         # A frame being rendered, opened: its bucket map fills in from tile events.
-        def running_frame():
-            cards = browser.find_elements(By.CSS_SELECTOR, '#frames .frame[data-state="running"]')
-            return cards and cards[0]
-        wait_for("a running frame", running_frame, 60).click()
-        wait_for("the bucket map", lambda: len(browser.find_elements(By.CSS_SELECTOR, "#bucket-map .bucket")) == 16, 30)
+        wait_for("a running frame", lambda: click('#frames .frame[data-state="running"]'), 60)
+        wait_for("the bucket map", lambda: js("return document.querySelectorAll('#bucket-map .bucket').length") == 16, 30)
 
         def thumbnail_shown():
-            return browser.execute_script(
-                "return [...document.querySelectorAll('#frames img.thumb')].some(i => i.complete && i.naturalWidth > 0)")
+            return js("return [...document.querySelectorAll('#frames img.thumb')].some(i => i.complete && i.naturalWidth > 0)")
         wait_for("a thumbnail of a written frame", thumbnail_shown, 120)
 
         def map_mid_frame():
-            states = [b.get_attribute("data-state") for b in browser.find_elements(By.CSS_SELECTOR, "#bucket-map .bucket")]
+            states = js("return [...document.querySelectorAll('#bucket-map .bucket')].map(b => b.dataset.state)")
             return "done" in states and any(s != "done" for s in states)
+
         # A later frame, opened while its buckets come in, for the picture of the page mid-job.
-        browser.find_elements(By.CSS_SELECTOR, '#frames .frame[data-state="running"], #frames .frame[data-state="pending"]')[0].click()
-        wait_for("a frame's bucket map part done", map_mid_frame, 60)
+        def open_mid_frame():
+            if not map_mid_frame():
+                click('#frames .frame[data-state="running"]')
+            return map_mid_frame()
+        wait_for("a frame's bucket map part done", open_mid_frame, 60)
         if args.screenshot:
             browser.save_screenshot(args.screenshot)
             print("web_monitor_browser: wrote " + args.screenshot)
-        progress = browser.find_element(By.CSS_SELECTOR, row + " .progress").text
+        progress = js("return document.querySelector('%s .progress').textContent" % row)
         assert re.fullmatch(r"\d+%", progress.strip()), progress
 
         # Pause from the page: the row says so, the API agrees, and its running tasks end.
-        browser.find_element(By.CSS_SELECTOR, '#job-actions button[data-action="pause"]').click()
-        wait_for("the paused row", lambda: browser.find_element(By.CSS_SELECTOR, row).get_attribute("data-state") == "paused", 30)
+        assert click('#job-actions button[data-action="pause"]')
+        wait_for("the paused row", lambda: row_state() == "paused", 30)
         assert api("/api/v1/jobs/%d" % job)["state"] == "paused"
         paused = wait_for("the running tasks to finish", lambda: (lambda j: j["tasks"]["running"] == 0 and j)(
             api("/api/v1/jobs/%d" % job)), 60)
         assert paused["state"] == "paused" and paused["tasks"]["done"] < paused["tasks"]["total"], paused
 
-        browser.find_element(By.CSS_SELECTOR, '#job-actions button[data-action="resume"]').click()
-        wait_for("the job to end", lambda: browser.find_element(By.CSS_SELECTOR, row).get_attribute("data-state") == "done", 180)
+        assert click('#job-actions button[data-action="resume"]')
+        wait_for("the job to end", lambda: row_state() == "done", 180)
         final = api("/api/v1/jobs/%d" % job)
         assert final["state"] == "done" and final["frames"]["done"] == final["frames"]["total"] == 6, final
         assert all(f["state"] == "done" and f["files"] for f in final["frames_list"]), final
-        wait_for("six thumbnails", lambda: browser.execute_script(
+        wait_for("six thumbnails", lambda: js(
             "return [...document.querySelectorAll('#frames img.thumb')].filter(i => i.complete && i.naturalWidth > 0).length") == 6, 60)
         with urllib.request.urlopen(base + "/api/v1/jobs/%d/frames/3/thumbnail" % job, timeout=30) as png:
             assert png.headers["Content-Type"] == "image/png" and png.read(8) == b"\x89PNG\r\n\x1a\n"

@@ -7,6 +7,7 @@
 #include <sys/wait.h>
 
 #include <atomic>
+#include <cstdlib>
 #include <mutex>
 #include <nlohmann/json.hpp>
 #include <thread>
@@ -261,6 +262,45 @@ TEST(WebMonitor, BeyondLoopbackWithoutATokenTheCoordinatorDoesNotStart) {
   EXPECT_EQ(WEXITSTATUS(status), 2) << farm.coordinatorLog();
   EXPECT_NE(farm.coordinatorLog().find("--http-host 0.0.0.0 is reached from other hosts: its API changes jobs, so it "
                                        "needs --http-token-file"),
+            std::string::npos)
+      << farm.coordinatorLog();
+}
+
+TEST(WebMonitor, WithACertificateItServesHttps) {
+  FarmHarness farm;
+  const std::string cert = farm.dir() + "/cert.pem", key = farm.dir() + "/key.pem";
+  const std::string make = "openssl req -x509 -newkey rsa:2048 -nodes -days 1 -subj /CN=127.0.0.1 -keyout " + key +
+                           " -out " + cert + " 2>/dev/null";
+  ASSERT_EQ(std::system(make.c_str()), 0) << "openssl (deploy/install-deps.sh) makes the test's certificate";
+  const std::string token = farm.writeFile("web.token", "0123456789abcdef0123456789abcdef\n");
+  farm.startCoordinator({"--http-port", "0", "--http-cert", cert, "--http-key", key, "--http-token-file", token});
+  const int port = farm.loggedPort("ribfarm-coordinator: web monitor on https://127.0.0.1:");
+  ASSERT_GT(port, 0) << farm.coordinatorLog();
+  httplib::SSLClient https("127.0.0.1", port);
+  https.enable_server_certificate_verification(false);  // self-signed
+  auto jobs = https.Get("/api/v1/jobs", {{"Authorization", "Bearer 0123456789abcdef0123456789abcdef"}});
+  ASSERT_TRUE(jobs) << httplib::to_string(jobs.error());
+  EXPECT_EQ(jobs->status, 200);
+  EXPECT_EQ(jobs->body, R"({"jobs":[]})");
+  auto login = https.Get("/login?token=0123456789abcdef0123456789abcdef");
+  ASSERT_TRUE(login);
+  EXPECT_EQ(login->get_header_value("Set-Cookie"),
+            "ribfarm_token=0123456789abcdef0123456789abcdef; Path=/; HttpOnly; SameSite=Strict; Secure");
+  httplib::Client plain("127.0.0.1", port);
+  auto refused = plain.Get("/api/v1/jobs");
+  EXPECT_TRUE(!refused || refused->status != 200) << "plain HTTP on the HTTPS port gets nothing";
+}
+
+TEST(WebMonitor, ACertificateThatCannotBeReadStopsTheCoordinatorSayingSo) {
+  FarmHarness farm;
+  const std::string junk = farm.writeFile("junk.pem", "not a certificate\n");
+  const pid_t pid = farm.startCoordinator({"--http-port", "0", "--http-cert", junk, "--http-key", junk});
+  int status = 0;
+  ASSERT_EQ(waitpid(pid, &status, 0), pid);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 1) << farm.coordinatorLog();
+  EXPECT_NE(farm.coordinatorLog().find("--http-cert " + junk + " / --http-key " + junk +
+                                       ": not a PEM certificate and its private key (or unreadable)"),
             std::string::npos)
       << farm.coordinatorLog();
 }
