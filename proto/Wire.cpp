@@ -45,7 +45,7 @@ bool choseRoutingId(const std::string& peer, zmq::message_t& part) {
 }  // namespace
 
 std::optional<Incoming> receiveEnvelope(zmq::socket_t& socket, bool router, std::string* dropped,
-                                        const AdmitMessage& admit) {
+                                        const AdmitMessage& admit, std::string_view inprocPeers) {
   Incoming in;
   zmq::message_t part;
   if (!socket.recv(part, zmq::recv_flags::dontwait)) return std::nullopt;
@@ -61,7 +61,8 @@ std::optional<Incoming> receiveEnvelope(zmq::socket_t& socket, bool router, std:
     if (!socket.recv(rest, zmq::recv_flags::dontwait)) break;
     extra = rest.more();
   }
-  if (router && choseRoutingId(in.peer, part)) {
+  const bool inproc = !inprocPeers.empty() && std::string_view(in.peer).substr(0, inprocPeers.size()) == inprocPeers;
+  if (router && !inproc && choseRoutingId(in.peer, part)) {
     if (dropped) *dropped = "the peer chose its own routing id (ZMQ_ROUTING_ID), which ribfarm peers never do";
     return std::nullopt;
   }

@@ -31,8 +31,11 @@ bool sendEnvelope(zmq::socket_t& socket, ribfarm::v1::Envelope e, const std::str
 // `admit`, when given, sees the sender and the message's bytes before they are parsed: what it
 // returns (not "") drops the message unparsed, for that reason.
 using AdmitMessage = std::function<std::string(const std::string& peer, std::string_view bytes)>;
+// A ROUTER's peers whose routing id starts with `inprocPeers` (not empty) are served though
+// they chose it: in-process clients, which have no handshake and so no metadata to show, are
+// given ids that start with a secret only their process knows.
 std::optional<Incoming> receiveEnvelope(zmq::socket_t& socket, bool router, std::string* dropped = nullptr,
-                                        const AdmitMessage& admit = {});
+                                        const AdmitMessage& admit = {}, std::string_view inprocPeers = {});
 
 // `text` with every byte that is not part of valid UTF-8 written as "\xNN". Protobuf string
 // fields must hold UTF-8, or the receiving side drops the whole message; diagnostics quote

@@ -102,8 +102,9 @@ Coordinator::Coordinator(CoordinatorSettings settings)
   // before it is read into memory; a submission within it gets the limit's error at intake.
   router_.set(zmq::sockopt::maxmsgsize, int64_t(largestMessage(settings_.limits)));
   auth_ = secureRouter(context_, router_, settings_.endpoint, settings_.curve, [this](const std::string& l) { log(l); });
-  router_.bind(settings_.endpoint);
+  inprocPeers_ = "inproc-" + farm::hexOf(proto::randomBytes(16)) + "-";
   router_.bind(kInprocEndpoint);
+  router_.bind(settings_.endpoint);  // last: endpoint() says it
   if (settings_.ribPort >= 0)
     ribPort_ = std::make_unique<RawRibListener>(settings_.ribHost, settings_.ribPort, settings_.limits.ribBytes,
                                                 settings_.ribAccess, [this](const std::string& l) { log(l); });
@@ -193,7 +194,8 @@ void Coordinator::run(const std::atomic<bool>& stop) {
       for (int n = 0; n < 4096; ++n) {
         std::string dropped;
         auto in = proto::receiveEnvelope(router_, true, &dropped,
-                                        [this](const std::string& peer, std::string_view bytes) { return oversized(peer, bytes); });
+                                        [this](const std::string& peer, std::string_view bytes) { return oversized(peer, bytes); },
+                                        inprocPeers_);
         for (auto& [peer, head, why] : oversizedResults_) result(peer, head, why);
         oversizedResults_.clear();
         if (!in) {

@@ -81,9 +81,11 @@ class Coordinator {
   int ribPort() const { return ribPort_ ? ribPort_->port() : 0; }
   int metricsPort() const { return metrics_ ? metrics_->port() : 0; }
   // In-process clients (the web monitor, server/web) reach the loop on this endpoint of the
-  // ROUTER in context(), the protocol without transport security (inproc has none to give).
+  // ROUTER in context(), the protocol without transport security (inproc has none to give),
+  // with routing ids that start with inprocPeers() (Wire.h: receiveEnvelope).
   static constexpr const char* kInprocEndpoint = "inproc://ribfarm-coordinator";
   zmq::context_t& context() { return context_; }
+  const std::string& inprocPeers() const { return inprocPeers_; }
 
  private:
   using Clock = std::chrono::steady_clock;
@@ -223,6 +225,7 @@ class Coordinator {
   zmq::context_t context_;
   std::unique_ptr<CurveAuth> auth_;  // the ZAP handler, when CURVE is on; closed before context_
   zmq::socket_t router_;
+  std::string inprocPeers_;  // a random prefix: the routing ids of in-process clients
   std::unique_ptr<RawRibListener> ribPort_;
   WorkerSessions workers_;
   JobBook book_;

@@ -106,7 +106,7 @@ int main(int argc, char** argv) {
     if (!quiet) std::fprintf(stderr, "ribfarm-coordinator: listening on %s, state in %s\n", coordinator.endpoint().c_str(), coordinator.stateName().c_str());
     if (!quiet && coordinator.metricsPort()) std::fprintf(stderr, "ribfarm-coordinator: metrics on http://%s:%d/metrics\n", settings.metricsHost.c_str(), coordinator.metricsPort());
     std::optional<ribfarm::web::WebServer> monitor;  // after the coordinator, whose context it uses
-    if (web.port >= 0) monitor.emplace(web, coordinator.context(), ribfarm::server::Coordinator::kInprocEndpoint);
+    if (web.port >= 0) monitor.emplace(web, coordinator.context(), ribfarm::server::Coordinator::kInprocEndpoint, coordinator.inprocPeers());
     if (!quiet && monitor)
       std::fprintf(stderr, "ribfarm-coordinator: web monitor on %s://%s:%d/\n", monitor->tls() ? "https" : "http",
                    web.host.c_str(), monitor->port());

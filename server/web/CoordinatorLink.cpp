@@ -7,8 +7,8 @@
 namespace ribfarm::web {
 namespace v1 = ribfarm::v1;
 
-CoordinatorLink::CoordinatorLink(zmq::context_t& context, std::string endpoint)
-    : context_(context), endpoint_(std::move(endpoint)) {
+CoordinatorLink::CoordinatorLink(zmq::context_t& context, std::string endpoint, std::string peers)
+    : context_(context), endpoint_(std::move(endpoint)), peers_(std::move(peers)) {
   connect();
 }
 
@@ -17,6 +17,7 @@ CoordinatorLink::~CoordinatorLink() = default;
 void CoordinatorLink::connect() {
   socket_ = zmq::socket_t(context_, zmq::socket_type::dealer);
   socket_.set(zmq::sockopt::linger, 0);
+  socket_.set(zmq::sockopt::routing_id, peers_ + std::to_string(++connections_));
   socket_.connect(endpoint_);
 }
 

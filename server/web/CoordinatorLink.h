@@ -5,6 +5,7 @@
 // answers one at a time anyway), and wait for the answer.
 #include <atomic>
 #include <chrono>
+#include <cstdint>
 #include <mutex>
 #include <optional>
 #include <string>
@@ -16,7 +17,8 @@ namespace ribfarm::web {
 
 class CoordinatorLink {
  public:
-  CoordinatorLink(zmq::context_t& context, std::string endpoint);
+  // `peers`: the prefix the coordinator serves in-process routing ids by (Coordinator::inprocPeers).
+  CoordinatorLink(zmq::context_t& context, std::string endpoint, std::string peers);
   ~CoordinatorLink();
 
   // The coordinator's answer to `request`, or nullopt when none came within `timeout`; the
@@ -32,6 +34,8 @@ class CoordinatorLink {
 
   zmq::context_t& context_;
   std::string endpoint_;
+  std::string peers_;
+  uint64_t connections_ = 0;  // each socket's routing id is its own: the ROUTER may not yet have dropped the last
   std::atomic<bool> closing_{false};
   std::mutex mutex_;
   zmq::socket_t socket_;

@@ -45,7 +45,7 @@ void EventSampler::sample() {
   std::vector<uint64_t> changed;
   std::vector<Change> changes = diff_.jobs(jobs->jobs(), changed);
   std::map<uint64_t, std::string> states;
-  for (const v1::JobStatus& j : jobs->jobs()) states[j.job_id()] = j.state();
+  for (const v1::JobStatus& j : jobs->jobs().jobs()) states[j.job_id()] = j.state();
   const auto finished = [](const std::string& s) { return s == "done" || s == "failed" || s == "cancelled"; };
   for (uint64_t id : changed) {
     // The first sample reads no job that has ended: a farm's history is not read back from

@@ -71,9 +71,10 @@ uint64_t idOf(const std::string& digits) {
 
 }  // namespace
 
-WebServer::WebServer(const WebSettings& settings, zmq::context_t& context, const std::string& endpoint)
+WebServer::WebServer(const WebSettings& settings, zmq::context_t& context, const std::string& endpoint,
+                     const std::string& peers)
     : auth_(tokenOf(settings)),
-      link_(context, endpoint),
+      link_(context, endpoint, peers),
       sampler_(link_, hub_),
       thumbnails_(settings.cacheDir),
       http_(serverFor(settings)),

@@ -31,9 +31,9 @@ class WebServer {
   static constexpr size_t kMaxBody = 4096;
 
   // Serves on settings.host:port (0: a port the system picks), reaching the coordinator at
-  // `endpoint` in `context`. Throws std::runtime_error when the settings cannot serve
-  // (webToken) or the port cannot be bound.
-  WebServer(const WebSettings& settings, zmq::context_t& context, const std::string& endpoint);
+  // `endpoint` in `context` as a peer whose routing id starts with `peers`. Throws
+  // std::runtime_error when the settings cannot serve (webToken) or the port cannot be bound.
+  WebServer(const WebSettings& settings, zmq::context_t& context, const std::string& endpoint, const std::string& peers);
   ~WebServer();
 
   int port() const { return port_; }
