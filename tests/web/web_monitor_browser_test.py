@@ -51,7 +51,9 @@ def main():
     p.add_argument("--worker", required=True)
     p.add_argument("--ribfarm", required=True)
     p.add_argument("--scene", required=True)
-    p.add_argument("--screenshot", help="a PNG of the page mid-job (docs/web-monitor.png)")
+    p.add_argument("--screenshot", help="a PNG of the page mid-job, two frames written (docs/web-monitor.png)")
+    p.add_argument("--name", default="<img src=x onerror=\"document.title='pwned'\"> shot & <b>1</b>",
+                   help="the job's name (by default markup, which the page must show as text)")
     args = p.parse_args()
     chromium = shutil.which("chromium") or shutil.which("chromium-browser")
     driver_bin = shutil.which("chromedriver")
@@ -92,7 +94,7 @@ def main():
         options = Options()
         options.binary_location = chromium
         for flag in ("--headless=new", "--no-sandbox", "--disable-gpu", "--disable-dev-shm-usage",
-                     "--window-size=1400,1000"):
+                     "--window-size=1400,1250"):
             options.add_argument(flag)
         browser = webdriver.Chrome(service=Service(driver_bin), options=options)
         browser.set_page_load_timeout(30)
@@ -106,7 +108,7 @@ def main():
             return js("const e = document.querySelector('%s'); if (e) e.click(); return !!e;" % selector)
         wait_for("the event stream", lambda: js("return document.getElementById('connection').dataset.state") == "open", 30)
 
-        name = "<img src=x onerror=\"document.title='pwned'\"> shot & <b>1</b>"
+        name = args.name
         submitted = subprocess.run([args.ribfarm, "-c", endpoint, "submit", args.scene, "--out", scratch + "/out",
                                     "--buckets", "4x4", "--name", name], capture_output=True, text=True, timeout=60)
         assert submitted.returncode == 0, submitted.stdout + submitted.stderr
@@ -126,9 +128,9 @@ def main():
         wait_for("a running frame", lambda: click('#frames .frame[data-state="running"]'), 60)
         wait_for("the bucket map", lambda: js("return document.querySelectorAll('#bucket-map .bucket').length") == 16, 30)
 
-        def thumbnail_shown():
-            return js("return [...document.querySelectorAll('#frames img.thumb')].some(i => i.complete && i.naturalWidth > 0)")
-        wait_for("a thumbnail of a written frame", thumbnail_shown, 120)
+        def thumbnails_shown():
+            return js("return [...document.querySelectorAll('#frames img.thumb')].filter(i => i.complete && i.naturalWidth > 0).length")
+        wait_for("thumbnails of written frames", lambda: thumbnails_shown() >= (2 if args.screenshot else 1), 120)
 
         def map_mid_frame():
             states = js("return [...document.querySelectorAll('#bucket-map .bucket')].map(b => b.dataset.state)")
@@ -159,8 +161,7 @@ def main():
         final = api("/api/v1/jobs/%d" % job)
         assert final["state"] == "done" and final["frames"]["done"] == final["frames"]["total"] == 6, final
         assert all(f["state"] == "done" and f["files"] for f in final["frames_list"]), final
-        wait_for("six thumbnails", lambda: js(
-            "return [...document.querySelectorAll('#frames img.thumb')].filter(i => i.complete && i.naturalWidth > 0).length") == 6, 60)
+        wait_for("six thumbnails", lambda: thumbnails_shown() == 6, 60)
         with urllib.request.urlopen(base + "/api/v1/jobs/%d/frames/3/thumbnail" % job, timeout=30) as png:
             assert png.headers["Content-Type"] == "image/png" and png.read(8) == b"\x89PNG\r\n\x1a\n"
         workers = api("/api/v1/workers")["workers"]

@@ -230,6 +230,7 @@ function onTile(event) {
   if (task) {
     task.state = event.state;
     task.attempts = event.attempts;
+    if (event.state !== "running") task.workers = [];
   }
   if (event.frame !== page.frame) return;
   const bucket = document.querySelector(`#bucket-map .bucket[data-task="${event.task}"]`);
@@ -239,6 +240,7 @@ function onTile(event) {
     row.children[1].textContent = event.state;
     row.children[1].className = "state-" + event.state;
     row.children[2].textContent = event.attempts;
+    if (event.state !== "running") row.children[3].textContent = "";
   }
 }
 
