@@ -114,7 +114,7 @@ TEST(WorkerSessions, TheListKeepsTheLatestFailuresOnly) {
   sessions.attemptEnded("w", true);
   const v1::WorkerInfo info = sessions.list(scheduler, 0).workers(0);
   ASSERT_EQ(size_t(info.recent_errors_size()), WorkerSessions::kRecentErrors);
-  EXPECT_EQ(info.recent_errors(0), "task 3: cannot open \\xff.tex") << "the oldest two went; bytes escaped";
-  EXPECT_EQ(info.recent_errors(4), "task 7: cannot open \\xff.tex");
+  EXPECT_EQ(info.recent_errors(0), "task 3: cannot open \\xFF.tex") << "the oldest two went; bytes escaped";
+  EXPECT_EQ(info.recent_errors(4), "task 7: cannot open \\xFF.tex");
   EXPECT_EQ(info.tasks_failed(), WorkerSessions::kRecentErrors + 2);
 }
