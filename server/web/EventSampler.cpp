@@ -18,11 +18,12 @@ EventSampler::~EventSampler() {
 }
 
 void EventSampler::watching(int change) {
-  {
-    std::lock_guard lock(mutex_);
-    watchers_ += change;
-  }
+  std::unique_lock lock(mutex_);
+  watchers_ += change;
+  const uint64_t next = begun_ + 1;
+  wanted_ = change > 0;
   wake_.notify_all();
+  if (change > 0) wake_.wait_for(lock, std::chrono::seconds(10), [&] { return stop_ || done_ >= next; });
 }
 
 void EventSampler::run() {
@@ -30,10 +31,15 @@ void EventSampler::run() {
   while (!stop_) {
     wake_.wait(lock, [&] { return stop_ || watchers_ > 0; });
     if (stop_) break;
+    const uint64_t number = ++begun_;
+    wanted_ = false;
     lock.unlock();
     sample();
     lock.lock();
-    wake_.wait_for(lock, kInterval, [&] { return stop_; });
+    done_ = number;
+    wake_.notify_all();
+    // The next sample after the interval, or at once for a stream that waits for one.
+    wake_.wait_for(lock, kInterval, [&] { return stop_ || wanted_; });
   }
 }
 

@@ -4,6 +4,7 @@
 // frames and tasks of each job whose counts changed, and publishes what StateDiff finds. The
 // loop's share is answering those requests; with no page open nothing is asked.
 #include <condition_variable>
+#include <cstdint>
 #include <mutex>
 #include <thread>
 
@@ -20,7 +21,9 @@ class EventSampler {
   EventSampler(CoordinatorLink& link, EventHub& hub);
   ~EventSampler();
 
-  // An event stream opened (+1) or closed (-1).
+  // An event stream opened (+1) or closed (-1). Opening waits (10 s at most) for a sample
+  // begun after it, so what the page then reads from the API is what later events are
+  // compared with: nothing changes unseen between the two.
   void watching(int change);
 
  private:
@@ -33,6 +36,8 @@ class EventSampler {
   std::mutex mutex_;
   std::condition_variable wake_;
   int watchers_ = 0;
+  uint64_t begun_ = 0, done_ = 0;  // samples begun, and the number of the last one done
+  bool wanted_ = false;  // a stream opened: sample now
   bool stop_ = false;
   std::thread thread_;
 };

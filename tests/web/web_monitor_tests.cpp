@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 #include <thread>
 
+#include "proto/CurveKeys.h"
 #include "tests/support/farm/FarmHarness.h"
 
 using namespace std::chrono_literals;
@@ -303,4 +304,20 @@ TEST(WebMonitor, ACertificateThatCannotBeReadStopsTheCoordinatorSayingSo) {
                                        ": not a PEM certificate and its private key (or unreadable)"),
             std::string::npos)
       << farm.coordinatorLog();
+}
+
+TEST(WebMonitor, AnswersFromACoordinatorWhoseEndpointNeedsCurve) {
+  // The monitor is a client of the loop in-process: CURVE guards the network endpoint, and the
+  // monitor needs no key of its own.
+  FarmHarness farm("tcp://0.0.0.0:*");
+  const std::string coordinator = farm.dir() + "/coordinator", client = farm.dir() + "/client";
+  ASSERT_EQ(ribfarm::proto::writeCurveKeyPair(coordinator, ribfarm::proto::generateCurveKeyPair()), "");
+  ASSERT_EQ(ribfarm::proto::writeCurveKeyPair(client, ribfarm::proto::generateCurveKeyPair()), "");
+  farm.startCoordinator({"--curve-key", coordinator + ".key", "--authorized-keys", client + ".pub", "--http-port", "0"});
+  const int port = farm.loggedPort(kMonitorLine);
+  ASSERT_GT(port, 0) << farm.coordinatorLog();
+  ASSERT_NE(farm.coordinatorLog().find("CURVE on"), std::string::npos) << farm.coordinatorLog();
+  httplib::Client http("127.0.0.1", port);
+  EXPECT_EQ(getJson(http, "/api/v1/jobs"), json({{"jobs", json::array()}}));
+  EXPECT_EQ(postJson(http, "/api/v1/jobs/4/pause", "", 404)["error"], "no job 4");
 }
