@@ -1005,7 +1005,9 @@ void Coordinator::control(const std::string& peer, const v1::JobControl& c) {
       default: break;  // refused above
     }
     store_->updateJob(job->record);
-    log("job " + std::to_string(c.job_id()) + " " + toText(job->record.state));
+    if (answer->error().empty())
+      log("job " + std::to_string(c.job_id()) + " " + toText(job->record.state) +
+          (c.action() == v1::JobControl::SET_PRIORITY ? ", priority " + std::to_string(c.priority()) : std::string()));
   }
   answer->set_ok(answer->error().empty());
   reply(peer, std::move(out));
