@@ -102,7 +102,9 @@ Coordinator::Coordinator(CoordinatorSettings settings)
   // before it is read into memory; a submission within it gets the limit's error at intake.
   router_.set(zmq::sockopt::maxmsgsize, int64_t(largestMessage(settings_.limits)));
   auth_ = secureRouter(context_, router_, settings_.endpoint, settings_.curve, [this](const std::string& l) { log(l); });
-  router_.bind(settings_.endpoint);
+  inprocPeers_ = "inproc-" + farm::hexOf(proto::randomBytes(16)) + "-";
+  router_.bind(kInprocEndpoint);
+  router_.bind(settings_.endpoint);  // last: endpoint() says it
   if (settings_.ribPort >= 0)
     ribPort_ = std::make_unique<RawRibListener>(settings_.ribHost, settings_.ribPort, settings_.limits.ribBytes,
                                                 settings_.ribAccess, [this](const std::string& l) { log(l); });
@@ -192,7 +194,8 @@ void Coordinator::run(const std::atomic<bool>& stop) {
       for (int n = 0; n < 4096; ++n) {
         std::string dropped;
         auto in = proto::receiveEnvelope(router_, true, &dropped,
-                                        [this](const std::string& peer, std::string_view bytes) { return oversized(peer, bytes); });
+                                        [this](const std::string& peer, std::string_view bytes) { return oversized(peer, bytes); },
+                                        inprocPeers_);
         for (auto& [peer, head, why] : oversizedResults_) result(peer, head, why);
         oversizedResults_.clear();
         if (!in) {
@@ -266,7 +269,7 @@ void Coordinator::handle(const std::string& peer, const v1::Envelope& e) {
     case v1::Envelope::kSubmit: submit(peer, e.submit()); return;
     case v1::Envelope::kControl: control(peer, e.control()); return;
     case v1::Envelope::kFetch: fetch(peer, e.fetch()); return;
-    case v1::Envelope::kStatus: reply(peer, jobsStatus(e.status().job_id())); return;
+    case v1::Envelope::kStatus: reply(peer, jobsStatus(e.status().job_id(), e.status().tasks())); return;
     case v1::Envelope::kListWorkers: {
       v1::Envelope out;
       *out.mutable_workers() = workers_.list(scheduler_, steadySeconds());
@@ -570,7 +573,7 @@ void Coordinator::resultAccepted(const std::string& peer, const v1::TaskResult& 
 
 void Coordinator::attemptFailed(const std::string& peer, const v1::TaskResult& r, const ResultJudgement& judged,
                                 TaskEntry& task) {
-  workers_.attemptEnded(peer, false);
+  workers_.attemptEnded(peer, false, judged.error);
   ++counters_.tasksFailed;
   const std::string attemptError = workers_.name(peer) + ": " + judged.error;
   store_->finishAttempt(r.lease_id(), AttemptOutcome::Failed, judged.error);
@@ -994,10 +997,17 @@ void Coordinator::control(const std::string& peer, const v1::JobControl& c) {
         job->record.state = scheduler_.runningTasks() ? JobState::Running : JobState::Queued;
         resumeAfterStorage(*job);
         break;
+      case v1::JobControl::RETRY_FRAME: answer->set_error(retryFrame(*job, c)); break;
+      case v1::JobControl::SET_PRIORITY:
+        scheduler_.setPriority(c.job_id(), c.priority());
+        job->record.priority = c.priority();
+        break;
       default: break;  // refused above
     }
     store_->updateJob(job->record);
-    log("job " + std::to_string(c.job_id()) + " " + toText(job->record.state));
+    if (answer->error().empty())
+      log("job " + std::to_string(c.job_id()) + " " + toText(job->record.state) +
+          (c.action() == v1::JobControl::SET_PRIORITY ? ", priority " + std::to_string(c.priority()) : std::string()));
   }
   answer->set_ok(answer->error().empty());
   reply(peer, std::move(out));
