@@ -2,7 +2,10 @@
 """Checks ribfarm's Kubernetes manifests and compose file: each parses as YAML and holds
 the fields that make the farm work (a single-replica coordinator StatefulSet with a volume
 claim mounted at its state directory, a worker Deployment, a Service with the farm port,
-CURVE keys from Secrets, non-root containers). Prints one line per problem; exits 1 on any.
+CURVE keys from Secrets, non-root containers). KUBERNETES_DIR/standby holds the variant of two
+coordinators on PostgreSQL (a Deployment of two replicas with the state a postgresql:// URI,
+each advertising its pod's IP, the files on a ReadWriteMany claim, a PostgreSQL Service).
+Prints one line per problem; exits 1 on any.
     validate-manifests.py KUBERNETES_DIR COMPOSE_FILE
 """
 import pathlib
@@ -22,7 +25,7 @@ def container_args(spec):
     return [a for c in spec["template"]["spec"]["containers"] for a in c.get("args", [])]
 
 
-def check_kubernetes(directory):
+def load_manifests(directory):
     docs = {}
     for path in sorted(pathlib.Path(directory).glob("*.yaml")):
         for doc in yaml.safe_load_all(path.read_text()):
@@ -32,6 +35,20 @@ def check_kubernetes(directory):
             for field in ("apiVersion", "kind", "metadata"):
                 need(field in doc, where, f"no {field}")
             docs[(doc["kind"], doc["metadata"]["name"])] = (where, doc)
+    return docs
+
+
+def check_secrets(docs, secrets):
+    for kind, name in list(docs):
+        where, doc = docs[(kind, name)]
+        if kind in ("StatefulSet", "Deployment"):
+            for v in doc["spec"]["template"]["spec"].get("volumes", []):
+                if "secret" in v:
+                    need(v["secret"]["secretName"] in secrets, where, f"Secret {v['secret']['secretName']} not defined")
+
+
+def check_kubernetes(directory):
+    docs = load_manifests(directory)
 
     where, sts = docs.get(("StatefulSet", "ribfarm-coordinator"), ("coordinator", None))
     need(sts is not None, "kubernetes", "no StatefulSet ribfarm-coordinator")
@@ -66,13 +83,40 @@ def check_kubernetes(directory):
             need(svc["spec"]["selector"].items() <= sts["spec"]["template"]["metadata"]["labels"].items(), where,
                  "selector does not match the coordinator's pods")
 
-    secrets = {name for kind, name in docs if kind == "Secret"}
-    for kind, name in list(docs):
-        where, doc = docs[(kind, name)]
-        if kind in ("StatefulSet", "Deployment"):
-            for v in doc["spec"]["template"]["spec"].get("volumes", []):
-                if "secret" in v:
-                    need(v["secret"]["secretName"] in secrets, where, f"Secret {v['secret']['secretName']} not defined")
+    check_secrets(docs, {name for kind, name in docs if kind == "Secret"})
+    return docs
+
+
+def check_standby(directory, shared):
+    docs = load_manifests(directory)
+    where, dep = docs.get(("Deployment", "ribfarm-coordinator"), ("standby", None))
+    need(dep is not None, "kubernetes/standby", "no Deployment ribfarm-coordinator")
+    if dep:
+        spec = dep["spec"]
+        need(isinstance(spec.get("replicas"), int) and spec["replicas"] >= 2, where, "a standby needs 2 replicas or more")
+        args = container_args(spec)
+        need(any(a.startswith("--state=postgresql://") for a in args), where, "--state is not a postgresql:// URI")
+        need("--advertise=tcp://$(POD_IP):7370" in args, where, "no --advertise of the pod's IP")
+        env = [e["name"] for c in spec["template"]["spec"]["containers"] for e in c.get("env", [])]
+        need("POD_IP" in env, where, "no POD_IP from the downward API")
+        need(any(a.startswith("--state-files=/var/lib/ribfarm") for a in args), where, "--state-files not under /var/lib/ribfarm")
+        need(any(a.startswith("--curve-key=") for a in args), where, "no --curve-key")
+        claims = {v["name"]: v["persistentVolumeClaim"]["claimName"] for v in spec["template"]["spec"].get("volumes", [])
+                  if "persistentVolumeClaim" in v}
+        mounts = {m["mountPath"]: m["name"] for c in spec["template"]["spec"]["containers"] for m in c.get("volumeMounts", [])}
+        for path in ("/var/lib/ribfarm", "/srv/ribfarm"):
+            claim = docs.get(("PersistentVolumeClaim", claims.get(mounts.get(path), "")))
+            need(claim is not None and "ReadWriteMany" in claim[1]["spec"].get("accessModes", []), where,
+                 f"{path} is not on a ReadWriteMany claim both replicas mount")
+        need(spec["template"]["spec"].get("securityContext", {}).get("runAsNonRoot") is True, where, "not runAsNonRoot")
+        where_svc, svc = docs.get(("Service", "ribfarm-coordinator"), ("standby", None))
+        need(svc is not None and any(p.get("port") == 7370 for p in svc["spec"]["ports"]), where_svc,
+             "no Service ribfarm-coordinator with port 7370")
+    where, pg = docs.get(("Service", "ribfarm-postgres"), ("standby", None))
+    need(pg is not None and any(p.get("port") == 5432 for p in pg["spec"]["ports"]), where,
+         "no Service ribfarm-postgres with port 5432")
+    secrets = {name for kind, name in list(docs) + list(shared) if kind == "Secret"}
+    check_secrets(docs, secrets)
 
 
 def check_compose(path):
@@ -89,7 +133,8 @@ def check_compose(path):
         need("--coordinator=tcp://coordinator:7370" in cmd, path, "worker does not reach the coordinator service")
 
 
-check_kubernetes(sys.argv[1])
+shared = check_kubernetes(sys.argv[1])
+check_standby(pathlib.Path(sys.argv[1]) / "standby", shared)
 check_compose(sys.argv[2])
 for p in problems:
     print(f"validate-manifests: {p}")

@@ -1,5 +1,6 @@
 #include "proto/Endpoint.h"
 
+#include <algorithm>
 #include <charconv>
 
 namespace ribfarm::proto {
@@ -27,6 +28,36 @@ std::optional<std::string> parseEndpoint(const std::string& text, std::string& e
   if ((kind == "ipc" || kind == "inproc") && !rest.empty()) return text;
   error = "\"" + text + "\" is not an endpoint: give tcp://HOST:PORT (or HOST:PORT), ipc://PATH or inproc://NAME";
   return std::nullopt;
+}
+
+std::vector<std::string> splitEndpoints(const std::string& list) {
+  std::vector<std::string> out;
+  for (size_t at = 0; at <= list.size();) {
+    const size_t comma = std::min(list.find(',', at), list.size());
+    out.push_back(list.substr(at, comma - at));
+    at = comma + 1;
+  }
+  return out;
+}
+
+std::optional<std::string> parseEndpointList(const std::string& text, std::string& error) {
+  std::string out;
+  for (const std::string& one : splitEndpoints(text)) {
+    auto endpoint = parseEndpoint(one, error);
+    if (!endpoint) return std::nullopt;
+    out += (out.empty() ? "" : ",") + *endpoint;
+  }
+  return out;
+}
+
+CLI::Validator endpointListOption() {
+  return CLI::Validator(
+      [](std::string& value) {
+        std::string error;
+        if (auto list = parseEndpointList(value, error)) value = *list;
+        return error;
+      },
+      "ENDPOINT[,ENDPOINT...]");
 }
 
 CLI::Validator endpointOption() {

@@ -6,6 +6,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace ribfarm::proto {
 
@@ -15,5 +16,12 @@ std::optional<std::string> parseEndpoint(const std::string& text, std::string& e
 // The CLI11 transform for an endpoint option: the value becomes parseEndpoint's, or the
 // option is refused (a usage error naming it).
 CLI::Validator endpointOption();
+
+// Coordinators on one PostgreSQL database, of which one leads: "A,B" (each an endpoint as
+// above) as a worker's or client's --coordinator takes them. endpointListOption() is its
+// transform; splitEndpoints() the endpoints of a value it let through.
+std::optional<std::string> parseEndpointList(const std::string& text, std::string& error);
+CLI::Validator endpointListOption();
+std::vector<std::string> splitEndpoints(const std::string& list);
 
 }  // namespace ribfarm::proto

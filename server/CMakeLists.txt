@@ -39,7 +39,8 @@ add_library(ribfarm_server STATIC
 )
 target_link_libraries(ribfarm_server PUBLIC ribfarm_proto ribfarm_farm ribfarm_display ribfarm_video SQLite::SQLite3)
 if(RIBFARM_POSTGRESQL)
-  target_sources(ribfarm_server PRIVATE PostgresStateDatabase.cpp)
+  target_sources(ribfarm_server PRIVATE CoordinatorReplica.cpp LeaderLease.cpp PostgresConnection.cpp
+                 PostgresStateDatabase.cpp StandbyEndpoint.cpp)
   target_compile_definitions(ribfarm_server PRIVATE RIBFARM_POSTGRESQL)
   target_link_libraries(ribfarm_server PUBLIC PkgConfig::LIBPQ)
 endif()

@@ -81,12 +81,15 @@ std::string streamOutOf(const CoordinatorSettings& s, const OutputRoots& roots) 
 
 }  // namespace
 
-Coordinator::Coordinator(CoordinatorSettings settings)
+Coordinator::Coordinator(CoordinatorSettings settings, const LeaderLease* lease)
     : settings_(std::move(settings)),
+      lease_(lease),
+      epoch_(lease ? lease->epoch() : 0),
       roots_(rootsOf(settings_)),
-      stateLock_(settings_.stateDir),
+      stateLock_(lease ? nullptr : std::make_unique<farm::DirectoryLock>(settings_.stateDir)),
       store_(std::make_unique<StateStore>(settings_.stateDatabase.empty() ? settings_.stateDir + "/state.sqlite"
-                                                                         : settings_.stateDatabase)),
+                                                                         : settings_.stateDatabase,
+                                          lease ? lease->holder() : "ribfarm-coordinator")),
       blobs_(std::make_unique<farm::BlobStore>(settings_.stateDir + "/blobs")),
       tileDir_(settings_.stateDir + "/tiles"),
       scheduler_(SchedulerSettings{settings_.retries, 3, store_->maxLeaseId() + 1}),
@@ -108,6 +111,9 @@ Coordinator::Coordinator(CoordinatorSettings settings)
                                                 settings_.ribAccess, [this](const std::string& l) { log(l); });
   if (settings_.metricsPort >= 0)
     metrics_ = std::make_unique<MetricsServer>(settings_.metricsHost, settings_.metricsPort, counters_);
+  counters_.leader = 1;
+  counters_.leaderEpoch = epoch_;
+  counters_.takeovers = lease ? lease->takeovers() : 0;
   restore();
 }
 
@@ -129,7 +135,16 @@ void Coordinator::log(const std::string& line) const {
 
 // ---- restart ----
 
+void Coordinator::checkEpoch() {
+  if (!lease_) return;
+  const uint64_t stored = store_->leaderEpoch();
+  if (stored != epoch_ || !leading())
+    throw LeadershipLost("the leader lease is epoch " + std::to_string(stored) + " now, not this coordinator's " +
+                         std::to_string(epoch_));
+}
+
 void Coordinator::restore() {
+  if (lease_ && !leading()) throw LeadershipLost("the leader lease went before the state was loaded");
   store_->begin();
   store_->expireRunningAttempts(UINT64_MAX, "the coordinator restarted during the attempt");
   load();
@@ -150,6 +165,7 @@ void Coordinator::restore() {
     }
     updateJobState(job);
   }
+  checkEpoch();
   store_->commit();
   if (resumed) log("restored " + std::to_string(resumed) + " unfinished job(s)");
 }
@@ -180,7 +196,7 @@ void Coordinator::load() {
 // ---- event loop ----
 
 void Coordinator::run(const std::atomic<bool>& stop) {
-  while (!stop.load()) {
+  while (!stop.load() && leading()) {
     zmq::pollitem_t item{router_.handle(), 0, ZMQ_POLLIN, 0};
     if (!proto::pollFor(&item, 1, std::chrono::milliseconds(100)) && !(ribPort_ && ribPort_->pending())) continue;
     std::string requester;  // the client whose request is being handled
@@ -211,7 +227,12 @@ void Coordinator::run(const std::atomic<bool>& stop) {
       counters_.pendingTasks = scheduler_.pendingTasks();
       counters_.runningTasks = scheduler_.runningTasks();
       counters_.workers = workers_.size();
+      checkEpoch();
       store_->commit();
+      if (!leading()) {  // the lease went while the turn ran: its answers are another leader's to give
+        log("the leader lease went during a turn: its answers are not sent");
+        return;
+      }
       staleLeasesBelow_ = 0;
       streamsCommitted();
       forgetFinishedJobs();
@@ -220,6 +241,10 @@ void Coordinator::run(const std::atomic<bool>& stop) {
       sendOutbox();
     } catch (const farm::StorageFault& e) {
       storageFailed(e.what(), requester);
+    } catch (const LeadershipLost& e) {
+      store_->rollback();
+      log("stops leading, the turn rolled back: " + std::string(e.what()));
+      return;
     }
   }
 }

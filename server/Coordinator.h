@@ -11,7 +11,9 @@
 // result comes to), JobVideo (when a video begins and ends), JobControls (cancel, pause,
 // resume refused), JobStatusReport (status), CrashReports (a worker killed by a task),
 // StoragePause (a job waiting for space), StreamIntake (raw RIB streams); this class owns
-// the sockets, the files and the turn's transaction, and routes each message to them.
+// the sockets, the files and the turn's transaction, and routes each message to them. One of
+// several coordinators on a PostgreSQL database leads only under a LeaderLease: it ends its
+// run when the lease goes (CoordinatorReplica.h makes a new one when it comes back).
 #include <atomic>
 #include <chrono>
 #include <map>
@@ -31,6 +33,7 @@
 #include "server/JobBook.h"
 #include "server/JobIntake.h"
 #include "server/JobLimits.h"
+#include "server/LeaderLease.h"
 #include "server/Metrics.h"
 #include "server/OutputRoots.h"
 #include "server/RawRibListener.h"
@@ -67,11 +70,14 @@ class Coordinator {
  public:
   // Locks and opens the state directory and restores what an earlier run left. Throws
   // std::runtime_error when the state (or another coordinator holds it) or the endpoint
-  // cannot be opened.
-  explicit Coordinator(CoordinatorSettings settings);
+  // cannot be opened. Under `lease` (held: its epoch is this coordinator's) the lease is the
+  // lock, the state directory is not locked (standbys share it), and every turn commits
+  // only under that epoch (LeadershipLost otherwise).
+  explicit Coordinator(CoordinatorSettings settings, const LeaderLease* lease = nullptr);
   ~Coordinator();
 
-  // Serves until `stop` becomes true (checked at least every 100 ms).
+  // Serves until `stop` becomes true (checked at least every 100 ms), or its lease is no
+  // longer held: then a turn's answers are not sent.
   void run(const std::atomic<bool>& stop);
   // The endpoint as bound (tcp ports chosen by the system filled in).
   std::string endpoint() const;
@@ -96,6 +102,9 @@ class Coordinator {
   // (its video made again on resume); otherwise the job's error, which fails it at its end.
   void videoFailed(JobEntry& job, const std::string& error, size_t bytes);
   void restore();
+  // Under a lease: true while it is held, and the turn's commit is fenced by its epoch.
+  bool leading() const { return !lease_ || lease_->leading(epoch_); }
+  void checkEpoch();
   // Jobs, frames, tasks and attempts from the state database into memory and the scheduler;
   // reads only.
   void load();
@@ -208,8 +217,10 @@ class Coordinator {
   void log(const std::string& line) const;
 
   CoordinatorSettings settings_;
+  const LeaderLease* lease_;
+  const uint64_t epoch_;  // lease_'s when it was made
   OutputRoots roots_;
-  farm::DirectoryLock stateLock_;  // one coordinator a state directory
+  std::unique_ptr<farm::DirectoryLock> stateLock_;  // one coordinator a state directory, unless leased
   std::unique_ptr<StateStore> store_;
   std::unique_ptr<farm::BlobStore> blobs_;
   std::string tileDir_;

@@ -65,6 +65,7 @@ void Coordinator::storageFailed(const std::string& what, const std::string& requ
   try {
     store_->begin();
     for (auto& entry : book_.jobs()) pauseForStorage(entry.second, what);
+    checkEpoch();
     store_->commit();
   } catch (const farm::StorageFault& e) {
     store_->rollback();

@@ -39,6 +39,12 @@ std::string prometheusText(const FarmCounters& c) {
   metric("ribfarm_produced_files_served_total", "counter",
          "Of the blobs served, files that earlier frames of their job wrote (frames read by frames).",
          c.producedFilesServed);
+  metric("ribfarm_leader", "gauge", "1 while this coordinator leads (a lone one always does), 0 while it stands by.",
+         c.leader);
+  metric("ribfarm_leader_epoch", "gauge", "The leader lease's epoch this coordinator leads under (0: no lease).",
+         c.leaderEpoch);
+  metric("ribfarm_takeovers_total", "counter", "Leader leases this coordinator took over from another coordinator.",
+         c.takeovers);
   return out;
 }
 

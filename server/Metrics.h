@@ -18,6 +18,9 @@ struct FarmCounters {
   std::atomic<uint64_t> jobsSubmitted{0}, tasksDispatched{0}, tasksDone{0}, tasksFailed{0};
   std::atomic<uint64_t> resultsRejected{0}, workersLost{0}, blobsServed{0}, blobBytesShipped{0};
   std::atomic<uint64_t> producedFilesServed{0};  // of blobsServed: files earlier frames of the job wrote
+  // Coordinators on one PostgreSQL database (LeaderLease.h): 1 while this one leads, the
+  // lease's epoch then, and the leases it took over from another coordinator.
+  std::atomic<uint64_t> leader{0}, leaderEpoch{0}, takeovers{0};
 };
 
 std::string prometheusText(const FarmCounters& c);

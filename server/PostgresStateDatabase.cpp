@@ -54,14 +54,9 @@ std::string trimmed(const char* message) {
 
 }  // namespace
 
-PostgresStateDatabase::PostgresStateDatabase(const std::string& conninfo) {
-  connection_.reset(PQconnectdb(conninfo.c_str()));
-  conn_ = connection_.get();
-  if (!conn_) throw std::bad_alloc();
-  // The server's name in messages, from what libpq made of the URI: never its password.
-  name_ = "postgresql://" + std::string(PQuser(conn_) ? PQuser(conn_) : "") + "@" +
-          (PQhost(conn_) ? PQhost(conn_) : "") + ":" + (PQport(conn_) ? PQport(conn_) : "") + "/" +
-          (PQdb(conn_) ? PQdb(conn_) : "");
+PostgresStateDatabase::PostgresStateDatabase(const std::string& conninfo, const std::string& session)
+    : connection_(connectPostgres(conninfo, session)), conn_(connection_.get()) {
+  name_ = postgresName(conn_);
   if (PQstatus(conn_) != CONNECTION_OK) fail("connect");
   // "already exists, skipping" and the like: the schema is made on every start.
   PQsetNoticeProcessor(conn_, [](void*, const char*) {}, nullptr);

@@ -2,21 +2,21 @@
 // The coordinator's state on a PostgreSQL server (libpq), for a coordinator whose state
 // outlives its host. One coordinator a database: it holds an advisory lock for as long as its
 // connection lives, so a second one is refused and a killed one's lock goes with its
-// connection. A connection lost between turns is made again (lock included) at the next.
-#include <libpq-fe.h>
-
+// connection (coordinators that share a database take turns by LeaderLease.h first). A
+// connection lost between turns is made again (lock included) at the next.
 #include <map>
-#include <memory>
 #include <string>
 
+#include "server/PostgresConnection.h"
 #include "server/StateDatabase.h"
 
 namespace ribfarm::server {
 
 class PostgresStateDatabase final : public StateDatabase {
  public:
-  // `conninfo`: a postgresql:// URI or libpq's key=value form. Makes the tables when missing.
-  explicit PostgresStateDatabase(const std::string& conninfo);
+  // `conninfo`: a postgresql:// URI or libpq's key=value form; `session` names the connection
+  // on the server (PostgresConnection.h). Makes the tables when missing.
+  PostgresStateDatabase(const std::string& conninfo, const std::string& session);
   PostgresStateDatabase(const PostgresStateDatabase&) = delete;
   PostgresStateDatabase& operator=(const PostgresStateDatabase&) = delete;
 
@@ -35,7 +35,7 @@ class PostgresStateDatabase final : public StateDatabase {
   [[noreturn]] void fail(const std::string& what, const PGresult* result = nullptr);
 
   std::string name_;
-  std::unique_ptr<PGconn, decltype(&PQfinish)> connection_{nullptr, PQfinish};
+  PostgresConnection connection_;
   PGconn* conn_ = nullptr;  // connection_'s
   std::map<const char*, std::string> prepared_;  // statement names by the SQL literal's address
   bool inTransaction_ = false;

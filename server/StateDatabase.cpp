@@ -13,11 +13,12 @@ bool isDatabaseUri(std::string_view location) {
   return location.starts_with("postgresql://") || location.starts_with("postgres://");
 }
 
-std::unique_ptr<StateDatabase> openStateDatabase(const std::string& location) {
+std::unique_ptr<StateDatabase> openStateDatabase(const std::string& location, const std::string& session) {
   if (!isDatabaseUri(location)) return std::make_unique<SqliteStateDatabase>(location);
 #ifdef RIBFARM_POSTGRESQL
-  return std::make_unique<PostgresStateDatabase>(location);
+  return std::make_unique<PostgresStateDatabase>(location, session);
 #else
+  (void)session;
   throw std::runtime_error("state on " + location.substr(0, location.find(':')) +
                            ": this build has no PostgreSQL support (it was built without libpq; install libpq-dev "
                            "and build again)");

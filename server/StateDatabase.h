@@ -51,8 +51,9 @@ class StateDatabase {
 
 // A database URI (postgresql://... or postgres://...) rather than a file path.
 bool isDatabaseUri(std::string_view location);
-// The database at `location`: a URI opens PostgreSQL (libpq's conninfo), anything else is an
-// SQLite file. Its tables are made when missing.
-std::unique_ptr<StateDatabase> openStateDatabase(const std::string& location);
+// The database at `location`: a URI opens PostgreSQL (libpq's conninfo; `session` names the
+// connection on the server), anything else is an SQLite file. Its tables are made when missing.
+std::unique_ptr<StateDatabase> openStateDatabase(const std::string& location,
+                                                 const std::string& session = "ribfarm-coordinator");
 
 }  // namespace ribfarm::server

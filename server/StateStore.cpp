@@ -211,4 +211,12 @@ uint64_t StateStore::maxLeaseId() {
   return lease;
 }
 
+uint64_t StateStore::leaderEpoch() {
+  uint64_t epoch = 0;
+  // KEY SHARE: renewals (updates of other columns) go on; a takeover's FOR UPDATE waits.
+  db_->run("SELECT epoch FROM coordinator_leader WHERE id=1 FOR KEY SHARE", {},
+           [&](const StateRow& r) { epoch = uint64_t(r.integer(0)); });
+  return epoch;
+}
+
 }  // namespace ribfarm::server

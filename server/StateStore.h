@@ -78,7 +78,8 @@ class StateStore {
   // Every failure throws farm::StorageFault naming the database, the statement and its reason.
   explicit StateStore(std::unique_ptr<StateDatabase> database);
   // The database at `location` (openStateDatabase): a postgresql:// URI or an SQLite file.
-  explicit StateStore(const std::string& location) : StateStore(openStateDatabase(location)) {}
+  explicit StateStore(const std::string& location, const std::string& session = "ribfarm-coordinator")
+      : StateStore(openStateDatabase(location, session)) {}
 
   const std::string& name() const { return db_->name(); }
   void begin() { db_->begin(); }
@@ -116,6 +117,9 @@ class StateStore {
   std::vector<AttemptRecord> attempts(JobId job);
   std::map<JobId, JobCounts> jobCounts();
   uint64_t maxLeaseId();
+  // PostgreSQL only: the leader lease's epoch (LeaderLease.h), its row share-locked to the
+  // turn's end, so a takeover waits for the turn and a turn after a takeover sees it.
+  uint64_t leaderEpoch();
 
  private:
   // A row's state column as its enum; `sql` names the statement when the text is none.

@@ -9,6 +9,7 @@
 
 #include "farm/BlobHash.h"
 #include "farm/JobPaths.h"
+#include "proto/Endpoint.h"
 #include "proto/Wire.h"
 #include "renderer/slexec/LanguageShader.h"
 #include "worker/CrashRecord.h"
@@ -44,6 +45,8 @@ uint64_t memoryBytes() { return uint64_t(sysconf(_SC_PHYS_PAGES)) * uint64_t(sys
 
 Worker::Worker(WorkerSettings settings)
     : settings_(absoluteCache(std::move(settings))),
+      endpoints_(proto::splitEndpoints(settings_.coordinator)),
+      target_(endpoints_.front()),
       cache_(settings_.cacheDir + "/blobs", settings_.cacheBytes),
       scratch_(settings_.cacheDir + "/tasks-" + std::to_string(getpid())),
       wakeSend_(context_, zmq::socket_type::pair),
@@ -89,9 +92,8 @@ void Worker::connect() {
   socket_->set(zmq::sockopt::sndhwm, 0);
   socket_->set(zmq::sockopt::rcvhwm, 0);
   if (settings_.curve) proto::applyCurveClient(*socket_, *settings_.curve);
-  watch_ = std::make_unique<proto::ConnectionWatch>(context_, *socket_, settings_.coordinator, settings_.curve.has_value(),
-                                                   "worker");
-  socket_->connect(settings_.coordinator);
+  watch_ = std::make_unique<proto::ConnectionWatch>(context_, *socket_, target_, settings_.curve.has_value(), "worker");
+  socket_->connect(target_);
   // Tasks leased on the old connection are the coordinator's to hand out again.
   pending_.clear();
   {
@@ -108,7 +110,16 @@ void Worker::connect() {
   if (crashed_) *h->mutable_crashed() = *crashed_;  // until the coordinator has heard it once
   send(std::move(e));
   lastHeard_ = Clock::now();
-  log("connecting to " + settings_.coordinator);
+  log("connecting to " + target_);
+}
+
+void Worker::moveOn(const std::string& leader) {
+  if (!leader.empty() && leader != target_) {
+    target_ = leader;
+    return;
+  }
+  const auto at = std::find(endpoints_.begin(), endpoints_.end(), target_);
+  target_ = at == endpoints_.end() || at + 1 == endpoints_.end() ? endpoints_.front() : *(at + 1);
 }
 
 void Worker::run(const std::atomic<bool>& stop) {
@@ -130,9 +141,22 @@ void Worker::run(const std::atomic<bool>& stop) {
       while (auto in = proto::receiveEnvelope(*socket_, false)) {
         lastHeard_ = Clock::now();
         backoff_ = std::chrono::milliseconds(250);
+        if (in->envelope.has_not_leader()) {
+          const v1::NotLeader& standby = in->envelope.not_leader();
+          log("coordinator " + target_ + " stands by (" + standby.reason() + ")");
+          // The leader it names is the one just left for its silence, or none leads: this
+          // standby is asked again in a moment (it may be taking over).
+          if (standby.leader().empty() || standby.leader() == silent_)
+            std::this_thread::sleep_for(std::chrono::milliseconds(500));
+          else
+            moveOn(standby.leader());
+          connect();
+          break;
+        }
+        silent_.clear();
         if (!problem_.empty()) {
           problem_.clear();
-          log("connected to " + settings_.coordinator);
+          log("connected to " + target_);
         }
         if (in->envelope.has_reconnect()) {
           log("coordinator asks for a new hello: " + in->envelope.reconnect().reason());
@@ -170,6 +194,10 @@ void Worker::run(const std::atomic<bool>& stop) {
             std::to_string(backoff_.count()) + " ms");
       std::this_thread::sleep_for(backoff_);
       backoff_ = std::min(backoff_ * 2, std::chrono::milliseconds(4000));
+      if (endpoints_.size() > 1) {
+        silent_ = target_;
+        moveOn();
+      }
       connect();
     }
   }

@@ -8,7 +8,8 @@
 // coordinator silent for three heartbeats is given up on; the worker connects again with a
 // growing pause and says hello again. Why a connection fails (nothing listening, its key
 // refused, CURVE required) is logged as soon as the connection shows it, once until it
-// changes.
+// changes. Given several coordinators (one leads, the others stand by), it follows the
+// leader: a standby's NotLeader sends it to the leader named, a silent one to the next.
 #include <atomic>
 #include <condition_variable>
 #include <cstdint>
@@ -20,6 +21,7 @@
 #include <set>
 #include <string>
 #include <thread>
+#include <vector>
 #include <zmq.hpp>
 
 #include "farm/BlobStore.h"
@@ -32,7 +34,7 @@
 namespace ribfarm::worker {
 
 struct WorkerSettings {
-  std::string coordinator = "tcp://127.0.0.1:7370";
+  std::string coordinator = "tcp://127.0.0.1:7370";  // or several, "A,B"
   std::string cacheDir = "ribfarm-worker-cache";
   uint64_t cacheBytes = uint64_t(2) << 30;
   int threads = 0;  // render threads; 0: every core
@@ -58,6 +60,8 @@ class Worker {
   };
 
   void connect();
+  // The next coordinator to try after `target_`: the leader a standby named, or the next given.
+  void moveOn(const std::string& leader = {});
   void handle(const ribfarm::v1::Envelope& e);
   void offer(const ribfarm::v1::TaskOffer& o);
   void blob(const ribfarm::v1::BlobReply& b);
@@ -71,6 +75,9 @@ class Worker {
   void log(const std::string& line) const;
 
   WorkerSettings settings_;
+  std::vector<std::string> endpoints_;  // settings_.coordinator's
+  std::string target_;  // the coordinator connected to
+  std::string silent_;  // the coordinator last left for its silence, until another answers
   farm::BlobStore cache_;
   std::string scratch_;
   zmq::context_t context_;

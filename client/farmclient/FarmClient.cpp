@@ -8,9 +8,11 @@
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
+#include <set>
 
 #include "farm/BlobHash.h"
 #include "farm/JobPaths.h"
+#include "proto/Endpoint.h"
 #include "proto/Wire.h"
 #include "renderer/slcomp/Compiler.h"
 
@@ -19,18 +21,41 @@ namespace v1 = ribfarm::v1;
 namespace fs = std::filesystem;
 
 FarmClient::FarmClient(std::string endpoint, std::chrono::milliseconds timeout)
-    : endpoint_(std::move(endpoint)), timeout_(timeout) {}
+    : endpoint_(std::move(endpoint)), endpoints_(proto::splitEndpoints(endpoint_)), timeout_(timeout) {}
 
-std::optional<v1::Envelope> FarmClient::call(v1::Envelope request) {
+std::optional<v1::Envelope> FarmClient::call(v1::Envelope request, bool resend) {
   failure_ = {};
-  return proto::callCoordinator(context_, endpoint_, std::move(request), timeout_, curve_ ? &*curve_ : nullptr,
-                               &failure_);
+  std::vector<std::string> order;
+  if (!leader_.empty()) order.push_back(leader_);
+  order.insert(order.end(), endpoints_.begin(), endpoints_.end());
+  std::set<std::string> asked;
+  for (size_t i = 0; i < order.size(); ++i) {
+    const std::string at = order[i];
+    if (!asked.insert(at).second) continue;
+    auto answer = proto::callCoordinator(context_, at, request, timeout_, curve_ ? &*curve_ : nullptr, &failure_);
+    if (answer && answer->has_not_leader()) {
+      // A standby acted on nothing: the request goes to the leader it names, then on.
+      const std::string& leader = answer->not_leader().leader();
+      if (!leader.empty() && !asked.count(leader)) order.insert(order.begin() + long(i) + 1, leader);
+      failure_ = {proto::ConnectFailure::kNoAnswer,
+                  "the coordinator at " + at + " stands by: " + answer->not_leader().reason()};
+      if (leader_ == at) leader_.clear();
+      continue;
+    }
+    if (answer) {
+      leader_ = at;
+      return answer;
+    }
+    if (leader_ == at) leader_.clear();
+    if (!resend && failure_.kind == proto::ConnectFailure::kNoAnswer) return std::nullopt;
+  }
+  return std::nullopt;
 }
 
 std::optional<v1::Reply> FarmClient::submit(const v1::JobSubmit& job) {
   v1::Envelope e;
   *e.mutable_submit() = job;
-  auto answer = call(std::move(e));
+  auto answer = call(std::move(e), false);
   if (!answer || !answer->has_reply()) return std::nullopt;
   return answer->reply();
 }

@@ -3,9 +3,13 @@
 // cancel, pause and resume. Each call is one request and one reply; nullopt when the
 // coordinator does not answer within the timeout, or sooner when the connection shows why
 // it cannot (failure() says which: nothing listening, keys refused, CURVE required).
+// Given several coordinators ("A,B": one leads, the others stand by), a call goes to the one
+// that last answered as the leader first, then to the leader a standby names, then to the
+// others; a submission that went out unanswered is not sent again (it may have been taken).
 #include <chrono>
 #include <optional>
 #include <string>
+#include <vector>
 #include <zmq.hpp>
 
 #include "proto/CurveKeys.h"
@@ -16,6 +20,7 @@ namespace ribfarm::farmclient {
 
 class FarmClient {
  public:
+  // `endpoint`: one endpoint, or several separated by commas.
   explicit FarmClient(std::string endpoint, std::chrono::milliseconds timeout = std::chrono::seconds(10));
 
   std::optional<ribfarm::v1::Reply> submit(const ribfarm::v1::JobSubmit& job);
@@ -32,9 +37,12 @@ class FarmClient {
   const proto::ConnectFailure& failure() const { return failure_; }
 
  private:
-  std::optional<ribfarm::v1::Envelope> call(ribfarm::v1::Envelope request);
+  // `resend`: whether an unanswered request may go to the next coordinator.
+  std::optional<ribfarm::v1::Envelope> call(ribfarm::v1::Envelope request, bool resend = true);
 
   std::string endpoint_;
+  std::vector<std::string> endpoints_;
+  std::string leader_;  // the one that answered last
   std::chrono::milliseconds timeout_;
   std::optional<proto::CurveClientKeys> curve_;
   proto::ConnectFailure failure_;

@@ -190,9 +190,10 @@ struct Invocation {
 };
 
 void addConnectionOptions(CLI::App& app, Invocation& in) {
-  app.add_option("-c,--coordinator", in.endpoint, "the coordinator's endpoint (or $RIBFARM_COORDINATOR)")
+  app.add_option("-c,--coordinator", in.endpoint,
+                 "the coordinator's endpoint, or several coordinators' A,B of which one leads (or $RIBFARM_COORDINATOR)")
       ->envname("RIBFARM_COORDINATOR")
-      ->transform(ribfarm::proto::endpointOption())
+      ->transform(ribfarm::proto::endpointListOption())
       ->capture_default_str();
   app.add_flag("--json", in.json, "print replies as JSON for scripts");
   app.add_option("--coordinator-key", in.coordinatorKey, "the coordinator's CURVE public key file (or $RIBFARM_COORDINATOR_KEY)")

@@ -1,6 +1,7 @@
 // ribfarm-coordinator: the farm's coordinator daemon. Workers and clients connect to its
 // ZeroMQ endpoint; its state directory keeps every job across restarts.
-//   ribfarm-coordinator [--listen tcp://127.0.0.1:7370] [--state DIR|postgresql://... [--state-files DIR]] [--retries N]
+//   ribfarm-coordinator [--listen tcp://127.0.0.1:7370] [--state DIR|postgresql://... [--state-files DIR] [--advertise E]]
+//                       [--retries N]
 //                       [--output-root DIR...] [--rib-port PORT [--rib-host ADDR] [--stream-out DIR]]
 //                       [--metrics-port PORT [--metrics-host ADDR]] [--quiet]
 //                       [--curve-key FILE --authorized-keys DIR|FILE...] [--allow-plain]
@@ -14,6 +15,9 @@
 #include "renderer/cli/StopSignals.h"
 #include "renderer/imageio/ImageModule.h"
 #include "server/Coordinator.h"
+#ifdef RIBFARM_POSTGRESQL
+#include "server/CoordinatorReplica.h"
+#endif
 
 int main(int argc, char** argv) {
   CLI::App app{"ribfarm-coordinator: the ribfarm render farm's coordinator"};
@@ -27,6 +31,10 @@ int main(int argc, char** argv) {
                                       "database on a PostgreSQL server")->capture_default_str();
   app.add_option("--state-files", stateFiles, "with --state a postgresql:// URI: the directory of blobs and tiles "
                                               "(default: " + settings.stateDir + ")");
+  std::string advertise;
+  app.add_option("--advertise", advertise, "with --state postgresql://: the endpoint standby coordinators on the database "
+                                           "send workers and clients to while this one leads (default: --listen)")
+      ->transform(ribfarm::proto::endpointOption());
   app.add_option("--retries", settings.retries, "attempts per task after the first")->check(CLI::NonNegativeNumber)->capture_default_str();
   app.add_option("--rib-port", settings.ribPort, "plain TCP port for raw RIB streams, one job each (off unless given; 0: any)");
   app.add_option("--rib-host", settings.ribHost, "address the RIB port binds")->capture_default_str();
@@ -84,11 +92,27 @@ int main(int argc, char** argv) {
   // The coordinator writes every frame: the image library is loaded before it takes work, not
   // in its loop when the first frame is done (seconds on a loaded host).
   ribfarm::imageio::imageLibrary();
-  try {
-    ribfarm::server::Coordinator coordinator(settings);
+  const auto announce = [&](const ribfarm::server::Coordinator& coordinator) {
     if (!quiet) std::fprintf(stderr, "ribfarm-coordinator: listening on %s, state in %s\n", coordinator.endpoint().c_str(), coordinator.stateName().c_str());
     if (!quiet && coordinator.metricsPort()) std::fprintf(stderr, "ribfarm-coordinator: metrics on http://%s:%d/metrics\n", settings.metricsHost.c_str(), coordinator.metricsPort());
     if (!quiet && coordinator.ribPort()) std::fprintf(stderr, "ribfarm-coordinator: raw RIB on %s:%d\n", settings.ribHost.c_str(), coordinator.ribPort());
+  };
+  try {
+#ifdef RIBFARM_POSTGRESQL
+    // On PostgreSQL several coordinators may share the database: the one holding the leader
+    // lease leads, the others stand by (CoordinatorReplica.h).
+    if (!settings.stateDatabase.empty()) {
+      ribfarm::server::CoordinatorReplica(settings, advertise.empty() ? settings.endpoint : advertise, announce)
+          .run(stopRequested);
+      return ribfarm::cli::kExitOk;
+    }
+#endif
+    if (!advertise.empty()) {
+      std::fprintf(stderr, "ribfarm-coordinator: --advertise is for coordinators sharing a --state postgresql:// database\n");
+      return ribfarm::cli::kExitUsage;
+    }
+    ribfarm::server::Coordinator coordinator(settings);
+    announce(coordinator);
     coordinator.run(stopRequested);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "ribfarm-coordinator: %s\n", e.what());

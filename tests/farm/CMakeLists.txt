@@ -8,5 +8,7 @@ ribfarm_gtest(farm_tests SOURCES farm_tests.cpp storage_fault_tests.cpp ri_strea
 add_dependencies(farm_tests ribfarm)
 if(RIBFARM_POSTGRESQL)
   target_link_libraries(farm_tests PRIVATE ribfarm_test_postgres)
+  # Coordinators on one PostgreSQL database: the leader lease, standbys, takeover.
+  target_sources(farm_tests PRIVATE standby_tests.cpp)
 endif()
 target_compile_definitions(farm_tests PRIVATE RIBFARM_BIN="$<TARGET_FILE:ribfarm>")

@@ -14,6 +14,7 @@
 #include "client/farmclient/JobFetch.h"
 #include "farm/BlobHash.h"
 #include "tests/support/farm/FarmHarness.h"
+#include "tests/support/farm/RibrenderFrames.h"
 #ifdef RIBFARM_POSTGRESQL
 #include "tests/support/postgres/PostgresServer.h"
 #endif
@@ -21,26 +22,6 @@
 using namespace ribfarm::test;
 using namespace std::chrono_literals;
 namespace fs = std::filesystem;
-
-namespace {
-
-// Every file ribrender writes for `rib` is in `farmOut` with the same pixels.
-void expectFramesMatchRibrender(const std::string& rib, const std::string& farmOut, const std::string& refOut,
-                                size_t expectedFiles) {
-  ASSERT_TRUE(renderWithRibrender(rib, refOut));
-  size_t compared = 0;
-  for (const auto& e : fs::directory_iterator(refOut)) {
-    const std::string name = e.path().filename().string();
-    SCOPED_TRACE(name);
-    ASSERT_TRUE(fs::exists(farmOut + "/" + name));
-    EXPECT_EQ(samePixels(e.path().string(), farmOut + "/" + name), "");
-    ++compared;
-  }
-  EXPECT_EQ(compared, expectedFiles);
-}
-
-
-}  // namespace
 
 TEST(Farm, TwoWorkersRenderMultiFrameCorpusLikeRibrender) {
   FarmHarness farm;

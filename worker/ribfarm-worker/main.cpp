@@ -17,8 +17,9 @@ int main(int argc, char** argv) {
   ribfarm::worker::WorkerSettings settings;
   uint64_t cacheMb = settings.cacheBytes >> 20;
   bool quiet = false;
-  app.add_option("-c,--coordinator", settings.coordinator, "the coordinator's ZeroMQ endpoint")
-      ->transform(ribfarm::proto::endpointOption())
+  app.add_option("-c,--coordinator", settings.coordinator,
+                 "the coordinator's ZeroMQ endpoint, or several coordinators' A,B of which one leads")
+      ->transform(ribfarm::proto::endpointListOption())
       ->capture_default_str();
   app.add_option("--cache", settings.cacheDir, "blob cache directory, kept across restarts")->capture_default_str();
   app.add_option("--cache-mb", cacheMb, "blob cache size bound in MiB")->check(CLI::PositiveNumber)->capture_default_str();

@@ -91,21 +91,31 @@ pid_t FarmHarness::spawn(const std::vector<std::string>& args, const std::string
   return pid;
 }
 
+void FarmHarness::useEndpoints(std::string endpoints) {
+  endpoint_ = std::move(endpoints);
+  client_ = farmclient::FarmClient(endpoint_, std::chrono::seconds(5));
+}
+
 pid_t FarmHarness::startCoordinator(const std::vector<std::string>& extra) {
-  std::vector<std::string> args{RIBFARM_COORDINATOR_BIN, "--listen", endpoint_};
+  return startCoordinatorAt(endpoint_, "coordinator", extra);
+}
+
+pid_t FarmHarness::startCoordinatorAt(const std::string& listen, const std::string& logName,
+                                      const std::vector<std::string>& extra) {
+  std::vector<std::string> args{RIBFARM_COORDINATOR_BIN, "--listen", listen};
   if (stateDatabase_.empty()) args.insert(args.end(), {"--state", dir_ + "/state"});
   else args.insert(args.end(), {"--state", stateDatabase_, "--state-files", dir_ + "/state"});
   // Jobs write inside the scratch directory unless the test names its own roots.
   if (std::find(extra.begin(), extra.end(), "--output-root") == extra.end()) args.insert(args.end(), {"--output-root", dir_});
   args.insert(args.end(), extra.begin(), extra.end());
   const auto listening = [&] {
-    const std::string log = coordinatorLog();
+    const std::string log = coordinatorLog(logName);
     size_t n = 0;
     for (size_t at = log.find("listening on"); at != std::string::npos; at = log.find("listening on", at + 1)) ++n;
     return n;
   };
   const size_t before = listening();
-  const pid_t pid = spawn(args, dir_ + "/coordinator.log");
+  const pid_t pid = spawn(args, dir_ + "/" + logName + ".log");
   // Until it listens, a client finds nothing there (and says so after 1.5 s, as it should to
   // a user); a coordinator that ends instead is left to the test, unreaped.
   waitFor(
@@ -159,7 +169,9 @@ std::string RibConnection::answer() {
   return text;
 }
 
-std::string FarmHarness::coordinatorLog() const { return farm::readWholeFile(dir_ + "/coordinator.log").value_or(""); }
+std::string FarmHarness::coordinatorLog(const std::string& log) const {
+  return farm::readWholeFile(dir_ + "/" + log + ".log").value_or("");
+}
 
 std::string FarmHarness::ribPort() const {
   const int port = loggedPort("raw RIB on 127.0.0.1:");

@@ -32,12 +32,17 @@ class FarmHarness {
   // The coordinators it starts keep their state in the database at `uri` (postgresql://...),
   // their files in the scratch directory's state/ as before.
   void useStateDatabase(std::string uri) { stateDatabase_ = std::move(uri); }
+  // What workers and the client are given from now on: several coordinators' "A,B".
+  void useEndpoints(std::string endpoints);
   pid_t startCoordinator(const std::vector<std::string>& extra = {});
+  // A coordinator listening on `listen`, logging to `log`.log in the scratch directory; back
+  // once it says it listens (leading or standing by).
+  pid_t startCoordinatorAt(const std::string& listen, const std::string& log, const std::vector<std::string>& extra = {});
   pid_t startWorker(int threads = 1, const std::vector<std::string>& extra = {});
   // SIGKILL, and back once the process is gone (its sockets closed, its address free).
   static void killNow(pid_t pid);
-  // Every line the coordinators have logged so far.
-  std::string coordinatorLog() const;
+  // Every line the coordinators have logged so far (to `log`.log).
+  std::string coordinatorLog(const std::string& log = "coordinator") const;
   // The raw RIB port a coordinator started with --rib-port logged; empty if it did not in time.
   std::string ribPort() const;
   // The port of the coordinator's log line that starts "PREFIX<port>" (30 s at most); 0 if none.

@@ -115,6 +115,24 @@ std::string PostgresServer::exec(const std::string& database, const std::string&
   return error;
 }
 
+std::vector<std::string> PostgresServer::rows(const std::string& uri, const std::string& sql) {
+  PGconn* conn = PQconnectdb(uri.c_str());
+  std::vector<std::string> out;
+  PGresult* r = PQstatus(conn) == CONNECTION_OK ? PQexec(conn, sql.c_str()) : nullptr;
+  if (!r || PQresultStatus(r) != PGRES_TUPLES_OK) {
+    out.push_back("error: " + std::string(r ? PQresultErrorMessage(r) : PQerrorMessage(conn)));
+  } else {
+    for (int i = 0; i < PQntuples(r); ++i) {
+      std::string row;
+      for (int c = 0; c < PQnfields(r); ++c) row += (c ? "|" : "") + std::string(PQgetvalue(r, i, c));
+      out.push_back(row);
+    }
+  }
+  PQclear(r);
+  PQfinish(conn);
+  return out;
+}
+
 std::string PostgresServer::createDatabase() {
   const std::string name = "state" + std::to_string(++databases_);
   const std::string error = exec("postgres", "CREATE DATABASE " + name);

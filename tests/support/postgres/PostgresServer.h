@@ -3,6 +3,7 @@
 // temporary directory, started on a Unix socket there (no TCP port), stopped and removed when
 // the process ends. PostgreSQL refuses to run as root, so as root it runs as `nobody`.
 #include <string>
+#include <vector>
 
 namespace ribfarm::test {
 
@@ -20,6 +21,9 @@ class PostgresServer {
   std::string createDatabase();
   // Runs `sql` on `database` as the superuser: "" when it succeeded, else the server's error.
   std::string exec(const std::string& database, const std::string& sql) const;
+  // The rows `sql` gives on the database at `uri` (createDatabase's), each its columns' text
+  // joined by "|"; one row "error: ..." when it fails.
+  static std::vector<std::string> rows(const std::string& uri, const std::string& sql);
   // The URI of `database`, with `query` (key=value&...) after libpq's own.
   std::string uri(const std::string& database, const std::string& query = {}) const;
 

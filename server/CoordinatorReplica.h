@@ -1,0 +1,37 @@
+#pragma once
+// One of the coordinators on one PostgreSQL database (--state postgresql://...), of which
+// the one holding the LeaderLease leads. Standing by it binds the endpoint as a
+// StandbyEndpoint (NotLeader to every request) and its metrics port (ribfarm_leader 0), and
+// nothing else: no RIB port, no state written. Once it holds the lease it makes a Coordinator
+// under it, which loads the state from the database as any start does, and leads until the
+// lease goes or it is stopped; then it stands by again. A lone coordinator on PostgreSQL is
+// one of these too: it leads as soon as no other does.
+#include <atomic>
+#include <functional>
+#include <string>
+
+#include "server/Coordinator.h"
+
+namespace ribfarm::server {
+
+class CoordinatorReplica {
+ public:
+  // `advertised`: the endpoint standbys name while this one leads. `leading` is called with
+  // each Coordinator made, before it serves (the daemon says where it listens).
+  CoordinatorReplica(CoordinatorSettings settings, std::string advertised,
+                     std::function<void(const Coordinator&)> leading);
+
+  // Stands by and leads, in turn, until `stop` becomes true; the lease is given up then.
+  void run(const std::atomic<bool>& stop);
+
+ private:
+  void standBy(LeaderLease& lease, const std::atomic<bool>& stop);
+  void log(const std::string& line) const;
+
+  CoordinatorSettings settings_;
+  std::string advertised_;
+  std::function<void(const Coordinator&)> leading_;
+  FarmCounters standbyCounters_;  // what the metrics port says while standing by
+};
+
+}  // namespace ribfarm::server

@@ -1,0 +1,242 @@
+// Two coordinators on one PostgreSQL database (the test's own server): one leads, the other
+// stands by and answers NotLeader; workers and clients given both follow the leader; the
+// leader killed mid-job, the standby takes over from the database and the job ends with
+// every frame as ribrender makes it, none lost and no task completed twice; a result of the
+// old leader's lease is rejected by the new one.
+#include <gtest/gtest.h>
+#include <httplib.h>
+
+#include <chrono>
+#include <filesystem>
+#include <zmq.hpp>
+
+#include "proto/Wire.h"
+#include "tests/support/farm/FarmHarness.h"
+#include "tests/support/farm/RibrenderFrames.h"
+#include "tests/support/postgres/PostgresServer.h"
+
+using namespace ribfarm::test;
+using namespace std::chrono_literals;
+namespace fs = std::filesystem;
+namespace v1 = ribfarm::v1;
+
+namespace {
+
+// A farm of coordinators A and B (ipc endpoints in the scratch directory) on a database of
+// their own; workers and the harness's client are given `order` of them.
+struct Pair {
+  explicit Pair(ribfarm::test::PostgresServer& server, const std::string& order = "a,b") : database(server.createDatabase()) {
+    farm.useStateDatabase(database);
+    a = "ipc://" + farm.dir() + "/a";
+    b = "ipc://" + farm.dir() + "/b";
+    farm.useEndpoints(order == "a,b" ? a + "," + b : b + "," + a);
+  }
+  // The rows of `sql` on the farm's database.
+  std::vector<std::string> rows(const std::string& sql) const { return PostgresServer::rows(database, sql); }
+
+  std::string database;
+  FarmHarness farm;
+  std::string a, b;
+};
+
+// One request to the coordinator at `endpoint` alone: its answer.
+std::optional<v1::Envelope> askOnly(const std::string& endpoint, v1::Envelope request) {
+  zmq::context_t context;
+  return ribfarm::proto::callCoordinator(context, endpoint, std::move(request), 5s);
+}
+
+v1::Envelope statusRequest() {
+  v1::Envelope e;
+  e.mutable_status();
+  return e;
+}
+
+// Every task of the database that completed more than once (its attempts "done"): "TASK|N".
+std::vector<std::string> tasksDoneTwice(const Pair& pair) {
+  return pair.rows("SELECT task, COUNT(*) FROM attempts WHERE outcome = 'done' GROUP BY task HAVING COUNT(*) > 1");
+}
+
+// `name`'s value on the metrics page of the coordinator whose log is `log` (the port it
+// logged last); -1 when there is none.
+long metricOf(const std::string& log, const std::string& name) {
+  const std::string prefix = "metrics on http://127.0.0.1:";
+  const size_t at = log.rfind(prefix);
+  if (at == std::string::npos) return -1;
+  httplib::Client client("127.0.0.1", std::atoi(log.c_str() + at + prefix.size()));
+  auto page = client.Get("/metrics");
+  return page && page->status == 200 ? metric(page->body, name) : -1;
+}
+
+// A worker of the test's own on a DEALER: says hello, takes what comes.
+class HandWorker {
+ public:
+  explicit HandWorker(const std::string& endpoint) : socket_(context_, zmq::socket_type::dealer) {
+    socket_.set(zmq::sockopt::linger, 0);
+    socket_.connect(endpoint);
+    v1::Envelope hello;
+    hello.mutable_hello()->set_host("hand-worker");
+    hello.mutable_hello()->set_cores(1);
+    hello.mutable_hello()->set_slots(1);
+    hello.mutable_hello()->set_version("hand");
+    send(std::move(hello));
+  }
+  void send(v1::Envelope e) { ribfarm::proto::sendEnvelope(socket_, std::move(e)); }
+  // The first message that `wanted` accepts within `timeout` (heartbeats answered on the way).
+  std::optional<v1::Envelope> next(const std::function<bool(const v1::Envelope&)>& wanted, std::chrono::seconds timeout) {
+    const auto until = std::chrono::steady_clock::now() + timeout;
+    while (std::chrono::steady_clock::now() < until) {
+      zmq::pollitem_t item{socket_.handle(), 0, ZMQ_POLLIN, 0};
+      if (!ribfarm::proto::pollFor(&item, 1, 200ms)) {
+        v1::Envelope beat;
+        beat.mutable_heartbeat();
+        send(std::move(beat));
+        continue;
+      }
+      while (auto in = ribfarm::proto::receiveEnvelope(socket_, false))
+        if (wanted(in->envelope)) return in->envelope;
+    }
+    return std::nullopt;
+  }
+
+ private:
+  zmq::context_t context_;
+  zmq::socket_t socket_;
+};
+
+}  // namespace
+
+TEST(Standby, TheSecondCoordinatorStandsByPointsToTheLeaderAndDispatchesNothing) {
+  RIBFARM_POSTGRES_OR_SKIP(server);
+  Pair pair(*server, "b,a");  // the standby first: workers and the client must move on from it
+  FarmHarness& farm = pair.farm;
+  farm.startCoordinatorAt(pair.a, "a", {"--metrics-port", "0"});
+  farm.startCoordinatorAt(pair.b, "b", {"--metrics-port", "0"});
+  ASSERT_NE(farm.coordinatorLog("b").find("listening on " + pair.b + " as a standby"), std::string::npos)
+      << farm.coordinatorLog("b");
+
+  auto answer = askOnly(pair.b, statusRequest());
+  ASSERT_TRUE(answer);
+  ASSERT_TRUE(answer->has_not_leader()) << answer->DebugString();
+  EXPECT_EQ(answer->not_leader().leader(), pair.a);
+  EXPECT_EQ(answer->not_leader().reason(), "this coordinator is a standby; the leader is " + pair.a);
+
+  farm.startWorker();
+  ASSERT_TRUE(farm.waitWorkers(1, 30s)) << farm.coordinatorLog("a");
+  const std::string rib = farm.writeFile("anim.rib", animationRib(3, 96, 72, 2));
+  const uint64_t job = farm.submit(rib, farm.dir() + "/out");
+  ASSERT_NE(job, 0u);
+  auto status = farm.waitJob(job, 120s);
+  ASSERT_TRUE(status);
+  ASSERT_EQ(status->state(), "done") << framesText(*status);
+  expectFramesMatchRibrender(rib, farm.dir() + "/out", farm.dir() + "/ref", 3);
+
+  // The worker went from B to A; B took no worker, no job, and wrote nothing.
+  const std::string aLog = farm.coordinatorLog("a"), bLog = farm.coordinatorLog("b");
+  EXPECT_NE(farm.coordinatorLog("worker-0").find("coordinator " + pair.b + " stands by"), std::string::npos)
+      << farm.coordinatorLog("worker-0");
+  EXPECT_NE(aLog.find(") joined"), std::string::npos) << aLog;
+  EXPECT_EQ(bLog.find("joined"), std::string::npos) << bLog;
+  EXPECT_EQ(bLog.find("job "), std::string::npos) << bLog;
+  EXPECT_EQ(pair.rows("SELECT epoch FROM coordinator_leader"), std::vector<std::string>{"1"});
+  EXPECT_EQ(metricOf(aLog, "ribfarm_leader"), 1);
+  EXPECT_EQ(metricOf(aLog, "ribfarm_leader_epoch"), 1);
+  EXPECT_EQ(metricOf(bLog, "ribfarm_leader"), 0);
+  EXPECT_EQ(metricOf(bLog, "ribfarm_tasks_dispatched_total"), 0);
+}
+
+TEST(Standby, TheLeaderKilledMidJobTheStandbyLeadsAndTheJobEndsWholeOnce) {
+  RIBFARM_POSTGRES_OR_SKIP(server);
+  Pair pair(*server);
+  FarmHarness& farm = pair.farm;
+  const pid_t a = farm.startCoordinatorAt(pair.a, "a");
+  farm.startCoordinatorAt(pair.b, "b", {"--metrics-port", "0"});
+  farm.startWorker();
+  farm.startWorker();
+  ASSERT_TRUE(farm.waitWorkers(2, 30s)) << farm.coordinatorLog("a");
+  constexpr int kFrames = 6;
+  const std::string rib = farm.writeFile("anim.rib", animationRib(kFrames, 160, 120, 3));
+  const uint64_t job = farm.submit(rib, farm.dir() + "/out");
+  ASSERT_NE(job, 0u);
+  ASSERT_TRUE(FarmHarness::waitFor(
+      [&] {
+        auto s = farm.jobStatus(job);
+        return s && s->frames_done() >= 1;
+      },
+      120s));
+  auto before = farm.jobStatus(job);
+  ASSERT_TRUE(before);
+  ASSERT_LT(before->frames_done(), kFrames) << "the job ended before the kill: nothing was taken over";
+
+  FarmHarness::killNow(a);
+  const auto killed = std::chrono::steady_clock::now();
+  // B leads once it answers: A is gone, and a standby answers no status.
+  ASSERT_TRUE(FarmHarness::waitFor([&] { return farm.jobStatus(job).has_value(); }, 10s))
+      << "B did not lead within 10 s of the kill\n" << farm.coordinatorLog("b");
+  std::printf("B led %.1f s after A was killed\n",
+              std::chrono::duration<double>(std::chrono::steady_clock::now() - killed).count());
+
+  auto status = farm.waitJob(job, 180s);
+  ASSERT_TRUE(status);
+  ASSERT_EQ(status->state(), "done") << framesText(*status) << farm.coordinatorLog("b");
+  EXPECT_EQ(status->frames_done(), kFrames);  // no frame lost
+  expectFramesMatchRibrender(rib, farm.dir() + "/out", farm.dir() + "/ref", kFrames);
+  EXPECT_EQ(tasksDoneTwice(pair), std::vector<std::string>{});
+  // Every task completed, once.
+  EXPECT_EQ(pair.rows("SELECT COUNT(*) FROM tasks t WHERE NOT EXISTS (SELECT 1 FROM attempts WHERE task = t.id AND "
+                      "outcome = 'done')"),
+            std::vector<std::string>{"0"});
+
+  const std::string bLog = farm.coordinatorLog("b");
+  EXPECT_NE(bLog.find("took the leader lease (epoch 2) from ribfarm "), std::string::npos) << bLog;
+  EXPECT_NE(bLog.find("restored 1 unfinished job(s)"), std::string::npos) << bLog;
+  EXPECT_EQ(pair.rows("SELECT epoch FROM coordinator_leader"), std::vector<std::string>{"2"});
+  EXPECT_EQ(metricOf(bLog, "ribfarm_leader"), 1);
+  EXPECT_EQ(metricOf(bLog, "ribfarm_takeovers_total"), 1);
+}
+
+TEST(Standby, AResultOfTheOldLeadersLeaseIsRejectedByTheNewLeader) {
+  RIBFARM_POSTGRES_OR_SKIP(server);
+  Pair pair(*server);
+  FarmHarness& farm = pair.farm;
+  const pid_t a = farm.startCoordinatorAt(pair.a, "a");
+  farm.startCoordinatorAt(pair.b, "b");
+  const std::string rib = farm.writeFile("one.rib", animationRib(1, 64, 48, 1));
+  HandWorker old(pair.a);
+  const uint64_t job = farm.submit(rib, farm.dir() + "/out", "1x1");
+  ASSERT_NE(job, 0u);
+  auto offer = old.next([](const v1::Envelope& e) { return e.has_offer(); }, 30s);
+  ASSERT_TRUE(offer) << farm.coordinatorLog("a");
+
+  FarmHarness::killNow(a);
+  ASSERT_TRUE(FarmHarness::waitFor([&] { return farm.jobStatus(job).has_value(); }, 10s)) << farm.coordinatorLog("b");
+  // The old lease's result, its secret and all, to the new leader: not a lease it gave.
+  HandWorker late(pair.b);
+  ASSERT_TRUE(late.next([](const v1::Envelope& e) { return e.has_heartbeat(); }, 10s));
+  v1::Envelope result;
+  v1::TaskResult* r = result.mutable_result();
+  r->set_task_id(offer->offer().task_id());
+  r->set_lease_id(offer->offer().lease_id());
+  r->set_fencing_token(offer->offer().fencing_token());
+  r->set_lease_token(offer->offer().lease_token());
+  r->set_ok(true);
+  late.send(std::move(result));
+  auto verdict = late.next([](const v1::Envelope& e) { return e.has_verdict(); }, 10s);
+  ASSERT_TRUE(verdict) << farm.coordinatorLog("b");
+  EXPECT_FALSE(verdict->verdict().accepted());
+  const std::string bLog = farm.coordinatorLog("b");
+  const size_t rejected = bLog.find("rejected a result from worker hand-worker (");
+  ASSERT_NE(rejected, std::string::npos) << bLog;
+  EXPECT_NE(bLog.find("for task " + std::to_string(offer->offer().task_id()) + ": ", rejected), std::string::npos) << bLog;
+
+  // A real worker renders the task again: it completes once, with ribrender's pixels.
+  farm.startWorker();
+  auto status = farm.waitJob(job, 120s);
+  ASSERT_TRUE(status);
+  ASSERT_EQ(status->state(), "done") << framesText(*status);
+  expectFramesMatchRibrender(rib, farm.dir() + "/out", farm.dir() + "/ref", 1);
+  EXPECT_EQ(tasksDoneTwice(pair), std::vector<std::string>{});
+  const auto attempts = pair.rows("SELECT lease, outcome FROM attempts ORDER BY lease");
+  ASSERT_EQ(attempts.size(), 2u);
+  EXPECT_EQ(attempts[0], std::to_string(offer->offer().lease_id()) + "|lost");  // the old leader's, not done
+  EXPECT_EQ(attempts[1].substr(attempts[1].find('|')), "|done");
+}
