@@ -55,6 +55,7 @@ void CoordinatorReplica::run(const std::atomic<bool>& stop) {
       log("leading (epoch " + std::to_string(epoch) + ")");
       leading_(coordinator);
       coordinator.run(stop);
+      if (!stop.load()) log("stops leading (epoch " + std::to_string(epoch) + "): the leader lease is no longer held");
     } catch (const std::exception& e) {
       // The state database failed or another coordinator took over: a standby again, and
       // leading again, from what the database holds, once this one holds the lease again.

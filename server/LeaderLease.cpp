@@ -134,7 +134,7 @@ void LeaderLease::watch() {
 void LeaderLease::renew() {
   const uint64_t held = epoch_.load();
   const auto sent = Clock::now();
-  auto rows = query("UPDATE coordinator_leader SET expires = now() + $1 * interval '1 second' WHERE id = 1 AND holder "
+  auto rows = query("UPDATE coordinator_leader SET expires = clock_timestamp() + $1::integer * interval '1 second' WHERE id = 1 AND holder "
                     "= $2 AND epoch = $3 RETURNING epoch",
                     {seconds(kLeaseTime), holder_, std::to_string(held)});
   if (!rows) return;  // tried again in a second; leading ends at the deadline
@@ -148,42 +148,45 @@ void LeaderLease::renew() {
 }
 
 void LeaderLease::tryTake() {
-  std::string state;
-  if (!query("BEGIN")) return;
-  // Waits for a turn of the leader in progress (its share lock), a second at most.
-  auto row = query("SET LOCAL lock_timeout = '1s'").has_value()
-                 ? query("SELECT holder, endpoint, epoch, expires > now() FROM coordinator_leader WHERE id = 1 FOR UPDATE",
-                         {}, &state)
-                 : std::nullopt;
-  if (!row || row->size() != 1) {
-    query("ROLLBACK");
-    if (state == "55P03") {
-      // The holder is stalled inside a turn. Once its lease has lapsed its sessions are ended,
-      // which rolls the turn back; the next poll takes the lease.
-      auto lapsed = query("SELECT holder FROM coordinator_leader WHERE id = 1 AND expires <= now() AND holder <> $1",
-                          {holder_});
-      if (lapsed && !lapsed->empty())
-        query("SELECT pg_terminate_backend(pid) FROM pg_stat_activity WHERE application_name = $1 AND datname = "
-              "current_database()",
-              {lapsed->front()[0]});
-    }
-    return;
-  }
-  const std::string oldHolder = (*row)[0][0], oldEndpoint = (*row)[0][1];
-  const uint64_t oldEpoch = std::stoull((*row)[0][2]);
-  if ((*row)[0][3] == "t" && oldHolder != holder_) {
-    query("ROLLBACK");
+  // A plain read first: a standby that looks every second never waits on the leader's locks.
+  auto seen = query("SELECT holder, endpoint, epoch, expires > now() FROM coordinator_leader WHERE id = 1");
+  if (!seen || seen->size() != 1) return;
+  if ((*seen)[0][3] == "t" && (*seen)[0][0] != holder_) {
     lastProblem_.clear();
+    const uint64_t epoch = std::stoull((*seen)[0][2]);
     {
       std::lock_guard lock(mutex_);
-      leader_ = oldEndpoint;
+      leader_ = (*seen)[0][1];
     }
-    if (seenEpoch_ != oldEpoch) log_("standby: " + oldHolder + " leads (epoch " + std::to_string(oldEpoch) + ", " + oldEndpoint + ")");
-    seenEpoch_ = oldEpoch;
+    if (seenEpoch_ != epoch) log_("standby: " + (*seen)[0][0] + " leads (epoch " + std::to_string(epoch) + ", " + (*seen)[0][1] + ")");
+    seenEpoch_ = epoch;
     return;
   }
+  {
+    std::lock_guard lock(mutex_);
+    leader_.clear();  // lapsed: none leads until this one or another takes it
+  }
+  std::string state;
+  if (!query("BEGIN")) return;
+  // Waits for a turn of the old leader in progress (its share lock), a second at most.
+  auto row = query("SET LOCAL lock_timeout = '1s'").has_value()
+                 ? query("SELECT holder, epoch, expires > now() FROM coordinator_leader WHERE id = 1 FOR UPDATE", {},
+                         &state)
+                 : std::nullopt;
+  if (!row || row->size() != 1 || ((*row)[0][2] == "t" && (*row)[0][0] != holder_)) {
+    query("ROLLBACK");
+    if (state == "55P03" && !(*seen)[0][0].empty() && (*seen)[0][0] != holder_)
+      // The old holder is stalled inside a turn with its lease lapsed: its sessions are
+      // ended, which rolls the turn back; the next look takes the lease.
+      query("SELECT pg_terminate_backend(pid) FROM pg_stat_activity WHERE application_name = $1 AND datname = "
+            "current_database()",
+            {(*seen)[0][0]});
+    return;
+  }
+  const std::string oldHolder = (*row)[0][0];
+  const uint64_t oldEpoch = std::stoull((*row)[0][1]);
   const auto sent = Clock::now();
-  auto taken = query("UPDATE coordinator_leader SET holder = $1, endpoint = $2, epoch = epoch + 1, expires = now() + $3 * "
+  auto taken = query("UPDATE coordinator_leader SET holder = $1, endpoint = $2, epoch = epoch + 1, expires = clock_timestamp() + $3::integer * "
                      "interval '1 second' WHERE id = 1 RETURNING epoch",
                      {holder_, endpoint_, seconds(kLeaseTime)});
   if (!taken || taken->size() != 1 || !query("COMMIT")) {

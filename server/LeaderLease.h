@@ -2,7 +2,7 @@
 // Which of the coordinators on one PostgreSQL database leads: the one holding the leader
 // lease, a row (coordinator_leader: holder, advertised endpoint, epoch, expiry) that its
 // holder renews every second, on a connection and thread of its own so a long turn cannot
-// delay it. The expiry is the database's clock (now() + 5 s at each renewal); a holder
+// delay it. The expiry is the database's clock (its clock at each renewal + 5 s); a holder
 // counts itself leading only until 3 s after it sent its last renewal that succeeded, on its
 // own steady clock, so a leader cut off from the database has stopped leading 2 s before
 // any standby can see its lease lapse and take it (epoch + 1). The others poll every second.
@@ -57,6 +57,8 @@ class LeaderLease {
   }
   // The endpoint the leader advertises, as last read; empty when none leads.
   std::string leader() const;
+  // True once the first look at the lease is over (taken or not, or the database unreachable).
+  bool looked() const { return looked_.load(); }
   // Leases this coordinator took from another holder.
   uint64_t takeovers() const { return takeovers_.load(); }
   // Stops leading under `epoch` (its coordinator ended): the lease is given up for the others.

@@ -75,6 +75,9 @@ TEST(CommandLine, MalformedEndpointsAreBadUsageNamingTheOption) {
   EXPECT_NE(output.find("--coordinator: \"farmhost\" " + kEndpointForms), std::string::npos) << output;
   EXPECT_EQ(runProgram({RIBFARM_WORKER_BIN, "--coordinator", "tcp://farmhost"}, output), 2);
   EXPECT_NE(output.find("--coordinator: \"tcp://farmhost\" " + kEndpointForms), std::string::npos) << output;
+  // In a list of coordinators, the one that is not an endpoint is named.
+  EXPECT_EQ(runProgram({RIBFARM_WORKER_BIN, "--coordinator", "tcp://127.0.0.1:7370,farmhost"}, output), 2);
+  EXPECT_NE(output.find("--coordinator: \"farmhost\" " + kEndpointForms), std::string::npos) << output;
   EXPECT_EQ(runProgram({RIBFARM_COORDINATOR_BIN, "--listen", "127.0.0.1:port", "--state", "/nonexistent"}, output), 2);
   EXPECT_NE(output.find("--listen: \"127.0.0.1:port\" " + kEndpointForms), std::string::npos) << output;
 }

@@ -2,7 +2,8 @@
 // stands by and answers NotLeader; workers and clients given both follow the leader; the
 // leader killed mid-job, the standby takes over from the database and the job ends with
 // every frame as ribrender makes it, none lost and no task completed twice; a result of the
-// old leader's lease is rejected by the new one.
+// old leader's lease is rejected by the new one; PostgreSQL itself killed and restarted, a
+// coordinator leads again and the job ends whole.
 #include <gtest/gtest.h>
 #include <httplib.h>
 
@@ -49,6 +50,12 @@ v1::Envelope statusRequest() {
   v1::Envelope e;
   e.mutable_status();
   return e;
+}
+
+// True once the coordinator at `endpoint` answers as the leader (a job list, not NotLeader).
+bool leads(const std::string& endpoint) {
+  auto answer = askOnly(endpoint, statusRequest());
+  return answer && answer->has_jobs();
 }
 
 // Every task of the database that completed more than once (its attempts "done"): "TASK|N".
@@ -169,8 +176,7 @@ TEST(Standby, TheLeaderKilledMidJobTheStandbyLeadsAndTheJobEndsWholeOnce) {
 
   FarmHarness::killNow(a);
   const auto killed = std::chrono::steady_clock::now();
-  // B leads once it answers: A is gone, and a standby answers no status.
-  ASSERT_TRUE(FarmHarness::waitFor([&] { return farm.jobStatus(job).has_value(); }, 10s))
+  ASSERT_TRUE(FarmHarness::waitFor([&] { return leads(pair.b); }, 10s))
       << "B did not lead within 10 s of the kill\n" << farm.coordinatorLog("b");
   std::printf("B led %.1f s after A was killed\n",
               std::chrono::duration<double>(std::chrono::steady_clock::now() - killed).count());
@@ -208,7 +214,7 @@ TEST(Standby, AResultOfTheOldLeadersLeaseIsRejectedByTheNewLeader) {
   ASSERT_TRUE(offer) << farm.coordinatorLog("a");
 
   FarmHarness::killNow(a);
-  ASSERT_TRUE(FarmHarness::waitFor([&] { return farm.jobStatus(job).has_value(); }, 10s)) << farm.coordinatorLog("b");
+  ASSERT_TRUE(FarmHarness::waitFor([&] { return leads(pair.b); }, 10s)) << farm.coordinatorLog("b");
   // The old lease's result, its secret and all, to the new leader: not a lease it gave.
   HandWorker late(pair.b);
   ASSERT_TRUE(late.next([](const v1::Envelope& e) { return e.has_heartbeat(); }, 10s));
@@ -239,4 +245,52 @@ TEST(Standby, AResultOfTheOldLeadersLeaseIsRejectedByTheNewLeader) {
   ASSERT_EQ(attempts.size(), 2u);
   EXPECT_EQ(attempts[0], std::to_string(offer->offer().lease_id()) + "|lost");  // the old leader's, not done
   EXPECT_EQ(attempts[1].substr(attempts[1].find('|')), "|done");
+}
+
+TEST(Standby, PostgresqlKilledMidJobAndRestartedACoordinatorLeadsAgainAndTheJobEndsWhole) {
+  std::string why;
+  std::unique_ptr<PostgresServer> server = PostgresServer::startOwn(why);  // this test stops it
+  if (!server) GTEST_SKIP() << why;
+  Pair pair(*server);
+  FarmHarness& farm = pair.farm;
+  farm.startCoordinatorAt(pair.a, "a");
+  farm.startCoordinatorAt(pair.b, "b");
+  farm.startWorker();
+  farm.startWorker();
+  ASSERT_TRUE(farm.waitWorkers(2, 30s)) << farm.coordinatorLog("a");
+  constexpr int kFrames = 6;
+  const std::string rib = farm.writeFile("anim.rib", animationRib(kFrames, 160, 120, 3));
+  const uint64_t job = farm.submit(rib, farm.dir() + "/out");
+  ASSERT_NE(job, 0u);
+  ASSERT_TRUE(FarmHarness::waitFor(
+      [&] {
+        auto s = farm.jobStatus(job);
+        return s && s->frames_done() >= 1;
+      },
+      120s));
+  ASSERT_EQ(server->kill(), "");
+  // The leader cannot renew its lease: it stops leading within the renew deadline.
+  const auto killed = std::chrono::steady_clock::now();
+  ASSERT_TRUE(FarmHarness::waitFor(
+      [&] { return farm.coordinatorLog("a").find("stops leading") != std::string::npos; }, 30s))
+      << farm.coordinatorLog("a");
+  std::printf("A stopped leading %.1f s after PostgreSQL was killed\n",
+              std::chrono::duration<double>(std::chrono::steady_clock::now() - killed).count());
+  EXPECT_FALSE(leads(pair.a) || leads(pair.b)) << "a coordinator leads with no database";
+  ASSERT_EQ(server->restart(), "");
+  const auto restarted = std::chrono::steady_clock::now();
+  ASSERT_TRUE(FarmHarness::waitFor([&] { return leads(pair.a) || leads(pair.b); }, 30s))
+      << farm.coordinatorLog("a") << farm.coordinatorLog("b");
+  std::printf("a coordinator led %.1f s after PostgreSQL was back\n",
+              std::chrono::duration<double>(std::chrono::steady_clock::now() - restarted).count());
+
+  auto status = farm.waitJob(job, 180s);
+  ASSERT_TRUE(status);
+  ASSERT_EQ(status->state(), "done") << framesText(*status) << farm.coordinatorLog("a") << farm.coordinatorLog("b");
+  EXPECT_EQ(status->frames_done(), kFrames);
+  expectFramesMatchRibrender(rib, farm.dir() + "/out", farm.dir() + "/ref", kFrames);
+  EXPECT_EQ(tasksDoneTwice(pair), std::vector<std::string>{});
+  EXPECT_EQ(pair.rows("SELECT COUNT(*) FROM tasks t WHERE NOT EXISTS (SELECT 1 FROM attempts WHERE task = t.id AND "
+                      "outcome = 'done')"),
+            std::vector<std::string>{"0"});
 }

@@ -36,13 +36,15 @@ std::string quoted(const std::string& s) { return "'" + s + "'"; }  // our paths
 
 PostgresServer* PostgresServer::shared(std::string& why) {
   static std::string failed;
-  static std::unique_ptr<PostgresServer> server = [] {
-    std::unique_ptr<PostgresServer> s(new PostgresServer());
-    if (!s->start(failed)) s.reset();
-    return s;
-  }();
+  static std::unique_ptr<PostgresServer> server = startOwn(failed);
   why = failed;
   return server.get();
+}
+
+std::unique_ptr<PostgresServer> PostgresServer::startOwn(std::string& why) {
+  std::unique_ptr<PostgresServer> s(new PostgresServer());
+  if (!s->start(why)) s.reset();
+  return s;
 }
 
 bool PostgresServer::start(std::string& why) {
@@ -73,6 +75,11 @@ bool PostgresServer::start(std::string& why) {
     why = "initdb failed: " + initOut;
     return false;
   }
+  return launch(why);
+}
+
+bool PostgresServer::launch(std::string& why) {
+  const std::string data = dir_ + "/data";
   // A test's server: no durability (fsync off), no TCP.
   const auto [startRc, startOut] =
       runShell("timeout 120 " + asUser_ + quoted(bin_ + "/pg_ctl") + " start -w -t 60 -D " + quoted(data) + " -l " +
@@ -84,6 +91,19 @@ bool PostgresServer::start(std::string& why) {
     return false;
   }
   return true;
+}
+
+std::string PostgresServer::kill() {
+  const auto [rc, out] =
+      runShell("timeout 60 " + asUser_ + quoted(bin_ + "/pg_ctl") + " stop -w -t 30 -m immediate -D " + quoted(dir_ + "/data"));
+  if (rc != 0) return "pg_ctl stop failed: " + out;
+  running_ = false;
+  return {};
+}
+
+std::string PostgresServer::restart() {
+  std::string why;
+  return launch(why) ? std::string() : why;
 }
 
 PostgresServer::~PostgresServer() {
