@@ -241,10 +241,15 @@ TEST(Standby, AResultOfTheOldLeadersLeaseIsRejectedByTheNewLeader) {
   ASSERT_EQ(status->state(), "done") << framesText(*status);
   expectFramesMatchRibrender(rib, farm.dir() + "/out", farm.dir() + "/ref", 1);
   EXPECT_EQ(tasksDoneTwice(pair), std::vector<std::string>{});
+  // The old leader's attempt is lost, not done; one attempt of the new leader's is done (the
+  // hand worker's lease of it, never answered, was lost with its silence).
   const auto attempts = pair.rows("SELECT lease, outcome FROM attempts ORDER BY lease");
-  ASSERT_EQ(attempts.size(), 2u);
-  EXPECT_EQ(attempts[0], std::to_string(offer->offer().lease_id()) + "|lost");  // the old leader's, not done
-  EXPECT_EQ(attempts[1].substr(attempts[1].find('|')), "|done");
+  ASSERT_GE(attempts.size(), 2u);
+  EXPECT_EQ(attempts[0], std::to_string(offer->offer().lease_id()) + "|lost");
+  EXPECT_EQ(pair.rows("SELECT COUNT(*) FROM attempts WHERE outcome = 'done'"), std::vector<std::string>{"1"});
+  EXPECT_EQ(pair.rows("SELECT COUNT(*) FROM attempts WHERE outcome = 'done' AND lease <= " +
+                      std::to_string(offer->offer().lease_id())),
+            std::vector<std::string>{"0"});
 }
 
 TEST(Standby, PostgresqlKilledMidJobAndRestartedACoordinatorLeadsAgainAndTheJobEndsWhole) {
