@@ -56,13 +56,14 @@ std::optional<LeaderLease::Rows> LeaderLease::query(const std::string& sql, cons
   PGresult* r = PQexecParams(conn_, sql.c_str(), int(values.size()), nullptr, values.data(), nullptr, nullptr, 0);
   const ExecStatusType status = r ? PQresultStatus(r) : PGRES_FATAL_ERROR;
   if (status != PGRES_COMMAND_OK && status != PGRES_TUPLES_OK) {
-    const char* state = r ? PQresultErrorField(r, PG_DIAG_SQLSTATE) : nullptr;
-    if (sqlState) *sqlState = state ? state : "";
+    const char* field = r ? PQresultErrorField(r, PG_DIAG_SQLSTATE) : nullptr;
+    const std::string state = field ? field : "";
+    if (sqlState) *sqlState = state;
     std::string why = r ? PQresultErrorMessage(r) : PQerrorMessage(conn_);
     while (!why.empty() && (why.back() == '\n' || why.back() == ' ')) why.pop_back();
     PQclear(r);
     // A lock not granted in time is the protocol's, not a problem to report.
-    if (!state || std::string(state) != "55P03") problem(postgresName(conn_) + ": " + why);
+    if (state != "55P03") problem(postgresName(conn_) + ": " + why);
     return std::nullopt;
   }
   Rows rows;

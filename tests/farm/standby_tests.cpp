@@ -2,10 +2,12 @@
 // stands by and answers NotLeader; workers and clients given both follow the leader; the
 // leader killed mid-job, the standby takes over from the database and the job ends with
 // every frame as ribrender makes it, none lost and no task completed twice; a result of the
-// old leader's lease is rejected by the new one; PostgreSQL itself killed and restarted, a
-// coordinator leads again and the job ends whole.
+// old leader's lease is rejected by the new one; the leader cut off from PostgreSQL (its
+// server sessions stopped) loses the lead to the standby and the job ends whole; PostgreSQL
+// itself killed and restarted, a coordinator leads again and the job ends whole.
 #include <gtest/gtest.h>
 #include <httplib.h>
+#include <signal.h>
 
 #include <chrono>
 #include <filesystem>
@@ -72,6 +74,16 @@ long metricOf(const std::string& log, const std::string& name) {
   httplib::Client client("127.0.0.1", std::atoi(log.c_str() + at + prefix.size()));
   auto page = client.Get("/metrics");
   return page && page->status == 200 ? metric(page->body, name) : -1;
+}
+
+// The PostgreSQL server processes of the coordinator `pid`'s sessions (their application_name
+// is its holder name, "ribfarm HOST:PID:ID").
+std::vector<pid_t> sessionsOf(const Pair& pair, pid_t pid) {
+  std::vector<pid_t> out;
+  for (const std::string& row : pair.rows("SELECT pid FROM pg_stat_activity WHERE application_name LIKE 'ribfarm %:" +
+                                          std::to_string(pid) + ":%'"))
+    out.push_back(pid_t(std::stol(row)));
+  return out;
 }
 
 // A worker of the test's own on a DEALER: says hello, takes what comes.
@@ -250,6 +262,61 @@ TEST(Standby, AResultOfTheOldLeadersLeaseIsRejectedByTheNewLeader) {
   EXPECT_EQ(pair.rows("SELECT COUNT(*) FROM attempts WHERE outcome = 'done' AND lease <= " +
                       std::to_string(offer->offer().lease_id())),
             std::vector<std::string>{"0"});
+}
+
+// A leader whose database stops answering (its server sessions SIGSTOPped: its statements
+// hang as over a link gone dead, while the standby's sessions work) loses the lead: the
+// standby takes the lease once it lapses and ends the old leader's sessions, which roll back
+// whatever turn they were in once they run again; the job ends whole, each task done once.
+TEST(Standby, TheLeaderCutOffFromPostgresqlLosesTheLeadToTheStandby) {
+  RIBFARM_POSTGRES_OR_SKIP(server);
+  Pair pair(*server);
+  FarmHarness& farm = pair.farm;
+  const pid_t a = farm.startCoordinatorAt(pair.a, "a");
+  farm.startCoordinatorAt(pair.b, "b");
+  farm.startWorker();
+  farm.startWorker();
+  ASSERT_TRUE(farm.waitWorkers(2, 30s)) << farm.coordinatorLog("a");
+  constexpr int kFrames = 6;
+  const std::string rib = farm.writeFile("anim.rib", animationRib(kFrames, 160, 120, 3));
+  const uint64_t job = farm.submit(rib, farm.dir() + "/out");
+  ASSERT_NE(job, 0u);
+  ASSERT_TRUE(FarmHarness::waitFor(
+      [&] {
+        auto s = farm.jobStatus(job);
+        return s && s->frames_done() >= 1;
+      },
+      120s));
+  const std::vector<pid_t> sessions = sessionsOf(pair, a);
+  ASSERT_EQ(sessions.size(), 2u) << "the lease's session and the state's";
+  for (pid_t p : sessions) ASSERT_EQ(kill(p, SIGSTOP), 0);
+  const auto cut = std::chrono::steady_clock::now();
+  const auto took = [&] { return farm.coordinatorLog("b").find("took the leader lease (epoch 2)") != std::string::npos; };
+  // B takes the lease while A's sessions are stopped, unless one stopped inside A's commit
+  // (holding the lease row's share lock) or inside a lock of the server's own: then once
+  // they run again and B's pg_terminate_backend ends them.
+  if (FarmHarness::waitFor(took, 15s))
+    std::printf("B took the lease %.1f s after A's sessions stopped\n",
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - cut).count());
+  else
+    std::printf("B did not take the lease while A's sessions were stopped (they held a lock)\n");
+  for (pid_t p : sessions) kill(p, SIGCONT);  // they find B's pg_terminate_backend waiting
+  ASSERT_TRUE(FarmHarness::waitFor(took, 30s)) << farm.coordinatorLog("b");
+  ASSERT_TRUE(FarmHarness::waitFor([&] { return leads(pair.b); }, 30s)) << farm.coordinatorLog("b");
+  ASSERT_TRUE(FarmHarness::waitFor(
+      [&] { return farm.coordinatorLog("a").find("stops leading") != std::string::npos; }, 30s))
+      << farm.coordinatorLog("a");
+
+  auto status = farm.waitJob(job, 180s);
+  ASSERT_TRUE(status);
+  ASSERT_EQ(status->state(), "done") << framesText(*status) << farm.coordinatorLog("b");
+  EXPECT_EQ(status->frames_done(), kFrames);
+  expectFramesMatchRibrender(rib, farm.dir() + "/out", farm.dir() + "/ref", kFrames);
+  EXPECT_EQ(tasksDoneTwice(pair), std::vector<std::string>{});
+  EXPECT_EQ(pair.rows("SELECT COUNT(*) FROM tasks t WHERE NOT EXISTS (SELECT 1 FROM attempts WHERE task = t.id AND "
+                      "outcome = 'done')"),
+            std::vector<std::string>{"0"});
+  EXPECT_FALSE(leads(pair.a)) << farm.coordinatorLog("a");
 }
 
 TEST(Standby, PostgresqlKilledMidJobAndRestartedACoordinatorLeadsAgainAndTheJobEndsWhole) {
