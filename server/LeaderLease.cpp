@@ -111,7 +111,7 @@ void LeaderLease::watch() {
       std::this_thread::sleep_for(kPoll);
       continue;
     }
-    next = Clock::now() + kRenewEvery;
+    next = Clock::now() + (epoch_.load() ? std::chrono::milliseconds(kRenewEvery) : kStandbyLook);
     if (const uint64_t given = releasing_.exchange(0); given && connected()) release(given);
     const uint64_t held = epoch_.load();
     if (held && Clock::now().time_since_epoch().count() >= leadsUntil_.load()) {

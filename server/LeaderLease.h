@@ -5,7 +5,7 @@
 // delay it. The expiry is the database's clock (its clock at each renewal + 5 s); a holder
 // counts itself leading only until 3 s after it sent its last renewal that succeeded, on its
 // own steady clock, so a leader cut off from the database has stopped leading 2 s before
-// any standby can see its lease lapse and take it (epoch + 1). The others poll every second.
+// any standby can see its lease lapse and take it (epoch + 1). The others look twice a second.
 //
 // Fencing beside the clocks: every turn of the leader reads the epoch with the row
 // share-locked (StateStore::leaderEpoch) and commits only while it is its own; a takeover
@@ -37,6 +37,7 @@ class LeaderLease {
  public:
   using Clock = std::chrono::steady_clock;
   static constexpr std::chrono::seconds kRenewEvery{1};
+  static constexpr std::chrono::milliseconds kStandbyLook{500};  // a standby's look at the row
   static constexpr std::chrono::seconds kRenewDeadline{3};  // leading this long after a renewal's send
   static constexpr std::chrono::seconds kLeaseTime{5};      // the row's expiry after a renewal
 

@@ -188,10 +188,16 @@ TEST(Standby, TheLeaderKilledMidJobTheStandbyLeadsAndTheJobEndsWholeOnce) {
 
   FarmHarness::killNow(a);
   const auto killed = std::chrono::steady_clock::now();
-  ASSERT_TRUE(FarmHarness::waitFor([&] { return leads(pair.b); }, 10s))
+  const auto since = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - killed).count(); };
+  double took = -1;
+  ASSERT_TRUE(FarmHarness::waitFor(
+      [&] {
+        if (took < 0 && farm.coordinatorLog("b").find("took the leader lease") != std::string::npos) took = since();
+        return leads(pair.b);
+      },
+      10s))
       << "B did not lead within 10 s of the kill\n" << farm.coordinatorLog("b");
-  std::printf("B led %.1f s after A was killed\n",
-              std::chrono::duration<double>(std::chrono::steady_clock::now() - killed).count());
+  std::printf("B took the lease %.1f s and answered as the leader %.1f s after A was killed\n", took, since());
 
   auto status = farm.waitJob(job, 180s);
   ASSERT_TRUE(status);
