@@ -42,10 +42,11 @@ struct Pair {
   std::string a, b;
 };
 
-// One request to the coordinator at `endpoint` alone: its answer.
+// One request to the coordinator at `endpoint` alone: its answer within a second (a request
+// that reached a standby's endpoint as it closed for its takeover is not answered).
 std::optional<v1::Envelope> askOnly(const std::string& endpoint, v1::Envelope request) {
   zmq::context_t context;
-  return ribfarm::proto::callCoordinator(context, endpoint, std::move(request), 5s);
+  return ribfarm::proto::callCoordinator(context, endpoint, std::move(request), 1s);
 }
 
 v1::Envelope statusRequest() {
