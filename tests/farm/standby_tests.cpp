@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 #include <httplib.h>
 #include <signal.h>
+#include <sys/wait.h>
 
 #include <chrono>
 #include <filesystem>
@@ -129,7 +130,7 @@ TEST(Standby, TheSecondCoordinatorStandsByPointsToTheLeaderAndDispatchesNothing)
   RIBFARM_POSTGRES_OR_SKIP(server);
   Pair pair(*server, "b,a");  // the standby first: workers and the client must move on from it
   FarmHarness& farm = pair.farm;
-  farm.startCoordinatorAt(pair.a, "a", {"--metrics-port", "0"});
+  const pid_t a = farm.startCoordinatorAt(pair.a, "a", {"--metrics-port", "0"});
   farm.startCoordinatorAt(pair.b, "b", {"--metrics-port", "0"});
   ASSERT_NE(farm.coordinatorLog("b").find("listening on " + pair.b + " as a standby"), std::string::npos)
       << farm.coordinatorLog("b");
@@ -162,6 +163,17 @@ TEST(Standby, TheSecondCoordinatorStandsByPointsToTheLeaderAndDispatchesNothing)
   EXPECT_EQ(metricOf(aLog, "ribfarm_leader_epoch"), 1);
   EXPECT_EQ(metricOf(bLog, "ribfarm_leader"), 0);
   EXPECT_EQ(metricOf(bLog, "ribfarm_tasks_dispatched_total"), 0);
+
+  // A leader stopped with SIGTERM gives the lease up: the standby leads at its next look.
+  ASSERT_EQ(kill(a, SIGTERM), 0);
+  int exitStatus = -1;
+  ASSERT_EQ(waitpid(a, &exitStatus, 0), a);
+  EXPECT_TRUE(WIFEXITED(exitStatus) && WEXITSTATUS(exitStatus) == 0) << exitStatus;
+  const auto stopped = std::chrono::steady_clock::now();
+  ASSERT_TRUE(FarmHarness::waitFor([&] { return leads(pair.b); }, 10s)) << farm.coordinatorLog("b");
+  std::printf("B led %.1f s after A stopped\n",
+              std::chrono::duration<double>(std::chrono::steady_clock::now() - stopped).count());
+  EXPECT_NE(farm.coordinatorLog("b").find("took the leader lease (epoch 2)"), std::string::npos);
 }
 
 TEST(Standby, TheLeaderKilledMidJobTheStandbyLeadsAndTheJobEndsWholeOnce) {
