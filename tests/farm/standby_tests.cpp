@@ -12,6 +12,7 @@
 
 #include <chrono>
 #include <filesystem>
+#include <map>
 #include <zmq.hpp>
 
 #include "proto/Wire.h"
@@ -86,6 +87,21 @@ std::vector<pid_t> sessionsOf(const Pair& pair, pid_t pid) {
                                           std::to_string(pid) + ":%'"))
     out.push_back(pid_t(std::stol(row)));
   return out;
+}
+
+// Frames written more than once in `logs` (the coordinators' logs together): "job J frame F".
+std::vector<std::string> framesWrittenTwice(const std::string& logs) {
+  std::map<std::string, int> writes;
+  std::vector<std::string> twice;
+  for (size_t at = logs.find("ribfarm-coordinator: job "); at != std::string::npos;
+       at = logs.find("ribfarm-coordinator: job ", at + 1)) {
+    const std::string line = logs.substr(at, logs.find('\n', at) - at);
+    const size_t written = line.find(" written");
+    if (line.find(" frame ") != std::string::npos && written != std::string::npos &&
+        ++writes[line.substr(0, written)] == 2)
+      twice.push_back(line.substr(0, written));
+  }
+  return twice;
 }
 
 // A worker of the test's own on a DEALER: says hello, takes what comes.
@@ -224,6 +240,7 @@ TEST(Standby, TheLeaderKilledMidJobTheStandbyLeadsAndTheJobEndsWholeOnce) {
             std::vector<std::string>{"0"});
 
   const std::string bLog = farm.coordinatorLog("b");
+  EXPECT_EQ(framesWrittenTwice(farm.coordinatorLog("a") + bLog), std::vector<std::string>{});
   EXPECT_NE(bLog.find("took the leader lease (epoch 2) from ribfarm "), std::string::npos) << bLog;
   EXPECT_NE(bLog.find("restored 1 unfinished job(s)"), std::string::npos) << bLog;
   EXPECT_EQ(pair.rows("SELECT epoch FROM coordinator_leader"), std::vector<std::string>{"2"});
