@@ -194,7 +194,9 @@ void Worker::run(const std::atomic<bool>& stop) {
             std::to_string(backoff_.count()) + " ms");
       std::this_thread::sleep_for(backoff_);
       backoff_ = std::min(backoff_ * 2, std::chrono::milliseconds(4000));
-      if (endpoints_.size() > 1) {
+      // On to the next coordinator given, or back to the one given from a leader a standby
+      // named (a Service's pod that went away).
+      if (endpoints_.size() > 1 || target_ != endpoints_.front()) {
         silent_ = target_;
         moveOn();
       }

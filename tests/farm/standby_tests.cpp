@@ -200,7 +200,9 @@ TEST(Standby, TheLeaderKilledMidJobTheStandbyLeadsAndTheJobEndsWholeOnce) {
   farm.startCoordinatorAt(pair.b, "b", {"--metrics-port", "0"});
   farm.startWorker();
   farm.startWorker();
-  ASSERT_TRUE(farm.waitWorkers(2, 30s)) << farm.coordinatorLog("a");
+  // Given B alone: B sends it to A, and once A is gone it goes back to B.
+  farm.startWorkerAt(pair.b);
+  ASSERT_TRUE(farm.waitWorkers(3, 30s)) << farm.coordinatorLog("a");
   constexpr int kFrames = 6;
   const std::string rib = farm.writeFile("anim.rib", animationRib(kFrames, 160, 120, 3));
   const uint64_t job = farm.submit(rib, farm.dir() + "/out");
@@ -239,6 +241,9 @@ TEST(Standby, TheLeaderKilledMidJobTheStandbyLeadsAndTheJobEndsWholeOnce) {
                       "outcome = 'done')"),
             std::vector<std::string>{"0"});
 
+  // The worker given B alone is B's again.
+  EXPECT_TRUE(farm.waitWorkers(3, 30s)) << farm.coordinatorLog("worker-2");
+  EXPECT_NE(farm.coordinatorLog("worker-2").find("coordinator " + pair.b + " stands by"), std::string::npos);
   const std::string bLog = farm.coordinatorLog("b");
   EXPECT_EQ(framesWrittenTwice(farm.coordinatorLog("a") + bLog), std::vector<std::string>{});
   EXPECT_NE(bLog.find("took the leader lease (epoch 2) from ribfarm "), std::string::npos) << bLog;

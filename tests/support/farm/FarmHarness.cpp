@@ -128,8 +128,12 @@ pid_t FarmHarness::startCoordinatorAt(const std::string& listen, const std::stri
 }
 
 pid_t FarmHarness::startWorker(int threads, const std::vector<std::string>& extra) {
+  return startWorkerAt(endpoint_, threads, extra);
+}
+
+pid_t FarmHarness::startWorkerAt(const std::string& coordinator, int threads, const std::vector<std::string>& extra) {
   const int n = workers_++;
-  std::vector<std::string> args{RIBFARM_WORKER_BIN, "--coordinator", endpoint_, "--cache", dir_ + "/worker-" + std::to_string(n),
+  std::vector<std::string> args{RIBFARM_WORKER_BIN, "--coordinator", coordinator, "--cache", dir_ + "/worker-" + std::to_string(n),
                                 "--threads", std::to_string(threads), "--slots", "1"};
   args.insert(args.end(), extra.begin(), extra.end());
   return spawn(args, dir_ + "/worker-" + std::to_string(n) + ".log");

@@ -39,6 +39,8 @@ class FarmHarness {
   // once it says it listens (leading or standing by).
   pid_t startCoordinatorAt(const std::string& listen, const std::string& log, const std::vector<std::string>& extra = {});
   pid_t startWorker(int threads = 1, const std::vector<std::string>& extra = {});
+  // A worker given `coordinator` rather than the harness's endpoint; its log is worker-N.log.
+  pid_t startWorkerAt(const std::string& coordinator, int threads = 1, const std::vector<std::string>& extra = {});
   // SIGKILL, and back once the process is gone (its sockets closed, its address free).
   static void killNow(pid_t pid);
   // Every line the coordinators have logged so far (to `log`.log).
