@@ -64,6 +64,12 @@ add_executable(bench_shading_cost shading_cost.cpp)
 target_link_libraries(bench_shading_cost PRIVATE ribfarm_render CLI11::CLI11)
 ribfarm_warnings(bench_shading_cost)
 
+# Shading reuse on camera rays against per-sample shading: times, shading points, error.
+add_executable(bench_shading_reuse shading_reuse.cpp)
+target_link_libraries(bench_shading_reuse PRIVATE ribfarm_render CLI11::CLI11)
+target_compile_definitions(bench_shading_reuse PRIVATE RIBFARM_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+ribfarm_warnings(bench_shading_reuse)
+
 # True displacement against the same shader as bump only.
 add_executable(bench_displacement displacement.cpp)
 target_link_libraries(bench_displacement PRIVATE ribfarm_render CLI11::CLI11)

@@ -27,4 +27,11 @@ double colourRootMeanSquareError(const RenderedImage& a, const RenderedImage& b)
   return n ? std::sqrt(sum / double(n)) : 0;
 }
 
+double colourMaxDifference(const RenderedImage& a, const RenderedImage& b) {
+  double most = 0;
+  for (size_t i = 0; i < std::min(a.rgba.size(), b.rgba.size()); ++i)
+    if (i % 4 != 3) most = std::max(most, std::fabs(double(a.rgba[i]) - double(b.rgba[i])));
+  return most;
+}
+
 }  // namespace ribfarm::image

@@ -10,5 +10,7 @@ double peakSignalToNoise(const RenderedImage& a, const RenderedImage& b);
 // The root mean square of the colour channels' differences (alpha left out), unclamped linear
 // values: the error of a render against a reference. 0 for empty images.
 double colourRootMeanSquareError(const RenderedImage& a, const RenderedImage& b);
+// The largest difference of a colour channel (alpha left out), unclamped; 0 for empty images.
+double colourMaxDifference(const RenderedImage& a, const RenderedImage& b);
 
 }  // namespace ribfarm::image

@@ -11,6 +11,7 @@ add_library(ribfarm_render STATIC
   IrradiancePrepass.cpp
   Integrator.cpp
   RenderScene.cpp
+  ShadingCells.cpp
   SolidGeometry.cpp
   StaticGeometryCache.cpp
 )

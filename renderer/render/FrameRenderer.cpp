@@ -167,6 +167,10 @@ std::optional<image::RenderedImage> renderFrame(const state::FrameScene& frame, 
   const bool averages = averagesOwnSamples(*filter);
   const bool lens = camera->hasDepthOfField(), moving = o.shutterClose > o.shutterOpen && (scene.moving() || camera->moving());
   const CameraSampler sampler(*camera, frame.frameNumber, xs, ys, lens, moving);
+  // Shading reuse needs camera rays from one point at one time (ShadingCells.h).
+  ShadingReuse reuse;
+  if (const std::optional<Vec3f> eye = camera->pinhole(); eye && !moving && shadingReuseOption(o))
+    reuse = {true, *eye, perPixel, frame.frameNumber, scene.shading().pixelSize()};
   std::atomic<uint64_t> cameraRays{0}, shadowRays{0}, shadingPoints{0}, samples{0}, bucketCpuNanoseconds{0};
 
   auto renderBucket = [&](int bx0, int bx1, int by0, int by1) {
@@ -180,7 +184,7 @@ std::optional<image::RenderedImage> renderFrame(const state::FrameScene& frame, 
     std::vector<SamplePosition> positions(count);
     std::vector<RaySample> values(count);
     TraceCounters counters;
-    CameraRayTracer tracer(scene, counters);
+    CameraRayTracer tracer(scene, counters, reuse);
     // Rows of the bucket's samples a few at a time, so that shaders get batches of a size
     // they run well at (a 16-pixel row with one sample each is 16 points): the rays are made,
     // then traced together.

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <unordered_map>
 #include <vector>
 
 #include "renderer/geometry/VectorTransforms.h"
@@ -69,13 +70,22 @@ struct Hit {
 struct Scratch {
   Hit hit;
   ShadingGlobals globals;
+  bool reused = false;  // a batched layer whose Ci and Oi came from shading cells
+};
+
+// A camera ray's first layer as a blend of shading cells: slots in the tracer's cells.
+struct CellBlend {
+  std::array<uint32_t, 4> slot{};
+  std::array<float, 4> weight{};
+  int count = 0;
 };
 
 }  // namespace
 
 class CameraRayTracer::SceneTracer final : public shading::RayTracer {
  public:
-  SceneTracer(const RenderScene& scene, TraceCounters& counters) : scene_(scene), counters_(counters) {}
+  SceneTracer(const RenderScene& scene, TraceCounters& counters, const ShadingReuse& reuse)
+      : scene_(scene), counters_(counters), reuse_(reuse) {}
 
   // The surfaces along `ray`, shaded and composited front to back, into `seen`. `first`, when
   // given, is the ray's first intersection, already found (rtcIntersect1 of makeRayHit(ray)).
@@ -163,6 +173,39 @@ class CameraRayTracer::SceneTracer final : public shading::RayTracer {
   using Batchable = std::vector<std::pair<BatchShaders, size_t>>;
   void shadeGroups(Batchable& batchable, std::vector<Scratch>& scratch, std::span<ShadingContext> contexts,
                    std::vector<bool>& shaded);
+
+  // Whether a camera ray's first hit rh on `object` takes its shading from cells.
+  bool reusesShading(const SceneObject& object, const RTCRayHit& rh, const CameraRay& ray) const {
+    return reuse_.on && object.reusesShading && rh.hit.instID[0] == RTC_INVALID_GEOMETRY_ID && !ray.records &&
+           object.shadingRate * float(reuse_.samplesPerPixel) > 1;
+  }
+  // The cells whose blend shades the hit rh on `object`, those not shaded yet queued.
+  void blendOfCells(const RTCRayHit& rh, const SceneObject& object, CellBlend& blend);
+  // A triangle as Embree has it: P = p0 + u e1 + v e2 for its hits' (u, v).
+  struct Triangle {
+    Vec3f p0, e1, e2;
+  };
+  // The slot of cell `key` of triangle `tri`, queued for shading when new.
+  uint32_t cellSlot(const CellKey& key, const Triangle& tri);
+  // Shades the queued cells, in batches by shaders, into their slots.
+  void shadeQueuedCells();
+
+  ShadingReuse reuse_;
+  struct CellShading {
+    Vec3f Ci, Oi;
+  };
+  std::unordered_map<CellKey, uint32_t, CellKeyHash> cellSlots_;  // every cell this tracer shaded
+  std::vector<CellShading> cells_;                                 // by slot
+  std::vector<CellBlend> blends_;                                  // by camera ray of a batch
+  std::vector<Scratch> queuedCells_;                               // the cells to shade next
+  struct QueuedCell {
+    CellKey key;
+    uint32_t slot;
+    Vec3f incident;  // from the eye to the cell's point
+  };
+  std::vector<QueuedCell> queued_;
+  std::vector<ShadingContext> cellContexts_;
+  std::vector<bool> cellsShaded_;
 
   std::array<std::vector<Scratch>, kBatchedLayers> batchScratch_;  // the layers shaded in batches, by ray
   std::array<std::vector<bool>, kBatchedLayers> batchShaded_;
@@ -287,14 +330,38 @@ void CameraRayTracer::SceneTracer::shadeFirstLayers(std::span<const CameraRay> r
     const SceneObject& object = scene_.object(scene_.instance(rh.hit.instID[0]), rh.hit.geomID);
     if (!object.shadedInBatches) continue;
     Scratch& sc = batchScratch_[0][i];
-    complete(rh, 0, sc.hit);
+    const bool reused = reusesShading(object, rh, rays[i]);
+    if (!reused || object.oneSided) complete(rh, 0, sc.hit);
     if (object.oneSided && dot(sc.hit.surface.Ng, rays[i].ray.direction) > 0) continue;  // along() passes it by
+    sc.reused = reused;
+    if (reused) {  // what along() and the next layer read of it: its distance, and Ci and Oi below
+      sc.hit.object = &object;
+      sc.hit.t = rh.ray.tfar;
+      if (blends_.size() < rays.size()) blends_.resize(rays.size());
+      blendOfCells(rh, object, blends_[i]);
+      batchShaded_[0][i] = true;
+      continue;
+    }
     globals(sc.hit, rays[i].ray.origin, rays[i].ray.time, sc.globals);
     contexts[i].setObject(object.shading.get(), sc.globals.Ng);
     contexts[i].setIncident(rays[i].ray.direction);
     batchable.push_back({{object.shading->shaders, object.displaced}, i});
   }
   shadeGroups(batchable, batchScratch_[0], contexts, batchShaded_[0]);
+  if (!queued_.empty()) shadeQueuedCells();
+  for (size_t i = 0; i < rays.size(); ++i) {
+    Scratch& sc = batchScratch_[0][i];
+    if (!batchShaded_[0][i] || !sc.reused) continue;
+    const CellBlend& blend = blends_[i];
+    Vec3f Ci, Oi;
+    for (int c = 0; c < blend.count; ++c) {
+      const CellShading& cell = cells_[blend.slot[size_t(c)]];
+      Ci += cell.Ci * blend.weight[size_t(c)];
+      Oi += cell.Oi * blend.weight[size_t(c)];
+    }
+    sc.globals.Ci = Ci;
+    sc.globals.Oi = Oi;
+  }
   // The next layer of the rays whose shaded layers let light through, found as along() finds
   // it, and their opacity so far composited as along() composites it.
   std::vector<Vec3f>& opacity = batchOpacity_;
@@ -313,6 +380,7 @@ void CameraRayTracer::SceneTracer::shadeFirstLayers(std::span<const CameraRay> r
       if (!intersect(rh, 0, sc.hit)) continue;
       const SceneObject& object = *sc.hit.object;
       if (!object.shadedInBatches || (object.oneSided && dot(sc.hit.surface.Ng, ray.direction) > 0)) continue;
+      sc.reused = false;
       globals(sc.hit, ray.origin, ray.time, sc.globals);
       contexts[i].setObject(object.shading.get(), sc.globals.Ng);
       contexts[i].setIncident(ray.direction);
@@ -346,6 +414,76 @@ void CameraRayTracer::SceneTracer::shadeGroups(Batchable& batchable, std::vector
   }
 }
 
+void CameraRayTracer::SceneTracer::blendOfCells(const RTCRayHit& rh, const SceneObject& object, CellBlend& blend) {
+  // The triangle from Embree's own vertices: P = p0 + u (p1 - p0) + v (p2 - p0).
+  float p0[3], e1[3], e2[3];
+  rtcInterpolate1(rtcGetGeometry(scene_.embree(), rh.hit.geomID), rh.hit.primID, 0, 0, RTC_BUFFER_TYPE_VERTEX, 0, p0, e1, e2, 3);
+  const Triangle tri{{p0[0], p0[1], p0[2]}, {e1[0], e1[1], e1[2]}, {e2[0], e2[1], e2[2]}};
+  const Vec3f P = tri.p0 + tri.e1 * rh.hit.u + tri.e2 * rh.hit.v;
+  const CellLevels levels = cellLevels(tri.e1, tri.e2, P, reuse_.eye, reuse_.pixelSize, object.shadingRate);
+  const CellPosition at = cellPosition(rh.hit.u, rh.hit.v, levels);
+  CellKey key{rh.hit.geomID, rh.hit.primID, at.i, at.j, uint8_t(levels.u), uint8_t(levels.v), object.smoothShading};
+  if (!object.smoothShading) {
+    blend.slot[0] = cellSlot(key, tri);
+    blend.weight[0] = 1;
+    blend.count = 1;
+    return;
+  }
+  // "smooth": the cell's corners, bilinearly at the hit.
+  blend.count = 4;
+  for (uint32_t c = 0; c < 4; ++c) {
+    CellKey corner = key;
+    corner.i += c & 1;
+    corner.j += c >> 1;
+    blend.slot[c] = cellSlot(corner, tri);
+    blend.weight[c] = ((c & 1) ? at.fu : 1 - at.fu) * ((c >> 1) ? at.fv : 1 - at.fv);
+  }
+}
+
+uint32_t CameraRayTracer::SceneTracer::cellSlot(const CellKey& key, const Triangle& tri) {
+  const auto [it, added] = cellSlots_.try_emplace(key, uint32_t(cells_.size()));
+  if (!added) return it->second;
+  cells_.emplace_back();
+  // The hit a camera ray from the eye would make at the cell's point.
+  const Barycentrics b = canonicalPoint(key);
+  const Vec3f P = tri.p0 + tri.e1 * b.b1 + tri.e2 * b.b2, Ng = cross(tri.e1, tri.e2);
+  RTCRayHit rh = makeRayHit(reuse_.eye, P - reuse_.eye, 0, 1, 0, shading::kSeenByRays);
+  rh.hit.geomID = key.geomID;
+  rh.hit.primID = key.primID;
+  rh.hit.u = b.b1;
+  rh.hit.v = b.b2;
+  rh.hit.Ng_x = Ng.x;
+  rh.hit.Ng_y = Ng.y;
+  rh.hit.Ng_z = Ng.z;
+  if (queuedCells_.size() <= queued_.size()) queuedCells_.resize(queued_.size() + 1);
+  Scratch& sc = queuedCells_[queued_.size()];
+  complete(rh, 0, sc.hit);
+  globals(sc.hit, reuse_.eye, 0, sc.globals);
+  queued_.push_back({key, it->second, P - reuse_.eye});
+  return it->second;
+}
+
+void CameraRayTracer::SceneTracer::shadeQueuedCells() {
+  cellContexts_.clear();
+  cellContexts_.reserve(queued_.size());  // none moves once made: the batches hold pointers
+  Batchable& batchable = batchable_;
+  batchable.clear();
+  for (size_t k = 0; k < queued_.size(); ++k) {
+    const Scratch& sc = queuedCells_[k];
+    const SceneObject& object = *sc.hit.object;
+    ShadingContext& ctx = cellContexts_.emplace_back(scene(), *this, cellSampleKey(reuse_.frame, queued_[k].key), 0.f);
+    ctx.setObject(object.shading.get(), sc.globals.Ng);
+    ctx.setIncident(queued_[k].incident);
+    batchable.push_back({{object.shading->shaders, object.displaced}, k});
+  }
+  cellsShaded_.assign(queued_.size(), false);
+  shadeGroups(batchable, queuedCells_, cellContexts_, cellsShaded_);
+  for (size_t k = 0; k < queued_.size(); ++k)
+    cells_[queued_[k].slot] = {queuedCells_[k].globals.Ci, queuedCells_[k].globals.Oi};
+  counters_.shadingPoints += queued_.size();
+  queued_.clear();
+}
+
 void CameraRayTracer::SceneTracer::along(ShadingContext& ctx, const Ray& ray, const RTCRayHit* first, RaySample& seen,
                                          ShadedLayers shaded) {
   RaySample out;
@@ -360,7 +498,7 @@ void CameraRayTracer::SceneTracer::along(ShadingContext& ctx, const Ray& ray, co
       const Scratch& done = *shaded[size_t(layer)];
       const float t = done.hit.t;
       ++counters_.cameraRays;
-      ++counters_.shadingPoints;
+      if (!done.reused) ++counters_.shadingPoints;  // cells count as they are shaded
       tnear = t + std::fmax(1e-5f * t, 1e-6f);
       if (!std::isfinite(out.depth)) out.depth = t * ray.depthPerT;
       Vec3f remaining = Vec3f{1, 1, 1} - opacity;
@@ -495,8 +633,8 @@ float CameraRayTracer::SceneTracer::hitDistance(ShadingContext& ctx, Vec3f P, Ve
   return rh.hit.geomID == RTC_INVALID_GEOMETRY_ID ? kInfinity : rh.ray.tfar;
 }
 
-CameraRayTracer::CameraRayTracer(const RenderScene& scene, TraceCounters& counters)
-    : tracer_(std::make_unique<SceneTracer>(scene, counters)) {}
+CameraRayTracer::CameraRayTracer(const RenderScene& scene, TraceCounters& counters, const ShadingReuse& reuse)
+    : tracer_(std::make_unique<SceneTracer>(scene, counters, reuse)) {}
 
 CameraRayTracer::~CameraRayTracer() = default;
 

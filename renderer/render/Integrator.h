@@ -11,6 +11,7 @@
 #include "renderer/core/SampleHash.h"
 #include "renderer/render/Camera.h"
 #include "renderer/render/RenderScene.h"
+#include "renderer/render/ShadingCells.h"
 #include "renderer/shading/ShadingContext.h"
 
 namespace ribfarm::render {
@@ -43,10 +44,11 @@ struct CameraRay {
 // is still intersected on its own (rtcIntersect1), so its hit does not depend on the batch.
 // It keeps the hits and shading globals of the rays in flight from one sample to the next
 // rather than clearing them per ray: with what a constant shader reads, clearing them cost
-// more than completing the hit.
+// more than completing the hit. With `reuse` on, first hits on the surfaces that allow it take
+// their shading from ShadingRate cells (ShadingCells.h), each shaded once per tracer.
 class CameraRayTracer {
  public:
-  CameraRayTracer(const RenderScene& scene, TraceCounters& counters);
+  CameraRayTracer(const RenderScene& scene, TraceCounters& counters, const ShadingReuse& reuse = {});
   ~CameraRayTracer();
   CameraRayTracer(const CameraRayTracer&) = delete;
   CameraRayTracer& operator=(const CameraRayTracer&) = delete;

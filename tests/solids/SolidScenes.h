@@ -4,6 +4,7 @@
 #include <cmath>
 #include <string>
 
+#include "tests/support/render/ImageChecks.h"
 #include "tests/support/render/InMemoryRender.h"
 
 namespace ribfarm::render::solids {
@@ -26,31 +27,7 @@ inline float alphaAt(const image::RenderedImage& im, float x, float y) {
   return testing::pixel(im, int(200 + x * 100), int(200 - y * 100), 3);
 }
 
-inline bool allFinite(const image::RenderedImage& im) {
-  for (float v : im.rgba)
-    if (!std::isfinite(v)) return false;
-  for (float v : im.depth)
-    if (!std::isfinite(v) && !(v > 0)) return false;  // empty pixels are +infinity deep
-  return true;
-}
-
-// `rib` rendered with 2 and 4 threads and buckets of 7 and 32 pixels gives the pixels and
-// depths of 1 thread with 16-pixel buckets; the one-thread render comes back for more checks.
-inline image::RenderedImage expectSameForAnyThreadsAndBuckets(const std::string& rib) {
-  RenderSettings base;
-  base.threads = 1;
-  base.bucketSize = 16;
-  auto reference = testing::renderOne(rib, base);
-  for (int threads : {2, 4})
-    for (int bucket : {7, 32}) {
-      RenderSettings s;
-      s.threads = threads;
-      s.bucketSize = bucket;
-      auto im = testing::renderOne(rib, s);
-      EXPECT_EQ(im.rgba, reference.rgba) << threads << " threads, bucket " << bucket;
-      EXPECT_EQ(im.depth, reference.depth) << threads << " threads, bucket " << bucket;
-    }
-  return reference;
-}
+using testing::allFinite;
+using testing::expectSameForAnyThreadsAndBuckets;
 
 }  // namespace ribfarm::render::solids
