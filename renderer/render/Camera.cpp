@@ -56,11 +56,6 @@ std::optional<Camera> Camera::fromScene(const state::FrameScene& scene, std::str
   return c;
 }
 
-std::optional<Vec3f> Camera::pinhole() const {
-  if (!perspective_ || hasDepthOfField() || moving()) return std::nullopt;
-  return generate(0, 0, 0, 0).origin;  // the same origin for every raster position
-}
-
 Ray Camera::generate(float rx, float ry, float lensU, float lensV, float time) const {
   // Raster to screen: y runs down the image and up the screen.
   float sx = left_ + rx * screenPerPixelX_;

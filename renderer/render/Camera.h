@@ -33,8 +33,6 @@ class Camera {
   Ray generate(float rx, float ry, float lensU, float lensV, float time = 0) const;
   bool hasDepthOfField() const { return lensRadius_ > 0; }
   bool moving() const { return cameraToWorldSteps_.size() > 1; }
-  // The point every ray leaves from: a perspective camera without depth of field or motion.
-  std::optional<Vec3f> pinhole() const;
 
  private:
   state::Matrix4 cameraToWorld_;

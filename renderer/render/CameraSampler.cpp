@@ -34,6 +34,8 @@ void sampleRow(const Camera& camera, uint64_t frameHash, int frame, int xs, int 
         out.ray = camera.generate(rx, ry, 0, 0, 0);
       }
       out.key = {frame, px, y, k};
+      out.rx = rx;
+      out.ry = ry;
       positions[i] = {rx, ry};
     }
   }

@@ -167,10 +167,10 @@ std::optional<image::RenderedImage> renderFrame(const state::FrameScene& frame, 
   const bool averages = averagesOwnSamples(*filter);
   const bool lens = camera->hasDepthOfField(), moving = o.shutterClose > o.shutterOpen && (scene.moving() || camera->moving());
   const CameraSampler sampler(*camera, frame.frameNumber, xs, ys, lens, moving);
-  // Shading reuse needs camera rays from one point at one time (ShadingCells.h).
+  // Shading reuse needs the cells' rays to be camera rays like the samples' (ShadingCells.h).
   ShadingReuse reuse;
-  if (const std::optional<Vec3f> eye = camera->pinhole(); eye && !moving && shadingReuseOption(o))
-    reuse = {true, *eye, perPixel, frame.frameNumber, scene.shading().pixelSize()};
+  if (!lens && !moving && shadingReuseOption(o))
+    reuse = {true, &*camera, perPixel, frame.frameNumber, scene.shading().pixelSize(), scene.shading().perspective()};
   std::atomic<uint64_t> cameraRays{0}, shadowRays{0}, shadingPoints{0}, samples{0}, bucketCpuNanoseconds{0};
 
   auto renderBucket = [&](int bx0, int bx1, int by0, int by1) {

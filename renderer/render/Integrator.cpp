@@ -93,7 +93,9 @@ class CameraRayTracer::SceneTracer final : public shading::RayTracer {
   // back wider than it was written, a store-forwarding stall on every camera ray.
   // `shaded[k]`, where not null, is layer k already shaded (shadeFirstLayers()).
   using ShadedLayers = std::array<const Scratch*, kBatchedLayers>;
-  void along(ShadingContext& ctx, const Ray& ray, const RTCRayHit* first, RaySample& seen, ShadedLayers shaded = {});
+  // `camera`, for a camera ray, lets its layers beyond the batched ones take shading from cells.
+  void along(ShadingContext& ctx, const Ray& ray, const RTCRayHit* first, RaySample& seen, ShadedLayers shaded = {},
+             const CameraRay* camera = nullptr);
   // Shades, in batches by shaders, the first kBatchedLayers layers of the rays where each is
   // a surface that batches (shadedInBatches, not a one-sided back): the first hits, then the
   // next hits of those that let light through. The same pixels as along() shading each.
@@ -174,34 +176,40 @@ class CameraRayTracer::SceneTracer final : public shading::RayTracer {
   void shadeGroups(Batchable& batchable, std::vector<Scratch>& scratch, std::span<ShadingContext> contexts,
                    std::vector<bool>& shaded);
 
-  // Whether a camera ray's first hit rh on `object` takes its shading from cells.
+  // Whether a camera ray's first hit rh on `object` may take its shading from cells.
   bool reusesShading(const SceneObject& object, const RTCRayHit& rh, const CameraRay& ray) const {
-    return reuse_.on && object.reusesShading && rh.hit.instID[0] == RTC_INVALID_GEOMETRY_ID && !ray.records &&
+    return reuse_.on && rh.hit.instID[0] == RTC_INVALID_GEOMETRY_ID && !ray.records &&
            object.shadingRate * float(reuse_.samplesPerPixel) > 1;
   }
-  // The cells whose blend shades the hit rh on `object`, those not shaded yet queued.
-  void blendOfCells(const RTCRayHit& rh, const SceneObject& object, CellBlend& blend);
-  // A triangle as Embree has it: P = p0 + u e1 + v e2 for its hits' (u, v).
-  struct Triangle {
-    Vec3f p0, e1, e2;
-  };
-  // The slot of cell `key` of triangle `tri`, queued for shading when new.
-  uint32_t cellSlot(const CellKey& key, const Triangle& tri);
+  // The cells whose blend shades the hit rh of `ray` on `object` (their rays' hits queued for
+  // shading where new), or false where no cell's rays hit the same surface as rh.
+  // `layer`: the hit's number along the ray (0 the first; transparent surfaces let more through).
+  bool blendOfCells(const RTCRayHit& rh, const CameraRay& ray, const SceneObject& object, uint8_t layer, CellBlend& blend);
+  // The slot of cell `key`, its ray traced and queued for shading when new.
+  uint32_t cellSlot(const CellKey& key);
   // Shades the queued cells, in batches by shaders, into their slots.
   void shadeQueuedCells();
+  // Ci and Oi of the rays' batched `layer` that took them from cells (the cells shaded first).
+  void fillFromCells(size_t layer, size_t rays);
+  // The blend of the cells' shading (all shaded).
+  void blended(const CellBlend& blend, Vec3f& Ci, Vec3f& Oi) const;
 
   ShadingReuse reuse_;
   struct CellShading {
+    bool traced = false;  // its ray hit something, at t
+    float t = 0;
+    CellHit hit;
+    bool usable = false;  // ... a surface whose shading samples may share
     Vec3f Ci, Oi;
   };
   std::unordered_map<CellKey, uint32_t, CellKeyHash> cellSlots_;  // every cell this tracer shaded
   std::vector<CellShading> cells_;                                 // by slot
-  std::vector<CellBlend> blends_;                                  // by camera ray of a batch
+  std::array<std::vector<CellBlend>, kBatchedLayers> blends_;      // by batched layer and camera ray
   std::vector<Scratch> queuedCells_;                               // the cells to shade next
   struct QueuedCell {
     CellKey key;
     uint32_t slot;
-    Vec3f incident;  // from the eye to the cell's point
+    Vec3f incident;  // the cell's ray's direction
   };
   std::vector<QueuedCell> queued_;
   std::vector<ShadingContext> cellContexts_;
@@ -320,6 +328,7 @@ void CameraRayTracer::SceneTracer::shadeFirstLayers(std::span<const CameraRay> r
   for (size_t k = 0; k < kBatchedLayers; ++k) {
     batchShaded_[k].assign(rays.size(), false);
     if (batchScratch_[k].size() < rays.size()) batchScratch_[k].resize(rays.size());
+    if (blends_[k].size() < rays.size()) blends_[k].resize(rays.size());
   }
   // Rays by the shaders of their first hit, in ray order within each.
   Batchable& batchable = batchable_;
@@ -330,38 +339,22 @@ void CameraRayTracer::SceneTracer::shadeFirstLayers(std::span<const CameraRay> r
     const SceneObject& object = scene_.object(scene_.instance(rh.hit.instID[0]), rh.hit.geomID);
     if (!object.shadedInBatches) continue;
     Scratch& sc = batchScratch_[0][i];
-    const bool reused = reusesShading(object, rh, rays[i]);
-    if (!reused || object.oneSided) complete(rh, 0, sc.hit);
-    if (object.oneSided && dot(sc.hit.surface.Ng, rays[i].ray.direction) > 0) continue;  // along() passes it by
-    sc.reused = reused;
-    if (reused) {  // what along() and the next layer read of it: its distance, and Ci and Oi below
+    sc.reused = reusesShading(object, rh, rays[i]) && blendOfCells(rh, rays[i], object, 0, blends_[0][i]);
+    if (sc.reused) {  // what along() and the next layer read of it: its distance, and Ci and Oi below
       sc.hit.object = &object;
       sc.hit.t = rh.ray.tfar;
-      if (blends_.size() < rays.size()) blends_.resize(rays.size());
-      blendOfCells(rh, object, blends_[i]);
       batchShaded_[0][i] = true;
       continue;
     }
+    complete(rh, 0, sc.hit);
+    if (object.oneSided && dot(sc.hit.surface.Ng, rays[i].ray.direction) > 0) continue;  // along() passes it by
     globals(sc.hit, rays[i].ray.origin, rays[i].ray.time, sc.globals);
     contexts[i].setObject(object.shading.get(), sc.globals.Ng);
     contexts[i].setIncident(rays[i].ray.direction);
     batchable.push_back({{object.shading->shaders, object.displaced}, i});
   }
   shadeGroups(batchable, batchScratch_[0], contexts, batchShaded_[0]);
-  if (!queued_.empty()) shadeQueuedCells();
-  for (size_t i = 0; i < rays.size(); ++i) {
-    Scratch& sc = batchScratch_[0][i];
-    if (!batchShaded_[0][i] || !sc.reused) continue;
-    const CellBlend& blend = blends_[i];
-    Vec3f Ci, Oi;
-    for (int c = 0; c < blend.count; ++c) {
-      const CellShading& cell = cells_[blend.slot[size_t(c)]];
-      Ci += cell.Ci * blend.weight[size_t(c)];
-      Oi += cell.Oi * blend.weight[size_t(c)];
-    }
-    sc.globals.Ci = Ci;
-    sc.globals.Oi = Oi;
-  }
+  fillFromCells(0, rays.size());
   // The next layer of the rays whose shaded layers let light through, found as along() finds
   // it, and their opacity so far composited as along() composites it.
   std::vector<Vec3f>& opacity = batchOpacity_;
@@ -377,16 +370,43 @@ void CameraRayTracer::SceneTracer::shadeFirstLayers(std::span<const CameraRay> r
       if ((opacity[i].x >= 1 && opacity[i].y >= 1 && opacity[i].z >= 1) || !(tnear < ray.tfar)) continue;
       Scratch& sc = batchScratch_[k][i];
       RTCRayHit rh = makeRayHit(ray.origin, ray.direction, tnear, ray.tfar, ray.time, shading::kSeenByRays);
-      if (!intersect(rh, 0, sc.hit)) continue;
-      const SceneObject& object = *sc.hit.object;
-      if (!object.shadedInBatches || (object.oneSided && dot(sc.hit.surface.Ng, ray.direction) > 0)) continue;
-      sc.reused = false;
+      nearestHit(rh);
+      if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) continue;
+      const SceneObject& object = scene_.object(scene_.instance(rh.hit.instID[0]), rh.hit.geomID);
+      if (!object.shadedInBatches) continue;
+      sc.reused = reusesShading(object, rh, rays[i]) && blendOfCells(rh, rays[i], object, uint8_t(k), blends_[k][i]);
+      if (sc.reused) {
+        sc.hit.object = &object;
+        sc.hit.t = rh.ray.tfar;
+        batchShaded_[k][i] = true;
+        continue;
+      }
+      complete(rh, 0, sc.hit);
+      if (object.oneSided && dot(sc.hit.surface.Ng, ray.direction) > 0) continue;
       globals(sc.hit, ray.origin, ray.time, sc.globals);
       contexts[i].setObject(object.shading.get(), sc.globals.Ng);
       contexts[i].setIncident(ray.direction);
       batchable.push_back({{object.shading->shaders, object.displaced}, i});
     }
     shadeGroups(batchable, batchScratch_[k], contexts, batchShaded_[k]);
+    fillFromCells(k, rays.size());
+  }
+}
+
+void CameraRayTracer::SceneTracer::fillFromCells(size_t layer, size_t rays) {
+  if (!queued_.empty()) shadeQueuedCells();
+  for (size_t i = 0; i < rays; ++i) {
+    Scratch& sc = batchScratch_[layer][i];
+    if (batchShaded_[layer][i] && sc.reused) blended(blends_[layer][i], sc.globals.Ci, sc.globals.Oi);
+  }
+}
+
+void CameraRayTracer::SceneTracer::blended(const CellBlend& blend, Vec3f& Ci, Vec3f& Oi) const {
+  Ci = Oi = {};
+  for (int c = 0; c < blend.count; ++c) {
+    const CellShading& cell = cells_[blend.slot[size_t(c)]];
+    Ci += cell.Ci * blend.weight[size_t(c)];
+    Oi += cell.Oi * blend.weight[size_t(c)];
   }
 }
 
@@ -414,53 +434,62 @@ void CameraRayTracer::SceneTracer::shadeGroups(Batchable& batchable, std::vector
   }
 }
 
-void CameraRayTracer::SceneTracer::blendOfCells(const RTCRayHit& rh, const SceneObject& object, CellBlend& blend) {
-  // The triangle from Embree's own vertices: P = p0 + u (p1 - p0) + v (p2 - p0).
-  float p0[3], e1[3], e2[3];
-  rtcInterpolate1(rtcGetGeometry(scene_.embree(), rh.hit.geomID), rh.hit.primID, 0, 0, RTC_BUFFER_TYPE_VERTEX, 0, p0, e1, e2, 3);
-  const Triangle tri{{p0[0], p0[1], p0[2]}, {e1[0], e1[1], e1[2]}, {e2[0], e2[1], e2[2]}};
-  const Vec3f P = tri.p0 + tri.e1 * rh.hit.u + tri.e2 * rh.hit.v;
-  const CellLevels levels = cellLevels(tri.e1, tri.e2, P, reuse_.eye, reuse_.pixelSize, object.shadingRate);
-  const CellPosition at = cellPosition(rh.hit.u, rh.hit.v, levels);
-  CellKey key{rh.hit.geomID, rh.hit.primID, at.i, at.j, uint8_t(levels.u), uint8_t(levels.v), object.smoothShading};
-  if (!object.smoothShading) {
-    blend.slot[0] = cellSlot(key, tri);
-    blend.weight[0] = 1;
-    blend.count = 1;
-    return;
+bool CameraRayTracer::SceneTracer::blendOfCells(const RTCRayHit& rh, const CameraRay& ray, const SceneObject& object,
+                                               uint8_t layer, CellBlend& blend) {
+  // Where a cell's rays are not on the sample's surface (at a silhouette, a crease), the
+  // quarter cells, down to those holding one sample.
+  for (float rate = object.shadingRate; rate * float(reuse_.samplesPerPixel) > 1; rate /= 4) {
+    const CellPosition at = cellPosition(ray.rx, ray.ry, rate);
+    blend.count = object.smoothShading ? 4 : 1;
+    bool same = true;
+    for (uint32_t c = 0; c < uint32_t(blend.count) && same; ++c) {
+      const uint32_t slot = cellSlot({at.x + int32_t(c & 1), at.y + int32_t(c >> 1), rate, object.smoothShading, layer});
+      same = cells_[slot].usable && sameSurface(cells_[slot].hit, rh);
+      blend.slot[c] = slot;
+      blend.weight[c] = !object.smoothShading ? 1.f : ((c & 1) ? at.fu : 1 - at.fu) * ((c >> 1) ? at.fv : 1 - at.fv);
+    }
+    if (same) return true;
   }
-  // "smooth": the cell's corners, bilinearly at the hit.
-  blend.count = 4;
-  for (uint32_t c = 0; c < 4; ++c) {
-    CellKey corner = key;
-    corner.i += c & 1;
-    corner.j += c >> 1;
-    blend.slot[c] = cellSlot(corner, tri);
-    blend.weight[c] = ((c & 1) ? at.fu : 1 - at.fu) * ((c >> 1) ? at.fv : 1 - at.fv);
-  }
+  return false;
 }
 
-uint32_t CameraRayTracer::SceneTracer::cellSlot(const CellKey& key, const Triangle& tri) {
-  const auto [it, added] = cellSlots_.try_emplace(key, uint32_t(cells_.size()));
-  if (!added) return it->second;
+uint32_t CameraRayTracer::SceneTracer::cellSlot(const CellKey& key) {
+  const auto [found, added] = cellSlots_.try_emplace(key, uint32_t(cells_.size()));
+  const uint32_t slot = found->second;
+  if (!added) return slot;
   cells_.emplace_back();
-  // The hit a camera ray from the eye would make at the cell's point.
-  const Barycentrics b = canonicalPoint(key);
-  const Vec3f P = tri.p0 + tri.e1 * b.b1 + tri.e2 * b.b2, Ng = cross(tri.e1, tri.e2);
-  RTCRayHit rh = makeRayHit(reuse_.eye, P - reuse_.eye, 0, 1, 0, shading::kSeenByRays);
-  rh.hit.geomID = key.geomID;
-  rh.hit.primID = key.primID;
-  rh.hit.u = b.b1;
-  rh.hit.v = b.b2;
-  rh.hit.Ng_x = Ng.x;
-  rh.hit.Ng_y = Ng.y;
-  rh.hit.Ng_z = Ng.z;
+  // The camera ray through the cell's point, as CameraSampler makes one without lens or time;
+  // from beyond its hit of the layer before, as along() goes on.
+  const RasterPoint at = cellRaster(key);
+  const Ray ray = reuse_.camera->generate(at.x, at.y, 0, 0, 0);
+  float tnear = ray.tnear;
+  if (key.layer > 0) {
+    CellKey before = key;
+    --before.layer;
+    const CellShading& previous = cells_[cellSlot(before)];
+    if (!previous.traced) return slot;
+    tnear = previous.t + std::fmax(1e-5f * previous.t, 1e-6f);
+  }
+  if (!(tnear < ray.tfar)) return slot;
+  RTCRayHit rh = makeRayHit(ray.origin, ray.direction, tnear, ray.tfar, ray.time, shading::kSeenByRays);
+  nearestHit(rh);
+  if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return slot;
+  CellShading& cell = cells_[slot];
+  cell.traced = true;
+  cell.t = rh.ray.tfar;
+  // Shared only where a sample's own would be shaded in a batch (not through an instance,
+  // whose normals Embree reports in the instance's space), and not grazing.
+  if (rh.hit.instID[0] != RTC_INVALID_GEOMETRY_ID) return slot;
+  const SceneObject& object = scene_.object(nullptr, rh.hit.geomID);
+  if (!object.shadedInBatches || !cellHit(rh, reuse_, key.rate, cell.hit)) return slot;
   if (queuedCells_.size() <= queued_.size()) queuedCells_.resize(queued_.size() + 1);
   Scratch& sc = queuedCells_[queued_.size()];
   complete(rh, 0, sc.hit);
-  globals(sc.hit, reuse_.eye, 0, sc.globals);
-  queued_.push_back({key, it->second, P - reuse_.eye});
-  return it->second;
+  if (object.oneSided && dot(sc.hit.surface.Ng, ray.direction) > 0) return slot;  // not seen: nothing to share
+  cell.usable = true;
+  globals(sc.hit, ray.origin, ray.time, sc.globals);
+  queued_.push_back({key, slot, ray.direction});
+  return slot;
 }
 
 void CameraRayTracer::SceneTracer::shadeQueuedCells() {
@@ -479,13 +508,16 @@ void CameraRayTracer::SceneTracer::shadeQueuedCells() {
   cellsShaded_.assign(queued_.size(), false);
   shadeGroups(batchable, queuedCells_, cellContexts_, cellsShaded_);
   for (size_t k = 0; k < queued_.size(); ++k)
-    cells_[queued_[k].slot] = {queuedCells_[k].globals.Ci, queuedCells_[k].globals.Oi};
+  {
+    cells_[queued_[k].slot].Ci = queuedCells_[k].globals.Ci;
+    cells_[queued_[k].slot].Oi = queuedCells_[k].globals.Oi;
+  }
   counters_.shadingPoints += queued_.size();
   queued_.clear();
 }
 
 void CameraRayTracer::SceneTracer::along(ShadingContext& ctx, const Ray& ray, const RTCRayHit* first, RaySample& seen,
-                                         ShadedLayers shaded) {
+                                         ShadedLayers shaded, const CameraRay* camera) {
   RaySample out;
   out.depth = kInfinity;
   Vec3f opacity;  // accumulated, per channel
@@ -508,12 +540,14 @@ void CameraRayTracer::SceneTracer::along(ShadingContext& ctx, const Ray& ray, co
       continue;
     }
     bool found;
+    RTCRayHit next;
+    const RTCRayHit& rh = layer == 0 && first ? *first : next;
     if (layer == 0 && first) {
       found = first->hit.geomID != RTC_INVALID_GEOMETRY_ID;
       if (found) complete(*first, 0, hit);
     } else {
-      RTCRayHit rh = makeRayHit(ray.origin, ray.direction, tnear, ray.tfar, ray.time, shading::kSeenByRays);
-      found = intersect(rh, 0, hit);
+      next = makeRayHit(ray.origin, ray.direction, tnear, ray.tfar, ray.time, shading::kSeenByRays);
+      found = intersect(next, 0, hit);
     }
     ++(ctx.rayLevel() == 0 ? counters_.cameraRays : counters_.tracedRays);
     if (!found) break;
@@ -523,14 +557,21 @@ void CameraRayTracer::SceneTracer::along(ShadingContext& ctx, const Ray& ray, co
     if (object.oneSided && dot(hit.surface.Ng, ray.direction) > 0) continue;  // facing away
     if (!std::isfinite(out.depth)) out.depth = hit.t * ray.depthPerT;
     if (object.matte) break;  // a holdout: hides what is behind it and adds nothing
-    const shading::AttributeShaders& shaders = *object.shading->shaders;
-    globals(hit, ray.origin, ray.time, g);
-    ctx.setObject(object.shading.get(), g.Ng);
-    ctx.setIncident(ray.direction);
-    if (shaders.displacement && !object.displaced) shaders.displacement->displace(g, ctx);
-    shaders.surface->shade(g, ctx);
-    if (shaders.atmosphere) shaders.atmosphere->shade(g, ctx);
-    ++counters_.shadingPoints;
+    CellBlend blend;
+    if (camera && object.shadedInBatches && reusesShading(object, rh, *camera) &&
+        blendOfCells(rh, *camera, object, uint8_t(layer), blend)) {
+      if (!queued_.empty()) shadeQueuedCells();
+      blended(blend, g.Ci, g.Oi);
+    } else {
+      const shading::AttributeShaders& shaders = *object.shading->shaders;
+      globals(hit, ray.origin, ray.time, g);
+      ctx.setObject(object.shading.get(), g.Ng);
+      ctx.setIncident(ray.direction);
+      if (shaders.displacement && !object.displaced) shaders.displacement->displace(g, ctx);
+      shaders.surface->shade(g, ctx);
+      if (shaders.atmosphere) shaders.atmosphere->shade(g, ctx);
+      ++counters_.shadingPoints;
+    }
     Vec3f remaining = Vec3f{1, 1, 1} - opacity;
     out.color += remaining * g.Ci;
     opacity += remaining * g.Oi;
@@ -649,14 +690,14 @@ void CameraRayTracer::trace(std::span<const CameraRay> rays, std::span<RaySample
     for (size_t i = 0; i < rays.size(); ++i) {
       ShadingContext ctx(tracer_->scene(), *tracer_, rays[i].key, rays[i].ray.time);
       ctx.recordInto(rays[i].records);
-      tracer_->along(ctx, rays[i].ray, &firstHits_[i], out[i]);
+      tracer_->along(ctx, rays[i].ray, &firstHits_[i], out[i], {}, &rays[i]);
     }
     return;
   }
   const std::span<ShadingContext> contexts = tracer_->cameraContexts(rays);
   tracer_->shadeFirstLayers(rays, firstHits_, contexts);
   for (size_t i = 0; i < rays.size(); ++i)
-    tracer_->along(contexts[i], rays[i].ray, &firstHits_[i], out[i], tracer_->shadedLayers(i));
+    tracer_->along(contexts[i], rays[i].ray, &firstHits_[i], out[i], tracer_->shadedLayers(i), &rays[i]);
 }
 
 void CameraRayTracer::findSurfacesBehind(std::span<const CameraRay> rays, std::span<RaySample> out) {

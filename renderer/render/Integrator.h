@@ -35,6 +35,7 @@ struct TraceCounters {
 struct CameraRay {
   Ray ray;
   core::SampleKey key;
+  float rx = 0, ry = 0;  // its raster position (the shading cell it falls in)
   shading::GatherRecords* records = nullptr;  // an irradiance pre-pass's: where its gathers' records go
 };
 

@@ -6,8 +6,6 @@
 #include "renderer/core/Color.h"
 #include "renderer/geometry/ClosedSurface.h"
 #include "renderer/geometry/DisplacementGrid.h"
-#include "renderer/geometry/PolygonMesh.h"
-#include "renderer/geometry/TessellatedSurface.h"
 #include "renderer/geometry/VectorTransforms.h"
 #include "renderer/render/DisplacedSurface.h"
 #include "renderer/state/DisplacementBound.h"
@@ -71,8 +69,6 @@ std::unique_ptr<SceneObject> RenderScene::bind(const Shape* shape, const rib::Re
   const shading::AttributeShaders& shaders = *object->shading->shaders;
   object->shadedInBatches = !a.matte && shaders.surface->runsInBatches();
   anyShadedInBatches_ = anyShadedInBatches_ || object->shadedInBatches;
-  object->reusesShading = object->shadedInBatches && !displaced &&
-                          (dynamic_cast<const geometry::PolygonMesh*>(shape) || dynamic_cast<const geometry::TessellatedSurface*>(shape));
   object->shadingRate = a.shadingRate;
   object->smoothShading = a.shadingInterpolation == "smooth";
   return object;

@@ -42,11 +42,7 @@ struct SceneObject {
   // first hits on it are shaded in batches, its displacement and atmosphere with it
   // (Integrator.cpp).
   bool shadedInBatches = false;
-  // Camera rays' first hits on it may share shadings per ShadingRate cell (ShadingCells.h):
-  // it is shadedInBatches, and its shape a triangle mesh whose hits depend on the triangle and
-  // barycentrics alone (a static polygon mesh or tessellated patch; deforming ones are left
-  // to frames with motion, which reuse nothing).
-  bool reusesShading = false;
+  // Its camera rays' first hits share shading per ShadingRate cell (ShadingCells.h).
   float shadingRate = 1;       // ShadingRate: pixels of area a cell covers
   bool smoothShading = false;  // ShadingInterpolation "smooth": cell corners blended
 };

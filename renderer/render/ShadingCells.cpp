@@ -1,19 +1,26 @@
 #include "renderer/render/ShadingCells.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 
 namespace ribfarm::render {
 
 namespace {
 
-constexpr int kMaxLevel = 16;  // 65536 cells along a triangle's edge
+// A sample's normal within about 25 degrees of the cell's: a crease (a box's edge, a fold) is
+// not smoothed over.
+constexpr float kSameNormal = 0.9f;
+// The surface's cosine with the ray under which a cell's hit is not shared: grazing, its depth
+// spreads over a long way within the cell.
+constexpr float kGrazing = 0.05f;
 
-uint64_t keyHash(const CellKey& k) {
-  uint64_t h = core::mix64((uint64_t(k.geomID) << 32 | k.primID) ^ 0x5ca1ab1e0ddba11ull);
-  h = core::mix64(h ^ (uint64_t(k.i) << 32 | k.j));
-  return core::mix64(h ^ (uint64_t(k.levelU) << 16 | uint64_t(k.levelV) << 1 | uint64_t(k.corner)));
-}
+// The grid's origin on the raster: off the pixel grid's lines and centres, where edges of
+// meshes laid out on screen fall, and a ray along an edge may miss both triangles.
+constexpr float kGridX = 0.0123f, kGridY = 0.0071f;
+
+Vec3f rayDirection(const RTCRayHit& rh) { return {rh.ray.dir_x, rh.ray.dir_y, rh.ray.dir_z}; }
+Vec3f hitNormal(const RTCRayHit& rh) { return {rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z}; }
 
 }  // namespace
 
@@ -28,44 +35,51 @@ bool shadingReuseOption(const state::Options& o) {
   return true;
 }
 
-size_t CellKeyHash::operator()(const CellKey& k) const { return size_t(keyHash(k)); }
-
-CellLevels cellLevels(Vec3f e1, Vec3f e2, Vec3f P, Vec3f eye, float pixelSize, float rate) {
-  const Vec3f view = P - eye;
-  const float distance = length(view);
-  if (!(distance > 0) || !(pixelSize > 0)) return {};
-  const Vec3f d = view / distance;
-  const float side = std::sqrt(std::fmax(rate, 1e-4f));  // a cell's side in pixels
-  // 2^level cells along an edge whose length across the ray is `pixels`: a cell's side spans
-  // sqrt(rate) pixels within a factor sqrt(2) (the level rounded to the nearest).
-  auto level = [&](Vec3f e) {
-    const float cells = length(e - d * dot(e, d)) / (pixelSize * distance) / side;
-    return cells > 1 ? std::min(kMaxLevel, int(std::lround(std::log2(cells)))) : 0;  // NaN too: one cell
-  };
-  return {level(e1), level(e2)};
+size_t CellKeyHash::operator()(const CellKey& k) const {
+  const uint32_t rate = std::bit_cast<uint32_t>(k.rate);
+  return size_t(core::mix64((uint64_t(uint32_t(k.x)) << 32 | uint32_t(k.y)) ^ core::mix64(uint64_t(rate) << 9 | uint64_t(k.layer) << 1 | k.corner)));
 }
 
-CellPosition cellPosition(float b1, float b2, CellLevels levels) {
-  const uint32_t nu = 1u << levels.u, nv = 1u << levels.v;
-  const float x = std::clamp(b1, 0.f, 1.f) * float(nu), y = std::clamp(b2, 0.f, 1.f) * float(nv);
-  const uint32_t i = std::min(nu - 1, uint32_t(x)), j = std::min(nv - 1, uint32_t(y));
-  return {i, j, std::clamp(x - float(i), 0.f, 1.f), std::clamp(y - float(j), 0.f, 1.f)};
+CellPosition cellPosition(float rx, float ry, float rate) {
+  const float side = std::sqrt(rate), u = (rx - kGridX) / side, v = (ry - kGridY) / side;
+  const float x = std::floor(u), y = std::floor(v);
+  return {int32_t(x), int32_t(y), std::clamp(u - x, 0.f, 1.f), std::clamp(v - y, 0.f, 1.f)};
 }
 
-Barycentrics canonicalPoint(const CellKey& key) {
-  const float offset = key.corner ? 0.f : 0.5f;
-  float b1 = (float(key.i) + offset) / float(1u << key.levelU), b2 = (float(key.j) + offset) / float(1u << key.levelV);
-  if (const float over = b1 + b2 - 1; over > 0) {  // beyond the edge b1 + b2 = 1: onto it
-    b1 = std::fmax(0.f, b1 - over / 2);
-    b2 = std::fmax(0.f, 1 - b1);
-  }
-  return {b1, b2};
+RasterPoint cellRaster(const CellKey& key) {
+  const float side = std::sqrt(key.rate), offset = key.corner ? 0.f : 0.5f;
+  return {kGridX + (float(key.x) + offset) * side, kGridY + (float(key.y) + offset) * side};
 }
 
 core::SampleKey cellSampleKey(int frame, const CellKey& key) {
-  const uint64_t h = keyHash(key);
   // A pixel far outside any image, so that no camera sample has the same key.
+  const uint64_t h = CellKeyHash{}(key);
   return {frame, int32_t(uint32_t(h >> 32) | 0x40000000u), int32_t(uint32_t(h)), 0xffffffffu};
+}
+
+bool cellHit(const RTCRayHit& rh, const ShadingReuse& reuse, float rate, CellHit& out) {
+  const Vec3f d = rayDirection(rh), n = hitNormal(rh);
+  const float dLength = length(d), nLength = length(n);
+  if (!(dLength > 0) || !(nLength > 0)) return false;
+  const float cosine = dot(d, n) / (dLength * nLength);
+  if (!(std::fabs(cosine) >= kGrazing)) return false;
+  out.geomID = rh.hit.geomID;
+  out.distance = rh.ray.tfar * dLength;
+  out.Ng = n / nLength;
+  out.facing = cosine < 0;
+  // Across a cell of a plane seen at this angle, the distance varies by at most its
+  // half-diagonal over the cosine; half as much again for a curved surface.
+  const float pixel = reuse.pixelSize * (reuse.perspective ? out.distance : 1.f);
+  out.tolerance = 1.5f * 0.71f * std::sqrt(rate) * pixel / std::fabs(cosine);
+  return std::isfinite(out.tolerance);
+}
+
+bool sameSurface(const CellHit& cell, const RTCRayHit& rh) {
+  if (rh.hit.geomID != cell.geomID) return false;
+  const Vec3f d = rayDirection(rh), n = hitNormal(rh);
+  const float dLength = length(d), nLength = length(n);
+  if (!(nLength > 0) || (dot(d, n) < 0) != cell.facing) return false;
+  return dot(n, cell.Ng) >= kSameNormal * nLength && std::fabs(rh.ray.tfar * dLength - cell.distance) <= cell.tolerance;
 }
 
 }  // namespace ribfarm::render

@@ -1,17 +1,18 @@
 #pragma once
-// Shading reuse on camera rays, as a REYES hider shades: once per ShadingRate area of a
-// surface, the result shared by every camera sample that hits there. A triangle's barycentric
-// square is cut into 2^levelU x 2^levelV cells, the levels chosen at each sample from its hit
-// point's distance and the triangle's edges there, so that a cell's sides span about
-// sqrt(ShadingRate) pixels on screen (as a texture's MIP level is chosen: samples at different
-// distances use different levels). A cell is shaded at its centre (ShadingInterpolation
-// "constant") or at its corners, blended bilinearly at each sample ("smooth"). A cached value
-// is a function of its key (geometry, triangle, levels, cell or corner) alone, random numbers
-// included (cellSampleKey), so any bucket, thread or worker that shades a cell gets the same
-// bits, whichever sample asked first.
+// Shading reuse on camera rays, as a REYES hider shades: once per ShadingRate area of a surface
+// on screen, the result shared by the camera samples that hit it there. The image is cut into
+// square cells of sqrt(ShadingRate) pixels a side (a grid per rate, from one origin near the
+// raster's); a cell is shaded where a camera ray through its centre hits ("constant"), or through
+// its corners, blended bilinearly at each sample ("smooth"). A sample takes a cell's shading
+// only where its own hit lies on the same surface as the cell's rays' (sameSurface(): the same
+// geometry, facing the same way, at about the same distance); the others, at silhouettes,
+// creases and where the cell's ray hit something else, are shaded on their own. A cached value
+// is a function of its key (rate, cell or corner) alone, random numbers included
+// (cellSampleKey), so any bucket, thread or worker that shades a cell gets the same bits,
+// whichever sample asked first.
+#include <embree3/rtcore.h>
+
 #include <cstdint>
-#include <functional>
-#include <optional>
 
 #include "renderer/core/SampleHash.h"
 #include "renderer/core/Vector.h"
@@ -20,26 +21,29 @@
 namespace ribfarm::render {
 
 using core::Vec3f;
+class Camera;
 
-// How camera rays may reuse shading in one frame. `eye` is the point every camera ray leaves
-// from: reuse needs one (a pinhole camera, no motion; Camera::pinhole()).
+// How camera rays may reuse shading in one frame; `camera` makes the cells' rays. Reuse needs
+// those to be the camera rays of samples there: no depth of field, no motion.
 struct ShadingReuse {
   bool on = false;
-  Vec3f eye;
+  const Camera* camera = nullptr;
   int samplesPerPixel = 1;
   int frame = 0;
-  float pixelSize = 1;  // FrameShading::pixelSize(): world size of a pixel at unit distance
+  // FrameShading's: the world size of a pixel at unit distance (perspective) or anywhere.
+  float pixelSize = 1;
+  bool perspective = true;
 };
 
-// Option "render" "shadingreuse": 0 turns reuse off (per-sample shading, for comparisons).
+// Option "render" "shadingreuse": 0 turns reuse off (every sample shaded, for comparisons).
 bool shadingReuseOption(const state::Options& o);
 
 // A shading cell's (or, for "smooth", a cell corner's) identity.
 struct CellKey {
-  uint32_t geomID = 0, primID = 0;
-  uint32_t i = 0, j = 0;  // the cell, or the corner, along the first and second barycentric
-  uint8_t levelU = 0, levelV = 0;
+  int32_t x = 0, y = 0;  // the cell, or the corner, in units of the cell's side
+  float rate = 1;        // ShadingRate: the side is sqrt(rate) pixels
   bool corner = false;
+  uint8_t layer = 0;     // which hit along its ray: 0 the first, more behind transparent ones
   bool operator==(const CellKey&) const = default;
 };
 
@@ -47,29 +51,34 @@ struct CellKeyHash {
   size_t operator()(const CellKey& k) const;
 };
 
-// The levels of the cells of a triangle P(b1, b2) = p0 + b1 e1 + b2 e2 at its point P, for
-// `rate` (pixels of area a cell covers), seen from `eye` with pixels of `pixelSize` at unit
-// distance.
-struct CellLevels {
-  int u = 0, v = 0;
-};
-CellLevels cellLevels(Vec3f e1, Vec3f e2, Vec3f P, Vec3f eye, float pixelSize, float rate);
-
-// Where barycentrics (b1, b2) fall at `level`: the cell, and the position inside it in [0,1].
+// The cell of raster position (rx, ry) at `rate`, and the position inside it in [0, 1).
 struct CellPosition {
-  uint32_t i, j;
+  int32_t x, y;
   float fu, fv;
 };
-CellPosition cellPosition(float b1, float b2, CellLevels levels);
+CellPosition cellPosition(float rx, float ry, float rate);
 
-// The barycentrics a key is shaded at: the cell's centre, or the corner; moved onto the
-// triangle's long edge where it lies outside the triangle.
-struct Barycentrics {
-  float b1, b2;
+// The raster position of a key's ray: the cell's centre, or the corner.
+struct RasterPoint {
+  float x, y;
 };
-Barycentrics canonicalPoint(const CellKey& key);
+RasterPoint cellRaster(const CellKey& key);
 
 // The sample key of a cell's shading (its random() and area-light samples).
 core::SampleKey cellSampleKey(int frame, const CellKey& key);
+
+// What a sample's hit is compared with: a cell's ray's hit.
+struct CellHit {
+  unsigned geomID = RTC_INVALID_GEOMETRY_ID;
+  float distance = 0;   // from the eye
+  float tolerance = 0;  // how far a sample's distance may differ
+  Vec3f Ng;             // Embree's geometric normal, unit length
+  bool facing = false;  // whether Ng faces the ray
+};
+// The cell hit of ray hit rh (not a miss) for cells of `rate` in a frame of `reuse`, into
+// `out`; false where the ray grazes the surface (its cell is not shared).
+bool cellHit(const RTCRayHit& rh, const ShadingReuse& reuse, float rate, CellHit& out);
+// Whether a camera sample's hit rh lies on the cell's surface near the cell's hit.
+bool sameSurface(const CellHit& cell, const RTCRayHit& rh);
 
 }  // namespace ribfarm::render

@@ -2,6 +2,7 @@
 // cell of a triangle, shared by the samples that hit it, against per-sample shading.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -55,13 +56,15 @@ std::string shaderOption(const std::string& name, const std::string& source) {
   return "Option \"searchpath\" \"shader\" [\"" + dir + ":&\"]\n";
 }
 
-// Noise, random() and smooth and flat cells in one frame: the same pixels for any threads,
-// buckets or crop window, all finite, with fewer shading points than samples.
+// Noise, random(), smooth and flat cells and a transparent surface over others in one frame:
+// the same pixels for any threads, buckets or crop window, all finite, with fewer shading
+// points than samples.
 TEST(ShadingReuse, SamePixelsForAnyThreadsBucketsAndCropWindows) {
   const std::string speckle = shaderOption("speckle", "surface speckle() { Oi = 1; Ci = Cs * (0.5 + 0.5 * random()); }\n");
   const std::string world =
       "AttributeBegin\nSurface \"marmol_azul\"\nShadingRate 2\nTranslate 0 0 1\n" + kWall + "AttributeEnd\n"
-      "AttributeBegin\nSurface \"plastic\"\nShadingInterpolation \"smooth\"\nShadingRate 3\nScale 0.6 0.6 0.6\n" + kDome +
+      "AttributeBegin\nSurface \"plastic\"\nOpacity [0.5 0.5 0.5]\nShadingInterpolation \"smooth\"\nShadingRate 3\n"
+      "Scale 0.6 0.6 0.6\n" + kDome +
       "AttributeEnd\nAttributeBegin\nSurface \"speckle\"\nShadingRate 4\nTranslate 0.8 -0.8 -0.5\n"
       "Polygon \"P\" [0 0 0 0.5 0 0 0.5 0.5 0 0 0.5 0]\nAttributeEnd\n";
   const std::string rib = perspective(48, speckle + "PixelSamples 3 3\n", world);
@@ -83,41 +86,62 @@ TEST(ShadingReuse, SamePixelsForAnyThreadsBucketsAndCropWindows) {
 }
 
 // A wall filling the view, 4 x 4 samples a pixel with a one-pixel box filter (no samples
-// past the image): per-sample shading shades every sample; reuse about one cell of
-// ShadingRate pixels. A cell's side is within sqrt(2) of sqrt(ShadingRate) pixels (its level
-// rounded), the mesh's triangles' second edge is their diagonal (cells are parallelograms of
-// 0.7 their sides' product), and a bucket shades again the cells its neighbour shares.
-TEST(ShadingReuse, ShadesAboutOncePerShadingRateArea) {
+// past the image): per-sample shading shades every sample; reuse one cell of ShadingRate
+// pixels each, and again those on the edges between its four buckets (32 pixels), which both
+// neighbours shade; on both walls where the nearer lets light through. A sphere (a quadric)
+// shares its cells too: at least a quarter of the
+// factor a wall gets (16 samples a pixel times the rate), as the cells on its rim, whose rays
+// miss it, are split into quarters until their rays hit it.
+TEST(ShadingReuse, ShadesOncePerShadingRateArea) {
   const std::string filter = "PixelSamples 4 4\nPixelFilter \"box\" 1 1\n";
   const uint64_t samples = 64 * 64 * 16;
   const Rendered off = render(perspective(64, filter + kReuseOff, "Surface \"plastic\"\n" + kWall));
   EXPECT_EQ(off.stats.shadingPoints, samples);
-  for (float rate : {1.f, 4.f}) {
-    const Rendered on = render(perspective(64, filter, "ShadingRate " + std::to_string(rate) + "\nSurface \"plastic\"\n" + kWall));
-    const double cells = 64.0 * 64.0 / double(rate);  // what a REYES hider would shade
-    EXPECT_GT(double(on.stats.shadingPoints), cells / 2) << "ShadingRate " << rate;
-    EXPECT_LT(double(on.stats.shadingPoints), cells * 3) << "ShadingRate " << rate;
+  RenderSettings buckets;
+  buckets.bucketSize = 32;
+  for (int side : {1, 2, 4}) {
+    const std::string rate = "ShadingRate " + std::to_string(side * side) + "\n";
+    const Rendered on = render(perspective(64, filter, rate + "Surface \"plastic\"\n" + kWall), buckets);
+    const uint64_t cells = uint64_t(64 / side) * uint64_t(64 / side), shared = 2 * uint64_t(64 / side);
+    EXPECT_GE(on.stats.shadingPoints, cells) << rate;
+    EXPECT_LE(on.stats.shadingPoints, cells + shared) << rate;
     EXPECT_EQ(on.stats.cameraRays, off.stats.cameraRays);
+    // Behind a transparent wall, a second: each cell shaded once on each wall.
+    const std::string glass = "AttributeBegin\nOpacity [0.5 0.5 0.5]\nTranslate 0 0 -1\n" + kWall + "AttributeEnd\n";
+    const Rendered layered = render(perspective(64, filter, rate + "Surface \"plastic\"\n" + glass + kWall), buckets);
+    EXPECT_GE(layered.stats.shadingPoints, 2 * cells) << rate;
+    EXPECT_LE(layered.stats.shadingPoints, 2 * (cells + shared)) << rate;
+    const std::string sphere = "Surface \"plastic\"\nSphere 1 -1 1 360\n";
+    const Rendered ball = render(perspective(64, filter, rate + sphere), buckets);
+    const Rendered ballOff = render(perspective(64, filter + kReuseOff, rate + sphere), buckets);
+    EXPECT_LT(ball.stats.shadingPoints * uint64_t(side * side) * 4, ballOff.stats.shadingPoints) << rate;
   }
 }
 
-// A lit smooth dome, 4 x 4 samples, ShadingRate 1: the reused picture stays within a small
-// error of per-sample shading, "smooth" closer than "constant".
+// A lit smooth dome, 4 x 4 samples: at ShadingRate 1 the reused picture stays within a small
+// error of per-sample shading; at ShadingRate 4 (cells of 2 x 2 pixels) "smooth" is closer to it
+// than "constant".
 TEST(ShadingReuse, SmoothSurfaceStaysCloseToPerSampleShading) {
   const std::string world = "Surface \"plastic\"\nColor [0.9 0.6 0.3]\n" + kDome;
   const std::string options = "PixelSamples 4 4\n";
   const Rendered off = render(perspective(64, options + kReuseOff, world));
-  const Rendered flat = render(perspective(64, options, world));
-  const Rendered smooth = render(perspective(64, options, "ShadingInterpolation \"smooth\"\n" + world));
-  EXPECT_TRUE(allFinite(flat.pixels));
-  EXPECT_TRUE(allFinite(smooth.pixels));
-  const double flatError = image::colourRootMeanSquareError(flat.pixels, off.pixels);
-  const double smoothError = image::colourRootMeanSquareError(smooth.pixels, off.pixels);
-  EXPECT_GT(flatError, 0);
-  EXPECT_LT(flatError, 0.01);
-  EXPECT_LT(smoothError, flatError);
-  EXPECT_LT(image::colourMaxDifference(smooth.pixels, off.pixels), 0.1);
-  EXPECT_LT(smooth.stats.shadingPoints * 4, off.stats.shadingPoints);
+  for (float rate : {1.f, 4.f}) {
+    const std::string rated = "ShadingRate " + std::to_string(rate) + "\n" + world;
+    const Rendered flat = render(perspective(64, options, rated));
+    const Rendered smooth = render(perspective(64, options, "ShadingInterpolation \"smooth\"\n" + rated));
+    EXPECT_TRUE(allFinite(flat.pixels));
+    EXPECT_TRUE(allFinite(smooth.pixels));
+    const double flatError = image::colourRootMeanSquareError(flat.pixels, off.pixels);
+    const double smoothError = image::colourRootMeanSquareError(smooth.pixels, off.pixels);
+    std::printf("ShadingRate %g: RMSE constant %.5f, smooth %.5f; largest difference constant %.4f, smooth %.4f\n", rate,
+                flatError, smoothError, image::colourMaxDifference(flat.pixels, off.pixels),
+                image::colourMaxDifference(smooth.pixels, off.pixels));
+    EXPECT_GT(flatError, 0);
+    EXPECT_LT(flatError, rate == 1 ? 0.002 : 0.01) << "ShadingRate " << rate;
+    if (rate > 1) EXPECT_LT(smoothError, flatError);
+    EXPECT_LT(image::colourMaxDifference(smooth.pixels, off.pixels), 0.1) << "ShadingRate " << rate;
+    EXPECT_LT(smooth.stats.shadingPoints * 4, off.stats.shadingPoints) << "ShadingRate " << rate;
+  }
 }
 
 // "constant" cells are flat: at ShadingRate 16 (4 x 4 pixel cells) a gradient in s has far
