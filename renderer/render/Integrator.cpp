@@ -73,7 +73,7 @@ struct Scratch {
   bool reused = false;  // a batched layer whose Ci and Oi came from shading cells
 };
 
-// A camera ray's first layer as a blend of shading cells: slots in the tracer's cells.
+// A camera ray's layer as a blend of shading cells: slots in the tracer's cells.
 struct CellBlend {
   std::array<uint32_t, 4> slot{};
   std::array<float, 4> weight{};
@@ -176,7 +176,7 @@ class CameraRayTracer::SceneTracer final : public shading::RayTracer {
   void shadeGroups(Batchable& batchable, std::vector<Scratch>& scratch, std::span<ShadingContext> contexts,
                    std::vector<bool>& shaded);
 
-  // Whether a camera ray's first hit rh on `object` may take its shading from cells.
+  // Whether a camera ray's hit rh on `object` may take its shading from cells.
   bool reusesShading(const SceneObject& object, const RTCRayHit& rh, const CameraRay& ray) const {
     return reuse_.on && rh.hit.instID[0] == RTC_INVALID_GEOMETRY_ID && !ray.records &&
            object.shadingRate * float(reuse_.samplesPerPixel) > 1;
@@ -507,8 +507,7 @@ void CameraRayTracer::SceneTracer::shadeQueuedCells() {
   }
   cellsShaded_.assign(queued_.size(), false);
   shadeGroups(batchable, queuedCells_, cellContexts_, cellsShaded_);
-  for (size_t k = 0; k < queued_.size(); ++k)
-  {
+  for (size_t k = 0; k < queued_.size(); ++k) {
     cells_[queued_[k].slot].Ci = queuedCells_[k].globals.Ci;
     cells_[queued_[k].slot].Oi = queuedCells_[k].globals.Oi;
   }

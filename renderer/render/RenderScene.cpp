@@ -8,6 +8,7 @@
 #include "renderer/geometry/DisplacementGrid.h"
 #include "renderer/geometry/VectorTransforms.h"
 #include "renderer/render/DisplacedSurface.h"
+#include "renderer/render/ShadingCells.h"
 #include "renderer/state/DisplacementBound.h"
 
 namespace ribfarm::render {
@@ -69,7 +70,7 @@ std::unique_ptr<SceneObject> RenderScene::bind(const Shape* shape, const rib::Re
   const shading::AttributeShaders& shaders = *object->shading->shaders;
   object->shadedInBatches = !a.matte && shaders.surface->runsInBatches();
   anyShadedInBatches_ = anyShadedInBatches_ || object->shadedInBatches;
-  object->shadingRate = a.shadingRate;
+  object->shadingRate = cellRate(a.shadingRate);
   object->smoothShading = a.shadingInterpolation == "smooth";
   return object;
 }

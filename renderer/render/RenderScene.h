@@ -43,7 +43,7 @@ struct SceneObject {
   // (Integrator.cpp).
   bool shadedInBatches = false;
   // Its camera rays' first hits share shading per ShadingRate cell (ShadingCells.h).
-  float shadingRate = 1;       // ShadingRate: pixels of area a cell covers
+  float shadingRate = 1;       // ShadingRate (cellRate()): pixels of area a cell covers
   bool smoothShading = false;  // ShadingInterpolation "smooth": cell corners blended
 };
 

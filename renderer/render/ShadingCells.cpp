@@ -35,9 +35,13 @@ bool shadingReuseOption(const state::Options& o) {
   return true;
 }
 
+float cellRate(float shadingRate) {
+  return std::isnan(shadingRate) ? 1.f : std::clamp(shadingRate, 0.f, kMaxCellRate);
+}
+
 size_t CellKeyHash::operator()(const CellKey& k) const {
-  const uint32_t rate = std::bit_cast<uint32_t>(k.rate);
-  return size_t(core::mix64((uint64_t(uint32_t(k.x)) << 32 | uint32_t(k.y)) ^ core::mix64(uint64_t(rate) << 9 | uint64_t(k.layer) << 1 | k.corner)));
+  const uint64_t rate = std::bit_cast<uint32_t>(k.rate), cell = uint64_t(uint32_t(k.x)) << 32 | uint32_t(k.y);
+  return size_t(core::mix64(cell ^ core::mix64(rate << 9 | uint64_t(k.layer) << 1 | uint64_t(k.corner))));
 }
 
 CellPosition cellPosition(float rx, float ry, float rate) {

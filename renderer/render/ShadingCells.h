@@ -38,6 +38,11 @@ struct ShadingReuse {
 // Option "render" "shadingreuse": 0 turns reuse off (every sample shaded, for comparisons).
 bool shadingReuseOption(const state::Options& o);
 
+// The rate cells use for a ShadingRate: at most kMaxCellRate (cells of 32 x 32 pixels, beyond
+// which a surface's shading hardly stays the same), 1 for NaN.
+inline constexpr float kMaxCellRate = 1024;
+float cellRate(float shadingRate);
+
 // A shading cell's (or, for "smooth", a cell corner's) identity.
 struct CellKey {
   int32_t x = 0, y = 0;  // the cell, or the corner, in units of the cell's side

@@ -180,8 +180,7 @@ TEST(ShadingReuse, OffOrOneSamplePerCellOrMotionShadesEverySample) {
   EXPECT_EQ(blurred.stats.shadingPoints, blurredOff.stats.shadingPoints);
 }
 
-// Surfaces seen edge on, degenerate triangles and cells beyond a triangle's long edge give
-// finite pixels.
+// Surfaces seen edge on, degenerate triangles and huge shading rates give finite pixels.
 TEST(ShadingReuse, GrazingAndDegenerateTrianglesStayFinite) {
   const std::string world = "ShadingRate 8\nShadingInterpolation \"smooth\"\nSurface \"plastic\"\n"
                             "Polygon \"P\" [-2 -0.5 -1 2 -0.5 -1 2 -0.5 30 -2 -0.5 30]\n"
@@ -190,6 +189,12 @@ TEST(ShadingReuse, GrazingAndDegenerateTrianglesStayFinite) {
   const Rendered on = render(perspective(40, "PixelSamples 3 3\n", world));
   EXPECT_TRUE(allFinite(on.pixels));
   EXPECT_GT(on.stats.shadingPoints, 0u);
+  // Rates too large for cells (one infinite): cells of at most 32 x 32 pixels.
+  for (const char* rate : {"1e30", "1e39"}) {
+    const Rendered huge = render(perspective(40, "PixelSamples 3 3\n", std::string("ShadingRate ") + rate + "\n" + kDome));
+    EXPECT_TRUE(allFinite(huge.pixels)) << rate;
+    EXPECT_GT(huge.stats.shadingPoints, 0u) << rate;
+  }
 }
 
 }  // namespace
