@@ -177,9 +177,17 @@ class CameraRayTracer::SceneTracer final : public shading::RayTracer {
                    std::vector<bool>& shaded);
 
   // Whether a camera ray's hit rh on `object` may take its shading from cells.
+  // Not a CSG solid's (its hits' normals turn where the solid does).
   bool reusesShading(const SceneObject& object, const RTCRayHit& rh, const CameraRay& ray) const {
-    return reuse_.on && rh.hit.instID[0] == RTC_INVALID_GEOMETRY_ID && !ray.records &&
-           object.shadingRate * float(reuse_.samplesPerPixel) > 1;
+    if (!reuse_.on || ray.records || !(object.shadingRate * float(reuse_.samplesPerPixel) > 1)) return false;
+    const SceneInstance* instance = scene_.instance(rh.hit.instID[0]);
+    return !instance || !instance->solid;
+  }
+  // Embree's geometric normal of hit rh in world space (an instance's is in its own).
+  Vec3f worldNormal(const RTCRayHit& rh) const {
+    const Vec3f Ng{rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z};
+    const SceneInstance* instance = scene_.instance(rh.hit.instID[0]);
+    return instance ? transformNormal(instance->at(rh.ray.time).toObject, Ng) : Ng;
   }
   // The cells whose blend shades the hit rh of `ray` on `object` (their rays' hits queued for
   // shading where new), or false where no cell's rays hit the same surface as rh.
@@ -444,7 +452,7 @@ bool CameraRayTracer::SceneTracer::blendOfCells(const RTCRayHit& rh, const Camer
     bool same = true;
     for (uint32_t c = 0; c < uint32_t(blend.count) && same; ++c) {
       const uint32_t slot = cellSlot({at.x + int32_t(c & 1), at.y + int32_t(c >> 1), rate, object.smoothShading, layer});
-      same = cells_[slot].usable && sameSurface(cells_[slot].hit, rh);
+      same = cells_[slot].usable && sameSurface(cells_[slot].hit, rh, worldNormal(rh));
       blend.slot[c] = slot;
       blend.weight[c] = !object.smoothShading ? 1.f : ((c & 1) ? at.fu : 1 - at.fu) * ((c >> 1) ? at.fv : 1 - at.fv);
     }
@@ -477,11 +485,11 @@ uint32_t CameraRayTracer::SceneTracer::cellSlot(const CellKey& key) {
   CellShading& cell = cells_[slot];
   cell.traced = true;
   cell.t = rh.ray.tfar;
-  // Shared only where a sample's own would be shaded in a batch (not through an instance,
-  // whose normals Embree reports in the instance's space), and not grazing.
-  if (rh.hit.instID[0] != RTC_INVALID_GEOMETRY_ID) return slot;
-  const SceneObject& object = scene_.object(nullptr, rh.hit.geomID);
-  if (!object.shadedInBatches || !cellHit(rh, reuse_, key.rate, cell.hit)) return slot;
+  // Shared only where a sample's own would be shaded in a batch, not on a solid, not grazing.
+  const SceneInstance* instance = scene_.instance(rh.hit.instID[0]);
+  if (instance && instance->solid) return slot;
+  const SceneObject& object = scene_.object(instance, rh.hit.geomID);
+  if (!object.shadedInBatches || !cellHit(rh, worldNormal(rh), reuse_, key.rate, cell.hit)) return slot;
   if (queuedCells_.size() <= queued_.size()) queuedCells_.resize(queued_.size() + 1);
   Scratch& sc = queuedCells_[queued_.size()];
   complete(rh, 0, sc.hit);

@@ -20,7 +20,6 @@ constexpr float kGrazing = 0.05f;
 constexpr float kGridX = 0.0123f, kGridY = 0.0071f;
 
 Vec3f rayDirection(const RTCRayHit& rh) { return {rh.ray.dir_x, rh.ray.dir_y, rh.ray.dir_z}; }
-Vec3f hitNormal(const RTCRayHit& rh) { return {rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z}; }
 
 }  // namespace
 
@@ -61,12 +60,13 @@ core::SampleKey cellSampleKey(int frame, const CellKey& key) {
   return {frame, int32_t(uint32_t(h >> 32) | 0x40000000u), int32_t(uint32_t(h)), 0xffffffffu};
 }
 
-bool cellHit(const RTCRayHit& rh, const ShadingReuse& reuse, float rate, CellHit& out) {
-  const Vec3f d = rayDirection(rh), n = hitNormal(rh);
+bool cellHit(const RTCRayHit& rh, Vec3f n, const ShadingReuse& reuse, float rate, CellHit& out) {
+  const Vec3f d = rayDirection(rh);
   const float dLength = length(d), nLength = length(n);
   if (!(dLength > 0) || !(nLength > 0)) return false;
   const float cosine = dot(d, n) / (dLength * nLength);
   if (!(std::fabs(cosine) >= kGrazing)) return false;
+  out.instID = rh.hit.instID[0];
   out.geomID = rh.hit.geomID;
   out.distance = rh.ray.tfar * dLength;
   out.Ng = n / nLength;
@@ -78,9 +78,9 @@ bool cellHit(const RTCRayHit& rh, const ShadingReuse& reuse, float rate, CellHit
   return std::isfinite(out.tolerance);
 }
 
-bool sameSurface(const CellHit& cell, const RTCRayHit& rh) {
-  if (rh.hit.geomID != cell.geomID) return false;
-  const Vec3f d = rayDirection(rh), n = hitNormal(rh);
+bool sameSurface(const CellHit& cell, const RTCRayHit& rh, Vec3f n) {
+  if (rh.hit.geomID != cell.geomID || rh.hit.instID[0] != cell.instID) return false;
+  const Vec3f d = rayDirection(rh);
   const float dLength = length(d), nLength = length(n);
   if (!(nLength > 0) || (dot(d, n) < 0) != cell.facing) return false;
   return dot(n, cell.Ng) >= kSameNormal * nLength && std::fabs(rh.ray.tfar * dLength - cell.distance) <= cell.tolerance;

@@ -74,16 +74,17 @@ core::SampleKey cellSampleKey(int frame, const CellKey& key);
 
 // What a sample's hit is compared with: a cell's ray's hit.
 struct CellHit {
-  unsigned geomID = RTC_INVALID_GEOMETRY_ID;
+  unsigned instID = RTC_INVALID_GEOMETRY_ID, geomID = RTC_INVALID_GEOMETRY_ID;
   float distance = 0;   // from the eye
   float tolerance = 0;  // how far a sample's distance may differ
-  Vec3f Ng;             // Embree's geometric normal, unit length
+  Vec3f Ng;             // the geometric normal in world space, unit length
   bool facing = false;  // whether Ng faces the ray
 };
-// The cell hit of ray hit rh (not a miss) for cells of `rate` in a frame of `reuse`, into
-// `out`; false where the ray grazes the surface (its cell is not shared).
-bool cellHit(const RTCRayHit& rh, const ShadingReuse& reuse, float rate, CellHit& out);
-// Whether a camera sample's hit rh lies on the cell's surface near the cell's hit.
-bool sameSurface(const CellHit& cell, const RTCRayHit& rh);
+// The cell hit of ray hit rh (not a miss), whose geometric normal in world space is Ng, for
+// cells of `rate` in a frame of `reuse`, into `out`; false where the ray grazes the surface
+// (its cell is not shared).
+bool cellHit(const RTCRayHit& rh, Vec3f Ng, const ShadingReuse& reuse, float rate, CellHit& out);
+// Whether a camera sample's hit rh, of world normal Ng, lies on the cell's surface near its hit.
+bool sameSurface(const CellHit& cell, const RTCRayHit& rh, Vec3f Ng);
 
 }  // namespace ribfarm::render

@@ -56,7 +56,8 @@ std::string shaderOption(const std::string& name, const std::string& source) {
   return "Option \"searchpath\" \"shader\" [\"" + dir + ":&\"]\n";
 }
 
-// Noise, random(), smooth and flat cells and a transparent surface over others in one frame:
+// Noise, random(), smooth and flat cells, an object instance and a transparent surface over
+// others in one frame:
 // the same pixels for any threads, buckets or crop window, all finite, with fewer shading
 // points than samples.
 TEST(ShadingReuse, SamePixelsForAnyThreadsBucketsAndCropWindows) {
@@ -66,7 +67,9 @@ TEST(ShadingReuse, SamePixelsForAnyThreadsBucketsAndCropWindows) {
       "AttributeBegin\nSurface \"plastic\"\nOpacity [0.5 0.5 0.5]\nShadingInterpolation \"smooth\"\nShadingRate 3\n"
       "Scale 0.6 0.6 0.6\n" + kDome +
       "AttributeEnd\nAttributeBegin\nSurface \"speckle\"\nShadingRate 4\nTranslate 0.8 -0.8 -0.5\n"
-      "Polygon \"P\" [0 0 0 0.5 0 0 0.5 0.5 0 0 0.5 0]\nAttributeEnd\n";
+      "Polygon \"P\" [0 0 0 0.5 0 0 0.5 0.5 0 0 0.5 0]\nAttributeEnd\n"
+      "ObjectBegin 7\nSphere 0.3 -0.3 0.3 360\nObjectEnd\nAttributeBegin\nSurface \"plastic\"\nShadingRate 2\n"
+      "Translate -0.8 0.8 -0.5\nRotate 60 1 1 0\nObjectInstance 7\nAttributeEnd\n";
   const std::string rib = perspective(48, speckle + "PixelSamples 3 3\n", world);
   const image::RenderedImage reference = expectSameForAnyThreadsAndBuckets(rib);
   EXPECT_TRUE(allFinite(reference));
@@ -88,7 +91,8 @@ TEST(ShadingReuse, SamePixelsForAnyThreadsBucketsAndCropWindows) {
 // A wall filling the view, 4 x 4 samples a pixel with a one-pixel box filter (no samples
 // past the image): per-sample shading shades every sample; reuse one cell of ShadingRate
 // pixels each, and again those on the edges between its four buckets (32 pixels), which both
-// neighbours shade; on both walls where the nearer lets light through. A sphere (a quadric)
+// neighbours shade; on both walls where the nearer lets light through, and on the wall as an
+// object instance. A sphere (a quadric)
 // shares its cells too: at least a quarter of the
 // factor a wall gets (16 samples a pixel times the rate), as the cells on its rim, whose rays
 // miss it, are split into quarters until their rays hit it.
@@ -111,6 +115,11 @@ TEST(ShadingReuse, ShadesOncePerShadingRateArea) {
     const Rendered layered = render(perspective(64, filter, rate + "Surface \"plastic\"\n" + glass + kWall), buckets);
     EXPECT_GE(layered.stats.shadingPoints, 2 * cells) << rate;
     EXPECT_LE(layered.stats.shadingPoints, 2 * (cells + shared)) << rate;
+    // The wall as an object instance, turned round (its normals in the instance's space).
+    const std::string instanced = "ObjectBegin 1\n" + kWall + "ObjectEnd\nSurface \"plastic\"\nRotate 180 0 1 0\nObjectInstance 1\n";
+    const Rendered placed = render(perspective(64, filter, rate + instanced), buckets);
+    EXPECT_GE(placed.stats.shadingPoints, cells) << rate;
+    EXPECT_LE(placed.stats.shadingPoints, cells + shared) << rate;
     const std::string sphere = "Surface \"plastic\"\nSphere 1 -1 1 360\n";
     const Rendered ball = render(perspective(64, filter, rate + sphere), buckets);
     const Rendered ballOff = render(perspective(64, filter + kReuseOff, rate + sphere), buckets);
