@@ -1,5 +1,5 @@
 // Shading reuse on camera rays (renderer/render/ShadingCells.h) against per-sample shading, in
-// one run: each scene rendered with Option "render" "shadingreuse" 0 and with reuse on, at
+// one run: each scene rendered with Option "render" "shadingreuse" 0 and 1, at
 // PixelSamples 1 and 4 x 4, alternated; the wall times (best of --runs), the shading points,
 // their ratios, and the error of the reused image against the per-sample one (RMSE and largest
 // difference of a colour channel, linear values).
@@ -98,7 +98,7 @@ int main(int argc, char** argv) {
       if (scene.name.find(only) == std::string::npos) continue;
       const std::string ps = "PixelSamples " + std::to_string(samples) + " " + std::to_string(samples) + "\n";
       const std::string off = withOptions(scene.rib, ps + "Option \"render\" \"float shadingreuse\" [0]\n");
-      const std::string on = withOptions(scene.rib, ps);
+      const std::string on = withOptions(scene.rib, ps + "Option \"render\" \"float shadingreuse\" [1]\n");
       Measured a, b;
       for (int r = 0; r < runs; ++r) {  // alternated, so that a change of load hits both
         renderInto(off, threads, a);

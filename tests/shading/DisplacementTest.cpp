@@ -87,16 +87,13 @@ TEST(Displacement, ABoundSmallerThanTheDisplacementWarnsWithTheMeasuredBound) {
 }
 
 // A plane under a grazing light: the ridges the shader raises shadow the troughs beside them,
-// which shadows on or off then tell apart; bumped alone, the flat plane shadows nothing. Every
-// sample is shaded, so that the shadows' edges are antialiased as the count below expects
-// (shared per pixel, a pixel on the edge is lit or shadowed whole).
-const std::string kEverySample = "Option \"render\" \"float shadingreuse\" [0]\n";
+// which shadows on or off then tell apart; bumped alone, the flat plane shadows nothing.
 image::RenderedImage ridgedPlane(bool shadows, bool bumpOnly) {
   const std::string light = std::string("Attribute \"light\" \"shadows\" \"") + (shadows ? "on" : "off") +
                             "\"\nLightSource \"distantlight\" 1 \"from\" [-3 0 -1] \"to\" [0 0 0]\n"
                             "LightSource \"ambientlight\" 2 \"intensity\" 0.05\n";
   return testing::renderOne(orthographicScene(
-      80, 80, shaderPath() + kEverySample,
+      80, 80, shaderPath(),
       light + "Surface \"matte\"\nAttribute \"displacementbound\" \"sphere\" [0.15]\n" +
           (bumpOnly ? "Attribute \"displacement\" \"bumponly\" [1]\n" : "") +
           "Displacement \"ridges\"\nPatch \"bilinear\" \"P\" [-2 2 0  2 2 0  -2 -2 0  2 -2 0]\n"));

@@ -20,10 +20,8 @@ namespace {
 
 using image::RenderedImage;
 
-// Every sample shaded: the C++ counterparts do not run in batches, so they share no shading
-// cells (renderer/render/ShadingCells.h), and the two would differ by that alone.
 std::string scene(const std::string& lights, const std::string& attributes) {
-  return "Option \"render\" \"float shadingreuse\" [0]\nFormat 96 72 1\nPixelSamples 2 2\nProjection \"perspective\" \"fov\" 40\nTranslate 0 0 5\nWorldBegin\n" + lights +
+  return "Format 96 72 1\nPixelSamples 2 2\nProjection \"perspective\" \"fov\" 40\nTranslate 0 0 5\nWorldBegin\n" + lights +
          "AttributeBegin\nColor [0.9 0.5 0.3]\n" + attributes + "Sphere 1 -1 1 360\nAttributeEnd\n"
          "AttributeBegin\nTranslate 0 -1 0\nRotate 90 1 0 0\nSurface \"matte\"\nDisk 0 4 360\nAttributeEnd\nWorldEnd\n";
 }
