@@ -42,6 +42,9 @@ struct SceneObject {
   // first hits on it are shaded in batches, its displacement and atmosphere with it
   // (Integrator.cpp).
   bool shadedInBatches = false;
+  // Its camera rays' first hits share shading per ShadingRate cell (ShadingCells.h).
+  float shadingRate = 1;       // ShadingRate (cellRate()): pixels of area a cell covers
+  bool smoothShading = false;  // ShadingInterpolation "smooth": cell corners blended
 };
 
 // An ObjectInstance, or a primitive whose transform moves during the shutter (placed as an
