@@ -17,7 +17,7 @@ import zmq
 from ribfarm import ribfarm_pb2 as pb
 from ribfarm.coordinator_call import call_coordinator
 from ribfarm.curve_keys import CurveClientKeys
-from ribfarm.errors import RibFarmError
+from ribfarm.errors import RibFarmError, Unreachable
 from ribfarm.job_source import is_safe_relative_path, referenced_files
 from ribfarm.rib_output import StreamOutput, job_of_answer
 
@@ -36,6 +36,10 @@ class Client:
         (the coordinator's public key, this client's secret key) to $RIBFARM_COORDINATOR_KEY
         and $RIBFARM_KEY, as for the ribfarm command."""
         self.endpoint = endpoint or os.environ.get("RIBFARM_COORDINATOR") or "tcp://127.0.0.1:7370"
+        # "A,B": coordinators on one PostgreSQL database, of which one leads; the one that
+        # answered last is asked first.
+        self._endpoints = [e.strip() for e in self.endpoint.split(",") if e.strip()]
+        self._leader = self._endpoints[0]
         coordinator_key = coordinator_key or os.environ.get("RIBFARM_COORDINATOR_KEY")
         key = key or os.environ.get("RIBFARM_KEY")
         if bool(coordinator_key) != bool(key):
@@ -45,8 +49,35 @@ class Client:
         self._context = zmq.Context.instance()
 
     def _call(self, **body):
+        """The leader's reply. A standby's NotLeader sends the request on to the leader it names,
+        or to the next coordinator given; one that does not answer is passed over, except for
+        a submission, which it may have taken (as the ribfarm command does)."""
         envelope = pb.Envelope(**body)
-        return call_coordinator(self._context, self.endpoint, envelope, self.timeout, self._curve)
+        ask = [self._leader] + [e for e in self._endpoints if e != self._leader]
+        asked, standbys = [], []
+        unreachable = None
+        while ask:
+            endpoint = ask.pop(0)
+            if endpoint in asked:
+                continue
+            asked.append(endpoint)
+            try:
+                reply = call_coordinator(self._context, endpoint, envelope, self.timeout, self._curve)
+            except Unreachable as e:
+                if "submit" in body or len(self._endpoints) == 1:
+                    raise
+                unreachable = e
+                continue
+            if reply.WhichOneof("body") != "not_leader":
+                self._leader = endpoint
+                return reply
+            leader = reply.not_leader.leader
+            standbys.append(f"{endpoint} stands by ({reply.not_leader.reason or 'not the leader'}"
+                            f"{', the leader is ' + leader if leader else ''})")
+            if leader and leader not in asked:
+                ask.insert(0, leader)
+        said = "; ".join(standbys + ([str(unreachable)] if unreachable else []))
+        raise Unreachable(f"no coordinator of {','.join(self._endpoints)} leads: {said}")
 
     # ---- jobs ------------------------------------------------------------------------------
 

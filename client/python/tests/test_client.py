@@ -142,3 +142,73 @@ def test_nothing_listening_is_told(tmp_path):
     port = free_port()
     with pytest.raises(Unreachable, match=f"nothing listens at 127.0.0.1:{port}"):
         ribfarm.Client(f"tcp://127.0.0.1:{port}", timeout=5).jobs()
+
+
+class FakeCoordinator:
+    """A ROUTER on loopback that answers every request with `answer` (an Envelope), counting them."""
+
+    def __init__(self, answer):
+        import threading
+
+        import zmq
+
+        from ribfarm import ribfarm_pb2 as pb
+
+        self.answer, self.requests = answer, 0
+        self._socket = zmq.Context.instance().socket(zmq.ROUTER)
+        self._socket.setsockopt(zmq.LINGER, 0)
+        self.endpoint = f"tcp://127.0.0.1:{self._socket.bind_to_random_port('tcp://127.0.0.1')}"
+        self._stop = threading.Event()
+        self._pb = pb
+        self._thread = threading.Thread(target=self._serve)
+        self._thread.start()
+
+    def _serve(self):
+        while not self._stop.is_set():
+            if not self._socket.poll(50):
+                continue
+            peer, request = self._socket.recv_multipart()
+            envelope = self._pb.Envelope()
+            envelope.ParseFromString(request)
+            self.requests += 1
+            self.answer.version = envelope.version
+            self._socket.send_multipart([peer, self.answer.SerializeToString()])
+
+    def close(self):
+        self._stop.set()
+        self._thread.join()
+        self._socket.close()
+
+
+def test_a_standby_sends_the_client_to_the_leader_it_names():
+    from ribfarm import ribfarm_pb2 as pb
+
+    leader = FakeCoordinator(pb.Envelope(jobs=pb.JobList(jobs=[pb.JobStatus(job_id=7, state="running")])))
+    standby = FakeCoordinator(pb.Envelope(not_leader=pb.NotLeader(leader=leader.endpoint, reason="standing by")))
+    try:
+        client = ribfarm.Client(standby.endpoint, timeout=5)
+        assert [j.job_id for j in client.jobs()] == [7]
+        assert client.jobs()[0].state == "running"
+        # The leader, once found, is asked first.
+        assert (standby.requests, leader.requests) == (1, 2)
+    finally:
+        leader.close()
+        standby.close()
+
+
+def test_no_coordinator_leading_is_told_naming_each():
+    from ribfarm import ribfarm_pb2 as pb
+
+    a = FakeCoordinator(pb.Envelope(not_leader=pb.NotLeader(reason="no coordinator holds the leader lease")))
+    b = FakeCoordinator(pb.Envelope(not_leader=pb.NotLeader(reason="no coordinator holds the leader lease")))
+    try:
+        client = ribfarm.Client(f"{a.endpoint},{b.endpoint}", timeout=5)
+        with pytest.raises(Unreachable) as e:
+            client.jobs()
+        assert f"no coordinator of {a.endpoint},{b.endpoint} leads" in str(e.value)
+        assert f"{a.endpoint} stands by (no coordinator holds the leader lease)" in str(e.value)
+        assert f"{b.endpoint} stands by" in str(e.value)
+        assert (a.requests, b.requests) == (1, 1)
+    finally:
+        a.close()
+        b.close()
