@@ -36,7 +36,7 @@ string(REPLACE ";" "|" source_list "${shader_sources}")
 add_custom_command(OUTPUT ${table}
   COMMAND ${CMAKE_COMMAND} -DRSO=${rso_list} -DSOURCES=${source_list} -DOUTPUT=${table}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/EmbedShaders.cmake
-  DEPENDS ${compiled_shaders} ${CMAKE_CURRENT_SOURCE_DIR}/EmbedShaders.cmake
+  DEPENDS ${compiled_shaders} ${CMAKE_CURRENT_SOURCE_DIR}/EmbedShaders.cmake ${PROJECT_SOURCE_DIR}/cmake/EmbedFiles.cmake
   COMMENT "the table of the standard shaders" VERBATIM)
 add_library(ribfarm_standard_shaders STATIC ${table})
 ribfarm_warnings(ribfarm_standard_shaders)

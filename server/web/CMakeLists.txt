@@ -5,7 +5,7 @@ set(static_table ${CMAKE_CURRENT_BINARY_DIR}/StaticFileTable.cpp)
 string(REPLACE ";" "|" static_list "${static_files}")
 add_custom_command(OUTPUT ${static_table}
   COMMAND ${CMAKE_COMMAND} -DFILES=${static_list} -DOUTPUT=${static_table} -P ${CMAKE_CURRENT_SOURCE_DIR}/EmbedStatic.cmake
-  DEPENDS ${static_files} ${CMAKE_CURRENT_SOURCE_DIR}/EmbedStatic.cmake
+  DEPENDS ${static_files} ${CMAKE_CURRENT_SOURCE_DIR}/EmbedStatic.cmake ${PROJECT_SOURCE_DIR}/cmake/EmbedFiles.cmake
   COMMENT "the web monitor's page files" VERBATIM)
 
 find_package(nlohmann_json CONFIG REQUIRED)
