@@ -123,13 +123,8 @@ std::optional<DicedSurface> dicePolygons(const rib::Request& request, const stat
     out.du[i] = out.dv[i] = 0.5f / float(net.patchSegments[site.patch]);
   }
 
+  out.mesh = netMesh(net, request.where);
   rib::Request& mesh = out.mesh;
-  mesh.id = rib::RequestId::PointsPolygons;
-  mesh.where = request.where;
-  rib::IntArray nverts(net.triangles.size(), 3), verts;
-  verts.reserve(3 * net.triangles.size());
-  for (const auto& t : net.triangles) verts.insert(verts.end(), {int32_t(t[0]), int32_t(t[1]), int32_t(t[2])});
-  mesh.args = {std::move(nverts), std::move(verts)};
   meshNormals(mesh, P, out.N);
   mesh.params.push_back(floatVariable("P", "vertex point", std::move(P)));
 

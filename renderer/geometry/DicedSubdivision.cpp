@@ -156,13 +156,8 @@ std::optional<DicedSurface> diceSubdivision(const rib::Request& request, const s
       Cs.insert(Cs.end(), {c.x, c.y, c.z});
     }
   }
+  out.mesh = netMesh(net, request.where);
   rib::Request& mesh = out.mesh;
-  mesh.id = rib::RequestId::PointsPolygons;
-  mesh.where = request.where;
-  rib::IntArray nverts(net.triangles.size(), 3), verts;
-  verts.reserve(3 * net.triangles.size());
-  for (const auto& t : net.triangles) verts.insert(verts.end(), {int32_t(t[0]), int32_t(t[1]), int32_t(t[2])});
-  mesh.args = {std::move(nverts), std::move(verts)};
   // The limit normal, or the diced faces' where the derivatives vanish (extraordinary points).
   meshNormals(mesh, P, out.N);
   for (size_t i = 0; i < n; ++i) {

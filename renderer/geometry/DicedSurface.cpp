@@ -5,6 +5,17 @@
 
 namespace ribfarm::geometry {
 
+rib::Request netMesh(const DicedNet& net, const rib::SourceLocation& where) {
+  rib::Request mesh;
+  mesh.id = rib::RequestId::PointsPolygons;
+  mesh.where = where;
+  rib::IntArray nverts(net.triangles.size(), 3), verts;
+  verts.reserve(3 * net.triangles.size());
+  for (const auto& t : net.triangles) verts.insert(verts.end(), {int32_t(t[0]), int32_t(t[1]), int32_t(t[2])});
+  mesh.args = {std::move(nverts), std::move(verts)};
+  return mesh;
+}
+
 void meshNormals(const rib::Request& mesh, const std::vector<float>& P, std::vector<core::Vec3f>& N) {
   const auto* nverts = std::get_if<rib::IntArray>(&mesh.args[0]);
   const auto* verts = std::get_if<rib::IntArray>(&mesh.args[1]);

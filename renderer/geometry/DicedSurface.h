@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "renderer/core/Vector.h"
+#include "renderer/geometry/PatchNet.h"
 #include "renderer/geometry/TrimRegion.h"
 #include "renderer/rib/Request.h"
 
@@ -33,6 +34,9 @@ struct DicedSurface {
     return p.decl.storageClass == rib::StorageClass::FaceVarying && !cornerOfVertex.empty() ? cornerOfVertex[vertex] : vertex;
   }
 };
+
+// The mesh of a diced net: its triangles as a PointsPolygons request from `where`, no variables yet.
+rib::Request netMesh(const DicedNet& net, const rib::SourceLocation& where);
 
 // Area-weighted normals of the faces around each vertex of a PointsPolygons mesh with
 // positions `P` (3 floats a vertex), in the faces' winding; where they cancel, N keeps its value.
