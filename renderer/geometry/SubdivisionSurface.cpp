@@ -100,13 +100,14 @@ unsigned SubdivisionSurface::attachSteps(RTCDevice device, RTCScene scene, const
   return id;
 }
 
-void SubdivisionSurface::limit(unsigned face, float u, float v, Vec3f& P, Vec3f& dPdu, Vec3f& dPdv) const {
+void SubdivisionSurface::limit(unsigned face, float u, float v, Vec3f& P, Vec3f& dPdu, Vec3f& dPdv, unsigned timeStep) const {
   RTCInterpolateArguments args{};
   args.geometry = geometry_;
   args.primID = face;
   args.u = u;
   args.v = v;
   args.bufferType = RTC_BUFFER_TYPE_VERTEX;
+  args.bufferSlot = timeStep;
   args.P = &P.x;
   args.dPdu = &dPdu.x;
   args.dPdv = &dPdv.x;
@@ -122,20 +123,7 @@ Vec3f SubdivisionSurface::limitColor(unsigned face, float u, float v) const {
 
 void SubdivisionSurface::surface(const HitRecord& hit, SurfaceHit& out, SurfaceNeeds) const {
   // The limit surface at the time steps around the ray's time, blended as Embree blends them.
-  auto at = [&](unsigned slot, Vec3f& P, Vec3f& dPdu, Vec3f& dPdv) {
-    RTCInterpolateArguments args{};
-    args.geometry = geometry_;
-    args.primID = hit.primID;
-    args.u = hit.u;
-    args.v = hit.v;
-    args.bufferType = RTC_BUFFER_TYPE_VERTEX;
-    args.bufferSlot = slot;
-    args.P = &P.x;
-    args.dPdu = &dPdu.x;
-    args.dPdv = &dPdv.x;
-    args.valueCount = 3;
-    rtcInterpolate(&args);
-  };
+  auto at = [&](unsigned slot, Vec3f& P, Vec3f& dPdu, Vec3f& dPdv) { limit(hit.primID, hit.u, hit.v, P, dPdu, dPdv, slot); };
   if (timeSteps_ == 1) {
     at(0, out.P, out.dPdu, out.dPdv);
   } else {

@@ -38,8 +38,8 @@ class SubdivisionSurface final : public Shape {
   bool hasColors() const { return !vertexColors_.empty(); }
   // After attach: the limit surface at (u, v) of `face` (Embree's parameters: a quad's own,
   // other faces' N quads at U = 2 (i % 4) + 0.5 + a, V = 2 (i / 4) + 0.5 + b), in the space
-  // it was attached in, and its "Cs" there.
-  void limit(unsigned face, float u, float v, Vec3f& P, Vec3f& dPdu, Vec3f& dPdv) const;
+  // it was attached in, at its motion time step `timeStep`, and its "Cs" there.
+  void limit(unsigned face, float u, float v, Vec3f& P, Vec3f& dPdu, Vec3f& dPdv, unsigned timeStep = 0) const;
   Vec3f limitColor(unsigned face, float u, float v) const;
 
  private:
