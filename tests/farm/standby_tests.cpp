@@ -12,6 +12,7 @@
 
 #include <chrono>
 #include <filesystem>
+#include <initializer_list>
 #include <map>
 #include <zmq.hpp>
 
@@ -66,6 +67,38 @@ bool leads(const std::string& endpoint) {
 // Every task of the database that completed more than once (its attempts "done"): "TASK|N".
 std::vector<std::string> tasksDoneTwice(const Pair& pair) {
   return pair.rows("SELECT task, COUNT(*) FROM attempts WHERE outcome = 'done' GROUP BY task HAVING COUNT(*) > 1");
+}
+
+// Submits `rib` (to the scratch directory's "out") as `job` and waits until its first frame is
+// done: a job still running when the test's fault strikes.
+void submitAndWaitFirstFrame(FarmHarness& farm, const std::string& rib, uint64_t& job) {
+  job = farm.submit(rib, farm.dir() + "/out");
+  ASSERT_NE(job, 0u);
+  ASSERT_TRUE(FarmHarness::waitFor(
+      [&] {
+        auto s = farm.jobStatus(job);
+        return s && s->frames_done() >= 1;
+      },
+      120s));
+}
+
+// The job ends done with its `frames` frames as ribrender makes them, every task completed
+// once; a failure shows the logs of the coordinators named in `logs`.
+void expectJobEndsWholeOnce(Pair& pair, uint64_t job, const std::string& rib, int frames,
+                            std::initializer_list<const char*> logs) {
+  FarmHarness& farm = pair.farm;
+  auto status = farm.waitJob(job, 180s);
+  ASSERT_TRUE(status);
+  std::string logText;
+  for (const char* name : logs) logText += farm.coordinatorLog(name);
+  ASSERT_EQ(status->state(), "done") << framesText(*status) << logText;
+  EXPECT_EQ(status->frames_done(), frames);  // no frame lost
+  expectFramesMatchRibrender(rib, farm.dir() + "/out", farm.dir() + "/ref", frames);
+  EXPECT_EQ(tasksDoneTwice(pair), std::vector<std::string>{});
+  // Every task completed, once.
+  EXPECT_EQ(pair.rows("SELECT COUNT(*) FROM tasks t WHERE NOT EXISTS (SELECT 1 FROM attempts WHERE task = t.id AND "
+                      "outcome = 'done')"),
+            std::vector<std::string>{"0"});
 }
 
 // `name`'s value on the metrics page of the coordinator whose log is `log` (the port it
@@ -205,14 +238,8 @@ TEST(Standby, TheLeaderKilledMidJobTheStandbyLeadsAndTheJobEndsWholeOnce) {
   ASSERT_TRUE(farm.waitWorkers(3, 30s)) << farm.coordinatorLog("a");
   constexpr int kFrames = 6;
   const std::string rib = farm.writeFile("anim.rib", animationRib(kFrames, 160, 120, 3));
-  const uint64_t job = farm.submit(rib, farm.dir() + "/out");
-  ASSERT_NE(job, 0u);
-  ASSERT_TRUE(FarmHarness::waitFor(
-      [&] {
-        auto s = farm.jobStatus(job);
-        return s && s->frames_done() >= 1;
-      },
-      120s));
+  uint64_t job = 0;
+  ASSERT_NO_FATAL_FAILURE(submitAndWaitFirstFrame(farm, rib, job));
   auto before = farm.jobStatus(job);
   ASSERT_TRUE(before);
   ASSERT_LT(before->frames_done(), kFrames) << "the job ended before the kill: nothing was taken over";
@@ -230,16 +257,7 @@ TEST(Standby, TheLeaderKilledMidJobTheStandbyLeadsAndTheJobEndsWholeOnce) {
       << "B did not lead within 10 s of the kill\n" << farm.coordinatorLog("b");
   std::printf("B took the lease %.1f s and answered as the leader %.1f s after A was killed\n", took, since());
 
-  auto status = farm.waitJob(job, 180s);
-  ASSERT_TRUE(status);
-  ASSERT_EQ(status->state(), "done") << framesText(*status) << farm.coordinatorLog("b");
-  EXPECT_EQ(status->frames_done(), kFrames);  // no frame lost
-  expectFramesMatchRibrender(rib, farm.dir() + "/out", farm.dir() + "/ref", kFrames);
-  EXPECT_EQ(tasksDoneTwice(pair), std::vector<std::string>{});
-  // Every task completed, once.
-  EXPECT_EQ(pair.rows("SELECT COUNT(*) FROM tasks t WHERE NOT EXISTS (SELECT 1 FROM attempts WHERE task = t.id AND "
-                      "outcome = 'done')"),
-            std::vector<std::string>{"0"});
+  ASSERT_NO_FATAL_FAILURE(expectJobEndsWholeOnce(pair, job, rib, kFrames, {"b"}));
 
   // The worker given B alone is B's again.
   EXPECT_TRUE(farm.waitWorkers(3, 30s)) << farm.coordinatorLog("worker-2");
@@ -320,14 +338,8 @@ TEST(Standby, TheLeaderCutOffFromPostgresqlLosesTheLeadToTheStandby) {
   ASSERT_TRUE(farm.waitWorkers(2, 30s)) << farm.coordinatorLog("a");
   constexpr int kFrames = 6;
   const std::string rib = farm.writeFile("anim.rib", animationRib(kFrames, 160, 120, 3));
-  const uint64_t job = farm.submit(rib, farm.dir() + "/out");
-  ASSERT_NE(job, 0u);
-  ASSERT_TRUE(FarmHarness::waitFor(
-      [&] {
-        auto s = farm.jobStatus(job);
-        return s && s->frames_done() >= 1;
-      },
-      120s));
+  uint64_t job = 0;
+  ASSERT_NO_FATAL_FAILURE(submitAndWaitFirstFrame(farm, rib, job));
   const std::vector<pid_t> sessions = sessionsOf(pair, a);
   ASSERT_EQ(sessions.size(), 2u) << "the lease's session and the state's";
   for (pid_t p : sessions) ASSERT_EQ(kill(p, SIGSTOP), 0);
@@ -348,15 +360,7 @@ TEST(Standby, TheLeaderCutOffFromPostgresqlLosesTheLeadToTheStandby) {
       [&] { return farm.coordinatorLog("a").find("stops leading") != std::string::npos; }, 30s))
       << farm.coordinatorLog("a");
 
-  auto status = farm.waitJob(job, 180s);
-  ASSERT_TRUE(status);
-  ASSERT_EQ(status->state(), "done") << framesText(*status) << farm.coordinatorLog("b");
-  EXPECT_EQ(status->frames_done(), kFrames);
-  expectFramesMatchRibrender(rib, farm.dir() + "/out", farm.dir() + "/ref", kFrames);
-  EXPECT_EQ(tasksDoneTwice(pair), std::vector<std::string>{});
-  EXPECT_EQ(pair.rows("SELECT COUNT(*) FROM tasks t WHERE NOT EXISTS (SELECT 1 FROM attempts WHERE task = t.id AND "
-                      "outcome = 'done')"),
-            std::vector<std::string>{"0"});
+  ASSERT_NO_FATAL_FAILURE(expectJobEndsWholeOnce(pair, job, rib, kFrames, {"b"}));
   EXPECT_FALSE(leads(pair.a)) << farm.coordinatorLog("a");
 }
 
@@ -373,14 +377,8 @@ TEST(Standby, PostgresqlKilledMidJobAndRestartedACoordinatorLeadsAgainAndTheJobE
   ASSERT_TRUE(farm.waitWorkers(2, 30s)) << farm.coordinatorLog("a");
   constexpr int kFrames = 6;
   const std::string rib = farm.writeFile("anim.rib", animationRib(kFrames, 160, 120, 3));
-  const uint64_t job = farm.submit(rib, farm.dir() + "/out");
-  ASSERT_NE(job, 0u);
-  ASSERT_TRUE(FarmHarness::waitFor(
-      [&] {
-        auto s = farm.jobStatus(job);
-        return s && s->frames_done() >= 1;
-      },
-      120s));
+  uint64_t job = 0;
+  ASSERT_NO_FATAL_FAILURE(submitAndWaitFirstFrame(farm, rib, job));
   ASSERT_EQ(server->kill(), "");
   // The leader cannot renew its lease: it stops leading within the renew deadline.
   const auto killed = std::chrono::steady_clock::now();
@@ -397,13 +395,5 @@ TEST(Standby, PostgresqlKilledMidJobAndRestartedACoordinatorLeadsAgainAndTheJobE
   std::printf("a coordinator led %.1f s after PostgreSQL was back\n",
               std::chrono::duration<double>(std::chrono::steady_clock::now() - restarted).count());
 
-  auto status = farm.waitJob(job, 180s);
-  ASSERT_TRUE(status);
-  ASSERT_EQ(status->state(), "done") << framesText(*status) << farm.coordinatorLog("a") << farm.coordinatorLog("b");
-  EXPECT_EQ(status->frames_done(), kFrames);
-  expectFramesMatchRibrender(rib, farm.dir() + "/out", farm.dir() + "/ref", kFrames);
-  EXPECT_EQ(tasksDoneTwice(pair), std::vector<std::string>{});
-  EXPECT_EQ(pair.rows("SELECT COUNT(*) FROM tasks t WHERE NOT EXISTS (SELECT 1 FROM attempts WHERE task = t.id AND "
-                      "outcome = 'done')"),
-            std::vector<std::string>{"0"});
+  ASSERT_NO_FATAL_FAILURE(expectJobEndsWholeOnce(pair, job, rib, kFrames, {"a", "b"}));
 }
