@@ -3,7 +3,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <fstream>
 #include <numbers>
 
 #include "tests/shading/ShadingTestSupport.h"
@@ -13,6 +12,7 @@ namespace {
 
 using render::RenderSettings;
 
+using testing::coverage;
 using testing::luminance;
 using testing::orthographicScene;
 using testing::pixel;
@@ -20,24 +20,13 @@ using testing::rgbAt;
 
 // The shaders of these tests, in the scratch directory, and the option that finds them.
 std::string shaderPath() {
-  const std::string dir = testing::scratchDir().string();
-  std::ofstream(dir + "/push.sl") << "displacement push(float Km = 0.25) {\n  P += Km * normalize(N);\n"
-                                     "  N = calculatenormal(P);\n}\n";
-  std::ofstream(dir + "/ridges.sl") << "displacement ridges(float Km = 0.15; float freq = 6) {\n"
-                                       "  P += Km * abs(sin(s * freq * PI)) * normalize(N);\n  N = calculatenormal(P);\n}\n";
-  std::ofstream(dir + "/explode.sl") << "displacement explode(float Km = 1e30) {\n  P += Km * normalize(N);\n"
-                                        "  N = calculatenormal(P);\n}\n";
-  std::ofstream(dir + "/divide.sl") << "displacement divide(float zero = 0) {\n  P += normalize(N) / zero;\n"
-                                       "  N = calculatenormal(P) / zero;\n}\n";
-  return "Option \"searchpath\" \"shader\" [\"" + dir + ":&\"]\n";
-}
-
-// The image's coverage in pixels: the sum of its alpha.
-double coverage(const image::RenderedImage& im) {
-  double sum = 0;
-  for (int y = im.y0; y < im.y0 + im.height; ++y)
-    for (int x = im.x0; x < im.x0 + im.width; ++x) sum += pixel(im, x, y, 3);
-  return sum;
+  return testing::scratchShaders({
+      {"push", "displacement push(float Km = 0.25) {\n  P += Km * normalize(N);\n  N = calculatenormal(P);\n}\n"},
+      {"ridges", "displacement ridges(float Km = 0.15; float freq = 6) {\n"
+                 "  P += Km * abs(sin(s * freq * PI)) * normalize(N);\n  N = calculatenormal(P);\n}\n"},
+      {"explode", "displacement explode(float Km = 1e30) {\n  P += Km * normalize(N);\n  N = calculatenormal(P);\n}\n"},
+      {"divide", "displacement divide(float zero = 0) {\n  P += normalize(N) / zero;\n  N = calculatenormal(P) / zero;\n}\n"},
+  });
 }
 
 // 100 x 100 pixels over [-2, 2]^2: 25 pixels a unit.

@@ -4,7 +4,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <fstream>
 
 #include "tests/shading/ShadingTestSupport.h"
 
@@ -12,26 +11,19 @@ namespace ribfarm::shading {
 namespace {
 
 using render::RenderSettings;
+using testing::coverage;
 using testing::orthographicScene;
 using testing::pixel;
 
 std::string shaderPath() {
-  const std::string dir = testing::scratchDir().string();
-  std::ofstream(dir + "/meshpush.sl") << "displacement meshpush(float Km = 0.25) {\n  P += Km * normalize(N);\n"
-                                         "  N = calculatenormal(P);\n}\n";
-  std::ofstream(dir + "/meshridges.sl") << "displacement meshridges(float Km = 0.1; float freq = 5) {\n"
-                                           "  P += Km * abs(sin((s + t) * freq * PI)) * normalize(N);\n  N = calculatenormal(P);\n}\n";
-  std::ofstream(dir + "/meshexplode.sl") << "displacement meshexplode(float Km = 1e30) {\n  P += Km * normalize(N);\n}\n";
-  std::ofstream(dir + "/meshdivide.sl") << "displacement meshdivide(float zero = 0) {\n  P += normalize(N) / zero;\n}\n";
-  std::ofstream(dir + "/meshlift.sl") << "displacement meshlift(float height = 0) {\n  P += height * normalize(N);\n}\n";
-  return "Option \"searchpath\" \"shader\" [\"" + dir + ":&\"]\n";
-}
-
-double coverage(const image::RenderedImage& im) {
-  double sum = 0;
-  for (int y = 0; y < im.height; ++y)
-    for (int x = 0; x < im.width; ++x) sum += pixel(im, x, y, 3);
-  return sum;
+  return testing::scratchShaders({
+      {"meshpush", "displacement meshpush(float Km = 0.25) {\n  P += Km * normalize(N);\n  N = calculatenormal(P);\n}\n"},
+      {"meshridges", "displacement meshridges(float Km = 0.1; float freq = 5) {\n"
+                     "  P += Km * abs(sin((s + t) * freq * PI)) * normalize(N);\n  N = calculatenormal(P);\n}\n"},
+      {"meshexplode", "displacement meshexplode(float Km = 1e30) {\n  P += Km * normalize(N);\n}\n"},
+      {"meshdivide", "displacement meshdivide(float zero = 0) {\n  P += normalize(N) / zero;\n}\n"},
+      {"meshlift", "displacement meshlift(float height = 0) {\n  P += height * normalize(N);\n}\n"},
+  });
 }
 
 // Pixels not fully covered that have fully covered pixels on both sides, along their row or

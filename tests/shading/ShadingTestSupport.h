@@ -8,8 +8,11 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <functional>
+#include <initializer_list>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "renderer/core/Vector.h"
@@ -44,6 +47,22 @@ inline std::filesystem::path scratchDir() {
   auto dir = std::filesystem::temp_directory_path() / ("ribfarm-shading-" + std::to_string(getpid()));
   std::filesystem::create_directories(dir);
   return dir;
+}
+
+// Writes each of `shaders` (name, source) as NAME.sl in the scratch directory; returns the
+// option that finds them there before the standard shaders.
+inline std::string scratchShaders(std::initializer_list<std::pair<const char*, std::string>> shaders) {
+  const std::string dir = scratchDir().string();
+  for (const auto& [name, source] : shaders) std::ofstream(dir + "/" + name + ".sl") << source;
+  return "Option \"searchpath\" \"shader\" [\"" + dir + ":&\"]\n";
+}
+
+// The image's coverage in pixels: the sum of its alpha.
+inline double coverage(const RenderedImage& im) {
+  double sum = 0;
+  for (int y = im.y0; y < im.y0 + im.height; ++y)
+    for (int x = im.x0; x < im.x0 + im.width; ++x) sum += pixel(im, x, y, 3);
+  return sum;
 }
 
 // An RGB float image of w x h written to `name` in the scratch directory; returns its path.
