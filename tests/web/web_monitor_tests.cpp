@@ -48,6 +48,13 @@ json postJson(httplib::Client& http, const std::string& path, const std::string&
 }
 
 // Whether the event stream so far has a job event saying a job is done.
+// The job's end comes first among a sample's events, its frames', tiles' and workers' after it.
+bool seenEveryKind(const std::string& stream) {
+  for (const char* kind : {"event: workers", "event: tile", "event: frame"})
+    if (stream.find(kind) == std::string::npos) return false;
+  return true;
+}
+
 bool saysJobDone(const std::string& stream) {
   const std::string head = "event: job\ndata: ";
   for (size_t at = stream.find(head); at != std::string::npos; at = stream.find(head, at + 1)) {
@@ -120,7 +127,8 @@ TEST(WebMonitor, AWrittenFrameHasAThumbnailAndTheEventStreamFollowsTheJob) {
   const int port = farm.loggedPort(kMonitorLine);
   ASSERT_GT(port, 0) << farm.coordinatorLog();
 
-  // The stream is read on a thread of its own until it has seen the job end.
+  // The stream is read on a thread of its own until it has seen the job end and every kind of
+  // event.
   std::string stream;
   std::mutex streamMutex;
   std::atomic<bool> ended{false};
@@ -130,8 +138,7 @@ TEST(WebMonitor, AWrittenFrameHasAThumbnailAndTheEventStreamFollowsTheJob) {
     events.Get("/api/v1/events", [&](const char* data, size_t size) {
       std::lock_guard lock(streamMutex);
       stream.append(data, size);
-      const bool done = saysJobDone(stream);
-      return !done;
+      return !(saysJobDone(stream) && seenEveryKind(stream));
     });
     ended = true;
   });
@@ -149,13 +156,24 @@ TEST(WebMonitor, AWrittenFrameHasAThumbnailAndTheEventStreamFollowsTheJob) {
     std::lock_guard lock(streamMutex);
     return stream.find(": ribfarm events") != std::string::npos;
   }, 30s));
+  // The stream carries differences between samples, four a second: the job is seen waiting
+  // before a worker comes, so its frame's and tiles' changes are differences the stream shows
+  // however fast the render then is (a job that comes and ends within one sample is seen only
+  // as its end).
+  const uint64_t id = farm.submit(farm.writeFile("one.rib", quickFrame(1)), farm.dir() + "/out", "2x2");
+  ASSERT_TRUE(FarmHarness::waitFor([&] {
+    std::lock_guard lock(streamMutex);
+    return stream.find("\"id\":" + std::to_string(id)) != std::string::npos;
+  }, 30s)) << stream;
   farm.startWorker();
   ASSERT_TRUE(farm.waitWorkers(1, 30s));
-  const uint64_t id = farm.submit(farm.writeFile("one.rib", quickFrame(1)), farm.dir() + "/out", "2x2");
   auto status = farm.waitJob(id, 60s);
   ASSERT_TRUE(status);
   ASSERT_EQ(status->state(), "done") << farm.coordinatorLog();
-  ASSERT_TRUE(FarmHarness::waitFor([&] { return ended.load(); }, 30s));
+  ASSERT_TRUE(FarmHarness::waitFor([&] { return ended.load(); }, 30s)) << [&] {
+    std::lock_guard lock(streamMutex);
+    return stream;
+  }();
   {
     std::lock_guard lock(streamMutex);
     EXPECT_NE(stream.find("event: workers"), std::string::npos) << stream;
