@@ -83,18 +83,9 @@ std::optional<DicedSurface> dicePolygons(const rib::Request& request, const stat
     const std::array<uint32_t, 3> v = polygons.triangleVertices(q.triangle);
     return b[0] * polygons.objectPosition(v[0]) + b[1] * polygons.objectPosition(v[1]) + b[2] * polygons.objectPosition(v[2]);
   };
-  // Sides measured through samples along them, so that a side crossing the eye's plane counts
-  // its part in front (one behind the eye altogether gets one segment).
   auto sidePixels = [&](size_t p, int side) {
-    if (!tessellation.hasCamera()) return kSegmentsWithoutCamera * pixelsPerSegment;
-    static constexpr std::array<std::array<float, 4>, 4> kEnds{{{0, 0, 1, 0}, {1, 0, 1, 1}, {0, 1, 1, 1}, {0, 0, 0, 1}}};
-    const auto& e = kEnds[size_t(side)];
-    std::array<Vec3f, kSideSamples> along;
-    for (size_t k = 0; k < along.size(); ++k) {
-      const float t = float(k) / float(along.size() - 1);
-      along[k] = position({uint32_t(p), e[0] + t * (e[2] - e[0]), e[1] + t * (e[3] - e[1])});
-    }
-    return tessellation.rasterLength(along);
+    return patchSidePixels<kSideSamples>(tessellation, kSegmentsWithoutCamera * pixelsPerSegment, p, side,
+                                         [&](const DicedNet::Site& site) { return position(site); });
   };
   const DicedNet net = diceNet(patches, sidePixels, pixelsPerSegment, Tessellation::kMaxDicedSide, kMaxDicedVertices);
 

@@ -113,18 +113,10 @@ std::optional<DicedSurface> diceSubdivision(const rib::Request& request, const s
     surface.limit(fp.face, l.u, l.v, l.P, l.dPdu, l.dPdv);
     return l;
   };
-  // Sides measured through samples along the limit surface (its edges curve), counting their
-  // part in front of the eye.
+  // Sides measured through samples along the limit surface (its edges curve).
   auto sidePixels = [&](size_t p, int side) {
-    if (!tessellation.hasCamera()) return kSegmentsWithoutCamera * pixelsPerSegment;
-    static constexpr std::array<std::array<float, 4>, 4> kEnds{{{0, 0, 1, 0}, {1, 0, 1, 1}, {0, 1, 1, 1}, {0, 0, 0, 1}}};
-    const auto& e = kEnds[size_t(side)];
-    std::array<Vec3f, kSideSamples> along;
-    for (size_t k = 0; k < along.size(); ++k) {
-      const float t = float(k) / float(along.size() - 1);
-      along[k] = limit({uint32_t(p), e[0] + t * (e[2] - e[0]), e[1] + t * (e[3] - e[1])}).P;
-    }
-    return tessellation.rasterLength(along);
+    return patchSidePixels<kSideSamples>(tessellation, kSegmentsWithoutCamera * pixelsPerSegment, p, side,
+                                         [&](const DicedNet::Site& site) { return limit(site).P; });
   };
   const DicedNet net = diceNet(patches, sidePixels, pixelsPerSegment, Tessellation::kMaxDicedSide, kMaxDicedVertices);
 

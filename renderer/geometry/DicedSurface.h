@@ -5,12 +5,15 @@
 // values, or facevarying ones (a polygon mesh's: faces that share a vertex may disagree, as at
 // texture seams), a vertex's then read at the corner cornerOfVertex names. A trimmed
 // NuPatch's grid keeps its trim region, applied to the moved grid's hits.
+#include <array>
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <vector>
 
 #include "renderer/core/Vector.h"
 #include "renderer/geometry/PatchNet.h"
+#include "renderer/geometry/Tessellation.h"
 #include "renderer/geometry/TrimRegion.h"
 #include "renderer/rib/Request.h"
 
@@ -37,6 +40,23 @@ struct DicedSurface {
 
 // The mesh of a diced net: its triangles as a PointsPolygons request from `where`, no variables yet.
 rib::Request netMesh(const DicedNet& net, const rib::SourceLocation& where);
+
+// The length on screen of side `side` of net patch `patch` (0..3: b = 0, a = 1, b = 1, a = 0),
+// measured through `Samples` points along it at `position(site)`, so that a side crossing the
+// eye's plane counts its part in front (one behind the eye altogether gets one segment); with
+// no camera, `withoutCamera` pixels.
+template <size_t Samples, typename Position>
+float patchSidePixels(const Tessellation& tessellation, float withoutCamera, size_t patch, int side, Position&& position) {
+  if (!tessellation.hasCamera()) return withoutCamera;
+  static constexpr std::array<std::array<float, 4>, 4> kEnds{{{0, 0, 1, 0}, {1, 0, 1, 1}, {0, 1, 1, 1}, {0, 0, 0, 1}}};
+  const auto& e = kEnds[size_t(side)];
+  std::array<Vec3f, Samples> along;
+  for (size_t k = 0; k < Samples; ++k) {
+    const float t = float(k) / float(Samples - 1);
+    along[k] = position(DicedNet::Site{uint32_t(patch), e[0] + t * (e[2] - e[0]), e[1] + t * (e[3] - e[1])});
+  }
+  return tessellation.rasterLength(along);
+}
 
 // Area-weighted normals of the faces around each vertex of a PointsPolygons mesh with
 // positions `P` (3 floats a vertex), in the faces' winding; where they cancel, N keeps its value.
