@@ -92,13 +92,7 @@ std::optional<DicedSurface> dicePolygons(const rib::Request& request, const stat
   DicedSurface out;
   const size_t n = net.vertices.size();
   rib::FloatArray P(3 * n);
-  out.N.assign(n, Vec3f{});
-  out.dPdu.resize(n);
-  out.dPdv.resize(n);
-  out.u.resize(n);
-  out.v.resize(n);
-  out.du.resize(n);
-  out.dv.resize(n);
+  out.resizeVertices(n);
   for (size_t i = 0; i < n; ++i) {
     const DicedNet::Site& site = net.vertices[i];
     Barycentric b;

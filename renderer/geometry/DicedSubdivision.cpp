@@ -123,13 +123,7 @@ std::optional<DicedSurface> diceSubdivision(const rib::Request& request, const s
   DicedSurface out;
   const size_t n = net.vertices.size();
   rib::FloatArray P(3 * n), Cs;
-  out.N.assign(n, Vec3f{});
-  out.dPdu.resize(n);
-  out.dPdv.resize(n);
-  out.u.resize(n);
-  out.v.resize(n);
-  out.du.resize(n);
-  out.dv.resize(n);
+  out.resizeVertices(n);
   std::vector<Vec3f> limitNormals(n);
   for (size_t i = 0; i < n; ++i) {
     const DicedNet::Site& site = net.vertices[i];

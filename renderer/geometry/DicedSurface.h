@@ -32,6 +32,12 @@ struct DicedSurface {
   std::optional<Trim> trim;
 
   size_t vertexCount() const { return N.size(); }
+  // Room for n vertices' shading values, N zero until set.
+  void resizeVertices(size_t n) {
+    N.assign(n, core::Vec3f{});
+    for (auto* d : {&dPdu, &dPdv}) d->resize(n);
+    for (auto* f : {&u, &v, &du, &dv}) f->resize(n);
+  }
   // The element of `p` (a variable of `mesh`) that holds vertex `vertex`'s value.
   size_t element(const rib::Parameter& p, size_t vertex) const {
     return p.decl.storageClass == rib::StorageClass::FaceVarying && !cornerOfVertex.empty() ? cornerOfVertex[vertex] : vertex;
