@@ -69,9 +69,13 @@ std::vector<std::string> tasksDoneTwice(const Pair& pair) {
   return pair.rows("SELECT task, COUNT(*) FROM attempts WHERE outcome = 'done' GROUP BY task HAVING COUNT(*) > 1");
 }
 
-// Submits `rib` (to the scratch directory's "out") as `job` and waits until its first frame is
-// done: a job still running when the test's fault strikes.
-void submitAndWaitFirstFrame(FarmHarness& farm, const std::string& rib, uint64_t& job) {
+// Frames of the animation the tests' faults strike in the middle of.
+constexpr int kFrames = 6;
+
+// Writes the animation (`rib`), submits it (to the scratch directory's "out") as `job` and
+// waits until its first frame is done: a job still running when the test's fault strikes.
+void submitAnimationAndWaitFirstFrame(FarmHarness& farm, std::string& rib, uint64_t& job) {
+  rib = farm.writeFile("anim.rib", animationRib(kFrames, 160, 120, 3));
   job = farm.submit(rib, farm.dir() + "/out");
   ASSERT_NE(job, 0u);
   ASSERT_TRUE(FarmHarness::waitFor(
@@ -236,10 +240,9 @@ TEST(Standby, TheLeaderKilledMidJobTheStandbyLeadsAndTheJobEndsWholeOnce) {
   // Given B alone: B sends it to A, and once A is gone it goes back to B.
   farm.startWorkerAt(pair.b);
   ASSERT_TRUE(farm.waitWorkers(3, 30s)) << farm.coordinatorLog("a");
-  constexpr int kFrames = 6;
-  const std::string rib = farm.writeFile("anim.rib", animationRib(kFrames, 160, 120, 3));
+  std::string rib;
   uint64_t job = 0;
-  ASSERT_NO_FATAL_FAILURE(submitAndWaitFirstFrame(farm, rib, job));
+  ASSERT_NO_FATAL_FAILURE(submitAnimationAndWaitFirstFrame(farm, rib, job));
   auto before = farm.jobStatus(job);
   ASSERT_TRUE(before);
   ASSERT_LT(before->frames_done(), kFrames) << "the job ended before the kill: nothing was taken over";
@@ -336,10 +339,9 @@ TEST(Standby, TheLeaderCutOffFromPostgresqlLosesTheLeadToTheStandby) {
   farm.startWorker();
   farm.startWorker();
   ASSERT_TRUE(farm.waitWorkers(2, 30s)) << farm.coordinatorLog("a");
-  constexpr int kFrames = 6;
-  const std::string rib = farm.writeFile("anim.rib", animationRib(kFrames, 160, 120, 3));
+  std::string rib;
   uint64_t job = 0;
-  ASSERT_NO_FATAL_FAILURE(submitAndWaitFirstFrame(farm, rib, job));
+  ASSERT_NO_FATAL_FAILURE(submitAnimationAndWaitFirstFrame(farm, rib, job));
   const std::vector<pid_t> sessions = sessionsOf(pair, a);
   ASSERT_EQ(sessions.size(), 2u) << "the lease's session and the state's";
   for (pid_t p : sessions) ASSERT_EQ(kill(p, SIGSTOP), 0);
@@ -375,10 +377,9 @@ TEST(Standby, PostgresqlKilledMidJobAndRestartedACoordinatorLeadsAgainAndTheJobE
   farm.startWorker();
   farm.startWorker();
   ASSERT_TRUE(farm.waitWorkers(2, 30s)) << farm.coordinatorLog("a");
-  constexpr int kFrames = 6;
-  const std::string rib = farm.writeFile("anim.rib", animationRib(kFrames, 160, 120, 3));
+  std::string rib;
   uint64_t job = 0;
-  ASSERT_NO_FATAL_FAILURE(submitAndWaitFirstFrame(farm, rib, job));
+  ASSERT_NO_FATAL_FAILURE(submitAnimationAndWaitFirstFrame(farm, rib, job));
   ASSERT_EQ(server->kill(), "");
   // The leader cannot renew its lease: it stops leading within the renew deadline.
   const auto killed = std::chrono::steady_clock::now();
