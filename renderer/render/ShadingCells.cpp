@@ -25,13 +25,13 @@ Vec3f rayDirection(const RTCRayHit& rh) { return {rh.ray.dir_x, rh.ray.dir_y, rh
 
 bool shadingReuseOption(const state::Options& o) {
   auto it = o.options.find("render");
-  if (it == o.options.end()) return false;
+  if (it == o.options.end()) return true;
   for (const rib::Parameter& p : it->second) {
     if (p.name != "shadingreuse") continue;
     if (const auto* f = p.floats(); f && !f->empty()) return f->front() != 0;
     if (const auto* n = p.ints(); n && !n->empty()) return n->front() != 0;
   }
-  return false;
+  return true;
 }
 
 float cellRate(float shadingRate) {

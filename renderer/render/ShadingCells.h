@@ -35,7 +35,7 @@ struct ShadingReuse {
   bool perspective = true;
 };
 
-// Option "render" "shadingreuse": 1 turns reuse on; off (every sample shaded) by default.
+// Option "render" "shadingreuse": on by default, as a REYES hider shades; 0 shades every sample.
 bool shadingReuseOption(const state::Options& o);
 
 // The rate cells use for a ShadingRate: at most kMaxCellRate (cells of 32 x 32 pixels, beyond

@@ -19,13 +19,12 @@ using testing::allFinite;
 using testing::expectSameForAnyThreadsAndBuckets;
 using testing::renderOne;
 
-const std::string kReuseOff = "Option \"render\" \"float shadingreuse\" [0]\n";
+const std::string& kReuseOff = testing::kEverySampleShaded;
 
 // A perspective camera 4 units from the origin looking down +z, `options` before the world;
-// shading reuse on unless `options` says otherwise (kReuseOff).
+// shading reuse on (the default) unless `options` says otherwise (kReuseOff).
 std::string perspective(int res, const std::string& options, const std::string& world) {
-  const std::string reuse = options.find("shadingreuse") == std::string::npos ? "Option \"render\" \"float shadingreuse\" [1]\n" : "";
-  return "Format " + std::to_string(res) + " " + std::to_string(res) + " 1\nProjection \"perspective\" \"fov\" 40\n" + reuse +
+  return "Format " + std::to_string(res) + " " + std::to_string(res) + " 1\nProjection \"perspective\" \"fov\" 40\n" +
          options + "Translate 0 0 4\nWorldBegin\nLightSource \"distantlight\" 1 \"from\" [1 2 -3] \"to\" [0 0 0]\n"
          "LightSource \"ambientlight\" 2 \"intensity\" 0.2\n" + world + "WorldEnd\n";
 }

@@ -20,10 +20,11 @@ constexpr float kHeight = 2, kIntensity = 8;
 constexpr int kSize = 40;  // pixels 0.1 wide: the four at the centre lie within 0.07 of the axis
 
 // The floor's light at the centre of a 40 x 40 render, a disk light of `radius` at z = -2
-// facing the floor z = 0 (one-sided, so the camera does not see it), under `attributes`.
+// facing the floor z = 0 (one-sided, so the camera does not see it), under `attributes`. Every
+// camera sample is shaded, so that the four pixels average 4 x 4 x 64 samples of the light.
 float lightOnAxis(float radius, const std::string& attributes, std::vector<std::string>* messages = nullptr) {
   const std::string rib = orthographicScene(
-      kSize, kSize, "PixelSamples 4 4\n",
+      kSize, kSize, "PixelSamples 4 4\n" + testing::kEverySampleShaded,
       "AttributeBegin\nSides 1\nAttribute \"light\" \"integer nsamples\" [64]\n" + attributes +
           "AreaLightSource \"arealight\" 1 \"intensity\" " + std::to_string(kIntensity) + "\nSurface \"constant\"\nDisk " +
           std::to_string(-kHeight) + " " + std::to_string(radius) + " 360\nAttributeEnd\nIlluminate 1 1\n" +

@@ -81,8 +81,9 @@ image::RenderedImage ridgedPlane(bool shadows, bool bumpOnly) {
   const std::string light = std::string("Attribute \"light\" \"shadows\" \"") + (shadows ? "on" : "off") +
                             "\"\nLightSource \"distantlight\" 1 \"from\" [-3 0 -1] \"to\" [0 0 0]\n"
                             "LightSource \"ambientlight\" 2 \"intensity\" 0.05\n";
+  // Every sample shaded: the troughs' shadow edges counted as the samples see them.
   return testing::renderOne(orthographicScene(
-      80, 80, shaderPath(),
+      80, 80, shaderPath() + testing::kEverySampleShaded,
       light + "Surface \"matte\"\nAttribute \"displacementbound\" \"sphere\" [0.15]\n" +
           (bumpOnly ? "Attribute \"displacement\" \"bumponly\" [1]\n" : "") +
           "Displacement \"ridges\"\nPatch \"bilinear\" \"P\" [-2 2 0  2 2 0  -2 -2 0  2 -2 0]\n"));

@@ -234,6 +234,8 @@ TEST_F(PixieComparison, RibToolsChairAndSimpleMugUnderTheDefaultSurface) {
 //    displacements differ in their noise too (dented 29.8, asteroid 22.6, micro_bumps 21.2);
 //  - displacement is bump mapping here and true displacement in Pixie (until Step 9): the
 //    silhouettes of wavy (9.0) and borg_metal (8.6) move in Pixie's only;
+//  - both shade once per ShadingRate area and hold the colour over it ("constant"), Pixie on
+//    its micropolygon grids and ribfarm on its screen cells: show_st's gradient (43.1 dB);
 //  - glass (19.5) traces refraction through the sphere in both, with other ray depths and
 //    offsets (not looked into further).
 // Not compared: randgrid, expensive, SpaceTest, DPBlueMarble and pinkGranite (Pixie's sdrc
@@ -298,7 +300,7 @@ INSTANTIATE_TEST_SUITE_P(
         SharedShader{"sl/aqsis", "surface/constant.sl", surfaceScene("constant"), 47},
         SharedShader{"sl/aqsis", "surface/paintedplastic.sl", surfaceScene("paintedplastic"), 43},
         SharedShader{"sl/aqsis", "surface/shinymetal.sl", surfaceScene("shinymetal"), 43},
-        SharedShader{"sl/aqsis", "surface/show_st.sl", "Surface \"show_st\"\n" + kSphere, 45},
+        SharedShader{"sl/aqsis", "surface/show_st.sl", "Surface \"show_st\"\n" + kSphere, 40},
         SharedShader{"sl/aqsis", "surface/show_N.sl", "Surface \"show_N\"\n" + kSphere, 23},
         SharedShader{"sl/aqsis", "surface/uvtest.sl", kSharedLights + "Surface \"uvtest\"\n" + kSphere, 43},
         SharedShader{"sl/aqsis", "surface/cellnoisetest.sl", surfaceScene("cellnoisetest"), 20},

@@ -28,6 +28,7 @@ namespace ribfarm::shading::testing {
 using image::RenderedImage;
 using core::Vec3f;
 using render::testing::pixel;
+using render::testing::kEverySampleShaded;
 using render::testing::renderOne;
 
 inline Vec3f rgbAt(const RenderedImage& im, int x, int y) { return {pixel(im, x, y, 0), pixel(im, x, y, 1), pixel(im, x, y, 2)}; }

@@ -149,9 +149,12 @@ TEST(DepthMaps, AShadowDisplayWithAnotherModeWarnsAndStoresDepth) {
 TEST(ShadowMaps, ATwoPassSceneShadowsAsRayTracedShadows) {
   const fs::path dir = testDir();
   const std::string map = (dir / "spot.shad").string();
-  auto mapped = renderFile(writeFile(dir / "map.rib", twoPassScene(map, "shadow", 512, map)));
-  auto traced = renderFile(writeFile(dir / "traced.rib", twoPassScene(map, "shadow", 512, "raytrace")));
-  auto unshadowed = renderFile(writeFile(dir / "none.rib", twoPassScene(map, "shadow", 512, "")));
+  // Every sample shaded: with shading cells, a cell on the shadow's edge takes its centre's
+  // answer for all its samples, and the two methods' edges differ by whole cells (44.2 dB).
+  const std::string& everySample = testing::kEverySampleShaded;
+  auto mapped = renderFile(writeFile(dir / "map.rib", everySample + twoPassScene(map, "shadow", 512, map)));
+  auto traced = renderFile(writeFile(dir / "traced.rib", everySample + twoPassScene(map, "shadow", 512, "raytrace")));
+  auto unshadowed = renderFile(writeFile(dir / "none.rib", everySample + twoPassScene(map, "shadow", 512, "")));
   ASSERT_EQ(mapped.frames.size(), 2u) << ::testing::PrintToString(mapped.messages);
   ASSERT_EQ(traced.frames.size(), 2u);
   ASSERT_EQ(unshadowed.frames.size(), 2u);

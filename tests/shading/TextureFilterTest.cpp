@@ -22,7 +22,8 @@ image::RenderedImage floorRender(const std::string& map, int samples, float widt
   std::ofstream(dir + "/texshow.sl") << "surface texshow(string map = \"\"; float width = 1) {\n  Oi = 1;\n"
                                         "  Ci = color texture(map, \"width\", width);\n}\n";
   const std::string n = std::to_string(samples);
-  return testing::renderOne("Option \"searchpath\" \"shader\" [\"" + dir + ":&\"]\nFormat 64 32 1\nPixelSamples " + n + " " + n +
+  // Every sample shaded: the reference's 144 samples a pixel integrate the texture.
+  return testing::renderOne(testing::kEverySampleShaded + "Option \"searchpath\" \"shader\" [\"" + dir + ":&\"]\nFormat 64 32 1\nPixelSamples " + n + " " + n +
                             "\nPixelFilter \"box\" 1 1\nProjection \"perspective\" \"fov\" 40\nTranslate 0 -1 0\nWorldBegin\n"
                             "Surface \"texshow\" \"string map\" \"" + map + "\" \"float width\" " + std::to_string(width) +
                             "\nPatch \"bilinear\" \"P\" [-10 0 1  10 0 1  -10 0 60  10 0 60]\nWorldEnd\n");

@@ -42,14 +42,16 @@ struct Pair {
   std::vector<std::string> messages;
 };
 
-// The C++ reference shaders, and the .sl ones found along `shaderPath`.
+// The C++ reference shaders, and the .sl ones found along `shaderPath`, each camera sample
+// shaded (C++ shaders do not run in batches, so they never share a shading cell).
 Pair renderBoth(const std::string& rib, const std::string& shaderPath) {
   Pair p;
   render::RenderSettings reference;
   reference.shaders = &shading::referenceShaders();
-  p.native = render::testing::renderOne(rib, reference);
+  const std::string& everySample = render::testing::kEverySampleShaded;
+  p.native = render::testing::renderOne(everySample + rib, reference);
   const std::string path = "Option \"searchpath\" \"shader\" [\"" + shaderPath + "\"]\n";
-  p.language = render::testing::renderOne(path + rib, {}, &p.messages);
+  p.language = render::testing::renderOne(everySample + path + rib, {}, &p.messages);
   return p;
 }
 

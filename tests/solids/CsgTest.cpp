@@ -28,8 +28,8 @@ std::string solid(const std::string& operation, const std::string& first, const 
 }
 
 image::RenderedImage render(const std::string& world, std::vector<std::string>* messages = nullptr,
-                            const std::string& surface = "Surface \"constant\"\n") {
-  return renderOne(orthographic(400, surface + world), {}, messages);
+                            const std::string& surface = "Surface \"constant\"\n", const std::string& options = "") {
+  return renderOne(options + orthographic(400, surface + world), {}, messages);
 }
 
 float depthAt(const image::RenderedImage& im, float x, float y) {
@@ -61,8 +61,9 @@ TEST(Csg, IntersectionIsTheLens) {
 
 TEST(Csg, UnionIsThePrimitivesAsTheyAre) {
   const std::string lit = "LightSource \"distantlight\" 1 \"from\" [1 1 -1] \"to\" [0 0 0]\nSurface \"plastic\"\n";
+  // Every sample shaded: solids do not share shading cells, so neither do the spheres.
   auto csg = render(solid("union", kA, kB), nullptr, lit);
-  auto plain = render(kA + kB, nullptr, lit);
+  auto plain = render(kA + kB, nullptr, lit, testing::kEverySampleShaded);
   ASSERT_EQ(csg.rgba.size(), plain.rgba.size());
   // All but a pixel or two where B's silhouette grazes (measured: 2 of 160,000, 64.8 dB).
   size_t differ = 0;

@@ -10,6 +10,10 @@
 
 namespace ribfarm::render::testing {
 
+// Turns shading reuse (ShadingCells.h, on by default) off: for the tests that measure what each
+// camera sample integrates, or compare with shaders or hiders that shade every sample.
+inline const std::string kEverySampleShaded = "Option \"render\" \"float shadingreuse\" [0]\n";
+
 inline std::vector<std::shared_ptr<const state::FrameScene>> scenes(const std::string& rib, std::vector<std::string>* messages = nullptr) {
   std::vector<std::shared_ptr<const state::FrameScene>> frames;
   auto sink = [&](const rib::Diagnostic& d) {
