@@ -87,7 +87,7 @@ std::optional<DicedSurface> dicePolygons(const rib::Request& request, const stat
     return patchSidePixels<kSideSamples>(tessellation, kSegmentsWithoutCamera * pixelsPerSegment, p, side,
                                          [&](const DicedNet::Site& site) { return position(site); });
   };
-  const DicedNet net = diceNet(patches, sidePixels, pixelsPerSegment, Tessellation::kMaxDicedSide, kMaxDicedVertices);
+  const DicedNet net = diceNet(patches, sidePixels, pixelsPerSegment, Tessellation::kMaxDicedSide, kMaxDicedVertices, tessellation);
 
   DicedSurface out;
   const size_t n = net.vertices.size();

@@ -118,7 +118,7 @@ std::optional<DicedSurface> diceSubdivision(const rib::Request& request, const s
     return patchSidePixels<kSideSamples>(tessellation, kSegmentsWithoutCamera * pixelsPerSegment, p, side,
                                          [&](const DicedNet::Site& site) { return limit(site).P; });
   };
-  const DicedNet net = diceNet(patches, sidePixels, pixelsPerSegment, Tessellation::kMaxDicedSide, kMaxDicedVertices);
+  const DicedNet net = diceNet(patches, sidePixels, pixelsPerSegment, Tessellation::kMaxDicedSide, kMaxDicedVertices, tessellation);
 
   DicedSurface out;
   const size_t n = net.vertices.size();

@@ -58,6 +58,8 @@ std::optional<rib::Request> diceQuadric(const rib::Request& r, const state::Attr
     segU = std::max(Tessellation::kMinSegments, int(double(segU) / std::sqrt(over)));
     segV = std::max(Tessellation::kMinSegments, int(double(segV) / std::sqrt(over)));
   }
+  segU = std::max(1, tessellation.chosen(segU));
+  segV = std::max(1, tessellation.chosen(segV));
   const int gridU = segU + 1, gridV = segV + 1;
   const std::vector<QuadricVariable> variables = readQuadricVariables(r, int(a.color.size()), sink);
   rib::FloatArray P, N, st;

@@ -24,7 +24,7 @@ std::pair<float, float> sidePoint(int side, float t) {
 }  // namespace
 
 DicedNet diceNet(std::span<const NetPatch> patches, const std::function<float(size_t, int)>& sidePixels,
-                 float pixelsPerSegment, int maxSegments, size_t maxVertices) {
+                 float pixelsPerSegment, int maxSegments, size_t maxVertices, const Tessellation& tessellation) {
   const float firstPerSegment = std::fmax(pixelsPerSegment, 1e-3f), longest = float(maxSegments) * firstPerSegment;
   // The edges, each named by its corner points (smaller first), in the order patches reach them.
   std::map<std::pair<uint32_t, uint32_t>, size_t> edgeOf;
@@ -55,6 +55,7 @@ DicedNet diceNet(std::span<const NetPatch> patches, const std::function<float(si
     }
     if (total <= double(maxVertices) || std::all_of(segments.begin(), segments.end(), [](int n) { return n == 1; })) break;
   }
+  for (int& n : segments) n = std::clamp(tessellation.chosen(n), 1, maxSegments);
 
   DicedNet net;
   std::map<uint32_t, uint32_t> cornerVertex;

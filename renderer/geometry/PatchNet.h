@@ -12,6 +12,8 @@
 #include <span>
 #include <vector>
 
+#include "renderer/geometry/Tessellation.h"
+
 namespace ribfarm::geometry {
 
 // A patch's corner points, counter-clockwise in its parameters: (0,0), (1,0), (1,1), (0,1).
@@ -32,8 +34,9 @@ struct DicedNet {
 // The sides of a patch: 0 (0,0)-(1,0), 1 (1,0)-(1,1), 2 (0,1)-(1,1), 3 (0,0)-(0,1).
 // `sidePixels(patch, side)`: the side's length on the image (infinite or NaN: as fine as allowed).
 // Edges are cut into pieces of about `pixelsPerSegment`, at most `maxSegments` an edge; the
-// pieces grow until the net has at most `maxVertices` vertices.
+// pieces grow until the net has at most `maxVertices` vertices. Each edge's count then goes
+// through `tessellation.chosen()` (a deforming primitive's later samples take the first's).
 DicedNet diceNet(std::span<const NetPatch> patches, const std::function<float(size_t, int)>& sidePixels,
-                 float pixelsPerSegment, int maxSegments, size_t maxVertices);
+                 float pixelsPerSegment, int maxSegments, size_t maxVertices, const Tessellation& tessellation);
 
 }  // namespace ribfarm::geometry

@@ -21,9 +21,11 @@ class TessellatedSurface final : public Shape {
     return mesh_->attach(device, scene, toScene);
   }
   bool canDeform() const override { return true; }
+  // The same grid (the PointsPolygons' faces over the same vertices): where a sample's quads
+  // were split along other diagonals, the first sample's triangles serve every sample.
   bool sameTopology(const Shape& other) const override {
     const auto* o = dynamic_cast<const TessellatedSurface*>(&other);
-    return o && mesh_->sameTopology(*o->mesh_);
+    return o && o->request_.args == request_.args;
   }
   unsigned attachDeforming(RTCDevice device, RTCScene scene, const state::Matrix4& toScene,
                            std::span<const Shape* const> samples, const MotionSteps& steps) override {

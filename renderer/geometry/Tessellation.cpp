@@ -35,6 +35,10 @@ float Tessellation::rasterLength(std::span<const Vec3f> objectPoints) const {
 }
 
 int Tessellation::segments(std::span<const Vec3f> objectPoints, int pieces) const {
+  return chosen(measuredSegments(objectPoints, pieces));
+}
+
+int Tessellation::measuredSegments(std::span<const Vec3f> objectPoints, int pieces) const {
   pieces = std::max(pieces, 1);
   const int most = diced_ ? std::max(kMinSegments, kMaxDicedSide / pieces) : kMaxSegments;
   if (!camera_ || objectPoints.empty()) return diced_ ? std::min(4 * kFixedSegments, most) : kFixedSegments;

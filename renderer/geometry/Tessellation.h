@@ -6,10 +6,12 @@
 // reaching behind the eye get the most segments. Without a camera (tools, tests) a fixed rate.
 // A surface diced for displacement (diced()) is cut finer: segments of about the shading
 // rate's side, up to kMaxDicedSide segments across the whole surface.
+#include <memory>
 #include <optional>
 #include <span>
 
 #include "renderer/core/Vector.h"
+#include "renderer/geometry/SegmentPlan.h"
 #include "renderer/state/Transform.h"
 
 namespace ribfarm::geometry {
@@ -51,6 +53,20 @@ class Tessellation {
   // extent of `objectPoints`.
   int segments(std::span<const Vec3f> objectPoints, int pieces) const;
 
+  // The same camera dicing by `plan` (SegmentPlan.h): what every count the dicers choose goes
+  // through, so that a deforming primitive's samples are cut alike.
+  Tessellation planned(std::shared_ptr<SegmentPlan> plan) const {
+    Tessellation t = *this;
+    t.plan_ = std::move(plan);
+    return t;
+  }
+  // The segment count to cut where `measured` was measured: the plan's, or `measured`.
+  int chosen(int measured) const { return plan_ ? plan_->choose(measured) : measured; }
+  // A later motion sample is diced from here on.
+  void replayPlan() const {
+    if (plan_) plan_->replay();
+  }
+
   const state::Matrix4& worldToCamera() const { return worldToCamera_; }
 
  private:
@@ -58,6 +74,9 @@ class Tessellation {
   float nearZ_ = 0;
   float pixelsPerSegment_ = kPixelsPerSegment;
   bool camera_ = false, diced_ = false;
+  std::shared_ptr<SegmentPlan> plan_;
+
+  int measuredSegments(std::span<const Vec3f> objectPoints, int pieces) const;
 };
 
 }  // namespace ribfarm::geometry

@@ -82,11 +82,18 @@ SceneInstance::Placement SceneInstance::at(float time) const {
   return toObject ? Placement{toWorld, *toObject} : placement;
 }
 
+geometry::Tessellation RenderScene::tessellationOf(const state::Primitive& p) const {
+  const geometry::Tessellation placed = tessellation_.placed(p.objectToWorld.first());
+  const bool deforms = p.deformation.requests.size() > 1 && shutterClose_ > shutterOpen_;
+  return deforms ? placed.planned(std::make_shared<geometry::SegmentPlan>()) : placed;
+}
+
 RenderScene::SampleShape RenderScene::motionSamplesOf(const rib::Request& primitive, const state::Attributes& a,
                                                      const state::Matrix4& objectToWorld,
                                                      const geometry::Tessellation& tessellation,
                                                      const rib::DiagnosticSink& sink) {
   return [this, &primitive, &a, objectToWorld, tessellation, &sink](const rib::Request& sample) {
+    tessellation.replayPlan();
     bool same = false;
     return shapeOf(sample, primitive, a, objectToWorld, tessellation, sink, same);
   };
@@ -234,7 +241,7 @@ void RenderScene::placeSolid(RTCDevice device, std::span<const state::Primitive*
     if (p.objectToWorld.moving() && shutterClose_ > shutterOpen_)
       rib::report(sink, p.request, rib::ErrorCode::Unimplement, rib::Severity::Warning,
                   "a moving transform inside a solid is not blurred; its first sample is rendered");
-    const geometry::Tessellation tessellation = tessellation_.placed(p.objectToWorld.first());
+    const geometry::Tessellation tessellation = tessellationOf(p);
     bool displaced = false;
     auto shape = shapeOf(p.request, p.request, *p.attributes, p.objectToWorld.first(), tessellation, sink, displaced);
     if (!shape) continue;
@@ -321,7 +328,7 @@ RenderScene::RenderScene(RTCDevice device, const state::FrameScene& frame, const
       continue;
     }
     placeArchived();
-    const geometry::Tessellation tessellation = tessellation_.placed(p.objectToWorld.first());
+    const geometry::Tessellation tessellation = tessellationOf(p);
     bool displaced = false;
     auto shape = shapeOf(p.request, p.request, *p.attributes, p.objectToWorld.first(), tessellation, sink, displaced);
     if (!shape) continue;

@@ -115,6 +115,9 @@ class RenderScene {
   std::unique_ptr<geometry::Shape> shapeOf(const rib::Request& request, const rib::Request& primitive, const state::Attributes& a,
                                            const state::Matrix4& objectToWorld, const geometry::Tessellation& tessellation,
                                            const rib::DiagnosticSink& sink, bool& displaced);
+  // The tessellation primitive p is diced by: placed by its transform; a deforming one's
+  // samples diced alike (SegmentPlan.h).
+  geometry::Tessellation tessellationOf(const state::Primitive& p) const;
   // shapeOf() for each further motion sample of `primitive` (attach() asks for them).
   SampleShape motionSamplesOf(const rib::Request& primitive, const state::Attributes& a, const state::Matrix4& objectToWorld,
                               const geometry::Tessellation& tessellation, const rib::DiagnosticSink& sink);

@@ -118,6 +118,28 @@ TEST(MotionBlur, DeformingSphereCoverageFollowsItsRadius) {
 
 // Every quadric blurs as its arguments change, with no warning, and the blur lies between the
 // first and the last sample.
+// The image's coverage: its alpha summed over every pixel.
+double alphaSum(const image::RenderedImage& im) {
+  double sum = 0;
+  for (int y = 0; y < im.height; ++y)
+    for (int x = 0; x < im.width; ++x) sum += pixel(im, x, y, 3);
+  return sum;
+}
+
+// A deforming primitive `first` -> `last` blurs between the two (its coverage a tenth of the
+// way in from each), with no message.
+void expectBlursBetween(const std::string& first, const std::string& last, const std::string& attributes = "") {
+  std::vector<std::string> messages;
+  auto blurred =
+      renderOne(view("Shutter 0 1\n", attributes + "MotionBegin [0 1]\n" + first + "\n" + last + "\nMotionEnd\n"), {}, &messages);
+  auto small = renderOne(view("", attributes + first + "\n")), large = renderOne(view("", attributes + last + "\n"));
+  ASSERT_EQ(blurred.width, 160) << first;
+  EXPECT_TRUE(messages.empty()) << first << ": " << ::testing::PrintToString(messages);
+  const double a = alphaSum(small), b = alphaSum(blurred), c = alphaSum(large);
+  EXPECT_GT(b, a + 0.1 * (c - a)) << first;
+  EXPECT_LT(b, c - 0.1 * (c - a)) << first;
+}
+
 TEST(MotionBlur, EveryQuadricDeforms) {
   const char* pairs[][2] = {
       {"Sphere 0.5 -0.5 0.5 360", "Sphere 1.5 -1.5 1.5 360"},
@@ -128,25 +150,26 @@ TEST(MotionBlur, EveryQuadricDeforms) {
       {"Hyperboloid [0.5 0 -1] [0.5 0 1] 360", "Hyperboloid [1.5 0 -1] [1.5 0 1] 360"},
       {"Torus 0.5 0.2 0 360 360", "Torus 1.3 0.2 0 360 360"},
   };
-  auto coverage = [](const image::RenderedImage& im) {
-    double sum = 0;
-    for (int y = 0; y < im.height; ++y)
-      for (int x = 0; x < im.width; ++x) sum += pixel(im, x, y, 3);
-    return sum;
+  // Seen from the side for the surfaces of revolution open at the ends.
+  for (const auto& [first, last] : pairs) expectBlursBetween(first, last, "Rotate -60 1 0 0\n");
+}
+
+// Surfaces cut into grids by their size on the image, growing threefold over the shutter:
+// every sample is cut as the first is (its later sizes would cut finer grids), so they blur
+// rather than render their first sample; displaced ones too.
+TEST(MotionBlur, SurfacesCutByTheirSizeOnScreenDeformAsTheyGrow) {
+  const std::string displaced = "Attribute \"displacementbound\" \"sphere\" [0.1]\nDisplacement \"bumpy\"\n";
+  const char* pairs[][2] = {
+      {"Patch \"bilinear\" \"P\" [-0.5 -0.5 0 0.5 -0.5 0 -0.5 0.5 0 0.5 0.5 0]",
+       "Patch \"bilinear\" \"P\" [-1.5 -1.5 0 1.5 -1.5 0 -1.5 1.5 0 1.5 1.5 0.5]"},
+      {"NuPatch 2 2 [0 0 1 1] 0 1 2 2 [0 0 1 1] 0 1 \"P\" [-0.5 -0.5 0 0.5 -0.5 0 -0.5 0.5 0 0.5 0.5 0]",
+       "NuPatch 2 2 [0 0 1 1] 0 1 2 2 [0 0 1 1] 0 1 \"P\" [-1.5 -1.5 0 1.5 -1.5 0 -1.5 1.5 0 1.5 1.5 0.5]"},
   };
-  for (const auto& [first, last] : pairs) {
-    // Seen from the side for the surfaces of revolution open at the ends.
-    const std::string turn = "Rotate -60 1 0 0\n";
-    std::vector<std::string> messages;
-    auto blurred = renderOne(view("Shutter 0 1\n", turn + "MotionBegin [0 1]\n" + first + "\n" + last + "\nMotionEnd\n"),
-                             {}, &messages);
-    auto small = renderOne(view("", turn + first + "\n")), large = renderOne(view("", turn + last + "\n"));
-    ASSERT_EQ(blurred.width, 160) << first;
-    EXPECT_TRUE(messages.empty()) << first << ": " << ::testing::PrintToString(messages);
-    const double a = coverage(small), b = coverage(blurred), c = coverage(large);
-    EXPECT_GT(b, a + 0.1 * (c - a)) << first;
-    EXPECT_LT(b, c - 0.1 * (c - a)) << first;
-  }
+  for (const auto& [first, last] : pairs) expectBlursBetween(first, last);
+  for (const auto& [first, last] : pairs) expectBlursBetween(first, last, displaced);
+  expectBlursBetween("Polygon \"P\" [-0.5 -0.5 0 0.5 -0.5 0 0.5 0.5 0 -0.5 0.5 0]",
+                     "Polygon \"P\" [-1.5 -1.5 0 1.5 -1.5 0 1.5 1.5 0 -1.5 1.5 0]", displaced);
+  expectBlursBetween("Sphere 0.5 -0.5 0.5 360", "Sphere 1.5 -1.5 1.5 360", displaced);
 }
 
 // Each kind of primitive, deformed 4 units to the right over the shutter, blurs as the same
