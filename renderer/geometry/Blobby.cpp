@@ -156,8 +156,10 @@ std::unique_ptr<Shape> makeBlobby(const rib::Request& request, const state::Attr
     return nullptr;
   }
   if (field->hasRepellingPlanes())
-    rib::report(sink, request, rib::ErrorCode::Unimplement, rib::Severity::Warning,
-                "repelling planes (op 1003) are not rendered: their depth maps are not read and their field is 0");
+    field->readGrounds(tessellation.objectToWorld(), [&](const std::string& name, const std::string& why) {
+      rib::report(sink, request, rib::ErrorCode::NoFile, rib::Severity::Warning,
+                  "repelling plane's depth map \"" + name + "\" " + why + "; that plane repels nothing");
+    });
   Vec3f lower, upper;
   if (!field->bounds(lower, upper)) return nullptr;  // no blob with a field: nothing to see
   const Vec3f extent = upper - lower;

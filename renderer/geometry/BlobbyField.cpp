@@ -104,7 +104,11 @@ std::optional<BlobbyField> BlobbyField::parse(const rib::Request& request, std::
           return fail(number, start, "repelling plane needs the index of its depth map within the string array");
         if (!floatBlock(4, index)) return fail(number, start, "repelling plane needs the index of 4 floats within the float array");
         in.op = Op::RepellingPlane;
-        in.vanishes = true;
+        const float* f = floats.data() + index;
+        in.groundName = strings[size_t(name)];
+        in.cutoff = f[0], in.sharpness = f[1], in.bulgeAt = f[2], in.bulge = f[3];
+        // Parameters that are not finite, or a cut-off at or below the ground: no field.
+        in.vanishes = !std::all_of(f, f + 4, [](float x) { return std::isfinite(x); }) || !(in.cutoff > 0);
         in.leaf = field.leaves_++;
         field.repelling_ = true;
         break;
@@ -146,8 +150,55 @@ std::optional<BlobbyField> BlobbyField::parse(const rib::Request& request, std::
   return field;
 }
 
+void BlobbyField::readGrounds(const state::Matrix4& objectToWorld,
+                              const std::function<void(const std::string& name, const std::string& why)>& refused) {
+  objectToWorld_ = objectToWorld;
+  std::vector<std::string> names;  // of grounds_, in order
+  std::vector<std::string> unread;
+  for (Instruction& in : program_) {
+    if (in.op != Op::RepellingPlane || in.vanishes) continue;
+    if (auto known = std::find(names.begin(), names.end(), in.groundName); known != names.end()) {
+      in.ground = int(known - names.begin());
+      continue;
+    }
+    if (std::find(unread.begin(), unread.end(), in.groundName) != unread.end()) continue;
+    std::string why;
+    std::optional<DepthMap> map = DepthMap::read(in.groundName, why);
+    if (!map) {
+      unread.push_back(in.groundName);
+      refused(in.groundName, why);
+      continue;
+    }
+    in.ground = int(grounds_.size());
+    names.push_back(in.groundName);
+    grounds_.push_back(std::move(*map));
+  }
+}
+
+float BlobbyField::repulsion(float z, float A, float B, float C, float D) {
+  if (!(z < A)) return 0;
+  z = std::fmax(z, 1e-6f);
+  // bump: the lowest-degree polynomial with bump(0) = 0, bump(1) = 1, bump(2) = 0 and first and
+  // second derivatives 0 at 0 and 2; ease: smoothstep from 0 to 1.
+  auto bump = [](float r) { return r <= 0 || r >= 2 ? 0.f : (((6 - r) * r - 12) * r + 8) * r * r * r; };
+  const float e = z / A, ease = e * e * (3 - 2 * e);
+  const float bulge = C > 0 ? D * bump(z / C) : 0.f;
+  return (bulge - B / z) * (1 - ease);
+}
+
+float BlobbyField::repelling(const Instruction& in, Vec3f p) const {
+  if (in.ground < 0) return 0;
+  const DepthMap& map = grounds_[size_t(in.ground)];
+  const DepthMap::Projected at = map.project(transformPoint(objectToWorld_, p));
+  if (!at.inFront) return 0;
+  const std::optional<float> ground = map.interpolated(at.x, at.y);
+  if (!ground || !std::isfinite(*ground)) return 0;
+  return repulsion(*ground - at.z, in.cutoff, in.sharpness, in.bulgeAt, in.bulge);
+}
+
 float BlobbyField::primitive(const Instruction& in, Vec3f p) const {
   if (in.vanishes) return 0;
+  if (in.op == Op::RepellingPlane) return repelling(in, p);
   if (p.x < in.lower.x || p.y < in.lower.y || p.z < in.lower.z || p.x > in.upper.x || p.y > in.upper.y || p.z > in.upper.z)
     return 0;
   const Vec3f u = transformPoint(in.toUnit, p);

@@ -8,12 +8,24 @@
 // An ellipsoid is the unit sphere placed by its matrix, a segment the points within `radius`
 // of a line segment placed likewise; inside, each contributes the blend (1 - r^2)^3 of its
 // normalised distance r, which is 1 at the centre and falls smoothly to 0 at r = 1, so a lone
-// blob's surface lies at r = 1/2, where the blend is 27/64.
+// blob's surface lies at r = 1/2, where the blend is 27/64 (Aqsis, the other renderer with
+// Blobby, draws the same level).
+//
+// A repelling ground plane (1003) reads the ground from a depth map (DepthMap.h): a point's
+// height z above the ground is the depth the map recorded where the point projects less the
+// point's own depth, both along the map camera's view axis (the map looks down on the ground).
+// Its field is the repulsion of PRMan application note 31, (D bump(z/C) - B/z)(1 - ease(z/A)):
+// 0 from the cut-off height A up, a bulge of height D peaking at z = C, and -B/z towards the
+// ground (z clamped to 1e-6, so under the ground it is very negative). Where the point
+// projects outside the map, or behind its camera, or onto no surface, there is no ground and
+// the field is 0.
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "renderer/core/Vector.h"
+#include "renderer/geometry/DepthMap.h"
 #include "renderer/rib/Request.h"
 #include "renderer/state/Transform.h"
 
@@ -41,6 +53,10 @@ class BlobbyField {
     Vec3f lower, upper;
     bool bounded = false;
     int leaf = -1;  // the blob's number among the primitive fields, for vertex variables
+    // Repelling planes: the depth map's name (its index among grounds_ once read) and A B C D.
+    std::string groundName;
+    int ground = -1;
+    float cutoff = 0, sharpness = 0, bulgeAt = 0, bulge = 0;
   };
 
   // The program of `request`, or nullopt with `error` naming the instruction ("op 3 (code
@@ -55,11 +71,21 @@ class BlobbyField {
   // The union of the blobs' boxes (where the field may differ from its value far away).
   bool bounds(Vec3f& lower, Vec3f& upper) const;
   bool hasRepellingPlanes() const { return repelling_; }
+  // Reads the repelling planes' depth maps, each name once, for the blobs placed in the world
+  // by objectToWorld; `refused` hears each map that cannot be read and why (its plane then
+  // has no field).
+  void readGrounds(const state::Matrix4& objectToWorld,
+                   const std::function<void(const std::string& name, const std::string& why)>& refused);
+  // The repulsion of a plane at height z above its ground (the application note's function).
+  static float repulsion(float z, float A, float B, float C, float D);
   int leaves() const { return leaves_; }
 
  private:
   float primitive(const Instruction& in, Vec3f p) const;
+  float repelling(const Instruction& in, Vec3f p) const;
   std::vector<Instruction> program_;
+  std::vector<DepthMap> grounds_;
+  state::Matrix4 objectToWorld_;
   int leaves_ = 0;
   bool repelling_ = false;
 };

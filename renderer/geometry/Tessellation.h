@@ -52,6 +52,8 @@ class Tessellation {
   int segments(std::span<const Vec3f> objectPoints, int pieces) const;
 
   const state::Matrix4& worldToCamera() const { return worldToCamera_; }
+  // The placed primitive's object to world (identity unless placed()).
+  const state::Matrix4& objectToWorld() const { return objectToWorld_; }
 
  private:
   state::Matrix4 worldToCamera_, cameraToRaster_, objectToWorld_;

@@ -41,6 +41,9 @@ void collectReferences(const Request& r, References& out) {
     if (procedural.subdivfunc() == "DelayedReadArchive" && !procedural.data().empty())
       out.archives.insert(procedural.data()[0]);
   }
+  if (r.id == RequestId::Blobby)  // the depth maps of its repelling ground planes
+    for (const std::string& name : r.arg<BlobbyArgs>().str())
+      if (looksLikeTextureFile(name)) out.textures.insert(name);
   for (const Parameter& p : r.params)
     if (const StringArray* s = p.strings())
       for (const std::string& v : *s)

@@ -1,16 +1,15 @@
 #pragma once
-// A depth or shadow map a light shader's shadow() reads (a "zfile" or "shadow" display, or
-// MakeShadow's output): the camera depth of the nearest surface per texel with the matrices
-// of the camera that rendered it ("worldtocamera", "worldtoscreen"), and percentage-closer
-// filtering over it. OIIO's TextureSystem::shadow() answers "unshadowed" for every point, so
-// the lookup is done here, over the map's pixels read once when the shader is bound.
+// A depth or shadow map a light shader's shadow() reads (geometry/DepthMap.h), with
+// percentage-closer filtering over it. OIIO's TextureSystem::shadow() answers "unshadowed" for
+// every point, so the lookup is done here, over the map's pixels read once when the shader is
+// bound.
 #include <array>
+#include <optional>
 #include <string>
-#include <vector>
 
 #include "renderer/core/Vector.h"
+#include "renderer/geometry/DepthMap.h"
 #include "renderer/rib/Diagnostics.h"
-#include "renderer/state/Transform.h"
 
 namespace ribfarm::shading {
 
@@ -35,7 +34,7 @@ class ShadowMap {
   ShadowMap(const std::string& name, const rib::DiagnosticSink& sink, const rib::SourceLocation& where,
             std::string_view shader);
 
-  explicit operator bool() const { return width_ > 0; }
+  explicit operator bool() const { return map_.has_value(); }
   // The fraction in [0, 1] of world point P's filter footprint that the map's surfaces hide
   // from its camera: a footprint of one texel scaled by the filter's widths, blur added; 0 for
   // a point behind the camera, and each sample outside the map sees no surface. The samples'
@@ -45,16 +44,10 @@ class ShadowMap {
   float occlusion(const std::array<Vec3f, 4>& P, const ShadowFilter& f) const;
 
  private:
-  struct Projected {
-    float x = 0, y = 0, z = 0;  // texel coordinates, camera depth
-    bool inFront = false;
-  };
-  Projected project(Vec3f P) const;
+  using Projected = geometry::DepthMap::Projected;
   float filtered(Projected at, float halfX, float halfY, const ShadowFilter& f, uint64_t seed) const;
 
-  int width_ = 0, height_ = 0;
-  std::vector<float> depth_;  // row by row, top row first
-  state::Matrix4 worldToCamera_, worldToScreen_;
+  std::optional<geometry::DepthMap> map_;
 };
 
 }  // namespace ribfarm::shading
