@@ -40,7 +40,7 @@ FacePatch quadQuarter(unsigned face, int k) {
 std::optional<DicedSurface> diceSubdivision(const rib::Request& request, const state::Attributes& attributes,
                                             const rib::DiagnosticSink& sink, const Tessellation& tessellation,
                                             float pixelsPerSegment, RTCDevice device) {
-  std::unique_ptr<Shape> shape = makeSubdivisionMesh(request, attributes, sink);
+  std::unique_ptr<Shape> shape = makeSubdivisionMesh(request, attributes, sink, nullptr);
   if (!shape || !device) return std::nullopt;
   auto& surface = static_cast<SubdivisionSurface&>(*shape);
   {

@@ -11,7 +11,7 @@ std::unique_ptr<Shape> makeShape(const rib::Request& request, const state::Attri
     case PrimitiveFamily::Points: return makePoints(request, attributes, sink);
     case PrimitiveFamily::Nupatch: return makeNuPatch(request, attributes, sink, tessellation);
     case PrimitiveFamily::Curves: return makeCurves(request, attributes, sink);
-    case PrimitiveFamily::Subdivision: return makeSubdivisionMesh(request, attributes, sink);
+    case PrimitiveFamily::Subdivision: return makeSubdivisionMesh(request, attributes, sink, &tessellation);
     case PrimitiveFamily::Patch: return makePatchMesh(request, attributes, sink, tessellation);
     case PrimitiveFamily::Blobby: return makeBlobby(request, attributes, sink, tessellation);
     case PrimitiveFamily::None: break;

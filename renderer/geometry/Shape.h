@@ -66,8 +66,10 @@ std::unique_ptr<Shape> makePolygonMesh(const rib::Request& request, const state:
                                        const rib::DiagnosticSink& sink);
 std::unique_ptr<Shape> makePatchMesh(const rib::Request& request, const state::Attributes& attributes,
                                      const rib::DiagnosticSink& sink, const Tessellation& tessellation);
+// `tessellation` sets how finely Embree cuts the limit surface it intersects (SubdivisionSurface.h);
+// nullptr for a mesh that is only evaluated (SubdivisionSurface::limit), never traced.
 std::unique_ptr<Shape> makeSubdivisionMesh(const rib::Request& request, const state::Attributes& attributes,
-                                           const rib::DiagnosticSink& sink);
+                                           const rib::DiagnosticSink& sink, const Tessellation* tessellation);
 std::unique_ptr<Shape> makeCurves(const rib::Request& request, const state::Attributes& attributes,
                                   const rib::DiagnosticSink& sink);
 std::unique_ptr<Shape> makeNuPatch(const rib::Request& request, const state::Attributes& attributes,

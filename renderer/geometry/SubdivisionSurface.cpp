@@ -28,8 +28,12 @@ void setBuffer(RTCGeometry g, RTCBufferType type, unsigned slot, RTCFormat forma
 
 }  // namespace
 
-SubdivisionSurface::SubdivisionSurface(Topology topology, std::vector<Vec3f> positions, std::vector<Vec3f> vertexColors)
-    : topology_(std::move(topology)), positions_(std::move(positions)), vertexColors_(std::move(vertexColors)) {}
+SubdivisionSurface::SubdivisionSurface(Topology topology, std::vector<Vec3f> positions, std::vector<Vec3f> vertexColors,
+                                       std::vector<float> edgeLevels)
+    : topology_(std::move(topology)),
+      positions_(std::move(positions)),
+      vertexColors_(std::move(vertexColors)),
+      edgeLevels_(std::move(edgeLevels)) {}
 
 SubdivisionSurface::~SubdivisionSurface() {
   if (geometry_) rtcReleaseGeometry(geometry_);
@@ -84,6 +88,8 @@ unsigned SubdivisionSurface::attachSteps(RTCDevice device, RTCScene scene, const
             topology_.cornerVertices.size());
   setBuffer(g, RTC_BUFFER_TYPE_VERTEX_CREASE_WEIGHT, 0, RTC_FORMAT_FLOAT, topology_.cornerWeights, sizeof(float),
             topology_.cornerWeights.size());
+  if (edgeLevels_.size() == topology_.indices.size())
+    setBuffer(g, RTC_BUFFER_TYPE_LEVEL, 0, RTC_FORMAT_FLOAT, edgeLevels_, sizeof(float), edgeLevels_.size());
   setBuffer(g, RTC_BUFFER_TYPE_HOLE, 0, RTC_FORMAT_UINT, topology_.holes, sizeof(unsigned), topology_.holes.size());
   if (!vertexColors_.empty()) {
     std::vector<std::array<float, 4>> colors(vertexColors_.size());
@@ -152,8 +158,26 @@ void SubdivisionSurface::surface(const HitRecord& hit, SurfaceHit& out, SurfaceN
   }
 }
 
+// Segments for the edge from each face corner to the next (the index order), from the edge's
+// control points on the image.
+std::vector<float> edgeLevels(const SubdivisionSurface::Topology& t, const std::vector<Vec3f>& positions,
+                              const Tessellation& tessellation) {
+  std::vector<float> levels;
+  levels.reserve(t.indices.size());
+  size_t first = 0;
+  for (unsigned n : t.faces) {
+    for (unsigned k = 0; k < n && first + n <= t.indices.size(); ++k) {
+      const unsigned a = t.indices[first + k], b = t.indices[first + (k + 1) % n];
+      const std::array<Vec3f, 2> ends{positions[std::min(a, b)], positions[std::max(a, b)]};
+      levels.push_back(float(tessellation.segments(ends, 1)));
+    }
+    first += n;
+  }
+  return levels;
+}
+
 std::unique_ptr<Shape> makeSubdivisionMesh(const rib::Request& r, const state::Attributes& attributes,
-                                           const rib::DiagnosticSink& sink) {
+                                           const rib::DiagnosticSink& sink, const Tessellation* tessellation) {
   auto fail = [&](std::string why) -> std::unique_ptr<Shape> {
     rib::report(sink, r, rib::ErrorCode::Consistency, rib::Severity::Error, std::move(why) + "; primitive skipped");
     return nullptr;
@@ -219,7 +243,8 @@ std::unique_ptr<Shape> makeSubdivisionMesh(const rib::Request& r, const state::A
     colors.resize(counts->vertex);
     for (size_t i = 0; i < colors.size(); ++i) colors[i] = {c[3 * i], c[3 * i + 1], c[3 * i + 2]};
   }
-  return std::make_unique<SubdivisionSurface>(std::move(t), std::move(positions), std::move(colors));
+  std::vector<float> levels = tessellation ? edgeLevels(t, positions, *tessellation) : std::vector<float>{};
+  return std::make_unique<SubdivisionSurface>(std::move(t), std::move(positions), std::move(colors), std::move(levels));
 }
 
 }  // namespace ribfarm::geometry

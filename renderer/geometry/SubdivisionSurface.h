@@ -21,7 +21,10 @@ class SubdivisionSurface final : public Shape {
     std::vector<unsigned> holes;
     bool interpolateBoundary = false;
   };
-  SubdivisionSurface(Topology topology, std::vector<Vec3f> positions, std::vector<Vec3f> vertexColors);
+  // edgeLevels: segments for each face's edges, in the order of topology.indices (the edge from
+  // each corner to the next); empty for Embree's default.
+  SubdivisionSurface(Topology topology, std::vector<Vec3f> positions, std::vector<Vec3f> vertexColors,
+                     std::vector<float> edgeLevels = {});
   ~SubdivisionSurface() override;
   SubdivisionSurface(const SubdivisionSurface&) = delete;
   SubdivisionSurface& operator=(const SubdivisionSurface&) = delete;
@@ -50,6 +53,7 @@ class SubdivisionSurface final : public Shape {
   Topology topology_;
   std::vector<Vec3f> positions_;      // object space
   std::vector<Vec3f> vertexColors_;   // "Cs" per vertex, or empty
+  std::vector<float> edgeLevels_;     // per face corner, or empty
   RTCGeometry geometry_ = nullptr;    // kept for rtcInterpolate at hits
   unsigned timeSteps_ = 1;
 };

@@ -40,6 +40,12 @@ TEST(Blobby, LoneEllipsoidIsTheSphereOfItsIsoRadius) {
   auto im = blobby("Blobby 1 [1001 0] [" + kIdentity + "0 0 0 1] [\"\"]");
   ASSERT_EQ(im.width, 400);
   EXPECT_NEAR(coverage(im) / (kPi * 50 * 50), 1.0, 0.005);
+  // Its radius along the rows and columns through its centre: the iso radius 1/2, 50 pixels,
+  // within a pixel (edge pixels count by their covered fraction).
+  double row = 0, column = 0;
+  for (int k = 0; k < 400; ++k) row += testing::pixel(im, k, 200, 3), column += testing::pixel(im, 200, k, 3);
+  EXPECT_NEAR(row / 2, 100 * isoRadius(1), 1.0);
+  EXPECT_NEAR(column / 2, 100 * isoRadius(1), 1.0);
   // An ellipsoid stretched twice along x: the iso-surface stretches with it.
   auto stretched = blobby("Blobby 1 [1001 0] [2 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1] [\"\"]");
   EXPECT_NEAR(coverage(stretched) / (kPi * 100 * 50), 1.0, 0.005);

@@ -1,14 +1,18 @@
 // Blobby and CSG beside Pixie 2.2.6 (skipped where ../shared has no Pixie). Pixie renders
 // neither: it skips Blobby ("Blobby primitive is not implemented") and renders a solid's
 // primitives as they are ("CSG is not currently supported"). So Pixie renders the analytic
-// iso-surface of a lone blob, a sphere of half its radius, for our Blobby, and the CSG union,
-// which is the primitives as they are, for our union. PSNR over RGBA (image::peakSignalToNoise);
-// the floors are a few dB under what was measured (printed).
+// iso-surface of our Blobby: a sphere of half its radius for a lone blob, a capsule for a
+// segment, and for two blended blobs their surface of revolution, its profile solved from the
+// field (1 - r^2)^3 = 27/64 here by bisection, as a fine polygon mesh with the field's normals;
+// and the CSG union, which is the primitives as they are, for our union. PSNR over RGBA
+// (image::peakSignalToNoise); the floors are a few dB under what was measured (printed).
 #include <gtest/gtest.h>
 
 #include <OpenImageIO/imageio.h>
 
+#include <cmath>
 #include <cstdio>
+#include <numbers>
 #include <filesystem>
 #include <fstream>
 #include <optional>
@@ -72,6 +76,72 @@ class PixieSolids : public ::testing::Test {
 TEST_F(PixieSolids, LoneBlobIsPixiesSphereOfHalfItsSize) {
   // Measured 45.5 dB: the tessellation's silhouette and its interpolated normals.
   EXPECT_GT(compare("Blobby 1 [1001 0] [2 0 0 0 0 2 0 0 0 0 2 0 0 0 0 1] [\"\"]\n", "Sphere 1 -1 1 360\n"), 42);
+}
+
+TEST_F(PixieSolids, SegmentBlobIsPixiesCapsule) {
+  // Ends at x = -/+0.5, radius 1: a capsule of radius 0.5 (a cylinder along x capped by spheres).
+  const std::string capsule = "AttributeBegin\nRotate 90 0 1 0\nCylinder 0.5 -0.5 0.5 360\nAttributeEnd\n"
+                              "AttributeBegin\nTranslate -0.5 0 0\nSphere 0.5 -0.5 0.5 360\nAttributeEnd\n"
+                              "AttributeBegin\nTranslate 0.5 0 0\nSphere 0.5 -0.5 0.5 360\nAttributeEnd\n";
+  // Measured 46.1 dB.
+  EXPECT_GT(compare("Blobby 1 [1002 0] [-0.5 0 0 0.5 0 0 1 1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1] [\"\"]\n", capsule), 43);
+}
+
+// The surface where two unit blobs at x = -/+0.6, added, reach 27/64: about the x axis, its
+// radius at each x solved by bisection (the field falls with the radius), as quads between
+// rings and fans at the two tips, each vertex's normal the field's gradient.
+std::string blendedPairMesh() {
+  constexpr double kT = 27.0 / 64, kPi = std::numbers::pi;
+  const double centres[2] = {-0.6, 0.6};
+  auto field = [&](double x, double rho) {
+    double f = 0;
+    for (double c : centres)
+      if (double r2 = (x - c) * (x - c) + rho * rho; r2 < 1) f += std::pow(1 - r2, 3);
+    return f;
+  };
+  auto radius = [&](double x) {
+    double lo = 0, hi = 1;
+    if (field(x, 0) <= kT) return 0.0;
+    for (int k = 0; k < 60; ++k) (field(x, (lo + hi) / 2) > kT ? lo : hi) = (lo + hi) / 2;
+    return lo;
+  };
+  const int rings = 240, around = 160;
+  const double tip = 1.1;  // where a lone blob's own field reaches 27/64 on the axis
+  std::string P = "\"P\" [", N = "\"N\" [", nverts = "[", verts = "[";
+  auto vertex = [&](double x, double rho, double theta) {
+    double gx = 0, grho = 0;
+    for (double c : centres)
+      if (double r2 = (x - c) * (x - c) + rho * rho; r2 < 1) gx += (1 - r2) * (1 - r2) * (x - c), grho += (1 - r2) * (1 - r2) * rho;
+    const double n = std::hypot(gx, grho) > 0 ? std::hypot(gx, grho) : 1;
+    P += std::to_string(x) + " " + std::to_string(rho * std::cos(theta)) + " " + std::to_string(rho * std::sin(theta)) + " ";
+    N += std::to_string(gx / n) + " " + std::to_string(grho / n * std::cos(theta)) + " " + std::to_string(grho / n * std::sin(theta)) + " ";
+  };
+  vertex(-tip, 0, 0);  // vertex 0: the left tip; ring k (1..rings-1) from 1 + (k-1) around
+  for (int k = 1; k < rings; ++k) {
+    const double x = -tip * std::cos(kPi * k / rings);
+    const double rho = radius(x);
+    for (int j = 0; j < around; ++j) vertex(x, rho, 2 * kPi * j / around);
+  }
+  vertex(tip, 0, 0);
+  const int last = 1 + (rings - 1) * around;
+  auto ring = [&](int k, int j) { return std::to_string(1 + (k - 1) * around + (j % around)) + " "; };
+  for (int j = 0; j < around; ++j) nverts += "3 ", verts += "0 " + ring(1, j + 1) + ring(1, j);
+  for (int k = 1; k + 1 < rings; ++k)
+    for (int j = 0; j < around; ++j) nverts += "4 ", verts += ring(k, j) + ring(k, j + 1) + ring(k + 1, j + 1) + ring(k + 1, j);
+  for (int j = 0; j < around; ++j) nverts += "3 ", verts += std::to_string(last) + " " + ring(rings - 1, j) + ring(rings - 1, j + 1);
+  return "PointsPolygons " + nverts + "] " + verts + "] " + P + "] " + N + "]\n";
+}
+
+TEST_F(PixieSolids, BlendedPairIsPixiesSurfaceOfRevolution) {
+  const std::string pair = "Blobby 2 [1001 0 1001 16 0 2 0 1] [1 0 0 0 0 1 0 0 0 0 1 0 -0.6 0 0 1 "
+                           "1 0 0 0 0 1 0 0 0 0 1 0 0.6 0 0 1] [\"\"]\n";
+  const std::string mesh = blendedPairMesh();
+  // The mesh drawn by both renderers: what their differences alone cost (measured 47.2 dB).
+  const double renderers = compare(mesh, mesh);
+  // Measured 47.5 dB: as close to Pixie as the mesh itself is.
+  const double blobby = compare(pair, mesh);
+  EXPECT_GT(blobby, renderers - 2);
+  EXPECT_GT(blobby, 44);
 }
 
 TEST_F(PixieSolids, UnionIsPixiesPrimitives) {
