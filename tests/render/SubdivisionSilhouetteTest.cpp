@@ -41,21 +41,33 @@ std::vector<std::pair<float, float>> limitRows(const state::Matrix4& toWorld) {
   RTCScene scene = rtcNewScene(device);
   EXPECT_NE(surface.attach(device, scene, toWorld), RTC_INVALID_GEOMETRY_ID);
   rtcCommitScene(scene);
-  // A band of sampled points within a twentieth of a pixel of a row's centre line.
+  // On each face a grid of limit points; where two neighbours along a grid line lie either side
+  // of a row's centre line, the surface crosses it between them, at the interpolated x.
   const float inf = std::numeric_limits<float>::infinity();
   std::vector<std::pair<float, float>> rows(kRes, {inf, -inf});
-  const int n = 800;
-  for (unsigned face = 0; face < 6; ++face)
+  const int n = 400;
+  std::vector<Vec3f> grid(size_t(n + 1) * (n + 1));
+  auto cross = [&](Vec3f a, Vec3f b) {
+    const float ra = (2 - a.y) / 4 * kRes - 0.5f, rb = (2 - b.y) / 4 * kRes - 0.5f;
+    for (int r = int(std::ceil(std::min(ra, rb))); r <= int(std::floor(std::max(ra, rb))) && ra != rb; ++r) {
+      if (r < 0 || r >= kRes) continue;
+      const float x = a.x + (b.x - a.x) * (float(r) - ra) / (rb - ra);
+      rows[size_t(r)].first = std::min(rows[size_t(r)].first, x);
+      rows[size_t(r)].second = std::max(rows[size_t(r)].second, x);
+    }
+  };
+  for (unsigned face = 0; face < 6; ++face) {
     for (int i = 0; i <= n; ++i)
       for (int j = 0; j <= n; ++j) {
-        Vec3f P, dPdu, dPdv;
-        surface.limit(face, float(i) / n, float(j) / n, P, dPdu, dPdv);
-        const float row = (2 - P.y) / 4 * kRes - 0.5f;
-        const int r = int(std::lround(row));
-        if (r < 0 || r >= kRes || std::fabs(row - float(r)) > 0.05f) continue;
-        rows[size_t(r)].first = std::min(rows[size_t(r)].first, P.x);
-        rows[size_t(r)].second = std::max(rows[size_t(r)].second, P.x);
+        Vec3f dPdu, dPdv;
+        surface.limit(face, float(i) / n, float(j) / n, grid[size_t(i) * (n + 1) + size_t(j)], dPdu, dPdv);
       }
+    for (int i = 0; i <= n; ++i)
+      for (int j = 0; j < n; ++j) {
+        cross(grid[size_t(i) * (n + 1) + size_t(j)], grid[size_t(i) * (n + 1) + size_t(j + 1)]);
+        cross(grid[size_t(j) * (n + 1) + size_t(i)], grid[size_t(j + 1) * (n + 1) + size_t(i)]);
+      }
+  }
   rtcReleaseScene(scene);
   rtcReleaseDevice(device);
   return rows;
