@@ -27,7 +27,8 @@ GeometryKey geometryKey(std::span<const state::Primitive* const> group, const ge
   for (const state::Primitive* p : group) {
     using rib::RequestId;
     const RequestId id = p->request.id;
-    if (id == RequestId::Patch || id == RequestId::PatchMesh || id == RequestId::NuPatch)
+    if (id == RequestId::Patch || id == RequestId::PatchMesh || id == RequestId::NuPatch || id == RequestId::SubdivisionMesh ||
+        id == RequestId::Blobby)
       add(tessellation.worldToCamera().elements().data(), 16 * sizeof(double));
     writer.request(p->request);
     writer.flush();

@@ -11,24 +11,11 @@
 #include <vector>
 
 #include "renderer/geometry/PolygonMesh.h"
-#include "renderer/rib/RibReader.h"
+#include "tests/support/render/ParsedRequest.h"
 
 namespace ribfarm::render::testing {
 
 using core::Vec3f;
-
-// The first request of a RIB text; the reader must accept it without complaint.
-inline rib::Request parseRequest(std::string_view text) {
-  struct Collector : rib::RequestHandler {
-    std::vector<rib::Request> requests;
-    void request(const rib::Request& r) override { requests.push_back(r); }
-  } collector;
-  rib::RibReader reader(collector, [](const rib::Diagnostic& d) { ADD_FAILURE() << d.format(); });
-  reader.feed(text.data(), text.size());
-  reader.finish();
-  EXPECT_EQ(collector.requests.size(), 1u) << text;
-  return collector.requests.empty() ? rib::Request{} : collector.requests.front();
-}
 
 // A mesh shape for `request`, failing the test when it is refused.
 inline std::unique_ptr<geometry::PolygonMesh> makeMesh(const rib::Request& request, const state::Attributes& attributes = {}) {

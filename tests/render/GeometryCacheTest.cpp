@@ -11,6 +11,7 @@
 
 #include "renderer/render/StaticGeometryCache.h"
 #include "tests/support/render/InMemoryRender.h"
+#include "tests/support/render/ParsedRequest.h"
 
 namespace ribfarm::render {
 namespace {
@@ -28,6 +29,27 @@ std::string frames(const std::string& archiveRequest) {
     rib += "Surface \"matte\"\n" + archiveRequest + "WorldEnd\nFrameEnd\n";
   }
   return rib;
+}
+
+// Surfaces cut for their size on the image are built anew for another camera; the others not.
+TEST(GeometryCache, SurfacesCutForTheImageAreKeyedByTheCamera) {
+  const state::Matrix4 toRaster = state::scaleMatrix(100, 100, 1);
+  const geometry::Tessellation nearer(state::translateMatrix(0, 0, 5), toRaster, 0.1f);
+  const geometry::Tessellation farther(state::translateMatrix(0, 0, 50), toRaster, 0.1f);
+  struct Case {
+    const char* rib;
+    bool followsCamera;
+  };
+  for (const Case& c : {Case{"SubdivisionMesh \"catmull-clark\" [4] [0 1 2 3] [] [] [] [] \"P\" [0 0 0 1 0 0 1 1 0 0 1 0]\n", true},
+                        Case{"Blobby 1 [1001 0] [1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1] [\"\"]\n", true},
+                        Case{"Patch \"bilinear\" \"P\" [0 0 0 1 0 0 0 1 0 1 1 0]\n", true},
+                        Case{"Polygon \"P\" [0 0 0 1 0 0 1 1 0]\n", false}}) {
+    state::Primitive p;
+    p.request = testing::parseRequest(c.rib);
+    p.attributes = std::make_shared<state::Attributes>();
+    const state::Primitive* group[] = {&p};
+    EXPECT_EQ(geometryKey(group, nearer) != geometryKey(group, farther), c.followsCamera) << c.rib;
+  }
 }
 
 TEST(GeometryCache, StaticArchiveIsBuiltOncePerProcessAndRendersAsInline) {

@@ -13,8 +13,8 @@
 #include "renderer/geometry/Shape.h"
 #include "renderer/geometry/SubdivisionSurface.h"
 #include "renderer/geometry/VectorTransforms.h"
-#include "tests/meshes/MeshHarness.h"
 #include "tests/support/render/ImageChecks.h"
+#include "tests/support/render/ParsedRequest.h"
 
 namespace ribfarm::render {
 namespace {

@@ -93,6 +93,14 @@ TEST(FrameSplitter, ReferencesPerFrame) {
   EXPECT_TRUE(frames[2].references.textures.empty());
 }
 
+// A Blobby's repelling ground planes read their depth maps: the frame reads them as textures.
+TEST(FrameSplitter, ABlobbysDepthMapsAreTexturesItReads) {
+  auto frames = split("FrameBegin 1\nWorldBegin\nBlobby 2 [1001 0 1003 0 16 0 2 0 1] [1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1 "
+                      "0.4 0.01 0.1 0] [\"ground.z\" \"\"]\nWorldEnd\nFrameEnd\n");
+  ASSERT_EQ(frames.size(), 1u);
+  EXPECT_EQ(frames[0].references.textures, (std::set<std::string>{"ground.z"}));
+}
+
 // Each world block outside a frame is a frame numbered 1, 2, ... (as GraphicsState numbers
 // them), written as that frame so that read alone it keeps its number.
 // A file made in a frame stays for the frames after it, as on one renderer's disk: each makes
