@@ -46,12 +46,12 @@ std::optional<DicedSurface> dicePolygons(const rib::Request& request, const stat
   const std::unique_ptr<Shape> shape = makePolygonMesh(request, attributes, sink);
   if (!shape) return std::nullopt;
   const auto& polygons = static_cast<const PolygonMesh&>(*shape);
-  const std::vector<PolygonMesh::Triangle>& triangles = polygons.triangles();
-  if (triangles.empty()) return std::nullopt;
+  const size_t triangles = polygons.triangleCount();
+  if (triangles == 0) return std::nullopt;
 
   // The net's points: the mesh's vertices, then its edges' midpoints, then the triangles' centres.
   uint32_t vertexPoints = 0;
-  for (size_t t = 0; t < triangles.size(); ++t)
+  for (size_t t = 0; t < triangles; ++t)
     for (uint32_t v : polygons.triangleVertices(unsigned(t))) vertexPoints = std::max(vertexPoints, v + 1);
   std::map<std::pair<uint32_t, uint32_t>, uint32_t> midpoints;
   auto midpoint = [&](uint32_t x, uint32_t y) {
@@ -60,11 +60,11 @@ std::optional<DicedSurface> dicePolygons(const rib::Request& request, const stat
   std::vector<NetPatch> patches;
   std::vector<TriangleQuad> quads;
   std::vector<std::array<uint32_t, 3>> centres;
-  for (size_t t = 0; t < triangles.size(); ++t) {
+  for (size_t t = 0; t < triangles; ++t) {
     const std::array<uint32_t, 3> v = polygons.triangleVertices(unsigned(t));
     const Vec3f p0 = polygons.objectPosition(v[0]), p1 = polygons.objectPosition(v[1]), p2 = polygons.objectPosition(v[2]);
     // The quads wind like the face, which decides the diced mesh's outward side.
-    const bool reversed = dot(cross(p1 - p0, p2 - p0), polygons.faceNormal(triangles[t].face)) < 0;
+    const bool reversed = dot(cross(p1 - p0, p2 - p0), polygons.faceNormal(polygons.triangleFace(unsigned(t)))) < 0;
     const std::array<int, 3> order = reversed ? std::array{0, 2, 1} : std::array{0, 1, 2};
     for (int k = 0; k < 3; ++k) {
       const int here = order[size_t(k)], next = order[size_t((k + 1) % 3)], before = order[size_t((k + 2) % 3)];

@@ -152,10 +152,16 @@ PolygonMesh::PolygonMesh(const state::Attributes& attributes, const PolygonFaces
     }
   }
 
+  bool perCorner = false;  // whether a variable is read at the triangles' face corners
+  for (const MeshVariable& v : variables)
+    perCorner = perCorner || v.storageClass == StorageClass::FaceVarying || v.storageClass == StorageClass::FaceVertex;
   // A simple face of n corners and h holes makes n + 2h - 2 triangles.
   size_t corners = faces.cornerVertex.size(), loops = faces.loopCorners.size() - 1, faceCount = faces.faceCount();
   size_t expected = corners + 2 * loops;
-  triangles_.reserve(expected > 4 * faceCount ? expected - 4 * faceCount : 0);
+  const size_t triangles = expected > 4 * faceCount ? expected - 4 * faceCount : 0;
+  triangleFaces_.reserve(triangles);
+  indices_.reserve(3 * triangles);
+  if (perCorner) triangleCorners_.reserve(triangles);
   faceNormals_.resize(faceCount);
   PolygonTriangulator triangulator;
   std::vector<Vec3f> points;
@@ -174,12 +180,14 @@ PolygonMesh::PolygonMesh(const state::Attributes& attributes, const PolygonFaces
     local.clear();
     triangulator.triangulate(points, loopSizes, local);
     for (const CornerTriangle& t : local) {
-      Triangle tri{uint32_t(f), {c0 + t[0], c0 + t[1], c0 + t[2]}};
-      triangles_.push_back(tri);
-      for (uint32_t c : tri.corner) indices_.push_back(faces.cornerVertex[c]);
+      const std::array<uint32_t, 3> corner{c0 + t[0], c0 + t[1], c0 + t[2]};
+      triangleFaces_.push_back(uint32_t(f));
+      if (perCorner) triangleCorners_.push_back(corner);
+      for (uint32_t c : corner) indices_.push_back(faces.cornerVertex[c]);
     }
   }
-  triangles_.shrink_to_fit();
+  triangleFaces_.shrink_to_fit();
+  triangleCorners_.shrink_to_fit();
   indices_.shrink_to_fit();
 }
 
@@ -208,20 +216,23 @@ bool PolygonMesh::prepare(const state::Matrix4& toScene) {
   for (size_t v = 0; v < vertexCount_; ++v) vertices_[v] = transformPoint(toScene, objectPosition(v));
   for (Vec3f& n : faceNormals_) n = normalize(transformNormal(toObject_, n));
 
+  const bool perCorner = !triangleCorners_.empty();
   size_t kept = 0;
-  for (size_t i = 0; i < triangles_.size(); ++i) {
+  for (size_t i = 0; i < triangleFaces_.size(); ++i) {
     const uint32_t* v = &indices_[3 * i];
-    if (degenerate(vertices_[v[0]], vertices_[v[1]], vertices_[v[2]]) ||
-        faceNormals_[triangles_[i].face] == Vec3f{})
+    if (degenerate(vertices_[v[0]], vertices_[v[1]], vertices_[v[2]]) || faceNormals_[triangleFaces_[i]] == Vec3f{})
       continue;
-    triangles_[kept] = triangles_[i];
+    triangleFaces_[kept] = triangleFaces_[i];
+    if (perCorner) triangleCorners_[kept] = triangleCorners_[i];
     for (int k = 0; k < 3; ++k) indices_[3 * kept + size_t(k)] = v[k];
     ++kept;
   }
-  if (kept < triangles_.size()) {
-    triangles_.resize(kept);
+  if (kept < triangleFaces_.size()) {
+    triangleFaces_.resize(kept);
     indices_.resize(3 * kept);
-    triangles_.shrink_to_fit();
+    if (perCorner) triangleCorners_.resize(kept);
+    triangleFaces_.shrink_to_fit();
+    triangleCorners_.shrink_to_fit();
     indices_.shrink_to_fit();
   }
   return kept > 0;
@@ -240,7 +251,7 @@ unsigned PolygonMesh::commit(RTCDevice device, RTCScene scene) {
                                  motionVertices_[step].data(), 0, sizeof(Vec3f), vertexCount_);
   }
   rtcSetSharedGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, indices_.data(), 0,
-                             3 * sizeof(uint32_t), triangles_.size());
+                             3 * sizeof(uint32_t), triangleFaces_.size());
   if (filter_) {
     rtcSetGeometryUserData(geometry, filterData_);
     rtcSetGeometryIntersectFilterFunction(geometry, filter_);
@@ -280,17 +291,16 @@ unsigned PolygonMesh::attachDeforming(RTCDevice device, RTCScene scene, const st
 }
 
 std::array<float, 3> PolygonMesh::cornerValues(const MeshVariable& var, unsigned prim, int c) const {
-  const Triangle& tri = triangles_[prim];
   std::array<float, 3> values;
   for (size_t k = 0; k < 3; ++k) {
     size_t element = 0;
     switch (var.storageClass) {
       case StorageClass::Constant: element = 0; break;
-      case StorageClass::Uniform: element = tri.face; break;
+      case StorageClass::Uniform: element = triangleFaces_[prim]; break;
       case StorageClass::Varying:
       case StorageClass::Vertex: element = indices_[3 * prim + k]; break;
       case StorageClass::FaceVarying:
-      case StorageClass::FaceVertex: element = tri.corner[k]; break;
+      case StorageClass::FaceVertex: element = triangleCorners_[prim][k]; break;
     }
     values[k] = var.value(element, c);
   }
@@ -343,7 +353,7 @@ void PolygonMesh::parameters(unsigned prim, float b0, float b1, float b2, Vec3f 
 
 void PolygonMesh::surface(const HitRecord& hit, SurfaceHit& out, SurfaceNeeds needs) const {
   unsigned prim = hit.primID;
-  if (prim >= triangles_.size()) return;
+  if (prim >= triangleFaces_.size()) return;
   float b1 = hit.u, b2 = hit.v, b0 = 1 - b1 - b2;
   if (needs & (kNeedsPosition | kNeedsParameters)) {
     const uint32_t* v = &indices_[3 * size_t(prim)];
@@ -353,7 +363,7 @@ void PolygonMesh::surface(const HitRecord& hit, SurfaceHit& out, SurfaceNeeds ne
     if (needs & kNeedsParameters) parameters(prim, b0, b1, b2, p1 - p0, p2 - p0, hit, out);
   }
   if (needs & (kNeedsNg | kNeedsNormal)) {
-    out.Ng = faceNormals_[triangles_[prim].face];
+    out.Ng = faceNormals_[triangleFaces_[prim]];
     if (!motionVertices_.empty()) {
       Vec3f n = normalize(hit.Ng);
       if (std::isfinite(n.x + n.y + n.z) && dot(n, n) > 0) out.Ng = dot(n, out.Ng) < 0 ? -n : n;
@@ -385,7 +395,8 @@ void PolygonMesh::surface(const HitRecord& hit, SurfaceHit& out, SurfaceNeeds ne
 }
 
 size_t PolygonMesh::memoryBytes() const {
-  return sizeof(*this) + triangles_.capacity() * sizeof(Triangle) + indices_.capacity() * sizeof(uint32_t) +
+  return sizeof(*this) + triangleFaces_.capacity() * sizeof(uint32_t) +
+         triangleCorners_.capacity() * sizeof(std::array<uint32_t, 3>) + indices_.capacity() * sizeof(uint32_t) +
          vertices_.capacity() * sizeof(Vec3f) + faceNormals_.capacity() * sizeof(Vec3f) +
          variables_.capacity() * sizeof(MeshVariable);
 }

@@ -3,8 +3,8 @@
 // 5.2) as one representation: faces made of loops of corners, each corner naming a vertex,
 // plus the primitive's variables by storage class. Faces are triangulated once in object
 // space; attach() moves the vertices to scene space and hands Embree the shape's own
-// buffers, so the only per-triangle data are Embree's vertex indices and the face and
-// face-corner numbers that interpolation needs.
+// buffers, so the only per-triangle data are Embree's vertex indices, the face number, and
+// the face-corner numbers where a facevarying variable needs them.
 //
 // u and v: RISpec leaves them to the implementation for polygons. When the primitive gives
 // both texture coordinates ("st", or "s" and "t"), u = s and v = t, with dPdu and dPdv
@@ -48,13 +48,6 @@ struct MeshVariable {
 
 class PolygonMesh final : public Shape {
  public:
-  // Per triangle: the face it came from and its three face-corner numbers, in the order of
-  // Embree's vertices (barycentric u weights corner 1, v corner 2).
-  struct Triangle {
-    uint32_t face;
-    std::array<uint32_t, 3> corner;
-  };
-
   // The variables and `positions` ("P", 3 floats a vertex, or "Pw", 4 divided by w) are read
   // in place, so their request must outlive the shape; all are validated against the faces.
   PolygonMesh(const state::Attributes& attributes, const PolygonFaces& faces,
@@ -72,10 +65,10 @@ class PolygonMesh final : public Shape {
     return (Cs_ || Os_ ? 0 : kNeedsColors) | (variables_.empty() ? kNeedsVariables : 0);
   }
 
-  size_t triangleCount() const { return triangles_.size(); }
-  // Before attach (DicedPolygons reads the mesh as it was given): the triangles in object
-  // space, their faces' normals, the positions and every variable but "P" and "Pw".
-  const std::vector<Triangle>& triangles() const { return triangles_; }
+  size_t triangleCount() const { return triangleFaces_.size(); }
+  // Before attach (DicedPolygons reads the mesh as it was given): the face each triangle came
+  // from, in object space, the faces' normals, the positions and every variable but "P" and "Pw".
+  uint32_t triangleFace(unsigned prim) const { return triangleFaces_[prim]; }
   Vec3f faceNormal(uint32_t face) const { return faceNormals_[face]; }
   Vec3f objectPosition(size_t vertex) const;
   std::vector<MeshVariable> allVariables() const;
@@ -106,7 +99,10 @@ class PolygonMesh final : public Shape {
 
   const rib::Parameter& positions_;
   size_t vertexCount_;
-  std::vector<Triangle> triangles_;
+  std::vector<uint32_t> triangleFaces_;  // the face each triangle came from
+  // Each triangle's three face-corner numbers, in the order of Embree's vertices (barycentric
+  // u weights corner 1, v corner 2); empty unless a variable is facevarying or facevertex.
+  std::vector<std::array<uint32_t, 3>> triangleCorners_;
   std::vector<uint32_t> indices_;   // three vertex indices a triangle: Embree's index buffer
   std::vector<Vec3f> vertices_;     // scene space, plus one padding element Embree reads into
   std::vector<std::vector<Vec3f>> motionVertices_;  // per Embree time step when deforming

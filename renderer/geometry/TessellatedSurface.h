@@ -1,6 +1,7 @@
 #pragma once
 // A curved surface turned into a polygon mesh: a PointsPolygons request over a grid of
-// evaluated points, owned here because the mesh reads its variables in place.
+// evaluated points, owned here because the mesh reads its variables in place. Its face lists
+// are let go once the mesh is attached: the mesh holds its triangles by then.
 #include <memory>
 #include <optional>
 #include <vector>
@@ -15,10 +16,13 @@ class TessellatedSurface final : public Shape {
   TessellatedSurface(rib::Request mesh, const state::Attributes& attributes, const rib::DiagnosticSink& sink)
       : request_(std::move(mesh)), mesh_(makePolygonMesh(request_, attributes, sink)) {}
   bool valid() const { return mesh_ != nullptr; }
+  // The mesh as a request, until the surface is attached (then without its face lists).
   const rib::Request& request() const { return request_; }
   PolygonMesh& mesh() const { return static_cast<PolygonMesh&>(*mesh_); }
   unsigned attach(RTCDevice device, RTCScene scene, const state::Matrix4& toScene) override {
-    return mesh_->attach(device, scene, toScene);
+    const unsigned id = mesh_->attach(device, scene, toScene);
+    releaseFaces();
+    return id;
   }
   bool canDeform() const override { return true; }
   bool sameTopology(const Shape& other) const override {
@@ -29,7 +33,9 @@ class TessellatedSurface final : public Shape {
                            std::span<const Shape* const> samples, const MotionSteps& steps) override {
     std::vector<const Shape*> meshes;
     for (const Shape* s : samples) meshes.push_back(static_cast<const TessellatedSurface*>(s)->mesh_.get());
-    return mesh_->attachDeforming(device, scene, toScene, meshes, steps);
+    const unsigned id = mesh_->attachDeforming(device, scene, toScene, meshes, steps);
+    releaseFaces();
+    return id;
   }
   void surface(const HitRecord& hit, SurfaceHit& out, SurfaceNeeds needs) const override {
     mesh_->surface(hit, out, needs);
@@ -37,6 +43,8 @@ class TessellatedSurface final : public Shape {
   SurfaceNeeds sameEverywhere() const override { return mesh_->sameEverywhere(); }
 
  private:
+  void releaseFaces() { std::vector<rib::Arg>().swap(request_.args); }
+
   rib::Request request_;  // the PointsPolygons the surface became
   std::unique_ptr<Shape> mesh_;
 };

@@ -13,4 +13,10 @@ RTCDevice embreeDevice() {
   return owner.device;
 }
 
+RTCScene newScene(RTCDevice device, RTCSceneFlags flags) {
+  RTCScene scene = rtcNewScene(device);
+  if (scene) rtcSetSceneFlags(scene, RTCSceneFlags(RTC_SCENE_FLAG_COMPACT | flags));
+  return scene;
+}
+
 }  // namespace ribfarm::render

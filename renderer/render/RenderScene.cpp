@@ -8,6 +8,7 @@
 #include "renderer/geometry/DisplacementGrid.h"
 #include "renderer/geometry/VectorTransforms.h"
 #include "renderer/render/DisplacedSurface.h"
+#include "renderer/render/EmbreeDevice.h"
 #include "renderer/render/ShadingCells.h"
 #include "renderer/state/DisplacementBound.h"
 
@@ -222,7 +223,7 @@ void RenderScene::placeSolid(RTCDevice device, std::span<const state::Primitive*
     ++surfacesOfLeaf[size_t(leafOf.back())];
   }
   const int root = nodeFor(wholeSolid(*group.front()));
-  auto solid = std::make_unique<SolidGeometry>(rtcNewScene(device), std::move(nodes), root, leaves);
+  auto solid = std::make_unique<SolidGeometry>(newScene(device), std::move(nodes), root, leaves);
   auto placed = std::make_unique<SceneInstance>();
   placed->solid = solid.get();
   RTCScene leafScene = solid->leaves();
@@ -257,7 +258,7 @@ RenderScene::Definition& RenderScene::definition(RTCDevice device, const state::
   auto [it, inserted] = definitions_.try_emplace(instance.object.get());
   Definition& d = it->second;
   if (!inserted) return d;
-  d.scene = rtcNewScene(device);
+  d.scene = newScene(device);
   // Shapes take defaults (colour, basis) from attributes: those of the first instance, which
   // the integrator overrides per instance where they matter.
   const auto& prims = instance.object->primitives;
@@ -291,7 +292,7 @@ RenderScene::RenderScene(RTCDevice device, const state::FrameScene& frame, const
       tessellation_(frame.worldToCamera.first(), frame.screen.cameraToRaster(),
                     frame.options.projection.name == "perspective" ? frame.options.nearClip
                                                                    : -std::numeric_limits<float>::infinity()) {
-  scene_ = rtcNewScene(device);
+  scene_ = newScene(device);
   shading_ = std::make_unique<shading::FrameShading>(frame, sink, &shaders);
   shading_->watchCancel(cancel);
   const state::Matrix4& worldToCamera = frame.worldToCamera.first();
@@ -336,7 +337,7 @@ RenderScene::RenderScene(RTCDevice device, const state::FrameScene& frame, const
     }
     // A moving transform: the primitive in its own space, placed by an instance with motion.
     Definition d;
-    d.scene = rtcNewScene(device);
+    d.scene = newScene(device);
     unsigned geomID = attach(device, d.scene, *shape, p.request, p.deformation, state::Matrix4(), sampleShape, sink);
     rtcCommitScene(d.scene);
     auto placed = std::make_unique<SceneInstance>();

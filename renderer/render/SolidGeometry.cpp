@@ -21,7 +21,7 @@ void SolidGeometry::addSurface(unsigned geomID, int leaf) {
 
 unsigned SolidGeometry::attach(RTCDevice device, RTCScene scene) {
   // Crossings are counted: the leaves' triangles must not let a ray slip between them.
-  rtcSetSceneFlags(leaves_, RTC_SCENE_FLAG_ROBUST);
+  rtcSetSceneFlags(leaves_, RTCSceneFlags(rtcGetSceneFlags(leaves_) | RTC_SCENE_FLAG_ROBUST));
   rtcCommitScene(leaves_);
   RTCGeometry geom = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_USER);
   rtcSetGeometryUserPrimitiveCount(geom, 1);

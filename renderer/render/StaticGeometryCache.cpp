@@ -2,6 +2,7 @@
 
 #include <sodium.h>
 
+#include "renderer/render/EmbreeDevice.h"
 #include "renderer/rib/RibWriter.h"
 
 namespace ribfarm::render {
@@ -66,7 +67,7 @@ std::shared_ptr<const CachedGeometry> StaticGeometryCache::get(RTCDevice device,
       return it->second;
     }
   auto g = std::make_shared<CachedGeometry>();
-  g->scene = rtcNewScene(device);
+  g->scene = newScene(device);
   g->requests.reserve(group.size());  // stable addresses: the shapes point into them
   for (size_t k = 0; k < group.size(); ++k) {
     g->requests.push_back(group[k]->request);
