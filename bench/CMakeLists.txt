@@ -44,6 +44,14 @@ target_compile_definitions(bench_peers PRIVATE RIBFARM_RIBRENDER="$<TARGET_FILE:
 add_dependencies(bench_peers ribrender)
 ribfarm_warnings(bench_peers)
 
+# Ten-million-triangle frames, generated and instanced, through whole ribrender processes:
+# wall time and peak memory (docs/render-performance.md).
+add_executable(bench_big_scene big_scene.cpp)
+target_link_libraries(bench_big_scene PRIVATE ribfarm-ri CLI11::CLI11)
+target_compile_definitions(bench_big_scene PRIVATE RIBFARM_RIBRENDER="$<TARGET_FILE:ribrender>")
+add_dependencies(bench_big_scene ribrender)
+ribfarm_warnings(bench_big_scene)
+
 # Optical-depth error against time for the thesis sky methods (table, CSV, PNG).
 add_executable(bench_sky_accuracy sky_accuracy.cpp sky_image_accuracy.cpp)
 target_link_libraries(bench_sky_accuracy PRIVATE ribfarm_atmosphere ribfarm_sl ribfarm_bench_plot CLI11::CLI11)

@@ -8,9 +8,6 @@
 // with ribrender's start-up: --help, the median of many runs.
 //   bench_peers [--runs N] [--threads N] [--startup-runs N] [--only TEXT] [--markdown]
 #include <CLI/CLI.hpp>
-#include <fcntl.h>
-#include <sys/resource.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -26,6 +23,7 @@
 #include <vector>
 
 #include "bench/support/ShaderScenes.h"
+#include "bench/support/WholeProcess.h"
 #include "scenes/thesis/ThesisScene.h"
 #include "tests/support/PixiePeer.h"
 #include "tests/support/ShellCommand.h"
@@ -35,30 +33,8 @@ using ribfarm::test::PixiePeer;
 
 namespace {
 
-struct Run {
-  double seconds = 0, peakMB = 0;
-};
-
-// One whole process: `argv` run with its output discarded, timed from fork to wait4 (whether it
-// succeeds is the probe's question, asked once per scene).
-Run runProcess(const std::vector<std::string>& argv) {
-  std::vector<char*> args;
-  for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-  args.push_back(nullptr);
-  const auto start = std::chrono::steady_clock::now();
-  const pid_t pid = fork();
-  if (pid == 0) {
-    const int null = open("/dev/null", O_WRONLY);
-    dup2(null, STDOUT_FILENO);
-    dup2(null, STDERR_FILENO);
-    execv(args[0], args.data());
-    _exit(127);
-  }
-  int status = 0;
-  rusage usage{};
-  if (pid < 0 || wait4(pid, &status, 0, &usage) != pid) return {};
-  return {std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), double(usage.ru_maxrss) / 1024};
-}
+using Run = ribfarm::bench::ProcessRun;
+using ribfarm::bench::runProcess;
 
 Run runShellCommand(const std::string& command) { return runProcess({"/bin/sh", "-c", command}); }
 
