@@ -60,9 +60,9 @@ void tile(int q, float x0, float y0, float side) {
 template <class World>
 void writeFrame(const fs::path& path, int width, const World& world) {
   const std::string image = path.stem().string() + ".tif";
-  RiBegin(path.c_str());
-  RtString format = "binary";
+  RtString format = "binary";  // for the contexts opened after it
   RiOption("rib", "format", &format, RI_NULL);
+  RiBegin(path.c_str());
   RiDisplay(image.c_str(), RI_FILE, RI_RGBA, RI_NULL);
   RiFormat(width, width * 3 / 4, 1);
   RiPixelSamples(2, 2);
