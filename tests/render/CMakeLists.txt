@@ -1,6 +1,6 @@
 ribfarm_gtest(render_tests
   SOURCES PixelFilterTest.cpp DepthFilterTest.cpp SamplingTest.cpp RenderTest.cpp MotionBlurTest.cpp GeometryCacheTest.cpp
-          RibrenderCommandTest.cpp ShadingReuseTest.cpp
+          RibrenderCommandTest.cpp ShadingReuseTest.cpp TiledTerrainTest.cpp
   LIBS ribfarm_render PkgConfig::OIIO)
 # RibrenderCommandTest runs the command.
 add_dependencies(render_tests ribrender)
