@@ -13,9 +13,9 @@ RTCDevice embreeDevice() {
   return owner.device;
 }
 
-RTCScene newScene(RTCDevice device, RTCSceneFlags flags) {
+RTCScene newScene(RTCDevice device) {
   RTCScene scene = rtcNewScene(device);
-  if (scene) rtcSetSceneFlags(scene, RTCSceneFlags(RTC_SCENE_FLAG_COMPACT | flags));
+  if (scene) rtcSetSceneFlags(scene, RTC_SCENE_FLAG_COMPACT);
   return scene;
 }
 

@@ -11,7 +11,6 @@ RTCDevice embreeDevice();
 // A new scene as the renderer builds them: compact (RTC_SCENE_FLAG_COMPACT), so that its
 // triangle leaves index the shapes' shared vertex buffers instead of holding copies of the
 // vertices: about 38 bytes a triangle in Embree against 64 (docs/render-performance.md).
-// `flags` are added (a solid's leaves are robust too).
-RTCScene newScene(RTCDevice device, RTCSceneFlags flags = RTC_SCENE_FLAG_NONE);
+RTCScene newScene(RTCDevice device);
 
 }  // namespace ribfarm::render
