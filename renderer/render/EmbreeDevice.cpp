@@ -13,4 +13,10 @@ RTCDevice embreeDevice() {
   return owner.device;
 }
 
+RTCScene newScene(RTCDevice device) {
+  RTCScene scene = rtcNewScene(device);
+  if (scene) rtcSetSceneFlags(scene, RTC_SCENE_FLAG_COMPACT);
+  return scene;
+}
+
 }  // namespace ribfarm::render
