@@ -6,7 +6,7 @@
 // whole-process wall times and peak memory (wait4's resource usage), the ratio per scene and the
 // geometric mean of the ratios. Without Pixie it prints ribrender's figures alone. It starts
 // with ribrender's start-up: --help, the median of many runs.
-//   bench_peers [--runs N] [--threads N] [--startup-runs N] [--only TEXT] [--markdown]
+//   bench_peers [--runs N] [--threads N] [--startup-runs N] [--only TEXT] [--markdown] [--keep]
 #include <CLI/CLI.hpp>
 #include <fcntl.h>
 #include <sys/resource.h>
@@ -201,6 +201,8 @@ int main(int argc, char** argv) {
   app.add_option("--startup-runs", startupRuns, "runs of ribrender --help")->check(CLI::PositiveNumber);
   app.add_option("--only", only, "only the scenes whose name holds this text");
   app.add_flag("--markdown", markdown, "print the table as Markdown");
+  bool keep = false;
+  app.add_flag("--keep", keep, "keep the scene folders and their images (to compare two builds' pixels)");
   CLI11_PARSE(app, argc, argv);
 
   startup(startupRuns);
@@ -277,6 +279,9 @@ int main(int argc, char** argv) {
     std::printf("\nnot rendered by both (left out):\n");
     for (const std::string& n : notBoth) std::printf("  %s\n", n.c_str());
   }
-  fs::remove_all(work);
+  if (keep)
+    std::printf("\nscene folders kept in %s\n", work.c_str());
+  else
+    fs::remove_all(work);
   return 0;
 }

@@ -3,6 +3,7 @@
 // Widths are full widths in pixels; the support is [-xwidth/2, xwidth/2] x [-ywidth/2, ywidth/2].
 #include <cmath>
 #include <optional>
+#include <span>
 #include <string_view>
 
 namespace ribfarm::core {
@@ -19,6 +20,23 @@ class PixelFilter {
     // The box, the commonest filter, without a call: one inside the support.
     if (kind_ == FilterKind::Box) return std::fabs(tx) > 1 || std::fabs(ty) > 1 ? 0.f : 1.f;
     return separable_ ? profile(tx) * profile(ty) : profile(std::sqrt(tx * tx + ty * ty));
+  }
+  // The weights of samples at `at` (anything with x and y) about the pixel centre (cx, cy),
+  // each as operator() gives it: a radial filter first finds the samples inside its support,
+  // without calling the profile for the others (about two thirds of those a gaussian two pixels
+  // wide looks at).
+  template <class Position>
+  void weights(std::span<const Position> at, float cx, float cy, float* out) const {
+    if (kind_ == FilterKind::Box || separable_) {
+      for (size_t i = 0; i < at.size(); ++i) out[i] = (*this)(at[i].x - cx, at[i].y - cy);
+      return;
+    }
+    const float rx = xRadius(), ry = yRadius();
+    for (size_t i = 0; i < at.size(); ++i) {
+      const float tx = (at[i].x - cx) / rx, ty = (at[i].y - cy) / ry;
+      out[i] = std::sqrt(tx * tx + ty * ty);
+    }
+    for (size_t i = 0; i < at.size(); ++i) out[i] = out[i] > 1 ? 0.f : profile(out[i]);
   }
   float xRadius() const { return xwidth_ * 0.5f; }
   float yRadius() const { return ywidth_ * 0.5f; }

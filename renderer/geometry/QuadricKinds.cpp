@@ -54,12 +54,12 @@ class Sphere final : public QuadricSurface {
     return QuadricUV{*u, clamp01((latitude - latitude_.start) / latitude_.extent)};
   }
   QuadricFrame frame(double u, double v) const override {
-    double phi = sweepPhi(u), latitude = latitude_.at(v);
-    Vec3d N{std::cos(latitude) * std::cos(phi), std::cos(latitude) * std::sin(phi), std::sin(latitude)};
+    // Each once: calls that may set errno are not merged by the compiler.
+    const double phi = sweepPhi(u), latitude = latitude_.at(v);
+    const double cp = std::cos(phi), sp = std::sin(phi), cl = std::cos(latitude), sl = std::sin(latitude);
+    Vec3d N{cl * cp, cl * sp, sl};
     Vec3d P = N * r_;
-    Vec3d dPdv =
-        Vec3d{-std::sin(latitude) * std::cos(phi), -std::sin(latitude) * std::sin(phi), std::cos(latitude)} *
-        (double(r_) * latitude_.extent);
+    Vec3d dPdv = Vec3d{-sl * cp, -sl * sp, cl} * (double(r_) * latitude_.extent);
     return {P, sweepTangent(P), dPdv, N};
   }
 
@@ -304,10 +304,11 @@ class Torus final : public QuadricSurface {
   }
   QuadricFrame frame(double u, double v) const override {
     double phi = sweepPhi(u), psi = tube_.at(v), c = std::cos(phi), s = std::sin(phi);
-    double w = R_ + r_ * std::cos(psi);
-    Vec3d P{w * c, w * s, r_ * std::sin(psi)};
-    Vec3d dPdv = Vec3d{-std::sin(psi) * c, -std::sin(psi) * s, std::cos(psi)} * (double(r_) * tube_.extent);
-    Vec3d N = Vec3d{std::cos(psi) * c, std::cos(psi) * s, std::sin(psi)} * (r_ < 0 ? -1.0 : 1.0);
+    const double cpsi = std::cos(psi), spsi = std::sin(psi);  // once each, as in Sphere::frame
+    double w = R_ + r_ * cpsi;
+    Vec3d P{w * c, w * s, r_ * spsi};
+    Vec3d dPdv = Vec3d{-spsi * c, -spsi * s, cpsi} * (double(r_) * tube_.extent);
+    Vec3d N = Vec3d{cpsi * c, cpsi * s, spsi} * (r_ < 0 ? -1.0 : 1.0);
     return {P, sweepTangent(P), dPdv, N};
   }
 
