@@ -6,7 +6,7 @@
 // whole-process wall times and peak memory (wait4's resource usage), the ratio per scene and the
 // geometric mean of the ratios. Without Pixie it prints ribrender's figures alone. It starts
 // with ribrender's start-up: --help, the median of many runs.
-//   bench_peers [--runs N] [--threads N] [--startup-runs N] [--only TEXT] [--markdown] [--keep]
+//   bench_peers [--runs N] [--threads N] [--startup-runs N] [--only TEXT] [--markdown] [--keep] [--ribrender PATH]
 #include <CLI/CLI.hpp>
 #include <fcntl.h>
 #include <sys/resource.h>
@@ -132,9 +132,9 @@ Figures medianOf(const std::vector<Run>& runs) {
   return {median(s), median(m)};
 }
 
-void startup(int runs) {
+void startup(const std::string& ribrender, int runs) {
   std::vector<Run> help;
-  for (int i = 0; i < runs; ++i) help.push_back(runProcess({RIBFARM_RIBRENDER, "--help"}));
+  for (int i = 0; i < runs; ++i) help.push_back(runProcess({ribrender, "--help"}));
   const Figures f = medianOf(help);
   std::printf("ribrender --help: %.1f ms, %.1f MB peak memory (median of %d whole processes)\n\n", f.seconds * 1000,
               f.peakMB, runs);
@@ -202,10 +202,12 @@ int main(int argc, char** argv) {
   app.add_option("--only", only, "only the scenes whose name holds this text");
   app.add_flag("--markdown", markdown, "print the table as Markdown");
   bool keep = false;
+  std::string ribrender = RIBFARM_RIBRENDER;
+  app.add_option("--ribrender", ribrender, "the ribrender to time (another build's, to compare two)");
   app.add_flag("--keep", keep, "keep the scene folders and their images (to compare two builds' pixels)");
   CLI11_PARSE(app, argc, argv);
 
-  startup(startupRuns);
+  startup(ribrender, startupRuns);
   const fs::path work = fs::temp_directory_path() / ("bench_peers_" + std::to_string(getpid()));
   fs::create_directories(work);
   std::optional<PixiePeer> pixie = PixiePeer::find(work);
@@ -225,7 +227,7 @@ int main(int argc, char** argv) {
     if (!only.empty() && scene.name.find(only) == std::string::npos) continue;
     const fs::path dir = work / std::to_string(index++);
     const fs::path ours = prepare(scene, dir / "ribrender");
-    const std::string ourCommand = "cd " + quoted(ours.parent_path()) + " && exec " + quoted(RIBFARM_RIBRENDER) + " -t " +
+    const std::string ourCommand = "cd " + quoted(ours.parent_path()) + " && exec " + quoted(fs::path(ribrender)) + " -t " +
                                    std::to_string(threads) + " " + quoted(ours.filename());
     const Probe ourProbe = probe(ourCommand, ours.parent_path());
     Probe theirProbe{true, {}};

@@ -22,9 +22,10 @@ class PixelFilter {
     return separable_ ? profile(tx) * profile(ty) : profile(std::sqrt(tx * tx + ty * ty));
   }
   // The weights of samples at `at` (anything with x and y) about the pixel centre (cx, cy),
-  // each as operator() gives it: a radial filter first finds the samples inside its support,
-  // without calling the profile for the others (about two thirds of those a gaussian two pixels
-  // wide looks at).
+  // each as operator() gives it. A radial filter finds the samples inside its support first, in
+  // a loop the compiler vectorises, and calls the profile (a gaussian's expf) only for those:
+  // of the samples a filter two pixels wide looks at (its pixel's and its 8 neighbours'), about
+  // two thirds lie outside. sqrt(r2) > 1 exactly when r2 > 1 + 2^-23, whose root rounds to 1.
   template <class Position>
   void weights(std::span<const Position> at, float cx, float cy, float* out) const {
     if (kind_ == FilterKind::Box || separable_) {
@@ -34,9 +35,12 @@ class PixelFilter {
     const float rx = xRadius(), ry = yRadius();
     for (size_t i = 0; i < at.size(); ++i) {
       const float tx = (at[i].x - cx) / rx, ty = (at[i].y - cy) / ry;
-      out[i] = std::sqrt(tx * tx + ty * ty);
+      out[i] = tx * tx + ty * ty;
     }
-    for (size_t i = 0; i < at.size(); ++i) out[i] = out[i] > 1 ? 0.f : profile(out[i]);
+    constexpr float kJustAboveOne = 0x1.000002p0f;
+    for (size_t i = 0; i < at.size(); ++i)
+      if (out[i] > kJustAboveOne) out[i] = 0;
+      else out[i] = profile(std::sqrt(out[i]));
   }
   float xRadius() const { return xwidth_ * 0.5f; }
   float yRadius() const { return ywidth_ * 0.5f; }

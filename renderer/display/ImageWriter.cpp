@@ -175,10 +175,10 @@ std::vector<std::string> writeDisplays(const state::FrameScene& frame, const ima
         }
         float* out = &pixels[at * size_t(nc)];
         int n = 0;
+        // Dither from the pixel's own hash, so any split of the frame quantizes alike.
+        const uint64_t seed = quantize ? core::SampleKey{frame.frameNumber, image.x0 + x, image.y0 + y, 0xffffu}.seed() : 0;
         auto put = [&](float v, int channel) {
           if (quantize) {
-            // Dither from the pixel's own hash, so any split of the frame quantizes alike.
-            uint64_t seed = core::SampleKey{frame.frameNumber, image.x0 + x, image.y0 + y, 0xffffu}.seed();
             float dither = rgba.ditherAmplitude * (2 * core::sample1D(seed, uint32_t(channel)) - 1);
             v = std::clamp(std::round(float(rgba.one) * v + dither), float(rgba.min), float(rgba.max));
           }
