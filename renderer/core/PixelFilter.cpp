@@ -35,8 +35,7 @@ float PixelFilter::profile(float t) const {
       float r = 2 * a, r2 = r * r;
       return 0.5f * (r < 1 ? 3 * r * r2 - 5 * r2 + 2 : -r * r2 + 5 * r2 - 8 * r + 4);
     }
-    case FilterKind::Gaussian:  // RISpec's exp(-2 (2x/w)^2), shifted to reach zero at the edge
-      return (std::exp(-2 * a * a) - std::exp(-2.0f)) / (1 - std::exp(-2.0f));
+    case FilterKind::Gaussian: return gaussian(a);
     case FilterKind::Sinc: {  // RISpec's sinc never ends; cut at the width with a 3-lobe Lanczos window
       float x = 3 * a;
       if (x == 0) return 1;

@@ -38,6 +38,12 @@ class PixelFilter {
       out[i] = tx * tx + ty * ty;
     }
     constexpr float kJustAboveOne = 0x1.000002p0f;
+    if (kind_ == FilterKind::Gaussian) {  // the default filter, without the profile's call and switch
+      for (size_t i = 0; i < at.size(); ++i)
+        if (out[i] > kJustAboveOne) out[i] = 0;
+        else out[i] = gaussian(std::sqrt(out[i]));
+      return;
+    }
     for (size_t i = 0; i < at.size(); ++i)
       if (out[i] > kJustAboveOne) out[i] = 0;
       else out[i] = profile(std::sqrt(out[i]));
@@ -52,6 +58,8 @@ class PixelFilter {
       : kind_(kind), separable_(separable), xwidth_(xwidth), ywidth_(ywidth) {}
   // The 1-D profile at t in [-1, 1] (t = offset / radius), zero outside.
   float profile(float t) const;
+  // RISpec's exp(-2 (2x/w)^2), shifted to reach zero at the edge, at a = |t| <= 1.
+  static float gaussian(float a) { return (std::exp(-2 * a * a) - std::exp(-2.0f)) / (1 - std::exp(-2.0f)); }
 
   FilterKind kind_;
   bool separable_;

@@ -1,5 +1,12 @@
 #include <gtest/gtest.h>
 
+#include <bit>
+#include <cmath>
+#include <cstdint>
+#include <span>
+#include <utility>
+#include <vector>
+
 #include "renderer/core/PixelFilter.h"
 
 namespace ribfarm::render {
@@ -59,6 +66,45 @@ TEST(PixelFilter, UnknownNamesAndBadWidths) {
   EXPECT_FALSE(PixelFilter::named("blurry", 2, 2));
   EXPECT_FALSE(PixelFilter::named("box", 0, 2));
   EXPECT_FALSE(PixelFilter::named("box", 2, -1));
+}
+
+struct Offset {
+  float x, y;
+};
+
+// weights() is what the renderer weighs a pixel's samples with; its pixels are those of
+// operator() bit for bit, so the two agree everywhere, at the support's edge too: offsets whose
+// squared distance is 1, 1 + 2^-23 (whose root rounds to 1, where the disk is still 1) and above.
+TEST(PixelFilter, WeightsAreThoseOfOneSampleAtATime) {
+  std::vector<Offset> offsets;
+  for (int j = -40; j <= 40; ++j)
+    for (int i = -40; i <= 40; ++i) offsets.push_back({i * 0.0371f, j * 0.0383f});
+  for (float x = 0.99999f; x < 1.00001f; x = std::nextafter(x, 2.f)) offsets.push_back({x, 0});
+  for (float x = 1.99998f; x < 2.00002f; x = std::nextafter(x, 3.f)) offsets.push_back({0, x});
+  for (const char* name : kNames)
+    for (auto [w, h] : {std::pair{2.f, 2.f}, {3.f, 2.f}, {4.f, 4.f}}) {
+      auto f = PixelFilter::named(name, w, h);
+      ASSERT_TRUE(f) << name;
+      const float cx = 0.25f, cy = -0.5f;
+      std::vector<Offset> at;
+      for (Offset o : offsets) at.push_back({o.x + cx, o.y + cy});
+      // Squared distances just above 1: (1, k 2^-13)^2 rounds to 1 + 2^-23 for k = 3.
+      for (int k = 1; k <= 8; ++k) {
+        const float e = float(k) * 0x1p-13f;
+        at.push_back({f->xRadius() + cx, e * f->yRadius() + cy});
+        at.push_back({e * f->xRadius() + cx, f->yRadius() + cy});
+      }
+      std::vector<float> weights(at.size());
+      f->weights(std::span<const Offset>(at), cx, cy, weights.data());
+      size_t inside = 0;
+      for (size_t i = 0; i < at.size(); ++i) {
+        const float one = (*f)(at[i].x - cx, at[i].y - cy);
+        ASSERT_EQ(std::bit_cast<uint32_t>(weights[i]), std::bit_cast<uint32_t>(one))
+            << name << " " << w << "x" << h << " at " << at[i].x - cx << ", " << at[i].y - cy;
+        inside += one != 0;
+      }
+      EXPECT_GT(inside, at.size() / 10) << name;
+    }
 }
 
 }  // namespace
