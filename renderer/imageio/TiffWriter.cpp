@@ -111,12 +111,16 @@ WriteResult writeTiff(const std::string& path, const ImageLayout& layout, const 
 
   bool ok = setFields(tiff, layout, attributes, type);
   const size_t rowBytes = size_t(layout.width) * size_t(layout.channels) * size_t(bitsOf(type) / 8);
-  // libtiff's predictors work in place: each row is copied first.
-  std::vector<unsigned char> row(rowBytes);
-  for (int y = 0; ok && y < layout.height; ++y) {
+  // Whole strips, which libtiff compresses with libdeflate (several times zlib's speed, which
+  // it falls back to for rows written one at a time). Its predictors work in place: each strip
+  // is copied first.
+  const uint32_t rowsPerStrip = std::min(kRowsPerStrip, uint32_t(layout.height));
+  std::vector<unsigned char> strip(rowBytes * rowsPerStrip);
+  for (uint32_t y = 0, index = 0; ok && y < uint32_t(layout.height); y += rowsPerStrip, ++index) {
+    const size_t bytes = rowBytes * std::min(rowsPerStrip, uint32_t(layout.height) - y);
     const auto* from = static_cast<const unsigned char*>(pixels) + size_t(y) * rowBytes;
-    std::copy(from, from + rowBytes, row.begin());
-    ok = TIFFWriteScanline(tiff, row.data(), uint32_t(y), 0) == 1;
+    std::copy(from, from + bytes, strip.begin());
+    ok = TIFFWriteEncodedStrip(tiff, index, strip.data(), tmsize_t(bytes)) != -1;
   }
   ok = ok && TIFFFlush(tiff) == 1;
   const int systemError = errno;
