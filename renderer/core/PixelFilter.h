@@ -1,6 +1,7 @@
 #pragma once
 // The pixel filters of PixelFilter (RISpec 3.2 appendix E), as the renderer weights samples.
 // Widths are full widths in pixels; the support is [-xwidth/2, xwidth/2] x [-ywidth/2, ywidth/2].
+#include <algorithm>
 #include <cmath>
 #include <optional>
 #include <span>
@@ -21,32 +22,36 @@ class PixelFilter {
     if (kind_ == FilterKind::Box) return std::fabs(tx) > 1 || std::fabs(ty) > 1 ? 0.f : 1.f;
     return separable_ ? profile(tx) * profile(ty) : profile(std::sqrt(tx * tx + ty * ty));
   }
-  // The weights of samples at `at` (anything with x and y) about the pixel centre (cx, cy),
-  // each as operator() gives it. A radial filter finds the samples inside its support first, in
-  // a loop the compiler vectorises, and calls the profile (a gaussian's expf) only for those:
-  // of the samples a filter two pixels wide looks at (its pixel's and its 8 neighbours'), about
-  // two thirds lie outside. sqrt(r2) > 1 exactly when r2 > 1 + 2^-23, whose root rounds to 1.
-  template <class Position>
-  void weights(std::span<const Position> at, float cx, float cy, float* out) const {
+  // Calls use(i, w) for each sample i of `at` (anything with x and y) whose weight w about the
+  // pixel centre (cx, cy) is not zero, in order, w as operator() gives it. A radial filter finds
+  // the samples inside its support first, in a loop the compiler vectorises, and calls the
+  // profile (a gaussian's expf) only for those: of the samples a filter two pixels wide looks
+  // at (its pixel's and its 8 neighbours'), about two thirds lie outside. sqrt(r2) > 1 exactly
+  // when r2 > 1 + 2^-23, whose root rounds to 1.
+  template <class Position, class Use>
+  void weigh(std::span<const Position> at, float cx, float cy, Use&& use) const {
     if (kind_ == FilterKind::Box || separable_) {
-      for (size_t i = 0; i < at.size(); ++i) out[i] = (*this)(at[i].x - cx, at[i].y - cy);
+      for (size_t i = 0; i < at.size(); ++i)
+        if (const float w = (*this)(at[i].x - cx, at[i].y - cy); w != 0) use(i, w);
       return;
     }
     const float rx = xRadius(), ry = yRadius();
-    for (size_t i = 0; i < at.size(); ++i) {
-      const float tx = (at[i].x - cx) / rx, ty = (at[i].y - cy) / ry;
-      out[i] = tx * tx + ty * ty;
+    constexpr size_t kChunk = 64;
+    float r2[kChunk];
+    for (size_t first = 0; first < at.size(); first += kChunk) {
+      const size_t n = std::min(kChunk, at.size() - first);
+      for (size_t i = 0; i < n; ++i) {
+        const float tx = (at[first + i].x - cx) / rx, ty = (at[first + i].y - cy) / ry;
+        r2[i] = tx * tx + ty * ty;
+      }
+      constexpr float kJustAboveOne = 0x1.000002p0f;
+      for (size_t i = 0; i < n; ++i) {
+        if (r2[i] > kJustAboveOne) continue;
+        // The default filter without the profile's call and switch.
+        const float w = kind_ == FilterKind::Gaussian ? gaussian(std::sqrt(r2[i])) : profile(std::sqrt(r2[i]));
+        if (w != 0) use(first + i, w);
+      }
     }
-    constexpr float kJustAboveOne = 0x1.000002p0f;
-    if (kind_ == FilterKind::Gaussian) {  // the default filter, without the profile's call and switch
-      for (size_t i = 0; i < at.size(); ++i)
-        if (out[i] > kJustAboveOne) out[i] = 0;
-        else out[i] = gaussian(std::sqrt(out[i]));
-      return;
-    }
-    for (size_t i = 0; i < at.size(); ++i)
-      if (out[i] > kJustAboveOne) out[i] = 0;
-      else out[i] = profile(std::sqrt(out[i]));
   }
   float xRadius() const { return xwidth_ * 0.5f; }
   float yRadius() const { return ywidth_ * 0.5f; }

@@ -81,7 +81,6 @@ void filterBucket(const PixelFilter& filter, DepthFilter depthFilter, const Buck
                   image::RenderedImage& image) {
   const size_t perPixel = size_t(b.perPixel), reachSamples = size_t(2 * b.reachX + 1) * perPixel;
   const size_t width = size_t(image.width);
-  std::vector<float> weights(reachSamples);
   for (int y = by0; y < by1; ++y) {
     float* rgba = &image.rgba[size_t(y - image.y0) * width * 4];
     float* depth = &image.depth[size_t(y - image.y0) * width];
@@ -101,9 +100,8 @@ void filterBucket(const PixelFilter& filter, DepthFilter depthFilter, const Buck
         const float cx = float(x) + 0.5f, cy = float(y) + 0.5f;
         for (int py = y - b.reachY; py <= y + b.reachY; ++py) {
           const size_t first = (size_t(py - b.sy0) * size_t(b.sw) + size_t(x - b.reachX - b.sx0)) * perPixel;
-          filter.weights(std::span(b.positions + first, reachSamples), cx, cy, weights.data());
-          for (size_t i = 0; i < reachSamples; ++i)
-            if (weights[i] != 0) add(weights[i], b.values[first + i]);
+          filter.weigh(std::span(b.positions + first, reachSamples), cx, cy,
+                       [&](size_t i, float w) { add(w, b.values[first + i]); });
         }
       }
       float* out = &rgba[size_t(x - image.x0) * 4];

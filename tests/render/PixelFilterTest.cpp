@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdint>
 #include <span>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -72,7 +73,7 @@ struct Offset {
   float x, y;
 };
 
-// weights() is what the renderer weighs a pixel's samples with; its pixels are those of
+// weigh() is what the renderer weighs a pixel's samples with; its pixels are those of
 // operator() bit for bit, so the two agree everywhere, at the support's edge too: offsets whose
 // squared distance is 1, 1 + 2^-23 (whose root rounds to 1, where the disk is still 1) and above.
 TEST(PixelFilter, WeightsAreThoseOfOneSampleAtATime) {
@@ -95,12 +96,18 @@ TEST(PixelFilter, WeightsAreThoseOfOneSampleAtATime) {
         at.push_back({e * f->xRadius() + cx, f->yRadius() + cy});
       }
       std::vector<float> weights(at.size());
-      f->weights(std::span<const Offset>(at), cx, cy, weights.data());
+      std::vector<bool> passed(at.size());
+      f->weigh(std::span<const Offset>(at), cx, cy, [&](size_t i, float weight) {
+        weights[i] = weight;
+        passed[i] = true;
+      });
       size_t inside = 0;
       for (size_t i = 0; i < at.size(); ++i) {
         const float one = (*f)(at[i].x - cx, at[i].y - cy);
-        ASSERT_EQ(std::bit_cast<uint32_t>(weights[i]), std::bit_cast<uint32_t>(one))
-            << name << " " << w << "x" << h << " at " << at[i].x - cx << ", " << at[i].y - cy;
+        const std::string where = std::string(name) + " " + std::to_string(w) + "x" + std::to_string(h) + " at " +
+                                  std::to_string(at[i].x - cx) + ", " + std::to_string(at[i].y - cy);
+        ASSERT_EQ(passed[i], one != 0) << where;  // a zero weight (of either sign) is not passed
+        if (passed[i]) ASSERT_EQ(std::bit_cast<uint32_t>(weights[i]), std::bit_cast<uint32_t>(one)) << where;
         inside += one != 0;
       }
       EXPECT_GT(inside, at.size() / 10) << name;
