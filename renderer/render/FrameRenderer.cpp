@@ -100,10 +100,8 @@ void filterBucket(const PixelFilter& filter, DepthFilter depthFilter, const Buck
         const float cx = float(x) + 0.5f, cy = float(y) + 0.5f;
         for (int py = y - b.reachY; py <= y + b.reachY; ++py) {
           const size_t first = (size_t(py - b.sy0) * size_t(b.sw) + size_t(x - b.reachX - b.sx0)) * perPixel;
-          for (size_t i = first; i < first + reachSamples; ++i) {
-            const float w = filter(b.positions[i].x - cx, b.positions[i].y - cy);
-            if (w != 0) add(w, b.values[i]);
-          }
+          filter.weigh(std::span(b.positions + first, reachSamples), cx, cy,
+                       [&](size_t i, float w) { add(w, b.values[first + i]); });
         }
       }
       float* out = &rgba[size_t(x - image.x0) * 4];
