@@ -85,8 +85,8 @@ target_compile_definitions(bench_farm_scaling PRIVATE RIBFARM_COORDINATOR_BIN="$
 add_dependencies(bench_farm_scaling ribfarm-coordinator ribfarm-worker)
 ribfarm_warnings(bench_farm_scaling)
 
-# The coordinator against a simulated fleet of 100 to 2,000 no-op workers (docs/scaling.md).
-add_executable(bench_fleet_sim fleet_sim.cpp)
+# The coordinator against a simulated fleet of thousands of no-op workers (docs/scaling.md).
+add_executable(bench_fleet_sim fleet_sim.cpp support/SimulatedFleet.cpp)
 target_link_libraries(bench_fleet_sim PRIVATE ribfarm_farmclient ribfarm_bench_process_cpu CLI11::CLI11)
 target_compile_definitions(bench_fleet_sim PRIVATE RIBFARM_COORDINATOR_BIN="$<TARGET_FILE:ribfarm-coordinator>")
 add_dependencies(bench_fleet_sim ribfarm-coordinator)

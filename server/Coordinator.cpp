@@ -401,6 +401,7 @@ void Coordinator::workerLeft(const std::string& peer, const std::string& reason)
 void Coordinator::heartbeat() {
   const double now = steadySeconds();
   if (!workers_.heartbeatDue(now)) return;
+  scheduler_.reconsiderAll();  // running tasks may have become stragglers worth a copy
   for (const auto& entry : workers_.all()) {
     v1::Envelope beat;
     beat.mutable_heartbeat();
@@ -440,8 +441,9 @@ void Coordinator::enforceTaskSeconds() {
 }
 
 void Coordinator::dispatch() {
-  for (const auto& entry : workers_.all()) {
-    const std::string& peer = entry.first;
+  for (const WorkerId& peer : scheduler_.takeCandidates()) {
+    const auto session = workers_.all().find(peer);
+    if (session == workers_.all().end()) continue;
     while (auto lease = scheduler_.assign(peer, steadySeconds())) {
       TaskEntry& task = *book_.task(lease->task);
       JobEntry* job = book_.job(lease->job);
@@ -449,7 +451,7 @@ void Coordinator::dispatch() {
       task.record.attempts = lease->token;
       store_->updateTask(task.record);
       store_->addAttempt(
-          {lease->leaseId, lease->task, lease->token, entry.second.hello.host(), AttemptOutcome::Running, {}});
+          {lease->leaseId, lease->task, lease->token, session->second.hello.host(), AttemptOutcome::Running, {}});
       v1::Envelope e;
       v1::TaskOffer* offer = e.mutable_offer();
       *offer = frame.offer;
@@ -571,7 +573,7 @@ void Coordinator::resultAccepted(const std::string& peer, const v1::TaskResult& 
     store_->updateTask(task.record);
     store_->finishAttempt(r.lease_id(), AttemptOutcome::Done, {});
     frameTaskDone(job, frame);
-    updateJobState(job);
+    if (frame.record.state != FrameState::Pending) updateJobState(job);  // while it is, the job goes on
     return;
   }
   std::string path = tileDir_ + "/" + std::to_string(task.record.id) + ".tile";
@@ -593,7 +595,7 @@ void Coordinator::resultAccepted(const std::string& peer, const v1::TaskResult& 
   if (!r.warnings().empty()) task.errors.push_back(workers_.name(peer) + ": " + r.warnings());
   frame.renderSeconds += r.render_seconds();
   frameTaskDone(job, frame);
-  updateJobState(job);
+  if (frame.record.state != FrameState::Pending) updateJobState(job);  // while it is, the job goes on
 }
 
 void Coordinator::attemptFailed(const std::string& peer, const v1::TaskResult& r, const ResultJudgement& judged,

@@ -19,6 +19,7 @@ void Scheduler::addTask(TaskId task, JobId job, uint64_t attemptsUsed) {
   t.job = job;
   t.attempts = attemptsUsed;
   jobs_[job].pending.push_back(task);
+  reconsiderAll_ = true;
 }
 
 void Scheduler::setPriority(JobId job, int priority) {
@@ -35,10 +36,12 @@ void Scheduler::retryTask(TaskId task, JobId job, uint64_t attemptsUsed) {
   t.failures = 0;
   t.state = TaskState::Pending;
   jobs_[job].pending.push_back(task);
+  reconsiderAll_ = true;
 }
 
 void Scheduler::release(Lease lease) {
   leases_.erase(lease.leaseId);
+  if (auto w = workers_.find(lease.worker); w != workers_.end()) w->second.live.erase(lease.leaseId);
   if (auto t = tasks_.find(lease.task); t != tasks_.end())
     std::erase(t->second.liveLeases, lease.leaseId);
   if (auto j = jobs_.find(lease.job); j != jobs_.end()) --j->second.running;
@@ -49,6 +52,7 @@ std::vector<Lease> Scheduler::setJobState(JobId job, JobRunState state) {
   auto j = jobs_.find(job);
   if (j == jobs_.end()) return revoked;
   j->second.state = state;
+  if (state == JobRunState::Active) reconsiderAll_ = true;
   if (state != JobRunState::Cancelled) return revoked;
   for (auto it = leases_.begin(); it != leases_.end();) {
     Lease live = (it++)->second;
@@ -72,10 +76,35 @@ std::vector<Lease> Scheduler::removeJob(JobId job) {
 void Scheduler::addWorker(const WorkerId& worker, int slots) {
   Worker& w = workers_[worker];
   w.slots = w.credit = std::max(0, slots);
+  slotsChanged(worker, w);
+}
+
+void Scheduler::slotsChanged(const WorkerId& id, const Worker& worker) {
+  if (worker.credit > 0 && worker.slots - worker.credit < effectiveSlots(id)) {
+    free_.insert(id);
+    candidates_.insert(id);
+  } else {
+    free_.erase(id);
+    candidates_.erase(id);
+  }
+}
+
+std::vector<WorkerId> Scheduler::takeCandidates() {
+  std::vector<WorkerId> out;
+  if (reconsiderAll_)
+    out.assign(free_.begin(), free_.end());
+  else
+    out.assign(candidates_.begin(), candidates_.end());
+  candidates_.clear();
+  reconsiderAll_ = false;
+  return out;
 }
 
 void Scheduler::leaseExpired(const WorkerId& worker) {
-  if (auto w = workers_.find(worker); w != workers_.end()) w->second.halvings = std::min(w->second.halvings + 1, 30);
+  auto w = workers_.find(worker);
+  if (w == workers_.end()) return;
+  w->second.halvings = std::min(w->second.halvings + 1, 30);
+  slotsChanged(worker, w->second);
 }
 
 int Scheduler::effectiveSlots(const WorkerId& worker) const {
@@ -91,6 +120,9 @@ std::vector<Scheduler::Lost> Scheduler::removeWorker(const WorkerId& worker, boo
     lost.push_back({l, attemptsCount ? failAttempt(t, l.task, worker, true) : requeue(t, l.task, true)});
   }
   workers_.erase(worker);
+  free_.erase(worker);
+  candidates_.erase(worker);
+  reconsiderAll_ = true;  // fewer workers: a worker holding a task may prefetch another
   return lost;
 }
 
@@ -115,6 +147,7 @@ Verdict Scheduler::requeue(Task& task, TaskId id, bool requeueFront) {
       job.pending.push_front(id);
     else
       job.pending.push_back(id);
+    reconsiderAll_ = true;
   }
   return {Verdict::Retrying, {}, {}};
 }
@@ -136,6 +169,8 @@ Lease Scheduler::lease(TaskId id, Task& task, JobId job, const WorkerId& worker,
   Worker& w = workers_[worker];
   --w.credit;
   w.owed.insert(l.leaseId);
+  w.live.insert(l.leaseId);
+  slotsChanged(worker, w);
   return l;
 }
 
@@ -185,8 +220,10 @@ Verdict Scheduler::complete(const Lease& presented, bool ok, double now) {
   // A result for a lease the worker was given, even one revoked since, means it has finished
   // something: a slot is free.
   if (auto w = workers_.find(presented.worker);
-      w != workers_.end() && (matches || live == leases_.end()) && w->second.owed.erase(presented.leaseId))
+      w != workers_.end() && (matches || live == leases_.end()) && w->second.owed.erase(presented.leaseId)) {
     ++w->second.credit;
+    slotsChanged(presented.worker, w->second);
+  }
   if (live == leases_.end())
     return {Verdict::Rejected, "lease " + std::to_string(presented.leaseId) + " is not live (expired, superseded or finished)", {}};
   const Lease lease = live->second;
@@ -198,7 +235,10 @@ Verdict Scheduler::complete(const Lease& presented, bool ok, double now) {
   Task& t = tasks_[lease.task];
   release(lease);
   if (ok) {
-    if (auto w = workers_.find(lease.worker); w != workers_.end()) w->second.halvings = 0;
+    if (auto w = workers_.find(lease.worker); w != workers_.end()) {
+      w->second.halvings = 0;
+      slotsChanged(lease.worker, w->second);
+    }
     t.state = TaskState::Done;
     Job& job = jobs_[lease.job];
     ++job.finished;
@@ -255,8 +295,8 @@ size_t Scheduler::pendingTasks() const {
 
 std::vector<Lease> Scheduler::leasesOf(const WorkerId& worker) const {
   std::vector<Lease> out;
-  for (const auto& entry : leases_)
-    if (entry.second.worker == worker) out.push_back(entry.second);
+  if (auto w = workers_.find(worker); w != workers_.end())
+    for (uint64_t id : w->second.live) out.push_back(leases_.at(id));
   return out;
 }
 

@@ -95,6 +95,14 @@ class Scheduler {
   // average (a straggler, not just the last task). A worker already holding a task gets
   // another only while more tasks it may take are pending than there are workers.
   std::optional<Lease> assign(const WorkerId& worker, double now = 0);
+  // The workers worth asking assign() about now: those with a free slot that something
+  // changed for since they were last taken (a slot freed, joined; any free worker when
+  // tasks were queued, a job resumed or a worker left). Taking them clears the marks, so a
+  // dispatch turn costs what changed, not the fleet. A worker left out would get nothing.
+  std::vector<WorkerId> takeCandidates();
+  // Every worker with a free slot is a candidate again: what the scheduler cannot see coming
+  // (time passing, which makes a running task a straggler to copy).
+  void reconsiderAll() { reconsiderAll_ = true; }
 
   // A result for `presented`; it frees one of the worker's slots when the lease is one the
   // worker still owes a result for (live, or revoked since), so made-up results earn no
@@ -149,12 +157,15 @@ class Scheduler {
     int credit = 0;  // slots free: each lease takes one, its result gives it back
     int halvings = 0;  // leases of it that expired since its last accepted result
     std::set<uint64_t> owed;  // leases handed to it whose results have not come
+    std::set<uint64_t> live;  // its live leases, by id
   };
 
   Verdict failAttempt(Task& task, TaskId id, const WorkerId& worker, bool requeueFront);
   // The task back in its job's queue (unless a speculative copy still runs it).
   Verdict requeue(Task& task, TaskId id, bool requeueFront);
   void release(Lease lease);  // by value: the caller may pass the stored lease it erases
+  // After a change to the worker's slots: in or out of free_, and a candidate when free.
+  void slotsChanged(const WorkerId& id, const Worker& worker);
   Lease lease(TaskId id, Task& task, JobId job, const WorkerId& worker, double now);
   std::optional<Lease> speculate(const WorkerId& worker, double now);
   size_t pendingFor(const WorkerId& worker) const;  // in active jobs it is not excluded from
@@ -165,6 +176,9 @@ class Scheduler {
   std::map<TaskId, Task> tasks_;
   std::map<WorkerId, Worker> workers_;
   std::map<uint64_t, Lease> leases_;  // live leases by id
+  std::set<WorkerId> free_;  // workers with a free slot (credit left, under their effective slots)
+  std::set<WorkerId> candidates_;  // of free_, the ones that changed since takeCandidates()
+  bool reconsiderAll_ = false;  // every free worker is a candidate
 };
 
 }  // namespace ribfarm::server

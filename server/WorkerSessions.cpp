@@ -12,21 +12,44 @@ WorkerSessions::WorkerSessions(double heartbeatSeconds, int liveness, double now
 
 const WorkerSession& WorkerSessions::join(const WorkerId& peer, const v1::WorkerHello& hello, std::string id,
                                           double now) {
+  const bool known = sessions_.count(peer) != 0;
   WorkerSession& w = sessions_[peer];
+  const auto place = known ? w.bySilence : bySilence_.insert(bySilence_.end(), peer);
   w = WorkerSession{};
+  w.bySilence = place;
   w.id = std::move(id);
   w.hello = hello;
   w.hello.set_host(proto::peerText(hello.host()));
   w.hello.set_version(proto::peerText(hello.version(), 64));
   w.hello.set_slots(std::clamp(hello.slots(), 1u, kMaxSlots));
   w.lastSeen = now;
+  placeBySilence(w);
   return w;
 }
 
-void WorkerSessions::leave(const WorkerId& peer) { sessions_.erase(peer); }
+void WorkerSessions::leave(const WorkerId& peer) {
+  auto w = sessions_.find(peer);
+  if (w == sessions_.end()) return;
+  bySilence_.erase(w->second.bySilence);
+  sessions_.erase(w);
+}
 
 void WorkerSessions::heard(const WorkerId& peer, double now) {
-  if (auto w = sessions_.find(peer); w != sessions_.end()) w->second.lastSeen = now;
+  auto w = sessions_.find(peer);
+  if (w == sessions_.end()) return;
+  w->second.lastSeen = now;
+  placeBySilence(w->second);
+}
+
+void WorkerSessions::placeBySilence(WorkerSession& w) {
+  // Times come in order, so this is the end; an earlier time walks back to its place.
+  auto after = bySilence_.end();
+  while (after != bySilence_.begin()) {
+    auto before = std::prev(after);
+    if (before != w.bySilence && sessions_.at(*before).lastSeen <= w.lastSeen) break;
+    after = before;
+  }
+  if (after != w.bySilence) bySilence_.splice(after, bySilence_, w.bySilence);
 }
 
 void WorkerSessions::spent(const WorkerId& peer, double taskSeconds, double waitSeconds) {
@@ -53,8 +76,11 @@ bool WorkerSessions::heartbeatDue(double now) {
 
 std::vector<WorkerId> WorkerSessions::silent(double now) const {
   std::vector<WorkerId> peers;
-  for (const auto& [peer, w] : sessions_)
-    if (now - w.lastSeen > expirySeconds()) peers.push_back(peer);
+  for (const WorkerId& peer : bySilence_) {
+    if (now - sessions_.at(peer).lastSeen <= expirySeconds()) break;
+    peers.push_back(peer);
+  }
+  std::sort(peers.begin(), peers.end());
   return peers;
 }
 

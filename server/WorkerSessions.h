@@ -5,6 +5,7 @@
 // Time comes in as seconds from the caller's clock.
 #include <cstdint>
 #include <deque>
+#include <list>
 #include <map>
 #include <string>
 #include <vector>
@@ -21,6 +22,7 @@ struct WorkerSession {
   uint64_t done = 0, failed = 0;
   double taskSeconds = 0, waitSeconds = 0;  // what its results report, summed
   std::deque<std::string> recentErrors;  // its latest failed attempts' errors, oldest first
+  std::list<WorkerId>::iterator bySilence;  // its place in WorkerSessions' order of lastSeen
 };
 
 class WorkerSessions {
@@ -33,6 +35,10 @@ class WorkerSessions {
 
   // The first heartbeat is due an interval after `now`.
   WorkerSessions(double heartbeatSeconds, int liveness, double now);
+  WorkerSessions(const WorkerSessions&) = delete;  // the silence order points into its own sessions
+  WorkerSessions& operator=(const WorkerSessions&) = delete;
+  WorkerSessions(WorkerSessions&&) = default;
+  WorkerSessions& operator=(WorkerSessions&&) = default;
 
   // A new session for `peer` under `id`; what it says of itself is logged, listed and quoted
   // in job errors, so its texts are bounded and escaped and its slots clamped. A session
@@ -52,7 +58,8 @@ class WorkerSessions {
 
   // True once an interval: the turn that sends the heartbeats and looks for silent workers.
   bool heartbeatDue(double now);
-  // The workers silent past the heartbeat expiry.
+  // The workers silent past the heartbeat expiry, by routing id; it costs what it finds, not
+  // the fleet.
   std::vector<WorkerId> silent(double now) const;
   double expirySeconds() const { return heartbeatSeconds_ * liveness_; }
   int liveness() const { return liveness_; }
@@ -66,7 +73,11 @@ class WorkerSessions {
   double heartbeatSeconds_;
   int liveness_;
   double lastHeartbeat_;
+  // Every session once, longest silent first: hearing from a worker moves it to the end.
+  void placeBySilence(WorkerSession& w);
+
   std::map<WorkerId, WorkerSession> sessions_;
+  std::list<WorkerId> bySilence_;
 };
 
 }  // namespace ribfarm::server

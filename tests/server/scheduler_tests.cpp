@@ -360,3 +360,53 @@ TEST(Scheduler, RetryOfATaskItNeverHadQueuesIt) {
   ASSERT_TRUE(lease);
   EXPECT_EQ(lease->token, 5u);
 }
+
+// Dispatch asks only about the workers something changed for: a turn where nothing did costs
+// nothing, whatever the fleet's size.
+TEST(Scheduler, CandidatesAreTheFreeWorkersSomethingChangedFor) {
+  Scheduler s;
+  s.addJob(1, 0);
+  for (TaskId t = 10; t < 14; ++t) s.addTask(t, 1);
+  s.addWorker("a", 1);
+  s.addWorker("b", 1);
+  s.addWorker("c", 1);
+  EXPECT_EQ(s.takeCandidates(), (std::vector<WorkerId>{"a", "b", "c"})) << "joined, with a free slot";
+  EXPECT_TRUE(s.takeCandidates().empty()) << "taken: nothing changed since";
+  const auto a = s.assign("a"), b = s.assign("b"), c = s.assign("c");
+  ASSERT_TRUE(a && b && c);
+  EXPECT_TRUE(s.takeCandidates().empty()) << "every slot taken";
+
+  ASSERT_EQ(s.complete(*b, true).kind, Verdict::Accepted);
+  EXPECT_EQ(s.takeCandidates(), std::vector<WorkerId>{"b"}) << "its result freed a slot";
+  const auto b2 = s.assign("b");
+  ASSERT_TRUE(b2);
+  ASSERT_EQ(s.complete(*a, true).kind, Verdict::Accepted);
+  ASSERT_EQ(s.complete(*b2, true).kind, Verdict::Accepted);
+  EXPECT_EQ(s.takeCandidates(), (std::vector<WorkerId>{"a", "b"}));
+  EXPECT_TRUE(s.takeCandidates().empty());
+
+  s.addTask(20, 1);
+  EXPECT_EQ(s.takeCandidates(), (std::vector<WorkerId>{"a", "b"})) << "a task queued: every free worker, c holds its one";
+  s.reconsiderAll();
+  EXPECT_EQ(s.takeCandidates(), (std::vector<WorkerId>{"a", "b"})) << "asked to: every free worker again";
+  s.removeWorker("c");
+  EXPECT_EQ(s.takeCandidates(), (std::vector<WorkerId>{"a", "b"})) << "c's task queued again, and c gone";
+  EXPECT_EQ(s.leasesOf("c").size(), 0u);
+}
+
+TEST(Scheduler, AWorkerWhoseLeaseExpiredIsACandidateOnlyWithinItsHalvedSlots) {
+  Scheduler s;
+  s.addJob(1, 0);
+  for (TaskId t = 10; t < 20; ++t) s.addTask(t, 1);
+  s.addWorker("w", 2);
+  s.addWorker("other", 2);  // so the queue is longer than the workers: prefetch is allowed
+  ASSERT_EQ(s.takeCandidates().size(), 2u);
+  const auto first = s.assign("w");
+  ASSERT_TRUE(first);
+  s.leaseExpired("w");
+  EXPECT_TRUE(s.takeCandidates().empty()) << "one slot in use of the one it may use now";
+  EXPECT_EQ(s.leasesOf("w").size(), 1u);
+  ASSERT_EQ(s.complete(*first, true).kind, Verdict::Accepted);
+  EXPECT_EQ(s.takeCandidates(), std::vector<WorkerId>{"w"}) << "accepted: both slots again";
+  EXPECT_TRUE(s.assign("w") && s.assign("w"));
+}

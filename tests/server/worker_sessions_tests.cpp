@@ -118,3 +118,19 @@ TEST(WorkerSessions, TheListKeepsTheLatestFailuresOnly) {
   EXPECT_EQ(info.recent_errors(4), "task 7: cannot open \\xFF.tex");
   EXPECT_EQ(info.tasks_failed(), WorkerSessions::kRecentErrors + 2);
 }
+
+// The silence order is kept as workers are heard, in any order of times, and as they leave.
+TEST(WorkerSessions, SilentWorkersAreFoundWhateverOrderTheyWereHeardIn) {
+  WorkerSessions sessions(1, 3, 0);
+  sessions.join("a", hello("a", 1), "1", 100);
+  sessions.join("b", hello("b", 1), "2", 101);
+  sessions.join("c", hello("c", 1), "3", 102);
+  sessions.heard("a", 103);
+  sessions.heard("c", 101.5);  // an earlier time than it had: its place moves back
+  EXPECT_EQ(sessions.silent(104.6), (std::vector<WorkerId>{"b", "c"}));
+  sessions.leave("b");
+  EXPECT_EQ(sessions.silent(104.6), std::vector<WorkerId>{"c"});
+  sessions.join("b", hello("b", 1), "4", 104);
+  EXPECT_EQ(sessions.silent(106.5), (std::vector<WorkerId>{"a", "c"})) << "by routing id";
+  EXPECT_EQ(sessions.silent(107.5), (std::vector<WorkerId>{"a", "b", "c"}));
+}
