@@ -77,12 +77,14 @@ add_executable(bench_displacement displacement.cpp)
 target_link_libraries(bench_displacement PRIVATE ribfarm_render CLI11::CLI11)
 ribfarm_warnings(bench_displacement)
 
-# The farm: parallel efficiency of 1 vs 2 workers, and time from a worker's death to its rerun.
-add_executable(bench_farm_scaling farm_scaling.cpp)
-target_link_libraries(bench_farm_scaling PRIVATE ribfarm_farmclient ribfarm_bench_process_cpu CLI11::CLI11)
+# The farm: parallel efficiency of 1 vs 2 workers, time from a worker's death to its rerun,
+# and the main job's 1-to-2-worker scaling against ribrender's 1-to-2-thread scaling.
+add_executable(bench_farm_scaling farm_scaling.cpp support/WholeProcess.cpp)
+target_link_libraries(bench_farm_scaling PRIVATE ribfarm_farmclient ribfarm_bench_process_cpu ribfarm_thesis_scene CLI11::CLI11)
 target_compile_definitions(bench_farm_scaling PRIVATE RIBFARM_COORDINATOR_BIN="$<TARGET_FILE:ribfarm-coordinator>"
-                           RIBFARM_WORKER_BIN="$<TARGET_FILE:ribfarm-worker>")
-add_dependencies(bench_farm_scaling ribfarm-coordinator ribfarm-worker)
+                           RIBFARM_WORKER_BIN="$<TARGET_FILE:ribfarm-worker>" RIBFARM_BIN="$<TARGET_FILE:ribfarm>"
+                           RIBRENDER_BIN="$<TARGET_FILE:ribrender>")
+add_dependencies(bench_farm_scaling ribfarm-coordinator ribfarm-worker ribfarm ribrender)
 ribfarm_warnings(bench_farm_scaling)
 
 # The coordinator against a simulated fleet of thousands of no-op workers (docs/scaling.md).

@@ -4,12 +4,18 @@
 //    with each process's CPU seconds over the job and each worker's time on tasks and idle
 //    between them, so a shortfall can be put down to its cause;
 //  - time from a worker's death (SIGKILL mid-task) to its task running on another worker,
-//    goal <= 5 s (OpenCue's default marks a host down after 300 s).
-//   bench_farm_scaling [--frames N] [--size WxH] [--samples N]
+//    goal <= 5 s (OpenCue's default marks a host down after 300 s);
+//  - the main job (frames of the thesis animation, `ribfarm run` as deploy/main-job.sh runs
+//    it) on 1 and 2 one-thread local workers against one ribrender process with 1 and 2
+//    threads on the same RIB, the four commands in turns, median whole-process wall times:
+//    the farm's 1-to-2-worker efficiency over ribrender's own 1-to-2-thread efficiency (the
+//    machine's scaling), goal >= 0.98.
+//   bench_farm_scaling [--frames N] [--size WxH] [--samples N] [--main-job-frames N] [--runs N]
 #include <CLI/CLI.hpp>
 #include <signal.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -19,8 +25,10 @@
 #include <vector>
 
 #include "bench/support/ProcessCpu.h"
+#include "bench/support/WholeProcess.h"
 #include "client/farmclient/FarmClient.h"
 #include "client/farmclient/LocalFarm.h"
+#include "scenes/thesis/ThesisScene.h"
 
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
@@ -170,15 +178,64 @@ double timeRecovery(const std::string& rib, const std::string& out) {
   return -1;
 }
 
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+// The main job's scaling against ribrender's on the same machine, in the same minutes: false
+// when a command failed.
+bool mainJobScaling(const std::string& dir, int frames, int runs) {
+  ribfarm::thesis::SceneOptions options;
+  options.frames = frames;
+  options.outputDir = dir + "/thesis";
+  const auto scene = ribfarm::thesis::writeThesisScene(options);
+  struct Command {
+    const char* name;
+    std::vector<std::string> argv;
+    std::vector<double> seconds;
+  };
+  const std::string& rib = scene.animationPath;
+  std::vector<Command> commands{
+      {"farm, 1 worker", {RIBFARM_BIN, "run", rib, "--workers", "1", "-t", "1", "-o", dir + "/farm1"}, {}},
+      {"farm, 2 workers", {RIBFARM_BIN, "run", rib, "--workers", "2", "-t", "1", "-o", dir + "/farm2"}, {}},
+      {"ribrender -t 1", {RIBRENDER_BIN, "-t", "1", "-o", dir + "/render1", rib}, {}},
+      {"ribrender -t 2", {RIBRENDER_BIN, "-t", "2", "-o", dir + "/render2", rib}, {}}};
+  for (int r = 0; r < runs; ++r)
+    for (Command& c : commands) {
+      const ribfarm::bench::ProcessRun run = ribfarm::bench::runWholeProcess(c.argv);
+      if (!run.ok) {
+        std::fprintf(stderr, "bench_farm_scaling: main job: %s failed\n", c.name);
+        return false;
+      }
+      c.seconds.push_back(run.seconds);
+    }
+  std::printf("main job: %d frames of the thesis animation (%dx%d), median of %d runs in turns:\n", frames, options.width,
+              options.height, runs);
+  for (const Command& c : commands) std::printf("  %-16s %.2f s\n", c.name, median(c.seconds));
+  const double farm = median(commands[0].seconds) / (2 * median(commands[1].seconds));
+  const double render = median(commands[2].seconds) / (2 * median(commands[3].seconds));
+  std::printf("  farm 1-to-2-worker efficiency %.3f, ribrender 1-to-2-thread efficiency %.3f, farm / ribrender %.3f "
+              "(goal >= 0.98)\n",
+              farm, render, farm / render);
+  return true;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"bench_farm_scaling: parallel efficiency of 1 vs 2 workers, and recovery from a worker's death"};
-  int frames = 8, samples = 4;
+  int frames = 8, samples = 4, mainJobFrames = 4, runs = 3;
   std::string size = "240x180";
   app.add_option("--frames", frames, "frames of the multi-frame job")->check(CLI::PositiveNumber)->capture_default_str();
   app.add_option("--size", size, "frame size WxH")->capture_default_str();
   app.add_option("--samples", samples, "pixel samples per axis")->check(CLI::PositiveNumber)->capture_default_str();
+  app.add_option("--main-job-frames", mainJobFrames, "thesis frames of the main job's comparison (0: not run)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  app.add_option("--runs", runs, "runs of each main-job command; the median is reported")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   CLI11_PARSE(app, argc, argv);
   int width = 0, height = 0;
   if (std::sscanf(size.c_str(), "%dx%d", &width, &height) != 2 || width < 1 || height < 1) {
@@ -213,6 +270,7 @@ int main(int argc, char** argv) {
                 "elsewhere, within 60 s)\n");
   else
     std::printf("worker death to its task running elsewhere: %.2f s (goal <= 5 s; heartbeat 1 s, lost after 3)\n", recovery);
+  const bool mainJob = mainJobFrames == 0 || mainJobScaling(dir + "/main-job", mainJobFrames, runs);
   fs::remove_all(dir);
-  return 0;
+  return mainJob ? 0 : 1;
 }

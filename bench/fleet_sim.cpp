@@ -106,13 +106,12 @@ int main(int argc, char** argv) {
     const auto joinStart = Clock::now();
     ribfarm::bench::SimulatedFleet fleet(context, endpoint, n, fleetThreads);
     int joined = 0;
-    std::string unanswered;  // why the last request got no answer, to say when the join falls short
-    while (joined < n && Clock::now() - joinStart < 60s) {
-      std::this_thread::sleep_for(200ms);
-      if (auto list = client.workers()) joined = list->workers_size();
-      else unanswered = client.failure().message;
+    // Joined: the coordinator has written to it (a heartbeat goes only to a session), as the
+    // fleet sees it without asking the coordinator, whose listing of thousands would be timed too.
+    while (joined < n && Clock::now() - joinStart < 120s) {
+      std::this_thread::sleep_for(20ms);
+      joined = int(fleet.counts().joined);
     }
-    if (joined < n && !unanswered.empty()) std::fprintf(stderr, "bench_fleet_sim: %d of %d joined: %s\n", joined, n, unanswered.c_str());
     const double joinSeconds = std::chrono::duration<double>(Clock::now() - joinStart).count();
     if (int status = 0; waitpid(coordinator, &status, WNOHANG) == coordinator) {
       std::fprintf(stderr, "bench_fleet_sim: %s ended at start (status %d) on %s\n", coordinatorProgram.c_str(), status,

@@ -104,6 +104,10 @@ Coordinator::Coordinator(CoordinatorSettings settings, const LeaderLease* lease)
   // A message larger than any submission or result within the limits drops its connection
   // before it is read into memory; a submission within it gets the limit's error at intake.
   router_.set(zmq::sockopt::maxmsgsize, int64_t(largestMessage(settings_.limits)));
+  // A fleet connecting at once (its start, this coordinator's restart) is accepted without
+  // SYN retries: past ZeroMQ's 100 pending connections the kernel drops them, and each retry
+  // waits twice as long, 30 s and more for some (the kernel caps this at somaxconn).
+  router_.set(zmq::sockopt::backlog, 4096);
   auth_ = secureRouter(context_, router_, settings_.endpoint, settings_.curve, [this](const std::string& l) { log(l); });
   inprocPeers_ = "inproc-" + farm::hexOf(proto::randomBytes(16)) + "-";
   router_.bind(kInprocEndpoint);

@@ -23,6 +23,7 @@ class SimulatedFleet::Shard {
         stop_(stop) {}
 
   void run() {
+    heard_.assign(size_t(count_), false);
     epoll_ = epoll_create1(EPOLL_CLOEXEC);
     if (epoll_ < 0) throw std::runtime_error("epoll_create1 failed");
     for (int j = 0; j < count_; ++j) {
@@ -56,7 +57,7 @@ class SimulatedFleet::Shard {
     close(epoll_);
   }
 
-  std::atomic<uint64_t> sent{0}, received{0}, results{0}, beats{0}, lateBeats{0}, reconnects{0};
+  std::atomic<uint64_t> sent{0}, received{0}, results{0}, beats{0}, lateBeats{0}, reconnects{0}, joined{0};
   std::atomic<int64_t> latestBeatMicros{0};
 
  private:
@@ -104,6 +105,10 @@ class SimulatedFleet::Shard {
     while (s.get(zmq::sockopt::events) & ZMQ_POLLIN) {
       while (auto in = proto::receiveEnvelope(s, false)) {
         received.fetch_add(1, std::memory_order_relaxed);
+        if (!heard_[size_t(j)]) {
+          heard_[size_t(j)] = true;
+          joined.fetch_add(1, std::memory_order_relaxed);
+        }
         const v1::Envelope& e = in->envelope;
         if (e.has_offer()) {
           v1::Envelope out;
@@ -130,6 +135,7 @@ class SimulatedFleet::Shard {
   const std::atomic<bool>& stop_;
   int epoll_ = -1;
   std::vector<zmq::socket_t> sockets_;
+  std::vector<bool> heard_;  // per worker: has the coordinator written to it
   Clock::time_point start_;
   int next_ = 0;  // the next worker to beat, in round_
   uint64_t round_ = 0;
@@ -160,6 +166,7 @@ FleetCounts SimulatedFleet::counts() const {
     c.beats += s->beats;
     c.lateBeats += s->lateBeats;
     c.reconnects += s->reconnects;
+    c.joined += s->joined;
     c.latestBeatSeconds = std::max(c.latestBeatSeconds, double(s->latestBeatMicros) / 1e6);
   }
   return c;

@@ -21,6 +21,7 @@ struct FleetCounts {
   uint64_t beats = 0, lateBeats = 0;  // heartbeats sent, and those sent late
   double latestBeatSeconds = 0;  // the most a heartbeat was sent after it was due
   uint64_t reconnects = 0;  // Reconnect messages: workers the coordinator had given up on
+  uint64_t joined = 0;  // workers the coordinator has written to: their hello was taken
 };
 
 class SimulatedFleet {
