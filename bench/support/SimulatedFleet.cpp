@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
+#include <cstdlib>
 #include <stdexcept>
 
 #include "proto/Wire.h"
@@ -149,7 +151,15 @@ SimulatedFleet::SimulatedFleet(zmq::context_t& context, const std::string& endpo
     shards_.push_back(std::make_unique<Shard>(context, endpoint, first, count, lateSeconds, stop_));
     first += count;
   }
-  for (auto& shard : shards_) threads_.emplace_back([s = shard.get()] { s->run(); });
+  for (auto& shard : shards_)
+    threads_.emplace_back([s = shard.get()] {
+      try {
+        s->run();
+      } catch (const std::exception& e) {  // a socket or epoll the system refused: the bench cannot go on
+        std::fprintf(stderr, "bench_fleet_sim: a fleet thread stopped: %s\n", e.what());
+        std::_Exit(1);
+      }
+    });
 }
 
 SimulatedFleet::~SimulatedFleet() {
