@@ -39,6 +39,10 @@ void emitSkyDome(const Camara& camera, SkyModel model, const float domeColor[3])
                    "uniform float incrementomax", &incrementomax, "uniform float incrementomin", &incrementomin,
                    "uniform float iluminacion", &iluminacion, RI_NULL);
       break;
+    case SkyModel::TrapezoidListing:
+      RiAtmosphere("cielo_trapecio", "uniform float densidad", &densidad, "uniform float decremento", &decremento,
+                   "uniform float iluminacion", &iluminacion, RI_NULL);
+      break;
   }
   RiTransformEnd();
   RtColor color = {domeColor[0], domeColor[1], domeColor[2]};

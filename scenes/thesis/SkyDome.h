@@ -8,8 +8,10 @@
 namespace ribfarm::thesis {
 
 // thesis: `cielo` as listed (analytic); trapezoid: `cielo_trapecio` (the adaptive
-// trapezoid); corrected: `cielo` with "model" "exact" (the exact, stable optical depth).
-enum class SkyModel { Thesis, Trapezoid, Corrected };
+// trapezoid) with the dome's steps; trapezoid-listing: `cielo_trapecio` with the listing's own
+// step defaults (iniciointegral, finintegral, k, incrementomin, incrementomax left unset);
+// corrected: `cielo` with "model" "exact" (the exact, stable optical depth).
+enum class SkyModel { Thesis, Trapezoid, Corrected, TrapezoidListing };
 
 void emitSkyDome(const Camara& camera, SkyModel model, const float domeColor[3]);
 

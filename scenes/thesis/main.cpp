@@ -17,12 +17,14 @@ int main(int argc, char** argv) {
   std::vector<int> resolution;
   bool noClouds = false;
   const std::map<std::string, thesis::SkyModel> models = {
-      {"thesis", thesis::SkyModel::Thesis}, {"trapezoid", thesis::SkyModel::Trapezoid}, {"corrected", thesis::SkyModel::Corrected}};
+      {"thesis", thesis::SkyModel::Thesis}, {"trapezoid", thesis::SkyModel::Trapezoid}, {"corrected", thesis::SkyModel::Corrected},
+      {"trapezoid-listing", thesis::SkyModel::TrapezoidListing}};
   app.add_option("-o,--output-dir", options.outputDir, "directory for thesis.rib and city.rib")->capture_default_str();
   app.add_option("--frames", options.frames, "frames from sunrise to sunset")->check(CLI::Range(1, 100000))->capture_default_str();
   app.add_option("--fps", options.fps, "frames per second of the video")->check(CLI::Range(0.001, 1000.0))->capture_default_str();
   app.add_option("--sky", options.sky,
-                 "sky model: thesis (cielo, analytic as listed), trapezoid (cielo_trapecio), corrected (cielo, model \"exact\")")
+                 "sky model: thesis (cielo, analytic as listed), trapezoid (cielo_trapecio, the dome's steps), trapezoid-listing "
+                 "(cielo_trapecio, the listing's step defaults), corrected (cielo, model \"exact\")")
       ->transform(CLI::CheckedTransformer(models, CLI::ignore_case));
   app.add_flag("--no-clouds", noClouds, "leave out the nubes cloud spheres");
   app.add_option("--resolution", resolution, "image size instead of 600 400")->expected(2)->check(CLI::Range(1, 16384));

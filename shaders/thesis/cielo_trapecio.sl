@@ -6,7 +6,8 @@
     - the emission is density times opacity, hence the factor 15 in the composite;
     - the channel factors are (1, 2.25, 21), against (21, 2.25, 1) in cielo;
     - debug > 0 prints the step count.
-   A negative densidad is refused (no atmosphere). */
+   A negative densidad is refused (no atmosphere). The march ends where no later sample can
+   change a bit of its result (the empty air above, on a ray going up). */
 #define DENSIDAD_ATMOSFERICA(PP, densidad, decremento, iluminacion, g, li, colorilum) \
   li = 0; \
   g = densidad * exp(-decremento * zcomp(PP)); \
@@ -38,7 +39,12 @@ volume cielo_trapecio(float densidad = 60, decremento = 400; float iniciointegra
     ss = random() * min(clamp(1 / (k * dtau + .001), incrementomin, incrementomax), te - t);
     t += ss;
     nincrementos += 1;
-    while (t <= te) {
+    /* On a ray going up through air thinning with altitude, once the density is 0 every
+       later one is 0 too, so every later segment adds exactly 0 to Cv and Ov: the march stops
+       there with the listing's result (densities are never negative, so -1 stops nothing).
+       debug > 0 marches to the end, to print the listing's step count. */
+    float vacio = zcomp(IN) >= 0 && decremento >= 0 && debug <= 0 ? 0 : -1;
+    while (t <= te && dtau != vacio) {
       ult_dtau = dtau;
       ult_li = li;
       PP = origen + t * IN;

@@ -257,7 +257,7 @@ TEST_F(ThesisSceneTest, DomeCarriesTheChosenSkyModel) {
     const char* model_;
   };
   for (Case c : {Case{SkyModel::Thesis, "cielo", nullptr}, Case{SkyModel::Trapezoid, "cielo_trapecio", nullptr},
-                 Case{SkyModel::Corrected, "cielo", "exact"}}) {
+                 Case{SkyModel::Corrected, "cielo", "exact"}, Case{SkyModel::TrapezoidListing, "cielo_trapecio", nullptr}}) {
     SceneSummary s = write({.frames = 1, .sky = c.model});
     auto f = frames(readRib(s.animationPath));
     const Request* atmosphere = find(f.at(0), RequestId::Atmosphere);
@@ -269,6 +269,8 @@ TEST_F(ThesisSceneTest, DomeCarriesTheChosenSkyModel) {
       EXPECT_EQ(atmosphere->param("finintegral")->floats()->at(0), 20.f);
       EXPECT_EQ(atmosphere->param("incrementomin")->floats()->at(0), 0.001f);
     }
+    if (c.model == SkyModel::TrapezoidListing)  // the listing's own step rule: its defaults
+      for (const char* step : {"iniciointegral", "finintegral", "k", "incrementomin", "incrementomax"}) EXPECT_FALSE(atmosphere->param(step)) << step;
     const rib::Parameter* model = atmosphere->param("model");
     if (c.model_) {
       ASSERT_TRUE(model);
