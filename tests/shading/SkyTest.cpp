@@ -3,7 +3,14 @@
 // (marmol_azul).
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <string>
+#include <vector>
 
 #include "tests/shading/ShadingTestSupport.h"
 
@@ -13,22 +20,25 @@ namespace {
 using testing::keepRender;
 using testing::orthographicScene;
 using testing::rgbAt;
+using testing::RenderedImage;
 
 constexpr int kWidth = 200, kHeight = 150;
 
 // The thesis set-up: z up, the camera 1 above the ground looking along +y (fov 90, so the top
 // row looks 37 degrees up and the middle row at the horizon), the sky dome Sphere 2000 2000 0
 // 360 with the atmosphere bound where shader space is centred on the camera, casts_shadows
-// "none"; the sun luzdia with shadows; a ground plane.
-std::string sky(const std::string& sun, const std::string& atmosphere, const std::string& extra = "") {
+// "none"; the sun luzdia with shadows; a ground plane. Without the ground the dome is a whole
+// sphere, so the lower half of the frame looks down through the air.
+std::string sky(const std::string& sun, const std::string& atmosphere, const std::string& extra = "", bool ground = true) {
   return "Format " + std::to_string(kWidth) + " " + std::to_string(kHeight) +
          " 1\nProjection \"perspective\" \"fov\" 90\nPixelSamples 1 1\nPixelFilter \"box\" 1 1\n"
          "ConcatTransform [1 0 0 0 0 0 1 0 0 1 0 0 0 -1 0 1]\nWorldBegin\n"
          "Attribute \"light\" \"shadows\" [\"on\"]\n" + sun +
          "AttributeBegin\nAttribute \"render\" \"string casts_shadows\" [\"none\"]\nColor [0.2 0.2 0.2]\n"
-         "Surface \"constant\"\nTranslate 0 0 1\n" + atmosphere + "Translate 0 0 -1\nSphere 2000 2000 0 360\nAttributeEnd\n" +
-         extra + "Color [0.4 0.35 0.3]\nSurface \"matte\"\n"
-         "Polygon \"P\" [-300 -300 0 300 -300 0 300 300 0 -300 300 0]\nWorldEnd\n";
+         "Surface \"constant\"\nTranslate 0 0 1\n" + atmosphere + "Translate 0 0 -1\n" +
+         (ground ? "Sphere 2000 2000 0 360\n" : "Sphere 2000 -2000 2000 360\n") + "AttributeEnd\n" + extra +
+         (ground ? "Color [0.4 0.35 0.3]\nSurface \"matte\"\nPolygon \"P\" [-300 -300 0 300 -300 0 300 300 0 -300 300 0]\n" : "") +
+         "WorldEnd\n";
 }
 
 const std::string kNoon = "LightSource \"luzdia\" 1 \"point sol\" [0 0 -1] \"lightcolor\" [1 1 1]\n";
@@ -95,6 +105,76 @@ TEST(ThesisSky, TrapezoidReusesTheSunOnlyWhereItsShadowIsCertifiedClear) {
       if (std::fabs(a.z - rgbAt(open, x, y).z) > 1e-3f) ++shadowed;
     }
   EXPECT_GT(shadowed, kWidth * kHeight / 8);  // the slab's shadow in the air shows in the sky
+}
+
+// cielo_trapecio ends its march where no later sample can change a bit of the result (the
+// empty air above, on a ray going up). Its pixels against the listing's march to te, sample by
+// sample: the same source with that stop taken out, run by the same runtime (and the listing
+// as printed, ../shared/thesis/shaders, where it is there). Under a slab's shadow, with the
+// dome's steps and the listing's defaults, air thinning, thickening and uniform with altitude,
+// no air, and rays going down into the air (no ground).
+TEST(ThesisSky, TrapezoidMarchStopsOnlyWhereTheListingsLaterSamplesAddNothing) {
+  std::ifstream file(RIBFARM_SOURCE_DIR "/shaders/thesis/cielo_trapecio.sl");
+  std::string source((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
+  auto replaceOnce = [&](const std::string& from, const std::string& to) {
+    const size_t at = source.find(from);
+    ASSERT_NE(at, std::string::npos) << "cielo_trapecio.sl has no \"" << from << "\"";
+    source.replace(at, from.size(), to);
+  };
+  replaceOnce("while (t <= te && dtau != vacio)", "while (t <= te)");
+  replaceOnce("volume cielo_trapecio(", "volume cielo_trapecio_hasta_te(");
+  const std::string search = testing::scratchShaders({{"cielo_trapecio_hasta_te", source}});
+  const std::string printed = RIBFARM_SHARED_DIR "/thesis/shaders/cielo_trapecio.sl";
+  const bool havePrinted = std::filesystem::exists(printed);
+  if (havePrinted) std::filesystem::copy_file(printed, testing::scratchDir() / "cielo_trapecio_impreso.sl",
+                                              std::filesystem::copy_options::overwrite_existing);
+  const std::string sun = "LightSource \"luzdia\" 1 \"point sol\" [0 1 -1] \"lightcolor\" [1 1 1]\n";
+  const std::string slab = "Polygon \"P\" [-3 -1.5 2 3 -1.5 2 3 -0.5 2 -3 -0.5 2]\n";
+  struct Case {
+    const char* name;
+    std::string parameters;
+    bool ground = true;
+    float eye = 0;  // the eye's altitude in shader space
+  };
+  const Case cases[] = {
+      {"dome", "\"float densidad\" 50 \"float decremento\" 200 \"float finintegral\" 20 \"float k\" 70 "
+               "\"float incrementomax\" 0.5 \"float incrementomin\" 0.001"},
+      {"listing steps", "\"float densidad\" 50 \"float decremento\" 200"},
+      {"listing defaults", ""},
+      {"thickening upward", "\"float decremento\" -2 \"float finintegral\" 1"},
+      {"uniform", "\"float decremento\" 0 \"float finintegral\" 1"},
+      {"no air", "\"float densidad\" 0"},
+      {"looking down", "\"float densidad\" 50 \"float decremento\" 200 \"float finintegral\" 2", false},
+      {"from above the air", "\"float densidad\" 50 \"float decremento\" 200 \"float finintegral\" 2", false, 0.8f},
+      {"up into air thickening", "\"float densidad\" 50 \"float decremento\" -200 \"float finintegral\" 2", true, -0.8f},
+  };
+  auto differing = [](const RenderedImage& a, const RenderedImage& b) {
+    if (a.rgba.size() != b.rgba.size() || a.rgba.empty()) return -1;
+    int n = 0;
+    for (size_t i = 0; i < a.rgba.size(); ++i) n += std::bit_cast<uint32_t>(a.rgba[i]) != std::bit_cast<uint32_t>(b.rgba[i]);
+    return n;
+  };
+  // The frame at 64 x 48, for a short test: the same rays in coarser steps.
+  auto small = [](std::string rib) {
+    return rib.replace(rib.find("Format"), std::string("Format 200 150").size(), "Format 64 48");
+  };
+  for (const Case& c : cases) {
+    auto scene = [&](const char* shader) {
+      const std::string below = "Translate 0 0 " + std::to_string(-c.eye) + "\n", back = "Translate 0 0 " + std::to_string(c.eye) + "\n";
+      return search + small(sky(sun, below + "Atmosphere \"" + shader + "\" " + c.parameters + "\n" + back, slab, c.ground));
+    };
+    std::vector<std::string> messages;
+    const RenderedImage stopped = testing::renderOne(scene("cielo_trapecio"), {}, &messages);
+    const RenderedImage marched = testing::renderOne(scene("cielo_trapecio_hasta_te"), {}, &messages);
+    EXPECT_TRUE(messages.empty()) << c.name << ": " << messages.front();
+    EXPECT_EQ(differing(stopped, marched), 0) << c.name;
+    if (havePrinted) EXPECT_EQ(differing(stopped, testing::renderOne(scene("cielo_trapecio_impreso"))), 0) << c.name << " (as printed)";
+  }
+  // The air is there: the sky is lit, and the slab's shadow in the air shows in it.
+  const std::string dome = "Atmosphere \"cielo_trapecio\" " + cases[0].parameters + "\n";
+  const RenderedImage shadowed = testing::renderOne(small(sky(sun, dome, slab))), open = testing::renderOne(small(sky(sun, dome)));
+  EXPECT_GT(testing::luminance(rgbAt(open, 32, 2)), 0.05f);
+  EXPECT_GT(differing(shadowed, open), 64 * 48 / 8);
 }
 
 TEST(ThesisSky, AnUnknownModelWarnsAndTheListingIsUsed) {
