@@ -1,6 +1,7 @@
 // RISpec 3.2 section 15.2: the geometric functions, and the transforms between named spaces
 // (looked up once a batch: every point of a batch is on one object under one shader).
 #include <cmath>
+#include <cstring>
 #include <optional>
 
 #include "renderer/shading/FrameShading.h"
@@ -39,6 +40,12 @@ Vec3f byMatrix(Kind k, const Matrix16& m, Vec3f v) {
   return v;
 }
 
+// Whether `m` is the identity to the bit (no -0 among its zeros).
+bool exactlyIdentity(const state::Matrix4& m) {
+  const state::Matrix4 identity;
+  return std::memcmp(m.elements().data(), identity.elements().data(), sizeof(double) * 16) == 0;
+}
+
 // transform(to, p), transform(from, to, p): between named spaces ("current" when not given).
 template <Kind K, bool TwoSpaces>
 void runTransform(Exec& x, const Instruction& in, Mask m) {
@@ -46,8 +53,19 @@ void runTransform(Exec& x, const Instruction& in, Mask m) {
   std::optional<shading::Space> from = TwoSpaces ? spaceNamed(x, lane0, x.str(in.args[0])) : shading::Space{};
   std::optional<shading::Space> to = spaceNamed(x, lane0, x.str(in.args[TwoSpaces ? 1 : 0]));
   const int value = in.args[TwoSpaces ? 2 : 1];
+  // A point carried into the current (world) space, as a march's samples are for their
+  // lights: the identity's products give a finite point back with -0 made +0 (x 1 + y 0 +
+  // z 0 + 0, w = 1), which is q + 0; other points take the full product.
+  const bool pointIntoWorld = K == Kind::Point && from && to && exactlyIdentity(to->fromWorld);
   forResult(x, in, m, [&](int lane) {
     Vec3f v = x.v(value, lane);
+    if (pointIntoWorld) {
+      const Vec3f q = geometry::transformPoint(from->toWorld, v);
+      if (std::isfinite(q.x) && std::isfinite(q.y) && std::isfinite(q.z)) {
+        x.setV(in.dst, lane, {q.x + 0.f, q.y + 0.f, q.z + 0.f});
+        return;
+      }
+    }
     x.setV(in.dst, lane, from && to ? carry(K, *from, *to, v) : v);  // an unknown space leaves it
   });
 }

@@ -4,6 +4,7 @@
 // illuminate and solar, in light shaders, set L and say how each point is lit.
 #include <cmath>
 #include <numbers>
+#include <optional>
 #include <vector>
 
 #include "renderer/shading/Illuminance.h"
@@ -81,6 +82,15 @@ void runIlluminance(Exec& x, const Instruction& in, Mask m) {
     if (copied) lights[size_t(lane)] = x.lights[size_t(lane)];
     most = std::max(most, lights[size_t(lane)].size());
   });
+  const Operand toLight = x.operand(gs.L), color = x.operand(gs.Cl);
+  const std::optional<Operand> opacity = gs.Ol >= 0 ? std::optional(x.operand(gs.Ol)) : std::nullopt;
+  // L, Cl and Ol for the body, from the light as it reaches the point (a reference: copying the
+  // sample to pick it stalls every point on its stores).
+  const auto expose = [&](int lane, const shading::LightSample& seen) {
+    toLight.setV(lane, std::isfinite(seen.distance) && seen.distance > 0 ? seen.L * seen.distance : seen.L);
+    color.setV(lane, seen.Cl);
+    if (opacity) opacity->setV(lane, seen.Ol);
+  };
   for (size_t k = 0; k < most; ++k) {
     Mask active = 0;
     forEachLane(m, [&](int lane) {
@@ -95,10 +105,8 @@ void runIlluminance(Exec& x, const Instruction& in, Mask m) {
         if (s.spread > 0) L = shading::nearestInCone(s.L, s.spread, axis);
         if (angle < kPi && dot(L, axis) < std::cos(angle)) return;
       }
-      shading::LightSample seen = s.spread > 0 ? x.ctx(lane).along(x.v(P, lane), s, L) : s;
-      x.setV(gs.L, lane, std::isfinite(seen.distance) && seen.distance > 0 ? seen.L * seen.distance : seen.L);
-      x.setV(gs.Cl, lane, seen.Cl);
-      if (gs.Ol >= 0) x.setV(gs.Ol, lane, seen.Ol);
+      if (s.spread > 0) expose(lane, x.ctx(lane).along(x.v(P, lane), s, L));
+      else expose(lane, s);
       active |= Mask{1} << lane;
     });
     if (active) runBlock(x, in.blocks[0], active);
