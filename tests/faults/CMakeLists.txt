@@ -5,6 +5,10 @@ add_library(ribfarm_fault_farm STATIC
   NetnsTopology.cpp NetnsFarm.cpp FarmCommands.cpp FarmLedger.cpp FaultReport.cpp ReferenceFrames.cpp)
 target_link_libraries(ribfarm_fault_farm PUBLIC ribfarm_test_farm ribfarm_farmclient PkgConfig::OIIO SQLite::SQLite3)
 ribfarm_warnings(ribfarm_fault_farm)
+# Farms of several coordinators on one PostgreSQL database (a server of the farm's own).
+if(RIBFARM_POSTGRESQL)
+  target_link_libraries(ribfarm_fault_farm PUBLIC ribfarm_test_postgres)
+endif()
 
 add_executable(fault_tests fault_tests.cpp)
 target_link_libraries(fault_tests PRIVATE ribfarm_fault_farm GTest::gtest_main)
@@ -16,6 +20,11 @@ set(fault_cases
   WorkerSigkillAtRandomMoments WorkerSigstopPastLeaseThenSigcont WorkerPartitionedThenHealed
   PacketLossOnAWorkersLink CoordinatorSigkillMidJobThenRestart CoordinatorDiskFullPausesThenResumes
   CorruptedWorkerBlobCacheIsRefetched)
+if(RIBFARM_POSTGRESQL)
+  # Two coordinators on one PostgreSQL database (a server of the case's own, on TCP in a host
+  # of its own): the leader killed, the leader cut off from the database, the database killed.
+  list(APPEND fault_cases LeaderSigkillMidJobStandbyLeads LeaderPartitionedFromPostgresql PostgresqlSigkillMidJobThenRestart)
+endif()
 foreach(case ${fault_cases})
   add_test(NAME faults.${case} COMMAND fault_tests --gtest_filter=FaultSuite.${case})
   set_tests_properties(faults.${case} PROPERTIES LABELS faults TIMEOUT 600

@@ -36,10 +36,12 @@ FarmKeys::FarmKeys(std::string dir) : dir_(std::move(dir)) {
   client_.own = writePair(dir_, "client", authorized());
 }
 
-std::vector<std::string> coordinatorCommand(const std::string& listen, const std::string& stateDir, const FarmKeys& keys) {
-  std::vector<std::string> args{RIBFARM_COORDINATOR_BIN, "--listen",         listen,
-                                "--state",               stateDir,           "--curve-key",
-                                keys.coordinatorSecret(), "--authorized-keys", keys.authorized()};
+std::vector<std::string> coordinatorCommand(const std::string& listen, const std::string& stateDir, const FarmKeys& keys,
+                                            const std::string& database, const std::string& advertise) {
+  std::vector<std::string> args{RIBFARM_COORDINATOR_BIN, "--listen", listen, "--curve-key", keys.coordinatorSecret(),
+                                "--authorized-keys", keys.authorized()};
+  if (database.empty()) args.insert(args.end(), {"--state", stateDir});
+  else args.insert(args.end(), {"--state", database, "--state-files", stateDir, "--advertise", advertise});
   // Jobs write beside the state, in the farm's scratch directory.
   args.insert(args.end(), {"--output-root", std::filesystem::path(stateDir).parent_path().string()});
   appendFromEnvironment(args, "RIBFARM_FAULTS_COORDINATOR_ARGS");

@@ -28,7 +28,10 @@ class FarmKeys {
   proto::CurveClientKeys client_;
 };
 
-std::vector<std::string> coordinatorCommand(const std::string& listen, const std::string& stateDir, const FarmKeys& keys);
+// With `database` (a postgresql:// URI): the state there, its files in `stateDir`, and
+// `advertise` the endpoint the standbys point workers and clients to while it leads.
+std::vector<std::string> coordinatorCommand(const std::string& listen, const std::string& stateDir, const FarmKeys& keys,
+                                            const std::string& database = {}, const std::string& advertise = {});
 std::vector<std::string> workerCommand(const std::string& coordinator, const std::string& cacheDir, int threads,
                                        int slots, const FarmKeys& keys);
 

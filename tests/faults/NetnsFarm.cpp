@@ -12,9 +12,17 @@
 #include <stdexcept>
 #include <thread>
 
-#include "tests/faults/FarmCommands.h"
 #include "farm/BlobHash.h"
+#include "proto/Wire.h"
+#include "tests/faults/FarmCommands.h"
 #include "tests/support/farm/FarmHarness.h"
+#ifdef RIBFARM_POSTGRESQL
+#include "tests/support/postgres/PostgresServer.h"
+#else
+namespace ribfarm::test {
+class PostgresServer {};  // a farm of one coordinator only
+}  // namespace ribfarm::test
+#endif
 
 namespace ribfarm::faults {
 namespace fs = std::filesystem;
@@ -34,25 +42,57 @@ const std::string& emptied(const std::string& dir) {
 
 }  // namespace
 
-NetnsFarm::NetnsFarm(int workers)
+NetnsFarm::NetnsFarm(int workers, int coordinators)
     : net_((NetnsTopology::sweepStale(), workers)),
       dir_(scratchDir()),
       stateDir_(dir_ + "/state"),
       keys_(emptied(dir_) + "/keys"),
+      coordinators_(size_t(coordinators), 0),
       workers_(size_t(workers), 0) {
+  if (coordinators > 1) {
+#ifdef RIBFARM_POSTGRESQL
+    for (int k = 0; k < coordinators; ++k) net_.addCoordinatorHost();
+    net_.addDatabaseHost();
+    std::string why;
+    postgres_ = test::PostgresServer::startOwn(why, {net_.databaseHost(), net_.databaseAddresses()});
+    if (!postgres_) throw std::runtime_error("the farm's PostgreSQL server: " + why);
+    database_ = postgres_->createDatabase();
+    if (database_.empty()) throw std::runtime_error("the farm's PostgreSQL server: cannot create a database");
+    for (int k = 0; k < coordinators; ++k)
+      databaseFrom_.push_back(
+          test::PostgresServer::tcpUri(net_.databaseAddressFrom(k), test::PostgresServer::databaseOf(database_)));
+#else
+    throw std::runtime_error("a farm of several coordinators needs PostgreSQL (built without RIBFARM_POSTGRESQL)");
+#endif
+  }
   client_ = newClient(std::chrono::seconds(3));
 }
 
+std::string NetnsFarm::coordinatorEndpoint(int k) const {
+  return "tcp://" + net_.coordinatorAddress(k) + ":" + std::to_string(kCoordinatorPort);
+}
+
+std::string NetnsFarm::endpointFromSpoke(int i) const {
+  if (coordinatorCount() == 1) return "tcp://" + net_.hubAddressFromSpoke(i) + ":" + std::to_string(kCoordinatorPort);
+  return endpointFromTest();
+}
+
+std::string NetnsFarm::endpointFromTest() const {
+  if (coordinatorCount() == 1) return "tcp://" + net_.hubAddressFromTest() + ":" + std::to_string(kCoordinatorPort);
+  std::string all;
+  for (int k = 0; k < coordinatorCount(); ++k) all += (k ? "," : "") + coordinatorEndpoint(k);
+  return all;
+}
+
 std::unique_ptr<farmclient::FarmClient> NetnsFarm::newClient(std::chrono::milliseconds timeout) const {
-  auto client = std::make_unique<farmclient::FarmClient>(
-      "tcp://" + net_.hubAddressFromTest() + ":" + std::to_string(kCoordinatorPort), timeout);
+  auto client = std::make_unique<farmclient::FarmClient>(endpointFromTest(), timeout);
   client->useCurve(keys_.client());
   return client;
 }
 
 NetnsFarm::~NetnsFarm() {
   for (pid_t& pid : workers_) reap(pid);
-  reap(coordinator_);
+  for (pid_t& pid : coordinators_) reap(pid);
   for (auto m = mounts_.rbegin(); m != mounts_.rend(); ++m) umount2(m->c_str(), MNT_DETACH);
   std::error_code ec;
   fs::remove_all(dir_, ec);
@@ -91,25 +131,49 @@ void NetnsFarm::reap(pid_t& pid) {
   pid = 0;
 }
 
-void NetnsFarm::startCoordinator() {
-  if (coordinator_ > 0) throw std::runtime_error("the coordinator is running");
-  coordinator_ = spawn(net_.hub(), coordinatorCommand("tcp://0.0.0.0:" + std::to_string(kCoordinatorPort), stateDir(), keys_),
-                       dir_ + "/coordinator.log");
+void NetnsFarm::startCoordinator(int k) {
+  pid_t& pid = coordinators_.at(size_t(k));
+  if (pid > 0) throw std::runtime_error("coordinator " + std::to_string(k) + " is running");
+  const std::string listen = "tcp://0.0.0.0:" + std::to_string(kCoordinatorPort);
+  if (coordinatorCount() == 1) {
+    pid = spawn(net_.hub(), coordinatorCommand(listen, stateDir(), keys_), dir_ + "/coordinator.log");
+    return;
+  }
+  pid = spawn(net_.coordinatorHost(k),
+              coordinatorCommand(listen, stateDir(), keys_, databaseFrom_.at(size_t(k)), coordinatorEndpoint(k)),
+              dir_ + "/coordinator-" + std::to_string(k) + ".log");
 }
 
-void NetnsFarm::killCoordinator() { reap(coordinator_); }
+void NetnsFarm::killCoordinator(int k) { reap(coordinators_.at(size_t(k))); }
+
+void NetnsFarm::stopCoordinator(int k, std::chrono::milliseconds grace) { terminate(coordinators_.at(size_t(k)), grace); }
+
+bool NetnsFarm::leads(int k) {
+  zmq::context_t context;
+  ribfarm::v1::Envelope status;
+  status.mutable_status();
+  auto answer = proto::callCoordinator(context, coordinatorEndpoint(k), std::move(status), std::chrono::seconds(1),
+                                       &keys_.client());
+  return answer && answer->has_jobs();
+}
+
+int NetnsFarm::leader() {
+  for (int k = 0; k < coordinatorCount(); ++k)
+    if (coordinatorRunning(k) && leads(k)) return k;
+  return -1;
+}
 
 void NetnsFarm::startWorker(int i, int threads, int slots) {
   if (workers_.at(size_t(i)) > 0) throw std::runtime_error("worker " + std::to_string(i) + " is running");
-  const std::string endpoint = "tcp://" + net_.hubAddressFromSpoke(i) + ":" + std::to_string(kCoordinatorPort);
-  workers_[size_t(i)] = spawn(net_.spoke(i), workerCommand(endpoint, cacheDir(i), threads, slots, keys_),
+  workers_[size_t(i)] = spawn(net_.spoke(i), workerCommand(endpointFromSpoke(i), cacheDir(i), threads, slots, keys_),
                               dir_ + "/worker-" + std::to_string(i) + ".log");
 }
 
 void NetnsFarm::killWorker(int i) { reap(workers_.at(size_t(i))); }
 
-void NetnsFarm::stopWorker(int i, std::chrono::milliseconds grace) {
-  pid_t& pid = workers_.at(size_t(i));
+void NetnsFarm::stopWorker(int i, std::chrono::milliseconds grace) { terminate(workers_.at(size_t(i)), grace); }
+
+void NetnsFarm::terminate(pid_t& pid, std::chrono::milliseconds grace) {
   if (pid <= 0) return;
   kill(pid, SIGTERM);
   const auto deadline = std::chrono::steady_clock::now() + grace;
@@ -137,12 +201,20 @@ void NetnsFarm::mountTmpfs(const std::string& path, size_t bytes) {
   mounts_.push_back(path);
 }
 
+std::string NetnsFarm::coordinatorLog(int k) const {
+  const std::string name = coordinatorCount() == 1 ? "coordinator" : "coordinator-" + std::to_string(k);
+  return farm::readWholeFile(dir_ + "/" + name + ".log").value_or("");
+}
+
 std::string NetnsFarm::coordinatorLog() const {
-  return farm::readWholeFile(dir_ + "/coordinator.log").value_or("");
+  std::string all;
+  for (int k = 0; k < coordinatorCount(); ++k) all += coordinatorLog(k);
+  return all;
 }
 
 std::string NetnsFarm::logs() const {
-  std::string all = "--- coordinator\n" + coordinatorLog();
+  std::string all;
+  for (int k = 0; k < coordinatorCount(); ++k) all += "--- coordinator " + std::to_string(k) + "\n" + coordinatorLog(k);
   for (int i = 0; i < workerCount(); ++i)
     all += "--- worker " + std::to_string(i) + "\n" +
            farm::readWholeFile(dir_ + "/worker-" + std::to_string(i) + ".log").value_or("");

@@ -5,6 +5,11 @@
 // process id, so parallel runs never collide, and a run that was killed before it could
 // clean up is swept by the next one (its pid is gone). Links can be cut and restored, and
 // given random packet loss with iptables' statistic match (tc netem is unavailable here).
+//
+// For a farm of several coordinators the hub is a router: each coordinator has a host
+// namespace of its own with a link to the hub (the workers reach it through the hub) and
+// one from the test's namespace, one address reached from both; a database host has a link
+// to each coordinator host, which can be cut alone (the coordinator still reaches its workers).
 #include <sys/types.h>
 
 #include <string>
@@ -33,6 +38,23 @@ class NetnsTopology {
   // Drops `probability` of the packets in and out of spoke i; 0 removes the rule.
   void setSpokeLoss(int i, double probability);
 
+  // Adds coordinator host k (0, 1, ... in order of the calls) and returns k.
+  int addCoordinatorHost();
+  const std::string& coordinatorHost(int k) const { return coordinators_.at(size_t(k)); }
+  int coordinatorHostCount() const { return int(coordinators_.size()); }
+  // Coordinator host k's address, the same from the test's namespace and from every spoke.
+  std::string coordinatorAddress(int k) const;
+  // Adds the database host, linked to every coordinator host added before.
+  void addDatabaseHost();
+  const std::string& databaseHost() const { return database_; }
+  // The database host's address as coordinator host k reaches it, and every such address
+  // ("A,B": what the database listens on).
+  std::string databaseAddressFrom(int k) const;
+  std::string databaseAddresses() const;
+  // Takes the database host's end of its link to coordinator host k down (that host sees
+  // silence) or up again.
+  void setDatabaseLink(int k, bool up);
+
   // Deletes namespaces and unmounts scratch mounts left by fault runs whose process is gone.
   static void sweepStale();
   // The prefix every name and scratch directory of this process starts with.
@@ -41,8 +63,8 @@ class NetnsTopology {
  private:
   void teardown();
 
-  std::string hub_, hubFromTest_, rootLink_;
-  std::vector<std::string> spokes_;
+  std::string hub_, hubFromTest_, rootLink_, run_, database_;
+  std::vector<std::string> spokes_, coordinators_;
   std::vector<double> loss_;
 };
 

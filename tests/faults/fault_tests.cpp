@@ -1,7 +1,8 @@
 // The fault-injection suite: a small bucketed animation rendered by a coordinator and workers
 // in separate network namespaces while one fault is injected; every case ends with every
 // frame present and bit-identical to ribrender, no task completed twice, and a report line
-// (see FaultReport.h). Durations and counts come from the environment (run-faults.sh sets
+// (see FaultReport.h). The leader cases run two coordinators on one PostgreSQL database in a
+// host of its own (NetnsFarm.h); their ledger is read from it. Durations and counts come from the environment (run-faults.sh sets
 // the full values, CMakeLists.txt a shorter CI set):
 //   RIBFARM_FAULTS_SEED        seed of the random kills (default: random, printed)
 //   RIBFARM_FAULTS_KILLS       worker SIGKILLs in the kill case (default 5)
@@ -28,6 +29,9 @@
 #include "tests/faults/NetnsFarm.h"
 #include "tests/faults/ReferenceFrames.h"
 #include "tests/support/farm/FarmHarness.h"
+#ifdef RIBFARM_POSTGRESQL
+#include "tests/support/postgres/PostgresServer.h"
+#endif
 
 namespace ribfarm::faults {
 namespace {
@@ -77,6 +81,41 @@ class FaultSuite : public ::testing::Test {
     ASSERT_TRUE(farm_->waitWorkers(workers, kJoinTimeout)) << farm_->coordinatorLog();
   }
 
+  // A farm of two coordinators on PostgreSQL: coordinator 0 leads, 1 stands by, `workers`
+  // workers given both have joined.
+  void startLeaderFarm(int workers) {
+    farm_ = std::make_unique<NetnsFarm>(workers, 2);
+    farm_->startCoordinator(0);
+    ASSERT_TRUE(test::FarmHarness::waitFor([&] { return farm_->leads(0); }, kJoinTimeout)) << farm_->coordinatorLog();
+    farm_->startCoordinator(1);
+    ASSERT_TRUE(test::FarmHarness::waitFor(
+        [&] { return farm_->coordinatorLog(1).find("as a standby") != std::string::npos; }, kJoinTimeout))
+        << farm_->coordinatorLog(1);
+    for (int i = 0; i < workers; ++i) farm_->startWorker(i);
+    ASSERT_TRUE(farm_->waitWorkers(workers, kJoinTimeout)) << farm_->logs();
+  }
+
+  // Submits the scene and waits for its first frame: a job still running when the fault strikes.
+  uint64_t submitSceneAndWaitFirstFrame(const std::string& outDir) {
+    const uint64_t job = submitScene(outDir);
+    std::optional<ribfarm::v1::JobStatus> s;
+    EXPECT_TRUE(test::FarmHarness::waitFor(
+        [&] {
+          s = farm_->job(job);
+          return s && s->frames_done() >= 1;
+        },
+        kJobTimeout));
+    EXPECT_TRUE(s && !finished(*s)) << "the job ended before the fault";
+    return job;
+  }
+
+  // Seconds from `since` until coordinator `k` (-1: either) answers as the leader; -1 if that
+  // takes longer than `timeout`.
+  double led(int k, Clock::time_point since, std::chrono::milliseconds timeout) {
+    const bool ok = test::FarmHarness::waitFor([&] { return k < 0 ? farm_->leader() >= 0 : farm_->leads(k); }, timeout);
+    return ok ? secondsSince(since) : -1;
+  }
+
   uint64_t submitScene(const std::string& outDir) {
     submitted_ = Clock::now();
     uint64_t job = farm_->submit("faults", reference_->rib(), outDir, reference_->scene().buckets);
@@ -108,7 +147,7 @@ class FaultSuite : public ::testing::Test {
     bool ok = test::FarmHarness::waitFor(
         [&] {
           auto holders = farm_->taskHolders();
-          auto done = tasksDone(farm_->stateDir(), tasks);
+          auto done = tasksDone(farm_->stateSource(), tasks);
           for (uint64_t t : tasks) {
             auto h = holders.find(t);
             if (!done.count(t) && (h == holders.end() || h->second < 0 || h->second == faulted)) return false;
@@ -131,7 +170,7 @@ class FaultSuite : public ::testing::Test {
     report.jobSeconds = secondsSince(submitted_);
     const auto lost = reference_->lostFrames(outDir);
     report.framesLost = int(lost.size());
-    report.ledger = readLedger(farm_->stateDir(), job, farm_->coordinatorLog());
+    report.ledger = readLedger(farm_->stateSource(), job, farm_->coordinatorLog());
     if (!status) report.fault += " [job did not end]";
     publish(report);
     ASSERT_TRUE(status.has_value()) << "job did not end in time\n" << farm_->logs();
@@ -340,6 +379,64 @@ TEST_F(FaultSuite, CorruptedWorkerBlobCacheIsRefetched) {
   const uint64_t second = submitScene(out("second"));
   finish(second, out("second"), "worker blob cache corrupted (" + std::to_string(corrupted) + " blobs)");
 }
+
+#ifdef RIBFARM_POSTGRESQL
+// The leader cases: "recover" is from the fault (from the restart for PostgreSQL) until a
+// coordinator answers as the leader, which must be within 10 s.
+constexpr auto kLeadWithin = 10s;
+
+TEST_F(FaultSuite, LeaderSigkillMidJobStandbyLeads) {
+  ASSERT_NO_FATAL_FAILURE(startLeaderFarm(2));
+  const uint64_t job = submitSceneAndWaitFirstFrame(out("frames"));
+  const auto killed = Clock::now();
+  farm_->killCoordinator(0);
+  const double r = led(1, killed, kLeadWithin);
+  EXPECT_GE(r, 0) << "the standby did not lead within 10 s of the leader's SIGKILL\n" << farm_->coordinatorLog(1);
+  EXPECT_NE(farm_->coordinatorLog(1).find("took the leader lease (epoch 2)"), std::string::npos) << farm_->coordinatorLog(1);
+  finish(job, out("frames"), "leader coordinator SIGKILL mid-job, standby", r, "the standby leads");
+}
+
+TEST_F(FaultSuite, LeaderPartitionedFromPostgresql) {
+  const double partitionSeconds = knob("RIBFARM_FAULTS_PARTITION_S", 30);
+  ASSERT_NO_FATAL_FAILURE(startLeaderFarm(2));
+  const uint64_t job = submitSceneAndWaitFirstFrame(out("frames"));
+  // The database's end of the leader's link goes down: the leader sees silence from
+  // PostgreSQL, and still reaches its workers and the test.
+  const auto cut = Clock::now();
+  farm_->net().setDatabaseLink(0, false);
+  const double r = led(1, cut, kLeadWithin);
+  EXPECT_GE(r, 0) << "the standby did not lead within 10 s of the leader's partition from PostgreSQL\n"
+                  << farm_->coordinatorLog(1);
+  EXPECT_TRUE(test::FarmHarness::waitFor(
+      [&] { return farm_->coordinatorLog(0).find("stops leading") != std::string::npos; }, 30s))
+      << "the cut-off leader did not stop leading\n" << farm_->coordinatorLog(0);
+  EXPECT_FALSE(farm_->leads(0)) << "two leaders";
+  sleepSeconds(std::max(0.0, partitionSeconds - secondsSince(cut)));
+  farm_->net().setDatabaseLink(0, true);
+  char fault[80];
+  std::snprintf(fault, sizeof fault, "leader partitioned from PostgreSQL %.0f s", partitionSeconds);
+  finish(job, out("frames"), fault, r, "the standby leads");
+  EXPECT_FALSE(farm_->leads(0)) << "the old leader leads again beside the new one\n" << farm_->coordinatorLog(0);
+}
+
+TEST_F(FaultSuite, PostgresqlSigkillMidJobThenRestart) {
+  ASSERT_NO_FATAL_FAILURE(startLeaderFarm(2));
+  const uint64_t job = submitSceneAndWaitFirstFrame(out("frames"));
+  ASSERT_EQ(farm_->databaseServer()->kill(), "");
+  const auto killed = Clock::now();
+  // The leader cannot renew its lease: it stops leading, and nobody leads without the database.
+  EXPECT_TRUE(test::FarmHarness::waitFor(
+      [&] { return farm_->coordinatorLog(0).find("stops leading") != std::string::npos; }, 30s))
+      << farm_->coordinatorLog(0);
+  std::printf("  the leader stopped leading %.1f s after PostgreSQL's SIGKILL\n", secondsSince(killed));
+  EXPECT_EQ(farm_->leader(), -1) << "a coordinator leads with no database";
+  ASSERT_EQ(farm_->databaseServer()->restart(), "");
+  const auto restarted = Clock::now();
+  const double r = led(-1, restarted, kLeadWithin);
+  EXPECT_GE(r, 0) << "no coordinator led within 10 s of PostgreSQL's restart\n" << farm_->coordinatorLog();
+  finish(job, out("frames"), "PostgreSQL SIGKILL mid-job, restart", r, "a coordinator leads after restart");
+}
+#endif  // RIBFARM_POSTGRESQL
 
 }  // namespace
 }  // namespace ribfarm::faults

@@ -1,11 +1,15 @@
 #include "tests/support/postgres/PostgresServer.h"
 
 #include <libpq-fe.h>
+#include <signal.h>
 #include <stdlib.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <filesystem>
+#include <fstream>
 #include <memory>
+#include <thread>
 
 #include "tests/support/ShellCommand.h"
 
@@ -32,6 +36,27 @@ std::string postgresBin() {
 
 std::string quoted(const std::string& s) { return "'" + s + "'"; }  // our paths hold no quote
 
+// The parent of process `pid` (from /proc/PID/stat), or 0 for a process gone or a zombie.
+pid_t liveParentOf(pid_t pid) {
+  std::ifstream stat("/proc/" + std::to_string(pid) + "/stat");
+  std::string line;
+  if (!std::getline(stat, line)) return 0;
+  const size_t name = line.rfind(')');  // the command name may hold spaces
+  if (name == std::string::npos || name + 4 >= line.size() || line[name + 2] == 'Z') return 0;
+  return pid_t(std::atol(line.c_str() + name + 4));
+}
+
+std::vector<pid_t> childrenOf(pid_t parent) {
+  std::vector<pid_t> out;
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator("/proc", ec)) {
+    const std::string name = entry.path().filename().string();
+    if (name.find_first_not_of("0123456789") == std::string::npos && liveParentOf(pid_t(std::stol(name))) == parent)
+      out.push_back(pid_t(std::stol(name)));
+  }
+  return out;
+}
+
 }  // namespace
 
 PostgresServer* PostgresServer::shared(std::string& why) {
@@ -41,8 +66,9 @@ PostgresServer* PostgresServer::shared(std::string& why) {
   return server.get();
 }
 
-std::unique_ptr<PostgresServer> PostgresServer::startOwn(std::string& why) {
+std::unique_ptr<PostgresServer> PostgresServer::startOwn(std::string& why, const Tcp& tcp) {
   std::unique_ptr<PostgresServer> s(new PostgresServer());
+  s->tcp_ = tcp;
   if (!s->start(why)) s.reset();
   return s;
 }
@@ -75,16 +101,18 @@ bool PostgresServer::start(std::string& why) {
     why = "initdb failed: " + initOut;
     return false;
   }
+  if (!tcp_.addresses.empty()) std::ofstream(data + "/pg_hba.conf", std::ios::app) << "host all all 0.0.0.0/0 trust\n";
   return launch(why);
 }
 
 bool PostgresServer::launch(std::string& why) {
   const std::string data = dir_ + "/data";
-  // A test's server: no durability (fsync off), no TCP.
+  // A test's server: no durability (fsync off), TCP only where asked.
+  const std::string inNetns = tcp_.netns.empty() ? "" : "ip netns exec " + tcp_.netns + " ";
   const auto [startRc, startOut] =
-      runShell("timeout 120 " + asUser_ + quoted(bin_ + "/pg_ctl") + " start -w -t 60 -D " + quoted(data) + " -l " +
-               quoted(dir_ + "/server.log") + " -o \"-k " + dir_ + " -p " + kPort +
-               " -c listen_addresses='' -c fsync=off -c full_page_writes=off\"");
+      runShell("timeout 120 " + inNetns + asUser_ + quoted(bin_ + "/pg_ctl") + " start -w -t 60 -D " + quoted(data) +
+               " -l " + quoted(dir_ + "/server.log") + " -o \"-k " + dir_ + " -p " + kPort + " -c listen_addresses='" +
+               tcp_.addresses + "' -c fsync=off -c full_page_writes=off\"");
   running_ = startRc == 0;
   if (!running_) {
     why = "pg_ctl start failed: " + startOut + runShell("tail -20 " + quoted(dir_ + "/server.log")).second;
@@ -94,9 +122,22 @@ bool PostgresServer::launch(std::string& why) {
 }
 
 std::string PostgresServer::kill() {
-  const auto [rc, out] =
-      runShell("timeout 60 " + asUser_ + quoted(bin_ + "/pg_ctl") + " stop -w -t 30 -m immediate -D " + quoted(dir_ + "/data"));
-  if (rc != 0) return "pg_ctl stop failed: " + out;
+  std::ifstream lock(dir_ + "/data/postmaster.pid");
+  pid_t postmaster = 0;
+  if (!(lock >> postmaster) || postmaster <= 0) return "no postmaster.pid in " + dir_ + "/data";
+  // Stopped first, so it starts no backend and restarts none between the list and the kill.
+  if (::kill(postmaster, SIGSTOP) != 0) return "the postmaster " + std::to_string(postmaster) + " is not running";
+  std::vector<pid_t> all = childrenOf(postmaster);
+  all.push_back(postmaster);
+  for (pid_t p : all) ::kill(p, SIGKILL);
+  const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+  // Gone means reaped, not a zombie: the restarted postmaster takes a live pid in its lock
+  // file (kill(pid, 0) succeeds on a zombie) for a server still running.
+  for (pid_t p : all)
+    while (::kill(p, 0) == 0) {
+      if (std::chrono::steady_clock::now() > until) return "PostgreSQL process " + std::to_string(p) + " outlived SIGKILL";
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
   running_ = false;
   return {};
 }
@@ -118,6 +159,15 @@ PostgresServer::~PostgresServer() {
 std::string PostgresServer::uri(const std::string& database, const std::string& query) const {
   return "postgresql://" + std::string(kUser) + "@/" + database + "?host=" + dir_ + "&port=" + kPort +
          (query.empty() ? "" : "&" + query);
+}
+
+std::string PostgresServer::tcpUri(const std::string& address, const std::string& database) {
+  return "postgresql://" + std::string(kUser) + "@" + address + ":" + kPort + "/" + database;
+}
+
+std::string PostgresServer::databaseOf(const std::string& uri) {
+  const size_t slash = uri.find('/', uri.find('@'));
+  return uri.substr(slash + 1, uri.find('?', slash) - slash - 1);
 }
 
 std::string PostgresServer::exec(const std::string& database, const std::string& sql) const {

@@ -1,7 +1,9 @@
 #pragma once
 // A PostgreSQL server of a test's own, from the Debian `postgresql` binaries: initdb in a
-// temporary directory, started on a Unix socket there (no TCP port), stopped and removed when
-// the process ends. PostgreSQL refuses to run as root, so as root it runs as `nobody`.
+// temporary directory, started on a Unix socket there, stopped and removed when the process
+// ends. PostgreSQL refuses to run as root, so as root it runs as `nobody`. A server of a
+// test's own may also listen on TCP inside a network namespace (the fault suite's database
+// host); its Unix socket, a file, still reaches it from any namespace.
 #include <memory>
 #include <string>
 #include <vector>
@@ -14,8 +16,13 @@ class PostgresServer {
   // its own); nullptr, with `why` saying why, where there are no PostgreSQL binaries or it
   // cannot start.
   static PostgresServer* shared(std::string& why);
+  // Where a server of a test's own listens besides its Unix socket: TCP on `addresses`
+  // (comma-separated) in network namespace `netns`, open to every client (trust).
+  struct Tcp {
+    std::string netns, addresses;
+  };
   // A server of the caller's own, for a test that stops and starts it; nullptr as shared().
-  static std::unique_ptr<PostgresServer> startOwn(std::string& why);
+  static std::unique_ptr<PostgresServer> startOwn(std::string& why, const Tcp& tcp = {});
   ~PostgresServer();  // stops the server and removes its directory
   PostgresServer(const PostgresServer&) = delete;
   PostgresServer& operator=(const PostgresServer&) = delete;
@@ -27,12 +34,17 @@ class PostgresServer {
   // The rows `sql` gives on the database at `uri` (createDatabase's), each its columns' text
   // joined by "|"; one row "error: ..." when it fails.
   static std::vector<std::string> rows(const std::string& uri, const std::string& sql);
-  // Stops the server at once, as a crash would (pg_ctl stop -m immediate), and starts it again
-  // on the same data: "" when it did, else why not.
+  // Kills the server as a crash of its host would: SIGKILL to the postmaster and every
+  // backend at once, back once they are gone; restart() starts it again on the same data
+  // (crash recovery). "" when it did, else why not.
   std::string kill();
   std::string restart();
-  // The URI of `database`, with `query` (key=value&...) after libpq's own.
+  // The URI of `database` on the Unix socket, with `query` (key=value&...) after libpq's own.
   std::string uri(const std::string& database, const std::string& query = {}) const;
+  // The URI of `database` over TCP at `address` (one of Tcp::addresses).
+  static std::string tcpUri(const std::string& address, const std::string& database);
+  // The database name of a URI createDatabase made.
+  static std::string databaseOf(const std::string& uri);
 
  private:
   PostgresServer() = default;
@@ -40,6 +52,7 @@ class PostgresServer {
   bool launch(std::string& why);  // pg_ctl start on the data initdb made
 
   std::string dir_, bin_, asUser_;  // asUser_: the prefix that runs a command as `nobody`, as root
+  Tcp tcp_;
   bool running_ = false;
   int databases_ = 0;
 };
