@@ -22,6 +22,7 @@ add_library(ribfarm_server STATIC
   JobStatusReport.cpp
   JobSubmission.cpp
   JobVideo.cpp
+  LeaseTimings.cpp
   MessageLimits.cpp
   OutputRoots.cpp
   Metrics.cpp

@@ -34,6 +34,7 @@
 #include "server/JobIntake.h"
 #include "server/JobLimits.h"
 #include "server/LeaderLease.h"
+#include "server/LeaseTimings.h"
 #include "server/Metrics.h"
 #include "server/OutputRoots.h"
 #include "server/RawRibListener.h"
@@ -49,6 +50,7 @@ struct CoordinatorSettings {
   std::string endpoint = "tcp://127.0.0.1:7370";  // where the ROUTER binds
   std::string stateDir = "ribfarm-state";  // blobs, tiles, and the SQLite database unless:
   std::string stateDatabase;  // a postgresql:// URI: the database there (StateDatabase.h)
+  LeaseTimings lease;  // on a database: the leader lease's times (LeaderLease.h)
   int retries = 3;  // default attempts per task after the first
   bool verbose = true;  // log jobs, workers and frames on standard error
   // The raw RIB port (off when < 0; 0: a port the system picks), and where its jobs write.

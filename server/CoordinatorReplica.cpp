@@ -45,7 +45,7 @@ void CoordinatorReplica::standBy(LeaderLease& lease, const std::atomic<bool>& st
 }
 
 void CoordinatorReplica::run(const std::atomic<bool>& stop) {
-  LeaderLease lease(settings_.stateDatabase, advertised_, [this](const std::string& l) { log(l); });
+  LeaderLease lease(settings_.stateDatabase, advertised_, [this](const std::string& l) { log(l); }, settings_.lease);
   while (!stop.load()) {
     standBy(lease, stop);
     const uint64_t epoch = lease.epoch();

@@ -23,12 +23,17 @@ std::string holderName() {
          farm::hexOf(proto::randomBytes(4));
 }
 
-std::string seconds(std::chrono::seconds s) { return std::to_string(s.count()); }
+std::string millisecondsText(std::chrono::milliseconds t) { return std::to_string(t.count()); }
 
 }  // namespace
 
-LeaderLease::LeaderLease(std::string conninfo, std::string endpoint, std::function<void(const std::string&)> log)
-    : conninfo_(std::move(conninfo)), endpoint_(std::move(endpoint)), holder_(holderName()), log_(std::move(log)) {
+LeaderLease::LeaderLease(std::string conninfo, std::string endpoint, std::function<void(const std::string&)> log,
+                         LeaseTimings timings)
+    : conninfo_(std::move(conninfo)),
+      endpoint_(std::move(endpoint)),
+      holder_(holderName()),
+      log_(std::move(log)),
+      timings_(timings) {
   thread_ = std::thread([this] { watch(); });
 }
 
@@ -111,14 +116,14 @@ void LeaderLease::watch() {
       std::this_thread::sleep_for(kPoll);
       continue;
     }
-    next = Clock::now() + (epoch_.load() ? std::chrono::milliseconds(kRenewEvery) : kStandbyLook);
+    next = Clock::now() + (epoch_.load() ? timings_.renewEvery : kStandbyLook);
     if (const uint64_t given = releasing_.exchange(0); given && connected()) release(given);
     const uint64_t held = epoch_.load();
     if (held && Clock::now().time_since_epoch().count() >= leadsUntil_.load()) {
       // Not renewed in time: whatever the row says now, this coordinator stops leading; the
       // lease is taken again (a new epoch, the state loaded again) once it may be.
       epoch_ = 0;
-      log_("lost the leader lease (epoch " + std::to_string(held) + "): not renewed for " + seconds(kRenewDeadline) +
+      log_("lost the leader lease (epoch " + std::to_string(held) + "): not renewed for " + secondsText(timings_.lead) +
            " s; standing by");
       continue;
     }
@@ -135,9 +140,9 @@ void LeaderLease::watch() {
 void LeaderLease::renew() {
   const uint64_t held = epoch_.load();
   const auto sent = Clock::now();
-  auto rows = query("UPDATE coordinator_leader SET expires = clock_timestamp() + $1::integer * interval '1 second' WHERE id = 1 AND holder "
-                    "= $2 AND epoch = $3 RETURNING epoch",
-                    {seconds(kLeaseTime), holder_, std::to_string(held)});
+  auto rows = query("UPDATE coordinator_leader SET expires = clock_timestamp() + $1::integer * interval '1 millisecond' WHERE id = 1 AND "
+                    "holder = $2 AND epoch = $3 RETURNING epoch",
+                    {millisecondsText(timings_.expiry), holder_, std::to_string(held)});
   if (!rows) return;  // tried again in a second; leading ends at the deadline
   if (rows->empty()) {
     epoch_ = 0;
@@ -145,7 +150,7 @@ void LeaderLease::renew() {
     return;
   }
   lastProblem_.clear();
-  leadsUntil_ = (sent + kRenewDeadline).time_since_epoch().count();
+  leadsUntil_ = (sent + timings_.lead).time_since_epoch().count();
 }
 
 void LeaderLease::tryTake() {
@@ -188,8 +193,8 @@ void LeaderLease::tryTake() {
   const uint64_t oldEpoch = std::stoull((*row)[0][1]);
   const auto sent = Clock::now();
   auto taken = query("UPDATE coordinator_leader SET holder = $1, endpoint = $2, epoch = epoch + 1, expires = clock_timestamp() + $3::integer * "
-                     "interval '1 second' WHERE id = 1 RETURNING epoch",
-                     {holder_, endpoint_, seconds(kLeaseTime)});
+                     "interval '1 millisecond' WHERE id = 1 RETURNING epoch",
+                     {holder_, endpoint_, millisecondsText(timings_.expiry)});
   if (!taken || taken->size() != 1 || !query("COMMIT")) {
     query("ROLLBACK");
     return;
@@ -208,7 +213,7 @@ void LeaderLease::tryTake() {
   }
   lastProblem_.clear();
   seenEpoch_ = epoch;
-  leadsUntil_ = (sent + kRenewDeadline).time_since_epoch().count();
+  leadsUntil_ = (sent + timings_.lead).time_since_epoch().count();
   epoch_ = epoch;
   log_("took the leader lease (epoch " + std::to_string(epoch) + ")" +
        (oldHolder.empty() || oldHolder == holder_ ? std::string()
@@ -226,7 +231,7 @@ void LeaderLease::stepDown(uint64_t epoch) {
   if (!epoch_.compare_exchange_strong(held, 0)) return;
   // The watch thread gives the row up at its next look (it owns the connection), and leaves
   // the others a lease's time to take it before trying again itself.
-  notBefore_ = Clock::now() + kLeaseTime;
+  notBefore_ = Clock::now() + timings_.expiry;
   releasing_ = epoch;
 }
 

@@ -6,6 +6,7 @@
 // counts itself leading only until 3 s after it sent its last renewal that succeeded, on its
 // own steady clock, so a leader cut off from the database has stopped leading 2 s before
 // any standby can see its lease lapse and take it (epoch + 1). The others look twice a second.
+// The three times are the coordinator's options (LeaseTimings); those are their defaults.
 //
 // Fencing beside the clocks: every turn of the leader reads the epoch with the row
 // share-locked (StateStore::leaderEpoch) and commits only while it is its own; a takeover
@@ -23,6 +24,8 @@
 #include <thread>
 #include <vector>
 
+#include "server/LeaseTimings.h"
+
 struct pg_conn;
 
 namespace ribfarm::server {
@@ -36,14 +39,12 @@ struct LeadershipLost : std::runtime_error {
 class LeaderLease {
  public:
   using Clock = std::chrono::steady_clock;
-  static constexpr std::chrono::seconds kRenewEvery{1};
   static constexpr std::chrono::milliseconds kStandbyLook{500};  // a standby's look at the row
-  static constexpr std::chrono::seconds kRenewDeadline{3};  // leading this long after a renewal's send
-  static constexpr std::chrono::seconds kLeaseTime{5};      // the row's expiry after a renewal
 
   // Takes part in the election on the database at `conninfo`; `endpoint` is what a standby
   // tells peers to use while this one leads. `log` gets a line for each change.
-  LeaderLease(std::string conninfo, std::string endpoint, std::function<void(const std::string&)> log);
+  LeaderLease(std::string conninfo, std::string endpoint, std::function<void(const std::string&)> log,
+              LeaseTimings timings = {});
   ~LeaderLease();  // stops; the lease, when held, is given up (expired now) for a standby
   LeaderLease(const LeaderLease&) = delete;
   LeaderLease& operator=(const LeaderLease&) = delete;
@@ -52,7 +53,7 @@ class LeaderLease {
   const std::string& holder() const { return holder_; }
   // The epoch held now; 0 while standing by.
   uint64_t epoch() const { return epoch_.load(); }
-  // True while the lease of `epoch` is held and was renewed within kRenewDeadline.
+  // True while the lease of `epoch` is held and was renewed within LeaseTimings::lead.
   bool leading(uint64_t epoch) const {
     return epoch != 0 && epoch_.load() == epoch && Clock::now().time_since_epoch().count() < leadsUntil_.load();
   }
@@ -81,6 +82,7 @@ class LeaderLease {
 
   const std::string conninfo_, endpoint_, holder_;
   const std::function<void(const std::string&)> log_;
+  const LeaseTimings timings_;
   pg_conn* conn_ = nullptr;  // the watch thread's
   std::atomic<uint64_t> epoch_{0};
   std::atomic<Clock::rep> leadsUntil_{0};

@@ -1,12 +1,14 @@
 // ribfarm-coordinator: the farm's coordinator daemon. Workers and clients connect to its
 // ZeroMQ endpoint; its state directory keeps every job across restarts.
-//   ribfarm-coordinator [--listen tcp://127.0.0.1:7370] [--state DIR|postgresql://... [--state-files DIR] [--advertise E]]
+//   ribfarm-coordinator [--listen tcp://127.0.0.1:7370] [--state DIR|postgresql://... [--state-files DIR] [--advertise E]
+//                        [--lease-renew-seconds 1 --lease-expiry-seconds 5 --lease-lead-seconds 3]]
 //                       [--retries N]
 //                       [--output-root DIR...] [--rib-port PORT [--rib-host ADDR] [--stream-out DIR]]
 //                       [--metrics-port PORT [--metrics-host ADDR]] [--quiet]
 //                       [--http-port PORT [--http-host ADDR] [--http-token-file FILE] [--http-cert PEM --http-key PEM]]
 //                       [--curve-key FILE --authorized-keys DIR|FILE...] [--allow-plain]
 //                       [--rib-allow CIDR...] [--rib-token-file FILE] [--max-...] [--config FILE]
+#include <cmath>
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
@@ -38,6 +40,16 @@ int main(int argc, char** argv) {
   app.add_option("--advertise", advertise, "with --state postgresql://: the endpoint standby coordinators on the database "
                                            "send workers and clients to while this one leads (default: --listen)")
       ->transform(ribfarm::proto::endpointOption());
+  // The leader lease's times, in seconds (LeaseTimings.h).
+  double leaseRenew = 1, leaseExpiry = 5, leaseLead = 3;
+  app.add_option("--lease-renew-seconds", leaseRenew, "with --state postgresql://: how often the leader renews its lease")
+      ->check(CLI::PositiveNumber)->capture_default_str();
+  app.add_option("--lease-expiry-seconds", leaseExpiry, "with --state postgresql://: how long a renewal holds the lease "
+                                                        "(the database's clock); a standby takes it once it lapses")
+      ->check(CLI::PositiveNumber)->capture_default_str();
+  app.add_option("--lease-lead-seconds", leaseLead, "with --state postgresql://: how long after sending its last renewal "
+                                                    "that succeeded the leader goes on leading (below the expiry)")
+      ->check(CLI::PositiveNumber)->capture_default_str();
   app.add_option("--retries", settings.retries, "attempts per task after the first")->check(CLI::NonNegativeNumber)->capture_default_str();
   app.add_option("--rib-port", settings.ribPort, "plain TCP port for raw RIB streams, one job each (off unless given; 0: any)");
   app.add_option("--rib-host", settings.ribHost, "address the RIB port binds")->capture_default_str();
@@ -88,6 +100,12 @@ int main(int argc, char** argv) {
     return ribfarm::cli::kExitUsage;
   } else {
     settings.stateDir = state;
+  }
+  const auto ms = [](double seconds) { return std::chrono::milliseconds(std::llround(seconds * 1000)); };
+  settings.lease = {ms(leaseRenew), ms(leaseExpiry), ms(leaseLead)};
+  if (std::string problem = settings.lease.problem(); !problem.empty()) {
+    std::fprintf(stderr, "ribfarm-coordinator: %s\n", problem.c_str());
+    return ribfarm::cli::kExitUsage;
   }
   std::string accessError;
   auto access = ribfarm::server::RibPortAccess::make(ribAllow, ribTokenFile, ribConnections, ribIdle, accessError);

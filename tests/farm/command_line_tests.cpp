@@ -85,6 +85,24 @@ TEST(CommandLine, MalformedEndpointsAreBadUsageNamingTheOption) {
   EXPECT_NE(output.find("--listen: \"127.0.0.1:port\" " + kEndpointForms), std::string::npos) << output;
 }
 
+// The leader lease's times must keep leading inside the lease: renew < lead < expiry.
+TEST(CommandLine, LeaseTimesOutOfOrderAreBadUsageSayingWhy) {
+  std::string output;
+  EXPECT_EQ(runProgram({RIBFARM_COORDINATOR_BIN, "--state", "/nonexistent", "--lease-lead-seconds", "5"}, output), 2);
+  EXPECT_NE(output.find("--lease-lead-seconds (5) must be below --lease-expiry-seconds (5): the margin between them "
+                        "keeps two coordinators from leading at once"),
+            std::string::npos)
+      << output;
+  EXPECT_EQ(runProgram({RIBFARM_COORDINATOR_BIN, "--state", "/nonexistent", "--lease-renew-seconds", "3.5",
+                        "--lease-expiry-seconds", "8"},
+                       output),
+            2);
+  EXPECT_NE(output.find("--lease-renew-seconds (3.5) must be above 0 and below --lease-lead-seconds (3)"),
+            std::string::npos)
+      << output;
+  EXPECT_EQ(runProgram({RIBFARM_COORDINATOR_BIN, "--state", "/nonexistent", "--lease-renew-seconds", "0"}, output), 2);
+}
+
 // Key files swapped for one another are named by the comment `ribfarm keygen` starts them
 // with, not blamed on their mode.
 TEST(CommandLine, SwappedKeyFilesAreRecognisedByTheirHeaders) {

@@ -17,7 +17,9 @@
 #include <cstdlib>
 #include <cstdio>
 #include <fstream>
+#include <memory>
 #include <mutex>
+#include <optional>
 #include <random>
 #include <thread>
 
@@ -94,12 +96,22 @@ int main(int argc, char** argv) {
   std::vector<std::pair<uint64_t, std::string>> jobs;  // id, out dir
   std::vector<std::vector<long>> rss(static_cast<size_t>(coordinators));  // each coordinator's, every second
   int refused = 0;
+  // A client left unanswered is made anew before its next request: under leader churn a
+  // FarmClient (its ZeroMQ context) was seen to go unanswered by every coordinator for good
+  // after a takeover, while a new one is answered at once (docs/faults.md, the soak).
+  std::atomic<int> clientsRemade{0};
+  const auto answered = [&](auto reply, std::unique_ptr<ribfarm::farmclient::FarmClient>& client) {
+    if (!reply) {
+      client = farm.newClient(10s);
+      ++clientsRemade;
+    }
+    return reply;
+  };
 
   std::vector<std::thread> threads;
   for (int c = 0; c < clients; ++c)
     threads.emplace_back([&, c] {
-      const auto owned = farm.newClient(10s);
-      ribfarm::farmclient::FarmClient& client = *owned;
+      auto client = farm.newClient(10s);
       for (int n = 0; Clock::now() < deadline; ++n) {
         ribfarm::v1::JobSubmit job;
         job.set_name("soak-" + std::to_string(c) + "-" + std::to_string(n));
@@ -107,10 +119,12 @@ int main(int argc, char** argv) {
         job.set_buckets(scene.buckets);
         const std::string out = farm.dir() + "/jobs/" + job.name();
         job.set_out_dir(out);
-        auto reply = client.submit(job);
+        auto reply = answered(client->submit(job), client);
         if (!reply || !reply->error().empty()) {
-          std::lock_guard lock(mutex);
-          ++refused;
+          {
+            std::lock_guard lock(mutex);
+            ++refused;
+          }
           std::this_thread::sleep_for(200ms);
           continue;
         }
@@ -120,7 +134,7 @@ int main(int argc, char** argv) {
         }
         // One job in flight per client: wait for it (bounded) before the next.
         for (auto until = Clock::now() + 60s; Clock::now() < until;) {
-          auto list = client.jobs(reply->job_id());
+          auto list = answered(client->jobs(reply->job_id()), client);
           if (list && list->jobs_size() && (list->jobs(0).state() == "done" || list->jobs(0).state() == "failed")) break;
           std::this_thread::sleep_for(50ms);
         }
@@ -225,13 +239,23 @@ int main(int argc, char** argv) {
 
   // Every job must end; then count.
   int done = 0, failed = 0, framesLost = 0;
+  auto checker = farm.newClient(10s);
+  const auto ended = [&](uint64_t id) {
+    std::optional<ribfarm::v1::JobStatus> last;
+    for (auto until = Clock::now() + 120s; Clock::now() < until; std::this_thread::sleep_for(50ms)) {
+      auto list = answered(checker->jobs(id), checker);
+      if (list && list->jobs_size()) last = list->jobs(0);
+      if (last && (last->state() == "done" || last->state() == "failed" || last->state() == "cancelled")) return last;
+    }
+    return std::optional<ribfarm::v1::JobStatus>();
+  };
   for (const auto& [id, out] : jobs) {
-    auto status = farm.waitJob(id, 120s);
+    auto status = ended(id);
     if (status && status->state() == "done") ++done;
     else {
       ++failed;
       std::fprintf(stderr, "job %llu: %s %s\n", static_cast<unsigned long long>(id),
-                   status ? status->state().c_str() : "did not end", status ? status->error().c_str() : farm.client().failure().message.c_str());
+                   status ? status->state().c_str() : "did not end", status ? status->error().c_str() : checker->failure().message.c_str());
     }
     for (const std::string& l : reference.lostFrames(out)) {
       ++framesLost;
@@ -243,8 +267,9 @@ int main(int argc, char** argv) {
   const double seconds = std::chrono::duration<double>(Clock::now() - start).count();
   std::printf("soak: %zu jobs (%d done, %d failed, %d refused) in %.0f s, %d tasks, %d attempts redone\n",
               jobs.size(), done, failed, refused, seconds, ledger.tasks, ledger.attemptsRedone);
-  std::printf("soak: workers churned: %d SIGKILL, %d SIGTERM, %d started; late results rejected %d\n", kills, terms,
-              starts, ledger.resultsRejected);
+  std::printf("soak: workers churned: %d SIGKILL, %d SIGTERM, %d started; late results rejected %d; clients made anew "
+              "after an unanswered request %d\n",
+              kills, terms, starts, ledger.resultsRejected, clientsRemade.load());
   char summary[512];
   std::snprintf(summary, sizeof summary,
                 "SOAK %.1f min, %zu jobs from %d clients, %d worker SIGKILL/%d SIGTERM/%d starts | tasks lost %d | "
