@@ -144,6 +144,21 @@ void NetnsFarm::startCoordinator(int k) {
               dir_ + "/coordinator-" + std::to_string(k) + ".log");
 }
 
+bool NetnsFarm::startCoordinators(std::chrono::milliseconds timeout) {
+  const auto until = std::chrono::steady_clock::now() + timeout;
+  const auto left = [&] {
+    return std::chrono::duration_cast<std::chrono::milliseconds>(until - std::chrono::steady_clock::now());
+  };
+  for (int k = 0; k < coordinatorCount(); ++k) {
+    startCoordinator(k);
+    if (coordinatorCount() == 1) return true;
+    const bool up = test::FarmHarness::waitFor(
+        [&] { return k == 0 ? leads(0) : coordinatorLog(k).find("as a standby") != std::string::npos; }, left());
+    if (!up) return false;
+  }
+  return true;
+}
+
 void NetnsFarm::killCoordinator(int k) { reap(coordinators_.at(size_t(k))); }
 
 void NetnsFarm::stopCoordinator(int k, std::chrono::milliseconds grace) { terminate(coordinators_.at(size_t(k)), grace); }

@@ -57,6 +57,11 @@ class NetnsFarm {
   int workerCount() const { return net_.spokeCount(); }
 
   int coordinatorCount() const { return int(coordinators_.size()); }
+  // Starts every coordinator: the first, and then each other once the one before leads or
+  // stands by, so the first leads (workers started before a leader answers may find it silent
+  // and stay with a standby that names it: see docs/faults.md). False, with the logs' story
+  // left to the caller, when that took longer than `timeout`.
+  bool startCoordinators(std::chrono::milliseconds timeout);
   void startCoordinator(int k = 0);
   void killCoordinator(int k = 0);  // SIGKILL, reaped
   // SIGTERM, reaped; SIGKILL if it has not exited within `grace`.

@@ -82,15 +82,16 @@ class FaultSuite : public ::testing::Test {
   }
 
   // A farm of two coordinators on PostgreSQL: coordinator 0 leads, 1 stands by, `workers`
-  // workers given both have joined.
+  // workers given both have joined. Skipped, as the standby tests are, where there are no
+  // PostgreSQL server programs (the caller returns when IsSkipped()).
   void startLeaderFarm(int workers) {
-    farm_ = std::make_unique<NetnsFarm>(workers, 2);
-    farm_->startCoordinator(0);
-    ASSERT_TRUE(test::FarmHarness::waitFor([&] { return farm_->leads(0); }, kJoinTimeout)) << farm_->coordinatorLog();
-    farm_->startCoordinator(1);
-    ASSERT_TRUE(test::FarmHarness::waitFor(
-        [&] { return farm_->coordinatorLog(1).find("as a standby") != std::string::npos; }, kJoinTimeout))
-        << farm_->coordinatorLog(1);
+    try {
+      farm_ = std::make_unique<NetnsFarm>(workers, 2);
+    } catch (const std::runtime_error& e) {
+      if (std::string(e.what()).find("no PostgreSQL server programs") != std::string::npos) GTEST_SKIP() << e.what();
+      throw;
+    }
+    ASSERT_TRUE(farm_->startCoordinators(kJoinTimeout)) << farm_->coordinatorLog();
     for (int i = 0; i < workers; ++i) farm_->startWorker(i);
     ASSERT_TRUE(farm_->waitWorkers(workers, kJoinTimeout)) << farm_->logs();
   }
@@ -387,6 +388,7 @@ constexpr auto kLeadWithin = 10s;
 
 TEST_F(FaultSuite, LeaderSigkillMidJobStandbyLeads) {
   ASSERT_NO_FATAL_FAILURE(startLeaderFarm(2));
+  if (IsSkipped()) return;
   const uint64_t job = submitSceneAndWaitFirstFrame(out("frames"));
   const auto killed = Clock::now();
   farm_->killCoordinator(0);
@@ -399,6 +401,7 @@ TEST_F(FaultSuite, LeaderSigkillMidJobStandbyLeads) {
 TEST_F(FaultSuite, LeaderPartitionedFromPostgresql) {
   const double partitionSeconds = knob("RIBFARM_FAULTS_PARTITION_S", 30);
   ASSERT_NO_FATAL_FAILURE(startLeaderFarm(2));
+  if (IsSkipped()) return;
   const uint64_t job = submitSceneAndWaitFirstFrame(out("frames"));
   // The database's end of the leader's link goes down: the leader sees silence from
   // PostgreSQL, and still reaches its workers and the test.
@@ -421,6 +424,7 @@ TEST_F(FaultSuite, LeaderPartitionedFromPostgresql) {
 
 TEST_F(FaultSuite, PostgresqlSigkillMidJobThenRestart) {
   ASSERT_NO_FATAL_FAILURE(startLeaderFarm(2));
+  if (IsSkipped()) return;
   const uint64_t job = submitSceneAndWaitFirstFrame(out("frames"));
   ASSERT_EQ(farm_->databaseServer()->kill(), "");
   const auto killed = Clock::now();

@@ -83,7 +83,10 @@ int main(int argc, char** argv) {
   ReferenceFrames reference(scene, RIBFARM_BINARY_DIR "/tests/faults/reference");
   NetnsFarm farm(workers, leaderChurn ? 2 : 1);
   const int coordinators = farm.coordinatorCount();
-  for (int k = 0; k < coordinators; ++k) farm.startCoordinator(k);
+  if (!farm.startCoordinators(30s)) {
+    std::fprintf(stderr, "faults_soak: the coordinators did not start\n%s", farm.logs().c_str());
+    return 1;
+  }
   for (int i = 0; i < workers; ++i) farm.startWorker(i);
   if (!farm.waitWorkers(workers, 30s)) {
     std::fprintf(stderr, "faults_soak: workers did not join\n%s", farm.logs().c_str());
@@ -147,9 +150,13 @@ int main(int argc, char** argv) {
       std::string line;
       char part[96];
       for (int k = 0; k < coordinators; ++k) {
-        rss[size_t(k)].push_back(residentKb(farm.coordinatorPid(k)));
-        std::snprintf(part, sizeof part, " | coordinator %d pid %d %.1f MB", k, int(farm.coordinatorPid(k)),
-                      double(rss[size_t(k)].back()) / 1024.0);
+        if (!farm.coordinatorRunning(k)) {  // stopped by the churn: no sample
+          std::snprintf(part, sizeof part, " | coordinator %d stopped", k);
+        } else {
+          rss[size_t(k)].push_back(residentKb(farm.coordinatorPid(k)));
+          std::snprintf(part, sizeof part, " | coordinator %d pid %d %.1f MB", k, int(farm.coordinatorPid(k)),
+                        double(rss[size_t(k)].back()) / 1024.0);
+        }
         line += part;
       }
       if (Clock::now() >= start + std::chrono::minutes(minute)) {
