@@ -146,8 +146,11 @@ void Worker::run(const std::atomic<bool>& stop) {
           const v1::NotLeader& standby = in->envelope.not_leader();
           log("coordinator " + target_ + " stands by (" + standby.reason() + ")");
           // The leader it names is the one just left for its silence, or none leads: this
-          // standby is asked again in a moment (it may be taking over).
-          if (standby.leader().empty() || standby.leader() == silent_)
+          // standby is asked again in a moment (it may be taking over). A leader left longer
+          // ago than a silence takes is tried again: it may only have been starting.
+          const bool leftJustNow = standby.leader() == silent_ &&
+                                   Clock::now() - silentSince_ < proto::kHeartbeatInterval * proto::kHeartbeatLiveness;
+          if (standby.leader().empty() || leftJustNow)
             std::this_thread::sleep_for(std::chrono::milliseconds(500));
           else
             moveOn(standby.leader());
@@ -199,6 +202,7 @@ void Worker::run(const std::atomic<bool>& stop) {
       // named (a Service's pod that went away).
       if (endpoints_.size() > 1 || target_ != endpoints_.front()) {
         silent_ = target_;
+        silentSince_ = Clock::now();
         moveOn();
       }
       connect();

@@ -78,6 +78,7 @@ class Worker {
   std::vector<std::string> endpoints_;  // settings_.coordinator's
   std::string target_;  // the coordinator connected to
   std::string silent_;  // the coordinator last left for its silence, until another answers
+  Clock::time_point silentSince_;  // when it was left
   farm::BlobStore cache_;
   std::string scratch_;
   zmq::context_t context_;
