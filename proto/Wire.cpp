@@ -258,7 +258,8 @@ std::atomic<uint64_t> nextWatch{1};
 
 ConnectionWatch::ConnectionWatch(zmq::context_t& context, zmq::socket_t& socket, std::string endpoint,
                                  const CurveClientKeys* curve, std::string peer)
-    : monitor_(context, zmq::socket_type::pair),
+    : socket_(socket.handle()),
+      monitor_(context, zmq::socket_type::pair),
       endpoint_(std::move(endpoint)),
       curve_(curve != nullptr),
       publicKey_(curve ? curve->own.publicKey : std::string()),
@@ -269,10 +270,14 @@ ConnectionWatch::ConnectionWatch(zmq::context_t& context, zmq::socket_t& socket,
                              ZMQ_EVENT_HANDSHAKE_FAILED_PROTOCOL | ZMQ_EVENT_HANDSHAKE_FAILED_AUTH) != 0)
     throw zmq::error_t();
   monitor_.set(zmq::sockopt::linger, 0);
+  // No limit on unread events: a full pipe blocks the I/O thread's send as no reader does.
+  monitor_.set(zmq::sockopt::rcvhwm, 0);
   monitor_.connect(address);
   // A connect to a host that drops it ends here, not after the system's minutes.
   socket.set(zmq::sockopt::connect_timeout, int(kConnectTimeout.count()));
 }
+
+ConnectionWatch::~ConnectionWatch() { zmq_socket_monitor(socket_, nullptr, 0); }
 
 std::optional<ConnectFailure> ConnectionWatch::read(bool* handshook) {
   const std::string at = "the coordinator at " + endpoint_;

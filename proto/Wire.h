@@ -69,10 +69,14 @@ struct ConnectFailure {
 // failed TCP connect is checked with a plain connect to the endpoint, which gives the
 // system's reason). `curve` is the socket's CURVE keys (null: plain), whose public key a
 // refusal names; `peer` names the one connecting in messages ("client", "worker").
+// The socket must outlive the watch: ending, the watch stops the monitor first, since
+// libzmq sends an event with a blocking send from the context's I/O thread, and one sent
+// with no reader left stops every socket of that context for good.
 class ConnectionWatch {
  public:
   ConnectionWatch(zmq::context_t& context, zmq::socket_t& socket, std::string endpoint, const CurveClientKeys* curve,
                   std::string peer);
+  ~ConnectionWatch();
   ConnectionWatch(const ConnectionWatch&) = delete;
   ConnectionWatch& operator=(const ConnectionWatch&) = delete;
   zmq::socket_t& monitor() { return monitor_; }
@@ -81,6 +85,7 @@ class ConnectionWatch {
   std::optional<ConnectFailure> read(bool* handshook = nullptr);
 
  private:
+  void* socket_;  // the watched socket's handle
   zmq::socket_t monitor_;
   std::string endpoint_;
   bool curve_;

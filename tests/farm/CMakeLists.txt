@@ -1,4 +1,5 @@
-ribfarm_gtest(farm_unit_tests SOURCES tile_tests.cpp LIBS ribfarm_server)
+# Tiles and the blob cache; a connection watch ended before its socket.
+ribfarm_gtest(farm_unit_tests SOURCES tile_tests.cpp connection_watch_tests.cpp LIBS ribfarm_server)
 
 # Real coordinator and worker processes on ipc, compared with ribrender.
 ribfarm_gtest(farm_tests SOURCES farm_tests.cpp storage_fault_tests.cpp ri_stream_tests.cpp thesis_farm_tests.cpp
