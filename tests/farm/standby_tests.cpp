@@ -4,7 +4,10 @@
 // every frame as ribrender makes it, none lost and no task completed twice; a result of the
 // old leader's lease is rejected by the new one; the leader cut off from PostgreSQL (its
 // server sessions stopped) loses the lead to the standby and the job ends whole; PostgreSQL
-// itself killed and restarted, a coordinator leads again and the job ends whole.
+// itself killed and restarted, a coordinator leads again and the job ends whole. The lease
+// options set how often the leader renews, the row's expiry and how long the leader leads on
+// without a renewal, each seen in the row it writes; a worker that left the leader for its
+// silence while a standby named it goes back to the leader once it answers.
 #include <gtest/gtest.h>
 #include <httplib.h>
 #include <signal.h>
@@ -139,6 +142,21 @@ std::vector<std::string> framesWrittenTwice(const std::string& logs) {
       twice.push_back(line.substr(0, written));
   }
   return twice;
+}
+
+// Sessions of a PostgreSQL server stopped (SIGSTOP) while they live, run again when it ends.
+struct StoppedSessions {
+  std::vector<pid_t> pids;
+  ~StoppedSessions() {
+    for (pid_t p : pids) kill(p, SIGCONT);
+  }
+};
+
+// The lease row's epoch and the seconds until its expiry, on the database's clock.
+std::pair<std::string, double> leaseRow(const Pair& pair) {
+  const auto rows = pair.rows("SELECT epoch, EXTRACT(EPOCH FROM expires - clock_timestamp()) FROM coordinator_leader");
+  if (rows.size() != 1 || rows[0].find('|') == std::string::npos) return {"none", 0};
+  return {rows[0].substr(0, rows[0].find('|')), std::stod(rows[0].substr(rows[0].find('|') + 1))};
 }
 
 // A worker of the test's own on a DEALER: says hello, takes what comes.
@@ -397,4 +415,97 @@ TEST(Standby, PostgresqlKilledMidJobAndRestartedACoordinatorLeadsAgainAndTheJobE
               std::chrono::duration<double>(std::chrono::steady_clock::now() - restarted).count());
 
   ASSERT_NO_FATAL_FAILURE(expectJobEndsWholeOnce(pair, job, rib, kFrames, {"a", "b"}));
+}
+
+// The leader's --lease-* options (renew every 2 s, a row that holds 16 s, leading 12 s after
+// a renewal; the defaults are 1, 5 and 3), seen in the lease row it writes: two renewals at
+// least 2 s apart on the database's clock, a row that holds longer than a default one can;
+// its lease session stopped, it stops leading with the row still its own and unexpired, about
+// lead before the expiry; the standby, on the default options, leads once the row lapses.
+TEST(Standby, TheLeaseOptionsSetTheRenewalsTheRowsExpiryAndHowLongTheLeaderLeadsOn) {
+  RIBFARM_POSTGRES_OR_SKIP(server);
+  Pair pair(*server);
+  FarmHarness& farm = pair.farm;
+  const pid_t a = farm.startCoordinatorAt(
+      pair.a, "a", {"--lease-renew-seconds", "2", "--lease-expiry-seconds", "16", "--lease-lead-seconds", "12"});
+  farm.startCoordinatorAt(pair.b, "b");
+  ASSERT_TRUE(FarmHarness::waitFor([&] { return leads(pair.a); }, 30s)) << farm.coordinatorLog("a");
+
+  // Renewals: the expiry moves by the time between them (the database's clock at each).
+  const auto expiry = [&] {
+    const auto rows = pair.rows("SELECT EXTRACT(EPOCH FROM expires) FROM coordinator_leader WHERE epoch = 1");
+    return rows.size() == 1 && rows[0].rfind("error", 0) != 0 ? std::stod(rows[0]) : 0.0;
+  };
+  std::vector<double> expiries{expiry()};
+  ASSERT_TRUE(FarmHarness::waitFor(
+      [&] {
+        const double e = expiry();
+        if (e != expiries.back()) expiries.push_back(e);
+        return expiries.size() >= 3;
+      },
+      30s));
+  EXPECT_GE(expiries[2] - expiries[1], 1.5) << "renewals every 2 s";
+  const auto [epoch, left] = leaseRow(pair);
+  std::printf("renewals %.2f s apart; the row held %.1f s more when read\n", expiries[2] - expiries[1], left);
+  EXPECT_EQ(epoch, "1");
+  EXPECT_GT(left, 5.0) << "a row renewed at most 2 s ago holds 16 s";
+  EXPECT_LE(left, 16.0);
+
+  // A's lease session stopped (between its statements: one stopped inside its UPDATE would
+  // hold the row's lock); its state's session goes on.
+  StoppedSessions stopped;
+  for (int tries = 0; stopped.pids.empty() && tries < 20; ++tries) {
+    const auto lease = pair.rows("SELECT pid FROM pg_stat_activity WHERE application_name LIKE 'ribfarm %:" +
+                                 std::to_string(a) + ":%' AND query LIKE 'UPDATE coordinator_leader SET expires%'");
+    ASSERT_EQ(lease.size(), 1u) << "the lease's session";
+    const pid_t p = pid_t(std::stol(lease[0]));
+    ASSERT_EQ(kill(p, SIGSTOP), 0);
+    if (pair.rows("SELECT state FROM pg_stat_activity WHERE pid = " + lease[0]) == std::vector<std::string>{"idle"})
+      stopped.pids.push_back(p);
+    else
+      kill(p, SIGCONT);
+  }
+  ASSERT_EQ(stopped.pids.size(), 1u) << "the lease's session was never idle";
+  ASSERT_TRUE(FarmHarness::waitFor(
+      [&] { return farm.coordinatorLog("a").find("stops leading (epoch 1)") != std::string::npos; }, 60s))
+      << farm.coordinatorLog("a");
+  const auto [stillEpoch, leftAtStop] = leaseRow(pair);
+  std::printf("A stopped leading with its row %.1f s from its expiry\n", leftAtStop);
+  EXPECT_EQ(stillEpoch, "1");
+  EXPECT_GT(leftAtStop, 0.0) << "A stopped leading before its row lapsed";
+  EXPECT_LE(leftAtStop, 16.0 - 12.0 + 1.0) << "A led on about 12 s after its last renewal";
+  auto standby = askOnly(pair.b, statusRequest());
+  ASSERT_TRUE(standby);
+  EXPECT_TRUE(standby->has_not_leader()) << "B leads before A's row lapsed";
+
+  ASSERT_TRUE(FarmHarness::waitFor([&] { return leads(pair.b); }, 30s)) << farm.coordinatorLog("b");
+  const auto [bEpoch, bLeft] = leaseRow(pair);
+  EXPECT_EQ(bEpoch, "2");
+  EXPECT_LE(bLeft, 5.0) << "B's row, on the default options";
+}
+
+// A worker given "a,b" that finds the leader silent (stopped) leaves it for the standby,
+// which names that leader; once the leader answers again the worker joins it. The leader's
+// lease outlasts its stop, so the standby keeps naming it.
+TEST(Standby, AWorkerThatLeftTheSilentLeaderForAStandbyNamingItJoinsItOnceItAnswers) {
+  RIBFARM_POSTGRES_OR_SKIP(server);
+  Pair pair(*server);
+  FarmHarness& farm = pair.farm;
+  const pid_t a = farm.startCoordinatorAt(pair.a, "a", {"--lease-expiry-seconds", "120", "--lease-lead-seconds", "110"});
+  farm.startCoordinatorAt(pair.b, "b");
+  ASSERT_TRUE(FarmHarness::waitFor([&] { return leads(pair.a); }, 30s)) << farm.coordinatorLog("a");
+  ASSERT_EQ(kill(a, SIGSTOP), 0);
+  struct Resume {
+    pid_t pid;
+    ~Resume() { kill(pid, SIGCONT); }
+  } resume{a};
+  farm.startWorker();
+  const auto standbyAnswered = [&] {
+    return farm.coordinatorLog("worker-0").find("coordinator " + pair.b + " stands by") != std::string::npos;
+  };
+  ASSERT_TRUE(FarmHarness::waitFor(standbyAnswered, 30s)) << farm.coordinatorLog("worker-0");
+  ASSERT_EQ(kill(a, SIGCONT), 0);
+  ASSERT_TRUE(farm.waitWorkers(1, 30s)) << farm.coordinatorLog("worker-0");
+  EXPECT_TRUE(leads(pair.a));
+  EXPECT_NE(farm.coordinatorLog("a").find(") joined"), std::string::npos) << farm.coordinatorLog("a");
 }

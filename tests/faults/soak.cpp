@@ -4,8 +4,9 @@
 // database and the leader is SIGKILLed or SIGTERMed at random intervals, the other must lead
 // within 30 s, and the stopped one comes back as a standby. At the end every job must be done
 // with frames bit-identical to ribrender, no task lost (not done) or completed twice (state
-// DB and logs), and the memory flat: each coordinator's last sample within 1.5x plus 32 MB
-// of the first taken after warm-up. Prints the counts, the takeovers, the RSS once a minute
+// DB and logs), no client (one FarmClient each, for the whole run) unanswered for 60 s, and
+// the memory flat: each coordinator's last sample within 1.5x plus 32 MB of the first taken
+// after warm-up. Prints the counts, the takeovers, the RSS once a minute
 // and first/last/max; exits 0 when all holds. Needs root (netns).
 //   faults_soak [--minutes 15] [--clients 3] [--workers 3] [--seed N] [--leader-churn [--leader-every 30]]
 #include <CLI/CLI.hpp>
@@ -99,22 +100,28 @@ int main(int argc, char** argv) {
   std::vector<std::pair<uint64_t, std::string>> jobs;  // id, out dir
   std::vector<std::vector<long>> rss(static_cast<size_t>(coordinators));  // each coordinator's, every second
   int refused = 0;
-  // A client left unanswered is made anew before its next request: under leader churn a
-  // FarmClient (its ZeroMQ context) was seen to go unanswered by every coordinator for good
-  // after a takeover, while a new one is answered at once (docs/faults.md, the soak).
-  std::atomic<int> clientsRemade{0};
-  const auto answered = [&](auto reply, std::unique_ptr<ribfarm::farmclient::FarmClient>& client) {
-    if (!reply) {
-      client = farm.newClient(10s);
-      ++clientsRemade;
-    }
-    return reply;
+  // Each client keeps its FarmClient for the whole run, takeovers and all: one that no
+  // coordinator answers for longer than a takeover and a request's timeout can take is
+  // stranded, and fails the soak (its thread stops submitting).
+  constexpr auto kStranded = 60s;
+  std::atomic<int> unanswered{0}, stranded{0};
+  const auto answered = [&](const auto& reply, Clock::time_point& lastAnswer) {
+    if (reply) lastAnswer = Clock::now();
+    else ++unanswered;
+    return Clock::now() - lastAnswer < kStranded;
   };
 
   std::vector<std::thread> threads;
   for (int c = 0; c < clients; ++c)
     threads.emplace_back([&, c] {
       auto client = farm.newClient(10s);
+      auto lastAnswer = Clock::now();
+      const auto strand = [&] {
+        ++stranded;
+        std::fprintf(stderr, "soak: client %d unanswered for %lld s: %s\n", c,
+                     static_cast<long long>(std::chrono::duration_cast<std::chrono::seconds>(kStranded).count()),
+                     client->failure().message.c_str());
+      };
       for (int n = 0; Clock::now() < deadline; ++n) {
         ribfarm::v1::JobSubmit job;
         job.set_name("soak-" + std::to_string(c) + "-" + std::to_string(n));
@@ -122,7 +129,8 @@ int main(int argc, char** argv) {
         job.set_buckets(scene.buckets);
         const std::string out = farm.dir() + "/jobs/" + job.name();
         job.set_out_dir(out);
-        auto reply = answered(client->submit(job), client);
+        auto reply = client->submit(job);
+        if (!answered(reply, lastAnswer)) return strand();
         if (!reply || !reply->error().empty()) {
           {
             std::lock_guard lock(mutex);
@@ -137,7 +145,8 @@ int main(int argc, char** argv) {
         }
         // One job in flight per client: wait for it (bounded) before the next.
         for (auto until = Clock::now() + 60s; Clock::now() < until;) {
-          auto list = answered(client->jobs(reply->job_id()), client);
+          auto list = client->jobs(reply->job_id());
+          if (!answered(list, lastAnswer)) return strand();
           if (list && list->jobs_size() && (list->jobs(0).state() == "done" || list->jobs(0).state() == "failed")) break;
           std::this_thread::sleep_for(50ms);
         }
@@ -250,7 +259,7 @@ int main(int argc, char** argv) {
   const auto ended = [&](uint64_t id) {
     std::optional<ribfarm::v1::JobStatus> last;
     for (auto until = Clock::now() + 120s; Clock::now() < until; std::this_thread::sleep_for(50ms)) {
-      auto list = answered(checker->jobs(id), checker);
+      auto list = checker->jobs(id);
       if (list && list->jobs_size()) last = list->jobs(0);
       if (last && (last->state() == "done" || last->state() == "failed" || last->state() == "cancelled")) return last;
     }
@@ -274,9 +283,9 @@ int main(int argc, char** argv) {
   const double seconds = std::chrono::duration<double>(Clock::now() - start).count();
   std::printf("soak: %zu jobs (%d done, %d failed, %d refused) in %.0f s, %d tasks, %d attempts redone\n",
               jobs.size(), done, failed, refused, seconds, ledger.tasks, ledger.attemptsRedone);
-  std::printf("soak: workers churned: %d SIGKILL, %d SIGTERM, %d started; late results rejected %d; clients made anew "
-              "after an unanswered request %d\n",
-              kills, terms, starts, ledger.resultsRejected, clientsRemade.load());
+  std::printf("soak: workers churned: %d SIGKILL, %d SIGTERM, %d started; late results rejected %d; requests "
+              "unanswered %d; clients stranded %d\n",
+              kills, terms, starts, ledger.resultsRejected, unanswered.load(), stranded.load());
   char summary[512];
   std::snprintf(summary, sizeof summary,
                 "SOAK %.1f min, %zu jobs from %d clients, %d worker SIGKILL/%d SIGTERM/%d starts | tasks lost %d | "
@@ -316,7 +325,7 @@ int main(int argc, char** argv) {
     report(summary);
   }
   const bool ok = failed == 0 && tasksLost == 0 && ledger.duplicateCompletions == 0 && framesLost == 0 && flat &&
-                  noTakeover == 0 && !jobs.empty();
+                  noTakeover == 0 && stranded == 0 && !jobs.empty();
   if (!ok) std::printf("soak: FAILED\n");
   return ok ? 0 : 1;
 }
