@@ -96,18 +96,22 @@ class FaultSuite : public ::testing::Test {
     ASSERT_TRUE(farm_->waitWorkers(workers, kJoinTimeout)) << farm_->logs();
   }
 
-  // Submits the scene and waits for its first frame: a job still running when the fault strikes.
-  uint64_t submitSceneAndWaitFirstFrame(const std::string& outDir) {
-    const uint64_t job = submitScene(outDir);
+  // Submits the scene (its id to `job`) and waits for its first frame: a job still running
+  // when the fault strikes, whose status then goes to `before` when given. A fatal failure
+  // otherwise (the caller wraps it in ASSERT_NO_FATAL_FAILURE).
+  void submitSceneAndWaitFirstFrame(const std::string& outDir, uint64_t& job,
+                                    std::optional<ribfarm::v1::JobStatus>* before = nullptr) {
+    job = submitScene(outDir);
     std::optional<ribfarm::v1::JobStatus> s;
-    EXPECT_TRUE(test::FarmHarness::waitFor(
+    ASSERT_TRUE(test::FarmHarness::waitFor(
         [&] {
           s = farm_->job(job);
           return s && s->frames_done() >= 1;
         },
-        kJobTimeout));
-    EXPECT_TRUE(s && !finished(*s)) << "the job ended before the fault";
-    return job;
+        kJobTimeout))
+        << "no frame done\n" << farm_->coordinatorLog();
+    ASSERT_FALSE(finished(*s)) << "the job ended before the fault";
+    if (before) *before = s;
   }
 
   // Seconds from `since` until coordinator `k` (-1: either) answers as the leader; -1 if that
@@ -279,15 +283,9 @@ TEST_F(FaultSuite, PacketLossOnAWorkersLink) {
 
 TEST_F(FaultSuite, CoordinatorSigkillMidJobThenRestart) {
   startFarm(2);
-  const uint64_t job = submitScene(out("frames"));
+  uint64_t job = 0;
   std::optional<ribfarm::v1::JobStatus> before;
-  ASSERT_TRUE(test::FarmHarness::waitFor(
-      [&] {
-        before = farm_->job(job);
-        return before && before->frames_done() >= 1;
-      },
-      kJobTimeout));
-  ASSERT_FALSE(finished(*before)) << "the job ended before the coordinator could be killed";
+  ASSERT_NO_FATAL_FAILURE(submitSceneAndWaitFirstFrame(out("frames"), job, &before));
   farm_->killCoordinator();
   std::printf("  coordinator killed with %d of %d tasks done\n", before->tasks_done(), before->tasks_total());
   sleepSeconds(1);
@@ -316,13 +314,8 @@ TEST_F(FaultSuite, CoordinatorDiskFullPausesThenResumes) {
   for (int i = 0; i < 2; ++i) farm_->startWorker(i);
   ASSERT_TRUE(farm_->waitWorkers(2, kJoinTimeout));
   const std::string frames = farm_->dir() + "/disk/frames";
-  const uint64_t job = submitScene(frames);
-  ASSERT_TRUE(test::FarmHarness::waitFor(
-      [&] {
-        auto s = farm_->job(job);
-        return s && s->frames_done() >= 1;
-      },
-      kJobTimeout));
+  uint64_t job = 0;
+  ASSERT_NO_FATAL_FAILURE(submitSceneAndWaitFirstFrame(frames, job));
   // Fill the disk to the last byte.
   const std::string filler = farm_->dir() + "/disk/filler";
   {
@@ -389,7 +382,8 @@ constexpr auto kLeadWithin = 10s;
 TEST_F(FaultSuite, LeaderSigkillMidJobStandbyLeads) {
   ASSERT_NO_FATAL_FAILURE(startLeaderFarm(2));
   if (IsSkipped()) return;
-  const uint64_t job = submitSceneAndWaitFirstFrame(out("frames"));
+  uint64_t job = 0;
+  ASSERT_NO_FATAL_FAILURE(submitSceneAndWaitFirstFrame(out("frames"), job));
   const auto killed = Clock::now();
   farm_->killCoordinator(0);
   const double r = led(1, killed, kLeadWithin);
@@ -402,7 +396,8 @@ TEST_F(FaultSuite, LeaderPartitionedFromPostgresql) {
   const double partitionSeconds = knob("RIBFARM_FAULTS_PARTITION_S", 30);
   ASSERT_NO_FATAL_FAILURE(startLeaderFarm(2));
   if (IsSkipped()) return;
-  const uint64_t job = submitSceneAndWaitFirstFrame(out("frames"));
+  uint64_t job = 0;
+  ASSERT_NO_FATAL_FAILURE(submitSceneAndWaitFirstFrame(out("frames"), job));
   // The database's end of the leader's link goes down: the leader sees silence from
   // PostgreSQL, and still reaches its workers and the test.
   const auto cut = Clock::now();
@@ -425,7 +420,8 @@ TEST_F(FaultSuite, LeaderPartitionedFromPostgresql) {
 TEST_F(FaultSuite, PostgresqlSigkillMidJobThenRestart) {
   ASSERT_NO_FATAL_FAILURE(startLeaderFarm(2));
   if (IsSkipped()) return;
-  const uint64_t job = submitSceneAndWaitFirstFrame(out("frames"));
+  uint64_t job = 0;
+  ASSERT_NO_FATAL_FAILURE(submitSceneAndWaitFirstFrame(out("frames"), job));
   ASSERT_EQ(farm_->databaseServer()->kill(), "");
   const auto killed = Clock::now();
   // The leader cannot renew its lease: it stops leading, and nobody leads without the database.
