@@ -1,7 +1,7 @@
 // The irradiance cache's error against render time on the Cornell box (scenes/cornell): the
 // indirect light of BMRT's indirect light, gathered at every camera sample (brute force, 16
 // to 256 rays) or interpolated from the cache (maxerror 0.4 to 0.05, 64 or 256 rays a
-// record), each against a brute-force reference of the same scene with `--reference-rays`
+// record, with Ward and Heckbert's gradients and without), each against a brute-force reference of the same scene with `--reference-rays`
 // rays a sample. Every render has the same camera and area-light samples (they depend on the
 // pixel and sample number alone), so the direct light's noise is the same in all of them and
 // the differences are the indirect light's. The reference gathers at every camera sample
@@ -36,9 +36,10 @@ using namespace ribfarm;
 namespace {
 
 struct Setting {
-  std::string family;  // "brute force" or "cache, N rays"
+  std::string family;  // "brute force", "cache, N rays" or "cache, N rays, no gradients"
   float maxError = 0;
   int rays = 0;
+  bool gradients = true;
 };
 
 struct Result {
@@ -49,7 +50,7 @@ struct Result {
 
 std::string attributes(const Setting& s) {
   return "Attribute \"indirect\" \"maxerror\" [" + std::to_string(s.maxError) + "] \"nsamples\" [" + std::to_string(s.rays) +
-         "]\n";
+         "] \"gradients\" [" + (s.gradients ? "1" : "0") + "]\n";
 }
 
 Result renderScene(const std::string& rib, int threads) {
@@ -102,10 +103,12 @@ int main(int argc, char** argv) {
 
   std::vector<Setting> settings;
   for (int rays : {16, 64, 256}) settings.push_back({"brute force", 0, rays});
-  for (int rays : {64, 256})
-    for (float e : {0.4f, 0.2f, 0.1f, 0.05f}) settings.push_back({"cache, " + std::to_string(rays) + " rays", e, rays});
+  for (bool gradients : {true, false})
+    for (int rays : {64, 256})
+      for (float e : {0.4f, 0.2f, 0.1f, 0.05f})
+        settings.push_back({"cache, " + std::to_string(rays) + " rays" + (gradients ? "" : ", no gradients"), e, rays, gradients});
 
-  std::printf("%-18s %8s %6s %9s %9s %9s %10s %8s\n", "method", "maxerror", "rays", "seconds", "prepass", "records", "RMSE",
+  std::printf("%-30s %8s %6s %9s %9s %9s %10s %8s\n", "method", "maxerror", "rays", "seconds", "prepass", "records", "RMSE",
               "PSNR");
   std::ofstream csv(out + "/gi-accuracy.csv");
   csv << "method,maxerror,rays,seconds,prepass_seconds,records,rmse_linear_rgb,psnr_db\n";
@@ -115,7 +118,7 @@ int main(int argc, char** argv) {
     const Result r = renderScene(scene(s), threads);
     if (r.image.rgba.size() != reference.image.rgba.size()) return 1;
     const double e = image::colourRootMeanSquareError(r.image, reference.image), psnr = e > 0 ? 20 * std::log10(1 / e) : INFINITY;
-    std::printf("%-18s %8.2f %6d %9.3f %9.3f %9llu %10.5f %8.2f\n", s.family.c_str(), s.maxError, s.rays, r.seconds,
+    std::printf("%-30s %8.2f %6d %9.3f %9.3f %9llu %10.5f %8.2f\n", s.family.c_str(), s.maxError, s.rays, r.seconds,
                 r.prepassSeconds, static_cast<unsigned long long>(r.records), e, psnr);
     csv << '"' << s.family << "\"," << s.maxError << "," << s.rays << "," << r.seconds << "," << r.prepassSeconds << "," << r.records
         << "," << e << "," << psnr << "\n";

@@ -1,12 +1,13 @@
 """gi-accuracy.png from bench_gi_accuracy's gi-accuracy.csv: the Cornell box's RMSE against
-the brute-force reference, by render time, for brute force and the irradiance cache
-(docs/gi-accuracy.md).
+the brute-force reference, by render time, for brute force and the irradiance cache with and
+without its gradients (docs/gi-accuracy.md).
 
     python3 bench/plots/gi_accuracy.py gi-accuracy.csv gi-accuracy.png [--size 96]"""
 
 from labelled_scatter import Point, Series, arguments, draw, read_rows
 
-FAMILIES = ["brute force", "cache, 64 rays", "cache, 256 rays"]
+FAMILIES = ["brute force", "cache, 64 rays", "cache, 256 rays", "cache, 64 rays, no gradients",
+            "cache, 256 rays, no gradients"]
 REFERENCE = "reference noise (estimated)"
 
 

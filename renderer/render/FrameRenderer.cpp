@@ -216,7 +216,7 @@ std::optional<image::RenderedImage> renderFrame(const state::FrameScene& frame, 
   double prepassSeconds = 0;
   arena.execute([&] {
     const auto prepassStart = std::chrono::steady_clock::now();
-    prepass = fillIrradianceCaches(scene, *camera, frame.frameNumber, o.xResolution, o.yResolution);
+    prepass = fillIrradianceCaches(scene, *camera, frame.frameNumber, o.xResolution, o.yResolution, sink);
     if (prepass.rays > 0) prepassSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - prepassStart).count();
     tbb::parallel_for(0, columns * rowsOfBuckets, [&](int b) {
       if (settings.cancel && settings.cancel->load(std::memory_order_relaxed)) return;
@@ -231,6 +231,7 @@ std::optional<image::RenderedImage> renderFrame(const state::FrameScene& frame, 
     stats->buildSeconds = buildSeconds;
     stats->prepassSeconds = prepassSeconds;
     stats->irradianceRecords = prepass.records;
+    stats->seededIrradianceRecords = prepass.seeded;
     stats->cameraRays = cameraRays;
     stats->shadowRays = shadowRays;
     stats->shadingPoints = shadingPoints;

@@ -38,6 +38,7 @@ struct RenderStats {
   double buildSeconds = 0;  // of which building the Embree scene
   double prepassSeconds = 0;  // ... and filling the irradiance caches (IrradiancePrepass.h)
   uint64_t irradianceRecords = 0;  // the records it made
+  uint64_t seededIrradianceRecords = 0;  // ... and those it read from cache files
   double bucketCpuSeconds = 0;  // CPU time of the threads inside buckets (rays, shading, filtering)
   uint64_t cameraRays = 0;
   uint64_t shadowRays = 0;

@@ -9,6 +9,8 @@ add_library(ribfarm_shading STATIC
   FrameShading.cpp
   GatherSettings.cpp
   IrradianceCache.cpp
+  IrradianceCacheFile.cpp
+  IrradianceGradients.cpp
   Illuminance.cpp
   MarchLight.cpp
   BoundParameters.cpp
@@ -18,5 +20,5 @@ add_library(ribfarm_shading STATIC
   Texture.cpp
   TextureFile.cpp
 )
-target_link_libraries(ribfarm_shading PUBLIC ribfarm_geometry ribfarm_sl PRIVATE ribfarm_imageio)
+target_link_libraries(ribfarm_shading PUBLIC ribfarm_geometry ribfarm_sl PRIVATE ribfarm_imageio zstd::libzstd_shared)
 ribfarm_warnings(ribfarm_shading)

@@ -95,6 +95,11 @@ class FrameShading {
   // Whether an object bound so far asks for the cache (maxerror above 0) and has a shader, or
   // a light, that gathers.
   bool gathersFromCache() const { return gathersFromCache_; }
+  // The cache files that the objects asking for the cache name (GatherSettings::seedFile,
+  // saveFile), by name: the frame has one cache, seeded from every seed file in this order
+  // before its pre-pass and saved to every save file after it.
+  const std::set<std::string>& cacheSeedFiles() const { return seedFiles_; }
+  const std::set<std::string>& cacheSaveFiles() const { return saveFiles_; }
   // The world size of a pixel at P (pixelSize() scaled by the distance from the eye).
   float pixelFootprint(Vec3f P) const;
   // The box around every shadow caster: shadow rays that miss it need not be traced.
@@ -144,6 +149,7 @@ class FrameShading {
   GatherSettings gather_;
   IrradianceCache irradiance_, occlusion_;
   bool gathersFromCache_ = false;
+  std::set<std::string> seedFiles_, saveFiles_;
   Vec3f eye_;
   CasterBound casters_;
   float pixelSize_ = 1;

@@ -28,6 +28,14 @@ bool apply(const std::string& category, const rib::Parameter& p, GatherSettings&
     if (v) s.maxError = std::max(0.f, *v);
     return true;
   }
+  if (category == "indirect" && (p.name == "seedfile" || p.name == "savefile")) {
+    if (p.strings() && !p.strings()->empty()) (p.name == "seedfile" ? s.seedFile : s.saveFile) = p.strings()->front();
+    return true;
+  }
+  if (p.name == "gradients") {
+    if (v) s.gradients = *v != 0;
+    return true;
+  }
   if (category == "indirect" && p.name == "nsamples") {
     if (v) s.samples = std::clamp(int(*v), 0, 1024);
     return true;
@@ -41,8 +49,10 @@ bool apply(const std::string& category, const rib::Parameter& p, GatherSettings&
 
 std::string why(const std::string& category) {
   if (category == "radiosity") return "finite-element radiosity is not computed (indirectdiffuse() and the indirect light gather by Monte Carlo)";
-  return "the irradiance cache lives for one frame, without files";
+  return "this renderer has no such setting";
 }
+
+const std::string* text(const rib::Parameter& p) { return p.strings() && !p.strings()->empty() ? &p.strings()->front() : nullptr; }
 
 }  // namespace
 
@@ -61,12 +71,26 @@ GatherSettings frameGatherSettings(const state::Options& o, const rib::Diagnosti
 GatherSettings objectGatherSettings(const state::Attributes& a, const GatherSettings& frame, const rib::Request& primitive,
                                     const rib::DiagnosticSink& sink) {
   GatherSettings s = frame;
+  const std::string *handle = nullptr, *mode = nullptr;  // Pixie's cache file, and what is done with it
   for (const auto& [category, params] : a.attributes) {
     if (category != "indirect" && category != "irradiance" && category != "trace" && category != "radiosity") continue;
-    for (const rib::Parameter& p : params)
+    for (const rib::Parameter& p : params) {
+      if (category == "irradiance" && (p.name == "handle" || p.name == "filemode")) {
+        (p.name == "handle" ? handle : mode) = text(p);
+        continue;
+      }
       if (category == "radiosity" || !apply(category, p, s))
         rib::report(sink, primitive, rib::ErrorCode::Unimplement, rib::Severity::Warning,
                     "Attribute \"" + category + "\" \"" + p.name + "\" is read but not honoured: " + why(category));
+    }
+  }
+  if (mode && mode->find_first_not_of("rw") != std::string::npos)
+    rib::report(sink, primitive, rib::ErrorCode::BadToken, rib::Severity::Warning,
+                "Attribute \"irradiance\" \"filemode\" \"" + *mode + "\" is neither \"r\", \"w\" nor \"rw\": its letters r and w are used");
+  // A handle without a file mode names a cache in memory alone, as in Pixie.
+  if (handle && !handle->empty() && mode) {
+    if (mode->find('r') != std::string::npos) s.seedFile = *handle;
+    if (mode->find('w') != std::string::npos) s.saveFile = *handle;
   }
   return s;
 }

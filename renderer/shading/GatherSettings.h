@@ -1,8 +1,10 @@
 #pragma once
 // How occlusion() and indirectdiffuse() gather light, as BMRT's and Pixie's scenes ask for it:
 // Option and Attribute "indirect" (BMRT), Attribute "irradiance" and "trace" (Pixie). Names
-// whose meaning is this renderer's are read; those read but not honoured (cache files,
-// finite-element radiosity) are warned about once each, by name.
+// whose meaning is this renderer's are read; those read but not honoured (finite-element
+// radiosity) are warned about once each, by name.
+#include <string>
+
 #include "renderer/rib/Diagnostics.h"
 #include "renderer/state/Attributes.h"
 #include "renderer/state/Options.h"
@@ -16,6 +18,12 @@ struct GatherSettings {
   int samples = 0;            // rays a call takes when it names none ("nsamples"; 0: the builtin's 16)
   int maxDiffuseDepth = 1;    // gathers nested deeper than this see nothing (Pixie's "maxdiffusedepth")
   float maxPixelDistance = 20;  // a record's radius at most this many pixels (BMRT's "maxpixeldist")
+  bool gradients = true;  // the cache's lookups use its records' gradients ("gradients", this renderer's)
+  // The irradiance cache files this object's records come from before the frame's pre-pass
+  // and go to after it (IrradianceCacheFile.h); empty: none. BMRT's Option "indirect"
+  // "seedfile" and "savefile", or Pixie's Attribute "irradiance" "handle" with "filemode"
+  // "r", "w" or "rw".
+  std::string seedFile, saveFile;
 };
 
 // The frame's defaults, from Option "indirect"; warns about the options not honoured.

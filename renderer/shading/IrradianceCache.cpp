@@ -20,8 +20,13 @@ IrradianceCache::Level& IrradianceCache::levelFor(float radius) {
 }
 
 void IrradianceCache::add(std::span<const IrradianceRecord> records) {
-  for (const IrradianceRecord& r : records) {
-    if (!(r.radius > 0) || !std::isfinite(r.radius) || !std::isfinite(r.P.x + r.P.y + r.P.z)) continue;
+  const auto finite = [](Vec3f v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); };
+  for (IrradianceRecord r : records) {
+    if (!(r.radius > 0) || !std::isfinite(r.radius) || !finite(r.P) || !finite(r.N) || !finite(r.value)) continue;
+    for (size_t c = 0; c < 3; ++c) {
+      if (!finite(r.gradients.rotation[c])) r.gradients.rotation[c] = {};
+      if (!finite(r.gradients.translation[c])) r.gradients.translation[c] = {};
+    }
     const auto index = uint32_t(records_.size());
     records_.push_back(r);
     Level& level = levelFor(r.radius);
@@ -34,7 +39,7 @@ void IrradianceCache::add(std::span<const IrradianceRecord> records) {
   }
 }
 
-std::optional<Vec3f> IrradianceCache::lookup(Vec3f P, Vec3f N, float maxError) const {
+std::optional<Vec3f> IrradianceCache::lookup(Vec3f P, Vec3f N, float maxError, bool gradients) const {
   if (!(maxError > 0) || records_.empty()) return std::nullopt;
   const float a = std::min(maxError, kLargestMaxError);
   Vec3f sum;
@@ -51,7 +56,15 @@ std::optional<Vec3f> IrradianceCache::lookup(Vec3f P, Vec3f N, float maxError) c
       const float error = core::length(d) / r.radius + std::sqrt(std::max(0.f, 1 - dot(N, r.N)));
       if (!(error < a)) continue;
       const float w = 1 / std::max(error, 1e-6f);
-      sum += r.value * w;
+      Vec3f value = r.value;
+      if (gradients) {
+        const Vec3f turn = core::cross(r.N, N);
+        for (size_t c = 0; c < 3; ++c) {
+          const float v = r.value[int(c)] + dot(turn, r.gradients.rotation[c]) + dot(d, r.gradients.translation[c]);
+          (c == 0 ? value.x : c == 1 ? value.y : value.z) = std::isfinite(v) ? std::max(0.f, v) : r.value[int(c)];
+        }
+      }
+      sum += value * w;
       total += w;
     }
   }

@@ -9,6 +9,8 @@
 #include <numbers>
 #include <vector>
 
+#include "renderer/shading/IrradianceGradients.h"
+
 
 namespace ribfarm::shading {
 namespace {
@@ -82,13 +84,11 @@ Vec3f ShadingContext::transmission(Vec3f from, Vec3f to) {
 
 template <class Draw, class F>
 void ShadingContext::hemisphere(Vec3f n, int samples, Draw&& draw, F&& f) {
-  // A basis about n (Duff et al.'s branchless construction).
-  const float sign = std::copysign(1.f, n.z), a = -1 / (sign + n.z), b = n.x * n.y * a;
-  const Vec3f t{1 + sign * n.x * n.x * a, sign * b, -sign * n.x}, s{b, sign + n.y * n.y * a, -n.y};
+  const HemisphereFrame frame = hemisphereFrame(n);
   for (int k = 0; k < samples; ++k) {
     const auto [u1, u2] = draw(k);
     const float r = std::sqrt(u1), phi = 2 * std::numbers::pi_v<float> * u2;
-    f(core::normalize(t * (r * std::cos(phi)) + s * (r * std::sin(phi)) + n * std::sqrt(std::max(0.f, 1 - u1))));
+    f(core::normalize(frame.t * (r * std::cos(phi)) + frame.s * (r * std::sin(phi)) + n * std::sqrt(std::max(0.f, 1 - u1))));
   }
 }
 
@@ -116,44 +116,57 @@ IrradianceRecord ShadingContext::gatherRecord(Vec3f P, Vec3f n, int samples, boo
   auto bits = [](float v) { return uint64_t(std::bit_cast<uint32_t>(v)); };
   const uint64_t seed = core::mix64(core::mix64(core::mix64(bits(P.x) << 32 | bits(P.y)) ^ (bits(P.z) << 32 | bits(n.x))) ^
                                     (bits(n.y) << 32 | bits(n.z)) ^ (uint64_t(uint32_t(samples)) << 1 | (occlusion ? 1 : 0)));
-  // Stratified over a side x side grid of the unit square, the rest uniform.
+  // Stratified over a side x side grid of the unit square (u1 = sin^2 theta picks the ring,
+  // u2 the wedge of phi: the cells of IrradianceGradients), the rest uniform.
   const int side = int(std::sqrt(float(samples)));
   const uint32_t strata = uint32_t(side * side);
+  auto cellOf = [&](int k) { return core::permute(uint32_t(k), strata, seed); };
   auto draw = [&](int k) {
     const float a = core::sample1D(seed, 2 * uint32_t(k)), b = core::sample1D(seed, 2 * uint32_t(k) + 1);
     if (uint32_t(k) >= strata) return std::pair{a, b};
-    const uint32_t cell = core::permute(uint32_t(k), strata, seed);
+    const uint32_t cell = cellOf(k);
     return std::pair{(float(cell % uint32_t(side)) + a) / float(side), (float(cell / uint32_t(side)) + b) / float(side)};
   };
   const ObjectShading* here = object_;
   const Vec3f savedNg = Ng_;
   const GatherSettings settings = here ? here->gather : GatherSettings{};
+  std::vector<CellSample> cells(strata);
   Vec3f sum;
   double inverseDistances = 0;
+  int k = 0;
   ++diffuseDepth_;
   hemisphere(n, samples, draw, [&](Vec3f dir) {
     const float d = tracer_.hitDistance(*this, P, dir, maxDistance);
     setObject(here, savedNg);
     if (d > 0 && std::isfinite(d)) inverseDistances += 1 / double(d);
+    Vec3f seen;
     if (occlusion) {
       const float hidden = hiddenAlong(P, dir, maxDistance);
-      sum += Vec3f{hidden, hidden, hidden};
+      seen = {hidden, hidden, hidden};
     } else {
-      sum += trace(P, dir);
+      seen = trace(P, dir);
     }
+    sum += seen;
+    if (uint32_t(k) < strata) {
+      const uint32_t cell = cellOf(k), ring = cell % uint32_t(side), wedge = cell / uint32_t(side);
+      cells[ring * uint32_t(side) + wedge] = {seen, d};
+    }
+    ++k;
   });
   --diffuseDepth_;
   const float footprint = frame_.pixelFootprint(P);
   const float smallest = kSmallestRecordPixels * footprint, largest = std::max(smallest, settings.maxPixelDistance * footprint);
   const float harmonic = inverseDistances > 0 ? float(double(samples) / inverseDistances) : largest;
   IrradianceRecord r{P, n, sum / float(samples), std::clamp(harmonic, smallest, largest)};
-  if (!std::isfinite(r.value.x + r.value.y + r.value.z)) r.value = {};
+  if (!std::isfinite(r.value.x + r.value.y + r.value.z)) return {P, n, {}, r.radius};
+  // Hits nearer than the smallest record's radius count as that far: finer detail is not cached.
+  r.gradients = irradianceGradients(hemisphereFrame(n), side, cells, smallest, r.radius);
   return r;
 }
 
 Vec3f ShadingContext::cached(const IrradianceCache& cache, std::vector<IrradianceRecord>* into, Vec3f P, Vec3f n,
                              int samples, float maxError, bool occlusion, float maxDistance) {
-  if (auto v = cache.lookup(P, n, maxError)) return *v;
+  if (auto v = cache.lookup(P, n, maxError, !object_ || object_->gather.gradients)) return *v;
   const IrradianceRecord r = gatherRecord(P, n, samples, occlusion, maxDistance);
   if (into) into->push_back(r);
   return r.value;
@@ -164,8 +177,9 @@ float ShadingContext::occlusion(Vec3f P, Vec3f N, int samples, float maxDistance
   const Vec3f n = core::normalize(N);
   if (!(dot(n, n) > 0) || !std::isfinite(P.x + P.y + P.z)) return 0;
   const float error = gatherError(maxError);
-  if (error > 0 && level_ == 0 && frame_.gathersFromCache())
-    return cached(frame_.occlusionCache(), records_ ? &records_->occlusion : nullptr, P, n, samples, error, true, maxDistance).x;
+  if (error > 0 && level_ == 0 && frame_.gathersFromCache())  // gradients may carry a record past 1
+    return std::min(1.f, cached(frame_.occlusionCache(), records_ ? &records_->occlusion : nullptr, P, n, samples, error, true,
+                                maxDistance).x);
   float hidden = 0;
   hemisphere(n, samples, [&](int) { return std::pair{random(), random()}; },
              [&](Vec3f dir) { hidden += hiddenAlong(P, dir, maxDistance); });

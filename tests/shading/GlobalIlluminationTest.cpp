@@ -1,7 +1,8 @@
 // Indirect light in the Cornell box (scenes/cornell): the ceiling, which no direct light
 // reaches, lit by the indirect light; the white floor reddened by the red wall and greened by
-// the green one; the irradiance cache the same for any threads, buckets or crop; and the
-// options and attributes that are read but not honoured, named.
+// the green one; the irradiance cache the same for any threads, buckets or crop, and the
+// same read back from its file; and the options and attributes that are read but not
+// honoured, named.
 #include <gtest/gtest.h>
 
 #include <unistd.h>
@@ -10,6 +11,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 
 #include "tests/support/CornellBox.h"
 #include "tests/support/SharedFiles.h"
@@ -101,10 +103,12 @@ TEST(GlobalIllumination, AScenePaysForTheCacheOnlyWhenItGathersFromIt) {
 
 TEST(GlobalIllumination, WhatIsReadButNotHonouredIsNamed) {
   std::vector<std::string> messages;
+  const auto dir = std::filesystem::temp_directory_path() / ("gi-named-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
   const std::string rib = test::cornellBox(
-      RIBFARM_SOURCE_DIR, 4, 1, "Option \"radiosity\" \"steps\" [10]\nOption \"indirect\" \"savefile\" [\"x.dat\"]\n",
-      "Attribute \"irradiance\" \"handle\" [\"cache.dat\"] \"filemode\" [\"w\"]\nAttribute \"radiosity\" \"patchsize\" [0.5]\n"
-      "Attribute \"indirect\" \"maxerror\" [0.2]\n");
+      RIBFARM_SOURCE_DIR, 4, 1, "Option \"radiosity\" \"steps\" [10]\nOption \"indirect\" \"savefile\" [\"" + (dir / "x.dat").string() + "\"]\n",
+      "Attribute \"irradiance\" \"handle\" [\"" + (dir / "cache.dat").string() + "\"] \"filemode\" [\"wx\"]\n"
+      "Attribute \"radiosity\" \"patchsize\" [0.5]\nAttribute \"indirect\" \"maxerror\" [0.2] \"gradients\" [0]\n");
   const image::RenderedImage im = renderOne(rib, {}, &messages);
   EXPECT_EQ(im.width, 4);
   auto times = [&](const std::string& text) {
@@ -112,11 +116,65 @@ TEST(GlobalIllumination, WhatIsReadButNotHonouredIsNamed) {
   };
   auto said = [&](const std::string& text) { return times(text) > 0; };
   EXPECT_TRUE(said("Option \"radiosity\" \"steps\" is read but not honoured: finite-element radiosity is not computed"));
-  EXPECT_TRUE(said("Option \"indirect\" \"savefile\" is read but not honoured: the irradiance cache lives for one frame"));
-  EXPECT_EQ(times("Attribute \"irradiance\" \"handle\" is read but not honoured"), 1);  // once, for every primitive
-  EXPECT_TRUE(said("Attribute \"irradiance\" \"filemode\" is read but not honoured"));
   EXPECT_TRUE(said("Attribute \"radiosity\" \"patchsize\" is read but not honoured"));
+  EXPECT_EQ(times("\"filemode\" \"wx\" is neither \"r\", \"w\" nor \"rw\""), 1);  // once, for every primitive
+  EXPECT_FALSE(said("\"savefile\" is read but not honoured"));
+  EXPECT_FALSE(said("\"handle\" is read but not honoured"));
   EXPECT_FALSE(said("\"maxerror\" is read but not honoured"));
+  EXPECT_FALSE(said("\"gradients\" is read but not honoured"));
+  // Both files were written, the handle's by its "w".
+  EXPECT_TRUE(std::filesystem::exists(dir / "x.dat"));
+  EXPECT_TRUE(std::filesystem::exists(dir / "cache.dat"));
+  std::filesystem::remove_all(dir);
+}
+
+// A frame's cache saved to a file and read back (BMRT's savefile and seedfile, Pixie's
+// handle with "w" then "r", and "rw" twice): the same pixels, bit for bit, with no gather
+// made again; a damaged seed file is an error naming it, and the cache is computed as if it
+// were not there.
+TEST(GlobalIllumination, ACacheReadFromItsFileGivesTheSamePixels) {
+  const auto dir = std::filesystem::temp_directory_path() / ("gi-file-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const std::string file = (dir / "cornell.irr").string();
+  RenderStats computed, saved, seeded;
+  const image::RenderedImage plain = box(kCached, {}, &computed);
+  const image::RenderedImage a = box(kCached, {}, &saved, "Option \"indirect\" \"savefile\" [\"" + file + "\"]\n");
+  EXPECT_EQ(a.rgba, plain.rgba);
+  EXPECT_EQ(saved.irradianceRecords, computed.irradianceRecords);
+  ASSERT_TRUE(std::filesystem::exists(file));
+  RenderSettings two;
+  two.threads = 2;
+  two.bucketSize = 5;
+  const image::RenderedImage b = box(kCached, two, &seeded, "Option \"indirect\" \"seedfile\" [\"" + file + "\"]\n");
+  EXPECT_EQ(b.rgba, a.rgba);
+  EXPECT_EQ(seeded.seededIrradianceRecords, saved.irradianceRecords);
+  EXPECT_EQ(seeded.irradianceRecords, 0u);  // every gather of the pre-pass found its record
+
+  const std::string handle = "Attribute \"irradiance\" \"handle\" [\"" + (dir / "pixie.irr").string() + "\"] \"filemode\" ";
+  RenderStats first, second;
+  EXPECT_EQ(box(kCached + handle + "[\"rw\"]\n", {}, &first).rgba, a.rgba);  // missing: its first render, silently
+  EXPECT_EQ(first.seededIrradianceRecords, 0u);
+  EXPECT_EQ(box(kCached + handle + "[\"r\"]\n", {}, &second).rgba, a.rgba);
+  EXPECT_EQ(second.seededIrradianceRecords, first.irradianceRecords);
+  EXPECT_EQ(second.irradianceRecords, 0u);
+
+  std::string bytes;
+  {
+    std::ifstream in(file, std::ios::binary);
+    bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
+  std::ofstream(file, std::ios::binary | std::ios::trunc) << bytes.substr(0, bytes.size() / 2);
+  std::vector<std::string> messages;
+  const std::string rib = test::cornellBox(RIBFARM_SOURCE_DIR, kSize, 1, "Option \"indirect\" \"seedfile\" [\"" + file + "\"]\n", kCached);
+  EXPECT_EQ(renderOne(rib, {}, &messages).rgba, a.rgba);
+  ASSERT_EQ(messages.size(), 1u);
+  EXPECT_NE(messages[0].find("irradiance cache file \"" + file + "\": truncated or damaged"), std::string::npos) << messages[0];
+  messages.clear();
+  const std::string missing = test::cornellBox(RIBFARM_SOURCE_DIR, 4, 1, "Option \"indirect\" \"seedfile\" [\"" + (dir / "none.irr").string() + "\"]\n", kCached);
+  EXPECT_EQ(renderOne(missing, {}, &messages).width, 4);
+  ASSERT_EQ(messages.size(), 1u);
+  EXPECT_NE(messages[0].find("none.irr\": cannot be opened"), std::string::npos) << messages[0];
+  std::filesystem::remove_all(dir);
 }
 
 // Gathers with no samples, a huge maxerror, zero and NaN normals, and a cache asked of each.

@@ -59,5 +59,44 @@ TEST(IrradianceCache, RecordsOfEverySizeAreFoundAndBadOnesAreNotKept) {
   EXPECT_FALSE(cache.lookup({0, 0, 0}, kUp, 0.1f));
 }
 
+TEST(IrradianceCache, GradientsCarryARecordToThePointAndNormalAskedFor) {
+  IrradianceRecord r{{0, 0, 0}, kUp, {0.5f, 0.5f, 0.5f}, 1};
+  for (size_t c = 0; c < 3; ++c) {
+    r.gradients.translation[c] = {0.4f, 0, 0};   // brighter towards +x
+    r.gradients.rotation[c] = {0, 0, 0.2f * float(c + 1)};  // brighter as N turns about +z
+  }
+  IrradianceCache cache;
+  cache.add(std::vector{r});
+  EXPECT_NEAR(cache.lookup({0.25f, 0, 0}, kUp, 1)->x, 0.5f + 0.25f * 0.4f, 1e-6f);
+  EXPECT_NEAR(cache.lookup({-0.25f, 0, 0}, kUp, 1)->x, 0.5f - 0.25f * 0.4f, 1e-6f);
+  EXPECT_FLOAT_EQ(cache.lookup({0.25f, 0, 0}, kUp, 1, false)->x, 0.5f);
+  // Turning up towards -x about +z: cross(up, N) = (0, 0, sin).
+  const float a = 0.1f;
+  const Vec3f turned{-std::sin(a), std::cos(a), 0};
+  const auto at = cache.lookup({0, 0, 0}, turned, 1);
+  ASSERT_TRUE(at);
+  EXPECT_NEAR(at->x, 0.5f + std::sin(a) * 0.2f, 1e-6f);
+  EXPECT_NEAR(at->z, 0.5f + std::sin(a) * 0.6f, 1e-6f);
+  // Far enough down the slope, the extrapolation stops at zero.
+  r.gradients.translation = {Vec3f{-40, 0, 0}, Vec3f{-40, 0, 0}, Vec3f{-40, 0, 0}};
+  IrradianceCache steep;
+  steep.add(std::vector{r});
+  EXPECT_EQ(steep.lookup({0.5f, 0, 0}, kUp, 1)->x, 0);
+}
+
+TEST(IrradianceCache, GradientsThatAreNotFiniteAreDropped) {
+  const float inf = std::numeric_limits<float>::infinity(), nan = std::numeric_limits<float>::quiet_NaN();
+  IrradianceRecord r{{0, 0, 0}, kUp, {0.5f, 0.5f, 0.5f}, 1};
+  r.gradients.translation = {Vec3f{inf, 0, 0}, Vec3f{nan, 0, 0}, Vec3f{0, -inf, 0}};
+  r.gradients.rotation = {Vec3f{0, 0, nan}, Vec3f{}, Vec3f{0, 0, -inf}};
+  IrradianceCache cache;
+  cache.add(std::vector{r, IrradianceRecord{{0, 0, 0}, {nan, 1, 0}, {1, 1, 1}, 1}, IrradianceRecord{{0, 0, 0}, kUp, {inf, 1, 1}, 1}});
+  ASSERT_EQ(cache.size(), 1u);
+  const auto at = cache.lookup({0.3f, 0, 0}, Vec3f{std::sin(0.2f), std::cos(0.2f), 0}, 1);
+  ASSERT_TRUE(at);
+  for (int c = 0; c < 3; ++c) EXPECT_TRUE(std::isfinite((*at)[c]) && (*at)[c] >= 0) << c << " " << (*at)[c];
+  for (int c = 0; c < 3; ++c) EXPECT_EQ((*at)[c], 0.5f);  // its gradients were not finite: zeroed
+}
+
 }  // namespace
 }  // namespace ribfarm::shading
