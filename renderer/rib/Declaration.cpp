@@ -90,6 +90,7 @@ constexpr std::pair<std::string_view, std::string_view> kPredeclared[] = {
     {"nsamples", "integer"},
     {"maxerror", "float"},
     {"maxpixeldist", "float"},
+    {"gradients", "integer"},
     {"maxdiffusedepth", "integer"},
     {"maxspeculardepth", "integer"},
     {"handle", "string"},

@@ -173,10 +173,11 @@ std::unique_ptr<ObjectShading> FrameShading::bind(const rib::Request& primitive,
                                                                        s.exterior.get()})
       if (shader && shader->hasParameter(p.name)) o->needs |= geometry::kNeedsVariables;
   }
-  if (o->gather.maxError > 0) {
-    if (!o->gather.seedFile.empty()) seedFiles_.insert(o->gather.seedFile);
-    if (!o->gather.saveFile.empty()) saveFiles_.insert(o->gather.saveFile);
-  }
+  if (o->gather.maxError > 0)  // the frame's files (BMRT's options) and the object's (Pixie's handle)
+    for (const GatherSettings* g : {&gather_, &o->gather}) {
+      if (!g->seedFile.empty()) seedFiles_.insert(g->seedFile);
+      if (!g->saveFile.empty()) saveFiles_.insert(g->saveFile);
+    }
   if (o->gather.maxError > 0 && !gathersFromCache_) {
     gathersFromCache_ = s.surface->gathers() || (s.displacement && s.displacement->gathers()) ||
                         std::any_of(o->lights.begin(), o->lights.end(), [](const BoundLight* l) { return l->shader->gathers(); });
