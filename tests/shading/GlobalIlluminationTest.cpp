@@ -177,6 +177,52 @@ TEST(GlobalIllumination, ACacheReadFromItsFileGivesTheSamePixels) {
   std::filesystem::remove_all(dir);
 }
 
+// A floor in front of a wall of radiance 1 and height 1 at x = 1.2, infinitely wide: the
+// floor's indirectdiffuse() at x is (1 - a / sqrt(a^2 + 1)) / 2 with a = 1.2 - x. From sparse
+// records (maxerror 0.4), the gradients carry each record along the slope towards the wall
+// and the picture comes nearer the formula than Ward's weights alone bring it (a gradient of
+// the wrong sign would carry it away). Not by much: the formula is convex, so a record's
+// tangent falls below it, and Ward and Heckbert's estimate of the slope runs high near the
+// wall with 16 x 16 cells.
+TEST(GlobalIllumination, GradientsBringAFloorBesideAWallNearerTheFormula) {
+  const auto dir = std::filesystem::temp_directory_path() / ("gi-wall-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "gatherer.sl") << "surface gatherer() { Ci = indirectdiffuse(P, faceforward(normalize(N), I), 256); Oi = 1; }\n";
+  // Looking along +z at the floor z = 5; the wall x = 1.2 stands from it towards the camera.
+  auto render = [&](bool gradients) {
+    const std::string rib = "Format 32 32 1\nPixelSamples 1 1\nPixelFilter \"box\" 1 1\nOption \"searchpath\" \"shader\" [\"" +
+                            dir.string() + "\"]\nProjection \"orthographic\"\nScreenWindow -1 1 -1 1\nWorldBegin\n"
+                            "AttributeBegin\nAttribute \"indirect\" \"maxerror\" [0.4] \"gradients\" [" + (gradients ? "1" : "0") +
+                            "]\nSurface \"gatherer\"\nPolygon \"P\" [-1.2 -1.2 5  1.2 -1.2 5  1.2 1.2 5  -1.2 1.2 5]\nAttributeEnd\n"
+                            "Surface \"constant\"\nPolygon \"P\" [1.2 -50 5  1.2 50 5  1.2 50 4  1.2 -50 4]\nWorldEnd\n";
+    std::vector<std::string> messages;
+    RenderStats stats;
+    auto frames = testing::scenes(rib, &messages);
+    EXPECT_EQ(frames.size(), 1u);
+    auto image = frames.empty() ? std::nullopt
+                                : renderFrame(*frames.front(), {}, [&](const rib::Diagnostic& d) { messages.push_back(d.format()); }, &stats);
+    for (const std::string& m : messages) ADD_FAILURE() << m;
+    EXPECT_GT(stats.irradianceRecords, 0u);
+    return image ? *image : image::RenderedImage{};
+  };
+  const image::RenderedImage with = render(true), without = render(false);
+  std::filesystem::remove_all(dir);
+  ASSERT_EQ(with.width, 32);
+  ASSERT_EQ(without.width, 32);
+  auto rmse = [](const image::RenderedImage& im) {
+    double sum = 0;
+    for (int y = 0; y < 32; ++y)
+      for (int x = 0; x < 32; ++x) {
+        const double a = 1.2 - (-1 + (x + 0.5) * 2 / 32.0), formula = (1 - a / std::sqrt(a * a + 1)) / 2;
+        sum += (pixel(im, x, y, 1) - formula) * (pixel(im, x, y, 1) - formula);
+      }
+    return std::sqrt(sum / (32 * 32));
+  };
+  // 0.018 against 0.023 here; with the translation gradient's sign turned, 0.057.
+  EXPECT_LT(rmse(with), 0.9 * rmse(without)) << rmse(with) << " " << rmse(without);
+  EXPECT_LT(rmse(with), 0.03) << rmse(with);
+}
+
 // Gathers with no samples, a huge maxerror, zero and NaN normals, and a cache asked of each.
 TEST(GlobalIllumination, ExtremeGathersGiveFinitePixels) {
   const auto dir = std::filesystem::temp_directory_path() / ("gi-extreme-" + std::to_string(::getpid()));
