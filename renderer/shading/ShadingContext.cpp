@@ -11,7 +11,6 @@
 
 #include "renderer/shading/IrradianceGradients.h"
 
-
 namespace ribfarm::shading {
 namespace {
 
