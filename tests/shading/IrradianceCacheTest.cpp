@@ -98,5 +98,20 @@ TEST(IrradianceCache, GradientsThatAreNotFiniteAreDropped) {
   for (int c = 0; c < 3; ++c) EXPECT_EQ((*at)[c], 0.5f);  // its gradients were not finite: zeroed
 }
 
+// A lookup at a normal turned almost as far as maxerror 1 lets it (sqrt(1 - cos) < 1), with
+// gradients that pull the value down: never below zero, never infinite.
+TEST(IrradianceCache, AGrazingLookupStaysFiniteAndNotNegative) {
+  IrradianceRecord r{{0, 0, 0}, kUp, {0.5f, 0.5f, 0.5f}, 1};
+  r.gradients.rotation = {Vec3f{0, 0, -0.5f}, Vec3f{0, 0, -0.5f}, Vec3f{0, 0, -0.5f}};
+  r.gradients.translation = {Vec3f{-2, 0, 0}, Vec3f{-2, 0, 0}, Vec3f{-2, 0, 0}};
+  IrradianceCache cache;
+  cache.add(std::vector{r});
+  const float a = 1.5f;  // radians from up, about +z
+  const auto at = cache.lookup({0.01f, 0, 0}, Vec3f{-std::sin(a), std::cos(a), 0}, 1);
+  ASSERT_TRUE(at);
+  for (int c = 0; c < 3; ++c) EXPECT_EQ((*at)[c], 0) << c;  // 0.5 - 0.5 sin(1.5) - 0.02 < 0
+  EXPECT_FALSE(cache.lookup({0, 0, 0}, Vec3f{-1, 0, 0}, 1));  // turned 90 degrees: sqrt(1 - 0) is not below 1
+}
+
 }  // namespace
 }  // namespace ribfarm::shading

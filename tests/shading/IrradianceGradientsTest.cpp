@@ -94,5 +94,27 @@ TEST(IrradianceGradients, EscapedRaysNearHitsAndBadSamplesGiveFiniteGradients) {
   EXPECT_EQ(irradianceGradients(frame, kSide, std::vector<CellSample>(5), 0.01f, 1).rotation[0], (Vec3f{}));
 }
 
+// Normals along every axis and near the frame's seam (n.z = -1): the frame stays orthonormal
+// and the gradients of cells of any values stay within their bounds.
+TEST(IrradianceGradients, GrazingAndSeamNormalsGiveBoundedGradients) {
+  for (const Vec3f n : {Vec3f{1, 0, 0}, Vec3f{0, 1, 0}, Vec3f{0, 0, -1}, core::normalize(Vec3f{1e-7f, 0, -1}),
+                        core::normalize(Vec3f{1, 1e-6f, 1e-6f})}) {
+    const HemisphereFrame f = hemisphereFrame(n);
+    EXPECT_NEAR(dot(f.t, f.s), 0, 1e-5f);
+    EXPECT_NEAR(dot(f.t, n), 0, 1e-5f);
+    EXPECT_NEAR(core::length(core::cross(f.t, f.s) - n), 0, 1e-5f);
+    std::vector<CellSample> cells;
+    for (int i = 0; i < kSide * kSide; ++i)
+      cells.push_back({{float(i % 7) / 6, float(i % 3), 0}, i % 5 == 0 ? kInfinity : 0.001f * float(i % 11)});
+    const IrradianceGradients g = irradianceGradients(f, kSide, cells, 0.01f, 0.25f);
+    for (int c = 0; c < 3; ++c) {
+      const float brightest = c == 0 ? 1 : c == 1 ? 2 : 0;
+      EXPECT_LE(core::length(g.translation[c]), brightest / 0.25f * 1.0001f);
+      EXPECT_LE(core::length(g.rotation[c]), brightest * 1.0001f);
+      EXPECT_NEAR(dot(g.translation[c], n), 0, 1e-3f);  // in the tangent plane
+    }
+  }
+}
+
 }  // namespace
 }  // namespace ribfarm::shading
