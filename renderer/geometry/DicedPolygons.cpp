@@ -50,18 +50,27 @@ std::optional<DicedSurface> dicePolygons(const rib::Request& request, const stat
   if (triangles == 0) return std::nullopt;
 
   // The net's points: the mesh's vertices, then its edges' midpoints, then the triangles' centres.
+  // Vertices at the same position are one point (welded): faces of an unwelded mesh, each with
+  // vertices of its own, then share their diced edges and move as one surface.
   uint32_t vertexPoints = 0;
+  std::map<std::array<float, 3>, uint32_t> pointAt;
+  std::vector<uint32_t> weldedVertex;
   for (size_t t = 0; t < triangles; ++t)
     for (uint32_t v : polygons.triangleVertices(unsigned(t))) vertexPoints = std::max(vertexPoints, v + 1);
+  weldedVertex.resize(vertexPoints);
+  for (uint32_t v = 0; v < vertexPoints; ++v) {
+    const Vec3f p = polygons.objectPosition(v);
+    weldedVertex[v] = pointAt.try_emplace({p.x, p.y, p.z}, v).first->second;
+  }
   std::map<std::pair<uint32_t, uint32_t>, uint32_t> midpoints;
   auto midpoint = [&](uint32_t x, uint32_t y) {
     return midpoints.try_emplace(std::minmax(x, y), vertexPoints + uint32_t(midpoints.size())).first->second;
   };
   std::vector<NetPatch> patches;
   std::vector<TriangleQuad> quads;
-  std::vector<std::array<uint32_t, 3>> centres;
   for (size_t t = 0; t < triangles; ++t) {
-    const std::array<uint32_t, 3> v = polygons.triangleVertices(unsigned(t));
+    const std::array<uint32_t, 3> given = polygons.triangleVertices(unsigned(t));
+    const std::array<uint32_t, 3> v{weldedVertex[given[0]], weldedVertex[given[1]], weldedVertex[given[2]]};
     const Vec3f p0 = polygons.objectPosition(v[0]), p1 = polygons.objectPosition(v[1]), p2 = polygons.objectPosition(v[2]);
     // The quads wind like the face, which decides the diced mesh's outward side.
     const bool reversed = dot(cross(p1 - p0, p2 - p0), polygons.faceNormal(polygons.triangleFace(unsigned(t)))) < 0;
@@ -127,6 +136,7 @@ std::optional<DicedSurface> dicePolygons(const rib::Request& request, const stat
     if (k == UINT32_MAX) k = 0;  // a vertex no triangle kept: nothing reads it
 
   bool textureCoordinates = false;
+  std::vector<size_t> varying;  // the variables faces may disagree on, by index into mesh.params
   for (const MeshVariable& var : polygons.allVariables()) {
     const std::string& name = var.param->name;
     textureCoordinates |= name == "st" || name == "s" || name == "t";
@@ -141,14 +151,19 @@ std::optional<DicedSurface> dicePolygons(const rib::Request& request, const stat
       for (int k = 0; k < var.components; ++k)
         values.push_back(polygons.interpolate(var, quads[site.patch].triangle, k, b[0], b[1], b[2]));
     }
-    if (name == "N" || name == "Np") {  // the shader's normal; the diced mesh's own comes from its faces
+    if (name == "N" || name == "Np") {
+      // The shader's normal (the diced mesh's own comes from its faces): where faces meet, the
+      // sum of theirs, so that points welded from several vertices move along one normal.
+      std::vector<Vec3f> sum(n);
+      for (size_t c = 0; c < net.corners.size(); ++c)
+        sum[net.triangles[c / 3][c % 3]] += Vec3f{values[3 * c], values[3 * c + 1], values[3 * c + 2]};
       for (size_t i = 0; i < n; ++i) {
-        const float* given = &values[3 * size_t(out.cornerOfVertex[i])];
-        const Vec3f unit = normalize(Vec3f{given[0], given[1], given[2]});
+        const Vec3f unit = normalize(sum[i]);
         if (std::isfinite(unit.x + unit.y + unit.z) && dot(unit, unit) > 0) out.N[i] = unit;
       }
       continue;
     }
+    varying.push_back(mesh.params.size());
     rib::Parameter p = *var.param;
     p.decl.storageClass = rib::StorageClass::FaceVarying;
     if (p.decl.type == rib::ValueType::Integer) p.decl.type = rib::ValueType::Float;
@@ -165,6 +180,10 @@ std::optional<DicedSurface> dicePolygons(const rib::Request& request, const stat
     }
     mesh.params.push_back(floatVariable("st", "facevarying float[2]", std::move(st)));
   }
+  std::vector<const rib::FloatArray*> compared;
+  for (size_t k : varying) compared.push_back(mesh.params[k].floats());
+  out.seamCorners = seamCorners(net, out.cornerOfVertex, compared,
+                                [&](size_t c) { return polygons.triangleFace(quads[net.corners[c].patch].triangle); });
   return out;
 }
 

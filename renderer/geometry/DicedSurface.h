@@ -3,12 +3,17 @@
 // displacement shader moves, and what the shader sees at each of its vertices (the surface's
 // normal, parameters and derivatives before it moves). The mesh's other variables are vertex
 // values, or facevarying ones (a polygon mesh's: faces that share a vertex may disagree, as at
-// texture seams), a vertex's then read at the corner cornerOfVertex names. A trimmed
-// NuPatch's grid keeps its trim region, applied to the moved grid's hits.
+// texture seams), a vertex's then read at the corner cornerOfVertex names. Where the faces
+// meeting at a vertex disagree, seamCorners names a corner of each further face: the vertex is
+// displaced with each face's values and moved to the average, so the surface stays closed and
+// each face's values count (where they displace alike, the average is what each gives). A
+// trimmed NuPatch's grid keeps its trim region, applied to the moved grid's hits.
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <optional>
+#include <span>
 #include <vector>
 
 #include "renderer/core/Vector.h"
@@ -25,6 +30,10 @@ struct DicedSurface {
   std::vector<core::Vec3f> dPdu, dPdv;  // object space
   std::vector<float> u, v, du, dv;
   std::vector<uint32_t> cornerOfVertex;  // empty when no variable is facevarying
+  struct SeamCorner {
+    uint32_t vertex, corner;
+  };
+  std::vector<SeamCorner> seamCorners;  // by vertex, then corner
   struct Trim {
     TrimRegion region;
     GridParameters grid;
@@ -42,7 +51,19 @@ struct DicedSurface {
   size_t element(const rib::Parameter& p, size_t vertex) const {
     return p.decl.storageClass == rib::StorageClass::FaceVarying && !cornerOfVertex.empty() ? cornerOfVertex[vertex] : vertex;
   }
+  // The same at a seam corner.
+  static size_t element(const rib::Parameter& p, const SeamCorner& seam) {
+    return p.decl.storageClass == rib::StorageClass::FaceVarying ? seam.corner : seam.vertex;
+  }
 };
+
+// The seam corners of a diced net: at each vertex, a corner of each further face (`faceOf` a
+// net corner's face; a face's values are continuous within it) whose `values` (facevarying
+// variables, one element a net corner) differ from those of the corners already chosen, the
+// first being cornerOfVertex's. Values agree within a relative 1e-5 (one face's rounding).
+std::vector<DicedSurface::SeamCorner> seamCorners(const DicedNet& net, std::span<const uint32_t> cornerOfVertex,
+                                                  std::span<const rib::FloatArray* const> values,
+                                                  const std::function<uint32_t(size_t corner)>& faceOf);
 
 // The mesh of a diced net: its triangles as a PointsPolygons request from `where`, no variables yet.
 rib::Request netMesh(const DicedNet& net, const rib::SourceLocation& where);

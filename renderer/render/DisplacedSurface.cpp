@@ -104,21 +104,27 @@ std::unique_ptr<geometry::Shape> displacedSurface(const rib::Request& request, c
   const Vec3f eye = geometry::transformPoint(frame.camera().toWorld, Vec3f{});
 
   SceneNotBuilt noScene;
-  // Chunks of points in parallel, each into its own vertices: the same result on any thread.
-  const size_t chunks = (vertices + kPointsPerCall - 1) / kPointsPerCall;
-  std::vector<float> measuredIn(chunks, 0.f);
-  std::vector<size_t> refusedIn(chunks, 0);
-  std::vector<float> reachIn(chunks, 0.f);
+  // The points shaded: each vertex, then each seam corner (a vertex again, with another face's
+  // values); a vertex moves to the average of its points.
+  const std::vector<geometry::DicedSurface::SeamCorner>& seams = diced->seamCorners;
+  const size_t points = vertices + seams.size();
+  auto vertexOf = [&](size_t point) { return point < vertices ? point : size_t(seams[point - vertices].vertex); };
+  auto elementOf = [&](const rib::Parameter& p, size_t point) {
+    return point < vertices ? diced->element(p, point) : geometry::DicedSurface::element(p, seams[point - vertices]);
+  };
+  std::vector<Vec3f> moved(points);
+  // Chunks of points in parallel, each into its own points: the same result on any thread.
+  const size_t chunks = (points + kPointsPerCall - 1) / kPointsPerCall;
   tbb::parallel_for(size_t(0), chunks, [&](size_t chunk) {
-    const size_t first = chunk * kPointsPerCall, count = std::min(kPointsPerCall, vertices - first);
+    const size_t first = chunk * kPointsPerCall, count = std::min(kPointsPerCall, points - first);
     std::vector<ShadingGlobals> globals(count);
     std::vector<std::vector<geometry::HitVariable>> pointVariables(variables.empty() ? 0 : count);
     std::vector<ShadingContext> contexts;
     contexts.reserve(count);  // none moves once made: the points hold pointers
-    std::vector<ShadingGlobals*> points;
+    std::vector<ShadingGlobals*> batch;
     std::vector<ShadingContext*> pointContexts;
     for (size_t k = 0; k < count; ++k) {
-      const size_t i = first + k;
+      const size_t point = first + k, i = vertexOf(point);
       ShadingGlobals& g = globals[k];
       g.P = world[i];
       const Vec3f n = normalize(geometry::transformNormal(*toObject, diced->N[i]));
@@ -127,18 +133,18 @@ std::unique_ptr<geometry::Shape> displacedSurface(const rib::Request& request, c
       g.I = g.P - eye;
       g.u = diced->u[i];
       g.v = diced->v[i];
-      g.s = stParam ? (*stParam->floats())[2 * diced->element(*stParam, i)] : g.u;
-      g.t = stParam ? (*stParam->floats())[2 * diced->element(*stParam, i) + 1] : g.v;
+      g.s = stParam ? (*stParam->floats())[2 * elementOf(*stParam, point)] : g.u;
+      g.t = stParam ? (*stParam->floats())[2 * elementOf(*stParam, point) + 1] : g.v;
       g.du = diced->du[i];
       g.dv = diced->dv[i];
       g.dPdu = geometry::transformVector(objectToWorld, diced->dPdu[i]);
       g.dPdv = geometry::transformVector(objectToWorld, diced->dPdv[i]);
-      g.Cs = Cs ? at(*Cs->floats(), diced->element(*Cs, i)) : core::rgb(a.color);
-      g.Os = Os ? at(*Os->floats(), diced->element(*Os, i)) : core::rgb(a.opacity);
+      g.Cs = Cs ? at(*Cs->floats(), elementOf(*Cs, point)) : core::rgb(a.color);
+      g.Os = Os ? at(*Os->floats(), elementOf(*Os, point)) : core::rgb(a.opacity);
       if (!variables.empty()) {
         for (const rib::Parameter* p : variables) {
           const size_t comps = size_t(p->decl.componentsPerElement(a.color.empty() ? 3 : int(a.color.size())));
-          const size_t e = p->decl.storageClass == rib::StorageClass::Constant ? 0 : diced->element(*p, i);
+          const size_t e = p->decl.storageClass == rib::StorageClass::Constant ? 0 : elementOf(*p, point);
           if ((e + 1) * comps > p->floats()->size()) continue;
           geometry::HitVariable& hv = pointVariables[k].emplace_back();
           hv.name = &p->name;
@@ -146,31 +152,34 @@ std::unique_ptr<geometry::Shape> displacedSurface(const rib::Request& request, c
         }
         g.variables = pointVariables[k];
       }
-      contexts.emplace_back(frame, noScene, core::SampleKey{0, int32_t(i % 65536), int32_t(i / 65536), uint32_t(request.where.line)}, 0.f);
+      contexts.emplace_back(frame, noScene, core::SampleKey{0, int32_t(point % 65536), int32_t(point / 65536), uint32_t(request.where.line)}, 0.f);
       contexts.back().setObject(&shading, g.Ng);
-      points.push_back(&g);
+      batch.push_back(&g);
       pointContexts.push_back(&contexts.back());
     }
-    shader->displaceBatch(points, pointContexts);
-    for (size_t k = 0; k < count; ++k) {
-      const size_t i = first + k;
-      const Vec3f moved = globals[k].P, d = moved - world[i];
-      const Vec3f object = geometry::transformPoint(*toObject, moved);
-      if (!finite(moved) || !finite(object) || !(length(d) <= farthest)) {
-        ++refusedIn[chunk];
-        continue;
-      }
-      measuredIn[chunk] = std::fmax(measuredIn[chunk], length(geometry::transformVector(boundSpace->fromWorld, d)));
-      reachIn[chunk] = std::fmax(reachIn[chunk], length(object - at(*P, i)));
-      put(*P, i, object);
-    }
+    shader->displaceBatch(batch, pointContexts);
+    for (size_t k = 0; k < count; ++k) moved[first + k] = globals[k].P;
   });
+  // Each vertex's points summed in their order (the vertex, then its seam corners'), so the
+  // average is the same on any thread.
+  std::vector<Vec3f> sum(moved.begin(), moved.begin() + std::ptrdiff_t(vertices));
+  std::vector<float> shaded(vertices, 1.f);
+  for (size_t j = vertices; j < points; ++j) {
+    sum[vertexOf(j)] += moved[j];
+    shaded[vertexOf(j)] += 1;
+  }
   float measured = 0;
   size_t refused = 0;
-  for (size_t c = 0; c < chunks; ++c) {
-    measured = std::fmax(measured, measuredIn[c]);
-    refused += refusedIn[c];
-    objectReach = std::fmax(objectReach, reachIn[c]);
+  for (size_t i = 0; i < vertices; ++i) {
+    const Vec3f to = sum[i] / shaded[i], d = to - world[i];
+    const Vec3f object = geometry::transformPoint(*toObject, to);
+    if (!finite(to) || !finite(object) || !(length(d) <= farthest)) {
+      ++refused;
+      continue;
+    }
+    measured = std::fmax(measured, length(geometry::transformVector(boundSpace->fromWorld, d)));
+    objectReach = std::fmax(objectReach, length(object - at(*P, i)));
+    put(*P, i, object);
   }
   std::vector<Vec3f> normals = diced->N;
   geometry::meshNormals(mesh, *P, normals);

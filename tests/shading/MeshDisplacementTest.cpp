@@ -69,6 +69,24 @@ std::string separateFaces() {
   return out;
 }
 
+// The cube as a modeler exports it unwelded: one PointsPolygons whose faces each have four
+// vertices of their own at the shared corners, with those vertices' normals the faces' own
+// (a hard-edged cube) when `faceNormals`.
+std::string unweldedCube(bool faceNormals) {
+  const float corner[8][3] = {{-1, -1, -1}, {1, -1, -1}, {-1, 1, -1}, {1, 1, -1}, {-1, -1, 1}, {1, -1, 1}, {-1, 1, 1}, {1, 1, 1}};
+  const int faces[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 4, 6, 2}, {1, 3, 7, 5}, {0, 1, 5, 4}, {2, 6, 7, 3}};
+  const char* normals[6] = {"0 0 -1", "0 0 1", "-1 0 0", "1 0 0", "0 -1 0", "0 1 0"};
+  std::string indices, P, N;
+  for (int f = 0; f < 6; ++f)
+    for (int k = 0; k < 4; ++k) {
+      const float* c = corner[faces[f][k]];
+      indices += std::to_string(4 * f + k) + " ";
+      P += std::to_string(c[0]) + " " + std::to_string(c[1]) + " " + std::to_string(c[2]) + " ";
+      N += std::string(normals[f]) + " ";
+    }
+  return "PointsPolygons [4 4 4 4 4 4] [" + indices + "] \"P\" [" + P + "]" + (faceNormals ? " \"N\" [" + N + "]" : "") + "\n";
+}
+
 const std::string kSubdivisionCube = "SubdivisionMesh \"catmull-clark\" [4 4 4 4 4 4] " + kCubeFaces + " [] [] [] [] " + kCubePoints + "\n";
 // A square pyramid: one quad and four triangles (Embree's split of faces other than quads).
 const std::string kSubdivisionPyramid =
@@ -114,9 +132,42 @@ TEST(MeshDisplacement, ADisplacedClosedMeshHasNoCracks) {
   testing::keepRender(shared, "displaced-cube-turned");
   EXPECT_EQ(holes(shared), 0);
   EXPECT_GT(coverage(shared), 1.2 * coverage(testing::renderOne(meshScene("", kCube, kTurned))));
-  // Faces that share no vertices part along their edges: the check sees the background.
+  // Primitives of their own part along their edges: the check sees the background.
   auto parted = testing::renderOne(meshScene(kPush, separateFaces(), kTurned));
   EXPECT_GT(holes(parted), 20);
+}
+
+// One mesh's faces with vertices of their own at the same corners are welded for dicing and
+// move along one normal there (the faces' given normals summed): no crack opens.
+TEST(MeshDisplacement, AnUnweldedMeshIsDisplacedWithoutCracks) {
+  const double shared = coverage(testing::renderOne(meshScene(kPush, kCube, kTurned)));
+  for (bool faceNormals : {false, true}) {
+    auto unwelded = testing::renderOne(meshScene(kPush, unweldedCube(faceNormals), kTurned));
+    testing::keepRender(unwelded, faceNormals ? "displaced-unwelded-cube-normals" : "displaced-unwelded-cube");
+    EXPECT_EQ(holes(unwelded), 0) << faceNormals;
+    EXPECT_NEAR(coverage(unwelded), shared, 0.01 * shared) << faceNormals;
+  }
+}
+
+// Two squares meeting along x = 0, sharing its vertices, with a facevarying height that jumps
+// there from 0 to 0.5: the seam's vertices are displaced with both faces' heights and moved to
+// the average, 0.25, so the surface stays closed and neither face's value wins. Micropolygons
+// of about 10 pixels (ShadingRate 100) keep the ramps on either side of the seam wide.
+TEST(MeshDisplacement, AFacevaryingSeamIsDisplacedByBothFacesValues) {
+  const std::string squares = "PointsPolygons [4 4] [0 3 4 1  1 4 5 2] \"P\" [-1 -1 0  0 -1 0  1 -1 0  -1 1 0  0 1 0  1 1 0] "
+                              "\"facevarying float height\" [0 0 0 0  0.5 0.5 0.5 0.5]\n";
+  const std::string lift = "ShadingRate 100\nAttribute \"displacementbound\" \"sphere\" [0.5]\nDisplacement \"meshlift\"\n";
+  auto flat = testing::renderOne(meshScene("ShadingRate 100\n", squares));
+  auto lifted = testing::renderOne(meshScene(lift, squares));
+  auto rise = [&](int x) { return std::fabs(lifted.depth[50 * 100 + size_t(x)] - flat.depth[50 * 100 + size_t(x)]); };
+  EXPECT_NEAR(flat.depth[50 * 100 + 50], 5.f, 1e-4f);
+  EXPECT_NEAR(rise(27), 0.f, 0.03f);    // x = -0.9
+  EXPECT_NEAR(rise(72), 0.5f, 0.03f);   // x = 0.9
+  // Half a pixel either side of the seam (x = -0.02 and 0.02), on ramps from 0.25 to 0 and 0.5.
+  EXPECT_NEAR((rise(49) + rise(50)) / 2, 0.25f, 0.03f);
+  EXPECT_GT(rise(49), 0.15f);
+  EXPECT_LT(rise(50), 0.35f);
+  EXPECT_EQ(holes(lifted), 0);
 }
 
 TEST(MeshDisplacement, SubdivisionMeshesMoveOnTheirLimitSurface) {
