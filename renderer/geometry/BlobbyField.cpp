@@ -86,6 +86,7 @@ std::optional<BlobbyField> BlobbyField::parse(const rib::Request& request, std::
         in.vanishes = !inverse || !(in.radius > 0) || !std::isfinite(in.radius) || !finite(in.a) || !finite(in.b);
         if (!in.vanishes) {
           in.toUnit = *inverse;
+          in.toObject = toObject;
           Vec3f r{in.radius, in.radius, in.radius};
           Vec3f lo = segment ? Vec3f{std::fmin(in.a.x, in.b.x), std::fmin(in.a.y, in.b.y), std::fmin(in.a.z, in.b.z)} - r
                              : Vec3f{-1, -1, -1};
@@ -148,6 +149,43 @@ std::optional<BlobbyField> BlobbyField::parse(const rib::Request& request, std::
     return std::nullopt;
   }
   return field;
+}
+
+bool BlobbyField::sameProgram(const BlobbyField& other) const {
+  if (other.program_.size() != program_.size()) return false;
+  for (size_t k = 0; k < program_.size(); ++k)
+    if (other.program_[k].op != program_[k].op || other.program_[k].operands != program_[k].operands) return false;
+  return true;
+}
+
+Vec3f BlobbyField::carried(Vec3f p, const BlobbyField& later) const {
+  Vec3f sum{};
+  float total = 0;
+  for (size_t k = 0; k < program_.size() && k < later.program_.size(); ++k) {
+    const Instruction &in = program_[k], &to = later.program_[k];
+    if ((in.op != Op::Ellipsoid && in.op != Op::Segment) || to.op != in.op || to.vanishes) continue;
+    const float weight = primitive(in, p);
+    if (!(weight > 0)) continue;
+    Vec3f u = transformPoint(in.toUnit, p);
+    if (in.op == Op::Segment) {
+      const Vec3f axis = in.b - in.a;
+      const float length2 = dot(axis, axis);
+      const float s = length2 > 0 ? std::clamp(dot(u - in.a, axis) / length2, 0.f, 1.f) : 0.f;
+      u = to.a + (to.b - to.a) * s + (u - (in.a + axis * s)) * (to.radius / in.radius);
+    }
+    sum += transformPoint(to.toObject, u) * weight;
+    total += weight;
+  }
+  const Vec3f out = total > 0 ? sum / total : p;
+  return finite(out) ? out : p;
+}
+
+std::vector<std::string> BlobbyField::groundNames() const {
+  std::vector<std::string> names;
+  for (const Instruction& in : program_)
+    if (in.op == Op::RepellingPlane && !in.vanishes && std::find(names.begin(), names.end(), in.groundName) == names.end())
+      names.push_back(in.groundName);
+  return names;
 }
 
 void BlobbyField::readGrounds(const state::Matrix4& objectToWorld,

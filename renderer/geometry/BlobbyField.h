@@ -44,8 +44,8 @@ class BlobbyField {
     Op op = Op::Constant;
     std::vector<int> operands;  // earlier instructions' indices (operators)
     float constant = 0;
-    // Primitive fields: object space to the blob's unit space, and the segment's ends and radius.
-    state::Matrix4 toUnit;
+    // Primitive fields: object space to the blob's unit space and back, and the segment's ends and radius.
+    state::Matrix4 toUnit, toObject;
     bool vanishes = false;  // a singular matrix or zero radius: the blob has no field
     Vec3f a, b;
     float radius = 1;
@@ -71,6 +71,16 @@ class BlobbyField {
   // The union of the blobs' boxes (where the field may differ from its value far away).
   bool bounds(Vec3f& lower, Vec3f& upper) const;
   bool hasRepellingPlanes() const { return repelling_; }
+  // Whether `other` (another motion sample) is the same program: the same instructions on the
+  // same operands, the blobs placed and sized as they may be.
+  bool sameProgram(const BlobbyField& other) const;
+  // Point p near this field's surface carried to the same program at another motion sample:
+  // each blob's motion (its unit space placed by `later`'s matrix, a segment's point kept at
+  // its place along the segment and its distance in radii) applied to p and blended by the
+  // blobs' fields at p, as a skinned mesh follows its bones. Where no blob reaches p, p.
+  Vec3f carried(Vec3f p, const BlobbyField& later) const;
+  // The names of the depth maps the repelling planes read, each once, in program order.
+  std::vector<std::string> groundNames() const;
   // Reads the repelling planes' depth maps, each name once, for the blobs placed in the world
   // by objectToWorld; `refused` hears each map that cannot be read and why (its plane then
   // has no field).

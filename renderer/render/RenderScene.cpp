@@ -4,6 +4,7 @@
 #include <map>
 
 #include "renderer/core/Color.h"
+#include "renderer/geometry/BlobbyMotion.h"
 #include "renderer/geometry/ClosedSurface.h"
 #include "renderer/geometry/DisplacementGrid.h"
 #include "renderer/geometry/VectorTransforms.h"
@@ -93,7 +94,12 @@ RenderScene::SampleShape RenderScene::motionSamplesOf(const rib::Request& primit
                                                      const state::Matrix4& objectToWorld,
                                                      const geometry::Tessellation& tessellation,
                                                      const rib::DiagnosticSink& sink) {
-  return [this, &primitive, &a, objectToWorld, tessellation, &sink](const rib::Request& sample) {
+  return [this, &primitive, &a, objectToWorld, tessellation, &sink](const rib::Request& sample,
+                                                                    const Shape& first) -> std::unique_ptr<Shape> {
+    // A Blobby's iso-surface differs in topology from sample to sample: its first mesh is
+    // carried along by the blobs' motion instead (a displaced one's is its diced mesh: not).
+    if (primitive.id == rib::RequestId::Blobby && !state::displacesGeometry(a))
+      return geometry::carriedBlobby(first, primitive, sample, a, sink);
     tessellation.replayPlan();
     bool same = false;
     return shapeOf(sample, primitive, a, objectToWorld, tessellation, sink, same);
@@ -131,7 +137,7 @@ unsigned RenderScene::attach(RTCDevice device, RTCScene scene, Shape& shape, con
   std::vector<const Shape*> samples{&shape};
   if (!shape.canDeform()) why = "deformation motion blur is not supported for " + std::string(request.name());
   for (size_t k = 1; why.empty() && k < deformation.requests.size(); ++k) {
-    later.push_back(sampleShape(deformation.requests[k]));
+    later.push_back(sampleShape(deformation.requests[k], shape));
     if (!later.back() || !shape.sameTopology(*later.back()))
       why = "the motion samples differ in topology";
     samples.push_back(later.back().get());

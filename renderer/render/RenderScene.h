@@ -102,8 +102,8 @@ class RenderScene {
 
   // Attaches `shape` (deforming when the primitive has motion samples and the shutter is
   // open); returns the Embree geometry id or RTC_INVALID_GEOMETRY_ID.
-  // `sampleShape` makes the shape of a later motion sample as `shape` was made.
-  using SampleShape = std::function<std::unique_ptr<geometry::Shape>(const rib::Request&)>;
+  // `sampleShape` makes the shape of a later motion sample as `shape` (its second argument) was made.
+  using SampleShape = std::function<std::unique_ptr<geometry::Shape>(const rib::Request&, const geometry::Shape&)>;
   unsigned attach(RTCDevice device, RTCScene scene, geometry::Shape& shape, const rib::Request& request,
                   const state::DeformationSamples& deformation, const state::Matrix4& toScene,
                   const SampleShape& sampleShape, const rib::DiagnosticSink& sink);

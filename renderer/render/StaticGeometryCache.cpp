@@ -2,10 +2,34 @@
 
 #include <sodium.h>
 
+#include <fstream>
+
+#include "renderer/geometry/BlobbyField.h"
 #include "renderer/render/EmbreeDevice.h"
 #include "renderer/rib/RibWriter.h"
 
 namespace ribfarm::render {
+namespace {
+
+// Adds the contents of the file `name` (with its size, or a mark of its absence) to the hash:
+// a frame rendered again after a file changed under the same name builds anew.
+template <typename Add>
+void addFileContents(const std::string& name, Add&& add) {
+  std::ifstream in(name, std::ios::binary);
+  uint64_t size = 0;
+  char chunk[1 << 16];
+  while (in) {
+    in.read(chunk, sizeof chunk);
+    const std::streamsize got = in.gcount();
+    add(chunk, size_t(got));
+    size += uint64_t(got);
+  }
+  const uint8_t readable = in.eof() ? 1 : 0;  // read to its end
+  add(&readable, 1);
+  add(&size, sizeof size);
+}
+
+}  // namespace
 
 CachedGeometry::~CachedGeometry() {
   if (scene) rtcReleaseScene(scene);
@@ -33,6 +57,11 @@ GeometryKey geometryKey(std::span<const state::Primitive* const> group, const ge
       add(tessellation.worldToCamera().elements().data(), 16 * sizeof(double));
     writer.request(p->request);
     writer.flush();
+    if (id == RequestId::Blobby) {  // its repelling planes read depth maps: their contents too
+      std::string error;
+      if (const std::optional<geometry::BlobbyField> field = geometry::BlobbyField::parse(p->request, error))
+        for (const std::string& name : field->groundNames()) addFileContents(name, add);
+    }
     add(p->objectToWorld.first().elements().data(), 16 * sizeof(double));
     const state::Attributes& a = *p->attributes;
     add(a.color.data(), a.color.size() * sizeof(float));

@@ -52,6 +52,28 @@ TEST(GeometryCache, SurfacesCutForTheImageAreKeyedByTheCamera) {
   }
 }
 
+// A Blobby's repelling plane reads its ground from a depth map: the map's contents are in the
+// key, so a frame rendered again after the map changed under the same name builds anew.
+TEST(GeometryCache, ABlobbysDepthMapContentsAreInItsKey) {
+  const auto map = std::filesystem::temp_directory_path() / ("ribfarm-ground-" + std::to_string(getpid()) + ".z");
+  state::Primitive p;
+  p.request = testing::parseRequest("Blobby 2 [1001 0 1003 0 16 0 2 0 1] [1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1 0.4 0.01 0.1 0] [\"" +
+                                    map.string() + "\"]\n");
+  p.attributes = std::make_shared<state::Attributes>();
+  const state::Primitive* group[] = {&p};
+  const geometry::Tessellation tessellation;
+  const GeometryKey missing = geometryKey(group, tessellation);
+  std::ofstream(map, std::ios::binary) << "depths of one ground";
+  const GeometryKey first = geometryKey(group, tessellation);
+  std::ofstream(map, std::ios::binary) << "depths of another one";
+  const GeometryKey changed = geometryKey(group, tessellation);
+  std::ofstream(map, std::ios::binary) << "depths of one ground";
+  EXPECT_NE(first, missing);
+  EXPECT_NE(changed, first);
+  EXPECT_EQ(geometryKey(group, tessellation), first);  // the same contents: the same entry
+  std::filesystem::remove(map);
+}
+
 TEST(GeometryCache, StaticArchiveIsBuiltOncePerProcessAndRendersAsInline) {
   auto dir = std::filesystem::temp_directory_path() / ("ribfarm-cache-" + std::to_string(getpid()));
   std::filesystem::create_directories(dir);

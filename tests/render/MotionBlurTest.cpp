@@ -116,6 +116,30 @@ TEST(MotionBlur, DeformingSphereCoverageFollowsItsRadius) {
   EXPECT_NEAR(pixel(im, 80 + 20, 40, 3), 0.5, 0.05);  // rho = 1: covered from t = 0.5
 }
 
+// A Blobby's iso-surface changes its topology as it deforms: its first sample's mesh is carried
+// along by the blobs' motion. A lone blob growing from iso-radius 0.5 to 1.5 covers what the
+// growing sphere above does.
+TEST(MotionBlur, DeformingBlobbyCoverageFollowsItsBlobs) {
+  auto blob = [](float scale) {
+    const std::string k = std::to_string(scale);
+    return "Blobby 1 [1001 0] [" + k + " 0 0 0 0 " + k + " 0 0 0 0 " + k + " 0 0 0 0 1] [\"\"]\n";
+  };
+  std::vector<std::string> messages;
+  auto im = renderOne(view("Shutter 0 1\n", "MotionBegin [0 1]\n" + blob(1) + blob(3) + "MotionEnd\n"), {}, &messages);
+  ASSERT_EQ(im.width, 160);
+  EXPECT_TRUE(messages.empty()) << ::testing::PrintToString(messages);
+  double error = 0, total = 0;
+  for (int y = 0; y < im.height; ++y)
+    for (int x = 0; x < im.width; ++x) {
+      const double rho = std::hypot(-4 + (x + 0.5) / 20.0, 2 - (y + 0.5) / 20.0);
+      error += std::fabs(pixel(im, x, y, 3) - std::clamp(1.5 - rho, 0.0, 1.0));
+      total += pixel(im, x, y, 3);
+    }
+  EXPECT_LT(error / (160 * 80), 0.006);
+  EXPECT_NEAR(total / 400, 3.14159 * (1.5 * 1.5 * 1.5 - 0.5 * 0.5 * 0.5) / 3, 0.05);
+  EXPECT_NEAR(pixel(im, 80 + 20, 40, 3), 0.5, 0.06);  // rho = 1: covered from t = 0.5
+}
+
 // Every quadric blurs as its arguments change, with no warning, and the blur lies between the
 // first and the last sample.
 // The image's coverage: its alpha summed over every pixel.
@@ -197,6 +221,10 @@ TEST(MotionBlur, EveryPrimitiveKindDeformsAsTheSameMotionAsATransform) {
                 "\"P\" [" + xs(cube, dx) + "]\n";
        }},
       {"Polygon", [&](float dx) { return "Polygon \"P\" [" + xs(square, dx) + "]\n"; }},
+      {"Blobby", [&](float dx) {  // two blobs merged, moved by their matrices
+         return "Blobby 2 [1001 0 1001 16 0 2 0 1] [1 0 0 0 0 1 0 0 0 0 1 0 " + xs({{0, -0.3f, 0}}, dx) +
+                " 1 1 0 0 0 0 1 0 0 0 0 1 0 " + xs({{0, 0.3f, 0}}, dx) + " 1] [\"\"]\n";
+       }},
       {"Patch", [&](float dx) {
          return "Patch \"bilinear\" \"P\" [" + xs({{-0.5f, -0.5f, 0}, {0.5f, -0.5f, 0}, {-0.5f, 0.5f, 0}, {0.5f, 0.5f, 0}}, dx) + "]\n";
        }},
