@@ -6,10 +6,16 @@
 // move rigidly carry their surface exactly; where blobs part or merge between samples the
 // neck is carried, not cut again.
 #include <memory>
+#include <optional>
 
 #include "renderer/geometry/Shape.h"
 
 namespace ribfarm::geometry {
+
+// The iso-surface mesh `mesh` (a PointsPolygons request, makeBlobby's for `firstRequest`)
+// carried to `sample`, a later motion sample; nullopt when the samples' programs differ.
+std::optional<rib::Request> carriedBlobbyMesh(const rib::Request& mesh, const rib::Request& firstRequest,
+                                              const rib::Request& sample);
 
 // The shape of `sample` (a later motion sample of `firstRequest`, whose shape is `first`, the
 // mesh makeBlobby made), or nullptr when `first` is no such mesh or the samples' programs

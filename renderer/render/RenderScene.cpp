@@ -7,6 +7,7 @@
 #include "renderer/geometry/BlobbyMotion.h"
 #include "renderer/geometry/ClosedSurface.h"
 #include "renderer/geometry/DisplacementGrid.h"
+#include "renderer/geometry/TessellatedSurface.h"
 #include "renderer/geometry/VectorTransforms.h"
 #include "renderer/render/DisplacedSurface.h"
 #include "renderer/render/EmbreeDevice.h"
@@ -97,10 +98,18 @@ RenderScene::SampleShape RenderScene::motionSamplesOf(const rib::Request& primit
   return [this, &primitive, &a, objectToWorld, tessellation, &sink](const rib::Request& sample,
                                                                     const Shape& first) -> std::unique_ptr<Shape> {
     // A Blobby's iso-surface differs in topology from sample to sample: its first mesh is
-    // carried along by the blobs' motion instead (a displaced one's is its diced mesh: not).
+    // carried along by the blobs' motion instead. Displaced, that mesh is made again (the
+    // first shape is its diced surface), carried, and diced and displaced as the first was.
     if (primitive.id == rib::RequestId::Blobby && !state::displacesGeometry(a))
       return geometry::carriedBlobby(first, primitive, sample, a, sink);
     tessellation.replayPlan();
+    if (primitive.id == rib::RequestId::Blobby) {
+      const std::unique_ptr<Shape> surface = geometry::makeBlobby(primitive, a, sink, tessellation);
+      const auto* mesh = dynamic_cast<const geometry::TessellatedSurface*>(surface.get());
+      const std::optional<rib::Request> carried = mesh ? geometry::carriedBlobbyMesh(mesh->request(), primitive, sample) : std::nullopt;
+      bool same = false;
+      return carried ? shapeOf(*carried, primitive, a, objectToWorld, tessellation, sink, same) : nullptr;
+    }
     bool same = false;
     return shapeOf(sample, primitive, a, objectToWorld, tessellation, sink, same);
   };

@@ -196,6 +196,19 @@ TEST(MotionBlur, SurfacesCutByTheirSizeOnScreenDeformAsTheyGrow) {
   expectBlursBetween("Sphere 0.5 -0.5 0.5 360", "Sphere 1.5 -1.5 1.5 360", displaced);
 }
 
+// Two merged blobs that grow and part over the shutter: every sample's iso-surface has a
+// topology of its own, and the first sample's mesh, carried by the blobs (and displaced at each
+// sample when a displacement shader moves it), blurs between the two.
+TEST(MotionBlur, PartingBlobsBlurDisplacedOrNot) {
+  auto blobs = [](float scale, float apart) {
+    const std::string k = std::to_string(scale);
+    auto matrix = [&](float x) { return k + " 0 0 0 0 " + k + " 0 0 0 0 " + k + " 0 " + std::to_string(x) + " 0 0 1 "; };
+    return "Blobby 2 [1001 0 1001 16 0 2 0 1] [" + matrix(-apart) + matrix(apart) + "] [\"\"]";
+  };
+  expectBlursBetween(blobs(1, 0.3f), blobs(2, 1.5f));
+  expectBlursBetween(blobs(1, 0.3f), blobs(2, 1.5f), "Attribute \"displacementbound\" \"sphere\" [0.1]\nDisplacement \"bumpy\"\n");
+}
+
 // Each kind of primitive, deformed 4 units to the right over the shutter, blurs as the same
 // primitive under the same motion as a transform, and warns of nothing.
 TEST(MotionBlur, EveryPrimitiveKindDeformsAsTheSameMotionAsATransform) {

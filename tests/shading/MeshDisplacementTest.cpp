@@ -266,7 +266,10 @@ TEST(MeshDisplacement, ThreadsAndBucketSizesGiveIdenticalPixels) {
       "Attribute \"light\" \"shadows\" \"on\"\nLightSource \"distantlight\" 1 \"from\" [-3 1 -1] \"to\" [0 0 0]\n"
       "Surface \"plastic\"\nAttribute \"displacementbound\" \"sphere\" [0.3]\nDisplacement \"meshridges\"\n" + kTurned +
       "AttributeBegin\nTranslate -1 0 0\n" + kCube + "AttributeEnd\nAttributeBegin\nTranslate 1.2 0 0\n" + kSubdivisionPyramid +
-      "AttributeEnd\n");
+      "AttributeEnd\nAttributeBegin\nTranslate 0 -1.4 -1\nScale 0.5 0.5 0.5\n"
+      // a texture seam along x = 0, displaced with both faces' st
+      "PointsPolygons [4 4] [0 3 4 1  1 4 5 2] \"P\" [-1 -1 0  0 -1 0  1 -1 0  -1 1 0  0 1 0  1 1 0] "
+      "\"facevarying float[2] st\" [0 0  0 1  0.5 1  0.5 0  0 0  0 1  0.5 1  0.5 0]\nAttributeEnd\n");
   RenderSettings base;
   base.threads = 1;
   base.bucketSize = 16;
