@@ -152,7 +152,8 @@ std::unique_ptr<geometry::Shape> displacedSurface(const rib::Request& request, c
         }
         g.variables = pointVariables[k];
       }
-      contexts.emplace_back(frame, noScene, core::SampleKey{0, int32_t(point % 65536), int32_t(point / 65536), uint32_t(request.where.line)}, 0.f);
+      const core::SampleKey key{0, int32_t(point % 65536), int32_t(point / 65536), uint32_t(request.where.line)};
+      contexts.emplace_back(frame, noScene, key, 0.f);
       contexts.back().setObject(&shading, g.Ng);
       batch.push_back(&g);
       pointContexts.push_back(&contexts.back());

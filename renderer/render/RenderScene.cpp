@@ -106,7 +106,8 @@ RenderScene::SampleShape RenderScene::motionSamplesOf(const rib::Request& primit
     if (primitive.id == rib::RequestId::Blobby) {
       const std::unique_ptr<Shape> surface = geometry::makeBlobby(primitive, a, sink, tessellation);
       const auto* mesh = dynamic_cast<const geometry::TessellatedSurface*>(surface.get());
-      const std::optional<rib::Request> carried = mesh ? geometry::carriedBlobbyMesh(mesh->request(), primitive, sample) : std::nullopt;
+      const std::optional<rib::Request> carried =
+          mesh ? geometry::carriedBlobbyMesh(mesh->request(), primitive, sample) : std::nullopt;
       bool same = false;
       return carried ? shapeOf(*carried, primitive, a, objectToWorld, tessellation, sink, same) : nullptr;
     }
