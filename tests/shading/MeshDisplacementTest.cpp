@@ -149,6 +149,20 @@ TEST(MeshDisplacement, AnUnweldedMeshIsDisplacedWithoutCracks) {
   }
 }
 
+// A two-sided card of back-to-back faces, each with vertices of its own, welded: its front
+// still moves 0.25 towards the eye, every point of it.
+TEST(MeshDisplacement, AWeldedBackToBackCardMovesItsFront) {
+  const std::string card = "PointsPolygons [4 4] [0 1 2 3  4 5 6 7] \"P\" [-1 -1 0  -1 1 0  1 1 0  1 -1 0  "
+                           "-1 -1 0  1 -1 0  1 1 0  -1 1 0]\n";
+  std::vector<std::string> messages;
+  auto flat = testing::renderOne(meshScene("", card));
+  auto pushed = testing::renderOne(meshScene(kPush, card), {}, &messages);
+  EXPECT_TRUE(messages.empty()) << messages.front();
+  for (size_t at : {size_t(50 * 100 + 50), size_t(30 * 100 + 70), size_t(74 * 100 + 26)})
+    EXPECT_NEAR(flat.depth[at] - pushed.depth[at], 0.25f, 1e-3f) << at;
+  EXPECT_EQ(holes(pushed), 0);
+}
+
 // Two squares meeting along x = 0, sharing its vertices, with a facevarying height that jumps
 // there from 0 to 0.5: the seam's vertices are displaced with both faces' heights and moved to
 // the average, 0.25, so the surface stays closed and neither face's value wins. Micropolygons
