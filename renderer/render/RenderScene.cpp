@@ -4,8 +4,10 @@
 #include <map>
 
 #include "renderer/core/Color.h"
+#include "renderer/geometry/BlobbyMotion.h"
 #include "renderer/geometry/ClosedSurface.h"
 #include "renderer/geometry/DisplacementGrid.h"
+#include "renderer/geometry/TessellatedSurface.h"
 #include "renderer/geometry/VectorTransforms.h"
 #include "renderer/render/DisplacedSurface.h"
 #include "renderer/render/EmbreeDevice.h"
@@ -93,8 +95,22 @@ RenderScene::SampleShape RenderScene::motionSamplesOf(const rib::Request& primit
                                                      const state::Matrix4& objectToWorld,
                                                      const geometry::Tessellation& tessellation,
                                                      const rib::DiagnosticSink& sink) {
-  return [this, &primitive, &a, objectToWorld, tessellation, &sink](const rib::Request& sample) {
+  return [this, &primitive, &a, objectToWorld, tessellation, &sink](const rib::Request& sample,
+                                                                    const Shape& first) -> std::unique_ptr<Shape> {
+    // A Blobby's iso-surface differs in topology from sample to sample: its first mesh is
+    // carried along by the blobs' motion instead. Displaced, that mesh is made again (the
+    // first shape is its diced surface), carried, and diced and displaced as the first was.
+    if (primitive.id == rib::RequestId::Blobby && !state::displacesGeometry(a))
+      return geometry::carriedBlobby(first, primitive, sample, a, sink);
     tessellation.replayPlan();
+    if (primitive.id == rib::RequestId::Blobby) {
+      const std::unique_ptr<Shape> surface = geometry::makeBlobby(primitive, a, sink, tessellation);
+      const auto* mesh = dynamic_cast<const geometry::TessellatedSurface*>(surface.get());
+      const std::optional<rib::Request> carried =
+          mesh ? geometry::carriedBlobbyMesh(mesh->request(), primitive, sample) : std::nullopt;
+      bool same = false;
+      return carried ? shapeOf(*carried, primitive, a, objectToWorld, tessellation, sink, same) : nullptr;
+    }
     bool same = false;
     return shapeOf(sample, primitive, a, objectToWorld, tessellation, sink, same);
   };
@@ -131,7 +147,7 @@ unsigned RenderScene::attach(RTCDevice device, RTCScene scene, Shape& shape, con
   std::vector<const Shape*> samples{&shape};
   if (!shape.canDeform()) why = "deformation motion blur is not supported for " + std::string(request.name());
   for (size_t k = 1; why.empty() && k < deformation.requests.size(); ++k) {
-    later.push_back(sampleShape(deformation.requests[k]));
+    later.push_back(sampleShape(deformation.requests[k], shape));
     if (!later.back() || !shape.sameTopology(*later.back()))
       why = "the motion samples differ in topology";
     samples.push_back(later.back().get());
