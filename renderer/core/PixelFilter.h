@@ -1,10 +1,9 @@
 #pragma once
 // The pixel filters of PixelFilter (RISpec 3.2 appendix E), as the renderer weights samples.
 // Widths are full widths in pixels; the support is [-xwidth/2, xwidth/2] x [-ywidth/2, ywidth/2].
-#include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <optional>
-#include <span>
 #include <string_view>
 
 namespace ribfarm::core {
@@ -22,36 +21,30 @@ class PixelFilter {
     if (kind_ == FilterKind::Box) return std::fabs(tx) > 1 || std::fabs(ty) > 1 ? 0.f : 1.f;
     return separable_ ? profile(tx) * profile(ty) : profile(std::sqrt(tx * tx + ty * ty));
   }
-  // Calls use(i, w) for each sample i of `at` (anything with x and y) whose weight w about the
-  // pixel centre (cx, cy) is not zero, in order, w as operator() gives it. A radial filter finds
-  // the samples inside its support first, in a loop the compiler vectorises, and calls the
-  // profile (a gaussian's expf) only for those: of the samples a filter two pixels wide looks
-  // at (its pixel's and its 8 neighbours'), about two thirds lie outside. sqrt(r2) > 1 exactly
-  // when r2 > 1 + 2^-23, whose root rounds to 1.
-  template <class Position, class Use>
-  void weigh(std::span<const Position> at, float cx, float cy, Use&& use) const {
-    if (kind_ == FilterKind::Box || separable_) {
-      for (size_t i = 0; i < at.size(); ++i)
-        if (const float w = (*this)(at[i].x - cx, at[i].y - cy); w != 0) use(i, w);
-      return;
-    }
-    const float rx = xRadius(), ry = yRadius();
-    constexpr size_t kChunk = 64;
-    float r2[kChunk];
-    for (size_t first = 0; first < at.size(); first += kChunk) {
-      const size_t n = std::min(kChunk, at.size() - first);
-      for (size_t i = 0; i < n; ++i) {
-        const float tx = (at[first + i].x - cx) / rx, ty = (at[first + i].y - cy) / ry;
-        r2[i] = tx * tx + ty * ty;
-      }
-      constexpr float kJustAboveOne = 0x1.000002p0f;
-      for (size_t i = 0; i < n; ++i) {
-        if (r2[i] > kJustAboveOne) continue;
-        // The default filter without the profile's call and switch.
-        const float w = kind_ == FilterKind::Gaussian ? gaussian(std::sqrt(r2[i])) : profile(std::sqrt(r2[i]));
-        if (w != 0) use(first + i, w);
-      }
-    }
+  // A weight in three steps, for the filter pass: each axis's term, the two joined, then the
+  // weight, with weight<separable()>(joined<separable()>(xTerm(x), yTerm(y))) ==
+  // operator()(x, y) bit for bit. A sample's
+  // x term serves every pixel row of a column and its y term every pixel of a row, so the pass
+  // computes each once per column or row it reaches, not once a pixel, and joins a pixel's in
+  // a loop the compiler vectorises. A radial filter's terms are the squared offsets over the
+  // radii, and weight() calls the profile (a gaussian's expf) only inside the support: of the
+  // samples a filter two pixels wide looks at (its pixel's and its 8 neighbours'), about two
+  // thirds lie outside. sqrt(r2) > 1 exactly when r2 > 1 + 2^-23, whose root rounds to 1.
+  float xTerm(float x) const { return term(x / xRadius()); }
+  float yTerm(float y) const { return term(y / yRadius()); }
+  // kSeparable is separable(), for loops compiled for one or the other.
+  template <bool kSeparable>
+  float joined(float xTerm, float yTerm) const {
+    return kSeparable ? xTerm * yTerm : xTerm + yTerm;
+  }
+  template <bool kSeparable>
+  float weight(float joinedTerms) const {
+    if (kSeparable) return joinedTerms;
+    constexpr float kJustAboveOne = 0x1.000002p0f;
+    if (joinedTerms > kJustAboveOne) return 0;
+    // The default filter without the profile's call and switch.
+    const float r = std::sqrt(joinedTerms);
+    return kind_ == FilterKind::Gaussian ? gaussian(r) : profile(r);
   }
   float xRadius() const { return xwidth_ * 0.5f; }
   float yRadius() const { return ywidth_ * 0.5f; }
@@ -63,6 +56,11 @@ class PixelFilter {
       : kind_(kind), separable_(separable), xwidth_(xwidth), ywidth_(ywidth) {}
   // The 1-D profile at t in [-1, 1] (t = offset / radius), zero outside.
   float profile(float t) const;
+  // An axis's term at t = offset / radius: operator()'s factor if separable, else t squared.
+  float term(float t) const {
+    if (!separable_) return t * t;
+    return kind_ == FilterKind::Box ? (std::fabs(t) > 1 ? 0.f : 1.f) : profile(t);
+  }
   // RISpec's exp(-2 (2x/w)^2), shifted to reach zero at the edge, at a = |t| <= 1.
   static float gaussian(float a) { return (std::exp(-2 * a * a) - std::exp(-2.0f)) / (1 - std::exp(-2.0f)); }
 

@@ -1,5 +1,7 @@
 #include "renderer/display/ImageWriter.h"
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -163,32 +165,35 @@ std::vector<std::string> writeDisplays(const state::FrameScene& frame, const ima
     };
     if (channels->depth) addCameraMatrices(frame, attributes);
 
+    // Rows in parallel (the caller's arena's threads): each pixel is a function of its own values.
     std::vector<float> pixels(size_t(image.width) * size_t(image.height) * size_t(nc));
-    for (int y = 0; y < image.height; ++y)
-      for (int x = 0; x < image.width; ++x) {
-        size_t at = size_t(y) * size_t(image.width) + size_t(x);
-        const float* p = &image.rgba[at * 4];
-        float c[4] = {p[0], p[1], p[2], p[3]};
-        for (int k = 0; k < 3; ++k) {
-          float v = o.gain * c[k];
-          c[k] = o.gamma != 1 && v > 0 ? std::pow(v, 1 / o.gamma) : v;
-        }
-        float* out = &pixels[at * size_t(nc)];
-        int n = 0;
-        // Dither from the pixel's own hash, so any split of the frame quantizes alike.
-        const uint64_t seed = quantize ? core::SampleKey{frame.frameNumber, image.x0 + x, image.y0 + y, 0xffffu}.seed() : 0;
-        auto put = [&](float v, int channel) {
-          if (quantize) {
-            float dither = rgba.ditherAmplitude * (2 * core::sample1D(seed, uint32_t(channel)) - 1);
-            v = std::clamp(std::round(float(rgba.one) * v + dither), float(rgba.min), float(rgba.max));
+    tbb::parallel_for(tbb::blocked_range<int>(0, image.height), [&](const tbb::blocked_range<int>& rows) {
+      for (int y = rows.begin(); y < rows.end(); ++y)
+        for (int x = 0; x < image.width; ++x) {
+          size_t at = size_t(y) * size_t(image.width) + size_t(x);
+          const float* p = &image.rgba[at * 4];
+          float c[4] = {p[0], p[1], p[2], p[3]};
+          for (int k = 0; k < 3; ++k) {
+            float v = o.gain * c[k];
+            c[k] = o.gamma != 1 && v > 0 ? std::pow(v, 1 / o.gamma) : v;
           }
-          out[n++] = v;
-        };
-        if (channels->color)
-          for (int k = 0; k < 3; ++k) put(c[k], k);
-        if (channels->alpha) put(c[3], 3);
-        if (channels->depth) out[n++] = image.depth[at];
-      }
+          float* out = &pixels[at * size_t(nc)];
+          int n = 0;
+          // Dither from the pixel's own hash, so any split of the frame quantizes alike.
+          const uint64_t seed = quantize ? core::SampleKey{frame.frameNumber, image.x0 + x, image.y0 + y, 0xffffu}.seed() : 0;
+          auto put = [&](float v, int channel) {
+            if (quantize) {
+              float dither = rgba.ditherAmplitude * (2 * core::sample1D(seed, uint32_t(channel)) - 1);
+              v = std::clamp(std::round(float(rgba.one) * v + dither), float(rgba.min), float(rgba.max));
+            }
+            out[n++] = v;
+          };
+          if (channels->color)
+            for (int k = 0; k < 3; ++k) put(c[k], k);
+          if (channels->alpha) put(c[3], 3);
+          if (channels->depth) out[n++] = image.depth[at];
+        }
+    });
     if (d.type == "shadow") {
       // The depth as a tiled, MIP-mapped shadow map, as MakeShadow makes of a zfile.
       const std::string why = imageio::imageLibrary().makeTexture(imageio::TextureMode::Shadow, {layout, attributes, pixels.data()},

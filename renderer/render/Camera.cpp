@@ -53,10 +53,12 @@ std::optional<Camera> Camera::fromScene(const state::FrameScene& scene, std::str
     c.lensRadius_ = 0.5f * o.focalLength / o.fStop;
     c.focalDistance_ = o.focalDistance;
   }
+  c.pinhole_ = c.perspective_ && c.affineToWorld_ && !(c.lensRadius_ > 0);
+  if (c.affineToWorld_) c.pinholeOrigin_ = c.affineToWorld_->point({0, 0, 0});
   return c;
 }
 
-Ray Camera::generate(float rx, float ry, float lensU, float lensV, float time) const {
+Ray Camera::generateAny(float rx, float ry, float lensU, float lensV, float time) const {
   // Raster to screen: y runs down the image and up the screen.
   float sx = left_ + rx * screenPerPixelX_;
   float sy = top_ - ry * screenPerPixelY_;

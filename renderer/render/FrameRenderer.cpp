@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cmath>
 #include <ctime>
+#include <memory>
 
 #include "renderer/render/Camera.h"
 #include "renderer/render/CameraSampler.h"
@@ -75,15 +76,46 @@ float pixelDepth(DepthFilter filter, std::span<const RaySample> own) {
 // Pixels [bx0, bx1) x [by0, by1) of `image` from the samples: each the filter-weighted mean of
 // the samples within the filter's reach, and the depth of its own samples by `depthFilter`. With
 // kAverage (averagesOwnSamples()), the plain mean of its own samples, without weighing them:
-// the same sums, so the same bits.
-template <bool kAverage>
+// the same sums, so the same bits. Otherwise a sample's weight joins its x term about the
+// pixel's centre, computed once for the bucket's pixel column, and its y term, once for the
+// pixel row (PixelFilter::weight()).
+// kSeparable is filter.separable().
+template <bool kAverage, bool kSeparable>
 void filterBucket(const PixelFilter& filter, DepthFilter depthFilter, const BucketSamples b, int bx0, int bx1, int by0, int by1,
                   image::RenderedImage& image) {
-  const size_t perPixel = size_t(b.perPixel), reachSamples = size_t(2 * b.reachX + 1) * perPixel;
+  const size_t perPixel = size_t(b.perPixel), rowSamples = size_t(b.sw) * perPixel;
+  const size_t rows = size_t(2 * b.reachY + 1), reached = size_t(2 * b.reachX + 1) * perPixel;
+  const size_t bw = size_t(bx1 - bx0), sampleRows = size_t(by1 - by0) + size_t(2 * b.reachY);
+  // xTerms[(x * sampleRows + r) * reached + i]: the x term about the centre of the bucket's
+  // pixel column x of the i-th sample it reaches in sample row r (left to right, as the pass
+  // adds them), so that a pixel's rows lie together; yTerms[j * rowSamples + i]: the y term of
+  // sample i of the j-th sample row the pixel row reaches; joined: a pixel's joined terms.
+  std::unique_ptr<float[]> xTerms, yTerms, joined;
+  if constexpr (!kAverage) {
+    xTerms = std::make_unique_for_overwrite<float[]>(bw * sampleRows * reached);
+    yTerms = std::make_unique_for_overwrite<float[]>(rows * rowSamples);
+    joined = std::make_unique_for_overwrite<float[]>(rows * reached);
+    for (size_t x = 0; x < bw; ++x) {
+      const float cx = float(bx0 + int(x)) + 0.5f;
+      for (size_t r = 0; r < sampleRows; ++r) {
+        const SamplePosition* from = b.positions + r * rowSamples + x * perPixel;  // column x - reachX on
+        float* out = &xTerms[(x * sampleRows + r) * reached];
+        for (size_t i = 0; i < reached; ++i) out[i] = filter.xTerm(from[i].x - cx);
+      }
+    }
+  }
   const size_t width = size_t(image.width);
   for (int y = by0; y < by1; ++y) {
     float* rgba = &image.rgba[size_t(y - image.y0) * width * 4];
     float* depth = &image.depth[size_t(y - image.y0) * width];
+    const size_t firstRow = size_t(y - b.reachY - b.sy0);
+    if constexpr (!kAverage) {
+      const float cy = float(y) + 0.5f;
+      for (size_t j = 0; j < rows; ++j) {
+        const SamplePosition* row = b.positions + (firstRow + j) * rowSamples;
+        for (size_t i = 0; i < rowSamples; ++i) yTerms[j * rowSamples + i] = filter.yTerm(row[i].y - cy);
+      }
+    }
     for (int x = bx0; x < bx1; ++x) {
       float sum[4] = {0, 0, 0, 0}, weight = 0;
       const RaySample* own = &b.values[(size_t(y - b.sy0) * size_t(b.sw) + size_t(x - b.sx0)) * perPixel];
@@ -97,11 +129,17 @@ void filterBucket(const PixelFilter& filter, DepthFilter depthFilter, const Buck
       if constexpr (kAverage) {
         for (size_t k = 0; k < perPixel; ++k) add(1.f, own[k]);
       } else {
-        const float cx = float(x) + 0.5f, cy = float(y) + 0.5f;
-        for (int py = y - b.reachY; py <= y + b.reachY; ++py) {
-          const size_t first = (size_t(py - b.sy0) * size_t(b.sw) + size_t(x - b.reachX - b.sx0)) * perPixel;
-          filter.weigh(std::span(b.positions + first, reachSamples), cx, cy,
-                       [&](size_t i, float w) { add(w, b.values[first + i]); });
+        // The samples of the pixels the filter reaches, row by row, each row left to right.
+        const size_t column = size_t(x - bx0);
+        const float* xt = &xTerms[(column * sampleRows + firstRow) * reached];
+        for (size_t j = 0; j < rows; ++j) {
+          const float* yt = &yTerms[j * rowSamples + column * perPixel];
+          for (size_t i = 0; i < reached; ++i) joined[j * reached + i] = filter.joined<kSeparable>(xt[j * reached + i], yt[i]);
+        }
+        for (size_t j = 0; j < rows; ++j) {
+          const RaySample* v = &b.values[(firstRow + j) * rowSamples + column * perPixel];
+          for (size_t i = 0; i < reached; ++i)
+            if (const float w = filter.weight<kSeparable>(joined[j * reached + i]); w != 0) add(w, v[i]);
         }
       }
       float* out = &rgba[size_t(x - image.x0) * 4];
@@ -197,7 +235,9 @@ std::optional<image::RenderedImage> renderFrame(const state::FrameScene& frame, 
       tracer.trace(std::span(rays).first(traced), std::span(values).subspan(start, traced));
       if (*depthFilter == DepthFilter::Midpoint) tracer.findSurfacesBehind(std::span(rays).first(traced), std::span(values).subspan(start, traced));
     }
-    (averages ? filterBucket<true> : filterBucket<false>)(
+    (averages                ? filterBucket<true, true>
+     : filter->separable() ? filterBucket<false, true>
+                           : filterBucket<false, false>)(
         *filter, *depthFilter, {sx0, sy0, sw, perPixel, reachX, reachY, positions.data(), values.data()}, bx0, bx1, by0, by1, image);
     if (imager) imager.run(bx0, bx1, by0, by1, image);
     cameraRays += counters.cameraRays;

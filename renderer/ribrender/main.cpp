@@ -3,10 +3,13 @@
 //   ribrender [-t N] [--frames 1-20,25] [--crop x0 x1 y0 y1] [--bucket N] [--progress] [-o DIR] FILE|-
 #include <CLI/CLI.hpp>
 #include <sys/resource.h>
+#include <tbb/task_arena.h>
 #include <unistd.h>
 
 #include <cstdio>
 #include <filesystem>
+#include <string>
+#include <vector>
 
 #include "renderer/imageio/ImageModule.h"
 #include "renderer/cli/CommandLine.h"
@@ -102,7 +105,10 @@ int main(int argc, char** argv) {
     bar.start("frame " + std::to_string(frame->frameNumber));
     auto image = render::renderFrame(*frame, settings, sink, &stats);
     if (!image) return;
-    auto files = display::writeDisplays(*frame, *image, {outputDir, stats.seconds}, sink);
+    // On the threads the frame rendered with.
+    std::vector<std::string> files;
+    tbb::task_arena(settings.threads > 0 ? settings.threads : tbb::task_arena::automatic)
+        .execute([&] { files = display::writeDisplays(*frame, *image, {outputDir, stats.seconds}, sink); });
     for (const std::string& f : files) ribfarm::shading::forgetTextureFile(f);  // a later frame may read it
     ++rendered;
     total.seconds += stats.seconds;

@@ -73,9 +73,14 @@ struct Offset {
   float x, y;
 };
 
-// weigh() is what the renderer weighs a pixel's samples with; its pixels are those of
-// operator() bit for bit, so the two agree everywhere, at the support's edge too: offsets whose
+// weight(joined(xTerm(), yTerm())) (split() below) is what the renderer weighs a pixel's samples with; its
+// weights are those of operator() bit for bit, so the two agree everywhere, at the support's edge too: offsets whose
 // squared distance is 1, 1 + 2^-23 (whose root rounds to 1, where the disk is still 1) and above.
+float split(const PixelFilter& f, float x, float y) {
+  return f.separable() ? f.weight<true>(f.joined<true>(f.xTerm(x), f.yTerm(y)))
+                       : f.weight<false>(f.joined<false>(f.xTerm(x), f.yTerm(y)));
+}
+
 TEST(PixelFilter, WeightsAreThoseOfOneSampleAtATime) {
   std::vector<Offset> offsets;
   for (int j = -40; j <= 40; ++j)
@@ -95,19 +100,12 @@ TEST(PixelFilter, WeightsAreThoseOfOneSampleAtATime) {
         at.push_back({f->xRadius() + cx, e * f->yRadius() + cy});
         at.push_back({e * f->xRadius() + cx, f->yRadius() + cy});
       }
-      std::vector<float> weights(at.size());
-      std::vector<bool> passed(at.size());
-      f->weigh(std::span<const Offset>(at), cx, cy, [&](size_t i, float weight) {
-        weights[i] = weight;
-        passed[i] = true;
-      });
       size_t inside = 0;
-      for (size_t i = 0; i < at.size(); ++i) {
-        const float one = (*f)(at[i].x - cx, at[i].y - cy);
+      for (Offset o : at) {
+        const float one = (*f)(o.x - cx, o.y - cy), two = split(*f, o.x - cx, o.y - cy);
         const std::string where = std::string(name) + " " + std::to_string(w) + "x" + std::to_string(h) + " at " +
-                                  std::to_string(at[i].x - cx) + ", " + std::to_string(at[i].y - cy);
-        ASSERT_EQ(passed[i], one != 0) << where;  // a zero weight (of either sign) is not passed
-        if (passed[i]) ASSERT_EQ(std::bit_cast<uint32_t>(weights[i]), std::bit_cast<uint32_t>(one)) << where;
+                                  std::to_string(o.x - cx) + ", " + std::to_string(o.y - cy);
+        ASSERT_EQ(std::bit_cast<uint32_t>(two), std::bit_cast<uint32_t>(one)) << where;
         inside += one != 0;
       }
       EXPECT_GT(inside, at.size() / 10) << name;
