@@ -119,6 +119,15 @@ class CameraRayTracer::SceneTracer final : public shading::RayTracer {
   }
   const shading::FrameShading& scene() const { return scene_.shading(); }
   const RenderScene& renderScene() const { return scene_; }
+  // What along() makes of a camera ray whose first intersection `first` found nothing, into
+  // `seen`, without the call: black, transparent, infinitely far. False for any other ray.
+  bool missed(const Ray& ray, const RTCRayHit& first, RaySample& seen) {
+    if (!(ray.tnear < ray.tfar) || first.hit.geomID != RTC_INVALID_GEOMETRY_ID) return false;
+    ++counters_.cameraRays;
+    seen = RaySample{};
+    seen.depth = kInfinity;
+    return true;
+  }
   // Embree's nearest hit for the ray in rh (rh.hit.geomID stays invalid for a miss).
   void nearestHit(RTCRayHit& rh) const {
     RTCIntersectContext context;
@@ -137,7 +146,7 @@ class CameraRayTracer::SceneTracer final : public shading::RayTracer {
   class Level {
    public:
     explicit Level(SceneTracer& t) : tracer_(t) {
-      if (t.depth_ == t.scratch_.size()) t.scratch_.push_back(std::make_unique<Scratch>());
+      if (t.depth_ == t.scratch_.size()) t.deepen();
       scratch_ = t.scratch_[t.depth_++].get();
     }
     ~Level() { --tracer_.depth_; }
@@ -158,6 +167,9 @@ class CameraRayTracer::SceneTracer final : public shading::RayTracer {
   // The hit Embree reported in rh (not a miss), completed as intersect() does.
   void complete(const RTCRayHit& rh, SurfaceNeeds extra, Hit& hit) const;
   void globals(const Hit& hit, const Vec3f& eye, float time, ShadingGlobals& g) const;
+
+  // A scratch for a level deeper than any so far; apart, so that Level's constructor inlines.
+  [[gnu::noinline]] void deepen() { scratch_.push_back(std::make_unique<Scratch>()); }
 
   const RenderScene& scene_;
   TraceCounters& counters_;
@@ -528,9 +540,6 @@ void CameraRayTracer::SceneTracer::along(ShadingContext& ctx, const Ray& ray, co
   RaySample out;
   out.depth = kInfinity;
   Vec3f opacity;  // accumulated, per channel
-  Level level(*this);
-  Hit& hit = (*level).hit;
-  ShadingGlobals& g = (*level).globals;
   float tnear = ray.tnear;
   for (int layer = 0; layer < kMaxLayers && tnear < ray.tfar; ++layer) {
     if (size_t(layer) < kBatchedLayers && shaded[size_t(layer)]) {  // found, intersected and shaded in a batch
@@ -546,6 +555,11 @@ void CameraRayTracer::SceneTracer::along(ShadingContext& ctx, const Ray& ray, co
       if (opacity.x >= 1 && opacity.y >= 1 && opacity.z >= 1) break;
       continue;
     }
+    // The scratch of this nesting level, taken only by layers not shaded in a batch (the
+    // same one for each: a layer's hit and globals are done with when the next begins).
+    Level level(*this);
+    Hit& hit = (*level).hit;
+    ShadingGlobals& g = (*level).globals;
     bool found;
     RTCRayHit next;
     const RTCRayHit& rh = layer == 0 && first ? *first : next;
@@ -695,6 +709,7 @@ void CameraRayTracer::trace(std::span<const CameraRay> rays, std::span<RaySample
   }
   if (!tracer_->renderScene().anyShadedInBatches()) {  // a scene pays for batches only when it has them
     for (size_t i = 0; i < rays.size(); ++i) {
+      if (tracer_->missed(rays[i].ray, firstHits_[i], out[i])) continue;
       ShadingContext ctx(tracer_->scene(), *tracer_, rays[i].key, rays[i].ray.time);
       ctx.recordInto(rays[i].records);
       tracer_->along(ctx, rays[i].ray, &firstHits_[i], out[i], {}, &rays[i]);
@@ -704,7 +719,8 @@ void CameraRayTracer::trace(std::span<const CameraRay> rays, std::span<RaySample
   const std::span<ShadingContext> contexts = tracer_->cameraContexts(rays);
   tracer_->shadeFirstLayers(rays, firstHits_, contexts);
   for (size_t i = 0; i < rays.size(); ++i)
-    tracer_->along(contexts[i], rays[i].ray, &firstHits_[i], out[i], tracer_->shadedLayers(i), &rays[i]);
+    if (!tracer_->missed(rays[i].ray, firstHits_[i], out[i]))
+      tracer_->along(contexts[i], rays[i].ray, &firstHits_[i], out[i], tracer_->shadedLayers(i), &rays[i]);
 }
 
 void CameraRayTracer::findSurfacesBehind(std::span<const CameraRay> rays, std::span<RaySample> out) {

@@ -3,7 +3,6 @@
 #include <bit>
 #include <cmath>
 #include <cstdint>
-#include <span>
 #include <string>
 #include <utility>
 #include <vector>
@@ -73,9 +72,10 @@ struct Offset {
   float x, y;
 };
 
-// weight(joined(xTerm(), yTerm())) (split() below) is what the renderer weighs a pixel's samples with; its
-// weights are those of operator() bit for bit, so the two agree everywhere, at the support's edge too: offsets whose
-// squared distance is 1, 1 + 2^-23 (whose root rounds to 1, where the disk is still 1) and above.
+// weight(joined(xTerm(), yTerm())) (split() below) is what the renderer weighs a pixel's
+// samples with; its weights are those of operator() bit for bit, so the two agree everywhere,
+// at the support's edge too: offsets whose squared distance is 1, 1 + 2^-23 (whose root rounds
+// to 1, where the disk is still 1) and above.
 float split(const PixelFilter& f, float x, float y) {
   return f.separable() ? f.weight<true>(f.joined<true>(f.xTerm(x), f.yTerm(y)))
                        : f.weight<false>(f.joined<false>(f.xTerm(x), f.yTerm(y)));
