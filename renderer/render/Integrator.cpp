@@ -186,7 +186,7 @@ class CameraRayTracer::SceneTracer final : public shading::RayTracer {
   };
   using Batchable = std::vector<std::pair<BatchShaders, size_t>>;
   void shadeGroups(Batchable& batchable, std::vector<Scratch>& scratch, std::span<ShadingContext> contexts,
-                   std::vector<bool>& shaded);
+                   std::vector<uint8_t>& shaded);
 
   // Whether a camera ray's hit rh on `object` may take its shading from cells.
   // Not a CSG solid's (its hits' normals turn where the solid does).
@@ -210,7 +210,7 @@ class CameraRayTracer::SceneTracer final : public shading::RayTracer {
   // Shades the queued cells, in batches by shaders, into their slots.
   void shadeQueuedCells();
   // Ci and Oi of the rays' batched `layer` that took them from cells (the cells shaded first).
-  void fillFromCells(size_t layer, size_t rays);
+  void fillFromCells(size_t layer);
   // The blend of the cells' shading (all shaded).
   void blended(const CellBlend& blend, Vec3f& Ci, Vec3f& Oi) const;
 
@@ -233,10 +233,12 @@ class CameraRayTracer::SceneTracer final : public shading::RayTracer {
   };
   std::vector<QueuedCell> queued_;
   std::vector<ShadingContext> cellContexts_;
-  std::vector<bool> cellsShaded_;
+  std::vector<uint8_t> cellsShaded_;
 
   std::array<std::vector<Scratch>, kBatchedLayers> batchScratch_;  // the layers shaded in batches, by ray
-  std::array<std::vector<bool>, kBatchedLayers> batchShaded_;
+  // Flags by ray (bytes: a vector<bool>'s bit arithmetic cost more on every ray).
+  std::array<std::vector<uint8_t>, kBatchedLayers> batchShaded_;
+  std::array<std::vector<uint32_t>, kBatchedLayers> reusedRays_;  // the rays whose layer takes cells' shading
   std::vector<Vec3f> batchOpacity_;
   std::vector<ShadingContext> cameraContexts_;
   // shadeFirstLayers()'s and shadeGroups()'s lists, kept between calls.
@@ -346,7 +348,8 @@ void CameraRayTracer::SceneTracer::globals(const Hit& hit, const Vec3f& eye, flo
 void CameraRayTracer::SceneTracer::shadeFirstLayers(std::span<const CameraRay> rays, std::span<const RTCRayHit> hits,
                                                     std::span<ShadingContext> contexts) {
   for (size_t k = 0; k < kBatchedLayers; ++k) {
-    batchShaded_[k].assign(rays.size(), false);
+    batchShaded_[k].assign(rays.size(), 0);
+    reusedRays_[k].clear();
     if (batchScratch_[k].size() < rays.size()) batchScratch_[k].resize(rays.size());
     if (blends_[k].size() < rays.size()) blends_[k].resize(rays.size());
   }
@@ -363,7 +366,8 @@ void CameraRayTracer::SceneTracer::shadeFirstLayers(std::span<const CameraRay> r
     if (sc.reused) {  // what along() and the next layer read of it: its distance, and Ci and Oi below
       sc.hit.object = &object;
       sc.hit.t = rh.ray.tfar;
-      batchShaded_[0][i] = true;
+      batchShaded_[0][i] = 1;
+      reusedRays_[0].push_back(uint32_t(i));
       continue;
     }
     complete(rh, 0, sc.hit);
@@ -374,7 +378,7 @@ void CameraRayTracer::SceneTracer::shadeFirstLayers(std::span<const CameraRay> r
     batchable.push_back({{object.shading->shaders, object.displaced}, i});
   }
   shadeGroups(batchable, batchScratch_[0], contexts, batchShaded_[0]);
-  fillFromCells(0, rays.size());
+  fillFromCells(0);
   // The next layer of the rays whose shaded layers let light through, found as along() finds
   // it, and their opacity so far composited as along() composites it.
   std::vector<Vec3f>& opacity = batchOpacity_;
@@ -398,7 +402,8 @@ void CameraRayTracer::SceneTracer::shadeFirstLayers(std::span<const CameraRay> r
       if (sc.reused) {
         sc.hit.object = &object;
         sc.hit.t = rh.ray.tfar;
-        batchShaded_[k][i] = true;
+        batchShaded_[k][i] = 1;
+        reusedRays_[k].push_back(uint32_t(i));
         continue;
       }
       complete(rh, 0, sc.hit);
@@ -409,15 +414,15 @@ void CameraRayTracer::SceneTracer::shadeFirstLayers(std::span<const CameraRay> r
       batchable.push_back({{object.shading->shaders, object.displaced}, i});
     }
     shadeGroups(batchable, batchScratch_[k], contexts, batchShaded_[k]);
-    fillFromCells(k, rays.size());
+    fillFromCells(k);
   }
 }
 
-void CameraRayTracer::SceneTracer::fillFromCells(size_t layer, size_t rays) {
+void CameraRayTracer::SceneTracer::fillFromCells(size_t layer) {
   if (!queued_.empty()) shadeQueuedCells();
-  for (size_t i = 0; i < rays; ++i) {
-    Scratch& sc = batchScratch_[layer][i];
-    if (batchShaded_[layer][i] && sc.reused) blended(blends_[layer][i], sc.globals.Ci, sc.globals.Oi);
+  for (const uint32_t i : reusedRays_[layer]) {
+    ShadingGlobals& g = batchScratch_[layer][i].globals;
+    blended(blends_[layer][i], g.Ci, g.Oi);
   }
 }
 
@@ -431,7 +436,7 @@ void CameraRayTracer::SceneTracer::blended(const CellBlend& blend, Vec3f& Ci, Ve
 }
 
 void CameraRayTracer::SceneTracer::shadeGroups(Batchable& batchable, std::vector<Scratch>& scratch,
-                                               std::span<ShadingContext> contexts, std::vector<bool>& shaded) {
+                                               std::span<ShadingContext> contexts, std::vector<uint8_t>& shaded) {
   const auto byShaders = [](const auto& a, const auto& b) { return a.first < b.first; };
   if (!std::is_sorted(batchable.begin(), batchable.end(), byShaders))  // one shader, often: nothing to sort
     std::stable_sort(batchable.begin(), batchable.end(), byShaders);
@@ -444,7 +449,7 @@ void CameraRayTracer::SceneTracer::shadeGroups(Batchable& batchable, std::vector
     for (; end < batchable.size() && batchable[end].first == batchable[k].first; ++end) {
       points.push_back(&scratch[batchable[end].second].globals);
       ctxs.push_back(&contexts[batchable[end].second]);
-      shaded[batchable[end].second] = true;
+      shaded[batchable[end].second] = 1;
     }
     const shading::AttributeShaders& shaders = *batchable[k].first.shaders;
     if (shaders.displacement && !batchable[k].first.displaced) shaders.displacement->displaceBatch(points, ctxs);
@@ -525,7 +530,7 @@ void CameraRayTracer::SceneTracer::shadeQueuedCells() {
     ctx.setIncident(queued_[k].incident);
     batchable.push_back({{object.shading->shaders, object.displaced}, k});
   }
-  cellsShaded_.assign(queued_.size(), false);
+  cellsShaded_.assign(queued_.size(), 0);
   shadeGroups(batchable, queuedCells_, cellContexts_, cellsShaded_);
   for (size_t k = 0; k < queued_.size(); ++k) {
     cells_[queued_[k].slot].Ci = queuedCells_[k].globals.Ci;
