@@ -14,6 +14,9 @@ namespace ribfarm::imageio {
 namespace {
 
 constexpr uint32_t kRowsPerStrip = 32;
+// libdeflate's fastest level: the image is written on one thread after the frame, and at
+// libtiff's default (6) deflating took 3-7% of a small frame's instructions.
+constexpr int kDeflateLevel = 1;
 
 int bitsOf(PixelType type) {
   switch (type) {
@@ -50,6 +53,7 @@ bool setFields(TIFF* tiff, const ImageLayout& layout, const std::vector<Attribut
             TIFFSetField(tiff, TIFFTAG_PLANARCONFIG, uint16_t(PLANARCONFIG_CONTIG)) &&
             TIFFSetField(tiff, TIFFTAG_ORIENTATION, uint16_t(ORIENTATION_TOPLEFT)) &&
             TIFFSetField(tiff, TIFFTAG_COMPRESSION, uint16_t(COMPRESSION_ADOBE_DEFLATE)) &&
+            TIFFSetField(tiff, TIFFTAG_ZIPQUALITY, kDeflateLevel) &&
             TIFFSetField(tiff, TIFFTAG_PREDICTOR, uint16_t(integer ? PREDICTOR_HORIZONTAL : PREDICTOR_FLOATINGPOINT)) &&
             TIFFSetField(tiff, TIFFTAG_ROWSPERSTRIP, std::min(kRowsPerStrip, uint32_t(layout.height)));
   if (alpha) {
