@@ -23,13 +23,12 @@ class PixelFilter {
   }
   // A weight in three steps, for the filter pass: each axis's term, the two joined, then the
   // weight, with weight<separable()>(joined<separable()>(xTerm(x), yTerm(y))) ==
-  // operator()(x, y) bit for bit. A sample's
-  // x term serves every pixel row of a column and its y term every pixel of a row, so the pass
-  // computes each once per column or row it reaches, not once a pixel, and joins a pixel's in
-  // a loop the compiler vectorises. A radial filter's terms are the squared offsets over the
-  // radii, and weight() calls the profile (a gaussian's expf) only inside the support: of the
-  // samples a filter two pixels wide looks at (its pixel's and its 8 neighbours'), about two
-  // thirds lie outside. sqrt(r2) > 1 exactly when r2 > 1 + 2^-23, whose root rounds to 1.
+  // operator()(x, y) bit for bit. A sample's x term serves every pixel row of a column and its
+  // y term every pixel of a row, so the pass computes each once per column or row it reaches,
+  // not once a pixel. A radial filter's terms are the squared offsets over the radii, and
+  // weight() calls the profile (a gaussian's expf) only inside the support: of the samples a
+  // filter two pixels wide looks at (its pixel's and its 8 neighbours'), about two thirds lie
+  // outside. sqrt(r2) > 1 exactly when r2 > 1 + 2^-23, whose root rounds to 1.
   float xTerm(float x) const { return term(x / xRadius()); }
   float yTerm(float y) const { return term(y / yRadius()); }
   // kSeparable is separable(), for loops compiled for one or the other.

@@ -78,8 +78,7 @@ float pixelDepth(DepthFilter filter, std::span<const RaySample> own) {
 // kAverage (averagesOwnSamples()), the plain mean of its own samples, without weighing them:
 // the same sums, so the same bits. Otherwise a sample's weight joins its x term about the
 // pixel's centre, computed once for the bucket's pixel column, and its y term, once for the
-// pixel row (PixelFilter::weight()).
-// kSeparable is filter.separable().
+// pixel row (PixelFilter::weight()); kSeparable is filter.separable().
 template <bool kAverage, bool kSeparable>
 void filterBucket(const PixelFilter& filter, DepthFilter depthFilter, const BucketSamples b, int bx0, int bx1, int by0, int by1,
                   image::RenderedImage& image) {
