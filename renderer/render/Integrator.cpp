@@ -119,6 +119,15 @@ class CameraRayTracer::SceneTracer final : public shading::RayTracer {
   }
   const shading::FrameShading& scene() const { return scene_.shading(); }
   const RenderScene& renderScene() const { return scene_; }
+  // What along() makes of a camera ray whose first intersection `first` found nothing, into
+  // `seen`, without the call: black, transparent, infinitely far. False for any other ray.
+  bool missed(const Ray& ray, const RTCRayHit& first, RaySample& seen) {
+    if (!(ray.tnear < ray.tfar) || first.hit.geomID != RTC_INVALID_GEOMETRY_ID) return false;
+    ++counters_.cameraRays;
+    seen = RaySample{};
+    seen.depth = kInfinity;
+    return true;
+  }
   // Embree's nearest hit for the ray in rh (rh.hit.geomID stays invalid for a miss).
   void nearestHit(RTCRayHit& rh) const {
     RTCIntersectContext context;
@@ -137,7 +146,7 @@ class CameraRayTracer::SceneTracer final : public shading::RayTracer {
   class Level {
    public:
     explicit Level(SceneTracer& t) : tracer_(t) {
-      if (t.depth_ == t.scratch_.size()) t.scratch_.push_back(std::make_unique<Scratch>());
+      if (t.depth_ == t.scratch_.size()) t.deepen();
       scratch_ = t.scratch_[t.depth_++].get();
     }
     ~Level() { --tracer_.depth_; }
@@ -159,6 +168,9 @@ class CameraRayTracer::SceneTracer final : public shading::RayTracer {
   void complete(const RTCRayHit& rh, SurfaceNeeds extra, Hit& hit) const;
   void globals(const Hit& hit, const Vec3f& eye, float time, ShadingGlobals& g) const;
 
+  // A scratch for a level deeper than any so far; apart, so that Level's constructor inlines.
+  [[gnu::noinline]] void deepen() { scratch_.push_back(std::make_unique<Scratch>()); }
+
   const RenderScene& scene_;
   TraceCounters& counters_;
   std::vector<std::unique_ptr<Scratch>> scratch_;
@@ -174,7 +186,7 @@ class CameraRayTracer::SceneTracer final : public shading::RayTracer {
   };
   using Batchable = std::vector<std::pair<BatchShaders, size_t>>;
   void shadeGroups(Batchable& batchable, std::vector<Scratch>& scratch, std::span<ShadingContext> contexts,
-                   std::vector<bool>& shaded);
+                   std::vector<uint8_t>& shaded);
 
   // Whether a camera ray's hit rh on `object` may take its shading from cells.
   // Not a CSG solid's (its hits' normals turn where the solid does).
@@ -198,7 +210,7 @@ class CameraRayTracer::SceneTracer final : public shading::RayTracer {
   // Shades the queued cells, in batches by shaders, into their slots.
   void shadeQueuedCells();
   // Ci and Oi of the rays' batched `layer` that took them from cells (the cells shaded first).
-  void fillFromCells(size_t layer, size_t rays);
+  void fillFromCells(size_t layer);
   // The blend of the cells' shading (all shaded).
   void blended(const CellBlend& blend, Vec3f& Ci, Vec3f& Oi) const;
 
@@ -221,10 +233,12 @@ class CameraRayTracer::SceneTracer final : public shading::RayTracer {
   };
   std::vector<QueuedCell> queued_;
   std::vector<ShadingContext> cellContexts_;
-  std::vector<bool> cellsShaded_;
+  std::vector<uint8_t> cellsShaded_;
 
   std::array<std::vector<Scratch>, kBatchedLayers> batchScratch_;  // the layers shaded in batches, by ray
-  std::array<std::vector<bool>, kBatchedLayers> batchShaded_;
+  // Flags by ray (bytes: a vector<bool>'s bit arithmetic cost more on every ray).
+  std::array<std::vector<uint8_t>, kBatchedLayers> batchShaded_;
+  std::array<std::vector<uint32_t>, kBatchedLayers> reusedRays_;  // the rays whose layer takes cells' shading
   std::vector<Vec3f> batchOpacity_;
   std::vector<ShadingContext> cameraContexts_;
   // shadeFirstLayers()'s and shadeGroups()'s lists, kept between calls.
@@ -334,7 +348,8 @@ void CameraRayTracer::SceneTracer::globals(const Hit& hit, const Vec3f& eye, flo
 void CameraRayTracer::SceneTracer::shadeFirstLayers(std::span<const CameraRay> rays, std::span<const RTCRayHit> hits,
                                                     std::span<ShadingContext> contexts) {
   for (size_t k = 0; k < kBatchedLayers; ++k) {
-    batchShaded_[k].assign(rays.size(), false);
+    batchShaded_[k].assign(rays.size(), 0);
+    reusedRays_[k].clear();
     if (batchScratch_[k].size() < rays.size()) batchScratch_[k].resize(rays.size());
     if (blends_[k].size() < rays.size()) blends_[k].resize(rays.size());
   }
@@ -351,7 +366,8 @@ void CameraRayTracer::SceneTracer::shadeFirstLayers(std::span<const CameraRay> r
     if (sc.reused) {  // what along() and the next layer read of it: its distance, and Ci and Oi below
       sc.hit.object = &object;
       sc.hit.t = rh.ray.tfar;
-      batchShaded_[0][i] = true;
+      batchShaded_[0][i] = 1;
+      reusedRays_[0].push_back(uint32_t(i));
       continue;
     }
     complete(rh, 0, sc.hit);
@@ -362,7 +378,7 @@ void CameraRayTracer::SceneTracer::shadeFirstLayers(std::span<const CameraRay> r
     batchable.push_back({{object.shading->shaders, object.displaced}, i});
   }
   shadeGroups(batchable, batchScratch_[0], contexts, batchShaded_[0]);
-  fillFromCells(0, rays.size());
+  fillFromCells(0);
   // The next layer of the rays whose shaded layers let light through, found as along() finds
   // it, and their opacity so far composited as along() composites it.
   std::vector<Vec3f>& opacity = batchOpacity_;
@@ -386,7 +402,8 @@ void CameraRayTracer::SceneTracer::shadeFirstLayers(std::span<const CameraRay> r
       if (sc.reused) {
         sc.hit.object = &object;
         sc.hit.t = rh.ray.tfar;
-        batchShaded_[k][i] = true;
+        batchShaded_[k][i] = 1;
+        reusedRays_[k].push_back(uint32_t(i));
         continue;
       }
       complete(rh, 0, sc.hit);
@@ -397,15 +414,15 @@ void CameraRayTracer::SceneTracer::shadeFirstLayers(std::span<const CameraRay> r
       batchable.push_back({{object.shading->shaders, object.displaced}, i});
     }
     shadeGroups(batchable, batchScratch_[k], contexts, batchShaded_[k]);
-    fillFromCells(k, rays.size());
+    fillFromCells(k);
   }
 }
 
-void CameraRayTracer::SceneTracer::fillFromCells(size_t layer, size_t rays) {
+void CameraRayTracer::SceneTracer::fillFromCells(size_t layer) {
   if (!queued_.empty()) shadeQueuedCells();
-  for (size_t i = 0; i < rays; ++i) {
-    Scratch& sc = batchScratch_[layer][i];
-    if (batchShaded_[layer][i] && sc.reused) blended(blends_[layer][i], sc.globals.Ci, sc.globals.Oi);
+  for (const uint32_t i : reusedRays_[layer]) {
+    ShadingGlobals& g = batchScratch_[layer][i].globals;
+    blended(blends_[layer][i], g.Ci, g.Oi);
   }
 }
 
@@ -419,7 +436,7 @@ void CameraRayTracer::SceneTracer::blended(const CellBlend& blend, Vec3f& Ci, Ve
 }
 
 void CameraRayTracer::SceneTracer::shadeGroups(Batchable& batchable, std::vector<Scratch>& scratch,
-                                               std::span<ShadingContext> contexts, std::vector<bool>& shaded) {
+                                               std::span<ShadingContext> contexts, std::vector<uint8_t>& shaded) {
   const auto byShaders = [](const auto& a, const auto& b) { return a.first < b.first; };
   if (!std::is_sorted(batchable.begin(), batchable.end(), byShaders))  // one shader, often: nothing to sort
     std::stable_sort(batchable.begin(), batchable.end(), byShaders);
@@ -432,7 +449,7 @@ void CameraRayTracer::SceneTracer::shadeGroups(Batchable& batchable, std::vector
     for (; end < batchable.size() && batchable[end].first == batchable[k].first; ++end) {
       points.push_back(&scratch[batchable[end].second].globals);
       ctxs.push_back(&contexts[batchable[end].second]);
-      shaded[batchable[end].second] = true;
+      shaded[batchable[end].second] = 1;
     }
     const shading::AttributeShaders& shaders = *batchable[k].first.shaders;
     if (shaders.displacement && !batchable[k].first.displaced) shaders.displacement->displaceBatch(points, ctxs);
@@ -513,7 +530,7 @@ void CameraRayTracer::SceneTracer::shadeQueuedCells() {
     ctx.setIncident(queued_[k].incident);
     batchable.push_back({{object.shading->shaders, object.displaced}, k});
   }
-  cellsShaded_.assign(queued_.size(), false);
+  cellsShaded_.assign(queued_.size(), 0);
   shadeGroups(batchable, queuedCells_, cellContexts_, cellsShaded_);
   for (size_t k = 0; k < queued_.size(); ++k) {
     cells_[queued_[k].slot].Ci = queuedCells_[k].globals.Ci;
@@ -528,9 +545,6 @@ void CameraRayTracer::SceneTracer::along(ShadingContext& ctx, const Ray& ray, co
   RaySample out;
   out.depth = kInfinity;
   Vec3f opacity;  // accumulated, per channel
-  Level level(*this);
-  Hit& hit = (*level).hit;
-  ShadingGlobals& g = (*level).globals;
   float tnear = ray.tnear;
   for (int layer = 0; layer < kMaxLayers && tnear < ray.tfar; ++layer) {
     if (size_t(layer) < kBatchedLayers && shaded[size_t(layer)]) {  // found, intersected and shaded in a batch
@@ -546,6 +560,11 @@ void CameraRayTracer::SceneTracer::along(ShadingContext& ctx, const Ray& ray, co
       if (opacity.x >= 1 && opacity.y >= 1 && opacity.z >= 1) break;
       continue;
     }
+    // The scratch of this nesting level, taken only by layers not shaded in a batch (the
+    // same one for each: a layer's hit and globals are done with when the next begins).
+    Level level(*this);
+    Hit& hit = (*level).hit;
+    ShadingGlobals& g = (*level).globals;
     bool found;
     RTCRayHit next;
     const RTCRayHit& rh = layer == 0 && first ? *first : next;
@@ -695,6 +714,7 @@ void CameraRayTracer::trace(std::span<const CameraRay> rays, std::span<RaySample
   }
   if (!tracer_->renderScene().anyShadedInBatches()) {  // a scene pays for batches only when it has them
     for (size_t i = 0; i < rays.size(); ++i) {
+      if (tracer_->missed(rays[i].ray, firstHits_[i], out[i])) continue;
       ShadingContext ctx(tracer_->scene(), *tracer_, rays[i].key, rays[i].ray.time);
       ctx.recordInto(rays[i].records);
       tracer_->along(ctx, rays[i].ray, &firstHits_[i], out[i], {}, &rays[i]);
@@ -704,7 +724,8 @@ void CameraRayTracer::trace(std::span<const CameraRay> rays, std::span<RaySample
   const std::span<ShadingContext> contexts = tracer_->cameraContexts(rays);
   tracer_->shadeFirstLayers(rays, firstHits_, contexts);
   for (size_t i = 0; i < rays.size(); ++i)
-    tracer_->along(contexts[i], rays[i].ray, &firstHits_[i], out[i], tracer_->shadedLayers(i), &rays[i]);
+    if (!tracer_->missed(rays[i].ray, firstHits_[i], out[i]))
+      tracer_->along(contexts[i], rays[i].ray, &firstHits_[i], out[i], tracer_->shadedLayers(i), &rays[i]);
 }
 
 void CameraRayTracer::findSurfacesBehind(std::span<const CameraRay> rays, std::span<RaySample> out) {
