@@ -81,6 +81,10 @@ if(NOT RIBFARM_PLOT_PYTHON)
   set(RIBFARM_PLOT_PYTHON ${Python3_EXECUTABLE})
 endif()
 
+# The tests and benchmarks keep an object a source where the programs are a unity build
+# (deploy/build.sh): their sources are not kept free of clashing file-local names.
+set(CMAKE_UNITY_BUILD OFF)
+
 # The C++ reference shaders that tests and benchmarks check the shading language against.
 if(RIBFARM_TESTS OR RIBFARM_BENCH)
   add_subdirectory(tests/support/reference)

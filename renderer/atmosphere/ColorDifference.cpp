@@ -2,14 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <vector>
 
 namespace ribfarm::atmosphere {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-double radians(double degrees) { return degrees * kPi / 180; }
-double degrees(double radians) { return radians * 180 / kPi; }
+double radians(double degrees) { return degrees * std::numbers::pi / 180; }
+double degrees(double radians) { return radians * 180 / std::numbers::pi; }
 
 // Hue angle in degrees, [0, 360); 0 for a neutral colour.
 double hue(double b, double aPrime) {

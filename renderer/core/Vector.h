@@ -32,5 +32,6 @@ inline Vec3f normalize(Vec3f v) {
   float l = length(v);
   return l > 0 ? v / l : v;
 }
+inline bool finite(Vec3f v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 
 }  // namespace ribfarm::core

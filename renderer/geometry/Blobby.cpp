@@ -105,8 +105,6 @@ class IsoMesher {
   std::unordered_map<uint64_t, int> vertexOfEdge_;
 };
 
-bool finite(Vec3f v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
-
 // The request's vertex and varying variables (one value a blob) blended at each mesh vertex
 // by the blobs' fields there; constant ones as they are.
 void blendVariables(const rib::Request& r, const BlobbyField& field, const rib::FloatArray& P, int colorComponents,

@@ -10,8 +10,6 @@
 namespace ribfarm::geometry {
 namespace {
 
-bool finite(Vec3f v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
-
 // The smooth blend of a blob at squared normalised distance r2: 1 at the centre, 0 from r = 1.
 float blend(float r2) {
   if (!(r2 < 1)) return 0;

@@ -14,9 +14,8 @@ namespace {
 
 using Barycentric = std::array<float, 3>;
 
-// Segments an edge gets without a camera; points a side is measured through.
-constexpr int kSegmentsWithoutCamera = 8;
-constexpr size_t kSideSamples = 9;
+// Points a polygon patch's side is measured through.
+constexpr size_t kPolygonSideSamples = 9;
 
 Barycentric corner(int k) {
   Barycentric b{};
@@ -84,7 +83,7 @@ std::optional<DicedSurface> dicePolygons(const rib::Request& request, const stat
     return b[0] * polygons.objectPosition(v[0]) + b[1] * polygons.objectPosition(v[1]) + b[2] * polygons.objectPosition(v[2]);
   };
   auto sidePixels = [&](size_t p, int side) {
-    return patchSidePixels<kSideSamples>(tessellation, kSegmentsWithoutCamera * pixelsPerSegment, p, side,
+    return patchSidePixels<kPolygonSideSamples>(tessellation, kSegmentsWithoutCamera * pixelsPerSegment, p, side,
                                          [&](const DicedNet::Site& site) { return position(site); });
   };
   const DicedNet net = diceNet(patches, sidePixels, pixelsPerSegment, Tessellation::kMaxDicedSide, kMaxDicedVertices, tessellation);

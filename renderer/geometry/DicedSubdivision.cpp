@@ -14,8 +14,8 @@
 namespace ribfarm::geometry {
 namespace {
 
-constexpr int kSegmentsWithoutCamera = 8;
-constexpr size_t kSideSamples = 5;
+// Points a side of the limit surface is measured through.
+constexpr size_t kLimitSideSamples = 5;
 
 // A patch of a face: the face and the map from the patch's (a, b) to the face's parameters.
 struct FacePatch {
@@ -115,7 +115,7 @@ std::optional<DicedSurface> diceSubdivision(const rib::Request& request, const s
   };
   // Sides measured through samples along the limit surface (its edges curve).
   auto sidePixels = [&](size_t p, int side) {
-    return patchSidePixels<kSideSamples>(tessellation, kSegmentsWithoutCamera * pixelsPerSegment, p, side,
+    return patchSidePixels<kLimitSideSamples>(tessellation, kSegmentsWithoutCamera * pixelsPerSegment, p, side,
                                          [&](const DicedNet::Site& site) { return limit(site).P; });
   };
   const DicedNet net = diceNet(patches, sidePixels, pixelsPerSegment, Tessellation::kMaxDicedSide, kMaxDicedVertices, tessellation);

@@ -47,6 +47,9 @@ struct DicedSurface {
 // The mesh of a diced net: its triangles as a PointsPolygons request from `where`, no variables yet.
 rib::Request netMesh(const DicedNet& net, const rib::SourceLocation& where);
 
+// Segments a patch side gets without a camera.
+inline constexpr int kSegmentsWithoutCamera = 8;
+
 // The length on screen of side `side` of net patch `patch` (0..3: b = 0, a = 1, b = 1, a = 0),
 // measured through `Samples` points along it at `position(site)`, so that a side crossing the
 // eye's plane counts its part in front (one behind the eye altogether gets one segment); with

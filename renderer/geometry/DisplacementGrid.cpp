@@ -13,8 +13,6 @@
 namespace ribfarm::geometry {
 namespace {
 
-Vec3f toFloat(Vec3d v) { return {float(v.x), float(v.y), float(v.z)}; }
-
 // Segments along u and v for a quadric: the longest raster length of its u and v lines over
 // a coarse net of samples, cut into pieces of `pixels`; as fine as allowed where the surface
 // reaches behind the eye.

@@ -18,8 +18,6 @@ using core::rgb;
 
 namespace {
 
-Vec3f toFloat(Vec3d v) { return {float(v.x), float(v.y), float(v.z)}; }
-
 Vec3d objectVector(const state::Matrix4& m, double x, double y, double z) {
   return {x * m(0, 0) + y * m(1, 0) + z * m(2, 0), x * m(0, 1) + y * m(1, 1) + z * m(2, 1),
           x * m(0, 2) + y * m(1, 2) + z * m(2, 2)};

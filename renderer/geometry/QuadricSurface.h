@@ -9,6 +9,7 @@
 #include <span>
 #include <vector>
 
+#include "renderer/core/Vector.h"
 #include "renderer/rib/Request.h"
 
 namespace ribfarm::geometry {
@@ -22,6 +23,7 @@ struct Vec3d {
 };
 inline double dot(Vec3d a, Vec3d b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
 inline Vec3d cross(Vec3d a, Vec3d b) { return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x}; }
+inline core::Vec3f toFloat(Vec3d v) { return {float(v.x), float(v.y), float(v.z)}; }
 
 // An arc of angles from `start` through `extent` radians (negative: clockwise), |extent| <= 2 pi.
 struct AngleRange {

@@ -35,8 +35,6 @@ class SceneNotBuilt final : public shading::RayTracer {
   float hitDistance(ShadingContext&, Vec3f, Vec3f, float) override { return std::numeric_limits<float>::infinity(); }
 };
 
-bool finite(Vec3f v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
-
 Vec3f at(const rib::FloatArray& values, size_t i) { return {values[3 * i], values[3 * i + 1], values[3 * i + 2]}; }
 void put(rib::FloatArray& values, size_t i, Vec3f v) {
   values[3 * i] = v.x;

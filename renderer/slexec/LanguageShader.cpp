@@ -77,7 +77,6 @@ struct Acquired {
   ~Acquired() { ExecPool::release(shader); }
 };
 
-bool finite(Vec3f v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 Vec3f finiteOr(Vec3f v, Vec3f otherwise) { return finite(v) ? v : otherwise; }
 
 // How a RIB parameter's declared type reads to the shader: the same basic type, or one RSL

@@ -59,8 +59,6 @@ void lightPoints(Exec& x, int P, Mask m) {
 namespace ops {
 namespace {
 
-constexpr float kPi = std::numbers::pi_v<float>;
-
 void runIlluminance(Exec& x, const Instruction& in, Mask m) {
   const size_t first = size_t(in.aux);
   const std::string category = first ? x.str(in.args[0]) : std::string();
@@ -103,7 +101,7 @@ void runIlluminance(Exec& x, const Instruction& in, Mask m) {
         Vec3f axis = core::normalize(x.v(in.args[first + 1], lane));
         float angle = x.f(in.args[first + 2], lane);
         if (s.spread > 0) L = shading::nearestInCone(s.L, s.spread, axis);
-        if (angle < kPi && dot(L, axis) < std::cos(angle)) return;
+        if (angle < std::numbers::pi_v<float> && dot(L, axis) < std::cos(angle)) return;
       }
       if (s.spread > 0) expose(lane, x.ctx(lane).along(x.v(P, lane), s, L));
       else expose(lane, s);
@@ -136,7 +134,7 @@ void runIlluminate(Exec& x, const Instruction& in, Mask m) {
     x.emission[size_t(lane)] = shading::Emission::None;
     if (cone) {
       const Cone c = uniformCone ? shared : coneAt(lane);
-      if (c.angle < kPi && dot(core::normalize(L), c.axis) < c.cosine) return;
+      if (c.angle < std::numbers::pi_v<float> && dot(core::normalize(L), c.axis) < c.cosine) return;
     }
     x.emission[size_t(lane)] = shading::Emission::FromPoint;
     lit |= Mask{1} << lane;
@@ -154,7 +152,7 @@ void runSolar(Exec& x, const Instruction& in, Mask m) {
     x.setV(gs.L, lane, core::normalize(x.v(in.args[0], lane)));
     x.emission[size_t(lane)] = shading::Emission::Solar;
     const float angle = x.f(in.args[1], lane);
-    x.emissionAngle[size_t(lane)] = angle > 0 && angle < kPi * (1 - 1e-6f) ? angle : 0.f;
+    x.emissionAngle[size_t(lane)] = angle > 0 && angle < std::numbers::pi_v<float> * (1 - 1e-6f) ? angle : 0.f;
   });
   runBlock(x, in.blocks[0], m);
 }

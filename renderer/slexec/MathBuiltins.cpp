@@ -17,8 +17,6 @@
 namespace ribfarm::slexec {
 namespace {
 
-constexpr float kPi = std::numbers::pi_v<float>;
-
 float safeSqrt(float a) { return a > 0 ? std::sqrt(a) : 0.f; }
 float safeLog(float a) { return a > 0 ? std::log(a) : 0.f; }
 float safePow(float a, float b) {
@@ -110,8 +108,8 @@ float filterstepUnfiltered(float edge, float s) { return sl::step(edge, s); }
 std::vector<BuiltinEntry> mathBuiltins() {
   using sl::mix;
   return {
-      {"float radians(float)", lanewise<+[](float a) { return a * kPi / 180; }>},
-      {"float degrees(float)", lanewise<+[](float a) { return a * 180 / kPi; }>},
+      {"float radians(float)", lanewise<+[](float a) { return a * std::numbers::pi_v<float> / 180; }>},
+      {"float degrees(float)", lanewise<+[](float a) { return a * 180 / std::numbers::pi_v<float>; }>},
       {"float sin(float)", lanewise<+[](float a) { return std::sin(a); }>},
       {"float asin(float)", lanewise<+[](float a) { return std::asin(std::clamp(a, -1.f, 1.f)); }>},
       {"float cos(float)", lanewise<+[](float a) { return std::cos(a); }>},

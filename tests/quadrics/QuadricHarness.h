@@ -38,8 +38,6 @@ struct Hit {
   geometry::SurfaceHit surface;
 };
 
-inline bool finite(Vec3f v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
-
 class QuadricScene {
  public:
   explicit QuadricScene(const rib::Request& request, const state::Matrix4& toScene = {},
