@@ -19,7 +19,7 @@ while (($#)); do
 done
 
 "$root/deploy/install-deps.sh"
-"$root/deploy/build.sh" "$root/build"
+"$root/deploy/build.sh" "$root/build" --main-job
 bin=$root/build
 out=$root/out
 mkdir -p "$out/thesis"
