@@ -54,8 +54,6 @@ IrradianceRecord takeRecord(const float*& in) {
   return r;
 }
 
-bool finite(Vec3f v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
-
 // What a gather makes: finite, with a unit normal and a positive radius.
 bool usable(const IrradianceRecord& r) {
   bool ok = finite(r.P) && finite(r.N) && finite(r.value) && std::isfinite(r.radius) && r.radius > 0 &&

@@ -7,13 +7,9 @@
 namespace ribfarm::shading {
 namespace {
 
-constexpr float kPi = std::numbers::pi_v<float>;
-
 // The integral of tan(theta) over sin^2 theta = u (the cosine-weighted measure), so a ring's
 // mean tan(theta) is exact for a ring of one value, horizon ring included.
 double tanIntegral(double u) { return std::asin(std::sqrt(u)) - std::sqrt(u * (1 - u)); }
-
-bool finite(Vec3f v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 
 }  // namespace
 
@@ -32,7 +28,7 @@ IrradianceGradients irradianceGradients(const HemisphereFrame& frame, int side, 
                                         float nearest, float radius) {
   IrradianceGradients g;
   if (side < 2 || cells.size() != size_t(side) * size_t(side)) return g;
-  const float m = float(side), wedge = 2 * kPi / m;
+  const float m = float(side), wedge = 2 * std::numbers::pi_v<float> / m;
   const auto cell = [&](int j, int k) -> const CellSample& { return cells[size_t(j) * size_t(side) + size_t((k + side) % side)]; };
   const auto nearer = [&](const CellSample& a, const CellSample& b) {
     const float d = std::min(a.distance, b.distance);
@@ -41,8 +37,8 @@ IrradianceGradients irradianceGradients(const HemisphereFrame& frame, int side, 
   Vec3f rotation[3], translation[3];
   for (int k = 0; k < side; ++k) {
     const float phi = wedge * (float(k) + 0.5f), border = wedge * float(k);
-    const Vec3f u = frame.along(kPi / 2, phi), v = frame.along(kPi / 2, phi + kPi / 2);
-    const Vec3f across = frame.along(kPi / 2, border + kPi / 2);  // across the border with wedge k - 1
+    const Vec3f u = frame.along(std::numbers::pi_v<float> / 2, phi), v = frame.along(std::numbers::pi_v<float> / 2, phi + std::numbers::pi_v<float> / 2);
+    const Vec3f across = frame.along(std::numbers::pi_v<float> / 2, border + std::numbers::pi_v<float> / 2);  // across the border with wedge k - 1
     for (int j = 0; j < side; ++j) {
       const CellSample& here = cell(j, k);
       const float inner = float(j) / m, outer = float(j + 1) / m;  // sin^2 theta at the ring's borders
@@ -75,7 +71,7 @@ IrradianceGradients irradianceGradients(const HemisphereFrame& frame, int side, 
     // The cells' values are E / pi: the rotation sum is over side^2 samples of pi L tan, the
     // translation sum Ward and Heckbert's dE over pi.
     g.rotation[size_t(c)] = bounded(rotation[c] / (m * m), brightest);
-    g.translation[size_t(c)] = bounded(translation[c] / kPi, brightest / radius);
+    g.translation[size_t(c)] = bounded(translation[c] / std::numbers::pi_v<float>, brightest / radius);
   }
   return g;
 }
