@@ -54,7 +54,7 @@ AssembledFrame writeFrame(const state::FrameScene& outputs, const std::vector<im
   // Displays in subdirectories ("sub/frame.tif") get theirs in the scratch directory first.
   std::vector<std::string> written;
   if (display::prepareDisplays(outputs, scratch.string(), sink))
-    written = display::writeDisplays(outputs, image, {scratch.string(), renderSeconds}, sink);
+    written = display::writeDisplays(outputs, image, {scratch.string(), renderSeconds, {}}, sink);
   if (!diagnostics.empty()) {
     diagnostics.pop_back();
     // The scratch directory is the coordinator's own: messages name the output directory.

@@ -4,5 +4,5 @@
 add_library(ribfarm_display STATIC
   ImageWriter.cpp
 )
-target_link_libraries(ribfarm_display PUBLIC ribfarm_image ribfarm_state PRIVATE ribfarm_core ribfarm_imageio TBB::tbb)
+target_link_libraries(ribfarm_display PUBLIC ribfarm_image ribfarm_state PRIVATE ribfarm_core ribfarm_imageio)
 ribfarm_warnings(ribfarm_display)

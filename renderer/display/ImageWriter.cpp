@@ -1,7 +1,5 @@
 #include "renderer/display/ImageWriter.h"
 
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -165,10 +163,9 @@ std::vector<std::string> writeDisplays(const state::FrameScene& frame, const ima
     };
     if (channels->depth) addCameraMatrices(frame, attributes);
 
-    // Rows in parallel (the caller's arena's threads): each pixel is a function of its own values.
     std::vector<float> pixels(size_t(image.width) * size_t(image.height) * size_t(nc));
-    tbb::parallel_for(tbb::blocked_range<int>(0, image.height), [&](const tbb::blocked_range<int>& rows) {
-      for (int y = rows.begin(); y < rows.end(); ++y)
+    const auto quantizeRows = [&](int y0, int y1) {
+      for (int y = y0; y < y1; ++y)
         for (int x = 0; x < image.width; ++x) {
           size_t at = size_t(y) * size_t(image.width) + size_t(x);
           const float* p = &image.rgba[at * 4];
@@ -193,7 +190,11 @@ std::vector<std::string> writeDisplays(const state::FrameScene& frame, const ima
           if (channels->alpha) put(c[3], 3);
           if (channels->depth) out[n++] = image.depth[at];
         }
-    });
+    };
+    if (info.forEachRows)
+      info.forEachRows(image.height, quantizeRows);
+    else
+      quantizeRows(0, image.height);
     if (d.type == "shadow") {
       // The depth as a tiled, MIP-mapped shadow map, as MakeShadow makes of a zfile.
       const std::string why = imageio::imageLibrary().makeTexture(imageio::TextureMode::Shadow, {layout, attributes, pixels.data()},

@@ -3,6 +3,7 @@
 // gamma), Imager "background", Quantize with dither, modes rgb/rgba/z/rgbz, and metadata;
 // depth with the camera's worldtocamera and worldtoscreen matrices, and the "zfile" and
 // "shadow" (tiled shadow map) drivers.
+#include <functional>
 #include <string>
 
 #include "renderer/image/RenderedImage.h"
@@ -11,9 +12,14 @@
 
 namespace ribfarm::display {
 
+// Runs quantize(y0, y1) over the rows [0, height) in any split: each pixel is a function of its
+// own values. Empty: all rows at once, on the caller's thread (the coordinator loads no TBB).
+using ForEachRows = std::function<void(int height, const std::function<void(int y0, int y1)>& quantize)>;
+
 struct ImageWriteInfo {
   std::string outputDir;  // prefix for relative display names ("" = as given)
   double renderSeconds = 0;
+  ForEachRows forEachRows;
 };
 
 // Makes every display's directory and checks it takes a file, before a frame is rendered

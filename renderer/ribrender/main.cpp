@@ -3,10 +3,13 @@
 //   ribrender [-t N] [--frames 1-20,25] [--crop x0 x1 y0 y1] [--bucket N] [--progress] [-o DIR] FILE|-
 #include <CLI/CLI.hpp>
 #include <sys/resource.h>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 #include <unistd.h>
 
 #include <cstdio>
+#include <functional>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -105,10 +108,13 @@ int main(int argc, char** argv) {
     bar.start("frame " + std::to_string(frame->frameNumber));
     auto image = render::renderFrame(*frame, settings, sink, &stats);
     if (!image) return;
-    // On the threads the frame rendered with.
+    // Rows quantized on the threads the frame rendered with.
     std::vector<std::string> files;
+    const auto inParallel = [](int height, const std::function<void(int, int)>& quantize) {
+      tbb::parallel_for(tbb::blocked_range<int>(0, height), [&](const tbb::blocked_range<int>& rows) { quantize(rows.begin(), rows.end()); });
+    };
     tbb::task_arena(settings.threads > 0 ? settings.threads : tbb::task_arena::automatic)
-        .execute([&] { files = display::writeDisplays(*frame, *image, {outputDir, stats.seconds}, sink); });
+        .execute([&] { files = display::writeDisplays(*frame, *image, {outputDir, stats.seconds, inParallel}, sink); });
     for (const std::string& f : files) ribfarm::shading::forgetTextureFile(f);  // a later frame may read it
     ++rendered;
     total.seconds += stats.seconds;

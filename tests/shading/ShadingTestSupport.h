@@ -93,7 +93,7 @@ inline std::vector<std::string> renderToDisplays(const std::string& rib) {
   if (frames.size() != 1) return {};
   auto image = render::renderFrame(*frames[0], {}, {});
   if (!image) return {};
-  return display::writeDisplays(*frames[0], *image, {scratchDir().string(), 0}, {});
+  return display::writeDisplays(*frames[0], *image, {scratchDir().string(), 0, {}}, {});
 }
 
 // Keeps a render as build/shading-renders/NAME.png (8-bit, clamped, background black).
