@@ -95,14 +95,13 @@ TEST(MotionBlur, DeformingMeshMatchesTheSameMotionAsATransform) {
   EXPECT_LT(worst, 0.04);
 }
 
-// A sphere whose radius grows from 0.5 to 1.5 over the shutter covers a point at distance rho
-// from its centre for the part of the shutter after r(t) = 0.5 + t passes rho.
-TEST(MotionBlur, DeformingSphereCoverageFollowsItsRadius) {
-  std::vector<std::string> messages;
-  auto im = renderOne(view("Shutter 0 1\n", "MotionBegin [0 1]\nSphere 0.5 -0.5 0.5 360\nSphere 1.5 -1.5 1.5 360\nMotionEnd\n"),
-                      {}, &messages);
+// The coverage of a disc at the view's centre whose radius grows from 0.5 to 1.5 over the
+// shutter (20 pixels a unit): each pixel's alpha against the fraction of the shutter that covers
+// it (from t = rho - 0.5), within `meanError`; the total against the mean area, pi times the
+// integral of (0.5 + t)^2 (3.403 units, 400 pixels each), within `areaError`; the pixel at
+// rho = 1, covered from t = 0.5, within `halfError` of 0.5.
+void expectGrowingDiscCoverage(const image::RenderedImage& im, double meanError, double areaError, double halfError) {
   ASSERT_EQ(im.width, 160);
-  EXPECT_TRUE(messages.empty()) << ::testing::PrintToString(messages);
   double error = 0, total = 0;
   for (int y = 0; y < im.height; ++y)
     for (int x = 0; x < im.width; ++x) {
@@ -110,10 +109,19 @@ TEST(MotionBlur, DeformingSphereCoverageFollowsItsRadius) {
       error += std::fabs(pixel(im, x, y, 3) - std::clamp(1.5 - rho, 0.0, 1.0));
       total += pixel(im, x, y, 3);
     }
-  EXPECT_LT(error / (160 * 80), 0.004);
-  // The mean area over the shutter, pi times the integral of (0.5 + t)^2: 3.403 units, 400 pixels each.
-  EXPECT_NEAR(total / 400, 3.14159 * (1.5 * 1.5 * 1.5 - 0.5 * 0.5 * 0.5) / 3, 0.02);
-  EXPECT_NEAR(pixel(im, 80 + 20, 40, 3), 0.5, 0.05);  // rho = 1: covered from t = 0.5
+  EXPECT_LT(error / (160 * 80), meanError);
+  EXPECT_NEAR(total / 400, 3.14159 * (1.5 * 1.5 * 1.5 - 0.5 * 0.5 * 0.5) / 3, areaError);
+  EXPECT_NEAR(pixel(im, 80 + 20, 40, 3), 0.5, halfError);
+}
+
+// A sphere whose radius grows from 0.5 to 1.5 over the shutter covers a point at distance rho
+// from its centre for the part of the shutter after r(t) = 0.5 + t passes rho.
+TEST(MotionBlur, DeformingSphereCoverageFollowsItsRadius) {
+  std::vector<std::string> messages;
+  auto im = renderOne(view("Shutter 0 1\n", "MotionBegin [0 1]\nSphere 0.5 -0.5 0.5 360\nSphere 1.5 -1.5 1.5 360\nMotionEnd\n"),
+                      {}, &messages);
+  EXPECT_TRUE(messages.empty()) << ::testing::PrintToString(messages);
+  expectGrowingDiscCoverage(im, 0.004, 0.02, 0.05);
 }
 
 // A Blobby's iso-surface changes its topology as it deforms: its first sample's mesh is carried
@@ -126,18 +134,8 @@ TEST(MotionBlur, DeformingBlobbyCoverageFollowsItsBlobs) {
   };
   std::vector<std::string> messages;
   auto im = renderOne(view("Shutter 0 1\n", "MotionBegin [0 1]\n" + blob(1) + blob(3) + "MotionEnd\n"), {}, &messages);
-  ASSERT_EQ(im.width, 160);
   EXPECT_TRUE(messages.empty()) << ::testing::PrintToString(messages);
-  double error = 0, total = 0;
-  for (int y = 0; y < im.height; ++y)
-    for (int x = 0; x < im.width; ++x) {
-      const double rho = std::hypot(-4 + (x + 0.5) / 20.0, 2 - (y + 0.5) / 20.0);
-      error += std::fabs(pixel(im, x, y, 3) - std::clamp(1.5 - rho, 0.0, 1.0));
-      total += pixel(im, x, y, 3);
-    }
-  EXPECT_LT(error / (160 * 80), 0.006);
-  EXPECT_NEAR(total / 400, 3.14159 * (1.5 * 1.5 * 1.5 - 0.5 * 0.5 * 0.5) / 3, 0.05);
-  EXPECT_NEAR(pixel(im, 80 + 20, 40, 3), 0.5, 0.06);  // rho = 1: covered from t = 0.5
+  expectGrowingDiscCoverage(im, 0.006, 0.05, 0.06);
 }
 
 // Every quadric blurs as its arguments change, with no warning, and the blur lies between the
