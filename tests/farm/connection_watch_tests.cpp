@@ -2,26 +2,16 @@
 // worker's when it moves to another coordinator) leaves the context's sockets working: a
 // request made after it still goes out once the coordinator listens.
 #include <gtest/gtest.h>
-#include <stdlib.h>
 
 #include <filesystem>
 #include <zmq.hpp>
 
 #include "proto/Wire.h"
+#include "tests/support/ScratchDir.h"
 
 using namespace std::chrono_literals;
-namespace fs = std::filesystem;
 
 namespace {
-
-struct ScratchDir {
-  std::string path;
-  ScratchDir() {
-    char pattern[] = "/tmp/ribfarm-watch-XXXXXX";
-    path = mkdtemp(pattern);
-  }
-  ~ScratchDir() { fs::remove_all(path); }
-};
 
 // The next message `router` receives within `timeout`: its last frame; empty when none comes.
 std::string receivedWithin(zmq::socket_t& router, std::chrono::milliseconds timeout) {
@@ -37,7 +27,7 @@ std::string receivedWithin(zmq::socket_t& router, std::chrono::milliseconds time
 }  // namespace
 
 TEST(ConnectionWatch, EndingBeforeItsSocketLeavesTheContextsIoWorking) {
-  ScratchDir dir;
+  ribfarm::testing::ScratchDir dir("ribfarm-watch");
   const std::string endpoint = "ipc://" + dir.path + "/coordinator";
   zmq::context_t clientContext;
   zmq::socket_t dealer(clientContext, zmq::socket_type::dealer);

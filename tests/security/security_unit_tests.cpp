@@ -15,27 +15,12 @@
 #include "worker/TaskMemory.h"
 #include "worker/TaskRenderer.h"
 #include "proto/Wire.h"
+#include "tests/support/ScratchDir.h"
 
 namespace fs = std::filesystem;
 using namespace ribfarm;
 
 namespace {
-
-struct ScratchDir {
-  std::string path;
-  ScratchDir() {
-    char pattern[] = "/tmp/ribfarm-security-XXXXXX";
-    path = mkdtemp(pattern);
-  }
-  ~ScratchDir() { fs::remove_all(path); }
-  std::string write(const std::string& name, const std::string& text, mode_t mode = 0644) const {
-    const std::string file = path + "/" + name;
-    fs::create_directories(fs::path(file).parent_path());
-    std::ofstream(file) << text;
-    chmod(file.c_str(), mode);
-    return file;
-  }
-};
 
 mode_t modeOf(const std::string& path) {
   struct stat st {};
@@ -47,7 +32,7 @@ mode_t modeOf(const std::string& path) {
 
 TEST(CurveKeys, KeygenWritesASecretOnlyItsOwnerReadsAndAPublicKeyThatMatches) {
   ASSERT_TRUE(proto::curveAvailable());
-  ScratchDir dir;
+  ribfarm::testing::ScratchDir dir("ribfarm-security");
   const proto::CurveKeyPair pair = proto::generateCurveKeyPair();
   ASSERT_EQ(proto::writeCurveKeyPair(dir.path + "/node", pair), "");
   EXPECT_EQ(modeOf(dir.path + "/node.key"), 0600u);
@@ -64,7 +49,7 @@ TEST(CurveKeys, KeygenWritesASecretOnlyItsOwnerReadsAndAPublicKeyThatMatches) {
 }
 
 TEST(CurveKeys, RefusesSecretsOthersCanReadAndMalformedKeysByLine) {
-  ScratchDir dir;
+  ribfarm::testing::ScratchDir dir("ribfarm-security");
   const proto::CurveKeyPair pair = proto::generateCurveKeyPair();
   std::string error;
   const std::string open = dir.write("open.key", pair.secretKey + "\n", 0644);
@@ -81,7 +66,7 @@ TEST(CurveKeys, RefusesSecretsOthersCanReadAndMalformedKeysByLine) {
 }
 
 TEST(CurveKeys, AuthorisedKeysAreEveryPubFileOfADirectory) {
-  ScratchDir dir;
+  ribfarm::testing::ScratchDir dir("ribfarm-security");
   const auto a = proto::generateCurveKeyPair(), b = proto::generateCurveKeyPair();
   dir.write("keys/a.pub", a.publicKey + "\n");
   dir.write("keys/b.pub", "# two keys\n" + b.publicKey + "\n" + a.publicKey + "\n");
@@ -96,7 +81,7 @@ TEST(CurveKeys, AuthorisedKeysAreEveryPubFileOfADirectory) {
 }
 
 TEST(CurveKeys, ABrokenFileOrDirectoryCostsOnlyItsOwnKeys) {
-  ScratchDir dir;
+  ribfarm::testing::ScratchDir dir("ribfarm-security");
   const auto a = proto::generateCurveKeyPair();
   dir.write("keys/a.pub", a.publicKey + "\n");
   const std::string broken = dir.write("keys/broken.pub", "# half written\nnot-a-key\n");
@@ -143,7 +128,7 @@ TEST(RibPortAccess, NetworksTokensAndTheLoopbackDefault) {
   EXPECT_FALSE(server::RibPortAccess::make({"10.0.0.0/8", "nonsense"}, "", 16, 60, error));
   EXPECT_EQ(error, "--rib-allow \"nonsense\" is not an IPv4 network like 10.0.0.0/8");
 
-  ScratchDir dir;
+  ribfarm::testing::ScratchDir dir("ribfarm-security");
   const std::string shortToken = dir.write("short", "abc\n");
   EXPECT_FALSE(server::RibPortAccess::make({}, shortToken, 16, 60, error));
   EXPECT_EQ(error, "--rib-token-file " + shortToken + ": the token must be at least 16 characters");
@@ -241,7 +226,7 @@ TEST(Limits, MessageSizesAreReadFromFieldHeadersAlone) {
 namespace {
 
 // A task whose frame RIB is `rib`, rendered by the worker's task renderer in a sandbox.
-v1::TaskResult renderInSandbox(const ScratchDir& dir, const std::string& rib) {
+v1::TaskResult renderInSandbox(const ribfarm::testing::ScratchDir& dir, const std::string& rib) {
   dir.write("sandbox/frame.rib", rib);
   v1::TaskOffer offer;
   offer.set_task_id(1);
@@ -263,7 +248,7 @@ std::string frameRib(const std::string& world) {
 // Nor is the task a success without the geometry the program would have made: it fails
 // with the refusal, as a frame missing an archive does.
 TEST(WorkerRefusals, RunProgramIsNeverRunAndFailsTheTask) {
-  ScratchDir dir;
+  ribfarm::testing::ScratchDir dir("ribfarm-security");
   const std::string marker = dir.path + "/ran";
   v1::TaskResult r = renderInSandbox(
       dir, frameRib("Procedural \"RunProgram\" [\"/usr/bin/touch " + marker + "\" \"\"] [-1 1 -1 1 -1 1]\n"));
@@ -275,7 +260,7 @@ TEST(WorkerRefusals, RunProgramIsNeverRunAndFailsTheTask) {
 }
 
 TEST(WorkerRefusals, ArchivesOutsideTheJobFailTheTaskByName) {
-  ScratchDir dir;
+  ribfarm::testing::ScratchDir dir("ribfarm-security");
   dir.write("secret.rib", "Sphere 1 -1 1 360\n");
   for (const std::string& name : {std::string("../secret.rib"), dir.path + "/secret.rib", std::string("a/../../secret.rib")}) {
     v1::TaskResult r = renderInSandbox(dir, frameRib("ReadArchive \"" + name + "\"\n"));
